@@ -1,0 +1,22 @@
+cmake_minimum_required(VERSION 3.25)
+project(phong_editor VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+include(CTest)
+
+# Warnings are applied PRIVATE to the project's own targets through this.
+add_library(phong_warnings INTERFACE)
+target_compile_options(phong_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+add_library(phong::warnings ALIAS phong_warnings)
+
+include(third_party/dependencies.cmake) # imported targets, visible to every folder below
+add_subdirectory(core)
+add_subdirectory(shaders)
+add_subdirectory(app)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

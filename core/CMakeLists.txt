@@ -1,0 +1,28 @@
+# phong::core — the model: scene, material, lights, commands, undo, sessions, presets, OBJ
+# loading and the CPU reference of the lighting equation. No GL, EGL, GLFW or ImGui here.
+add_library(phong_core
+  src/atomic_file.cpp
+  src/builtin_materials.cpp
+  src/command.cpp
+  src/document.cpp
+  src/history.cpp
+  src/json_place.cpp
+  src/light.cpp
+  src/material.cpp
+  src/mtl.cpp
+  src/obj_check.cpp
+  src/obj_loader.cpp
+  src/preset.cpp
+  src/primitives.cpp
+  src/property_path.cpp
+  src/reference.cpp
+  src/scene.cpp
+  src/scene_json.cpp
+  src/session.cpp
+)
+add_library(phong::core ALIAS phong_core)
+target_include_directories(phong_core PUBLIC include PRIVATE src)
+target_link_libraries(phong_core
+  PUBLIC glm::glm nlohmann_json::nlohmann_json
+  PRIVATE tinyobjloader::tinyobjloader phong::warnings)
+target_compile_features(phong_core PUBLIC cxx_std_20)

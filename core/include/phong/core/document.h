@@ -1,0 +1,83 @@
+#pragma once
+// The document the editor works on: the scene, its undo history and the session recorder.
+// Every change goes through execute(), undo() or redo(), so the history and a recording see
+// the same edits, and revision() tells views when to refresh.
+#include "phong/core/history.h"
+#include "phong/core/scene.h"
+#include "phong/core/session.h"
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+
+namespace phong {
+
+enum class EditMode {
+    Step,     // one undo step
+    Continue, // part of a drag: merged with the open step of the same target
+};
+
+class Document {
+public:
+    using Clock = std::function<double()>; // seconds, any origin
+
+    explicit Document(Scene scene = defaultScene(), Clock clock = steadySeconds);
+
+    const Scene& scene() const { return scene_; }
+    const History& history() const { return history_; }
+    std::uint64_t revision() const { return revision_; }
+
+    // Throws InputError with the scene untouched.
+    void execute(std::unique_ptr<Command> command, EditMode mode = EditMode::Step);
+    void endEdit() { history_.seal(); }
+    bool undo();
+    bool redo();
+    // Starts over from `scene` with an empty history (opening a session or a saved scene).
+    void reset(Scene scene);
+
+    void startRecording();
+    // The recording so far (or the last one, after stopRecording()).
+    const Session& recording() const { return recording_; }
+    void stopRecording() { recording_on_ = false; }
+    bool isRecording() const { return recording_on_; }
+    void addSnapshot(const std::string& name); // throws InputError for an unsafe name
+
+    static double steadySeconds();
+
+private:
+    void record(SessionEvent event, bool replaceLast);
+
+    Scene scene_;
+    History history_;
+    Clock clock_;
+    std::uint64_t revision_ = 0;
+    Session recording_;
+    bool recording_on_ = false;
+    double recordingStart_ = 0.0;
+};
+
+// Steps through a session's events on a document, for the headless replay and the editor's
+// playback. Each edit event is one undo step.
+class SessionPlayer {
+public:
+    explicit SessionPlayer(std::shared_ptr<const Session> session) : session_(std::move(session)) {}
+
+    const Session& session() const { return *session_; }
+    std::size_t position() const { return position_; }
+    std::size_t size() const { return session_->events.size(); }
+    bool done() const { return position_ >= size(); }
+
+    // Puts the document at the session's starting scene.
+    void rewind(Document& document);
+    // Applies the next event and returns it. Throws InputError naming the event.
+    const SessionEvent& step(Document& document);
+    // Rewinds, then steps up to `position` events.
+    void seek(Document& document, std::size_t position);
+
+private:
+    std::shared_ptr<const Session> session_;
+    std::size_t position_ = 0;
+};
+
+} // namespace phong

@@ -1,0 +1,69 @@
+#pragma once
+// Reading JSON input with messages that name the file and the key path.
+//
+// A Place is where a value sits ("presets/gold.json: material.kd", "s.json: events[3].value");
+// the read helpers throw InputError there for a wrong type, length or a non-finite number, and
+// warn there (unknown key ignored, value clamped).
+#include "phong/core/diagnostics.h"
+
+#include <filesystem>
+#include <glm/vec3.hpp>
+#include <initializer_list>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+
+namespace phong {
+
+using Json = nlohmann::json;
+
+// What a reader needs besides the JSON itself.
+struct JsonContext {
+    std::string file;              // shown in every message; may be empty
+    std::filesystem::path baseDir; // relative OBJ and preset paths are taken from here
+    Diagnostics* diagnostics = nullptr;
+};
+
+class Place {
+public:
+    Place(const JsonContext& context, std::string path) : context_(&context), path_(std::move(path)) {}
+
+    Place operator/(std::string_view key) const;
+    Place operator[](std::size_t index) const;
+
+    const JsonContext& context() const { return *context_; }
+    const std::string& path() const { return path_; }
+    std::string where() const;
+
+    [[noreturn]] void fail(const std::string& problem) const;
+    void warn(const std::string& problem) const;
+
+private:
+    const JsonContext* context_;
+    std::string path_;
+};
+
+const Json& requireObject(const Json& value, const Place& place);
+const Json& requireArray(const Json& value, const Place& place);
+// The member `key` of `object`, or nullptr.
+const Json* member(const Json& object, std::string_view key);
+// Warns about every key of `object` not in `known`.
+void warnUnknownKeys(const Json& object, std::initializer_list<std::string_view> known, const Place& place);
+
+float readNumber(const Json& value, const Place& place);                   // any finite number
+float readClamped(const Json& value, const Place& place, float lo, float hi); // clamped with a warning
+bool readBool(const Json& value, const Place& place);
+std::string readString(const Json& value, const Place& place);
+int readInt(const Json& value, const Place& place);
+glm::vec3 readVec3(const Json& value, const Place& place);                          // three finite numbers
+glm::vec3 readVec3Clamped(const Json& value, const Place& place, float lo, float hi); // each clamped
+
+Json toJson(glm::vec3 v);
+
+// Parses a whole file; a missing, unreadable or malformed file throws InputError naming it.
+Json readJsonFile(const std::filesystem::path& path);
+
+// Checks the "format" and "version" header of a file that `reader` understands up to `maxVersion`.
+void checkFormatHeader(const Json& root, std::string_view format, int maxVersion, const Place& place);
+
+} // namespace phong

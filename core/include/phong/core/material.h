@@ -1,0 +1,35 @@
+#pragma once
+// The surface material of the seed's equation (7): colours Oa, Od, Os and coefficients ka, kd, ks, n.
+#include <glm/vec3.hpp>
+#include <string>
+
+namespace phong {
+
+// Shininess n is kept in [kShininessMin, kShininessMax]. The lower bound keeps pow(R.V, n) away
+// from pow(0, 0) (undefined in GLSL) and from the flat "everything is a highlight" look of n < 1.
+inline constexpr float kShininessMin = 1.0f;
+inline constexpr float kShininessMax = 2048.0f;
+
+struct Material {
+    std::string name = "Default";
+    glm::vec3 Oa{1.0f, 1.0f, 1.0f}; // ambient colour, linear RGB in [0,1]
+    glm::vec3 Od{0.8f, 0.2f, 0.2f}; // diffuse colour, linear RGB in [0,1]
+    glm::vec3 Os{1.0f, 1.0f, 1.0f}; // specular colour, linear RGB in [0,1]
+    float ka = 0.1f;                // ambient coefficient in [0,1]
+    float kd = 0.8f;                // diffuse coefficient in [0,1]
+    float ks = 0.5f;                // specular coefficient in [0,1]
+    float n = 32.0f;                // shininess in [kShininessMin, kShininessMax]
+
+    bool operator==(const Material&) const = default;
+};
+
+// Splits a combined reflectance K = k * O (as MTL files and the OpenGL-era material tables
+// store it) into a coefficient k = max(K) in [0,1] and a colour O = K / max(K).
+// K = 0 gives k = 0 and a white O, so raising k later shows a neutral colour.
+struct SplitReflectance {
+    glm::vec3 colour;
+    float coefficient;
+};
+SplitReflectance splitReflectance(glm::vec3 combined);
+
+} // namespace phong

@@ -1,0 +1,60 @@
+#pragma once
+// Triangle meshes on the CPU: the built-in primitives and OBJ files, ready for upload.
+#include "phong/core/diagnostics.h"
+#include "phong/core/material.h"
+#include "phong/core/scene.h"
+
+#include <cstdint>
+#include <filesystem>
+#include <glm/vec3.hpp>
+#include <string>
+#include <vector>
+
+namespace phong {
+
+struct Vertex {
+    glm::vec3 position;
+    glm::vec3 normal; // unit length
+};
+
+struct Bounds {
+    glm::vec3 min{0.0f};
+    glm::vec3 max{0.0f};
+    glm::vec3 center() const { return (min + max) * 0.5f; }
+    float radius() const; // of the bounding sphere around center()
+};
+
+struct MeshData {
+    std::vector<Vertex> vertices;
+    std::vector<std::uint32_t> indices; // three per triangle, counter-clockwise when seen from outside
+    Bounds bounds;
+
+    std::size_t triangleCount() const { return indices.size() / 3; }
+};
+
+Bounds computeBounds(const std::vector<Vertex>& vertices);
+
+// Built-in primitives: sphere (radius 1 at the origin), cube (2x2x2), plane (2x2 in XY, normal +Z),
+// torus (ring radius 1, tube radius 0.35).
+MeshData makePrimitive(Primitive primitive);
+// A UV sphere of radius 1 with `slices` around and `stacks` from pole to pole (>= 3 and >= 2).
+MeshData makeSphere(int slices, int stacks);
+
+struct ObjModel {
+    MeshData mesh;
+    std::size_t positionCount = 0;   // "v" statements
+    std::size_t normalCount = 0;     // "vn" statements
+    std::size_t faceCount = 0;       // "f" statements (before triangulation)
+    bool normalsGenerated = false;   // some or all normals were computed (the file had none for them)
+    std::vector<std::string> objects; // names of the shapes ("o"/"g"), in file order
+    std::vector<Material> materials;  // from the MTL file, Ka/Kd/Ks/Ns split into O and k
+};
+
+// Loads an OBJ file: n-gons are triangulated, negative indices resolved, several objects merged
+// into one mesh, an MTL file read when present. Where the file has no normals, smooth ones are
+// generated: angle-weighted over vertices at the same position, within each smoothing group
+// ("s off" faces stay flat). Every index is checked and NaN/inf coordinates are refused, with
+// the line: InputError "file:line: problem".
+ObjModel loadObj(const std::filesystem::path& path, Diagnostics* diagnostics = nullptr);
+
+} // namespace phong

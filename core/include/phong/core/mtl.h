@@ -1,0 +1,17 @@
+#pragma once
+// Import and export of a material as a Wavefront .mtl file (Ka = ka Oa, Kd = kd Od, Ks = ks Os, Ns = n).
+#include "phong/core/diagnostics.h"
+#include "phong/core/material.h"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace phong {
+
+std::string materialToMtl(const Material& material);
+void saveMtl(const std::filesystem::path& path, const Material& material); // atomic
+// Every material in the file; InputError when the file is missing or holds none.
+std::vector<Material> loadMtl(const std::filesystem::path& path, Diagnostics* diagnostics = nullptr);
+
+} // namespace phong

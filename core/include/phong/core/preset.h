@@ -1,0 +1,49 @@
+#pragma once
+// Material presets: the phong-material file format (docs/file-formats.md), the built-in library
+// of classic materials and the user's own preset folder.
+#include "phong/core/diagnostics.h"
+#include "phong/core/json_place.h"
+#include "phong/core/material.h"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace phong {
+
+inline constexpr int kPresetVersion = 1;
+
+// {"format": "phong-material", "version": 1, "name": ..., "Oa": [r,g,b], ..., "n": n}
+Json presetToJson(const Material& material);
+// Accepts a full preset file or, inline in a session, the same object without the header.
+Material presetFromJson(const Json& value, const Place& place);
+
+Material loadPreset(const std::filesystem::path& path, Diagnostics* diagnostics = nullptr);
+void savePreset(const std::filesystem::path& path, const Material& material); // atomic
+
+// The classic OpenGL-era material table (brass ... yellow rubber), split into O and k.
+const std::vector<Material>& builtinMaterials();
+
+// A folder of preset files, one "<slug>.json" per material name.
+class PresetLibrary {
+public:
+    explicit PresetLibrary(std::filesystem::path folder) : folder_(std::move(folder)) {}
+
+    const std::filesystem::path& folder() const { return folder_; }
+    // The presets in the folder, sorted by name. A broken file is left out and reported.
+    std::vector<Material> list(Diagnostics* diagnostics = nullptr) const;
+    std::filesystem::path pathFor(const std::string& name) const;
+    bool contains(const std::string& name) const;
+    // Creates the folder as needed; writes atomically.
+    void save(const Material& material) const;
+    // True when a file was removed.
+    bool remove(const std::string& name) const;
+
+private:
+    std::filesystem::path folder_;
+};
+
+// "Polished Gold!" -> "polished-gold": a file name that is safe on every platform.
+std::string presetSlug(const std::string& name);
+
+} // namespace phong

@@ -1,0 +1,36 @@
+#pragma once
+// The CPU reference of the seed's equation (7), the yardstick for every renderer test:
+//
+//   I_p = ka Oa la + sum over enabled lights of f_l ( kd Od ld (L.N) + ks Os ls (R.V)^n )
+//
+// with f_l the attenuation of light l. The seed's equation (6) prints Oa in the diffuse term;
+// equation (7) and the seed's shader use Od, and so do we. Diffuse and specular are 0 where
+// L.N <= 0 (the seed's vertex shader adds specular on faces turned away from the light).
+// Lighting is two-sided: a normal facing away from the viewer is flipped toward it first.
+#include "phong/core/scene.h"
+
+#include <glm/vec3.hpp>
+
+namespace phong {
+
+// The three terms of equation (7) at one surface point, before view selection and encoding.
+struct LightingTerms {
+    glm::vec3 ambient{0.0f};
+    glm::vec3 diffuse{0.0f};
+    glm::vec3 specular{0.0f};
+    glm::vec3 sum() const { return ambient + diffuse + specular; }
+};
+
+// Evaluates the terms at world-space point P with normal N (need not be unit length) seen from
+// world-space eye position `eye`. ShadingModel::BlinnPhong uses (N.H)^n in place of (R.V)^n;
+// Phong and Gouraud both evaluate the plain equation (Gouraud does it at the vertices only).
+LightingTerms evaluateLighting(const Scene& scene, glm::vec3 P, glm::vec3 N, glm::vec3 eye);
+
+// The colour a pixel shows, in [0,1]: the scene's debug view picks the terms (or the world-space
+// normal as N * 0.5 + 0.5, after the two-sided flip), then the output encoding is applied.
+glm::vec3 shadeReference(const Scene& scene, glm::vec3 P, glm::vec3 N, glm::vec3 eye);
+
+// Clamps to [0,1] and, for Srgb, applies the sRGB transfer function.
+glm::vec3 encodeOutput(OutputEncoding encoding, glm::vec3 linear);
+
+} // namespace phong

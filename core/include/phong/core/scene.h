@@ -1,0 +1,100 @@
+#pragma once
+// The scene the editor edits and the renderer draws: one model, its material, the lights,
+// the camera and the view settings. A plain value type: copy it to get a scratch scene.
+#include "phong/core/light.h"
+#include "phong/core/material.h"
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace phong {
+
+enum class Primitive { Sphere, Cube, Plane, Torus };
+
+// What is drawn: a built-in primitive or an OBJ file.
+struct ModelSource {
+    Primitive primitive = Primitive::Sphere;
+    std::string objPath; // when not empty, the model is this OBJ file (absolute, or relative to the working folder)
+
+    bool isObj() const { return !objPath.empty(); }
+    bool operator==(const ModelSource&) const = default;
+};
+
+// Model transform: scale, then rotate X, Y, Z (degrees), then translate.
+struct Transform {
+    glm::vec3 translate{0.0f};
+    glm::vec3 rotateDeg{0.0f};
+    float scale = 1.0f; // > 0
+
+    glm::mat4 matrix() const;
+    bool operator==(const Transform&) const = default;
+};
+
+// A right-handed view as glm::lookAt and glm::perspective build it.
+struct Camera {
+    glm::vec3 eye{0.0f, 0.0f, 4.0f};
+    glm::vec3 target{0.0f};
+    glm::vec3 up{0.0f, 1.0f, 0.0f};
+    float fovYDeg = 45.0f; // in [1, 170]
+    float near = 0.1f;     // > 0
+    float far = 100.0f;    // > near
+
+    glm::mat4 view() const;
+    glm::mat4 projection(float aspect) const;
+    bool operator==(const Camera&) const = default;
+};
+
+enum class ShadingModel {
+    Phong,      // the equation per fragment (the default)
+    BlinnPhong, // per fragment, with the half vector H in place of R.V
+    Gouraud,    // the equation per vertex, interpolated: what the seed's shaders really compute
+};
+
+enum class DebugView { Full, Ambient, Diffuse, Specular, Normals };
+
+enum class OutputEncoding {
+    Linear, // I_p written as is, clamped to [0,1], as the seed does
+    Srgb,   // I_p clamped, then sRGB-encoded
+};
+
+struct Scene {
+    ModelSource model;
+    Transform transform;
+    Camera camera;
+    Material material;
+    glm::vec3 ambient{0.2f, 0.2f, 0.2f}; // la, the ambient intensity (RGB, >= 0)
+    Attenuation attenuation;
+    std::vector<PointLight> lights;
+    ShadingModel shading = ShadingModel::Phong;
+    DebugView view = DebugView::Full;
+    OutputEncoding output = OutputEncoding::Linear;
+    glm::vec3 background{0.1f, 0.1f, 0.12f};
+
+    const PointLight* findLight(std::string_view id) const;
+    PointLight* findLight(std::string_view id);
+    // An id not yet used in this scene ("light1", "light2", ...).
+    std::string unusedLightId() const;
+
+    bool operator==(const Scene&) const = default;
+};
+
+// The built-in default scene: a lit sphere, the classic material preview.
+Scene defaultScene();
+
+// Names used in files and on the command line ("sphere", "blinn-phong", "srgb", ...).
+std::string_view toString(Primitive);
+std::string_view toString(ShadingModel);
+std::string_view toString(DebugView);
+std::string_view toString(OutputEncoding);
+std::string_view toString(AttenuationMode);
+std::optional<Primitive> primitiveFromString(std::string_view);
+std::optional<ShadingModel> shadingFromString(std::string_view);
+std::optional<DebugView> viewFromString(std::string_view);
+std::optional<OutputEncoding> outputFromString(std::string_view);
+std::optional<AttenuationMode> attenuationModeFromString(std::string_view);
+
+} // namespace phong

@@ -1,0 +1,47 @@
+#pragma once
+// Sessions: a starting scene and a list of events, the phong-session format
+// (docs/file-formats.md). The editor records them; the headless mode replays them.
+#include "phong/core/command.h"
+#include "phong/core/diagnostics.h"
+#include "phong/core/scene.h"
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace phong {
+
+inline constexpr int kSessionVersion = 1;
+
+struct SessionEvent {
+    enum class Kind { Edit, Undo, Redo, Snapshot };
+    Kind kind = Kind::Edit;
+    double t = 0.0;                         // seconds since recording began
+    std::shared_ptr<const Command> command; // for Edit: a prototype, cloned when applied
+    std::string snapshotName;               // for Snapshot
+
+    Json toJson(const std::filesystem::path& baseDir) const;
+};
+
+struct Session {
+    Scene scene = defaultScene();
+    std::vector<SessionEvent> events;
+
+    bool hasSnapshots() const;
+};
+
+// Snapshot names become file names: 1..100 of [A-Za-z0-9_.-], not starting with '.'.
+bool isSafeSnapshotName(const std::string& name);
+
+// Reads and checks a whole session: its JSON, every event, every file it names, and a dry run of
+// every event on a scratch copy (so an unknown light id or an undo with nothing to undo is found
+// before anything is drawn). Throws InputError naming the file and the event.
+Session loadSession(const std::filesystem::path& path, Diagnostics* diagnostics = nullptr);
+Session sessionFromJson(const Json& root, const JsonContext& context);
+void checkSession(const Session& session, const std::string& file);
+
+Json sessionToJson(const Session& session, const std::filesystem::path& baseDir);
+void saveSession(const std::filesystem::path& path, const Session& session); // atomic
+
+} // namespace phong

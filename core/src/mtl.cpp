@@ -1,0 +1,65 @@
+#include "phong/core/mtl.h"
+
+#include "mtl_material.h"
+#include "phong/core/atomic_file.h"
+
+#include <algorithm>
+#include <fstream>
+#include <glm/vector_relational.hpp>
+#include <map>
+#include <sstream>
+
+namespace phong {
+
+Material materialFromMtl(const tinyobj::material_t& m, const std::string& file, Diagnostics* diagnostics) {
+    const auto split = [&](const tinyobj::real_t* k, const char* key) {
+        const glm::vec3 combined{k[0], k[1], k[2]};
+        if (diagnostics && glm::any(glm::greaterThan(combined, glm::vec3(1.0f))))
+            diagnostics->warn(located(file, "material \"" + m.name + "\": " + key + " above 1 scaled into [0,1]"));
+        return splitReflectance(combined);
+    };
+    Material out;
+    out.name = m.name;
+    const SplitReflectance a = split(m.ambient, "Ka"), d = split(m.diffuse, "Kd"), s = split(m.specular, "Ks");
+    out.Oa = a.colour;
+    out.ka = a.coefficient;
+    out.Od = d.colour;
+    out.kd = d.coefficient;
+    out.Os = s.colour;
+    out.ks = s.coefficient;
+    out.n = std::clamp(static_cast<float>(m.shininess), kShininessMin, kShininessMax);
+    return out;
+}
+
+std::string materialToMtl(const Material& m) {
+    std::ostringstream out;
+    const auto line = [&](const char* key, glm::vec3 v) { out << key << ' ' << v.r << ' ' << v.g << ' ' << v.b << '\n'; };
+    std::string name = m.name;
+    std::replace(name.begin(), name.end(), ' ', '_'); // MTL names are one token
+    out << "# Exported by phong-editor\nnewmtl " << (name.empty() ? "material" : name) << '\n';
+    line("Ka", m.ka * m.Oa);
+    line("Kd", m.kd * m.Od);
+    line("Ks", m.ks * m.Os);
+    out << "Ns " << m.n << "\nillum 2\n";
+    return out.str();
+}
+
+void saveMtl(const std::filesystem::path& path, const Material& material) {
+    writeFileAtomically(path, materialToMtl(material));
+}
+
+std::vector<Material> loadMtl(const std::filesystem::path& path, Diagnostics* diagnostics) {
+    std::ifstream in(path);
+    if (!in) throw InputError(located(path.string(), "no such file or cannot be read"));
+    std::map<std::string, int> names;
+    std::vector<tinyobj::material_t> materials;
+    std::string warning, error;
+    tinyobj::LoadMtl(&names, &materials, &in, &warning, &error);
+    if (!error.empty()) throw InputError(located(path.string(), error));
+    if (materials.empty()) throw InputError(located(path.string(), "no \"newmtl\" material in the file"));
+    std::vector<Material> out;
+    for (const tinyobj::material_t& m : materials) out.push_back(materialFromMtl(m, path.string(), diagnostics));
+    return out;
+}
+
+} // namespace phong

@@ -1,0 +1,13 @@
+#pragma once
+#include "phong/core/diagnostics.h"
+#include "phong/core/material.h"
+
+#include <string>
+#include <tiny_obj_loader.h>
+
+namespace phong {
+
+// MTL's Ka/Kd/Ks are k * O combined; Ns is n. Values above 1 are scaled into [0,1] with a warning.
+Material materialFromMtl(const tinyobj::material_t& m, const std::string& file, Diagnostics* diagnostics);
+
+} // namespace phong

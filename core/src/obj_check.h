@@ -1,0 +1,21 @@
+#pragma once
+// A line-by-line check of an OBJ file before tinyobjloader parses it. tinyobjloader accepts
+// garbage, reads "nan" as a number and does not range-check indices; this pass refuses all
+// three with the line number, so the user learns what is wrong and where.
+#include <cstddef>
+#include <filesystem>
+
+namespace phong {
+
+struct ObjCounts {
+    std::size_t positions = 0;
+    std::size_t normals = 0;
+    std::size_t texcoords = 0;
+    std::size_t faces = 0;
+    bool hasSmoothingStatements = false;
+};
+
+// Throws InputError "file:line: problem".
+ObjCounts checkObjFile(const std::filesystem::path& path);
+
+} // namespace phong

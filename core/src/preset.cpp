@@ -1,0 +1,86 @@
+#include "phong/core/preset.h"
+
+#include "phong/core/atomic_file.h"
+#include "phong/core/scene_json.h"
+
+#include <algorithm>
+#include <cctype>
+
+namespace phong {
+
+Json presetToJson(const Material& material) {
+    Json j = Json{{"format", "phong-material"}, {"version", kPresetVersion}};
+    j.update(toJson(material));
+    return j;
+}
+
+Material presetFromJson(const Json& value, const Place& place) {
+    requireObject(value, place);
+    if (member(value, "format") || member(value, "version")) checkFormatHeader(value, "phong-material", kPresetVersion, place);
+    return materialFromJson(value, place);
+}
+
+Material loadPreset(const std::filesystem::path& path, Diagnostics* diagnostics) {
+    const Json root = readJsonFile(path);
+    const JsonContext context{path.string(), path.parent_path(), diagnostics};
+    const Place place(context, "");
+    checkFormatHeader(root, "phong-material", kPresetVersion, place);
+    return materialFromJson(root, place);
+}
+
+void savePreset(const std::filesystem::path& path, const Material& material) {
+    writeFileAtomically(path, presetToJson(material).dump(2) + "\n");
+}
+
+std::string presetSlug(const std::string& name) {
+    std::string slug;
+    for (const char c : name) {
+        const auto u = static_cast<unsigned char>(c);
+        if (std::isalnum(u)) {
+            slug += static_cast<char>(std::tolower(u));
+        } else if (!slug.empty() && slug.back() != '-') {
+            slug += '-';
+        }
+    }
+    while (!slug.empty() && slug.back() == '-') slug.pop_back();
+    return slug.empty() ? "material" : slug;
+}
+
+std::vector<Material> PresetLibrary::list(Diagnostics* diagnostics) const {
+    std::vector<Material> presets;
+    std::error_code ec;
+    if (!std::filesystem::is_directory(folder_, ec)) return presets;
+    for (const auto& entry : std::filesystem::directory_iterator(folder_, ec)) {
+        if (entry.path().extension() != ".json" || entry.path().filename().string().starts_with(".")) continue;
+        try {
+            presets.push_back(loadPreset(entry.path(), diagnostics));
+        } catch (const InputError& e) {
+            if (diagnostics) diagnostics->warn(std::string(e.what()) + " (preset skipped)");
+        }
+    }
+    std::sort(presets.begin(), presets.end(), [](const Material& a, const Material& b) { return a.name < b.name; });
+    return presets;
+}
+
+std::filesystem::path PresetLibrary::pathFor(const std::string& name) const {
+    return folder_ / (presetSlug(name) + ".json");
+}
+
+bool PresetLibrary::contains(const std::string& name) const {
+    std::error_code ec;
+    return std::filesystem::exists(pathFor(name), ec);
+}
+
+void PresetLibrary::save(const Material& material) const {
+    std::error_code ec;
+    std::filesystem::create_directories(folder_, ec);
+    if (ec) throw InputError(located(folder_.string(), "cannot create the preset folder: " + ec.message()));
+    savePreset(pathFor(material.name), material);
+}
+
+bool PresetLibrary::remove(const std::string& name) const {
+    std::error_code ec;
+    return std::filesystem::remove(pathFor(name), ec);
+}
+
+} // namespace phong

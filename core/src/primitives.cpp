@@ -1,0 +1,96 @@
+#include "phong/core/mesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <numbers>
+
+namespace phong {
+
+float Bounds::radius() const { return glm::length(max - min) * 0.5f; }
+
+Bounds computeBounds(const std::vector<Vertex>& vertices) {
+    if (vertices.empty()) return {};
+    Bounds b{vertices.front().position, vertices.front().position};
+    for (const Vertex& v : vertices) {
+        b.min = glm::min(b.min, v.position);
+        b.max = glm::max(b.max, v.position);
+    }
+    return b;
+}
+
+namespace {
+
+constexpr float kPi = std::numbers::pi_v<float>;
+
+// A (slices+1) x (stacks+1) grid of vertices from `at(u, v)`, u and v in [0,1], as triangles.
+template <typename Surface>
+MeshData makeGrid(int slices, int stacks, Surface at) {
+    MeshData mesh;
+    for (int j = 0; j <= stacks; ++j)
+        for (int i = 0; i <= slices; ++i)
+            mesh.vertices.push_back(at(static_cast<float>(i) / static_cast<float>(slices),
+                                       static_cast<float>(j) / static_cast<float>(stacks)));
+    const auto index = [&](int i, int j) { return static_cast<std::uint32_t>(j * (slices + 1) + i); };
+    for (int j = 0; j < stacks; ++j) {
+        for (int i = 0; i < slices; ++i) {
+            const std::uint32_t a = index(i, j), b = index(i + 1, j), c = index(i + 1, j + 1), d = index(i, j + 1);
+            mesh.indices.insert(mesh.indices.end(), {a, b, c, a, c, d});
+        }
+    }
+    mesh.bounds = computeBounds(mesh.vertices);
+    return mesh;
+}
+
+MeshData makeCube() {
+    MeshData mesh;
+    const glm::vec3 normals[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    for (const glm::vec3& n : normals) {
+        // Two axes spanning the face, chosen so (v x u) == n: counter-clockwise seen from outside.
+        const glm::vec3 u = std::abs(n.y) > 0.5f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+        const glm::vec3 v = glm::cross(u, n);
+        const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
+        for (const glm::vec2 c : {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(1, 1), glm::vec2(-1, 1)})
+            mesh.vertices.push_back({n + c.x * v + c.y * u, n});
+        mesh.indices.insert(mesh.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+    }
+    mesh.bounds = computeBounds(mesh.vertices);
+    return mesh;
+}
+
+} // namespace
+
+MeshData makeSphere(int slices, int stacks) {
+    slices = std::max(slices, 3);
+    stacks = std::max(stacks, 2);
+    return makeGrid(slices, stacks, [](float u, float v) {
+        const float theta = u * 2.0f * kPi, phi = v * kPi; // phi from the north pole
+        const glm::vec3 p{std::sin(phi) * std::cos(theta), std::cos(phi), -std::sin(phi) * std::sin(theta)};
+        return Vertex{p, p};
+    });
+}
+
+MeshData makePrimitive(Primitive primitive) {
+    switch (primitive) {
+    case Primitive::Sphere: return makeSphere(96, 48);
+    case Primitive::Cube: return makeCube();
+    case Primitive::Plane: {
+        MeshData plane;
+        plane.vertices = {{{-1, -1, 0}, {0, 0, 1}}, {{1, -1, 0}, {0, 0, 1}}, {{1, 1, 0}, {0, 0, 1}}, {{-1, 1, 0}, {0, 0, 1}}};
+        plane.indices = {0, 1, 2, 0, 2, 3};
+        plane.bounds = computeBounds(plane.vertices);
+        return plane;
+    }
+    case Primitive::Torus:
+        return makeGrid(96, 48, [](float u, float v) {
+            const float ring = 1.0f, tube = 0.35f;
+            const float theta = u * 2.0f * kPi, phi = v * 2.0f * kPi;
+            const glm::vec3 centre{std::cos(theta), 0.0f, -std::sin(theta)};
+            const glm::vec3 normal = centre * std::cos(phi) + glm::vec3(0, std::sin(phi), 0);
+            return Vertex{centre * ring + normal * tube, normal};
+        });
+    }
+    return makeSphere(96, 48);
+}
+
+} // namespace phong

@@ -1,0 +1,71 @@
+#include "phong/core/reference.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+
+namespace phong {
+namespace {
+
+// Normal facing the viewer: the two-sided rule for open meshes seen from inside.
+glm::vec3 facingNormal(glm::vec3 P, glm::vec3 N, glm::vec3 eye) {
+    const glm::vec3 unitN = glm::normalize(N);
+    return glm::dot(unitN, eye - P) < 0.0f ? -unitN : unitN;
+}
+
+float srgbEncode(float c) {
+    return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+}
+
+} // namespace
+
+LightingTerms evaluateLighting(const Scene& scene, glm::vec3 P, glm::vec3 N, glm::vec3 eye) {
+    const Material& m = scene.material;
+    const glm::vec3 unitN = facingNormal(P, N, eye);
+    const glm::vec3 V = glm::normalize(eye - P);
+
+    LightingTerms terms;
+    terms.ambient = m.ka * m.Oa * scene.ambient;
+    for (const PointLight& light : scene.lights) {
+        if (!light.enabled) continue;
+        const glm::vec3 toLight = light.position - P;
+        const float distance = glm::length(toLight);
+        if (distance <= 0.0f) continue; // a light inside the surface lights nothing
+        const glm::vec3 L = toLight / distance;
+        const float NdotL = glm::dot(unitN, L);
+        if (NdotL <= 0.0f) continue;
+        float specularCos;
+        if (scene.shading == ShadingModel::BlinnPhong) {
+            specularCos = glm::dot(unitN, glm::normalize(L + V));
+        } else {
+            const glm::vec3 R = 2.0f * NdotL * unitN - L; // reflect(-L, N)
+            specularCos = glm::dot(R, V);
+        }
+        const float f = scene.attenuation.factor(distance);
+        terms.diffuse += f * m.kd * m.Od * light.ld * NdotL;
+        terms.specular += f * m.ks * m.Os * light.ls * std::pow(std::max(specularCos, 0.0f), m.n);
+    }
+    return terms;
+}
+
+glm::vec3 encodeOutput(OutputEncoding encoding, glm::vec3 linear) {
+    const glm::vec3 c = glm::clamp(linear, glm::vec3(0.0f), glm::vec3(1.0f));
+    if (encoding == OutputEncoding::Linear) return c;
+    return {srgbEncode(c.r), srgbEncode(c.g), srgbEncode(c.b)};
+}
+
+glm::vec3 shadeReference(const Scene& scene, glm::vec3 P, glm::vec3 N, glm::vec3 eye) {
+    if (scene.view == DebugView::Normals) return facingNormal(P, N, eye) * 0.5f + 0.5f;
+    const LightingTerms terms = evaluateLighting(scene, P, N, eye);
+    glm::vec3 value{0.0f};
+    switch (scene.view) {
+    case DebugView::Full: value = terms.sum(); break;
+    case DebugView::Ambient: value = terms.ambient; break;
+    case DebugView::Diffuse: value = terms.diffuse; break;
+    case DebugView::Specular: value = terms.specular; break;
+    case DebugView::Normals: break;
+    }
+    return encodeOutput(scene.output, value);
+}
+
+} // namespace phong

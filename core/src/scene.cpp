@@ -1,0 +1,95 @@
+#include "phong/core/scene.h"
+
+#include <array>
+#include <glm/ext/matrix_clip_space.hpp>
+#include <glm/ext/matrix_transform.hpp>
+#include <glm/trigonometric.hpp>
+#include <utility>
+
+namespace phong {
+
+glm::mat4 Transform::matrix() const {
+    glm::mat4 m = glm::translate(glm::mat4(1.0f), translate);
+    m = glm::rotate(m, glm::radians(rotateDeg.z), glm::vec3(0, 0, 1));
+    m = glm::rotate(m, glm::radians(rotateDeg.y), glm::vec3(0, 1, 0));
+    m = glm::rotate(m, glm::radians(rotateDeg.x), glm::vec3(1, 0, 0));
+    return glm::scale(m, glm::vec3(scale));
+}
+
+glm::mat4 Camera::view() const { return glm::lookAt(eye, target, up); }
+
+glm::mat4 Camera::projection(float aspect) const {
+    return glm::perspective(glm::radians(fovYDeg), aspect, near, far);
+}
+
+const PointLight* Scene::findLight(std::string_view id) const {
+    for (const PointLight& light : lights)
+        if (light.id == id) return &light;
+    return nullptr;
+}
+
+PointLight* Scene::findLight(std::string_view id) {
+    return const_cast<PointLight*>(std::as_const(*this).findLight(id));
+}
+
+std::string Scene::unusedLightId() const {
+    for (int i = 1;; ++i) {
+        std::string id = "light" + std::to_string(i);
+        if (!findLight(id)) return id;
+    }
+}
+
+Scene defaultScene() {
+    Scene scene;
+    scene.lights.push_back(PointLight{"key", {3.0f, 3.0f, 4.0f}, {1.0f, 1.0f, 1.0f}, {1.0f, 1.0f, 1.0f}, true});
+    scene.lights.push_back(PointLight{"fill", {-4.0f, 1.0f, 2.0f}, {0.3f, 0.3f, 0.4f}, {0.2f, 0.2f, 0.2f}, true});
+    return scene;
+}
+
+namespace {
+
+template <typename Enum, std::size_t N>
+using NameTable = std::array<std::pair<Enum, std::string_view>, N>;
+
+constexpr NameTable<Primitive, 4> kPrimitiveNames{{
+    {Primitive::Sphere, "sphere"}, {Primitive::Cube, "cube"}, {Primitive::Plane, "plane"}, {Primitive::Torus, "torus"}}};
+constexpr NameTable<ShadingModel, 3> kShadingNames{{
+    {ShadingModel::Phong, "phong"}, {ShadingModel::BlinnPhong, "blinn-phong"}, {ShadingModel::Gouraud, "gouraud"}}};
+constexpr NameTable<DebugView, 5> kViewNames{{{DebugView::Full, "full"},
+                                              {DebugView::Ambient, "ambient"},
+                                              {DebugView::Diffuse, "diffuse"},
+                                              {DebugView::Specular, "specular"},
+                                              {DebugView::Normals, "normals"}}};
+constexpr NameTable<OutputEncoding, 2> kOutputNames{{{OutputEncoding::Linear, "linear"}, {OutputEncoding::Srgb, "srgb"}}};
+constexpr NameTable<AttenuationMode, 3> kAttenuationNames{{{AttenuationMode::None, "none"},
+                                                           {AttenuationMode::Constant, "constant"},
+                                                           {AttenuationMode::Distance, "distance"}}};
+
+template <typename Enum, std::size_t N>
+std::string_view nameOf(const NameTable<Enum, N>& table, Enum value) {
+    for (const auto& [e, name] : table)
+        if (e == value) return name;
+    return "?";
+}
+
+template <typename Enum, std::size_t N>
+std::optional<Enum> valueOf(const NameTable<Enum, N>& table, std::string_view name) {
+    for (const auto& [e, n] : table)
+        if (n == name) return e;
+    return std::nullopt;
+}
+
+} // namespace
+
+std::string_view toString(Primitive v) { return nameOf(kPrimitiveNames, v); }
+std::string_view toString(ShadingModel v) { return nameOf(kShadingNames, v); }
+std::string_view toString(DebugView v) { return nameOf(kViewNames, v); }
+std::string_view toString(OutputEncoding v) { return nameOf(kOutputNames, v); }
+std::string_view toString(AttenuationMode v) { return nameOf(kAttenuationNames, v); }
+std::optional<Primitive> primitiveFromString(std::string_view s) { return valueOf(kPrimitiveNames, s); }
+std::optional<ShadingModel> shadingFromString(std::string_view s) { return valueOf(kShadingNames, s); }
+std::optional<DebugView> viewFromString(std::string_view s) { return valueOf(kViewNames, s); }
+std::optional<OutputEncoding> outputFromString(std::string_view s) { return valueOf(kOutputNames, s); }
+std::optional<AttenuationMode> attenuationModeFromString(std::string_view s) { return valueOf(kAttenuationNames, s); }
+
+} // namespace phong

@@ -1,0 +1,138 @@
+#include "phong/core/session.h"
+
+#include "phong/core/atomic_file.h"
+#include "phong/core/document.h"
+#include "phong/core/scene_json.h"
+
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+#include <set>
+
+namespace phong {
+
+Json SessionEvent::toJson(const std::filesystem::path& baseDir) const {
+    Json j;
+    switch (kind) {
+    case Kind::Edit: j = command->toJson(baseDir); break;
+    case Kind::Undo: j = Json{{"op", "undo"}}; break;
+    case Kind::Redo: j = Json{{"op", "redo"}}; break;
+    case Kind::Snapshot: j = Json{{"op", "snapshot"}, {"name", snapshotName}}; break;
+    }
+    j["t"] = t;
+    return j;
+}
+
+bool Session::hasSnapshots() const {
+    return std::any_of(events.begin(), events.end(),
+                       [](const SessionEvent& e) { return e.kind == SessionEvent::Kind::Snapshot; });
+}
+
+bool isSafeSnapshotName(const std::string& name) {
+    if (name.empty() || name.size() > 100 || name.front() == '.') return false;
+    return std::all_of(name.begin(), name.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+    });
+}
+
+namespace {
+
+SessionEvent eventFromJson(const Json& value, const Place& place) {
+    requireObject(value, place);
+    SessionEvent event;
+    if (const Json* t = member(value, "t")) {
+        event.t = readNumber(*t, place / "t");
+        if (event.t < 0.0) (place / "t").fail("must not be negative");
+    }
+    const Json* op = member(value, "op");
+    if (!op) place.fail("missing \"op\"");
+    const std::string name = readString(*op, place / "op");
+    if (name == "undo" || name == "redo") {
+        warnUnknownKeys(value, {"op", "t"}, place);
+        event.kind = name == "undo" ? SessionEvent::Kind::Undo : SessionEvent::Kind::Redo;
+    } else if (name == "snapshot") {
+        warnUnknownKeys(value, {"op", "t", "name"}, place);
+        event.kind = SessionEvent::Kind::Snapshot;
+        const Json* snapshotName = member(value, "name");
+        if (!snapshotName) place.fail("a snapshot needs a \"name\"");
+        event.snapshotName = readString(*snapshotName, place / "name");
+        if (!isSafeSnapshotName(event.snapshotName))
+            (place / "name")
+                .fail("\"" + event.snapshotName +
+                      "\" is not a safe snapshot name (1 to 100 of A-Z a-z 0-9 _ - ., not starting with '.')");
+    } else {
+        event.kind = SessionEvent::Kind::Edit;
+        event.command = commandFromJson(value, place);
+    }
+    return event;
+}
+
+void checkModelFile(const ModelSource& model, const std::string& where) {
+    if (!model.isObj()) return;
+    std::ifstream in(model.objPath);
+    if (!in) throw InputError(located(where, "OBJ file " + model.objPath + " is missing or cannot be read"));
+}
+
+} // namespace
+
+Session sessionFromJson(const Json& root, const JsonContext& context) {
+    const Place place(context, "");
+    checkFormatHeader(root, "phong-session", kSessionVersion, place);
+    warnUnknownKeys(root, {"format", "version", "scene", "events"}, place);
+    Session session;
+    if (const Json* scene = member(root, "scene")) session.scene = sceneFromJson(*scene, place / "scene");
+    if (const Json* events = member(root, "events")) {
+        const Place eventsPlace = place / "events";
+        requireArray(*events, eventsPlace);
+        std::set<std::string> snapshotNames;
+        for (std::size_t i = 0; i < events->size(); ++i) {
+            SessionEvent event = eventFromJson((*events)[i], eventsPlace[i]);
+            if (event.kind == SessionEvent::Kind::Snapshot && !snapshotNames.insert(event.snapshotName).second)
+                (eventsPlace[i] / "name").fail("snapshot name \"" + event.snapshotName + "\" is used twice");
+            session.events.push_back(std::move(event));
+        }
+    }
+    return session;
+}
+
+void checkSession(const Session& session, const std::string& file) {
+    checkModelFile(session.scene.model, located(file, "scene.model"));
+    auto shared = std::make_shared<const Session>(session);
+    Document scratch(session.scene, [] { return 0.0; });
+    SessionPlayer player(shared);
+    player.rewind(scratch);
+    while (!player.done()) {
+        const std::string where = located(file, "events[" + std::to_string(player.position()) + "]");
+        try {
+            player.step(scratch);
+        } catch (const InputError& e) {
+            throw InputError(located(file, e.what())); // the player's message names the event
+        }
+        if (session.events[player.position() - 1].kind == SessionEvent::Kind::Edit)
+            checkModelFile(scratch.scene().model, where);
+    }
+}
+
+Session loadSession(const std::filesystem::path& path, Diagnostics* diagnostics) {
+    const Json root = readJsonFile(path);
+    const JsonContext context{path.string(), path.parent_path(), diagnostics};
+    Session session = sessionFromJson(root, context);
+    checkSession(session, path.string());
+    return session;
+}
+
+Json sessionToJson(const Session& session, const std::filesystem::path& baseDir) {
+    Json events = Json::array();
+    for (const SessionEvent& e : session.events) events.push_back(e.toJson(baseDir));
+    return Json{{"format", "phong-session"},
+                {"version", kSessionVersion},
+                {"scene", toJson(session.scene, baseDir)},
+                {"events", events}};
+}
+
+void saveSession(const std::filesystem::path& path, const Session& session) {
+    const std::filesystem::path baseDir = std::filesystem::absolute(path).parent_path();
+    writeFileAtomically(path, sessionToJson(session, baseDir).dump(2) + "\n");
+}
+
+} // namespace phong
