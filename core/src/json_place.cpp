@@ -112,7 +112,7 @@ Json readJsonFile(const std::filesystem::path& path) {
     text << in.rdbuf();
     try {
         return Json::parse(text.str());
-    } catch (const Json::parse_error& e) {
+    } catch (const Json::exception& e) { // parse_error, or out_of_range for numbers such as 1e999
         // nlohmann's message already says "at line L, column C".
         std::string what = e.what();
         const auto colon = what.find("parse error");

@@ -49,8 +49,13 @@ void saveMtl(const std::filesystem::path& path, const Material& material) {
 }
 
 std::vector<Material> loadMtl(const std::filesystem::path& path, Diagnostics* diagnostics) {
-    std::ifstream in(path);
-    if (!in) throw InputError(located(path.string(), "no such file or cannot be read"));
+    std::ifstream file(path);
+    if (!file) throw InputError(located(path.string(), "no such file or cannot be read"));
+    std::stringstream in;
+    in << file.rdbuf();
+    // tinyobj returns a default material for a file without any; that is not an MTL file.
+    if (in.str().find("newmtl") == std::string::npos)
+        throw InputError(located(path.string(), "no \"newmtl\" material in the file"));
     std::map<std::string, int> names;
     std::vector<tinyobj::material_t> materials;
     std::string warning, error;

@@ -1,6 +1,7 @@
 #include "phong/core/mesh.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <numbers>
@@ -23,6 +24,14 @@ namespace {
 
 constexpr float kPi = std::numbers::pi_v<float>;
 
+// True when two corners coincide, as they do at a sphere's poles.
+bool degenerate(const MeshData& mesh, const std::array<std::uint32_t, 3>& t) {
+    const auto near = [&](std::uint32_t p, std::uint32_t q) {
+        return glm::distance(mesh.vertices[p].position, mesh.vertices[q].position) < 1e-6f;
+    };
+    return near(t[0], t[1]) || near(t[1], t[2]) || near(t[0], t[2]);
+}
+
 // A (slices+1) x (stacks+1) grid of vertices from `at(u, v)`, u and v in [0,1], as triangles.
 template <typename Surface>
 MeshData makeGrid(int slices, int stacks, Surface at) {
@@ -35,7 +44,8 @@ MeshData makeGrid(int slices, int stacks, Surface at) {
     for (int j = 0; j < stacks; ++j) {
         for (int i = 0; i < slices; ++i) {
             const std::uint32_t a = index(i, j), b = index(i + 1, j), c = index(i + 1, j + 1), d = index(i, j + 1);
-            mesh.indices.insert(mesh.indices.end(), {a, b, c, a, c, d});
+            for (const std::array<std::uint32_t, 3> t : {std::array{a, b, c}, std::array{a, c, d}})
+                if (!degenerate(mesh, t)) mesh.indices.insert(mesh.indices.end(), t.begin(), t.end());
         }
     }
     mesh.bounds = computeBounds(mesh.vertices);
@@ -64,7 +74,7 @@ MeshData makeSphere(int slices, int stacks) {
     slices = std::max(slices, 3);
     stacks = std::max(stacks, 2);
     return makeGrid(slices, stacks, [](float u, float v) {
-        const float theta = u * 2.0f * kPi, phi = v * kPi; // phi from the north pole
+        const float theta = u * 2.0f * kPi, phi = (1.0f - v) * kPi; // v = 0 at the south pole
         const glm::vec3 p{std::sin(phi) * std::cos(theta), std::cos(phi), -std::sin(phi) * std::sin(theta)};
         return Vertex{p, p};
     });

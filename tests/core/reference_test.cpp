@@ -1,0 +1,165 @@
+// Hand-computed values of equation (7), term by term, for the CPU reference.
+#include "phong/core/reference.h"
+
+#include <cmath>
+#include <gtest/gtest.h>
+#include <random>
+
+using namespace phong;
+
+namespace {
+
+constexpr float kEps = 1e-5f;
+
+Scene oneLightScene(glm::vec3 lightPosition) {
+    Scene s;
+    s.material = Material{"Test", {1, 1, 1}, {1, 0.5f, 0.25f}, {1, 1, 1}, 0.1f, 0.8f, 0.5f, 2.0f};
+    s.ambient = {0.2f, 0.2f, 0.2f};
+    s.lights = {PointLight{"l", lightPosition, {1, 1, 1}, {1, 1, 1}, true}};
+    return s;
+}
+
+void expectNear(glm::vec3 actual, glm::vec3 expected, float eps = kEps) {
+    EXPECT_NEAR(actual.r, expected.r, eps);
+    EXPECT_NEAR(actual.g, expected.g, eps);
+    EXPECT_NEAR(actual.b, expected.b, eps);
+}
+
+const glm::vec3 P{0, 0, 0}, N{0, 0, 1};
+
+} // namespace
+
+TEST(Reference, HeadOnLightGivesEachTermItsFullValue) {
+    const LightingTerms t = evaluateLighting(oneLightScene({0, 0, 1}), P, N, {0, 0, 1});
+    expectNear(t.ambient, glm::vec3(0.02f));                // ka Oa la = 0.1 * 1 * 0.2
+    expectNear(t.diffuse, glm::vec3(0.8f, 0.4f, 0.2f));     // kd Od ld (L.N), L.N = 1
+    expectNear(t.specular, glm::vec3(0.5f));                // ks Os ls (R.V)^n, R.V = 1
+}
+
+TEST(Reference, LightAt45DegreesGivesCosineDiffuseAndPoweredSpecular) {
+    const LightingTerms t = evaluateLighting(oneLightScene({1, 0, 1}), P, N, {0, 0, 2});
+    const float cos45 = std::sqrt(0.5f);
+    expectNear(t.diffuse, 0.8f * glm::vec3(1, 0.5f, 0.25f) * cos45);
+    // R = (-cos45, 0, cos45), V = (0,0,1): R.V = cos45, squared = 0.5.
+    expectNear(t.specular, glm::vec3(0.5f * 0.5f));
+}
+
+TEST(Reference, BlinnPhongUsesTheHalfVector) {
+    Scene s = oneLightScene({1, 0, 1});
+    s.shading = ShadingModel::BlinnPhong;
+    const LightingTerms t = evaluateLighting(s, P, N, {0, 0, 2});
+    const float nDotH = 1.70710678f / std::sqrt(0.5f + 1.70710678f * 1.70710678f);
+    expectNear(t.specular, glm::vec3(0.5f * nDotH * nDotH));
+}
+
+TEST(Reference, GouraudEvaluatesThePlainEquationAtAPoint) {
+    Scene s = oneLightScene({1, 0, 1});
+    const LightingTerms phongTerms = evaluateLighting(s, P, N, {0, 0, 2});
+    s.shading = ShadingModel::Gouraud;
+    const LightingTerms gouraudTerms = evaluateLighting(s, P, N, {0, 0, 2});
+    expectNear(gouraudTerms.sum(), phongTerms.sum());
+}
+
+TEST(Reference, AttenuationModes) {
+    Scene s = oneLightScene({1, 0, 1}); // d = sqrt(2)
+    const glm::vec3 eye{0, 0, 2};
+    const LightingTerms none = evaluateLighting(s, P, N, eye);
+
+    s.attenuation = {AttenuationMode::Constant, 0.3f};
+    LightingTerms t = evaluateLighting(s, P, N, eye);
+    expectNear(t.diffuse, 0.3f * none.diffuse);
+    expectNear(t.specular, 0.3f * none.specular);
+    expectNear(t.ambient, none.ambient); // Fatt never touches the ambient term
+
+    s.attenuation = {AttenuationMode::Distance, 1.0f, 0.0f, 0.0f, 1.0f}; // the seed's 1/d^2
+    t = evaluateLighting(s, P, N, eye);
+    expectNear(t.diffuse, 0.5f * none.diffuse);
+
+    s.attenuation = {AttenuationMode::Distance, 1.0f, 1.0f, 0.5f, 0.0f}; // 1 / (1 + 0.5 sqrt 2)
+    t = evaluateLighting(s, P, N, eye);
+    expectNear(t.specular, none.specular / (1.0f + 0.5f * std::sqrt(2.0f)));
+
+    s.attenuation = {AttenuationMode::Distance, 1.0f, 0.0f, 0.0f, 0.1f}; // 1/(0.2) > 1: capped at 1
+    t = evaluateLighting(s, P, N, eye);
+    expectNear(t.diffuse, none.diffuse);
+}
+
+TEST(Reference, DistanceAttenuationIsPerLight) {
+    Scene s = oneLightScene({0, 0, 2});
+    s.lights.push_back(PointLight{"far", {0, 0, 4}, {1, 1, 1}, {0, 0, 0}, true});
+    s.attenuation = {AttenuationMode::Distance, 1.0f, 0.0f, 0.0f, 1.0f};
+    s.material.ks = 0.0f;
+    const LightingTerms t = evaluateLighting(s, P, N, {0, 0, 5});
+    expectNear(t.diffuse, 0.8f * glm::vec3(1, 0.5f, 0.25f) * (1.0f / 4.0f + 1.0f / 16.0f));
+}
+
+TEST(Reference, AttenuationFactorNeverDividesByZero) {
+    const Attenuation a{AttenuationMode::Distance, 1.0f, 0.0f, 0.0f, 0.0f};
+    EXPECT_EQ(a.factor(0.0f), 1.0f);
+    EXPECT_EQ(a.factor(5.0f), 1.0f);
+    const Attenuation seed{AttenuationMode::Distance, 1.0f, 0.0f, 0.0f, 1.0f};
+    EXPECT_EQ(seed.factor(0.0f), 1.0f);
+    EXPECT_FLOAT_EQ(seed.factor(4.0f), 1.0f / 16.0f);
+}
+
+TEST(Reference, NoDiffuseOrSpecularWhenTheLightIsBehindTheSurface) {
+    const LightingTerms t = evaluateLighting(oneLightScene({0, 0, -1}), P, N, {0, 0, 2});
+    expectNear(t.diffuse, glm::vec3(0));
+    expectNear(t.specular, glm::vec3(0)); // the seed's vertex shader would still add specular here
+    expectNear(t.ambient, glm::vec3(0.02f));
+    // Grazing: L.N == 0 exactly is also unlit.
+    const LightingTerms grazing = evaluateLighting(oneLightScene({1, 0, 0}), P, N, {0, 0, 2});
+    expectNear(grazing.diffuse + grazing.specular, glm::vec3(0));
+}
+
+TEST(Reference, NormalsFacingAwayAreFlippedTowardTheViewer) {
+    const LightingTerms flipped = evaluateLighting(oneLightScene({0, 0, 1}), P, -N, {0, 0, 1});
+    expectNear(flipped.diffuse, glm::vec3(0.8f, 0.4f, 0.2f));
+}
+
+TEST(Reference, DisabledLightsContributeNothing) {
+    Scene s = oneLightScene({0, 0, 1});
+    s.lights[0].enabled = false;
+    const LightingTerms t = evaluateLighting(s, P, N, {0, 0, 1});
+    expectNear(t.diffuse + t.specular, glm::vec3(0));
+}
+
+TEST(Reference, ViewsPickOneTermAndOutputIsClampedAndEncoded) {
+    Scene s = oneLightScene({0, 0, 1});
+    const glm::vec3 eye{0, 0, 1};
+    s.view = DebugView::Ambient;
+    expectNear(shadeReference(s, P, N, eye), glm::vec3(0.02f));
+    s.view = DebugView::Diffuse;
+    expectNear(shadeReference(s, P, N, eye), glm::vec3(0.8f, 0.4f, 0.2f));
+    s.view = DebugView::Specular;
+    expectNear(shadeReference(s, P, N, eye), glm::vec3(0.5f));
+    s.view = DebugView::Normals;
+    expectNear(shadeReference(s, P, N, eye), glm::vec3(0.5f, 0.5f, 1.0f));
+    s.view = DebugView::Full; // 0.02 + 0.8 + 0.5 > 1 in red: clamped
+    expectNear(shadeReference(s, P, N, eye), glm::vec3(1.0f, 0.92f, 0.72f));
+    s.output = OutputEncoding::Srgb;
+    s.view = DebugView::Specular;
+    expectNear(shadeReference(s, P, N, eye), glm::vec3(1.055f * std::pow(0.5f, 1 / 2.4f) - 0.055f), 1e-4f);
+    expectNear(encodeOutput(OutputEncoding::Srgb, glm::vec3(0.001f)), glm::vec3(0.01292f));
+}
+
+TEST(Reference, NeverProducesNanOrInfForAcceptedValues) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> u(-3.0f, 3.0f);
+    Scene s = oneLightScene({0, 0, 1});
+    for (const float n : {kShininessMin, 1.5f, 128.0f, kShininessMax}) {
+        s.material.n = n;
+        for (int i = 0; i < 2000; ++i) {
+            s.lights[0].position = {u(rng), u(rng), u(rng)};
+            const glm::vec3 normal{u(rng), u(rng), u(rng) + 0.01f};
+            for (const ShadingModel m : {ShadingModel::Phong, ShadingModel::BlinnPhong}) {
+                s.shading = m;
+                const glm::vec3 c = evaluateLighting(s, P, normal, {u(rng), u(rng), 5.0f}).sum();
+                ASSERT_TRUE(std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b)) << "n=" << n;
+            }
+        }
+    }
+    s.lights[0].position = P; // a light exactly at the surface point
+    const glm::vec3 c = evaluateLighting(s, P, N, {0, 0, 1}).sum();
+    EXPECT_TRUE(std::isfinite(c.r));
+}
