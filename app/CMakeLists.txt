@@ -1,1 +1,38 @@
+# app/ — everything that touches a GPU, a window or a terminal, in separate targets:
+#   image/     PNG files and golden comparison (no GL)
+#   render/    the OpenGL Phong renderer: the only target that makes GL calls for the scene
+#   headless/  the EGL context and the headless commands (replay, still, bench)
+#   editor/    the Dear ImGui panels over the core's Document (no GL, no GLFW)
+#   window/    the GLFW window and its main loop
+#   main.cpp   the command line
 
+add_library(phong_image STATIC image/image.cpp)
+add_library(phong::image ALIAS phong_image)
+target_include_directories(phong_image PUBLIC image)
+target_link_libraries(phong_image PUBLIC phong::core PRIVATE third_party::stb phong::warnings)
+
+add_library(phong_render STATIC
+  render/gpu_mesh.cpp
+  render/offscreen_target.cpp
+  render/phong_renderer.cpp
+  render/shader_program.cpp
+  render/shader_source.cpp)
+add_library(phong::render ALIAS phong_render)
+target_include_directories(phong_render PUBLIC render)
+target_link_libraries(phong_render PUBLIC phong::core phong::image third_party::epoxy PRIVATE phong::shaders phong::warnings)
+
+add_library(phong_headless STATIC
+  headless/bench.cpp
+  headless/egl_context.cpp
+  headless/headless_gpu.cpp
+  headless/replay.cpp
+  headless/still.cpp)
+add_library(phong::headless ALIAS phong_headless)
+target_include_directories(phong_headless PUBLIC headless)
+target_link_libraries(phong_headless PUBLIC phong::render third_party::egl PRIVATE phong::warnings)
+
+add_subdirectory(editor)
+
+#add_executable(phong-editor main.cpp)
+#target_link_libraries(phong-editor PRIVATE phong::headless phong::window CLI11::CLI11 phong::warnings)
+#set_target_properties(phong-editor PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

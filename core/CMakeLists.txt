@@ -9,6 +9,7 @@ add_library(phong_core
   src/json_place.cpp
   src/light.cpp
   src/material.cpp
+  src/mesh_cache.cpp
   src/mtl.cpp
   src/obj_check.cpp
   src/obj_loader.cpp

@@ -1,1 +1,21 @@
-# placeholder replaced below
+# phong::shaders — the GLSL files, embedded into a small library at build time.
+set(PHONG_SHADER_FILES
+  ${CMAKE_CURRENT_SOURCE_DIR}/lighting.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/phong.vert
+  ${CMAKE_CURRENT_SOURCE_DIR}/phong.frag
+  ${CMAKE_CURRENT_SOURCE_DIR}/flat.vert
+  ${CMAKE_CURRENT_SOURCE_DIR}/flat.frag)
+set(generated ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
+string(REPLACE ";" "|" shader_list "${PHONG_SHADER_FILES}") # a list survives the command line this way
+add_custom_command(
+  OUTPUT ${generated}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${generated} "-DINPUTS=${shader_list}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+  DEPENDS ${PHONG_SHADER_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+  COMMENT "Embedding GLSL shaders"
+  VERBATIM)
+add_library(phong_shaders STATIC ${generated} embedded_shaders.h)
+add_library(phong::shaders ALIAS phong_shaders)
+target_include_directories(phong_shaders PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Where a developer build reloads the files from (--shader-dir overrides it).
+target_compile_definitions(phong_shaders INTERFACE PHONG_SHADER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

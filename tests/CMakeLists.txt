@@ -17,3 +17,10 @@ add_executable(core_tests
   core/session_test.cpp)
 target_link_libraries(core_tests PRIVATE phong::core phong_test_support phong::warnings)
 gtest_discover_tests(core_tests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)
+
+# Renderer tests: an EGL context, no window. Mesa allocates at exit in ways LeakSanitizer reports,
+# so leak checking is off for the tests that load it (ASan's other checks stay on).
+add_executable(render_tests render/analytic_test.cpp)
+target_link_libraries(render_tests PRIVATE phong::headless phong_test_support phong::warnings)
+gtest_discover_tests(render_tests TEST_PREFIX "render." DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <glm/ext/matrix_transform.hpp>
 #include <glm/geometric.hpp>
 #include <numbers>
 
@@ -18,6 +19,13 @@ Bounds computeBounds(const std::vector<Vertex>& vertices) {
         b.max = glm::max(b.max, v.position);
     }
     return b;
+}
+
+glm::mat4 modelNormalization(const ModelSource& model, const Bounds& bounds) {
+    if (!model.isObj()) return glm::mat4(1.0f);
+    const float radius = bounds.radius();
+    const float scale = radius > 0.0f ? 1.0f / radius : 1.0f;
+    return glm::scale(glm::mat4(1.0f), glm::vec3(scale)) * glm::translate(glm::mat4(1.0f), -bounds.center());
 }
 
 namespace {

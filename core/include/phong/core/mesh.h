@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <string>
 #include <vector>
@@ -33,6 +34,11 @@ struct MeshData {
 };
 
 Bounds computeBounds(const std::vector<Vertex>& vertices);
+
+// OBJ models come in any size (the Cornell box spans 559 units, the bunny 0.15): they are centred
+// and scaled to fit the unit sphere, so the default camera and lights frame every model alike.
+// Primitives already have their documented size and get the identity.
+glm::mat4 modelNormalization(const ModelSource& model, const Bounds& bounds);
 
 // Built-in primitives: sphere (radius 1 at the origin), cube (2x2x2), plane (2x2 in XY, normal +Z),
 // torus (ring radius 1, tube radius 0.35).

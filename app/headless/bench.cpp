@@ -1,0 +1,94 @@
+// --headless --bench: frame times of a model with N lights, for comparison with glmark2.
+// Each frame ends with glFinish so the time is the GPU's (llvmpipe's) work, not the queueing.
+#include "exit_codes.h"
+#include "headless.h"
+#include "headless_gpu.h"
+#include "render_error.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <epoxy/gl.h>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <numeric>
+#include <vector>
+
+namespace phong {
+namespace {
+
+// N lights spread over a sphere of radius 3 around the model (a Fibonacci spiral), all in front
+// of the camera's half so each one shades what is seen; intensities sum to about 1.5.
+std::vector<PointLight> benchLights(int count) {
+    std::vector<PointLight> lights;
+    const float golden = std::numbers::pi_v<float> * (3.0f - std::sqrt(5.0f));
+    for (int i = 0; i < count; ++i) {
+        const float y = count == 1 ? 0.5f : 0.9f - 1.8f * static_cast<float>(i) / static_cast<float>(count - 1);
+        const float r = std::sqrt(1.0f - y * y), theta = golden * static_cast<float>(i);
+        const glm::vec3 position = 3.0f * glm::vec3(r * std::cos(theta), y, std::abs(r * std::sin(theta)) + 0.3f);
+        const float intensity = 1.5f / static_cast<float>(count);
+        lights.push_back(PointLight{"bench" + std::to_string(i), position, glm::vec3(intensity), glm::vec3(intensity), true});
+    }
+    return lights;
+}
+
+} // namespace
+
+int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) {
+    if (options.lights < 1 || options.lights > kMaxLights || options.frames < 1) {
+        err << "phong-editor: --lights must be 1.." << kMaxLights << " and --frames at least 1\n";
+        return exit_code::kBadInput;
+    }
+    Scene scene = defaultScene();
+    scene.model = ModelSource{Primitive::Sphere, std::filesystem::absolute(options.model).lexically_normal().string()};
+    scene.lights = benchLights(options.lights);
+    // The full equation (7): per-light attenuation and per-light specular colour.
+    scene.attenuation = Attenuation{AttenuationMode::Distance, 1.0f, 1.0f, 0.0f, 0.02f};
+    scene.material.ks = 0.6f;
+
+    MeshCache meshes;
+    try {
+        meshes.get(scene.model);
+    } catch (const InputError& e) {
+        err << "phong-editor: " << e.what() << "\n";
+        return exit_code::kBadInput;
+    }
+    try {
+        HeadlessGpu gpu(options.common);
+        gpu.meshes() = std::move(meshes);
+        for (int i = 0; i < 3; ++i) gpu.draw(scene); // warm-up: upload, first-use compiles
+        glFinish();
+        std::vector<double> ms(static_cast<std::size_t>(options.frames));
+        for (double& t : ms) {
+            const auto start = std::chrono::steady_clock::now();
+            gpu.draw(scene);
+            glFinish();
+            t = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        }
+        std::vector<double> sorted = ms;
+        std::sort(sorted.begin(), sorted.end());
+        const double median = sorted.size() % 2 ? sorted[sorted.size() / 2]
+                                                : 0.5 * (sorted[sorted.size() / 2 - 1] + sorted[sorted.size() / 2]);
+        const nlohmann::json result{
+            {"median_ms", median},
+            {"min_ms", sorted.front()},
+            {"max_ms", sorted.back()},
+            {"mean_ms", std::accumulate(ms.begin(), ms.end(), 0.0) / static_cast<double>(ms.size())},
+            {"frames", options.frames},
+            {"triangles", gpu.renderer().triangleCount()},
+            {"lights", options.lights},
+            {"width", options.common.size.width},
+            {"height", options.common.size.height},
+            {"shading", "phong"},
+            {"model", options.model.string()},
+            {"context", gpu.context().description()},
+        };
+        out << result.dump() << "\n";
+    } catch (const RenderError& e) {
+        err << "phong-editor: cannot render: " << e.what() << "\n";
+        return exit_code::kNoContext;
+    }
+    return exit_code::kOk;
+}
+
+} // namespace phong

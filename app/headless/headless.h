@@ -1,0 +1,54 @@
+#pragma once
+// The headless mode: sessions replayed to PNG files, single stills and the benchmark, all in a
+// windowless EGL context. Each returns an exit code from exit_codes.h and writes its messages
+// to `err` (results to `out`), so tests can run them in-process.
+#include "image.h"
+
+#include <filesystem>
+#include <optional>
+#include <ostream>
+#include <string>
+
+namespace phong {
+
+struct ImageSize {
+    int width = 512;
+    int height = 512;
+};
+
+struct HeadlessCommon {
+    ImageSize size;
+    int samples = 0;            // MSAA; 0 keeps test images exact
+    bool lightMarkers = false;
+    bool quiet = false;
+    std::optional<std::filesystem::path> shaderDir; // read GLSL from here instead of the embedded copies
+};
+
+struct ReplayOptions {
+    HeadlessCommon common;
+    std::filesystem::path session;
+    std::filesystem::path outDir;
+    std::optional<std::filesystem::path> expectDir;
+    ImageTolerance tolerance;
+};
+int runReplay(const ReplayOptions& options, std::ostream& out, std::ostream& err);
+
+struct StillOptions {
+    HeadlessCommon common;
+    std::optional<std::filesystem::path> model;   // an OBJ file, or
+    std::string primitive = "sphere";             // a built-in primitive
+    std::optional<std::filesystem::path> preset;
+    std::optional<std::filesystem::path> session; // start from this session's scene instead of the default
+    std::filesystem::path outFile;
+};
+int runStill(const StillOptions& options, std::ostream& out, std::ostream& err);
+
+struct BenchOptions {
+    HeadlessCommon common;
+    std::filesystem::path model;
+    int lights = 1;
+    int frames = 100;
+};
+int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err);
+
+} // namespace phong

@@ -1,0 +1,42 @@
+#include "headless_gpu.h"
+
+#include <charconv>
+
+namespace phong {
+namespace {
+
+ShaderSource shaderSourceFor(const HeadlessCommon& common) {
+    return common.shaderDir ? ShaderSource(*common.shaderDir) : ShaderSource();
+}
+
+} // namespace
+
+HeadlessGpu::HeadlessGpu(const HeadlessCommon& common)
+    : renderer_(shaderSourceFor(common)), target_(common.size.width, common.size.height, common.samples) {
+    drawOptions_.lightMarkers = common.lightMarkers;
+}
+
+void HeadlessGpu::draw(const Scene& scene) {
+    upload_.sync(renderer_, meshes_, scene.model);
+    target_.bind();
+    renderer_.draw(scene, target_.width(), target_.height(), drawOptions_);
+}
+
+void HeadlessGpu::render(const Scene& scene, Image& image) {
+    draw(scene);
+    target_.read(image);
+}
+
+std::optional<ImageSize> parseImageSize(const std::string& text) {
+    const auto x = text.find('x');
+    if (x == std::string::npos) return std::nullopt;
+    ImageSize size;
+    const char* begin = text.data();
+    const auto w = std::from_chars(begin, begin + x, size.width);
+    const auto h = std::from_chars(begin + x + 1, begin + text.size(), size.height);
+    if (w.ec != std::errc() || w.ptr != begin + x || h.ec != std::errc() || h.ptr != begin + text.size()) return std::nullopt;
+    if (size.width < 1 || size.height < 1 || size.width > 16384 || size.height > 16384) return std::nullopt;
+    return size;
+}
+
+} // namespace phong

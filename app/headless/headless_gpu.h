@@ -1,0 +1,39 @@
+#pragma once
+// The GPU side every headless command shares: an EGL context, the renderer and an offscreen
+// target of the requested size. Made in that order, destroyed in reverse.
+#include "egl_context.h"
+#include "headless.h"
+#include "model_upload.h"
+#include "offscreen_target.h"
+#include "phong_renderer.h"
+
+namespace phong {
+
+class HeadlessGpu {
+public:
+    // RenderError when no context can be made or the renderer cannot start.
+    explicit HeadlessGpu(const HeadlessCommon& common);
+
+    // Draws `scene` (uploading its mesh when the model changed) and reads the image back.
+    // InputError when the scene's model cannot be loaded.
+    void render(const Scene& scene, Image& image);
+    // Draws without reading back, for the benchmark.
+    void draw(const Scene& scene);
+
+    PhongRenderer& renderer() { return renderer_; }
+    MeshCache& meshes() { return meshes_; }
+    const EglContext& context() const { return context_; }
+
+private:
+    EglContext context_;
+    PhongRenderer renderer_;
+    OffscreenTarget target_;
+    DrawOptions drawOptions_;
+    MeshCache meshes_;
+    ModelUpload upload_;
+};
+
+// "512x512" -> {512, 512}; nullopt for anything else.
+std::optional<ImageSize> parseImageSize(const std::string& text);
+
+} // namespace phong

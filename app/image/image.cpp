@@ -1,0 +1,79 @@
+#include "image.h"
+
+#include "phong/core/atomic_file.h"
+#include "phong/core/diagnostics.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <stb_image.h>
+#include <stb_image_write.h>
+
+namespace phong {
+
+void writePng(const std::filesystem::path& path, const Image& image) {
+    std::string bytes;
+    const auto append = [](void* context, void* data, int size) {
+        static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
+    };
+    if (!stbi_write_png_to_func(append, &bytes, image.width, image.height, 3, image.rgb.data(), image.width * 3))
+        throw InputError(located(path.string(), "cannot encode PNG"));
+    writeFileAtomically(path, bytes);
+}
+
+Image readPng(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(located(path.string(), "no such file or cannot be read"));
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    int w = 0, h = 0, channels = 0;
+    stbi_uc* data = stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), static_cast<int>(bytes.size()),
+                                          &w, &h, &channels, 3);
+    if (!data) throw InputError(located(path.string(), std::string("not a readable image: ") + stbi_failure_reason()));
+    Image image(w, h);
+    std::copy(data, data + image.rgb.size(), image.rgb.begin());
+    stbi_image_free(data);
+    return image;
+}
+
+std::string ImageComparison::summary() const {
+    if (!sizeMatches) return "image sizes differ";
+    std::ostringstream s;
+    s << pixelsOver << " of " << pixels << " pixels over tolerance ("
+      << (pixels ? 100.0 * static_cast<double>(pixelsOver) / static_cast<double>(pixels) : 0.0)
+      << " %), max difference " << maxDifference << "/255";
+    return s.str();
+}
+
+ImageComparison compareImages(const Image& actual, const Image& expected, const ImageTolerance& tolerance, Image* diff) {
+    ImageComparison result;
+    if (actual.width != expected.width || actual.height != expected.height) {
+        result.sizeMatches = false;
+        if (diff) *diff = actual;
+        return result;
+    }
+    result.pixels = static_cast<std::size_t>(actual.width) * static_cast<std::size_t>(actual.height);
+    if (diff) *diff = Image(actual.width, actual.height);
+    for (std::size_t p = 0; p < result.pixels; ++p) {
+        int worst = 0;
+        for (int c = 0; c < 3; ++c)
+            worst = std::max(worst, std::abs(int(actual.rgb[p * 3 + c]) - int(expected.rgb[p * 3 + c])));
+        result.maxDifference = std::max(result.maxDifference, worst);
+        const bool over = worst > tolerance.channel;
+        if (over) ++result.pixelsOver;
+        if (diff) {
+            std::uint8_t* out = &diff->rgb[p * 3];
+            if (over) {
+                out[0] = 255, out[1] = 0, out[2] = 0;
+            } else {
+                const auto grey = static_cast<std::uint8_t>((actual.rgb[p * 3] + actual.rgb[p * 3 + 1] + actual.rgb[p * 3 + 2]) / 9);
+                out[0] = out[1] = out[2] = grey;
+            }
+        }
+    }
+    result.matches = static_cast<double>(result.pixelsOver) <= tolerance.maxFraction * static_cast<double>(result.pixels);
+    return result;
+}
+
+} // namespace phong

@@ -1,0 +1,24 @@
+#pragma once
+// A mesh in GPU memory: position and normal interleaved, 32-bit indices. Uploaded once per model.
+#include "gl_handle.h"
+#include "phong/core/mesh.h"
+
+namespace phong {
+
+class GpuMesh {
+public:
+    GpuMesh() = default;
+    explicit GpuMesh(const MeshData& mesh);
+
+    void draw() const;
+    GLsizei indexCount() const { return indexCount_; }
+    explicit operator bool() const { return static_cast<bool>(vertexArray_); }
+
+private:
+    gl::VertexArray vertexArray_;
+    gl::Buffer vertices_;
+    gl::Buffer indices_;
+    GLsizei indexCount_ = 0;
+};
+
+} // namespace phong

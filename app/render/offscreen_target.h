@@ -1,0 +1,35 @@
+#pragma once
+// A framebuffer to draw into without a window: the headless mode, screenshots, thumbnails.
+// With samples > 0 it draws multisampled and resolves into a plain texture.
+#include "gl_handle.h"
+
+namespace phong {
+
+struct Image;
+
+class OffscreenTarget {
+public:
+    // RenderError when the framebuffer is incomplete (or `samples` is more than the GL allows).
+    OffscreenTarget(int width, int height, int samples = 0);
+
+    int width() const { return width_; }
+    int height() const { return height_; }
+    // Binds the framebuffer to draw into and sets the viewport.
+    void bind() const;
+    // Resolves (when multisampled) and reads the pixels into `image`, row 0 at the top.
+    // `image` is resized only when its size differs.
+    void read(Image& image) const;
+    // The resolved colour texture, for showing the target in the UI. Call resolve() first.
+    GLuint texture() const { return resolvedColour_.id(); }
+    void resolve() const;
+
+private:
+    int width_, height_, samples_;
+    gl::Framebuffer drawFramebuffer_;
+    gl::Renderbuffer colour_; // multisampled colour, only when samples_ > 0
+    gl::Renderbuffer depth_;
+    gl::Framebuffer resolveFramebuffer_;
+    gl::Texture resolvedColour_;
+};
+
+} // namespace phong

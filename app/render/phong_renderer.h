@@ -1,0 +1,80 @@
+#pragma once
+// Draws a core Scene with the Phong equation into whatever framebuffer is bound. Owns the GPU
+// side only: programs (one per shading/view/output variant, compiled on first use and cached),
+// the uploaded mesh and the light uniform buffer. A material or light edit is a uniform update;
+// the mesh is uploaded only by setMesh().
+#include "gpu_mesh.h"
+#include "shader_program.h"
+#include "shader_source.h"
+
+#include "phong/core/mesh.h"
+#include "phong/core/scene.h"
+
+#include <array>
+#include <glm/mat4x4.hpp>
+#include <map>
+#include <memory>
+#include <string>
+
+namespace phong {
+
+struct DrawOptions {
+    bool lightMarkers = false; // a small sphere at each light (window default; off in headless)
+    bool wireframe = false;    // triangle edges over the shaded model
+    int highlightedLight = -1; // index of the light whose marker is drawn emphasised
+};
+
+class PhongRenderer {
+public:
+    // Compiles the default variant; RenderError when the GL context is not 3.3 core or a shader fails.
+    explicit PhongRenderer(ShaderSource source = {});
+
+    // Uploads the model's mesh; `normalization` is applied before the scene's model transform.
+    void setMesh(const MeshData& mesh, const glm::mat4& normalization);
+    // Draws into the bound framebuffer, viewport (0, 0, width, height).
+    void draw(const Scene& scene, int width, int height, const DrawOptions& options = {});
+
+    // Reads the GLSL files again (from disk when the source is a folder) and drops the cached
+    // programs. On a compile error it throws RenderError and keeps drawing with the old ones.
+    void reloadShaders();
+
+    std::size_t triangleCount() const { return mesh_.indexCount() / 3u; }
+    // How many programs have been compiled so far: tests use it to check that edits recompile nothing.
+    std::size_t programsCompiled() const { return programsCompiled_; }
+    const glm::mat4& normalization() const { return normalization_; }
+
+private:
+    struct PhongProgram {
+        std::unique_ptr<ShaderProgram> program;
+        GLint modelView, projection, normalMatrix, eyeToWorld, lightCount, ambient, oa, od, os, ka, kd, ks,
+            shininess, attenuationMode, fatt, attenuationC;
+    };
+    struct FlatProgram {
+        std::unique_ptr<ShaderProgram> program;
+        GLint modelViewProjection, colour;
+    };
+    // std140 layout of shaders/lighting.glsl's Light.
+    struct LightStd140 {
+        float positionEye[4];
+        float ld[4];
+        float ls[4];
+    };
+
+    const PhongProgram& phongProgramFor(const Scene& scene);
+    PhongProgram buildPhongProgram(ShadingModel shading, DebugView view, OutputEncoding output) const;
+    FlatProgram buildFlatProgram() const;
+    void drawMarkers(const Scene& scene, const glm::mat4& view, const glm::mat4& projection, int highlighted);
+    void drawWireframe(const glm::mat4& modelViewProjection);
+
+    ShaderSource source_;
+    std::map<int, PhongProgram> phongPrograms_; // keyed by variant; filled once per variant used
+    FlatProgram flat_;
+    std::size_t programsCompiled_ = 0;
+    gl::Buffer lightBuffer_;
+    std::array<LightStd140, kMaxLights> lightData_{}; // staging, reused every frame
+    GpuMesh mesh_;
+    GpuMesh markerMesh_;
+    glm::mat4 normalization_{1.0f};
+};
+
+} // namespace phong

@@ -1,0 +1,36 @@
+#include "shader_source.h"
+
+#include "embedded_shaders.h"
+#include "render_error.h"
+
+#include <fstream>
+#include <sstream>
+
+namespace phong {
+
+std::string ShaderSource::text(const std::string& name) const {
+    if (fromDisk()) {
+        std::ifstream in(folder_ / name, std::ios::binary);
+        if (!in) throw RenderError((folder_ / name).string() + ": cannot read shader file");
+        std::ostringstream s;
+        s << in.rdbuf();
+        return s.str();
+    }
+    for (const shaders::EmbeddedShader& file : shaders::embedded())
+        if (file.name == name) return file.source;
+    throw RenderError("no embedded shader named " + name);
+}
+
+std::string ShaderSource::compose(const std::vector<std::string>& defines, const std::vector<std::string>& files) const {
+    std::string out = "#version 330 core\n";
+    for (const std::string& d : defines) out += "#define " + d + "\n";
+    int fileNumber = 0;
+    for (const std::string& f : files) {
+        out += "#line 1 " + std::to_string(fileNumber++) + "\n"; // the message's file number: index in `files`
+        out += text(f);
+        out += "\n";
+    }
+    return out;
+}
+
+} // namespace phong

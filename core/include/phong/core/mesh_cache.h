@@ -1,0 +1,30 @@
+#pragma once
+// Meshes by model source, loaded once: switching back to a model (undo, a session's load_model)
+// reads no file again.
+#include "phong/core/mesh.h"
+
+#include <map>
+#include <memory>
+#include <string>
+
+namespace phong {
+
+class MeshCache {
+public:
+    // The mesh for `model`: a primitive, or the OBJ file read on first use. InputError naming the
+    // file when it cannot be loaded; nothing is cached then, so a fixed file loads on the next try.
+    std::shared_ptr<const MeshData> get(const ModelSource& model, Diagnostics* diagnostics = nullptr);
+    // The materials of the OBJ's MTL file, for models loaded through get(); empty otherwise.
+    const std::vector<Material>& materialsOf(const ModelSource& model) const;
+    void clear() { entries_.clear(); }
+
+private:
+    struct Entry {
+        std::shared_ptr<const MeshData> mesh;
+        std::vector<Material> materials;
+    };
+    static std::string keyOf(const ModelSource& model);
+    std::map<std::string, Entry> entries_;
+};
+
+} // namespace phong

@@ -1,0 +1,7 @@
+uniform vec4 uColour;
+
+out vec4 fragColour;
+
+void main() {
+    fragColour = uColour;
+}

@@ -1,0 +1,172 @@
+// The renderer against the CPU reference, pixel by pixel: a plane facing the camera with a point
+// light close to it, for every shading model, attenuation mode, view and output encoding.
+#include "gl_test.h"
+#include "image.h"
+#include "offscreen_target.h"
+#include "phong_renderer.h"
+
+#include "phong/core/mesh.h"
+#include "phong/core/reference.h"
+
+#include <cmath>
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/trigonometric.hpp>
+#include <sstream>
+
+using namespace phong;
+
+namespace {
+
+constexpr int kSize = 96;
+
+Scene planeScene() {
+    Scene s;
+    s.model.primitive = Primitive::Plane;
+    s.camera = Camera{{0.1f, -0.05f, 1.6f}, {0.0f, 0.0f, 0.0f}, {0, 1, 0}, 70.0f, 0.1f, 10.0f};
+    s.material = Material{"Test", {0.9f, 0.9f, 1.0f}, {0.2f, 0.6f, 0.9f}, {1.0f, 0.9f, 0.8f}, 0.3f, 0.7f, 0.6f, 24.0f};
+    s.ambient = {0.3f, 0.25f, 0.2f};
+    s.lights = {PointLight{"near", {0.25f, 0.2f, 0.45f}, {0.9f, 0.8f, 0.7f}, {1.0f, 1.0f, 1.0f}, true},
+                PointLight{"side", {-0.8f, -0.3f, 0.3f}, {0.3f, 0.3f, 0.5f}, {0.4f, 0.4f, 0.6f}, true},
+                PointLight{"off", {0.0f, 0.0f, 0.3f}, {5.0f, 5.0f, 5.0f}, {5.0f, 5.0f, 5.0f}, false}};
+    return s;
+}
+
+// Compares every pixel whose centre ray hits the plane (away from its edges) with the reference.
+// Returns a description of the worst pixel when any differs by more than 2/255.
+std::string compareWithReference(const Scene& scene, const Image& image, int* comparedPixels) {
+    const float aspect = 1.0f;
+    const glm::mat4 inverseView = glm::inverse(scene.camera.view());
+    const float tanHalf = std::tan(glm::radians(scene.camera.fovYDeg) * 0.5f);
+    int worst = 0;
+    std::string worstText;
+    *comparedPixels = 0;
+    for (int py = 0; py < image.height; ++py) {
+        for (int px = 0; px < image.width; ++px) {
+            const float x = ((static_cast<float>(px) + 0.5f) / static_cast<float>(image.width)) * 2.0f - 1.0f;
+            const float y = 1.0f - ((static_cast<float>(py) + 0.5f) / static_cast<float>(image.height)) * 2.0f;
+            const glm::vec3 direction = glm::vec3(inverseView * glm::vec4(x * tanHalf * aspect, y * tanHalf, -1.0f, 0.0f));
+            const glm::vec3 eye = scene.camera.eye;
+            const float t = -eye.z / direction.z;
+            const glm::vec3 hit = eye + t * direction;
+            if (std::abs(hit.x) > 0.97f || std::abs(hit.y) > 0.97f) continue; // edge pixels are partly background
+            const glm::vec3 expected = shadeReference(scene, hit, {0, 0, 1}, eye) * 255.0f;
+            const std::uint8_t* actual = image.pixel(px, py);
+            ++*comparedPixels;
+            for (int c = 0; c < 3; ++c) {
+                const int difference = std::abs(static_cast<int>(actual[c]) - static_cast<int>(std::lround(expected[c])));
+                if (difference > worst) {
+                    worst = difference;
+                    std::ostringstream s;
+                    s << "pixel (" << px << "," << py << ") channel " << c << ": rendered " << int(actual[c])
+                      << ", reference " << expected[c] << " (difference " << difference << ")";
+                    worstText = s.str();
+                }
+            }
+        }
+    }
+    return worst > 2 ? worstText : "";
+}
+
+class Analytic : public phong::test::GlTest {
+protected:
+    void SetUp() override {
+        GlTest::SetUp();
+        if (IsSkipped()) return;
+        renderer = std::make_unique<PhongRenderer>();
+        target = std::make_unique<OffscreenTarget>(kSize, kSize);
+        renderer->setMesh(makePrimitive(Primitive::Plane), glm::mat4(1.0f));
+    }
+    Image render(const Scene& scene) {
+        target->bind();
+        renderer->draw(scene, kSize, kSize);
+        Image image;
+        target->read(image);
+        return image;
+    }
+    std::unique_ptr<PhongRenderer> renderer;
+    std::unique_ptr<OffscreenTarget> target;
+};
+
+} // namespace
+
+TEST_F(Analytic, EveryPixelOfALitPlaneMatchesTheReference) {
+    const std::vector<Attenuation> attenuations = {
+        {AttenuationMode::None},
+        {AttenuationMode::Constant, 0.6f},
+        {AttenuationMode::Distance, 1.0f, 0.0f, 0.0f, 1.0f}, // the seed's 1/d^2, capped at 1 close to the light
+        {AttenuationMode::Distance, 1.0f, 0.2f, 1.5f, 3.0f},
+    };
+    int cases = 0;
+    for (const ShadingModel shading : {ShadingModel::Phong, ShadingModel::BlinnPhong}) {
+        for (const Attenuation& attenuation : attenuations) {
+            for (const DebugView view : {DebugView::Full, DebugView::Ambient, DebugView::Diffuse, DebugView::Specular,
+                                         DebugView::Normals}) {
+                for (const OutputEncoding output : {OutputEncoding::Linear, OutputEncoding::Srgb}) {
+                    Scene scene = planeScene();
+                    scene.shading = shading;
+                    scene.attenuation = attenuation;
+                    scene.view = view;
+                    scene.output = output;
+                    int compared = 0;
+                    const std::string failure = compareWithReference(scene, render(scene), &compared);
+                    EXPECT_EQ(failure, "") << toString(shading) << ", attenuation " << toString(attenuation.mode)
+                                           << ", view " << toString(view) << ", " << toString(output);
+                    EXPECT_GT(compared, kSize * kSize / 3);
+                    ++cases;
+                }
+            }
+        }
+    }
+    EXPECT_EQ(cases, 2 * 4 * 5 * 2);
+}
+
+TEST_F(Analytic, TheLitPlaneHasAHighlightAndAFalloff) {
+    // Guards the comparison above against a trivially uniform image.
+    const Image image = render(planeScene());
+    int darkest = 255 * 3, brightest = 0;
+    for (int y = kSize / 4; y < 3 * kSize / 4; ++y)
+        for (int x = kSize / 4; x < 3 * kSize / 4; ++x) {
+            const std::uint8_t* p = image.pixel(x, y);
+            darkest = std::min(darkest, p[0] + p[1] + p[2]);
+            brightest = std::max(brightest, p[0] + p[1] + p[2]);
+        }
+    EXPECT_GT(brightest - darkest, 150);
+}
+
+TEST_F(Analytic, AHighlightInsideATriangleShowsInPhongAndIsMissingInGouraud) {
+    // A coarse sphere: the highlight of a light behind the camera falls at (0,0,1), which is no
+    // vertex of this mesh (between 216 and 288 degrees around, between two rows of latitude).
+    renderer->setMesh(makeSphere(5, 3), glm::mat4(1.0f));
+    Scene scene;
+    scene.camera = Camera{{0, 0, 4}, {0, 0, 0}, {0, 1, 0}, 40.0f, 0.1f, 10.0f};
+    scene.lights = {PointLight{"key", {0, 0, 6}, {1, 1, 1}, {1, 1, 1}, true}};
+    scene.material.ks = 1.0f;
+    scene.material.n = 60.0f;
+    scene.view = DebugView::Specular;
+    const auto centreBrightness = [&](ShadingModel shading) {
+        scene.shading = shading;
+        const Image image = render(scene);
+        return int(image.pixel(kSize / 2, kSize / 2)[0]);
+    };
+    const int phongValue = centreBrightness(ShadingModel::Phong);
+    const int gouraudValue = centreBrightness(ShadingModel::Gouraud);
+    EXPECT_GT(phongValue, 200);
+    EXPECT_LT(gouraudValue, 60);
+}
+
+TEST_F(Analytic, MaterialAndLightEditsRecompileNothing) {
+    Scene scene = planeScene();
+    render(scene);
+    const std::size_t compiled = renderer->programsCompiled();
+    for (int i = 0; i < 10; ++i) {
+        scene.material.kd = 0.1f * static_cast<float>(i);
+        scene.lights[0].position.x = 0.05f * static_cast<float>(i);
+        scene.lights.push_back(PointLight{"extra" + std::to_string(i), {0, 0, 1}}); // a change of light count
+        render(scene);
+    }
+    EXPECT_EQ(renderer->programsCompiled(), compiled);
+    scene.shading = ShadingModel::Gouraud; // a change of variant compiles once, then never again
+    render(scene);
+    render(scene);
+    EXPECT_EQ(renderer->programsCompiled(), compiled + 1);
+}
