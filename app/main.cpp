@@ -1,0 +1,126 @@
+// phong-editor: the command line. Without --headless it opens the editor window; with it, one of
+// --replay, --render or --bench runs in a windowless EGL context. Exit codes: headless/exit_codes.h.
+#include "editor_window.h"
+#include "exit_codes.h"
+#include "headless.h"
+
+#include <CLI/CLI.hpp>
+#include <cstdlib>
+#include <iostream>
+
+namespace {
+
+struct CommandLine {
+    std::string file;
+    bool headless = false;
+    std::string replay, out, size = "512x512", expect, model, primitive = "sphere", preset, shaderDir, screenshot;
+    bool render = false, bench = false, quiet = false, markers = false, fresh = false;
+    int tolerance = 2, lights = 1, frames = 100, msaa = 0, quitAfterFrames = 0;
+    double maxFraction = 0.001;
+};
+
+int headlessMain(const CommandLine& c, const phong::HeadlessCommon& common) {
+    using namespace phong;
+    const int modes = int(!c.replay.empty()) + int(c.render) + int(c.bench);
+    if (modes != 1) {
+        std::cerr << "phong-editor: --headless needs exactly one of --replay SESSION, --render or --bench\n";
+        return exit_code::kBadInput;
+    }
+    if (!c.replay.empty()) {
+        if (c.out.empty()) {
+            std::cerr << "phong-editor: --replay needs --out DIR\n";
+            return exit_code::kBadInput;
+        }
+        ReplayOptions o{common, c.replay, c.out, std::nullopt, ImageTolerance{c.tolerance, c.maxFraction}};
+        if (!c.expect.empty()) o.expectDir = c.expect;
+        return runReplay(o, std::cout, std::cerr);
+    }
+    if (c.render) {
+        if (c.out.empty()) {
+            std::cerr << "phong-editor: --render needs --out IMG.png\n";
+            return exit_code::kBadInput;
+        }
+        StillOptions o{common, std::nullopt, c.primitive, std::nullopt, std::nullopt, c.out};
+        if (!c.model.empty()) o.model = c.model;
+        if (!c.preset.empty()) o.preset = c.preset;
+        return runStill(o, std::cout, std::cerr);
+    }
+    if (c.model.empty()) {
+        std::cerr << "phong-editor: --bench needs --model FILE.obj\n";
+        return exit_code::kBadInput;
+    }
+    return runBench(BenchOptions{common, c.model, c.lights, c.frames}, std::cout, std::cerr);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    using namespace phong;
+    CommandLine c;
+    CLI::App app{"phong-editor: a Phong material editor (window) and its headless renderer"};
+    app.add_option("file", c.file, "An OBJ model, a material preset (.json), a session (.json) or an .mtl to open");
+    app.add_flag("--headless", c.headless, "Run without a window, in an EGL context");
+    app.add_option("--replay", c.replay, "Headless: replay this session, one PNG per snapshot");
+    app.add_option("--out", c.out, "Headless: output folder (--replay) or PNG file (--render)");
+    app.add_option("--size", c.size, "Headless: image size WxH")->capture_default_str();
+    app.add_option("--expect", c.expect, "Headless --replay: compare each image with GOLDEN_DIR/<name>.png");
+    app.add_option("--tolerance", c.tolerance, "--expect: a channel may differ by this much (of 255)")
+        ->capture_default_str()->check(CLI::Range(0, 255));
+    app.add_option("--max-fraction", c.maxFraction, "--expect: fraction of pixels allowed over the tolerance")
+        ->capture_default_str()->check(CLI::Range(0.0, 1.0));
+    app.add_flag("--render", c.render, "Headless: render one still to --out");
+    app.add_option("--model", c.model, "--render/--bench: an OBJ file");
+    app.add_option("--primitive", c.primitive, "--render: sphere, cube, plane or torus")->capture_default_str();
+    app.add_option("--preset", c.preset, "--render: a material preset file");
+    app.add_flag("--bench", c.bench, "Headless: time --frames frames of --model with --lights lights; prints JSON");
+    app.add_option("--lights", c.lights, "--bench: number of point lights")->capture_default_str();
+    app.add_option("--frames", c.frames, "--bench: frames to time")->capture_default_str();
+    app.add_option("--msaa", c.msaa, "Headless: MSAA samples (0 keeps test images exact)")->capture_default_str();
+    app.add_flag("--markers", c.markers, "Headless: draw light markers");
+    app.add_flag("--quiet", c.quiet, "Print nothing but errors");
+    app.add_option("--shader-dir", c.shaderDir, "Read GLSL from this folder instead of the embedded copies (F5 reloads)");
+    app.add_option("--screenshot", c.screenshot, "Window: write the whole window to this PNG once the first frames are drawn");
+    app.add_option("--quit-after-frames", c.quitAfterFrames, "Window: quit after this many frames");
+    app.add_flag("--fresh", c.fresh, "Window: start on the default scene instead of the last one");
+    app.set_version_flag("--version", "phong-editor 0.1.0");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::cerr << "phong-editor: " << e.what() << "\n(run phong-editor --help for the options)\n";
+        return exit_code::kBadInput;
+    }
+
+    HeadlessCommon common;
+    const auto size = parseImageSize(c.size);
+    if (!size) {
+        std::cerr << "phong-editor: --size: \"" << c.size << "\" is not WxH (for example 512x512)\n";
+        return exit_code::kBadInput;
+    }
+    common.size = *size;
+    common.samples = c.msaa;
+    common.lightMarkers = c.markers;
+    common.quiet = c.quiet;
+    if (!c.shaderDir.empty()) common.shaderDir = c.shaderDir;
+    if (c.headless) return headlessMain(c, common);
+
+    EditorWindowOptions window;
+    if (!c.file.empty()) window.openFile = c.file;
+    if (!c.screenshot.empty()) window.screenshot = c.screenshot;
+    window.quitAfterFrames = c.quitAfterFrames;
+    window.restoreLastScene = !c.fresh;
+    if (!c.shaderDir.empty()) window.shaderDir = c.shaderDir;
+    const int result = runEditorWindow(window, std::cerr);
+    if (result != exit_code::kNoContext) return result;
+
+    // No display (or no GL for it): say so plainly and still show the user something.
+    const std::filesystem::path still = std::filesystem::temp_directory_path() / "phong-editor-default-scene.png";
+    std::cerr << "phong-editor: no display to open the window on (is DISPLAY set?); rendering the default scene "
+                 "headless instead\n";
+    StillOptions o{common, std::nullopt, "sphere", std::nullopt, std::nullopt, still};
+    const int stillResult = runStill(o, std::cout, std::cerr);
+    return stillResult == exit_code::kOk ? exit_code::kNoContext : stillResult;
+}
