@@ -16,7 +16,8 @@ add_library(phong_render STATIC
   render/offscreen_target.cpp
   render/phong_renderer.cpp
   render/shader_program.cpp
-  render/shader_source.cpp)
+  render/shader_source.cpp
+  render/thumbnail_cache.cpp)
 add_library(phong::render ALIAS phong_render)
 target_include_directories(phong_render PUBLIC render)
 target_link_libraries(phong_render PUBLIC phong::core phong::image third_party::epoxy PRIVATE phong::shaders phong::warnings)
@@ -33,6 +34,11 @@ target_link_libraries(phong_headless PUBLIC phong::render third_party::egl PRIVA
 
 add_subdirectory(editor)
 
-#add_executable(phong-editor main.cpp)
-#target_link_libraries(phong-editor PRIVATE phong::headless phong::window CLI11::CLI11 phong::warnings)
-#set_target_properties(phong-editor PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+add_executable(phong-editor main.cpp)
+target_link_libraries(phong-editor PRIVATE phong::headless phong::window CLI11::CLI11 phong::warnings)
+set_target_properties(phong-editor PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+add_library(phong_window STATIC window/editor_window.cpp window/gpu_services.cpp)
+add_library(phong::window ALIAS phong_window)
+target_include_directories(phong_window PUBLIC window)
+target_link_libraries(phong_window PUBLIC phong::editor_ui phong::render PRIVATE phong::headless glfw phong::warnings)

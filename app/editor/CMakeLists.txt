@@ -1,1 +1,18 @@
-
+# phong::editor_ui — the Dear ImGui panels over the core's Document. No GL and no GLFW here:
+# the window (app/window) and the UI tests provide the ImGui backends and EditorServices.
+add_library(phong_editor_ui STATIC
+  app_paths.cpp
+  edit_widgets.cpp
+  editor_context.cpp
+  editor_ui.cpp
+  file_actions.cpp
+  history_panel.cpp
+  lighting_panel.cpp
+  material_panel.cpp
+  presets_panel.cpp
+  session_panel.cpp
+  view_panel.cpp
+  viewport_input.cpp)
+add_library(phong::editor_ui ALIAS phong_editor_ui)
+target_include_directories(phong_editor_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(phong_editor_ui PUBLIC phong::core third_party::imgui PRIVATE phong::warnings)

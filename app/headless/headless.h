@@ -16,6 +16,9 @@ struct ImageSize {
     int height = 512;
 };
 
+// "512x512" -> {512, 512}; nullopt for anything else (sizes are 1..16384).
+std::optional<ImageSize> parseImageSize(const std::string& text);
+
 struct HeadlessCommon {
     ImageSize size;
     int samples = 0;            // MSAA; 0 keeps test images exact

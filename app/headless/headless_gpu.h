@@ -33,7 +33,4 @@ private:
     ModelUpload upload_;
 };
 
-// "512x512" -> {512, 512}; nullopt for anything else.
-std::optional<ImageSize> parseImageSize(const std::string& text);
-
 } // namespace phong

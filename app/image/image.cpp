@@ -13,6 +13,13 @@
 
 namespace phong {
 
+void flipRows(Image& image) {
+    const auto stride = static_cast<std::ptrdiff_t>(image.width) * 3;
+    for (int y = 0; y < image.height / 2; ++y)
+        std::swap_ranges(image.rgb.begin() + y * stride, image.rgb.begin() + (y + 1) * stride,
+                         image.rgb.begin() + (image.height - 1 - y) * stride);
+}
+
 void writePng(const std::filesystem::path& path, const Image& image) {
     std::string bytes;
     const auto append = [](void* context, void* data, int size) {

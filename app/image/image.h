@@ -19,6 +19,9 @@ struct Image {
     const std::uint8_t* pixel(int x, int y) const { return &rgb[(static_cast<std::size_t>(y) * width + x) * 3]; }
 };
 
+// Turns the image upside down in place: GL reads rows bottom first, images start at the top.
+void flipRows(Image& image);
+
 // Written atomically (temporary file, then rename). InputError naming the file on failure.
 void writePng(const std::filesystem::path& path, const Image& image);
 // InputError naming the file when it is missing or not a PNG.

@@ -75,11 +75,7 @@ void OffscreenTarget::read(Image& image) const {
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, width_, height_, GL_RGB, GL_UNSIGNED_BYTE, image.rgb.data());
     // GL's row 0 is the bottom of the view; images and PNG files start at the top.
-    const std::size_t stride = static_cast<std::size_t>(width_) * 3;
-    for (int y = 0; y < height_ / 2; ++y)
-        std::swap_ranges(image.rgb.begin() + static_cast<std::ptrdiff_t>(y * stride),
-                         image.rgb.begin() + static_cast<std::ptrdiff_t>((y + 1) * stride),
-                         image.rgb.begin() + static_cast<std::ptrdiff_t>((height_ - 1 - y) * stride));
+    flipRows(image);
 }
 
 } // namespace phong

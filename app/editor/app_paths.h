@@ -1,0 +1,20 @@
+#pragma once
+// Where the editor keeps its files, after the XDG base directory specification.
+#include <filesystem>
+
+namespace phong {
+
+struct AppPaths {
+    std::filesystem::path config; // imgui.ini: $XDG_CONFIG_HOME/phong-editor (~/.config/phong-editor)
+    std::filesystem::path data;   // presets/: $XDG_DATA_HOME/phong-editor (~/.local/share/phong-editor)
+    std::filesystem::path state;  // last-scene.json: $XDG_STATE_HOME/phong-editor (~/.local/state/phong-editor)
+
+    std::filesystem::path imguiIni() const { return config / "imgui.ini"; }
+    std::filesystem::path presets() const { return data / "presets"; }
+    std::filesystem::path lastScene() const { return state / "last-scene.json"; }
+
+    // Read from the environment once, at start-up.
+    static AppPaths fromEnvironment();
+};
+
+} // namespace phong

@@ -1,0 +1,38 @@
+#include "editor_context.h"
+
+namespace phong {
+
+void EditorContext::post(Message::Level level, std::string text) {
+    messages.push_back({level, std::move(text), ImGui::GetTime()});
+    while (messages.size() > 50) messages.pop_front();
+}
+
+void EditorContext::postWarnings(const Diagnostics& diagnostics) {
+    for (const std::string& w : diagnostics.warnings) post(Message::Level::Warning, w);
+}
+
+bool EditorContext::execute(std::unique_ptr<Command> command, EditMode mode) {
+    try {
+        document.execute(std::move(command), mode);
+        return true;
+    } catch (const InputError& e) {
+        post(Message::Level::Error, e.what());
+        return false;
+    }
+}
+
+void EditorContext::note(const std::string& name) const {
+    if (widgetRects) (*widgetRects)[name] = WidgetRect{ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
+}
+
+const std::vector<Material>& EditorContext::presetsInFolder() {
+    if (userPresetsStale) {
+        Diagnostics d;
+        userPresetList = userPresets.list(&d);
+        postWarnings(d);
+        userPresetsStale = false;
+    }
+    return userPresetList;
+}
+
+} // namespace phong

@@ -1,0 +1,93 @@
+#pragma once
+// Everything the panels share: the document (scene + history + recorder), the mesh cache, the
+// preset folder, the message log and the UI's own state. GL-free: the GPU side is reached only
+// through EditorServices.
+#include "app_paths.h"
+#include "editor_services.h"
+#include "widget_rects.h"
+
+#include "phong/core/document.h"
+#include "phong/core/mesh_cache.h"
+#include "phong/core/preset.h"
+
+#include <array>
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace phong {
+
+struct Message {
+    enum class Level { Info, Warning, Error };
+    Level level;
+    std::string text;
+    double time; // ImGui time when it was posted
+};
+
+// What the viewport shows besides the scene; the window maps it onto the renderer's DrawOptions.
+struct ViewportOptions {
+    bool lightMarkers = true;
+    bool wireframe = false;
+    int highlightedLight = -1; // the selected light, drawn emphasised
+};
+
+// A session opened for playback in the window.
+struct Playback {
+    std::shared_ptr<const Session> session;
+    std::unique_ptr<SessionPlayer> player;
+    std::filesystem::path file;
+    bool playing = false;
+    double nextEventAt = 0.0; // ImGui time at which the next event is due while playing
+};
+
+// Key indices the platform backend stores in io.KeysDown (GLFW's codes in the window).
+struct ShortcutKeys {
+    int frame = 'F';
+    int help = 290;          // F1
+    int reloadShaders = 294; // F5
+    int screenshot = 301;    // F12
+};
+
+struct EditorContext {
+    explicit EditorContext(EditorServices& s, AppPaths p)
+        : services(&s), paths(std::move(p)), userPresets(paths.presets()) {}
+
+    EditorServices* services;
+    AppPaths paths;
+    Document document;
+    MeshCache meshes;
+    PresetLibrary userPresets;
+    std::vector<Material> userPresetList; // refreshed when the folder changes through the editor
+    bool userPresetsStale = true;
+
+    ViewportOptions viewport;
+    ShortcutKeys keys;
+    std::deque<Message> messages;
+    Playback playback;
+    int selectedLight = -1;
+    bool showHelp = false;
+    bool showHistory = true;
+    bool showDemo = false;
+
+    std::array<float, 240> frameTimesMs{}; // ring buffer for the View panel's graph
+    int frameTimeCursor = 0;
+
+    // Text fields kept between frames.
+    std::string openPath, presetName = "My material", presetFilePath, mtlPath, sessionPath = "session.json",
+                                        snapshotName = "snapshot-1", screenshotPath = "phong-screenshot.png";
+    int screenshotSize[2] = {1920, 1080};
+    std::string pendingOverwrite; // preset name waiting for the overwrite confirmation
+
+    WidgetRects* widgetRects = nullptr; // attached by UI tests only
+
+    void post(Message::Level level, std::string text);
+    void postWarnings(const Diagnostics& diagnostics);
+    // Runs a command; an InputError becomes an error message and the scene stays as it was.
+    bool execute(std::unique_ptr<Command> command, EditMode mode = EditMode::Step);
+    // Notes the last widget's rectangle under `name` when a test is watching.
+    void note(const std::string& name) const;
+    const std::vector<Material>& presetsInFolder();
+};
+
+} // namespace phong

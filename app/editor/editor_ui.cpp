@@ -1,0 +1,138 @@
+#include "editor_ui.h"
+
+#include "file_actions.h"
+#include "panels.h"
+
+#include "phong/core/scene_json.h"
+
+namespace phong {
+
+EditorUi::EditorUi(EditorServices& services, AppPaths paths) : context_(services, std::move(paths)) {
+    savedRevision_ = context_.document.revision();
+}
+
+void EditorUi::recordFrameTime(float milliseconds) {
+    context_.frameTimesMs[static_cast<std::size_t>(context_.frameTimeCursor)] = milliseconds;
+    context_.frameTimeCursor = (context_.frameTimeCursor + 1) % static_cast<int>(context_.frameTimesMs.size());
+}
+
+void EditorUi::frameModel() {
+    EditorContext& c = context_;
+    try {
+        const auto mesh = c.meshes.get(c.document.scene().model);
+        c.document.endEdit();
+        c.execute(std::make_unique<SetPropertyCommand>("camera", toJson(ViewportInput::framed(c.document.scene(), *mesh))));
+    } catch (const InputError& e) {
+        c.post(Message::Level::Error, e.what());
+    }
+}
+
+void EditorUi::shortcuts() {
+    EditorContext& c = context_;
+    const ImGuiIO& io = ImGui::GetIO();
+    if (io.WantTextInput) return; // text fields keep their own Ctrl+Z
+    const auto pressed = [](int key) { return key >= 0 && ImGui::IsKeyPressed(key, false); };
+    if (io.KeyCtrl && pressed(ImGui::GetKeyIndex(ImGuiKey_Z))) {
+        c.document.endEdit();
+        io.KeyShift ? c.document.redo() : c.document.undo();
+    }
+    if (io.KeyCtrl && pressed(ImGui::GetKeyIndex(ImGuiKey_Y))) c.document.redo();
+    if (!io.KeyCtrl && pressed(c.keys.frame)) frameModel();
+    if (pressed(c.keys.help)) c.showHelp = !c.showHelp;
+    if (pressed(c.keys.reloadShaders)) {
+        const std::string error = c.services->reloadShaders();
+        c.post(error.empty() ? Message::Level::Info : Message::Level::Error, error.empty() ? "Shaders reloaded" : error);
+    }
+    if (pressed(c.keys.screenshot)) {
+        const std::string error = c.services->saveViewportScreenshot(c.screenshotPath, c.screenshotSize[0], c.screenshotSize[1]);
+        c.post(error.empty() ? Message::Level::Info : Message::Level::Error,
+               error.empty() ? "Viewport saved to " + c.screenshotPath : error);
+    }
+}
+
+void EditorUi::menuBar(FrameRequests& requests) {
+    EditorContext& c = context_;
+    bool openPopup = false;
+    if (ImGui::BeginMainMenuBar()) {
+        if (ImGui::BeginMenu("File")) {
+            if (ImGui::MenuItem("Open...")) openPopup = true;
+            if (ImGui::BeginMenu("Primitive")) {
+                for (const Primitive p : {Primitive::Sphere, Primitive::Cube, Primitive::Plane, Primitive::Torus})
+                    if (ImGui::MenuItem(std::string(toString(p)).c_str()))
+                        c.execute(std::make_unique<LoadModelCommand>(ModelSource{p, {}}));
+                ImGui::EndMenu();
+            }
+            if (ImGui::MenuItem("New scene")) {
+                c.document.endEdit();
+                c.execute(std::make_unique<SetPropertyCommand>("lights", toJson(defaultScene(), {})["lights"]));
+                c.execute(std::make_unique<LoadModelCommand>(ModelSource{}));
+                c.execute(std::make_unique<LoadPresetCommand>(Material{}));
+            }
+            ImGui::Separator();
+            if (ImGui::MenuItem("Quit", "Ctrl+Q")) requests.quit = true;
+            ImGui::EndMenu();
+        }
+        if (ImGui::BeginMenu("Edit")) {
+            if (ImGui::MenuItem("Undo", "Ctrl+Z", false, c.document.history().canUndo())) c.document.undo();
+            if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, c.document.history().canRedo())) c.document.redo();
+            ImGui::EndMenu();
+        }
+        if (ImGui::BeginMenu("View")) {
+            if (ImGui::MenuItem("Frame model", "F")) frameModel();
+            ImGui::MenuItem("History", nullptr, &c.showHistory);
+            ImGui::MenuItem("Light markers", nullptr, &c.viewport.lightMarkers);
+            ImGui::MenuItem("Wireframe", nullptr, &c.viewport.wireframe);
+            ImGui::EndMenu();
+        }
+        if (ImGui::BeginMenu("Help")) {
+            ImGui::MenuItem("Shortcuts", "F1", &c.showHelp);
+            ImGui::EndMenu();
+        }
+        ImGui::EndMainMenuBar();
+    }
+    if (openPopup) ImGui::OpenPopup("Open file");
+    if (ImGui::BeginPopupModal("Open file", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        ImGui::TextUnformatted("An .obj model, an .mtl, a material preset or a session (.json):");
+        if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+        const bool entered = ImGui::InputText("path", &c.openPath, ImGuiInputTextFlags_EnterReturnsTrue);
+        if (ImGui::Button("Open") || entered) {
+            openFile(c, c.openPath);
+            ImGui::CloseCurrentPopup();
+        }
+        ImGui::SameLine();
+        if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+        ImGui::EndPopup();
+    }
+}
+
+FrameRequests EditorUi::frame() {
+    FrameRequests requests;
+    EditorContext& c = context_;
+    advancePlayback(c);
+    menuBar(requests);
+    drawMaterialPanel(c);
+    drawLightingPanel(c);
+    drawSessionPanel(c);
+    drawPresetsPanel(c);
+    drawViewPanel(c);
+    drawTransformPanel(c);
+    drawHistoryPanel(c);
+    drawHelpWindow(c);
+    drawMessageBar(c);
+    shortcuts();
+    viewport_.update(c);
+    const ImGuiIO& io = ImGui::GetIO();
+    if (io.KeyCtrl && ImGui::IsKeyPressed('Q', false) && !io.WantTextInput) requests.quit = true;
+    const int lights = static_cast<int>(c.document.scene().lights.size());
+    if (c.selectedLight >= lights) c.selectedLight = -1;
+    c.viewport.highlightedLight = c.selectedLight;
+    return requests;
+}
+
+void EditorUi::autosave() {
+    if (context_.document.revision() == savedRevision_ || viewport_.dragging() || ImGui::IsAnyItemActive()) return;
+    saveLastScene(context_);
+    savedRevision_ = context_.document.revision();
+}
+
+} // namespace phong

@@ -1,0 +1,41 @@
+#pragma once
+// The editor's user interface for one frame: the menu bar, the panels, the shortcuts and the
+// viewport's mouse handling, all over an EditorContext. Knows nothing of GL or GLFW: the window
+// (or a UI test) runs ImGui's frame around it and draws the scene behind.
+#include "editor_context.h"
+#include "viewport_input.h"
+
+namespace phong {
+
+struct FrameRequests {
+    bool quit = false;
+};
+
+class EditorUi {
+public:
+    EditorUi(EditorServices& services, AppPaths paths);
+
+    // Call between ImGui::NewFrame() and ImGui::Render().
+    FrameRequests frame();
+    // The time the last frame took, for the View panel's graph.
+    void recordFrameTime(float milliseconds);
+
+    EditorContext& context() { return context_; }
+    const Scene& scene() const { return context_.document.scene(); }
+    // Something is moving (a playing session): the window should keep drawing instead of waiting.
+    bool animating() const { return context_.playback.playing; }
+
+    // Keeps the last scene on disk when it has changed and no drag is in progress.
+    void autosave();
+
+private:
+    void menuBar(FrameRequests& requests);
+    void shortcuts();
+    void frameModel();
+
+    EditorContext context_;
+    ViewportInput viewport_;
+    std::uint64_t savedRevision_ = 0;
+};
+
+} // namespace phong

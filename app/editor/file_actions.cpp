@@ -1,0 +1,150 @@
+#include "file_actions.h"
+
+#include "phong/core/atomic_file.h"
+#include "phong/core/mtl.h"
+#include "phong/core/session.h"
+
+#include <algorithm>
+#include <cctype>
+
+namespace phong {
+namespace {
+
+std::string lowerExtension(const std::filesystem::path& path) {
+    std::string e = path.extension().string();
+    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+    return e;
+}
+
+template <typename Action>
+void guarded(EditorContext& c, Action action) {
+    try {
+        action();
+    } catch (const InputError& e) {
+        c.post(Message::Level::Error, e.what());
+    }
+}
+
+} // namespace
+
+void openModel(EditorContext& c, const std::filesystem::path& path) {
+    guarded(c, [&] {
+        const ModelSource model{Primitive::Sphere, std::filesystem::absolute(path).lexically_normal().string()};
+        Diagnostics d;
+        const auto mesh = c.meshes.get(model, &d); // load first: a broken file changes nothing
+        c.postWarnings(d);
+        if (c.execute(std::make_unique<LoadModelCommand>(model)))
+            c.post(Message::Level::Info, "Opened " + path.string() + " (" + std::to_string(mesh->triangleCount()) +
+                                             " triangles)");
+    });
+}
+
+void openPresetFile(EditorContext& c, const std::filesystem::path& path) {
+    guarded(c, [&] {
+        Diagnostics d;
+        Material m = loadPreset(path, &d);
+        c.postWarnings(d);
+        c.execute(std::make_unique<LoadPresetCommand>(std::move(m), path));
+    });
+}
+
+void importMtl(EditorContext& c, const std::filesystem::path& path) {
+    guarded(c, [&] {
+        Diagnostics d;
+        std::vector<Material> materials = loadMtl(path, &d);
+        c.postWarnings(d);
+        if (materials.size() > 1)
+            c.post(Message::Level::Info, path.string() + " holds " + std::to_string(materials.size()) +
+                                             " materials; the first, \"" + materials.front().name + "\", was applied");
+        c.execute(std::make_unique<LoadPresetCommand>(std::move(materials.front())));
+    });
+}
+
+void openSession(EditorContext& c, const std::filesystem::path& path) {
+    guarded(c, [&] {
+        Diagnostics d;
+        auto session = std::make_shared<const Session>(loadSession(path, &d));
+        // Load every model the session shows now, so playback cannot fail half-way.
+        Document scratch(session->scene, [] { return 0.0; });
+        SessionPlayer dryRun(session);
+        dryRun.rewind(scratch);
+        c.meshes.get(scratch.scene().model, &d);
+        while (!dryRun.done()) {
+            dryRun.step(scratch);
+            c.meshes.get(scratch.scene().model, &d);
+        }
+        c.postWarnings(d);
+        c.playback.session = session;
+        c.playback.player = std::make_unique<SessionPlayer>(session);
+        c.playback.file = path;
+        c.playback.playing = false;
+        c.playback.player->rewind(c.document);
+        c.post(Message::Level::Info, "Opened session " + path.string() + " (" + std::to_string(session->events.size()) +
+                                         " events): press Play or Step");
+    });
+}
+
+void openFile(EditorContext& c, const std::filesystem::path& path) {
+    const std::string extension = lowerExtension(path);
+    if (extension == ".obj") return openModel(c, path);
+    if (extension == ".mtl") return importMtl(c, path);
+    if (extension == ".json") {
+        guarded(c, [&] {
+            const Json root = readJsonFile(path);
+            const Json* format = root.is_object() ? member(root, "format") : nullptr;
+            if (format && *format == "phong-session") return openSession(c, path);
+            if (format && *format == "phong-material") return openPresetFile(c, path);
+            throw InputError(located(path.string(), "not a phong-material preset nor a phong-session (its \"format\")"));
+        });
+        return;
+    }
+    c.post(Message::Level::Error, path.string() + ": cannot open files of this kind (.obj, .mtl or .json)");
+}
+
+void savePresetFile(EditorContext& c, const std::filesystem::path& path) {
+    guarded(c, [&] {
+        savePreset(path, c.document.scene().material);
+        c.post(Message::Level::Info, "Saved preset " + path.string());
+    });
+}
+
+void exportMtl(EditorContext& c, const std::filesystem::path& path) {
+    guarded(c, [&] {
+        saveMtl(path, c.document.scene().material);
+        c.post(Message::Level::Info, "Exported " + path.string());
+    });
+}
+
+void saveRecording(EditorContext& c, const std::filesystem::path& path) {
+    guarded(c, [&] {
+        saveSession(path, c.document.recording());
+        c.post(Message::Level::Info, "Saved session " + path.string() + " (" +
+                                         std::to_string(c.document.recording().events.size()) + " events)");
+    });
+}
+
+void saveLastScene(EditorContext& c) {
+    guarded(c, [&] {
+        std::error_code ec;
+        std::filesystem::create_directories(c.paths.state, ec);
+        saveSession(c.paths.lastScene(), Session{c.document.scene(), {}});
+    });
+}
+
+bool restoreLastScene(EditorContext& c) {
+    std::error_code ec;
+    if (!std::filesystem::exists(c.paths.lastScene(), ec)) return false;
+    try {
+        Diagnostics d;
+        Session last = loadSession(c.paths.lastScene(), &d);
+        c.meshes.get(last.scene.model, &d);
+        c.postWarnings(d);
+        c.document.reset(std::move(last.scene));
+        return true;
+    } catch (const InputError& e) {
+        c.post(Message::Level::Warning, std::string("The last scene could not be restored: ") + e.what());
+        return false;
+    }
+}
+
+} // namespace phong

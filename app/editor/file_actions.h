@@ -1,0 +1,26 @@
+#pragma once
+// Opening and saving files from the editor. Every action loads into a new object first and
+// touches the document only on success; an error becomes a message naming the file, and the
+// scene stays as it was.
+#include "editor_context.h"
+
+#include <filesystem>
+
+namespace phong {
+
+// Dispatches on the file: .obj (model), .mtl (material), .json (preset or session by "format").
+void openFile(EditorContext& c, const std::filesystem::path& path);
+void openModel(EditorContext& c, const std::filesystem::path& path);
+void openPresetFile(EditorContext& c, const std::filesystem::path& path);
+void openSession(EditorContext& c, const std::filesystem::path& path); // for playback
+void importMtl(EditorContext& c, const std::filesystem::path& path);
+
+void savePresetFile(EditorContext& c, const std::filesystem::path& path);
+void exportMtl(EditorContext& c, const std::filesystem::path& path);
+void saveRecording(EditorContext& c, const std::filesystem::path& path);
+
+// The last scene, kept on disk as the user works (a session with no events).
+void saveLastScene(EditorContext& c);
+bool restoreLastScene(EditorContext& c);
+
+} // namespace phong

@@ -1,0 +1,92 @@
+// History: every edit as a line; the current position marked; click a line to go back or forward to it.
+#include "panels.h"
+
+namespace phong {
+
+void drawHistoryPanel(EditorContext& c) {
+    if (!c.showHistory) return;
+    placePanel(1010, 630, 300, 170);
+    if (!ImGui::Begin("History", &c.showHistory)) return ImGui::End();
+    const History& history = c.document.history();
+    if (ImGui::Button("Undo")) c.document.undo();
+    ImGui::SameLine();
+    if (ImGui::Button("Redo")) c.document.redo();
+    ImGui::SameLine();
+    ImGui::TextDisabled("%zu steps", history.size());
+    ImGui::BeginChild("steps");
+    std::size_t target = history.cursor();
+    if (ImGui::Selectable("(start)", history.cursor() == 0)) target = 0;
+    for (std::size_t i = 0; i < history.size(); ++i) {
+        ImGui::PushID(static_cast<int>(i));
+        const bool done = i < history.cursor();
+        if (!done) ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+        if (ImGui::Selectable(history.at(i).label().c_str(), i + 1 == history.cursor())) target = i + 1;
+        if (!done) ImGui::PopStyleColor();
+        ImGui::PopID();
+    }
+    ImGui::EndChild();
+    while (c.document.history().cursor() > target && c.document.undo()) {}
+    while (c.document.history().cursor() < target && c.document.redo()) {}
+    ImGui::End();
+}
+
+void drawHelpWindow(EditorContext& c) {
+    if (!c.showHelp) return;
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    if (!ImGui::Begin("Help", &c.showHelp, ImGuiWindowFlags_AlwaysAutoResize)) return ImGui::End();
+    constexpr const char* kShortcuts[][2] = {
+        {"Left drag", "orbit the camera"},
+        {"Right or middle drag", "pan"},
+        {"Wheel", "zoom"},
+        {"F", "frame the model"},
+        {"Shift + left drag", "move the model"},
+        {"Ctrl + left drag", "rotate the model"},
+        {"Ctrl + wheel", "scale the model"},
+        {"Click a light marker", "select it; drag to move it"},
+        {"Ctrl+Z", "undo"},
+        {"Ctrl+Shift+Z, Ctrl+Y", "redo"},
+        {"Ctrl+click a slider", "type a value"},
+        {"F12", "save a screenshot of the viewport"},
+        {"F5", "reload shaders (with --shader-dir)"},
+        {"F1", "this help"},
+        {"Drop a file", "open an .obj, .mtl, preset or session"},
+    };
+    if (ImGui::BeginTable("shortcuts", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
+        for (const auto& row : kShortcuts) {
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted(row[0]);
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted(row[1]);
+        }
+        ImGui::EndTable();
+    }
+    ImGui::End();
+}
+
+void drawMessageBar(EditorContext& c) {
+    if (c.messages.empty()) return;
+    const Message& last = c.messages.back();
+    const double age = ImGui::GetTime() - last.time;
+    if (last.level != Message::Level::Error && age > 6.0) return; // errors stay until dismissed
+    const ImGuiIO& io = ImGui::GetIO();
+    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y - 10.0f), ImGuiCond_Always, ImVec2(0.5f, 1.0f));
+    ImGui::SetNextWindowBgAlpha(0.9f);
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing;
+    if (ImGui::Begin("##messages", nullptr, flags)) {
+        const ImVec4 colour = last.level == Message::Level::Error     ? ImVec4(1.0f, 0.45f, 0.4f, 1.0f)
+                              : last.level == Message::Level::Warning ? ImVec4(1.0f, 0.8f, 0.3f, 1.0f)
+                                                                      : ImVec4(0.8f, 0.9f, 1.0f, 1.0f);
+        ImGui::PushTextWrapPos(io.DisplaySize.x * 0.6f);
+        ImGui::TextColored(colour, "%s", last.text.c_str());
+        ImGui::PopTextWrapPos();
+        ImGui::SameLine();
+        if (ImGui::SmallButton("x")) c.messages.clear();
+        c.note("messages.dismiss");
+    }
+    ImGui::End();
+}
+
+} // namespace phong

@@ -1,0 +1,85 @@
+// Lighting: ambient la, attenuation (the seed's Fatt, or per-light distance falloff) and the
+// point lights, each with enabled, position, ld and ls; Add and Remove.
+#include "edit_widgets.h"
+#include "panels.h"
+
+#include "phong/core/scene_json.h"
+
+namespace phong {
+namespace {
+
+constexpr const char* kAttenuationModes[] = {"none", "constant", "distance"};
+
+// A new light where the camera is, a little up and to the right, so it lights what is seen.
+PointLight newLight(const Scene& scene) {
+    PointLight light;
+    light.id = scene.unusedLightId();
+    const Camera& cam = scene.camera;
+    const glm::vec3 forward = glm::normalize(cam.target - cam.eye);
+    const glm::vec3 right = glm::normalize(glm::cross(forward, cam.up));
+    light.position = cam.eye + right * 1.5f + glm::normalize(cam.up) * 1.0f;
+    light.ld = light.ls = glm::vec3(0.8f);
+    return light;
+}
+
+} // namespace
+
+void drawLightingPanel(EditorContext& c) {
+    placePanel(10, 330, 330, 430);
+    if (!ImGui::Begin("Lighting")) return ImGui::End();
+    const Scene& scene = c.document.scene();
+    editColour(c, "la ambient", "ambient", scene.ambient, true);
+
+    sectionHeading("Attenuation");
+    const Attenuation& a = scene.attenuation;
+    editChoice(c, "mode", "attenuation.mode", toString(a.mode), kAttenuationModes);
+    if (a.mode == AttenuationMode::Constant) {
+        editSlider(c, "Fatt", "attenuation.Fatt", a.Fatt, 0.0f, 1.0f);
+    } else if (a.mode == AttenuationMode::Distance) {
+        ImGui::TextDisabled("f = min(1, 1 / (c0 + c1 d + c2 d^2))");
+        editDrag(c, "c0", "attenuation.c0", a.c0, 0.01f, 0.0f, 100.0f);
+        editDrag(c, "c1", "attenuation.c1", a.c1, 0.01f, 0.0f, 100.0f);
+        editDrag(c, "c2", "attenuation.c2", a.c2, 0.01f, 0.0f, 100.0f);
+    }
+
+    sectionHeading("Point lights");
+    const bool full = scene.lights.size() >= static_cast<std::size_t>(kMaxLights);
+    if (full) ImGui::BeginDisabled();
+    if (ImGui::Button("Add light")) {
+        if (c.execute(std::make_unique<AddLightCommand>(newLight(scene))))
+            c.selectedLight = static_cast<int>(c.document.scene().lights.size()) - 1;
+    }
+    c.note("lights.add");
+    if (full) {
+        ImGui::EndDisabled();
+        ImGui::SameLine();
+        ImGui::TextColored(ImVec4(1, 0.7f, 0.3f, 1), "The maximum of %d lights is reached.", kMaxLights);
+    } else {
+        ImGui::SameLine();
+        ImGui::TextDisabled("%zu of %d", scene.lights.size(), kMaxLights);
+    }
+
+    std::string removeId;
+    for (std::size_t i = 0; i < c.document.scene().lights.size(); ++i) {
+        const PointLight light = c.document.scene().lights[i]; // a copy: edits below change the scene
+        const std::string base = "lights." + light.id;
+        ImGui::PushID(light.id.c_str());
+        const bool selected = c.selectedLight == static_cast<int>(i);
+        if (selected) ImGui::SetNextItemOpen(true, ImGuiCond_Once);
+        const bool open = ImGui::CollapsingHeader((light.id + (light.enabled ? "" : " (off)")).c_str());
+        if (ImGui::IsItemClicked()) c.selectedLight = static_cast<int>(i);
+        if (open) {
+            editCheckbox(c, "enabled", base + ".enabled", light.enabled);
+            editDrag3(c, "position", base + ".position", light.position, 0.02f);
+            editColour(c, "ld diffuse", base + ".ld", light.ld, true);
+            editColour(c, "ls specular", base + ".ls", light.ls, true);
+            if (ImGui::Button("Remove")) removeId = light.id;
+            c.note(base + ".remove");
+        }
+        ImGui::PopID();
+    }
+    if (!removeId.empty() && c.execute(std::make_unique<RemoveLightCommand>(removeId))) c.selectedLight = -1;
+    ImGui::End();
+}
+
+} // namespace phong

@@ -1,0 +1,27 @@
+#pragma once
+// The editor's windows, one function each, all drawing over an EditorContext.
+#include "editor_context.h"
+
+#include <imgui_stdlib.h> // InputText over std::string
+
+namespace phong {
+
+void drawMaterialPanel(EditorContext& c);
+void drawLightingPanel(EditorContext& c);
+void drawViewPanel(EditorContext& c);
+void drawTransformPanel(EditorContext& c);
+void drawPresetsPanel(EditorContext& c);
+void drawSessionPanel(EditorContext& c);
+void drawHistoryPanel(EditorContext& c);
+void drawHelpWindow(EditorContext& c);
+void drawMessageBar(EditorContext& c);
+// Steps a playing session at its recorded pace; called once a frame.
+void advancePlayback(EditorContext& c);
+
+// A small grey heading with a rule under it (ImGui 1.86 has no SeparatorText).
+void sectionHeading(const char* text);
+
+// Places a panel on first use (no imgui.ini yet); afterwards the saved layout wins.
+void placePanel(float x, float y, float width, float height);
+
+} // namespace phong

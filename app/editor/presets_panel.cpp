@@ -1,0 +1,134 @@
+// Presets: the built-in library and the user's folder, each with a rendered thumbnail; apply with
+// a click; save the current material under a name (asking before overwriting); delete; preset
+// and .mtl files by path; the materials of the open OBJ's MTL file.
+#include "file_actions.h"
+#include "panels.h"
+
+namespace phong {
+namespace {
+
+constexpr float kThumb = 48.0f;
+
+// One clickable thumbnail with the name under it; returns true when clicked.
+bool presetTile(EditorContext& c, const Material& m, const std::string& noteName) {
+    ImGui::PushID(noteName.c_str());
+    ImGui::BeginGroup();
+    const float size = kThumb * ImGui::GetIO().FontGlobalScale;
+    const ImTextureID texture = c.services->thumbnail(m);
+    bool clicked;
+    if (texture) {
+        clicked = ImGui::ImageButton(texture, ImVec2(size, size), ImVec2(0, 0), ImVec2(1, 1), 2);
+    } else {
+        clicked = ImGui::Button("##swatch", ImVec2(size + 4, size + 4));
+    }
+    c.note(noteName);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("%s\nka %.2f  kd %.2f  ks %.2f  n %.1f", m.name.c_str(), m.ka, m.kd, m.ks, m.n);
+    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + size + 4);
+    ImGui::TextUnformatted(m.name.c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::EndGroup();
+    ImGui::PopID();
+    return clicked;
+}
+
+// Lays tiles out in rows that fit the panel.
+template <typename OnClick>
+void tileGrid(EditorContext& c, const std::vector<Material>& materials, const std::string& prefix, OnClick onClick) {
+    const float step = (kThumb + 14.0f) * ImGui::GetIO().FontGlobalScale;
+    const int perRow = std::max(1, static_cast<int>(ImGui::GetContentRegionAvail().x / step));
+    for (std::size_t i = 0; i < materials.size(); ++i) {
+        if (i % static_cast<std::size_t>(perRow) != 0) ImGui::SameLine();
+        if (presetTile(c, materials[i], prefix + materials[i].name)) onClick(materials[i]);
+    }
+}
+
+void apply(EditorContext& c, const Material& m) { c.execute(std::make_unique<LoadPresetCommand>(m)); }
+
+void saveToLibrary(EditorContext& c, const std::string& name) {
+    Material m = c.document.scene().material;
+    m.name = name;
+    try {
+        c.userPresets.save(m);
+        c.userPresetsStale = true;
+        c.post(Message::Level::Info, "Saved \"" + name + "\" to " + c.userPresets.pathFor(name).string());
+        c.execute(std::make_unique<SetPropertyCommand>("material.name", name));
+    } catch (const InputError& e) {
+        c.post(Message::Level::Error, e.what());
+    }
+}
+
+} // namespace
+
+void drawPresetsPanel(EditorContext& c) {
+    placePanel(350, 520, 650, 280);
+    if (!ImGui::Begin("Presets")) return ImGui::End();
+
+    if (ImGui::CollapsingHeader("Built-in library", ImGuiTreeNodeFlags_DefaultOpen))
+        tileGrid(c, builtinMaterials(), "builtin.", [&](const Material& m) { apply(c, m); });
+
+    if (ImGui::CollapsingHeader("My presets", ImGuiTreeNodeFlags_DefaultOpen)) {
+        ImGui::TextDisabled("%s", c.userPresets.folder().string().c_str());
+        const std::vector<Material> mine = c.presetsInFolder(); // a copy: deleting changes the list
+        if (mine.empty()) ImGui::TextDisabled("None yet: save the current material below.");
+        std::string toDelete;
+        const float step = (kThumb + 14.0f) * ImGui::GetIO().FontGlobalScale;
+        const int perRow = std::max(1, static_cast<int>(ImGui::GetContentRegionAvail().x / step));
+        for (std::size_t i = 0; i < mine.size(); ++i) {
+            if (i % static_cast<std::size_t>(perRow) != 0) ImGui::SameLine();
+            if (presetTile(c, mine[i], "user." + mine[i].name)) apply(c, mine[i]);
+            if (ImGui::BeginPopupContextItem(("ctx" + mine[i].name).c_str())) {
+                if (ImGui::MenuItem("Delete")) toDelete = mine[i].name;
+                ImGui::EndPopup();
+            }
+        }
+        if (!mine.empty()) ImGui::TextDisabled("Right-click a preset to delete it.");
+        if (!toDelete.empty()) {
+            if (c.userPresets.remove(toDelete)) c.post(Message::Level::Info, "Deleted preset \"" + toDelete + "\"");
+            c.userPresetsStale = true;
+        }
+        ImGui::InputText("name", &c.presetName);
+        c.note("presets.name");
+        ImGui::SameLine();
+        if (ImGui::Button("Save current")) {
+            if (c.presetName.empty()) {
+                c.post(Message::Level::Error, "A preset needs a name");
+            } else if (c.userPresets.contains(c.presetName)) {
+                c.pendingOverwrite = c.presetName;
+                ImGui::OpenPopup("Overwrite preset?");
+            } else {
+                saveToLibrary(c, c.presetName);
+            }
+        }
+        c.note("presets.save");
+        if (ImGui::BeginPopupModal("Overwrite preset?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+            ImGui::Text("A preset named \"%s\" exists. Replace it?", c.pendingOverwrite.c_str());
+            if (ImGui::Button("Replace")) {
+                saveToLibrary(c, c.pendingOverwrite);
+                ImGui::CloseCurrentPopup();
+            }
+            c.note("presets.overwrite.replace");
+            ImGui::SameLine();
+            if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+            ImGui::EndPopup();
+        }
+    }
+
+    const std::vector<Material>& fromModel = c.meshes.materialsOf(c.document.scene().model);
+    if (!fromModel.empty() && ImGui::CollapsingHeader("From the model's MTL file"))
+        tileGrid(c, fromModel, "mtl.", [&](const Material& m) { apply(c, m); });
+
+    if (ImGui::CollapsingHeader("Files")) {
+        ImGui::InputText("preset file", &c.presetFilePath);
+        if (ImGui::Button("Open preset")) openPresetFile(c, c.presetFilePath);
+        ImGui::SameLine();
+        if (ImGui::Button("Save preset")) savePresetFile(c, c.presetFilePath);
+        ImGui::InputText(".mtl file", &c.mtlPath);
+        if (ImGui::Button("Import .mtl")) importMtl(c, c.mtlPath);
+        ImGui::SameLine();
+        if (ImGui::Button("Export .mtl")) exportMtl(c, c.mtlPath);
+    }
+    ImGui::End();
+}
+
+} // namespace phong

@@ -1,0 +1,132 @@
+// Session: record / stop, snapshots, save; open a session and play it back in the window
+// (play, pause, step, scrub), so the user sees what the headless replay will render.
+#include "file_actions.h"
+#include "panels.h"
+
+namespace phong {
+namespace {
+
+void drawRecording(EditorContext& c) {
+    Document& doc = c.document;
+    if (!doc.isRecording()) {
+        if (ImGui::Button("Record")) {
+            doc.startRecording();
+            c.post(Message::Level::Info, "Recording: every edit from now on goes into the session");
+        }
+    } else {
+        ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.7f, 0.15f, 0.15f, 1.0f));
+        if (ImGui::Button("Stop")) doc.stopRecording();
+        ImGui::PopStyleColor();
+    }
+    c.note("session.record");
+    ImGui::SameLine();
+    ImGui::Text("%s, %zu events", doc.isRecording() ? "recording" : "stopped", doc.recording().events.size());
+
+    ImGui::InputText("snapshot", &c.snapshotName);
+    c.note("session.snapshot_name");
+    ImGui::SameLine();
+    if (!doc.isRecording()) ImGui::BeginDisabled();
+    if (ImGui::Button("Add snapshot")) {
+        try {
+            doc.addSnapshot(c.snapshotName);
+            c.post(Message::Level::Info, "Snapshot \"" + c.snapshotName + "\" added");
+            // Suggest the next name: snapshot-1 -> snapshot-2.
+            const auto dash = c.snapshotName.find_last_of('-');
+            if (dash != std::string::npos && dash + 1 < c.snapshotName.size() &&
+                std::isdigit(static_cast<unsigned char>(c.snapshotName[dash + 1])))
+                c.snapshotName = c.snapshotName.substr(0, dash + 1) + std::to_string(std::stoi(c.snapshotName.substr(dash + 1)) + 1);
+        } catch (const InputError& e) {
+            c.post(Message::Level::Error, e.what());
+        }
+    }
+    if (!doc.isRecording()) ImGui::EndDisabled();
+    c.note("session.add_snapshot");
+
+    ImGui::InputText("file##session", &c.sessionPath);
+    c.note("session.path");
+    if (ImGui::Button("Save session")) saveRecording(c, c.sessionPath);
+    c.note("session.save");
+    ImGui::SameLine();
+    if (ImGui::Button("Open for playback")) openSession(c, c.sessionPath);
+    c.note("session.open");
+}
+
+void drawPlayback(EditorContext& c) {
+    Playback& p = c.playback;
+    if (!p.player) {
+        ImGui::TextDisabled("Open a session to play it back here.");
+        return;
+    }
+    ImGui::TextDisabled("%s", p.file.string().c_str());
+    if (ImGui::Button(p.playing ? "Pause" : "Play")) {
+        p.playing = !p.playing;
+        if (p.player->done() && p.playing) p.player->rewind(c.document);
+        p.nextEventAt = ImGui::GetTime();
+    }
+    ImGui::SameLine();
+    const bool done = p.player->done();
+    if (done) ImGui::BeginDisabled();
+    if (ImGui::Button("Step")) {
+        p.playing = false;
+        try {
+            p.player->step(c.document);
+        } catch (const InputError& e) {
+            c.post(Message::Level::Error, e.what());
+        }
+    }
+    if (done) ImGui::EndDisabled();
+    ImGui::SameLine();
+    if (ImGui::Button("Rewind")) {
+        p.playing = false;
+        p.player->rewind(c.document);
+    }
+    int position = static_cast<int>(p.player->position());
+    if (ImGui::SliderInt("event", &position, 0, static_cast<int>(p.player->size()))) {
+        p.playing = false;
+        try {
+            p.player->seek(c.document, static_cast<std::size_t>(position));
+        } catch (const InputError& e) {
+            c.post(Message::Level::Error, e.what());
+        }
+    }
+    if (p.player->position() > 0) {
+        const SessionEvent& last = p.session->events[p.player->position() - 1];
+        ImGui::TextDisabled("last: %s", last.toJson({}).dump().substr(0, 80).c_str());
+    }
+}
+
+} // namespace
+
+// Advances a playing session by the recorded timing (at most one event a frame).
+void advancePlayback(EditorContext& c) {
+    Playback& p = c.playback;
+    if (!p.player || !p.playing) return;
+    if (p.player->done()) {
+        p.playing = false;
+        return;
+    }
+    const double now = ImGui::GetTime();
+    if (now < p.nextEventAt) return;
+    const std::size_t index = p.player->position();
+    try {
+        p.player->step(c.document);
+    } catch (const InputError& e) {
+        c.post(Message::Level::Error, e.what());
+        p.playing = false;
+        return;
+    }
+    const auto& events = p.session->events;
+    const double gap = index + 1 < events.size() ? events[index + 1].t - events[index].t : 0.0;
+    p.nextEventAt = now + std::clamp(gap, 0.05, 2.0); // recorded pace, kept watchable
+}
+
+void drawSessionPanel(EditorContext& c) {
+    placePanel(350, 30, 330, 300);
+    if (!ImGui::Begin("Session")) return ImGui::End();
+    drawRecording(c);
+    sectionHeading("Playback");
+    drawPlayback(c);
+    ImGui::End();
+}
+
+} // namespace phong

@@ -1,0 +1,76 @@
+// View: shading model (the seed's per-vertex look is "gouraud"), debug view, output encoding,
+// background, overlays, the frame-time graph and the viewport screenshot.
+#include "edit_widgets.h"
+#include "panels.h"
+
+#include <algorithm>
+#include <numeric>
+
+namespace phong {
+namespace {
+
+constexpr const char* kShadingNames[] = {"phong", "blinn-phong", "gouraud"};
+constexpr const char* kViewNames[] = {"full", "ambient", "diffuse", "specular", "normals"};
+constexpr const char* kOutputNames[] = {"linear", "srgb"};
+
+} // namespace
+
+void drawViewPanel(EditorContext& c) {
+    placePanel(1010, 30, 300, 330);
+    if (!ImGui::Begin("View")) return ImGui::End();
+    const Scene& scene = c.document.scene();
+    editChoice(c, "shading", "shading", toString(scene.shading), kShadingNames);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("phong: per fragment. blinn-phong: half vector. gouraud: per vertex, as the seed's shader did.");
+    editChoice(c, "view", "view", toString(scene.view), kViewNames);
+    editChoice(c, "output", "output", toString(scene.output), kOutputNames);
+    editColour(c, "background", "background", scene.background);
+    ImGui::Checkbox("wireframe overlay", &c.viewport.wireframe);
+    c.note("viewport.wireframe");
+    ImGui::Checkbox("light markers", &c.viewport.lightMarkers);
+
+    sectionHeading("Frame time");
+    float peak = 0.0f;
+    for (float t : c.frameTimesMs) peak = std::max(peak, t);
+    const int count = static_cast<int>(c.frameTimesMs.size());
+    const float last = c.frameTimesMs[static_cast<std::size_t>((c.frameTimeCursor + count - 1) % count)];
+    char overlay[64];
+    std::snprintf(overlay, sizeof overlay, "%.2f ms (peak %.2f)", last, peak);
+    ImGui::PlotLines("##frametimes", c.frameTimesMs.data(), count, c.frameTimeCursor, overlay, 0.0f,
+                     std::max(peak * 1.2f, 1.0f), ImVec2(-1, 50));
+    ImGui::TextDisabled("Drawn only when something changes.");
+
+    sectionHeading("Screenshot (F12)");
+    ImGui::InputInt2("size", c.screenshotSize);
+    c.screenshotSize[0] = std::clamp(c.screenshotSize[0], 16, 8192);
+    c.screenshotSize[1] = std::clamp(c.screenshotSize[1], 16, 8192);
+    ImGui::InputText("file##screenshot", &c.screenshotPath);
+    if (ImGui::Button("Save screenshot")) {
+        const std::string error = c.services->saveViewportScreenshot(c.screenshotPath, c.screenshotSize[0], c.screenshotSize[1]);
+        if (error.empty()) {
+            c.post(Message::Level::Info, "Viewport saved to " + c.screenshotPath);
+        } else {
+            c.post(Message::Level::Error, error);
+        }
+    }
+    ImGui::End();
+}
+
+void drawTransformPanel(EditorContext& c) {
+    placePanel(1010, 370, 300, 250);
+    if (!ImGui::Begin("Transform")) return ImGui::End();
+    const Scene& scene = c.document.scene();
+    ImGui::TextDisabled("Model: %s", scene.model.isObj() ? scene.model.objPath.c_str()
+                                                          : std::string(toString(scene.model.primitive)).c_str());
+    editDrag3(c, "translate", "transform.translate", scene.transform.translate, 0.01f);
+    editDrag3(c, "rotate (deg)", "transform.rotate_deg", scene.transform.rotateDeg, 0.5f);
+    editDrag(c, "scale", "transform.scale", scene.transform.scale, 0.005f, 0.001f, 1000.0f);
+    ImGui::TextDisabled("Shift+drag moves, Ctrl+drag rotates, Ctrl+wheel scales.");
+    sectionHeading("Camera");
+    editDrag(c, "fov y (deg)", "camera.fov_y_deg", scene.camera.fovYDeg, 0.2f, 1.0f, 170.0f);
+    editDrag3(c, "eye", "camera.eye", scene.camera.eye, 0.02f);
+    editDrag3(c, "target", "camera.target", scene.camera.target, 0.02f);
+    ImGui::End();
+}
+
+} // namespace phong

@@ -1,0 +1,192 @@
+#include "viewport_input.h"
+
+#include "phong/core/scene_json.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/ext/matrix_clip_space.hpp>
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/trigonometric.hpp>
+
+namespace phong {
+namespace {
+
+constexpr float kPickRadiusPixels = 14.0f;
+
+float aspectOf(const ImGuiIO& io) { return io.DisplaySize.x / std::max(io.DisplaySize.y, 1.0f); }
+
+// The world-space point under the mouse at eye-space depth `depth` (negative in front).
+glm::vec3 unproject(const Camera& camera, const ImGuiIO& io, ImVec2 mouse, float depth) {
+    const float x = mouse.x / io.DisplaySize.x * 2.0f - 1.0f, y = 1.0f - mouse.y / io.DisplaySize.y * 2.0f;
+    const float tanHalf = std::tan(glm::radians(camera.fovYDeg) * 0.5f);
+    const glm::vec4 eyePoint{x * tanHalf * aspectOf(io) * -depth, y * tanHalf * -depth, depth, 1.0f};
+    return glm::vec3(glm::inverse(camera.view()) * eyePoint);
+}
+
+// Index of the light whose marker is under the mouse, or -1.
+int pickLight(const Scene& scene, const ImGuiIO& io, ImVec2 mouse) {
+    const glm::mat4 viewProjection = scene.camera.projection(aspectOf(io)) * scene.camera.view();
+    int best = -1;
+    float bestDistance = kPickRadiusPixels * std::max(1.0f, io.FontGlobalScale);
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        const glm::vec4 clip = viewProjection * glm::vec4(scene.lights[i].position, 1.0f);
+        if (clip.w <= 0.0f) continue;
+        const float sx = (clip.x / clip.w * 0.5f + 0.5f) * io.DisplaySize.x;
+        const float sy = (0.5f - clip.y / clip.w * 0.5f) * io.DisplaySize.y;
+        const float d = std::hypot(sx - mouse.x, sy - mouse.y);
+        if (d < bestDistance) {
+            bestDistance = d;
+            best = static_cast<int>(i);
+        }
+    }
+    return best;
+}
+
+void setCamera(EditorContext& c, const Camera& camera) {
+    c.execute(std::make_unique<SetPropertyCommand>("camera", toJson(camera)), EditMode::Continue);
+}
+
+float radiusOf(const Scene& scene, const MeshData& mesh) {
+    const glm::mat4 n = modelNormalization(scene.model, mesh.bounds);
+    const float normalizedRadius = glm::length(glm::vec3(n * glm::vec4(mesh.bounds.max, 1.0f)) -
+                                               glm::vec3(n * glm::vec4(mesh.bounds.min, 1.0f))) * 0.5f;
+    return std::max(normalizedRadius * scene.transform.scale, 1e-3f);
+}
+
+} // namespace
+
+Camera ViewportInput::framed(const Scene& scene, const MeshData& mesh) {
+    Camera camera = scene.camera;
+    const glm::mat4 n = modelNormalization(scene.model, mesh.bounds);
+    const glm::vec3 centre = glm::vec3(scene.transform.matrix() * n * glm::vec4(mesh.bounds.center(), 1.0f));
+    const float distance = radiusOf(scene, mesh) / std::sin(glm::radians(camera.fovYDeg) * 0.5f) * 1.05f;
+    glm::vec3 direction = camera.eye - camera.target;
+    direction = glm::length(direction) > 0.0f ? glm::normalize(direction) : glm::vec3(0, 0, 1);
+    camera.target = centre;
+    camera.eye = centre + direction * distance;
+    camera.near = std::max(distance * 0.01f, 1e-3f);
+    camera.far = distance * 10.0f + 10.0f;
+    return camera;
+}
+
+void ViewportInput::update(EditorContext& c) {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (drag_ != Drag::None) {
+        if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) drag(c, io.MouseDelta);
+        if (!ImGui::IsMouseDown(ImGuiMouseButton_Left) && !ImGui::IsMouseDown(ImGuiMouseButton_Right) &&
+            !ImGui::IsMouseDown(ImGuiMouseButton_Middle))
+            end(c);
+        return;
+    }
+    if (io.WantCaptureMouse) return;
+    for (int button : {ImGuiMouseButton_Left, ImGuiMouseButton_Right, ImGuiMouseButton_Middle})
+        if (ImGui::IsMouseClicked(button)) begin(c, button);
+    if (io.MouseWheel != 0.0f) wheel(c, io.MouseWheel); // the zoom step stays open until a click
+}
+
+void ViewportInput::begin(EditorContext& c, int button) {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (wheelOpen_) {
+        c.document.endEdit();
+        wheelOpen_ = false;
+    }
+    if (button != ImGuiMouseButton_Left) {
+        drag_ = Drag::Pan;
+        return;
+    }
+    if (io.KeyShift) {
+        drag_ = Drag::MoveModel;
+        return;
+    }
+    if (io.KeyCtrl) {
+        drag_ = Drag::RotateModel;
+        return;
+    }
+    const Scene& scene = c.document.scene();
+    const int light = c.viewport.lightMarkers ? pickLight(scene, io, io.MousePos) : -1;
+    if (light >= 0) {
+        c.selectedLight = light;
+        lightId_ = scene.lights[static_cast<std::size_t>(light)].id;
+        lightDepth_ = (scene.camera.view() * glm::vec4(scene.lights[static_cast<std::size_t>(light)].position, 1.0f)).z;
+        drag_ = Drag::MoveLight;
+        return;
+    }
+    drag_ = Drag::Orbit;
+}
+
+void ViewportInput::drag(EditorContext& c, ImVec2 delta) {
+    const ImGuiIO& io = ImGui::GetIO();
+    const Scene& scene = c.document.scene();
+    const Camera& cam = scene.camera;
+    const glm::vec3 offset = cam.eye - cam.target;
+    const float distance = glm::length(offset);
+    const glm::vec3 forward = -offset / distance;
+    const glm::vec3 right = glm::normalize(glm::cross(forward, cam.up));
+    const glm::vec3 up = glm::cross(right, forward);
+    const float pixelsToWorld = 2.0f * distance * std::tan(glm::radians(cam.fovYDeg) * 0.5f) / io.DisplaySize.y;
+
+    switch (drag_) {
+    case Drag::Orbit: {
+        const float yaw = -delta.x * 0.008f, pitch = -delta.y * 0.008f;
+        const glm::vec3 worldUp = glm::normalize(cam.up);
+        // Yaw about the up axis, pitch about the right axis, stopping short of the poles.
+        glm::vec3 o = offset * std::cos(yaw) + glm::cross(worldUp, offset) * std::sin(yaw) +
+                      worldUp * glm::dot(worldUp, offset) * (1.0f - std::cos(yaw));
+        const glm::vec3 r = glm::normalize(glm::cross(-o, worldUp));
+        const glm::vec3 pitched = o * std::cos(pitch) + glm::cross(r, o) * std::sin(pitch);
+        if (std::abs(glm::dot(glm::normalize(pitched), worldUp)) < 0.995f) o = pitched;
+        Camera next = cam;
+        next.eye = cam.target + o;
+        setCamera(c, next);
+        break;
+    }
+    case Drag::Pan: {
+        const glm::vec3 shift = (-right * delta.x + up * delta.y) * pixelsToWorld;
+        Camera next = cam;
+        next.eye += shift;
+        next.target += shift;
+        setCamera(c, next);
+        break;
+    }
+    case Drag::MoveModel: {
+        const glm::vec3 t = scene.transform.translate + (right * delta.x - up * delta.y) * pixelsToWorld;
+        c.execute(std::make_unique<SetPropertyCommand>("transform.translate", toJson(t)), EditMode::Continue);
+        break;
+    }
+    case Drag::RotateModel: {
+        glm::vec3 r = scene.transform.rotateDeg + glm::vec3(delta.y, delta.x, 0.0f) * 0.5f;
+        r = glm::mod(r + 180.0f, 360.0f) - 180.0f;
+        c.execute(std::make_unique<SetPropertyCommand>("transform.rotate_deg", toJson(r)), EditMode::Continue);
+        break;
+    }
+    case Drag::MoveLight: {
+        const glm::vec3 p = unproject(cam, io, io.MousePos, lightDepth_);
+        c.execute(std::make_unique<SetPropertyCommand>("lights." + lightId_ + ".position", toJson(p)), EditMode::Continue);
+        break;
+    }
+    case Drag::None: break;
+    }
+}
+
+void ViewportInput::end(EditorContext& c) {
+    c.document.endEdit();
+    drag_ = Drag::None;
+}
+
+void ViewportInput::wheel(EditorContext& c, float amount) {
+    const ImGuiIO& io = ImGui::GetIO();
+    const Scene& scene = c.document.scene();
+    if (io.KeyCtrl) {
+        const float s = std::clamp(scene.transform.scale * std::pow(1.1f, amount), 1e-3f, 1e3f);
+        c.execute(std::make_unique<SetPropertyCommand>("transform.scale", s), EditMode::Continue);
+    } else {
+        Camera next = scene.camera;
+        const glm::vec3 offset = (next.eye - next.target) * std::pow(0.88f, amount);
+        if (glm::length(offset) > next.near * 2.0f) next.eye = next.target + offset;
+        setCamera(c, next);
+    }
+    wheelOpen_ = true;
+}
+
+} // namespace phong

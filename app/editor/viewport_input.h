@@ -1,0 +1,30 @@
+#pragma once
+// Mouse and keyboard over the viewport (where no panel wants the input): orbit, pan, zoom and
+// frame the camera; move, rotate and scale the model; pick and drag light markers. Every change
+// is a command merged over the drag, like a slider's.
+#include "editor_context.h"
+
+namespace phong {
+
+class ViewportInput {
+public:
+    void update(EditorContext& c);
+    bool dragging() const { return drag_ != Drag::None; }
+
+    // The camera that shows the whole model, keeping the view direction.
+    static Camera framed(const Scene& scene, const MeshData& mesh);
+
+private:
+    enum class Drag { None, Orbit, Pan, MoveModel, RotateModel, MoveLight };
+    void begin(EditorContext& c, int button);
+    void drag(EditorContext& c, ImVec2 delta);
+    void end(EditorContext& c);
+    void wheel(EditorContext& c, float amount);
+
+    Drag drag_ = Drag::None;
+    std::string lightId_;
+    float lightDepth_ = 0.0f; // eye-space depth the dragged light keeps
+    bool wheelOpen_ = false;  // consecutive wheel ticks merge into one step
+};
+
+} // namespace phong

@@ -1,0 +1,65 @@
+#include "thumbnail_cache.h"
+
+#include "image.h"
+
+#include "phong/core/preset.h"
+
+#include <algorithm>
+
+namespace phong {
+
+ThumbnailCache::ThumbnailCache(int size, ShaderSource source) : size_(size), renderer_(std::move(source)) {
+    renderer_.setMesh(makeSphere(48, 24), glm::mat4(1.0f));
+    scene_ = defaultScene();
+    scene_.camera.eye = {0.0f, 0.0f, 3.0f};
+    scene_.camera.fovYDeg = 42.0f;
+    scene_.background = {0.16f, 0.16f, 0.18f};
+    scene_.ambient = glm::vec3(0.4f); // the OpenGL-era tables assume a bright ambient
+}
+
+GLuint ThumbnailCache::texture(const Material& material) {
+    const std::string key = presetToJson(material).dump();
+    auto it = targets_.find(key);
+    if (it == targets_.end()) {
+        GLint previous = 0;
+        glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
+        GLint viewport[4];
+        glGetIntegerv(GL_VIEWPORT, viewport);
+        auto target = std::make_unique<OffscreenTarget>(size_, size_, 4);
+        scene_.material = material;
+        target->bind();
+        renderer_.draw(scene_, size_, size_);
+        target->resolve();
+        glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
+        glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+        it = targets_.emplace(key, std::move(target)).first;
+    }
+    return it->second->texture();
+}
+
+void renderToImage(PhongRenderer& renderer, const Scene& scene, int width, int height, int samples,
+                   const DrawOptions& options, Image& image) {
+    GLint maxSamples = 0;
+    glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+    const OffscreenTarget target(width, height, std::min(samples, static_cast<int>(maxSamples)));
+    target.bind();
+    renderer.draw(scene, width, height, options);
+    target.read(image);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void readWindowPixels(int width, int height, Image& image) {
+    if (image.width != width || image.height != height) image = Image(width, height);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glReadBuffer(GL_BACK);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, image.rgb.data());
+    flipRows(image);
+}
+
+void bindWindowFramebuffer(int width, int height) {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, width, height);
+}
+
+} // namespace phong

@@ -1,0 +1,37 @@
+#pragma once
+// Small rendered spheres for the preset list, one texture per distinct material, rendered on first
+// request and kept. Has its own renderer (a sphere mesh) so the scene's mesh is never swapped out.
+#include "offscreen_target.h"
+#include "phong_renderer.h"
+
+#include <map>
+#include <memory>
+#include <string>
+
+namespace phong {
+
+class ThumbnailCache {
+public:
+    explicit ThumbnailCache(int size, ShaderSource source = {});
+    // The GL texture showing `material`; renders it the first time.
+    GLuint texture(const Material& material);
+    std::size_t size() const { return targets_.size(); }
+
+private:
+    int size_;
+    PhongRenderer renderer_;
+    Scene scene_; // the preview scene: a sphere with two lights
+    std::map<std::string, std::unique_ptr<OffscreenTarget>> targets_;
+};
+
+// Draws `scene` into a new offscreen target of the given size and reads it back. For viewport
+// screenshots at a size other than the window's.
+void renderToImage(PhongRenderer& renderer, const Scene& scene, int width, int height, int samples,
+                   const DrawOptions& options, Image& image);
+
+// Reads the bound default framebuffer's back buffer, row 0 at the top (window screenshots).
+void readWindowPixels(int width, int height, Image& image);
+// Makes the window's own framebuffer the draw target again.
+void bindWindowFramebuffer(int width, int height);
+
+} // namespace phong

@@ -1,0 +1,211 @@
+// The window's main loop: glue between GLFW, the ImGui backends, the editor UI and the renderer.
+// It waits on events when nothing changes, so an idle editor uses no CPU.
+#include "editor_window.h"
+
+#include "editor_ui.h"
+#include "exit_codes.h"
+#include "file_actions.h"
+#include "gpu_services.h"
+#include "image.h"
+#include "model_upload.h"
+#include "render_error.h"
+
+#include <GLFW/glfw3.h>
+#include <chrono>
+#include <cstdlib>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+#include <string>
+#include <vector>
+
+namespace phong {
+namespace {
+
+// Per-window state the GLFW callbacks reach through the window's user pointer.
+struct WindowInbox {
+    std::vector<std::filesystem::path> dropped;
+    std::string lastGlfwError;
+};
+
+void onGlfwError(int, const char* description) {
+    // GLFW's error callback has no user pointer; the message goes to stderr as it happens.
+    std::fprintf(stderr, "phong-editor: GLFW: %s\n", description);
+}
+
+void onDrop(GLFWwindow* window, int count, const char** paths) {
+    auto* inbox = static_cast<WindowInbox*>(glfwGetWindowUserPointer(window));
+    for (int i = 0; i < count; ++i) inbox->dropped.emplace_back(paths[i]);
+}
+
+GLFWwindow* createWindow(std::ostream& err) {
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
+    glfwWindowHint(GLFW_SAMPLES, 4);
+    GLFWwindow* window = glfwCreateWindow(1320, 820, "Phong material editor", nullptr, nullptr);
+    if (!window) { // some X servers (Xvfb) have no multisampled visual
+        glfwWindowHint(GLFW_SAMPLES, 0);
+        window = glfwCreateWindow(1320, 820, "Phong material editor", nullptr, nullptr);
+    }
+    if (!window) err << "phong-editor: cannot create an OpenGL 3.3 core window\n";
+    return window;
+}
+
+class Loop {
+public:
+    Loop(GLFWwindow* window, const EditorWindowOptions& options, std::ostream& err)
+        : window_(window), options_(options), err_(err), renderer_(shaderSource()), thumbnails_(96, shaderSource()),
+          services_(renderer_, thumbnails_), ui_(services_, AppPaths::fromEnvironment()) {
+        services_.attach(ui_.context());
+        glfwSetWindowUserPointer(window_, &inbox_);
+        glfwSetDropCallback(window_, onDrop);
+        EditorContext& c = ui_.context();
+        if (options_.restoreLastScene && restoreLastScene(c)) c.post(Message::Level::Info, "Restored the last scene");
+        if (options_.openFile) openFile(c, *options_.openFile);
+    }
+
+    int run() {
+        int framesToDraw = 3;
+        int frame = 0;
+        while (!glfwWindowShouldClose(window_)) {
+            // Idle: block until input comes. After it, draw a few frames so ImGui settles.
+            const bool busy = framesToDraw > 0 || ui_.animating() || options_.quitAfterFrames > 0;
+            if (busy) {
+                glfwPollEvents();
+            } else {
+                glfwWaitEvents();
+                framesToDraw = 3;
+            }
+            const auto start = std::chrono::steady_clock::now();
+            for (const auto& path : inbox_.dropped) openFile(ui_.context(), path);
+            if (!inbox_.dropped.empty()) framesToDraw = 3;
+            inbox_.dropped.clear();
+
+            if (drawFrame()) break;
+            ++frame;
+            --framesToDraw;
+            if (ui_.animating()) framesToDraw = std::max(framesToDraw, 1);
+            if (options_.screenshot && frame == 3) writeScreenshot(*options_.screenshot);
+            glfwSwapBuffers(window_);
+            ui_.autosave();
+            ui_.recordFrameTime(std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - start).count());
+            if (options_.quitAfterFrames > 0 && frame >= options_.quitAfterFrames) break;
+        }
+        ui_.autosave();
+        return exit_code::kOk;
+    }
+
+private:
+    ShaderSource shaderSource() const {
+        if (options_.shaderDir) return ShaderSource(*options_.shaderDir);
+        return ShaderSource();
+    }
+
+    // Returns true when the user asked to quit.
+    bool drawFrame() {
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui_ImplGlfw_NewFrame();
+        ImGui::NewFrame();
+        const FrameRequests requests = ui_.frame();
+        ImGui::Render();
+
+        EditorContext& c = ui_.context();
+        try {
+            upload_.sync(renderer_, c.meshes, c.document.scene().model);
+        } catch (const InputError& e) {
+            c.post(Message::Level::Error, e.what()); // the old mesh stays on screen
+        }
+        int width = 0, height = 0;
+        glfwGetFramebufferSize(window_, &width, &height);
+        if (width > 0 && height > 0) {
+            bindWindowFramebuffer(width, height);
+            renderer_.draw(c.document.scene(), width, height, GpuServices::drawOptionsFor(c.viewport));
+            ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        }
+        return requests.quit;
+    }
+
+    void writeScreenshot(const std::filesystem::path& path) {
+        int width = 0, height = 0;
+        glfwGetFramebufferSize(window_, &width, &height);
+        try {
+            Image image;
+            readWindowPixels(width, height, image);
+            writePng(path, image);
+            err_ << "phong-editor: wrote " << path.string() << "\n";
+        } catch (const InputError& e) {
+            err_ << "phong-editor: " << e.what() << "\n";
+        }
+    }
+
+    GLFWwindow* window_;
+    const EditorWindowOptions& options_;
+    std::ostream& err_;
+    WindowInbox inbox_;
+    PhongRenderer renderer_;
+    ThumbnailCache thumbnails_;
+    GpuServices services_;
+    EditorUi ui_;
+    ModelUpload upload_;
+};
+
+// ImGui's context and backends for the window's lifetime, and the ini file under XDG_CONFIG_HOME.
+class ImGuiSession {
+public:
+    explicit ImGuiSession(GLFWwindow* window) : iniPath_(AppPaths::fromEnvironment().imguiIni().string()) {
+        std::error_code ec;
+        std::filesystem::create_directories(std::filesystem::path(iniPath_).parent_path(), ec);
+        ImGui::CreateContext();
+        ImGuiIO& io = ImGui::GetIO();
+        io.IniFilename = iniPath_.c_str();
+        float scaleX = 1.0f, scaleY = 1.0f;
+        glfwGetWindowContentScale(window, &scaleX, &scaleY);
+        const float scale = std::max(1.0f, std::max(scaleX, scaleY)); // high-DPI: bigger text and widgets
+        io.FontGlobalScale = scale;
+        ImGui::StyleColorsDark();
+        ImGui::GetStyle().ScaleAllSizes(scale);
+        ImGui_ImplGlfw_InitForOpenGL(window, true);
+        ImGui_ImplOpenGL3_Init("#version 330 core");
+    }
+    ~ImGuiSession() {
+        ImGui_ImplOpenGL3_Shutdown();
+        ImGui_ImplGlfw_Shutdown();
+        ImGui::DestroyContext();
+    }
+
+private:
+    std::string iniPath_; // ImGui keeps the pointer
+};
+
+} // namespace
+
+int runEditorWindow(const EditorWindowOptions& options, std::ostream& err) {
+    const char* display = std::getenv("DISPLAY");
+    const char* wayland = std::getenv("WAYLAND_DISPLAY");
+    if ((!display || !*display) && (!wayland || !*wayland)) return exit_code::kNoContext;
+    glfwSetErrorCallback(onGlfwError);
+    if (!glfwInit()) return exit_code::kNoContext;
+    GLFWwindow* window = createWindow(err);
+    if (!window) {
+        glfwTerminate();
+        return exit_code::kNoContext;
+    }
+    glfwMakeContextCurrent(window);
+    glfwSwapInterval(1);
+    int result = exit_code::kOk;
+    try {
+        const ImGuiSession imgui(window);
+        Loop loop(window, options, err);
+        result = loop.run();
+    } catch (const RenderError& e) {
+        err << "phong-editor: cannot render: " << e.what() << "\n";
+        result = exit_code::kNoContext;
+    }
+    glfwDestroyWindow(window);
+    glfwTerminate();
+    return result;
+}
+
+} // namespace phong

@@ -1,0 +1,20 @@
+#pragma once
+// The editor in a real window: GLFW 3.3, OpenGL 3.3 core, Dear ImGui's GLFW and OpenGL3 backends.
+#include <filesystem>
+#include <optional>
+#include <ostream>
+
+namespace phong {
+
+struct EditorWindowOptions {
+    std::optional<std::filesystem::path> openFile;   // an OBJ, preset, session or .mtl to open at start
+    std::optional<std::filesystem::path> screenshot; // write the whole window here once the first frames are drawn
+    int quitAfterFrames = 0;                         // 0: run until closed
+    bool restoreLastScene = true;
+    std::optional<std::filesystem::path> shaderDir;
+};
+
+// Returns an exit code (headless/exit_codes.h); kNoContext when no window can be opened.
+int runEditorWindow(const EditorWindowOptions& options, std::ostream& err);
+
+} // namespace phong

@@ -1,0 +1,28 @@
+#pragma once
+// EditorServices over the window's GL context: thumbnails, viewport screenshots, shader reload.
+// The GL work itself is in the renderer target; this only wires it to the panels.
+#include "editor_context.h"
+#include "editor_services.h"
+#include "phong_renderer.h"
+#include "thumbnail_cache.h"
+
+namespace phong {
+
+class GpuServices final : public EditorServices {
+public:
+    GpuServices(PhongRenderer& renderer, ThumbnailCache& thumbnails) : renderer_(renderer), thumbnails_(thumbnails) {}
+    void attach(const EditorContext& context) { context_ = &context; }
+
+    ImTextureID thumbnail(const Material& material) override;
+    std::string saveViewportScreenshot(const std::filesystem::path& path, int width, int height) override;
+    std::string reloadShaders() override;
+
+    static DrawOptions drawOptionsFor(const ViewportOptions& viewport);
+
+private:
+    PhongRenderer& renderer_;
+    ThumbnailCache& thumbnails_;
+    const EditorContext* context_ = nullptr;
+};
+
+} // namespace phong
