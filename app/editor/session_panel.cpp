@@ -121,7 +121,7 @@ void advancePlayback(EditorContext& c) {
 }
 
 void drawSessionPanel(EditorContext& c) {
-    placePanel(350, 30, 330, 300);
+    placePanel(350, 30, 330, 200);
     if (!ImGui::Begin("Session")) return ImGui::End();
     drawRecording(c);
     sectionHeading("Playback");

@@ -1,0 +1,173 @@
+// The headless replay: every event kind against the committed goldens, the real models framed in
+// view, and bad sessions refused with exit code 2 and nothing written.
+#include "exit_codes.h"
+#include "gl_test.h"
+#include "headless.h"
+#include "support/test_paths.h"
+
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+using namespace phong;
+using phong::test::TempDir;
+using phong::test::writeText;
+
+namespace {
+
+const std::filesystem::path kTests = PHONG_TESTS_DIR;
+
+struct ReplayRun {
+    int code;
+    std::string out, err;
+};
+
+ReplayRun replay(const std::filesystem::path& session, const std::filesystem::path& outDir,
+           std::optional<std::filesystem::path> expect = std::nullopt, ImageSize size = {128, 128}) {
+    ReplayOptions o;
+    o.common.size = size;
+    o.common.quiet = true;
+    o.session = session;
+    o.outDir = outDir;
+    o.expectDir = std::move(expect);
+    std::ostringstream out, err;
+    const int code = runReplay(o, out, err);
+    return {code, out.str(), err.str()};
+}
+
+std::size_t filesIn(const std::filesystem::path& dir) {
+    std::error_code ec;
+    if (!std::filesystem::exists(dir, ec)) return 0;
+    std::size_t n = 0;
+    for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++n;
+    return n;
+}
+
+class Replay : public phong::test::GlTest {};
+
+class ReplayGolden : public phong::test::GlTest, public ::testing::WithParamInterface<const char*> {};
+
+} // namespace
+
+TEST_P(ReplayGolden, MatchesItsGoldens) {
+    TempDir out;
+    const std::string name = GetParam();
+    const ReplayRun r = replay(kTests / "sessions" / (name + ".json"), out.path(), kTests / "goldens" / name);
+    EXPECT_EQ(r.code, exit_code::kOk) << r.out << r.err;
+    const std::size_t goldens = filesIn(kTests / "goldens" / name);
+    ASSERT_GT(goldens, 0u);
+    std::size_t passes = 0;
+    for (std::size_t p = r.out.find("PASS "); p != std::string::npos; p = r.out.find("PASS ", p + 1)) ++passes;
+    EXPECT_EQ(passes, goldens) << r.out; // one summary line per image, each a pass
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryEventKind, ReplayGolden,
+                         ::testing::Values("lights", "material", "attenuation", "presets_undo", "shading_views", "models"));
+
+TEST_F(Replay, AChangedRenderIsAMismatchWithADiffImage) {
+    TempDir out, goldens;
+    const std::filesystem::path session = out / "s.json";
+    writeText(session, R"({"format":"phong-session","version":1,"events":[{"op":"snapshot","name":"a"}]})");
+    ASSERT_EQ(replay(session, goldens.path()).code, exit_code::kOk);
+    writeText(session, R"({"format":"phong-session","version":1,"events":[
+        {"op":"set","path":"material.kd","value":0.2},{"op":"snapshot","name":"a"}]})");
+    const ReplayRun r = replay(session, out / "images", goldens.path());
+    EXPECT_EQ(r.code, exit_code::kMismatch);
+    EXPECT_NE(r.out.find("FAIL a: "), std::string::npos) << r.out;
+    EXPECT_TRUE(std::filesystem::exists(out / "images" / "a.diff.png"));
+}
+
+TEST_F(Replay, ASessionWithoutSnapshotsWritesFinal) {
+    TempDir out;
+    writeText(out / "s.json", R"({"format":"phong-session","version":1,"events":[{"op":"set","path":"shading","value":"gouraud"}]})");
+    const ReplayRun r = replay(out / "s.json", out / "images");
+    EXPECT_EQ(r.code, exit_code::kOk) << r.err;
+    const Image image = readPng(out / "images" / "final.png");
+    EXPECT_EQ(image.width, 128);
+}
+
+TEST_F(Replay, BadSessionsExitWith2AMessageAndNothingWritten) {
+    TempDir dir;
+    writeText(dir / "tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    writeText(dir / "broken.obj", "v 0 0 0\nv 1 0 0\nf 1 2 7\n");
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"not json at all", "not valid JSON"},
+        {R"({"format":"phong-session","version":1,"events":[{"op":"set","path":"material.kd","value":"x"}]})", "expected a number"},
+        {R"({"format":"phong-session","version":1,"events":[{"op":"set","path":"material.kd","value":0.5},{"op":"dance"}]})", "unknown op \"dance\""},
+        {R"({"format":"phong-session","version":1,"events":[{"op":"snapshot","name":"ok"},{"op":"load_model","model":{"obj":"missing.obj"}}]})", "missing.obj"},
+        {R"({"format":"phong-session","version":1,"events":[{"op":"snapshot","name":"ok"},{"op":"load_model","model":{"obj":"broken.obj"}}]})", "broken.obj:3: index 7 is out of range"},
+        {R"({"format":"phong-session","version":1,"events":[{"op":"snapshot","name":"ok"},{"op":"remove_light","id":"nobody"}]})", "no light with id \"nobody\""},
+        {R"({"format":"phong-session","version":1,"events":[{"op":"snapshot","name":"../../x"}]})", "not a safe snapshot name"},
+        {R"({"format":"phong-session","version":1,"events":[{"op":"snapshot","name":"/etc/x"}]})", "not a safe snapshot name"},
+    };
+    for (const auto& [text, expected] : cases) {
+        writeText(dir / "bad.json", text);
+        const ReplayRun r = replay(dir / "bad.json", dir / "out");
+        EXPECT_EQ(r.code, exit_code::kBadInput) << text;
+        EXPECT_NE(r.err.find("bad.json"), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find(expected), std::string::npos) << "expected '" << expected << "' in: " << r.err;
+        EXPECT_EQ(filesIn(dir / "out"), 0u) << text;
+    }
+    const ReplayRun missing = replay(dir / "absent.json", dir / "out");
+    EXPECT_EQ(missing.code, exit_code::kBadInput);
+    EXPECT_NE(missing.err.find("absent.json: no such file"), std::string::npos);
+}
+
+TEST_F(Replay, TheSharedModelsReplayFramedInView) {
+    if (!phong::test::haveSharedModels()) GTEST_SKIP() << phong::test::sharedModels() << " is not here";
+    TempDir dir;
+    std::string events;
+    for (const char* model : {"cornell_box.obj", "teapot.obj", "teapot-normals.obj", "stanford-bunny.obj"}) {
+        events += std::string(events.empty() ? "" : ",") + R"({"op":"load_model","model":{"obj":")" +
+                  (phong::test::sharedModels() / model).string() + R"("}},{"op":"snapshot","name":")" + model + "\"}";
+    }
+    writeText(dir / "s.json", R"({"format":"phong-session","version":1,"events":[)" + events + "]}");
+    const ReplayRun r = replay(dir / "s.json", dir / "out", std::nullopt, {160, 160});
+    ASSERT_EQ(r.code, exit_code::kOk) << r.err;
+    for (const char* model : {"cornell_box.obj", "teapot.obj", "teapot-normals.obj", "stanford-bunny.obj"}) {
+        const Image image = readPng(dir / "out" / (std::string(model) + ".png"));
+        // The model covers a fair part of the image and stays clear of its border.
+        const std::uint8_t* background = image.pixel(0, 0);
+        int covered = 0, minX = image.width, maxX = -1, minY = image.height, maxY = -1;
+        for (int y = 0; y < image.height; ++y)
+            for (int x = 0; x < image.width; ++x) {
+                const std::uint8_t* p = image.pixel(x, y);
+                if (std::abs(p[0] - background[0]) + std::abs(p[1] - background[1]) + std::abs(p[2] - background[2]) < 6) continue;
+                ++covered;
+                minX = std::min(minX, x), maxX = std::max(maxX, x), minY = std::min(minY, y), maxY = std::max(maxY, y);
+            }
+        EXPECT_GT(covered, image.width * image.height / 20) << model;
+        EXPECT_GT(minX, 0) << model;
+        EXPECT_GT(minY, 0) << model;
+        EXPECT_LT(maxX, image.width - 1) << model;
+        EXPECT_LT(maxY, image.height - 1) << model;
+    }
+}
+
+TEST_F(Replay, StillsAndTheBenchReportWhatTheyDid) {
+    TempDir dir;
+    StillOptions still;
+    still.common.size = {64, 48};
+    still.primitive = "torus";
+    still.outFile = dir / "torus.png";
+    std::ostringstream out, err;
+    EXPECT_EQ(runStill(still, out, err), exit_code::kOk) << err.str();
+    EXPECT_EQ(readPng(dir / "torus.png").height, 48);
+    still.primitive = "teacup";
+    EXPECT_EQ(runStill(still, out, err), exit_code::kBadInput);
+    EXPECT_NE(err.str().find("\"teacup\" is not one of"), std::string::npos);
+
+    writeText(dir / "tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    BenchOptions bench;
+    bench.common.size = {64, 64};
+    bench.model = dir / "tri.obj";
+    bench.lights = 8;
+    bench.frames = 3;
+    std::ostringstream json;
+    ASSERT_EQ(runBench(bench, json, err), exit_code::kOk) << err.str();
+    const nlohmann::json result = nlohmann::json::parse(json.str());
+    for (const char* key : {"median_ms", "min_ms", "frames", "triangles", "lights", "width", "height"})
+        EXPECT_TRUE(result.contains(key)) << key;
+    EXPECT_EQ(result["triangles"], 1);
+    EXPECT_EQ(result["lights"], 8);
+    EXPECT_EQ(result["frames"], 3);
+}
