@@ -10,14 +10,17 @@ namespace {
 
 constexpr const char* kAttenuationModes[] = {"none", "constant", "distance"};
 
-// A new light where the camera is, a little up and to the right, so it lights what is seen.
+// A new light between the camera and its target, up and to the right, so it lights what is seen
+// and its marker is in view to be dragged.
 PointLight newLight(const Scene& scene) {
     PointLight light;
     light.id = scene.unusedLightId();
     const Camera& cam = scene.camera;
-    const glm::vec3 forward = glm::normalize(cam.target - cam.eye);
+    const float distance = glm::length(cam.target - cam.eye);
+    const glm::vec3 forward = (cam.target - cam.eye) / distance;
     const glm::vec3 right = glm::normalize(glm::cross(forward, cam.up));
-    light.position = cam.eye + right * 1.5f + glm::normalize(cam.up) * 1.0f;
+    const glm::vec3 up = glm::cross(right, forward);
+    light.position = cam.eye + forward * (0.6f * distance) + (right * 0.5f + up * 0.35f) * distance * 0.4f;
     light.ld = light.ls = glm::vec3(0.8f);
     return light;
 }

@@ -64,13 +64,38 @@ void drawPresetsPanel(EditorContext& c) {
     placePanel(350, 520, 650, 280);
     if (!ImGui::Begin("Presets")) return ImGui::End();
 
-    if (ImGui::CollapsingHeader("Built-in library", ImGuiTreeNodeFlags_DefaultOpen))
-        tileGrid(c, builtinMaterials(), "builtin.", [&](const Material& m) { apply(c, m); });
+    // Save controls first: they stay in view however long the lists below get.
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.5f);
+    ImGui::InputText("##presetname", &c.presetName);
+    c.note("presets.name");
+    ImGui::SameLine();
+    if (ImGui::Button("Save current")) {
+        if (c.presetName.empty()) {
+            c.post(Message::Level::Error, "A preset needs a name");
+        } else if (c.userPresets.contains(c.presetName)) {
+            c.pendingOverwrite = c.presetName;
+            ImGui::OpenPopup("Overwrite preset?");
+        } else {
+            saveToLibrary(c, c.presetName);
+        }
+    }
+    c.note("presets.save");
+    if (ImGui::BeginPopupModal("Overwrite preset?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        ImGui::Text("A preset named \"%s\" exists. Replace it?", c.pendingOverwrite.c_str());
+        if (ImGui::Button("Replace")) {
+            saveToLibrary(c, c.pendingOverwrite);
+            ImGui::CloseCurrentPopup();
+        }
+        c.note("presets.overwrite.replace");
+        ImGui::SameLine();
+        if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+        ImGui::EndPopup();
+    }
 
     if (ImGui::CollapsingHeader("My presets", ImGuiTreeNodeFlags_DefaultOpen)) {
         ImGui::TextDisabled("%s", c.userPresets.folder().string().c_str());
         const std::vector<Material> mine = c.presetsInFolder(); // a copy: deleting changes the list
-        if (mine.empty()) ImGui::TextDisabled("None yet: save the current material below.");
+        if (mine.empty()) ImGui::TextDisabled("None yet: save the current material above.");
         std::string toDelete;
         const float step = (kThumb + 14.0f) * ImGui::GetIO().FontGlobalScale;
         const int perRow = std::max(1, static_cast<int>(ImGui::GetContentRegionAvail().x / step));
@@ -87,32 +112,11 @@ void drawPresetsPanel(EditorContext& c) {
             if (c.userPresets.remove(toDelete)) c.post(Message::Level::Info, "Deleted preset \"" + toDelete + "\"");
             c.userPresetsStale = true;
         }
-        ImGui::InputText("name", &c.presetName);
-        c.note("presets.name");
-        ImGui::SameLine();
-        if (ImGui::Button("Save current")) {
-            if (c.presetName.empty()) {
-                c.post(Message::Level::Error, "A preset needs a name");
-            } else if (c.userPresets.contains(c.presetName)) {
-                c.pendingOverwrite = c.presetName;
-                ImGui::OpenPopup("Overwrite preset?");
-            } else {
-                saveToLibrary(c, c.presetName);
-            }
-        }
-        c.note("presets.save");
-        if (ImGui::BeginPopupModal("Overwrite preset?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-            ImGui::Text("A preset named \"%s\" exists. Replace it?", c.pendingOverwrite.c_str());
-            if (ImGui::Button("Replace")) {
-                saveToLibrary(c, c.pendingOverwrite);
-                ImGui::CloseCurrentPopup();
-            }
-            c.note("presets.overwrite.replace");
-            ImGui::SameLine();
-            if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
-            ImGui::EndPopup();
-        }
     }
+
+    if (ImGui::CollapsingHeader("Built-in library", ImGuiTreeNodeFlags_DefaultOpen))
+        tileGrid(c, builtinMaterials(), "builtin.", [&](const Material& m) { apply(c, m); });
+
 
     const std::vector<Material>& fromModel = c.meshes.materialsOf(c.document.scene().model);
     if (!fromModel.empty() && ImGui::CollapsingHeader("From the model's MTL file"))

@@ -22,7 +22,8 @@ void drawRecording(EditorContext& c) {
     ImGui::SameLine();
     ImGui::Text("%s, %zu events", doc.isRecording() ? "recording" : "stopped", doc.recording().events.size());
 
-    ImGui::InputText("snapshot", &c.snapshotName);
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.45f);
+    ImGui::InputText("##snapshot", &c.snapshotName);
     c.note("session.snapshot_name");
     ImGui::SameLine();
     if (!doc.isRecording()) ImGui::BeginDisabled();
@@ -42,6 +43,7 @@ void drawRecording(EditorContext& c) {
     if (!doc.isRecording()) ImGui::EndDisabled();
     c.note("session.add_snapshot");
 
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.7f);
     ImGui::InputText("file##session", &c.sessionPath);
     c.note("session.path");
     if (ImGui::Button("Save session")) saveRecording(c, c.sessionPath);

@@ -12,6 +12,12 @@ namespace phong {
 struct EglContext::State {
     EGLDisplay display = EGL_NO_DISPLAY;
     EGLContext context = EGL_NO_CONTEXT;
+    // What was current before, put back on destruction: a replay run inside a test or another
+    // context must not leave its caller without one.
+    EGLDisplay previousDisplay = EGL_NO_DISPLAY;
+    EGLContext previousContext = EGL_NO_CONTEXT;
+    EGLSurface previousDraw = EGL_NO_SURFACE;
+    EGLSurface previousRead = EGL_NO_SURFACE;
 };
 
 namespace {
@@ -63,6 +69,10 @@ EGLDisplay openDisplay(std::string& platform, std::string& why) {
 } // namespace
 
 EglContext::EglContext() : state_(std::make_unique<State>()) {
+    state_->previousDisplay = eglGetCurrentDisplay();
+    state_->previousContext = eglGetCurrentContext();
+    state_->previousDraw = eglGetCurrentSurface(EGL_DRAW);
+    state_->previousRead = eglGetCurrentSurface(EGL_READ);
     std::string platform, why;
     state_->display = openDisplay(platform, why);
     if (state_->display == EGL_NO_DISPLAY) throw RenderError("no EGL display: " + why.substr(0, why.size() - 2));
@@ -103,7 +113,11 @@ EglContext::EglContext() : state_(std::make_unique<State>()) {
 EglContext::~EglContext() {
     eglMakeCurrent(state_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(state_->display, state_->context);
-    eglTerminate(state_->display);
+    if (state_->previousContext != EGL_NO_CONTEXT) {
+        eglMakeCurrent(state_->previousDisplay, state_->previousDraw, state_->previousRead, state_->previousContext);
+    } else {
+        eglTerminate(state_->display); // the display is shared per platform: only the last user ends it
+    }
 }
 
 } // namespace phong

@@ -1,0 +1,235 @@
+// The editor's panels driven as a user would, with synthetic mouse and keyboard input.
+#include "exit_codes.h"
+#include "file_actions.h"
+#include "headless.h"
+#include "render/gl_test.h"
+#include "ui_harness.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <sstream>
+
+using namespace phong;
+using phong::test::TempDir;
+using phong::test::UiHarness;
+
+namespace {
+
+class EditorUiTest : public phong::test::GlTest {
+protected:
+    void SetUp() override {
+        GlTest::SetUp();
+        if (IsSkipped()) return;
+        harness = std::make_unique<UiHarness>(home);
+    }
+    void TearDown() override { harness.reset(); }
+    UiHarness& h() { return *harness; }
+
+    TempDir home;
+    std::unique_ptr<UiHarness> harness;
+};
+
+ImVec2 screenPosition(const Scene& scene, glm::vec3 world) {
+    const glm::mat4 vp = scene.camera.projection(UiHarness::kWidth / UiHarness::kHeight) * scene.camera.view();
+    const glm::vec4 clip = vp * glm::vec4(world, 1.0f);
+    return ImVec2((clip.x / clip.w * 0.5f + 0.5f) * UiHarness::kWidth, (0.5f - clip.y / clip.w * 0.5f) * UiHarness::kHeight);
+}
+
+// A point of the viewport that no panel covers (between the panels, over the sphere).
+const ImVec2 kOpenViewport{690.0f, 400.0f};
+
+} // namespace
+
+TEST_F(EditorUiTest, DraggingTheKdSliderIsOneUndoStep) {
+    const float before = h().scene().material.kd;
+    h().dragAcross("material.kd", 0.1f, 0.3f);
+    const float after = h().scene().material.kd;
+    EXPECT_GT(after, 0.2f);
+    EXPECT_LT(after, 0.4f);
+    ASSERT_EQ(h().context().document.history().size(), 1u);
+    EXPECT_EQ(h().context().document.history().at(0).label().rfind("Set material.kd", 0), 0u);
+    h().context().document.undo();
+    EXPECT_FLOAT_EQ(h().scene().material.kd, before);
+}
+
+TEST_F(EditorUiTest, CtrlClickTypesAShininess) {
+    h().click("material.n", /*ctrl=*/true);
+    h().type("64");
+    h().key(UiHarness::kEnter);
+    EXPECT_FLOAT_EQ(h().scene().material.n, 64.0f);
+    EXPECT_EQ(h().context().document.history().size(), 1u);
+}
+
+TEST_F(EditorUiTest, AddingAndRemovingALight) {
+    const std::size_t before = h().scene().lights.size();
+    h().click("lights.add");
+    ASSERT_EQ(h().scene().lights.size(), before + 1);
+    const std::string id = h().scene().lights.back().id;
+    h().frame(2); // its header opens as the new selection
+    h().click("lights." + id + ".remove");
+    EXPECT_EQ(h().scene().lights.size(), before);
+    EXPECT_EQ(h().scene().findLight(id), nullptr);
+    EXPECT_EQ(h().context().document.history().size(), 2u);
+}
+
+TEST_F(EditorUiTest, AddingBeyondTheMaximumIsRefusedWithAMessage) {
+    Scene full = h().scene();
+    for (int i = static_cast<int>(full.lights.size()); i < kMaxLights; ++i) full.lights.push_back(PointLight{"x" + std::to_string(i)});
+    h().context().document.reset(full);
+    h().frame(2);
+    h().click("lights.add"); // disabled: nothing happens
+    EXPECT_EQ(h().scene().lights.size(), static_cast<std::size_t>(kMaxLights));
+    AddLightCommand extra(PointLight{"extra"});
+    EXPECT_FALSE(h().context().execute(std::make_unique<AddLightCommand>(PointLight{"extra"})));
+    ASSERT_FALSE(h().context().messages.empty());
+    EXPECT_NE(h().context().messages.back().text.find("maximum of 64"), std::string::npos);
+}
+
+TEST_F(EditorUiTest, SavingAPresetIntoTheLibraryAndLoadingItBack) {
+    h().dragAcross("material.ks", 0.5f, 0.9f);
+    const Material saved = h().scene().material;
+    h().replaceText("presets.name", "Test Mat");
+    h().click("presets.save");
+    const std::filesystem::path file = home / "data" / "presets" / "test-mat.json";
+    ASSERT_TRUE(std::filesystem::exists(file));
+    EXPECT_FLOAT_EQ(loadPreset(file).ks, saved.ks);
+
+    h().click("builtin.Brass");
+    EXPECT_EQ(h().scene().material.name, "Brass");
+    h().frame(2);
+    h().click("user.Test Mat");
+    EXPECT_EQ(h().scene().material.name, "Test Mat");
+    EXPECT_FLOAT_EQ(h().scene().material.ks, saved.ks);
+
+    // Saving under the same name asks first.
+    h().click("presets.save");
+    h().frame();
+    h().click("presets.overwrite.replace");
+    EXPECT_TRUE(std::filesystem::exists(file));
+}
+
+TEST_F(EditorUiTest, UndoAndRedoFromTheKeyboard) {
+    const float before = h().scene().material.kd;
+    h().dragAcross("material.kd", 0.1f, 0.2f);
+    const float edited = h().scene().material.kd;
+    ASSERT_NE(edited, before);
+    h().key(UiHarness::kZ, true);
+    EXPECT_FLOAT_EQ(h().scene().material.kd, before);
+    h().key(UiHarness::kZ, true, true); // Ctrl+Shift+Z
+    EXPECT_FLOAT_EQ(h().scene().material.kd, edited);
+    h().key(UiHarness::kZ, true);
+    h().key(UiHarness::kY, true); // Ctrl+Y
+    EXPECT_FLOAT_EQ(h().scene().material.kd, edited);
+}
+
+TEST_F(EditorUiTest, OrbitingTheViewportAndFramingTheModel) {
+    const Camera before = h().scene().camera;
+    h().drag(kOpenViewport, ImVec2(kOpenViewport.x + 80, kOpenViewport.y + 30));
+    EXPECT_NE(h().scene().camera.eye, before.eye);
+    EXPECT_EQ(h().scene().camera.target, before.target);
+    EXPECT_NEAR(glm::length(h().scene().camera.eye - before.target), glm::length(before.eye - before.target), 1e-3f);
+    EXPECT_EQ(h().context().document.history().size(), 1u); // the drag is one step
+
+    ImGui::GetIO().MouseWheel = 2.0f;
+    h().frame();
+    EXPECT_LT(glm::length(h().scene().camera.eye - before.target), glm::length(before.eye - before.target));
+    h().key(UiHarness::kF);
+    // Framed: the sphere's bounding box (half-diagonal sqrt 3) fits the 45 degree field of view.
+    EXPECT_NEAR(glm::length(h().scene().camera.eye - h().scene().camera.target),
+                std::sqrt(3.0f) * 1.05f / std::sin(glm::radians(22.5f)), 1e-3f);
+}
+
+TEST_F(EditorUiTest, ShiftDragMovesTheModel) {
+    ImGui::GetIO().KeyShift = true;
+    h().drag(kOpenViewport, ImVec2(kOpenViewport.x + 60, kOpenViewport.y));
+    ImGui::GetIO().KeyShift = false;
+    EXPECT_GT(h().scene().transform.translate.x, 0.1f);
+    EXPECT_EQ(h().scene().camera, defaultScene().camera);
+}
+
+TEST_F(EditorUiTest, ALightMarkerCanBePickedAndDragged) {
+    h().click("lights.add");
+    const PointLight added = h().scene().lights.back();
+    const ImVec2 marker = screenPosition(h().scene(), added.position);
+    h().drag(marker, ImVec2(marker.x - 100, marker.y + 40));
+    const PointLight* moved = h().scene().findLight(added.id);
+    ASSERT_NE(moved, nullptr);
+    EXPECT_LT(moved->position.x, added.position.x - 0.1f);
+    EXPECT_EQ(h().scene().camera, defaultScene().camera); // the light moved, not the camera
+}
+
+TEST_F(EditorUiTest, ABrokenModelGivesAMessageAndTheSceneStays) {
+    const Scene before = h().scene();
+    phong::test::writeText(home / "broken.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
+    openFile(h().context(), home / "broken.obj");
+    h().frame();
+    EXPECT_EQ(h().scene(), before);
+    ASSERT_FALSE(h().context().messages.empty());
+    EXPECT_EQ(h().context().messages.back().level, Message::Level::Error);
+    EXPECT_NE(h().context().messages.back().text.find("broken.obj:2"), std::string::npos);
+}
+
+TEST_F(EditorUiTest, ARecordedSessionReplaysHeadlessToTheLiveViewport) {
+    h().click("session.record");
+    ASSERT_TRUE(h().context().document.isRecording());
+    h().dragAcross("material.kd", 0.2f, 0.45f);
+    h().click("lights.add");
+    h().drag(kOpenViewport, ImVec2(kOpenViewport.x - 50, kOpenViewport.y + 20));
+    h().click("builtin.Jade");
+    h().click("session.add_snapshot");
+    h().click("session.record"); // stop
+    ASSERT_FALSE(h().context().document.isRecording());
+    const std::filesystem::path sessionFile = home / "recorded.json";
+    h().replaceText("session.path", sessionFile.string());
+    h().click("session.save");
+    ASSERT_TRUE(std::filesystem::exists(sessionFile));
+    EXPECT_EQ(h().context().document.recording().events.size(), 5u);
+
+    ReplayOptions replay;
+    replay.common.size = {320, 200};
+    replay.common.quiet = true;
+    replay.session = sessionFile;
+    replay.outDir = home / "replayed";
+    std::ostringstream out, err;
+    ASSERT_EQ(runReplay(replay, out, err), exit_code::kOk) << err.str();
+    const Image replayed = readPng(home / "replayed" / "snapshot-1.png");
+    const Image live = h().viewport(320, 200);
+    const ImageComparison c = compareImages(replayed, live, ImageTolerance{});
+    EXPECT_TRUE(c.matches) << c.summary();
+    EXPECT_EQ(c.maxDifference, 0);
+}
+
+TEST_F(EditorUiTest, PlayingASessionBackInTheWindow) {
+    TempDir dir;
+    phong::test::writeText(dir / "s.json", R"({"format":"phong-session","version":1,"events":[
+        {"op":"set","path":"material.kd","value":0.25},{"op":"set","path":"shading","value":"gouraud"}]})");
+    h().replaceText("session.path", (dir / "s.json").string());
+    h().click("session.open");
+    ASSERT_NE(h().context().playback.player, nullptr);
+    h().context().playback.player->step(h().context().document);
+    EXPECT_FLOAT_EQ(h().scene().material.kd, 0.25f);
+    h().context().playback.playing = true;
+    for (int i = 0; i < 60 && !h().context().playback.player->done(); ++i) h().frame();
+    EXPECT_EQ(h().scene().shading, ShadingModel::Gouraud);
+}
+
+TEST_F(EditorUiTest, TheSceneIsKeptOnDiskAsTheUserWorks) {
+    h().dragAcross("material.kd", 0.1f, 0.6f);
+    h().frame();
+    const std::filesystem::path last = home / "state" / "last-scene.json";
+    ASSERT_TRUE(std::filesystem::exists(last));
+    EXPECT_FLOAT_EQ(loadSession(last).scene.material.kd, h().scene().material.kd);
+    // A new editor over the same folders starts where this one stopped.
+    EditorUi second(h().context().services[0], AppPaths{home / "config", home / "data", home / "state"});
+    ASSERT_TRUE(restoreLastScene(second.context()));
+    EXPECT_EQ(second.scene(), h().scene());
+}
+
+TEST_F(EditorUiTest, F12SavesTheViewportAlone) {
+    h().context().screenshotPath = (home / "shot.png").string();
+    h().context().screenshotSize[0] = 200;
+    h().context().screenshotSize[1] = 100;
+    h().key(UiHarness::kF12);
+    const Image shot = readPng(home / "shot.png");
+    EXPECT_EQ(shot.width, 200);
+    EXPECT_EQ(shot.height, 100);
+}

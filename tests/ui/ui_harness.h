@@ -1,0 +1,67 @@
+#pragma once
+// Drives the real editor panels with synthetic ImGui input (mouse position and buttons, keys,
+// typed text) inside a headless EGL context: no X server, no window. The GPU services are the
+// real ones (thumbnails, screenshots) over the offscreen renderer.
+#include "editor_ui.h"
+#include "image.h"
+#include "model_upload.h"
+#include "offscreen_target.h"
+#include "phong_renderer.h"
+#include "thumbnail_cache.h"
+#include "support/test_paths.h"
+
+#include <memory>
+
+namespace phong::test {
+
+class HeadlessServices final : public EditorServices {
+public:
+    ImTextureID thumbnail(const Material& material) override;
+    std::string saveViewportScreenshot(const std::filesystem::path& path, int width, int height) override;
+    std::string reloadShaders() override { return ""; }
+
+    EditorContext* context = nullptr;
+    PhongRenderer renderer;
+    ThumbnailCache thumbnails{48};
+    ModelUpload upload;
+};
+
+class UiHarness {
+public:
+    static constexpr float kWidth = 1320, kHeight = 820;
+    // Key indices as GLFW numbers them, which is what the editor's ShortcutKeys expect.
+    static constexpr int kEnter = 257, kBackspace = 259, kF = 'F', kA = 'A', kY = 'Y', kZ = 'Z', kF12 = 301;
+
+    explicit UiHarness(const TempDir& home);
+    ~UiHarness();
+
+    EditorUi& ui() { return *ui_; }
+    EditorContext& context() { return ui_->context(); }
+    const Scene& scene() { return ui_->scene(); }
+    const WidgetRects& rects() const { return rects_; }
+    WidgetRect rect(const std::string& name) const; // fails the test when the widget was not drawn
+
+    void frame(int count = 1);
+    void moveTo(ImVec2 position);
+    void press(int button = 0);
+    void release(int button = 0);
+    void click(const std::string& widget, bool ctrl = false);
+    void clickAt(ImVec2 position, bool ctrl = false);
+    // Presses at fraction `from` of the widget's width, moves to `to` in steps, releases.
+    void dragAcross(const std::string& widget, float from, float to);
+    void drag(ImVec2 from, ImVec2 to, int steps = 8);
+    void key(int index, bool ctrl = false, bool shift = false);
+    void type(const std::string& text);
+    // Clicks a text field, selects what it holds and types `text` in its place.
+    void replaceText(const std::string& widget, const std::string& text);
+
+    // The live viewport: the scene as the window draws it (markers off), at the given size.
+    Image viewport(int width, int height);
+
+private:
+    std::unique_ptr<HeadlessServices> services_;
+    std::unique_ptr<EditorUi> ui_;
+    WidgetRects rects_;
+};
+
+} // namespace phong::test
