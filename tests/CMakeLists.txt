@@ -32,3 +32,46 @@ target_link_libraries(ui_tests PRIVATE phong::editor_ui phong::headless phong_te
 target_include_directories(ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(ui_tests TEST_PREFIX "ui." DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+
+# The real window under an Xvfb server the test starts and stops itself.
+add_executable(window_tests window/xvfb_server.cpp window/window_smoke_test.cpp)
+target_link_libraries(window_tests PRIVATE phong::image phong_test_support phong::warnings)
+target_compile_definitions(window_tests PRIVATE PHONG_EDITOR_BINARY="$<TARGET_FILE:phong-editor>")
+add_dependencies(window_tests phong-editor)
+gtest_discover_tests(window_tests TEST_PREFIX "window." DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" TIMEOUT 120)
+
+# The command line's exit codes, run as a script would run it.
+set(cli_out ${CMAKE_CURRENT_BINARY_DIR}/cli-out)
+function(phong_cli_test name code)
+  cmake_parse_arguments(arg "" "STDERR;STDOUT;EMPTY_DIR" "ARGS" ${ARGN})
+  string(REPLACE ";" "|" command "$<TARGET_FILE:phong-editor>;${arg_ARGS}")
+  set(defs -DCOMMAND=${command} -DEXPECT_CODE=${code})
+  if(arg_STDERR)
+    list(APPEND defs "-DEXPECT_STDERR=${arg_STDERR}")
+  endif()
+  if(arg_STDOUT)
+    list(APPEND defs "-DEXPECT_STDOUT=${arg_STDOUT}")
+  endif()
+  if(arg_EMPTY_DIR)
+    list(APPEND defs -DEMPTY_DIR=${arg_EMPTY_DIR})
+  endif()
+  add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_and_check.cmake)
+  set_tests_properties(cli.${name} PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+endfunction()
+
+phong_cli_test(replay_matches_goldens 0 ARGS --headless --replay ${CMAKE_CURRENT_SOURCE_DIR}/sessions/lights.json
+  --out ${cli_out}/lights --size 128x128 --expect ${CMAKE_CURRENT_SOURCE_DIR}/goldens/lights STDOUT "PASS start")
+phong_cli_test(replay_mismatch_exits_1 1 ARGS --headless --replay ${CMAKE_CURRENT_SOURCE_DIR}/sessions/lights.json
+  --out ${cli_out}/mismatch --size 128x128 --expect ${CMAKE_CURRENT_SOURCE_DIR}/goldens/material STDOUT "FAIL ")
+phong_cli_test(bad_session_exits_2 2 ARGS --headless --replay ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_session.json
+  --out ${cli_out}/bad STDERR "bad_session.json: events\\[1\\]: no light with id \"nobody\"" EMPTY_DIR ${cli_out}/bad)
+phong_cli_test(missing_session_exits_2 2 ARGS --headless --replay ${cli_out}/absent.json --out ${cli_out}/absent
+  STDERR "absent.json: no such file" EMPTY_DIR ${cli_out}/absent)
+phong_cli_test(bad_size_exits_2 2 ARGS --headless --render --out ${cli_out}/x.png --size 12by12 STDERR "--size")
+phong_cli_test(unknown_flag_exits_2 2 ARGS --headless --sparkle STDERR "sparkle")
+phong_cli_test(render_still 0 ARGS --headless --render --primitive cube --size 64x64 --out ${cli_out}/cube.png STDOUT "wrote")
+phong_cli_test(bench_prints_json 0 ARGS --headless --bench --model ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/obj/cube_no_normals.obj
+  --lights 4 --size 64x64 --frames 3 STDOUT "\"median_ms\":.*\"triangles\":12")
+phong_cli_test(no_display_falls_back_to_a_still 3 ARGS --fresh STDERR "no display")
+set_tests_properties(cli.no_display_falls_back_to_a_still PROPERTIES ENVIRONMENT "DISPLAY=;WAYLAND_DISPLAY=;ASAN_OPTIONS=detect_leaks=0")
