@@ -10,6 +10,7 @@ add_library(phong_core
   src/light.cpp
   src/material.cpp
   src/mesh_cache.cpp
+  src/mesh_topology.cpp
   src/mtl.cpp
   src/obj_check.cpp
   src/obj_loader.cpp

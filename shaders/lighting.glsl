@@ -4,7 +4,10 @@
 //
 // Everything here is in eye space: the camera sits at the origin, so V = normalize(-P).
 // Diffuse and specular are 0 where L.N <= 0. With BLINN_PHONG, (N.H)^n replaces (R.V)^n.
-// Prepended by the renderer: #version, MAX_LIGHTS and the variant #defines.
+// Prepended by the renderer: #version, then the variant's #defines: LIGHT_COUNT (the enabled
+// lights, packed at the front of uLights) and FOR_EACH_LIGHT (see phongTerms), one of
+// ATTENUATION_CONSTANT / ATTENUATION_DISTANCE (none: f = 1), BLINN_PHONG or GOURAUD, VIEW_*,
+// SRGB_OUTPUT.
 
 struct Light {
     vec4 positionEye; // xyz: position in eye space
@@ -12,10 +15,11 @@ struct Light {
     vec4 ls;          // rgb: specular intensity
 };
 
+#if LIGHT_COUNT > 0
 layout(std140) uniform Lights {
-    Light uLights[MAX_LIGHTS];
+    Light uLights[LIGHT_COUNT];
 };
-uniform int uLightCount; // enabled lights, packed at the front of uLights
+#endif
 
 uniform vec3 uAmbient; // la
 uniform vec3 uOa;
@@ -26,9 +30,8 @@ uniform float uKd;
 uniform float uKs;
 uniform float uShininess; // n, >= 1 so pow(0, n) is defined
 
-uniform int uAttenuationMode;    // 0 none, 1 constant (uFatt), 2 distance (uAttenuationC)
-uniform float uFatt;
-uniform vec3 uAttenuationC;      // c0, c1, c2
+uniform float uFatt;         // ATTENUATION_CONSTANT
+uniform vec3 uAttenuationC;  // ATTENUATION_DISTANCE: c0, c1, c2
 
 struct Terms {
     vec3 ambient;
@@ -37,31 +40,44 @@ struct Terms {
 };
 
 float attenuation(float d) {
-    if (uAttenuationMode == 1) return uFatt;
-    if (uAttenuationMode == 2) return 1.0 / max(1.0, uAttenuationC.x + uAttenuationC.y * d + uAttenuationC.z * d * d);
+#if defined(ATTENUATION_CONSTANT)
+    return uFatt;
+#elif defined(ATTENUATION_DISTANCE)
+    // min(1, 1/x) == 1/max(1, x) for x > 0, and the right side also covers x == 0.
+    return 1.0 / max(1.0, uAttenuationC.x + d * (uAttenuationC.y + d * uAttenuationC.z));
+#else
     return 1.0;
+#endif
 }
 
-// N: unit normal, already turned toward the viewer.
+// One light's share of the two sums. Branch-free: a light behind the surface (L.N <= 0) is
+// masked out by `lit`, which a SIMD rasterizer runs faster than a branch. R.V is expanded as
+// 2 (N.L)(N.V) - L.V, so the reflected vector is never built.
+void addLight(Light light, vec3 P, vec3 N, vec3 V, inout vec3 diffuseSum, inout vec3 specularSum) {
+    vec3 toLight = light.positionEye.xyz - P;
+    float squared = dot(toLight, toLight);
+    float inverseD = inversesqrt(max(squared, 1e-30));
+    vec3 L = toLight * inverseD;
+    float NdotL = dot(N, L);
+    float lit = NdotL > 0.0 ? attenuation(squared * inverseD) : 0.0;
+#ifdef BLINN_PHONG
+    float specularCos = dot(N, normalize(L + V));
+#else
+    float specularCos = 2.0 * NdotL * dot(N, V) - dot(L, V);
+#endif
+    diffuseSum += (lit * NdotL) * light.ld.rgb;
+    specularSum += (lit * pow(max(specularCos, 0.0), uShininess)) * light.ls.rgb;
+}
+
+// N: unit normal, already turned toward the viewer. FOR_EACH_LIGHT(F), prepended by the renderer,
+// expands to F(0) F(1) ... F(LIGHT_COUNT - 1): every light is read at a constant index, which
+// llvmpipe loads once per quad instead of once per pixel as it would for a loop's index.
+#define ADD_LIGHT(i) addLight(uLights[i], P, N, V, diffuseSum, specularSum);
 Terms phongTerms(vec3 P, vec3 N) {
     vec3 V = normalize(-P);
     vec3 diffuseSum = vec3(0.0);
     vec3 specularSum = vec3(0.0);
-    for (int i = 0; i < uLightCount; ++i) {
-        vec3 toLight = uLights[i].positionEye.xyz - P;
-        float d = length(toLight);
-        vec3 L = toLight / max(d, 1e-20);
-        float NdotL = dot(N, L);
-        if (NdotL <= 0.0 || d <= 0.0) continue;
-#ifdef BLINN_PHONG
-        float specularCos = dot(N, normalize(L + V));
-#else
-        float specularCos = dot(reflect(-L, N), V);
-#endif
-        float f = attenuation(d);
-        diffuseSum += f * uLights[i].ld.rgb * NdotL;
-        specularSum += f * uLights[i].ls.rgb * pow(max(specularCos, 0.0), uShininess);
-    }
+    FOR_EACH_LIGHT(ADD_LIGHT)
     Terms t;
     t.ambient = uKa * uOa * uAmbient;
     t.diffuse = uKd * uOd * diffuseSum;

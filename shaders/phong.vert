@@ -1,7 +1,8 @@
-// Vertex stage of the Phong renderer. Per fragment (the default), it only carries eye-space
-// position and normal; with GOURAUD it evaluates equation (7) here, per vertex, which is what the
-// seed's shader really did. Unlike the seed, the normal goes through the normal matrix (the inverse
-// transpose of the model-view's 3x3: a direction, w = 0) and is the one used for lighting.
+// Vertex stage of the Phong renderer. Per fragment (the default), it only carries the eye-space
+// normal: the fragment stage rebuilds the eye-space position from gl_FragCoord, which saves three
+// interpolants per triangle. With GOURAUD it evaluates equation (7) here, per vertex, which is what
+// the seed's shader really did. Unlike the seed, the normal goes through the normal matrix (the
+// inverse transpose of the model-view's 3x3: a direction, w = 0) and is the one used for lighting.
 
 layout(location = 0) in vec3 aPosition;
 layout(location = 1) in vec3 aNormal;
@@ -10,7 +11,6 @@ uniform mat4 uModelView;
 uniform mat4 uProjection;
 uniform mat3 uNormalMatrix;
 
-out vec3 vPositionEye;
 out vec3 vNormalEye;
 #ifdef GOURAUD
 out vec3 vColour;
@@ -18,11 +18,10 @@ out vec3 vColour;
 
 void main() {
     vec4 positionEye = uModelView * vec4(aPosition, 1.0);
-    vPositionEye = positionEye.xyz;
     vNormalEye = uNormalMatrix * aNormal;
 #ifdef GOURAUD
-    vec3 N = facingNormal(vPositionEye, normalize(vNormalEye));
-    vColour = selectView(phongTerms(vPositionEye, N));
+    vec3 N = facingNormal(positionEye.xyz, normalize(vNormalEye));
+    vColour = selectView(phongTerms(positionEye.xyz, N));
 #endif
     gl_Position = uProjection * positionEye;
 }

@@ -1,6 +1,7 @@
 #include "gpu_mesh.h"
 
 #include <cstddef>
+#include <vector>
 
 namespace phong {
 
@@ -12,8 +13,15 @@ GpuMesh::GpuMesh(const MeshData& mesh)
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(Vertex)), mesh.vertices.data(),
                  GL_STATIC_DRAW);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_.id());
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
-                 mesh.indices.data(), GL_STATIC_DRAW);
+    if (mesh.vertices.size() <= 0xFFFF) {
+        const std::vector<std::uint16_t> narrow(mesh.indices.begin(), mesh.indices.end());
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(narrow.size() * sizeof(std::uint16_t)),
+                     narrow.data(), GL_STATIC_DRAW);
+        indexType_ = GL_UNSIGNED_SHORT;
+    } else {
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
+                     mesh.indices.data(), GL_STATIC_DRAW);
+    }
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<const void*>(offsetof(Vertex, position)));
     glEnableVertexAttribArray(1);
@@ -23,7 +31,7 @@ GpuMesh::GpuMesh(const MeshData& mesh)
 
 void GpuMesh::draw() const {
     glBindVertexArray(vertexArray_.id());
-    glDrawElements(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr);
+    glDrawElements(GL_TRIANGLES, indexCount_, indexType_, nullptr);
     glBindVertexArray(0);
 }
 

@@ -1,5 +1,6 @@
 #pragma once
-// A mesh in GPU memory: position and normal interleaved, 32-bit indices. Uploaded once per model.
+// A mesh in GPU memory: position and normal interleaved; 16-bit indices where the vertex count
+// allows (less to fetch per triangle), 32-bit otherwise. Uploaded once per model.
 #include "gl_handle.h"
 #include "phong/core/mesh.h"
 
@@ -19,6 +20,7 @@ private:
     gl::Buffer vertices_;
     gl::Buffer indices_;
     GLsizei indexCount_ = 0;
+    GLenum indexType_ = GL_UNSIGNED_INT;
 };
 
 } // namespace phong

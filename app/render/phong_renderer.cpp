@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/ext/matrix_transform.hpp>
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -17,12 +18,27 @@ constexpr GLuint kLightsBinding = 0;
 const std::vector<std::string> kPhongVertexFiles = {"lighting.glsl", "phong.vert"};
 const std::vector<std::string> kPhongFragmentFiles = {"lighting.glsl", "phong.frag"};
 
-int variantKey(ShadingModel s, DebugView v, OutputEncoding o) {
-    return static_cast<int>(s) * 100 + static_cast<int>(v) * 10 + static_cast<int>(o);
+void setVec3(GLint location, glm::vec3 v) { glUniform3fv(location, 1, glm::value_ptr(v)); }
+
+} // namespace
+
+int PhongRenderer::Variant::key() const {
+    int k = static_cast<int>(shading);
+    k = k * 5 + static_cast<int>(view);
+    k = k * 2 + static_cast<int>(output);
+    k = k * 3 + static_cast<int>(attenuation);
+    return k * (kMaxLights + 1) + lightCount;
 }
 
-std::vector<std::string> variantDefines(ShadingModel shading, DebugView view, OutputEncoding output) {
-    std::vector<std::string> d = {"MAX_LIGHTS " + std::to_string(kMaxLights)};
+namespace {
+
+std::vector<std::string> variantDefines(ShadingModel shading, DebugView view, OutputEncoding output,
+                                        AttenuationMode attenuation, int lightCount) {
+    std::string forEachLight = "FOR_EACH_LIGHT(F)";
+    for (int i = 0; i < lightCount; ++i) forEachLight += " F(" + std::to_string(i) + ")";
+    std::vector<std::string> d = {"LIGHT_COUNT " + std::to_string(lightCount), forEachLight};
+    if (attenuation == AttenuationMode::Constant) d.emplace_back("ATTENUATION_CONSTANT");
+    if (attenuation == AttenuationMode::Distance) d.emplace_back("ATTENUATION_DISTANCE");
     if (shading == ShadingModel::BlinnPhong) d.emplace_back("BLINN_PHONG");
     if (shading == ShadingModel::Gouraud) d.emplace_back("GOURAUD");
     switch (view) {
@@ -36,7 +52,9 @@ std::vector<std::string> variantDefines(ShadingModel shading, DebugView view, Ou
     return d;
 }
 
-void setVec3(GLint location, glm::vec3 v) { glUniform3fv(location, 1, glm::value_ptr(v)); }
+int enabledLights(const Scene& scene) {
+    return static_cast<int>(std::count_if(scene.lights.begin(), scene.lights.end(), [](const PointLight& l) { return l.enabled; }));
+}
 
 } // namespace
 
@@ -52,15 +70,18 @@ PhongRenderer::PhongRenderer(ShaderSource source) : source_(std::move(source)) {
     glBindBuffer(GL_UNIFORM_BUFFER, 0);
     flat_ = buildFlatProgram();
     markerMesh_ = GpuMesh(makeSphere(16, 8));
-    phongProgramFor(defaultScene()); // compile the default variant now, not on the first frame
+    const Scene defaults = defaultScene(); // compile the default scene's variant now, not on the first frame
+    phongProgramFor(Variant{defaults.shading, defaults.view, defaults.output, defaults.attenuation.mode,
+                            enabledLights(defaults)});
 }
 
-PhongRenderer::PhongProgram PhongRenderer::buildPhongProgram(ShadingModel shading, DebugView view,
-                                                             OutputEncoding output) const {
-    const std::vector<std::string> defines = variantDefines(shading, view, output);
-    const std::string label = "phong program (" + std::string(toString(shading)) + ", " + std::string(toString(view)) +
-                              ", " + std::string(toString(output)) + ")";
+PhongRenderer::PhongProgram PhongRenderer::buildPhongProgram(const Variant& v) const {
+    const std::vector<std::string> defines = variantDefines(v.shading, v.view, v.output, v.attenuation, v.lightCount);
+    const std::string label = "phong program (" + std::string(toString(v.shading)) + ", " + std::string(toString(v.view)) +
+                              ", " + std::string(toString(v.output)) + ", attenuation " +
+                              std::string(toString(v.attenuation)) + ", " + std::to_string(v.lightCount) + " lights)";
     PhongProgram p;
+    p.variant = v;
     p.program = std::make_unique<ShaderProgram>(label, source_.compose(defines, kPhongVertexFiles),
                                                 source_.compose(defines, kPhongFragmentFiles), kPhongVertexFiles,
                                                 kPhongFragmentFiles);
@@ -69,7 +90,8 @@ PhongRenderer::PhongProgram PhongRenderer::buildPhongProgram(ShadingModel shadin
     p.projection = s.uniform("uProjection");
     p.normalMatrix = s.uniform("uNormalMatrix");
     p.eyeToWorld = s.uniform("uEyeToWorld");
-    p.lightCount = s.uniform("uLightCount");
+    p.inverseProjection = s.uniform("uInverseProjection");
+    p.viewport = s.uniform("uViewport");
     p.ambient = s.uniform("uAmbient");
     p.oa = s.uniform("uOa");
     p.od = s.uniform("uOd");
@@ -78,7 +100,6 @@ PhongRenderer::PhongProgram PhongRenderer::buildPhongProgram(ShadingModel shadin
     p.kd = s.uniform("uKd");
     p.ks = s.uniform("uKs");
     p.shininess = s.uniform("uShininess");
-    p.attenuationMode = s.uniform("uAttenuationMode");
     p.fatt = s.uniform("uFatt");
     p.attenuationC = s.uniform("uAttenuationC");
     const GLuint block = glGetUniformBlockIndex(s.id(), "Lights");
@@ -96,11 +117,11 @@ PhongRenderer::FlatProgram PhongRenderer::buildFlatProgram() const {
     return f;
 }
 
-const PhongRenderer::PhongProgram& PhongRenderer::phongProgramFor(const Scene& scene) {
-    const int key = variantKey(scene.shading, scene.view, scene.output);
+const PhongRenderer::PhongProgram& PhongRenderer::phongProgramFor(const Variant& variant) {
+    const int key = variant.key();
     auto it = phongPrograms_.find(key);
     if (it == phongPrograms_.end()) {
-        it = phongPrograms_.emplace(key, buildPhongProgram(scene.shading, scene.view, scene.output)).first;
+        it = phongPrograms_.emplace(key, buildPhongProgram(variant)).first;
         ++programsCompiled_;
     }
     return it->second;
@@ -111,10 +132,7 @@ void PhongRenderer::reloadShaders() {
     FlatProgram flat = buildFlatProgram();
     std::map<int, PhongProgram> rebuilt;
     for (const auto& [key, program] : phongPrograms_) {
-        const auto shading = static_cast<ShadingModel>(key / 100);
-        const auto view = static_cast<DebugView>((key / 10) % 10);
-        const auto output = static_cast<OutputEncoding>(key % 10);
-        rebuilt.emplace(key, buildPhongProgram(shading, view, output));
+        rebuilt.emplace(key, buildPhongProgram(program.variant));
         ++programsCompiled_;
     }
     flat_ = std::move(flat);
@@ -124,6 +142,8 @@ void PhongRenderer::reloadShaders() {
 void PhongRenderer::setMesh(const MeshData& mesh, const glm::mat4& normalization) {
     mesh_ = GpuMesh(mesh);
     normalization_ = normalization;
+    // Culling is safe only where no back face can show; a mirroring normalization would flip it.
+    cullBackFaces_ = mesh.closedOutward && glm::determinant(glm::mat3(normalization)) > 0.0f;
 }
 
 void PhongRenderer::draw(const Scene& scene, int width, int height, const DrawOptions& options) {
@@ -133,7 +153,6 @@ void PhongRenderer::draw(const Scene& scene, int width, int height, const DrawOp
     glClearDepth(1.0);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
-    glDisable(GL_CULL_FACE); // two-sided: open meshes show their inside
     glDisable(GL_BLEND);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     if (!mesh_) return;
@@ -144,6 +163,7 @@ void PhongRenderer::draw(const Scene& scene, int width, int height, const DrawOp
     const glm::mat4 modelView = view * scene.transform.matrix() * normalization_;
     const glm::mat3 normalMatrix = glm::inverseTranspose(glm::mat3(modelView));
     const glm::mat3 eyeToWorld = glm::transpose(glm::mat3(view)); // the view is rigid
+    const glm::mat4 inverseProjection = glm::inverse(projection);
 
     int lightCount = 0;
     for (const PointLight& light : scene.lights) {
@@ -158,14 +178,26 @@ void PhongRenderer::draw(const Scene& scene, int width, int height, const DrawOp
                         lightData_.data());
     glBindBufferBase(GL_UNIFORM_BUFFER, kLightsBinding, lightBuffer_.id());
 
-    const PhongProgram& p = phongProgramFor(scene);
+    // Open meshes are drawn two-sided (their inside shows, lit with the flipped normal); closed
+    // ones cull back faces, which halves llvmpipe's triangle setup. A negative scale or a mirroring
+    // transform would turn the winding inside out, so those draw two-sided too.
+    const bool cull = cullBackFaces_ && glm::determinant(glm::mat3(scene.transform.matrix())) > 0.0f;
+    if (cull) {
+        glEnable(GL_CULL_FACE);
+        glCullFace(GL_BACK);
+    } else {
+        glDisable(GL_CULL_FACE);
+    }
+
+    const PhongProgram& p = phongProgramFor(Variant{scene.shading, scene.view, scene.output, scene.attenuation.mode, lightCount});
     const Material& m = scene.material;
     p.program->use();
     glUniformMatrix4fv(p.modelView, 1, GL_FALSE, glm::value_ptr(modelView));
     glUniformMatrix4fv(p.projection, 1, GL_FALSE, glm::value_ptr(projection));
     glUniformMatrix3fv(p.normalMatrix, 1, GL_FALSE, glm::value_ptr(normalMatrix));
     glUniformMatrix3fv(p.eyeToWorld, 1, GL_FALSE, glm::value_ptr(eyeToWorld));
-    glUniform1i(p.lightCount, lightCount);
+    glUniformMatrix4fv(p.inverseProjection, 1, GL_FALSE, glm::value_ptr(inverseProjection));
+    glUniform4f(p.viewport, 0.0f, 0.0f, static_cast<float>(width), static_cast<float>(height));
     setVec3(p.ambient, scene.ambient);
     setVec3(p.oa, m.Oa);
     setVec3(p.od, m.Od);
@@ -174,11 +206,11 @@ void PhongRenderer::draw(const Scene& scene, int width, int height, const DrawOp
     glUniform1f(p.kd, m.kd);
     glUniform1f(p.ks, m.ks);
     glUniform1f(p.shininess, m.n);
-    glUniform1i(p.attenuationMode, static_cast<int>(scene.attenuation.mode));
     glUniform1f(p.fatt, scene.attenuation.Fatt);
     glUniform3f(p.attenuationC, scene.attenuation.c0, scene.attenuation.c1, scene.attenuation.c2);
     mesh_.draw();
 
+    glDisable(GL_CULL_FACE);
     if (options.wireframe) drawWireframe(projection * modelView);
     if (options.lightMarkers) drawMarkers(scene, view, projection, options.highlightedLight);
     glUseProgram(0);

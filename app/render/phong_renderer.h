@@ -1,8 +1,9 @@
 #pragma once
 // Draws a core Scene with the Phong equation into whatever framebuffer is bound. Owns the GPU
-// side only: programs (one per shading/view/output variant, compiled on first use and cached),
-// the uploaded mesh and the light uniform buffer. A material or light edit is a uniform update;
-// the mesh is uploaded only by setMesh().
+// side only: programs (one per variant: shading, view, output, attenuation mode and enabled light
+// count, compiled on first use and cached), the uploaded mesh and the light uniform buffer. A
+// material or light edit is a uniform update; turning a light on or off, or a new shading model,
+// compiles at most once; the mesh is uploaded only by setMesh().
 #include "gpu_mesh.h"
 #include "shader_program.h"
 #include "shader_source.h"
@@ -44,10 +45,20 @@ public:
     const glm::mat4& normalization() const { return normalization_; }
 
 private:
+    // What selects a program: the #defines it is compiled with.
+    struct Variant {
+        ShadingModel shading;
+        DebugView view;
+        OutputEncoding output;
+        AttenuationMode attenuation;
+        int lightCount; // enabled lights, 0..kMaxLights
+        int key() const;
+    };
     struct PhongProgram {
+        Variant variant;
         std::unique_ptr<ShaderProgram> program;
-        GLint modelView, projection, normalMatrix, eyeToWorld, lightCount, ambient, oa, od, os, ka, kd, ks,
-            shininess, attenuationMode, fatt, attenuationC;
+        GLint modelView, projection, normalMatrix, eyeToWorld, inverseProjection, viewport, ambient, oa, od, os, ka,
+            kd, ks, shininess, fatt, attenuationC;
     };
     struct FlatProgram {
         std::unique_ptr<ShaderProgram> program;
@@ -60,14 +71,14 @@ private:
         float ls[4];
     };
 
-    const PhongProgram& phongProgramFor(const Scene& scene);
-    PhongProgram buildPhongProgram(ShadingModel shading, DebugView view, OutputEncoding output) const;
+    const PhongProgram& phongProgramFor(const Variant& variant);
+    PhongProgram buildPhongProgram(const Variant& variant) const;
     FlatProgram buildFlatProgram() const;
     void drawMarkers(const Scene& scene, const glm::mat4& view, const glm::mat4& projection, int highlighted);
     void drawWireframe(const glm::mat4& modelViewProjection);
 
     ShaderSource source_;
-    std::map<int, PhongProgram> phongPrograms_; // keyed by variant; filled once per variant used
+    std::map<int, PhongProgram> phongPrograms_; // keyed by Variant::key(); filled once per variant used
     FlatProgram flat_;
     std::size_t programsCompiled_ = 0;
     gl::Buffer lightBuffer_;
@@ -75,6 +86,7 @@ private:
     GpuMesh mesh_;
     GpuMesh markerMesh_;
     glm::mat4 normalization_{1.0f};
+    bool cullBackFaces_ = false; // the mesh is closed and wound outward: its back faces never show
 };
 
 } // namespace phong

@@ -148,6 +148,7 @@ ObjModel loadObj(const std::filesystem::path& path, Diagnostics* diagnostics) {
         mesh.indices.push_back(it->second);
     }
     mesh.bounds = computeBounds(mesh.vertices);
+    mesh.closedOutward = isClosedOutward(mesh);
     return model;
 }
 

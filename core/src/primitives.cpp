@@ -57,6 +57,7 @@ MeshData makeGrid(int slices, int stacks, Surface at) {
         }
     }
     mesh.bounds = computeBounds(mesh.vertices);
+    mesh.closedOutward = isClosedOutward(mesh);
     return mesh;
 }
 
@@ -73,6 +74,7 @@ MeshData makeCube() {
         mesh.indices.insert(mesh.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
     }
     mesh.bounds = computeBounds(mesh.vertices);
+    mesh.closedOutward = isClosedOutward(mesh);
     return mesh;
 }
 

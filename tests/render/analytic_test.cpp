@@ -158,15 +158,32 @@ TEST_F(Analytic, MaterialAndLightEditsRecompileNothing) {
     Scene scene = planeScene();
     render(scene);
     const std::size_t compiled = renderer->programsCompiled();
-    for (int i = 0; i < 10; ++i) {
+    for (int i = 0; i < 10; ++i) { // material, light position and intensity edits: uniforms only
         scene.material.kd = 0.1f * static_cast<float>(i);
+        scene.material.n = 2.0f + static_cast<float>(i);
         scene.lights[0].position.x = 0.05f * static_cast<float>(i);
-        scene.lights.push_back(PointLight{"extra" + std::to_string(i), {0, 0, 1}}); // a change of light count
+        scene.lights[1].ld = glm::vec3(0.1f * static_cast<float>(i));
+        scene.attenuation.Fatt = 0.1f * static_cast<float>(i);
         render(scene);
     }
     EXPECT_EQ(renderer->programsCompiled(), compiled);
-    scene.shading = ShadingModel::Gouraud; // a change of variant compiles once, then never again
+    // A new light count or shading model compiles once, then never again.
+    scene.lights.push_back(PointLight{"extra", {0, 0, 1}});
     render(scene);
+    scene.shading = ShadingModel::Gouraud;
     render(scene);
-    EXPECT_EQ(renderer->programsCompiled(), compiled + 1);
+    EXPECT_EQ(renderer->programsCompiled(), compiled + 2);
+    for (int i = 0; i < 4; ++i) {
+        scene.lights.back().enabled = !scene.lights.back().enabled;
+        scene.shading = i % 2 ? ShadingModel::Gouraud : ShadingModel::Phong;
+        render(scene);
+    }
+    EXPECT_LE(renderer->programsCompiled(), compiled + 4); // each combination at most once
+    const std::size_t settled = renderer->programsCompiled();
+    for (int i = 0; i < 4; ++i) {
+        scene.lights.back().enabled = !scene.lights.back().enabled;
+        scene.shading = i % 2 ? ShadingModel::Gouraud : ShadingModel::Phong;
+        render(scene);
+    }
+    EXPECT_EQ(renderer->programsCompiled(), settled);
 }

@@ -29,9 +29,15 @@ struct MeshData {
     std::vector<Vertex> vertices;
     std::vector<std::uint32_t> indices; // three per triangle, counter-clockwise when seen from outside
     Bounds bounds;
+    // Closed (every edge shared by exactly two triangles, positions compared exactly), wound
+    // consistently and counter-clockwise seen from outside: its back faces can never be seen.
+    bool closedOutward = false;
 
     std::size_t triangleCount() const { return indices.size() / 3; }
 };
+
+// Computes MeshData::closedOutward.
+bool isClosedOutward(const MeshData& mesh);
 
 Bounds computeBounds(const std::vector<Vertex>& vertices);
 
