@@ -12,6 +12,7 @@ target_include_directories(phong_image PUBLIC image)
 target_link_libraries(phong_image PUBLIC phong::core PRIVATE third_party::stb phong::warnings)
 
 add_library(phong_render STATIC
+  render/g_buffer.cpp
   render/gpu_mesh.cpp
   render/offscreen_target.cpp
   render/phong_renderer.cpp

@@ -4,7 +4,11 @@ set(PHONG_SHADER_FILES
   ${CMAKE_CURRENT_SOURCE_DIR}/phong.vert
   ${CMAKE_CURRENT_SOURCE_DIR}/phong.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/flat.vert
-  ${CMAKE_CURRENT_SOURCE_DIR}/flat.frag)
+  ${CMAKE_CURRENT_SOURCE_DIR}/flat.frag
+  ${CMAKE_CURRENT_SOURCE_DIR}/fragment_common.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/gbuffer.frag
+  ${CMAKE_CURRENT_SOURCE_DIR}/fullscreen.vert
+  ${CMAKE_CURRENT_SOURCE_DIR}/deferred.frag)
 set(generated ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
 string(REPLACE ";" "|" shader_list "${PHONG_SHADER_FILES}") # a list survives the command line this way
 add_custom_command(

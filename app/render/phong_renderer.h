@@ -1,9 +1,15 @@
 #pragma once
 // Draws a core Scene with the Phong equation into whatever framebuffer is bound. Owns the GPU
-// side only: programs (one per variant: shading, view, output, attenuation mode and enabled light
-// count, compiled on first use and cached), the uploaded mesh and the light uniform buffer. A
-// material or light edit is a uniform update; turning a light on or off, or a new shading model,
-// compiles at most once; the mesh is uploaded only by setMesh().
+// side only: programs (one per variant: shading, view, output, attenuation mode, enabled light
+// count and path, compiled on first use and cached), the uploaded mesh, the light uniform buffer
+// and the G-buffer. A material or light edit is a uniform update; turning a light on or off, or a
+// new shading model, compiles at most once; the mesh is uploaded only by setMesh().
+//
+// Two paths compute the same equation with the same GLSL functions:
+//   deferred, for single-sampled offscreen targets (headless, tests, thumbnails): normals and
+//     depth first, then equation (7) once per covered pixel;
+//   forward, for multisampled targets such as the window, and for Gouraud (per-vertex) shading.
+#include "g_buffer.h"
 #include "gpu_mesh.h"
 #include "shader_program.h"
 #include "shader_source.h"
@@ -42,7 +48,8 @@ public:
     std::size_t triangleCount() const { return mesh_.indexCount() / 3u; }
     // How many programs have been compiled so far: tests use it to check that edits recompile nothing.
     std::size_t programsCompiled() const { return programsCompiled_; }
-    const glm::mat4& normalization() const { return normalization_; }
+    // Whether the last draw() took the deferred path.
+    bool lastDrawDeferred() const { return lastDrawDeferred_; }
 
 private:
     // What selects a program: the #defines it is compiled with.
@@ -52,13 +59,14 @@ private:
         OutputEncoding output;
         AttenuationMode attenuation;
         int lightCount; // enabled lights, 0..kMaxLights
+        bool deferred;  // the lighting pass of the deferred path
         int key() const;
     };
-    struct PhongProgram {
+    struct LightingProgram {
         Variant variant;
         std::unique_ptr<ShaderProgram> program;
         GLint modelView, projection, normalMatrix, eyeToWorld, inverseProjection, viewport, ambient, oa, od, os, ka,
-            kd, ks, shininess, fatt, attenuationC;
+            kd, ks, shininess, fatt, attenuationC, normals, depth;
     };
     struct FlatProgram {
         std::unique_ptr<ShaderProgram> program;
@@ -70,23 +78,38 @@ private:
         float ld[4];
         float ls[4];
     };
+    // Per-draw matrices shared by the passes.
+    struct Frame {
+        glm::mat4 view, projection, modelView, inverseProjection;
+        glm::mat3 normalMatrix, eyeToWorld;
+        int width, height, lightCount;
+    };
 
-    const PhongProgram& phongProgramFor(const Variant& variant);
-    PhongProgram buildPhongProgram(const Variant& variant) const;
+    const LightingProgram& programFor(const Variant& variant);
+    LightingProgram buildLightingProgram(const Variant& variant) const;
+    LightingProgram buildGBufferProgram() const;
     FlatProgram buildFlatProgram() const;
+    void setLightingUniforms(const LightingProgram& p, const Scene& scene, const Frame& f) const;
+    void drawForward(const Scene& scene, const Frame& f);
+    void drawDeferred(const Scene& scene, const Frame& f, GLuint target);
+    void setCulling(const Scene& scene) const;
     void drawMarkers(const Scene& scene, const glm::mat4& view, const glm::mat4& projection, int highlighted);
     void drawWireframe(const glm::mat4& modelViewProjection);
 
     ShaderSource source_;
-    std::map<int, PhongProgram> phongPrograms_; // keyed by Variant::key(); filled once per variant used
+    std::map<int, LightingProgram> programs_; // keyed by Variant::key(); filled once per variant used
+    LightingProgram gbufferProgram_;
     FlatProgram flat_;
     std::size_t programsCompiled_ = 0;
     gl::Buffer lightBuffer_;
     std::array<LightStd140, kMaxLights> lightData_{}; // staging, reused every frame
+    gl::VertexArray emptyVertexArray_;                // for the full-screen triangle
+    GBuffer gbuffer_;
     GpuMesh mesh_;
     GpuMesh markerMesh_;
     glm::mat4 normalization_{1.0f};
     bool cullBackFaces_ = false; // the mesh is closed and wound outward: its back faces never show
+    bool lastDrawDeferred_ = false;
 };
 
 } // namespace phong

@@ -67,18 +67,21 @@ std::string compareWithReference(const Scene& scene, const Image& image, int* co
     return worst > 2 ? worstText : "";
 }
 
-class Analytic : public phong::test::GlTest {
+// Single-sampled targets take the deferred path, multisampled ones (the window's) the forward
+// path: each test runs on both.
+class Analytic : public phong::test::GlTest, public ::testing::WithParamInterface<int> {
 protected:
     void SetUp() override {
         GlTest::SetUp();
         if (IsSkipped()) return;
         renderer = std::make_unique<PhongRenderer>();
-        target = std::make_unique<OffscreenTarget>(kSize, kSize);
+        target = std::make_unique<OffscreenTarget>(kSize, kSize, GetParam());
         renderer->setMesh(makePrimitive(Primitive::Plane), glm::mat4(1.0f));
     }
     Image render(const Scene& scene) {
         target->bind();
         renderer->draw(scene, kSize, kSize);
+        EXPECT_EQ(renderer->lastDrawDeferred(), GetParam() == 0 && scene.shading != ShadingModel::Gouraud);
         Image image;
         target->read(image);
         return image;
@@ -89,7 +92,7 @@ protected:
 
 } // namespace
 
-TEST_F(Analytic, EveryPixelOfALitPlaneMatchesTheReference) {
+TEST_P(Analytic, EveryPixelOfALitPlaneMatchesTheReference) {
     const std::vector<Attenuation> attenuations = {
         {AttenuationMode::None},
         {AttenuationMode::Constant, 0.6f},
@@ -120,7 +123,7 @@ TEST_F(Analytic, EveryPixelOfALitPlaneMatchesTheReference) {
     EXPECT_EQ(cases, 2 * 4 * 5 * 2);
 }
 
-TEST_F(Analytic, TheLitPlaneHasAHighlightAndAFalloff) {
+TEST_P(Analytic, TheLitPlaneHasAHighlightAndAFalloff) {
     // Guards the comparison above against a trivially uniform image.
     const Image image = render(planeScene());
     int darkest = 255 * 3, brightest = 0;
@@ -133,7 +136,7 @@ TEST_F(Analytic, TheLitPlaneHasAHighlightAndAFalloff) {
     EXPECT_GT(brightest - darkest, 150);
 }
 
-TEST_F(Analytic, AHighlightInsideATriangleShowsInPhongAndIsMissingInGouraud) {
+TEST_P(Analytic, AHighlightInsideATriangleShowsInPhongAndIsMissingInGouraud) {
     // A coarse sphere: the highlight of a light behind the camera falls at (0,0,1), which is no
     // vertex of this mesh (between 216 and 288 degrees around, between two rows of latitude).
     renderer->setMesh(makeSphere(5, 3), glm::mat4(1.0f));
@@ -154,7 +157,7 @@ TEST_F(Analytic, AHighlightInsideATriangleShowsInPhongAndIsMissingInGouraud) {
     EXPECT_LT(gouraudValue, 60);
 }
 
-TEST_F(Analytic, MaterialAndLightEditsRecompileNothing) {
+TEST_P(Analytic, MaterialAndLightEditsRecompileNothing) {
     Scene scene = planeScene();
     render(scene);
     const std::size_t compiled = renderer->programsCompiled();
@@ -187,3 +190,6 @@ TEST_F(Analytic, MaterialAndLightEditsRecompileNothing) {
     }
     EXPECT_EQ(renderer->programsCompiled(), settled);
 }
+
+INSTANTIATE_TEST_SUITE_P(Paths, Analytic, ::testing::Values(0, 4),
+                         [](const ::testing::TestParamInfo<int>& p) { return p.param ? "ForwardMsaa" : "Deferred"; });

@@ -1,0 +1,44 @@
+#include "g_buffer.h"
+
+#include "render_error.h"
+
+#include <string>
+
+namespace phong {
+namespace {
+
+gl::Texture makeTexture(GLenum internalFormat, GLenum format, GLenum type, int width, int height) {
+    gl::Texture t = gl::Texture::create();
+    glBindTexture(GL_TEXTURE_2D, t.id());
+    glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internalFormat), width, height, 0, format, type, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    return t;
+}
+
+} // namespace
+
+void GBuffer::ensureSize(int width, int height) {
+    if (width == width_ && height == height_ && framebuffer_) return;
+    GLint previous = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
+    normals_ = makeTexture(GL_RGBA32F, GL_RGBA, GL_FLOAT, width, height);
+    depth_ = makeTexture(GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, width, height);
+    framebuffer_ = gl::Framebuffer::create();
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, normals_.id(), 0);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depth_.id(), 0);
+    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
+    if (status != GL_FRAMEBUFFER_COMPLETE) throw RenderError("G-buffer is incomplete (status " + std::to_string(status) + ")");
+    width_ = width;
+    height_ = height;
+}
+
+void GBuffer::bind() const {
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
+    glViewport(0, 0, width_, height_);
+}
+
+} // namespace phong

@@ -1,0 +1,20 @@
+// Lighting pass of the deferred path: equation (7) once per covered pixel, from the G-buffer's
+// normal and depth. The same functions as the forward path, so the two agree to the last bit of
+// the depth buffer's precision.
+
+uniform sampler2D uNormals;
+uniform sampler2D uDepth;
+uniform mat3 uEyeToWorld;
+
+out vec4 fragColour;
+
+void main() {
+    ivec2 texel = ivec2(gl_FragCoord.xy - uViewport.xy);
+    vec3 P = eyePosition(gl_FragCoord.xy, texelFetch(uDepth, texel, 0).r);
+    vec3 N = facingNormal(P, texelFetch(uNormals, texel, 0).xyz);
+#if defined(VIEW_NORMALS)
+    fragColour = vec4(normalize(uEyeToWorld * N) * 0.5 + 0.5, 1.0);
+#else
+    fragColour = vec4(encodeOutput(selectView(phongTerms(P, N))), 1.0);
+#endif
+}
