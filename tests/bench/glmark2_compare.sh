@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Rendering speed, side by side in one run: phong-editor --bench against glmark2's phong shading
 # on glmark2's own bunny at 512x512 with 1, 8 and 32 lights. Prints a Markdown table of ms per
-# frame and the ratio glmark2 / ours (above 1: we are faster). A benchmark, not a test.
+# frame (each the median of three alternating runs) and the ratio glmark2 / ours (above 1: we are
+# faster). A benchmark, not a test.
 #   tests/bench/glmark2_compare.sh [path/to/phong-editor] [frames]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -17,15 +18,28 @@ xvfb=$!
 trap 'kill $xvfb 2>/dev/null; wait $xvfb 2>/dev/null || true' EXIT
 sleep 1
 
-echo "| lights | glmark2 ms/frame | phong-editor median ms/frame | phong-editor min | speed-up (glmark2 / ours) |"
-echo "|---:|---:|---:|---:|---:|"
+median3() { sort -g | sed -n 2p; }
+ours_ms() { # lights
+  "$editor" --headless --bench --model "$model" --lights "$1" --size 512x512 --frames "$frames" |
+    sed -E 's/.*"median_ms":([0-9.e+-]+).*/\1/'
+}
+glmark2_ms() { # lights
+  DISPLAY=$display glmark2 --off-screen -s 512x512 --frame-end finish \
+    -b "shading:shading=phong:model=bunny:num-lights=$1:duration=4" 2>&1 |
+    sed -nE 's/.*FrameTime: ([0-9.]+) ms.*/\1/p' | head -1
+}
+
+# Three runs of each, alternating, and the median of the three: the machine is shared and noisy.
+echo "| lights | glmark2 ms/frame | phong-editor ms/frame | speed-up (glmark2 / ours) |"
+echo "|---:|---:|---:|---:|"
 for n in 1 8 32; do
-  ours=$("$editor" --headless --bench --model "$model" --lights "$n" --size 512x512 --frames "$frames")
-  median=$(sed -E 's/.*"median_ms":([0-9.e+-]+).*/\1/' <<<"$ours")
-  min=$(sed -E 's/.*"min_ms":([0-9.e+-]+).*/\1/' <<<"$ours")
-  theirs=$(DISPLAY=$display glmark2 --off-screen -s 512x512 --frame-end finish \
-             -b "shading:shading=phong:model=bunny:num-lights=$n:duration=5" 2>&1 |
-           sed -nE 's/.*FrameTime: ([0-9.]+) ms.*/\1/p' | head -1)
-  ratio=$(awk -v a="$theirs" -v b="$median" 'BEGIN { printf "%.2f", a / b }')
-  printf "| %d | %.2f | %.2f | %.2f | %sx |\n" "$n" "$theirs" "$median" "$min" "$ratio"
+  ours=() theirs=()
+  for run in 1 2 3; do
+    theirs+=("$(glmark2_ms "$n")")
+    ours+=("$(ours_ms "$n")")
+  done
+  t=$(printf '%s\n' "${theirs[@]}" | median3)
+  o=$(printf '%s\n' "${ours[@]}" | median3)
+  ratio=$(awk -v a="$t" -v b="$o" 'BEGIN { printf "%.2f", a / b }')
+  printf "| %d | %.2f | %.2f | %sx |\n" "$n" "$t" "$o" "$ratio"
 done
