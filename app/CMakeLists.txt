@@ -13,6 +13,7 @@ target_link_libraries(phong_image PUBLIC phong::core PRIVATE third_party::stb ph
 
 add_library(phong_render STATIC
   render/g_buffer.cpp
+  render/gl_info.cpp
   render/gpu_mesh.cpp
   render/offscreen_target.cpp
   render/phong_renderer.cpp

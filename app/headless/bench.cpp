@@ -1,6 +1,7 @@
 // --headless --bench: frame times of a model with N lights, for comparison with glmark2.
-// Each frame ends with glFinish so the time is the GPU's (llvmpipe's) work, not the queueing.
+// Each frame waits for the GL to finish, so the time is the GPU's (llvmpipe's) work, not the queueing.
 #include "exit_codes.h"
+#include "gl_info.h"
 #include "headless.h"
 #include "headless_gpu.h"
 #include "render_error.h"
@@ -8,7 +9,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <epoxy/gl.h>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <numeric>
@@ -57,12 +57,12 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
         HeadlessGpu gpu(options.common);
         gpu.meshes() = std::move(meshes);
         for (int i = 0; i < 3; ++i) gpu.draw(scene); // warm-up: upload, first-use compiles
-        glFinish();
+        waitForGpu();
         std::vector<double> ms(static_cast<std::size_t>(options.frames));
         for (double& t : ms) {
             const auto start = std::chrono::steady_clock::now();
             gpu.draw(scene);
-            glFinish();
+            waitForGpu();
             t = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         }
         std::vector<double> sorted = ms;

@@ -2,8 +2,9 @@
 
 #include "render_error.h"
 
-#include <epoxy/egl.h> // epoxy's EGL header, so it and <epoxy/gl.h> agree on the Khronos types
-#include <epoxy/gl.h>
+#include "gl_info.h"
+
+#include <epoxy/egl.h> // epoxy's EGL header, matching the renderer's <epoxy/gl.h> on the Khronos types
 #include <string>
 #include <vector>
 
@@ -103,11 +104,7 @@ EglContext::EglContext() : state_(std::make_unique<State>()) {
         eglTerminate(state_->display);
         throw RenderError("EGL cannot make the context current without a surface");
     }
-    const auto str = [](GLenum name) {
-        const auto* s = reinterpret_cast<const char*>(glGetString(name));
-        return std::string(s ? s : "?");
-    };
-    description_ = platform + ", OpenGL " + str(GL_VERSION) + ", " + str(GL_RENDERER);
+    description_ = platform + ", " + glContextDescription();
 }
 
 EglContext::~EglContext() {
