@@ -41,21 +41,8 @@ constexpr ClassicEntry kClassicTable[] = {
 
 std::vector<Material> buildLibrary() {
     std::vector<Material> library;
-    for (const ClassicEntry& e : kClassicTable) {
-        const SplitReflectance a = splitReflectance(e.ambient);
-        const SplitReflectance d = splitReflectance(e.diffuse);
-        const SplitReflectance s = splitReflectance(e.specular);
-        Material m;
-        m.name = e.name;
-        m.Oa = a.colour;
-        m.ka = a.coefficient;
-        m.Od = d.colour;
-        m.kd = d.coefficient;
-        m.Os = s.colour;
-        m.ks = s.coefficient;
-        m.n = std::max(kShininessMin, e.shininessFraction * 128.0f);
-        library.push_back(m);
-    }
+    for (const ClassicEntry& e : kClassicTable)
+        library.push_back(materialFromReflectances(e.name, e.ambient, e.diffuse, e.specular, e.shininessFraction * 128.0f));
     return library;
 }
 

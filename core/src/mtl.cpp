@@ -12,23 +12,14 @@
 namespace phong {
 
 Material materialFromMtl(const tinyobj::material_t& m, const std::string& file, Diagnostics* diagnostics) {
-    const auto split = [&](const tinyobj::real_t* k, const char* key) {
+    const auto reflectance = [&](const tinyobj::real_t* k, const char* key) {
         const glm::vec3 combined{k[0], k[1], k[2]};
         if (diagnostics && glm::any(glm::greaterThan(combined, glm::vec3(1.0f))))
             diagnostics->warn(located(file, "material \"" + m.name + "\": " + key + " above 1 scaled into [0,1]"));
-        return splitReflectance(combined);
+        return combined;
     };
-    Material out;
-    out.name = m.name;
-    const SplitReflectance a = split(m.ambient, "Ka"), d = split(m.diffuse, "Kd"), s = split(m.specular, "Ks");
-    out.Oa = a.colour;
-    out.ka = a.coefficient;
-    out.Od = d.colour;
-    out.kd = d.coefficient;
-    out.Os = s.colour;
-    out.ks = s.coefficient;
-    out.n = std::clamp(static_cast<float>(m.shininess), kShininessMin, kShininessMax);
-    return out;
+    return materialFromReflectances(m.name, reflectance(m.ambient, "Ka"), reflectance(m.diffuse, "Kd"),
+                                    reflectance(m.specular, "Ks"), static_cast<float>(m.shininess));
 }
 
 std::string materialToMtl(const Material& m) {

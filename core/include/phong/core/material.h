@@ -32,4 +32,8 @@ struct SplitReflectance {
 };
 SplitReflectance splitReflectance(glm::vec3 combined);
 
+// A material from combined ambient, diffuse and specular reflectances (MTL's Ka/Kd/Ks, the classic
+// tables), each split as above; n is clamped into [kShininessMin, kShininessMax].
+Material materialFromReflectances(std::string name, glm::vec3 ambient, glm::vec3 diffuse, glm::vec3 specular, float n);
+
 } // namespace phong
