@@ -18,6 +18,10 @@
 
 namespace phong {
 
+// How much bigger than ImGui's 13-pixel default the UI is drawn (the window loads its font at
+// 13 px times the monitor's content scale). Sizes in the panels are multiplied by it.
+inline float uiScale() { return ImGui::GetFontSize() / 13.0f; }
+
 struct Message {
     enum class Level { Info, Warning, Error };
     Level level;

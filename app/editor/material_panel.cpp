@@ -5,7 +5,7 @@
 namespace phong {
 
 void placePanel(float x, float y, float width, float height) {
-    const float scale = ImGui::GetIO().FontGlobalScale;
+    const float scale = uiScale();
     ImGui::SetNextWindowPos(ImVec2(x * scale, y * scale), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(width * scale, height * scale), ImGuiCond_FirstUseEver);
 }

@@ -13,7 +13,7 @@ constexpr float kThumb = 48.0f;
 bool presetTile(EditorContext& c, const Material& m, const std::string& noteName) {
     ImGui::PushID(noteName.c_str());
     ImGui::BeginGroup();
-    const float size = kThumb * ImGui::GetIO().FontGlobalScale;
+    const float size = kThumb * uiScale();
     const ImTextureID texture = c.services->thumbnail(m);
     bool clicked;
     if (texture) {
@@ -35,7 +35,7 @@ bool presetTile(EditorContext& c, const Material& m, const std::string& noteName
 // Lays tiles out in rows that fit the panel.
 template <typename OnClick>
 void tileGrid(EditorContext& c, const std::vector<Material>& materials, const std::string& prefix, OnClick onClick) {
-    const float step = (kThumb + 14.0f) * ImGui::GetIO().FontGlobalScale;
+    const float step = (kThumb + 14.0f) * uiScale();
     const int perRow = std::max(1, static_cast<int>(ImGui::GetContentRegionAvail().x / step));
     for (std::size_t i = 0; i < materials.size(); ++i) {
         if (i % static_cast<std::size_t>(perRow) != 0) ImGui::SameLine();
@@ -97,7 +97,7 @@ void drawPresetsPanel(EditorContext& c) {
         const std::vector<Material> mine = c.presetsInFolder(); // a copy: deleting changes the list
         if (mine.empty()) ImGui::TextDisabled("None yet: save the current material above.");
         std::string toDelete;
-        const float step = (kThumb + 14.0f) * ImGui::GetIO().FontGlobalScale;
+        const float step = (kThumb + 14.0f) * uiScale();
         const int perRow = std::max(1, static_cast<int>(ImGui::GetContentRegionAvail().x / step));
         for (std::size_t i = 0; i < mine.size(); ++i) {
             if (i % static_cast<std::size_t>(perRow) != 0) ImGui::SameLine();

@@ -65,7 +65,9 @@ void drawTransformPanel(EditorContext& c) {
     editDrag3(c, "translate", "transform.translate", scene.transform.translate, 0.01f);
     editDrag3(c, "rotate (deg)", "transform.rotate_deg", scene.transform.rotateDeg, 0.5f);
     editDrag(c, "scale", "transform.scale", scene.transform.scale, 0.005f, 0.001f, 1000.0f);
-    ImGui::TextDisabled("Shift+drag moves, Ctrl+drag rotates, Ctrl+wheel scales.");
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("In the viewport: Shift+drag moves, Ctrl+drag rotates, Ctrl+wheel scales.");
+    ImGui::PopStyleColor();
     sectionHeading("Camera");
     editDrag(c, "fov y (deg)", "camera.fov_y_deg", scene.camera.fovYDeg, 0.2f, 1.0f, 170.0f);
     editDrag3(c, "eye", "camera.eye", scene.camera.eye, 0.02f);

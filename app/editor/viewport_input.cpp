@@ -28,7 +28,7 @@ glm::vec3 unproject(const Camera& camera, const ImGuiIO& io, ImVec2 mouse, float
 int pickLight(const Scene& scene, const ImGuiIO& io, ImVec2 mouse) {
     const glm::mat4 viewProjection = scene.camera.projection(aspectOf(io)) * scene.camera.view();
     int best = -1;
-    float bestDistance = kPickRadiusPixels * std::max(1.0f, io.FontGlobalScale);
+    float bestDistance = kPickRadiusPixels * std::max(1.0f, uiScale());
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         const glm::vec4 clip = viewProjection * glm::vec4(scene.lights[i].position, 1.0f);
         if (clip.w <= 0.0f) continue;

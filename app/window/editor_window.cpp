@@ -162,8 +162,12 @@ public:
         io.IniFilename = iniPath_.c_str();
         float scaleX = 1.0f, scaleY = 1.0f;
         glfwGetWindowContentScale(window, &scaleX, &scaleY);
-        const float scale = std::max(1.0f, std::max(scaleX, scaleY)); // high-DPI: bigger text and widgets
-        io.FontGlobalScale = scale;
+        // High-DPI: the font is rasterized at the scaled size (sharp, unlike a scaled 13 px font)
+        // and every style size grows with it.
+        const float scale = std::max(1.0f, std::max(scaleX, scaleY));
+        ImFontConfig font;
+        font.SizePixels = 13.0f * scale;
+        io.Fonts->AddFontDefault(&font);
         ImGui::StyleColorsDark();
         ImGui::GetStyle().ScaleAllSizes(scale);
         ImGui_ImplGlfw_InitForOpenGL(window, true);
