@@ -1,5 +1,9 @@
 #include "phong/core/document.h"
 
+#include "phong/core/scene_json.h"
+
+#include <algorithm>
+
 namespace phong {
 
 double Document::steadySeconds() {
@@ -12,6 +16,8 @@ void Document::execute(std::unique_ptr<Command> command, EditMode mode) {
     std::shared_ptr<Command> recorded = recording_on_ ? std::shared_ptr<Command>(command->clone()) : nullptr;
     const bool merged = history_.execute(scene_, std::move(command), mode == EditMode::Continue);
     ++revision_;
+    // A new step made after undoing past the recording's start belongs to the recording.
+    recordingBase_ = std::min(recordingBase_, history_.cursor() - 1);
     if (recording_on_) {
         // A merged drag is one event holding its latest value, as it is one undo step.
         SessionEvent event{SessionEvent::Kind::Edit, 0.0, std::move(recorded), {}};
@@ -20,22 +26,45 @@ void Document::execute(std::unique_ptr<Command> command, EditMode mode) {
 }
 
 bool Document::undo() {
+    // Undoing a step made before the recording began cannot replay as "undo" (the replay has no
+    // such step): it is recorded as the edits that give the same scene.
+    const bool beforeRecording = recording_on_ && history_.cursor() <= recordingBase_;
+    const Json before = beforeRecording ? toJson(scene_, {}) : Json();
     if (!history_.undo(scene_)) return false;
     ++revision_;
-    if (recording_on_) record(SessionEvent{SessionEvent::Kind::Undo, 0.0, nullptr, {}}, false);
+    if (beforeRecording) {
+        recordDifference(before);
+    } else if (recording_on_) {
+        record(SessionEvent{SessionEvent::Kind::Undo, 0.0, nullptr, {}}, false);
+    }
     return true;
 }
 
 bool Document::redo() {
+    const bool beforeRecording = recording_on_ && history_.cursor() < recordingBase_;
+    const Json before = beforeRecording ? toJson(scene_, {}) : Json();
     if (!history_.redo(scene_)) return false;
     ++revision_;
-    if (recording_on_) record(SessionEvent{SessionEvent::Kind::Redo, 0.0, nullptr, {}}, false);
+    if (beforeRecording) {
+        recordDifference(before);
+    } else if (recording_on_) {
+        record(SessionEvent{SessionEvent::Kind::Redo, 0.0, nullptr, {}}, false);
+    }
     return true;
+}
+
+void Document::recordDifference(const Json& before) {
+    const Json after = toJson(scene_, {});
+    for (const auto& [key, value] : after.items()) {
+        if (before.contains(key) && before[key] == value) continue;
+        record(SessionEvent{SessionEvent::Kind::Edit, 0.0, std::make_shared<SetPropertyCommand>(key, value), {}}, false);
+    }
 }
 
 void Document::reset(Scene scene) {
     scene_ = std::move(scene);
     history_.clear();
+    recordingBase_ = 0;
     ++revision_;
     recording_on_ = false;
 }
@@ -44,6 +73,7 @@ void Document::startRecording() {
     recording_ = Session{scene_, {}};
     recording_on_ = true;
     recordingStart_ = clock_();
+    recordingBase_ = history_.cursor();
     history_.seal(); // an edit before the recording began is not continued by one inside it
 }
 

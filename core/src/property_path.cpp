@@ -86,11 +86,11 @@ void setProperty(Scene& scene, std::string_view path, const Json& value, const P
     } else {
         replaceField(section, p.field, value, path, place);
     }
-    // Re-reading the whole scene with only this section replaced reuses every validation rule.
+    // Re-reading the scene with only this section given reuses every validation rule; the other
+    // sections keep their values (they are the defaults of the read).
     Json wrapper = Json::object();
     wrapper[std::string(p.section)] = section;
-    const Place sectionPlace(place.context(), place.path());
-    scene = sceneFromJson(wrapper, sectionPlace, scene);
+    scene = sceneFromJson(wrapper, place, scene);
 }
 
 } // namespace phong

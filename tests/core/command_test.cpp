@@ -208,3 +208,27 @@ TEST(Document, RecordsEditsDragsUndoRedoAndSnapshotsAsSessionEvents) {
     EXPECT_EQ(j["events"][4]["name"], "after-rim");
     EXPECT_EQ(doc.recording().scene, defaultScene()); // the scene as recording began
 }
+
+TEST(Document, UndoingPastTheRecordingsStartIsRecordedAsTheEditsThatReplayIt) {
+    Document doc;
+    doc.execute(set("material.kd", 0.1));   // before the recording
+    doc.startRecording();
+    doc.execute(set("material.ks", 0.2));
+    doc.undo();                              // a recorded step: recorded as "undo"
+    doc.undo();                              // the step before the recording: recorded as a set
+    doc.redo();                              // likewise, as a set
+    doc.execute(set("shading", "gouraud"));
+    doc.stopRecording();
+    const Json events = sessionToJson(doc.recording(), {})["events"];
+    ASSERT_EQ(events.size(), 5u);
+    EXPECT_EQ(events[1]["op"], "undo");
+    EXPECT_EQ(events[2]["op"], "set");
+    EXPECT_EQ(events[2]["path"], "material");
+    EXPECT_EQ(events[3]["path"], "material");
+    // Replayed from the recording's scene, it reaches the live scene.
+    Document replay(doc.recording().scene);
+    SessionPlayer player(std::make_shared<const Session>(doc.recording()));
+    player.rewind(replay);
+    while (!player.done()) player.step(replay);
+    EXPECT_EQ(replay.scene(), doc.scene());
+}

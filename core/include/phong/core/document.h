@@ -47,6 +47,7 @@ public:
 
 private:
     void record(SessionEvent event, bool replaceLast);
+    void recordDifference(const Json& sceneBefore);
 
     Scene scene_;
     History history_;
@@ -55,6 +56,7 @@ private:
     Session recording_;
     bool recording_on_ = false;
     double recordingStart_ = 0.0;
+    std::size_t recordingBase_ = 0; // history steps below this index were made before the recording
 };
 
 // Steps through a session's events on a document, for the headless replay and the editor's
