@@ -45,7 +45,11 @@ Json SetPropertyCommand::toJson(const std::filesystem::path& baseDir) const {
     return Json{{"op", "set"}, {"path", path_}, {"value", value}};
 }
 
-std::string SetPropertyCommand::label() const { return "Set " + path_ + " = " + value_.dump(); }
+std::string SetPropertyCommand::label() const {
+    // Short values read well in the history list; a whole camera or material does not.
+    const std::string value = value_.dump();
+    return value.size() <= 32 ? "Set " + path_ + " = " + value : "Set " + path_;
+}
 
 // --- AddLightCommand / RemoveLightCommand ---
 
