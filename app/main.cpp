@@ -5,7 +5,6 @@
 #include "headless.h"
 
 #include <CLI/CLI.hpp>
-#include <cstdlib>
 #include <iostream>
 
 namespace {

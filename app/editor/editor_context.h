@@ -72,7 +72,6 @@ struct EditorContext {
     int selectedLight = -1;
     bool showHelp = false;
     bool showHistory = true;
-    bool showDemo = false;
 
     std::array<float, 240> frameTimesMs{}; // ring buffer for the View panel's graph
     int frameTimeCursor = 0;

@@ -78,7 +78,6 @@ TEST_F(EditorUiTest, AddingBeyondTheMaximumIsRefusedWithAMessage) {
     h().frame(2);
     h().click("lights.add"); // disabled: nothing happens
     EXPECT_EQ(h().scene().lights.size(), static_cast<std::size_t>(kMaxLights));
-    AddLightCommand extra(PointLight{"extra"});
     EXPECT_FALSE(h().context().execute(std::make_unique<AddLightCommand>(PointLight{"extra"})));
     ASSERT_FALSE(h().context().messages.empty());
     EXPECT_NE(h().context().messages.back().text.find("maximum of 64"), std::string::npos);
