@@ -5,6 +5,15 @@
 namespace phong {
 namespace {
 
+// The compiler's or linker's message for a shader or program object.
+std::string infoLog(GLuint id, void (*getiv)(GLuint, GLenum, GLint*), void (*getLog)(GLuint, GLsizei, GLsizei*, GLchar*)) {
+    GLint length = 0;
+    getiv(id, GL_INFO_LOG_LENGTH, &length);
+    std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
+    getLog(id, length, nullptr, log.data());
+    return log.c_str();
+}
+
 gl::Shader compile(GLenum stage, const std::string& source, const std::string& label, const std::vector<std::string>& files) {
     gl::Shader shader(glCreateShader(stage));
     const char* text = source.c_str();
@@ -13,14 +22,11 @@ gl::Shader compile(GLenum stage, const std::string& source, const std::string& l
     GLint ok = GL_FALSE;
     glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
     if (ok != GL_TRUE) {
-        GLint length = 0;
-        glGetShaderiv(shader.id(), GL_INFO_LOG_LENGTH, &length);
-        std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
-        glGetShaderInfoLog(shader.id(), length, nullptr, log.data());
+        const std::string log = infoLog(shader.id(), glGetShaderiv, glGetShaderInfoLog);
         std::string legend;
         for (std::size_t i = 0; i < files.size(); ++i) legend += " " + std::to_string(i) + "=" + files[i];
         throw RenderError(label + ": " + (stage == GL_VERTEX_SHADER ? "vertex" : "fragment") +
-                          " shader does not compile (file numbers:" + legend + "):\n" + log.c_str());
+                          " shader does not compile (file numbers:" + legend + "):\n" + log);
     }
     return shader;
 }
@@ -39,13 +45,8 @@ ShaderProgram::ShaderProgram(const std::string& label, const std::string& vertex
     glDetachShader(program_.id(), fragment.id());
     GLint ok = GL_FALSE;
     glGetProgramiv(program_.id(), GL_LINK_STATUS, &ok);
-    if (ok != GL_TRUE) {
-        GLint length = 0;
-        glGetProgramiv(program_.id(), GL_INFO_LOG_LENGTH, &length);
-        std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
-        glGetProgramInfoLog(program_.id(), length, nullptr, log.data());
-        throw RenderError(label + ": program does not link:\n" + log.c_str());
-    }
+    if (ok != GL_TRUE)
+        throw RenderError(label + ": program does not link:\n" + infoLog(program_.id(), glGetProgramiv, glGetProgramInfoLog));
 }
 
 } // namespace phong

@@ -4,6 +4,8 @@
 #include "image.h"
 #include "offscreen_target.h"
 #include "phong_renderer.h"
+#include "render_error.h"
+#include "support/test_paths.h"
 
 #include "phong/core/mesh.h"
 #include "phong/core/reference.h"
@@ -193,3 +195,31 @@ TEST_P(Analytic, MaterialAndLightEditsRecompileNothing) {
 
 INSTANTIATE_TEST_SUITE_P(Paths, Analytic, ::testing::Values(0, 4),
                          [](const ::testing::TestParamInfo<int>& p) { return p.param ? "ForwardMsaa" : "Deferred"; });
+
+class ShaderReload : public phong::test::GlTest {};
+
+TEST_F(ShaderReload, ShadersReloadFromAFolderAndABrokenOneKeepsTheOldPrograms) {
+    phong::test::TempDir dir;
+    for (const auto& entry : std::filesystem::directory_iterator(PHONG_SHADER_SOURCE_DIR))
+        if (entry.path().extension() != ".txt" && entry.path().extension() != ".cmake" && entry.path().extension() != ".h")
+            std::filesystem::copy_file(entry.path(), dir / entry.path().filename().string());
+    PhongRenderer renderer{ShaderSource(dir.path())};
+    renderer.setMesh(makePrimitive(Primitive::Plane), glm::mat4(1.0f));
+    OffscreenTarget target(32, 32);
+    target.bind();
+    renderer.draw(planeScene(), 32, 32);
+    renderer.reloadShaders(); // unchanged files: rebuilt without complaint
+
+    phong::test::writeText(dir / "lighting.glsl", "this is not GLSL");
+    try {
+        renderer.reloadShaders();
+        FAIL() << "expected a compile error";
+    } catch (const RenderError& e) {
+        EXPECT_NE(std::string(e.what()).find("does not compile"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("lighting.glsl"), std::string::npos) << e.what();
+    }
+    renderer.draw(planeScene(), 32, 32); // still draws with the programs it had
+    Image image;
+    target.read(image);
+    EXPECT_GT(image.pixel(16, 16)[2], 40);
+}
