@@ -1,37 +1,16 @@
 #include "phong/core/mesh.h"
 
-#include <cstring>
+#include "position_weld.h"
+
 #include <glm/geometric.hpp>
 #include <unordered_map>
 
 namespace phong {
-namespace {
-
-// Vertices at the same position are one corner: primitives and OBJ files repeat positions
-// along seams (with other normals), which must not read as holes.
-std::vector<std::uint32_t> cornerIds(const MeshData& mesh) {
-    std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> buckets;
-    std::vector<std::uint32_t> ids(mesh.vertices.size());
-    for (std::uint32_t i = 0; i < mesh.vertices.size(); ++i) {
-        const glm::vec3 p = mesh.vertices[i].position + glm::vec3(0.0f); // -0 becomes +0
-        std::uint32_t bits[3];
-        std::memcpy(bits, &p, sizeof bits);
-        const std::uint64_t h = (std::uint64_t(bits[0]) * 73856093u) ^ (std::uint64_t(bits[1]) * 19349663u) ^
-                                (std::uint64_t(bits[2]) * 83492791u);
-        std::uint32_t id = i;
-        for (std::uint32_t other : buckets[h])
-            if (mesh.vertices[other].position == p) id = ids[other];
-        if (id == i) buckets[h].push_back(i);
-        ids[i] = id;
-    }
-    return ids;
-}
-
-} // namespace
 
 bool isClosedOutward(const MeshData& mesh) {
     if (mesh.indices.empty()) return false;
-    const std::vector<std::uint32_t> id = cornerIds(mesh);
+    const std::vector<std::uint32_t> id =
+        weldExactPositions(mesh.vertices.size(), [&](std::uint32_t i) { return mesh.vertices[i].position; });
     // Each directed edge once, and its reverse once: closed and consistently wound.
     std::unordered_map<std::uint64_t, int> directed;
     double volume = 0.0; // six times the signed volume: positive when wound outward

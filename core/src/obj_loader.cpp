@@ -1,5 +1,6 @@
 #include "mtl_material.h"
 #include "obj_check.h"
+#include "position_weld.h"
 #include "phong/core/mesh.h"
 
 #include <algorithm>
@@ -32,24 +33,6 @@ glm::vec3 positionAt(const tinyobj::attrib_t& a, std::uint32_t i) {
     return {a.vertices[3 * i], a.vertices[3 * i + 1], a.vertices[3 * i + 2]};
 }
 
-// Positions equal to the bit are one vertex for smoothing: files such as the Utah teapot
-// repeat vertices along patch seams, and smoothing by index alone would leave the seams visible.
-std::vector<std::uint32_t> weldPositions(const tinyobj::attrib_t& a, std::size_t count) {
-    std::vector<std::uint32_t> weld(count);
-    std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> buckets;
-    for (std::uint32_t i = 0; i < count; ++i) {
-        const glm::vec3 p = positionAt(a, i) + glm::vec3(0.0f); // -0 becomes +0
-        std::uint32_t bits[3];
-        std::memcpy(bits, &p, sizeof bits);
-        const std::uint64_t h = mix(mix(bits[0], bits[1]), bits[2]);
-        std::uint32_t id = i;
-        for (std::uint32_t other : buckets[h])
-            if (positionAt(a, other) == p) id = other;
-        if (id == i) buckets[h].push_back(i);
-        weld[i] = id;
-    }
-    return weld;
-}
 
 } // namespace
 
@@ -109,7 +92,8 @@ ObjModel loadObj(const std::filesystem::path& path, Diagnostics* diagnostics) {
     if (corners.empty()) throw InputError(located(file, "no faces: nothing to draw"));
 
     // Generated normals: angle-weighted sums per (welded position, smoothing group).
-    const std::vector<std::uint32_t> weld = weldPositions(attrib, positionCount);
+    const std::vector<std::uint32_t> weld =
+        weldExactPositions(positionCount, [&](std::uint32_t i) { return positionAt(attrib, i); });
     using Key = std::pair<std::uint64_t, std::int64_t>;
     std::unordered_map<Key, glm::vec3, KeyHash> generated;
     for (std::size_t t = 0; t < corners.size(); t += 3) {
