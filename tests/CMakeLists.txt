@@ -20,7 +20,7 @@ gtest_discover_tests(core_tests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)
 
 # Renderer tests: an EGL context, no window. Mesa allocates at exit in ways LeakSanitizer reports,
 # so leak checking is off for the tests that load it (ASan's other checks stay on).
-add_executable(render_tests render/analytic_test.cpp render/replay_test.cpp)
+add_executable(render_tests render/analytic_test.cpp render/replay_test.cpp support/allocation_counter.cpp)
 target_link_libraries(render_tests PRIVATE phong::headless phong_test_support phong::warnings)
 target_compile_definitions(render_tests PRIVATE PHONG_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   PHONG_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders")
@@ -28,7 +28,7 @@ gtest_discover_tests(render_tests TEST_PREFIX "render." DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 
 # UI tests: the real panels with synthetic ImGui input in an EGL context.
-add_executable(ui_tests ui/ui_harness.cpp ui/editor_ui_test.cpp)
+add_executable(ui_tests ui/ui_harness.cpp ui/editor_ui_test.cpp support/allocation_counter.cpp)
 target_link_libraries(ui_tests PRIVATE phong::editor_ui phong::headless phong_test_support phong::warnings)
 target_include_directories(ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(ui_tests TEST_PREFIX "ui." DISCOVERY_TIMEOUT 60

@@ -6,8 +6,9 @@ namespace phong {
 namespace {
 
 // Commands the change (merged while the widget stays active) and closes the step at the end.
-bool commit(EditorContext& c, bool changed, const std::string& path, Json value) {
-    if (changed) c.execute(std::make_unique<SetPropertyCommand>(path, std::move(value)), EditMode::Continue);
+template <typename MakeValue>
+bool commit(EditorContext& c, bool changed, std::string_view path, MakeValue makeValue) {
+    if (changed) c.execute(std::make_unique<SetPropertyCommand>(std::string(path), makeValue()), EditMode::Continue);
     if (ImGui::IsItemDeactivatedAfterEdit()) c.document.endEdit();
     c.note(path);
     return changed;
@@ -15,49 +16,49 @@ bool commit(EditorContext& c, bool changed, const std::string& path, Json value)
 
 } // namespace
 
-bool editSlider(EditorContext& c, const char* label, const std::string& path, float value, float lo, float hi,
+bool editSlider(EditorContext& c, const char* label, std::string_view path, float value, float lo, float hi,
                 const char* format, ImGuiSliderFlags flags) {
     const bool changed = ImGui::SliderFloat(label, &value, lo, hi, format, flags);
-    return commit(c, changed, path, value);
+    return commit(c, changed, path, [&] { return Json(value); });
 }
 
-bool editDrag(EditorContext& c, const char* label, const std::string& path, float value, float speed, float lo, float hi,
+bool editDrag(EditorContext& c, const char* label, std::string_view path, float value, float speed, float lo, float hi,
               const char* format) {
     const bool changed = ImGui::DragFloat(label, &value, speed, lo, hi, format, ImGuiSliderFlags_AlwaysClamp);
-    return commit(c, changed, path, value);
+    return commit(c, changed, path, [&] { return Json(value); });
 }
 
-bool editDrag3(EditorContext& c, const char* label, const std::string& path, glm::vec3 value, float speed, float lo,
+bool editDrag3(EditorContext& c, const char* label, std::string_view path, glm::vec3 value, float speed, float lo,
                float hi) {
     const bool changed = ImGui::DragFloat3(label, &value.x, speed, lo, hi, "%.3f");
-    return commit(c, changed, path, toJson(value));
+    return commit(c, changed, path, [&] { return toJson(value); });
 }
 
-bool editColour(EditorContext& c, const char* label, const std::string& path, glm::vec3 value, bool hdr) {
+bool editColour(EditorContext& c, const char* label, std::string_view path, glm::vec3 value, bool hdr) {
     const ImGuiColorEditFlags flags = ImGuiColorEditFlags_Float | (hdr ? ImGuiColorEditFlags_HDR : 0);
     const bool changed = ImGui::ColorEdit3(label, &value.x, flags);
     if (changed && hdr) value = glm::max(value, glm::vec3(0.0f));
-    return commit(c, changed, path, toJson(value));
+    return commit(c, changed, path, [&] { return toJson(value); });
 }
 
-bool editCheckbox(EditorContext& c, const char* label, const std::string& path, bool value) {
+bool editCheckbox(EditorContext& c, const char* label, std::string_view path, bool value) {
     const bool changed = ImGui::Checkbox(label, &value);
     if (changed) {
-        c.execute(std::make_unique<SetPropertyCommand>(path, value));
+        c.execute(std::make_unique<SetPropertyCommand>(std::string(path), value));
         c.document.endEdit();
     }
     c.note(path);
     return changed;
 }
 
-bool editChoice(EditorContext& c, const char* label, const std::string& path, std::string_view current,
+bool editChoice(EditorContext& c, const char* label, std::string_view path, std::string_view current,
                 std::span<const char* const> names) {
     int index = 0;
     for (std::size_t i = 0; i < names.size(); ++i)
         if (current == names[i]) index = static_cast<int>(i);
     const bool changed = ImGui::Combo(label, &index, names.data(), static_cast<int>(names.size()));
     if (changed) {
-        c.execute(std::make_unique<SetPropertyCommand>(path, names[static_cast<std::size_t>(index)]));
+        c.execute(std::make_unique<SetPropertyCommand>(std::string(path), names[static_cast<std::size_t>(index)]));
         c.document.endEdit();
     }
     c.note(path);

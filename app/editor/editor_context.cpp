@@ -21,8 +21,8 @@ bool EditorContext::execute(std::unique_ptr<Command> command, EditMode mode) {
     }
 }
 
-void EditorContext::note(const std::string& name) const {
-    if (widgetRects) (*widgetRects)[name] = WidgetRect{ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
+void EditorContext::note(std::string_view name) const {
+    if (widgetRects) (*widgetRects)[std::string(name)] = WidgetRect{ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
 }
 
 const std::vector<Material>& EditorContext::presetsInFolder() {

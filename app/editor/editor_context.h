@@ -14,6 +14,7 @@
 #include <deque>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace phong {
@@ -43,6 +44,8 @@ struct Playback {
     std::filesystem::path file;
     bool playing = false;
     double nextEventAt = 0.0; // ImGui time at which the next event is due while playing
+    std::string lastEventLabel; // the last applied event as JSON, made when the position changes
+    std::size_t lastEventLabelPosition = 0;
 };
 
 // Key indices the platform backend stores in io.KeysDown (GLFW's codes in the window).
@@ -74,6 +77,8 @@ struct EditorContext {
     bool showHistory = true;
 
     std::array<float, 240> frameTimesMs{}; // ring buffer for the View panel's graph
+    std::vector<std::string> historyLabels; // the History panel's lines, remade when the document changes
+    std::uint64_t historyLabelsRevision = ~std::uint64_t{0};
     int frameTimeCursor = 0;
 
     // Text fields kept between frames.
@@ -89,7 +94,7 @@ struct EditorContext {
     // Runs a command; an InputError becomes an error message and the scene stays as it was.
     bool execute(std::unique_ptr<Command> command, EditMode mode = EditMode::Step);
     // Notes the last widget's rectangle under `name` when a test is watching.
-    void note(const std::string& name) const;
+    void note(std::string_view name) const;
     const std::vector<Material>& presetsInFolder();
 };
 

@@ -13,6 +13,11 @@ void drawHistoryPanel(EditorContext& c) {
     if (ImGui::Button("Redo")) c.document.redo();
     ImGui::SameLine();
     ImGui::TextDisabled("%zu steps", history.size());
+    if (c.historyLabelsRevision != c.document.revision()) { // labels are made per edit, not per frame
+        c.historyLabels.clear();
+        for (std::size_t i = 0; i < history.size(); ++i) c.historyLabels.push_back(history.at(i).label());
+        c.historyLabelsRevision = c.document.revision();
+    }
     ImGui::BeginChild("steps");
     std::size_t target = history.cursor();
     if (ImGui::Selectable("(start)", history.cursor() == 0)) target = 0;
@@ -20,7 +25,7 @@ void drawHistoryPanel(EditorContext& c) {
         ImGui::PushID(static_cast<int>(i));
         const bool done = i < history.cursor();
         if (!done) ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-        if (ImGui::Selectable(history.at(i).label().c_str(), i + 1 == history.cursor())) target = i + 1;
+        if (ImGui::Selectable(c.historyLabels[i].c_str(), i + 1 == history.cursor())) target = i + 1;
         if (!done) ImGui::PopStyleColor();
         ImGui::PopID();
     }

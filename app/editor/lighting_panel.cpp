@@ -5,6 +5,8 @@
 
 #include "phong/core/scene_json.h"
 
+#include <cstdio>
+
 namespace phong {
 namespace {
 
@@ -65,19 +67,26 @@ void drawLightingPanel(EditorContext& c) {
     std::string removeId;
     for (std::size_t i = 0; i < c.document.scene().lights.size(); ++i) {
         const PointLight light = c.document.scene().lights[i]; // a copy: edits below change the scene
-        const std::string base = "lights." + light.id;
+        // Paths on the stack: ids are at most 32 characters, and nothing is allocated per frame.
+        char path[96];
+        const auto at = [&](const char* field) {
+            std::snprintf(path, sizeof path, "lights.%s.%s", light.id.c_str(), field);
+            return std::string_view(path);
+        };
         ImGui::PushID(light.id.c_str());
         const bool selected = c.selectedLight == static_cast<int>(i);
         if (selected) ImGui::SetNextItemOpen(true, ImGuiCond_Once);
-        const bool open = ImGui::CollapsingHeader((light.id + (light.enabled ? "" : " (off)")).c_str());
+        char header[64];
+        std::snprintf(header, sizeof header, "%s%s", light.id.c_str(), light.enabled ? "" : " (off)");
+        const bool open = ImGui::CollapsingHeader(header);
         if (ImGui::IsItemClicked()) c.selectedLight = static_cast<int>(i);
         if (open) {
-            editCheckbox(c, "enabled", base + ".enabled", light.enabled);
-            editDrag3(c, "position", base + ".position", light.position, 0.02f);
-            editColour(c, "ld diffuse", base + ".ld", light.ld, true);
-            editColour(c, "ls specular", base + ".ls", light.ls, true);
+            editCheckbox(c, "enabled", at("enabled"), light.enabled);
+            editDrag3(c, "position", at("position"), light.position, 0.02f);
+            editColour(c, "ld diffuse", at("ld"), light.ld, true);
+            editColour(c, "ls specular", at("ls"), light.ls, true);
             if (ImGui::Button("Remove")) removeId = light.id;
-            c.note(base + ".remove");
+            c.note(at("remove"));
         }
         ImGui::PopID();
     }

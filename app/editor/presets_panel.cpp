@@ -9,9 +9,11 @@ namespace {
 
 constexpr float kThumb = 48.0f;
 
-// One clickable thumbnail with the name under it; returns true when clicked.
-bool presetTile(EditorContext& c, const Material& m, const std::string& noteName) {
-    ImGui::PushID(noteName.c_str());
+// One clickable thumbnail with the name under it; returns true when clicked. `group` and the
+// material's name make its ID, so no string is built per frame.
+bool presetTile(EditorContext& c, const Material& m, const char* group) {
+    ImGui::PushID(group);
+    ImGui::PushID(m.name.c_str());
     ImGui::BeginGroup();
     const float size = kThumb * uiScale();
     const ImTextureID texture = c.services->thumbnail(m);
@@ -21,7 +23,7 @@ bool presetTile(EditorContext& c, const Material& m, const std::string& noteName
     } else {
         clicked = ImGui::Button("##swatch", ImVec2(size + 4, size + 4));
     }
-    c.note(noteName);
+    if (c.widgetRects) c.note(std::string(group) + m.name);
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("%s\nka %.2f  kd %.2f  ks %.2f  n %.1f", m.name.c_str(), m.ka, m.kd, m.ks, m.n);
     ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + size + 4);
@@ -29,17 +31,18 @@ bool presetTile(EditorContext& c, const Material& m, const std::string& noteName
     ImGui::PopTextWrapPos();
     ImGui::EndGroup();
     ImGui::PopID();
+    ImGui::PopID();
     return clicked;
 }
 
 // Lays tiles out in rows that fit the panel.
 template <typename OnClick>
-void tileGrid(EditorContext& c, const std::vector<Material>& materials, const std::string& prefix, OnClick onClick) {
+void tileGrid(EditorContext& c, const std::vector<Material>& materials, const char* group, OnClick onClick) {
     const float step = (kThumb + 14.0f) * uiScale();
     const int perRow = std::max(1, static_cast<int>(ImGui::GetContentRegionAvail().x / step));
     for (std::size_t i = 0; i < materials.size(); ++i) {
         if (i % static_cast<std::size_t>(perRow) != 0) ImGui::SameLine();
-        if (presetTile(c, materials[i], prefix + materials[i].name)) onClick(materials[i]);
+        if (presetTile(c, materials[i], group)) onClick(materials[i]);
     }
 }
 
@@ -93,19 +96,21 @@ void drawPresetsPanel(EditorContext& c) {
     }
 
     if (ImGui::CollapsingHeader("My presets", ImGuiTreeNodeFlags_DefaultOpen)) {
-        ImGui::TextDisabled("%s", c.userPresets.folder().string().c_str());
-        const std::vector<Material> mine = c.presetsInFolder(); // a copy: deleting changes the list
+        ImGui::TextDisabled("%s", c.userPresets.folder().c_str());
+        const std::vector<Material>& mine = c.presetsInFolder(); // deletion waits for the end of the list
         if (mine.empty()) ImGui::TextDisabled("None yet: save the current material above.");
         std::string toDelete;
         const float step = (kThumb + 14.0f) * uiScale();
         const int perRow = std::max(1, static_cast<int>(ImGui::GetContentRegionAvail().x / step));
         for (std::size_t i = 0; i < mine.size(); ++i) {
             if (i % static_cast<std::size_t>(perRow) != 0) ImGui::SameLine();
-            if (presetTile(c, mine[i], "user." + mine[i].name)) apply(c, mine[i]);
-            if (ImGui::BeginPopupContextItem(("ctx" + mine[i].name).c_str())) {
+            if (presetTile(c, mine[i], "user.")) apply(c, mine[i]);
+            ImGui::PushID(static_cast<int>(i));
+            if (ImGui::BeginPopupContextItem("delete")) {
                 if (ImGui::MenuItem("Delete")) toDelete = mine[i].name;
                 ImGui::EndPopup();
             }
+            ImGui::PopID();
         }
         if (!mine.empty()) ImGui::TextDisabled("Right-click a preset to delete it.");
         if (!toDelete.empty()) {

@@ -92,8 +92,11 @@ void drawPlayback(EditorContext& c) {
         }
     }
     if (p.player->position() > 0) {
-        const SessionEvent& last = p.session->events[p.player->position() - 1];
-        ImGui::TextDisabled("last: %s", last.toJson({}).dump().substr(0, 80).c_str());
+        if (p.lastEventLabelPosition != p.player->position()) { // made when the position changes, not per frame
+            p.lastEventLabel = p.session->events[p.player->position() - 1].toJson({}).dump().substr(0, 80);
+            p.lastEventLabelPosition = p.player->position();
+        }
+        ImGui::TextDisabled("last: %s", p.lastEventLabel.c_str());
     }
 }
 

@@ -60,8 +60,8 @@ void drawTransformPanel(EditorContext& c) {
     placePanel(1010, 370, 300, 250);
     if (!ImGui::Begin("Transform")) return ImGui::End();
     const Scene& scene = c.document.scene();
-    ImGui::TextDisabled("Model: %s", scene.model.isObj() ? scene.model.objPath.c_str()
-                                                          : std::string(toString(scene.model.primitive)).c_str());
+    const std::string_view model = scene.model.isObj() ? std::string_view(scene.model.objPath) : toString(scene.model.primitive);
+    ImGui::TextDisabled("Model: %.*s", static_cast<int>(model.size()), model.data());
     editDrag3(c, "translate", "transform.translate", scene.transform.translate, 0.01f);
     editDrag3(c, "rotate (deg)", "transform.rotate_deg", scene.transform.rotateDeg, 0.5f);
     editDrag(c, "scale", "transform.scale", scene.transform.scale, 0.005f, 0.001f, 1000.0f);

@@ -2,8 +2,6 @@
 
 #include "image.h"
 
-#include "phong/core/preset.h"
-
 #include <algorithm>
 
 namespace phong {
@@ -18,8 +16,7 @@ ThumbnailCache::ThumbnailCache(int size, ShaderSource source) : size_(size), ren
 }
 
 GLuint ThumbnailCache::texture(const Material& material) {
-    const std::string key = presetToJson(material).dump();
-    auto it = targets_.find(key);
+    auto it = std::find_if(targets_.begin(), targets_.end(), [&](const auto& entry) { return entry.first == material; });
     if (it == targets_.end()) {
         GLint previous = 0;
         glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
@@ -32,7 +29,8 @@ GLuint ThumbnailCache::texture(const Material& material) {
         target->resolve();
         glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
         glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
-        it = targets_.emplace(key, std::move(target)).first;
+        targets_.emplace_back(material, std::move(target));
+        it = targets_.end() - 1;
     }
     return it->second->texture();
 }

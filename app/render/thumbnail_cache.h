@@ -4,9 +4,10 @@
 #include "offscreen_target.h"
 #include "phong_renderer.h"
 
-#include <map>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace phong {
 
@@ -21,7 +22,9 @@ private:
     int size_;
     PhongRenderer renderer_;
     Scene scene_; // the preview scene: a sphere with two lights
-    std::map<std::string, std::unique_ptr<OffscreenTarget>> targets_;
+    // Looked up every frame for every tile: a linear search by value, which allocates nothing
+    // (a library holds tens of materials, not thousands).
+    std::vector<std::pair<Material, std::unique_ptr<OffscreenTarget>>> targets_;
 };
 
 // Draws `scene` into a new offscreen target of the given size and reads it back. For viewport

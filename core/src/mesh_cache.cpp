@@ -2,13 +2,8 @@
 
 namespace phong {
 
-std::string MeshCache::keyOf(const ModelSource& model) {
-    return model.isObj() ? "obj:" + model.objPath : "primitive:" + std::string(toString(model.primitive));
-}
-
 std::shared_ptr<const MeshData> MeshCache::get(const ModelSource& model, Diagnostics* diagnostics) {
-    const std::string key = keyOf(model);
-    if (const auto it = entries_.find(key); it != entries_.end()) return it->second.mesh;
+    if (const auto it = entries_.find(model); it != entries_.end()) return it->second.mesh;
     Entry entry;
     if (model.isObj()) {
         ObjModel obj = loadObj(model.objPath, diagnostics);
@@ -17,12 +12,12 @@ std::shared_ptr<const MeshData> MeshCache::get(const ModelSource& model, Diagnos
     } else {
         entry.mesh = std::make_shared<const MeshData>(makePrimitive(model.primitive));
     }
-    return entries_.emplace(key, std::move(entry)).first->second.mesh;
+    return entries_.emplace(model, std::move(entry)).first->second.mesh;
 }
 
 const std::vector<Material>& MeshCache::materialsOf(const ModelSource& model) const {
     static const std::vector<Material> none;
-    const auto it = entries_.find(keyOf(model));
+    const auto it = entries_.find(model);
     return it == entries_.end() ? none : it->second.materials;
 }
 

@@ -5,6 +5,7 @@
 #include "offscreen_target.h"
 #include "phong_renderer.h"
 #include "render_error.h"
+#include "support/allocation_counter.h"
 #include "support/test_paths.h"
 
 #include "phong/core/mesh.h"
@@ -222,4 +223,17 @@ TEST_F(ShaderReload, ShadersReloadFromAFolderAndABrokenOneKeepsTheOldPrograms) {
     Image image;
     target.read(image);
     EXPECT_GT(image.pixel(16, 16)[2], 40);
+}
+
+TEST_P(Analytic, DrawingAFrameAllocatesNothing) {
+    Scene scene = planeScene();
+    render(scene); // the first frame may build programs and the G-buffer
+    target->bind();
+    phong::test::AllocationCount count;
+    for (int i = 0; i < 5; ++i) {
+        scene.material.kd = 0.1f * static_cast<float>(i); // an edit is a uniform update
+        scene.lights[0].position.y = 0.05f * static_cast<float>(i);
+        renderer->draw(scene, kSize, kSize);
+    }
+    EXPECT_EQ(count.count(), 0u);
 }

@@ -3,6 +3,7 @@
 #include "file_actions.h"
 #include "headless.h"
 #include "render/gl_test.h"
+#include "support/allocation_counter.h"
 #include "ui_harness.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -231,4 +232,13 @@ TEST_F(EditorUiTest, F12SavesTheViewportAlone) {
     const Image shot = readPng(home / "shot.png");
     EXPECT_EQ(shot.width, 200);
     EXPECT_EQ(shot.height, 100);
+}
+
+TEST_F(EditorUiTest, IdleFramesAllocateNothing) {
+    h().moveTo(kOpenViewport);
+    h().context().widgetRects = nullptr; // the tests' own widget notes allocate; the editor has none
+    h().frame(5);                        // thumbnails, labels and ImGui's own buffers settle
+    phong::test::AllocationCount count;
+    h().frame(10);
+    EXPECT_EQ(count.count(), 0u);
 }

@@ -23,8 +23,14 @@ private:
         std::shared_ptr<const MeshData> mesh;
         std::vector<Material> materials;
     };
-    static std::string keyOf(const ModelSource& model);
-    std::map<std::string, Entry> entries_;
+    // Ordered by the source itself, so a lookup (every frame, from the panels) builds no string.
+    struct SourceLess {
+        bool operator()(const ModelSource& a, const ModelSource& b) const {
+            if (a.objPath != b.objPath) return a.objPath < b.objPath;
+            return a.isObj() ? false : a.primitive < b.primitive;
+        }
+    };
+    std::map<ModelSource, Entry, SourceLess> entries_;
 };
 
 } // namespace phong

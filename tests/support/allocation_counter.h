@@ -1,0 +1,20 @@
+#pragma once
+// Counts C++ heap allocations (operator new) on this thread, for tests that check a per-frame
+// path allocates nothing. Linked only into the test programs that use it.
+#include <cstddef>
+
+namespace phong::test {
+
+std::size_t allocationsSoFar();
+
+// Allocations made while it lived.
+class AllocationCount {
+public:
+    AllocationCount() : start_(allocationsSoFar()) {}
+    std::size_t count() const { return allocationsSoFar() - start_; }
+
+private:
+    std::size_t start_;
+};
+
+} // namespace phong::test
