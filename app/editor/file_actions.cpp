@@ -65,14 +65,7 @@ void openSession(EditorContext& c, const std::filesystem::path& path) {
         Diagnostics d;
         auto session = std::make_shared<const Session>(loadSession(path, &d));
         // Load every model the session shows now, so playback cannot fail half-way.
-        Document scratch(session->scene, [] { return 0.0; });
-        SessionPlayer dryRun(session);
-        dryRun.rewind(scratch);
-        c.meshes.get(scratch.scene().model, &d);
-        while (!dryRun.done()) {
-            dryRun.step(scratch);
-            c.meshes.get(scratch.scene().model, &d);
-        }
+        for (const ModelSource& model : modelsShownBy(*session)) c.meshes.get(model, &d);
         c.postWarnings(d);
         c.playback.session = session;
         c.playback.player = std::make_unique<SessionPlayer>(session);

@@ -18,28 +18,6 @@ void printWarnings(const Diagnostics& diagnostics, std::ostream& err) {
     for (const std::string& w : diagnostics.warnings) err << "phong-editor: warning: " << w << "\n";
 }
 
-// Every model the session will show, loaded before anything is drawn, so a broken OBJ is found
-// first and no PNG is written.
-void preloadModels(const Session& session, MeshCache& cache, Diagnostics& diagnostics, const std::string& file) {
-    auto shared = std::make_shared<const Session>(session);
-    Document scratch(session.scene, [] { return 0.0; });
-    SessionPlayer player(shared);
-    player.rewind(scratch);
-    const auto load = [&](const std::string& where) {
-        try {
-            cache.get(scratch.scene().model, &diagnostics);
-        } catch (const InputError& e) {
-            throw InputError(located(file, where + ": " + e.what()));
-        }
-    };
-    load("scene.model");
-    while (!player.done()) {
-        const std::string where = "events[" + std::to_string(player.position()) + "]";
-        player.step(scratch);
-        load(where);
-    }
-}
-
 } // namespace
 
 int runReplay(const ReplayOptions& options, std::ostream& out, std::ostream& err) {
@@ -48,7 +26,15 @@ int runReplay(const ReplayOptions& options, std::ostream& out, std::ostream& err
     MeshCache preloaded;
     try {
         session = loadSession(options.session, &diagnostics);
-        preloadModels(session, preloaded, diagnostics, options.session.string());
+        // Every model the session shows is loaded before anything is drawn: a broken OBJ is
+        // reported first and no PNG is written.
+        for (const ModelSource& model : modelsShownBy(session)) {
+            try {
+                preloaded.get(model, &diagnostics);
+            } catch (const InputError& e) {
+                throw InputError(located(options.session.string(), e.what()));
+            }
+        }
         std::error_code ec;
         std::filesystem::create_directories(options.outDir, ec);
         if (ec || !std::filesystem::is_directory(options.outDir))

@@ -113,6 +113,19 @@ void checkSession(const Session& session, const std::string& file) {
     }
 }
 
+std::vector<ModelSource> modelsShownBy(const Session& session) {
+    std::vector<ModelSource> models{session.scene.model};
+    Document scratch(session.scene, [] { return 0.0; });
+    SessionPlayer player(std::make_shared<const Session>(session));
+    player.rewind(scratch);
+    while (!player.done()) {
+        player.step(scratch);
+        if (std::find(models.begin(), models.end(), scratch.scene().model) == models.end())
+            models.push_back(scratch.scene().model);
+    }
+    return models;
+}
+
 Session loadSession(const std::filesystem::path& path, Diagnostics* diagnostics) {
     const Json root = readJsonFile(path);
     const JsonContext context{path.string(), path.parent_path(), diagnostics};

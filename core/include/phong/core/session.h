@@ -41,6 +41,10 @@ Session loadSession(const std::filesystem::path& path, Diagnostics* diagnostics 
 Session sessionFromJson(const Json& root, const JsonContext& context);
 void checkSession(const Session& session, const std::string& file);
 
+// Every model the session shows (its scene's and each load_model's or set's), in order, once
+// each: what a replay loads before drawing anything. The session must have passed checkSession.
+std::vector<ModelSource> modelsShownBy(const Session& session);
+
 Json sessionToJson(const Session& session, const std::filesystem::path& baseDir);
 void saveSession(const std::filesystem::path& path, const Session& session); // atomic
 
