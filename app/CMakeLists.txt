@@ -12,6 +12,7 @@ target_include_directories(phong_image PUBLIC image)
 target_link_libraries(phong_image PUBLIC phong::core PRIVATE third_party::stb phong::warnings)
 
 add_library(phong_render STATIC
+  render/frame_output.cpp
   render/g_buffer.cpp
   render/gl_info.cpp
   render/gpu_mesh.cpp

@@ -21,6 +21,7 @@ public:
     void read(Image& image) const;
     // The resolved colour texture, for showing the target in the UI. Call resolve() first.
     GLuint texture() const { return resolvedColour_.id(); }
+    GLuint resolvedFramebuffer() const { return resolveFramebuffer_.id(); }
     void resolve() const;
 
 private:

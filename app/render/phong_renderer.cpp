@@ -81,7 +81,8 @@ PhongRenderer::PhongRenderer(ShaderSource source) : source_(std::move(source)) {
 }
 
 PhongRenderer::LightingProgram PhongRenderer::buildLightingProgram(const Variant& v) const {
-    const std::vector<std::string> defines = variantDefines(v.shading, v.view, v.output, v.attenuation, v.lightCount);
+    const std::vector<std::string> defines =
+        variantDefines(v.shading, v.view, v.output, v.attenuation, v.lightCount);
     const std::string label = std::string(v.deferred ? "deferred" : "forward") + " program (" +
                               std::string(toString(v.shading)) + ", " + std::string(toString(v.view)) + ", " +
                               std::string(toString(v.output)) + ", attenuation " + std::string(toString(v.attenuation)) +
@@ -251,7 +252,7 @@ void PhongRenderer::draw(const Scene& scene, int width, int height, const DrawOp
 
     // The deferred path needs a single-sampled offscreen target to blit its depth into; per-vertex
     // (Gouraud) shading has nothing to defer.
-    lastDrawDeferred_ = target != 0 && samples == 0 && scene.shading != ShadingModel::Gouraud;
+    lastDrawDeferred_ = target != 0 && samples == 0 && scene.shading != ShadingModel::Gouraud && !options.forward;
     setCulling(scene);
     if (lastDrawDeferred_) {
         drawDeferred(scene, f, static_cast<GLuint>(target));

@@ -6,9 +6,11 @@
 // new shading model, compiles at most once; the mesh is uploaded only by setMesh().
 //
 // Two paths compute the same equation with the same GLSL functions:
-//   deferred, for single-sampled offscreen targets (headless, tests, thumbnails): normals and
-//     depth first, then equation (7) once per covered pixel;
-//   forward, for multisampled targets such as the window, and for Gouraud (per-vertex) shading.
+//   deferred, for single-sampled offscreen targets (headless, tests): normals and depth first,
+//     then equation (7) once per covered pixel;
+//   forward, for multisampled targets (the window's viewport, thumbnails, screenshots), for
+//     Gouraud (per-vertex) shading and on request (DrawOptions::forward). A deferred pass over
+//     4x MSAA was tried: on llvmpipe it cost twice the forward pass, as every sample is lit.
 #include "g_buffer.h"
 #include "gpu_mesh.h"
 #include "shader_program.h"
@@ -29,6 +31,7 @@ struct DrawOptions {
     bool lightMarkers = false; // a small sphere at each light (window default; off in headless)
     bool wireframe = false;    // triangle edges over the shaded model
     int highlightedLight = -1; // index of the light whose marker is drawn emphasised
+    bool forward = false;      // one pass, the equation per fragment of every triangle: to compare the paths
 };
 
 class PhongRenderer {

@@ -1,7 +1,5 @@
 #include "thumbnail_cache.h"
 
-#include "image.h"
-
 #include <algorithm>
 
 namespace phong {
@@ -33,31 +31,6 @@ GLuint ThumbnailCache::texture(const Material& material) {
         it = targets_.end() - 1;
     }
     return it->second->texture();
-}
-
-void renderToImage(PhongRenderer& renderer, const Scene& scene, int width, int height, int samples,
-                   const DrawOptions& options, Image& image) {
-    GLint maxSamples = 0;
-    glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
-    const OffscreenTarget target(width, height, std::min(samples, static_cast<int>(maxSamples)));
-    target.bind();
-    renderer.draw(scene, width, height, options);
-    target.read(image);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-}
-
-void readWindowPixels(int width, int height, Image& image) {
-    if (image.width != width || image.height != height) image = Image(width, height);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-    glReadBuffer(GL_BACK);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, image.rgb.data());
-    flipRows(image);
-}
-
-void bindWindowFramebuffer(int width, int height) {
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glViewport(0, 0, width, height);
 }
 
 } // namespace phong

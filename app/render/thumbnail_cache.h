@@ -27,14 +27,4 @@ private:
     std::vector<std::pair<Material, std::unique_ptr<OffscreenTarget>>> targets_;
 };
 
-// Draws `scene` into a new offscreen target of the given size and reads it back. For viewport
-// screenshots at a size other than the window's.
-void renderToImage(PhongRenderer& renderer, const Scene& scene, int width, int height, int samples,
-                   const DrawOptions& options, Image& image);
-
-// Reads the bound default framebuffer's back buffer, row 0 at the top (window screenshots).
-void readWindowPixels(int width, int height, Image& image);
-// Makes the window's own framebuffer the draw target again.
-void bindWindowFramebuffer(int width, int height);
-
 } // namespace phong

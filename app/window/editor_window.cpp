@@ -7,6 +7,7 @@
 #include "file_actions.h"
 #include "gpu_services.h"
 #include "image.h"
+#include "frame_output.h"
 #include "model_upload.h"
 #include "render_error.h"
 
@@ -43,12 +44,10 @@ GLFWwindow* createWindow(std::ostream& err) {
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
     glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
-    glfwWindowHint(GLFW_SAMPLES, 4);
+    // The viewport is drawn with 4x MSAA into an offscreen target and copied onto the window, so
+    // the window's own framebuffer needs no samples (and works on X servers without MSAA visuals).
+    glfwWindowHint(GLFW_SAMPLES, 0);
     GLFWwindow* window = glfwCreateWindow(1320, 820, "Phong material editor", nullptr, nullptr);
-    if (!window) { // some X servers (Xvfb) have no multisampled visual
-        glfwWindowHint(GLFW_SAMPLES, 0);
-        window = glfwCreateWindow(1320, 820, "Phong material editor", nullptr, nullptr);
-    }
     if (!window) err << "phong-editor: cannot create an OpenGL 3.3 core window\n";
     return window;
 }
@@ -120,12 +119,17 @@ private:
         int width = 0, height = 0;
         glfwGetFramebufferSize(window_, &width, &height);
         if (width > 0 && height > 0) {
-            bindWindowFramebuffer(width, height);
+            if (!viewport_ || viewport_->width() != width || viewport_->height() != height)
+                viewport_ = std::make_unique<OffscreenTarget>(width, height, kViewportSamples); // on resize only
+            viewport_->bind();
             renderer_.draw(c.document.scene(), width, height, GpuServices::drawOptionsFor(c.viewport));
+            presentToWindow(*viewport_, width, height);
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         }
         return requests.quit;
     }
+
+    static constexpr int kViewportSamples = 4;
 
     void writeScreenshot(const std::filesystem::path& path) {
         int width = 0, height = 0;
@@ -149,6 +153,7 @@ private:
     GpuServices services_;
     EditorUi ui_;
     ModelUpload upload_;
+    std::unique_ptr<OffscreenTarget> viewport_; // the scene, 4x MSAA, at the window's size
 };
 
 // ImGui's context and backends for the window's lifetime, and the ini file under XDG_CONFIG_HOME.

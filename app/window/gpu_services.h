@@ -4,6 +4,7 @@
 #include "editor_context.h"
 #include "editor_services.h"
 #include "phong_renderer.h"
+#include "frame_output.h"
 #include "thumbnail_cache.h"
 
 namespace phong {

@@ -70,21 +70,29 @@ std::string compareWithReference(const Scene& scene, const Image& image, int* co
     return worst > 2 ? worstText : "";
 }
 
-// Single-sampled targets take the deferred path, multisampled ones (the window's) the forward
-// path: each test runs on both.
-class Analytic : public phong::test::GlTest, public ::testing::WithParamInterface<int> {
+// Each test runs on every path: deferred (single-sampled targets: headless), forward on a 4x MSAA
+// target (the window's viewport) and forward on request.
+struct PathParam {
+    int samples;
+    bool forward;
+};
+
+class Analytic : public phong::test::GlTest, public ::testing::WithParamInterface<PathParam> {
 protected:
     void SetUp() override {
         GlTest::SetUp();
         if (IsSkipped()) return;
         renderer = std::make_unique<PhongRenderer>();
-        target = std::make_unique<OffscreenTarget>(kSize, kSize, GetParam());
+        target = std::make_unique<OffscreenTarget>(kSize, kSize, GetParam().samples);
         renderer->setMesh(makePrimitive(Primitive::Plane), glm::mat4(1.0f));
     }
     Image render(const Scene& scene) {
         target->bind();
-        renderer->draw(scene, kSize, kSize);
-        EXPECT_EQ(renderer->lastDrawDeferred(), GetParam() == 0 && scene.shading != ShadingModel::Gouraud);
+        DrawOptions options;
+        options.forward = GetParam().forward;
+        renderer->draw(scene, kSize, kSize, options);
+        EXPECT_EQ(renderer->lastDrawDeferred(),
+                  !GetParam().forward && GetParam().samples == 0 && scene.shading != ShadingModel::Gouraud);
         Image image;
         target->read(image);
         return image;
@@ -194,8 +202,10 @@ TEST_P(Analytic, MaterialAndLightEditsRecompileNothing) {
     EXPECT_EQ(renderer->programsCompiled(), settled);
 }
 
-INSTANTIATE_TEST_SUITE_P(Paths, Analytic, ::testing::Values(0, 4),
-                         [](const ::testing::TestParamInfo<int>& p) { return p.param ? "ForwardMsaa" : "Deferred"; });
+INSTANTIATE_TEST_SUITE_P(Paths, Analytic, ::testing::Values(PathParam{0, false}, PathParam{4, false}, PathParam{0, true}),
+                         [](const ::testing::TestParamInfo<PathParam>& p) {
+                             return p.param.forward ? "Forward" : p.param.samples ? "ForwardMsaa" : "Deferred";
+                         });
 
 class ShaderReload : public phong::test::GlTest {};
 
@@ -233,7 +243,9 @@ TEST_P(Analytic, DrawingAFrameAllocatesNothing) {
     for (int i = 0; i < 5; ++i) {
         scene.material.kd = 0.1f * static_cast<float>(i); // an edit is a uniform update
         scene.lights[0].position.y = 0.05f * static_cast<float>(i);
-        renderer->draw(scene, kSize, kSize);
+        DrawOptions options;
+        options.forward = GetParam().forward;
+        renderer->draw(scene, kSize, kSize, options);
     }
     EXPECT_EQ(count.count(), 0u);
 }

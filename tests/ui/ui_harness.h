@@ -7,6 +7,7 @@
 #include "model_upload.h"
 #include "offscreen_target.h"
 #include "phong_renderer.h"
+#include "frame_output.h"
 #include "thumbnail_cache.h"
 #include "support/test_paths.h"
 

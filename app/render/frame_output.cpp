@@ -1,0 +1,42 @@
+#include "frame_output.h"
+
+#include "image.h"
+
+#include <algorithm>
+
+namespace phong {
+
+void renderToImage(PhongRenderer& renderer, const Scene& scene, int width, int height, int samples,
+                   const DrawOptions& options, Image& image) {
+    GLint maxSamples = 0;
+    glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+    const OffscreenTarget target(width, height, std::min(samples, static_cast<int>(maxSamples)));
+    target.bind();
+    renderer.draw(scene, width, height, options);
+    target.read(image);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void readWindowPixels(int width, int height, Image& image) {
+    if (image.width != width || image.height != height) image = Image(width, height);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glReadBuffer(GL_BACK);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, image.rgb.data());
+    flipRows(image);
+}
+
+void presentToWindow(const OffscreenTarget& viewport, int width, int height) {
+    viewport.resolve();
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, viewport.resolvedFramebuffer());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glBlitFramebuffer(0, 0, viewport.width(), viewport.height(), 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    bindWindowFramebuffer(width, height);
+}
+
+void bindWindowFramebuffer(int width, int height) {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, width, height);
+}
+
+} // namespace phong
