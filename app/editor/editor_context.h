@@ -35,7 +35,6 @@ struct ViewportOptions {
     bool lightMarkers = true;
     bool wireframe = false;
     int highlightedLight = -1; // the selected light, drawn emphasised
-    bool forwardRendering = false; // developer option: the one-pass path, to compare with the default
 };
 
 // A session opened for playback in the window.

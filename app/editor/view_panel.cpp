@@ -55,10 +55,6 @@ void drawViewPanel(EditorContext& c) {
     }
 
     if (ImGui::CollapsingHeader("Developer")) {
-        ImGui::Checkbox("forward rendering", &c.viewport.forwardRendering);
-        if (ImGui::IsItemHovered())
-            ImGui::SetTooltip("One pass, the equation per fragment of every triangle. The default shades each\n"
-                              "covered pixel once from a G-buffer; both compute the same equation.");
         if (ImGui::Button("Reload shaders (F5)")) {
             const std::string error = c.services->reloadShaders();
             c.post(error.empty() ? Message::Level::Info : Message::Level::Error, error.empty() ? "Shaders reloaded" : error);

@@ -8,7 +8,7 @@
 namespace phong {
 
 DrawOptions GpuServices::drawOptionsFor(const ViewportOptions& viewport) {
-    return DrawOptions{viewport.lightMarkers, viewport.wireframe, viewport.highlightedLight, viewport.forwardRendering};
+    return DrawOptions{viewport.lightMarkers, viewport.wireframe, viewport.highlightedLight};
 }
 
 ImTextureID GpuServices::thumbnail(const Material& material) {
