@@ -236,6 +236,7 @@ TEST_F(ShaderReload, ShadersReloadFromAFolderAndABrokenOneKeepsTheOldPrograms) {
 }
 
 TEST_P(Analytic, DrawingAFrameAllocatesNothing) {
+    if (!phong::test::allocationCountingAvailable()) GTEST_SKIP() << "allocation counting is off under AddressSanitizer";
     Scene scene = planeScene();
     render(scene); // the first frame may build programs and the G-buffer
     target->bind();

@@ -3,11 +3,21 @@
 #include <cstdlib>
 #include <new>
 
+#if defined(__SANITIZE_ADDRESS__)
+
+namespace phong::test {
+bool allocationCountingAvailable() { return false; }
+std::size_t allocationsSoFar() { return 0; }
+} // namespace phong::test
+
+#else
+
 namespace {
 thread_local std::size_t allocations = 0; // this thread's count; other threads' work is not ours
 }
 
 namespace phong::test {
+bool allocationCountingAvailable() { return true; }
 std::size_t allocationsSoFar() { return allocations; }
 } // namespace phong::test
 
@@ -21,3 +31,5 @@ void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+#endif

@@ -5,6 +5,9 @@
 
 namespace phong::test {
 
+// False in AddressSanitizer builds, where the sanitizer owns operator new and replacing it would
+// mix two allocators; the tests that count skip there and run in the normal build.
+bool allocationCountingAvailable();
 std::size_t allocationsSoFar();
 
 // Allocations made while it lived.

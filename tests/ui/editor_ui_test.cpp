@@ -235,6 +235,7 @@ TEST_F(EditorUiTest, F12SavesTheViewportAlone) {
 }
 
 TEST_F(EditorUiTest, IdleFramesAllocateNothing) {
+    if (!phong::test::allocationCountingAvailable()) GTEST_SKIP() << "allocation counting is off under AddressSanitizer";
     h().moveTo(kOpenViewport);
     h().context().widgetRects = nullptr; // the tests' own widget notes allocate; the editor has none
     h().frame(5);                        // thumbnails, labels and ImGui's own buffers settle
