@@ -216,6 +216,10 @@ void PhongRenderer::draw(const Scene& scene, int width, int height, const DrawOp
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
     glGetIntegerv(GL_SAMPLES, &samples);
 
+    // The deferred path needs a single-sampled offscreen target to blit its depth into; per-vertex
+    // (Gouraud) shading has nothing to defer.
+    lastDrawDeferred_ = target != 0 && samples == 0 && scene.shading != ShadingModel::Gouraud && !options.forward;
+
     glViewport(0, 0, width, height);
     const glm::vec3 background = encodeOutput(scene.output, scene.background);
     glClearColor(background.r, background.g, background.b, 1.0f);
@@ -224,7 +228,8 @@ void PhongRenderer::draw(const Scene& scene, int width, int height, const DrawOp
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    // With a mesh, the deferred path's blit gives the target its depth: only colour needs clearing.
+    glClear(lastDrawDeferred_ && mesh_ ? GL_COLOR_BUFFER_BIT : GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     if (!mesh_) return;
 
     Frame f;
@@ -250,9 +255,6 @@ void PhongRenderer::draw(const Scene& scene, int width, int height, const DrawOp
                         static_cast<GLsizeiptr>(sizeof(LightStd140) * static_cast<std::size_t>(f.lightCount)), lightData_.data());
     glBindBufferBase(GL_UNIFORM_BUFFER, kLightsBinding, lightBuffer_.id());
 
-    // The deferred path needs a single-sampled offscreen target to blit its depth into; per-vertex
-    // (Gouraud) shading has nothing to defer.
-    lastDrawDeferred_ = target != 0 && samples == 0 && scene.shading != ShadingModel::Gouraud && !options.forward;
     setCulling(scene);
     if (lastDrawDeferred_) {
         drawDeferred(scene, f, static_cast<GLuint>(target));

@@ -15,7 +15,6 @@ public:
     // The text of `name` ("phong.frag"); RenderError when it cannot be found.
     std::string text(const std::string& name) const;
     bool fromDisk() const { return !folder_.empty(); }
-    const std::filesystem::path& folder() const { return folder_; }
 
     // "#version 330 core", then one #define per entry, then the files in order, with #line
     // markers so compiler messages point into the right file.

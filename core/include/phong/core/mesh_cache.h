@@ -16,7 +16,6 @@ public:
     std::shared_ptr<const MeshData> get(const ModelSource& model, Diagnostics* diagnostics = nullptr);
     // The materials of the OBJ's MTL file, for models loaded through get(); empty otherwise.
     const std::vector<Material>& materialsOf(const ModelSource& model) const;
-    void clear() { entries_.clear(); }
 
 private:
     struct Entry {
