@@ -14,6 +14,7 @@ target_link_libraries(phong_image PUBLIC phong::core PRIVATE third_party::stb ph
 add_library(phong_render STATIC
   render/frame_output.cpp
   render/g_buffer.cpp
+  render/gl_error_log.cpp
   render/gl_info.cpp
   render/gpu_mesh.cpp
   render/offscreen_target.cpp

@@ -4,7 +4,11 @@
 #include "exit_codes.h"
 #include "headless.h"
 
+#include "phong/core/diagnostics.h"
+#include "phong/core/light.h"
+
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <iostream>
 
 namespace {
@@ -51,9 +55,22 @@ int headlessMain(const CommandLine& c, const phong::HeadlessCommon& common) {
     return runBench(BenchOptions{common, c.model, c.lights, c.frames}, std::cout, std::cerr);
 }
 
+// CLI::Range lets NaN through (every comparison with it is false).
+const CLI::Validator finiteNumber(
+    [](const std::string& text) {
+        double value = 0.0;
+        try {
+            value = std::stod(text);
+        } catch (const std::exception&) {
+            return std::string("not a number: ") + text;
+        }
+        return std::isfinite(value) ? std::string() : std::string("not a finite number: ") + text;
+    },
+    "FINITE");
+
 } // namespace
 
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
     using namespace phong;
     CommandLine c;
     CLI::App app{"phong-editor: a Phong material editor (window) and its headless renderer"};
@@ -66,15 +83,18 @@ int main(int argc, char** argv) {
     app.add_option("--tolerance", c.tolerance, "--expect: a channel may differ by this much (of 255)")
         ->capture_default_str()->check(CLI::Range(0, 255));
     app.add_option("--max-fraction", c.maxFraction, "--expect: fraction of pixels allowed over the tolerance")
-        ->capture_default_str()->check(CLI::Range(0.0, 1.0));
+        ->capture_default_str()->check(CLI::Range(0.0, 1.0))->check(finiteNumber);
     app.add_flag("--render", c.render, "Headless: render one still to --out");
     app.add_option("--model", c.model, "--render/--bench: an OBJ file");
     app.add_option("--primitive", c.primitive, "--render: sphere, cube, plane or torus")->capture_default_str();
     app.add_option("--preset", c.preset, "--render: a material preset file");
     app.add_flag("--bench", c.bench, "Headless: time --frames frames of --model with --lights lights; prints JSON");
-    app.add_option("--lights", c.lights, "--bench: number of point lights")->capture_default_str();
-    app.add_option("--frames", c.frames, "--bench: frames to time")->capture_default_str();
-    app.add_option("--msaa", c.msaa, "Headless: MSAA samples (0 keeps test images exact)")->capture_default_str();
+    app.add_option("--lights", c.lights, "--bench: number of point lights")
+        ->capture_default_str()->check(CLI::Range(1, kMaxLights));
+    app.add_option("--frames", c.frames, "--bench: frames to time")
+        ->capture_default_str()->check(CLI::Range(1, kMaxBenchFrames));
+    app.add_option("--msaa", c.msaa, "Headless: MSAA samples, up to the GL's GL_MAX_SAMPLES (0 keeps test images exact)")
+        ->capture_default_str()->check(CLI::Range(0, 256));
     app.add_flag("--markers", c.markers, "Headless: draw light markers");
     app.add_flag("--quiet", c.quiet, "Print nothing but errors");
     app.add_option("--shader-dir", c.shaderDir, "Read GLSL from this folder instead of the embedded copies (F5 reloads)");
@@ -89,14 +109,15 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        std::cerr << "phong-editor: " << e.what() << "\n(run phong-editor --help for the options)\n";
+        std::cerr << "phong-editor: " << printable(e.what()) << "\n(run phong-editor --help for the options)\n";
         return exit_code::kBadInput;
     }
 
     HeadlessCommon common;
     const auto size = parseImageSize(c.size);
     if (!size) {
-        std::cerr << "phong-editor: --size: \"" << c.size << "\" is not WxH (for example 512x512)\n";
+        std::cerr << "phong-editor: --size: " << quote(c.size) << " is not WxH, each side 1.." << kMaxImageSide
+                  << " (for example 512x512)\n";
         return exit_code::kBadInput;
     }
     common.size = *size;
@@ -122,4 +143,20 @@ int main(int argc, char** argv) {
     StillOptions o{common, std::nullopt, "sphere", std::nullopt, std::nullopt, still};
     const int stillResult = runStill(o, std::cout, std::cerr);
     return stillResult == exit_code::kOk ? exit_code::kNoContext : stillResult;
+}
+
+int main(int argc, char** argv) {
+    // Nothing may end in std::terminate: whatever escapes is reported, with its own exit code.
+    try {
+        return run(argc, argv);
+    } catch (const phong::InputError& e) {
+        std::cerr << "phong-editor: " << phong::printable(e.what()) << "\n";
+        return phong::exit_code::kBadInput;
+    } catch (const std::exception& e) {
+        std::cerr << "phong-editor: internal error: " << phong::printable(e.what()) << "\n";
+        return phong::exit_code::kInternalError;
+    } catch (...) {
+        std::cerr << "phong-editor: internal error: an unknown exception\n";
+        return phong::exit_code::kInternalError;
+    }
 }

@@ -4,8 +4,10 @@ add_library(phong_core
   src/atomic_file.cpp
   src/builtin_materials.cpp
   src/command.cpp
+  src/diagnostics.cpp
   src/document.cpp
   src/history.cpp
+  src/input_file.cpp
   src/json_place.cpp
   src/light.cpp
   src/material.cpp

@@ -5,6 +5,7 @@
 #include "headless.h"
 #include "headless_gpu.h"
 #include "render_error.h"
+#include "report.h"
 
 #include <algorithm>
 #include <chrono>
@@ -35,8 +36,10 @@ std::vector<PointLight> benchLights(int count) {
 } // namespace
 
 int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) {
-    if (options.lights < 1 || options.lights > kMaxLights || options.frames < 1) {
-        err << "phong-editor: --lights must be 1.." << kMaxLights << " and --frames at least 1\n";
+    const Report report(err, options.common.quiet);
+    if (options.lights < 1 || options.lights > kMaxLights || options.frames < 1 || options.frames > kMaxBenchFrames) {
+        report.error("--lights must be 1.." + std::to_string(kMaxLights) + " and --frames 1.." +
+                     std::to_string(kMaxBenchFrames));
         return exit_code::kBadInput;
     }
     Scene scene = defaultScene();
@@ -50,7 +53,7 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
     try {
         meshes.get(scene.model);
     } catch (const InputError& e) {
-        err << "phong-editor: " << e.what() << "\n";
+        report.error(e.what());
         return exit_code::kBadInput;
     }
     try {
@@ -83,9 +86,12 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
             {"model", options.model.string()},
             {"context", gpu.context().description()},
         };
-        out << result.dump() << "\n";
+        out << result.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    } catch (const InputError& e) {
+        report.error(e.what());
+        return exit_code::kBadInput;
     } catch (const RenderError& e) {
-        err << "phong-editor: cannot render: " << e.what() << "\n";
+        report.error(std::string("cannot render: ") + e.what());
         return exit_code::kNoContext;
     }
     return exit_code::kOk;

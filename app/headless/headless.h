@@ -16,7 +16,7 @@ struct ImageSize {
     int height = 512;
 };
 
-// "512x512" -> {512, 512}; nullopt for anything else (sizes are 1..16384).
+// "512x512" -> {512, 512}; nullopt for anything else (sizes are 1..kMaxImageSide).
 std::optional<ImageSize> parseImageSize(const std::string& text);
 
 struct HeadlessCommon {
@@ -45,6 +45,9 @@ struct StillOptions {
     std::filesystem::path outFile;
 };
 int runStill(const StillOptions& options, std::ostream& out, std::ostream& err);
+
+// --frames above this is refused: the timings are kept, and a typo must not take minutes.
+inline constexpr int kMaxBenchFrames = 100000;
 
 struct BenchOptions {
     HeadlessCommon common;

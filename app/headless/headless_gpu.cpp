@@ -9,22 +9,34 @@ ShaderSource shaderSourceFor(const HeadlessCommon& common) {
     return common.shaderDir ? ShaderSource(*common.shaderDir) : ShaderSource();
 }
 
+bool checkTargetFits(const HeadlessCommon& common) {
+    if (const std::string problem = offscreenSamplesProblem(common.samples); !problem.empty())
+        throw InputError("--msaa " + problem);
+    if (const std::string problem = offscreenSizeProblem(common.size.width, common.size.height, common.samples); !problem.empty())
+        throw InputError("--size " + problem);
+    return true;
+}
+
 } // namespace
 
 HeadlessGpu::HeadlessGpu(const HeadlessCommon& common)
-    : renderer_(shaderSourceFor(common)), target_(common.size.width, common.size.height, common.samples) {
+    : targetFits_(checkTargetFits(common)), renderer_(shaderSourceFor(common)),
+      target_(common.size.width, common.size.height, common.samples) {
     drawOptions_.lightMarkers = common.lightMarkers;
+    errors_.throwIfAny("start-up");
 }
 
 void HeadlessGpu::draw(const Scene& scene) {
     upload_.sync(renderer_, meshes_, scene.model);
     target_.bind();
     renderer_.draw(scene, target_.width(), target_.height(), drawOptions_);
+    errors_.throwIfAny("drawing");
 }
 
 void HeadlessGpu::render(const Scene& scene, Image& image) {
     draw(scene);
     target_.read(image);
+    errors_.throwIfAny("reading the image back");
 }
 
 std::optional<ImageSize> parseImageSize(const std::string& text) {
@@ -35,7 +47,7 @@ std::optional<ImageSize> parseImageSize(const std::string& text) {
     const auto w = std::from_chars(begin, begin + x, size.width);
     const auto h = std::from_chars(begin + x + 1, begin + text.size(), size.height);
     if (w.ec != std::errc() || w.ptr != begin + x || h.ec != std::errc() || h.ptr != begin + text.size()) return std::nullopt;
-    if (size.width < 1 || size.height < 1 || size.width > 16384 || size.height > 16384) return std::nullopt;
+    if (size.width < 1 || size.height < 1 || size.width > kMaxImageSide || size.height > kMaxImageSide) return std::nullopt;
     return size;
 }
 

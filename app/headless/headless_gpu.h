@@ -2,6 +2,7 @@
 // The GPU side every headless command shares: an EGL context, the renderer and an offscreen
 // target of the requested size. Made in that order, destroyed in reverse.
 #include "egl_context.h"
+#include "gl_error_log.h"
 #include "headless.h"
 #include "model_upload.h"
 #include "offscreen_target.h"
@@ -11,11 +12,12 @@ namespace phong {
 
 class HeadlessGpu {
 public:
-    // RenderError when no context can be made or the renderer cannot start.
+    // RenderError when no context can be made or the renderer cannot start; InputError naming
+    // the limit when the context cannot hold common.size with common.samples.
     explicit HeadlessGpu(const HeadlessCommon& common);
 
     // Draws `scene` (uploading its mesh when the model changed) and reads the image back.
-    // InputError when the scene's model cannot be loaded.
+    // InputError when the scene's model cannot be loaded; RenderError for any GL error.
     void render(const Scene& scene, Image& image);
     // Draws without reading back, for the benchmark.
     void draw(const Scene& scene);
@@ -26,6 +28,8 @@ public:
 
 private:
     EglContext context_;
+    GlErrorLog errors_;
+    bool targetFits_; // checked before the renderer and the target allocate anything
     PhongRenderer renderer_;
     OffscreenTarget target_;
     DrawOptions drawOptions_;

@@ -4,6 +4,7 @@
 #include "headless.h"
 #include "headless_gpu.h"
 #include "render_error.h"
+#include "report.h"
 
 #include "phong/core/document.h"
 #include "phong/core/session.h"
@@ -14,13 +15,29 @@
 namespace phong {
 namespace {
 
-void printWarnings(const Diagnostics& diagnostics, std::ostream& err) {
-    for (const std::string& w : diagnostics.warnings) err << "phong-editor: warning: " << w << "\n";
+// The output folder, made when missing; refused when it is something else or is the golden folder.
+void prepareOutputFolder(const ReplayOptions& options) {
+    std::error_code ec;
+    if (options.expectDir) {
+        if (!std::filesystem::is_directory(*options.expectDir, ec))
+            throw InputError(located(options.expectDir->string(), std::filesystem::exists(*options.expectDir, ec)
+                                                                      ? "--expect: not a folder"
+                                                                      : "--expect: no such folder"));
+    }
+    if (std::filesystem::exists(options.outDir, ec) && !std::filesystem::is_directory(options.outDir, ec))
+        throw InputError(located(options.outDir.string(), "--out: exists and is not a folder"));
+    std::filesystem::create_directories(options.outDir, ec);
+    if (ec || !std::filesystem::is_directory(options.outDir, ec))
+        throw InputError(located(options.outDir.string(), "--out: cannot create the output folder"));
+    if (options.expectDir && std::filesystem::equivalent(options.outDir, *options.expectDir, ec))
+        throw InputError(located(options.outDir.string(),
+                                 "--out and --expect are the same folder: the replay would overwrite the goldens"));
 }
 
 } // namespace
 
 int runReplay(const ReplayOptions& options, std::ostream& out, std::ostream& err) {
+    const Report report(err, options.common.quiet);
     Diagnostics diagnostics;
     Session session;
     MeshCache preloaded;
@@ -35,22 +52,22 @@ int runReplay(const ReplayOptions& options, std::ostream& out, std::ostream& err
                 throw InputError(located(options.session.string(), e.what()));
             }
         }
-        std::error_code ec;
-        std::filesystem::create_directories(options.outDir, ec);
-        if (ec || !std::filesystem::is_directory(options.outDir))
-            throw InputError(located(options.outDir.string(), "cannot create the output folder"));
+        prepareOutputFolder(options);
     } catch (const InputError& e) {
-        printWarnings(diagnostics, err);
-        err << "phong-editor: " << e.what() << "\n";
+        report.warnings(diagnostics);
+        report.error(e.what());
         return exit_code::kBadInput;
     }
-    printWarnings(diagnostics, err);
+    report.warnings(diagnostics);
 
     std::unique_ptr<HeadlessGpu> gpu;
     try {
         gpu = std::make_unique<HeadlessGpu>(options.common);
+    } catch (const InputError& e) {
+        report.error(e.what());
+        return exit_code::kBadInput;
     } catch (const RenderError& e) {
-        err << "phong-editor: cannot render: " << e.what() << "\n";
+        report.error(std::string("cannot render: ") + e.what());
         return exit_code::kNoContext;
     }
     gpu->meshes() = std::move(preloaded); // the session's meshes are read once, above
@@ -74,7 +91,7 @@ int runReplay(const ReplayOptions& options, std::ostream& out, std::ostream& err
         try {
             golden = readPng(*options.expectDir / (name + ".png"));
         } catch (const InputError& e) {
-            verdicts.push_back("FAIL " + name + ": no golden image (" + e.what() + ")");
+            verdicts.push_back("FAIL " + name + ": no golden image (" + printable(e.what()) + ")");
             ++mismatches;
             return;
         }
@@ -82,6 +99,10 @@ int runReplay(const ReplayOptions& options, std::ostream& out, std::ostream& err
         writePng(options.outDir / (name + ".diff.png"), diff);
         verdicts.push_back((c.matches ? "PASS " : "FAIL ") + name + ": " + c.summary());
         if (!c.matches) ++mismatches;
+    };
+    const auto listWritten = [&] {
+        if (!options.common.quiet)
+            for (const auto& file : written) out << "wrote " << printable(file.string()) << "\n";
     };
     try {
         while (!player.done()) {
@@ -92,11 +113,15 @@ int runReplay(const ReplayOptions& options, std::ostream& out, std::ostream& err
         if (showProgress) err << "\n";
         if (!shared->hasSnapshots()) snapshot("final");
     } catch (const InputError& e) { // events were checked up front; only a disk problem lands here
-        err << "phong-editor: " << e.what() << "\n";
+        listWritten();
+        report.error(e.what());
         return exit_code::kBadInput;
+    } catch (const RenderError& e) { // the images already written stay, and are listed
+        listWritten();
+        report.error("cannot render event " + std::to_string(player.position()) + ": " + e.what());
+        return exit_code::kNoContext;
     }
-    if (!options.common.quiet)
-        for (const auto& file : written) out << "wrote " << file.string() << "\n";
+    listWritten();
     for (const std::string& line : verdicts) out << line << "\n";
     return mismatches == 0 ? exit_code::kOk : exit_code::kMismatch;
 }

@@ -3,13 +3,16 @@
 #include "headless.h"
 #include "headless_gpu.h"
 #include "render_error.h"
+#include "report.h"
 
+#include "phong/core/atomic_file.h"
 #include "phong/core/preset.h"
 #include "phong/core/session.h"
 
 namespace phong {
 
 int runStill(const StillOptions& options, std::ostream& out, std::ostream& err) {
+    const Report report(err, options.common.quiet);
     Diagnostics diagnostics;
     Scene scene = defaultScene();
     MeshCache meshes;
@@ -24,12 +27,13 @@ int runStill(const StillOptions& options, std::ostream& out, std::ostream& err) 
         }
         if (options.preset) scene.material = loadPreset(*options.preset, &diagnostics);
         meshes.get(scene.model, &diagnostics); // a broken OBJ is reported before any GL work
+        checkWritableFile(options.outFile);    // so is an output path that cannot be replaced
     } catch (const InputError& e) {
-        for (const auto& w : diagnostics.warnings) err << "phong-editor: warning: " << w << "\n";
-        err << "phong-editor: " << e.what() << "\n";
+        report.warnings(diagnostics);
+        report.error(e.what());
         return exit_code::kBadInput;
     }
-    for (const auto& w : diagnostics.warnings) err << "phong-editor: warning: " << w << "\n";
+    report.warnings(diagnostics);
 
     try {
         HeadlessGpu gpu(options.common);
@@ -38,13 +42,13 @@ int runStill(const StillOptions& options, std::ostream& out, std::ostream& err) 
         gpu.render(scene, image);
         writePng(options.outFile, image);
     } catch (const RenderError& e) {
-        err << "phong-editor: cannot render: " << e.what() << "\n";
+        report.error(std::string("cannot render: ") + e.what());
         return exit_code::kNoContext;
     } catch (const InputError& e) {
-        err << "phong-editor: " << e.what() << "\n";
+        report.error(e.what());
         return exit_code::kBadInput;
     }
-    if (!options.common.quiet) out << "wrote " << options.outFile.string() << "\n";
+    if (!options.common.quiet) out << "wrote " << printable(options.outFile.string()) << "\n";
     return exit_code::kOk;
 }
 

@@ -2,11 +2,10 @@
 
 #include "phong/core/atomic_file.h"
 #include "phong/core/diagnostics.h"
+#include "phong/core/input_file.h"
 
 #include <algorithm>
 #include <cstdlib>
-#include <fstream>
-#include <iterator>
 #include <sstream>
 #include <stb_image.h>
 #include <stb_image_write.h>
@@ -31,10 +30,14 @@ void writePng(const std::filesystem::path& path, const Image& image) {
 }
 
 Image readPng(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(located(path.string(), "no such file or cannot be read"));
-    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string bytes = readInputFile(path, InputKind::Image);
     int w = 0, h = 0, channels = 0;
+    const int length = static_cast<int>(bytes.size());
+    const auto* begin = reinterpret_cast<const stbi_uc*>(bytes.data());
+    // The header alone can ask for gigabytes: refuse sizes no render of ours can have.
+    if (stbi_info_from_memory(begin, length, &w, &h, &channels) && (w > kMaxImageSide || h > kMaxImageSide))
+        throw InputError(located(path.string(), std::to_string(w) + "x" + std::to_string(h) + " is larger than " +
+                                                    std::to_string(kMaxImageSide) + " pixels a side"));
     stbi_uc* data = stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), static_cast<int>(bytes.size()),
                                           &w, &h, &channels, 3);
     if (!data) throw InputError(located(path.string(), std::string("not a readable image: ") + stbi_failure_reason()));

@@ -8,6 +8,9 @@
 
 namespace phong {
 
+// The largest image side the program renders or reads (the headless --size limit, too).
+inline constexpr int kMaxImageSide = 16384;
+
 struct Image {
     int width = 0;
     int height = 0;

@@ -3,9 +3,19 @@
 // With samples > 0 it draws multisampled and resolves into a plain texture.
 #include "gl_handle.h"
 
+#include <string>
+
 namespace phong {
 
 struct Image;
+
+// Why the current context cannot make an offscreen target: "1000: more than this GL's maximum
+// of 4 samples (GL_MAX_SAMPLES)", "20000x20: larger than this GL's maximum of 16384
+// (GL_MAX_TEXTURE_SIZE)", or an empty string when it can. The size check covers the deferred
+// path's G-buffer too and asks the GL's limits, proxy textures and the machine's memory; nothing
+// is allocated, so a size that cannot work is refused at once. Check the samples first.
+std::string offscreenSamplesProblem(int samples);
+std::string offscreenSizeProblem(int width, int height, int samples);
 
 class OffscreenTarget {
 public:

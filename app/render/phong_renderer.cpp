@@ -123,18 +123,15 @@ PhongRenderer::LightingProgram PhongRenderer::buildLightingProgram(const Variant
     return p;
 }
 
-PhongRenderer::LightingProgram PhongRenderer::buildGBufferProgram() const {
+PhongRenderer::GBufferProgram PhongRenderer::buildGBufferProgram() const {
     const std::vector<std::string> defines = {"LIGHT_COUNT 0", "FOR_EACH_LIGHT(F)"};
-    LightingProgram p;
-    p.variant = Variant{ShadingModel::Phong, DebugView::Full, OutputEncoding::Linear, AttenuationMode::None, 0, false};
+    GBufferProgram p;
     p.program = std::make_unique<ShaderProgram>("G-buffer program", source_.compose(defines, kForwardVertexFiles),
                                                 source_.compose(defines, kGBufferFragmentFiles), kForwardVertexFiles,
                                                 kGBufferFragmentFiles);
     p.modelView = p.program->uniform("uModelView");
     p.projection = p.program->uniform("uProjection");
     p.normalMatrix = p.program->uniform("uNormalMatrix");
-    p.inverseProjection = p.program->uniform("uInverseProjection");
-    p.viewport = p.program->uniform("uViewport");
     return p;
 }
 
@@ -161,7 +158,7 @@ const PhongRenderer::LightingProgram& PhongRenderer::programFor(const Variant& v
 void PhongRenderer::reloadShaders() {
     // Build the replacements first: a typo in a shader must not leave the renderer without programs.
     FlatProgram flat = buildFlatProgram();
-    LightingProgram gbuffer = buildGBufferProgram();
+    GBufferProgram gbuffer = buildGBufferProgram();
     std::map<int, LightingProgram> rebuilt;
     for (const auto& [key, program] : programs_) {
         rebuilt.emplace(key, buildLightingProgram(program.variant));
@@ -282,7 +279,9 @@ void PhongRenderer::drawDeferred(const Scene& scene, const Frame& f, GLuint targ
     gbuffer_.bind();
     glClear(GL_DEPTH_BUFFER_BIT);
     gbufferProgram_.program->use();
-    setLightingUniforms(gbufferProgram_, scene, f);
+    glUniformMatrix4fv(gbufferProgram_.modelView, 1, GL_FALSE, glm::value_ptr(f.modelView));
+    glUniformMatrix4fv(gbufferProgram_.projection, 1, GL_FALSE, glm::value_ptr(f.projection));
+    glUniformMatrix3fv(gbufferProgram_.normalMatrix, 1, GL_FALSE, glm::value_ptr(f.normalMatrix));
     mesh_.draw();
 
     // 2. The target takes the scene's depth (for the overlays, and to light covered pixels only).

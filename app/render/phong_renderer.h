@@ -65,15 +65,23 @@ private:
         bool deferred;  // the lighting pass of the deferred path
         int key() const;
     };
+    // Uniform locations are -1 until looked up: GL ignores a glUniform* at -1, so a uniform a
+    // variant does not use (optimised out, or absent from its files) is a no-op, never an error.
     struct LightingProgram {
         Variant variant;
         std::unique_ptr<ShaderProgram> program;
-        GLint modelView, projection, normalMatrix, eyeToWorld, inverseProjection, viewport, ambient, oa, od, os, ka,
-            kd, ks, shininess, fatt, attenuationC, normals, depth;
+        GLint modelView = -1, projection = -1, normalMatrix = -1, eyeToWorld = -1, inverseProjection = -1,
+              viewport = -1, ambient = -1, oa = -1, od = -1, os = -1, ka = -1, kd = -1, ks = -1, shininess = -1,
+              fatt = -1, attenuationC = -1, normals = -1, depth = -1;
+    };
+    // The deferred path's first pass: geometry only, so only the transforms.
+    struct GBufferProgram {
+        std::unique_ptr<ShaderProgram> program;
+        GLint modelView = -1, projection = -1, normalMatrix = -1;
     };
     struct FlatProgram {
         std::unique_ptr<ShaderProgram> program;
-        GLint modelViewProjection, colour;
+        GLint modelViewProjection = -1, colour = -1;
     };
     // std140 layout of shaders/lighting.glsl's Light.
     struct LightStd140 {
@@ -90,7 +98,7 @@ private:
 
     const LightingProgram& programFor(const Variant& variant);
     LightingProgram buildLightingProgram(const Variant& variant) const;
-    LightingProgram buildGBufferProgram() const;
+    GBufferProgram buildGBufferProgram() const;
     FlatProgram buildFlatProgram() const;
     void setLightingUniforms(const LightingProgram& p, const Scene& scene, const Frame& f) const;
     void drawForward(const Scene& scene, const Frame& f);
@@ -101,7 +109,7 @@ private:
 
     ShaderSource source_;
     std::map<int, LightingProgram> programs_; // keyed by Variant::key(); filled once per variant used
-    LightingProgram gbufferProgram_;
+    GBufferProgram gbufferProgram_;
     FlatProgram flat_;
     std::size_t programsCompiled_ = 0;
     gl::Buffer lightBuffer_;

@@ -3,18 +3,18 @@
 #include "embedded_shaders.h"
 #include "render_error.h"
 
-#include <fstream>
-#include <sstream>
+#include "phong/core/diagnostics.h"
+#include "phong/core/input_file.h"
 
 namespace phong {
 
 std::string ShaderSource::text(const std::string& name) const {
     if (fromDisk()) {
-        std::ifstream in(folder_ / name, std::ios::binary);
-        if (!in) throw RenderError((folder_ / name).string() + ": cannot read shader file");
-        std::ostringstream s;
-        s << in.rdbuf();
-        return s.str();
+        try {
+            return readInputFile(folder_ / name, InputKind::Shader);
+        } catch (const InputError& e) {
+            throw RenderError(std::string(e.what()) + " (shader file)");
+        }
     }
     for (const shaders::EmbeddedShader& file : shaders::embedded())
         if (file.name == name) return file.source;

@@ -1,57 +1,150 @@
 #include "phong/core/atomic_file.h"
 
 #include "phong/core/diagnostics.h"
+#include "phong/core/input_file.h"
 
 #include <cerrno>
+#include <climits>
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
-#include <sys/stat.h>
+#include <random>
 #include <string>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace phong {
 namespace {
 
+constexpr std::size_t kTempSuffixLength = 6; // ".XXXXXX", as mkstemp names them
+
 [[noreturn]] void fail(const std::filesystem::path& path, const std::string& what, int error) {
     throw InputError(located(path.string(), what + ": " + std::strerror(error)));
 }
 
+// The file a write to `path` lands in: `path` itself, or what its chain of links names.
+std::filesystem::path resolveLinks(const std::filesystem::path& path) {
+    std::filesystem::path current = path;
+    for (int hops = 0; hops < 40; ++hops) {
+        std::error_code ec;
+        if (!std::filesystem::is_symlink(std::filesystem::symlink_status(current, ec))) return current;
+        const std::filesystem::path next = std::filesystem::read_symlink(current, ec);
+        if (ec) fail(path, "cannot read the link", ec.value());
+        current = next.is_absolute() ? next : current.parent_path() / next;
+    }
+    throw InputError(located(path.string(), "too many levels of symbolic links"));
+}
+
+// ".NAME." with NAME cut so that the whole temporary name fits NAME_MAX.
+std::string tempPrefix(const std::filesystem::path& target) {
+    const std::string name = target.filename().string();
+    const std::size_t room = NAME_MAX - 2 - kTempSuffixLength;
+    return "." + name.substr(0, room) + ".";
+}
+
+bool isTempOf(const std::string& entry, const std::string& prefix) {
+    return entry.size() == prefix.size() + kTempSuffixLength && entry.compare(0, prefix.size(), prefix) == 0;
+}
+
+void removeStaleTemporaries(const std::filesystem::path& folder, const std::string& prefix) {
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(folder, ec)) {
+        const std::string name = entry.path().filename().string();
+        std::error_code typeError;
+        if (isTempOf(name, prefix) && entry.is_regular_file(typeError) && !entry.is_symlink(typeError))
+            std::filesystem::remove(entry.path(), typeError);
+    }
+}
+
+struct TempFile {
+    std::string path;
+    int fd = -1;
+};
+
+TempFile createTemp(const std::filesystem::path& target, const std::filesystem::path& folder, const std::string& prefix) {
+    static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789";
+    std::random_device seed;
+    std::minstd_rand random(seed());
+    std::uniform_int_distribution<std::size_t> pick(0, sizeof(kAlphabet) - 2);
+    for (int attempt = 0; attempt < 100; ++attempt) {
+        std::string name = prefix;
+        for (std::size_t i = 0; i < kTempSuffixLength; ++i) name += kAlphabet[pick(random)];
+        TempFile temp{(folder / name).string(), -1};
+        // 0666: the kernel applies the umask, so a new file gets what any program's new file gets.
+        temp.fd = ::open(temp.path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+        if (temp.fd >= 0) return temp;
+        if (errno != EEXIST) fail(target, "cannot create a temporary file in " + folder.string(), errno);
+    }
+    fail(target, "cannot create a temporary file in " + folder.string(), EEXIST);
+}
+
+void syncFolder(const std::filesystem::path& folder) {
+    const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd < 0) return; // the rename is done; a folder that cannot be opened cannot be flushed either
+    ::fsync(fd);
+    ::close(fd);
+}
+
+std::filesystem::path folderOf(const std::filesystem::path& file) {
+    return file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+}
+
 } // namespace
 
+void checkWritableFile(const std::filesystem::path& path) {
+    const std::filesystem::path target = resolveLinks(path);
+    const std::string kind = notRegularFileKind(target);
+    if (!kind.empty()) throw InputError(located(path.string(), "not a regular file (" + kind + "); not replaced"));
+    if (target.filename().empty()) throw InputError(located(path.string(), "names a folder, not a file"));
+    std::error_code ec;
+    if (!std::filesystem::is_directory(folderOf(target), ec))
+        throw InputError(located(path.string(), "the folder " + folderOf(target).string() + " does not exist"));
+}
+
 void writeFileAtomically(const std::filesystem::path& path, std::string_view contents) {
-    const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : ".";
-    std::string temp = (folder / ("." + path.filename().string() + ".XXXXXX")).string();
-    const int fd = ::mkstemp(temp.data());
-    if (fd < 0) fail(path, "cannot create a temporary file in " + folder.string(), errno);
+    checkWritableFile(path);
+    const std::filesystem::path target = resolveLinks(path);
+    const std::filesystem::path folder = folderOf(target);
+    struct stat old {};
+    const bool replacing = ::stat(target.c_str(), &old) == 0;
+
+    const std::string prefix = tempPrefix(target);
+    removeStaleTemporaries(folder, prefix);
+    const TempFile temp = createTemp(path, folder, prefix);
 
     const auto abandon = [&](const std::string& what) {
         const int error = errno;
-        ::close(fd);
-        ::unlink(temp.c_str());
+        ::close(temp.fd);
+        ::unlink(temp.path.c_str());
         fail(path, what, error);
     };
     std::size_t written = 0;
     while (written < contents.size()) {
-        const ssize_t n = ::write(fd, contents.data() + written, contents.size() - written);
+        const ssize_t n = ::write(temp.fd, contents.data() + written, contents.size() - written);
         if (n < 0) {
             if (errno == EINTR) continue;
             abandon("cannot write");
         }
         written += static_cast<std::size_t>(n);
     }
-    if (::fchmod(fd, 0644) != 0) abandon("cannot set permissions");
-    if (::fsync(fd) != 0) abandon("cannot flush to disk");
-    if (::close(fd) != 0) {
+    if (replacing) {
+        if (::fchown(temp.fd, old.st_uid, old.st_gid) != 0) {
+            // Only root may give a file away; anyone else keeps their own ownership, as an editor does.
+        }
+        if (::fchmod(temp.fd, old.st_mode & 07777) != 0) abandon("cannot keep the permissions");
+    }
+    if (::fsync(temp.fd) != 0) abandon("cannot flush to disk");
+    if (::close(temp.fd) != 0) {
         const int error = errno;
-        ::unlink(temp.c_str());
+        ::unlink(temp.path.c_str());
         fail(path, "cannot close", error);
     }
-    if (std::rename(temp.c_str(), path.c_str()) != 0) {
+    if (std::rename(temp.path.c_str(), target.c_str()) != 0) {
         const int error = errno;
-        ::unlink(temp.c_str());
+        ::unlink(temp.path.c_str());
         fail(path, "cannot replace", error);
     }
+    syncFolder(folder);
 }
 
 } // namespace phong

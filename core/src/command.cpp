@@ -42,12 +42,12 @@ Json SetPropertyCommand::toJson(const std::filesystem::path& baseDir) const {
         const JsonContext c{"", context_.baseDir, nullptr};
         value = phong::toJson(modelFromJson(value, Place(c, path_)), baseDir);
     }
-    return Json{{"op", "set"}, {"path", path_}, {"value", value}};
+    return Json{{"op", "set"}, {"path", path_}, {"value", withTextsEncoded(value)}};
 }
 
 std::string SetPropertyCommand::label() const {
     // Short values read well in the history list; a whole camera or material does not.
-    const std::string value = value_.dump();
+    const std::string value = dumpForDisplay(value_);
     return value.size() <= 32 ? "Set " + path_ + " = " + value : "Set " + path_;
 }
 
@@ -142,7 +142,7 @@ std::unique_ptr<Command> commandFromJson(const Json& event, const Place& place) 
     const std::string name = readString(*op, place / "op");
     const auto required = [&](std::string_view key) -> const Json& {
         const Json* v = member(event, key);
-        if (!v) place.fail("\"" + name + "\" needs \"" + std::string(key) + "\"");
+        if (!v) place.fail(quote(name) + " needs " + quote(key));
         return *v;
     };
     if (name == "set") {
@@ -166,7 +166,7 @@ std::unique_ptr<Command> commandFromJson(const Json& event, const Place& place) 
         const Json* file = member(event, "file");
         if ((inlinePreset != nullptr) == (file != nullptr)) place.fail("load_preset needs exactly one of \"preset\" or \"file\"");
         if (inlinePreset) return std::make_unique<LoadPresetCommand>(presetFromJson(*inlinePreset, place / "preset"));
-        std::filesystem::path path = readString(*file, place / "file");
+        std::filesystem::path path = readText(*file, place / "file");
         if (path.is_relative()) path = place.context().baseDir / path;
         try {
             return std::make_unique<LoadPresetCommand>(loadPreset(path, place.context().diagnostics), path);
@@ -178,7 +178,7 @@ std::unique_ptr<Command> commandFromJson(const Json& event, const Place& place) 
         warnUnknownKeys(event, {"op", "t", "model"}, place);
         return std::make_unique<LoadModelCommand>(modelFromJson(required("model"), place / "model"));
     }
-    (place / "op").fail("unknown op \"" + name + "\"");
+    (place / "op").fail("unknown op " + quote(name));
 }
 
 } // namespace phong

@@ -79,7 +79,7 @@ void Document::startRecording() {
 
 void Document::addSnapshot(const std::string& name) {
     if (!isSafeSnapshotName(name))
-        throw InputError("\"" + name + "\" is not a safe snapshot name (1 to 100 of A-Z a-z 0-9 _ - ., not starting with '.')");
+        throw InputError(quote(name) + " is not a safe snapshot name (1 to 100 of A-Z a-z 0-9 _ - ., not starting with '.')");
     for (const SessionEvent& e : recording_.events)
         if (e.kind == SessionEvent::Kind::Snapshot && e.snapshotName == name)
             throw InputError("a snapshot named \"" + name + "\" is already in the recording");

@@ -1,8 +1,11 @@
 #include "phong/core/json_place.h"
 
+#include "phong/core/input_file.h"
+
+#include <climits>
 #include <cmath>
-#include <fstream>
 #include <sstream>
+#include <vector>
 
 namespace phong {
 
@@ -48,7 +51,7 @@ void warnUnknownKeys(const Json& object, std::initializer_list<std::string_view>
     for (const auto& [key, value] : object.items()) {
         bool isKnown = false;
         for (std::string_view k : known) isKnown = isKnown || k == key;
-        if (!isKnown) (place / key).warn("unknown key ignored");
+        if (!isKnown) (place / printable(key, 64)).warn("unknown key ignored");
     }
 }
 
@@ -83,8 +86,60 @@ std::string readString(const Json& value, const Place& place) {
 
 int readInt(const Json& value, const Place& place) {
     if (!value.is_number_integer()) place.fail("expected an integer, found " + typeName(value));
-    return value.get<int>();
+    // get<int>() would truncate: 4294967297 would read as 1.
+    const bool fits = value.is_number_unsigned() ? value.get<std::uint64_t>() <= static_cast<std::uint64_t>(INT_MAX)
+                                                 : value.get<std::int64_t>() >= INT_MIN && value.get<std::int64_t>() <= INT_MAX;
+    if (!fits) place.fail(value.dump() + " is too large for an integer here");
+    return static_cast<int>(value.get<std::int64_t>());
 }
+
+std::string readText(const Json& value, const Place& place) {
+    if (value.is_string()) return value.get<std::string>();
+    const Json* hex = value.is_object() ? member(value, "hex") : nullptr;
+    if (!hex || value.size() != 1 || !hex->is_string())
+        place.fail("expected a string (or {\"hex\": \"...\"}), found " + typeName(value));
+    const std::string& digits = hex->get_ref<const std::string&>();
+    if (digits.size() % 2 != 0) (place / "hex").fail("needs an even number of hex digits");
+    const auto nibble = [&](char c) -> int {
+        if (c >= '0' && c <= '9') return c - '0';
+        if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+        if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+        (place / "hex").fail(quote(std::string(1, c)) + " is not a hex digit");
+    };
+    std::string bytes;
+    for (std::size_t i = 0; i < digits.size(); i += 2)
+        bytes += static_cast<char>(nibble(digits[i]) * 16 + nibble(digits[i + 1]));
+    return bytes;
+}
+
+Json toJsonText(const std::string& text) {
+    if (isValidUtf8(text)) return text;
+    static constexpr char kDigits[] = "0123456789abcdef";
+    std::string hex;
+    for (const char c : text) {
+        const auto u = static_cast<unsigned char>(c);
+        hex += kDigits[u >> 4];
+        hex += kDigits[u & 15u];
+    }
+    return Json{{"hex", hex}};
+}
+
+Json withTextsEncoded(const Json& value) {
+    if (value.is_string()) return toJsonText(value.get<std::string>());
+    if (value.is_array()) {
+        Json out = Json::array();
+        for (const Json& element : value) out.push_back(withTextsEncoded(element));
+        return out;
+    }
+    if (value.is_object()) {
+        Json out = Json::object();
+        for (const auto& [key, element] : value.items()) out[key] = withTextsEncoded(element);
+        return out;
+    }
+    return value;
+}
+
+std::string dumpForDisplay(const Json& value) { return value.dump(-1, ' ', false, Json::error_handler_t::replace); }
 
 glm::vec3 readVec3(const Json& value, const Place& place) {
     if (!value.is_array() || value.size() != 3)
@@ -101,23 +156,73 @@ glm::vec3 readVec3Clamped(const Json& value, const Place& place, float lo, float
 
 Json toJson(glm::vec3 v) { return Json::array({v.x, v.y, v.z}); }
 
-Json readJsonFile(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        std::error_code ec;
-        const bool exists = std::filesystem::exists(path, ec);
-        throw InputError(located(path.string(), exists ? "cannot be read" : "no such file"));
+namespace {
+
+// One open container while scanning for depth: which child of it the scan is in.
+struct OpenContainer {
+    bool object;
+    std::size_t index = 0;  // arrays: the element
+    std::string key;        // objects: the last key
+    bool expectKey = true;  // objects: the next string is a key
+};
+
+std::string keyPath(const std::vector<OpenContainer>& open) {
+    std::string path;
+    for (const OpenContainer& c : open) {
+        if (c.object) {
+            path += (path.empty() ? "" : ".") + c.key;
+        } else {
+            path += "[" + std::to_string(c.index) + "]";
+        }
     }
-    std::ostringstream text;
-    text << in.rdbuf();
+    return path;
+}
+
+// Refuses nesting deeper than kMaxJsonDepth before nlohmann builds (and later walks) it: a
+// value nested a million deep would overflow the stack of any recursive reader.
+void checkNesting(std::string_view text, const std::string& file) {
+    std::vector<OpenContainer> open;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (c == '"') {
+            const std::size_t start = ++i;
+            while (i < text.size() && text[i] != '"') i += text[i] == '\\' ? 2 : 1;
+            if (!open.empty() && open.back().object && open.back().expectKey)
+                open.back().key = text.substr(start, std::min(i, text.size()) - start);
+        } else if (c == '{' || c == '[') {
+            if (open.size() == kMaxJsonDepth) {
+                std::string where = keyPath(open);
+                throw InputError(located(file, (where.empty() ? std::string() : printable(where, 200) + ": ") +
+                                                   "nested more than " + std::to_string(kMaxJsonDepth) + " deep"));
+            }
+            open.push_back(OpenContainer{c == '{', 0, {}, true});
+        } else if ((c == '}' || c == ']') && !open.empty()) {
+            open.pop_back();
+        } else if (c == ',' && !open.empty()) {
+            ++open.back().index;
+            open.back().expectKey = true;
+        } else if (c == ':' && !open.empty()) {
+            open.back().expectKey = false;
+        }
+    }
+}
+
+} // namespace
+
+Json parseJsonText(std::string_view text, const std::string& file) {
+    checkNesting(text, file);
     try {
-        return Json::parse(text.str());
+        return Json::parse(text);
     } catch (const Json::exception& e) { // parse_error, or out_of_range for numbers such as 1e999
         // nlohmann's message already says "at line L, column C".
         std::string what = e.what();
         const auto colon = what.find("parse error");
-        throw InputError(located(path.string(), "not valid JSON: " + (colon == std::string::npos ? what : what.substr(colon))));
+        throw InputError(located(file, "not valid JSON: " + (colon == std::string::npos ? what : what.substr(colon))));
     }
+}
+
+Json readJsonFile(const std::filesystem::path& path) {
+    return parseJsonText(readInputFile(path, InputKind::JsonText), path.string());
 }
 
 void checkFormatHeader(const Json& root, std::string_view format, int maxVersion, const Place& place) {
@@ -125,7 +230,7 @@ void checkFormatHeader(const Json& root, std::string_view format, int maxVersion
     const Json* f = member(root, "format");
     if (!f) place.fail("missing \"format\": \"" + std::string(format) + "\"");
     if (readString(*f, place / "format") != format)
-        (place / "format").fail("expected \"" + std::string(format) + "\", found \"" + f->get<std::string>() + "\"");
+        (place / "format").fail("expected \"" + std::string(format) + "\", found " + quote(f->get<std::string>()));
     const Json* v = member(root, "version");
     if (!v) place.fail("missing \"version\"");
     const int version = readInt(*v, place / "version");

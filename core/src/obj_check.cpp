@@ -6,7 +6,8 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
+#include <algorithm>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -38,7 +39,9 @@ bool parseFinite(std::string_view token, double& out) {
     char* end = nullptr;
     errno = 0;
     out = std::strtod(text.c_str(), &end);
-    return end == text.c_str() + text.size() && errno != ERANGE && std::isfinite(out);
+    // Finite as the 32-bit float the mesh stores: 1e39 is a double but not a float.
+    return end == text.c_str() + text.size() && errno != ERANGE && std::isfinite(out) &&
+           std::abs(out) <= static_cast<double>(std::numeric_limits<float>::max());
 }
 
 bool parseIndex(std::string_view token, long& out) {
@@ -51,7 +54,7 @@ bool parseIndex(std::string_view token, long& out) {
 
 class Checker {
 public:
-    explicit Checker(const std::filesystem::path& path) : file_(path.string()) {}
+    explicit Checker(std::string file) : file_(std::move(file)) {}
 
     void line(std::string_view text, std::size_t number) {
         number_ = number;
@@ -120,13 +123,13 @@ private:
         for (std::size_t i = 1; i < t.size(); ++i) {
             double value = 0.0;
             if (!parseFinite(t[i], value))
-                fail("\"" + std::string(t[i].substr(0, 20)) + "\" in " + what + " is not a finite number");
+                fail(quote(t[i], 20) + " in " + what + " is not a finite number");
         }
     }
 
     void reference(std::string_view token, Kind kind) {
         long value = 0;
-        if (!parseIndex(token, value)) fail("\"" + std::string(token.substr(0, 20)) + "\" is not an index");
+        if (!parseIndex(token, value)) fail(quote(token, 20) + " is not an index");
         if (value == 0) fail("index 0 is not allowed (OBJ indices start at 1)");
         if (value < 0 && static_cast<std::size_t>(-value) > countOf(kind))
             fail("relative index " + std::to_string(value) + " reaches before the first of the " +
@@ -157,16 +160,14 @@ private:
 
 } // namespace
 
-ObjCounts checkObjFile(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        std::error_code ec;
-        throw InputError(located(path.string(), std::filesystem::exists(path, ec) ? "cannot be read" : "no such file"));
-    }
-    Checker checker(path);
-    std::string text;
+ObjCounts checkObjText(std::string_view text, const std::string& file) {
+    Checker checker(file);
     std::size_t number = 0;
-    while (std::getline(in, text)) checker.line(text, ++number);
+    for (std::size_t start = 0; start < text.size();) {
+        const std::size_t end = std::min(text.find('\n', start), text.size());
+        checker.line(text.substr(start, end - start), ++number);
+        start = end + 1;
+    }
     return checker.finish();
 }
 

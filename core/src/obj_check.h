@@ -3,7 +3,8 @@
 // garbage, reads "nan" as a number and does not range-check indices; this pass refuses all
 // three with the line number, so the user learns what is wrong and where.
 #include <cstddef>
-#include <filesystem>
+#include <string>
+#include <string_view>
 
 namespace phong {
 
@@ -15,7 +16,7 @@ struct ObjCounts {
     bool hasSmoothingStatements = false;
 };
 
-// Throws InputError "file:line: problem".
-ObjCounts checkObjFile(const std::filesystem::path& path);
+// Checks the text of an OBJ file; throws InputError "file:line: problem".
+ObjCounts checkObjText(std::string_view text, const std::string& file);
 
 } // namespace phong

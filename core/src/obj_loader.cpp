@@ -1,10 +1,13 @@
+#include "memory_stream.h"
 #include "mtl_material.h"
 #include "obj_check.h"
 #include "position_weld.h"
+#include "phong/core/input_file.h"
 #include "phong/core/mesh.h"
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <glm/geometric.hpp>
 #include <sstream>
 #include <tiny_obj_loader.h>
@@ -32,29 +35,57 @@ glm::vec3 positionAt(const tinyobj::attrib_t& a, std::uint32_t i) {
     return {a.vertices[3 * i], a.vertices[3 * i + 1], a.vertices[3 * i + 2]};
 }
 
+// Reads each `mtllib` through readInputFile, so an MTL that is a FIFO or a device is refused
+// (with a warning, as a missing one is) instead of blocking the load.
+class CappedMaterialReader : public tinyobj::MaterialReader {
+public:
+    explicit CappedMaterialReader(std::filesystem::path folder) : folder_(std::move(folder)) {}
+
+    bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
+                    std::map<std::string, int>* names, std::string* warning, std::string* error) override {
+        std::string text;
+        try {
+            text = readInputFile(folder_ / name, InputKind::Mtl);
+        } catch (const InputError& e) {
+            if (warning) *warning += std::string("material library skipped: ") + e.what() + "\n";
+            return false;
+        }
+        MemoryStream in(text);
+        tinyobj::LoadMtl(names, materials, &in, warning, error);
+        return true;
+    }
+
+private:
+    std::filesystem::path folder_;
+};
 
 } // namespace
 
 ObjModel loadObj(const std::filesystem::path& path, Diagnostics* diagnostics) {
-    const std::string file = path.string();
-    const ObjCounts counts = checkObjFile(path);
+    return parseObj(readInputFile(path, InputKind::Obj), path, diagnostics);
+}
 
-    tinyobj::ObjReaderConfig config;
-    config.triangulate = true;
-    config.vertex_color = false;
-    config.mtl_search_path = path.parent_path().string();
-    tinyobj::ObjReader reader;
-    if (!reader.ParseFromFile(file, config)) {
-        std::string error = reader.Error();
+ObjModel parseObj(std::string_view text, const std::filesystem::path& path, Diagnostics* diagnostics) {
+    const std::string file = path.string();
+    const ObjCounts counts = checkObjText(text, file);
+
+    tinyobj::attrib_t attrib;
+    std::vector<tinyobj::shape_t> shapes;
+    std::vector<tinyobj::material_t> materials;
+    std::string warning, error;
+    MemoryStream in(text);
+    CappedMaterialReader materialReader(path.parent_path());
+    const bool parsed = tinyobj::LoadObj(&attrib, &shapes, &materials, &warning, &error, &in, &materialReader,
+                                         /*triangulate=*/true, /*default_vcols_fallback=*/false);
+    if (!parsed) {
         while (!error.empty() && error.back() == '\n') error.pop_back();
         throw InputError(located(file, error.empty() ? "cannot be parsed" : error));
     }
-    if (diagnostics && !reader.Warning().empty()) {
-        std::istringstream lines(reader.Warning());
+    if (diagnostics) {
+        std::istringstream lines(warning + error);
         for (std::string line; std::getline(lines, line);)
-            if (!line.empty()) diagnostics->warn(located(file, line));
+            if (!line.empty()) diagnostics->warn(located(file, printable(line, 300)));
     }
-    const tinyobj::attrib_t& attrib = reader.GetAttrib();
     const std::size_t positionCount = attrib.vertices.size() / 3;
     const std::size_t normalCount = attrib.normals.size() / 3;
 
@@ -62,11 +93,11 @@ ObjModel loadObj(const std::filesystem::path& path, Diagnostics* diagnostics) {
     model.positionCount = counts.positions;
     model.normalCount = counts.normals;
     model.faceCount = counts.faces;
-    for (const tinyobj::material_t& m : reader.GetMaterials()) model.materials.push_back(materialFromMtl(m, file, diagnostics));
+    for (const tinyobj::material_t& m : materials) model.materials.push_back(materialFromMtl(m, file, diagnostics));
 
     // Gather triangle corners; the checker has vetted indices, this re-checks what tinyobj produced.
     std::vector<Corner> corners;
-    for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+    for (const tinyobj::shape_t& shape : shapes) {
         if (shape.mesh.indices.empty()) continue;
         model.objects.push_back(shape.name);
         const bool anySmoothing = counts.hasSmoothingStatements;

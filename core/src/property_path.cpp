@@ -20,9 +20,9 @@ ParsedPath parse(std::string_view path, const Place& place) {
         const auto dot2 = rest.find('.');
         p.lightId = rest.substr(0, dot2);
         rest = dot2 == std::string_view::npos ? std::string_view{} : rest.substr(dot2 + 1);
-        if (p.lightId.empty()) place.fail("\"" + std::string(path) + "\": missing light id");
+        if (p.lightId.empty()) place.fail(quote(path) + ": missing light id");
     }
-    if (rest.find('.') != std::string_view::npos) place.fail("unknown property \"" + std::string(path) + "\"");
+    if (rest.find('.') != std::string_view::npos) place.fail("unknown property " + quote(path));
     p.field = rest;
     return p;
 }
@@ -31,19 +31,19 @@ ParsedPath parse(std::string_view path, const Place& place) {
 Json sectionJson(const Scene& scene, std::string_view section, const Place& place) {
     const Json all = toJson(scene, {});
     const Json* s = member(all, section);
-    if (!s) place.fail("unknown property \"" + std::string(section) + "\"");
+    if (!s) place.fail("unknown property " + quote(section));
     return *s;
 }
 
 std::size_t lightIndex(const Scene& scene, std::string_view id, const Place& place) {
     for (std::size_t i = 0; i < scene.lights.size(); ++i)
         if (scene.lights[i].id == id) return i;
-    place.fail("no light with id \"" + std::string(id) + "\"");
+    place.fail("no light with id " + quote(id));
 }
 
 // Puts `value` at `field` of `object`, refusing fields the object does not have.
 void replaceField(Json& object, std::string_view field, const Json& value, std::string_view path, const Place& place) {
-    if (!object.is_object() || !member(object, field)) place.fail("unknown property \"" + std::string(path) + "\"");
+    if (!object.is_object() || !member(object, field)) place.fail("unknown property " + quote(path));
     object[std::string(field)] = value;
 }
 
@@ -54,13 +54,13 @@ Json getProperty(const Scene& scene, std::string_view path, const Place& place) 
     if (!p.lightId.empty()) {
         Json light = toJson(scene.lights[lightIndex(scene, p.lightId, place)]);
         if (p.field.empty()) return light;
-        if (!member(light, p.field)) place.fail("unknown property \"" + std::string(path) + "\"");
+        if (!member(light, p.field)) place.fail("unknown property " + quote(path));
         return light[std::string(p.field)];
     }
     Json section = sectionJson(scene, p.section, place);
     if (p.field.empty()) return section;
     if (!section.is_object() || !member(section, p.field))
-        place.fail("unknown property \"" + std::string(path) + "\"");
+        place.fail("unknown property " + quote(path));
     return section[std::string(p.field)];
 }
 

@@ -1,6 +1,8 @@
 #include "phong/core/scene.h"
 
 #include <array>
+#include <cmath>
+#include <glm/geometric.hpp>
 #include <glm/ext/matrix_clip_space.hpp>
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/trigonometric.hpp>
@@ -16,7 +18,16 @@ glm::mat4 Transform::matrix() const {
     return glm::scale(m, glm::vec3(scale));
 }
 
-glm::mat4 Camera::view() const { return glm::lookAt(eye, target, up); }
+glm::vec3 Camera::safeUp() const {
+    const glm::vec3 forward = glm::normalize(target - eye);
+    const glm::vec3 given = glm::normalize(up);
+    if (glm::length(glm::cross(forward, given)) >= kMinUpSine) return up;
+    // Looking along `up`: any up across the view works; take the world axis least along it.
+    const glm::vec3 a = glm::abs(forward);
+    return a.y < 0.9f ? glm::vec3(0.0f, 1.0f, 0.0f) : a.z < a.x ? glm::vec3(0.0f, 0.0f, 1.0f) : glm::vec3(1.0f, 0.0f, 0.0f);
+}
+
+glm::mat4 Camera::view() const { return glm::lookAt(eye, target, safeUp()); }
 
 glm::mat4 Camera::projection(float aspect) const {
     return glm::perspective(glm::radians(fovYDeg), aspect, near, far);

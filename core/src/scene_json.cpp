@@ -10,7 +10,7 @@ Enum readEnum(const Json& value, const Place& place, std::optional<Enum> (*parse
               std::string_view choices) {
     const std::string name = readString(value, place);
     if (const std::optional<Enum> e = parse(name)) return *e;
-    place.fail("\"" + name + "\" is not one of " + std::string(choices));
+    place.fail(quote(name) + " is not one of " + std::string(choices));
 }
 
 // Reads `object[key]` with `read` when present.
@@ -26,7 +26,7 @@ float readUnit(const Json& v, const Place& p) { return readClamped(v, p, 0.0f, 1
 } // namespace
 
 Json toJson(const Material& m) {
-    return Json{{"name", m.name}, {"Oa", toJson(m.Oa)}, {"Od", toJson(m.Od)}, {"Os", toJson(m.Os)},
+    return Json{{"name", toJsonText(m.name)}, {"Oa", toJson(m.Oa)}, {"Od", toJson(m.Od)}, {"Os", toJson(m.Os)},
                 {"ka", m.ka},     {"kd", m.kd},         {"ks", m.ks},         {"n", m.n}};
 }
 
@@ -34,7 +34,7 @@ Material materialFromJson(const Json& value, const Place& place, const Material&
     requireObject(value, place);
     warnUnknownKeys(value, {"name", "Oa", "Od", "Os", "ka", "kd", "ks", "n", "format", "version"}, place);
     Material m = defaults;
-    readOptional(value, "name", place, m.name, readString);
+    readOptional(value, "name", place, m.name, readText);
     readOptional(value, "Oa", place, m.Oa, readColour);
     readOptional(value, "Od", place, m.Od, readColour);
     readOptional(value, "Os", place, m.Os, readColour);
@@ -62,7 +62,7 @@ PointLight lightFromJson(const Json& value, const Place& place) {
     if (!id) place.fail("a light needs an \"id\"");
     light.id = readString(*id, place / "id");
     if (!isValidLightId(light.id))
-        (place / "id").fail("\"" + light.id + "\" is not a valid light id (1 to 32 of A-Z a-z 0-9 _ -)");
+        (place / "id").fail(quote(light.id) + " is not a valid light id (1 to 32 of A-Z a-z 0-9 _ -)");
     readOptional(value, "position", place, light.position, readVec3);
     readOptional(value, "ld", place, light.ld, readIntensity);
     readOptional(value, "ls", place, light.ls, readIntensity);
@@ -125,6 +125,12 @@ Camera cameraFromJson(const Json& value, const Place& place, const Camera& defau
     if (c.far <= c.near) (place / "far").fail("must be greater than near");
     if (glm::dot(c.eye - c.target, c.eye - c.target) == 0.0f) place.fail("eye and target are the same point");
     if (glm::dot(c.up, c.up) == 0.0f) (place / "up").fail("must not be the zero vector");
+    if (c.safeUp() != c.up) {
+        const glm::vec3 u = c.safeUp();
+        (place / "up").warn("is parallel to the view direction, which leaves the view without an orientation; using " +
+                            toJson(u).dump());
+        c.up = u;
+    }
     return c;
 }
 
@@ -136,7 +142,7 @@ Json toJson(const ModelSource& model, const std::filesystem::path& baseDir) {
         const std::filesystem::path relative = std::filesystem::relative(path, baseDir, ec);
         if (!ec && !relative.empty()) path = relative;
     }
-    return Json{{"obj", path.generic_string()}};
+    return Json{{"obj", toJsonText(path.generic_string())}};
 }
 
 ModelSource modelFromJson(const Json& value, const Place& place) {
@@ -151,7 +157,7 @@ ModelSource modelFromJson(const Json& value, const Place& place) {
                                               "sphere, cube, plane, torus");
         return model;
     }
-    const std::string path = readString(*obj, place / "obj");
+    const std::string path = readText(*obj, place / "obj");
     if (path.empty()) (place / "obj").fail("the path is empty");
     std::filesystem::path resolved = path;
     if (resolved.is_relative() && !place.context().baseDir.empty()) resolved = place.context().baseDir / resolved;
@@ -202,7 +208,7 @@ Scene sceneFromJson(const Json& value, const Place& place, const Scene& defaults
         std::set<std::string> ids;
         for (std::size_t i = 0; i < lights->size(); ++i) {
             PointLight light = lightFromJson((*lights)[i], lightsPlace[i]);
-            if (!ids.insert(light.id).second) (lightsPlace[i] / "id").fail("duplicate light id \"" + light.id + "\"");
+            if (!ids.insert(light.id).second) (lightsPlace[i] / "id").fail("duplicate light id " + quote(light.id));
             s.lights.push_back(std::move(light));
         }
     }

@@ -2,12 +2,13 @@
 
 #include "phong/core/atomic_file.h"
 #include "phong/core/document.h"
+#include "phong/core/input_file.h"
 #include "phong/core/scene_json.h"
 
 #include <algorithm>
 #include <cctype>
-#include <fstream>
 #include <set>
+#include <unistd.h>
 
 namespace phong {
 
@@ -58,8 +59,8 @@ SessionEvent eventFromJson(const Json& value, const Place& place) {
         event.snapshotName = readString(*snapshotName, place / "name");
         if (!isSafeSnapshotName(event.snapshotName))
             (place / "name")
-                .fail("\"" + event.snapshotName +
-                      "\" is not a safe snapshot name (1 to 100 of A-Z a-z 0-9 _ - ., not starting with '.')");
+                .fail(quote(event.snapshotName) +
+                      " is not a safe snapshot name (1 to 100 of A-Z a-z 0-9 _ - ., not starting with '.')");
     } else {
         event.kind = SessionEvent::Kind::Edit;
         event.command = commandFromJson(value, place);
@@ -67,10 +68,30 @@ SessionEvent eventFromJson(const Json& value, const Place& place) {
     return event;
 }
 
+// Cheap checks before a replay loads anything: the OBJ file is there and is a plain file.
+// (Opening a FIFO to look would block; the full read comes when the model is loaded.)
 void checkModelFile(const ModelSource& model, const std::string& where) {
     if (!model.isObj()) return;
-    std::ifstream in(model.objPath);
-    if (!in) throw InputError(located(where, "OBJ file " + model.objPath + " is missing or cannot be read"));
+    const std::string kind = notRegularFileKind(model.objPath);
+    if (!kind.empty()) throw InputError(located(where, "OBJ file " + model.objPath + " is not a regular file (" + kind + ")"));
+    if (::access(model.objPath.c_str(), R_OK) != 0)
+        throw InputError(located(where, "OBJ file " + model.objPath + " is missing or cannot be read"));
+}
+
+// `NAME.diff.png` is where --expect writes the difference image of snapshot NAME.
+void checkDiffNameCollisions(const Session& session, const Place& eventsPlace) {
+    std::set<std::string> names;
+    for (const SessionEvent& e : session.events)
+        if (e.kind == SessionEvent::Kind::Snapshot) names.insert(e.snapshotName);
+    for (std::size_t i = 0; i < session.events.size(); ++i) {
+        const std::string& name = session.events[i].snapshotName;
+        if (session.events[i].kind != SessionEvent::Kind::Snapshot || !name.ends_with(".diff")) continue;
+        const std::string compared = name.substr(0, name.size() - 5);
+        if (names.count(compared))
+            (eventsPlace[i] / "name")
+                .fail("snapshot name " + quote(name) + " would overwrite the difference image of snapshot " +
+                      quote(compared) + " (" + compared + ".diff.png)");
+    }
 }
 
 } // namespace
@@ -91,6 +112,7 @@ Session sessionFromJson(const Json& root, const JsonContext& context) {
                 (eventsPlace[i] / "name").fail("snapshot name \"" + event.snapshotName + "\" is used twice");
             session.events.push_back(std::move(event));
         }
+        checkDiffNameCollisions(session, eventsPlace);
     }
     return session;
 }

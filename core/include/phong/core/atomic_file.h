@@ -4,9 +4,21 @@
 
 namespace phong {
 
-// Writes `contents` to a temporary file in the target's folder, flushes it to disk, then renames
-// it over `path`, so a crash or a full disk never leaves a half-written file: the target holds
-// either its old contents or the new ones. Throws InputError naming the file on failure.
+// Writes `contents` to `path` so that a crash, a kill or a full disk never leaves a half-written
+// file: the bytes go to a temporary `.NAME.XXXXXX` beside the target, are flushed, renamed over
+// the target, and the folder is flushed too. Throws InputError naming the file on failure, and
+// leaves whatever was at `path` untouched then.
+//   - An existing target that is not a regular file (a device, a FIFO, a socket, a folder) is
+//     refused: "PATH: not a regular file (a FIFO); not replaced".
+//   - A symbolic link is followed: the link stays and the file it names is replaced.
+//   - A replaced file keeps its permission bits (and owner, where allowed); a new one gets 0666
+//     less the umask, as any program's new file does.
+//   - Names up to NAME_MAX fit: the temporary's name is cut to fit.
+//   - Temporaries of this target left by a killed process are removed first.
 void writeFileAtomically(const std::filesystem::path& path, std::string_view contents);
+
+// The checks writeFileAtomically makes before writing, for callers that want to refuse a bad
+// output path before doing the work that produces its contents. Throws InputError as above.
+void checkWritableFile(const std::filesystem::path& path);
 
 } // namespace phong

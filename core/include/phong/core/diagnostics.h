@@ -4,8 +4,10 @@
 // An InputError always says where (file, key path, event index or line) and what went wrong;
 // the operation that threw it has left its target unchanged. Warnings are for input that was
 // accepted after a fix-up (an unknown key ignored, a value clamped).
+#include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace phong {
@@ -26,5 +28,17 @@ struct Diagnostics {
 inline std::string located(const std::string& where, const std::string& what) {
     return where.empty() ? what : where + ": " + what;
 }
+
+// A value from a file or the user, fit to quote in a message: in double quotes, control
+// characters and bytes that are not UTF-8 escaped (\x1b), cut after `maxBytes` with "...".
+std::string quote(std::string_view value, std::size_t maxBytes = 80);
+
+// A whole message made safe for a terminal: control characters (ESC, BEL, CR) and bytes that are
+// not UTF-8 escaped, so a file cannot move the cursor or recolour the terminal; at most
+// `maxBytes` kept. Newlines are kept: they separate messages.
+std::string printable(std::string_view message, std::size_t maxBytes = 4000);
+
+// Whether `text` is well-formed UTF-8 (what JSON strings must hold).
+bool isValidUtf8(std::string_view text);
 
 } // namespace phong

@@ -54,13 +54,28 @@ float readNumber(const Json& value, const Place& place);                   // an
 float readClamped(const Json& value, const Place& place, float lo, float hi); // clamped with a warning
 bool readBool(const Json& value, const Place& place);
 std::string readString(const Json& value, const Place& place);
-int readInt(const Json& value, const Place& place);
+int readInt(const Json& value, const Place& place);                        // fits in int, or fails
+// A name or a path: a JSON string, or {"hex": "..."} for bytes that are not UTF-8 (Linux allows
+// any bytes in file names; JSON strings must be UTF-8). toJsonText writes that form back.
+std::string readText(const Json& value, const Place& place);
+Json toJsonText(const std::string& text);
+// `value` with every string that is not UTF-8 rewritten as {"hex": "..."}, so dump() cannot throw.
+Json withTextsEncoded(const Json& value);
+// For messages and labels: never throws, bytes that are not UTF-8 become U+FFFD.
+std::string dumpForDisplay(const Json& value);
 glm::vec3 readVec3(const Json& value, const Place& place);                          // three finite numbers
 glm::vec3 readVec3Clamped(const Json& value, const Place& place, float lo, float hi); // each clamped
 
 Json toJson(glm::vec3 v);
 
-// Parses a whole file; a missing, unreadable or malformed file throws InputError naming it.
+// Containers nest at most this deep in any file we read; deeper is refused before parsing.
+inline constexpr std::size_t kMaxJsonDepth = 64;
+
+// Parses JSON text; malformed text, or nesting deeper than kMaxJsonDepth, throws InputError
+// naming `file` (and the key path where the nesting is too deep).
+Json parseJsonText(std::string_view text, const std::string& file);
+// Parses a whole file read with readInputFile (regular files only, size capped); a missing,
+// unreadable or malformed file throws InputError naming it.
 Json readJsonFile(const std::filesystem::path& path);
 
 // Checks the "format" and "version" header of a file that `reader` understands up to `maxVersion`.

@@ -9,6 +9,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace phong {
@@ -67,6 +68,9 @@ struct ObjModel {
 // generated: angle-weighted over vertices at the same position, within each smoothing group
 // ("s off" faces stay flat). Every index is checked and NaN/inf coordinates are refused, with
 // the line: InputError "file:line: problem".
+// The file is read once with readInputFile (regular files only, capped at the OBJ size).
 ObjModel loadObj(const std::filesystem::path& path, Diagnostics* diagnostics = nullptr);
+// The same for text already in memory; `path` names it in messages and locates its MTL files.
+ObjModel parseObj(std::string_view text, const std::filesystem::path& path, Diagnostics* diagnostics = nullptr);
 
 } // namespace phong

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace phong {
@@ -13,5 +14,7 @@ std::string materialToMtl(const Material& material);
 void saveMtl(const std::filesystem::path& path, const Material& material); // atomic
 // Every material in the file; InputError when the file is missing or holds none.
 std::vector<Material> loadMtl(const std::filesystem::path& path, Diagnostics* diagnostics = nullptr);
+// The same for MTL text in memory; `file` names it in messages.
+std::vector<Material> parseMtl(std::string_view text, const std::string& file, Diagnostics* diagnostics = nullptr);
 
 } // namespace phong

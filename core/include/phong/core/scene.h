@@ -43,7 +43,12 @@ struct Camera {
     float near = 0.1f;     // > 0
     float far = 100.0f;    // > near
 
-    glm::mat4 view() const;
+    // With a smaller sine of its angle to the view direction, `up` cannot orient the view: lookAt's
+    // cross product vanishes (or is all rounding) and the image comes out empty.
+    static constexpr float kMinUpSine = 1e-5f;
+    // `up`, or a world axis across the view when `up` is (nearly) along it.
+    glm::vec3 safeUp() const;
+    glm::mat4 view() const; // lookAt(eye, target, safeUp())
     glm::mat4 projection(float aspect) const;
     bool operator==(const Camera&) const = default;
 };

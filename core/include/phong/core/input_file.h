@@ -1,0 +1,42 @@
+#pragma once
+// Reading a file the user named. Every file the program reads goes through readInputFile: it is
+// opened once (following links), checked to be a regular file and read whole up to a cap for its
+// kind, so a FIFO, a device or a folder is refused at once instead of blocking or reading until
+// memory runs out. The caps are the one table below; docs/file-formats.md lists them.
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace phong {
+
+enum class InputKind { JsonText, Mtl, Obj, Image, Shader };
+
+struct InputKindInfo {
+    InputKind kind;
+    std::string_view name;  // for messages
+    std::uint64_t maxBytes; // larger files are refused
+};
+
+inline constexpr std::uint64_t kMiB = 1024ull * 1024ull;
+
+inline constexpr std::array<InputKindInfo, 5> kInputKinds{{
+    {InputKind::JsonText, "JSON", 64 * kMiB},    // sessions, presets, scenes, the autosave
+    {InputKind::Mtl, "MTL", 64 * kMiB},      // material libraries
+    {InputKind::Obj, "OBJ", 4096 * kMiB},    // models: a 2-million-triangle scan is about 150 MiB
+    {InputKind::Image, "PNG", 256 * kMiB},   // goldens, references
+    {InputKind::Shader, "GLSL", 4 * kMiB},   // --shader-dir files
+}};
+
+const InputKindInfo& inputKindInfo(InputKind kind);
+
+// The whole file. InputError "PATH: no such file", "PATH: not a regular file (a FIFO)",
+// "PATH: larger than N MiB", "PATH: cannot be read: <reason>".
+std::string readInputFile(const std::filesystem::path& path, InputKind kind);
+
+// What `path` is when it is not a regular file ("a FIFO", "a folder", "a character device"), or
+// an empty string for a regular file, a link to one, or a path that does not exist.
+std::string notRegularFileKind(const std::filesystem::path& path);
+
+} // namespace phong

@@ -1,0 +1,97 @@
+#include "phong/core/input_file.h"
+
+#include "phong/core/diagnostics.h"
+
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace phong {
+namespace {
+
+std::string describeType(mode_t mode) {
+    if (S_ISREG(mode)) return {};
+    if (S_ISDIR(mode)) return "a folder";
+    if (S_ISFIFO(mode)) return "a FIFO";
+    if (S_ISCHR(mode)) return "a character device";
+    if (S_ISBLK(mode)) return "a block device";
+    if (S_ISSOCK(mode)) return "a socket";
+    return "not a plain file";
+}
+
+// Closes the descriptor on every path out of readInputFile.
+struct FileDescriptor {
+    int fd;
+    ~FileDescriptor() {
+        if (fd >= 0) ::close(fd);
+    }
+};
+
+[[noreturn]] void fail(const std::filesystem::path& path, const std::string& what) {
+    throw InputError(located(path.string(), what));
+}
+
+} // namespace
+
+const InputKindInfo& inputKindInfo(InputKind kind) {
+    for (const InputKindInfo& info : kInputKinds)
+        if (info.kind == kind) return info;
+    return kInputKinds.front();
+}
+
+std::string notRegularFileKind(const std::filesystem::path& path) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0) return {};
+    return describeType(st.st_mode);
+}
+
+std::string readInputFile(const std::filesystem::path& path, InputKind kind) {
+    const InputKindInfo& info = inputKindInfo(kind);
+    // O_NONBLOCK: opening a FIFO for reading would otherwise wait for a writer, forever.
+    FileDescriptor file{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY)};
+    if (file.fd < 0) {
+        const int error = errno;
+        if (error == ENOENT) fail(path, "no such file");
+        fail(path, std::string("cannot be read: ") + std::strerror(error));
+    }
+    struct stat st {};
+    if (::fstat(file.fd, &st) != 0) fail(path, std::string("cannot be read: ") + std::strerror(errno));
+    if (!S_ISREG(st.st_mode)) fail(path, "not a regular file (" + describeType(st.st_mode) + ")");
+    const std::uint64_t cap = info.maxBytes;
+    const std::string tooLarge = "larger than " + std::to_string(cap / kMiB) + " MiB, the most a " +
+                                 std::string(info.name) + " file may have";
+    if (static_cast<std::uint64_t>(st.st_size) > cap) fail(path, tooLarge);
+    const int flags = ::fcntl(file.fd, F_GETFL);
+    if (flags >= 0) ::fcntl(file.fd, F_SETFL, flags & ~O_NONBLOCK);
+
+    std::string contents;
+    contents.resize(static_cast<std::size_t>(st.st_size));
+    std::size_t used = 0;
+    for (;;) {
+        if (used == contents.size()) {
+            // The file grew since fstat (or reports size 0, as some special files do): read on, capped.
+            if (used >= cap) {
+                char probe = 0;
+                const ssize_t more = ::read(file.fd, &probe, 1);
+                if (more > 0) fail(path, tooLarge);
+                if (more == 0) break;
+                if (errno == EINTR) continue;
+                fail(path, std::string("cannot be read: ") + std::strerror(errno));
+            }
+            contents.resize(std::min<std::uint64_t>(cap, std::max<std::uint64_t>(used * 2, 64 * 1024)));
+        }
+        const ssize_t n = ::read(file.fd, contents.data() + used, contents.size() - used);
+        if (n == 0) break;
+        if (n < 0) {
+            if (errno == EINTR) continue;
+            fail(path, std::string("cannot be read: ") + std::strerror(errno));
+        }
+        used += static_cast<std::size_t>(n);
+    }
+    contents.resize(used);
+    return contents;
+}
+
+} // namespace phong
