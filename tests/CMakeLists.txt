@@ -11,6 +11,8 @@ include(GoogleTest)
 
 add_executable(core_tests
   core/command_test.cpp
+  core/hostile_json_test.cpp
+  core/input_output_test.cpp
   core/mesh_test.cpp
   core/preset_test.cpp
   core/reference_test.cpp

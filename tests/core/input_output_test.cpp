@@ -1,0 +1,195 @@
+// Files that are not what they seem: every read is of a regular file, capped; every write
+// replaces a regular file atomically and refuses anything else. Device nodes and FIFOs are made
+// in the test's own folder (mknod needs root; those cases skip otherwise).
+#include "phong/core/atomic_file.h"
+#include "phong/core/diagnostics.h"
+#include "phong/core/input_file.h"
+#include "phong/core/mesh.h"
+#include "phong/core/mtl.h"
+#include "phong/core/preset.h"
+#include "phong/core/session.h"
+#include "support/test_paths.h"
+
+#include <climits>
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <unistd.h>
+
+namespace phong {
+namespace {
+
+using test::readText;
+using test::TempDir;
+using test::writeText;
+
+std::string errorOf(const auto& action) {
+    try {
+        action();
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+// A character device like /dev/zero (1, 5): endless zeros. Made here, never the machine's own.
+bool makeZeroDevice(const std::filesystem::path& path) {
+    return ::mknod(path.c_str(), S_IFCHR | 0666, makedev(1, 5)) == 0;
+}
+
+TEST(InputFile, RefusesFifosFoldersAndDevicesAtOnce) {
+    TempDir dir;
+    ASSERT_EQ(::mkfifo((dir / "fifo.json").c_str(), 0600), 0);
+    std::filesystem::create_directory(dir / "folder.json");
+    // Each of these would block forever or read until memory ran out if opened naively.
+    EXPECT_EQ(errorOf([&] { readInputFile(dir / "fifo.json", InputKind::JsonText); }),
+              (dir / "fifo.json").string() + ": not a regular file (a FIFO)");
+    EXPECT_NE(errorOf([&] { readJsonFile(dir / "folder.json"); }).find("folder.json: not a regular file (a folder)"),
+              std::string::npos);
+    EXPECT_NE(errorOf([&] { loadSession(dir / "fifo.json"); }).find("not a regular file"), std::string::npos);
+    EXPECT_NE(errorOf([&] { loadPreset(dir / "fifo.json"); }).find("not a regular file"), std::string::npos);
+    EXPECT_NE(errorOf([&] { loadObj(dir / "fifo.json"); }).find("not a regular file"), std::string::npos);
+    EXPECT_NE(errorOf([&] { loadMtl(dir / "fifo.json"); }).find("not a regular file"), std::string::npos);
+    if (!makeZeroDevice(dir / "zero.obj")) GTEST_SKIP() << "mknod needs root";
+    EXPECT_NE(errorOf([&] { loadObj(dir / "zero.obj"); }).find("zero.obj: not a regular file (a character device)"),
+              std::string::npos);
+}
+
+TEST(InputFile, FollowsLinksToRegularFiles) {
+    TempDir dir;
+    writeText(dir / "real.json", "{\"a\": 1}");
+    std::filesystem::create_symlink(dir / "real.json", dir / "link.json");
+    EXPECT_EQ(readInputFile(dir / "link.json", InputKind::JsonText), "{\"a\": 1}");
+    ASSERT_EQ(::mkfifo((dir / "fifo").c_str(), 0600), 0);
+    std::filesystem::create_symlink(dir / "fifo", dir / "to-fifo.json");
+    EXPECT_NE(errorOf([&] { readJsonFile(dir / "to-fifo.json"); }).find("not a regular file"), std::string::npos);
+}
+
+TEST(InputFile, RefusesFilesOverTheCapForTheirKind) {
+    TempDir dir;
+    // A sparse file: 1 byte over the JSON cap, without writing 64 MiB.
+    const std::filesystem::path big = dir / "big.json";
+    writeText(big, "{}");
+    std::filesystem::resize_file(big, inputKindInfo(InputKind::JsonText).maxBytes + 1);
+    EXPECT_EQ(errorOf([&] { readJsonFile(big); }), big.string() + ": larger than 64 MiB, the most a JSON file may have");
+    std::filesystem::resize_file(big, inputKindInfo(InputKind::JsonText).maxBytes);
+    EXPECT_EQ(errorOf([&] { readJsonFile(big); }), "(no error)"); // read whole: "{}" then zero bytes, which end JSON text
+    EXPECT_EQ(errorOf([&] { readJsonFile(dir / "absent.json"); }), (dir / "absent.json").string() + ": no such file");
+}
+
+TEST(InputFile, PresetFolderSkipsWhatIsNotARegularFile) {
+    TempDir dir;
+    savePreset(dir / "good.json", Material{});
+    ASSERT_EQ(::mkfifo((dir / "stuck.json").c_str(), 0600), 0);
+    Diagnostics d;
+    const std::vector<Material> presets = PresetLibrary(dir.path()).list(&d);
+    EXPECT_EQ(presets.size(), 1u);
+    ASSERT_EQ(d.warnings.size(), 1u);
+    EXPECT_NE(d.warnings[0].find("stuck.json: not a regular file (a FIFO) (preset skipped)"), std::string::npos)
+        << d.warnings[0];
+}
+
+TEST(InputFile, AnMtlThatIsAFifoIsSkippedWithAWarning) {
+    TempDir dir;
+    writeText(dir / "tri.obj", "mtllib stuck.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    ASSERT_EQ(::mkfifo((dir / "stuck.mtl").c_str(), 0600), 0);
+    Diagnostics d;
+    const ObjModel model = loadObj(dir / "tri.obj", &d);
+    EXPECT_EQ(model.mesh.indices.size(), 3u);
+    std::string all;
+    for (const std::string& w : d.warnings) all += w + "\n";
+    EXPECT_NE(all.find("stuck.mtl: not a regular file (a FIFO)"), std::string::npos) << all;
+}
+
+// --- writes ---
+
+mode_t modeOf(const std::filesystem::path& path) {
+    struct stat st {};
+    ::stat(path.c_str(), &st);
+    return st.st_mode;
+}
+
+TEST(AtomicFile, RefusesToReplaceWhatIsNotARegularFile) {
+    TempDir dir;
+    ASSERT_EQ(::mkfifo((dir / "fifo.png").c_str(), 0600), 0);
+    std::filesystem::create_directory(dir / "folder.png");
+    EXPECT_EQ(errorOf([&] { writeFileAtomically(dir / "fifo.png", "x"); }),
+              (dir / "fifo.png").string() + ": not a regular file (a FIFO); not replaced");
+    EXPECT_TRUE(S_ISFIFO(modeOf(dir / "fifo.png")));
+    EXPECT_NE(errorOf([&] { writeFileAtomically(dir / "folder.png", "x"); }).find("not a regular file (a folder)"),
+              std::string::npos);
+    EXPECT_TRUE(std::filesystem::is_directory(dir / "folder.png"));
+    if (!makeZeroDevice(dir / "null")) GTEST_SKIP() << "mknod needs root";
+    // What happened to the machine's /dev/null: a rename over a device node.
+    EXPECT_NE(errorOf([&] { writeFileAtomically(dir / "null", "x"); }).find("not a regular file (a character device)"),
+              std::string::npos);
+    EXPECT_TRUE(S_ISCHR(modeOf(dir / "null")));
+    std::filesystem::create_symlink(dir / "null", dir / "to-null.png");
+    EXPECT_NE(errorOf([&] { writeFileAtomically(dir / "to-null.png", "x"); }).find("not a regular file"), std::string::npos);
+    EXPECT_TRUE(S_ISCHR(modeOf(dir / "null")));
+    for (const auto& entry : std::filesystem::directory_iterator(dir.path()))
+        EXPECT_FALSE(entry.path().filename().string().starts_with(".")) << "temporary left: " << entry.path();
+}
+
+TEST(AtomicFile, FollowsALinkAndReplacesItsTarget) {
+    TempDir dir;
+    std::filesystem::create_directory(dir / "real");
+    writeText(dir / "real" / "scene.json", "old");
+    std::filesystem::create_symlink("real/scene.json", dir / "link.json"); // relative, as users make them
+    writeFileAtomically(dir / "link.json", "new");
+    EXPECT_TRUE(std::filesystem::is_symlink(dir / "link.json"));
+    EXPECT_EQ(readText(dir / "real" / "scene.json"), "new");
+    // A dangling link creates the file it names, as a shell's > does.
+    std::filesystem::create_symlink("real/later.json", dir / "dangling.json");
+    writeFileAtomically(dir / "dangling.json", "made");
+    EXPECT_TRUE(std::filesystem::is_symlink(dir / "dangling.json"));
+    EXPECT_EQ(readText(dir / "real" / "later.json"), "made");
+}
+
+TEST(AtomicFile, KeepsPermissionsAndGivesNewFilesTheUmask) {
+    TempDir dir;
+    writeText(dir / "private.json", "old");
+    ::chmod((dir / "private.json").c_str(), 0600);
+    writeFileAtomically(dir / "private.json", "new");
+    EXPECT_EQ(modeOf(dir / "private.json") & 07777, 0600u);
+    EXPECT_EQ(readText(dir / "private.json"), "new");
+
+    const mode_t previous = ::umask(027);
+    writeFileAtomically(dir / "fresh.json", "x");
+    ::umask(previous);
+    EXPECT_EQ(modeOf(dir / "fresh.json") & 07777, 0640u); // 0666 less 027
+}
+
+TEST(AtomicFile, SavesNamesUpToNameMax) {
+    TempDir dir;
+    for (const std::size_t length : {248u, 250u, 255u}) {
+        const std::string name = std::string(length - 5, 'n') + ".json";
+        ASSERT_EQ(name.size(), length);
+        writeFileAtomically(dir / name, "a");
+        writeFileAtomically(dir / name, "b"); // replacing too
+        EXPECT_EQ(readText(dir / name), "b") << length;
+    }
+}
+
+TEST(AtomicFile, RemovesTemporariesAKilledSaveLeftBehind) {
+    TempDir dir;
+    writeText(dir / "scene.json", "old");
+    writeText(dir / ".scene.json.Ab3dE9", "half-written by a process that was killed");
+    writeText(dir / ".other.json.Ab3dE9", "another file's temporary: not ours to remove");
+    writeText(dir / ".scene.json.not-six-letters", "not a temporary name");
+    writeFileAtomically(dir / "scene.json", "new");
+    EXPECT_FALSE(std::filesystem::exists(dir / ".scene.json.Ab3dE9"));
+    EXPECT_TRUE(std::filesystem::exists(dir / ".other.json.Ab3dE9"));
+    EXPECT_TRUE(std::filesystem::exists(dir / ".scene.json.not-six-letters"));
+    // A long name's temporary is cut to fit NAME_MAX; that one is found too.
+    const std::string longName = std::string(250, 'l') + ".json";
+    writeText(dir / longName, "old");
+    const std::string stale = "." + longName.substr(0, NAME_MAX - 8) + ".Zz9Zz9";
+    writeText(dir / stale, "stale");
+    writeFileAtomically(dir / longName, "new");
+    EXPECT_FALSE(std::filesystem::exists(dir / stale));
+}
+
+} // namespace
+} // namespace phong
