@@ -9,9 +9,11 @@ namespace phong {
 constexpr std::size_t kMaxKeptErrors = 32; // a broken draw in a loop must not grow memory forever
 
 struct GlErrorLogCallback {
-    static void GLAPIENTRY receive(GLenum, GLenum type, GLuint, GLenum, GLsizei length, const GLchar* message,
+    static void GLAPIENTRY receive(GLenum source, GLenum type, GLuint, GLenum, GLsizei length, const GLchar* message,
                                    const void* user) {
-        if (type != GL_DEBUG_TYPE_ERROR) return;
+        // A shader that does not compile is reported by ShaderProgram with its info log; Mesa
+        // also sends the log here as an "error" from the compiler, which is not a GL error.
+        if (type != GL_DEBUG_TYPE_ERROR || source == GL_DEBUG_SOURCE_SHADER_COMPILER) return;
         auto* log = static_cast<GlErrorLog*>(const_cast<void*>(user));
         log->add(length >= 0 ? std::string(message, static_cast<std::size_t>(length)) : std::string(message));
     }
