@@ -78,3 +78,14 @@ phong_cli_test(bench_prints_json 0 ARGS --headless --bench --model ${CMAKE_CURRE
   --lights 4 --size 64x64 --frames 3 STDOUT "\"median_ms\":.*\"triangles\":12")
 phong_cli_test(no_display_falls_back_to_a_still 3 ARGS --fresh STDERR "no display")
 set_tests_properties(cli.no_display_falls_back_to_a_still PROPERTIES ENVIRONMENT "DISPLAY=;WAYLAND_DISPLAY=;ASAN_OPTIONS=detect_leaks=0")
+
+# Hostile paths and flags: device nodes, FIFOs, links, limits, escapes (tests/cli/hostile_cli.sh).
+foreach(case out_device_untouched out_fifo_untouched out_folder_for_render out_link_followed replay_out_is_a_file
+    fifo_session_refused fifo_model_named_in_session device_model_refused fifo_preset_refused msaa_over_the_gl_limit
+    msaa_negative size_over_the_gl_limit max_fraction_nan frames_bounded expect_folder_missing out_is_expect_refused
+    quiet_prints_errors_only escapes_control_characters long_values_cut version_does_not_wrap deep_nesting_refused)
+  add_test(NAME cli.hostile.${case}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_cli.sh ${case} $<TARGET_FILE:phong-editor> ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(cli.hostile.${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+endforeach()

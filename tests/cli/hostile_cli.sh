@@ -1,0 +1,143 @@
+#!/usr/bin/env bash
+# The command line against hostile paths and flags, one case per run (ctest names each):
+#   hostile_cli.sh CASE PHONG_EDITOR TESTS_DIR
+# Each case works in its own temporary folder; device nodes and FIFOs are made there (mknod needs
+# root: those cases exit 77, which ctest reports as skipped). Never touches a path outside it.
+set -uo pipefail
+case_name=$1 editor=$2 tests=$3
+work=$(mktemp -d "${TMPDIR:-/tmp}/phong-cli-XXXXXX")
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+
+fail() { echo "FAIL $case_name: $*" >&2; exit 1; }
+# run CODE ARGS...: runs the editor (at most 20 s: a hang is a failure), checks the exit code.
+run() {
+  local want=$1; shift
+  timeout 20 "$editor" "$@" >out.txt 2>err.txt
+  code=$?
+  [ "$code" -eq 124 ] && fail "hung: $*"
+  [ "$code" -eq "$want" ] || fail "exit $code, expected $want: $*\n$(cat out.txt err.txt)"
+}
+expect_err() { grep -qE -- "$1" err.txt || fail "stderr lacks '$1':\n$(cat err.txt)"; }
+need_root() { [ "$(id -u)" -eq 0 ] || { echo "skipped: needs root for mknod"; exit 77; }; }
+session=$tests/sessions/lights.json
+
+case $case_name in
+  out_device_untouched)
+    need_root
+    mknod null c 1 3
+    run 2 --headless --render --primitive cube --size 16x16 --out null
+    expect_err "null: not a regular file \(a character device\); not replaced"
+    [ -c null ] || fail "the device node was replaced"
+    ;;
+  out_fifo_untouched)
+    mkfifo pipe.png
+    run 2 --headless --render --primitive cube --size 16x16 --out pipe.png
+    expect_err "pipe.png: not a regular file \(a FIFO\)"
+    [ -p pipe.png ] || fail "the FIFO was replaced"
+    ;;
+  out_folder_for_render)
+    mkdir shot.png
+    run 2 --headless --render --primitive cube --size 16x16 --out shot.png
+    expect_err "shot.png: not a regular file \(a folder\)"
+    ;;
+  out_link_followed)
+    mkdir real && echo old >real/shot.png && chmod 600 real/shot.png && ln -s real/shot.png link.png
+    run 0 --headless --render --primitive cube --size 16x16 --out link.png
+    [ -L link.png ] || fail "the link was replaced by a file"
+    [ "$(head -c 4 real/shot.png | tail -c 3)" = PNG ] || fail "the link's target is not the new PNG"
+    [ "$(stat -c %a real/shot.png)" = 600 ] || fail "permissions not kept: $(stat -c %a real/shot.png)"
+    ;;
+  replay_out_is_a_file)
+    echo x >out
+    run 2 --headless --replay "$session" --out out
+    expect_err "out: --out: exists and is not a folder"
+    ;;
+  fifo_session_refused)
+    mkfifo s.json
+    run 2 --headless --replay s.json --out o
+    expect_err "s.json: not a regular file \(a FIFO\)"
+    [ ! -e o ] || fail "an output folder was made"
+    ;;
+  fifo_model_named_in_session)
+    mkfifo m.obj
+    printf '{"format":"phong-session","version":1,"events":[{"op":"load_model","model":{"obj":"m.obj"}}]}' >s.json
+    run 2 --headless --replay s.json --out o
+    expect_err "m.obj is not a regular file \(a FIFO\)"
+    ;;
+  device_model_refused)
+    need_root
+    mknod zero.obj c 1 5
+    run 2 --headless --render --model zero.obj --size 16x16 --out x.png
+    expect_err "zero.obj: not a regular file \(a character device\)"
+    ;;
+  fifo_preset_refused)
+    mkfifo p.json
+    run 2 --headless --render --preset p.json --size 16x16 --out x.png
+    expect_err "p.json: not a regular file \(a FIFO\)"
+    ;;
+  msaa_over_the_gl_limit)
+    run 2 --headless --render --msaa 200 --size 16x16 --out x.png
+    expect_err "--msaa 200: more than this GL's maximum of [0-9]+ samples \(GL_MAX_SAMPLES\)"
+    [ ! -e x.png ] || fail "an image was written"
+    ;;
+  msaa_negative)
+    run 2 --headless --render --msaa -3 --size 16x16 --out x.png
+    expect_err "--msaa"
+    ;;
+  size_over_the_gl_limit)
+    run 2 --headless --render --size 16384x16384 --out x.png
+    expect_err "--size 16384x16384: (larger than|needs about)"
+    ;;
+  max_fraction_nan)
+    run 2 --headless --replay "$session" --out o --expect "$tests/goldens/lights" --max-fraction nan
+    expect_err "--max-fraction: not a finite number"
+    ;;
+  frames_bounded)
+    run 2 --headless --bench --model "$tests/fixtures/obj/cube_no_normals.obj" --frames 2147483647
+    expect_err "--frames"
+    ;;
+  expect_folder_missing)
+    run 2 --headless --replay "$session" --out o --expect missing-goldens
+    expect_err "missing-goldens: --expect: no such folder"
+    ;;
+  out_is_expect_refused)
+    cp -r "$tests/goldens/lights" goldens
+    before=$(md5sum goldens/* | md5sum)
+    run 2 --headless --replay "$session" --out goldens --expect ./goldens/
+    expect_err "--out and --expect are the same folder"
+    [ "$(md5sum goldens/* | md5sum)" = "$before" ] || fail "the goldens were changed"
+    ;;
+  quiet_prints_errors_only)
+    printf '{"format":"phong-session","version":1,"sparkle":1,"events":[]}' >s.json
+    run 0 --headless --replay s.json --out o --size 16x16
+    expect_err "warning: .*sparkle: unknown key"
+    run 0 --headless --replay s.json --out o --size 16x16 --quiet
+    [ ! -s err.txt ] || fail "--quiet printed: $(cat err.txt)"
+    ;;
+  escapes_control_characters)
+    printf '{"format":"phong-session","version":1,"scene":{"shading":"\\u001b[2J\\u0007evil"}}' >s.json
+    run 2 --headless --replay s.json --out o
+    if grep -q $'\x1b' err.txt || grep -q $'\x07' err.txt; then fail "raw control characters echoed"; fi
+    expect_err '\\x1b\[2J\\x07evil'
+    ;;
+  long_values_cut)
+    python3 -c "import json; print(json.dumps({'format':'phong-session','version':1,'scene':{'shading':'x'*1000000}}))" >s.json
+    run 2 --headless --replay s.json --out o
+    [ "$(wc -c <err.txt)" -lt 1000 ] || fail "a 1 MB value was echoed: $(wc -c <err.txt) bytes"
+    ;;
+  version_does_not_wrap)
+    printf '{"format":"phong-session","version":4294967297}' >s.json
+    run 2 --headless --replay s.json --out o
+    expect_err "version: 4294967297 is too large"
+    ;;
+  deep_nesting_refused)
+    python3 -c "print('{\"format\":\"phong-session\",\"version\":1,\"events\":[{\"op\":\"set\",\"path\":\"material.kd\",\"value\":' + '['*1000000 + ']'*1000000 + '}]}')" >s.json
+    run 2 --headless --replay s.json --out o
+    expect_err "s.json: events\[0\]\.value.*nested more than 64 deep"
+    ;;
+  *)
+    fail "unknown case"
+    ;;
+esac
+echo "PASS $case_name"
