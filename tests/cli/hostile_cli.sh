@@ -121,6 +121,11 @@ case $case_name in
     if grep -q $'\x1b' err.txt || grep -q $'\x07' err.txt; then fail "raw control characters echoed"; fi
     expect_err '\\x1b\[2J\\x07evil'
     ;;
+  escapes_file_names)
+    run 2 --headless --replay $'\x1b]0;owned\x07.json' --out o
+    if grep -q $'\x1b' err.txt; then fail "a file name's ESC was echoed raw"; fi
+    expect_err '\\x1b\]0;owned\\x07\.json: no such file'
+    ;;
   long_values_cut)
     python3 -c "import json; print(json.dumps({'format':'phong-session','version':1,'scene':{'shading':'x'*1000000}}))" >s.json
     run 2 --headless --replay s.json --out o
