@@ -13,6 +13,17 @@ add_library(phong_warnings INTERFACE)
 target_compile_options(phong_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 add_library(phong::warnings ALIAS phong_warnings)
 
+# PHONG_FUZZ builds the core and its libFuzzer targets only (the fuzz preset, with clang).
+option(PHONG_FUZZ "Build the core and the libFuzzer targets in tests/fuzz, nothing else" OFF)
+if(PHONG_FUZZ)
+  find_package(glm REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)
+  find_package(tinyobjloader REQUIRED)
+  add_subdirectory(core)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+
 include(third_party/dependencies.cmake) # imported targets, visible to every folder below
 add_subdirectory(core)
 add_subdirectory(shaders)

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The README's two commands:
 #   ./run.sh editor [FILE]  installs what is missing, builds (release) and starts the editor
-#   ./run.sh test           installs what is missing, builds release and ASan+UBSan, runs ctest on both
+#   ./run.sh test           installs what is missing, builds release and ASan+UBSan, runs ctest on both,
+#                           then runs every fuzz target for 20 s (the fuzz preset, clang)
+#   ./run.sh fuzz [SECONDS] builds the fuzz targets and runs each for SECONDS (default 300)
 set -euo pipefail
 cd "$(dirname "$0")"
 jobs=$(nproc 2>/dev/null || echo 2)
@@ -20,14 +22,24 @@ case "${1:-}" in
     ;;
   test)
     third_party/install-deps.sh
-    for preset in release asan; do
+    for preset in release asan fuzz; do
       echo "== $preset build =="
       build "$preset"
       ctest --preset "$preset" -j"$jobs"
     done
     ;;
+  fuzz)
+    seconds=${2:-300}
+    third_party/install-deps.sh
+    build fuzz
+    for target in session preset scene property_path obj mtl; do
+      echo "== fuzz $target, $seconds s =="
+      tests/fuzz/run_fuzz_target.sh "build/fuzz/tests/fuzz/${target}_fuzz" "tests/fuzz/corpus/$target" "$seconds" \
+        build/fuzz/artifacts
+    done
+    ;;
   *)
-    echo "usage: ./run.sh editor [FILE] | ./run.sh test" >&2
+    echo "usage: ./run.sh editor [FILE] | ./run.sh test | ./run.sh fuzz [SECONDS]" >&2
     exit 2
     ;;
 esac

@@ -139,5 +139,13 @@ TEST(HostileObj, CoordinatesMustBeFiniteAs32BitFloats) {
               std::string::npos);
 }
 
+TEST(HostileObj, IndicesBeyondAnIntAreOutOfRange) {
+    // Found by the OBJ fuzz target: strtol saturates at LONG_MIN, whose negation overflowed.
+    const std::string error = errorOf([] { parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2777777777777777777777 -1\n", "i.obj"); });
+    EXPECT_EQ(error, "i.obj:4: index \"-2777777777777777777...\" is out of range");
+    EXPECT_NE(errorOf([] { parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4294967299\n", "j.obj"); }).find("out of range"),
+              std::string::npos);
+}
+
 } // namespace
 } // namespace phong

@@ -1,0 +1,14 @@
+# libFuzzer targets for every parser of user input (the fuzz preset: clang with ASan and UBSan).
+# Each feeds the same core code the program uses; seed corpora and crash regressions are in
+# corpus/<target>/. `./run.sh fuzz [SECONDS]` runs them long; ctest runs each for
+# PHONG_FUZZ_SECONDS (20 by default), so the test command catches regressions.
+set(PHONG_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz target runs under ctest")
+foreach(target session preset scene property_path obj mtl)
+  add_executable(${target}_fuzz ${target}_fuzz.cpp)
+  target_link_libraries(${target}_fuzz PRIVATE phong::core phong::warnings)
+  target_link_options(${target}_fuzz PRIVATE -fsanitize=fuzzer)
+  add_test(NAME fuzz.${target}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz_target.sh $<TARGET_FILE:${target}_fuzz>
+            ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target} ${PHONG_FUZZ_SECONDS} ${CMAKE_CURRENT_BINARY_DIR}/artifacts)
+  set_tests_properties(fuzz.${target} PROPERTIES TIMEOUT 600)
+endforeach()
