@@ -3,6 +3,8 @@
 #   render/    the OpenGL Phong renderer: the only target that makes GL calls for the scene
 #   headless/  the EGL context and the headless commands (replay, still, bench)
 #   editor/    the Dear ImGui panels over the core's Document (no GL, no GLFW)
+#   services/  the panels' GPU services (thumbnails, screenshots, shader reload) over the renderer,
+#              shared by the window and the UI tests
 #   window/    the GLFW window and its main loop
 #   main.cpp   the command line
 
@@ -42,7 +44,12 @@ add_executable(phong-editor main.cpp)
 target_link_libraries(phong-editor PRIVATE phong::headless phong::window CLI11::CLI11 phong::warnings)
 set_target_properties(phong-editor PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
-add_library(phong_window STATIC window/editor_window.cpp window/gpu_services.cpp)
+add_library(phong_services STATIC services/gpu_services.cpp)
+add_library(phong::services ALIAS phong_services)
+target_include_directories(phong_services PUBLIC services)
+target_link_libraries(phong_services PUBLIC phong::editor_ui phong::render PRIVATE phong::warnings)
+
+add_library(phong_window STATIC window/editor_window.cpp)
 add_library(phong::window ALIAS phong_window)
 target_include_directories(phong_window PUBLIC window)
-target_link_libraries(phong_window PUBLIC phong::editor_ui phong::render PRIVATE phong::headless glfw phong::warnings)
+target_link_libraries(phong_window PUBLIC phong::editor_ui phong::render PRIVATE phong::services phong::headless glfw phong::warnings)

@@ -35,9 +35,6 @@ ImVec2 screenPosition(const Scene& scene, glm::vec3 world) {
     return ImVec2((clip.x / clip.w * 0.5f + 0.5f) * UiHarness::kWidth, (0.5f - clip.y / clip.w * 0.5f) * UiHarness::kHeight);
 }
 
-// A point of the viewport that no panel covers (between the panels, over the sphere).
-const ImVec2 kOpenViewport{690.0f, 400.0f};
-
 } // namespace
 
 TEST_F(EditorUiTest, DraggingTheKdSliderIsOneUndoStep) {
@@ -77,8 +74,12 @@ TEST_F(EditorUiTest, AddingBeyondTheMaximumIsRefusedWithAMessage) {
     for (int i = static_cast<int>(full.lights.size()); i < kMaxLights; ++i) full.lights.push_back(PointLight{"x" + std::to_string(i)});
     h().context().document.reset(full);
     h().frame(2);
-    h().click("lights.add"); // disabled: nothing happens
+    const std::size_t messagesBefore = h().context().messages.size();
+    h().click("lights.add"); // disabled: the click does nothing at all
     EXPECT_EQ(h().scene().lights.size(), static_cast<std::size_t>(kMaxLights));
+    // An enabled button would have tried the command, which the core refuses with a message.
+    EXPECT_EQ(h().context().messages.size(), messagesBefore) << h().context().messages.back().text;
+    EXPECT_EQ(h().context().document.history().size(), 0u);
     EXPECT_FALSE(h().context().execute(std::make_unique<AddLightCommand>(PointLight{"extra"})));
     ASSERT_FALSE(h().context().messages.empty());
     EXPECT_NE(h().context().messages.back().text.find("maximum of 64"), std::string::npos);
@@ -100,11 +101,16 @@ TEST_F(EditorUiTest, SavingAPresetIntoTheLibraryAndLoadingItBack) {
     EXPECT_EQ(h().scene().material.name, "Test Mat");
     EXPECT_FLOAT_EQ(h().scene().material.ks, saved.ks);
 
-    // Saving under the same name asks first.
+    // Saving under the same name asks first; Replace writes the material as it is now.
+    h().dragAcross("material.ks", 0.9f, 0.2f);
+    const Material changed = h().scene().material;
+    ASSERT_NE(changed.ks, saved.ks);
     h().click("presets.save");
     h().frame();
+    EXPECT_FLOAT_EQ(loadPreset(file).ks, saved.ks); // not yet: the question is open
     h().click("presets.overwrite.replace");
-    EXPECT_TRUE(std::filesystem::exists(file));
+    EXPECT_FLOAT_EQ(loadPreset(file).ks, changed.ks);
+    EXPECT_EQ(loadPreset(file).name, "Test Mat");
 }
 
 TEST_F(EditorUiTest, UndoAndRedoFromTheKeyboard) {
@@ -123,7 +129,8 @@ TEST_F(EditorUiTest, UndoAndRedoFromTheKeyboard) {
 
 TEST_F(EditorUiTest, OrbitingTheViewportAndFramingTheModel) {
     const Camera before = h().scene().camera;
-    h().drag(kOpenViewport, ImVec2(kOpenViewport.x + 80, kOpenViewport.y + 30));
+    const ImVec2 open = h().openViewportPoint();
+    h().drag(open, ImVec2(open.x + 80, open.y + 30));
     EXPECT_NE(h().scene().camera.eye, before.eye);
     EXPECT_EQ(h().scene().camera.target, before.target);
     EXPECT_NEAR(glm::length(h().scene().camera.eye - before.target), glm::length(before.eye - before.target), 1e-3f);
@@ -139,8 +146,9 @@ TEST_F(EditorUiTest, OrbitingTheViewportAndFramingTheModel) {
 }
 
 TEST_F(EditorUiTest, ShiftDragMovesTheModel) {
+    const ImVec2 open = h().openViewportPoint();
     ImGui::GetIO().KeyShift = true;
-    h().drag(kOpenViewport, ImVec2(kOpenViewport.x + 60, kOpenViewport.y));
+    h().drag(open, ImVec2(open.x + 60, open.y));
     ImGui::GetIO().KeyShift = false;
     EXPECT_GT(h().scene().transform.translate.x, 0.1f);
     EXPECT_EQ(h().scene().camera, defaultScene().camera);
@@ -173,7 +181,8 @@ TEST_F(EditorUiTest, ARecordedSessionReplaysHeadlessToTheLiveViewport) {
     ASSERT_TRUE(h().context().document.isRecording());
     h().dragAcross("material.kd", 0.2f, 0.45f);
     h().click("lights.add");
-    h().drag(kOpenViewport, ImVec2(kOpenViewport.x - 50, kOpenViewport.y + 20));
+    const ImVec2 open = h().openViewportPoint();
+    h().drag(open, ImVec2(open.x - 50, open.y + 20));
     h().click("builtin.Jade");
     h().click("session.add_snapshot");
     h().click("session.record"); // stop
@@ -228,15 +237,26 @@ TEST_F(EditorUiTest, F12SavesTheViewportAlone) {
     h().context().screenshotPath = (home / "shot.png").string();
     h().context().screenshotSize[0] = 200;
     h().context().screenshotSize[1] = 100;
+    h().click("lights.add");                    // a light in view (the default ones are not)
+    h().context().viewport.lightMarkers = true; // on screen, markers; in the screenshot, none
+    h().context().viewport.highlightedLight = 0;
     h().key(UiHarness::kF12);
     const Image shot = readPng(home / "shot.png");
     EXPECT_EQ(shot.width, 200);
     EXPECT_EQ(shot.height, 100);
+    // Alone: exactly the scene as rendered with no panel and no marker (the window's 4x MSAA).
+    Image alone, withMarkers;
+    h().renderScene(200, 100, 4, DrawOptions{}, alone);
+    DrawOptions markers;
+    markers.lightMarkers = true;
+    h().renderScene(200, 100, 4, markers, withMarkers);
+    ASSERT_TRUE(withMarkers.rgb != alone.rgb) << "no marker in view: the check below could not fail";
+    EXPECT_TRUE(shot.rgb == alone.rgb) << "the screenshot is not the viewport alone";
 }
 
 TEST_F(EditorUiTest, IdleFramesAllocateNothing) {
     if (!phong::test::allocationCountingAvailable()) GTEST_SKIP() << "allocation counting is off under AddressSanitizer";
-    h().moveTo(kOpenViewport);
+    h().moveTo(h().openViewportPoint());
     h().context().widgetRects = nullptr; // the tests' own widget notes allocate; the editor has none
     h().frame(5);                        // thumbnails, labels and ImGui's own buffers settle
     phong::test::AllocationCount count;

@@ -1,13 +1,15 @@
 #pragma once
 // Drives the real editor panels with synthetic ImGui input (mouse position and buttons, keys,
 // typed text) inside a headless EGL context: no X server, no window. The GPU services are the
-// real ones (thumbnails, screenshots) over the offscreen renderer.
+// window's own (thumbnails, screenshots) over an offscreen renderer. Widget rectangles are those
+// of the last frame drawn: a widget that frame did not draw has none.
 #include "editor_ui.h"
 #include "image.h"
 #include "model_upload.h"
 #include "offscreen_target.h"
 #include "phong_renderer.h"
 #include "frame_output.h"
+#include "gpu_services.h"
 #include "thumbnail_cache.h"
 #include "support/test_paths.h"
 
@@ -15,16 +17,13 @@
 
 namespace phong::test {
 
-class HeadlessServices final : public EditorServices {
-public:
-    ImTextureID thumbnail(const Material& material) override;
-    std::string saveViewportScreenshot(const std::filesystem::path& path, int width, int height) override;
-    std::string reloadShaders() override { return ""; }
-
-    EditorContext* context = nullptr;
+// The window's own GPU services (app/services) over an offscreen renderer: thumbnails and
+// screenshots here are made by the same code as in the editor.
+struct OffscreenEditorGpu {
     PhongRenderer renderer;
     ThumbnailCache thumbnails{48};
     ModelUpload upload;
+    GpuServices services{renderer, thumbnails};
 };
 
 class UiHarness {
@@ -56,11 +55,19 @@ public:
     // Clicks a text field, selects what it holds and types `text` in its place.
     void replaceText(const std::string& widget, const std::string& text);
 
+    // The point nearest `near` (the screen centre by default) that no panel covers, found from the
+    // windows ImGui drew in the last frame: tests aim at the viewport wherever the panels are.
+    ImVec2 openViewportPoint(ImVec2 near = ImVec2(kWidth * 0.5f, kHeight * 0.5f)) const;
+    // Whether a panel covers `point`.
+    bool coveredByAPanel(ImVec2 point) const;
+
     // The live viewport: the scene as the window draws it (markers off), at the given size.
     Image viewport(int width, int height);
+    // The scene rendered directly, with these samples and options.
+    void renderScene(int width, int height, int samples, const DrawOptions& options, Image& image);
 
 private:
-    std::unique_ptr<HeadlessServices> services_;
+    std::unique_ptr<OffscreenEditorGpu> gpu_;
     std::unique_ptr<EditorUi> ui_;
     WidgetRects rects_;
 };

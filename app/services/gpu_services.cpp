@@ -23,7 +23,10 @@ std::string GpuServices::saveViewportScreenshot(const std::filesystem::path& pat
     if (!context_) return "no scene attached";
     try {
         Image image;
+        // The viewport alone: no panels (it is drawn offscreen) and no light markers, which are
+        // handles for editing, not part of the picture. The wireframe overlay is kept: it is.
         ViewportOptions withoutMarkers = context_->viewport;
+        withoutMarkers.lightMarkers = false;
         withoutMarkers.highlightedLight = -1;
         renderToImage(renderer_, context_->document.scene(), width, height, 4, drawOptionsFor(withoutMarkers), image);
         writePng(path, image);
