@@ -10,7 +10,7 @@ template <typename MakeValue>
 bool commit(EditorContext& c, bool changed, std::string_view path, MakeValue makeValue) {
     if (changed) c.execute(std::make_unique<SetPropertyCommand>(std::string(path), makeValue()), EditMode::Continue);
     if (ImGui::IsItemDeactivatedAfterEdit()) c.document.endEdit();
-    c.note(path);
+    c.notePath(path);
     return changed;
 }
 
@@ -47,7 +47,7 @@ bool editCheckbox(EditorContext& c, const char* label, std::string_view path, bo
         c.execute(std::make_unique<SetPropertyCommand>(std::string(path), value));
         c.document.endEdit();
     }
-    c.note(path);
+    c.notePath(path);
     return changed;
 }
 
@@ -61,7 +61,7 @@ bool editChoice(EditorContext& c, const char* label, std::string_view path, std:
         c.execute(std::make_unique<SetPropertyCommand>(std::string(path), names[static_cast<std::size_t>(index)]));
         c.document.endEdit();
     }
-    c.note(path);
+    c.notePath(path);
     return changed;
 }
 

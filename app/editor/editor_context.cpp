@@ -25,6 +25,11 @@ void EditorContext::note(std::string_view name) const {
     if (widgetRects) (*widgetRects)[std::string(name)] = WidgetRect{ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
 }
 
+void EditorContext::notePath(std::string_view path) const {
+    note(path);
+    if (editedPaths) editedPaths->insert(std::string(path));
+}
+
 const std::vector<Material>& EditorContext::presetsInFolder() {
     if (userPresetsStale) {
         Diagnostics d;

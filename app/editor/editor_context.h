@@ -13,6 +13,7 @@
 #include <array>
 #include <deque>
 #include <memory>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -87,7 +88,8 @@ struct EditorContext {
     int screenshotSize[2] = {1920, 1080};
     std::string pendingOverwrite; // preset name waiting for the overwrite confirmation
 
-    WidgetRects* widgetRects = nullptr; // attached by UI tests only
+    WidgetRects* widgetRects = nullptr;           // attached by UI tests only
+    std::set<std::string>* editedPaths = nullptr; // UI tests: every property path an edit widget was bound to
 
     void post(Message::Level level, std::string text);
     void postWarnings(const Diagnostics& diagnostics);
@@ -95,6 +97,8 @@ struct EditorContext {
     bool execute(std::unique_ptr<Command> command, EditMode mode = EditMode::Step);
     // Notes the last widget's rectangle under `name` when a test is watching.
     void note(std::string_view name) const;
+    // The same for an edit widget bound to the property `path`, which is also noted as a path.
+    void notePath(std::string_view path) const;
     const std::vector<Material>& presetsInFolder();
 };
 

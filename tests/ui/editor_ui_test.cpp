@@ -6,7 +6,10 @@
 #include "support/allocation_counter.h"
 #include "ui_harness.h"
 
+#include "phong/core/property_path.h"
+
 #include <glm/gtc/matrix_transform.hpp>
+#include <set>
 #include <sstream>
 
 using namespace phong;
@@ -252,6 +255,41 @@ TEST_F(EditorUiTest, F12SavesTheViewportAlone) {
     h().renderScene(200, 100, 4, markers, withMarkers);
     ASSERT_TRUE(withMarkers.rgb != alone.rgb) << "no marker in view: the check below could not fail";
     EXPECT_TRUE(shot.rgb == alone.rgb) << "the screenshot is not the viewport alone";
+}
+
+TEST_F(EditorUiTest, EveryPathAPanelEditsResolves) {
+    // A typo in a panel ("material.0s") would make its widget edit nothing, silently.
+    std::set<std::string> paths;
+    h().context().editedPaths = &paths;
+    Scene scene = h().scene();
+    for (const AttenuationMode mode : {AttenuationMode::Constant, AttenuationMode::Distance, AttenuationMode::None}) {
+        scene.attenuation.mode = mode; // each mode shows its own fields
+        h().context().document.reset(scene);
+        for (std::size_t i = 0; i < scene.lights.size(); ++i) { // each light's header opens when selected
+            h().context().selectedLight = static_cast<int>(i);
+            h().frame(2);
+        }
+    }
+    h().context().editedPaths = nullptr;
+    for (const char* expected : {"material.Oa", "material.Od", "material.Os", "material.ka", "material.kd", "material.ks",
+                                 "material.n", "ambient", "attenuation.mode", "attenuation.Fatt", "attenuation.c0",
+                                 "attenuation.c1", "attenuation.c2", "lights.key.enabled", "lights.key.position",
+                                 "lights.key.ld", "lights.key.ls", "lights.fill.position", "shading", "view", "output",
+                                 "background", "transform.translate", "transform.rotate_deg", "transform.scale",
+                                 "camera.fov_y_deg", "camera.eye", "camera.target"})
+        EXPECT_TRUE(paths.count(expected)) << expected << " is edited by no panel";
+    const JsonContext context;
+    for (const std::string& path : paths) {
+        Scene copy = h().scene();
+        const Place place(context, path);
+        try {
+            const Json value = getProperty(copy, path, place);
+            setProperty(copy, path, value, place); // writes back what it read: the path is a real field
+            EXPECT_EQ(copy, h().scene()) << path;
+        } catch (const InputError& e) {
+            ADD_FAILURE() << "a panel edits " << path << ", which does not resolve: " << e.what();
+        }
+    }
 }
 
 TEST_F(EditorUiTest, IdleFramesAllocateNothing) {

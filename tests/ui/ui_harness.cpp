@@ -2,24 +2,9 @@
 
 #include <cstdint>
 #include <gtest/gtest.h>
+#include <imgui_internal.h>
 
 namespace phong::test {
-
-ImTextureID HeadlessServices::thumbnail(const Material& material) {
-    return reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(thumbnails.texture(material)));
-}
-
-std::string HeadlessServices::saveViewportScreenshot(const std::filesystem::path& path, int width, int height) {
-    try {
-        upload.sync(renderer, context->meshes, context->document.scene().model);
-        Image image;
-        renderToImage(renderer, context->document.scene(), width, height, 0, {}, image);
-        writePng(path, image);
-        return "";
-    } catch (const std::exception& e) {
-        return e.what();
-    }
-}
 
 UiHarness::UiHarness(const TempDir& home) {
     ImGui::CreateContext();
@@ -36,10 +21,10 @@ UiHarness::UiHarness(const TempDir& home) {
     int w = 0, h = 0;
     io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h); // the atlas is built; nothing draws it here
 
-    services_ = std::make_unique<HeadlessServices>();
+    gpu_ = std::make_unique<OffscreenEditorGpu>();
     const AppPaths paths{home / "config", home / "data", home / "state"};
-    ui_ = std::make_unique<EditorUi>(*services_, paths);
-    services_->context = &ui_->context();
+    ui_ = std::make_unique<EditorUi>(gpu_->services, paths);
+    gpu_->services.attach(ui_->context());
     ui_->context().widgetRects = &rects_;
     frame(2);
 }
@@ -57,6 +42,9 @@ WidgetRect UiHarness::rect(const std::string& name) const {
 
 void UiHarness::frame(int count) {
     for (int i = 0; i < count; ++i) {
+        rects_.clear(); // what this frame does not draw has no rectangle
+        // As the window does before drawing the viewport: the scene's mesh is on the GPU.
+        gpu_->upload.sync(gpu_->renderer, context().meshes, scene().model);
         ImGui::NewFrame();
         ui_->frame();
         ImGui::Render();
@@ -133,11 +121,42 @@ void UiHarness::replaceText(const std::string& widget, const std::string& text) 
     key(kEnter);
 }
 
+bool UiHarness::coveredByAPanel(ImVec2 point) const {
+    for (const ImGuiWindow* window : GImGui->Windows) {
+        if (!window->WasActive || window->Hidden) continue;
+        if (window->Rect().Contains(point)) return true;
+    }
+    return false;
+}
+
+ImVec2 UiHarness::openViewportPoint(ImVec2 near) const {
+    ImVec2 best(-1.0f, -1.0f);
+    float bestDistance = 1e30f;
+    for (float y = 5.0f; y < kHeight; y += 10.0f) {
+        for (float x = 5.0f; x < kWidth; x += 10.0f) {
+            const float d = (x - near.x) * (x - near.x) + (y - near.y) * (y - near.y);
+            // A margin of 20 px: a drag from here must not start on a panel's edge.
+            if (d >= bestDistance || coveredByAPanel(ImVec2(x, y)) || coveredByAPanel(ImVec2(x - 20, y - 20)) ||
+                coveredByAPanel(ImVec2(x + 20, y + 20)))
+                continue;
+            best = ImVec2(x, y);
+            bestDistance = d;
+        }
+    }
+    EXPECT_GE(best.x, 0.0f) << "the panels cover the whole viewport";
+    return best;
+}
+
 Image UiHarness::viewport(int width, int height) {
-    services_->upload.sync(services_->renderer, context().meshes, scene().model);
+    gpu_->upload.sync(gpu_->renderer, context().meshes, scene().model);
     Image image;
-    renderToImage(services_->renderer, scene(), width, height, 0, {}, image);
+    renderToImage(gpu_->renderer, scene(), width, height, 0, {}, image);
     return image;
+}
+
+void UiHarness::renderScene(int width, int height, int samples, const DrawOptions& options, Image& image) {
+    gpu_->upload.sync(gpu_->renderer, context().meshes, scene().model);
+    renderToImage(gpu_->renderer, scene(), width, height, samples, options, image);
 }
 
 } // namespace phong::test
