@@ -70,6 +70,7 @@ TEST_F(EditorUiTest, AddingAndRemovingALight) {
     EXPECT_EQ(h().scene().lights.size(), before);
     EXPECT_EQ(h().scene().findLight(id), nullptr);
     EXPECT_EQ(h().context().document.history().size(), 2u);
+    EXPECT_EQ(h().rects().count("lights." + id + ".remove"), 0u) << "a removed light's button is still drawn";
 }
 
 TEST_F(EditorUiTest, AddingBeyondTheMaximumIsRefusedWithAMessage) {
