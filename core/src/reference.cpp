@@ -54,18 +54,37 @@ glm::vec3 encodeOutput(OutputEncoding encoding, glm::vec3 linear) {
     return {srgbEncode(c.r), srgbEncode(c.g), srgbEncode(c.b)};
 }
 
-glm::vec3 shadeReference(const Scene& scene, glm::vec3 P, glm::vec3 N, glm::vec3 eye) {
-    if (scene.view == DebugView::Normals) return facingNormal(P, N, eye) * 0.5f + 0.5f;
-    const LightingTerms terms = evaluateLighting(scene, P, N, eye);
-    glm::vec3 value{0.0f};
-    switch (scene.view) {
-    case DebugView::Full: value = terms.sum(); break;
-    case DebugView::Ambient: value = terms.ambient; break;
-    case DebugView::Diffuse: value = terms.diffuse; break;
-    case DebugView::Specular: value = terms.specular; break;
+namespace {
+
+// The terms the debug view shows, unencoded (not for the normals view).
+glm::vec3 viewTerms(DebugView view, const LightingTerms& terms) {
+    switch (view) {
+    case DebugView::Full: return terms.sum();
+    case DebugView::Ambient: return terms.ambient;
+    case DebugView::Diffuse: return terms.diffuse;
+    case DebugView::Specular: return terms.specular;
     case DebugView::Normals: break;
     }
-    return encodeOutput(scene.output, value);
+    return glm::vec3(0.0f);
+}
+
+} // namespace
+
+glm::vec3 shadeReference(const Scene& scene, glm::vec3 P, glm::vec3 N, glm::vec3 eye) {
+    if (scene.view == DebugView::Normals) return facingNormal(P, N, eye) * 0.5f + 0.5f;
+    return encodeOutput(scene.output, viewTerms(scene.view, evaluateLighting(scene, P, N, eye)));
+}
+
+glm::vec3 shadeGouraudReference(const Scene& scene, const std::array<glm::vec3, 3>& P, const std::array<glm::vec3, 3>& N,
+                                glm::vec3 barycentric, glm::vec3 eye) {
+    const glm::vec3 point = barycentric.x * P[0] + barycentric.y * P[1] + barycentric.z * P[2];
+    if (scene.view == DebugView::Normals)
+        return shadeReference(scene, point, barycentric.x * N[0] + barycentric.y * N[1] + barycentric.z * N[2], eye);
+    glm::vec3 blended(0.0f);
+    for (int i = 0; i < 3; ++i)
+        blended += barycentric[i] * viewTerms(scene.view, evaluateLighting(scene, P[static_cast<std::size_t>(i)],
+                                                                          N[static_cast<std::size_t>(i)], eye));
+    return encodeOutput(scene.output, blended);
 }
 
 } // namespace phong

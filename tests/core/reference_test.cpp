@@ -52,12 +52,28 @@ TEST(Reference, BlinnPhongUsesTheHalfVector) {
     expectNear(t.specular, glm::vec3(0.5f * nDotH * nDotH));
 }
 
-TEST(Reference, GouraudEvaluatesThePlainEquationAtAPoint) {
-    Scene s = oneLightScene({1, 0, 1});
-    const LightingTerms phongTerms = evaluateLighting(s, P, N, {0, 0, 2});
+TEST(Reference, GouraudBlendsTheVertexValuesAndMissesAHighlightInside) {
+    // A triangle around P whose vertices lie well off the highlight, which sits at P.
+    Scene s = oneLightScene({0, 0, 1});
+    s.material.n = 50.0f;
+    s.material.ks = 1.0f;
     s.shading = ShadingModel::Gouraud;
-    const LightingTerms gouraudTerms = evaluateLighting(s, P, N, {0, 0, 2});
-    expectNear(gouraudTerms.sum(), phongTerms.sum());
+    const glm::vec3 eye{0, 0, 2};
+    const std::array<glm::vec3, 3> corners = {glm::vec3(-1, -1, 0), glm::vec3(1, -1, 0), glm::vec3(0, 1.2f, 0)};
+    const std::array<glm::vec3, 3> normals = {N, N, N};
+    // At a vertex, Gouraud is the equation there.
+    expectNear(shadeGouraudReference(s, corners, normals, {1, 0, 0}, eye), shadeReference(s, corners[0], N, eye));
+    // Inside, it is the blend of the vertex values, not the equation at the point.
+    const glm::vec3 weights{0.3f, 0.3f, 0.4f};
+    glm::vec3 blend(0.0f);
+    for (int i = 0; i < 3; ++i) blend += weights[i] * evaluateLighting(s, corners[std::size_t(i)], N, eye).sum();
+    expectNear(shadeGouraudReference(s, corners, normals, weights, eye), glm::clamp(blend, 0.0f, 1.0f));
+    const glm::vec3 centre = weights.x * corners[0] + weights.y * corners[1] + weights.z * corners[2];
+    const float phong = shadeReference(s, centre, N, eye).r, gouraud = shadeGouraudReference(s, corners, normals, weights, eye).r;
+    EXPECT_GT(phong - gouraud, 0.3f) << "the highlight inside the triangle shows in Phong only";
+    // The normals view stays per point.
+    s.view = DebugView::Normals;
+    expectNear(shadeGouraudReference(s, corners, normals, weights, eye), shadeReference(s, centre, N, eye));
 }
 
 TEST(Reference, AttenuationModes) {

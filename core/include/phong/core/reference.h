@@ -9,6 +9,7 @@
 // Lighting is two-sided: a normal facing away from the viewer is flipped toward it first.
 #include "phong/core/scene.h"
 
+#include <array>
 #include <glm/vec3.hpp>
 
 namespace phong {
@@ -23,12 +24,20 @@ struct LightingTerms {
 
 // Evaluates the terms at world-space point P with normal N (need not be unit length) seen from
 // world-space eye position `eye`. ShadingModel::BlinnPhong uses (N.H)^n in place of (R.V)^n;
-// Phong and Gouraud both evaluate the plain equation (Gouraud does it at the vertices only).
+// Phong and Gouraud both evaluate the plain equation here: where Gouraud evaluates it (at the
+// vertices only) is shadeGouraudReference's business.
 LightingTerms evaluateLighting(const Scene& scene, glm::vec3 P, glm::vec3 N, glm::vec3 eye);
 
 // The colour a pixel shows, in [0,1]: the scene's debug view picks the terms (or the world-space
 // normal as N * 0.5 + 0.5, after the two-sided flip), then the output encoding is applied.
 glm::vec3 shadeReference(const Scene& scene, glm::vec3 P, glm::vec3 N, glm::vec3 eye);
+
+// Gouraud shading at a point inside a triangle, as the GOURAUD shaders compute it: the view's
+// terms of the equation evaluated at the three vertices (world-space positions and normals),
+// blended with the point's barycentric weights (what the GPU's perspective-correct
+// interpolation gives), then encoded. The normals view stays per point, as in the shaders.
+glm::vec3 shadeGouraudReference(const Scene& scene, const std::array<glm::vec3, 3>& P, const std::array<glm::vec3, 3>& N,
+                                glm::vec3 barycentric, glm::vec3 eye);
 
 // Clamps to [0,1] and, for Srgb, applies the sRGB transfer function.
 glm::vec3 encodeOutput(OutputEncoding encoding, glm::vec3 linear);
