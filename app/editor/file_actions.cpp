@@ -22,6 +22,8 @@ void guarded(EditorContext& c, Action action) {
         action();
     } catch (const InputError& e) {
         c.post(Message::Level::Error, e.what());
+    } catch (const std::exception& e) { // a bug or no memory: the user keeps the scene and hears of it
+        c.post(Message::Level::Error, std::string("unexpected error: ") + e.what());
     }
 }
 

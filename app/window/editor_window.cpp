@@ -5,17 +5,21 @@
 #include "editor_ui.h"
 #include "exit_codes.h"
 #include "file_actions.h"
+#include "gl_error_log.h"
 #include "gpu_services.h"
 #include "image.h"
 #include "frame_output.h"
 #include "model_upload.h"
 #include "render_error.h"
 
+#include "phong/core/diagnostics.h"
+
 #include <GLFW/glfw3.h>
 #include <chrono>
 #include <cstdlib>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
+#include <imgui_internal.h>
 #include <string>
 #include <vector>
 
@@ -82,7 +86,7 @@ public:
             if (!inbox_.dropped.empty()) framesToDraw = 3;
             inbox_.dropped.clear();
 
-            if (drawFrame()) break;
+            if (drawFrameReportingErrors()) break;
             ++frame;
             --framesToDraw;
             if (ui_.animating()) framesToDraw = std::max(framesToDraw, 1);
@@ -100,6 +104,21 @@ private:
     ShaderSource shaderSource() const {
         if (options_.shaderDir) return ShaderSource(*options_.shaderDir);
         return ShaderSource();
+    }
+
+    // drawFrame(), with whatever it throws shown in the message bar instead of ending the editor:
+    // ImGui's half-built frame is closed and the scene is as the last command left it.
+    bool drawFrameReportingErrors() {
+        try {
+            const bool quit = drawFrame();
+            for (const std::string& error : glErrors_.take()) ui_.context().post(Message::Level::Error, "GL error: " + error);
+            return quit;
+        } catch (const std::exception& e) {
+            ImGui::ErrorCheckEndFrameRecover(nullptr);
+            if (ImGui::GetCurrentContext()->WithinFrameScope) ImGui::EndFrame();
+            ui_.context().post(Message::Level::Error, std::string("unexpected error while drawing: ") + e.what());
+            return false;
+        }
     }
 
     // Returns true when the user asked to quit.
@@ -145,6 +164,7 @@ private:
     }
 
     GLFWwindow* window_;
+    GlErrorLog glErrors_; // GL errors become messages in the window, not silence
     const EditorWindowOptions& options_;
     std::ostream& err_;
     WindowInbox inbox_;
@@ -209,8 +229,11 @@ int runEditorWindow(const EditorWindowOptions& options, std::ostream& err) {
         Loop loop(window, options, err);
         result = loop.run();
     } catch (const RenderError& e) {
-        err << "phong-editor: cannot render: " << e.what() << "\n";
+        err << "phong-editor: cannot render: " << printable(e.what()) << "\n";
         result = exit_code::kNoContext;
+    } catch (const std::exception& e) {
+        err << "phong-editor: internal error: " << printable(e.what()) << "\n";
+        result = exit_code::kInternalError;
     }
     glfwDestroyWindow(window);
     glfwTerminate();

@@ -237,6 +237,23 @@ TEST_F(EditorUiTest, TheSceneIsKeptOnDiskAsTheUserWorks) {
     EXPECT_EQ(second.scene(), h().scene());
 }
 
+TEST_F(EditorUiTest, ANameThatIsNotUtf8IsShownAutosavedAndRestored) {
+    // Legal on Linux (an old MTL's Latin-1 name, a file name): it aborted the window's autosave.
+    const std::string name = "Caf\xe9 \xff";
+    ASSERT_TRUE(h().context().execute(std::make_unique<SetPropertyCommand>("material.name", Json(name))));
+    h().context().document.endEdit();
+    h().frame(2); // drawn by the Material panel and the History list, then autosaved
+    const std::filesystem::path last = home / "state" / "last-scene.json";
+    ASSERT_TRUE(std::filesystem::exists(last));
+    EXPECT_EQ(loadSession(last).scene.material.name, name);
+    EditorUi second(h().context().services[0], AppPaths{home / "config", home / "data", home / "state"});
+    ASSERT_TRUE(restoreLastScene(second.context()));
+    EXPECT_EQ(second.scene().material.name, name);
+    // Saved as a preset and as a session, it opens again too.
+    savePreset(home / "p.json", h().scene().material);
+    EXPECT_EQ(loadPreset(home / "p.json").name, name);
+}
+
 TEST_F(EditorUiTest, F12SavesTheViewportAlone) {
     h().context().screenshotPath = (home / "shot.png").string();
     h().context().screenshotSize[0] = 200;
