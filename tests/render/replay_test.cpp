@@ -171,3 +171,31 @@ TEST_F(Replay, StillsAndTheBenchReportWhatTheyDid) {
     EXPECT_EQ(result["lights"], 8);
     EXPECT_EQ(result["frames"], 3);
 }
+
+TEST_F(Replay, AGlErrorAfterTheFirstSnapshotIsExit3AndKeepsTheImagesWritten) {
+    // A deferred lighting shader that samples unit 0 both as 2D (the G-buffer's normals) and as
+    // 3D: it compiles, and every deferred draw raises GL_INVALID_OPERATION. The first snapshot is
+    // Gouraud (forward, not this shader), the second Phong (deferred).
+    TempDir shaders, out;
+    for (const auto& entry : std::filesystem::directory_iterator(PHONG_SHADER_SOURCE_DIR))
+        std::filesystem::copy_file(entry.path(), shaders / entry.path().filename().string());
+    std::string deferred = phong::test::readText(shaders / "deferred.frag");
+    deferred.replace(deferred.find("out vec4 fragColour;"), 20, "out vec4 fragColour;\nuniform sampler3D uClash;");
+    deferred.replace(deferred.rfind('}'), 1, "    fragColour.a += texture(uClash, vec3(0.5)).a * 1e-6;\n}");
+    writeText(shaders / "deferred.frag", deferred);
+    writeText(out / "s.json", R"({"format":"phong-session","version":1,"scene":{"shading":"gouraud"},"events":[
+      {"op":"snapshot","name":"first"},{"op":"set","path":"shading","value":"phong"},{"op":"snapshot","name":"second"}]})");
+    ReplayOptions o;
+    o.common.size = {32, 32};
+    o.common.shaderDir = shaders.path();
+    o.session = out / "s.json";
+    o.outDir = out / "images";
+    std::ostringstream stdoutText, stderrText;
+    EXPECT_EQ(runReplay(o, stdoutText, stderrText), exit_code::kNoContext) << stderrText.str();
+    EXPECT_NE(stderrText.str().find("cannot render event 3: GL error during drawing: GL_INVALID_OPERATION"), std::string::npos)
+        << stderrText.str();
+    EXPECT_TRUE(std::filesystem::exists(out / "images" / "first.png"));
+    EXPECT_FALSE(std::filesystem::exists(out / "images" / "second.png"));
+    EXPECT_NE(stdoutText.str().find("wrote"), std::string::npos) << "the images written are listed";
+}
+
