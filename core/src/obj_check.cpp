@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cerrno>
+#include <climits>
 #include <cmath>
 #include <cstdlib>
 #include <algorithm>
@@ -130,6 +131,8 @@ private:
     void reference(std::string_view token, Kind kind) {
         long value = 0;
         if (!parseIndex(token, value)) fail(quote(token, 20) + " is not an index");
+        // tinyobjloader keeps indices in an int; strtol saturates far beyond (and -LONG_MIN overflows).
+        if (value > INT_MAX || value < -INT_MAX) fail("index " + quote(token, 20) + " is out of range");
         if (value == 0) fail("index 0 is not allowed (OBJ indices start at 1)");
         if (value < 0 && static_cast<std::size_t>(-value) > countOf(kind))
             fail("relative index " + std::to_string(value) + " reaches before the first of the " +

@@ -23,6 +23,17 @@ int brightPixels(const Image& image, int x0, int y0, int x1, int y1) {
     return n;
 }
 
+// The default sphere's lit red (kd Od with Od = (0.8, 0.2, 0.2)), unlike the grey panels.
+int sphereRedPixels(const Image& image) {
+    int n = 0;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            const std::uint8_t* p = image.pixel(x, y);
+            if (p[0] > 90 && p[1] < 80 && p[0] > p[2] + 40) ++n;
+        }
+    return n;
+}
+
 } // namespace
 
 TEST(WindowSmoke, OpensDrawsShowsThePanelsAndTheSphereAndQuits) {
@@ -36,13 +47,11 @@ TEST(WindowSmoke, OpensDrawsShowsThePanelsAndTheSphereAndQuits) {
     const Image image = readPng(shot);
     ASSERT_EQ(image.width, 1320);
     ASSERT_EQ(image.height, 820);
-    // The sphere: red where the panels leave the viewport open.
-    const std::uint8_t* centre = image.pixel(690, 400);
-    EXPECT_GT(centre[0], 90);
-    EXPECT_LT(centre[1], 80);
-    EXPECT_GT(centre[0], centre[2] + 40);
-    // The Material panel: its labels are light text on the dark panel at the top left.
-    EXPECT_GT(brightPixels(image, 10, 30, 340, 320), 300);
+    // Found wherever the layout puts things, not at fixed coordinates:
+    // the sphere: lit red pixels where the panels leave the viewport open;
+    EXPECT_GT(sphereRedPixels(image), 5000);
+    // the panels: their labels, light text on dark panels.
+    EXPECT_GT(brightPixels(image, 0, 18, image.width, image.height), 1500);
     // The menu bar along the top.
     EXPECT_GT(brightPixels(image, 0, 0, 200, 18), 20);
     // The imgui.ini layout went under XDG_CONFIG_HOME.
