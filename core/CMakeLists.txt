@@ -14,9 +14,10 @@ add_library(phong_core
   src/mesh_cache.cpp
   src/mesh_topology.cpp
   src/mtl.cpp
-  src/obj_check.cpp
+  src/obj_text.cpp
   src/obj_loader.cpp
   src/preset.cpp
+  src/polygon_triangulation.cpp
   src/primitives.cpp
   src/property_path.cpp
   src/reference.cpp
@@ -28,5 +29,5 @@ add_library(phong::core ALIAS phong_core)
 target_include_directories(phong_core PUBLIC include PRIVATE src)
 target_link_libraries(phong_core
   PUBLIC glm::glm nlohmann_json::nlohmann_json
-  PRIVATE tinyobjloader::tinyobjloader phong::warnings)
+  PRIVATE tinyobjloader::tinyobjloader phong::warnings) # tinyobjloader reads MTL files
 target_compile_features(phong_core PUBLIC cxx_std_20)

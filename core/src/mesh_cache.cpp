@@ -6,7 +6,7 @@ std::shared_ptr<const MeshData> MeshCache::get(const ModelSource& model, Diagnos
     if (const auto it = entries_.find(model); it != entries_.end()) return it->second.mesh;
     Entry entry;
     if (model.isObj()) {
-        ObjModel obj = loadObj(model.objPath, diagnostics);
+        ObjModel obj = loadObj(model.objPath, diagnostics, model.creaseDeg);
         entry.mesh = std::make_shared<const MeshData>(std::move(obj.mesh));
         entry.materials = std::move(obj.materials);
     } else {

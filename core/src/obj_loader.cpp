@@ -1,165 +1,201 @@
-#include "memory_stream.h"
+// OBJ files into meshes: the text read once (obj_text), polygons triangulated in their own plane
+// (polygon_triangulation), normals from the file or generated with a crease angle, the MTL files
+// read through readInputFile.
 #include "mtl_material.h"
-#include "obj_check.h"
+#include "obj_text.h"
+#include "polygon_triangulation.h"
 #include "position_weld.h"
 #include "phong/core/input_file.h"
 #include "phong/core/mesh.h"
+#include "phong/core/mtl.h"
 
 #include <algorithm>
 #include <cmath>
-#include <map>
+#include <cstring>
 #include <glm/geometric.hpp>
-#include <sstream>
-#include <tiny_obj_loader.h>
+#include <glm/trigonometric.hpp>
 #include <unordered_map>
 
 namespace phong {
 namespace {
 
-// One corner of a triangle as the file describes it.
-struct Corner {
-    std::uint32_t position;   // index into attrib.vertices / 3
-    int normal;               // index into attrib.normals / 3, or -1
-    std::int64_t smoothGroup; // for generated normals: which corners may share a normal
-};
-
-std::uint64_t mix(std::uint64_t h, std::uint64_t v) { return h ^ (v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2)); }
-
-struct KeyHash {
-    std::size_t operator()(const std::pair<std::uint64_t, std::int64_t>& k) const {
-        return mix(k.first, static_cast<std::uint64_t>(k.second));
+// Every "mtllib" the file names, relative to its folder; one that cannot be read is a warning.
+std::vector<Material> readMaterialLibraries(const ObjText& obj, const std::filesystem::path& folder,
+                                            Diagnostics* diagnostics) {
+    std::vector<Material> materials;
+    for (const std::string& name : obj.materialLibraries) {
+        const std::filesystem::path path = folder / name;
+        try {
+            for (Material& m : parseMtl(readInputFile(path, InputKind::Mtl), path.string(), diagnostics))
+                materials.push_back(std::move(m));
+        } catch (const InputError& e) {
+            if (diagnostics) diagnostics->warn(std::string("material library skipped: ") + e.what());
+        }
     }
-};
-
-glm::vec3 positionAt(const tinyobj::attrib_t& a, std::uint32_t i) {
-    return {a.vertices[3 * i], a.vertices[3 * i + 1], a.vertices[3 * i + 2]};
+    return materials;
 }
 
-// Reads each `mtllib` through readInputFile, so an MTL that is a FIFO or a device is refused
-// (with a warning, as a missing one is) instead of blocking the load.
-class CappedMaterialReader : public tinyobj::MaterialReader {
-public:
-    explicit CappedMaterialReader(std::filesystem::path folder) : folder_(std::move(folder)) {}
+struct Triangles {
+    std::vector<std::uint32_t> corners; // three global corner indices per triangle
+    std::vector<std::uint32_t> face;    // the face each triangle came from
+};
 
-    bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
-                    std::map<std::string, int>* names, std::string* warning, std::string* error) override {
-        std::string text;
-        try {
-            text = readInputFile(folder_ / name, InputKind::Mtl);
-        } catch (const InputError& e) {
-            if (warning) *warning += std::string("material library skipped: ") + e.what() + "\n";
-            return false;
+// Triangles of every face, and each face's unit normal (zero for a degenerate one).
+Triangles triangulateFaces(const ObjText& obj, const std::string& file, std::vector<glm::vec3>& faceNormals,
+                           Diagnostics* diagnostics) {
+    Triangles out;
+    std::size_t expected = 0;
+    for (const ObjText::Face& f : obj.faces) expected += f.cornerCount - 2;
+    out.corners.reserve(expected * 3);
+    out.face.reserve(expected);
+    faceNormals.resize(obj.faces.size());
+    std::vector<glm::dvec3> points;
+    std::vector<std::uint32_t> local;
+    TriangulationScratch scratch;
+    std::size_t fanned = 0;
+    std::uint32_t firstFannedLine = 0, firstFannedSize = 0;
+    for (std::uint32_t fi = 0; fi < obj.faces.size(); ++fi) {
+        const ObjText::Face& f = obj.faces[fi];
+        points.clear();
+        for (std::uint32_t k = 0; k < f.cornerCount; ++k)
+            points.push_back(glm::dvec3(obj.positions[obj.corners[f.firstCorner + k].position]));
+        const glm::dvec3 n = newellNormal(points);
+        const double length = glm::length(n);
+        faceNormals[fi] = length > 0.0 && std::isfinite(length) ? glm::vec3(n / length) : glm::vec3(0.0f);
+        local.clear();
+        if (triangulatePolygon(points, local, scratch) == Triangulation::Fanned && f.cornerCount > 3) {
+            if (fanned++ == 0) firstFannedLine = f.line, firstFannedSize = f.cornerCount;
         }
-        MemoryStream in(text);
-        tinyobj::LoadMtl(names, materials, &in, warning, error);
-        return true;
+        for (const std::uint32_t k : local) out.corners.push_back(f.firstCorner + k);
+        for (std::size_t t = 0; t < local.size() / 3; ++t) out.face.push_back(fi);
     }
+    if (fanned > 0 && diagnostics)
+        diagnostics->warn(file + ":" + std::to_string(firstFannedLine) + ": a polygon of " + std::to_string(firstFannedSize) +
+                          " vertices crosses itself (or has no area) and was fanned from its first vertex" +
+                          (fanned > 1 ? " (" + std::to_string(fanned) + " such polygons)" : std::string()));
+    return out;
+}
 
-private:
-    std::filesystem::path folder_;
+float cornerAngle(glm::vec3 p, glm::vec3 a, glm::vec3 b) {
+    const glm::vec3 e1 = a - p, e2 = b - p;
+    const float l1 = glm::length(e1), l2 = glm::length(e2);
+    if (!(l1 > 0.0f) || !(l2 > 0.0f)) return 0.0f;
+    return std::acos(std::clamp(glm::dot(e1, e2) / (l1 * l2), -1.0f, 1.0f));
+}
+
+// One face meeting a welded vertex, with the angle it has there (summed over its triangles).
+struct Incidence {
+    std::uint32_t face;
+    float angle;
+    glm::vec3 normal{0.0f}; // the generated normal of this face at this vertex
+    std::uint32_t vertex = 0; // the output vertex
 };
 
 } // namespace
 
-ObjModel loadObj(const std::filesystem::path& path, Diagnostics* diagnostics) {
-    return parseObj(readInputFile(path, InputKind::Obj), path, diagnostics);
+ObjModel loadObj(const std::filesystem::path& path, Diagnostics* diagnostics, float creaseDeg) {
+    return parseObj(readInputFile(path, InputKind::Obj), path, diagnostics, creaseDeg);
 }
 
-ObjModel parseObj(std::string_view text, const std::filesystem::path& path, Diagnostics* diagnostics) {
+ObjModel parseObj(std::string_view text, const std::filesystem::path& path, Diagnostics* diagnostics, float creaseDeg) {
     const std::string file = path.string();
-    const ObjCounts counts = checkObjText(text, file);
-
-    tinyobj::attrib_t attrib;
-    std::vector<tinyobj::shape_t> shapes;
-    std::vector<tinyobj::material_t> materials;
-    std::string warning, error;
-    MemoryStream in(text);
-    CappedMaterialReader materialReader(path.parent_path());
-    const bool parsed = tinyobj::LoadObj(&attrib, &shapes, &materials, &warning, &error, &in, &materialReader,
-                                         /*triangulate=*/true, /*default_vcols_fallback=*/false);
-    if (!parsed) {
-        while (!error.empty() && error.back() == '\n') error.pop_back();
-        throw InputError(located(file, error.empty() ? "cannot be parsed" : error));
-    }
-    if (diagnostics) {
-        std::istringstream lines(warning + error);
-        for (std::string line; std::getline(lines, line);)
-            if (!line.empty()) diagnostics->warn(located(file, printable(line, 300)));
-    }
-    const std::size_t positionCount = attrib.vertices.size() / 3;
-    const std::size_t normalCount = attrib.normals.size() / 3;
+    const ObjText obj = readObjText(text, file, diagnostics);
 
     ObjModel model;
-    model.positionCount = counts.positions;
-    model.normalCount = counts.normals;
-    model.faceCount = counts.faces;
-    for (const tinyobj::material_t& m : materials) model.materials.push_back(materialFromMtl(m, file, diagnostics));
+    model.positionCount = obj.positions.size();
+    model.normalCount = obj.normals.size();
+    model.faceCount = obj.faces.size();
+    for (const ObjText::Group& g : obj.groups)
+        if (std::find(model.objects.begin(), model.objects.end(), g.object) == model.objects.end())
+            model.objects.push_back(g.object);
+    model.materials = readMaterialLibraries(obj, path.parent_path(), diagnostics);
 
-    // Gather triangle corners; the checker has vetted indices, this re-checks what tinyobj produced.
-    std::vector<Corner> corners;
-    for (const tinyobj::shape_t& shape : shapes) {
-        if (shape.mesh.indices.empty()) continue;
-        model.objects.push_back(shape.name);
-        const bool anySmoothing = counts.hasSmoothingStatements;
-        for (std::size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
-            if (shape.mesh.num_face_vertices[f] != 3) throw InputError(located(file, "a face was not triangulated"));
-            const unsigned group = f < shape.mesh.smoothing_group_ids.size() ? shape.mesh.smoothing_group_ids[f] : 0u;
-            // Without any "s" statement everything is smooth; with them, "s off" (0) faces are flat.
-            const std::int64_t smooth =
-                !anySmoothing ? 1 : group != 0 ? static_cast<std::int64_t>(group)
-                                               : -1 - static_cast<std::int64_t>(corners.size() / 3);
-            for (int k = 0; k < 3; ++k) {
-                const tinyobj::index_t& idx = shape.mesh.indices[3 * f + static_cast<std::size_t>(k)];
-                if (idx.vertex_index < 0 || static_cast<std::size_t>(idx.vertex_index) >= positionCount)
-                    throw InputError(located(file, "vertex index out of range"));
-                int normal = idx.normal_index;
-                if (normal >= 0 && static_cast<std::size_t>(normal) >= normalCount)
-                    throw InputError(located(file, "normal index out of range"));
-                corners.push_back({static_cast<std::uint32_t>(idx.vertex_index), normal, smooth});
-            }
-        }
-    }
-    if (corners.empty()) throw InputError(located(file, "no faces: nothing to draw"));
+    std::vector<glm::vec3> faceNormals;
+    const Triangles triangles = triangulateFaces(obj, file, faceNormals, diagnostics);
+    const std::size_t cornerCount = triangles.corners.size();
 
-    // Generated normals: angle-weighted sums per (welded position, smoothing group).
+    // Generated normals: at each welded position, each face's normal is the angle-weighted mean
+    // of the faces there in its smoothing group whose normals are within the crease angle of its
+    // own. "s off" faces, and edges sharper than the crease, stay hard.
     const std::vector<std::uint32_t> weld =
-        weldExactPositions(positionCount, [&](std::uint32_t i) { return positionAt(attrib, i); });
-    using Key = std::pair<std::uint64_t, std::int64_t>;
-    std::unordered_map<Key, glm::vec3, KeyHash> generated;
-    for (std::size_t t = 0; t < corners.size(); t += 3) {
-        const glm::vec3 p[3] = {positionAt(attrib, corners[t].position), positionAt(attrib, corners[t + 1].position),
-                                positionAt(attrib, corners[t + 2].position)};
-        const glm::vec3 faceNormal = glm::cross(p[1] - p[0], p[2] - p[0]);
-        const float length = glm::length(faceNormal);
-        if (!(length > 0.0f)) continue; // degenerate: contributes nothing
-        for (int k = 0; k < 3; ++k) {
-            const Corner& c = corners[t + static_cast<std::size_t>(k)];
-            if (c.normal >= 0) continue;
-            const glm::vec3 e1 = glm::normalize(p[(k + 1) % 3] - p[k]), e2 = glm::normalize(p[(k + 2) % 3] - p[k]);
-            const float angle = std::acos(std::clamp(glm::dot(e1, e2), -1.0f, 1.0f));
-            generated[{weld[c.position], c.smoothGroup}] += faceNormal / length * angle;
+        weldExactPositions(obj.positions.size(), [&](std::uint32_t i) { return obj.positions[i]; });
+    std::vector<std::uint32_t> start(obj.positions.size() + 1, 0); // incidences per welded vertex, CSR
+    const auto generated = [&](std::size_t c) { return obj.corners[triangles.corners[c]].normal < 0; };
+    for (std::size_t c = 0; c < cornerCount; ++c)
+        if (generated(c)) ++start[weld[obj.corners[triangles.corners[c]].position] + 1];
+    for (std::size_t v = 1; v < start.size(); ++v) start[v] += start[v - 1];
+    std::vector<Incidence> incidences(start.back());
+    std::vector<std::uint32_t> used(obj.positions.size(), 0);      // incidences filled per vertex
+    std::vector<std::uint32_t> incidenceOfCorner(cornerCount, 0);  // triangle corner -> its incidence
+    for (std::size_t c = 0; c < cornerCount; ++c) {
+        if (!generated(c)) continue;
+        const std::size_t t = c / 3, k = c % 3;
+        const std::uint32_t face = triangles.face[t];
+        const auto positionOf = [&](std::size_t corner) { return obj.positions[obj.corners[triangles.corners[corner]].position]; };
+        const float angle = cornerAngle(positionOf(c), positionOf(t * 3 + (k + 1) % 3), positionOf(t * 3 + (k + 2) % 3));
+        const std::uint32_t v = weld[obj.corners[triangles.corners[c]].position];
+        // A face meets a vertex once; its triangles there add their angles to one incidence.
+        std::uint32_t found = start[v] + used[v];
+        for (std::uint32_t i = start[v] + used[v]; i-- > start[v];)
+            if (incidences[i].face == face) {
+                found = i;
+                break;
+            }
+        if (found == start[v] + used[v]) incidences[start[v] + used[v]++] = Incidence{face, 0.0f};
+        incidences[found].angle += angle;
+        incidenceOfCorner[c] = found;
+    }
+    const float cosCrease = std::cos(glm::radians(std::clamp(creaseDeg, 0.0f, 180.0f)));
+    MeshData& mesh = model.mesh;
+    mesh.vertices.reserve(obj.positions.size());
+    for (std::size_t v = 0; v < obj.positions.size(); ++v) {
+        const std::uint32_t begin = start[v], end = start[v] + used[v];
+        for (std::uint32_t i = begin; i < end; ++i) {
+            Incidence& a = incidences[i];
+            const glm::vec3 na = faceNormals[a.face];
+            const std::int32_t group = obj.faces[a.face].smoothingGroup;
+            glm::vec3 sum(0.0f);
+            if (group == 0) {
+                sum = na;
+            } else {
+                for (std::uint32_t j = begin; j < end; ++j) {
+                    const Incidence& b = incidences[j];
+                    const glm::vec3 nb = faceNormals[b.face];
+                    if (obj.faces[b.face].smoothingGroup == group && glm::dot(na, nb) >= cosCrease) sum += b.angle * nb;
+                }
+            }
+            const float length = glm::length(sum);
+            a.normal = length > 0.0f && std::isfinite(length) ? sum / length : (glm::dot(na, na) > 0.0f ? na : glm::vec3(0, 0, 1));
+            // Faces that agree at this vertex share one output vertex.
+            a.vertex = static_cast<std::uint32_t>(mesh.vertices.size());
+            for (std::uint32_t j = begin; j < i; ++j)
+                if (incidences[j].normal == a.normal) {
+                    a.vertex = incidences[j].vertex;
+                    break;
+                }
+            if (a.vertex == mesh.vertices.size()) mesh.vertices.push_back({obj.positions[v], a.normal});
         }
     }
+    model.normalsGenerated = !incidences.empty();
 
-    // Unique output vertices: (position, file normal) or (welded position, smoothing group).
-    std::unordered_map<Key, std::uint32_t, KeyHash> vertexOf;
-    MeshData& mesh = model.mesh;
-    mesh.indices.reserve(corners.size());
-    for (const Corner& c : corners) {
-        const bool fromFile = c.normal >= 0;
-        const Key key = fromFile ? Key{c.position, -1 - static_cast<std::int64_t>(c.normal)}
-                                 : Key{static_cast<std::uint64_t>(weld[c.position]) | (1ull << 40), c.smoothGroup};
-        auto [it, inserted] = vertexOf.try_emplace(key, static_cast<std::uint32_t>(mesh.vertices.size()));
+    // File normals: one output vertex per (position, normal) pair.
+    std::unordered_map<std::uint64_t, std::uint32_t> fromFile;
+    mesh.indices.resize(cornerCount);
+    for (std::size_t c = 0; c < cornerCount; ++c) {
+        const ObjText::Corner& corner = obj.corners[triangles.corners[c]];
+        if (corner.normal < 0) {
+            mesh.indices[c] = incidences[incidenceOfCorner[c]].vertex;
+            continue;
+        }
+        const std::uint64_t key = (std::uint64_t(corner.position) << 32) | std::uint32_t(corner.normal);
+        const auto [it, inserted] = fromFile.try_emplace(key, static_cast<std::uint32_t>(mesh.vertices.size()));
         if (inserted) {
-            glm::vec3 n = fromFile ? glm::vec3(attrib.normals[3 * c.normal], attrib.normals[3 * c.normal + 1],
-                                               attrib.normals[3 * c.normal + 2])
-                                   : generated[{weld[c.position], c.smoothGroup}];
-            model.normalsGenerated = model.normalsGenerated || !fromFile;
+            glm::vec3 n = obj.normals[static_cast<std::size_t>(corner.normal)];
             const float length = glm::length(n);
             n = length > 0.0f && std::isfinite(length) ? n / length : glm::vec3(0, 0, 1);
-            mesh.vertices.push_back({positionAt(attrib, c.position), n});
+            mesh.vertices.push_back({obj.positions[corner.position], n});
         }
-        mesh.indices.push_back(it->second);
+        mesh.indices[c] = it->second;
     }
     mesh.bounds = computeBounds(mesh.vertices);
     mesh.closedOutward = isClosedOutward(mesh);

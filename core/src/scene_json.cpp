@@ -142,12 +142,12 @@ Json toJson(const ModelSource& model, const std::filesystem::path& baseDir) {
         const std::filesystem::path relative = std::filesystem::relative(path, baseDir, ec);
         if (!ec && !relative.empty()) path = relative;
     }
-    return Json{{"obj", toJsonText(path.generic_string())}};
+    return Json{{"obj", toJsonText(path.generic_string())}, {"crease_deg", model.creaseDeg}};
 }
 
 ModelSource modelFromJson(const Json& value, const Place& place) {
     requireObject(value, place);
-    warnUnknownKeys(value, {"primitive", "obj"}, place);
+    warnUnknownKeys(value, {"primitive", "obj", "crease_deg"}, place);
     const Json* primitive = member(value, "primitive");
     const Json* obj = member(value, "obj");
     if ((primitive != nullptr) == (obj != nullptr)) place.fail("needs exactly one of \"primitive\" or \"obj\"");
@@ -162,6 +162,11 @@ ModelSource modelFromJson(const Json& value, const Place& place) {
     std::filesystem::path resolved = path;
     if (resolved.is_relative() && !place.context().baseDir.empty()) resolved = place.context().baseDir / resolved;
     model.objPath = resolved.lexically_normal().string();
+    // Files from before crease_deg smoothed generated normals across every edge: absent, it keeps
+    // that meaning. The editor always writes it.
+    model.creaseDeg = kLegacyCreaseDeg;
+    readOptional(value, "crease_deg", place, model.creaseDeg,
+                 [](const Json& v, const Place& p) { return readClamped(v, p, 0.0f, 180.0f); });
     return model;
 }
 

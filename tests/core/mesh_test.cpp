@@ -63,14 +63,27 @@ TEST(ObjFixtures, NegativeIndicesAreRelative) {
     EXPECT_EQ(m.mesh.bounds.max, glm::vec3(1, 1, 1));
 }
 
-TEST(ObjFixtures, MissingNormalsAreGeneratedSmooth) {
+TEST(ObjFixtures, MissingNormalsKeepHardEdgesAtTheCreaseAngle) {
+    // A box with no vn and no s: its 90 degree edges are sharper than the default 60, so each
+    // face is flat (the Cornell box's walls came out as cylinders when every edge was smoothed).
     const ObjModel m = load("cube_no_normals.obj");
     EXPECT_TRUE(m.normalsGenerated);
+    EXPECT_EQ(m.mesh.vertices.size(), 24u); // 4 per face
+    expectWellFormed(m.mesh);
+    for (const Vertex& v : m.mesh.vertices) // each normal is a face's axis
+        EXPECT_NEAR(std::max({std::abs(v.normal.x), std::abs(v.normal.y), std::abs(v.normal.z)}), 1.0f, 1e-6f);
+    expectOutwardWinding(m.mesh, glm::vec3(0));
+}
+
+TEST(ObjFixtures, ACreaseAngleAboveTheEdgesSmoothsThem) {
+    const ObjModel m = loadObj(fixtures() / "obj" / "cube_no_normals.obj", nullptr, 180.0f);
     EXPECT_EQ(m.mesh.vertices.size(), 8u); // one smooth vertex per corner
     expectWellFormed(m.mesh);
     for (const Vertex& v : m.mesh.vertices) // a corner's normal is the diagonal
         EXPECT_NEAR(glm::dot(v.normal, glm::normalize(v.position)), 1.0f, 1e-5f);
     expectOutwardWinding(m.mesh, glm::vec3(0));
+    EXPECT_EQ(loadObj(fixtures() / "obj" / "cube_no_normals.obj", nullptr, 89.0f).mesh.vertices.size(), 24u);
+    EXPECT_EQ(loadObj(fixtures() / "obj" / "cube_no_normals.obj", nullptr, 91.0f).mesh.vertices.size(), 8u);
 }
 
 TEST(ObjFixtures, SmoothingGroupsShareNormalsAndOffFacesStayFlat) {

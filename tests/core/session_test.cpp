@@ -73,6 +73,7 @@ TEST(Session, EveryEventKindReplaysToTheSameSceneAsDirectEdits) {
     direct.lights.erase(direct.lights.begin());
     direct.material = builtinMaterials()[4];
     direct.model.objPath = (dir / "tri.obj").lexically_normal().string();
+    direct.model.creaseDeg = kLegacyCreaseDeg; // the file gives no crease_deg: smooth everywhere, as before
     direct.attenuation.mode = AttenuationMode::Distance;
     direct.attenuation.c2 = 0.5f;
     direct.shading = ShadingModel::BlinnPhong;

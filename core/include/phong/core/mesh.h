@@ -63,14 +63,17 @@ struct ObjModel {
     std::vector<Material> materials;  // from the MTL file, Ka/Kd/Ks/Ns split into O and k
 };
 
-// Loads an OBJ file: n-gons are triangulated, negative indices resolved, several objects merged
-// into one mesh, an MTL file read when present. Where the file has no normals, smooth ones are
-// generated: angle-weighted over vertices at the same position, within each smoothing group
-// ("s off" faces stay flat). Every index is checked and NaN/inf coordinates are refused, with
-// the line: InputError "file:line: problem".
+// Loads an OBJ file (docs/file-formats.md says what is accepted, warned about and refused):
+// polygons are triangulated in their own plane (k vertices, k - 2 triangles), negative indices
+// resolved, several objects merged into one mesh, the MTL files read when present. Normals the
+// file gives are used as given; elsewhere they are generated, angle-weighted over faces at the same
+// position, within each smoothing group ("s off" faces stay flat), across edges whose faces meet at
+// less than `creaseDeg` (sharper edges stay hard). Errors throw InputError "file:line: problem".
 // The file is read once with readInputFile (regular files only, capped at the OBJ size).
-ObjModel loadObj(const std::filesystem::path& path, Diagnostics* diagnostics = nullptr);
+ObjModel loadObj(const std::filesystem::path& path, Diagnostics* diagnostics = nullptr,
+                 float creaseDeg = kDefaultCreaseDeg);
 // The same for text already in memory; `path` names it in messages and locates its MTL files.
-ObjModel parseObj(std::string_view text, const std::filesystem::path& path, Diagnostics* diagnostics = nullptr);
+ObjModel parseObj(std::string_view text, const std::filesystem::path& path, Diagnostics* diagnostics = nullptr,
+                  float creaseDeg = kDefaultCreaseDeg);
 
 } // namespace phong

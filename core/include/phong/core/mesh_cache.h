@@ -26,6 +26,7 @@ private:
     struct SourceLess {
         bool operator()(const ModelSource& a, const ModelSource& b) const {
             if (a.objPath != b.objPath) return a.objPath < b.objPath;
+            if (a.creaseDeg != b.creaseDeg) return a.creaseDeg < b.creaseDeg;
             return a.isObj() ? false : a.primitive < b.primitive;
         }
     };

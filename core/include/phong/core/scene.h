@@ -15,10 +15,16 @@ namespace phong {
 
 enum class Primitive { Sphere, Cube, Plane, Torus };
 
+// Generated OBJ normals are smooth across edges whose faces meet at less than this, hard beyond.
+inline constexpr float kDefaultCreaseDeg = 60.0f;
+// What a model in a file without "crease_deg" means: smooth across every edge, as before it existed.
+inline constexpr float kLegacyCreaseDeg = 180.0f;
+
 // What is drawn: a built-in primitive or an OBJ file.
 struct ModelSource {
     Primitive primitive = Primitive::Sphere;
     std::string objPath; // when not empty, the model is this OBJ file (absolute, or relative to the working folder)
+    float creaseDeg = kDefaultCreaseDeg; // OBJ files: the crease angle of generated normals, [0, 180]
 
     bool isObj() const { return !objPath.empty(); }
     bool operator==(const ModelSource&) const = default;

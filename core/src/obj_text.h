@@ -1,0 +1,53 @@
+#pragma once
+// One pass over an OBJ file's text: what the file says, before triangulation and normals.
+//
+// Every statement of the OBJ specification is accepted. Those the editor draws (v, vn, f and the
+// grouping statements g, o, s, usemtl, mtllib) are read; vt is counted; the others (free-form
+// geometry, points, lines, render attributes: vp, cstype, deg, l, p, t, ctech, ...) are counted
+// and reported once each. Whitespace is any of space, tab, form feed, vertical tab and CR; a '#'
+// ends the statement wherever it stands; a '\' at the end of a line continues it.
+//
+// Errors, only where the file cannot mean anything: a number that is not one, a coordinate not
+// finite as a 32-bit float, a position index out of range (or 0), an unknown statement (not an
+// OBJ file), no faces. They throw InputError "file:line: problem". Normal and texture indices out
+// of range are warnings: those corners get generated normals.
+#include "phong/core/diagnostics.h"
+
+#include <cstdint>
+#include <glm/vec3.hpp>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace phong {
+
+struct ObjText {
+    struct Corner {
+        std::uint32_t position; // 0-based
+        std::int32_t normal;    // 0-based, or -1: none (or dangling), generated
+    };
+    struct Face {
+        std::uint32_t firstCorner;
+        std::uint32_t cornerCount;
+        std::int32_t smoothingGroup; // 0: "s off" (flat); files without "s" are all group 1
+        std::uint32_t line;
+        std::uint32_t group; // index into groups
+    };
+    // A run of faces under one "o"/"g" name and one "usemtl" material.
+    struct Group {
+        std::string object, material;
+    };
+
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;
+    std::size_t texcoordCount = 0;
+    std::vector<Corner> corners;
+    std::vector<Face> faces;
+    std::vector<Group> groups;
+    std::vector<std::string> materialLibraries; // "mtllib" names, in file order
+    bool hasSmoothingStatements = false;
+};
+
+ObjText readObjText(std::string_view text, const std::string& file, Diagnostics* diagnostics);
+
+} // namespace phong
