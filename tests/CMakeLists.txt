@@ -14,6 +14,7 @@ add_executable(core_tests
   core/hostile_json_test.cpp
   core/input_output_test.cpp
   core/mesh_test.cpp
+  core/obj_reader_test.cpp
   core/preset_test.cpp
   core/reference_test.cpp
   core/session_test.cpp)

@@ -1,0 +1,152 @@
+// OBJ files as their authors wrote them: the whole specification's statements, polygons
+// triangulated exactly wherever they sit, normals that keep hard edges. Each fixture in
+// tests/fixtures/obj says the quirk it tests.
+#include "phong/core/mesh.h"
+#include "support/test_paths.h"
+
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+#include <numbers>
+#include <sstream>
+
+using namespace phong;
+using phong::test::fixtures;
+
+namespace {
+
+ObjModel load(const std::string& name, Diagnostics* d = nullptr) { return loadObj(fixtures() / "obj" / name, d); }
+
+std::string joined(const Diagnostics& d) {
+    std::string all;
+    for (const std::string& w : d.warnings) all += w + "\n";
+    return all;
+}
+
+double totalArea(const MeshData& mesh) {
+    double area = 0.0;
+    for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
+        const glm::dvec3 a = mesh.vertices[mesh.indices[t]].position, b = mesh.vertices[mesh.indices[t + 1]].position,
+                         c = mesh.vertices[mesh.indices[t + 2]].position;
+        area += 0.5 * glm::length(glm::cross(b - a, c - a));
+    }
+    return area;
+}
+
+std::string errorOf(const std::string& text) {
+    try {
+        parseObj(text, "t.obj");
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+} // namespace
+
+TEST(ObjReader, AcceptsEveryStatementOfTheSpecificationWarningOnceForEachNotDrawn) {
+    Diagnostics d;
+    const ObjModel m = load("spec_statements.obj", &d);
+    EXPECT_EQ(m.mesh.triangleCount(), 2u); // the quad continued over two lines
+    const std::string all = joined(d);
+    for (const char* expected : {"2 \"t\" statements (crease tags) not drawn", "1 \"ctech\" statement", "1 \"stech\" statement",
+                                 "1 \"call\" statement", "1 \"csh\" statement", "1 \"l\" statement (lines)",
+                                 "1 \"p\" statement (points)"})
+        EXPECT_NE(all.find(expected), std::string::npos) << expected << " in\n" << all;
+    EXPECT_EQ(d.warnings.size(), 7u) << all;
+}
+
+TEST(ObjReader, DanglingNormalIndicesAreAWarningAndGetGeneratedNormals) {
+    Diagnostics d;
+    const ObjModel m = load("dangling_normals.obj", &d);
+    EXPECT_EQ(m.mesh.triangleCount(), 2u);
+    EXPECT_TRUE(m.normalsGenerated);
+    for (const Vertex& v : m.mesh.vertices) EXPECT_NEAR(v.normal.z, 1.0f, 1e-6f);
+    ASSERT_EQ(d.warnings.size(), 1u);
+    EXPECT_NE(d.warnings[0].find("dangling_normals.obj:7: 6 normal indexes out of range (the file has 0 normals)"),
+              std::string::npos)
+        << d.warnings[0];
+}
+
+TEST(ObjReader, ErrorsOnlyWhereTheFileCannotMeanAnything) {
+    EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nf 1 2 3\n"), "t.obj:3: index 3 is out of range: the file has 2 vertex positions");
+    EXPECT_EQ(errorOf("v 0 0 x\n"), "t.obj:1: \"x\" in a vertex position is not a finite number");
+    EXPECT_EQ(errorOf("v 0 nan 0\n"), "t.obj:1: \"nan\" in a vertex position is not a finite number");
+    EXPECT_EQ(errorOf("v 0 1e39 0\n"), "t.obj:1: \"1e39\" in a vertex position is not a finite number");
+    EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 0\n"),
+              "t.obj:4: index 0 is not allowed (OBJ indices start at 1) for a vertex position");
+    EXPECT_EQ(errorOf("v 0 0 0\nf -2 -1 -1\n"), "t.obj:2: relative index -2 reaches before the first of the 1 vertex positions so far");
+    EXPECT_EQ(errorOf("\x7f" "ELF\x02\x01\n"), "t.obj:1: unknown statement \"\\x7fELF\\x02\\x01\" (is this an OBJ file?)");
+    EXPECT_EQ(errorOf("v 0 0 0\n"), "t.obj: no faces: nothing to draw");
+    // A tiny coordinate is a number: 0 as a float.
+    EXPECT_EQ(errorOf("v 0 1e-60 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"), "(no error)");
+}
+
+TEST(ObjReader, AConcavePolygonFarFromTheOriginKeepsAllItsTriangles) {
+    Diagnostics d;
+    const ObjModel m = load("concave_far.obj", &d);
+    EXPECT_EQ(m.mesh.triangleCount(), 6u); // k - 2 for k = 8
+    EXPECT_NEAR(totalArea(m.mesh), 6.0, 1e-2); // the T shape's area (float positions at 8,000: ~1e-3 each)
+    EXPECT_TRUE(d.warnings.empty()) << joined(d);
+}
+
+TEST(ObjReader, CollinearAndRepeatedVerticesStillGiveKMinusTwoTrianglesCoveringThePolygon) {
+    const ObjModel m = load("collinear_repeated.obj");
+    EXPECT_EQ(m.mesh.triangleCount(), 5u);
+    EXPECT_NEAR(totalArea(m.mesh), 1.0, 1e-9);
+}
+
+TEST(ObjReader, ASelfIntersectingPolygonIsFannedWithAWarningNamingTheLine) {
+    Diagnostics d;
+    const ObjModel m = load("self_intersecting.obj", &d);
+    EXPECT_EQ(m.mesh.triangleCount(), 2u);
+    ASSERT_EQ(d.warnings.size(), 1u);
+    EXPECT_NE(d.warnings[0].find("self_intersecting.obj:6: a polygon of 4 vertices crosses itself"), std::string::npos)
+        << d.warnings[0];
+}
+
+TEST(ObjReader, AHundredThousandGonIsTriangulatedExactly) {
+    // A star: every other vertex is reflex, the hard case for ear clipping. Made here, not stored.
+    const int k = 100000;
+    std::ostringstream text;
+    text.precision(17);
+    double area = 0.0;
+    std::vector<glm::dvec2> points;
+    for (int i = 0; i < k; ++i) {
+        const double angle = 2.0 * std::numbers::pi * i / k, radius = i % 2 ? 0.9 : 1.0;
+        points.push_back({radius * std::cos(angle), radius * std::sin(angle)});
+    }
+    for (int i = 0; i < k; ++i) {
+        const glm::dvec2 a = points[i], b = points[(i + 1) % k];
+        area += 0.5 * (a.x * b.y - b.x * a.y);
+        text << "v " << a.x << ' ' << a.y << " 0\n";
+    }
+    text << "f";
+    for (int i = 1; i <= k; ++i) text << ' ' << i;
+    text << "\n";
+    Diagnostics d;
+    const ObjModel m = parseObj(text.str(), "star.obj", &d);
+    EXPECT_EQ(m.mesh.triangleCount(), static_cast<std::size_t>(k - 2));
+    EXPECT_NEAR(totalArea(m.mesh), area, 1e-4); // no overlaps, no gaps (float positions)
+    EXPECT_TRUE(d.warnings.empty()) << joined(d);
+}
+
+TEST(ObjReader, ASmoothSurfaceWithoutNormalsComesOutSmooth) {
+    // A fine UV sphere written without vn: neighbouring faces meet at a few degrees, far under
+    // the crease angle, so every position has one normal, its radial direction.
+    std::ostringstream text;
+    const int slices = 32, stacks = 16;
+    for (int j = 1; j < stacks; ++j)
+        for (int i = 0; i < slices; ++i) {
+            const double theta = std::numbers::pi * j / stacks, phi = 2 * std::numbers::pi * i / slices;
+            text << "v " << std::sin(theta) * std::cos(phi) << ' ' << std::cos(theta) << ' ' << std::sin(theta) * std::sin(phi) << "\n";
+        }
+    for (int j = 0; j + 2 < stacks; ++j)
+        for (int i = 0; i < slices; ++i) {
+            const int a = j * slices + i + 1, b = j * slices + (i + 1) % slices + 1;
+            text << "f " << a << ' ' << b << ' ' << b + slices << ' ' << a + slices << "\n";
+        }
+    const ObjModel m = parseObj(text.str(), "smooth.obj");
+    EXPECT_EQ(m.mesh.vertices.size(), static_cast<std::size_t>(slices * (stacks - 1)));
+    for (const Vertex& v : m.mesh.vertices) EXPECT_GT(glm::dot(v.normal, glm::normalize(v.position)), 0.99f);
+}
