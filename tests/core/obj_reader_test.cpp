@@ -85,8 +85,8 @@ TEST(ObjReader, ErrorsOnlyWhereTheFileCannotMeanAnything) {
 TEST(ObjReader, AConcavePolygonFarFromTheOriginKeepsAllItsTriangles) {
     Diagnostics d;
     const ObjModel m = load("concave_far.obj", &d);
-    EXPECT_EQ(m.mesh.triangleCount(), 6u); // k - 2 for k = 8
-    EXPECT_NEAR(totalArea(m.mesh), 6.0, 1e-2); // the T shape's area (float positions at 8,000: ~1e-3 each)
+    EXPECT_EQ(m.mesh.triangleCount(), 12u); // k - 2 for k = 8, twice
+    EXPECT_NEAR(totalArea(m.mesh), 12.0, 2e-2); // the T shape's area, twice (float positions at 8,000: ~1e-3 each)
     EXPECT_TRUE(d.warnings.empty()) << joined(d);
 }
 
@@ -99,10 +99,11 @@ TEST(ObjReader, CollinearAndRepeatedVerticesStillGiveKMinusTwoTrianglesCoveringT
 TEST(ObjReader, ASelfIntersectingPolygonIsFannedWithAWarningNamingTheLine) {
     Diagnostics d;
     const ObjModel m = load("self_intersecting.obj", &d);
-    EXPECT_EQ(m.mesh.triangleCount(), 2u);
+    EXPECT_EQ(m.mesh.triangleCount(), 2u + 3u);
     ASSERT_EQ(d.warnings.size(), 1u);
-    EXPECT_NE(d.warnings[0].find("self_intersecting.obj:6: a polygon of 4 vertices crosses itself"), std::string::npos)
+    EXPECT_NE(d.warnings[0].find("self_intersecting.obj:12: a polygon of 4 vertices crosses itself"), std::string::npos)
         << d.warnings[0];
+    EXPECT_NE(d.warnings[0].find("(2 such polygons)"), std::string::npos) << d.warnings[0];
 }
 
 TEST(ObjReader, AHundredThousandGonIsTriangulatedExactly) {
