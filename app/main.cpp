@@ -16,7 +16,7 @@ namespace {
 struct CommandLine {
     std::string file;
     bool headless = false;
-    std::string replay, out, size = "512x512", expect, model, primitive = "sphere", preset, shaderDir, screenshot;
+    std::string replay, out, size = "512x512", expect, model, primitive = "sphere", preset, shaderDir, screenshot, camera;
     bool render = false, bench = false, quiet = false, markers = false, fresh = false;
     int tolerance = 2, lights = 1, frames = 100, msaa = 0, quitAfterFrames = 0;
     double maxFraction = 0.001;
@@ -46,6 +46,7 @@ int headlessMain(const CommandLine& c, const phong::HeadlessCommon& common) {
         StillOptions o{common, std::nullopt, c.primitive, std::nullopt, std::nullopt, c.out};
         if (!c.model.empty()) o.model = c.model;
         if (!c.preset.empty()) o.preset = c.preset;
+        if (!c.camera.empty()) o.camera = c.camera;
         return runStill(o, std::cout, std::cerr);
     }
     if (c.model.empty()) {
@@ -88,6 +89,9 @@ int run(int argc, char** argv) {
     app.add_option("--model", c.model, "--render/--bench: an OBJ file");
     app.add_option("--primitive", c.primitive, "--render: sphere, cube, plane or torus")->capture_default_str();
     app.add_option("--preset", c.preset, "--render: a material preset file");
+    app.add_option("--camera", c.camera,
+                   "--render: front, three-quarter (the default: azimuth 30, elevation 25 degrees) or top, the "
+                   "model framed from there; or eye=x,y,z");
     app.add_flag("--bench", c.bench, "Headless: time --frames frames of --model with --lights lights; prints JSON");
     app.add_option("--lights", c.lights, "--bench: number of point lights")
         ->capture_default_str()->check(CLI::Range(1, kMaxLights));

@@ -6,6 +6,7 @@ add_library(phong_core
   src/command.cpp
   src/diagnostics.cpp
   src/document.cpp
+  src/framing.cpp
   src/history.cpp
   src/input_file.cpp
   src/json_place.cpp

@@ -21,7 +21,9 @@ void EditorUi::frameModel() {
     try {
         const auto mesh = c.meshes.get(c.document.scene().model);
         c.document.endEdit();
-        c.execute(std::make_unique<SetPropertyCommand>("camera", toJson(ViewportInput::framed(c.document.scene(), *mesh))));
+        const ImVec2 display = ImGui::GetIO().DisplaySize;
+        const float aspect = display.y > 0.0f ? display.x / display.y : 1.0f;
+        c.execute(std::make_unique<SetPropertyCommand>("camera", toJson(ViewportInput::framed(c.document.scene(), *mesh, aspect))));
     } catch (const InputError& e) {
         c.post(Message::Level::Error, e.what());
     }

@@ -1,5 +1,6 @@
 #include "viewport_input.h"
 
+#include "phong/core/framing.h"
 #include "phong/core/scene_json.h"
 
 #include <algorithm>
@@ -47,27 +48,10 @@ void setCamera(EditorContext& c, const Camera& camera) {
     c.execute(std::make_unique<SetPropertyCommand>("camera", toJson(camera)), EditMode::Continue);
 }
 
-float radiusOf(const Scene& scene, const MeshData& mesh) {
-    const glm::mat4 n = modelNormalization(scene.model, mesh.bounds);
-    const float normalizedRadius = glm::length(glm::vec3(n * glm::vec4(mesh.bounds.max, 1.0f)) -
-                                               glm::vec3(n * glm::vec4(mesh.bounds.min, 1.0f))) * 0.5f;
-    return std::max(normalizedRadius * scene.transform.scale, 1e-3f);
-}
-
 } // namespace
 
-Camera ViewportInput::framed(const Scene& scene, const MeshData& mesh) {
-    Camera camera = scene.camera;
-    const glm::mat4 n = modelNormalization(scene.model, mesh.bounds);
-    const glm::vec3 centre = glm::vec3(scene.transform.matrix() * n * glm::vec4(mesh.bounds.center(), 1.0f));
-    const float distance = radiusOf(scene, mesh) / std::sin(glm::radians(camera.fovYDeg) * 0.5f) * 1.05f;
-    glm::vec3 direction = camera.eye - camera.target;
-    direction = glm::length(direction) > 0.0f ? glm::normalize(direction) : glm::vec3(0, 0, 1);
-    camera.target = centre;
-    camera.eye = centre + direction * distance;
-    camera.near = std::max(distance * 0.01f, 1e-3f);
-    camera.far = distance * 10.0f + 10.0f;
-    return camera;
+Camera ViewportInput::framed(const Scene& scene, const MeshData& mesh, float aspect) {
+    return framingCamera(scene, mesh, viewDirection(CameraView::ThreeQuarter), aspect);
 }
 
 void ViewportInput::update(EditorContext& c) {

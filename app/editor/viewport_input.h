@@ -12,7 +12,8 @@ public:
     bool dragging() const { return drag_ != Drag::None; }
 
     // The camera that shows the whole model, keeping the view direction.
-    static Camera framed(const Scene& scene, const MeshData& mesh);
+    // The model framed in a view of this aspect (width / height), from three-quarters above.
+    static Camera framed(const Scene& scene, const MeshData& mesh, float aspect);
 
 private:
     enum class Drag { None, Orbit, Pan, MoveModel, RotateModel, MoveLight };

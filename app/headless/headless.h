@@ -4,6 +4,8 @@
 // to `err` (results to `out`), so tests can run them in-process.
 #include "image.h"
 
+#include "phong/core/scene.h"
+
 #include <filesystem>
 #include <optional>
 #include <ostream>
@@ -43,8 +45,15 @@ struct StillOptions {
     std::optional<std::filesystem::path> preset;
     std::optional<std::filesystem::path> session; // start from this session's scene instead of the default
     std::filesystem::path outFile;
+    // --camera: "front", "three-quarter" or "top" (the model framed from there), or "eye=x,y,z"
+    // (from that point, looking at the model's centre). Unset: three-quarter for a model or a
+    // primitive, the session's own camera for a session.
+    std::optional<std::string> camera = std::nullopt;
 };
 int runStill(const StillOptions& options, std::ostream& out, std::ostream& err);
+
+// Whether any pixel of `image` shows the model rather than the scene's background.
+bool anyModelPixel(const Image& image, const Scene& scene);
 
 // --frames above this is refused: the timings are kept, and a typo must not take minutes.
 inline constexpr int kMaxBenchFrames = 100000;

@@ -86,6 +86,8 @@ int runReplay(const ReplayOptions& options, std::ostream& out, std::ostream& err
         const std::filesystem::path file = options.outDir / (name + ".png");
         writePng(file, image);
         written.push_back(file);
+        if (!anyModelPixel(image, document.scene()))
+            report.warning(file.string() + ": no pixel of the model is in view (the image is all background)");
         if (!options.expectDir) return;
         Image golden;
         try {

@@ -6,10 +6,51 @@
 #include "report.h"
 
 #include "phong/core/atomic_file.h"
+#include "phong/core/framing.h"
 #include "phong/core/preset.h"
+#include "phong/core/reference.h"
 #include "phong/core/session.h"
 
+#include <cmath>
+#include <cstdio>
+#include <glm/geometric.hpp>
+
 namespace phong {
+namespace {
+
+// --camera: a named view, or "eye=x,y,z".
+Camera cameraFromOption(const std::string& option, const Scene& scene, const MeshData& mesh, float aspect) {
+    if (const std::optional<CameraView> view = cameraViewFromString(option))
+        return framingCamera(scene, mesh, viewDirection(*view), aspect);
+    glm::vec3 eye;
+    char end = 0;
+    if (option.rfind("eye=", 0) == 0 &&
+        std::sscanf(option.c_str() + 4, "%f,%f,%f%c", &eye.x, &eye.y, &eye.z, &end) == 3 && std::isfinite(eye.x) &&
+        std::isfinite(eye.y) && std::isfinite(eye.z)) {
+        const BoundingSphere sphere = modelSphere(scene, mesh);
+        if (glm::length(eye - sphere.centre) <= 0.0f) throw InputError("--camera " + quote(option) + ": the eye is at the model's centre");
+        Camera camera = framingCamera(scene, mesh, eye - sphere.centre, aspect);
+        camera.eye = eye;
+        camera.up = camera.safeUp();
+        const float distance = glm::length(eye - sphere.centre);
+        camera.near = std::max(std::min(distance - sphere.radius, distance * 0.01f), 1e-3f);
+        camera.far = distance + sphere.radius * 2.0f + 10.0f;
+        return camera;
+    }
+    throw InputError("--camera " + quote(option) + ": expected front, three-quarter, top or eye=x,y,z");
+}
+
+} // namespace
+
+bool anyModelPixel(const Image& image, const Scene& scene) {
+    const glm::vec3 background = encodeOutput(scene.output, scene.background);
+    std::uint8_t bg[3];
+    for (int c = 0; c < 3; ++c) bg[c] = static_cast<std::uint8_t>(std::lround(background[c] * 255.0f));
+    for (std::size_t i = 0; i + 2 < image.rgb.size(); i += 3)
+        for (int c = 0; c < 3; ++c)
+            if (std::abs(int(image.rgb[i + std::size_t(c)]) - int(bg[c])) > 1) return true;
+    return false;
+}
 
 int runStill(const StillOptions& options, std::ostream& out, std::ostream& err) {
     const Report report(err, options.common.quiet);
@@ -26,7 +67,13 @@ int runStill(const StillOptions& options, std::ostream& out, std::ostream& err) 
             scene.model.primitive = *primitive;
         }
         if (options.preset) scene.material = loadPreset(*options.preset, &diagnostics);
-        meshes.get(scene.model, &diagnostics); // a broken OBJ is reported before any GL work
+        const auto mesh = meshes.get(scene.model, &diagnostics); // a broken OBJ is reported before any GL work
+        const float aspect = static_cast<float>(options.common.size.width) / static_cast<float>(options.common.size.height);
+        if (options.camera) {
+            scene.camera = cameraFromOption(*options.camera, scene, *mesh, aspect);
+        } else if (!options.session) {
+            scene.camera = framingCamera(scene, *mesh, viewDirection(CameraView::ThreeQuarter), aspect);
+        }
         checkWritableFile(options.outFile);    // so is an output path that cannot be replaced
     } catch (const InputError& e) {
         report.warnings(diagnostics);
@@ -41,6 +88,8 @@ int runStill(const StillOptions& options, std::ostream& out, std::ostream& err) 
         Image image;
         gpu.render(scene, image);
         writePng(options.outFile, image);
+        if (!anyModelPixel(image, scene))
+            report.warning(options.outFile.string() + ": no pixel of the model is in view (the image is all background)");
     } catch (const RenderError& e) {
         report.error(std::string("cannot render: ") + e.what());
         return exit_code::kNoContext;

@@ -9,7 +9,8 @@
 
 namespace phong {
 
-float Bounds::radius() const { return glm::length(max - min) * 0.5f; }
+// In double: the half-diagonal of a model at 1e30 (or 1e-30) overflows (underflows) in float.
+float Bounds::radius() const { return static_cast<float>(glm::length(glm::dvec3(max) - glm::dvec3(min)) * 0.5); }
 
 Bounds computeBounds(const std::vector<Vertex>& vertices) {
     if (vertices.empty()) return {};

@@ -1,0 +1,45 @@
+#pragma once
+// Cameras that frame the model: for --render, the editor's "Frame model" (F) and opening a
+// model. The default is a three-quarter view from above, azimuth 30 and elevation 25 degrees, so
+// a model lying in a plane (a floor in XZ, a quad in XY) is never seen exactly edge-on.
+#include "phong/core/mesh.h"
+#include "phong/core/scene.h"
+
+#include <array>
+#include <optional>
+#include <string_view>
+
+namespace phong {
+
+enum class CameraView { Front, ThreeQuarter, Top };
+
+struct CameraViewInfo {
+    CameraView view;
+    std::string_view name; // on the command line: --camera NAME
+    float azimuthDeg;      // about +Y, from +Z towards +X
+    float elevationDeg;    // above the XZ plane
+};
+
+inline constexpr std::array<CameraViewInfo, 3> kCameraViews{{
+    {CameraView::Front, "front", 0.0f, 0.0f},
+    {CameraView::ThreeQuarter, "three-quarter", 30.0f, 25.0f},
+    {CameraView::Top, "top", 0.0f, 90.0f},
+}};
+
+std::optional<CameraView> cameraViewFromString(std::string_view name);
+// The unit direction from the model's centre towards the eye.
+glm::vec3 viewDirection(CameraView view);
+
+// The model's bounding sphere in the scene (after normalization and the model transform).
+struct BoundingSphere {
+    glm::vec3 centre;
+    float radius;
+};
+BoundingSphere modelSphere(const Scene& scene, const MeshData& mesh);
+
+// The scene's camera (its field of view, its up where it can) moved to look at the model's
+// centre from `direction`, near enough that the bounding sphere just fits the view of this
+// aspect (width / height) in both directions.
+Camera framingCamera(const Scene& scene, const MeshData& mesh, glm::vec3 direction, float aspect);
+
+} // namespace phong
