@@ -141,6 +141,24 @@ case $case_name in
     run 2 --headless --replay s.json --out o
     expect_err "s.json: events\[0\]\.value.*nested more than 64 deep"
     ;;
+  xz_quad_is_framed)
+    run 0 --headless --render --model "$tests/fixtures/obj/quad_xz.obj" --size 64x64 --out q.png
+    if grep -q "no pixel of the model" err.txt; then fail "the floor quad was seen edge-on: $(cat err.txt)"; fi
+    run 0 --headless --render --model "$tests/fixtures/obj/quad_xz.obj" --size 64x64 --camera front --out f.png
+    expect_err "f.png: no pixel of the model is in view"
+    ;;
+  extreme_coordinates_framed)
+    for model in huge_1e30 tiny_1e-30; do
+      run 0 --headless --render --model "$tests/fixtures/obj/$model.obj" --size 64x64 --camera front --out $model.png
+      if grep -q "no pixel of the model" err.txt; then fail "$model rendered blank"; fi
+    done
+    ;;
+  camera_option_checked)
+    run 2 --headless --render --primitive cube --size 16x16 --camera sideways --out x.png
+    expect_err "--camera \"sideways\": expected front, three-quarter, top or eye=x,y,z"
+    run 0 --headless --render --primitive cube --size 16x16 --camera eye=3,2,1 --out x.png
+    run 0 --headless --render --primitive cube --size 16x16 --camera top --out x.png
+    ;;
   *)
     fail "unknown case"
     ;;
