@@ -51,6 +51,25 @@ bool editCheckbox(EditorContext& c, const char* label, std::string_view path, bo
     return changed;
 }
 
+bool editSliderOnRelease(EditorContext& c, const char* label, std::string_view path, int value, int lo, int hi,
+                         const char* format) {
+    // While held, the slider shows a draft kept in ImGui's storage; the scene changes on release.
+    ImGuiStorage* storage = ImGui::GetStateStorage();
+    const ImGuiID draftId = ImGui::GetID(label);
+    int shown = storage->GetBool(draftId + 1, false) ? storage->GetInt(draftId, value) : value;
+    ImGui::SliderInt(label, &shown, lo, hi, format, ImGuiSliderFlags_AlwaysClamp);
+    const bool active = ImGui::IsItemActive();
+    storage->SetBool(draftId + 1, active);
+    storage->SetInt(draftId, shown);
+    bool changed = false;
+    if (ImGui::IsItemDeactivated() && shown != value) {
+        changed = c.execute(std::make_unique<SetPropertyCommand>(std::string(path), static_cast<float>(shown)));
+        c.document.endEdit();
+    }
+    c.notePath(path);
+    return changed;
+}
+
 bool editChoice(EditorContext& c, const char* label, std::string_view path, std::string_view current,
                 std::span<const char* const> names) {
     int index = 0;

@@ -20,6 +20,10 @@ bool editDrag3(EditorContext& c, const char* label, std::string_view path, glm::
 // hdr: intensities may exceed 1 (light and ambient intensities); colours stay in [0,1].
 bool editColour(EditorContext& c, const char* label, std::string_view path, glm::vec3 value, bool hdr = false);
 bool editCheckbox(EditorContext& c, const char* label, std::string_view path, bool value);
+// A slider in whole steps whose value is applied once, when the drag ends: for properties whose
+// every change is expensive (the crease angle regenerates the model's normals).
+bool editSliderOnRelease(EditorContext& c, const char* label, std::string_view path, int value, int lo, int hi,
+                         const char* format = "%d");
 // A combo over names; the value written is the chosen name.
 bool editChoice(EditorContext& c, const char* label, std::string_view path, std::string_view current,
                 std::span<const char* const> names);

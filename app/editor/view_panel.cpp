@@ -4,6 +4,7 @@
 #include "panels.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 namespace phong {
@@ -72,6 +73,11 @@ void drawTransformPanel(EditorContext& c) {
     editDrag3(c, "translate", "transform.translate", scene.transform.translate, 0.01f);
     editDrag3(c, "rotate (deg)", "transform.rotate_deg", scene.transform.rotateDeg, 0.5f);
     editDrag(c, "scale", "transform.scale", scene.transform.scale, 0.005f, 0.001f, 1000.0f);
+    if (scene.model.isObj()) {
+        // Generated normals are smooth across edges flatter than this, hard across sharper ones.
+        editSliderOnRelease(c, "crease angle", "model.crease_deg", static_cast<int>(std::lround(scene.model.creaseDeg)), 0,
+                            180, "%d deg");
+    }
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
     ImGui::TextWrapped("In the viewport: Shift+drag moves, Ctrl+drag rotates, Ctrl+wheel scales.");
     ImGui::PopStyleColor();

@@ -254,6 +254,20 @@ TEST_F(EditorUiTest, ANameThatIsNotUtf8IsShownAutosavedAndRestored) {
     EXPECT_EQ(loadPreset(home / "p.json").name, name);
 }
 
+TEST_F(EditorUiTest, TheCreaseAngleSliderRegeneratesNormalsOnRelease) {
+    openModel(h().context(), phong::test::fixtures() / "obj" / "cube_no_normals.obj");
+    h().frame(2);
+    EXPECT_FLOAT_EQ(h().scene().model.creaseDeg, kDefaultCreaseDeg);
+    EXPECT_EQ(h().context().meshes.get(h().scene().model)->vertices.size(), 24u); // hard edges
+    const std::size_t steps = h().context().document.history().size();
+    h().dragAcross("model.crease_deg", 0.33f, 0.98f); // 60 -> about 180 degrees
+    EXPECT_GT(h().scene().model.creaseDeg, 170.0f);
+    EXPECT_EQ(h().context().document.history().size(), steps + 1); // one step, applied on release
+    EXPECT_EQ(h().context().meshes.get(h().scene().model)->vertices.size(), 8u); // smooth across the 90 degree edges
+    h().context().document.undo();
+    EXPECT_FLOAT_EQ(h().scene().model.creaseDeg, kDefaultCreaseDeg);
+}
+
 TEST_F(EditorUiTest, F12SavesTheViewportAlone) {
     h().context().screenshotPath = (home / "shot.png").string();
     h().context().screenshotSize[0] = 200;
