@@ -91,3 +91,7 @@ foreach(case out_device_untouched out_fifo_untouched out_folder_for_render out_l
   set_tests_properties(cli.hostile.${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endforeach()
+
+# Benchmarks (not tests): tests/bench/*.sh run them.
+add_executable(obj_load_bench bench/obj_load_bench.cpp)
+target_link_libraries(obj_load_bench PRIVATE phong::core phong::warnings)

@@ -76,30 +76,45 @@ Triangles triangulateFaces(const ObjText& obj, const std::string& file, std::vec
     return out;
 }
 
-float cornerAngle(glm::vec3 p, glm::vec3 a, glm::vec3 b) {
-    const glm::vec3 e1 = a - p, e2 = b - p;
-    const float l1 = glm::length(e1), l2 = glm::length(e2);
-    if (!(l1 > 0.0f) || !(l2 > 0.0f)) return 0.0f;
-    return std::acos(std::clamp(glm::dot(e1, e2) / (l1 * l2), -1.0f, 1.0f));
+// The polygon's interior angle at p, between its edges to `next` and `previous`: more than 180
+// degrees at a reflex corner of a concave polygon (`normal` says which side is inside).
+float interiorAngle(glm::vec3 p, glm::vec3 next, glm::vec3 previous, glm::vec3 normal) {
+    const glm::dvec3 e1 = glm::dvec3(next) - glm::dvec3(p), e2 = glm::dvec3(previous) - glm::dvec3(p);
+    const double l1 = glm::length(e1), l2 = glm::length(e2);
+    if (!(l1 > 0.0) || !(l2 > 0.0)) return 0.0f; // a repeated vertex: no corner
+    const double angle = std::acos(std::clamp(glm::dot(e1, e2) / (l1 * l2), -1.0, 1.0));
+    const bool reflex = glm::dot(glm::cross(e1, e2), glm::dvec3(normal)) < 0.0;
+    return static_cast<float>(reflex ? 2.0 * 3.14159265358979323846 - angle : angle);
 }
 
 // One face meeting a welded vertex, with the angle it has there (summed over its triangles).
 struct Incidence {
     std::uint32_t face;
     float angle;
-    glm::vec3 normal{0.0f}; // the generated normal of this face at this vertex
-    std::uint32_t vertex = 0; // the output vertex
+    std::uint32_t vertex = 0; // the output vertex, with this face's generated normal here
 };
+
+ObjModel buildModel(const ObjText& obj, const std::filesystem::path& path, Diagnostics* diagnostics, float creaseDeg);
 
 } // namespace
 
 ObjModel loadObj(const std::filesystem::path& path, Diagnostics* diagnostics, float creaseDeg) {
-    return parseObj(readInputFile(path, InputKind::Obj), path, diagnostics, creaseDeg);
+    ObjText obj;
+    { // the text goes before the mesh is built: a 150 MiB scan need not be held twice
+        const std::string text = readInputFile(path, InputKind::Obj);
+        obj = readObjText(text, path.string(), diagnostics);
+    }
+    return buildModel(obj, path, diagnostics, creaseDeg);
 }
 
 ObjModel parseObj(std::string_view text, const std::filesystem::path& path, Diagnostics* diagnostics, float creaseDeg) {
+    return buildModel(readObjText(text, path.string(), diagnostics), path, diagnostics, creaseDeg);
+}
+
+namespace {
+
+ObjModel buildModel(const ObjText& obj, const std::filesystem::path& path, Diagnostics* diagnostics, float creaseDeg) {
     const std::string file = path.string();
-    const ObjText obj = readObjText(text, file, diagnostics);
 
     ObjModel model;
     model.positionCount = obj.positions.size();
@@ -113,37 +128,41 @@ ObjModel parseObj(std::string_view text, const std::filesystem::path& path, Diag
     std::vector<glm::vec3> faceNormals;
     const Triangles triangles = triangulateFaces(obj, file, faceNormals, diagnostics);
     const std::size_t cornerCount = triangles.corners.size();
+    model.normalsGenerated = false;
 
     // Generated normals: at each welded position, each face's normal is the angle-weighted mean
     // of the faces there in its smoothing group whose normals are within the crease angle of its
-    // own. "s off" faces, and edges sharper than the crease, stay hard.
+    // own. "s off" faces, and edges sharper than the crease, stay hard. One incidence per face
+    // corner (not per triangle corner), weighted by the polygon's interior angle there.
     const std::vector<std::uint32_t> weld =
         weldExactPositions(obj.positions.size(), [&](std::uint32_t i) { return obj.positions[i]; });
     std::vector<std::uint32_t> start(obj.positions.size() + 1, 0); // incidences per welded vertex, CSR
-    const auto generated = [&](std::size_t c) { return obj.corners[triangles.corners[c]].normal < 0; };
-    for (std::size_t c = 0; c < cornerCount; ++c)
-        if (generated(c)) ++start[weld[obj.corners[triangles.corners[c]].position] + 1];
+    for (const ObjText::Face& f : obj.faces)
+        if (obj.corners[f.firstCorner].normal < 0) // a face's corners all have file normals, or none
+            for (std::uint32_t k = 0; k < f.cornerCount; ++k) ++start[weld[obj.corners[f.firstCorner + k].position] + 1];
     for (std::size_t v = 1; v < start.size(); ++v) start[v] += start[v - 1];
     std::vector<Incidence> incidences(start.back());
-    std::vector<std::uint32_t> used(obj.positions.size(), 0);      // incidences filled per vertex
-    std::vector<std::uint32_t> incidenceOfCorner(cornerCount, 0);  // triangle corner -> its incidence
-    for (std::size_t c = 0; c < cornerCount; ++c) {
-        if (!generated(c)) continue;
-        const std::size_t t = c / 3, k = c % 3;
-        const std::uint32_t face = triangles.face[t];
-        const auto positionOf = [&](std::size_t corner) { return obj.positions[obj.corners[triangles.corners[corner]].position]; };
-        const float angle = cornerAngle(positionOf(c), positionOf(t * 3 + (k + 1) % 3), positionOf(t * 3 + (k + 2) % 3));
-        const std::uint32_t v = weld[obj.corners[triangles.corners[c]].position];
-        // A face meets a vertex once; its triangles there add their angles to one incidence.
-        std::uint32_t found = start[v] + used[v];
-        for (std::uint32_t i = start[v] + used[v]; i-- > start[v];)
-            if (incidences[i].face == face) {
-                found = i;
-                break;
-            }
-        if (found == start[v] + used[v]) incidences[start[v] + used[v]++] = Incidence{face, 0.0f};
-        incidences[found].angle += angle;
-        incidenceOfCorner[c] = found;
+    std::vector<std::uint32_t> used(obj.positions.size(), 0);                // incidences filled per vertex
+    std::vector<std::uint32_t> incidenceOfCorner(obj.corners.size(), 0);   // face corner -> its incidence
+    for (std::uint32_t fi = 0; fi < obj.faces.size(); ++fi) {
+        const ObjText::Face& f = obj.faces[fi];
+        if (obj.corners[f.firstCorner].normal >= 0) continue;
+        for (std::uint32_t k = 0; k < f.cornerCount; ++k) {
+            const std::uint32_t corner = f.firstCorner + k;
+            const auto at = [&](std::uint32_t i) { return obj.positions[obj.corners[f.firstCorner + i % f.cornerCount].position]; };
+            const float angle = interiorAngle(at(k), at(k + 1), at(k + f.cornerCount - 1), faceNormals[fi]);
+            const std::uint32_t v = weld[obj.corners[corner].position];
+            // A polygon that repeats a position meets it once: its angles there add up.
+            std::uint32_t found = start[v] + used[v];
+            for (std::uint32_t i = start[v] + used[v]; i-- > start[v];)
+                if (incidences[i].face == fi) {
+                    found = i;
+                    break;
+                }
+            if (found == start[v] + used[v]) incidences[start[v] + used[v]++] = Incidence{fi, 0.0f};
+            incidences[found].angle += angle;
+            incidenceOfCorner[corner] = found;
+        }
     }
     const float cosCrease = std::cos(glm::radians(std::clamp(creaseDeg, 0.0f, 180.0f)));
     MeshData& mesh = model.mesh;
@@ -165,15 +184,16 @@ ObjModel parseObj(std::string_view text, const std::filesystem::path& path, Diag
                 }
             }
             const float length = glm::length(sum);
-            a.normal = length > 0.0f && std::isfinite(length) ? sum / length : (glm::dot(na, na) > 0.0f ? na : glm::vec3(0, 0, 1));
+            const glm::vec3 normal =
+                length > 0.0f && std::isfinite(length) ? sum / length : (glm::dot(na, na) > 0.0f ? na : glm::vec3(0, 0, 1));
             // Faces that agree at this vertex share one output vertex.
             a.vertex = static_cast<std::uint32_t>(mesh.vertices.size());
             for (std::uint32_t j = begin; j < i; ++j)
-                if (incidences[j].normal == a.normal) {
+                if (mesh.vertices[incidences[j].vertex].normal == normal) {
                     a.vertex = incidences[j].vertex;
                     break;
                 }
-            if (a.vertex == mesh.vertices.size()) mesh.vertices.push_back({obj.positions[v], a.normal});
+            if (a.vertex == mesh.vertices.size()) mesh.vertices.push_back({obj.positions[v], normal});
         }
     }
     model.normalsGenerated = !incidences.empty();
@@ -184,7 +204,7 @@ ObjModel parseObj(std::string_view text, const std::filesystem::path& path, Diag
     for (std::size_t c = 0; c < cornerCount; ++c) {
         const ObjText::Corner& corner = obj.corners[triangles.corners[c]];
         if (corner.normal < 0) {
-            mesh.indices[c] = incidences[incidenceOfCorner[c]].vertex;
+            mesh.indices[c] = incidences[incidenceOfCorner[triangles.corners[c]]].vertex;
             continue;
         }
         const std::uint64_t key = (std::uint64_t(corner.position) << 32) | std::uint32_t(corner.normal);
@@ -202,4 +222,5 @@ ObjModel parseObj(std::string_view text, const std::filesystem::path& path, Diag
     return model;
 }
 
+} // namespace
 } // namespace phong

@@ -150,11 +150,13 @@ Triangulation triangulatePolygon(std::span<const glm::dvec3> points, std::vector
         s.next[i] = i + 1 == n ? 0u : i + 1;
     }
     const auto isReflex = [&](std::uint32_t i) { return cross(p[s.previous[i]], p[i], p[s.next[i]]) < 0.0; };
-    for (std::uint32_t i = 0; i < n; ++i) s.reflex[i] = isReflex(i);
+    std::size_t reflexLeft = 0;
+    for (std::uint32_t i = 0; i < n; ++i) reflexLeft += s.reflex[i] = isReflex(i);
     const ReflexGrid grid(p, s.reflex, s);
 
     const auto isEar = [&](std::uint32_t i) {
         if (s.reflex[i]) return false;
+        if (reflexLeft == 0) return true; // what is left is convex: every corner is an ear
         const std::uint32_t ip = s.previous[i], in = s.next[i];
         bool clear = true;
         grid.forEachNear(p[ip], p[i], p[in], [&](std::uint32_t r) {
@@ -178,9 +180,11 @@ Triangulation triangulatePolygon(std::span<const glm::dvec3> points, std::vector
             s.previous[in] = ip;
             --remaining;
             // Clipping only ever turns a neighbour from reflex to convex.
-            if (s.reflex[ip]) s.reflex[ip] = isReflex(ip);
-            if (s.reflex[in]) s.reflex[in] = isReflex(in);
-            current = ip; // the neighbour before may have become an ear
+            for (const std::uint32_t neighbour : {ip, in})
+                if (s.reflex[neighbour] && !(s.reflex[neighbour] = isReflex(neighbour))) --reflexLeft;
+            // On to the next corner, not back to the one before: going back would fan ever longer
+            // triangles from one vertex, each ear test then scanning a larger part of the grid.
+            current = in;
             sinceLastEar = 0;
             continue;
         }
