@@ -39,9 +39,8 @@ PY
   files+=("$work/grid-2m.obj" "$work/polygon-100k.obj")
 fi
 
-measure() { # COMMAND... -> "seconds kilobytes"
-  /usr/bin/time -f "%e %M" -o "$work/time" "$@" >/dev/null 2>&1 || true
-  cat "$work/time"
+measure() { # COMMAND... -> "seconds kilobytes", or "failed" when the command refused the file
+  if /usr/bin/time -f "%e %M" -o "$work/time" "$@" >/dev/null 2>&1; then tail -1 "$work/time"; else echo failed; fi
 }
 median() { sort -n | sed -n 2p; }
 
@@ -52,6 +51,11 @@ for file in "${files[@]}"; do
     measure "$bench" "$file" >>"$work/ours"
     measure assimp info "$file" >>"$work/theirs"
   done
+  if grep -q failed "$work/theirs"; then
+    ours_s=$(cut -d' ' -f1 "$work/ours" | median); ours_kb=$(cut -d' ' -f2 "$work/ours" | median)
+    printf "| %s | %.2f | refused | | %.0f | refused | |\n" "$(basename "$file")" "$ours_s" "$((ours_kb / 1024))"
+    continue
+  fi
   ours_s=$(cut -d' ' -f1 "$work/ours" | median); ours_kb=$(cut -d' ' -f2 "$work/ours" | median)
   their_s=$(cut -d' ' -f1 "$work/theirs" | median); their_kb=$(cut -d' ' -f2 "$work/theirs" | median)
   awk -v f="$(basename "$file")" -v os="$ours_s" -v ts="$their_s" -v ok="$ours_kb" -v tk="$their_kb" 'BEGIN {
