@@ -77,6 +77,8 @@ phong_cli_test(unknown_flag_exits_2 2 ARGS --headless --sparkle STDERR "sparkle"
 phong_cli_test(render_still 0 ARGS --headless --render --primitive cube --size 64x64 --out ${cli_out}/cube.png STDOUT "wrote")
 phong_cli_test(bench_prints_json 0 ARGS --headless --bench --model ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/obj/cube_no_normals.obj
   --lights 4 --size 64x64 --frames 3 STDOUT "\"median_ms\":.*\"triangles\":12")
+phong_cli_test(bench_counts_triangles_exactly 0 ARGS --headless --bench --model ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/obj/concave_far.obj
+  --lights 1 --size 32x32 --frames 2 STDOUT "\"triangles\":12[,}]")
 phong_cli_test(no_display_falls_back_to_a_still 3 ARGS --fresh STDERR "no display")
 set_tests_properties(cli.no_display_falls_back_to_a_still PROPERTIES ENVIRONMENT "DISPLAY=;WAYLAND_DISPLAY=;ASAN_OPTIONS=detect_leaks=0")
 

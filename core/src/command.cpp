@@ -125,6 +125,8 @@ namespace {
 // is for apply() to say.
 void checkSetValue(const std::string& path, const Json& value, const Place& place) {
     Scene scratch = defaultScene();
+    // Fields only an OBJ model has (crease_deg) are checked against one; no file is read here.
+    if (path.starts_with("model.")) scratch.model.objPath = "scratch.obj";
     const std::string lightsPrefix = "lights.";
     if (path.starts_with(lightsPrefix)) {
         const std::string id = path.substr(lightsPrefix.size(), path.find('.', lightsPrefix.size()) - lightsPrefix.size());

@@ -5,6 +5,7 @@
 #include "headless.h"
 #include "support/test_paths.h"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -197,5 +198,29 @@ TEST_F(Replay, AGlErrorAfterTheFirstSnapshotIsExit3AndKeepsTheImagesWritten) {
     EXPECT_TRUE(std::filesystem::exists(out / "images" / "first.png"));
     EXPECT_FALSE(std::filesystem::exists(out / "images" / "second.png"));
     EXPECT_NE(stdoutText.str().find("wrote"), std::string::npos) << "the images written are listed";
+}
+
+TEST_F(Replay, TheCreaseAngleShowsInTheRenderedNormals) {
+    // The box without normals, straight on, normals view: at the default 60 degrees its front face
+    // is flat (one colour), at 180 every edge is smoothed and the face is a gradient.
+    TempDir out;
+    const std::string box = (phong::test::fixtures() / "obj" / "cube_no_normals.obj").string();
+    writeText(out / "s.json", R"({"format":"phong-session","version":1,"scene":{"view":"normals",
+      "camera":{"eye":[0,0,3.2],"target":[0,0,0]},"model":{"obj":")" + box + R"(","crease_deg":60}},"events":[
+      {"op":"snapshot","name":"hard"},
+      {"op":"set","path":"model.crease_deg","value":180},{"op":"snapshot","name":"smooth"}]})");
+    const ReplayRun r = replay(out / "s.json", out / "images", std::nullopt, {64, 64});
+    ASSERT_EQ(r.code, exit_code::kOk) << r.err;
+    const auto spread = [&](const char* name) { // channel range over the middle of the front face
+        const Image image = readPng(out / "images" / (std::string(name) + ".png"));
+        int lo[3] = {255, 255, 255}, hi[3] = {0, 0, 0};
+        for (int y = 24; y < 40; ++y)
+            for (int x = 24; x < 40; ++x)
+                for (int c = 0; c < 3; ++c)
+                    lo[c] = std::min<int>(lo[c], image.pixel(x, y)[c]), hi[c] = std::max<int>(hi[c], image.pixel(x, y)[c]);
+        return std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+    };
+    EXPECT_LE(spread("hard"), 1);
+    EXPECT_GT(spread("smooth"), 20);
 }
 
