@@ -50,7 +50,7 @@ void fan(std::size_t count, std::vector<std::uint32_t>& triangles) {
 class ReflexGrid {
 public:
     ReflexGrid(const std::vector<Point>& p, const std::vector<std::uint8_t>& reflex, TriangulationScratch& s)
-        : points_(p), start_(s.gridStart), items_(s.gridItems) {
+        : start_(s.gridStart), items_(s.gridItems) {
         std::size_t count = 0;
         minX_ = maxX_ = p[0].x;
         minY_ = maxY_ = p[0].y;
@@ -93,7 +93,6 @@ private:
     }
     std::size_t cellOf(Point p) const { return row(p.y) * side_ + column(p.x); }
 
-    const std::vector<Point>& points_;
     std::vector<std::uint32_t>& start_;
     std::vector<std::uint32_t>& items_;
     double minX_, maxX_, minY_, maxY_, scaleX_ = 0, scaleY_ = 0;
