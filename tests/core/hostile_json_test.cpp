@@ -6,6 +6,7 @@
 #include "phong/core/preset.h"
 #include "phong/core/scene_json.h"
 #include "phong/core/session.h"
+#include "support/input_error.h"
 #include "support/test_paths.h"
 
 #include <gtest/gtest.h>
@@ -16,21 +17,14 @@ namespace {
 using test::TempDir;
 using test::writeText;
 
-std::string errorOf(const auto& action) {
-    try {
-        action();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "(no error)";
-}
+using test::inputErrorOf;
 
 TEST(HostileJson, NestingIsCappedWithTheKeyPath) {
     // A million-deep value in a set event overflowed the stack (SIGSEGV).
     const std::string deep = std::string(1000000, '[') + std::string(1000000, ']');
     const std::string text = R"({"format":"phong-session","version":1,"events":[{"op":"set","path":"material.kd","value":)" +
                              deep + "}]}";
-    const std::string error = errorOf([&] { parseJsonText(text, "deep.json"); });
+    const std::string error = inputErrorOf([&] { parseJsonText(text, "deep.json"); });
     EXPECT_EQ(error.rfind("deep.json: events[0].value", 0), 0u) << error.substr(0, 200);
     EXPECT_NE(error.find("nested more than 64 deep"), std::string::npos) << error.substr(0, 200);
     EXPECT_LT(error.size(), 400u);
@@ -38,17 +32,17 @@ TEST(HostileJson, NestingIsCappedWithTheKeyPath) {
     const std::string atCap = std::string(kMaxJsonDepth, '[') + std::string(kMaxJsonDepth, ']');
     EXPECT_NO_THROW(parseJsonText(atCap, "ok.json"));
     EXPECT_NO_THROW(parseJsonText(R"({"name": "[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[\"["})", "s.json"));
-    EXPECT_NE(errorOf([&] { parseJsonText("[" + atCap + "]", "over.json"); }).find("over.json: [0]"), std::string::npos);
+    EXPECT_NE(inputErrorOf([&] { parseJsonText("[" + atCap + "]", "over.json"); }).find("over.json: [0]"), std::string::npos);
 }
 
 TEST(HostileJson, IntegersThatDoNotFitAreRefused) {
     const JsonContext context{"v.json", {}, nullptr};
     const Json big = Json::parse(R"({"format":"phong-session","version":4294967297})");
-    EXPECT_NE(errorOf([&] { sessionFromJson(big, context); }).find("version: 4294967297 is too large"), std::string::npos);
+    EXPECT_NE(inputErrorOf([&] { sessionFromJson(big, context); }).find("version: 4294967297 is too large"), std::string::npos);
     const Json negative = Json::parse(R"({"format":"phong-session","version":-4294967295})");
-    EXPECT_NE(errorOf([&] { sessionFromJson(negative, context); }).find("too large"), std::string::npos);
+    EXPECT_NE(inputErrorOf([&] { sessionFromJson(negative, context); }).find("too large"), std::string::npos);
     const Json huge = Json::parse(R"({"format":"phong-session","version":18446744073709551615})");
-    EXPECT_NE(errorOf([&] { sessionFromJson(huge, context); }).find("too large"), std::string::npos);
+    EXPECT_NE(inputErrorOf([&] { sessionFromJson(huge, context); }).find("too large"), std::string::npos);
 }
 
 TEST(HostileJson, NamesThatAreNotUtf8SaveAndRestore) {
@@ -81,9 +75,9 @@ TEST(HostileJson, HexNamesAreCheckedWhenRead) {
     const JsonContext context{"h.json", {}, nullptr};
     const Place place(context, "name");
     EXPECT_EQ(readText(Json::parse(R"({"hex":"41ff"})"), place), "A\xff");
-    EXPECT_NE(errorOf([&] { readText(Json::parse(R"({"hex":"4"})"), place); }).find("even number"), std::string::npos);
-    EXPECT_NE(errorOf([&] { readText(Json::parse(R"({"hex":"zz"})"), place); }).find("not a hex digit"), std::string::npos);
-    EXPECT_NE(errorOf([&] { readText(Json::parse(R"({"hex":"41","x":1})"), place); }).find("expected a string"),
+    EXPECT_NE(inputErrorOf([&] { readText(Json::parse(R"({"hex":"4"})"), place); }).find("even number"), std::string::npos);
+    EXPECT_NE(inputErrorOf([&] { readText(Json::parse(R"({"hex":"zz"})"), place); }).find("not a hex digit"), std::string::npos);
+    EXPECT_NE(inputErrorOf([&] { readText(Json::parse(R"({"hex":"41","x":1})"), place); }).find("expected a string"),
               std::string::npos);
 }
 
@@ -97,7 +91,7 @@ TEST(HostileJson, MessagesEscapeControlCharactersAndCutLongValues) {
     const JsonContext context{"s.json", {}, nullptr};
     const std::string evil = "\x1b[2J" + std::string(1000000, 'x');
     const Json scene = Json{{"shading", evil}};
-    const std::string error = errorOf([&] { sceneFromJson(scene, Place(context, "scene")); });
+    const std::string error = inputErrorOf([&] { sceneFromJson(scene, Place(context, "scene")); });
     EXPECT_EQ(error.find('\x1b'), std::string::npos);
     EXPECT_LT(error.size(), 300u) << error.substr(0, 300);
     EXPECT_NE(error.find("\\x1b[2J"), std::string::npos) << error.substr(0, 300);
@@ -107,7 +101,7 @@ TEST(HostileJson, SnapshotNamesThatWouldOverwriteADiffImageAreRefused) {
     TempDir dir;
     writeText(dir / "s.json", R"({"format":"phong-session","version":1,"events":[
       {"op":"snapshot","name":"a"},{"op":"snapshot","name":"a.diff"}]})");
-    EXPECT_NE(errorOf([&] { loadSession(dir / "s.json"); })
+    EXPECT_NE(inputErrorOf([&] { loadSession(dir / "s.json"); })
                   .find("events[1].name: snapshot name \"a.diff\" would overwrite the difference image of snapshot \"a\""),
               std::string::npos);
     writeText(dir / "ok.json", R"({"format":"phong-session","version":1,"events":[{"op":"snapshot","name":"b.diff"}]})");
@@ -132,18 +126,18 @@ TEST(HostileJson, ACameraLookingAlongItsUpGetsASafeUpWithAWarning) {
 }
 
 TEST(HostileObj, CoordinatesMustBeFiniteAs32BitFloats) {
-    const std::string error = errorOf([] { parseObj("v 0 1e39 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "big.obj"); });
+    const std::string error = inputErrorOf([] { parseObj("v 0 1e39 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "big.obj"); });
     EXPECT_EQ(error, "big.obj:1: \"1e39\" in a vertex position is not a finite number");
     EXPECT_NO_THROW(parseObj("v 0 3e38 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "ok.obj"));
-    EXPECT_NE(errorOf([] { parseObj("v 0 0 0\nvn 0 -1e40 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "n.obj"); }).find("n.obj:2:"),
+    EXPECT_NE(inputErrorOf([] { parseObj("v 0 0 0\nvn 0 -1e40 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "n.obj"); }).find("n.obj:2:"),
               std::string::npos);
 }
 
 TEST(HostileObj, IndicesBeyondAnIntAreOutOfRange) {
     // Found by the OBJ fuzz target: strtol saturates at LONG_MIN, whose negation overflowed.
-    const std::string error = errorOf([] { parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2777777777777777777777 -1\n", "i.obj"); });
+    const std::string error = inputErrorOf([] { parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2777777777777777777777 -1\n", "i.obj"); });
     EXPECT_EQ(error, "i.obj:4: index \"-2777777777777777777...\" is out of range");
-    EXPECT_NE(errorOf([] { parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4294967299\n", "j.obj"); }).find("out of range"),
+    EXPECT_NE(inputErrorOf([] { parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4294967299\n", "j.obj"); }).find("out of range"),
               std::string::npos);
 }
 

@@ -8,6 +8,7 @@
 #include "phong/core/mtl.h"
 #include "phong/core/preset.h"
 #include "phong/core/session.h"
+#include "support/input_error.h"
 #include "support/test_paths.h"
 
 #include <climits>
@@ -24,14 +25,7 @@ using test::readText;
 using test::TempDir;
 using test::writeText;
 
-std::string errorOf(const auto& action) {
-    try {
-        action();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "(no error)";
-}
+using test::inputErrorOf;
 
 // A character device like /dev/zero (1, 5): endless zeros. Made here, never the machine's own.
 bool makeZeroDevice(const std::filesystem::path& path) {
@@ -43,16 +37,16 @@ TEST(InputFile, RefusesFifosFoldersAndDevicesAtOnce) {
     ASSERT_EQ(::mkfifo((dir / "fifo.json").c_str(), 0600), 0);
     std::filesystem::create_directory(dir / "folder.json");
     // Each of these would block forever or read until memory ran out if opened naively.
-    EXPECT_EQ(errorOf([&] { readInputFile(dir / "fifo.json", InputKind::JsonText); }),
+    EXPECT_EQ(inputErrorOf([&] { readInputFile(dir / "fifo.json", InputKind::JsonText); }),
               (dir / "fifo.json").string() + ": not a regular file (a FIFO)");
-    EXPECT_NE(errorOf([&] { readJsonFile(dir / "folder.json"); }).find("folder.json: not a regular file (a folder)"),
+    EXPECT_NE(inputErrorOf([&] { readJsonFile(dir / "folder.json"); }).find("folder.json: not a regular file (a folder)"),
               std::string::npos);
-    EXPECT_NE(errorOf([&] { loadSession(dir / "fifo.json"); }).find("not a regular file"), std::string::npos);
-    EXPECT_NE(errorOf([&] { loadPreset(dir / "fifo.json"); }).find("not a regular file"), std::string::npos);
-    EXPECT_NE(errorOf([&] { loadObj(dir / "fifo.json"); }).find("not a regular file"), std::string::npos);
-    EXPECT_NE(errorOf([&] { loadMtl(dir / "fifo.json"); }).find("not a regular file"), std::string::npos);
+    EXPECT_NE(inputErrorOf([&] { loadSession(dir / "fifo.json"); }).find("not a regular file"), std::string::npos);
+    EXPECT_NE(inputErrorOf([&] { loadPreset(dir / "fifo.json"); }).find("not a regular file"), std::string::npos);
+    EXPECT_NE(inputErrorOf([&] { loadObj(dir / "fifo.json"); }).find("not a regular file"), std::string::npos);
+    EXPECT_NE(inputErrorOf([&] { loadMtl(dir / "fifo.json"); }).find("not a regular file"), std::string::npos);
     if (!makeZeroDevice(dir / "zero.obj")) GTEST_SKIP() << "mknod needs root";
-    EXPECT_NE(errorOf([&] { loadObj(dir / "zero.obj"); }).find("zero.obj: not a regular file (a character device)"),
+    EXPECT_NE(inputErrorOf([&] { loadObj(dir / "zero.obj"); }).find("zero.obj: not a regular file (a character device)"),
               std::string::npos);
 }
 
@@ -63,7 +57,7 @@ TEST(InputFile, FollowsLinksToRegularFiles) {
     EXPECT_EQ(readInputFile(dir / "link.json", InputKind::JsonText), "{\"a\": 1}");
     ASSERT_EQ(::mkfifo((dir / "fifo").c_str(), 0600), 0);
     std::filesystem::create_symlink(dir / "fifo", dir / "to-fifo.json");
-    EXPECT_NE(errorOf([&] { readJsonFile(dir / "to-fifo.json"); }).find("not a regular file"), std::string::npos);
+    EXPECT_NE(inputErrorOf([&] { readJsonFile(dir / "to-fifo.json"); }).find("not a regular file"), std::string::npos);
 }
 
 TEST(InputFile, RefusesFilesOverTheCapForTheirKind) {
@@ -72,10 +66,10 @@ TEST(InputFile, RefusesFilesOverTheCapForTheirKind) {
     const std::filesystem::path big = dir / "big.json";
     writeText(big, "{}");
     std::filesystem::resize_file(big, inputKindInfo(InputKind::JsonText).maxBytes + 1);
-    EXPECT_EQ(errorOf([&] { readJsonFile(big); }), big.string() + ": larger than 64 MiB, the most a JSON file may have");
+    EXPECT_EQ(inputErrorOf([&] { readJsonFile(big); }), big.string() + ": larger than 64 MiB, the most a JSON file may have");
     std::filesystem::resize_file(big, inputKindInfo(InputKind::JsonText).maxBytes);
-    EXPECT_EQ(errorOf([&] { readJsonFile(big); }), "(no error)"); // read whole: "{}" then zero bytes, which end JSON text
-    EXPECT_EQ(errorOf([&] { readJsonFile(dir / "absent.json"); }), (dir / "absent.json").string() + ": no such file");
+    EXPECT_EQ(inputErrorOf([&] { readJsonFile(big); }), "(no error)"); // read whole: "{}" then zero bytes, which end JSON text
+    EXPECT_EQ(inputErrorOf([&] { readJsonFile(dir / "absent.json"); }), (dir / "absent.json").string() + ": no such file");
 }
 
 TEST(InputFile, PresetFolderSkipsWhatIsNotARegularFile) {
@@ -114,19 +108,19 @@ TEST(AtomicFile, RefusesToReplaceWhatIsNotARegularFile) {
     TempDir dir;
     ASSERT_EQ(::mkfifo((dir / "fifo.png").c_str(), 0600), 0);
     std::filesystem::create_directory(dir / "folder.png");
-    EXPECT_EQ(errorOf([&] { writeFileAtomically(dir / "fifo.png", "x"); }),
+    EXPECT_EQ(inputErrorOf([&] { writeFileAtomically(dir / "fifo.png", "x"); }),
               (dir / "fifo.png").string() + ": not a regular file (a FIFO); not replaced");
     EXPECT_TRUE(S_ISFIFO(modeOf(dir / "fifo.png")));
-    EXPECT_NE(errorOf([&] { writeFileAtomically(dir / "folder.png", "x"); }).find("not a regular file (a folder)"),
+    EXPECT_NE(inputErrorOf([&] { writeFileAtomically(dir / "folder.png", "x"); }).find("not a regular file (a folder)"),
               std::string::npos);
     EXPECT_TRUE(std::filesystem::is_directory(dir / "folder.png"));
     if (!makeZeroDevice(dir / "null")) GTEST_SKIP() << "mknod needs root";
     // What happened to the machine's /dev/null: a rename over a device node.
-    EXPECT_NE(errorOf([&] { writeFileAtomically(dir / "null", "x"); }).find("not a regular file (a character device)"),
+    EXPECT_NE(inputErrorOf([&] { writeFileAtomically(dir / "null", "x"); }).find("not a regular file (a character device)"),
               std::string::npos);
     EXPECT_TRUE(S_ISCHR(modeOf(dir / "null")));
     std::filesystem::create_symlink(dir / "null", dir / "to-null.png");
-    EXPECT_NE(errorOf([&] { writeFileAtomically(dir / "to-null.png", "x"); }).find("not a regular file"), std::string::npos);
+    EXPECT_NE(inputErrorOf([&] { writeFileAtomically(dir / "to-null.png", "x"); }).find("not a regular file"), std::string::npos);
     EXPECT_TRUE(S_ISCHR(modeOf(dir / "null")));
     for (const auto& entry : std::filesystem::directory_iterator(dir.path()))
         EXPECT_FALSE(entry.path().filename().string().starts_with(".")) << "temporary left: " << entry.path();
