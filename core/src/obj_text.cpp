@@ -299,7 +299,9 @@ ObjText readObjText(std::string_view text, const std::string& file, Diagnostics*
         ++number;
         start = end + 1;
         while (!line.empty() && isSpace(line.back())) line.remove_suffix(1);
-        if (!line.empty() && line.back() == '\\') {
+        // A '\' at the end continues the statement, unless it ends a comment (which would swallow
+        // the next line).
+        if (!line.empty() && line.back() == '\\' && line.find('#') == std::string_view::npos) {
             if (joined.empty()) joinedFrom = number;
             line.remove_suffix(1);
             joined.append(line);
