@@ -8,6 +8,7 @@
 namespace phong {
 
 // MTL's Ka/Kd/Ks are k * O combined; Ns is n. Values above 1 are scaled into [0,1] with a warning.
-Material materialFromMtl(const tinyobj::material_t& m, const std::string& file, Diagnostics* diagnostics);
+// `hasIllum`: the material's block has an illum line (tinyobjloader reads a missing one as 0).
+Material materialFromMtl(const tinyobj::material_t& m, bool hasIllum, const std::string& file, Diagnostics* diagnostics);
 
 } // namespace phong

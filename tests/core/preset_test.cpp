@@ -143,6 +143,36 @@ TEST(AtomicFile, AFailedSaveKeepsNothingHalfWrittenAndSaysWhere) {
     EXPECT_FALSE(std::filesystem::exists(dir / "no-such-folder"));
 }
 
+TEST(Mtl, ImportExportImportGivesTheSameMaterials) {
+    TempDir dir;
+    writeText(dir / "three.mtl", "newmtl red wall\nKa 0.1 0.02 0.02\nKd 0.6 0.1 0.1\nKs 0.3 0.3 0.3\nNs 40\n"
+                                 "newmtl red wall\nKd 0.2 0.8 0.2\nNs 8\nillum 1\n"
+                                 "newmtl glass\nKd 0.1 0.1 0.12\nKs 1 1 1\nNs 900\nillum 7\nd 0.25\n");
+    Diagnostics d;
+    const std::vector<Material> first = loadMtl(dir / "three.mtl", &d);
+    ASSERT_EQ(first.size(), 3u);
+    EXPECT_FLOAT_EQ(first[0].ka, 0.1f);  // no illum line: the full equation
+    EXPECT_FLOAT_EQ(first[0].ks, 0.3f);
+    EXPECT_FLOAT_EQ(first[1].ks, 0.0f); // illum 1: no highlight
+    std::string all;
+    for (const std::string& w : d.warnings) all += w + "\n";
+    EXPECT_NE(all.find("\"glass\": illum 7 (reflection, refraction or ray tracing) has no Phong meaning"), std::string::npos) << all;
+    EXPECT_NE(all.find("\"glass\": d (or Tr) transparency 0.25"), std::string::npos) << all;
+    writeText(dir / "again.mtl", materialsToMtl(first));
+    const std::vector<Material> second = loadMtl(dir / "again.mtl");
+    ASSERT_EQ(second.size(), 3u);
+    EXPECT_EQ(second[0].name, "red_wall");
+    EXPECT_EQ(second[1].name, "red_wall_2"); // names stay unique in the file
+    for (std::size_t i = 0; i < 3; ++i) {
+        for (const auto& [a, b] : {std::pair{first[i].Oa, second[i].Oa}, {first[i].Od, second[i].Od}, {first[i].Os, second[i].Os}})
+            for (int c = 0; c < 3; ++c) EXPECT_NEAR(a[c], b[c], 1e-6f) << i;
+        EXPECT_NEAR(first[i].ka, second[i].ka, 1e-6f) << i;
+        EXPECT_NEAR(first[i].kd, second[i].kd, 1e-6f) << i;
+        EXPECT_NEAR(first[i].ks, second[i].ks, 1e-6f) << i;
+        EXPECT_FLOAT_EQ(first[i].n, second[i].n) << i;
+    }
+}
+
 TEST(Mtl, ExportThenImportGivesTheSameMaterial) {
     TempDir dir;
     const Material& pearl = builtinMaterials()[10];

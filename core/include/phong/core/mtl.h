@@ -4,15 +4,21 @@
 #include "phong/core/material.h"
 
 #include <filesystem>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace phong {
 
+// Every material as one MTL file: each under a unique one-token name (spaces become '_', a
+// repeated name gets "_2"), with enough digits that reading it back gives the same values.
+std::string materialsToMtl(std::span<const Material> materials);
 std::string materialToMtl(const Material& material);
 void saveMtl(const std::filesystem::path& path, const Material& material); // atomic
-// Every material in the file; InputError when the file is missing or holds none.
+// Every material in the file; InputError when the file is missing or holds none. Ka/Kd/Ks are
+// split into O and k; illum 0 (colour only) and 1 (no highlight) set ka and ks to 0; illum 3 and
+// up, and d/Tr transparency, have no Phong meaning and are warned about.
 std::vector<Material> loadMtl(const std::filesystem::path& path, Diagnostics* diagnostics = nullptr);
 // The same for MTL text in memory; `file` names it in messages.
 std::vector<Material> parseMtl(std::string_view text, const std::string& file, Diagnostics* diagnostics = nullptr);
