@@ -9,23 +9,24 @@
 namespace phong {
 namespace {
 
-// The statements of the specification that the editor does not draw, each reported once.
-constexpr std::array<std::string_view, 31> kNotDrawn{
-    "vp",  "cstype", "deg",   "bmat",     "step",     "curv", "curv2",  "surf",       "parm",      "trim",  "hole",
-    "scrv", "sp",    "end",   "con",      "mg",       "bevel", "c_interp", "d_interp", "lod",       "shadow_obj",
-    "trace_obj", "ctech", "stech", "t", "call", "csh", "maplib", "usemap", "p", "l"};
-
-// What the not-drawn statements are, for the warning.
-std::string_view describe(std::string_view statement) {
-    if (statement == "l") return "lines";
-    if (statement == "p") return "points";
-    if (statement == "t") return "crease tags";
-    if (statement == "vp" || statement == "cstype" || statement == "deg" || statement == "bmat" || statement == "step" ||
-        statement == "curv" || statement == "curv2" || statement == "surf" || statement == "parm" || statement == "trim" ||
-        statement == "hole" || statement == "scrv" || statement == "sp" || statement == "end" || statement == "con")
-        return "free-form geometry";
-    return "render attributes";
-}
+// The statements of the specification that the editor does not draw, each reported once with
+// what it is.
+struct NotDrawn {
+    std::string_view keyword, what;
+};
+constexpr std::array<NotDrawn, 31> kNotDrawn{{
+    {"vp", "free-form geometry"},  {"cstype", "free-form geometry"}, {"deg", "free-form geometry"},
+    {"bmat", "free-form geometry"}, {"step", "free-form geometry"},  {"curv", "free-form geometry"},
+    {"curv2", "free-form geometry"}, {"surf", "free-form geometry"}, {"parm", "free-form geometry"},
+    {"trim", "free-form geometry"}, {"hole", "free-form geometry"},  {"scrv", "free-form geometry"},
+    {"sp", "free-form geometry"},   {"end", "free-form geometry"},   {"con", "free-form geometry"},
+    {"p", "points"},                {"l", "lines"},                  {"t", "crease tags"},
+    {"mg", "render attributes"},    {"bevel", "render attributes"},  {"c_interp", "render attributes"},
+    {"d_interp", "render attributes"}, {"lod", "render attributes"}, {"shadow_obj", "render attributes"},
+    {"trace_obj", "render attributes"}, {"ctech", "render attributes"}, {"stech", "render attributes"},
+    {"call", "render attributes"},  {"csh", "render attributes"},    {"maplib", "render attributes"},
+    {"usemap", "render attributes"},
+}};
 
 bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\f' || c == '\v' || c == '\r'; }
 
@@ -95,9 +96,8 @@ public:
         }
         for (std::size_t i = 0; i < kNotDrawn.size(); ++i)
             if (notDrawnCounts_[i] > 0)
-                warn(file_, std::to_string(notDrawnCounts_[i]) + " \"" + std::string(kNotDrawn[i]) + "\" statement" +
-                                (notDrawnCounts_[i] > 1 ? "s" : "") + " (" + std::string(describe(kNotDrawn[i])) +
-                                ") not drawn");
+                warn(file_, std::to_string(notDrawnCounts_[i]) + " \"" + std::string(kNotDrawn[i].keyword) + "\" statement" +
+                                (notDrawnCounts_[i] > 1 ? "s" : "") + " (" + std::string(kNotDrawn[i].what) + ") not drawn");
         if (danglingNormals_ > 0)
             warn(file_ + ":" + std::to_string(firstDanglingNormal_),
                  std::to_string(danglingNormals_) + " normal index" + (danglingNormals_ > 1 ? "es" : "") +
@@ -263,7 +263,7 @@ private:
 
     void notDrawn(std::string_view keyword) {
         for (std::size_t i = 0; i < kNotDrawn.size(); ++i)
-            if (kNotDrawn[i] == keyword) {
+            if (kNotDrawn[i].keyword == keyword) {
                 ++notDrawnCounts_[i];
                 return;
             }
