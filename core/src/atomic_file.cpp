@@ -89,9 +89,8 @@ std::filesystem::path folderOf(const std::filesystem::path& file) {
     return file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
 }
 
-} // namespace
-
-void checkWritableFile(const std::filesystem::path& path) {
+// The file a write to `path` replaces, after the checks: links followed, a regular file or none.
+std::filesystem::path checkedTarget(const std::filesystem::path& path) {
     const std::filesystem::path target = resolveLinks(path);
     const std::string kind = notRegularFileKind(target);
     if (!kind.empty()) throw InputError(located(path.string(), "not a regular file (" + kind + "); not replaced"));
@@ -99,11 +98,15 @@ void checkWritableFile(const std::filesystem::path& path) {
     std::error_code ec;
     if (!std::filesystem::is_directory(folderOf(target), ec))
         throw InputError(located(path.string(), "the folder " + folderOf(target).string() + " does not exist"));
+    return target;
 }
 
+} // namespace
+
+void checkWritableFile(const std::filesystem::path& path) { checkedTarget(path); }
+
 void writeFileAtomically(const std::filesystem::path& path, std::string_view contents) {
-    checkWritableFile(path);
-    const std::filesystem::path target = resolveLinks(path);
+    const std::filesystem::path target = checkedTarget(path);
     const std::filesystem::path folder = folderOf(target);
     struct stat old {};
     const bool replacing = ::stat(target.c_str(), &old) == 0;
