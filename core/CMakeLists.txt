@@ -5,6 +5,7 @@ add_library(phong_core
   src/builtin_materials.cpp
   src/command.cpp
   src/diagnostics.cpp
+  src/field_schema.cpp
   src/document.cpp
   src/framing.cpp
   src/history.cpp
@@ -13,6 +14,7 @@ add_library(phong_core
   src/light.cpp
   src/material.cpp
   src/mesh_cache.cpp
+  src/model_materials.cpp
   src/mesh_topology.cpp
   src/mtl.cpp
   src/obj_text.cpp

@@ -1,5 +1,5 @@
 // Lighting pass of the deferred path: equation (7) once per covered pixel, from the G-buffer's
-// normal and depth. The same functions as the forward path, so the two agree to the last bit of
+// normal, material index and depth. The same functions as the forward path, so the two agree to the last bit of
 // the depth buffer's precision.
 
 uniform sampler2D uNormals;
@@ -11,10 +11,11 @@ out vec4 fragColour;
 void main() {
     ivec2 texel = ivec2(gl_FragCoord.xy - uViewport.xy);
     vec3 P = eyePosition(gl_FragCoord.xy, texelFetch(uDepth, texel, 0).r);
-    vec3 N = facingNormal(P, texelFetch(uNormals, texel, 0).xyz);
+    vec4 normalAndMaterial = texelFetch(uNormals, texel, 0);
+    vec3 N = facingNormal(P, normalAndMaterial.xyz);
 #if defined(VIEW_NORMALS)
     fragColour = vec4(normalize(uEyeToWorld * N) * 0.5 + 0.5, 1.0);
 #else
-    fragColour = vec4(encodeOutput(selectView(phongTerms(P, N))), 1.0);
+    fragColour = vec4(encodeOutput(selectView(phongTerms(P, N, uMaterials[int(normalAndMaterial.w)]))), 1.0);
 #endif
 }

@@ -5,7 +5,8 @@
 // Everything here is in eye space: the camera sits at the origin, so V = normalize(-P).
 // Diffuse and specular are 0 where L.N <= 0. With BLINN_PHONG, (N.H)^n replaces (R.V)^n.
 // Prepended by the renderer: #version, then the variant's #defines: LIGHT_COUNT (the enabled
-// lights, packed at the front of uLights) and FOR_EACH_LIGHT (see phongTerms), one of
+// lights, packed at the front of uLights), FOR_EACH_LIGHT (see phongTerms), MATERIAL_CAPACITY
+// (kMaxMaterials), one of
 // ATTENUATION_CONSTANT / ATTENUATION_DISTANCE (none: f = 1), BLINN_PHONG or GOURAUD, VIEW_*,
 // SRGB_OUTPUT.
 
@@ -21,14 +22,20 @@ layout(std140) uniform Lights {
 };
 #endif
 
+// The scene's materials, indexed by the renderer's material index (the id order of the scene).
+// Each colour carries its coefficient in w.
+struct Material {
+    vec4 ambient;   // rgb: Oa, a: ka
+    vec4 diffuse;   // rgb: Od, a: kd
+    vec4 specular;  // rgb: Os, a: ks
+    vec4 shininess; // x: n, >= 1 so pow(0, n) is defined
+};
+
+layout(std140) uniform Materials {
+    Material uMaterials[MATERIAL_CAPACITY];
+};
+
 uniform vec3 uAmbient; // la
-uniform vec3 uOa;
-uniform vec3 uOd;
-uniform vec3 uOs;
-uniform float uKa;
-uniform float uKd;
-uniform float uKs;
-uniform float uShininess; // n, >= 1 so pow(0, n) is defined
 
 uniform float uFatt;         // ATTENUATION_CONSTANT
 uniform vec3 uAttenuationC;  // ATTENUATION_DISTANCE: c0, c1, c2
@@ -53,7 +60,7 @@ float attenuation(float d) {
 // One light's share of the two sums. Branch-free: a light behind the surface (L.N <= 0) is
 // masked out by `lit`, which a SIMD rasterizer runs faster than a branch. R.V is expanded as
 // 2 (N.L)(N.V) - L.V, so the reflected vector is never built.
-void addLight(Light light, vec3 P, vec3 N, vec3 V, inout vec3 diffuseSum, inout vec3 specularSum) {
+void addLight(Light light, vec3 P, vec3 N, vec3 V, float shininess, inout vec3 diffuseSum, inout vec3 specularSum) {
     vec3 toLight = light.positionEye.xyz - P;
     float squared = dot(toLight, toLight);
     float inverseD = inversesqrt(max(squared, 1e-30));
@@ -66,22 +73,22 @@ void addLight(Light light, vec3 P, vec3 N, vec3 V, inout vec3 diffuseSum, inout 
     float specularCos = 2.0 * NdotL * dot(N, V) - dot(L, V);
 #endif
     diffuseSum += (lit * NdotL) * light.ld.rgb;
-    specularSum += (lit * pow(max(specularCos, 0.0), uShininess)) * light.ls.rgb;
+    specularSum += (lit * pow(max(specularCos, 0.0), shininess)) * light.ls.rgb;
 }
 
 // N: unit normal, already turned toward the viewer. FOR_EACH_LIGHT(F), prepended by the renderer,
 // expands to F(0) F(1) ... F(LIGHT_COUNT - 1): every light is read at a constant index, which
 // llvmpipe loads once per quad instead of once per pixel as it would for a loop's index.
-#define ADD_LIGHT(i) addLight(uLights[i], P, N, V, diffuseSum, specularSum);
-Terms phongTerms(vec3 P, vec3 N) {
+#define ADD_LIGHT(i) addLight(uLights[i], P, N, V, m.shininess.x, diffuseSum, specularSum);
+Terms phongTerms(vec3 P, vec3 N, Material m) {
     vec3 V = normalize(-P);
     vec3 diffuseSum = vec3(0.0);
     vec3 specularSum = vec3(0.0);
     FOR_EACH_LIGHT(ADD_LIGHT)
     Terms t;
-    t.ambient = uKa * uOa * uAmbient;
-    t.diffuse = uKd * uOd * diffuseSum;
-    t.specular = uKs * uOs * specularSum;
+    t.ambient = m.ambient.a * m.ambient.rgb * uAmbient;
+    t.diffuse = m.diffuse.a * m.diffuse.rgb * diffuseSum;
+    t.specular = m.specular.a * m.specular.rgb * specularSum;
     return t;
 }
 

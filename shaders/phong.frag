@@ -8,6 +8,7 @@ in vec3 vColour;
 #endif
 
 uniform mat3 uEyeToWorld; // for the normals view, which shows world-space normals
+uniform int uMaterialIndex; // the part's material
 
 out vec4 fragColour;
 
@@ -19,6 +20,6 @@ void main() {
 #elif defined(GOURAUD)
     fragColour = vec4(encodeOutput(vColour), 1.0);
 #else
-    fragColour = vec4(encodeOutput(selectView(phongTerms(P, N))), 1.0);
+    fragColour = vec4(encodeOutput(selectView(phongTerms(P, N, uMaterials[uMaterialIndex]))), 1.0);
 #endif
 }

@@ -10,6 +10,7 @@ layout(location = 1) in vec3 aNormal;
 uniform mat4 uModelView;
 uniform mat4 uProjection;
 uniform mat3 uNormalMatrix;
+uniform int uMaterialIndex; // the part's material
 
 out vec3 vNormalEye;
 #ifdef GOURAUD
@@ -21,7 +22,7 @@ void main() {
     vNormalEye = uNormalMatrix * aNormal;
 #ifdef GOURAUD
     vec3 N = facingNormal(positionEye.xyz, normalize(vNormalEye));
-    vColour = selectView(phongTerms(positionEye.xyz, N));
+    vColour = selectView(phongTerms(positionEye.xyz, N, uMaterials[uMaterialIndex]));
 #endif
     gl_Position = uProjection * positionEye;
 }

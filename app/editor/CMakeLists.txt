@@ -9,6 +9,7 @@ add_library(phong_editor_ui STATIC
   history_panel.cpp
   lighting_panel.cpp
   material_panel.cpp
+  parts_panel.cpp
   presets_panel.cpp
   session_panel.cpp
   view_panel.cpp

@@ -2,6 +2,8 @@
 
 #include "phong/core/scene_json.h"
 
+#include <algorithm>
+
 namespace phong {
 namespace {
 
@@ -15,6 +17,31 @@ bool commit(EditorContext& c, bool changed, std::string_view path, MakeValue mak
 }
 
 } // namespace
+
+std::string_view PathBuffer::join(std::initializer_list<std::string_view> parts) {
+    std::size_t at = 0;
+    for (std::string_view part : parts) {
+        const std::size_t n = std::min(part.size(), sizeof text_ - at);
+        std::copy_n(part.data(), n, text_ + at);
+        at += n;
+    }
+    return std::string_view(text_, at);
+}
+
+std::string_view PathBuffer::material(std::string_view id, std::string_view field) { return join({"materials.", id, ".", field}); }
+std::string_view PathBuffer::light(std::string_view id, std::string_view field) { return join({"lights.", id, ".", field}); }
+std::string_view PathBuffer::section(std::string_view section, std::string_view field) { return join({section, ".", field}); }
+
+bool editSlider(EditorContext& c, const char* label, std::string_view path, float value, const FieldSpec& spec,
+                const char* format, ImGuiSliderFlags flags) {
+    return editSlider(c, label, path, value, spec.min, spec.max, format, flags);
+}
+
+bool editDrag(EditorContext& c, const char* label, std::string_view path, float value, float speed, const FieldSpec& spec,
+              const char* format) {
+    // ImGui reads 0..0 as no range.
+    return editDrag(c, label, path, value, speed, spec.bounded() ? spec.min : 0.0f, spec.bounded() ? spec.max : 0.0f, format);
+}
 
 bool editSlider(EditorContext& c, const char* label, std::string_view path, float value, float lo, float hi,
                 const char* format, ImGuiSliderFlags flags) {

@@ -5,14 +5,37 @@
 // Nothing is allocated unless the value changes: the path becomes a string only for the command.
 #include "editor_context.h"
 
+#include "phong/core/field_schema.h"
+
+#include <initializer_list>
+
 #include <glm/vec3.hpp>
 #include <span>
 #include <string_view>
 
 namespace phong {
 
+// A property path put together on the stack, so a panel names what it edits without building a
+// string per frame: PathBuffer p; editSlider(c, "kd", p.material(id, "kd"), ...). Each call
+// overwrites the last; the view lives as long as the buffer or the next call.
+class PathBuffer {
+public:
+    std::string_view material(std::string_view id, std::string_view field);
+    std::string_view light(std::string_view id, std::string_view field);
+    std::string_view section(std::string_view section, std::string_view field);
+
+private:
+    std::string_view join(std::initializer_list<std::string_view> parts);
+    char text_[kMaxMaterialIdBytes + 64];
+};
+
 bool editSlider(EditorContext& c, const char* label, std::string_view path, float value, float lo, float hi,
                 const char* format = "%.3f", ImGuiSliderFlags flags = ImGuiSliderFlags_AlwaysClamp);
+// The same over a field of the schema: its range is the field's (field_schema.h).
+bool editSlider(EditorContext& c, const char* label, std::string_view path, float value, const FieldSpec& spec,
+                const char* format = "%.3f", ImGuiSliderFlags flags = ImGuiSliderFlags_AlwaysClamp);
+bool editDrag(EditorContext& c, const char* label, std::string_view path, float value, float speed, const FieldSpec& spec,
+              const char* format = "%.3f");
 bool editDrag(EditorContext& c, const char* label, std::string_view path, float value, float speed, float lo, float hi,
               const char* format = "%.3f");
 bool editDrag3(EditorContext& c, const char* label, std::string_view path, glm::vec3 value, float speed,

@@ -40,4 +40,15 @@ const std::vector<Material>& EditorContext::presetsInFolder() {
     return userPresetList;
 }
 
+std::span<const MeshPart> EditorContext::parts() const {
+    const MeshData* mesh = meshes.find(document.scene().model);
+    return mesh ? std::span<const MeshPart>(mesh->parts) : std::span<const MeshPart>();
+}
+
+void EditorContext::selectPart(const std::string& part) {
+    selectedPart = part;
+    for (const MeshPart& p : parts())
+        if (p.name == part) selectedMaterial = document.scene().materialIdForPart(p.name, p.material);
+}
+
 } // namespace phong

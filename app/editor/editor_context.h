@@ -14,6 +14,7 @@
 #include <deque>
 #include <memory>
 #include <set>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -36,6 +37,7 @@ struct ViewportOptions {
     bool lightMarkers = true;
     bool wireframe = false;
     int highlightedLight = -1; // the selected light, drawn emphasised
+    float pixelScale = 1.0f;   // framebuffer pixels per UI pixel, for overlay widths
 };
 
 // A session opened for playback in the window.
@@ -74,6 +76,10 @@ struct EditorContext {
     std::deque<Message> messages;
     Playback playback;
     int selectedLight = -1;
+    // The material the Material panel edits and presets apply to, and the part picked last
+    // (outlined in the viewport; empty for none). Kept valid by EditorUi each frame.
+    std::string selectedMaterial{kDefaultMaterialId};
+    std::string selectedPart;
     bool showHelp = false;
     bool showHistory = true;
 
@@ -86,7 +92,10 @@ struct EditorContext {
     std::string openPath, presetName = "My material", presetFilePath, mtlPath, sessionPath = "session.json",
                                         snapshotName = "snapshot-1", screenshotPath = "phong-screenshot.png";
     int screenshotSize[2] = {1920, 1080};
+    float viewportAspect = 16.0f / 9.0f; // of the display, for framing a model when it opens
     std::string pendingOverwrite; // preset name waiting for the overwrite confirmation
+    std::string materialName;        // the Rename popup's field
+    std::string replacementMaterial; // the Delete popup's choice
 
     WidgetRects* widgetRects = nullptr;           // attached by UI tests only
     std::set<std::string>* editedPaths = nullptr; // UI tests: every property path an edit widget was bound to
@@ -100,6 +109,10 @@ struct EditorContext {
     // The same for an edit widget bound to the property `path`, which is also noted as a path.
     void notePath(std::string_view path) const;
     const std::vector<Material>& presetsInFolder();
+    // The parts of the model on screen (empty while it is not loaded); never loads a file.
+    std::span<const MeshPart> parts() const;
+    // Selects `part` and the material it is drawn with.
+    void selectPart(const std::string& part);
 };
 
 } // namespace phong

@@ -6,15 +6,20 @@
 #include <filesystem>
 #include <imgui.h>
 #include <string>
+#include <string_view>
 
 namespace phong {
 
 class EditorServices {
 public:
     virtual ~EditorServices() = default;
-    // A small rendered sphere in `material`, for the preset list; null while unavailable.
-    // Rendered once per distinct material and kept.
-    virtual ImTextureID thumbnail(const Material& material) = 0;
+    // A small rendered sphere in `material`, for the preset and material lists; null while
+    // unavailable. One per `key` (a preset's or a scene material's), rendered again only when the
+    // material under that key changes.
+    virtual ImTextureID thumbnail(std::string_view key, const Material& material) = 0;
+    // The index of the model's part (MeshData::parts) seen at pixel (x, y) of the viewport, whose
+    // framebuffer is width x height (origin bottom left); -1 where none is.
+    virtual int pickPart(int x, int y, int width, int height) = 0;
     // Renders the viewport alone (no panels) at width x height to a PNG. Returns an error message, or "".
     virtual std::string saveViewportScreenshot(const std::filesystem::path& path, int width, int height) = 0;
     // Reads the GLSL files again (developer option). Returns an error message, or "".

@@ -52,6 +52,20 @@ void EditorUi::shortcuts() {
     }
 }
 
+namespace {
+
+// An undo, a session step or a new model can take away what was selected.
+void keepSelectionValid(EditorContext& c) {
+    const Scene& scene = c.document.scene();
+    if (!scene.findMaterial(c.selectedMaterial)) c.selectedMaterial = scene.materialIdForPart("", "");
+    if (c.selectedPart.empty()) return;
+    bool found = false;
+    for (const MeshPart& p : c.parts()) found = found || p.name == c.selectedPart;
+    if (!found) c.selectedPart.clear();
+}
+
+} // namespace
+
 void EditorUi::menuBar(FrameRequests& requests) {
     EditorContext& c = context_;
     bool openPopup = false;
@@ -66,9 +80,9 @@ void EditorUi::menuBar(FrameRequests& requests) {
             }
             if (ImGui::MenuItem("New scene")) {
                 c.document.endEdit();
-                c.execute(std::make_unique<SetPropertyCommand>("lights", toJson(defaultScene(), {})["lights"]));
-                c.execute(std::make_unique<LoadModelCommand>(ModelSource{}));
-                c.execute(std::make_unique<LoadPresetCommand>(Material{}));
+                // One undo step back to everything the editor starts with.
+                c.execute(std::make_unique<CompositeCommand>("New scene", sceneDifference(c.document.scene(), defaultScene())));
+                c.selectedPart.clear();
             }
             ImGui::Separator();
             if (ImGui::MenuItem("Quit", "Ctrl+Q")) requests.quit = true;
@@ -112,7 +126,9 @@ FrameRequests EditorUi::frame() {
     EditorContext& c = context_;
     advancePlayback(c);
     menuBar(requests);
+    keepSelectionValid(c);
     drawMaterialPanel(c);
+    drawPartsPanel(c);
     drawLightingPanel(c);
     drawSessionPanel(c);
     drawPresetsPanel(c);
@@ -128,6 +144,8 @@ FrameRequests EditorUi::frame() {
     const int lights = static_cast<int>(c.document.scene().lights.size());
     if (c.selectedLight >= lights) c.selectedLight = -1;
     c.viewport.highlightedLight = c.selectedLight;
+    c.viewport.pixelScale = io.DisplayFramebufferScale.y;
+    c.viewportAspect = io.DisplaySize.x / std::max(io.DisplaySize.y, 1.0f);
     return requests;
 }
 

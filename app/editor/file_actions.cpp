@@ -1,6 +1,9 @@
 #include "file_actions.h"
 
 #include "phong/core/atomic_file.h"
+#include "phong/core/framing.h"
+#include "phong/core/scene_json.h"
+#include "phong/core/mesh.h"
 #include "phong/core/mtl.h"
 #include "phong/core/session.h"
 
@@ -34,10 +37,24 @@ void openModel(EditorContext& c, const std::filesystem::path& path) {
         const ModelSource model{Primitive::Sphere, std::filesystem::absolute(path).lexically_normal().string()};
         Diagnostics d;
         const auto mesh = c.meshes.get(model, &d); // load first: a broken file changes nothing
+        MaterialMap materials = modelMaterials(model, &d);
         c.postWarnings(d);
-        if (c.execute(std::make_unique<LoadModelCommand>(model)))
+        const std::size_t brought = materials.size();
+        // The model, its materials and a camera that frames it: one undo step.
+        Scene next = c.document.scene();
+        LoadModelCommand load(model, std::move(materials));
+        load.apply(next);
+        std::vector<std::unique_ptr<Command>> edits;
+        edits.push_back(load.clone());
+        next.camera = framingCamera(next, *mesh, viewDirection(CameraView::ThreeQuarter), c.viewportAspect);
+        edits.push_back(std::make_unique<SetPropertyCommand>("camera", toJson(next.camera)));
+        if (c.execute(std::make_unique<CompositeCommand>(load.label(), std::move(edits)))) {
+            c.selectedPart.clear();
+            if (!mesh->parts.empty()) c.selectedMaterial = c.document.scene().materialIdForPart(mesh->parts[0].name, mesh->parts[0].material);
             c.post(Message::Level::Info, "Opened " + path.string() + " (" + std::to_string(mesh->triangleCount()) +
-                                             " triangles)");
+                                             " triangles, " + std::to_string(mesh->parts.size()) + " parts, " +
+                                             std::to_string(brought) + " materials)");
+        }
     });
 }
 
@@ -46,7 +63,7 @@ void openPresetFile(EditorContext& c, const std::filesystem::path& path) {
         Diagnostics d;
         Material m = loadPreset(path, &d);
         c.postWarnings(d);
-        c.execute(std::make_unique<LoadPresetCommand>(std::move(m), path));
+        c.execute(std::make_unique<LoadPresetCommand>(c.selectedMaterial, std::move(m), path));
     });
 }
 
@@ -55,10 +72,20 @@ void importMtl(EditorContext& c, const std::filesystem::path& path) {
         Diagnostics d;
         std::vector<Material> materials = loadMtl(path, &d);
         c.postWarnings(d);
-        if (materials.size() > 1)
-            c.post(Message::Level::Info, path.string() + " holds " + std::to_string(materials.size()) +
-                                             " materials; the first, \"" + materials.front().name + "\", was applied");
-        c.execute(std::make_unique<LoadPresetCommand>(std::move(materials.front())));
+        // Each material by its newmtl name: those the scene has are replaced, the others added.
+        const Scene& scene = c.document.scene();
+        std::vector<std::unique_ptr<Command>> edits;
+        for (Material& m : materials) {
+            const std::string id = materialIdFromName(m.name);
+            if (scene.findMaterial(id)) {
+                edits.push_back(std::make_unique<LoadPresetCommand>(id, std::move(m), path));
+            } else {
+                edits.push_back(std::make_unique<AddMaterialCommand>(id, std::move(m)));
+            }
+        }
+        const std::size_t count = edits.size();
+        if (c.execute(std::make_unique<CompositeCommand>("Import " + path.filename().string(), std::move(edits))))
+            c.post(Message::Level::Info, "Imported " + std::to_string(count) + " materials from " + path.string());
     });
 }
 
@@ -98,15 +125,16 @@ void openFile(EditorContext& c, const std::filesystem::path& path) {
 
 void savePresetFile(EditorContext& c, const std::filesystem::path& path) {
     guarded(c, [&] {
-        savePreset(path, c.document.scene().material);
+        savePreset(path, c.document.scene().material(c.selectedMaterial));
         c.post(Message::Level::Info, "Saved preset " + path.string());
     });
 }
 
 void exportMtl(EditorContext& c, const std::filesystem::path& path) {
     guarded(c, [&] {
-        saveMtl(path, c.document.scene().material);
-        c.post(Message::Level::Info, "Exported " + path.string());
+        saveMtl(path, c.document.scene().materials);
+        c.post(Message::Level::Info, "Exported " + std::to_string(c.document.scene().materials.size()) + " materials to " +
+                                         path.string());
     });
 }
 

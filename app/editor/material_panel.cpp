@@ -1,6 +1,9 @@
-// Material: the surface colours Oa, Od, Os and the coefficients ka, kd, ks, n of equation (7).
+// Material: the surface colours Oa, Od, Os and the coefficients ka, kd, ks, n of equation (7),
+// of the material selected in the Parts and materials panel. Ranges come from the field schema.
 #include "edit_widgets.h"
 #include "panels.h"
+
+#include "phong/core/field_schema.h"
 
 namespace phong {
 
@@ -19,23 +22,34 @@ void sectionHeading(const char* text) {
 void drawMaterialPanel(EditorContext& c) {
     placePanel(10, 30, 330, 290);
     if (!ImGui::Begin("Material")) return ImGui::End();
-    const Material& m = c.document.scene().material;
-    ImGui::TextDisabled("%s", m.name.c_str());
+    const Material* selected = c.document.scene().findMaterial(c.selectedMaterial);
+    if (!selected) {
+        ImGui::TextDisabled("No material selected.");
+        return ImGui::End();
+    }
+    const Material m = *selected; // a copy: the edits below change the scene
+    const std::string& id = c.selectedMaterial;
+    const auto fields = materialFields();
+    PathBuffer path;
+    ImGui::Text("%s", m.name.c_str());
+    if (m.name != id) {
+        ImGui::SameLine();
+        ImGui::TextDisabled("(id %s)", id.c_str());
+    }
     sectionHeading("Colours (linear RGB)");
-    editColour(c, "Oa ambient", "material.Oa", m.Oa);
-    editColour(c, "Od diffuse", "material.Od", m.Od);
-    editColour(c, "Os specular", "material.Os", m.Os);
+    editColour(c, "Oa ambient", path.material(id, "Oa"), m.Oa);
+    editColour(c, "Od diffuse", path.material(id, "Od"), m.Od);
+    editColour(c, "Os specular", path.material(id, "Os"), m.Os);
     sectionHeading("Coefficients");
-    editSlider(c, "ka", "material.ka", m.ka, 0.0f, 1.0f);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Ambient coefficient. Ctrl+click to type a value.");
-    editSlider(c, "kd", "material.kd", m.kd, 0.0f, 1.0f);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Diffuse coefficient. Ctrl+click to type a value.");
-    editSlider(c, "ks", "material.ks", m.ks, 0.0f, 1.0f);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Specular coefficient. Ctrl+click to type a value.");
-    editSlider(c, "n shininess", "material.n", m.n, kShininessMin, kShininessMax, "%.1f",
-               ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Shininess n in (R.V)^n, %.0f to %.0f. Ctrl+click to type.",
-                                                  kShininessMin, kShininessMax);
+    for (const char* k : {"ka", "kd", "ks"}) {
+        const FieldSpec& spec = fieldSpec(fields, k);
+        editSlider(c, k, path.material(id, k), findField(fields, k)->get(m).get<float>(), spec);
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("%.*s. Ctrl+click to type a value.", static_cast<int>(spec.meaning.size()), spec.meaning.data());
+    }
+    const FieldSpec& n = fieldSpec(fields, "n");
+    editSlider(c, "n shininess", path.material(id, "n"), m.n, n, "%.1f", ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Shininess n in (R.V)^n, %.0f to %.0f. Ctrl+click to type.", n.min, n.max);
     ImGui::End();
 }
 

@@ -7,6 +7,7 @@
 namespace phong {
 
 void drawMaterialPanel(EditorContext& c);
+void drawPartsPanel(EditorContext& c);
 void drawLightingPanel(EditorContext& c);
 void drawViewPanel(EditorContext& c);
 void drawTransformPanel(EditorContext& c);

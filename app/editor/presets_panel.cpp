@@ -1,8 +1,11 @@
-// Presets: the built-in library and the user's folder, each with a rendered thumbnail; apply with
-// a click; save the current material under a name (asking before overwriting); delete; preset
-// and .mtl files by path; the materials of the open OBJ's MTL file.
+// Presets: the built-in library and the user's folder, each with a rendered thumbnail; a click
+// applies one to the selected material; save the selected material under a name (asking before
+// overwriting); delete; preset and .mtl files by path.
 #include "file_actions.h"
 #include "panels.h"
+#include "edit_widgets.h"
+
+#include <cstdio>
 
 namespace phong {
 namespace {
@@ -16,7 +19,10 @@ bool presetTile(EditorContext& c, const Material& m, const char* group) {
     ImGui::PushID(m.name.c_str());
     ImGui::BeginGroup();
     const float size = kThumb * uiScale();
-    const ImTextureID texture = c.services->thumbnail(m);
+    // Keyed by group and name: a tile keeps its texture while the list around it changes.
+    char key[160];
+    std::snprintf(key, sizeof key, "preset:%s%s", group, m.name.c_str());
+    const ImTextureID texture = c.services->thumbnail(key, m);
     bool clicked;
     if (texture) {
         clicked = ImGui::ImageButton(texture, ImVec2(size, size), ImVec2(0, 0), ImVec2(1, 1), 2);
@@ -46,16 +52,19 @@ void tileGrid(EditorContext& c, const std::vector<Material>& materials, const ch
     }
 }
 
-void apply(EditorContext& c, const Material& m) { c.execute(std::make_unique<LoadPresetCommand>(m)); }
+void apply(EditorContext& c, const Material& m) { c.execute(std::make_unique<LoadPresetCommand>(c.selectedMaterial, m)); }
 
 void saveToLibrary(EditorContext& c, const std::string& name) {
-    Material m = c.document.scene().material;
+    const Material* selected = c.document.scene().findMaterial(c.selectedMaterial);
+    if (!selected) return;
+    Material m = *selected;
     m.name = name;
     try {
         c.userPresets.save(m);
         c.userPresetsStale = true;
         c.post(Message::Level::Info, "Saved \"" + name + "\" to " + c.userPresets.pathFor(name).string());
-        c.execute(std::make_unique<SetPropertyCommand>("material.name", name));
+        PathBuffer path;
+        c.execute(std::make_unique<SetPropertyCommand>(std::string(path.material(c.selectedMaterial, "name")), toJsonText(name)));
     } catch (const InputError& e) {
         c.post(Message::Level::Error, e.what());
     }
@@ -66,6 +75,7 @@ void saveToLibrary(EditorContext& c, const std::string& name) {
 void drawPresetsPanel(EditorContext& c) {
     placePanel(350, 520, 650, 280);
     if (!ImGui::Begin("Presets")) return ImGui::End();
+    ImGui::TextDisabled("A click applies a preset to %s.", c.selectedMaterial.c_str());
 
     // Save controls first: they stay in view however long the lists below get.
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.5f);
@@ -122,10 +132,6 @@ void drawPresetsPanel(EditorContext& c) {
     if (ImGui::CollapsingHeader("Built-in library", ImGuiTreeNodeFlags_DefaultOpen))
         tileGrid(c, builtinMaterials(), "builtin.", [&](const Material& m) { apply(c, m); });
 
-
-    const std::vector<Material>& fromModel = c.meshes.materialsOf(c.document.scene().model);
-    if (!fromModel.empty() && ImGui::CollapsingHeader("From the model's MTL file"))
-        tileGrid(c, fromModel, "mtl.", [&](const Material& m) { apply(c, m); });
 
     if (ImGui::CollapsingHeader("Files")) {
         ImGui::InputText("preset file", &c.presetFilePath);

@@ -14,6 +14,7 @@ namespace phong {
 namespace {
 
 constexpr float kPickRadiusPixels = 14.0f;
+constexpr float kClickSlopPixels = 3.0f; // a press that moves less is a click
 
 float aspectOf(const ImGuiIO& io) { return io.DisplaySize.x / std::max(io.DisplaySize.y, 1.0f); }
 
@@ -75,6 +76,8 @@ void ViewportInput::begin(EditorContext& c, int button) {
         c.document.endEdit();
         wheelOpen_ = false;
     }
+    pressedAt_ = io.MousePos;
+    moved_ = false;
     if (button != ImGuiMouseButton_Left) {
         drag_ = Drag::Pan;
         return;
@@ -101,6 +104,11 @@ void ViewportInput::begin(EditorContext& c, int button) {
 
 void ViewportInput::drag(EditorContext& c, ImVec2 delta) {
     const ImGuiIO& io = ImGui::GetIO();
+    // A click is a press that barely moves: it picks instead of orbiting.
+    if (drag_ == Drag::Orbit && !moved_ &&
+        std::hypot(io.MousePos.x - pressedAt_.x, io.MousePos.y - pressedAt_.y) < kClickSlopPixels)
+        return;
+    moved_ = true;
     const Scene& scene = c.document.scene();
     const Camera& cam = scene.camera;
     const glm::vec3 offset = cam.eye - cam.target;
@@ -155,7 +163,20 @@ void ViewportInput::drag(EditorContext& c, ImVec2 delta) {
 
 void ViewportInput::end(EditorContext& c) {
     c.document.endEdit();
+    if (drag_ == Drag::Orbit && !moved_) pick(c);
     drag_ = Drag::None;
+}
+
+void ViewportInput::pick(EditorContext& c) {
+    const ImGuiIO& io = ImGui::GetIO();
+    const ImVec2 scale = io.DisplayFramebufferScale;
+    const int width = static_cast<int>(io.DisplaySize.x * scale.x), height = static_cast<int>(io.DisplaySize.y * scale.y);
+    // Framebuffer pixels, origin bottom left; the pixel whose centre is nearest the press.
+    const int x = static_cast<int>(pressedAt_.x * scale.x), y = height - 1 - static_cast<int>(pressedAt_.y * scale.y);
+    const int part = c.services->pickPart(x, y, width, height);
+    const std::span<const MeshPart> parts = c.parts();
+    // Nothing under the cursor keeps the selection: a click beside the model is an orbit that did not move.
+    if (part >= 0 && static_cast<std::size_t>(part) < parts.size()) c.selectPart(parts[static_cast<std::size_t>(part)].name);
 }
 
 void ViewportInput::wheel(EditorContext& c, float amount) {

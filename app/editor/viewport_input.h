@@ -1,7 +1,7 @@
 #pragma once
 // Mouse and keyboard over the viewport (where no panel wants the input): orbit, pan, zoom and
-// frame the camera; move, rotate and scale the model; pick and drag light markers. Every change
-// is a command merged over the drag, like a slider's.
+// frame the camera; move, rotate and scale the model; pick and drag light markers; click a part
+// to select it and its material. Every change is a command merged over the drag, like a slider's.
 #include "editor_context.h"
 
 namespace phong {
@@ -21,11 +21,14 @@ private:
     void drag(EditorContext& c, ImVec2 delta);
     void end(EditorContext& c);
     void wheel(EditorContext& c, float amount);
+    void pick(EditorContext& c);
 
     Drag drag_ = Drag::None;
     std::string lightId_;
     float lightDepth_ = 0.0f; // eye-space depth the dragged light keeps
     bool wheelOpen_ = false;  // consecutive wheel ticks merge into one step
+    ImVec2 pressedAt_{0, 0};  // where the button went down
+    bool moved_ = false;      // whether the press has moved past the click slop
 };
 
 } // namespace phong

@@ -47,7 +47,7 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
     scene.lights = benchLights(options.lights);
     // The full equation (7): per-light attenuation and per-light specular colour.
     scene.attenuation = Attenuation{AttenuationMode::Distance, 1.0f, 1.0f, 0.0f, 0.02f};
-    scene.material.ks = 0.6f;
+    scene.material().ks = 0.6f;
 
     MeshCache meshes;
     try {

@@ -28,8 +28,7 @@ HeadlessGpu::HeadlessGpu(const HeadlessCommon& common)
 
 void HeadlessGpu::draw(const Scene& scene) {
     upload_.sync(renderer_, meshes_, scene.model);
-    target_.bind();
-    renderer_.draw(scene, target_.width(), target_.height(), drawOptions_);
+    renderer_.draw(scene, target_.renderTarget(), drawOptions_);
     errors_.throwIfAny("drawing");
 }
 

@@ -66,7 +66,7 @@ int runStill(const StillOptions& options, std::ostream& out, std::ostream& err) 
             if (!primitive) throw InputError("--primitive: \"" + options.primitive + "\" is not one of sphere, cube, plane, torus");
             scene.model.primitive = *primitive;
         }
-        if (options.preset) scene.material = loadPreset(*options.preset, &diagnostics);
+        if (options.preset) scene.material() = loadPreset(*options.preset, &diagnostics);
         const auto mesh = meshes.get(scene.model, &diagnostics); // a broken OBJ is reported before any GL work
         const float aspect = static_cast<float>(options.common.size.width) / static_cast<float>(options.common.size.height);
         if (options.camera) {

@@ -11,8 +11,7 @@ void renderToImage(PhongRenderer& renderer, const Scene& scene, int width, int h
     GLint maxSamples = 0;
     glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
     const OffscreenTarget target(width, height, std::min(samples, static_cast<int>(maxSamples)));
-    target.bind();
-    renderer.draw(scene, width, height, options);
+    renderer.draw(scene, target.renderTarget(), options);
     target.read(image);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }

@@ -1,6 +1,7 @@
 #include "gpu_mesh.h"
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace phong {
@@ -32,6 +33,14 @@ GpuMesh::GpuMesh(const MeshData& mesh)
 void GpuMesh::draw() const {
     glBindVertexArray(vertexArray_.id());
     glDrawElements(GL_TRIANGLES, indexCount_, indexType_, nullptr);
+    glBindVertexArray(0);
+}
+
+void GpuMesh::drawRange(std::uint32_t first, std::uint32_t count) const {
+    const std::size_t indexSize = indexType_ == GL_UNSIGNED_SHORT ? sizeof(std::uint16_t) : sizeof(std::uint32_t);
+    glBindVertexArray(vertexArray_.id());
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(count), indexType_,
+                   reinterpret_cast<const void*>(static_cast<std::uintptr_t>(first) * indexSize));
     glBindVertexArray(0);
 }
 

@@ -12,6 +12,8 @@ public:
     explicit GpuMesh(const MeshData& mesh);
 
     void draw() const;
+    // The triangles of indices [first, first + count): one part.
+    void drawRange(std::uint32_t first, std::uint32_t count) const;
     GLsizei indexCount() const { return indexCount_; }
     explicit operator bool() const { return static_cast<bool>(vertexArray_); }
 

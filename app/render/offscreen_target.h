@@ -2,6 +2,7 @@
 // A framebuffer to draw into without a window: the headless mode, screenshots, thumbnails.
 // With samples > 0 it draws multisampled and resolves into a plain texture.
 #include "gl_handle.h"
+#include "render_target.h"
 
 #include <string>
 
@@ -26,6 +27,10 @@ public:
     int height() const { return height_; }
     // Binds the framebuffer to draw into and sets the viewport.
     void bind() const;
+    // The whole target, to draw into.
+    RenderTarget renderTarget() const {
+        return RenderTarget{samples_ > 0 ? drawFramebuffer_.id() : resolveFramebuffer_.id(), 0, 0, width_, height_, samples_};
+    }
     // Resolves (when multisampled) and reads the pixels into `image`, row 0 at the top.
     // `image` is resized only when its size differs.
     void read(Image& image) const;

@@ -15,11 +15,16 @@ namespace phong {
 namespace {
 
 constexpr GLuint kLightsBinding = 0;
+constexpr GLuint kMaterialsBinding = 1;
 const std::vector<std::string> kForwardVertexFiles = {"lighting.glsl", "phong.vert"};
 const std::vector<std::string> kForwardFragmentFiles = {"lighting.glsl", "fragment_common.glsl", "phong.frag"};
 const std::vector<std::string> kGBufferFragmentFiles = {"gbuffer.frag"};
 const std::vector<std::string> kDeferredVertexFiles = {"fullscreen.vert"};
 const std::vector<std::string> kDeferredFragmentFiles = {"lighting.glsl", "fragment_common.glsl", "deferred.frag"};
+const std::vector<std::string> kFlatVertexFiles = {"flat.vert"};
+const std::vector<std::string> kOutlineVertexFiles = {"fullscreen.vert"};
+
+const std::string kMaterialCapacity = "MATERIAL_CAPACITY " + std::to_string(kMaxMaterials);
 
 void setVec3(GLint location, glm::vec3 v) { glUniform3fv(location, 1, glm::value_ptr(v)); }
 
@@ -28,7 +33,7 @@ std::vector<std::string> variantDefines(ShadingModel shading, DebugView view, Ou
     // FOR_EACH_LIGHT(F) expands to F(0) F(1) ...: each light is read at a constant index.
     std::string forEachLight = "FOR_EACH_LIGHT(F)";
     for (int i = 0; i < lightCount; ++i) forEachLight += " F(" + std::to_string(i) + ")";
-    std::vector<std::string> d = {"LIGHT_COUNT " + std::to_string(lightCount), forEachLight};
+    std::vector<std::string> d = {"LIGHT_COUNT " + std::to_string(lightCount), forEachLight, kMaterialCapacity};
     if (attenuation == AttenuationMode::Constant) d.emplace_back("ATTENUATION_CONSTANT");
     if (attenuation == AttenuationMode::Distance) d.emplace_back("ATTENUATION_DISTANCE");
     if (shading == ShadingModel::BlinnPhong) d.emplace_back("BLINN_PHONG");
@@ -68,10 +73,15 @@ PhongRenderer::PhongRenderer(ShaderSource source) : source_(std::move(source)) {
     lightBuffer_ = gl::Buffer::create();
     glBindBuffer(GL_UNIFORM_BUFFER, lightBuffer_.id());
     glBufferData(GL_UNIFORM_BUFFER, sizeof(lightData_), nullptr, GL_DYNAMIC_DRAW);
+    materialBuffer_ = gl::Buffer::create();
+    glBindBuffer(GL_UNIFORM_BUFFER, materialBuffer_.id());
+    glBufferData(GL_UNIFORM_BUFFER, sizeof(materialData_), nullptr, GL_DYNAMIC_DRAW);
     glBindBuffer(GL_UNIFORM_BUFFER, 0);
     emptyVertexArray_ = gl::VertexArray::create();
     flat_ = buildFlatProgram();
     gbufferProgram_ = buildGBufferProgram();
+    partId_ = buildPartIdProgram();
+    outline_ = buildOutlineProgram();
     markerMesh_ = GpuMesh(makeSphere(16, 8));
     // The default scene's programs now, not on the first frame.
     const Scene defaults = defaultScene();
@@ -101,19 +111,15 @@ PhongRenderer::LightingProgram PhongRenderer::buildLightingProgram(const Variant
     p.inverseProjection = s.uniform("uInverseProjection");
     p.viewport = s.uniform("uViewport");
     p.ambient = s.uniform("uAmbient");
-    p.oa = s.uniform("uOa");
-    p.od = s.uniform("uOd");
-    p.os = s.uniform("uOs");
-    p.ka = s.uniform("uKa");
-    p.kd = s.uniform("uKd");
-    p.ks = s.uniform("uKs");
-    p.shininess = s.uniform("uShininess");
+    p.materialIndex = s.uniform("uMaterialIndex");
     p.fatt = s.uniform("uFatt");
     p.attenuationC = s.uniform("uAttenuationC");
     p.normals = s.uniform("uNormals");
     p.depth = s.uniform("uDepth");
     const GLuint block = glGetUniformBlockIndex(s.id(), "Lights");
     if (block != GL_INVALID_INDEX) glUniformBlockBinding(s.id(), block, kLightsBinding);
+    const GLuint materials = glGetUniformBlockIndex(s.id(), "Materials");
+    if (materials != GL_INVALID_INDEX) glUniformBlockBinding(s.id(), materials, kMaterialsBinding);
     if (v.deferred) { // the G-buffer's textures sit on units 0 and 1
         s.use();
         glUniform1i(p.normals, 0);
@@ -124,7 +130,7 @@ PhongRenderer::LightingProgram PhongRenderer::buildLightingProgram(const Variant
 }
 
 PhongRenderer::GBufferProgram PhongRenderer::buildGBufferProgram() const {
-    const std::vector<std::string> defines = {"LIGHT_COUNT 0", "FOR_EACH_LIGHT(F)"};
+    const std::vector<std::string> defines = {"LIGHT_COUNT 0", "FOR_EACH_LIGHT(F)", kMaterialCapacity};
     GBufferProgram p;
     p.program = std::make_unique<ShaderProgram>("G-buffer program", source_.compose(defines, kForwardVertexFiles),
                                                 source_.compose(defines, kGBufferFragmentFiles), kForwardVertexFiles,
@@ -132,6 +138,29 @@ PhongRenderer::GBufferProgram PhongRenderer::buildGBufferProgram() const {
     p.modelView = p.program->uniform("uModelView");
     p.projection = p.program->uniform("uProjection");
     p.normalMatrix = p.program->uniform("uNormalMatrix");
+    p.materialIndex = p.program->uniform("uMaterialIndex");
+    return p;
+}
+
+PhongRenderer::PartIdProgram PhongRenderer::buildPartIdProgram() const {
+    const std::vector<std::string> fragmentFiles = {"part_id.frag"};
+    PartIdProgram p;
+    p.program = std::make_unique<ShaderProgram>("part id program", source_.compose({}, kFlatVertexFiles),
+                                                source_.compose({}, fragmentFiles), kFlatVertexFiles, fragmentFiles);
+    p.modelViewProjection = p.program->uniform("uModelViewProjection");
+    p.part = p.program->uniform("uPart");
+    return p;
+}
+
+PhongRenderer::OutlineProgram PhongRenderer::buildOutlineProgram() const {
+    const std::vector<std::string> fragmentFiles = {"outline.frag"};
+    OutlineProgram p;
+    p.program = std::make_unique<ShaderProgram>("outline program", source_.compose({}, kOutlineVertexFiles),
+                                                source_.compose({}, fragmentFiles), kOutlineVertexFiles, fragmentFiles);
+    p.viewport = p.program->uniform("uViewport");
+    p.radius = p.program->uniform("uRadius");
+    p.colour = p.program->uniform("uColour");
+    p.mask = p.program->uniform("uMask");
     return p;
 }
 
@@ -159,6 +188,8 @@ void PhongRenderer::reloadShaders() {
     // Build the replacements first: a typo in a shader must not leave the renderer without programs.
     FlatProgram flat = buildFlatProgram();
     GBufferProgram gbuffer = buildGBufferProgram();
+    PartIdProgram partId = buildPartIdProgram();
+    OutlineProgram outline = buildOutlineProgram();
     std::map<int, LightingProgram> rebuilt;
     for (const auto& [key, program] : programs_) {
         rebuilt.emplace(key, buildLightingProgram(program.variant));
@@ -166,11 +197,16 @@ void PhongRenderer::reloadShaders() {
     }
     flat_ = std::move(flat);
     gbufferProgram_ = std::move(gbuffer);
+    partId_ = std::move(partId);
+    outline_ = std::move(outline);
     programs_ = std::move(rebuilt);
 }
 
 void PhongRenderer::setMesh(const MeshData& mesh, const glm::mat4& normalization) {
     mesh_ = GpuMesh(mesh);
+    parts_ = mesh.parts;
+    if (parts_.empty()) parts_.push_back(MeshPart{"model", {}, 0, static_cast<std::uint32_t>(mesh.indices.size())});
+    partMaterial_.assign(parts_.size(), 0);
     normalization_ = normalization;
     // Culling is safe only where no back face can show; a mirroring normalization would flip it.
     cullBackFaces_ = mesh.closedOutward && glm::determinant(glm::mat3(normalization)) > 0.0f;
@@ -189,57 +225,32 @@ void PhongRenderer::setCulling(const Scene& scene) const {
 }
 
 void PhongRenderer::setLightingUniforms(const LightingProgram& p, const Scene& scene, const Frame& f) const {
-    const Material& m = scene.material;
     glUniformMatrix4fv(p.modelView, 1, GL_FALSE, glm::value_ptr(f.modelView));
     glUniformMatrix4fv(p.projection, 1, GL_FALSE, glm::value_ptr(f.projection));
     glUniformMatrix3fv(p.normalMatrix, 1, GL_FALSE, glm::value_ptr(f.normalMatrix));
     glUniformMatrix3fv(p.eyeToWorld, 1, GL_FALSE, glm::value_ptr(f.eyeToWorld));
     glUniformMatrix4fv(p.inverseProjection, 1, GL_FALSE, glm::value_ptr(f.inverseProjection));
-    glUniform4f(p.viewport, 0.0f, 0.0f, static_cast<float>(f.width), static_cast<float>(f.height));
+    glUniform4f(p.viewport, static_cast<float>(f.target.x), static_cast<float>(f.target.y),
+                static_cast<float>(f.target.width), static_cast<float>(f.target.height));
     setVec3(p.ambient, scene.ambient);
-    setVec3(p.oa, m.Oa);
-    setVec3(p.od, m.Od);
-    setVec3(p.os, m.Os);
-    glUniform1f(p.ka, m.ka);
-    glUniform1f(p.kd, m.kd);
-    glUniform1f(p.ks, m.ks);
-    glUniform1f(p.shininess, m.n);
     glUniform1f(p.fatt, scene.attenuation.Fatt);
     glUniform3f(p.attenuationC, scene.attenuation.c0, scene.attenuation.c1, scene.attenuation.c2);
 }
 
-void PhongRenderer::draw(const Scene& scene, int width, int height, const DrawOptions& options) {
-    GLint target = 0, samples = 0;
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
-    glGetIntegerv(GL_SAMPLES, &samples);
-
-    // The deferred path needs a single-sampled offscreen target to blit its depth into; per-vertex
-    // (Gouraud) shading has nothing to defer.
-    lastDrawDeferred_ = target != 0 && samples == 0 && scene.shading != ShadingModel::Gouraud && !options.forward;
-
-    glViewport(0, 0, width, height);
-    const glm::vec3 background = encodeOutput(scene.output, scene.background);
-    glClearColor(background.r, background.g, background.b, 1.0f);
-    glClearDepth(1.0);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDepthMask(GL_TRUE);
-    glDisable(GL_BLEND);
-    // With a mesh, the deferred path's blit gives the target its depth: only colour needs clearing.
-    glClear(lastDrawDeferred_ && mesh_ ? GL_COLOR_BUFFER_BIT : GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    if (!mesh_) return;
-
+PhongRenderer::Frame PhongRenderer::frameFor(const Scene& scene, const RenderTarget& target) const {
     Frame f;
-    f.width = width;
-    f.height = height;
+    f.target = target;
     f.view = scene.camera.view();
-    f.projection = scene.camera.projection(static_cast<float>(width) / static_cast<float>(std::max(height, 1)));
+    f.projection = scene.camera.projection(static_cast<float>(target.width) / static_cast<float>(std::max(target.height, 1)));
     f.modelView = f.view * scene.transform.matrix() * normalization_;
     f.inverseProjection = glm::inverse(f.projection);
     f.normalMatrix = glm::inverseTranspose(glm::mat3(f.modelView));
     f.eyeToWorld = glm::transpose(glm::mat3(f.view)); // the view is rigid
-
     f.lightCount = 0;
+    return f;
+}
+
+void PhongRenderer::uploadLights(const Scene& scene, Frame& f) {
     for (const PointLight& light : scene.lights) {
         if (!light.enabled) continue;
         const glm::vec4 p = f.view * glm::vec4(light.position, 1.0f);
@@ -251,15 +262,64 @@ void PhongRenderer::draw(const Scene& scene, int width, int height, const DrawOp
         glBufferSubData(GL_UNIFORM_BUFFER, 0,
                         static_cast<GLsizeiptr>(sizeof(LightStd140) * static_cast<std::size_t>(f.lightCount)), lightData_.data());
     glBindBufferBase(GL_UNIFORM_BUFFER, kLightsBinding, lightBuffer_.id());
+}
+
+void PhongRenderer::uploadMaterials(const Scene& scene) {
+    std::size_t count = 0;
+    for (const auto& [id, m] : scene.materials) {
+        if (count == materialData_.size()) break; // the core caps scenes at kMaxMaterials
+        materialData_[count++] = MaterialStd140{
+            {m.Oa.r, m.Oa.g, m.Oa.b, m.ka}, {m.Od.r, m.Od.g, m.Od.b, m.kd}, {m.Os.r, m.Os.g, m.Os.b, m.ks}, {m.n, 0, 0, 0}};
+    }
+    glBindBuffer(GL_UNIFORM_BUFFER, materialBuffer_.id());
+    glBufferSubData(GL_UNIFORM_BUFFER, 0, static_cast<GLsizeiptr>(sizeof(MaterialStd140) * count), materialData_.data());
+    glBindBufferBase(GL_UNIFORM_BUFFER, kMaterialsBinding, materialBuffer_.id());
+    for (std::size_t i = 0; i < parts_.size(); ++i)
+        partMaterial_[i] = scene.materialIndex(scene.materialIdForPart(parts_[i].name, parts_[i].material));
+}
+
+void PhongRenderer::drawParts(GLint materialIndexUniform) const {
+    for (std::size_t i = 0; i < parts_.size(); ++i) {
+        glUniform1i(materialIndexUniform, partMaterial_[i]);
+        mesh_.drawRange(parts_[i].firstIndex, parts_[i].indexCount);
+    }
+}
+
+void PhongRenderer::draw(const Scene& scene, const RenderTarget& target, const DrawOptions& options) {
+    // The deferred path needs a single-sampled target to blit its depth into; per-vertex
+    // (Gouraud) shading has nothing to defer.
+    lastDrawDeferred_ = target.samples == 0 && scene.shading != ShadingModel::Gouraud && !options.forward;
+
+    glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
+    glViewport(target.x, target.y, target.width, target.height);
+    glEnable(GL_SCISSOR_TEST); // the clear stays inside the rectangle
+    glScissor(target.x, target.y, target.width, target.height);
+    const glm::vec3 background = encodeOutput(scene.output, scene.background);
+    glClearColor(background.r, background.g, background.b, 1.0f);
+    glClearDepth(1.0);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+    // With a mesh, the deferred path's blit gives the target its depth: only colour needs clearing.
+    glClear(lastDrawDeferred_ && mesh_ ? GL_COLOR_BUFFER_BIT : GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+    if (!mesh_) return;
+
+    Frame f = frameFor(scene, target);
+    uploadLights(scene, f);
+    uploadMaterials(scene);
 
     setCulling(scene);
     if (lastDrawDeferred_) {
-        drawDeferred(scene, f, static_cast<GLuint>(target));
+        drawDeferred(scene, f);
     } else {
         drawForward(scene, f);
     }
     glDisable(GL_CULL_FACE);
     if (options.wireframe) drawWireframe(f.projection * f.modelView);
+    if (options.outlinedPart >= 0 && static_cast<std::size_t>(options.outlinedPart) < parts_.size())
+        drawOutline(f, options.outlinedPart, options.outlineWidth);
     if (options.lightMarkers) drawMarkers(scene, f.view, f.projection, options.highlightedLight);
     glUseProgram(0);
 }
@@ -269,27 +329,28 @@ void PhongRenderer::drawForward(const Scene& scene, const Frame& f) {
         Variant{scene.shading, scene.view, scene.output, scene.attenuation.mode, f.lightCount, false});
     p.program->use();
     setLightingUniforms(p, scene, f);
-    mesh_.draw();
+    drawParts(p.materialIndex);
 }
 
-void PhongRenderer::drawDeferred(const Scene& scene, const Frame& f, GLuint target) {
-    // 1. Normals and depth of the nearest surface, for every pixel.
+void PhongRenderer::drawDeferred(const Scene& scene, const Frame& f) {
+    const RenderTarget& t = f.target;
+    // 1. Normals, material index and depth of the nearest surface, for every pixel.
     // Only depth needs clearing: the lighting pass reads normals where the depth says a surface is.
-    gbuffer_.ensureSize(f.width, f.height);
+    gbuffer_.ensureSize(t.width, t.height);
     gbuffer_.bind();
     glClear(GL_DEPTH_BUFFER_BIT);
     gbufferProgram_.program->use();
     glUniformMatrix4fv(gbufferProgram_.modelView, 1, GL_FALSE, glm::value_ptr(f.modelView));
     glUniformMatrix4fv(gbufferProgram_.projection, 1, GL_FALSE, glm::value_ptr(f.projection));
     glUniformMatrix3fv(gbufferProgram_.normalMatrix, 1, GL_FALSE, glm::value_ptr(f.normalMatrix));
-    mesh_.draw();
+    drawParts(gbufferProgram_.materialIndex);
 
     // 2. The target takes the scene's depth (for the overlays, and to light covered pixels only).
     glBindFramebuffer(GL_READ_FRAMEBUFFER, gbuffer_.framebuffer());
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
-    glBlitFramebuffer(0, 0, f.width, f.height, 0, 0, f.width, f.height, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
-    glBindFramebuffer(GL_FRAMEBUFFER, target);
-    glViewport(0, 0, f.width, f.height);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.framebuffer);
+    glBlitFramebuffer(0, 0, t.width, t.height, t.x, t.y, t.x + t.width, t.y + t.height, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, t.framebuffer);
+    glViewport(t.x, t.y, t.width, t.height);
 
     // 3. Equation (7) once per covered pixel: a full-screen triangle behind everything, drawn
     //    where the scene is nearer (GREATER), leaving the background as cleared.
@@ -312,6 +373,98 @@ void PhongRenderer::drawDeferred(const Scene& scene, const Frame& f, GLuint targ
     glBindTexture(GL_TEXTURE_2D, 0);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+void PhongRenderer::ensurePassTarget(PassTarget& target, int width, int height, GLenum internalFormat) {
+    if (target.framebuffer && target.width == width && target.height == height) return;
+    target.colour = gl::Texture::create();
+    glBindTexture(GL_TEXTURE_2D, target.colour.id());
+    const bool integer = internalFormat == GL_R32I;
+    glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internalFormat), width, height, 0, integer ? GL_RED_INTEGER : GL_RED,
+                 integer ? GL_INT : GL_UNSIGNED_BYTE, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    target.depth = gl::Renderbuffer::create();
+    glBindRenderbuffer(GL_RENDERBUFFER, target.depth.id());
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+    glBindRenderbuffer(GL_RENDERBUFFER, 0);
+    target.framebuffer = gl::Framebuffer::create();
+    glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer.id());
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target.colour.id(), 0);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, target.depth.id());
+    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE)
+        throw RenderError("picking or outline target is incomplete (status " + std::to_string(status) + ")");
+    target.width = width;
+    target.height = height;
+}
+
+int PhongRenderer::pickPart(const Scene& scene, int width, int height, int x, int y) {
+    if (!mesh_ || x < 0 || y < 0 || x >= width || y >= height) return -1;
+    ensurePassTarget(pickTarget_, width, height, GL_R32I);
+    const Frame f = frameFor(scene, RenderTarget{pickTarget_.framebuffer.id(), 0, 0, width, height, 0});
+    glBindFramebuffer(GL_FRAMEBUFFER, pickTarget_.framebuffer.id());
+    glViewport(0, 0, width, height);
+    // Only the pixel asked about is rasterised; the triangles cover it as they do in draw().
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(x, y, 1, 1);
+    const GLint none[4] = {-1, 0, 0, 0};
+    glClearBufferiv(GL_COLOR, 0, none);
+    glClearDepth(1.0);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    setCulling(scene);
+    partId_.program->use();
+    const glm::mat4 mvp = f.projection * f.modelView;
+    glUniformMatrix4fv(partId_.modelViewProjection, 1, GL_FALSE, glm::value_ptr(mvp));
+    for (std::size_t i = 0; i < parts_.size(); ++i) {
+        glUniform1i(partId_.part, static_cast<GLint>(i));
+        mesh_.drawRange(parts_[i].firstIndex, parts_[i].indexCount);
+    }
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_SCISSOR_TEST);
+    GLint part = -1;
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glReadPixels(x, y, 1, 1, GL_RED_INTEGER, GL_INT, &part);
+    glUseProgram(0);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    return part >= 0 && static_cast<std::size_t>(part) < parts_.size() ? part : -1;
+}
+
+void PhongRenderer::drawOutline(const Frame& f, int part, float width) {
+    const RenderTarget& t = f.target;
+    // 1. The part's silhouette, alone, into the mask.
+    ensurePassTarget(maskTarget_, t.width, t.height, GL_R8);
+    glBindFramebuffer(GL_FRAMEBUFFER, maskTarget_.framebuffer.id());
+    glViewport(0, 0, t.width, t.height);
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    flat_.program->use();
+    const glm::mat4 mvp = f.projection * f.modelView;
+    glUniformMatrix4fv(flat_.modelViewProjection, 1, GL_FALSE, glm::value_ptr(mvp));
+    glUniform4f(flat_.colour, 1.0f, 1.0f, 1.0f, 1.0f);
+    const MeshPart& p = parts_[static_cast<std::size_t>(part)];
+    mesh_.drawRange(p.firstIndex, p.indexCount);
+    // 2. A band around it, over everything in the target.
+    glBindFramebuffer(GL_FRAMEBUFFER, t.framebuffer);
+    glViewport(t.x, t.y, t.width, t.height);
+    glDisable(GL_DEPTH_TEST);
+    outline_.program->use();
+    glUniform4f(outline_.viewport, static_cast<float>(t.x), static_cast<float>(t.y), static_cast<float>(t.width),
+                static_cast<float>(t.height));
+    glUniform1f(outline_.radius, std::max(1.0f, width));
+    glUniform4f(outline_.colour, 1.0f, 0.62f, 0.15f, 1.0f);
+    glUniform1i(outline_.mask, 0);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, maskTarget_.colour.id());
+    glBindVertexArray(emptyVertexArray_.id());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glEnable(GL_DEPTH_TEST);
 }
 
 void PhongRenderer::drawWireframe(const glm::mat4& modelViewProjection) {

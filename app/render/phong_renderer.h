@@ -1,18 +1,21 @@
 #pragma once
-// Draws a core Scene with the Phong equation into whatever framebuffer is bound. Owns the GPU
-// side only: programs (one per variant: shading, view, output, attenuation mode, enabled light
-// count and path, compiled on first use and cached), the uploaded mesh, the light uniform buffer
-// and the G-buffer. A material or light edit is a uniform update; turning a light on or off, or a
-// new shading model, compiles at most once; the mesh is uploaded only by setMesh().
+// Draws a core Scene with the Phong equation into the target it is given. Owns the GPU side only:
+// programs (one per variant: shading, view, output, attenuation mode, enabled light count and
+// path, compiled on first use and cached), the uploaded mesh with its parts (index ranges of one
+// vertex buffer), the light and material uniform buffers, and the G-buffer. A material or light
+// edit is a uniform-buffer update; turning a light on or off, or a new shading model, compiles at
+// most once; the mesh is uploaded only by setMesh(). Each part is drawn with its own material
+// (Scene::materialIdForPart).
 //
 // Two paths compute the same equation with the same GLSL functions:
-//   deferred, for single-sampled offscreen targets (headless, tests): normals and depth first,
-//     then equation (7) once per covered pixel;
+//   deferred, for single-sampled targets (headless, tests): normals, material index and depth
+//     first, then equation (7) once per covered pixel with that pixel's material;
 //   forward, for multisampled targets (the window's viewport, thumbnails, screenshots), for
 //     Gouraud (per-vertex) shading and on request (DrawOptions::forward). A deferred pass over
 //     4x MSAA was tried: on llvmpipe it cost twice the forward pass, as every sample is lit.
 #include "g_buffer.h"
 #include "gpu_mesh.h"
+#include "render_target.h"
 #include "shader_program.h"
 #include "shader_source.h"
 
@@ -24,6 +27,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace phong {
 
@@ -31,8 +35,11 @@ struct DrawOptions {
     bool lightMarkers = false; // a small sphere at each light (window default; off in headless)
     bool wireframe = false;    // triangle edges over the shaded model
     int highlightedLight = -1; // index of the light whose marker is drawn emphasised
+    int outlinedPart = -1;     // index of the mesh part drawn with an outline (the selection)
+    float outlineWidth = 2.0f; // in pixels
     bool forward = false;      // one pass, the equation per fragment of every triangle: to compare the paths
 };
+
 
 class PhongRenderer {
 public:
@@ -41,8 +48,15 @@ public:
 
     // Uploads the model's mesh; `normalization` is applied before the scene's model transform.
     void setMesh(const MeshData& mesh, const glm::mat4& normalization);
-    // Draws into the bound framebuffer, viewport (0, 0, width, height).
-    void draw(const Scene& scene, int width, int height, const DrawOptions& options = {});
+    // Clears the target's rectangle to the background and draws the scene into it. Leaves the
+    // target's framebuffer bound.
+    void draw(const Scene& scene, const RenderTarget& target, const DrawOptions& options = {});
+
+    // The index of the mesh part seen at pixel (x, y) of a `width` x `height` view of the scene
+    // (origin bottom left), or -1 where no part is. Drawn as draw() draws (single-sampled, the
+    // same transforms), so it is exact at part edges. Uses its own target; binds no other after.
+    int pickPart(const Scene& scene, int width, int height, int x, int y);
+    const std::vector<MeshPart>& parts() const { return parts_; }
 
     // Reads the GLSL files again (from disk when the source is a folder) and drops the cached
     // programs. On a compile error it throws RenderError and keeps drawing with the old ones.
@@ -71,17 +85,31 @@ private:
         Variant variant;
         std::unique_ptr<ShaderProgram> program;
         GLint modelView = -1, projection = -1, normalMatrix = -1, eyeToWorld = -1, inverseProjection = -1,
-              viewport = -1, ambient = -1, oa = -1, od = -1, os = -1, ka = -1, kd = -1, ks = -1, shininess = -1,
-              fatt = -1, attenuationC = -1, normals = -1, depth = -1;
+              viewport = -1, ambient = -1, materialIndex = -1, fatt = -1, attenuationC = -1, normals = -1, depth = -1;
     };
     // The deferred path's first pass: geometry only, so only the transforms.
     struct GBufferProgram {
         std::unique_ptr<ShaderProgram> program;
-        GLint modelView = -1, projection = -1, normalMatrix = -1;
+        GLint modelView = -1, projection = -1, normalMatrix = -1, materialIndex = -1;
     };
     struct FlatProgram {
         std::unique_ptr<ShaderProgram> program;
         GLint modelViewProjection = -1, colour = -1;
+    };
+    struct PartIdProgram {
+        std::unique_ptr<ShaderProgram> program;
+        GLint modelViewProjection = -1, part = -1;
+    };
+    struct OutlineProgram {
+        std::unique_ptr<ShaderProgram> program;
+        GLint viewport = -1, radius = -1, colour = -1, mask = -1;
+    };
+    // std140 layout of shaders/lighting.glsl's Material.
+    struct MaterialStd140 {
+        float ambient[4]; // Oa, ka
+        float diffuse[4]; // Od, kd
+        float specular[4]; // Os, ks
+        float shininess[4]; // n
     };
     // std140 layout of shaders/lighting.glsl's Light.
     struct LightStd140 {
@@ -93,16 +121,34 @@ private:
     struct Frame {
         glm::mat4 view, projection, modelView, inverseProjection;
         glm::mat3 normalMatrix, eyeToWorld;
-        int width, height, lightCount;
+        RenderTarget target;
+        int lightCount;
+    };
+    // A target of the size of the view, single-sampled: the picking pass's integer colour or the
+    // outline's mask, with depth. Reallocated only when the size changes.
+    struct PassTarget {
+        gl::Framebuffer framebuffer;
+        gl::Texture colour;
+        gl::Renderbuffer depth;
+        int width = 0, height = 0;
     };
 
     const LightingProgram& programFor(const Variant& variant);
     LightingProgram buildLightingProgram(const Variant& variant) const;
     GBufferProgram buildGBufferProgram() const;
     FlatProgram buildFlatProgram() const;
+    PartIdProgram buildPartIdProgram() const;
+    OutlineProgram buildOutlineProgram() const;
+    Frame frameFor(const Scene& scene, const RenderTarget& target) const;
+    void uploadLights(const Scene& scene, Frame& f);
+    void uploadMaterials(const Scene& scene);
     void setLightingUniforms(const LightingProgram& p, const Scene& scene, const Frame& f) const;
+    // Draws every part's range, setting `materialIndexUniform` to its material first.
+    void drawParts(GLint materialIndexUniform) const;
     void drawForward(const Scene& scene, const Frame& f);
-    void drawDeferred(const Scene& scene, const Frame& f, GLuint target);
+    void drawDeferred(const Scene& scene, const Frame& f);
+    void drawOutline(const Frame& f, int part, float width);
+    static void ensurePassTarget(PassTarget& target, int width, int height, GLenum internalFormat);
     void setCulling(const Scene& scene) const;
     void drawMarkers(const Scene& scene, const glm::mat4& view, const glm::mat4& projection, int highlighted);
     void drawWireframe(const glm::mat4& modelViewProjection);
@@ -111,9 +157,16 @@ private:
     std::map<int, LightingProgram> programs_; // keyed by Variant::key(); filled once per variant used
     GBufferProgram gbufferProgram_;
     FlatProgram flat_;
+    PartIdProgram partId_;
+    OutlineProgram outline_;
     std::size_t programsCompiled_ = 0;
     gl::Buffer lightBuffer_;
     std::array<LightStd140, kMaxLights> lightData_{}; // staging, reused every frame
+    gl::Buffer materialBuffer_;
+    std::array<MaterialStd140, kMaxMaterials> materialData_{}; // staging, reused every frame
+    std::vector<MeshPart> parts_;       // of the uploaded mesh
+    std::vector<GLint> partMaterial_;   // each part's material index, refreshed every draw (no allocation)
+    PassTarget pickTarget_, maskTarget_;
     gl::VertexArray emptyVertexArray_;                // for the full-screen triangle
     GBuffer gbuffer_;
     GpuMesh mesh_;

@@ -1,12 +1,14 @@
 #pragma once
-// Small rendered spheres for the preset list, one texture per distinct material, rendered on first
-// request and kept. Has its own renderer (a sphere mesh) so the scene's mesh is never swapped out.
+// Small rendered spheres for the preset and material lists: one texture per key (a preset, a
+// scene material), rendered on first request and again only when the material under that key
+// changes (into the same texture: an edit allocates nothing). Has its own renderer (a sphere mesh)
+// so the scene's mesh is never swapped out.
 #include "offscreen_target.h"
 #include "phong_renderer.h"
 
 #include <memory>
 #include <string>
-#include <utility>
+#include <string_view>
 #include <vector>
 
 namespace phong {
@@ -14,17 +16,25 @@ namespace phong {
 class ThumbnailCache {
 public:
     explicit ThumbnailCache(int size, ShaderSource source = {});
-    // The GL texture showing `material`; renders it the first time.
-    GLuint texture(const Material& material);
-    std::size_t size() const { return targets_.size(); }
+    // The GL texture showing `material` under `key`; renders it when new or changed.
+    GLuint texture(std::string_view key, const Material& material);
+    std::size_t size() const { return entries_.size(); }
+    // How many renders so far: tests check that an unchanged material is not drawn again.
+    std::size_t renders() const { return renders_; }
 
 private:
+    struct Entry {
+        std::string key;
+        Material material;
+        std::unique_ptr<OffscreenTarget> target;
+    };
     int size_;
     PhongRenderer renderer_;
     Scene scene_; // the preview scene: a sphere with two lights
-    // Looked up every frame for every tile: a linear search by value, which allocates nothing
-    // (a library holds tens of materials, not thousands).
-    std::vector<std::pair<Material, std::unique_ptr<OffscreenTarget>>> targets_;
+    // Looked up every frame for every tile: a linear search, which allocates nothing (a library
+    // holds tens of materials, a scene at most kMaxMaterials).
+    std::vector<Entry> entries_;
+    std::size_t renders_ = 0;
 };
 
 } // namespace phong

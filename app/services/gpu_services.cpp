@@ -3,17 +3,32 @@
 #include "image.h"
 #include "render_error.h"
 
+#include <algorithm>
 #include <cstdint>
 
 namespace phong {
 
-DrawOptions GpuServices::drawOptionsFor(const ViewportOptions& viewport) {
-    return DrawOptions{viewport.lightMarkers, viewport.wireframe, viewport.highlightedLight};
+DrawOptions GpuServices::drawOptionsFor(const EditorContext& c) {
+    DrawOptions options{c.viewport.lightMarkers, c.viewport.wireframe, c.viewport.highlightedLight};
+    const std::span<const MeshPart> parts = c.parts();
+    for (std::size_t i = 0; i < parts.size() && !c.selectedPart.empty(); ++i)
+        if (parts[i].name == c.selectedPart) options.outlinedPart = static_cast<int>(i);
+    options.outlineWidth = std::max(2.0f, 2.0f * c.viewport.pixelScale);
+    return options;
 }
 
-ImTextureID GpuServices::thumbnail(const Material& material) {
+int GpuServices::pickPart(int x, int y, int width, int height) {
+    if (!context_) return -1;
     try {
-        return reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(thumbnails_.texture(material)));
+        return renderer_.pickPart(context_->document.scene(), width, height, x, y);
+    } catch (const RenderError&) {
+        return -1;
+    }
+}
+
+ImTextureID GpuServices::thumbnail(std::string_view key, const Material& material) {
+    try {
+        return reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(thumbnails_.texture(key, material)));
     } catch (const RenderError&) {
         return nullptr; // the panel shows a plain swatch instead
     }
@@ -25,10 +40,11 @@ std::string GpuServices::saveViewportScreenshot(const std::filesystem::path& pat
         Image image;
         // The viewport alone: no panels (it is drawn offscreen) and no light markers, which are
         // handles for editing, not part of the picture. The wireframe overlay is kept: it is.
-        ViewportOptions withoutMarkers = context_->viewport;
-        withoutMarkers.lightMarkers = false;
-        withoutMarkers.highlightedLight = -1;
-        renderToImage(renderer_, context_->document.scene(), width, height, 4, drawOptionsFor(withoutMarkers), image);
+        DrawOptions options = drawOptionsFor(*context_);
+        options.lightMarkers = false;
+        options.highlightedLight = -1;
+        options.outlinedPart = -1; // the selection is a handle too
+        renderToImage(renderer_, context_->document.scene(), width, height, 4, options, image);
         writePng(path, image);
         return "";
     } catch (const std::exception& e) {

@@ -14,11 +14,13 @@ public:
     GpuServices(PhongRenderer& renderer, ThumbnailCache& thumbnails) : renderer_(renderer), thumbnails_(thumbnails) {}
     void attach(const EditorContext& context) { context_ = &context; }
 
-    ImTextureID thumbnail(const Material& material) override;
+    ImTextureID thumbnail(std::string_view key, const Material& material) override;
+    int pickPart(int x, int y, int width, int height) override;
     std::string saveViewportScreenshot(const std::filesystem::path& path, int width, int height) override;
     std::string reloadShaders() override;
 
-    static DrawOptions drawOptionsFor(const ViewportOptions& viewport);
+    // What the viewport shows besides the scene: the markers, the wireframe, the selected part's outline.
+    static DrawOptions drawOptionsFor(const EditorContext& context);
 
 private:
     PhongRenderer& renderer_;

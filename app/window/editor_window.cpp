@@ -140,8 +140,7 @@ private:
         if (width > 0 && height > 0) {
             if (!viewport_ || viewport_->width() != width || viewport_->height() != height)
                 viewport_ = std::make_unique<OffscreenTarget>(width, height, kViewportSamples); // on resize only
-            viewport_->bind();
-            renderer_.draw(c.document.scene(), width, height, GpuServices::drawOptionsFor(c.viewport));
+            renderer_.draw(c.document.scene(), viewport_->renderTarget(), GpuServices::drawOptionsFor(c));
             presentToWindow(*viewport_, width, height);
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         }

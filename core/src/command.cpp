@@ -3,6 +3,7 @@
 #include "phong/core/preset.h"
 #include "phong/core/property_path.h"
 #include "phong/core/scene_json.h"
+#include "phong/core/mesh.h"
 
 #include <algorithm>
 
@@ -39,8 +40,10 @@ Json SetPropertyCommand::toJson(const std::filesystem::path& baseDir) const {
     Json value = value_;
     // A model value carries a resolved path; write it relative to where the session is saved.
     if (path_ == "model" && value.is_object()) {
-        const JsonContext c{"", context_.baseDir, nullptr};
+        const JsonContext c{"", context_.baseDir, nullptr, context_.version};
+        const Json* assign = member(value_, "assign");
         value = phong::toJson(modelFromJson(value, Place(c, path_)), baseDir);
+        if (assign) value["assign"] = *assign;
     }
     return Json{{"op", "set"}, {"path", path_}, {"value", withTextsEncoded(value)}};
 }
@@ -89,25 +92,43 @@ Json RemoveLightCommand::toJson(const std::filesystem::path&) const {
 // --- LoadPresetCommand / LoadModelCommand ---
 
 void LoadPresetCommand::apply(Scene& scene) {
-    previous_ = scene.material;
-    scene.material = material_;
+    Material* m = scene.findMaterial(id_);
+    if (!m) throw InputError("no material with id " + quote(id_) + " to load the preset into");
+    previous_ = *m;
+    *m = material_;
 }
 
-void LoadPresetCommand::undo(Scene& scene) { scene.material = previous_; }
+void LoadPresetCommand::undo(Scene& scene) { scene.material(id_) = previous_; }
 
 Json LoadPresetCommand::toJson(const std::filesystem::path&) const {
     // Inline, so a saved session replays the same even after the preset file changes.
-    return Json{{"op", "load_preset"}, {"preset", presetToJson(material_)}};
+    return Json{{"op", "load_preset"}, {"material", id_}, {"preset", presetToJson(material_)}};
 }
 
 void LoadModelCommand::apply(Scene& scene) {
+    std::size_t count = scene.materials.size();
+    for (const auto& [id, m] : materials_) count += scene.findMaterial(id) ? 0 : 1;
+    if (count > static_cast<std::size_t>(kMaxMaterials))
+        throw InputError("the model's materials would make " + std::to_string(count) + ", more than the maximum of " +
+                         std::to_string(kMaxMaterials));
     previous_ = scene.model;
+    previousAssign_ = std::move(scene.assign);
+    scene.assign.clear();
     scene.model = model_;
+    added_.clear();
+    for (const auto& [id, m] : materials_)
+        if (scene.materials.emplace(id, m).second) added_.push_back(id);
 }
 
-void LoadModelCommand::undo(Scene& scene) { scene.model = previous_; }
+void LoadModelCommand::undo(Scene& scene) {
+    for (const std::string& id : added_) scene.materials.erase(id);
+    scene.model = previous_;
+    scene.assign = previousAssign_;
+}
 
 Json LoadModelCommand::toJson(const std::filesystem::path& baseDir) const {
+    // The materials are the OBJ's to give again when the event is read: a session says what
+    // the model is, and its MTL file says what it brings.
     return Json{{"op", "load_model"}, {"model", phong::toJson(model_, baseDir)}};
 }
 
@@ -116,23 +137,107 @@ std::string LoadModelCommand::label() const {
                                             : std::string(toString(model_.primitive)));
 }
 
+// --- AddMaterialCommand / RemoveMaterialCommand ---
+
+void AddMaterialCommand::apply(Scene& scene) {
+    if (scene.materials.size() >= static_cast<std::size_t>(kMaxMaterials))
+        throw InputError("cannot add material " + quote(id_) + ": the scene already has the maximum of " +
+                         std::to_string(kMaxMaterials) + " materials");
+    if (scene.findMaterial(id_)) throw InputError("a material with id " + quote(id_) + " already exists");
+    scene.materials.emplace(id_, material_);
+}
+
+void AddMaterialCommand::undo(Scene& scene) { scene.materials.erase(id_); }
+
+Json AddMaterialCommand::toJson(const std::filesystem::path&) const {
+    return Json{{"op", "add_material"}, {"id", id_}, {"material", phong::toJson(material_)}};
+}
+
+void RemoveMaterialCommand::apply(Scene& scene) {
+    const Material* m = scene.findMaterial(id_);
+    if (!m) throw InputError("no material with id " + quote(id_) + " to remove");
+    if (replacement_ == id_) throw InputError("a material cannot replace itself");
+    if (!scene.findMaterial(replacement_)) throw InputError("no material with id " + quote(replacement_) + " to replace it");
+    removed_ = *m;
+    reassigned_.clear();
+    for (auto& [part, id] : scene.assign)
+        if (id == id_) {
+            id = replacement_;
+            reassigned_.push_back(part);
+        }
+    scene.materials.erase(id_);
+}
+
+void RemoveMaterialCommand::undo(Scene& scene) {
+    scene.materials.emplace(id_, removed_);
+    for (const std::string& part : reassigned_) scene.assign[part] = id_;
+}
+
+Json RemoveMaterialCommand::toJson(const std::filesystem::path&) const {
+    return Json{{"op", "remove_material"}, {"id", id_}, {"replacement", replacement_}};
+}
+
+// --- CompositeCommand ---
+
+CompositeCommand::CompositeCommand(const CompositeCommand& other) : label_(other.label_) {
+    for (const auto& c : other.commands_) commands_.push_back(c->clone());
+}
+
+void CompositeCommand::apply(Scene& scene) {
+    std::size_t applied = 0;
+    try {
+        for (; applied < commands_.size(); ++applied) commands_[applied]->apply(scene);
+    } catch (...) {
+        while (applied-- > 0) commands_[applied]->undo(scene);
+        throw;
+    }
+}
+
+void CompositeCommand::undo(Scene& scene) {
+    for (std::size_t i = commands_.size(); i-- > 0;) commands_[i]->undo(scene);
+}
+
+Json CompositeCommand::toJson(const std::filesystem::path& baseDir) const {
+    Json events = Json::array();
+    for (const auto& c : commands_) events.push_back(c->toJson(baseDir));
+    return Json{{"op", "group"}, {"label", toJsonText(label_)}, {"events", events}};
+}
+
+std::vector<std::unique_ptr<Command>> sceneDifference(const Scene& from, const Scene& to) {
+    const Json before = phong::toJson(from, {}), after = phong::toJson(to, {});
+    std::vector<std::unique_ptr<Command>> edits;
+    for (const auto& [key, value] : after.items())
+        if (!before.contains(key) || before[key] != value) edits.push_back(std::make_unique<SetPropertyCommand>(key, value));
+    return edits;
+}
+
+std::unique_ptr<Command> makeDeleteMaterial(const Scene& scene, std::span<const MeshPart> parts, const std::string& id,
+                                            const std::string& replacement) {
+    std::vector<std::unique_ptr<Command>> edits;
+    // Parts drawn with it by their own material name get the replacement by assignment.
+    for (const MeshPart& part : parts)
+        if (scene.materialIdForPart(part.name, part.material) == id && !scene.assign.count(part.name))
+            edits.push_back(std::make_unique<SetPropertyCommand>(assignPath(part.name), replacement));
+    edits.push_back(std::make_unique<RemoveMaterialCommand>(id, replacement));
+    return std::make_unique<CompositeCommand>("Delete material " + id, std::move(edits));
+}
+
 // --- reading ---
 
 namespace {
 
-// Type errors and clamp warnings belong to reading, with the event's place: try the value on a
-// scratch scene that has the light the path names. Whether that light exists in the real scene
-// is for apply() to say.
-void checkSetValue(const std::string& path, const Json& value, const Place& place) {
-    Scene scratch = defaultScene();
-    // Fields only an OBJ model has (crease_deg) are checked against one; no file is read here.
-    if (path.starts_with("model.")) scratch.model.objPath = "scratch.obj";
-    const std::string lightsPrefix = "lights.";
-    if (path.starts_with(lightsPrefix)) {
-        const std::string id = path.substr(lightsPrefix.size(), path.find('.', lightsPrefix.size()) - lightsPrefix.size());
-        if (isValidLightId(id) && !scratch.findLight(id)) scratch.lights.push_back(PointLight{id});
-    }
-    setProperty(scratch, path, value, place);
+// A version-1 path of the one material, as the default material's.
+std::string canonicalPath(std::string path, const Place& place) {
+    if (!readsOneMaterial(place)) return path;
+    if (path == "material") return materialPath(kDefaultMaterialId);
+    if (path.starts_with("material.")) return materialPath(kDefaultMaterialId, std::string_view(path).substr(9));
+    return path;
+}
+
+std::string readMaterialId(const Json& value, const Place& place) {
+    std::string id = readString(value, place);
+    if (!isValidMaterialId(id)) place.fail(quote(id) + " is not a valid material id (1 to 128 bytes, no control characters)");
+    return id;
 }
 
 } // namespace
@@ -149,9 +254,9 @@ std::unique_ptr<Command> commandFromJson(const Json& event, const Place& place) 
     };
     if (name == "set") {
         warnUnknownKeys(event, {"op", "t", "path", "value"}, place);
-        const std::string path = readString(required("path"), place / "path");
+        const std::string path = canonicalPath(readString(required("path"), place / "path"), place);
         const Json& value = required("value");
-        checkSetValue(path, value, place / "value");
+        checkPropertyValue(path, value, place / "value");
         return std::make_unique<SetPropertyCommand>(path, value, place.context());
     }
     if (name == "add_light") {
@@ -163,22 +268,58 @@ std::unique_ptr<Command> commandFromJson(const Json& event, const Place& place) 
         return std::make_unique<RemoveLightCommand>(readString(required("id"), place / "id"));
     }
     if (name == "load_preset") {
-        warnUnknownKeys(event, {"op", "t", "preset", "file"}, place);
+        warnUnknownKeys(event, {"op", "t", "preset", "file", "material"}, place);
         const Json* inlinePreset = member(event, "preset");
         const Json* file = member(event, "file");
         if ((inlinePreset != nullptr) == (file != nullptr)) place.fail("load_preset needs exactly one of \"preset\" or \"file\"");
-        if (inlinePreset) return std::make_unique<LoadPresetCommand>(presetFromJson(*inlinePreset, place / "preset"));
+        // Version 1 has one material; later versions say which material the preset replaces.
+        std::string id(kDefaultMaterialId);
+        if (const Json* material = member(event, "material")) {
+            id = readMaterialId(*material, place / "material");
+        } else if (!readsOneMaterial(place)) {
+            place.fail("load_preset needs \"material\": the id of the material it replaces");
+        }
+        if (inlinePreset) return std::make_unique<LoadPresetCommand>(id, presetFromJson(*inlinePreset, place / "preset"));
         std::filesystem::path path = readText(*file, place / "file");
         if (path.is_relative()) path = place.context().baseDir / path;
         try {
-            return std::make_unique<LoadPresetCommand>(loadPreset(path, place.context().diagnostics), path);
+            return std::make_unique<LoadPresetCommand>(id, loadPreset(path, place.context().diagnostics), path);
         } catch (const InputError& e) {
             (place / "file").fail(e.what());
         }
     }
     if (name == "load_model") {
         warnUnknownKeys(event, {"op", "t", "model"}, place);
-        return std::make_unique<LoadModelCommand>(modelFromJson(required("model"), place / "model"));
+        ModelSource model = modelFromJson(required("model"), place / "model");
+        if (!model.useMtl) return std::make_unique<LoadModelCommand>(std::move(model));
+        try {
+            MaterialMap materials = modelMaterials(model, place.context().diagnostics);
+            return std::make_unique<LoadModelCommand>(std::move(model), std::move(materials));
+        } catch (const InputError& e) {
+            (place / "model").fail(e.what());
+        }
+    }
+    if (name == "add_material") {
+        warnUnknownKeys(event, {"op", "t", "id", "material"}, place);
+        std::string id = readMaterialId(required("id"), place / "id");
+        const Json* material = member(event, "material");
+        return std::make_unique<AddMaterialCommand>(std::move(id), material ? materialFromJson(*material, place / "material")
+                                                                            : Material{});
+    }
+    if (name == "remove_material") {
+        warnUnknownKeys(event, {"op", "t", "id", "replacement"}, place);
+        return std::make_unique<RemoveMaterialCommand>(readMaterialId(required("id"), place / "id"),
+                                                       readMaterialId(required("replacement"), place / "replacement"));
+    }
+    if (name == "group") {
+        warnUnknownKeys(event, {"op", "t", "label", "events"}, place);
+        const Json* label = member(event, "label");
+        const Json& events = required("events");
+        requireArray(events, place / "events");
+        std::vector<std::unique_ptr<Command>> commands;
+        for (std::size_t i = 0; i < events.size(); ++i) commands.push_back(commandFromJson(events[i], (place / "events")[i]));
+        return std::make_unique<CompositeCommand>(label ? readText(*label, place / "label") : std::string("Group"),
+                                                  std::move(commands));
     }
     (place / "op").fail("unknown op " + quote(name));
 }

@@ -29,7 +29,7 @@ bool Document::undo() {
     // Undoing a step made before the recording began cannot replay as "undo" (the replay has no
     // such step): it is recorded as the edits that give the same scene.
     const bool beforeRecording = recording_on_ && history_.cursor() <= recordingBase_;
-    const Json before = beforeRecording ? toJson(scene_, {}) : Json();
+    const Scene before = beforeRecording ? scene_ : Scene();
     if (!history_.undo(scene_)) return false;
     ++revision_;
     if (beforeRecording) {
@@ -42,7 +42,7 @@ bool Document::undo() {
 
 bool Document::redo() {
     const bool beforeRecording = recording_on_ && history_.cursor() < recordingBase_;
-    const Json before = beforeRecording ? toJson(scene_, {}) : Json();
+    const Scene before = beforeRecording ? scene_ : Scene();
     if (!history_.redo(scene_)) return false;
     ++revision_;
     if (beforeRecording) {
@@ -53,12 +53,9 @@ bool Document::redo() {
     return true;
 }
 
-void Document::recordDifference(const Json& before) {
-    const Json after = toJson(scene_, {});
-    for (const auto& [key, value] : after.items()) {
-        if (before.contains(key) && before[key] == value) continue;
-        record(SessionEvent{SessionEvent::Kind::Edit, 0.0, std::make_shared<SetPropertyCommand>(key, value), {}}, false);
-    }
+void Document::recordDifference(const Scene& before) {
+    for (std::unique_ptr<Command>& edit : sceneDifference(before, scene_))
+        record(SessionEvent{SessionEvent::Kind::Edit, 0.0, std::shared_ptr<const Command>(std::move(edit)), {}}, false);
 }
 
 void Document::reset(Scene scene) {

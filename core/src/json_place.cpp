@@ -225,7 +225,7 @@ Json readJsonFile(const std::filesystem::path& path) {
     return parseJsonText(readInputFile(path, InputKind::JsonText), path.string());
 }
 
-void checkFormatHeader(const Json& root, std::string_view format, int maxVersion, const Place& place) {
+int checkFormatHeader(const Json& root, std::string_view format, int maxVersion, const Place& place) {
     requireObject(root, place);
     const Json* f = member(root, "format");
     if (!f) place.fail("missing \"format\": \"" + std::string(format) + "\"");
@@ -239,6 +239,7 @@ void checkFormatHeader(const Json& root, std::string_view format, int maxVersion
         (place / "version")
             .fail("version " + std::to_string(version) + " is newer than this build reads (up to " +
                   std::to_string(maxVersion) + ")");
+    return version;
 }
 
 } // namespace phong

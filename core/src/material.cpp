@@ -1,5 +1,7 @@
 #include "phong/core/material.h"
 
+#include "phong/core/diagnostics.h"
+
 #include <algorithm>
 #include <glm/common.hpp>
 
@@ -16,6 +18,18 @@ Material materialFromReflectances(std::string name, glm::vec3 ambient, glm::vec3
     const SplitReflectance a = splitReflectance(ambient), d = splitReflectance(diffuse), s = splitReflectance(specular);
     return Material{std::move(name), a.colour, d.colour, s.colour, a.coefficient, d.coefficient, s.coefficient,
                     std::clamp(n, kShininessMin, kShininessMax)};
+}
+
+bool isValidMaterialId(std::string_view id) {
+    if (id.empty() || id.size() > kMaxMaterialIdBytes || !isValidUtf8(id)) return false;
+    return std::none_of(id.begin(), id.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; });
+}
+
+std::string materialIdFromName(std::string_view name) {
+    if (isValidMaterialId(name)) return std::string(name);
+    std::string id = name.empty() ? std::string("unnamed") : printable(name, kMaxMaterialIdBytes / 4);
+    std::replace_if(id.begin(), id.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; }, '?');
+    return id;
 }
 
 } // namespace phong

@@ -3,22 +3,15 @@
 namespace phong {
 
 std::shared_ptr<const MeshData> MeshCache::get(const ModelSource& model, Diagnostics* diagnostics) {
-    if (const auto it = entries_.find(model); it != entries_.end()) return it->second.mesh;
-    Entry entry;
-    if (model.isObj()) {
-        ObjModel obj = loadObj(model.objPath, diagnostics, model.creaseDeg);
-        entry.mesh = std::make_shared<const MeshData>(std::move(obj.mesh));
-        entry.materials = std::move(obj.materials);
-    } else {
-        entry.mesh = std::make_shared<const MeshData>(makePrimitive(model.primitive));
-    }
-    return entries_.emplace(model, std::move(entry)).first->second.mesh;
+    if (const auto it = entries_.find(model); it != entries_.end()) return it->second;
+    auto mesh = std::make_shared<const MeshData>(model.isObj() ? loadObj(model.objPath, diagnostics, model.creaseDeg).mesh
+                                                               : makePrimitive(model.primitive));
+    return entries_.emplace(model, std::move(mesh)).first->second;
 }
 
-const std::vector<Material>& MeshCache::materialsOf(const ModelSource& model) const {
-    static const std::vector<Material> none;
+const MeshData* MeshCache::find(const ModelSource& model) const {
     const auto it = entries_.find(model);
-    return it == entries_.end() ? none : it->second.materials;
+    return it == entries_.end() ? nullptr : it->second.get();
 }
 
 } // namespace phong

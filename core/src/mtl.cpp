@@ -82,6 +82,19 @@ std::string materialsToMtl(std::span<const Material> materials) {
 
 std::string materialToMtl(const Material& m) { return materialsToMtl(std::span<const Material>(&m, 1)); }
 
+std::string materialsToMtl(const MaterialMap& materials) {
+    std::vector<Material> named;
+    for (const auto& [id, m] : materials) {
+        named.push_back(m);
+        named.back().name = id;
+    }
+    return materialsToMtl(named);
+}
+
+void saveMtl(const std::filesystem::path& path, const MaterialMap& materials) {
+    writeFileAtomically(path, materialsToMtl(materials));
+}
+
 void saveMtl(const std::filesystem::path& path, const Material& material) {
     writeFileAtomically(path, materialToMtl(material));
 }

@@ -1,7 +1,6 @@
 // OBJ files into meshes: the text read once (obj_text), polygons triangulated in their own plane
 // (polygon_triangulation), normals from the file or generated with a crease angle, the MTL files
 // read through readInputFile.
-#include "mtl_material.h"
 #include "obj_text.h"
 #include "polygon_triangulation.h"
 #include "position_weld.h"
@@ -18,22 +17,6 @@
 
 namespace phong {
 namespace {
-
-// Every "mtllib" the file names, relative to its folder; one that cannot be read is a warning.
-std::vector<Material> readMaterialLibraries(const ObjText& obj, const std::filesystem::path& folder,
-                                            Diagnostics* diagnostics) {
-    std::vector<Material> materials;
-    for (const std::string& name : obj.materialLibraries) {
-        const std::filesystem::path path = folder / name;
-        try {
-            for (Material& m : parseMtl(readInputFile(path, InputKind::Mtl), path.string(), diagnostics))
-                materials.push_back(std::move(m));
-        } catch (const InputError& e) {
-            if (diagnostics) diagnostics->warn(std::string("material library skipped: ") + e.what());
-        }
-    }
-    return materials;
-}
 
 struct Triangles {
     std::vector<std::uint32_t> corners; // three global corner indices per triangle
@@ -96,6 +79,58 @@ struct Incidence {
 
 ObjModel buildModel(const ObjText& obj, const std::filesystem::path& path, Diagnostics* diagnostics, float creaseDeg);
 
+// Reorders the triangles so each part's are contiguous (parts in the order the file first uses
+// them, triangles in file order within each) and names the parts.
+void orderIntoParts(const ObjText& obj, const std::vector<std::uint32_t>& triangleFace, const std::filesystem::path& path,
+                    MeshData& mesh) {
+    // One part per distinct (object, material): a group that comes back later joins its part.
+    std::vector<std::uint32_t> partOfGroup(obj.groups.size());
+    std::vector<std::pair<std::string, std::string>> keys; // (object, material) of each part
+    for (std::size_t g = 0; g < obj.groups.size(); ++g) {
+        const std::pair<std::string, std::string> key{obj.groups[g].object, obj.groups[g].material};
+        const auto it = std::find(keys.begin(), keys.end(), key);
+        partOfGroup[g] = static_cast<std::uint32_t>(it - keys.begin());
+        if (it == keys.end()) keys.push_back(key);
+    }
+    const std::size_t triangleCount = triangleFace.size();
+    std::vector<std::uint32_t> partOfTriangle(triangleCount);
+    std::vector<std::uint32_t> count(keys.size() + 1, 0);
+    for (std::size_t t = 0; t < triangleCount; ++t) {
+        partOfTriangle[t] = partOfGroup[obj.faces[triangleFace[t]].group];
+        ++count[partOfTriangle[t] + 1];
+    }
+    for (std::size_t p = 1; p < count.size(); ++p) count[p] += count[p - 1];
+    if (keys.size() > 1) { // a counting sort, stable: each part keeps the file's triangle order
+        std::vector<std::uint32_t> sorted(mesh.indices.size());
+        std::vector<std::uint32_t> next(count.begin(), count.end() - 1);
+        for (std::size_t t = 0; t < triangleCount; ++t) {
+            const std::uint32_t at = next[partOfTriangle[t]]++;
+            std::copy_n(mesh.indices.begin() + static_cast<std::ptrdiff_t>(3 * t), 3,
+                        sorted.begin() + static_cast<std::ptrdiff_t>(3 * at));
+        }
+        mesh.indices = std::move(sorted);
+    }
+    // Names a user can tell apart: the object's name, with its material where the object has
+    // several; the file's name for faces outside any object.
+    const std::string stem = path.stem().string().empty() ? std::string("model") : path.stem().string();
+    std::vector<std::string> used;
+    for (std::size_t p = 0; p < keys.size(); ++p) {
+        const auto& [object, material] = keys[p];
+        const bool several = std::count_if(keys.begin(), keys.end(), [&](const auto& k) { return k.first == object; }) > 1;
+        std::string name = object.empty() ? stem : object;
+        if (several && !material.empty()) name += " (" + material + ")";
+        name = materialIdFromName(name);
+        const std::string base = name;
+        for (int i = 2; std::find(used.begin(), used.end(), name) != used.end(); ++i) name = base + " " + std::to_string(i);
+        used.push_back(name);
+        const std::uint32_t triangles = count[p + 1] - count[p];
+        if (triangles == 0) continue; // a group whose faces were all degenerate
+        mesh.parts.push_back(MeshPart{name, material.empty() ? std::string() : materialIdFromName(material), 3 * count[p],
+                                      3 * triangles});
+    }
+}
+
+
 } // namespace
 
 ObjModel loadObj(const std::filesystem::path& path, Diagnostics* diagnostics, float creaseDeg) {
@@ -123,7 +158,6 @@ ObjModel buildModel(const ObjText& obj, const std::filesystem::path& path, Diagn
     for (const ObjText::Group& g : obj.groups)
         if (std::find(model.objects.begin(), model.objects.end(), g.object) == model.objects.end())
             model.objects.push_back(g.object);
-    model.materials = readMaterialLibraries(obj, path.parent_path(), diagnostics);
 
     std::vector<glm::vec3> faceNormals;
     const Triangles triangles = triangulateFaces(obj, file, faceNormals, diagnostics);
@@ -217,6 +251,7 @@ ObjModel buildModel(const ObjText& obj, const std::filesystem::path& path, Diagn
         }
         mesh.indices[c] = it->second;
     }
+    orderIntoParts(obj, triangles.face, path, mesh);
     mesh.bounds = computeBounds(mesh.vertices);
     mesh.closedOutward = isClosedOutward(mesh);
     return model;

@@ -53,7 +53,8 @@ private:
 
 class Reader {
 public:
-    Reader(std::string file, Diagnostics* diagnostics) : file_(std::move(file)), diagnostics_(diagnostics) {
+    Reader(std::string file, Diagnostics* diagnostics, bool structureOnly)
+        : file_(std::move(file)), diagnostics_(diagnostics), structureOnly_(structureOnly) {
         out_.groups.push_back({"", ""});
     }
 
@@ -62,6 +63,11 @@ public:
         statement_.reset(text);
         const std::string_view keyword = statement_.next();
         if (keyword.empty()) return;
+        if (structureOnly_ && (keyword == "v" || keyword == "vn" || keyword == "vt")) return;
+        if (structureOnly_ && (keyword == "f" || keyword == "fo")) {
+            out_.faces.push_back(ObjText::Face{0, 0, smoothing_, line_, currentGroup()});
+            return;
+        }
         if (keyword == "v") {
             out_.positions.push_back(vector3("a vertex position"));
         } else if (keyword == "vn") {
@@ -87,6 +93,7 @@ public:
     }
 
     ObjText finish() {
+        if (structureOnly_) return std::move(out_);
         for (const auto& [corner, line] : forward_) {
             if (out_.corners[corner].position >= out_.positions.size()) {
                 line_ = line;
@@ -273,6 +280,7 @@ private:
 
     std::string file_;
     Diagnostics* diagnostics_;
+    bool structureOnly_;
     ObjText out_;
     Statement statement_;
     std::uint32_t line_ = 0;
@@ -287,8 +295,10 @@ private:
 
 } // namespace
 
-ObjText readObjText(std::string_view text, const std::string& file, Diagnostics* diagnostics) {
-    Reader reader(file, diagnostics);
+namespace {
+
+ObjText read(std::string_view text, const std::string& file, Diagnostics* diagnostics, bool structureOnly) {
+    Reader reader(file, diagnostics, structureOnly);
     std::uint32_t number = 0;
     std::string joined; // a statement continued over lines with '\'
     std::uint32_t joinedFrom = 0;
@@ -321,5 +331,13 @@ ObjText readObjText(std::string_view text, const std::string& file, Diagnostics*
     if (!joined.empty()) reader.line(joined, joinedFrom);
     return reader.finish();
 }
+
+} // namespace
+
+ObjText readObjText(std::string_view text, const std::string& file, Diagnostics* diagnostics) {
+    return read(text, file, diagnostics, false);
+}
+
+ObjText readObjStructure(std::string_view text, const std::string& file) { return read(text, file, nullptr, true); }
 
 } // namespace phong

@@ -50,4 +50,9 @@ struct ObjText {
 
 ObjText readObjText(std::string_view text, const std::string& file, Diagnostics* diagnostics);
 
+// Only the file's structure: the groups (with one Face per "f", its corners not read), the
+// "mtllib" names. For the materials a model brings, read before (and much faster than) its mesh.
+// Nothing is checked but the statements themselves, and nothing is warned about.
+ObjText readObjStructure(std::string_view text, const std::string& file);
+
 } // namespace phong

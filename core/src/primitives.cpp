@@ -91,7 +91,9 @@ MeshData makeSphere(int slices, int stacks) {
     });
 }
 
-MeshData makePrimitive(Primitive primitive) {
+namespace {
+
+MeshData primitiveMesh(Primitive primitive) {
     switch (primitive) {
     case Primitive::Sphere: return makeSphere(96, 48);
     case Primitive::Cube: return makeCube();
@@ -112,6 +114,14 @@ MeshData makePrimitive(Primitive primitive) {
         });
     }
     return makeSphere(96, 48);
+}
+
+} // namespace
+
+MeshData makePrimitive(Primitive primitive) {
+    MeshData mesh = primitiveMesh(primitive);
+    mesh.parts = {MeshPart{std::string(toString(primitive)), {}, 0, static_cast<std::uint32_t>(mesh.indices.size())}};
+    return mesh;
 }
 
 } // namespace phong

@@ -20,7 +20,10 @@ float srgbEncode(float c) {
 } // namespace
 
 LightingTerms evaluateLighting(const Scene& scene, glm::vec3 P, glm::vec3 N, glm::vec3 eye) {
-    const Material& m = scene.material;
+    return evaluateLighting(scene, scene.material(), P, N, eye);
+}
+
+LightingTerms evaluateLighting(const Scene& scene, const Material& m, glm::vec3 P, glm::vec3 N, glm::vec3 eye) {
     const glm::vec3 unitN = facingNormal(P, N, eye);
     const glm::vec3 V = glm::normalize(eye - P);
 
@@ -71,18 +74,27 @@ glm::vec3 viewTerms(DebugView view, const LightingTerms& terms) {
 } // namespace
 
 glm::vec3 shadeReference(const Scene& scene, glm::vec3 P, glm::vec3 N, glm::vec3 eye) {
+    return shadeReference(scene, scene.material(), P, N, eye);
+}
+
+glm::vec3 shadeReference(const Scene& scene, const Material& material, glm::vec3 P, glm::vec3 N, glm::vec3 eye) {
     if (scene.view == DebugView::Normals) return facingNormal(P, N, eye) * 0.5f + 0.5f;
-    return encodeOutput(scene.output, viewTerms(scene.view, evaluateLighting(scene, P, N, eye)));
+    return encodeOutput(scene.output, viewTerms(scene.view, evaluateLighting(scene, material, P, N, eye)));
 }
 
 glm::vec3 shadeGouraudReference(const Scene& scene, const std::array<glm::vec3, 3>& P, const std::array<glm::vec3, 3>& N,
                                 glm::vec3 barycentric, glm::vec3 eye) {
+    return shadeGouraudReference(scene, scene.material(), P, N, barycentric, eye);
+}
+
+glm::vec3 shadeGouraudReference(const Scene& scene, const Material& material, const std::array<glm::vec3, 3>& P,
+                                const std::array<glm::vec3, 3>& N, glm::vec3 barycentric, glm::vec3 eye) {
     const glm::vec3 point = barycentric.x * P[0] + barycentric.y * P[1] + barycentric.z * P[2];
     if (scene.view == DebugView::Normals)
-        return shadeReference(scene, point, barycentric.x * N[0] + barycentric.y * N[1] + barycentric.z * N[2], eye);
+        return shadeReference(scene, material, point, barycentric.x * N[0] + barycentric.y * N[1] + barycentric.z * N[2], eye);
     glm::vec3 blended(0.0f);
     for (int i = 0; i < 3; ++i)
-        blended += barycentric[i] * viewTerms(scene.view, evaluateLighting(scene, P[static_cast<std::size_t>(i)],
+        blended += barycentric[i] * viewTerms(scene.view, evaluateLighting(scene, material, P[static_cast<std::size_t>(i)],
                                                                           N[static_cast<std::size_t>(i)], eye));
     return encodeOutput(scene.output, blended);
 }

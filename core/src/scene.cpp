@@ -2,6 +2,8 @@
 
 #include <array>
 #include <cmath>
+#include <iterator>
+#include <stdexcept>
 #include <glm/geometric.hpp>
 #include <glm/ext/matrix_clip_space.hpp>
 #include <glm/ext/matrix_transform.hpp>
@@ -50,6 +52,45 @@ std::string Scene::unusedLightId() const {
     }
 }
 
+const Material* Scene::findMaterial(std::string_view id) const {
+    const auto it = materials.find(id);
+    return it == materials.end() ? nullptr : &it->second;
+}
+
+Material* Scene::findMaterial(std::string_view id) {
+    return const_cast<Material*>(std::as_const(*this).findMaterial(id));
+}
+
+const Material& Scene::material(std::string_view id) const {
+    if (const Material* m = findMaterial(id)) return *m;
+    throw std::out_of_range("no material with id " + std::string(id));
+}
+
+Material& Scene::material(std::string_view id) { return const_cast<Material&>(std::as_const(*this).material(id)); }
+
+std::string Scene::unusedMaterialId(std::string_view base) const {
+    std::string id(base.empty() ? "material" : base);
+    if (!findMaterial(id)) return id;
+    for (int i = 2;; ++i) {
+        std::string numbered = id + " " + std::to_string(i);
+        if (!findMaterial(numbered)) return numbered;
+    }
+}
+
+const std::string& Scene::materialIdForPart(std::string_view partName, std::string_view partMaterial) const {
+    if (const auto a = assign.find(partName); a != assign.end())
+        if (const auto m = materials.find(a->second); m != materials.end()) return m->first;
+    if (model.useMtl && !partMaterial.empty())
+        if (const auto m = materials.find(partMaterial); m != materials.end()) return m->first;
+    if (const auto m = materials.find(kDefaultMaterialId); m != materials.end()) return m->first;
+    return materials.begin()->first;
+}
+
+int Scene::materialIndex(std::string_view id) const {
+    const auto it = materials.find(id);
+    return it == materials.end() ? -1 : static_cast<int>(std::distance(materials.begin(), it));
+}
+
 Scene defaultScene() {
     Scene scene;
     scene.lights.push_back(PointLight{"key", {3.0f, 3.0f, 4.0f}, {1.0f, 1.0f, 1.0f}, {1.0f, 1.0f, 1.0f}, true});
@@ -90,7 +131,20 @@ std::optional<Enum> valueOf(const NameTable<Enum, N>& table, std::string_view na
     return std::nullopt;
 }
 
+template <typename Enum, std::size_t N>
+std::string namesOf(const NameTable<Enum, N>& table) {
+    std::string names;
+    for (const auto& [e, n] : table) names += (names.empty() ? "" : ", ") + std::string(n);
+    return names;
+}
+
 } // namespace
+
+std::string primitiveNames() { return namesOf(kPrimitiveNames); }
+std::string shadingNames() { return namesOf(kShadingNames); }
+std::string viewNames() { return namesOf(kViewNames); }
+std::string outputNames() { return namesOf(kOutputNames); }
+std::string attenuationModeNames() { return namesOf(kAttenuationNames); }
 
 std::string_view toString(Primitive v) { return nameOf(kPrimitiveNames, v); }
 std::string_view toString(ShadingModel v) { return nameOf(kShadingNames, v); }

@@ -1,16 +1,21 @@
 #include "phong/core/scene_json.h"
 
+#include "phong/core/field_schema.h"
+
 #include <set>
 
 namespace phong {
 namespace {
 
-template <typename Enum>
-Enum readEnum(const Json& value, const Place& place, std::optional<Enum> (*parse)(std::string_view),
-              std::string_view choices) {
-    const std::string name = readString(value, place);
-    if (const std::optional<Enum> e = parse(name)) return *e;
-    place.fail(quote(name) + " is not one of " + std::string(choices));
+// The keys a reader knows: its table's, and `extra`.
+template <typename T>
+void warnUnknownFields(const Json& object, std::span<const Field<T>> fields, std::initializer_list<std::string_view> extra,
+                       const Place& place) {
+    for (const auto& [key, value] : object.items()) {
+        bool known = findField(fields, key) != nullptr;
+        for (std::string_view k : extra) known = known || k == key;
+        if (!known) (place / printable(key, 64)).warn("unknown key ignored");
+    }
 }
 
 // Reads `object[key]` with `read` when present.
@@ -19,108 +24,67 @@ void readOptional(const Json& object, std::string_view key, const Place& place, 
     if (const Json* v = member(object, key)) target = read(*v, place / key);
 }
 
-glm::vec3 readColour(const Json& v, const Place& p) { return readVec3Clamped(v, p, 0.0f, 1.0f); }
-glm::vec3 readIntensity(const Json& v, const Place& p) { return readVec3Clamped(v, p, 0.0f, 1000.0f); }
-float readUnit(const Json& v, const Place& p) { return readClamped(v, p, 0.0f, 1.0f); }
-
 } // namespace
 
-Json toJson(const Material& m) {
-    return Json{{"name", toJsonText(m.name)}, {"Oa", toJson(m.Oa)}, {"Od", toJson(m.Od)}, {"Os", toJson(m.Os)},
-                {"ka", m.ka},     {"kd", m.kd},         {"ks", m.ks},         {"n", m.n}};
-}
+bool readsOneMaterial(const Place& place) { return place.context().version == 1; }
+
+Json toJson(const Material& m) { return fieldsToJson(m, materialFields()); }
 
 Material materialFromJson(const Json& value, const Place& place, const Material& defaults) {
     requireObject(value, place);
-    warnUnknownKeys(value, {"name", "Oa", "Od", "Os", "ka", "kd", "ks", "n", "format", "version"}, place);
+    warnUnknownFields(value, materialFields(), {"format", "version"}, place);
     Material m = defaults;
-    readOptional(value, "name", place, m.name, readText);
-    readOptional(value, "Oa", place, m.Oa, readColour);
-    readOptional(value, "Od", place, m.Od, readColour);
-    readOptional(value, "Os", place, m.Os, readColour);
-    readOptional(value, "ka", place, m.ka, readUnit);
-    readOptional(value, "kd", place, m.kd, readUnit);
-    readOptional(value, "ks", place, m.ks, readUnit);
-    readOptional(value, "n", place, m.n,
-                 [](const Json& v, const Place& p) { return readClamped(v, p, kShininessMin, kShininessMax); });
+    readFields(m, value, place, materialFields());
     return m;
 }
 
 Json toJson(const PointLight& light) {
-    return Json{{"id", light.id},
-                {"position", toJson(light.position)},
-                {"ld", toJson(light.ld)},
-                {"ls", toJson(light.ls)},
-                {"enabled", light.enabled}};
+    Json j = fieldsToJson(light, lightFields());
+    j["id"] = light.id;
+    return j;
+}
+
+std::string readLightId(const Json& value, const Place& place) {
+    std::string id = readString(value, place);
+    if (!isValidLightId(id)) place.fail(quote(id) + " is not a valid light id (1 to 32 of A-Z a-z 0-9 _ -)");
+    return id;
 }
 
 PointLight lightFromJson(const Json& value, const Place& place) {
     requireObject(value, place);
-    warnUnknownKeys(value, {"id", "position", "ld", "ls", "enabled"}, place);
+    warnUnknownFields(value, lightFields(), {"id"}, place);
     PointLight light;
     const Json* id = member(value, "id");
     if (!id) place.fail("a light needs an \"id\"");
-    light.id = readString(*id, place / "id");
-    if (!isValidLightId(light.id))
-        (place / "id").fail(quote(light.id) + " is not a valid light id (1 to 32 of A-Z a-z 0-9 _ -)");
-    readOptional(value, "position", place, light.position, readVec3);
-    readOptional(value, "ld", place, light.ld, readIntensity);
-    readOptional(value, "ls", place, light.ls, readIntensity);
-    readOptional(value, "enabled", place, light.enabled, readBool);
+    light.id = readLightId(*id, place / "id");
+    readFields(light, value, place, lightFields());
     return light;
 }
 
-Json toJson(const Attenuation& a) {
-    // Every field is written whatever the mode, so switching modes back keeps the user's values.
-    return Json{{"mode", std::string(toString(a.mode))}, {"Fatt", a.Fatt}, {"c0", a.c0}, {"c1", a.c1}, {"c2", a.c2}};
-}
+// Every field is written whatever the mode, so switching modes back keeps the user's values.
+Json toJson(const Attenuation& a) { return fieldsToJson(a, attenuationFields()); }
 
 Attenuation attenuationFromJson(const Json& value, const Place& place, const Attenuation& defaults) {
     requireObject(value, place);
-    warnUnknownKeys(value, {"mode", "Fatt", "c0", "c1", "c2"}, place);
+    warnUnknownFields(value, attenuationFields(), {}, place);
     Attenuation a = defaults;
-    readOptional(value, "mode", place, a.mode, [](const Json& v, const Place& p) {
-        return readEnum<AttenuationMode>(v, p, attenuationModeFromString, "none, constant, distance");
-    });
-    readOptional(value, "Fatt", place, a.Fatt, readUnit);
-    const auto readCoefficient = [](const Json& v, const Place& p) { return readClamped(v, p, 0.0f, 1e6f); };
-    readOptional(value, "c0", place, a.c0, readCoefficient);
-    readOptional(value, "c1", place, a.c1, readCoefficient);
-    readOptional(value, "c2", place, a.c2, readCoefficient);
+    readFields(a, value, place, attenuationFields());
     return a;
 }
 
-Json toJson(const Transform& t) {
-    return Json{{"translate", toJson(t.translate)}, {"rotate_deg", toJson(t.rotateDeg)}, {"scale", t.scale}};
-}
+Json toJson(const Transform& t) { return fieldsToJson(t, transformFields()); }
 
 Transform transformFromJson(const Json& value, const Place& place, const Transform& defaults) {
     requireObject(value, place);
-    warnUnknownKeys(value, {"translate", "rotate_deg", "scale"}, place);
+    warnUnknownFields(value, transformFields(), {}, place);
     Transform t = defaults;
-    readOptional(value, "translate", place, t.translate, readVec3);
-    readOptional(value, "rotate_deg", place, t.rotateDeg, readVec3);
-    readOptional(value, "scale", place, t.scale,
-                 [](const Json& v, const Place& p) { return readClamped(v, p, 1e-4f, 1e4f); });
+    readFields(t, value, place, transformFields());
     return t;
 }
 
-Json toJson(const Camera& c) {
-    return Json{{"eye", toJson(c.eye)},   {"target", toJson(c.target)}, {"up", toJson(c.up)},
-                {"fov_y_deg", c.fovYDeg}, {"near", c.near},             {"far", c.far}};
-}
+Json toJson(const Camera& c) { return fieldsToJson(c, cameraFields()); }
 
-Camera cameraFromJson(const Json& value, const Place& place, const Camera& defaults) {
-    requireObject(value, place);
-    warnUnknownKeys(value, {"eye", "target", "up", "fov_y_deg", "near", "far"}, place);
-    Camera c = defaults;
-    readOptional(value, "eye", place, c.eye, readVec3);
-    readOptional(value, "target", place, c.target, readVec3);
-    readOptional(value, "up", place, c.up, readVec3);
-    readOptional(value, "fov_y_deg", place, c.fovYDeg,
-                 [](const Json& v, const Place& p) { return readClamped(v, p, 1.0f, 170.0f); });
-    readOptional(value, "near", place, c.near, readNumber);
-    readOptional(value, "far", place, c.far, readNumber);
+void checkCamera(Camera& c, const Place& place) {
     if (c.near <= 0.0f) (place / "near").fail("must be greater than 0");
     if (c.far <= c.near) (place / "far").fail("must be greater than near");
     if (glm::dot(c.eye - c.target, c.eye - c.target) == 0.0f) place.fail("eye and target are the same point");
@@ -131,6 +95,14 @@ Camera cameraFromJson(const Json& value, const Place& place, const Camera& defau
                             toJson(u).dump());
         c.up = u;
     }
+}
+
+Camera cameraFromJson(const Json& value, const Place& place, const Camera& defaults) {
+    requireObject(value, place);
+    warnUnknownFields(value, cameraFields(), {}, place);
+    Camera c = defaults;
+    readFields(c, value, place, cameraFields());
+    checkCamera(c, place);
     return c;
 }
 
@@ -142,19 +114,21 @@ Json toJson(const ModelSource& model, const std::filesystem::path& baseDir) {
         const std::filesystem::path relative = std::filesystem::relative(path, baseDir, ec);
         if (!ec && !relative.empty()) path = relative;
     }
-    return Json{{"obj", toJsonText(path.generic_string())}, {"crease_deg", model.creaseDeg}};
+    return Json{{"obj", toJsonText(path.generic_string())}, {"crease_deg", model.creaseDeg}, {"use_mtl", model.useMtl}};
 }
 
 ModelSource modelFromJson(const Json& value, const Place& place) {
     requireObject(value, place);
-    warnUnknownKeys(value, {"primitive", "obj", "crease_deg"}, place);
+    warnUnknownKeys(value, {"primitive", "obj", "crease_deg", "use_mtl", "assign"}, place);
     const Json* primitive = member(value, "primitive");
     const Json* obj = member(value, "obj");
     if ((primitive != nullptr) == (obj != nullptr)) place.fail("needs exactly one of \"primitive\" or \"obj\"");
     ModelSource model;
     if (primitive) {
-        model.primitive = readEnum<Primitive>(*primitive, place / "primitive", primitiveFromString,
-                                              "sphere, cube, plane, torus");
+        const std::string name = readString(*primitive, place / "primitive");
+        const std::optional<Primitive> p = primitiveFromString(name);
+        if (!p) (place / "primitive").fail(quote(name) + " is not one of " + primitiveNames());
+        model.primitive = *p;
         return model;
     }
     const std::string path = readText(*obj, place / "obj");
@@ -167,66 +141,122 @@ ModelSource modelFromJson(const Json& value, const Place& place) {
     model.creaseDeg = kLegacyCreaseDeg;
     readOptional(value, "crease_deg", place, model.creaseDeg,
                  [](const Json& v, const Place& p) { return readClamped(v, p, 0.0f, 180.0f); });
+    // A version-1 session drew the whole model in its one material.
+    model.useMtl = !readsOneMaterial(place);
+    readOptional(value, "use_mtl", place, model.useMtl, readBool);
     return model;
 }
 
-Json toJson(const Scene& s, const std::filesystem::path& baseDir) {
-    Json lights = Json::array();
-    for (const PointLight& light : s.lights) lights.push_back(toJson(light));
-    return Json{{"model", toJson(s.model, baseDir)},
-                {"transform", toJson(s.transform)},
-                {"camera", toJson(s.camera)},
-                {"material", toJson(s.material)},
-                {"ambient", toJson(s.ambient)},
-                {"attenuation", toJson(s.attenuation)},
-                {"lights", lights},
-                {"shading", std::string(toString(s.shading))},
-                {"view", std::string(toString(s.view))},
-                {"output", std::string(toString(s.output))},
-                {"background", toJson(s.background)}};
+Json toJson(const PartAssignment& assign) {
+    Json j = Json::object();
+    for (const auto& [part, id] : assign) j[part] = id;
+    return j;
 }
 
-Scene sceneFromJson(const Json& value, const Place& place, const Scene& defaults) {
+PartAssignment assignmentFromJson(const Json& value, const Place& place) {
     requireObject(value, place);
-    warnUnknownKeys(value,
-                    {"model", "transform", "camera", "material", "ambient", "attenuation", "lights", "shading",
-                     "view", "output", "background"},
-                    place);
+    PartAssignment assign;
+    for (const auto& [part, id] : value.items()) {
+        const Place at = place / printable(part, 64);
+        std::string material = readString(id, at);
+        if (!isValidMaterialId(material)) at.fail(quote(material) + " is not a valid material id");
+        assign.emplace(part, std::move(material));
+    }
+    return assign;
+}
+
+Json toJson(const MaterialMap& materials) {
+    Json j = Json::object();
+    for (const auto& [id, m] : materials) j[id] = toJson(m);
+    return j;
+}
+
+MaterialMap materialsFromJson(const Json& value, const Place& place, const MaterialMap& defaults) {
+    requireObject(value, place);
+    MaterialMap materials = defaults;
+    for (const auto& [id, fields] : value.items()) {
+        const Place at = place / printable(id, 64);
+        if (!isValidMaterialId(id)) at.fail(quote(id) + " is not a valid material id (1 to 128 bytes, no control characters)");
+        const auto it = defaults.find(id);
+        materials[id] = materialFromJson(fields, at, it == defaults.end() ? Material{} : it->second);
+    }
+    if (materials.empty()) place.fail("a scene needs at least one material");
+    if (materials.size() > static_cast<std::size_t>(kMaxMaterials))
+        place.fail(std::to_string(materials.size()) + " materials, more than the maximum of " + std::to_string(kMaxMaterials));
+    return materials;
+}
+
+Json toJson(const std::vector<PointLight>& lights) {
+    Json j = Json::array();
+    for (const PointLight& light : lights) j.push_back(toJson(light));
+    return j;
+}
+
+std::vector<PointLight> lightsFromJson(const Json& value, const Place& place) {
+    requireArray(value, place);
+    if (value.size() > static_cast<std::size_t>(kMaxLights))
+        place.fail(std::to_string(value.size()) + " lights, more than the maximum of " + std::to_string(kMaxLights));
+    std::vector<PointLight> lights;
+    std::set<std::string> ids;
+    for (std::size_t i = 0; i < value.size(); ++i) {
+        PointLight light = lightFromJson(value[i], place[i]);
+        if (!ids.insert(light.id).second) (place[i] / "id").fail("duplicate light id " + quote(light.id));
+        lights.push_back(std::move(light));
+    }
+    return lights;
+}
+
+Json toJson(const Scene& s, const std::filesystem::path& baseDir) {
+    Json model = toJson(s.model, baseDir);
+    if (!s.assign.empty()) model["assign"] = toJson(s.assign);
+    Json j{{"model", model},
+           {"transform", toJson(s.transform)},
+           {"camera", toJson(s.camera)},
+           {"materials", toJson(s.materials)},
+           {"attenuation", toJson(s.attenuation)},
+           {"lights", toJson(s.lights)}};
+    for (const Field<Scene>& f : sceneFields()) j[std::string(f.spec.key)] = f.get(s);
+    return j;
+}
+
+Scene sceneFromJson(const Json& value, const Place& place, const Scene& defaults, const MaterialMap& modelMaterials) {
+    requireObject(value, place);
+    const bool oneMaterial = readsOneMaterial(place);
+    if (oneMaterial) {
+        warnUnknownFields(value, sceneFields(), {"model", "transform", "camera", "material", "attenuation", "lights"}, place);
+    } else {
+        warnUnknownFields(value, sceneFields(), {"model", "transform", "camera", "materials", "attenuation", "lights"}, place);
+    }
     Scene s = defaults;
-    readOptional(value, "model", place, s.model, modelFromJson);
+    if (const Json* model = member(value, "model")) {
+        s.model = modelFromJson(*model, place / "model");
+        s.assign.clear();
+        if (const Json* assign = member(*model, "assign")) s.assign = assignmentFromJson(*assign, place / "model" / "assign");
+    }
     readOptional(value, "transform", place, s.transform,
                  [&](const Json& v, const Place& p) { return transformFromJson(v, p, defaults.transform); });
     readOptional(value, "camera", place, s.camera,
                  [&](const Json& v, const Place& p) { return cameraFromJson(v, p, defaults.camera); });
-    readOptional(value, "material", place, s.material,
-                 [&](const Json& v, const Place& p) { return materialFromJson(v, p, defaults.material); });
-    readOptional(value, "ambient", place, s.ambient, readIntensity);
+    if (oneMaterial) {
+        // Version 1: the one material of the whole model, which is the default one now.
+        readOptional(value, "material", place, s.material(), [&](const Json& v, const Place& p) {
+            return materialFromJson(v, p, defaults.material());
+        });
+    } else {
+        // The model's materials are there unless the file gives values for their ids.
+        MaterialMap base = member(value, "materials") ? MaterialMap{} : defaults.materials;
+        for (const auto& [id, m] : modelMaterials) base.emplace(id, m);
+        const Json* given = member(value, "materials");
+        s.materials = materialsFromJson(given ? *given : Json::object(), place / "materials", base);
+    }
     readOptional(value, "attenuation", place, s.attenuation,
                  [&](const Json& v, const Place& p) { return attenuationFromJson(v, p, defaults.attenuation); });
-    if (const Json* lights = member(value, "lights")) {
-        const Place lightsPlace = place / "lights";
-        requireArray(*lights, lightsPlace);
-        if (lights->size() > static_cast<std::size_t>(kMaxLights))
-            lightsPlace.fail(std::to_string(lights->size()) + " lights, more than the maximum of " +
-                             std::to_string(kMaxLights));
-        s.lights.clear();
-        std::set<std::string> ids;
-        for (std::size_t i = 0; i < lights->size(); ++i) {
-            PointLight light = lightFromJson((*lights)[i], lightsPlace[i]);
-            if (!ids.insert(light.id).second) (lightsPlace[i] / "id").fail("duplicate light id " + quote(light.id));
-            s.lights.push_back(std::move(light));
-        }
-    }
-    readOptional(value, "shading", place, s.shading, [](const Json& v, const Place& p) {
-        return readEnum<ShadingModel>(v, p, shadingFromString, "phong, blinn-phong, gouraud");
-    });
-    readOptional(value, "view", place, s.view, [](const Json& v, const Place& p) {
-        return readEnum<DebugView>(v, p, viewFromString, "full, ambient, diffuse, specular, normals");
-    });
-    readOptional(value, "output", place, s.output, [](const Json& v, const Place& p) {
-        return readEnum<OutputEncoding>(v, p, outputFromString, "linear, srgb");
-    });
-    readOptional(value, "background", place, s.background, readColour);
+    readOptional(value, "lights", place, s.lights, lightsFromJson);
+    readFields(s, value, place, sceneFields());
+    for (const auto& [part, id] : s.assign)
+        if (!s.findMaterial(id))
+            (place / "model" / "assign" / printable(part, 64))
+                .warn("no material with id " + quote(id) + "; the part keeps its own");
     return s;
 }
 

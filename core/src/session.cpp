@@ -3,6 +3,7 @@
 #include "phong/core/atomic_file.h"
 #include "phong/core/document.h"
 #include "phong/core/input_file.h"
+#include "phong/core/mesh.h"
 #include "phong/core/scene_json.h"
 
 #include <algorithm>
@@ -96,12 +97,32 @@ void checkDiffNameCollisions(const Session& session, const Place& eventsPlace) {
 
 } // namespace
 
-Session sessionFromJson(const Json& root, const JsonContext& context) {
+Session sessionFromJson(const Json& root, const JsonContext& fileContext) {
+    JsonContext context = fileContext;
+    context.version = checkFormatHeader(root, "phong-session", kSessionVersion, Place(fileContext, ""));
     const Place place(context, "");
-    checkFormatHeader(root, "phong-session", kSessionVersion, place);
     warnUnknownKeys(root, {"format", "version", "scene", "events"}, place);
     Session session;
-    if (const Json* scene = member(root, "scene")) session.scene = sceneFromJson(*scene, place / "scene");
+    if (const Json* scene = member(root, "scene")) {
+        // The model's materials first: the scene's values for their ids are read over them.
+        MaterialMap brought;
+        const Json* model = scene->is_object() ? member(*scene, "model") : nullptr;
+        if (model && !readsOneMaterial(place)) {
+            // Read quietly: its warnings come once, when the scene is read.
+            JsonContext quiet = context;
+            quiet.diagnostics = nullptr;
+            const ModelSource source = modelFromJson(*model, Place(quiet, "scene.model"));
+            if (source.useMtl) {
+                checkModelFile(source, located(context.file, "scene.model"));
+                try {
+                    brought = modelMaterials(source, context.diagnostics);
+                } catch (const InputError& e) {
+                    (place / "scene" / "model").fail(e.what());
+                }
+            }
+        }
+        session.scene = sceneFromJson(*scene, place / "scene", defaultScene(), brought);
+    }
     if (const Json* events = member(root, "events")) {
         const Place eventsPlace = place / "events";
         requireArray(*events, eventsPlace);

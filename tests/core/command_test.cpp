@@ -81,15 +81,15 @@ TEST(SetProperty, RefusesBadPathsAndValuesAndLeavesTheSceneAsItWas) {
 
 TEST(SetProperty, MergesADragIntoOneStep) {
     Document doc;
-    const float before = doc.scene().material.kd;
+    const float before = doc.scene().material().kd;
     for (double v : {0.5, 0.55, 0.6, 0.65}) doc.execute(set("material.kd", v), EditMode::Continue);
     doc.endEdit();
     EXPECT_EQ(doc.history().size(), 1u);
-    EXPECT_FLOAT_EQ(doc.scene().material.kd, 0.65f);
+    EXPECT_FLOAT_EQ(doc.scene().material().kd, 0.65f);
     doc.undo();
-    EXPECT_FLOAT_EQ(doc.scene().material.kd, before);
+    EXPECT_FLOAT_EQ(doc.scene().material().kd, before);
     doc.redo();
-    EXPECT_FLOAT_EQ(doc.scene().material.kd, 0.65f);
+    EXPECT_FLOAT_EQ(doc.scene().material().kd, 0.65f);
     // After the drag ends, the next drag is a step of its own; so is another path.
     doc.execute(set("material.kd", 0.1), EditMode::Continue);
     doc.execute(set("material.ks", 0.1), EditMode::Continue);
@@ -138,14 +138,14 @@ TEST(Lights, TheMaximumIsEnforcedWithAClearMessage) {
 TEST(LoadPresetAndModel, ApplyUndoAndRoundTrip) {
     Scene scene = defaultScene();
     const Scene original = scene;
-    LoadPresetCommand preset(builtinMaterials()[4]);
+    LoadPresetCommand preset("default", builtinMaterials()[4]);
     preset.apply(scene);
-    EXPECT_EQ(scene.material, builtinMaterials()[4]);
+    EXPECT_EQ(scene.material(), builtinMaterials()[4]);
     preset.undo(scene);
     EXPECT_EQ(scene, original);
     auto presetAgain = throughJson(preset);
     presetAgain->apply(scene);
-    EXPECT_EQ(scene.material, builtinMaterials()[4]);
+    EXPECT_EQ(scene.material(), builtinMaterials()[4]);
 
     scene = original;
     LoadModelCommand model(ModelSource{Primitive::Cube, {}});
@@ -166,7 +166,7 @@ TEST(History, ANewEditDropsTheRedoBranch) {
     doc.execute(set("material.ks", 0.3));
     EXPECT_FALSE(doc.history().canRedo());
     EXPECT_EQ(doc.history().size(), 2u);
-    EXPECT_FLOAT_EQ(doc.scene().material.kd, 0.1f);
+    EXPECT_FLOAT_EQ(doc.scene().material().kd, 0.1f);
     EXPECT_EQ(doc.history().at(1).label(), "Set material.ks = 0.3");
     EXPECT_FALSE(Document().undo());
     EXPECT_FALSE(Document().redo());

@@ -108,15 +108,16 @@ TEST(ObjFixtures, MtlMaterialsMapOntoOColoursAndKCoefficients) {
     Diagnostics d;
     const ObjModel m = load("with_mtl.obj", &d);
     EXPECT_FALSE(m.normalsGenerated);
-    ASSERT_EQ(m.materials.size(), 2u);
-    const Material& red = m.materials[0];
+    const MaterialMap materials = modelMaterials(ModelSource{Primitive::Sphere, (fixtures() / "obj" / "with_mtl.obj").string()}, &d);
+    ASSERT_EQ(materials.size(), 2u);
+    const Material& red = materials.at("shiny_red");
     EXPECT_EQ(red.name, "shiny_red");
     EXPECT_NEAR(red.kd, 0.8f, 1e-6f);
     EXPECT_NEAR(red.Od.g, 0.125f, 1e-6f);
     EXPECT_NEAR(red.ka, 0.1f, 1e-6f);
     EXPECT_NEAR(red.ks, 0.5f, 1e-6f);
     EXPECT_EQ(red.n, 64.0f);
-    const Material& bright = m.materials[1];
+    const Material& bright = materials.at("bright");
     EXPECT_EQ(bright.ka, 1.0f); // Ka 20 scaled into [0,1]
     EXPECT_EQ(bright.n, kShininessMin);
     EXPECT_FALSE(d.warnings.empty());
@@ -160,7 +161,8 @@ TEST_F(SharedModels, CornellBoxWithMtlAndNegativeIndices) {
     EXPECT_EQ(m.positionCount, 76u);
     EXPECT_EQ(m.faceCount, 18u);
     EXPECT_EQ(m.mesh.triangleCount(), 18u * 2u); // all quads; front_wall's "#f" is a comment
-    EXPECT_EQ(m.materials.size(), 5u);
+    EXPECT_EQ(modelMaterials(ModelSource{Primitive::Sphere, (phong::test::sharedModels() / "cornell_box.obj").string()}).size(), 5u);
+    EXPECT_EQ(m.mesh.parts.size(), 9u); // nine objects, one material each
     expectWellFormed(m.mesh);
     EXPECT_NEAR(m.mesh.bounds.max.x, 556.0f, 1.0f);
 }

@@ -13,7 +13,7 @@ constexpr float kEps = 1e-5f;
 
 Scene oneLightScene(glm::vec3 lightPosition) {
     Scene s;
-    s.material = Material{"Test", {1, 1, 1}, {1, 0.5f, 0.25f}, {1, 1, 1}, 0.1f, 0.8f, 0.5f, 2.0f};
+    s.material() = Material{"Test", {1, 1, 1}, {1, 0.5f, 0.25f}, {1, 1, 1}, 0.1f, 0.8f, 0.5f, 2.0f};
     s.ambient = {0.2f, 0.2f, 0.2f};
     s.lights = {PointLight{"l", lightPosition, {1, 1, 1}, {1, 1, 1}, true}};
     return s;
@@ -55,8 +55,8 @@ TEST(Reference, BlinnPhongUsesTheHalfVector) {
 TEST(Reference, GouraudBlendsTheVertexValuesAndMissesAHighlightInside) {
     // A triangle around P whose vertices lie well off the highlight, which sits at P.
     Scene s = oneLightScene({0, 0, 1});
-    s.material.n = 50.0f;
-    s.material.ks = 1.0f;
+    s.material().n = 50.0f;
+    s.material().ks = 1.0f;
     s.shading = ShadingModel::Gouraud;
     const glm::vec3 eye{0, 0, 2};
     const std::array<glm::vec3, 3> corners = {glm::vec3(-1, -1, 0), glm::vec3(1, -1, 0), glm::vec3(0, 1.2f, 0)};
@@ -104,7 +104,7 @@ TEST(Reference, DistanceAttenuationIsPerLight) {
     Scene s = oneLightScene({0, 0, 2});
     s.lights.push_back(PointLight{"far", {0, 0, 4}, {1, 1, 1}, {0, 0, 0}, true});
     s.attenuation = {AttenuationMode::Distance, 1.0f, 0.0f, 0.0f, 1.0f};
-    s.material.ks = 0.0f;
+    s.material().ks = 0.0f;
     const LightingTerms t = evaluateLighting(s, P, N, {0, 0, 5});
     expectNear(t.diffuse, 0.8f * glm::vec3(1, 0.5f, 0.25f) * (1.0f / 4.0f + 1.0f / 16.0f));
 }
@@ -164,7 +164,7 @@ TEST(Reference, NeverProducesNanOrInfForAcceptedValues) {
     std::uniform_real_distribution<float> u(-3.0f, 3.0f);
     Scene s = oneLightScene({0, 0, 1});
     for (const float n : {kShininessMin, 1.5f, 128.0f, kShininessMax}) {
-        s.material.n = n;
+        s.material().n = n;
         for (int i = 0; i < 2000; ++i) {
             s.lights[0].position = {u(rng), u(rng), u(rng)};
             const glm::vec3 normal{u(rng), u(rng), u(rng) + 0.01f};

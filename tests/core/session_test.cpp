@@ -68,10 +68,10 @@ TEST(Session, EveryEventKindReplaysToTheSameSceneAsDirectEdits) {
     EXPECT_DOUBLE_EQ(session.events[0].t, 0.5);
 
     Scene direct = session.scene;
-    direct.material.kd = 0.7f;
+    direct.material().kd = 0.7f;
     direct.lights.push_back(PointLight{"rim", {0, 3, -2}, {0.5f, 0.5f, 0.5f}, {1, 1, 1}, false});
     direct.lights.erase(direct.lights.begin());
-    direct.material = builtinMaterials()[4];
+    direct.material() = builtinMaterials()[4];
     direct.model.objPath = (dir / "tri.obj").lexically_normal().string();
     direct.model.creaseDeg = kLegacyCreaseDeg; // the file gives no crease_deg: smooth everywhere, as before
     direct.attenuation.mode = AttenuationMode::Distance;
@@ -108,11 +108,11 @@ TEST(Session, UnknownKeysAreWarnedAboutAndOutOfRangeValuesClamped) {
       "events":[{"op":"set","path":"material.ks","value":7}]})");
     Diagnostics d;
     const Session s = loadSession(dir / "s.json", &d);
-    EXPECT_EQ(s.scene.material.kd, 1.0f);
-    EXPECT_EQ(replayed(s).material.ks, 1.0f);
+    EXPECT_EQ(s.scene.material().kd, 1.0f);
+    EXPECT_EQ(replayed(s).material().ks, 1.0f);
     ASSERT_EQ(d.warnings.size(), 4u) << d.warnings[0];
     const std::string all = d.warnings[0] + d.warnings[1] + d.warnings[2] + d.warnings[3];
-    for (const char* expected : {"extra: unknown key", "scene.sparkle: unknown key", "scene.material.kd: 1.3 is outside",
+    for (const char* expected : {"extra: unknown key", "scene.sparkle: unknown key", "scene.material().kd: 1.3 is outside",
                                  "events[0].value.material.ks: 7 is outside"})
         EXPECT_NE(all.find(expected), std::string::npos) << expected << " in " << all;
 }
@@ -158,7 +158,7 @@ TEST(Session, APlayerStepsAndSeeks) {
     Document doc;
     SessionPlayer player(session);
     player.seek(doc, 1);
-    EXPECT_FLOAT_EQ(doc.scene().material.kd, 0.7f);
+    EXPECT_FLOAT_EQ(doc.scene().material().kd, 0.7f);
     EXPECT_EQ(player.position(), 1u);
     player.seek(doc, 0);
     EXPECT_EQ(doc.scene(), session->scene);

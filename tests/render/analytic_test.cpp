@@ -26,7 +26,7 @@ Scene planeScene() {
     Scene s;
     s.model.primitive = Primitive::Plane;
     s.camera = Camera{{0.1f, -0.05f, 1.6f}, {0.0f, 0.0f, 0.0f}, {0, 1, 0}, 70.0f, 0.1f, 10.0f};
-    s.material = Material{"Test", {0.9f, 0.9f, 1.0f}, {0.2f, 0.6f, 0.9f}, {1.0f, 0.9f, 0.8f}, 0.3f, 0.7f, 0.6f, 24.0f};
+    s.material() = Material{"Test", {0.9f, 0.9f, 1.0f}, {0.2f, 0.6f, 0.9f}, {1.0f, 0.9f, 0.8f}, 0.3f, 0.7f, 0.6f, 24.0f};
     s.ambient = {0.3f, 0.25f, 0.2f};
     s.lights = {PointLight{"near", {0.25f, 0.2f, 0.45f}, {0.9f, 0.8f, 0.7f}, {1.0f, 1.0f, 1.0f}, true},
                 PointLight{"side", {-0.8f, -0.3f, 0.3f}, {0.3f, 0.3f, 0.5f}, {0.4f, 0.4f, 0.6f}, true},
@@ -87,10 +87,9 @@ protected:
         renderer->setMesh(makePrimitive(Primitive::Plane), glm::mat4(1.0f));
     }
     Image render(const Scene& scene) {
-        target->bind();
         DrawOptions options;
         options.forward = GetParam().forward;
-        renderer->draw(scene, kSize, kSize, options);
+        renderer->draw(scene, target->renderTarget(), options);
         EXPECT_EQ(renderer->lastDrawDeferred(),
                   !GetParam().forward && GetParam().samples == 0 && scene.shading != ShadingModel::Gouraud);
         Image image;
@@ -154,8 +153,8 @@ TEST_P(Analytic, AHighlightInsideATriangleShowsInPhongAndIsMissingInGouraud) {
     Scene scene;
     scene.camera = Camera{{0, 0, 4}, {0, 0, 0}, {0, 1, 0}, 40.0f, 0.1f, 10.0f};
     scene.lights = {PointLight{"key", {0, 0, 6}, {1, 1, 1}, {1, 1, 1}, true}};
-    scene.material.ks = 1.0f;
-    scene.material.n = 60.0f;
+    scene.material().ks = 1.0f;
+    scene.material().n = 60.0f;
     scene.view = DebugView::Specular;
     const auto centreBrightness = [&](ShadingModel shading) {
         scene.shading = shading;
@@ -173,8 +172,8 @@ TEST_P(Analytic, MaterialAndLightEditsRecompileNothing) {
     render(scene);
     const std::size_t compiled = renderer->programsCompiled();
     for (int i = 0; i < 10; ++i) { // material, light position and intensity edits: uniforms only
-        scene.material.kd = 0.1f * static_cast<float>(i);
-        scene.material.n = 2.0f + static_cast<float>(i);
+        scene.material().kd = 0.1f * static_cast<float>(i);
+        scene.material().n = 2.0f + static_cast<float>(i);
         scene.lights[0].position.x = 0.05f * static_cast<float>(i);
         scene.lights[1].ld = glm::vec3(0.1f * static_cast<float>(i));
         scene.attenuation.Fatt = 0.1f * static_cast<float>(i);
@@ -217,8 +216,7 @@ TEST_F(ShaderReload, ShadersReloadFromAFolderAndABrokenOneKeepsTheOldPrograms) {
     PhongRenderer renderer{ShaderSource(dir.path())};
     renderer.setMesh(makePrimitive(Primitive::Plane), glm::mat4(1.0f));
     OffscreenTarget target(32, 32);
-    target.bind();
-    renderer.draw(planeScene(), 32, 32);
+    renderer.draw(planeScene(), target.renderTarget());
     renderer.reloadShaders(); // unchanged files: rebuilt without complaint
 
     phong::test::writeText(dir / "lighting.glsl", "this is not GLSL");
@@ -229,7 +227,7 @@ TEST_F(ShaderReload, ShadersReloadFromAFolderAndABrokenOneKeepsTheOldPrograms) {
         EXPECT_NE(std::string(e.what()).find("does not compile"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("lighting.glsl"), std::string::npos) << e.what();
     }
-    renderer.draw(planeScene(), 32, 32); // still draws with the programs it had
+    renderer.draw(planeScene(), target.renderTarget()); // still draws with the programs it had
     Image image;
     target.read(image);
     EXPECT_GT(image.pixel(16, 16)[2], 40);
@@ -242,11 +240,11 @@ TEST_P(Analytic, DrawingAFrameAllocatesNothing) {
     target->bind();
     phong::test::AllocationCount count;
     for (int i = 0; i < 5; ++i) {
-        scene.material.kd = 0.1f * static_cast<float>(i); // an edit is a uniform update
+        scene.material().kd = 0.1f * static_cast<float>(i); // an edit is a uniform update
         scene.lights[0].position.y = 0.05f * static_cast<float>(i);
         DrawOptions options;
         options.forward = GetParam().forward;
-        renderer->draw(scene, kSize, kSize, options);
+        renderer->draw(scene, target->renderTarget(), options);
     }
     EXPECT_EQ(count.count(), 0u);
 }

@@ -41,22 +41,22 @@ ImVec2 screenPosition(const Scene& scene, glm::vec3 world) {
 } // namespace
 
 TEST_F(EditorUiTest, DraggingTheKdSliderIsOneUndoStep) {
-    const float before = h().scene().material.kd;
+    const float before = h().scene().material().kd;
     h().dragAcross("material.kd", 0.1f, 0.3f);
-    const float after = h().scene().material.kd;
+    const float after = h().scene().material().kd;
     EXPECT_GT(after, 0.2f);
     EXPECT_LT(after, 0.4f);
     ASSERT_EQ(h().context().document.history().size(), 1u);
     EXPECT_EQ(h().context().document.history().at(0).label().rfind("Set material.kd", 0), 0u);
     h().context().document.undo();
-    EXPECT_FLOAT_EQ(h().scene().material.kd, before);
+    EXPECT_FLOAT_EQ(h().scene().material().kd, before);
 }
 
 TEST_F(EditorUiTest, CtrlClickTypesAShininess) {
     h().click("material.n", /*ctrl=*/true);
     h().type("64");
     h().key(UiHarness::kEnter);
-    EXPECT_FLOAT_EQ(h().scene().material.n, 64.0f);
+    EXPECT_FLOAT_EQ(h().scene().material().n, 64.0f);
     EXPECT_EQ(h().context().document.history().size(), 1u);
 }
 
@@ -91,7 +91,7 @@ TEST_F(EditorUiTest, AddingBeyondTheMaximumIsRefusedWithAMessage) {
 
 TEST_F(EditorUiTest, SavingAPresetIntoTheLibraryAndLoadingItBack) {
     h().dragAcross("material.ks", 0.5f, 0.9f);
-    const Material saved = h().scene().material;
+    const Material saved = h().scene().material();
     h().replaceText("presets.name", "Test Mat");
     h().click("presets.save");
     const std::filesystem::path file = home / "data" / "presets" / "test-mat.json";
@@ -99,15 +99,15 @@ TEST_F(EditorUiTest, SavingAPresetIntoTheLibraryAndLoadingItBack) {
     EXPECT_FLOAT_EQ(loadPreset(file).ks, saved.ks);
 
     h().click("builtin.Brass");
-    EXPECT_EQ(h().scene().material.name, "Brass");
+    EXPECT_EQ(h().scene().material().name, "Brass");
     h().frame(2);
     h().click("user.Test Mat");
-    EXPECT_EQ(h().scene().material.name, "Test Mat");
-    EXPECT_FLOAT_EQ(h().scene().material.ks, saved.ks);
+    EXPECT_EQ(h().scene().material().name, "Test Mat");
+    EXPECT_FLOAT_EQ(h().scene().material().ks, saved.ks);
 
     // Saving under the same name asks first; Replace writes the material as it is now.
     h().dragAcross("material.ks", 0.9f, 0.2f);
-    const Material changed = h().scene().material;
+    const Material changed = h().scene().material();
     ASSERT_NE(changed.ks, saved.ks);
     h().click("presets.save");
     h().frame();
@@ -118,17 +118,17 @@ TEST_F(EditorUiTest, SavingAPresetIntoTheLibraryAndLoadingItBack) {
 }
 
 TEST_F(EditorUiTest, UndoAndRedoFromTheKeyboard) {
-    const float before = h().scene().material.kd;
+    const float before = h().scene().material().kd;
     h().dragAcross("material.kd", 0.1f, 0.2f);
-    const float edited = h().scene().material.kd;
+    const float edited = h().scene().material().kd;
     ASSERT_NE(edited, before);
     h().key(UiHarness::kZ, true);
-    EXPECT_FLOAT_EQ(h().scene().material.kd, before);
+    EXPECT_FLOAT_EQ(h().scene().material().kd, before);
     h().key(UiHarness::kZ, true, true); // Ctrl+Shift+Z
-    EXPECT_FLOAT_EQ(h().scene().material.kd, edited);
+    EXPECT_FLOAT_EQ(h().scene().material().kd, edited);
     h().key(UiHarness::kZ, true);
     h().key(UiHarness::kY, true); // Ctrl+Y
-    EXPECT_FLOAT_EQ(h().scene().material.kd, edited);
+    EXPECT_FLOAT_EQ(h().scene().material().kd, edited);
 }
 
 TEST_F(EditorUiTest, OrbitingTheViewportAndFramingTheModel) {
@@ -219,7 +219,7 @@ TEST_F(EditorUiTest, PlayingASessionBackInTheWindow) {
     h().click("session.open");
     ASSERT_NE(h().context().playback.player, nullptr);
     h().context().playback.player->step(h().context().document);
-    EXPECT_FLOAT_EQ(h().scene().material.kd, 0.25f);
+    EXPECT_FLOAT_EQ(h().scene().material().kd, 0.25f);
     h().context().playback.playing = true;
     for (int i = 0; i < 60 && !h().context().playback.player->done(); ++i) h().frame();
     EXPECT_EQ(h().scene().shading, ShadingModel::Gouraud);
@@ -230,7 +230,7 @@ TEST_F(EditorUiTest, TheSceneIsKeptOnDiskAsTheUserWorks) {
     h().frame();
     const std::filesystem::path last = home / "state" / "last-scene.json";
     ASSERT_TRUE(std::filesystem::exists(last));
-    EXPECT_FLOAT_EQ(loadSession(last).scene.material.kd, h().scene().material.kd);
+    EXPECT_FLOAT_EQ(loadSession(last).scene.material().kd, h().scene().material().kd);
     // A new editor over the same folders starts where this one stopped.
     EditorUi second(h().context().services[0], AppPaths{home / "config", home / "data", home / "state"});
     ASSERT_TRUE(restoreLastScene(second.context()));
@@ -245,12 +245,12 @@ TEST_F(EditorUiTest, ANameThatIsNotUtf8IsShownAutosavedAndRestored) {
     h().frame(2); // drawn by the Material panel and the History list, then autosaved
     const std::filesystem::path last = home / "state" / "last-scene.json";
     ASSERT_TRUE(std::filesystem::exists(last));
-    EXPECT_EQ(loadSession(last).scene.material.name, name);
+    EXPECT_EQ(loadSession(last).scene.material().name, name);
     EditorUi second(h().context().services[0], AppPaths{home / "config", home / "data", home / "state"});
     ASSERT_TRUE(restoreLastScene(second.context()));
-    EXPECT_EQ(second.scene().material.name, name);
+    EXPECT_EQ(second.scene().material().name, name);
     // Saved as a preset and as a session, it opens again too.
-    savePreset(home / "p.json", h().scene().material);
+    savePreset(home / "p.json", h().scene().material());
     EXPECT_EQ(loadPreset(home / "p.json").name, name);
 }
 

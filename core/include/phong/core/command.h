@@ -3,11 +3,14 @@
 // by path or light id, never by pointer; apply() captures what undo() needs to restore; a slider
 // drag merges into one command; toJson() is the command's session event.
 #include "phong/core/json_place.h"
+#include "phong/core/mesh.h"
 #include "phong/core/scene.h"
 
 #include <filesystem>
 #include <memory>
+#include <span>
 #include <string>
+#include <vector>
 
 namespace phong {
 
@@ -79,29 +82,36 @@ private:
     std::size_t index_ = 0;
 };
 
-// Replaces the whole material. `sourceFile` (optional) is kept so a recorded session can refer
-// to the preset file rather than inline it.
+// Replaces one material of the scene (all its fields, the name included; the id stays).
+// `sourceFile` (optional) is kept so a recorded session can refer to the preset file rather than
+// inline it.
 class LoadPresetCommand final : public Command {
 public:
-    explicit LoadPresetCommand(Material material, std::filesystem::path sourceFile = {})
-        : material_(std::move(material)), sourceFile_(std::move(sourceFile)) {}
+    LoadPresetCommand(std::string materialId, Material material, std::filesystem::path sourceFile = {})
+        : id_(std::move(materialId)), material_(std::move(material)), sourceFile_(std::move(sourceFile)) {}
     void apply(Scene& scene) override;
     void undo(Scene& scene) override;
     Json toJson(const std::filesystem::path& baseDir) const override;
-    std::string label() const override { return "Load preset " + material_.name; }
+    std::string label() const override { return "Load preset " + material_.name + " into " + id_; }
     std::unique_ptr<Command> clone() const override { return std::make_unique<LoadPresetCommand>(*this); }
 
+    const std::string& materialId() const { return id_; }
     const Material& material() const { return material_; }
 
 private:
+    std::string id_;
     Material material_;
     std::filesystem::path sourceFile_;
     Material previous_;
 };
 
+// Sets the model; with its materials (modelMaterials()), those the scene lacks are added: the
+// scene's own values win for ids it already has. The old model's part assignments go. One undo
+// step for all of it.
 class LoadModelCommand final : public Command {
 public:
-    explicit LoadModelCommand(ModelSource model) : model_(std::move(model)) {}
+    explicit LoadModelCommand(ModelSource model, MaterialMap materials = {})
+        : model_(std::move(model)), materials_(std::move(materials)) {}
     void apply(Scene& scene) override;
     void undo(Scene& scene) override;
     Json toJson(const std::filesystem::path& baseDir) const override;
@@ -112,12 +122,78 @@ public:
 
 private:
     ModelSource model_;
+    MaterialMap materials_;
     ModelSource previous_;
+    PartAssignment previousAssign_;
+    std::vector<std::string> added_;
 };
+
+// Adds a material under a new id (create, duplicate).
+class AddMaterialCommand final : public Command {
+public:
+    AddMaterialCommand(std::string id, Material material) : id_(std::move(id)), material_(std::move(material)) {}
+    void apply(Scene& scene) override;
+    void undo(Scene& scene) override;
+    Json toJson(const std::filesystem::path& baseDir) const override;
+    std::string label() const override { return "Add material " + id_; }
+    std::unique_ptr<Command> clone() const override { return std::make_unique<AddMaterialCommand>(*this); }
+
+private:
+    std::string id_;
+    Material material_;
+};
+
+// Removes a material; the parts assigned to it are assigned to `replacement` instead. (Parts that
+// take it by their own material name are makeDeleteMaterial's to reassign first.)
+class RemoveMaterialCommand final : public Command {
+public:
+    RemoveMaterialCommand(std::string id, std::string replacement)
+        : id_(std::move(id)), replacement_(std::move(replacement)) {}
+    void apply(Scene& scene) override;
+    void undo(Scene& scene) override;
+    Json toJson(const std::filesystem::path& baseDir) const override;
+    std::string label() const override { return "Remove material " + id_; }
+    std::unique_ptr<Command> clone() const override { return std::make_unique<RemoveMaterialCommand>(*this); }
+
+private:
+    std::string id_, replacement_;
+    Material removed_;
+    std::vector<std::string> reassigned_;
+};
+
+// Several edits as one undo step and one session event ("group").
+class CompositeCommand final : public Command {
+public:
+    CompositeCommand(std::string label, std::vector<std::unique_ptr<Command>> commands)
+        : label_(std::move(label)), commands_(std::move(commands)) {}
+    CompositeCommand(const CompositeCommand& other);
+    // All or nothing: when one edit throws, those before it are undone.
+    void apply(Scene& scene) override;
+    void undo(Scene& scene) override;
+    Json toJson(const std::filesystem::path& baseDir) const override;
+    std::string label() const override { return label_; }
+    std::unique_ptr<Command> clone() const override { return std::make_unique<CompositeCommand>(*this); }
+
+    std::size_t size() const { return commands_.size(); }
+
+private:
+    std::string label_;
+    std::vector<std::unique_ptr<Command>> commands_;
+};
+
+// The edits that turn `from` into `to`: one "set" per top-level key that differs.
+std::vector<std::unique_ptr<Command>> sceneDifference(const Scene& from, const Scene& to);
+
+// Deleting material `id`: every part of `parts` drawn with it is assigned `replacement`, then the
+// material is removed. One undo step.
+std::unique_ptr<Command> makeDeleteMaterial(const Scene& scene, std::span<const MeshPart> parts, const std::string& id,
+                                            const std::string& replacement);
 
 // Reads a command from its session event ({"op": "set", ...}). Not for undo, redo and snapshot,
 // which are session steps rather than edits. Preset files named by "file" are read here, relative
-// to the context's baseDir.
+// to the context's baseDir, and so are the materials of a load_model's OBJ. In a version-1 file
+// (readsOneMaterial), "material[.<field>]" paths mean the default material's and load_preset
+// replaces it; later versions name the material.
 std::unique_ptr<Command> commandFromJson(const Json& event, const Place& place);
 
 } // namespace phong

@@ -47,7 +47,7 @@ public:
 
 private:
     void record(SessionEvent event, bool replaceLast);
-    void recordDifference(const Json& sceneBefore);
+    void recordDifference(const Scene& sceneBefore);
 
     Scene scene_;
     History history_;

@@ -22,6 +22,9 @@ struct JsonContext {
     std::string file;              // shown in every message; may be empty
     std::filesystem::path baseDir; // relative OBJ and preset paths are taken from here
     Diagnostics* diagnostics = nullptr;
+    // The format version of the file being read, where its meaning depends on it (a version-1
+    // session has one material); 0 stands for the newest this build writes.
+    int version = 0;
 };
 
 class Place {
@@ -78,7 +81,8 @@ Json parseJsonText(std::string_view text, const std::string& file);
 // unreadable or malformed file throws InputError naming it.
 Json readJsonFile(const std::filesystem::path& path);
 
-// Checks the "format" and "version" header of a file that `reader` understands up to `maxVersion`.
-void checkFormatHeader(const Json& root, std::string_view format, int maxVersion, const Place& place);
+// Checks the "format" and "version" header of a file that `reader` understands up to `maxVersion`;
+// returns the version.
+int checkFormatHeader(const Json& root, std::string_view format, int maxVersion, const Place& place);
 
 } // namespace phong

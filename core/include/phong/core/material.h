@@ -2,6 +2,7 @@
 // The surface material of the seed's equation (7): colours Oa, Od, Os and coefficients ka, kd, ks, n.
 #include <glm/vec3.hpp>
 #include <string>
+#include <string_view>
 
 namespace phong {
 
@@ -9,6 +10,18 @@ namespace phong {
 // from pow(0, 0) (undefined in GLSL) and from the flat "everything is a highlight" look of n < 1.
 inline constexpr float kShininessMin = 1.0f;
 inline constexpr float kShininessMax = 2048.0f;
+
+// The most materials a scene holds; the renderer's material uniform buffer is sized for it
+// (256 std140 materials are 16 KiB, the smallest uniform block every GL 3.3 driver gives).
+inline constexpr int kMaxMaterials = 256;
+
+// A scene's materials are keyed by id: the MTL's newmtl name, "default", or one the editor
+// made up. Any 1 to 128 bytes of UTF-8 without control characters ("Material.001" and "Cone
+// (Green)" are ids too); a dot in an id is resolved in property paths against the ids the scene has.
+inline constexpr std::size_t kMaxMaterialIdBytes = 128;
+bool isValidMaterialId(std::string_view id);
+// The id an MTL name gets: the name itself where it is valid, else a printable form of it.
+std::string materialIdFromName(std::string_view name);
 
 struct Material {
     std::string name = "Default";

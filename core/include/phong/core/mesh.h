@@ -26,9 +26,20 @@ struct Bounds {
     float radius() const; // of the bounding sphere around center()
 };
 
+// A run of triangles drawn with one material: for an OBJ, the faces of one "o"/"g" name that
+// name one "usemtl" material; a primitive is one part.
+struct MeshPart {
+    std::string name;     // unique in the model: "tall_block", "Cone (Green)", "sphere"
+    std::string material; // the material id its faces name; empty when they name none
+    std::uint32_t firstIndex = 0;
+    std::uint32_t indexCount = 0;
+    bool operator==(const MeshPart&) const = default;
+};
+
 struct MeshData {
     std::vector<Vertex> vertices;
     std::vector<std::uint32_t> indices; // three per triangle, counter-clockwise when seen from outside
+    std::vector<MeshPart> parts;        // cover `indices` in order, each range a multiple of 3
     Bounds bounds;
     // Closed (every edge shared by exactly two triangles, positions compared exactly), wound
     // consistently and counter-clockwise seen from outside: its back faces can never be seen.
@@ -60,12 +71,18 @@ struct ObjModel {
     std::size_t faceCount = 0;       // "f" statements (before triangulation)
     bool normalsGenerated = false;   // some or all normals were computed (the file had none for them)
     std::vector<std::string> objects; // names of the shapes ("o"/"g"), in file order
-    std::vector<Material> materials;  // from the MTL file, Ka/Kd/Ks/Ns split into O and k
 };
+
+// The materials an OBJ model brings, by id: every material of its MTL files (ids are the newmtl
+// names; Ka/Kd/Ks/Ns split into O and k), and a default material for each name its faces use
+// that no MTL file defines, with a warning. A primitive brings none. Reads the OBJ's structure
+// only (much faster than loading it), so a session can be checked before anything is drawn.
+MaterialMap modelMaterials(const ModelSource& model, Diagnostics* diagnostics = nullptr);
 
 // Loads an OBJ file (docs/file-formats.md says what is accepted, warned about and refused):
 // polygons are triangulated in their own plane (k vertices, k - 2 triangles), negative indices
-// resolved, several objects merged into one mesh, the MTL files read when present. Normals the
+// resolved, the faces ordered into parts (one per object and material, see MeshPart; the MTL
+// files are modelMaterials' to read). Normals the
 // file gives are used as given; elsewhere they are generated, angle-weighted over faces at the same
 // position, within each smoothing group ("s off" faces stay flat), across edges whose faces meet at
 // less than `creaseDeg` (sharper edges stay hard). Errors throw InputError "file:line: problem".

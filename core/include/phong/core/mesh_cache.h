@@ -14,15 +14,12 @@ public:
     // The mesh for `model`: a primitive, or the OBJ file read on first use. InputError naming the
     // file when it cannot be loaded; nothing is cached then, so a fixed file loads on the next try.
     std::shared_ptr<const MeshData> get(const ModelSource& model, Diagnostics* diagnostics = nullptr);
-    // The materials of the OBJ's MTL file, for models loaded through get(); empty otherwise.
-    const std::vector<Material>& materialsOf(const ModelSource& model) const;
+    // The mesh for `model` if it is loaded already, else null; reads nothing.
+    const MeshData* find(const ModelSource& model) const;
 
 private:
-    struct Entry {
-        std::shared_ptr<const MeshData> mesh;
-        std::vector<Material> materials;
-    };
-    // Ordered by the source itself, so a lookup (every frame, from the panels) builds no string.
+    // Ordered by what decides the mesh (not useMtl), so a lookup (every frame, from the panels)
+    // builds no string.
     struct SourceLess {
         bool operator()(const ModelSource& a, const ModelSource& b) const {
             if (a.objPath != b.objPath) return a.objPath < b.objPath;
@@ -30,7 +27,7 @@ private:
             return a.isObj() ? false : a.primitive < b.primitive;
         }
     };
-    std::map<ModelSource, Entry, SourceLess> entries_;
+    std::map<ModelSource, std::shared_ptr<const MeshData>, SourceLess> entries_;
 };
 
 } // namespace phong

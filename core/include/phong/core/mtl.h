@@ -2,6 +2,7 @@
 // Import and export of a material as a Wavefront .mtl file (Ka = ka Oa, Kd = kd Od, Ks = ks Os, Ns = n).
 #include "phong/core/diagnostics.h"
 #include "phong/core/material.h"
+#include "phong/core/scene.h"
 
 #include <filesystem>
 #include <span>
@@ -15,7 +16,10 @@ namespace phong {
 // repeated name gets "_2"), with enough digits that reading it back gives the same values.
 std::string materialsToMtl(std::span<const Material> materials);
 std::string materialToMtl(const Material& material);
+// A scene's materials, each under its id (which import gives back as the id).
+std::string materialsToMtl(const MaterialMap& materials);
 void saveMtl(const std::filesystem::path& path, const Material& material); // atomic
+void saveMtl(const std::filesystem::path& path, const MaterialMap& materials); // atomic
 // Every material in the file; InputError when the file is missing or holds none. Ka/Kd/Ks are
 // split into O and k; illum 0 (colour only) and 1 (no highlight) set ka and ks to 0; illum 3 and
 // up, and d/Tr transparency, have no Phong meaning and are warned about.

@@ -26,16 +26,21 @@ struct LightingTerms {
 // world-space eye position `eye`. ShadingModel::BlinnPhong uses (N.H)^n in place of (R.V)^n;
 // Phong and Gouraud both evaluate the plain equation here: where Gouraud evaluates it (at the
 // vertices only) is shadeGouraudReference's business.
+// `material` is the one of the part at P; the forms without it use the scene's default material.
+LightingTerms evaluateLighting(const Scene& scene, const Material& material, glm::vec3 P, glm::vec3 N, glm::vec3 eye);
 LightingTerms evaluateLighting(const Scene& scene, glm::vec3 P, glm::vec3 N, glm::vec3 eye);
 
 // The colour a pixel shows, in [0,1]: the scene's debug view picks the terms (or the world-space
 // normal as N * 0.5 + 0.5, after the two-sided flip), then the output encoding is applied.
+glm::vec3 shadeReference(const Scene& scene, const Material& material, glm::vec3 P, glm::vec3 N, glm::vec3 eye);
 glm::vec3 shadeReference(const Scene& scene, glm::vec3 P, glm::vec3 N, glm::vec3 eye);
 
 // Gouraud shading at a point inside a triangle, as the GOURAUD shaders compute it: the view's
 // terms of the equation evaluated at the three vertices (world-space positions and normals),
 // blended with the point's barycentric weights (what the GPU's perspective-correct
 // interpolation gives), then encoded. The normals view stays per point, as in the shaders.
+glm::vec3 shadeGouraudReference(const Scene& scene, const Material& material, const std::array<glm::vec3, 3>& P,
+                                const std::array<glm::vec3, 3>& N, glm::vec3 barycentric, glm::vec3 eye);
 glm::vec3 shadeGouraudReference(const Scene& scene, const std::array<glm::vec3, 3>& P, const std::array<glm::vec3, 3>& N,
                                 glm::vec3 barycentric, glm::vec3 eye);
 

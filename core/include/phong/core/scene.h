@@ -4,8 +4,10 @@
 #include "phong/core/light.h"
 #include "phong/core/material.h"
 
+#include <functional>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -25,6 +27,9 @@ struct ModelSource {
     Primitive primitive = Primitive::Sphere;
     std::string objPath; // when not empty, the model is this OBJ file (absolute, or relative to the working folder)
     float creaseDeg = kDefaultCreaseDeg; // OBJ files: the crease angle of generated normals, [0, 180]
+    // OBJ files: each part takes the material its faces name ("usemtl"), when the scene has it.
+    // False is a version-1 session's meaning: one material for the whole model.
+    bool useMtl = true;
 
     bool isObj() const { return !objPath.empty(); }
     bool operator==(const ModelSource&) const = default;
@@ -59,6 +64,14 @@ struct Camera {
     bool operator==(const Camera&) const = default;
 };
 
+// The material every part falls back to, and the one a primitive and a version-1 scene use.
+inline constexpr std::string_view kDefaultMaterialId = "default";
+
+// Materials by id, in id order (the order files list them and the renderer indexes them).
+using MaterialMap = std::map<std::string, Material, std::less<>>;
+// Part name -> material id: the parts the user reassigned ("model.assign" in files).
+using PartAssignment = std::map<std::string, std::string, std::less<>>;
+
 enum class ShadingModel {
     Phong,      // the equation per fragment (the default)
     BlinnPhong, // per fragment, with the half vector H in place of R.V
@@ -76,7 +89,8 @@ struct Scene {
     ModelSource model;
     Transform transform;
     Camera camera;
-    Material material;
+    MaterialMap materials{{std::string(kDefaultMaterialId), Material{}}}; // never empty
+    PartAssignment assign;
     glm::vec3 ambient{0.2f, 0.2f, 0.2f}; // la, the ambient intensity (RGB, >= 0)
     Attenuation attenuation;
     std::vector<PointLight> lights;
@@ -89,6 +103,19 @@ struct Scene {
     PointLight* findLight(std::string_view id);
     // An id not yet used in this scene ("light1", "light2", ...).
     std::string unusedLightId() const;
+
+    const Material* findMaterial(std::string_view id) const;
+    Material* findMaterial(std::string_view id);
+    // The material `id`; std::out_of_range when the scene has none by that id.
+    Material& material(std::string_view id = kDefaultMaterialId);
+    const Material& material(std::string_view id = kDefaultMaterialId) const;
+    // `base`, or `base` with the first free number appended ("default 2").
+    std::string unusedMaterialId(std::string_view base) const;
+    // The id of the material a part is drawn with: its assignment, else (with model.useMtl) the
+    // material its faces name, else "default", else the first. Every id returned is in `materials`.
+    const std::string& materialIdForPart(std::string_view partName, std::string_view partMaterial) const;
+    // The index of `id` in `materials` (the renderer's material index), or -1.
+    int materialIndex(std::string_view id) const;
 
     bool operator==(const Scene&) const = default;
 };
@@ -107,5 +134,11 @@ std::optional<ShadingModel> shadingFromString(std::string_view);
 std::optional<DebugView> viewFromString(std::string_view);
 std::optional<OutputEncoding> outputFromString(std::string_view);
 std::optional<AttenuationMode> attenuationModeFromString(std::string_view);
+// Every name of an enum, ", "-separated, in its table's order: for messages and the docs.
+std::string primitiveNames();
+std::string shadingNames();
+std::string viewNames();
+std::string outputNames();
+std::string attenuationModeNames();
 
 } // namespace phong

@@ -13,8 +13,16 @@ namespace phong {
 Json toJson(const Material& material);
 Material materialFromJson(const Json& value, const Place& place, const Material& defaults = {});
 
+Json toJson(const MaterialMap& materials);
+// Each id of `value` read over the material `defaults` has under it (or Material{}); the other
+// ids of `defaults` stay. At least one and at most kMaxMaterials materials.
+MaterialMap materialsFromJson(const Json& value, const Place& place, const MaterialMap& defaults = {});
+
 Json toJson(const PointLight& light);
 PointLight lightFromJson(const Json& value, const Place& place);
+std::string readLightId(const Json& value, const Place& place);
+Json toJson(const std::vector<PointLight>& lights);
+std::vector<PointLight> lightsFromJson(const Json& value, const Place& place); // ids unique, at most kMaxLights
 
 Json toJson(const Attenuation& attenuation);
 Attenuation attenuationFromJson(const Json& value, const Place& place, const Attenuation& defaults = {});
@@ -24,13 +32,27 @@ Transform transformFromJson(const Json& value, const Place& place, const Transfo
 
 Json toJson(const Camera& camera);
 Camera cameraFromJson(const Json& value, const Place& place, const Camera& defaults = {});
+// What a camera must be as a whole (near > 0, far > near, eye not the target, up not zero); an
+// up along the view is replaced, with a warning.
+void checkCamera(Camera& camera, const Place& place);
 
 // OBJ paths are written relative to `baseDir` and read relative to the context's baseDir.
 Json toJson(const ModelSource& model, const std::filesystem::path& baseDir);
+// (A model object may hold "assign", which is the scene's: see sceneFromJson.)
 ModelSource modelFromJson(const Json& value, const Place& place);
 
+Json toJson(const PartAssignment& assign);
+PartAssignment assignmentFromJson(const Json& value, const Place& place);
+
+// Whether the file being read means one material for the whole model (a version-1 session).
+bool readsOneMaterial(const Place& place);
+
 Json toJson(const Scene& scene, const std::filesystem::path& baseDir);
-// Keys missing from `value` keep the value they have in `defaults`.
-Scene sceneFromJson(const Json& value, const Place& place, const Scene& defaults = defaultScene());
+// Keys missing from `value` keep the value they have in `defaults`. `modelMaterials` are the
+// materials the scene's model brings (modelMaterials()): they join the scene's, and the file's
+// values for their ids are read over them. A version-1 file (see readsOneMaterial) has one
+// "material", the default one, and no "materials".
+Scene sceneFromJson(const Json& value, const Place& place, const Scene& defaults = defaultScene(),
+                    const MaterialMap& modelMaterials = {});
 
 } // namespace phong

@@ -12,7 +12,9 @@
 
 namespace phong {
 
-inline constexpr int kSessionVersion = 1;
+// Version 2 added materials by id (scene.materials, model.assign, materials.<id> paths,
+// load_preset's "material"); version 1 files keep their meaning: one material for the whole model.
+inline constexpr int kSessionVersion = 2;
 
 struct SessionEvent {
     enum class Kind { Edit, Undo, Redo, Snapshot };

@@ -1,0 +1,188 @@
+// Parts and materials: every part of the model with the material it is drawn with (reassign by
+// drop-down, or by dragging a material onto it), and the scene's materials with thumbnails (select
+// one to edit it in the Material panel; create, duplicate, rename, delete with a replacement).
+// Materials no part uses are marked.
+#include "edit_widgets.h"
+#include "panels.h"
+
+#include "phong/core/property_path.h"
+
+namespace phong {
+namespace {
+
+constexpr const char* kMaterialPayload = "PHONG_MATERIAL_ID";
+constexpr float kThumb = 28.0f;
+
+void assign(EditorContext& c, const std::string& part, const std::string& id) {
+    if (c.execute(std::make_unique<SetPropertyCommand>(assignPath(part), id))) c.selectedMaterial = id;
+}
+
+bool usedByAnyPart(const Scene& scene, std::span<const MeshPart> parts, const std::string& id) {
+    for (const MeshPart& p : parts)
+        if (scene.materialIdForPart(p.name, p.material) == id) return true;
+    return false;
+}
+
+void partsList(EditorContext& c) {
+    const Scene& scene = c.document.scene();
+    const std::span<const MeshPart> parts = c.parts();
+    if (parts.empty()) {
+        ImGui::TextDisabled("The model is loading.");
+        return;
+    }
+    if (!ImGui::BeginTable("parts", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) return;
+    for (const MeshPart& part : parts) {
+        ImGui::PushID(part.name.c_str());
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        const std::string& current = scene.materialIdForPart(part.name, part.material);
+        if (ImGui::Selectable(part.name.c_str(), c.selectedPart == part.name, ImGuiSelectableFlags_SpanAllColumns |
+                                                                                 ImGuiSelectableFlags_AllowItemOverlap))
+            c.selectPart(part.name);
+        if (c.widgetRects) c.note("parts." + part.name);
+        if (ImGui::BeginDragDropTarget()) {
+            if (const ImGuiPayload* payload = ImGui::AcceptDragDropPayload(kMaterialPayload))
+                assign(c, part.name, std::string(static_cast<const char*>(payload->Data),
+                                                 static_cast<std::size_t>(payload->DataSize)));
+            ImGui::EndDragDropTarget();
+        }
+        if (ImGui::IsItemHovered() && !part.material.empty() && part.material != current)
+            ImGui::SetTooltip("Its faces name \"%s\"", part.material.c_str());
+        ImGui::TableNextColumn();
+        ImGui::SetNextItemWidth(-1.0f);
+        if (ImGui::BeginCombo("##material", current.c_str())) {
+            for (const auto& [id, m] : scene.materials)
+                if (ImGui::Selectable(id.c_str(), id == current) && id != current) assign(c, part.name, id);
+            ImGui::EndCombo();
+        }
+        if (c.widgetRects) c.note("parts." + part.name + ".material");
+        ImGui::PopID();
+    }
+    ImGui::EndTable();
+}
+
+void materialActions(EditorContext& c) {
+    const Scene& scene = c.document.scene();
+    const Material* selected = scene.findMaterial(c.selectedMaterial);
+    const bool full = scene.materials.size() >= static_cast<std::size_t>(kMaxMaterials);
+    if (full) ImGui::BeginDisabled();
+    if (ImGui::Button("New")) {
+        const std::string id = scene.unusedMaterialId("material");
+        Material m;
+        m.name = id;
+        if (c.execute(std::make_unique<AddMaterialCommand>(id, m))) c.selectedMaterial = id;
+    }
+    c.note("materials.new");
+    ImGui::SameLine();
+    if (ImGui::Button("Duplicate") && selected) {
+        const std::string id = scene.unusedMaterialId(c.selectedMaterial + " copy");
+        Material m = *selected;
+        m.name = id;
+        if (c.execute(std::make_unique<AddMaterialCommand>(id, m))) c.selectedMaterial = id;
+    }
+    c.note("materials.duplicate");
+    if (full) ImGui::EndDisabled();
+    ImGui::SameLine();
+    if (ImGui::Button("Rename") && selected) {
+        c.materialName = selected->name;
+        ImGui::OpenPopup("Rename material");
+    }
+    c.note("materials.rename");
+    ImGui::SameLine();
+    const bool onlyOne = scene.materials.size() < 2;
+    if (onlyOne) ImGui::BeginDisabled();
+    if (ImGui::Button("Delete") && selected) {
+        c.replacementMaterial = scene.materialIdForPart("", ""); // the default, or the first
+        if (c.replacementMaterial == c.selectedMaterial)
+            for (const auto& [id, m] : scene.materials)
+                if (id != c.selectedMaterial) {
+                    c.replacementMaterial = id;
+                    break;
+                }
+        ImGui::OpenPopup("Delete material");
+    }
+    c.note("materials.delete");
+    if (onlyOne) ImGui::EndDisabled();
+
+    if (ImGui::BeginPopupModal("Rename material", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        ImGui::Text("Name of %s (its id stays, so sessions and parts keep finding it):", c.selectedMaterial.c_str());
+        if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+        const bool entered = ImGui::InputText("##name", &c.materialName, ImGuiInputTextFlags_EnterReturnsTrue);
+        c.note("materials.rename.name");
+        if (ImGui::Button("Rename") || entered) {
+            PathBuffer path;
+            c.execute(std::make_unique<SetPropertyCommand>(std::string(path.material(c.selectedMaterial, "name")),
+                                                           toJsonText(c.materialName)));
+            ImGui::CloseCurrentPopup();
+        }
+        c.note("materials.rename.confirm");
+        ImGui::SameLine();
+        if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+        ImGui::EndPopup();
+    }
+    if (ImGui::BeginPopupModal("Delete material", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        ImGui::Text("Delete %s? Its parts get:", c.selectedMaterial.c_str());
+        if (ImGui::BeginCombo("replacement", c.replacementMaterial.c_str())) {
+            for (const auto& [id, m] : scene.materials)
+                if (id != c.selectedMaterial && ImGui::Selectable(id.c_str(), id == c.replacementMaterial))
+                    c.replacementMaterial = id;
+            ImGui::EndCombo();
+        }
+        c.note("materials.delete.replacement");
+        if (ImGui::Button("Delete")) {
+            if (c.execute(makeDeleteMaterial(scene, c.parts(), c.selectedMaterial, c.replacementMaterial)))
+                c.selectedMaterial = c.replacementMaterial;
+            ImGui::CloseCurrentPopup();
+        }
+        c.note("materials.delete.confirm");
+        ImGui::SameLine();
+        if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+        ImGui::EndPopup();
+    }
+}
+
+void materialsList(EditorContext& c) {
+    const Scene& scene = c.document.scene();
+    const std::span<const MeshPart> parts = c.parts();
+    const float size = kThumb * uiScale();
+    for (const auto& [id, m] : scene.materials) {
+        ImGui::PushID(id.c_str());
+        if (const ImTextureID texture = c.services->thumbnail(id, m)) {
+            ImGui::Image(texture, ImVec2(size, size));
+        } else {
+            ImGui::ColorButton("##swatch", ImVec4(m.Od.r, m.Od.g, m.Od.b, 1.0f), ImGuiColorEditFlags_NoTooltip,
+                               ImVec2(size, size));
+        }
+        ImGui::SameLine();
+        const bool used = parts.empty() || usedByAnyPart(scene, parts, id);
+        ImGui::BeginGroup();
+        if (ImGui::Selectable(m.name.c_str(), c.selectedMaterial == id, 0, ImVec2(0, size * 0.5f))) c.selectedMaterial = id;
+        if (c.widgetRects) c.note("materials." + id);
+        if (ImGui::BeginDragDropSource()) {
+            ImGui::SetDragDropPayload(kMaterialPayload, id.data(), id.size());
+            ImGui::Text("Assign %s to a part", id.c_str());
+            ImGui::EndDragDropSource();
+        }
+        if (m.name != id || !used) {
+            ImGui::TextDisabled("%s%s", m.name != id ? id.c_str() : "", used ? "" : (m.name != id ? "  unused" : "unused"));
+        }
+        ImGui::EndGroup();
+        ImGui::PopID();
+    }
+}
+
+} // namespace
+
+void drawPartsPanel(EditorContext& c) {
+    placePanel(1010, 30, 300, 330);
+    if (!ImGui::Begin("Parts and materials")) return ImGui::End();
+    sectionHeading("Parts");
+    partsList(c);
+    ImGui::TextDisabled("Click a part in the viewport to select it.");
+    sectionHeading("Materials");
+    materialActions(c);
+    materialsList(c);
+    ImGui::End();
+}
+
+} // namespace phong
