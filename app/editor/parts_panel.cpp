@@ -30,7 +30,7 @@ void partsList(EditorContext& c) {
         ImGui::TextDisabled("The model is loading.");
         return;
     }
-    if (!ImGui::BeginTable("parts", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) return;
+    if (!ImGui::BeginTable("parts", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchSame)) return;
     for (const MeshPart& part : parts) {
         ImGui::PushID(part.name.c_str());
         ImGui::TableNextRow();
@@ -174,7 +174,7 @@ void materialsList(EditorContext& c) {
 } // namespace
 
 void drawPartsPanel(EditorContext& c) {
-    placePanel(1010, 30, 300, 330);
+    placePanel(350, 240, 330, 270);
     if (!ImGui::Begin("Parts and materials")) return ImGui::End();
     sectionHeading("Parts");
     partsList(c);

@@ -15,6 +15,7 @@ constexpr float kThumb = 48.0f;
 // One clickable thumbnail with the name under it; returns true when clicked. `group` and the
 // material's name make its ID, so no string is built per frame.
 bool presetTile(EditorContext& c, const Material& m, const char* group) {
+    const std::string& target = c.selectedMaterial;
     ImGui::PushID(group);
     ImGui::PushID(m.name.c_str());
     ImGui::BeginGroup();
@@ -31,7 +32,8 @@ bool presetTile(EditorContext& c, const Material& m, const char* group) {
     }
     if (c.widgetRects) c.note(std::string(group) + m.name);
     if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("%s\nka %.2f  kd %.2f  ks %.2f  n %.1f", m.name.c_str(), m.ka, m.kd, m.ks, m.n);
+        ImGui::SetTooltip("%s\nka %.2f  kd %.2f  ks %.2f  n %.1f\nClick to apply to %s", m.name.c_str(), m.ka, m.kd, m.ks,
+                          m.n, target.c_str());
     ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + size + 4);
     ImGui::TextUnformatted(m.name.c_str());
     ImGui::PopTextWrapPos();
@@ -75,7 +77,6 @@ void saveToLibrary(EditorContext& c, const std::string& name) {
 void drawPresetsPanel(EditorContext& c) {
     placePanel(350, 520, 650, 280);
     if (!ImGui::Begin("Presets")) return ImGui::End();
-    ImGui::TextDisabled("A click applies a preset to %s.", c.selectedMaterial.c_str());
 
     // Save controls first: they stay in view however long the lists below get.
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.5f);

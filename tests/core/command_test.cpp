@@ -25,10 +25,10 @@ std::unique_ptr<Command> throughJson(const Command& c) {
 TEST(SetProperty, AppliesAndUndoesEachKindOfPath) {
     const Scene original = defaultScene();
     const std::vector<std::pair<std::string, Json>> edits = {
-        {"material.kd", 0.3},
-        {"material.Od", Json::array({0.1, 0.2, 0.3})},
-        {"material.n", 100},
-        {"material", presetToJson(builtinMaterials()[0])},
+        {"materials.default.kd", 0.3},
+        {"materials.default.Od", Json::array({0.1, 0.2, 0.3})},
+        {"materials.default.n", 100},
+        {"materials.default", presetToJson(builtinMaterials()[0])},
         {"ambient", Json::array({0.5, 0.5, 0.5})},
         {"attenuation.mode", "distance"},
         {"attenuation.Fatt", 0.4},
@@ -63,9 +63,9 @@ TEST(SetProperty, AppliesAndUndoesEachKindOfPath) {
 TEST(SetProperty, RefusesBadPathsAndValuesAndLeavesTheSceneAsItWas) {
     const Scene original = defaultScene();
     for (const auto& [path, value] : std::vector<std::pair<std::string, Json>>{
-             {"material.glossiness", 1},
-             {"material.kd", "high"},
-             {"material.Od", Json::array({1, 2})},
+             {"materials.default.glossiness", 1},
+             {"materials.default.kd", "high"},
+             {"materials.default.Od", Json::array({1, 2})},
              {"lights.nobody.position", Json::array({0, 0, 0})},
              {"lights.key.id", "other"},
              {"lights.key.color", 1},
@@ -82,7 +82,7 @@ TEST(SetProperty, RefusesBadPathsAndValuesAndLeavesTheSceneAsItWas) {
 TEST(SetProperty, MergesADragIntoOneStep) {
     Document doc;
     const float before = doc.scene().material().kd;
-    for (double v : {0.5, 0.55, 0.6, 0.65}) doc.execute(set("material.kd", v), EditMode::Continue);
+    for (double v : {0.5, 0.55, 0.6, 0.65}) doc.execute(set("materials.default.kd", v), EditMode::Continue);
     doc.endEdit();
     EXPECT_EQ(doc.history().size(), 1u);
     EXPECT_FLOAT_EQ(doc.scene().material().kd, 0.65f);
@@ -91,8 +91,8 @@ TEST(SetProperty, MergesADragIntoOneStep) {
     doc.redo();
     EXPECT_FLOAT_EQ(doc.scene().material().kd, 0.65f);
     // After the drag ends, the next drag is a step of its own; so is another path.
-    doc.execute(set("material.kd", 0.1), EditMode::Continue);
-    doc.execute(set("material.ks", 0.1), EditMode::Continue);
+    doc.execute(set("materials.default.kd", 0.1), EditMode::Continue);
+    doc.execute(set("materials.default.ks", 0.1), EditMode::Continue);
     EXPECT_EQ(doc.history().size(), 3u);
 }
 
@@ -159,15 +159,15 @@ TEST(LoadPresetAndModel, ApplyUndoAndRoundTrip) {
 
 TEST(History, ANewEditDropsTheRedoBranch) {
     Document doc;
-    doc.execute(set("material.kd", 0.1));
-    doc.execute(set("material.kd", 0.2));
+    doc.execute(set("materials.default.kd", 0.1));
+    doc.execute(set("materials.default.kd", 0.2));
     doc.undo();
     EXPECT_TRUE(doc.history().canRedo());
-    doc.execute(set("material.ks", 0.3));
+    doc.execute(set("materials.default.ks", 0.3));
     EXPECT_FALSE(doc.history().canRedo());
     EXPECT_EQ(doc.history().size(), 2u);
     EXPECT_FLOAT_EQ(doc.scene().material().kd, 0.1f);
-    EXPECT_EQ(doc.history().at(1).label(), "Set material.ks = 0.3");
+    EXPECT_EQ(doc.history().at(1).label(), "Set materials.default.ks = 0.3");
     EXPECT_FALSE(Document().undo());
     EXPECT_FALSE(Document().redo());
 }
@@ -185,7 +185,7 @@ TEST(Document, RecordsEditsDragsUndoRedoAndSnapshotsAsSessionEvents) {
     Document doc(defaultScene(), [&] { return now; });
     doc.startRecording();
     now = 101.0;
-    for (double v : {0.2, 0.3, 0.4}) doc.execute(set("material.kd", v), EditMode::Continue);
+    for (double v : {0.2, 0.3, 0.4}) doc.execute(set("materials.default.kd", v), EditMode::Continue);
     doc.endEdit();
     now = 102.5;
     doc.execute(std::make_unique<AddLightCommand>(PointLight{"rim"}));
@@ -211,9 +211,9 @@ TEST(Document, RecordsEditsDragsUndoRedoAndSnapshotsAsSessionEvents) {
 
 TEST(Document, UndoingPastTheRecordingsStartIsRecordedAsTheEditsThatReplayIt) {
     Document doc;
-    doc.execute(set("material.kd", 0.1));   // before the recording
+    doc.execute(set("materials.default.kd", 0.1));   // before the recording
     doc.startRecording();
-    doc.execute(set("material.ks", 0.2));
+    doc.execute(set("materials.default.ks", 0.2));
     doc.undo();                              // a recorded step: recorded as "undo"
     doc.undo();                              // the step before the recording: recorded as a set
     doc.redo();                              // likewise, as a set
@@ -223,8 +223,8 @@ TEST(Document, UndoingPastTheRecordingsStartIsRecordedAsTheEditsThatReplayIt) {
     ASSERT_EQ(events.size(), 5u);
     EXPECT_EQ(events[1]["op"], "undo");
     EXPECT_EQ(events[2]["op"], "set");
-    EXPECT_EQ(events[2]["path"], "material");
-    EXPECT_EQ(events[3]["path"], "material");
+    EXPECT_EQ(events[2]["path"], "materials");
+    EXPECT_EQ(events[3]["path"], "materials");
     // Replayed from the recording's scene, it reaches the live scene.
     Document replay(doc.recording().scene);
     SessionPlayer player(std::make_shared<const Session>(doc.recording()));

@@ -91,6 +91,7 @@ TEST(InputFile, AnMtlThatIsAFifoIsSkippedWithAWarning) {
     Diagnostics d;
     const ObjModel model = loadObj(dir / "tri.obj", &d);
     EXPECT_EQ(model.mesh.indices.size(), 3u);
+    modelMaterials(ModelSource{Primitive::Sphere, (dir / "tri.obj").string()}, &d); // the MTL is read here
     std::string all;
     for (const std::string& w : d.warnings) all += w + "\n";
     EXPECT_NE(all.find("stuck.mtl: not a regular file (a FIFO)"), std::string::npos) << all;

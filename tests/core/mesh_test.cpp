@@ -162,7 +162,12 @@ TEST_F(SharedModels, CornellBoxWithMtlAndNegativeIndices) {
     EXPECT_EQ(m.faceCount, 18u);
     EXPECT_EQ(m.mesh.triangleCount(), 18u * 2u); // all quads; front_wall's "#f" is a comment
     EXPECT_EQ(modelMaterials(ModelSource{Primitive::Sphere, (phong::test::sharedModels() / "cornell_box.obj").string()}).size(), 5u);
-    EXPECT_EQ(m.mesh.parts.size(), 9u); // nine objects, one material each
+    // Nine objects, one material each, but front_wall has no faces (its "f" lines are comments).
+    ASSERT_EQ(m.mesh.parts.size(), 8u);
+    EXPECT_EQ(m.mesh.parts[0].name, "floor");
+    EXPECT_EQ(m.mesh.parts[0].material, "white");
+    EXPECT_EQ(m.mesh.parts[1].name, "light");
+    EXPECT_EQ(m.mesh.parts[1].material, "light");
     expectWellFormed(m.mesh);
     EXPECT_NEAR(m.mesh.bounds.max.x, 556.0f, 1.0f);
 }

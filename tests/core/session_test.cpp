@@ -74,6 +74,7 @@ TEST(Session, EveryEventKindReplaysToTheSameSceneAsDirectEdits) {
     direct.material() = builtinMaterials()[4];
     direct.model.objPath = (dir / "tri.obj").lexically_normal().string();
     direct.model.creaseDeg = kLegacyCreaseDeg; // the file gives no crease_deg: smooth everywhere, as before
+    direct.model.useMtl = false;               // version 1: one material for the whole model
     direct.attenuation.mode = AttenuationMode::Distance;
     direct.attenuation.c2 = 0.5f;
     direct.shading = ShadingModel::BlinnPhong;
@@ -112,8 +113,8 @@ TEST(Session, UnknownKeysAreWarnedAboutAndOutOfRangeValuesClamped) {
     EXPECT_EQ(replayed(s).material().ks, 1.0f);
     ASSERT_EQ(d.warnings.size(), 4u) << d.warnings[0];
     const std::string all = d.warnings[0] + d.warnings[1] + d.warnings[2] + d.warnings[3];
-    for (const char* expected : {"extra: unknown key", "scene.sparkle: unknown key", "scene.material().kd: 1.3 is outside",
-                                 "events[0].value.material.ks: 7 is outside"})
+    for (const char* expected : {"extra: unknown key", "scene.sparkle: unknown key", "scene.material.kd: 1.3 is outside",
+                                 "events[0].value: 7 is outside"})
         EXPECT_NE(all.find(expected), std::string::npos) << expected << " in " << all;
 }
 
@@ -128,7 +129,7 @@ TEST(Session, BadSessionsNameTheFileThePlaceAndTheProblem) {
     };
     check(R"([{"op":"explode"}])", "events[0].op: unknown op \"explode\"");
     check(R"([{"path":"material.kd"}])", "events[0]: missing \"op\"");
-    check(R"([{"op":"set","path":"material.kd","value":"x"}])", "events[0].value.material.kd: expected a number");
+    check(R"([{"op":"set","path":"material.kd","value":"x"}])", "events[0].value: expected a number");
     check(R"([{"op":"set","path":"material.Od","value":[1,1]}])", "expected 3 numbers");
     check(R"([{"op":"set","path":"material.kd"}])", "\"set\" needs \"value\"");
     check(R"([{"op":"snapshot","name":"a"},{"op":"remove_light","id":"ghost"}])", "events[1]: no light with id \"ghost\"");

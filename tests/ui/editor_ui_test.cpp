@@ -42,18 +42,18 @@ ImVec2 screenPosition(const Scene& scene, glm::vec3 world) {
 
 TEST_F(EditorUiTest, DraggingTheKdSliderIsOneUndoStep) {
     const float before = h().scene().material().kd;
-    h().dragAcross("material.kd", 0.1f, 0.3f);
+    h().dragAcross("materials.default.kd", 0.1f, 0.3f);
     const float after = h().scene().material().kd;
     EXPECT_GT(after, 0.2f);
     EXPECT_LT(after, 0.4f);
     ASSERT_EQ(h().context().document.history().size(), 1u);
-    EXPECT_EQ(h().context().document.history().at(0).label().rfind("Set material.kd", 0), 0u);
+    EXPECT_EQ(h().context().document.history().at(0).label().rfind("Set materials.default.kd", 0), 0u);
     h().context().document.undo();
     EXPECT_FLOAT_EQ(h().scene().material().kd, before);
 }
 
 TEST_F(EditorUiTest, CtrlClickTypesAShininess) {
-    h().click("material.n", /*ctrl=*/true);
+    h().click("materials.default.n", /*ctrl=*/true);
     h().type("64");
     h().key(UiHarness::kEnter);
     EXPECT_FLOAT_EQ(h().scene().material().n, 64.0f);
@@ -90,7 +90,7 @@ TEST_F(EditorUiTest, AddingBeyondTheMaximumIsRefusedWithAMessage) {
 }
 
 TEST_F(EditorUiTest, SavingAPresetIntoTheLibraryAndLoadingItBack) {
-    h().dragAcross("material.ks", 0.5f, 0.9f);
+    h().dragAcross("materials.default.ks", 0.5f, 0.9f);
     const Material saved = h().scene().material();
     h().replaceText("presets.name", "Test Mat");
     h().click("presets.save");
@@ -106,7 +106,7 @@ TEST_F(EditorUiTest, SavingAPresetIntoTheLibraryAndLoadingItBack) {
     EXPECT_FLOAT_EQ(h().scene().material().ks, saved.ks);
 
     // Saving under the same name asks first; Replace writes the material as it is now.
-    h().dragAcross("material.ks", 0.9f, 0.2f);
+    h().dragAcross("materials.default.ks", 0.9f, 0.2f);
     const Material changed = h().scene().material();
     ASSERT_NE(changed.ks, saved.ks);
     h().click("presets.save");
@@ -119,7 +119,7 @@ TEST_F(EditorUiTest, SavingAPresetIntoTheLibraryAndLoadingItBack) {
 
 TEST_F(EditorUiTest, UndoAndRedoFromTheKeyboard) {
     const float before = h().scene().material().kd;
-    h().dragAcross("material.kd", 0.1f, 0.2f);
+    h().dragAcross("materials.default.kd", 0.1f, 0.2f);
     const float edited = h().scene().material().kd;
     ASSERT_NE(edited, before);
     h().key(UiHarness::kZ, true);
@@ -183,7 +183,7 @@ TEST_F(EditorUiTest, ABrokenModelGivesAMessageAndTheSceneStays) {
 TEST_F(EditorUiTest, ARecordedSessionReplaysHeadlessToTheLiveViewport) {
     h().click("session.record");
     ASSERT_TRUE(h().context().document.isRecording());
-    h().dragAcross("material.kd", 0.2f, 0.45f);
+    h().dragAcross("materials.default.kd", 0.2f, 0.45f);
     h().click("lights.add");
     const ImVec2 open = h().openViewportPoint();
     h().drag(open, ImVec2(open.x - 50, open.y + 20));
@@ -226,7 +226,7 @@ TEST_F(EditorUiTest, PlayingASessionBackInTheWindow) {
 }
 
 TEST_F(EditorUiTest, TheSceneIsKeptOnDiskAsTheUserWorks) {
-    h().dragAcross("material.kd", 0.1f, 0.6f);
+    h().dragAcross("materials.default.kd", 0.1f, 0.6f);
     h().frame();
     const std::filesystem::path last = home / "state" / "last-scene.json";
     ASSERT_TRUE(std::filesystem::exists(last));
@@ -240,7 +240,7 @@ TEST_F(EditorUiTest, TheSceneIsKeptOnDiskAsTheUserWorks) {
 TEST_F(EditorUiTest, ANameThatIsNotUtf8IsShownAutosavedAndRestored) {
     // Legal on Linux (an old MTL's Latin-1 name, a file name): it aborted the window's autosave.
     const std::string name = "Caf\xe9 \xff";
-    ASSERT_TRUE(h().context().execute(std::make_unique<SetPropertyCommand>("material.name", Json(name))));
+    ASSERT_TRUE(h().context().execute(std::make_unique<SetPropertyCommand>("materials.default.name", Json(name))));
     h().context().document.endEdit();
     h().frame(2); // drawn by the Material panel and the History list, then autosaved
     const std::filesystem::path last = home / "state" / "last-scene.json";
@@ -303,8 +303,8 @@ TEST_F(EditorUiTest, EveryPathAPanelEditsResolves) {
         }
     }
     h().context().editedPaths = nullptr;
-    for (const char* expected : {"material.Oa", "material.Od", "material.Os", "material.ka", "material.kd", "material.ks",
-                                 "material.n", "ambient", "attenuation.mode", "attenuation.Fatt", "attenuation.c0",
+    for (const char* expected : {"materials.default.Oa", "materials.default.Od", "materials.default.Os", "materials.default.ka", "materials.default.kd", "materials.default.ks",
+                                 "materials.default.n", "ambient", "attenuation.mode", "attenuation.Fatt", "attenuation.c0",
                                  "attenuation.c1", "attenuation.c2", "lights.key.enabled", "lights.key.position",
                                  "lights.key.ld", "lights.key.ls", "lights.fill.position", "shading", "view", "output",
                                  "background", "transform.translate", "transform.rotate_deg", "transform.scale",
