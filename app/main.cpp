@@ -16,7 +16,8 @@ namespace {
 struct CommandLine {
     std::string file;
     bool headless = false;
-    std::string replay, out, size = "512x512", expect, model, primitive = "sphere", preset, shaderDir, screenshot, camera;
+    std::vector<std::string> presets;
+    std::string replay, out, size = "512x512", expect, model, primitive = "sphere", shaderDir, screenshot, camera;
     bool render = false, bench = false, quiet = false, markers = false, fresh = false;
     int tolerance = 2, lights = 1, frames = 100, msaa = 0, quitAfterFrames = 0;
     double maxFraction = 0.001;
@@ -43,9 +44,9 @@ int headlessMain(const CommandLine& c, const phong::HeadlessCommon& common) {
             std::cerr << "phong-editor: --render needs --out IMG.png\n";
             return exit_code::kBadInput;
         }
-        StillOptions o{common, std::nullopt, c.primitive, std::nullopt, std::nullopt, c.out};
+        StillOptions o{common, std::nullopt, c.primitive, {}, std::nullopt, c.out};
         if (!c.model.empty()) o.model = c.model;
-        if (!c.preset.empty()) o.preset = c.preset;
+        o.presets = c.presets;
         if (!c.camera.empty()) o.camera = c.camera;
         return runStill(o, std::cout, std::cerr);
     }
@@ -88,7 +89,8 @@ int run(int argc, char** argv) {
     app.add_flag("--render", c.render, "Headless: render one still to --out");
     app.add_option("--model", c.model, "--render/--bench: an OBJ file");
     app.add_option("--primitive", c.primitive, "--render: sphere, cube, plane or torus")->capture_default_str();
-    app.add_option("--preset", c.preset, "--render: a material preset file");
+    app.add_option("--preset", c.presets,
+                   "--render: a material preset file for every part, or ID=FILE to replace the material ID only (repeatable)");
     app.add_option("--camera", c.camera,
                    "--render: front, three-quarter (the default: azimuth 30, elevation 25 degrees) or top, the "
                    "model framed from there; or eye=x,y,z");
@@ -144,7 +146,7 @@ int run(int argc, char** argv) {
     const std::filesystem::path still = std::filesystem::temp_directory_path() / "phong-editor-default-scene.png";
     std::cerr << "phong-editor: no display to open the window on (is DISPLAY set?); rendering the default scene "
                  "headless instead\n";
-    StillOptions o{common, std::nullopt, "sphere", std::nullopt, std::nullopt, still};
+    StillOptions o{common, std::nullopt, "sphere", {}, std::nullopt, still};
     const int stillResult = runStill(o, std::cout, std::cerr);
     return stillResult == exit_code::kOk ? exit_code::kNoContext : stillResult;
 }

@@ -10,6 +10,7 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace phong {
 
@@ -42,7 +43,8 @@ struct StillOptions {
     HeadlessCommon common;
     std::optional<std::filesystem::path> model;   // an OBJ file, or
     std::string primitive = "sphere";             // a built-in primitive
-    std::optional<std::filesystem::path> preset;
+    // --preset, in order: "FILE" gives every part that material; "ID=FILE" replaces material ID only.
+    std::vector<std::string> presets;
     std::optional<std::filesystem::path> session; // start from this session's scene instead of the default
     std::filesystem::path outFile;
     // --camera: "front", "three-quarter" or "top" (the model framed from there), or "eye=x,y,z"

@@ -6,7 +6,9 @@
 #include "report.h"
 
 #include "phong/core/atomic_file.h"
+#include "phong/core/command.h"
 #include "phong/core/framing.h"
+#include "phong/core/mesh.h"
 #include "phong/core/preset.h"
 #include "phong/core/reference.h"
 #include "phong/core/session.h"
@@ -40,6 +42,25 @@ Camera cameraFromOption(const std::string& option, const Scene& scene, const Mes
     throw InputError("--camera " + quote(option) + ": expected front, three-quarter, top or eye=x,y,z");
 }
 
+// "FILE": one material for the whole model; "ID=FILE": material ID replaced, when the scene has it.
+void applyPresetOption(Scene& scene, const std::string& option, Diagnostics& diagnostics) {
+    const auto equals = option.find('=');
+    if (equals != std::string::npos && equals > 0 && scene.findMaterial(std::string_view(option).substr(0, equals))) {
+        const std::string id = option.substr(0, equals);
+        scene.material(id) = loadPreset(option.substr(equals + 1), &diagnostics);
+        return;
+    }
+    if (equals != std::string::npos && equals > 0 && !std::filesystem::exists(option)) {
+        std::string ids;
+        for (const auto& [id, m] : scene.materials) ids += (ids.empty() ? "" : ", ") + id;
+        throw InputError("--preset " + quote(option) + ": the scene has no material " + quote(option.substr(0, equals)) +
+                         " (it has " + ids + ")");
+    }
+    scene.materials = MaterialMap{{std::string(kDefaultMaterialId), loadPreset(option, &diagnostics)}};
+    scene.model.useMtl = false;
+    scene.assign.clear();
+}
+
 } // namespace
 
 bool anyModelPixel(const Image& image, const Scene& scene) {
@@ -60,13 +81,15 @@ int runStill(const StillOptions& options, std::ostream& out, std::ostream& err) 
     try {
         if (options.session) scene = loadSession(*options.session, &diagnostics).scene;
         if (options.model) {
-            scene.model = ModelSource{Primitive::Sphere, std::filesystem::absolute(*options.model).lexically_normal().string()};
+            // The model with its materials, as opening it in the editor gives.
+            const ModelSource model{Primitive::Sphere, std::filesystem::absolute(*options.model).lexically_normal().string()};
+            LoadModelCommand(model, modelMaterials(model, &diagnostics)).apply(scene);
         } else if (!options.session) {
             const auto primitive = primitiveFromString(options.primitive);
             if (!primitive) throw InputError("--primitive: \"" + options.primitive + "\" is not one of sphere, cube, plane, torus");
             scene.model.primitive = *primitive;
         }
-        if (options.preset) scene.material() = loadPreset(*options.preset, &diagnostics);
+        for (const std::string& preset : options.presets) applyPresetOption(scene, preset, diagnostics);
         const auto mesh = meshes.get(scene.model, &diagnostics); // a broken OBJ is reported before any GL work
         const float aspect = static_cast<float>(options.common.size.width) / static_cast<float>(options.common.size.height);
         if (options.camera) {
