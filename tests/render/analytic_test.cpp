@@ -12,6 +12,7 @@
 #include "phong/core/reference.h"
 
 #include <cmath>
+#include <functional>
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/trigonometric.hpp>
 #include <sstream>
@@ -36,7 +37,11 @@ Scene planeScene() {
 
 // Compares every pixel whose centre ray hits the plane (away from its edges) with the reference.
 // Returns a description of the worst pixel when any differs by more than 2/255.
-std::string compareWithReference(const Scene& scene, const Image& image, int* comparedPixels) {
+// `materialAt` says which material the reference uses at a point of the plane (the default: the
+// scene's default material everywhere); it returns null for points too near a part's edge to compare.
+using MaterialAt = std::function<const Material*(glm::vec3 hit)>;
+
+std::string compareWithReference(const Scene& scene, const Image& image, int* comparedPixels, const MaterialAt& materialAt = {}) {
     const float aspect = 1.0f;
     const glm::mat4 inverseView = glm::inverse(scene.camera.view());
     const float tanHalf = std::tan(glm::radians(scene.camera.fovYDeg) * 0.5f);
@@ -52,7 +57,9 @@ std::string compareWithReference(const Scene& scene, const Image& image, int* co
             const float t = -eye.z / direction.z;
             const glm::vec3 hit = eye + t * direction;
             if (std::abs(hit.x) > 0.97f || std::abs(hit.y) > 0.97f) continue; // edge pixels are partly background
-            const glm::vec3 expected = shadeReference(scene, hit, {0, 0, 1}, eye) * 255.0f;
+            const Material* material = materialAt ? materialAt(hit) : &scene.material();
+            if (!material) continue;
+            const glm::vec3 expected = shadeReference(scene, *material, hit, {0, 0, 1}, eye) * 255.0f;
             const std::uint8_t* actual = image.pixel(px, py);
             ++*comparedPixels;
             for (int c = 0; c < 3; ++c) {
@@ -247,4 +254,107 @@ TEST_P(Analytic, DrawingAFrameAllocatesNothing) {
         renderer->draw(scene, target->renderTarget(), options);
     }
     EXPECT_EQ(count.count(), 0u);
+}
+
+// --- several materials in one image ---
+
+namespace {
+
+// The plane as two parts: its two triangles, below (y < x) and above the diagonal, each naming
+// its own material.
+MeshData twoPartPlane() {
+    MeshData mesh = makePrimitive(Primitive::Plane);
+    mesh.parts = {MeshPart{"below", "warm", 0, 3}, MeshPart{"above", "cool", 3, 3}};
+    return mesh;
+}
+
+Scene twoMaterialScene() {
+    Scene s = planeScene();
+    s.materials.emplace("warm", Material{"Warm", {1, 0.8f, 0.6f}, {0.9f, 0.4f, 0.1f}, {1, 1, 1}, 0.2f, 0.8f, 0.3f, 8.0f});
+    s.materials.emplace("cool", Material{"Cool", {0.6f, 0.8f, 1}, {0.1f, 0.3f, 0.9f}, {1, 1, 0.9f}, 0.4f, 0.6f, 0.9f, 90.0f});
+    return s;
+}
+
+// The material of the triangle the point is in; null near the diagonal between them.
+MaterialAt byTriangle(const Scene& scene, std::string_view below, std::string_view above) {
+    return [&scene, below, above](glm::vec3 hit) -> const Material* {
+        if (std::abs(hit.x - hit.y) < 0.04f) return nullptr;
+        return &scene.material(hit.y < hit.x ? below : above);
+    };
+}
+
+} // namespace
+
+TEST_P(Analytic, EachPartIsLitWithItsOwnMaterial) {
+    renderer->setMesh(twoPartPlane(), glm::mat4(1.0f));
+    Scene scene = twoMaterialScene();
+    for (const ShadingModel shading : {ShadingModel::Phong, ShadingModel::BlinnPhong}) {
+        for (const DebugView view : {DebugView::Full, DebugView::Ambient, DebugView::Specular}) {
+            scene.shading = shading;
+            scene.view = view;
+            int compared = 0;
+            EXPECT_EQ(compareWithReference(scene, render(scene), &compared, byTriangle(scene, "warm", "cool")), "")
+                << toString(shading) << ", view " << toString(view);
+            EXPECT_GT(compared, kSize * kSize / 3);
+        }
+    }
+    // Reassigned, the upper part takes the warm material: the whole plane is warm.
+    scene.view = DebugView::Full;
+    scene.assign["above"] = "warm";
+    int compared = 0;
+    EXPECT_EQ(compareWithReference(scene, render(scene), &compared, byTriangle(scene, "warm", "warm")), "");
+    // A material that no part uses changes nothing.
+    const Image before = render(scene);
+    scene.material("cool").kd = 0.0f;
+    const Image after = render(scene);
+    EXPECT_EQ(before.rgb, after.rgb);
+}
+
+TEST_P(Analytic, APickReadsThePartUnderThePixelExactlyAtItsEdge) {
+    renderer->setMesh(twoPartPlane(), glm::mat4(1.0f));
+    const Scene scene = twoMaterialScene();
+    const Image image = render(scene);
+    // Every pixel the draw lit with the warm material is "below", the cool one "above": the pick
+    // rasterises the same triangles, so they agree at the diagonal too.
+    int below = 0, above = 0, none = 0;
+    for (int py = 0; py < kSize; py += 3) {
+        for (int px = 0; px < kSize; px += 3) {
+            const int part = renderer->pickPart(scene, kSize, kSize, px, kSize - 1 - py);
+            (part == 0 ? below : part == 1 ? above : none)++;
+        }
+    }
+    EXPECT_GT(below, 100);
+    EXPECT_GT(above, 100);
+    EXPECT_GT(none, 10); // the corners of the view are background
+    // Along the diagonal, each pixel's part is the one whose triangle covers its centre.
+    for (int px = 10; px < kSize - 10; ++px) {
+        const int x = px, y = kSize - 1 - px; // image row px from the top
+        const int part = renderer->pickPart(scene, kSize, kSize, x, y);
+        EXPECT_TRUE(part == 0 || part == 1) << "pixel " << px;
+    }
+    EXPECT_EQ(renderer->pickPart(scene, kSize, kSize, -1, 5), -1);
+    EXPECT_EQ(renderer->pickPart(scene, kSize, kSize, kSize, 5), -1);
+}
+
+TEST_P(Analytic, TheOutlinedPartHasABandAroundItAndIsUntouchedInside) {
+    renderer->setMesh(twoPartPlane(), glm::mat4(1.0f));
+    const Scene scene = twoMaterialScene();
+    const Image plain = render(scene);
+    DrawOptions options;
+    options.forward = GetParam().forward;
+    options.outlinedPart = 0;
+    options.outlineWidth = 2.0f;
+    renderer->draw(scene, target->renderTarget(), options);
+    Image outlined;
+    target->read(outlined);
+    int changed = 0, changedInsideBelow = 0;
+    for (int py = 0; py < kSize; ++py)
+        for (int px = 0; px < kSize; ++px) {
+            const bool differs = !std::equal(plain.pixel(px, py), plain.pixel(px, py) + 3, outlined.pixel(px, py));
+            changed += differs;
+            // Well inside the lower triangle (y < x: in image rows, which grow downward, px + py > size).
+            if (differs && px + py > kSize + 8 && px < kSize - 12 && py < kSize - 12) ++changedInsideBelow;
+        }
+    EXPECT_GT(changed, kSize); // a band along the part's edges
+    EXPECT_EQ(changedInsideBelow, 0);
 }
