@@ -54,9 +54,10 @@ MaterialMap modelMaterials(const ModelSource& model, Diagnostics* diagnostics) {
         if (materials.count(id)) continue;
         warn(diagnostics, located(path.string(), "\"usemtl " + printable(g.material, 80) +
                                                      "\" names no material of its MTL files; it gets a default material"));
-        Material m;
-        m.name = id;
-        add(materials, id, m, path.string(), diagnostics);
+        // The default material as an MTL file would give it (K split into k and O), so it exports
+        // and imports back unchanged like the others.
+        const Material d;
+        add(materials, id, materialFromReflectances(id, d.ka * d.Oa, d.kd * d.Od, d.ks * d.Os, d.n), path.string(), diagnostics);
     }
     return materials;
 }

@@ -62,7 +62,8 @@ TEST_P(ReplayGolden, MatchesItsGoldens) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryEventKind, ReplayGolden,
-                         ::testing::Values("lights", "material", "attenuation", "presets_undo", "shading_views", "models"));
+                         ::testing::Values("lights", "material", "attenuation", "presets_undo", "shading_views", "models",
+                                           "materials_v2", "mtl_round_trip"));
 
 TEST_F(Replay, AChangedRenderIsAMismatchWithADiffImage) {
     TempDir out, goldens;

@@ -29,7 +29,7 @@ struct FieldSpec {
     FieldKind kind;
     float min = -std::numeric_limits<float>::infinity();
     float max = std::numeric_limits<float>::infinity();
-    std::string_view choices = {}; // Choice: the names, ", "-separated
+    std::string (*choices)() = nullptr; // Choice: the names, ", "-separated, from the enum's own table
     std::string_view meaning = {}; // one line for people: the docs and the panels' tooltips
 
     bool bounded() const { return min > -std::numeric_limits<float>::infinity(); }
@@ -74,6 +74,9 @@ struct FieldSection {
     std::vector<Json> defaults;
 };
 std::vector<FieldSection> allFieldSections();
+
+// The row docs/file-formats.md gives a field in its table: "| `materials.<id>.kd` | number | 0 to 1 | 0.8 |".
+std::string fieldDocsRow(std::string_view section, const FieldSpec& spec, const Json& defaultValue);
 
 // The JSON object of every field of `object`.
 template <typename T>
