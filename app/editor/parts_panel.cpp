@@ -7,11 +7,13 @@
 
 #include "phong/core/property_path.h"
 
+#include <cstdio>
+
 namespace phong {
 namespace {
 
 constexpr const char* kMaterialPayload = "PHONG_MATERIAL_ID";
-constexpr float kThumb = 28.0f;
+constexpr float kThumb = 18.0f;
 
 void assign(EditorContext& c, const std::string& part, const std::string& id) {
     if (c.execute(std::make_unique<SetPropertyCommand>(assignPath(part), id))) c.selectedMaterial = id;
@@ -51,8 +53,10 @@ void partsList(EditorContext& c) {
         ImGui::TableNextColumn();
         ImGui::SetNextItemWidth(-1.0f);
         if (ImGui::BeginCombo("##material", current.c_str())) {
-            for (const auto& [id, m] : scene.materials)
+            for (const auto& [id, m] : scene.materials) {
                 if (ImGui::Selectable(id.c_str(), id == current) && id != current) assign(c, part.name, id);
+                if (c.widgetRects) c.note("parts." + part.name + ".material." + id);
+            }
             ImGui::EndCombo();
         }
         if (c.widgetRects) c.note("parts." + part.name + ".material");
@@ -155,18 +159,17 @@ void materialsList(EditorContext& c) {
         }
         ImGui::SameLine();
         const bool used = parts.empty() || usedByAnyPart(scene, parts, id);
-        ImGui::BeginGroup();
-        if (ImGui::Selectable(m.name.c_str(), c.selectedMaterial == id, 0, ImVec2(0, size * 0.5f))) c.selectedMaterial = id;
+        // The name, the id where it differs, and whether any part uses it (on the stack: no allocation per frame).
+        char label[2 * kMaxMaterialIdBytes + 64];
+        std::snprintf(label, sizeof label, "%s%s%s%s%s", m.name.c_str(), m.name != id ? "  (" : "", m.name != id ? id.c_str() : "",
+                      m.name != id ? ")" : "", used ? "" : "  - unused");
+        if (ImGui::Selectable(label, c.selectedMaterial == id, 0, ImVec2(0, size))) c.selectedMaterial = id;
         if (c.widgetRects) c.note("materials." + id);
         if (ImGui::BeginDragDropSource()) {
             ImGui::SetDragDropPayload(kMaterialPayload, id.data(), id.size());
             ImGui::Text("Assign %s to a part", id.c_str());
             ImGui::EndDragDropSource();
         }
-        if (m.name != id || !used) {
-            ImGui::TextDisabled("%s%s", m.name != id ? id.c_str() : "", used ? "" : (m.name != id ? "  unused" : "unused"));
-        }
-        ImGui::EndGroup();
         ImGui::PopID();
     }
 }
@@ -174,11 +177,10 @@ void materialsList(EditorContext& c) {
 } // namespace
 
 void drawPartsPanel(EditorContext& c) {
-    placePanel(350, 240, 330, 270);
+    placePanel(350, 210, 330, 300);
     if (!ImGui::Begin("Parts and materials")) return ImGui::End();
-    sectionHeading("Parts");
+    sectionHeading("Parts (click one in the viewport to select it)");
     partsList(c);
-    ImGui::TextDisabled("Click a part in the viewport to select it.");
     sectionHeading("Materials");
     materialActions(c);
     materialsList(c);

@@ -126,7 +126,7 @@ void advancePlayback(EditorContext& c) {
 }
 
 void drawSessionPanel(EditorContext& c) {
-    placePanel(350, 30, 330, 200);
+    placePanel(350, 30, 330, 170);
     if (!ImGui::Begin("Session")) return ImGui::End();
     drawRecording(c);
     sectionHeading("Playback");

@@ -333,3 +333,140 @@ TEST_F(EditorUiTest, IdleFramesAllocateNothing) {
     h().frame(10);
     EXPECT_EQ(count.count(), 0u);
 }
+
+// --- parts and materials ---
+
+namespace {
+
+// Where each part of the open model shows on screen (its bounding box's centre), skipping the
+// ones a panel covers.
+std::vector<std::pair<std::string, ImVec2>> visibleParts(UiHarness& h) {
+    const Scene& scene = h.scene();
+    const MeshData* mesh = h.context().meshes.find(scene.model);
+    std::vector<std::pair<std::string, ImVec2>> out;
+    if (!mesh) return out;
+    const glm::mat4 model = scene.transform.matrix() * modelNormalization(scene.model, mesh->bounds);
+    for (const MeshPart& part : mesh->parts) {
+        if (part.name == "Floor") continue; // its centre is behind the middle cube
+        glm::vec3 lo(1e30f), hi(-1e30f);
+        for (std::uint32_t i = part.firstIndex; i < part.firstIndex + part.indexCount; ++i) {
+            lo = glm::min(lo, mesh->vertices[mesh->indices[i]].position);
+            hi = glm::max(hi, mesh->vertices[mesh->indices[i]].position);
+        }
+        const ImVec2 at = screenPosition(scene, glm::vec3(model * glm::vec4((lo + hi) * 0.5f, 1.0f)));
+        if (!h.coveredByAPanel(at)) out.emplace_back(part.name, at);
+    }
+    return out;
+}
+
+const std::filesystem::path kThreeMaterials = std::filesystem::path(PHONG_TEST_FIXTURES_DIR) / "obj" / "three_materials.obj";
+
+} // namespace
+
+TEST_F(EditorUiTest, OpeningAModelWithAnMtlShowsItsPartsAndMaterialsInOneUndoStep) {
+    const Scene before = h().scene();
+    const Image beforeImage = h().viewport(160, 100);
+    openModel(h().context(), kThreeMaterials);
+    h().frame(2);
+    for (const char* part : {"Left", "Middle", "Right", "Floor"}) h().rect(std::string("parts.") + part);
+    for (const char* id : {"red_paint", "green_paint", "blue_paint", "concrete", "default"}) h().rect(std::string("materials.") + id);
+    EXPECT_EQ(h().context().document.history().cursor(), 1u);
+    h().key(UiHarness::kZ, /*ctrl=*/true);
+    EXPECT_EQ(h().scene(), before);
+    EXPECT_EQ(h().viewport(160, 100).rgb, beforeImage.rgb);
+}
+
+TEST_F(EditorUiTest, AClickOnAPartSelectsItAndItsMaterialIsTheOneEdited) {
+    openModel(h().context(), kThreeMaterials);
+    // The panels over the middle of the view fold away, as a user would fold them to see the model.
+    for (const char* panel : {"Presets", "Parts and materials", "Session", "Lighting"})
+        ImGui::SetWindowCollapsed(panel, true);
+    h().frame(2);
+    const Scene opened = h().scene();
+    const Image openedImage = h().viewport(160, 100);
+    const auto parts = visibleParts(h());
+    ASSERT_GE(parts.size(), 2u) << "no part of the model is clear of the panels";
+    for (const auto& [name, at] : parts) {
+        h().clickAt(at);
+        EXPECT_EQ(h().context().selectedPart, name) << "clicked at " << at.x << "," << at.y;
+    }
+    const auto& [name, at] = parts.front();
+    h().clickAt(at);
+    const std::string selected = h().context().selectedMaterial;
+    // The part's own material (from its usemtl): Left is red_paint, Middle green_paint, Right blue_paint.
+    const std::map<std::string, std::string> byPart = {{"Left", "red_paint"}, {"Middle", "green_paint"}, {"Right", "blue_paint"}};
+    EXPECT_EQ(selected, byPart.at(name));
+    // A click beside the model keeps the selection.
+    h().clickAt(ImVec2(UiHarness::kWidth - 330.0f, 20.0f + UiHarness::kHeight * 0.95f));
+    EXPECT_EQ(h().context().selectedPart, name);
+    // The Material panel edits the selected part's material, and only it.
+    h().dragAcross(materialPath(selected, "kd"), 0.9f, 0.2f);
+    EXPECT_NE(h().scene().material(selected).kd, opened.material(selected).kd);
+    for (const auto& [other, m] : opened.materials)
+        if (other != selected) EXPECT_EQ(h().scene().material(other), m) << other;
+    // The selection is outlined in the window's viewport.
+    DrawOptions options = GpuServices::drawOptionsFor(h().context());
+    EXPECT_GE(options.outlinedPart, 0);
+    h().key(UiHarness::kZ, /*ctrl=*/true);
+    EXPECT_EQ(h().scene(), opened);
+    EXPECT_EQ(h().viewport(160, 100).rgb, openedImage.rgb);
+}
+
+TEST_F(EditorUiTest, APartIsReassignedFromItsRowAndByDraggingAMaterialAndUndoneStepByStep) {
+    openModel(h().context(), kThreeMaterials);
+    h().frame(2);
+    const Scene opened = h().scene();
+    const Image openedImage = h().viewport(160, 100);
+    // From the drop-down.
+    h().click("parts.Left.material");
+    h().click("parts.Left.material.blue_paint");
+    EXPECT_EQ(h().scene().materialIdForPart("Left", "red_paint"), "blue_paint");
+    EXPECT_EQ(h().context().document.history().at(h().context().document.history().cursor() - 1).label(),
+              "Set model.assign.Left = \"blue_paint\"");
+    EXPECT_NE(h().viewport(160, 100).rgb, openedImage.rgb);
+    // By dragging a material onto a part.
+    const WidgetRect from = h().rect("materials.green_paint"), to = h().rect("parts.Floor");
+    h().drag(from.centre(), to.centre(), 12);
+    h().frame(2);
+    EXPECT_EQ(h().scene().materialIdForPart("Floor", "concrete"), "green_paint");
+    h().key(UiHarness::kZ, /*ctrl=*/true);
+    EXPECT_EQ(h().scene().materialIdForPart("Floor", "concrete"), "concrete");
+    h().key(UiHarness::kZ, /*ctrl=*/true);
+    EXPECT_EQ(h().scene(), opened);
+    EXPECT_EQ(h().viewport(160, 100).rgb, openedImage.rgb);
+}
+
+TEST_F(EditorUiTest, MaterialsAreCreatedDuplicatedRenamedAndDeletedWithAReplacement) {
+    openModel(h().context(), kThreeMaterials);
+    h().frame(2);
+    const Scene opened = h().scene();
+    h().click("materials.red_paint");
+    h().click("materials.duplicate");
+    EXPECT_EQ(h().context().selectedMaterial, "red_paint copy");
+    EXPECT_EQ(h().scene().material("red_paint copy").kd, opened.material("red_paint").kd);
+    h().click("materials.rename");
+    h().frame();
+    h().replaceText("materials.rename.name", "Lacquer");
+    EXPECT_EQ(h().scene().material("red_paint copy").name, "Lacquer");
+    // Deleting red_paint gives its part (Left, by its MTL name) the replacement.
+    h().click("materials.red_paint");
+    h().click("materials.delete");
+    h().frame();
+    h().click("materials.delete.confirm");
+    EXPECT_FALSE(h().scene().findMaterial("red_paint"));
+    const std::string replacement = h().context().selectedMaterial;
+    EXPECT_EQ(h().scene().materialIdForPart("Left", "red_paint"), replacement);
+    for (int i = 0; i < 3; ++i) h().key(UiHarness::kZ, /*ctrl=*/true);
+    EXPECT_EQ(h().scene(), opened);
+}
+
+TEST_F(EditorUiTest, APresetAppliesToTheSelectedMaterialOnly) {
+    openModel(h().context(), kThreeMaterials);
+    h().frame(2);
+    const Scene opened = h().scene();
+    h().click("materials.green_paint");
+    h().click("builtin.Brass");
+    EXPECT_EQ(h().scene().material("green_paint").name, "Brass");
+    for (const auto& [id, m] : opened.materials)
+        if (id != "green_paint") EXPECT_EQ(h().scene().material(id), m) << id;
+}
