@@ -386,16 +386,15 @@ TEST_F(EditorUiTest, AClickOnAPartSelectsItAndItsMaterialIsTheOneEdited) {
     const Image openedImage = h().viewport(160, 100);
     const auto parts = visibleParts(h());
     ASSERT_GE(parts.size(), 2u) << "no part of the model is clear of the panels";
-    for (const auto& [name, at] : parts) {
-        h().clickAt(at);
-        EXPECT_EQ(h().context().selectedPart, name) << "clicked at " << at.x << "," << at.y;
+    // Each part's own material (from its usemtl) comes with it.
+    const std::map<std::string, std::string> byPart = {{"Left", "red_paint"}, {"Middle", "green_paint"}, {"Right", "blue_paint"}};
+    for (auto it = parts.rbegin(); it != parts.rend(); ++it) { // the last first: the opened model selected the first's material
+        h().clickAt(it->second);
+        EXPECT_EQ(h().context().selectedPart, it->first) << "clicked at " << it->second.x << "," << it->second.y;
+        EXPECT_EQ(h().context().selectedMaterial, byPart.at(it->first));
     }
     const auto& [name, at] = parts.front();
-    h().clickAt(at);
     const std::string selected = h().context().selectedMaterial;
-    // The part's own material (from its usemtl): Left is red_paint, Middle green_paint, Right blue_paint.
-    const std::map<std::string, std::string> byPart = {{"Left", "red_paint"}, {"Middle", "green_paint"}, {"Right", "blue_paint"}};
-    EXPECT_EQ(selected, byPart.at(name));
     // A click beside the model keeps the selection.
     h().clickAt(ImVec2(UiHarness::kWidth - 330.0f, 20.0f + UiHarness::kHeight * 0.95f));
     EXPECT_EQ(h().context().selectedPart, name);
