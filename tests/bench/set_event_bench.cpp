@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
         const char* path;
         Json a, b;
     } cases[] = {
-        {"material.kd", 0.25, 0.75},
+        {"materials.default.kd", 0.25, 0.75}, // "material.kd" before session version 2: the same edit
         {"lights.key.position", Json::array({1, 2, 3}), Json::array({3, 2, 1})},
         {"background", Json::array({0.1, 0.2, 0.3}), Json::array({0.3, 0.2, 0.1})},
     };
