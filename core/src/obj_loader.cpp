@@ -115,7 +115,8 @@ void orderIntoParts(const ObjText& obj, const std::vector<std::uint32_t>& triang
     const std::string stem = path.stem().string().empty() ? std::string("model") : path.stem().string();
     std::vector<std::string> used;
     for (std::size_t p = 0; p < keys.size(); ++p) {
-        const auto& [object, material] = keys[p];
+        const std::string& object = keys[p].first; // (named, not bound: a lambda below captures it)
+        const std::string& material = keys[p].second;
         const bool several = std::count_if(keys.begin(), keys.end(), [&](const auto& k) { return k.first == object; }) > 1;
         std::string name = object.empty() ? stem : object;
         if (several && !material.empty()) name += " (" + material + ")";

@@ -1,5 +1,6 @@
 // A "set" event's path and value: the first line is the path, the rest the JSON value, applied
-// to the default scene (which has lights "key" and "fill") as the session player applies it.
+// to the default scene (which has lights "key" and "fill") with a material whose id holds a dot
+// and a part assignment, as the session player applies it.
 #include "fuzz_input.h"
 #include "phong/core/json_place.h"
 #include "phong/core/property_path.h"
@@ -16,6 +17,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const JsonContext context{"fuzz.json", fuzz::kNowhere, nullptr};
         const Place place(context, "value");
         Scene scene = defaultScene();
+        scene.materials.emplace("Material.001", Material{});
+        scene.assign.emplace("Left", "Material.001");
         const Scene before = scene;
         const Json previous = getProperty(scene, path, place);
         try {
