@@ -341,3 +341,23 @@ TEST(MtlRoundTrip, ImportExportImportGivesTheSameMaterials) {
         EXPECT_EQ(m, imported.at(m.name)) << m.name;
     }
 }
+
+TEST(SessionV2, EveryMaterialEditIsRecordedAndTheSavedRecordingReplaysToTheLiveScene) {
+    TempDir dir;
+    const ObjModel m = loadObj(kThree);
+    Document doc(defaultScene(), [] { return 0.0; });
+    doc.startRecording();
+    doc.execute(std::make_unique<LoadModelCommand>(objModel(kThree), modelMaterials(objModel(kThree))));
+    doc.execute(std::make_unique<SetPropertyCommand>(materialPath("blue_paint", "Od"), Json::array({0.5, 0.5, 0})));
+    doc.execute(std::make_unique<SetPropertyCommand>(assignPath("Middle"), "blue_paint"));
+    doc.execute(std::make_unique<AddMaterialCommand>("chalk", Material{}));
+    doc.execute(std::make_unique<LoadPresetCommand>("chalk", builtinMaterials()[1]));
+    doc.execute(makeDeleteMaterial(doc.scene(), m.mesh.parts, "red_paint", "chalk"));
+    doc.undo();
+    doc.redo();
+    doc.stopRecording();
+    saveSession(dir / "recorded.json", doc.recording());
+    const Session back = loadSession(dir / "recorded.json");
+    EXPECT_EQ(back.events.size(), 8u);
+    EXPECT_EQ(replayed(back), doc.scene());
+}
