@@ -225,3 +225,48 @@ TEST_F(Replay, TheCreaseAngleShowsInTheRenderedNormals) {
     EXPECT_GT(spread("smooth"), 20);
 }
 
+
+TEST_F(Replay, AStillOfAModelDrawsEachPartInItsMtlMaterialAndPresetsReplaceOneOrAll) {
+    TempDir dir;
+    StillOptions still;
+    still.common.size = {160, 100};
+    still.model = kTests / "fixtures" / "obj" / "three_materials.obj";
+    still.camera = "front";
+    std::ostringstream out, err;
+    // The share of red, green and blue in the left, middle and right thirds of the image.
+    const auto dominant = [&](const std::filesystem::path& png) {
+        const Image image = readPng(png);
+        std::string channels;
+        for (int third = 0; third < 3; ++third) {
+            double sum[3] = {0, 0, 0};
+            const std::uint8_t* background = image.pixel(0, 0);
+            for (int y = 0; y < image.height / 2; ++y) // above the floor
+                for (int x = third * image.width / 3; x < (third + 1) * image.width / 3; ++x) {
+                    const std::uint8_t* p = image.pixel(x, y);
+                    if (std::equal(p, p + 3, background)) continue;
+                    for (int c = 0; c < 3; ++c) sum[c] += p[c];
+                }
+            channels += "rgb"[std::max_element(sum, sum + 3) - sum];
+        }
+        return channels;
+    };
+    still.outFile = dir / "mtl.png";
+    ASSERT_EQ(runStill(still, out, err), exit_code::kOk) << err.str();
+    EXPECT_EQ(dominant(still.outFile), "rgb");
+    // ID=FILE replaces one material: the right cube takes the gold preset (red over blue).
+    still.presets = {"blue_paint=" + (kTests / "sessions" / "gold.json").string()};
+    still.outFile = dir / "one.png";
+    ASSERT_EQ(runStill(still, out, err), exit_code::kOk) << err.str();
+    EXPECT_EQ(dominant(still.outFile), "rgr");
+    // FILE alone gives every part that material.
+    still.presets = {(kTests / "sessions" / "gold.json").string()};
+    still.outFile = dir / "all.png";
+    ASSERT_EQ(runStill(still, out, err), exit_code::kOk) << err.str();
+    EXPECT_EQ(dominant(still.outFile), "rrr");
+    // An id the scene lacks is bad input that names the ids it has.
+    still.presets = {"nope=" + (kTests / "sessions" / "gold.json").string()};
+    EXPECT_EQ(runStill(still, out, err), exit_code::kBadInput);
+    EXPECT_NE(err.str().find("the scene has no material \"nope\" (it has blue_paint, concrete, default, green_paint, red_paint)"),
+              std::string::npos)
+        << err.str();
+}
