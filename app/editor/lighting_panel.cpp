@@ -37,14 +37,16 @@ void drawLightingPanel(EditorContext& c) {
 
     sectionHeading("Attenuation");
     const Attenuation& a = scene.attenuation;
-    editChoice(c, "mode", "attenuation.mode", toString(a.mode), kAttenuationModes);
+    const auto fields = attenuationFields();
+    PathBuffer path;
+    editChoice(c, "mode", path.section("attenuation", "mode"), toString(a.mode), kAttenuationModes);
     if (a.mode == AttenuationMode::Constant) {
-        editSlider(c, "Fatt", "attenuation.Fatt", a.Fatt, 0.0f, 1.0f);
+        editSlider(c, "Fatt", path.section("attenuation", "Fatt"), a.Fatt, fieldSpec(fields, "Fatt"));
     } else if (a.mode == AttenuationMode::Distance) {
         ImGui::TextDisabled("f = min(1, 1 / (c0 + c1 d + c2 d^2))");
-        editDrag(c, "c0", "attenuation.c0", a.c0, 0.01f, 0.0f, 100.0f);
-        editDrag(c, "c1", "attenuation.c1", a.c1, 0.01f, 0.0f, 100.0f);
-        editDrag(c, "c2", "attenuation.c2", a.c2, 0.01f, 0.0f, 100.0f);
+        editDrag(c, "c0", path.section("attenuation", "c0"), a.c0, 0.01f, fieldSpec(fields, "c0"));
+        editDrag(c, "c1", path.section("attenuation", "c1"), a.c1, 0.01f, fieldSpec(fields, "c1"));
+        editDrag(c, "c2", path.section("attenuation", "c2"), a.c2, 0.01f, fieldSpec(fields, "c2"));
     }
 
     sectionHeading("Point lights");
@@ -67,12 +69,8 @@ void drawLightingPanel(EditorContext& c) {
     std::string removeId;
     for (std::size_t i = 0; i < c.document.scene().lights.size(); ++i) {
         const PointLight light = c.document.scene().lights[i]; // a copy: edits below change the scene
-        // Paths on the stack: ids are at most 32 characters, and nothing is allocated per frame.
-        char path[96];
-        const auto at = [&](const char* field) {
-            std::snprintf(path, sizeof path, "lights.%s.%s", light.id.c_str(), field);
-            return std::string_view(path);
-        };
+        // Paths on the stack: nothing is allocated per frame.
+        const auto at = [&](const char* field) { return path.light(light.id, field); };
         ImGui::PushID(light.id.c_str());
         const bool selected = c.selectedLight == static_cast<int>(i);
         if (selected) ImGui::SetNextItemOpen(true, ImGuiCond_Once);

@@ -70,9 +70,11 @@ void drawTransformPanel(EditorContext& c) {
     const Scene& scene = c.document.scene();
     const std::string_view model = scene.model.isObj() ? std::string_view(scene.model.objPath) : toString(scene.model.primitive);
     ImGui::TextDisabled("Model: %.*s", static_cast<int>(model.size()), model.data());
-    editDrag3(c, "translate", "transform.translate", scene.transform.translate, 0.01f);
-    editDrag3(c, "rotate (deg)", "transform.rotate_deg", scene.transform.rotateDeg, 0.5f);
-    editDrag(c, "scale", "transform.scale", scene.transform.scale, 0.005f, 0.001f, 1000.0f);
+    PathBuffer path;
+    editDrag3(c, "translate", path.section("transform", "translate"), scene.transform.translate, 0.01f);
+    editDrag3(c, "rotate (deg)", path.section("transform", "rotate_deg"), scene.transform.rotateDeg, 0.5f);
+    editDrag(c, "scale", path.section("transform", "scale"), scene.transform.scale, 0.005f,
+             fieldSpec(transformFields(), "scale"));
     if (scene.model.isObj()) {
         // Generated normals are smooth across edges flatter than this, hard across sharper ones.
         editSliderOnRelease(c, "crease angle", "model.crease_deg", static_cast<int>(std::lround(scene.model.creaseDeg)), 0,
@@ -82,9 +84,10 @@ void drawTransformPanel(EditorContext& c) {
     ImGui::TextWrapped("In the viewport: Shift+drag moves, Ctrl+drag rotates, Ctrl+wheel scales.");
     ImGui::PopStyleColor();
     sectionHeading("Camera");
-    editDrag(c, "fov y (deg)", "camera.fov_y_deg", scene.camera.fovYDeg, 0.2f, 1.0f, 170.0f);
-    editDrag3(c, "eye", "camera.eye", scene.camera.eye, 0.02f);
-    editDrag3(c, "target", "camera.target", scene.camera.target, 0.02f);
+    editDrag(c, "fov y (deg)", path.section("camera", "fov_y_deg"), scene.camera.fovYDeg, 0.2f,
+             fieldSpec(cameraFields(), "fov_y_deg"));
+    editDrag3(c, "eye", path.section("camera", "eye"), scene.camera.eye, 0.02f);
+    editDrag3(c, "target", path.section("camera", "target"), scene.camera.target, 0.02f);
     ImGui::End();
 }
 

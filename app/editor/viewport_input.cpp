@@ -1,5 +1,6 @@
 #include "viewport_input.h"
 
+#include "phong/core/field_schema.h"
 #include "phong/core/framing.h"
 #include "phong/core/scene_json.h"
 
@@ -183,7 +184,8 @@ void ViewportInput::wheel(EditorContext& c, float amount) {
     const ImGuiIO& io = ImGui::GetIO();
     const Scene& scene = c.document.scene();
     if (io.KeyCtrl) {
-        const float s = std::clamp(scene.transform.scale * std::pow(1.1f, amount), 1e-3f, 1e3f);
+        const FieldSpec& range = fieldSpec(transformFields(), "scale");
+        const float s = std::clamp(scene.transform.scale * std::pow(1.1f, amount), range.min, range.max);
         c.execute(std::make_unique<SetPropertyCommand>("transform.scale", s), EditMode::Continue);
     } else {
         Camera next = scene.camera;
