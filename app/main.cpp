@@ -17,7 +17,7 @@ struct CommandLine {
     std::string file;
     bool headless = false;
     std::vector<std::string> presets;
-    std::string replay, out, size = "512x512", expect, model, primitive = "sphere", shaderDir, screenshot, camera;
+    std::string replay, out, size = "512x512", expect, model, primitive = "sphere", shaderDir, screenshot, camera, windowSize;
     bool render = false, bench = false, quiet = false, markers = false, fresh = false;
     int tolerance = 2, lights = 1, frames = 100, msaa = 0, quitAfterFrames = 0;
     double maxFraction = 0.001;
@@ -104,6 +104,7 @@ int run(int argc, char** argv) {
     app.add_flag("--markers", c.markers, "Headless: draw light markers");
     app.add_flag("--quiet", c.quiet, "Print nothing but errors");
     app.add_option("--shader-dir", c.shaderDir, "Read GLSL from this folder instead of the embedded copies (F5 reloads)");
+    app.add_option("--window-size", c.windowSize, "Window: open at this size, WxH (default 1320x820)");
     app.add_option("--screenshot", c.screenshot, "Window: write the whole window to this PNG once the first frames are drawn");
     app.add_option("--quit-after-frames", c.quitAfterFrames, "Window: quit after this many frames");
     app.add_flag("--fresh", c.fresh, "Window: start on the default scene instead of the last one");
@@ -137,6 +138,15 @@ int run(int argc, char** argv) {
     if (!c.file.empty()) window.openFile = c.file;
     if (!c.screenshot.empty()) window.screenshot = c.screenshot;
     window.quitAfterFrames = c.quitAfterFrames;
+    if (!c.windowSize.empty()) {
+        const std::optional<ImageSize> size = parseImageSize(c.windowSize);
+        if (!size) {
+            std::cerr << "phong-editor: --window-size " << quote(c.windowSize) << ": expected WxH, each 1 to " << kMaxImageSide << "\n";
+            return exit_code::kBadInput;
+        }
+        window.width = size->width;
+        window.height = size->height;
+    }
     window.restoreLastScene = !c.fresh;
     if (!c.shaderDir.empty()) window.shaderDir = c.shaderDir;
     const int result = runEditorWindow(window, std::cerr);

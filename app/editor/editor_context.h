@@ -40,6 +40,31 @@ struct ViewportOptions {
     float pixelScale = 1.0f;   // framebuffer pixels per UI pixel, for overlay widths
 };
 
+// A rectangle in UI pixels (ImGui's coordinates: origin top left).
+struct UiRect {
+    float x = 0, y = 0, w = 0, h = 0;
+    bool contains(ImVec2 p) const { return p.x >= x && p.y >= y && p.x < x + w && p.y < y + h; }
+};
+
+// The editor's panels (workspace.h has their table).
+enum class PanelId { Parts, Material, Lighting, View, Transform, History, Presets, Session, Count };
+
+// The workspace's own state: column sizes (UI pixels at scale 1), the strip, which panels show.
+struct WorkspaceState {
+    float leftWidth = 330.0f, rightWidth = 300.0f, bottomHeight = 250.0f;
+    bool bottomOpen = true;
+    std::array<bool, static_cast<std::size_t>(PanelId::Count)> shown{true, true, true, true, true, true, true, true};
+    bool relayout = true; // apply the sizes above once (start, Reset layout)
+    int revealRequest = -1; // a PanelId to bring to front (its tab selected, its header open) next frame
+
+    // Shows the panel and brings it to the front of its column or strip.
+    void reveal(PanelId id) {
+        shown[static_cast<std::size_t>(id)] = true;
+        revealRequest = static_cast<int>(id);
+        if (id == PanelId::Presets || id == PanelId::Session) bottomOpen = true;
+    }
+};
+
 // A session opened for playback in the window.
 struct Playback {
     std::shared_ptr<const Session> session;
@@ -72,6 +97,8 @@ struct EditorContext {
     bool userPresetsStale = true;
 
     ViewportOptions viewport;
+    WorkspaceState workspace;
+    UiRect viewportRect{0, 0, 1, 1}; // where the scene is drawn, set by the workspace each frame
     ShortcutKeys keys;
     std::deque<Message> messages;
     Playback playback;
@@ -81,7 +108,6 @@ struct EditorContext {
     std::string selectedMaterial{kDefaultMaterialId};
     std::string selectedPart;
     bool showHelp = false;
-    bool showHistory = true;
 
     std::array<float, 240> frameTimesMs{}; // ring buffer for the View panel's graph
     std::vector<std::string> historyLabels; // the History panel's lines, remade when the document changes

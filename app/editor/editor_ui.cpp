@@ -2,6 +2,7 @@
 
 #include "file_actions.h"
 #include "panels.h"
+#include "workspace.h"
 
 #include "phong/core/scene_json.h"
 
@@ -21,8 +22,8 @@ void EditorUi::frameModel() {
     try {
         const auto mesh = c.meshes.get(c.document.scene().model);
         c.document.endEdit();
-        const ImVec2 display = ImGui::GetIO().DisplaySize;
-        const float aspect = display.y > 0.0f ? display.x / display.y : 1.0f;
+        // Framed in the viewport's rectangle, where the model is drawn.
+        const float aspect = c.viewportRect.w / std::max(c.viewportRect.h, 1.0f);
         c.execute(std::make_unique<SetPropertyCommand>("camera", toJson(ViewportInput::framed(c.document.scene(), *mesh, aspect))));
     } catch (const InputError& e) {
         c.post(Message::Level::Error, e.what());
@@ -95,7 +96,12 @@ void EditorUi::menuBar(FrameRequests& requests) {
         }
         if (ImGui::BeginMenu("View")) {
             if (ImGui::MenuItem("Frame model", "F")) frameModel();
-            ImGui::MenuItem("History", nullptr, &c.showHistory);
+            if (ImGui::BeginMenu("Panels")) {
+                for (const PanelInfo& panel : panelTable())
+                    ImGui::MenuItem(panel.name, nullptr, &c.workspace.shown[static_cast<std::size_t>(panel.id)]);
+                ImGui::EndMenu();
+            }
+            if (ImGui::MenuItem("Reset layout")) c.workspace = WorkspaceState{};
             ImGui::MenuItem("Light markers", nullptr, &c.viewport.lightMarkers);
             ImGui::MenuItem("Wireframe", nullptr, &c.viewport.wireframe);
             ImGui::EndMenu();
@@ -127,14 +133,7 @@ FrameRequests EditorUi::frame() {
     advancePlayback(c);
     menuBar(requests);
     keepSelectionValid(c);
-    drawMaterialPanel(c);
-    drawPartsPanel(c);
-    drawLightingPanel(c);
-    drawSessionPanel(c);
-    drawPresetsPanel(c);
-    drawViewPanel(c);
-    drawTransformPanel(c);
-    drawHistoryPanel(c);
+    drawWorkspace(c);
     drawHelpWindow(c);
     drawMessageBar(c);
     shortcuts();
@@ -145,7 +144,7 @@ FrameRequests EditorUi::frame() {
     if (c.selectedLight >= lights) c.selectedLight = -1;
     c.viewport.highlightedLight = c.selectedLight;
     c.viewport.pixelScale = io.DisplayFramebufferScale.y;
-    c.viewportAspect = io.DisplaySize.x / std::max(io.DisplaySize.y, 1.0f);
+    c.viewportAspect = c.viewportRect.w / std::max(c.viewportRect.h, 1.0f);
     return requests;
 }
 

@@ -101,6 +101,7 @@ void openSession(EditorContext& c, const std::filesystem::path& path) {
         c.playback.file = path;
         c.playback.playing = false;
         c.playback.player->rewind(c.document);
+        c.workspace.reveal(PanelId::Session); // its playback controls
         c.post(Message::Level::Info, "Opened session " + path.string() + " (" + std::to_string(session->events.size()) +
                                          " events): press Play or Step");
     });

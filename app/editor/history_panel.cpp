@@ -4,9 +4,6 @@
 namespace phong {
 
 void drawHistoryPanel(EditorContext& c) {
-    if (!c.showHistory) return;
-    placePanel(1010, 630, 300, 170);
-    if (!ImGui::Begin("History", &c.showHistory)) return ImGui::End();
     const History& history = c.document.history();
     if (ImGui::Button("Undo")) c.document.undo();
     ImGui::SameLine();
@@ -32,7 +29,6 @@ void drawHistoryPanel(EditorContext& c) {
     ImGui::EndChild();
     while (c.document.history().cursor() > target && c.document.undo()) {}
     while (c.document.history().cursor() < target && c.document.redo()) {}
-    ImGui::End();
 }
 
 void drawHelpWindow(EditorContext& c) {

@@ -30,8 +30,6 @@ PointLight newLight(const Scene& scene) {
 } // namespace
 
 void drawLightingPanel(EditorContext& c) {
-    placePanel(10, 330, 330, 430);
-    if (!ImGui::Begin("Lighting")) return ImGui::End();
     const Scene& scene = c.document.scene();
     editColour(c, "la ambient", "ambient", scene.ambient, true);
 
@@ -89,7 +87,6 @@ void drawLightingPanel(EditorContext& c) {
         ImGui::PopID();
     }
     if (!removeId.empty() && c.execute(std::make_unique<RemoveLightCommand>(removeId))) c.selectedLight = -1;
-    ImGui::End();
 }
 
 } // namespace phong

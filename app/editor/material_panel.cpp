@@ -7,12 +7,6 @@
 
 namespace phong {
 
-void placePanel(float x, float y, float width, float height) {
-    const float scale = uiScale();
-    ImGui::SetNextWindowPos(ImVec2(x * scale, y * scale), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(width * scale, height * scale), ImGuiCond_FirstUseEver);
-}
-
 void sectionHeading(const char* text) {
     ImGui::Spacing();
     ImGui::TextDisabled("%s", text);
@@ -20,12 +14,10 @@ void sectionHeading(const char* text) {
 }
 
 void drawMaterialPanel(EditorContext& c) {
-    placePanel(10, 30, 330, 290);
-    if (!ImGui::Begin("Material")) return ImGui::End();
     const Material* selected = c.document.scene().findMaterial(c.selectedMaterial);
     if (!selected) {
         ImGui::TextDisabled("No material selected.");
-        return ImGui::End();
+        return;
     }
     const Material m = *selected; // a copy: the edits below change the scene
     const std::string& id = c.selectedMaterial;
@@ -50,7 +42,6 @@ void drawMaterialPanel(EditorContext& c) {
     const FieldSpec& n = fieldSpec(fields, "n");
     editSlider(c, "n shininess", path.material(id, "n"), m.n, n, "%.1f", ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Shininess n in (R.V)^n, %.0f to %.0f. Ctrl+click to type.", n.min, n.max);
-    ImGui::End();
 }
 
 } // namespace phong

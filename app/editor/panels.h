@@ -1,5 +1,6 @@
 #pragma once
-// The editor's windows, one function each, all drawing over an EditorContext.
+// The editor's panels, one function each drawing its contents over an EditorContext; the
+// workspace (workspace.h) places them in its columns.
 #include "editor_context.h"
 
 #include <imgui_stdlib.h> // InputText over std::string
@@ -22,7 +23,5 @@ void advancePlayback(EditorContext& c);
 // A small grey heading with a rule under it (ImGui 1.86 has no SeparatorText).
 void sectionHeading(const char* text);
 
-// Places a panel on first use (no imgui.ini yet); afterwards the saved layout wins.
-void placePanel(float x, float y, float width, float height);
 
 } // namespace phong

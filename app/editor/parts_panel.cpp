@@ -177,14 +177,11 @@ void materialsList(EditorContext& c) {
 } // namespace
 
 void drawPartsPanel(EditorContext& c) {
-    placePanel(350, 210, 330, 300);
-    if (!ImGui::Begin("Parts and materials")) return ImGui::End();
     sectionHeading("Parts (click one in the viewport to select it)");
     partsList(c);
     sectionHeading("Materials");
     materialActions(c);
     materialsList(c);
-    ImGui::End();
 }
 
 } // namespace phong

@@ -75,8 +75,6 @@ void saveToLibrary(EditorContext& c, const std::string& name) {
 } // namespace
 
 void drawPresetsPanel(EditorContext& c) {
-    placePanel(350, 520, 650, 280);
-    if (!ImGui::Begin("Presets")) return ImGui::End();
 
     // Save controls first: they stay in view however long the lists below get.
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.5f);
@@ -144,7 +142,6 @@ void drawPresetsPanel(EditorContext& c) {
         ImGui::SameLine();
         if (ImGui::Button("Export .mtl")) exportMtl(c, c.mtlPath);
     }
-    ImGui::End();
 }
 
 } // namespace phong

@@ -126,12 +126,9 @@ void advancePlayback(EditorContext& c) {
 }
 
 void drawSessionPanel(EditorContext& c) {
-    placePanel(350, 30, 330, 170);
-    if (!ImGui::Begin("Session")) return ImGui::End();
     drawRecording(c);
     sectionHeading("Playback");
     drawPlayback(c);
-    ImGui::End();
 }
 
 } // namespace phong

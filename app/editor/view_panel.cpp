@@ -17,8 +17,6 @@ constexpr const char* kOutputNames[] = {"linear", "srgb"};
 } // namespace
 
 void drawViewPanel(EditorContext& c) {
-    placePanel(1010, 30, 300, 330);
-    if (!ImGui::Begin("View")) return ImGui::End();
     const Scene& scene = c.document.scene();
     editChoice(c, "shading", "shading", toString(scene.shading), kShadingNames);
     if (ImGui::IsItemHovered())
@@ -61,12 +59,9 @@ void drawViewPanel(EditorContext& c) {
             c.post(error.empty() ? Message::Level::Info : Message::Level::Error, error.empty() ? "Shaders reloaded" : error);
         }
     }
-    ImGui::End();
 }
 
 void drawTransformPanel(EditorContext& c) {
-    placePanel(1010, 370, 300, 250);
-    if (!ImGui::Begin("Transform")) return ImGui::End();
     const Scene& scene = c.document.scene();
     const std::string_view model = scene.model.isObj() ? std::string_view(scene.model.objPath) : toString(scene.model.primitive);
     ImGui::TextDisabled("Model: %.*s", static_cast<int>(model.size()), model.data());
@@ -88,7 +83,6 @@ void drawTransformPanel(EditorContext& c) {
              fieldSpec(cameraFields(), "fov_y_deg"));
     editDrag3(c, "eye", path.section("camera", "eye"), scene.camera.eye, 0.02f);
     editDrag3(c, "target", path.section("camera", "target"), scene.camera.target, 0.02f);
-    ImGui::End();
 }
 
 } // namespace phong

@@ -17,26 +17,27 @@ namespace {
 constexpr float kPickRadiusPixels = 14.0f;
 constexpr float kClickSlopPixels = 3.0f; // a press that moves less is a click
 
-float aspectOf(const ImGuiIO& io) { return io.DisplaySize.x / std::max(io.DisplaySize.y, 1.0f); }
+// Everything below is in the viewport's rectangle, where the scene is drawn.
+float aspectOf(const UiRect& r) { return r.w / std::max(r.h, 1.0f); }
 
 // The world-space point under the mouse at eye-space depth `depth` (negative in front).
-glm::vec3 unproject(const Camera& camera, const ImGuiIO& io, ImVec2 mouse, float depth) {
-    const float x = mouse.x / io.DisplaySize.x * 2.0f - 1.0f, y = 1.0f - mouse.y / io.DisplaySize.y * 2.0f;
+glm::vec3 unproject(const Camera& camera, const UiRect& r, ImVec2 mouse, float depth) {
+    const float x = (mouse.x - r.x) / r.w * 2.0f - 1.0f, y = 1.0f - (mouse.y - r.y) / r.h * 2.0f;
     const float tanHalf = std::tan(glm::radians(camera.fovYDeg) * 0.5f);
-    const glm::vec4 eyePoint{x * tanHalf * aspectOf(io) * -depth, y * tanHalf * -depth, depth, 1.0f};
+    const glm::vec4 eyePoint{x * tanHalf * aspectOf(r) * -depth, y * tanHalf * -depth, depth, 1.0f};
     return glm::vec3(glm::inverse(camera.view()) * eyePoint);
 }
 
 // Index of the light whose marker is under the mouse, or -1.
-int pickLight(const Scene& scene, const ImGuiIO& io, ImVec2 mouse) {
-    const glm::mat4 viewProjection = scene.camera.projection(aspectOf(io)) * scene.camera.view();
+int pickLight(const Scene& scene, const UiRect& r, ImVec2 mouse) {
+    const glm::mat4 viewProjection = scene.camera.projection(aspectOf(r)) * scene.camera.view();
     int best = -1;
     float bestDistance = kPickRadiusPixels * std::max(1.0f, uiScale());
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         const glm::vec4 clip = viewProjection * glm::vec4(scene.lights[i].position, 1.0f);
         if (clip.w <= 0.0f) continue;
-        const float sx = (clip.x / clip.w * 0.5f + 0.5f) * io.DisplaySize.x;
-        const float sy = (0.5f - clip.y / clip.w * 0.5f) * io.DisplaySize.y;
+        const float sx = r.x + (clip.x / clip.w * 0.5f + 0.5f) * r.w;
+        const float sy = r.y + (0.5f - clip.y / clip.w * 0.5f) * r.h;
         const float d = std::hypot(sx - mouse.x, sy - mouse.y);
         if (d < bestDistance) {
             bestDistance = d;
@@ -65,7 +66,7 @@ void ViewportInput::update(EditorContext& c) {
             end(c);
         return;
     }
-    if (io.WantCaptureMouse) return;
+    if (io.WantCaptureMouse || !c.viewportRect.contains(io.MousePos)) return;
     for (int button : {ImGuiMouseButton_Left, ImGuiMouseButton_Right, ImGuiMouseButton_Middle})
         if (ImGui::IsMouseClicked(button)) begin(c, button);
     if (io.MouseWheel != 0.0f) wheel(c, io.MouseWheel); // the zoom step stays open until a click
@@ -92,7 +93,7 @@ void ViewportInput::begin(EditorContext& c, int button) {
         return;
     }
     const Scene& scene = c.document.scene();
-    const int light = c.viewport.lightMarkers ? pickLight(scene, io, io.MousePos) : -1;
+    const int light = c.viewport.lightMarkers ? pickLight(scene, c.viewportRect, io.MousePos) : -1;
     if (light >= 0) {
         c.selectedLight = light;
         lightId_ = scene.lights[static_cast<std::size_t>(light)].id;
@@ -117,7 +118,7 @@ void ViewportInput::drag(EditorContext& c, ImVec2 delta) {
     const glm::vec3 forward = -offset / distance;
     const glm::vec3 right = glm::normalize(glm::cross(forward, cam.up));
     const glm::vec3 up = glm::cross(right, forward);
-    const float pixelsToWorld = 2.0f * distance * std::tan(glm::radians(cam.fovYDeg) * 0.5f) / io.DisplaySize.y;
+    const float pixelsToWorld = 2.0f * distance * std::tan(glm::radians(cam.fovYDeg) * 0.5f) / c.viewportRect.h;
 
     switch (drag_) {
     case Drag::Orbit: {
@@ -154,7 +155,7 @@ void ViewportInput::drag(EditorContext& c, ImVec2 delta) {
         break;
     }
     case Drag::MoveLight: {
-        const glm::vec3 p = unproject(cam, io, io.MousePos, lightDepth_);
+        const glm::vec3 p = unproject(cam, c.viewportRect, io.MousePos, lightDepth_);
         c.execute(std::make_unique<SetPropertyCommand>("lights." + lightId_ + ".position", toJson(p)), EditMode::Continue);
         break;
     }
@@ -171,9 +172,11 @@ void ViewportInput::end(EditorContext& c) {
 void ViewportInput::pick(EditorContext& c) {
     const ImGuiIO& io = ImGui::GetIO();
     const ImVec2 scale = io.DisplayFramebufferScale;
-    const int width = static_cast<int>(io.DisplaySize.x * scale.x), height = static_cast<int>(io.DisplaySize.y * scale.y);
-    // Framebuffer pixels, origin bottom left; the pixel whose centre is nearest the press.
-    const int x = static_cast<int>(pressedAt_.x * scale.x), y = height - 1 - static_cast<int>(pressedAt_.y * scale.y);
+    const UiRect& r = c.viewportRect;
+    const int width = static_cast<int>(r.w * scale.x), height = static_cast<int>(r.h * scale.y);
+    // Framebuffer pixels of the viewport, origin bottom left: the pixel under the press.
+    const int x = static_cast<int>((pressedAt_.x - r.x) * scale.x);
+    const int y = height - 1 - static_cast<int>((pressedAt_.y - r.y) * scale.y);
     const int part = c.services->pickPart(x, y, width, height);
     const std::span<const MeshPart> parts = c.parts();
     // Nothing under the cursor keeps the selection: a click beside the model is an orbit that did not move.

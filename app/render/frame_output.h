@@ -12,8 +12,9 @@ struct Image;
 void renderToImage(PhongRenderer& renderer, const Scene& scene, int width, int height, int samples,
                    const DrawOptions& options, Image& image);
 
-// Copies the (resolved) viewport onto the window's framebuffer and leaves that bound for the UI.
-void presentToWindow(const OffscreenTarget& viewport, int width, int height);
+// Clears the window's framebuffer (width x height), copies the (resolved) viewport onto it with
+// its lower left corner at (x, y), and leaves it bound for the UI.
+void presentToWindow(const OffscreenTarget& viewport, int width, int height, int x = 0, int y = 0);
 // Reads the window framebuffer's back buffer, row 0 at the top (window screenshots).
 void readWindowPixels(int width, int height, Image& image);
 // Makes the window's own framebuffer the draw target again.

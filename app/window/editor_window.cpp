@@ -42,7 +42,7 @@ void onDrop(GLFWwindow* window, int count, const char** paths) {
     for (int i = 0; i < count; ++i) inbox->dropped.emplace_back(paths[i]);
 }
 
-GLFWwindow* createWindow(std::ostream& err) {
+GLFWwindow* createWindow(int width, int height, std::ostream& err) {
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
@@ -51,7 +51,7 @@ GLFWwindow* createWindow(std::ostream& err) {
     // The viewport is drawn with 4x MSAA into an offscreen target and copied onto the window, so
     // the window's own framebuffer needs no samples (and works on X servers without MSAA visuals).
     glfwWindowHint(GLFW_SAMPLES, 0);
-    GLFWwindow* window = glfwCreateWindow(1320, 820, "Phong material editor", nullptr, nullptr);
+    GLFWwindow* window = glfwCreateWindow(width, height, "Phong material editor", nullptr, nullptr);
     if (!window) err << "phong-editor: cannot create an OpenGL 3.3 core window\n";
     return window;
 }
@@ -138,10 +138,17 @@ private:
         int width = 0, height = 0;
         glfwGetFramebufferSize(window_, &width, &height);
         if (width > 0 && height > 0) {
-            if (!viewport_ || viewport_->width() != width || viewport_->height() != height)
-                viewport_ = std::make_unique<OffscreenTarget>(width, height, kViewportSamples); // on resize only
+            // The viewport's rectangle in framebuffer pixels (origin bottom left): the scene is
+            // drawn there, at its size and aspect, and nowhere under a panel.
+            const ImGuiIO& io = ImGui::GetIO();
+            const UiRect& r = c.viewportRect;
+            const float sx = io.DisplayFramebufferScale.x, sy = io.DisplayFramebufferScale.y;
+            const int x = static_cast<int>(r.x * sx), w = std::max(1, static_cast<int>(r.w * sx));
+            const int h = std::max(1, static_cast<int>(r.h * sy)), y = std::max(0, height - static_cast<int>((r.y + r.h) * sy));
+            if (!viewport_ || viewport_->width() != w || viewport_->height() != h)
+                viewport_ = std::make_unique<OffscreenTarget>(w, h, kViewportSamples); // on resize only
             renderer_.draw(c.document.scene(), viewport_->renderTarget(), GpuServices::drawOptionsFor(c));
-            presentToWindow(*viewport_, width, height);
+            presentToWindow(*viewport_, width, height, x, y);
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         }
         return requests.quit;
@@ -215,7 +222,7 @@ int runEditorWindow(const EditorWindowOptions& options, std::ostream& err) {
     if ((!display || !*display) && (!wayland || !*wayland)) return exit_code::kNoContext;
     glfwSetErrorCallback(onGlfwError);
     if (!glfwInit()) return exit_code::kNoContext;
-    GLFWwindow* window = createWindow(err);
+    GLFWwindow* window = createWindow(options.width, options.height, err);
     if (!window) {
         glfwTerminate();
         return exit_code::kNoContext;

@@ -10,6 +10,7 @@ struct EditorWindowOptions {
     std::optional<std::filesystem::path> openFile;   // an OBJ, preset, session or .mtl to open at start
     std::optional<std::filesystem::path> screenshot; // write the whole window here once the first frames are drawn
     int quitAfterFrames = 0;                         // 0: run until closed
+    int width = 1320, height = 820;                  // --window-size: the window's size in screen coordinates
     bool restoreLastScene = true;
     std::optional<std::filesystem::path> shaderDir;
 };

@@ -5,6 +5,9 @@
 #include "render/gl_test.h"
 #include "support/allocation_counter.h"
 #include "ui_harness.h"
+#include "workspace.h"
+
+#include <imgui_internal.h>
 
 #include "phong/core/property_path.h"
 
@@ -32,10 +35,11 @@ protected:
     std::unique_ptr<UiHarness> harness;
 };
 
-ImVec2 screenPosition(const Scene& scene, glm::vec3 world) {
-    const glm::mat4 vp = scene.camera.projection(UiHarness::kWidth / UiHarness::kHeight) * scene.camera.view();
+// Where a world point shows in the viewport's rectangle, in UI pixels.
+ImVec2 screenPosition(const Scene& scene, glm::vec3 world, const UiRect& r) {
+    const glm::mat4 vp = scene.camera.projection(r.w / r.h) * scene.camera.view();
     const glm::vec4 clip = vp * glm::vec4(world, 1.0f);
-    return ImVec2((clip.x / clip.w * 0.5f + 0.5f) * UiHarness::kWidth, (0.5f - clip.y / clip.w * 0.5f) * UiHarness::kHeight);
+    return ImVec2(r.x + (clip.x / clip.w * 0.5f + 0.5f) * r.w, r.y + (0.5f - clip.y / clip.w * 0.5f) * r.h);
 }
 
 } // namespace
@@ -161,7 +165,7 @@ TEST_F(EditorUiTest, ShiftDragMovesTheModel) {
 TEST_F(EditorUiTest, ALightMarkerCanBePickedAndDragged) {
     h().click("lights.add");
     const PointLight added = h().scene().lights.back();
-    const ImVec2 marker = screenPosition(h().scene(), added.position);
+    const ImVec2 marker = screenPosition(h().scene(), added.position, h().context().viewportRect);
     h().drag(marker, ImVec2(marker.x - 100, marker.y + 40));
     const PointLight* moved = h().scene().findLight(added.id);
     ASSERT_NE(moved, nullptr);
@@ -181,13 +185,16 @@ TEST_F(EditorUiTest, ABrokenModelGivesAMessageAndTheSceneStays) {
 }
 
 TEST_F(EditorUiTest, ARecordedSessionReplaysHeadlessToTheLiveViewport) {
+    h().show(PanelId::Session);
     h().click("session.record");
     ASSERT_TRUE(h().context().document.isRecording());
     h().dragAcross("materials.default.kd", 0.2f, 0.45f);
     h().click("lights.add");
     const ImVec2 open = h().openViewportPoint();
     h().drag(open, ImVec2(open.x - 50, open.y + 20));
+    h().show(PanelId::Presets);
     h().click("builtin.Jade");
+    h().show(PanelId::Session);
     h().click("session.add_snapshot");
     h().click("session.record"); // stop
     ASSERT_FALSE(h().context().document.isRecording());
@@ -215,6 +222,7 @@ TEST_F(EditorUiTest, PlayingASessionBackInTheWindow) {
     TempDir dir;
     phong::test::writeText(dir / "s.json", R"({"format":"phong-session","version":1,"events":[
         {"op":"set","path":"material.kd","value":0.25},{"op":"set","path":"shading","value":"gouraud"}]})");
+    h().show(PanelId::Session);
     h().replaceText("session.path", (dir / "s.json").string());
     h().click("session.open");
     ASSERT_NE(h().context().playback.player, nullptr);
@@ -353,7 +361,7 @@ std::vector<std::pair<std::string, ImVec2>> visibleParts(UiHarness& h) {
             lo = glm::min(lo, mesh->vertices[mesh->indices[i]].position);
             hi = glm::max(hi, mesh->vertices[mesh->indices[i]].position);
         }
-        const ImVec2 at = screenPosition(scene, glm::vec3(model * glm::vec4((lo + hi) * 0.5f, 1.0f)));
+        const ImVec2 at = screenPosition(scene, glm::vec3(model * glm::vec4((lo + hi) * 0.5f, 1.0f)), h.context().viewportRect);
         if (!h.coveredByAPanel(at)) out.emplace_back(part.name, at);
     }
     return out;
@@ -378,9 +386,6 @@ TEST_F(EditorUiTest, OpeningAModelWithAnMtlShowsItsPartsAndMaterialsInOneUndoSte
 
 TEST_F(EditorUiTest, AClickOnAPartSelectsItAndItsMaterialIsTheOneEdited) {
     openModel(h().context(), kThreeMaterials);
-    // The panels over the middle of the view fold away, as a user would fold them to see the model.
-    for (const char* panel : {"Presets", "Parts and materials", "Session", "Lighting"})
-        ImGui::SetWindowCollapsed(panel, true);
     h().frame(2);
     const Scene opened = h().scene();
     const Image openedImage = h().viewport(160, 100);
@@ -468,4 +473,79 @@ TEST_F(EditorUiTest, APresetAppliesToTheSelectedMaterialOnly) {
     EXPECT_EQ(h().scene().material("green_paint").name, "Brass");
     for (const auto& [id, m] : opened.materials)
         if (id != "green_paint") EXPECT_EQ(h().scene().material(id), m) << id;
+}
+
+// --- the workspace ---
+
+namespace {
+
+// The windows that overlap `r`, by name (the menu bar, tooltips and the message bar aside).
+std::string windowsOver(const UiRect& r) {
+    std::string names;
+    const ImRect rect(r.x, r.y, r.x + r.w, r.y + r.h);
+    for (const ImGuiWindow* window : GImGui->Windows) {
+        if (!window->WasActive || window->Hidden || window->ParentWindow) continue;
+        const std::string name = window->Name;
+        if (name.starts_with("##MainMenuBar") || name.starts_with("##Tooltip") || name.starts_with("##messages")) continue;
+        ImRect w = window->Rect();
+        w.Expand(-1.0f); // a shared edge is not an overlap
+        if (w.Overlaps(rect)) names += name + " ";
+    }
+    return names;
+}
+
+// The model's bounding sphere, projected: its screen rectangle (UI pixels).
+UiRect projectedModel(UiHarness& h) {
+    const Scene& scene = h.scene();
+    const MeshData* mesh = h.context().meshes.find(scene.model);
+    const glm::mat4 model = scene.transform.matrix() * modelNormalization(scene.model, mesh->bounds);
+    const UiRect& r = h.context().viewportRect;
+    float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
+    for (const Vertex& v : mesh->vertices) { // every vertex: the model's real extent on screen
+        const ImVec2 p = screenPosition(scene, glm::vec3(model * glm::vec4(v.position, 1.0f)), r);
+        x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+    }
+    return UiRect{x0, y0, x1 - x0, y1 - y0};
+}
+
+} // namespace
+
+TEST_F(EditorUiTest, AtEverySizeTheModelIsWholeAndNoPanelCoversTheViewport) {
+    for (const ImVec2 size : {ImVec2(800, 600), ImVec2(1320, 820), ImVec2(1920, 1080)}) {
+        h().resize(size);
+        const UiRect& r = h().context().viewportRect;
+        SCOPED_TRACE(std::to_string(int(size.x)) + "x" + std::to_string(int(size.y)));
+        EXPECT_GT(r.w, size.x * 0.35f);
+        EXPECT_GT(r.h, size.y * 0.35f);
+        EXPECT_EQ(windowsOver(r), "");
+        // Every panel is drawn inside the display: none is cut off.
+        for (const ImGuiWindow* window : GImGui->Windows) {
+            if (!window->WasActive || window->Hidden || window->ParentWindow) continue;
+            EXPECT_LE(window->Rect().Max.x, size.x + 0.5f) << window->Name;
+            EXPECT_LE(window->Rect().Max.y, size.y + 0.5f) << window->Name;
+        }
+        for (const bool framed : {false, true}) {
+            if (framed) h().key(UiHarness::kF);
+            const UiRect m = projectedModel(h());
+            EXPECT_GE(m.x, r.x) << (framed ? "framed" : "default view");
+            EXPECT_GE(m.y, r.y) << (framed ? "framed" : "default view");
+            EXPECT_LE(m.x + m.w, r.x + r.w) << (framed ? "framed" : "default view");
+            EXPECT_LE(m.y + m.h, r.y + r.h) << (framed ? "framed" : "default view");
+            if (framed) EXPECT_GT(m.h, r.h * 0.5f); // framing fills the viewport, not the window
+        }
+        h().key(UiHarness::kZ, /*ctrl=*/true); // the framing
+    }
+}
+
+TEST_F(EditorUiTest, PanelsAreToggledFromTheTableAndTheViewportTakesTheirPlace) {
+    const UiRect before = h().context().viewportRect;
+    for (const PanelInfo& panel : panelTable())
+        if (panel.column == PanelColumn::Left) h().context().workspace.shown[static_cast<std::size_t>(panel.id)] = false;
+    h().frame(2);
+    EXPECT_EQ(h().context().viewportRect.x, 0.0f);
+    EXPECT_GT(h().context().viewportRect.w, before.w);
+    h().context().workspace = WorkspaceState{}; // View > Reset layout
+    h().frame(2);
+    EXPECT_EQ(h().context().viewportRect.x, before.x);
+    EXPECT_EQ(h().context().viewportRect.w, before.w);
 }

@@ -1,5 +1,6 @@
 #include "ui_harness.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <gtest/gtest.h>
 #include <imgui_internal.h>
@@ -79,7 +80,39 @@ void UiHarness::clickAt(ImVec2 position, bool ctrl) {
     frame();
 }
 
-void UiHarness::click(const std::string& widget, bool ctrl) { clickAt(rect(widget).centre(), ctrl); }
+void UiHarness::scrollIntoView(const std::string& widget) {
+    const ImVec2 centre = rect(widget).centre();
+    // The innermost scrolling window whose content holds the widget, when its view does not:
+    // scroll it as a user would, until the widget is in the middle.
+    ImGuiWindow* best = nullptr;
+    for (ImGuiWindow* window : GImGui->Windows) {
+        if (!window->WasActive || window->Hidden || window->ScrollMax.y <= 0.0f) continue;
+        const ImRect view = window->InnerClipRect;
+        const float contentTop = window->InnerRect.Min.y - window->Scroll.y;
+        const float contentBottom = contentTop + window->ContentSize.y + window->WindowPadding.y * 2.0f;
+        if (centre.x < view.Min.x || centre.x > view.Max.x || centre.y < contentTop || centre.y > contentBottom) continue;
+        if (view.Contains(centre)) return; // in view already
+        if (!best || window->InnerClipRect.GetArea() < best->InnerClipRect.GetArea()) best = window;
+    }
+    if (!best) return;
+    ImGui::SetScrollY(best, std::clamp(best->Scroll.y + centre.y - best->InnerClipRect.GetCenter().y, 0.0f, best->ScrollMax.y));
+    frame(2);
+}
+
+void UiHarness::resize(ImVec2 size) {
+    ImGui::GetIO().DisplaySize = size;
+    frame(2);
+}
+
+void UiHarness::show(PanelId panel) {
+    context().workspace.reveal(panel);
+    frame(2); // the tab is selected in one frame and drawn in the next
+}
+
+void UiHarness::click(const std::string& widget, bool ctrl) {
+    scrollIntoView(widget);
+    clickAt(rect(widget).centre(), ctrl);
+}
 
 void UiHarness::drag(ImVec2 from, ImVec2 to, int steps) {
     moveTo(from);
@@ -93,6 +126,7 @@ void UiHarness::drag(ImVec2 from, ImVec2 to, int steps) {
 }
 
 void UiHarness::dragAcross(const std::string& widget, float from, float to) {
+    scrollIntoView(widget);
     const WidgetRect r = rect(widget);
     const float y = (r.min.y + r.max.y) * 0.5f;
     drag(ImVec2(r.min.x + (r.max.x - r.min.x) * from, y), ImVec2(r.min.x + (r.max.x - r.min.x) * to, y));

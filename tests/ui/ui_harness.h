@@ -45,7 +45,13 @@ public:
     void moveTo(ImVec2 position);
     void press(int button = 0);
     void release(int button = 0);
+    // Scrolls the widget's window as a user would, when the widget is outside its view, then clicks it.
     void click(const std::string& widget, bool ctrl = false);
+    void scrollIntoView(const std::string& widget);
+    // Brings a panel to the front of its column or strip (its tab selected), as a user's click on its tab would.
+    void show(PanelId panel);
+    // Resizes the display, as resizing the window would, and draws two frames.
+    void resize(ImVec2 size);
     void clickAt(ImVec2 position, bool ctrl = false);
     // Presses at fraction `from` of the widget's width, moves to `to` in steps, releases.
     void dragAcross(const std::string& widget, float from, float to);

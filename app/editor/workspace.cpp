@@ -1,0 +1,150 @@
+#include "workspace.h"
+
+#include "panels.h"
+
+#include <algorithm>
+
+namespace phong {
+namespace {
+
+constexpr PanelInfo kPanels[] = {
+    {PanelId::Parts, "Parts and materials", PanelColumn::Left, 250.0f, drawPartsPanel},
+    {PanelId::Material, "Material", PanelColumn::Left, 250.0f, drawMaterialPanel},
+    {PanelId::Lighting, "Lighting", PanelColumn::Left, 300.0f, drawLightingPanel},
+    {PanelId::View, "View", PanelColumn::Right, 330.0f, drawViewPanel},
+    {PanelId::Transform, "Transform", PanelColumn::Right, 260.0f, drawTransformPanel},
+    {PanelId::History, "History", PanelColumn::Right, 160.0f, drawHistoryPanel},
+    {PanelId::Presets, "Presets", PanelColumn::Bottom, 0.0f, drawPresetsPanel},
+    {PanelId::Session, "Session", PanelColumn::Bottom, 0.0f, drawSessionPanel},
+};
+
+// The smallest viewport the columns leave, as a share of the display: they give way first.
+constexpr float kMinViewportShare = 0.4f;
+constexpr float kMinColumn = 160.0f, kMinStrip = 90.0f;
+
+bool anyShown(const WorkspaceState& state, PanelColumn column) {
+    for (const PanelInfo& p : kPanels)
+        if (p.column == column && state.shown[static_cast<std::size_t>(p.id)]) return true;
+    return false;
+}
+
+// The tab flag that brings panel `id` to the front when a reveal asked for it.
+ImGuiTabItemFlags revealFlag(const EditorContext& c, PanelId id) {
+    return c.workspace.revealRequest == static_cast<int>(id) ? ImGuiTabItemFlags_SetSelected : 0;
+}
+
+constexpr ImGuiWindowFlags kColumnFlags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
+                                          ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoSavedSettings |
+                                          ImGuiWindowFlags_NoBringToFrontOnFocus;
+
+// One column window: its panels stacked under headers when they fit, as tabs when they do not.
+void drawColumn(EditorContext& c, PanelColumn column, const char* windowName, const UiRect& rect, float minWidth,
+                float maxWidth, float& width) {
+    ImGui::SetNextWindowPos(ImVec2(rect.x, rect.y), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(rect.w, rect.h), c.workspace.relayout ? ImGuiCond_Always : ImGuiCond_Appearing);
+    ImGui::SetNextWindowSizeConstraints(ImVec2(minWidth, rect.h), ImVec2(std::max(minWidth, maxWidth), rect.h));
+    if (ImGui::Begin(windowName, nullptr, kColumnFlags)) {
+        width = ImGui::GetWindowWidth(); // a dragged edge is the new width from the next frame on
+        const float scale = uiScale();
+        float wanted = 0.0f;
+        for (const PanelInfo& p : kPanels)
+            if (p.column == column && c.workspace.shown[static_cast<std::size_t>(p.id)]) wanted += p.preferredHeight * scale;
+        if (wanted > rect.h && ImGui::BeginTabBar("tabs")) {
+            for (const PanelInfo& p : kPanels) {
+                if (p.column != column || !c.workspace.shown[static_cast<std::size_t>(p.id)]) continue;
+                if (ImGui::BeginTabItem(p.name, nullptr, revealFlag(c, p.id))) {
+                    ImGui::BeginChild("contents");
+                    p.draw(c);
+                    ImGui::EndChild();
+                    ImGui::EndTabItem();
+                }
+            }
+            ImGui::EndTabBar();
+        } else {
+            for (const PanelInfo& p : kPanels) {
+                if (p.column != column || !c.workspace.shown[static_cast<std::size_t>(p.id)]) continue;
+                ImGui::PushID(p.name);
+                if (revealFlag(c, p.id) != 0) {
+                    ImGui::SetNextItemOpen(true);
+                    ImGui::SetScrollHereY(0.0f);
+                }
+                if (ImGui::CollapsingHeader(p.name, ImGuiTreeNodeFlags_DefaultOpen)) p.draw(c);
+                ImGui::PopID();
+            }
+        }
+    }
+    ImGui::End();
+}
+
+} // namespace
+
+std::span<const PanelInfo> panelTable() { return kPanels; }
+
+WorkspaceLayout computeLayout(ImVec2 display, float top, const WorkspaceState& state, float scale) {
+    WorkspaceLayout l;
+    const float height = std::max(0.0f, display.y - top);
+    float left = anyShown(state, PanelColumn::Left) ? state.leftWidth * scale : 0.0f;
+    float right = anyShown(state, PanelColumn::Right) ? state.rightWidth * scale : 0.0f;
+    // The columns give way to keep the viewport usable: each keeps its share of what is left.
+    const float maxColumns = display.x * (1.0f - kMinViewportShare);
+    if (left + right > maxColumns && left + right > 0.0f) {
+        const float k = maxColumns / (left + right);
+        left *= k;
+        right *= k;
+    }
+    float bottom = 0.0f;
+    if (anyShown(state, PanelColumn::Bottom))
+        bottom = state.bottomOpen ? std::min(state.bottomHeight * scale, height * (1.0f - kMinViewportShare))
+                                  : ImGui::GetFrameHeight();
+    l.left = {0.0f, top, left, height};
+    l.right = {display.x - right, top, right, height};
+    l.bottom = {left, top + height - bottom, display.x - left - right, bottom};
+    l.viewport = {left, top, std::max(1.0f, display.x - left - right), std::max(1.0f, height - bottom)};
+    return l;
+}
+
+void drawWorkspace(EditorContext& c) {
+    WorkspaceState& s = c.workspace;
+    const ImGuiIO& io = ImGui::GetIO();
+    const float scale = uiScale();
+    const float top = ImGui::GetFrameHeight(); // the menu bar
+    const WorkspaceLayout l = computeLayout(io.DisplaySize, top, s, scale);
+    const float maxColumn = io.DisplaySize.x * (1.0f - kMinViewportShare) * 0.5f;
+    float width = 0.0f;
+    if (l.left.w > 0.0f) {
+        drawColumn(c, PanelColumn::Left, "##left column", l.left, kMinColumn * scale, maxColumn, width);
+        s.leftWidth = width / scale;
+    }
+    if (l.right.w > 0.0f) {
+        drawColumn(c, PanelColumn::Right, "##right column", l.right, kMinColumn * scale, maxColumn, width);
+        s.rightWidth = width / scale;
+    }
+    if (l.bottom.h > 0.0f) {
+        // The strip: Presets and Session as tabs under a title bar that folds it away.
+        ImGui::SetNextWindowPos(ImVec2(l.bottom.x, l.bottom.y), ImGuiCond_Always);
+        ImGui::SetNextWindowSize(ImVec2(l.bottom.w, l.bottom.h), ImGuiCond_Always);
+        ImGui::SetNextWindowCollapsed(!s.bottomOpen, ImGuiCond_Always);
+        const bool open = ImGui::Begin("Presets and session###bottom strip", nullptr,
+                                       ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoSavedSettings |
+                                           ImGuiWindowFlags_NoBringToFrontOnFocus);
+        s.bottomOpen = !ImGui::IsWindowCollapsed();
+        if (open && ImGui::BeginTabBar("tabs")) {
+            for (const PanelInfo& p : kPanels) {
+                if (p.column != PanelColumn::Bottom || !s.shown[static_cast<std::size_t>(p.id)]) continue;
+                if (ImGui::BeginTabItem(p.name, nullptr, revealFlag(c, p.id))) {
+                    ImGui::BeginChild("contents");
+                    p.draw(c);
+                    ImGui::EndChild();
+                    ImGui::EndTabItem();
+                }
+            }
+            ImGui::EndTabBar();
+        }
+        ImGui::End();
+    }
+    s.relayout = false;
+    s.revealRequest = -1;
+    c.viewportRect = l.viewport;
+}
+
+} // namespace phong
