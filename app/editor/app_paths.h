@@ -12,9 +12,15 @@ struct AppPaths {
     std::filesystem::path imguiIni() const { return config / "imgui.ini"; }
     std::filesystem::path presets() const { return data / "presets"; }
     std::filesystem::path lastScene() const { return state / "last-scene.json"; }
+    // F12's screenshots: $XDG_DATA_HOME/phong-editor/screenshots (~/.local/share/phong-editor/screenshots)
+    std::filesystem::path screenshots() const { return data / "screenshots"; }
 
     // Read from the environment once, at start-up.
     static AppPaths fromEnvironment();
 };
+
+// `folder`/`stem`-0001`extension`, or the first number not taken: a new file that overwrites none.
+std::filesystem::path firstFreeNumbered(const std::filesystem::path& folder, const std::string& stem,
+                                        const std::string& extension);
 
 } // namespace phong

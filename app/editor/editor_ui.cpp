@@ -47,9 +47,13 @@ void EditorUi::shortcuts() {
         c.post(error.empty() ? Message::Level::Info : Message::Level::Error, error.empty() ? "Shaders reloaded" : error);
     }
     if (pressed(c.keys.screenshot)) {
-        const std::string error = c.services->saveViewportScreenshot(c.screenshotPath, c.screenshotSize[0], c.screenshotSize[1]);
+        // A new numbered file in the screenshots folder each time: F12 never overwrites one.
+        std::error_code ec;
+        std::filesystem::create_directories(c.paths.screenshots(), ec);
+        const std::filesystem::path path = firstFreeNumbered(c.paths.screenshots(), "phong-screenshot", ".png");
+        const std::string error = c.services->saveViewportScreenshot(path, c.screenshotSize[0], c.screenshotSize[1]);
         c.post(error.empty() ? Message::Level::Info : Message::Level::Error,
-               error.empty() ? "Viewport saved to " + c.screenshotPath : error);
+               error.empty() ? "Viewport saved to " + path.string() : error);
     }
 }
 

@@ -10,7 +10,8 @@ void drawHistoryPanel(EditorContext& c) {
     if (ImGui::Button("Redo")) c.document.redo();
     ImGui::SameLine();
     ImGui::TextDisabled("%zu steps", history.size());
-    if (c.historyLabelsRevision != c.document.revision()) { // labels are made per edit, not per frame
+    const bool changed = c.historyLabelsRevision != c.document.revision();
+    if (changed) { // labels are made per edit, not per frame
         c.historyLabels.clear();
         for (std::size_t i = 0; i < history.size(); ++i) c.historyLabels.push_back(history.at(i).label());
         c.historyLabelsRevision = c.document.revision();
@@ -23,6 +24,7 @@ void drawHistoryPanel(EditorContext& c) {
         const bool done = i < history.cursor();
         if (!done) ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
         if (ImGui::Selectable(c.historyLabels[i].c_str(), i + 1 == history.cursor())) target = i + 1;
+        if (changed && i + 1 == history.cursor()) ImGui::SetScrollHereY(1.0f); // the newest step stays in view
         if (!done) ImGui::PopStyleColor();
         ImGui::PopID();
     }

@@ -1,5 +1,6 @@
 #include "phong/core/command.h"
 
+#include "phong/core/field_schema.h"
 #include "phong/core/preset.h"
 #include "phong/core/property_path.h"
 #include "phong/core/scene_json.h"
@@ -48,10 +49,48 @@ Json SetPropertyCommand::toJson(const std::filesystem::path& baseDir) const {
     return Json{{"op", "set"}, {"path", path_}, {"value", withTextsEncoded(value)}};
 }
 
+namespace {
+
+// A value as a person reads it: 0.425 for 0.42500001192092896, [0.1, 0.2, 0.3], on/off; empty
+// for a whole object, which reads better as its path alone.
+std::string readableValue(const Json& v) {
+    char text[32];
+    if (v.is_number()) {
+        std::snprintf(text, sizeof text, "%.3g", v.get<double>());
+        return text;
+    }
+    if (v.is_boolean()) return v.get<bool>() ? "on" : "off";
+    if (v.is_string()) return printable(v.get<std::string>(), 40);
+    if (v.is_array() && v.size() <= 4 && std::all_of(v.begin(), v.end(), [](const Json& e) { return e.is_number(); })) {
+        std::string list;
+        for (const Json& e : v) list += (list.empty() ? "" : ", ") + readableValue(e);
+        return "[" + list + "]";
+    }
+    return {};
+}
+
+} // namespace
+
 std::string SetPropertyCommand::label() const {
-    // Short values read well in the history list; a whole camera or material does not.
-    const std::string value = dumpForDisplay(value_);
-    return value.size() <= 32 ? "Set " + path_ + " = " + value : "Set " + path_;
+    const std::string value = readableValue(value_);
+    const auto withValue = [&](std::string what) { return value.empty() ? what : what + " " + value; };
+    const std::string_view path = path_;
+    // "kd 0.43 (green_paint)", "key position [1, 2, 3]", "Assign blue_paint to Left": what the user changed.
+    if (path.starts_with("materials.")) {
+        const std::string_view rest = path.substr(10);
+        const auto dot = rest.rfind('.');
+        if (dot != std::string_view::npos && findField(materialFields(), rest.substr(dot + 1)))
+            return withValue(std::string(rest.substr(dot + 1))) + " (" + printable(rest.substr(0, dot), 60) + ")";
+        return "Material " + printable(rest, 60);
+    }
+    if (path.starts_with("model.assign.")) {
+        const std::string part = printable(path.substr(13), 60);
+        return value_.is_null() ? "Unassign " + part : "Assign " + value + " to " + part;
+    }
+    std::string words(path);
+    std::replace(words.begin(), words.end(), '.', ' ');
+    if (path.starts_with("lights.")) words = words.substr(7);
+    return withValue(printable(words, 80));
 }
 
 // --- AddLightCommand / RemoveLightCommand ---

@@ -167,7 +167,7 @@ TEST(History, ANewEditDropsTheRedoBranch) {
     EXPECT_FALSE(doc.history().canRedo());
     EXPECT_EQ(doc.history().size(), 2u);
     EXPECT_FLOAT_EQ(doc.scene().material().kd, 0.1f);
-    EXPECT_EQ(doc.history().at(1).label(), "Set materials.default.ks = 0.3");
+    EXPECT_EQ(doc.history().at(1).label(), "ks 0.3 (default)");
     EXPECT_FALSE(Document().undo());
     EXPECT_FALSE(Document().redo());
 }

@@ -361,3 +361,16 @@ TEST(SessionV2, EveryMaterialEditIsRecordedAndTheSavedRecordingReplaysToTheLiveS
     EXPECT_EQ(back.events.size(), 8u);
     EXPECT_EQ(replayed(back), doc.scene());
 }
+
+TEST(HistoryLabels, SayWhatChangedAsAPersonReadsIt) {
+    const auto label = [](const std::string& path, const Json& value) { return SetPropertyCommand(path, value).label(); };
+    EXPECT_EQ(label("materials.green_paint.kd", 0.42500001192092896), "kd 0.425 (green_paint)");
+    EXPECT_EQ(label("materials.Material.001.Od", Json::array({0.1, 0.2, 0.30000001192092896})), "Od [0.1, 0.2, 0.3] (Material.001)");
+    EXPECT_EQ(label("materials.Material.001", Json{{"kd", 1}}), "Material Material.001");
+    EXPECT_EQ(label("model.assign.Left", "blue_paint"), "Assign blue_paint to Left");
+    EXPECT_EQ(label("model.assign.Left", nullptr), "Unassign Left");
+    EXPECT_EQ(label("lights.key.position", Json::array({1, 2, 3})), "key position [1, 2, 3]");
+    EXPECT_EQ(label("lights.key.enabled", false), "key enabled off");
+    EXPECT_EQ(label("shading", "gouraud"), "shading gouraud");
+    EXPECT_EQ(label("camera", toJson(Camera{})), "camera");
+}

@@ -51,7 +51,7 @@ TEST_F(EditorUiTest, DraggingTheKdSliderIsOneUndoStep) {
     EXPECT_GT(after, 0.2f);
     EXPECT_LT(after, 0.4f);
     ASSERT_EQ(h().context().document.history().size(), 1u);
-    EXPECT_EQ(h().context().document.history().at(0).label().rfind("Set materials.default.kd", 0), 0u);
+    EXPECT_EQ(h().context().document.history().at(0).label().rfind("kd ", 0), 0u);
     h().context().document.undo();
     EXPECT_FLOAT_EQ(h().scene().material().kd, before);
 }
@@ -276,15 +276,19 @@ TEST_F(EditorUiTest, TheCreaseAngleSliderRegeneratesNormalsOnRelease) {
     EXPECT_FLOAT_EQ(h().scene().model.creaseDeg, kDefaultCreaseDeg);
 }
 
-TEST_F(EditorUiTest, F12SavesTheViewportAlone) {
-    h().context().screenshotPath = (home / "shot.png").string();
+TEST_F(EditorUiTest, F12SavesTheViewportAloneUnderANewNumberedNameAndSaysWhere) {
+    const std::filesystem::path folder = home / "data" / "screenshots";
     h().context().screenshotSize[0] = 200;
     h().context().screenshotSize[1] = 100;
     h().click("lights.add");                    // a light in view (the default ones are not)
     h().context().viewport.lightMarkers = true; // on screen, markers; in the screenshot, none
     h().context().viewport.highlightedLight = 0;
     h().key(UiHarness::kF12);
-    const Image shot = readPng(home / "shot.png");
+    const Image shot = readPng(folder / "phong-screenshot-0001.png");
+    EXPECT_NE(h().context().messages.back().text.find((folder / "phong-screenshot-0001.png").string()), std::string::npos);
+    h().key(UiHarness::kF12); // a second one is a new file: nothing is overwritten
+    EXPECT_TRUE(std::filesystem::exists(folder / "phong-screenshot-0002.png"));
+    EXPECT_TRUE(readPng(folder / "phong-screenshot-0001.png").rgb == shot.rgb);
     EXPECT_EQ(shot.width, 200);
     EXPECT_EQ(shot.height, 100);
     // Alone: exactly the scene as rendered with no panel and no marker (the window's 4x MSAA).
@@ -426,7 +430,7 @@ TEST_F(EditorUiTest, APartIsReassignedFromItsRowAndByDraggingAMaterialAndUndoneS
     h().click("parts.Left.material.blue_paint");
     EXPECT_EQ(h().scene().materialIdForPart("Left", "red_paint"), "blue_paint");
     EXPECT_EQ(h().context().document.history().at(h().context().document.history().cursor() - 1).label(),
-              "Set model.assign.Left = \"blue_paint\"");
+              "Assign blue_paint to Left");
     EXPECT_NE(h().viewport(160, 100).rgb, openedImage.rgb);
     // By dragging a material onto a part.
     const WidgetRect from = h().rect("materials.green_paint"), to = h().rect("parts.Floor");
