@@ -2,6 +2,7 @@
 # the window (app/window) and the UI tests provide the ImGui backends and EditorServices.
 add_library(phong_editor_ui STATIC
   app_paths.cpp
+  confirmations.cpp
   edit_widgets.cpp
   editor_context.cpp
   editor_ui.cpp

@@ -45,6 +45,14 @@ std::span<const MeshPart> EditorContext::parts() const {
     return mesh ? std::span<const MeshPart>(mesh->parts) : std::span<const MeshPart>();
 }
 
+void EditorContext::requestQuit() {
+    if (document.isRecording() && !document.recording().events.empty()) {
+        pending = Confirmation{Confirmation::Kind::QuitWhileRecording, {}, {}};
+    } else {
+        quitConfirmed = true;
+    }
+}
+
 void EditorContext::selectPart(const std::string& part) {
     selectedPart = part;
     for (const MeshPart& p : parts())

@@ -65,6 +65,14 @@ struct WorkspaceState {
     }
 };
 
+// An action that would throw work away, waiting for the user's answer (confirmations.cpp).
+struct Confirmation {
+    enum class Kind { None, ReplaceSceneWithPlayback, QuitWhileRecording, DeletePreset };
+    Kind kind = Kind::None;
+    std::filesystem::path file; // the session to play back
+    std::string name;           // the preset to delete
+};
+
 // A session opened for playback in the window.
 struct Playback {
     std::shared_ptr<const Session> session;
@@ -120,6 +128,8 @@ struct EditorContext {
     int screenshotSize[2] = {1920, 1080};
     float viewportAspect = 16.0f / 9.0f; // of the display, for framing a model when it opens
     std::string pendingOverwrite; // preset name waiting for the overwrite confirmation
+    Confirmation pending;            // asked in a modal until answered
+    bool quitConfirmed = false;      // the user chose to quit (nothing to lose, or said so)
     std::string materialName;        // the Rename popup's field
     std::string replacementMaterial; // the Delete popup's choice
 
@@ -139,6 +149,8 @@ struct EditorContext {
     std::span<const MeshPart> parts() const;
     // Selects `part` and the material it is drawn with.
     void selectPart(const std::string& part);
+    // Quits at once when nothing would be lost; asks first while a recording holds unsaved events.
+    void requestQuit();
 };
 
 } // namespace phong

@@ -90,7 +90,7 @@ void EditorUi::menuBar(FrameRequests& requests) {
                 c.selectedPart.clear();
             }
             ImGui::Separator();
-            if (ImGui::MenuItem("Quit", "Ctrl+Q")) requests.quit = true;
+            if (ImGui::MenuItem("Quit", "Ctrl+Q")) c.requestQuit();
             ImGui::EndMenu();
         }
         if (ImGui::BeginMenu("Edit")) {
@@ -143,7 +143,9 @@ FrameRequests EditorUi::frame() {
     shortcuts();
     viewport_.update(c);
     const ImGuiIO& io = ImGui::GetIO();
-    if (io.KeyCtrl && ImGui::IsKeyPressed('Q', false) && !io.WantTextInput) requests.quit = true;
+    if (io.KeyCtrl && ImGui::IsKeyPressed('Q', false) && !io.WantTextInput) c.requestQuit();
+    drawConfirmations(c);
+    requests.quit = c.quitConfirmed;
     const int lights = static_cast<int>(c.document.scene().lights.size());
     if (c.selectedLight >= lights) c.selectedLight = -1;
     c.viewport.highlightedLight = c.selectedLight;

@@ -89,7 +89,11 @@ void importMtl(EditorContext& c, const std::filesystem::path& path) {
     });
 }
 
-void openSession(EditorContext& c, const std::filesystem::path& path) {
+void openSession(EditorContext& c, const std::filesystem::path& path, bool confirmed) {
+    if (!confirmed && c.document.history().size() > 0) {
+        c.pending = Confirmation{Confirmation::Kind::ReplaceSceneWithPlayback, path, {}};
+        return;
+    }
     guarded(c, [&] {
         Diagnostics d;
         auto session = std::make_shared<const Session>(loadSession(path, &d));

@@ -12,7 +12,9 @@ namespace phong {
 void openFile(EditorContext& c, const std::filesystem::path& path);
 void openModel(EditorContext& c, const std::filesystem::path& path);
 void openPresetFile(EditorContext& c, const std::filesystem::path& path);
-void openSession(EditorContext& c, const std::filesystem::path& path); // for playback
+// For playback: it replaces the scene and its history, so with edits in the history it asks first
+// (`confirmed` is the user's yes).
+void openSession(EditorContext& c, const std::filesystem::path& path, bool confirmed = false);
 void importMtl(EditorContext& c, const std::filesystem::path& path);
 
 void savePresetFile(EditorContext& c, const std::filesystem::path& path);

@@ -17,6 +17,8 @@ void drawSessionPanel(EditorContext& c);
 void drawHistoryPanel(EditorContext& c);
 void drawHelpWindow(EditorContext& c);
 void drawMessageBar(EditorContext& c);
+// The modal question of c.pending, if any.
+void drawConfirmations(EditorContext& c);
 // Steps a playing session at its recorded pace; called once a frame.
 void advancePlayback(EditorContext& c);
 

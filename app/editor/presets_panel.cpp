@@ -122,10 +122,7 @@ void drawPresetsPanel(EditorContext& c) {
             ImGui::PopID();
         }
         if (!mine.empty()) ImGui::TextDisabled("Right-click a preset to delete it.");
-        if (!toDelete.empty()) {
-            if (c.userPresets.remove(toDelete)) c.post(Message::Level::Info, "Deleted preset \"" + toDelete + "\"");
-            c.userPresetsStale = true;
-        }
+        if (!toDelete.empty()) c.pending = Confirmation{Confirmation::Kind::DeletePreset, {}, toDelete}; // asks first
     }
 
     if (ImGui::CollapsingHeader("Built-in library", ImGuiTreeNodeFlags_DefaultOpen))

@@ -72,7 +72,13 @@ public:
     int run() {
         int framesToDraw = 3;
         int frame = 0;
-        while (!glfwWindowShouldClose(window_)) {
+        for (;;) {
+            // The window's close button asks as Quit does: the editor ends when the UI says so.
+            if (glfwWindowShouldClose(window_)) {
+                glfwSetWindowShouldClose(window_, GLFW_FALSE);
+                ui_.context().requestQuit();
+                framesToDraw = std::max(framesToDraw, 3);
+            }
             // Idle: block until input comes. After it, draw a few frames so ImGui settles.
             const bool busy = framesToDraw > 0 || ui_.animating() || options_.quitAfterFrames > 0;
             if (busy) {

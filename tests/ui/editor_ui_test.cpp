@@ -553,3 +553,60 @@ TEST_F(EditorUiTest, PanelsAreToggledFromTheTableAndTheViewportTakesTheirPlace) 
     EXPECT_EQ(h().context().viewportRect.x, before.x);
     EXPECT_EQ(h().context().viewportRect.w, before.w);
 }
+
+// --- never lose work ---
+
+TEST_F(EditorUiTest, PlaybackOverAnEditedSceneAsksFirstAndCancelKeepsEverything) {
+    TempDir dir;
+    saveSession(dir / "s.json", Session{defaultScene(), {}});
+    h().dragAcross("materials.default.kd", 0.2f, 0.45f);
+    const Scene edited = h().scene();
+    openSession(h().context(), dir / "s.json");
+    h().frame(2);
+    EXPECT_EQ(h().scene(), edited); // nothing replaced yet
+    h().click("confirm.cancel");
+    EXPECT_EQ(h().scene(), edited);
+    EXPECT_EQ(h().context().document.history().size(), 1u);
+    EXPECT_EQ(h().context().playback.player, nullptr);
+    openSession(h().context(), dir / "s.json");
+    h().frame(2);
+    h().click("confirm.yes");
+    EXPECT_NE(h().context().playback.player, nullptr);
+    EXPECT_EQ(h().scene(), defaultScene());
+}
+
+TEST_F(EditorUiTest, QuittingWhileRecordingAsksToSaveDiscardOrCancel) {
+    h().context().requestQuit(); // nothing to lose: at once
+    EXPECT_TRUE(h().context().quitConfirmed);
+    h().context().quitConfirmed = false;
+    h().context().document.startRecording();
+    h().dragAcross("materials.default.kd", 0.2f, 0.45f);
+    h().context().requestQuit();
+    h().frame(2);
+    EXPECT_FALSE(h().context().quitConfirmed);
+    h().click("confirm.cancel");
+    EXPECT_FALSE(h().context().quitConfirmed);
+    EXPECT_TRUE(h().context().document.isRecording());
+    h().context().sessionPath = (home / "kept.json").string();
+    h().context().requestQuit();
+    h().frame(2);
+    h().click("confirm.save");
+    EXPECT_TRUE(h().context().quitConfirmed);
+    EXPECT_EQ(loadSession(home / "kept.json").events.size(), 1u);
+}
+
+TEST_F(EditorUiTest, DeletingAPresetAsksFirst) {
+    Material m;
+    m.name = "Keep me";
+    h().context().userPresets.save(m);
+    h().context().userPresetsStale = true;
+    h().show(PanelId::Presets);
+    h().context().pending = Confirmation{Confirmation::Kind::DeletePreset, {}, "Keep me"}; // what its menu's Delete asks
+    h().frame(2);
+    h().click("confirm.cancel");
+    EXPECT_TRUE(h().context().userPresets.contains("Keep me"));
+    h().context().pending = Confirmation{Confirmation::Kind::DeletePreset, {}, "Keep me"};
+    h().frame(2);
+    h().click("confirm.yes");
+    EXPECT_FALSE(h().context().userPresets.contains("Keep me"));
+}
