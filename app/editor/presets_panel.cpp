@@ -116,7 +116,8 @@ void drawPresetsPanel(EditorContext& c) {
             if (presetTile(c, mine[i], "user.")) apply(c, mine[i]);
             ImGui::PushID(static_cast<int>(i));
             if (ImGui::BeginPopupContextItem("delete")) {
-                if (ImGui::MenuItem("Delete")) toDelete = mine[i].name;
+                if (ImGui::MenuItem("Delete...")) toDelete = mine[i].name;
+                if (c.widgetRects) c.note("user." + mine[i].name + ".delete");
                 ImGui::EndPopup();
             }
             ImGui::PopID();

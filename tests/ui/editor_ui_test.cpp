@@ -601,12 +601,20 @@ TEST_F(EditorUiTest, DeletingAPresetAsksFirst) {
     h().context().userPresets.save(m);
     h().context().userPresetsStale = true;
     h().show(PanelId::Presets);
-    h().context().pending = Confirmation{Confirmation::Kind::DeletePreset, {}, "Keep me"}; // what its menu's Delete asks
-    h().frame(2);
+    const auto deleteFromItsMenu = [&] {
+        h().scrollIntoView("user.Keep me");
+        h().moveTo(h().rect("user.Keep me").centre());
+        h().press(1); // a right click opens the tile's menu
+        h().release(1);
+        h().frame();
+        h().click("user.Keep me.delete");
+        h().frame(2);
+    };
+    deleteFromItsMenu();
+    EXPECT_TRUE(h().context().userPresets.contains("Keep me")); // asked, not deleted
     h().click("confirm.cancel");
     EXPECT_TRUE(h().context().userPresets.contains("Keep me"));
-    h().context().pending = Confirmation{Confirmation::Kind::DeletePreset, {}, "Keep me"};
-    h().frame(2);
+    deleteFromItsMenu();
     h().click("confirm.yes");
     EXPECT_FALSE(h().context().userPresets.contains("Keep me"));
 }
