@@ -35,8 +35,10 @@ void drawViewPanel(EditorContext& c) {
     const float last = c.frameTimesMs[static_cast<std::size_t>((c.frameTimeCursor + count - 1) % count)];
     char overlay[64];
     std::snprintf(overlay, sizeof overlay, "%.2f ms (peak %.2f)", last, peak);
+    // PlotLines in 1.86 takes no negative width (it drew a one-pixel strip): the width is given.
     ImGui::PlotLines("##frametimes", c.frameTimesMs.data(), count, c.frameTimeCursor, overlay, 0.0f,
-                     std::max(peak * 1.2f, 1.0f), ImVec2(-1, 50));
+                     std::max(peak * 1.2f, 1.0f), ImVec2(ImGui::GetContentRegionAvail().x, 50.0f * uiScale()));
+    c.note("view.frame_times");
     ImGui::TextDisabled("Drawn only when something changes.");
 
     sectionHeading("Screenshot (F12)");

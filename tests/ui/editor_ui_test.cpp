@@ -618,3 +618,11 @@ TEST_F(EditorUiTest, DeletingAPresetAsksFirst) {
     h().click("confirm.yes");
     EXPECT_FALSE(h().context().userPresets.contains("Keep me"));
 }
+
+TEST_F(EditorUiTest, TheFrameTimeGraphIsAsWideAsItsPanel) {
+    for (int i = 0; i < 20; ++i) h().ui().recordFrameTime(2.0f + static_cast<float>(i % 5));
+    h().frame();
+    const WidgetRect graph = h().rect("view.frame_times");
+    EXPECT_GT(graph.max.x - graph.min.x, 150.0f);
+    EXPECT_GE(graph.max.y - graph.min.y, 40.0f);
+}
