@@ -37,6 +37,7 @@ struct ViewportOptions {
     bool lightMarkers = true;
     bool wireframe = false;
     int highlightedLight = -1; // the selected light, drawn emphasised
+    int hoveredLight = -1;     // the light a click would pick, drawn larger
     float pixelScale = 1.0f;   // framebuffer pixels per UI pixel, for overlay widths
 };
 

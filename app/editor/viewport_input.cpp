@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <glm/ext/matrix_clip_space.hpp>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_inverse.hpp>
@@ -28,18 +29,22 @@ glm::vec3 unproject(const Camera& camera, const UiRect& r, ImVec2 mouse, float d
     return glm::vec3(glm::inverse(camera.view()) * eyePoint);
 }
 
-// Index of the light whose marker is under the mouse, or -1.
+// Index of the light whose marker is under the mouse, or -1: within the disc the marker is drawn
+// as (a near light's is large), and never less than kPickRadiusPixels (a far one's is a dot).
 int pickLight(const Scene& scene, const UiRect& r, ImVec2 mouse) {
     const glm::mat4 viewProjection = scene.camera.projection(aspectOf(r)) * scene.camera.view();
+    const float tanHalf = std::tan(glm::radians(scene.camera.fovYDeg) * 0.5f);
     int best = -1;
-    float bestDistance = kPickRadiusPixels * std::max(1.0f, uiScale());
+    float bestDistance = std::numeric_limits<float>::max();
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         const glm::vec4 clip = viewProjection * glm::vec4(scene.lights[i].position, 1.0f);
         if (clip.w <= 0.0f) continue;
         const float sx = r.x + (clip.x / clip.w * 0.5f + 0.5f) * r.w;
         const float sy = r.y + (0.5f - clip.y / clip.w * 0.5f) * r.h;
         const float d = std::hypot(sx - mouse.x, sy - mouse.y);
-        if (d < bestDistance) {
+        // clip.w is the eye-space depth: the disc's radius in pixels follows from the projection.
+        const float disc = kLightMarkerEmphasisedRadius / (clip.w * tanHalf) * 0.5f * r.h;
+        if (d < std::max(disc, kPickRadiusPixels * std::max(1.0f, uiScale())) && d < bestDistance) {
             bestDistance = d;
             best = static_cast<int>(i);
         }
@@ -66,7 +71,9 @@ void ViewportInput::update(EditorContext& c) {
             end(c);
         return;
     }
-    if (io.WantCaptureMouse || !c.viewportRect.contains(io.MousePos)) return;
+    const bool overViewport = !io.WantCaptureMouse && c.viewportRect.contains(io.MousePos);
+    c.viewport.hoveredLight = overViewport && c.viewport.lightMarkers ? pickLight(c.document.scene(), c.viewportRect, io.MousePos) : -1;
+    if (!overViewport) return;
     for (int button : {ImGuiMouseButton_Left, ImGuiMouseButton_Right, ImGuiMouseButton_Middle})
         if (ImGui::IsMouseClicked(button)) begin(c, button);
     if (io.MouseWheel != 0.0f) wheel(c, io.MouseWheel); // the zoom step stays open until a click

@@ -320,7 +320,7 @@ void PhongRenderer::draw(const Scene& scene, const RenderTarget& target, const D
     if (options.wireframe) drawWireframe(f.projection * f.modelView);
     if (options.outlinedPart >= 0 && static_cast<std::size_t>(options.outlinedPart) < parts_.size())
         drawOutline(f, options.outlinedPart, options.outlineWidth);
-    if (options.lightMarkers) drawMarkers(scene, f.view, f.projection, options.highlightedLight);
+    if (options.lightMarkers) drawMarkers(scene, f.view, f.projection, options.highlightedLight, options.hoveredLight);
     glUseProgram(0);
 }
 
@@ -481,17 +481,21 @@ void PhongRenderer::drawWireframe(const glm::mat4& modelViewProjection) {
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
 }
 
-void PhongRenderer::drawMarkers(const Scene& scene, const glm::mat4& view, const glm::mat4& projection, int highlighted) {
+void PhongRenderer::drawMarkers(const Scene& scene, const glm::mat4& view, const glm::mat4& projection, int highlighted,
+                                int hovered) {
     flat_.program->use();
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         const PointLight& light = scene.lights[i];
-        const bool emphasised = static_cast<int>(i) == highlighted;
-        const float radius = emphasised ? 0.09f : 0.06f;
+        const bool selected = static_cast<int>(i) == highlighted, underMouse = static_cast<int>(i) == hovered;
+        const bool emphasised = selected;
+        const float radius = selected || underMouse ? kLightMarkerEmphasisedRadius : kLightMarkerRadius;
         const glm::mat4 model = glm::scale(glm::translate(glm::mat4(1.0f), light.position), glm::vec3(radius));
         glUniformMatrix4fv(flat_.modelViewProjection, 1, GL_FALSE, glm::value_ptr(projection * view * model));
         const glm::vec3 c = light.enabled ? glm::clamp(glm::max(light.ld, light.ls), 0.0f, 1.0f) : glm::vec3(0.35f);
         if (emphasised) {
             glUniform4f(flat_.colour, 1.0f, 0.8f, 0.2f, 1.0f);
+        } else if (underMouse) { // lighter: it would be picked
+            glUniform4f(flat_.colour, 0.5f + 0.5f * c.r, 0.5f + 0.5f * c.g, 0.5f + 0.5f * c.b, 1.0f);
         } else {
             glUniform4f(flat_.colour, c.r, c.g, c.b, 1.0f);
         }

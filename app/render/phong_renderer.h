@@ -34,7 +34,8 @@ namespace phong {
 struct DrawOptions {
     bool lightMarkers = false; // a small sphere at each light (window default; off in headless)
     bool wireframe = false;    // triangle edges over the shaded model
-    int highlightedLight = -1; // index of the light whose marker is drawn emphasised
+    int highlightedLight = -1; // index of the light whose marker is drawn emphasised (the selection)
+    int hoveredLight = -1;     // index of the light whose marker is under the mouse, drawn larger and lighter
     int outlinedPart = -1;     // index of the mesh part drawn with an outline (the selection)
     float outlineWidth = 2.0f; // in pixels
     bool forward = false;      // one pass, the equation per fragment of every triangle: to compare the paths
@@ -150,7 +151,7 @@ private:
     void drawOutline(const Frame& f, int part, float width);
     static void ensurePassTarget(PassTarget& target, int width, int height, GLenum internalFormat);
     void setCulling(const Scene& scene) const;
-    void drawMarkers(const Scene& scene, const glm::mat4& view, const glm::mat4& projection, int highlighted);
+    void drawMarkers(const Scene& scene, const glm::mat4& view, const glm::mat4& projection, int highlighted, int hovered);
     void drawWireframe(const glm::mat4& modelViewProjection);
 
     ShaderSource source_;

@@ -10,6 +10,7 @@ namespace phong {
 
 DrawOptions GpuServices::drawOptionsFor(const EditorContext& c) {
     DrawOptions options{c.viewport.lightMarkers, c.viewport.wireframe, c.viewport.highlightedLight};
+    options.hoveredLight = c.viewport.hoveredLight;
     const std::span<const MeshPart> parts = c.parts();
     for (std::size_t i = 0; i < parts.size() && !c.selectedPart.empty(); ++i)
         if (parts[i].name == c.selectedPart) options.outlinedPart = static_cast<int>(i);
@@ -43,6 +44,7 @@ std::string GpuServices::saveViewportScreenshot(const std::filesystem::path& pat
         DrawOptions options = drawOptionsFor(*context_);
         options.lightMarkers = false;
         options.highlightedLight = -1;
+        options.hoveredLight = -1;
         options.outlinedPart = -1; // the selection is a handle too
         renderToImage(renderer_, context_->document.scene(), width, height, 4, options, image);
         writePng(path, image);

@@ -173,6 +173,27 @@ TEST_F(EditorUiTest, ALightMarkerCanBePickedAndDragged) {
     EXPECT_EQ(h().scene().camera, defaultScene().camera); // the light moved, not the camera
 }
 
+TEST_F(EditorUiTest, ANearLightIsPickedAnywhereOnItsDiscAndHighlightedUnderTheMouse) {
+    // A light just in front of the camera: its marker is drawn as a large disc.
+    const Camera& cam = h().scene().camera;
+    PointLight near{"near", cam.eye + glm::normalize(cam.target - cam.eye) * 0.5f, {1, 1, 1}, {1, 1, 1}, true};
+    h().context().execute(std::make_unique<AddLightCommand>(near));
+    h().frame();
+    const UiRect& r = h().context().viewportRect;
+    const ImVec2 centre = screenPosition(h().scene(), near.position, r);
+    const float disc = kLightMarkerEmphasisedRadius / (0.5f * std::tan(glm::radians(cam.fovYDeg) * 0.5f)) * 0.5f * r.h;
+    ASSERT_GT(disc, 40.0f) << "the light is not near enough for the check below";
+    const ImVec2 onTheDisc(centre.x + disc * 0.7f, centre.y);
+    h().moveTo(onTheDisc);
+    EXPECT_EQ(h().context().viewport.hoveredLight, 2);
+    EXPECT_EQ(GpuServices::drawOptionsFor(h().context()).hoveredLight, 2);
+    h().drag(onTheDisc, ImVec2(onTheDisc.x + 30, onTheDisc.y));
+    EXPECT_NE(h().scene().findLight("near")->position, near.position); // the light moved
+    EXPECT_EQ(h().scene().camera, cam);                                 // not the camera
+    h().moveTo(ImVec2(r.x + 5, r.y + r.h - 5));
+    EXPECT_EQ(h().context().viewport.hoveredLight, -1);
+}
+
 TEST_F(EditorUiTest, ABrokenModelGivesAMessageAndTheSceneStays) {
     const Scene before = h().scene();
     phong::test::writeText(home / "broken.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");

@@ -9,6 +9,11 @@ namespace phong {
 // The most point lights a scene holds; the renderer's uniform buffer is sized for it.
 inline constexpr int kMaxLights = 64;
 
+// The editor's light markers, spheres of these world-space radii: the renderer draws them and the
+// viewport picks within them.
+inline constexpr float kLightMarkerRadius = 0.06f;
+inline constexpr float kLightMarkerEmphasisedRadius = 0.09f; // selected or under the mouse
+
 struct PointLight {
     std::string id;                    // stable, unique in the scene: [A-Za-z0-9_-], 1..32 characters
     glm::vec3 position{2.0f, 2.0f, 2.0f}; // world space
