@@ -80,7 +80,7 @@ void EditorUi::menuBar(FrameRequests& requests) {
             if (ImGui::BeginMenu("Primitive")) {
                 for (const Primitive p : {Primitive::Sphere, Primitive::Cube, Primitive::Plane, Primitive::Torus})
                     if (ImGui::MenuItem(std::string(toString(p)).c_str()))
-                        c.execute(std::make_unique<LoadModelCommand>(ModelSource{p, {}}));
+                        openPrimitive(c, p);
                 ImGui::EndMenu();
             }
             if (ImGui::MenuItem("New scene")) {

@@ -32,6 +32,25 @@ void guarded(EditorContext& c, Action action) {
 
 } // namespace
 
+namespace {
+
+// The model, its materials and a camera that frames it in the viewport: one undo step.
+bool loadFramed(EditorContext& c, const ModelSource& model, const MeshData& mesh, MaterialMap materials) {
+    Scene next = c.document.scene();
+    LoadModelCommand load(model, std::move(materials));
+    load.apply(next);
+    std::vector<std::unique_ptr<Command>> edits;
+    edits.push_back(load.clone());
+    next.camera = framingCamera(next, mesh, viewDirection(CameraView::ThreeQuarter), c.viewportAspect);
+    edits.push_back(std::make_unique<SetPropertyCommand>("camera", toJson(next.camera)));
+    if (!c.execute(std::make_unique<CompositeCommand>(load.label(), std::move(edits)))) return false;
+    c.selectedPart.clear();
+    if (!mesh.parts.empty()) c.selectedMaterial = c.document.scene().materialIdForPart(mesh.parts[0].name, mesh.parts[0].material);
+    return true;
+}
+
+} // namespace
+
 void openModel(EditorContext& c, const std::filesystem::path& path) {
     guarded(c, [&] {
         const ModelSource model{Primitive::Sphere, std::filesystem::absolute(path).lexically_normal().string()};
@@ -40,21 +59,17 @@ void openModel(EditorContext& c, const std::filesystem::path& path) {
         MaterialMap materials = modelMaterials(model, &d);
         c.postWarnings(d);
         const std::size_t brought = materials.size();
-        // The model, its materials and a camera that frames it: one undo step.
-        Scene next = c.document.scene();
-        LoadModelCommand load(model, std::move(materials));
-        load.apply(next);
-        std::vector<std::unique_ptr<Command>> edits;
-        edits.push_back(load.clone());
-        next.camera = framingCamera(next, *mesh, viewDirection(CameraView::ThreeQuarter), c.viewportAspect);
-        edits.push_back(std::make_unique<SetPropertyCommand>("camera", toJson(next.camera)));
-        if (c.execute(std::make_unique<CompositeCommand>(load.label(), std::move(edits)))) {
-            c.selectedPart.clear();
-            if (!mesh->parts.empty()) c.selectedMaterial = c.document.scene().materialIdForPart(mesh->parts[0].name, mesh->parts[0].material);
+        if (loadFramed(c, model, *mesh, std::move(materials)))
             c.post(Message::Level::Info, "Opened " + path.string() + " (" + std::to_string(mesh->triangleCount()) +
                                              " triangles, " + std::to_string(mesh->parts.size()) + " parts, " +
                                              std::to_string(brought) + " materials)");
-        }
+    });
+}
+
+void openPrimitive(EditorContext& c, Primitive primitive) {
+    guarded(c, [&] {
+        const ModelSource model{primitive, {}};
+        loadFramed(c, model, *c.meshes.get(model), {});
     });
 }
 

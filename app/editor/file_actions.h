@@ -14,6 +14,8 @@ void openModel(EditorContext& c, const std::filesystem::path& path);
 void openPresetFile(EditorContext& c, const std::filesystem::path& path);
 // For playback: it replaces the scene and its history, so with edits in the history it asks first
 // (`confirmed` is the user's yes).
+// A built-in primitive, framed in the viewport like an opened model (one undo step).
+void openPrimitive(EditorContext& c, Primitive primitive);
 void openSession(EditorContext& c, const std::filesystem::path& path, bool confirmed = false);
 void importMtl(EditorContext& c, const std::filesystem::path& path);
 

@@ -103,6 +103,7 @@ void ViewportInput::begin(EditorContext& c, int button) {
     const int light = c.viewport.lightMarkers ? pickLight(scene, c.viewportRect, io.MousePos) : -1;
     if (light >= 0) {
         c.selectedLight = light;
+        c.workspace.reveal(PanelId::Lighting); // where its fields are
         lightId_ = scene.lights[static_cast<std::size_t>(light)].id;
         lightDepth_ = (scene.camera.view() * glm::vec4(scene.lights[static_cast<std::size_t>(light)].position, 1.0f)).z;
         drag_ = Drag::MoveLight;

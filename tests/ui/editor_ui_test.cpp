@@ -647,3 +647,31 @@ TEST_F(EditorUiTest, TheFrameTimeGraphIsAsWideAsItsPanel) {
     EXPECT_GT(graph.max.x - graph.min.x, 150.0f);
     EXPECT_GE(graph.max.y - graph.min.y, 40.0f);
 }
+
+TEST_F(EditorUiTest, APrimitiveChosenFromTheMenuIsFramedInOneUndoStep) {
+    const Scene before = h().scene();
+    openPrimitive(h().context(), Primitive::Plane);
+    h().frame();
+    EXPECT_EQ(h().scene().model.primitive, Primitive::Plane);
+    EXPECT_NE(h().scene().camera, before.camera); // framed for the plane
+    const UiRect m = projectedModel(h()), &r = h().context().viewportRect;
+    EXPECT_GE(m.x, r.x);
+    EXPECT_LE(m.x + m.w, r.x + r.w);
+    EXPECT_GT(m.w, r.w * 0.3f);
+    h().key(UiHarness::kZ, /*ctrl=*/true);
+    EXPECT_EQ(h().scene(), before);
+}
+
+TEST_F(EditorUiTest, PickingALightBringsTheLightingPanelForward) {
+    h().resize(ImVec2(800, 600)); // the left column shows its panels as tabs here
+    h().show(PanelId::Lighting);
+    h().click("lights.add");
+    h().context().selectedLight = -1;
+    h().show(PanelId::Material);
+    EXPECT_FALSE(h().rects().count("lights.light1.enabled"));
+    const ImVec2 marker = screenPosition(h().scene(), h().scene().lights.back().position, h().context().viewportRect);
+    h().clickAt(marker);
+    h().frame(2);
+    EXPECT_EQ(h().context().selectedLight, 2);
+    EXPECT_TRUE(h().rects().count("lights.light1.enabled")) << "the Lighting tab was not brought forward";
+}
