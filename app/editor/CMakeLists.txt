@@ -7,6 +7,7 @@ add_library(phong_editor_ui STATIC
   editor_context.cpp
   editor_ui.cpp
   file_actions.cpp
+  frame_settling.cpp
   history_panel.cpp
   lighting_panel.cpp
   material_panel.cpp

@@ -9,6 +9,7 @@
 #include "gpu_services.h"
 #include "image.h"
 #include "frame_output.h"
+#include "frame_settling.h"
 #include "model_upload.h"
 #include "render_error.h"
 
@@ -30,7 +31,18 @@ namespace {
 struct WindowInbox {
     std::vector<std::filesystem::path> dropped;
     std::string lastGlfwError;
+    MouseButtonQueue mouseButtons;          // each press and release reaches ImGui in its own frame
+    GLFWmousebuttonfun imguiMouseButton = nullptr; // the backend's callback, still told of every event
 };
+
+void onMouseButton(GLFWwindow* window, int button, int action, int mods) {
+    auto* inbox = static_cast<WindowInbox*>(glfwGetWindowUserPointer(window));
+    double x = 0.0, y = 0.0;
+    glfwGetCursorPos(window, &x, &y);
+    if (action == GLFW_PRESS || action == GLFW_RELEASE)
+        inbox->mouseButtons.push(button, action == GLFW_PRESS, ImVec2(static_cast<float>(x), static_cast<float>(y)));
+    if (inbox->imguiMouseButton) inbox->imguiMouseButton(window, button, action, mods);
+}
 
 void onGlfwError(int, const char* description) {
     // GLFW's error callback has no user pointer; the message goes to stderr as it happens.
@@ -64,6 +76,7 @@ public:
         services_.attach(ui_.context());
         glfwSetWindowUserPointer(window_, &inbox_);
         glfwSetDropCallback(window_, onDrop);
+        inbox_.imguiMouseButton = glfwSetMouseButtonCallback(window_, onMouseButton);
         EditorContext& c = ui_.context();
         if (options_.restoreLastScene && restoreLastScene(c)) c.post(Message::Level::Info, "Restored the last scene");
         if (options_.openFile) openFile(c, *options_.openFile);
@@ -79,8 +92,12 @@ public:
                 ui_.context().requestQuit();
                 framesToDraw = std::max(framesToDraw, 3);
             }
-            // Idle: block until input comes. After it, draw a few frames so ImGui settles.
-            const bool busy = framesToDraw > 0 || ui_.animating() || options_.quitAfterFrames > 0;
+            // Idle: block until input comes. After it, draw a few frames, then on while each frame
+            // still differs from the one before (settling), and only then block again.
+            const bool busy = framesToDraw > 0 || unsettled_ || ui_.animating() || inbox_.mouseButtons.pending() ||
+                              options_.quitAfterFrames > 0;
+            // A frame drawn only to settle is not timed: its graph would change the next frame.
+            const bool timed = framesToDraw > 0 || ui_.animating() || inbox_.mouseButtons.pending();
             if (busy) {
                 glfwPollEvents();
             } else {
@@ -99,7 +116,8 @@ public:
             if (options_.screenshot && frame == 3) writeScreenshot(*options_.screenshot);
             glfwSwapBuffers(window_);
             ui_.autosave();
-            ui_.recordFrameTime(std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - start).count());
+            if (timed)
+                ui_.recordFrameTime(std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - start).count());
             if (options_.quitAfterFrames > 0 && frame >= options_.quitAfterFrames) break;
         }
         ui_.autosave();
@@ -131,9 +149,14 @@ private:
     bool drawFrame() {
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
+        inbox_.mouseButtons.apply(ImGui::GetIO());
         ImGui::NewFrame();
         const FrameRequests requests = ui_.frame();
         ImGui::Render();
+        // A frame unlike the last may have more to show: draw until two in a row are the same.
+        const std::uint64_t signature = drawDataSignature(*ImGui::GetDrawData());
+        unsettled_ = signature != lastSignature_;
+        lastSignature_ = signature;
 
         EditorContext& c = ui_.context();
         try {
@@ -185,6 +208,8 @@ private:
     GpuServices services_;
     EditorUi ui_;
     ModelUpload upload_;
+    std::uint64_t lastSignature_ = 0;
+    bool unsettled_ = true;
     std::unique_ptr<OffscreenTarget> viewport_; // the scene, 4x MSAA, at the window's size
 };
 

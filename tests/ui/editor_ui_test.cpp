@@ -5,6 +5,7 @@
 #include "render/gl_test.h"
 #include "support/allocation_counter.h"
 #include "ui_harness.h"
+#include "frame_settling.h"
 #include "workspace.h"
 
 #include <imgui_internal.h>
@@ -674,4 +675,34 @@ TEST_F(EditorUiTest, PickingALightBringsTheLightingPanelForward) {
     h().frame(2);
     EXPECT_EQ(h().context().selectedLight, 2);
     EXPECT_TRUE(h().rects().count("lights.light1.enabled")) << "the Lighting tab was not brought forward";
+}
+
+// --- frames: nothing lost, nothing stale ---
+
+TEST_F(EditorUiTest, APressAndReleaseBetweenTwoFramesStillClick) {
+    h().show(PanelId::Lighting);
+    const ImVec2 at = h().rect("lights.add").centre();
+    h().moveTo(at);
+    MouseButtonQueue queue;
+    queue.push(0, true, at); // both before the next frame, as on a busy machine
+    queue.push(0, false, at);
+    while (queue.pending()) {
+        queue.apply(ImGui::GetIO());
+        h().frame();
+    }
+    EXPECT_EQ(h().scene().lights.size(), 3u);
+    // Without the queue, ImGui 1.86 sees the button up in both frames: no click.
+    ImGui::GetIO().MouseDown[0] = false;
+    h().frame(2);
+    EXPECT_EQ(h().scene().lights.size(), 3u);
+}
+
+TEST_F(EditorUiTest, TheDrawSignatureTellsASettledFrameFromAChangedOne) {
+    h().frame(2);
+    const std::uint64_t idle = drawDataSignature(*ImGui::GetDrawData());
+    h().frame();
+    EXPECT_EQ(drawDataSignature(*ImGui::GetDrawData()), idle); // nothing changed: the window may block
+    h().context().execute(std::make_unique<SetPropertyCommand>(materialPath("default", "kd"), 0.25));
+    h().frame();
+    EXPECT_NE(drawDataSignature(*ImGui::GetDrawData()), idle); // the Material panel shows the new value
 }
