@@ -146,6 +146,7 @@ int run(int argc, char** argv) {
         }
         window.width = size->width;
         window.height = size->height;
+        window.sizeGiven = true;
     }
     window.restoreLastScene = !c.fresh;
     if (!c.shaderDir.empty()) window.shaderDir = c.shaderDir;

@@ -16,7 +16,8 @@ add_library(phong_editor_ui STATIC
   session_panel.cpp
   view_panel.cpp
   viewport_input.cpp
-  workspace.cpp)
+  workspace.cpp
+  workspace_file.cpp)
 add_library(phong::editor_ui ALIAS phong_editor_ui)
 target_include_directories(phong_editor_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phong_editor_ui PUBLIC phong::core third_party::imgui PRIVATE phong::warnings)

@@ -10,6 +10,7 @@ struct AppPaths {
     std::filesystem::path state;  // last-scene.json: $XDG_STATE_HOME/phong-editor (~/.local/state/phong-editor)
 
     std::filesystem::path imguiIni() const { return config / "imgui.ini"; }
+    std::filesystem::path workspace() const { return config / "workspace.json"; }
     std::filesystem::path presets() const { return data / "presets"; }
     std::filesystem::path lastScene() const { return state / "last-scene.json"; }
     // F12's screenshots: $XDG_DATA_HOME/phong-editor/screenshots (~/.local/share/phong-editor/screenshots)

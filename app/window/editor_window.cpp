@@ -10,6 +10,7 @@
 #include "image.h"
 #include "frame_output.h"
 #include "frame_settling.h"
+#include "workspace_file.h"
 #include "model_upload.h"
 #include "render_error.h"
 
@@ -122,6 +123,23 @@ public:
         }
         ui_.autosave();
         return exit_code::kOk;
+    }
+
+    void restoreWorkspace(const WorkspaceState& state) {
+        ui_.context().workspace = state;
+        ui_.context().workspace.relayout = true;
+    }
+    void report(const std::string& warning) { ui_.context().post(Message::Level::Warning, warning); }
+    void saveWorkspaceTo(const std::filesystem::path& path) {
+        SavedWorkspace w{ui_.context().workspace, {}};
+        glfwGetWindowPos(window_, &w.window.x, &w.window.y);
+        glfwGetWindowSize(window_, &w.window.width, &w.window.height);
+        w.window.placed = true;
+        try {
+            saveWorkspace(path, w);
+        } catch (const InputError& e) {
+            err_ << "phong-editor: " << printable(e.what()) << "\n";
+        }
     }
 
 private:
@@ -253,18 +271,34 @@ int runEditorWindow(const EditorWindowOptions& options, std::ostream& err) {
     if ((!display || !*display) && (!wayland || !*wayland)) return exit_code::kNoContext;
     glfwSetErrorCallback(onGlfwError);
     if (!glfwInit()) return exit_code::kNoContext;
-    GLFWwindow* window = createWindow(options.width, options.height, err);
+    // The workspace as it was left: the window's place and size, the panels. A file that cannot be
+    // read is reported in the window, and the defaults stand.
+    const AppPaths paths = AppPaths::fromEnvironment();
+    std::optional<SavedWorkspace> saved;
+    std::string workspaceProblem;
+    try {
+        saved = loadWorkspace(paths.workspace());
+    } catch (const InputError& e) {
+        workspaceProblem = std::string(e.what()) + " (the default layout is used)";
+    }
+    const int width = saved && !options.sizeGiven ? saved->window.width : options.width;
+    const int height = saved && !options.sizeGiven ? saved->window.height : options.height;
+    GLFWwindow* window = createWindow(width, height, err);
     if (!window) {
         glfwTerminate();
         return exit_code::kNoContext;
     }
+    if (saved && saved->window.placed) glfwSetWindowPos(window, saved->window.x, saved->window.y);
     glfwMakeContextCurrent(window);
     glfwSwapInterval(1);
     int result = exit_code::kOk;
     try {
         const ImGuiSession imgui(window);
         Loop loop(window, options, err);
+        if (saved) loop.restoreWorkspace(saved->state);
+        if (!workspaceProblem.empty()) loop.report(workspaceProblem);
         result = loop.run();
+        loop.saveWorkspaceTo(paths.workspace());
     } catch (const RenderError& e) {
         err << "phong-editor: cannot render: " << printable(e.what()) << "\n";
         result = exit_code::kNoContext;

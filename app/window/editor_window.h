@@ -11,6 +11,7 @@ struct EditorWindowOptions {
     std::optional<std::filesystem::path> screenshot; // write the whole window here once the first frames are drawn
     int quitAfterFrames = 0;                         // 0: run until closed
     int width = 1320, height = 820;                  // --window-size: the window's size in screen coordinates
+    bool sizeGiven = false;                          // --window-size was given: it wins over the saved size
     bool restoreLastScene = true;
     std::optional<std::filesystem::path> shaderDir;
 };

@@ -7,6 +7,8 @@
 #include "ui_harness.h"
 #include "frame_settling.h"
 #include "workspace.h"
+#include "workspace_file.h"
+#include "support/input_error.h"
 
 #include <imgui_internal.h>
 
@@ -705,4 +707,25 @@ TEST_F(EditorUiTest, TheDrawSignatureTellsASettledFrameFromAChangedOne) {
     h().context().execute(std::make_unique<SetPropertyCommand>(materialPath("default", "kd"), 0.25));
     h().frame();
     EXPECT_NE(drawDataSignature(*ImGui::GetDrawData()), idle); // the Material panel shows the new value
+}
+
+TEST_F(EditorUiTest, TheWorkspaceIsSavedAndReadBackAndABrokenFileIsNamed) {
+    SavedWorkspace w;
+    w.state.leftWidth = 401.0f;
+    w.state.bottomOpen = false;
+    w.state.shown[static_cast<std::size_t>(PanelId::History)] = false;
+    w.window = WindowPlacement{12, 34, 1000, 700, true};
+    saveWorkspace(home / "ws.json", w);
+    const std::optional<SavedWorkspace> back = loadWorkspace(home / "ws.json");
+    ASSERT_TRUE(back.has_value());
+    EXPECT_EQ(back->state.leftWidth, 401.0f);
+    EXPECT_FALSE(back->state.bottomOpen);
+    EXPECT_FALSE(back->state.shown[static_cast<std::size_t>(PanelId::History)]);
+    EXPECT_TRUE(back->state.shown[static_cast<std::size_t>(PanelId::Material)]);
+    EXPECT_EQ(back->window.x, 12);
+    EXPECT_EQ(back->window.height, 700);
+    EXPECT_FALSE(loadWorkspace(home / "absent.json").has_value());
+    phong::test::writeText(home / "bad.json", "{\"format\": \"phong-workspace\", \"version\": 7}");
+    EXPECT_NE(phong::test::inputErrorOf([&] { loadWorkspace(home / "bad.json"); }).find("bad.json: version: version 7 is newer"),
+              std::string::npos);
 }

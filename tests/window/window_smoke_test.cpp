@@ -71,3 +71,21 @@ TEST(WindowSmoke, OpensAFileGivenOnTheCommandLine) {
     const std::string last = phong::test::readText(home / "state" / "phong-editor" / "last-scene.json");
     EXPECT_NE(last.find("ngon_faces.obj"), std::string::npos) << last;
 }
+
+TEST(WindowSmoke, TheWindowOpensAtTheSizeItWasLeftAt) {
+    phong::test::XvfbServer xvfb(1400, 900);
+    if (!xvfb.ok()) GTEST_SKIP() << xvfb.error();
+    TempDir home;
+    ASSERT_EQ(phong::test::runWithDisplay(xvfb.display(), home.path().string(),
+                                          {kEditor, "--fresh", "--window-size", "900x640", "--quit-after-frames", "3"}),
+              0);
+    const std::filesystem::path saved = home / "config" / "phong-editor" / "workspace.json";
+    ASSERT_TRUE(std::filesystem::exists(saved));
+    const std::string shot = (home / "again.png").string();
+    ASSERT_EQ(phong::test::runWithDisplay(xvfb.display(), home.path().string(),
+                                          {kEditor, "--fresh", "--screenshot", shot, "--quit-after-frames", "6"}),
+              0);
+    const Image image = readPng(shot);
+    EXPECT_EQ(image.width, 900);
+    EXPECT_EQ(image.height, 640);
+}
