@@ -1,5 +1,6 @@
 #include "edit_widgets.h"
 
+#include "phong/core/reference.h"
 #include "phong/core/scene_json.h"
 
 #include <algorithm>
@@ -63,7 +64,14 @@ bool editDrag3(EditorContext& c, const char* label, std::string_view path, glm::
 
 bool editColour(EditorContext& c, const char* label, std::string_view path, glm::vec3 value, bool hdr) {
     const ImGuiColorEditFlags flags = ImGuiColorEditFlags_Float | (hdr ? ImGuiColorEditFlags_HDR : 0);
-    const bool changed = ImGui::ColorEdit3(label, &value.x, flags);
+    // With sRGB output, a surface colour is shown and picked as the screen shows it (so a hex code
+    // from a reference image means what it says); the scene keeps it linear. Intensities stay linear.
+    const bool display = !hdr && c.document.scene().output == OutputEncoding::Srgb;
+    glm::vec3 shown = display ? encodeOutput(OutputEncoding::Srgb, value) : value;
+    const bool changed = ImGui::ColorEdit3(label, &shown.x, flags);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip(display ? "sRGB, as displayed (stored linear: %.3f %.3f %.3f)" : "linear RGB", value.r, value.g, value.b);
+    value = display ? decodeSrgb(shown) : shown;
     if (changed && hdr) value = glm::max(value, glm::vec3(0.0f));
     return commit(c, changed, path, [&] { return toJson(value); });
 }

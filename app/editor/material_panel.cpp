@@ -28,7 +28,8 @@ void drawMaterialPanel(EditorContext& c) {
         ImGui::SameLine();
         ImGui::TextDisabled("(id %s)", id.c_str());
     }
-    sectionHeading("Colours (linear RGB)");
+    sectionHeading(c.document.scene().output == OutputEncoding::Srgb ? "Colours (sRGB as displayed; kept linear)"
+                                                                      : "Colours (linear RGB)");
     editColour(c, "Oa ambient", path.material(id, "Oa"), m.Oa);
     editColour(c, "Od diffuse", path.material(id, "Od"), m.Od);
     editColour(c, "Os specular", path.material(id, "Os"), m.Os);

@@ -13,6 +13,10 @@ glm::vec3 facingNormal(glm::vec3 P, glm::vec3 N, glm::vec3 eye) {
     return glm::dot(unitN, eye - P) < 0.0f ? -unitN : unitN;
 }
 
+float srgbDecode(float c) {
+    return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+}
+
 float srgbEncode(float c) {
     return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
 }
@@ -49,6 +53,11 @@ LightingTerms evaluateLighting(const Scene& scene, const Material& m, glm::vec3 
         terms.specular += f * m.ks * m.Os * light.ls * std::pow(std::max(specularCos, 0.0f), m.n);
     }
     return terms;
+}
+
+glm::vec3 decodeSrgb(glm::vec3 encoded) {
+    const glm::vec3 c = glm::clamp(encoded, glm::vec3(0.0f), glm::vec3(1.0f));
+    return {srgbDecode(c.r), srgbDecode(c.g), srgbDecode(c.b)};
 }
 
 glm::vec3 encodeOutput(OutputEncoding encoding, glm::vec3 linear) {

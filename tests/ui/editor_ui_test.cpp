@@ -729,3 +729,23 @@ TEST_F(EditorUiTest, TheWorkspaceIsSavedAndReadBackAndABrokenFileIsNamed) {
     EXPECT_NE(phong::test::inputErrorOf([&] { loadWorkspace(home / "bad.json"); }).find("bad.json: version: version 7 is newer"),
               std::string::npos);
 }
+
+TEST_F(EditorUiTest, WithSrgbOutputColoursArePickedAsDisplayedAndKeptLinear) {
+    const auto typeIntoGreen = [&](const std::string& text) {
+        // The widget is three fields (R, G, B), a swatch and its label: green is the second field,
+        // about a third of the way across.
+        const WidgetRect r = h().rect(materialPath("default", "Od"));
+        h().clickAt(ImVec2(r.min.x + (r.max.x - r.min.x) * 0.32f, (r.min.y + r.max.y) * 0.5f), /*ctrl=*/true);
+        h().key(UiHarness::kA, /*ctrl=*/true);
+        h().type(text);
+        h().key(UiHarness::kEnter);
+        h().frame(2);
+    };
+    typeIntoGreen("0.5");
+    EXPECT_NEAR(h().scene().material().Od.g, 0.5f, 1e-4f); // linear output: the number is the value
+    h().context().execute(std::make_unique<SetPropertyCommand>("output", "srgb"));
+    h().frame();
+    typeIntoGreen("0.5");
+    EXPECT_NEAR(h().scene().material().Od.g, 0.2140f, 1e-3f); // sRGB 0.5 is linear 0.214
+    EXPECT_NEAR(h().scene().material().Od.r, 0.8f, 1e-4f);    // the channels not typed in stay exactly
+}

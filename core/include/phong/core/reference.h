@@ -46,5 +46,7 @@ glm::vec3 shadeGouraudReference(const Scene& scene, const std::array<glm::vec3, 
 
 // Clamps to [0,1] and, for Srgb, applies the sRGB transfer function.
 glm::vec3 encodeOutput(OutputEncoding encoding, glm::vec3 linear);
+// The inverse of the sRGB transfer function, for colours picked in display space; clamps to [0,1].
+glm::vec3 decodeSrgb(glm::vec3 encoded);
 
 } // namespace phong
