@@ -249,6 +249,8 @@ public:
         font.SizePixels = 13.0f * scale;
         io.Fonts->AddFontDefault(&font);
         ImGui::StyleColorsDark();
+        // Opaque panels: the dark style's are 94 %, so the scene showed through their text.
+        ImGui::GetStyle().Colors[ImGuiCol_WindowBg].w = 1.0f;
         ImGui::GetStyle().ScaleAllSizes(scale);
         ImGui_ImplGlfw_InitForOpenGL(window, true);
         ImGui_ImplOpenGL3_Init("#version 330 core");

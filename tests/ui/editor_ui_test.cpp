@@ -749,3 +749,19 @@ TEST_F(EditorUiTest, WithSrgbOutputColoursArePickedAsDisplayedAndKeptLinear) {
     EXPECT_NEAR(h().scene().material().Od.g, 0.2140f, 1e-3f); // sRGB 0.5 is linear 0.214
     EXPECT_NEAR(h().scene().material().Od.r, 0.8f, 1e-4f);    // the channels not typed in stay exactly
 }
+
+TEST_F(EditorUiTest, DraggingAColumnsInnerEdgeResizesItAndTheViewportFollows) {
+    const UiRect before = h().context().viewportRect;
+    const float edge = before.x; // the left column's right edge
+    const float y = before.y + before.h * 0.5f;
+    h().drag(ImVec2(edge - 1.0f, y), ImVec2(edge + 60.0f, y), 10);
+    h().frame(2);
+    EXPECT_NEAR(h().context().viewportRect.x, edge + 60.0f, 4.0f);
+    EXPECT_NEAR(h().context().viewportRect.w, before.w - 60.0f, 4.0f);
+    EXPECT_EQ(h().scene().camera, defaultScene().camera); // the drag was the column's, not an orbit
+    // The right column's edge, dragged left, widens it.
+    const UiRect middle = h().context().viewportRect;
+    h().drag(ImVec2(middle.x + middle.w + 1.0f, y), ImVec2(middle.x + middle.w - 40.0f, y), 10);
+    h().frame(2);
+    EXPECT_NEAR(h().context().viewportRect.x + h().context().viewportRect.w, middle.x + middle.w - 40.0f, 4.0f);
+}

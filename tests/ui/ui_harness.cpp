@@ -12,6 +12,8 @@ UiHarness::UiHarness(const TempDir& home) {
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr; // panels at their first-use places, every run alike
     io.DisplaySize = ImVec2(kWidth, kHeight);
+    // As the GLFW backend says: it shows resize cursors, which ImGui needs to resize from edges.
+    io.BackendFlags |= ImGuiBackendFlags_HasMouseCursors;
     io.DeltaTime = 1.0f / 60.0f;
     io.KeyMap[ImGuiKey_Enter] = kEnter;
     io.KeyMap[ImGuiKey_Backspace] = kBackspace;
