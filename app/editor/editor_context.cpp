@@ -13,6 +13,13 @@ void EditorContext::postWarnings(const Diagnostics& diagnostics) {
 
 bool EditorContext::execute(std::unique_ptr<Command> command, EditMode mode) {
     try {
+        // A click that changes nothing makes no step (a drag's steps merge, so they are not probed).
+        // Only here, in the editor: a session's events keep their steps, so its undos mean what they did.
+        if (mode == EditMode::Step) {
+            Scene probe = document.scene();
+            command->clone()->apply(probe);
+            if (probe == document.scene()) return true;
+        }
         document.execute(std::move(command), mode);
         return true;
     } catch (const InputError& e) {

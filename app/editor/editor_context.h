@@ -131,6 +131,7 @@ struct EditorContext {
     std::string pendingOverwrite; // preset name waiting for the overwrite confirmation
     Confirmation pending;            // asked in a modal until answered
     bool quitConfirmed = false;      // the user chose to quit (nothing to lose, or said so)
+    bool saveAsRequested = false;    // Ctrl+Shift+S or the menu: the Save session as dialog opens
     std::string materialName;        // the Rename popup's field
     std::string replacementMaterial; // the Delete popup's choice
 
@@ -139,7 +140,8 @@ struct EditorContext {
 
     void post(Message::Level level, std::string text);
     void postWarnings(const Diagnostics& diagnostics);
-    // Runs a command; an InputError becomes an error message and the scene stays as it was.
+    // Runs a command; an InputError becomes an error message and the scene stays as it was. A step
+    // that would change nothing is not made.
     bool execute(std::unique_ptr<Command> command, EditMode mode = EditMode::Step);
     // Notes the last widget's rectangle under `name` when a test is watching.
     void note(std::string_view name) const;

@@ -76,7 +76,10 @@ void EditorUi::menuBar(FrameRequests& requests) {
     bool openPopup = false;
     if (ImGui::BeginMainMenuBar()) {
         if (ImGui::BeginMenu("File")) {
-            if (ImGui::MenuItem("Open...")) openPopup = true;
+            if (ImGui::MenuItem("Open...", "Ctrl+O")) openPopup = true;
+            if (ImGui::MenuItem("Save session", "Ctrl+S", false, !c.document.recording().events.empty()))
+                saveRecording(c, c.sessionPath);
+            if (ImGui::MenuItem("Save session as...", "Ctrl+Shift+S")) c.saveAsRequested = true;
             if (ImGui::BeginMenu("Primitive")) {
                 for (const Primitive p : {Primitive::Sphere, Primitive::Cube, Primitive::Plane, Primitive::Torus})
                     if (ImGui::MenuItem(std::string(toString(p)).c_str()))
@@ -116,19 +119,41 @@ void EditorUi::menuBar(FrameRequests& requests) {
         }
         ImGui::EndMainMenuBar();
     }
+    const ImGuiIO& io = ImGui::GetIO();
+    const bool typing = io.WantTextInput;
+    if (!typing && io.KeyCtrl && ImGui::IsKeyPressed('O', false)) openPopup = true;
+    if (!typing && io.KeyCtrl && ImGui::IsKeyPressed('S', false)) {
+        if (io.KeyShift) {
+            c.saveAsRequested = true;
+        } else {
+            saveRecording(c, c.sessionPath);
+        }
+    }
     if (openPopup) ImGui::OpenPopup("Open file");
-    if (ImGui::BeginPopupModal("Open file", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-        ImGui::TextUnformatted("An .obj model, an .mtl, a material preset or a session (.json):");
+    // A path field that starts selected, so typing replaces the last path (a failed one too);
+    // Enter opens, Escape cancels.
+    const auto pathDialog = [&](const char* title, const char* prompt, std::string& path, const char* action, auto onAccept) {
+        if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+        ImGui::TextUnformatted(prompt);
         if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-        const bool entered = ImGui::InputText("path", &c.openPath, ImGuiInputTextFlags_EnterReturnsTrue);
-        if (ImGui::Button("Open") || entered) {
-            openFile(c, c.openPath);
+        const bool entered = ImGui::InputText("path", &path, ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
+        c.note(std::string(title) + ".path");
+        if (ImGui::Button(action) || entered) {
+            onAccept();
             ImGui::CloseCurrentPopup();
         }
         ImGui::SameLine();
-        if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+        if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) ImGui::CloseCurrentPopup();
         ImGui::EndPopup();
+    };
+    pathDialog("Open file", "An .obj model, an .mtl, a material preset or a session (.json):", c.openPath, "Open",
+               [&] { openFile(c, c.openPath); });
+    if (c.saveAsRequested) {
+        ImGui::OpenPopup("Save session as");
+        c.saveAsRequested = false;
     }
+    pathDialog("Save session as", "The recording, as a phong-session file:", c.sessionPath, "Save",
+               [&] { saveRecording(c, c.sessionPath); });
 }
 
 FrameRequests EditorUi::frame() {

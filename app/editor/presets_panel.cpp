@@ -6,6 +6,7 @@
 #include "edit_widgets.h"
 
 #include <cstdio>
+#include <imgui_internal.h> // RenderTextEllipsis
 
 namespace phong {
 namespace {
@@ -34,9 +35,18 @@ bool presetTile(EditorContext& c, const Material& m, const char* group) {
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("%s\nka %.2f  kd %.2f  ks %.2f  n %.1f\nClick to apply to %s", m.name.c_str(), m.ka, m.kd, m.ks,
                           m.n, target.c_str());
-    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + size + 4);
-    ImGui::TextUnformatted(m.name.c_str());
-    ImGui::PopTextWrapPos();
+    // The name on one line, cut with "..." where it is wider than the tile (never broken inside a
+    // word); the tooltip has it whole.
+    const float room = size + 4.0f;
+    if (ImGui::CalcTextSize(m.name.c_str()).x <= room) {
+        ImGui::TextUnformatted(m.name.c_str());
+    } else {
+        const ImVec2 at = ImGui::GetCursorScreenPos();
+        const float lineHeight = ImGui::GetTextLineHeight();
+        ImGui::RenderTextEllipsis(ImGui::GetWindowDrawList(), at, ImVec2(at.x + room, at.y + lineHeight), at.x + room,
+                                  at.x + room, m.name.c_str(), nullptr, nullptr);
+        ImGui::Dummy(ImVec2(room, lineHeight));
+    }
     ImGui::EndGroup();
     ImGui::PopID();
     ImGui::PopID();
@@ -78,7 +88,7 @@ void drawPresetsPanel(EditorContext& c) {
 
     // Save controls first: they stay in view however long the lists below get.
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.5f);
-    ImGui::InputText("##presetname", &c.presetName);
+    ImGui::InputText("##presetname", &c.presetName, ImGuiInputTextFlags_AutoSelectAll); // a click selects it
     c.note("presets.name");
     ImGui::SameLine();
     if (ImGui::Button("Save current")) {

@@ -765,3 +765,38 @@ TEST_F(EditorUiTest, DraggingAColumnsInnerEdgeResizesItAndTheViewportFollows) {
     h().frame(2);
     EXPECT_NEAR(h().context().viewportRect.x + h().context().viewportRect.w, middle.x + middle.w - 40.0f, 4.0f);
 }
+
+TEST_F(EditorUiTest, AClickThatChangesNothingMakesNoStep) {
+    h().show(PanelId::Presets);
+    h().click("builtin.Brass");
+    const std::size_t steps = h().context().document.history().size();
+    h().click("builtin.Brass"); // the same preset again
+    EXPECT_EQ(h().context().document.history().size(), steps);
+    h().click("builtin.Gold");
+    EXPECT_EQ(h().context().document.history().size(), steps + 1);
+}
+
+TEST_F(EditorUiTest, CtrlOOpensTheFileDialogWithItsPathSelectedAndEscapeCloses) {
+    h().context().openPath = "/no/such/file.obj"; // a failed open's path
+    h().key('O', /*ctrl=*/true);
+    h().frame(2);
+    h().type("x.obj"); // replaces the selected path, not appended to it
+    EXPECT_EQ(h().context().openPath, "x.obj");
+    h().key(UiHarness::kEscape);
+    h().frame(2);
+    EXPECT_FALSE(h().rects().count("Open file.path"));
+}
+
+TEST_F(EditorUiTest, CtrlSSavesTheRecordingAndCtrlShiftSAsksWhere) {
+    h().context().document.startRecording();
+    h().dragAcross("materials.default.kd", 0.2f, 0.45f);
+    h().context().sessionPath = (home / "ctrl-s.json").string();
+    h().key('S', /*ctrl=*/true);
+    EXPECT_EQ(loadSession(home / "ctrl-s.json").events.size(), 1u);
+    h().key('S', /*ctrl=*/true, /*shift=*/true);
+    h().frame(2);
+    h().type((home / "as.json").string());
+    h().key(UiHarness::kEnter);
+    h().frame(2);
+    EXPECT_TRUE(std::filesystem::exists(home / "as.json"));
+}

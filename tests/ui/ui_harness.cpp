@@ -16,6 +16,7 @@ UiHarness::UiHarness(const TempDir& home) {
     io.BackendFlags |= ImGuiBackendFlags_HasMouseCursors;
     io.DeltaTime = 1.0f / 60.0f;
     io.KeyMap[ImGuiKey_Enter] = kEnter;
+    io.KeyMap[ImGuiKey_Escape] = kEscape;
     io.KeyMap[ImGuiKey_Backspace] = kBackspace;
     io.KeyMap[ImGuiKey_A] = kA;
     io.KeyMap[ImGuiKey_Y] = kY;

@@ -30,7 +30,7 @@ class UiHarness {
 public:
     static constexpr float kWidth = 1320, kHeight = 820;
     // Key indices as GLFW numbers them, which is what the editor's ShortcutKeys expect.
-    static constexpr int kEnter = 257, kBackspace = 259, kF = 'F', kA = 'A', kY = 'Y', kZ = 'Z', kF12 = 301;
+    static constexpr int kEnter = 257, kEscape = 256, kBackspace = 259, kF = 'F', kA = 'A', kY = 'Y', kZ = 'Z', kF12 = 301;
 
     explicit UiHarness(const TempDir& home);
     ~UiHarness();
