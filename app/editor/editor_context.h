@@ -53,9 +53,11 @@ enum class PanelId { Parts, Material, Lighting, View, Transform, History, Preset
 // The workspace's own state: column sizes (UI pixels at scale 1), the strip, which panels show.
 struct WorkspaceState {
     float leftWidth = 330.0f, rightWidth = 300.0f, bottomHeight = 250.0f;
+    float uiScale = 1.0f; // View > UI scale: text (and the layout with it) on top of the monitor's scale
     bool bottomOpen = true;
     std::array<bool, static_cast<std::size_t>(PanelId::Count)> shown{true, true, true, true, true, true, true, true};
-    bool relayout = true; // apply the sizes above once (start, Reset layout)
+    bool relayout = true; // apply the sizes above once (start, Reset layout, a new UI scale)
+    float laidOutAtScale = 0.0f; // the uiScale() the columns were last sized for
     int revealRequest = -1; // a PanelId to bring to front (its tab selected, its header open) next frame
 
     // Shows the panel and brings it to the front of its column or strip.

@@ -6,6 +6,8 @@
 
 #include "phong/core/scene_json.h"
 
+#include <cstdio>
+
 namespace phong {
 
 EditorUi::EditorUi(EditorServices& services, AppPaths paths) : context_(services, std::move(paths)) {
@@ -108,7 +110,19 @@ void EditorUi::menuBar(FrameRequests& requests) {
                     ImGui::MenuItem(panel.name, nullptr, &c.workspace.shown[static_cast<std::size_t>(panel.id)]);
                 ImGui::EndMenu();
             }
-            if (ImGui::MenuItem("Reset layout")) c.workspace = WorkspaceState{};
+            if (ImGui::BeginMenu("UI scale")) {
+                for (const float scale : {0.75f, 1.0f, 1.25f, 1.5f, 2.0f}) {
+                    char label[16];
+                    std::snprintf(label, sizeof label, "%.0f %%", scale * 100.0f);
+                    if (ImGui::MenuItem(label, nullptr, c.workspace.uiScale == scale)) c.workspace.uiScale = scale;
+                }
+                ImGui::EndMenu();
+            }
+            if (ImGui::MenuItem("Reset layout")) {
+                const float scale = c.workspace.uiScale; // a layout reset keeps the size people read at
+                c.workspace = WorkspaceState{};
+                c.workspace.uiScale = scale;
+            }
             ImGui::MenuItem("Light markers", nullptr, &c.viewport.lightMarkers);
             ImGui::MenuItem("Wireframe", nullptr, &c.viewport.wireframe);
             ImGui::EndMenu();
@@ -159,6 +173,7 @@ void EditorUi::menuBar(FrameRequests& requests) {
 FrameRequests EditorUi::frame() {
     FrameRequests requests;
     EditorContext& c = context_;
+    ImGui::GetIO().FontGlobalScale = c.workspace.uiScale; // from the next frame on
     advancePlayback(c);
     menuBar(requests);
     keepSelectionValid(c);

@@ -3,6 +3,7 @@
 #include "panels.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace phong {
 namespace {
@@ -107,6 +108,10 @@ void drawWorkspace(EditorContext& c) {
     WorkspaceState& s = c.workspace;
     const ImGuiIO& io = ImGui::GetIO();
     const float scale = uiScale();
+    if (std::abs(scale - s.laidOutAtScale) > 1e-3f) { // text of another size: the columns follow it
+        s.relayout = true;
+        s.laidOutAtScale = scale;
+    }
     const float top = ImGui::GetFrameHeight(); // the menu bar
     const WorkspaceLayout l = computeLayout(io.DisplaySize, top, s, scale);
     const float maxColumn = io.DisplaySize.x * (1.0f - kMinViewportShare) * 0.5f;

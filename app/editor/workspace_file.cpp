@@ -16,7 +16,7 @@ std::optional<SavedWorkspace> loadWorkspace(const std::filesystem::path& path, D
     const JsonContext context{path.string(), path.parent_path(), diagnostics};
     const Place place(context, "");
     checkFormatHeader(root, "phong-workspace", kWorkspaceVersion, place);
-    warnUnknownKeys(root, {"format", "version", "window", "left_width", "right_width", "bottom_height", "bottom_open", "panels"},
+    warnUnknownKeys(root, {"format", "version", "window", "left_width", "right_width", "bottom_height", "bottom_open", "ui_scale", "panels"},
                     place);
     SavedWorkspace w;
     const auto number = [&](const char* key, float lo, float hi, float& target) {
@@ -25,6 +25,7 @@ std::optional<SavedWorkspace> loadWorkspace(const std::filesystem::path& path, D
     number("left_width", 120.0f, 4000.0f, w.state.leftWidth);
     number("right_width", 120.0f, 4000.0f, w.state.rightWidth);
     number("bottom_height", 60.0f, 4000.0f, w.state.bottomHeight);
+    number("ui_scale", 0.5f, 4.0f, w.state.uiScale);
     if (const Json* v = member(root, "bottom_open")) w.state.bottomOpen = readBool(*v, place / "bottom_open");
     if (const Json* panels = member(root, "panels")) {
         requireObject(*panels, place / "panels");
@@ -60,7 +61,8 @@ void saveWorkspace(const std::filesystem::path& path, const SavedWorkspace& w) {
     }
     const Json root{{"format", "phong-workspace"}, {"version", kWorkspaceVersion}, {"window", window},
                     {"left_width", w.state.leftWidth}, {"right_width", w.state.rightWidth},
-                    {"bottom_height", w.state.bottomHeight}, {"bottom_open", w.state.bottomOpen}, {"panels", panels}};
+                    {"bottom_height", w.state.bottomHeight}, {"bottom_open", w.state.bottomOpen},
+                    {"ui_scale", w.state.uiScale}, {"panels", panels}};
     std::error_code ec;
     std::filesystem::create_directories(path.parent_path(), ec);
     writeFileAtomically(path, root.dump(2) + "\n");

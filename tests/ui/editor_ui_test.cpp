@@ -713,6 +713,7 @@ TEST_F(EditorUiTest, TheWorkspaceIsSavedAndReadBackAndABrokenFileIsNamed) {
     SavedWorkspace w;
     w.state.leftWidth = 401.0f;
     w.state.bottomOpen = false;
+    w.state.uiScale = 1.5f;
     w.state.shown[static_cast<std::size_t>(PanelId::History)] = false;
     w.window = WindowPlacement{12, 34, 1000, 700, true};
     saveWorkspace(home / "ws.json", w);
@@ -720,6 +721,7 @@ TEST_F(EditorUiTest, TheWorkspaceIsSavedAndReadBackAndABrokenFileIsNamed) {
     ASSERT_TRUE(back.has_value());
     EXPECT_EQ(back->state.leftWidth, 401.0f);
     EXPECT_FALSE(back->state.bottomOpen);
+    EXPECT_EQ(back->state.uiScale, 1.5f);
     EXPECT_FALSE(back->state.shown[static_cast<std::size_t>(PanelId::History)]);
     EXPECT_TRUE(back->state.shown[static_cast<std::size_t>(PanelId::Material)]);
     EXPECT_EQ(back->window.x, 12);
@@ -799,4 +801,14 @@ TEST_F(EditorUiTest, CtrlSSavesTheRecordingAndCtrlShiftSAsksWhere) {
     h().key(UiHarness::kEnter);
     h().frame(2);
     EXPECT_TRUE(std::filesystem::exists(home / "as.json"));
+}
+
+TEST_F(EditorUiTest, TheUiScaleSizesTheTextAndTheColumnsWithIt) {
+    const float before = ImGui::GetFontSize();
+    const float leftBefore = h().context().viewportRect.x;
+    h().context().workspace.uiScale = 1.25f;
+    h().frame(3);
+    EXPECT_FLOAT_EQ(ImGui::GetFontSize(), before * 1.25f);
+    EXPECT_GT(h().context().viewportRect.x, leftBefore); // the left column grew with the text
+    EXPECT_EQ(windowsOver(h().context().viewportRect), "");
 }
