@@ -139,13 +139,13 @@ int run(int argc, char** argv) {
     if (!c.screenshot.empty()) window.screenshot = c.screenshot;
     window.quitAfterFrames = c.quitAfterFrames;
     if (!c.windowSize.empty()) {
-        const std::optional<ImageSize> size = parseImageSize(c.windowSize);
-        if (!size) {
+        const std::optional<ImageSize> windowSize = parseImageSize(c.windowSize);
+        if (!windowSize) {
             std::cerr << "phong-editor: --window-size " << quote(c.windowSize) << ": expected WxH, each 1 to " << kMaxImageSide << "\n";
             return exit_code::kBadInput;
         }
-        window.width = size->width;
-        window.height = size->height;
+        window.width = windowSize->width;
+        window.height = windowSize->height;
         window.sizeGiven = true;
     }
     window.restoreLastScene = !c.fresh;

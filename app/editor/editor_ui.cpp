@@ -73,7 +73,7 @@ void keepSelectionValid(EditorContext& c) {
 
 } // namespace
 
-void EditorUi::menuBar(FrameRequests& requests) {
+void EditorUi::menuBar() {
     EditorContext& c = context_;
     bool openPopup = false;
     if (ImGui::BeginMainMenuBar()) {
@@ -175,7 +175,7 @@ FrameRequests EditorUi::frame() {
     EditorContext& c = context_;
     ImGui::GetIO().FontGlobalScale = c.workspace.uiScale; // from the next frame on
     advancePlayback(c);
-    menuBar(requests);
+    menuBar();
     keepSelectionValid(c);
     drawWorkspace(c);
     drawHelpWindow(c);

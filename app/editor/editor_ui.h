@@ -29,7 +29,7 @@ public:
     void autosave();
 
 private:
-    void menuBar(FrameRequests& requests);
+    void menuBar();
     void shortcuts();
     void frameModel();
 

@@ -129,8 +129,11 @@ TEST(MaterialPaths, AnEditByIdChangesThatMaterialOnlyAndUndoes) {
     const Scene before = doc.scene();
     doc.execute(std::make_unique<SetPropertyCommand>(materialPath("green_paint", "kd"), 0.25));
     EXPECT_FLOAT_EQ(doc.scene().material("green_paint").kd, 0.25f);
-    for (const auto& [id, m] : before.materials)
-        if (id != "green_paint") EXPECT_EQ(doc.scene().material(id), m) << id;
+    for (const auto& [id, m] : before.materials) {
+        if (id != "green_paint") {
+            EXPECT_EQ(doc.scene().material(id), m) << id;
+        }
+    }
     doc.undo();
     EXPECT_EQ(doc.scene(), before);
     // The whole material, read over its current values.

@@ -434,8 +434,11 @@ TEST_F(EditorUiTest, AClickOnAPartSelectsItAndItsMaterialIsTheOneEdited) {
     // The Material panel edits the selected part's material, and only it.
     h().dragAcross(materialPath(selected, "kd"), 0.9f, 0.2f);
     EXPECT_NE(h().scene().material(selected).kd, opened.material(selected).kd);
-    for (const auto& [other, m] : opened.materials)
-        if (other != selected) EXPECT_EQ(h().scene().material(other), m) << other;
+    for (const auto& [other, m] : opened.materials) {
+        if (other != selected) {
+            EXPECT_EQ(h().scene().material(other), m) << other;
+        }
+    }
     // The selection is outlined in the window's viewport.
     DrawOptions options = GpuServices::drawOptionsFor(h().context());
     EXPECT_GE(options.outlinedPart, 0);
@@ -499,8 +502,11 @@ TEST_F(EditorUiTest, APresetAppliesToTheSelectedMaterialOnly) {
     h().click("materials.green_paint");
     h().click("builtin.Brass");
     EXPECT_EQ(h().scene().material("green_paint").name, "Brass");
-    for (const auto& [id, m] : opened.materials)
-        if (id != "green_paint") EXPECT_EQ(h().scene().material(id), m) << id;
+    for (const auto& [id, m] : opened.materials) {
+        if (id != "green_paint") {
+            EXPECT_EQ(h().scene().material(id), m) << id;
+        }
+    }
 }
 
 // --- the workspace ---
@@ -559,7 +565,9 @@ TEST_F(EditorUiTest, AtEverySizeTheModelIsWholeAndNoPanelCoversTheViewport) {
             EXPECT_GE(m.y, r.y) << (framed ? "framed" : "default view");
             EXPECT_LE(m.x + m.w, r.x + r.w) << (framed ? "framed" : "default view");
             EXPECT_LE(m.y + m.h, r.y + r.h) << (framed ? "framed" : "default view");
-            if (framed) EXPECT_GT(m.h, r.h * 0.5f); // framing fills the viewport, not the window
+            if (framed) {
+                EXPECT_GT(m.h, r.h * 0.5f); // framing fills the viewport, not the window
+            }
         }
         h().key(UiHarness::kZ, /*ctrl=*/true); // the framing
     }
