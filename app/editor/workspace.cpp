@@ -34,6 +34,21 @@ ImGuiTabItemFlags revealFlag(const EditorContext& c, PanelId id) {
     return c.workspace.revealRequest == static_cast<int>(id) ? ImGuiTabItemFlags_SetSelected : 0;
 }
 
+// The shown panels of `column` as tabs, each drawing into its own scrolling child.
+void drawTabs(EditorContext& c, PanelColumn column) {
+    if (!ImGui::BeginTabBar("tabs")) return;
+    for (const PanelInfo& p : kPanels) {
+        if (p.column != column || !c.workspace.shown[static_cast<std::size_t>(p.id)]) continue;
+        if (ImGui::BeginTabItem(p.name, nullptr, revealFlag(c, p.id))) {
+            ImGui::BeginChild("contents");
+            p.draw(c);
+            ImGui::EndChild();
+            ImGui::EndTabItem();
+        }
+    }
+    ImGui::EndTabBar();
+}
+
 constexpr ImGuiWindowFlags kColumnFlags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
                                           ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoSavedSettings |
                                           ImGuiWindowFlags_NoBringToFrontOnFocus;
@@ -50,17 +65,8 @@ void drawColumn(EditorContext& c, PanelColumn column, const char* windowName, co
         float wanted = 0.0f;
         for (const PanelInfo& p : kPanels)
             if (p.column == column && c.workspace.shown[static_cast<std::size_t>(p.id)]) wanted += p.preferredHeight * scale;
-        if (wanted > rect.h && ImGui::BeginTabBar("tabs")) {
-            for (const PanelInfo& p : kPanels) {
-                if (p.column != column || !c.workspace.shown[static_cast<std::size_t>(p.id)]) continue;
-                if (ImGui::BeginTabItem(p.name, nullptr, revealFlag(c, p.id))) {
-                    ImGui::BeginChild("contents");
-                    p.draw(c);
-                    ImGui::EndChild();
-                    ImGui::EndTabItem();
-                }
-            }
-            ImGui::EndTabBar();
+        if (wanted > rect.h) {
+            drawTabs(c, column);
         } else {
             for (const PanelInfo& p : kPanels) {
                 if (p.column != column || !c.workspace.shown[static_cast<std::size_t>(p.id)]) continue;
@@ -133,18 +139,7 @@ void drawWorkspace(EditorContext& c) {
                                        ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoSavedSettings |
                                            ImGuiWindowFlags_NoBringToFrontOnFocus);
         s.bottomOpen = !ImGui::IsWindowCollapsed();
-        if (open && ImGui::BeginTabBar("tabs")) {
-            for (const PanelInfo& p : kPanels) {
-                if (p.column != PanelColumn::Bottom || !s.shown[static_cast<std::size_t>(p.id)]) continue;
-                if (ImGui::BeginTabItem(p.name, nullptr, revealFlag(c, p.id))) {
-                    ImGui::BeginChild("contents");
-                    p.draw(c);
-                    ImGui::EndChild();
-                    ImGui::EndTabItem();
-                }
-            }
-            ImGui::EndTabBar();
-        }
+        if (open) drawTabs(c, PanelColumn::Bottom);
         ImGui::End();
     }
     s.relayout = false;
