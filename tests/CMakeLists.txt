@@ -18,7 +18,8 @@ add_executable(core_tests
   core/obj_reader_test.cpp
   core/preset_test.cpp
   core/reference_test.cpp
-  core/session_test.cpp)
+  core/session_test.cpp
+  core/view_changes_test.cpp)
 target_link_libraries(core_tests PRIVATE phong::core phong_test_support phong::warnings)
 gtest_discover_tests(core_tests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)
 

@@ -37,6 +37,8 @@ bool SetPropertyCommand::mergeWith(const Command& next) {
     return true;
 }
 
+bool SetPropertyCommand::changesViewOnly() const { return isViewPath(path_); }
+
 Json SetPropertyCommand::toJson(const std::filesystem::path& baseDir) const {
     Json value = value_;
     // A model value carries a resolved path; write it relative to where the session is saved.

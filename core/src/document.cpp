@@ -10,9 +10,15 @@ double Document::steadySeconds() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-Document::Document(Scene scene, Clock clock) : scene_(std::move(scene)), clock_(std::move(clock)) {}
+Document::Document(Scene scene, Clock clock, ViewChanges viewChanges)
+    : scene_(std::move(scene)), clock_(std::move(clock)), viewChanges_(viewChanges) {}
 
 void Document::execute(std::unique_ptr<Command> command, EditMode mode) {
+    if (viewChanges_ == ViewChanges::AreNotUndoSteps && command->changesViewOnly()) {
+        executeViewChange(std::move(command), mode);
+        return;
+    }
+    viewDragOpen_ = false;
     std::shared_ptr<Command> recorded = recording_on_ ? std::shared_ptr<Command>(command->clone()) : nullptr;
     const bool merged = history_.execute(scene_, std::move(command), mode == EditMode::Continue);
     ++revision_;
@@ -25,7 +31,30 @@ void Document::execute(std::unique_ptr<Command> command, EditMode mode) {
     }
 }
 
+void Document::executeViewChange(std::unique_ptr<Command> command, EditMode mode) {
+    std::shared_ptr<Command> recorded = recording_on_ ? std::shared_ptr<Command>(command->clone()) : nullptr;
+    command->apply(scene_); // throws with the scene untouched
+    // An open slider drag is closed, so its next frame cannot fold into this event.
+    history_.seal();
+    ++revision_;
+    const bool joinsDrag = mode == EditMode::Continue && viewDragOpen_;
+    viewDragOpen_ = mode == EditMode::Continue;
+    if (!recording_on_) return;
+    if (joinsDrag && !recording_.events.empty() && recording_.events.back().kind == SessionEvent::Kind::Edit) {
+        // A camera drag is one event holding its latest value, as a slider drag is.
+        SessionEvent& last = recording_.events.back();
+        std::unique_ptr<Command> merged = last.command->clone();
+        if (merged->mergeWith(*recorded)) {
+            last.command = std::move(merged);
+            last.t = clock_() - recordingStart_;
+            return;
+        }
+    }
+    record(SessionEvent{SessionEvent::Kind::Edit, 0.0, std::move(recorded), {}}, false);
+}
+
 bool Document::undo() {
+    viewDragOpen_ = false;
     // Undoing a step made before the recording began cannot replay as "undo" (the replay has no
     // such step): it is recorded as the edits that give the same scene.
     const bool beforeRecording = recording_on_ && history_.cursor() <= recordingBase_;
@@ -41,6 +70,7 @@ bool Document::undo() {
 }
 
 bool Document::redo() {
+    viewDragOpen_ = false;
     const bool beforeRecording = recording_on_ && history_.cursor() < recordingBase_;
     const Scene before = beforeRecording ? scene_ : Scene();
     if (!history_.redo(scene_)) return false;
@@ -62,6 +92,7 @@ void Document::reset(Scene scene) {
     scene_ = std::move(scene);
     history_.clear();
     recordingBase_ = 0;
+    viewDragOpen_ = false;
     ++revision_;
     recording_on_ = false;
 }
@@ -71,7 +102,7 @@ void Document::startRecording() {
     recording_on_ = true;
     recordingStart_ = clock_();
     recordingBase_ = history_.cursor();
-    history_.seal(); // an edit before the recording began is not continued by one inside it
+    endEdit(); // an edit before the recording began is not continued by one inside it
 }
 
 void Document::addSnapshot(const std::string& name) {
@@ -80,6 +111,7 @@ void Document::addSnapshot(const std::string& name) {
     for (const SessionEvent& e : recording_.events)
         if (e.kind == SessionEvent::Kind::Snapshot && e.snapshotName == name)
             throw InputError("a snapshot named \"" + name + "\" is already in the recording");
+    viewDragOpen_ = false;
     if (recording_on_) record(SessionEvent{SessionEvent::Kind::Snapshot, 0.0, nullptr, name}, false);
 }
 

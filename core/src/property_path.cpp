@@ -248,6 +248,15 @@ void checkPropertyValue(std::string_view path, const Json& value, const Place& p
     setProperty(scratch, path, value, place);
 }
 
+bool isViewPath(std::string_view path) {
+    // The one list of view settings (Blender's rule: looking around is not an edit).
+    static constexpr std::string_view kViewSettings[] = {"camera", "view", "output"};
+    const std::string_view top = path.substr(0, path.find('.'));
+    for (std::string_view v : kViewSettings)
+        if (top == v) return true;
+    return false;
+}
+
 std::string materialPath(std::string_view id) { return "materials." + std::string(id); }
 std::string materialPath(std::string_view id, std::string_view field) { return materialPath(id) + "." + std::string(field); }
 std::string lightPath(std::string_view id) { return "lights." + std::string(id); }

@@ -4,6 +4,7 @@
 #include "phong/core/document.h"
 #include "phong/core/input_file.h"
 #include "phong/core/mesh.h"
+#include "phong/core/property_path.h"
 #include "phong/core/scene_json.h"
 
 #include <algorithm>
@@ -95,6 +96,41 @@ void checkDiffNameCollisions(const Session& session, const Place& eventsPlace) {
     }
 }
 
+// Version 1 made camera, view and output edits undo steps; later versions do not. An undo or redo
+// of a version-1 file that took such an edit back (or forward) is rewritten as the "set" it
+// amounts to, so the session means in memory what it meant in its file, event for event (the
+// snapshots keep their places). The other undos and redos are left alone: without view changes on
+// it, the history holds the same edits in the same order at each event. Stops at the first edit
+// that fails, which checkSession reports.
+void keepVersion1ViewSteps(Session& session, const std::string& file) {
+    Document v1(session.scene, [] { return 0.0; }, ViewChanges::AreUndoSteps);
+    for (std::size_t i = 0; i < session.events.size(); ++i) {
+        SessionEvent& event = session.events[i];
+        const bool isUndo = event.kind == SessionEvent::Kind::Undo;
+        if (event.kind == SessionEvent::Kind::Edit) {
+            try {
+                v1.execute(event.command->clone());
+            } catch (const InputError&) {
+                return;
+            }
+        } else if (isUndo || event.kind == SessionEvent::Kind::Redo) {
+            const History& history = v1.history();
+            if (isUndo ? !history.canUndo() : !history.canRedo())
+                throw InputError(located(file, located("events[" + std::to_string(i) + "]",
+                                                       isUndo ? "undo with nothing to undo" : "redo with nothing to redo")));
+            const Command& step = history.at(isUndo ? history.cursor() - 1 : history.cursor());
+            const auto* viewEdit = step.changesViewOnly() ? dynamic_cast<const SetPropertyCommand*>(&step) : nullptr;
+            const std::string path = viewEdit ? viewEdit->path() : std::string();
+            isUndo ? v1.undo() : v1.redo();
+            if (viewEdit) {
+                const JsonContext none;
+                event.kind = SessionEvent::Kind::Edit;
+                event.command = std::make_shared<SetPropertyCommand>(path, getProperty(v1.scene(), path, Place(none, path)));
+            }
+        }
+    }
+}
+
 } // namespace
 
 Session sessionFromJson(const Json& root, const JsonContext& fileContext) {
@@ -134,6 +170,7 @@ Session sessionFromJson(const Json& root, const JsonContext& fileContext) {
             session.events.push_back(std::move(event));
         }
         checkDiffNameCollisions(session, eventsPlace);
+        if (context.version < 2) keepVersion1ViewSteps(session, context.file);
     }
     return session;
 }

@@ -140,12 +140,15 @@ TEST_F(EditorUiTest, UndoAndRedoFromTheKeyboard) {
 
 TEST_F(EditorUiTest, OrbitingTheViewportAndFramingTheModel) {
     const Camera before = h().scene().camera;
+    h().context().document.startRecording();
     const ImVec2 open = h().openViewportPoint();
     h().drag(open, ImVec2(open.x + 80, open.y + 30));
     EXPECT_NE(h().scene().camera.eye, before.eye);
     EXPECT_EQ(h().scene().camera.target, before.target);
     EXPECT_NEAR(glm::length(h().scene().camera.eye - before.target), glm::length(before.eye - before.target), 1e-3f);
-    EXPECT_EQ(h().context().document.history().size(), 1u); // the drag is one step
+    // Looking around is not an edit: no undo step, but one recorded event for the whole drag.
+    EXPECT_EQ(h().context().document.history().size(), 0u);
+    EXPECT_EQ(h().context().document.recording().events.size(), 1u);
 
     ImGui::GetIO().MouseWheel = 2.0f;
     h().frame();

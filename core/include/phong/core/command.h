@@ -31,6 +31,8 @@ public:
     // A short line for the history list ("Set material.kd = 0.7").
     virtual std::string label() const = 0;
     virtual std::unique_ptr<Command> clone() const = 0;
+    // A change of how the scene is looked at (isViewPath()): recorded, but not an undo step.
+    virtual bool changesViewOnly() const { return false; }
 };
 
 // Sets one property path (see property_path.h) to a value.
@@ -43,6 +45,7 @@ public:
     Json toJson(const std::filesystem::path& baseDir) const override;
     std::string label() const override;
     std::unique_ptr<Command> clone() const override { return std::make_unique<SetPropertyCommand>(*this); }
+    bool changesViewOnly() const override;
 
     const std::string& path() const { return path_; }
     const Json& value() const { return value_; }

@@ -18,19 +18,28 @@ enum class EditMode {
     Continue, // part of a drag: merged with the open step of the same target
 };
 
+// Whether camera, debug-view and output edits (Command::changesViewOnly) are undo steps. They are
+// not in the editor and in version-2 sessions; version-1 sessions were written when they were.
+enum class ViewChanges { AreNotUndoSteps, AreUndoSteps };
+
 class Document {
 public:
     using Clock = std::function<double()>; // seconds, any origin
 
-    explicit Document(Scene scene = defaultScene(), Clock clock = steadySeconds);
+    explicit Document(Scene scene = defaultScene(), Clock clock = steadySeconds,
+                      ViewChanges viewChanges = ViewChanges::AreNotUndoSteps);
 
     const Scene& scene() const { return scene_; }
     const History& history() const { return history_; }
     std::uint64_t revision() const { return revision_; }
 
-    // Throws InputError with the scene untouched.
+    // Throws InputError with the scene untouched. A view change is applied and recorded without
+    // an undo step (and leaves what can be redone as it was).
     void execute(std::unique_ptr<Command> command, EditMode mode = EditMode::Step);
-    void endEdit() { history_.seal(); }
+    void endEdit() {
+        history_.seal();
+        viewDragOpen_ = false;
+    }
     bool undo();
     bool redo();
     // Starts over from `scene` with an empty history (opening a session or a saved scene).
@@ -48,10 +57,13 @@ public:
 private:
     void record(SessionEvent event, bool replaceLast);
     void recordDifference(const Scene& sceneBefore);
+    void executeViewChange(std::unique_ptr<Command> command, EditMode mode);
 
     Scene scene_;
     History history_;
     Clock clock_;
+    ViewChanges viewChanges_;
+    bool viewDragOpen_ = false; // the last recorded event is a view drag that the next Continue joins
     std::uint64_t revision_ = 0;
     Session recording_;
     bool recording_on_ = false;

@@ -32,6 +32,10 @@ void setProperty(Scene& scene, std::string_view path, const Json& value, const P
 // those exist in the real scene is for setProperty to say.
 void checkPropertyValue(std::string_view path, const Json& value, const Place& place);
 
+// True for the paths that change how the scene is looked at rather than what it is: the camera,
+// the debug view and the output encoding. Edits of them are recorded but are not undo steps.
+bool isViewPath(std::string_view path);
+
 // Paths built from parts, for the editor's widgets: no string literals for ids there.
 std::string materialPath(std::string_view id);
 std::string materialPath(std::string_view id, std::string_view field);
