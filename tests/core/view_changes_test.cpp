@@ -86,13 +86,13 @@ TEST(ViewChanges, ACameraDragIsOneRecordedEventAndClosesAnOpenSliderDrag) {
     doc.startRecording();
     doc.execute(set("materials.default.kd", 0.3), EditMode::Continue);
     for (float z : {7.0f, 8.0f, 9.0f}) doc.execute(set("camera.eye", Json::array({0, 0, z})), EditMode::Continue);
-    doc.endEdit();
-    doc.execute(set("camera.eye", Json::array({0, 0, 5})), EditMode::Continue); // a second drag
     doc.execute(set("materials.default.kd", 0.4), EditMode::Continue); // a new slider drag, not the old one
+    doc.endEdit();
+    for (float z : {5.0f, 4.0f}) doc.execute(set("camera.eye", Json::array({0, 0, z})), EditMode::Continue);
     const std::vector<SessionEvent>& events = doc.recording().events;
     ASSERT_EQ(events.size(), 4u);
     EXPECT_EQ(events[1].command->toJson({})["value"], Json::array({0, 0, 9}));
-    EXPECT_EQ(events[2].command->toJson({})["value"], Json::array({0, 0, 5}));
+    EXPECT_EQ(events[3].command->toJson({})["value"], Json::array({0, 0, 4}));
     EXPECT_EQ(doc.history().size(), 2u);
 }
 
