@@ -89,8 +89,10 @@ TEST(ViewChanges, ACameraDragIsOneRecordedEventAndClosesAnOpenSliderDrag) {
     doc.execute(set("materials.default.kd", 0.4), EditMode::Continue); // a new slider drag, not the old one
     doc.endEdit();
     for (float z : {5.0f, 4.0f}) doc.execute(set("camera.eye", Json::array({0, 0, z})), EditMode::Continue);
+    doc.endEdit();
+    doc.execute(set("camera.eye", Json::array({0, 0, 3})), EditMode::Continue); // the next drag: its own event
     const std::vector<SessionEvent>& events = doc.recording().events;
-    ASSERT_EQ(events.size(), 4u);
+    ASSERT_EQ(events.size(), 5u);
     EXPECT_EQ(events[1].command->toJson({})["value"], Json::array({0, 0, 9}));
     EXPECT_EQ(events[3].command->toJson({})["value"], Json::array({0, 0, 4}));
     EXPECT_EQ(doc.history().size(), 2u);
