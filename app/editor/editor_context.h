@@ -101,7 +101,7 @@ struct EditorContext {
 
     EditorServices* services;
     AppPaths paths;
-    Document document;
+    Document document{starterScene()};
     MeshCache meshes;
     PresetLibrary userPresets;
     std::vector<Material> userPresetList; // refreshed when the folder changes through the editor

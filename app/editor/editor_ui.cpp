@@ -91,7 +91,7 @@ void EditorUi::menuBar() {
             if (ImGui::MenuItem("New scene")) {
                 c.document.endEdit();
                 // One undo step back to everything the editor starts with.
-                c.execute(std::make_unique<CompositeCommand>("New scene", sceneDifference(c.document.scene(), defaultScene())));
+                c.execute(std::make_unique<CompositeCommand>("New scene", sceneDifference(c.document.scene(), starterScene())));
                 c.selectedPart.clear();
             }
             ImGui::Separator();

@@ -98,6 +98,18 @@ Scene defaultScene() {
     return scene;
 }
 
+Scene starterScene() {
+    Scene scene = defaultScene();
+    // In view for a viewport at least 0.9 times as wide as it is high (45 degrees; the smallest
+    // workspace's is about 1): the key's marker up and right, close enough to be a large disc, the
+    // fill's at the left, low and in front so it softens the key's terminator instead of drawing a
+    // second one.
+    scene.camera.eye = {0.0f, 0.0f, 5.0f};
+    scene.lights[0].position = {0.9f, 0.8f, 2.2f};
+    scene.lights[1].position = {-1.2f, -0.3f, 1.5f};
+    return scene;
+}
+
 namespace {
 
 template <typename Enum, std::size_t N>

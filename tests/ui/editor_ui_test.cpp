@@ -13,6 +13,7 @@
 #include <imgui_internal.h>
 
 #include "phong/core/property_path.h"
+#include "phong/core/scene_json.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <set>
@@ -165,7 +166,7 @@ TEST_F(EditorUiTest, ShiftDragMovesTheModel) {
     h().drag(open, ImVec2(open.x + 60, open.y));
     ImGui::GetIO().KeyShift = false;
     EXPECT_GT(h().scene().transform.translate.x, 0.1f);
-    EXPECT_EQ(h().scene().camera, defaultScene().camera);
+    EXPECT_EQ(h().scene().camera, starterScene().camera);
 }
 
 TEST_F(EditorUiTest, ALightMarkerCanBePickedAndDragged) {
@@ -176,7 +177,7 @@ TEST_F(EditorUiTest, ALightMarkerCanBePickedAndDragged) {
     const PointLight* moved = h().scene().findLight(added.id);
     ASSERT_NE(moved, nullptr);
     EXPECT_LT(moved->position.x, added.position.x - 0.1f);
-    EXPECT_EQ(h().scene().camera, defaultScene().camera); // the light moved, not the camera
+    EXPECT_EQ(h().scene().camera, starterScene().camera); // the light moved, not the camera
 }
 
 TEST_F(EditorUiTest, ANearLightIsPickedAnywhereOnItsDiscAndHighlightedUnderTheMouse) {
@@ -547,7 +548,7 @@ UiRect projectedModel(UiHarness& h) {
 
 } // namespace
 
-TEST_F(EditorUiTest, AtEverySizeTheModelIsWholeAndNoPanelCoversTheViewport) {
+TEST_F(EditorUiTest, AtEverySizeTheModelAndTheLightsAreInViewAndNoPanelCoversTheViewport) {
     for (const ImVec2 size : {ImVec2(800, 600), ImVec2(1320, 820), ImVec2(1920, 1080)}) {
         h().resize(size);
         const UiRect& r = h().context().viewportRect;
@@ -561,6 +562,11 @@ TEST_F(EditorUiTest, AtEverySizeTheModelIsWholeAndNoPanelCoversTheViewport) {
             EXPECT_LE(window->Rect().Max.x, size.x + 0.5f) << window->Name;
             EXPECT_LE(window->Rect().Max.y, size.y + 0.5f) << window->Name;
         }
+        // The starting lights are on screen, to be seen and dragged.
+        for (const PointLight& light : h().scene().lights) {
+            const ImVec2 marker = screenPosition(h().scene(), light.position, r);
+            EXPECT_TRUE(r.contains(marker)) << light.id << " at " << marker.x << "," << marker.y << " in " << r.x << "," << r.y << " " << r.w << "x" << r.h;
+        }
         for (const bool framed : {false, true}) {
             if (framed) h().key(UiHarness::kF);
             const UiRect m = projectedModel(h());
@@ -572,7 +578,8 @@ TEST_F(EditorUiTest, AtEverySizeTheModelIsWholeAndNoPanelCoversTheViewport) {
                 EXPECT_GT(m.h, r.h * 0.5f); // framing fills the viewport, not the window
             }
         }
-        h().key(UiHarness::kZ, /*ctrl=*/true); // the framing
+        // Back to the starting view (framing is a view change, not an undo step).
+        h().context().execute(std::make_unique<SetPropertyCommand>("camera", phong::toJson(starterScene().camera)));
     }
 }
 
@@ -771,7 +778,7 @@ TEST_F(EditorUiTest, DraggingAColumnsInnerEdgeResizesItAndTheViewportFollows) {
     h().frame(2);
     EXPECT_NEAR(h().context().viewportRect.x, edge + 60.0f, 4.0f);
     EXPECT_NEAR(h().context().viewportRect.w, before.w - 60.0f, 4.0f);
-    EXPECT_EQ(h().scene().camera, defaultScene().camera); // the drag was the column's, not an orbit
+    EXPECT_EQ(h().scene().camera, starterScene().camera); // the drag was the column's, not an orbit
     // The right column's edge, dragged left, widens it.
     const UiRect middle = h().context().viewportRect;
     h().drag(ImVec2(middle.x + middle.w + 1.0f, y), ImVec2(middle.x + middle.w - 40.0f, y), 10);

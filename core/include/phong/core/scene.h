@@ -120,8 +120,14 @@ struct Scene {
     bool operator==(const Scene&) const = default;
 };
 
-// The built-in default scene: a lit sphere, the classic material preview.
+// The built-in default scene: a lit sphere, the classic material preview. It is also what a file
+// leaves out means (a session without "lights" has these two), so it does not change.
 Scene defaultScene();
+
+// The scene the editor starts with and File > New makes: defaultScene() seen from a little further
+// back, with its two lights where that view shows their markers (a key above right in front, a
+// fill at the left), so a new user sees what there is to drag.
+Scene starterScene();
 
 // Names used in files and on the command line ("sphere", "blinn-phong", "srgb", ...).
 std::string_view toString(Primitive);
