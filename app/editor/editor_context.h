@@ -135,6 +135,7 @@ struct EditorContext {
     bool quitConfirmed = false;      // the user chose to quit (nothing to lose, or said so)
     bool saveAsRequested = false;    // Ctrl+Shift+S or the menu: the Save session as dialog opens
     std::string materialName;        // the Rename popup's field
+    std::string presetRenameFrom, presetRenameTo; // the Rename preset popup's preset and field
     std::string replacementMaterial; // the Delete popup's choice
 
     WidgetRects* widgetRects = nullptr;           // attached by UI tests only

@@ -32,9 +32,27 @@ bool presetTile(EditorContext& c, const Material& m, const char* group) {
         clicked = ImGui::Button("##swatch", ImVec2(size + 4, size + 4));
     }
     if (c.widgetRects) c.note(std::string(group) + m.name);
-    if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("%s\nka %.2f  kd %.2f  ks %.2f  n %.1f\nClick to apply to %s", m.name.c_str(), m.ka, m.kd, m.ks,
-                          m.n, target.c_str());
+    // Applied: the selected material carries this preset's name (applying copies it). Modified:
+    // it was edited since. Read from the scene each frame, so undo, redo and playback keep it right.
+    const Material* selected = c.document.scene().findMaterial(target);
+    const bool applied = selected && selected->name == m.name;
+    const bool modified = applied && !(*selected == m);
+    if (applied) {
+        const ImVec2 min = ImGui::GetItemRectMin(), max = ImGui::GetItemRectMax();
+        ImDrawList* draw = ImGui::GetWindowDrawList();
+        draw->AddRect(min, max, ImGui::GetColorU32(ImGuiCol_CheckMark), 0.0f, 0, 2.0f);
+        if (modified) {
+            const float r = 4.0f * uiScale();
+            draw->AddCircleFilled(ImVec2(max.x - r - 3.0f, min.y + r + 3.0f), r, IM_COL32(255, 170, 40, 255));
+            if (c.widgetRects) c.note("presets.modified." + std::string(group) + m.name);
+        }
+    }
+    if (ImGui::IsItemHovered()) {
+        ImGui::SetTooltip("%s\nka %.2f  kd %.2f  ks %.2f  n %.1f\n%s", m.name.c_str(), m.ka, m.kd, m.ks, m.n,
+                          modified  ? "Applied, then modified (the dot): Save current keeps the changes"
+                          : applied ? "Applied to the selected material"
+                                    : "Click to apply to the selected material");
+    }
     // The name on one line, cut with "..." where it is wider than the tile (never broken inside a
     // word); the tooltip has it whole.
     const float room = size + 4.0f;
@@ -82,6 +100,54 @@ void saveToLibrary(EditorContext& c, const std::string& name) {
     }
 }
 
+constexpr const char* kRenameTitle = "Rename preset";
+
+void duplicatePreset(EditorContext& c, const std::string& name) {
+    try {
+        Material copy = loadPreset(c.userPresets.pathFor(name));
+        copy.name = c.userPresets.unusedName(name + " copy");
+        c.userPresets.save(copy);
+        c.post(Message::Level::Info, "Duplicated \"" + name + "\" as \"" + copy.name + "\"");
+    } catch (const InputError& e) {
+        c.post(Message::Level::Error, e.what());
+    }
+    c.userPresetsStale = true;
+}
+
+// The new name for c.presetRenameFrom. The materials that carry the old name (applied from the
+// preset) take the new one too, as one undoable step, so they still show as applied.
+void renamePopup(EditorContext& c) {
+    if (!ImGui::BeginPopupModal(kRenameTitle, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+    ImGui::Text("Rename the preset \"%s\" to", c.presetRenameFrom.c_str());
+    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+    const bool entered = ImGui::InputText("##newname", &c.presetRenameTo,
+                                          ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
+    c.note("presets.rename.name");
+    if (ImGui::Button("Rename") || entered) {
+        try {
+            const Material renamed = c.userPresets.rename(c.presetRenameFrom, c.presetRenameTo);
+            c.post(Message::Level::Info, "Renamed \"" + c.presetRenameFrom + "\" to \"" + renamed.name + "\"");
+            std::vector<std::unique_ptr<Command>> renames;
+            PathBuffer path;
+            for (const auto& [id, material] : c.document.scene().materials)
+                if (material.name == c.presetRenameFrom)
+                    renames.push_back(std::make_unique<SetPropertyCommand>(std::string(path.material(id, "name")),
+                                                                           toJsonText(renamed.name)));
+            if (!renames.empty())
+                c.execute(std::make_unique<CompositeCommand>("Rename preset " + renamed.name, std::move(renames)));
+            ImGui::CloseCurrentPopup();
+        } catch (const InputError& e) {
+            c.post(Message::Level::Error, e.what()); // the popup stays, with the name to correct
+        }
+        c.userPresetsStale = true;
+    }
+    c.note("presets.rename.ok");
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) ImGui::CloseCurrentPopup();
+    c.note("presets.rename.cancel");
+    ImGui::EndPopup();
+}
+
 } // namespace
 
 void drawPresetsPanel(EditorContext& c) {
@@ -118,22 +184,34 @@ void drawPresetsPanel(EditorContext& c) {
         ImGui::TextDisabled("%s", c.userPresets.folder().c_str());
         const std::vector<Material>& mine = c.presetsInFolder(); // deletion waits for the end of the list
         if (mine.empty()) ImGui::TextDisabled("None yet: save the current material above.");
-        std::string toDelete;
+        std::string toDelete, toDuplicate;
+        bool openRename = false;
         const float step = (kThumb + 14.0f) * uiScale();
         const int perRow = std::max(1, static_cast<int>(ImGui::GetContentRegionAvail().x / step));
         for (std::size_t i = 0; i < mine.size(); ++i) {
             if (i % static_cast<std::size_t>(perRow) != 0) ImGui::SameLine();
             if (presetTile(c, mine[i], "user.")) apply(c, mine[i]);
             ImGui::PushID(static_cast<int>(i));
-            if (ImGui::BeginPopupContextItem("delete")) {
+            if (ImGui::BeginPopupContextItem("tile menu")) {
+                if (ImGui::MenuItem("Rename...")) {
+                    c.presetRenameFrom = c.presetRenameTo = mine[i].name;
+                    openRename = true;
+                }
+                if (c.widgetRects) c.note("user." + mine[i].name + ".rename");
+                if (ImGui::MenuItem("Duplicate")) toDuplicate = mine[i].name;
+                if (c.widgetRects) c.note("user." + mine[i].name + ".duplicate");
                 if (ImGui::MenuItem("Delete...")) toDelete = mine[i].name;
                 if (c.widgetRects) c.note("user." + mine[i].name + ".delete");
                 ImGui::EndPopup();
             }
             ImGui::PopID();
         }
-        if (!mine.empty()) ImGui::TextDisabled("Right-click a preset to delete it.");
+        if (!mine.empty()) ImGui::TextDisabled("Right-click a preset to rename, duplicate or delete it.");
+        // After the list, which these change.
+        if (!toDuplicate.empty()) duplicatePreset(c, toDuplicate);
         if (!toDelete.empty()) c.pending = Confirmation{Confirmation::Kind::DeletePreset, {}, toDelete}; // asks first
+        if (openRename) ImGui::OpenPopup(kRenameTitle);
+        renamePopup(c);
     }
 
     if (ImGui::CollapsingHeader("Built-in library", ImGuiTreeNodeFlags_DefaultOpen))

@@ -83,4 +83,25 @@ bool PresetLibrary::remove(const std::string& name) const {
     return std::filesystem::remove(pathFor(name), ec);
 }
 
+Material PresetLibrary::rename(const std::string& from, const std::string& to) const {
+    if (to.empty()) throw InputError("a preset needs a name");
+    const std::filesystem::path oldFile = pathFor(from), newFile = pathFor(to);
+    if (newFile != oldFile && contains(to))
+        throw InputError(located(newFile.string(), "a preset named \"" + to + "\" is already there"));
+    Material preset = loadPreset(oldFile);
+    preset.name = to;
+    save(preset); // first: a failure here leaves the old file as it was
+    if (newFile != oldFile) remove(from);
+    return preset;
+}
+
+std::string PresetLibrary::unusedName(const std::string& base) const {
+    const std::string name = base.empty() ? "preset" : base;
+    if (!contains(name)) return name;
+    for (int i = 2;; ++i) {
+        std::string numbered = name + " " + std::to_string(i);
+        if (!contains(numbered)) return numbered;
+    }
+}
+
 } // namespace phong

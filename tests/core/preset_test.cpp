@@ -122,6 +122,38 @@ TEST(Preset, LibraryListsSavesAndRemoves) {
     EXPECT_FALSE(library.contains("My Chrome!"));
 }
 
+TEST(Preset, LibraryRenamesAndFindsFreeNames) {
+    TempDir dir;
+    const PresetLibrary library(dir / "presets");
+    Material m = builtinMaterials()[2];
+    m.name = "Chrome";
+    library.save(m);
+    EXPECT_EQ(library.unusedName("Chrome"), "Chrome 2");
+    EXPECT_EQ(library.unusedName("Brass"), "Brass");
+
+    const Material renamed = library.rename("Chrome", "Mirror");
+    EXPECT_EQ(renamed.name, "Mirror");
+    EXPECT_FALSE(library.contains("Chrome"));
+    ASSERT_EQ(library.list().size(), 1u);
+    Material expected = m;
+    expected.name = "Mirror";
+    EXPECT_EQ(library.list()[0], expected); // the values travel with the name
+
+    // A change of case keeps the file: it is rewritten, not removed.
+    library.rename("Mirror", "MIRROR");
+    ASSERT_EQ(library.list().size(), 1u);
+    EXPECT_EQ(library.list()[0].name, "MIRROR");
+
+    // Onto another preset's file: refused, both stay.
+    m.name = "Gold";
+    library.save(m);
+    EXPECT_THROW(library.rename("MIRROR", "gold"), InputError);
+    EXPECT_EQ(library.list().size(), 2u);
+    EXPECT_THROW(library.rename("Nothing here", "Other"), InputError);
+    EXPECT_THROW(library.rename("Gold", ""), InputError);
+    EXPECT_EQ(library.unusedName("Gold"), "Gold 2");
+}
+
 TEST(AtomicFile, ReplacesTheWholeFileAndLeavesNoTemporaryBehind) {
     TempDir dir;
     writeText(dir / "f.json", "old contents that are longer than the new ones");

@@ -661,6 +661,74 @@ TEST_F(EditorUiTest, DeletingAPresetAsksFirst) {
     EXPECT_FALSE(h().context().userPresets.contains("Keep me"));
 }
 
+TEST_F(EditorUiTest, APresetEditedAfterItWasAppliedIsMarkedModified) {
+    h().show(PanelId::Presets);
+    h().scrollIntoView("builtin.Brass");
+    h().click("builtin.Brass");
+    h().frame();
+    EXPECT_EQ(h().scene().material().name, "Brass");
+    EXPECT_EQ(h().rects().count("presets.modified.builtin.Brass"), 0u); // applied as it is
+    h().show(PanelId::Material);
+    h().dragAcross("materials.default.kd", 0.1f, 0.3f);
+    h().show(PanelId::Presets);
+    h().scrollIntoView("builtin.Brass");
+    EXPECT_EQ(h().rects().count("presets.modified.builtin.Brass"), 1u);
+    EXPECT_EQ(h().rects().count("presets.modified.builtin.Bronze"), 0u);
+    h().context().document.undo(); // back to the preset's values: the mark goes
+    h().frame();
+    EXPECT_EQ(h().rects().count("presets.modified.builtin.Brass"), 0u);
+}
+
+TEST_F(EditorUiTest, AUserPresetIsRenamedAndDuplicatedFromItsMenu) {
+    Material m;
+    m.name = "Draft";
+    m.kd = 0.55f;
+    h().context().userPresets.save(m);
+    h().context().userPresetsStale = true;
+    h().show(PanelId::Presets);
+    const auto fromItsMenu = [&](const std::string& preset, const std::string& item) {
+        h().scrollIntoView("user." + preset);
+        h().moveTo(h().rect("user." + preset).centre());
+        h().press(1);
+        h().release(1);
+        h().frame();
+        h().click("user." + preset + "." + item);
+        h().frame(2);
+    };
+    h().scrollIntoView("user.Draft");
+    h().click("user.Draft"); // applied: the default material now carries its name
+    ASSERT_EQ(h().scene().material().name, "Draft");
+
+    fromItsMenu("Draft", "duplicate");
+    EXPECT_TRUE(h().context().userPresets.contains("Draft copy"));
+    EXPECT_FLOAT_EQ(loadPreset(h().context().userPresets.pathFor("Draft copy")).kd, 0.55f);
+
+    fromItsMenu("Draft", "rename");
+    h().click("presets.rename.name");
+    h().key(UiHarness::kA, /*ctrl=*/true);
+    h().type("Final");
+    h().click("presets.rename.ok");
+    h().frame(2);
+    EXPECT_FALSE(h().context().userPresets.contains("Draft"));
+    ASSERT_TRUE(h().context().userPresets.contains("Final"));
+    EXPECT_FLOAT_EQ(loadPreset(h().context().userPresets.pathFor("Final")).kd, 0.55f);
+    EXPECT_EQ(h().scene().material().name, "Final"); // the applied material follows, one undo step
+
+    // Onto an existing name: refused with a message, the popup stays for another try.
+    fromItsMenu("Final", "rename");
+    h().click("presets.rename.name");
+    h().key(UiHarness::kA, /*ctrl=*/true);
+    h().type("Draft copy");
+    h().click("presets.rename.ok");
+    h().frame();
+    EXPECT_TRUE(h().context().userPresets.contains("Final"));
+    EXPECT_EQ(h().context().messages.back().level, Message::Level::Error);
+    EXPECT_EQ(h().rects().count("presets.rename.ok"), 1u);
+    h().click("presets.rename.cancel");
+    h().frame();
+    EXPECT_EQ(h().rects().count("presets.rename.ok"), 0u);
+}
+
 TEST_F(EditorUiTest, TheFrameTimeGraphIsAsWideAsItsPanel) {
     for (int i = 0; i < 20; ++i) h().ui().recordFrameTime(2.0f + static_cast<float>(i % 5));
     h().frame();

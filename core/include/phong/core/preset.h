@@ -38,6 +38,12 @@ public:
     void save(const Material& material) const;
     // True when a file was removed.
     bool remove(const std::string& name) const;
+    // Gives the preset `from` the name `to`: written under the new name, then the old file goes.
+    // InputError when `from` cannot be read or another preset already has `to`'s file (a change
+    // of case or punctuation that keeps the file is allowed). Returns the renamed preset.
+    Material rename(const std::string& from, const std::string& to) const;
+    // `base`, or "`base` 2", "`base` 3", ...: the first name whose file is free.
+    std::string unusedName(const std::string& base) const;
 
 private:
     std::filesystem::path folder_;
