@@ -1,5 +1,5 @@
 // The questions asked before work is thrown away: replacing an edited scene with a playback,
-// quitting while a recording holds unsaved events, deleting a preset's file. One modal at a time,
+// quitting with unsaved work (a recording, an edited preset), deleting a preset's file. One modal at a time,
 // from EditorContext::pending; Escape or Cancel keeps everything as it was.
 #include "file_actions.h"
 #include "panels.h"
@@ -25,12 +25,38 @@ void askReplaceScene(EditorContext& c) {
     c.note("confirm.yes");
 }
 
+// Saves what unsavedWork() lists; false (with the messages saying why) when something failed.
+bool saveUnsavedWork(EditorContext& c, const UnsavedWork& work) {
+    const auto failed = [&](std::size_t before) {
+        for (std::size_t i = before; i < c.messages.size(); ++i)
+            if (c.messages[i].level == Message::Level::Error) return true;
+        return false;
+    };
+    const std::size_t before = c.messages.size();
+    if (work.recordingEvents > 0) saveRecording(c, c.sessionPath);
+    for (const UnsavedWork::EditedPreset& p : work.presets) {
+        try {
+            c.userPresets.save(c.document.scene().material(p.materialId));
+            c.post(Message::Level::Info, "Saved preset \"" + p.preset + "\"");
+        } catch (const InputError& e) {
+            c.post(Message::Level::Error, e.what());
+        }
+    }
+    c.userPresetsStale = true;
+    return !failed(before);
+}
+
 void askQuit(EditorContext& c) {
-    ImGui::Text("The recording holds %zu events that are not saved.", c.document.recording().events.size());
-    if (ImGui::Button("Save and quit")) {
-        const std::size_t before = c.messages.size();
-        saveRecording(c, c.sessionPath);
-        const bool saved = c.messages.size() > before && c.messages.back().level == Message::Level::Info;
+    const UnsavedWork work = c.unsavedWork();
+    ImGui::TextUnformatted("Quitting now loses:");
+    if (work.recordingEvents > 0)
+        ImGui::BulletText("the recording's %zu events, not saved to %s", work.recordingEvents, c.sessionPath.c_str());
+    for (const UnsavedWork::EditedPreset& p : work.presets)
+        ImGui::BulletText("the edits of material %s since the preset \"%s\" was applied (its file is older)",
+                          p.materialId.c_str(), p.preset.c_str());
+    ImGui::TextDisabled("The scene itself is kept for the next start.");
+    if (ImGui::Button(work.presets.empty() ? "Save and quit" : "Save all and quit")) {
+        const bool saved = saveUnsavedWork(c, work);
         answered(c);
         c.quitConfirmed = saved; // a failed save keeps the editor open, with its message
     }
@@ -41,7 +67,6 @@ void askQuit(EditorContext& c) {
         c.quitConfirmed = true;
     }
     c.note("confirm.yes");
-    ImGui::TextDisabled("Saved as %s (the Session panel's file).", c.sessionPath.c_str());
 }
 
 void askDeletePreset(EditorContext& c) {
@@ -64,7 +89,7 @@ void drawConfirmations(EditorContext& c) {
     if (!ImGui::BeginPopupModal(kTitle, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
     switch (c.pending.kind) {
     case Confirmation::Kind::ReplaceSceneWithPlayback: askReplaceScene(c); break;
-    case Confirmation::Kind::QuitWhileRecording: askQuit(c); break;
+    case Confirmation::Kind::QuitWithUnsavedWork: askQuit(c); break;
     case Confirmation::Kind::DeletePreset: askDeletePreset(c); break;
     case Confirmation::Kind::None: break;
     }

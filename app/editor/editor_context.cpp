@@ -1,5 +1,7 @@
 #include "editor_context.h"
 
+#include <algorithm>
+
 namespace phong {
 
 void EditorContext::post(Message::Level level, std::string text) {
@@ -52,9 +54,22 @@ std::span<const MeshPart> EditorContext::parts() const {
     return mesh ? std::span<const MeshPart>(mesh->parts) : std::span<const MeshPart>();
 }
 
+UnsavedWork EditorContext::unsavedWork() {
+    UnsavedWork work;
+    const std::size_t events = document.recording().events.size();
+    const bool saved = savedRecording == std::pair{document.revision(), events};
+    if (document.isRecording() && events > 0 && !saved) work.recordingEvents = events;
+    const std::vector<Material>& mine = presetsInFolder();
+    for (const auto& [id, material] : document.scene().materials) {
+        const auto preset = std::find_if(mine.begin(), mine.end(), [&](const Material& p) { return p.name == material.name; });
+        if (preset != mine.end() && !(*preset == material)) work.presets.push_back({id, material.name});
+    }
+    return work;
+}
+
 void EditorContext::requestQuit() {
-    if (document.isRecording() && !document.recording().events.empty()) {
-        pending = Confirmation{Confirmation::Kind::QuitWhileRecording, {}, {}};
+    if (unsavedWork().any()) {
+        pending = Confirmation{Confirmation::Kind::QuitWithUnsavedWork, {}, {}};
     } else {
         quitConfirmed = true;
     }

@@ -70,10 +70,21 @@ struct WorkspaceState {
 
 // An action that would throw work away, waiting for the user's answer (confirmations.cpp).
 struct Confirmation {
-    enum class Kind { None, ReplaceSceneWithPlayback, QuitWhileRecording, DeletePreset };
+    enum class Kind { None, ReplaceSceneWithPlayback, QuitWithUnsavedWork, DeletePreset };
     Kind kind = Kind::None;
     std::filesystem::path file; // the session to play back
     std::string name;           // the preset to delete
+};
+
+// What quitting now would lose (the scene itself is kept for the next start): recorded events not
+// in the session file, and materials edited after a preset of the user's folder was applied.
+struct UnsavedWork {
+    std::size_t recordingEvents = 0; // 0: the recording is saved (or empty)
+    struct EditedPreset {
+        std::string materialId, preset;
+    };
+    std::vector<EditedPreset> presets;
+    bool any() const { return recordingEvents > 0 || !presets.empty(); }
 };
 
 // A session opened for playback in the window.
@@ -133,6 +144,8 @@ struct EditorContext {
     std::string pendingOverwrite; // preset name waiting for the overwrite confirmation
     Confirmation pending;            // asked in a modal until answered
     bool quitConfirmed = false;      // the user chose to quit (nothing to lose, or said so)
+    // The document's revision and the recording's length when it was last saved.
+    std::pair<std::uint64_t, std::size_t> savedRecording{~std::uint64_t{0}, 0};
     bool saveAsRequested = false;    // Ctrl+Shift+S or the menu: the Save session as dialog opens
     std::string materialName;        // the Rename popup's field
     std::string presetRenameFrom, presetRenameTo; // the Rename preset popup's preset and field
@@ -155,8 +168,11 @@ struct EditorContext {
     std::span<const MeshPart> parts() const;
     // Selects `part` and the material it is drawn with.
     void selectPart(const std::string& part);
-    // Quits at once when nothing would be lost; asks first while a recording holds unsaved events.
+    UnsavedWork unsavedWork();
+    // Quits at once when nothing would be lost; asks first otherwise (unsavedWork()).
     void requestQuit();
+    // Called when the recording was written: what it holds now is saved.
+    void recordingSaved() { savedRecording = {document.revision(), document.recording().events.size()}; }
 };
 
 } // namespace phong

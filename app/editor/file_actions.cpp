@@ -161,6 +161,7 @@ void exportMtl(EditorContext& c, const std::filesystem::path& path) {
 void saveRecording(EditorContext& c, const std::filesystem::path& path) {
     guarded(c, [&] {
         saveSession(path, c.document.recording());
+        c.recordingSaved();
         c.post(Message::Level::Info, "Saved session " + path.string() + " (" +
                                          std::to_string(c.document.recording().events.size()) + " events)");
     });

@@ -617,7 +617,7 @@ TEST_F(EditorUiTest, PlaybackOverAnEditedSceneAsksFirstAndCancelKeepsEverything)
     EXPECT_EQ(h().scene(), defaultScene());
 }
 
-TEST_F(EditorUiTest, QuittingWhileRecordingAsksToSaveDiscardOrCancel) {
+TEST_F(EditorUiTest, QuittingWithAnUnsavedRecordingAsksToSaveDiscardOrCancel) {
     h().context().requestQuit(); // nothing to lose: at once
     EXPECT_TRUE(h().context().quitConfirmed);
     h().context().quitConfirmed = false;
@@ -635,6 +635,46 @@ TEST_F(EditorUiTest, QuittingWhileRecordingAsksToSaveDiscardOrCancel) {
     h().click("confirm.save");
     EXPECT_TRUE(h().context().quitConfirmed);
     EXPECT_EQ(loadSession(home / "kept.json").events.size(), 1u);
+
+    // Saved and not changed since: nothing to ask. A later edit is unsaved again.
+    h().context().quitConfirmed = false;
+    h().context().requestQuit();
+    EXPECT_TRUE(h().context().quitConfirmed);
+    h().context().quitConfirmed = false;
+    h().dragAcross("materials.default.ks", 0.2f, 0.45f);
+    h().context().requestQuit();
+    EXPECT_FALSE(h().context().quitConfirmed);
+    EXPECT_EQ(h().context().unsavedWork().recordingEvents, 2u);
+}
+
+TEST_F(EditorUiTest, QuittingAfterEditingAnAppliedUserPresetAsksToSaveIt) {
+    Material m;
+    m.name = "Draft";
+    h().context().userPresets.save(m);
+    h().context().userPresetsStale = true;
+    h().show(PanelId::Presets);
+    h().scrollIntoView("user.Draft");
+    h().click("user.Draft");
+    h().context().requestQuit(); // applied, not edited: nothing to lose
+    EXPECT_TRUE(h().context().quitConfirmed);
+    h().context().quitConfirmed = false;
+
+    h().show(PanelId::Material);
+    h().dragAcross("materials.default.kd", 0.1f, 0.3f);
+    const float edited = h().scene().material().kd;
+    h().context().requestQuit();
+    h().frame(2);
+    EXPECT_FALSE(h().context().quitConfirmed);
+    ASSERT_EQ(h().context().unsavedWork().presets.size(), 1u);
+    EXPECT_EQ(h().context().unsavedWork().presets[0].preset, "Draft");
+    h().click("confirm.cancel");
+    EXPECT_FALSE(h().context().quitConfirmed);
+    EXPECT_FLOAT_EQ(loadPreset(h().context().userPresets.pathFor("Draft")).kd, m.kd); // untouched
+    h().context().requestQuit();
+    h().frame(2);
+    h().click("confirm.save");
+    EXPECT_TRUE(h().context().quitConfirmed);
+    EXPECT_FLOAT_EQ(loadPreset(h().context().userPresets.pathFor("Draft")).kd, edited);
 }
 
 TEST_F(EditorUiTest, DeletingAPresetAsksFirst) {
