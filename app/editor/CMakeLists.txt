@@ -7,12 +7,16 @@ add_library(phong_editor_ui STATIC
   editor_context.cpp
   editor_ui.cpp
   file_actions.cpp
+  file_browser.cpp
+  file_browser_dialog.cpp
+  folder_listing.cpp
   frame_settling.cpp
   history_panel.cpp
   lighting_panel.cpp
   material_panel.cpp
   parts_panel.cpp
   presets_panel.cpp
+  recent_files.cpp
   session_panel.cpp
   view_panel.cpp
   viewport_input.cpp

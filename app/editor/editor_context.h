@@ -4,6 +4,7 @@
 // through EditorServices.
 #include "app_paths.h"
 #include "editor_services.h"
+#include "file_browser.h"
 #include "widget_rects.h"
 
 #include "phong/core/document.h"
@@ -143,10 +144,10 @@ struct EditorContext {
     float viewportAspect = 16.0f / 9.0f; // of the display, for framing a model when it opens
     std::string pendingOverwrite; // preset name waiting for the overwrite confirmation
     Confirmation pending;            // asked in a modal until answered
+    FileBrowser fileBrowser;         // File > Open and Save session as
     bool quitConfirmed = false;      // the user chose to quit (nothing to lose, or said so)
     // The document's revision and the recording's length when it was last saved.
     std::pair<std::uint64_t, std::size_t> savedRecording{~std::uint64_t{0}, 0};
-    bool saveAsRequested = false;    // Ctrl+Shift+S or the menu: the Save session as dialog opens
     std::string materialName;        // the Rename popup's field
     std::string presetRenameFrom, presetRenameTo; // the Rename preset popup's preset and field
     std::string replacementMaterial; // the Delete popup's choice

@@ -75,13 +75,12 @@ void keepSelectionValid(EditorContext& c) {
 
 void EditorUi::menuBar() {
     EditorContext& c = context_;
-    bool openPopup = false;
     if (ImGui::BeginMainMenuBar()) {
         if (ImGui::BeginMenu("File")) {
-            if (ImGui::MenuItem("Open...", "Ctrl+O")) openPopup = true;
+            if (ImGui::MenuItem("Open...", "Ctrl+O")) openFileBrowser(c, BrowseFor::Open, c.openPath);
             if (ImGui::MenuItem("Save session", "Ctrl+S", false, !c.document.recording().events.empty()))
                 saveRecording(c, c.sessionPath);
-            if (ImGui::MenuItem("Save session as...", "Ctrl+Shift+S")) c.saveAsRequested = true;
+            if (ImGui::MenuItem("Save session as...", "Ctrl+Shift+S")) openFileBrowser(c, BrowseFor::SaveSession, c.sessionPath);
             if (ImGui::BeginMenu("Primitive")) {
                 for (const Primitive p : {Primitive::Sphere, Primitive::Cube, Primitive::Plane, Primitive::Torus})
                     if (ImGui::MenuItem(std::string(toString(p)).c_str()))
@@ -135,39 +134,15 @@ void EditorUi::menuBar() {
     }
     const ImGuiIO& io = ImGui::GetIO();
     const bool typing = io.WantTextInput;
-    if (!typing && io.KeyCtrl && ImGui::IsKeyPressed('O', false)) openPopup = true;
+    if (!typing && io.KeyCtrl && ImGui::IsKeyPressed('O', false)) openFileBrowser(c, BrowseFor::Open, c.openPath);
     if (!typing && io.KeyCtrl && ImGui::IsKeyPressed('S', false)) {
         if (io.KeyShift) {
-            c.saveAsRequested = true;
+            openFileBrowser(c, BrowseFor::SaveSession, c.sessionPath);
         } else {
             saveRecording(c, c.sessionPath);
         }
     }
-    if (openPopup) ImGui::OpenPopup("Open file");
-    // A path field that starts selected, so typing replaces the last path (a failed one too);
-    // Enter opens, Escape cancels.
-    const auto pathDialog = [&](const char* title, const char* prompt, std::string& path, const char* action, auto onAccept) {
-        if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
-        ImGui::TextUnformatted(prompt);
-        if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-        const bool entered = ImGui::InputText("path", &path, ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
-        c.note(std::string(title) + ".path");
-        if (ImGui::Button(action) || entered) {
-            onAccept();
-            ImGui::CloseCurrentPopup();
-        }
-        ImGui::SameLine();
-        if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) ImGui::CloseCurrentPopup();
-        ImGui::EndPopup();
-    };
-    pathDialog("Open file", "An .obj model, an .mtl, a material preset or a session (.json):", c.openPath, "Open",
-               [&] { openFile(c, c.openPath); });
-    if (c.saveAsRequested) {
-        ImGui::OpenPopup("Save session as");
-        c.saveAsRequested = false;
-    }
-    pathDialog("Save session as", "The recording, as a phong-session file:", c.sessionPath, "Save",
-               [&] { saveRecording(c, c.sessionPath); });
+    drawFileBrowser(c);
 }
 
 FrameRequests EditorUi::frame() {

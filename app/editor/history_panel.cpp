@@ -9,7 +9,7 @@ void drawHistoryPanel(EditorContext& c) {
     ImGui::SameLine();
     if (ImGui::Button("Redo")) c.document.redo();
     ImGui::SameLine();
-    ImGui::TextDisabled("%zu steps", history.size());
+    ImGui::TextDisabled(history.size() == 1 ? "%zu step" : "%zu steps", history.size());
     const bool changed = c.historyLabelsRevision != c.document.revision();
     if (changed) { // labels are made per edit, not per frame
         c.historyLabels.clear();

@@ -19,6 +19,9 @@ void drawHelpWindow(EditorContext& c);
 void drawMessageBar(EditorContext& c);
 // The modal question of c.pending, if any.
 void drawConfirmations(EditorContext& c);
+// The file browser (file_browser_dialog.cpp): opened for a purpose, drawn every frame while open.
+void openFileBrowser(EditorContext& c, BrowseFor purpose, const std::filesystem::path& current);
+void drawFileBrowser(EditorContext& c);
 // Steps a playing session at its recorded pace; called once a frame.
 void advancePlayback(EditorContext& c);
 

@@ -17,10 +17,12 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <set>
+#include <sys/stat.h>
 #include <sstream>
 
 using namespace phong;
 using phong::test::TempDir;
+using phong::test::writeText;
 using phong::test::UiHarness;
 
 namespace {
@@ -904,15 +906,137 @@ TEST_F(EditorUiTest, AClickThatChangesNothingMakesNoStep) {
     EXPECT_EQ(h().context().document.history().size(), steps + 1);
 }
 
-TEST_F(EditorUiTest, CtrlOOpensTheFileDialogWithItsPathSelectedAndEscapeCloses) {
+TEST_F(EditorUiTest, CtrlOOpensTheFileBrowserWithTheNameSelectedAndEscapeCloses) {
     h().context().openPath = "/no/such/file.obj"; // a failed open's path
     h().key('O', /*ctrl=*/true);
     h().frame(2);
-    h().type("x.obj"); // replaces the selected path, not appended to it
-    EXPECT_EQ(h().context().openPath, "x.obj");
+    EXPECT_EQ(h().context().fileBrowser.text, "file.obj");
+    h().type("x.obj"); // replaces the selected name, not appended to it
+    EXPECT_EQ(h().context().fileBrowser.text, "x.obj");
     h().key(UiHarness::kEscape);
     h().frame(2);
-    EXPECT_FALSE(h().rects().count("Open file.path"));
+    EXPECT_FALSE(h().rects().count("browser.path"));
+}
+
+namespace {
+
+// A folder as people have them: a model, a preset, a note, a sub-folder, a hidden file and a FIFO
+// (which must never be listed or opened: opening one blocks).
+std::filesystem::path makeBrowsedFolder(const std::filesystem::path& home) {
+    const std::filesystem::path dir = home / "work";
+    std::filesystem::create_directories(dir / "sub");
+    writeText(dir / "a.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    writeText(dir / "B.JSON", presetToJson(Material{}).dump());
+    writeText(dir / "notes.txt", "not a model");
+    writeText(dir / ".hidden.obj", "v 0 0 0\n");
+    writeText(dir / "sub" / "deep.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    EXPECT_EQ(::mkfifo((dir / "pipe.obj").c_str(), 0600), 0);
+    return dir;
+}
+
+std::vector<std::string> listed(const FileBrowser& b) {
+    std::vector<std::string> labels;
+    for (const FolderEntry& e : b.listing.entries) labels.push_back(e.label);
+    return labels;
+}
+
+} // namespace
+
+TEST_F(EditorUiTest, TheFileBrowserListsFoldersAndFilesOfTheTypeAndOpensOne) {
+    const std::filesystem::path dir = makeBrowsedFolder(home.path());
+    FileBrowser& b = h().context().fileBrowser;
+    h().key('O', /*ctrl=*/true);
+    h().frame(2);
+    h().type(dir.string() + "/"); // a typed folder is entered
+    h().key(UiHarness::kEnter);
+    h().frame(2);
+    EXPECT_EQ(b.folder, dir);
+    EXPECT_EQ(listed(b), (std::vector<std::string>{"sub/", "B.JSON", "a.obj"})); // no note, FIFO or hidden file
+    EXPECT_EQ(b.text, "");
+
+    h().click("browser.type");
+    h().click("browser.type.1"); // OBJ models
+    EXPECT_EQ(listed(b), (std::vector<std::string>{"sub/", "a.obj"}));
+
+    h().doubleClick("browser.entry.sub");
+    EXPECT_EQ(b.folder, dir / "sub");
+    EXPECT_EQ(listed(b), (std::vector<std::string>{"deep.obj"}));
+    h().click("browser.up");
+    EXPECT_EQ(b.folder, dir);
+
+    h().click("browser.path");
+    h().type("nope.obj");
+    h().key(UiHarness::kEnter);
+    EXPECT_NE(b.problem.find("nope.obj: no such file"), std::string::npos) << b.problem;
+    EXPECT_TRUE(h().rects().count("browser.ok")); // still open, saying why
+    h().click("browser.path");
+    h().key(UiHarness::kA, /*ctrl=*/true);
+    h().type("pipe.obj"); // typed, since it is not listed: refused without opening it
+    h().key(UiHarness::kEnter);
+    EXPECT_NE(b.problem.find("FIFO"), std::string::npos) << b.problem;
+
+    h().click("browser.entry.a.obj"); // a click puts the name in the field, Open takes it
+    EXPECT_EQ(b.text, "a.obj");
+    h().click("browser.ok");
+    h().frame(2);
+    EXPECT_FALSE(h().rects().count("browser.ok"));
+    ASSERT_TRUE(h().scene().model.isObj());
+    EXPECT_EQ(std::filesystem::path(h().scene().model.objPath).filename(), "a.obj");
+
+    // Remembered: the next browser starts in that folder and offers the file as recent.
+    h().context().openPath.clear();
+    h().key('O', /*ctrl=*/true);
+    h().frame(2);
+    EXPECT_EQ(b.folder, dir);
+    ASSERT_TRUE(h().rects().count("browser.recent.a.obj"));
+    EXPECT_EQ(loadRecentFiles(h().context().paths.recentFiles()).files.at(0), dir / "a.obj");
+    h().key(UiHarness::kEscape);
+}
+
+TEST_F(EditorUiTest, TheSaveBrowserAddsTheExtensionAndSaysWhenItReplacesAFile) {
+    const std::filesystem::path dir = makeBrowsedFolder(home.path());
+    h().context().document.startRecording();
+    h().dragAcross("materials.default.kd", 0.2f, 0.45f);
+    h().context().sessionPath = (dir / "take").string();
+    FileBrowser& b = h().context().fileBrowser;
+    h().key('S', /*ctrl=*/true, /*shift=*/true);
+    h().frame(2);
+    EXPECT_EQ(b.folder, dir);
+    EXPECT_EQ(b.text, "take");
+    EXPECT_EQ(b.replaceNote, "");
+    h().click("browser.ok");
+    h().frame(2);
+    EXPECT_EQ(loadSession(dir / "take.json").events.size(), 1u); // .json added to a bare name
+
+    h().key('S', /*ctrl=*/true, /*shift=*/true);
+    h().frame(2);
+    EXPECT_EQ(b.text, "take.json");
+    EXPECT_NE(b.replaceNote.find("replaces it"), std::string::npos);
+    h().key(UiHarness::kEscape);
+}
+
+TEST(FileBrowserState, ABrokenRecentFileStartsOverAndAnUnreadableFolderKeepsTheOldOne) {
+    TempDir dir;
+    writeText(dir / "recent.json", "{\"format\": \"phong-recent\", \"version\": 1, \"files\": 3}");
+    FileBrowser b;
+    b.open(BrowseFor::Open, dir / "x.obj", dir / "recent.json");
+    EXPECT_NE(b.problem.find("recent.json"), std::string::npos) << b.problem;
+    EXPECT_TRUE(b.recent.files.empty());
+    EXPECT_EQ(b.folder, dir.path());
+    b.enter(dir / "no-such-folder");
+    EXPECT_EQ(b.folder, dir.path());
+    EXPECT_NE(b.problem.find("no-such-folder"), std::string::npos) << b.problem;
+
+    RecentFiles recent;
+    for (int i = 0; i < 14; ++i) recent.add(dir / ("f" + std::to_string(i) + ".obj"));
+    recent.add(dir / "f3.obj"); // again: moves to the front, once
+    EXPECT_EQ(recent.files.size(), RecentFiles::kLimit);
+    EXPECT_EQ(recent.files.front(), dir / "f3.obj");
+    EXPECT_EQ(recent.folders, std::vector<std::filesystem::path>{dir.path()});
+    saveRecentFiles(dir / "again.json", recent);
+    const RecentFiles read = loadRecentFiles(dir / "again.json");
+    EXPECT_EQ(read.files, recent.files);
+    EXPECT_EQ(read.folders, recent.folders);
 }
 
 TEST_F(EditorUiTest, CtrlSSavesTheRecordingAndCtrlShiftSAsksWhere) {

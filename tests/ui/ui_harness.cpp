@@ -117,6 +117,17 @@ void UiHarness::click(const std::string& widget, bool ctrl) {
     clickAt(rect(widget).centre(), ctrl);
 }
 
+void UiHarness::doubleClick(const std::string& widget) {
+    scrollIntoView(widget);
+    const ImVec2 at = rect(widget).centre();
+    moveTo(at);
+    press();
+    release();
+    press(); // a few frames of 1/60 s later: well within io.MouseDoubleClickTime
+    release();
+    frame();
+}
+
 void UiHarness::drag(ImVec2 from, ImVec2 to, int steps) {
     moveTo(from);
     press();

@@ -1,0 +1,147 @@
+#include "file_browser.h"
+
+#include "phong/core/input_file.h"
+
+#include <array>
+
+namespace phong {
+namespace {
+
+constexpr std::string_view kEditorFiles[] = {".obj", ".mtl", ".json"};
+constexpr std::string_view kObj[] = {".obj"};
+constexpr std::string_view kMtl[] = {".mtl"};
+constexpr std::string_view kJson[] = {".json"};
+
+constexpr FileType kOpenTypes[] = {
+    {"Models, materials, presets and sessions", kEditorFiles},
+    {"OBJ models (.obj)", kObj},
+    {"MTL material libraries (.mtl)", kMtl},
+    {"Presets and sessions (.json)", kJson},
+    {"All files", {}},
+};
+constexpr FileType kSessionTypes[] = {
+    {"Sessions (.json)", kJson},
+    {"All files", {}},
+};
+
+constexpr std::array<BrowsePurpose, 2> kPurposes{{
+    {BrowseFor::Open, "Open file", "An .obj model, an .mtl, a material preset or a session (.json)", "Open", kOpenTypes,
+     true},
+    {BrowseFor::SaveSession, "Save session as", "The recording, as a phong-session file", "Save", kSessionTypes, false},
+}};
+
+} // namespace
+
+const BrowsePurpose& browsePurpose(BrowseFor id) {
+    for (const BrowsePurpose& p : kPurposes)
+        if (p.id == id) return p;
+    return kPurposes[0];
+}
+
+void FileBrowser::open(BrowseFor id, const std::filesystem::path& current, const std::filesystem::path& recentPath) {
+    purpose = browsePurpose(id);
+    typeIndex = 0;
+    problem.clear();
+    replaceNote.clear();
+    recentFile = recentPath;
+    std::string recentProblem;
+    try {
+        recent = loadRecentFiles(recentFile);
+    } catch (const InputError& e) {
+        recent = {};
+        recentProblem = std::string(e.what()) + " (the recent files start over)";
+    }
+    std::error_code ec;
+    std::filesystem::path start = std::filesystem::current_path(ec);
+    const std::filesystem::path currentFolder = current.empty() ? current : std::filesystem::absolute(current, ec).parent_path();
+    if (!currentFolder.empty() && std::filesystem::is_directory(currentFolder, ec)) {
+        start = currentFolder;
+    } else if (!recent.folders.empty() && std::filesystem::is_directory(recent.folders.front(), ec)) {
+        start = recent.folders.front();
+    }
+    text = current.filename().string();
+    enter(start);
+    textChanged();
+    if (problem.empty()) problem = recentProblem;
+    openRequested = true;
+}
+
+void FileBrowser::enter(const std::filesystem::path& to) {
+    std::error_code ec;
+    std::filesystem::path target = std::filesystem::absolute(to, ec).lexically_normal();
+    // "/a/b/" is "/a/b": shown without the slash, and its parent is "/a".
+    if (!target.has_filename() && target.has_relative_path()) target = target.parent_path();
+    FolderListing next = listFolder(target, purpose.types[static_cast<std::size_t>(typeIndex)]);
+    if (!next.error.empty() && next.entries.empty() && !folder.empty()) {
+        problem = next.error; // stay where we were
+        return;
+    }
+    problem = next.error;
+    folder = target;
+    listing = std::move(next);
+}
+
+void FileBrowser::setType(int index) {
+    if (index < 0 || index >= static_cast<int>(purpose.types.size())) return;
+    typeIndex = index;
+    enter(folder);
+}
+
+void FileBrowser::textChanged() {
+    replaceNote.clear();
+    if (purpose.mustExist || text.empty()) return;
+    std::error_code ec;
+    const std::filesystem::path p = folder / text; // an absolute text replaces the folder
+    if (std::filesystem::is_regular_file(p, ec)) replaceNote = p.filename().string() + " exists: " + purpose.action + " replaces it.";
+}
+
+std::optional<std::filesystem::path> FileBrowser::submit() {
+    problem.clear();
+    if (text.empty()) {
+        problem = "Type a file name, or pick one in the list.";
+        return std::nullopt;
+    }
+    std::error_code ec;
+    std::filesystem::path p = (folder / text).lexically_normal();
+    if (std::filesystem::is_directory(p, ec)) {
+        enter(p);
+        if (problem.empty()) text.clear(); // arrived: the field is for a name in it
+        return std::nullopt;
+    }
+    const std::string kind = notRegularFileKind(p);
+    if (!kind.empty()) {
+        problem = p.string() + " is " + kind + ", not a file that can be " + (purpose.mustExist ? "opened" : "written");
+        return std::nullopt;
+    }
+    if (purpose.mustExist) {
+        if (!std::filesystem::exists(p, ec)) {
+            problem = p.string() + ": no such file";
+            return std::nullopt;
+        }
+        return p;
+    }
+    if (!std::filesystem::is_directory(p.parent_path(), ec)) {
+        problem = p.parent_path().string() + ": no such folder";
+        return std::nullopt;
+    }
+    // A bare name gets the type's extension, as other editors' save dialogs do.
+    const FileType& type = purpose.types[static_cast<std::size_t>(typeIndex)];
+    if (p.extension().empty() && !type.extensions.empty()) p += std::string(type.extensions.front());
+    return p;
+}
+
+std::optional<std::filesystem::path> FileBrowser::choose(const FolderEntry& entry) {
+    if (entry.isFolder) {
+        enter(folder / entry.name);
+        return std::nullopt;
+    }
+    text = entry.name;
+    return submit();
+}
+
+void FileBrowser::remember(const std::filesystem::path& chosen) {
+    recent.add(chosen);
+    saveRecentFiles(recentFile, recent);
+}
+
+} // namespace phong
