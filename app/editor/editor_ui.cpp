@@ -145,10 +145,24 @@ void EditorUi::menuBar() {
     drawFileBrowser(c);
 }
 
+// View > UI scale sizes everything, as the monitor's content scale does: the text (the font is
+// scaled from the next frame on) and the style's padding, spacing, rounding and borders, always
+// from the window's own style so repeated changes do not drift.
+void EditorUi::applyUiScale() {
+    const float scale = context_.workspace.uiScale;
+    ImGui::GetIO().FontGlobalScale = scale;
+    if (!baseStyle_) baseStyle_ = ImGui::GetStyle();
+    if (scale == styledScale_) return;
+    ImGuiStyle style = *baseStyle_;
+    style.ScaleAllSizes(scale);
+    ImGui::GetStyle() = style;
+    styledScale_ = scale;
+}
+
 FrameRequests EditorUi::frame() {
     FrameRequests requests;
     EditorContext& c = context_;
-    ImGui::GetIO().FontGlobalScale = c.workspace.uiScale; // from the next frame on
+    applyUiScale(); // before the first window of the frame
     advancePlayback(c);
     menuBar();
     keepSelectionValid(c);

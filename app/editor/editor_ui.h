@@ -5,6 +5,8 @@
 #include "editor_context.h"
 #include "viewport_input.h"
 
+#include <optional>
+
 namespace phong {
 
 struct FrameRequests {
@@ -33,9 +35,14 @@ private:
     void shortcuts();
     void frameModel();
 
+    void applyUiScale();
+
     EditorContext context_;
     ViewportInput viewport_;
     std::uint64_t savedRevision_ = 0;
+    // The style as the window set it up (at the monitor's scale), and the UI scale applied on top.
+    std::optional<ImGuiStyle> baseStyle_;
+    float styledScale_ = 1.0f;
 };
 
 } // namespace phong

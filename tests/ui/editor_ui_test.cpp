@@ -1053,12 +1053,22 @@ TEST_F(EditorUiTest, CtrlSSavesTheRecordingAndCtrlShiftSAsksWhere) {
     EXPECT_TRUE(std::filesystem::exists(home / "as.json"));
 }
 
-TEST_F(EditorUiTest, TheUiScaleSizesTheTextAndTheColumnsWithIt) {
+TEST_F(EditorUiTest, TheUiScaleSizesTheTextThePaddingAndTheColumnsWithIt) {
     const float before = ImGui::GetFontSize();
+    const ImVec2 padding = ImGui::GetStyle().FramePadding, spacing = ImGui::GetStyle().ItemSpacing;
+    const float buttonBefore = h().rect("lights.add").max.y - h().rect("lights.add").min.y;
     const float leftBefore = h().context().viewportRect.x;
-    h().context().workspace.uiScale = 1.25f;
+    h().context().workspace.uiScale = 2.0f;
     h().frame(3);
-    EXPECT_FLOAT_EQ(ImGui::GetFontSize(), before * 1.25f);
+    EXPECT_FLOAT_EQ(ImGui::GetFontSize(), before * 2.0f);
+    EXPECT_FLOAT_EQ(ImGui::GetStyle().FramePadding.y, padding.y * 2.0f); // not the text alone
+    EXPECT_FLOAT_EQ(ImGui::GetStyle().ItemSpacing.x, spacing.x * 2.0f);
+    h().show(PanelId::Lighting); // the taller panels may share the column as tabs now
+    EXPECT_NEAR(h().rect("lights.add").max.y - h().rect("lights.add").min.y, buttonBefore * 2.0f, 1.0f);
     EXPECT_GT(h().context().viewportRect.x, leftBefore); // the left column grew with the text
     EXPECT_EQ(windowsOver(h().context().viewportRect), "");
+    h().context().workspace.uiScale = 1.0f; // and back, without drift
+    h().frame(3);
+    EXPECT_EQ(ImGui::GetStyle().FramePadding.y, padding.y);
+    EXPECT_EQ(ImGui::GetStyle().ItemSpacing.x, spacing.x);
 }
