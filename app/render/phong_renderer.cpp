@@ -29,11 +29,11 @@ const std::string kMaterialCapacity = "MATERIAL_CAPACITY " + std::to_string(kMax
 void setVec3(GLint location, glm::vec3 v) { glUniform3fv(location, 1, glm::value_ptr(v)); }
 
 std::vector<std::string> variantDefines(ShadingModel shading, DebugView view, OutputEncoding output,
-                                        AttenuationMode attenuation, int lightCount) {
+                                        AttenuationMode attenuation, int lightSlots) {
     // FOR_EACH_LIGHT(F) expands to F(0) F(1) ...: each light is read at a constant index.
     std::string forEachLight = "FOR_EACH_LIGHT(F)";
-    for (int i = 0; i < lightCount; ++i) forEachLight += " F(" + std::to_string(i) + ")";
-    std::vector<std::string> d = {"LIGHT_COUNT " + std::to_string(lightCount), forEachLight, kMaterialCapacity};
+    for (int i = 0; i < lightSlots; ++i) forEachLight += " F(" + std::to_string(i) + ")";
+    std::vector<std::string> d = {"LIGHT_COUNT " + std::to_string(lightSlots), forEachLight, kMaterialCapacity};
     if (attenuation == AttenuationMode::Constant) d.emplace_back("ATTENUATION_CONSTANT");
     if (attenuation == AttenuationMode::Distance) d.emplace_back("ATTENUATION_DISTANCE");
     if (shading == ShadingModel::BlinnPhong) d.emplace_back("BLINN_PHONG");
@@ -53,14 +53,24 @@ int enabledLights(const Scene& scene) {
     return static_cast<int>(std::count_if(scene.lights.begin(), scene.lights.end(), [](const PointLight& l) { return l.enabled; }));
 }
 
+// The light counts programs are compiled for (lightSlots()): one table.
+constexpr int kLightSlotSteps[] = {0, 1, 2, 4, 8, 16, 32, 64};
+static_assert(kLightSlotSteps[std::size(kLightSlotSteps) - 1] == kMaxLights);
+
 } // namespace
+
+int PhongRenderer::lightSlots(int enabled) {
+    for (const int slots : kLightSlotSteps)
+        if (slots >= enabled) return slots;
+    return kMaxLights;
+}
 
 int PhongRenderer::Variant::key() const {
     int k = static_cast<int>(shading);
     k = k * 5 + static_cast<int>(view);
     k = k * 2 + static_cast<int>(output);
     k = k * 3 + static_cast<int>(attenuation);
-    k = k * (kMaxLights + 1) + lightCount;
+    k = k * (kMaxLights + 1) + lightSlots;
     return k * 2 + (deferred ? 1 : 0);
 }
 
@@ -87,16 +97,16 @@ PhongRenderer::PhongRenderer(ShaderSource source) : source_(std::move(source)) {
     const Scene defaults = defaultScene();
     for (const bool deferred : {false, true})
         programFor(Variant{defaults.shading, defaults.view, defaults.output, defaults.attenuation.mode,
-                           enabledLights(defaults), deferred});
+                           lightSlots(enabledLights(defaults)), deferred});
 }
 
 PhongRenderer::LightingProgram PhongRenderer::buildLightingProgram(const Variant& v) const {
     const std::vector<std::string> defines =
-        variantDefines(v.shading, v.view, v.output, v.attenuation, v.lightCount);
+        variantDefines(v.shading, v.view, v.output, v.attenuation, v.lightSlots);
     const std::string label = std::string(v.deferred ? "deferred" : "forward") + " program (" +
                               std::string(toString(v.shading)) + ", " + std::string(toString(v.view)) + ", " +
                               std::string(toString(v.output)) + ", attenuation " + std::string(toString(v.attenuation)) +
-                              ", " + std::to_string(v.lightCount) + " lights)";
+                              ", " + std::to_string(v.lightSlots) + " light slots)";
     const auto& vertexFiles = v.deferred ? kDeferredVertexFiles : kForwardVertexFiles;
     const auto& fragmentFiles = v.deferred ? kDeferredFragmentFiles : kForwardFragmentFiles;
     LightingProgram p;
@@ -247,6 +257,7 @@ PhongRenderer::Frame PhongRenderer::frameFor(const Scene& scene, const RenderTar
     f.normalMatrix = glm::inverseTranspose(glm::mat3(f.modelView));
     f.eyeToWorld = glm::transpose(glm::mat3(f.view)); // the view is rigid
     f.lightCount = 0;
+    f.lightSlots = 0;
     return f;
 }
 
@@ -257,10 +268,13 @@ void PhongRenderer::uploadLights(const Scene& scene, Frame& f) {
         lightData_[static_cast<std::size_t>(f.lightCount++)] = LightStd140{
             {p.x, p.y, p.z, 1.0f}, {light.ld.r, light.ld.g, light.ld.b, 0.0f}, {light.ls.r, light.ls.g, light.ls.b, 0.0f}};
     }
+    // Dark lights in the remaining slots: ld = ls = 0 adds exactly 0 to both sums.
+    f.lightSlots = lightSlots(f.lightCount);
+    for (int i = f.lightCount; i < f.lightSlots; ++i) lightData_[static_cast<std::size_t>(i)] = LightStd140{{0, 0, 0, 1}, {}, {}};
     glBindBuffer(GL_UNIFORM_BUFFER, lightBuffer_.id());
-    if (f.lightCount > 0)
+    if (f.lightSlots > 0)
         glBufferSubData(GL_UNIFORM_BUFFER, 0,
-                        static_cast<GLsizeiptr>(sizeof(LightStd140) * static_cast<std::size_t>(f.lightCount)), lightData_.data());
+                        static_cast<GLsizeiptr>(sizeof(LightStd140) * static_cast<std::size_t>(f.lightSlots)), lightData_.data());
     glBindBufferBase(GL_UNIFORM_BUFFER, kLightsBinding, lightBuffer_.id());
 }
 
@@ -326,7 +340,7 @@ void PhongRenderer::draw(const Scene& scene, const RenderTarget& target, const D
 
 void PhongRenderer::drawForward(const Scene& scene, const Frame& f) {
     const LightingProgram& p = programFor(
-        Variant{scene.shading, scene.view, scene.output, scene.attenuation.mode, f.lightCount, false});
+        Variant{scene.shading, scene.view, scene.output, scene.attenuation.mode, f.lightSlots, false});
     p.program->use();
     setLightingUniforms(p, scene, f);
     drawParts(p.materialIndex);
@@ -355,7 +369,7 @@ void PhongRenderer::drawDeferred(const Scene& scene, const Frame& f) {
     // 3. Equation (7) once per covered pixel: a full-screen triangle behind everything, drawn
     //    where the scene is nearer (GREATER), leaving the background as cleared.
     const LightingProgram& p = programFor(
-        Variant{scene.shading, scene.view, scene.output, scene.attenuation.mode, f.lightCount, true});
+        Variant{scene.shading, scene.view, scene.output, scene.attenuation.mode, f.lightSlots, true});
     p.program->use();
     setLightingUniforms(p, scene, f);
     glActiveTexture(GL_TEXTURE0);

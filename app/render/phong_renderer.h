@@ -69,6 +69,11 @@ public:
     // Whether the last draw() took the deferred path.
     bool lastDrawDeferred() const { return lastDrawDeferred_; }
 
+    // The lights a program is compiled for, for `enabled` lights: the next of 0, 1, 2, 4, ... 64.
+    // The slots past the enabled lights hold dark lights (ld = ls = 0, which add exactly 0), so a
+    // change of the light count recompiles only when it crosses a power of two.
+    static int lightSlots(int enabled);
+
 private:
     // What selects a program: the #defines it is compiled with.
     struct Variant {
@@ -76,7 +81,7 @@ private:
         DebugView view;
         OutputEncoding output;
         AttenuationMode attenuation;
-        int lightCount; // enabled lights, 0..kMaxLights
+        int lightSlots; // lights the program reads: lightSlots(enabled lights)
         bool deferred;  // the lighting pass of the deferred path
         int key() const;
     };
@@ -123,7 +128,8 @@ private:
         glm::mat4 view, projection, modelView, inverseProjection;
         glm::mat3 normalMatrix, eyeToWorld;
         RenderTarget target;
-        int lightCount;
+        int lightCount; // enabled
+        int lightSlots; // read by the program: the enabled lights, then dark ones (lightSlots())
     };
     // A target of the size of the view, single-sampled: the picking pass's integer colour or the
     // outline's mask, with depth. Reallocated only when the size changes.

@@ -208,6 +208,30 @@ TEST_P(Analytic, MaterialAndLightEditsRecompileNothing) {
     EXPECT_EQ(renderer->programsCompiled(), settled);
 }
 
+TEST_P(Analytic, EveryLightCountMatchesTheReferenceAndCompilesOnlyAtPowersOfTwo) {
+    // Lights dim enough that nine of them do not saturate, each its own colour and place.
+    Scene scene = planeScene();
+    scene.lights.clear();
+    render(scene);
+    const std::size_t before = renderer->programsCompiled();
+    for (int count = 1; count <= 9; ++count) {
+        const float a = 0.7f * static_cast<float>(count);
+        scene.lights.push_back(PointLight{"l" + std::to_string(count), {0.6f * std::cos(a), 0.5f * std::sin(a), 0.35f + 0.05f * count},
+                                          {0.12f, 0.06f + 0.01f * count, 0.1f}, {0.15f, 0.1f, 0.05f * count}, true});
+        int compared = 0;
+        EXPECT_EQ(compareWithReference(scene, render(scene), &compared), "") << count << " lights";
+        EXPECT_GT(compared, kSize * kSize / 3);
+    }
+    // 1, 2, 3 and 4 (the program for 4), 5 to 8 (for 8), 9 (for 16): five programs for nine
+    // counts, fewer where one was compiled before (the default scene's 2, at start).
+    EXPECT_LE(renderer->programsCompiled(), before + 5);
+    EXPECT_GE(renderer->programsCompiled(), before + 4);
+    EXPECT_EQ(PhongRenderer::lightSlots(0), 0);
+    EXPECT_EQ(PhongRenderer::lightSlots(3), 4);
+    EXPECT_EQ(PhongRenderer::lightSlots(33), 64);
+    EXPECT_EQ(PhongRenderer::lightSlots(kMaxLights), kMaxLights);
+}
+
 INSTANTIATE_TEST_SUITE_P(Paths, Analytic, ::testing::Values(PathParam{0, false}, PathParam{4, false}, PathParam{0, true}),
                          [](const ::testing::TestParamInfo<PathParam>& p) {
                              return p.param.forward ? "Forward" : p.param.samples ? "ForwardMsaa" : "Deferred";
