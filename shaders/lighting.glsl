@@ -4,8 +4,8 @@
 //
 // Everything here is in eye space: the camera sits at the origin, so V = normalize(-P).
 // Diffuse and specular are 0 where L.N <= 0. With BLINN_PHONG, (N.H)^n replaces (R.V)^n.
-// Prepended by the renderer: #version, then the variant's #defines: LIGHT_COUNT (the enabled
-// lights, packed at the front of uLights), FOR_EACH_LIGHT (see phongTerms), MATERIAL_CAPACITY
+// Prepended by the renderer: #version, then the variant's #defines: LIGHT_COUNT (the light slots:
+// the enabled lights, packed at the front of uLights, then dark ones), FOR_EACH_LIGHT (see phongTerms), MATERIAL_CAPACITY
 // (kMaxMaterials), one of
 // ATTENUATION_CONSTANT / ATTENUATION_DISTANCE (none: f = 1), BLINN_PHONG or GOURAUD, VIEW_*,
 // SRGB_OUTPUT.
@@ -77,8 +77,10 @@ void addLight(Light light, vec3 P, vec3 N, vec3 V, float shininess, inout vec3 d
 }
 
 // N: unit normal, already turned toward the viewer. FOR_EACH_LIGHT(F), prepended by the renderer,
-// expands to F(0) F(1) ... F(LIGHT_COUNT - 1): every light is read at a constant index, which
-// llvmpipe loads once per quad instead of once per pixel as it would for a loop's index.
+// expands to F(0) F(1) ... F(LIGHT_COUNT - 1) (up to 8 slots: every light is read at a constant
+// index, which llvmpipe loads once per quad), or to a loop over them from 16 slots on (far quicker
+// to compile). LIGHT_COUNT is the program's slot count: the slots past the enabled lights hold
+// dark lights, which add exactly 0.
 #define ADD_LIGHT(i) addLight(uLights[i], P, N, V, m.shininess.x, diffuseSum, specularSum);
 Terms phongTerms(vec3 P, vec3 N, Material m) {
     vec3 V = normalize(-P);

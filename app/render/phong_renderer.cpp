@@ -30,9 +30,16 @@ void setVec3(GLint location, glm::vec3 v) { glUniform3fv(location, 1, glm::value
 
 std::vector<std::string> variantDefines(ShadingModel shading, DebugView view, OutputEncoding output,
                                         AttenuationMode attenuation, int lightSlots) {
-    // FOR_EACH_LIGHT(F) expands to F(0) F(1) ...: each light is read at a constant index.
+    // FOR_EACH_LIGHT(F) expands to F(0) F(1) ...: each light is read at a constant index. From 16
+    // slots on it is a loop instead, which the compiler keeps rolled: unrolled, the 16- and 32-slot
+    // programs took about 1 s each to compile on llvmpipe (a loop: under 0.05 s), for the same
+    // frame time within the noise (tests/bench/light_count_changes.sh, glmark2_compare.sh).
     std::string forEachLight = "FOR_EACH_LIGHT(F)";
-    for (int i = 0; i < lightSlots; ++i) forEachLight += " F(" + std::to_string(i) + ")";
+    if (lightSlots >= 16) {
+        forEachLight += " for (int light_ = 0; light_ < LIGHT_COUNT; ++light_) { F(light_) }";
+    } else {
+        for (int i = 0; i < lightSlots; ++i) forEachLight += " F(" + std::to_string(i) + ")";
+    }
     std::vector<std::string> d = {"LIGHT_COUNT " + std::to_string(lightSlots), forEachLight, kMaterialCapacity};
     if (attenuation == AttenuationMode::Constant) d.emplace_back("ATTENUATION_CONSTANT");
     if (attenuation == AttenuationMode::Distance) d.emplace_back("ATTENUATION_DISTANCE");
