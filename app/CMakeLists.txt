@@ -23,7 +23,8 @@ add_library(phong_render STATIC
   render/phong_renderer.cpp
   render/shader_program.cpp
   render/shader_source.cpp
-  render/thumbnail_cache.cpp)
+  render/thumbnail_cache.cpp
+  render/viewport_renderer.cpp)
 add_library(phong::render ALIAS phong_render)
 target_include_directories(phong_render PUBLIC render)
 target_link_libraries(phong_render PUBLIC phong::core phong::image third_party::epoxy PRIVATE phong::shaders phong::warnings)

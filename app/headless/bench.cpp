@@ -37,6 +37,10 @@ std::vector<PointLight> benchLights(int count) {
 
 int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) {
     const Report report(err, options.common.quiet);
+    if (options.viewport && options.common.samples > 0) {
+        report.error("--viewport draws as the window does (single-sampled, then FXAA): it takes no --msaa");
+        return exit_code::kBadInput;
+    }
     if (options.lights < 1 || options.lights > kMaxLights || options.frames < 1 || options.frames > kMaxBenchFrames) {
         report.error("--lights must be 1.." + std::to_string(kMaxLights) + " and --frames 1.." +
                      std::to_string(kMaxBenchFrames));
@@ -59,12 +63,13 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
     try {
         HeadlessGpu gpu(options.common);
         gpu.meshes() = std::move(meshes);
-        for (int i = 0; i < 3; ++i) gpu.draw(scene); // warm-up: upload, first-use compiles
+        const auto draw = [&] { options.viewport ? gpu.drawAsViewport(scene) : gpu.draw(scene); };
+        for (int i = 0; i < 3; ++i) draw(); // warm-up: upload, first-use compiles
         waitForGpu();
         std::vector<double> ms(static_cast<std::size_t>(options.frames));
         for (double& t : ms) {
             const auto start = std::chrono::steady_clock::now();
-            gpu.draw(scene);
+            draw();
             waitForGpu();
             t = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         }
@@ -83,6 +88,9 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
             {"width", options.common.size.width},
             {"height", options.common.size.height},
             {"shading", "phong"},
+            {"path", options.viewport ? "viewport (single-sampled, FXAA)"
+                     : options.common.samples > 0 ? "forward, " + std::to_string(options.common.samples) + "x MSAA"
+                     : gpu.renderer().lastDrawDeferred() ? "deferred" : "forward"},
             {"model", options.model.string()},
             {"context", gpu.context().description()},
         };

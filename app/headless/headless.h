@@ -65,6 +65,7 @@ struct BenchOptions {
     std::filesystem::path model;
     int lights = 1;
     int frames = 100;
+    bool viewport = false; // draw as the window's viewport does (viewport_renderer.h): FXAA included
 };
 int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err);
 

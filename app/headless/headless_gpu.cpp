@@ -21,7 +21,7 @@ bool checkTargetFits(const HeadlessCommon& common) {
 
 HeadlessGpu::HeadlessGpu(const HeadlessCommon& common)
     : targetFits_(checkTargetFits(common)), renderer_(shaderSourceFor(common)),
-      target_(common.size.width, common.size.height, common.samples) {
+      target_(common.size.width, common.size.height, common.samples), shaderSource_(shaderSourceFor(common)) {
     drawOptions_.lightMarkers = common.lightMarkers;
     errors_.throwIfAny("start-up");
 }
@@ -29,6 +29,13 @@ HeadlessGpu::HeadlessGpu(const HeadlessCommon& common)
 void HeadlessGpu::draw(const Scene& scene) {
     upload_.sync(renderer_, meshes_, scene.model);
     renderer_.draw(scene, target_.renderTarget(), drawOptions_);
+    errors_.throwIfAny("drawing");
+}
+
+void HeadlessGpu::drawAsViewport(const Scene& scene) {
+    upload_.sync(renderer_, meshes_, scene.model);
+    if (!viewport_) viewport_ = std::make_unique<ViewportRenderer>(shaderSource_);
+    viewport_->draw(renderer_, scene, drawOptions_, target_.renderTarget());
     errors_.throwIfAny("drawing");
 }
 

@@ -7,6 +7,9 @@
 #include "model_upload.h"
 #include "offscreen_target.h"
 #include "phong_renderer.h"
+#include "viewport_renderer.h"
+
+#include <memory>
 
 namespace phong {
 
@@ -21,6 +24,8 @@ public:
     void render(const Scene& scene, Image& image);
     // Draws without reading back, for the benchmark.
     void draw(const Scene& scene);
+    // Draws as the window's viewport does (single-sampled, then FXAA) into the target.
+    void drawAsViewport(const Scene& scene);
 
     PhongRenderer& renderer() { return renderer_; }
     MeshCache& meshes() { return meshes_; }
@@ -32,6 +37,8 @@ private:
     bool targetFits_; // checked before the renderer and the target allocate anything
     PhongRenderer renderer_;
     OffscreenTarget target_;
+    std::unique_ptr<ViewportRenderer> viewport_; // made on first use: only --bench --viewport needs it
+    ShaderSource shaderSource_;
     DrawOptions drawOptions_;
     MeshCache meshes_;
     ModelUpload upload_;

@@ -25,16 +25,11 @@ void readWindowPixels(int width, int height, Image& image) {
     flipRows(image);
 }
 
-void presentToWindow(const OffscreenTarget& viewport, int width, int height, int x, int y) {
-    viewport.resolve();
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+void clearWindow(int width, int height) {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, width, height);
     glClearColor(0.06f, 0.06f, 0.07f, 1.0f); // behind the panels, where no viewport is
     glClear(GL_COLOR_BUFFER_BIT);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, viewport.resolvedFramebuffer());
-    glBlitFramebuffer(0, 0, viewport.width(), viewport.height(), x, y, x + viewport.width(), y + viewport.height(),
-                      GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    bindWindowFramebuffer(width, height);
 }
 
 void bindWindowFramebuffer(int width, int height) {

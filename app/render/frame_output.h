@@ -12,9 +12,9 @@ struct Image;
 void renderToImage(PhongRenderer& renderer, const Scene& scene, int width, int height, int samples,
                    const DrawOptions& options, Image& image);
 
-// Clears the window's framebuffer (width x height), copies the (resolved) viewport onto it with
-// its lower left corner at (x, y), and leaves it bound for the UI.
-void presentToWindow(const OffscreenTarget& viewport, int width, int height, int x = 0, int y = 0);
+// Clears the window's framebuffer (width x height) to the colour behind the panels, before the
+// viewport (ViewportRenderer) and the UI are drawn onto it.
+void clearWindow(int width, int height);
 // Reads the window framebuffer's back buffer, row 0 at the top (window screenshots).
 void readWindowPixels(int width, int height, Image& image);
 // Makes the window's own framebuffer the draw target again.

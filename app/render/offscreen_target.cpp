@@ -80,7 +80,7 @@ std::string offscreenSizeProblem(int width, int height, int samples) {
     return {};
 }
 
-OffscreenTarget::OffscreenTarget(int width, int height, int samples)
+OffscreenTarget::OffscreenTarget(int width, int height, int samples, bool stencil)
     : width_(width), height_(height), samples_(samples), resolveFramebuffer_(gl::Framebuffer::create()),
       resolvedColour_(gl::Texture::create()) {
     if (width <= 0 || height <= 0 || width > kMaxImageSide || height > kMaxImageSide)
@@ -110,8 +110,9 @@ OffscreenTarget::OffscreenTarget(int width, int height, int samples)
         requireComplete("multisampled");
     } else {
         glBindRenderbuffer(GL_RENDERBUFFER, depth_.id());
-        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.id());
+        glRenderbufferStorage(GL_RENDERBUFFER, stencil ? GL_DEPTH24_STENCIL8 : GL_DEPTH_COMPONENT24, width, height);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, stencil ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT,
+                                  GL_RENDERBUFFER, depth_.id());
     }
     glBindFramebuffer(GL_FRAMEBUFFER, resolveFramebuffer_.id());
     requireComplete("offscreen");

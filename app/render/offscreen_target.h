@@ -21,7 +21,8 @@ std::string offscreenSizeProblem(int width, int height, int samples);
 class OffscreenTarget {
 public:
     // RenderError when the framebuffer is incomplete (or `samples` is more than the GL allows).
-    OffscreenTarget(int width, int height, int samples = 0);
+    // With `stencil`, the depth buffer has 8 stencil bits too (single-sampled targets only).
+    OffscreenTarget(int width, int height, int samples = 0, bool stencil = false);
 
     int width() const { return width_; }
     int height() const { return height_; }

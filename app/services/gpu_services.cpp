@@ -57,6 +57,7 @@ std::string GpuServices::saveViewportScreenshot(const std::filesystem::path& pat
 std::string GpuServices::reloadShaders() {
     try {
         renderer_.reloadShaders();
+        viewport_.reloadShaders(source_);
         return "";
     } catch (const RenderError& e) {
         return e.what();

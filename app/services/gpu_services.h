@@ -6,12 +6,14 @@
 #include "phong_renderer.h"
 #include "frame_output.h"
 #include "thumbnail_cache.h"
+#include "viewport_renderer.h"
 
 namespace phong {
 
 class GpuServices final : public EditorServices {
 public:
-    GpuServices(PhongRenderer& renderer, ThumbnailCache& thumbnails) : renderer_(renderer), thumbnails_(thumbnails) {}
+    GpuServices(PhongRenderer& renderer, ViewportRenderer& viewport, ThumbnailCache& thumbnails, ShaderSource source)
+        : renderer_(renderer), viewport_(viewport), thumbnails_(thumbnails), source_(std::move(source)) {}
     void attach(const EditorContext& context) { context_ = &context; }
 
     ImTextureID thumbnail(std::string_view key, const Material& material) override;
@@ -24,7 +26,9 @@ public:
 
 private:
     PhongRenderer& renderer_;
+    ViewportRenderer& viewport_;
     ThumbnailCache& thumbnails_;
+    ShaderSource source_; // where F5 reads the viewport's FXAA program from
     const EditorContext* context_ = nullptr;
 };
 

@@ -61,8 +61,8 @@ GLFWwindow* createWindow(int width, int height, std::ostream& err) {
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
     glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
-    // The viewport is drawn with 4x MSAA into an offscreen target and copied onto the window, so
-    // the window's own framebuffer needs no samples (and works on X servers without MSAA visuals).
+    // The viewport is drawn single-sampled with FXAA (viewport_renderer.h), so the window's own
+    // framebuffer needs no samples (and works on X servers without MSAA visuals).
     glfwWindowHint(GLFW_SAMPLES, 0);
     GLFWwindow* window = glfwCreateWindow(width, height, "Phong material editor", nullptr, nullptr);
     if (!window) err << "phong-editor: cannot create an OpenGL 3.3 core window\n";
@@ -72,8 +72,8 @@ GLFWwindow* createWindow(int width, int height, std::ostream& err) {
 class Loop {
 public:
     Loop(GLFWwindow* window, const EditorWindowOptions& options, std::ostream& err)
-        : window_(window), options_(options), err_(err), renderer_(shaderSource()), thumbnails_(96, shaderSource()),
-          services_(renderer_, thumbnails_), ui_(services_, AppPaths::fromEnvironment()) {
+        : window_(window), options_(options), err_(err), renderer_(shaderSource()), viewport_(shaderSource()),
+          thumbnails_(96, shaderSource()), services_(renderer_, viewport_, thumbnails_, shaderSource()), ui_(services_, AppPaths::fromEnvironment()) {
         services_.attach(ui_.context());
         glfwSetWindowUserPointer(window_, &inbox_);
         glfwSetDropCallback(window_, onDrop);
@@ -192,16 +192,13 @@ private:
             const float sx = io.DisplayFramebufferScale.x, sy = io.DisplayFramebufferScale.y;
             const int x = static_cast<int>(r.x * sx), w = std::max(1, static_cast<int>(r.w * sx));
             const int h = std::max(1, static_cast<int>(r.h * sy)), y = std::max(0, height - static_cast<int>((r.y + r.h) * sy));
-            if (!viewport_ || viewport_->width() != w || viewport_->height() != h)
-                viewport_ = std::make_unique<OffscreenTarget>(w, h, kViewportSamples); // on resize only
-            renderer_.draw(c.document.scene(), viewport_->renderTarget(), GpuServices::drawOptionsFor(c));
-            presentToWindow(*viewport_, width, height, x, y);
+            clearWindow(width, height);
+            viewport_.draw(renderer_, c.document.scene(), GpuServices::drawOptionsFor(c), RenderTarget{0, x, y, w, h, 0});
+            bindWindowFramebuffer(width, height);
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         }
         return requests.quit;
     }
-
-    static constexpr int kViewportSamples = 4;
 
     void writeScreenshot(const std::filesystem::path& path) {
         int width = 0, height = 0;
@@ -222,13 +219,13 @@ private:
     std::ostream& err_;
     WindowInbox inbox_;
     PhongRenderer renderer_;
+    ViewportRenderer viewport_; // the scene single-sampled, then FXAA: the window's viewport
     ThumbnailCache thumbnails_;
     GpuServices services_;
     EditorUi ui_;
     ModelUpload upload_;
     std::uint64_t lastSignature_ = 0;
     bool unsettled_ = true;
-    std::unique_ptr<OffscreenTarget> viewport_; // the scene, 4x MSAA, at the window's size
 };
 
 // ImGui's context and backends for the window's lifetime, and the ini file under XDG_CONFIG_HOME.

@@ -21,9 +21,10 @@ namespace phong::test {
 // screenshots here are made by the same code as in the editor.
 struct OffscreenEditorGpu {
     PhongRenderer renderer;
+    ViewportRenderer viewport{ShaderSource()};
     ThumbnailCache thumbnails{48};
     ModelUpload upload;
-    GpuServices services{renderer, thumbnails};
+    GpuServices services{renderer, viewport, thumbnails, ShaderSource()};
 };
 
 class UiHarness {

@@ -1,0 +1,94 @@
+#include "viewport_renderer.h"
+
+namespace phong {
+namespace {
+
+const std::vector<std::string> kFxaaVertexFiles = {"fullscreen.vert"};
+const std::vector<std::string> kFxaaFragmentFiles = {"fxaa.frag"};
+
+void fullScreenTriangle(GLuint emptyVertexArray) {
+    glBindVertexArray(emptyVertexArray);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+}
+
+void copyColour(GLuint from, GLuint to, int width, int height, int toX, int toY) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, from);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to);
+    glBlitFramebuffer(0, 0, width, height, toX, toY, toX + width, toY + height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+}
+
+} // namespace
+
+ViewportRenderer::FxaaProgram ViewportRenderer::buildFxaa(const ShaderSource& source, bool edgeMask) {
+    const std::vector<std::string> defines = edgeMask ? std::vector<std::string>{"FXAA_EDGE_MASK"} : std::vector<std::string>{};
+    FxaaProgram p;
+    p.program = std::make_unique<ShaderProgram>(edgeMask ? "FXAA edge mask program" : "FXAA program",
+                                                source.compose(defines, kFxaaVertexFiles),
+                                                source.compose(defines, kFxaaFragmentFiles), kFxaaVertexFiles, kFxaaFragmentFiles);
+    p.scene = p.program->uniform("uScene");
+    p.destination = p.program->uniform("uDestination");
+    return p;
+}
+
+ViewportRenderer::ViewportRenderer(const ShaderSource& source)
+    : edgeMask_(buildFxaa(source, true)), fxaa_(buildFxaa(source, false)), emptyVertexArray_(gl::VertexArray::create()) {}
+
+void ViewportRenderer::reloadShaders(const ShaderSource& source) {
+    FxaaProgram edgeMask = buildFxaa(source, true), fxaa = buildFxaa(source, false); // both, or neither
+    edgeMask_ = std::move(edgeMask);
+    fxaa_ = std::move(fxaa);
+}
+
+void ViewportRenderer::usePass(const FxaaProgram& p, int width, int height) const {
+    p.program->use();
+    glUniform1i(p.scene, 0);
+    glUniform4f(p.destination, 0.0f, 0.0f, static_cast<float>(width), static_cast<float>(height));
+}
+
+void ViewportRenderer::draw(PhongRenderer& renderer, const Scene& scene, const DrawOptions& options,
+                            const RenderTarget& destination) {
+    const int w = destination.width, h = destination.height;
+    if (!scene_ || scene_->width() != w || scene_->height() != h) {
+        scene_ = std::make_unique<OffscreenTarget>(w, h, 0);
+        output_ = std::make_unique<OffscreenTarget>(w, h, 0, /*stencil=*/true);
+    }
+    renderer.draw(scene, scene_->renderTarget(), options);
+
+    // 1. Every pixel as drawn, and no edge marked yet.
+    copyColour(scene_->resolvedFramebuffer(), output_->resolvedFramebuffer(), w, h, 0, 0);
+    output_->bind();
+    glClearStencil(0);
+    glClear(GL_STENCIL_BUFFER_BIT);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    glDisable(GL_CULL_FACE);
+    glEnable(GL_STENCIL_TEST);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, scene_->texture());
+
+    // 2. Mark the edges: a cheap test of five texels, colour untouched.
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glStencilFunc(GL_ALWAYS, 1, 0xff);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+    usePass(edgeMask_, w, h);
+    fullScreenTriangle(emptyVertexArray_.id());
+
+    // 3. Blend along the edges, only where marked: the stencil test rejects the other pixels
+    //    before the shader runs (most of the image, so the pass costs what its edges do).
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glStencilFunc(GL_EQUAL, 1, 0xff);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    usePass(fxaa_, w, h);
+    fullScreenTriangle(emptyVertexArray_.id());
+    glDisable(GL_STENCIL_TEST);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glUseProgram(0);
+    glEnable(GL_DEPTH_TEST);
+
+    // 4. Onto the destination rectangle.
+    copyColour(output_->resolvedFramebuffer(), destination.framebuffer, w, h, destination.x, destination.y);
+    glBindFramebuffer(GL_FRAMEBUFFER, destination.framebuffer);
+}
+
+} // namespace phong

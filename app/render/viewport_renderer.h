@@ -1,0 +1,45 @@
+#pragma once
+// How the window's viewport is drawn (and `--bench --viewport` measures): the scene single-sampled
+// into an offscreen target of the viewport's size, so the renderer's deferred path lights each
+// pixel once, then FXAA (shaders/fxaa.frag) smooths its edges: one pass marks them in a stencil
+// buffer, a second blends only there, and the result is copied into the destination rectangle. It replaced 4x MSAA with forward shading, which lit every sample of a
+// triangle's edge pixels: 2 to 6 times the cost on llvmpipe (README, Speed).
+#include "offscreen_target.h"
+#include "phong_renderer.h"
+#include "shader_program.h"
+#include "shader_source.h"
+
+#include <memory>
+
+namespace phong {
+
+class ViewportRenderer {
+public:
+    // RenderError when the FXAA program does not compile.
+    explicit ViewportRenderer(const ShaderSource& source);
+
+    // Draws `scene` at the destination's size and writes it, antialiased, into `destination`
+    // (which must be single-sampled: the window's framebuffer or an offscreen target's). The
+    // offscreen target is reallocated only when the size changes.
+    void draw(PhongRenderer& renderer, const Scene& scene, const DrawOptions& options, const RenderTarget& destination);
+
+    // The last frame before antialiasing (for tests: FXAA leaves pixels away from edges alone).
+    const OffscreenTarget* sceneTarget() const { return scene_.get(); }
+    // Reads the FXAA program again (F5, with --shader-dir); on a compile error keeps the old one.
+    void reloadShaders(const ShaderSource& source);
+
+private:
+    struct FxaaProgram {
+        std::unique_ptr<ShaderProgram> program;
+        GLint scene = -1, destination = -1;
+    };
+    static FxaaProgram buildFxaa(const ShaderSource& source, bool edgeMask);
+    void usePass(const FxaaProgram& p, int width, int height) const;
+
+    FxaaProgram edgeMask_, fxaa_;
+    std::unique_ptr<OffscreenTarget> scene_;  // single-sampled, the viewport's size: what the renderer draws
+    std::unique_ptr<OffscreenTarget> output_; // the same size, with stencil: the antialiased image
+    gl::VertexArray emptyVertexArray_;
+};
+
+} // namespace phong
