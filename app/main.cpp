@@ -17,7 +17,7 @@ struct CommandLine {
     std::string file;
     bool headless = false;
     std::vector<std::string> presets;
-    std::string replay, out, size = "512x512", expect, model, primitive = "sphere", shaderDir, screenshot, camera, windowSize;
+    std::string replay, out, size = "512x512", expect, model, primitive = "sphere", shaderDir, screenshot, camera, windowSize, frameLog;
     bool render = false, bench = false, viewport = false, quiet = false, markers = false, fresh = false;
     int tolerance = 2, lights = 1, frames = 100, msaa = 0, quitAfterFrames = 0;
     double maxFraction = 0.001;
@@ -107,6 +107,7 @@ int run(int argc, char** argv) {
     app.add_option("--shader-dir", c.shaderDir, "Read GLSL from this folder instead of the embedded copies (F5 reloads)");
     app.add_option("--window-size", c.windowSize, "Window: open at this size, WxH (default 1320x820)");
     app.add_option("--screenshot", c.screenshot, "Window: write the whole window to this PNG once the first frames are drawn");
+    app.add_option("--frame-log", c.frameLog, "Window: write every frame's time to this CSV file (t_s,ms) when the editor ends");
     app.add_option("--quit-after-frames", c.quitAfterFrames, "Window: quit after this many frames");
     app.add_flag("--fresh", c.fresh, "Window: start on the default scene instead of the last one");
     app.set_version_flag("--version", "phong-editor 0.1.0");
@@ -138,6 +139,7 @@ int run(int argc, char** argv) {
     EditorWindowOptions window;
     if (!c.file.empty()) window.openFile = c.file;
     if (!c.screenshot.empty()) window.screenshot = c.screenshot;
+    if (!c.frameLog.empty()) window.frameLog = c.frameLog;
     window.quitAfterFrames = c.quitAfterFrames;
     if (!c.windowSize.empty()) {
         const std::optional<ImageSize> windowSize = parseImageSize(c.windowSize);

@@ -14,10 +14,12 @@
 #include "model_upload.h"
 #include "render_error.h"
 
+#include "phong/core/atomic_file.h"
 #include "phong/core/diagnostics.h"
 
 #include <GLFW/glfw3.h>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
@@ -86,6 +88,8 @@ public:
     int run() {
         int framesToDraw = 3;
         int frame = 0;
+        const auto began = std::chrono::steady_clock::now();
+        if (options_.frameLog) frameLog_.reserve(1 << 20); // no allocation in the loop for a long run
         for (;;) {
             // The window's close button asks as Quit does: the editor ends when the UI says so.
             if (glfwWindowShouldClose(window_)) {
@@ -117,12 +121,30 @@ public:
             if (options_.screenshot && frame == 3) writeScreenshot(*options_.screenshot);
             glfwSwapBuffers(window_);
             ui_.autosave();
-            if (timed)
-                ui_.recordFrameTime(std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - start).count());
+            const auto end = std::chrono::steady_clock::now();
+            if (timed) ui_.recordFrameTime(std::chrono::duration<float, std::milli>(end - start).count());
+            if (options_.frameLog && frameLog_.size() < frameLog_.capacity())
+                frameLog_.push_back({std::chrono::duration<float>(start - began).count(),
+                                     std::chrono::duration<float, std::milli>(end - start).count()});
             if (options_.quitAfterFrames > 0 && frame >= options_.quitAfterFrames) break;
         }
         ui_.autosave();
+        if (options_.frameLog) writeFrameLog(*options_.frameLog);
         return exit_code::kOk;
+    }
+
+    void writeFrameLog(const std::filesystem::path& path) {
+        std::string csv = "t_s,ms\n";
+        char line[64];
+        for (const auto& [t, ms] : frameLog_) {
+            std::snprintf(line, sizeof line, "%.4f,%.3f\n", t, ms);
+            csv += line;
+        }
+        try {
+            writeFileAtomically(path, csv);
+        } catch (const InputError& e) {
+            err_ << "phong-editor: " << e.what() << "\n";
+        }
     }
 
     void restoreWorkspace(const WorkspaceState& state) {
@@ -224,6 +246,7 @@ private:
     GpuServices services_;
     EditorUi ui_;
     ModelUpload upload_;
+    std::vector<std::pair<float, float>> frameLog_; // --frame-log: start (s) and duration (ms) of each frame
     std::uint64_t lastSignature_ = 0;
     bool unsettled_ = true;
 };

@@ -14,6 +14,9 @@ struct EditorWindowOptions {
     bool sizeGiven = false;                          // --window-size was given: it wins over the saved size
     bool restoreLastScene = true;
     std::optional<std::filesystem::path> shaderDir;
+    // --frame-log: every drawn frame's time, written as CSV (t_s,ms) when the editor ends, for
+    // benchmarks that drive the window (tests/bench/window_drag.sh).
+    std::optional<std::filesystem::path> frameLog;
 };
 
 // Returns an exit code (headless/exit_codes.h); kNoContext when no window can be opened.

@@ -4,7 +4,9 @@
 #include "support/test_paths.h"
 #include "xvfb_server.h"
 
+#include <cstdio>
 #include <gtest/gtest.h>
+#include <sstream>
 
 using namespace phong;
 using phong::test::TempDir;
@@ -56,6 +58,31 @@ TEST(WindowSmoke, OpensDrawsShowsThePanelsAndTheSphereAndQuits) {
     EXPECT_GT(brightPixels(image, 0, 0, 200, 18), 20);
     // The imgui.ini layout went under XDG_CONFIG_HOME.
     EXPECT_TRUE(std::filesystem::exists(home / "config" / "phong-editor" / "imgui.ini"));
+}
+
+TEST(WindowSmoke, TheFrameLogHasALineForEveryFrameDrawn) {
+    phong::test::XvfbServer xvfb(1400, 900);
+    if (!xvfb.ok()) GTEST_SKIP() << xvfb.error();
+    TempDir home;
+    const std::string log = (home / "frames.csv").string();
+    ASSERT_EQ(phong::test::runWithDisplay(xvfb.display(), home.path().string(),
+                                          {kEditor, "--fresh", "--frame-log", log, "--quit-after-frames", "7"}),
+              0);
+    std::istringstream lines(phong::test::readText(log));
+    std::string line;
+    std::getline(lines, line);
+    EXPECT_EQ(line, "t_s,ms");
+    int frames = 0;
+    double lastStart = -1.0;
+    while (std::getline(lines, line)) {
+        double t = 0.0, ms = 0.0;
+        ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf", &t, &ms), 2) << line;
+        EXPECT_GE(t, lastStart); // in order
+        EXPECT_GT(ms, 0.0);
+        lastStart = t;
+        ++frames;
+    }
+    EXPECT_EQ(frames, 7);
 }
 
 TEST(WindowSmoke, OpensAFileGivenOnTheCommandLine) {

@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# The window's frame times while a slider is dragged, under Xvfb: the editor opens a model
+# (the Stanford bunny by default) at 1320x820, xdotool drags the Material panel's kd slider across
+# over about 3 s, and the editor's --frame-log gives every frame's time. Prints the frames drawn
+# during the drag, frames per second, and the median, 95th percentile and longest frame.
+# A benchmark, not a test (it needs xdotool: apt-get install xdotool).
+#   tests/bench/window_drag.sh [path/to/phong-editor] [model.obj]
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+editor=${1:-$here/../../build/release/bin/phong-editor}
+model=${2:-$here/../../../shared/models/stanford-bunny.obj}
+command -v xdotool >/dev/null || { echo "needs xdotool: apt-get install xdotool" >&2; exit 2; }
+[ -f "$model" ] || { echo "no model at $model" >&2; exit 2; }
+display=:$((300 + $$ % 100))
+home=$(mktemp -d)
+Xvfb "$display" -screen 0 1400x900x24 -nolisten tcp >/dev/null 2>&1 &
+xvfb=$!
+trap 'kill $xvfb 2>/dev/null; wait 2>/dev/null; rm -rf "$home"' EXIT
+sleep 1
+export DISPLAY=$display
+XDG_CONFIG_HOME=$home XDG_DATA_HOME=$home XDG_STATE_HOME=$home \
+  "$editor" --fresh "$model" --window-size 1320x820 --frame-log "$home/frames.csv" &
+editor_pid=$!
+sleep 6 # start, load, first frames
+# The kd slider of the default layout at 1320x820 (the Material panel, left column).
+y=363
+xdotool mousemove 40 $y mousedown 1
+drag_start=$(date +%s.%N)
+for x in $(seq 40 4 220); do xdotool mousemove "$x" $y; sleep 0.06; done
+xdotool mouseup 1
+drag_end=$(date +%s.%N)
+sleep 1
+xdotool mousemove 20 8 click 1 # File > Quit (Xvfb has no window manager to give keys focus)
+sleep 0.8
+xdotool mousemove 25 122 click 1
+wait $editor_pid || true
+python3 - "$home/frames.csv" "$drag_start" "$drag_end" <<'PY'
+import sys
+rows = [tuple(map(float, l.split(","))) for l in open(sys.argv[1]).read().split("\n")[1:] if l]
+# The log's times count from the loop's start; the drag's from the clock: take the frames drawn
+# in the busiest 3 s stretch, which is the drag (the editor is idle before and after).
+duration = float(sys.argv[3]) - float(sys.argv[2])
+best = []
+for i, (t, _) in enumerate(rows):
+    window = [r for r in rows[i:] if r[0] < t + duration]
+    if len(window) > len(best): best = window
+ms = sorted(r[1] for r in best)
+if not ms: sys.exit("no frames during the drag")
+pick = lambda q: ms[min(len(ms) - 1, int(q * len(ms)))]
+print("| frames during the %.1f s drag | frames/s | median ms | p95 ms | longest ms |" % duration)
+print("|---:|---:|---:|---:|---:|")
+print("| %d | %.1f | %.1f | %.1f | %.1f |" % (len(ms), len(ms) / duration, pick(0.5), pick(0.95), ms[-1]))
+PY
