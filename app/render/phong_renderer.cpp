@@ -56,10 +56,6 @@ std::vector<std::string> variantDefines(ShadingModel shading, DebugView view, Ou
     return d;
 }
 
-int enabledLights(const Scene& scene) {
-    return static_cast<int>(std::count_if(scene.lights.begin(), scene.lights.end(), [](const PointLight& l) { return l.enabled; }));
-}
-
 // The light counts programs are compiled for (lightSlots()): one table.
 constexpr int kLightSlotSteps[] = {0, 1, 2, 4, 8, 16, 32, 64};
 static_assert(kLightSlotSteps[std::size(kLightSlotSteps) - 1] == kMaxLights);
@@ -95,16 +91,25 @@ PhongRenderer::PhongRenderer(ShaderSource source) : source_(std::move(source)) {
     glBufferData(GL_UNIFORM_BUFFER, sizeof(materialData_), nullptr, GL_DYNAMIC_DRAW);
     glBindBuffer(GL_UNIFORM_BUFFER, 0);
     emptyVertexArray_ = gl::VertexArray::create();
-    flat_ = buildFlatProgram();
-    gbufferProgram_ = buildGBufferProgram();
-    partId_ = buildPartIdProgram();
-    outline_ = buildOutlineProgram();
     markerMesh_ = GpuMesh(makeSphere(16, 8));
-    // The default scene's programs now, not on the first frame.
-    const Scene defaults = defaultScene();
-    for (const bool deferred : {false, true})
-        programFor(Variant{defaults.shading, defaults.view, defaults.output, defaults.attenuation.mode,
-                           lightSlots(enabledLights(defaults)), deferred});
+    // Programs are compiled when first drawn with, not here (see gbufferProgram()).
+}
+
+const PhongRenderer::GBufferProgram& PhongRenderer::gbufferProgram() {
+    if (!gbufferProgram_.program) gbufferProgram_ = buildGBufferProgram();
+    return gbufferProgram_;
+}
+const PhongRenderer::FlatProgram& PhongRenderer::flatProgram() {
+    if (!flat_.program) flat_ = buildFlatProgram();
+    return flat_;
+}
+const PhongRenderer::PartIdProgram& PhongRenderer::partIdProgram() {
+    if (!partId_.program) partId_ = buildPartIdProgram();
+    return partId_;
+}
+const PhongRenderer::OutlineProgram& PhongRenderer::outlineProgram() {
+    if (!outline_.program) outline_ = buildOutlineProgram();
+    return outline_;
 }
 
 PhongRenderer::LightingProgram PhongRenderer::buildLightingProgram(const Variant& v) const {
@@ -202,11 +207,12 @@ const PhongRenderer::LightingProgram& PhongRenderer::programFor(const Variant& v
 }
 
 void PhongRenderer::reloadShaders() {
-    // Build the replacements first: a typo in a shader must not leave the renderer without programs.
-    FlatProgram flat = buildFlatProgram();
-    GBufferProgram gbuffer = buildGBufferProgram();
-    PartIdProgram partId = buildPartIdProgram();
-    OutlineProgram outline = buildOutlineProgram();
+    // Build the replacements first (those in use): a typo in a shader must not leave the renderer
+    // without programs.
+    FlatProgram flat = flat_.program ? buildFlatProgram() : FlatProgram{};
+    GBufferProgram gbuffer = gbufferProgram_.program ? buildGBufferProgram() : GBufferProgram{};
+    PartIdProgram partId = partId_.program ? buildPartIdProgram() : PartIdProgram{};
+    OutlineProgram outline = outline_.program ? buildOutlineProgram() : OutlineProgram{};
     std::map<int, LightingProgram> rebuilt;
     for (const auto& [key, program] : programs_) {
         rebuilt.emplace(key, buildLightingProgram(program.variant));
@@ -360,11 +366,11 @@ void PhongRenderer::drawDeferred(const Scene& scene, const Frame& f) {
     gbuffer_.ensureSize(t.width, t.height);
     gbuffer_.bind();
     glClear(GL_DEPTH_BUFFER_BIT);
-    gbufferProgram_.program->use();
-    glUniformMatrix4fv(gbufferProgram_.modelView, 1, GL_FALSE, glm::value_ptr(f.modelView));
-    glUniformMatrix4fv(gbufferProgram_.projection, 1, GL_FALSE, glm::value_ptr(f.projection));
-    glUniformMatrix3fv(gbufferProgram_.normalMatrix, 1, GL_FALSE, glm::value_ptr(f.normalMatrix));
-    drawParts(gbufferProgram_.materialIndex);
+    gbufferProgram().program->use();
+    glUniformMatrix4fv(gbufferProgram().modelView, 1, GL_FALSE, glm::value_ptr(f.modelView));
+    glUniformMatrix4fv(gbufferProgram().projection, 1, GL_FALSE, glm::value_ptr(f.projection));
+    glUniformMatrix3fv(gbufferProgram().normalMatrix, 1, GL_FALSE, glm::value_ptr(f.normalMatrix));
+    drawParts(gbufferProgram().materialIndex);
 
     // 2. The target takes the scene's depth (for the overlays, and to light covered pixels only).
     glBindFramebuffer(GL_READ_FRAMEBUFFER, gbuffer_.framebuffer());
@@ -438,11 +444,11 @@ int PhongRenderer::pickPart(const Scene& scene, int width, int height, int x, in
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
     setCulling(scene);
-    partId_.program->use();
+    partIdProgram().program->use();
     const glm::mat4 mvp = f.projection * f.modelView;
-    glUniformMatrix4fv(partId_.modelViewProjection, 1, GL_FALSE, glm::value_ptr(mvp));
+    glUniformMatrix4fv(partIdProgram().modelViewProjection, 1, GL_FALSE, glm::value_ptr(mvp));
     for (std::size_t i = 0; i < parts_.size(); ++i) {
-        glUniform1i(partId_.part, static_cast<GLint>(i));
+        glUniform1i(partIdProgram().part, static_cast<GLint>(i));
         mesh_.drawRange(parts_[i].firstIndex, parts_[i].indexCount);
     }
     glDisable(GL_CULL_FACE);
@@ -463,22 +469,22 @@ void PhongRenderer::drawOutline(const Frame& f, int part, float width) {
     glViewport(0, 0, t.width, t.height);
     glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    flat_.program->use();
+    flatProgram().program->use();
     const glm::mat4 mvp = f.projection * f.modelView;
-    glUniformMatrix4fv(flat_.modelViewProjection, 1, GL_FALSE, glm::value_ptr(mvp));
-    glUniform4f(flat_.colour, 1.0f, 1.0f, 1.0f, 1.0f);
+    glUniformMatrix4fv(flatProgram().modelViewProjection, 1, GL_FALSE, glm::value_ptr(mvp));
+    glUniform4f(flatProgram().colour, 1.0f, 1.0f, 1.0f, 1.0f);
     const MeshPart& p = parts_[static_cast<std::size_t>(part)];
     mesh_.drawRange(p.firstIndex, p.indexCount);
     // 2. A band around it, over everything in the target.
     glBindFramebuffer(GL_FRAMEBUFFER, t.framebuffer);
     glViewport(t.x, t.y, t.width, t.height);
     glDisable(GL_DEPTH_TEST);
-    outline_.program->use();
-    glUniform4f(outline_.viewport, static_cast<float>(t.x), static_cast<float>(t.y), static_cast<float>(t.width),
+    outlineProgram().program->use();
+    glUniform4f(outlineProgram().viewport, static_cast<float>(t.x), static_cast<float>(t.y), static_cast<float>(t.width),
                 static_cast<float>(t.height));
-    glUniform1f(outline_.radius, std::max(1.0f, width));
-    glUniform4f(outline_.colour, 1.0f, 0.62f, 0.15f, 1.0f);
-    glUniform1i(outline_.mask, 0);
+    glUniform1f(outlineProgram().radius, std::max(1.0f, width));
+    glUniform4f(outlineProgram().colour, 1.0f, 0.62f, 0.15f, 1.0f);
+    glUniform1i(outlineProgram().mask, 0);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, maskTarget_.colour.id());
     glBindVertexArray(emptyVertexArray_.id());
@@ -489,9 +495,9 @@ void PhongRenderer::drawOutline(const Frame& f, int part, float width) {
 }
 
 void PhongRenderer::drawWireframe(const glm::mat4& modelViewProjection) {
-    flat_.program->use();
-    glUniformMatrix4fv(flat_.modelViewProjection, 1, GL_FALSE, glm::value_ptr(modelViewProjection));
-    glUniform4f(flat_.colour, 0.05f, 0.05f, 0.05f, 1.0f);
+    flatProgram().program->use();
+    glUniformMatrix4fv(flatProgram().modelViewProjection, 1, GL_FALSE, glm::value_ptr(modelViewProjection));
+    glUniform4f(flatProgram().colour, 0.05f, 0.05f, 0.05f, 1.0f);
     glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
     glEnable(GL_POLYGON_OFFSET_LINE);
     glPolygonOffset(-1.0f, -1.0f); // lines win the depth test against their own faces
@@ -504,21 +510,21 @@ void PhongRenderer::drawWireframe(const glm::mat4& modelViewProjection) {
 
 void PhongRenderer::drawMarkers(const Scene& scene, const glm::mat4& view, const glm::mat4& projection, int highlighted,
                                 int hovered) {
-    flat_.program->use();
+    flatProgram().program->use();
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         const PointLight& light = scene.lights[i];
         const bool selected = static_cast<int>(i) == highlighted, underMouse = static_cast<int>(i) == hovered;
         const bool emphasised = selected;
         const float radius = selected || underMouse ? kLightMarkerEmphasisedRadius : kLightMarkerRadius;
         const glm::mat4 model = glm::scale(glm::translate(glm::mat4(1.0f), light.position), glm::vec3(radius));
-        glUniformMatrix4fv(flat_.modelViewProjection, 1, GL_FALSE, glm::value_ptr(projection * view * model));
+        glUniformMatrix4fv(flatProgram().modelViewProjection, 1, GL_FALSE, glm::value_ptr(projection * view * model));
         const glm::vec3 c = light.enabled ? glm::clamp(glm::max(light.ld, light.ls), 0.0f, 1.0f) : glm::vec3(0.35f);
         if (emphasised) {
-            glUniform4f(flat_.colour, 1.0f, 0.8f, 0.2f, 1.0f);
+            glUniform4f(flatProgram().colour, 1.0f, 0.8f, 0.2f, 1.0f);
         } else if (underMouse) { // lighter: it would be picked
-            glUniform4f(flat_.colour, 0.5f + 0.5f * c.r, 0.5f + 0.5f * c.g, 0.5f + 0.5f * c.b, 1.0f);
+            glUniform4f(flatProgram().colour, 0.5f + 0.5f * c.r, 0.5f + 0.5f * c.g, 0.5f + 0.5f * c.b, 1.0f);
         } else {
-            glUniform4f(flat_.colour, c.r, c.g, c.b, 1.0f);
+            glUniform4f(flatProgram().colour, c.r, c.g, c.b, 1.0f);
         }
         markerMesh_.draw();
     }

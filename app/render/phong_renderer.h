@@ -44,7 +44,8 @@ struct DrawOptions {
 
 class PhongRenderer {
 public:
-    // Compiles the default variant; RenderError when the GL context is not 3.3 core or a shader fails.
+    // RenderError when the GL context is not 3.3 core. Programs are compiled when first used: a
+    // shader that fails to compile is a RenderError from the draw that needs it.
     explicit PhongRenderer(ShaderSource source = {});
 
     // Uploads the model's mesh; `normalization` is applied before the scene's model transform.
@@ -146,6 +147,12 @@ private:
     FlatProgram buildFlatProgram() const;
     PartIdProgram buildPartIdProgram() const;
     OutlineProgram buildOutlineProgram() const;
+    // Each built on first use: a command compiles only the programs it draws with (--render: the
+    // G-buffer and one lighting program; markers, picking and outlines only in the window).
+    const GBufferProgram& gbufferProgram();
+    const FlatProgram& flatProgram();
+    const PartIdProgram& partIdProgram();
+    const OutlineProgram& outlineProgram();
     Frame frameFor(const Scene& scene, const RenderTarget& target) const;
     void uploadLights(const Scene& scene, Frame& f);
     void uploadMaterials(const Scene& scene);

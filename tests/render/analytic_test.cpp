@@ -216,8 +216,8 @@ TEST_P(Analytic, EveryLightCountMatchesTheReferenceAndCompilesOnlyAtPowersOfTwo)
     const std::size_t before = renderer->programsCompiled();
     for (int count = 1; count <= 9; ++count) {
         const float a = 0.7f * static_cast<float>(count);
-        scene.lights.push_back(PointLight{"l" + std::to_string(count), {0.6f * std::cos(a), 0.5f * std::sin(a), 0.35f + 0.05f * count},
-                                          {0.12f, 0.06f + 0.01f * count, 0.1f}, {0.15f, 0.1f, 0.05f * count}, true});
+        scene.lights.push_back(PointLight{"l" + std::to_string(count), {0.6f * std::cos(a), 0.5f * std::sin(a), 0.35f + 0.05f * static_cast<float>(count)},
+                                          {0.12f, 0.06f + 0.01f * static_cast<float>(count), 0.1f}, {0.15f, 0.1f, 0.05f * static_cast<float>(count)}, true});
         int compared = 0;
         EXPECT_EQ(compareWithReference(scene, render(scene), &compared), "") << count << " lights";
         EXPECT_GT(compared, kSize * kSize / 3);
