@@ -19,6 +19,7 @@ add_library(phong_core
   src/mtl.cpp
   src/obj_text.cpp
   src/obj_loader.cpp
+  src/vertex_cache.cpp
   src/preset.cpp
   src/polygon_triangulation.cpp
   src/primitives.cpp

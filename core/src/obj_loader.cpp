@@ -2,6 +2,7 @@
 // (polygon_triangulation), normals from the file or generated with a crease angle, the MTL files
 // read through readInputFile.
 #include "obj_text.h"
+#include "vertex_cache.h"
 #include "polygon_triangulation.h"
 #include "position_weld.h"
 #include "phong/core/input_file.h"
@@ -110,6 +111,11 @@ void orderIntoParts(const ObjText& obj, const std::vector<std::uint32_t>& triang
         }
         mesh.indices = std::move(sorted);
     }
+    // Each part's triangles in an order that reuses cached vertices (about a third faster to draw
+    // on llvmpipe than a shuffled order; see vertex_cache.h).
+    for (std::size_t p = 0; p + 1 < count.size(); ++p)
+        optimizeVertexCacheOrder(std::span(mesh.indices).subspan(3 * count[p], 3 * (count[p + 1] - count[p])),
+                                 mesh.vertices.size());
     // Names a user can tell apart: the object's name, with its material where the object has
     // several; the file's name for faces outside any object.
     const std::string stem = path.stem().string().empty() ? std::string("model") : path.stem().string();

@@ -4,6 +4,8 @@
 #include "phong/core/mesh.h"
 #include "support/test_paths.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -150,4 +152,82 @@ TEST(ObjReader, ASmoothSurfaceWithoutNormalsComesOutSmooth) {
     const ObjModel m = parseObj(text.str(), "smooth.obj");
     EXPECT_EQ(m.mesh.vertices.size(), static_cast<std::size_t>(slices * (stacks - 1)));
     for (const Vertex& v : m.mesh.vertices) EXPECT_GT(glm::dot(v.normal, glm::normalize(v.position)), 0.99f);
+}
+
+namespace {
+
+// The average cache miss ratio of an index list: vertices a 16-entry FIFO cache misses, per
+// triangle (1 is one new vertex per triangle, as a long strip; 3 is no reuse at all).
+double averageCacheMissRatio(const std::vector<std::uint32_t>& indices) {
+    std::vector<std::uint32_t> fifo;
+    std::size_t misses = 0;
+    for (const std::uint32_t i : indices) {
+        if (std::find(fifo.begin(), fifo.end(), i) != fifo.end()) continue;
+        ++misses;
+        fifo.push_back(i);
+        if (fifo.size() > 16) fifo.erase(fifo.begin());
+    }
+    return static_cast<double>(misses) / static_cast<double>(indices.size() / 3);
+}
+
+// A triangle by its corner positions, rotated to start at the smallest: the same triangle with
+// the same winding compares equal whatever corner it is written from.
+std::array<std::array<float, 3>, 3> canonical(const MeshData& mesh, std::size_t t) {
+    std::array<std::array<float, 3>, 3> corners;
+    for (std::size_t k = 0; k < 3; ++k) {
+        const glm::vec3 p = mesh.vertices[mesh.indices[3 * t + k]].position;
+        corners[k] = {p.x, p.y, p.z};
+    }
+    const auto first = std::min_element(corners.begin(), corners.end()) - corners.begin();
+    std::rotate(corners.begin(), corners.begin() + first, corners.end());
+    return corners;
+}
+
+} // namespace
+
+TEST(ObjReader, TrianglesAreOrderedForTheVertexCacheAndStayTheSameTriangles) {
+    // A 40x40 grid whose triangles come in a shuffled order (a fixed linear congruential shuffle).
+    constexpr int kSide = 41;
+    std::ostringstream text;
+    for (int y = 0; y < kSide; ++y)
+        for (int x = 0; x < kSide; ++x) text << "v " << x << ' ' << y << " 0\n";
+    std::vector<std::array<int, 3>> triangles;
+    for (int y = 0; y + 1 < kSide; ++y)
+        for (int x = 0; x + 1 < kSide; ++x) {
+            const int a = y * kSide + x + 1, b = a + 1, c = a + kSide, d = c + 1;
+            triangles.push_back({a, b, d});
+            triangles.push_back({a, d, c});
+        }
+    std::uint32_t state = 12345;
+    for (std::size_t i = triangles.size() - 1; i > 0; --i) {
+        state = state * 1664525u + 1013904223u;
+        std::swap(triangles[i], triangles[state % (i + 1)]);
+    }
+    std::vector<std::uint32_t> fileOrder;
+    for (const auto& t : triangles) {
+        text << "f " << t[0] << ' ' << t[1] << ' ' << t[2] << "\n";
+        for (const int i : t) fileOrder.push_back(static_cast<std::uint32_t>(i - 1));
+    }
+    const MeshData mesh = parseObj(text.str(), "grid.obj").mesh;
+    ASSERT_EQ(mesh.triangleCount(), triangles.size());
+    EXPECT_GT(averageCacheMissRatio(fileOrder), 2.5); // shuffled: almost no reuse
+    EXPECT_LT(averageCacheMissRatio(mesh.indices), 0.9); // reordered: each vertex about once
+
+    // The same triangles, each with its winding.
+    std::vector<std::array<std::array<float, 3>, 3>> expected, drawn;
+    for (const auto& t : triangles) {
+        std::array<std::array<float, 3>, 3> corners;
+        for (std::size_t k = 0; k < 3; ++k) {
+            const int i = t[k] - 1;
+            corners[k] = {static_cast<float>(i % kSide), static_cast<float>(i / kSide), 0.0f};
+        }
+        std::rotate(corners.begin(), std::min_element(corners.begin(), corners.end()), corners.end());
+        expected.push_back(corners);
+    }
+    for (std::size_t t = 0; t < mesh.triangleCount(); ++t) drawn.push_back(canonical(mesh, t));
+    std::sort(expected.begin(), expected.end());
+    std::sort(drawn.begin(), drawn.end());
+    EXPECT_EQ(drawn, expected);
+    // And the same order every time.
+    EXPECT_EQ(parseObj(text.str(), "grid.obj").mesh.indices, mesh.indices);
 }

@@ -1,0 +1,14 @@
+#pragma once
+// Triangle order for the GPU's vertex cache: within each part (an index range), triangles are
+// reordered so that vertices shared by neighbouring triangles are reused while still cached, which
+// saves vertex shading and primitive assembly on llvmpipe. Tom Forsyth's greedy algorithm
+// ("Linear-Speed Vertex Cache Optimisation", 2006), deterministic. The set of triangles and each
+// triangle's winding stay as they were.
+#include <cstdint>
+#include <span>
+
+namespace phong {
+
+void optimizeVertexCacheOrder(std::span<std::uint32_t> indices, std::size_t vertexCount);
+
+} // namespace phong
