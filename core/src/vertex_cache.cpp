@@ -9,6 +9,7 @@ namespace phong {
 namespace {
 
 constexpr int kCacheSize = 32;
+constexpr std::uint32_t kMaxValence = 1024;
 constexpr float kLastTriangleScore = 0.75f; // the three vertices of the triangle just added
 constexpr float kCacheDecayPower = 1.5f;
 constexpr float kValenceBoostScale = 2.0f; // vertices with few triangles left go first,
@@ -41,7 +42,8 @@ void optimizeVertexCacheOrder(std::span<std::uint32_t> indices, std::size_t vert
     const std::size_t triangleCount = indices.size() / 3;
     if (triangleCount < 2) return;
     std::vector<VertexState> vertices(vertexCount);
-    for (const std::uint32_t i : indices) ++vertices[i].trianglesLeft;
+    for (const std::uint32_t i : indices)
+        if (++vertices[i].trianglesLeft > kMaxValence) return; // a hub: keep the order (see the header)
     // Each vertex's triangles, as one flat list; entries of added triangles are removed by
     // swapping them past the end of the vertex's live range.
     std::vector<std::uint32_t> triangleLists(indices.size());

@@ -231,3 +231,23 @@ TEST(ObjReader, TrianglesAreOrderedForTheVertexCacheAndStayTheSameTriangles) {
     // And the same order every time.
     EXPECT_EQ(parseObj(text.str(), "grid.obj").mesh.indices, mesh.indices);
 }
+
+TEST(ObjReader, AHugeFanKeepsItsOrderRatherThanTakeQuadraticTime) {
+    // 2,000 triangles around one hub vertex: past the optimiser's valence limit (vertex_cache.h).
+    std::ostringstream text;
+    text << "v 0 0 0\n";
+    constexpr int kRim = 2001;
+    for (int i = 0; i < kRim; ++i) {
+        const double a = 2.0 * std::numbers::pi * i / kRim;
+        text << "v " << std::cos(a) << ' ' << std::sin(a) << " 0\n";
+    }
+    for (int i = 2; i < kRim + 1; ++i) text << "f 1 " << i << ' ' << i + 1 << "\n";
+    const MeshData mesh = parseObj(text.str(), "fan.obj").mesh;
+    ASSERT_EQ(mesh.triangleCount(), static_cast<std::size_t>(kRim - 1));
+    for (std::size_t t = 0; t + 1 < mesh.triangleCount(); ++t) {
+        // File order: each triangle's second corner is the one before the next's.
+        const glm::vec3 b = mesh.vertices[mesh.indices[3 * t + 2]].position;
+        const glm::vec3 next = mesh.vertices[mesh.indices[3 * (t + 1) + 1]].position;
+        ASSERT_EQ(b, next) << "triangle " << t;
+    }
+}
