@@ -233,7 +233,8 @@ TEST(ObjReader, TrianglesAreOrderedForTheVertexCacheAndStayTheSameTriangles) {
 }
 
 TEST(ObjReader, AHugeFanKeepsItsOrderRatherThanTakeQuadraticTime) {
-    // 2,000 triangles around one hub vertex: past the optimiser's valence limit (vertex_cache.h).
+    // 2,000 triangles around one hub vertex, in a shuffled order: past the optimiser's valence
+    // limit (vertex_cache.h), so the order stays the file's.
     std::ostringstream text;
     text << "v 0 0 0\n";
     constexpr int kRim = 2001;
@@ -241,13 +242,21 @@ TEST(ObjReader, AHugeFanKeepsItsOrderRatherThanTakeQuadraticTime) {
         const double a = 2.0 * std::numbers::pi * i / kRim;
         text << "v " << std::cos(a) << ' ' << std::sin(a) << " 0\n";
     }
-    for (int i = 2; i < kRim + 1; ++i) text << "f 1 " << i << ' ' << i + 1 << "\n";
-    const MeshData mesh = parseObj(text.str(), "fan.obj").mesh;
-    ASSERT_EQ(mesh.triangleCount(), static_cast<std::size_t>(kRim - 1));
-    for (std::size_t t = 0; t + 1 < mesh.triangleCount(); ++t) {
-        // File order: each triangle's second corner is the one before the next's.
-        const glm::vec3 b = mesh.vertices[mesh.indices[3 * t + 2]].position;
-        const glm::vec3 next = mesh.vertices[mesh.indices[3 * (t + 1) + 1]].position;
-        ASSERT_EQ(b, next) << "triangle " << t;
+    std::vector<int> rimStart;
+    for (int i = 2; i < kRim + 1; ++i) rimStart.push_back(i);
+    std::uint32_t state = 777;
+    for (std::size_t i = rimStart.size() - 1; i > 0; --i) {
+        state = state * 1664525u + 1013904223u;
+        std::swap(rimStart[i], rimStart[state % (i + 1)]);
+    }
+    for (const int i : rimStart) text << "f 1 " << i << ' ' << i + 1 << "\n";
+    const ObjModel model = parseObj(text.str(), "fan.obj");
+    const MeshData& mesh = model.mesh;
+    ASSERT_EQ(mesh.triangleCount(), rimStart.size());
+    for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
+        const double a = 2.0 * std::numbers::pi * (rimStart[t] - 2) / kRim;
+        const glm::vec3 b = mesh.vertices[mesh.indices[3 * t + 1]].position;
+        ASSERT_NEAR(b.x, std::cos(a), 1e-5) << "triangle " << t;
+        ASSERT_NEAR(b.y, std::sin(a), 1e-5) << "triangle " << t;
     }
 }
