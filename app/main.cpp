@@ -18,7 +18,7 @@ struct CommandLine {
     bool headless = false;
     std::vector<std::string> presets;
     std::string replay, out, size = "512x512", expect, model, primitive = "sphere", shaderDir, screenshot, camera, windowSize, frameLog;
-    bool render = false, bench = false, viewport = false, quiet = false, markers = false, fresh = false;
+    bool render = false, bench = false, viewport = false, forward = false, quiet = false, markers = false, fresh = false;
     int tolerance = 2, lights = 1, frames = 100, msaa = 0, quitAfterFrames = 0;
     double maxFraction = 0.001;
 };
@@ -54,7 +54,7 @@ int headlessMain(const CommandLine& c, const phong::HeadlessCommon& common) {
         std::cerr << "phong-editor: --bench needs --model FILE.obj\n";
         return exit_code::kBadInput;
     }
-    return runBench(BenchOptions{common, c.model, c.lights, c.frames, c.viewport}, std::cout, std::cerr);
+    return runBench(BenchOptions{common, c.model, c.lights, c.frames, c.viewport, c.forward}, std::cout, std::cerr);
 }
 
 // CLI::Range lets NaN through (every comparison with it is false).
@@ -96,6 +96,7 @@ int run(int argc, char** argv) {
                    "model framed from there; or eye=x,y,z");
     app.add_flag("--bench", c.bench, "Headless: time --frames frames of --model with --lights lights; prints JSON");
     app.add_flag("--viewport", c.viewport, "--bench: draw as the window's viewport does (single-sampled, then FXAA)");
+    app.add_flag("--forward", c.forward, "--bench: the forward path at one sample (the default is deferred), to compare");
     app.add_option("--lights", c.lights, "--bench: number of point lights")
         ->capture_default_str()->check(CLI::Range(1, kMaxLights));
     app.add_option("--frames", c.frames, "--bench: frames to time")

@@ -63,6 +63,7 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
     try {
         HeadlessGpu gpu(options.common);
         gpu.meshes() = std::move(meshes);
+        gpu.drawOptions().forward = options.forward;
         const auto draw = [&] { options.viewport ? gpu.drawAsViewport(scene) : gpu.draw(scene); };
         for (int i = 0; i < 3; ++i) draw(); // warm-up: upload, first-use compiles
         waitForGpu();

@@ -66,6 +66,7 @@ struct BenchOptions {
     int lights = 1;
     int frames = 100;
     bool viewport = false; // draw as the window's viewport does (viewport_renderer.h): FXAA included
+    bool forward = false;  // the forward path at one sample, to compare the paths
 };
 int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err);
 

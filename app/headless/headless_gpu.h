@@ -28,6 +28,7 @@ public:
     void drawAsViewport(const Scene& scene);
 
     PhongRenderer& renderer() { return renderer_; }
+    DrawOptions& drawOptions() { return drawOptions_; }
     MeshCache& meshes() { return meshes_; }
     const EglContext& context() const { return context_; }
 

@@ -68,6 +68,11 @@ int PhongRenderer::lightSlots(int enabled) {
     return kMaxLights;
 }
 
+bool PhongRenderer::forwardIsCheaper(int enabledLights, int width, int height) {
+    constexpr long kLargeImage = 1024L * 1024L;
+    return enabledLights <= 2 && static_cast<long>(width) * height >= kLargeImage;
+}
+
 int PhongRenderer::Variant::key() const {
     int k = static_cast<int>(shading);
     k = k * 5 + static_cast<int>(view);
@@ -315,7 +320,9 @@ void PhongRenderer::drawParts(GLint materialIndexUniform) const {
 void PhongRenderer::draw(const Scene& scene, const RenderTarget& target, const DrawOptions& options) {
     // The deferred path needs a single-sampled target to blit its depth into; per-vertex
     // (Gouraud) shading has nothing to defer.
-    lastDrawDeferred_ = target.samples == 0 && scene.shading != ShadingModel::Gouraud && !options.forward;
+    const auto enabled = static_cast<int>(std::count_if(scene.lights.begin(), scene.lights.end(), [](const PointLight& l) { return l.enabled; }));
+    lastDrawDeferred_ = target.samples == 0 && scene.shading != ShadingModel::Gouraud && !options.forward &&
+                        !forwardIsCheaper(enabled, target.width, target.height);
 
     glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
     glViewport(target.x, target.y, target.width, target.height);

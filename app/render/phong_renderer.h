@@ -1,18 +1,20 @@
 #pragma once
 // Draws a core Scene with the Phong equation into the target it is given. Owns the GPU side only:
-// programs (one per variant: shading, view, output, attenuation mode, enabled light count and
-// path, compiled on first use and cached), the uploaded mesh with its parts (index ranges of one
+// programs (one per variant: shading, view, output, attenuation mode, light slots and path,
+// compiled on first use and cached), the uploaded mesh with its parts (index ranges of one
 // vertex buffer), the light and material uniform buffers, and the G-buffer. A material or light
 // edit is a uniform-buffer update; turning a light on or off, or a new shading model, compiles at
 // most once; the mesh is uploaded only by setMesh(). Each part is drawn with its own material
 // (Scene::materialIdForPart).
 //
 // Two paths compute the same equation with the same GLSL functions:
-//   deferred, for single-sampled targets (headless, tests): normals, material index and depth
-//     first, then equation (7) once per covered pixel with that pixel's material;
-//   forward, for multisampled targets (the window's viewport, thumbnails, screenshots), for
-//     Gouraud (per-vertex) shading and on request (DrawOptions::forward). A deferred pass over
-//     4x MSAA was tried: on llvmpipe it cost twice the forward pass, as every sample is lit.
+//   deferred, for single-sampled targets (headless, tests, the window's viewport): normals,
+//     material index and depth first, then equation (7) once per covered pixel with that pixel's
+//     material;
+//   forward, for multisampled targets (thumbnails, screenshots), for Gouraud (per-vertex)
+//     shading, on request (DrawOptions::forward), and where the cost model says it is cheaper
+//     (forwardIsCheaper: one or two lights on a large image). A deferred pass over 4x MSAA was
+//     tried: on llvmpipe it cost twice the forward pass, as every sample is lit.
 #include "g_buffer.h"
 #include "gpu_mesh.h"
 #include "render_target.h"
@@ -74,6 +76,11 @@ public:
     // The slots past the enabled lights hold dark lights (ld = ls = 0, which add exactly 0), so a
     // change of the light count recompiles only when it crosses a power of two.
     static int lightSlots(int enabled);
+    // The cost model that picks the single-sampled path, from tests/bench/scale_report.sh on
+    // glmark2's bunny: the deferred path pays per pixel (the G-buffer written and read), the
+    // forward one per light per triangle. Forward won only with one or two lights from 1024x1024
+    // pixels on (11.8 against 13.1 ms at 1024x1024, 22.7 against 29.3 at 2048x2048, one light).
+    static bool forwardIsCheaper(int enabledLights, int width, int height);
 
 private:
     // What selects a program: the #defines it is compiled with.

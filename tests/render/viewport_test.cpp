@@ -103,3 +103,18 @@ TEST_F(Viewport, ItWritesOnlyItsDestinationRectangle) {
             ASSERT_EQ(magenta, !inside) << x << "," << y;
         }
 }
+
+TEST_F(Viewport, TheCostModelTakesTheForwardPathForFewLightsOnALargeImageOnly) {
+    EXPECT_TRUE(PhongRenderer::forwardIsCheaper(1, 1024, 1024));
+    EXPECT_TRUE(PhongRenderer::forwardIsCheaper(2, 2048, 2048));
+    EXPECT_FALSE(PhongRenderer::forwardIsCheaper(3, 2048, 2048));
+    EXPECT_FALSE(PhongRenderer::forwardIsCheaper(1, 512, 512));
+    const OffscreenTarget large(1024, 1024, 0);
+    scene.lights.resize(1);
+    renderer->draw(scene, large.renderTarget(), DrawOptions{});
+    EXPECT_FALSE(renderer->lastDrawDeferred());
+    scene.lights = defaultScene().lights;
+    scene.lights.push_back(PointLight{"third", {0, 3, 3}, {0.2f, 0.2f, 0.2f}, {0.2f, 0.2f, 0.2f}, true});
+    renderer->draw(scene, large.renderTarget(), DrawOptions{});
+    EXPECT_TRUE(renderer->lastDrawDeferred());
+}
