@@ -201,6 +201,49 @@ PhongRenderer::FlatProgram PhongRenderer::buildFlatProgram() const {
     return f;
 }
 
+bool PhongRenderer::compileANeighbourOfTheLastDraw() {
+    if (!lastVariant_) return false;
+    for (const int enabled : {lastEnabledLights_ + 1, lastEnabledLights_ - 1}) {
+        if (enabled < 0 || enabled > kMaxLights) continue;
+        Variant v = *lastVariant_;
+        v.lightSlots = lightSlots(enabled);
+        if (programs_.count(v.key())) continue;
+        const LightingProgram& p = programFor(v);
+        if (v.deferred) warmUp(p);
+        return true;
+    }
+    return false;
+}
+
+void PhongRenderer::warmUp(const LightingProgram& p) {
+    // Linking is half the cost: llvmpipe compiles a program's fragment code for the state of its
+    // first draw. So draw once with the lighting pass's state (and the viewport's formats) into a
+    // small target whose cleared depth lets no pixel through.
+    if (!warmUpTarget_) warmUpTarget_ = std::make_unique<OffscreenTarget>(4, 4, 0);
+    warmUpTarget_->bind();
+    glDepthMask(GL_TRUE);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    p.program->use();
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, gbuffer_.normals());
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, gbuffer_.depth());
+    glEnable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
+    glDepthFunc(GL_GREATER);
+    glDepthMask(GL_FALSE);
+    glBindVertexArray(emptyVertexArray_.id());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glActiveTexture(GL_TEXTURE0);
+    glUseProgram(0);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
 const PhongRenderer::LightingProgram& PhongRenderer::programFor(const Variant& variant) {
     const int key = variant.key();
     auto it = programs_.find(key);
@@ -359,8 +402,9 @@ void PhongRenderer::draw(const Scene& scene, const RenderTarget& target, const D
 }
 
 void PhongRenderer::drawForward(const Scene& scene, const Frame& f) {
-    const LightingProgram& p = programFor(
-        Variant{scene.shading, scene.view, scene.output, scene.attenuation.mode, f.lightSlots, false});
+    lastVariant_ = Variant{scene.shading, scene.view, scene.output, scene.attenuation.mode, f.lightSlots, false};
+    lastEnabledLights_ = f.lightCount;
+    const LightingProgram& p = programFor(*lastVariant_);
     p.program->use();
     setLightingUniforms(p, scene, f);
     drawParts(p.materialIndex);
@@ -388,8 +432,9 @@ void PhongRenderer::drawDeferred(const Scene& scene, const Frame& f) {
 
     // 3. Equation (7) once per covered pixel: a full-screen triangle behind everything, drawn
     //    where the scene is nearer (GREATER), leaving the background as cleared.
-    const LightingProgram& p = programFor(
-        Variant{scene.shading, scene.view, scene.output, scene.attenuation.mode, f.lightSlots, true});
+    lastVariant_ = Variant{scene.shading, scene.view, scene.output, scene.attenuation.mode, f.lightSlots, true};
+    lastEnabledLights_ = f.lightCount;
+    const LightingProgram& p = programFor(*lastVariant_);
     p.program->use();
     setLightingUniforms(p, scene, f);
     glActiveTexture(GL_TEXTURE0);

@@ -17,6 +17,7 @@
 //     tried: on llvmpipe it cost twice the forward pass, as every sample is lit.
 #include "g_buffer.h"
 #include "gpu_mesh.h"
+#include "offscreen_target.h"
 #include "render_target.h"
 #include "shader_program.h"
 #include "shader_source.h"
@@ -28,6 +29,7 @@
 #include <glm/mat4x4.hpp>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -71,6 +73,10 @@ public:
     std::size_t programsCompiled() const { return programsCompiled_; }
     // Whether the last draw() took the deferred path.
     bool lastDrawDeferred() const { return lastDrawDeferred_; }
+    // For idle moments: compiles one program the next edit may need and the last draw did not
+    // have, the last draw's variant with one light more or one less (adding a light then draws at
+    // once instead of freezing the window for a compile). Returns false when both are compiled.
+    bool compileANeighbourOfTheLastDraw();
 
     // The lights a program is compiled for, for `enabled` lights: the next of 0, 1, 2, 4, ... 64.
     // The slots past the enabled lights hold dark lights (ld = ls = 0, which add exactly 0), so a
@@ -195,6 +201,10 @@ private:
     glm::mat4 normalization_{1.0f};
     bool cullBackFaces_ = false; // the mesh is closed and wound outward: its back faces never show
     bool lastDrawDeferred_ = false;
+    std::optional<Variant> lastVariant_; // the lighting program the last draw used
+    std::unique_ptr<OffscreenTarget> warmUpTarget_; // 4x4: where a precompiled program draws once
+    void warmUp(const LightingProgram& p);
+    int lastEnabledLights_ = 0;
 };
 
 } // namespace phong
