@@ -99,8 +99,6 @@ endforeach()
 # Benchmarks (not tests): tests/bench/*.sh run them.
 add_executable(obj_load_bench bench/obj_load_bench.cpp)
 target_link_libraries(obj_load_bench PRIVATE phong::core phong::warnings)
-add_executable(set_event_bench bench/set_event_bench.cpp)
-target_link_libraries(set_event_bench PRIVATE phong::core phong::warnings)
 # Google Benchmark (libbenchmark-dev, which third_party/install-deps.sh installs); built when found.
 find_package(benchmark QUIET)
 if(benchmark_FOUND)

@@ -686,11 +686,7 @@ TEST_F(EditorUiTest, DeletingAPresetAsksFirst) {
     h().context().userPresetsStale = true;
     h().show(PanelId::Presets);
     const auto deleteFromItsMenu = [&] {
-        h().scrollIntoView("user.Keep me");
-        h().moveTo(h().rect("user.Keep me").centre());
-        h().press(1); // a right click opens the tile's menu
-        h().release(1);
-        h().frame();
+        h().rightClick("user.Keep me"); // opens the tile's menu
         h().click("user.Keep me.delete");
         h().frame(2);
     };
@@ -729,11 +725,7 @@ TEST_F(EditorUiTest, AUserPresetIsRenamedAndDuplicatedFromItsMenu) {
     h().context().userPresetsStale = true;
     h().show(PanelId::Presets);
     const auto fromItsMenu = [&](const std::string& preset, const std::string& item) {
-        h().scrollIntoView("user." + preset);
-        h().moveTo(h().rect("user." + preset).centre());
-        h().press(1);
-        h().release(1);
-        h().frame();
+        h().rightClick("user." + preset);
         h().click("user." + preset + "." + item);
         h().frame(2);
     };

@@ -117,6 +117,14 @@ void UiHarness::click(const std::string& widget, bool ctrl) {
     clickAt(rect(widget).centre(), ctrl);
 }
 
+void UiHarness::rightClick(const std::string& widget) {
+    scrollIntoView(widget);
+    moveTo(rect(widget).centre());
+    press(1);
+    release(1);
+    frame();
+}
+
 void UiHarness::doubleClick(const std::string& widget) {
     scrollIntoView(widget);
     const ImVec2 at = rect(widget).centre();

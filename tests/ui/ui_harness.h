@@ -49,6 +49,7 @@ public:
     // Scrolls the widget's window as a user would, when the widget is outside its view, then clicks it.
     void click(const std::string& widget, bool ctrl = false);
     void doubleClick(const std::string& widget); // two clicks within ImGui's double-click time
+    void rightClick(const std::string& widget);  // what opens a context menu
     void scrollIntoView(const std::string& widget);
     // Brings a panel to the front of its column or strip (its tab selected), as a user's click on its tab would.
     void show(PanelId panel);
