@@ -40,6 +40,7 @@ struct ViewportOptions {
     int highlightedLight = -1; // the selected light, drawn emphasised
     int hoveredLight = -1;     // the light a click would pick, drawn larger
     float pixelScale = 1.0f;   // framebuffer pixels per UI pixel, for overlay widths
+    bool reduceWhileDragging = true; // interactive_resolution.h
 };
 
 // A rectangle in UI pixels (ImGui's coordinates: origin top left).

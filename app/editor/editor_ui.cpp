@@ -183,8 +183,10 @@ FrameRequests EditorUi::frame() {
     return requests;
 }
 
+bool EditorUi::interacting() const { return viewport_.dragging() || ImGui::IsAnyItemActive(); }
+
 void EditorUi::autosave() {
-    if (context_.document.revision() == savedRevision_ || viewport_.dragging() || ImGui::IsAnyItemActive()) return;
+    if (context_.document.revision() == savedRevision_ || interacting()) return;
     saveLastScene(context_);
     savedRevision_ = context_.document.revision();
 }

@@ -26,6 +26,9 @@ public:
     const Scene& scene() const { return context_.document.scene(); }
     // Something is moving (a playing session): the window should keep drawing instead of waiting.
     bool animating() const { return context_.playback.playing; }
+    // A drag is in progress (a widget held, or the viewport's camera, model or light): the window
+    // may draw the viewport at a reduced resolution meanwhile.
+    bool interacting() const;
 
     // Keeps the last scene on disk when it has changed and no drag is in progress.
     void autosave();

@@ -1,5 +1,8 @@
 #include "viewport_renderer.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace phong {
 namespace {
 
@@ -47,8 +50,21 @@ void ViewportRenderer::usePass(const FxaaProgram& p, int width, int height) cons
 }
 
 void ViewportRenderer::draw(PhongRenderer& renderer, const Scene& scene, const DrawOptions& options,
-                            const RenderTarget& destination) {
+                            const RenderTarget& destination, float resolutionScale) {
     const int w = destination.width, h = destination.height;
+    if (resolutionScale < 1.0f) {
+        const int rw = std::max(1, static_cast<int>(std::lround(static_cast<float>(w) * resolutionScale)));
+        const int rh = std::max(1, static_cast<int>(std::lround(static_cast<float>(h) * resolutionScale)));
+        if (!reduced_ || reduced_->width() != rw || reduced_->height() != rh)
+            reduced_ = std::make_unique<OffscreenTarget>(rw, rh, 0);
+        renderer.draw(scene, reduced_->renderTarget(), options);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, reduced_->resolvedFramebuffer());
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, destination.framebuffer);
+        glBlitFramebuffer(0, 0, rw, rh, destination.x, destination.y, destination.x + w, destination.y + h,
+                          GL_COLOR_BUFFER_BIT, GL_LINEAR);
+        glBindFramebuffer(GL_FRAMEBUFFER, destination.framebuffer);
+        return;
+    }
     if (!scene_ || scene_->width() != w || scene_->height() != h) {
         scene_ = std::make_unique<OffscreenTarget>(w, h, 0);
         output_ = std::make_unique<OffscreenTarget>(w, h, 0, /*stencil=*/true);

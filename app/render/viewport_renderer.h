@@ -21,7 +21,13 @@ public:
     // Draws `scene` at the destination's size and writes it, antialiased, into `destination`
     // (which must be single-sampled: the window's framebuffer or an offscreen target's). The
     // offscreen target is reallocated only when the size changes.
-    void draw(PhongRenderer& renderer, const Scene& scene, const DrawOptions& options, const RenderTarget& destination);
+    //
+    // With a `resolutionScale` under 1 (while the user drags: interactive_resolution.h) the scene
+    // is drawn at that fraction of the size, without FXAA, and stretched (bilinear) over the
+    // destination: the lighting cost falls with the pixel count. The full-scale targets are left
+    // alone, so the next full-scale draw is the full-quality image, bit for bit.
+    void draw(PhongRenderer& renderer, const Scene& scene, const DrawOptions& options, const RenderTarget& destination,
+              float resolutionScale = 1.0f);
 
     // The last frame before antialiasing (for tests: FXAA leaves pixels away from edges alone).
     const OffscreenTarget* sceneTarget() const { return scene_.get(); }
@@ -39,6 +45,7 @@ private:
     FxaaProgram edgeMask_, fxaa_;
     std::unique_ptr<OffscreenTarget> scene_;  // single-sampled, the viewport's size: what the renderer draws
     std::unique_ptr<OffscreenTarget> output_; // the same size, with stencil: the antialiased image
+    std::unique_ptr<OffscreenTarget> reduced_; // the reduced-resolution frame drawn during a drag
     gl::VertexArray emptyVertexArray_;
 };
 

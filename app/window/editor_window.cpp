@@ -8,6 +8,7 @@
 #include "gl_error_log.h"
 #include "gpu_services.h"
 #include "image.h"
+#include "interactive_resolution.h"
 #include "frame_output.h"
 #include "frame_settling.h"
 #include "workspace_file.h"
@@ -127,7 +128,9 @@ public:
             glfwSwapBuffers(window_);
             ui_.autosave();
             const auto end = std::chrono::steady_clock::now();
-            if (timed) ui_.recordFrameTime(std::chrono::duration<float, std::milli>(end - start).count());
+            const float ms = std::chrono::duration<float, std::milli>(end - start).count();
+            if (timed) ui_.recordFrameTime(ms);
+            resolution_.recordFrame(drawScale_, ms);
             if (options_.frameLog && frameLog_.size() < frameLog_.capacity())
                 frameLog_.push_back({std::chrono::duration<float>(start - began).count(),
                                      std::chrono::duration<float, std::milli>(end - start).count()});
@@ -220,7 +223,11 @@ private:
             const int x = static_cast<int>(r.x * sx), w = std::max(1, static_cast<int>(r.w * sx));
             const int h = std::max(1, static_cast<int>(r.h * sy)), y = std::max(0, height - static_cast<int>((r.y + r.h) * sy));
             clearWindow(width, height);
-            viewport_.draw(renderer_, c.document.scene(), GpuServices::drawOptionsFor(c), RenderTarget{0, x, y, w, h, 0});
+            drawScale_ = resolution_.scaleFor(ui_.interacting(), c.viewport.reduceWhileDragging);
+            viewport_.draw(renderer_, c.document.scene(), GpuServices::drawOptionsFor(c), RenderTarget{0, x, y, w, h, 0},
+                           drawScale_);
+            // A reduced frame is followed by a full one, even if the drag ended unseen between frames.
+            if (drawScale_ < 1.0f) unsettled_ = true;
             bindWindowFramebuffer(width, height);
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         }
@@ -254,6 +261,8 @@ private:
     std::vector<std::pair<float, float>> frameLog_; // --frame-log: start (s) and duration (ms) of each frame
     std::uint64_t lastSignature_ = 0;
     bool unsettled_ = true;
+    InteractiveResolution resolution_; // the viewport's scale while the user drags
+    float drawScale_ = 1.0f;            // the scale the last frame's viewport was drawn at
 };
 
 // ImGui's context and backends for the window's lifetime, and the ini file under XDG_CONFIG_HOME.

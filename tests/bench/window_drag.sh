@@ -15,7 +15,7 @@ display=:$((300 + $$ % 100))
 home=$(mktemp -d)
 Xvfb "$display" -screen 0 1400x900x24 -nolisten tcp >/dev/null 2>&1 &
 xvfb=$!
-trap 'kill $xvfb 2>/dev/null; wait 2>/dev/null; rm -rf "$home"' EXIT
+trap 'kill $xvfb 2>/dev/null; wait 2>/dev/null; [ -n "${KEEP_LOG:-}" ] && cp "$home/frames.csv" "$KEEP_LOG"; rm -rf "$home"' EXIT
 sleep 1
 export DISPLAY=$display
 XDG_CONFIG_HOME=$home XDG_DATA_HOME=$home XDG_STATE_HOME=$home \

@@ -31,14 +31,15 @@ protected:
         scene.camera.eye = {0.0f, 0.0f, 4.5f};
     }
     // The viewport path's image, and the renderer's own (single-sampled, no antialiasing).
-    void draw(Image& antialiased, Image& plain, int x = 0, int y = 0, int width = kWidth, int height = kHeight) {
+    void draw(Image& antialiased, Image& plain, int x = 0, int y = 0, int width = kWidth, int height = kHeight,
+              float resolutionScale = 1.0f) {
         OffscreenTarget destination(width, height, 0);
         destination.bind();
         glClearColor(1.0f, 0.0f, 1.0f, 1.0f); // magenta: whatever the viewport does not write
         glClear(GL_COLOR_BUFFER_BIT);
         RenderTarget rect = destination.renderTarget();
         rect.x = x, rect.y = y, rect.width = width - x, rect.height = height - y;
-        viewport->draw(*renderer, scene, DrawOptions{}, rect);
+        viewport->draw(*renderer, scene, DrawOptions{}, rect, resolutionScale);
         destination.read(antialiased);
         viewport->sceneTarget()->read(plain);
     }
@@ -102,6 +103,36 @@ TEST_F(Viewport, ItWritesOnlyItsDestinationRectangle) {
             const bool magenta = p[0] == 255 && p[1] == 0 && p[2] == 255;
             ASSERT_EQ(magenta, !inside) << x << "," << y;
         }
+}
+
+// While the user drags, the window may draw at half resolution (interactive_resolution.h): the
+// whole rectangle is still covered, the image is the scene's, stretched; and the frame after the
+// drag is the full-quality one, bit for bit.
+TEST_F(Viewport, AReducedFrameCoversTheRectangleAndTheFullFrameAfterItIsUnchanged) {
+    Image full, plain, reduced, reducedPlain, after, afterPlain;
+    draw(full, plain);
+    draw(reduced, reducedPlain, 30, 20, kWidth, kHeight, 0.5f);
+    int differing = 0, farFromFull = 0;
+    for (int y = 0; y < kHeight; ++y)
+        for (int x = 0; x < kWidth; ++x) {
+            const bool inside = x >= 30 && y < kHeight - 20;
+            const std::uint8_t* p = reduced.pixel(x, y);
+            const bool magenta = p[0] == 255 && p[1] == 0 && p[2] == 255;
+            ASSERT_EQ(magenta, !inside) << x << "," << y;
+        }
+    // Drawn over the whole target, the reduced frame is the full one at a quarter of the pixels:
+    // close everywhere but along edges, and not the same image.
+    draw(reduced, reducedPlain, 0, 0, kWidth, kHeight, 0.5f);
+    for (int y = 0; y < kHeight; ++y)
+        for (int x = 0; x < kWidth; ++x) {
+            const int d = channelDifference(reduced.pixel(x, y), full.pixel(x, y));
+            if (d > 0) ++differing;
+            if (d > 64) ++farFromFull;
+        }
+    EXPECT_GT(differing, 100);
+    EXPECT_LT(farFromFull, kWidth * kHeight / 50);
+    draw(after, afterPlain);
+    ASSERT_EQ(after.rgb, full.rgb) << "the frame after a reduced one is not the full-quality image";
 }
 
 TEST_F(Viewport, TheCostModelTakesTheForwardPathForFewLightsOnALargeImageOnly) {
