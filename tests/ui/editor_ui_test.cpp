@@ -6,6 +6,7 @@
 #include "support/allocation_counter.h"
 #include "ui_harness.h"
 #include "frame_settling.h"
+#include "interactive_resolution.h"
 #include "workspace.h"
 #include "workspace_file.h"
 #include "support/input_error.h"
@@ -817,6 +818,40 @@ TEST_F(EditorUiTest, APressAndReleaseBetweenTwoFramesStillClick) {
     ImGui::GetIO().MouseDown[0] = false;
     h().frame(2);
     EXPECT_EQ(h().scene().lights.size(), 3u);
+}
+
+// While a slider or the viewport is dragged, the window may draw the viewport at half size, but
+// only when a full frame missed 1/30 s and the user allows it; the frame after is full again.
+TEST_F(EditorUiTest, ADragOfASliderOrTheViewportIsAnInteractionAndASlowOneIsDrawnReduced) {
+    h().show(PanelId::Material);
+    EXPECT_FALSE(h().ui().interacting());
+    const WidgetRect kd = h().rect(materialPath("default", "kd"));
+    h().moveTo(ImVec2(kd.min.x + 5.0f, (kd.min.y + kd.max.y) * 0.5f));
+    h().press();
+    h().moveTo(ImVec2(kd.min.x + 40.0f, (kd.min.y + kd.max.y) * 0.5f));
+    EXPECT_TRUE(h().ui().interacting());
+    h().release();
+    h().frame();
+    EXPECT_FALSE(h().ui().interacting());
+    const UiRect& v = h().context().viewportRect;
+    h().moveTo(ImVec2(v.x + v.w * 0.5f, v.y + v.h * 0.5f));
+    h().press();
+    h().moveTo(ImVec2(v.x + v.w * 0.6f, v.y + v.h * 0.5f)); // orbit
+    EXPECT_TRUE(h().ui().interacting());
+    h().release();
+    h().frame();
+    EXPECT_FALSE(h().ui().interacting());
+
+    InteractiveResolution resolution;
+    EXPECT_EQ(resolution.scaleFor(true, true), 1.0f); // no frame measured yet
+    resolution.recordFrame(1.0f, 20.0f);
+    EXPECT_EQ(resolution.scaleFor(true, true), 1.0f); // fast enough at full size
+    resolution.recordFrame(1.0f, 45.0f);
+    EXPECT_EQ(resolution.scaleFor(true, true), InteractiveResolution::kReducedScale);
+    EXPECT_EQ(resolution.scaleFor(false, true), 1.0f); // the still frame after the drag
+    EXPECT_EQ(resolution.scaleFor(true, false), 1.0f); // the View panel's option off
+    resolution.recordFrame(InteractiveResolution::kReducedScale, 10.0f); // a fast reduced frame
+    EXPECT_EQ(resolution.scaleFor(true, true), InteractiveResolution::kReducedScale);
 }
 
 TEST_F(EditorUiTest, TheDrawSignatureTellsASettledFrameFromAChangedOne) {
