@@ -27,7 +27,7 @@ void drawViewPanel(EditorContext& c) {
     ImGui::Checkbox("wireframe overlay", &c.viewport.wireframe);
     c.note("viewport.wireframe");
     ImGui::Checkbox("light markers", &c.viewport.lightMarkers);
-    ImGui::Checkbox("lower resolution while dragging", &c.viewport.reduceWhileDragging);
+    ImGui::Checkbox("half size while dragging", &c.viewport.reduceWhileDragging);
     c.note("viewport.reduce_while_dragging");
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("When a full frame takes longer than 1/30 s, a drag draws the viewport at half size;\n"
