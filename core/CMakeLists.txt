@@ -10,8 +10,10 @@ add_library(phong_core
   src/framing.cpp
   src/history.cpp
   src/input_file.cpp
+  src/inspection.cpp
   src/json_place.cpp
   src/light.cpp
+  src/lobe.cpp
   src/material.cpp
   src/mesh_cache.cpp
   src/model_materials.cpp

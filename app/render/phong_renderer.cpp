@@ -303,7 +303,7 @@ void PhongRenderer::setLightingUniforms(const LightingProgram& p, const Scene& s
     glUniformMatrix4fv(p.inverseProjection, 1, GL_FALSE, glm::value_ptr(f.inverseProjection));
     glUniform4f(p.viewport, static_cast<float>(f.target.x), static_cast<float>(f.target.y),
                 static_cast<float>(f.target.width), static_cast<float>(f.target.height));
-    setVec3(p.ambient, scene.ambient);
+    setVec3(p.ambient, f.soloLight >= 0 ? glm::vec3(0.0f) : scene.ambient); // solo: that light's share alone
     glUniform1f(p.fatt, scene.attenuation.Fatt);
     glUniform3f(p.attenuationC, scene.attenuation.c0, scene.attenuation.c1, scene.attenuation.c2);
 }
@@ -319,15 +319,20 @@ PhongRenderer::Frame PhongRenderer::frameFor(const Scene& scene, const RenderTar
     f.eyeToWorld = glm::transpose(glm::mat3(f.view)); // the view is rigid
     f.lightCount = 0;
     f.lightSlots = 0;
+    f.soloLight = -1;
     return f;
 }
 
 void PhongRenderer::uploadLights(const Scene& scene, Frame& f) {
-    for (const PointLight& light : scene.lights) {
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        const PointLight& light = scene.lights[i];
         if (!light.enabled) continue;
         const glm::vec4 p = f.view * glm::vec4(light.position, 1.0f);
-        lightData_[static_cast<std::size_t>(f.lightCount++)] = LightStd140{
-            {p.x, p.y, p.z, 1.0f}, {light.ld.r, light.ld.g, light.ld.b, 0.0f}, {light.ls.r, light.ls.g, light.ls.b, 0.0f}};
+        // Solo: the other lights go dark in their slots, so the program (and the compile) is the same.
+        const bool dark = f.soloLight >= 0 && static_cast<std::size_t>(f.soloLight) != i;
+        const glm::vec3 ld = dark ? glm::vec3(0.0f) : light.ld, ls = dark ? glm::vec3(0.0f) : light.ls;
+        lightData_[static_cast<std::size_t>(f.lightCount++)] =
+            LightStd140{{p.x, p.y, p.z, 1.0f}, {ld.r, ld.g, ld.b, 0.0f}, {ls.r, ls.g, ls.b, 0.0f}};
     }
     // Dark lights in the remaining slots: ld = ls = 0 adds exactly 0 to both sums.
     f.lightSlots = lightSlots(f.lightCount);
@@ -343,8 +348,11 @@ void PhongRenderer::uploadMaterials(const Scene& scene) {
     std::size_t count = 0;
     for (const auto& [id, m] : scene.materials) {
         if (count == materialData_.size()) break; // the core caps scenes at kMaxMaterials
+        // Energy normalisation scales the coefficients, as the reference does (lobeScale).
+        const LobeScale scale = lobeScale(scene.normalizeEnergy, scene.shading, m.n);
+        const float kd = scale.diffuse * m.kd, ks = scale.specular * m.ks;
         materialData_[count++] = MaterialStd140{
-            {m.Oa.r, m.Oa.g, m.Oa.b, m.ka}, {m.Od.r, m.Od.g, m.Od.b, m.kd}, {m.Os.r, m.Os.g, m.Os.b, m.ks}, {m.n, 0, 0, 0}};
+            {m.Oa.r, m.Oa.g, m.Oa.b, m.ka}, {m.Od.r, m.Od.g, m.Od.b, kd}, {m.Os.r, m.Os.g, m.Os.b, ks}, {m.n, 0, 0, 0}};
     }
     glBindBuffer(GL_UNIFORM_BUFFER, materialBuffer_.id());
     glBufferSubData(GL_UNIFORM_BUFFER, 0, static_cast<GLsizeiptr>(sizeof(MaterialStd140) * count), materialData_.data());
@@ -384,6 +392,10 @@ void PhongRenderer::draw(const Scene& scene, const RenderTarget& target, const D
     if (!mesh_) return;
 
     Frame f = frameFor(scene, target);
+    f.soloLight = options.soloLight >= 0 && static_cast<std::size_t>(options.soloLight) < scene.lights.size() &&
+                          scene.lights[static_cast<std::size_t>(options.soloLight)].enabled
+                      ? options.soloLight
+                      : -1;
     uploadLights(scene, f);
     uploadMaterials(scene);
 
@@ -511,6 +523,45 @@ int PhongRenderer::pickPart(const Scene& scene, int width, int height, int x, in
     glUseProgram(0);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     return part >= 0 && static_cast<std::size_t>(part) < parts_.size() ? part : -1;
+}
+
+std::optional<PhongRenderer::SurfaceProbe> PhongRenderer::probe(const Scene& scene, int width, int height, int x, int y) {
+    if (!mesh_ || x < 0 || y < 0 || x >= width || y >= height) return std::nullopt;
+    const Frame f = frameFor(scene, RenderTarget{gbuffer_.framebuffer(), 0, 0, width, height, 0});
+    // The G-buffer pass as drawDeferred() runs it, rasterising only the pixel asked about.
+    gbuffer_.ensureSize(width, height);
+    gbuffer_.bind();
+    glViewport(0, 0, width, height);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(x, y, 1, 1);
+    glClearDepth(1.0);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    setCulling(scene);
+    gbufferProgram().program->use();
+    glUniformMatrix4fv(gbufferProgram().modelView, 1, GL_FALSE, glm::value_ptr(f.modelView));
+    glUniformMatrix4fv(gbufferProgram().projection, 1, GL_FALSE, glm::value_ptr(f.projection));
+    glUniformMatrix3fv(gbufferProgram().normalMatrix, 1, GL_FALSE, glm::value_ptr(f.normalMatrix));
+    drawParts(gbufferProgram().materialIndex);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_SCISSOR_TEST);
+    float depth = 1.0f;
+    glReadPixels(x, y, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &depth);
+    float normal[4] = {0, 0, 0, 0};
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glReadPixels(x, y, 1, 1, GL_RGBA, GL_FLOAT, normal);
+    glUseProgram(0);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    if (depth >= 1.0f) return std::nullopt; // cleared: nothing drawn there
+    // As shaders/fragment_common.glsl's eyePosition(), at the pixel's centre.
+    const glm::vec4 ndc((static_cast<float>(x) + 0.5f) / static_cast<float>(width) * 2.0f - 1.0f,
+                        (static_cast<float>(y) + 0.5f) / static_cast<float>(height) * 2.0f - 1.0f, depth * 2.0f - 1.0f, 1.0f);
+    const glm::vec4 eye = f.inverseProjection * ndc;
+    const glm::vec4 world = glm::inverse(f.view) * glm::vec4(glm::vec3(eye) / eye.w, 1.0f);
+    const int part = pickPart(scene, width, height, x, y);
+    return SurfaceProbe{glm::vec3(world), glm::normalize(f.eyeToWorld * glm::vec3(normal[0], normal[1], normal[2])), part};
 }
 
 void PhongRenderer::drawOutline(const Frame& f, int part, float width) {

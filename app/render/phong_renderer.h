@@ -43,6 +43,7 @@ struct DrawOptions {
     int outlinedPart = -1;     // index of the mesh part drawn with an outline (the selection)
     float outlineWidth = 2.0f; // in pixels
     bool forward = false;      // one pass, the equation per fragment of every triangle: to compare the paths
+    int soloLight = -1;        // index of a light shown alone (its diffuse and specular, no ambient); -1: all
 };
 
 
@@ -63,6 +64,18 @@ public:
     // same transforms), so it is exact at part edges. Uses its own target; binds no other after.
     int pickPart(const Scene& scene, int width, int height, int x, int y);
     const std::vector<MeshPart>& parts() const { return parts_; }
+
+    // The surface seen at pixel (x, y) of a `width` x `height` view (origin bottom left), as the
+    // deferred path sees it: the world-space point from the depth buffer and the interpolated
+    // normal from the G-buffer (unit, not yet turned toward the viewer), and the part. nullopt
+    // where the pixel shows background. For the pixel inspector: the CPU reference evaluated
+    // there is what the lighting pass computed for that pixel.
+    struct SurfaceProbe {
+        glm::vec3 position;
+        glm::vec3 normal;
+        int part;
+    };
+    std::optional<SurfaceProbe> probe(const Scene& scene, int width, int height, int x, int y);
 
     // Reads the GLSL files again (from disk when the source is a folder) and drops the cached
     // programs. On a compile error it throws RenderError and keeps drawing with the old ones.
@@ -144,6 +157,7 @@ private:
         RenderTarget target;
         int lightCount; // enabled
         int lightSlots; // read by the program: the enabled lights, then dark ones (lightSlots())
+        int soloLight;  // the scene index of the light drawn alone, or -1
     };
     // A target of the size of the view, single-sampled: the picking pass's integer colour or the
     // outline's mask, with depth. Reallocated only when the size changes.

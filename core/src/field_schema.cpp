@@ -146,6 +146,10 @@ const Field<Scene> kSceneFields[] = {
      [](Scene& sc, const Json& v, const Place& p, const FieldSpec& s) {
          sc.output = readChoice<OutputEncoding>(v, p, outputFromString, s);
      }},
+    {{"normalize_energy", FieldKind::Bool, kNoMin, kNoMax, nullptr,
+      "lobes scaled to conserve energy: kd/pi, (n+2)/2pi Phong, (n+8)/8pi Blinn-Phong"},
+     [](const Scene& sc) { return Json(sc.normalizeEnergy); },
+     [](Scene& sc, const Json& v, const Place& p, const FieldSpec&) { sc.normalizeEnergy = readBool(v, p); }},
     {{"background", FieldKind::Vec3, 0.0f, 1.0f, nullptr, "linear RGB where no model is"},
      [](const Scene& sc) { return toJson(sc.background); },
      [](Scene& sc, const Json& v, const Place& p, const FieldSpec& s) { sc.background = readVec3Field(v, p, s); }},

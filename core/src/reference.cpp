@@ -5,13 +5,21 @@
 #include <glm/geometric.hpp>
 
 namespace phong {
-namespace {
 
 // Normal facing the viewer: the two-sided rule for open meshes seen from inside.
 glm::vec3 facingNormal(glm::vec3 P, glm::vec3 N, glm::vec3 eye) {
     const glm::vec3 unitN = glm::normalize(N);
     return glm::dot(unitN, eye - P) < 0.0f ? -unitN : unitN;
 }
+
+LobeScale lobeScale(bool normalizeEnergy, ShadingModel shading, float n) {
+    if (!normalizeEnergy) return {};
+    constexpr float kPi = 3.14159265358979f;
+    const float specular = shading == ShadingModel::BlinnPhong ? (n + 8.0f) / (8.0f * kPi) : (n + 2.0f) / (2.0f * kPi);
+    return {1.0f / kPi, specular};
+}
+
+namespace {
 
 float srgbDecode(float c) {
     return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
@@ -27,6 +35,27 @@ LightingTerms evaluateLighting(const Scene& scene, glm::vec3 P, glm::vec3 N, glm
     return evaluateLighting(scene, scene.material(), P, N, eye);
 }
 
+LightTerms evaluateLight(const Scene& scene, const Material& m, const PointLight& light, glm::vec3 P, glm::vec3 unitN,
+                         glm::vec3 V) {
+    LightTerms t;
+    if (!light.enabled) return t;
+    const glm::vec3 toLight = light.position - P;
+    const float distance = glm::length(toLight);
+    if (distance <= 0.0f) return t; // a light inside the surface lights nothing
+    const glm::vec3 L = toLight / distance;
+    t.LdotN = glm::dot(unitN, L);
+    t.RdotV = glm::dot(2.0f * t.LdotN * unitN - L, V); // R = reflect(-L, N)
+    t.NdotH = glm::dot(unitN, glm::normalize(L + V));
+    t.specularCos = scene.shading == ShadingModel::BlinnPhong ? t.NdotH : t.RdotV;
+    t.specularPower = std::pow(std::max(t.specularCos, 0.0f), m.n);
+    t.fatt = scene.attenuation.factor(distance);
+    if (t.LdotN <= 0.0f) return t;
+    const LobeScale scale = lobeScale(scene.normalizeEnergy, scene.shading, m.n);
+    t.diffuse = t.fatt * scale.diffuse * m.kd * m.Od * light.ld * t.LdotN;
+    t.specular = t.fatt * scale.specular * m.ks * m.Os * light.ls * t.specularPower;
+    return t;
+}
+
 LightingTerms evaluateLighting(const Scene& scene, const Material& m, glm::vec3 P, glm::vec3 N, glm::vec3 eye) {
     const glm::vec3 unitN = facingNormal(P, N, eye);
     const glm::vec3 V = glm::normalize(eye - P);
@@ -34,23 +63,9 @@ LightingTerms evaluateLighting(const Scene& scene, const Material& m, glm::vec3 
     LightingTerms terms;
     terms.ambient = m.ka * m.Oa * scene.ambient;
     for (const PointLight& light : scene.lights) {
-        if (!light.enabled) continue;
-        const glm::vec3 toLight = light.position - P;
-        const float distance = glm::length(toLight);
-        if (distance <= 0.0f) continue; // a light inside the surface lights nothing
-        const glm::vec3 L = toLight / distance;
-        const float NdotL = glm::dot(unitN, L);
-        if (NdotL <= 0.0f) continue;
-        float specularCos;
-        if (scene.shading == ShadingModel::BlinnPhong) {
-            specularCos = glm::dot(unitN, glm::normalize(L + V));
-        } else {
-            const glm::vec3 R = 2.0f * NdotL * unitN - L; // reflect(-L, N)
-            specularCos = glm::dot(R, V);
-        }
-        const float f = scene.attenuation.factor(distance);
-        terms.diffuse += f * m.kd * m.Od * light.ld * NdotL;
-        terms.specular += f * m.ks * m.Os * light.ls * std::pow(std::max(specularCos, 0.0f), m.n);
+        const LightTerms t = evaluateLight(scene, m, light, P, unitN, V);
+        terms.diffuse += t.diffuse;
+        terms.specular += t.specular;
     }
     return terms;
 }

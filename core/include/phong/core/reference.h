@@ -14,6 +14,38 @@
 
 namespace phong {
 
+// Energy normalisation (Scene::normalizeEnergy): the factors the diffuse and specular lobes are
+// scaled by so a material reflects at most what it receives and a change of n keeps the
+// highlight's energy: 1/pi for the diffuse lobe, (n + 2) / 2pi for Phong's (R.V)^n (and Gouraud,
+// which evaluates the same equation) and (n + 8) / 8pi for Blinn-Phong's (N.H)^n. Both are 1 when
+// the option is off: the seed's equation as printed. The renderer uploads its coefficients
+// scaled by these, so the GPU and this reference read one table.
+struct LobeScale {
+    float diffuse = 1.0f;
+    float specular = 1.0f;
+};
+LobeScale lobeScale(bool normalizeEnergy, ShadingModel shading, float shininess);
+
+// One light's share of equation (7) at a surface point, with the quantities the pixel inspector
+// shows. R.V and N.H are both given whatever the shading model; `specularCos` is the one the
+// model uses and `specularPower` = max(0, specularCos)^n. Diffuse and specular are 0 where
+// L.N <= 0 (and for a disabled light, or one inside the surface).
+struct LightTerms {
+    float LdotN = 0.0f;
+    float RdotV = 0.0f;
+    float NdotH = 0.0f;
+    float specularCos = 0.0f;
+    float specularPower = 0.0f;
+    float fatt = 0.0f;
+    glm::vec3 diffuse{0.0f};
+    glm::vec3 specular{0.0f};
+};
+// `unitN` is the unit normal already turned toward the viewer, `V` the unit direction to the eye.
+LightTerms evaluateLight(const Scene& scene, const Material& material, const PointLight& light, glm::vec3 P,
+                         glm::vec3 unitN, glm::vec3 V);
+// The normal turned toward the viewer at `eye` (lighting is two-sided), unit length.
+glm::vec3 facingNormal(glm::vec3 P, glm::vec3 N, glm::vec3 eye);
+
 // The three terms of equation (7) at one surface point, before view selection and encoding.
 struct LightingTerms {
     glm::vec3 ambient{0.0f};

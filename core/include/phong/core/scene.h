@@ -97,6 +97,9 @@ struct Scene {
     ShadingModel shading = ShadingModel::Phong;
     DebugView view = DebugView::Full;
     OutputEncoding output = OutputEncoding::Linear;
+    // Scales the lobes so the material conserves energy (reference.h, lobeScale). Off: the
+    // seed's equation as printed, and what a file without the key means.
+    bool normalizeEnergy = false;
     glm::vec3 background{0.1f, 0.1f, 0.12f};
 
     const PointLight* findLight(std::string_view id) const;

@@ -1,0 +1,46 @@
+#pragma once
+// The pixel inspector's readout: every quantity of equation (7) at one surface point, from the CPU
+// reference (reference.h), for the window's Inspector panel and `--replay ... --inspect X,Y`.
+#include "phong/core/json_place.h"
+#include "phong/core/reference.h"
+#include "phong/core/scene.h"
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace phong {
+
+struct LightInspection {
+    std::string id;
+    LightTerms terms; // zero diffuse and specular where L.N <= 0
+};
+
+struct PointInspection {
+    std::string materialId;
+    glm::vec3 position{0.0f}; // world space
+    glm::vec3 normal{0.0f};   // unit, turned toward the viewer (lighting is two-sided)
+    glm::vec3 view{0.0f};     // V: unit, from the point to the eye
+    glm::vec3 ambient{0.0f};  // ka Oa la
+    std::vector<LightInspection> lights; // every enabled light, in the scene's order
+    glm::vec3 total{0.0f};    // I_p, linear and unclamped: ambient + every light's diffuse and specular
+    glm::vec3 shown{0.0f};    // what the pixel should show in [0,1]: the debug view's terms, encoded
+};
+
+// The terms at world-space point P with (interpolated) normal N, lit with material `materialId`
+// of the scene (std::out_of_range when it has none by that id).
+PointInspection inspectPoint(const Scene& scene, std::string_view materialId, glm::vec3 P, glm::vec3 N);
+
+// The inspector's JSON (docs/file-formats.md, "Pixel inspection"): `pixel` is the column and the
+// row from the top, `rendered` the image's own 8-bit pixel; with `inspection` null the pixel
+// shows background ("hit": false and no terms).
+Json inspectionJson(int x, int y, const PointInspection* inspection, std::string_view part, const std::uint8_t rendered[3]);
+
+// The reference's pixel in 8-bit units, and whether the drawn one is within 1/255 of it in every
+// channel (rounding apart, a larger difference means the renderer and the reference disagree).
+std::array<int, 3> toEightBit(glm::vec3 shown);
+bool agreesWithin1(const std::array<int, 3>& expected, const std::uint8_t rendered[3]);
+
+} // namespace phong

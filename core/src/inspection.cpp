@@ -1,0 +1,71 @@
+#include "phong/core/inspection.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <glm/geometric.hpp>
+
+namespace phong {
+
+PointInspection inspectPoint(const Scene& scene, std::string_view materialId, glm::vec3 P, glm::vec3 N) {
+    const Material& m = scene.material(materialId);
+    const glm::vec3 eye = scene.camera.eye;
+    PointInspection r;
+    r.materialId = std::string(materialId);
+    r.position = P;
+    r.normal = facingNormal(P, N, eye);
+    r.view = glm::normalize(eye - P);
+    const LightingTerms terms = evaluateLighting(scene, m, P, N, eye);
+    r.ambient = terms.ambient;
+    for (const PointLight& light : scene.lights)
+        if (light.enabled) r.lights.push_back({light.id, evaluateLight(scene, m, light, P, r.normal, r.view)});
+    r.total = terms.sum();
+    r.shown = shadeReference(scene, m, P, N, eye);
+    return r;
+}
+
+std::array<int, 3> toEightBit(glm::vec3 shown) {
+    std::array<int, 3> v{};
+    for (int c = 0; c < 3; ++c) v[static_cast<std::size_t>(c)] = static_cast<int>(std::lround(std::clamp(shown[c], 0.0f, 1.0f) * 255.0f));
+    return v;
+}
+
+bool agreesWithin1(const std::array<int, 3>& expected, const std::uint8_t rendered[3]) {
+    for (std::size_t c = 0; c < 3; ++c)
+        if (std::abs(expected[c] - static_cast<int>(rendered[c])) > 1) return false;
+    return true;
+}
+
+Json inspectionJson(int x, int y, const PointInspection* inspection, std::string_view part, const std::uint8_t rendered[3]) {
+    Json j;
+    j["pixel"] = {x, y};
+    j["hit"] = inspection != nullptr;
+    j["rendered"] = {rendered[0], rendered[1], rendered[2]};
+    if (!inspection) return j;
+    const PointInspection& r = *inspection;
+    j["part"] = std::string(part);
+    j["material"] = r.materialId;
+    j["position"] = toJson(r.position);
+    j["normal"] = toJson(r.normal);
+    j["view"] = toJson(r.view);
+    j["ambient"] = toJson(r.ambient);
+    Json lights = Json::array();
+    for (const LightInspection& l : r.lights) {
+        lights.push_back({{"id", l.id},
+                          {"L_dot_N", l.terms.LdotN},
+                          {"R_dot_V", l.terms.RdotV},
+                          {"N_dot_H", l.terms.NdotH},
+                          {"specular_power", l.terms.specularPower},
+                          {"fatt", l.terms.fatt},
+                          {"diffuse", toJson(l.terms.diffuse)},
+                          {"specular", toJson(l.terms.specular)}});
+    }
+    j["lights"] = std::move(lights);
+    j["total"] = toJson(r.total);
+    const std::array<int, 3> expected = toEightBit(r.shown);
+    j["expected"] = {expected[0], expected[1], expected[2]};
+    j["agrees"] = agreesWithin1(expected, rendered);
+    return j;
+}
+
+} // namespace phong
