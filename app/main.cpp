@@ -18,17 +18,30 @@ struct CommandLine {
     bool headless = false;
     std::vector<std::string> presets;
     std::string replay, out, size = "512x512", expect, model, primitive = "sphere", shaderDir, screenshot, camera, windowSize, frameLog;
+    std::string inspect, compare, shading = "phong";
     bool render = false, bench = false, viewport = false, forward = false, quiet = false, markers = false, fresh = false;
+    bool lobe = false, normalizeEnergy = false;
+    double split = 0.5, incidence = 45.0;
     int tolerance = 2, lights = 1, frames = 100, msaa = 0, quitAfterFrames = 0;
     double maxFraction = 0.001;
 };
 
 int headlessMain(const CommandLine& c, const phong::HeadlessCommon& common) {
     using namespace phong;
-    const int modes = int(!c.replay.empty()) + int(c.render) + int(c.bench);
+    const int modes = int(!c.replay.empty()) + int(c.render) + int(c.bench) + int(c.lobe);
     if (modes != 1) {
-        std::cerr << "phong-editor: --headless needs exactly one of --replay SESSION, --render or --bench\n";
+        std::cerr << "phong-editor: --headless needs exactly one of --replay SESSION, --render, --bench or --lobe\n";
         return exit_code::kBadInput;
+    }
+    if (c.lobe) {
+        const std::optional<ShadingModel> shading = shadingFromString(c.shading);
+        if (c.presets.size() != 1 || c.out.empty() || !shading) {
+            std::cerr << "phong-editor: --lobe needs one --preset P.json, --out lobe.csv or lobe.png, and --shading phong or "
+                         "blinn-phong\n";
+            return exit_code::kBadInput;
+        }
+        return runLobe(LobeOptions{c.presets.front(), *shading, c.normalizeEnergy, static_cast<float>(c.incidence), c.out, c.quiet},
+                       std::cout, std::cerr);
     }
     if (!c.replay.empty()) {
         if (c.out.empty()) {
@@ -37,6 +50,13 @@ int headlessMain(const CommandLine& c, const phong::HeadlessCommon& common) {
         }
         ReplayOptions o{common, c.replay, c.out, std::nullopt, ImageTolerance{c.tolerance, c.maxFraction}};
         if (!c.expect.empty()) o.expectDir = c.expect;
+        if (!c.inspect.empty()) {
+            o.inspect = parsePixelPosition(c.inspect);
+            if (!o.inspect) {
+                std::cerr << "phong-editor: --inspect " << quote(c.inspect) << ": expected X,Y (a pixel's column and its row from the top)\n";
+                return exit_code::kBadInput;
+            }
+        }
         return runReplay(o, std::cout, std::cerr);
     }
     if (c.render) {
@@ -48,6 +68,8 @@ int headlessMain(const CommandLine& c, const phong::HeadlessCommon& common) {
         if (!c.model.empty()) o.model = c.model;
         o.presets = c.presets;
         if (!c.camera.empty()) o.camera = c.camera;
+        if (!c.compare.empty()) o.compare = c.compare;
+        o.split = static_cast<float>(c.split);
         return runStill(o, std::cout, std::cerr);
     }
     if (c.model.empty()) {
@@ -94,6 +116,17 @@ int run(int argc, char** argv) {
     app.add_option("--camera", c.camera,
                    "--render: front, three-quarter (the default: azimuth 30, elevation 25 degrees) or top, the "
                    "model framed from there; or eye=x,y,z");
+    app.add_option("--compare", c.compare, "--render: a preset (as --preset takes) drawn left of --split, the still right of it");
+    app.add_option("--split", c.split, "--render --compare: where the split is, a fraction of the width")
+        ->check(finiteNumber)
+        ->capture_default_str();
+    app.add_option("--inspect", c.inspect, "--replay: write DIR/<snapshot>.inspect.json with every term at pixel X,Y (row from the top)");
+    app.add_flag("--lobe", c.lobe, "Headless: write --preset's reflection lobe (--shading, --incidence) to --out .csv or .png");
+    app.add_option("--shading", c.shading, "--lobe: phong or blinn-phong")->capture_default_str();
+    app.add_option("--incidence", c.incidence, "--lobe: the light's angle from the normal, degrees")
+        ->check(finiteNumber)
+        ->capture_default_str();
+    app.add_flag("--normalize-energy", c.normalizeEnergy, "--lobe: with energy normalisation (the scene's normalize_energy)");
     app.add_flag("--bench", c.bench, "Headless: time --frames frames of --model with --lights lights; prints JSON");
     app.add_flag("--viewport", c.viewport, "--bench: draw as the window's viewport does (single-sampled, then FXAA)");
     app.add_flag("--forward", c.forward, "--bench: the forward path at one sample (the default is deferred), to compare");

@@ -30,12 +30,22 @@ struct HeadlessCommon {
     std::optional<std::filesystem::path> shaderDir; // read GLSL from here instead of the embedded copies
 };
 
+// A pixel of an image: column x, row y from the top.
+struct PixelPosition {
+    int x = 0;
+    int y = 0;
+};
+// "X,Y" -> {X, Y}; nullopt for anything else.
+std::optional<PixelPosition> parsePixelPosition(const std::string& text);
+
 struct ReplayOptions {
     HeadlessCommon common;
     std::filesystem::path session;
     std::filesystem::path outDir;
     std::optional<std::filesystem::path> expectDir;
     ImageTolerance tolerance;
+    // --inspect X,Y: DIR/<snapshot>.inspect.json beside each image (docs/file-formats.md).
+    std::optional<PixelPosition> inspect = std::nullopt;
 };
 int runReplay(const ReplayOptions& options, std::ostream& out, std::ostream& err);
 
@@ -51,11 +61,27 @@ struct StillOptions {
     // (from that point, looking at the model's centre). Unset: three-quarter for a model or a
     // primitive, the session's own camera for a session.
     std::optional<std::string> camera = std::nullopt;
+    // --compare A --split F: A (a preset option, as --preset takes) drawn in the columns left of
+    // F * width and this still right of them, each as it renders alone, a 2-pixel divider between.
+    std::optional<std::string> compare = std::nullopt;
+    float split = 0.5f;
 };
 int runStill(const StillOptions& options, std::ostream& out, std::ostream& err);
 
 // Whether any pixel of `image` shows the model rather than the scene's background.
 bool anyModelPixel(const Image& image, const Scene& scene);
+
+// --headless --lobe: the reflection lobe of a preset in the plane of incidence (lobe.h), as CSV
+// (theta_deg,r,g,b for -90..90) or, for an --out ending in .png, as a plot. Needs no GL.
+struct LobeOptions {
+    std::filesystem::path preset;
+    ShadingModel shading = ShadingModel::Phong;
+    bool normalizeEnergy = false;
+    float incidenceDeg = 45.0f;
+    std::filesystem::path outFile;
+    bool quiet = false;
+};
+int runLobe(const LobeOptions& options, std::ostream& out, std::ostream& err);
 
 // --frames above this is refused: the timings are kept, and a typo must not take minutes.
 inline constexpr int kMaxBenchFrames = 100000;

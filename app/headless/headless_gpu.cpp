@@ -1,5 +1,7 @@
 #include "headless_gpu.h"
 
+#include "phong/core/inspection.h"
+
 #include <charconv>
 
 namespace phong {
@@ -43,6 +45,31 @@ void HeadlessGpu::render(const Scene& scene, Image& image) {
     draw(scene);
     target_.read(image);
     errors_.throwIfAny("reading the image back");
+}
+
+Json HeadlessGpu::inspect(const Scene& scene, const Image& image, int x, int y) {
+    const std::optional<PhongRenderer::SurfaceProbe> surface = renderer_.probe(scene, image.width, image.height, x, image.height - 1 - y);
+    errors_.throwIfAny("inspecting a pixel");
+    if (!surface) return inspectionJson(x, y, nullptr, "", image.pixel(x, y));
+    std::string part, materialId(kDefaultMaterialId);
+    if (surface->part >= 0) {
+        const MeshPart& p = renderer_.parts()[static_cast<std::size_t>(surface->part)];
+        part = p.name;
+        materialId = scene.materialIdForPart(p.name, p.material);
+    }
+    const PointInspection terms = inspectPoint(scene, materialId, surface->position, surface->normal);
+    return inspectionJson(x, y, &terms, part, image.pixel(x, y));
+}
+
+std::optional<PixelPosition> parsePixelPosition(const std::string& text) {
+    const auto comma = text.find(',');
+    if (comma == std::string::npos) return std::nullopt;
+    PixelPosition p;
+    const char* begin = text.data();
+    const auto x = std::from_chars(begin, begin + comma, p.x);
+    const auto y = std::from_chars(begin + comma + 1, begin + text.size(), p.y);
+    if (x.ec != std::errc() || x.ptr != begin + comma || y.ec != std::errc() || y.ptr != begin + text.size()) return std::nullopt;
+    return p;
 }
 
 std::optional<ImageSize> parseImageSize(const std::string& text) {

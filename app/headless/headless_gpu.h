@@ -9,6 +9,8 @@
 #include "phong_renderer.h"
 #include "viewport_renderer.h"
 
+#include "phong/core/json_place.h"
+
 #include <memory>
 
 namespace phong {
@@ -26,6 +28,11 @@ public:
     void draw(const Scene& scene);
     // Draws as the window's viewport does (single-sampled, then FXAA) into the target.
     void drawAsViewport(const Scene& scene);
+
+    // The pixel inspector's JSON (inspection.h) for pixel column x, row y from the top, of
+    // `image`, the last render() of `scene`: the surface there from the renderer's probe, the
+    // terms from the CPU reference, and the image's own pixel.
+    Json inspect(const Scene& scene, const Image& image, int x, int y);
 
     PhongRenderer& renderer() { return renderer_; }
     DrawOptions& drawOptions() { return drawOptions_; }

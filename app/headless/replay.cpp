@@ -6,6 +6,7 @@
 #include "render_error.h"
 #include "report.h"
 
+#include "phong/core/atomic_file.h"
 #include "phong/core/document.h"
 #include "phong/core/session.h"
 
@@ -52,6 +53,11 @@ int runReplay(const ReplayOptions& options, std::ostream& out, std::ostream& err
                 throw InputError(located(options.session.string(), e.what()));
             }
         }
+        if (options.inspect && (options.inspect->x < 0 || options.inspect->y < 0 || options.inspect->x >= options.common.size.width ||
+                                options.inspect->y >= options.common.size.height))
+            throw InputError("--inspect " + std::to_string(options.inspect->x) + "," + std::to_string(options.inspect->y) +
+                             ": outside the " + std::to_string(options.common.size.width) + "x" +
+                             std::to_string(options.common.size.height) + " image (columns and rows count from 0)");
         prepareOutputFolder(options);
     } catch (const InputError& e) {
         report.warnings(diagnostics);
@@ -86,6 +92,11 @@ int runReplay(const ReplayOptions& options, std::ostream& out, std::ostream& err
         const std::filesystem::path file = options.outDir / (name + ".png");
         writePng(file, image);
         written.push_back(file);
+        if (options.inspect) {
+            const std::filesystem::path json = options.outDir / (name + ".inspect.json");
+            writeFileAtomically(json, gpu->inspect(document.scene(), image, options.inspect->x, options.inspect->y).dump(2) + "\n");
+            written.push_back(json);
+        }
         if (!anyModelPixel(image, document.scene()))
             report.warning(file.string() + ": no pixel of the model is in view (the image is all background)");
         if (!options.expectDir) return;

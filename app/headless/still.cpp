@@ -77,6 +77,7 @@ int runStill(const StillOptions& options, std::ostream& out, std::ostream& err) 
     const Report report(err, options.common.quiet);
     Diagnostics diagnostics;
     Scene scene = defaultScene();
+    std::optional<Scene> compared; // --compare: the scene drawn left of the split
     MeshCache meshes;
     try {
         if (options.session) scene = loadSession(*options.session, &diagnostics).scene;
@@ -90,6 +91,12 @@ int runStill(const StillOptions& options, std::ostream& out, std::ostream& err) 
             scene.model.primitive = *primitive;
         }
         for (const std::string& preset : options.presets) applyPresetOption(scene, preset, diagnostics);
+        if (options.compare) {
+            if (!(options.split >= 0.0f && options.split <= 1.0f))
+                throw InputError("--split " + std::to_string(options.split) + ": expected a fraction of the width from 0 to 1");
+            compared = scene;
+            applyPresetOption(*compared, *options.compare, diagnostics);
+        }
         const auto mesh = meshes.get(scene.model, &diagnostics); // a broken OBJ is reported before any GL work
         const float aspect = static_cast<float>(options.common.size.width) / static_cast<float>(options.common.size.height);
         if (options.camera) {
@@ -97,6 +104,7 @@ int runStill(const StillOptions& options, std::ostream& out, std::ostream& err) 
         } else if (!options.session) {
             scene.camera = framingCamera(scene, *mesh, viewDirection(CameraView::ThreeQuarter), aspect);
         }
+        if (compared) compared->camera = scene.camera; // lit and seen identically
         checkWritableFile(options.outFile);    // so is an output path that cannot be replaced
     } catch (const InputError& e) {
         report.warnings(diagnostics);
@@ -110,6 +118,11 @@ int runStill(const StillOptions& options, std::ostream& out, std::ostream& err) 
         gpu.meshes() = std::move(meshes);
         Image image;
         gpu.render(scene, image);
+        if (compared) {
+            Image left;
+            gpu.render(*compared, left);
+            image = splitImage(left, image, static_cast<int>(std::lround(options.split * static_cast<float>(image.width))));
+        }
         writePng(options.outFile, image);
         if (!anyModelPixel(image, scene))
             report.warning(options.outFile.string() + ": no pixel of the model is in view (the image is all background)");

@@ -86,4 +86,15 @@ ImageComparison compareImages(const Image& actual, const Image& expected, const 
     return result;
 }
 
+Image splitImage(const Image& left, const Image& right, int column) {
+    Image out = right;
+    column = std::clamp(column, 0, out.width);
+    for (int y = 0; y < out.height; ++y) {
+        for (int x = 0; x < column; ++x) std::copy_n(left.pixel(x, y), 3, out.pixel(x, y));
+        for (int x = std::max(0, column - 1); x <= std::min(column, out.width - 1); ++x)
+            std::copy_n(kSplitDividerColour, 3, out.pixel(x, y));
+    }
+    return out;
+}
+
 } // namespace phong

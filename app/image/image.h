@@ -25,6 +25,12 @@ struct Image {
 // Turns the image upside down in place: GL reads rows bottom first, images start at the top.
 void flipRows(Image& image);
 
+// The A/B split view: `left` in the columns before `column`, `right` from it on, and a divider
+// of kSplitDividerColour over the two columns that meet there (at most 2 pixels wide; 1 at an
+// image's edge). Both images have the same size.
+inline constexpr std::uint8_t kSplitDividerColour[3] = {255, 255, 255};
+Image splitImage(const Image& left, const Image& right, int column);
+
 // Written atomically (temporary file, then rename). InputError naming the file on failure.
 void writePng(const std::filesystem::path& path, const Image& image);
 // InputError naming the file when it is missing or not a PNG.
