@@ -202,7 +202,7 @@ TEST(FieldSchema, EveryFieldOfTheTableResolvesAndTheReadersClampToItsRange) {
             ++checked;
         }
     }
-    EXPECT_EQ(checked, 8 + 4 + 5 + 3 + 6 + 5);
+    EXPECT_EQ(checked, 8 + 4 + 5 + 3 + 6 + 6);
 }
 
 TEST(FieldSchema, TheDocsListEveryFieldWithItsRangeAndDefault) {
