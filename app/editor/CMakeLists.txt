@@ -2,6 +2,7 @@
 # the window (app/window) and the UI tests provide the ImGui backends and EditorServices.
 add_library(phong_editor_ui STATIC
   app_paths.cpp
+  compare.cpp
   confirmations.cpp
   edit_widgets.cpp
   editor_context.cpp
@@ -12,7 +13,9 @@ add_library(phong_editor_ui STATIC
   folder_listing.cpp
   frame_settling.cpp
   history_panel.cpp
+  inspector_panel.cpp
   lighting_panel.cpp
+  lobe_panel.cpp
   material_panel.cpp
   parts_panel.cpp
   presets_panel.cpp

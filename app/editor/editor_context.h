@@ -8,6 +8,7 @@
 #include "widget_rects.h"
 
 #include "phong/core/document.h"
+#include "phong/core/lobe.h"
 #include "phong/core/mesh_cache.h"
 #include "phong/core/preset.h"
 
@@ -41,6 +42,45 @@ struct ViewportOptions {
     int hoveredLight = -1;     // the light a click would pick, drawn larger
     float pixelScale = 1.0f;   // framebuffer pixels per UI pixel, for overlay widths
     bool reduceWhileDragging = true; // interactive_resolution.h
+    int soloLight = -1;              // index of the light shown alone (Lighting panel), or -1
+};
+
+// The A/B compare (View panel; compare.h): a held state A beside the current one.
+struct CompareState {
+    bool holding = false;
+    Scene held;             // A's materials, assignments, shading model and energy setting; its
+                            // view, lights and model follow the current scene (syncCompare)
+    float split = 0.5f;     // A left of this fraction of the viewport's width
+    bool difference = false; // a heat map of the difference instead of the split
+    float gain = 8.0f;      // the heat map's white is a difference of 1/gain
+};
+
+// The pixel inspector (Inspector panel): the pixel shown when the mouse is not over the viewport
+// (the last one clicked), and the last probe, kept until the pixel or the scene changes.
+struct InspectorState {
+    bool pinned = false;
+    int x = 0, y = 0, width = 0, height = 0; // framebuffer pixels of the viewport, origin bottom left
+    std::uint64_t probedRevision = ~std::uint64_t{0};
+    int probedX = -1, probedY = -1, probedWidth = 0, probedHeight = 0;
+    EditorServices::SurfaceSample surface;
+};
+
+// The Lobe panel's settings and its curves, sampled again only when what they show changes.
+struct LobeState {
+    float incidenceDeg = 45.0f;
+    Material sampledMaterial;
+    float sampledIncidence = -1.0f;
+    bool sampledNormalized = false;
+    std::vector<LobeSample> phong, blinnPhong;
+};
+
+// The Material panel's energy readout, integrated again only when the material changes.
+struct EnergyState {
+    Material material;
+    ShadingModel shading = ShadingModel::Phong;
+    bool normalized = false;
+    bool valid = false;
+    glm::vec3 atNormal{0.0f}, at60{0.0f};
 };
 
 // A rectangle in UI pixels (ImGui's coordinates: origin top left).
@@ -50,14 +90,14 @@ struct UiRect {
 };
 
 // The editor's panels (workspace.h has their table).
-enum class PanelId { Parts, Material, Lighting, View, Transform, History, Presets, Session, Count };
+enum class PanelId { Parts, Material, Lighting, View, Transform, History, Presets, Session, Inspector, Lobe, Count };
 
 // The workspace's own state: column sizes (UI pixels at scale 1), the strip, which panels show.
 struct WorkspaceState {
     float leftWidth = 330.0f, rightWidth = 300.0f, bottomHeight = 250.0f;
     float uiScale = 1.0f; // View > UI scale: text (and the layout with it) on top of the monitor's scale
     bool bottomOpen = true;
-    std::array<bool, static_cast<std::size_t>(PanelId::Count)> shown{true, true, true, true, true, true, true, true};
+    std::array<bool, static_cast<std::size_t>(PanelId::Count)> shown{true, true, true, true, true, true, true, true, true, true};
     bool relayout = true; // apply the sizes above once (start, Reset layout, a new UI scale)
     float laidOutAtScale = 0.0f; // the uiScale() the columns were last sized for
     int revealRequest = -1; // a PanelId to bring to front (its tab selected, its header open) next frame
@@ -66,7 +106,7 @@ struct WorkspaceState {
     void reveal(PanelId id) {
         shown[static_cast<std::size_t>(id)] = true;
         revealRequest = static_cast<int>(id);
-        if (id == PanelId::Presets || id == PanelId::Session) bottomOpen = true;
+        if (id == PanelId::Presets || id == PanelId::Session || id == PanelId::Inspector || id == PanelId::Lobe) bottomOpen = true;
     }
 };
 
@@ -121,6 +161,10 @@ struct EditorContext {
     bool userPresetsStale = true;
 
     ViewportOptions viewport;
+    CompareState compare;
+    InspectorState inspector;
+    LobeState lobe;
+    EnergyState energy;
     WorkspaceState workspace;
     UiRect viewportRect{0, 0, 1, 1}; // where the scene is drawn, set by the workspace each frame
     ShortcutKeys keys;

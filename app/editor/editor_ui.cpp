@@ -1,5 +1,6 @@
 #include "editor_ui.h"
 
+#include "compare.h"
 #include "file_actions.h"
 #include "panels.h"
 #include "workspace.h"
@@ -177,7 +178,9 @@ FrameRequests EditorUi::frame() {
     requests.quit = c.quitConfirmed;
     const int lights = static_cast<int>(c.document.scene().lights.size());
     if (c.selectedLight >= lights) c.selectedLight = -1;
+    if (c.viewport.soloLight >= lights) c.viewport.soloLight = -1;
     c.viewport.highlightedLight = c.selectedLight;
+    syncCompare(c);
     c.viewport.pixelScale = io.DisplayFramebufferScale.y;
     c.viewportAspect = c.viewportRect.w / std::max(c.viewportRect.h, 1.0f);
     return requests;

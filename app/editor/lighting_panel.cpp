@@ -73,7 +73,9 @@ void drawLightingPanel(EditorContext& c) {
         const bool selected = c.selectedLight == static_cast<int>(i);
         if (selected) ImGui::SetNextItemOpen(true, ImGuiCond_Once);
         char header[64];
-        std::snprintf(header, sizeof header, "%s%s", light.id.c_str(), light.enabled ? "" : " (off)");
+        const bool solo = c.viewport.soloLight == static_cast<int>(i);
+        std::snprintf(header, sizeof header, "%s%s%s###header", light.id.c_str(), light.enabled ? "" : " (off)",
+                      solo ? " (solo)" : "");
         const bool open = ImGui::CollapsingHeader(header);
         if (ImGui::IsItemClicked()) c.selectedLight = static_cast<int>(i);
         if (open) {
@@ -83,10 +85,20 @@ void drawLightingPanel(EditorContext& c) {
             editColour(c, "ls specular", at("ls"), light.ls, true);
             if (ImGui::Button("Remove")) removeId = light.id;
             c.note(at("remove"));
+            ImGui::SameLine();
+            // A view setting, not an edit: the viewport shows this light's diffuse and specular alone.
+            bool soloed = solo;
+            if (ImGui::Checkbox("solo", &soloed)) c.viewport.soloLight = soloed ? static_cast<int>(i) : -1;
+            c.note(at("solo"));
+            if (ImGui::IsItemHovered()) ImGui::SetTooltip("Show only this light's contribution (no ambient, no other light).");
         }
         ImGui::PopID();
     }
-    if (!removeId.empty() && c.execute(std::make_unique<RemoveLightCommand>(removeId))) c.selectedLight = -1;
+    if (!removeId.empty() && c.execute(std::make_unique<RemoveLightCommand>(removeId))) {
+        c.selectedLight = -1;
+        c.viewport.soloLight = -1; // the indices after it moved
+    }
+    if (c.viewport.soloLight >= static_cast<int>(c.document.scene().lights.size())) c.viewport.soloLight = -1;
 }
 
 } // namespace phong

@@ -4,6 +4,9 @@
 #include "panels.h"
 
 #include "phong/core/field_schema.h"
+#include "phong/core/lobe.h"
+
+#include <algorithm>
 
 namespace phong {
 
@@ -12,6 +15,37 @@ void sectionHeading(const char* text) {
     ImGui::TextDisabled("%s", text);
     ImGui::Separator();
 }
+
+namespace {
+
+// The directional albedo at 0 and 60 degrees (lobe.h): integrated again only when the material
+// or the shading changes, and a warning when the material reflects more than it receives.
+void drawEnergy(EditorContext& c, const Material& m) {
+    const Scene& scene = c.document.scene();
+    EnergyState& e = c.energy;
+    if (!e.valid || !(e.material == m) || e.shading != scene.shading || e.normalized != scene.normalizeEnergy) {
+        e.atNormal = directionalAlbedo(m, scene.shading, scene.normalizeEnergy, 0.0f);
+        e.at60 = directionalAlbedo(m, scene.shading, scene.normalizeEnergy, 60.0f);
+        e.material = m, e.shading = scene.shading, e.normalized = scene.normalizeEnergy, e.valid = true;
+    }
+    sectionHeading("Energy");
+    editCheckbox(c, "normalize energy", "normalize_energy", scene.normalizeEnergy);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Scale the lobes so the material conserves energy: kd/pi, and (n+2)/2pi for Phong or\n"
+                          "(n+8)/8pi for Blinn-Phong, so a change of n keeps the highlight's energy. A scene setting.");
+    const auto largest = [](glm::vec3 v) { return std::max({v.r, v.g, v.b}); };
+    ImGui::Text("reflects %.2f at 0 deg, %.2f at 60 deg", largest(e.atNormal), largest(e.at60));
+    c.note("material.albedo");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("The directional albedo: the fraction of the light arriving from that angle that leaves\n"
+                          "in any direction (the largest channel), integrated over the hemisphere.");
+    if (std::max(largest(e.atNormal), largest(e.at60)) > 1.0f) {
+        ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.3f, 1.0f), "Reflects more light than it receives.");
+        c.note("material.energy_warning");
+    }
+}
+
+} // namespace
 
 void drawMaterialPanel(EditorContext& c) {
     const Material* selected = c.document.scene().findMaterial(c.selectedMaterial);
@@ -43,6 +77,7 @@ void drawMaterialPanel(EditorContext& c) {
     const FieldSpec& n = fieldSpec(fields, "n");
     editSlider(c, "n shininess", path.material(id, "n"), m.n, n, "%.1f", ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Shininess n in (R.V)^n, %.0f to %.0f. Ctrl+click to type.", n.min, n.max);
+    drawEnergy(c, m);
 }
 
 } // namespace phong

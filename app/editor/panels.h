@@ -15,6 +15,8 @@ void drawTransformPanel(EditorContext& c);
 void drawPresetsPanel(EditorContext& c);
 void drawSessionPanel(EditorContext& c);
 void drawHistoryPanel(EditorContext& c);
+void drawInspectorPanel(EditorContext& c);
+void drawLobePanel(EditorContext& c);
 void drawHelpWindow(EditorContext& c);
 void drawMessageBar(EditorContext& c);
 // The modal question of c.pending, if any.

@@ -1,5 +1,6 @@
 // View: shading model (the seed's per-vertex look is "gouraud"), debug view, output encoding,
 // background, overlays, the frame-time graph and the viewport screenshot.
+#include "compare.h"
 #include "edit_widgets.h"
 #include "panels.h"
 
@@ -13,6 +14,35 @@ namespace {
 constexpr const char* kShadingNames[] = {"phong", "blinn-phong", "gouraud"};
 constexpr const char* kViewNames[] = {"full", "ambient", "diffuse", "specular", "normals"};
 constexpr const char* kOutputNames[] = {"linear", "srgb"};
+
+// A/B: hold the material side of the scene as A, then compare it with what the edits make of it.
+void drawCompareSection(EditorContext& c) {
+    sectionHeading("Compare A/B");
+    CompareState& s = c.compare;
+    if (ImGui::Button(s.holding ? "Hold again" : "Hold as A")) holdAsA(c);
+    c.note("compare.hold");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Keep the materials and the shading model as they are now as A: the viewport then\n"
+                          "shows A left of a split line (drag it) and the current state right of it.");
+    if (!s.holding) return;
+    ImGui::SameLine();
+    if (ImGui::Button("Swap")) swapAB(c);
+    c.note("compare.swap");
+    ImGui::SameLine();
+    if (ImGui::Button("Stop")) stopComparing(c);
+    c.note("compare.stop");
+    ImGui::SliderFloat("split", &s.split, 0.0f, 1.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
+    c.note("compare.split");
+    ImGui::Checkbox("difference", &s.difference);
+    c.note("compare.difference");
+    if (s.difference) {
+        ImGui::SliderFloat("gain", &s.gain, 1.0f, 255.0f, "x%.0f", ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
+        ImGui::TextDisabled("black: equal; red, yellow, white: white is a difference of %.1f/255", 255.0f / s.gain);
+    } else {
+        ImGui::TextDisabled("A (held, %s) left | current (%s) right", toString(s.held.shading).data(),
+                            toString(c.document.scene().shading).data());
+    }
+}
 
 } // namespace
 
@@ -32,6 +62,8 @@ void drawViewPanel(EditorContext& c) {
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("When a full frame takes longer than 1/30 s, a drag draws the viewport at half size;\n"
                           "the frame after the drag is full quality.");
+
+    drawCompareSection(c);
 
     sectionHeading("Frame time");
     float peak = 0.0f;

@@ -17,6 +17,13 @@ namespace {
 
 constexpr float kPickRadiusPixels = 14.0f;
 constexpr float kClickSlopPixels = 3.0f; // a press that moves less is a click
+constexpr float kSplitGrabPixels = 5.0f; // how near the A/B split line a press takes it
+
+bool nearSplit(const EditorContext& c, ImVec2 mouse) {
+    if (!c.compare.holding || c.compare.difference) return false;
+    const UiRect& r = c.viewportRect;
+    return std::abs(mouse.x - (r.x + c.compare.split * r.w)) <= kSplitGrabPixels * std::max(1.0f, uiScale());
+}
 
 // Everything below is in the viewport's rectangle, where the scene is drawn.
 float aspectOf(const UiRect& r) { return r.w / std::max(r.h, 1.0f); }
@@ -74,6 +81,7 @@ void ViewportInput::update(EditorContext& c) {
     const bool overViewport = !io.WantCaptureMouse && c.viewportRect.contains(io.MousePos);
     c.viewport.hoveredLight = overViewport && c.viewport.lightMarkers ? pickLight(c.document.scene(), c.viewportRect, io.MousePos) : -1;
     if (!overViewport) return;
+    if (nearSplit(c, io.MousePos)) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
     for (int button : {ImGuiMouseButton_Left, ImGuiMouseButton_Right, ImGuiMouseButton_Middle})
         if (ImGui::IsMouseClicked(button)) begin(c, button);
     if (io.MouseWheel != 0.0f) wheel(c, io.MouseWheel); // the zoom step stays open until a click
@@ -89,6 +97,10 @@ void ViewportInput::begin(EditorContext& c, int button) {
     moved_ = false;
     if (button != ImGuiMouseButton_Left) {
         drag_ = Drag::Pan;
+        return;
+    }
+    if (nearSplit(c, io.MousePos)) {
+        drag_ = Drag::Split;
         return;
     }
     if (io.KeyShift) {
@@ -167,6 +179,9 @@ void ViewportInput::drag(EditorContext& c, ImVec2 delta) {
         c.execute(std::make_unique<SetPropertyCommand>("lights." + lightId_ + ".position", toJson(p)), EditMode::Continue);
         break;
     }
+    case Drag::Split: // a view setting: no command, no undo step
+        c.compare.split = std::clamp((io.MousePos.x - c.viewportRect.x) / c.viewportRect.w, 0.0f, 1.0f);
+        break;
     case Drag::None: break;
     }
 }

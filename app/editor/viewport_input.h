@@ -1,7 +1,8 @@
 #pragma once
 // Mouse and keyboard over the viewport (where no panel wants the input): orbit, pan, zoom and
 // frame the camera; move, rotate and scale the model; pick and drag light markers; click a part
-// to select it and its material. Every change is a command merged over the drag, like a slider's.
+// to select it and its material; drag the A/B compare's split line. Every change of the scene is
+// a command merged over the drag, like a slider's.
 #include "editor_context.h"
 
 namespace phong {
@@ -16,7 +17,7 @@ public:
     static Camera framed(const Scene& scene, const MeshData& mesh, float aspect);
 
 private:
-    enum class Drag { None, Orbit, Pan, MoveModel, RotateModel, MoveLight };
+    enum class Drag { None, Orbit, Pan, MoveModel, RotateModel, MoveLight, Split };
     void begin(EditorContext& c, int button);
     void drag(EditorContext& c, ImVec2 delta);
     void end(EditorContext& c);

@@ -17,6 +17,8 @@ constexpr PanelInfo kPanels[] = {
     {PanelId::History, "History", PanelColumn::Right, 160.0f, drawHistoryPanel},
     {PanelId::Presets, "Presets", PanelColumn::Bottom, 0.0f, drawPresetsPanel},
     {PanelId::Session, "Session", PanelColumn::Bottom, 0.0f, drawSessionPanel},
+    {PanelId::Inspector, "Inspector", PanelColumn::Bottom, 0.0f, drawInspectorPanel},
+    {PanelId::Lobe, "Lobe", PanelColumn::Bottom, 0.0f, drawLobePanel},
 };
 
 // The smallest viewport the columns leave, as a share of the display: they give way first.

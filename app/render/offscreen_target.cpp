@@ -142,4 +142,11 @@ void OffscreenTarget::read(Image& image) const {
     flipRows(image);
 }
 
+void OffscreenTarget::readPixel(int x, int y, std::uint8_t rgb[3]) const {
+    resolve();
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFramebuffer_.id());
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(x, y, 1, 1, GL_RGB, GL_UNSIGNED_BYTE, rgb);
+}
+
 } // namespace phong

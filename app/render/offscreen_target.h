@@ -35,6 +35,8 @@ public:
     // Resolves (when multisampled) and reads the pixels into `image`, row 0 at the top.
     // `image` is resized only when its size differs.
     void read(Image& image) const;
+    // One pixel, (x, y) from the bottom left as GL counts: the pixel inspector's drawn value.
+    void readPixel(int x, int y, std::uint8_t rgb[3]) const;
     // The resolved colour texture, for showing the target in the UI. Call resolve() first.
     GLuint texture() const { return resolvedColour_.id(); }
     GLuint resolvedFramebuffer() const { return resolveFramebuffer_.id(); }

@@ -8,6 +8,7 @@ namespace {
 
 const std::vector<std::string> kFxaaVertexFiles = {"fullscreen.vert"};
 const std::vector<std::string> kFxaaFragmentFiles = {"fxaa.frag"};
+const std::vector<std::string> kDifferenceFragmentFiles = {"difference.frag"};
 
 void fullScreenTriangle(GLuint emptyVertexArray) {
     glBindVertexArray(emptyVertexArray);
@@ -34,13 +35,28 @@ ViewportRenderer::FxaaProgram ViewportRenderer::buildFxaa(const ShaderSource& so
     return p;
 }
 
+ViewportRenderer::DifferenceProgram ViewportRenderer::buildDifference(const ShaderSource& source) {
+    DifferenceProgram p;
+    p.program = std::make_unique<ShaderProgram>("difference program", source.compose({}, kFxaaVertexFiles),
+                                                source.compose({}, kDifferenceFragmentFiles), kFxaaVertexFiles,
+                                                kDifferenceFragmentFiles);
+    p.a = p.program->uniform("uA");
+    p.b = p.program->uniform("uB");
+    p.destination = p.program->uniform("uDestination");
+    p.gain = p.program->uniform("uGain");
+    return p;
+}
+
 ViewportRenderer::ViewportRenderer(const ShaderSource& source)
-    : edgeMask_(buildFxaa(source, true)), fxaa_(buildFxaa(source, false)), emptyVertexArray_(gl::VertexArray::create()) {}
+    : edgeMask_(buildFxaa(source, true)), fxaa_(buildFxaa(source, false)), difference_(buildDifference(source)),
+      emptyVertexArray_(gl::VertexArray::create()) {}
 
 void ViewportRenderer::reloadShaders(const ShaderSource& source) {
-    FxaaProgram edgeMask = buildFxaa(source, true), fxaa = buildFxaa(source, false); // both, or neither
+    FxaaProgram edgeMask = buildFxaa(source, true), fxaa = buildFxaa(source, false); // all, or none
+    DifferenceProgram difference = buildDifference(source);
     edgeMask_ = std::move(edgeMask);
     fxaa_ = std::move(fxaa);
+    difference_ = std::move(difference);
 }
 
 void ViewportRenderer::usePass(const FxaaProgram& p, int width, int height) const {
@@ -50,7 +66,63 @@ void ViewportRenderer::usePass(const FxaaProgram& p, int width, int height) cons
 }
 
 void ViewportRenderer::draw(PhongRenderer& renderer, const Scene& scene, const DrawOptions& options,
-                            const RenderTarget& destination, float resolutionScale) {
+                            const RenderTarget& destination, float resolutionScale, const ViewportCompare& compare) {
+    if (!compare.held) {
+        drawScene(renderer, scene, options, destination, resolutionScale);
+        return;
+    }
+    const int w = destination.width, h = destination.height;
+    if (!heldImage_ || heldImage_->width() != w || heldImage_->height() != h) {
+        heldImage_ = std::make_unique<OffscreenTarget>(w, h, 0);
+        currentImage_ = std::make_unique<OffscreenTarget>(w, h, 0);
+    }
+    drawScene(renderer, *compare.held, options, heldImage_->renderTarget(), resolutionScale);
+    drawScene(renderer, scene, options, currentImage_->renderTarget(), resolutionScale);
+    compose(compare, destination);
+}
+
+void ViewportRenderer::compose(const ViewportCompare& compare, const RenderTarget& destination) {
+    const int w = destination.width, h = destination.height;
+    if (compare.difference) {
+        glBindFramebuffer(GL_FRAMEBUFFER, destination.framebuffer);
+        glViewport(destination.x, destination.y, w, h);
+        glDisable(GL_DEPTH_TEST);
+        glDisable(GL_BLEND);
+        difference_.program->use();
+        glUniform1i(difference_.a, 0);
+        glUniform1i(difference_.b, 1);
+        glUniform4f(difference_.destination, static_cast<float>(destination.x), static_cast<float>(destination.y),
+                    static_cast<float>(w), static_cast<float>(h));
+        glUniform1f(difference_.gain, compare.gain);
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, heldImage_->texture());
+        glActiveTexture(GL_TEXTURE1);
+        glBindTexture(GL_TEXTURE_2D, currentImage_->texture());
+        fullScreenTriangle(emptyVertexArray_.id());
+        glBindTexture(GL_TEXTURE_2D, 0);
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, 0);
+        glUseProgram(0);
+        glEnable(GL_DEPTH_TEST);
+        return;
+    }
+    // A left of the split, B from it on, and the divider over the two columns that meet there.
+    const int column = std::clamp(static_cast<int>(std::lround(compare.split * static_cast<float>(w))), 0, w);
+    copyColour(currentImage_->resolvedFramebuffer(), destination.framebuffer, w, h, destination.x, destination.y);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, heldImage_->resolvedFramebuffer());
+    glBlitFramebuffer(0, 0, column, h, destination.x, destination.y, destination.x + column, destination.y + h,
+                      GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, destination.framebuffer);
+    const int first = std::max(0, column - 1), last = std::min(column, w - 1);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(destination.x + first, destination.y, last - first + 1, h);
+    glClearColor(kCompareDividerColour[0], kCompareDividerColour[1], kCompareDividerColour[2], 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+}
+
+void ViewportRenderer::drawScene(PhongRenderer& renderer, const Scene& scene, const DrawOptions& options,
+                                 const RenderTarget& destination, float resolutionScale) {
     const int w = destination.width, h = destination.height;
     if (resolutionScale < 1.0f) {
         const int rw = std::max(1, static_cast<int>(std::lround(static_cast<float>(w) * resolutionScale)));

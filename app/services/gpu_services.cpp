@@ -15,7 +15,32 @@ DrawOptions GpuServices::drawOptionsFor(const EditorContext& c) {
     for (std::size_t i = 0; i < parts.size() && !c.selectedPart.empty(); ++i)
         if (parts[i].name == c.selectedPart) options.outlinedPart = static_cast<int>(i);
     options.outlineWidth = std::max(2.0f, 2.0f * c.viewport.pixelScale);
+    options.soloLight = c.viewport.soloLight;
     return options;
+}
+
+ViewportCompare GpuServices::compareFor(const EditorContext& c) {
+    if (!c.compare.holding) return {};
+    return ViewportCompare{&c.compare.held, c.compare.split, c.compare.difference, c.compare.gain};
+}
+
+EditorServices::SurfaceSample GpuServices::probeViewport(int x, int y, int width, int height) {
+    if (!context_) return {};
+    try {
+        const std::optional<PhongRenderer::SurfaceProbe> p = renderer_.probe(context_->document.scene(), width, height, x, y);
+        if (!p) return {};
+        return SurfaceSample{true, p->position, p->normal, p->part};
+    } catch (const RenderError&) {
+        return {};
+    }
+}
+
+bool GpuServices::drawnViewportPixel(int x, int y, int width, int height, std::uint8_t rgb[3]) {
+    const OffscreenTarget* drawn = viewport_.sceneTarget();
+    if (!drawn || drawn->width() != width || drawn->height() != height || x < 0 || y < 0 || x >= width || y >= height)
+        return false;
+    drawn->readPixel(x, y, rgb);
+    return true;
 }
 
 int GpuServices::pickPart(int x, int y, int width, int height) {

@@ -18,11 +18,16 @@ public:
 
     ImTextureID thumbnail(std::string_view key, const Material& material) override;
     int pickPart(int x, int y, int width, int height) override;
+    SurfaceSample probeViewport(int x, int y, int width, int height) override;
+    bool drawnViewportPixel(int x, int y, int width, int height, std::uint8_t rgb[3]) override;
     std::string saveViewportScreenshot(const std::filesystem::path& path, int width, int height) override;
     std::string reloadShaders() override;
 
-    // What the viewport shows besides the scene: the markers, the wireframe, the selected part's outline.
+    // What the viewport shows besides the scene: the markers, the wireframe, the selected part's
+    // outline, a light solo.
     static DrawOptions drawOptionsFor(const EditorContext& context);
+    // The A/B compare as the viewport draws it this frame (held: null when none is held).
+    static ViewportCompare compareFor(const EditorContext& context);
 
 private:
     PhongRenderer& renderer_;

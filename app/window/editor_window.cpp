@@ -225,7 +225,7 @@ private:
             clearWindow(width, height);
             drawScale_ = resolution_.scaleFor(ui_.interacting(), c.viewport.reduceWhileDragging);
             viewport_.draw(renderer_, c.document.scene(), GpuServices::drawOptionsFor(c), RenderTarget{0, x, y, w, h, 0},
-                           drawScale_);
+                           drawScale_, GpuServices::compareFor(c));
             // A reduced frame is followed by a full one, even if the drag ended unseen between frames.
             if (drawScale_ < 1.0f) unsettled_ = true;
             bindWindowFramebuffer(width, height);

@@ -69,7 +69,7 @@ TEST_F(Viewport, AwayFromEdgesItIsTheRenderersImageAndAlongThemItIsSmoothed) {
             // Away from an edge: the luma of the pixel and its diagonal neighbours spans less than
             // 10/255, under FXAA's least threshold (1/24), with a margin for the GPU's rounding.
             float lo = 1.0f, hi = 0.0f;
-            for (const auto [dx, dy] : {std::pair{0, 0}, {-1, -1}, {1, -1}, {-1, 1}, {1, 1}}) {
+            for (const auto& [dx, dy] : {std::pair{0, 0}, {-1, -1}, {1, -1}, {-1, 1}, {1, 1}}) {
                 const float l = luma(plain.pixel(x + dx, y + dy));
                 lo = std::min(lo, l), hi = std::max(hi, l);
             }

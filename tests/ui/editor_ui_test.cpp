@@ -1099,3 +1099,130 @@ TEST_F(EditorUiTest, TheUiScaleSizesTheTextThePaddingAndTheColumnsWithIt) {
     EXPECT_EQ(ImGui::GetStyle().FramePadding.y, padding.y);
     EXPECT_EQ(ImGui::GetStyle().ItemSpacing.x, spacing.x);
 }
+
+// --- seeing the equation: inspector, lobe, A/B compare, energy, solo ---
+
+TEST_F(EditorUiTest, TheInspectorReadsTheHoveredPixelAndAgreesWithTheDrawnOneThenPinsAClick) {
+    h().show(PanelId::Inspector);
+    const UiRect& v = h().context().viewportRect;
+    const ImVec2 onSphere(v.x + v.w * 0.5f + 20.0f, v.y + v.h * 0.5f - 15.0f); // the starter sphere, off its centre
+    h().moveTo(onSphere);
+    h().drawViewportAsWindow(); // as the window draws after the frame: the drawn pixel exists
+    h().frame(2);
+    EXPECT_TRUE(h().rects().count("inspector.pixel"));
+    EXPECT_TRUE(h().rects().count("inspector.reference"));
+    EXPECT_TRUE(h().rects().count("inspector.agrees")) << "the drawn pixel and the reference differ";
+    EXPECT_FALSE(h().rects().count("inspector.differs"));
+    EXPECT_TRUE(h().context().inspector.surface.hit);
+    // Right of and above the centre, seen from +z: the point is at x > 0, y > 0 on the front.
+    const glm::vec3 P = h().context().inspector.surface.position;
+    EXPECT_GT(P.x, 0.05f);
+    EXPECT_GT(P.y, 0.05f);
+    EXPECT_GT(P.z, 0.5f);
+    // A click pins the pixel: it stays shown with the mouse over a panel.
+    h().clickAt(onSphere);
+    h().moveTo(ImVec2(10.0f, v.y + 100.0f)); // over the left column
+    h().frame();
+    EXPECT_TRUE(h().context().inspector.pinned);
+    EXPECT_TRUE(h().rects().count("inspector.reference"));
+    // Off the model: background, no terms.
+    h().moveTo(ImVec2(v.x + 8.0f, v.y + 8.0f));
+    h().frame();
+    EXPECT_FALSE(h().context().inspector.surface.hit);
+    EXPECT_FALSE(h().rects().count("inspector.reference"));
+}
+
+TEST_F(EditorUiTest, TheLobePanelFollowsTheIncidenceSetByDraggingTheLight) {
+    h().show(PanelId::Lobe);
+    h().frame();
+    ASSERT_EQ(h().context().lobe.phong.size(), 181u);
+    const WidgetRect polar = h().rect("lobe.polar");
+    const ImVec2 origin((polar.min.x + polar.max.x) * 0.5f, polar.max.y - 4.0f);
+    // Drag the light to 30 degrees from the normal, on the left.
+    const float r = (polar.max.y - polar.min.y) * 0.6f;
+    h().drag(ImVec2(origin.x - 5.0f, origin.y - 50.0f), ImVec2(origin.x - r * 0.5f, origin.y - r * 0.8660254f));
+    EXPECT_NEAR(h().context().lobe.incidenceDeg, 30.0f, 1.0f);
+    h().frame();
+    // Phong's peak is now at the mirror angle, +30.
+    const auto& phong = h().context().lobe.phong;
+    const auto peak = std::max_element(phong.begin(), phong.end(),
+                                       [](const LobeSample& a, const LobeSample& b) { return a.intensity.r < b.intensity.r; });
+    EXPECT_NEAR(peak->thetaDeg, 30, 1);
+    EXPECT_EQ(h().scene(), h().scene()); // no edit: the panel reads the material
+    EXPECT_EQ(h().context().document.history().cursor(), 0u);
+}
+
+TEST_F(EditorUiTest, HoldingAsAShowsASplitThatSwapsAsOneStepAndADifferenceView) {
+    h().show(PanelId::View);
+    h().click("compare.hold");
+    ASSERT_TRUE(h().context().compare.holding);
+    h().context().execute(std::make_unique<SetPropertyCommand>(materialPath("default", "Od"), toJson(glm::vec3(0.1f, 0.2f, 0.9f))));
+    h().frame();
+    const Image split = h().drawViewportAsWindow();
+    const int column = static_cast<int>(std::lround(0.5f * static_cast<float>(split.width)));
+    // The sphere's left half is A's red, its right half the current blue.
+    const std::uint8_t* left = split.pixel(column - 25, split.height / 2);
+    const std::uint8_t* right = split.pixel(column + 25, split.height / 2);
+    EXPECT_GT(left[0], left[2]);
+    EXPECT_GT(right[2], right[0]);
+    const std::uint8_t* divider = split.pixel(column, 5);
+    EXPECT_EQ(divider[0], 255);
+    // Dragging the line in the viewport moves the split, with no undo step.
+    const UiRect& v = h().context().viewportRect;
+    const std::size_t steps = h().context().document.history().cursor();
+    h().drag(ImVec2(v.x + v.w * 0.5f, v.y + 20.0f), ImVec2(v.x + v.w * 0.25f, v.y + 20.0f));
+    EXPECT_NEAR(h().context().compare.split, 0.25f, 0.02f);
+    EXPECT_EQ(h().context().document.history().cursor(), steps);
+    // Swap: the scene takes A's material in one step, and A the current one.
+    h().click("compare.swap");
+    EXPECT_EQ(h().scene().material().Od, Material{}.Od);
+    EXPECT_EQ(h().context().compare.held.material().Od, glm::vec3(0.1f, 0.2f, 0.9f));
+    EXPECT_EQ(h().context().document.history().cursor(), steps + 1);
+    // The difference view: black where A and B agree (the background), bright on the sphere.
+    h().click("compare.difference");
+    h().frame();
+    const Image difference = h().drawViewportAsWindow();
+    const std::uint8_t* corner = difference.pixel(3, 3);
+    EXPECT_EQ(corner[0] + corner[1] + corner[2], 0);
+    const std::uint8_t* centre = difference.pixel(difference.width / 2, difference.height / 2);
+    EXPECT_GT(centre[0], 200);
+    h().click("compare.stop");
+    EXPECT_FALSE(h().context().compare.holding);
+}
+
+TEST_F(EditorUiTest, TheMaterialPanelShowsTheAlbedoAndNormalisingIsAnUndoableSceneEdit) {
+    h().show(PanelId::Material);
+    h().frame();
+    EXPECT_TRUE(h().rects().count("material.albedo"));
+    EXPECT_TRUE(h().rects().count("material.energy_warning")); // the seed's equation: pi kd Od
+    const Material& m = h().scene().material();
+    EXPECT_NEAR(h().context().energy.atNormal.r, directionalAlbedo(m, ShadingModel::Phong, false, 0.0f).r, 1e-6f);
+    h().click("normalize_energy");
+    EXPECT_TRUE(h().scene().normalizeEnergy);
+    h().frame();
+    // Normalised, the lobes return kd Od + ks Os at normal incidence: 0.8 * 0.8 + 0.5 is still over 1.
+    EXPECT_NEAR(h().context().energy.atNormal.r, m.kd * m.Od.r + m.ks * m.Os.r, 1e-3f);
+    EXPECT_TRUE(h().rects().count("material.energy_warning"));
+    h().context().execute(std::make_unique<SetPropertyCommand>(materialPath("default", "ks"), 0.2));
+    h().frame();
+    EXPECT_LT(h().context().energy.atNormal.r, 1.0f);
+    EXPECT_FALSE(h().rects().count("material.energy_warning"));
+    h().context().document.undo();
+    h().context().document.undo();
+    EXPECT_FALSE(h().scene().normalizeEnergy);
+}
+
+TEST_F(EditorUiTest, ALightsSoloShowsItAloneInTheViewport) {
+    h().show(PanelId::Lighting);
+    h().click("lights.add"); // selected and open: its fields are drawn
+    h().frame();
+    const std::string id = h().scene().lights.back().id;
+    const Image all = h().drawViewportAsWindow();
+    h().click("lights." + id + ".solo");
+    EXPECT_EQ(h().context().viewport.soloLight, static_cast<int>(h().scene().lights.size()) - 1);
+    EXPECT_EQ(h().context().document.history().cursor(), 1u); // the add; solo is a view setting
+    const Image solo = h().drawViewportAsWindow();
+    EXPECT_NE(all.rgb, solo.rgb);
+    h().click("lights." + id + ".solo");
+    EXPECT_EQ(h().context().viewport.soloLight, -1);
+}

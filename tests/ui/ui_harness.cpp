@@ -84,7 +84,8 @@ void UiHarness::clickAt(ImVec2 position, bool ctrl) {
 }
 
 void UiHarness::scrollIntoView(const std::string& widget) {
-    const ImVec2 centre = rect(widget).centre();
+    const WidgetRect whole = rect(widget);
+    const ImVec2 centre = whole.centre();
     // The innermost scrolling window whose content holds the widget, when its view does not:
     // scroll it as a user would, until the widget is in the middle.
     ImGuiWindow* best = nullptr;
@@ -94,7 +95,7 @@ void UiHarness::scrollIntoView(const std::string& widget) {
         const float contentTop = window->InnerRect.Min.y - window->Scroll.y;
         const float contentBottom = contentTop + window->ContentSize.y + window->WindowPadding.y * 2.0f;
         if (centre.x < view.Min.x || centre.x > view.Max.x || centre.y < contentTop || centre.y > contentBottom) continue;
-        if (view.Contains(centre)) return; // in view already
+        if (view.Contains(ImRect(whole.min, whole.max))) return; // wholly in view already
         if (!best || window->InnerClipRect.GetArea() < best->InnerClipRect.GetArea()) best = window;
     }
     if (!best) return;
@@ -207,6 +208,17 @@ Image UiHarness::viewport(int width, int height) {
     gpu_->upload.sync(gpu_->renderer, context().meshes, scene().model);
     Image image;
     renderToImage(gpu_->renderer, scene(), width, height, 0, {}, image);
+    return image;
+}
+
+Image UiHarness::drawViewportAsWindow() {
+    gpu_->upload.sync(gpu_->renderer, context().meshes, scene().model);
+    const UiRect& r = context().viewportRect;
+    const OffscreenTarget target(static_cast<int>(r.w), static_cast<int>(r.h), 0);
+    gpu_->viewport.draw(gpu_->renderer, scene(), GpuServices::drawOptionsFor(context()), target.renderTarget(), 1.0f,
+                        GpuServices::compareFor(context()));
+    Image image;
+    target.read(image);
     return image;
 }
 

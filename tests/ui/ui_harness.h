@@ -72,6 +72,9 @@ public:
 
     // The live viewport: the scene as the window draws it (markers off), at the given size.
     Image viewport(int width, int height);
+    // The viewport exactly as the window draws it after this frame (its rectangle's size, the
+    // window's draw options, the A/B compare), read back.
+    Image drawViewportAsWindow();
     // The scene rendered directly, with these samples and options.
     void renderScene(int width, int height, int samples, const DrawOptions& options, Image& image);
 

@@ -1,0 +1,150 @@
+// Inspector: every term of equation (7) at one pixel of the viewport, from the core's CPU
+// reference at the surface the renderer saw there (its G-buffer's depth and normal, and the
+// part), beside the 8-bit pixel actually drawn. Hover the viewport to read a pixel; click to pin
+// it (the panel keeps showing it while the mouse is elsewhere).
+#include "panels.h"
+
+#include "phong/core/inspection.h"
+
+#include <cstdio>
+
+namespace phong {
+namespace {
+
+const ImVec4 kWarning(1.0f, 0.7f, 0.3f, 1.0f);
+
+void vectorRow(const char* name, glm::vec3 v, const char* format = "%.4f  %.4f  %.4f") {
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(name);
+    ImGui::TableNextColumn();
+    ImGui::Text(format, v.x, v.y, v.z);
+}
+
+// The viewport pixel under the mouse, in framebuffer pixels from the bottom left; a click pins it.
+bool pixelUnderMouse(EditorContext& c, int& x, int& y, int& width, int& height) {
+    const ImGuiIO& io = ImGui::GetIO();
+    const UiRect& r = c.viewportRect;
+    const ImVec2 scale = io.DisplayFramebufferScale;
+    width = std::max(1, static_cast<int>(r.w * scale.x));
+    height = std::max(1, static_cast<int>(r.h * scale.y));
+    // Where no panel wants the mouse, as the viewport's own input decides.
+    if (!r.contains(io.MousePos) || io.WantCaptureMouse) return false;
+    x = static_cast<int>((io.MousePos.x - r.x) * scale.x);
+    y = height - 1 - static_cast<int>((io.MousePos.y - r.y) * scale.y);
+    return true;
+}
+
+} // namespace
+
+void drawInspectorPanel(EditorContext& c) {
+    InspectorState& s = c.inspector;
+    int x = 0, y = 0, width = 0, height = 0;
+    const bool hovering = pixelUnderMouse(c, x, y, width, height);
+    if (hovering && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+        s.pinned = true;
+        s.x = x, s.y = y, s.width = width, s.height = height;
+    }
+    if (!hovering) {
+        if (!s.pinned) {
+            ImGui::TextDisabled("Hover the viewport to read a pixel; click to pin it.");
+            return;
+        }
+        x = s.x, y = s.y, width = s.width, height = s.height;
+    }
+    // The probe draws the scene's depth and normals for one pixel: only when the pixel or the scene changed.
+    if (s.probedRevision != c.document.revision() || s.probedX != x || s.probedY != y || s.probedWidth != width ||
+        s.probedHeight != height) {
+        s.surface = c.services->probeViewport(x, y, width, height);
+        s.probedRevision = c.document.revision();
+        s.probedX = x, s.probedY = y, s.probedWidth = width, s.probedHeight = height;
+    }
+    ImGui::Text("%s pixel %d, %d", hovering ? "Hovered" : "Pinned", x, height - 1 - y);
+    c.note("inspector.pixel");
+    if (!hovering) {
+        ImGui::SameLine();
+        if (ImGui::SmallButton("Unpin")) s.pinned = false;
+    }
+    std::uint8_t drawn[3] = {0, 0, 0};
+    const bool haveDrawn = c.services->drawnViewportPixel(x, y, width, height, drawn);
+    if (!s.surface.hit) {
+        ImGui::TextDisabled("Background: no surface here.");
+        return;
+    }
+    const Scene& scene = c.document.scene();
+    const std::span<const MeshPart> parts = c.parts();
+    std::string_view partName = "?";
+    std::string materialId(kDefaultMaterialId);
+    if (s.surface.part >= 0 && static_cast<std::size_t>(s.surface.part) < parts.size()) {
+        const MeshPart& p = parts[static_cast<std::size_t>(s.surface.part)];
+        partName = p.name;
+        materialId = scene.materialIdForPart(p.name, p.material);
+    }
+    const PointInspection r = inspectPoint(scene, materialId, s.surface.position, s.surface.normal);
+    ImGui::Text("part %.*s, material %s", static_cast<int>(partName.size()), partName.data(), materialId.c_str());
+    if (ImGui::BeginTable("surface", 2, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg)) {
+        vectorRow("P", r.position);
+        vectorRow("N", r.normal);
+        vectorRow("V", r.view);
+        vectorRow("ambient", r.ambient);
+        vectorRow("I_p total", r.total);
+        ImGui::EndTable();
+    }
+    const bool blinn = scene.shading == ShadingModel::BlinnPhong;
+    if (ImGui::BeginTable("lights", 7, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
+        ImGui::TableSetupColumn("light");
+        ImGui::TableSetupColumn("L.N");
+        ImGui::TableSetupColumn(blinn ? "N.H" : "R.V");
+        ImGui::TableSetupColumn(blinn ? "(N.H)^n" : "(R.V)^n");
+        ImGui::TableSetupColumn("Fatt");
+        ImGui::TableSetupColumn("diffuse");
+        ImGui::TableSetupColumn("specular");
+        ImGui::TableHeadersRow();
+        for (const LightInspection& l : r.lights) {
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted(l.id.c_str());
+            ImGui::TableNextColumn();
+            if (l.terms.LdotN <= 0.0f) {
+                ImGui::TextColored(kWarning, "%.4f", l.terms.LdotN);
+                if (ImGui::IsItemHovered()) ImGui::SetTooltip("The light is behind the surface: it adds nothing.");
+            } else {
+                ImGui::Text("%.4f", l.terms.LdotN);
+            }
+            ImGui::TableNextColumn();
+            ImGui::Text("%.4f", blinn ? l.terms.NdotH : l.terms.RdotV);
+            ImGui::TableNextColumn();
+            ImGui::Text("%.4g", l.terms.specularPower);
+            ImGui::TableNextColumn();
+            ImGui::Text("%.3f", l.terms.fatt);
+            ImGui::TableNextColumn();
+            ImGui::Text("%.3f %.3f %.3f", l.terms.diffuse.r, l.terms.diffuse.g, l.terms.diffuse.b);
+            ImGui::TableNextColumn();
+            ImGui::Text("%.3f %.3f %.3f", l.terms.specular.r, l.terms.specular.g, l.terms.specular.b);
+        }
+        ImGui::EndTable();
+    }
+    const std::array<int, 3> expected = toEightBit(r.shown);
+    ImGui::Text("reference %d %d %d (%s %s)", expected[0], expected[1], expected[2], toString(scene.view).data(),
+                toString(scene.output).data());
+    c.note("inspector.reference");
+    if (!haveDrawn) {
+        ImGui::TextDisabled("drawn: not available until the viewport is drawn at full size");
+        return;
+    }
+    ImGui::SameLine();
+    ImGui::Text("   drawn %d %d %d", drawn[0], drawn[1], drawn[2]);
+    if (c.viewport.soloLight >= 0) {
+        ImGui::TextDisabled("A light is solo: the drawn pixel shows it alone, the reference all of them.");
+    } else if (agreesWithin1(expected, drawn)) {
+        ImGui::TextDisabled("The reference and the drawn pixel agree within 1/255.");
+        c.note("inspector.agrees");
+    } else {
+        ImGui::TextColored(kWarning, scene.shading == ShadingModel::Gouraud
+                                         ? "They differ: Gouraud interpolates the vertices' colours, the reference is per point."
+                                         : "The reference and the drawn pixel differ by more than 1/255.");
+        c.note("inspector.differs");
+    }
+}
+
+} // namespace phong
