@@ -1186,6 +1186,14 @@ TEST_F(EditorUiTest, HoldingAsAShowsASplitThatSwapsAsOneStepAndADifferenceView) 
     EXPECT_EQ(corner[0] + corner[1] + corner[2], 0);
     const std::uint8_t* centre = difference.pixel(difference.width / 2, difference.height / 2);
     EXPECT_GT(centre[0], 200);
+    // A is seen and lit as the current state is: the camera and the lights follow it.
+    Camera moved = h().scene().camera;
+    moved.eye = glm::vec3(1.0f, 2.0f, 4.0f);
+    h().context().execute(std::make_unique<SetPropertyCommand>("camera", toJson(moved)));
+    h().context().execute(std::make_unique<SetPropertyCommand>("lights.key.position", toJson(glm::vec3(-2.0f, 1.0f, 3.0f))));
+    h().frame();
+    EXPECT_EQ(h().context().compare.held.camera, h().scene().camera);
+    EXPECT_EQ(h().context().compare.held.lights, h().scene().lights);
     h().click("compare.stop");
     EXPECT_FALSE(h().context().compare.holding);
 }
