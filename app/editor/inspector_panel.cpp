@@ -59,6 +59,19 @@ void drawInspectorPanel(EditorContext& c) {
         s.probedRevision = c.document.revision();
         s.probedX = x, s.probedY = y, s.probedWidth = width, s.probedHeight = height;
     }
+    if (!hovering) { // where the pinned pixel is, over the viewport
+        const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
+        const UiRect& r = c.viewportRect;
+        const ImVec2 at(r.x + (static_cast<float>(x) + 0.5f) / scale.x, r.y + (static_cast<float>(height - 1 - y) + 0.5f) / scale.y);
+        ImDrawList* overlay = ImGui::GetForegroundDrawList();
+        const float arm = 7.0f * uiScale();
+        for (const auto& [colour, thickness] : {std::pair{IM_COL32(0, 0, 0, 200), 3.0f}, {IM_COL32(255, 255, 255, 255), 1.0f}}) {
+            overlay->AddLine(ImVec2(at.x - arm, at.y), ImVec2(at.x - 2, at.y), colour, thickness);
+            overlay->AddLine(ImVec2(at.x + 2, at.y), ImVec2(at.x + arm, at.y), colour, thickness);
+            overlay->AddLine(ImVec2(at.x, at.y - arm), ImVec2(at.x, at.y - 2), colour, thickness);
+            overlay->AddLine(ImVec2(at.x, at.y + 2), ImVec2(at.x, at.y + arm), colour, thickness);
+        }
+    }
     ImGui::Text("%s pixel %d, %d", hovering ? "Hovered" : "Pinned", x, height - 1 - y);
     c.note("inspector.pixel");
     if (!hovering) {

@@ -37,7 +37,9 @@ void drawCompareSection(EditorContext& c) {
     c.note("compare.difference");
     if (s.difference) {
         ImGui::SliderFloat("gain", &s.gain, 1.0f, 255.0f, "x%.0f", ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
-        ImGui::TextDisabled("black: equal; red, yellow, white: white is a difference of %.1f/255", 255.0f / s.gain);
+        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+        ImGui::TextWrapped("Black where A and B are equal, then red, yellow; white is a difference of %.1f/255.", 255.0f / s.gain);
+        ImGui::PopStyleColor();
     } else {
         ImGui::TextDisabled("A (held, %s) left | current (%s) right", toString(s.held.shading).data(),
                             toString(c.document.scene().shading).data());

@@ -137,7 +137,7 @@ void drawWorkspace(EditorContext& c) {
         ImGui::SetNextWindowPos(ImVec2(l.bottom.x, l.bottom.y), ImGuiCond_Always);
         ImGui::SetNextWindowSize(ImVec2(l.bottom.w, l.bottom.h), ImGuiCond_Always);
         ImGui::SetNextWindowCollapsed(!s.bottomOpen, ImGuiCond_Always);
-        const bool open = ImGui::Begin("Presets and session###bottom strip", nullptr,
+        const bool open = ImGui::Begin("Presets, session, inspector and lobe###bottom strip", nullptr,
                                        ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoSavedSettings |
                                            ImGuiWindowFlags_NoBringToFrontOnFocus);
         s.bottomOpen = !ImGui::IsWindowCollapsed();

@@ -21,7 +21,7 @@ MESA_SHADER_CACHE_DISABLE=true XDG_CONFIG_HOME=$home XDG_DATA_HOME=$home XDG_STA
   "$editor" --fresh --window-size 1320x820 --frame-log "$home/frames.csv" &
 editor_pid=$!
 sleep 6
-for _ in $(seq 31); do xdotool mousemove 38 551 click 1; sleep 0.8; done # Lighting > Add light
+for _ in $(seq 31); do xdotool mousemove 38 634 click 1; sleep 0.8; done # Lighting > Add light
 xdotool mousemove 20 8 click 1
 sleep 0.8
 xdotool mousemove 25 122 click 1 # File > Quit
