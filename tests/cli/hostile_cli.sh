@@ -159,6 +159,27 @@ case $case_name in
     run 0 --headless --render --primitive cube --size 16x16 --camera eye=3,2,1 --out x.png
     run 0 --headless --render --primitive cube --size 16x16 --camera top --out x.png
     ;;
+  analysis_options_checked)
+    run 2 --headless --replay "$session" --out out --inspect 3x4
+    expect_err "--inspect \"3x4\": expected X,Y"
+    run 2 --headless --replay "$session" --out out2 --size 32x32 --inspect 32,0
+    expect_err "--inspect 32,0: outside the 32x32 image"
+    [ -e out2 ] && fail "an --inspect outside the image wrote a folder"
+    run 2 --headless --lobe --shading phong --out lobe.csv
+    expect_err "--lobe needs one --preset"
+    run 2 --headless --lobe --preset missing.json --shading phong --out lobe.csv
+    expect_err "missing.json"
+    mkfifo fifo.json
+    run 2 --headless --lobe --preset fifo.json --shading phong --out lobe.csv
+    expect_err "fifo.json: not a regular file"
+    run 2 --headless --lobe --preset "$tests/fuzz/corpus/preset/gold.json" --shading gouraud --out lobe.csv
+    expect_err "--shading gouraud"
+    run 2 --headless --render --primitive sphere --size 16x16 --compare missing.json --out s.png
+    expect_err "missing.json"
+    run 2 --headless --render --primitive sphere --size 16x16 --compare "$tests/fuzz/corpus/preset/gold.json" --split 1.5 --out s.png
+    expect_err "--split"
+    [ -e s.png ] && fail "a refused --compare wrote its image"
+    ;;
   *)
     fail "unknown case"
     ;;
