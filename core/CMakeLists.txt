@@ -15,6 +15,7 @@ add_library(phong_core
   src/light.cpp
   src/lobe.cpp
   src/material.cpp
+  src/material_fit.cpp
   src/mesh_cache.cpp
   src/model_materials.cpp
   src/mesh_topology.cpp

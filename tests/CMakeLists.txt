@@ -13,6 +13,7 @@ add_executable(core_tests
   core/command_test.cpp
   core/equation_views_test.cpp
   core/hostile_json_test.cpp
+  core/material_fit_test.cpp
   core/input_output_test.cpp
   core/materials_test.cpp
   core/mesh_test.cpp

@@ -1,0 +1,101 @@
+// Fitting a material to pixels: round trips through the CPU reference (the 8-bit references a
+// render would give) for dull, glossy, metal-like and coloured-highlight materials, n from 2 to
+// 1000, both encodings and both per-pixel shading models.
+#include "phong/core/material_fit.h"
+#include "phong/core/reference.h"
+
+#include <chrono>
+#include <cmath>
+#include <gtest/gtest.h>
+
+using namespace phong;
+
+namespace {
+
+// The visible half of the unit sphere seen from the default camera, as a width x width image would
+// sample it, each pixel's reference the reference's colour rounded to 8 bits.
+std::vector<FitSample> sphereSamples(const Scene& scene, const Material& m, int width) {
+    std::vector<FitSample> samples;
+    const glm::vec3 eye = scene.camera.eye;
+    for (int y = 0; y < width; ++y)
+        for (int x = 0; x < width; ++x) {
+            // A ray through the pixel, orthographic enough: the point on the sphere's front.
+            const float u = (static_cast<float>(x) + 0.5f) / static_cast<float>(width) * 2.4f - 1.2f;
+            const float v = (static_cast<float>(y) + 0.5f) / static_cast<float>(width) * 2.4f - 1.2f;
+            const float r2 = u * u + v * v;
+            if (r2 >= 1.0f) continue;
+            const glm::vec3 P(u, v, std::sqrt(1.0f - r2));
+            glm::vec3 c = shadeReference(scene, m, P, P, eye);
+            for (int ch = 0; ch < 3; ++ch) c[ch] = std::round(c[ch] * 255.0f) / 255.0f;
+            samples.push_back({P, P, c});
+        }
+    return samples;
+}
+
+Material named(glm::vec3 Od, float kd, glm::vec3 Os, float ks, float n, float ka = 0.1f) {
+    Material m;
+    m.Oa = Od;
+    m.Od = Od, m.kd = kd;
+    m.Os = Os, m.ks = ks;
+    m.n = n, m.ka = ka;
+    return m;
+}
+
+} // namespace
+
+TEST(MaterialFit, RoundTripsThroughTheReferenceForVariedMaterialsModelsAndEncodings) {
+    const Material materials[] = {
+        named({0.6f, 0.5f, 0.4f}, 0.9f, {1, 1, 1}, 0.05f, 2.0f),           // dull
+        named({0.8f, 0.1f, 0.1f}, 0.6f, {1, 1, 1}, 0.6f, 80.0f),           // glossy plastic
+        named({0.9f, 0.7f, 0.3f}, 0.3f, {1.0f, 0.8f, 0.4f}, 0.9f, 200.0f), // metal-like: coloured, strong highlight
+        named({0.2f, 0.3f, 0.8f}, 0.5f, {0.3f, 1.0f, 0.4f}, 0.5f, 1000.0f),
+        named({0.5f, 0.5f, 0.5f}, 0.7f, {1, 1, 1}, 0.3f, 12.0f),
+    };
+    for (const ShadingModel shading : {ShadingModel::Phong, ShadingModel::BlinnPhong})
+        for (const OutputEncoding output : {OutputEncoding::Linear, OutputEncoding::Srgb})
+            for (const Material& truth : materials) {
+                Scene scene = defaultScene();
+                scene.shading = shading;
+                scene.output = output;
+                const std::vector<FitSample> samples = sphereSamples(scene, truth, 128);
+                const FitResult fit = fitMaterial(scene, Material{}, samples);
+                const std::string what = std::string(toString(shading)) + "/" + std::string(toString(output)) + " n=" + std::to_string(truth.n);
+                EXPECT_LE(fit.rmse, 1.0) << what;
+                EXPECT_NEAR(fit.material.n, truth.n, truth.n * 0.05f) << what;
+                EXPECT_NEAR(fit.material.kd * fit.material.Od.r, truth.kd * truth.Od.r, 0.02f) << what;
+                EXPECT_NEAR(fit.material.ks * fit.material.Os.g, truth.ks * truth.Os.g, 0.05f) << what;
+                EXPECT_FALSE(fit.cancelled);
+                EXPECT_GT(fit.iterations, 48);
+            }
+}
+
+TEST(MaterialFit, IsDeterministicAndCancellable) {
+    const Scene scene = defaultScene();
+    const std::vector<FitSample> samples = sphereSamples(scene, named({0.3f, 0.6f, 0.2f}, 0.7f, {1, 1, 1}, 0.4f, 40.0f), 64);
+    const FitResult a = fitMaterial(scene, Material{}, samples), b = fitMaterial(scene, Material{}, samples);
+    EXPECT_EQ(a.material, b.material);
+    EXPECT_EQ(a.rmse, b.rmse);
+    int calls = 0;
+    const FitResult cancelled = fitMaterial(scene, Material{}, samples, [&](float fraction) {
+        EXPECT_GT(fraction, 0.0f);
+        EXPECT_LE(fraction, 1.0f);
+        return ++calls < 5;
+    });
+    EXPECT_TRUE(cancelled.cancelled);
+    EXPECT_EQ(cancelled.iterations, 5);
+    // Nothing to fit: the start comes back.
+    Material start;
+    start.name = "Mine";
+    EXPECT_EQ(fitMaterial(scene, start, {}).material, start);
+}
+
+TEST(MaterialFit, ClippedReferencePixelsAndNormalisedLobesStillFit) {
+    Scene scene = defaultScene();
+    scene.normalizeEnergy = true;
+    scene.lights[0].ls = glm::vec3(3.0f); // the highlight clips at 255
+    const Material truth = named({0.7f, 0.4f, 0.2f}, 0.8f, {1, 1, 1}, 0.5f, 60.0f);
+    const std::vector<FitSample> samples = sphereSamples(scene, truth, 128);
+    const FitResult fit = fitMaterial(scene, Material{}, samples);
+    EXPECT_LE(fit.rmse, 1.0);
+    EXPECT_NEAR(fit.material.n, 60.0f, 3.0f);
+}
