@@ -46,8 +46,8 @@ Material named(glm::vec3 Od, float kd, glm::vec3 Os, float ks, float n, float ka
 TEST(MaterialFit, RoundTripsThroughTheReferenceForVariedMaterialsModelsAndEncodings) {
     const Material materials[] = {
         named({0.6f, 0.5f, 0.4f}, 0.9f, {1, 1, 1}, 0.05f, 2.0f),           // dull
-        named({0.8f, 0.1f, 0.1f}, 0.6f, {1, 1, 1}, 0.6f, 80.0f),           // glossy plastic
-        named({0.9f, 0.7f, 0.3f}, 0.3f, {1.0f, 0.8f, 0.4f}, 0.9f, 200.0f), // metal-like: coloured, strong highlight
+        named({0.8f, 0.1f, 0.1f}, 0.6f, {1, 1, 1}, 0.6f, 73.0f),           // glossy plastic
+        named({0.9f, 0.7f, 0.3f}, 0.3f, {1.0f, 0.8f, 0.4f}, 0.9f, 230.0f), // metal-like: coloured, strong highlight
         named({0.2f, 0.3f, 0.8f}, 0.5f, {0.3f, 1.0f, 0.4f}, 0.5f, 1000.0f),
         named({0.5f, 0.5f, 0.5f}, 0.7f, {1, 1, 1}, 0.3f, 12.0f),
     };
@@ -61,7 +61,7 @@ TEST(MaterialFit, RoundTripsThroughTheReferenceForVariedMaterialsModelsAndEncodi
                 const FitResult fit = fitMaterial(scene, Material{}, samples);
                 const std::string what = std::string(toString(shading)) + "/" + std::string(toString(output)) + " n=" + std::to_string(truth.n);
                 EXPECT_LE(fit.rmse, 1.0) << what;
-                EXPECT_NEAR(fit.material.n, truth.n, truth.n * 0.05f) << what;
+                EXPECT_NEAR(fit.material.n, truth.n, truth.n * 0.015f) << what; // exact data: much better than the 5 % asked
                 EXPECT_NEAR(fit.material.kd * fit.material.Od.r, truth.kd * truth.Od.r, 0.02f) << what;
                 EXPECT_NEAR(fit.material.ks * fit.material.Os.g, truth.ks * truth.Os.g, 0.05f) << what;
                 EXPECT_FALSE(fit.cancelled);
@@ -87,6 +87,18 @@ TEST(MaterialFit, IsDeterministicAndCancellable) {
     Material start;
     start.name = "Mine";
     EXPECT_EQ(fitMaterial(scene, start, {}).material, start);
+}
+
+TEST(MaterialFit, WhatThePixelsCannotTellKeepsTheStartsValue) {
+    Scene scene = defaultScene();
+    scene.ambient = glm::vec3(0.0f); // no ambient light: ka Oa is invisible
+    const std::vector<FitSample> samples = sphereSamples(scene, named({0.3f, 0.6f, 0.2f}, 0.7f, {1, 1, 1}, 0.4f, 40.0f), 64);
+    Material start;
+    start.ka = 0.37f, start.Oa = {0.2f, 0.4f, 1.0f};
+    const FitResult fit = fitMaterial(scene, start, samples);
+    EXPECT_NEAR(fit.material.ka, 0.37f, 1e-5f);
+    EXPECT_NEAR(fit.material.Oa.g, 0.4f, 1e-5f);
+    EXPECT_NEAR(fit.material.n, 40.0f, 1.0f);
 }
 
 TEST(MaterialFit, ClippedReferencePixelsAndNormalisedLobesStillFit) {
