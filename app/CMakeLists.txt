@@ -34,6 +34,7 @@ add_library(phong_headless STATIC
   headless/egl_context.cpp
   headless/headless_gpu.cpp
   headless/replay.cpp
+  headless/fit.cpp
   headless/lobe_plot.cpp
   headless/still.cpp)
 add_library(phong::headless ALIAS phong_headless)

@@ -18,9 +18,9 @@ struct CommandLine {
     bool headless = false;
     std::vector<std::string> presets;
     std::string replay, out, size = "512x512", expect, model, primitive = "sphere", shaderDir, screenshot, camera, windowSize, frameLog;
-    std::string inspect, compare, shading = "phong";
+    std::string inspect, compare, shading = "phong", reference, mask, sceneSession, material;
     bool render = false, bench = false, viewport = false, forward = false, quiet = false, markers = false, fresh = false;
-    bool lobe = false, normalizeEnergy = false;
+    bool lobe = false, normalizeEnergy = false, fit = false, sizeGiven = false;
     double split = 0.5, incidence = 45.0;
     int tolerance = 2, lights = 1, frames = 100, msaa = 0, quitAfterFrames = 0;
     double maxFraction = 0.001;
@@ -28,10 +28,31 @@ struct CommandLine {
 
 int headlessMain(const CommandLine& c, const phong::HeadlessCommon& common) {
     using namespace phong;
-    const int modes = int(!c.replay.empty()) + int(c.render) + int(c.bench) + int(c.lobe);
+    const int modes = int(!c.replay.empty()) + int(c.render) + int(c.bench) + int(c.lobe) + int(c.fit);
     if (modes != 1) {
-        std::cerr << "phong-editor: --headless needs exactly one of --replay SESSION, --render, --bench or --lobe\n";
+        std::cerr << "phong-editor: --headless needs exactly one of --replay SESSION, --render, --bench, --lobe or --fit\n";
         return exit_code::kBadInput;
+    }
+    if (c.fit) {
+        const int sources = int(!c.model.empty()) + int(!c.sceneSession.empty());
+        if (c.reference.empty() || c.out.empty() || sources > 1 || c.presets.size() > 1) {
+            std::cerr << "phong-editor: --fit needs --ref REF.png, --out FITTED.json, at most one of --model or --scene "
+                         "(else --primitive), and at most one --preset START.json\n";
+            return exit_code::kBadInput;
+        }
+        FitOptions o;
+        o.common = common;
+        o.reference = c.reference;
+        if (!c.mask.empty()) o.mask = c.mask;
+        if (!c.model.empty()) o.scene.model = c.model;
+        o.scene.primitive = c.primitive;
+        if (!c.sceneSession.empty()) o.scene.session = c.sceneSession;
+        o.scene.presets = c.presets;
+        if (!c.camera.empty()) o.scene.camera = c.camera;
+        if (c.sizeGiven) o.sizeGiven = common.size;
+        if (!c.material.empty()) o.material = c.material;
+        o.outFile = c.out;
+        return runFit(o, std::cout, std::cerr);
     }
     if (c.lobe) {
         const std::optional<ShadingModel> shading = shadingFromString(c.shading);
@@ -121,6 +142,11 @@ int run(int argc, char** argv) {
         ->check(finiteNumber)
         ->capture_default_str();
     app.add_option("--inspect", c.inspect, "--replay: write DIR/<snapshot>.inspect.json with every term at pixel X,Y (row from the top)");
+    app.add_flag("--fit", c.fit, "Headless: fit a material to --ref (of --model, --primitive or --scene) and write it to --out");
+    app.add_option("--ref", c.reference, "--fit: the reference image (PNG), of the size the scene is drawn at");
+    app.add_option("--mask", c.mask, "--fit: a PNG of the reference's size; only pixels brighter than mid-grey are fitted");
+    app.add_option("--scene", c.sceneSession, "--fit: the final scene of this session (instead of --model or --primitive)");
+    app.add_option("--material", c.material, "--fit: the id of the material fitted (default: the one most pixels show)");
     app.add_flag("--lobe", c.lobe, "Headless: write --preset's reflection lobe (--shading, --incidence) to --out .csv or .png");
     app.add_option("--shading", c.shading, "--lobe: phong or blinn-phong")->capture_default_str();
     app.add_option("--incidence", c.incidence, "--lobe: the light's angle from the normal, degrees")
@@ -155,6 +181,7 @@ int run(int argc, char** argv) {
         std::cerr << "phong-editor: " << printable(e.what()) << "\n(run phong-editor --help for the options)\n";
         return exit_code::kBadInput;
     }
+    c.sizeGiven = app.count("--size") > 0;
 
     HeadlessCommon common;
     const auto size = parseImageSize(c.size);

@@ -4,6 +4,8 @@
 // to `err` (results to `out`), so tests can run them in-process.
 #include "image.h"
 
+#include "phong/core/diagnostics.h"
+#include "phong/core/mesh_cache.h"
 #include "phong/core/scene.h"
 
 #include <filesystem>
@@ -65,8 +67,25 @@ struct StillOptions {
     // F * width and this still right of them, each as it renders alone, a 2-pixel divider between.
     std::optional<std::string> compare = std::nullopt;
     float split = 0.5f;
+    bool sessionFinal = false; // with `session`: its scene after its last event, not its first
 };
 int runStill(const StillOptions& options, std::ostream& out, std::ostream& err);
+// The scene --render draws for these options at options.common.size (its model, materials,
+// lights and camera); InputError for a bad model, preset or camera.
+Scene stillScene(const StillOptions& options, MeshCache& meshes, Diagnostics& diagnostics);
+
+// --headless --fit: the material whose render matches a reference image best (material_fit.h),
+// written as a phong-material preset; one JSON line on `out` with the fit's figures.
+struct FitOptions {
+    HeadlessCommon common;                // its size is the reference's; quiet, shader folder
+    std::filesystem::path reference;
+    std::optional<std::filesystem::path> mask = std::nullopt; // pixels darker than mid-grey are left out
+    StillOptions scene;                   // the scene: --model, --primitive, --preset START, --camera, or --scene S
+    std::optional<ImageSize> sizeGiven = std::nullopt; // --size, when given: must be the reference's
+    std::optional<std::string> material = std::nullopt; // the id fitted; by default the one covering most pixels
+    std::filesystem::path outFile;
+};
+int runFit(const FitOptions& options, std::ostream& out, std::ostream& err);
 
 // Whether any pixel of `image` shows the model rather than the scene's background.
 bool anyModelPixel(const Image& image, const Scene& scene);

@@ -47,6 +47,13 @@ void HeadlessGpu::render(const Scene& scene, Image& image) {
     errors_.throwIfAny("reading the image back");
 }
 
+std::vector<PhongRenderer::SurfacePixel> HeadlessGpu::readSurfaces(const Scene& scene) {
+    upload_.sync(renderer_, meshes_, scene.model);
+    std::vector<PhongRenderer::SurfacePixel> pixels = renderer_.readSurfaces(scene, target_.width(), target_.height());
+    errors_.throwIfAny("reading the surfaces");
+    return pixels;
+}
+
 Json HeadlessGpu::inspect(const Scene& scene, const Image& image, int x, int y) {
     const std::optional<PhongRenderer::SurfaceProbe> surface = renderer_.probe(scene, image.width, image.height, x, image.height - 1 - y);
     errors_.throwIfAny("inspecting a pixel");

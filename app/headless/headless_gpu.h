@@ -34,6 +34,10 @@ public:
     // terms from the CPU reference, and the image's own pixel.
     Json inspect(const Scene& scene, const Image& image, int x, int y);
 
+    // Every covered pixel's surface (PhongRenderer::readSurfaces) at the target's size, the
+    // scene's mesh uploaded first.
+    std::vector<PhongRenderer::SurfacePixel> readSurfaces(const Scene& scene);
+
     PhongRenderer& renderer() { return renderer_; }
     DrawOptions& drawOptions() { return drawOptions_; }
     MeshCache& meshes() { return meshes_; }

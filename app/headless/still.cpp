@@ -7,6 +7,7 @@
 
 #include "phong/core/atomic_file.h"
 #include "phong/core/command.h"
+#include "phong/core/document.h"
 #include "phong/core/framing.h"
 #include "phong/core/mesh.h"
 #include "phong/core/preset.h"
@@ -61,6 +62,16 @@ void applyPresetOption(Scene& scene, const std::string& option, Diagnostics& dia
     scene.assign.clear();
 }
 
+// The session's scene after its last event: what the editor shows at the end of its playback.
+Scene finalSceneOf(const std::filesystem::path& path, Diagnostics& diagnostics) {
+    auto session = std::make_shared<const Session>(loadSession(path, &diagnostics));
+    Document document(session->scene);
+    SessionPlayer player(session);
+    player.rewind(document);
+    while (!player.done()) player.step(document);
+    return document.scene();
+}
+
 } // namespace
 
 bool anyModelPixel(const Image& image, const Scene& scene) {
@@ -73,38 +84,43 @@ bool anyModelPixel(const Image& image, const Scene& scene) {
     return false;
 }
 
+Scene stillScene(const StillOptions& options, MeshCache& meshes, Diagnostics& diagnostics) {
+    Scene scene = defaultScene();
+    if (options.session) scene = options.sessionFinal ? finalSceneOf(*options.session, diagnostics) : loadSession(*options.session, &diagnostics).scene;
+    if (options.model) {
+        // The model with its materials, as opening it in the editor gives.
+        const ModelSource model{Primitive::Sphere, std::filesystem::absolute(*options.model).lexically_normal().string()};
+        LoadModelCommand(model, modelMaterials(model, &diagnostics)).apply(scene);
+    } else if (!options.session) {
+        const auto primitive = primitiveFromString(options.primitive);
+        if (!primitive) throw InputError("--primitive: \"" + options.primitive + "\" is not one of sphere, cube, plane, torus");
+        scene.model.primitive = *primitive;
+    }
+    for (const std::string& preset : options.presets) applyPresetOption(scene, preset, diagnostics);
+    const auto mesh = meshes.get(scene.model, &diagnostics); // a broken OBJ is reported before any GL work
+    const float aspect = static_cast<float>(options.common.size.width) / static_cast<float>(options.common.size.height);
+    if (options.camera) {
+        scene.camera = cameraFromOption(*options.camera, scene, *mesh, aspect);
+    } else if (!options.session) {
+        scene.camera = framingCamera(scene, *mesh, viewDirection(CameraView::ThreeQuarter), aspect);
+    }
+    return scene;
+}
+
 int runStill(const StillOptions& options, std::ostream& out, std::ostream& err) {
     const Report report(err, options.common.quiet);
     Diagnostics diagnostics;
-    Scene scene = defaultScene();
+    Scene scene;
     std::optional<Scene> compared; // --compare: the scene drawn left of the split
     MeshCache meshes;
     try {
-        if (options.session) scene = loadSession(*options.session, &diagnostics).scene;
-        if (options.model) {
-            // The model with its materials, as opening it in the editor gives.
-            const ModelSource model{Primitive::Sphere, std::filesystem::absolute(*options.model).lexically_normal().string()};
-            LoadModelCommand(model, modelMaterials(model, &diagnostics)).apply(scene);
-        } else if (!options.session) {
-            const auto primitive = primitiveFromString(options.primitive);
-            if (!primitive) throw InputError("--primitive: \"" + options.primitive + "\" is not one of sphere, cube, plane, torus");
-            scene.model.primitive = *primitive;
-        }
-        for (const std::string& preset : options.presets) applyPresetOption(scene, preset, diagnostics);
+        scene = stillScene(options, meshes, diagnostics);
         if (options.compare) {
             if (!(options.split >= 0.0f && options.split <= 1.0f))
                 throw InputError("--split " + std::to_string(options.split) + ": expected a fraction of the width from 0 to 1");
             compared = scene;
             applyPresetOption(*compared, *options.compare, diagnostics);
         }
-        const auto mesh = meshes.get(scene.model, &diagnostics); // a broken OBJ is reported before any GL work
-        const float aspect = static_cast<float>(options.common.size.width) / static_cast<float>(options.common.size.height);
-        if (options.camera) {
-            scene.camera = cameraFromOption(*options.camera, scene, *mesh, aspect);
-        } else if (!options.session) {
-            scene.camera = framingCamera(scene, *mesh, viewDirection(CameraView::ThreeQuarter), aspect);
-        }
-        if (compared) compared->camera = scene.camera; // lit and seen identically
         checkWritableFile(options.outFile);    // so is an output path that cannot be replaced
     } catch (const InputError& e) {
         report.warnings(diagnostics);

@@ -564,6 +564,49 @@ std::optional<PhongRenderer::SurfaceProbe> PhongRenderer::probe(const Scene& sce
     return SurfaceProbe{glm::vec3(world), glm::normalize(f.eyeToWorld * glm::vec3(normal[0], normal[1], normal[2])), part};
 }
 
+std::vector<PhongRenderer::SurfacePixel> PhongRenderer::readSurfaces(const Scene& scene, int width, int height) {
+    std::vector<SurfacePixel> pixels;
+    if (!mesh_ || width <= 0 || height <= 0) return pixels;
+    uploadMaterials(scene); // the part-to-material table the G-buffer pass writes from
+    const Frame f = frameFor(scene, RenderTarget{gbuffer_.framebuffer(), 0, 0, width, height, 0});
+    gbuffer_.ensureSize(width, height);
+    gbuffer_.bind();
+    glViewport(0, 0, width, height);
+    glClearDepth(1.0);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    setCulling(scene);
+    gbufferProgram().program->use();
+    glUniformMatrix4fv(gbufferProgram().modelView, 1, GL_FALSE, glm::value_ptr(f.modelView));
+    glUniformMatrix4fv(gbufferProgram().projection, 1, GL_FALSE, glm::value_ptr(f.projection));
+    glUniformMatrix3fv(gbufferProgram().normalMatrix, 1, GL_FALSE, glm::value_ptr(f.normalMatrix));
+    drawParts(gbufferProgram().materialIndex);
+    glDisable(GL_CULL_FACE);
+    const auto count = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+    std::vector<float> depth(count), normals(count * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, normals.data());
+    glUseProgram(0);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    const glm::mat4 eyeToWorld = glm::inverse(f.view);
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x);
+            if (depth[i] >= 1.0f) continue;
+            const glm::vec4 ndc((static_cast<float>(x) + 0.5f) / static_cast<float>(width) * 2.0f - 1.0f,
+                                (static_cast<float>(y) + 0.5f) / static_cast<float>(height) * 2.0f - 1.0f, depth[i] * 2.0f - 1.0f, 1.0f);
+            const glm::vec4 eye = f.inverseProjection * ndc;
+            const glm::vec3 world(eyeToWorld * glm::vec4(glm::vec3(eye) / eye.w, 1.0f));
+            const glm::vec3 n(normals[i * 4], normals[i * 4 + 1], normals[i * 4 + 2]);
+            pixels.push_back({x, height - 1 - y, world, glm::normalize(f.eyeToWorld * n), static_cast<int>(normals[i * 4 + 3])});
+        }
+    return pixels;
+}
+
 void PhongRenderer::drawOutline(const Frame& f, int part, float width) {
     const RenderTarget& t = f.target;
     // 1. The part's silhouette, alone, into the mask.

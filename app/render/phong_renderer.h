@@ -76,6 +76,16 @@ public:
         int part;
     };
     std::optional<SurfaceProbe> probe(const Scene& scene, int width, int height, int x, int y);
+    // Every covered pixel of a `width` x `height` view at once, the same way: for fitting a
+    // material to an image (material_fit.h). x and y count from the top left, as images do;
+    // `material` is the renderer's material index (Scene::materialIndex) of the part seen there.
+    struct SurfacePixel {
+        int x, y;
+        glm::vec3 position;
+        glm::vec3 normal;
+        int material;
+    };
+    std::vector<SurfacePixel> readSurfaces(const Scene& scene, int width, int height);
 
     // Reads the GLSL files again (from disk when the source is a folder) and drops the cached
     // programs. On a compile error it throws RenderError and keeps drawing with the old ones.
