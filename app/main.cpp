@@ -90,6 +90,14 @@ int headlessMain(const CommandLine& c, const phong::HeadlessCommon& common) {
         o.presets = c.presets;
         if (!c.camera.empty()) o.camera = c.camera;
         if (!c.compare.empty()) o.compare = c.compare;
+        if (!c.sceneSession.empty()) {
+            if (!c.model.empty()) {
+                std::cerr << "phong-editor: --render takes --model or --scene, not both\n";
+                return exit_code::kBadInput;
+            }
+            o.session = c.sceneSession;
+            o.sessionFinal = true;
+        }
         o.split = static_cast<float>(c.split);
         return runStill(o, std::cout, std::cerr);
     }
@@ -145,7 +153,7 @@ int run(int argc, char** argv) {
     app.add_flag("--fit", c.fit, "Headless: fit a material to --ref (of --model, --primitive or --scene) and write it to --out");
     app.add_option("--ref", c.reference, "--fit: the reference image (PNG), of the size the scene is drawn at");
     app.add_option("--mask", c.mask, "--fit: a PNG of the reference's size; only pixels brighter than mid-grey are fitted");
-    app.add_option("--scene", c.sceneSession, "--fit: the final scene of this session (instead of --model or --primitive)");
+    app.add_option("--scene", c.sceneSession, "--fit, --render: the final scene of this session (instead of --model or --primitive)");
     app.add_option("--material", c.material, "--fit: the id of the material fitted (default: the one most pixels show)");
     app.add_flag("--lobe", c.lobe, "Headless: write --preset's reflection lobe (--shading, --incidence) to --out .csv or .png");
     app.add_option("--shading", c.shading, "--lobe: phong or blinn-phong")->capture_default_str();
