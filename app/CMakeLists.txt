@@ -19,6 +19,7 @@ add_library(phong_render STATIC
   render/gl_error_log.cpp
   render/gl_info.cpp
   render/gpu_mesh.cpp
+  render/image_texture.cpp
   render/offscreen_target.cpp
   render/phong_renderer.cpp
   render/shader_program.cpp
@@ -47,10 +48,11 @@ add_executable(phong-editor main.cpp)
 target_link_libraries(phong-editor PRIVATE phong::headless phong::window CLI11::CLI11 phong::warnings)
 set_target_properties(phong-editor PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
-add_library(phong_services STATIC services/gpu_services.cpp)
+add_library(phong_services STATIC services/fit_job.cpp services/gpu_services.cpp)
 add_library(phong::services ALIAS phong_services)
 target_include_directories(phong_services PUBLIC services)
-target_link_libraries(phong_services PUBLIC phong::editor_ui phong::render PRIVATE phong::warnings)
+find_package(Threads REQUIRED) # the Fit panel's worker (services/fit_job.h)
+target_link_libraries(phong_services PUBLIC phong::editor_ui phong::render Threads::Threads PRIVATE phong::warnings)
 
 add_library(phong_window STATIC window/editor_window.cpp)
 add_library(phong::window ALIAS phong_window)

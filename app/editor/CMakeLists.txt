@@ -10,6 +10,7 @@ add_library(phong_editor_ui STATIC
   file_actions.cpp
   file_browser.cpp
   file_browser_dialog.cpp
+  fit_panel.cpp
   folder_listing.cpp
   frame_settling.cpp
   history_panel.cpp

@@ -74,6 +74,14 @@ struct LobeState {
     std::vector<LobeSample> phong, blinnPhong;
 };
 
+// The Fit panel: the files it fits to, and which finished fit it has applied.
+struct FitPanelState {
+    std::string referencePath, maskPath;
+    std::uint64_t appliedFit = 0; // EditorServices::FitStatus::finished when its result was applied
+    bool running = false;         // the window keeps drawing while a fit runs (its progress bar)
+    std::string problem;          // why the last Fit did not start
+};
+
 // The Material panel's energy readout, integrated again only when the material changes.
 struct EnergyState {
     Material material;
@@ -90,14 +98,14 @@ struct UiRect {
 };
 
 // The editor's panels (workspace.h has their table).
-enum class PanelId { Parts, Material, Lighting, View, Transform, History, Presets, Session, Inspector, Lobe, Count };
+enum class PanelId { Parts, Material, Lighting, View, Transform, History, Presets, Session, Inspector, Lobe, Fit, Count };
 
 // The workspace's own state: column sizes (UI pixels at scale 1), the strip, which panels show.
 struct WorkspaceState {
     float leftWidth = 330.0f, rightWidth = 300.0f, bottomHeight = 250.0f;
     float uiScale = 1.0f; // View > UI scale: text (and the layout with it) on top of the monitor's scale
     bool bottomOpen = true;
-    std::array<bool, static_cast<std::size_t>(PanelId::Count)> shown{true, true, true, true, true, true, true, true, true, true};
+    std::array<bool, static_cast<std::size_t>(PanelId::Count)> shown{true, true, true, true, true, true, true, true, true, true, true};
     bool relayout = true; // apply the sizes above once (start, Reset layout, a new UI scale)
     float laidOutAtScale = 0.0f; // the uiScale() the columns were last sized for
     int revealRequest = -1; // a PanelId to bring to front (its tab selected, its header open) next frame
@@ -106,7 +114,7 @@ struct WorkspaceState {
     void reveal(PanelId id) {
         shown[static_cast<std::size_t>(id)] = true;
         revealRequest = static_cast<int>(id);
-        if (id == PanelId::Presets || id == PanelId::Session || id == PanelId::Inspector || id == PanelId::Lobe) bottomOpen = true;
+        if (id >= PanelId::Presets) bottomOpen = true; // the strip's panels (workspace.cpp's table)
     }
 };
 
@@ -165,6 +173,7 @@ struct EditorContext {
     InspectorState inspector;
     LobeState lobe;
     EnergyState energy;
+    FitPanelState fit;
     WorkspaceState workspace;
     UiRect viewportRect{0, 0, 1, 1}; // where the scene is drawn, set by the workspace each frame
     ShortcutKeys keys;

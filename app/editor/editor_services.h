@@ -2,6 +2,7 @@
 // What the panels ask of the GPU side, which they cannot touch themselves (no GL in UI code).
 // The window implements it; the UI tests implement it over a headless context.
 #include "phong/core/material.h"
+#include "phong/core/material_fit.h"
 
 #include <cstdint>
 #include <filesystem>
@@ -35,6 +36,30 @@ public:
     // The 8-bit pixel the last viewport frame drew at (x, y), before antialiasing; false when
     // there is none of that size yet.
     virtual bool drawnViewportPixel(int x, int y, int width, int height, std::uint8_t rgb[3]) = 0;
+    // Fitting the material `materialId` to a reference image (the Fit panel; material_fit.h): the
+    // scene as it is now, drawn at the reference's size with the current camera, lights and
+    // shading. startFit() reads the files and the surfaces and starts the fit in the background,
+    // or returns why it cannot (an unreadable PNG, a mask of another size, no pixel of that
+    // material); fitStatus() is polled once a frame.
+    struct FitRequest {
+        std::filesystem::path reference;
+        std::filesystem::path mask; // empty: every covered pixel
+        std::string materialId;
+    };
+    struct FitStatus {
+        bool running = false;
+        float progress = 0.0f;
+        std::uint64_t finished = 0; // counts the fits that have finished: a new value has a new result
+        FitResult result;
+        double ms = 0.0;
+        std::size_t pixels = 0;
+        std::string materialId;
+        ImTextureID reference = nullptr, difference = nullptr; // shown in the panel; null until read
+        int width = 0, height = 0;
+    };
+    virtual std::string startFit(const FitRequest& request) = 0;
+    virtual const FitStatus& fitStatus() = 0;
+    virtual void cancelFit() = 0;
     // Renders the viewport alone (no panels) at width x height to a PNG. Returns an error message, or "".
     virtual std::string saveViewportScreenshot(const std::filesystem::path& path, int width, int height) = 0;
     // Reads the GLSL files again (developer option). Returns an error message, or "".

@@ -165,6 +165,7 @@ FrameRequests EditorUi::frame() {
     EditorContext& c = context_;
     applyUiScale(); // before the first window of the frame
     advancePlayback(c);
+    pollFit(c);
     menuBar();
     keepSelectionValid(c);
     drawWorkspace(c);

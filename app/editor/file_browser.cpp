@@ -11,6 +11,7 @@ constexpr std::string_view kEditorFiles[] = {".obj", ".mtl", ".json"};
 constexpr std::string_view kObj[] = {".obj"};
 constexpr std::string_view kMtl[] = {".mtl"};
 constexpr std::string_view kJson[] = {".json"};
+constexpr std::string_view kPng[] = {".png"};
 
 constexpr FileType kOpenTypes[] = {
     {"Models, materials, presets and sessions", kEditorFiles},
@@ -24,10 +25,19 @@ constexpr FileType kSessionTypes[] = {
     {"All files", {}},
 };
 
-constexpr std::array<BrowsePurpose, 2> kPurposes{{
+constexpr FileType kImageTypes[] = {
+    {"PNG images (.png)", kPng},
+    {"All files", {}},
+};
+
+constexpr std::array<BrowsePurpose, 4> kPurposes{{
     {BrowseFor::Open, "Open file", "An .obj model, an .mtl, a material preset or a session (.json)", "Open", kOpenTypes,
      true},
     {BrowseFor::SaveSession, "Save session as", "The recording, as a phong-session file", "Save", kSessionTypes, false},
+    {BrowseFor::FitReference, "Reference image", "The look to fit: an image of this model under these lights and camera",
+     "Choose", kImageTypes, true},
+    {BrowseFor::FitMask, "Fit mask", "Optional: the reference's size; only pixels brighter than mid-grey are fitted", "Choose",
+     kImageTypes, true},
 }};
 
 } // namespace

@@ -11,7 +11,7 @@
 
 namespace phong {
 
-enum class BrowseFor { Open, SaveSession };
+enum class BrowseFor { Open, SaveSession, FitReference, FitMask };
 
 // One table of what each use of the browser asks for.
 struct BrowsePurpose {

@@ -29,6 +29,8 @@ void accept(EditorContext& c, const std::filesystem::path& chosen) {
         c.sessionPath = chosen.string();
         saveRecording(c, chosen);
         break;
+    case BrowseFor::FitReference: c.fit.referencePath = chosen.string(); break;
+    case BrowseFor::FitMask: c.fit.maskPath = chosen.string(); break;
     }
 }
 

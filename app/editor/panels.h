@@ -17,6 +17,9 @@ void drawSessionPanel(EditorContext& c);
 void drawHistoryPanel(EditorContext& c);
 void drawInspectorPanel(EditorContext& c);
 void drawLobePanel(EditorContext& c);
+void drawFitPanel(EditorContext& c);
+// Applies a fit that finished in the background (one undo step); called once a frame.
+void pollFit(EditorContext& c);
 void drawHelpWindow(EditorContext& c);
 void drawMessageBar(EditorContext& c);
 // The modal question of c.pending, if any.
@@ -26,6 +29,10 @@ void openFileBrowser(EditorContext& c, BrowseFor purpose, const std::filesystem:
 void drawFileBrowser(EditorContext& c);
 // Steps a playing session at its recorded pace; called once a frame.
 void advancePlayback(EditorContext& c);
+
+// Saves the selected material to the user's preset folder as `name` (the material takes the name,
+// one undo step); an error becomes a message.
+void saveToLibrary(EditorContext& c, const std::string& name);
 
 // A small grey heading with a rule under it (ImGui 1.86 has no SeparatorText).
 void sectionHeading(const char* text);

@@ -84,22 +84,6 @@ void tileGrid(EditorContext& c, const std::vector<Material>& materials, const ch
 
 void apply(EditorContext& c, const Material& m) { c.execute(std::make_unique<LoadPresetCommand>(c.selectedMaterial, m)); }
 
-void saveToLibrary(EditorContext& c, const std::string& name) {
-    const Material* selected = c.document.scene().findMaterial(c.selectedMaterial);
-    if (!selected) return;
-    Material m = *selected;
-    m.name = name;
-    try {
-        c.userPresets.save(m);
-        c.userPresetsStale = true;
-        c.post(Message::Level::Info, "Saved \"" + name + "\" to " + c.userPresets.pathFor(name).string());
-        PathBuffer path;
-        c.execute(std::make_unique<SetPropertyCommand>(std::string(path.material(c.selectedMaterial, "name")), toJsonText(name)));
-    } catch (const InputError& e) {
-        c.post(Message::Level::Error, e.what());
-    }
-}
-
 constexpr const char* kRenameTitle = "Rename preset";
 
 void duplicatePreset(EditorContext& c, const std::string& name) {
@@ -149,6 +133,22 @@ void renamePopup(EditorContext& c) {
 }
 
 } // namespace
+
+void saveToLibrary(EditorContext& c, const std::string& name) {
+    const Material* selected = c.document.scene().findMaterial(c.selectedMaterial);
+    if (!selected) return;
+    Material m = *selected;
+    m.name = name;
+    try {
+        c.userPresets.save(m);
+        c.userPresetsStale = true;
+        c.post(Message::Level::Info, "Saved \"" + name + "\" to " + c.userPresets.pathFor(name).string());
+        PathBuffer path;
+        c.execute(std::make_unique<SetPropertyCommand>(std::string(path.material(c.selectedMaterial, "name")), toJsonText(name)));
+    } catch (const InputError& e) {
+        c.post(Message::Level::Error, e.what());
+    }
+}
 
 void drawPresetsPanel(EditorContext& c) {
 

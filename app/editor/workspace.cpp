@@ -19,6 +19,7 @@ constexpr PanelInfo kPanels[] = {
     {PanelId::Session, "Session", PanelColumn::Bottom, 0.0f, drawSessionPanel},
     {PanelId::Inspector, "Inspector", PanelColumn::Bottom, 0.0f, drawInspectorPanel},
     {PanelId::Lobe, "Lobe", PanelColumn::Bottom, 0.0f, drawLobePanel},
+    {PanelId::Fit, "Fit", PanelColumn::Bottom, 0.0f, drawFitPanel},
 };
 
 // The smallest viewport the columns leave, as a share of the display: they give way first.
@@ -137,7 +138,7 @@ void drawWorkspace(EditorContext& c) {
         ImGui::SetNextWindowPos(ImVec2(l.bottom.x, l.bottom.y), ImGuiCond_Always);
         ImGui::SetNextWindowSize(ImVec2(l.bottom.w, l.bottom.h), ImGuiCond_Always);
         ImGui::SetNextWindowCollapsed(!s.bottomOpen, ImGuiCond_Always);
-        const bool open = ImGui::Begin("Presets, session, inspector and lobe###bottom strip", nullptr,
+        const bool open = ImGui::Begin("Presets, session, inspector, lobe and fit###bottom strip", nullptr,
                                        ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoSavedSettings |
                                            ImGuiWindowFlags_NoBringToFrontOnFocus);
         s.bottomOpen = !ImGui::IsWindowCollapsed();

@@ -60,6 +60,73 @@ ImTextureID GpuServices::thumbnail(std::string_view key, const Material& materia
     }
 }
 
+namespace {
+
+ImTextureID textureId(const ImageTexture& t) { return reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(t.id())); }
+
+} // namespace
+
+std::string GpuServices::startFit(const FitRequest& request) {
+    if (!context_) return "no scene attached";
+    if (fitJob_.running()) return "a fit is already running";
+    try {
+        const Image reference = readPng(request.reference);
+        Image mask;
+        if (!request.mask.empty()) {
+            mask = readPng(request.mask);
+            if (mask.width != reference.width || mask.height != reference.height)
+                return request.mask.string() + ": the mask is " + std::to_string(mask.width) + "x" + std::to_string(mask.height) +
+                       " and the reference " + std::to_string(reference.width) + "x" + std::to_string(reference.height);
+        }
+        const Scene& scene = context_->document.scene();
+        const int material = scene.materialIndex(request.materialId);
+        if (material < 0) return "no material " + request.materialId + " in the scene";
+        const std::vector<PhongRenderer::SurfacePixel> surfaces = renderer_.readSurfaces(scene, reference.width, reference.height);
+        std::vector<FitSample> samples;
+        std::vector<std::pair<int, int>> pixels;
+        for (const PhongRenderer::SurfacePixel& p : surfaces) {
+            if (p.material != material) continue;
+            if (!mask.rgb.empty()) {
+                const std::uint8_t* m = mask.pixel(p.x, p.y);
+                if (static_cast<int>(m[0]) + m[1] + m[2] < 3 * 128) continue;
+            }
+            const std::uint8_t* r = reference.pixel(p.x, p.y);
+            samples.push_back({p.position, p.normal, glm::vec3(r[0], r[1], r[2]) / 255.0f});
+            pixels.emplace_back(p.x, p.y);
+        }
+        if (samples.empty())
+            return request.reference.string() + ": no pixel of the model shows material " + request.materialId +
+                   (mask.rgb.empty() ? "" : " inside the mask") + " at this camera";
+        referenceTexture_.upload(reference);
+        fitStatus_.reference = textureId(referenceTexture_);
+        fitStatus_.difference = nullptr;
+        fitStatus_.width = reference.width;
+        fitStatus_.height = reference.height;
+        fitStatus_.pixels = samples.size();
+        fitStatus_.materialId = request.materialId;
+        fitStatus_.running = true;
+        fitStatus_.progress = 0.0f;
+        fitJob_.start(scene, *scene.findMaterial(request.materialId), std::move(samples), std::move(pixels), reference.width,
+                      reference.height);
+        return "";
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+}
+
+const EditorServices::FitStatus& GpuServices::fitStatus() {
+    fitStatus_.progress = fitJob_.progress();
+    if (std::optional<FitJob::Outcome> outcome = fitJob_.collect()) {
+        fitStatus_.running = false;
+        fitStatus_.result = outcome->result;
+        fitStatus_.ms = outcome->ms;
+        differenceTexture_.upload(outcome->difference);
+        fitStatus_.difference = textureId(differenceTexture_);
+        ++fitStatus_.finished;
+    }
+    return fitStatus_;
+}
+
 std::string GpuServices::saveViewportScreenshot(const std::filesystem::path& path, int width, int height) {
     if (!context_) return "no scene attached";
     try {

@@ -4,7 +4,9 @@
 #include "editor_context.h"
 #include "editor_services.h"
 #include "phong_renderer.h"
+#include "fit_job.h"
 #include "frame_output.h"
+#include "image_texture.h"
 #include "thumbnail_cache.h"
 #include "viewport_renderer.h"
 
@@ -20,6 +22,9 @@ public:
     int pickPart(int x, int y, int width, int height) override;
     SurfaceSample probeViewport(int x, int y, int width, int height) override;
     bool drawnViewportPixel(int x, int y, int width, int height, std::uint8_t rgb[3]) override;
+    std::string startFit(const FitRequest& request) override;
+    const FitStatus& fitStatus() override;
+    void cancelFit() override { fitJob_.cancel(); }
     std::string saveViewportScreenshot(const std::filesystem::path& path, int width, int height) override;
     std::string reloadShaders() override;
 
@@ -35,6 +40,9 @@ private:
     ThumbnailCache& thumbnails_;
     ShaderSource source_; // where F5 reads the viewport's FXAA program from
     const EditorContext* context_ = nullptr;
+    FitJob fitJob_;
+    FitStatus fitStatus_;
+    ImageTexture referenceTexture_, differenceTexture_;
 };
 
 } // namespace phong

@@ -16,10 +16,12 @@
 #include "phong/core/property_path.h"
 #include "phong/core/scene_json.h"
 
+#include <chrono>
 #include <glm/gtc/matrix_transform.hpp>
 #include <set>
 #include <sys/stat.h>
 #include <sstream>
+#include <thread>
 
 using namespace phong;
 using phong::test::TempDir;
@@ -1233,4 +1235,46 @@ TEST_F(EditorUiTest, ALightsSoloShowsItAloneInTheViewport) {
     EXPECT_NE(all.rgb, solo.rgb);
     h().click("lights." + id + ".solo");
     EXPECT_EQ(h().context().viewport.soloLight, -1);
+}
+
+// --- matching a reference ---
+
+TEST_F(EditorUiTest, TheFitPanelFitsTheSelectedMaterialToAReferenceAsOneUndoableEdit) {
+    // A reference of this very view with another material, as another tool might have rendered it.
+    Material truth;
+    truth.Od = {0.2f, 0.5f, 0.9f}, truth.Os = {1.0f, 0.9f, 0.6f}, truth.kd = 0.7f, truth.ks = 0.6f, truth.n = 120.0f;
+    const Material before = h().scene().material();
+    h().context().execute(std::make_unique<SetPropertyCommand>(materialPath("default"), toJson(truth)));
+    Image reference;
+    h().renderScene(240, 180, 0, DrawOptions{}, reference);
+    writePng(home.path() / "reference.png", reference);
+    h().context().document.undo();
+    ASSERT_EQ(h().scene().material(), before);
+
+    h().show(PanelId::Fit);
+    h().context().fit.referencePath = (home.path() / "missing.png").string();
+    h().frame();
+    h().click("fit.start");
+    EXPECT_NE(h().context().fit.problem.find("missing.png"), std::string::npos) << h().context().fit.problem;
+
+    h().context().fit.referencePath = (home.path() / "reference.png").string();
+    h().frame();
+    const std::size_t steps = h().context().document.history().cursor();
+    h().click("fit.start");
+    EXPECT_TRUE(h().context().fit.problem.empty()) << h().context().fit.problem;
+    for (int i = 0; i < 400 && (h().context().fit.running || h().context().fit.appliedFit == 0); ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        h().frame();
+    }
+    ASSERT_EQ(h().context().fit.appliedFit, 1u) << "the fit did not finish";
+    const Material& fitted = h().scene().material();
+    EXPECT_NEAR(fitted.n, truth.n, truth.n * 0.05f);
+    EXPECT_NEAR(fitted.kd * fitted.Od.b, truth.kd * truth.Od.b, 0.02f);
+    EXPECT_NEAR(fitted.ks * fitted.Os.b, truth.ks * truth.Os.b, 0.03f);
+    EXPECT_EQ(h().context().document.history().cursor(), steps + 1);
+    h().frame();
+    EXPECT_TRUE(h().rects().count("fit.result"));
+    EXPECT_LE(h().context().services->fitStatus().result.rmse, 1.0);
+    h().context().document.undo();
+    EXPECT_EQ(h().scene().material(), before);
 }
