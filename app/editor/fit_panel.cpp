@@ -82,9 +82,10 @@ void drawFitPanel(EditorContext& c) {
                     r.material.n, r.iterations, status.pixels, status.ms, r.cancelled ? " (cancelled: not applied)" : "");
         c.note("fit.result");
         if (!r.cancelled) {
-            ImGui::SameLine();
             if (ImGui::SmallButton("Save as preset")) saveToLibrary(c, r.material.name + " fitted");
             c.note("fit.save");
+            ImGui::SameLine();
+            ImGui::TextDisabled("as \"%s fitted\" in My presets", r.material.name.c_str());
         }
     }
     if (status.reference) {
@@ -92,7 +93,7 @@ void drawFitPanel(EditorContext& c) {
         picture(status.reference, status.width, status.height, h, "reference");
         if (status.difference && !status.running) {
             ImGui::SameLine();
-            picture(status.difference, status.width, status.height, h, "|fit - reference|: white at 8/255");
+            picture(status.difference, status.width, status.height, h, "difference (white: 8/255)");
         }
     }
 }
