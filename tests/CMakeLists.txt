@@ -91,7 +91,7 @@ foreach(case out_device_untouched out_fifo_untouched out_folder_for_render out_l
     fifo_session_refused fifo_model_named_in_session device_model_refused fifo_preset_refused msaa_over_the_gl_limit
     msaa_negative size_over_the_gl_limit max_fraction_nan frames_bounded expect_folder_missing out_is_expect_refused
     quiet_prints_errors_only escapes_control_characters escapes_file_names long_values_cut version_does_not_wrap deep_nesting_refused
-    xz_quad_is_framed extreme_coordinates_framed camera_option_checked analysis_options_checked)
+    xz_quad_is_framed extreme_coordinates_framed camera_option_checked analysis_options_checked fit_options_checked)
   add_test(NAME cli.hostile.${case}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_cli.sh ${case} $<TARGET_FILE:phong-editor> ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(cli.hostile.${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60

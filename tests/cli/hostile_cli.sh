@@ -180,6 +180,24 @@ case $case_name in
     expect_err "--split"
     [ -e s.png ] && fail "a refused --compare wrote its image"
     ;;
+  fit_options_checked)
+    run 2 --headless --fit --primitive sphere --out f.json
+    expect_err "--fit needs --ref REF.png"
+    mkfifo ref.png
+    run 2 --headless --fit --ref ref.png --primitive sphere --out f.json
+    expect_err "ref.png: not a regular file \(a FIFO\)"
+    run 0 --headless --render --primitive sphere --size 48x40 --out real.png
+    run 2 --headless --fit --ref real.png --size 64x64 --primitive sphere --out f.json
+    expect_err "the reference is 48x40, not the --size 64x64"
+    run 2 --headless --fit --ref real.png --primitive sphere --material nosuch --out f.json
+    expect_err "--material \"nosuch\": the scene has no such material \(it has default\)"
+    mkdir f.json
+    run 2 --headless --fit --ref real.png --primitive sphere --out f.json
+    [ -d f.json ] || fail "the folder named by --out was replaced"
+    run 0 --headless --fit --ref real.png --primitive sphere --out fitted.json
+    grep -q '"rmse"' out.txt || fail "no JSON line: $(cat out.txt)"
+    grep -q '"phong-material"' fitted.json || fail "the fitted preset is not a phong-material"
+    ;;
   *)
     fail "unknown case"
     ;;

@@ -1150,7 +1150,6 @@ TEST_F(EditorUiTest, TheLobePanelFollowsTheIncidenceSetByDraggingTheLight) {
     const auto peak = std::max_element(phong.begin(), phong.end(),
                                        [](const LobeSample& a, const LobeSample& b) { return a.intensity.r < b.intensity.r; });
     EXPECT_NEAR(peak->thetaDeg, 30, 1);
-    EXPECT_EQ(h().scene(), h().scene()); // no edit: the panel reads the material
     EXPECT_EQ(h().context().document.history().cursor(), 0u);
 }
 
@@ -1196,6 +1195,18 @@ TEST_F(EditorUiTest, HoldingAsAShowsASplitThatSwapsAsOneStepAndADifferenceView) 
     h().frame();
     EXPECT_EQ(h().context().compare.held.camera, h().scene().camera);
     EXPECT_EQ(h().context().compare.held.lights, h().scene().lights);
+    // Shading models compare the same way: A keeps Phong while the current state turns Gouraud,
+    // and the two halves of the split differ.
+    h().click("compare.difference"); // back to the split
+    h().click("compare.hold");
+    h().context().execute(std::make_unique<SetPropertyCommand>("shading", "gouraud"));
+    h().frame();
+    EXPECT_EQ(h().context().compare.held.shading, ShadingModel::Phong);
+    h().context().compare.split = 1.0f; // all A
+    const Image allA = h().drawViewportAsWindow();
+    h().context().compare.split = 0.0f; // all current
+    const Image allB = h().drawViewportAsWindow();
+    EXPECT_NE(allA.rgb, allB.rgb);
     h().click("compare.stop");
     EXPECT_FALSE(h().context().compare.holding);
 }
