@@ -1207,6 +1207,9 @@ TEST_F(EditorUiTest, HoldingAsAShowsASplitThatSwapsAsOneStepAndADifferenceView) 
     h().context().compare.split = 0.0f; // all current
     const Image allB = h().drawViewportAsWindow();
     EXPECT_NE(allA.rgb, allB.rgb);
+    h().click("compare.swap");
+    EXPECT_EQ(h().scene().shading, ShadingModel::Phong);
+    EXPECT_EQ(h().context().compare.held.shading, ShadingModel::Gouraud);
     h().click("compare.stop");
     EXPECT_FALSE(h().context().compare.holding);
 }
