@@ -8,6 +8,7 @@
 #include "widget_rects.h"
 
 #include "phong/core/document.h"
+#include "phong/core/inspection.h"
 #include "phong/core/lobe.h"
 #include "phong/core/mesh_cache.h"
 #include "phong/core/preset.h"
@@ -63,6 +64,9 @@ struct InspectorState {
     std::uint64_t probedRevision = ~std::uint64_t{0};
     int probedX = -1, probedY = -1, probedWidth = 0, probedHeight = 0;
     EditorServices::SurfaceSample surface;
+    // The terms there, worked out with the probe (so a frame that shows them allocates nothing).
+    PointInspection terms;
+    std::string partName;
 };
 
 // The Lobe panel's settings and its curves, sampled again only when what they show changes.

@@ -52,12 +52,25 @@ void drawInspectorPanel(EditorContext& c) {
         }
         x = s.x, y = s.y, width = s.width, height = s.height;
     }
-    // The probe draws the scene's depth and normals for one pixel: only when the pixel or the scene changed.
+    // The probe draws the scene's depth and normals for one pixel: only when the pixel or the
+    // scene changed, and the terms are worked out then.
     if (s.probedRevision != c.document.revision() || s.probedX != x || s.probedY != y || s.probedWidth != width ||
         s.probedHeight != height) {
         s.surface = c.services->probeViewport(x, y, width, height);
         s.probedRevision = c.document.revision();
         s.probedX = x, s.probedY = y, s.probedWidth = width, s.probedHeight = height;
+        if (s.surface.hit) {
+            const Scene& scene = c.document.scene();
+            const std::span<const MeshPart> parts = c.parts();
+            s.partName = "?";
+            std::string materialId(kDefaultMaterialId);
+            if (s.surface.part >= 0 && static_cast<std::size_t>(s.surface.part) < parts.size()) {
+                const MeshPart& p = parts[static_cast<std::size_t>(s.surface.part)];
+                s.partName = p.name;
+                materialId = scene.materialIdForPart(p.name, p.material);
+            }
+            s.terms = inspectPoint(scene, materialId, s.surface.position, s.surface.normal);
+        }
     }
     if (!hovering) { // where the pinned pixel is, over the viewport
         const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
@@ -85,16 +98,8 @@ void drawInspectorPanel(EditorContext& c) {
         return;
     }
     const Scene& scene = c.document.scene();
-    const std::span<const MeshPart> parts = c.parts();
-    std::string_view partName = "?";
-    std::string materialId(kDefaultMaterialId);
-    if (s.surface.part >= 0 && static_cast<std::size_t>(s.surface.part) < parts.size()) {
-        const MeshPart& p = parts[static_cast<std::size_t>(s.surface.part)];
-        partName = p.name;
-        materialId = scene.materialIdForPart(p.name, p.material);
-    }
-    const PointInspection r = inspectPoint(scene, materialId, s.surface.position, s.surface.normal);
-    ImGui::Text("part %.*s, material %s", static_cast<int>(partName.size()), partName.data(), materialId.c_str());
+    const PointInspection& r = s.terms;
+    ImGui::Text("part %s, material %s", s.partName.c_str(), r.materialId.c_str());
     if (ImGui::BeginTable("surface", 2, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg)) {
         vectorRow("P", r.position);
         vectorRow("N", r.normal);

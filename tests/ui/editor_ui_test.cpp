@@ -379,6 +379,23 @@ TEST_F(EditorUiTest, IdleFramesAllocateNothing) {
     EXPECT_EQ(count.count(), 0u);
 }
 
+TEST_F(EditorUiTest, FramesWithTheAnalysisPanelsOpenAllocateNothing) {
+    if (!phong::test::allocationCountingAvailable()) GTEST_SKIP() << "allocation counting is off under AddressSanitizer";
+    h().show(PanelId::View);
+    h().click("compare.hold"); // A is synced into its own storage every frame
+    const UiRect& v = h().context().viewportRect;
+    h().moveTo(ImVec2(v.x + v.w * 0.5f + 20.0f, v.y + v.h * 0.5f - 15.0f)); // on the sphere
+    h().context().widgetRects = nullptr;
+    for (const PanelId panel : {PanelId::Inspector, PanelId::Lobe, PanelId::Fit}) {
+        h().show(panel);
+        h().frame(5);
+        phong::test::AllocationCount count;
+        h().frame(10);
+        EXPECT_EQ(count.count(), 0u) << "panel " << static_cast<int>(panel);
+    }
+    EXPECT_TRUE(h().context().inspector.surface.hit);
+}
+
 // --- parts and materials ---
 
 namespace {
