@@ -47,6 +47,8 @@ void drawHelpWindow(EditorContext& c) {
         {"Ctrl + left drag", "rotate the model"},
         {"Ctrl + wheel", "scale the model"},
         {"Click a light marker", "select it; drag to move it"},
+        {"Drag the A/B split line", "move the split (View > Compare A/B)"},
+        {"Hover, click (Inspector tab)", "read a pixel's terms; pin it"},
         {"Ctrl+Z", "undo"},
         {"Ctrl+Shift+Z, Ctrl+Y", "redo"},
         {"Ctrl+click a slider", "type a value"},
