@@ -76,7 +76,9 @@ struct LobeState {
     float sampledIncidence = -1.0f;
     bool sampledNormalized = false;
     std::vector<LobeSample> phong, blinnPhong;
+    std::vector<glm::vec3> phong3d; // the Phong lobe over the hemisphere: kLobe3dRings x kLobe3dSegments points
 };
+inline constexpr int kLobe3dRings = 12, kLobe3dSegments = 32;
 
 // The Fit panel: the files it fits to, and which finished fit it has applied.
 struct FitPanelState {

@@ -62,7 +62,7 @@ void drawInspectorPanel(EditorContext& c) {
         if (s.surface.hit) {
             const Scene& scene = c.document.scene();
             const std::span<const MeshPart> parts = c.parts();
-            s.partName = "?";
+            s.partName.clear(); // (not = "?": GCC 12 warns wrongly, -Wrestrict, about that assignment)
             std::string materialId(kDefaultMaterialId);
             if (s.surface.part >= 0 && static_cast<std::size_t>(s.surface.part) < parts.size()) {
                 const MeshPart& p = parts[static_cast<std::size_t>(s.surface.part)];
@@ -99,7 +99,7 @@ void drawInspectorPanel(EditorContext& c) {
     }
     const Scene& scene = c.document.scene();
     const PointInspection& r = s.terms;
-    ImGui::Text("part %s, material %s", s.partName.c_str(), r.materialId.c_str());
+    ImGui::Text("part %s, material %s", s.partName.empty() ? "?" : s.partName.c_str(), r.materialId.c_str());
     if (ImGui::BeginTable("surface", 2, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg)) {
         vectorRow("P", r.position);
         vectorRow("N", r.normal);

@@ -26,6 +26,17 @@ void resample(EditorContext& c, const Material& m) {
     const bool normalized = c.document.scene().normalizeEnergy;
     if (s.sampledMaterial == m && s.sampledIncidence == s.incidenceDeg && s.sampledNormalized == normalized) return;
     s.phong = sampleLobe(m, ShadingModel::Phong, normalized, s.incidenceDeg);
+    // Over the whole hemisphere, for the 3D view: each direction scaled by the intensity sent there.
+    s.phong3d.clear();
+    const float i = glm::radians(s.incidenceDeg);
+    const glm::vec3 L(-std::sin(i), 0.0f, std::cos(i));
+    for (int ring = 0; ring < kLobe3dRings; ++ring)
+        for (int segment = 0; segment < kLobe3dSegments; ++segment) {
+            const float theta = glm::radians(90.0f) * static_cast<float>(ring) / static_cast<float>(kLobe3dRings - 1);
+            const float phi = glm::radians(360.0f) * static_cast<float>(segment) / static_cast<float>(kLobe3dSegments);
+            const glm::vec3 V(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
+            s.phong3d.push_back(V * luminance(reflectedIntensity(m, ShadingModel::Phong, normalized, L, V)));
+        }
     s.blinnPhong = sampleLobe(m, ShadingModel::BlinnPhong, normalized, s.incidenceDeg);
     s.sampledMaterial = m;
     s.sampledIncidence = s.incidenceDeg;
@@ -88,6 +99,37 @@ void cartesianPlot(EditorContext& c, ImVec2 size, float peak) {
     draw->AddText(ImVec2(end.x - ImGui::CalcTextSize("90").x - 3, end.y - ImGui::GetTextLineHeight() - 2), kGrid, "90");
 }
 
+// The Phong lobe in 3D, seen from above and to the side: a wire mesh over the hemisphere whose
+// distance from the point lit is the intensity sent that way, the light's direction in yellow.
+void lobe3dPlot(EditorContext& c, ImVec2 size, float peak) {
+    const ImVec2 at = ImGui::GetCursorScreenPos();
+    ImGui::Dummy(size);
+    c.note("lobe.3d");
+    ImDrawList* draw = ImGui::GetWindowDrawList();
+    const ImVec2 centre(at.x + size.x * 0.5f, at.y + size.y * 0.72f);
+    const float scale = std::min(size.x * 0.45f, size.y * 0.62f) / peak;
+    const float yaw = glm::radians(-35.0f), pitch = glm::radians(25.0f);
+    const auto project = [&](glm::vec3 p) { // turn about N (z), tilt toward the viewer; orthographic
+        const float x = p.x * std::cos(yaw) - p.y * std::sin(yaw), y = p.x * std::sin(yaw) + p.y * std::cos(yaw);
+        return ImVec2(centre.x + x * scale, centre.y - (p.z * std::cos(pitch) - y * std::sin(pitch)) * scale);
+    };
+    draw->AddLine(project({-peak, 0, 0}), project({peak, 0, 0}), kGrid);
+    draw->AddLine(project({0, -peak, 0}), project({0, peak, 0}), kGrid);
+    draw->AddLine(project({0, 0, 0}), project({0, 0, peak}), kGrid);
+    const float i = glm::radians(c.lobe.incidenceDeg);
+    draw->AddLine(project({0, 0, 0}), project(glm::vec3(-std::sin(i), 0.0f, std::cos(i)) * peak), kLightColour, 2.0f);
+    const auto point = [&](int ring, int segment) {
+        return project(c.lobe.phong3d[static_cast<std::size_t>(ring * kLobe3dSegments + segment % kLobe3dSegments)]);
+    };
+    if (c.lobe.phong3d.size() != static_cast<std::size_t>(kLobe3dRings * kLobe3dSegments)) return;
+    const ImU32 wire = IM_COL32(255, 140, 60, 150);
+    for (int ring = 0; ring < kLobe3dRings; ++ring)
+        for (int segment = 0; segment < kLobe3dSegments; ++segment) {
+            draw->AddLine(point(ring, segment), point(ring, segment + 1), wire);
+            if (ring + 1 < kLobe3dRings) draw->AddLine(point(ring, segment), point(ring + 1, segment), wire);
+        }
+}
+
 } // namespace
 
 void drawLobePanel(EditorContext& c) {
@@ -109,10 +151,14 @@ void drawLobePanel(EditorContext& c) {
     const float peak = peakOf(c.lobe);
     const float height = std::max(60.0f, ImGui::GetContentRegionAvail().y - 4.0f);
     const float width = ImGui::GetContentRegionAvail().x;
-    const float polarWidth = std::min(width * 0.5f, height * 2.0f);
+    const float spacing = ImGui::GetStyle().ItemSpacing.x;
+    const float polarWidth = std::min(width * 0.4f, height * 2.0f);
+    const float rest = std::max(120.0f, width - polarWidth - 2.0f * spacing);
     polarPlot(c, ImVec2(polarWidth, height), peak);
     ImGui::SameLine();
-    cartesianPlot(c, ImVec2(std::max(60.0f, width - polarWidth - ImGui::GetStyle().ItemSpacing.x), height), peak);
+    cartesianPlot(c, ImVec2(rest * 0.5f, height), peak);
+    ImGui::SameLine();
+    lobe3dPlot(c, ImVec2(rest * 0.5f, height), peak);
 }
 
 } // namespace phong
