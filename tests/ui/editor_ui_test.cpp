@@ -1155,6 +1155,8 @@ TEST_F(EditorUiTest, TheLobePanelFollowsTheIncidenceSetByDraggingTheLight) {
     h().show(PanelId::Lobe);
     h().frame();
     ASSERT_EQ(h().context().lobe.phong.size(), 181u);
+    EXPECT_TRUE(h().rects().count("lobe.3d"));
+    ASSERT_EQ(h().context().lobe.phong3d.size(), static_cast<std::size_t>(kLobe3dRings * kLobe3dSegments));
     const WidgetRect polar = h().rect("lobe.polar");
     const ImVec2 origin((polar.min.x + polar.max.x) * 0.5f, polar.max.y - 4.0f);
     // Drag the light to 30 degrees from the normal, on the left.
@@ -1167,6 +1169,11 @@ TEST_F(EditorUiTest, TheLobePanelFollowsTheIncidenceSetByDraggingTheLight) {
     const auto peak = std::max_element(phong.begin(), phong.end(),
                                        [](const LobeSample& a, const LobeSample& b) { return a.intensity.r < b.intensity.r; });
     EXPECT_NEAR(peak->thetaDeg, 30, 1);
+    // In 3D, the longest direction is the mirror direction too: at 30 degrees, on the +x side.
+    const auto& lobe3d = h().context().lobe.phong3d;
+    const glm::vec3 longest = *std::max_element(lobe3d.begin(), lobe3d.end(),
+                                                [](glm::vec3 a, glm::vec3 b) { return glm::length(a) < glm::length(b); });
+    EXPECT_NEAR(glm::degrees(std::atan2(longest.x, longest.z)), 30.0f, 5.0f);
     EXPECT_EQ(h().context().document.history().cursor(), 0u);
 }
 
