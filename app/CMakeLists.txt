@@ -14,6 +14,7 @@ target_include_directories(phong_image PUBLIC image)
 target_link_libraries(phong_image PUBLIC phong::core PRIVATE third_party::stb phong::warnings)
 
 add_library(phong_render STATIC
+  render/fit_samples.cpp
   render/frame_output.cpp
   render/g_buffer.cpp
   render/gl_error_log.cpp

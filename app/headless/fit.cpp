@@ -2,6 +2,7 @@
 // surfaces (a point, a normal and a material per pixel, PhongRenderer::readSurfaces); the core
 // fits the material to the reference's pixels there (phong/core/material_fit.h).
 #include "exit_codes.h"
+#include "fit_samples.h"
 #include "headless.h"
 #include "headless_gpu.h"
 #include "render_error.h"
@@ -95,17 +96,7 @@ int runFit(const FitOptions& options, std::ostream& out, std::ostream& err) {
 
     try {
         const int material = chosenMaterial(scene, pixels, options.material);
-        std::vector<FitSample> samples;
-        samples.reserve(pixels.size());
-        for (const auto& p : pixels) {
-            if (p.material != material) continue;
-            if (options.mask) {
-                const std::uint8_t* m = mask.pixel(p.x, p.y);
-                if (static_cast<int>(m[0]) + m[1] + m[2] < 3 * 128) continue;
-            }
-            const std::uint8_t* r = reference.pixel(p.x, p.y);
-            samples.push_back({p.position, p.normal, glm::vec3(r[0], r[1], r[2]) / 255.0f});
-        }
+        const std::vector<FitSample> samples = fitPixels(pixels, material, reference, options.mask ? &mask : nullptr).samples;
         const std::string& id = idOfIndex(scene, material);
         if (samples.empty())
             throw InputError(located(options.reference.string(), "no pixel of the model shows material " + quote(id) +

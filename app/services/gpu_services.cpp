@@ -1,5 +1,6 @@
 #include "gpu_services.h"
 
+#include "fit_samples.h"
 #include "image.h"
 #include "render_error.h"
 
@@ -82,19 +83,8 @@ std::string GpuServices::startFit(const FitRequest& request) {
         const int material = scene.materialIndex(request.materialId);
         if (material < 0) return "no material " + request.materialId + " in the scene";
         const std::vector<PhongRenderer::SurfacePixel> surfaces = renderer_.readSurfaces(scene, reference.width, reference.height);
-        std::vector<FitSample> samples;
-        std::vector<std::pair<int, int>> pixels;
-        for (const PhongRenderer::SurfacePixel& p : surfaces) {
-            if (p.material != material) continue;
-            if (!mask.rgb.empty()) {
-                const std::uint8_t* m = mask.pixel(p.x, p.y);
-                if (static_cast<int>(m[0]) + m[1] + m[2] < 3 * 128) continue;
-            }
-            const std::uint8_t* r = reference.pixel(p.x, p.y);
-            samples.push_back({p.position, p.normal, glm::vec3(r[0], r[1], r[2]) / 255.0f});
-            pixels.emplace_back(p.x, p.y);
-        }
-        if (samples.empty())
+        FitPixels fit = fitPixels(surfaces, material, reference, mask.rgb.empty() ? nullptr : &mask);
+        if (fit.samples.empty())
             return request.reference.string() + ": no pixel of the model shows material " + request.materialId +
                    (mask.rgb.empty() ? "" : " inside the mask") + " at this camera";
         referenceTexture_.upload(reference);
@@ -102,12 +92,12 @@ std::string GpuServices::startFit(const FitRequest& request) {
         fitStatus_.difference = nullptr;
         fitStatus_.width = reference.width;
         fitStatus_.height = reference.height;
-        fitStatus_.pixels = samples.size();
+        fitStatus_.pixels = fit.samples.size();
         fitStatus_.materialId = request.materialId;
         fitStatus_.running = true;
         fitStatus_.progress = 0.0f;
-        fitJob_.start(scene, *scene.findMaterial(request.materialId), std::move(samples), std::move(pixels), reference.width,
-                      reference.height);
+        fitJob_.start(scene, *scene.findMaterial(request.materialId), std::move(fit.samples), std::move(fit.positions),
+                      reference.width, reference.height);
         return "";
     } catch (const std::exception& e) {
         return e.what();
