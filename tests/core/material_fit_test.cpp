@@ -4,6 +4,7 @@
 #include "phong/core/material_fit.h"
 #include "phong/core/reference.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <gtest/gtest.h>
@@ -110,4 +111,28 @@ TEST(MaterialFit, ClippedReferencePixelsAndNormalisedLobesStillFit) {
     const FitResult fit = fitMaterial(scene, Material{}, samples);
     EXPECT_LE(fit.rmse, 1.0);
     EXPECT_NEAR(fit.material.n, 60.0f, 3.0f);
+}
+
+TEST(MaterialFit, WithANoisyReferenceTheErrorIsMeasuredInTheOutputsEncoding) {
+    // A dark sRGB material with +-3/255 of deterministic noise: the weighting by the encoding's
+    // slope keeps the fit's error (in sRGB units) near the noise's own; weighting the linear
+    // error alike everywhere would let the dark pixels, where sRGB is steep, drift.
+    Scene scene = defaultScene();
+    scene.output = OutputEncoding::Srgb;
+    scene.ambient = glm::vec3(0.02f);
+    const Material truth = named({0.05f, 0.08f, 0.3f}, 0.4f, {1, 1, 1}, 0.3f, 30.0f);
+    std::vector<FitSample> samples = sphereSamples(scene, truth, 128);
+    unsigned state = 12345u;
+    double noise = 0.0;
+    for (FitSample& s : samples)
+        for (int c = 0; c < 3; ++c) {
+            state = state * 1664525u + 1013904223u;
+            const int offset = static_cast<int>((state >> 16) % 7u) - 3;
+            const float v = std::clamp(std::round(s.reference[c] * 255.0f) + static_cast<float>(offset), 0.0f, 254.0f);
+            noise += std::pow(v - s.reference[c] * 255.0f, 2.0);
+            s.reference[c] = v / 255.0f;
+        }
+    noise = std::sqrt(noise / (3.0 * static_cast<double>(samples.size())));
+    const FitResult fit = fitMaterial(scene, Material{}, samples);
+    EXPECT_LE(fit.rmse, noise * 1.02) << "noise " << noise;
 }
