@@ -114,9 +114,10 @@ TEST(MaterialFit, ClippedReferencePixelsAndNormalisedLobesStillFit) {
 }
 
 TEST(MaterialFit, WithANoisyReferenceTheErrorIsMeasuredInTheOutputsEncoding) {
-    // A dark sRGB material with +-3/255 of deterministic noise: the weighting by the encoding's
-    // slope keeps the fit's error (in sRGB units) near the noise's own; weighting the linear
-    // error alike everywhere would let the dark pixels, where sRGB is steep, drift.
+    // A dark sRGB material with +-3/255 of deterministic noise: the fit's error (in sRGB units)
+    // stays at the noise's own. (Weighting the linear error alike everywhere instead of by the
+    // encoding's slope measured the same here, 2.003 against 2.007: the weighting is the
+    // principled measure, not one this test can tell apart.)
     Scene scene = defaultScene();
     scene.output = OutputEncoding::Srgb;
     scene.ambient = glm::vec3(0.02f);
