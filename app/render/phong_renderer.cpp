@@ -429,11 +429,7 @@ void PhongRenderer::drawDeferred(const Scene& scene, const Frame& f) {
     gbuffer_.ensureSize(t.width, t.height);
     gbuffer_.bind();
     glClear(GL_DEPTH_BUFFER_BIT);
-    gbufferProgram().program->use();
-    glUniformMatrix4fv(gbufferProgram().modelView, 1, GL_FALSE, glm::value_ptr(f.modelView));
-    glUniformMatrix4fv(gbufferProgram().projection, 1, GL_FALSE, glm::value_ptr(f.projection));
-    glUniformMatrix3fv(gbufferProgram().normalMatrix, 1, GL_FALSE, glm::value_ptr(f.normalMatrix));
-    drawParts(gbufferProgram().materialIndex);
+    drawGBuffer(f);
 
     // 2. The target takes the scene's depth (for the overlays, and to light covered pixels only).
     glBindFramebuffer(GL_READ_FRAMEBUFFER, gbuffer_.framebuffer());
@@ -525,28 +521,47 @@ int PhongRenderer::pickPart(const Scene& scene, int width, int height, int x, in
     return part >= 0 && static_cast<std::size_t>(part) < parts_.size() ? part : -1;
 }
 
-std::optional<PhongRenderer::SurfaceProbe> PhongRenderer::probe(const Scene& scene, int width, int height, int x, int y) {
-    if (!mesh_ || x < 0 || y < 0 || x >= width || y >= height) return std::nullopt;
+void PhongRenderer::drawGBuffer(const Frame& f) {
+    gbufferProgram().program->use();
+    glUniformMatrix4fv(gbufferProgram().modelView, 1, GL_FALSE, glm::value_ptr(f.modelView));
+    glUniformMatrix4fv(gbufferProgram().projection, 1, GL_FALSE, glm::value_ptr(f.projection));
+    glUniformMatrix3fv(gbufferProgram().normalMatrix, 1, GL_FALSE, glm::value_ptr(f.normalMatrix));
+    drawParts(gbufferProgram().materialIndex);
+}
+
+PhongRenderer::Frame PhongRenderer::drawSurfaces(const Scene& scene, int width, int height, const int* pixel) {
     const Frame f = frameFor(scene, RenderTarget{gbuffer_.framebuffer(), 0, 0, width, height, 0});
-    // The G-buffer pass as drawDeferred() runs it, rasterising only the pixel asked about.
     gbuffer_.ensureSize(width, height);
     gbuffer_.bind();
     glViewport(0, 0, width, height);
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(x, y, 1, 1);
+    if (pixel) { // only the pixel asked about is rasterised
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(pixel[0], pixel[1], 1, 1);
+    }
     glClearDepth(1.0);
     glClear(GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
     setCulling(scene);
-    gbufferProgram().program->use();
-    glUniformMatrix4fv(gbufferProgram().modelView, 1, GL_FALSE, glm::value_ptr(f.modelView));
-    glUniformMatrix4fv(gbufferProgram().projection, 1, GL_FALSE, glm::value_ptr(f.projection));
-    glUniformMatrix3fv(gbufferProgram().normalMatrix, 1, GL_FALSE, glm::value_ptr(f.normalMatrix));
-    drawParts(gbufferProgram().materialIndex);
+    drawGBuffer(f);
     glDisable(GL_CULL_FACE);
     glDisable(GL_SCISSOR_TEST);
+    return f;
+}
+
+glm::vec3 PhongRenderer::worldPointAt(const Frame& f, const glm::mat4& worldFromEye, int x, int y, float depth) {
+    const glm::vec4 ndc((static_cast<float>(x) + 0.5f) / static_cast<float>(f.target.width) * 2.0f - 1.0f,
+                        (static_cast<float>(y) + 0.5f) / static_cast<float>(f.target.height) * 2.0f - 1.0f,
+                        depth * 2.0f - 1.0f, 1.0f);
+    const glm::vec4 eye = f.inverseProjection * ndc;
+    return glm::vec3(worldFromEye * glm::vec4(glm::vec3(eye) / eye.w, 1.0f));
+}
+
+std::optional<PhongRenderer::SurfaceProbe> PhongRenderer::probe(const Scene& scene, int width, int height, int x, int y) {
+    if (!mesh_ || x < 0 || y < 0 || x >= width || y >= height) return std::nullopt;
+    const int pixel[2] = {x, y};
+    const Frame f = drawSurfaces(scene, width, height, pixel);
     float depth = 1.0f;
     glReadPixels(x, y, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &depth);
     float normal[4] = {0, 0, 0, 0};
@@ -555,35 +570,16 @@ std::optional<PhongRenderer::SurfaceProbe> PhongRenderer::probe(const Scene& sce
     glUseProgram(0);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     if (depth >= 1.0f) return std::nullopt; // cleared: nothing drawn there
-    // As shaders/fragment_common.glsl's eyePosition(), at the pixel's centre.
-    const glm::vec4 ndc((static_cast<float>(x) + 0.5f) / static_cast<float>(width) * 2.0f - 1.0f,
-                        (static_cast<float>(y) + 0.5f) / static_cast<float>(height) * 2.0f - 1.0f, depth * 2.0f - 1.0f, 1.0f);
-    const glm::vec4 eye = f.inverseProjection * ndc;
-    const glm::vec4 world = glm::inverse(f.view) * glm::vec4(glm::vec3(eye) / eye.w, 1.0f);
     const int part = pickPart(scene, width, height, x, y);
-    return SurfaceProbe{glm::vec3(world), glm::normalize(f.eyeToWorld * glm::vec3(normal[0], normal[1], normal[2])), part};
+    return SurfaceProbe{worldPointAt(f, glm::inverse(f.view), x, y, depth),
+                        glm::normalize(f.eyeToWorld * glm::vec3(normal[0], normal[1], normal[2])), part};
 }
 
 std::vector<PhongRenderer::SurfacePixel> PhongRenderer::readSurfaces(const Scene& scene, int width, int height) {
     std::vector<SurfacePixel> pixels;
     if (!mesh_ || width <= 0 || height <= 0) return pixels;
     uploadMaterials(scene); // the part-to-material table the G-buffer pass writes from
-    const Frame f = frameFor(scene, RenderTarget{gbuffer_.framebuffer(), 0, 0, width, height, 0});
-    gbuffer_.ensureSize(width, height);
-    gbuffer_.bind();
-    glViewport(0, 0, width, height);
-    glClearDepth(1.0);
-    glClear(GL_DEPTH_BUFFER_BIT);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDepthMask(GL_TRUE);
-    setCulling(scene);
-    gbufferProgram().program->use();
-    glUniformMatrix4fv(gbufferProgram().modelView, 1, GL_FALSE, glm::value_ptr(f.modelView));
-    glUniformMatrix4fv(gbufferProgram().projection, 1, GL_FALSE, glm::value_ptr(f.projection));
-    glUniformMatrix3fv(gbufferProgram().normalMatrix, 1, GL_FALSE, glm::value_ptr(f.normalMatrix));
-    drawParts(gbufferProgram().materialIndex);
-    glDisable(GL_CULL_FACE);
+    const Frame f = drawSurfaces(scene, width, height, nullptr);
     const auto count = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
     std::vector<float> depth(count), normals(count * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
@@ -592,17 +588,14 @@ std::vector<PhongRenderer::SurfacePixel> PhongRenderer::readSurfaces(const Scene
     glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, normals.data());
     glUseProgram(0);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    const glm::mat4 eyeToWorld = glm::inverse(f.view);
+    const glm::mat4 worldFromEye = glm::inverse(f.view);
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x) {
             const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x);
             if (depth[i] >= 1.0f) continue;
-            const glm::vec4 ndc((static_cast<float>(x) + 0.5f) / static_cast<float>(width) * 2.0f - 1.0f,
-                                (static_cast<float>(y) + 0.5f) / static_cast<float>(height) * 2.0f - 1.0f, depth[i] * 2.0f - 1.0f, 1.0f);
-            const glm::vec4 eye = f.inverseProjection * ndc;
-            const glm::vec3 world(eyeToWorld * glm::vec4(glm::vec3(eye) / eye.w, 1.0f));
             const glm::vec3 n(normals[i * 4], normals[i * 4 + 1], normals[i * 4 + 2]);
-            pixels.push_back({x, height - 1 - y, world, glm::normalize(f.eyeToWorld * n), static_cast<int>(normals[i * 4 + 3])});
+            pixels.push_back({x, height - 1 - y, worldPointAt(f, worldFromEye, x, y, depth[i]), glm::normalize(f.eyeToWorld * n),
+                              static_cast<int>(normals[i * 4 + 3])});
         }
     return pixels;
 }

@@ -198,6 +198,14 @@ private:
     void drawParts(GLint materialIndexUniform) const;
     void drawForward(const Scene& scene, const Frame& f);
     void drawDeferred(const Scene& scene, const Frame& f);
+    // The deferred path's first pass, into the bound G-buffer: its program, the transforms, every part.
+    void drawGBuffer(const Frame& f);
+    // That pass alone, for reading surfaces back (probe, readSurfaces): a width x height view,
+    // rasterising only `pixel` (x, y from the bottom left) when given. Leaves the G-buffer bound.
+    Frame drawSurfaces(const Scene& scene, int width, int height, const int* pixel);
+    // The world-space point at pixel (x, y) of f's view whose depth buffer holds `depth` there, as
+    // shaders/fragment_common.glsl's eyePosition() does at the pixel's centre.
+    static glm::vec3 worldPointAt(const Frame& f, const glm::mat4& worldFromEye, int x, int y, float depth);
     void drawOutline(const Frame& f, int part, float width);
     static void ensurePassTarget(PassTarget& target, int width, int height, GLenum internalFormat);
     void setCulling(const Scene& scene) const;
