@@ -9,23 +9,14 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 editor=${1:-$here/../../build/release/bin/phong-editor}
-command -v xdotool >/dev/null || { echo "needs xdotool: apt-get install xdotool" >&2; exit 2; }
-display=:$((400 + $$ % 100))
-home=$(mktemp -d)
-Xvfb "$display" -screen 0 1400x900x24 -nolisten tcp >/dev/null 2>&1 &
-xvfb=$!
-trap 'kill $xvfb 2>/dev/null; wait 2>/dev/null; rm -rf "$home"' EXIT
-sleep 1
-export DISPLAY=$display
+source "$here/xvfb_window.sh"
+start_xvfb 400
 MESA_SHADER_CACHE_DISABLE=true XDG_CONFIG_HOME=$home XDG_DATA_HOME=$home XDG_STATE_HOME=$home \
   "$editor" --fresh --window-size 1320x820 --frame-log "$home/frames.csv" &
 editor_pid=$!
 sleep 6
 for _ in $(seq 31); do xdotool mousemove 38 634 click 1; sleep 0.8; done # Lighting > Add light
-xdotool mousemove 20 8 click 1
-sleep 0.8
-xdotool mousemove 25 122 click 1 # File > Quit
-wait $editor_pid || true
+quit_editor $editor_pid
 python3 - "$home/frames.csv" <<'PY'
 import sys, statistics
 rows = [tuple(map(float, l.split(","))) for l in open(sys.argv[1]).read().split("\n")[1:] if l]

@@ -9,15 +9,11 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 editor=${1:-$here/../../build/release/bin/phong-editor}
 model=${2:-$here/../../../shared/models/stanford-bunny.obj}
-command -v xdotool >/dev/null || { echo "needs xdotool: apt-get install xdotool" >&2; exit 2; }
 [ -f "$model" ] || { echo "no model at $model" >&2; exit 2; }
-display=:$((300 + $$ % 100))
-home=$(mktemp -d)
-Xvfb "$display" -screen 0 1400x900x24 -nolisten tcp >/dev/null 2>&1 &
-xvfb=$!
+source "$here/xvfb_window.sh"
+start_xvfb 300
+# KEEP_LOG=FILE keeps the frame log.
 trap 'kill $xvfb 2>/dev/null; wait 2>/dev/null; [ -n "${KEEP_LOG:-}" ] && cp "$home/frames.csv" "$KEEP_LOG"; rm -rf "$home"' EXIT
-sleep 1
-export DISPLAY=$display
 XDG_CONFIG_HOME=$home XDG_DATA_HOME=$home XDG_STATE_HOME=$home \
   "$editor" --fresh "$model" --window-size 1320x820 --frame-log "$home/frames.csv" &
 editor_pid=$!
@@ -30,10 +26,7 @@ for x in $(seq 40 4 220); do xdotool mousemove "$x" $y; sleep 0.06; done
 xdotool mouseup 1
 drag_end=$(date +%s.%N)
 sleep 1
-xdotool mousemove 20 8 click 1 # File > Quit (Xvfb has no window manager to give keys focus)
-sleep 0.8
-xdotool mousemove 25 122 click 1
-wait $editor_pid || true
+quit_editor $editor_pid
 python3 - "$home/frames.csv" "$drag_start" "$drag_end" <<'PY'
 import sys
 rows = [tuple(map(float, l.split(","))) for l in open(sys.argv[1]).read().split("\n")[1:] if l]
