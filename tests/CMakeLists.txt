@@ -21,9 +21,16 @@ add_executable(core_tests
   core/preset_test.cpp
   core/reference_test.cpp
   core/session_test.cpp
+  core/trust_test.cpp
   core/view_changes_test.cpp)
 target_link_libraries(core_tests PRIVATE phong::core phong_test_support phong::warnings)
 gtest_discover_tests(core_tests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)
+
+# Inputs that once made the OBJ reader quadratic, under a time limit far above a linear reader's
+# need and far below the quadratic one's (obj_scale_test.cpp).
+add_executable(core_scale_tests core/obj_scale_test.cpp)
+target_link_libraries(core_scale_tests PRIVATE phong::core phong_test_support phong::warnings)
+gtest_discover_tests(core_scale_tests TEST_PREFIX "core.scale." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 20)
 
 # Renderer tests: an EGL context, no window. Mesa allocates at exit in ways LeakSanitizer reports,
 # so leak checking is off for the tests that load it (ASan's other checks stay on).

@@ -56,7 +56,7 @@ void saveRecentFiles(const std::filesystem::path& path, const RecentFiles& recen
                     {"folders", writePaths(recent.folders)}};
     std::error_code ec;
     std::filesystem::create_directories(path.parent_path(), ec);
-    writeFileAtomically(path, root.dump(2) + "\n");
+    writeFileAtomically(path, jsonFileText(root, path.string()));
 }
 
 } // namespace phong

@@ -65,7 +65,7 @@ void saveWorkspace(const std::filesystem::path& path, const SavedWorkspace& w) {
                     {"ui_scale", w.state.uiScale}, {"panels", panels}};
     std::error_code ec;
     std::filesystem::create_directories(path.parent_path(), ec);
-    writeFileAtomically(path, root.dump(2) + "\n");
+    writeFileAtomically(path, jsonFileText(root, path.string()));
 }
 
 } // namespace phong

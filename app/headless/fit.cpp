@@ -107,7 +107,7 @@ int runFit(const FitOptions& options, std::ostream& out, std::ostream& err) {
         savePreset(options.outFile, fit.material);
         const Json line{{"rmse", fit.rmse}, {"p99_error", fit.p99Error}, {"n", fit.material.n}, {"iterations", fit.iterations},
                         {"ms", ms}, {"pixels", samples.size()}, {"material", id}};
-        out << line.dump() << "\n";
+        out << jsonLineText(line, "the fit's report") << "\n";
     } catch (const InputError& e) {
         report.error(e.what());
         return exit_code::kBadInput;

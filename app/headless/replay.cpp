@@ -94,7 +94,7 @@ int runReplay(const ReplayOptions& options, std::ostream& out, std::ostream& err
         written.push_back(file);
         if (options.inspect) {
             const std::filesystem::path json = options.outDir / (name + ".inspect.json");
-            writeFileAtomically(json, gpu->inspect(document.scene(), image, options.inspect->x, options.inspect->y).dump(2) + "\n");
+            writeFileAtomically(json, jsonFileText(gpu->inspect(document.scene(), image, options.inspect->x, options.inspect->y), json.string()));
             written.push_back(json);
         }
         if (!anyModelPixel(image, document.scene()))

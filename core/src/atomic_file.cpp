@@ -4,6 +4,7 @@
 #include "phong/core/input_file.h"
 
 #include <cerrno>
+#include <chrono>
 #include <climits>
 #include <cstdio>
 #include <cstring>
@@ -16,7 +17,13 @@
 namespace phong {
 namespace {
 
-constexpr std::size_t kTempSuffixLength = 6; // ".XXXXXX", as mkstemp names them
+constexpr std::size_t kTempSuffixLength = 6; // random characters, as mkstemp's XXXXXX
+// Marks this program's temporaries: only names with it are ever removed as stale, so a user's
+// ".out.png.backup" beside out.png is never taken for one.
+constexpr std::string_view kTempMarker = ".phong-tmp-";
+// A temporary older than this is left over from a killed process; a younger one may be another
+// process's write in progress (a save takes milliseconds; an fsync on a slow disk, seconds).
+constexpr auto kStaleAfter = std::chrono::minutes(10);
 
 [[noreturn]] void fail(const std::filesystem::path& path, const std::string& what, int error) {
     throw InputError(located(path.string(), what + ": " + std::strerror(error)));
@@ -35,24 +42,28 @@ std::filesystem::path resolveLinks(const std::filesystem::path& path) {
     throw InputError(located(path.string(), "too many levels of symbolic links"));
 }
 
-// ".NAME." with NAME cut so that the whole temporary name fits NAME_MAX.
+// ".NAME.phong-tmp-" with NAME cut so that the whole temporary name fits NAME_MAX.
 std::string tempPrefix(const std::filesystem::path& target) {
     const std::string name = target.filename().string();
-    const std::size_t room = NAME_MAX - 2 - kTempSuffixLength;
-    return "." + name.substr(0, room) + ".";
+    const std::size_t room = NAME_MAX - 1 - kTempMarker.size() - kTempSuffixLength;
+    return "." + name.substr(0, room) + std::string(kTempMarker);
 }
 
 bool isTempOf(const std::string& entry, const std::string& prefix) {
     return entry.size() == prefix.size() + kTempSuffixLength && entry.compare(0, prefix.size(), prefix) == 0;
 }
 
+// Removes this target's temporaries that a killed process left: this program's (the marker),
+// regular files (not links), and old enough that no live write can own them.
 void removeStaleTemporaries(const std::filesystem::path& folder, const std::string& prefix) {
     std::error_code ec;
+    const auto now = std::filesystem::file_time_type::clock::now();
     for (const auto& entry : std::filesystem::directory_iterator(folder, ec)) {
         const std::string name = entry.path().filename().string();
         std::error_code typeError;
-        if (isTempOf(name, prefix) && entry.is_regular_file(typeError) && !entry.is_symlink(typeError))
-            std::filesystem::remove(entry.path(), typeError);
+        if (!isTempOf(name, prefix) || entry.is_symlink(typeError) || !entry.is_regular_file(typeError)) continue;
+        const auto written = std::filesystem::last_write_time(entry.path(), typeError);
+        if (!typeError && now - written > kStaleAfter) std::filesystem::remove(entry.path(), typeError);
     }
 }
 

@@ -147,21 +147,41 @@ Json LoadPresetCommand::toJson(const std::filesystem::path&) const {
 }
 
 void LoadModelCommand::apply(Scene& scene) {
-    std::size_t count = scene.materials.size();
-    for (const auto& [id, m] : materials_) count += scene.findMaterial(id) ? 0 : 1;
-    if (count > static_cast<std::size_t>(kMaxMaterials))
-        throw InputError("the model's materials would make " + std::to_string(count) + ", more than the maximum of " +
-                         std::to_string(kMaxMaterials));
     previous_ = scene.model;
     previousAssign_ = std::move(scene.assign);
     scene.assign.clear();
     scene.model = model_;
     added_.clear();
-    for (const auto& [id, m] : materials_)
+    if (policy_ == ModelMaterials::Fresh) {
+        previousTransform_ = scene.transform;
+        scene.transform = Transform{};
+        MaterialMap next = materials_;
+        if (!next.count(kDefaultMaterialId)) {
+            const Material* own = scene.findMaterial(kDefaultMaterialId);
+            next.emplace(std::string(kDefaultMaterialId), own ? *own : Material{});
+        }
+        // modelMaterials() keeps at most kMaxMaterials - 1, so "default" always fits; a map made
+        // elsewhere keeps its first ids.
+        while (next.size() > static_cast<std::size_t>(kMaxMaterials)) {
+            auto last = std::prev(next.end());
+            if (last->first == kDefaultMaterialId) --last;
+            next.erase(last);
+        }
+        previousMaterials_ = std::exchange(scene.materials, std::move(next));
+        return;
+    }
+    // Join: the ids the scene lacks, as many as fit (their parts fall back to "default").
+    for (const auto& [id, m] : materials_) {
+        if (scene.materials.size() >= static_cast<std::size_t>(kMaxMaterials)) break;
         if (scene.materials.emplace(id, m).second) added_.push_back(id);
+    }
 }
 
 void LoadModelCommand::undo(Scene& scene) {
+    if (policy_ == ModelMaterials::Fresh) {
+        scene.materials = previousMaterials_;
+        scene.transform = previousTransform_;
+    }
     for (const std::string& id : added_) scene.materials.erase(id);
     scene.model = previous_;
     scene.assign = previousAssign_;
@@ -170,7 +190,9 @@ void LoadModelCommand::undo(Scene& scene) {
 Json LoadModelCommand::toJson(const std::filesystem::path& baseDir) const {
     // The materials are the OBJ's to give again when the event is read: a session says what
     // the model is, and its MTL file says what it brings.
-    return Json{{"op", "load_model"}, {"model", phong::toJson(model_, baseDir)}};
+    Json j{{"op", "load_model"}, {"model", phong::toJson(model_, baseDir)}};
+    if (policy_ == ModelMaterials::Fresh) j["fresh"] = true;
+    return j;
 }
 
 std::string LoadModelCommand::label() const {
@@ -330,12 +352,15 @@ std::unique_ptr<Command> commandFromJson(const Json& event, const Place& place) 
         }
     }
     if (name == "load_model") {
-        warnUnknownKeys(event, {"op", "t", "model"}, place);
+        warnUnknownKeys(event, {"op", "t", "model", "fresh"}, place);
         ModelSource model = modelFromJson(required("model"), place / "model");
-        if (!model.useMtl) return std::make_unique<LoadModelCommand>(std::move(model));
+        const Json* fresh = member(event, "fresh");
+        const ModelMaterials policy =
+            fresh && readBool(*fresh, place / "fresh") ? ModelMaterials::Fresh : ModelMaterials::Join;
+        if (!model.useMtl) return std::make_unique<LoadModelCommand>(std::move(model), MaterialMap{}, policy);
         try {
             MaterialMap materials = modelMaterials(model, place.context().diagnostics);
-            return std::make_unique<LoadModelCommand>(std::move(model), std::move(materials));
+            return std::make_unique<LoadModelCommand>(std::move(model), std::move(materials), policy);
         } catch (const InputError& e) {
             (place / "model").fail(e.what());
         }

@@ -71,16 +71,21 @@ std::string readInputFile(const std::filesystem::path& path, InputKind kind) {
     std::size_t used = 0;
     for (;;) {
         if (used == contents.size()) {
-            // The file grew since fstat (or reports size 0, as some special files do): read on, capped.
-            if (used >= cap) {
-                char probe = 0;
-                const ssize_t more = ::read(file.fd, &probe, 1);
-                if (more > 0) fail(path, tooLarge);
-                if (more == 0) break;
+            // Full: a one-byte read says whether there is more, before the buffer grows (a file
+            // read at its size is read without a second buffer of that size).
+            char probe = 0;
+            const ssize_t more = ::read(file.fd, &probe, 1);
+            if (more == 0) break;
+            if (more < 0) {
                 if (errno == EINTR) continue;
                 fail(path, std::string("cannot be read: ") + std::strerror(errno));
             }
-            contents.resize(std::min<std::uint64_t>(cap, std::max<std::uint64_t>(used * 2, 64 * 1024)));
+            // The file grew since fstat (or reports size 0, as some special files do): read on, capped.
+            if (used >= cap) fail(path, tooLarge);
+            const std::uint64_t grown = std::min<std::uint64_t>(cap, std::max<std::uint64_t>(used + used / 2, 64 * 1024));
+            contents.resize(static_cast<std::size_t>(grown));
+            contents[used++] = probe;
+            continue;
         }
         const ssize_t n = ::read(file.fd, contents.data() + used, contents.size() - used);
         if (n == 0) break;

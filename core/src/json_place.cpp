@@ -139,6 +139,30 @@ Json withTextsEncoded(const Json& value) {
     return value;
 }
 
+namespace {
+
+void checkFiniteAt(const Json& value, const std::string& path, const std::string& file) {
+    if (value.is_number_float() && !std::isfinite(value.get<double>()))
+        throw InputError(located(file, "refusing to write " + (path.empty() ? std::string("a value") : path) +
+                                           ": not a finite number (a file that could not be read back)"));
+    if (value.is_array())
+        for (std::size_t i = 0; i < value.size(); ++i) checkFiniteAt(value[i], path + "[" + std::to_string(i) + "]", file);
+    if (value.is_object())
+        for (const auto& [key, element] : value.items()) checkFiniteAt(element, path.empty() ? key : path + "." + key, file);
+}
+
+} // namespace
+
+std::string jsonFileText(const Json& value, const std::string& file) {
+    checkFiniteAt(value, "", file);
+    return value.dump(2) + "\n";
+}
+
+std::string jsonLineText(const Json& value, const std::string& what) {
+    checkFiniteAt(value, "", what);
+    return value.dump(-1, ' ', false, Json::error_handler_t::replace);
+}
+
 std::string dumpForDisplay(const Json& value) { return value.dump(-1, ' ', false, Json::error_handler_t::replace); }
 
 glm::vec3 readVec3(const Json& value, const Place& place) {

@@ -3,6 +3,7 @@
 #include "phong/core/diagnostics.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <glm/common.hpp>
 
 namespace phong {
@@ -27,8 +28,16 @@ bool isValidMaterialId(std::string_view id) {
 
 std::string materialIdFromName(std::string_view name) {
     if (isValidMaterialId(name)) return std::string(name);
-    std::string id = name.empty() ? std::string("unnamed") : printable(name, kMaxMaterialIdBytes / 4);
+    if (name.empty()) return "unnamed";
+    std::string id = printable(name, kMaxMaterialIdBytes / 4);
     std::replace_if(id.begin(), id.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; }, '?');
+    // The printable form alone is not unique (a name cut short, a raw 0xFF byte and the four
+    // characters "\xff"): a hash of the raw bytes (64-bit FNV-1a) tells such names apart.
+    std::uint64_t hash = 14695981039346656037ull;
+    for (const char c : name) hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+    static constexpr char kHex[] = "0123456789abcdef";
+    id += " #";
+    for (int shift = 60; shift >= 0; shift -= 4) id += kHex[(hash >> shift) & 0xf];
     return id;
 }
 

@@ -10,10 +10,14 @@
 #include "phong/core/mtl.h"
 
 #include <algorithm>
+#include <array>
+#include <span>
 #include <cmath>
 #include <cstring>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
+#include <map>
+#include <set>
 #include <unordered_map>
 
 namespace phong {
@@ -80,6 +84,110 @@ struct Incidence {
 
 ObjModel buildModel(const ObjText& obj, const std::filesystem::path& path, Diagnostics* diagnostics, float creaseDeg);
 
+// A normal's bits, for finding equal normals (+0 and -0 are the same normal).
+std::array<std::uint32_t, 3> normalKey(glm::vec3 n) {
+    std::array<std::uint32_t, 3> key{};
+    for (int i = 0; i < 3; ++i) {
+        const float c = n[i] == 0.0f ? 0.0f : n[i];
+        std::memcpy(&key[i], &c, sizeof c);
+    }
+    return key;
+}
+
+struct NormalKeyHash {
+    std::size_t operator()(const std::array<std::uint32_t, 3>& k) const {
+        return (std::size_t(k[0]) * 0x9E3779B97F4A7C15ull) ^ (std::size_t(k[1]) * 0xC2B2AE3D27D4EB4Full) ^ k[2];
+    }
+};
+
+// The generated normal of each face meeting one welded vertex: the angle-weighted mean of the
+// faces there in its smoothing group whose normals are within the crease angle of its own.
+// Faces are first merged by (group, face normal), so a vertex where many faces agree (a fan in a
+// plane, a face repeated 100,000 times) costs one comparison per distinct normal; a vertex with
+// more than kMaxDistinct distinct normals has them merged by direction into cells of about 3
+// degrees (an octahedral grid), which keeps the pairwise comparison bounded.
+class GeneratedNormals {
+public:
+    explicit GeneratedNormals(float cosCrease) : cosCrease_(cosCrease) {}
+
+    std::vector<glm::vec3> normal; // per incidence passed to at()
+    std::unordered_map<std::array<std::uint32_t, 3>, std::uint32_t, NormalKeyHash> vertexOf; // scratch for the caller
+
+    void at(std::span<const Incidence> here, const std::vector<glm::vec3>& faceNormals,
+            const std::vector<ObjText::Face>& faces) {
+        normal.resize(here.size());
+        distinct_.clear();
+        index_.clear();
+        classOf_.resize(here.size());
+        const bool coarse = here.size() > kMaxDistinct && countDistinct(here, faceNormals, faces) > kMaxDistinct;
+        for (std::size_t i = 0; i < here.size(); ++i) {
+            const glm::vec3 n = faceNormals[here[i].face];
+            const std::int32_t group = faces[here[i].face].smoothingGroup;
+            Key key{group, coarse ? cellKey(n) : normalKey(n)};
+            const auto [it, inserted] = index_.try_emplace(key, static_cast<std::uint32_t>(distinct_.size()));
+            if (inserted) distinct_.push_back(Class{group, n, glm::vec3(0.0f)});
+            distinct_[it->second].weighted += here[i].angle * n;
+            classOf_[i] = it->second;
+        }
+        for (Class& a : distinct_) {
+            glm::vec3 sum(0.0f);
+            if (a.group == 0) {
+                sum = a.normal;
+            } else {
+                for (const Class& b : distinct_)
+                    if (b.group == a.group && glm::dot(a.normal, b.normal) >= cosCrease_) sum += b.weighted;
+            }
+            const float length = glm::length(sum);
+            a.result = length > 0.0f && std::isfinite(length) ? sum / length
+                                                               : (glm::dot(a.normal, a.normal) > 0.0f ? a.normal : glm::vec3(0, 0, 1));
+        }
+        for (std::size_t i = 0; i < here.size(); ++i) normal[i] = distinct_[classOf_[i]].result;
+    }
+
+private:
+    static constexpr std::size_t kMaxDistinct = 1024;
+    static constexpr float kCells = 48.0f; // per octahedral half-axis: cells of about 90/48 degrees
+    struct Key {
+        std::int32_t group;
+        std::array<std::uint32_t, 3> normal;
+        bool operator==(const Key&) const = default;
+    };
+    struct KeyHash {
+        std::size_t operator()(const Key& k) const { return NormalKeyHash{}(k.normal) ^ (std::size_t(k.group) << 1); }
+    };
+    struct Class {
+        std::int32_t group;
+        glm::vec3 normal;   // the first face's normal: the class's direction
+        glm::vec3 weighted; // sum of angle * normal over its faces
+        glm::vec3 result{0.0f};
+    };
+
+    std::size_t countDistinct(std::span<const Incidence> here, const std::vector<glm::vec3>& faceNormals,
+                              const std::vector<ObjText::Face>& faces) {
+        for (const Incidence& i : here) {
+            index_.try_emplace(Key{faces[i.face].smoothingGroup, normalKey(faceNormals[i.face])}, 0u);
+            if (index_.size() > kMaxDistinct) break;
+        }
+        const std::size_t count = index_.size();
+        index_.clear();
+        return count;
+    }
+
+    // The octahedral cell of a direction, as a key.
+    static std::array<std::uint32_t, 3> cellKey(glm::vec3 n) {
+        const float l1 = std::abs(n.x) + std::abs(n.y) + std::abs(n.z);
+        if (!(l1 > 0.0f)) return {0, 0, 0};
+        const glm::vec3 o = n / l1;
+        const auto q = [](float c) { return static_cast<std::uint32_t>(std::lround((c + 1.0f) * kCells)); };
+        return {q(o.x), q(o.y), o.z < 0.0f ? 1u : 0u};
+    }
+
+    float cosCrease_;
+    std::vector<Class> distinct_;
+    std::vector<std::uint32_t> classOf_;
+    std::unordered_map<Key, std::uint32_t, KeyHash> index_;
+};
+
 // Reorders the triangles so each part's are contiguous (parts in the order the file first uses
 // them, triangles in file order within each) and names the parts.
 void orderIntoParts(const ObjText& obj, const std::vector<std::uint32_t>& triangleFace, const std::filesystem::path& path,
@@ -87,11 +195,16 @@ void orderIntoParts(const ObjText& obj, const std::vector<std::uint32_t>& triang
     // One part per distinct (object, material): a group that comes back later joins its part.
     std::vector<std::uint32_t> partOfGroup(obj.groups.size());
     std::vector<std::pair<std::string, std::string>> keys; // (object, material) of each part
+    std::map<std::pair<std::string, std::string>, std::uint32_t> partOfKey;
+    std::map<std::string, std::uint32_t, std::less<>> partsOfObject;
     for (std::size_t g = 0; g < obj.groups.size(); ++g) {
-        const std::pair<std::string, std::string> key{obj.groups[g].object, obj.groups[g].material};
-        const auto it = std::find(keys.begin(), keys.end(), key);
-        partOfGroup[g] = static_cast<std::uint32_t>(it - keys.begin());
-        if (it == keys.end()) keys.push_back(key);
+        std::pair<std::string, std::string> key{obj.groups[g].object, obj.groups[g].material};
+        const auto [it, inserted] = partOfKey.try_emplace(key, static_cast<std::uint32_t>(keys.size()));
+        partOfGroup[g] = it->second;
+        if (inserted) {
+            ++partsOfObject[key.first];
+            keys.push_back(std::move(key));
+        }
     }
     const std::size_t triangleCount = triangleFace.size();
     std::vector<std::uint32_t> partOfTriangle(triangleCount);
@@ -119,17 +232,21 @@ void orderIntoParts(const ObjText& obj, const std::vector<std::uint32_t>& triang
     // Names a user can tell apart: the object's name, with its material where the object has
     // several; the file's name for faces outside any object.
     const std::string stem = path.stem().string().empty() ? std::string("model") : path.stem().string();
-    std::vector<std::string> used;
+    std::set<std::string, std::less<>> used;
+    std::map<std::string, int, std::less<>> nextSuffix; // per base name: the number to try next
     for (std::size_t p = 0; p < keys.size(); ++p) {
-        const std::string& object = keys[p].first; // (named, not bound: a lambda below captures it)
+        const std::string& object = keys[p].first;
         const std::string& material = keys[p].second;
-        const bool several = std::count_if(keys.begin(), keys.end(), [&](const auto& k) { return k.first == object; }) > 1;
+        const bool several = partsOfObject.find(object)->second > 1;
         std::string name = object.empty() ? stem : object;
         if (several && !material.empty()) name += " (" + material + ")";
         name = materialIdFromName(name);
-        const std::string base = name;
-        for (int i = 2; std::find(used.begin(), used.end(), name) != used.end(); ++i) name = base + " " + std::to_string(i);
-        used.push_back(name);
+        if (!used.insert(name).second) {
+            const std::string base = name;
+            int& i = nextSuffix.try_emplace(base, 2).first->second;
+            do name = base + " " + std::to_string(i++);
+            while (!used.insert(name).second);
+        }
         const std::uint32_t triangles = count[p + 1] - count[p];
         if (triangles == 0) continue; // a group whose faces were all degenerate
         mesh.parts.push_back(MeshPart{name, material.empty() ? std::string() : materialIdFromName(material), 3 * count[p],
@@ -162,9 +279,9 @@ ObjModel buildModel(const ObjText& obj, const std::filesystem::path& path, Diagn
     model.positionCount = obj.positions.size();
     model.normalCount = obj.normals.size();
     model.faceCount = obj.faces.size();
+    std::set<std::string_view> objectsSeen;
     for (const ObjText::Group& g : obj.groups)
-        if (std::find(model.objects.begin(), model.objects.end(), g.object) == model.objects.end())
-            model.objects.push_back(g.object);
+        if (objectsSeen.insert(g.object).second) model.objects.push_back(g.object);
 
     std::vector<glm::vec3> faceNormals;
     const Triangles triangles = triangulateFaces(obj, file, faceNormals, diagnostics);
@@ -193,13 +310,10 @@ ObjModel buildModel(const ObjText& obj, const std::filesystem::path& path, Diagn
             const auto at = [&](std::uint32_t i) { return obj.positions[obj.corners[f.firstCorner + i % f.cornerCount].position]; };
             const float angle = interiorAngle(at(k), at(k + 1), at(k + f.cornerCount - 1), faceNormals[fi]);
             const std::uint32_t v = weld[obj.corners[corner].position];
-            // A polygon that repeats a position meets it once: its angles there add up.
+            // A polygon that repeats a position meets it once: its angles there add up. Faces come
+            // in order, so this face's incidence at v, if it has one, is the last one filled.
             std::uint32_t found = start[v] + used[v];
-            for (std::uint32_t i = start[v] + used[v]; i-- > start[v];)
-                if (incidences[i].face == fi) {
-                    found = i;
-                    break;
-                }
+            if (used[v] > 0 && incidences[found - 1].face == fi) --found;
             if (found == start[v] + used[v]) incidences[start[v] + used[v]++] = Incidence{fi, 0.0f};
             incidences[found].angle += angle;
             incidenceOfCorner[corner] = found;
@@ -208,33 +322,19 @@ ObjModel buildModel(const ObjText& obj, const std::filesystem::path& path, Diagn
     const float cosCrease = std::cos(glm::radians(std::clamp(creaseDeg, 0.0f, 180.0f)));
     MeshData& mesh = model.mesh;
     mesh.vertices.reserve(obj.positions.size());
+    GeneratedNormals generated(cosCrease);
     for (std::size_t v = 0; v < obj.positions.size(); ++v) {
-        const std::uint32_t begin = start[v], end = start[v] + used[v];
-        for (std::uint32_t i = begin; i < end; ++i) {
-            Incidence& a = incidences[i];
-            const glm::vec3 na = faceNormals[a.face];
-            const std::int32_t group = obj.faces[a.face].smoothingGroup;
-            glm::vec3 sum(0.0f);
-            if (group == 0) {
-                sum = na;
-            } else {
-                for (std::uint32_t j = begin; j < end; ++j) {
-                    const Incidence& b = incidences[j];
-                    const glm::vec3 nb = faceNormals[b.face];
-                    if (obj.faces[b.face].smoothingGroup == group && glm::dot(na, nb) >= cosCrease) sum += b.angle * nb;
-                }
-            }
-            const float length = glm::length(sum);
-            const glm::vec3 normal =
-                length > 0.0f && std::isfinite(length) ? sum / length : (glm::dot(na, na) > 0.0f ? na : glm::vec3(0, 0, 1));
-            // Faces that agree at this vertex share one output vertex.
-            a.vertex = static_cast<std::uint32_t>(mesh.vertices.size());
-            for (std::uint32_t j = begin; j < i; ++j)
-                if (mesh.vertices[incidences[j].vertex].normal == normal) {
-                    a.vertex = incidences[j].vertex;
-                    break;
-                }
-            if (a.vertex == mesh.vertices.size()) mesh.vertices.push_back({obj.positions[v], normal});
+        const std::span<Incidence> here(incidences.data() + start[v], used[v]);
+        if (here.empty()) continue;
+        generated.at(here, faceNormals, obj.faces);
+        // Faces that agree at this vertex share one output vertex.
+        generated.vertexOf.clear();
+        for (std::size_t i = 0; i < here.size(); ++i) {
+            const glm::vec3 normal = generated.normal[i];
+            const auto [it, inserted] =
+                generated.vertexOf.try_emplace(normalKey(normal), static_cast<std::uint32_t>(mesh.vertices.size()));
+            if (inserted) mesh.vertices.push_back({obj.positions[v], normal});
+            here[i].vertex = it->second;
         }
     }
     model.normalsGenerated = !incidences.empty();

@@ -170,7 +170,9 @@ private:
         if (ec != std::errc() || ptr != token.data() + token.size()) fail(quote(token, 20) + " is not an index");
         if (value == 0) fail(std::string("index 0 is not allowed (OBJ indices start at 1) for a ") + what);
         if (value < 0) {
-            if (static_cast<std::uint64_t>(-value) > count) return -1;
+            // Compared without negating: -INT64_MIN does not exist.
+            if (value < -static_cast<std::int64_t>(std::min<std::size_t>(count, std::numeric_limits<std::int32_t>::max())))
+                return -1;
             return static_cast<std::int64_t>(count) + value;
         }
         if (value > std::numeric_limits<std::int32_t>::max()) fail("index " + quote(token, 20) + " is out of range");
@@ -303,11 +305,12 @@ ObjText read(std::string_view text, const std::string& file, Diagnostics* diagno
     std::string joined; // a statement continued over lines with '\'
     std::uint32_t joinedFrom = 0;
     for (std::size_t start = 0; start <= text.size();) {
-        std::size_t end = text.find('\n', start);
+        // A line ends at LF, CR LF or a lone CR (classic Mac OS files).
+        std::size_t end = text.find_first_of("\n\r", start);
         if (end == std::string_view::npos) end = text.size();
         std::string_view line = text.substr(start, end - start);
         ++number;
-        start = end + 1;
+        start = end + (end + 1 < text.size() && text[end] == '\r' && text[end + 1] == '\n' ? 2 : 1);
         while (!line.empty() && isSpace(line.back())) line.remove_suffix(1);
         // A '\' at the end continues the statement, unless it ends a comment (which would swallow
         // the next line).

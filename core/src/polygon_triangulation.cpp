@@ -41,6 +41,59 @@ bool crossesItself(const std::vector<Point>& p) {
     return false;
 }
 
+// The same check for larger polygons, over a uniform grid of about n cells: each edge is listed
+// in the cells its bounding box covers and only edges sharing a cell are tested, so an ordinary
+// polygon costs about n tests. Past a budget of cells listed or pairs tested (edges many times
+// longer than the grid's cells, thousands of edges through one cell) the polygon is trusted, as
+// before there was this check.
+bool crossesItselfLarge(const std::vector<Point>& p) {
+    const std::size_t n = p.size();
+    double minX = p[0].x, maxX = p[0].x, minY = p[0].y, maxY = p[0].y;
+    for (const Point& q : p) minX = std::min(minX, q.x), maxX = std::max(maxX, q.x), minY = std::min(minY, q.y), maxY = std::max(maxY, q.y);
+    const std::size_t side = std::max<std::size_t>(1, static_cast<std::size_t>(std::sqrt(static_cast<double>(n))));
+    const double w = (maxX - minX) / static_cast<double>(side), h = (maxY - minY) / static_cast<double>(side);
+    if (!(w > 0.0) || !(h > 0.0) || !std::isfinite(w) || !std::isfinite(h)) return false;
+    const auto cell = [&](double v, double lo, double size) {
+        return std::min(side - 1, static_cast<std::size_t>(std::max(0.0, (v - lo) / size)));
+    };
+    const std::size_t budget = 64 * n;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> listed; // (cell, edge)
+    for (std::uint32_t e = 0; e < n; ++e) {
+        Point a = p[e], b = p[(e + 1) % n];
+        if (b.x < a.x) std::swap(a, b);
+        // The cells the edge passes through: column by column, the rows its y spans there.
+        const std::size_t x0 = cell(a.x, minX, w), x1 = cell(b.x, minX, w);
+        for (std::size_t x = x0; x <= x1; ++x) {
+            const auto yAt = [&](double px) {
+                if (!(b.x > a.x)) return a.y;
+                const double t = std::clamp((px - a.x) / (b.x - a.x), 0.0, 1.0);
+                return a.y + t * (b.y - a.y);
+            };
+            const double left = std::max(a.x, minX + static_cast<double>(x) * w);
+            const double right = std::min(b.x, minX + static_cast<double>(x + 1) * w);
+            const double ya = x == x0 ? a.y : yAt(left), yb = x == x1 ? b.y : yAt(right);
+            const std::size_t y0 = cell(std::min(ya, yb), minY, h), y1 = cell(std::max(ya, yb), minY, h);
+            if (listed.size() + (y1 - y0 + 1) > budget) return false;
+            for (std::size_t y = y0; y <= y1; ++y) listed.emplace_back(static_cast<std::uint32_t>(y * side + x), e);
+        }
+    }
+    std::sort(listed.begin(), listed.end());
+    std::size_t tested = 0;
+    for (std::size_t begin = 0; begin < listed.size();) {
+        std::size_t end = begin;
+        while (end < listed.size() && listed[end].first == listed[begin].first) ++end;
+        for (std::size_t i = begin; i < end; ++i)
+            for (std::size_t j = i + 1; j < end; ++j) {
+                const std::uint32_t e = listed[i].second, f = listed[j].second;
+                if (f == e + 1 || (e == 0 && f == n - 1)) continue; // neighbours share a vertex
+                if (++tested > budget) return false;
+                if (segmentsCross(p[e], p[(e + 1) % n], p[f], p[(f + 1) % n])) return true;
+            }
+        begin = end;
+    }
+    return false;
+}
+
 void fan(std::size_t count, std::vector<std::uint32_t>& triangles) {
     for (std::uint32_t i = 1; i + 1 < count; ++i) triangles.insert(triangles.end(), {0u, i, i + 1});
 }
@@ -135,7 +188,7 @@ Triangulation triangulatePolygon(std::span<const glm::dvec3> points, std::vector
         s.projected[i] = Point{d[u], d[v] * flip};
     }
     const std::vector<Point>& p = s.projected;
-    if (n <= kMaxCheckedForCrossing && crossesItself(p)) {
+    if (n <= kMaxCheckedForCrossing ? crossesItself(p) : crossesItselfLarge(p)) {
         fan(n, triangles);
         return Triangulation::Fanned;
     }

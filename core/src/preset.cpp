@@ -29,7 +29,7 @@ Material loadPreset(const std::filesystem::path& path, Diagnostics* diagnostics)
 }
 
 void savePreset(const std::filesystem::path& path, const Material& material) {
-    writeFileAtomically(path, presetToJson(material).dump(2) + "\n");
+    writeFileAtomically(path, jsonFileText(presetToJson(material), path.string()));
 }
 
 std::string presetSlug(const std::string& name) {

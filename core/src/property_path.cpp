@@ -4,6 +4,7 @@
 #include "phong/core/scene_json.h"
 
 #include <algorithm>
+#include <optional>
 
 namespace phong {
 namespace {
@@ -14,13 +15,67 @@ struct Segments {
     bool hasRest;
 };
 
+// A bracketed id starts a segment of its own: "materials[\"a.b\"].kd" is "materials" and
+// "[\"a.b\"].kd".
 Segments split(std::string_view path) {
-    const auto dot = path.find('.');
-    if (dot == std::string_view::npos) return {path, {}, false};
-    return {path.substr(0, dot), path.substr(dot + 1), true};
+    const auto stop = path.find_first_of(".[");
+    if (stop == std::string_view::npos) return {path, {}, false};
+    if (path[stop] == '[') return {path.substr(0, stop), path.substr(stop), true};
+    return {path.substr(0, stop), path.substr(stop + 1), true};
 }
 
 [[noreturn]] void unknown(std::string_view path, const Place& place) { place.fail("unknown property " + quote(path)); }
+
+// An id written in brackets as a JSON string, ["a.kd"], so that it is one id whatever it holds;
+// `rest` is what follows the closing bracket (after its dot). Nothing when `text` does not
+// start with '['.
+struct QuotedId {
+    std::string id;
+    std::string_view rest;
+    bool hasRest;
+};
+
+std::optional<QuotedId> quotedId(std::string_view text, std::string_view path, const Place& place) {
+    if (!text.starts_with("[")) return std::nullopt;
+    // The closing bracket is the first ']' after a complete JSON string.
+    bool escaped = false;
+    std::size_t end = std::string_view::npos;
+    for (std::size_t i = 2; i < text.size() && text[1] == '"'; ++i) {
+        if (escaped) {
+            escaped = false;
+        } else if (text[i] == '\\') {
+            escaped = true;
+        } else if (text[i] == '"') {
+            end = i + 1;
+            break;
+        }
+    }
+    if (end == std::string_view::npos || end >= text.size() || text[end] != ']')
+        place.fail(quote(path) + ": a bracketed id is a JSON string in brackets, as [\"a.kd\"]");
+    const Json parsed = Json::parse(text.substr(1, end - 1), nullptr, false);
+    if (!parsed.is_string()) place.fail(quote(path) + ": the bracketed id is not a JSON string");
+    std::string_view after = text.substr(end + 1);
+    if (!after.empty() && after.front() != '.') place.fail(quote(path) + ": a bracketed id is followed by '.' or nothing");
+    const bool hasRest = !after.empty();
+    if (hasRest) after.remove_prefix(1);
+    return QuotedId{parsed.get<std::string>(), after, hasRest};
+}
+
+// A part name after "model.assign.": bracketed, or the whole rest.
+std::string partName(std::string_view rest, std::string_view path, const Place& place) {
+    if (const std::optional<QuotedId> q = quotedId(rest, path, place)) {
+        if (q->hasRest) unknown(path, place);
+        return q->id;
+    }
+    return std::string(rest);
+}
+
+// `collection` and an id, as a path: "materials.red", or bracketed where the id holds what a
+// bare one cannot ("materials[\"a.kd\"]").
+std::string withId(std::string_view collection, std::string_view id) {
+    if (!id.empty() && id.find_first_of(".[]\"") == std::string_view::npos) return std::string(collection) + "." + std::string(id);
+    return std::string(collection) + "[" + Json(std::string(id)).dump(-1, ' ', false, Json::error_handler_t::replace) + "]";
+}
 
 // A material path's id and field: the whole rest when the scene has that id, else the rest up
 // to its last dot when that is an id and what follows a field.
@@ -28,7 +83,43 @@ struct MaterialTarget {
     std::string_view id, field;
 };
 
-MaterialTarget resolveMaterial(const Scene& scene, std::string_view rest, std::string_view path, const Place& place) {
+MaterialTarget resolveBareMaterial(const Scene& scene, std::string_view rest, std::string_view path, const Place& place);
+
+// Sessions of version 1 and 2 wrote ids with dots bare ("materials.Material.001.kd"), resolved
+// against the scene's ids; from version 3 a bare id ends at the first dot and any other is
+// bracketed, so a path means one thing whatever ids the scene has.
+bool bareIdsHoldDots(const Place& place) {
+    const int version = place.context().version;
+    return version == 1 || version == 2;
+}
+
+struct MaterialTargetOwned {
+    std::string id;
+    std::string field;
+};
+
+MaterialTargetOwned resolveMaterial(const Scene& scene, std::string_view rest, std::string_view path, const Place& place) {
+    if (const std::optional<QuotedId> q = quotedId(rest, path, place)) {
+        if (!scene.findMaterial(q->id)) place.fail("no material with id " + quote(q->id));
+        if (q->hasRest && !findField(materialFields(), q->rest)) unknown(path, place);
+        return {q->id, std::string(q->rest)};
+    }
+    if (bareIdsHoldDots(place)) {
+        const MaterialTarget t = resolveBareMaterial(scene, rest, path, place);
+        return {std::string(t.id), std::string(t.field)};
+    }
+    const Segments id = split(rest);
+    if (id.head.empty()) place.fail(quote(path) + ": missing material id");
+    if (!scene.findMaterial(id.head))
+        place.fail("no material with id " + quote(id.head) +
+                   (id.hasRest && scene.findMaterial(rest.substr(0, rest.rfind('.')))
+                        ? " (an id with dots is written in brackets: materials[\"" + std::string(rest.substr(0, rest.rfind('.'))) + "\"])"
+                        : std::string()));
+    if (id.hasRest && !findField(materialFields(), id.rest)) unknown(path, place);
+    return {std::string(id.head), std::string(id.rest)};
+}
+
+MaterialTarget resolveBareMaterial(const Scene& scene, std::string_view rest, std::string_view path, const Place& place) {
     if (rest.empty()) place.fail(quote(path) + ": missing material id");
     if (scene.findMaterial(rest)) return {rest, {}};
     const auto dot = rest.rfind('.');
@@ -100,7 +191,7 @@ void setModel(Scene& scene, const Segments& s, const Json& value, std::string_vi
             return;
         }
         if (field.rest.empty()) place.fail(quote(path) + ": missing part name");
-        const std::string part(field.rest);
+        const std::string part = partName(field.rest, path, place);
         if (value.is_null()) {
             scene.assign.erase(part);
             return;
@@ -110,10 +201,23 @@ void setModel(Scene& scene, const Segments& s, const Json& value, std::string_vi
         scene.assign[part] = id;
         return;
     }
-    // One field of the model: through its JSON, which knows which fields go together.
+    // One field of the model: through its JSON, which knows which fields go together. "primitive"
+    // makes the model that primitive and "obj" makes it that file (keeping crease_deg and
+    // use_mtl of an OBJ model, else the defaults), whichever the model was before.
+    if (field.hasRest) unknown(path, place);
     Json j = toJson(scene.model, {});
-    if (field.hasRest || !member(j, s.rest)) unknown(path, place);
-    j[std::string(s.rest)] = value;
+    if (s.rest == "primitive") {
+        j = Json{{"primitive", value}};
+    } else if (s.rest == "obj") {
+        if (!scene.model.isObj()) j = Json{{"crease_deg", kDefaultCreaseDeg}, {"use_mtl", true}};
+        j.erase("primitive");
+        j["obj"] = value;
+    } else if (!member(j, s.rest)) {
+        if (s.rest == "crease_deg" || s.rest == "use_mtl") place.fail(quote(path) + ": only an OBJ model has " + quote(s.rest));
+        unknown(path, place);
+    } else {
+        j[std::string(s.rest)] = value;
+    }
     scene.model = modelFromJson(j, place);
 }
 
@@ -122,11 +226,16 @@ Json getModel(const Scene& scene, const Segments& s, std::string_view path, cons
     const Segments field = split(s.rest);
     if (field.head == "assign") {
         if (!field.hasRest) return toJson(scene.assign);
-        const auto it = scene.assign.find(field.rest);
+        const auto it = scene.assign.find(partName(field.rest, path, place));
         return it == scene.assign.end() ? Json(nullptr) : Json(it->second);
     }
     const Json j = toJson(scene.model, {});
-    const Json* v = field.hasRest ? nullptr : member(j, s.rest);
+    if (field.hasRest) unknown(path, place);
+    if (s.rest == "primitive" || s.rest == "obj") { // the one the model is not: null
+        const Json* v = member(j, s.rest);
+        return v ? *v : Json(nullptr);
+    }
+    const Json* v = member(j, s.rest);
     if (!v) unknown(path, place);
     return *v;
 }
@@ -174,7 +283,7 @@ void setMaterials(Scene& scene, const Segments& s, const Json& value, std::strin
         scene.materials = materialsFromJson(value, place, materials);
         return;
     }
-    const MaterialTarget t = resolveMaterial(scene, s.rest, path, place);
+    const MaterialTargetOwned t = resolveMaterial(scene, s.rest, path, place);
     Material& m = *scene.findMaterial(t.id);
     if (t.field.empty()) {
         m = materialFromJson(value, place, m);
@@ -188,7 +297,7 @@ void setMaterials(Scene& scene, const Segments& s, const Json& value, std::strin
 
 Json getMaterials(const Scene& scene, const Segments& s, std::string_view path, const Place& place) {
     if (!s.hasRest) return toJson(scene.materials);
-    const MaterialTarget t = resolveMaterial(scene, s.rest, path, place);
+    const MaterialTargetOwned t = resolveMaterial(scene, s.rest, path, place);
     const Material& m = *scene.findMaterial(t.id);
     if (t.field.empty()) return toJson(m);
     return findField(materialFields(), t.field)->get(m);
@@ -209,12 +318,18 @@ Json getProperty(const Scene& scene, std::string_view path, const Place& place) 
 }
 
 void setProperty(Scene& scene, std::string_view path, const Json& value, const Place& place) {
+    setPropertyChecked(scene, path, value, place, Combinations::Checked);
+}
+
+void setPropertyChecked(Scene& scene, std::string_view path, const Json& value, const Place& place, Combinations combinations) {
     const Segments s = split(path);
     if (s.head == "materials") return setMaterials(scene, s, value, path, place);
     if (s.head == "lights") return setLights(scene, s, value, path, place);
     if (s.head == "model") return setModel(scene, s, value, path, place);
     if (s.head == "transform")
         return setSection(scene.transform, transformFields(), s, value, path, place, transformFromJson, noCheck);
+    if (s.head == "camera" && combinations == Combinations::Unchecked && s.hasRest)
+        return setSection(scene.camera, cameraFields(), s, value, path, place, cameraFromJson, noCheck);
     if (s.head == "camera")
         return setSection(scene.camera, cameraFields(), s, value, path, place, cameraFromJson, checkCamera);
     if (s.head == "attenuation")
@@ -229,7 +344,7 @@ void checkPropertyValue(std::string_view path, const Json& value, const Place& p
     const Segments s = split(path);
     if (s.head == "model") {
         // Fields only an OBJ model has (crease_deg) are checked against one; no file is read here.
-        scratch.model.objPath = "scratch.obj";
+        if (s.rest != "primitive") scratch.model.objPath = "scratch.obj";
         const Segments field = split(s.rest);
         if (field.head == "assign" && field.hasRest && value.is_string()) {
             const std::string id = value.get<std::string>();
@@ -239,29 +354,39 @@ void checkPropertyValue(std::string_view path, const Json& value, const Place& p
         const std::string id(split(s.rest).head);
         if (isValidLightId(id) && !scratch.findLight(id)) scratch.lights.push_back(PointLight{id});
     } else if (s.head == "materials" && s.hasRest) {
-        // The id is the rest, or the rest up to a last dot followed by a field's name.
-        const auto dot = s.rest.rfind('.');
-        const bool field = dot != std::string_view::npos && findField(materialFields(), s.rest.substr(dot + 1));
-        const std::string id(field ? s.rest.substr(0, dot) : s.rest);
+        // The id is bracketed, or the rest, or the rest up to a last dot followed by a field's name.
+        std::string id;
+        if (const std::optional<QuotedId> q = quotedId(s.rest, path, place)) {
+            id = q->id;
+        } else if (bareIdsHoldDots(place)) {
+            const auto dot = s.rest.rfind('.');
+            const bool field = dot != std::string_view::npos && findField(materialFields(), s.rest.substr(dot + 1));
+            id = std::string(field ? s.rest.substr(0, dot) : s.rest);
+        } else {
+            id = std::string(split(s.rest).head);
+        }
         if (isValidMaterialId(id)) scratch.materials.emplace(id, Material{});
     }
-    setProperty(scratch, path, value, place);
+    // One camera field is checked for its type and range only: whether it fits the others (near
+    // below far, eye apart from target) depends on the scene at that event, which the dry run of
+    // a session (checkSession) and setProperty see.
+    setPropertyChecked(scratch, path, value, place, Combinations::Unchecked);
 }
 
 bool isViewPath(std::string_view path) {
     // The one list of view settings (Blender's rule: looking around is not an edit).
     static constexpr std::string_view kViewSettings[] = {"camera", "view", "output"};
-    const std::string_view top = path.substr(0, path.find('.'));
+    const std::string_view top = split(path).head;
     for (std::string_view v : kViewSettings)
         if (top == v) return true;
     return false;
 }
 
-std::string materialPath(std::string_view id) { return "materials." + std::string(id); }
+std::string materialPath(std::string_view id) { return withId("materials", id); }
 std::string materialPath(std::string_view id, std::string_view field) { return materialPath(id) + "." + std::string(field); }
 std::string lightPath(std::string_view id) { return "lights." + std::string(id); }
 std::string lightPath(std::string_view id, std::string_view field) { return lightPath(id) + "." + std::string(field); }
-std::string assignPath(std::string_view part) { return "model.assign." + std::string(part); }
+std::string assignPath(std::string_view part) { return withId("model.assign", part); }
 std::string sectionPath(std::string_view section, std::string_view field) {
     return std::string(section) + "." + std::string(field);
 }

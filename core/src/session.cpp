@@ -225,7 +225,7 @@ Json sessionToJson(const Session& session, const std::filesystem::path& baseDir)
 
 void saveSession(const std::filesystem::path& path, const Session& session) {
     const std::filesystem::path baseDir = std::filesystem::absolute(path).parent_path();
-    writeFileAtomically(path, sessionToJson(session, baseDir).dump(2) + "\n");
+    writeFileAtomically(path, jsonFileText(sessionToJson(session, baseDir), path.string()));
 }
 
 } // namespace phong

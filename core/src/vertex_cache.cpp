@@ -36,9 +36,32 @@ float vertexScore(const VertexState& v) {
     return score + kValenceBoostScale * std::pow(static_cast<float>(v.trianglesLeft), -kValenceBoostPower);
 }
 
+void optimizeInPlace(std::span<std::uint32_t> indices, std::size_t vertexCount);
+
 } // namespace
 
 void optimizeVertexCacheOrder(std::span<std::uint32_t> indices, std::size_t vertexCount) {
+    if (indices.size() < 6) return;
+    // A range that uses few of the mesh's vertices (one of many parts) is numbered with its own
+    // vertices, so its cost is the range's and not the mesh's: 100,000 one-triangle parts would
+    // otherwise each allocate state for every vertex. The numbering keeps the vertices' order, so
+    // the triangle order that comes out is the same.
+    if (vertexCount > indices.size()) {
+        std::vector<std::uint32_t> vertices(indices.begin(), indices.end());
+        std::sort(vertices.begin(), vertices.end());
+        vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+        for (std::uint32_t& i : indices)
+            i = static_cast<std::uint32_t>(std::lower_bound(vertices.begin(), vertices.end(), i) - vertices.begin());
+        optimizeInPlace(indices, vertices.size());
+        for (std::uint32_t& i : indices) i = vertices[i];
+        return;
+    }
+    optimizeInPlace(indices, vertexCount);
+}
+
+namespace {
+
+void optimizeInPlace(std::span<std::uint32_t> indices, std::size_t vertexCount) {
     const std::size_t triangleCount = indices.size() / 3;
     if (triangleCount < 2) return;
     std::vector<VertexState> vertices(vertexCount);
@@ -126,4 +149,5 @@ void optimizeVertexCacheOrder(std::span<std::uint32_t> indices, std::size_t vert
     std::copy(reordered.begin(), reordered.end(), indices.begin());
 }
 
+} // namespace
 } // namespace phong

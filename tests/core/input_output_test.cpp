@@ -13,6 +13,9 @@
 
 #include <climits>
 #include <fcntl.h>
+#include <atomic>
+#include <thread>
+#include <chrono>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
@@ -167,23 +170,68 @@ TEST(AtomicFile, SavesNamesUpToNameMax) {
     }
 }
 
+// Backdates a file's modification time, as a temporary a killed process left an hour ago.
+void makeOld(const std::filesystem::path& file) {
+    std::filesystem::last_write_time(file, std::filesystem::file_time_type::clock::now() - std::chrono::hours(1));
+}
+
 TEST(AtomicFile, RemovesTemporariesAKilledSaveLeftBehind) {
     TempDir dir;
     writeText(dir / "scene.json", "old");
-    writeText(dir / ".scene.json.Ab3dE9", "half-written by a process that was killed");
-    writeText(dir / ".other.json.Ab3dE9", "another file's temporary: not ours to remove");
-    writeText(dir / ".scene.json.not-six-letters", "not a temporary name");
+    writeText(dir / ".scene.json.phong-tmp-Ab3dE9", "half-written by a process that was killed");
+    makeOld(dir / ".scene.json.phong-tmp-Ab3dE9");
+    writeText(dir / ".other.json.phong-tmp-Ab3dE9", "another file's temporary: not ours to remove");
+    makeOld(dir / ".other.json.phong-tmp-Ab3dE9");
+    writeText(dir / ".scene.json.phong-tmp-not-six-letters", "not a temporary name");
+    makeOld(dir / ".scene.json.phong-tmp-not-six-letters");
     writeFileAtomically(dir / "scene.json", "new");
-    EXPECT_FALSE(std::filesystem::exists(dir / ".scene.json.Ab3dE9"));
-    EXPECT_TRUE(std::filesystem::exists(dir / ".other.json.Ab3dE9"));
-    EXPECT_TRUE(std::filesystem::exists(dir / ".scene.json.not-six-letters"));
+    EXPECT_FALSE(std::filesystem::exists(dir / ".scene.json.phong-tmp-Ab3dE9"));
+    EXPECT_TRUE(std::filesystem::exists(dir / ".other.json.phong-tmp-Ab3dE9"));
+    EXPECT_TRUE(std::filesystem::exists(dir / ".scene.json.phong-tmp-not-six-letters"));
     // A long name's temporary is cut to fit NAME_MAX; that one is found too.
     const std::string longName = std::string(250, 'l') + ".json";
     writeText(dir / longName, "old");
-    const std::string stale = "." + longName.substr(0, NAME_MAX - 8) + ".Zz9Zz9";
+    const std::string stale = "." + longName.substr(0, NAME_MAX - 1 - 11 - 6) + ".phong-tmp-Zz9Zz9";
+    ASSERT_EQ(stale.size(), static_cast<std::size_t>(NAME_MAX));
     writeText(dir / stale, "stale");
+    makeOld(dir / stale);
     writeFileAtomically(dir / longName, "new");
     EXPECT_FALSE(std::filesystem::exists(dir / stale));
+}
+
+TEST(AtomicFile, LeavesFilesThatAreNotItsOwnOldTemporaries) {
+    TempDir dir;
+    writeText(dir / "out.png", "old");
+    // A user's file that happens to look like the old ".NAME.XXXXXX" pattern.
+    writeText(dir / ".out.png.backup", "the user's backup");
+    makeOld(dir / ".out.png.backup");
+    // Another process's save of the same target, in progress: young, so not stale.
+    writeText(dir / ".out.png.phong-tmp-Live01", "being written");
+    writeFileAtomically(dir / "out.png", "new");
+    EXPECT_EQ(readText(dir / ".out.png.backup"), "the user's backup");
+    EXPECT_TRUE(std::filesystem::exists(dir / ".out.png.phong-tmp-Live01"));
+    EXPECT_EQ(readText(dir / "out.png"), "new");
+}
+
+TEST(AtomicFile, ConcurrentSavesOfOneTargetAllSucceed) {
+    TempDir dir;
+    std::atomic<int> failures{0};
+    std::vector<std::thread> writers;
+    for (int w = 0; w < 8; ++w)
+        writers.emplace_back([&, w] {
+            for (int i = 0; i < 10; ++i) {
+                try {
+                    writeFileAtomically(dir / "target.json", std::to_string(w) + ":" + std::to_string(i));
+                } catch (const InputError&) {
+                    ++failures;
+                }
+            }
+        });
+    for (std::thread& t : writers) t.join();
+    EXPECT_EQ(failures.load(), 0);
+    int temporaries = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(dir.path())) temporaries += entry.path().filename() != "target.json";
+    EXPECT_EQ(temporaries, 0);
 }
 
 } // namespace

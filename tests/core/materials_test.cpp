@@ -142,19 +142,92 @@ TEST(MaterialPaths, AnEditByIdChangesThatMaterialOnlyAndUndoes) {
     EXPECT_EQ(doc.scene().material("red_paint").kd, before.material("red_paint").kd);
 }
 
-TEST(MaterialPaths, IdsWithDotsAndSpacesResolveAgainstTheScene) {
+// Version 1 and 2 files wrote ids with dots bare; they keep their meaning.
+TEST(MaterialPaths, IdsWithDotsAndSpacesResolveAgainstTheSceneInVersionTwoFiles) {
+    const JsonContext v2Context{"", {}, nullptr, 2};
+    const Place v2(v2Context, "test");
     Scene scene = defaultScene();
     scene.materials.emplace("Material.001", Material{});
     scene.materials.emplace("Cone (Green)", Material{});
-    setProperty(scene, "materials.Material.001.kd", 0.5, kPlace);
-    setProperty(scene, "materials.Cone (Green).n", 7, kPlace);
+    setProperty(scene, "materials.Material.001.kd", 0.5, v2);
+    setProperty(scene, "materials.Cone (Green).n", 7, v2);
     EXPECT_EQ(scene.material("Material.001").kd, 0.5f);
     EXPECT_EQ(scene.material("Cone (Green)").n, 7.0f);
-    EXPECT_EQ(getProperty(scene, "materials.Material.001", kPlace)["kd"], 0.5);
-    EXPECT_EQ(inputErrorOf([&] { setProperty(scene, "materials.Material.002.kd", 0.5, kPlace); }),
+    EXPECT_EQ(getProperty(scene, "materials.Material.001", v2)["kd"], 0.5);
+    EXPECT_EQ(inputErrorOf([&] { setProperty(scene, "materials.Material.002.kd", 0.5, v2); }),
               "test: no material with id \"Material.002\"");
-    EXPECT_EQ(inputErrorOf([&] { setProperty(scene, "materials.Material.001.gloss", 0.5, kPlace); }),
+    EXPECT_EQ(inputErrorOf([&] { setProperty(scene, "materials.Material.001.gloss", 0.5, v2); }),
               "test: unknown property \"materials.Material.001.gloss\"");
+}
+
+// From version 3 a path addresses one thing whatever ids the scene holds: bare ids end at the
+// first dot, others are bracketed, and the editor's paths bracket what needs it.
+TEST(MaterialPaths, APathAddressesOneMaterialWhateverIdsTheSceneHolds) {
+    Scene scene = defaultScene();
+    scene.materials.emplace("a", Material{});
+    scene.materials.emplace("a.kd", Material{});
+    scene.materials.emplace("Material.001", Material{});
+    scene.materials.emplace("Cone (Green)", Material{});
+    setProperty(scene, materialPath("a", "kd"), 0.25, kPlace);
+    EXPECT_EQ(scene.material("a").kd, 0.25f);
+    EXPECT_EQ(scene.material("a.kd"), Material{});
+    setProperty(scene, materialPath("a.kd", "kd"), 0.75, kPlace);
+    EXPECT_EQ(scene.material("a.kd").kd, 0.75f);
+    EXPECT_EQ(scene.material("a").kd, 0.25f);
+    EXPECT_EQ(materialPath("a.kd", "kd"), "materials[\"a.kd\"].kd");
+    EXPECT_EQ(materialPath("Cone (Green)", "n"), "materials.Cone (Green).n");
+    setProperty(scene, "materials[\"Material.001\"]", Json{{"n", 9}}, kPlace);
+    EXPECT_EQ(scene.material("Material.001").n, 9.0f);
+    EXPECT_EQ(getProperty(scene, "materials[\"a.kd\"].kd", kPlace), 0.75);
+    EXPECT_EQ(inputErrorOf([&] { setProperty(scene, "materials.Material.001.kd", 0.5, kPlace); }),
+              "test: no material with id \"Material\" (an id with dots is written in brackets: materials[\"Material.001\"])");
+    EXPECT_EQ(inputErrorOf([&] { setProperty(scene, "materials[\"a.kd\"]kd", 0.5, kPlace); }),
+              "test: \"materials[\"a.kd\"]kd\": a bracketed id is followed by '.' or nothing");
+    EXPECT_EQ(inputErrorOf([&] { setProperty(scene, "materials[a.kd].kd", 0.5, kPlace); }).substr(0, 40),
+              std::string("test: \"materials[a.kd].kd\": a bracketed id").substr(0, 40));
+    // A part name with dots, bracketed the same way.
+    scene.assign.clear();
+    setProperty(scene, assignPath("tall.block"), "a.kd", kPlace);
+    EXPECT_EQ(scene.assign.at("tall.block"), "a.kd");
+    EXPECT_EQ(assignPath("tall.block"), "model.assign[\"tall.block\"]");
+}
+
+TEST(MaterialPaths, ThePrimitiveAndTheObjOfAModelCanEachBeSet) {
+    Scene scene = defaultScene();
+    setProperty(scene, "model.primitive", "torus", kPlace);
+    EXPECT_EQ(scene.model.primitive, Primitive::Torus);
+    checkPropertyValue("model.primitive", "cube", kPlace);
+    setProperty(scene, "model.obj", "/models/box.obj", kPlace);
+    EXPECT_EQ(scene.model.objPath, "/models/box.obj");
+    EXPECT_EQ(scene.model.creaseDeg, kDefaultCreaseDeg);
+    EXPECT_EQ(getProperty(scene, "model.primitive", kPlace), nullptr);
+    setProperty(scene, "model.primitive", "sphere", kPlace);
+    EXPECT_FALSE(scene.model.isObj());
+    EXPECT_EQ(inputErrorOf([&] { setProperty(scene, "model.crease_deg", 30, kPlace); }),
+              "test: \"model.crease_deg\": only an OBJ model has \"crease_deg\"");
+}
+
+// One camera field is checked against the camera of the scene at that event, not the default one.
+TEST(MaterialPaths, ACameraFieldIsCheckedAgainstTheScenesCameraAtThatEvent) {
+    Json root = Json::parse(R"({"format": "phong-session", "version": 3, "events": [
+        {"op": "set", "path": "camera.far", "value": 500},
+        {"op": "set", "path": "camera.near", "value": 120},
+        {"op": "set", "path": "camera.eye", "value": [0, 0, 10]},
+        {"op": "set", "path": "camera.target", "value": [0, 0, 4]}]})");
+    const JsonContext context{"s.json", {}, nullptr};
+    Session session;
+    EXPECT_EQ(inputErrorOf([&] { session = sessionFromJson(root, context); checkSession(session, "s.json"); }), "(no error)");
+    // Still refused where the scene at that event makes it wrong.
+    root["events"][0]["value"] = 50;
+    EXPECT_NE(inputErrorOf([&] { session = sessionFromJson(root, context); checkSession(session, "s.json"); }).find("near"),
+              std::string::npos);
+}
+
+TEST(MaterialPaths, IdsWithDotsAndSpacesNeedNoBracketsWhereTheyCannotBeMistaken) {
+    Scene scene = defaultScene();
+    scene.materials.emplace("Cone (Green)", Material{});
+    setProperty(scene, "materials.Cone (Green).n", 7, kPlace);
+    EXPECT_EQ(scene.material("Cone (Green)").n, 7.0f);
     // Version 2 has no "material" section: the default material is addressed by id.
     EXPECT_EQ(inputErrorOf([&] { setProperty(scene, "material.kd", 0.5, kPlace); }),
               "test: unknown property \"material.kd\"");
@@ -328,7 +401,7 @@ TEST(SessionV2, TheEditorsSaveReadsBackToTheSameScene) {
     saveSession(dir / "saved.json", Session{scene, {}});
     const Session back = loadSession(dir / "saved.json");
     EXPECT_EQ(back.scene, scene);
-    EXPECT_EQ(readJsonFile(dir / "saved.json")["version"], 2);
+    EXPECT_EQ(readJsonFile(dir / "saved.json")["version"], kSessionVersion);
 }
 
 // --- MTL ---

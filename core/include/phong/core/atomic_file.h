@@ -5,7 +5,7 @@
 namespace phong {
 
 // Writes `contents` to `path` so that a crash, a kill or a full disk never leaves a half-written
-// file: the bytes go to a temporary `.NAME.XXXXXX` beside the target, are flushed, renamed over
+// file: the bytes go to a temporary `.NAME.phong-tmp-XXXXXX` beside the target, are flushed, renamed over
 // the target, and the folder is flushed too. Throws InputError naming the file on failure, and
 // leaves whatever was at `path` untouched then.
 //   - An existing target that is not a regular file (a device, a FIFO, a socket, a folder) is
@@ -14,7 +14,9 @@ namespace phong {
 //   - A replaced file keeps its permission bits (and owner, where allowed); a new one gets 0666
 //     less the umask, as any program's new file does.
 //   - Names up to NAME_MAX fit: the temporary's name is cut to fit.
-//   - Temporaries of this target left by a killed process are removed first.
+//   - Temporaries of this target left by a killed process are removed first: only names with
+//     the ".phong-tmp-" marker, regular files, last written over 10 minutes ago (a younger one
+//     may be another process's save in progress).
 void writeFileAtomically(const std::filesystem::path& path, std::string_view contents);
 
 // The checks writeFileAtomically makes before writing, for callers that want to refuse a bad

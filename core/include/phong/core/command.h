@@ -108,13 +108,24 @@ private:
     Material previous_;
 };
 
-// Sets the model; with its materials (modelMaterials()), those the scene lacks are added: the
-// scene's own values win for ids it already has. The old model's part assignments go. One undo
-// step for all of it.
+// How a LoadModelCommand treats what the scene held for the previous model.
+enum class ModelMaterials {
+    // The model's materials join the scene's: ids the scene already has keep the scene's values,
+    // the transform stays. What a load_model event without "fresh" means (sessions of version 1 and 2).
+    Join,
+    // The model starts from its own: the scene's materials become the model's (its "default"
+    // too, where its MTL has one: the file's id wins over the editor's), plus the scene's
+    // "default" when the model brings none; the transform is reset. Opening a model in the
+    // editor, --render --model, and a load_model event with "fresh": true.
+    Fresh,
+};
+
+// Sets the model; with its materials (modelMaterials()) as `policy` says. The old model's part
+// assignments go. One undo step for all of it.
 class LoadModelCommand final : public Command {
 public:
-    explicit LoadModelCommand(ModelSource model, MaterialMap materials = {})
-        : model_(std::move(model)), materials_(std::move(materials)) {}
+    explicit LoadModelCommand(ModelSource model, MaterialMap materials = {}, ModelMaterials policy = ModelMaterials::Join)
+        : model_(std::move(model)), materials_(std::move(materials)), policy_(policy) {}
     void apply(Scene& scene) override;
     void undo(Scene& scene) override;
     Json toJson(const std::filesystem::path& baseDir) const override;
@@ -122,13 +133,17 @@ public:
     std::unique_ptr<Command> clone() const override { return std::make_unique<LoadModelCommand>(*this); }
 
     const ModelSource& model() const { return model_; }
+    ModelMaterials policy() const { return policy_; }
 
 private:
     ModelSource model_;
     MaterialMap materials_;
+    ModelMaterials policy_;
     ModelSource previous_;
     PartAssignment previousAssign_;
     std::vector<std::string> added_;
+    MaterialMap previousMaterials_; // Fresh: what the scene had
+    Transform previousTransform_;
 };
 
 // Adds a material under a new id (create, duplicate).

@@ -64,6 +64,12 @@ std::string readText(const Json& value, const Place& place);
 Json toJsonText(const std::string& text);
 // `value` with every string that is not UTF-8 rewritten as {"hex": "..."}, so dump() cannot throw.
 Json withTextsEncoded(const Json& value);
+// What every writer of a JSON file writes: `value` indented, with a final newline. A number that
+// is not finite (which nlohmann writes as null, and no reader here reads back) throws InputError
+// naming `file` and the key path: nothing the program writes may fail to read back.
+std::string jsonFileText(const Json& value, const std::string& file);
+// The same check for one line of JSON (a report on standard output); `what` names it.
+std::string jsonLineText(const Json& value, const std::string& what);
 // For messages and labels: never throws, bytes that are not UTF-8 become U+FFFD.
 std::string dumpForDisplay(const Json& value);
 glm::vec3 readVec3(const Json& value, const Place& place);                          // three finite numbers

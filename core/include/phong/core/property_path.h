@@ -4,12 +4,18 @@
 //
 //   ambient | shading | view | output | background          a scene value
 //   transform[.<field>] | camera[.<field>] | attenuation[.<field>]
-//   materials[.<id>[.<field>]]                              "materials.leftWall.Od"
+//   materials[.<id>[.<field>]]                              "materials.leftWall.Od", materials["a.b"].Od
 //   lights[.<id>[.<field>]]                                 "lights.key.position"
 //   model[.<field>] | model.assign[.<part>]                 "model.assign.tall_block"
 //
 // Fields are those of field_schema.h. A material id or part name may hold dots ("Material.001"):
-// a material path is resolved against the ids the scene has. A light's id cannot be set: ids are
+// written bare, a material path is resolved against the ids the scene has (the whole rest when
+// that is an id, else the rest up to its last dot), which is what files written before brackets
+// mean. Written in brackets as a JSON string it is exactly that id, whatever ids the scene holds:
+// materials["a.kd"].kd, model.assign["tall.block"]. The editor writes an id that holds '.', '[',
+// ']' or '"' bracketed (materialPath, assignPath), so every path it records addresses one thing.
+// model.primitive and model.obj set the model to a primitive or a file, whichever it was; only an
+// OBJ model has crease_deg and use_mtl. A light's id cannot be set: ids are
 // stable. Setting model.assign.<part> to null removes the assignment. Every edit reads and
 // writes the addressed value only; the rest of the scene is not touched.
 #include "phong/core/json_place.h"
@@ -26,6 +32,11 @@ Json getProperty(const Scene& scene, std::string_view path, const Place& place);
 // Sets `path` to `value`, validated and clamped as the file readers do. On error the scene is
 // left as it was.
 void setProperty(Scene& scene, std::string_view path, const Json& value, const Place& place);
+
+// setProperty, saying whether a camera field is checked against the rest of the camera (near
+// below far, eye apart from target). Unchecked is for checking a value without its scene.
+enum class Combinations { Checked, Unchecked };
+void setPropertyChecked(Scene& scene, std::string_view path, const Json& value, const Place& place, Combinations combinations);
 
 // Checks `value` for `path` as setProperty would (type errors throw, clamps warn at `place`),
 // without a scene: on a scratch one that has the light, material or part the path names. Whether

@@ -14,7 +14,10 @@ namespace phong {
 
 // Version 2 added materials by id (scene.materials, model.assign, materials.<id> paths,
 // load_preset's "material"); version 1 files keep their meaning: one material for the whole model.
-inline constexpr int kSessionVersion = 2;
+// Version 3: a bare id in a property path ends at its first dot, an id holding dots is bracketed
+// (materials["Material.001"].kd; property_path.h), so a path addresses one thing whatever ids
+// the scene has; version 1 and 2 paths keep their resolution against the scene's ids.
+inline constexpr int kSessionVersion = 3;
 
 struct SessionEvent {
     enum class Kind { Edit, Undo, Redo, Snapshot };
