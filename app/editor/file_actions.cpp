@@ -5,10 +5,12 @@
 #include "phong/core/scene_json.h"
 #include "phong/core/mesh.h"
 #include "phong/core/mtl.h"
+#include "phong/core/property_path.h"
 #include "phong/core/session.h"
 
 #include <algorithm>
 #include <cctype>
+#include <optional>
 
 namespace phong {
 namespace {
@@ -34,19 +36,24 @@ void guarded(EditorContext& c, Action action) {
 
 namespace {
 
-// The model, its materials and a camera that frames it in the viewport: one undo step.
-bool loadFramed(EditorContext& c, const ModelSource& model, const MeshData& mesh, MaterialMap materials) {
+// The model from its own materials and transform (ModelMaterials::Fresh), framed in the
+// viewport from the side that shows it, the lights moving with the view (frameScene): one undo
+// step. Returns how many of the scene's materials the model's replaced, or nothing on failure.
+std::optional<std::size_t> loadFramed(EditorContext& c, const ModelSource& model, const MeshData& mesh, MaterialMap materials) {
     Scene next = c.document.scene();
-    LoadModelCommand load(model, std::move(materials));
+    const std::size_t before = next.materials.size();
+    LoadModelCommand load(model, std::move(materials), ModelMaterials::Fresh);
     load.apply(next);
     std::vector<std::unique_ptr<Command>> edits;
     edits.push_back(load.clone());
-    next.camera = framingCamera(next, mesh, viewDirection(CameraView::ThreeQuarter), c.viewportAspect);
+    frameScene(next, mesh, c.viewportAspect);
     edits.push_back(std::make_unique<SetPropertyCommand>("camera", toJson(next.camera)));
-    if (!c.execute(std::make_unique<CompositeCommand>(load.label(), std::move(edits)))) return false;
+    for (const PointLight& light : next.lights)
+        edits.push_back(std::make_unique<SetPropertyCommand>(lightPath(light.id, "position"), toJson(light.position)));
+    if (!c.execute(std::make_unique<CompositeCommand>(load.label(), std::move(edits)))) return std::nullopt;
     c.selectedPart.clear();
     if (!mesh.parts.empty()) c.selectedMaterial = c.document.scene().materialIdForPart(mesh.parts[0].name, mesh.parts[0].material);
-    return true;
+    return before;
 }
 
 } // namespace
@@ -59,17 +66,19 @@ void openModel(EditorContext& c, const std::filesystem::path& path) {
         MaterialMap materials = modelMaterials(model, &d);
         c.postWarnings(d);
         const std::size_t brought = materials.size();
-        if (loadFramed(c, model, *mesh, std::move(materials)))
+        if (const std::optional<std::size_t> replaced = loadFramed(c, model, *mesh, std::move(materials)))
             c.post(Message::Level::Info, "Opened " + path.string() + " (" + std::to_string(mesh->triangleCount()) +
                                              " triangles, " + std::to_string(mesh->parts.size()) + " parts, " +
-                                             std::to_string(brought) + " materials)");
+                                             std::to_string(brought) + " materials); the " + std::to_string(*replaced) +
+                                             " materials the scene had are replaced by the model's (Ctrl+Z brings them back)");
     });
 }
 
 void openPrimitive(EditorContext& c, Primitive primitive) {
     guarded(c, [&] {
+        // A primitive brings no materials: the scene's stay (its default draws the primitive).
         const ModelSource model{primitive, {}};
-        loadFramed(c, model, *c.meshes.get(model), {});
+        loadFramed(c, model, *c.meshes.get(model), c.document.scene().materials);
     });
 }
 

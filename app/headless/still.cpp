@@ -85,12 +85,13 @@ bool anyModelPixel(const Image& image, const Scene& scene) {
 }
 
 Scene stillScene(const StillOptions& options, MeshCache& meshes, Diagnostics& diagnostics) {
-    Scene scene = defaultScene();
+    // The editor's new scene, so that a still and the window's File > New show the same thing.
+    Scene scene = starterScene();
     if (options.session) scene = options.sessionFinal ? finalSceneOf(*options.session, diagnostics) : loadSession(*options.session, &diagnostics).scene;
     if (options.model) {
         // The model with its materials, as opening it in the editor gives.
         const ModelSource model{Primitive::Sphere, std::filesystem::absolute(*options.model).lexically_normal().string()};
-        LoadModelCommand(model, modelMaterials(model, &diagnostics)).apply(scene);
+        LoadModelCommand(model, modelMaterials(model, &diagnostics), ModelMaterials::Fresh).apply(scene);
     } else if (!options.session) {
         const auto primitive = primitiveFromString(options.primitive);
         if (!primitive) throw InputError("--primitive: \"" + options.primitive + "\" is not one of sphere, cube, plane, torus");
@@ -102,7 +103,7 @@ Scene stillScene(const StillOptions& options, MeshCache& meshes, Diagnostics& di
     if (options.camera) {
         scene.camera = cameraFromOption(*options.camera, scene, *mesh, aspect);
     } else if (!options.session) {
-        scene.camera = framingCamera(scene, *mesh, viewDirection(CameraView::ThreeQuarter), aspect);
+        frameScene(scene, *mesh, aspect); // as opening the model in the editor frames it
     }
     return scene;
 }

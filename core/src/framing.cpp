@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
 #include <glm/trigonometric.hpp>
 
 namespace phong {
@@ -32,8 +34,11 @@ BoundingSphere modelSphere(const Scene& scene, const MeshData& mesh) {
 }
 
 Camera framingCamera(const Scene& scene, const MeshData& mesh, glm::vec3 direction, float aspect) {
-    Camera camera = scene.camera;
-    const BoundingSphere sphere = modelSphere(scene, mesh);
+    return framingCamera(scene.camera, modelSphere(scene, mesh), direction, aspect);
+}
+
+Camera framingCamera(const Camera& base, BoundingSphere sphere, glm::vec3 direction, float aspect) {
+    Camera camera = base;
     const float halfY = glm::radians(camera.fovYDeg) * 0.5f;
     const float halfX = std::atan(std::tan(halfY) * std::max(aspect, 1e-3f));
     const float distance = sphere.radius / std::sin(std::min(halfX, halfY)) * 1.05f;
@@ -45,6 +50,60 @@ Camera framingCamera(const Scene& scene, const MeshData& mesh, glm::vec3 directi
     camera.near = std::max(distance * 0.01f, 1e-3f);
     camera.far = distance * 10.0f + 10.0f;
     return camera;
+}
+
+namespace {
+
+// The camera's frame: right, up and back (towards the eye), orthonormal.
+glm::mat3 viewFrame(const Camera& camera) {
+    const glm::vec3 back = glm::normalize(camera.eye - camera.target);
+    const glm::vec3 right = glm::normalize(glm::cross(camera.safeUp(), back));
+    return glm::mat3(right, glm::cross(back, right), back);
+}
+
+} // namespace
+
+glm::vec3 showingDirection(const Scene& scene, const MeshData& mesh) {
+    const glm::vec3 threeQuarter = viewDirection(CameraView::ThreeQuarter);
+    const glm::mat4 toScene = scene.transform.matrix() * modelNormalization(scene.model, mesh.bounds);
+    constexpr int kDirections = 8;
+    std::array<glm::vec3, kDirections> directions;
+    for (int i = 0; i < kDirections; ++i) {
+        const float turn = glm::radians(45.0f * static_cast<float>(i));
+        directions[static_cast<std::size_t>(i)] = {threeQuarter.x * std::cos(turn) + threeQuarter.z * std::sin(turn), threeQuarter.y,
+                                                   -threeQuarter.x * std::sin(turn) + threeQuarter.z * std::cos(turn)};
+    }
+    std::array<double, kDirections> facing{};
+    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        const glm::vec3 a = glm::vec3(toScene * glm::vec4(mesh.vertices[mesh.indices[t]].position, 1.0f));
+        const glm::vec3 b = glm::vec3(toScene * glm::vec4(mesh.vertices[mesh.indices[t + 1]].position, 1.0f));
+        const glm::vec3 c = glm::vec3(toScene * glm::vec4(mesh.vertices[mesh.indices[t + 2]].position, 1.0f));
+        const glm::dvec3 areaNormal = 0.5 * glm::cross(glm::dvec3(b - a), glm::dvec3(c - a)); // length: the area
+        if (!std::isfinite(areaNormal.x + areaNormal.y + areaNormal.z)) continue;
+        for (int i = 0; i < kDirections; ++i)
+            facing[static_cast<std::size_t>(i)] += std::max(0.0, glm::dot(areaNormal, glm::dvec3(directions[static_cast<std::size_t>(i)])));
+    }
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < facing.size(); ++i)
+        if (facing[i] > facing[best]) best = i;
+    return facing[best] > facing[0] * 1.15 ? directions[best] : threeQuarter;
+}
+
+void moveLightsWithView(std::vector<PointLight>& lights, const Camera& from, const Camera& to) {
+    const float fromDistance = glm::length(from.eye - from.target), toDistance = glm::length(to.eye - to.target);
+    if (!(fromDistance > 0.0f) || !(toDistance > 0.0f)) return;
+    const glm::mat3 fromFrame = viewFrame(from), toFrame = viewFrame(to);
+    const float scale = toDistance / fromDistance;
+    for (PointLight& light : lights) {
+        const glm::vec3 local = glm::transpose(fromFrame) * (light.position - from.target);
+        light.position = to.target + toFrame * (local * scale);
+    }
+}
+
+void frameScene(Scene& scene, const MeshData& mesh, float aspect) {
+    const Camera before = scene.camera;
+    scene.camera = framingCamera(scene, mesh, showingDirection(scene, mesh), aspect);
+    moveLightsWithView(scene.lights, before, scene.camera);
 }
 
 } // namespace phong

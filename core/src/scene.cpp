@@ -1,5 +1,7 @@
 #include "phong/core/scene.h"
 
+#include "phong/core/framing.h"
+
 #include <array>
 #include <cmath>
 #include <iterator>
@@ -100,13 +102,20 @@ Scene defaultScene() {
 
 Scene starterScene() {
     Scene scene = defaultScene();
-    // In view for a viewport at least 0.9 times as wide as it is high (45 degrees; the smallest
-    // workspace's is about 1): the key's marker up and right, close enough to be a large disc, the
-    // fill's at the left, low and in front so it softens the key's terminator instead of drawing a
-    // second one.
+    // The lights as a front view from 5 units sees them, in view for a viewport at least 0.9
+    // times as wide as it is high (45 degrees; the smallest workspace's is about 1): the key's
+    // marker up and right, close enough to be a large disc, the fill's at the left, low and in
+    // front so it softens the key's terminator instead of drawing a second one.
     scene.camera.eye = {0.0f, 0.0f, 5.0f};
     scene.lights[0].position = {0.9f, 0.8f, 2.2f};
     scene.lights[1].position = {-1.2f, -0.3f, 1.5f};
+    // Then framed as opening a model frames it (frameScene): the sphere's bounds (a cube of side
+    // 2: a bounding sphere of radius sqrt 3) from three-quarters above, the lights moving with
+    // the view, so File > New, the first start and --render --primitive sphere show one scene.
+    const Camera front = scene.camera;
+    scene.camera = framingCamera(front, BoundingSphere{glm::vec3(0.0f), std::sqrt(3.0f)},
+                                 viewDirection(CameraView::ThreeQuarter), 1.0f);
+    moveLightsWithView(scene.lights, front, scene.camera);
     return scene;
 }
 

@@ -41,5 +41,24 @@ BoundingSphere modelSphere(const Scene& scene, const MeshData& mesh);
 // centre from `direction`, near enough that the bounding sphere just fits the view of this
 // aspect (width / height) in both directions.
 Camera framingCamera(const Scene& scene, const MeshData& mesh, glm::vec3 direction, float aspect);
+// The same for a bounding sphere in the scene, from `camera`'s field of view and up.
+Camera framingCamera(const Camera& camera, BoundingSphere sphere, glm::vec3 direction, float aspect);
+
+// The direction from the model's centre that shows it best: the three-quarter view, turned about
+// +Y in steps of 45 degrees to the side that faces the most surface towards the eye (the sum of
+// each triangle's area times its normal's cosine to the view, where positive) when that side
+// faces over 15 % more than the three-quarter view does. A closed model faces the same from
+// everywhere and keeps the three-quarter view; the Cornell box, open at its front, is seen from
+// the front and not from its closed back.
+glm::vec3 showingDirection(const Scene& scene, const MeshData& mesh);
+
+// Moves the lights with the view: each keeps its place relative to the camera, the distances
+// scaled by the ratio of the eye-to-target distances, so lights in view stay in view.
+void moveLightsWithView(std::vector<PointLight>& lights, const Camera& from, const Camera& to);
+
+// What opening a model, File > New and --render do to a scene for its model: the camera frames
+// the model from showingDirection() at `aspect`, and the lights move with the view. One function,
+// so a still made headless and the window show the same scene.
+void frameScene(Scene& scene, const MeshData& mesh, float aspect);
 
 } // namespace phong

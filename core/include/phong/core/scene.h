@@ -127,9 +127,10 @@ struct Scene {
 // leaves out means (a session without "lights" has these two), so it does not change.
 Scene defaultScene();
 
-// The scene the editor starts with and File > New makes: defaultScene() seen from a little further
-// back, with its two lights where that view shows their markers (a key above right in front, a
-// fill at the left), so a new user sees what there is to drag.
+// The scene the editor starts with, File > New makes and --render draws for a model or primitive
+// before framing it (framing.h, frameScene): defaultScene() framed from three-quarters above,
+// with its two lights where that view shows their markers (a key above right in front, a fill at
+// the left), so a new user sees what there is to drag. Framing the sphere again changes nothing.
 Scene starterScene();
 
 // Names used in files and on the command line ("sphere", "blinn-phong", "srgb", ...).
