@@ -38,6 +38,7 @@ add_library(phong_headless STATIC
   headless/replay.cpp
   headless/fit.cpp
   headless/lobe_plot.cpp
+  headless/option_checks.cpp
   headless/still.cpp)
 add_library(phong::headless ALIAS phong_headless)
 target_include_directories(phong_headless PUBLIC headless)

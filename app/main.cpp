@@ -3,12 +3,14 @@
 #include "editor_window.h"
 #include "exit_codes.h"
 #include "headless.h"
+#include "option_checks.h"
 
 #include "phong/core/diagnostics.h"
 #include "phong/core/light.h"
 
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 
 namespace {
@@ -20,11 +22,43 @@ struct CommandLine {
     std::string replay, out, size = "512x512", expect, model, primitive = "sphere", shaderDir, screenshot, camera, windowSize, frameLog;
     std::string inspect, compare, shading = "phong", reference, mask, sceneSession, material;
     bool render = false, bench = false, viewport = false, forward = false, quiet = false, markers = false, fresh = false;
-    bool lobe = false, normalizeEnergy = false, fit = false, sizeGiven = false;
+    bool lobe = false, normalizeEnergy = false, fit = false, sizeGiven = false, materialGiven = false, inspectGiven = false;
+    std::vector<std::string> given; // the options on the command line, by name ("--split"), for the mode check
     double split = 0.5, incidence = 45.0;
     int tolerance = 2, lights = 1, frames = 100, msaa = 0, quitAfterFrames = 0;
     double maxFraction = 0.001;
 };
+
+phong::RunMode modeOf(const CommandLine& c) {
+    using phong::RunMode;
+    if (!c.headless) return RunMode::Window;
+    if (!c.replay.empty()) return RunMode::Replay;
+    if (c.render) return RunMode::Render;
+    if (c.lobe) return RunMode::Lobe;
+    if (c.fit) return RunMode::Fit;
+    return RunMode::Bench;
+}
+
+// An option of another mode would be silently ignored: say so (it is not an error, so a script
+// that passes a shared set of options keeps working).
+void warnAboutOptionsOfOtherModes(const CommandLine& c) {
+    const phong::RunMode mode = modeOf(c);
+    for (const std::string& option : c.given)
+        if (!phong::modeReadsOption(mode, option))
+            std::cerr << "phong-editor: warning: " << option << " has no meaning for " << phong::modeOption(mode) << "; ignored\n";
+}
+
+// Refuses an --out that is one of the run's own inputs (the same file by device and inode).
+bool outputOverwritesAnInput(const CommandLine& c) {
+    std::vector<std::filesystem::path> inputs{c.model, c.sceneSession, c.reference, c.mask, c.replay};
+    for (const std::string& preset : c.presets) inputs.push_back(phong::presetOptionFile(preset));
+    if (!c.compare.empty()) inputs.push_back(phong::presetOptionFile(c.compare));
+    const std::optional<std::filesystem::path> input = phong::outputIsAnInput(c.out, inputs);
+    if (input)
+        std::cerr << "phong-editor: --out " << phong::quote(c.out) << " is " << phong::quote(input->string())
+                  << ", an input of this run; choose another output\n";
+    return input.has_value();
+}
 
 int headlessMain(const CommandLine& c, const phong::HeadlessCommon& common) {
     using namespace phong;
@@ -33,6 +67,16 @@ int headlessMain(const CommandLine& c, const phong::HeadlessCommon& common) {
         std::cerr << "phong-editor: --headless needs exactly one of --replay SESSION, --render, --bench, --lobe or --fit\n";
         return exit_code::kBadInput;
     }
+    if (c.materialGiven && c.material.empty()) {
+        std::cerr << "phong-editor: --material is empty: expected the id of a material of the scene\n";
+        return exit_code::kBadInput;
+    }
+    if (c.inspectGiven && c.inspect.empty()) {
+        std::cerr << "phong-editor: --inspect is empty: expected X,Y (a pixel's column and its row from the top)\n";
+        return exit_code::kBadInput;
+    }
+    if (outputOverwritesAnInput(c)) return exit_code::kBadInput;
+    warnAboutOptionsOfOtherModes(c);
     if (c.fit) {
         const int sources = int(!c.model.empty()) + int(!c.sceneSession.empty());
         if (c.reference.empty() || c.out.empty() || sources > 1 || c.presets.size() > 1) {
@@ -190,6 +234,10 @@ int run(int argc, char** argv) {
         return exit_code::kBadInput;
     }
     c.sizeGiven = app.count("--size") > 0;
+    c.materialGiven = app.count("--material") > 0;
+    c.inspectGiven = app.count("--inspect") > 0;
+    for (const CLI::Option* option : app.get_options())
+        if (option->count() > 0) c.given.push_back(option->get_name());
 
     HeadlessCommon common;
     const auto size = parseImageSize(c.size);
@@ -204,6 +252,7 @@ int run(int argc, char** argv) {
     common.quiet = c.quiet;
     if (!c.shaderDir.empty()) common.shaderDir = c.shaderDir;
     if (c.headless) return headlessMain(c, common);
+    warnAboutOptionsOfOtherModes(c);
 
     EditorWindowOptions window;
     if (!c.file.empty()) window.openFile = c.file;
@@ -225,8 +274,16 @@ int run(int argc, char** argv) {
     const int result = runEditorWindow(window, std::cerr);
     if (result != exit_code::kNoContext) return result;
 
-    // No display (or no GL for it): say so plainly and still show the user something.
-    const std::filesystem::path still = std::filesystem::temp_directory_path() / "phong-editor-default-scene.png";
+    // No display (or no GL for it): say so plainly and still show the user something, in a folder
+    // of the user's own (mkdtemp: 0700, a new name each time), so nobody can plant a link or a
+    // file where the still is written, even in a shared temporary folder.
+    std::string folder = (std::filesystem::temp_directory_path() / "phong-editor-XXXXXX").string();
+    if (::mkdtemp(folder.data()) == nullptr) {
+        std::cerr << "phong-editor: no display to open the window on (is DISPLAY set?), and no folder for a still in "
+                  << std::filesystem::temp_directory_path().string() << "\n";
+        return exit_code::kNoContext;
+    }
+    const std::filesystem::path still = std::filesystem::path(folder) / "default-scene.png";
     std::cerr << "phong-editor: no display to open the window on (is DISPLAY set?); rendering the default scene "
                  "headless instead\n";
     StillOptions o{common, std::nullopt, "sphere", {}, std::nullopt, still};

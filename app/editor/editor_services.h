@@ -54,6 +54,7 @@ public:
         double ms = 0.0;
         std::size_t pixels = 0;
         std::string materialId;
+        std::string warning; // why the result may not be the reference's material (fitTrustWarning), or ""
         ImTextureID reference = nullptr, difference = nullptr; // shown in the panel; null until read
         int width = 0, height = 0;
     };

@@ -2,6 +2,7 @@
 
 #include "phong/core/atomic_file.h"
 #include "phong/core/framing.h"
+#include "phong/core/input_file.h"
 #include "phong/core/scene_json.h"
 #include "phong/core/mesh.h"
 #include "phong/core/mtl.h"
@@ -14,12 +15,6 @@
 
 namespace phong {
 namespace {
-
-std::string lowerExtension(const std::filesystem::path& path) {
-    std::string e = path.extension().string();
-    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
-    return e;
-}
 
 template <typename Action>
 void guarded(EditorContext& c, Action action) {

@@ -46,6 +46,7 @@ void pollFit(EditorContext& c) {
         if (!status.result.cancelled && c.document.scene().findMaterial(status.materialId)) {
             c.execute(std::make_unique<SetPropertyCommand>(materialPath(status.materialId), toJson(status.result.material)));
             c.post(Message::Level::Info, "Fitted " + status.materialId + " to the reference");
+            if (!status.warning.empty()) c.post(Message::Level::Warning, "The fit may be wrong: " + status.warning);
         }
     }
 }
@@ -81,6 +82,12 @@ void drawFitPanel(EditorContext& c) {
         ImGui::Text("RMSE %.2f/255, worst 1 %% %.2f/255; n %.1f; %d values of n over %zu pixels in %.0f ms%s", r.rmse, r.p99Error,
                     r.material.n, r.iterations, status.pixels, status.ms, r.cancelled ? " (cancelled: not applied)" : "");
         c.note("fit.result");
+        if (!status.warning.empty()) {
+            ImGui::PushTextWrapPos(0.0f);
+            ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), "Not to be trusted: %s", status.warning.c_str());
+            ImGui::PopTextWrapPos();
+            c.note("fit.warning");
+        }
         if (!r.cancelled) {
             if (ImGui::SmallButton("Save as preset")) saveToLibrary(c, r.material.name + " fitted");
             c.note("fit.save");

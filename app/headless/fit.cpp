@@ -56,6 +56,7 @@ int runFit(const FitOptions& options, std::ostream& out, std::ostream& err) {
     Scene scene;
     MeshCache meshes;
     HeadlessCommon common = options.common;
+    int scaledBy = 1;
     try {
         reference = readPng(options.reference);
         common.size = {reference.width, reference.height};
@@ -69,6 +70,12 @@ int runFit(const FitOptions& options, std::ostream& out, std::ostream& err) {
                 throw InputError(located(options.mask->string(), "the mask is " + sizeText(mask.width, mask.height) +
                                                                      " and the reference " + sizeText(reference.width, reference.height)));
         }
+        // A reference over kMaxFitSide is fitted at a whole fraction of its size (fit_samples.h).
+        FitImages bounded = boundedFitImages(std::move(reference), std::move(mask));
+        reference = std::move(bounded.reference);
+        mask = std::move(bounded.mask);
+        scaledBy = bounded.factor;
+        common.size = {reference.width, reference.height};
         StillOptions still = options.scene;
         still.common = common;
         still.sessionFinal = true; // --scene S: the scene at the end of S
@@ -105,8 +112,11 @@ int runFit(const FitOptions& options, std::ostream& out, std::ostream& err) {
         const FitResult fit = fitMaterial(scene, scene.material(id), samples);
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began).count();
         savePreset(options.outFile, fit.material);
-        const Json line{{"rmse", fit.rmse}, {"p99_error", fit.p99Error}, {"n", fit.material.n}, {"iterations", fit.iterations},
-                        {"ms", ms}, {"pixels", samples.size()}, {"material", id}};
+        const std::string warning = fitTrustWarning(pixels, scene, reference, options.mask ? &mask : nullptr, fit.rmse);
+        if (!warning.empty()) report.warning(options.reference.string() + ": " + warning);
+        Json line{{"rmse", fit.rmse}, {"p99_error", fit.p99Error}, {"n", fit.material.n}, {"iterations", fit.iterations},
+                  {"ms", ms}, {"pixels", samples.size()}, {"material", id},
+                  {"warning", warning.empty() ? Json(nullptr) : Json(warning)}, {"scaled_by", scaledBy}};
         out << jsonLineText(line, "the fit's report") << "\n";
     } catch (const InputError& e) {
         report.error(e.what());

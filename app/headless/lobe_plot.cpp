@@ -6,6 +6,7 @@
 
 #include "phong/core/atomic_file.h"
 #include "phong/core/lobe.h"
+#include "phong/core/input_file.h"
 #include "phong/core/preset.h"
 
 #include <algorithm>
@@ -82,10 +83,10 @@ int runLobe(const LobeOptions& options, std::ostream& out, std::ostream& err) {
         if (options.shading == ShadingModel::Gouraud)
             throw InputError("--shading gouraud: a lobe is of the equation, which Gouraud evaluates as phong does; use phong");
         Diagnostics diagnostics;
-        const Material material = loadPreset(options.preset, &diagnostics);
+        const Material material = loadPresetOrBuiltin(options.preset, &diagnostics);
         report.warnings(diagnostics);
         const std::vector<LobeSample> lobe = sampleLobe(material, options.shading, options.normalizeEnergy, options.incidenceDeg);
-        if (options.outFile.extension() == ".png") {
+        if (lowerExtension(options.outFile) == ".png") {
             writePng(options.outFile, drawLobe(lobe, options.incidenceDeg));
         } else {
             writeFileAtomically(options.outFile, lobeCsv(lobe));

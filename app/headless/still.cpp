@@ -48,7 +48,7 @@ void applyPresetOption(Scene& scene, const std::string& option, Diagnostics& dia
     const auto equals = option.find('=');
     if (equals != std::string::npos && equals > 0 && scene.findMaterial(std::string_view(option).substr(0, equals))) {
         const std::string id = option.substr(0, equals);
-        scene.material(id) = loadPreset(option.substr(equals + 1), &diagnostics);
+        scene.material(id) = loadPresetOrBuiltin(option.substr(equals + 1), &diagnostics);
         return;
     }
     if (equals != std::string::npos && equals > 0 && !std::filesystem::exists(option)) {
@@ -57,7 +57,7 @@ void applyPresetOption(Scene& scene, const std::string& option, Diagnostics& dia
         throw InputError("--preset " + quote(option) + ": the scene has no material " + quote(option.substr(0, equals)) +
                          " (it has " + ids + ")");
     }
-    scene.materials = MaterialMap{{std::string(kDefaultMaterialId), loadPreset(option, &diagnostics)}};
+    scene.materials = MaterialMap{{std::string(kDefaultMaterialId), loadPresetOrBuiltin(option, &diagnostics)}};
     scene.model.useMtl = false;
     scene.assign.clear();
 }

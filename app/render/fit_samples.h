@@ -23,4 +23,25 @@ struct FitPixels {
 FitPixels fitPixels(const std::vector<PhongRenderer::SurfacePixel>& surfaces, int material, const Image& reference,
                     const Image* mask);
 
+// The largest side the fit reads the scene's surfaces at. A larger reference (and its mask) is
+// box-filtered down by a whole factor first, so an 8192x8192 reference costs what a 1024x1024
+// one does (about 30 MB of surfaces and samples) instead of gigabytes.
+inline constexpr int kMaxFitSide = 1024;
+struct FitImages {
+    Image reference, mask; // mask empty when none was given
+    int factor = 1;        // each side divided by this
+};
+FitImages boundedFitImages(Image reference, Image mask);
+
+// Why a fit's result may not be the material in the reference, or "": the reference's silhouette
+// (its pixels unlike the scene's background) differs from the pixels the model covers in more
+// than kMaxSilhouetteMismatch of them (the camera, the model or its transform differ; not
+// checked with a mask, which says itself where the model is), or the fit's RMSE is over
+// kMaxTrustedRmse/255, far above an 8-bit image's rounding (0.29/255) (the lights, the shading
+// model or the output encoding differ, or the reference is not of one Phong material).
+inline constexpr double kMaxSilhouetteMismatch = 0.05;
+inline constexpr double kMaxTrustedRmse = 3.0;
+std::string fitTrustWarning(const std::vector<PhongRenderer::SurfacePixel>& surfaces, const Scene& scene, const Image& reference,
+                            const Image* mask, double rmse);
+
 } // namespace phong

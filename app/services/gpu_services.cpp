@@ -71,7 +71,7 @@ std::string GpuServices::startFit(const FitRequest& request) {
     if (!context_) return "no scene attached";
     if (fitJob_.running()) return "a fit is already running";
     try {
-        const Image reference = readPng(request.reference);
+        Image reference = readPng(request.reference);
         Image mask;
         if (!request.mask.empty()) {
             mask = readPng(request.mask);
@@ -79,6 +79,9 @@ std::string GpuServices::startFit(const FitRequest& request) {
                 return request.mask.string() + ": the mask is " + std::to_string(mask.width) + "x" + std::to_string(mask.height) +
                        " and the reference " + std::to_string(reference.width) + "x" + std::to_string(reference.height);
         }
+        FitImages bounded = boundedFitImages(std::move(reference), std::move(mask)); // a large reference at a fraction of its size
+        reference = std::move(bounded.reference);
+        mask = std::move(bounded.mask);
         const Scene& scene = context_->document.scene();
         const int material = scene.materialIndex(request.materialId);
         if (material < 0) return "no material " + request.materialId + " in the scene";
@@ -98,6 +101,9 @@ std::string GpuServices::startFit(const FitRequest& request) {
         fitStatus_.progress = 0.0f;
         fitJob_.start(scene, *scene.findMaterial(request.materialId), std::move(fit.samples), std::move(fit.positions),
                       reference.width, reference.height);
+        // What the trust check needs once the fit is done, kept from this frame's surfaces.
+        fitCheck_ = FitCheck{surfaces, scene, std::move(reference), std::move(mask)};
+        fitStatus_.warning.clear();
         return "";
     } catch (const std::exception& e) {
         return e.what();
@@ -110,6 +116,11 @@ const EditorServices::FitStatus& GpuServices::fitStatus() {
         fitStatus_.running = false;
         fitStatus_.result = outcome->result;
         fitStatus_.ms = outcome->ms;
+        fitStatus_.warning = outcome->result.cancelled ? std::string()
+                                                       : fitTrustWarning(fitCheck_.surfaces, fitCheck_.scene, fitCheck_.reference,
+                                                                         fitCheck_.mask.rgb.empty() ? nullptr : &fitCheck_.mask,
+                                                                         outcome->result.rmse);
+        fitCheck_ = FitCheck{};
         differenceTexture_.upload(outcome->difference);
         fitStatus_.difference = textureId(differenceTexture_);
         ++fitStatus_.finished;

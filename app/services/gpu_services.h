@@ -42,6 +42,13 @@ private:
     const EditorContext* context_ = nullptr;
     FitJob fitJob_;
     FitStatus fitStatus_;
+    // The running fit's surfaces, scene and images, for the trust check when it finishes.
+    struct FitCheck {
+        std::vector<PhongRenderer::SurfacePixel> surfaces;
+        Scene scene;
+        Image reference, mask;
+    };
+    FitCheck fitCheck_;
     ImageTexture referenceTexture_, differenceTexture_;
 };
 

@@ -343,10 +343,15 @@ std::unique_ptr<Command> commandFromJson(const Json& event, const Place& place) 
             place.fail("load_preset needs \"material\": the id of the material it replaces");
         }
         if (inlinePreset) return std::make_unique<LoadPresetCommand>(id, presetFromJson(*inlinePreset, place / "preset"));
-        std::filesystem::path path = readText(*file, place / "file");
-        if (path.is_relative()) path = place.context().baseDir / path;
+        const std::filesystem::path written = readText(*file, place / "file");
+        std::filesystem::path path = written.is_relative() ? place.context().baseDir / written : written;
+        std::error_code ec;
+        // A bare name that is no file beside the session is a built-in preset's ("Ruby").
+        if (!written.has_parent_path() && !written.has_extension() &&
+            std::filesystem::symlink_status(path, ec).type() == std::filesystem::file_type::not_found)
+            path = written;
         try {
-            return std::make_unique<LoadPresetCommand>(id, loadPreset(path, place.context().diagnostics), path);
+            return std::make_unique<LoadPresetCommand>(id, loadPresetOrBuiltin(path, place.context().diagnostics), path);
         } catch (const InputError& e) {
             (place / "file").fail(e.what());
         }

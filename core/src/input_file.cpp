@@ -2,6 +2,8 @@
 
 #include "phong/core/diagnostics.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <fcntl.h>
@@ -39,6 +41,12 @@ const InputKindInfo& inputKindInfo(InputKind kind) {
     for (const InputKindInfo& info : kInputKinds)
         if (info.kind == kind) return info;
     return kInputKinds.front();
+}
+
+std::string lowerExtension(const std::filesystem::path& path) {
+    std::string e = path.extension().string();
+    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return e;
 }
 
 std::string notRegularFileKind(const std::filesystem::path& path) {

@@ -104,4 +104,27 @@ std::string PresetLibrary::unusedName(const std::string& base) const {
     }
 }
 
+const Material* findBuiltinMaterial(const std::string& name) {
+    const std::string slug = presetSlug(name);
+    for (const Material& m : builtinMaterials())
+        if (presetSlug(m.name) == slug) return &m;
+    return nullptr;
+}
+
+std::string builtinMaterialNames() {
+    std::string names;
+    for (const Material& m : builtinMaterials()) names += (names.empty() ? "" : ", ") + m.name;
+    return names;
+}
+
+Material loadPresetOrBuiltin(const std::filesystem::path& path, Diagnostics* diagnostics) {
+    std::error_code ec;
+    // A name with a folder or an extension is a file, whatever the built-in presets are called.
+    const bool looksLikeAFile = path.has_parent_path() || path.has_extension();
+    if (std::filesystem::symlink_status(path, ec).type() != std::filesystem::file_type::not_found || looksLikeAFile)
+        return loadPreset(path, diagnostics);
+    if (const Material* builtin = findBuiltinMaterial(path.string())) return *builtin;
+    throw InputError(located(path.string(), "no such file, nor a built-in preset (" + builtinMaterialNames() + ")"));
+}
+
 } // namespace phong

@@ -198,6 +198,76 @@ case $case_name in
     grep -q '"rmse"' out.txt || fail "no JSON line: $(cat out.txt)"
     grep -q '"phong-material"' fitted.json || fail "the fitted preset is not a phong-material"
     ;;
+  out_is_an_input_refused)
+    run 0 --headless --render --primitive sphere --size 24x24 --out ref.png
+    printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' >m.obj
+    cp "$tests/fuzz/corpus/preset/gold.json" p.json
+    ln -s p.json alias.json
+    cp ref.png mask.png
+    for args in "--render --model m.obj --out m.obj" "--render --primitive sphere --preset p.json --out p.json" \
+                "--render --primitive sphere --preset default=p.json --out p.json" \
+                "--render --primitive sphere --compare p.json --out alias.json" "--lobe --preset p.json --shading phong --out p.json" \
+                "--fit --ref ref.png --primitive sphere --out ref.png" "--fit --ref ref.png --mask mask.png --primitive sphere --out mask.png"; do
+      before=$(md5sum m.obj p.json ref.png mask.png)
+      # shellcheck disable=SC2086
+      run 2 --headless $args
+      expect_err "an input of this run"
+      [ "$before" = "$(md5sum m.obj p.json ref.png mask.png)" ] || fail "an input was changed by: $args"
+    done
+    ;;
+  builtin_presets_by_name)
+    run 0 --headless --render --primitive sphere --size 32x32 --preset Ruby --out ruby.png
+    run 0 --headless --render --primitive sphere --size 32x32 --preset "black plastic" --compare gold --out split.png
+    run 0 --headless --lobe --preset Gold --shading phong --out lobe.csv
+    run 0 --headless --fit --ref ruby.png --primitive sphere --preset Jade --out fitted.json
+    run 2 --headless --render --primitive sphere --size 32x32 --preset Rubyy --out x.png
+    expect_err "Rubyy: no such file, nor a built-in preset \(Brass, Bronze, "
+    printf '{"format": "phong-session", "version": 3, "events": [{"op": "load_preset", "material": "default", "file": "Emerald"}, {"op": "snapshot", "name": "s"}]}' >s.json
+    run 0 --headless --replay s.json --out replay --size 16x16
+    ;;
+  empty_and_case_options)
+    run 2 --headless --fit --ref x.png --primitive sphere --material "" --out f.json
+    expect_err "--material is empty"
+    run 2 --headless --replay "$tests/sessions/lights.json" --out o --inspect ""
+    expect_err "--inspect is empty"
+    run 0 --headless --lobe --preset Gold --shading phong --out lobe.PNG
+    [ "$(head -c 4 lobe.PNG | tail -c 3)" = PNG ] || fail "--out lobe.PNG is not a PNG"
+    run 0 --headless --render --primitive cube --size 16x16 --split 0.3 --inspect 1,1 --out c.png
+    expect_err "warning: --inspect has no meaning for --render; ignored"
+    run 0 --headless --replay "$tests/sessions/lights.json" --out r --size 16x16 --split 0.3
+    expect_err "warning: --split has no meaning for --replay; ignored"
+    ;;
+  fit_says_when_not_to_trust_it)
+    run 0 --headless --render --primitive sphere --size 96x96 --preset Ruby --out ruby.png
+    run 0 --headless --fit --ref ruby.png --primitive sphere --out same.json
+    grep -q '"warning":null' out.txt || fail "a fit of the reference's own scene warned: $(cat out.txt)"
+    run 0 --headless --fit --ref ruby.png --primitive cube --out cube.json
+    grep -q '"warning":"the reference.s silhouette differs' out.txt || fail "no silhouette warning: $(cat out.txt)"
+    expect_err "ruby.png: the reference's silhouette differs"
+    # The right model and camera, other lights: the error is far above an 8-bit image's rounding.
+    printf '{"format": "phong-session", "version": 3, "events": []}' >plain.json
+    printf '{"format": "phong-session", "version": 3, "events": [{"op": "set", "path": "lights.key.ld", "value": [0.2, 0.2, 1]}]}' >blue.json
+    run 0 --headless --render --scene plain.json --size 96x96 --preset Ruby --out plain.png
+    run 0 --headless --fit --ref plain.png --scene blue.json --out blue-fit.json
+    grep -q '"warning":"the fit.s error' out.txt || fail "no error warning: $(cat out.txt)"
+    ;;
+  fit_of_a_large_reference_is_bounded)
+    run 0 --headless --render --primitive sphere --size 2100x2100 --preset Ruby --out big.png
+    run 0 --headless --fit --ref big.png --primitive sphere --out big-fit.json
+    grep -q '"scaled_by":3' out.txt || fail "not scaled: $(cat out.txt)"
+    grep -q '"warning":null' out.txt || fail "a scaled fit warned: $(cat out.txt)"
+    ;;
+  no_display_still_is_private)
+    mkdir tmp
+    ln -s "$work/victim.txt" tmp/phong-editor-default-scene.png
+    echo precious >victim.txt
+    DISPLAY= WAYLAND_DISPLAY= TMPDIR="$work/tmp" run 3 --fresh
+    [ "$(cat victim.txt)" = precious ] || fail "the planted link's target was overwritten"
+    still=$(grep -o "$work/tmp/phong-editor-[A-Za-z0-9]*/default-scene.png" err.txt out.txt | head -1 | cut -d: -f2-)
+    [ -n "$still" ] || still=$(ls "$work"/tmp/phong-editor-*/default-scene.png 2>/dev/null | head -1)
+    [ -f "$still" ] || fail "no still written: $(cat out.txt err.txt)"
+    [ "$(stat -c %a "$(dirname "$still")")" = 700 ] || fail "the still's folder is not the user's alone"
+    ;;
   *)
     fail "unknown case"
     ;;

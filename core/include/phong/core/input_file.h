@@ -35,6 +35,10 @@ const InputKindInfo& inputKindInfo(InputKind kind);
 // "PATH: larger than N MiB", "PATH: cannot be read: <reason>".
 std::string readInputFile(const std::filesystem::path& path, InputKind kind);
 
+// The file name's extension in lower case (".PNG" -> ".png"): file kinds are told apart by it
+// whatever case a user or another tool wrote.
+std::string lowerExtension(const std::filesystem::path& path);
+
 // What `path` is when it is not a regular file ("a FIFO", "a folder", "a character device"), or
 // an empty string for a regular file, a link to one, or a path that does not exist.
 std::string notRegularFileKind(const std::filesystem::path& path);

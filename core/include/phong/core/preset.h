@@ -24,6 +24,18 @@ void savePreset(const std::filesystem::path& path, const Material& material); //
 // The classic OpenGL-era material table (brass ... yellow rubber), split into O and k.
 const std::vector<Material>& builtinMaterials();
 
+// The built-in preset called `name`, compared by slug ("Black plastic", "black-plastic" and
+// "BLACK PLASTIC" are one), or nullptr.
+const Material* findBuiltinMaterial(const std::string& name);
+// Every built-in preset's name, ", "-separated, for messages.
+std::string builtinMaterialNames();
+
+// A preset by file or by built-in name, wherever a preset file is taken (--preset, --compare,
+// --fit --preset, --lobe, a session's load_preset "file"): the file when one is there, else the
+// built-in preset of that name; neither is InputError "P: no such file, nor a built-in preset
+// (Brass, Bronze, ...)".
+Material loadPresetOrBuiltin(const std::filesystem::path& path, Diagnostics* diagnostics = nullptr);
+
 // A folder of preset files, one "<slug>.json" per material name.
 class PresetLibrary {
 public:

@@ -1,0 +1,66 @@
+#include "option_checks.h"
+
+#include <algorithm>
+#include <array>
+#include <sys/stat.h>
+
+namespace phong {
+namespace {
+
+struct ModeOptions {
+    RunMode mode;
+    std::string_view name;
+    std::vector<std::string_view> options;
+};
+
+// What each mode reads, besides what all of them do (--quiet, --shader-dir; --size, --msaa and
+// --markers for the headless ones, checked separately below).
+const std::array<ModeOptions, 6>& modeTable() {
+    static const std::array<ModeOptions, 6> table{{
+        {RunMode::Window, "the window", {"file", "--window-size", "--screenshot", "--frame-log", "--quit-after-frames", "--fresh"}},
+        {RunMode::Replay, "--replay", {"--replay", "--out", "--expect", "--tolerance", "--max-fraction", "--inspect", "--size", "--msaa", "--markers"}},
+        {RunMode::Render, "--render", {"--render", "--out", "--model", "--primitive", "--preset", "--camera", "--compare", "--split", "--scene", "--size", "--msaa", "--markers"}},
+        {RunMode::Bench, "--bench", {"--bench", "--model", "--lights", "--frames", "--viewport", "--forward", "--size", "--msaa"}},
+        {RunMode::Lobe, "--lobe", {"--lobe", "--out", "--preset", "--shading", "--incidence", "--normalize-energy"}},
+        {RunMode::Fit, "--fit", {"--fit", "--out", "--ref", "--mask", "--model", "--primitive", "--scene", "--preset", "--camera", "--material", "--size", "--msaa"}},
+    }};
+    return table;
+}
+
+const ModeOptions& row(RunMode mode) {
+    for (const ModeOptions& m : modeTable())
+        if (m.mode == mode) return m;
+    return modeTable().front();
+}
+
+} // namespace
+
+std::string_view modeOption(RunMode mode) { return row(mode).name; }
+
+bool modeReadsOption(RunMode mode, std::string_view option) {
+    static constexpr std::string_view kEveryMode[] = {"--headless", "--quiet", "--shader-dir", "--help", "--version"};
+    if (std::find(std::begin(kEveryMode), std::end(kEveryMode), option) != std::end(kEveryMode)) return true;
+    const std::vector<std::string_view>& options = row(mode).options;
+    return std::find(options.begin(), options.end(), option) != options.end();
+}
+
+std::optional<std::filesystem::path> outputIsAnInput(const std::filesystem::path& output,
+                                                      std::span<const std::filesystem::path> inputs) {
+    struct stat out {};
+    if (output.empty() || ::stat(output.c_str(), &out) != 0) return std::nullopt; // a new file is no input
+    for (const std::filesystem::path& input : inputs) {
+        struct stat in {};
+        if (!input.empty() && ::stat(input.c_str(), &in) == 0 && in.st_dev == out.st_dev && in.st_ino == out.st_ino)
+            return input;
+    }
+    return std::nullopt;
+}
+
+std::filesystem::path presetOptionFile(const std::string& option) {
+    std::error_code ec;
+    const auto equals = option.find('=');
+    if (equals == std::string::npos || equals == 0 || std::filesystem::exists(option, ec)) return option;
+    return option.substr(equals + 1);
+}
+
+} // namespace phong
