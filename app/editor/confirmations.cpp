@@ -33,7 +33,7 @@ bool saveUnsavedWork(EditorContext& c, const UnsavedWork& work) {
         return false;
     };
     const std::size_t before = c.messages.size();
-    if (work.recordingEvents > 0) saveRecording(c, c.sessionPath);
+    if (work.recordingEvents > 0) saveRecording(c, c.sessionPath, /*confirmed=*/true); // the dialog said it replaces
     for (const UnsavedWork::EditedPreset& p : work.presets) {
         try {
             c.userPresets.save(c.document.scene().material(p.materialId));
@@ -49,11 +49,15 @@ bool saveUnsavedWork(EditorContext& c, const UnsavedWork& work) {
 void askQuit(EditorContext& c) {
     const UnsavedWork work = c.unsavedWork();
     ImGui::TextUnformatted("Quitting now loses:");
-    if (work.recordingEvents > 0)
-        ImGui::BulletText("the recording's %zu events, not saved to %s", work.recordingEvents, c.sessionPath.c_str());
+    if (work.recordingEvents > 0) {
+        ImGui::BulletText("the recording's %zu events (%s), not saved to %s", work.recordingEvents,
+                          c.document.isRecording() ? "recording" : "stopped", c.sessionPath.c_str());
+        if (work.recordingReplacesAFile)
+            ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), "    Save replaces the file %s that is there now", c.sessionPath.c_str());
+    }
     for (const UnsavedWork::EditedPreset& p : work.presets)
         ImGui::BulletText("the edits of material %s since the preset \"%s\" was applied (its file is older)",
-                          p.materialId.c_str(), p.preset.c_str());
+                          p.label.c_str(), p.preset.c_str());
     ImGui::TextDisabled("The scene itself is kept for the next start.");
     if (ImGui::Button(work.presets.empty() ? "Save and quit" : "Save all and quit")) {
         const bool saved = saveUnsavedWork(c, work);
@@ -65,6 +69,18 @@ void askQuit(EditorContext& c) {
     if (ImGui::Button("Discard and quit")) {
         answered(c);
         c.quitConfirmed = true;
+    }
+    c.note("confirm.yes");
+}
+
+void askOverwriteSession(EditorContext& c) {
+    ImGui::Text("%s is there already. Replace it with this recording's %zu events?", c.pending.file.string().c_str(),
+                c.document.recording().events.size());
+    ImGui::TextDisabled("What it holds now is lost.");
+    if (ImGui::Button("Replace")) {
+        const std::filesystem::path file = c.pending.file;
+        answered(c);
+        saveRecording(c, file, /*confirmed=*/true);
     }
     c.note("confirm.yes");
 }
@@ -91,6 +107,7 @@ void drawConfirmations(EditorContext& c) {
     case Confirmation::Kind::ReplaceSceneWithPlayback: askReplaceScene(c); break;
     case Confirmation::Kind::QuitWithUnsavedWork: askQuit(c); break;
     case Confirmation::Kind::DeletePreset: askDeletePreset(c); break;
+    case Confirmation::Kind::OverwriteSession: askOverwriteSession(c); break;
     case Confirmation::Kind::None: break;
     }
     if (c.pending.kind != Confirmation::Kind::None) {

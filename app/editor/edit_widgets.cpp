@@ -1,5 +1,6 @@
 #include "edit_widgets.h"
 
+#include "phong/core/property_path.h"
 #include "phong/core/reference.h"
 #include "phong/core/scene_json.h"
 
@@ -29,7 +30,30 @@ std::string_view PathBuffer::join(std::initializer_list<std::string_view> parts)
     return std::string_view(text_, at);
 }
 
-std::string_view PathBuffer::material(std::string_view id, std::string_view field) { return join({"materials.", id, ".", field}); }
+std::string_view PathBuffer::material(std::string_view id, std::string_view field) {
+    if (!idNeedsBrackets(id)) return join({"materials.", id, ".", field});
+    // As property_path.h's materialPath writes it: materials["a.kd"].field, the id JSON-escaped.
+    std::size_t at = 0;
+    const auto put = [&](char ch) {
+        if (at < sizeof text_) text_[at++] = ch;
+    };
+    for (const char ch : std::string_view("materials[\"")) put(ch);
+    for (const char ch : id) {
+        if (ch == '"' || ch == '\\') put('\\');
+        put(ch);
+    }
+    for (const char ch : std::string_view("\"].")) put(ch);
+    for (const char ch : field) put(ch);
+    return std::string_view(text_, at);
+}
+
+const char* PathBuffer::materialLabel(std::string_view id, const Material& material) {
+    const bool differs = material.name != id;
+    const std::string_view label = differs ? join({material.name, "  (", id, ")"}) : join({id});
+    const std::size_t end = std::min(label.size(), sizeof text_ - 1);
+    text_[end] = '\0';
+    return text_;
+}
 std::string_view PathBuffer::light(std::string_view id, std::string_view field) { return join({"lights.", id, ".", field}); }
 std::string_view PathBuffer::section(std::string_view section, std::string_view field) { return join({section, ".", field}); }
 

@@ -26,7 +26,12 @@ public:
 
 private:
     std::string_view join(std::initializer_list<std::string_view> parts);
-    char text_[kMaxMaterialIdBytes + 64];
+    char text_[2 * kMaxMaterialIdBytes + 64]; // an id bracketed and escaped, a field
+
+public:
+    // How a material is named on screen, everywhere (the parts' drop-downs, the list, the dialogs):
+    // its name, with its id in brackets where the two differ. Written into the same buffer.
+    const char* materialLabel(std::string_view id, const Material& material);
 };
 
 bool editSlider(EditorContext& c, const char* label, std::string_view path, float value, float lo, float hi,

@@ -58,13 +58,24 @@ UnsavedWork EditorContext::unsavedWork() {
     UnsavedWork work;
     const std::size_t events = document.recording().events.size();
     const bool saved = savedRecording == std::pair{document.revision(), events};
-    if (document.isRecording() && events > 0 && !saved) work.recordingEvents = events;
+    // Stopped or not: a recording is the user's work until a file holds it.
+    if (events > 0 && !saved) {
+        work.recordingEvents = events;
+        work.recordingReplacesAFile = saveWouldReplaceAFile(sessionPath);
+    }
     const std::vector<Material>& mine = presetsInFolder();
     for (const auto& [id, material] : document.scene().materials) {
         const auto preset = std::find_if(mine.begin(), mine.end(), [&](const Material& p) { return p.name == material.name; });
-        if (preset != mine.end() && !(*preset == material)) work.presets.push_back({id, material.name});
+        if (preset != mine.end() && !(*preset == material))
+            work.presets.push_back({id, material.name, material.name == id ? id : material.name + " (" + id + ")"});
     }
     return work;
+}
+
+bool EditorContext::saveWouldReplaceAFile(const std::filesystem::path& path) const {
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) return false;
+    return std::filesystem::absolute(path).lexically_normal() != savedRecordingPath;
 }
 
 void EditorContext::requestQuit() {

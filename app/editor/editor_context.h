@@ -126,18 +126,21 @@ struct WorkspaceState {
 
 // An action that would throw work away, waiting for the user's answer (confirmations.cpp).
 struct Confirmation {
-    enum class Kind { None, ReplaceSceneWithPlayback, QuitWithUnsavedWork, DeletePreset };
+    enum class Kind { None, ReplaceSceneWithPlayback, QuitWithUnsavedWork, DeletePreset, OverwriteSession };
     Kind kind = Kind::None;
-    std::filesystem::path file; // the session to play back
+    std::filesystem::path file; // the session to play back, or the file a save would replace
     std::string name;           // the preset to delete
 };
 
 // What quitting now would lose (the scene itself is kept for the next start): recorded events not
-// in the session file, and materials edited after a preset of the user's folder was applied.
+// in the session file (while recording or after Stop), and materials edited after a preset of the
+// user's folder was applied.
 struct UnsavedWork {
     std::size_t recordingEvents = 0; // 0: the recording is saved (or empty)
+    bool recordingReplacesAFile = false; // saving it to the session path would replace another file
     struct EditedPreset {
         std::string materialId, preset;
+        std::string label; // the material as the panels name it
     };
     std::vector<EditedPreset> presets;
     bool any() const { return recordingEvents > 0 || !presets.empty(); }
@@ -198,7 +201,9 @@ struct EditorContext {
     int frameTimeCursor = 0;
 
     // Text fields kept between frames.
-    std::string openPath, presetName = "My material", presetFilePath, mtlPath, sessionPath = "session.json",
+    // sessionPath: where Save session writes the recording; playbackPath: the session Open for
+    // playback reads. Two fields, so opening a session to watch never makes it the file a save replaces.
+    std::string openPath, presetName = "My material", presetFilePath, mtlPath, sessionPath = "session.json", playbackPath,
                                         snapshotName = "snapshot-1", screenshotPath = "phong-screenshot.png";
     int screenshotSize[2] = {1920, 1080};
     float viewportAspect = 16.0f / 9.0f; // of the display, for framing a model when it opens
@@ -206,8 +211,9 @@ struct EditorContext {
     Confirmation pending;            // asked in a modal until answered
     FileBrowser fileBrowser;         // File > Open and Save session as
     bool quitConfirmed = false;      // the user chose to quit (nothing to lose, or said so)
-    // The document's revision and the recording's length when it was last saved.
+    // The document's revision and the recording's length when it was last saved, and where.
     std::pair<std::uint64_t, std::size_t> savedRecording{~std::uint64_t{0}, 0};
+    std::filesystem::path savedRecordingPath;
     std::string materialName;        // the Rename popup's field
     std::string presetRenameFrom, presetRenameTo; // the Rename preset popup's preset and field
     std::string replacementMaterial; // the Delete popup's choice
@@ -232,8 +238,13 @@ struct EditorContext {
     UnsavedWork unsavedWork();
     // Quits at once when nothing would be lost; asks first otherwise (unsavedWork()).
     void requestQuit();
-    // Called when the recording was written: what it holds now is saved.
-    void recordingSaved() { savedRecording = {document.revision(), document.recording().events.size()}; }
+    // Called when the recording was written to `path`: what it holds now is saved.
+    void recordingSaved(const std::filesystem::path& path) {
+        savedRecording = {document.revision(), document.recording().events.size()};
+        savedRecordingPath = std::filesystem::absolute(path).lexically_normal();
+    }
+    // Whether saving the recording to `path` would replace a file it was not last saved to.
+    bool saveWouldReplaceAFile(const std::filesystem::path& path) const;
 };
 
 } // namespace phong

@@ -122,6 +122,7 @@ void openSession(EditorContext& c, const std::filesystem::path& path, bool confi
         c.playback.session = session;
         c.playback.player = std::make_unique<SessionPlayer>(session);
         c.playback.file = path;
+        c.playbackPath = path.string();
         c.playback.playing = false;
         c.playback.player->rewind(c.document);
         c.workspace.reveal(PanelId::Session); // its playback controls
@@ -162,11 +163,15 @@ void exportMtl(EditorContext& c, const std::filesystem::path& path) {
     });
 }
 
-void saveRecording(EditorContext& c, const std::filesystem::path& path) {
+void saveRecording(EditorContext& c, const std::filesystem::path& path, bool confirmed) {
+    if (!confirmed && c.saveWouldReplaceAFile(path)) {
+        c.pending = Confirmation{Confirmation::Kind::OverwriteSession, path, {}};
+        return;
+    }
     guarded(c, [&] {
         saveSession(path, c.document.recording());
-        c.recordingSaved();
-        c.post(Message::Level::Info, "Saved session " + path.string() + " (" +
+        c.recordingSaved(path);
+        c.post(Message::Level::Info, "Saved session " + std::filesystem::absolute(path).lexically_normal().string() + " (" +
                                          std::to_string(c.document.recording().events.size()) + " events)");
     });
 }

@@ -21,7 +21,9 @@ void importMtl(EditorContext& c, const std::filesystem::path& path);
 
 void savePresetFile(EditorContext& c, const std::filesystem::path& path);
 void exportMtl(EditorContext& c, const std::filesystem::path& path);
-void saveRecording(EditorContext& c, const std::filesystem::path& path);
+// Asks first when `path` holds a file the recording was not last saved to (`confirmed`: the
+// user's yes); the message names the whole path written.
+void saveRecording(EditorContext& c, const std::filesystem::path& path, bool confirmed = false);
 
 // The last scene, kept on disk as the user works (a session with no events).
 void saveLastScene(EditorContext& c);

@@ -3,6 +3,7 @@
 // kd, ks and n whose render matches it best (phong/core/material_fit.h) in the background, with a
 // progress bar and Cancel, and applies the result as one undoable edit. The reference and the
 // fitted render's difference map are shown, with the fit's error.
+#include "edit_widgets.h"
 #include "panels.h"
 
 #include "phong/core/property_path.h"
@@ -73,7 +74,10 @@ void drawFitPanel(EditorContext& c) {
         c.note("fit.start");
         if (!ready) ImGui::EndDisabled();
         ImGui::SameLine();
-        ImGui::TextDisabled("material %s, %s shading, %s output", c.selectedMaterial.c_str(),
+        const Material* fitted = c.document.scene().findMaterial(c.selectedMaterial);
+        PathBuffer label;
+        ImGui::TextDisabled("material %s, %s shading, %s output",
+                            fitted ? label.materialLabel(c.selectedMaterial, *fitted) : c.selectedMaterial.c_str(),
                             toString(c.document.scene().shading).data(), toString(c.document.scene().output).data());
     }
     if (!s.problem.empty()) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", s.problem.c_str());

@@ -1,5 +1,7 @@
 #include "frame_settling.h"
 
+#include <imgui_internal.h>
+
 namespace phong {
 
 void MouseButtonQueue::push(int button, bool pressed, ImVec2 position) {
@@ -33,6 +35,13 @@ struct Hash {
 };
 
 } // namespace
+
+bool anyWindowAppearing() {
+    const ImGuiContext& g = *ImGui::GetCurrentContext();
+    for (const ImGuiWindow* w : g.Windows)
+        if (w->Active && (w->Appearing || w->HiddenFramesCanSkipItems > 0 || w->HiddenFramesCannotSkipItems > 0)) return true;
+    return false;
+}
 
 std::uint64_t drawDataSignature(const ImDrawData& data) {
     Hash h;

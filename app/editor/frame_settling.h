@@ -33,4 +33,25 @@ private:
 // A hash of everything the frame draws (vertices, indices, clip rectangles, textures).
 std::uint64_t drawDataSignature(const ImDrawData& data);
 
+// Whether ImGui holds a window back this frame to measure it (a new popup, combo list or
+// auto-sized dialog is hidden for its first frame): the next frame shows it, though this one
+// looks just like the last.
+bool anyWindowAppearing();
+
+// The window's rule for drawing again: call after ImGui::Render(). True while a frame differs
+// from the one before it, or a window is still appearing; the window blocks on events only once
+// this says false.
+class FrameSettling {
+public:
+    bool unsettled(const ImDrawData& data) {
+        const std::uint64_t signature = drawDataSignature(data);
+        const bool changed = signature != last_;
+        last_ = signature;
+        return changed || anyWindowAppearing();
+    }
+
+private:
+    std::uint64_t last_ = 0;
+};
+
 } // namespace phong

@@ -2,6 +2,7 @@
 // reference at the surface the renderer saw there (its G-buffer's depth and normal, and the
 // part), beside the 8-bit pixel actually drawn. Hover the viewport to read a pixel; click to pin
 // it (the panel keeps showing it while the mouse is elsewhere).
+#include "edit_widgets.h"
 #include "panels.h"
 
 #include "phong/core/inspection.h"
@@ -99,7 +100,10 @@ void drawInspectorPanel(EditorContext& c) {
     }
     const Scene& scene = c.document.scene();
     const PointInspection& r = s.terms;
-    ImGui::Text("part %s, material %s", s.partName.empty() ? "?" : s.partName.c_str(), r.materialId.c_str());
+    const Material* shown = c.document.scene().findMaterial(r.materialId);
+    PathBuffer label;
+    ImGui::Text("part %s, material %s", s.partName.empty() ? "?" : s.partName.c_str(),
+                shown ? label.materialLabel(r.materialId, *shown) : r.materialId.c_str());
     if (ImGui::BeginTable("surface", 2, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg)) {
         vectorRow("P", r.position);
         vectorRow("N", r.normal);

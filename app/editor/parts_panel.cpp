@@ -52,10 +52,13 @@ void partsList(EditorContext& c) {
             ImGui::SetTooltip("Its faces name \"%s\"", part.material.c_str());
         ImGui::TableNextColumn();
         ImGui::SetNextItemWidth(-1.0f);
-        if (ImGui::BeginCombo("##material", current.c_str())) {
+        PathBuffer label;
+        if (ImGui::BeginCombo("##material", label.materialLabel(current, scene.material(current)))) {
             for (const auto& [id, m] : scene.materials) {
-                if (ImGui::Selectable(id.c_str(), id == current) && id != current) assign(c, part.name, id);
+                ImGui::PushID(id.c_str());
+                if (ImGui::Selectable(label.materialLabel(id, m), id == current) && id != current) assign(c, part.name, id);
                 if (c.widgetRects) c.note("parts." + part.name + ".material." + id);
+                ImGui::PopID();
             }
             ImGui::EndCombo();
         }
@@ -109,7 +112,8 @@ void materialActions(EditorContext& c) {
     if (onlyOne) ImGui::EndDisabled();
 
     if (ImGui::BeginPopupModal("Rename material", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-        ImGui::Text("Name of %s (its id stays, so sessions and parts keep finding it):", c.selectedMaterial.c_str());
+        ImGui::Text("New name of %s (its id %s stays, so sessions and parts keep finding it):",
+                    selected ? selected->name.c_str() : c.selectedMaterial.c_str(), c.selectedMaterial.c_str());
         if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
         const bool entered = ImGui::InputText("##name", &c.materialName, ImGuiInputTextFlags_EnterReturnsTrue);
         c.note("materials.rename.name");
@@ -125,11 +129,18 @@ void materialActions(EditorContext& c) {
         ImGui::EndPopup();
     }
     if (ImGui::BeginPopupModal("Delete material", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-        ImGui::Text("Delete %s? Its parts get:", c.selectedMaterial.c_str());
-        if (ImGui::BeginCombo("replacement", c.replacementMaterial.c_str())) {
-            for (const auto& [id, m] : scene.materials)
-                if (id != c.selectedMaterial && ImGui::Selectable(id.c_str(), id == c.replacementMaterial))
-                    c.replacementMaterial = id;
+        PathBuffer label;
+        ImGui::Text("Delete %s? Its parts get:", selected ? label.materialLabel(c.selectedMaterial, *selected) : c.selectedMaterial.c_str());
+        const Material* replacement = scene.findMaterial(c.replacementMaterial);
+        if (ImGui::BeginCombo("replacement", replacement ? label.materialLabel(c.replacementMaterial, *replacement)
+                                                         : c.replacementMaterial.c_str())) {
+            for (const auto& [id, m] : scene.materials) {
+                if (id == c.selectedMaterial) continue;
+                ImGui::PushID(id.c_str());
+                if (ImGui::Selectable(label.materialLabel(id, m), id == c.replacementMaterial)) c.replacementMaterial = id;
+                if (c.widgetRects) c.note("materials.delete.replacement." + id);
+                ImGui::PopID();
+            }
             ImGui::EndCombo();
         }
         c.note("materials.delete.replacement");

@@ -142,9 +142,8 @@ void saveToLibrary(EditorContext& c, const std::string& name) {
     try {
         c.userPresets.save(m);
         c.userPresetsStale = true;
+        // A file is written; the scene's material keeps its name (saving is not an edit).
         c.post(Message::Level::Info, "Saved \"" + name + "\" to " + c.userPresets.pathFor(name).string());
-        PathBuffer path;
-        c.execute(std::make_unique<SetPropertyCommand>(std::string(path.material(c.selectedMaterial, "name")), toJsonText(name)));
     } catch (const InputError& e) {
         c.post(Message::Level::Error, e.what());
     }

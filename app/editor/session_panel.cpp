@@ -43,13 +43,21 @@ void drawRecording(EditorContext& c) {
     if (!doc.isRecording()) ImGui::EndDisabled();
     c.note("session.add_snapshot");
 
-    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.7f);
-    ImGui::InputText("file##session", &c.sessionPath);
+    // One field per button, each saying what it is for: the file a save writes is never the one
+    // a playback was opened from unless the user types it there.
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.6f);
+    ImGui::InputText("save to##session", &c.sessionPath);
     c.note("session.path");
+    ImGui::SameLine();
     if (ImGui::Button("Save session")) saveRecording(c, c.sessionPath);
     c.note("session.save");
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.6f);
+    ImGui::InputText("play back##session", &c.playbackPath);
+    c.note("session.playback_path");
     ImGui::SameLine();
-    if (ImGui::Button("Open for playback")) openSession(c, c.sessionPath);
+    if (c.playbackPath.empty()) ImGui::BeginDisabled();
+    if (ImGui::Button("Open for playback")) openSession(c, c.playbackPath);
+    if (c.playbackPath.empty()) ImGui::EndDisabled();
     c.note("session.open");
 }
 

@@ -202,9 +202,7 @@ private:
         const FrameRequests requests = ui_.frame();
         ImGui::Render();
         // A frame unlike the last may have more to show: draw until two in a row are the same.
-        const std::uint64_t signature = drawDataSignature(*ImGui::GetDrawData());
-        unsettled_ = signature != lastSignature_;
-        lastSignature_ = signature;
+        unsettled_ = settling_.unsettled(*ImGui::GetDrawData());
 
         EditorContext& c = ui_.context();
         try {
@@ -259,7 +257,7 @@ private:
     EditorUi ui_;
     ModelUpload upload_;
     std::vector<std::pair<float, float>> frameLog_; // --frame-log: start (s) and duration (ms) of each frame
-    std::uint64_t lastSignature_ = 0;
+    FrameSettling settling_;
     bool unsettled_ = true;
     InteractiveResolution resolution_; // the viewport's scale while the user drags
     float drawScale_ = 1.0f;            // the scale the last frame's viewport was drawn at

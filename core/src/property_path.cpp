@@ -73,7 +73,7 @@ std::string partName(std::string_view rest, std::string_view path, const Place& 
 // `collection` and an id, as a path: "materials.red", or bracketed where the id holds what a
 // bare one cannot ("materials[\"a.kd\"]").
 std::string withId(std::string_view collection, std::string_view id) {
-    if (!id.empty() && id.find_first_of(".[]\"") == std::string_view::npos) return std::string(collection) + "." + std::string(id);
+    if (!idNeedsBrackets(id)) return std::string(collection) + "." + std::string(id);
     return std::string(collection) + "[" + Json(std::string(id)).dump(-1, ' ', false, Json::error_handler_t::replace) + "]";
 }
 
@@ -372,6 +372,8 @@ void checkPropertyValue(std::string_view path, const Json& value, const Place& p
     // a session (checkSession) and setProperty see.
     setPropertyChecked(scratch, path, value, place, Combinations::Unchecked);
 }
+
+bool idNeedsBrackets(std::string_view id) { return id.empty() || id.find_first_of(".[]\"") != std::string_view::npos; }
 
 bool isViewPath(std::string_view path) {
     // The one list of view settings (Blender's rule: looking around is not an edit).

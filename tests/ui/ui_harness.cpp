@@ -58,6 +58,14 @@ void UiHarness::frame(int count) {
     }
 }
 
+int UiHarness::frameUntilSettled(int limit) {
+    for (int drawn = 1; drawn <= limit; ++drawn) {
+        frame();
+        if (!settling_.unsettled(*ImGui::GetDrawData())) return drawn;
+    }
+    return limit;
+}
+
 void UiHarness::moveTo(ImVec2 position) {
     ImGui::GetIO().MousePos = position;
     frame();

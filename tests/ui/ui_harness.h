@@ -4,6 +4,7 @@
 // window's own (thumbnails, screenshots) over an offscreen renderer. Widget rectangles are those
 // of the last frame drawn: a widget that frame did not draw has none.
 #include "editor_ui.h"
+#include "frame_settling.h"
 #include "image.h"
 #include "model_upload.h"
 #include "offscreen_target.h"
@@ -43,6 +44,9 @@ public:
     WidgetRect rect(const std::string& name) const; // fails the test when the widget was not drawn
 
     void frame(int count = 1);
+    // Draws frames as the window does after input: on while FrameSettling says the next frame may
+    // show more (at most `limit`). Returns how many were drawn.
+    int frameUntilSettled(int limit = 20);
     void moveTo(ImVec2 position);
     void press(int button = 0);
     void release(int button = 0);
@@ -82,6 +86,7 @@ private:
     std::unique_ptr<OffscreenEditorGpu> gpu_;
     std::unique_ptr<EditorUi> ui_;
     WidgetRects rects_;
+    FrameSettling settling_;
 };
 
 } // namespace phong::test

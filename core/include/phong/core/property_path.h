@@ -47,6 +47,9 @@ void checkPropertyValue(std::string_view path, const Json& value, const Place& p
 // the debug view and the output encoding. Edits of them are recorded but are not undo steps.
 bool isViewPath(std::string_view path);
 
+// Whether an id is written bracketed in a path (it holds '.', '[', ']' or '"', or is empty).
+bool idNeedsBrackets(std::string_view id);
+
 // Paths built from parts, for the editor's widgets: no string literals for ids there.
 std::string materialPath(std::string_view id);
 std::string materialPath(std::string_view id, std::string_view field);
