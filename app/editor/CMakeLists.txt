@@ -14,6 +14,7 @@ add_library(phong_editor_ui STATIC
   folder_listing.cpp
   frame_settling.cpp
   history_panel.cpp
+  message_log.cpp
   inspector_panel.cpp
   lighting_panel.cpp
   lobe_panel.cpp

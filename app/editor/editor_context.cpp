@@ -6,7 +6,8 @@ namespace phong {
 
 void EditorContext::post(Message::Level level, std::string text) {
     messages.push_back({level, std::move(text), ImGui::GetTime()});
-    while (messages.size() > 50) messages.pop_front();
+    while (messages.size() > 200) messages.pop_front();
+    if (level != Message::Level::Info) ++unseenProblems;
 }
 
 void EditorContext::postWarnings(const Diagnostics& diagnostics) {

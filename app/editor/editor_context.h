@@ -194,6 +194,12 @@ struct EditorContext {
     std::string selectedMaterial{kDefaultMaterialId};
     std::string selectedPart;
     bool showHelp = false;
+    bool showMessages = false;      // the message log (View > Messages, or the bar's button)
+    std::size_t unseenProblems = 0; // warnings and errors posted since the log was last shown
+    void openMessageLog() {
+        showMessages = true;
+        unseenProblems = 0;
+    }
 
     std::array<float, 240> frameTimesMs{}; // ring buffer for the View panel's graph
     std::vector<std::string> historyLabels; // the History panel's lines, remade when the document changes

@@ -8,6 +8,7 @@
 #include "phong/core/scene_json.h"
 
 #include <cstdio>
+#include <imgui_internal.h> // ClosePopupsExceptModals
 
 namespace phong {
 
@@ -36,8 +37,11 @@ void EditorUi::frameModel() {
 void EditorUi::shortcuts() {
     EditorContext& c = context_;
     const ImGuiIO& io = ImGui::GetIO();
-    if (io.WantTextInput) return; // text fields keep their own Ctrl+Z
     const auto pressed = [](int key) { return key >= 0 && ImGui::IsKeyPressed(key, false); };
+    // Escape closes what pops up over the panels (a colour picker, a drop-down, a menu); a modal
+    // question answers Escape itself, as Cancel.
+    if (pressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::ClosePopupsExceptModals();
+    if (io.WantTextInput) return; // text fields keep their own Ctrl+Z
     if (io.KeyCtrl && pressed(ImGui::GetKeyIndex(ImGuiKey_Z))) {
         c.document.endEdit();
         io.KeyShift ? c.document.redo() : c.document.undo();
@@ -105,6 +109,8 @@ void EditorUi::menuBar() {
         }
         if (ImGui::BeginMenu("View")) {
             if (ImGui::MenuItem("Frame model", "F")) frameModel();
+            if (ImGui::MenuItem("Messages", nullptr, c.showMessages)) c.openMessageLog();
+            c.note("menu.view.messages");
             if (ImGui::BeginMenu("Panels")) {
                 for (const PanelInfo& panel : panelTable())
                     ImGui::MenuItem(panel.name, nullptr, &c.workspace.shown[static_cast<std::size_t>(panel.id)]);
@@ -170,6 +176,7 @@ FrameRequests EditorUi::frame() {
     keepSelectionValid(c);
     drawWorkspace(c);
     drawHelpWindow(c);
+    drawMessageLog(c);
     drawMessageBar(c);
     shortcuts();
     viewport_.update(c);
@@ -187,7 +194,14 @@ FrameRequests EditorUi::frame() {
     return requests;
 }
 
-bool EditorUi::interacting() const { return viewport_.dragging() || ImGui::IsAnyItemActive(); }
+// A drag: of the viewport, or of a widget held with a mouse button (a slider, a colour). A text
+// field being typed in is active too, but nothing moves: a dialog's field (Rename) must not
+// leave the viewport behind it at the reduced resolution of a drag.
+bool EditorUi::interacting() const {
+    const ImGuiIO& io = ImGui::GetIO();
+    const bool held = io.MouseDown[0] || io.MouseDown[1] || io.MouseDown[2];
+    return viewport_.dragging() || (ImGui::IsAnyItemActive() && held && !io.WantTextInput);
+}
 
 void EditorUi::autosave() {
     if (context_.document.revision() == savedRevision_ || interacting()) return;

@@ -64,8 +64,9 @@ void openModel(EditorContext& c, const std::filesystem::path& path) {
         if (const std::optional<std::size_t> replaced = loadFramed(c, model, *mesh, std::move(materials)))
             c.post(Message::Level::Info, "Opened " + path.string() + " (" + std::to_string(mesh->triangleCount()) +
                                              " triangles, " + std::to_string(mesh->parts.size()) + " parts, " +
-                                             std::to_string(brought) + " materials); the " + std::to_string(*replaced) +
-                                             " materials the scene had are replaced by the model's (Ctrl+Z brings them back)");
+                                             std::to_string(brought) + " materials), in place of the scene's " +
+                                             std::to_string(*replaced) + (*replaced == 1 ? " material" : " materials") +
+                                             " (Ctrl+Z brings them back)");
     });
 }
 

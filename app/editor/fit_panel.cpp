@@ -45,7 +45,11 @@ void pollFit(EditorContext& c) {
     if (status.finished != s.appliedFit) {
         s.appliedFit = status.finished;
         if (!status.result.cancelled && c.document.scene().findMaterial(status.materialId)) {
-            c.execute(std::make_unique<SetPropertyCommand>(materialPath(status.materialId), toJson(status.result.material)));
+            std::vector<std::unique_ptr<Command>> fit;
+            fit.push_back(std::make_unique<SetPropertyCommand>(materialPath(status.materialId), toJson(status.result.material)));
+            c.execute(std::make_unique<CompositeCommand>(
+                "Fit material " + status.materialId + " to " + std::filesystem::path(s.referencePath).filename().string(),
+                std::move(fit)));
             c.post(Message::Level::Info, "Fitted " + status.materialId + " to the reference");
             if (!status.warning.empty()) c.post(Message::Level::Warning, "The fit may be wrong: " + status.warning);
         }

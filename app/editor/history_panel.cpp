@@ -70,28 +70,4 @@ void drawHelpWindow(EditorContext& c) {
     ImGui::End();
 }
 
-void drawMessageBar(EditorContext& c) {
-    if (c.messages.empty()) return;
-    const Message& last = c.messages.back();
-    const double age = ImGui::GetTime() - last.time;
-    if (last.level != Message::Level::Error && age > 6.0) return; // errors stay until dismissed
-    const ImGuiIO& io = ImGui::GetIO();
-    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y - 10.0f), ImGuiCond_Always, ImVec2(0.5f, 1.0f));
-    ImGui::SetNextWindowBgAlpha(0.9f);
-    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
-                                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing;
-    if (ImGui::Begin("##messages", nullptr, flags)) {
-        const ImVec4 colour = last.level == Message::Level::Error     ? ImVec4(1.0f, 0.45f, 0.4f, 1.0f)
-                              : last.level == Message::Level::Warning ? ImVec4(1.0f, 0.8f, 0.3f, 1.0f)
-                                                                      : ImVec4(0.8f, 0.9f, 1.0f, 1.0f);
-        ImGui::PushTextWrapPos(io.DisplaySize.x * 0.6f);
-        ImGui::TextColored(colour, "%s", last.text.c_str());
-        ImGui::PopTextWrapPos();
-        ImGui::SameLine();
-        if (ImGui::SmallButton("x")) c.messages.clear();
-        c.note("messages.dismiss");
-    }
-    ImGui::End();
-}
-
 } // namespace phong

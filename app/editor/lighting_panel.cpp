@@ -5,24 +5,36 @@
 
 #include "phong/core/scene_json.h"
 
+#include <cmath>
 #include <cstdio>
+#include <glm/trigonometric.hpp>
 
 namespace phong {
 namespace {
 
 constexpr const char* kAttenuationModes[] = {"none", "constant", "distance"};
 
-// A new light between the camera and its target, up and to the right, so it lights what is seen
-// and its marker is in view to be dragged.
+// A new light between the camera and its target, in view to be dragged and apart from the lights
+// already there: the first up and to the right, each next one turned about the view axis by the
+// golden angle (137.5 degrees), so three clicks on Add give three markers a user can pick apart.
 PointLight newLight(const Scene& scene) {
     PointLight light;
     light.id = scene.unusedLightId();
     const Camera& cam = scene.camera;
     const float distance = glm::length(cam.target - cam.eye);
     const glm::vec3 forward = (cam.target - cam.eye) / distance;
-    const glm::vec3 right = glm::normalize(glm::cross(forward, cam.up));
+    const glm::vec3 right = glm::normalize(glm::cross(forward, cam.safeUp()));
     const glm::vec3 up = glm::cross(right, forward);
-    light.position = cam.eye + forward * (0.6f * distance) + (right * 0.5f + up * 0.35f) * distance * 0.4f;
+    const glm::vec3 centre = cam.eye + forward * (0.6f * distance);
+    const float spacing = 0.08f * distance; // about 30 pixels apart in a 400-pixel-high viewport
+    for (int k = 0; k < 256; ++k) {
+        const float angle = glm::radians(35.0f + 137.5f * static_cast<float>(k));
+        const float radius = 0.25f * distance * (1.0f - 0.4f * static_cast<float>(k % 3) / 2.0f);
+        light.position = centre + (right * std::cos(angle) + up * std::sin(angle)) * radius;
+        bool apart = true;
+        for (const PointLight& other : scene.lights) apart &= glm::length(other.position - light.position) > spacing;
+        if (apart) break;
+    }
     light.ld = light.ls = glm::vec3(0.8f);
     return light;
 }
@@ -32,6 +44,12 @@ PointLight newLight(const Scene& scene) {
 void drawLightingPanel(EditorContext& c) {
     const Scene& scene = c.document.scene();
     editColour(c, "la ambient", "ambient", scene.ambient, true);
+
+    // Scene-wide: it changes every material, so it sits with the lights, not with one material.
+    editCheckbox(c, "normalize energy", "normalize_energy", scene.normalizeEnergy);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Scale the lobes so every material conserves energy: kd/pi, and (n+2)/2pi for Phong or\n"
+                          "(n+8)/8pi for Blinn-Phong, so a change of n keeps the highlight's energy.");
 
     sectionHeading("Attenuation");
     const Attenuation& a = scene.attenuation;

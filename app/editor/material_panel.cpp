@@ -29,10 +29,7 @@ void drawEnergy(EditorContext& c, const Material& m) {
         e.material = m, e.shading = scene.shading, e.normalized = scene.normalizeEnergy, e.valid = true;
     }
     sectionHeading("Energy");
-    editCheckbox(c, "normalize energy", "normalize_energy", scene.normalizeEnergy);
-    if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("Scale the lobes so the material conserves energy: kd/pi, and (n+2)/2pi for Phong or\n"
-                          "(n+8)/8pi for Blinn-Phong, so a change of n keeps the highlight's energy. A scene setting.");
+    ImGui::TextDisabled("lobes %s (Lighting: normalize energy)", scene.normalizeEnergy ? "normalized" : "as printed");
     const auto largest = [](glm::vec3 v) { return std::max({v.r, v.g, v.b}); };
     ImGui::Text("reflects %.2f at 0 deg, %.2f at 60 deg", largest(e.atNormal), largest(e.at60));
     c.note("material.albedo");

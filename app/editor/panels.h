@@ -21,7 +21,8 @@ void drawFitPanel(EditorContext& c);
 // Applies a fit that finished in the background (one undo step); called once a frame.
 void pollFit(EditorContext& c);
 void drawHelpWindow(EditorContext& c);
-void drawMessageBar(EditorContext& c);
+void drawMessageBar(EditorContext& c); // message_log.cpp
+void drawMessageLog(EditorContext& c);
 // The modal question of c.pending, if any.
 void drawConfirmations(EditorContext& c);
 // The file browser (file_browser_dialog.cpp): opened for a purpose, drawn every frame while open.

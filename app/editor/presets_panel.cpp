@@ -53,18 +53,27 @@ bool presetTile(EditorContext& c, const Material& m, const char* group) {
                           : applied ? "Applied to the selected material"
                                     : "Click to apply to the selected material");
     }
-    // The name on one line, cut with "..." where it is wider than the tile (never broken inside a
-    // word); the tooltip has it whole.
+    // The name on two lines, broken between words ("Black" / "Plastic", "Black" / "Rubber": two
+    // tiles a user tells apart), the second cut with "..." where it is still wider than the tile;
+    // the tooltip has it whole. Every tile takes two lines, so the rows stay aligned.
     const float room = size + 4.0f;
-    if (ImGui::CalcTextSize(m.name.c_str()).x <= room) {
-        ImGui::TextUnformatted(m.name.c_str());
-    } else {
-        const ImVec2 at = ImGui::GetCursorScreenPos();
-        const float lineHeight = ImGui::GetTextLineHeight();
-        ImGui::RenderTextEllipsis(ImGui::GetWindowDrawList(), at, ImVec2(at.x + room, at.y + lineHeight), at.x + room,
-                                  at.x + room, m.name.c_str(), nullptr, nullptr);
-        ImGui::Dummy(ImVec2(room, lineHeight));
+    const float lineHeight = ImGui::GetTextLineHeight();
+    const char* name = m.name.c_str();
+    const char* end = name + m.name.size();
+    const char* split = end; // the first line is [name, split), the second what follows the space there
+    if (ImGui::CalcTextSize(name, end).x > room) {
+        split = nullptr;
+        for (const char* p = name; p < end; ++p)
+            if (*p == ' ' && ImGui::CalcTextSize(name, p).x <= room) split = p;
+        if (!split) split = end; // one long word: cut on the first line
     }
+    const ImVec2 at = ImGui::GetCursorScreenPos();
+    ImDrawList* draw = ImGui::GetWindowDrawList();
+    ImGui::RenderTextEllipsis(draw, at, ImVec2(at.x + room, at.y + lineHeight), at.x + room, at.x + room, name, split, nullptr);
+    if (split < end)
+        ImGui::RenderTextEllipsis(draw, ImVec2(at.x, at.y + lineHeight), ImVec2(at.x + room, at.y + 2.0f * lineHeight),
+                                  at.x + room, at.x + room, split + 1, end, nullptr);
+    ImGui::Dummy(ImVec2(room, 2.0f * lineHeight));
     ImGui::EndGroup();
     ImGui::PopID();
     ImGui::PopID();

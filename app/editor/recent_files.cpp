@@ -19,14 +19,22 @@ std::vector<std::filesystem::path> readPaths(const Json& root, const char* key, 
     const Json* list = member(root, key);
     if (!list) return paths;
     requireArray(*list, place / key);
-    for (std::size_t i = 0; i < list->size() && paths.size() < RecentFiles::kLimit; ++i)
-        paths.emplace_back(readString((*list)[i], (place / key)[i]));
+    for (std::size_t i = 0; i < list->size() && paths.size() < RecentFiles::kLimit; ++i) {
+        // A path as text or {"hex": ...} (a file name that is not UTF-8). An empty or relative
+        // one names nothing the browser can show: skipped, with a word.
+        std::filesystem::path p = readText((*list)[i], (place / key)[i]);
+        if (p.empty() || !p.is_absolute()) {
+            ((place / key)[i]).warn(p.empty() ? "an empty path; skipped" : "not an absolute path; skipped");
+            continue;
+        }
+        if (std::find(paths.begin(), paths.end(), p) == paths.end()) paths.push_back(std::move(p));
+    }
     return paths;
 }
 
 Json writePaths(const std::vector<std::filesystem::path>& paths) {
     Json list = Json::array();
-    for (const std::filesystem::path& p : paths) list.push_back(p.string());
+    for (const std::filesystem::path& p : paths) list.push_back(toJsonText(p.string())); // hex where not UTF-8
     return list;
 }
 

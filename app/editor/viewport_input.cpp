@@ -38,7 +38,8 @@ glm::vec3 unproject(const Camera& camera, const UiRect& r, ImVec2 mouse, float d
 
 // Index of the light whose marker is under the mouse, or -1: within the disc the marker is drawn
 // as (a near light's is large), and never less than kPickRadiusPixels (a far one's is a dot).
-int pickLight(const Scene& scene, const UiRect& r, ImVec2 mouse) {
+// Where markers overlap, the `preferred` light (the selected one) wins when it is under the mouse.
+int pickLight(const Scene& scene, const UiRect& r, ImVec2 mouse, int preferred = -1) {
     const glm::mat4 viewProjection = scene.camera.projection(aspectOf(r)) * scene.camera.view();
     const float tanHalf = std::tan(glm::radians(scene.camera.fovYDeg) * 0.5f);
     int best = -1;
@@ -51,9 +52,12 @@ int pickLight(const Scene& scene, const UiRect& r, ImVec2 mouse) {
         const float d = std::hypot(sx - mouse.x, sy - mouse.y);
         // clip.w is the eye-space depth: the disc's radius in pixels follows from the projection.
         const float disc = kLightMarkerEmphasisedRadius / (clip.w * tanHalf) * 0.5f * r.h;
-        if (d < std::max(disc, kPickRadiusPixels * std::max(1.0f, uiScale())) && d < bestDistance) {
-            bestDistance = d;
-            best = static_cast<int>(i);
+        if (d < std::max(disc, kPickRadiusPixels * std::max(1.0f, uiScale()))) {
+            if (static_cast<int>(i) == preferred) return preferred;
+            if (d < bestDistance) {
+                bestDistance = d;
+                best = static_cast<int>(i);
+            }
         }
     }
     return best;
@@ -79,7 +83,7 @@ void ViewportInput::update(EditorContext& c) {
         return;
     }
     const bool overViewport = !io.WantCaptureMouse && c.viewportRect.contains(io.MousePos);
-    c.viewport.hoveredLight = overViewport && c.viewport.lightMarkers ? pickLight(c.document.scene(), c.viewportRect, io.MousePos) : -1;
+    c.viewport.hoveredLight = overViewport && c.viewport.lightMarkers ? pickLight(c.document.scene(), c.viewportRect, io.MousePos, c.selectedLight) : -1;
     if (!overViewport) return;
     if (nearSplit(c, io.MousePos)) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
     for (int button : {ImGuiMouseButton_Left, ImGuiMouseButton_Right, ImGuiMouseButton_Middle})
@@ -112,7 +116,7 @@ void ViewportInput::begin(EditorContext& c, int button) {
         return;
     }
     const Scene& scene = c.document.scene();
-    const int light = c.viewport.lightMarkers ? pickLight(scene, c.viewportRect, io.MousePos) : -1;
+    const int light = c.viewport.lightMarkers ? pickLight(scene, c.viewportRect, io.MousePos, c.selectedLight) : -1;
     if (light >= 0) {
         c.selectedLight = light;
         c.workspace.reveal(PanelId::Lighting); // where its fields are

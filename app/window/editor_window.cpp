@@ -17,6 +17,7 @@
 
 #include "phong/core/atomic_file.h"
 #include "phong/core/diagnostics.h"
+#include "phong/core/input_file.h"
 
 #include <GLFW/glfw3.h>
 #include <chrono>
@@ -271,7 +272,18 @@ public:
         std::filesystem::create_directories(std::filesystem::path(iniPath_).parent_path(), ec);
         ImGui::CreateContext();
         ImGuiIO& io = ImGui::GetIO();
-        io.IniFilename = iniPath_.c_str();
+        // ImGui's own file functions would block on a FIFO and write through anything: its
+        // settings go through the program's file rules instead (regular files only, capped,
+        // written atomically), and a file that cannot be read is said and left alone.
+        io.IniFilename = nullptr;
+        try {
+            if (std::filesystem::exists(std::filesystem::symlink_status(iniPath_, ec))) {
+                const std::string ini = readInputFile(iniPath_, InputKind::UiSettings);
+                ImGui::LoadIniSettingsFromMemory(ini.data(), ini.size());
+            }
+        } catch (const InputError& e) {
+            iniProblem_ = std::string(e.what()) + " (ImGui's window places are not restored or kept)";
+        }
         float scaleX = 1.0f, scaleY = 1.0f;
         glfwGetWindowContentScale(window, &scaleX, &scaleY);
         // High-DPI: the font is rasterized at the scaled size (sharp, unlike a scaled 13 px font)
@@ -288,13 +300,30 @@ public:
         ImGui_ImplOpenGL3_Init("#version 330 core");
     }
     ~ImGuiSession() {
+        saveSettings();
         ImGui_ImplOpenGL3_Shutdown();
         ImGui_ImplGlfw_Shutdown();
         ImGui::DestroyContext();
     }
 
+    // Writes ImGui's settings at the end (they are window places: no file access while drawing).
+    void saveSettings() {
+        ImGuiIO& io = ImGui::GetIO();
+        if (!iniProblem_.empty()) return; // a path that could not be read is not written over either
+        try {
+            std::size_t size = 0;
+            const char* ini = ImGui::SaveIniSettingsToMemory(&size);
+            writeFileAtomically(iniPath_, std::string_view(ini, size));
+        } catch (const InputError&) {
+            // Window places are a convenience: an unwritable file costs nothing else.
+        }
+        io.WantSaveIniSettings = false;
+    }
+    const std::string& problem() const { return iniProblem_; }
+
 private:
-    std::string iniPath_; // ImGui keeps the pointer
+    std::string iniPath_;
+    std::string iniProblem_; // why the settings file could not be read, for the message bar
 };
 
 } // namespace
@@ -331,6 +360,7 @@ int runEditorWindow(const EditorWindowOptions& options, std::ostream& err) {
         Loop loop(window, options, err);
         if (saved) loop.restoreWorkspace(saved->state);
         if (!workspaceProblem.empty()) loop.report(workspaceProblem);
+        if (!imgui.problem().empty()) loop.report(imgui.problem());
         result = loop.run();
         loop.saveWorkspaceTo(paths.workspace());
     } catch (const RenderError& e) {

@@ -78,15 +78,20 @@ std::string SetPropertyCommand::label() const {
     const auto withValue = [&](std::string what) { return value.empty() ? what : what + " " + value; };
     const std::string_view path = path_;
     // "kd 0.43 (green_paint)", "key position [1, 2, 3]", "Assign blue_paint to Left": what the user changed.
-    if (path.starts_with("materials.")) {
-        const std::string_view rest = path.substr(10);
-        const auto dot = rest.rfind('.');
-        if (dot != std::string_view::npos && findField(materialFields(), rest.substr(dot + 1)))
-            return withValue(std::string(rest.substr(dot + 1))) + " (" + printable(rest.substr(0, dot), 60) + ")";
-        return "Material " + printable(rest, 60);
+    // Read as the newest version reads paths; a version-2 path with dots in an id reads close enough.
+    if (const std::optional<IdPath> m = splitIdPath(path, "materials")) {
+        const std::string id = printable(m->id, 60);
+        if (m->rest == "name" && value_.is_string()) return "Rename material " + id + " to " + printable(value_.get<std::string>(), 60);
+        if (!m->rest.empty() && findField(materialFields(), m->rest)) return withValue(m->rest) + " (" + id + ")";
+        // A version-2 path whose id holds dots: its field is after the last dot.
+        const std::string_view bare = path.substr(std::string_view("materials.").size());
+        const auto dot = bare.rfind('.');
+        if (path.starts_with("materials.") && dot != std::string_view::npos && findField(materialFields(), bare.substr(dot + 1)))
+            return withValue(std::string(bare.substr(dot + 1))) + " (" + printable(bare.substr(0, dot), 60) + ")";
+        return "Material " + printable(m->id + (m->rest.empty() ? "" : "." + m->rest), 60);
     }
-    if (path.starts_with("model.assign.")) {
-        const std::string part = printable(path.substr(13), 60);
+    if (const std::optional<IdPath> a = splitIdPath(path, "model.assign")) {
+        const std::string part = printable(a->id, 60);
         return value_.is_null() ? "Unassign " + part : "Assign " + value + " to " + part;
     }
     std::string words(path);

@@ -373,6 +373,25 @@ void checkPropertyValue(std::string_view path, const Json& value, const Place& p
     setPropertyChecked(scratch, path, value, place, Combinations::Unchecked);
 }
 
+std::optional<IdPath> splitIdPath(std::string_view path, std::string_view collection) {
+    if (!path.starts_with(collection)) return std::nullopt;
+    std::string_view rest = path.substr(collection.size());
+    if (rest.starts_with("[")) {
+        static const JsonContext quiet{};
+        try {
+            const std::optional<QuotedId> q = quotedId(rest, path, Place(quiet, ""));
+            return IdPath{q->id, std::string(q->rest)};
+        } catch (const InputError&) {
+            return std::nullopt;
+        }
+    }
+    if (!rest.starts_with(".")) return std::nullopt;
+    rest.remove_prefix(1);
+    if (collection == "model.assign") return IdPath{std::string(rest), {}}; // a part name is the whole rest
+    const Segments s = split(rest);
+    return IdPath{std::string(s.head), std::string(s.rest)};
+}
+
 bool idNeedsBrackets(std::string_view id) { return id.empty() || id.find_first_of(".[]\"") != std::string_view::npos; }
 
 bool isViewPath(std::string_view path) {

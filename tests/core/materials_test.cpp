@@ -442,6 +442,8 @@ TEST(HistoryLabels, SayWhatChangedAsAPersonReadsIt) {
     const auto label = [](const std::string& path, const Json& value) { return SetPropertyCommand(path, value).label(); };
     EXPECT_EQ(label("materials.green_paint.kd", 0.42500001192092896), "kd 0.425 (green_paint)");
     EXPECT_EQ(label("materials.Material.001.Od", Json::array({0.1, 0.2, 0.30000001192092896})), "Od [0.1, 0.2, 0.3] (Material.001)");
+    EXPECT_EQ(label(materialPath("a.b", "ks"), 0.5), "ks 0.5 (a.b)");
+    EXPECT_EQ(label(materialPath("tallBox", "name"), "Glossy teal"), "Rename material tallBox to Glossy teal");
     EXPECT_EQ(label("materials.Material.001", Json{{"kd", 1}}), "Material Material.001");
     EXPECT_EQ(label("model.assign.Left", "blue_paint"), "Assign blue_paint to Left");
     EXPECT_EQ(label("model.assign.Left", nullptr), "Unassign Left");

@@ -256,7 +256,7 @@ TEST_F(EditorUiTest, PlayingASessionBackInTheWindow) {
     phong::test::writeText(dir / "s.json", R"({"format":"phong-session","version":1,"events":[
         {"op":"set","path":"material.kd","value":0.25},{"op":"set","path":"shading","value":"gouraud"}]})");
     h().show(PanelId::Session);
-    h().replaceText("session.path", (dir / "s.json").string());
+    h().replaceText("session.playback_path", (dir / "s.json").string());
     h().click("session.open");
     ASSERT_NE(h().context().playback.player, nullptr);
     h().context().playback.player->step(h().context().document);
@@ -1245,8 +1245,10 @@ TEST_F(EditorUiTest, TheMaterialPanelShowsTheAlbedoAndNormalisingIsAnUndoableSce
     EXPECT_TRUE(h().rects().count("material.energy_warning")); // the seed's equation: pi kd Od
     const Material& m = h().scene().material();
     EXPECT_NEAR(h().context().energy.atNormal.r, directionalAlbedo(m, ShadingModel::Phong, false, 0.0f).r, 1e-6f);
+    h().show(PanelId::Lighting); // a scene setting: it sits with the lights
     h().click("normalize_energy");
     EXPECT_TRUE(h().scene().normalizeEnergy);
+    h().show(PanelId::Material);
     h().frame();
     // Normalised, the lobes return kd Od + ks Os at normal incidence: 0.8 * 0.8 + 0.5 is still over 1.
     EXPECT_NEAR(h().context().energy.atNormal.r, m.kd * m.Od.r + m.ks * m.Os.r, 1e-3f);

@@ -5,6 +5,7 @@
 #include "xvfb_server.h"
 
 #include <cstdio>
+#include <sys/stat.h>
 #include <gtest/gtest.h>
 #include <sstream>
 
@@ -115,4 +116,20 @@ TEST(WindowSmoke, TheWindowOpensAtTheSizeItWasLeftAt) {
     const Image image = readPng(shot);
     EXPECT_EQ(image.width, 900);
     EXPECT_EQ(image.height, 640);
+}
+
+// ImGui's own fopen would block on a FIFO: the window starts anyway, says so and leaves it a FIFO.
+TEST(WindowSmoke, StartsWhenImguiIniIsAFifo) {
+    phong::test::XvfbServer xvfb(1400, 900);
+    if (!xvfb.ok()) GTEST_SKIP() << xvfb.error();
+    TempDir home;
+    const std::filesystem::path config = home / "config" / "phong-editor";
+    std::filesystem::create_directories(config);
+    ASSERT_EQ(::mkfifo((config / "imgui.ini").c_str(), 0600), 0);
+    const std::string shot = (home / "window.png").string();
+    ASSERT_EQ(phong::test::runWithDisplay(xvfb.display(), home.path().string(),
+                                          {kEditor, "--fresh", "--screenshot", shot, "--quit-after-frames", "6"}),
+              0);
+    EXPECT_TRUE(std::filesystem::exists(shot));
+    EXPECT_EQ(std::filesystem::status(config / "imgui.ini").type(), std::filesystem::file_type::fifo);
 }

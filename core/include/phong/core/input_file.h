@@ -11,7 +11,7 @@
 
 namespace phong {
 
-enum class InputKind { JsonText, Mtl, Obj, Image, Shader };
+enum class InputKind { JsonText, Mtl, Obj, Image, Shader, UiSettings };
 
 struct InputKindInfo {
     InputKind kind;
@@ -21,12 +21,13 @@ struct InputKindInfo {
 
 inline constexpr std::uint64_t kMiB = 1024ull * 1024ull;
 
-inline constexpr std::array<InputKindInfo, 5> kInputKinds{{
+inline constexpr std::array<InputKindInfo, 6> kInputKinds{{
     {InputKind::JsonText, "JSON", 64 * kMiB},    // sessions, presets, scenes, the autosave
     {InputKind::Mtl, "MTL", 64 * kMiB},      // material libraries
     {InputKind::Obj, "OBJ", 4096 * kMiB},    // models: a 2-million-triangle scan is about 150 MiB
     {InputKind::Image, "PNG", 256 * kMiB},   // goldens, references
     {InputKind::Shader, "GLSL", 4 * kMiB},   // --shader-dir files
+    {InputKind::UiSettings, "ImGui settings", 1 * kMiB}, // imgui.ini: window places ImGui keeps
 }};
 
 const InputKindInfo& inputKindInfo(InputKind kind);

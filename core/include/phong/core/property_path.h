@@ -21,6 +21,7 @@
 #include "phong/core/json_place.h"
 #include "phong/core/scene.h"
 
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -46,6 +47,13 @@ void checkPropertyValue(std::string_view path, const Json& value, const Place& p
 // True for the paths that change how the scene is looked at rather than what it is: the camera,
 // the debug view and the output encoding. Edits of them are recorded but are not undo steps.
 bool isViewPath(std::string_view path);
+
+// The id and the rest of a path under `collection` ("materials", "model.assign"), read as the
+// newest version reads it (a bracketed id, or up to the first dot); nothing for another path.
+struct IdPath {
+    std::string id, rest;
+};
+std::optional<IdPath> splitIdPath(std::string_view path, std::string_view collection);
 
 // Whether an id is written bracketed in a path (it holds '.', '[', ']' or '"', or is empty).
 bool idNeedsBrackets(std::string_view id);

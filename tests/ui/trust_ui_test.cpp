@@ -1,0 +1,264 @@
+// The window's side of issue 19: nothing lost at quit or on a save, a file's ids before the
+// editor's, one name for a material everywhere, popups shown without further input, lights a
+// user can tell apart, the file browser's recent list read safely, and every warning kept.
+#include "edit_widgets.h"
+#include "file_actions.h"
+#include "render/gl_test.h"
+#include "support/test_paths.h"
+#include "ui_harness.h"
+
+#include "phong/core/preset.h"
+#include "phong/core/property_path.h"
+#include "phong/core/session.h"
+
+#include <gtest/gtest.h>
+#include <imgui_internal.h>
+
+using namespace phong;
+using phong::test::TempDir;
+using phong::test::UiHarness;
+using phong::test::writeText;
+using phong::test::readText;
+
+namespace {
+
+const std::filesystem::path kThreeMaterials = std::filesystem::path(PHONG_TEST_FIXTURES_DIR) / "obj" / "three_materials.obj";
+
+class TrustUiTest : public phong::test::GlTest {
+protected:
+    void SetUp() override {
+        GlTest::SetUp();
+        if (IsSkipped()) return;
+        harness = std::make_unique<UiHarness>(home);
+    }
+    void TearDown() override { harness.reset(); }
+    UiHarness& h() { return *harness; }
+    EditorContext& c() { return harness->context(); }
+
+    TempDir home;
+    std::unique_ptr<UiHarness> harness;
+};
+
+// Whether the innermost open popup is in what the last frame drew (not held back to be measured).
+bool openPopupDrawn() {
+    const ImGuiContext& g = *ImGui::GetCurrentContext();
+    if (g.OpenPopupStack.Size == 0 || !g.OpenPopupStack.back().Window) return false;
+    const ImDrawList* list = g.OpenPopupStack.back().Window->DrawList;
+    const ImDrawData& data = *ImGui::GetDrawData();
+    for (int i = 0; i < data.CmdListsCount; ++i)
+        if (data.CmdLists[i] == list) return true;
+    return false;
+}
+
+} // namespace
+
+TEST_F(TrustUiTest, AStoppedRecordingIsListedAtQuitWithAnEditedPreset) {
+    Material draft;
+    draft.name = "Draft";
+    c().userPresets.save(draft);
+    c().userPresetsStale = true;
+    h().show(PanelId::Presets);
+    h().scrollIntoView("user.Draft");
+    h().click("user.Draft");
+    c().document.startRecording();
+    h().show(PanelId::Material);
+    h().dragAcross("materials.default.kd", 0.2f, 0.45f);
+    c().document.stopRecording(); // Stop: the events are still only in memory
+    const UnsavedWork work = c().unsavedWork();
+    EXPECT_EQ(work.recordingEvents, 1u);
+    EXPECT_EQ(work.presets.size(), 1u); // both in the one dialog
+    c().requestQuit();
+    EXPECT_FALSE(c().quitConfirmed);
+    EXPECT_EQ(c().pending.kind, Confirmation::Kind::QuitWithUnsavedWork);
+}
+
+TEST_F(TrustUiTest, SaveSessionAsksBeforeReplacingAnotherFile) {
+    const std::filesystem::path file = home / "a.json";
+    writeText(file, "the user's older session");
+    c().document.startRecording();
+    h().dragAcross("materials.default.kd", 0.2f, 0.45f);
+    h().show(PanelId::Session);
+    h().replaceText("session.path", file.string());
+    h().click("session.save");
+    h().frame(2);
+    EXPECT_EQ(readText(file), "the user's older session"); // asked, not written
+    h().click("confirm.cancel");
+    EXPECT_EQ(readText(file), "the user's older session");
+    h().click("session.save");
+    h().frame(2);
+    h().click("confirm.yes");
+    EXPECT_EQ(loadSession(file).events.size(), 1u);
+    // Saving the same recording there again replaces what it wrote itself: no question.
+    h().dragAcross("materials.default.ks", 0.2f, 0.45f);
+    h().click("session.save");
+    h().frame(2);
+    EXPECT_EQ(c().pending.kind, Confirmation::Kind::None);
+    EXPECT_EQ(loadSession(file).events.size(), 2u);
+}
+
+TEST_F(TrustUiTest, OpeningASessionForPlaybackDoesNotMakeItTheFileASaveWrites) {
+    const std::filesystem::path played = home / "played.json";
+    saveSession(played, Session{defaultScene(), {}});
+    const std::string before = c().sessionPath;
+    openSession(c(), played);
+    h().frame(2);
+    EXPECT_EQ(c().playbackPath, played.string());
+    EXPECT_EQ(c().sessionPath, before);
+}
+
+TEST_F(TrustUiTest, OpeningAModelStartsFromItsOwnMaterialsAndTransformAndItsDefaultWins) {
+    writeText(home / "t.mtl", "newmtl default\nKd 1 1 1\nKa 0 0 0\nKs 0 0 0\n");
+    writeText(home / "t.obj", "mtllib t.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl default\nf 1 2 3\n");
+    openModel(c(), kThreeMaterials);
+    h().frame(2);
+    c().execute(std::make_unique<SetPropertyCommand>("transform.scale", 2.5));
+    openModel(c(), home / "t.obj");
+    h().frame(2);
+    EXPECT_EQ(c().document.scene().material("default").Od, glm::vec3(1.0f)); // the file's white, not the editor's red
+    EXPECT_EQ(c().document.scene().materials.size(), 1u);                      // no leftovers of the three-material model
+    EXPECT_EQ(c().document.scene().transform, Transform{});
+    h().key(UiHarness::kZ, /*ctrl=*/true); // one undo step brings the earlier model back whole
+    EXPECT_TRUE(c().document.scene().findMaterial("red_paint"));
+    EXPECT_EQ(c().document.scene().transform.scale, 2.5f);
+}
+
+TEST_F(TrustUiTest, AMaterialsNameIsShownEverywhereItIsOfferedAndSavingAPresetRenamesNothing) {
+    openModel(c(), kThreeMaterials);
+    h().frame(2);
+    h().click("materials.red_paint");
+    h().click("materials.rename");
+    h().frame();
+    h().replaceText("materials.rename.name", "Glossy teal");
+    PathBuffer label;
+    EXPECT_STREQ(label.materialLabel("red_paint", c().document.scene().material("red_paint")), "Glossy teal  (red_paint)");
+    // Saving the selected material as a preset writes a file and leaves the scene alone.
+    const Scene before = c().document.scene();
+    const std::size_t steps = c().document.history().size();
+    h().show(PanelId::Presets);
+    h().replaceText("presets.name", "Deep emerald");
+    h().click("presets.save");
+    EXPECT_TRUE(c().userPresets.contains("Deep emerald"));
+    EXPECT_EQ(c().document.scene(), before);
+    EXPECT_EQ(c().document.history().size(), steps);
+}
+
+// ImGui hides a new popup for its first frame to measure it; the window keeps drawing until it is
+// shown, so no mouse movement is needed to see a drop-down or a dialog.
+TEST_F(TrustUiTest, DropDownsAndDialogsAreDrawnAfterAClickWithNoFurtherInput) {
+    openModel(c(), kThreeMaterials);
+    h().frame(2);
+    struct Opener {
+        PanelId panel;
+        std::string widget;
+    };
+    const Opener openers[] = {{PanelId::View, "shading"},       {PanelId::View, "view"},
+                              {PanelId::View, "output"},        {PanelId::Lighting, "attenuation.mode"},
+                              {PanelId::Parts, "parts.Left.material"}, {PanelId::Parts, "materials.rename"}};
+    for (const Opener& o : openers) {
+        h().show(o.panel);
+        h().frameUntilSettled();
+        h().click(o.widget);
+        h().frameUntilSettled(); // as the window: draws while the next frame may show more, then blocks
+        EXPECT_TRUE(openPopupDrawn()) << o.widget << ": its popup is not drawn when the window would block";
+        h().key(UiHarness::kEscape); // closes a drop-down; a dialog's Cancel
+        if (ImGui::GetCurrentContext()->OpenPopupStack.Size > 0) ImGui::ClosePopupsExceptModals();
+        h().frameUntilSettled();
+    }
+}
+
+TEST_F(TrustUiTest, EscapeClosesAColourPicker) {
+    h().show(PanelId::Material);
+    h().frameUntilSettled();
+    const auto openPopups = [] { return ImGui::GetCurrentContext()->OpenPopupStack.Size; };
+    ASSERT_EQ(openPopups(), 0);
+    // The colour swatch right of Od's fields opens the picker.
+    const WidgetRect r = h().rect(materialPath("default", "Od"));
+    const float swatch = r.max.x - ImGui::CalcTextSize("Od diffuse").x - ImGui::GetStyle().ItemInnerSpacing.x - ImGui::GetFrameHeight() * 0.5f;
+    h().moveTo(ImVec2(swatch, (r.min.y + r.max.y) * 0.5f));
+    h().clickAt(ImVec2(swatch, (r.min.y + r.max.y) * 0.5f));
+    h().frameUntilSettled();
+    ASSERT_EQ(openPopups(), 1) << "the picker did not open";
+    h().key(UiHarness::kEscape);
+    h().frameUntilSettled();
+    EXPECT_EQ(openPopups(), 0);
+}
+
+TEST_F(TrustUiTest, AddedLightsArePlacedApartAndADragMovesTheSelectedOneWhereMarkersOverlap) {
+    h().show(PanelId::Lighting);
+    for (int i = 0; i < 3; ++i) h().click("lights.add");
+    const std::vector<PointLight>& lights = c().document.scene().lights;
+    ASSERT_EQ(lights.size(), 5u);
+    const float distance = glm::length(c().document.scene().camera.eye - c().document.scene().camera.target);
+    for (std::size_t a = 2; a < lights.size(); ++a)
+        for (std::size_t b = 0; b < a; ++b)
+            EXPECT_GT(glm::length(lights[a].position - lights[b].position), 0.05f * distance) << a << " and " << b;
+    // Two lights at one place: the selected one is the one dragged.
+    c().execute(std::make_unique<SetPropertyCommand>(lightPath(lights[3].id, "position"), toJson(lights[2].position)));
+    c().selectedLight = 3;
+    const glm::vec3 other = c().document.scene().lights[2].position;
+    const Scene& scene = c().document.scene();
+    const UiRect v = c().viewportRect;
+    const glm::vec4 clip = scene.camera.projection(v.w / v.h) * scene.camera.view() * glm::vec4(other, 1.0f);
+    const ImVec2 at(v.x + (clip.x / clip.w * 0.5f + 0.5f) * v.w, v.y + (0.5f - clip.y / clip.w * 0.5f) * v.h);
+    h().drag(at, ImVec2(at.x + 40.0f, at.y), 8);
+    EXPECT_EQ(c().document.scene().lights[2].position, other);   // the unselected one stays
+    EXPECT_NE(c().document.scene().lights[3].position, other);   // the selected one moved
+}
+
+TEST_F(TrustUiTest, TypingInADialogIsNotADrag) {
+    h().click("materials.rename");
+    h().frame();
+    h().click("materials.rename.name");
+    h().type("x");
+    EXPECT_TRUE(ImGui::GetIO().WantTextInput);
+    EXPECT_FALSE(h().ui().interacting()); // the viewport behind stays at full resolution
+    h().key(UiHarness::kEscape);
+}
+
+TEST_F(TrustUiTest, TheRecentListSkipsEmptyAndRelativePathsAndKeepsNamesThatAreNotUtf8) {
+    std::filesystem::create_directories(home / "state" / "phong-editor");
+    writeText(home / "state" / "recent.json",
+              R"({"format": "phong-recent", "version": 1, "files": ["", "relative.obj", {"hex": "2f746d702f41ff2e6f626a"}], "folders": [""]})");
+    h().key('O', /*ctrl=*/true); // once aborted in ImGui's assertion on an empty ID
+    h().frame(3);
+    const RecentFiles& recent = c().fileBrowser.recent;
+    ASSERT_EQ(recent.files.size(), 1u);
+    EXPECT_EQ(recent.files[0].string(), "/tmp/A\xff.obj");
+    EXPECT_TRUE(recent.folders.empty());
+    // Remembering a file whose name is not UTF-8 writes it back in the hex form.
+    const std::filesystem::path odd = home / "b\xfe.obj";
+    writeText(odd, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    c().fileBrowser.remember(odd);
+    EXPECT_NE(readText(c().fileBrowser.recentFile).find("\"hex\""), std::string::npos);
+    h().key(UiHarness::kEscape);
+}
+
+TEST_F(TrustUiTest, TheLoadersWarningsReachTheMessageLog) {
+    writeText(home / "m.obj", "mtllib ./missing.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl shiny\nf 1 2 3\n");
+    openModel(c(), home / "m.obj");
+    h().frame(2);
+    // The "Opened" line is the last message; the warnings before it are not lost.
+    EXPECT_EQ(c().messages.back().level, Message::Level::Info);
+    EXPECT_GE(c().unseenProblems, 2u);
+    h().click("messages.show");
+    h().frame(2);
+    EXPECT_TRUE(c().showMessages);
+    EXPECT_EQ(c().unseenProblems, 0u);
+    bool missing = false;
+    for (const Message& m : c().messages) missing |= m.text.find("missing.mtl") != std::string::npos;
+    EXPECT_TRUE(missing);
+    EXPECT_TRUE(h().rects().count("messages.log"));
+}
+
+TEST_F(TrustUiTest, HistoryLabelsSayWhatChangedInWords) {
+    openModel(c(), kThreeMaterials);
+    h().frame(2);
+    h().click("materials.red_paint");
+    h().click("materials.rename");
+    h().frame();
+    h().replaceText("materials.rename.name", "Glossy teal");
+    h().show(PanelId::History);
+    h().frame(2);
+    ASSERT_FALSE(c().historyLabels.empty());
+    EXPECT_EQ(c().historyLabels.back(), "Rename material red_paint to Glossy teal");
+}
