@@ -92,7 +92,9 @@ void EditorUi::menuBar() {
                         openPrimitive(c, p);
                 ImGui::EndMenu();
             }
-            if (ImGui::MenuItem("New scene")) {
+            const bool newScene = ImGui::MenuItem("New scene");
+            c.note("menu.file.new");
+            if (newScene) {
                 c.document.endEdit();
                 // One undo step back to everything the editor starts with.
                 c.execute(std::make_unique<CompositeCommand>("New scene", sceneDifference(c.document.scene(), starterScene())));

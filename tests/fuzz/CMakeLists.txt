@@ -12,3 +12,19 @@ foreach(target session preset scene property_path obj mtl)
             ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target} ${PHONG_FUZZ_SECONDS} ${CMAKE_CURRENT_BINARY_DIR}/artifacts)
   set_tests_properties(fuzz.${target} PROPERTIES TIMEOUT 600)
 endforeach()
+
+# The window's own files (recent, workspace, autosave), through the editor library's readers.
+add_executable(window_files_fuzz window_files_fuzz.cpp)
+target_link_libraries(window_files_fuzz PRIVATE phong::editor_ui phong::core phong::warnings)
+target_link_options(window_files_fuzz PRIVATE -fsanitize=fuzzer)
+add_test(NAME fuzz.window_files
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz_target.sh $<TARGET_FILE:window_files_fuzz>
+          ${CMAKE_CURRENT_SOURCE_DIR}/corpus/window_files ${PHONG_FUZZ_SECONDS} ${CMAKE_CURRENT_BINARY_DIR}/artifacts)
+set_tests_properties(fuzz.window_files PROPERTIES TIMEOUT 600)
+
+# The OBJ target again with inputs up to 4 MiB: what the quadratic reader hid from 64 KiB inputs
+# (100,000 faces around one position, 100,000 parts) is within its reach here.
+add_test(NAME fuzz.obj_large
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz_target.sh $<TARGET_FILE:obj_fuzz>
+          ${CMAKE_CURRENT_SOURCE_DIR}/corpus/obj ${PHONG_FUZZ_SECONDS} ${CMAKE_CURRENT_BINARY_DIR}/artifacts 4194304)
+set_tests_properties(fuzz.obj_large PROPERTIES TIMEOUT 600)

@@ -3,6 +3,7 @@
 // user can tell apart, the file browser's recent list read safely, and every warning kept.
 #include "edit_widgets.h"
 #include "file_actions.h"
+#include "headless.h"
 #include "render/gl_test.h"
 #include "support/test_paths.h"
 #include "ui_harness.h"
@@ -11,7 +12,10 @@
 #include "phong/core/property_path.h"
 #include "phong/core/session.h"
 
+#include <chrono>
 #include <gtest/gtest.h>
+#include <sstream>
+#include <thread>
 #include <imgui_internal.h>
 
 using namespace phong;
@@ -261,4 +265,35 @@ TEST_F(TrustUiTest, HistoryLabelsSayWhatChangedInWords) {
     h().frame(2);
     ASSERT_FALSE(c().historyLabels.empty());
     EXPECT_EQ(c().historyLabels.back(), "Rename material red_paint to Glossy teal");
+}
+
+// The README's walkthrough: a still made headless of a built-in preset, fitted in the window on
+// File > New, gives that preset back (the two scenes are one), with no warning.
+TEST_F(TrustUiTest, AStillMadeHeadlessIsFittedOnFileNewAsTheReadmeSays) {
+    StillOptions still;
+    still.common.size = {512, 512};
+    still.presets = {"Ruby"};
+    still.outFile = home / "ruby.png";
+    std::ostringstream out, err;
+    ASSERT_EQ(runStill(still, out, err), 0) << err.str();
+    c().execute(std::make_unique<SetPropertyCommand>("transform.scale", 0.5)); // something to start over from
+    h().clickAt(ImVec2(20.0f, 8.0f)); // File
+    h().frame();
+    h().click("menu.file.new");
+    EXPECT_EQ(c().document.scene().camera, starterScene().camera);
+    EXPECT_EQ(c().document.scene().lights, starterScene().lights);
+    h().show(PanelId::Fit);
+    c().fit.referencePath = still.outFile.string();
+    h().frame();
+    h().click("fit.start");
+    ASSERT_TRUE(c().fit.problem.empty()) << c().fit.problem;
+    for (int i = 0; i < 600 && (c().fit.running || c().fit.appliedFit == 0); ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        h().frame();
+    }
+    const EditorServices::FitStatus& status = c().services->fitStatus();
+    ASSERT_EQ(c().fit.appliedFit, 1u) << "the fit did not finish";
+    EXPECT_LT(status.result.rmse, 0.5);
+    EXPECT_EQ(status.warning, "");
+    EXPECT_NEAR(c().document.scene().material().n, findBuiltinMaterial("Ruby")->n, findBuiltinMaterial("Ruby")->n * 0.02f);
 }
