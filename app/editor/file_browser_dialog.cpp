@@ -78,13 +78,16 @@ std::optional<std::filesystem::path> drawListing(EditorContext& c) {
     FileBrowser& b = c.fileBrowser;
     const FolderEntry* doubleClicked = nullptr;
     for (const FolderEntry& entry : b.listing.entries) {
-        const bool selected = !entry.isFolder && b.text == entry.name;
+        // A folder is selected as "name/" in the field: Open (or Enter) then goes into it.
+        const bool selected = entry.isFolder ? b.text.size() == entry.name.size() + 1 && b.text.starts_with(entry.name) &&
+                                                   b.text.back() == '/'
+                                             : b.text == entry.name;
         if (ImGui::Selectable(entry.label.c_str(), selected,
                               ImGuiSelectableFlags_AllowDoubleClick | ImGuiSelectableFlags_DontClosePopups)) {
             if (ImGui::IsMouseDoubleClicked(0)) {
                 doubleClicked = &entry;
-            } else if (!entry.isFolder) {
-                b.text = entry.name;
+            } else {
+                b.text = entry.isFolder ? entry.name + "/" : entry.name;
                 b.textChanged();
             }
         }

@@ -46,13 +46,15 @@ void drawInspectorPanel(EditorContext& c) {
         s.pinned = true;
         s.x = x, s.y = y, s.width = width, s.height = height;
     }
-    if (!hovering) {
-        if (!s.pinned) {
-            ImGui::TextDisabled("Hover the viewport to read a pixel; click to pin it.");
-            return;
-        }
-        x = s.x, y = s.y, width = s.width, height = s.height;
+    if (!hovering && !s.pinned) {
+        ImGui::TextDisabled("Hover the viewport to read a pixel; click to pin it.");
+        return;
     }
+    // A pinned pixel stays in the panel while the pointer moves over the viewport: the hovered
+    // one is read beside it (its drawn value), and a click pins that one instead.
+    const int hoverX = x, hoverY = y, hoverWidth = width, hoverHeight = height;
+    const bool showingPinned = s.pinned;
+    if (showingPinned) x = s.x, y = s.y, width = s.width, height = s.height;
     // The probe draws the scene's depth and normals for one pixel: only when the pixel or the
     // scene changed, and the terms are worked out then.
     if (s.probedRevision != c.document.revision() || s.probedX != x || s.probedY != y || s.probedWidth != width ||
@@ -73,7 +75,7 @@ void drawInspectorPanel(EditorContext& c) {
             s.terms = inspectPoint(scene, materialId, s.surface.position, s.surface.normal);
         }
     }
-    if (!hovering) { // where the pinned pixel is, over the viewport
+    if (showingPinned) { // where the pinned pixel is, over the viewport
         const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
         const UiRect& r = c.viewportRect;
         const ImVec2 at(r.x + (static_cast<float>(x) + 0.5f) / scale.x, r.y + (static_cast<float>(height - 1 - y) + 0.5f) / scale.y);
@@ -86,11 +88,19 @@ void drawInspectorPanel(EditorContext& c) {
             overlay->AddLine(ImVec2(at.x, at.y + 2), ImVec2(at.x, at.y + arm), colour, thickness);
         }
     }
-    ImGui::Text("%s pixel %d, %d", hovering ? "Hovered" : "Pinned", x, height - 1 - y);
+    ImGui::Text("%s pixel %d, %d", showingPinned ? "Pinned" : "Hovered", x, height - 1 - y);
     c.note("inspector.pixel");
-    if (!hovering) {
+    if (showingPinned) {
         ImGui::SameLine();
         if (ImGui::SmallButton("Unpin")) s.pinned = false;
+        if (hovering) {
+            std::uint8_t under[3] = {0, 0, 0};
+            ImGui::SameLine();
+            if (c.services->drawnViewportPixel(hoverX, hoverY, hoverWidth, hoverHeight, under))
+                ImGui::TextDisabled("  hovered %d, %d: drawn %d %d %d (click to pin it)", hoverX, hoverHeight - 1 - hoverY, under[0],
+                                    under[1], under[2]);
+            c.note("inspector.hovered");
+        }
     }
     std::uint8_t drawn[3] = {0, 0, 0};
     const bool haveDrawn = c.services->drawnViewportPixel(x, y, width, height, drawn);

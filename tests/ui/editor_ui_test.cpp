@@ -1144,9 +1144,15 @@ TEST_F(EditorUiTest, TheInspectorReadsTheHoveredPixelAndAgreesWithTheDrawnOneThe
     h().frame();
     EXPECT_TRUE(h().context().inspector.pinned);
     EXPECT_TRUE(h().rects().count("inspector.reference"));
-    // Off the model: background, no terms.
+    // Pinned, it stays in the panel with the pointer over the viewport too; the hovered pixel is read beside it.
     h().moveTo(ImVec2(v.x + 8.0f, v.y + 8.0f));
     h().frame();
+    EXPECT_TRUE(h().context().inspector.surface.hit);
+    EXPECT_TRUE(h().rects().count("inspector.reference"));
+    EXPECT_TRUE(h().rects().count("inspector.hovered"));
+    // Unpinned, the hovered pixel is shown: off the model, background, no terms.
+    h().context().inspector.pinned = false;
+    h().frame(2);
     EXPECT_FALSE(h().context().inspector.surface.hit);
     EXPECT_FALSE(h().rects().count("inspector.reference"));
 }

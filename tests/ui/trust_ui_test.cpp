@@ -297,3 +297,17 @@ TEST_F(TrustUiTest, AStillMadeHeadlessIsFittedOnFileNewAsTheReadmeSays) {
     EXPECT_EQ(status.warning, "");
     EXPECT_NEAR(c().document.scene().material().n, findBuiltinMaterial("Ruby")->n, findBuiltinMaterial("Ruby")->n * 0.02f);
 }
+
+TEST_F(TrustUiTest, ASingleClickedFolderIsOpenedByOpen) {
+    std::filesystem::create_directories(home / "work" / "sub");
+    writeText(home / "work" / "sub" / "a.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    c().openPath = (home / "work" / "x.obj").string();
+    h().key('O', /*ctrl=*/true);
+    h().frame(2);
+    h().click("browser.entry.sub");
+    h().click("browser.ok");
+    h().frame(2);
+    EXPECT_EQ(c().fileBrowser.folder, home / "work" / "sub");
+    EXPECT_TRUE(c().fileBrowser.problem.empty()) << c().fileBrowser.problem;
+    h().key(UiHarness::kEscape);
+}
