@@ -21,6 +21,9 @@ void drawFitPanel(EditorContext& c);
 // Applies a fit that finished in the background (one undo step); called once a frame.
 void pollFit(EditorContext& c);
 void drawHelpWindow(EditorContext& c);
+// The drag-and-drop payload of a material (its id): from the materials list onto a part's row
+// or onto the model in the viewport.
+inline constexpr const char* kMaterialPayload = "PHONG_MATERIAL_ID";
 void drawMessageBar(EditorContext& c); // message_log.cpp
 void drawMessageLog(EditorContext& c);
 // The modal question of c.pending, if any.

@@ -12,7 +12,6 @@
 namespace phong {
 namespace {
 
-constexpr const char* kMaterialPayload = "PHONG_MATERIAL_ID";
 constexpr float kThumb = 18.0f;
 
 void assign(EditorContext& c, const std::string& part, const std::string& id) {

@@ -1,7 +1,10 @@
 #include "viewport_input.h"
 
+#include "panels.h"
+
 #include "phong/core/field_schema.h"
 #include "phong/core/framing.h"
+#include "phong/core/property_path.h"
 #include "phong/core/scene_json.h"
 
 #include <algorithm>
@@ -67,6 +70,8 @@ void setCamera(EditorContext& c, const Camera& camera) {
     c.execute(std::make_unique<SetPropertyCommand>("camera", toJson(camera)), EditMode::Continue);
 }
 
+void dropMaterialOnModel(EditorContext& c); // below, with the picking it shares
+
 } // namespace
 
 Camera ViewportInput::framed(const Scene& scene, const MeshData& mesh, float aspect) {
@@ -75,6 +80,7 @@ Camera ViewportInput::framed(const Scene& scene, const MeshData& mesh, float asp
 
 void ViewportInput::update(EditorContext& c) {
     const ImGuiIO& io = ImGui::GetIO();
+    dropMaterialOnModel(c);
     if (drag_ != Drag::None) {
         if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) drag(c, io.MouseDelta);
         if (!ImGui::IsMouseDown(ImGuiMouseButton_Left) && !ImGui::IsMouseDown(ImGuiMouseButton_Right) &&
@@ -196,19 +202,48 @@ void ViewportInput::end(EditorContext& c) {
     drag_ = Drag::None;
 }
 
-void ViewportInput::pick(EditorContext& c) {
+namespace {
+
+// The part drawn at `at` (UI pixels), or nullptr.
+const MeshPart* partAt(EditorContext& c, ImVec2 at) {
     const ImGuiIO& io = ImGui::GetIO();
     const ImVec2 scale = io.DisplayFramebufferScale;
     const UiRect& r = c.viewportRect;
     const int width = static_cast<int>(r.w * scale.x), height = static_cast<int>(r.h * scale.y);
-    // Framebuffer pixels of the viewport, origin bottom left: the pixel under the press.
-    const int x = static_cast<int>((pressedAt_.x - r.x) * scale.x);
-    const int y = height - 1 - static_cast<int>((pressedAt_.y - r.y) * scale.y);
+    // Framebuffer pixels of the viewport, origin bottom left.
+    const int x = static_cast<int>((at.x - r.x) * scale.x);
+    const int y = height - 1 - static_cast<int>((at.y - r.y) * scale.y);
     const int part = c.services->pickPart(x, y, width, height);
     const std::span<const MeshPart> parts = c.parts();
-    // Nothing under the cursor keeps the selection: a click beside the model is an orbit that did not move.
-    if (part >= 0 && static_cast<std::size_t>(part) < parts.size()) c.selectPart(parts[static_cast<std::size_t>(part)].name);
+    return part >= 0 && static_cast<std::size_t>(part) < parts.size() ? &parts[static_cast<std::size_t>(part)] : nullptr;
 }
+
+} // namespace
+
+void ViewportInput::pick(EditorContext& c) {
+    // Nothing under the cursor keeps the selection: a click beside the model is an orbit that did not move.
+    if (const MeshPart* part = partAt(c, pressedAt_)) c.selectPart(part->name);
+}
+
+namespace {
+
+// A material dragged from the list and let go over the model: the part under the cursor gets it,
+// as dropping it on the part's row does (one undo step).
+void dropMaterialOnModel(EditorContext& c) {
+    const ImGuiPayload* payload = ImGui::GetDragDropPayload();
+    const ImGuiIO& io = ImGui::GetIO();
+    if (!payload || !payload->IsDataType(kMaterialPayload) || !ImGui::IsMouseReleased(ImGuiMouseButton_Left)) return;
+    if (!c.viewportRect.contains(io.MousePos) || ImGui::IsWindowHovered(ImGuiHoveredFlags_AnyWindow)) return;
+    const std::string id(static_cast<const char*>(payload->Data), static_cast<std::size_t>(payload->DataSize));
+    if (const MeshPart* part = partAt(c, io.MousePos)) {
+        if (c.execute(std::make_unique<SetPropertyCommand>(assignPath(part->name), id))) {
+            c.selectedMaterial = id;
+            c.selectedPart = part->name;
+        }
+    }
+}
+
+} // namespace
 
 void ViewportInput::wheel(EditorContext& c, float amount) {
     const ImGuiIO& io = ImGui::GetIO();

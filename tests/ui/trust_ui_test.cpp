@@ -8,6 +8,7 @@
 #include "support/test_paths.h"
 #include "ui_harness.h"
 
+#include "phong/core/framing.h"
 #include "phong/core/preset.h"
 #include "phong/core/property_path.h"
 #include "phong/core/session.h"
@@ -310,4 +311,26 @@ TEST_F(TrustUiTest, ASingleClickedFolderIsOpenedByOpen) {
     EXPECT_EQ(c().fileBrowser.folder, home / "work" / "sub");
     EXPECT_TRUE(c().fileBrowser.problem.empty()) << c().fileBrowser.problem;
     h().key(UiHarness::kEscape);
+}
+
+// A material dragged from the list onto the model assigns it to the part under the cursor.
+TEST_F(TrustUiTest, AMaterialDroppedOnTheModelGoesToThePartUnderTheCursor) {
+    openModel(c(), kThreeMaterials);
+    h().frame(2);
+    const std::string before = c().document.scene().materialIdForPart("Middle", "");
+    ASSERT_NE(before, "blue_paint");
+    // The Middle object's centre is the scene's origin, which the framed camera looks at.
+    const Scene& scene = c().document.scene();
+    const UiRect v = c().viewportRect;
+    const glm::vec3 centre = modelSphere(scene, *c().meshes.find(scene.model)).centre;
+    const glm::vec4 clip = scene.camera.projection(v.w / v.h) * scene.camera.view() * glm::vec4(centre, 1.0f);
+    const ImVec2 at(v.x + (clip.x / clip.w * 0.5f + 0.5f) * v.w, v.y + (0.5f - clip.y / clip.w * 0.5f) * v.h);
+    h().show(PanelId::Parts);
+    h().scrollIntoView("materials.blue_paint");
+    const WidgetRect source = h().rect("materials.blue_paint");
+    h().drag(ImVec2((source.min.x + source.max.x) * 0.5f, (source.min.y + source.max.y) * 0.5f), at, 12);
+    EXPECT_EQ(c().document.scene().assign.count("Middle"), 1u);
+    EXPECT_EQ(c().document.scene().materialIdForPart("Middle", ""), "blue_paint");
+    h().key(UiHarness::kZ, /*ctrl=*/true);
+    EXPECT_EQ(c().document.scene().materialIdForPart("Middle", ""), before);
 }
