@@ -65,6 +65,9 @@ public:
     virtual std::string saveViewportScreenshot(const std::filesystem::path& path, int width, int height) = 0;
     // Reads the GLSL files again (developer option). Returns an error message, or "".
     virtual std::string reloadShaders() = 0;
+    // A preview of the PNG file at `path` for the file browser, read once per path (the last one
+    // asked for is kept), or null when it cannot be read. `width` and `height` get its size.
+    virtual ImTextureID imagePreview(const std::filesystem::path& path, int& width, int& height) = 0;
 };
 
 } // namespace phong

@@ -5,6 +5,8 @@
 #include "file_actions.h"
 #include "panels.h"
 
+#include "phong/core/input_file.h"
+
 #include <cstdio>
 #include <cstdlib>
 
@@ -133,9 +135,27 @@ void drawFileBrowser(EditorContext& c) {
     chosen = drawPlaces(c);
     ImGui::EndChild();
     ImGui::SameLine();
-    ImGui::BeginChild("listing", ImVec2(0, -footer), true);
+    // A PNG picked in the list (a fit's reference or mask) is shown beside it.
+    int previewWidth = 0, previewHeight = 0;
+    ImTextureID preview = nullptr;
+    if (lowerExtension(b.text) == ".png") {
+        std::error_code ec;
+        const std::filesystem::path picked = b.folder / b.text;
+        if (std::filesystem::is_regular_file(picked, ec)) preview = c.services->imagePreview(picked, previewWidth, previewHeight);
+    }
+    const float previewSide = preview ? std::min(220.0f * scale, ImGui::GetContentRegionAvail().x * 0.4f) : 0.0f;
+    ImGui::BeginChild("listing", ImVec2(preview ? -previewSide - ImGui::GetStyle().ItemSpacing.x : 0.0f, -footer), true);
     if (auto picked = drawListing(c)) chosen = picked;
     ImGui::EndChild();
+    if (preview) {
+        ImGui::SameLine();
+        ImGui::BeginGroup();
+        const float k = previewSide / static_cast<float>(std::max(previewWidth, previewHeight));
+        ImGui::Image(preview, ImVec2(static_cast<float>(previewWidth) * k, static_cast<float>(previewHeight) * k));
+        c.note("browser.preview");
+        ImGui::TextDisabled("%d x %d", previewWidth, previewHeight);
+        ImGui::EndGroup();
+    }
 
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.6f);

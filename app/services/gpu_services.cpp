@@ -147,6 +147,21 @@ std::string GpuServices::saveViewportScreenshot(const std::filesystem::path& pat
     }
 }
 
+ImTextureID GpuServices::imagePreview(const std::filesystem::path& path, int& width, int& height) {
+    if (path != previewPath_) { // a new file: read once, not per frame
+        previewPath_ = path;
+        previewOk_ = false;
+        try {
+            previewTexture_.upload(readPng(path));
+            previewOk_ = true;
+        } catch (const std::exception&) {
+            // Not a readable PNG: no preview, and the browser says nothing more (Open reports it).
+        }
+    }
+    width = previewTexture_.width(), height = previewTexture_.height();
+    return previewOk_ ? textureId(previewTexture_) : nullptr;
+}
+
 std::string GpuServices::reloadShaders() {
     try {
         renderer_.reloadShaders();

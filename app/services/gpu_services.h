@@ -24,6 +24,7 @@ public:
     bool drawnViewportPixel(int x, int y, int width, int height, std::uint8_t rgb[3]) override;
     std::string startFit(const FitRequest& request) override;
     const FitStatus& fitStatus() override;
+    ImTextureID imagePreview(const std::filesystem::path& path, int& width, int& height) override;
     void cancelFit() override { fitJob_.cancel(); }
     std::string saveViewportScreenshot(const std::filesystem::path& path, int width, int height) override;
     std::string reloadShaders() override;
@@ -49,7 +50,9 @@ private:
         Image reference, mask;
     };
     FitCheck fitCheck_;
-    ImageTexture referenceTexture_, differenceTexture_;
+    ImageTexture referenceTexture_, differenceTexture_, previewTexture_;
+    std::filesystem::path previewPath_; // the file previewTexture_ shows (empty: none)
+    bool previewOk_ = false;
 };
 
 } // namespace phong

@@ -4,6 +4,7 @@
 #include "edit_widgets.h"
 #include "file_actions.h"
 #include "headless.h"
+#include "panels.h"
 #include "render/gl_test.h"
 #include "support/test_paths.h"
 #include "ui_harness.h"
@@ -333,4 +334,20 @@ TEST_F(TrustUiTest, AMaterialDroppedOnTheModelGoesToThePartUnderTheCursor) {
     EXPECT_EQ(c().document.scene().materialIdForPart("Middle", ""), "blue_paint");
     h().key(UiHarness::kZ, /*ctrl=*/true);
     EXPECT_EQ(c().document.scene().materialIdForPart("Middle", ""), before);
+}
+
+TEST_F(TrustUiTest, APngPickedInTheFileBrowserIsPreviewed) {
+    Image picture(40, 20);
+    for (std::size_t i = 0; i < picture.rgb.size(); ++i) picture.rgb[i] = static_cast<std::uint8_t>(i % 251);
+    writePng(home / "ref.png", picture);
+    c().fit.referencePath = (home / "x.png").string();
+    openFileBrowser(c(), BrowseFor::FitReference, c().fit.referencePath);
+    h().frame(2);
+    EXPECT_FALSE(h().rects().count("browser.preview"));
+    h().click("browser.entry.ref.png");
+    h().frame(2);
+    ASSERT_TRUE(h().rects().count("browser.preview"));
+    const WidgetRect r = h().rect("browser.preview");
+    EXPECT_NEAR((r.max.x - r.min.x) / (r.max.y - r.min.y), 2.0f, 0.05f); // the picture's aspect
+    h().key(UiHarness::kEscape);
 }
