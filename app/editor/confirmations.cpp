@@ -4,6 +4,8 @@
 #include "file_actions.h"
 #include "panels.h"
 
+#include <cmath>
+
 namespace phong {
 namespace {
 
@@ -99,7 +101,35 @@ void askDeletePreset(EditorContext& c) {
 
 } // namespace
 
+// A model read in the background: its file, how long so far, and Cancel (the scene stays).
+void drawModelLoading(EditorContext& c) {
+    constexpr const char* kLoading = "Opening a model###loading";
+    if (!c.loading.active()) {
+        if (ImGui::IsPopupOpen(kLoading) && ImGui::BeginPopupModal(kLoading)) { // done: the dialog goes
+            ImGui::CloseCurrentPopup();
+            ImGui::EndPopup();
+        }
+        return;
+    }
+    if (!ImGui::IsPopupOpen(kLoading)) ImGui::OpenPopup(kLoading);
+    if (!ImGui::BeginPopupModal(kLoading, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+    ImGui::Text("Reading %s (%.0f MiB)", c.loading.path.filename().c_str(), static_cast<double>(c.loading.bytes) / (1024.0 * 1024.0));
+    const double seconds = ImGui::GetTime() - c.loading.startedAt;
+    // The reader says nothing of how far it is: a bar that moves shows it is working.
+    const float sweep = static_cast<float>(std::fmod(seconds, 2.0) / 2.0);
+    ImGui::ProgressBar(sweep, ImVec2(320.0f * uiScale(), 0.0f), "");
+    ImGui::SameLine();
+    ImGui::Text("%.1f s", seconds);
+    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) {
+        cancelModelLoad(c);
+        ImGui::CloseCurrentPopup();
+    }
+    c.note("loading.cancel");
+    ImGui::EndPopup();
+}
+
 void drawConfirmations(EditorContext& c) {
+    drawModelLoading(c);
     if (c.pending.kind == Confirmation::Kind::None) return;
     if (!ImGui::IsPopupOpen(kTitle)) ImGui::OpenPopup(kTitle);
     if (!ImGui::BeginPopupModal(kTitle, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;

@@ -15,6 +15,7 @@
 
 #include <array>
 #include <deque>
+#include <future>
 #include <memory>
 #include <set>
 #include <span>
@@ -146,6 +147,23 @@ struct UnsavedWork {
     bool any() const { return recordingEvents > 0 || !presets.empty(); }
 };
 
+// A model file read on a worker thread (file_actions.h, openModel): a large file must not
+// freeze the window. The UI shows it with Cancel and applies it when it is done.
+struct ModelLoad {
+    struct Result {
+        std::shared_ptr<const MeshData> mesh;
+        MaterialMap materials;
+        Diagnostics diagnostics;
+        std::string error; // the InputError's message when the file could not be read
+    };
+    std::filesystem::path path;
+    ModelSource model;
+    std::uintmax_t bytes = 0;
+    double startedAt = 0.0; // ImGui time
+    std::future<Result> result;
+    bool active() const { return result.valid(); }
+};
+
 // A session opened for playback in the window.
 struct Playback {
     std::shared_ptr<const Session> session;
@@ -188,6 +206,8 @@ struct EditorContext {
     ShortcutKeys keys;
     std::deque<Message> messages;
     Playback playback;
+    ModelLoad loading;                       // a model being read in the background, if any
+    std::vector<std::future<ModelLoad::Result>> cancelledLoads; // finishing unseen, then dropped
     int selectedLight = -1;
     // The material the Material panel edits and presets apply to, and the part picked last
     // (outlined in the viewport; empty for none). Kept valid by EditorUi each frame.

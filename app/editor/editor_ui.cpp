@@ -174,6 +174,7 @@ FrameRequests EditorUi::frame() {
     applyUiScale(); // before the first window of the frame
     advancePlayback(c);
     pollFit(c);
+    pollModelLoad(c);
     menuBar();
     keepSelectionValid(c);
     drawWorkspace(c);

@@ -25,7 +25,7 @@ public:
     EditorContext& context() { return context_; }
     const Scene& scene() const { return context_.document.scene(); }
     // Something is moving (a playing session, a fit's progress): the window should keep drawing instead of waiting.
-    bool animating() const { return context_.playback.playing || context_.fit.running; }
+    bool animating() const { return context_.playback.playing || context_.fit.running || context_.loading.active(); }
     // A drag is in progress (a widget held, or the viewport's camera, model or light): the window
     // may draw the viewport at a reduced resolution meanwhile.
     bool interacting() const;

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <optional>
 
 namespace phong {
@@ -53,12 +54,12 @@ std::optional<std::size_t> loadFramed(EditorContext& c, const ModelSource& model
 
 } // namespace
 
-void openModel(EditorContext& c, const std::filesystem::path& path) {
-    guarded(c, [&] {
-        const ModelSource model{Primitive::Sphere, std::filesystem::absolute(path).lexically_normal().string()};
-        Diagnostics d;
-        const auto mesh = c.meshes.get(model, &d); // load first: a broken file changes nothing
-        MaterialMap materials = modelMaterials(model, &d);
+namespace {
+
+// What opening a model does once its mesh and materials are read, on the UI thread.
+void applyLoadedModel(EditorContext& c, const std::filesystem::path& path, const ModelSource& model,
+                      const std::shared_ptr<const MeshData>& mesh, MaterialMap materials, const Diagnostics& d) {
+    {
         c.postWarnings(d);
         const std::size_t brought = materials.size();
         if (const std::optional<std::size_t> replaced = loadFramed(c, model, *mesh, std::move(materials)))
@@ -67,7 +68,66 @@ void openModel(EditorContext& c, const std::filesystem::path& path) {
                                              std::to_string(brought) + " materials), in place of the scene's " +
                                              std::to_string(*replaced) + (*replaced == 1 ? " material" : " materials") +
                                              " (Ctrl+Z brings them back)");
+    }
+}
+
+} // namespace
+
+void openModel(EditorContext& c, const std::filesystem::path& path) {
+    guarded(c, [&] {
+        const ModelSource model{Primitive::Sphere, std::filesystem::absolute(path).lexically_normal().string()};
+        std::error_code ec;
+        const std::uintmax_t bytes = std::filesystem::is_regular_file(path, ec) ? std::filesystem::file_size(path, ec) : 0;
+        if (bytes > kBackgroundLoadBytes && !c.meshes.find(model)) {
+            if (c.loading.active()) cancelModelLoad(c); // the newer request wins
+            c.loading.path = path;
+            c.loading.model = model;
+            c.loading.bytes = bytes;
+            c.loading.startedAt = ImGui::GetTime();
+            // The worker reads only the file: it touches nothing of the editor's.
+            c.loading.result = std::async(std::launch::async, [model] {
+                ModelLoad::Result r;
+                try {
+                    r.mesh = std::make_shared<const MeshData>(loadObj(model.objPath, &r.diagnostics, model.creaseDeg).mesh);
+                    r.materials = modelMaterials(model, &r.diagnostics);
+                } catch (const InputError& e) {
+                    r.error = e.what();
+                } catch (const std::exception& e) {
+                    r.error = std::string("unexpected error: ") + e.what();
+                }
+                return r;
+            });
+            return;
+        }
+        Diagnostics d;
+        const auto mesh = c.meshes.get(model, &d); // load first: a broken file changes nothing
+        MaterialMap materials = modelMaterials(model, &d);
+        applyLoadedModel(c, path, model, mesh, std::move(materials), d);
     });
+}
+
+void pollModelLoad(EditorContext& c) {
+    // Cancelled loads finish on their own; their results are dropped once they are in.
+    std::erase_if(c.cancelledLoads, [](std::future<ModelLoad::Result>& f) {
+        return f.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+    });
+    if (!c.loading.active() || c.loading.result.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+    ModelLoad::Result r = c.loading.result.get();
+    const std::filesystem::path path = c.loading.path;
+    const ModelSource model = c.loading.model;
+    if (!r.error.empty()) {
+        c.postWarnings(r.diagnostics);
+        c.post(Message::Level::Error, r.error); // the scene stays as it was
+        return;
+    }
+    c.meshes.put(model, r.mesh);
+    guarded(c, [&] { applyLoadedModel(c, path, model, r.mesh, std::move(r.materials), r.diagnostics); });
+}
+
+void cancelModelLoad(EditorContext& c) {
+    if (!c.loading.active()) return;
+    c.post(Message::Level::Info, "Stopped opening " + c.loading.path.string() + "; the scene is as it was");
+    c.cancelledLoads.push_back(std::move(c.loading.result));
 }
 
 void openPrimitive(EditorContext& c, Primitive primitive) {

@@ -10,7 +10,13 @@ namespace phong {
 
 // Dispatches on the file: .obj (model), .mtl (material), .json (preset or session by "format").
 void openFile(EditorContext& c, const std::filesystem::path& path);
+// A file over kBackgroundLoadBytes is read on a worker thread while the window draws on (a
+// "Loading" dialog with Cancel; pollModelLoad applies it); a smaller one at once.
+inline constexpr std::uintmax_t kBackgroundLoadBytes = 16ull * 1024 * 1024;
 void openModel(EditorContext& c, const std::filesystem::path& path);
+// Called once a frame: applies a background load that has finished (one undo step, as openModel).
+void pollModelLoad(EditorContext& c);
+void cancelModelLoad(EditorContext& c);
 void openPresetFile(EditorContext& c, const std::filesystem::path& path);
 // For playback: it replaces the scene and its history, so with edits in the history it asks first
 // (`confirmed` is the user's yes).

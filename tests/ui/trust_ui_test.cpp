@@ -351,3 +351,41 @@ TEST_F(TrustUiTest, APngPickedInTheFileBrowserIsPreviewed) {
     EXPECT_NEAR((r.max.x - r.min.x) / (r.max.y - r.min.y), 2.0f, 0.05f); // the picture's aspect
     h().key(UiHarness::kEscape);
 }
+
+// A model over kBackgroundLoadBytes is read on a worker: the UI draws on meanwhile, shows Cancel,
+// and applies the model when it is in; a cancelled load changes nothing.
+TEST_F(TrustUiTest, ALargeModelLoadsInTheBackgroundWithCancel) {
+    const std::filesystem::path big = home / "big.obj";
+    {
+        std::string text;
+        text.reserve(kBackgroundLoadBytes + (1 << 20));
+        for (int i = 0; text.size() <= kBackgroundLoadBytes; ++i) {
+            const std::string x = std::to_string(i);
+            text += "v " + x + " 0 0\nv " + x + " 1 0\nv " + x + ".5 0 1\nf -3 -2 -1\n";
+        }
+        writeText(big, text);
+    }
+    const Scene before = c().document.scene();
+    openModel(c(), big);
+    EXPECT_TRUE(c().loading.active());
+    EXPECT_EQ(c().document.scene(), before); // nothing yet: the window goes on drawing
+    EXPECT_TRUE(h().ui().animating());
+    h().frame(2);
+    h().click("loading.cancel");
+    EXPECT_FALSE(c().loading.active());
+    for (int i = 0; i < 300 && !c().cancelledLoads.empty(); ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        h().frame();
+    }
+    EXPECT_EQ(c().document.scene(), before); // cancelled: the scene is as it was
+    openModel(c(), big);
+    for (int i = 0; i < 600 && c().loading.active(); ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        h().frame();
+    }
+    h().frame(2);
+    EXPECT_EQ(c().document.scene().model.objPath, std::filesystem::absolute(big).lexically_normal().string());
+    EXPECT_FALSE(h().rects().count("loading.cancel"));
+    h().key(UiHarness::kZ, /*ctrl=*/true); // one undo step, as a small model's
+    EXPECT_EQ(c().document.scene().model, before.model);
+}

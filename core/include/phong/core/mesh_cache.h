@@ -16,6 +16,8 @@ public:
     std::shared_ptr<const MeshData> get(const ModelSource& model, Diagnostics* diagnostics = nullptr);
     // The mesh for `model` if it is loaded already, else null; reads nothing.
     const MeshData* find(const ModelSource& model) const;
+    // Keeps a mesh loaded elsewhere (on a worker thread) as `model`'s.
+    void put(const ModelSource& model, std::shared_ptr<const MeshData> mesh) { entries_[model] = std::move(mesh); }
 
 private:
     // Ordered by what decides the mesh (not useMtl), so a lookup (every frame, from the panels)
