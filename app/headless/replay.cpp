@@ -53,6 +53,7 @@ int runReplay(const ReplayOptions& options, std::ostream& out, std::ostream& err
                 throw InputError(located(options.session.string(), e.what()));
             }
         }
+        warnAboutUnknownParts(session, preloaded, options.session.string(), diagnostics);
         if (options.inspect && (options.inspect->x < 0 || options.inspect->y < 0 || options.inspect->x >= options.common.size.width ||
                                 options.inspect->y >= options.common.size.height))
             throw InputError("--inspect " + std::to_string(options.inspect->x) + "," + std::to_string(options.inspect->y) +

@@ -206,6 +206,30 @@ std::vector<ModelSource> modelsShownBy(const Session& session) {
     return models;
 }
 
+void warnAboutUnknownParts(const Session& session, const MeshCache& meshes, const std::string& file, Diagnostics& diagnostics) {
+    std::set<std::pair<std::string, std::string>> said; // (model, part)
+    const auto check = [&](const Scene& scene, const std::string& where) {
+        const MeshData* mesh = meshes.find(scene.model);
+        if (!mesh) return;
+        for (const auto& [part, id] : scene.assign) {
+            const bool known = std::any_of(mesh->parts.begin(), mesh->parts.end(), [&](const MeshPart& p) { return p.name == part; });
+            const std::string model = scene.model.isObj() ? scene.model.objPath : std::string(toString(scene.model.primitive));
+            if (!known && said.insert({model, part}).second)
+                diagnostics.warn(located(file, located(where, "model.assign names the part " + quote(printable(part, 60)) +
+                                                             ", which " + printable(model, 120) + " does not have; it changes nothing")));
+        }
+    };
+    check(session.scene, "scene");
+    Document scratch(session.scene, [] { return 0.0; });
+    SessionPlayer player(std::make_shared<const Session>(session));
+    player.rewind(scratch);
+    while (!player.done()) {
+        const std::string where = "events[" + std::to_string(player.position()) + "]";
+        player.step(scratch);
+        check(scratch.scene(), where);
+    }
+}
+
 Session loadSession(const std::filesystem::path& path, Diagnostics* diagnostics) {
     const Json root = readJsonFile(path);
     const JsonContext context{path.string(), path.parent_path(), diagnostics};

@@ -257,6 +257,13 @@ case $case_name in
     grep -q '"scaled_by":3' out.txt || fail "not scaled: $(cat out.txt)"
     grep -q '"warning":null' out.txt || fail "a scaled fit warned: $(cat out.txt)"
     ;;
+  unknown_part_assignment_warned)
+    printf '{"format": "phong-session", "version": 3, "scene": {"model": {"obj": "%s"}}, "events": [{"op": "set", "path": "model.assign.Nope", "value": "default"}, {"op": "set", "path": "model.assign.Left", "value": "default"}]}' \
+      "$tests/fixtures/obj/three_materials.obj" >s.json
+    run 0 --headless --replay s.json --out o --size 16x16
+    expect_err 'events\[0\]: model.assign names the part "Nope", which .*three_materials.obj does not have'
+    grep -q '"Left"' err.txt && fail "an existing part was warned about"
+    ;;
   no_display_still_is_private)
     mkdir tmp
     ln -s "$work/victim.txt" tmp/phong-editor-default-scene.png

@@ -3,6 +3,7 @@
 // (docs/file-formats.md). The editor records them; the headless mode replays them.
 #include "phong/core/command.h"
 #include "phong/core/diagnostics.h"
+#include "phong/core/mesh_cache.h"
 #include "phong/core/scene.h"
 
 #include <filesystem>
@@ -42,6 +43,11 @@ bool isSafeSnapshotName(const std::string& name);
 // Reads and checks a whole session: its JSON, every event, every file it names, and a dry run of
 // every event on a scratch copy (so an unknown light id or an undo with nothing to undo is found
 // before anything is drawn). Throws InputError naming the file and the event.
+// Warns about every part assignment (the scene's, or made by an event) naming a part the model
+// at that point does not have: it changes nothing, and is likely a typo or another model's part.
+// The models must be in `meshes` (modelsShownBy's); one warning per part and model.
+void warnAboutUnknownParts(const Session& session, const MeshCache& meshes, const std::string& file, Diagnostics& diagnostics);
+
 Session loadSession(const std::filesystem::path& path, Diagnostics* diagnostics = nullptr);
 Session sessionFromJson(const Json& root, const JsonContext& context);
 void checkSession(const Session& session, const std::string& file);
