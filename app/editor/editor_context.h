@@ -207,6 +207,7 @@ struct EditorContext {
     std::deque<Message> messages;
     Playback playback;
     ModelLoad loading;                       // a model being read in the background, if any
+    std::uintmax_t backgroundLoadBytes = 16ull * 1024 * 1024; // a larger model file loads on a worker
     std::vector<std::future<ModelLoad::Result>> cancelledLoads; // finishing unseen, then dropped
     int selectedLight = -1;
     // The material the Material panel edits and presets apply to, and the part picked last

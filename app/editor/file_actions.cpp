@@ -78,7 +78,7 @@ void openModel(EditorContext& c, const std::filesystem::path& path) {
         const ModelSource model{Primitive::Sphere, std::filesystem::absolute(path).lexically_normal().string()};
         std::error_code ec;
         const std::uintmax_t bytes = std::filesystem::is_regular_file(path, ec) ? std::filesystem::file_size(path, ec) : 0;
-        if (bytes > kBackgroundLoadBytes && !c.meshes.find(model)) {
+        if (bytes > c.backgroundLoadBytes && !c.meshes.find(model)) {
             if (c.loading.active()) cancelModelLoad(c); // the newer request wins
             c.loading.path = path;
             c.loading.model = model;

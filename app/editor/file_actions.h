@@ -10,9 +10,8 @@ namespace phong {
 
 // Dispatches on the file: .obj (model), .mtl (material), .json (preset or session by "format").
 void openFile(EditorContext& c, const std::filesystem::path& path);
-// A file over kBackgroundLoadBytes is read on a worker thread while the window draws on (a
-// "Loading" dialog with Cancel; pollModelLoad applies it); a smaller one at once.
-inline constexpr std::uintmax_t kBackgroundLoadBytes = 16ull * 1024 * 1024;
+// A file over c.backgroundLoadBytes (16 MiB) is read on a worker thread while the window draws
+// on (a "Loading" dialog with Cancel; pollModelLoad applies it); a smaller one at once.
 void openModel(EditorContext& c, const std::filesystem::path& path);
 // Called once a frame: applies a background load that has finished (one undo step, as openModel).
 void pollModelLoad(EditorContext& c);
