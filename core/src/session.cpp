@@ -211,7 +211,8 @@ void warnAboutUnknownParts(const Session& session, const MeshCache& meshes, cons
     const auto check = [&](const Scene& scene, const std::string& where) {
         const MeshData* mesh = meshes.find(scene.model);
         if (!mesh) return;
-        for (const auto& [part, id] : scene.assign) {
+        for (const auto& assignment : scene.assign) {
+            const std::string& part = assignment.first; // (named, not bound: clang 14's lambdas cannot capture a binding)
             const bool known = std::any_of(mesh->parts.begin(), mesh->parts.end(), [&](const MeshPart& p) { return p.name == part; });
             const std::string model = scene.model.isObj() ? scene.model.objPath : std::string(toString(scene.model.primitive));
             if (!known && said.insert({model, part}).second)

@@ -13,9 +13,11 @@ foreach(target session preset scene property_path obj mtl)
   set_tests_properties(fuzz.${target} PROPERTIES TIMEOUT 600)
 endforeach()
 
-# The window's own files (recent, workspace, autosave), through the editor library's readers.
-add_executable(window_files_fuzz window_files_fuzz.cpp)
-target_link_libraries(window_files_fuzz PRIVATE phong::editor_ui phong::core phong::warnings)
+# The window's own files (recent, autosave), through the editor's readers: the fuzz build has the
+# core only, so the recent-files reader (which needs nothing but the core) is compiled in here.
+add_executable(window_files_fuzz window_files_fuzz.cpp ${PROJECT_SOURCE_DIR}/app/editor/recent_files.cpp)
+target_include_directories(window_files_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/app/editor)
+target_link_libraries(window_files_fuzz PRIVATE phong::core phong::warnings)
 target_link_options(window_files_fuzz PRIVATE -fsanitize=fuzzer)
 add_test(NAME fuzz.window_files
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz_target.sh $<TARGET_FILE:window_files_fuzz>

@@ -1,10 +1,10 @@
-// The files the window keeps for itself and reads at every start: recent.json (the file
-// browser's lists), workspace.json (the layout) and last-scene.json (the autosave, a session).
+// Files the window keeps for itself and reads at every start: recent.json (the file browser's
+// lists) and last-scene.json (the autosave, a session). (workspace.json's reader needs ImGui,
+// which the fuzz build leaves out; the UI tests cover it.)
 // A file the program wrote must read back: each is saved again from what was read and reread.
 // The input is written to a private temporary folder, since these readers take a path.
 #include "fuzz_input.h"
 #include "recent_files.h"
-#include "workspace_file.h"
 
 #include "phong/core/atomic_file.h"
 #include "phong/core/session.h"
@@ -35,12 +35,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const RecentFiles recent = loadRecentFiles(input);
         saveRecentFiles(again, recent);
         if (loadRecentFiles(again).files != recent.files) std::abort();
-    });
-    fuzz::refuseOrAccept([&] {
-        if (const std::optional<SavedWorkspace> w = loadWorkspace(input)) {
-            saveWorkspace(again, *w);
-            if (!loadWorkspace(again)) std::abort();
-        }
     });
     fuzz::refuseOrAccept([&] {
         const Session last = loadSession(input);
