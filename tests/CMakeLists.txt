@@ -30,7 +30,14 @@ gtest_discover_tests(core_tests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)
 # need and far below the quadratic one's (obj_scale_test.cpp).
 add_executable(core_scale_tests core/obj_scale_test.cpp)
 target_link_libraries(core_scale_tests PRIVATE phong::core phong_test_support phong::warnings)
-gtest_discover_tests(core_scale_tests TEST_PREFIX "core.scale." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 20)
+# 20 s per case in an optimised build; a Debug build (the ASan preset, about 20 times slower here)
+# gets more, so that a busy machine does not fail it: the optimised run is the one that times.
+if(CMAKE_BUILD_TYPE STREQUAL "Debug")
+  set(phong_scale_timeout 180)
+else()
+  set(phong_scale_timeout 20)
+endif()
+gtest_discover_tests(core_scale_tests TEST_PREFIX "core.scale." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${phong_scale_timeout})
 
 # Renderer tests: an EGL context, no window. Mesa allocates at exit in ways LeakSanitizer reports,
 # so leak checking is off for the tests that load it (ASan's other checks stay on).
