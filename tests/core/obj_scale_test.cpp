@@ -1,7 +1,7 @@
 // OBJ files whose structure once made the reader quadratic: many faces around one position
 // (generated normals), many parts (part keys, names and the vertex-cache order per part). Each
 // loads 100,000 of its kind; ctest gives each case 20 s, far above what a near-linear reader needs
-// here (under half a second each in release, a few seconds under ASan) and below what the
+// here (under half a second each in release; a Debug ASan build gets 180 s) and below what the
 // quadratic one took (35 to 195 s each). tests/bench/obj_scale.sh measures the scaling from 1 to 100,000.
 #include "phong/core/mesh.h"
 
