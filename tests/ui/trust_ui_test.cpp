@@ -40,6 +40,15 @@ protected:
     void TearDown() override { harness.reset(); }
     UiHarness& h() { return *harness; }
     EditorContext& c() { return harness->context(); }
+    // Opens the three-material fixture and renames red_paint through its Rename dialog.
+    void openThreeMaterialsAndRenameRedPaint(const std::string& name) {
+        openModel(c(), kThreeMaterials);
+        h().frame(2);
+        h().click("materials.red_paint");
+        h().click("materials.rename");
+        h().frame();
+        h().replaceText("materials.rename.name", name);
+    }
 
     TempDir home;
     std::unique_ptr<UiHarness> harness;
@@ -129,12 +138,7 @@ TEST_F(TrustUiTest, OpeningAModelStartsFromItsOwnMaterialsAndTransformAndItsDefa
 }
 
 TEST_F(TrustUiTest, AMaterialsNameIsShownEverywhereItIsOfferedAndSavingAPresetRenamesNothing) {
-    openModel(c(), kThreeMaterials);
-    h().frame(2);
-    h().click("materials.red_paint");
-    h().click("materials.rename");
-    h().frame();
-    h().replaceText("materials.rename.name", "Glossy teal");
+    openThreeMaterialsAndRenameRedPaint("Glossy teal");
     PathBuffer label;
     EXPECT_STREQ(label.materialLabel("red_paint", c().document.scene().material("red_paint")), "Glossy teal  (red_paint)");
     // Saving the selected material as a preset writes a file and leaves the scene alone.
@@ -257,12 +261,7 @@ TEST_F(TrustUiTest, TheLoadersWarningsReachTheMessageLog) {
 }
 
 TEST_F(TrustUiTest, HistoryLabelsSayWhatChangedInWords) {
-    openModel(c(), kThreeMaterials);
-    h().frame(2);
-    h().click("materials.red_paint");
-    h().click("materials.rename");
-    h().frame();
-    h().replaceText("materials.rename.name", "Glossy teal");
+    openThreeMaterialsAndRenameRedPaint("Glossy teal");
     h().show(PanelId::History);
     h().frame(2);
     ASSERT_FALSE(c().historyLabels.empty());
