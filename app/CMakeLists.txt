@@ -14,15 +14,23 @@ target_include_directories(phong_image PUBLIC image)
 target_link_libraries(phong_image PUBLIC phong::core PRIVATE third_party::stb phong::warnings)
 
 add_library(phong_render STATIC
+  render/drawn_model.cpp
   render/fit_samples.cpp
   render/frame_output.cpp
   render/g_buffer.cpp
+  render/gbuffer_pass.cpp
   render/gl_error_log.cpp
   render/gl_info.cpp
   render/gpu_mesh.cpp
   render/image_texture.cpp
+  render/lighting_pass.cpp
   render/offscreen_target.cpp
+  render/overlay_pass.cpp
+  render/pass_target.cpp
   render/phong_renderer.cpp
+  render/pick_pass.cpp
+  render/render_frame.cpp
+  render/scene_uniforms.cpp
   render/shader_program.cpp
   render/shader_source.cpp
   render/thumbnail_cache.cpp

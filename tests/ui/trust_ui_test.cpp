@@ -386,7 +386,9 @@ TEST_F(TrustUiTest, ALargeModelLoadsInTheBackgroundWithCancel) {
     EXPECT_FALSE(c().loading.active());
     waitFor([&] { return c().cancelledLoads.empty(); });
     h().frame(2);
-    if (c().document.scene().model == before.model) EXPECT_EQ(c().document.scene(), before);
+    if (c().document.scene().model == before.model) {
+        EXPECT_EQ(c().document.scene(), before);
+    }
     // Let through: applied when it is in, as one undo step.
     const Scene start = c().document.scene();
     openModel(c(), big);

@@ -1,0 +1,40 @@
+#pragma once
+// The model as every pass draws it: the uploaded mesh, its parts (index ranges of one vertex
+// buffer), each part's material index for the current scene, and whether back faces may be culled.
+// Uploaded by setMesh() only; the part-to-material table is refreshed by SceneUniforms each draw.
+#include "gpu_mesh.h"
+
+#include "phong/core/mesh.h"
+#include "phong/core/scene.h"
+
+#include <glm/mat4x4.hpp>
+#include <vector>
+
+namespace phong {
+
+class DrawnModel {
+public:
+    void setMesh(const MeshData& mesh, const glm::mat4& normalization);
+    explicit operator bool() const { return static_cast<bool>(mesh_); }
+
+    const GpuMesh& mesh() const { return mesh_; }
+    const std::vector<MeshPart>& parts() const { return parts_; }
+    const glm::mat4& normalization() const { return normalization_; }
+    std::vector<GLint>& partMaterials() { return partMaterial_; }
+    const std::vector<GLint>& partMaterials() const { return partMaterial_; }
+
+    // Draws every part's range, setting `materialIndexUniform` to its material first.
+    void drawParts(GLint materialIndexUniform) const;
+    void drawPart(std::size_t part) const;
+    // Back-face culling where no back face can show (a closed mesh wound outward, no mirroring).
+    void setCulling(const Scene& scene) const;
+
+private:
+    GpuMesh mesh_;
+    std::vector<MeshPart> parts_;
+    std::vector<GLint> partMaterial_; // each part's material index, refreshed every draw (no allocation)
+    glm::mat4 normalization_{1.0f};
+    bool cullBackFaces_ = false; // the mesh is closed and wound outward: its back faces never show
+};
+
+} // namespace phong

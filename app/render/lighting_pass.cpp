@@ -1,0 +1,211 @@
+#include "lighting_pass.h"
+
+#include "scene_uniforms.h"
+
+#include <glm/gtc/type_ptr.hpp>
+#include <string>
+#include <vector>
+
+namespace phong {
+namespace {
+
+const std::vector<std::string> kForwardVertexFiles = {"lighting.glsl", "phong.vert"};
+const std::vector<std::string> kForwardFragmentFiles = {"lighting.glsl", "fragment_common.glsl", "phong.frag"};
+const std::vector<std::string> kDeferredVertexFiles = {"fullscreen.vert"};
+const std::vector<std::string> kDeferredFragmentFiles = {"lighting.glsl", "fragment_common.glsl", "deferred.frag"};
+
+std::vector<std::string> variantDefines(ShadingModel shading, DebugView view, OutputEncoding output,
+                                        AttenuationMode attenuation, int lightSlots) {
+    // FOR_EACH_LIGHT(F) expands to F(0) F(1) ...: each light is read at a constant index. From 16
+    // slots on it is a loop instead, which the compiler keeps rolled: unrolled, the 16- and 32-slot
+    // programs took about 1 s each to compile on llvmpipe (a loop: under 0.05 s), for the same
+    // frame time within the noise (tests/bench/light_count_changes.sh, glmark2_compare.sh).
+    std::string forEachLight = "FOR_EACH_LIGHT(F)";
+    if (lightSlots >= 16) {
+        forEachLight += " for (int light_ = 0; light_ < LIGHT_COUNT; ++light_) { F(light_) }";
+    } else {
+        for (int i = 0; i < lightSlots; ++i) forEachLight += " F(" + std::to_string(i) + ")";
+    }
+    std::vector<std::string> d = {"LIGHT_COUNT " + std::to_string(lightSlots), forEachLight,
+                                  "MATERIAL_CAPACITY " + std::to_string(kMaxMaterials)};
+    if (attenuation == AttenuationMode::Constant) d.emplace_back("ATTENUATION_CONSTANT");
+    if (attenuation == AttenuationMode::Distance) d.emplace_back("ATTENUATION_DISTANCE");
+    if (shading == ShadingModel::BlinnPhong) d.emplace_back("BLINN_PHONG");
+    if (shading == ShadingModel::Gouraud) d.emplace_back("GOURAUD");
+    switch (view) {
+    case DebugView::Full: break;
+    case DebugView::Ambient: d.emplace_back("VIEW_AMBIENT"); break;
+    case DebugView::Diffuse: d.emplace_back("VIEW_DIFFUSE"); break;
+    case DebugView::Specular: d.emplace_back("VIEW_SPECULAR"); break;
+    case DebugView::Normals: d.emplace_back("VIEW_NORMALS"); break;
+    }
+    if (output == OutputEncoding::Srgb) d.emplace_back("SRGB_OUTPUT");
+    return d;
+}
+
+void setVec3(GLint location, glm::vec3 v) { glUniform3fv(location, 1, glm::value_ptr(v)); }
+
+} // namespace
+
+int LightingPass::Variant::key() const {
+    int k = static_cast<int>(shading);
+    k = k * 5 + static_cast<int>(view);
+    k = k * 2 + static_cast<int>(output);
+    k = k * 3 + static_cast<int>(attenuation);
+    k = k * (kMaxLights + 1) + lightSlots;
+    return k * 2 + (deferred ? 1 : 0);
+}
+
+LightingPass::Variant LightingPass::variantOf(const Scene& scene, const RenderFrame& f, bool deferred) {
+    return Variant{scene.shading, scene.view, scene.output, scene.attenuation.mode, f.lightSlots, deferred};
+}
+
+LightingPass::Program LightingPass::build(const Variant& v) const {
+    const std::vector<std::string> defines = variantDefines(v.shading, v.view, v.output, v.attenuation, v.lightSlots);
+    const std::string label = std::string(v.deferred ? "deferred" : "forward") + " program (" +
+                              std::string(toString(v.shading)) + ", " + std::string(toString(v.view)) + ", " +
+                              std::string(toString(v.output)) + ", attenuation " + std::string(toString(v.attenuation)) +
+                              ", " + std::to_string(v.lightSlots) + " light slots)";
+    const auto& vertexFiles = v.deferred ? kDeferredVertexFiles : kForwardVertexFiles;
+    const auto& fragmentFiles = v.deferred ? kDeferredFragmentFiles : kForwardFragmentFiles;
+    Program p;
+    p.variant = v;
+    p.program = std::make_unique<ShaderProgram>(label, source_.compose(defines, vertexFiles),
+                                                source_.compose(defines, fragmentFiles), vertexFiles, fragmentFiles);
+    const ShaderProgram& s = *p.program;
+    p.modelView = s.uniform("uModelView");
+    p.projection = s.uniform("uProjection");
+    p.normalMatrix = s.uniform("uNormalMatrix");
+    p.eyeToWorld = s.uniform("uEyeToWorld");
+    p.inverseProjection = s.uniform("uInverseProjection");
+    p.viewport = s.uniform("uViewport");
+    p.ambient = s.uniform("uAmbient");
+    p.materialIndex = s.uniform("uMaterialIndex");
+    p.fatt = s.uniform("uFatt");
+    p.attenuationC = s.uniform("uAttenuationC");
+    p.normals = s.uniform("uNormals");
+    p.depth = s.uniform("uDepth");
+    const GLuint block = glGetUniformBlockIndex(s.id(), "Lights");
+    if (block != GL_INVALID_INDEX) glUniformBlockBinding(s.id(), block, kLightsBinding);
+    const GLuint materials = glGetUniformBlockIndex(s.id(), "Materials");
+    if (materials != GL_INVALID_INDEX) glUniformBlockBinding(s.id(), materials, kMaterialsBinding);
+    if (v.deferred) { // the G-buffer's textures sit on units 0 and 1
+        s.use();
+        glUniform1i(p.normals, 0);
+        glUniform1i(p.depth, 1);
+        glUseProgram(0);
+    }
+    return p;
+}
+
+const LightingPass::Program& LightingPass::programFor(const Variant& variant) {
+    const int key = variant.key();
+    auto it = programs_.find(key);
+    if (it == programs_.end()) {
+        it = programs_.emplace(key, build(variant)).first;
+        ++programsCompiled_;
+    }
+    return it->second;
+}
+
+void LightingPass::reload() {
+    // Build the replacements first: a typo in a shader must not leave the pass without programs.
+    std::map<int, Program> rebuilt;
+    for (const auto& entry : programs_) {
+        rebuilt.emplace(entry.first, build(entry.second.variant));
+        ++programsCompiled_;
+    }
+    programs_ = std::move(rebuilt);
+}
+
+void LightingPass::setUniforms(const Program& p, const Scene& scene, const RenderFrame& f) const {
+    glUniformMatrix4fv(p.modelView, 1, GL_FALSE, glm::value_ptr(f.modelView));
+    glUniformMatrix4fv(p.projection, 1, GL_FALSE, glm::value_ptr(f.projection));
+    glUniformMatrix3fv(p.normalMatrix, 1, GL_FALSE, glm::value_ptr(f.normalMatrix));
+    glUniformMatrix3fv(p.eyeToWorld, 1, GL_FALSE, glm::value_ptr(f.eyeToWorld));
+    glUniformMatrix4fv(p.inverseProjection, 1, GL_FALSE, glm::value_ptr(f.inverseProjection));
+    glUniform4f(p.viewport, static_cast<float>(f.target.x), static_cast<float>(f.target.y),
+                static_cast<float>(f.target.width), static_cast<float>(f.target.height));
+    setVec3(p.ambient, f.soloLight >= 0 ? glm::vec3(0.0f) : scene.ambient); // solo: that light's share alone
+    glUniform1f(p.fatt, scene.attenuation.Fatt);
+    glUniform3f(p.attenuationC, scene.attenuation.c0, scene.attenuation.c1, scene.attenuation.c2);
+}
+
+void LightingPass::drawForward(const Scene& scene, const RenderFrame& f, const DrawnModel& model) {
+    lastVariant_ = variantOf(scene, f, false);
+    lastEnabledLights_ = f.lightCount;
+    const Program& p = programFor(*lastVariant_);
+    p.program->use();
+    setUniforms(p, scene, f);
+    model.drawParts(p.materialIndex);
+}
+
+void LightingPass::drawDeferred(const Scene& scene, const RenderFrame& f, const GBuffer& gbuffer) {
+    // A full-screen triangle behind everything, drawn where the scene is nearer (GREATER),
+    // leaving the background as cleared.
+    lastVariant_ = variantOf(scene, f, true);
+    lastEnabledLights_ = f.lightCount;
+    const Program& p = programFor(*lastVariant_);
+    p.program->use();
+    setUniforms(p, scene, f);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, gbuffer.normals());
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, gbuffer.depth());
+    glDisable(GL_CULL_FACE);
+    glDepthFunc(GL_GREATER);
+    glDepthMask(GL_FALSE);
+    glBindVertexArray(emptyVertexArray_.id());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+    glDepthMask(GL_TRUE);
+    glDepthFunc(GL_LESS);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+bool LightingPass::compileANeighbourOfTheLastDraw(const GBuffer& gbuffer) {
+    if (!lastVariant_) return false;
+    for (const int enabled : {lastEnabledLights_ + 1, lastEnabledLights_ - 1}) {
+        if (enabled < 0 || enabled > kMaxLights) continue;
+        Variant v = *lastVariant_;
+        v.lightSlots = SceneUniforms::lightSlots(enabled);
+        if (programs_.count(v.key())) continue;
+        const Program& p = programFor(v);
+        if (v.deferred) warmUp(p, gbuffer);
+        return true;
+    }
+    return false;
+}
+
+void LightingPass::warmUp(const Program& p, const GBuffer& gbuffer) {
+    // Linking is half the cost: llvmpipe compiles a program's fragment code for the state of its
+    // first draw. So draw once with the lighting pass's state (and the viewport's formats) into a
+    // small target whose cleared depth lets no pixel through.
+    if (!warmUpTarget_) warmUpTarget_ = std::make_unique<OffscreenTarget>(4, 4, 0);
+    warmUpTarget_->bind();
+    glDepthMask(GL_TRUE);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    p.program->use();
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, gbuffer.normals());
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, gbuffer.depth());
+    glEnable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
+    glDepthFunc(GL_GREATER);
+    glDepthMask(GL_FALSE);
+    glBindVertexArray(emptyVertexArray_.id());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glActiveTexture(GL_TEXTURE0);
+    glUseProgram(0);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+} // namespace phong

@@ -1,0 +1,76 @@
+#pragma once
+// Equation (7), the pass that lights the scene: every lighting program (one per variant: shading,
+// view, output, attenuation mode, light slots and path, compiled on first use and cached), and
+// the two ways of drawing with them: forward (each fragment of every part's triangles) and the
+// deferred path's second half (once per covered pixel, from the G-buffer). The same GLSL
+// functions in both (shaders/lighting.glsl), so the paths agree.
+#include "drawn_model.h"
+#include "g_buffer.h"
+#include "offscreen_target.h"
+#include "render_frame.h"
+#include "shader_program.h"
+#include "shader_source.h"
+
+#include "phong/core/scene.h"
+
+#include <map>
+#include <memory>
+#include <optional>
+
+namespace phong {
+
+class LightingPass {
+public:
+    explicit LightingPass(ShaderSource source) : source_(std::move(source)) {}
+
+    // Into the bound target, with depth testing as set: every part, lit per fragment (or per vertex).
+    void drawForward(const Scene& scene, const RenderFrame& f, const DrawnModel& model);
+    // Into f.target, whose depth holds the scene's (blitted from the G-buffer): each covered pixel once.
+    void drawDeferred(const Scene& scene, const RenderFrame& f, const GBuffer& gbuffer);
+
+    // Compiles one program the next edit may need and the last draw did not have (the last draw's
+    // variant with one light more or one less). Returns false when both are compiled.
+    bool compileANeighbourOfTheLastDraw(const GBuffer& gbuffer);
+    // Rebuilds every cached program from the source; on a compile error throws RenderError and
+    // keeps the old ones.
+    void reload();
+    std::size_t programsCompiled() const { return programsCompiled_; }
+
+private:
+    // What selects a program: the #defines it is compiled with.
+    struct Variant {
+        ShadingModel shading;
+        DebugView view;
+        OutputEncoding output;
+        AttenuationMode attenuation;
+        int lightSlots; // lights the program reads: SceneUniforms::lightSlots(enabled lights)
+        bool deferred;  // the lighting pass of the deferred path
+        int key() const;
+    };
+    // Uniform locations are -1 until looked up: GL ignores a glUniform* at -1, so a uniform a
+    // variant does not use (optimised out, or absent from its files) is a no-op, never an error.
+    struct Program {
+        Variant variant;
+        std::unique_ptr<ShaderProgram> program;
+        GLint modelView = -1, projection = -1, normalMatrix = -1, eyeToWorld = -1, inverseProjection = -1,
+              viewport = -1, ambient = -1, materialIndex = -1, fatt = -1, attenuationC = -1, normals = -1, depth = -1;
+    };
+
+    static Variant variantOf(const Scene& scene, const RenderFrame& f, bool deferred);
+    const Program& programFor(const Variant& variant);
+    Program build(const Variant& variant) const;
+    void setUniforms(const Program& p, const Scene& scene, const RenderFrame& f) const;
+    // Draws once with the lighting pass's state into a tiny target no pixel passes: llvmpipe
+    // compiles a program's fragment code for the state of its first draw.
+    void warmUp(const Program& p, const GBuffer& gbuffer);
+
+    ShaderSource source_;
+    std::map<int, Program> programs_; // keyed by Variant::key(); filled once per variant used
+    std::size_t programsCompiled_ = 0;
+    std::optional<Variant> lastVariant_;
+    int lastEnabledLights_ = 0;
+    gl::VertexArray emptyVertexArray_ = gl::VertexArray::create(); // for the full-screen triangle
+    std::unique_ptr<OffscreenTarget> warmUpTarget_;               // 4x4, made when first needed
+};
+
+} // namespace phong

@@ -1,0 +1,35 @@
+#pragma once
+// Which part is at a pixel: the parts drawn with their index as an integer colour into a target
+// of the view's size, only the asked-for pixel rasterised, as the lighting passes rasterise it.
+#include "drawn_model.h"
+#include "pass_target.h"
+#include "render_frame.h"
+#include "shader_program.h"
+#include "shader_source.h"
+
+#include <memory>
+
+namespace phong {
+
+class PickPass {
+public:
+    explicit PickPass(ShaderSource source) : source_(std::move(source)) {}
+
+    // The part index at (x, y) of f's view (origin bottom left), or -1. Binds framebuffer 0 after.
+    int pick(const Scene& scene, const RenderFrame& f, const DrawnModel& model, int x, int y);
+    void reload();
+
+private:
+    struct Program {
+        std::unique_ptr<ShaderProgram> program;
+        GLint modelViewProjection = -1, part = -1;
+    };
+    Program build() const;
+    const Program& program();
+
+    ShaderSource source_;
+    Program program_;
+    PassTarget target_;
+};
+
+} // namespace phong

@@ -1,0 +1,31 @@
+#pragma once
+// What every pass of one frame shares: the transforms of the view being drawn and where it goes.
+// Made once per draw by the renderer (PhongRenderer::draw) and handed to each pass in turn.
+#include "render_target.h"
+
+#include "phong/core/scene.h"
+
+#include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+namespace phong {
+
+struct RenderFrame {
+    glm::mat4 view{1.0f}, projection{1.0f}, modelView{1.0f}, inverseProjection{1.0f};
+    glm::mat3 normalMatrix{1.0f}, eyeToWorld{1.0f};
+    RenderTarget target;
+    int lightCount = 0; // enabled
+    int lightSlots = 0; // read by the program: the enabled lights, then dark ones (LightingPrograms::lightSlots)
+    int soloLight = -1; // the scene index of the light drawn alone, or -1
+
+    // The transforms of `scene` seen in `target`; `normalization` is the model's, applied before
+    // the scene's model transform.
+    static RenderFrame of(const Scene& scene, const RenderTarget& target, const glm::mat4& normalization);
+
+    // The world-space point at pixel (x, y) of this view whose depth buffer holds `depth` there, as
+    // shaders/fragment_common.glsl's eyePosition() does at the pixel's centre.
+    glm::vec3 worldPointAt(const glm::mat4& worldFromEye, int x, int y, float depth) const;
+};
+
+} // namespace phong

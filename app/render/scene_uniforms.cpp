@@ -1,0 +1,73 @@
+#include "scene_uniforms.h"
+
+#include "phong/core/reference.h"
+
+#include <iterator>
+
+namespace phong {
+namespace {
+
+// The light counts programs are compiled for (lightSlots()): one table.
+constexpr int kLightSlotSteps[] = {0, 1, 2, 4, 8, 16, 32, 64};
+static_assert(kLightSlotSteps[std::size(kLightSlotSteps) - 1] == kMaxLights);
+
+} // namespace
+
+int SceneUniforms::lightSlots(int enabled) {
+    for (const int slots : kLightSlotSteps)
+        if (slots >= enabled) return slots;
+    return kMaxLights;
+}
+
+SceneUniforms::SceneUniforms() {
+    lightBuffer_ = gl::Buffer::create();
+    glBindBuffer(GL_UNIFORM_BUFFER, lightBuffer_.id());
+    glBufferData(GL_UNIFORM_BUFFER, sizeof(lightData_), nullptr, GL_DYNAMIC_DRAW);
+    materialBuffer_ = gl::Buffer::create();
+    glBindBuffer(GL_UNIFORM_BUFFER, materialBuffer_.id());
+    glBufferData(GL_UNIFORM_BUFFER, sizeof(materialData_), nullptr, GL_DYNAMIC_DRAW);
+    glBindBuffer(GL_UNIFORM_BUFFER, 0);
+}
+
+void SceneUniforms::uploadLights(const Scene& scene, RenderFrame& f) {
+    f.lightCount = 0;
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        const PointLight& light = scene.lights[i];
+        if (!light.enabled) continue;
+        const glm::vec4 p = f.view * glm::vec4(light.position, 1.0f);
+        // Solo: the other lights go dark in their slots, so the program (and the compile) is the same.
+        const bool dark = f.soloLight >= 0 && static_cast<std::size_t>(f.soloLight) != i;
+        const glm::vec3 ld = dark ? glm::vec3(0.0f) : light.ld, ls = dark ? glm::vec3(0.0f) : light.ls;
+        lightData_[static_cast<std::size_t>(f.lightCount++)] =
+            LightStd140{{p.x, p.y, p.z, 1.0f}, {ld.r, ld.g, ld.b, 0.0f}, {ls.r, ls.g, ls.b, 0.0f}};
+    }
+    // Dark lights in the remaining slots: ld = ls = 0 adds exactly 0 to both sums.
+    f.lightSlots = lightSlots(f.lightCount);
+    for (int i = f.lightCount; i < f.lightSlots; ++i) lightData_[static_cast<std::size_t>(i)] = LightStd140{{0, 0, 0, 1}, {}, {}};
+    glBindBuffer(GL_UNIFORM_BUFFER, lightBuffer_.id());
+    if (f.lightSlots > 0)
+        glBufferSubData(GL_UNIFORM_BUFFER, 0,
+                        static_cast<GLsizeiptr>(sizeof(LightStd140) * static_cast<std::size_t>(f.lightSlots)), lightData_.data());
+    glBindBufferBase(GL_UNIFORM_BUFFER, kLightsBinding, lightBuffer_.id());
+}
+
+void SceneUniforms::uploadMaterials(const Scene& scene, DrawnModel& model) {
+    std::size_t count = 0;
+    for (const auto& [id, m] : scene.materials) {
+        if (count == materialData_.size()) break; // the core caps scenes at kMaxMaterials
+        // Energy normalisation scales the coefficients, as the reference does (lobeScale).
+        const LobeScale scale = lobeScale(scene.normalizeEnergy, scene.shading, m.n);
+        const float kd = scale.diffuse * m.kd, ks = scale.specular * m.ks;
+        materialData_[count++] = MaterialStd140{
+            {m.Oa.r, m.Oa.g, m.Oa.b, m.ka}, {m.Od.r, m.Od.g, m.Od.b, kd}, {m.Os.r, m.Os.g, m.Os.b, ks}, {m.n, 0, 0, 0}};
+    }
+    glBindBuffer(GL_UNIFORM_BUFFER, materialBuffer_.id());
+    glBufferSubData(GL_UNIFORM_BUFFER, 0, static_cast<GLsizeiptr>(sizeof(MaterialStd140) * count), materialData_.data());
+    glBindBufferBase(GL_UNIFORM_BUFFER, kMaterialsBinding, materialBuffer_.id());
+    const auto& parts = model.parts();
+    auto& partMaterial = model.partMaterials();
+    for (std::size_t i = 0; i < parts.size(); ++i)
+        partMaterial[i] = scene.materialIndex(scene.materialIdForPart(parts[i].name, parts[i].material));
+}
+
+} // namespace phong

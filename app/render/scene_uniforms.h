@@ -1,0 +1,52 @@
+#pragma once
+// The scene's lights and materials as the lighting programs read them: two std140 uniform
+// buffers (shaders/lighting.glsl's Lights and Materials blocks), rewritten each draw from
+// preallocated staging arrays. An edit of a light or a material is this upload and nothing more.
+#include "drawn_model.h"
+#include "gl_handle.h"
+#include "render_frame.h"
+
+#include "phong/core/scene.h"
+
+#include <array>
+
+namespace phong {
+
+inline constexpr GLuint kLightsBinding = 0;
+inline constexpr GLuint kMaterialsBinding = 1;
+
+class SceneUniforms {
+public:
+    SceneUniforms();
+
+    // The enabled lights in eye space, packed at the front, then dark ones up to the frame's
+    // slot count (sets f.lightCount and f.lightSlots). A solo light leaves the others dark.
+    void uploadLights(const Scene& scene, RenderFrame& f);
+    // Every material in the scene's id order, and each part's index into them (model.partMaterials()).
+    void uploadMaterials(const Scene& scene, DrawnModel& model);
+
+    // The light counts programs are compiled for, for `enabled` lights: the next of 0, 1, 2, 4, ... 64.
+    static int lightSlots(int enabled);
+
+private:
+    // std140 layout of shaders/lighting.glsl's Material.
+    struct MaterialStd140 {
+        float ambient[4];   // Oa, ka
+        float diffuse[4];   // Od, kd
+        float specular[4];  // Os, ks
+        float shininess[4]; // n
+    };
+    // std140 layout of shaders/lighting.glsl's Light.
+    struct LightStd140 {
+        float positionEye[4];
+        float ld[4];
+        float ls[4];
+    };
+
+    gl::Buffer lightBuffer_;
+    std::array<LightStd140, kMaxLights> lightData_{}; // staging, reused every frame
+    gl::Buffer materialBuffer_;
+    std::array<MaterialStd140, kMaxMaterials> materialData_{}; // staging, reused every frame
+};
+
+} // namespace phong
