@@ -20,6 +20,7 @@ add_library(phong_core
   src/model_materials.cpp
   src/mesh_topology.cpp
   src/mtl.cpp
+  src/mtl_maps.cpp
   src/obj_text.cpp
   src/obj_loader.cpp
   src/vertex_cache.cpp

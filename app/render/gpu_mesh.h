@@ -1,5 +1,5 @@
 #pragma once
-// A mesh in GPU memory: position and normal interleaved; 16-bit indices where the vertex count
+// A mesh in GPU memory: position, normal and texture coordinates interleaved; 16-bit indices where the vertex count
 // allows (less to fetch per triangle), 32-bit otherwise. Uploaded once per model.
 #include "gl_handle.h"
 #include "phong/core/mesh.h"

@@ -1,6 +1,7 @@
 #include "phong/core/mtl.h"
 
 #include "memory_stream.h"
+#include "mtl_maps.h"
 #include "mtl_material.h"
 #include "phong/core/atomic_file.h"
 #include "phong/core/input_file.h"
@@ -17,12 +18,6 @@
 namespace phong {
 namespace {
 
-// What one "newmtl" block says that tinyobjloader does not keep: whether it has an "illum" line,
-// and that line's number as written (tinyobjloader wraps one beyond int).
-struct MtlBlock {
-    bool hasIllum = false;
-    std::string illum;
-};
 
 bool isMtlSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
 
@@ -55,6 +50,30 @@ std::vector<MtlBlock> scanMtl(std::string_view text, const std::string& file) {
             material = tokens.size() > 1 ? std::string(tokens[1]) : std::string();
             continue;
         }
+        if (!blocks.empty()) {
+            MtlBlock& block = blocks.back();
+            if (tokens[0] == "Kd") block.hasKd = true;
+            if (tokens[0] == "Ks") block.hasKs = true;
+            if (const auto slot = mapSlotForStatement(tokens[0])) {
+                const std::size_t after = static_cast<std::size_t>(tokens[0].data() - line.data()) + tokens[0].size();
+                MapStatement statement = parseMapStatement(line.substr(after));
+                if (!statement.problem.empty()) {
+                    block.badMaps.push_back("line " + std::to_string(number) + ": " + std::string(tokens[0]) + ": " +
+                                            statement.problem);
+                    continue;
+                }
+                for (std::string& o : statement.notDrawn)
+                    if (std::find(block.undrawnOptions.begin(), block.undrawnOptions.end(), o) == block.undrawnOptions.end())
+                        block.undrawnOptions.push_back(std::move(o));
+                block.maps[*slot] = std::move(statement.map);
+                block.mapLines[static_cast<std::size_t>(*slot)] = number;
+                continue;
+            }
+            if (isUndrawnMapStatement(tokens[0])) {
+                block.undrawnMaps.emplace_back(tokens[0]);
+                continue;
+            }
+        }
         if (std::find(std::begin(kNumeric), std::end(kNumeric), tokens[0]) == std::end(kNumeric)) continue;
         if (tokens[0] == "illum" && !blocks.empty()) {
             blocks.back().hasIllum = true;
@@ -78,8 +97,45 @@ std::vector<MtlBlock> scanMtl(std::string_view text, const std::string& file) {
 
 } // namespace
 
-Material materialFromMtl(const tinyobj::material_t& m, bool hasIllum, std::string_view illumText, const std::string& file,
+namespace {
+
+// The block's maps, each resolved against the MTL's folder (mtl_maps.h says how), with a warning
+// for each map found another way than as written, and for each not found at all.
+MaterialMaps resolvedMaps(const MtlBlock& block, const std::string& materialName, const std::string& file,
+                          Diagnostics* diagnostics) {
+    MaterialMaps maps = block.maps;
+    const std::filesystem::path folder = std::filesystem::path(file).parent_path();
+    for (const MapSlotInfo& info : kMapSlots) {
+        std::optional<TextureMap>& map = maps[info.slot];
+        if (!map) continue;
+        const std::string where = file + ":" + std::to_string(block.mapLines[static_cast<std::size_t>(info.slot)]);
+        const std::string written = map->path;
+        const ResolvedTexture resolved = resolveTexturePath(folder, written);
+        map->path = resolved.path.lexically_normal().string();
+        if (!diagnostics) continue;
+        if (!resolved.found) {
+            diagnostics->warn(located(where, "material " + quote(materialName) + ": " + std::string(info.key) + " " +
+                                                 quote(written, 200) + " not found; drawn without it"));
+        } else if (!resolved.how.empty()) {
+            diagnostics->warn(located(where, "material " + quote(materialName) + ": " + std::string(info.key) + " " +
+                                                 quote(written, 200) + " found as " + quote(map->path, 200) + " (" +
+                                                 resolved.how + ")"));
+        }
+    }
+    return maps;
+}
+
+} // namespace
+
+Material materialFromMtl(const tinyobj::material_t& source, const MtlBlock& block, const std::string& file,
                          Diagnostics* diagnostics) {
+    const bool hasIllum = block.hasIllum;
+    const std::string_view illumText = block.illum;
+    tinyobj::material_t m = source;
+    // What exporters write when a texture drives a colour: Blender 4.x leaves out Kd (and Ks)
+    // beside map_Kd (map_Ks). The map alone is the colour then: K = 1 1 1.
+    if (block.maps[MapSlot::Diffuse] && !block.hasKd) std::fill(std::begin(m.diffuse), std::end(m.diffuse), 1.0f);
+    if (block.maps[MapSlot::Specular] && !block.hasKs) std::fill(std::begin(m.specular), std::end(m.specular), 1.0f);
     const auto warn = [&](const std::string& problem) {
         if (diagnostics) diagnostics->warn(located(file, "material " + quote(m.name) + ": " + problem));
     };
@@ -102,12 +158,56 @@ Material materialFromMtl(const tinyobj::material_t& m, bool hasIllum, std::strin
     } else if (m.illum > 2 || (hasIllum && m.illum < 0)) {
         warn("illum " + (illumText.empty() ? std::to_string(m.illum) : std::string(illumText)) + " (reflection, refraction or ray tracing) has no Phong meaning; drawn as illum 2");
     }
-    // tinyobjloader reads Tr as d = 1 - Tr.
-    if (m.dissolve < 1.0f) warn("d (or Tr) transparency " + std::to_string(m.dissolve) + " has no Phong meaning; drawn opaque");
+    // tinyobjloader reads Tr as d = 1 - Tr. d 0 on a material with nothing else transparent is
+    // a known exporter bug (it would make the material invisible): read as d 1.
+    if (m.dissolve <= 0.0f && !block.maps[MapSlot::Dissolve]) {
+        warn("d 0 (fully transparent) on an otherwise opaque material read as d 1, a known exporter bug");
+    } else if (m.dissolve < 1.0f) {
+        warn("d (or Tr) transparency " + std::to_string(m.dissolve) + " is not drawn; drawn opaque");
+    }
+    material.maps = resolvedMaps(block, m.name, file, diagnostics);
+    for (const std::string& bad : block.badMaps) warn(bad + "; ignored");
+    if (!block.undrawnMaps.empty()) {
+        std::string names;
+        for (const std::string& n : block.undrawnMaps) names += (names.empty() ? "" : ", ") + n;
+        warn(names + " not drawn (no term of equation (7) takes them)");
+    }
+    if (!block.undrawnOptions.empty()) {
+        std::string names;
+        for (const std::string& n : block.undrawnOptions) names += (names.empty() ? "" : ", ") + n;
+        warn("texture options " + names + " parsed but not drawn");
+    }
     return material;
 }
 
-std::string materialsToMtl(std::span<const Material> materials) {
+namespace {
+
+// A map's statement: its options where they differ from the defaults, then the file, relative to
+// the MTL's folder where it can be.
+std::string mapStatement(const MapSlotInfo& info, const TextureMap& map, const std::filesystem::path& folder) {
+    std::ostringstream out;
+    out.precision(9);
+    out << info.key;
+    if (map.offset != glm::vec2(0.0f)) out << " -o " << map.offset.x << ' ' << map.offset.y;
+    if (map.scale != glm::vec2(1.0f)) out << " -s " << map.scale.x << ' ' << map.scale.y;
+    if (info.slot == MapSlot::Bump && map.bumpMultiplier != 1.0f) out << " -bm " << map.bumpMultiplier;
+    if (map.clamp) out << " -clamp on";
+    if (map.channel != MapChannel::Default) out << " -imfchan " << kMapChannelNames[static_cast<std::size_t>(map.channel)];
+    if (map.base != 0.0f || map.gain != 1.0f) out << " -mm " << map.base << ' ' << map.gain;
+    std::filesystem::path file(map.path);
+    if (!folder.empty() && file.is_absolute()) {
+        const std::filesystem::path relative = file.lexically_relative(std::filesystem::absolute(folder).lexically_normal());
+        if (!relative.empty()) file = relative;
+    }
+    std::string name = file.generic_string();
+    if (!name.empty() && name[0] == '-') name = "./" + name; // not an option
+    out << ' ' << name << '\n';
+    return out.str();
+}
+
+} // namespace
+
+std::string materialsToMtl(std::span<const Material> materials, const std::filesystem::path& folder) {
     std::ostringstream out;
     out.precision(9); // enough for every float to read back exactly
     const auto line = [&](const char* key, glm::vec3 v) { out << key << ' ' << v.r << ' ' << v.g << ' ' << v.b << '\n'; };
@@ -124,27 +224,31 @@ std::string materialsToMtl(std::span<const Material> materials) {
         line("Kd", m.kd * m.Od);
         line("Ks", m.ks * m.Os);
         out << "Ns " << m.n << "\nillum 2\n";
+        for (const MapSlotInfo& info : kMapSlots)
+            if (const auto& map = m.maps[info.slot]) out << mapStatement(info, *map, folder);
     }
     return out.str();
 }
 
-std::string materialToMtl(const Material& m) { return materialsToMtl(std::span<const Material>(&m, 1)); }
+std::string materialToMtl(const Material& m, const std::filesystem::path& folder) {
+    return materialsToMtl(std::span<const Material>(&m, 1), folder);
+}
 
-std::string materialsToMtl(const MaterialMap& materials) {
+std::string materialsToMtl(const MaterialMap& materials, const std::filesystem::path& folder) {
     std::vector<Material> named;
     for (const auto& [id, m] : materials) {
         named.push_back(m);
         named.back().name = id;
     }
-    return materialsToMtl(named);
+    return materialsToMtl(named, folder);
 }
 
 void saveMtl(const std::filesystem::path& path, const MaterialMap& materials) {
-    writeFileAtomically(path, materialsToMtl(materials));
+    writeFileAtomically(path, materialsToMtl(materials, path.parent_path()));
 }
 
 void saveMtl(const std::filesystem::path& path, const Material& material) {
-    writeFileAtomically(path, materialToMtl(material));
+    writeFileAtomically(path, materialToMtl(material, path.parent_path()));
 }
 
 std::vector<Material> loadMtl(const std::filesystem::path& path, Diagnostics* diagnostics) {
@@ -173,10 +277,9 @@ std::vector<Material> parseMtl(std::string_view text, const std::string& file, D
     if (!error.empty()) throw InputError(located(file, printable(error, 300)));
     if (materials.empty()) throw InputError(located(file, "no \"newmtl\" material in the file"));
     std::vector<Material> out;
+    const MtlBlock none; // a material tinyobjloader found that the scan did not (it cannot happen; kept safe)
     for (std::size_t i = 0; i < materials.size(); ++i) {
-        const bool known = i < blocks.size();
-        out.push_back(materialFromMtl(materials[i], known && blocks[i].hasIllum, known ? blocks[i].illum : std::string_view(),
-                                      file, diagnostics));
+        out.push_back(materialFromMtl(materials[i], i < blocks.size() ? blocks[i] : none, file, diagnostics));
     }
     return out;
 }

@@ -272,12 +272,36 @@ ObjModel parseObj(std::string_view text, const std::filesystem::path& path, Diag
 
 namespace {
 
+// Texture coordinates: each triangle corner's vertex becomes its (position, normal) vertex with the
+// corner's own texture coordinates; corners that agree on all three share one vertex, so welding
+// stays exact and a UV seam stays two vertices. A corner without (or with a dangling) vt gets (0, 0).
+void addTexcoords(const ObjText& obj, const std::vector<std::uint32_t>& corners, MeshData& mesh) {
+    std::unordered_map<std::uint64_t, std::uint32_t> vertexOf;
+    vertexOf.reserve(mesh.vertices.size() * 2);
+    std::vector<Vertex> vertices;
+    vertices.reserve(mesh.vertices.size() + mesh.vertices.size() / 4);
+    for (std::size_t c = 0; c < mesh.indices.size(); ++c) {
+        const std::int32_t t = obj.corners[corners[c]].texcoord;
+        const std::uint64_t key = (std::uint64_t(mesh.indices[c]) << 32) | std::uint32_t(t + 1);
+        const auto [it, inserted] = vertexOf.try_emplace(key, static_cast<std::uint32_t>(vertices.size()));
+        if (inserted) {
+            Vertex v = mesh.vertices[mesh.indices[c]];
+            if (t >= 0) v.uv = obj.texcoords[static_cast<std::size_t>(t)];
+            vertices.push_back(v);
+        }
+        mesh.indices[c] = it->second;
+    }
+    mesh.vertices = std::move(vertices);
+    mesh.hasTexCoords = true;
+}
+
 ObjModel buildModel(const ObjText& obj, const std::filesystem::path& path, Diagnostics* diagnostics, float creaseDeg) {
     const std::string file = path.string();
 
     ObjModel model;
     model.positionCount = obj.positions.size();
     model.normalCount = obj.normals.size();
+    model.texcoordCount = obj.texcoords.size();
     model.faceCount = obj.faces.size();
     std::set<std::string_view> objectsSeen;
     for (const ObjText::Group& g : obj.groups)
@@ -358,6 +382,7 @@ ObjModel buildModel(const ObjText& obj, const std::filesystem::path& path, Diagn
         }
         mesh.indices[c] = it->second;
     }
+    if (!obj.texcoords.empty()) addTexcoords(obj, triangles.corners, mesh);
     orderIntoParts(obj, triangles.face, path, mesh);
     mesh.bounds = computeBounds(mesh.vertices);
     mesh.closedOutward = isClosedOutward(mesh);

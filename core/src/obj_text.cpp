@@ -73,8 +73,7 @@ public:
         } else if (keyword == "vn") {
             out_.normals.push_back(vector3("a normal"));
         } else if (keyword == "vt") {
-            numbers("a texture coordinate", 1);
-            ++out_.texcoordCount;
+            out_.texcoords.push_back(texcoord());
         } else if (keyword == "f" || keyword == "fo") { // "fo" is the specification's old name for "f"
             face();
         } else if (keyword == "s") {
@@ -156,10 +155,15 @@ private:
         return v;
     }
 
-    void numbers(const std::string& what, std::size_t needed) {
-        std::size_t count = 0;
-        for (std::string_view t = statement_.next(); !t.empty(); t = statement_.next(), ++count) number(t, what);
-        if (count < needed) fail(what + " needs " + std::to_string(needed) + " number" + (needed > 1 ? "s" : ""));
+    // "vt u [v [w]]": v defaults to 0, as the specification says; w is checked, not used.
+    glm::vec2 texcoord() {
+        const std::string what = "a texture coordinate";
+        const std::string_view u = statement_.next();
+        if (u.empty()) fail(what + " needs 1 number");
+        glm::vec2 uv(number(u, what), 0.0f);
+        if (const std::string_view v = statement_.next(); !v.empty()) uv.y = number(v, what);
+        for (std::string_view t = statement_.next(); !t.empty(); t = statement_.next()) number(t, what);
+        return uv;
     }
 
     // A 1-based or negative (relative) index; 0-based result, or SIZE_MAX when out of range.
@@ -194,8 +198,12 @@ private:
                 const std::size_t slash2 = rest.find('/');
                 const std::string_view texcoord = rest.substr(0, slash2);
                 if (!texcoord.empty()) {
-                    const std::int64_t vt = index(texcoord, out_.texcoordCount, "texture coordinate");
-                    if (vt < 0 || static_cast<std::size_t>(vt) >= out_.texcoordCount) dangling(danglingTexcoords_, firstDanglingTexcoord_);
+                    const std::int64_t vt = index(texcoord, out_.texcoords.size(), "texture coordinate");
+                    if (vt < 0 || static_cast<std::size_t>(vt) >= out_.texcoords.size()) {
+                        dangling(danglingTexcoords_, firstDanglingTexcoord_);
+                    } else {
+                        corner.texcoord = static_cast<std::int32_t>(vt);
+                    }
                 }
                 if (slash2 != std::string_view::npos && slash2 + 1 < rest.size()) {
                     const std::int64_t vn = index(rest.substr(slash2 + 1), out_.normals.size(), "normal");

@@ -1,8 +1,8 @@
 #pragma once
 // One pass over an OBJ file's text: what the file says, before triangulation and normals.
 //
-// Every statement of the OBJ specification is accepted. Those the editor draws (v, vn, f and the
-// grouping statements g, o, s, usemtl, mtllib) are read; vt is counted; the others (free-form
+// Every statement of the OBJ specification is accepted. Those the editor draws (v, vn, vt, f and
+// the grouping statements g, o, s, usemtl, mtllib) are read (vt: u and v; w is checked, not used); the others (free-form
 // geometry, points, lines, render attributes: vp, cstype, deg, l, p, t, ctech, ...) are counted
 // and reported once each. Whitespace is any of space, tab, form feed, vertical tab and CR; a '#'
 // ends the statement wherever it stands; a '\' at the end of a line continues it.
@@ -14,6 +14,7 @@
 #include "phong/core/diagnostics.h"
 
 #include <cstdint>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <string>
 #include <string_view>
@@ -25,6 +26,7 @@ struct ObjText {
     struct Corner {
         std::uint32_t position; // 0-based
         std::int32_t normal;    // 0-based, or -1: none (or dangling), generated
+        std::int32_t texcoord = -1; // 0-based, or -1: none (or dangling): (0, 0)
     };
     struct Face {
         std::uint32_t firstCorner;
@@ -40,7 +42,7 @@ struct ObjText {
 
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;
-    std::size_t texcoordCount = 0;
+    std::vector<glm::vec2> texcoords;
     std::vector<Corner> corners;
     std::vector<Face> faces;
     std::vector<Group> groups;

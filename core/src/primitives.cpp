@@ -41,14 +41,18 @@ bool degenerate(const MeshData& mesh, const std::array<std::uint32_t, 3>& t) {
     return near(t[0], t[1]) || near(t[1], t[2]) || near(t[0], t[2]);
 }
 
-// A (slices+1) x (stacks+1) grid of vertices from `at(u, v)`, u and v in [0,1], as triangles.
+// A (slices+1) x (stacks+1) grid of vertices from `at(u, v)`, u and v in [0,1], as triangles; each
+// vertex's texture coordinates are its (u, v), so the seam column is there twice (u = 0 and 1).
 template <typename Surface>
 MeshData makeGrid(int slices, int stacks, Surface at) {
     MeshData mesh;
     for (int j = 0; j <= stacks; ++j)
-        for (int i = 0; i <= slices; ++i)
-            mesh.vertices.push_back(at(static_cast<float>(i) / static_cast<float>(slices),
-                                       static_cast<float>(j) / static_cast<float>(stacks)));
+        for (int i = 0; i <= slices; ++i) {
+            const glm::vec2 uv(static_cast<float>(i) / static_cast<float>(slices), static_cast<float>(j) / static_cast<float>(stacks));
+            Vertex vertex = at(uv.x, uv.y);
+            vertex.uv = uv;
+            mesh.vertices.push_back(vertex);
+        }
     const auto index = [&](int i, int j) { return static_cast<std::uint32_t>(j * (slices + 1) + i); };
     for (int j = 0; j < stacks; ++j) {
         for (int i = 0; i < slices; ++i) {
@@ -59,9 +63,11 @@ MeshData makeGrid(int slices, int stacks, Surface at) {
     }
     mesh.bounds = computeBounds(mesh.vertices);
     mesh.closedOutward = isClosedOutward(mesh);
+    mesh.hasTexCoords = true;
     return mesh;
 }
 
+// Each face is one square of texture, [0,1] x [0,1], upright seen from outside.
 MeshData makeCube() {
     MeshData mesh;
     const glm::vec3 normals[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
@@ -71,11 +77,12 @@ MeshData makeCube() {
         const glm::vec3 v = glm::cross(u, n);
         const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
         for (const glm::vec2 c : {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(1, 1), glm::vec2(-1, 1)})
-            mesh.vertices.push_back({n + c.x * v + c.y * u, n});
+            mesh.vertices.push_back({n + c.x * v + c.y * u, n, (c + 1.0f) * 0.5f});
         mesh.indices.insert(mesh.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
     }
     mesh.bounds = computeBounds(mesh.vertices);
     mesh.closedOutward = isClosedOutward(mesh);
+    mesh.hasTexCoords = true;
     return mesh;
 }
 
@@ -99,9 +106,13 @@ MeshData primitiveMesh(Primitive primitive) {
     case Primitive::Cube: return makeCube();
     case Primitive::Plane: {
         MeshData plane;
-        plane.vertices = {{{-1, -1, 0}, {0, 0, 1}}, {{1, -1, 0}, {0, 0, 1}}, {{1, 1, 0}, {0, 0, 1}}, {{-1, 1, 0}, {0, 0, 1}}};
+        plane.vertices = {{{-1, -1, 0}, {0, 0, 1}, {0, 0}},
+                          {{1, -1, 0}, {0, 0, 1}, {1, 0}},
+                          {{1, 1, 0}, {0, 0, 1}, {1, 1}},
+                          {{-1, 1, 0}, {0, 0, 1}, {0, 1}}};
         plane.indices = {0, 1, 2, 0, 2, 3};
         plane.bounds = computeBounds(plane.vertices);
+        plane.hasTexCoords = true;
         return plane;
     }
     case Primitive::Torus:

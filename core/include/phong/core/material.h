@@ -1,5 +1,7 @@
 #pragma once
 // The surface material of the seed's equation (7): colours Oa, Od, Os and coefficients ka, kd, ks, n.
+#include "phong/core/texture_map.h"
+
 #include <glm/vec3.hpp>
 #include <string>
 #include <string_view>
@@ -32,6 +34,7 @@ struct Material {
     float kd = 0.8f;                // diffuse coefficient in [0,1]
     float ks = 0.5f;                // specular coefficient in [0,1]
     float n = 32.0f;                // shininess in [kShininessMin, kShininessMax]
+    MaterialMaps maps;              // texture maps (texture_map.h); none by default
 
     bool operator==(const Material&) const = default;
 };

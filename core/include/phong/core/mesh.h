@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <string>
 #include <string_view>
@@ -16,7 +17,8 @@ namespace phong {
 
 struct Vertex {
     glm::vec3 position;
-    glm::vec3 normal; // unit length
+    glm::vec3 normal;         // unit length
+    glm::vec2 uv{0.0f, 0.0f}; // texture coordinates: OBJ's vt (v up), or the primitive's own
 };
 
 struct Bounds {
@@ -44,6 +46,8 @@ struct MeshData {
     // Closed (every edge shared by exactly two triangles, positions compared exactly), wound
     // consistently and counter-clockwise seen from outside: its back faces can never be seen.
     bool closedOutward = false;
+    // The vertices carry texture coordinates (an OBJ with vt, every primitive): maps can be drawn.
+    bool hasTexCoords = false;
 
     std::size_t triangleCount() const { return indices.size() / 3; }
 };
@@ -68,6 +72,7 @@ struct ObjModel {
     MeshData mesh;
     std::size_t positionCount = 0;   // "v" statements
     std::size_t normalCount = 0;     // "vn" statements
+    std::size_t texcoordCount = 0;   // "vt" statements
     std::size_t faceCount = 0;       // "f" statements (before triangulation)
     bool normalsGenerated = false;   // some or all normals were computed (the file had none for them)
     std::vector<std::string> objects; // names of the shapes ("o"/"g"), in file order

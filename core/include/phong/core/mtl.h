@@ -13,16 +13,18 @@
 namespace phong {
 
 // Every material as one MTL file: each under a unique one-token name (spaces become '_', a
-// repeated name gets "_2"), with enough digits that reading it back gives the same values.
-std::string materialsToMtl(std::span<const Material> materials);
-std::string materialToMtl(const Material& material);
+// repeated name gets "_2"), with enough digits that reading it back gives the same values, and
+// its texture maps with their options, each file relative to `folder` (the MTL's) where it can be.
+std::string materialsToMtl(std::span<const Material> materials, const std::filesystem::path& folder = {});
+std::string materialToMtl(const Material& material, const std::filesystem::path& folder = {});
 // A scene's materials, each under its id (which import gives back as the id).
-std::string materialsToMtl(const MaterialMap& materials);
+std::string materialsToMtl(const MaterialMap& materials, const std::filesystem::path& folder = {});
 void saveMtl(const std::filesystem::path& path, const Material& material); // atomic
 void saveMtl(const std::filesystem::path& path, const MaterialMap& materials); // atomic
 // Every material in the file; InputError when the file is missing or holds none. Ka/Kd/Ks are
 // split into O and k; illum 0 (colour only) and 1 (no highlight) set ka and ks to 0; illum 3 and
-// up, and d/Tr transparency, have no Phong meaning and are warned about.
+// up, and d/Tr transparency, have no Phong meaning and are warned about. Texture maps are read
+// with their options and found beside the file (mtl_maps.h); a map is never an error.
 std::vector<Material> loadMtl(const std::filesystem::path& path, Diagnostics* diagnostics = nullptr);
 // The same for MTL text in memory; `file` names it in messages.
 std::vector<Material> parseMtl(std::string_view text, const std::string& file, Diagnostics* diagnostics = nullptr);

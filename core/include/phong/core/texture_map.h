@@ -1,0 +1,71 @@
+#pragma once
+// The texture maps a material carries, as MTL files name them (docs/file-formats.md, "Texture
+// maps"). The MTL rule: a map's value multiplies its scalar or colour, per pixel:
+//   ka Oa map_Ka(uv), kd Od map_Kd(uv), ks Os map_Ks(uv), n map_Ns(uv), d map_d(uv).
+// Colour maps hold sRGB-encoded colours, decoded to linear before they multiply; scalar maps are
+// data, read linearly from one channel. One table (kMapSlots) names the slots for every reader,
+// writer, panel and the docs.
+#include <array>
+#include <cstdint>
+#include <glm/vec2.hpp>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace phong {
+
+enum class MapSlot : std::uint8_t { Ambient, Diffuse, Specular, Shininess, Dissolve, Bump, Normal };
+inline constexpr std::size_t kMapSlotCount = 7;
+
+struct MapSlotInfo {
+    MapSlot slot;
+    std::string_view key;   // the MTL statement and the material field: "map_Kd"
+    std::string_view label; // for people: "diffuse colour"
+    bool colour;            // sRGB-encoded colour (true) or linear data from one channel (false)
+};
+inline constexpr std::array<MapSlotInfo, kMapSlotCount> kMapSlots = {{
+    {MapSlot::Ambient, "map_Ka", "ambient colour", true},
+    {MapSlot::Diffuse, "map_Kd", "diffuse colour", true},
+    {MapSlot::Specular, "map_Ks", "specular colour", true},
+    {MapSlot::Shininess, "map_Ns", "shininess", false},
+    {MapSlot::Dissolve, "map_d", "dissolve (opacity)", false},
+    {MapSlot::Bump, "bump", "bump (height)", false},
+    {MapSlot::Normal, "norm", "normal (tangent space)", false},
+}};
+constexpr const MapSlotInfo& mapSlotInfo(MapSlot slot) { return kMapSlots[static_cast<std::size_t>(slot)]; }
+// The slot an MTL statement fills: "map_Kd", "bump", "map_Bump" and "map_bump" (both bump), "norm";
+// nullopt for any other.
+std::optional<MapSlot> mapSlotForStatement(std::string_view statement);
+
+// -imfchan: the channel a scalar map reads. Default: the luminance of a colour image, the only
+// channel of a grey one.
+enum class MapChannel : std::uint8_t { Default, Red, Green, Blue, Matte, Luminance, Depth };
+inline constexpr std::array<std::string_view, 7> kMapChannelNames = {"", "r", "g", "b", "m", "l", "z"};
+
+// One map: the image and the options the editor applies (-o, -s, -bm, -clamp, -imfchan, -mm).
+struct TextureMap {
+    std::string path;             // absolute, or as written where it could not be found
+    glm::vec2 offset{0.0f, 0.0f}; // -o u v: added to the texture coordinates after the scale
+    glm::vec2 scale{1.0f, 1.0f};  // -s u v
+    float bumpMultiplier = 1.0f;  // -bm: bump only
+    bool clamp = false;           // -clamp on: coordinates clamped to [0,1] instead of wrapping
+    MapChannel channel = MapChannel::Default;
+    float base = 0.0f, gain = 1.0f; // -mm base gain: a value v reads as base + gain * v
+
+    bool operator==(const TextureMap&) const = default;
+};
+
+struct MaterialMaps {
+    std::array<std::optional<TextureMap>, kMapSlotCount> slots{};
+
+    std::optional<TextureMap>& operator[](MapSlot s) { return slots[static_cast<std::size_t>(s)]; }
+    const std::optional<TextureMap>& operator[](MapSlot s) const { return slots[static_cast<std::size_t>(s)]; }
+    bool empty() const {
+        for (const auto& m : slots)
+            if (m) return false;
+        return true;
+    }
+    bool operator==(const MaterialMaps&) const = default;
+};
+
+} // namespace phong
