@@ -30,6 +30,7 @@ add_library(phong_render STATIC
   render/phong_renderer.cpp
   render/pick_pass.cpp
   render/render_frame.cpp
+  render/scene_textures.cpp
   render/scene_uniforms.cpp
   render/shader_program.cpp
   render/shader_source.cpp

@@ -32,10 +32,11 @@ add_library(phong_core
   src/scene.cpp
   src/scene_json.cpp
   src/session.cpp
+  src/texture_image.cpp
 )
 add_library(phong::core ALIAS phong_core)
 target_include_directories(phong_core PUBLIC include PRIVATE src)
 target_link_libraries(phong_core
   PUBLIC glm::glm nlohmann_json::nlohmann_json
-  PRIVATE tinyobjloader::tinyobjloader phong::warnings) # tinyobjloader reads MTL files
+  PRIVATE tinyobjloader::tinyobjloader third_party::stb phong::warnings) # tinyobjloader reads MTL files, stb_image textures
 target_compile_features(phong_core PUBLIC cxx_std_20)

@@ -1,9 +1,15 @@
 // Lighting pass of the deferred path: equation (7) once per covered pixel, from the G-buffer's
 // normal, material index and depth. The same functions as the forward path, so the two agree to the last bit of
-// the depth buffer's precision.
+// the depth buffer's precision. With TEXTURED the G-buffer also holds the maps' values at the
+// pixel (gbuffer.frag), which change the material as the forward path's do.
 
 uniform sampler2D uNormals;
 uniform sampler2D uDepth;
+#ifdef TEXTURED
+uniform sampler2D uDiffuseMaps;
+uniform sampler2D uSpecularMaps;
+uniform sampler2D uAmbientMaps;
+#endif
 uniform mat3 uEyeToWorld;
 
 out vec4 fragColour;
@@ -13,9 +19,15 @@ void main() {
     vec3 P = eyePosition(gl_FragCoord.xy, texelFetch(uDepth, texel, 0).r);
     vec4 normalAndMaterial = texelFetch(uNormals, texel, 0);
     vec3 N = facingNormal(P, normalAndMaterial.xyz);
+    Material m = uMaterials[int(normalAndMaterial.w)];
+#ifdef TEXTURED
+    vec4 diffuseAndShininess = texelFetch(uDiffuseMaps, texel, 0);
+    m = withMaps(m, texelFetch(uAmbientMaps, texel, 0).rgb, diffuseAndShininess.rgb, texelFetch(uSpecularMaps, texel, 0).rgb,
+                 diffuseAndShininess.a);
+#endif
 #if defined(VIEW_NORMALS)
     fragColour = vec4(normalize(uEyeToWorld * N) * 0.5 + 0.5, 1.0);
 #else
-    fragColour = vec4(encodeOutput(selectView(phongTerms(P, N, uMaterials[int(normalAndMaterial.w)]))), 1.0);
+    fragColour = vec4(encodeOutput(selectView(phongTerms(P, N, m))), 1.0);
 #endif
 }

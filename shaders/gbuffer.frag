@@ -2,13 +2,35 @@
 // depth. The lighting pass turns the normal toward the viewer and shades each covered pixel
 // exactly once with its own material, however small and many the triangles are (the Stanford
 // bunny's are a third of a pixel at 512x512).
+//
+// With TEXTURED (a scene with maps) the maps are sampled here, where the geometry gives the
+// texture coordinates their derivatives (mip selection), and their values go to three more
+// targets; the lighting pass multiplies them in. The texture coordinates go to a fourth, for
+// reading surfaces back (the pixel inspector, the fit). Parts without maps write ones.
 
 in vec3 vNormalEye;
+#ifdef TEXTURED
+in vec2 vTexcoord;
+#endif
 
 uniform int uMaterialIndex;
 
-out vec4 normalOut; // xyz: normal, w: material index (exact in a 32-bit float)
+layout(location = 0) out vec4 normalOut; // xyz: normal, w: material index (exact in a 32-bit float)
+#ifdef TEXTURED
+layout(location = 1) out vec4 diffuseMapOut;  // rgb: map_Kd, a: map_Ns
+layout(location = 2) out vec4 specularMapOut; // rgb: map_Ks
+layout(location = 3) out vec4 ambientMapOut;  // rgb: map_Ka
+layout(location = 4) out vec2 texcoordOut;
+#endif
 
 void main() {
+#ifdef TEXTURED
+    MapSamples maps = sampleMaps(vTexcoord);
+    if (maps.d < 0.5) discard; // a cut-out's hole: what is behind shows
+    diffuseMapOut = vec4(maps.kd, maps.ns);
+    specularMapOut = vec4(maps.ks, 1.0);
+    ambientMapOut = vec4(maps.ka, 1.0);
+    texcoordOut = vTexcoord;
+#endif
     normalOut = vec4(normalize(vNormalEye), float(uMaterialIndex));
 }

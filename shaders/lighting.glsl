@@ -81,17 +81,33 @@ void addLight(Light light, vec3 P, vec3 N, vec3 V, float shininess, inout vec3 d
 // index, which llvmpipe loads once per quad), or to a loop over them from 16 slots on (far quicker
 // to compile). LIGHT_COUNT is the program's slot count: the slots past the enabled lights hold
 // dark lights, which add exactly 0.
-#define ADD_LIGHT(i) addLight(uLights[i], P, N, V, m.shininess.x, diffuseSum, specularSum);
-Terms phongTerms(vec3 P, vec3 N, Material m) {
+#define ADD_LIGHT(i) addLight(uLights[i], P, N, V, shininess, diffuseSum, specularSum);
+
+// The two sums of equation (7) before the material's colours: sum f_l ld (L.N) and
+// sum f_l ls (R.V)^n. Kept apart so per-vertex shading of a textured material can interpolate
+// them and apply the maps' colours per fragment.
+struct LightSums {
+    vec3 diffuse;
+    vec3 specular;
+};
+LightSums lightSums(vec3 P, vec3 N, float shininess) {
     vec3 V = normalize(-P);
     vec3 diffuseSum = vec3(0.0);
     vec3 specularSum = vec3(0.0);
     FOR_EACH_LIGHT(ADD_LIGHT)
+    return LightSums(diffuseSum, specularSum);
+}
+
+Terms termsOf(LightSums sums, Material m) {
     Terms t;
     t.ambient = m.ambient.a * m.ambient.rgb * uAmbient;
-    t.diffuse = m.diffuse.a * m.diffuse.rgb * diffuseSum;
-    t.specular = m.specular.a * m.specular.rgb * specularSum;
+    t.diffuse = m.diffuse.a * m.diffuse.rgb * sums.diffuse;
+    t.specular = m.specular.a * m.specular.rgb * sums.specular;
     return t;
+}
+
+Terms phongTerms(vec3 P, vec3 N, Material m) {
+    return termsOf(lightSums(P, N, m.shininess.x), m);
 }
 
 // The debug view's choice of terms, before encoding.

@@ -1,9 +1,16 @@
 // Forward fragment stage (multisampled targets such as the window, and Gouraud everywhere): the
 // normal is interpolated, normalized again and turned toward the viewer, then equation (7) is
-// evaluated for this fragment (or, with GOURAUD, the vertex colours are interpolated).
+// evaluated for this fragment (or, with GOURAUD, the vertex colours are interpolated). With
+// TEXTURED the part's maps are sampled here and change the material first (texture_maps.glsl).
 
 in vec3 vNormalEye;
-#ifdef GOURAUD
+#ifdef TEXTURED
+in vec2 vTexcoord;
+#endif
+#if defined(GOURAUD) && defined(TEXTURED)
+in vec3 vDiffuseLight;
+in vec3 vSpecularLight;
+#elif defined(GOURAUD)
 in vec3 vColour;
 #endif
 
@@ -15,11 +22,19 @@ out vec4 fragColour;
 void main() {
     vec3 P = eyePosition(gl_FragCoord.xy, gl_FragCoord.z);
     vec3 N = facingNormal(P, normalize(vNormalEye));
+    Material m = uMaterials[uMaterialIndex];
+#ifdef TEXTURED
+    MapSamples maps = sampleMaps(vTexcoord);
+    if (maps.d < 0.5) discard; // a cut-out's hole
+    m = withMaps(m, maps.ka, maps.kd, maps.ks, maps.ns);
+#endif
 #if defined(VIEW_NORMALS)
     fragColour = vec4(normalize(uEyeToWorld * N) * 0.5 + 0.5, 1.0);
+#elif defined(GOURAUD) && defined(TEXTURED)
+    fragColour = vec4(encodeOutput(selectView(termsOf(LightSums(vDiffuseLight, vSpecularLight), m))), 1.0);
 #elif defined(GOURAUD)
     fragColour = vec4(encodeOutput(vColour), 1.0);
 #else
-    fragColour = vec4(encodeOutput(selectView(phongTerms(P, N, uMaterials[uMaterialIndex]))), 1.0);
+    fragColour = vec4(encodeOutput(selectView(phongTerms(P, N, m))), 1.0);
 #endif
 }

@@ -3,9 +3,15 @@
 // interpolants per triangle. With GOURAUD it evaluates equation (7) here, per vertex, which is what
 // the seed's shader really did. Unlike the seed, the normal goes through the normal matrix (the
 // inverse transpose of the model-view's 3x3: a direction, w = 0) and is the one used for lighting.
+// With TEXTURED it passes the texture coordinates on (and, for GOURAUD, the light sums: the maps'
+// colours multiply them per fragment, as fixed-function GL's modulate did).
 
 layout(location = 0) in vec3 aPosition;
 layout(location = 1) in vec3 aNormal;
+#ifdef TEXTURED
+layout(location = 2) in vec2 aTexcoord;
+out vec2 vTexcoord;
+#endif
 
 uniform mat4 uModelView;
 uniform mat4 uProjection;
@@ -13,14 +19,28 @@ uniform mat3 uNormalMatrix;
 uniform int uMaterialIndex; // the part's material
 
 out vec3 vNormalEye;
-#ifdef GOURAUD
+#if defined(GOURAUD) && defined(TEXTURED)
+out vec3 vDiffuseLight;  // the light sums at the vertex; the maps' colours are applied per fragment
+out vec3 vSpecularLight;
+#elif defined(GOURAUD)
 out vec3 vColour;
 #endif
 
 void main() {
     vec4 positionEye = uModelView * vec4(aPosition, 1.0);
     vNormalEye = uNormalMatrix * aNormal;
-#ifdef GOURAUD
+#ifdef TEXTURED
+    vTexcoord = aTexcoord;
+#endif
+#if defined(GOURAUD) && defined(TEXTURED)
+    // n map_Ns at the vertex (a vertex stage samples the base level), as n is used there.
+    vec3 N = facingNormal(positionEye.xyz, normalize(vNormalEye));
+    float shininess = uMaterials[uMaterialIndex].shininess.x;
+    if (hasMap(3)) shininess = max(1.0, shininess * scalarMap(uMapNs, 3, aTexcoord));
+    LightSums sums = lightSums(positionEye.xyz, N, shininess);
+    vDiffuseLight = sums.diffuse;
+    vSpecularLight = sums.specular;
+#elif defined(GOURAUD)
     vec3 N = facingNormal(positionEye.xyz, normalize(vNormalEye));
     vColour = selectView(phongTerms(positionEye.xyz, N, uMaterials[uMaterialIndex]));
 #endif

@@ -10,6 +10,7 @@ void DrawnModel::setMesh(const MeshData& mesh, const glm::mat4& normalization) {
     if (parts_.empty()) parts_.push_back(MeshPart{"model", {}, 0, static_cast<std::uint32_t>(mesh.indices.size())});
     partMaterial_.assign(parts_.size(), 0);
     normalization_ = normalization;
+    hasTexCoords_ = mesh.hasTexCoords;
     // Culling is safe only where no back face can show; a mirroring normalization would flip it.
     cullBackFaces_ = mesh.closedOutward && glm::determinant(glm::mat3(normalization)) > 0.0f;
 }

@@ -23,8 +23,19 @@ public:
     std::vector<GLint>& partMaterials() { return partMaterial_; }
     const std::vector<GLint>& partMaterials() const { return partMaterial_; }
 
+    bool hasTexCoords() const { return hasTexCoords_; }
+
     // Draws every part's range, setting `materialIndexUniform` to its material first.
     void drawParts(GLint materialIndexUniform) const;
+    // The same, calling beforePart(materialIndex) before each part (to bind its maps).
+    template <typename BeforePart>
+    void drawParts(GLint materialIndexUniform, BeforePart&& beforePart) const {
+        for (std::size_t i = 0; i < parts_.size(); ++i) {
+            glUniform1i(materialIndexUniform, partMaterial_[i]);
+            beforePart(partMaterial_[i]);
+            drawPart(i);
+        }
+    }
     void drawPart(std::size_t part) const;
     // Back-face culling where no back face can show (a closed mesh wound outward, no mirroring).
     void setCulling(const Scene& scene) const;
@@ -35,6 +46,7 @@ private:
     std::vector<GLint> partMaterial_; // each part's material index, refreshed every draw (no allocation)
     glm::mat4 normalization_{1.0f};
     bool cullBackFaces_ = false; // the mesh is closed and wound outward: its back faces never show
+    bool hasTexCoords_ = false;
 };
 
 } // namespace phong

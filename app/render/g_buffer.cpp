@@ -19,8 +19,9 @@ gl::Texture makeTexture(GLenum internalFormat, GLenum format, GLenum type, int w
 
 } // namespace
 
-void GBuffer::ensureSize(int width, int height) {
-    if (width == width_ && height == height_ && framebuffer_) return;
+void GBuffer::ensureSize(int width, int height, bool textured) {
+    textured = textured || textured_; // once made, the map targets stay
+    if (width == width_ && height == height_ && framebuffer_ && textured == textured_) return;
     GLint previous = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
     normals_ = makeTexture(GL_RGBA32F, GL_RGBA, GL_FLOAT, width, height);
@@ -29,15 +30,27 @@ void GBuffer::ensureSize(int width, int height) {
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, normals_.id(), 0);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depth_.id(), 0);
+    if (textured) {
+        for (int i = 0; i < 3; ++i) {
+            maps_[i] = makeTexture(GL_RGBA16F, GL_RGBA, GL_HALF_FLOAT, width, height);
+            glFramebufferTexture2D(GL_FRAMEBUFFER, static_cast<GLenum>(GL_COLOR_ATTACHMENT1 + i), GL_TEXTURE_2D, maps_[i].id(), 0);
+        }
+        texcoords_ = makeTexture(GL_RG32F, GL_RG, GL_FLOAT, width, height);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, kTexcoordAttachment, GL_TEXTURE_2D, texcoords_.id(), 0);
+    }
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
     if (status != GL_FRAMEBUFFER_COMPLETE) throw RenderError("G-buffer is incomplete (status " + std::to_string(status) + ")");
     width_ = width;
     height_ = height;
+    textured_ = textured;
 }
 
-void GBuffer::bind() const {
+void GBuffer::bind(bool textured) const {
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
+    static constexpr GLenum kAll[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2, GL_COLOR_ATTACHMENT3,
+                                      kTexcoordAttachment};
+    glDrawBuffers(textured && textured_ ? 5 : 1, kAll);
     glViewport(0, 0, width_, height_);
 }
 

@@ -1,24 +1,37 @@
 #pragma once
 // The deferred path's G-buffer: eye-space normals (RGBA32F, exact) and depth (24-bit, the
-// format offscreen targets use, so it can be blitted into them). Reallocated only on resize.
+// format offscreen targets use, so it can be blitted into them). For a textured scene it also
+// holds the maps' values at each pixel (three RGBA16F: Kd and Ns, Ks, Ka) and the texture
+// coordinates (RG32F); an untextured scene draws into the first target alone, as it always did.
+// Reallocated only on resize (or the first textured draw).
 #include "gl_handle.h"
 
 namespace phong {
 
 class GBuffer {
 public:
-    // Makes sure the buffers have this size; allocates only when it changed.
-    void ensureSize(int width, int height);
-    void bind() const;
+    // Makes sure the buffers have this size (and the map targets, when `textured`); allocates only
+    // when that changed.
+    void ensureSize(int width, int height, bool textured = false);
+    // Binds the framebuffer, drawing into the map targets too when `textured`.
+    void bind(bool textured = false) const;
     GLuint framebuffer() const { return framebuffer_.id(); }
     GLuint normals() const { return normals_.id(); }
     GLuint depth() const { return depth_.id(); }
+    GLuint diffuseMaps() const { return maps_[0].id(); }
+    GLuint specularMaps() const { return maps_[1].id(); }
+    GLuint ambientMaps() const { return maps_[2].id(); }
+    GLuint texcoords() const { return texcoords_.id(); }
+    static constexpr GLenum kTexcoordAttachment = GL_COLOR_ATTACHMENT4;
 
 private:
     int width_ = 0, height_ = 0;
+    bool textured_ = false;
     gl::Framebuffer framebuffer_;
     gl::Texture normals_;
     gl::Texture depth_;
+    gl::Texture maps_[3];
+    gl::Texture texcoords_;
 };
 
 } // namespace phong

@@ -9,35 +9,47 @@ namespace {
 
 const std::vector<std::string> kVertexFiles = {"lighting.glsl", "phong.vert"};
 const std::vector<std::string> kFragmentFiles = {"gbuffer.frag"};
+const std::vector<std::string> kTexturedVertexFiles = {"lighting.glsl", "texture_maps.glsl", "phong.vert"};
+const std::vector<std::string> kTexturedFragmentFiles = {"lighting.glsl", "texture_maps.glsl", "gbuffer.frag"};
 
 } // namespace
 
-GBufferPass::Program GBufferPass::build() const {
-    const std::vector<std::string> defines = {"LIGHT_COUNT 0", "FOR_EACH_LIGHT(F)",
-                                              "MATERIAL_CAPACITY " + std::to_string(kMaxMaterials)};
+GBufferPass::Program GBufferPass::build(bool textured) const {
+    std::vector<std::string> defines = {"LIGHT_COUNT 0", "FOR_EACH_LIGHT(F)", "MATERIAL_CAPACITY " + std::to_string(kMaxMaterials)};
+    if (textured) defines.emplace_back("TEXTURED");
+    const auto& vertexFiles = textured ? kTexturedVertexFiles : kVertexFiles;
+    const auto& fragmentFiles = textured ? kTexturedFragmentFiles : kFragmentFiles;
     Program p;
-    p.program = std::make_unique<ShaderProgram>("G-buffer program", source_.compose(defines, kVertexFiles),
-                                                source_.compose(defines, kFragmentFiles), kVertexFiles, kFragmentFiles);
+    p.program = std::make_unique<ShaderProgram>(textured ? "textured G-buffer program" : "G-buffer program",
+                                                source_.compose(defines, vertexFiles), source_.compose(defines, fragmentFiles),
+                                                vertexFiles, fragmentFiles);
     p.modelView = p.program->uniform("uModelView");
     p.projection = p.program->uniform("uProjection");
     p.normalMatrix = p.program->uniform("uNormalMatrix");
     p.materialIndex = p.program->uniform("uMaterialIndex");
+    if (textured) p.maps = MapUniforms::of(p.program->id());
     return p;
 }
 
-const GBufferPass::Program& GBufferPass::program() {
-    if (!program_.program) program_ = build();
-    return program_;
+const GBufferPass::Program& GBufferPass::program(bool textured) {
+    Program& p = programs_[textured ? 1 : 0];
+    if (!p.program) p = build(textured);
+    return p;
 }
 
 void GBufferPass::reload() {
-    if (program_.program) program_ = build();
+    Program plain = programs_[0].program ? build(false) : Program{};
+    Program textured = programs_[1].program ? build(true) : Program{};
+    programs_[0] = std::move(plain);
+    programs_[1] = std::move(textured);
 }
 
-void GBufferPass::draw(const Scene& scene, const RenderFrame& f, const DrawnModel& model, const int* pixel) {
+void GBufferPass::draw(const Scene& scene, const RenderFrame& f, const DrawnModel& model, const int* pixel,
+                       const SceneTextures* textures) {
     // Only depth needs clearing: the lighting pass reads normals where the depth says a surface is.
-    gbuffer_.ensureSize(f.target.width, f.target.height);
-    gbuffer_.bind();
+    const bool textured = textures != nullptr;
+    gbuffer_.ensureSize(f.target.width, f.target.height, textured);
+    gbuffer_.bind(textured);
     if (pixel) {
         glEnable(GL_SCISSOR_TEST);
         glScissor(pixel[0], pixel[1], 1, 1);
@@ -48,12 +60,17 @@ void GBufferPass::draw(const Scene& scene, const RenderFrame& f, const DrawnMode
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
     model.setCulling(scene);
-    const Program& p = program();
+    const Program& p = program(textured);
     p.program->use();
     glUniformMatrix4fv(p.modelView, 1, GL_FALSE, glm::value_ptr(f.modelView));
     glUniformMatrix4fv(p.projection, 1, GL_FALSE, glm::value_ptr(f.projection));
     glUniformMatrix3fv(p.normalMatrix, 1, GL_FALSE, glm::value_ptr(f.normalMatrix));
-    model.drawParts(p.materialIndex);
+    if (textured) {
+        model.drawParts(p.materialIndex, [&](int material) { textures->bind(material, p.maps); });
+        textures->unbind();
+    } else {
+        model.drawParts(p.materialIndex);
+    }
     glDisable(GL_SCISSOR_TEST);
 }
 

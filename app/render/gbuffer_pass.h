@@ -5,6 +5,7 @@
 #include "drawn_model.h"
 #include "g_buffer.h"
 #include "render_frame.h"
+#include "scene_textures.h"
 #include "shader_program.h"
 #include "shader_source.h"
 
@@ -17,8 +18,10 @@ public:
     explicit GBufferPass(ShaderSource source) : source_(std::move(source)) {}
 
     // Into the G-buffer, sized to f.target and bound, depth cleared first. Leaves it bound.
-    // With `pixel` (x, y from the bottom left), only that pixel is rasterised (a probe).
-    void draw(const Scene& scene, const RenderFrame& f, const DrawnModel& model, const int* pixel = nullptr);
+    // With `pixel` (x, y from the bottom left), only that pixel is rasterised (a probe). With
+    // `textures` (a textured scene), each part's maps are sampled into the map targets.
+    void draw(const Scene& scene, const RenderFrame& f, const DrawnModel& model, const int* pixel = nullptr,
+              const SceneTextures* textures = nullptr);
     const GBuffer& gbuffer() const { return gbuffer_; }
     void reload();
 
@@ -26,12 +29,13 @@ private:
     struct Program {
         std::unique_ptr<ShaderProgram> program;
         GLint modelView = -1, projection = -1, normalMatrix = -1, materialIndex = -1;
+        MapUniforms maps;
     };
-    Program build() const;
-    const Program& program(); // built on first use
+    Program build(bool textured) const;
+    const Program& program(bool textured); // each built on first use
 
     ShaderSource source_;
-    Program program_;
+    Program programs_[2]; // plain, textured
     GBuffer gbuffer_;
 };
 

@@ -59,6 +59,10 @@ struct TextureTraits {
     static GLuint create() { GLuint id = 0; glGenTextures(1, &id); return id; }
     static void destroy(GLuint id) { glDeleteTextures(1, &id); }
 };
+struct SamplerTraits {
+    static GLuint create() { GLuint id = 0; glGenSamplers(1, &id); return id; }
+    static void destroy(GLuint id) { glDeleteSamplers(1, &id); }
+};
 struct ProgramTraits {
     static GLuint create() { return glCreateProgram(); }
     static void destroy(GLuint id) { glDeleteProgram(id); }
@@ -72,6 +76,7 @@ using VertexArray = Handle<VertexArrayTraits>;
 using Framebuffer = Handle<FramebufferTraits>;
 using Renderbuffer = Handle<RenderbufferTraits>;
 using Texture = Handle<TextureTraits>;
+using Sampler = Handle<SamplerTraits>;
 using Program = Handle<ProgramTraits>;
 using Shader = Handle<ShaderTraits>;
 

@@ -13,6 +13,12 @@ const std::vector<std::string> kForwardVertexFiles = {"lighting.glsl", "phong.ve
 const std::vector<std::string> kForwardFragmentFiles = {"lighting.glsl", "fragment_common.glsl", "phong.frag"};
 const std::vector<std::string> kDeferredVertexFiles = {"fullscreen.vert"};
 const std::vector<std::string> kDeferredFragmentFiles = {"lighting.glsl", "fragment_common.glsl", "deferred.frag"};
+const std::vector<std::string> kTexturedVertexFiles = {"lighting.glsl", "texture_maps.glsl", "phong.vert"};
+const std::vector<std::string> kTexturedFragmentFiles = {"lighting.glsl", "texture_maps.glsl", "fragment_common.glsl", "phong.frag"};
+const std::vector<std::string> kTexturedDeferredFragmentFiles = {"lighting.glsl", "texture_maps.glsl", "fragment_common.glsl",
+                                                                 "deferred.frag"};
+// The G-buffer's map targets sit on these units in the textured deferred program.
+constexpr GLint kDiffuseMapsUnit = 2, kSpecularMapsUnit = 3, kAmbientMapsUnit = 4;
 
 std::vector<std::string> variantDefines(ShadingModel shading, DebugView view, OutputEncoding output,
                                         AttenuationMode attenuation, int lightSlots) {
@@ -53,21 +59,24 @@ int LightingPass::Variant::key() const {
     k = k * 2 + static_cast<int>(output);
     k = k * 3 + static_cast<int>(attenuation);
     k = k * (kMaxLights + 1) + lightSlots;
-    return k * 2 + (deferred ? 1 : 0);
+    k = k * 2 + (deferred ? 1 : 0);
+    return k * 2 + (textured ? 1 : 0);
 }
 
-LightingPass::Variant LightingPass::variantOf(const Scene& scene, const RenderFrame& f, bool deferred) {
-    return Variant{scene.shading, scene.view, scene.output, scene.attenuation.mode, f.lightSlots, deferred};
+LightingPass::Variant LightingPass::variantOf(const Scene& scene, const RenderFrame& f, bool deferred, bool textured) {
+    return Variant{scene.shading, scene.view, scene.output, scene.attenuation.mode, f.lightSlots, deferred, textured};
 }
 
 LightingPass::Program LightingPass::build(const Variant& v) const {
-    const std::vector<std::string> defines = variantDefines(v.shading, v.view, v.output, v.attenuation, v.lightSlots);
-    const std::string label = std::string(v.deferred ? "deferred" : "forward") + " program (" +
+    std::vector<std::string> defines = variantDefines(v.shading, v.view, v.output, v.attenuation, v.lightSlots);
+    if (v.textured) defines.emplace_back("TEXTURED");
+    const std::string label = std::string(v.textured ? "textured " : "") + (v.deferred ? "deferred" : "forward") + " program (" +
                               std::string(toString(v.shading)) + ", " + std::string(toString(v.view)) + ", " +
                               std::string(toString(v.output)) + ", attenuation " + std::string(toString(v.attenuation)) +
                               ", " + std::to_string(v.lightSlots) + " light slots)";
-    const auto& vertexFiles = v.deferred ? kDeferredVertexFiles : kForwardVertexFiles;
-    const auto& fragmentFiles = v.deferred ? kDeferredFragmentFiles : kForwardFragmentFiles;
+    const auto& vertexFiles = v.deferred ? kDeferredVertexFiles : v.textured ? kTexturedVertexFiles : kForwardVertexFiles;
+    const auto& fragmentFiles = v.deferred ? (v.textured ? kTexturedDeferredFragmentFiles : kDeferredFragmentFiles)
+                                           : (v.textured ? kTexturedFragmentFiles : kForwardFragmentFiles);
     Program p;
     p.variant = v;
     p.program = std::make_unique<ShaderProgram>(label, source_.compose(defines, vertexFiles),
@@ -89,11 +98,16 @@ LightingPass::Program LightingPass::build(const Variant& v) const {
     if (block != GL_INVALID_INDEX) glUniformBlockBinding(s.id(), block, kLightsBinding);
     const GLuint materials = glGetUniformBlockIndex(s.id(), "Materials");
     if (materials != GL_INVALID_INDEX) glUniformBlockBinding(s.id(), materials, kMaterialsBinding);
-    if (v.deferred) { // the G-buffer's textures sit on units 0 and 1
+    if (v.deferred) { // the G-buffer's textures sit on units 0 and 1 (and its map targets on 2 to 4)
         s.use();
         glUniform1i(p.normals, 0);
         glUniform1i(p.depth, 1);
+        glUniform1i(s.uniform("uDiffuseMaps"), kDiffuseMapsUnit);
+        glUniform1i(s.uniform("uSpecularMaps"), kSpecularMapsUnit);
+        glUniform1i(s.uniform("uAmbientMaps"), kAmbientMapsUnit);
         glUseProgram(0);
+    } else if (v.textured) {
+        p.maps = MapUniforms::of(s.id());
     }
     return p;
 }
@@ -131,19 +145,25 @@ void LightingPass::setUniforms(const Program& p, const Scene& scene, const Rende
     glUniform3f(p.attenuationC, scene.attenuation.c0, scene.attenuation.c1, scene.attenuation.c2);
 }
 
-void LightingPass::drawForward(const Scene& scene, const RenderFrame& f, const DrawnModel& model) {
-    lastVariant_ = variantOf(scene, f, false);
+void LightingPass::drawForward(const Scene& scene, const RenderFrame& f, const DrawnModel& model,
+                               const SceneTextures* textures) {
+    lastVariant_ = variantOf(scene, f, false, textures != nullptr);
     lastEnabledLights_ = f.lightCount;
     const Program& p = programFor(*lastVariant_);
     p.program->use();
     setUniforms(p, scene, f);
-    model.drawParts(p.materialIndex);
+    if (textures) {
+        model.drawParts(p.materialIndex, [&](int material) { textures->bind(material, p.maps); });
+        textures->unbind();
+    } else {
+        model.drawParts(p.materialIndex);
+    }
 }
 
-void LightingPass::drawDeferred(const Scene& scene, const RenderFrame& f, const GBuffer& gbuffer) {
+void LightingPass::drawDeferred(const Scene& scene, const RenderFrame& f, const GBuffer& gbuffer, bool textured) {
     // A full-screen triangle behind everything, drawn where the scene is nearer (GREATER),
     // leaving the background as cleared.
-    lastVariant_ = variantOf(scene, f, true);
+    lastVariant_ = variantOf(scene, f, true, textured);
     lastEnabledLights_ = f.lightCount;
     const Program& p = programFor(*lastVariant_);
     p.program->use();
@@ -152,6 +172,15 @@ void LightingPass::drawDeferred(const Scene& scene, const RenderFrame& f, const 
     glBindTexture(GL_TEXTURE_2D, gbuffer.normals());
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, gbuffer.depth());
+    if (textured) {
+        const std::pair<GLint, GLuint> maps[] = {{kDiffuseMapsUnit, gbuffer.diffuseMaps()},
+                                                 {kSpecularMapsUnit, gbuffer.specularMaps()},
+                                                 {kAmbientMapsUnit, gbuffer.ambientMaps()}};
+        for (const auto& unit : maps) {
+            glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit.first));
+            glBindTexture(GL_TEXTURE_2D, unit.second);
+        }
+    }
     glDisable(GL_CULL_FACE);
     glDepthFunc(GL_GREATER);
     glDepthMask(GL_FALSE);
@@ -160,7 +189,10 @@ void LightingPass::drawDeferred(const Scene& scene, const RenderFrame& f, const 
     glBindVertexArray(0);
     glDepthMask(GL_TRUE);
     glDepthFunc(GL_LESS);
-    glBindTexture(GL_TEXTURE_2D, 0);
+    for (GLenum unit = 4; unit > 0; --unit) {
+        glActiveTexture(GL_TEXTURE0 + unit);
+        glBindTexture(GL_TEXTURE_2D, 0);
+    }
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, 0);
 }

@@ -8,6 +8,7 @@
 #include "g_buffer.h"
 #include "offscreen_target.h"
 #include "render_frame.h"
+#include "scene_textures.h"
 #include "shader_program.h"
 #include "shader_source.h"
 
@@ -23,10 +24,12 @@ class LightingPass {
 public:
     explicit LightingPass(ShaderSource source) : source_(std::move(source)) {}
 
-    // Into the bound target, with depth testing as set: every part, lit per fragment (or per vertex).
-    void drawForward(const Scene& scene, const RenderFrame& f, const DrawnModel& model);
-    // Into f.target, whose depth holds the scene's (blitted from the G-buffer): each covered pixel once.
-    void drawDeferred(const Scene& scene, const RenderFrame& f, const GBuffer& gbuffer);
+    // Into the bound target, with depth testing as set: every part, lit per fragment (or per
+    // vertex); with `textures` (a textured scene) each part with its maps.
+    void drawForward(const Scene& scene, const RenderFrame& f, const DrawnModel& model, const SceneTextures* textures);
+    // Into f.target, whose depth holds the scene's (blitted from the G-buffer): each covered pixel
+    // once; `textured`: the G-buffer holds the maps' values too.
+    void drawDeferred(const Scene& scene, const RenderFrame& f, const GBuffer& gbuffer, bool textured);
 
     // Compiles one program the next edit may need and the last draw did not have (the last draw's
     // variant with one light more or one less). Returns false when both are compiled.
@@ -45,6 +48,7 @@ private:
         AttenuationMode attenuation;
         int lightSlots; // lights the program reads: SceneUniforms::lightSlots(enabled lights)
         bool deferred;  // the lighting pass of the deferred path
+        bool textured;  // a scene with texture maps (texture_maps.glsl)
         int key() const;
     };
     // Uniform locations are -1 until looked up: GL ignores a glUniform* at -1, so a uniform a
@@ -54,9 +58,10 @@ private:
         std::unique_ptr<ShaderProgram> program;
         GLint modelView = -1, projection = -1, normalMatrix = -1, eyeToWorld = -1, inverseProjection = -1,
               viewport = -1, ambient = -1, materialIndex = -1, fatt = -1, attenuationC = -1, normals = -1, depth = -1;
+        MapUniforms maps;
     };
 
-    static Variant variantOf(const Scene& scene, const RenderFrame& f, bool deferred);
+    static Variant variantOf(const Scene& scene, const RenderFrame& f, bool deferred, bool textured);
     const Program& programFor(const Variant& variant);
     Program build(const Variant& variant) const;
     void setUniforms(const Program& p, const Scene& scene, const RenderFrame& f) const;

@@ -72,10 +72,12 @@ void PhongRenderer::draw(const Scene& scene, const RenderTarget& target, const D
                       : -1;
     uniforms_.uploadLights(scene, f);
     uniforms_.uploadMaterials(scene, model_);
+    const bool textured = textures_.update(scene, model_);
 
     if (lastDrawDeferred_) {
-        // 1. Normals, material index and depth of the nearest surface, for every pixel.
-        gbufferPass_.draw(scene, f, model_);
+        // 1. Normals, material index and depth of the nearest surface (and, textured, the maps'
+        //    values there), for every pixel.
+        gbufferPass_.draw(scene, f, model_, nullptr, textured ? &textures_ : nullptr);
         // 2. The target takes the scene's depth (for the overlays, and to light covered pixels only).
         const RenderTarget& t = f.target;
         glBindFramebuffer(GL_READ_FRAMEBUFFER, gbufferPass_.gbuffer().framebuffer());
@@ -84,10 +86,10 @@ void PhongRenderer::draw(const Scene& scene, const RenderTarget& target, const D
         glBindFramebuffer(GL_FRAMEBUFFER, t.framebuffer);
         glViewport(t.x, t.y, t.width, t.height);
         // 3. Equation (7) once per covered pixel.
-        lighting_.drawDeferred(scene, f, gbufferPass_.gbuffer());
+        lighting_.drawDeferred(scene, f, gbufferPass_.gbuffer(), textured);
     } else {
         model_.setCulling(scene);
-        lighting_.drawForward(scene, f, model_);
+        lighting_.drawForward(scene, f, model_, textured ? &textures_ : nullptr);
     }
     glDisable(GL_CULL_FACE);
     if (options.wireframe) overlays_.drawWireframe(f, model_);

@@ -26,6 +26,7 @@
 #include "pick_pass.h"
 #include "render_frame.h"
 #include "render_target.h"
+#include "scene_textures.h"
 #include "scene_uniforms.h"
 #include "shader_source.h"
 
@@ -90,6 +91,15 @@ public:
     };
     std::vector<SurfacePixel> readSurfaces(const Scene& scene, int width, int height);
 
+    // The images of the materials' maps, as the renderer reads them: for the CPU reference
+    // (materialAt) to sample what the GPU samples.
+    TextureLibrary& textures() { return textures_.library(); }
+    // Problems with texture maps found by draws since the last call (an image that cannot be
+    // read, the memory cap, a model without texture coordinates), each once: for the message
+    // bar and the terminal. The material is drawn without that map.
+    std::vector<std::string> takeTextureProblems() { return textures_.takeProblems(); }
+    std::uint64_t textureBytes() const { return textures_.bytesUsed(); }
+
     // Reads the GLSL files again (from disk when the source is a folder) and drops the cached
     // programs. On a compile error it throws RenderError and keeps drawing with the old ones.
     void reloadShaders();
@@ -130,6 +140,7 @@ private:
     ShaderSource source_;
     DrawnModel model_;
     SceneUniforms uniforms_;
+    SceneTextures textures_;
     GBufferPass gbufferPass_;
     LightingPass lighting_;
     PickPass pick_;

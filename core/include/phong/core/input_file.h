@@ -11,7 +11,7 @@
 
 namespace phong {
 
-enum class InputKind { JsonText, Mtl, Obj, Image, Shader, UiSettings };
+enum class InputKind { JsonText, Mtl, Obj, Image, Shader, UiSettings, Texture };
 
 struct InputKindInfo {
     InputKind kind;
@@ -21,13 +21,14 @@ struct InputKindInfo {
 
 inline constexpr std::uint64_t kMiB = 1024ull * 1024ull;
 
-inline constexpr std::array<InputKindInfo, 6> kInputKinds{{
+inline constexpr std::array<InputKindInfo, 7> kInputKinds{{
     {InputKind::JsonText, "JSON", 64 * kMiB},    // sessions, presets, scenes, the autosave
     {InputKind::Mtl, "MTL", 64 * kMiB},      // material libraries
     {InputKind::Obj, "OBJ", 4096 * kMiB},    // models: a 2-million-triangle scan is about 150 MiB
     {InputKind::Image, "PNG", 256 * kMiB},   // goldens, references
     {InputKind::Shader, "GLSL", 4 * kMiB},   // --shader-dir files
     {InputKind::UiSettings, "ImGui settings", 1 * kMiB}, // imgui.ini: window places ImGui keeps
+    {InputKind::Texture, "texture image", 256 * kMiB}, // a material's maps: PNG, JPEG, TGA, BMP, GIF
 }};
 
 const InputKindInfo& inputKindInfo(InputKind kind);

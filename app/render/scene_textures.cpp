@@ -1,0 +1,171 @@
+#include "scene_textures.h"
+
+#include <algorithm>
+#include <utility>
+
+namespace phong {
+namespace {
+
+constexpr const char* kSamplerNames[kSampledMapSlots] = {"uMapKa", "uMapKd", "uMapKs", "uMapNs", "uMapD"};
+
+// -imfchan as the weights of r, g, b and a that texture_maps.glsl dots a texel with; the core's
+// sampleMap reads the same channels (Rec. 709 luminance; a grey image's one channel).
+std::array<float, 4> channelWeights(MapChannel channel, int fileChannels) {
+    switch (channel) {
+    case MapChannel::Red:
+    case MapChannel::Depth: return {1, 0, 0, 0};
+    case MapChannel::Green: return {0, 1, 0, 0};
+    case MapChannel::Blue: return {0, 0, 1, 0};
+    case MapChannel::Matte: return {0, 0, 0, 1};
+    case MapChannel::Luminance: break;
+    case MapChannel::Default:
+        if (fileChannels <= 2) return {1, 0, 0, 0};
+        break;
+    }
+    return {0.2126f, 0.7152f, 0.0722f, 0.0f};
+}
+
+gl::Sampler makeSampler(GLint wrap, float anisotropy) {
+    gl::Sampler s = gl::Sampler::create();
+    glSamplerParameteri(s.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glSamplerParameteri(s.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glSamplerParameteri(s.id(), GL_TEXTURE_WRAP_S, wrap);
+    glSamplerParameteri(s.id(), GL_TEXTURE_WRAP_T, wrap);
+    if (anisotropy > 1.0f) glSamplerParameterf(s.id(), GL_TEXTURE_MAX_ANISOTROPY_EXT, anisotropy);
+    return s;
+}
+
+} // namespace
+
+MapUniforms MapUniforms::of(GLuint program) {
+    MapUniforms u;
+    u.mask = glGetUniformLocation(program, "uMapMask");
+    u.transform = glGetUniformLocation(program, "uMapTransform");
+    u.channel = glGetUniformLocation(program, "uMapChannel");
+    u.range = glGetUniformLocation(program, "uMapRange");
+    glUseProgram(program);
+    for (std::size_t i = 0; i < kSampledMapSlots; ++i)
+        glUniform1i(glGetUniformLocation(program, kSamplerNames[i]), kFirstMapUnit + static_cast<GLint>(i));
+    glUseProgram(0);
+    return u;
+}
+
+SceneTextures::SceneTextures() {
+    if (epoxy_has_gl_extension("GL_EXT_texture_filter_anisotropic") || epoxy_has_gl_extension("GL_ARB_texture_filter_anisotropic")) {
+        glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT, &maxAnisotropy_);
+        maxAnisotropy_ = std::min(maxAnisotropy_, 8.0f);
+    }
+    wrap_ = makeSampler(GL_REPEAT, maxAnisotropy_);
+    clamp_ = makeSampler(GL_CLAMP_TO_EDGE, maxAnisotropy_);
+}
+
+void SceneTextures::report(const std::string& key, const std::string& message) {
+    if (reported_.insert(key).second) problems_.push_back(message);
+}
+
+void SceneTextures::reload() {
+    library_.reload();
+    for (auto& t : textures_) t.clear();
+    for (auto& u : unavailable_) u.clear();
+    reported_.clear();
+    bytesUsed_ = 0;
+}
+
+GLuint SceneTextures::textureFor(const std::string& material, const MapSlotInfo& slot, const TextureMap& map) {
+    auto& textures = textures_[slot.colour ? 1 : 0];
+    auto& unavailable = unavailable_[slot.colour ? 1 : 0];
+    if (const auto it = textures.find(map.path); it != textures.end()) return it->second.texture.id();
+    if (unavailable.find(map.path) != unavailable.end()) return 0; // reported when first found so
+    const std::string what = "material " + quote(material) + ": " + std::string(slot.key) + " " + quote(map.path, 200) + ": ";
+    const auto image = library_.get(map.path);
+    if (!image) {
+        unavailable.insert(map.path);
+        std::string problem = library_.problem(map.path);
+        // The library's message starts with the path: say it once.
+        if (problem.rfind(map.path + ": ", 0) == 0) problem = problem.substr(map.path.size() + 2);
+        report(material + "\n" + std::string(slot.key), what + problem + "; drawn without it");
+        return 0;
+    }
+    const std::uint64_t bytes = static_cast<std::uint64_t>(image->bytes()) * 4 / 3; // with the mip chain
+    if (bytesUsed_ + bytes > kMaxTextureMemoryBytes) {
+        unavailable.insert(map.path);
+        report(material + "\n" + std::string(slot.key),
+               what + "the texture maps would take more than " + std::to_string(kMaxTextureMemoryBytes >> 20) +
+                   " MiB of GPU memory; drawn without it");
+        return 0;
+    }
+    GpuTexture t{gl::Texture::create(), bytes};
+    glBindTexture(GL_TEXTURE_2D, t.texture.id());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glTexImage2D(GL_TEXTURE_2D, 0, slot.colour ? GL_SRGB8_ALPHA8 : GL_RGBA8, image->width, image->height, 0, GL_RGBA,
+                 GL_UNSIGNED_BYTE, image->rgba.data());
+    glGenerateMipmap(GL_TEXTURE_2D);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    bytesUsed_ += bytes;
+    const GLuint id = t.texture.id();
+    textures.emplace(map.path, std::move(t));
+    return id;
+}
+
+bool SceneTextures::update(const Scene& scene, const DrawnModel& model) {
+    bool anyMaterial = false;
+    std::size_t index = 0;
+    for (const auto& [id, m] : scene.materials) {
+        if (index == bindings_.size()) break;
+        MaterialBinding& b = bindings_[index++];
+        b.mask = 0;
+        if (m.maps.empty()) continue;
+        if (!model.hasTexCoords()) {
+            report("\ntexcoords", "the model has no texture coordinates (no vt in the OBJ): its materials' texture maps are not drawn");
+            continue;
+        }
+        for (std::size_t slot = 0; slot < kSampledMapSlots; ++slot) {
+            const MapSlotInfo& info = kMapSlots[slot];
+            const std::optional<TextureMap>& map = m.maps[info.slot];
+            if (!map) continue;
+            const GLuint texture = textureFor(id, info, *map);
+            if (!texture) continue;
+            b.texture[slot] = texture;
+            b.clamp[slot] = map->clamp;
+            b.mask |= 1 << slot;
+            const float transform[4] = {map->scale.x, map->scale.y, map->offset.x, map->offset.y};
+            std::copy(std::begin(transform), std::end(transform), b.transform.begin() + static_cast<std::ptrdiff_t>(slot * 4));
+            const auto image = library_.get(map->path);
+            const std::array<float, 4> weights = channelWeights(map->channel, image ? image->channels : 4);
+            std::copy(weights.begin(), weights.end(), b.channel.begin() + static_cast<std::ptrdiff_t>(slot * 4));
+            b.range[slot * 2] = map->base;
+            b.range[slot * 2 + 1] = map->gain;
+        }
+        anyMaterial = anyMaterial || b.mask != 0;
+    }
+    return anyMaterial;
+}
+
+void SceneTextures::bind(int materialIndex, const MapUniforms& u) const {
+    const MaterialBinding& b = bindings_[static_cast<std::size_t>(std::clamp(materialIndex, 0, kMaxMaterials - 1))];
+    glUniform1i(u.mask, b.mask);
+    if (b.mask == 0) return;
+    glUniform4fv(u.transform, static_cast<GLsizei>(kSampledMapSlots), b.transform.data());
+    glUniform4fv(u.channel, static_cast<GLsizei>(kSampledMapSlots), b.channel.data());
+    glUniform2fv(u.range, static_cast<GLsizei>(kSampledMapSlots), b.range.data());
+    for (std::size_t slot = 0; slot < kSampledMapSlots; ++slot) {
+        if (!(b.mask & (1 << slot))) continue;
+        const GLuint unit = static_cast<GLuint>(kFirstMapUnit) + static_cast<GLuint>(slot);
+        glActiveTexture(GL_TEXTURE0 + unit);
+        glBindTexture(GL_TEXTURE_2D, b.texture[slot]);
+        glBindSampler(unit, b.clamp[slot] ? clamp_.id() : wrap_.id());
+    }
+    glActiveTexture(GL_TEXTURE0);
+}
+
+void SceneTextures::unbind() const {
+    for (std::size_t slot = 0; slot < kSampledMapSlots; ++slot) {
+        const GLuint unit = static_cast<GLuint>(kFirstMapUnit) + static_cast<GLuint>(slot);
+        glActiveTexture(GL_TEXTURE0 + unit);
+        glBindTexture(GL_TEXTURE_2D, 0);
+        glBindSampler(unit, 0);
+    }
+    glActiveTexture(GL_TEXTURE0);
+}
+
+} // namespace phong

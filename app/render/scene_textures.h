@@ -1,0 +1,87 @@
+#pragma once
+// The scene's texture maps on the GPU: each image uploaded once (with mipmaps; sRGB for colour
+// maps, linear for scalar ones) however many materials name it, the memory they take counted and
+// capped, and for each material the textures and uniforms its parts are drawn with
+// (shaders/texture_maps.glsl). Images are read when a draw first needs them, through the
+// core's TextureLibrary (the one the CPU reference samples); one that cannot be read, or would
+// pass the cap, is a problem reported once, and the material is drawn without that map.
+#include "drawn_model.h"
+#include "gl_handle.h"
+
+#include "phong/core/scene.h"
+#include "phong/core/texture_image.h"
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace phong {
+
+// The GPU memory all texture maps may take (with their mipmaps): a model naming 200 textures of
+// 4096x4096 (18 GiB) gets what fits and a message, not an exhausted machine.
+inline constexpr std::uint64_t kMaxTextureMemoryBytes = 1024ull * 1024ull * 1024ull;
+// Units the maps are bound to: 2 + slot (0 and 1 hold the G-buffer's normals and depth).
+inline constexpr GLint kFirstMapUnit = 2;
+inline constexpr std::size_t kSampledMapSlots = 5; // Ka, Kd, Ks, Ns, d: what texture_maps.glsl samples
+
+// Where a program keeps texture_maps.glsl's uniforms (-1 where it has none).
+struct MapUniforms {
+    GLint mask = -1, transform = -1, channel = -1, range = -1;
+    // Looks the uniforms up and points the map samplers at their units. Uses the program.
+    static MapUniforms of(GLuint program);
+};
+
+class SceneTextures {
+public:
+    SceneTextures();
+
+    // Brings every material's maps up to date for this draw (first use of an image reads and
+    // uploads it) and returns whether any part is drawn with a map: the textured programs are
+    // needed. A model without texture coordinates draws no maps (one problem says so).
+    bool update(const Scene& scene, const DrawnModel& model);
+    // Binds the maps of material `index` and sets the program's map uniforms for it.
+    void bind(int materialIndex, const MapUniforms& uniforms) const;
+    void unbind() const;
+
+    TextureLibrary& library() { return library_; }
+    std::uint64_t bytesUsed() const { return bytesUsed_; }
+    // Problems not yet reported ("material "wood": map_Kd "/x/wall.png": not a readable image: ...;
+    // drawn without it"), each once; taking them empties the list.
+    std::vector<std::string> takeProblems() { return std::exchange(problems_, {}); }
+    // Drops every image and texture, so that a changed file is read again.
+    void reload();
+
+private:
+    struct GpuTexture {
+        gl::Texture texture;
+        std::uint64_t bytes = 0;
+    };
+    struct MaterialBinding {
+        std::array<GLuint, kSampledMapSlots> texture{};
+        std::array<bool, kSampledMapSlots> clamp{};
+        int mask = 0;
+        std::array<float, kSampledMapSlots * 4> transform{}, channel{};
+        std::array<float, kSampledMapSlots * 2> range{};
+    };
+    // The texture of `map` for a colour or scalar slot; 0 (with a problem) when it cannot be had.
+    GLuint textureFor(const std::string& material, const MapSlotInfo& slot, const TextureMap& map);
+    void report(const std::string& key, const std::string& message);
+
+    TextureLibrary library_;
+    // By path, one map for the sRGB textures of colour maps and one for the linear ones of scalar
+    // maps. Looked up with the material's own string: no allocation per frame.
+    std::array<std::map<std::string, GpuTexture, std::less<>>, 2> textures_;
+    std::array<std::set<std::string, std::less<>>, 2> unavailable_; // could not be read or would pass the cap
+    std::uint64_t bytesUsed_ = 0;
+    std::array<MaterialBinding, kMaxMaterials> bindings_{};
+    std::set<std::string> reported_;
+    std::vector<std::string> problems_;
+    gl::Sampler wrap_, clamp_;
+    float maxAnisotropy_ = 1.0f;
+};
+
+} // namespace phong

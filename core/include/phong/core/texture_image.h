@@ -1,0 +1,70 @@
+#pragma once
+// The images a material's maps name, decoded once and shared: the renderer uploads them, the CPU
+// reference samples them the same way (sampleMap), so the analytic tests, the pixel inspector
+// and the fit see the textured material the GPU draws.
+#include "phong/core/diagnostics.h"
+#include "phong/core/material.h"
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+namespace phong {
+
+inline constexpr int kMaxTextureSide = 16384;
+
+struct TextureImage {
+    int width = 0, height = 0;
+    int channels = 0;               // in the file: 1 grey, 2 grey and alpha, 3 RGB, 4 RGBA
+    std::vector<std::uint8_t> rgba; // 4 bytes per texel, row 0 at the bottom (v = 0), as GL reads it
+    std::size_t bytes() const { return rgba.size(); }
+};
+
+// PNG (every bit depth; 16-bit is read as 8), JPEG, TGA, BMP and a GIF's first frame, through
+// readInputFile (regular files only, the texture cap). InputError naming the file and the problem
+// ("not a readable image: ...", "20000x10 texels: more than 16384 a side").
+TextureImage loadTextureImage(const std::filesystem::path& path);
+TextureImage decodeTextureImage(std::string_view bytes, const std::string& file);
+
+// The images of a scene's maps, by path, each loaded once however many materials name it; one
+// that cannot be read is remembered with its problem, so it is reported once and not retried
+// until reload().
+class TextureLibrary {
+public:
+    // nullptr when the image cannot be read; problem() says why.
+    std::shared_ptr<const TextureImage> get(const std::string& path);
+    std::string problem(const std::string& path) const;
+    void reload() { entries_.clear(); }
+    // Adds an image made in memory under `path` (tests, images made at test time).
+    void put(const std::string& path, TextureImage image);
+
+private:
+    struct Entry {
+        std::shared_ptr<const TextureImage> image;
+        std::string problem;
+    };
+    std::map<std::string, Entry> entries_;
+};
+
+enum class TextureFilter { Nearest, Bilinear };
+
+// The value a map gives at texture coordinates `uv`, as the shaders compute it with the GL's
+// sampler at the base level: -s and -o applied (uv * scale + offset), wrapped (or clamped with
+// -clamp on), the texel or texels read; colour maps decoded from sRGB to linear per texel before
+// filtering (as an sRGB texture is), scalar maps read linearly from their -imfchan channel and
+// replicated into rgb; then -mm (base + gain * value).
+glm::vec3 sampleMap(const TextureImage& image, const TextureMap& map, bool colour, glm::vec2 uv, TextureFilter filter);
+
+// Every map of `material` at `uv` applied by the MTL rule (texture_map.h): the material the
+// equation uses at that point. Maps whose image cannot be read (or a mesh without texture
+// coordinates) leave their term as it is. Bump and normal maps change the normal, not this.
+Material materialAt(const Material& material, glm::vec2 uv, TextureLibrary& textures, TextureFilter filter);
+
+} // namespace phong

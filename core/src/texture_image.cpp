@@ -1,0 +1,146 @@
+#include "phong/core/texture_image.h"
+
+#include "phong/core/input_file.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <glm/common.hpp>
+#include <stb_image.h>
+
+namespace phong {
+namespace {
+
+// sRGB's transfer function, decoded: what the GL does for an sRGB texture's texel.
+float srgbToLinear(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
+
+// The channel of a texel a scalar map reads. Luminance with Rec. 709's weights (what -imfchan l
+// names, and a colour image's default); a grey image's default is its one channel, exactly.
+float channelOf(const std::uint8_t* texel, MapChannel channel, int fileChannels) {
+    const auto c = [&](int i) { return static_cast<float>(texel[i]) / 255.0f; };
+    switch (channel) {
+    case MapChannel::Red: return c(0);
+    case MapChannel::Green: return c(1);
+    case MapChannel::Blue: return c(2);
+    case MapChannel::Matte: return c(3);
+    case MapChannel::Depth: return c(0); // images carry no depth: z reads the first channel
+    case MapChannel::Luminance: break;
+    case MapChannel::Default:
+        if (fileChannels <= 2) return c(0);
+        break;
+    }
+    return 0.2126f * c(0) + 0.7152f * c(1) + 0.0722f * c(2);
+}
+
+glm::vec3 texelValue(const TextureImage& image, int x, int y, bool colour, MapChannel channel) {
+    const std::uint8_t* t = &image.rgba[(static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) + static_cast<std::size_t>(x)) * 4];
+    if (colour)
+        return {srgbToLinear(static_cast<float>(t[0]) / 255.0f), srgbToLinear(static_cast<float>(t[1]) / 255.0f),
+                srgbToLinear(static_cast<float>(t[2]) / 255.0f)};
+    return glm::vec3(channelOf(t, channel, image.channels));
+}
+
+// A texel index along one axis of `size` texels: wrapped (GL_REPEAT) or clamped to the edge.
+int texelIndex(int i, int size, bool clamp) {
+    if (clamp) return std::clamp(i, 0, size - 1);
+    const int m = i % size;
+    return m < 0 ? m + size : m;
+}
+
+} // namespace
+
+TextureImage decodeTextureImage(std::string_view bytes, const std::string& file) {
+    if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+        throw InputError(located(file, "too large to decode"));
+    const auto* begin = reinterpret_cast<const stbi_uc*>(bytes.data());
+    const int length = static_cast<int>(bytes.size());
+    int w = 0, h = 0, channels = 0;
+    if (!stbi_info_from_memory(begin, length, &w, &h, &channels))
+        throw InputError(located(file, std::string("not a readable image: ") + stbi_failure_reason()));
+    if (w > kMaxTextureSide || h > kMaxTextureSide)
+        throw InputError(located(file, std::to_string(w) + "x" + std::to_string(h) + " texels: more than " +
+                                           std::to_string(kMaxTextureSide) + " a side"));
+    stbi_uc* data = stbi_load_from_memory(begin, length, &w, &h, &channels, 4);
+    if (!data) throw InputError(located(file, std::string("not a readable image: ") + stbi_failure_reason()));
+    TextureImage image;
+    image.width = w;
+    image.height = h;
+    image.channels = channels;
+    const std::size_t row = static_cast<std::size_t>(w) * 4;
+    image.rgba.resize(row * static_cast<std::size_t>(h));
+    // Files start at the top row; v = 0 is the bottom of the image.
+    for (int y = 0; y < h; ++y)
+        std::memcpy(&image.rgba[static_cast<std::size_t>(h - 1 - y) * row], data + static_cast<std::size_t>(y) * row, row);
+    stbi_image_free(data);
+    return image;
+}
+
+TextureImage loadTextureImage(const std::filesystem::path& path) {
+    return decodeTextureImage(readInputFile(path, InputKind::Texture), path.string());
+}
+
+std::shared_ptr<const TextureImage> TextureLibrary::get(const std::string& path) {
+    auto it = entries_.find(path);
+    if (it == entries_.end()) {
+        Entry e;
+        try {
+            e.image = std::make_shared<const TextureImage>(loadTextureImage(path));
+        } catch (const InputError& error) {
+            e.problem = error.what();
+        }
+        it = entries_.emplace(path, std::move(e)).first;
+    }
+    return it->second.image;
+}
+
+std::string TextureLibrary::problem(const std::string& path) const {
+    const auto it = entries_.find(path);
+    return it == entries_.end() ? std::string() : it->second.problem;
+}
+
+void TextureLibrary::put(const std::string& path, TextureImage image) {
+    entries_[path] = Entry{std::make_shared<const TextureImage>(std::move(image)), {}};
+}
+
+glm::vec3 sampleMap(const TextureImage& image, const TextureMap& map, bool colour, glm::vec2 uv, TextureFilter filter) {
+    if (image.width <= 0 || image.height <= 0) return glm::vec3(1.0f);
+    glm::vec2 st = uv * map.scale + map.offset;
+    if (map.clamp) st = glm::clamp(st, 0.0f, 1.0f);
+    const glm::vec2 size(static_cast<float>(image.width), static_cast<float>(image.height));
+    glm::vec3 value;
+    if (filter == TextureFilter::Nearest) {
+        const glm::vec2 p = glm::floor(st * size);
+        value = texelValue(image, texelIndex(static_cast<int>(p.x), image.width, map.clamp),
+                           texelIndex(static_cast<int>(p.y), image.height, map.clamp), colour, map.channel);
+    } else {
+        const glm::vec2 p = st * size - 0.5f;
+        const glm::vec2 base = glm::floor(p), f = p - base;
+        const int x0 = static_cast<int>(base.x), y0 = static_cast<int>(base.y);
+        const auto at = [&](int dx, int dy) {
+            return texelValue(image, texelIndex(x0 + dx, image.width, map.clamp), texelIndex(y0 + dy, image.height, map.clamp),
+                              colour, map.channel);
+        };
+        value = glm::mix(glm::mix(at(0, 0), at(1, 0), f.x), glm::mix(at(0, 1), at(1, 1), f.x), f.y);
+    }
+    return map.base + map.gain * value;
+}
+
+Material materialAt(const Material& material, glm::vec2 uv, TextureLibrary& textures, TextureFilter filter) {
+    Material m = material;
+    const auto sample = [&](MapSlot slot) -> std::optional<glm::vec3> {
+        const std::optional<TextureMap>& map = material.maps[slot];
+        if (!map) return std::nullopt;
+        const auto image = textures.get(map->path);
+        if (!image) return std::nullopt;
+        return sampleMap(*image, *map, mapSlotInfo(slot).colour, uv, filter);
+    };
+    if (const auto v = sample(MapSlot::Ambient)) m.Oa *= *v;
+    if (const auto v = sample(MapSlot::Diffuse)) m.Od *= *v;
+    if (const auto v = sample(MapSlot::Specular)) m.Os *= *v;
+    // n map_Ns: a texel of 1 keeps n, 0 gives the least shininess (kShininessMin).
+    if (const auto v = sample(MapSlot::Shininess)) m.n = std::max(kShininessMin, m.n * v->x);
+    return m;
+}
+
+} // namespace phong
