@@ -1,6 +1,7 @@
 #include "scene_textures.h"
 
 #include <algorithm>
+#include <string_view>
 #include <utility>
 
 namespace phong {
@@ -51,7 +52,13 @@ MapUniforms MapUniforms::of(GLuint program) {
 }
 
 SceneTextures::SceneTextures() {
-    if (epoxy_has_gl_extension("GL_EXT_texture_filter_anisotropic") || epoxy_has_gl_extension("GL_ARB_texture_filter_anisotropic")) {
+    // Anisotropic filtering (8x) where the GL has it, but not on Mesa's llvmpipe: its anisotropic
+    // sampler blurs magnified texels into diamonds (tests/render/texture_test.cpp differed from
+    // the reference by up to 100/255 with it on), and there it is also the slow path.
+    const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    const bool llvmpipe = renderer && std::string_view(renderer).find("llvmpipe") != std::string_view::npos;
+    if (!llvmpipe &&
+        (epoxy_has_gl_extension("GL_EXT_texture_filter_anisotropic") || epoxy_has_gl_extension("GL_ARB_texture_filter_anisotropic"))) {
         glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT, &maxAnisotropy_);
         maxAnisotropy_ = std::min(maxAnisotropy_, 8.0f);
     }

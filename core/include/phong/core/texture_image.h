@@ -53,6 +53,7 @@ private:
     std::map<std::string, Entry> entries_;
 };
 
+// Bilinear: colour texels decoded from sRGB first, then filtered, as an sRGB texture is.
 enum class TextureFilter { Nearest, Bilinear };
 
 // The value a map gives at texture coordinates `uv`, as the shaders compute it with the GL's

@@ -1,0 +1,337 @@
+// Texture maps against the CPU reference, pixel by pixel: the plane primitive (texture
+// coordinates (0,0) at its corner (-1,-1), (1,1) at (1,1)) seen close up, so every texel covers
+// many pixels (the base level is sampled, bilinearly, on the GPU and in the reference), with maps
+// made at test time. Every path: deferred (the maps' values through the G-buffer), forward on a
+// 4x MSAA target and forward on request. Minified texels (mipmaps) are checked against the
+// texels' mean instead (MinifiedTexelsAverage).
+#include "gl_test.h"
+#include "image.h"
+#include "offscreen_target.h"
+#include "phong_renderer.h"
+#include "support/allocation_counter.h"
+
+#include "phong/core/mesh.h"
+#include "phong/core/reference.h"
+#include "phong/core/texture_image.h"
+
+#include <cmath>
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/trigonometric.hpp>
+#include <sstream>
+
+using namespace phong;
+
+namespace {
+
+constexpr int kSize = 96;
+const std::string kChecker = "/test-made/checker.png";
+
+// A w x h image from f(x, y) -> RGBA, row 0 at the bottom (v = 0), as TextureImage keeps it.
+template <typename F>
+TextureImage makeImage(int w, int h, int channels, F f) {
+    TextureImage image;
+    image.width = w;
+    image.height = h;
+    image.channels = channels;
+    image.rgba.resize(static_cast<std::size_t>(w * h * 4));
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const glm::u8vec4 c = f(x, y);
+            for (int k = 0; k < 4; ++k) image.rgba[static_cast<std::size_t>((y * w + x) * 4 + k)] = c[k];
+        }
+    return image;
+}
+
+// Four texels across, four up, each a different colour and grey.
+TextureImage colourful() {
+    return makeImage(4, 4, 4, [](int x, int y) {
+        return glm::u8vec4(static_cast<std::uint8_t>(40 + 60 * x), static_cast<std::uint8_t>(230 - 50 * y),
+                           static_cast<std::uint8_t>((x + y) % 2 ? 250 : 20), static_cast<std::uint8_t>(255));
+    });
+}
+
+Scene planeScene() {
+    Scene s;
+    s.model.primitive = Primitive::Plane;
+    s.camera = Camera{{0.1f, -0.05f, 1.6f}, {0.0f, 0.0f, 0.0f}, {0, 1, 0}, 70.0f, 0.1f, 10.0f};
+    s.material() = Material{"Test", {0.9f, 0.9f, 1.0f}, {0.9f, 0.8f, 0.9f}, {1.0f, 0.9f, 0.8f}, 0.5f, 0.7f, 0.6f, 24.0f, {}};
+    s.ambient = {0.4f, 0.35f, 0.3f};
+    s.lights = {PointLight{"near", {0.25f, 0.2f, 0.45f}, {0.9f, 0.8f, 0.7f}, {1.0f, 1.0f, 1.0f}, true},
+                PointLight{"side", {-0.8f, -0.3f, 0.3f}, {0.3f, 0.3f, 0.5f}, {0.4f, 0.4f, 0.6f}, true}};
+    return s;
+}
+
+TextureMap mapOf(const std::string& path) {
+    TextureMap m;
+    m.path = path;
+    return m;
+}
+
+struct PathParam {
+    int samples;
+    bool forward;
+};
+
+class Textured : public phong::test::GlTest, public ::testing::WithParamInterface<PathParam> {
+protected:
+    void SetUp() override {
+        GlTest::SetUp();
+        if (IsSkipped()) return;
+        renderer = std::make_unique<PhongRenderer>();
+        target = std::make_unique<OffscreenTarget>(kSize, kSize, GetParam().samples);
+        renderer->setMesh(makePrimitive(Primitive::Plane), glm::mat4(1.0f));
+        renderer->textures().put(kChecker, colourful());
+    }
+    Image render(const Scene& scene) {
+        DrawOptions options;
+        options.forward = GetParam().forward;
+        renderer->draw(scene, target->renderTarget(), options);
+        Image image;
+        target->read(image);
+        return image;
+    }
+    // Where the centre ray of pixel (px, py) meets the plane z = 0.
+    static glm::vec3 hitAt(const Scene& scene, int px, int py) {
+        const glm::mat4 inverseView = glm::inverse(scene.camera.view());
+        const float tanHalf = std::tan(glm::radians(scene.camera.fovYDeg) * 0.5f);
+        const float x = ((static_cast<float>(px) + 0.5f) / kSize) * 2.0f - 1.0f;
+        const float y = 1.0f - ((static_cast<float>(py) + 0.5f) / kSize) * 2.0f;
+        const glm::vec3 direction = glm::vec3(inverseView * glm::vec4(x * tanHalf, y * tanHalf, -1.0f, 0.0f));
+        return scene.camera.eye + (-scene.camera.eye.z / direction.z) * direction;
+    }
+    // The worst pixel over `tolerance` against the reference with the maps sampled bilinearly
+    // by the core (materialAt), or "" when none is; `compared` counts the pixels checked.
+    std::string compare(const Scene& scene, const Image& image, int tolerance, int* compared) {
+        int worst = 0;
+        std::string text;
+        *compared = 0;
+        for (int py = 0; py < kSize; ++py)
+            for (int px = 0; px < kSize; ++px) {
+                const glm::vec3 hit = hitAt(scene, px, py);
+                if (std::abs(hit.x) > 0.97f || std::abs(hit.y) > 0.97f) continue;
+                const glm::vec2 uv((hit.x + 1.0f) * 0.5f, (hit.y + 1.0f) * 0.5f);
+                const Material m = materialAt(scene.material(), uv, renderer->textures(), TextureFilter::Bilinear);
+                const glm::vec3 expected = shadeReference(scene, m, hit, {0, 0, 1}, scene.camera.eye) * 255.0f;
+                ++*compared;
+                for (int c = 0; c < 3; ++c) {
+                    const int d = std::abs(int(image.pixel(px, py)[c]) - int(std::lround(expected[c])));
+                    if (d > worst) {
+                        worst = d;
+                        std::ostringstream s;
+                        s << "pixel (" << px << "," << py << ") channel " << c << ": rendered " << int(image.pixel(px, py)[c])
+                          << ", reference " << expected[c];
+                        text = s.str();
+                    }
+                }
+            }
+        return worst > tolerance ? text : "";
+    }
+    std::unique_ptr<PhongRenderer> renderer;
+    std::unique_ptr<OffscreenTarget> target;
+};
+
+// The GPU's bilinear weights have 8 bits of fraction (llvmpipe), the reference's 24: texels that
+// differ by 230 levels may then differ by one level more than the untextured tests allow.
+constexpr int kTolerance = 3;
+
+} // namespace
+
+TEST_P(Textured, EachMapMultipliesItsTermAsTheReferenceDoes) {
+    for (const MapSlot slot : {MapSlot::Ambient, MapSlot::Diffuse, MapSlot::Specular, MapSlot::Shininess}) {
+        for (const DebugView view : {DebugView::Full, DebugView::Ambient, DebugView::Diffuse, DebugView::Specular}) {
+            Scene scene = planeScene();
+            scene.view = view;
+            scene.material().maps[slot] = mapOf(kChecker);
+            int compared = 0;
+            EXPECT_EQ(compare(scene, render(scene), kTolerance, &compared), "")
+                << mapSlotInfo(slot).key << ", view " << toString(view);
+            EXPECT_GT(compared, kSize * kSize / 2);
+        }
+    }
+    Scene all = planeScene();
+    for (const MapSlot slot : {MapSlot::Ambient, MapSlot::Diffuse, MapSlot::Specular, MapSlot::Shininess})
+        all.material().maps[slot] = mapOf(kChecker);
+    all.output = OutputEncoding::Srgb;
+    int compared = 0;
+    EXPECT_EQ(compare(all, render(all), kTolerance, &compared), "") << "every map at once";
+}
+
+TEST_P(Textured, ColourMapsAreDecodedFromSrgbAndScalarMapsAreNot) {
+    // One grey of 128 everywhere: as a colour it is sRGB 128, linear 0.2158605; as data it is 0.50196.
+    renderer->textures().put("/test-made/grey.png", makeImage(2, 2, 3, [](int, int) { return glm::u8vec4(128, 128, 128, 255); }));
+    Scene scene = planeScene();
+    scene.view = DebugView::Ambient; // ka Oa map_Ka la, the same at every pixel
+    scene.material().maps[MapSlot::Ambient] = mapOf("/test-made/grey.png");
+    const Image ambient = render(scene);
+    const float expected = 0.5f * 0.9f * 0.2158605f * 0.4f * 255.0f;
+    EXPECT_NEAR(ambient.pixel(kSize / 2, kSize / 2)[0], expected, 1.0f) << "map_Ka read as sRGB";
+    // The shininess map as data: n = 24 * 0.50196 = 12.05 (as sRGB it would be 5.18).
+    Scene shiny = planeScene();
+    shiny.view = DebugView::Specular;
+    shiny.material().maps[MapSlot::Shininess] = mapOf("/test-made/grey.png");
+    Scene halfN = planeScene();
+    halfN.view = DebugView::Specular;
+    halfN.material().n = 24.0f * 128.0f / 255.0f;
+    const Image a = render(shiny), b = render(halfN);
+    int differing = 0;
+    for (std::size_t i = 0; i < a.rgb.size(); ++i) differing += std::abs(int(a.rgb[i]) - int(b.rgb[i])) > 1;
+    EXPECT_EQ(differing, 0) << "map_Ns scales n linearly";
+}
+
+TEST_P(Textured, ImfchanPicksTheChannelOfAScalarMap) {
+    // Red 255, green 0, blue 128, alpha 64: each channel gives n a different factor.
+    renderer->textures().put("/test-made/channels.png", makeImage(2, 2, 4, [](int, int) { return glm::u8vec4(255, 0, 128, 64); }));
+    for (const MapChannel channel : {MapChannel::Red, MapChannel::Green, MapChannel::Blue, MapChannel::Matte,
+                                     MapChannel::Luminance, MapChannel::Default}) {
+        Scene scene = planeScene();
+        scene.view = DebugView::Specular;
+        TextureMap map = mapOf("/test-made/channels.png");
+        map.channel = channel;
+        scene.material().maps[MapSlot::Shininess] = map;
+        int compared = 0;
+        EXPECT_EQ(compare(scene, render(scene), kTolerance, &compared), "")
+            << "-imfchan " << kMapChannelNames[static_cast<std::size_t>(channel)];
+    }
+    // Green is 0: n falls to its least, a broad dim lobe; red is 1: n as it is.
+    Scene red = planeScene(), green = planeScene();
+    red.view = green.view = DebugView::Specular;
+    TextureMap r = mapOf("/test-made/channels.png"), g = r;
+    r.channel = MapChannel::Red;
+    g.channel = MapChannel::Green;
+    red.material().maps[MapSlot::Shininess] = r;
+    green.material().maps[MapSlot::Shininess] = g;
+    Scene plain = planeScene();
+    plain.view = DebugView::Specular;
+    EXPECT_EQ(render(red).rgb, render(plain).rgb);
+    EXPECT_NE(render(green).rgb, render(plain).rgb);
+}
+
+TEST_P(Textured, OffsetScaleClampAndRangeOptionsMatchTheReference) {
+    TextureMap scaled = mapOf(kChecker);
+    scaled.scale = {2.5f, 1.5f};
+    scaled.offset = {0.3f, -0.2f};
+    TextureMap clamped = scaled;
+    clamped.clamp = true;
+    TextureMap range = mapOf(kChecker);
+    range.base = 0.2f;
+    range.gain = 0.5f;
+    for (const TextureMap& map : {scaled, clamped, range}) {
+        Scene scene = planeScene();
+        scene.material().maps[MapSlot::Diffuse] = map;
+        int compared = 0;
+        EXPECT_EQ(compare(scene, render(scene), kTolerance, &compared), "")
+            << "-s " << map.scale.x << " -o " << map.offset.x << (map.clamp ? " -clamp on" : "") << " -mm " << map.base;
+    }
+    // Clamped and wrapped differ where the scaled coordinates leave [0,1].
+    Scene a = planeScene(), b = planeScene();
+    a.material().maps[MapSlot::Diffuse] = scaled;
+    b.material().maps[MapSlot::Diffuse] = clamped;
+    EXPECT_NE(render(a).rgb, render(b).rgb);
+}
+
+TEST_P(Textured, ACutOutShowsTheBackgroundThroughItsHoles) {
+    // map_d: the left half 0, the right half 1.
+    renderer->textures().put("/test-made/cutout.png", makeImage(2, 1, 1, [](int x, int) {
+                                 const std::uint8_t v = x == 0 ? 0 : 255;
+                                 return glm::u8vec4(v, v, v, 255);
+                             }));
+    Scene scene = planeScene();
+    TextureMap cut = mapOf("/test-made/cutout.png");
+    cut.clamp = true;
+    scene.material().maps[MapSlot::Dissolve] = cut;
+    const Image image = render(scene);
+    const glm::vec3 background = encodeOutput(scene.output, scene.background) * 255.0f;
+    int holes = 0, solid = 0;
+    for (int py = 0; py < kSize; ++py)
+        for (int px = 0; px < kSize; ++px) {
+            const glm::vec3 hit = hitAt(scene, px, py);
+            if (std::abs(hit.x) > 0.97f || std::abs(hit.y) > 0.97f || std::abs(hit.x) < 0.1f) continue;
+            const bool isBackground = std::abs(image.pixel(px, py)[0] - background.r) <= 1 &&
+                                      std::abs(image.pixel(px, py)[2] - background.b) <= 1;
+            if (hit.x < 0.0f) {
+                EXPECT_TRUE(isBackground) << "a hole at (" << px << "," << py << ") shows the plane";
+                holes += isBackground;
+            } else {
+                EXPECT_FALSE(isBackground) << "(" << px << "," << py << ") should be the plane";
+                solid += !isBackground;
+            }
+            if (HasFailure()) return;
+        }
+    EXPECT_GT(holes, 100);
+    EXPECT_GT(solid, 100);
+}
+
+TEST_P(Textured, AMissingImageIsAProblemOnceAndTheMaterialIsDrawnWithoutIt) {
+    Scene plain = planeScene();
+    const Image expected = render(plain);
+    Scene scene = planeScene();
+    scene.material().maps[MapSlot::Diffuse] = mapOf("/no/such/folder/wall.png");
+    EXPECT_EQ(render(scene).rgb, expected.rgb);
+    const std::vector<std::string> problems = renderer->takeTextureProblems();
+    ASSERT_EQ(problems.size(), 1u);
+    EXPECT_NE(problems[0].find("map_Kd"), std::string::npos) << problems[0];
+    EXPECT_NE(problems[0].find("/no/such/folder/wall.png"), std::string::npos) << problems[0];
+    EXPECT_NE(problems[0].find("default"), std::string::npos) << "names the material: " << problems[0];
+    render(scene);
+    EXPECT_TRUE(renderer->takeTextureProblems().empty()) << "said once";
+}
+
+TEST_P(Textured, AModelWithoutTextureCoordinatesDrawsNoMapsAndSaysSo) {
+    MeshData mesh = makePrimitive(Primitive::Plane);
+    mesh.hasTexCoords = false;
+    renderer->setMesh(mesh, glm::mat4(1.0f));
+    Scene plain = planeScene();
+    const Image expected = render(plain);
+    Scene scene = planeScene();
+    scene.material().maps[MapSlot::Diffuse] = mapOf(kChecker);
+    EXPECT_EQ(render(scene).rgb, expected.rgb);
+    const std::vector<std::string> problems = renderer->takeTextureProblems();
+    ASSERT_EQ(problems.size(), 1u);
+    EXPECT_NE(problems[0].find("texture coordinates"), std::string::npos) << problems[0];
+}
+
+TEST_P(Textured, AnImageSeveralMaterialsNameIsUploadedOnceAndATexturedFrameAllocatesNothing) {
+    Scene scene = planeScene();
+    scene.material().maps[MapSlot::Diffuse] = mapOf(kChecker);
+    scene.material().maps[MapSlot::Ambient] = mapOf(kChecker); // the same sRGB texture
+    Material other = scene.material();
+    scene.materials.emplace("other", other);
+    render(scene);
+    const std::uint64_t once = renderer->textureBytes();
+    EXPECT_EQ(once, 4u * 4u * 4u * 4u / 3u);
+    scene.material().maps[MapSlot::Shininess] = mapOf(kChecker); // linear: a second texture
+    render(scene);
+    EXPECT_EQ(renderer->textureBytes(), 2 * once);
+    if (!test::allocationCountingAvailable()) return; // AddressSanitizer owns operator new
+    DrawOptions options;
+    options.forward = GetParam().forward;
+    const test::AllocationCount count;
+    renderer->draw(scene, target->renderTarget(), options);
+    EXPECT_EQ(count.count(), 0u) << "a textured frame allocated";
+}
+
+TEST_P(Textured, MinifiedTexelsAverage) {
+    // A 256x256 checker of single texels seen whole on a 96-pixel target: each pixel covers
+    // several texels, and the mipmapped sample is their mean, grey, not black or white.
+    renderer->textures().put("/test-made/fine.png", makeImage(256, 256, 3, [](int x, int y) {
+                                 const std::uint8_t v = (x + y) % 2 ? 255 : 0;
+                                 return glm::u8vec4(v, v, v, 255);
+                             }));
+    Scene scene = planeScene();
+    scene.view = DebugView::Ambient;
+    scene.output = OutputEncoding::Srgb;
+    scene.material().Oa = glm::vec3(1.0f);
+    scene.material().ka = 1.0f;
+    scene.ambient = glm::vec3(1.0f);
+    scene.material().maps[MapSlot::Ambient] = mapOf("/test-made/fine.png");
+    const Image image = render(scene);
+    // sRGB texels 0 and 255 are linear 0 and 1: their mean is linear 0.5, sRGB-encoded 188.
+    for (const int p : {kSize / 3, kSize / 2, 2 * kSize / 3})
+        EXPECT_NEAR(image.pixel(p, p)[0], 188, 6) << "pixel (" << p << "," << p << ")";
+}
+
+INSTANTIATE_TEST_SUITE_P(Paths, Textured,
+                         ::testing::Values(PathParam{0, false}, PathParam{4, false}, PathParam{0, true}),
+                         [](const ::testing::TestParamInfo<PathParam>& p) {
+                             return p.param.forward ? "Forward" : p.param.samples ? "ForwardMsaa" : "Deferred";
+                         });
