@@ -21,6 +21,7 @@ add_executable(core_tests
   core/preset_test.cpp
   core/reference_test.cpp
   core/session_test.cpp
+  core/texture_map_test.cpp
   core/trust_test.cpp
   core/view_changes_test.cpp)
 target_link_libraries(core_tests PRIVATE phong::core phong_test_support phong::warnings)

@@ -1,0 +1,300 @@
+// Texture maps in the core: MTL map statements and their options, where their files are found,
+// what exporters really write, texture coordinates from OBJ files and primitives, and the CPU
+// sampling the reference uses. Images are made at test time (binary PPM, PGM and TGA, which the
+// same decoder reads as PNG and JPEG).
+#include "support/test_paths.h"
+
+#include "phong/core/mesh.h"
+#include "phong/core/mtl.h"
+#include "phong/core/texture_image.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+using namespace phong;
+using phong::test::TempDir;
+using phong::test::writeText;
+
+namespace {
+
+std::string allWarnings(const Diagnostics& d) {
+    std::string all;
+    for (const std::string& w : d.warnings) all += w + "\n";
+    return all;
+}
+
+// A binary PPM (P6) of w x h texels from f(x, y) -> RGB, the first row at the top, as files are.
+template <typename F>
+void writePpm(const std::filesystem::path& path, int w, int h, F f) {
+    std::ofstream out(path, std::ios::binary);
+    out << "P6\n" << w << " " << h << "\n255\n";
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const glm::u8vec3 c = f(x, y);
+            out.put(static_cast<char>(c.r)).put(static_cast<char>(c.g)).put(static_cast<char>(c.b));
+        }
+}
+
+Material onlyMaterial(const std::string& mtl, const std::filesystem::path& file, Diagnostics* d = nullptr) {
+    writeText(file, mtl);
+    const std::vector<Material> materials = loadMtl(file, d);
+    EXPECT_EQ(materials.size(), 1u);
+    return materials.empty() ? Material{} : materials.front();
+}
+
+} // namespace
+
+TEST(TextureMaps, EveryMapStatementIsReadWithItsOptions) {
+    TempDir dir;
+    writeText(dir / "d.png", "");
+    Diagnostics d;
+    const Material m = onlyMaterial("newmtl m\n"
+                                    "map_Ka -s 2 3 1 -o 0.25 0.5 0 d.png\n"
+                                    "map_Kd -clamp on -mm 0.1 0.8 d.png\n"
+                                    "map_Ks -imfchan g d.png\n"
+                                    "map_Ns -blendu off -blendv off -boost 2 -cc on -texres 512 -t 0.1 0.1 d.png\n"
+                                    "map_d -imfchan m d.png\n"
+                                    "map_Bump -bm 0.2 d.png\n"
+                                    "norm d.png\n",
+                                    dir / "m.mtl", &d);
+    ASSERT_TRUE(m.maps[MapSlot::Ambient]);
+    EXPECT_EQ(m.maps[MapSlot::Ambient]->scale, glm::vec2(2.0f, 3.0f));
+    EXPECT_EQ(m.maps[MapSlot::Ambient]->offset, glm::vec2(0.25f, 0.5f));
+    EXPECT_TRUE(m.maps[MapSlot::Diffuse]->clamp);
+    EXPECT_FLOAT_EQ(m.maps[MapSlot::Diffuse]->base, 0.1f);
+    EXPECT_FLOAT_EQ(m.maps[MapSlot::Diffuse]->gain, 0.8f);
+    EXPECT_EQ(m.maps[MapSlot::Specular]->channel, MapChannel::Green);
+    EXPECT_EQ(m.maps[MapSlot::Dissolve]->channel, MapChannel::Matte);
+    EXPECT_FLOAT_EQ(m.maps[MapSlot::Bump]->bumpMultiplier, 0.2f);
+    ASSERT_TRUE(m.maps[MapSlot::Normal]);
+    for (const MapSlotInfo& info : kMapSlots) {
+        ASSERT_TRUE(m.maps[info.slot]) << info.key;
+        EXPECT_EQ(m.maps[info.slot]->path, (dir / "d.png").string()) << info.key << ": no option leaks into the name";
+    }
+    // The options that are parsed but not drawn are named once, in one warning.
+    EXPECT_NE(allWarnings(d).find("-blendu, -blendv, -boost, -cc, -texres, -t parsed but not drawn"), std::string::npos)
+        << allWarnings(d);
+}
+
+TEST(TextureMaps, AFileNameKeepsItsSpacesAndABadStatementIsAWarning) {
+    TempDir dir;
+    writeText(dir / "old wall 2.png", "");
+    Diagnostics d;
+    const Material m = onlyMaterial("newmtl m\nmap_Kd -s 1 1   old wall 2.png  \nmap_Ks -o\nmap_Ns -imfchan q x.png\n", dir / "m.mtl", &d);
+    ASSERT_TRUE(m.maps[MapSlot::Diffuse]);
+    EXPECT_EQ(m.maps[MapSlot::Diffuse]->path, (dir / "old wall 2.png").string());
+    EXPECT_FALSE(m.maps[MapSlot::Specular]);
+    EXPECT_FALSE(m.maps[MapSlot::Shininess]);
+    const std::string w = allWarnings(d);
+    EXPECT_NE(w.find("line 3: map_Ks: -o needs numbers; ignored"), std::string::npos) << w;
+    EXPECT_NE(w.find("line 4: map_Ns: -imfchan needs one of r, g, b, m, l, z; ignored"), std::string::npos) << w;
+}
+
+TEST(TextureMaps, FilesAreFoundWhereExportersPutThemWithAWarningSayingHow) {
+    TempDir dir;
+    std::filesystem::create_directories(dir / "textures");
+    writeText(dir / "textures" / "wall.png", "");
+    writeText(dir / "Brick.PNG", "");
+    writeText(dir / "floor.png", "");
+    Diagnostics d;
+    const Material m = onlyMaterial("newmtl m\n"
+                                    "map_Ka textures\\wall.png\n"
+                                    "map_Kd E:\\art\\floor.png\n"
+                                    "map_Ks brick.png\n"
+                                    "map_Ns missing.png\n",
+                                    dir / "m.mtl", &d);
+    EXPECT_EQ(std::filesystem::path(m.maps[MapSlot::Ambient]->path), dir / "textures" / "wall.png");
+    EXPECT_EQ(std::filesystem::path(m.maps[MapSlot::Diffuse]->path), dir / "floor.png");
+    EXPECT_EQ(std::filesystem::path(m.maps[MapSlot::Specular]->path), dir / "Brick.PNG");
+    ASSERT_TRUE(m.maps[MapSlot::Shininess]) << "a missing file keeps its map (the editor shows it missing)";
+    const std::string w = allWarnings(d);
+    EXPECT_NE(w.find("Windows separators"), std::string::npos) << w;
+    EXPECT_NE(w.find("an absolute Windows path"), std::string::npos) << w;
+    EXPECT_NE(w.find("another case"), std::string::npos) << w;
+    EXPECT_NE(w.find("map_Ns \"missing.png\" not found; drawn without it"), std::string::npos) << w;
+    EXPECT_NE(w.find("m.mtl:5"), std::string::npos) << "the warning names the file and line: " << w;
+}
+
+TEST(TextureMaps, AMapWithoutItsColourLineMeansWhiteAsBlenderWritesIt) {
+    TempDir dir;
+    const Material blender = onlyMaterial("newmtl m\nNs 50\nmap_Kd c.png\nmap_Ks s.png\n", dir / "a.mtl");
+    EXPECT_EQ(blender.Od, glm::vec3(1.0f));
+    EXPECT_FLOAT_EQ(blender.kd, 1.0f);
+    EXPECT_EQ(blender.Os, glm::vec3(1.0f));
+    EXPECT_FLOAT_EQ(blender.ks, 1.0f);
+    const Material given = onlyMaterial("newmtl m\nmap_Kd c.png\nKd 0.5 0.25 0.5\n", dir / "b.mtl");
+    EXPECT_FLOAT_EQ(given.kd, 0.5f) << "a Kd line, even after the map, is kept";
+    const Material none = onlyMaterial("newmtl m\n", dir / "c.mtl");
+    EXPECT_FLOAT_EQ(none.kd, 0.0f) << "without a map, a missing Kd is 0 as before";
+}
+
+TEST(TextureMaps, DZeroOnAnOpaqueMaterialIsReadAsOneWithAWarning) {
+    TempDir dir;
+    Diagnostics d;
+    onlyMaterial("newmtl m\nKd 1 0 0\nd 0\n", dir / "a.mtl", &d);
+    EXPECT_NE(allWarnings(d).find("d 0 (fully transparent) on an otherwise opaque material read as d 1"), std::string::npos)
+        << allWarnings(d);
+    Diagnostics tr;
+    onlyMaterial("newmtl m\nKd 1 0 0\nTr 1\n", dir / "b.mtl", &tr);
+    EXPECT_NE(allWarnings(tr).find("read as d 1"), std::string::npos) << "Tr is 1 - d: " << allWarnings(tr);
+}
+
+TEST(TextureMaps, ExportAndImportAgainGiveTheSameMapsRelativeToTheFile) {
+    TempDir dir;
+    std::filesystem::create_directories(dir / "tex");
+    writeText(dir / "tex" / "a b.png", "");
+    writeText(dir / "n.png", "");
+    const Material m = onlyMaterial("newmtl m\nKd 0.5 0.5 0.5\n"
+                                    "map_Kd -o 0.125 0.25 -s 2 4 -clamp on tex/a b.png\n"
+                                    "map_Ns -imfchan r -mm 0.5 0.25 n.png\n"
+                                    "bump -bm 0.3 n.png\n",
+                                    dir / "in.mtl");
+    // Saved into another folder: the paths are written relative to it, and lead to the same files.
+    std::filesystem::create_directories(dir / "out");
+    saveMtl(dir / "out" / "copy.mtl", m);
+    const std::string text = phong::test::readText(dir / "out" / "copy.mtl");
+    EXPECT_NE(text.find("map_Kd -o 0.125 0.25 -s 2 4 -clamp on ../tex/a b.png"), std::string::npos) << text;
+    EXPECT_NE(text.find("bump -bm 0.30"), std::string::npos) << text;
+    const std::vector<Material> back = loadMtl(dir / "out" / "copy.mtl");
+    ASSERT_EQ(back.size(), 1u);
+    for (const MapSlotInfo& info : kMapSlots) {
+        ASSERT_EQ(static_cast<bool>(back[0].maps[info.slot]), static_cast<bool>(m.maps[info.slot])) << info.key;
+        if (!m.maps[info.slot]) continue;
+        EXPECT_EQ(*back[0].maps[info.slot], *m.maps[info.slot]) << info.key << ": " << back[0].maps[info.slot]->path;
+    }
+}
+
+TEST(TextureMaps, ObjTextureCoordinatesKeepASeamAsTwoVertices) {
+    // Two triangles sharing an edge whose corners have the same position and normal but
+    // different texture coordinates: a UV seam.
+    const ObjModel seam = parseObj("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvn 0 0 1\n"
+                                   "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvt 0.5 0.5 0.25\n"
+                                   "f 1/1/1 2/2/1 3/3/1\nf 1/4/1 3/5/1 4/4/1\n",
+                                   "seam.obj");
+    EXPECT_TRUE(seam.mesh.hasTexCoords);
+    EXPECT_EQ(seam.texcoordCount, 5u);
+    EXPECT_EQ(seam.mesh.vertices.size(), 6u) << "corners 1 and 3 each twice: one per texture coordinate";
+    bool found = false;
+    for (const Vertex& v : seam.mesh.vertices) found = found || (v.position == glm::vec3(1, 1, 0) && v.uv == glm::vec2(0.5f, 0.5f));
+    EXPECT_TRUE(found) << "vt u v w: u and v kept";
+    const ObjModel shared = parseObj("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+                                     "f 1/1 2/2 3/3\nf 1/1 3/3 4/4\n",
+                                     "shared.obj");
+    EXPECT_EQ(shared.mesh.vertices.size(), 4u) << "corners that agree share a vertex";
+    const ObjModel none = parseObj("v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\n", "none.obj");
+    EXPECT_FALSE(none.mesh.hasTexCoords);
+    Diagnostics d;
+    const ObjModel dangling = parseObj("v 0 0 0\nv 1 0 0\nv 1 1 0\nvt 0.5 0.5\nf 1/1 2/9 3/1\n", "dangling.obj", &d);
+    EXPECT_EQ(dangling.mesh.vertices.size(), 3u);
+    EXPECT_FALSE(d.warnings.empty()) << "a dangling vt index is a warning";
+}
+
+TEST(TextureMaps, EveryPrimitiveHasTextureCoordinates) {
+    for (const Primitive p : {Primitive::Sphere, Primitive::Cube, Primitive::Plane, Primitive::Torus}) {
+        const MeshData mesh = makePrimitive(p);
+        EXPECT_TRUE(mesh.hasTexCoords) << toString(p);
+        glm::vec2 lo(1e9f), hi(-1e9f);
+        for (const Vertex& v : mesh.vertices) {
+            lo = glm::min(lo, v.uv);
+            hi = glm::max(hi, v.uv);
+        }
+        EXPECT_EQ(lo, glm::vec2(0.0f)) << toString(p);
+        EXPECT_EQ(hi, glm::vec2(1.0f)) << toString(p);
+    }
+    // The cube: each face one whole square.
+    const MeshData cube = makePrimitive(Primitive::Cube);
+    for (std::size_t face = 0; face < 6; ++face) {
+        glm::vec2 sum(0.0f);
+        for (std::size_t k = 0; k < 4; ++k) sum += cube.vertices[face * 4 + k].uv;
+        EXPECT_EQ(sum, glm::vec2(2.0f)) << "face " << face;
+    }
+}
+
+TEST(TextureMaps, ImagesDecodeBottomRowFirstAndBadOnesAreClearErrors) {
+    TempDir dir;
+    writePpm(dir / "two.ppm", 1, 2, [](int, int y) { return y == 0 ? glm::u8vec3(255, 0, 0) : glm::u8vec3(0, 0, 255); });
+    const TextureImage image = loadTextureImage(dir / "two.ppm");
+    EXPECT_EQ(image.width, 1);
+    EXPECT_EQ(image.height, 2);
+    EXPECT_EQ(image.channels, 3);
+    EXPECT_EQ(image.rgba[2], 255) << "row 0 is the file's last row (v = 0 at the bottom)";
+    EXPECT_EQ(image.rgba[4], 255);
+    writeText(dir / "broken.png", "\x89PNG not really");
+    try {
+        loadTextureImage(dir / "broken.png");
+        ADD_FAILURE() << "a broken image was read";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("broken.png: not a readable image"), std::string::npos) << e.what();
+    }
+    // A header claiming 20000 texels a side is refused before anything is allocated for it.
+    writeText(dir / "huge.ppm", "P6\n20000 2\n255\n");
+    try {
+        loadTextureImage(dir / "huge.ppm");
+        ADD_FAILURE() << "a 20000-texel image was read";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("more than 16384 a side"), std::string::npos) << e.what();
+    }
+    TextureLibrary library;
+    EXPECT_EQ(library.get((dir / "broken.png").string()), nullptr);
+    EXPECT_NE(library.problem((dir / "broken.png").string()).find("not a readable image"), std::string::npos);
+}
+
+TEST(TextureMaps, SamplingFollowsTheOptionsAndDecodesOnlyColourMaps) {
+    TextureImage image; // 2 x 1: black, then (255, 128, 0)
+    image.width = 2;
+    image.height = 1;
+    image.channels = 3;
+    image.rgba = {0, 0, 0, 255, 255, 128, 0, 255};
+    TextureMap map;
+    // Nearest: the texel whose square holds the coordinate.
+    EXPECT_EQ(sampleMap(image, map, false, {0.25f, 0.5f}, TextureFilter::Nearest), glm::vec3(0.0f));
+    EXPECT_FLOAT_EQ(sampleMap(image, map, false, {0.75f, 0.5f}, TextureFilter::Nearest).x,
+                    0.2126f + 0.7152f * 128.0f / 255.0f) << "a colour image's luminance by default";
+    // A colour map decodes sRGB: 128 is linear 0.2158605.
+    EXPECT_NEAR(sampleMap(image, map, true, {0.75f, 0.5f}, TextureFilter::Nearest).g, 0.2158605f, 1e-6f);
+    // Bilinear halfway between the texel centres, wrapping: at u = 0 the two texels meet again.
+    EXPECT_NEAR(sampleMap(image, map, true, {0.5f, 0.5f}, TextureFilter::Bilinear).r, 0.5f, 1e-6f);
+    EXPECT_NEAR(sampleMap(image, map, true, {0.0f, 0.5f}, TextureFilter::Bilinear).r, 0.5f, 1e-6f);
+    TextureMap clamped = map;
+    clamped.clamp = true;
+    EXPECT_NEAR(sampleMap(image, clamped, true, {0.0f, 0.5f}, TextureFilter::Bilinear).r, 0.0f, 1e-6f);
+    // -s and -o move the texture: u * 1 + 0.5 lands on the other texel.
+    TextureMap moved = map;
+    moved.offset = {0.5f, 0.0f};
+    EXPECT_EQ(sampleMap(image, moved, false, {0.25f, 0.5f}, TextureFilter::Nearest),
+              sampleMap(image, map, false, {0.75f, 0.5f}, TextureFilter::Nearest));
+    TextureMap red = map;
+    red.channel = MapChannel::Red;
+    red.base = 0.25f;
+    red.gain = 0.5f;
+    EXPECT_FLOAT_EQ(sampleMap(image, red, false, {0.75f, 0.5f}, TextureFilter::Nearest).x, 0.75f) << "-mm base gain";
+    // A grey image's default channel is its one channel, exactly.
+    TextureImage grey = image;
+    grey.channels = 1;
+    grey.rgba = {0, 0, 0, 255, 77, 77, 77, 255};
+    EXPECT_FLOAT_EQ(sampleMap(grey, map, false, {0.75f, 0.5f}, TextureFilter::Nearest).x, 77.0f / 255.0f);
+}
+
+TEST(TextureMaps, MaterialAtAppliesTheMtlRule) {
+    TextureLibrary library;
+    TextureImage white;
+    white.width = white.height = 1;
+    white.channels = 3;
+    white.rgba = {255, 64, 255, 255};
+    library.put("w", white);
+    Material m;
+    m.n = 100.0f;
+    TextureMap map;
+    map.path = "w";
+    m.maps[MapSlot::Diffuse] = map;
+    map.channel = MapChannel::Green;
+    m.maps[MapSlot::Shininess] = map;
+    const Material at = materialAt(m, {0.5f, 0.5f}, library, TextureFilter::Nearest);
+    EXPECT_NEAR(at.Od.g, m.Od.g * 0.0512695f, 1e-5f) << "Od map_Kd, decoded";
+    EXPECT_FLOAT_EQ(at.n, 100.0f * 64.0f / 255.0f) << "n map_Ns, linear";
+    map.path = "missing";
+    Material missing;
+    missing.maps[MapSlot::Diffuse] = map;
+    EXPECT_EQ(materialAt(missing, {0.5f, 0.5f}, library, TextureFilter::Nearest).Od, missing.Od);
+}
