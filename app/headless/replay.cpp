@@ -90,6 +90,7 @@ int runReplay(const ReplayOptions& options, std::ostream& out, std::ostream& err
     Image image, diff;
     const auto snapshot = [&](const std::string& name) {
         gpu->render(document.scene(), image);
+        for (const std::string& problem : gpu->renderer().takeTextureProblems()) report.warning(problem);
         const std::filesystem::path file = options.outDir / (name + ".png");
         writePng(file, image);
         written.push_back(file);

@@ -185,6 +185,8 @@ private:
         try {
             const bool quit = drawFrame();
             for (const std::string& error : glErrors_.take()) ui_.context().post(Message::Level::Error, "GL error: " + error);
+            // A texture that cannot be read is found when a draw first needs it: the message bar says so.
+            for (const std::string& problem : renderer_.takeTextureProblems()) ui_.context().post(Message::Level::Warning, problem);
             return quit;
         } catch (const std::exception& e) {
             ImGui::ErrorCheckEndFrameRecover(nullptr);

@@ -100,7 +100,7 @@ std::vector<MtlBlock> scanMtl(std::string_view text, const std::string& file) {
 namespace {
 
 // The block's maps, each resolved against the MTL's folder (mtl_maps.h says how), with a warning
-// for each map found another way than as written, and for each not found at all.
+// for each map found another way than as written.
 MaterialMaps resolvedMaps(const MtlBlock& block, const std::string& materialName, const std::string& file,
                           Diagnostics* diagnostics) {
     MaterialMaps maps = block.maps;
@@ -112,15 +112,12 @@ MaterialMaps resolvedMaps(const MtlBlock& block, const std::string& materialName
         const std::string written = map->path;
         const ResolvedTexture resolved = resolveTexturePath(folder, written);
         map->path = resolved.path.lexically_normal().string();
-        if (!diagnostics) continue;
-        if (!resolved.found) {
-            diagnostics->warn(located(where, "material " + quote(materialName) + ": " + std::string(info.key) + " " +
-                                                 quote(written, 200) + " not found; drawn without it"));
-        } else if (!resolved.how.empty()) {
+        // A file found nowhere is not warned about here: the renderer says so when it draws the
+        // map (the same message for a map an edit or a session named), and keeps the model open.
+        if (diagnostics && resolved.found && !resolved.how.empty())
             diagnostics->warn(located(where, "material " + quote(materialName) + ": " + std::string(info.key) + " " +
                                                  quote(written, 200) + " found as " + quote(map->path, 200) + " (" +
                                                  resolved.how + ")"));
-        }
     }
     return maps;
 }

@@ -275,6 +275,22 @@ case $case_name in
     [ -f "$still" ] || fail "no still written: $(cat out.txt err.txt)"
     [ "$(stat -c %a "$(dirname "$still")")" = 700 ] || fail "the still's folder is not the user's alone"
     ;;
+  bad_textures_still_render)
+    # A missing map, one that is no image, a FIFO and a folder as maps: the model opens and
+    # renders, and each problem is one warning naming the material, the map and the file.
+    mkfifo pipe.png
+    mkdir folder.png
+    printf 'garbage' >broken.png
+    printf 'newmtl m\nKd 1 1 1\nmap_Kd nothere.png\nmap_Ks broken.png\nmap_Ka pipe.png\nmap_Ns folder.png\n' >m.mtl
+    printf 'mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nusemtl m\nf 1/1 2/2 3/3\n' >t.obj
+    run 0 --headless --render --model t.obj --out o.png --size 32x32
+    [ -f o.png ] || fail "no image"
+    expect_err 'material "m": map_Kd ".*nothere.png": no such file; drawn without it'
+    expect_err 'material "m": map_Ks ".*broken.png": not a readable image'
+    expect_err 'material "m": map_Ka ".*pipe.png": .*not a regular file \(a FIFO\)'
+    expect_err 'material "m": map_Ns ".*folder.png": .*not a regular file'
+    [ "$(grep -c nothere.png err.txt)" -eq 1 ] || fail "the missing file was reported more than once:\n$(cat err.txt)"
+    ;;
   *)
     fail "unknown case"
     ;;

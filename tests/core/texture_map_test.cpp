@@ -112,8 +112,9 @@ TEST(TextureMaps, FilesAreFoundWhereExportersPutThemWithAWarningSayingHow) {
     EXPECT_NE(w.find("Windows separators"), std::string::npos) << w;
     EXPECT_NE(w.find("an absolute Windows path"), std::string::npos) << w;
     EXPECT_NE(w.find("another case"), std::string::npos) << w;
-    EXPECT_NE(w.find("map_Ns \"missing.png\" not found; drawn without it"), std::string::npos) << w;
-    EXPECT_NE(w.find("m.mtl:5"), std::string::npos) << "the warning names the file and line: " << w;
+    EXPECT_NE(w.find("m.mtl:4: material \"m\": map_Ks \"brick.png\" found as"), std::string::npos)
+        << "the warning names the file, line and material: " << w;
+    EXPECT_EQ(w.find("missing.png"), std::string::npos) << "a missing file is the renderer's to report, once: " << w;
 }
 
 TEST(TextureMaps, AMapWithoutItsColourLineMeansWhiteAsBlenderWritesIt) {
