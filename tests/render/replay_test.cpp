@@ -270,3 +270,35 @@ TEST_F(Replay, AStillOfAModelDrawsEachPartInItsMtlMaterialAndPresetsReplaceOneOr
               std::string::npos)
         << err.str();
 }
+
+// The four textured models of ../shared, each opened fresh as the window opens it, against the
+// goldens in tests/goldens/textured (made with PHONG_WRITE_TEXTURED_GOLDENS=1 and looked at: the
+// cow's face and patches, the teapot's checker without smeared seams, the boxes' maps and the
+// alpha box's cut-out).
+TEST_F(Replay, TheSharedTexturedModelsMatchTheirGoldens) {
+    if (!phong::test::haveSharedModels()) GTEST_SKIP() << phong::test::sharedModels() << " is not here";
+    struct Model {
+        const char *name, *file, *eye; // seen close up, from where the lights show the maps
+    };
+    const Model models[] = {
+        {"cow", "textured/pytorch3d-cow/cow.obj", "[1.2, 0.4, -1.2]"},
+        {"teapot", "textured/ogldev-mcguire-teapot/teapot.obj", "[1.0, 0.9, 1.3]"},
+        {"box-texture-options", "textured/obj2gltf-box-texture-options/box-texture-options.obj", "[1.3, 1.0, 1.6]"},
+        {"box-complex-material-alpha", "textured/obj2gltf-box-complex-material-alpha/box-complex-material-alpha.obj",
+         "[1.3, 1.0, 1.6]"}};
+    TempDir dir;
+    std::string events;
+    for (const Model& m : models)
+        events += std::string(events.empty() ? "" : ",") + R"({"op":"load_model","fresh":true,"model":{"obj":")" +
+                  (phong::test::sharedModels() / m.file).string() + R"("}},{"op":"set","path":"camera.eye","value":)" + m.eye +
+                  R"(},{"op":"snapshot","name":")" + m.name + "\"}";
+    writeText(dir / "s.json", R"({"format":"phong-session","version":3,"events":[)" + events + "]}");
+    const std::filesystem::path goldens = kTests / "goldens" / "textured";
+    if (std::getenv("PHONG_WRITE_TEXTURED_GOLDENS")) {
+        ASSERT_EQ(replay(dir / "s.json", goldens, std::nullopt, {192, 192}).code, exit_code::kOk);
+        GTEST_SKIP() << "wrote " << goldens;
+    }
+    const ReplayRun r = replay(dir / "s.json", dir / "out", goldens, {192, 192});
+    EXPECT_EQ(r.code, exit_code::kOk) << r.out << r.err;
+    for (const Model& m : models) EXPECT_NE(r.out.find(std::string("PASS ") + m.name), std::string::npos) << r.out;
+}
