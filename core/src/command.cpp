@@ -48,6 +48,16 @@ Json SetPropertyCommand::toJson(const std::filesystem::path& baseDir) const {
         value = phong::toJson(modelFromJson(value, Place(c, path_)), baseDir);
         if (assign) value["assign"] = *assign;
     }
+    // So does a texture map's file: resolved against the file it came from, written relative.
+    const std::size_t dot = path_.rfind('.');
+    const std::string_view last = dot == std::string::npos ? std::string_view() : std::string_view(path_).substr(dot + 1);
+    const bool isMap = std::any_of(kMapSlots.begin(), kMapSlots.end(), [&](const MapSlotInfo& i) { return i.key == last; });
+    if (isMap && !value.is_null() && path_.rfind("materials", 0) == 0) {
+        const JsonContext c{"", context_.baseDir, nullptr, context_.version};
+        Json material{{std::string(last), phong::toJson(textureMapFromJson(value, Place(c, path_)))}};
+        makeMapFilesRelative(material, baseDir, true);
+        value = material[std::string(last)];
+    }
     return Json{{"op", "set"}, {"path", path_}, {"value", withTextsEncoded(value)}};
 }
 

@@ -32,6 +32,25 @@ constexpr float kMaxIntensity = 1000.0f;
 constexpr float kNoMin = -std::numeric_limits<float>::infinity();
 constexpr float kNoMax = std::numeric_limits<float>::infinity();
 
+// One material field per map slot (kMapSlots): read and written as scene_json.h's TextureMap
+// JSON, null when the material has none (and null, set, removes it).
+template <MapSlot S>
+Json mapField(const Material& m) {
+    return m.maps[S] ? toJson(*m.maps[S]) : Json();
+}
+template <MapSlot S>
+void setMapField(Material& m, const Json& v, const Place& p, const FieldSpec&) {
+    if (v.is_null()) {
+        m.maps[S].reset();
+    } else {
+        m.maps[S] = textureMapFromJson(v, p);
+    }
+}
+template <MapSlot S>
+constexpr Field<Material> mapFieldOf(std::string_view meaning) {
+    return {{mapSlotInfo(S).key, FieldKind::Map, kNoMin, kNoMax, nullptr, meaning}, mapField<S>, setMapField<S>};
+}
+
 const Field<Material> kMaterialFields[] = {
     {{"name", FieldKind::Text, kNoMin, kNoMax, nullptr, "shown in lists; a preset file's name"},
      [](const Material& m) { return toJsonText(m.name); },
@@ -57,6 +76,13 @@ const Field<Material> kMaterialFields[] = {
     {{"n", FieldKind::Number, kShininessMin, kShininessMax, nullptr, "shininess, the exponent of (R.V)"},
      [](const Material& m) { return Json(m.n); },
      [](Material& m, const Json& v, const Place& p, const FieldSpec& s) { m.n = readNumberField(v, p, s); }},
+    mapFieldOf<MapSlot::Ambient>("multiplies Oa (sRGB colour)"),
+    mapFieldOf<MapSlot::Diffuse>("multiplies Od (sRGB colour)"),
+    mapFieldOf<MapSlot::Specular>("multiplies Os (sRGB colour)"),
+    mapFieldOf<MapSlot::Shininess>("multiplies n (linear, one channel)"),
+    mapFieldOf<MapSlot::Dissolve>("a cut-out: under 0.5 is a hole (linear, one channel)"),
+    mapFieldOf<MapSlot::Bump>("a height map scaled by bm (read, not drawn yet)"),
+    mapFieldOf<MapSlot::Normal>("a tangent-space normal map (read, not drawn yet)"),
 };
 
 const Field<PointLight> kLightFields[] = {
@@ -196,6 +222,7 @@ std::string fieldDocsRow(std::string_view section, const FieldSpec& spec, const 
     case FieldKind::Bool: kind = "boolean"; break;
     case FieldKind::Text: kind = "text"; break;
     case FieldKind::Choice: kind = "one of " + spec.choices(); break;
+    case FieldKind::Map: kind = "texture map or null"; break;
     }
     if (spec.kind == FieldKind::Number || spec.kind == FieldKind::Vec3)
         range = spec.bounded() ? number(spec.min) + " to " + number(spec.max) : "any";

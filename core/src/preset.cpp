@@ -29,7 +29,9 @@ Material loadPreset(const std::filesystem::path& path, Diagnostics* diagnostics)
 }
 
 void savePreset(const std::filesystem::path& path, const Material& material) {
-    writeFileAtomically(path, jsonFileText(presetToJson(material), path.string()));
+    Json j = presetToJson(material);
+    makeMapFilesRelative(j, path.parent_path(), true); // the images beside it, or by relative path
+    writeFileAtomically(path, jsonFileText(j, path.string()));
 }
 
 std::string presetSlug(const std::string& name) {

@@ -1,5 +1,7 @@
 #include "phong/core/scene_json.h"
 
+#include <algorithm>
+
 #include "phong/core/field_schema.h"
 
 #include <set>
@@ -36,6 +38,87 @@ Material materialFromJson(const Json& value, const Place& place, const Material&
     Material m = defaults;
     readFields(m, value, place, materialFields());
     return m;
+}
+
+Json toJson(const TextureMap& map) {
+    Json j{{"file", toJsonText(map.path)}};
+    if (map.offset != glm::vec2(0.0f)) j["offset"] = Json::array({map.offset.x, map.offset.y});
+    if (map.scale != glm::vec2(1.0f)) j["scale"] = Json::array({map.scale.x, map.scale.y});
+    if (map.clamp) j["clamp"] = true;
+    if (map.channel != MapChannel::Default) j["imfchan"] = std::string(kMapChannelNames[static_cast<std::size_t>(map.channel)]);
+    if (map.base != 0.0f || map.gain != 1.0f) j["mm"] = Json::array({map.base, map.gain});
+    if (map.bumpMultiplier != 1.0f) j["bm"] = map.bumpMultiplier;
+    return j;
+}
+
+namespace {
+
+glm::vec2 readVec2(const Json& value, const Place& place) {
+    requireArray(value, place);
+    if (value.size() != 2) place.fail("expected 2 numbers, found " + std::to_string(value.size()));
+    return {readNumber(value[0], place[0]), readNumber(value[1], place[1])};
+}
+
+} // namespace
+
+TextureMap textureMapFromJson(const Json& value, const Place& place) {
+    TextureMap map;
+    const Json* file = &value;
+    if (value.is_object()) {
+        warnUnknownKeys(value, {"file", "offset", "scale", "clamp", "imfchan", "mm", "bm"}, place);
+        file = member(value, "file");
+        if (!file) place.fail("needs \"file\"");
+        if (const Json* v = member(value, "offset")) map.offset = readVec2(*v, place / "offset");
+        if (const Json* v = member(value, "scale")) map.scale = readVec2(*v, place / "scale");
+        if (const Json* v = member(value, "clamp")) map.clamp = readBool(*v, place / "clamp");
+        if (const Json* v = member(value, "imfchan")) {
+            const std::string name = readString(*v, place / "imfchan");
+            const auto it = std::find(kMapChannelNames.begin() + 1, kMapChannelNames.end(), name);
+            if (it == kMapChannelNames.end()) (place / "imfchan").fail(quote(name) + " is not one of r, g, b, m, l, z");
+            map.channel = static_cast<MapChannel>(it - kMapChannelNames.begin());
+        }
+        if (const Json* v = member(value, "mm")) {
+            const glm::vec2 mm = readVec2(*v, place / "mm");
+            map.base = mm.x;
+            map.gain = mm.y;
+        }
+        if (const Json* v = member(value, "bm")) map.bumpMultiplier = readNumber(*v, place / "bm");
+    }
+    const Place filePlace = value.is_object() ? place / "file" : place;
+    const std::string written = readText(*file, filePlace);
+    if (written.empty()) filePlace.fail("the file name is empty");
+    if (written.find('\n') != std::string::npos || written.find('\r') != std::string::npos)
+        filePlace.fail("a file name cannot hold a line break");
+    const std::filesystem::path path(written);
+    map.path = (path.is_relative() && !place.context().baseDir.empty() ? place.context().baseDir / path : path)
+                   .lexically_normal()
+                   .string();
+    return map;
+}
+
+void makeMapFilesRelative(Json& materials, const std::filesystem::path& baseDir, bool oneMaterial) {
+    if (baseDir.empty() || !materials.is_object()) return;
+    const auto relativeFile = [&](Json& file) {
+        if (!file.is_string()) return; // {"hex": ...}: left as written
+        const std::filesystem::path path(file.get<std::string>());
+        if (!path.is_absolute()) return;
+        std::error_code ec;
+        const std::filesystem::path relative = std::filesystem::relative(path, baseDir, ec);
+        if (!ec && !relative.empty()) file = relative.generic_string();
+    };
+    const auto material = [&](Json& m) {
+        if (!m.is_object()) return;
+        for (const MapSlotInfo& info : kMapSlots)
+            if (auto it = m.find(std::string(info.key)); it != m.end()) {
+                if (it->is_object() && it->contains("file")) relativeFile((*it)["file"]);
+                if (it->is_string()) relativeFile(*it);
+            }
+    };
+    if (oneMaterial) {
+        material(materials);
+    } else {
+        for (auto& [id, m] : materials.items()) material(m);
+    }
 }
 
 Json toJson(const PointLight& light) {
@@ -216,6 +299,7 @@ Json toJson(const Scene& s, const std::filesystem::path& baseDir) {
            {"attenuation", toJson(s.attenuation)},
            {"lights", toJson(s.lights)}};
     for (const Field<Scene>& f : sceneFields()) j[std::string(f.spec.key)] = f.get(s);
+    makeMapFilesRelative(j["materials"], baseDir, false);
     return j;
 }
 

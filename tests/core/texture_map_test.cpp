@@ -4,8 +4,12 @@
 // same decoder reads as PNG and JPEG).
 #include "support/test_paths.h"
 
+#include "phong/core/command.h"
 #include "phong/core/mesh.h"
 #include "phong/core/mtl.h"
+#include "phong/core/preset.h"
+#include "phong/core/property_path.h"
+#include "phong/core/scene_json.h"
 #include "phong/core/texture_image.h"
 
 #include <gtest/gtest.h>
@@ -298,4 +302,65 @@ TEST(TextureMaps, MaterialAtAppliesTheMtlRule) {
     Material missing;
     missing.maps[MapSlot::Diffuse] = map;
     EXPECT_EQ(materialAt(missing, {0.5f, 0.5f}, library, TextureFilter::Nearest).Od, missing.Od);
+}
+
+TEST(TextureMaps, APathSetsAMapRelativeToTheFileAndNullRemovesIt) {
+    Scene scene = defaultScene();
+    const JsonContext session{"s.json", "/work/sessions", nullptr};
+    setProperty(scene, "materials.default.map_Kd", "tex/wall.png", Place(session, "events[0].value"));
+    ASSERT_TRUE(scene.material().maps[MapSlot::Diffuse]);
+    EXPECT_EQ(scene.material().maps[MapSlot::Diffuse]->path, "/work/sessions/tex/wall.png");
+    setProperty(scene, "materials.default.map_Ns", Json{{"file", "/abs/n.png"}, {"imfchan", "g"}, {"mm", {0.5, 0.5}}},
+                Place(session, "events[1].value"));
+    EXPECT_EQ(scene.material().maps[MapSlot::Shininess]->channel, MapChannel::Green);
+    EXPECT_FLOAT_EQ(scene.material().maps[MapSlot::Shininess]->base, 0.5f);
+    EXPECT_EQ(getProperty(scene, "materials.default.map_Ns", Place(session, "")),
+              (Json{{"file", "/abs/n.png"}, {"imfchan", "g"}, {"mm", {0.5, 0.5}}}));
+    setProperty(scene, "materials.default.map_Kd", nullptr, Place(session, "events[2].value"));
+    EXPECT_FALSE(scene.material().maps[MapSlot::Diffuse]);
+    // Bad values are errors at their place, and leave the scene as it was.
+    const Scene before = scene;
+    for (const Json& bad : {Json(3), Json(""), Json{{"file", "a.png"}, {"imfchan", "q"}}, Json{{"scale", {1, 1}}},
+                            Json("a\nb.png")}) {
+        try {
+            setProperty(scene, "materials.default.map_Ka", bad, Place(session, "events[3].value"));
+            ADD_FAILURE() << bad.dump() << " was accepted";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("s.json: events[3].value"), std::string::npos) << e.what();
+        }
+    }
+    EXPECT_EQ(scene, before);
+}
+
+TEST(TextureMaps, ScenesAndPresetsWriteMapsRelativeToWhereTheyAreSavedAndReadThemBack) {
+    TempDir dir;
+    Scene scene = defaultScene();
+    TextureMap wall;
+    wall.path = (dir / "textures" / "wall.png").string();
+    wall.scale = {2.0f, 3.0f};
+    scene.material().maps[MapSlot::Diffuse] = wall;
+    // A scene: only the maps a material has are written, each relative to the file's folder.
+    Json j = toJson(scene, dir / "sessions");
+    EXPECT_EQ(j["materials"]["default"]["map_Kd"], (Json{{"file", "../textures/wall.png"}, {"scale", {2.0, 3.0}}}));
+    EXPECT_FALSE(j["materials"]["default"].contains("map_Ks"));
+    const JsonContext context{"s.json", dir / "sessions", nullptr};
+    const Scene back = sceneFromJson(j, Place(context, "scene"), defaultScene());
+    EXPECT_EQ(back.material().maps, scene.material().maps);
+    // A preset: the images beside it or by relative path; an old preset without maps reads as before.
+    std::filesystem::create_directories(dir / "presets");
+    savePreset(dir / "presets" / "wall.json", scene.material());
+    EXPECT_NE(phong::test::readText(dir / "presets" / "wall.json").find("\"../textures/wall.png\""), std::string::npos);
+    EXPECT_EQ(loadPreset(dir / "presets" / "wall.json").maps, scene.material().maps);
+    EXPECT_FALSE(presetToJson(Material{}).contains("map_Kd")) << "no maps, no keys";
+}
+
+TEST(TextureMaps, ARecordedMapEditIsWrittenRelativeToTheSessionsFolder) {
+    TempDir dir;
+    const JsonContext recorded{"", {}, nullptr};
+    SetPropertyCommand set("materials.default.map_Kd", (dir / "tex" / "a.png").string(), recorded);
+    Scene scene = defaultScene();
+    set.apply(scene);
+    EXPECT_EQ(set.toJson(dir / "sessions")["value"], (Json{{"file", "../tex/a.png"}}));
+    set.undo(scene);
+    EXPECT_FALSE(scene.material().maps[MapSlot::Diffuse]);
 }

@@ -302,3 +302,29 @@ TEST_F(Replay, TheSharedTexturedModelsMatchTheirGoldens) {
     EXPECT_EQ(r.code, exit_code::kOk) << r.out << r.err;
     for (const Model& m : models) EXPECT_NE(r.out.find(std::string("PASS ") + m.name), std::string::npos) << r.out;
 }
+
+// A session names a map by a path relative to itself; replayed, the map is drawn; a `set` to null
+// removes it again. The image is made at test time.
+TEST_F(Replay, ASessionSetsAMapRelativeToItselfAndNullRemovesIt) {
+    TempDir dir;
+    Image halves(2, 1); // left texel red, right texel blue
+    halves.pixel(0, 0)[0] = 255;
+    halves.pixel(1, 0)[2] = 255;
+    std::filesystem::create_directories(dir / "textures");
+    writePng(dir / "textures" / "halves.png", halves);
+    writeText(dir / "s.json", R"({"format":"phong-session","version":3,"scene":{"model":{"primitive":"plane"},
+        "camera":{"eye":[0,0,2.2]},"materials":{"default":{"Od":[1,1,1],"kd":1,"ks":0,"ka":0}}},
+        "events":[{"op":"set","path":"materials.default.map_Kd","value":{"file":"textures/halves.png","clamp":true}},
+                  {"op":"snapshot","name":"mapped"},
+                  {"op":"set","path":"materials.default.map_Kd","value":null},
+                  {"op":"snapshot","name":"plain"}]})");
+    const ReplayRun r = replay(dir / "s.json", dir / "out", std::nullopt, {64, 64});
+    ASSERT_EQ(r.code, exit_code::kOk) << r.err;
+    const Image mapped = readPng(dir / "out" / "mapped.png"), plain = readPng(dir / "out" / "plain.png");
+    const std::uint8_t* left = mapped.pixel(20, 32);
+    const std::uint8_t* right = mapped.pixel(44, 32);
+    EXPECT_GT(left[0], 3 * left[2]) << "the left half is red";
+    EXPECT_GT(right[2], 3 * right[0]) << "the right half is blue";
+    const std::uint8_t* plainLeft = plain.pixel(20, 32);
+    EXPECT_LT(plainLeft[0], 2 * plainLeft[2]) << "without the map the left half is not red";
+}

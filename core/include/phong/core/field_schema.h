@@ -22,6 +22,7 @@ enum class FieldKind {
     Bool,
     Text,   // a string, or {"hex": ...} for bytes that are not UTF-8
     Choice, // one name of `choices`
+    Map,    // a texture map: a file name, or {"file": ..., options}; null: none (texture_map.h)
 };
 
 struct FieldSpec {
@@ -78,11 +79,13 @@ std::vector<FieldSection> allFieldSections();
 // The row docs/file-formats.md gives a field in its table: "| `materials.<id>.kd` | number | 0 to 1 | 0.8 |".
 std::string fieldDocsRow(std::string_view section, const FieldSpec& spec, const Json& defaultValue);
 
-// The JSON object of every field of `object`.
+// The JSON object of every field of `object`. A field whose value is null (a material's map it
+// has not) is left out, so files without maps read as they always did.
 template <typename T>
 Json fieldsToJson(const T& object, std::span<const Field<T>> fields) {
     Json j = Json::object();
-    for (const Field<T>& f : fields) j[std::string(f.spec.key)] = f.get(object);
+    for (const Field<T>& f : fields)
+        if (Json v = f.get(object); !v.is_null()) j[std::string(f.spec.key)] = std::move(v);
     return j;
 }
 

@@ -11,6 +11,15 @@
 namespace phong {
 
 Json toJson(const Material& material);
+// A texture map as files hold it: {"file": path, then only the options that differ from the
+// defaults: "offset": [u, v], "scale": [u, v], "clamp": true, "imfchan": "r", "mm": [base, gain],
+// "bm": x}. Read from that, or from a bare file name; a relative file is taken from the file's
+// folder (the context's baseDir).
+Json toJson(const TextureMap& map);
+TextureMap textureMapFromJson(const Json& value, const Place& place);
+// Every map file of the materials in `materials` (a "materials" object, or one material's)
+// rewritten relative to `baseDir` where it can be: for a file saved there.
+void makeMapFilesRelative(Json& materials, const std::filesystem::path& baseDir, bool oneMaterial);
 Material materialFromJson(const Json& value, const Place& place, const Material& defaults = {});
 
 Json toJson(const MaterialMap& materials);
