@@ -50,7 +50,7 @@ gtest_discover_tests(render_tests TEST_PREFIX "render." DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 
 # UI tests: the real panels with synthetic ImGui input in an EGL context.
-add_executable(ui_tests ui/ui_harness.cpp ui/editor_ui_test.cpp ui/trust_ui_test.cpp support/allocation_counter.cpp)
+add_executable(ui_tests ui/ui_harness.cpp ui/editor_ui_test.cpp ui/texture_maps_ui_test.cpp ui/trust_ui_test.cpp support/allocation_counter.cpp)
 target_link_libraries(ui_tests PRIVATE phong::editor_ui phong::services phong::headless phong_test_support phong::warnings)
 target_include_directories(ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(ui_tests TEST_PREFIX "ui." DISCOVERY_TIMEOUT 60

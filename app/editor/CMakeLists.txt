@@ -19,6 +19,7 @@ add_library(phong_editor_ui STATIC
   lighting_panel.cpp
   lobe_panel.cpp
   material_panel.cpp
+  texture_maps_section.cpp
   parts_panel.cpp
   presets_panel.cpp
   recent_files.cpp

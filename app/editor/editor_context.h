@@ -45,6 +45,7 @@ struct ViewportOptions {
     float pixelScale = 1.0f;   // framebuffer pixels per UI pixel, for overlay widths
     bool reduceWhileDragging = true; // interactive_resolution.h
     int soloLight = -1;              // index of the light shown alone (Lighting panel), or -1
+    bool drawMaps = true;            // false: the materials as if without their texture maps (Material panel)
 };
 
 // The A/B compare (View panel; compare.h): a held state A beside the current one.
@@ -214,6 +215,17 @@ struct EditorContext {
     // (outlined in the viewport; empty for none). Kept valid by EditorUi each frame.
     std::string selectedMaterial{kDefaultMaterialId};
     std::string selectedPart;
+    // Texture maps: the slot the Material panel's Replace... browses for, and the slot whose row
+    // the mouse was over in the last frame (an image dropped on the window goes there, else to map_Kd).
+    MapSlot browsingMapSlot = MapSlot::Diffuse;
+    std::optional<MapSlot> hoveredMapSlot;
+    std::array<UiRect, kMapSlotCount> mapRows{}; // each map row's rectangle in the last frame (w 0: not shown)
+    // The map row at a point of the window (a file dropped there), if any.
+    std::optional<MapSlot> mapSlotAt(ImVec2 point) const {
+        for (std::size_t i = 0; i < mapRows.size(); ++i)
+            if (mapRows[i].w > 0.0f && mapRows[i].contains(point)) return kMapSlots[i].slot;
+        return std::nullopt;
+    }
     bool showHelp = false;
     bool showMessages = false;      // the message log (View > Messages, or the bar's button)
     std::size_t unseenProblems = 0; // warnings and errors posted since the log was last shown

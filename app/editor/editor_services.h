@@ -68,6 +68,17 @@ public:
     // A preview of the PNG file at `path` for the file browser, read once per path (the last one
     // asked for is kept), or null when it cannot be read. `width` and `height` get its size.
     virtual ImTextureID imagePreview(const std::filesystem::path& path, int& width, int& height) = 0;
+    // A texture map's image as the viewport draws it, once it has been drawn (null before, or when
+    // it cannot be read: then `problem` says why, as the message bar did).
+    struct MapImage {
+        ImTextureID texture = nullptr;
+        int width = 0, height = 0;
+        std::string problem;
+    };
+    virtual MapImage mapImage(const std::string& path, bool colour) = 0;
+    // Problems the renderer found since the last call (a texture map that cannot be read, the
+    // texture memory cap), each once: the UI posts them to the message bar every frame.
+    virtual std::vector<std::string> takeRenderProblems() = 0;
 };
 
 } // namespace phong

@@ -173,10 +173,13 @@ FrameRequests EditorUi::frame() {
     EditorContext& c = context_;
     applyUiScale(); // before the first window of the frame
     advancePlayback(c);
+    // A texture map that cannot be read is found when a draw first needs it: the message bar says so.
+    for (std::string& problem : c.services->takeRenderProblems()) c.post(Message::Level::Warning, std::move(problem));
     pollFit(c);
     pollModelLoad(c);
     menuBar();
     keepSelectionValid(c);
+    c.mapRows = {}; // the Material panel sets the rows it shows; a hidden panel has none to drop on
     drawWorkspace(c);
     drawHelpWindow(c);
     drawMessageLog(c);

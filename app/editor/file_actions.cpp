@@ -1,5 +1,7 @@
 #include "file_actions.h"
 
+#include "edit_widgets.h"
+
 #include "phong/core/atomic_file.h"
 #include "phong/core/framing.h"
 #include "phong/core/input_file.h"
@@ -8,6 +10,7 @@
 #include "phong/core/mtl.h"
 #include "phong/core/property_path.h"
 #include "phong/core/session.h"
+#include "phong/core/texture_image.h"
 
 #include <algorithm>
 #include <cctype>
@@ -192,8 +195,31 @@ void openSession(EditorContext& c, const std::filesystem::path& path, bool confi
     });
 }
 
+bool isTextureImageFile(const std::filesystem::path& path) {
+    const std::string extension = lowerExtension(path);
+    return std::find(std::begin(kTextureImageExtensions), std::end(kTextureImageExtensions), extension) !=
+           std::end(kTextureImageExtensions);
+}
+
+void assignTextureMap(EditorContext& c, const std::filesystem::path& path, MapSlot slot) {
+    const Material* m = c.document.scene().findMaterial(c.selectedMaterial);
+    if (!m) return;
+    TextureMap map = m->maps[slot].value_or(TextureMap{});
+    map.path = std::filesystem::absolute(path).lexically_normal().string();
+    PathBuffer p;
+    const std::string_view key = mapSlotInfo(slot).key;
+    if (c.execute(std::make_unique<SetPropertyCommand>(std::string(p.material(c.selectedMaterial, key)), toJson(map))))
+        c.post(Message::Level::Info, std::string(key) + " of " + c.selectedMaterial + ": " + map.path);
+}
+
+void removeTextureMap(EditorContext& c, MapSlot slot) {
+    PathBuffer p;
+    c.execute(std::make_unique<SetPropertyCommand>(std::string(p.material(c.selectedMaterial, mapSlotInfo(slot).key)), nullptr));
+}
+
 void openFile(EditorContext& c, const std::filesystem::path& path) {
     const std::string extension = lowerExtension(path);
+    if (isTextureImageFile(path)) return assignTextureMap(c, path, c.hoveredMapSlot.value_or(MapSlot::Diffuse));
     if (extension == ".obj") return openModel(c, path);
     if (extension == ".mtl") return importMtl(c, path);
     if (extension == ".json") {
@@ -206,7 +232,7 @@ void openFile(EditorContext& c, const std::filesystem::path& path) {
         });
         return;
     }
-    c.post(Message::Level::Error, path.string() + ": cannot open files of this kind (.obj, .mtl or .json)");
+    c.post(Message::Level::Error, path.string() + ": cannot open files of this kind (.obj, .mtl, .json or an image)");
 }
 
 void savePresetFile(EditorContext& c, const std::filesystem::path& path) {

@@ -8,8 +8,16 @@
 
 namespace phong {
 
-// Dispatches on the file: .obj (model), .mtl (material), .json (preset or session by "format").
+// Dispatches on the file: .obj (model), .mtl (material), .json (preset or session by "format"),
+// an image (a texture map of the selected material: the map row under the mouse, else map_Kd).
 void openFile(EditorContext& c, const std::filesystem::path& path);
+// The image at `path` as the selected material's map in `slot`, keeping that map's options when
+// it had one: one undo step. The image is read when the viewport next draws it (a problem then
+// is a message, and the map stays, marked missing, until replaced or removed).
+void assignTextureMap(EditorContext& c, const std::filesystem::path& path, MapSlot slot);
+void removeTextureMap(EditorContext& c, MapSlot slot);
+// Whether a file name is one of the image kinds a texture map can be (kTextureImageExtensions).
+bool isTextureImageFile(const std::filesystem::path& path);
 // A file over c.backgroundLoadBytes (16 MiB) is read on a worker thread while the window draws
 // on (a "Loading" dialog with Cancel; pollModelLoad applies it); a smaller one at once.
 void openModel(EditorContext& c, const std::filesystem::path& path);

@@ -1,6 +1,7 @@
 #include "file_browser.h"
 
 #include "phong/core/input_file.h"
+#include "phong/core/texture_image.h"
 
 #include <array>
 
@@ -29,8 +30,12 @@ constexpr FileType kImageTypes[] = {
     {"PNG images (.png)", kPng},
     {"All files", {}},
 };
+constexpr FileType kTextureTypes[] = {
+    {"Images (.png, .jpg, .jpeg, .tga, .bmp, .gif)", kTextureImageExtensions},
+    {"All files", {}},
+};
 
-constexpr std::array<BrowsePurpose, 4> kPurposes{{
+constexpr std::array<BrowsePurpose, 5> kPurposes{{
     {BrowseFor::Open, "Open file", "An .obj model, an .mtl, a material preset or a session (.json)", "Open", kOpenTypes,
      true},
     {BrowseFor::SaveSession, "Save session as", "The recording, as a phong-session file", "Save", kSessionTypes, false},
@@ -38,6 +43,8 @@ constexpr std::array<BrowsePurpose, 4> kPurposes{{
      "Choose", kImageTypes, true},
     {BrowseFor::FitMask, "Fit mask", "Optional: the reference's size; only pixels brighter than mid-grey are fitted", "Choose",
      kImageTypes, true},
+    {BrowseFor::TextureMap, "Texture map", "An image for the selected material's map (its value multiplies the term)", "Choose",
+     kTextureTypes, true},
 }};
 
 } // namespace

@@ -33,6 +33,7 @@ void accept(EditorContext& c, const std::filesystem::path& chosen) {
         break;
     case BrowseFor::FitReference: c.fit.referencePath = chosen.string(); break;
     case BrowseFor::FitMask: c.fit.maskPath = chosen.string(); break;
+    case BrowseFor::TextureMap: assignTextureMap(c, chosen, c.browsingMapSlot); break;
     }
 }
 

@@ -74,6 +74,7 @@ void drawMaterialPanel(EditorContext& c) {
     const FieldSpec& n = fieldSpec(fields, "n");
     editSlider(c, "n shininess", path.material(id, "n"), m.n, n, "%.1f", ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Shininess n in (R.V)^n, %.0f to %.0f. Ctrl+click to type.", n.min, n.max);
+    drawTextureMaps(c, id, m);
     drawEnergy(c, m);
 }
 

@@ -8,6 +8,9 @@
 namespace phong {
 
 void drawMaterialPanel(EditorContext& c);
+// The Material panel's texture maps of material `id`: each map's thumbnail, file, options,
+// Replace and Remove, and the toggle that shows the materials without their maps.
+void drawTextureMaps(EditorContext& c, const std::string& id, const Material& m);
 void drawPartsPanel(EditorContext& c);
 void drawLightingPanel(EditorContext& c);
 void drawViewPanel(EditorContext& c);

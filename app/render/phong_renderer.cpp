@@ -72,7 +72,7 @@ void PhongRenderer::draw(const Scene& scene, const RenderTarget& target, const D
                       : -1;
     uniforms_.uploadLights(scene, f);
     uniforms_.uploadMaterials(scene, model_);
-    const bool textured = textures_.update(scene, model_);
+    const bool textured = options.drawMaps && textures_.update(scene, model_);
 
     if (lastDrawDeferred_) {
         // 1. Normals, material index and depth of the nearest surface (and, textured, the maps'

@@ -47,6 +47,7 @@ struct DrawOptions {
     int outlinedPart = -1;     // index of the mesh part drawn with an outline (the selection)
     float outlineWidth = 2.0f; // in pixels
     bool forward = false;      // one pass, the equation per fragment of every triangle: to compare the paths
+    bool drawMaps = true;      // false: every material as if it had no texture maps (the Material panel's toggle)
     int soloLight = -1;        // index of a light shown alone (its diffuse and specular, no ambient); -1: all
 };
 
@@ -99,6 +100,8 @@ public:
     // bar and the terminal. The material is drawn without that map.
     std::vector<std::string> takeTextureProblems() { return textures_.takeProblems(); }
     std::uint64_t textureBytes() const { return textures_.bytesUsed(); }
+    // The GPU texture of a map's image once a draw has used it (a thumbnail for the panels).
+    SceneTextures::Uploaded mapTexture(const std::string& path, bool colour) const { return textures_.uploaded(path, colour); }
 
     // Reads the GLSL files again (from disk when the source is a folder) and drops the cached
     // programs. On a compile error it throws RenderError and keeps drawing with the old ones.

@@ -101,7 +101,7 @@ GLuint SceneTextures::textureFor(const std::string& material, const MapSlotInfo&
                    " MiB of GPU memory; drawn without it");
         return 0;
     }
-    GpuTexture t{gl::Texture::create(), bytes};
+    GpuTexture t{gl::Texture::create(), bytes, image->width, image->height};
     glBindTexture(GL_TEXTURE_2D, t.texture.id());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     glTexImage2D(GL_TEXTURE_2D, 0, slot.colour ? GL_SRGB8_ALPHA8 : GL_RGBA8, image->width, image->height, 0, GL_RGBA,
@@ -163,6 +163,13 @@ void SceneTextures::bind(int materialIndex, const MapUniforms& u) const {
         glBindSampler(unit, b.clamp[slot] ? clamp_.id() : wrap_.id());
     }
     glActiveTexture(GL_TEXTURE0);
+}
+
+SceneTextures::Uploaded SceneTextures::uploaded(const std::string& path, bool colour) const {
+    const auto& textures = textures_[colour ? 1 : 0];
+    const auto it = textures.find(path);
+    if (it == textures.end()) return {};
+    return {it->second.texture.id(), it->second.width, it->second.height};
 }
 
 void SceneTextures::unbind() const {

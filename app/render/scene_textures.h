@@ -48,6 +48,13 @@ public:
     void unbind() const;
 
     TextureLibrary& library() { return library_; }
+    // The texture a draw uploaded for the map image at `path` (sRGB for a colour map), for the
+    // Material panel's thumbnails; 0 when none was (not drawn yet, or it could not be read).
+    struct Uploaded {
+        GLuint texture = 0;
+        int width = 0, height = 0;
+    };
+    Uploaded uploaded(const std::string& path, bool colour) const;
     std::uint64_t bytesUsed() const { return bytesUsed_; }
     // Problems not yet reported ("material "wood": map_Kd "/x/wall.png": not a readable image: ...;
     // drawn without it"), each once; taking them empties the list.
@@ -59,6 +66,7 @@ private:
     struct GpuTexture {
         gl::Texture texture;
         std::uint64_t bytes = 0;
+        int width = 0, height = 0;
     };
     struct MaterialBinding {
         std::array<GLuint, kSampledMapSlots> texture{};

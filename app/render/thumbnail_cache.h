@@ -21,6 +21,8 @@ public:
     std::size_t size() const { return entries_.size(); }
     // How many renders so far: tests check that an unchanged material is not drawn again.
     std::size_t renders() const { return renders_; }
+    // Its renderer: a map's problems it finds are the viewport's too (said once, by the viewport's).
+    PhongRenderer& renderer() { return renderer_; }
 
 private:
     struct Entry {

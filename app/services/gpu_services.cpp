@@ -17,6 +17,7 @@ DrawOptions GpuServices::drawOptionsFor(const EditorContext& c) {
         if (parts[i].name == c.selectedPart) options.outlinedPart = static_cast<int>(i);
     options.outlineWidth = std::max(2.0f, 2.0f * c.viewport.pixelScale);
     options.soloLight = c.viewport.soloLight;
+    options.drawMaps = c.viewport.drawMaps;
     return options;
 }
 
@@ -160,6 +161,24 @@ ImTextureID GpuServices::imagePreview(const std::filesystem::path& path, int& wi
     }
     width = previewTexture_.width(), height = previewTexture_.height();
     return previewOk_ ? textureId(previewTexture_) : nullptr;
+}
+
+EditorServices::MapImage GpuServices::mapImage(const std::string& path, bool colour) {
+    const SceneTextures::Uploaded t = renderer_.mapTexture(path, colour);
+    MapImage image;
+    image.texture = t.texture ? reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(t.texture)) : nullptr;
+    image.width = t.width;
+    image.height = t.height;
+    if (!t.texture) image.problem = renderer_.textures().problem(path);
+    return image;
+}
+
+std::vector<std::string> GpuServices::takeRenderProblems() {
+    std::vector<std::string> problems = renderer_.takeTextureProblems();
+    // The thumbnails draw with their own renderer: a map it cannot read is the same problem,
+    // said once by the viewport's.
+    thumbnails_.renderer().takeTextureProblems();
+    return problems;
 }
 
 std::string GpuServices::reloadShaders() {

@@ -25,6 +25,8 @@ public:
     std::string startFit(const FitRequest& request) override;
     const FitStatus& fitStatus() override;
     ImTextureID imagePreview(const std::filesystem::path& path, int& width, int& height) override;
+    MapImage mapImage(const std::string& path, bool colour) override;
+    std::vector<std::string> takeRenderProblems() override;
     void cancelFit() override { fitJob_.cancel(); }
     std::string saveViewportScreenshot(const std::filesystem::path& path, int width, int height) override;
     std::string reloadShaders() override;

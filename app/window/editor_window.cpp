@@ -117,6 +117,13 @@ public:
                 framesToDraw = 3;
             }
             const auto start = std::chrono::steady_clock::now();
+            if (!inbox_.dropped.empty()) {
+                // An image dropped on a map row of the Material panel goes to that map: the
+                // cursor is where the drop was (GLFW reports no motion during a drag from outside).
+                double x = 0.0, y = 0.0;
+                glfwGetCursorPos(window_, &x, &y);
+                ui_.context().hoveredMapSlot = ui_.context().mapSlotAt(ImVec2(static_cast<float>(x), static_cast<float>(y)));
+            }
             for (const auto& path : inbox_.dropped) openFile(ui_.context(), path);
             if (!inbox_.dropped.empty()) framesToDraw = 3;
             inbox_.dropped.clear();
@@ -185,8 +192,6 @@ private:
         try {
             const bool quit = drawFrame();
             for (const std::string& error : glErrors_.take()) ui_.context().post(Message::Level::Error, "GL error: " + error);
-            // A texture that cannot be read is found when a draw first needs it: the message bar says so.
-            for (const std::string& problem : renderer_.takeTextureProblems()) ui_.context().post(Message::Level::Warning, problem);
             return quit;
         } catch (const std::exception& e) {
             ImGui::ErrorCheckEndFrameRecover(nullptr);

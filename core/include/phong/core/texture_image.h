@@ -19,6 +19,8 @@
 namespace phong {
 
 inline constexpr int kMaxTextureSide = 16384;
+// The image files a map can name, as the file browser and a drop onto the window tell them apart.
+inline constexpr std::string_view kTextureImageExtensions[] = {".png", ".jpg", ".jpeg", ".tga", ".bmp", ".gif"};
 
 struct TextureImage {
     int width = 0, height = 0;
