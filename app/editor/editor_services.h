@@ -3,9 +3,13 @@
 // The window implements it; the UI tests implement it over a headless context.
 #include "phong/core/material.h"
 #include "phong/core/material_fit.h"
+#include "phong/core/texture_image.h"
 
 #include <cstdint>
 #include <filesystem>
+#include <glm/vec2.hpp>
+#include <optional>
+#include <vector>
 #include <glm/vec3.hpp>
 #include <imgui.h>
 #include <string>
@@ -31,7 +35,10 @@ public:
         glm::vec3 position{0.0f};
         glm::vec3 normal{0.0f};
         int part = -1;
+        std::optional<glm::vec2> texcoords; // where the part's maps are drawn
     };
+    // The images of the maps as the renderer reads them, for the inspector's reference.
+    virtual TextureLibrary& textureLibrary() = 0;
     virtual SurfaceSample probeViewport(int x, int y, int width, int height) = 0;
     // The 8-bit pixel the last viewport frame drew at (x, y), before antialiasing; false when
     // there is none of that size yet.

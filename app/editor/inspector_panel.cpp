@@ -72,7 +72,8 @@ void drawInspectorPanel(EditorContext& c) {
                 s.partName = p.name;
                 materialId = scene.materialIdForPart(p.name, p.material);
             }
-            s.terms = inspectPoint(scene, materialId, s.surface.position, s.surface.normal);
+            s.terms = inspectPoint(scene, materialId, s.surface.position, s.surface.normal, s.surface.texcoords,
+                                   &c.services->textureLibrary());
         }
     }
     if (showingPinned) { // where the pinned pixel is, over the viewport
@@ -120,6 +121,28 @@ void drawInspectorPanel(EditorContext& c) {
         vectorRow("V", r.view);
         vectorRow("ambient", r.ambient);
         vectorRow("I_p total", r.total);
+        if (r.texcoords) {
+            // The maps' values at this pixel (the terms above include them), from the CPU reference.
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted("uv");
+            ImGui::TableNextColumn();
+            ImGui::Text("%.4f %.4f", r.texcoords->x, r.texcoords->y);
+            for (const PointInspection::MapValue& v : r.maps) {
+                const std::string_view key = mapSlotInfo(v.slot).key;
+                ImGui::TableNextRow();
+                ImGui::TableNextColumn();
+                ImGui::Text("%.*s", static_cast<int>(key.size()), key.data());
+                ImGui::TableNextColumn();
+                if (!v.readable) {
+                    ImGui::TextColored(kWarning, "not readable: not applied");
+                } else if (mapSlotInfo(v.slot).colour) {
+                    ImGui::Text("%.3f %.3f %.3f", v.value.r, v.value.g, v.value.b);
+                } else {
+                    ImGui::Text("%.3f", v.value.r);
+                }
+            }
+        }
         ImGui::EndTable();
     }
     const bool blinn = scene.shading == ShadingModel::BlinnPhong;

@@ -64,7 +64,8 @@ Json HeadlessGpu::inspect(const Scene& scene, const Image& image, int x, int y) 
         part = p.name;
         materialId = scene.materialIdForPart(p.name, p.material);
     }
-    const PointInspection terms = inspectPoint(scene, materialId, surface->position, surface->normal);
+    const PointInspection terms =
+        inspectPoint(scene, materialId, surface->position, surface->normal, surface->texcoords, &renderer_.textures());
     return inspectionJson(x, y, &terms, part, image.pixel(x, y));
 }
 

@@ -104,28 +104,41 @@ int PhongRenderer::pickPart(const Scene& scene, int width, int height, int x, in
     return pick_.pick(scene, frameFor(scene, RenderTarget{0, 0, 0, width, height, 0}), model_, x, y);
 }
 
-RenderFrame PhongRenderer::drawSurfaces(const Scene& scene, int width, int height, const int* pixel) {
+RenderFrame PhongRenderer::drawSurfaces(const Scene& scene, int width, int height, const int* pixel, bool textured) {
     const RenderFrame f = frameFor(scene, RenderTarget{gbufferPass_.gbuffer().framebuffer(), 0, 0, width, height, 0});
-    gbufferPass_.draw(scene, f, model_, pixel);
+    gbufferPass_.draw(scene, f, model_, pixel, textured ? &textures_ : nullptr);
     glDisable(GL_CULL_FACE);
     return f;
 }
 
-std::optional<PhongRenderer::SurfaceProbe> PhongRenderer::probe(const Scene& scene, int width, int height, int x, int y) {
+std::optional<PhongRenderer::SurfaceProbe> PhongRenderer::probe(const Scene& scene, int width, int height, int x, int y,
+                                                                bool withMaps) {
     if (!model_ || x < 0 || y < 0 || x >= width || y >= height) return std::nullopt;
     const int pixel[2] = {x, y};
-    const RenderFrame f = drawSurfaces(scene, width, height, pixel);
+    uniforms_.uploadMaterials(scene, model_); // the part-to-material table the maps are bound by
+    const bool textured = withMaps && textures_.update(scene, model_);
+    const RenderFrame f = drawSurfaces(scene, width, height, pixel, textured);
     float depth = 1.0f;
     glReadPixels(x, y, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &depth);
     float normal[4] = {0, 0, 0, 0};
     glReadBuffer(GL_COLOR_ATTACHMENT0);
     glReadPixels(x, y, 1, 1, GL_RGBA, GL_FLOAT, normal);
+    float texcoords[2] = {0, 0};
+    if (textured) {
+        glReadBuffer(GBuffer::kTexcoordAttachment);
+        glReadPixels(x, y, 1, 1, GL_RG, GL_FLOAT, texcoords);
+        glReadBuffer(GL_COLOR_ATTACHMENT0);
+    }
     glUseProgram(0);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     if (depth >= 1.0f) return std::nullopt; // cleared: nothing drawn there
     const int part = pickPart(scene, width, height, x, y);
-    return SurfaceProbe{f.worldPointAt(glm::inverse(f.view), x, y, depth),
-                        glm::normalize(f.eyeToWorld * glm::vec3(normal[0], normal[1], normal[2])), part};
+    SurfaceProbe probe{f.worldPointAt(glm::inverse(f.view), x, y, depth),
+                       glm::normalize(f.eyeToWorld * glm::vec3(normal[0], normal[1], normal[2])), part, std::nullopt};
+    const int material = static_cast<int>(normal[3]);
+    if (textured && material >= 0 && material < kMaxMaterials && textures_.hasMaps(material))
+        probe.texcoords = glm::vec2(texcoords[0], texcoords[1]);
+    return probe;
 }
 
 std::vector<PhongRenderer::SurfacePixel> PhongRenderer::readSurfaces(const Scene& scene, int width, int height) {

@@ -75,12 +75,15 @@ public:
     // normal from the G-buffer (unit, not yet turned toward the viewer), and the part. nullopt
     // where the pixel shows background. For the pixel inspector: the CPU reference evaluated
     // there is what the lighting pass computed for that pixel.
+    // With `withMaps` (the window's draw-the-maps toggle) a textured scene's G-buffer holds the
+    // texture coordinates too, and a cut-out's hole shows what is behind it, as draw() does.
     struct SurfaceProbe {
         glm::vec3 position;
         glm::vec3 normal;
         int part;
+        std::optional<glm::vec2> texcoords; // where the part's material has maps that are drawn
     };
-    std::optional<SurfaceProbe> probe(const Scene& scene, int width, int height, int x, int y);
+    std::optional<SurfaceProbe> probe(const Scene& scene, int width, int height, int x, int y, bool withMaps = true);
     // Every covered pixel of a `width` x `height` view at once, the same way: for fitting a
     // material to an image (material_fit.h). x and y count from the top left, as images do;
     // `material` is the renderer's material index (Scene::materialIndex) of the part seen there.
@@ -137,7 +140,7 @@ private:
     }
     // The G-buffer pass alone for a width x height view, for reading surfaces back (probe,
     // readSurfaces); only `pixel` when given. Leaves the G-buffer bound.
-    RenderFrame drawSurfaces(const Scene& scene, int width, int height, const int* pixel);
+    RenderFrame drawSurfaces(const Scene& scene, int width, int height, const int* pixel, bool textured = false);
 
     RequireGl33 requireGl33_;
     ShaderSource source_;

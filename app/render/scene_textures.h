@@ -43,6 +43,8 @@ public:
     // uploads it) and returns whether any part is drawn with a map: the textured programs are
     // needed. A model without texture coordinates draws no maps (one problem says so).
     bool update(const Scene& scene, const DrawnModel& model);
+    // Whether material `index` (the renderer's material index) was drawn with a map last update().
+    bool hasMaps(int index) const { return bindings_[static_cast<std::size_t>(index)].mask != 0; }
     // Binds the maps of material `index` and sets the program's map uniforms for it.
     void bind(int materialIndex, const MapUniforms& uniforms) const;
     void unbind() const;

@@ -29,9 +29,10 @@ ViewportCompare GpuServices::compareFor(const EditorContext& c) {
 EditorServices::SurfaceSample GpuServices::probeViewport(int x, int y, int width, int height) {
     if (!context_) return {};
     try {
-        const std::optional<PhongRenderer::SurfaceProbe> p = renderer_.probe(context_->document.scene(), width, height, x, y);
+        const std::optional<PhongRenderer::SurfaceProbe> p =
+            renderer_.probe(context_->document.scene(), width, height, x, y, context_->viewport.drawMaps);
         if (!p) return {};
-        return SurfaceSample{true, p->position, p->normal, p->part};
+        return SurfaceSample{true, p->position, p->normal, p->part, p->texcoords};
     } catch (const RenderError&) {
         return {};
     }

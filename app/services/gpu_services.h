@@ -26,6 +26,7 @@ public:
     const FitStatus& fitStatus() override;
     ImTextureID imagePreview(const std::filesystem::path& path, int& width, int& height) override;
     MapImage mapImage(const std::string& path, bool colour) override;
+    TextureLibrary& textureLibrary() override { return renderer_.textures(); }
     std::vector<std::string> takeRenderProblems() override;
     void cancelFit() override { fitJob_.cancel(); }
     std::string saveViewportScreenshot(const std::filesystem::path& path, int width, int height) override;

@@ -7,10 +7,24 @@
 
 namespace phong {
 
-PointInspection inspectPoint(const Scene& scene, std::string_view materialId, glm::vec3 P, glm::vec3 N) {
-    const Material& m = scene.material(materialId);
+PointInspection inspectPoint(const Scene& scene, std::string_view materialId, glm::vec3 P, glm::vec3 N,
+                             std::optional<glm::vec2> texcoords, TextureLibrary* textures) {
+    const Material& plain = scene.material(materialId);
     const glm::vec3 eye = scene.camera.eye;
     PointInspection r;
+    Material m = plain;
+    if (texcoords && textures) {
+        r.texcoords = texcoords;
+        m = materialAt(plain, *texcoords, *textures, TextureFilter::Bilinear);
+        for (const MapSlot slot : {MapSlot::Ambient, MapSlot::Diffuse, MapSlot::Specular, MapSlot::Shininess, MapSlot::Dissolve}) {
+            const std::optional<TextureMap>& map = plain.maps[slot];
+            if (!map) continue;
+            const auto image = textures->get(map->path);
+            r.maps.push_back({slot, image ? sampleMap(*image, *map, mapSlotInfo(slot).colour, *texcoords, TextureFilter::Bilinear)
+                                          : glm::vec3(1.0f),
+                              image != nullptr});
+        }
+    }
     r.materialId = std::string(materialId);
     r.position = P;
     r.normal = facingNormal(P, N, eye);
@@ -62,6 +76,13 @@ Json inspectionJson(int x, int y, const PointInspection* inspection, std::string
     }
     j["lights"] = std::move(lights);
     j["total"] = toJson(r.total);
+    if (r.texcoords) {
+        j["texcoords"] = {r.texcoords->x, r.texcoords->y};
+        Json maps = Json::object();
+        for (const PointInspection::MapValue& v : r.maps)
+            maps[std::string(mapSlotInfo(v.slot).key)] = v.readable ? toJson(v.value) : Json();
+        j["maps"] = std::move(maps);
+    }
     const std::array<int, 3> expected = toEightBit(r.shown);
     j["expected"] = {expected[0], expected[1], expected[2]};
     j["agrees"] = agreesWithin1(expected, rendered);

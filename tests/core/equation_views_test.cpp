@@ -171,10 +171,10 @@ TEST(Inspection, TheTermsAddUpToTheTotalAndALightBehindAddsNothing) {
     EXPECT_EQ(j["pixel"], Json({4, 7}));
     EXPECT_TRUE(j["hit"]);
     EXPECT_EQ(j["lights"].size(), 3u);
-    for (const char* key : {"id", "L_dot_N", "R_dot_V", "N_dot_H", "fatt", "diffuse", "specular"})
-        EXPECT_TRUE(j["lights"][0].contains(key)) << key;
-    for (const char* key : {"part", "material", "position", "normal", "view", "ambient", "total", "rendered"})
-        EXPECT_TRUE(j.contains(key)) << key;
+    for (const char* field : {"id", "L_dot_N", "R_dot_V", "N_dot_H", "fatt", "diffuse", "specular"})
+        EXPECT_TRUE(j["lights"][0].contains(field)) << field;
+    for (const char* field : {"part", "material", "position", "normal", "view", "ambient", "total", "rendered"})
+        EXPECT_TRUE(j.contains(field)) << field;
     const Json miss = inspectionJson(0, 0, nullptr, "", rendered);
     EXPECT_FALSE(miss["hit"]);
     EXPECT_FALSE(miss.contains("lights"));

@@ -11,6 +11,7 @@
 #include "support/allocation_counter.h"
 
 #include "phong/core/mesh.h"
+#include "phong/core/inspection.h"
 #include "phong/core/reference.h"
 #include "phong/core/texture_image.h"
 
@@ -335,3 +336,37 @@ INSTANTIATE_TEST_SUITE_P(Paths, Textured,
                          [](const ::testing::TestParamInfo<PathParam>& p) {
                              return p.param.forward ? "Forward" : p.param.samples ? "ForwardMsaa" : "Deferred";
                          });
+
+TEST_P(Textured, TheProbeGivesTheTextureCoordinatesAndTheInspectorsTermsMatchThePixel) {
+    Scene scene = planeScene();
+    scene.material().maps[MapSlot::Diffuse] = mapOf(kChecker);
+    scene.material().maps[MapSlot::Shininess] = mapOf(kChecker);
+    const Image image = render(scene);
+    int agreeing = 0;
+    for (const auto& [px, py] : {std::pair{30, 40}, std::pair{50, 50}, std::pair{70, 25}, std::pair{20, 75}}) {
+        const auto probe = renderer->probe(scene, kSize, kSize, px, kSize - 1 - py);
+        ASSERT_TRUE(probe);
+        ASSERT_TRUE(probe->texcoords) << "a textured part's probe has its texture coordinates";
+        const glm::vec3 hit = hitAt(scene, px, py);
+        EXPECT_NEAR(probe->texcoords->x, (hit.x + 1.0f) * 0.5f, 2e-3f);
+        EXPECT_NEAR(probe->texcoords->y, (hit.y + 1.0f) * 0.5f, 2e-3f);
+        const PointInspection r = inspectPoint(scene, kDefaultMaterialId, probe->position, probe->normal, probe->texcoords,
+                                               &renderer->textures());
+        ASSERT_EQ(r.maps.size(), 2u);
+        EXPECT_EQ(r.maps[0].slot, MapSlot::Diffuse);
+        const std::array<int, 3> expected = toEightBit(r.shown);
+        int worst = 0;
+        for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(expected[static_cast<std::size_t>(c)] - int(image.pixel(px, py)[c])));
+        EXPECT_LE(worst, kTolerance) << "pixel (" << px << "," << py << ")";
+        agreeing += worst <= kTolerance;
+        const Json j = inspectionJson(px, py, &r, "plane", image.pixel(px, py));
+        EXPECT_TRUE(j.contains("texcoords"));
+        EXPECT_TRUE(j["maps"].contains("map_Kd"));
+        EXPECT_TRUE(j["maps"].contains("map_Ns"));
+    }
+    EXPECT_EQ(agreeing, 4);
+    // Without maps drawn (the window's toggle), no texture coordinates.
+    const auto plain = renderer->probe(scene, kSize, kSize, 50, 50, false);
+    ASSERT_TRUE(plain);
+    EXPECT_FALSE(plain->texcoords);
+}

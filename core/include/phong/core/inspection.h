@@ -4,6 +4,9 @@
 #include "phong/core/json_place.h"
 #include "phong/core/reference.h"
 #include "phong/core/scene.h"
+#include "phong/core/texture_image.h"
+
+#include <optional>
 
 #include <array>
 #include <cstdint>
@@ -27,11 +30,23 @@ struct PointInspection {
     std::vector<LightInspection> lights; // every enabled light, in the scene's order
     glm::vec3 total{0.0f};    // I_p, linear and unclamped: ambient + every light's diffuse and specular
     glm::vec3 shown{0.0f};    // what the pixel should show in [0,1]: the debug view's terms, encoded
+    // A textured material: the texture coordinates there and each drawn map's value (sampled by
+    // the CPU reference, bilinear at the base level), which the terms above already include.
+    std::optional<glm::vec2> texcoords;
+    struct MapValue {
+        MapSlot slot;
+        glm::vec3 value; // a colour map's linear RGB; a scalar map's value in each channel
+        bool readable;   // false: its image could not be read, and the term is as without it
+    };
+    std::vector<MapValue> maps;
 };
 
 // The terms at world-space point P with (interpolated) normal N, lit with material `materialId`
 // of the scene (std::out_of_range when it has none by that id).
-PointInspection inspectPoint(const Scene& scene, std::string_view materialId, glm::vec3 P, glm::vec3 N);
+// With `texcoords` (the renderer's probe gives them where the material's maps are drawn), the
+// material is the one its maps make at that point (materialAt), sampled from `textures`.
+PointInspection inspectPoint(const Scene& scene, std::string_view materialId, glm::vec3 P, glm::vec3 N,
+                             std::optional<glm::vec2> texcoords = std::nullopt, TextureLibrary* textures = nullptr);
 
 // The inspector's JSON (docs/file-formats.md, "Pixel inspection"): `pixel` is the column and the
 // row from the top, `rendered` the image's own 8-bit pixel; with `inspection` null the pixel
