@@ -19,11 +19,7 @@ if(PHONG_FUZZ)
   find_package(glm REQUIRED)
   find_package(nlohmann_json 3 REQUIRED)
   find_package(tinyobjloader REQUIRED)
-  find_package(PkgConfig REQUIRED) # stb_image decodes texture maps in the core
-  pkg_check_modules(stb REQUIRED IMPORTED_TARGET stb)
-  add_library(phong_third_party_stb INTERFACE)
-  target_link_libraries(phong_third_party_stb INTERFACE PkgConfig::stb)
-  add_library(third_party::stb ALIAS phong_third_party_stb)
+  include(third_party/stb.cmake) # stb_image decodes texture maps in the core
   add_subdirectory(core)
   add_subdirectory(tests/fuzz)
   return()
