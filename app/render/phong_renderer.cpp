@@ -101,7 +101,10 @@ void PhongRenderer::draw(const Scene& scene, const RenderTarget& target, const D
 
 int PhongRenderer::pickPart(const Scene& scene, int width, int height, int x, int y) {
     if (!model_ || x < 0 || y < 0 || x >= width || y >= height) return -1;
-    return pick_.pick(scene, frameFor(scene, RenderTarget{0, 0, 0, width, height, 0}), model_, x, y);
+    uniforms_.uploadMaterials(scene, model_); // each part's material, whose cut-out lets a click through
+    const bool textured = textures_.update(scene, model_);
+    return pick_.pick(scene, frameFor(scene, RenderTarget{0, 0, 0, width, height, 0}), model_, x, y,
+                      textured ? &textures_ : nullptr);
 }
 
 RenderFrame PhongRenderer::drawSurfaces(const Scene& scene, int width, int height, const int* pixel, bool textured) {

@@ -6,27 +6,43 @@
 
 namespace phong {
 
-PickPass::Program PickPass::build() const {
-    const std::vector<std::string> vertexFiles = {"flat.vert"};
-    const std::vector<std::string> fragmentFiles = {"part_id.frag"};
+PickPass::Program PickPass::build(bool textured) const {
+    // Textured: the lighting programs' vertex stage, for the texture coordinates.
+    const std::vector<std::string> vertexFiles =
+        textured ? std::vector<std::string>{"lighting.glsl", "texture_maps.glsl", "phong.vert"} : std::vector<std::string>{"flat.vert"};
+    const std::vector<std::string> fragmentFiles =
+        textured ? std::vector<std::string>{"lighting.glsl", "texture_maps.glsl", "part_id.frag"} : std::vector<std::string>{"part_id.frag"};
+    const std::vector<std::string> defines =
+        textured ? std::vector<std::string>{"LIGHT_COUNT 0", "FOR_EACH_LIGHT(F)", "MATERIAL_CAPACITY " + std::to_string(kMaxMaterials), "TEXTURED"}
+                 : std::vector<std::string>{};
     Program p;
-    p.program = std::make_unique<ShaderProgram>("part id program", source_.compose({}, vertexFiles),
-                                                source_.compose({}, fragmentFiles), vertexFiles, fragmentFiles);
+    p.program = std::make_unique<ShaderProgram>(textured ? "textured part id program" : "part id program",
+                                                source_.compose(defines, vertexFiles), source_.compose(defines, fragmentFiles),
+                                                vertexFiles, fragmentFiles);
     p.modelViewProjection = p.program->uniform("uModelViewProjection");
     p.part = p.program->uniform("uPart");
+    p.modelView = p.program->uniform("uModelView");
+    p.projection = p.program->uniform("uProjection");
+    p.normalMatrix = p.program->uniform("uNormalMatrix");
+    if (textured) p.maps = MapUniforms::of(p.program->id());
     return p;
 }
 
-const PickPass::Program& PickPass::program() {
-    if (!program_.program) program_ = build();
-    return program_;
+const PickPass::Program& PickPass::program(bool textured) {
+    Program& p = programs_[textured ? 1 : 0];
+    if (!p.program) p = build(textured);
+    return p;
 }
 
 void PickPass::reload() {
-    if (program_.program) program_ = build();
+    Program plain = programs_[0].program ? build(false) : Program{};
+    Program textured = programs_[1].program ? build(true) : Program{};
+    programs_[0] = std::move(plain);
+    programs_[1] = std::move(textured);
 }
 
-int PickPass::pick(const Scene& scene, const RenderFrame& f, const DrawnModel& model, int x, int y) {
+int PickPass::pick(const Scene& scene, const RenderFrame& f, const DrawnModel& model, int x, int y,
+                   const SceneTextures* textures) {
     const int width = f.target.width, height = f.target.height;
     target_.ensure(width, height, GL_R32I);
     glBindFramebuffer(GL_FRAMEBUFFER, target_.framebuffer.id());
@@ -42,15 +58,20 @@ int PickPass::pick(const Scene& scene, const RenderFrame& f, const DrawnModel& m
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
     model.setCulling(scene);
-    const Program& p = program();
+    const Program& p = program(textures != nullptr);
     p.program->use();
     const glm::mat4 mvp = f.projection * f.modelView;
     glUniformMatrix4fv(p.modelViewProjection, 1, GL_FALSE, glm::value_ptr(mvp));
+    glUniformMatrix4fv(p.modelView, 1, GL_FALSE, glm::value_ptr(f.modelView));
+    glUniformMatrix4fv(p.projection, 1, GL_FALSE, glm::value_ptr(f.projection));
+    glUniformMatrix3fv(p.normalMatrix, 1, GL_FALSE, glm::value_ptr(f.normalMatrix));
     const auto& parts = model.parts();
     for (std::size_t i = 0; i < parts.size(); ++i) {
         glUniform1i(p.part, static_cast<GLint>(i));
+        if (textures) textures->bind(model.partMaterials()[i], p.maps);
         model.drawPart(i);
     }
+    if (textures) textures->unbind();
     glDisable(GL_CULL_FACE);
     glDisable(GL_SCISSOR_TEST);
     GLint part = -1;

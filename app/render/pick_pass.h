@@ -4,6 +4,7 @@
 #include "drawn_model.h"
 #include "pass_target.h"
 #include "render_frame.h"
+#include "scene_textures.h"
 #include "shader_program.h"
 #include "shader_source.h"
 
@@ -16,19 +17,23 @@ public:
     explicit PickPass(ShaderSource source) : source_(std::move(source)) {}
 
     // The part index at (x, y) of f's view (origin bottom left), or -1. Binds framebuffer 0 after.
-    int pick(const Scene& scene, const RenderFrame& f, const DrawnModel& model, int x, int y);
+    // With `textures` (a textured scene), cut-outs' holes let the pick through.
+    int pick(const Scene& scene, const RenderFrame& f, const DrawnModel& model, int x, int y,
+             const SceneTextures* textures = nullptr);
     void reload();
 
 private:
     struct Program {
         std::unique_ptr<ShaderProgram> program;
         GLint modelViewProjection = -1, part = -1;
+        GLint modelView = -1, projection = -1, normalMatrix = -1; // the textured program's
+        MapUniforms maps;
     };
-    Program build() const;
-    const Program& program();
+    Program build(bool textured) const;
+    const Program& program(bool textured);
 
     ShaderSource source_;
-    Program program_;
+    Program programs_[2]; // plain, textured
     PassTarget target_;
 };
 

@@ -260,6 +260,10 @@ TEST_P(Textured, ACutOutShowsTheBackgroundThroughItsHoles) {
         }
     EXPECT_GT(holes, 100);
     EXPECT_GT(solid, 100);
+    // A click through a hole picks what is behind it (here nothing); on the solid half, the plane.
+    EXPECT_EQ(renderer->pickPart(scene, kSize, kSize, kSize / 4, kSize / 2), -1);
+    EXPECT_EQ(renderer->pickPart(scene, kSize, kSize, 3 * kSize / 4, kSize / 2), 0);
+    EXPECT_FALSE(renderer->probe(scene, kSize, kSize, kSize / 4, kSize / 2)) << "the probe sees through the hole too";
 }
 
 TEST_P(Textured, AMissingImageIsAProblemOnceAndTheMaterialIsDrawnWithoutIt) {
