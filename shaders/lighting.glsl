@@ -28,7 +28,7 @@ struct Material {
     vec4 ambient;   // rgb: Oa, a: ka
     vec4 diffuse;   // rgb: Od, a: kd
     vec4 specular;  // rgb: Os, a: ks
-    vec4 shininess; // x: n, >= 1 so pow(0, n) is defined
+    vec4 shininess; // x: n, >= 1 so pow(0, n) is defined; y: d, the opacity
 };
 
 layout(std140) uniform Materials {

@@ -16,6 +16,9 @@ in vec3 vColour;
 
 uniform mat3 uEyeToWorld; // for the normals view, which shows world-space normals
 uniform int uMaterialIndex; // the part's material
+// 1 in the blended pass: the fragment's alpha is the material's d (times map_d), over what is
+// behind; 0 (opaque parts): alpha 1, and map_d is a cut-out.
+uniform int uBlended;
 
 out vec4 fragColour;
 
@@ -23,18 +26,23 @@ void main() {
     vec3 P = eyePosition(gl_FragCoord.xy, gl_FragCoord.z);
     vec3 N = facingNormal(P, normalize(vNormalEye));
     Material m = uMaterials[uMaterialIndex];
+    float alpha = uBlended == 1 ? m.shininess.y : 1.0;
 #ifdef TEXTURED
     MapSamples maps = sampleMaps(vTexcoord);
-    if (maps.d < 0.5) discard; // a cut-out's hole
+    if (uBlended == 1) {
+        alpha *= clamp(maps.d, 0.0, 1.0);
+    } else if (maps.d < 0.5) {
+        discard; // a cut-out's hole
+    }
     m = withMaps(m, maps.ka, maps.kd, maps.ks, maps.ns);
 #endif
 #if defined(VIEW_NORMALS)
-    fragColour = vec4(normalize(uEyeToWorld * N) * 0.5 + 0.5, 1.0);
+    fragColour = vec4(normalize(uEyeToWorld * N) * 0.5 + 0.5, alpha);
 #elif defined(GOURAUD) && defined(TEXTURED)
-    fragColour = vec4(encodeOutput(selectView(termsOf(LightSums(vDiffuseLight, vSpecularLight), m))), 1.0);
+    fragColour = vec4(encodeOutput(selectView(termsOf(LightSums(vDiffuseLight, vSpecularLight), m))), alpha);
 #elif defined(GOURAUD)
-    fragColour = vec4(encodeOutput(vColour), 1.0);
+    fragColour = vec4(encodeOutput(vColour), alpha);
 #else
-    fragColour = vec4(encodeOutput(selectView(phongTerms(P, N, m))), 1.0);
+    fragColour = vec4(encodeOutput(selectView(phongTerms(P, N, m))), alpha);
 #endif
 }

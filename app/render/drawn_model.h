@@ -27,18 +27,23 @@ public:
 
     // Draws every part's range, setting `materialIndexUniform` to its material first.
     void drawParts(GLint materialIndexUniform) const;
-    // The same, calling beforePart(materialIndex) before each part (to bind its maps).
+    // The same, calling beforePart(materialIndex) before each part (to bind its maps); a part
+    // for which it returns false is not drawn (a blended one, in an opaque pass).
     template <typename BeforePart>
     void drawParts(GLint materialIndexUniform, BeforePart&& beforePart) const {
         for (std::size_t i = 0; i < parts_.size(); ++i) {
+            if (!beforePart(partMaterial_[i])) continue;
             glUniform1i(materialIndexUniform, partMaterial_[i]);
-            beforePart(partMaterial_[i]);
             drawPart(i);
         }
     }
+    // Each part's centre (the mean of its triangles' corners), in model space: blended parts are
+    // drawn back to front by it.
+    const std::vector<glm::vec3>& partCentres() const { return centres_; }
     void drawPart(std::size_t part) const;
     // Back-face culling where no back face can show (a closed mesh wound outward, no mirroring).
     void setCulling(const Scene& scene) const;
+    bool cullsBackFaces(const Scene& scene) const;
 
 private:
     GpuMesh mesh_;
@@ -47,6 +52,7 @@ private:
     glm::mat4 normalization_{1.0f};
     bool cullBackFaces_ = false; // the mesh is closed and wound outward: its back faces never show
     bool hasTexCoords_ = false;
+    std::vector<glm::vec3> centres_;
 };
 
 } // namespace phong

@@ -44,10 +44,9 @@ void GBufferPass::reload() {
     programs_[1] = std::move(textured);
 }
 
-void GBufferPass::draw(const Scene& scene, const RenderFrame& f, const DrawnModel& model, const int* pixel,
-                       const SceneTextures* textures) {
+void GBufferPass::draw(const Scene& scene, const RenderFrame& f, const DrawnModel& model, const SceneTextures& textures,
+                       bool textured, const int* pixel) {
     // Only depth needs clearing: the lighting pass reads normals where the depth says a surface is.
-    const bool textured = textures != nullptr;
     gbuffer_.ensureSize(f.target.width, f.target.height, textured);
     gbuffer_.bind(textured);
     if (pixel) {
@@ -66,8 +65,14 @@ void GBufferPass::draw(const Scene& scene, const RenderFrame& f, const DrawnMode
     glUniformMatrix4fv(p.projection, 1, GL_FALSE, glm::value_ptr(f.projection));
     glUniformMatrix3fv(p.normalMatrix, 1, GL_FALSE, glm::value_ptr(f.normalMatrix));
     if (textured) {
-        model.drawParts(p.materialIndex, [&](int material) { textures->bind(material, p.maps); });
-        textures->unbind();
+        model.drawParts(p.materialIndex, [&](int material) {
+            if (textures.blended(material)) return false;
+            textures.bind(material, p.maps);
+            return true;
+        });
+        textures.unbind();
+    } else if (textures.anyBlended()) {
+        model.drawParts(p.materialIndex, [&](int material) { return !textures.blended(material); });
     } else {
         model.drawParts(p.materialIndex);
     }

@@ -20,8 +20,9 @@ public:
     // Into the G-buffer, sized to f.target and bound, depth cleared first. Leaves it bound.
     // With `pixel` (x, y from the bottom left), only that pixel is rasterised (a probe). With
     // `textures` (a textured scene), each part's maps are sampled into the map targets.
-    void draw(const Scene& scene, const RenderFrame& f, const DrawnModel& model, const int* pixel = nullptr,
-              const SceneTextures* textures = nullptr);
+    // Blended parts (textures.blended) are not in it: they are drawn over the lit opaque ones.
+    void draw(const Scene& scene, const RenderFrame& f, const DrawnModel& model, const SceneTextures& textures,
+              bool textured, const int* pixel = nullptr);
     const GBuffer& gbuffer() const { return gbuffer_; }
     void reload();
 

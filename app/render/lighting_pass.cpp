@@ -94,6 +94,7 @@ LightingPass::Program LightingPass::build(const Variant& v) const {
     p.attenuationC = s.uniform("uAttenuationC");
     p.normals = s.uniform("uNormals");
     p.depth = s.uniform("uDepth");
+    p.blended = s.uniform("uBlended");
     const GLuint block = glGetUniformBlockIndex(s.id(), "Lights");
     if (block != GL_INVALID_INDEX) glUniformBlockBinding(s.id(), block, kLightsBinding);
     const GLuint materials = glGetUniformBlockIndex(s.id(), "Materials");
@@ -146,18 +147,56 @@ void LightingPass::setUniforms(const Program& p, const Scene& scene, const Rende
 }
 
 void LightingPass::drawForward(const Scene& scene, const RenderFrame& f, const DrawnModel& model,
-                               const SceneTextures* textures) {
-    lastVariant_ = variantOf(scene, f, false, textures != nullptr);
+                               const SceneTextures& textures, bool textured) {
+    lastVariant_ = variantOf(scene, f, false, textured);
     lastEnabledLights_ = f.lightCount;
     const Program& p = programFor(*lastVariant_);
     p.program->use();
     setUniforms(p, scene, f);
-    if (textures) {
-        model.drawParts(p.materialIndex, [&](int material) { textures->bind(material, p.maps); });
-        textures->unbind();
+    glUniform1i(p.blended, 0);
+    if (textured) {
+        model.drawParts(p.materialIndex, [&](int material) {
+            if (textures.blended(material)) return false;
+            textures.bind(material, p.maps);
+            return true;
+        });
+        textures.unbind();
+    } else if (textures.anyBlended()) {
+        model.drawParts(p.materialIndex, [&](int material) { return !textures.blended(material); });
     } else {
         model.drawParts(p.materialIndex);
     }
+}
+
+void LightingPass::drawBlended(const Scene& scene, const RenderFrame& f, const DrawnModel& model,
+                               const SceneTextures& textures, bool textured, const std::vector<int>& backToFront) {
+    // The forward program of this variant, whichever path drew the opaque parts.
+    const Program& p = programFor(variantOf(scene, f, false, textured));
+    p.program->use();
+    setUniforms(p, scene, f);
+    glUniform1i(p.blended, 1);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+    // A closed part shows its far side through its near one: its back faces first, then its front.
+    const bool closed = model.cullsBackFaces(scene);
+    if (closed) glEnable(GL_CULL_FACE);
+    for (const int part : backToFront) {
+        const GLint material = model.partMaterials()[static_cast<std::size_t>(part)];
+        glUniform1i(p.materialIndex, material);
+        if (textured) textures.bind(material, p.maps);
+        for (const GLenum culled : {GL_FRONT, GL_BACK}) {
+            if (closed) glCullFace(culled);
+            model.drawPart(static_cast<std::size_t>(part));
+            if (!closed) break;
+        }
+    }
+    glCullFace(GL_BACK);
+    if (textured) textures.unbind();
+    glDisable(GL_CULL_FACE);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+    glUniform1i(p.blended, 0);
 }
 
 void LightingPass::drawDeferred(const Scene& scene, const RenderFrame& f, const GBuffer& gbuffer, bool textured) {

@@ -26,7 +26,13 @@ public:
 
     // Into the bound target, with depth testing as set: every part, lit per fragment (or per
     // vertex); with `textures` (a textured scene) each part with its maps.
-    void drawForward(const Scene& scene, const RenderFrame& f, const DrawnModel& model, const SceneTextures* textures);
+    // Blended parts (textures.blended) are left for drawBlended.
+    void drawForward(const Scene& scene, const RenderFrame& f, const DrawnModel& model, const SceneTextures& textures,
+                     bool textured);
+    // The blended parts, in `backToFront` order (part indices), over the target's colour, tested
+    // against its depth and not writing it: colour = alpha * part + (1 - alpha) * behind.
+    void drawBlended(const Scene& scene, const RenderFrame& f, const DrawnModel& model, const SceneTextures& textures,
+                     bool textured, const std::vector<int>& backToFront);
     // Into f.target, whose depth holds the scene's (blitted from the G-buffer): each covered pixel
     // once; `textured`: the G-buffer holds the maps' values too.
     void drawDeferred(const Scene& scene, const RenderFrame& f, const GBuffer& gbuffer, bool textured);
@@ -59,6 +65,7 @@ private:
         GLint modelView = -1, projection = -1, normalMatrix = -1, eyeToWorld = -1, inverseProjection = -1,
               viewport = -1, ambient = -1, materialIndex = -1, fatt = -1, attenuationC = -1, normals = -1, depth = -1;
         MapUniforms maps;
+        GLint blended = -1;
     };
 
     static Variant variantOf(const Scene& scene, const RenderFrame& f, bool deferred, bool textured);

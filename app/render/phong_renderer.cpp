@@ -40,7 +40,11 @@ void PhongRenderer::reloadShaders() {
     overlays_.reload();
 }
 
-void PhongRenderer::setMesh(const MeshData& mesh, const glm::mat4& normalization) { model_.setMesh(mesh, normalization); }
+void PhongRenderer::setMesh(const MeshData& mesh, const glm::mat4& normalization) {
+    model_.setMesh(mesh, normalization);
+    blendedOrder_.clear();
+    blendedOrder_.reserve(model_.parts().size());
+}
 
 void PhongRenderer::draw(const Scene& scene, const RenderTarget& target, const DrawOptions& options) {
     // The deferred path needs a single-sampled target to blit its depth into; per-vertex
@@ -72,12 +76,12 @@ void PhongRenderer::draw(const Scene& scene, const RenderTarget& target, const D
                       : -1;
     uniforms_.uploadLights(scene, f);
     uniforms_.uploadMaterials(scene, model_);
-    const bool textured = options.drawMaps && textures_.update(scene, model_);
+    const bool textured = textures_.update(scene, model_, options.drawMaps);
 
     if (lastDrawDeferred_) {
         // 1. Normals, material index and depth of the nearest surface (and, textured, the maps'
         //    values there), for every pixel.
-        gbufferPass_.draw(scene, f, model_, nullptr, textured ? &textures_ : nullptr);
+        gbufferPass_.draw(scene, f, model_, textures_, textured);
         // 2. The target takes the scene's depth (for the overlays, and to light covered pixels only).
         const RenderTarget& t = f.target;
         glBindFramebuffer(GL_READ_FRAMEBUFFER, gbufferPass_.gbuffer().framebuffer());
@@ -89,7 +93,18 @@ void PhongRenderer::draw(const Scene& scene, const RenderTarget& target, const D
         lighting_.drawDeferred(scene, f, gbufferPass_.gbuffer(), textured);
     } else {
         model_.setCulling(scene);
-        lighting_.drawForward(scene, f, model_, textured ? &textures_ : nullptr);
+        lighting_.drawForward(scene, f, model_, textures_, textured);
+    }
+    if (textures_.anyBlended()) {
+        // 4. Blended parts over the lit opaque ones, back to front by part (their centres' depth).
+        blendedOrder_.clear(); // within the capacity setMesh reserved: no allocation
+        for (std::size_t i = 0; i < model_.parts().size(); ++i)
+            if (textures_.blended(model_.partMaterials()[i])) blendedOrder_.push_back(static_cast<int>(i));
+        const auto depth = [&](int part) {
+            return (f.modelView * glm::vec4(model_.partCentres()[static_cast<std::size_t>(part)], 1.0f)).z;
+        };
+        std::sort(blendedOrder_.begin(), blendedOrder_.end(), [&](int a, int b) { return depth(a) < depth(b); });
+        lighting_.drawBlended(scene, f, model_, textures_, textured, blendedOrder_);
     }
     glDisable(GL_CULL_FACE);
     if (options.wireframe) overlays_.drawWireframe(f, model_);
@@ -102,14 +117,14 @@ void PhongRenderer::draw(const Scene& scene, const RenderTarget& target, const D
 int PhongRenderer::pickPart(const Scene& scene, int width, int height, int x, int y) {
     if (!model_ || x < 0 || y < 0 || x >= width || y >= height) return -1;
     uniforms_.uploadMaterials(scene, model_); // each part's material, whose cut-out lets a click through
-    const bool textured = textures_.update(scene, model_);
+    const bool textured = textures_.update(scene, model_, true);
     return pick_.pick(scene, frameFor(scene, RenderTarget{0, 0, 0, width, height, 0}), model_, x, y,
                       textured ? &textures_ : nullptr);
 }
 
 RenderFrame PhongRenderer::drawSurfaces(const Scene& scene, int width, int height, const int* pixel, bool textured) {
     const RenderFrame f = frameFor(scene, RenderTarget{gbufferPass_.gbuffer().framebuffer(), 0, 0, width, height, 0});
-    gbufferPass_.draw(scene, f, model_, pixel, textured ? &textures_ : nullptr);
+    gbufferPass_.draw(scene, f, model_, textures_, textured, pixel);
     glDisable(GL_CULL_FACE);
     return f;
 }
@@ -119,7 +134,7 @@ std::optional<PhongRenderer::SurfaceProbe> PhongRenderer::probe(const Scene& sce
     if (!model_ || x < 0 || y < 0 || x >= width || y >= height) return std::nullopt;
     const int pixel[2] = {x, y};
     uniforms_.uploadMaterials(scene, model_); // the part-to-material table the maps are bound by
-    const bool textured = withMaps && textures_.update(scene, model_);
+    const bool textured = textures_.update(scene, model_, withMaps);
     const RenderFrame f = drawSurfaces(scene, width, height, pixel, textured);
     float depth = 1.0f;
     glReadPixels(x, y, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &depth);
@@ -148,6 +163,7 @@ std::vector<PhongRenderer::SurfacePixel> PhongRenderer::readSurfaces(const Scene
     std::vector<SurfacePixel> pixels;
     if (!model_ || width <= 0 || height <= 0) return pixels;
     uniforms_.uploadMaterials(scene, model_); // the part-to-material table the G-buffer pass writes from
+    textures_.update(scene, model_, false);  // which parts are blended (not in the G-buffer)
     const RenderFrame f = drawSurfaces(scene, width, height, nullptr);
     const auto count = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
     std::vector<float> depth(count), normals(count * 4);

@@ -152,6 +152,7 @@ private:
     PickPass pick_;
     OverlayPass overlays_;
     bool lastDrawDeferred_ = false;
+    std::vector<int> blendedOrder_; // the blended parts of a draw, back to front; reserved by setMesh
 };
 
 } // namespace phong

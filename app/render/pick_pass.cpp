@@ -68,7 +68,7 @@ int PickPass::pick(const Scene& scene, const RenderFrame& f, const DrawnModel& m
     const auto& parts = model.parts();
     for (std::size_t i = 0; i < parts.size(); ++i) {
         glUniform1i(p.part, static_cast<GLint>(i));
-        if (textures) textures->bind(model.partMaterials()[i], p.maps);
+        if (textures) textures->bind(model.partMaterials()[i], p.maps); // blended parts are picked: they show
         model.drawPart(i);
     }
     if (textures) textures->unbind();

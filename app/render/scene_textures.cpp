@@ -26,6 +26,27 @@ std::array<float, 4> channelWeights(MapChannel channel, int fileChannels) {
     return {0.2126f, 0.7152f, 0.0722f, 0.0f};
 }
 
+// Which channels of a scalar map hold only 0 and 1 (bit per MapChannel): a map_d that does is a
+// cut-out, drawn opaque with holes; one that does not is blended. Read once, at upload.
+int binaryChannels(const TextureImage& image) {
+    bool r = true, g = true, b = true, a = true, grey = true;
+    const auto binary = [](std::uint8_t v) { return v == 0 || v == 255; };
+    for (std::size_t i = 0; i + 3 < image.rgba.size(); i += 4) {
+        const std::uint8_t* t = &image.rgba[i];
+        r = r && binary(t[0]), g = g && binary(t[1]), b = b && binary(t[2]), a = a && binary(t[3]);
+        grey = grey && ((t[0] == 0 && t[1] == 0 && t[2] == 0) || (t[0] == 255 && t[1] == 255 && t[2] == 255));
+    }
+    const auto bit = [](MapChannel c) { return 1 << static_cast<int>(c); };
+    int bits = 0;
+    if (r) bits |= bit(MapChannel::Red) | bit(MapChannel::Depth);
+    if (g) bits |= bit(MapChannel::Green);
+    if (b) bits |= bit(MapChannel::Blue);
+    if (a) bits |= bit(MapChannel::Matte);
+    if (grey) bits |= bit(MapChannel::Luminance);
+    if (image.channels <= 2 ? r : grey) bits |= bit(MapChannel::Default);
+    return bits;
+}
+
 gl::Sampler makeSampler(GLint wrap, float anisotropy) {
     gl::Sampler s = gl::Sampler::create();
     glSamplerParameteri(s.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
@@ -101,7 +122,7 @@ GLuint SceneTextures::textureFor(const std::string& material, const MapSlotInfo&
                    " MiB of GPU memory; drawn without it");
         return 0;
     }
-    GpuTexture t{gl::Texture::create(), bytes, image->width, image->height};
+    GpuTexture t{gl::Texture::create(), bytes, image->width, image->height, slot.colour ? 0 : binaryChannels(*image)};
     glBindTexture(GL_TEXTURE_2D, t.texture.id());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     glTexImage2D(GL_TEXTURE_2D, 0, slot.colour ? GL_SRGB8_ALPHA8 : GL_RGBA8, image->width, image->height, 0, GL_RGBA,
@@ -114,14 +135,17 @@ GLuint SceneTextures::textureFor(const std::string& material, const MapSlotInfo&
     return id;
 }
 
-bool SceneTextures::update(const Scene& scene, const DrawnModel& model) {
+bool SceneTextures::update(const Scene& scene, const DrawnModel& model, bool withMaps) {
     bool anyMaterial = false;
+    anyBlended_ = false;
     std::size_t index = 0;
     for (const auto& [id, m] : scene.materials) {
         if (index == bindings_.size()) break;
         MaterialBinding& b = bindings_[index++];
         b.mask = 0;
-        if (m.maps.empty()) continue;
+        b.blended = m.d < 1.0f;
+        anyBlended_ = anyBlended_ || b.blended;
+        if (m.maps.empty() || !withMaps) continue;
         if (!model.hasTexCoords()) {
             report("\ntexcoords", "the model has no texture coordinates (no vt in the OBJ): its materials' texture maps are not drawn");
             continue;
@@ -142,6 +166,12 @@ bool SceneTextures::update(const Scene& scene, const DrawnModel& model) {
             std::copy(weights.begin(), weights.end(), b.channel.begin() + static_cast<std::ptrdiff_t>(slot * 4));
             b.range[slot * 2] = map->base;
             b.range[slot * 2 + 1] = map->gain;
+            if (info.slot == MapSlot::Dissolve) {
+                const auto& uploaded = textures_[0].find(map->path)->second;
+                const bool cutOut = (uploaded.binaryChannels >> static_cast<int>(map->channel)) & 1;
+                b.blended = b.blended || !cutOut;
+                anyBlended_ = anyBlended_ || b.blended;
+            }
         }
         anyMaterial = anyMaterial || b.mask != 0;
     }

@@ -42,7 +42,13 @@ public:
     // Brings every material's maps up to date for this draw (first use of an image reads and
     // uploads it) and returns whether any part is drawn with a map: the textured programs are
     // needed. A model without texture coordinates draws no maps (one problem says so).
-    bool update(const Scene& scene, const DrawnModel& model);
+    // `withMaps` false (the draw-the-maps toggle): no maps, only the materials' d decides which
+    // parts are blended.
+    bool update(const Scene& scene, const DrawnModel& model, bool withMaps = true);
+    // Whether material `index` is drawn blended: d below 1, or a drawn map_d with values between
+    // 0 and 1 (one whose texels are all 0 or 1 in its channel is a cut-out instead).
+    bool blended(int index) const { return bindings_[static_cast<std::size_t>(index)].blended; }
+    bool anyBlended() const { return anyBlended_; }
     // Whether material `index` (the renderer's material index) was drawn with a map last update().
     bool hasMaps(int index) const { return bindings_[static_cast<std::size_t>(index)].mask != 0; }
     // Binds the maps of material `index` and sets the program's map uniforms for it.
@@ -69,6 +75,7 @@ private:
         gl::Texture texture;
         std::uint64_t bytes = 0;
         int width = 0, height = 0;
+        int binaryChannels = 0; // bit per MapChannel: every texel is 0 or 1 there (a cut-out)
     };
     struct MaterialBinding {
         std::array<GLuint, kSampledMapSlots> texture{};
@@ -76,6 +83,7 @@ private:
         int mask = 0;
         std::array<float, kSampledMapSlots * 4> transform{}, channel{};
         std::array<float, kSampledMapSlots * 2> range{};
+        bool blended = false;
     };
     // The texture of `map` for a colour or scalar slot; 0 (with a problem) when it cannot be had.
     GLuint textureFor(const std::string& material, const MapSlotInfo& slot, const TextureMap& map);
@@ -87,6 +95,7 @@ private:
     std::array<std::map<std::string, GpuTexture, std::less<>>, 2> textures_;
     std::array<std::set<std::string, std::less<>>, 2> unavailable_; // could not be read or would pass the cap
     std::uint64_t bytesUsed_ = 0;
+    bool anyBlended_ = false;
     std::array<MaterialBinding, kMaxMaterials> bindings_{};
     std::set<std::string> reported_;
     std::vector<std::string> problems_;

@@ -59,7 +59,7 @@ void SceneUniforms::uploadMaterials(const Scene& scene, DrawnModel& model) {
         const LobeScale scale = lobeScale(scene.normalizeEnergy, scene.shading, m.n);
         const float kd = scale.diffuse * m.kd, ks = scale.specular * m.ks;
         materialData_[count++] = MaterialStd140{
-            {m.Oa.r, m.Oa.g, m.Oa.b, m.ka}, {m.Od.r, m.Od.g, m.Od.b, kd}, {m.Os.r, m.Os.g, m.Os.b, ks}, {m.n, 0, 0, 0}};
+            {m.Oa.r, m.Oa.g, m.Oa.b, m.ka}, {m.Od.r, m.Od.g, m.Od.b, kd}, {m.Os.r, m.Os.g, m.Os.b, ks}, {m.n, m.d, 0, 0}};
     }
     glBindBuffer(GL_UNIFORM_BUFFER, materialBuffer_.id());
     glBufferSubData(GL_UNIFORM_BUFFER, 0, static_cast<GLsizeiptr>(sizeof(MaterialStd140) * count), materialData_.data());

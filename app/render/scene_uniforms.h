@@ -34,7 +34,7 @@ private:
         float ambient[4];   // Oa, ka
         float diffuse[4];   // Od, kd
         float specular[4];  // Os, ks
-        float shininess[4]; // n
+        float shininess[4]; // n, d
     };
     // std140 layout of shaders/lighting.glsl's Light.
     struct LightStd140 {

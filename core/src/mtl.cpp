@@ -159,8 +159,8 @@ Material materialFromMtl(const tinyobj::material_t& source, const MtlBlock& bloc
     // a known exporter bug (it would make the material invisible): read as d 1.
     if (m.dissolve <= 0.0f && !block.maps[MapSlot::Dissolve]) {
         warn("d 0 (fully transparent) on an otherwise opaque material read as d 1, a known exporter bug");
-    } else if (m.dissolve < 1.0f) {
-        warn("d (or Tr) transparency " + std::to_string(m.dissolve) + " is not drawn; drawn opaque");
+    } else {
+        material.d = std::clamp(static_cast<float>(m.dissolve), 0.0f, 1.0f);
     }
     material.maps = resolvedMaps(block, m.name, file, diagnostics);
     for (const std::string& bad : block.badMaps) warn(bad + "; ignored");
@@ -221,6 +221,7 @@ std::string materialsToMtl(std::span<const Material> materials, const std::files
         line("Kd", m.kd * m.Od);
         line("Ks", m.ks * m.Os);
         out << "Ns " << m.n << "\nillum 2\n";
+        if (m.d < 1.0f) out << "d " << m.d << '\n';
         for (const MapSlotInfo& info : kMapSlots)
             if (const auto& map = m.maps[info.slot]) out << mapStatement(info, *map, folder);
     }

@@ -189,10 +189,12 @@ TEST(Mtl, ImportExportImportGivesTheSameMaterials) {
     std::string all;
     for (const std::string& w : d.warnings) all += w + "\n";
     EXPECT_NE(all.find("\"glass\": illum 7 (reflection, refraction or ray tracing) has no Phong meaning"), std::string::npos) << all;
-    EXPECT_NE(all.find("\"glass\": d (or Tr) transparency 0.25"), std::string::npos) << all;
+    EXPECT_FLOAT_EQ(first[2].d, 0.25f) << "d is the material's opacity (drawn blended)";
+    EXPECT_EQ(all.find("transparency"), std::string::npos) << "d is drawn now: no warning: " << all;
     writeText(dir / "again.mtl", materialsToMtl(first));
     const std::vector<Material> second = loadMtl(dir / "again.mtl");
     ASSERT_EQ(second.size(), 3u);
+    EXPECT_FLOAT_EQ(second[2].d, 0.25f) << "export writes d";
     EXPECT_EQ(second[0].name, "red_wall");
     EXPECT_EQ(second[1].name, "red_wall_2"); // names stay unique in the file
     for (std::size_t i = 0; i < 3; ++i) {

@@ -27,7 +27,7 @@ Scene planeScene() {
     Scene s;
     s.model.primitive = Primitive::Plane;
     s.camera = Camera{{0.1f, -0.05f, 1.6f}, {0.0f, 0.0f, 0.0f}, {0, 1, 0}, 70.0f, 0.1f, 10.0f};
-    s.material() = Material{"Test", {0.9f, 0.9f, 1.0f}, {0.2f, 0.6f, 0.9f}, {1.0f, 0.9f, 0.8f}, 0.3f, 0.7f, 0.6f, 24.0f, {}};
+    s.material() = Material{"Test", {0.9f, 0.9f, 1.0f}, {0.2f, 0.6f, 0.9f}, {1.0f, 0.9f, 0.8f}, 0.3f, 0.7f, 0.6f, 24.0f, 1.0f, {}};
     s.ambient = {0.3f, 0.25f, 0.2f};
     s.lights = {PointLight{"near", {0.25f, 0.2f, 0.45f}, {0.9f, 0.8f, 0.7f}, {1.0f, 1.0f, 1.0f}, true},
                 PointLight{"side", {-0.8f, -0.3f, 0.3f}, {0.3f, 0.3f, 0.5f}, {0.4f, 0.4f, 0.6f}, true},
@@ -294,8 +294,8 @@ MeshData twoPartPlane() {
 
 Scene twoMaterialScene() {
     Scene s = planeScene();
-    s.materials.emplace("warm", Material{"Warm", {1, 0.8f, 0.6f}, {0.9f, 0.4f, 0.1f}, {1, 1, 1}, 0.2f, 0.8f, 0.3f, 8.0f, {}});
-    s.materials.emplace("cool", Material{"Cool", {0.6f, 0.8f, 1}, {0.1f, 0.3f, 0.9f}, {1, 1, 0.9f}, 0.4f, 0.6f, 0.9f, 90.0f, {}});
+    s.materials.emplace("warm", Material{"Warm", {1, 0.8f, 0.6f}, {0.9f, 0.4f, 0.1f}, {1, 1, 1}, 0.2f, 0.8f, 0.3f, 8.0f, 1.0f, {}});
+    s.materials.emplace("cool", Material{"Cool", {0.6f, 0.8f, 1}, {0.1f, 0.3f, 0.9f}, {1, 1, 0.9f}, 0.4f, 0.6f, 0.9f, 90.0f, 1.0f, {}});
     return s;
 }
 

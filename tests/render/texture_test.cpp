@@ -55,7 +55,7 @@ Scene planeScene() {
     Scene s;
     s.model.primitive = Primitive::Plane;
     s.camera = Camera{{0.1f, -0.05f, 1.6f}, {0.0f, 0.0f, 0.0f}, {0, 1, 0}, 70.0f, 0.1f, 10.0f};
-    s.material() = Material{"Test", {0.9f, 0.9f, 1.0f}, {0.9f, 0.8f, 0.9f}, {1.0f, 0.9f, 0.8f}, 0.5f, 0.7f, 0.6f, 24.0f, {}};
+    s.material() = Material{"Test", {0.9f, 0.9f, 1.0f}, {0.9f, 0.8f, 0.9f}, {1.0f, 0.9f, 0.8f}, 0.5f, 0.7f, 0.6f, 24.0f, 1.0f, {}};
     s.ambient = {0.4f, 0.35f, 0.3f};
     s.lights = {PointLight{"near", {0.25f, 0.2f, 0.45f}, {0.9f, 0.8f, 0.7f}, {1.0f, 1.0f, 1.0f}, true},
                 PointLight{"side", {-0.8f, -0.3f, 0.3f}, {0.3f, 0.3f, 0.5f}, {0.4f, 0.4f, 0.6f}, true}};
@@ -373,4 +373,106 @@ TEST_P(Textured, TheProbeGivesTheTextureCoordinatesAndTheInspectorsTermsMatchThe
     const auto plain = renderer->probe(scene, kSize, kSize, 50, 50, false);
     ASSERT_TRUE(plain);
     EXPECT_FALSE(plain->texcoords);
+}
+
+namespace {
+
+// Two parts facing the camera: "back" at z = -0.5 and "front" at z = 0.5, each 2 x 2 with the
+// plane's texture coordinates, drawn with the materials of those names.
+MeshData twoQuads() {
+    MeshData mesh;
+    for (const float z : {-0.5f, 0.5f}) {
+        const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
+        mesh.vertices.push_back({{-1, -1, z}, {0, 0, 1}, {0, 0}});
+        mesh.vertices.push_back({{1, -1, z}, {0, 0, 1}, {1, 0}});
+        mesh.vertices.push_back({{1, 1, z}, {0, 0, 1}, {1, 1}});
+        mesh.vertices.push_back({{-1, 1, z}, {0, 0, 1}, {0, 1}});
+        mesh.indices.insert(mesh.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+    }
+    mesh.parts = {MeshPart{"back", "back", 0, 6}, MeshPart{"front", "front", 6, 6}};
+    mesh.hasTexCoords = true;
+    mesh.bounds = computeBounds(mesh.vertices);
+    return mesh;
+}
+
+} // namespace
+
+TEST_P(Textured, ABlendedPartInFrontOfAnOpaqueOneMixesByItsOpacity) {
+    renderer->setMesh(twoQuads(), glm::mat4(1.0f));
+    Scene scene = planeScene();
+    scene.camera.eye = {0.0f, 0.0f, 3.0f};
+    Material back = scene.material(), front = scene.material();
+    back.Od = {0.1f, 0.9f, 0.2f};
+    front.Od = {0.9f, 0.1f, 0.3f};
+    front.d = 0.4f;
+    scene.materials.emplace("back", back);
+    scene.materials.emplace("front", front);
+    const Image image = render(scene);
+    // In the middle both quads cover the pixel: 0.4 front over 0.6 back (linear output, so the
+    // blend in the target is the blend of the encoded colours, as the GL does it).
+    int compared = 0, worst = 0;
+    for (int py = kSize / 3; py < 2 * kSize / 3; py += 3)
+        for (int px = kSize / 3; px < 2 * kSize / 3; px += 3) {
+            const glm::vec3 eye = scene.camera.eye;
+            const glm::vec3 hitFront = hitAt(scene, px, py); // z = 0 plane: move to each quad's depth
+            const glm::vec3 dir = glm::normalize(hitFront - eye);
+            const glm::vec3 atBack = eye + dir * ((-0.5f - eye.z) / dir.z), atFront = eye + dir * ((0.5f - eye.z) / dir.z);
+            const glm::vec3 expected = (0.4f * shadeReference(scene, front, atFront, {0, 0, 1}, eye) +
+                                        0.6f * shadeReference(scene, back, atBack, {0, 0, 1}, eye)) *
+                                       255.0f;
+            for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(int(image.pixel(px, py)[c]) - int(std::lround(expected[c]))));
+            ++compared;
+        }
+    EXPECT_GT(compared, 50);
+    EXPECT_LE(worst, kTolerance) << "the blend differs from the reference's";
+    // Opaque again (d 1): the front quad alone.
+    scene.materials["front"].d = 1.0f;
+    const Image opaque = render(scene);
+    EXPECT_NE(opaque.rgb, image.rgb);
+    const glm::vec3 eye = scene.camera.eye;
+    const glm::vec3 dir = glm::normalize(hitAt(scene, kSize / 2, kSize / 2) - eye);
+    const glm::vec3 frontOnly = shadeReference(scene, scene.materials["front"], eye + dir * ((0.5f - eye.z) / dir.z), {0, 0, 1}, eye) * 255.0f;
+    EXPECT_NEAR(opaque.pixel(kSize / 2, kSize / 2)[0], frontOnly.r, kTolerance);
+}
+
+TEST_P(Textured, AGreyMapDIsBlendedAndABinaryOneIsACutOut) {
+    renderer->setMesh(twoQuads(), glm::mat4(1.0f));
+    renderer->textures().put("/test-made/half.png", makeImage(1, 1, 1, [](int, int) { return glm::u8vec4(128, 128, 128, 255); }));
+    renderer->textures().put("/test-made/holes.png", makeImage(2, 1, 1, [](int x, int) {
+                                 const std::uint8_t v = x == 0 ? 0 : 255;
+                                 return glm::u8vec4(v, v, v, 255);
+                             }));
+    Scene scene = planeScene();
+    scene.camera.eye = {0.0f, 0.0f, 3.0f};
+    Material back = scene.material(), front = scene.material();
+    back.Od = {0.1f, 0.9f, 0.2f};
+    front.Od = {0.9f, 0.1f, 0.3f};
+    scene.materials.emplace("back", back);
+    front.maps[MapSlot::Dissolve] = mapOf("/test-made/half.png");
+    scene.materials.emplace("front", front);
+    const Image grey = render(scene);
+    const glm::vec3 eye = scene.camera.eye;
+    const glm::vec3 dir = glm::normalize(hitAt(scene, kSize / 2, kSize / 2) - eye);
+    const glm::vec3 atBack = eye + dir * ((-0.5f - eye.z) / dir.z), atFront = eye + dir * ((0.5f - eye.z) / dir.z);
+    const float a = 128.0f / 255.0f;
+    const glm::vec3 mixed = (a * shadeReference(scene, front, atFront, {0, 0, 1}, eye) +
+                             (1.0f - a) * shadeReference(scene, back, atBack, {0, 0, 1}, eye)) * 255.0f;
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(grey.pixel(kSize / 2, kSize / 2)[c], mixed[c], kTolerance) << "channel " << c;
+    // Only 0 and 1: a cut-out, so where it is 1 the front is opaque, where 0 the back shows whole.
+    scene.materials["front"].maps[MapSlot::Dissolve] = mapOf("/test-made/holes.png");
+    scene.materials["front"].maps[MapSlot::Dissolve]->clamp = true;
+    const Image cut = render(scene);
+    const auto at = [&](int px) {
+        const glm::vec3 d = glm::normalize(hitAt(scene, px, kSize / 2) - eye);
+        return std::pair{eye + d * ((-0.5f - eye.z) / d.z), eye + d * ((0.5f - eye.z) / d.z)};
+    };
+    const auto [leftBack, leftFront] = at(kSize / 2 - 8);
+    const auto [rightBack, rightFront] = at(kSize / 2 + 8);
+    (void)leftFront, (void)rightBack;
+    const glm::vec3 showsBack = shadeReference(scene, back, leftBack, {0, 0, 1}, eye) * 255.0f;
+    const glm::vec3 showsFront = shadeReference(scene, front, rightFront, {0, 0, 1}, eye) * 255.0f;
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(cut.pixel(kSize / 2 - 8, kSize / 2)[c], showsBack[c], kTolerance) << "the hole shows the back, channel " << c;
+        EXPECT_NEAR(cut.pixel(kSize / 2 + 8, kSize / 2)[c], showsFront[c], kTolerance) << "the solid half is opaque, channel " << c;
+    }
 }

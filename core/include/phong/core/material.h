@@ -34,6 +34,7 @@ struct Material {
     float kd = 0.8f;                // diffuse coefficient in [0,1]
     float ks = 0.5f;                // specular coefficient in [0,1]
     float n = 32.0f;                // shininess in [kShininessMin, kShininessMax]
+    float d = 1.0f;                 // opacity (MTL d, 1 - Tr) in [0,1]: below 1 the part is blended over what is behind
     MaterialMaps maps;              // texture maps (texture_map.h); none by default
 
     bool operator==(const Material&) const = default;

@@ -23,7 +23,7 @@ void saveMtl(const std::filesystem::path& path, const Material& material); // at
 void saveMtl(const std::filesystem::path& path, const MaterialMap& materials); // atomic
 // Every material in the file; InputError when the file is missing or holds none. Ka/Kd/Ks are
 // split into O and k; illum 0 (colour only) and 1 (no highlight) set ka and ks to 0; illum 3 and
-// up, and d/Tr transparency, have no Phong meaning and are warned about. Texture maps are read
+// up have no Phong meaning and are warned about; d (or 1 - Tr) is the material's opacity. Texture maps are read
 // with their options and found beside the file (mtl_maps.h); a map is never an error.
 std::vector<Material> loadMtl(const std::filesystem::path& path, Diagnostics* diagnostics = nullptr);
 // The same for MTL text in memory; `file` names it in messages.
