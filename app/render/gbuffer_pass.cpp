@@ -32,16 +32,11 @@ GBufferPass::Program GBufferPass::build(bool textured) const {
 }
 
 const GBufferPass::Program& GBufferPass::program(bool textured) {
-    Program& p = programs_[textured ? 1 : 0];
-    if (!p.program) p = build(textured);
-    return p;
+    return programs_.get(textured, [this](bool t) { return build(t); });
 }
 
 void GBufferPass::reload() {
-    Program plain = programs_[0].program ? build(false) : Program{};
-    Program textured = programs_[1].program ? build(true) : Program{};
-    programs_[0] = std::move(plain);
-    programs_[1] = std::move(textured);
+    programs_.rebuild([this](bool t) { return build(t); });
 }
 
 void GBufferPass::draw(const Scene& scene, const RenderFrame& f, const DrawnModel& model, const SceneTextures& textures,
@@ -64,18 +59,7 @@ void GBufferPass::draw(const Scene& scene, const RenderFrame& f, const DrawnMode
     glUniformMatrix4fv(p.modelView, 1, GL_FALSE, glm::value_ptr(f.modelView));
     glUniformMatrix4fv(p.projection, 1, GL_FALSE, glm::value_ptr(f.projection));
     glUniformMatrix3fv(p.normalMatrix, 1, GL_FALSE, glm::value_ptr(f.normalMatrix));
-    if (textured) {
-        model.drawParts(p.materialIndex, [&](int material) {
-            if (textures.blended(material)) return false;
-            textures.bind(material, p.maps);
-            return true;
-        });
-        textures.unbind();
-    } else if (textures.anyBlended()) {
-        model.drawParts(p.materialIndex, [&](int material) { return !textures.blended(material); });
-    } else {
-        model.drawParts(p.materialIndex);
-    }
+    textures.drawOpaqueParts(model, p.materialIndex, textured ? &p.maps : nullptr);
     glDisable(GL_SCISSOR_TEST);
 }
 

@@ -4,6 +4,7 @@
 // covered pixel, and which the probe and readSurfaces() read back.
 #include "drawn_model.h"
 #include "g_buffer.h"
+#include "program_pair.h"
 #include "render_frame.h"
 #include "scene_textures.h"
 #include "shader_program.h"
@@ -36,7 +37,7 @@ private:
     const Program& program(bool textured); // each built on first use
 
     ShaderSource source_;
-    Program programs_[2]; // plain, textured
+    ProgramPair<Program> programs_;
     GBuffer gbuffer_;
 };
 

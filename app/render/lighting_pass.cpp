@@ -154,18 +154,7 @@ void LightingPass::drawForward(const Scene& scene, const RenderFrame& f, const D
     p.program->use();
     setUniforms(p, scene, f);
     glUniform1i(p.blended, 0);
-    if (textured) {
-        model.drawParts(p.materialIndex, [&](int material) {
-            if (textures.blended(material)) return false;
-            textures.bind(material, p.maps);
-            return true;
-        });
-        textures.unbind();
-    } else if (textures.anyBlended()) {
-        model.drawParts(p.materialIndex, [&](int material) { return !textures.blended(material); });
-    } else {
-        model.drawParts(p.materialIndex);
-    }
+    textures.drawOpaqueParts(model, p.materialIndex, textured ? &p.maps : nullptr);
 }
 
 void LightingPass::drawBlended(const Scene& scene, const RenderFrame& f, const DrawnModel& model,

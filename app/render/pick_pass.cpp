@@ -29,16 +29,11 @@ PickPass::Program PickPass::build(bool textured) const {
 }
 
 const PickPass::Program& PickPass::program(bool textured) {
-    Program& p = programs_[textured ? 1 : 0];
-    if (!p.program) p = build(textured);
-    return p;
+    return programs_.get(textured, [this](bool t) { return build(t); });
 }
 
 void PickPass::reload() {
-    Program plain = programs_[0].program ? build(false) : Program{};
-    Program textured = programs_[1].program ? build(true) : Program{};
-    programs_[0] = std::move(plain);
-    programs_[1] = std::move(textured);
+    programs_.rebuild([this](bool t) { return build(t); });
 }
 
 int PickPass::pick(const Scene& scene, const RenderFrame& f, const DrawnModel& model, int x, int y,

@@ -3,6 +3,7 @@
 // of the view's size, only the asked-for pixel rasterised, as the lighting passes rasterise it.
 #include "drawn_model.h"
 #include "pass_target.h"
+#include "program_pair.h"
 #include "render_frame.h"
 #include "scene_textures.h"
 #include "shader_program.h"
@@ -33,7 +34,7 @@ private:
     const Program& program(bool textured);
 
     ShaderSource source_;
-    Program programs_[2]; // plain, textured
+    ProgramPair<Program> programs_;
     PassTarget target_;
 };
 

@@ -202,6 +202,21 @@ SceneTextures::Uploaded SceneTextures::uploaded(const std::string& path, bool co
     return {it->second.texture.id(), it->second.width, it->second.height};
 }
 
+void SceneTextures::drawOpaqueParts(const DrawnModel& model, GLint materialIndexUniform, const MapUniforms* maps) const {
+    if (maps) {
+        model.drawParts(materialIndexUniform, [&](int material) {
+            if (blended(material)) return false;
+            bind(material, *maps);
+            return true;
+        });
+        unbind();
+    } else if (anyBlended_) {
+        model.drawParts(materialIndexUniform, [&](int material) { return !blended(material); });
+    } else {
+        model.drawParts(materialIndexUniform);
+    }
+}
+
 void SceneTextures::unbind() const {
     for (std::size_t slot = 0; slot < kSampledMapSlots; ++slot) {
         const GLuint unit = static_cast<GLuint>(kFirstMapUnit) + static_cast<GLuint>(slot);

@@ -51,6 +51,9 @@ public:
     bool anyBlended() const { return anyBlended_; }
     // Whether material `index` (the renderer's material index) was drawn with a map last update().
     bool hasMaps(int index) const { return bindings_[static_cast<std::size_t>(index)].mask != 0; }
+    // Every part that is not blended, each with its material index (and, with `maps`, the
+    // program's texture_maps.glsl uniforms, its maps bound): what an opaque pass draws.
+    void drawOpaqueParts(const DrawnModel& model, GLint materialIndexUniform, const MapUniforms* maps) const;
     // Binds the maps of material `index` and sets the program's map uniforms for it.
     void bind(int materialIndex, const MapUniforms& uniforms) const;
     void unbind() const;

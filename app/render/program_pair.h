@@ -1,0 +1,30 @@
+#pragma once
+// A pass's two builds of one program, plain and TEXTURED (texture_maps.glsl), each compiled the
+// first time a draw needs it. `build(textured)` makes one; rebuild() makes every one built so far
+// again, all before replacing any, so a shader that fails to compile leaves the old ones drawing.
+#include <utility>
+
+namespace phong {
+
+template <typename Program>
+class ProgramPair {
+public:
+    template <typename Build>
+    const Program& get(bool textured, Build&& build) {
+        Program& p = programs_[textured ? 1 : 0];
+        if (!p.program) p = build(textured);
+        return p;
+    }
+    template <typename Build>
+    void rebuild(Build&& build) {
+        Program plain = programs_[0].program ? build(false) : Program{};
+        Program textured = programs_[1].program ? build(true) : Program{};
+        programs_[0] = std::move(plain);
+        programs_[1] = std::move(textured);
+    }
+
+private:
+    Program programs_[2]; // plain, textured
+};
+
+} // namespace phong
