@@ -15,8 +15,7 @@ const std::vector<std::string> kTexturedFragmentFiles = {"lighting.glsl", "textu
 } // namespace
 
 GBufferPass::Program GBufferPass::build(bool textured) const {
-    std::vector<std::string> defines = {"LIGHT_COUNT 0", "FOR_EACH_LIGHT(F)", "MATERIAL_CAPACITY " + std::to_string(kMaxMaterials)};
-    if (textured) defines.emplace_back("TEXTURED");
+    const std::vector<std::string> defines = geometryDefines(textured);
     const auto& vertexFiles = textured ? kTexturedVertexFiles : kVertexFiles;
     const auto& fragmentFiles = textured ? kTexturedFragmentFiles : kFragmentFiles;
     Program p;

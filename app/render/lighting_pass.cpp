@@ -209,6 +209,16 @@ void LightingPass::drawDeferred(const Scene& scene, const RenderFrame& f, const 
             glBindTexture(GL_TEXTURE_2D, unit.second);
         }
     }
+    drawBehindTheScene();
+    for (GLenum unit = 4; unit > 0; --unit) {
+        glActiveTexture(GL_TEXTURE0 + unit);
+        glBindTexture(GL_TEXTURE_2D, 0);
+    }
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+void LightingPass::drawBehindTheScene() const {
     glDisable(GL_CULL_FACE);
     glDepthFunc(GL_GREATER);
     glDepthMask(GL_FALSE);
@@ -217,12 +227,6 @@ void LightingPass::drawDeferred(const Scene& scene, const RenderFrame& f, const 
     glBindVertexArray(0);
     glDepthMask(GL_TRUE);
     glDepthFunc(GL_LESS);
-    for (GLenum unit = 4; unit > 0; --unit) {
-        glActiveTexture(GL_TEXTURE0 + unit);
-        glBindTexture(GL_TEXTURE_2D, 0);
-    }
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, 0);
 }
 
 bool LightingPass::compileANeighbourOfTheLastDraw(const GBuffer& gbuffer) {
@@ -254,15 +258,8 @@ void LightingPass::warmUp(const Program& p, const GBuffer& gbuffer) {
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, gbuffer.depth());
     glEnable(GL_DEPTH_TEST);
-    glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
-    glDepthFunc(GL_GREATER);
-    glDepthMask(GL_FALSE);
-    glBindVertexArray(emptyVertexArray_.id());
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glBindVertexArray(0);
-    glDepthFunc(GL_LESS);
-    glDepthMask(GL_TRUE);
+    drawBehindTheScene();
     glActiveTexture(GL_TEXTURE0);
     glUseProgram(0);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -75,6 +75,9 @@ private:
     // Draws once with the lighting pass's state into a tiny target no pixel passes: llvmpipe
     // compiles a program's fragment code for the state of its first draw.
     void warmUp(const Program& p, const GBuffer& gbuffer);
+    // The full-screen triangle behind everything, drawn where the target's depth says a surface
+    // is nearer (GREATER, depth not written): the lighting pass's one draw.
+    void drawBehindTheScene() const;
 
     ShaderSource source_;
     std::map<int, Program> programs_; // keyed by Variant::key(); filled once per variant used

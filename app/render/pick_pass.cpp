@@ -12,9 +12,8 @@ PickPass::Program PickPass::build(bool textured) const {
         textured ? std::vector<std::string>{"lighting.glsl", "texture_maps.glsl", "phong.vert"} : std::vector<std::string>{"flat.vert"};
     const std::vector<std::string> fragmentFiles =
         textured ? std::vector<std::string>{"lighting.glsl", "texture_maps.glsl", "part_id.frag"} : std::vector<std::string>{"part_id.frag"};
-    const std::vector<std::string> defines =
-        textured ? std::vector<std::string>{"LIGHT_COUNT 0", "FOR_EACH_LIGHT(F)", "MATERIAL_CAPACITY " + std::to_string(kMaxMaterials), "TEXTURED"}
-                 : std::vector<std::string>{};
+    // The plain program (flat.vert) needs no defines.
+    const std::vector<std::string> defines = textured ? geometryDefines(true) : std::vector<std::string>{};
     Program p;
     p.program = std::make_unique<ShaderProgram>(textured ? "textured part id program" : "part id program",
                                                 source_.compose(defines, vertexFiles), source_.compose(defines, fragmentFiles),

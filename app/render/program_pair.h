@@ -2,9 +2,22 @@
 // A pass's two builds of one program, plain and TEXTURED (texture_maps.glsl), each compiled the
 // first time a draw needs it. `build(textured)` makes one; rebuild() makes every one built so far
 // again, all before replacing any, so a shader that fails to compile leaves the old ones drawing.
+#include "phong/core/material.h"
+
+#include <string>
 #include <utility>
+#include <vector>
 
 namespace phong {
+
+// The #defines of a geometry program built from the lighting programs' files (for their
+// Material struct and vertex stage) that reads no light: the G-buffer and the textured picking
+// pass; TEXTURED added for the textured build.
+inline std::vector<std::string> geometryDefines(bool textured) {
+    std::vector<std::string> d = {"LIGHT_COUNT 0", "FOR_EACH_LIGHT(F)", "MATERIAL_CAPACITY " + std::to_string(kMaxMaterials)};
+    if (textured) d.emplace_back("TEXTURED");
+    return d;
+}
 
 template <typename Program>
 class ProgramPair {
