@@ -14,6 +14,7 @@ add_library(phong_core
   src/json_place.cpp
   src/light.cpp
   src/lobe.cpp
+  src/map_views.cpp
   src/material.cpp
   src/material_fit.cpp
   src/mesh_cache.cpp
@@ -21,6 +22,7 @@ add_library(phong_core
   src/mesh_topology.cpp
   src/mtl.cpp
   src/mtl_maps.cpp
+  src/normal_maps.cpp
   src/obj_text.cpp
   src/obj_loader.cpp
   src/vertex_cache.cpp
@@ -32,6 +34,7 @@ add_library(phong_core
   src/scene.cpp
   src/scene_json.cpp
   src/session.cpp
+  src/tangents.cpp
   src/texture_image.cpp
 )
 add_library(phong::core ALIAS phong_core)

@@ -6,11 +6,13 @@
 // With TEXTURED (a scene with maps) the maps are sampled here, where the geometry gives the
 // texture coordinates their derivatives (mip selection), and their values go to three more
 // targets; the lighting pass multiplies them in. The texture coordinates go to a fourth, for
-// reading surfaces back (the pixel inspector, the fit). Parts without maps write ones.
+// reading surfaces back (the pixel inspector, the fit). Parts without maps write ones. The normal
+// written is the one the bump and normal maps make.
 
 in vec3 vNormalEye;
 #ifdef TEXTURED
 in vec2 vTexcoord;
+in vec4 vTangentEye;
 #endif
 
 uniform int uMaterialIndex;
@@ -31,6 +33,8 @@ void main() {
     specularMapOut = vec4(maps.ks, 1.0);
     ambientMapOut = vec4(maps.ka, 1.0);
     texcoordOut = vTexcoord;
-#endif
+    normalOut = vec4(perturbedNormal(vNormalEye, vTangentEye, vTexcoord), float(uMaterialIndex)); // bump and normal maps applied
+#else
     normalOut = vec4(normalize(vNormalEye), float(uMaterialIndex));
+#endif
 }

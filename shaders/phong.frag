@@ -6,6 +6,7 @@
 in vec3 vNormalEye;
 #ifdef TEXTURED
 in vec2 vTexcoord;
+in vec4 vTangentEye;
 #endif
 #if defined(GOURAUD) && defined(TEXTURED)
 in vec3 vDiffuseLight;
@@ -24,19 +25,42 @@ out vec4 fragColour;
 
 void main() {
     vec3 P = eyePosition(gl_FragCoord.xy, gl_FragCoord.z);
+#ifdef TEXTURED
+    vec3 N = facingNormal(P, perturbedNormal(vNormalEye, vTangentEye, vTexcoord));
+#else
     vec3 N = facingNormal(P, normalize(vNormalEye));
+#endif
     Material m = uMaterials[uMaterialIndex];
     float alpha = uBlended == 1 ? m.shininess.y : 1.0;
+#if defined(VIEW_TEXCOORDS) || defined(MAP_VIEW_SLOT)
+    alpha = 1.0; // the debug views of the maps show every part opaque
+#endif
 #ifdef TEXTURED
     MapSamples maps = sampleMaps(vTexcoord);
+#ifdef VIEW_MAP_D
+    // the map_d view shows the holes' values, not what is behind them
+#else
     if (uBlended == 1) {
         alpha *= clamp(maps.d, 0.0, 1.0);
     } else if (maps.d < 0.5) {
         discard; // a cut-out's hole
     }
+#endif
     m = withMaps(m, maps.ka, maps.kd, maps.ks, maps.ns);
 #endif
-#if defined(VIEW_NORMALS)
+#if defined(VIEW_TEXCOORDS) && defined(TEXTURED)
+    fragColour = vec4(fract(vTexcoord), 0.0, 1.0); // u red, v green, repeating past 1
+#elif defined(VIEW_TEXCOORDS)
+    fragColour = vec4(0.0, 0.0, 0.0, 1.0); // a model without texture coordinates
+#elif defined(MAP_VIEW_SLOT)
+#ifdef TEXTURED
+    vec3 shown = mapView(MAP_VIEW_SLOT, maps, vTexcoord);
+#else
+    vec3 shown = MAP_VIEW_SLOT == 5 ? vec3(0.0) : MAP_VIEW_SLOT == 6 ? vec3(0.5, 0.5, 1.0) : vec3(1.0);
+#endif
+    // Colour maps as their colours look (the output's encoding), data as it is.
+    fragColour = vec4(MAP_VIEW_SLOT <= 2 ? encodeOutput(shown) : clamp(shown, 0.0, 1.0), 1.0);
+#elif defined(VIEW_NORMALS)
     fragColour = vec4(normalize(uEyeToWorld * N) * 0.5 + 0.5, alpha);
 #elif defined(GOURAUD) && defined(TEXTURED)
     fragColour = vec4(encodeOutput(selectView(termsOf(LightSums(vDiffuseLight, vSpecularLight), m))), alpha);

@@ -3,14 +3,17 @@
 // interpolants per triangle. With GOURAUD it evaluates equation (7) here, per vertex, which is what
 // the seed's shader really did. Unlike the seed, the normal goes through the normal matrix (the
 // inverse transpose of the model-view's 3x3: a direction, w = 0) and is the one used for lighting.
-// With TEXTURED it passes the texture coordinates on (and, for GOURAUD, the light sums: the maps'
-// colours multiply them per fragment, as fixed-function GL's modulate did).
+// With TEXTURED it passes the texture coordinates and the tangent frame on (and, for GOURAUD, the
+// light sums: the maps' colours multiply them per fragment, as fixed-function GL's modulate did;
+// the lighting is done at the vertices, where bump and normal maps cannot reach it).
 
 layout(location = 0) in vec3 aPosition;
 layout(location = 1) in vec3 aNormal;
 #ifdef TEXTURED
 layout(location = 2) in vec2 aTexcoord;
+layout(location = 3) in vec4 aTangent; // xyz along u, w the bitangent's sign (mesh.h's computeTangents)
 out vec2 vTexcoord;
+out vec4 vTangentEye;
 #endif
 
 uniform mat4 uModelView;
@@ -31,6 +34,10 @@ void main() {
     vNormalEye = uNormalMatrix * aNormal;
 #ifdef TEXTURED
     vTexcoord = aTexcoord;
+    // A tangent is a direction along the surface: it goes through the model-view itself (the
+    // normal through its inverse transpose). A mirroring transform turns the bitangent around.
+    mat3 modelView3 = mat3(uModelView);
+    vTangentEye = vec4(modelView3 * aTangent.xyz, determinant(modelView3) < 0.0 ? -aTangent.w : aTangent.w);
 #endif
 #if defined(GOURAUD) && defined(TEXTURED)
     // n map_Ns at the vertex (a vertex stage samples the base level), as n is used there.

@@ -3,20 +3,23 @@
 // map's value multiplies its colour or scalar (Oa map_Ka, Od map_Kd, Os map_Ks, n map_Ns); map_d
 // is a cut-out (a fragment where it is under one half is discarded).
 //
-// Slots, in kMapSlots order: 0 Ka, 1 Kd, 2 Ks, 3 Ns, 4 d. Colour maps are sRGB textures (the GL
-// decodes each texel to linear before filtering); scalar maps are linear, their channel picked by
-// uMapChannel (-imfchan: the weights of r, g, b, a). Per slot: uMapTransform = (-s u v, -o u v),
-// uMapRange = (-mm base, gain). A slot whose bit is clear in uMapMask reads as 1.
+// Slots, in kMapSlots order: 0 Ka, 1 Kd, 2 Ks, 3 Ns, 4 d, 5 bump, 6 norm. Colour maps are sRGB
+// textures (the GL decodes each texel to linear before filtering); scalar maps are linear, their
+// channel picked by uMapChannel (-imfchan: the weights of r, g, b, a). Per slot: uMapTransform =
+// (-s u v, -o u v), uMapRange = (-mm base, gain), for bump (0, -bm gain) and for norm (0, -bm).
+// A slot whose bit is clear in uMapMask reads as 1 (bump and norm: the normal is left alone).
 
 uniform sampler2D uMapKa;
 uniform sampler2D uMapKd;
 uniform sampler2D uMapKs;
 uniform sampler2D uMapNs;
 uniform sampler2D uMapD;
+uniform sampler2D uMapBump;
+uniform sampler2D uMapNorm;
 uniform int uMapMask;
-uniform vec4 uMapTransform[5];
-uniform vec4 uMapChannel[5];
-uniform vec2 uMapRange[5];
+uniform vec4 uMapTransform[7];
+uniform vec4 uMapChannel[7];
+uniform vec2 uMapRange[7];
 
 struct MapSamples {
     vec3 ka;
@@ -57,4 +60,44 @@ Material withMaps(Material m, vec3 ka, vec3 kd, vec3 ks, float ns) {
     m.specular.rgb *= ks;
     m.shininess.x = max(1.0, m.shininess.x * ns);
     return m;
+}
+
+float bumpHeight(vec2 st) { return dot(texture(uMapBump, st), uMapChannel[5]); }
+
+// A map alone, for the map views (core's mapViewColour): its value at uv, or what no map means
+// (1 for the colour and scalar maps, a height of 0, the flat normal's (0.5, 0.5, 1)). The bump
+// map's height and the normal map's texels as stored, before -bm.
+vec3 mapView(int slot, MapSamples maps, vec2 uv) {
+    if (slot == 0) return maps.ka;
+    if (slot == 1) return maps.kd;
+    if (slot == 2) return maps.ks;
+    if (slot == 3) return vec3(maps.ns);
+    if (slot == 4) return vec3(maps.d);
+    if (slot == 5) return hasMap(5) ? vec3(bumpHeight(mapCoordinates(5, uv))) : vec3(0.0);
+    return hasMap(6) ? texture(uMapNorm, mapCoordinates(6, uv)).rgb : vec3(0.5, 0.5, 1.0);
+}
+
+// The normal the part's normal and bump maps make of the interpolated normal N (eye space, not
+// normalised) in the tangent frame `tangent` (xyz along u, w the bitangent's sign), by
+// core/include/phong/core/normal_maps.h's rule: the normal map's tangent-space vector first, in
+// the interpolated frame as MikkTSpace bakes it, then the bump map's slope per texel (central
+// differences one base-level texel apart) tilting it. Unit length.
+vec3 perturbedNormal(vec3 N, vec4 tangent, vec2 uv) {
+    vec3 T = tangent.xyz;
+    if (hasMap(6)) {
+        vec3 B = tangent.w * cross(N, T);
+        vec3 v = texture(uMapNorm, mapCoordinates(6, uv)).rgb * 2.0 - 1.0;
+        N = uMapRange[6].y * (v.x * T + v.y * B) + v.z * N;
+    }
+    N = normalize(N);
+    if (hasMap(5)) {
+        T = normalize(T - N * dot(N, T));
+        vec3 B = tangent.w * cross(N, T);
+        vec2 st = mapCoordinates(5, uv);
+        vec2 texel = 1.0 / vec2(textureSize(uMapBump, 0));
+        float ds = 0.5 * (bumpHeight(st + vec2(texel.x, 0.0)) - bumpHeight(st - vec2(texel.x, 0.0)));
+        float dt = 0.5 * (bumpHeight(st + vec2(0.0, texel.y)) - bumpHeight(st - vec2(0.0, texel.y)));
+        N = normalize(N - uMapRange[5].y * (ds * T + dt * B));
+    }
+    return N;
 }

@@ -130,13 +130,17 @@ bool editSliderOnRelease(EditorContext& c, const char* label, std::string_view p
 }
 
 bool editChoice(EditorContext& c, const char* label, std::string_view path, std::string_view current,
-                std::span<const char* const> names) {
+                std::span<const std::string_view> names) {
     int index = 0;
     for (std::size_t i = 0; i < names.size(); ++i)
         if (current == names[i]) index = static_cast<int>(i);
-    const bool changed = ImGui::Combo(label, &index, names.data(), static_cast<int>(names.size()));
+    const auto nameAt = [](void* data, int i, const char** out) {
+        *out = static_cast<const std::string_view*>(data)[i].data(); // literals: null-terminated
+        return true;
+    };
+    const bool changed = ImGui::Combo(label, &index, nameAt, const_cast<std::string_view*>(names.data()), static_cast<int>(names.size()));
     if (changed) {
-        c.execute(std::make_unique<SetPropertyCommand>(std::string(path), names[static_cast<std::size_t>(index)]));
+        c.execute(std::make_unique<SetPropertyCommand>(std::string(path), std::string(names[static_cast<std::size_t>(index)])));
         c.document.endEdit();
     }
     c.notePath(path);

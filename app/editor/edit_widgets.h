@@ -52,8 +52,9 @@ bool editCheckbox(EditorContext& c, const char* label, std::string_view path, bo
 // every change is expensive (the crease angle regenerates the model's normals).
 bool editSliderOnRelease(EditorContext& c, const char* label, std::string_view path, int value, int lo, int hi,
                          const char* format = "%d");
-// A combo over names; the value written is the chosen name.
+// A combo over names (each a null-terminated literal: the core's name lists); the value written
+// is the chosen name.
 bool editChoice(EditorContext& c, const char* label, std::string_view path, std::string_view current,
-                std::span<const char* const> names);
+                std::span<const std::string_view> names);
 
 } // namespace phong

@@ -86,6 +86,9 @@ public:
     // Problems the renderer found since the last call (a texture map that cannot be read, the
     // texture memory cap), each once: the UI posts them to the message bar every frame.
     virtual std::vector<std::string> takeRenderProblems() = 0;
+    // What the renderer decided that is no problem (a map_Bump drawn as a normal map), each once:
+    // posted as information.
+    virtual std::vector<std::string> takeRenderNotes() = 0;
 };
 
 } // namespace phong

@@ -175,6 +175,7 @@ FrameRequests EditorUi::frame() {
     advancePlayback(c);
     // A texture map that cannot be read is found when a draw first needs it: the message bar says so.
     for (std::string& problem : c.services->takeRenderProblems()) c.post(Message::Level::Warning, std::move(problem));
+    for (std::string& note : c.services->takeRenderNotes()) c.post(Message::Level::Info, std::move(note));
     pollFit(c);
     pollModelLoad(c);
     menuBar();

@@ -12,7 +12,6 @@
 namespace phong {
 namespace {
 
-constexpr const char* kAttenuationModes[] = {"none", "constant", "distance"};
 
 // A new light between the camera and its target, in view to be dragged and apart from the lights
 // already there: the first up and to the right, each next one turned about the view axis by the
@@ -55,7 +54,7 @@ void drawLightingPanel(EditorContext& c) {
     const Attenuation& a = scene.attenuation;
     const auto fields = attenuationFields();
     PathBuffer path;
-    editChoice(c, "mode", path.section("attenuation", "mode"), toString(a.mode), kAttenuationModes);
+    editChoice(c, "mode", path.section("attenuation", "mode"), toString(a.mode), attenuationModeNameList());
     if (a.mode == AttenuationMode::Constant) {
         editSlider(c, "Fatt", path.section("attenuation", "Fatt"), a.Fatt, fieldSpec(fields, "Fatt"));
     } else if (a.mode == AttenuationMode::Distance) {

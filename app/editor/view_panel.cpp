@@ -11,9 +11,6 @@
 namespace phong {
 namespace {
 
-constexpr const char* kShadingNames[] = {"phong", "blinn-phong", "gouraud"};
-constexpr const char* kViewNames[] = {"full", "ambient", "diffuse", "specular", "normals"};
-constexpr const char* kOutputNames[] = {"linear", "srgb"};
 
 // A/B: hold the material side of the scene as A, then compare it with what the edits make of it.
 void drawCompareSection(EditorContext& c) {
@@ -50,11 +47,14 @@ void drawCompareSection(EditorContext& c) {
 
 void drawViewPanel(EditorContext& c) {
     const Scene& scene = c.document.scene();
-    editChoice(c, "shading", "shading", toString(scene.shading), kShadingNames);
+    editChoice(c, "shading", "shading", toString(scene.shading), shadingNameList());
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("phong: per fragment. blinn-phong: half vector. gouraud: per vertex, as the seed's shader did.");
-    editChoice(c, "view", "view", toString(scene.view), kViewNames);
-    editChoice(c, "output", "output", toString(scene.output), kOutputNames);
+    editChoice(c, "view", "view", toString(scene.view), viewNameList());
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("full, ambient, diffuse, specular: the terms of equation (7). normals: the normal lit with,\n"
+                          "bump and normal maps applied. texcoords: u red, v green. map_...: that map alone.");
+    editChoice(c, "output", "output", toString(scene.output), outputNameList());
     editColour(c, "background", "background", scene.background);
     ImGui::Checkbox("wireframe overlay", &c.viewport.wireframe);
     c.note("viewport.wireframe");

@@ -17,6 +17,10 @@ public:
     void warning(const std::string& message) const {
         if (!quiet_) err_ << "phong-editor: warning: " << printable(message) << "\n";
     }
+    // Information that is no problem ("map_Bump ... holds a normal map: drawn as norm").
+    void note(const std::string& message) const {
+        if (!quiet_) err_ << "phong-editor: note: " << printable(message) << "\n";
+    }
     void warnings(const Diagnostics& diagnostics) const {
         for (const std::string& w : diagnostics.warnings) warning(w);
     }

@@ -29,6 +29,14 @@ GpuMesh::GpuMesh(const MeshData& mesh)
     glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<const void*>(offsetof(Vertex, normal)));
     glEnableVertexAttribArray(2);
     glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<const void*>(offsetof(Vertex, uv)));
+    if (mesh.tangents.size() == mesh.vertices.size() && !mesh.tangents.empty()) {
+        tangents_ = gl::Buffer::create();
+        glBindBuffer(GL_ARRAY_BUFFER, tangents_.id());
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.tangents.size() * sizeof(glm::vec4)), mesh.tangents.data(),
+                     GL_STATIC_DRAW);
+        glEnableVertexAttribArray(3);
+        glVertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, sizeof(glm::vec4), nullptr);
+    }
     glBindVertexArray(0);
 }
 

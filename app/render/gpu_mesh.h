@@ -1,6 +1,8 @@
 #pragma once
 // A mesh in GPU memory: position, normal and texture coordinates interleaved; 16-bit indices where the vertex count
-// allows (less to fetch per triangle), 32-bit otherwise. Uploaded once per model.
+// allows (less to fetch per triangle), 32-bit otherwise. Uploaded once per model. The tangent
+// frames (attribute 3), where the mesh has them, are a buffer of their own: an untextured model
+// fetches what it did before.
 #include "gl_handle.h"
 #include "phong/core/mesh.h"
 
@@ -21,6 +23,7 @@ private:
     gl::VertexArray vertexArray_;
     gl::Buffer vertices_;
     gl::Buffer indices_;
+    gl::Buffer tangents_;
     GLsizei indexCount_ = 0;
     GLenum indexType_ = GL_UNSIGNED_INT;
 };

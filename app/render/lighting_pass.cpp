@@ -44,6 +44,11 @@ std::vector<std::string> variantDefines(ShadingModel shading, DebugView view, Ou
     case DebugView::Diffuse: d.emplace_back("VIEW_DIFFUSE"); break;
     case DebugView::Specular: d.emplace_back("VIEW_SPECULAR"); break;
     case DebugView::Normals: d.emplace_back("VIEW_NORMALS"); break;
+    case DebugView::TexCoords: d.emplace_back("VIEW_TEXCOORDS"); break;
+    default: // a map view: the slot it shows (texture_maps.glsl, mapView)
+        d.emplace_back("MAP_VIEW_SLOT " + std::to_string(static_cast<int>(*mapOfView(view))));
+        if (view == DebugView::MapD) d.emplace_back("VIEW_MAP_D"); // its holes are shown, not cut out
+        break;
     }
     if (output == OutputEncoding::Srgb) d.emplace_back("SRGB_OUTPUT");
     return d;
@@ -55,7 +60,7 @@ void setVec3(GLint location, glm::vec3 v) { glUniform3fv(location, 1, glm::value
 
 int LightingPass::Variant::key() const {
     int k = static_cast<int>(shading);
-    k = k * 5 + static_cast<int>(view);
+    k = k * kDebugViewCount + static_cast<int>(view);
     k = k * 2 + static_cast<int>(output);
     k = k * 3 + static_cast<int>(attenuation);
     k = k * (kMaxLights + 1) + lightSlots;

@@ -47,11 +47,12 @@ void PhongRenderer::setMesh(const MeshData& mesh, const glm::mat4& normalization
 }
 
 void PhongRenderer::draw(const Scene& scene, const RenderTarget& target, const DrawOptions& options) {
-    // The deferred path needs a single-sampled target to blit its depth into; per-vertex
-    // shading has nothing per pixel to defer.
+    // The deferred path needs a single-sampled target to blit its depth into;
     const auto enabled = static_cast<int>(std::count_if(scene.lights.begin(), scene.lights.end(), [](const PointLight& l) { return l.enabled; }));
+    // per-vertex shading has nothing per pixel to defer; the texture coordinates' and the maps'
+    // views show what no G-buffer keeps (bump, norm, map_d).
     lastDrawDeferred_ = target.samples == 0 && scene.shading != ShadingModel::Gouraud && !options.forward &&
-                        !forwardIsCheaper(enabled, target.width, target.height);
+                        !viewReadsTexcoords(scene.view) && !forwardIsCheaper(enabled, target.width, target.height);
 
     glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
     glViewport(target.x, target.y, target.width, target.height);
@@ -76,7 +77,9 @@ void PhongRenderer::draw(const Scene& scene, const RenderTarget& target, const D
                       : -1;
     uniforms_.uploadLights(scene, f);
     uniforms_.uploadMaterials(scene, model_);
-    const bool textured = textures_.update(scene, model_, options.drawMaps);
+    // The texture coordinates' and the maps' views read the texture coordinates, maps or not.
+    const bool textured =
+        textures_.update(scene, model_, options.drawMaps) || (viewReadsTexcoords(scene.view) && model_.hasTexCoords());
 
     if (lastDrawDeferred_) {
         // 1. Normals, material index and depth of the nearest surface (and, textured, the maps'

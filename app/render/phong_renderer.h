@@ -102,6 +102,8 @@ public:
     // read, the memory cap, a model without texture coordinates), each once: for the message
     // bar and the terminal. The material is drawn without that map.
     std::vector<std::string> takeTextureProblems() { return textures_.takeProblems(); }
+    // What the maps' rules decided that is no problem (a map_Bump drawn as a normal map), each once.
+    std::vector<std::string> takeTextureNotes() { return textures_.takeNotes(); }
     std::uint64_t textureBytes() const { return textures_.bytesUsed(); }
     // The GPU texture of a map's image once a draw has used it (a thumbnail for the panels).
     SceneTextures::Uploaded mapTexture(const std::string& path, bool colour) const { return textures_.uploaded(path, colour); }

@@ -1,5 +1,7 @@
 #include "scene_textures.h"
 
+#include "phong/core/normal_maps.h"
+
 #include <algorithm>
 #include <string_view>
 #include <utility>
@@ -7,7 +9,7 @@
 namespace phong {
 namespace {
 
-constexpr const char* kSamplerNames[kSampledMapSlots] = {"uMapKa", "uMapKd", "uMapKs", "uMapNs", "uMapD"};
+constexpr const char* kSamplerNames[kSampledMapSlots] = {"uMapKa", "uMapKd", "uMapKs", "uMapNs", "uMapD", "uMapBump", "uMapNorm"};
 
 // -imfchan as the weights of r, g, b and a that texture_maps.glsl dots a texel with; the core's
 // sampleMap reads the same channels (Rec. 709 luminance; a grey image's one channel).
@@ -91,11 +93,15 @@ void SceneTextures::report(const std::string& key, const std::string& message) {
     if (reported_.insert(key).second) problems_.push_back(message);
 }
 
+
+
 void SceneTextures::reload() {
     library_.reload();
     for (auto& t : textures_) t.clear();
     for (auto& u : unavailable_) u.clear();
     reported_.clear();
+    notedNormalMaps_.clear();
+    reportedNoTexcoords_ = false;
     bytesUsed_ = 0;
 }
 
@@ -147,12 +153,25 @@ bool SceneTextures::update(const Scene& scene, const DrawnModel& model, bool wit
         anyBlended_ = anyBlended_ || b.blended;
         if (m.maps.empty() || !withMaps) continue;
         if (!model.hasTexCoords()) {
-            report("\ntexcoords", "the model has no texture coordinates (no vt in the OBJ): its materials' texture maps are not drawn");
+            if (!reportedNoTexcoords_) // once, and no allocation per frame
+                report("\ntexcoords", "the model has no texture coordinates (no vt in the OBJ): its materials' texture maps are not drawn");
+            reportedNoTexcoords_ = true;
             continue;
+        }
+        const NormalChangingMaps normalMaps = normalChangingMaps(m, library_);
+        if (normalMaps.bumpIsNormalMap && notedNormalMaps_.find(id) == notedNormalMaps_.end()) { // once: no allocation per frame
+            notedNormalMaps_.insert(id);
+            notes_.push_back("material " + quote(id) + ": map_Bump " + quote(m.maps[MapSlot::Bump]->path, 200) +
+                             " holds a normal map (its texels are unit vectors around +Z): " +
+                             (normalMaps.normal == &*m.maps[MapSlot::Bump] ? "drawn as norm" : "not drawn, the material's norm is"));
         }
         for (std::size_t slot = 0; slot < kSampledMapSlots; ++slot) {
             const MapSlotInfo& info = kMapSlots[slot];
-            const std::optional<TextureMap>& map = m.maps[info.slot];
+            // Bump and normal slots take what normal_maps.h's rule gives them.
+            const TextureMap* map = info.slot == MapSlot::Bump     ? normalMaps.bump
+                                    : info.slot == MapSlot::Normal ? normalMaps.normal
+                                    : m.maps[info.slot]            ? &*m.maps[info.slot]
+                                                                   : nullptr;
             if (!map) continue;
             const GLuint texture = textureFor(id, info, *map);
             if (!texture) continue;
@@ -164,8 +183,11 @@ bool SceneTextures::update(const Scene& scene, const DrawnModel& model, bool wit
             const auto image = library_.get(map->path);
             const std::array<float, 4> weights = channelWeights(map->channel, image ? image->channels : 4);
             std::copy(weights.begin(), weights.end(), b.channel.begin() + static_cast<std::ptrdiff_t>(slot * 4));
-            b.range[slot * 2] = map->base;
-            b.range[slot * 2 + 1] = map->gain;
+            // Bump: the tilt's factor -bm times -mm's gain; normal: -bm, the x and y scale.
+            b.range[slot * 2] = info.slot == MapSlot::Bump || info.slot == MapSlot::Normal ? 0.0f : map->base;
+            b.range[slot * 2 + 1] = info.slot == MapSlot::Bump     ? map->bumpMultiplier * map->gain
+                                    : info.slot == MapSlot::Normal ? map->bumpMultiplier
+                                                                   : map->gain;
             if (info.slot == MapSlot::Dissolve) {
                 const auto& uploaded = textures_[0].find(map->path)->second;
                 const bool cutOut = (uploaded.binaryChannels >> static_cast<int>(map->channel)) & 1;

@@ -26,7 +26,7 @@ namespace phong {
 inline constexpr std::uint64_t kMaxTextureMemoryBytes = 1024ull * 1024ull * 1024ull;
 // Units the maps are bound to: 2 + slot (0 and 1 hold the G-buffer's normals and depth).
 inline constexpr GLint kFirstMapUnit = 2;
-inline constexpr std::size_t kSampledMapSlots = 5; // Ka, Kd, Ks, Ns, d: what texture_maps.glsl samples
+inline constexpr std::size_t kSampledMapSlots = 7; // every slot of kMapSlots: what texture_maps.glsl samples
 
 // Where a program keeps texture_maps.glsl's uniforms (-1 where it has none).
 struct MapUniforms {
@@ -70,6 +70,9 @@ public:
     // Problems not yet reported ("material "wood": map_Kd "/x/wall.png": not a readable image: ...;
     // drawn without it"), each once; taking them empties the list.
     std::vector<std::string> takeProblems() { return std::exchange(problems_, {}); }
+    // What a draw decided that a user may want to know and that is no problem ("material "x":
+    // map_Bump "n.png" holds a normal map ...: drawn as norm"), each once.
+    std::vector<std::string> takeNotes() { return std::exchange(notes_, {}); }
     // Drops every image and texture, so that a changed file is read again.
     void reload();
 
@@ -102,6 +105,9 @@ private:
     std::array<MaterialBinding, kMaxMaterials> bindings_{};
     std::set<std::string> reported_;
     std::vector<std::string> problems_;
+    std::vector<std::string> notes_;
+    std::set<std::string, std::less<>> notedNormalMaps_; // materials whose map_Bump was noted as a normal map
+    bool reportedNoTexcoords_ = false;
     gl::Sampler wrap_, clamp_;
     float maxAnisotropy_ = 1.0f;
 };

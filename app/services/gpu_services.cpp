@@ -182,6 +182,11 @@ std::vector<std::string> GpuServices::takeRenderProblems() {
     return problems;
 }
 
+std::vector<std::string> GpuServices::takeRenderNotes() {
+    thumbnails_.renderer().takeTextureNotes(); // said once, by the viewport's renderer
+    return renderer_.takeTextureNotes();
+}
+
 std::string GpuServices::reloadShaders() {
     try {
         renderer_.reloadShaders();

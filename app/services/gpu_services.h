@@ -28,6 +28,7 @@ public:
     MapImage mapImage(const std::string& path, bool colour) override;
     TextureLibrary& textureLibrary() override { return renderer_.textures(); }
     std::vector<std::string> takeRenderProblems() override;
+    std::vector<std::string> takeRenderNotes() override;
     void cancelFit() override { fitJob_.cancel(); }
     std::string saveViewportScreenshot(const std::filesystem::path& path, int width, int height) override;
     std::string reloadShaders() override;

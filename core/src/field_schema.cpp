@@ -84,8 +84,8 @@ const Field<Material> kMaterialFields[] = {
     mapFieldOf<MapSlot::Specular>("multiplies Os (sRGB colour)"),
     mapFieldOf<MapSlot::Shininess>("multiplies n (linear, one channel)"),
     mapFieldOf<MapSlot::Dissolve>("a cut-out: under 0.5 is a hole (linear, one channel)"),
-    mapFieldOf<MapSlot::Bump>("a height map scaled by bm (read, not drawn yet)"),
-    mapFieldOf<MapSlot::Normal>("a tangent-space normal map (read, not drawn yet)"),
+    mapFieldOf<MapSlot::Bump>("a height map, its slope per texel times bm tilting the normal"),
+    mapFieldOf<MapSlot::Normal>("a tangent-space normal map (MikkTSpace), bm scaling x and y"),
 };
 
 const Field<PointLight> kLightFields[] = {

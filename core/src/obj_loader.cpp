@@ -386,6 +386,7 @@ ObjModel buildModel(const ObjText& obj, const std::filesystem::path& path, Diagn
     orderIntoParts(obj, triangles.face, path, mesh);
     mesh.bounds = computeBounds(mesh.vertices);
     mesh.closedOutward = isClosedOutward(mesh);
+    if (mesh.hasTexCoords) mesh.tangents = computeTangents(mesh);
     return model;
 }
 

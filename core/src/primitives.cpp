@@ -64,6 +64,7 @@ MeshData makeGrid(int slices, int stacks, Surface at) {
     mesh.bounds = computeBounds(mesh.vertices);
     mesh.closedOutward = isClosedOutward(mesh);
     mesh.hasTexCoords = true;
+    mesh.tangents = computeTangents(mesh);
     return mesh;
 }
 
@@ -83,6 +84,7 @@ MeshData makeCube() {
     mesh.bounds = computeBounds(mesh.vertices);
     mesh.closedOutward = isClosedOutward(mesh);
     mesh.hasTexCoords = true;
+    mesh.tangents = computeTangents(mesh);
     return mesh;
 }
 
@@ -113,6 +115,7 @@ MeshData primitiveMesh(Primitive primitive) {
         plane.indices = {0, 1, 2, 0, 2, 3};
         plane.bounds = computeBounds(plane.vertices);
         plane.hasTexCoords = true;
+        plane.tangents = computeTangents(plane);
         return plane;
     }
     case Primitive::Torus:

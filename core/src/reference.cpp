@@ -83,14 +83,15 @@ glm::vec3 encodeOutput(OutputEncoding encoding, glm::vec3 linear) {
 
 namespace {
 
-// The terms the debug view shows, unencoded (not for the normals view).
+// The terms the debug view shows, unencoded (not for the normals view, nor for the views that
+// read the texture coordinates: mapViewColour's).
 glm::vec3 viewTerms(DebugView view, const LightingTerms& terms) {
     switch (view) {
     case DebugView::Full: return terms.sum();
     case DebugView::Ambient: return terms.ambient;
     case DebugView::Diffuse: return terms.diffuse;
     case DebugView::Specular: return terms.specular;
-    case DebugView::Normals: break;
+    default: break; // the normals view, and those of the texture coordinates (map_views.h)
     }
     return glm::vec3(0.0f);
 }

@@ -128,11 +128,22 @@ constexpr NameTable<Primitive, 4> kPrimitiveNames{{
     {Primitive::Sphere, "sphere"}, {Primitive::Cube, "cube"}, {Primitive::Plane, "plane"}, {Primitive::Torus, "torus"}}};
 constexpr NameTable<ShadingModel, 3> kShadingNames{{
     {ShadingModel::Phong, "phong"}, {ShadingModel::BlinnPhong, "blinn-phong"}, {ShadingModel::Gouraud, "gouraud"}}};
-constexpr NameTable<DebugView, 5> kViewNames{{{DebugView::Full, "full"},
-                                              {DebugView::Ambient, "ambient"},
-                                              {DebugView::Diffuse, "diffuse"},
-                                              {DebugView::Specular, "specular"},
-                                              {DebugView::Normals, "normals"}}};
+// The map views are named by their maps' MTL statements (kMapSlots).
+constexpr NameTable<DebugView, kDebugViewCount> kViewNames{{{DebugView::Full, "full"},
+                                                            {DebugView::Ambient, "ambient"},
+                                                            {DebugView::Diffuse, "diffuse"},
+                                                            {DebugView::Specular, "specular"},
+                                                            {DebugView::Normals, "normals"},
+                                                            {DebugView::TexCoords, "texcoords"},
+                                                            {DebugView::MapKa, mapSlotInfo(MapSlot::Ambient).key},
+                                                            {DebugView::MapKd, mapSlotInfo(MapSlot::Diffuse).key},
+                                                            {DebugView::MapKs, mapSlotInfo(MapSlot::Specular).key},
+                                                            {DebugView::MapNs, mapSlotInfo(MapSlot::Shininess).key},
+                                                            {DebugView::MapD, mapSlotInfo(MapSlot::Dissolve).key},
+                                                            {DebugView::MapBump, mapSlotInfo(MapSlot::Bump).key},
+                                                            {DebugView::MapNorm, mapSlotInfo(MapSlot::Normal).key}}};
+static_assert(static_cast<int>(DebugView::MapNorm) - static_cast<int>(DebugView::MapKa) + 1 == static_cast<int>(kMapSlotCount),
+              "one map view per map slot, in kMapSlots order");
 constexpr NameTable<OutputEncoding, 2> kOutputNames{{{OutputEncoding::Linear, "linear"}, {OutputEncoding::Srgb, "srgb"}}};
 constexpr NameTable<AttenuationMode, 3> kAttenuationNames{{{AttenuationMode::None, "none"},
                                                            {AttenuationMode::Constant, "constant"},
@@ -152,6 +163,18 @@ std::optional<Enum> valueOf(const NameTable<Enum, N>& table, std::string_view na
     return std::nullopt;
 }
 
+// The names column of a table, as an array of its own (the panels' choices).
+template <typename Enum, std::size_t N>
+constexpr std::array<std::string_view, N> nameColumn(const NameTable<Enum, N>& table) {
+    std::array<std::string_view, N> names{};
+    for (std::size_t i = 0; i < N; ++i) names[i] = table[i].second;
+    return names;
+}
+constexpr auto kShadingNameList = nameColumn(kShadingNames);
+constexpr auto kViewNameList = nameColumn(kViewNames);
+constexpr auto kOutputNameList = nameColumn(kOutputNames);
+constexpr auto kAttenuationNameList = nameColumn(kAttenuationNames);
+
 template <typename Enum, std::size_t N>
 std::string namesOf(const NameTable<Enum, N>& table) {
     std::string names;
@@ -166,6 +189,17 @@ std::string shadingNames() { return namesOf(kShadingNames); }
 std::string viewNames() { return namesOf(kViewNames); }
 std::string outputNames() { return namesOf(kOutputNames); }
 std::string attenuationModeNames() { return namesOf(kAttenuationNames); }
+
+std::span<const std::string_view> shadingNameList() { return kShadingNameList; }
+std::span<const std::string_view> viewNameList() { return kViewNameList; }
+std::span<const std::string_view> outputNameList() { return kOutputNameList; }
+std::span<const std::string_view> attenuationModeNameList() { return kAttenuationNameList; }
+
+std::optional<MapSlot> mapOfView(DebugView view) {
+    const int i = static_cast<int>(view) - static_cast<int>(DebugView::MapKa);
+    if (i < 0 || i >= static_cast<int>(kMapSlotCount)) return std::nullopt;
+    return static_cast<MapSlot>(i);
+}
 
 std::string_view toString(Primitive v) { return nameOf(kPrimitiveNames, v); }
 std::string_view toString(ShadingModel v) { return nameOf(kShadingNames, v); }

@@ -1,6 +1,7 @@
 #include "phong/core/texture_image.h"
 
 #include "phong/core/input_file.h"
+#include "phong/core/normal_maps.h"
 
 #include <algorithm>
 #include <cmath>
@@ -33,11 +34,14 @@ float channelOf(const std::uint8_t* texel, MapChannel channel, int fileChannels)
     return 0.2126f * c(0) + 0.7152f * c(1) + 0.0722f * c(2);
 }
 
-glm::vec3 texelValue(const TextureImage& image, int x, int y, bool colour, MapChannel channel) {
+glm::vec3 texelValue(const TextureImage& image, int x, int y, TexelRead read, MapChannel channel) {
     const std::uint8_t* t = &image.rgba[(static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) + static_cast<std::size_t>(x)) * 4];
-    if (colour)
-        return {srgbToLinear(static_cast<float>(t[0]) / 255.0f), srgbToLinear(static_cast<float>(t[1]) / 255.0f),
-                srgbToLinear(static_cast<float>(t[2]) / 255.0f)};
+    const auto c = [&](int i) { return static_cast<float>(t[i]) / 255.0f; };
+    switch (read) {
+    case TexelRead::Colour: return {srgbToLinear(c(0)), srgbToLinear(c(1)), srgbToLinear(c(2))};
+    case TexelRead::Rgb: return {c(0), c(1), c(2)};
+    case TexelRead::Scalar: break;
+    }
     return glm::vec3(channelOf(t, channel, image.channels));
 }
 
@@ -94,6 +98,13 @@ std::shared_ptr<const TextureImage> TextureLibrary::get(const std::string& path)
     return it->second.image;
 }
 
+bool TextureLibrary::holdsNormalMap(const std::string& path) {
+    if (!get(path)) return false;
+    Entry& e = entries_.find(path)->second;
+    if (e.normalMap < 0) e.normalMap = looksLikeNormalMap(*e.image) ? 1 : 0;
+    return e.normalMap == 1;
+}
+
 std::string TextureLibrary::problem(const std::string& path) const {
     const auto it = entries_.find(path);
     return it == entries_.end() ? std::string() : it->second.problem;
@@ -103,27 +114,29 @@ void TextureLibrary::put(const std::string& path, TextureImage image) {
     entries_[path] = Entry{std::make_shared<const TextureImage>(std::move(image)), {}};
 }
 
-glm::vec3 sampleMap(const TextureImage& image, const TextureMap& map, bool colour, glm::vec2 uv, TextureFilter filter) {
+glm::vec3 sampleTexels(const TextureImage& image, const TextureMap& map, TexelRead read, glm::vec2 st, TextureFilter filter) {
     if (image.width <= 0 || image.height <= 0) return glm::vec3(1.0f);
-    glm::vec2 st = uv * map.scale + map.offset;
     if (map.clamp) st = glm::clamp(st, 0.0f, 1.0f);
     const glm::vec2 size(static_cast<float>(image.width), static_cast<float>(image.height));
-    glm::vec3 value;
     if (filter == TextureFilter::Nearest) {
         const glm::vec2 p = glm::floor(st * size);
-        value = texelValue(image, texelIndex(static_cast<int>(p.x), image.width, map.clamp),
-                           texelIndex(static_cast<int>(p.y), image.height, map.clamp), colour, map.channel);
-    } else {
-        const glm::vec2 p = st * size - 0.5f;
-        const glm::vec2 base = glm::floor(p), f = p - base;
-        const int x0 = static_cast<int>(base.x), y0 = static_cast<int>(base.y);
-        const auto at = [&](int dx, int dy) {
-            return texelValue(image, texelIndex(x0 + dx, image.width, map.clamp), texelIndex(y0 + dy, image.height, map.clamp),
-                              colour, map.channel);
-        };
-        value = glm::mix(glm::mix(at(0, 0), at(1, 0), f.x), glm::mix(at(0, 1), at(1, 1), f.x), f.y);
+        return texelValue(image, texelIndex(static_cast<int>(p.x), image.width, map.clamp),
+                          texelIndex(static_cast<int>(p.y), image.height, map.clamp), read, map.channel);
     }
-    return map.base + map.gain * value;
+    const glm::vec2 p = st * size - 0.5f;
+    const glm::vec2 base = glm::floor(p), f = p - base;
+    const int x0 = static_cast<int>(base.x), y0 = static_cast<int>(base.y);
+    const auto at = [&](int dx, int dy) {
+        return texelValue(image, texelIndex(x0 + dx, image.width, map.clamp), texelIndex(y0 + dy, image.height, map.clamp),
+                          read, map.channel);
+    };
+    return glm::mix(glm::mix(at(0, 0), at(1, 0), f.x), glm::mix(at(0, 1), at(1, 1), f.x), f.y);
+}
+
+glm::vec3 sampleMap(const TextureImage& image, const TextureMap& map, bool colour, glm::vec2 uv, TextureFilter filter) {
+    if (image.width <= 0 || image.height <= 0) return glm::vec3(1.0f);
+    return map.base + map.gain * sampleTexels(image, map, colour ? TexelRead::Colour : TexelRead::Scalar,
+                                              uv * map.scale + map.offset, filter);
 }
 
 Material materialAt(const Material& material, glm::vec2 uv, TextureLibrary& textures, TextureFilter filter) {

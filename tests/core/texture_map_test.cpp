@@ -7,6 +7,7 @@
 #include "phong/core/command.h"
 #include "phong/core/mesh.h"
 #include "phong/core/mtl.h"
+#include "phong/core/normal_maps.h"
 #include "phong/core/preset.h"
 #include "phong/core/property_path.h"
 #include "phong/core/scene_json.h"
@@ -363,4 +364,114 @@ TEST(TextureMaps, ARecordedMapEditIsWrittenRelativeToTheSessionsFolder) {
     EXPECT_EQ(set.toJson(dir / "sessions")["value"], (Json{{"file", "../tex/a.png"}}));
     set.undo(scene);
     EXPECT_FALSE(scene.material().maps[MapSlot::Diffuse]);
+}
+
+namespace {
+
+TextureImage imageOf(int w, int h, int channels, glm::u8vec4 texel) {
+    TextureImage image;
+    image.width = w;
+    image.height = h;
+    image.channels = channels;
+    for (int i = 0; i < w * h; ++i) image.rgba.insert(image.rgba.end(), {texel.r, texel.g, texel.b, texel.a});
+    return image;
+}
+
+void expectNear(glm::vec4 a, glm::vec4 b, const std::string& what) {
+    for (int i = 0; i < 4; ++i) EXPECT_NEAR(a[i], b[i], 1e-5f) << what << " [" << i << "]";
+}
+
+} // namespace
+
+TEST(TangentFrames, FollowTheTextureCoordinatesInMikkTSpacesConvention) {
+    // The plane: u along +x, v along +y: T = +x, and B = w cross(N, T) = +y, so w = 1.
+    const MeshData plane = makePrimitive(Primitive::Plane);
+    ASSERT_EQ(plane.tangents.size(), plane.vertices.size());
+    for (const glm::vec4& t : plane.tangents) expectNear(t, {1, 0, 0, 1}, "plane");
+    // Mirrored along u (u = 1 - x): T = -x, and cross(N, T) = -y against v's +y: w = -1.
+    MeshData mirrored = plane;
+    for (Vertex& v : mirrored.vertices) v.uv.x = 1.0f - v.uv.x;
+    for (const glm::vec4& t : computeTangents(mirrored)) expectNear(t, {-1, 0, 0, -1}, "mirrored");
+    // On the sphere every frame is unit, orthogonal to the normal, and right-handed along u.
+    const MeshData sphere = makeSphere(16, 8);
+    ASSERT_EQ(sphere.tangents.size(), sphere.vertices.size());
+    for (std::size_t i = 0; i < sphere.vertices.size(); ++i) {
+        const glm::vec3 T(sphere.tangents[i]);
+        EXPECT_NEAR(glm::length(T), 1.0f, 1e-5f);
+        EXPECT_NEAR(glm::dot(T, sphere.vertices[i].normal), 0.0f, 1e-5f);
+        EXPECT_FLOAT_EQ(std::abs(sphere.tangents[i].w), 1.0f);
+    }
+    // A triangle with no texture area says nothing; its vertices still get a whole frame.
+    MeshData flat = plane;
+    for (Vertex& v : flat.vertices) v.uv = {0.5f, 0.5f};
+    for (const glm::vec4& t : computeTangents(flat)) EXPECT_NEAR(glm::length(glm::vec3(t)), 1.0f, 1e-5f);
+    // An OBJ with vt gets them; one without has none.
+    TempDir dir;
+    writeText(dir.path() / "quad.obj", "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3 4/4\n");
+    const ObjModel quad = loadObj(dir.path() / "quad.obj");
+    ASSERT_EQ(quad.mesh.tangents.size(), quad.mesh.vertices.size());
+    for (const glm::vec4& t : quad.mesh.tangents) expectNear(t, {1, 0, 0, 1}, "obj");
+    writeText(dir.path() / "bare.obj", "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nf 1 2 3\n");
+    EXPECT_TRUE(loadObj(dir.path() / "bare.obj").mesh.tangents.empty());
+}
+
+TEST(NormalMaps, AnRgbImageOfUnitVectorsAroundZIsANormalMapAndAGreyOneIsNot) {
+    EXPECT_TRUE(looksLikeNormalMap(imageOf(4, 4, 3, {128, 128, 255, 255}))) << "the flat normal";
+    EXPECT_TRUE(looksLikeNormalMap(imageOf(4, 4, 4, {185, 90, 235, 255}))) << "a tilted one";
+    EXPECT_FALSE(looksLikeNormalMap(imageOf(4, 4, 1, {200, 200, 200, 255}))) << "grey, even of unit length";
+    EXPECT_FALSE(looksLikeNormalMap(imageOf(4, 4, 3, {201, 201, 201, 255}))) << "RGB but grey";
+    EXPECT_FALSE(looksLikeNormalMap(imageOf(4, 4, 3, {250, 40, 30, 255}))) << "a colour";
+    EXPECT_FALSE(looksLikeNormalMap(imageOf(4, 4, 3, {128, 128, 0, 255}))) << "pointing down";
+    // Under 95 % unit vectors: a height map with a few normal-looking texels.
+    TextureImage mixed = imageOf(10, 10, 3, {128, 128, 255, 255});
+    for (int i = 0; i < 6; ++i) mixed.rgba[static_cast<std::size_t>(i * 4 + 2)] = 128;
+    EXPECT_FALSE(looksLikeNormalMap(mixed));
+
+    TextureLibrary library;
+    library.put("/made/n.png", imageOf(2, 2, 3, {128, 128, 255, 255}));
+    library.put("/made/h.png", imageOf(2, 2, 1, {100, 100, 100, 255}));
+    Material m;
+    TextureMap bump;
+    bump.path = "/made/n.png";
+    m.maps[MapSlot::Bump] = bump;
+    NormalChangingMaps maps = normalChangingMaps(m, library);
+    EXPECT_TRUE(maps.bumpIsNormalMap);
+    EXPECT_EQ(maps.normal, &*m.maps[MapSlot::Bump]);
+    EXPECT_EQ(maps.bump, nullptr);
+    m.maps[MapSlot::Bump]->path = "/made/h.png";
+    maps = normalChangingMaps(m, library);
+    EXPECT_FALSE(maps.bumpIsNormalMap);
+    EXPECT_EQ(maps.bump, &*m.maps[MapSlot::Bump]);
+    EXPECT_EQ(maps.normal, nullptr);
+}
+
+TEST(NormalMaps, PerturbedNormalAppliesTheNormalMapInTheTangentFrameAndTheBumpSlope) {
+    TextureLibrary library;
+    // (+x, 0, +z)/sqrt 2 in tangent space: with T = +y and w = -1 (B = -cross(N, T)) on a +z
+    // normal it is (0, +1, 1)/sqrt 2 in the world.
+    library.put("/made/n.png", imageOf(2, 2, 3, {218, 128, 218, 255}));
+    Material m;
+    TextureMap norm;
+    norm.path = "/made/n.png";
+    m.maps[MapSlot::Normal] = norm;
+    const glm::vec3 v = glm::vec3(218, 128, 218) / 127.5f - 1.0f;
+    const glm::vec3 expected = glm::normalize(glm::vec3(0.0f, v.x, v.z) + glm::vec3(-v.y, 0.0f, 0.0f) * -1.0f);
+    const glm::vec3 n = perturbedNormal(m, {0, 0, 1}, {0, 1, 0, -1}, {0.3f, 0.3f}, library, TextureFilter::Nearest);
+    EXPECT_NEAR(glm::distance(n, expected), 0.0f, 1e-5f);
+    EXPECT_GT(n.y, 0.7f);
+    // A height rising 51 levels a texel along u, -bm 0.5: tilted by 0.5 * 51/255 = 0.1 against T.
+    TextureImage ramp = imageOf(4, 1, 1, {0, 0, 0, 255});
+    for (int x = 0; x < 4; ++x)
+        for (int k = 0; k < 3; ++k) ramp.rgba[static_cast<std::size_t>(x * 4 + k)] = static_cast<std::uint8_t>(51 * x);
+    library.put("/made/ramp.png", ramp);
+    Material bumpy;
+    TextureMap bump;
+    bump.path = "/made/ramp.png";
+    bump.bumpMultiplier = 0.5f;
+    bumpy.maps[MapSlot::Bump] = bump;
+    const glm::vec3 tilted = perturbedNormal(bumpy, {0, 0, 1}, {1, 0, 0, 1}, {0.5f, 0.5f}, library, TextureFilter::Nearest);
+    EXPECT_NEAR(glm::distance(tilted, glm::normalize(glm::vec3(-0.1f, 0.0f, 1.0f))), 0.0f, 1e-5f);
+    // No maps: the normal, normalised.
+    EXPECT_EQ(perturbedNormal(Material{}, {0, 0, 2}, {1, 0, 0, 1}, {0.5f, 0.5f}, library, TextureFilter::Nearest),
+              glm::vec3(0, 0, 1));
 }

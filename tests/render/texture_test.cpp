@@ -10,12 +10,15 @@
 #include "phong_renderer.h"
 #include "support/allocation_counter.h"
 
+#include "phong/core/map_views.h"
 #include "phong/core/mesh.h"
+#include "phong/core/normal_maps.h"
 #include "phong/core/inspection.h"
 #include "phong/core/reference.h"
 #include "phong/core/texture_image.h"
 
 #include <cmath>
+#include <functional>
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/trigonometric.hpp>
 #include <sstream>
@@ -102,7 +105,10 @@ protected:
     }
     // The worst pixel over `tolerance` against the reference with the maps sampled bilinearly
     // by the core (materialAt), or "" when none is; `compared` counts the pixels checked.
-    std::string compare(const Scene& scene, const Image& image, int tolerance, int* compared) {
+    // `normalAt(uv)`, where given, is the normal the reference uses (an analytic one); else the
+    // core's perturbedNormal of the material's bump and normal maps.
+    std::string compare(const Scene& scene, const Image& image, int tolerance, int* compared,
+                        const std::function<glm::vec3(glm::vec2)>& normalAt = {}) {
         int worst = 0;
         std::string text;
         *compared = 0;
@@ -112,7 +118,11 @@ protected:
                 if (std::abs(hit.x) > 0.97f || std::abs(hit.y) > 0.97f) continue;
                 const glm::vec2 uv((hit.x + 1.0f) * 0.5f, (hit.y + 1.0f) * 0.5f);
                 const Material m = materialAt(scene.material(), uv, renderer->textures(), TextureFilter::Bilinear);
-                const glm::vec3 expected = shadeReference(scene, m, hit, {0, 0, 1}, scene.camera.eye) * 255.0f;
+                // The plane's tangent frame: T along +x (u), B along +y (v), N +z.
+                const glm::vec3 N = normalAt ? normalAt(uv)
+                                             : perturbedNormal(scene.material(), {0, 0, 1}, {1, 0, 0, 1}, uv, renderer->textures(),
+                                                               TextureFilter::Bilinear);
+                const glm::vec3 expected = shadeReference(scene, m, hit, N, scene.camera.eye) * 255.0f;
                 ++*compared;
                 for (int c = 0; c < 3; ++c) {
                     const int d = std::abs(int(image.pixel(px, py)[c]) - int(std::lround(expected[c])));
@@ -333,6 +343,180 @@ TEST_P(Textured, MinifiedTexelsAverage) {
     // sRGB texels 0 and 255 are linear 0 and 1: their mean is linear 0.5, sRGB-encoded 188.
     for (const int p : {kSize / 3, kSize / 2, 2 * kSize / 3})
         EXPECT_NEAR(image.pixel(p, p)[0], 188, 6) << "pixel (" << p << "," << p << ")";
+}
+
+// One tangent-space vector in every texel, encoded as bakers write it: rgb = v * 0.5 + 0.5.
+TextureImage constantNormalMap(glm::vec3 v) {
+    const glm::vec3 unit = glm::normalize(v);
+    const glm::u8vec4 texel(glm::u8vec3(glm::round((unit * 0.5f + 0.5f) * 255.0f)), 255);
+    return makeImage(4, 4, 3, [&](int, int) { return texel; });
+}
+
+// The normal a texel of a constantNormalMap decodes to, as the shaders read it back.
+glm::vec3 decodedNormal(glm::vec3 v) {
+    const glm::vec3 unit = glm::normalize(v);
+    return glm::normalize(glm::round((unit * 0.5f + 0.5f) * 255.0f) / 255.0f * 2.0f - 1.0f);
+}
+
+TEST_P(Textured, ANormalMapGivesItsAnalyticNormal) {
+    // Tilted toward +u and -v: in the plane's frame (T = +x, B = +y, N = +z) the normal is
+    // (0.45, -0.3, 0.84), whatever the tangent frame's convention would do with a flat map.
+    const glm::vec3 tilt(0.45f, -0.3f, 0.84f);
+    renderer->textures().put("/test-made/tilt.png", constantNormalMap(tilt));
+    for (const DebugView view : {DebugView::Full, DebugView::Diffuse, DebugView::Specular, DebugView::Normals}) {
+        Scene scene = planeScene();
+        scene.view = view;
+        scene.material().maps[MapSlot::Normal] = mapOf("/test-made/tilt.png");
+        int compared = 0;
+        EXPECT_EQ(compare(scene, render(scene), kTolerance, &compared, [&](glm::vec2) { return decodedNormal(tilt); }), "")
+            << "norm, view " << toString(view);
+        EXPECT_GT(compared, kSize * kSize / 2);
+    }
+    // -bm scales the tangent-space x and y.
+    Scene scaled = planeScene();
+    TextureMap half = mapOf("/test-made/tilt.png");
+    half.bumpMultiplier = 0.5f;
+    scaled.material().maps[MapSlot::Normal] = half;
+    const glm::vec3 d = decodedNormal(tilt);
+    int compared = 0;
+    EXPECT_EQ(compare(scaled, render(scaled), kTolerance, &compared,
+                      [&](glm::vec2) { return glm::normalize(glm::vec3(0.5f * d.x, 0.5f * d.y, d.z)); }),
+              "")
+        << "norm -bm 0.5";
+    // A varying map (a different tilt in each texel, each within 45 degrees of +z) against the
+    // core's rule, texel by texel.
+    renderer->textures().put("/test-made/tilts.png", makeImage(4, 4, 3, [](int x, int y) {
+                                 const glm::vec3 v = glm::normalize(glm::vec3(0.25f * float(x) - 0.4f, 0.3f - 0.2f * float(y), 1.0f));
+                                 return glm::u8vec4(glm::u8vec3(glm::round((v * 0.5f + 0.5f) * 255.0f)), 255);
+                             }));
+    Scene varying = planeScene();
+    varying.material().maps[MapSlot::Normal] = mapOf("/test-made/tilts.png");
+    // Bilinear weights of 8 bits (llvmpipe) between texels 0.2 apart tilt the normal by up to
+    // 0.001 against the reference, which the highlight's power of 24 makes up to 5 levels.
+    EXPECT_EQ(compare(varying, render(varying), 5, &compared), "") << "a varying normal map";
+    varying.view = DebugView::Diffuse;
+    EXPECT_EQ(compare(varying, render(varying), kTolerance, &compared), "") << "a varying normal map, diffuse";
+}
+
+TEST_P(Textured, ABumpMapTiltsTheNormalByItsSlopeTimesBm) {
+    // Heights rising 30 levels a texel along u: the slope by central differences is 30/255 a
+    // texel; with -bm 2 the normal is normalize((0,0,1) - 2 (30/255) T) away from the edges.
+    renderer->textures().put("/test-made/ramp.png", makeImage(8, 8, 1, [](int x, int) {
+                                 const auto h = static_cast<std::uint8_t>(20 + 30 * x);
+                                 return glm::u8vec4(h, h, h, 255);
+                             }));
+    Scene scene = planeScene();
+    TextureMap bump = mapOf("/test-made/ramp.png");
+    bump.bumpMultiplier = 2.0f;
+    bump.clamp = true;
+    scene.material().maps[MapSlot::Bump] = bump;
+    const Image image = render(scene);
+    int compared = 0;
+    EXPECT_EQ(compare(scene, image, kTolerance, &compared), "") << "against the core's rule everywhere";
+    // The analytic normal where every texel read has both neighbours inside the ramp.
+    const glm::vec3 analytic = glm::normalize(glm::vec3(-2.0f * 30.0f / 255.0f, 0.0f, 1.0f));
+    const std::string inside = compare(scene, image, kTolerance, &compared, [&](glm::vec2 uv) {
+        return uv.x > 2.0f / 8.0f && uv.x < 6.0f / 8.0f ? analytic
+                                                       : perturbedNormal(scene.material(), {0, 0, 1}, {1, 0, 0, 1}, uv,
+                                                                         renderer->textures(), TextureFilter::Bilinear);
+    });
+    EXPECT_EQ(inside, "") << "the analytic slope";
+    // Heights along v tilt along the bitangent; a flat height map tilts nothing.
+    Scene flat = planeScene();
+    renderer->textures().put("/test-made/flat.png", makeImage(4, 4, 1, [](int, int) { return glm::u8vec4(90, 90, 90, 255); }));
+    flat.material().maps[MapSlot::Bump] = mapOf("/test-made/flat.png");
+    Scene plain = planeScene();
+    const Image flatImage = render(flat), plainImage = render(plain);
+    int worst = 0;
+    for (std::size_t i = 0; i < flatImage.rgb.size(); ++i) worst = std::max(worst, std::abs(int(flatImage.rgb[i]) - int(plainImage.rgb[i])));
+    EXPECT_LE(worst, 1) << "a flat bump map (one level: the G-buffer's normal is rounded once more)";
+    EXPECT_NE(image.rgb, render(plain).rgb);
+}
+
+TEST_P(Textured, AMapBumpHoldingANormalMapIsDrawnAsOneAndSaysSo) {
+    renderer->textures().put("/test-made/tilt.png", constantNormalMap({0.45f, -0.3f, 0.84f}));
+    Scene asBump = planeScene(), asNorm = planeScene();
+    asBump.material().maps[MapSlot::Bump] = mapOf("/test-made/tilt.png");
+    asNorm.material().maps[MapSlot::Normal] = mapOf("/test-made/tilt.png");
+    renderer->takeTextureNotes();
+    EXPECT_EQ(render(asBump).rgb, render(asNorm).rgb);
+    const std::vector<std::string> notes = renderer->takeTextureNotes();
+    ASSERT_EQ(notes.size(), 1u);
+    EXPECT_NE(notes[0].find("holds a normal map"), std::string::npos) << notes[0];
+    EXPECT_NE(notes[0].find("drawn as norm"), std::string::npos) << notes[0];
+    EXPECT_TRUE(renderer->takeTextureProblems().empty()) << "a note, not a warning";
+    render(asBump);
+    EXPECT_TRUE(renderer->takeTextureNotes().empty()) << "said once";
+}
+
+TEST_P(Textured, TheTexcoordsAndMapViewsShowWhatTheReferenceSays) {
+    renderer->textures().put("/test-made/tilts.png", makeImage(4, 4, 3, [](int x, int y) {
+                                 const glm::vec3 v = glm::normalize(glm::vec3(0.25f * float(x) - 0.4f, 0.3f - 0.2f * float(y), 1.0f));
+                                 return glm::u8vec4(glm::u8vec3(glm::round((v * 0.5f + 0.5f) * 255.0f)), 255);
+                             }));
+    renderer->textures().put("/test-made/heights.png", makeImage(4, 4, 1, [](int x, int y) {
+                                 return glm::u8vec4(glm::u8vec3(static_cast<std::uint8_t>(30 + 50 * x + 5 * y)), 255);
+                             }));
+    Scene scene = planeScene();
+    for (const MapSlot slot : {MapSlot::Ambient, MapSlot::Diffuse, MapSlot::Specular, MapSlot::Shininess, MapSlot::Dissolve})
+        scene.material().maps[slot] = mapOf(kChecker);
+    TextureMap scaled = mapOf(kChecker);
+    scaled.scale = {1.5f, 2.0f};
+    scene.material().maps[MapSlot::Diffuse] = scaled;
+    scene.material().maps[MapSlot::Bump] = mapOf("/test-made/heights.png");
+    scene.material().maps[MapSlot::Normal] = mapOf("/test-made/tilts.png");
+    for (const OutputEncoding output : {OutputEncoding::Linear, OutputEncoding::Srgb}) {
+        scene.output = output;
+        for (int v = static_cast<int>(DebugView::TexCoords); v < kDebugViewCount; ++v) {
+            scene.view = static_cast<DebugView>(v);
+            const Image image = render(scene);
+            int worst = 0, compared = 0;
+            std::string where;
+            for (int py = 0; py < kSize; ++py)
+                for (int px = 0; px < kSize; ++px) {
+                    const glm::vec3 hit = hitAt(scene, px, py);
+                    if (std::abs(hit.x) > 0.97f || std::abs(hit.y) > 0.97f) continue;
+                    const glm::vec2 uv((hit.x + 1.0f) * 0.5f, (hit.y + 1.0f) * 0.5f);
+                    const glm::vec3 expected = mapViewColour(scene.view, output, scene.material(), uv, true, renderer->textures(),
+                                                             TextureFilter::Bilinear) * 255.0f;
+                    ++compared;
+                    for (int c = 0; c < 3; ++c) {
+                        const int d = std::abs(int(image.pixel(px, py)[c]) - int(std::lround(expected[c])));
+                        if (d > worst) worst = d, where = "pixel (" + std::to_string(px) + "," + std::to_string(py) + ")";
+                    }
+                }
+            EXPECT_LE(worst, kTolerance) << toString(scene.view) << " " << toString(output) << ", worst at " << where;
+            EXPECT_GT(compared, kSize * kSize / 2);
+        }
+    }
+    // Without a map in the slot, its view shows what no map means: white, a height of 0, the flat normal.
+    Scene bare = planeScene();
+    for (const auto& [view, colour] : {std::pair{DebugView::MapKd, glm::u8vec3(255)}, std::pair{DebugView::MapBump, glm::u8vec3(0)},
+                                       std::pair{DebugView::MapNorm, glm::u8vec3(128, 128, 255)}}) {
+        bare.view = view;
+        const Image image = render(bare);
+        const glm::u8vec3 centre(image.pixel(kSize / 2, kSize / 2)[0], image.pixel(kSize / 2, kSize / 2)[1],
+                                 image.pixel(kSize / 2, kSize / 2)[2]);
+        EXPECT_LE(glm::length(glm::vec3(centre) - glm::vec3(colour)), 1.0f) << toString(view);
+    }
+    // Coordinates past 1 repeat their colours: a plane whose texture coordinates run to 2.5.
+    MeshData tiled = makePrimitive(Primitive::Plane);
+    for (Vertex& v : tiled.vertices) v.uv *= 2.5f;
+    renderer->setMesh(tiled, glm::mat4(1.0f));
+    bare.view = DebugView::TexCoords;
+    const Image image = render(bare);
+    int worst = 0;
+    for (int py = 0; py < kSize; ++py)
+        for (int px = 0; px < kSize; ++px) {
+            const glm::vec3 hit = hitAt(bare, px, py);
+            const glm::vec2 uv = (glm::vec2(hit) + 1.0f) * 0.5f * 2.5f;
+            // Away from the seams, where a pixel's centre and its neighbours' straddle a whole number.
+            if (std::abs(hit.x) > 0.97f || std::abs(hit.y) > 0.97f || glm::any(glm::lessThan(glm::abs(uv - glm::round(uv)), glm::vec2(0.03f))))
+                continue;
+            for (int c = 0; c < 2; ++c)
+                worst = std::max(worst, std::abs(int(image.pixel(px, py)[c]) - int(std::lround(glm::fract(uv[c]) * 255.0f))));
+        }
+    EXPECT_LE(worst, 2) << "texcoords past 1";
 }
 
 INSTANTIATE_TEST_SUITE_P(Paths, Textured,

@@ -9,6 +9,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -48,6 +49,9 @@ struct MeshData {
     bool closedOutward = false;
     // The vertices carry texture coordinates (an OBJ with vt, every primitive): maps can be drawn.
     bool hasTexCoords = false;
+    // With texture coordinates, each vertex's tangent frame (computeTangents): xyz the unit
+    // tangent along u, w the bitangent's sign. What bump and normal maps are applied in.
+    std::vector<glm::vec4> tangents;
 
     std::size_t triangleCount() const { return indices.size() / 3; }
 };
@@ -56,6 +60,11 @@ struct MeshData {
 bool isClosedOutward(const MeshData& mesh);
 
 Bounds computeBounds(const std::vector<Vertex>& vertices);
+
+// The tangent frame of every vertex from the texture coordinates, in MikkTSpace's convention
+// (tangent along increasing u orthogonal to the normal, w = the sign of the bitangent
+// B = w cross(N, T) along increasing v), so normal maps baked by Blender look right.
+std::vector<glm::vec4> computeTangents(const MeshData& mesh);
 
 // OBJ models come in any size (the Cornell box spans 559 units, the bunny 0.15): they are centred
 // and scaled to fit the unit sphere, so the default camera and lights frame every model alike.

@@ -9,6 +9,7 @@
 #include <glm/vec3.hpp>
 #include <map>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -78,7 +79,30 @@ enum class ShadingModel {
     Gouraud,    // the equation per vertex, interpolated: what the seed's shaders really compute
 };
 
-enum class DebugView { Full, Ambient, Diffuse, Specular, Normals };
+// What the image shows: the equation's terms, the (bump- and normal-mapped) normal, or, to see
+// why a textured part looks as it does, its texture coordinates or one of its maps alone
+// (reference.h, mapViewColour, says what each shows). Names: kViewNames in scene.cpp.
+enum class DebugView {
+    Full,
+    Ambient,
+    Diffuse,
+    Specular,
+    Normals,
+    TexCoords,
+    MapKa,
+    MapKd,
+    MapKs,
+    MapNs,
+    MapD,
+    MapBump,
+    MapNorm,
+};
+inline constexpr int kDebugViewCount = 13;
+// The map a map view shows (MapSlot order), or nullopt for the other views.
+std::optional<MapSlot> mapOfView(DebugView view);
+// The views that read the texture coordinates (texcoords and the map views): no G-buffer keeps
+// what they show, so every path draws them forward.
+inline bool viewReadsTexcoords(DebugView v) { return static_cast<int>(v) >= static_cast<int>(DebugView::TexCoords); }
 
 enum class OutputEncoding {
     Linear, // I_p written as is, clamped to [0,1], as the seed does
@@ -150,5 +174,11 @@ std::string shadingNames();
 std::string viewNames();
 std::string outputNames();
 std::string attenuationModeNames();
+// Every name of an enum, in its table's order, each a null-terminated literal: for the panels'
+// choices, read from the same table as toString.
+std::span<const std::string_view> shadingNameList();
+std::span<const std::string_view> viewNameList();
+std::span<const std::string_view> outputNameList();
+std::span<const std::string_view> attenuationModeNameList();
 
 } // namespace phong

@@ -43,6 +43,9 @@ public:
     // nullptr when the image cannot be read; problem() says why.
     std::shared_ptr<const TextureImage> get(const std::string& path);
     std::string problem(const std::string& path) const;
+    // Whether the image at `path` holds a normal map (looksLikeNormalMap, normal_maps.h), worked
+    // out once per image; false when it cannot be read.
+    bool holdsNormalMap(const std::string& path);
     void reload() { entries_.clear(); }
     // Adds an image made in memory under `path` (tests, images made at test time).
     void put(const std::string& path, TextureImage image);
@@ -51,6 +54,7 @@ private:
     struct Entry {
         std::shared_ptr<const TextureImage> image;
         std::string problem;
+        int normalMap = -1; // holdsNormalMap: -1 not worked out yet
     };
     std::map<std::string, Entry> entries_;
 };
@@ -64,6 +68,13 @@ enum class TextureFilter { Nearest, Bilinear };
 // filtering (as an sRGB texture is), scalar maps read linearly from their -imfchan channel and
 // replicated into rgb; then -mm (base + gain * value).
 glm::vec3 sampleMap(const TextureImage& image, const TextureMap& map, bool colour, glm::vec2 uv, TextureFilter filter);
+
+// How a texel is read: a colour map's sRGB colour decoded to linear, a scalar map's -imfchan
+// channel (replicated into rgb), or the raw linear rgb (a normal map's vector, 0..1 per axis).
+enum class TexelRead { Colour, Scalar, Rgb };
+// The filtered texels at coordinates `st` already scaled and offset (-clamp applied here), with
+// no -mm: what sampleMap and the normal and bump maps read.
+glm::vec3 sampleTexels(const TextureImage& image, const TextureMap& map, TexelRead read, glm::vec2 st, TextureFilter filter);
 
 // Every map of `material` at `uv` applied by the MTL rule (texture_map.h): the material the
 // equation uses at that point. Maps whose image cannot be read (or a mesh without texture
