@@ -21,7 +21,8 @@ FitPixels fitPixels(const std::vector<PhongRenderer::SurfacePixel>& surfaces, in
     for (const PhongRenderer::SurfacePixel& p : surfaces) {
         if (p.material != material || (mask && !maskAdmits(*mask, p.x, p.y))) continue;
         const std::uint8_t* r = reference.pixel(p.x, p.y);
-        out.samples.push_back({p.position, p.normal, glm::vec3(r[0], r[1], r[2]) / 255.0f});
+        out.samples.push_back({p.position, p.normal, glm::vec3(r[0], r[1], r[2]) / 255.0f, p.ambientMap, p.diffuseMap, p.specularMap,
+                               p.shininessMap});
         out.positions.emplace_back(p.x, p.y);
     }
     return out;

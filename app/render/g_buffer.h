@@ -22,6 +22,10 @@ public:
     GLuint specularMaps() const { return maps_[1].id(); }
     GLuint ambientMaps() const { return maps_[2].id(); }
     GLuint texcoords() const { return texcoords_.id(); }
+    // Where gbuffer.frag's outputs go: rgb map_Kd and a map_Ns, map_Ks, map_Ka, texcoords.
+    static constexpr GLenum kDiffuseMapAttachment = GL_COLOR_ATTACHMENT1;
+    static constexpr GLenum kSpecularMapAttachment = GL_COLOR_ATTACHMENT2;
+    static constexpr GLenum kAmbientMapAttachment = GL_COLOR_ATTACHMENT3;
     static constexpr GLenum kTexcoordAttachment = GL_COLOR_ATTACHMENT4;
 
 private:

@@ -166,14 +166,25 @@ std::vector<PhongRenderer::SurfacePixel> PhongRenderer::readSurfaces(const Scene
     std::vector<SurfacePixel> pixels;
     if (!model_ || width <= 0 || height <= 0) return pixels;
     uniforms_.uploadMaterials(scene, model_); // the part-to-material table the G-buffer pass writes from
-    textures_.update(scene, model_, false);  // which parts are blended (not in the G-buffer)
-    const RenderFrame f = drawSurfaces(scene, width, height, nullptr);
+    // The maps' values and the normal they make (and which parts are blended: not in the G-buffer).
+    const bool textured = textures_.update(scene, model_, true);
+    const RenderFrame f = drawSurfaces(scene, width, height, nullptr, textured);
     const auto count = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-    std::vector<float> depth(count), normals(count * 4);
+    std::vector<float> depth(count), normals(count * 4), diffuseMaps, specularMaps, ambientMaps;
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
     glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
     glReadBuffer(GL_COLOR_ATTACHMENT0);
     glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, normals.data());
+    if (textured) {
+        for (auto [attachment, values] : {std::pair{GBuffer::kDiffuseMapAttachment, &diffuseMaps},
+                                          std::pair{GBuffer::kSpecularMapAttachment, &specularMaps},
+                                          std::pair{GBuffer::kAmbientMapAttachment, &ambientMaps}}) {
+            values->resize(count * 4);
+            glReadBuffer(attachment);
+            glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, values->data());
+        }
+        glReadBuffer(GL_COLOR_ATTACHMENT0);
+    }
     glUseProgram(0);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     const glm::mat4 worldFromEye = glm::inverse(f.view);
@@ -182,8 +193,16 @@ std::vector<PhongRenderer::SurfacePixel> PhongRenderer::readSurfaces(const Scene
             const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x);
             if (depth[i] >= 1.0f) continue;
             const glm::vec3 n(normals[i * 4], normals[i * 4 + 1], normals[i * 4 + 2]);
-            pixels.push_back({x, height - 1 - y, f.worldPointAt(worldFromEye, x, y, depth[i]), glm::normalize(f.eyeToWorld * n),
-                              static_cast<int>(normals[i * 4 + 3])});
+            SurfacePixel p{x, height - 1 - y, f.worldPointAt(worldFromEye, x, y, depth[i]), glm::normalize(f.eyeToWorld * n),
+                           static_cast<int>(normals[i * 4 + 3])};
+            if (textured) {
+                const auto rgb = [&](const std::vector<float>& v) { return glm::vec3(v[i * 4], v[i * 4 + 1], v[i * 4 + 2]); };
+                p.diffuseMap = rgb(diffuseMaps);
+                p.shininessMap = diffuseMaps[i * 4 + 3];
+                p.specularMap = rgb(specularMaps);
+                p.ambientMap = rgb(ambientMaps);
+            }
+            pixels.push_back(p);
         }
     return pixels;
 }

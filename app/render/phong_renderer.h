@@ -90,8 +90,11 @@ public:
     struct SurfacePixel {
         int x, y;
         glm::vec3 position;
-        glm::vec3 normal;
+        glm::vec3 normal; // with the bump and normal maps applied
         int material;
+        // The maps' values there (1 without maps): what a fit holds fixed (material_fit.h).
+        glm::vec3 ambientMap{1.0f}, diffuseMap{1.0f}, specularMap{1.0f};
+        float shininessMap = 1.0f;
     };
     std::vector<SurfacePixel> readSurfaces(const Scene& scene, int width, int height);
 

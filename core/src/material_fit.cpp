@@ -20,7 +20,8 @@ constexpr float kClipped = 254.5f / 255.0f;
 // factors (la and D), each light's specular weight f ls and its cosine (R.V or N.H), the target
 // in linear terms and the weight that turns a linear error into one in the output's encoding.
 struct Prepared {
-    glm::vec3 ambient, diffuse, target, weight;
+    glm::vec3 ambient, diffuse, specularMap, target, weight;
+    float shininessMap; // n at the sample is max(1, n map_Ns), as the renderer has it
     std::array<bool, 3> used;
     int firstLight; // into the light arrays
 };
@@ -52,8 +53,10 @@ Prepared3 prepare(const Scene& scene, std::span<const FitSample> samples) {
     plain.normalizeEnergy = false; // the scales are applied here, per n
     for (const FitSample& s : samples) {
         Prepared q;
-        q.ambient = scene.ambient;
+        q.ambient = scene.ambient * s.ambientMap;
         q.diffuse = glm::vec3(0.0f);
+        q.specularMap = s.specularMap;
+        q.shininessMap = s.shininessMap;
         q.firstLight = static_cast<int>(p.lights.size());
         const glm::vec3 N = facingNormal(s.position, s.normal, scene.camera.eye);
         const glm::vec3 V = glm::normalize(scene.camera.eye - s.position);
@@ -61,7 +64,7 @@ Prepared3 prepare(const Scene& scene, std::span<const FitSample> samples) {
             if (!light.enabled) continue;
             const LightTerms t = evaluateLight(plain, unit, light, s.position, N, V);
             if (t.LdotN <= 0.0f) continue;
-            q.diffuse += diffuseScale.diffuse * t.diffuse;
+            q.diffuse += diffuseScale.diffuse * t.diffuse * s.diffuseMap;
             p.lights.push_back({t.fatt * light.ls, std::max(t.specularCos, 0.0f)});
         }
         for (int c = 0; c < 3; ++c) {
@@ -155,17 +158,20 @@ struct Trial {
 };
 
 Trial evaluate(const Scene& scene, const Prepared3& p, float n, const std::array<std::array<double, 3>, 3>& fallback) {
-    const double specularScale = lobeScale(scene.normalizeEnergy, scene.shading, n).specular;
+    const double plainScale = lobeScale(scene.normalizeEnergy, scene.shading, n).specular;
     Normal3 eq[3];
     for (std::size_t i = 0; i < p.samples.size(); ++i) {
         const Prepared& s = p.samples[i];
+        // A map_Ns makes n its own at each sample (and, normalised, the lobe's scale with it).
+        const float sampleN = s.shininessMap == 1.0f ? n : std::max(kShininessMin, n * s.shininessMap);
+        const double specularScale = s.shininessMap == 1.0f ? plainScale : lobeScale(scene.normalizeEnergy, scene.shading, sampleN).specular;
         glm::dvec3 specular(0.0);
         const int end = i + 1 < p.samples.size() ? p.samples[i + 1].firstLight : static_cast<int>(p.lights.size()) - 1;
         for (int l = s.firstLight; l < end; ++l) {
             const LightTerm& t = p.lights[static_cast<std::size_t>(l)];
-            specular += glm::dvec3(t.specularWeight) * std::pow(static_cast<double>(t.cosine), static_cast<double>(n));
+            specular += glm::dvec3(t.specularWeight) * std::pow(static_cast<double>(t.cosine), static_cast<double>(sampleN));
         }
-        specular *= specularScale;
+        specular *= specularScale * glm::dvec3(s.specularMap);
         for (int c = 0; c < 3; ++c) {
             if (!s.used[static_cast<std::size_t>(c)]) continue;
             const double f[3] = {s.ambient[c], s.diffuse[c], specular[c]};
@@ -189,6 +195,8 @@ Material materialOf(const Material& start, const Trial& t, float n) {
     for (int term = 0; term < 3; ++term)
         for (int c = 0; c < 3; ++c) K[term][c] = static_cast<float>(t.x[static_cast<std::size_t>(c)][static_cast<std::size_t>(term)]);
     Material m = materialFromReflectances(start.name, K[0], K[1], K[2], n);
+    m.d = start.d; // what the fit does not find: the opacity and the maps it held fixed
+    m.maps = start.maps;
     // A term that is zero has no colour to tell: the start's colour stays (not a meaningless white).
     if (m.ka == 0.0f) m.Oa = start.Oa;
     if (m.kd == 0.0f) m.Od = start.Od;
@@ -264,7 +272,12 @@ FitResult fitMaterial(const Scene& scene, const Material& start, std::span<const
     worst.reserve(samples.size());
     double squares = 0.0;
     for (const FitSample& s : samples) {
-        const glm::vec3 shown = encodeOutput(scene.output, evaluateLighting(scene, result.material, s.position, s.normal, scene.camera.eye).sum());
+        Material at = result.material; // with the sample's maps, by the MTL rule (materialAt's)
+        at.Oa *= s.ambientMap;
+        at.Od *= s.diffuseMap;
+        at.Os *= s.specularMap;
+        at.n = std::max(kShininessMin, at.n * s.shininessMap);
+        const glm::vec3 shown = encodeOutput(scene.output, evaluateLighting(scene, at, s.position, s.normal, scene.camera.eye).sum());
         double largest = 0.0;
         for (int c = 0; c < 3; ++c) {
             const double d = 255.0 * (static_cast<double>(shown[c]) - static_cast<double>(s.reference[c]));

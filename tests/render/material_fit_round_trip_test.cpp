@@ -8,6 +8,7 @@
 #include "support/test_paths.h"
 
 #include "phong/core/preset.h"
+#include "image.h"
 
 #include <cmath>
 #include <fstream>
@@ -37,12 +38,14 @@ protected:
         return readPng(dir.path() / name);
     }
     int fit(const std::filesystem::path& reference, const std::filesystem::path& session, const std::filesystem::path& outFile,
-            nlohmann::json& line, std::string& error, std::optional<std::filesystem::path> mask = std::nullopt) {
+            nlohmann::json& line, std::string& error, std::optional<std::filesystem::path> mask = std::nullopt,
+            std::optional<std::filesystem::path> start = std::nullopt) {
         FitOptions o;
         o.common = common();
         o.reference = reference;
         o.mask = mask;
         o.scene.session = session;
+        if (start) o.scene.presets = {start->string()};
         o.outFile = outFile;
         std::ostringstream out, err;
         const int code = runFit(o, out, err);
@@ -98,6 +101,56 @@ TEST_F(FitRoundTrip, FittedMaterialsRenderAsTheReferenceForVariedMaterialsModels
             EXPECT_LE(line["rmse"].get<double>(), 1.0) << what;
         }
     }
+}
+
+TEST_F(FitRoundTrip, ATexturedMaterialIsFittedWithItsMapsHeldFixed) {
+    // The truth: colours and coefficients under map_Kd (a checker of colours), map_Ks and map_Ns
+    // (greys), written as PNG files at test time. The fit starts from the default material with
+    // the same maps (what a user has: the textures, not the scalars) and must find the rest.
+    Image checker(8, 8), speckle(4, 4), gloss(2, 2);
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 8; ++x) {
+            std::uint8_t* p = checker.pixel(x, y);
+            p[0] = static_cast<std::uint8_t>((x + y) % 2 ? 230 : 90), p[1] = static_cast<std::uint8_t>(60 + 20 * x),
+            p[2] = static_cast<std::uint8_t>(200 - 15 * y);
+        }
+    for (int i = 0; i < 16; ++i) speckle.pixel(i % 4, i / 4)[0] = speckle.pixel(i % 4, i / 4)[1] = speckle.pixel(i % 4, i / 4)[2] =
+                                     static_cast<std::uint8_t>(120 + 8 * i);
+    for (int i = 0; i < 4; ++i) gloss.pixel(i % 2, i / 2)[0] = gloss.pixel(i % 2, i / 2)[1] = gloss.pixel(i % 2, i / 2)[2] =
+                                    static_cast<std::uint8_t>(150 + 30 * i);
+    writePng(dir.path() / "checker.png", checker);
+    writePng(dir.path() / "speckle.png", speckle);
+    writePng(dir.path() / "gloss.png", gloss);
+    const auto withMaps = [&](Material m) {
+        for (const auto& [slot, file] : {std::pair{MapSlot::Diffuse, "checker.png"}, std::pair{MapSlot::Specular, "speckle.png"},
+                                         std::pair{MapSlot::Shininess, "gloss.png"}}) {
+            TextureMap map;
+            map.path = (dir.path() / file).string();
+            m.maps[slot] = map;
+        }
+        return m;
+    };
+    const std::filesystem::path session = dir.path() / "scene.json";
+    writeText(session, R"({"format": "phong-session", "version": 2, "scene": {"output": "srgb"}, "events": []})");
+    const Material truth = withMaps(material({0.8f, 0.7f, 0.9f}, 0.7f, {1.0f, 0.9f, 0.8f}, 0.6f, 60.0f));
+    savePreset(dir.path() / "truth.json", truth);
+    Material start = withMaps(Material{});
+    start.name = "Start";
+    savePreset(dir.path() / "start.json", start);
+    const Image reference = render(session, dir.path() / "truth.json", "reference.png");
+    nlohmann::json line;
+    std::string error;
+    ASSERT_EQ(fit(dir.path() / "reference.png", session, dir.path() / "fitted.json", line, error, std::nullopt, dir.path() / "start.json"),
+              exit_code::kOk)
+        << error;
+    const Material back = loadPreset(dir.path() / "fitted.json");
+    for (const MapSlot slot : {MapSlot::Diffuse, MapSlot::Specular, MapSlot::Shininess})
+        EXPECT_TRUE(back.maps[slot].has_value()) << "the fitted preset keeps " << mapSlotInfo(slot).key;
+    EXPECT_NEAR(back.n, truth.n, truth.n * 0.05f);
+    EXPECT_NEAR(back.kd * back.Od.g, truth.kd * truth.Od.g, 0.02f);
+    EXPECT_NEAR(back.ks * back.Os.r, truth.ks * truth.Os.r, 0.03f);
+    EXPECT_LE(rmse(render(session, dir.path() / "fitted.json", "back.png"), reference), 1.0);
+    EXPECT_LE(line["rmse"].get<double>(), 1.0);
 }
 
 TEST_F(FitRoundTrip, BadInputIsExit2WithAMessageNamingTheProblem) {

@@ -25,8 +25,13 @@ namespace phong {
 // One covered pixel: the surface there and the reference's colour, encoded, in [0, 1].
 struct FitSample {
     glm::vec3 position; // world space
-    glm::vec3 normal;   // need not be unit length or face the viewer
+    glm::vec3 normal;   // need not be unit length or face the viewer; bump and normal maps applied
     glm::vec3 reference;
+    // The material's maps at the sample (texture_map.h's rule: each multiplies its term), which
+    // the fit holds fixed while it finds the scalars and colours they multiply: the fitted
+    // material with these maps gives the reference. 1 where the material has no map.
+    glm::vec3 ambientMap{1.0f}, diffuseMap{1.0f}, specularMap{1.0f};
+    float shininessMap = 1.0f;
 };
 
 struct FitResult {
