@@ -17,6 +17,7 @@
 #include "phong/core/reference.h"
 #include "phong/core/texture_image.h"
 
+#include <array>
 #include <cmath>
 #include <functional>
 #include <glm/gtc/matrix_inverse.hpp>
@@ -517,6 +518,48 @@ TEST_P(Textured, TheTexcoordsAndMapViewsShowWhatTheReferenceSays) {
                 worst = std::max(worst, std::abs(int(image.pixel(px, py)[c]) - int(std::lround(glm::fract(uv[c]) * 255.0f))));
         }
     EXPECT_LE(worst, 2) << "texcoords past 1";
+}
+
+TEST_P(Textured, GouraudMultipliesTheInterpolatedLightByTheMapsPerFragment) {
+    // Gouraud with maps: the light sums are evaluated at the vertices and interpolated, and the
+    // maps' colours multiply them per fragment (fixed-function GL's modulate), so the reference
+    // is the Gouraud one with the material the maps make at the fragment. The plane's triangles:
+    // (-1,-1) (1,-1) (1,1) below the diagonal, (-1,-1) (1,1) (-1,1) above it.
+    Scene scene = planeScene();
+    scene.shading = ShadingModel::Gouraud;
+    for (const MapSlot slot : {MapSlot::Ambient, MapSlot::Diffuse, MapSlot::Specular}) scene.material().maps[slot] = mapOf(kChecker);
+    const Image image = render(scene);
+    int worst = 0, compared = 0;
+    std::string where;
+    for (int py = 0; py < kSize; ++py)
+        for (int px = 0; px < kSize; ++px) {
+            const glm::vec3 hit = hitAt(scene, px, py);
+            if (std::abs(hit.x) > 0.97f || std::abs(hit.y) > 0.97f || std::abs(hit.x - hit.y) < 0.04f) continue;
+            const bool below = hit.y < hit.x;
+            const std::array<glm::vec3, 3> P = below ? std::array<glm::vec3, 3>{glm::vec3(-1, -1, 0), glm::vec3(1, -1, 0), glm::vec3(1, 1, 0)}
+                                                     : std::array<glm::vec3, 3>{glm::vec3(-1, -1, 0), glm::vec3(1, 1, 0), glm::vec3(-1, 1, 0)};
+            // Barycentric weights in the plane (the GPU's perspective-correct interpolation).
+            const glm::vec2 a(P[0]), b(P[1]), c(P[2]), p(hit);
+            const float area = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
+            const float wb = ((p.x - a.x) * (c.y - a.y) - (c.x - a.x) * (p.y - a.y)) / area;
+            const float wc = ((b.x - a.x) * (p.y - a.y) - (p.x - a.x) * (b.y - a.y)) / area;
+            const glm::vec2 uv((hit.x + 1.0f) * 0.5f, (hit.y + 1.0f) * 0.5f);
+            const Material m = materialAt(scene.material(), uv, renderer->textures(), TextureFilter::Bilinear);
+            const glm::vec3 N(0, 0, 1);
+            const glm::vec3 expected =
+                shadeGouraudReference(scene, m, P, {N, N, N}, {1.0f - wb - wc, wb, wc}, scene.camera.eye) * 255.0f;
+            ++compared;
+            for (int k = 0; k < 3; ++k) {
+                const int d = std::abs(int(image.pixel(px, py)[k]) - int(std::lround(expected[k])));
+                if (d > worst) worst = d, where = "pixel (" + std::to_string(px) + "," + std::to_string(py) + ")";
+            }
+        }
+    EXPECT_LE(worst, kTolerance) << "worst at " << where;
+    EXPECT_GT(compared, kSize * kSize / 2);
+    // And it is not the per-fragment image: the near light's highlight falls between vertices.
+    Scene phong = scene;
+    phong.shading = ShadingModel::Phong;
+    EXPECT_NE(render(phong).rgb, image.rgb);
 }
 
 INSTANTIATE_TEST_SUITE_P(Paths, Textured,
