@@ -18,7 +18,11 @@ void main() {
     ivec2 texel = ivec2(gl_FragCoord.xy - uViewport.xy);
     vec3 P = eyePosition(gl_FragCoord.xy, texelFetch(uDepth, texel, 0).r);
     vec4 normalAndMaterial = texelFetch(uNormals, texel, 0);
+#ifdef TEXTURED
+    vec3 N = normalAndMaterial.xyz; // turned toward the viewer by the G-buffer pass (viewerSide)
+#else
     vec3 N = facingNormal(P, normalAndMaterial.xyz);
+#endif
     Material m = uMaterials[int(normalAndMaterial.w)];
 #ifdef TEXTURED
     vec4 diffuseAndShininess = texelFetch(uDiffuseMaps, texel, 0);

@@ -13,6 +13,7 @@ in vec3 vNormalEye;
 #ifdef TEXTURED
 in vec2 vTexcoord;
 in vec4 vTangentEye;
+in vec3 vPositionEye;
 #endif
 
 uniform int uMaterialIndex;
@@ -33,7 +34,9 @@ void main() {
     specularMapOut = vec4(maps.ks, 1.0);
     ambientMapOut = vec4(maps.ka, 1.0);
     texcoordOut = vTexcoord;
-    normalOut = vec4(perturbedNormal(vNormalEye, vTangentEye, vTexcoord), float(uMaterialIndex)); // bump and normal maps applied
+    // Bump and normal maps applied, turned toward the viewer's side here (viewerSide): the
+    // lighting pass takes it as it is.
+    normalOut = vec4(viewerSide(vPositionEye, vNormalEye) * perturbedNormal(vNormalEye, vTangentEye, vTexcoord), float(uMaterialIndex));
 #else
     normalOut = vec4(normalize(vNormalEye), float(uMaterialIndex));
 #endif

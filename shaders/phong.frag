@@ -26,7 +26,7 @@ out vec4 fragColour;
 void main() {
     vec3 P = eyePosition(gl_FragCoord.xy, gl_FragCoord.z);
 #ifdef TEXTURED
-    vec3 N = facingNormal(P, perturbedNormal(vNormalEye, vTangentEye, vTexcoord));
+    vec3 N = viewerSide(P, vNormalEye) * perturbedNormal(vNormalEye, vTangentEye, vTexcoord);
 #else
     vec3 N = facingNormal(P, normalize(vNormalEye));
 #endif

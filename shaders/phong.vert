@@ -14,6 +14,7 @@ layout(location = 2) in vec2 aTexcoord;
 layout(location = 3) in vec4 aTangent; // xyz along u, w the bitangent's sign (mesh.h's computeTangents)
 out vec2 vTexcoord;
 out vec4 vTangentEye;
+out vec3 vPositionEye; // the G-buffer pass's side of the surface (texture_maps.glsl, viewerSide)
 #endif
 
 uniform mat4 uModelView;
@@ -34,6 +35,7 @@ void main() {
     vNormalEye = uNormalMatrix * aNormal;
 #ifdef TEXTURED
     vTexcoord = aTexcoord;
+    vPositionEye = positionEye.xyz;
     // A tangent is a direction along the surface: it goes through the model-view itself (the
     // normal through its inverse transpose). A mirroring transform turns the bitangent around.
     mat3 modelView3 = mat3(uModelView);

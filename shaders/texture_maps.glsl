@@ -62,6 +62,12 @@ Material withMaps(Material m, vec3 ka, vec3 kd, vec3 ks, float ns) {
     return m;
 }
 
+// Which side of the surface the viewer at the origin sees, from the interpolated normal: +1 the
+// side it points to, -1 the other. The mapped normal is turned by this, not by its own direction:
+// at a bump's rim the mapped normal may face away from the viewer on the side it sees, and is
+// then dark (as the real rim would be), not lit from behind.
+float viewerSide(vec3 P, vec3 interpolatedNormal) { return dot(interpolatedNormal, -P) < 0.0 ? -1.0 : 1.0; }
+
 float bumpHeight(vec2 st) { return dot(texture(uMapBump, st), uMapChannel[5]); }
 
 // A map alone, for the map views (core's mapViewColour): its value at uv, or what no map means

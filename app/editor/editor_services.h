@@ -83,6 +83,9 @@ public:
         std::string problem;
     };
     virtual MapImage mapImage(const std::string& path, bool colour) = 0;
+    // Whether the viewport's draws found any map of `material` unusable (missing, unreadable, past
+    // the texture memory cap): the materials list marks it. No allocation.
+    virtual bool anyMapUnavailable(const Material& material) const = 0;
     // Problems the renderer found since the last call (a texture map that cannot be read, the
     // texture memory cap), each once: the UI posts them to the message bar every frame.
     virtual std::vector<std::string> takeRenderProblems() = 0;

@@ -169,11 +169,19 @@ void materialsList(EditorContext& c) {
         }
         ImGui::SameLine();
         const bool used = parts.empty() || usedByAnyPart(scene, parts, id);
-        // The name, the id where it differs, and whether any part uses it (on the stack: no allocation per frame).
-        char label[2 * kMaxMaterialIdBytes + 64];
-        std::snprintf(label, sizeof label, "%s%s%s%s%s", m.name.c_str(), m.name != id ? "  (" : "", m.name != id ? id.c_str() : "",
-                      m.name != id ? ")" : "", used ? "" : "  - unused");
+        const bool mapMissing = c.services->anyMapUnavailable(m);
+        // The name, the id where it differs, whether any part uses it, and whether a map could not
+        // be drawn (on the stack: no allocation per frame).
+        char label[2 * kMaxMaterialIdBytes + 96];
+        std::snprintf(label, sizeof label, "%s%s%s%s%s%s", m.name.c_str(), m.name != id ? "  (" : "", m.name != id ? id.c_str() : "",
+                      m.name != id ? ")" : "", used ? "" : "  - unused", mapMissing ? "  - a map is missing" : "");
+        if (mapMissing) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.55f, 0.45f, 1.0f));
         if (ImGui::Selectable(label, c.selectedMaterial == id, 0, ImVec2(0, size))) c.selectedMaterial = id;
+        if (mapMissing) {
+            ImGui::PopStyleColor();
+            if (ImGui::IsItemHovered()) ImGui::SetTooltip("A texture map of this material cannot be drawn: the Material panel says which and why.");
+            if (c.widgetRects) c.note("materials." + id + ".map_missing");
+        }
         if (c.widgetRects) c.note("materials." + id);
         if (ImGui::BeginDragDropSource()) {
             ImGui::SetDragDropPayload(kMaterialPayload, id.data(), id.size());

@@ -110,6 +110,7 @@ public:
     std::uint64_t textureBytes() const { return textures_.bytesUsed(); }
     // The GPU texture of a map's image once a draw has used it (a thumbnail for the panels).
     SceneTextures::Uploaded mapTexture(const std::string& path, bool colour) const { return textures_.uploaded(path, colour); }
+    bool mapUnavailable(const std::string& path) const { return textures_.unavailable(path); }
 
     // Reads the GLSL files again (from disk when the source is a folder) and drops the cached
     // programs. On a compile error it throws RenderError and keeps drawing with the old ones.

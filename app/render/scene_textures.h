@@ -67,6 +67,10 @@ public:
     };
     Uploaded uploaded(const std::string& path, bool colour) const;
     std::uint64_t bytesUsed() const { return bytesUsed_; }
+    // Whether a draw found the map image at `path` unusable (unreadable, or past the memory cap).
+    bool unavailable(const std::string& path) const {
+        return unavailable_[0].find(path) != unavailable_[0].end() || unavailable_[1].find(path) != unavailable_[1].end();
+    }
     // Problems not yet reported ("material "wood": map_Kd "/x/wall.png": not a readable image: ...;
     // drawn without it"), each once; taking them empties the list.
     std::vector<std::string> takeProblems() { return std::exchange(problems_, {}); }

@@ -174,6 +174,12 @@ EditorServices::MapImage GpuServices::mapImage(const std::string& path, bool col
     return image;
 }
 
+bool GpuServices::anyMapUnavailable(const Material& material) const {
+    for (const auto& map : material.maps.slots)
+        if (map && renderer_.mapUnavailable(map->path)) return true;
+    return false;
+}
+
 std::vector<std::string> GpuServices::takeRenderProblems() {
     std::vector<std::string> problems = renderer_.takeTextureProblems();
     // The thumbnails draw with their own renderer: a map it cannot read is the same problem,

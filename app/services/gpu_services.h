@@ -26,6 +26,7 @@ public:
     const FitStatus& fitStatus() override;
     ImTextureID imagePreview(const std::filesystem::path& path, int& width, int& height) override;
     MapImage mapImage(const std::string& path, bool colour) override;
+    bool anyMapUnavailable(const Material& material) const override;
     TextureLibrary& textureLibrary() override { return renderer_.textures(); }
     std::vector<std::string> takeRenderProblems() override;
     std::vector<std::string> takeRenderNotes() override;

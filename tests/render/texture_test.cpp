@@ -562,6 +562,40 @@ TEST_P(Textured, GouraudMultipliesTheInterpolatedLightByTheMapsPerFragment) {
     EXPECT_NE(render(phong).rgb, image.rgb);
 }
 
+TEST_P(Textured, AMappedNormalTurnedAwayFromTheViewerIsLitAsItIsNotTurnedAround) {
+    // A normal map tilted almost into the plane, along +u: where the viewer sees the plane from
+    // the -x side, the mapped normal faces away from it (a bump's rim). Lighting is two-sided by
+    // the side of the surface the viewer sees, not by the mapped normal's own direction, so those
+    // pixels are lit with that normal as it is (darker), not turned around and lit from behind.
+    const glm::vec3 tilt(0.97f, 0.0f, 0.25f);
+    renderer->textures().put("/test-made/grazing.png", constantNormalMap(tilt));
+    Scene scene = planeScene();
+    scene.camera.eye = {-1.2f, 0.0f, 0.9f}; // looking across the plane from -x
+    scene.material().maps[MapSlot::Normal] = mapOf("/test-made/grazing.png");
+    const Image image = render(scene);
+    const glm::vec3 N = decodedNormal(tilt);
+    int away = 0, worst = 0;
+    for (int py = 0; py < kSize; ++py)
+        for (int px = 0; px < kSize; ++px) {
+            const glm::vec3 hit = hitAt(scene, px, py);
+            if (std::abs(hit.x) > 0.97f || std::abs(hit.y) > 0.97f) continue;
+            const glm::vec3 V = glm::normalize(scene.camera.eye - hit);
+            if (glm::dot(N, V) > -0.05f) continue; // only where the mapped normal faces away
+            ++away;
+            LightingTerms terms;
+            terms.ambient = scene.material().ka * scene.material().Oa * scene.ambient;
+            for (const PointLight& light : scene.lights) {
+                const LightTerms t = evaluateLight(scene, scene.material(), light, hit, N, V);
+                terms.diffuse += t.diffuse, terms.specular += t.specular;
+            }
+            const glm::vec3 expected = encodeOutput(scene.output, terms.sum()) * 255.0f;
+            for (int c = 0; c < 3; ++c)
+                worst = std::max(worst, std::abs(int(image.pixel(px, py)[c]) - int(std::lround(expected[c]))));
+        }
+    EXPECT_GT(away, kSize * kSize / 10) << "the view has pixels where the mapped normal faces away";
+    EXPECT_LE(worst, kTolerance);
+}
+
 INSTANTIATE_TEST_SUITE_P(Paths, Textured,
                          ::testing::Values(PathParam{0, false}, PathParam{4, false}, PathParam{0, true}),
                          [](const ::testing::TestParamInfo<PathParam>& p) {

@@ -82,6 +82,7 @@ TEST_F(TextureMapsUiTest, AMissingImageIsMarkedOnTheMaterialAndSaidInTheMessageB
     h().frame(2);
     h().scrollIntoView("map_Kd.missing");
     EXPECT_TRUE(h().rects().count("map_Kd.missing")) << "the row shows the missing mark";
+    EXPECT_TRUE(h().rects().count("materials.default.map_missing")) << "the materials list marks the material";
     bool said = false;
     for (const Message& m : c().messages)
         said = said || (m.level == Message::Level::Warning && m.text.find("nowhere.png") != std::string::npos &&
