@@ -81,6 +81,7 @@ public:
         ImTextureID texture = nullptr;
         int width = 0, height = 0;
         std::string problem;
+        bool normalMap = false; // the image holds a normal map (normal_maps.h): a map_Bump is drawn as norm
     };
     virtual MapImage mapImage(const std::string& path, bool colour) = 0;
     // Whether the viewport's draws found any map of `material` unusable (missing, unreadable, past

@@ -113,7 +113,12 @@ void drawTextureMaps(EditorContext& c, const std::string& id, const Material& m)
             ImGui::BeginGroup();
             ImGui::Text("%.*s", static_cast<int>(info.key.size()), info.key.data());
             ImGui::SameLine();
-            ImGui::TextDisabled("%.*s", static_cast<int>(info.label.size()), info.label.data());
+            if (info.slot == MapSlot::Bump && image.normalMap) {
+                ImGui::TextDisabled("holds a normal map: drawn as norm");
+                c.note(WidgetName(info.key, "normal_map").text);
+            } else {
+                ImGui::TextDisabled("%.*s", static_cast<int>(info.label.size()), info.label.data());
+            }
             const std::string_view name = fileName(map->path);
             if (!image.problem.empty()) {
                 ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.35f, 1.0f), "%.*s (missing)", static_cast<int>(name.size()), name.data());

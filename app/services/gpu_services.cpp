@@ -171,6 +171,7 @@ EditorServices::MapImage GpuServices::mapImage(const std::string& path, bool col
     image.width = t.width;
     image.height = t.height;
     if (!t.texture) image.problem = renderer_.textures().problem(path);
+    else if (!colour) image.normalMap = renderer_.textures().holdsNormalMap(path); // worked out once per image
     return image;
 }
 

@@ -94,6 +94,29 @@ TEST_F(TextureMapsUiTest, AMissingImageIsMarkedOnTheMaterialAndSaidInTheMessageB
     EXPECT_FALSE(map(MapSlot::Diffuse));
 }
 
+TEST_F(TextureMapsUiTest, AMapBumpHoldingANormalMapSaysSoOnItsRowAndInTheMessageBar) {
+    Image flat(4, 4); // every texel the flat normal (0, 0, 1): rgb 128, 128, 255
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 4; ++x) flat.pixel(x, y)[0] = flat.pixel(x, y)[1] = 128, flat.pixel(x, y)[2] = 255;
+    writePng(home / "flat-normal.png", flat);
+    assignTextureMap(c(), home / "flat-normal.png", MapSlot::Bump);
+    h().frame();
+    h().drawViewportAsWindow();
+    h().frame(2);
+    h().scrollIntoView("bump.normal_map");
+    EXPECT_TRUE(h().rects().count("bump.normal_map")) << "the row says the bump map is drawn as norm";
+    bool said = false;
+    for (const Message& m : c().messages)
+        said = said || (m.level == Message::Level::Info && m.text.find("holds a normal map") != std::string::npos);
+    EXPECT_TRUE(said) << "the message bar says it, as information";
+    // A height map's row says it is one.
+    assignTextureMap(c(), home / "halves.png", MapSlot::Bump);
+    h().frame();
+    h().drawViewportAsWindow();
+    h().frame(2);
+    EXPECT_FALSE(h().rects().count("bump.normal_map"));
+}
+
 TEST_F(TextureMapsUiTest, ReplaceBrowsesForAnImageAndKeepsTheOptions) {
     assignTextureMap(c(), home / "nowhere.png", MapSlot::Diffuse);
     TextureMap withOptions = *map(MapSlot::Diffuse);
