@@ -10,10 +10,14 @@
 // ATTENUATION_CONSTANT / ATTENUATION_DISTANCE (none: f = 1), BLINN_PHONG or GOURAUD, VIEW_*,
 // SRGB_OUTPUT.
 
+// One light (app/render/scene_uniforms.h, LightStd140). Without GENERAL_LIGHTS every light is a
+// point light with the scene's attenuation and only positionEye.xyz, ld.rgb and ls.rgb are read.
 struct Light {
-    vec4 positionEye; // xyz: position in eye space
-    vec4 ld;          // rgb: diffuse intensity
-    vec4 ls;          // rgb: specular intensity
+    vec4 positionEye; // xyz: position in eye space, w 1; a directional light: toward it, w 0
+    vec4 ld;          // rgb: diffuse intensity; a: the spot cone's scale
+    vec4 ls;          // rgb: specular intensity; a: the spot cone's offset (t = cos a scale + offset)
+    vec4 axis;        // xyz: the way a spot (or directional) light travels, unit, eye space
+    vec4 falloff;     // c0, c1, c2, k: f = k / max(1, c0 + c1 d + c2 d^2) (the light's own or the scene's)
 };
 
 #if LIGHT_COUNT > 0
@@ -61,12 +65,24 @@ float attenuation(float d) {
 // masked out by `lit`, which a SIMD rasterizer runs faster than a branch. R.V is expanded as
 // 2 (N.L)(N.V) - L.V, so the reflected vector is never built.
 void addLight(Light light, vec3 P, vec3 N, vec3 V, float shininess, inout vec3 diffuseSum, inout vec3 specularSum) {
+#ifdef GENERAL_LIGHTS
+    // Point, spot (w 1) or directional (w 0: the vector toward the light, the same everywhere).
+    vec3 toLight = light.positionEye.xyz - P * light.positionEye.w;
+#else
     vec3 toLight = light.positionEye.xyz - P;
+#endif
     float squared = dot(toLight, toLight);
     float inverseD = inversesqrt(max(squared, 1e-30));
     vec3 L = toLight * inverseD;
     float NdotL = dot(N, L);
+#ifdef GENERAL_LIGHTS
+    float d = squared * inverseD;
+    float spot = clamp(dot(-L, light.axis.xyz) * light.ld.a + light.ls.a, 0.0, 1.0);
+    float f = light.falloff.w / max(1.0, light.falloff.x + d * (light.falloff.y + d * light.falloff.z)) * spot * spot;
+    float lit = NdotL > 0.0 ? f : 0.0;
+#else
     float lit = NdotL > 0.0 ? attenuation(squared * inverseD) : 0.0;
+#endif
 #ifdef BLINN_PHONG
     float specularCos = dot(N, normalize(L + V));
 #else

@@ -47,7 +47,7 @@ std::optional<std::size_t> loadFramed(EditorContext& c, const ModelSource& model
     edits.push_back(load.clone());
     frameScene(next, mesh, c.viewportAspect);
     edits.push_back(std::make_unique<SetPropertyCommand>("camera", toJson(next.camera)));
-    for (const PointLight& light : next.lights)
+    for (const Light& light : next.lights)
         edits.push_back(std::make_unique<SetPropertyCommand>(lightPath(light.id, "position"), toJson(light.position)));
     if (!c.execute(std::make_unique<CompositeCommand>(load.label(), std::move(edits)))) return std::nullopt;
     c.selectedPart.clear();

@@ -1,5 +1,6 @@
 // Lighting: ambient la, attenuation (the seed's Fatt, or per-light distance falloff) and the
-// point lights, each with enabled, position, ld and ls; Add and Remove.
+// lights, each with enabled, kind (point, directional, spot), position, direction, cone,
+// headlight, its own attenuation, ld and ls; Add and Remove.
 #include "edit_widgets.h"
 #include "panels.h"
 
@@ -16,8 +17,8 @@ namespace {
 // A new light between the camera and its target, in view to be dragged and apart from the lights
 // already there: the first up and to the right, each next one turned about the view axis by the
 // golden angle (137.5 degrees), so three clicks on Add give three markers a user can pick apart.
-PointLight newLight(const Scene& scene) {
-    PointLight light;
+Light newLight(const Scene& scene) {
+    Light light;
     light.id = scene.unusedLightId();
     const Camera& cam = scene.camera;
     const float distance = glm::length(cam.target - cam.eye);
@@ -31,7 +32,7 @@ PointLight newLight(const Scene& scene) {
         const float radius = 0.25f * distance * (1.0f - 0.4f * static_cast<float>(k % 3) / 2.0f);
         light.position = centre + (right * std::cos(angle) + up * std::sin(angle)) * radius;
         bool apart = true;
-        for (const PointLight& other : scene.lights) apart &= glm::length(other.position - light.position) > spacing;
+        for (const Light& other : scene.lights) apart &= glm::length(other.position - light.position) > spacing;
         if (apart) break;
     }
     light.ld = light.ls = glm::vec3(0.8f);
@@ -64,7 +65,7 @@ void drawLightingPanel(EditorContext& c) {
         editDrag(c, "c2", path.section("attenuation", "c2"), a.c2, 0.01f, fieldSpec(fields, "c2"));
     }
 
-    sectionHeading("Point lights");
+    sectionHeading("Lights");
     const bool full = scene.lights.size() >= static_cast<std::size_t>(kMaxLights);
     if (full) ImGui::BeginDisabled();
     if (ImGui::Button("Add light")) {
@@ -83,7 +84,7 @@ void drawLightingPanel(EditorContext& c) {
 
     std::string removeId;
     for (std::size_t i = 0; i < c.document.scene().lights.size(); ++i) {
-        const PointLight light = c.document.scene().lights[i]; // a copy: edits below change the scene
+        const Light light = c.document.scene().lights[i]; // a copy: edits below change the scene
         // Paths on the stack: nothing is allocated per frame.
         const auto at = [&](const char* field) { return path.light(light.id, field); };
         ImGui::PushID(light.id.c_str());
@@ -97,7 +98,32 @@ void drawLightingPanel(EditorContext& c) {
         if (ImGui::IsItemClicked()) c.selectedLight = static_cast<int>(i);
         if (open) {
             editCheckbox(c, "enabled", at("enabled"), light.enabled);
-            editDrag3(c, "position", at("position"), light.position, 0.02f);
+            editChoice(c, "kind", at("kind"), toString(light.kind), lightKindNameList());
+            if (ImGui::IsItemHovered())
+                ImGui::SetTooltip("point: from its position in every direction. directional: a sun, along its direction,\n"
+                                  "with no falloff. spot: from its position into a cone around its direction.");
+            if (light.kind != LightKind::Directional) editDrag3(c, "position", at("position"), light.position, 0.02f);
+            if (light.kind != LightKind::Point) editDrag3(c, "direction", at("direction"), light.direction, 0.01f);
+            if (light.kind == LightKind::Spot) {
+                const auto own = lightFields();
+                editSlider(c, "inner (deg)", at("inner_deg"), light.innerDeg, fieldSpec(own, "inner_deg"), "%.1f");
+                editSlider(c, "outer (deg)", at("outer_deg"), light.outerDeg, fieldSpec(own, "outer_deg"), "%.1f");
+            }
+            editCheckbox(c, "headlight", at("headlight"), light.headlight);
+            if (ImGui::IsItemHovered())
+                ImGui::SetTooltip("Position and direction in the camera's frame (x right, y up, looking down -z):\n"
+                                  "the light follows the camera, as a model viewer's headlight does.");
+            if (light.kind != LightKind::Directional) {
+                editChoice(c, "attenuation", at("attenuation"), toString(light.attenuation), lightAttenuationNameList());
+                const auto own = lightFields();
+                if (light.attenuation == LightAttenuation::Constant) {
+                    editSlider(c, "Fatt", at("Fatt"), light.own.Fatt, fieldSpec(own, "Fatt"));
+                } else if (light.attenuation == LightAttenuation::Distance) {
+                    editDrag(c, "c0", at("c0"), light.own.c0, 0.01f, fieldSpec(own, "c0"));
+                    editDrag(c, "c1", at("c1"), light.own.c1, 0.01f, fieldSpec(own, "c1"));
+                    editDrag(c, "c2", at("c2"), light.own.c2, 0.01f, fieldSpec(own, "c2"));
+                }
+            }
             editColour(c, "ld diffuse", at("ld"), light.ld, true);
             editColour(c, "ls specular", at("ls"), light.ls, true);
             if (ImGui::Button("Remove")) removeId = light.id;

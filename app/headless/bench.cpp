@@ -20,15 +20,15 @@ namespace {
 
 // N lights spread over a sphere of radius 3 around the model (a Fibonacci spiral), all in front
 // of the camera's half so each one shades what is seen; intensities sum to about 1.5.
-std::vector<PointLight> benchLights(int count) {
-    std::vector<PointLight> lights;
+std::vector<Light> benchLights(int count) {
+    std::vector<Light> lights;
     const float golden = std::numbers::pi_v<float> * (3.0f - std::sqrt(5.0f));
     for (int i = 0; i < count; ++i) {
         const float y = count == 1 ? 0.5f : 0.9f - 1.8f * static_cast<float>(i) / static_cast<float>(count - 1);
         const float r = std::sqrt(1.0f - y * y), theta = golden * static_cast<float>(i);
         const glm::vec3 position = 3.0f * glm::vec3(r * std::cos(theta), y, std::abs(r * std::sin(theta)) + 0.3f);
         const float intensity = 1.5f / static_cast<float>(count);
-        lights.push_back(PointLight{"bench" + std::to_string(i), position, glm::vec3(intensity), glm::vec3(intensity), true});
+        lights.push_back(Light{"bench" + std::to_string(i), position, glm::vec3(intensity), glm::vec3(intensity), true});
     }
     return lights;
 }

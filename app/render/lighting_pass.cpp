@@ -65,20 +65,25 @@ int LightingPass::Variant::key() const {
     k = k * 3 + static_cast<int>(attenuation);
     k = k * (kMaxLights + 1) + lightSlots;
     k = k * 2 + (deferred ? 1 : 0);
+    k = k * 2 + (generalLights ? 1 : 0);
     return k * 2 + (textured ? 1 : 0);
 }
 
 LightingPass::Variant LightingPass::variantOf(const Scene& scene, const RenderFrame& f, bool deferred, bool textured) {
-    return Variant{scene.shading, scene.view, scene.output, scene.attenuation.mode, f.lightSlots, deferred, textured};
+    // With general lights each light carries its attenuation: the scene's mode makes no other program.
+    const AttenuationMode attenuation = f.generalLights ? AttenuationMode::None : scene.attenuation.mode;
+    return Variant{scene.shading, scene.view, scene.output, attenuation, f.lightSlots, deferred, textured, f.generalLights};
 }
 
 LightingPass::Program LightingPass::build(const Variant& v) const {
     std::vector<std::string> defines = variantDefines(v.shading, v.view, v.output, v.attenuation, v.lightSlots);
     if (v.textured) defines.emplace_back("TEXTURED");
+    if (v.generalLights) defines.emplace_back("GENERAL_LIGHTS");
     const std::string label = std::string(v.textured ? "textured " : "") + (v.deferred ? "deferred" : "forward") + " program (" +
                               std::string(toString(v.shading)) + ", " + std::string(toString(v.view)) + ", " +
                               std::string(toString(v.output)) + ", attenuation " + std::string(toString(v.attenuation)) +
-                              ", " + std::to_string(v.lightSlots) + " light slots)";
+                              ", " + std::to_string(v.lightSlots) + " light slots" +
+                              (v.generalLights ? ", general lights" : "") + ")";
     const auto& vertexFiles = v.deferred ? kDeferredVertexFiles : v.textured ? kTexturedVertexFiles : kForwardVertexFiles;
     const auto& fragmentFiles = v.deferred ? (v.textured ? kTexturedDeferredFragmentFiles : kDeferredFragmentFiles)
                                            : (v.textured ? kTexturedFragmentFiles : kForwardFragmentFiles);

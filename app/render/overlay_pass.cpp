@@ -107,7 +107,7 @@ void OverlayPass::drawMarkers(const Scene& scene, const RenderFrame& f, int high
     const FlatProgram& fp = flat();
     fp.program->use();
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-        const PointLight& light = scene.lights[i];
+        const Light& light = scene.lights[i];
         const bool selected = static_cast<int>(i) == highlighted, underMouse = static_cast<int>(i) == hovered;
         const float radius = selected || underMouse ? kLightMarkerEmphasisedRadius : kLightMarkerRadius;
         const glm::mat4 model = glm::scale(glm::translate(glm::mat4(1.0f), light.position), glm::vec3(radius));

@@ -48,7 +48,7 @@ void PhongRenderer::setMesh(const MeshData& mesh, const glm::mat4& normalization
 
 void PhongRenderer::draw(const Scene& scene, const RenderTarget& target, const DrawOptions& options) {
     // The deferred path needs a single-sampled target to blit its depth into;
-    const auto enabled = static_cast<int>(std::count_if(scene.lights.begin(), scene.lights.end(), [](const PointLight& l) { return l.enabled; }));
+    const auto enabled = static_cast<int>(std::count_if(scene.lights.begin(), scene.lights.end(), [](const Light& l) { return l.enabled; }));
     // per-vertex shading has nothing per pixel to defer; the texture coordinates' and the maps'
     // views show what no G-buffer keeps (bump, norm, map_d).
     lastDrawDeferred_ = target.samples == 0 && scene.shading != ShadingModel::Gouraud && !options.forward &&

@@ -18,6 +18,9 @@ struct RenderFrame {
     int lightCount = 0; // enabled
     int lightSlots = 0; // read by the program: the enabled lights, then dark ones (LightingPrograms::lightSlots)
     int soloLight = -1; // the scene index of the light drawn alone, or -1
+    // Some enabled light is not a point light with the scene's attenuation (a directional or spot
+    // light, or its own attenuation): the programs with GENERAL_LIGHTS are needed.
+    bool generalLights = false;
 
     // The transforms of `scene` seen in `target`; `normalization` is the model's, applied before
     // the scene's model transform.

@@ -31,19 +31,35 @@ SceneUniforms::SceneUniforms() {
 
 void SceneUniforms::uploadLights(const Scene& scene, RenderFrame& f) {
     f.lightCount = 0;
+    f.generalLights = false;
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-        const PointLight& light = scene.lights[i];
+        const Light& light = scene.lights[i];
         if (!light.enabled) continue;
-        const glm::vec4 p = f.view * glm::vec4(light.position, 1.0f);
+        f.generalLights = f.generalLights || light.kind != LightKind::Point || light.attenuation != LightAttenuation::Scene;
+        // A headlight is given in the camera's frame: that is eye space already.
+        const glm::mat4 toEye = light.headlight ? glm::mat4(1.0f) : f.view;
+        const bool directional = light.kind == LightKind::Directional;
+        const glm::vec3 axis = glm::normalize(glm::vec3(toEye * glm::vec4(unitDirection(light.direction), 0.0f)));
+        const glm::vec4 p = directional ? glm::vec4(-axis, 0.0f) : toEye * glm::vec4(light.position, 1.0f);
         // Solo: the other lights go dark in their slots, so the program (and the compile) is the same.
         const bool dark = f.soloLight >= 0 && static_cast<std::size_t>(f.soloLight) != i;
         const glm::vec3 ld = dark ? glm::vec3(0.0f) : light.ld, ls = dark ? glm::vec3(0.0f) : light.ls;
+        const SpotCone cone = spotCone(light);
+        const Attenuation a = attenuationOf(light, scene.attenuation);
+        const glm::vec4 falloff = a.mode == AttenuationMode::Distance   ? glm::vec4(a.c0, a.c1, a.c2, 1.0f)
+                                  : a.mode == AttenuationMode::Constant ? glm::vec4(0.0f, 0.0f, 0.0f, a.Fatt)
+                                                                        : glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
         lightData_[static_cast<std::size_t>(f.lightCount++)] =
-            LightStd140{{p.x, p.y, p.z, 1.0f}, {ld.r, ld.g, ld.b, 0.0f}, {ls.r, ls.g, ls.b, 0.0f}};
+            LightStd140{{p.x, p.y, p.z, p.w},
+                        {ld.r, ld.g, ld.b, cone.scale},
+                        {ls.r, ls.g, ls.b, cone.offset},
+                        {axis.x, axis.y, axis.z, 0.0f},
+                        {falloff.x, falloff.y, falloff.z, falloff.w}};
     }
     // Dark lights in the remaining slots: ld = ls = 0 adds exactly 0 to both sums.
     f.lightSlots = lightSlots(f.lightCount);
-    for (int i = f.lightCount; i < f.lightSlots; ++i) lightData_[static_cast<std::size_t>(i)] = LightStd140{{0, 0, 0, 1}, {}, {}};
+    for (int i = f.lightCount; i < f.lightSlots; ++i)
+        lightData_[static_cast<std::size_t>(i)] = LightStd140{{0, 0, 0, 1}, {0, 0, 0, 0}, {0, 0, 0, 1}, {0, 0, -1, 0}, {0, 0, 0, 1}};
     glBindBuffer(GL_UNIFORM_BUFFER, lightBuffer_.id());
     if (f.lightSlots > 0)
         glBufferSubData(GL_UNIFORM_BUFFER, 0,

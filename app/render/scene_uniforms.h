@@ -37,10 +37,15 @@ private:
         float shininess[4]; // n, d
     };
     // std140 layout of shaders/lighting.glsl's Light.
+    // lighting.glsl's Light: position (w 1) or the direction toward the light (w 0), ld and ls
+    // with the spot cone's scale and offset in their w, the spot's axis, and the attenuation as
+    // (c0, c1, c2, k): f = k / max(1, c0 + c1 d + c2 d^2).
     struct LightStd140 {
         float positionEye[4];
         float ld[4];
         float ls[4];
+        float axis[4];
+        float falloff[4];
     };
 
     gl::Buffer lightBuffer_;

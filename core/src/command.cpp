@@ -121,7 +121,7 @@ void AddLightCommand::apply(Scene& scene) {
 }
 
 void AddLightCommand::undo(Scene& scene) {
-    std::erase_if(scene.lights, [&](const PointLight& l) { return l.id == light_.id; });
+    std::erase_if(scene.lights, [&](const Light& l) { return l.id == light_.id; });
 }
 
 Json AddLightCommand::toJson(const std::filesystem::path&) const {
@@ -129,7 +129,7 @@ Json AddLightCommand::toJson(const std::filesystem::path&) const {
 }
 
 void RemoveLightCommand::apply(Scene& scene) {
-    const auto it = std::find_if(scene.lights.begin(), scene.lights.end(), [&](const PointLight& l) { return l.id == id_; });
+    const auto it = std::find_if(scene.lights.begin(), scene.lights.end(), [&](const Light& l) { return l.id == id_; });
     if (it == scene.lights.end()) throw InputError("no light with id \"" + id_ + "\" to remove");
     index_ = static_cast<std::size_t>(it - scene.lights.begin());
     removed_ = *it;

@@ -88,19 +88,51 @@ const Field<Material> kMaterialFields[] = {
     mapFieldOf<MapSlot::Normal>("a tangent-space normal map (MikkTSpace), bm scaling x and y"),
 };
 
-const Field<PointLight> kLightFields[] = {
+const Field<Light> kLightFields[] = {
     {{"position", FieldKind::Vec3, kNoMin, kNoMax, nullptr, "world space"},
-     [](const PointLight& l) { return toJson(l.position); },
-     [](PointLight& l, const Json& v, const Place& p, const FieldSpec& s) { l.position = readVec3Field(v, p, s); }},
+     [](const Light& l) { return toJson(l.position); },
+     [](Light& l, const Json& v, const Place& p, const FieldSpec& s) { l.position = readVec3Field(v, p, s); }},
     {{"ld", FieldKind::Vec3, 0.0f, kMaxIntensity, nullptr, "diffuse intensity, RGB"},
-     [](const PointLight& l) { return toJson(l.ld); },
-     [](PointLight& l, const Json& v, const Place& p, const FieldSpec& s) { l.ld = readVec3Field(v, p, s); }},
+     [](const Light& l) { return toJson(l.ld); },
+     [](Light& l, const Json& v, const Place& p, const FieldSpec& s) { l.ld = readVec3Field(v, p, s); }},
     {{"ls", FieldKind::Vec3, 0.0f, kMaxIntensity, nullptr, "specular intensity, RGB"},
-     [](const PointLight& l) { return toJson(l.ls); },
-     [](PointLight& l, const Json& v, const Place& p, const FieldSpec& s) { l.ls = readVec3Field(v, p, s); }},
+     [](const Light& l) { return toJson(l.ls); },
+     [](Light& l, const Json& v, const Place& p, const FieldSpec& s) { l.ls = readVec3Field(v, p, s); }},
     {{"enabled", FieldKind::Bool, kNoMin, kNoMax, nullptr, "a disabled light adds nothing"},
-     [](const PointLight& l) { return Json(l.enabled); },
-     [](PointLight& l, const Json& v, const Place& p, const FieldSpec&) { l.enabled = readBool(v, p); }},
+     [](const Light& l) { return Json(l.enabled); },
+     [](Light& l, const Json& v, const Place& p, const FieldSpec&) { l.enabled = readBool(v, p); }},
+    {{"kind", FieldKind::Choice, kNoMin, kNoMax, lightKindNames, "point: from position; directional: along direction; spot: a cone"},
+     [](const Light& l) { return text(toString(l.kind)); },
+     [](Light& l, const Json& v, const Place& p, const FieldSpec& s) { l.kind = readChoice<LightKind>(v, p, lightKindFromString, s); }},
+    {{"direction", FieldKind::Vec3, kNoMin, kNoMax, nullptr, "the way a directional or spot light travels (zero: -Y)"},
+     [](const Light& l) { return toJson(l.direction); },
+     [](Light& l, const Json& v, const Place& p, const FieldSpec& s) { l.direction = readVec3Field(v, p, s); }},
+    {{"inner_deg", FieldKind::Number, 0.0f, 90.0f, nullptr, "spot: full intensity within this half-angle"},
+     [](const Light& l) { return Json(l.innerDeg); },
+     [](Light& l, const Json& v, const Place& p, const FieldSpec& s) { l.innerDeg = readNumberField(v, p, s); }},
+    {{"outer_deg", FieldKind::Number, 0.0f, 90.0f, nullptr, "spot: no light beyond this half-angle (at least inner_deg)"},
+     [](const Light& l) { return Json(l.outerDeg); },
+     [](Light& l, const Json& v, const Place& p, const FieldSpec& s) { l.outerDeg = readNumberField(v, p, s); }},
+    {{"headlight", FieldKind::Bool, kNoMin, kNoMax, nullptr, "position and direction in the camera's frame, following it"},
+     [](const Light& l) { return Json(l.headlight); },
+     [](Light& l, const Json& v, const Place& p, const FieldSpec&) { l.headlight = readBool(v, p); }},
+    {{"attenuation", FieldKind::Choice, kNoMin, kNoMax, lightAttenuationNames, "scene: the scene's; else this light's own"},
+     [](const Light& l) { return text(toString(l.attenuation)); },
+     [](Light& l, const Json& v, const Place& p, const FieldSpec& s) {
+         l.attenuation = readChoice<LightAttenuation>(v, p, lightAttenuationFromString, s);
+     }},
+    {{"Fatt", FieldKind::Number, 0.0f, 1.0f, nullptr, "its own constant factor (attenuation constant)"},
+     [](const Light& l) { return Json(l.own.Fatt); },
+     [](Light& l, const Json& v, const Place& p, const FieldSpec& s) { l.own.Fatt = readNumberField(v, p, s); }},
+    {{"c0", FieldKind::Number, 0.0f, 1e6f, nullptr, "its own 1 / (c0 + c1 d + c2 d^2) (attenuation distance)"},
+     [](const Light& l) { return Json(l.own.c0); },
+     [](Light& l, const Json& v, const Place& p, const FieldSpec& s) { l.own.c0 = readNumberField(v, p, s); }},
+    {{"c1", FieldKind::Number, 0.0f, 1e6f, nullptr, "its own linear term"},
+     [](const Light& l) { return Json(l.own.c1); },
+     [](Light& l, const Json& v, const Place& p, const FieldSpec& s) { l.own.c1 = readNumberField(v, p, s); }},
+    {{"c2", FieldKind::Number, 0.0f, 1e6f, nullptr, "its own quadratic term"},
+     [](const Light& l) { return Json(l.own.c2); },
+     [](Light& l, const Json& v, const Place& p, const FieldSpec& s) { l.own.c2 = readNumberField(v, p, s); }},
 };
 
 const Field<Attenuation> kAttenuationFields[] = {
@@ -197,7 +229,7 @@ FieldSection section(std::string_view name, std::span<const Field<T>> fields, co
 } // namespace
 
 std::span<const Field<Material>> materialFields() { return kMaterialFields; }
-std::span<const Field<PointLight>> lightFields() { return kLightFields; }
+std::span<const Field<Light>> lightFields() { return kLightFields; }
 std::span<const Field<Attenuation>> attenuationFields() { return kAttenuationFields; }
 std::span<const Field<Transform>> transformFields() { return kTransformFields; }
 std::span<const Field<Camera>> cameraFields() { return kCameraFields; }
@@ -237,7 +269,7 @@ std::vector<FieldSection> allFieldSections() {
     const Scene defaults = defaultScene();
     return {section("scene", sceneFields(), defaults),
             section("materials.<id>", materialFields(), Material{}),
-            section("lights[]", lightFields(), PointLight{}),
+            section("lights[]", lightFields(), Light{}),
             section("attenuation", attenuationFields(), Attenuation{}),
             section("transform", transformFields(), Transform{}),
             section("camera", cameraFields(), Camera{})};

@@ -89,12 +89,12 @@ glm::vec3 showingDirection(const Scene& scene, const MeshData& mesh) {
     return facing[best] > facing[0] * 1.15 ? directions[best] : threeQuarter;
 }
 
-void moveLightsWithView(std::vector<PointLight>& lights, const Camera& from, const Camera& to) {
+void moveLightsWithView(std::vector<Light>& lights, const Camera& from, const Camera& to) {
     const float fromDistance = glm::length(from.eye - from.target), toDistance = glm::length(to.eye - to.target);
     if (!(fromDistance > 0.0f) || !(toDistance > 0.0f)) return;
     const glm::mat3 fromFrame = viewFrame(from), toFrame = viewFrame(to);
     const float scale = toDistance / fromDistance;
-    for (PointLight& light : lights) {
+    for (Light& light : lights) {
         const glm::vec3 local = glm::transpose(fromFrame) * (light.position - from.target);
         light.position = to.target + toFrame * (local * scale);
     }

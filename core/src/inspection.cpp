@@ -31,7 +31,7 @@ PointInspection inspectPoint(const Scene& scene, std::string_view materialId, gl
     r.view = glm::normalize(eye - P);
     const LightingTerms terms = evaluateLighting(scene, m, P, N, eye);
     r.ambient = terms.ambient;
-    for (const PointLight& light : scene.lights)
+    for (const Light& light : scene.lights)
         if (light.enabled) r.lights.push_back({light.id, evaluateLight(scene, m, light, P, r.normal, r.view)});
     r.total = terms.sum();
     r.shown = shadeReference(scene, m, P, N, eye);
@@ -71,6 +71,7 @@ Json inspectionJson(int x, int y, const PointInspection* inspection, std::string
                           {"N_dot_H", l.terms.NdotH},
                           {"specular_power", l.terms.specularPower},
                           {"fatt", l.terms.fatt},
+                          {"spot", l.terms.spot},
                           {"diffuse", toJson(l.terms.diffuse)},
                           {"specular", toJson(l.terms.specular)}});
     }

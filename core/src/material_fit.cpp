@@ -60,12 +60,12 @@ Prepared3 prepare(const Scene& scene, std::span<const FitSample> samples) {
         q.firstLight = static_cast<int>(p.lights.size());
         const glm::vec3 N = facingNormal(s.position, s.normal, scene.camera.eye);
         const glm::vec3 V = glm::normalize(scene.camera.eye - s.position);
-        for (const PointLight& light : scene.lights) {
+        for (const Light& light : scene.lights) {
             if (!light.enabled) continue;
             const LightTerms t = evaluateLight(plain, unit, light, s.position, N, V);
             if (t.LdotN <= 0.0f) continue;
             q.diffuse += diffuseScale.diffuse * t.diffuse * s.diffuseMap;
-            p.lights.push_back({t.fatt * light.ls, std::max(t.specularCos, 0.0f)});
+            p.lights.push_back({t.fatt * t.spot * light.ls, std::max(t.specularCos, 0.0f)});
         }
         for (int c = 0; c < 3; ++c) {
             const float r = s.reference[c];

@@ -249,15 +249,15 @@ void setLights(Scene& scene, const Segments& s, const Json& value, std::string_v
     if (light.head.empty()) place.fail(quote(path) + ": missing light id");
     const std::size_t index = lightIndex(scene, light.head, place);
     if (!light.hasRest) {
-        PointLight updated = lightFromJson(value, place);
+        Light updated = lightFromJson(value, place);
         if (updated.id != light.head) place.fail("a light's id cannot be changed");
         scene.lights[index] = std::move(updated);
         return;
     }
     if (light.rest == "id") place.fail("a light's id cannot be changed");
-    const Field<PointLight>* f = findField(lightFields(), light.rest);
+    const Field<Light>* f = findField(lightFields(), light.rest);
     if (!f) unknown(path, place);
-    PointLight updated = scene.lights[index];
+    Light updated = scene.lights[index];
     f->set(updated, value, place, f->spec);
     scene.lights[index] = std::move(updated);
 }
@@ -265,10 +265,10 @@ void setLights(Scene& scene, const Segments& s, const Json& value, std::string_v
 Json getLights(const Scene& scene, const Segments& s, std::string_view path, const Place& place) {
     if (!s.hasRest) return toJson(scene.lights);
     const Segments light = split(s.rest);
-    const PointLight& l = scene.lights[lightIndex(scene, light.head, place)];
+    const Light& l = scene.lights[lightIndex(scene, light.head, place)];
     if (!light.hasRest) return toJson(l);
     if (light.rest == "id") return l.id;
-    const Field<PointLight>* f = findField(lightFields(), light.rest);
+    const Field<Light>* f = findField(lightFields(), light.rest);
     if (!f) unknown(path, place);
     return f->get(l);
 }
@@ -352,7 +352,7 @@ void checkPropertyValue(std::string_view path, const Json& value, const Place& p
         }
     } else if (s.head == "lights" && s.hasRest) {
         const std::string id(split(s.rest).head);
-        if (isValidLightId(id) && !scratch.findLight(id)) scratch.lights.push_back(PointLight{id});
+        if (isValidLightId(id) && !scratch.findLight(id)) scratch.lights.push_back(Light{id});
     } else if (s.head == "materials" && s.hasRest) {
         // The id is bracketed, or the rest, or the rest up to a last dot followed by a field's name.
         std::string id;

@@ -35,24 +35,32 @@ LightingTerms evaluateLighting(const Scene& scene, glm::vec3 P, glm::vec3 N, glm
     return evaluateLighting(scene, scene.material(), P, N, eye);
 }
 
-LightTerms evaluateLight(const Scene& scene, const Material& m, const PointLight& light, glm::vec3 P, glm::vec3 unitN,
+LightTerms evaluateLight(const Scene& scene, const Material& m, const Light& light, glm::vec3 P, glm::vec3 unitN,
                          glm::vec3 V) {
     LightTerms t;
     if (!light.enabled) return t;
-    const glm::vec3 toLight = light.position - P;
-    const float distance = glm::length(toLight);
-    if (distance <= 0.0f) return t; // a light inside the surface lights nothing
-    const glm::vec3 L = toLight / distance;
+    glm::vec3 L;
+    float distance = 0.0f;
+    if (light.kind == LightKind::Directional) {
+        L = -lightWorldDirection(light, scene.camera); // toward the light, the same everywhere
+    } else {
+        const glm::vec3 toLight = lightWorldPosition(light, scene.camera) - P;
+        distance = glm::length(toLight);
+        if (distance <= 0.0f) return t; // a light inside the surface lights nothing
+        L = toLight / distance;
+    }
     t.LdotN = glm::dot(unitN, L);
     t.RdotV = glm::dot(2.0f * t.LdotN * unitN - L, V); // R = reflect(-L, N)
     t.NdotH = glm::dot(unitN, glm::normalize(L + V));
     t.specularCos = scene.shading == ShadingModel::BlinnPhong ? t.NdotH : t.RdotV;
     t.specularPower = std::pow(std::max(t.specularCos, 0.0f), m.n);
-    t.fatt = scene.attenuation.factor(distance);
+    t.spot = light.kind == LightKind::Spot ? spotFactor(light, lightWorldDirection(light, scene.camera), -L) : 1.0f;
+    t.fatt = attenuationOf(light, scene.attenuation).factor(distance);
     if (t.LdotN <= 0.0f) return t;
     const LobeScale scale = lobeScale(scene.normalizeEnergy, scene.shading, m.n);
-    t.diffuse = t.fatt * scale.diffuse * m.kd * m.Od * light.ld * t.LdotN;
-    t.specular = t.fatt * scale.specular * m.ks * m.Os * light.ls * t.specularPower;
+    const float f = t.fatt * t.spot; // the light's factor in equation (7)
+    t.diffuse = f * scale.diffuse * m.kd * m.Od * light.ld * t.LdotN;
+    t.specular = f * scale.specular * m.ks * m.Os * light.ls * t.specularPower;
     return t;
 }
 
@@ -62,7 +70,7 @@ LightingTerms evaluateLighting(const Scene& scene, const Material& m, glm::vec3 
 
     LightingTerms terms;
     terms.ambient = m.ka * m.Oa * scene.ambient;
-    for (const PointLight& light : scene.lights) {
+    for (const Light& light : scene.lights) {
         const LightTerms t = evaluateLight(scene, m, light, P, unitN, V);
         terms.diffuse += t.diffuse;
         terms.specular += t.specular;

@@ -37,14 +37,14 @@ glm::mat4 Camera::projection(float aspect) const {
     return glm::perspective(glm::radians(fovYDeg), aspect, near, far);
 }
 
-const PointLight* Scene::findLight(std::string_view id) const {
-    for (const PointLight& light : lights)
+const Light* Scene::findLight(std::string_view id) const {
+    for (const Light& light : lights)
         if (light.id == id) return &light;
     return nullptr;
 }
 
-PointLight* Scene::findLight(std::string_view id) {
-    return const_cast<PointLight*>(std::as_const(*this).findLight(id));
+Light* Scene::findLight(std::string_view id) {
+    return const_cast<Light*>(std::as_const(*this).findLight(id));
 }
 
 std::string Scene::unusedLightId() const {
@@ -95,8 +95,8 @@ int Scene::materialIndex(std::string_view id) const {
 
 Scene defaultScene() {
     Scene scene;
-    scene.lights.push_back(PointLight{"key", {3.0f, 3.0f, 4.0f}, {1.0f, 1.0f, 1.0f}, {1.0f, 1.0f, 1.0f}, true});
-    scene.lights.push_back(PointLight{"fill", {-4.0f, 1.0f, 2.0f}, {0.3f, 0.3f, 0.4f}, {0.2f, 0.2f, 0.2f}, true});
+    scene.lights.push_back(Light{"key", {3.0f, 3.0f, 4.0f}, {1.0f, 1.0f, 1.0f}, {1.0f, 1.0f, 1.0f}, true});
+    scene.lights.push_back(Light{"fill", {-4.0f, 1.0f, 2.0f}, {0.3f, 0.3f, 0.4f}, {0.2f, 0.2f, 0.2f}, true});
     return scene;
 }
 
@@ -144,6 +144,12 @@ constexpr NameTable<DebugView, kDebugViewCount> kViewNames{{{DebugView::Full, "f
                                                             {DebugView::MapNorm, mapSlotInfo(MapSlot::Normal).key}}};
 static_assert(static_cast<int>(DebugView::MapNorm) - static_cast<int>(DebugView::MapKa) + 1 == static_cast<int>(kMapSlotCount),
               "one map view per map slot, in kMapSlots order");
+constexpr NameTable<LightKind, 3> kLightKindNames{
+    {{LightKind::Point, "point"}, {LightKind::Directional, "directional"}, {LightKind::Spot, "spot"}}};
+constexpr NameTable<LightAttenuation, 4> kLightAttenuationNames{{{LightAttenuation::Scene, "scene"},
+                                                                 {LightAttenuation::None, "none"},
+                                                                 {LightAttenuation::Constant, "constant"},
+                                                                 {LightAttenuation::Distance, "distance"}}};
 constexpr NameTable<OutputEncoding, 2> kOutputNames{{{OutputEncoding::Linear, "linear"}, {OutputEncoding::Srgb, "srgb"}}};
 constexpr NameTable<AttenuationMode, 3> kAttenuationNames{{{AttenuationMode::None, "none"},
                                                            {AttenuationMode::Constant, "constant"},
@@ -174,6 +180,8 @@ constexpr auto kShadingNameList = nameColumn(kShadingNames);
 constexpr auto kViewNameList = nameColumn(kViewNames);
 constexpr auto kOutputNameList = nameColumn(kOutputNames);
 constexpr auto kAttenuationNameList = nameColumn(kAttenuationNames);
+constexpr auto kLightKindNameList = nameColumn(kLightKindNames);
+constexpr auto kLightAttenuationNameList = nameColumn(kLightAttenuationNames);
 
 template <typename Enum, std::size_t N>
 std::string namesOf(const NameTable<Enum, N>& table) {
@@ -194,6 +202,25 @@ std::span<const std::string_view> shadingNameList() { return kShadingNameList; }
 std::span<const std::string_view> viewNameList() { return kViewNameList; }
 std::span<const std::string_view> outputNameList() { return kOutputNameList; }
 std::span<const std::string_view> attenuationModeNameList() { return kAttenuationNameList; }
+std::span<const std::string_view> lightKindNameList() { return kLightKindNameList; }
+std::span<const std::string_view> lightAttenuationNameList() { return kLightAttenuationNameList; }
+std::string lightKindNames() { return namesOf(kLightKindNames); }
+std::string lightAttenuationNames() { return namesOf(kLightAttenuationNames); }
+std::string_view toString(LightKind v) { return nameOf(kLightKindNames, v); }
+std::string_view toString(LightAttenuation v) { return nameOf(kLightAttenuationNames, v); }
+std::optional<LightKind> lightKindFromString(std::string_view s) { return valueOf(kLightKindNames, s); }
+std::optional<LightAttenuation> lightAttenuationFromString(std::string_view s) { return valueOf(kLightAttenuationNames, s); }
+
+glm::vec3 lightWorldPosition(const Light& light, const Camera& camera) {
+    if (!light.headlight) return light.position;
+    return glm::vec3(glm::inverse(camera.view()) * glm::vec4(light.position, 1.0f));
+}
+
+glm::vec3 lightWorldDirection(const Light& light, const Camera& camera) {
+    const glm::vec3 d = unitDirection(light.direction);
+    if (!light.headlight) return d;
+    return unitDirection(glm::vec3(glm::inverse(camera.view()) * glm::vec4(d, 0.0f)));
+}
 
 std::optional<MapSlot> mapOfView(DebugView view) {
     const int i = static_cast<int>(view) - static_cast<int>(DebugView::MapKa);

@@ -121,7 +121,7 @@ void makeMapFilesRelative(Json& materials, const std::filesystem::path& baseDir,
     }
 }
 
-Json toJson(const PointLight& light) {
+Json toJson(const Light& light) {
     Json j = fieldsToJson(light, lightFields());
     j["id"] = light.id;
     return j;
@@ -133,10 +133,10 @@ std::string readLightId(const Json& value, const Place& place) {
     return id;
 }
 
-PointLight lightFromJson(const Json& value, const Place& place) {
+Light lightFromJson(const Json& value, const Place& place) {
     requireObject(value, place);
     warnUnknownFields(value, lightFields(), {"id"}, place);
-    PointLight light;
+    Light light;
     const Json* id = member(value, "id");
     if (!id) place.fail("a light needs an \"id\"");
     light.id = readLightId(*id, place / "id");
@@ -269,20 +269,20 @@ MaterialMap materialsFromJson(const Json& value, const Place& place, const Mater
     return materials;
 }
 
-Json toJson(const std::vector<PointLight>& lights) {
+Json toJson(const std::vector<Light>& lights) {
     Json j = Json::array();
-    for (const PointLight& light : lights) j.push_back(toJson(light));
+    for (const Light& light : lights) j.push_back(toJson(light));
     return j;
 }
 
-std::vector<PointLight> lightsFromJson(const Json& value, const Place& place) {
+std::vector<Light> lightsFromJson(const Json& value, const Place& place) {
     requireArray(value, place);
     if (value.size() > static_cast<std::size_t>(kMaxLights))
         place.fail(std::to_string(value.size()) + " lights, more than the maximum of " + std::to_string(kMaxLights));
-    std::vector<PointLight> lights;
+    std::vector<Light> lights;
     std::set<std::string> ids;
     for (std::size_t i = 0; i < value.size(); ++i) {
-        PointLight light = lightFromJson(value[i], place[i]);
+        Light light = lightFromJson(value[i], place[i]);
         if (!ids.insert(light.id).second) (place[i] / "id").fail("duplicate light id " + quote(light.id));
         lights.push_back(std::move(light));
     }

@@ -17,7 +17,7 @@ using namespace phong;
 // A scene of the size a real asset gives: eight lights.
 Scene benchScene() {
     Scene scene = defaultScene();
-    for (int i = static_cast<int>(scene.lights.size()); i < 8; ++i) scene.lights.push_back(PointLight{"l" + std::to_string(i)});
+    for (int i = static_cast<int>(scene.lights.size()); i < 8; ++i) scene.lights.push_back(Light{"l" + std::to_string(i)});
     return scene;
 }
 

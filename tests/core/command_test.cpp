@@ -99,10 +99,10 @@ TEST(SetProperty, MergesADragIntoOneStep) {
 TEST(Lights, AddAndRemoveUndoToTheSameOrder) {
     Scene scene = defaultScene();
     const Scene original = scene;
-    AddLightCommand add(PointLight{"rim", {0, 5, 0}});
+    AddLightCommand add(Light{"rim", {0, 5, 0}});
     add.apply(scene);
     ASSERT_NE(scene.findLight("rim"), nullptr);
-    EXPECT_THROW(AddLightCommand(PointLight{"rim"}).apply(scene), InputError); // ids are unique
+    EXPECT_THROW(AddLightCommand(Light{"rim"}).apply(scene), InputError); // ids are unique
     add.undo(scene);
     EXPECT_EQ(scene, original);
 
@@ -125,9 +125,9 @@ TEST(Lights, AddAndRemoveUndoToTheSameOrder) {
 TEST(Lights, TheMaximumIsEnforcedWithAClearMessage) {
     Scene scene;
     scene.lights.clear();
-    for (int i = 0; i < kMaxLights; ++i) AddLightCommand(PointLight{"l" + std::to_string(i)}).apply(scene);
+    for (int i = 0; i < kMaxLights; ++i) AddLightCommand(Light{"l" + std::to_string(i)}).apply(scene);
     try {
-        AddLightCommand(PointLight{"one-too-many"}).apply(scene);
+        AddLightCommand(Light{"one-too-many"}).apply(scene);
         FAIL();
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("maximum of 64"), std::string::npos);
@@ -188,7 +188,7 @@ TEST(Document, RecordsEditsDragsUndoRedoAndSnapshotsAsSessionEvents) {
     for (double v : {0.2, 0.3, 0.4}) doc.execute(set("materials.default.kd", v), EditMode::Continue);
     doc.endEdit();
     now = 102.5;
-    doc.execute(std::make_unique<AddLightCommand>(PointLight{"rim"}));
+    doc.execute(std::make_unique<AddLightCommand>(Light{"rim"}));
     doc.undo();
     doc.redo();
     doc.addSnapshot("after-rim");

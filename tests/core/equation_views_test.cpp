@@ -143,8 +143,8 @@ TEST(EnergyNormalisation, ScalesTheLobesAsDocumentedAndIsASceneSetting) {
 
 TEST(Inspection, TheTermsAddUpToTheTotalAndALightBehindAddsNothing) {
     Scene scene = defaultScene();
-    scene.lights.push_back(PointLight{"behind", {0.0f, 0.0f, -3.0f}, {1, 1, 1}, {1, 1, 1}, true});
-    scene.lights.push_back(PointLight{"off", {0.0f, 3.0f, 3.0f}, {1, 1, 1}, {1, 1, 1}, false});
+    scene.lights.push_back(Light{"behind", {0.0f, 0.0f, -3.0f}, {1, 1, 1}, {1, 1, 1}, true});
+    scene.lights.push_back(Light{"off", {0.0f, 3.0f, 3.0f}, {1, 1, 1}, {1, 1, 1}, false});
     const glm::vec3 P(0.0f, 0.0f, 1.0f), N(0.0f, 0.0f, 2.0f); // N need not be unit
     const PointInspection r = inspectPoint(scene, "default", P, N);
     ASSERT_EQ(r.lights.size(), 3u); // the enabled ones only
@@ -156,7 +156,7 @@ TEST(Inspection, TheTermsAddUpToTheTotalAndALightBehindAddsNothing) {
     for (const LightInspection& l : r.lights) sum += l.terms.diffuse + l.terms.specular;
     EXPECT_NEAR(glm::length(sum - r.total), 0.0f, 1e-6f);
     // Each light's numbers, from the definitions.
-    const PointLight& key = scene.lights[0];
+    const Light& key = scene.lights[0];
     const glm::vec3 L = glm::normalize(key.position - P), V = glm::normalize(scene.camera.eye - P), n(0, 0, 1);
     const glm::vec3 R = 2.0f * glm::dot(n, L) * n - L;
     EXPECT_NEAR(r.lights[0].terms.LdotN, glm::dot(L, n), 1e-6f);

@@ -15,7 +15,7 @@ Scene oneLightScene(glm::vec3 lightPosition) {
     Scene s;
     s.material() = Material{"Test", {1, 1, 1}, {1, 0.5f, 0.25f}, {1, 1, 1}, 0.1f, 0.8f, 0.5f, 2.0f, 1.0f, {}};
     s.ambient = {0.2f, 0.2f, 0.2f};
-    s.lights = {PointLight{"l", lightPosition, {1, 1, 1}, {1, 1, 1}, true}};
+    s.lights = {Light{"l", lightPosition, {1, 1, 1}, {1, 1, 1}, true}};
     return s;
 }
 
@@ -102,7 +102,7 @@ TEST(Reference, AttenuationModes) {
 
 TEST(Reference, DistanceAttenuationIsPerLight) {
     Scene s = oneLightScene({0, 0, 2});
-    s.lights.push_back(PointLight{"far", {0, 0, 4}, {1, 1, 1}, {0, 0, 0}, true});
+    s.lights.push_back(Light{"far", {0, 0, 4}, {1, 1, 1}, {0, 0, 0}, true});
     s.attenuation = {AttenuationMode::Distance, 1.0f, 0.0f, 0.0f, 1.0f};
     s.material().ks = 0.0f;
     const LightingTerms t = evaluateLighting(s, P, N, {0, 0, 5});
@@ -178,4 +178,74 @@ TEST(Reference, NeverProducesNanOrInfForAcceptedValues) {
     s.lights[0].position = P; // a light exactly at the surface point
     const glm::vec3 c = evaluateLighting(s, P, N, {0, 0, 1}).sum();
     EXPECT_TRUE(std::isfinite(c.r));
+}
+
+TEST(Reference, ADirectionalLightLightsAlongItsDirectionWithNoFalloff) {
+    Scene s = oneLightScene({0, 0, 0});
+    s.lights[0].kind = LightKind::Directional;
+    s.lights[0].direction = {0, 0, -5}; // straight down onto the +z surface, any length
+    s.attenuation = {AttenuationMode::Distance, 1.0f, 0.0f, 0.0f, 1.0f};
+    const LightTerms t = evaluateLight(s, s.material(), s.lights[0], P, N, {0, 0, 1});
+    EXPECT_FLOAT_EQ(t.LdotN, 1.0f);
+    EXPECT_FLOAT_EQ(t.fatt, 1.0f) << "no distance to fall off with";
+    EXPECT_FLOAT_EQ(t.spot, 1.0f);
+    // The same at any point of the surface, unlike a point light.
+    const LightTerms far = evaluateLight(s, s.material(), s.lights[0], {40, -30, 0}, N, {0, 0, 1});
+    EXPECT_FLOAT_EQ(far.LdotN, 1.0f);
+    // A zero direction is -Y: grazing the +z surface, so no diffuse.
+    s.lights[0].direction = {0, 0, 0};
+    EXPECT_NEAR(evaluateLight(s, s.material(), s.lights[0], P, N, {0, 0, 1}).LdotN, 0.0f, kEps);
+}
+
+TEST(Reference, ASpotFallsOffAsTheSquareOfItsLinearRampBetweenTheCones) {
+    Light spot("s", {0, 0, 1});
+    spot.kind = LightKind::Spot;
+    spot.direction = {0, 0, -1};
+    spot.innerDeg = 10.0f;
+    spot.outerDeg = 30.0f;
+    const float kDegrees = 3.14159265358979f / 180.0f;
+    const auto at = [&](float deg) { return spotFactor(spot, {0, 0, -1}, {std::sin(deg * kDegrees), 0.0f, -std::cos(deg * kDegrees)}); };
+    EXPECT_FLOAT_EQ(at(0.0f), 1.0f);
+    EXPECT_FLOAT_EQ(at(10.0f), 1.0f);
+    EXPECT_FLOAT_EQ(at(30.0f), 0.0f);
+    EXPECT_FLOAT_EQ(at(45.0f), 0.0f);
+    const float t = (std::cos(20.0f * kDegrees) - std::cos(30.0f * kDegrees)) / (std::cos(10.0f * kDegrees) - std::cos(30.0f * kDegrees));
+    EXPECT_NEAR(at(20.0f), t * t, 1e-5f);
+    // An outer cone inside the inner one is the inner one; point lights have no cone.
+    spot.outerDeg = 5.0f;
+    EXPECT_FLOAT_EQ(at(9.0f), 1.0f);
+    EXPECT_FLOAT_EQ(at(11.0f), 0.0f);
+    spot.kind = LightKind::Point;
+    EXPECT_FLOAT_EQ(at(80.0f), 1.0f);
+    // In equation (7): f_l = fatt spot.
+    Scene s = oneLightScene({0, 0, 1});
+    s.lights[0] = spot;
+    s.lights[0].kind = LightKind::Spot;
+    s.lights[0].outerDeg = 30.0f;
+    const glm::vec3 point{std::tan(20.0f * kDegrees), 0.0f, 0.0f};
+    const LightTerms lit = evaluateLight(s, s.material(), s.lights[0], point, N, {0, 0, 1});
+    EXPECT_NEAR(lit.spot, t * t, 1e-5f);
+    EXPECT_NEAR(lit.diffuse.r, lit.spot * lit.fatt * 0.8f * lit.LdotN, 1e-5f);
+}
+
+TEST(Reference, ALightsOwnAttenuationReplacesTheScenesAndAHeadlightFollowsTheCamera) {
+    Scene s = oneLightScene({0, 0, 2});
+    s.attenuation = {AttenuationMode::Constant, 0.5f};
+    EXPECT_FLOAT_EQ(evaluateLight(s, s.material(), s.lights[0], P, N, {0, 0, 1}).fatt, 0.5f) << "the scene's";
+    s.lights[0].attenuation = LightAttenuation::Distance;
+    s.lights[0].own.c0 = 0.0f, s.lights[0].own.c1 = 0.0f, s.lights[0].own.c2 = 1.0f;
+    EXPECT_FLOAT_EQ(evaluateLight(s, s.material(), s.lights[0], P, N, {0, 0, 1}).fatt, 0.25f) << "its own 1/d^2";
+    s.lights[0].attenuation = LightAttenuation::None;
+    EXPECT_FLOAT_EQ(evaluateLight(s, s.material(), s.lights[0], P, N, {0, 0, 1}).fatt, 1.0f);
+    // A headlight at the camera's origin is at the eye, wherever the camera goes.
+    Light head("h", {0, 0, 0});
+    head.headlight = true;
+    Camera camera;
+    camera.eye = {3, 4, 5};
+    camera.target = {0, 0, 0};
+    expectNear(lightWorldPosition(head, camera), camera.eye, 1e-5f);
+    head.direction = {0, 0, -1}; // the camera's view direction
+    expectNear(lightWorldDirection(head, camera), glm::normalize(camera.target - camera.eye), 1e-5f);
+    head.headlight = false;
+    expectNear(lightWorldPosition(head, camera), {0, 0, 0});
 }

@@ -69,7 +69,7 @@ TEST(Session, EveryEventKindReplaysToTheSameSceneAsDirectEdits) {
 
     Scene direct = session.scene;
     direct.material().kd = 0.7f;
-    direct.lights.push_back(PointLight{"rim", {0, 3, -2}, {0.5f, 0.5f, 0.5f}, {1, 1, 1}, false});
+    direct.lights.push_back(Light{"rim", {0, 3, -2}, {0.5f, 0.5f, 0.5f}, {1, 1, 1}, false});
     direct.lights.erase(direct.lights.begin());
     direct.material() = builtinMaterials()[4];
     direct.model.objPath = (dir / "tri.obj").lexically_normal().string();

@@ -29,9 +29,9 @@ Scene planeScene() {
     s.camera = Camera{{0.1f, -0.05f, 1.6f}, {0.0f, 0.0f, 0.0f}, {0, 1, 0}, 70.0f, 0.1f, 10.0f};
     s.material() = Material{"Test", {0.9f, 0.9f, 1.0f}, {0.2f, 0.6f, 0.9f}, {1.0f, 0.9f, 0.8f}, 0.3f, 0.7f, 0.6f, 24.0f, 1.0f, {}};
     s.ambient = {0.3f, 0.25f, 0.2f};
-    s.lights = {PointLight{"near", {0.25f, 0.2f, 0.45f}, {0.9f, 0.8f, 0.7f}, {1.0f, 1.0f, 1.0f}, true},
-                PointLight{"side", {-0.8f, -0.3f, 0.3f}, {0.3f, 0.3f, 0.5f}, {0.4f, 0.4f, 0.6f}, true},
-                PointLight{"off", {0.0f, 0.0f, 0.3f}, {5.0f, 5.0f, 5.0f}, {5.0f, 5.0f, 5.0f}, false}};
+    s.lights = {Light{"near", {0.25f, 0.2f, 0.45f}, {0.9f, 0.8f, 0.7f}, {1.0f, 1.0f, 1.0f}, true},
+                Light{"side", {-0.8f, -0.3f, 0.3f}, {0.3f, 0.3f, 0.5f}, {0.4f, 0.4f, 0.6f}, true},
+                Light{"off", {0.0f, 0.0f, 0.3f}, {5.0f, 5.0f, 5.0f}, {5.0f, 5.0f, 5.0f}, false}};
     return s;
 }
 
@@ -109,6 +109,63 @@ protected:
 
 } // namespace
 
+// Each kind of light on the plane against the reference (light.h): a directional light (no
+// distance falloff, even with the scene's 1/d^2), a spot whose cone edge crosses the plane (the
+// falloff between its half-angles), a light with its own attenuation beside one with the scene's,
+// and a headlight given in the camera's frame.
+TEST_P(Analytic, EachKindOfLightLightsThePlaneAsTheReferenceSays) {
+    Light sun("sun", {0, 0, 0}, {0.7f, 0.6f, 0.5f}, {0.8f, 0.8f, 0.8f});
+    sun.kind = LightKind::Directional;
+    sun.direction = {-0.3f, 0.2f, -1.0f};
+    Light spot("spot", {0.2f, -0.1f, 0.8f}, {1.0f, 0.9f, 0.8f}, {1, 1, 1});
+    spot.kind = LightKind::Spot;
+    spot.direction = {-0.1f, 0.05f, -1.0f};
+    spot.innerDeg = 15.0f;
+    spot.outerDeg = 32.0f;
+    Light own("own", {-0.5f, 0.4f, 0.5f}, {0.8f, 0.5f, 0.3f}, {0.6f, 0.6f, 0.6f});
+    own.attenuation = LightAttenuation::Distance;
+    own.own.c0 = 0.5f, own.own.c1 = 0.0f, own.own.c2 = 4.0f;
+    Light head("head", {0.3f, 0.2f, 0.0f}, {0.6f, 0.6f, 0.7f}, {0.7f, 0.7f, 0.7f});
+    head.headlight = true;
+    head.kind = LightKind::Spot;
+    head.direction = {0.0f, 0.0f, -1.0f};
+    head.innerDeg = 10.0f, head.outerDeg = 25.0f;
+    const std::vector<std::vector<Light>> rigs = {{sun}, {spot}, {own, planeScene().lights[0]}, {head}, {sun, spot, own, head}};
+    int index = 0;
+    for (const std::vector<Light>& lights : rigs) {
+        for (const Attenuation& attenuation : {Attenuation{AttenuationMode::None}, Attenuation{AttenuationMode::Distance, 1.0f, 0.0f, 0.0f, 1.0f},
+                                               Attenuation{AttenuationMode::Constant, 0.5f}}) {
+            for (const ShadingModel shading : {ShadingModel::Phong, ShadingModel::BlinnPhong}) {
+                Scene scene = planeScene();
+                scene.lights = lights;
+                scene.attenuation = attenuation;
+                scene.shading = shading;
+                int compared = 0;
+                EXPECT_EQ(compareWithReference(scene, render(scene), &compared), "")
+                    << "lights #" << index << ", attenuation " << toString(attenuation.mode) << ", " << toString(shading);
+                EXPECT_GT(compared, kSize * kSize / 3);
+            }
+        }
+        ++index;
+    }
+    // The spot's cone is on the plane: lit inside, dark outside (ambient only).
+    Scene spotOnly = planeScene();
+    spotOnly.lights = {spot};
+    spotOnly.view = DebugView::Diffuse;
+    const Image image = render(spotOnly);
+    int dark = 0, lit = 0;
+    for (std::size_t i = 0; i < image.rgb.size(); i += 3) (image.rgb[i] + image.rgb[i + 1] + image.rgb[i + 2] == 0 ? dark : lit)++;
+    EXPECT_GT(dark, kSize * kSize / 10);
+    EXPECT_GT(lit, kSize * kSize / 10);
+    // A headlight follows the camera: moved with it, the image is the same one turned.
+    Scene a = planeScene(), b = planeScene();
+    a.lights = b.lights = {head};
+    b.camera.eye = {0.1f, -0.05f, 1.2f};
+    EXPECT_NE(render(a).rgb, render(b).rgb);
+    int compared = 0;
+    EXPECT_EQ(compareWithReference(b, render(b), &compared), "") << "the headlight after the camera moved";
+}
+
 TEST_P(Analytic, EveryPixelOfALitPlaneMatchesTheReference) {
     const std::vector<Attenuation> attenuations = {
         {AttenuationMode::None},
@@ -159,7 +216,7 @@ TEST_P(Analytic, AHighlightInsideATriangleShowsInPhongAndIsMissingInGouraud) {
     renderer->setMesh(makeSphere(5, 3), glm::mat4(1.0f));
     Scene scene;
     scene.camera = Camera{{0, 0, 4}, {0, 0, 0}, {0, 1, 0}, 40.0f, 0.1f, 10.0f};
-    scene.lights = {PointLight{"key", {0, 0, 6}, {1, 1, 1}, {1, 1, 1}, true}};
+    scene.lights = {Light{"key", {0, 0, 6}, {1, 1, 1}, {1, 1, 1}, true}};
     scene.material().ks = 1.0f;
     scene.material().n = 60.0f;
     scene.view = DebugView::Specular;
@@ -188,7 +245,7 @@ TEST_P(Analytic, MaterialAndLightEditsRecompileNothing) {
     }
     EXPECT_EQ(renderer->programsCompiled(), compiled);
     // A new light count or shading model compiles once, then never again.
-    scene.lights.push_back(PointLight{"extra", {0, 0, 1}});
+    scene.lights.push_back(Light{"extra", {0, 0, 1}});
     render(scene);
     scene.shading = ShadingModel::Gouraud;
     render(scene);
@@ -216,7 +273,7 @@ TEST_P(Analytic, EveryLightCountMatchesTheReferenceAndCompilesOnlyAtPowersOfTwo)
     const std::size_t before = renderer->programsCompiled();
     for (int count = 1; count <= 9; ++count) {
         const float a = 0.7f * static_cast<float>(count);
-        scene.lights.push_back(PointLight{"l" + std::to_string(count), {0.6f * std::cos(a), 0.5f * std::sin(a), 0.35f + 0.05f * static_cast<float>(count)},
+        scene.lights.push_back(Light{"l" + std::to_string(count), {0.6f * std::cos(a), 0.5f * std::sin(a), 0.35f + 0.05f * static_cast<float>(count)},
                                           {0.12f, 0.06f + 0.01f * static_cast<float>(count), 0.1f}, {0.15f, 0.1f, 0.05f * static_cast<float>(count)}, true});
         int compared = 0;
         EXPECT_EQ(compareWithReference(scene, render(scene), &compared), "") << count << " lights";

@@ -43,7 +43,7 @@ Scene variedLights() {
     s.output = OutputEncoding::Srgb;
     s.attenuation.mode = AttenuationMode::Distance;
     s.attenuation.c0 = 0.2f, s.attenuation.c2 = 0.05f;
-    s.lights.push_back(PointLight{"behind", {0.5f, -0.5f, -3.0f}, {0.6f, 0.6f, 1.0f}, {1, 1, 1}, true});
+    s.lights.push_back(Light{"behind", {0.5f, -0.5f, -3.0f}, {0.6f, 0.6f, 1.0f}, {1, 1, 1}, true});
     s.material().n = 200.0f;
     return s;
 }
@@ -94,7 +94,7 @@ Checked inspectEverywhere(HeadlessGpu& gpu, const Scene& scene) {
                 EXPECT_NEAR(sum, j["total"][ch].get<double>(), 1e-5);
             }
             EXPECT_EQ(j["lights"].size(), static_cast<std::size_t>(std::count_if(
-                                                scene.lights.begin(), scene.lights.end(), [](const PointLight& l) { return l.enabled; })));
+                                                scene.lights.begin(), scene.lights.end(), [](const Light& l) { return l.enabled; })));
         }
     return c;
 }

@@ -145,7 +145,7 @@ TEST_F(Viewport, TheCostModelTakesTheForwardPathForFewLightsOnALargeImageOnly) {
     renderer->draw(scene, large.renderTarget(), DrawOptions{});
     EXPECT_FALSE(renderer->lastDrawDeferred());
     scene.lights = defaultScene().lights;
-    scene.lights.push_back(PointLight{"third", {0, 3, 3}, {0.2f, 0.2f, 0.2f}, {0.2f, 0.2f, 0.2f}, true});
+    scene.lights.push_back(Light{"third", {0, 3, 3}, {0.2f, 0.2f, 0.2f}, {0.2f, 0.2f, 0.2f}, true});
     renderer->draw(scene, large.renderTarget(), DrawOptions{});
     EXPECT_TRUE(renderer->lastDrawDeferred());
 }
@@ -160,7 +160,7 @@ TEST_F(Viewport, IdleTimeCompilesTheProgramsOneLightMoreOrLessWillNeed) {
     EXPECT_EQ(renderer->programsCompiled(), before + 2);
     for (const int count : {3, 1}) { // either step now draws without compiling
         Scene changed = scene;
-        changed.lights.resize(static_cast<std::size_t>(count), PointLight{"extra", {1, 2, 3}});
+        changed.lights.resize(static_cast<std::size_t>(count), Light{"extra", {1, 2, 3}});
         renderer->draw(changed, target.renderTarget(), DrawOptions{});
     }
     EXPECT_EQ(renderer->programsCompiled(), before + 2);

@@ -88,7 +88,7 @@ TEST_F(EditorUiTest, AddingAndRemovingALight) {
 
 TEST_F(EditorUiTest, AddingBeyondTheMaximumIsRefusedWithAMessage) {
     Scene full = h().scene();
-    for (int i = static_cast<int>(full.lights.size()); i < kMaxLights; ++i) full.lights.push_back(PointLight{"x" + std::to_string(i)});
+    for (int i = static_cast<int>(full.lights.size()); i < kMaxLights; ++i) full.lights.push_back(Light{"x" + std::to_string(i)});
     h().context().document.reset(full);
     h().frame(2);
     const std::size_t messagesBefore = h().context().messages.size();
@@ -97,7 +97,7 @@ TEST_F(EditorUiTest, AddingBeyondTheMaximumIsRefusedWithAMessage) {
     // An enabled button would have tried the command, which the core refuses with a message.
     EXPECT_EQ(h().context().messages.size(), messagesBefore) << h().context().messages.back().text;
     EXPECT_EQ(h().context().document.history().size(), 0u);
-    EXPECT_FALSE(h().context().execute(std::make_unique<AddLightCommand>(PointLight{"extra"})));
+    EXPECT_FALSE(h().context().execute(std::make_unique<AddLightCommand>(Light{"extra"})));
     ASSERT_FALSE(h().context().messages.empty());
     EXPECT_NE(h().context().messages.back().text.find("maximum of 64"), std::string::npos);
 }
@@ -176,10 +176,10 @@ TEST_F(EditorUiTest, ShiftDragMovesTheModel) {
 
 TEST_F(EditorUiTest, ALightMarkerCanBePickedAndDragged) {
     h().click("lights.add");
-    const PointLight added = h().scene().lights.back();
+    const Light added = h().scene().lights.back();
     const ImVec2 marker = screenPosition(h().scene(), added.position, h().context().viewportRect);
     h().drag(marker, ImVec2(marker.x - 100, marker.y + 40));
-    const PointLight* moved = h().scene().findLight(added.id);
+    const Light* moved = h().scene().findLight(added.id);
     ASSERT_NE(moved, nullptr);
     EXPECT_LT(moved->position.x, added.position.x - 0.1f);
     EXPECT_EQ(h().scene().camera, starterScene().camera); // the light moved, not the camera
@@ -188,7 +188,7 @@ TEST_F(EditorUiTest, ALightMarkerCanBePickedAndDragged) {
 TEST_F(EditorUiTest, ANearLightIsPickedAnywhereOnItsDiscAndHighlightedUnderTheMouse) {
     // A light just in front of the camera: its marker is drawn as a large disc.
     const Camera& cam = h().scene().camera;
-    PointLight near{"near", cam.eye + glm::normalize(cam.target - cam.eye) * 0.5f, {1, 1, 1}, {1, 1, 1}, true};
+    Light near{"near", cam.eye + glm::normalize(cam.target - cam.eye) * 0.5f, {1, 1, 1}, {1, 1, 1}, true};
     h().context().execute(std::make_unique<AddLightCommand>(near));
     h().frame();
     const UiRect& r = h().context().viewportRect;
@@ -585,7 +585,7 @@ TEST_F(EditorUiTest, AtEverySizeTheModelAndTheLightsAreInViewAndNoPanelCoversThe
             EXPECT_LE(window->Rect().Max.y, size.y + 0.5f) << window->Name;
         }
         // The starting lights are on screen, to be seen and dragged.
-        for (const PointLight& light : h().scene().lights) {
+        for (const Light& light : h().scene().lights) {
             const ImVec2 marker = screenPosition(h().scene(), light.position, r);
             EXPECT_TRUE(r.contains(marker)) << light.id << " at " << marker.x << "," << marker.y << " in " << r.x << "," << r.y << " " << r.w << "x" << r.h;
         }

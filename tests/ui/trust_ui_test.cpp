@@ -196,7 +196,7 @@ TEST_F(TrustUiTest, EscapeClosesAColourPicker) {
 TEST_F(TrustUiTest, AddedLightsArePlacedApartAndADragMovesTheSelectedOneWhereMarkersOverlap) {
     h().show(PanelId::Lighting);
     for (int i = 0; i < 3; ++i) h().click("lights.add");
-    const std::vector<PointLight>& lights = c().document.scene().lights;
+    const std::vector<Light>& lights = c().document.scene().lights;
     ASSERT_EQ(lights.size(), 5u);
     const float distance = glm::length(c().document.scene().camera.eye - c().document.scene().camera.target);
     for (std::size_t a = 2; a < lights.size(); ++a)

@@ -59,7 +59,7 @@ private:
 
 class AddLightCommand final : public Command {
 public:
-    explicit AddLightCommand(PointLight light) : light_(std::move(light)) {}
+    explicit AddLightCommand(Light light) : light_(std::move(light)) {}
     void apply(Scene& scene) override;
     void undo(Scene& scene) override;
     Json toJson(const std::filesystem::path& baseDir) const override;
@@ -67,7 +67,7 @@ public:
     std::unique_ptr<Command> clone() const override { return std::make_unique<AddLightCommand>(*this); }
 
 private:
-    PointLight light_;
+    Light light_;
 };
 
 class RemoveLightCommand final : public Command {
@@ -81,7 +81,7 @@ public:
 
 private:
     std::string id_;
-    PointLight removed_;
+    Light removed_;
     std::size_t index_ = 0;
 };
 

@@ -47,7 +47,7 @@ struct Field {
 
 // The fields of each part of a scene, in the order files write them.
 std::span<const Field<Material>> materialFields();
-std::span<const Field<PointLight>> lightFields(); // all but "id", which is the light's key
+std::span<const Field<Light>> lightFields(); // all but "id", which is the light's key
 std::span<const Field<Attenuation>> attenuationFields();
 std::span<const Field<Transform>> transformFields();
 std::span<const Field<Camera>> cameraFields();

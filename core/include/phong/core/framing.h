@@ -54,7 +54,7 @@ glm::vec3 showingDirection(const Scene& scene, const MeshData& mesh);
 
 // Moves the lights with the view: each keeps its place relative to the camera, the distances
 // scaled by the ratio of the eye-to-target distances, so lights in view stay in view.
-void moveLightsWithView(std::vector<PointLight>& lights, const Camera& from, const Camera& to);
+void moveLightsWithView(std::vector<Light>& lights, const Camera& from, const Camera& to);
 
 // What opening a model, File > New and --render do to a scene for its model: the camera frames
 // the model from showingDirection() at `aspect`, and the lights move with the view. One function,

@@ -36,12 +36,13 @@ struct LightTerms {
     float NdotH = 0.0f;
     float specularCos = 0.0f;
     float specularPower = 0.0f;
-    float fatt = 0.0f;
+    float fatt = 0.0f; // the light's attenuation at the point (1 for a directional light); f_l = fatt spot
+    float spot = 1.0f; // the spot factor (light.h, spotFactor): 1 for point and directional lights
     glm::vec3 diffuse{0.0f};
     glm::vec3 specular{0.0f};
 };
 // `unitN` is the unit normal already turned toward the viewer, `V` the unit direction to the eye.
-LightTerms evaluateLight(const Scene& scene, const Material& material, const PointLight& light, glm::vec3 P,
+LightTerms evaluateLight(const Scene& scene, const Material& material, const Light& light, glm::vec3 P,
                          glm::vec3 unitN, glm::vec3 V);
 // The normal turned toward the viewer at `eye` (lighting is two-sided), unit length.
 glm::vec3 facingNormal(glm::vec3 P, glm::vec3 N, glm::vec3 eye);

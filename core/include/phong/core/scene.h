@@ -65,6 +65,11 @@ struct Camera {
     bool operator==(const Camera&) const = default;
 };
 
+// A light's position and unit direction in the world: as given, or, for a headlight, from the
+// camera's frame (x right, y up, looking down -z) through the inverse of camera.view().
+glm::vec3 lightWorldPosition(const Light& light, const Camera& camera);
+glm::vec3 lightWorldDirection(const Light& light, const Camera& camera);
+
 // The material every part falls back to, and the one a primitive and a version-1 scene use.
 inline constexpr std::string_view kDefaultMaterialId = "default";
 
@@ -117,7 +122,7 @@ struct Scene {
     PartAssignment assign;
     glm::vec3 ambient{0.2f, 0.2f, 0.2f}; // la, the ambient intensity (RGB, >= 0)
     Attenuation attenuation;
-    std::vector<PointLight> lights;
+    std::vector<Light> lights;
     ShadingModel shading = ShadingModel::Phong;
     DebugView view = DebugView::Full;
     OutputEncoding output = OutputEncoding::Linear;
@@ -126,8 +131,8 @@ struct Scene {
     bool normalizeEnergy = false;
     glm::vec3 background{0.1f, 0.1f, 0.12f};
 
-    const PointLight* findLight(std::string_view id) const;
-    PointLight* findLight(std::string_view id);
+    const Light* findLight(std::string_view id) const;
+    Light* findLight(std::string_view id);
     // An id not yet used in this scene ("light1", "light2", ...).
     std::string unusedLightId() const;
 
@@ -180,5 +185,13 @@ std::span<const std::string_view> shadingNameList();
 std::span<const std::string_view> viewNameList();
 std::span<const std::string_view> outputNameList();
 std::span<const std::string_view> attenuationModeNameList();
+std::span<const std::string_view> lightKindNameList();
+std::span<const std::string_view> lightAttenuationNameList();
+std::string lightKindNames();
+std::string lightAttenuationNames();
+std::string_view toString(LightKind);
+std::string_view toString(LightAttenuation);
+std::optional<LightKind> lightKindFromString(std::string_view);
+std::optional<LightAttenuation> lightAttenuationFromString(std::string_view);
 
 } // namespace phong

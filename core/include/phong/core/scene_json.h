@@ -27,11 +27,11 @@ Json toJson(const MaterialMap& materials);
 // ids of `defaults` stay. At least one and at most kMaxMaterials materials.
 MaterialMap materialsFromJson(const Json& value, const Place& place, const MaterialMap& defaults = {});
 
-Json toJson(const PointLight& light);
-PointLight lightFromJson(const Json& value, const Place& place);
+Json toJson(const Light& light);
+Light lightFromJson(const Json& value, const Place& place);
 std::string readLightId(const Json& value, const Place& place);
-Json toJson(const std::vector<PointLight>& lights);
-std::vector<PointLight> lightsFromJson(const Json& value, const Place& place); // ids unique, at most kMaxLights
+Json toJson(const std::vector<Light>& lights);
+std::vector<Light> lightsFromJson(const Json& value, const Place& place); // ids unique, at most kMaxLights
 
 Json toJson(const Attenuation& attenuation);
 Attenuation attenuationFromJson(const Json& value, const Place& place, const Attenuation& defaults = {});
