@@ -63,7 +63,7 @@ TEST_P(ReplayGolden, MatchesItsGoldens) {
 
 INSTANTIATE_TEST_SUITE_P(EveryEventKind, ReplayGolden,
                          ::testing::Values("lights", "material", "attenuation", "presets_undo", "shading_views", "models",
-                                           "materials_v2", "mtl_round_trip"));
+                                           "materials_v2", "mtl_round_trip", "light_kinds"));
 
 TEST_F(Replay, AChangedRenderIsAMismatchWithADiffImage) {
     TempDir out, goldens;
