@@ -19,7 +19,8 @@ struct CommandLine {
     std::string file;
     bool headless = false;
     std::vector<std::string> presets;
-    std::string replay, out, size = "512x512", expect, model, primitive = "sphere", shaderDir, screenshot, camera, windowSize, frameLog;
+    std::string replay, out, size = "512x512", expect, model, primitive = "sphere", shaderDir, screenshot, camera, windowSize, frameLog,
+        lightsRig;
     std::string inspect, compare, shading = "phong", reference, mask, sceneSession, material;
     bool render = false, bench = false, viewport = false, forward = false, quiet = false, markers = false, fresh = false;
     bool lobe = false, normalizeEnergy = false, fit = false, sizeGiven = false, materialGiven = false, inspectGiven = false;
@@ -53,6 +54,7 @@ bool outputOverwritesAnInput(const CommandLine& c) {
     std::vector<std::filesystem::path> inputs{c.model, c.sceneSession, c.reference, c.mask, c.replay};
     for (const std::string& preset : c.presets) inputs.push_back(phong::presetOptionFile(preset));
     if (!c.compare.empty()) inputs.push_back(phong::presetOptionFile(c.compare));
+    if (!c.lightsRig.empty()) inputs.push_back(c.lightsRig);
     const std::optional<std::filesystem::path> input = phong::outputIsAnInput(c.out, inputs);
     if (input)
         std::cerr << "phong-editor: --out " << phong::quote(c.out) << " is " << phong::quote(input->string())
@@ -93,6 +95,7 @@ int headlessMain(const CommandLine& c, const phong::HeadlessCommon& common) {
         if (!c.sceneSession.empty()) o.scene.session = c.sceneSession;
         o.scene.presets = c.presets;
         if (!c.camera.empty()) o.scene.camera = c.camera;
+        if (!c.lightsRig.empty()) o.scene.lightsRig = c.lightsRig;
         if (c.sizeGiven) o.sizeGiven = common.size;
         if (!c.material.empty()) o.material = c.material;
         o.outFile = c.out;
@@ -133,6 +136,7 @@ int headlessMain(const CommandLine& c, const phong::HeadlessCommon& common) {
         if (!c.model.empty()) o.model = c.model;
         o.presets = c.presets;
         if (!c.camera.empty()) o.camera = c.camera;
+        if (!c.lightsRig.empty()) o.lightsRig = c.lightsRig;
         if (!c.compare.empty()) o.compare = c.compare;
         if (!c.sceneSession.empty()) {
             if (!c.model.empty()) {
@@ -189,6 +193,9 @@ int run(int argc, char** argv) {
     app.add_option("--camera", c.camera,
                    "--render: front, three-quarter (the default: azimuth 30, elevation 25 degrees) or top, the "
                    "model framed from there; or eye=x,y,z");
+    app.add_option("--lights-rig", c.lightsRig,
+                   "--render, --fit: the lights and ambient of a built-in rig (default, three-point, studio, sun-and-sky, "
+                   "headlight) or of a phong-lights file");
     app.add_option("--compare", c.compare, "--render: a preset (as --preset takes) drawn left of --split, the still right of it");
     app.add_option("--split", c.split, "--render --compare: where the split is, a fraction of the width")
         ->check(finiteNumber)

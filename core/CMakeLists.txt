@@ -13,6 +13,7 @@ add_library(phong_core
   src/inspection.cpp
   src/json_place.cpp
   src/light.cpp
+  src/light_rig.cpp
   src/lobe.cpp
   src/map_views.cpp
   src/material.cpp

@@ -22,6 +22,7 @@ add_executable(core_tests
   core/reference_test.cpp
   core/session_test.cpp
   core/texture_map_test.cpp
+  core/light_rig_test.cpp
   core/trust_test.cpp
   core/view_changes_test.cpp)
 target_link_libraries(core_tests PRIVATE phong::core phong_test_support phong::warnings)
@@ -94,6 +95,10 @@ phong_cli_test(missing_session_exits_2 2 ARGS --headless --replay ${cli_out}/abs
 phong_cli_test(bad_size_exits_2 2 ARGS --headless --render --out ${cli_out}/x.png --size 12by12 STDERR "--size")
 phong_cli_test(unknown_flag_exits_2 2 ARGS --headless --sparkle STDERR "sparkle")
 phong_cli_test(render_still 0 ARGS --headless --render --primitive cube --size 64x64 --out ${cli_out}/cube.png STDOUT "wrote")
+phong_cli_test(render_with_a_light_rig 0 ARGS --headless --render --primitive sphere --lights-rig three-point --size 64x64
+  --out ${cli_out}/rig.png STDOUT "wrote")
+phong_cli_test(unknown_light_rig_exits_2 2 ARGS --headless --render --primitive sphere --lights-rig nowhere --size 64x64
+  --out ${cli_out}/norig.png STDERR "nor a built-in light rig")
 phong_cli_test(bench_prints_json 0 ARGS --headless --bench --model ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/obj/cube_no_normals.obj
   --lights 4 --size 64x64 --frames 3 STDOUT "\"median_ms\":.*\"triangles\":12")
 phong_cli_test(bench_counts_triangles_exactly 0 ARGS --headless --bench --model ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/obj/concave_far.obj

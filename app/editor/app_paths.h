@@ -12,6 +12,7 @@ struct AppPaths {
     std::filesystem::path imguiIni() const { return config / "imgui.ini"; }
     std::filesystem::path workspace() const { return config / "workspace.json"; }
     std::filesystem::path presets() const { return data / "presets"; }
+    std::filesystem::path lightRigs() const { return data / "lights"; } // the user's phong-lights files
     std::filesystem::path lastScene() const { return state / "last-scene.json"; }
     std::filesystem::path recentFiles() const { return state / "recent.json"; } // the file browser's
     // F12's screenshots: $XDG_DATA_HOME/phong-editor/screenshots (~/.local/share/phong-editor/screenshots)

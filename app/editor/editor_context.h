@@ -2,6 +2,7 @@
 // Everything the panels share: the document (scene + history + recorder), the mesh cache, the
 // preset folder, the message log and the UI's own state. GL-free: the GPU side is reached only
 // through EditorServices.
+#include "phong/core/light_rig.h"
 #include "app_paths.h"
 #include "editor_services.h"
 #include "file_browser.h"
@@ -182,6 +183,7 @@ struct ShortcutKeys {
     int help = 290;          // F1
     int reloadShaders = 294; // F5
     int screenshot = 301;    // F12
+    int nextLightRig = 'L';  // applies the next built-in light rig
 };
 
 struct EditorContext {
@@ -205,6 +207,12 @@ struct EditorContext {
     WorkspaceState workspace;
     UiRect viewportRect{0, 0, 1, 1}; // where the scene is drawn, set by the workspace each frame
     ShortcutKeys keys;
+    // The Lighting panel's light rigs: the built-in one last applied (L cycles from it), the
+    // name a Save as rig writes, and the user's saved rigs (read when first shown and after a save).
+    int lightRigIndex = -1;
+    std::string lightRigName = "my lights";
+    std::vector<LightRig> userLightRigs;
+    bool userLightRigsRead = false;
     std::deque<Message> messages;
     Playback playback;
     ModelLoad loading;                       // a model being read in the background, if any

@@ -48,6 +48,7 @@ void EditorUi::shortcuts() {
     }
     if (io.KeyCtrl && pressed(ImGui::GetKeyIndex(ImGuiKey_Y))) c.document.redo();
     if (!io.KeyCtrl && pressed(c.keys.frame)) frameModel();
+    if (!io.KeyCtrl && pressed(c.keys.nextLightRig)) applyNextLightRig(c);
     if (pressed(c.keys.help)) c.showHelp = !c.showHelp;
     if (pressed(c.keys.reloadShaders)) {
         const std::string error = c.services->reloadShaders();

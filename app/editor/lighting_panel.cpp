@@ -6,7 +6,10 @@
 
 #include "phong/core/scene_json.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <cstdio>
 #include <glm/trigonometric.hpp>
 
@@ -41,6 +44,78 @@ Light newLight(const Scene& scene) {
 
 } // namespace
 
+namespace {
+
+void applyLightRig(EditorContext& c, const LightRig& rig) {
+    if (c.execute(makeApplyLightRig(rig))) {
+        c.selectedLight = -1;
+        c.viewport.soloLight = -1;
+        c.post(Message::Level::Info, "Light rig \"" + rig.name + "\" (Ctrl+Z takes it back)");
+    }
+}
+
+void readUserLightRigs(EditorContext& c) {
+    c.userLightRigs.clear();
+    c.userLightRigsRead = true;
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(c.paths.lightRigs(), ec)) {
+        if (entry.path().extension() != ".json") continue;
+        try {
+            c.userLightRigs.push_back(loadLightRig(entry.path()));
+        } catch (const InputError& e) {
+            c.post(Message::Level::Warning, e.what());
+        }
+    }
+    std::sort(c.userLightRigs.begin(), c.userLightRigs.end(), [](const LightRig& a, const LightRig& b) { return a.name < b.name; });
+}
+
+// Built-in rigs to apply (L cycles them), the user's saved ones, and Save as rig.
+void drawLightRigs(EditorContext& c) {
+    sectionHeading("Light rig (L: the next one)");
+    const std::vector<LightRig>& rigs = builtinLightRigs();
+    for (std::size_t i = 0; i < rigs.size(); ++i) {
+        if (i > 0) ImGui::SameLine();
+        if (ImGui::SmallButton(rigs[i].name.c_str())) {
+            c.lightRigIndex = static_cast<int>(i);
+            applyLightRig(c, rigs[i]);
+        }
+        if (c.widgetRects) c.note("rigs." + rigs[i].name);
+    }
+    if (!c.userLightRigsRead) readUserLightRigs(c);
+    for (std::size_t i = 0; i < c.userLightRigs.size(); ++i) {
+        if (i > 0) ImGui::SameLine();
+        ImGui::PushID(static_cast<int>(i));
+        if (ImGui::SmallButton(c.userLightRigs[i].name.c_str())) applyLightRig(c, c.userLightRigs[i]);
+        ImGui::PopID();
+    }
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10.0f);
+    ImGui::InputText("##rig name", &c.lightRigName);
+    ImGui::SameLine();
+    if (ImGui::Button("Save as rig") && !c.lightRigName.empty()) {
+        std::error_code ec;
+        std::filesystem::create_directories(c.paths.lightRigs(), ec);
+        std::string file;
+        for (const char ch : c.lightRigName) file += std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' ? ch : '_';
+        const std::filesystem::path path = c.paths.lightRigs() / (file + ".json");
+        try {
+            saveLightRig(path, lightRigOf(c.document.scene(), c.lightRigName));
+            c.post(Message::Level::Info, "Saved the lights as " + path.string());
+            readUserLightRigs(c);
+        } catch (const std::exception& e) {
+            c.post(Message::Level::Error, e.what());
+        }
+    }
+    c.note("rigs.save");
+}
+
+} // namespace
+
+void applyNextLightRig(EditorContext& c) {
+    const std::vector<LightRig>& rigs = builtinLightRigs();
+    c.lightRigIndex = (c.lightRigIndex + 1) % static_cast<int>(rigs.size());
+    applyLightRig(c, rigs[static_cast<std::size_t>(c.lightRigIndex)]);
+}
+
 void drawLightingPanel(EditorContext& c) {
     const Scene& scene = c.document.scene();
     editColour(c, "la ambient", "ambient", scene.ambient, true);
@@ -64,6 +139,8 @@ void drawLightingPanel(EditorContext& c) {
         editDrag(c, "c1", path.section("attenuation", "c1"), a.c1, 0.01f, fieldSpec(fields, "c1"));
         editDrag(c, "c2", path.section("attenuation", "c2"), a.c2, 0.01f, fieldSpec(fields, "c2"));
     }
+
+    drawLightRigs(c);
 
     sectionHeading("Lights");
     const bool full = scene.lights.size() >= static_cast<std::size_t>(kMaxLights);

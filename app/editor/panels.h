@@ -13,6 +13,8 @@ void drawMaterialPanel(EditorContext& c);
 void drawTextureMaps(EditorContext& c, const std::string& id, const Material& m);
 void drawPartsPanel(EditorContext& c);
 void drawLightingPanel(EditorContext& c);
+// The next built-in light rig (after the one last applied) as one undo step, said in the message bar.
+void applyNextLightRig(EditorContext& c);
 void drawViewPanel(EditorContext& c);
 void drawTransformPanel(EditorContext& c);
 void drawPresetsPanel(EditorContext& c);

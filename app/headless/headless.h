@@ -63,6 +63,8 @@ struct StillOptions {
     // (from that point, looking at the model's centre). Unset: three-quarter for a model or a
     // primitive, the session's own camera for a session.
     std::optional<std::string> camera = std::nullopt;
+    // --lights-rig: a built-in rig's name or a phong-lights file (light_rig.h), applied after the presets.
+    std::optional<std::string> lightsRig = std::nullopt;
     // --compare A --split F: A (a preset option, as --preset takes) drawn in the columns left of
     // F * width and this still right of them, each as it renders alone, a 2-pixel divider between.
     std::optional<std::string> compare = std::nullopt;

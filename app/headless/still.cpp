@@ -9,6 +9,7 @@
 #include "phong/core/command.h"
 #include "phong/core/document.h"
 #include "phong/core/framing.h"
+#include "phong/core/light_rig.h"
 #include "phong/core/mesh.h"
 #include "phong/core/preset.h"
 #include "phong/core/reference.h"
@@ -98,6 +99,7 @@ Scene stillScene(const StillOptions& options, MeshCache& meshes, Diagnostics& di
         scene.model.primitive = *primitive;
     }
     for (const std::string& preset : options.presets) applyPresetOption(scene, preset, diagnostics);
+    if (options.lightsRig) makeApplyLightRig(lightRigFromOption(*options.lightsRig, &diagnostics))->apply(scene);
     const auto mesh = meshes.get(scene.model, &diagnostics); // a broken OBJ is reported before any GL work
     const float aspect = static_cast<float>(options.common.size.width) / static_cast<float>(options.common.size.height);
     if (options.camera) {

@@ -1283,6 +1283,36 @@ TEST_F(EditorUiTest, ALightsSoloShowsItAloneInTheViewport) {
     EXPECT_EQ(h().context().viewport.soloLight, -1);
 }
 
+TEST_F(EditorUiTest, ALightRigIsAppliedFromThePanelOrWithLAndUndoneInOneStep) {
+    h().show(PanelId::Lighting);
+    h().frame();
+    const Scene before = h().scene();
+    const std::size_t steps = h().context().document.history().cursor();
+    h().scrollIntoView("rigs.three-point");
+    h().click("rigs.three-point");
+    EXPECT_EQ(h().scene().lights, findBuiltinLightRig("three-point")->lights);
+    EXPECT_EQ(h().context().document.history().cursor(), steps + 1) << "one undo step";
+    const Image threePoint = h().drawViewportAsWindow();
+    // L: the next built-in rig, studio.
+    h().key('L');
+    h().frame();
+    EXPECT_EQ(h().scene().lights, findBuiltinLightRig("studio")->lights);
+    EXPECT_NE(h().drawViewportAsWindow().rgb, threePoint.rgb);
+    h().key(UiHarness::kZ, true);
+    h().frame();
+    EXPECT_EQ(h().scene().lights, findBuiltinLightRig("three-point")->lights);
+    h().key(UiHarness::kZ, true);
+    h().frame();
+    EXPECT_EQ(h().scene().lights, before.lights);
+    EXPECT_EQ(h().scene().ambient, before.ambient);
+    // Save as rig writes a phong-lights file the panel then offers.
+    h().click("rigs.save");
+    h().frame();
+    EXPECT_TRUE(std::filesystem::exists(h().context().paths.lightRigs() / "my_lights.json"));
+    ASSERT_EQ(h().context().userLightRigs.size(), 1u);
+    EXPECT_EQ(h().context().userLightRigs[0].lights, before.lights);
+}
+
 // --- matching a reference ---
 
 TEST_F(EditorUiTest, TheFitPanelFitsTheSelectedMaterialToAReferenceAsOneUndoableEdit) {
@@ -1308,7 +1338,9 @@ TEST_F(EditorUiTest, TheFitPanelFitsTheSelectedMaterialToAReferenceAsOneUndoable
     const std::size_t steps = h().context().document.history().cursor();
     h().click("fit.start");
     EXPECT_TRUE(h().context().fit.problem.empty()) << h().context().fit.problem;
-    for (int i = 0; i < 400 && (h().context().fit.running || h().context().fit.appliedFit == 0); ++i) {
+    // A bound against a hang, not a speed check (ASan on a loaded machine is slow).
+    const auto giveUp = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while ((h().context().fit.running || h().context().fit.appliedFit == 0) && std::chrono::steady_clock::now() < giveUp) {
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
         h().frame();
     }

@@ -288,7 +288,10 @@ TEST_F(TrustUiTest, AStillMadeHeadlessIsFittedOnFileNewAsTheReadmeSays) {
     h().frame();
     h().click("fit.start");
     ASSERT_TRUE(c().fit.problem.empty()) << c().fit.problem;
-    for (int i = 0; i < 600 && (c().fit.running || c().fit.appliedFit == 0); ++i) {
+    // Not a speed check: a bound so a broken fit cannot hang the suite, wide enough for ASan on
+    // a loaded 2-core machine (a 512x512 fit took over 6 s there).
+    const auto giveUp = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while ((c().fit.running || c().fit.appliedFit == 0) && std::chrono::steady_clock::now() < giveUp) {
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
         h().frame();
     }
