@@ -20,6 +20,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/trigonometric.hpp>
 #include <sstream>
@@ -104,12 +105,11 @@ protected:
         const glm::vec3 direction = glm::vec3(inverseView * glm::vec4(x * tanHalf, y * tanHalf, -1.0f, 0.0f));
         return scene.camera.eye + (-scene.camera.eye.z / direction.z) * direction;
     }
-    // The worst pixel over `tolerance` against the reference with the maps sampled bilinearly
-    // by the core (materialAt), or "" when none is; `compared` counts the pixels checked.
-    // `normalAt(uv)`, where given, is the normal the reference uses (an analytic one); else the
-    // core's perturbedNormal of the material's bump and normal maps.
-    std::string compare(const Scene& scene, const Image& image, int tolerance, int* compared,
-                        const std::function<glm::vec3(glm::vec2)>& normalAt = {}) {
+    // The worst pixel over `tolerance` against `expectedAt(hit, uv)` (a colour in [0,1], or
+    // nullopt to skip the pixel) over the pixels whose centre ray meets the plane away from its
+    // edges, or "" when none is; `compared` counts the pixels checked.
+    using ExpectedAt = std::function<std::optional<glm::vec3>(glm::vec3 hit, glm::vec2 uv)>;
+    std::string compareWith(const Scene& scene, const Image& image, int tolerance, int* compared, const ExpectedAt& expectedAt) {
         int worst = 0;
         std::string text;
         *compared = 0;
@@ -117,13 +117,9 @@ protected:
             for (int px = 0; px < kSize; ++px) {
                 const glm::vec3 hit = hitAt(scene, px, py);
                 if (std::abs(hit.x) > 0.97f || std::abs(hit.y) > 0.97f) continue;
-                const glm::vec2 uv((hit.x + 1.0f) * 0.5f, (hit.y + 1.0f) * 0.5f);
-                const Material m = materialAt(scene.material(), uv, renderer->textures(), TextureFilter::Bilinear);
-                // The plane's tangent frame: T along +x (u), B along +y (v), N +z.
-                const glm::vec3 N = normalAt ? normalAt(uv)
-                                             : perturbedNormal(scene.material(), {0, 0, 1}, {1, 0, 0, 1}, uv, renderer->textures(),
-                                                               TextureFilter::Bilinear);
-                const glm::vec3 expected = shadeReference(scene, m, hit, N, scene.camera.eye) * 255.0f;
+                const std::optional<glm::vec3> colour = expectedAt(hit, glm::vec2((hit.x + 1.0f) * 0.5f, (hit.y + 1.0f) * 0.5f));
+                if (!colour) continue;
+                const glm::vec3 expected = *colour * 255.0f;
                 ++*compared;
                 for (int c = 0; c < 3; ++c) {
                     const int d = std::abs(int(image.pixel(px, py)[c]) - int(std::lround(expected[c])));
@@ -137,6 +133,20 @@ protected:
                 }
             }
         return worst > tolerance ? text : "";
+    }
+    // compareWith the reference with the maps sampled bilinearly by the core (materialAt).
+    // `normalAt(uv)`, where given, is the normal the reference uses (an analytic one); else the
+    // core's perturbedNormal of the material's bump and normal maps.
+    std::string compare(const Scene& scene, const Image& image, int tolerance, int* compared,
+                        const std::function<glm::vec3(glm::vec2)>& normalAt = {}) {
+        return compareWith(scene, image, tolerance, compared, [&](glm::vec3 hit, glm::vec2 uv) -> std::optional<glm::vec3> {
+            const Material m = materialAt(scene.material(), uv, renderer->textures(), TextureFilter::Bilinear);
+            // The plane's tangent frame: T along +x (u), B along +y (v), N +z.
+            const glm::vec3 N = normalAt ? normalAt(uv)
+                                         : perturbedNormal(scene.material(), {0, 0, 1}, {1, 0, 0, 1}, uv, renderer->textures(),
+                                                           TextureFilter::Bilinear);
+            return shadeReference(scene, m, hit, N, scene.camera.eye);
+        });
     }
     std::unique_ptr<PhongRenderer> renderer;
     std::unique_ptr<OffscreenTarget> target;
@@ -470,23 +480,14 @@ TEST_P(Textured, TheTexcoordsAndMapViewsShowWhatTheReferenceSays) {
         scene.output = output;
         for (int v = static_cast<int>(DebugView::TexCoords); v < kDebugViewCount; ++v) {
             scene.view = static_cast<DebugView>(v);
-            const Image image = render(scene);
-            int worst = 0, compared = 0;
-            std::string where;
-            for (int py = 0; py < kSize; ++py)
-                for (int px = 0; px < kSize; ++px) {
-                    const glm::vec3 hit = hitAt(scene, px, py);
-                    if (std::abs(hit.x) > 0.97f || std::abs(hit.y) > 0.97f) continue;
-                    const glm::vec2 uv((hit.x + 1.0f) * 0.5f, (hit.y + 1.0f) * 0.5f);
-                    const glm::vec3 expected = mapViewColour(scene.view, output, scene.material(), uv, true, renderer->textures(),
-                                                             TextureFilter::Bilinear) * 255.0f;
-                    ++compared;
-                    for (int c = 0; c < 3; ++c) {
-                        const int d = std::abs(int(image.pixel(px, py)[c]) - int(std::lround(expected[c])));
-                        if (d > worst) worst = d, where = "pixel (" + std::to_string(px) + "," + std::to_string(py) + ")";
-                    }
-                }
-            EXPECT_LE(worst, kTolerance) << toString(scene.view) << " " << toString(output) << ", worst at " << where;
+            int compared = 0;
+            EXPECT_EQ(compareWith(scene, render(scene), kTolerance, &compared,
+                                  [&](glm::vec3, glm::vec2 uv) -> std::optional<glm::vec3> {
+                                      return mapViewColour(scene.view, output, scene.material(), uv, true, renderer->textures(),
+                                                           TextureFilter::Bilinear);
+                                  }),
+                      "")
+                << toString(scene.view) << " " << toString(output);
             EXPECT_GT(compared, kSize * kSize / 2);
         }
     }
@@ -529,32 +530,24 @@ TEST_P(Textured, GouraudMultipliesTheInterpolatedLightByTheMapsPerFragment) {
     scene.shading = ShadingModel::Gouraud;
     for (const MapSlot slot : {MapSlot::Ambient, MapSlot::Diffuse, MapSlot::Specular}) scene.material().maps[slot] = mapOf(kChecker);
     const Image image = render(scene);
-    int worst = 0, compared = 0;
-    std::string where;
-    for (int py = 0; py < kSize; ++py)
-        for (int px = 0; px < kSize; ++px) {
-            const glm::vec3 hit = hitAt(scene, px, py);
-            if (std::abs(hit.x) > 0.97f || std::abs(hit.y) > 0.97f || std::abs(hit.x - hit.y) < 0.04f) continue;
-            const bool below = hit.y < hit.x;
-            const std::array<glm::vec3, 3> P = below ? std::array<glm::vec3, 3>{glm::vec3(-1, -1, 0), glm::vec3(1, -1, 0), glm::vec3(1, 1, 0)}
-                                                     : std::array<glm::vec3, 3>{glm::vec3(-1, -1, 0), glm::vec3(1, 1, 0), glm::vec3(-1, 1, 0)};
-            // Barycentric weights in the plane (the GPU's perspective-correct interpolation).
-            const glm::vec2 a(P[0]), b(P[1]), c(P[2]), p(hit);
-            const float area = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
-            const float wb = ((p.x - a.x) * (c.y - a.y) - (c.x - a.x) * (p.y - a.y)) / area;
-            const float wc = ((b.x - a.x) * (p.y - a.y) - (p.x - a.x) * (b.y - a.y)) / area;
-            const glm::vec2 uv((hit.x + 1.0f) * 0.5f, (hit.y + 1.0f) * 0.5f);
-            const Material m = materialAt(scene.material(), uv, renderer->textures(), TextureFilter::Bilinear);
-            const glm::vec3 N(0, 0, 1);
-            const glm::vec3 expected =
-                shadeGouraudReference(scene, m, P, {N, N, N}, {1.0f - wb - wc, wb, wc}, scene.camera.eye) * 255.0f;
-            ++compared;
-            for (int k = 0; k < 3; ++k) {
-                const int d = std::abs(int(image.pixel(px, py)[k]) - int(std::lround(expected[k])));
-                if (d > worst) worst = d, where = "pixel (" + std::to_string(px) + "," + std::to_string(py) + ")";
-            }
-        }
-    EXPECT_LE(worst, kTolerance) << "worst at " << where;
+    int compared = 0;
+    EXPECT_EQ(compareWith(scene, image, kTolerance, &compared,
+                          [&](glm::vec3 hit, glm::vec2 uv) -> std::optional<glm::vec3> {
+                              if (std::abs(hit.x - hit.y) < 0.04f) return std::nullopt; // the diagonal between the triangles
+                              const bool below = hit.y < hit.x;
+                              const std::array<glm::vec3, 3> P =
+                                  below ? std::array<glm::vec3, 3>{glm::vec3(-1, -1, 0), glm::vec3(1, -1, 0), glm::vec3(1, 1, 0)}
+                                        : std::array<glm::vec3, 3>{glm::vec3(-1, -1, 0), glm::vec3(1, 1, 0), glm::vec3(-1, 1, 0)};
+                              // Barycentric weights in the plane (the GPU's perspective-correct interpolation).
+                              const glm::vec2 a(P[0]), b(P[1]), c(P[2]), p(hit);
+                              const float area = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
+                              const float wb = ((p.x - a.x) * (c.y - a.y) - (c.x - a.x) * (p.y - a.y)) / area;
+                              const float wc = ((b.x - a.x) * (p.y - a.y) - (p.x - a.x) * (b.y - a.y)) / area;
+                              const Material m = materialAt(scene.material(), uv, renderer->textures(), TextureFilter::Bilinear);
+                              const glm::vec3 N(0, 0, 1);
+                              return shadeGouraudReference(scene, m, P, {N, N, N}, {1.0f - wb - wc, wb, wc}, scene.camera.eye);
+                          }),
+              "");
     EXPECT_GT(compared, kSize * kSize / 2);
     // And it is not the per-fragment image: the near light's highlight falls between vertices.
     Scene phong = scene;
@@ -574,26 +567,21 @@ TEST_P(Textured, AMappedNormalTurnedAwayFromTheViewerIsLitAsItIsNotTurnedAround)
     scene.material().maps[MapSlot::Normal] = mapOf("/test-made/grazing.png");
     const Image image = render(scene);
     const glm::vec3 N = decodedNormal(tilt);
-    int away = 0, worst = 0;
-    for (int py = 0; py < kSize; ++py)
-        for (int px = 0; px < kSize; ++px) {
-            const glm::vec3 hit = hitAt(scene, px, py);
-            if (std::abs(hit.x) > 0.97f || std::abs(hit.y) > 0.97f) continue;
-            const glm::vec3 V = glm::normalize(scene.camera.eye - hit);
-            if (glm::dot(N, V) > -0.05f) continue; // only where the mapped normal faces away
-            ++away;
-            LightingTerms terms;
-            terms.ambient = scene.material().ka * scene.material().Oa * scene.ambient;
-            for (const Light& light : scene.lights) {
-                const LightTerms t = evaluateLight(scene, scene.material(), light, hit, N, V);
-                terms.diffuse += t.diffuse, terms.specular += t.specular;
-            }
-            const glm::vec3 expected = encodeOutput(scene.output, terms.sum()) * 255.0f;
-            for (int c = 0; c < 3; ++c)
-                worst = std::max(worst, std::abs(int(image.pixel(px, py)[c]) - int(std::lround(expected[c]))));
-        }
+    int away = 0;
+    EXPECT_EQ(compareWith(scene, image, kTolerance, &away,
+                          [&](glm::vec3 hit, glm::vec2) -> std::optional<glm::vec3> {
+                              const glm::vec3 V = glm::normalize(scene.camera.eye - hit);
+                              if (glm::dot(N, V) > -0.05f) return std::nullopt; // only where the mapped normal faces away
+                              LightingTerms terms;
+                              terms.ambient = scene.material().ka * scene.material().Oa * scene.ambient;
+                              for (const Light& light : scene.lights) {
+                                  const LightTerms t = evaluateLight(scene, scene.material(), light, hit, N, V);
+                                  terms.diffuse += t.diffuse, terms.specular += t.specular;
+                              }
+                              return encodeOutput(scene.output, terms.sum());
+                          }),
+              "");
     EXPECT_GT(away, kSize * kSize / 10) << "the view has pixels where the mapped normal faces away";
-    EXPECT_LE(worst, kTolerance);
 }
 
 INSTANTIATE_TEST_SUITE_P(Paths, Textured,
