@@ -48,7 +48,7 @@ int pickLight(const Scene& scene, const UiRect& r, ImVec2 mouse, int preferred =
     int best = -1;
     float bestDistance = std::numeric_limits<float>::max();
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-        const glm::vec4 clip = viewProjection * glm::vec4(scene.lights[i].position, 1.0f);
+        const glm::vec4 clip = viewProjection * glm::vec4(lightMarkerPosition(scene.lights[i], scene.camera), 1.0f);
         if (clip.w <= 0.0f) continue;
         const float sx = r.x + (clip.x / clip.w * 0.5f + 0.5f) * r.w;
         const float sy = r.y + (0.5f - clip.y / clip.w * 0.5f) * r.h;
@@ -127,7 +127,7 @@ void ViewportInput::begin(EditorContext& c, int button) {
         c.selectedLight = light;
         c.workspace.reveal(PanelId::Lighting); // where its fields are
         lightId_ = scene.lights[static_cast<std::size_t>(light)].id;
-        lightDepth_ = (scene.camera.view() * glm::vec4(scene.lights[static_cast<std::size_t>(light)].position, 1.0f)).z;
+        lightDepth_ = (scene.camera.view() * glm::vec4(lightMarkerPosition(scene.lights[static_cast<std::size_t>(light)], scene.camera), 1.0f)).z;
         drag_ = Drag::MoveLight;
         return;
     }
@@ -185,8 +185,13 @@ void ViewportInput::drag(EditorContext& c, ImVec2 delta) {
         break;
     }
     case Drag::MoveLight: {
+        // A point or spot light moves with the mouse; a directional one turns toward it (its marker is its arrow's head).
         const glm::vec3 p = unproject(cam, c.viewportRect, io.MousePos, lightDepth_);
-        c.execute(std::make_unique<SetPropertyCommand>("lights." + lightId_ + ".position", toJson(p)), EditMode::Continue);
+        const Light* light = scene.findLight(lightId_);
+        if (!light) break;
+        const LightMarkerEdit e = lightMarkerDraggedTo(*light, cam, p);
+        c.execute(std::make_unique<SetPropertyCommand>("lights." + lightId_ + "." + std::string(e.field), toJson(e.value)),
+                  EditMode::Continue);
         break;
     }
     case Drag::Split: // a view setting: no command, no undo step

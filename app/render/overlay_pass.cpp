@@ -110,7 +110,7 @@ void OverlayPass::drawMarkers(const Scene& scene, const RenderFrame& f, int high
         const Light& light = scene.lights[i];
         const bool selected = static_cast<int>(i) == highlighted, underMouse = static_cast<int>(i) == hovered;
         const float radius = selected || underMouse ? kLightMarkerEmphasisedRadius : kLightMarkerRadius;
-        const glm::mat4 model = glm::scale(glm::translate(glm::mat4(1.0f), light.position), glm::vec3(radius));
+        const glm::mat4 model = glm::scale(glm::translate(glm::mat4(1.0f), lightMarkerPosition(light, scene.camera)), glm::vec3(radius));
         glUniformMatrix4fv(fp.modelViewProjection, 1, GL_FALSE, glm::value_ptr(f.projection * f.view * model));
         const glm::vec3 c = light.enabled ? glm::clamp(glm::max(light.ld, light.ls), 0.0f, 1.0f) : glm::vec3(0.35f);
         if (selected) {

@@ -45,8 +45,7 @@ void FitJob::start(const Scene& scene, const Material& startMaterial, std::vecto
         o.difference = Image(width, height);
         for (std::size_t i = 0; i < samples.size(); ++i) {
             const FitSample& s = samples[i];
-            const glm::vec3 shown = encodeOutput(
-                scene.output, evaluateLighting(scene, o.result.material, s.position, s.normal, scene.camera.eye).sum());
+            const glm::vec3 shown = fitPrediction(scene, o.result.material, s);
             const glm::vec3 d = glm::abs(shown - s.reference);
             heat(std::max({d.r, d.g, d.b}), o.difference.pixel(pixels[i].first, pixels[i].second));
         }

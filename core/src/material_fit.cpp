@@ -206,6 +206,15 @@ Material materialOf(const Material& start, const Trial& t, float n) {
 
 } // namespace
 
+glm::vec3 fitPrediction(const Scene& scene, const Material& material, const FitSample& s) {
+    Material at = material; // with the sample's maps, by the MTL rule (materialAt's)
+    at.Oa *= s.ambientMap;
+    at.Od *= s.diffuseMap;
+    at.Os *= s.specularMap;
+    at.n = std::max(kShininessMin, at.n * s.shininessMap);
+    return encodeOutput(scene.output, evaluateLighting(scene, at, s.position, s.normal, scene.camera.eye).sum());
+}
+
 FitResult fitMaterial(const Scene& scene, const Material& start, std::span<const FitSample> samples, const FitProgress& progress) {
     FitResult result;
     result.material = start;
@@ -272,12 +281,7 @@ FitResult fitMaterial(const Scene& scene, const Material& start, std::span<const
     worst.reserve(samples.size());
     double squares = 0.0;
     for (const FitSample& s : samples) {
-        Material at = result.material; // with the sample's maps, by the MTL rule (materialAt's)
-        at.Oa *= s.ambientMap;
-        at.Od *= s.diffuseMap;
-        at.Os *= s.specularMap;
-        at.n = std::max(kShininessMin, at.n * s.shininessMap);
-        const glm::vec3 shown = encodeOutput(scene.output, evaluateLighting(scene, at, s.position, s.normal, scene.camera.eye).sum());
+        const glm::vec3 shown = fitPrediction(scene, result.material, s);
         double largest = 0.0;
         for (int c = 0; c < 3; ++c) {
             const double d = 255.0 * (static_cast<double>(shown[c]) - static_cast<double>(s.reference[c]));

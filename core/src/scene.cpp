@@ -222,6 +222,23 @@ glm::vec3 lightWorldDirection(const Light& light, const Camera& camera) {
     return unitDirection(glm::vec3(glm::inverse(camera.view()) * glm::vec4(d, 0.0f)));
 }
 
+glm::vec3 lightMarkerPosition(const Light& light, const Camera& camera) {
+    if (light.kind != LightKind::Directional) return lightWorldPosition(light, camera);
+    return camera.target - lightWorldDirection(light, camera) * kSunMarkerDistance;
+}
+
+LightMarkerEdit lightMarkerDraggedTo(const Light& light, const Camera& camera, glm::vec3 p) {
+    const glm::mat4 view = camera.view();
+    if (light.kind == LightKind::Directional) {
+        glm::vec3 travel = camera.target - p;
+        if (!(glm::length(travel) > 0.0f)) return {"direction", light.direction}; // on the target: no way to point
+        travel = glm::normalize(travel);
+        if (light.headlight) travel = glm::normalize(glm::vec3(view * glm::vec4(travel, 0.0f)));
+        return {"direction", travel};
+    }
+    return {"position", light.headlight ? glm::vec3(view * glm::vec4(p, 1.0f)) : p};
+}
+
 std::optional<MapSlot> mapOfView(DebugView view) {
     const int i = static_cast<int>(view) - static_cast<int>(DebugView::MapKa);
     if (i < 0 || i >= static_cast<int>(kMapSlotCount)) return std::nullopt;

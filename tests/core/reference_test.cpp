@@ -249,3 +249,29 @@ TEST(Reference, ALightsOwnAttenuationReplacesTheScenesAndAHeadlightFollowsTheCam
     head.headlight = false;
     expectNear(lightWorldPosition(head, camera), {0, 0, 0});
 }
+
+TEST(LightMarkers, ADirectionalLightsMarkerIsItsArrowsHeadAndDraggingItTurnsTheLight) {
+    Camera camera;
+    camera.eye = {0, 0, 5};
+    camera.target = {0, 1, 0};
+    Light sun("sun");
+    sun.kind = LightKind::Directional;
+    sun.direction = {0, -2, 0};
+    expectNear(lightMarkerPosition(sun, camera), camera.target + glm::vec3(0, kSunMarkerDistance, 0));
+    // Dragged to the right of the target: the light travels from there toward the target.
+    const LightMarkerEdit turned = lightMarkerDraggedTo(sun, camera, camera.target + glm::vec3(3, 0, 0));
+    EXPECT_EQ(turned.field, "direction");
+    expectNear(turned.value, {-1, 0, 0});
+    // Its own marker position changes nothing.
+    sun.direction = glm::normalize(sun.direction);
+    expectNear(lightMarkerDraggedTo(sun, camera, lightMarkerPosition(sun, camera)).value, sun.direction);
+    // A point light moves; a headlight's position is written in the camera's frame.
+    Light lamp("lamp", {1, 2, 3});
+    expectNear(lightMarkerPosition(lamp, camera), {1, 2, 3});
+    EXPECT_EQ(lightMarkerDraggedTo(lamp, camera, {4, 5, 6}).field, "position");
+    expectNear(lightMarkerDraggedTo(lamp, camera, {4, 5, 6}).value, {4, 5, 6});
+    lamp.headlight = true;
+    const LightMarkerEdit moved = lightMarkerDraggedTo(lamp, camera, {0.5f, 1.0f, 2.0f});
+    lamp.position = moved.value;
+    expectNear(lightMarkerPosition(lamp, camera), {0.5f, 1.0f, 2.0f}, 1e-5f);
+}

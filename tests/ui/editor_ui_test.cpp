@@ -185,6 +185,29 @@ TEST_F(EditorUiTest, ALightMarkerCanBePickedAndDragged) {
     EXPECT_EQ(h().scene().camera, starterScene().camera); // the light moved, not the camera
 }
 
+TEST_F(EditorUiTest, DraggingADirectionalLightsMarkerTurnsItInOneUndoStep) {
+    Light sun("sun", {0, 0, 0}, {1, 1, 1}, {1, 1, 1});
+    sun.kind = LightKind::Directional;
+    sun.direction = {0.3f, -0.5f, -0.6f}; // its marker up and to the left of the target, in view
+    h().context().execute(std::make_unique<AddLightCommand>(sun));
+    h().frame();
+    const std::size_t steps = h().context().document.history().cursor();
+    const Scene& scene = h().scene();
+    const ImVec2 head = screenPosition(scene, lightMarkerPosition(*scene.findLight("sun"), scene.camera), h().context().viewportRect);
+    const Image before = h().drawViewportAsWindow();
+    h().drag(head, ImVec2(head.x - 120, head.y + 60));
+    const Light* turned = h().scene().findLight("sun");
+    ASSERT_NE(turned, nullptr);
+    EXPECT_GT(turned->direction.x, glm::normalize(sun.direction).x + 0.1f) << "dragged further left of the target: it travels more toward +x";
+    EXPECT_EQ(turned->position, sun.position) << "a directional light has no position to move";
+    EXPECT_EQ(h().context().document.history().cursor(), steps + 1) << "the drag is one undo step";
+    EXPECT_NE(h().drawViewportAsWindow().rgb, before.rgb);
+    EXPECT_EQ(h().scene().camera, starterScene().camera);
+    h().key(UiHarness::kZ, true);
+    h().frame();
+    EXPECT_EQ(h().scene().findLight("sun")->direction, sun.direction);
+}
+
 TEST_F(EditorUiTest, ANearLightIsPickedAnywhereOnItsDiscAndHighlightedUnderTheMouse) {
     // A light just in front of the camera: its marker is drawn as a large disc.
     const Camera& cam = h().scene().camera;

@@ -46,6 +46,10 @@ struct FitResult {
 // result then holds the best material so far, and `cancelled`).
 using FitProgress = std::function<bool(float fraction)>;
 
+// The colour `material` gives at a sample, in the output's encoding: the sample's maps applied by
+// the MTL rule, as the renderer draws it. The fit's errors and the Fit panel's difference map.
+glm::vec3 fitPrediction(const Scene& scene, const Material& material, const FitSample& sample);
+
 // `start` gives the name and whatever the samples cannot tell (the ambient colour when la is 0, say).
 FitResult fitMaterial(const Scene& scene, const Material& start, std::span<const FitSample> samples,
                       const FitProgress& progress = {});

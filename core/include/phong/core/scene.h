@@ -70,6 +70,20 @@ struct Camera {
 glm::vec3 lightWorldPosition(const Light& light, const Camera& camera);
 glm::vec3 lightWorldDirection(const Light& light, const Camera& camera);
 
+// Where the viewport draws and picks a light's marker, in the world: a point or spot light's
+// position; for a directional light (which has none), the head of its arrow, kSunMarkerDistance
+// from the camera's target against the way the light travels, so dragging it turns the light.
+inline constexpr float kSunMarkerDistance = 2.0f;
+glm::vec3 lightMarkerPosition(const Light& light, const Camera& camera);
+// What dragging the marker to world point `p` changes: the position of a point or spot light, or
+// the direction of a directional one (from `p` toward the target), in the light's own frame (the
+// camera's, for a headlight). `field` is the light's field: "position" or "direction".
+struct LightMarkerEdit {
+    std::string_view field;
+    glm::vec3 value;
+};
+LightMarkerEdit lightMarkerDraggedTo(const Light& light, const Camera& camera, glm::vec3 p);
+
 // The material every part falls back to, and the one a primitive and a version-1 scene use.
 inline constexpr std::string_view kDefaultMaterialId = "default";
 
