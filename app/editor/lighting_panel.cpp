@@ -69,12 +69,21 @@ void readUserLightRigs(EditorContext& c) {
     std::sort(c.userLightRigs.begin(), c.userLightRigs.end(), [](const LightRig& a, const LightRig& b) { return a.name < b.name; });
 }
 
+// Keeps the next small button of `label` on this line when it fits the panel, else starts a new
+// line: a row of rig buttons wraps instead of running off a narrow panel.
+void sameLineIfItFits(const char* label) {
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float width = ImGui::CalcTextSize(label).x + style.FramePadding.x * 2.0f;
+    const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+    if (ImGui::GetItemRectMax().x + style.ItemSpacing.x + width <= right) ImGui::SameLine();
+}
+
 // Built-in rigs to apply (L cycles them), the user's saved ones, and Save as rig.
 void drawLightRigs(EditorContext& c) {
     sectionHeading("Light rig (L: the next one)");
     const std::vector<LightRig>& rigs = builtinLightRigs();
     for (std::size_t i = 0; i < rigs.size(); ++i) {
-        if (i > 0) ImGui::SameLine();
+        if (i > 0) sameLineIfItFits(rigs[i].name.c_str());
         if (ImGui::SmallButton(rigs[i].name.c_str())) {
             c.lightRigIndex = static_cast<int>(i);
             applyLightRig(c, rigs[i]);
@@ -83,7 +92,7 @@ void drawLightRigs(EditorContext& c) {
     }
     if (!c.userLightRigsRead) readUserLightRigs(c);
     for (std::size_t i = 0; i < c.userLightRigs.size(); ++i) {
-        if (i > 0) ImGui::SameLine();
+        sameLineIfItFits(c.userLightRigs[i].name.c_str());
         ImGui::PushID(static_cast<int>(i));
         if (ImGui::SmallButton(c.userLightRigs[i].name.c_str())) applyLightRig(c, c.userLightRigs[i]);
         ImGui::PopID();
