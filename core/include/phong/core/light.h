@@ -76,9 +76,10 @@ struct Light {
 // scene's; a directional light has none (f = 1: no distance to fall off with).
 Attenuation attenuationOf(const Light& light, const Attenuation& scene);
 // The spot factor at a point the light reaches along unit direction `travel` (from the light to
-// the point), `axis` the light's unit direction in the same frame: 1 for point and directional lights; for a spot, t^2 with
-// t = clamp((cos a - cos outer) / (cos inner - cos outer), 0, 1), a the angle to the spot's axis:
-// the smooth falloff KHR_lights_punctual's specification recommends (and Filament uses).
+// the point), `axis` the light's unit direction in the same frame: 1 for point and directional
+// lights; for a spot, t^2 with t = clamp((cos a - cos outer) / (cos inner - cos outer), 0, 1), a
+// the angle to the spot's axis: the smooth falloff KHR_lights_punctual's specification
+// recommends (and Filament uses).
 float spotFactor(const Light& light, glm::vec3 axis, glm::vec3 travel);
 // The same cone as t = clamp(cos a scale + offset, 0, 1): what the shaders are given (for a
 // point or directional light scale 0, offset 1: t = 1).
