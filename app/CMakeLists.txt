@@ -28,6 +28,7 @@ add_library(phong_render STATIC
   render/overlay_pass.cpp
   render/pass_target.cpp
   render/phong_renderer.cpp
+  render/shadow_pass.cpp
   render/pick_pass.cpp
   render/render_frame.cpp
   render/scene_textures.cpp

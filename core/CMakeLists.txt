@@ -32,6 +32,7 @@ add_library(phong_core
   src/primitives.cpp
   src/property_path.cpp
   src/reference.cpp
+  src/shadows.cpp
   src/scene.cpp
   src/scene_json.cpp
   src/session.cpp

@@ -13,7 +13,9 @@ set(PHONG_SHADER_FILES
   ${CMAKE_CURRENT_SOURCE_DIR}/outline.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/fxaa.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/difference.frag
-  ${CMAKE_CURRENT_SOURCE_DIR}/texture_maps.glsl)
+  ${CMAKE_CURRENT_SOURCE_DIR}/texture_maps.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shadow_depth.vert
+  ${CMAKE_CURRENT_SOURCE_DIR}/shadow_depth.frag)
 set(generated ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
 string(REPLACE ";" "|" shader_list "${PHONG_SHADER_FILES}") # a list survives the command line this way
 add_custom_command(

@@ -8,7 +8,7 @@
 // the enabled lights, packed at the front of uLights, then dark ones), FOR_EACH_LIGHT (see phongTerms), MATERIAL_CAPACITY
 // (kMaxMaterials), one of
 // ATTENUATION_CONSTANT / ATTENUATION_DISTANCE (none: f = 1), BLINN_PHONG or GOURAUD, VIEW_*,
-// SRGB_OUTPUT.
+// SRGB_OUTPUT, and SHADOWS (with SHADOW_LAYERS and SHADOWED_LIGHTS) when some light casts shadows.
 
 // One light (app/render/scene_uniforms.h, LightStd140). Without GENERAL_LIGHTS every light is a
 // point light with the scene's attenuation and only positionEye.xyz, ld.rgb and ls.rgb are read.
@@ -16,7 +16,7 @@ struct Light {
     vec4 positionEye; // xyz: position in eye space, w 1; a directional light: toward it, w 0
     vec4 ld;          // rgb: diffuse intensity; a: the spot cone's scale
     vec4 ls;          // rgb: specular intensity; a: the spot cone's offset (t = cos a scale + offset)
-    vec4 axis;        // xyz: the way a spot (or directional) light travels, unit, eye space
+    vec4 axis;        // xyz: the way a spot (or directional) light travels, unit, eye space; w: its shadow slot, or -1
     vec4 falloff;     // c0, c1, c2, k: f = k / max(1, c0 + c1 d + c2 d^2) (the light's own or the scene's)
 };
 
@@ -43,6 +43,48 @@ uniform vec3 uAmbient; // la
 
 uniform float uFatt;         // ATTENUATION_CONSTANT
 uniform vec3 uAttenuationC;  // ATTENUATION_DISTANCE: c0, c1, c2
+
+#ifdef SHADOWS
+// The shadow maps (app/render/shadow_pass.h): one depth layer per spot or directional light, six
+// per point light (a cube's faces, world-aligned, in the order +X -X +Y -Y +Z -Z).
+layout(std140) uniform Shadows {
+    mat4 uShadowEyeToWorld;              // a point light's face is the world axis its direction is nearest
+    mat4 uShadowMatrices[SHADOW_LAYERS]; // eye space to each layer's clip space
+    // x: the slot's first layer; y: 1 for a point light's six faces; z: the width of a texel one
+    // unit from the light (perspective) or its width (orthographic), world units; w: 1 perspective
+    vec4 uShadowSlots[SHADOWED_LIGHTS];
+};
+uniform sampler2DArrayShadow uShadowMaps; // compared: texture() gives the lit share of a 2 x 2 bilinear footprint
+
+// The share of light in shadow slot `slot` (-1: none) that reaches P, with unit normal N facing
+// the viewer and `toLight` the vector toward the light (its direction for a directional light).
+// The point is moved off the surface along N by 1.5 texels of the map (normal offset: no acne on
+// surfaces at a grazing angle to the light) and the map is read at 3 x 3 taps a texel apart
+// (percentage-closer filtering: a soft edge about 3 texels wide).
+float shadowVisibility(float slot, vec3 P, vec3 N, vec3 toLight) {
+    if (slot < 0.0) return 1.0;
+    vec4 s = uShadowSlots[int(slot)];
+    float texel = s.w > 0.5 ? s.z * length(toLight) : s.z;
+    vec3 lookedUp = P + N * (1.5 * texel);
+    float layer = s.x;
+    if (s.y > 0.5) {
+        // The face of the point that is looked up (moved off the surface), so the filter's taps
+        // stay inside the face's margin at a seam between two faces.
+        vec3 d = mat3(uShadowEyeToWorld) * (lookedUp - (P + toLight)); // from the light, world space
+        vec3 a = abs(d);
+        layer += a.x >= a.y && a.x >= a.z ? (d.x >= 0.0 ? 0.0 : 1.0) : a.y >= a.z ? (d.y >= 0.0 ? 2.0 : 3.0) : (d.z >= 0.0 ? 4.0 : 5.0);
+    }
+    vec4 clip = uShadowMatrices[int(layer)] * vec4(lookedUp, 1.0);
+    vec3 map = clip.xyz / clip.w * 0.5 + 0.5;
+    if (map.z >= 1.0) return 1.0; // past the map's far plane: nothing of the model is there
+    vec2 step = 1.0 / vec2(textureSize(uShadowMaps, 0).xy);
+    float lit = 0.0;
+    for (int y = -1; y <= 1; ++y)
+        for (int x = -1; x <= 1; ++x)
+            lit += texture(uShadowMaps, vec4(map.xy + vec2(x, y) * step, layer, map.z));
+    return lit / 9.0;
+}
+#endif
 
 struct Terms {
     vec3 ambient;
@@ -82,6 +124,9 @@ void addLight(Light light, vec3 P, vec3 N, vec3 V, float shininess, inout vec3 d
     float lit = NdotL > 0.0 ? f : 0.0;
 #else
     float lit = NdotL > 0.0 ? attenuation(squared * inverseD) : 0.0;
+#endif
+#ifdef SHADOWS
+    lit *= shadowVisibility(light.axis.w, P, N, toLight);
 #endif
 #ifdef BLINN_PHONG
     float specularCos = dot(N, normalize(L + V));

@@ -70,6 +70,7 @@ struct InspectorState {
     // The terms there, worked out with the probe (so a frame that shows them allocates nothing).
     PointInspection terms;
     std::string partName;
+    ShadowRaysCache shadowRays; // the reference's shadows for the model on screen
 };
 
 // The Lobe panel's settings and its curves, sampled again only when what they show changes.

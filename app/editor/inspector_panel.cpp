@@ -73,7 +73,7 @@ void drawInspectorPanel(EditorContext& c) {
                 materialId = scene.materialIdForPart(p.name, p.material);
             }
             s.terms = inspectPoint(scene, materialId, s.surface.position, s.surface.normal, s.surface.texcoords,
-                                   &c.services->textureLibrary());
+                                   &c.services->textureLibrary(), s.shadowRays.forScene(scene, c.meshes));
         }
     }
     if (showingPinned) { // where the pinned pixel is, over the viewport
@@ -146,12 +146,14 @@ void drawInspectorPanel(EditorContext& c) {
         ImGui::EndTable();
     }
     const bool blinn = scene.shading == ShadingModel::BlinnPhong;
-    if (ImGui::BeginTable("lights", 7, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
+    if (ImGui::BeginTable("lights", 9, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
         ImGui::TableSetupColumn("light");
         ImGui::TableSetupColumn("L.N");
         ImGui::TableSetupColumn(blinn ? "N.H" : "R.V");
         ImGui::TableSetupColumn(blinn ? "(N.H)^n" : "(R.V)^n");
         ImGui::TableSetupColumn("Fatt");
+        ImGui::TableSetupColumn("spot");
+        ImGui::TableSetupColumn("visible");
         ImGui::TableSetupColumn("diffuse");
         ImGui::TableSetupColumn("specular");
         ImGui::TableHeadersRow();
@@ -172,6 +174,15 @@ void drawInspectorPanel(EditorContext& c) {
             ImGui::Text("%.4g", l.terms.specularPower);
             ImGui::TableNextColumn();
             ImGui::Text("%.3f", l.terms.fatt);
+            if (ImGui::IsItemHovered()) ImGui::SetTooltip("The light's attenuation at the point (1 for a directional light).");
+            ImGui::TableNextColumn();
+            ImGui::Text("%.3f", l.terms.spot);
+            if (ImGui::IsItemHovered()) ImGui::SetTooltip("The spot's cone at the point (1 for point and directional lights).");
+            ImGui::TableNextColumn();
+            ImGui::Text("%.0f", l.terms.visibility);
+            if (ImGui::IsItemHovered())
+                ImGui::SetTooltip("1: nothing of the model between the point and the light (a ray cast); 0: in its shadow.\n"
+                                  "The shadow map softens the edge over a few texels.");
             ImGui::TableNextColumn();
             ImGui::Text("%.3f %.3f %.3f", l.terms.diffuse.r, l.terms.diffuse.g, l.terms.diffuse.b);
             ImGui::TableNextColumn();

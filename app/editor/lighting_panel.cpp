@@ -5,6 +5,7 @@
 #include "panels.h"
 
 #include "phong/core/scene_json.h"
+#include "phong/core/shadows.h"
 
 #include <algorithm>
 #include <cctype>
@@ -199,6 +200,13 @@ void drawLightingPanel(EditorContext& c) {
             if (ImGui::IsItemHovered())
                 ImGui::SetTooltip("Position and direction in the camera's frame (x right, y up, looking down -z):\n"
                                   "the light follows the camera, as a model viewer's headlight does.");
+            editCheckbox(c, "shadows", at("shadows"), light.shadows);
+            if (ImGui::IsItemHovered())
+                ImGui::SetTooltip("Casts shadows (a shadow map: six faces for a point light, one for a spot or\n"
+                                  "a directional light). At most %d lights at once; the rest are drawn unshadowed.",
+                                  kMaxShadowedLights);
+            if (light.shadows && light.enabled && shadowSlot(c.document.scene(), i) < 0)
+                ImGui::TextDisabled("no shadow: %d lights before it cast them already", kMaxShadowedLights);
             if (light.kind != LightKind::Directional) {
                 editChoice(c, "attenuation", at("attenuation"), toString(light.attenuation), lightAttenuationNameList());
                 const auto own = lightFields();

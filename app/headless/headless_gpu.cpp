@@ -64,8 +64,8 @@ Json HeadlessGpu::inspect(const Scene& scene, const Image& image, int x, int y) 
         part = p.name;
         materialId = scene.materialIdForPart(p.name, p.material);
     }
-    const PointInspection terms =
-        inspectPoint(scene, materialId, surface->position, surface->normal, surface->texcoords, &renderer_.textures());
+    const PointInspection terms = inspectPoint(scene, materialId, surface->position, surface->normal, surface->texcoords,
+                                               &renderer_.textures(), shadowRays_.forScene(scene, meshes_));
     return inspectionJson(x, y, &terms, part, image.pixel(x, y));
 }
 

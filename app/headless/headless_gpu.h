@@ -10,6 +10,7 @@
 #include "viewport_renderer.h"
 
 #include "phong/core/json_place.h"
+#include "phong/core/shadows.h"
 
 #include <memory>
 
@@ -53,6 +54,7 @@ private:
     ShaderSource shaderSource_;
     DrawOptions drawOptions_;
     MeshCache meshes_;
+    ShadowRaysCache shadowRays_; // the inspector's reference shadows
     ModelUpload upload_;
 };
 

@@ -91,7 +91,7 @@ int runReplay(const ReplayOptions& options, std::ostream& out, std::ostream& err
     const auto snapshot = [&](const std::string& name) {
         gpu->render(document.scene(), image);
         for (const std::string& problem : gpu->renderer().takeTextureProblems()) report.warning(problem);
-        for (const std::string& note : gpu->renderer().takeTextureNotes()) report.note(note);
+        for (const std::string& note : gpu->renderer().takeNotes()) report.note(note);
         const std::filesystem::path file = options.outDir / (name + ".png");
         writePng(file, image);
         written.push_back(file);

@@ -143,7 +143,7 @@ int runStill(const StillOptions& options, std::ostream& out, std::ostream& err) 
             image = splitImage(left, image, static_cast<int>(std::lround(options.split * static_cast<float>(image.width))));
         }
         for (const std::string& problem : gpu.renderer().takeTextureProblems()) report.warning(problem);
-        for (const std::string& note : gpu.renderer().takeTextureNotes()) report.note(note);
+        for (const std::string& note : gpu.renderer().takeNotes()) report.note(note);
         writePng(options.outFile, image);
         if (!anyModelPixel(image, scene))
             report.warning(options.outFile.string() + ": no pixel of the model is in view (the image is all background)");

@@ -11,6 +11,8 @@ void DrawnModel::setMesh(const MeshData& mesh, const glm::mat4& normalization) {
     partMaterial_.assign(parts_.size(), 0);
     normalization_ = normalization;
     hasTexCoords_ = mesh.hasTexCoords;
+    bounds_ = mesh.bounds;
+    ++generation_;
     centres_.assign(parts_.size(), glm::vec3(0.0f));
     for (std::size_t p = 0; p < parts_.size(); ++p) {
         glm::dvec3 sum(0.0);

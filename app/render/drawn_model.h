@@ -24,6 +24,9 @@ public:
     const std::vector<GLint>& partMaterials() const { return partMaterial_; }
 
     bool hasTexCoords() const { return hasTexCoords_; }
+    const Bounds& bounds() const { return bounds_; } // model space, before the normalization
+    // Counts setMesh calls: what was drawn from an older mesh (a shadow map) is out of date.
+    unsigned generation() const { return generation_; }
 
     // Draws every part's range, setting `materialIndexUniform` to its material first.
     void drawParts(GLint materialIndexUniform) const;
@@ -52,6 +55,8 @@ private:
     glm::mat4 normalization_{1.0f};
     bool cullBackFaces_ = false; // the mesh is closed and wound outward: its back faces never show
     bool hasTexCoords_ = false;
+    Bounds bounds_;
+    unsigned generation_ = 0;
     std::vector<glm::vec3> centres_;
 };
 

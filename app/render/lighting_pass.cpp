@@ -1,6 +1,7 @@
 #include "lighting_pass.h"
 
 #include "scene_uniforms.h"
+#include "shadow_pass.h"
 
 #include <glm/gtc/type_ptr.hpp>
 #include <string>
@@ -66,24 +67,31 @@ int LightingPass::Variant::key() const {
     k = k * (kMaxLights + 1) + lightSlots;
     k = k * 2 + (deferred ? 1 : 0);
     k = k * 2 + (generalLights ? 1 : 0);
+    k = k * 2 + (shadows ? 1 : 0);
     return k * 2 + (textured ? 1 : 0);
 }
 
 LightingPass::Variant LightingPass::variantOf(const Scene& scene, const RenderFrame& f, bool deferred, bool textured) {
     // With general lights each light carries its attenuation: the scene's mode makes no other program.
     const AttenuationMode attenuation = f.generalLights ? AttenuationMode::None : scene.attenuation.mode;
-    return Variant{scene.shading, scene.view, scene.output, attenuation, f.lightSlots, deferred, textured, f.generalLights};
+    return Variant{scene.shading, scene.view,     scene.output,    attenuation,           f.lightSlots,
+                   deferred,      textured,       f.generalLights, f.shadowedLights > 0};
 }
 
 LightingPass::Program LightingPass::build(const Variant& v) const {
     std::vector<std::string> defines = variantDefines(v.shading, v.view, v.output, v.attenuation, v.lightSlots);
     if (v.textured) defines.emplace_back("TEXTURED");
     if (v.generalLights) defines.emplace_back("GENERAL_LIGHTS");
+    if (v.shadows) {
+        defines.emplace_back("SHADOWS");
+        defines.emplace_back("SHADOW_LAYERS " + std::to_string(kShadowLayers));
+        defines.emplace_back("SHADOWED_LIGHTS " + std::to_string(kMaxShadowedLights));
+    }
     const std::string label = std::string(v.textured ? "textured " : "") + (v.deferred ? "deferred" : "forward") + " program (" +
                               std::string(toString(v.shading)) + ", " + std::string(toString(v.view)) + ", " +
                               std::string(toString(v.output)) + ", attenuation " + std::string(toString(v.attenuation)) +
                               ", " + std::to_string(v.lightSlots) + " light slots" +
-                              (v.generalLights ? ", general lights" : "") + ")";
+                              (v.generalLights ? ", general lights" : "") + (v.shadows ? ", shadows" : "") + ")";
     const auto& vertexFiles = v.deferred ? kDeferredVertexFiles : v.textured ? kTexturedVertexFiles : kForwardVertexFiles;
     const auto& fragmentFiles = v.deferred ? (v.textured ? kTexturedDeferredFragmentFiles : kDeferredFragmentFiles)
                                            : (v.textured ? kTexturedFragmentFiles : kForwardFragmentFiles);
@@ -109,6 +117,13 @@ LightingPass::Program LightingPass::build(const Variant& v) const {
     if (block != GL_INVALID_INDEX) glUniformBlockBinding(s.id(), block, kLightsBinding);
     const GLuint materials = glGetUniformBlockIndex(s.id(), "Materials");
     if (materials != GL_INVALID_INDEX) glUniformBlockBinding(s.id(), materials, kMaterialsBinding);
+    const GLuint shadows = glGetUniformBlockIndex(s.id(), "Shadows");
+    if (shadows != GL_INVALID_INDEX) {
+        glUniformBlockBinding(s.id(), shadows, kShadowsBinding);
+        s.use();
+        glUniform1i(s.uniform("uShadowMaps"), kShadowMapUnit);
+        glUseProgram(0);
+    }
     if (v.deferred) { // the G-buffer's textures sit on units 0 and 1 (and its map targets on 2 to 4)
         s.use();
         glUniform1i(p.normals, 0);

@@ -56,6 +56,7 @@ private:
         bool deferred;  // the lighting pass of the deferred path
         bool textured;  // a scene with texture maps (texture_maps.glsl)
         bool generalLights = false; // directional or spot lights, or a light's own attenuation (GENERAL_LIGHTS)
+        bool shadows = false;       // some light casts shadows (SHADOWS: shadow_pass.h's maps)
         int key() const;
     };
     // Uniform locations are -1 until looked up: GL ignores a glUniform* at -1, so a uniform a

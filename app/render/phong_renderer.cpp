@@ -22,7 +22,8 @@ PhongRenderer::RequireGl33::RequireGl33() {
 // it draws with (--render: the G-buffer and one lighting program; markers, picking and outlines
 // only in the window).
 PhongRenderer::PhongRenderer(ShaderSource source)
-    : source_(std::move(source)), gbufferPass_(source_), lighting_(source_), pick_(source_), overlays_(source_) {}
+    : source_(std::move(source)), gbufferPass_(source_), lighting_(source_), pick_(source_), overlays_(source_),
+      shadows_(source_) {}
 
 bool PhongRenderer::forwardIsCheaper(int enabledLights, int width, int height) {
     constexpr long kLargeImage = 1024L * 1024L;
@@ -38,6 +39,7 @@ void PhongRenderer::reloadShaders() {
     gbufferPass_.reload();
     pick_.reload();
     overlays_.reload();
+    shadows_.reload();
 }
 
 void PhongRenderer::setMesh(const MeshData& mesh, const glm::mat4& normalization) {
@@ -77,6 +79,13 @@ void PhongRenderer::draw(const Scene& scene, const RenderTarget& target, const D
                       : -1;
     uniforms_.uploadLights(scene, f);
     uniforms_.uploadMaterials(scene, model_);
+    // The shadow maps of the lights that cast shadows (those that changed), then back to the target.
+    shadows_.update(scene, f, model_);
+    if (f.shadowedLights > 0) {
+        glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
+        glViewport(target.x, target.y, target.width, target.height);
+        shadows_.bind();
+    }
     // The texture coordinates' and the maps' views read the texture coordinates, maps or not.
     const bool textured =
         textures_.update(scene, model_, options.drawMaps) || (viewReadsTexcoords(scene.view) && model_.hasTexCoords());
@@ -114,6 +123,7 @@ void PhongRenderer::draw(const Scene& scene, const RenderTarget& target, const D
     if (options.outlinedPart >= 0 && static_cast<std::size_t>(options.outlinedPart) < model_.parts().size())
         overlays_.drawOutline(f, model_, options.outlinedPart, options.outlineWidth);
     if (options.lightMarkers) overlays_.drawMarkers(scene, f, options.highlightedLight, options.hoveredLight);
+    if (f.shadowedLights > 0) shadows_.unbind();
     glUseProgram(0);
 }
 

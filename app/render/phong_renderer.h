@@ -7,7 +7,8 @@
 //   GBufferPass    the deferred path's geometry pass into the G-buffer;
 //   LightingPass   equation (7), forward or over the G-buffer (programs per variant, cached);
 //   PickPass       the part at a pixel;
-//   OverlayPass    outline, wireframe and light markers.
+//   OverlayPass    outline, wireframe and light markers;
+//   ShadowPass     the shadow maps of the lights that cast shadows (none: nothing drawn).
 // Turning a light on or off, or a new shading model, compiles at most once; the mesh is uploaded
 // only by setMesh(). Each part is drawn with its own material (Scene::materialIdForPart).
 //
@@ -29,6 +30,7 @@
 #include "scene_textures.h"
 #include "scene_uniforms.h"
 #include "shader_source.h"
+#include "shadow_pass.h"
 
 #include "phong/core/mesh.h"
 #include "phong/core/scene.h"
@@ -105,8 +107,13 @@ public:
     // read, the memory cap, a model without texture coordinates), each once: for the message
     // bar and the terminal. The material is drawn without that map.
     std::vector<std::string> takeTextureProblems() { return textures_.takeProblems(); }
-    // What the maps' rules decided that is no problem (a map_Bump drawn as a normal map), each once.
-    std::vector<std::string> takeTextureNotes() { return textures_.takeNotes(); }
+    // What the renderer decided that is no problem, each once: a map_Bump drawn as a normal map,
+    // lights asking for shadows past kMaxShadowedLights.
+    std::vector<std::string> takeNotes() {
+        std::vector<std::string> notes = textures_.takeNotes();
+        for (std::string& n : shadows_.takeNotes()) notes.push_back(std::move(n));
+        return notes;
+    }
     std::uint64_t textureBytes() const { return textures_.bytesUsed(); }
     // The GPU texture of a map's image once a draw has used it (a thumbnail for the panels).
     SceneTextures::Uploaded mapTexture(const std::string& path, bool colour) const { return textures_.uploaded(path, colour); }
@@ -119,6 +126,8 @@ public:
     std::size_t triangleCount() const { return static_cast<std::size_t>(model_.mesh().indexCount()) / 3u; }
     // How many programs have been compiled so far: tests use it to check that edits recompile nothing.
     std::size_t programsCompiled() const { return lighting_.programsCompiled(); }
+    // Shadow map layers drawn so far (tests: an edit that moves no light and no model draws none).
+    long shadowLayersDrawn() const { return shadows_.layersDrawn(); }
     // Whether the last draw() took the deferred path.
     bool lastDrawDeferred() const { return lastDrawDeferred_; }
     // For idle moments: compiles one program the next edit may need and the last draw did not
@@ -157,6 +166,7 @@ private:
     LightingPass lighting_;
     PickPass pick_;
     OverlayPass overlays_;
+    ShadowPass shadows_;
     bool lastDrawDeferred_ = false;
     std::vector<int> blendedOrder_; // the blended parts of a draw, back to front; reserved by setMesh
 };

@@ -21,6 +21,7 @@ struct RenderFrame {
     // Some enabled light is not a point light with the scene's attenuation (a directional or spot
     // light, or its own attenuation): the programs with GENERAL_LIGHTS are needed.
     bool generalLights = false;
+    int shadowedLights = 0; // lights with a shadow map this frame (ShadowPass::update)
 
     // The transforms of `scene` seen in `target`; `normalization` is the model's, applied before
     // the scene's model transform.

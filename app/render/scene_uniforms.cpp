@@ -1,6 +1,7 @@
 #include "scene_uniforms.h"
 
 #include "phong/core/reference.h"
+#include "phong/core/shadows.h"
 
 #include <iterator>
 
@@ -53,13 +54,13 @@ void SceneUniforms::uploadLights(const Scene& scene, RenderFrame& f) {
             LightStd140{{p.x, p.y, p.z, p.w},
                         {ld.r, ld.g, ld.b, cone.scale},
                         {ls.r, ls.g, ls.b, cone.offset},
-                        {axis.x, axis.y, axis.z, 0.0f},
+                        {axis.x, axis.y, axis.z, static_cast<float>(shadowSlot(scene, i))},
                         {falloff.x, falloff.y, falloff.z, falloff.w}};
     }
     // Dark lights in the remaining slots: ld = ls = 0 adds exactly 0 to both sums.
     f.lightSlots = lightSlots(f.lightCount);
     for (int i = f.lightCount; i < f.lightSlots; ++i)
-        lightData_[static_cast<std::size_t>(i)] = LightStd140{{0, 0, 0, 1}, {0, 0, 0, 0}, {0, 0, 0, 1}, {0, 0, -1, 0}, {0, 0, 0, 1}};
+        lightData_[static_cast<std::size_t>(i)] = LightStd140{{0, 0, 0, 1}, {0, 0, 0, 0}, {0, 0, 0, 1}, {0, 0, -1, -1}, {0, 0, 0, 1}};
     glBindBuffer(GL_UNIFORM_BUFFER, lightBuffer_.id());
     if (f.lightSlots > 0)
         glBufferSubData(GL_UNIFORM_BUFFER, 0,

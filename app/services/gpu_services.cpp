@@ -190,8 +190,8 @@ std::vector<std::string> GpuServices::takeRenderProblems() {
 }
 
 std::vector<std::string> GpuServices::takeRenderNotes() {
-    thumbnails_.renderer().takeTextureNotes(); // said once, by the viewport's renderer
-    return renderer_.takeTextureNotes();
+    thumbnails_.renderer().takeNotes(); // said once, by the viewport's renderer
+    return renderer_.takeNotes();
 }
 
 std::string GpuServices::reloadShaders() {

@@ -88,6 +88,7 @@ const Field<Material> kMaterialFields[] = {
     mapFieldOf<MapSlot::Normal>("a tangent-space normal map (MikkTSpace), bm scaling x and y"),
 };
 
+static_assert(kMaxShadowedLights == 4, "the shadows row's text names the limit");
 const Field<Light> kLightFields[] = {
     {{"position", FieldKind::Vec3, kNoMin, kNoMax, nullptr, "world space"},
      [](const Light& l) { return toJson(l.position); },
@@ -116,6 +117,9 @@ const Field<Light> kLightFields[] = {
     {{"headlight", FieldKind::Bool, kNoMin, kNoMax, nullptr, "position and direction in the camera's frame, following it"},
      [](const Light& l) { return Json(l.headlight); },
      [](Light& l, const Json& v, const Place& p, const FieldSpec&) { l.headlight = readBool(v, p); }},
+    {{"shadows", FieldKind::Bool, kNoMin, kNoMax, nullptr, "casts shadows (shadow maps; at most 4 lights at once)"},
+     [](const Light& l) { return Json(l.shadows); },
+     [](Light& l, const Json& v, const Place& p, const FieldSpec&) { l.shadows = readBool(v, p); }},
     {{"attenuation", FieldKind::Choice, kNoMin, kNoMax, lightAttenuationNames, "scene: the scene's; else this light's own"},
      [](const Light& l) { return text(toString(l.attenuation)); },
      [](Light& l, const Json& v, const Place& p, const FieldSpec& s) {

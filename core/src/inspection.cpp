@@ -8,7 +8,7 @@
 namespace phong {
 
 PointInspection inspectPoint(const Scene& scene, std::string_view materialId, glm::vec3 P, glm::vec3 N,
-                             std::optional<glm::vec2> texcoords, TextureLibrary* textures) {
+                             std::optional<glm::vec2> texcoords, TextureLibrary* textures, const ShadowRays* shadows) {
     const Material& plain = scene.material(materialId);
     const glm::vec3 eye = scene.camera.eye;
     PointInspection r;
@@ -29,12 +29,16 @@ PointInspection inspectPoint(const Scene& scene, std::string_view materialId, gl
     r.position = P;
     r.normal = facingNormal(P, N, eye);
     r.view = glm::normalize(eye - P);
-    const LightingTerms terms = evaluateLighting(scene, m, P, N, eye);
+    const LightingTerms terms = evaluateLighting(scene, m, P, N, eye, shadows);
     r.ambient = terms.ambient;
-    for (const Light& light : scene.lights)
-        if (light.enabled) r.lights.push_back({light.id, evaluateLight(scene, m, light, P, r.normal, r.view)});
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        const Light& light = scene.lights[i];
+        if (!light.enabled) continue;
+        const float visibility = shadows ? shadows->visibility(scene, i, P, r.normal) : 1.0f;
+        r.lights.push_back({light.id, evaluateLight(scene, m, light, P, r.normal, r.view, visibility)});
+    }
     r.total = terms.sum();
-    r.shown = shadeReference(scene, m, P, N, eye);
+    r.shown = shadeReference(scene, m, P, N, eye, shadows);
     return r;
 }
 
@@ -72,6 +76,7 @@ Json inspectionJson(int x, int y, const PointInspection* inspection, std::string
                           {"specular_power", l.terms.specularPower},
                           {"fatt", l.terms.fatt},
                           {"spot", l.terms.spot},
+                          {"visibility", l.terms.visibility},
                           {"diffuse", toJson(l.terms.diffuse)},
                           {"specular", toJson(l.terms.specular)}});
     }

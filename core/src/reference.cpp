@@ -36,8 +36,9 @@ LightingTerms evaluateLighting(const Scene& scene, glm::vec3 P, glm::vec3 N, glm
 }
 
 LightTerms evaluateLight(const Scene& scene, const Material& m, const Light& light, glm::vec3 P, glm::vec3 unitN,
-                         glm::vec3 V) {
+                         glm::vec3 V, float visibility) {
     LightTerms t;
+    t.visibility = visibility;
     if (!light.enabled) return t;
     glm::vec3 L;
     float distance = 0.0f;
@@ -58,20 +59,23 @@ LightTerms evaluateLight(const Scene& scene, const Material& m, const Light& lig
     t.fatt = attenuationOf(light, scene.attenuation).factor(distance);
     if (t.LdotN <= 0.0f) return t;
     const LobeScale scale = lobeScale(scene.normalizeEnergy, scene.shading, m.n);
-    const float f = t.fatt * t.spot; // the light's factor in equation (7)
+    const float f = t.fatt * t.spot * t.visibility; // the light's factor in equation (7)
     t.diffuse = f * scale.diffuse * m.kd * m.Od * light.ld * t.LdotN;
     t.specular = f * scale.specular * m.ks * m.Os * light.ls * t.specularPower;
     return t;
 }
 
-LightingTerms evaluateLighting(const Scene& scene, const Material& m, glm::vec3 P, glm::vec3 N, glm::vec3 eye) {
+LightingTerms evaluateLighting(const Scene& scene, const Material& m, glm::vec3 P, glm::vec3 N, glm::vec3 eye,
+                               const ShadowRays* shadows) {
     const glm::vec3 unitN = facingNormal(P, N, eye);
     const glm::vec3 V = glm::normalize(eye - P);
 
     LightingTerms terms;
     terms.ambient = m.ka * m.Oa * scene.ambient;
-    for (const Light& light : scene.lights) {
-        const LightTerms t = evaluateLight(scene, m, light, P, unitN, V);
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        const Light& light = scene.lights[i];
+        const float visibility = shadows && light.enabled ? shadows->visibility(scene, i, P, unitN) : 1.0f;
+        const LightTerms t = evaluateLight(scene, m, light, P, unitN, V, visibility);
         terms.diffuse += t.diffuse;
         terms.specular += t.specular;
     }
@@ -110,9 +114,10 @@ glm::vec3 shadeReference(const Scene& scene, glm::vec3 P, glm::vec3 N, glm::vec3
     return shadeReference(scene, scene.material(), P, N, eye);
 }
 
-glm::vec3 shadeReference(const Scene& scene, const Material& material, glm::vec3 P, glm::vec3 N, glm::vec3 eye) {
+glm::vec3 shadeReference(const Scene& scene, const Material& material, glm::vec3 P, glm::vec3 N, glm::vec3 eye,
+                         const ShadowRays* shadows) {
     if (scene.view == DebugView::Normals) return facingNormal(P, N, eye) * 0.5f + 0.5f;
-    return encodeOutput(scene.output, viewTerms(scene.view, evaluateLighting(scene, material, P, N, eye)));
+    return encodeOutput(scene.output, viewTerms(scene.view, evaluateLighting(scene, material, P, N, eye, shadows)));
 }
 
 glm::vec3 shadeGouraudReference(const Scene& scene, const std::array<glm::vec3, 3>& P, const std::array<glm::vec3, 3>& N,

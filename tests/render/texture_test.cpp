@@ -449,15 +449,15 @@ TEST_P(Textured, AMapBumpHoldingANormalMapIsDrawnAsOneAndSaysSo) {
     Scene asBump = planeScene(), asNorm = planeScene();
     asBump.material().maps[MapSlot::Bump] = mapOf("/test-made/tilt.png");
     asNorm.material().maps[MapSlot::Normal] = mapOf("/test-made/tilt.png");
-    renderer->takeTextureNotes();
+    renderer->takeNotes();
     EXPECT_EQ(render(asBump).rgb, render(asNorm).rgb);
-    const std::vector<std::string> notes = renderer->takeTextureNotes();
+    const std::vector<std::string> notes = renderer->takeNotes();
     ASSERT_EQ(notes.size(), 1u);
     EXPECT_NE(notes[0].find("holds a normal map"), std::string::npos) << notes[0];
     EXPECT_NE(notes[0].find("drawn as norm"), std::string::npos) << notes[0];
     EXPECT_TRUE(renderer->takeTextureProblems().empty()) << "a note, not a warning";
     render(asBump);
-    EXPECT_TRUE(renderer->takeTextureNotes().empty()) << "said once";
+    EXPECT_TRUE(renderer->takeNotes().empty()) << "said once";
 }
 
 TEST_P(Textured, TheTexcoordsAndMapViewsShowWhatTheReferenceSays) {

@@ -4,6 +4,7 @@
 #include "phong/core/json_place.h"
 #include "phong/core/reference.h"
 #include "phong/core/scene.h"
+#include "phong/core/shadows.h"
 #include "phong/core/texture_image.h"
 
 #include <optional>
@@ -44,9 +45,11 @@ struct PointInspection {
 // The terms at world-space point P with (interpolated) normal N, lit with material `materialId`
 // of the scene (std::out_of_range when it has none by that id).
 // With `texcoords` (the renderer's probe gives them where the material's maps are drawn), the
-// material is the one its maps make at that point (materialAt), sampled from `textures`.
+// material is the one its maps make at that point (materialAt), sampled from `textures`. With
+// `shadows` (ShadowRaysCache), each light that casts shadows has its visibility from P.
 PointInspection inspectPoint(const Scene& scene, std::string_view materialId, glm::vec3 P, glm::vec3 N,
-                             std::optional<glm::vec2> texcoords = std::nullopt, TextureLibrary* textures = nullptr);
+                             std::optional<glm::vec2> texcoords = std::nullopt, TextureLibrary* textures = nullptr,
+                             const ShadowRays* shadows = nullptr);
 
 // The inspector's JSON (docs/file-formats.md, "Pixel inspection"): `pixel` is the column and the
 // row from the top, `rendered` the image's own 8-bit pixel; with `inspection` null the pixel

@@ -10,6 +10,10 @@ namespace phong {
 // The most lights a scene holds; the renderer's uniform buffer is sized for it.
 inline constexpr int kMaxLights = 64;
 
+// The most lights that cast shadows at once: a shadow map each (six faces for a point light).
+// Lights past it that ask for shadows are drawn unshadowed, and the renderer says so once.
+inline constexpr int kMaxShadowedLights = 4;
+
 // The editor's light markers, spheres of these world-space radii: the renderer draws them and the
 // viewport picks within them.
 inline constexpr float kLightMarkerRadius = 0.06f;
@@ -66,6 +70,9 @@ struct Light {
     // Position and direction are in the camera's frame (x right, y up, looking down -z) and
     // follow the camera, as a model viewer's headlight does.
     bool headlight = false;
+    // Casts shadows: equation (7)'s term for this light is multiplied by its visibility at the
+    // point (shadow maps in the renderer, a ray cast in the reference). Off by default.
+    bool shadows = false;
     LightAttenuation attenuation = LightAttenuation::Scene;
     Attenuation own; // its Fatt, c0, c1, c2, used when `attenuation` is not Scene (own.mode follows it)
 

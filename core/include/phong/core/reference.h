@@ -8,6 +8,7 @@
 // L.N <= 0 (the seed's vertex shader adds specular on faces turned away from the light).
 // Lighting is two-sided: a normal facing away from the viewer is flipped toward it first.
 #include "phong/core/scene.h"
+#include "phong/core/shadows.h"
 
 #include <array>
 #include <glm/vec3.hpp>
@@ -38,12 +39,14 @@ struct LightTerms {
     float specularPower = 0.0f;
     float fatt = 0.0f; // the light's attenuation at the point (1 for a directional light); f_l = fatt spot
     float spot = 1.0f; // the spot factor (light.h, spotFactor): 1 for point and directional lights
+    float visibility = 1.0f; // the share of the light reaching the point (shadows.h): 1 unshadowed
     glm::vec3 diffuse{0.0f};
     glm::vec3 specular{0.0f};
 };
-// `unitN` is the unit normal already turned toward the viewer, `V` the unit direction to the eye.
+// `unitN` is the unit normal already turned toward the viewer, `V` the unit direction to the eye;
+// `visibility` multiplies the light's factor (f_l visibility in equation (7)).
 LightTerms evaluateLight(const Scene& scene, const Material& material, const Light& light, glm::vec3 P,
-                         glm::vec3 unitN, glm::vec3 V);
+                         glm::vec3 unitN, glm::vec3 V, float visibility = 1.0f);
 // The normal turned toward the viewer at `eye` (lighting is two-sided), unit length.
 glm::vec3 facingNormal(glm::vec3 P, glm::vec3 N, glm::vec3 eye);
 
@@ -60,12 +63,16 @@ struct LightingTerms {
 // Phong and Gouraud both evaluate the plain equation here: where Gouraud evaluates it (at the
 // vertices only) is shadeGouraudReference's business.
 // `material` is the one of the part at P; the forms without it use the scene's default material.
-LightingTerms evaluateLighting(const Scene& scene, const Material& material, glm::vec3 P, glm::vec3 N, glm::vec3 eye);
+// With `shadows` (the model's triangles) each light that casts shadows is multiplied by its
+// visibility from P; without, every light reaches every point.
+LightingTerms evaluateLighting(const Scene& scene, const Material& material, glm::vec3 P, glm::vec3 N, glm::vec3 eye,
+                               const ShadowRays* shadows = nullptr);
 LightingTerms evaluateLighting(const Scene& scene, glm::vec3 P, glm::vec3 N, glm::vec3 eye);
 
 // The colour a pixel shows, in [0,1]: the scene's debug view picks the terms (or the world-space
 // normal as N * 0.5 + 0.5, after the two-sided flip), then the output encoding is applied.
-glm::vec3 shadeReference(const Scene& scene, const Material& material, glm::vec3 P, glm::vec3 N, glm::vec3 eye);
+glm::vec3 shadeReference(const Scene& scene, const Material& material, glm::vec3 P, glm::vec3 N, glm::vec3 eye,
+                         const ShadowRays* shadows = nullptr);
 glm::vec3 shadeReference(const Scene& scene, glm::vec3 P, glm::vec3 N, glm::vec3 eye);
 
 // Gouraud shading at a point inside a triangle, as the GOURAUD shaders compute it: the view's
