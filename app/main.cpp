@@ -22,7 +22,7 @@ struct CommandLine {
     std::string replay, out, size = "512x512", expect, model, primitive = "sphere", shaderDir, screenshot, camera, windowSize, frameLog,
         lightsRig;
     std::string inspect, compare, shading = "phong", reference, mask, sceneSession, material;
-    bool render = false, bench = false, viewport = false, forward = false, quiet = false, markers = false, fresh = false;
+    bool render = false, bench = false, viewport = false, forward = false, shadows = false, quiet = false, markers = false, fresh = false;
     bool lobe = false, normalizeEnergy = false, fit = false, sizeGiven = false, materialGiven = false, inspectGiven = false;
     std::vector<std::string> given; // the options on the command line, by name ("--split"), for the mode check
     double split = 0.5, incidence = 45.0;
@@ -153,7 +153,7 @@ int headlessMain(const CommandLine& c, const phong::HeadlessCommon& common) {
         std::cerr << "phong-editor: --bench needs --model FILE.obj\n";
         return exit_code::kBadInput;
     }
-    return runBench(BenchOptions{common, c.model, c.lights, c.frames, c.viewport, c.forward}, std::cout, std::cerr);
+    return runBench(BenchOptions{common, c.model, c.lights, c.frames, c.viewport, c.forward, c.shadows}, std::cout, std::cerr);
 }
 
 // CLI::Range lets NaN through (every comparison with it is false).
@@ -215,6 +215,8 @@ int run(int argc, char** argv) {
     app.add_flag("--bench", c.bench, "Headless: time --frames frames of --model with --lights lights; prints JSON");
     app.add_flag("--viewport", c.viewport, "--bench: draw as the window's viewport does (single-sampled, then FXAA)");
     app.add_flag("--forward", c.forward, "--bench: the forward path at one sample (the default is deferred), to compare");
+    app.add_flag("--shadows", c.shadows,
+                 "--bench: every light casts shadows (the first 4); timed with the lights moving (maps drawn each frame) and still");
     app.add_option("--lights", c.lights, "--bench: number of point lights")
         ->capture_default_str()->check(CLI::Range(1, kMaxLights));
     app.add_option("--frames", c.frames, "--bench: frames to time")

@@ -58,14 +58,18 @@ uniform sampler2DArrayShadow uShadowMaps; // compared: texture() gives the lit s
 
 // The share of light in shadow slot `slot` (-1: none) that reaches P, with unit normal N facing
 // the viewer and `toLight` the vector toward the light (its direction for a directional light).
-// The point is moved off the surface along N by 1.5 texels of the map (normal offset: no acne on
-// surfaces at a grazing angle to the light) and the map is read at 3 x 3 taps a texel apart
+// The point is moved off the surface along N by 1.5 to 5.5 texels of the map (normal offset: no
+// acne on surfaces at a grazing angle to the light) and the map is read at 3 x 3 taps a texel apart
 // (percentage-closer filtering: a soft edge about 3 texels wide).
 float shadowVisibility(float slot, vec3 P, vec3 N, vec3 toLight) {
     if (slot < 0.0) return 1.0;
     vec4 s = uShadowSlots[int(slot)];
     float texel = s.w > 0.5 ? s.z * length(toLight) : s.z;
-    vec3 lookedUp = P + N * (1.5 * texel);
+    // More at a grazing angle, where a texel spans more depth along the surface: 1.5 texels
+    // plus the tangent of the angle of incidence, at most 4 more.
+    float cosine = clamp(dot(N, normalize(toLight)), 0.0, 1.0);
+    float grazing = sqrt(1.0 - cosine * cosine) / max(cosine, 0.1);
+    vec3 lookedUp = P + N * (texel * (1.5 + min(grazing, 4.0)));
     float layer = s.x;
     if (s.y > 0.5) {
         // The face of the point that is looked up (moved off the surface), so the filter's taps

@@ -39,27 +39,39 @@ glm::vec3 unproject(const Camera& camera, const UiRect& r, ImVec2 mouse, float d
     return glm::vec3(glm::inverse(camera.view()) * eyePoint);
 }
 
-// Index of the light whose marker is under the mouse, or -1: within the disc the marker is drawn
-// as (a near light's is large), and never less than kPickRadiusPixels (a far one's is a dot).
-// Where markers overlap, the `preferred` light (the selected one) wins when it is under the mouse.
-int pickLight(const Scene& scene, const UiRect& r, ImVec2 mouse, int preferred = -1) {
+// The light handle under the mouse: a light's marker, or a spot's aim handle (scene.h).
+struct LightPick {
+    int light = -1; // -1: none
+    bool aim = false;
+};
+
+// The handle under the mouse: within the disc it is drawn as (a near light's is large), and never
+// less than kPickRadiusPixels (a far one's is a dot). Where handles overlap, the `preferred`
+// light's (the selected one) win when under the mouse; then the nearest on screen.
+LightPick pickLightHandle(const Scene& scene, const UiRect& r, ImVec2 mouse, int preferred = -1) {
     const glm::mat4 viewProjection = scene.camera.projection(aspectOf(r)) * scene.camera.view();
     const float tanHalf = std::tan(glm::radians(scene.camera.fovYDeg) * 0.5f);
-    int best = -1;
+    LightPick best;
     float bestDistance = std::numeric_limits<float>::max();
+    bool bestPreferred = false;
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-        const glm::vec4 clip = viewProjection * glm::vec4(lightMarkerPosition(scene.lights[i], scene.camera), 1.0f);
-        if (clip.w <= 0.0f) continue;
-        const float sx = r.x + (clip.x / clip.w * 0.5f + 0.5f) * r.w;
-        const float sy = r.y + (0.5f - clip.y / clip.w * 0.5f) * r.h;
-        const float d = std::hypot(sx - mouse.x, sy - mouse.y);
-        // clip.w is the eye-space depth: the disc's radius in pixels follows from the projection.
-        const float disc = kLightMarkerEmphasisedRadius / (clip.w * tanHalf) * 0.5f * r.h;
-        if (d < std::max(disc, kPickRadiusPixels * std::max(1.0f, uiScale()))) {
-            if (static_cast<int>(i) == preferred) return preferred;
-            if (d < bestDistance) {
+        const Light& light = scene.lights[i];
+        for (const bool aim : {false, true}) {
+            if (aim && light.kind != LightKind::Spot) break;
+            const glm::vec3 at = aim ? spotAimPosition(light, scene.camera) : lightMarkerPosition(light, scene.camera);
+            const glm::vec4 clip = viewProjection * glm::vec4(at, 1.0f);
+            if (clip.w <= 0.0f) continue;
+            const float sx = r.x + (clip.x / clip.w * 0.5f + 0.5f) * r.w;
+            const float sy = r.y + (0.5f - clip.y / clip.w * 0.5f) * r.h;
+            const float d = std::hypot(sx - mouse.x, sy - mouse.y);
+            // clip.w is the eye-space depth: the disc's radius in pixels follows from the projection.
+            const float disc = kLightMarkerEmphasisedRadius / (clip.w * tanHalf) * 0.5f * r.h;
+            if (d >= std::max(disc, kPickRadiusPixels * std::max(1.0f, uiScale()))) continue;
+            const bool isPreferred = static_cast<int>(i) == preferred;
+            if ((isPreferred && !bestPreferred) || (isPreferred == bestPreferred && d < bestDistance)) {
+                best = {static_cast<int>(i), aim};
                 bestDistance = d;
-                best = static_cast<int>(i);
+                bestPreferred = isPreferred;
             }
         }
     }
@@ -89,7 +101,8 @@ void ViewportInput::update(EditorContext& c) {
         return;
     }
     const bool overViewport = !io.WantCaptureMouse && c.viewportRect.contains(io.MousePos);
-    c.viewport.hoveredLight = overViewport && c.viewport.lightMarkers ? pickLight(c.document.scene(), c.viewportRect, io.MousePos, c.selectedLight) : -1;
+    c.viewport.hoveredLight =
+        overViewport && c.viewport.lightMarkers ? pickLightHandle(c.document.scene(), c.viewportRect, io.MousePos, c.selectedLight).light : -1;
     if (!overViewport) return;
     if (nearSplit(c, io.MousePos)) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
     for (int button : {ImGuiMouseButton_Left, ImGuiMouseButton_Right, ImGuiMouseButton_Middle})
@@ -122,13 +135,15 @@ void ViewportInput::begin(EditorContext& c, int button) {
         return;
     }
     const Scene& scene = c.document.scene();
-    const int light = c.viewport.lightMarkers ? pickLight(scene, c.viewportRect, io.MousePos, c.selectedLight) : -1;
-    if (light >= 0) {
-        c.selectedLight = light;
+    const LightPick picked = c.viewport.lightMarkers ? pickLightHandle(scene, c.viewportRect, io.MousePos, c.selectedLight) : LightPick{};
+    if (picked.light >= 0) {
+        const Light& light = scene.lights[static_cast<std::size_t>(picked.light)];
+        c.selectedLight = picked.light;
         c.workspace.reveal(PanelId::Lighting); // where its fields are
-        lightId_ = scene.lights[static_cast<std::size_t>(light)].id;
-        lightDepth_ = (scene.camera.view() * glm::vec4(lightMarkerPosition(scene.lights[static_cast<std::size_t>(light)], scene.camera), 1.0f)).z;
-        drag_ = Drag::MoveLight;
+        lightId_ = light.id;
+        const glm::vec3 handle = picked.aim ? spotAimPosition(light, scene.camera) : lightMarkerPosition(light, scene.camera);
+        lightDepth_ = (scene.camera.view() * glm::vec4(handle, 1.0f)).z;
+        drag_ = picked.aim ? Drag::AimSpot : Drag::MoveLight;
         return;
     }
     drag_ = Drag::Orbit;
@@ -184,12 +199,14 @@ void ViewportInput::drag(EditorContext& c, ImVec2 delta) {
         c.execute(std::make_unique<SetPropertyCommand>("transform.rotate_deg", toJson(r)), EditMode::Continue);
         break;
     }
-    case Drag::MoveLight: {
-        // A point or spot light moves with the mouse; a directional one turns toward it (its marker is its arrow's head).
+    case Drag::MoveLight:
+    case Drag::AimSpot: {
+        // A point or spot light moves with the mouse; a directional one turns toward it (its marker
+        // is its arrow's head); a spot's aim handle turns the spot toward it.
         const glm::vec3 p = unproject(cam, c.viewportRect, io.MousePos, lightDepth_);
         const Light* light = scene.findLight(lightId_);
         if (!light) break;
-        const LightMarkerEdit e = lightMarkerDraggedTo(*light, cam, p);
+        const LightMarkerEdit e = drag_ == Drag::AimSpot ? spotAimDraggedTo(*light, cam, p) : lightMarkerDraggedTo(*light, cam, p);
         c.execute(std::make_unique<SetPropertyCommand>("lights." + lightId_ + "." + std::string(e.field), toJson(e.value)),
                   EditMode::Continue);
         break;

@@ -33,6 +33,11 @@ std::vector<Light> benchLights(int count) {
     return lights;
 }
 
+double medianOf(std::vector<double> ms) {
+    std::sort(ms.begin(), ms.end());
+    return ms.size() % 2 ? ms[ms.size() / 2] : 0.5 * (ms[ms.size() / 2 - 1] + ms[ms.size() / 2]);
+}
+
 } // namespace
 
 int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) {
@@ -49,6 +54,7 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
     Scene scene = defaultScene();
     scene.model = ModelSource{Primitive::Sphere, std::filesystem::absolute(options.model).lexically_normal().string()};
     scene.lights = benchLights(options.lights);
+    for (Light& light : scene.lights) light.shadows = options.shadows;
     // The full equation (7): per-light attenuation and per-light specular colour.
     scene.attenuation = Attenuation{AttenuationMode::Distance, 1.0f, 1.0f, 0.0f, 0.02f};
     scene.material().ks = 0.6f;
@@ -67,19 +73,25 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
         const auto draw = [&] { options.viewport ? gpu.drawAsViewport(scene) : gpu.draw(scene); };
         for (int i = 0; i < 3; ++i) draw(); // warm-up: upload, first-use compiles
         waitForGpu();
-        std::vector<double> ms(static_cast<std::size_t>(options.frames));
-        for (double& t : ms) {
-            const auto start = std::chrono::steady_clock::now();
-            draw();
-            waitForGpu();
-            t = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-        }
+        // With shadows, each light moves by a hair every frame: its maps are drawn again, as
+        // while the user drags it (the still frames after it reuse them: timed apart).
+        const auto timeFrames = [&](bool nudgeLights) {
+            std::vector<double> ms(static_cast<std::size_t>(options.frames));
+            for (std::size_t frame = 0; frame < ms.size(); ++frame) {
+                if (nudgeLights)
+                    for (Light& light : scene.lights) light.position.y += frame % 2 ? -1e-3f : 1e-3f;
+                const auto start = std::chrono::steady_clock::now();
+                draw();
+                waitForGpu();
+                ms[frame] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+            }
+            return ms;
+        };
+        const std::vector<double> ms = timeFrames(options.shadows);
         std::vector<double> sorted = ms;
         std::sort(sorted.begin(), sorted.end());
-        const double median = sorted.size() % 2 ? sorted[sorted.size() / 2]
-                                                : 0.5 * (sorted[sorted.size() / 2 - 1] + sorted[sorted.size() / 2]);
-        const nlohmann::json result{
-            {"median_ms", median},
+        nlohmann::json result{
+            {"median_ms", medianOf(ms)},
             {"min_ms", sorted.front()},
             {"max_ms", sorted.back()},
             {"mean_ms", std::accumulate(ms.begin(), ms.end(), 0.0) / static_cast<double>(ms.size())},
@@ -94,7 +106,12 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
                      : gpu.renderer().lastDrawDeferred() ? "deferred" : "forward"},
             {"model", options.model.string()},
             {"context", gpu.context().description()},
+            {"shadows", options.shadows},
         };
+        if (options.shadows) {
+            result["shadowed_lights"] = std::min(options.lights, kMaxShadowedLights);
+            result["median_still_ms"] = medianOf(timeFrames(false)); // the maps reused
+        }
         out << result.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     } catch (const InputError& e) {
         report.error(e.what());

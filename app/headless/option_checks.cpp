@@ -20,7 +20,7 @@ const std::array<ModeOptions, 6>& modeTable() {
         {RunMode::Window, "the window", {"file", "--window-size", "--screenshot", "--frame-log", "--quit-after-frames", "--fresh"}},
         {RunMode::Replay, "--replay", {"--replay", "--out", "--expect", "--tolerance", "--max-fraction", "--inspect", "--size", "--msaa", "--markers"}},
         {RunMode::Render, "--render", {"--render", "--out", "--model", "--primitive", "--preset", "--camera", "--compare", "--split", "--scene", "--size", "--msaa", "--markers", "--lights-rig"}},
-        {RunMode::Bench, "--bench", {"--bench", "--model", "--lights", "--frames", "--viewport", "--forward", "--size", "--msaa"}},
+        {RunMode::Bench, "--bench", {"--bench", "--model", "--lights", "--frames", "--viewport", "--forward", "--shadows", "--size", "--msaa"}},
         {RunMode::Lobe, "--lobe", {"--lobe", "--out", "--preset", "--shading", "--incidence", "--normalize-energy"}},
         {RunMode::Fit, "--fit", {"--fit", "--out", "--ref", "--mask", "--model", "--primitive", "--scene", "--preset", "--camera", "--material", "--size", "--msaa", "--lights-rig"}},
     }};

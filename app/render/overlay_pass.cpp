@@ -3,6 +3,7 @@
 #include "phong/core/light.h"
 
 #include <algorithm>
+#include <array>
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <string>
@@ -10,8 +11,23 @@
 
 namespace phong {
 
+namespace {
+constexpr std::size_t kLineCapacity = kMaxGuideLineEnds * static_cast<std::size_t>(kMaxLights);
+constexpr float kAimHandleScale = 0.7f; // a spot's aim handle beside its position's marker
+} // namespace
+
 OverlayPass::OverlayPass(ShaderSource source)
-    : source_(std::move(source)), markerMesh_(makeSphere(16, 8)), emptyVertexArray_(gl::VertexArray::create()) {}
+    : source_(std::move(source)), markerMesh_(makeSphere(16, 8)), emptyVertexArray_(gl::VertexArray::create()),
+      lineBuffer_(gl::Buffer::create()), lineVertexArray_(gl::VertexArray::create()) {
+    lineEnds_.reserve(kLineCapacity);
+    glBindVertexArray(lineVertexArray_.id());
+    glBindBuffer(GL_ARRAY_BUFFER, lineBuffer_.id());
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(kLineCapacity * sizeof(glm::vec3)), nullptr, GL_DYNAMIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+    glBindVertexArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+}
 
 OverlayPass::FlatProgram OverlayPass::buildFlat() const {
     const std::vector<std::string> vertexFiles = {"flat.vert"}, fragmentFiles = {"flat.frag"};
@@ -106,22 +122,52 @@ void OverlayPass::drawWireframe(const RenderFrame& f, const DrawnModel& model) {
 void OverlayPass::drawMarkers(const Scene& scene, const RenderFrame& f, int highlighted, int hovered) {
     const FlatProgram& fp = flat();
     fp.program->use();
-    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+    const glm::mat4 viewProjection = f.projection * f.view;
+    // Each light's colour: its own, lighter under the mouse (it would be picked), amber selected.
+    const auto setColour = [&](std::size_t i) {
         const Light& light = scene.lights[i];
-        const bool selected = static_cast<int>(i) == highlighted, underMouse = static_cast<int>(i) == hovered;
-        const float radius = selected || underMouse ? kLightMarkerEmphasisedRadius : kLightMarkerRadius;
-        const glm::mat4 model = glm::scale(glm::translate(glm::mat4(1.0f), lightMarkerPosition(light, scene.camera)), glm::vec3(radius));
-        glUniformMatrix4fv(fp.modelViewProjection, 1, GL_FALSE, glm::value_ptr(f.projection * f.view * model));
         const glm::vec3 c = light.enabled ? glm::clamp(glm::max(light.ld, light.ls), 0.0f, 1.0f) : glm::vec3(0.35f);
-        if (selected) {
+        if (static_cast<int>(i) == highlighted) {
             glUniform4f(fp.colour, 1.0f, 0.8f, 0.2f, 1.0f);
-        } else if (underMouse) { // lighter: it would be picked
+        } else if (static_cast<int>(i) == hovered) {
             glUniform4f(fp.colour, 0.5f + 0.5f * c.r, 0.5f + 0.5f * c.g, 0.5f + 0.5f * c.b, 1.0f);
         } else {
             glUniform4f(fp.colour, c.r, c.g, c.b, 1.0f);
         }
+    };
+    const auto drawSphere = [&](glm::vec3 at, float radius) {
+        const glm::mat4 model = glm::scale(glm::translate(glm::mat4(1.0f), at), glm::vec3(radius));
+        glUniformMatrix4fv(fp.modelViewProjection, 1, GL_FALSE, glm::value_ptr(viewProjection * model));
         markerMesh_.draw();
+    };
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        const Light& light = scene.lights[i];
+        const bool emphasised = static_cast<int>(i) == highlighted || static_cast<int>(i) == hovered;
+        const float radius = emphasised ? kLightMarkerEmphasisedRadius : kLightMarkerRadius;
+        setColour(i);
+        drawSphere(lightMarkerPosition(light, scene.camera), radius);
+        if (light.kind == LightKind::Spot) drawSphere(spotAimPosition(light, scene.camera), radius * kAimHandleScale);
     }
+    // The arrows and cones, one upload for every light, then a draw per light in its colour.
+    lineEnds_.clear(); // within the capacity reserved: no allocation
+    std::array<std::size_t, kMaxLights + 1> firstEnd{};
+    for (std::size_t i = 0; i < scene.lights.size() && i < static_cast<std::size_t>(kMaxLights); ++i) {
+        firstEnd[i] = lineEnds_.size();
+        lightGuideLines(scene.lights[i], scene.camera, lineEnds_);
+        firstEnd[i + 1] = lineEnds_.size();
+    }
+    if (lineEnds_.empty()) return;
+    glBindBuffer(GL_ARRAY_BUFFER, lineBuffer_.id());
+    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(lineEnds_.size() * sizeof(glm::vec3)), lineEnds_.data());
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glUniformMatrix4fv(fp.modelViewProjection, 1, GL_FALSE, glm::value_ptr(viewProjection));
+    glBindVertexArray(lineVertexArray_.id());
+    for (std::size_t i = 0; i < scene.lights.size() && i < static_cast<std::size_t>(kMaxLights); ++i) {
+        if (firstEnd[i + 1] == firstEnd[i]) continue;
+        setColour(i);
+        glDrawArrays(GL_LINES, static_cast<GLint>(firstEnd[i]), static_cast<GLsizei>(firstEnd[i + 1] - firstEnd[i]));
+    }
+    glBindVertexArray(0);
 }
 
 } // namespace phong

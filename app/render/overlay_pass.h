@@ -1,6 +1,8 @@
 #pragma once
 // What the window draws over the lit scene: the selected part's outline, the wireframe and the
-// light markers. Each program is built the first time it is drawn with (headless renders none).
+// light markers (a sphere per handle, and a directional light's arrow and a spot's cone as lines:
+// scene.h's lightGuideLines). Each program is built the first time it is drawn with (headless
+// renders none).
 #include "drawn_model.h"
 #include "gpu_mesh.h"
 #include "pass_target.h"
@@ -8,7 +10,9 @@
 #include "shader_program.h"
 #include "shader_source.h"
 
+#include <glm/vec3.hpp>
 #include <memory>
+#include <vector>
 
 namespace phong {
 
@@ -42,6 +46,11 @@ private:
     PassTarget mask_;
     GpuMesh markerMesh_;
     gl::VertexArray emptyVertexArray_; // for the full-screen triangle
+    // The guide lines of every light, rewritten each frame into a buffer made once for the most
+    // lights a scene holds (no allocation per frame).
+    std::vector<glm::vec3> lineEnds_;
+    gl::Buffer lineBuffer_;
+    gl::VertexArray lineVertexArray_;
 };
 
 } // namespace phong

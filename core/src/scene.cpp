@@ -2,6 +2,7 @@
 
 #include "phong/core/framing.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <iterator>
@@ -237,6 +238,45 @@ LightMarkerEdit lightMarkerDraggedTo(const Light& light, const Camera& camera, g
         return {"direction", travel};
     }
     return {"position", light.headlight ? glm::vec3(view * glm::vec4(p, 1.0f)) : p};
+}
+
+glm::vec3 spotAimPosition(const Light& light, const Camera& camera) {
+    return lightWorldPosition(light, camera) + lightWorldDirection(light, camera) * kSpotAimDistance;
+}
+
+LightMarkerEdit spotAimDraggedTo(const Light& light, const Camera& camera, glm::vec3 p) {
+    glm::vec3 travel = p - lightWorldPosition(light, camera);
+    if (!(glm::length(travel) > 0.0f)) return {"direction", light.direction}; // on the light: no way to point
+    travel = glm::normalize(travel);
+    if (light.headlight) travel = glm::normalize(glm::vec3(camera.view() * glm::vec4(travel, 0.0f)));
+    return {"direction", travel};
+}
+
+void lightGuideLines(const Light& light, const Camera& camera, std::vector<glm::vec3>& out) {
+    if (light.kind == LightKind::Point) return;
+    const glm::vec3 axis = lightWorldDirection(light, camera);
+    // Two unit vectors across the axis.
+    const glm::vec3 side = glm::normalize(glm::cross(axis, std::abs(axis.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0)));
+    const glm::vec3 across = glm::cross(axis, side);
+    if (light.kind == LightKind::Directional) {
+        constexpr float kShaft = 0.5f, kBarb = 0.08f;
+        const glm::vec3 head = lightMarkerPosition(light, camera);
+        out.insert(out.end(), {head - axis * kShaft, head});
+        for (const glm::vec3 d : {side, -side, across, -across}) out.insert(out.end(), {head, head - axis * (kBarb * 1.5f) + d * kBarb});
+        return;
+    }
+    constexpr float kDegrees = 3.14159265358979f / 180.0f;
+    constexpr int kCircleSegments = 24;
+    const glm::vec3 apex = lightWorldPosition(light, camera), centre = spotAimPosition(light, camera);
+    const float outer = std::min(std::max(light.outerDeg, light.innerDeg), 80.0f) * kDegrees;
+    const float radius = kSpotAimDistance * std::tan(outer);
+    const auto rim = [&](int i) {
+        const float a = 2.0f * 3.14159265358979f * static_cast<float>(i) / kCircleSegments;
+        return centre + (side * std::cos(a) + across * std::sin(a)) * radius;
+    };
+    out.insert(out.end(), {apex, centre});
+    for (int i = 0; i < 4; ++i) out.insert(out.end(), {apex, rim(i * kCircleSegments / 4)});
+    for (int i = 0; i < kCircleSegments; ++i) out.insert(out.end(), {rim(i), rim(i + 1)});
 }
 
 std::optional<MapSlot> mapOfView(DebugView view) {

@@ -2,6 +2,7 @@
 #include "phong/core/reference.h"
 
 #include <cmath>
+#include <glm/trigonometric.hpp>
 #include <gtest/gtest.h>
 #include <random>
 
@@ -274,4 +275,48 @@ TEST(LightMarkers, ADirectionalLightsMarkerIsItsArrowsHeadAndDraggingItTurnsTheL
     const LightMarkerEdit moved = lightMarkerDraggedTo(lamp, camera, {0.5f, 1.0f, 2.0f});
     lamp.position = moved.value;
     expectNear(lightMarkerPosition(lamp, camera), {0.5f, 1.0f, 2.0f}, 1e-5f);
+}
+
+TEST(LightMarkers, ASpotsAimHandleEndsItsConeAndDraggingItTurnsTheSpot) {
+    Camera camera;
+    camera.eye = {0, 0, 5};
+    camera.target = {0, 0, 0};
+    Light spot("spot", {0, 2, 0});
+    spot.kind = LightKind::Spot;
+    spot.direction = {0, -3, 0};
+    spot.innerDeg = 10.0f, spot.outerDeg = 25.0f;
+    expectNear(spotAimPosition(spot, camera), {0, 2 - kSpotAimDistance, 0});
+    // Dragged to the side, it points from the light toward the mouse.
+    const LightMarkerEdit turned = spotAimDraggedTo(spot, camera, {1, 2, 0});
+    EXPECT_EQ(turned.field, "direction");
+    expectNear(turned.value, {1, 0, 0});
+    expectNear(spotAimDraggedTo(spot, camera, spot.position).value, spot.direction); // on the light: unchanged
+    // The cone: its axis to the aim handle, then every other end on the circle of the outer half-angle.
+    std::vector<glm::vec3> ends;
+    lightGuideLines(spot, camera, ends);
+    ASSERT_EQ(ends.size() % 2, 0u);
+    ASSERT_LE(ends.size(), kMaxGuideLineEnds);
+    expectNear(ends[0], spot.position);
+    expectNear(ends[1], spotAimPosition(spot, camera));
+    int onTheRim = 0;
+    for (std::size_t i = 2; i < ends.size(); ++i) {
+        if (ends[i] == spot.position) continue;
+        const glm::vec3 d = glm::normalize(ends[i] - spot.position);
+        EXPECT_NEAR(glm::degrees(std::acos(glm::dot(d, glm::vec3(0, -1, 0)))), 25.0f, 1e-3f) << i;
+        ++onTheRim;
+    }
+    EXPECT_GE(onTheRim, 24);
+    // A directional light's arrow: its head at the marker, the shaft behind it against the way it travels.
+    Light sun("sun");
+    sun.kind = LightKind::Directional;
+    sun.direction = {1, 0, 0};
+    ends.clear();
+    lightGuideLines(sun, camera, ends);
+    ASSERT_GE(ends.size(), 2u);
+    expectNear(ends[1], lightMarkerPosition(sun, camera));
+    EXPECT_LT(ends[0].x, ends[1].x);
+    // A point light has none.
+    ends.clear();
+    lightGuideLines(Light("lamp"), camera, ends);
+    EXPECT_TRUE(ends.empty());
 }

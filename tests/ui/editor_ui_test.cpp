@@ -208,6 +208,39 @@ TEST_F(EditorUiTest, DraggingADirectionalLightsMarkerTurnsItInOneUndoStep) {
     EXPECT_EQ(h().scene().findLight("sun")->direction, sun.direction);
 }
 
+TEST_F(EditorUiTest, DraggingASpotsAimHandleTurnsItInOneUndoStepAndItsMarkerStillMovesIt) {
+    Light spot("spot", {0.8f, 1.2f, 1.5f}, {1, 1, 1}, {1, 1, 1});
+    spot.kind = LightKind::Spot;
+    spot.direction = {-0.4f, -0.6f, -0.5f};
+    h().context().execute(std::make_unique<AddLightCommand>(spot));
+    h().frame();
+    const std::size_t steps = h().context().document.history().cursor();
+    const Scene& scene = h().scene();
+    const UiRect& r = h().context().viewportRect;
+    const ImVec2 aim = screenPosition(scene, spotAimPosition(*scene.findLight("spot"), scene.camera), r);
+    const Image before = h().drawViewportAsWindow();
+    h().drag(aim, ImVec2(aim.x + 90, aim.y));
+    const Light* turned = h().scene().findLight("spot");
+    ASSERT_NE(turned, nullptr);
+    EXPECT_EQ(turned->position, spot.position) << "the aim turns the spot, it does not move it";
+    EXPECT_GT(turned->direction.x, glm::normalize(spot.direction).x + 0.1f) << "aimed further right";
+    EXPECT_NEAR(glm::length(turned->direction), 1.0f, 1e-4f);
+    EXPECT_EQ(h().context().document.history().cursor(), steps + 1) << "the drag is one undo step";
+    EXPECT_NE(h().drawViewportAsWindow().rgb, before.rgb);
+    EXPECT_EQ(h().scene().camera, starterScene().camera);
+    // Its position's marker still moves it, keeping where it points.
+    const glm::vec3 direction = turned->direction;
+    const ImVec2 body = screenPosition(h().scene(), turned->position, r);
+    h().drag(body, ImVec2(body.x - 60, body.y + 20));
+    EXPECT_NE(h().scene().findLight("spot")->position, spot.position);
+    EXPECT_EQ(h().scene().findLight("spot")->direction, direction);
+    h().key(UiHarness::kZ, true);
+    h().key(UiHarness::kZ, true);
+    h().frame();
+    EXPECT_EQ(h().scene().findLight("spot")->direction, spot.direction);
+    EXPECT_EQ(h().scene().findLight("spot")->position, spot.position);
+}
+
 TEST_F(EditorUiTest, ANearLightIsPickedAnywhereOnItsDiscAndHighlightedUnderTheMouse) {
     // A light just in front of the camera: its marker is drawn as a large disc.
     const Camera& cam = h().scene().camera;

@@ -83,6 +83,19 @@ struct LightMarkerEdit {
     glm::vec3 value;
 };
 LightMarkerEdit lightMarkerDraggedTo(const Light& light, const Camera& camera, glm::vec3 p);
+// A spot light's second handle, its aim: kSpotAimDistance from its position along its direction,
+// where its drawn cone ends. Dragging it to world point `p` turns the spot toward `p` (the
+// "direction" field, in the light's own frame).
+inline constexpr float kSpotAimDistance = 0.6f;
+glm::vec3 spotAimPosition(const Light& light, const Camera& camera);
+LightMarkerEdit spotAimDraggedTo(const Light& light, const Camera& camera, glm::vec3 p);
+// The viewport's guide lines for a light, as pairs of world-space endpoints appended to `out`: a
+// directional light's arrow (its head at the marker, pointing the way the light travels, the
+// shaft behind it), a spot's cone (from its position to a circle at the aim handle, its outer
+// half-angle, drawn at most 80 degrees wide) and its axis. None for a point light. At most
+// kMaxGuideLineEnds ends per light.
+inline constexpr std::size_t kMaxGuideLineEnds = 64;
+void lightGuideLines(const Light& light, const Camera& camera, std::vector<glm::vec3>& out);
 
 // The material every part falls back to, and the one a primitive and a version-1 scene use.
 inline constexpr std::string_view kDefaultMaterialId = "default";
