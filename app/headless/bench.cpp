@@ -110,7 +110,9 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
         };
         if (options.shadows) {
             result["shadowed_lights"] = std::min(options.lights, kMaxShadowedLights);
+            const long layersBefore = gpu.renderer().shadowLayersDrawn();
             result["median_still_ms"] = medianOf(timeFrames(false)); // the maps reused
+            result["shadow_layers_drawn_still"] = gpu.renderer().shadowLayersDrawn() - layersBefore;
         }
         out << result.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     } catch (const InputError& e) {

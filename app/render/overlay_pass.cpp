@@ -146,7 +146,16 @@ void OverlayPass::drawMarkers(const Scene& scene, const RenderFrame& f, int high
         const float radius = emphasised ? kLightMarkerEmphasisedRadius : kLightMarkerRadius;
         setColour(i);
         drawSphere(lightMarkerPosition(light, scene.camera), radius);
-        if (light.kind == LightKind::Spot) drawSphere(spotAimPosition(light, scene.camera), radius * kAimHandleScale);
+    }
+    // The aim handles and the guide lines are drawn over the model, as a gizmo is: a spot aimed
+    // at the model has its handle inside it, where it must still be seen to be grabbed.
+    glDisable(GL_DEPTH_TEST);
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        const Light& light = scene.lights[i];
+        if (light.kind != LightKind::Spot) continue;
+        const bool emphasised = static_cast<int>(i) == highlighted || static_cast<int>(i) == hovered;
+        setColour(i);
+        drawSphere(spotAimPosition(light, scene.camera), (emphasised ? kLightMarkerEmphasisedRadius : kLightMarkerRadius) * kAimHandleScale);
     }
     // The arrows and cones, one upload for every light, then a draw per light in its colour.
     lineEnds_.clear(); // within the capacity reserved: no allocation
@@ -156,7 +165,10 @@ void OverlayPass::drawMarkers(const Scene& scene, const RenderFrame& f, int high
         lightGuideLines(scene.lights[i], scene.camera, lineEnds_);
         firstEnd[i + 1] = lineEnds_.size();
     }
-    if (lineEnds_.empty()) return;
+    if (lineEnds_.empty()) {
+        glEnable(GL_DEPTH_TEST);
+        return;
+    }
     glBindBuffer(GL_ARRAY_BUFFER, lineBuffer_.id());
     glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(lineEnds_.size() * sizeof(glm::vec3)), lineEnds_.data());
     glBindBuffer(GL_ARRAY_BUFFER, 0);
@@ -168,6 +180,7 @@ void OverlayPass::drawMarkers(const Scene& scene, const RenderFrame& f, int high
         glDrawArrays(GL_LINES, static_cast<GLint>(firstEnd[i]), static_cast<GLsizei>(firstEnd[i + 1] - firstEnd[i]));
     }
     glBindVertexArray(0);
+    glEnable(GL_DEPTH_TEST);
 }
 
 } // namespace phong

@@ -67,8 +67,10 @@ void ShadowPass::ensureLayers(int layers) {
         glBindBuffer(GL_UNIFORM_BUFFER, 0);
     }
     glBindTexture(GL_TEXTURE_2D_ARRAY, maps_.id());
-    glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_DEPTH_COMPONENT24, kShadowMapSize, kShadowMapSize, layers, 0, GL_DEPTH_COMPONENT,
-                 GL_UNSIGNED_INT, nullptr);
+    // 32-bit float depth: the same frame time as 24-bit on llvmpipe (--bench --shadows), and
+    // finer steps far from a point light, whose maps reach across the whole model.
+    glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_DEPTH_COMPONENT32F, kShadowMapSize, kShadowMapSize, layers, 0, GL_DEPTH_COMPONENT,
+                 GL_FLOAT, nullptr);
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
@@ -108,19 +110,26 @@ void ShadowPass::update(const Scene& scene, RenderFrame& f, const DrawnModel& mo
     const bool sameModel = drawnModel_ == &model && drawnGeneration_ == model.generation();
     std::copy_n(glm::value_ptr(worldFromEye), 16, blockData_.eyeToWorld);
 
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
-    glDrawBuffer(GL_NONE);
-    glReadBuffer(GL_NONE);
-    glViewport(0, 0, kShadowMapSize, kShadowMapSize);
-    glDisable(GL_SCISSOR_TEST);
-    glDisable(GL_BLEND);
-    glDisable(GL_CULL_FACE); // both sides cast: open meshes have no outside
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDepthMask(GL_TRUE);
-    glEnable(GL_POLYGON_OFFSET_FILL);
-    glPolygonOffset(kOffsetFactor, kOffsetUnits);
-    program_->use();
+    // The pass's state is set before the first layer that needs drawing, and not at all when
+    // none does (a still frame).
+    bool drawing = false;
+    const auto beginDrawing = [&] {
+        if (drawing) return;
+        drawing = true;
+        glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
+        glDrawBuffer(GL_NONE);
+        glReadBuffer(GL_NONE);
+        glViewport(0, 0, kShadowMapSize, kShadowMapSize);
+        glDisable(GL_SCISSOR_TEST);
+        glDisable(GL_BLEND);
+        glDisable(GL_CULL_FACE); // both sides cast: open meshes have no outside
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
+        glDepthMask(GL_TRUE);
+        glEnable(GL_POLYGON_OFFSET_FILL);
+        glPolygonOffset(kOffsetFactor, kOffsetUnits);
+        program_->use();
+    };
 
     int layer = 0;
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
@@ -135,6 +144,7 @@ void ShadowPass::update(const Scene& scene, RenderFrame& f, const DrawnModel& mo
         const auto addLayer = [&](const glm::mat4& lightFromWorld) {
             const glm::mat4 lightFromModel = lightFromWorld * worldFromModel;
             if (!sameModel || drawnWith_[static_cast<std::size_t>(layer)] != lightFromModel) {
+                beginDrawing();
                 drawLayer(layer, lightFromModel, model);
                 drawnWith_[static_cast<std::size_t>(layer)] = lightFromModel;
             }
@@ -169,9 +179,11 @@ void ShadowPass::update(const Scene& scene, RenderFrame& f, const DrawnModel& mo
     }
     drawnModel_ = &model;
     drawnGeneration_ = model.generation();
-    glDisable(GL_POLYGON_OFFSET_FILL);
-    glUseProgram(0);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    if (drawing) {
+        glDisable(GL_POLYGON_OFFSET_FILL);
+        glUseProgram(0);
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    }
     glBindBuffer(GL_UNIFORM_BUFFER, block_.id());
     glBufferSubData(GL_UNIFORM_BUFFER, 0, sizeof(blockData_), &blockData_);
     glBindBuffer(GL_UNIFORM_BUFFER, 0);
