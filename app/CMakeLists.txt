@@ -49,7 +49,8 @@ add_library(phong_headless STATIC
   headless/fit.cpp
   headless/lobe_plot.cpp
   headless/option_checks.cpp
-  headless/still.cpp)
+  headless/still.cpp
+  headless/export_material.cpp)
 add_library(phong::headless ALIAS phong_headless)
 target_include_directories(phong_headless PUBLIC headless)
 target_link_libraries(phong_headless PUBLIC phong::render third_party::egl PRIVATE phong::warnings)

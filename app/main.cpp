@@ -21,7 +21,7 @@ struct CommandLine {
     std::vector<std::string> presets;
     std::string replay, out, size = "512x512", expect, model, primitive = "sphere", shaderDir, screenshot, camera, windowSize, frameLog,
         lightsRig;
-    std::string inspect, compare, shading = "phong", reference, mask, sceneSession, material;
+    std::string inspect, compare, shading = "phong", reference, mask, sceneSession, material, exportMaterial;
     bool render = false, bench = false, viewport = false, forward = false, shadows = false, quiet = false, markers = false, fresh = false;
     bool lobe = false, normalizeEnergy = false, fit = false, sizeGiven = false, materialGiven = false, inspectGiven = false;
     std::vector<std::string> given; // the options on the command line, by name ("--split"), for the mode check
@@ -37,6 +37,7 @@ phong::RunMode modeOf(const CommandLine& c) {
     if (c.render) return RunMode::Render;
     if (c.lobe) return RunMode::Lobe;
     if (c.fit) return RunMode::Fit;
+    if (!c.exportMaterial.empty()) return RunMode::ExportMaterial;
     return RunMode::Bench;
 }
 
@@ -64,9 +65,11 @@ bool outputOverwritesAnInput(const CommandLine& c) {
 
 int headlessMain(const CommandLine& c, const phong::HeadlessCommon& common) {
     using namespace phong;
-    const int modes = int(!c.replay.empty()) + int(c.render) + int(c.bench) + int(c.lobe) + int(c.fit);
+    const int modes =
+        int(!c.replay.empty()) + int(c.render) + int(c.bench) + int(c.lobe) + int(c.fit) + int(!c.exportMaterial.empty());
     if (modes != 1) {
-        std::cerr << "phong-editor: --headless needs exactly one of --replay SESSION, --render, --bench, --lobe or --fit\n";
+        std::cerr << "phong-editor: --headless needs exactly one of --replay SESSION, --render, --bench, --lobe, --fit or "
+                     "--export-material FORMAT\n";
         return exit_code::kBadInput;
     }
     if (c.materialGiven && c.material.empty()) {
@@ -79,6 +82,12 @@ int headlessMain(const CommandLine& c, const phong::HeadlessCommon& common) {
     }
     if (outputOverwritesAnInput(c)) return exit_code::kBadInput;
     warnAboutOptionsOfOtherModes(c);
+    if (!c.exportMaterial.empty()) {
+        ExportMaterialOptions o{common, c.exportMaterial, c.presets, std::nullopt, std::nullopt, c.out};
+        if (!c.sceneSession.empty()) o.scene = c.sceneSession;
+        if (!c.material.empty()) o.material = c.material;
+        return runExportMaterial(o, std::cout, std::cerr);
+    }
     if (c.fit) {
         const int sources = int(!c.model.empty()) + int(!c.sceneSession.empty());
         if (c.reference.empty() || c.out.empty() || sources > 1 || c.presets.size() > 1) {
@@ -205,7 +214,10 @@ int run(int argc, char** argv) {
     app.add_option("--ref", c.reference, "--fit: the reference image (PNG), of the size the scene is drawn at");
     app.add_option("--mask", c.mask, "--fit: a PNG of the reference's size; only pixels brighter than mid-grey are fitted");
     app.add_option("--scene", c.sceneSession, "--fit, --render: the final scene of this session (instead of --model or --primitive)");
-    app.add_option("--material", c.material, "--fit: the id of the material fitted (default: the one most pixels show)");
+    app.add_option("--material", c.material,
+                   "--fit: the id of the material fitted (default: the one most pixels show); --export-material: the one written");
+    app.add_option("--export-material", c.exportMaterial,
+                   "Headless: write one material (--preset P, or --scene S [--material ID]) to --out as glsl (a fragment shader) or mtl");
     app.add_flag("--lobe", c.lobe, "Headless: write --preset's reflection lobe (--shading, --incidence) to --out .csv or .png");
     app.add_option("--shading", c.shading, "--lobe: phong or blinn-phong")->capture_default_str();
     app.add_option("--incidence", c.incidence, "--lobe: the light's angle from the normal, degrees")

@@ -33,6 +33,7 @@ add_library(phong_core
   src/property_path.cpp
   src/reference.cpp
   src/shadows.cpp
+  src/glsl_export.cpp
   src/scene.cpp
   src/scene_json.cpp
   src/session.cpp

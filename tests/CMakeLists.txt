@@ -101,6 +101,9 @@ phong_cli_test(unknown_light_rig_exits_2 2 ARGS --headless --render --primitive 
   --out ${cli_out}/norig.png STDERR "nor a built-in light rig")
 phong_cli_test(bench_prints_json 0 ARGS --headless --bench --model ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/obj/cube_no_normals.obj
   --lights 4 --size 64x64 --frames 3 STDOUT "\"median_ms\":.*\"triangles\":12")
+phong_cli_test(bench_with_shadows_reuses_the_maps_at_rest 0 ARGS --headless --bench --shadows
+  --model ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/obj/cube_no_normals.obj --lights 5 --size 64x64 --frames 3
+  STDOUT "\"median_still_ms\":.*\"shadow_layers_drawn_still\":0,.*\"shadowed_lights\":4,\"shadows\":true")
 phong_cli_test(bench_counts_triangles_exactly 0 ARGS --headless --bench --model ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/obj/concave_far.obj
   --lights 1 --size 32x32 --frames 2 STDOUT "\"triangles\":12[,}]")
 phong_cli_test(no_display_falls_back_to_a_still 3 ARGS --fresh STDERR "no display")
@@ -119,6 +122,14 @@ foreach(case out_device_untouched out_fifo_untouched out_folder_for_render out_l
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_cli.sh ${case} $<TARGET_FILE:phong-editor> ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(cli.hostile.${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+endforeach()
+
+# --export-material: GLSL compiled by glslangValidator, MTL, the options (tests/cli/export_cli.sh).
+foreach(case glsl_compiles_with_the_material_as_constants glsl_follows_the_scenes_shading_energy_and_output
+    mtl_block_of_one_material options_are_checked_before_any_work)
+  add_test(NAME cli.export.${case}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/export_cli.sh ${case} $<TARGET_FILE:phong-editor> ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(cli.export.${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endforeach()
 
 # Benchmarks (not tests): tests/bench/*.sh run them.

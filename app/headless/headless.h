@@ -72,6 +72,21 @@ struct StillOptions {
     bool sessionFinal = false; // with `session`: its scene after its last event, not its first
 };
 int runStill(const StillOptions& options, std::ostream& out, std::ostream& err);
+// The session's scene after its last event: what the editor shows at the end of its playback.
+// InputError for a bad session.
+Scene finalSceneOf(const std::filesystem::path& path, Diagnostics& diagnostics);
+
+// --headless --export-material FORMAT: one material (--preset P, or --material ID of the final
+// scene of --scene S) as a GLSL fragment shader (glsl_export.h) or an MTL block, to --out.
+struct ExportMaterialOptions {
+    HeadlessCommon common;
+    std::string format;                         // glsl or mtl
+    std::vector<std::string> presets;           // one, or none with `scene`
+    std::optional<std::filesystem::path> scene; // a session
+    std::optional<std::string> material;        // with `scene`: its id (default: "default")
+    std::filesystem::path outFile;
+};
+int runExportMaterial(const ExportMaterialOptions& options, std::ostream& out, std::ostream& err);
 // The scene --render draws for these options at options.common.size (its model, materials,
 // lights and camera); InputError for a bad model, preset or camera.
 Scene stillScene(const StillOptions& options, MeshCache& meshes, Diagnostics& diagnostics);

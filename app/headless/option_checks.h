@@ -10,7 +10,7 @@
 
 namespace phong {
 
-enum class RunMode { Window, Replay, Render, Bench, Lobe, Fit };
+enum class RunMode { Window, Replay, Render, Bench, Lobe, Fit, ExportMaterial };
 
 std::string_view modeOption(RunMode mode); // "--replay", ... ("the window" for Window)
 

@@ -63,7 +63,8 @@ void applyPresetOption(Scene& scene, const std::string& option, Diagnostics& dia
     scene.assign.clear();
 }
 
-// The session's scene after its last event: what the editor shows at the end of its playback.
+} // namespace
+
 Scene finalSceneOf(const std::filesystem::path& path, Diagnostics& diagnostics) {
     auto session = std::make_shared<const Session>(loadSession(path, &diagnostics));
     Document document(session->scene);
@@ -72,8 +73,6 @@ Scene finalSceneOf(const std::filesystem::path& path, Diagnostics& diagnostics) 
     while (!player.done()) player.step(document);
     return document.scene();
 }
-
-} // namespace
 
 bool anyModelPixel(const Image& image, const Scene& scene) {
     const glm::vec3 background = encodeOutput(scene.output, scene.background);
