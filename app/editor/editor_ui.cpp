@@ -5,6 +5,8 @@
 #include "panels.h"
 #include "workspace.h"
 
+#include "phong/core/glsl_export.h"
+#include "phong/core/mtl.h"
 #include "phong/core/scene_json.h"
 
 #include <cstdio>
@@ -108,6 +110,25 @@ void EditorUi::menuBar() {
         if (ImGui::BeginMenu("Edit")) {
             if (ImGui::MenuItem("Undo", "Ctrl+Z", false, c.document.history().canUndo())) c.document.undo();
             if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, c.document.history().canRedo())) c.document.redo();
+            ImGui::EndMenu();
+        }
+        const bool materialMenu = ImGui::BeginMenu("Material");
+        c.note("menu.material");
+        if (materialMenu) {
+            // The material the Material panel edits, as text another program reads.
+            const Scene& scene = c.document.scene();
+            const Material& m = scene.material(c.selectedMaterial);
+            const bool glsl = ImGui::MenuItem("Copy as GLSL");
+            c.note("menu.material.copy_glsl");
+            if (ImGui::IsItemHovered())
+                ImGui::SetTooltip("A fragment shader computing equation (7) with this material's values as constants\n"
+                                  "(the scene's shading model, energy setting and output encoding).");
+            const bool mtl = ImGui::MenuItem("Copy as MTL");
+            c.note("menu.material.copy_mtl");
+            if (glsl || mtl) {
+                ImGui::SetClipboardText((glsl ? materialToGlsl(m, scene) : materialToMtl(m)).c_str());
+                c.post(Message::Level::Info, "Copied material \"" + m.name + "\" as " + (glsl ? "GLSL" : "MTL") + " to the clipboard");
+            }
             ImGui::EndMenu();
         }
         if (ImGui::BeginMenu("View")) {

@@ -13,6 +13,7 @@
 
 #include <imgui_internal.h>
 
+#include "phong/core/glsl_export.h"
 #include "phong/core/property_path.h"
 #include "phong/core/scene_json.h"
 
@@ -1411,4 +1412,23 @@ TEST_F(EditorUiTest, TheFitPanelFitsTheSelectedMaterialToAReferenceAsOneUndoable
     EXPECT_LE(h().context().services->fitStatus().result.rmse, 1.0);
     h().context().document.undo();
     EXPECT_EQ(h().scene().material(), before);
+}
+
+TEST_F(EditorUiTest, TheMaterialMenuCopiesTheEditedMaterialAsGlslAndMtl) {
+    h().context().execute(std::make_unique<SetPropertyCommand>("materials.default.n", 77.0));
+    h().frame();
+    h().click("menu.material");
+    h().frame();
+    h().click("menu.material.copy_glsl");
+    const std::string glsl = ImGui::GetClipboardText() ? ImGui::GetClipboardText() : "";
+    EXPECT_EQ(glsl, materialToGlsl(h().scene().material(), h().scene()));
+    EXPECT_NE(glsl.find("const float n = 77.0;"), std::string::npos) << glsl;
+    ASSERT_FALSE(h().context().messages.empty());
+    EXPECT_EQ(h().context().messages.back().text, "Copied material \"" + h().scene().material().name + "\" as GLSL to the clipboard");
+    h().click("menu.material");
+    h().frame();
+    h().click("menu.material.copy_mtl");
+    const std::string mtl = ImGui::GetClipboardText() ? ImGui::GetClipboardText() : "";
+    EXPECT_NE(mtl.find("Ns 77"), std::string::npos) << mtl;
+    EXPECT_EQ(h().context().document.history().size(), 1u) << "copying is no edit";
 }
