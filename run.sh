@@ -22,6 +22,9 @@ case "${1:-}" in
     ;;
   test)
     third_party/install-deps.sh
+    # The npm packages the export checks read with (tests/js/README.md), exactly as locked.
+    npm ci --prefix tests/js --no-audit --no-fund --loglevel=error ||
+      echo "run.sh: npm ci failed (no npm registry?): the three.js export checks will report as skipped" >&2
     for preset in release asan fuzz; do
       echo "== $preset build =="
       build "$preset"

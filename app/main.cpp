@@ -217,7 +217,7 @@ int run(int argc, char** argv) {
     app.add_option("--material", c.material,
                    "--fit: the id of the material fitted (default: the one most pixels show); --export-material: the one written");
     app.add_option("--export-material", c.exportMaterial,
-                   "Headless: write one material (--preset P, or --scene S [--material ID]) to --out as glsl (a fragment shader) or mtl");
+                   "Headless: write one material (--preset P, or --scene S [--material ID]) to --out as glsl (a fragment shader), mtl or three (MeshPhongMaterial JSON)");
     app.add_flag("--lobe", c.lobe, "Headless: write --preset's reflection lobe (--shading, --incidence) to --out .csv or .png");
     app.add_option("--shading", c.shading, "--lobe: phong or blinn-phong")->capture_default_str();
     app.add_option("--incidence", c.incidence, "--lobe: the light's angle from the normal, degrees")

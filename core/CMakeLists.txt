@@ -34,6 +34,7 @@ add_library(phong_core
   src/reference.cpp
   src/shadows.cpp
   src/glsl_export.cpp
+  src/three_export.cpp
   src/scene.cpp
   src/scene_json.cpp
   src/session.cpp

@@ -1,5 +1,5 @@
 // --headless --export-material FORMAT: one material written for use elsewhere (a GLSL fragment
-// shader, an MTL block), from a preset or from a session's final scene. No GL context: a format
+// shader, an MTL block, three.js's MeshPhongMaterial JSON), from a preset or from a session's final scene. No GL context: a format
 // needs none. Refuses what it cannot write with exit 2 before reading anything.
 #include "exit_codes.h"
 #include "headless.h"
@@ -10,6 +10,7 @@
 #include "phong/core/glsl_export.h"
 #include "phong/core/mtl.h"
 #include "phong/core/preset.h"
+#include "phong/core/three_export.h"
 
 #include <array>
 #include <string_view>
@@ -18,7 +19,7 @@ namespace phong {
 namespace {
 
 // The formats, one table: the flag's value and what it writes.
-constexpr std::array<std::string_view, 2> kMaterialFormats = {"glsl", "mtl"};
+constexpr std::array<std::string_view, 3> kMaterialFormats = {"glsl", "mtl", "three"};
 
 std::string formatNames() {
     std::string names;
@@ -67,8 +68,16 @@ int runExportMaterial(const ExportMaterialOptions& options, std::ostream& out, s
             material = found->second;
         }
         report.warnings(diagnostics);
-        const std::string text = options.format == "glsl" ? materialToGlsl(material, scene)
-                                                         : materialToMtl(material, options.outFile.parent_path());
+        std::string text;
+        if (options.format == "glsl") {
+            text = materialToGlsl(material, scene);
+        } else if (options.format == "mtl") {
+            text = materialToMtl(material, options.outFile.parent_path());
+        } else {
+            const ThreeExport three = materialToThreeJson(material);
+            for (const std::string& note : three.notes) report.note(note);
+            text = three.json.dump(2) + "\n";
+        }
         writeFileAtomically(options.outFile, text);
     } catch (const InputError& e) {
         report.error(e.what());

@@ -77,10 +77,11 @@ int runStill(const StillOptions& options, std::ostream& out, std::ostream& err);
 Scene finalSceneOf(const std::filesystem::path& path, Diagnostics& diagnostics);
 
 // --headless --export-material FORMAT: one material (--preset P, or --material ID of the final
-// scene of --scene S) as a GLSL fragment shader (glsl_export.h) or an MTL block, to --out.
+// scene of --scene S) as a GLSL fragment shader (glsl_export.h), an MTL block or three.js JSON
+// (three_export.h), to --out.
 struct ExportMaterialOptions {
     HeadlessCommon common;
-    std::string format;                         // glsl or mtl
+    std::string format;                         // glsl, mtl or three
     std::vector<std::string> presets;           // one, or none with `scene`
     std::optional<std::filesystem::path> scene; // a session
     std::optional<std::string> material;        // with `scene`: its id (default: "default")

@@ -59,7 +59,7 @@ JSON
     ;;
   options_are_checked_before_any_work)
     run 2 --headless --export-material hlsl --preset gold --out x.frag
-    expect_err 'takes glsl, mtl, not "hlsl"'
+    expect_err 'takes glsl, mtl, three, not "hlsl"'
     run 2 --headless --export-material glsl --preset gold
     expect_err 'needs --out FILE'
     run 2 --headless --export-material glsl --preset gold --scene "$tests/sessions/lights.json" --out x.frag
@@ -75,6 +75,28 @@ JSON
     expect_err 'own.json'
     cmp -s own.json "$tests/sessions/lights.json" || fail "the session was overwritten"
     [ ! -e x.frag ] || fail "x.frag was written"
+    ;;
+  three_json_reads_back_in_threes_material_loader)
+    command -v node >/dev/null && [ -d "$tests/js/node_modules/three" ] ||
+      { echo "skipped: needs node and tests/js/node_modules (npm ci --prefix tests/js)"; exit 77; }
+    cat >p.json <<'JSON'
+{"format": "phong-material", "version": 1, "name": "Tinted glass",
+ "Oa": [0.1, 0.2, 0.3], "Od": [0.2, 0.5, 0.8], "Os": [1, 0.9, 0.8], "ka": 0.3, "kd": 0.6, "ks": 0.4, "n": 80, "d": 0.5}
+JSON
+    echo '{"Od": [0.2, 0.5, 0.8], "kd": 0.6, "Os": [1, 0.9, 0.8], "ks": 0.4, "n": 80, "d": 0.5}' >p.expected.json
+    run 0 --headless --export-material three --preset p.json --out glass.json
+    expect_err 'no ambient colour: ka Oa is kept in userData.phong'
+    node "$tests/js/check_three_material.mjs" glass.json p.expected.json || fail "three's MaterialLoader disagrees"
+    # Maps from an MTL: map_Kd with -s, bump with -bm; images that do not exist keep the path as written.
+    printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nmtllib m.mtl\nusemtl brick\nf 1/1 2/2 3/3\n' >m.obj
+    printf 'newmtl brick\nKd 0.7 0.3 0.2\nKs 0.1 0.1 0.1\nNs 12\nmap_Kd -s 2 3 brick.png\nbump -bm 0.25 brick_height.png\n' >m.mtl
+    echo '{"format": "phong-session", "version": 3, "scene": {"model": {"obj": "m.obj"}}, "events": []}' >s.json
+    run 0 --headless --export-material three --scene s.json --material brick --out brick.json
+    cat >brick.expected.json <<JSON
+{"Od": [1, 0.428571433, 0.285714298], "kd": 0.7, "Os": [1, 1, 1], "ks": 0.1, "n": 12, "d": 1,
+ "map": {"path": "brick.png", "repeat": [2, 3]}, "bumpScale": 0.25}
+JSON
+    node "$tests/js/check_three_material.mjs" brick.json brick.expected.json || fail "three's MaterialLoader disagrees"
     ;;
   *) fail "no such case" ;;
 esac
