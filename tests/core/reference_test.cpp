@@ -1,4 +1,5 @@
 // Hand-computed values of equation (7), term by term, for the CPU reference.
+#include "phong/core/inspection.h"
 #include "phong/core/reference.h"
 
 #include <cmath>
@@ -319,4 +320,34 @@ TEST(LightMarkers, ASpotsAimHandleEndsItsConeAndDraggingItTurnsTheSpot) {
     ends.clear();
     lightGuideLines(Light("lamp"), camera, ends);
     EXPECT_TRUE(ends.empty());
+}
+
+TEST(ShadowRays, ALightBehindABlockerGivesVisibilityZeroInTheReferenceAndTheInspector) {
+    // A unit quad at z = 0.5 between the plane z = 0 and a light above it.
+    MeshData blocker;
+    blocker.vertices = {{{-0.5f, -0.5f, 0.5f}, {0, 0, 1}, {0, 0}}, {{0.5f, -0.5f, 0.5f}, {0, 0, 1}, {1, 0}},
+                        {{0.5f, 0.5f, 0.5f}, {0, 0, 1}, {1, 1}}, {{-0.5f, 0.5f, 0.5f}, {0, 0, 1}, {0, 1}}};
+    blocker.indices = {0, 1, 2, 0, 2, 3};
+    const ShadowRays rays(blocker, glm::mat4(1.0f));
+    Scene scene;
+    scene.camera.eye = {0, 0, 3};
+    scene.lights = {Light("key", {0, 0, 1})};
+    scene.lights[0].shadows = true;
+    EXPECT_EQ(rays.visibility(scene, 0, {0, 0, 0}, {0, 0, 1}), 0.0f);
+    EXPECT_EQ(rays.visibility(scene, 0, {2, 0, 0}, {0, 0, 1}), 1.0f) << "past the quad's edge";
+    EXPECT_EQ(rays.visibility(scene, 0, {0, 0, 0.5f}, {0, 0, 1}), 1.0f) << "on the blocker itself";
+    const PointInspection shadowed = inspectPoint(scene, kDefaultMaterialId, {0, 0, 0}, {0, 0, 1}, std::nullopt, nullptr, &rays);
+    ASSERT_EQ(shadowed.lights.size(), 1u);
+    EXPECT_EQ(shadowed.lights[0].terms.visibility, 0.0f);
+    EXPECT_EQ(shadowed.lights[0].terms.diffuse, glm::vec3(0.0f));
+    expectNear(shadowed.total, shadowed.ambient);
+    const std::uint8_t rendered[3] = {0, 0, 0};
+    EXPECT_EQ(inspectionJson(1, 2, &shadowed, "model", rendered)["lights"][0]["visibility"], 0.0f);
+    // Without "shadows", or without rays, the light reaches the point.
+    scene.lights[0].shadows = false;
+    EXPECT_EQ(rays.visibility(scene, 0, {0, 0, 0}, {0, 0, 1}), 1.0f);
+    scene.lights[0].shadows = true;
+    const PointInspection lit = inspectPoint(scene, kDefaultMaterialId, {0, 0, 0}, {0, 0, 1});
+    EXPECT_EQ(lit.lights[0].terms.visibility, 1.0f);
+    EXPECT_GT(lit.total.r, lit.ambient.r);
 }
