@@ -3,21 +3,7 @@
 #   export_cli.sh CASE PHONG_EDITOR TESTS_DIR
 # The GLSL cases compile what was written with Khronos' glslangValidator (glslang-tools, which the
 # test command installs; without it they exit 77: skipped).
-set -uo pipefail
-case_name=$1 editor=$2 tests=$3
-work=$(mktemp -d "${TMPDIR:-/tmp}/phong-export-XXXXXX")
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-
-fail() { echo "FAIL $case_name: $*" >&2; exit 1; }
-run() {
-  local want=$1; shift
-  timeout 20 "$editor" "$@" >out.txt 2>err.txt
-  code=$?
-  [ "$code" -eq 124 ] && fail "hung: $*"
-  [ "$code" -eq "$want" ] || fail "exit $code, expected $want: $*\n$(cat out.txt err.txt)"
-}
-expect_err() { grep -qE -- "$1" err.txt || fail "stderr lacks '$1':\n$(cat err.txt)"; }
+. "$(dirname "$0")/cli_case.sh"
 expect_in() { grep -qF -- "$2" "$1" || fail "$1 lacks '$2':\n$(cat "$1")"; }
 validate() {
   command -v glslangValidator >/dev/null || { echo "skipped: needs glslangValidator (glslang-tools)"; exit 77; }

@@ -3,22 +3,7 @@
 #   hostile_cli.sh CASE PHONG_EDITOR TESTS_DIR
 # Each case works in its own temporary folder; device nodes and FIFOs are made there (mknod needs
 # root: those cases exit 77, which ctest reports as skipped). Never touches a path outside it.
-set -uo pipefail
-case_name=$1 editor=$2 tests=$3
-work=$(mktemp -d "${TMPDIR:-/tmp}/phong-cli-XXXXXX")
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-
-fail() { echo "FAIL $case_name: $*" >&2; exit 1; }
-# run CODE ARGS...: runs the editor (at most 20 s: a hang is a failure), checks the exit code.
-run() {
-  local want=$1; shift
-  timeout 20 "$editor" "$@" >out.txt 2>err.txt
-  code=$?
-  [ "$code" -eq 124 ] && fail "hung: $*"
-  [ "$code" -eq "$want" ] || fail "exit $code, expected $want: $*\n$(cat out.txt err.txt)"
-}
-expect_err() { grep -qE -- "$1" err.txt || fail "stderr lacks '$1':\n$(cat err.txt)"; }
+. "$(dirname "$0")/cli_case.sh"
 need_root() { [ "$(id -u)" -eq 0 ] || { echo "skipped: needs root for mknod"; exit 77; }; }
 session=$tests/sessions/lights.json
 
