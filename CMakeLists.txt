@@ -20,6 +20,7 @@ if(PHONG_FUZZ)
   find_package(nlohmann_json 3 REQUIRED)
   find_package(tinyobjloader REQUIRED)
   include(third_party/stb.cmake) # stb_image decodes texture maps in the core
+  include(third_party/tinygltf.cmake) # tinygltf parses glTF models in the core
   add_subdirectory(core)
   add_subdirectory(tests/fuzz)
   return()

@@ -50,7 +50,8 @@ add_library(phong_headless STATIC
   headless/lobe_plot.cpp
   headless/option_checks.cpp
   headless/still.cpp
-  headless/export_material.cpp)
+  headless/export_material.cpp
+  headless/export_scene.cpp)
 add_library(phong::headless ALIAS phong_headless)
 target_include_directories(phong_headless PUBLIC headless)
 target_link_libraries(phong_headless PUBLIC phong::render third_party::egl PRIVATE phong::warnings)

@@ -6,6 +6,7 @@
 #include "option_checks.h"
 
 #include "phong/core/diagnostics.h"
+#include "phong/core/input_file.h"
 #include "phong/core/light.h"
 
 #include <CLI/CLI.hpp>
@@ -21,7 +22,7 @@ struct CommandLine {
     std::vector<std::string> presets;
     std::string replay, out, size = "512x512", expect, model, primitive = "sphere", shaderDir, screenshot, camera, windowSize, frameLog,
         lightsRig;
-    std::string inspect, compare, shading = "phong", reference, mask, sceneSession, material, exportMaterial;
+    std::string inspect, compare, shading = "phong", reference, mask, sceneSession, material, exportMaterial, exportScene;
     bool render = false, bench = false, viewport = false, forward = false, shadows = false, quiet = false, markers = false, fresh = false;
     bool lobe = false, normalizeEnergy = false, fit = false, sizeGiven = false, materialGiven = false, inspectGiven = false;
     std::vector<std::string> given; // the options on the command line, by name ("--split"), for the mode check
@@ -38,6 +39,7 @@ phong::RunMode modeOf(const CommandLine& c) {
     if (c.lobe) return RunMode::Lobe;
     if (c.fit) return RunMode::Fit;
     if (!c.exportMaterial.empty()) return RunMode::ExportMaterial;
+    if (!c.exportScene.empty()) return RunMode::ExportScene;
     return RunMode::Bench;
 }
 
@@ -56,20 +58,28 @@ bool outputOverwritesAnInput(const CommandLine& c) {
     for (const std::string& preset : c.presets) inputs.push_back(phong::presetOptionFile(preset));
     if (!c.compare.empty()) inputs.push_back(phong::presetOptionFile(c.compare));
     if (!c.lightsRig.empty()) inputs.push_back(c.lightsRig);
-    const std::optional<std::filesystem::path> input = phong::outputIsAnInput(c.out, inputs);
-    if (input)
-        std::cerr << "phong-editor: --out " << phong::quote(c.out) << " is " << phong::quote(input->string())
-                  << ", an input of this run; choose another output\n";
-    return input.has_value();
+    const bool exporting = !c.exportScene.empty();
+    const std::filesystem::path output = exporting ? std::filesystem::path(c.exportScene) : std::filesystem::path(c.out);
+    // An export writes a second file beside the first: that one must not be an input either.
+    std::vector<std::filesystem::path> outputs{output};
+    if (exporting) outputs.push_back(std::filesystem::path(output).replace_extension(phong::lowerExtension(output) == ".obj" ? ".mtl" : ".bin"));
+    for (const std::filesystem::path& each : outputs)
+        if (const std::optional<std::filesystem::path> input = phong::outputIsAnInput(each, inputs)) {
+            std::cerr << "phong-editor: " << (exporting ? "--export " : "--out ") << phong::quote(each.string()) << " is "
+                      << phong::quote(input->string()) << ", an input of this run; choose another output\n";
+            return true;
+        }
+    return false;
 }
 
 int headlessMain(const CommandLine& c, const phong::HeadlessCommon& common) {
     using namespace phong;
     const int modes =
-        int(!c.replay.empty()) + int(c.render) + int(c.bench) + int(c.lobe) + int(c.fit) + int(!c.exportMaterial.empty());
+        int(!c.replay.empty()) + int(c.render) + int(c.bench) + int(c.lobe) + int(c.fit) + int(!c.exportMaterial.empty()) +
+        int(!c.exportScene.empty());
     if (modes != 1) {
-        std::cerr << "phong-editor: --headless needs exactly one of --replay SESSION, --render, --bench, --lobe, --fit or "
-                     "--export-material FORMAT\n";
+        std::cerr << "phong-editor: --headless needs exactly one of --replay SESSION, --render, --bench, --lobe, --fit, "
+                     "--export-material FORMAT or --export OUT\n";
         return exit_code::kBadInput;
     }
     if (c.materialGiven && c.material.empty()) {
@@ -87,6 +97,22 @@ int headlessMain(const CommandLine& c, const phong::HeadlessCommon& common) {
         if (!c.sceneSession.empty()) o.scene = c.sceneSession;
         if (!c.material.empty()) o.material = c.material;
         return runExportMaterial(o, std::cout, std::cerr);
+    }
+    if (!c.exportScene.empty()) {
+        if (!c.model.empty() && !c.sceneSession.empty()) {
+            std::cerr << "phong-editor: --export takes --model or --scene, not both\n";
+            return exit_code::kBadInput;
+        }
+        ExportSceneOptions o{StillOptions{common, std::nullopt, c.primitive, {}, std::nullopt, {}}, c.exportScene};
+        if (!c.model.empty()) o.still.model = c.model;
+        o.still.presets = c.presets;
+        if (!c.camera.empty()) o.still.camera = c.camera;
+        if (!c.lightsRig.empty()) o.still.lightsRig = c.lightsRig;
+        if (!c.sceneSession.empty()) {
+            o.still.session = c.sceneSession;
+            o.still.sessionFinal = true;
+        }
+        return runExportScene(o, std::cout, std::cerr);
     }
     if (c.fit) {
         const int sources = int(!c.model.empty()) + int(!c.sceneSession.empty());
@@ -195,7 +221,7 @@ int run(int argc, char** argv) {
     app.add_option("--max-fraction", c.maxFraction, "--expect: fraction of pixels allowed over the tolerance")
         ->capture_default_str()->check(CLI::Range(0.0, 1.0))->check(finiteNumber);
     app.add_flag("--render", c.render, "Headless: render one still to --out");
-    app.add_option("--model", c.model, "--render/--bench: an OBJ file");
+    app.add_option("--model", c.model, "--render, --bench, --fit, --export: an OBJ or glTF (.gltf, .glb) file");
     app.add_option("--primitive", c.primitive, "--render: sphere, cube, plane or torus")->capture_default_str();
     app.add_option("--preset", c.presets,
                    "--render: a material preset file for every part, or ID=FILE to replace the material ID only (repeatable)");
@@ -218,6 +244,9 @@ int run(int argc, char** argv) {
                    "--fit: the id of the material fitted (default: the one most pixels show); --export-material: the one written");
     app.add_option("--export-material", c.exportMaterial,
                    "Headless: write one material (--preset P, or --scene S [--material ID]) to --out as glsl (a fragment shader), mtl or three (MeshPhongMaterial JSON)");
+    app.add_option("--export", c.exportScene,
+                   "Headless: write the scene --render would draw (--model, --scene or --primitive, --preset, --camera) as OUT.gltf "
+                   "(with OUT.bin), OUT.glb or OUT.obj (with OUT.mtl)");
     app.add_flag("--lobe", c.lobe, "Headless: write --preset's reflection lobe (--shading, --incidence) to --out .csv or .png");
     app.add_option("--shading", c.shading, "--lobe: phong or blinn-phong")->capture_default_str();
     app.add_option("--incidence", c.incidence, "--lobe: the light's angle from the normal, degrees")

@@ -19,12 +19,14 @@ add_library(phong_core
   src/material.cpp
   src/material_fit.cpp
   src/mesh_cache.cpp
+  src/model_file.cpp
   src/model_materials.cpp
   src/mesh_topology.cpp
   src/mtl.cpp
   src/mtl_maps.cpp
   src/normal_maps.cpp
   src/obj_text.cpp
+  src/obj_export.cpp
   src/obj_loader.cpp
   src/vertex_cache.cpp
   src/preset.cpp
@@ -34,6 +36,11 @@ add_library(phong_core
   src/reference.cpp
   src/shadows.cpp
   src/glsl_export.cpp
+  src/gltf_export.cpp
+  src/gltf_import.cpp
+  src/gltf_material_import.cpp
+  src/gltf_materials.cpp
+  src/gltf_reading.cpp
   src/three_export.cpp
   src/scene.cpp
   src/scene_json.cpp
@@ -45,5 +52,5 @@ add_library(phong::core ALIAS phong_core)
 target_include_directories(phong_core PUBLIC include PRIVATE src)
 target_link_libraries(phong_core
   PUBLIC glm::glm nlohmann_json::nlohmann_json
-  PRIVATE tinyobjloader::tinyobjloader third_party::stb phong::warnings) # tinyobjloader reads MTL files, stb_image textures
+  PRIVATE tinyobjloader::tinyobjloader third_party::tinygltf third_party::stb phong::warnings) # tinyobjloader reads MTL files, stb_image textures
 target_compile_features(phong_core PUBLIC cxx_std_20)

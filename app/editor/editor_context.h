@@ -156,6 +156,7 @@ struct ModelLoad {
     struct Result {
         std::shared_ptr<const MeshData> mesh;
         MaterialMap materials;
+        std::vector<Light> lights; // a glTF file's (modelLights)
         Diagnostics diagnostics;
         std::string error; // the InputError's message when the file could not be read
     };

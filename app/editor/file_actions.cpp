@@ -4,6 +4,7 @@
 
 #include "phong/core/atomic_file.h"
 #include "phong/core/framing.h"
+#include "phong/core/gltf.h"
 #include "phong/core/input_file.h"
 #include "phong/core/scene_json.h"
 #include "phong/core/mesh.h"
@@ -38,17 +39,20 @@ namespace {
 // The model from its own materials and transform (ModelMaterials::Fresh), framed in the
 // viewport from the side that shows it, the lights moving with the view (frameScene): one undo
 // step. Returns how many of the scene's materials the model's replaced, or nothing on failure.
-std::optional<std::size_t> loadFramed(EditorContext& c, const ModelSource& model, const MeshData& mesh, MaterialMap materials) {
+// Lights the model brings (a glTF file's) replace the scene's and stay where the file put them.
+std::optional<std::size_t> loadFramed(EditorContext& c, const ModelSource& model, const MeshData& mesh, MaterialMap materials,
+                                      std::vector<Light> lights = {}) {
     Scene next = c.document.scene();
     const std::size_t before = next.materials.size();
-    LoadModelCommand load(model, std::move(materials), ModelMaterials::Fresh);
+    const bool ownLights = !lights.empty();
+    LoadModelCommand load(model, std::move(materials), ModelMaterials::Fresh, std::move(lights));
     load.apply(next);
     std::vector<std::unique_ptr<Command>> edits;
     edits.push_back(load.clone());
     frameScene(next, mesh, c.viewportAspect);
     edits.push_back(std::make_unique<SetPropertyCommand>("camera", toJson(next.camera)));
     for (const Light& light : next.lights)
-        edits.push_back(std::make_unique<SetPropertyCommand>(lightPath(light.id, "position"), toJson(light.position)));
+        if (!ownLights) edits.push_back(std::make_unique<SetPropertyCommand>(lightPath(light.id, "position"), toJson(light.position)));
     if (!c.execute(std::make_unique<CompositeCommand>(load.label(), std::move(edits)))) return std::nullopt;
     c.selectedPart.clear();
     if (!mesh.parts.empty()) c.selectedMaterial = c.document.scene().materialIdForPart(mesh.parts[0].name, mesh.parts[0].material);
@@ -61,16 +65,20 @@ namespace {
 
 // What opening a model does once its mesh and materials are read, on the UI thread.
 void applyLoadedModel(EditorContext& c, const std::filesystem::path& path, const ModelSource& model,
-                      const std::shared_ptr<const MeshData>& mesh, MaterialMap materials, const Diagnostics& d) {
+                      const std::shared_ptr<const MeshData>& mesh, MaterialMap materials, std::vector<Light> lights,
+                      const Diagnostics& d) {
     {
         c.postWarnings(d);
         const std::size_t brought = materials.size();
-        if (const std::optional<std::size_t> replaced = loadFramed(c, model, *mesh, std::move(materials)))
+        const std::size_t lightsBrought = lights.size();
+        if (const std::optional<std::size_t> replaced = loadFramed(c, model, *mesh, std::move(materials), std::move(lights)))
             c.post(Message::Level::Info, "Opened " + path.string() + " (" + std::to_string(mesh->triangleCount()) +
                                              " triangles, " + std::to_string(mesh->parts.size()) + " parts, " +
-                                             std::to_string(brought) + " materials), in place of the scene's " +
-                                             std::to_string(*replaced) + (*replaced == 1 ? " material" : " materials") +
-                                             " (Ctrl+Z brings them back)");
+                                             std::to_string(brought) + " materials" +
+                                             (lightsBrought ? ", " + std::to_string(lightsBrought) + " lights" : std::string()) +
+                                             "), in place of the scene's " + std::to_string(*replaced) +
+                                             (*replaced == 1 ? " material" : " materials") +
+                                             (lightsBrought ? " and lights" : "") + " (Ctrl+Z brings them back)");
     }
 }
 
@@ -91,8 +99,9 @@ void openModel(EditorContext& c, const std::filesystem::path& path) {
             c.loading.result = std::async(std::launch::async, [model] {
                 ModelLoad::Result r;
                 try {
-                    r.mesh = std::make_shared<const MeshData>(loadObj(model.objPath, &r.diagnostics, model.creaseDeg).mesh);
+                    r.mesh = std::make_shared<const MeshData>(loadModelMesh(model, &r.diagnostics));
                     r.materials = modelMaterials(model, &r.diagnostics);
+                    r.lights = modelLights(model);
                 } catch (const InputError& e) {
                     r.error = e.what();
                 } catch (const std::exception& e) {
@@ -105,7 +114,7 @@ void openModel(EditorContext& c, const std::filesystem::path& path) {
         Diagnostics d;
         const auto mesh = c.meshes.get(model, &d); // load first: a broken file changes nothing
         MaterialMap materials = modelMaterials(model, &d);
-        applyLoadedModel(c, path, model, mesh, std::move(materials), d);
+        applyLoadedModel(c, path, model, mesh, std::move(materials), modelLights(model), d);
     });
 }
 
@@ -124,7 +133,7 @@ void pollModelLoad(EditorContext& c) {
         return;
     }
     c.meshes.put(model, r.mesh);
-    guarded(c, [&] { applyLoadedModel(c, path, model, r.mesh, std::move(r.materials), r.diagnostics); });
+    guarded(c, [&] { applyLoadedModel(c, path, model, r.mesh, std::move(r.materials), std::move(r.lights), r.diagnostics); });
 }
 
 void cancelModelLoad(EditorContext& c) {
@@ -220,7 +229,7 @@ void removeTextureMap(EditorContext& c, MapSlot slot) {
 void openFile(EditorContext& c, const std::filesystem::path& path) {
     const std::string extension = lowerExtension(path);
     if (isTextureImageFile(path)) return assignTextureMap(c, path, c.hoveredMapSlot.value_or(MapSlot::Diffuse));
-    if (extension == ".obj") return openModel(c, path);
+    if (extension == ".obj" || isGltfFile(path)) return openModel(c, path);
     if (extension == ".mtl") return importMtl(c, path);
     if (extension == ".json") {
         guarded(c, [&] {
@@ -232,7 +241,7 @@ void openFile(EditorContext& c, const std::filesystem::path& path) {
         });
         return;
     }
-    c.post(Message::Level::Error, path.string() + ": cannot open files of this kind (.obj, .mtl, .json or an image)");
+    c.post(Message::Level::Error, path.string() + ": cannot open files of this kind (.obj, .gltf, .glb, .mtl, .json or an image)");
 }
 
 void savePresetFile(EditorContext& c, const std::filesystem::path& path) {

@@ -8,8 +8,9 @@
 namespace phong {
 namespace {
 
-constexpr std::string_view kEditorFiles[] = {".obj", ".mtl", ".json"};
+constexpr std::string_view kEditorFiles[] = {".obj", ".gltf", ".glb", ".mtl", ".json"};
 constexpr std::string_view kObj[] = {".obj"};
+constexpr std::string_view kGltf[] = {".gltf", ".glb"};
 constexpr std::string_view kMtl[] = {".mtl"};
 constexpr std::string_view kJson[] = {".json"};
 constexpr std::string_view kPng[] = {".png"};
@@ -17,6 +18,7 @@ constexpr std::string_view kPng[] = {".png"};
 constexpr FileType kOpenTypes[] = {
     {"Models, materials, presets and sessions", kEditorFiles},
     {"OBJ models (.obj)", kObj},
+    {"glTF 2.0 models (.gltf, .glb)", kGltf},
     {"MTL material libraries (.mtl)", kMtl},
     {"Presets and sessions (.json)", kJson},
     {"All files", {}},
@@ -36,7 +38,7 @@ constexpr FileType kTextureTypes[] = {
 };
 
 constexpr std::array<BrowsePurpose, 5> kPurposes{{
-    {BrowseFor::Open, "Open file", "An .obj model, an .mtl, a material preset or a session (.json)", "Open", kOpenTypes,
+    {BrowseFor::Open, "Open file", "A model (.obj, .gltf, .glb), an .mtl, a material preset or a session (.json)", "Open", kOpenTypes,
      true},
     {BrowseFor::SaveSession, "Save session as", "The recording, as a phong-session file", "Save", kSessionTypes, false},
     {BrowseFor::FitReference, "Reference image", "The look to fit: an image of this model under these lights and camera",

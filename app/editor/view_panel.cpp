@@ -104,14 +104,14 @@ void drawViewPanel(EditorContext& c) {
 
 void drawTransformPanel(EditorContext& c) {
     const Scene& scene = c.document.scene();
-    const std::string_view model = scene.model.isObj() ? std::string_view(scene.model.objPath) : toString(scene.model.primitive);
+    const std::string_view model = scene.model.isFile() ? std::string_view(scene.model.filePath) : toString(scene.model.primitive);
     ImGui::TextDisabled("Model: %.*s", static_cast<int>(model.size()), model.data());
     PathBuffer path;
     editDrag3(c, "translate", path.section("transform", "translate"), scene.transform.translate, 0.01f);
     editDrag3(c, "rotate (deg)", path.section("transform", "rotate_deg"), scene.transform.rotateDeg, 0.5f);
     editDrag(c, "scale", path.section("transform", "scale"), scene.transform.scale, 0.005f,
              fieldSpec(transformFields(), "scale"));
-    if (scene.model.isObj()) {
+    if (scene.model.isFile()) {
         // Generated normals are smooth across edges flatter than this, hard across sharper ones.
         editSliderOnRelease(c, "crease angle", "model.crease_deg", static_cast<int>(std::lround(scene.model.creaseDeg)), 0,
                             180, "%d deg");

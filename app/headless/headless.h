@@ -88,6 +88,14 @@ struct ExportMaterialOptions {
     std::filesystem::path outFile;
 };
 int runExportMaterial(const ExportMaterialOptions& options, std::ostream& out, std::ostream& err);
+// --headless --export OUT: the scene --render would draw for `still` (its model, materials,
+// lights, camera) as glTF (.gltf with a .bin beside it, or .glb) or OBJ with its MTL, by OUT's
+// extension.
+struct ExportSceneOptions {
+    StillOptions still;
+    std::filesystem::path outFile;
+};
+int runExportScene(const ExportSceneOptions& options, std::ostream& out, std::ostream& err);
 // The scene --render draws for these options at options.common.size (its model, materials,
 // lights and camera); InputError for a bad model, preset or camera.
 Scene stillScene(const StillOptions& options, MeshCache& meshes, Diagnostics& diagnostics);

@@ -15,8 +15,8 @@ struct ModeOptions {
 
 // What each mode reads, besides what all of them do (--quiet, --shader-dir; --size, --msaa and
 // --markers for the headless ones, checked separately below).
-const std::array<ModeOptions, 7>& modeTable() {
-    static const std::array<ModeOptions, 7> table{{
+const std::array<ModeOptions, 8>& modeTable() {
+    static const std::array<ModeOptions, 8> table{{
         {RunMode::Window, "the window", {"file", "--window-size", "--screenshot", "--frame-log", "--quit-after-frames", "--fresh"}},
         {RunMode::Replay, "--replay", {"--replay", "--out", "--expect", "--tolerance", "--max-fraction", "--inspect", "--size", "--msaa", "--markers"}},
         {RunMode::Render, "--render", {"--render", "--out", "--model", "--primitive", "--preset", "--camera", "--compare", "--split", "--scene", "--size", "--msaa", "--markers", "--lights-rig"}},
@@ -24,6 +24,7 @@ const std::array<ModeOptions, 7>& modeTable() {
         {RunMode::Lobe, "--lobe", {"--lobe", "--out", "--preset", "--shading", "--incidence", "--normalize-energy"}},
         {RunMode::Fit, "--fit", {"--fit", "--out", "--ref", "--mask", "--model", "--primitive", "--scene", "--preset", "--camera", "--material", "--size", "--msaa", "--lights-rig"}},
         {RunMode::ExportMaterial, "--export-material", {"--export-material", "--out", "--preset", "--scene", "--material"}},
+        {RunMode::ExportScene, "--export", {"--export", "--model", "--primitive", "--preset", "--camera", "--scene", "--size", "--lights-rig"}},
     }};
     return table;
 }

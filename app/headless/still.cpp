@@ -91,7 +91,7 @@ Scene stillScene(const StillOptions& options, MeshCache& meshes, Diagnostics& di
     if (options.model) {
         // The model with its materials, as opening it in the editor gives.
         const ModelSource model{Primitive::Sphere, std::filesystem::absolute(*options.model).lexically_normal().string()};
-        LoadModelCommand(model, modelMaterials(model, &diagnostics), ModelMaterials::Fresh).apply(scene);
+        LoadModelCommand(model, modelMaterials(model, &diagnostics), ModelMaterials::Fresh, modelLights(model)).apply(scene);
     } else if (!options.session) {
         const auto primitive = primitiveFromString(options.primitive);
         if (!primitive) throw InputError("--primitive: \"" + options.primitive + "\" is not one of sphere, cube, plane, torus");

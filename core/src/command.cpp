@@ -183,6 +183,7 @@ void LoadModelCommand::apply(Scene& scene) {
             next.erase(last);
         }
         previousMaterials_ = std::exchange(scene.materials, std::move(next));
+        if (!lights_.empty()) previousLights_ = std::exchange(scene.lights, lights_);
         return;
     }
     // Join: the ids the scene lacks, as many as fit (their parts fall back to "default").
@@ -196,6 +197,7 @@ void LoadModelCommand::undo(Scene& scene) {
     if (policy_ == ModelMaterials::Fresh) {
         scene.materials = previousMaterials_;
         scene.transform = previousTransform_;
+        if (!lights_.empty()) scene.lights = previousLights_;
     }
     for (const std::string& id : added_) scene.materials.erase(id);
     scene.model = previous_;
@@ -211,7 +213,7 @@ Json LoadModelCommand::toJson(const std::filesystem::path& baseDir) const {
 }
 
 std::string LoadModelCommand::label() const {
-    return "Load model " + (model_.isObj() ? std::filesystem::path(model_.objPath).filename().string()
+    return "Load model " + (model_.isFile() ? std::filesystem::path(model_.filePath).filename().string()
                                             : std::string(toString(model_.primitive)));
 }
 
@@ -380,7 +382,8 @@ std::unique_ptr<Command> commandFromJson(const Json& event, const Place& place) 
         if (!model.useMtl) return std::make_unique<LoadModelCommand>(std::move(model), MaterialMap{}, policy);
         try {
             MaterialMap materials = modelMaterials(model, place.context().diagnostics);
-            return std::make_unique<LoadModelCommand>(std::move(model), std::move(materials), policy);
+            std::vector<Light> lights = policy == ModelMaterials::Fresh ? modelLights(model) : std::vector<Light>{};
+            return std::make_unique<LoadModelCommand>(std::move(model), std::move(materials), policy, std::move(lights));
         } catch (const InputError& e) {
             (place / "model").fail(e.what());
         }

@@ -4,8 +4,7 @@ namespace phong {
 
 std::shared_ptr<const MeshData> MeshCache::get(const ModelSource& model, Diagnostics* diagnostics) {
     if (const auto it = entries_.find(model); it != entries_.end()) return it->second;
-    auto mesh = std::make_shared<const MeshData>(model.isObj() ? loadObj(model.objPath, diagnostics, model.creaseDeg).mesh
-                                                               : makePrimitive(model.primitive));
+    auto mesh = std::make_shared<const MeshData>(loadModelMesh(model, diagnostics));
     return entries_.emplace(model, std::move(mesh)).first->second;
 }
 

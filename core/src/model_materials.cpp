@@ -1,6 +1,7 @@
 // The materials an OBJ model brings: its MTL files' materials and a default one for each name its
 // faces use that no MTL file defines. Read from the OBJ's structure alone.
 #include "obj_text.h"
+#include "phong/core/gltf.h"
 #include "phong/core/input_file.h"
 #include "phong/core/mesh.h"
 #include "phong/core/mtl.h"
@@ -47,8 +48,9 @@ void noteId(std::string_view name, const std::string& id, const std::string& fil
 } // namespace
 
 MaterialMap modelMaterials(const ModelSource& model, Diagnostics* diagnostics) {
-    if (!model.isObj()) return {};
-    const std::filesystem::path path = model.objPath;
+    if (!model.isFile()) return {};
+    if (isGltfFile(model.filePath)) return loadGltf(model.filePath, diagnostics).materials;
+    const std::filesystem::path path = model.filePath;
     const ObjText obj = readObjStructure(readInputFile(path, InputKind::Obj), path.string());
     MaterialMap materials;
     Budget budget;

@@ -209,7 +209,7 @@ void setModel(Scene& scene, const Segments& s, const Json& value, std::string_vi
     if (s.rest == "primitive") {
         j = Json{{"primitive", value}};
     } else if (s.rest == "obj") {
-        if (!scene.model.isObj()) j = Json{{"crease_deg", kDefaultCreaseDeg}, {"use_mtl", true}};
+        if (!scene.model.isFile()) j = Json{{"crease_deg", kDefaultCreaseDeg}, {"use_mtl", true}};
         j.erase("primitive");
         j["obj"] = value;
     } else if (!member(j, s.rest)) {
@@ -344,7 +344,7 @@ void checkPropertyValue(std::string_view path, const Json& value, const Place& p
     const Segments s = split(path);
     if (s.head == "model") {
         // Fields only an OBJ model has (crease_deg) are checked against one; no file is read here.
-        if (s.rest != "primitive") scratch.model.objPath = "scratch.obj";
+        if (s.rest != "primitive") scratch.model.filePath = "scratch.obj";
         const Segments field = split(s.rest);
         if (field.head == "assign" && field.hasRest && value.is_string()) {
             const std::string id = value.get<std::string>();

@@ -190,8 +190,8 @@ Camera cameraFromJson(const Json& value, const Place& place, const Camera& defau
 }
 
 Json toJson(const ModelSource& model, const std::filesystem::path& baseDir) {
-    if (!model.isObj()) return Json{{"primitive", std::string(toString(model.primitive))}};
-    std::filesystem::path path = model.objPath;
+    if (!model.isFile()) return Json{{"primitive", std::string(toString(model.primitive))}};
+    std::filesystem::path path = model.filePath;
     if (!baseDir.empty() && path.is_absolute()) {
         std::error_code ec;
         const std::filesystem::path relative = std::filesystem::relative(path, baseDir, ec);
@@ -218,7 +218,7 @@ ModelSource modelFromJson(const Json& value, const Place& place) {
     if (path.empty()) (place / "obj").fail("the path is empty");
     std::filesystem::path resolved = path;
     if (resolved.is_relative() && !place.context().baseDir.empty()) resolved = place.context().baseDir / resolved;
-    model.objPath = resolved.lexically_normal().string();
+    model.filePath = resolved.lexically_normal().string();
     // Files from before crease_deg smoothed generated normals across every edge: absent, it keeps
     // that meaning. The editor always writes it.
     model.creaseDeg = kLegacyCreaseDeg;

@@ -73,11 +73,11 @@ SessionEvent eventFromJson(const Json& value, const Place& place) {
 // Cheap checks before a replay loads anything: the OBJ file is there and is a plain file.
 // (Opening a FIFO to look would block; the full read comes when the model is loaded.)
 void checkModelFile(const ModelSource& model, const std::string& where) {
-    if (!model.isObj()) return;
-    const std::string kind = notRegularFileKind(model.objPath);
-    if (!kind.empty()) throw InputError(located(where, "OBJ file " + model.objPath + " is not a regular file (" + kind + ")"));
-    if (::access(model.objPath.c_str(), R_OK) != 0)
-        throw InputError(located(where, "OBJ file " + model.objPath + " is missing or cannot be read"));
+    if (!model.isFile()) return;
+    const std::string kind = notRegularFileKind(model.filePath);
+    if (!kind.empty()) throw InputError(located(where, "OBJ file " + model.filePath + " is not a regular file (" + kind + ")"));
+    if (::access(model.filePath.c_str(), R_OK) != 0)
+        throw InputError(located(where, "OBJ file " + model.filePath + " is missing or cannot be read"));
 }
 
 // `NAME.diff.png` is where --expect writes the difference image of snapshot NAME.
@@ -214,7 +214,7 @@ void warnAboutUnknownParts(const Session& session, const MeshCache& meshes, cons
         for (const auto& assignment : scene.assign) {
             const std::string& part = assignment.first; // (named, not bound: clang 14's lambdas cannot capture a binding)
             const bool known = std::any_of(mesh->parts.begin(), mesh->parts.end(), [&](const MeshPart& p) { return p.name == part; });
-            const std::string model = scene.model.isObj() ? scene.model.objPath : std::string(toString(scene.model.primitive));
+            const std::string model = scene.model.isFile() ? scene.model.filePath : std::string(toString(scene.model.primitive));
             if (!known && said.insert({model, part}).second)
                 diagnostics.warn(located(file, located(where, "model.assign names the part " + quote(printable(part, 60)) +
                                                              ", which " + printable(model, 120) + " does not have; it changes nothing")));

@@ -1,4 +1,5 @@
 #include "phong/core/texture_image.h"
+#include "phong/core/gltf.h"
 
 #include "phong/core/input_file.h"
 #include "phong/core/normal_maps.h"
@@ -81,6 +82,8 @@ TextureImage decodeTextureImage(std::string_view bytes, const std::string& file)
 }
 
 TextureImage loadTextureImage(const std::filesystem::path& path) {
+    // An image inside a glTF file (gltf.h) is read out of it.
+    if (const auto embedded = gltfImageReference(path.string())) return decodeTextureImage(readGltfEmbeddedImage(*embedded), path.string());
     return decodeTextureImage(readInputFile(path, InputKind::Texture), path.string());
 }
 

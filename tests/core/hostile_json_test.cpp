@@ -60,11 +60,11 @@ TEST(HostileJson, NamesThatAreNotUtf8SaveAndRestore) {
     writeText(dir / objName, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
     Session session;
     session.scene.material() = m;
-    session.scene.model.objPath = (dir / objName).string();
+    session.scene.model.filePath = (dir / objName).string();
     saveSession(dir / "s.json", session);
     const Session back = loadSession(dir / "s.json");
     EXPECT_EQ(back.scene.material().name, m.name);
-    EXPECT_EQ(back.scene.model.objPath, (dir / objName).string());
+    EXPECT_EQ(back.scene.model.filePath, (dir / objName).string());
     // Plain UTF-8 names stay plain strings: files stay readable and older builds read them.
     Material plain;
     plain.name = "Émeraude";

@@ -198,11 +198,11 @@ TEST(MaterialPaths, ThePrimitiveAndTheObjOfAModelCanEachBeSet) {
     EXPECT_EQ(scene.model.primitive, Primitive::Torus);
     checkPropertyValue("model.primitive", "cube", kPlace);
     setProperty(scene, "model.obj", "/models/box.obj", kPlace);
-    EXPECT_EQ(scene.model.objPath, "/models/box.obj");
+    EXPECT_EQ(scene.model.filePath, "/models/box.obj");
     EXPECT_EQ(scene.model.creaseDeg, kDefaultCreaseDeg);
     EXPECT_EQ(getProperty(scene, "model.primitive", kPlace), nullptr);
     setProperty(scene, "model.primitive", "sphere", kPlace);
-    EXPECT_FALSE(scene.model.isObj());
+    EXPECT_FALSE(scene.model.isFile());
     EXPECT_EQ(inputErrorOf([&] { setProperty(scene, "model.crease_deg", 30, kPlace); }),
               "test: \"model.crease_deg\": only an OBJ model has \"crease_deg\"");
 }

@@ -72,7 +72,7 @@ TEST(Session, EveryEventKindReplaysToTheSameSceneAsDirectEdits) {
     direct.lights.push_back(Light{"rim", {0, 3, -2}, {0.5f, 0.5f, 0.5f}, {1, 1, 1}, false});
     direct.lights.erase(direct.lights.begin());
     direct.material() = builtinMaterials()[4];
-    direct.model.objPath = (dir / "tri.obj").lexically_normal().string();
+    direct.model.filePath = (dir / "tri.obj").lexically_normal().string();
     direct.model.creaseDeg = kLegacyCreaseDeg; // the file gives no crease_deg: smooth everywhere, as before
     direct.model.useMtl = false;               // version 1: one material for the whole model
     direct.attenuation.mode = AttenuationMode::Distance;

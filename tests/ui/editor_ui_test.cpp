@@ -1083,8 +1083,8 @@ TEST_F(EditorUiTest, TheFileBrowserListsFoldersAndFilesOfTheTypeAndOpensOne) {
     h().click("browser.ok");
     h().frame(2);
     EXPECT_FALSE(h().rects().count("browser.ok"));
-    ASSERT_TRUE(h().scene().model.isObj());
-    EXPECT_EQ(std::filesystem::path(h().scene().model.objPath).filename(), "a.obj");
+    ASSERT_TRUE(h().scene().model.isFile());
+    EXPECT_EQ(std::filesystem::path(h().scene().model.filePath).filename(), "a.obj");
 
     // Remembered: the next browser starts in that folder and offers the file as recent.
     h().context().openPath.clear();

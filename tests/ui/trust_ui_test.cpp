@@ -397,7 +397,7 @@ TEST_F(TrustUiTest, ALargeModelLoadsInTheBackgroundWithCancel) {
     openModel(c(), big);
     waitFor([&] { return !c().loading.active(); });
     h().frame(2);
-    EXPECT_EQ(c().document.scene().model.objPath, std::filesystem::absolute(big).lexically_normal().string());
+    EXPECT_EQ(c().document.scene().model.filePath, std::filesystem::absolute(big).lexically_normal().string());
     EXPECT_FALSE(h().rects().count("loading.cancel"));
     h().key(UiHarness::kZ, /*ctrl=*/true);
     EXPECT_EQ(c().document.scene().model, start.model);

@@ -121,11 +121,13 @@ enum class ModelMaterials {
 };
 
 // Sets the model; with its materials (modelMaterials()) as `policy` says. The old model's part
-// assignments go. One undo step for all of it.
+// assignments go. With Fresh, lights the model brings (modelLights(), a glTF file's) replace the
+// scene's; none leaves them. One undo step for all of it.
 class LoadModelCommand final : public Command {
 public:
-    explicit LoadModelCommand(ModelSource model, MaterialMap materials = {}, ModelMaterials policy = ModelMaterials::Join)
-        : model_(std::move(model)), materials_(std::move(materials)), policy_(policy) {}
+    explicit LoadModelCommand(ModelSource model, MaterialMap materials = {}, ModelMaterials policy = ModelMaterials::Join,
+                              std::vector<Light> lights = {})
+        : model_(std::move(model)), materials_(std::move(materials)), policy_(policy), lights_(std::move(lights)) {}
     void apply(Scene& scene) override;
     void undo(Scene& scene) override;
     Json toJson(const std::filesystem::path& baseDir) const override;
@@ -139,6 +141,8 @@ private:
     ModelSource model_;
     MaterialMap materials_;
     ModelMaterials policy_;
+    std::vector<Light> lights_;
+    std::vector<Light> previousLights_;
     ModelSource previous_;
     PartAssignment previousAssign_;
     std::vector<std::string> added_;

@@ -77,6 +77,14 @@ MeshData makePrimitive(Primitive primitive);
 // A UV sphere of radius 1 with `slices` around and `stacks` from pole to pole (>= 3 and >= 2).
 MeshData makeSphere(int slices, int stacks);
 
+// The mesh of `model`: its primitive, or its file read by loadObj or loadGltf (gltf.h) as its
+// extension says.
+MeshData loadModelMesh(const ModelSource& model, Diagnostics* diagnostics = nullptr);
+
+// The lights a model file brings, in the scene's world (modelNormalization applied): a glTF
+// file's KHR_lights_punctual lights (gltf.h); none for an OBJ or a primitive.
+std::vector<Light> modelLights(const ModelSource& model, Diagnostics* diagnostics = nullptr);
+
 struct ObjModel {
     MeshData mesh;
     std::size_t positionCount = 0;   // "v" statements
@@ -87,7 +95,7 @@ struct ObjModel {
     std::vector<std::string> objects; // names of the shapes ("o"/"g"), in file order
 };
 
-// The materials an OBJ model brings, by id: every material of its MTL files (ids are the newmtl
+// The materials a model file brings, by id (a glTF file's by gltf_materials.h's conversion). An OBJ's: every material of its MTL files (ids are the newmtl
 // names; Ka/Kd/Ks/Ns split into O and k), and a default material for each name its faces use
 // that no MTL file defines, with a warning. A primitive brings none. Reads the OBJ's structure
 // only (much faster than loading it), so a session can be checked before anything is drawn.

@@ -24,9 +24,9 @@ private:
     // builds no string.
     struct SourceLess {
         bool operator()(const ModelSource& a, const ModelSource& b) const {
-            if (a.objPath != b.objPath) return a.objPath < b.objPath;
+            if (a.filePath != b.filePath) return a.filePath < b.filePath;
             if (a.creaseDeg != b.creaseDeg) return a.creaseDeg < b.creaseDeg;
-            return a.isObj() ? false : a.primitive < b.primitive;
+            return a.isFile() ? false : a.primitive < b.primitive;
         }
     };
     std::map<ModelSource, std::shared_ptr<const MeshData>, SourceLess> entries_;

@@ -26,13 +26,15 @@ inline constexpr float kLegacyCreaseDeg = 180.0f;
 // What is drawn: a built-in primitive or an OBJ file.
 struct ModelSource {
     Primitive primitive = Primitive::Sphere;
-    std::string objPath; // when not empty, the model is this OBJ file (absolute, or relative to the working folder)
+    // When not empty, the model is this file (absolute, or relative to the working folder): OBJ,
+    // or glTF 2.0 (.gltf, .glb) by its extension.
+    std::string filePath;
     float creaseDeg = kDefaultCreaseDeg; // OBJ files: the crease angle of generated normals, [0, 180]
     // OBJ files: each part takes the material its faces name ("usemtl"), when the scene has it.
     // False is a version-1 session's meaning: one material for the whole model.
     bool useMtl = true;
 
-    bool isObj() const { return !objPath.empty(); }
+    bool isFile() const { return !filePath.empty(); }
     bool operator==(const ModelSource&) const = default;
 };
 

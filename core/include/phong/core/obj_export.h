@@ -1,0 +1,25 @@
+#pragma once
+// The scene's model as a Wavefront OBJ with its MTL file beside it: positions and normals as the
+// scene draws them (its transform after the normalisation into the unit sphere), texture
+// coordinates, one "o" per part with "usemtl" of its material; the MTL holds those materials as
+// mtl.h writes them. assimp and tinyobjloader read both back in the test command.
+#include "phong/core/mesh.h"
+#include "phong/core/scene.h"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace phong {
+
+struct ObjExport {
+    std::string obj;
+    std::string mtl;
+    std::vector<std::string> notes;
+};
+// `mtlName` is the MTL file's name the OBJ's mtllib names; maps are written relative to `folder`.
+ObjExport exportObj(const Scene& scene, const MeshData& mesh, const std::string& mtlName, const std::filesystem::path& folder);
+// exportObj written to `path` and the .mtl beside it, atomically each. Returns the notes.
+std::vector<std::string> writeObj(const Scene& scene, const MeshData& mesh, const std::filesystem::path& path);
+
+} // namespace phong

@@ -1,0 +1,381 @@
+// The scene as glTF 2.0 (docs/file-formats.md, "glTF export"): one node per part under a node
+// holding the model's transform, the materials by gltf_materials.h's conversion, the lights as
+// KHR_lights_punctual, the camera. Written with nlohmann::json so every field is one chosen here;
+// the Khronos glTF-Validator checks the output in the test command (tests/js).
+#include "phong/core/atomic_file.h"
+#include "phong/core/gltf.h"
+#include "phong/core/gltf_materials.h"
+#include "phong/core/input_file.h"
+#include "phong/core/texture_map.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <set>
+
+namespace phong {
+namespace {
+
+using Json = nlohmann::json;
+
+constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
+constexpr int kFloat = 5126, kUnsignedInt = 5125;
+constexpr int kClampToEdge = 33071, kRepeat = 10497, kLinear = 9729, kLinearMipmapLinear = 9987;
+
+Json vec(glm::vec3 v) { return Json::array({v.x, v.y, v.z}); }
+
+// A float written so it reads back exactly (nlohmann writes the shortest round-tripping text).
+float clean(float v) { return std::isfinite(v) ? v : 0.0f; }
+
+class Writer {
+public:
+    Writer(GltfContainer container, std::filesystem::path outputFolder)
+        : container_(container), outputFolder_(std::move(outputFolder)) {}
+
+    // Appends bytes to the binary buffer as a buffer view (4-byte aligned); returns its index.
+    int bufferView(const void* data, std::size_t bytes, int target) {
+        while (bin_.size() % 4) bin_.push_back('\0');
+        Json view{{"buffer", 0}, {"byteOffset", bin_.size()}, {"byteLength", bytes}};
+        if (target) view["target"] = target;
+        bin_.append(static_cast<const char*>(data), bytes);
+        views_.push_back(std::move(view));
+        return static_cast<int>(views_.size() - 1);
+    }
+
+    int accessor(int view, int componentType, std::size_t count, const char* type, Json min = nullptr, Json max = nullptr) {
+        Json a{{"bufferView", view}, {"componentType", componentType}, {"count", count}, {"type", type}};
+        if (!min.is_null()) a["min"] = std::move(min);
+        if (!max.is_null()) a["max"] = std::move(max);
+        accessors_.push_back(std::move(a));
+        return static_cast<int>(accessors_.size() - 1);
+    }
+
+    // The texture for `map`'s image (one image and texture per path and sampler), or -1 with a
+    // note when glTF cannot hold it.
+    int texture(const TextureMap& map, const std::string& where) {
+        const std::string extension = lowerExtension(gltfImageReference(map.path) ? "" : map.path);
+        std::string mime;
+        std::string bytes;
+        if (const auto embedded = gltfImageReference(map.path)) {
+            try {
+                bytes = readGltfEmbeddedImage(*embedded);
+            } catch (const InputError& e) {
+                note(where + ": left out, its image cannot be read (" + e.what() + ")");
+                return -1;
+            }
+            mime = bytes.size() > 3 && static_cast<unsigned char>(bytes[0]) == 0xFF ? "image/jpeg" : "image/png";
+        } else if (extension == ".png" || extension == ".jpg" || extension == ".jpeg") {
+            mime = extension == ".png" ? "image/png" : "image/jpeg";
+        } else {
+            note(where + ": left out, " + map.path + " is not PNG or JPEG (the only images glTF holds)");
+            return -1;
+        }
+        const int sampler = samplerFor(map.clamp);
+        const std::string key = map.path + (map.clamp ? "#clamp" : "#repeat");
+        if (const auto it = textures_.find(key); it != textures_.end()) return it->second;
+        int image = -1;
+        if (const auto it = images_.find(map.path); it != images_.end()) {
+            image = it->second;
+        } else {
+            Json entry;
+            if (container_ == GltfContainer::Binary || !bytes.empty()) {
+                if (bytes.empty()) {
+                    try {
+                        bytes = readInputFile(map.path, InputKind::Texture);
+                    } catch (const InputError& e) {
+                        note(where + ": left out, its image cannot be read (" + e.what() + ")");
+                        return -1;
+                    }
+                }
+                entry = Json{{"bufferView", bufferView(bytes.data(), bytes.size(), 0)}, {"mimeType", mime}};
+            } else {
+                entry = Json{{"uri", uriFor(map.path)}};
+            }
+            imageList_.push_back(std::move(entry));
+            image = static_cast<int>(imageList_.size() - 1);
+            images_.emplace(map.path, image);
+        }
+        textureList_.push_back(Json{{"source", image}, {"sampler", sampler}});
+        const int index = static_cast<int>(textureList_.size() - 1);
+        textures_.emplace(key, index);
+        return index;
+    }
+
+    // A textureInfo for `map`, with KHR_texture_transform when it is scaled or offset.
+    Json textureInfo(const TextureMap& map, int texture) {
+        Json info{{"index", texture}};
+        if (map.scale != glm::vec2(1.0f) || map.offset != glm::vec2(0.0f)) {
+            // The inverse of import's conversion (v up here, down in glTF).
+            const glm::vec2 offset(map.offset.x, 1.0f - map.scale.y - map.offset.y);
+            info["extensions"]["KHR_texture_transform"] = Json{{"offset", {clean(offset.x), clean(offset.y)}},
+                                                               {"scale", {clean(map.scale.x), clean(map.scale.y)}}};
+            used("KHR_texture_transform");
+        }
+        return info;
+    }
+
+    void note(const std::string& text) {
+        if (noted_.insert(text).second) notes_.push_back(text);
+    }
+    void used(const std::string& extension) { extensions_.insert(extension); }
+
+    std::string& bin() { return bin_; }
+    std::vector<std::string>& notes() { return notes_; }
+    Json views() const { return views_; }
+    Json accessors() const { return accessors_; }
+    void finish(Json& doc) const {
+        if (!imageList_.empty()) doc["images"] = imageList_;
+        if (!textureList_.empty()) doc["textures"] = textureList_;
+        if (!samplerList_.empty()) doc["samplers"] = samplerList_;
+        if (!extensions_.empty()) doc["extensionsUsed"] = Json(std::vector<std::string>(extensions_.begin(), extensions_.end()));
+    }
+
+private:
+    int samplerFor(bool clamp) {
+        int& index = clamp ? clampSampler_ : repeatSampler_;
+        if (index < 0) {
+            const int wrap = clamp ? kClampToEdge : kRepeat;
+            samplerList_.push_back(Json{{"magFilter", kLinear}, {"minFilter", kLinearMipmapLinear}, {"wrapS", wrap}, {"wrapT", wrap}});
+            index = static_cast<int>(samplerList_.size() - 1);
+        }
+        return index;
+    }
+
+    // A relative URI from the output's folder, percent-encoded where a URI needs it.
+    std::string uriFor(const std::string& path) const {
+        const std::filesystem::path relative = std::filesystem::path(path).lexically_relative(outputFolder_);
+        const std::string text = (relative.empty() ? std::filesystem::path(path) : relative).generic_string();
+        std::string uri;
+        for (unsigned char c : text) {
+            if (std::isalnum(c) || std::strchr("-._~/", c)) {
+                uri += static_cast<char>(c);
+            } else {
+                static constexpr char kHex[] = "0123456789ABCDEF";
+                uri += '%';
+                uri += kHex[c >> 4];
+                uri += kHex[c & 15];
+            }
+        }
+        return uri;
+    }
+
+    GltfContainer container_;
+    std::filesystem::path outputFolder_;
+    std::string bin_;
+    Json views_ = Json::array(), accessors_ = Json::array();
+    Json imageList_ = Json::array(), textureList_ = Json::array(), samplerList_ = Json::array();
+    std::map<std::string, int> images_, textures_;
+    int clampSampler_ = -1, repeatSampler_ = -1;
+    std::set<std::string> extensions_;
+    std::vector<std::string> notes_;
+    std::set<std::string> noted_;
+};
+
+Json materialJson(const std::string& id, const Material& m, Writer& writer) {
+    const PbrMaterial pbr = pbrFromPhong(m);
+    Json material{{"name", id},
+                  {"pbrMetallicRoughness",
+                   {{"baseColorFactor", {clean(pbr.baseColor.r), clean(pbr.baseColor.g), clean(pbr.baseColor.b), clean(pbr.baseColor.a)}},
+                    {"metallicFactor", 0.0},
+                    {"roughnessFactor", clean(pbr.roughness)}}},
+                  {"extensions",
+                   {{"KHR_materials_specular",
+                     {{"specularFactor", clean(pbr.specular)}, {"specularColorFactor", vec(pbr.specularColor)}}}}}};
+    writer.used("KHR_materials_specular");
+    if (pbr.blended) material["alphaMode"] = "BLEND";
+    // Parts are drawn from both sides here.
+    material["doubleSided"] = true;
+    if (glm::any(glm::greaterThan(glm::abs(m.ka * m.Oa - m.kd * m.Od), glm::vec3(1e-4f))))
+        writer.note("material " + quote(id) + ": ambient ka Oa left out (glTF has no ambient term; the ambient light sees kd Od)");
+    const std::string where = "material " + quote(id);
+    for (const MapSlotInfo& slot : kMapSlots) {
+        const std::optional<TextureMap>& map = m.maps[slot.slot];
+        if (!map) continue;
+        const std::string mapWhere = where + " " + std::string(slot.key);
+        if (slot.slot != MapSlot::Diffuse && slot.slot != MapSlot::Specular && slot.slot != MapSlot::Normal) {
+            writer.note(mapWhere + ": left out (glTF has no " + std::string(slot.label) + " map)");
+            continue;
+        }
+        if (map->channel != MapChannel::Default || map->base != 0.0f || map->gain != 1.0f)
+            writer.note(mapWhere + ": -imfchan and -mm left out");
+        const int texture = writer.texture(*map, mapWhere);
+        if (texture < 0) continue;
+        Json info = writer.textureInfo(*map, texture);
+        if (slot.slot == MapSlot::Diffuse) material["pbrMetallicRoughness"]["baseColorTexture"] = std::move(info);
+        else if (slot.slot == MapSlot::Specular) material["extensions"]["KHR_materials_specular"]["specularColorTexture"] = std::move(info);
+        else material["normalTexture"] = std::move(info);
+    }
+    return material;
+}
+
+// A node's rotation that turns -Z (where glTF's lights and cameras look) to `direction`.
+glm::quat lookRotation(glm::vec3 direction) {
+    const glm::vec3 from(0.0f, 0.0f, -1.0f), to = unitDirection(direction);
+    const float c = glm::dot(from, to);
+    if (c < -0.999999f) return glm::quat(0.0f, 0.0f, 1.0f, 0.0f); // half a turn about Y
+    const glm::vec3 axis = glm::cross(from, to);
+    return glm::normalize(glm::quat(1.0f + c, axis.x, axis.y, axis.z));
+}
+
+Json rotationJson(glm::quat q) { return Json::array({clean(q.x), clean(q.y), clean(q.z), clean(q.w)}); }
+
+} // namespace
+
+GltfExport exportGltf(const Scene& scene, const MeshData& mesh, GltfContainer container, const std::string& binName,
+                      const std::filesystem::path& outputFolder) {
+    Writer writer(container, outputFolder);
+    Json doc{{"asset", {{"version", "2.0"}, {"generator", "phong-editor"}}}};
+
+    // Vertices once, shared by every part's primitive; glTF's v runs down the image.
+    const std::size_t count = mesh.vertices.size();
+    std::vector<float> positions(3 * count), normals(3 * count), uvs(2 * count);
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    for (std::size_t i = 0; i < count; ++i) {
+        const Vertex& v = mesh.vertices[i];
+        std::memcpy(&positions[3 * i], &v.position, 12);
+        std::memcpy(&normals[3 * i], &v.normal, 12);
+        uvs[2 * i] = v.uv.x;
+        uvs[2 * i + 1] = 1.0f - v.uv.y;
+        lo = glm::min(lo, v.position);
+        hi = glm::max(hi, v.position);
+    }
+    Json attributes{
+        {"POSITION", writer.accessor(writer.bufferView(positions.data(), positions.size() * 4, kArrayBuffer), kFloat, count,
+                                     "VEC3", vec(lo), vec(hi))},
+        {"NORMAL", writer.accessor(writer.bufferView(normals.data(), normals.size() * 4, kArrayBuffer), kFloat, count, "VEC3")}};
+    if (mesh.hasTexCoords)
+        attributes["TEXCOORD_0"] = writer.accessor(writer.bufferView(uvs.data(), uvs.size() * 4, kArrayBuffer), kFloat, count, "VEC2");
+
+    // Materials, in the scene's id order, as the parts use them.
+    std::map<std::string, int> materialIndex;
+    Json materials = Json::array();
+    const auto materialFor = [&](const std::string& id) {
+        if (const auto it = materialIndex.find(id); it != materialIndex.end()) return it->second;
+        materials.push_back(materialJson(id, scene.material(id), writer));
+        return materialIndex[id] = static_cast<int>(materials.size() - 1);
+    };
+
+    Json meshes = Json::array(), nodes = Json::array();
+    Json modelChildren = Json::array();
+    for (const MeshPart& part : mesh.parts) {
+        if (part.indexCount == 0) continue;
+        const int indices = writer.accessor(writer.bufferView(mesh.indices.data() + part.firstIndex, part.indexCount * 4ull,
+                                                              kElementArrayBuffer),
+                                            kUnsignedInt, part.indexCount, "SCALAR");
+        const int material = materialFor(scene.materialIdForPart(part.name, part.material));
+        meshes.push_back(Json{{"name", part.name},
+                              {"primitives", {{{"attributes", attributes}, {"indices", indices}, {"material", material}, {"mode", 4}}}}});
+        // Import names a part after its node and mesh, the two the same here, so names come back.
+        nodes.push_back(Json{{"name", part.name}, {"mesh", meshes.size() - 1}});
+        modelChildren.push_back(nodes.size() - 1);
+    }
+    // The model's node carries what the scene draws it with: its transform after the
+    // normalisation into the unit sphere.
+    const glm::mat4 model = scene.transform.matrix() * modelNormalization(scene.model, mesh.bounds);
+    Json modelNode{{"name", "model"}, {"children", modelChildren}};
+    if (model != glm::mat4(1.0f)) {
+        Json m = Json::array();
+        for (int i = 0; i < 16; ++i) m.push_back(clean(glm::value_ptr(model)[i]));
+        modelNode["matrix"] = std::move(m);
+    }
+    nodes.push_back(std::move(modelNode));
+    Json roots = Json::array({nodes.size() - 1});
+
+    // The camera: glTF's looks down its node's -Z with +Y up, as a view matrix's inverse places it.
+    const glm::mat4 cameraToWorld = glm::inverse(glm::lookAt(scene.camera.eye, scene.camera.target, scene.camera.safeUp()));
+    doc["cameras"] = Json::array({Json{{"type", "perspective"},
+                                       {"perspective",
+                                        {{"yfov", clean(glm::radians(scene.camera.fovYDeg))},
+                                         {"znear", clean(scene.camera.near)},
+                                         {"zfar", clean(scene.camera.far)}}}}});
+    Json cameraNode{{"name", "camera"},
+                    {"camera", 0},
+                    {"translation", vec(scene.camera.eye)},
+                    {"rotation", rotationJson(glm::normalize(glm::quat_cast(glm::mat3(cameraToWorld))))}};
+    Json cameraChildren = Json::array();
+
+    // Lights: a headlight is a child of the camera's node, as it moves with the view.
+    Json lights = Json::array();
+    for (const Light& light : scene.lights) {
+        if (!light.enabled) {
+            writer.note("light " + quote(light.id) + ": left out, it is off");
+            continue;
+        }
+        const float strength = std::max({light.ld.r, light.ld.g, light.ld.b});
+        Json l{{"name", light.id},
+               {"type", light.kind == LightKind::Directional ? "directional" : light.kind == LightKind::Spot ? "spot" : "point"},
+               {"color", vec(strength > 0.0f ? light.ld / strength : glm::vec3(1.0f))},
+               {"intensity", clean(strength)}};
+        if (light.ls != light.ld) writer.note("light " + quote(light.id) + ": its specular colour ls left out (glTF lights have one colour, ld's)");
+        if (light.kind == LightKind::Spot) {
+            const float outer = std::clamp(glm::radians(std::max(light.outerDeg, light.innerDeg)), 1e-3f, glm::half_pi<float>());
+            const float inner = std::clamp(glm::radians(light.innerDeg), 0.0f, outer * 0.999f);
+            l["spot"] = Json{{"innerConeAngle", clean(inner)}, {"outerConeAngle", clean(outer)}};
+        }
+        lights.push_back(std::move(l));
+        Json node{{"name", light.id}, {"extensions", {{"KHR_lights_punctual", {{"light", lights.size() - 1}}}}}};
+        if (light.kind != LightKind::Directional) node["translation"] = vec(light.position);
+        if (light.kind != LightKind::Point) node["rotation"] = rotationJson(lookRotation(light.direction));
+        nodes.push_back(std::move(node));
+        (light.headlight ? cameraChildren : roots).push_back(nodes.size() - 1);
+    }
+    if (!cameraChildren.empty()) cameraNode["children"] = cameraChildren;
+    nodes.push_back(std::move(cameraNode));
+    roots.push_back(nodes.size() - 1);
+    if (!lights.empty()) {
+        doc["extensions"]["KHR_lights_punctual"]["lights"] = std::move(lights);
+        writer.used("KHR_lights_punctual");
+        if (scene.attenuation.mode != AttenuationMode::None)
+            writer.note("the scene's attenuation left out (glTF's point and spot lights fall off as 1/d^2)");
+    }
+
+    doc["scene"] = 0;
+    doc["scenes"] = Json::array({Json{{"nodes", roots}}});
+    doc["nodes"] = std::move(nodes);
+    doc["meshes"] = std::move(meshes);
+    if (!materials.empty()) doc["materials"] = std::move(materials);
+    doc["accessors"] = writer.accessors();
+    doc["bufferViews"] = writer.views();
+    writer.finish(doc);
+    while (writer.bin().size() % 4) writer.bin().push_back('\0');
+    Json buffer{{"byteLength", writer.bin().size()}};
+    if (container == GltfContainer::Separate) buffer["uri"] = binName;
+    doc["buffers"] = Json::array({buffer});
+    return GltfExport{doc.dump(container == GltfContainer::Separate ? 1 : -1), std::move(writer.bin()), std::move(writer.notes())};
+}
+
+std::vector<std::string> writeGltf(const Scene& scene, const MeshData& mesh, const std::filesystem::path& path) {
+    const bool binary = lowerExtension(path) == ".glb";
+    const std::filesystem::path folder = std::filesystem::absolute(path).parent_path();
+    const std::filesystem::path bin = std::filesystem::path(path).replace_extension(".bin");
+    GltfExport out = exportGltf(scene, mesh, binary ? GltfContainer::Binary : GltfContainer::Separate, bin.filename().string(), folder);
+    if (!binary) {
+        checkWritableFile(path);
+        writeFileAtomically(bin, out.bin);
+        writeFileAtomically(path, out.json);
+        return out.notes;
+    }
+    // GLB: a 12-byte header, the JSON chunk padded with spaces, the BIN chunk with zeros.
+    std::string json = out.json;
+    while (json.size() % 4) json.push_back(' ');
+    const auto u32 = [](std::string& s, std::uint32_t v) { s.append(reinterpret_cast<const char*>(&v), 4); };
+    std::string glb;
+    u32(glb, 0x46546C67u);
+    u32(glb, 2);
+    u32(glb, static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + out.bin.size()));
+    u32(glb, static_cast<std::uint32_t>(json.size()));
+    u32(glb, 0x4E4F534Au);
+    glb += json;
+    u32(glb, static_cast<std::uint32_t>(out.bin.size()));
+    u32(glb, 0x004E4942u);
+    glb += out.bin;
+    writeFileAtomically(path, glb);
+    return out.notes;
+}
+
+} // namespace phong

@@ -1,0 +1,420 @@
+// glTF 2.0 files as models: tinygltf parses the JSON and the buffers (every file it reads comes
+// through readInputFile); this file checks every index it follows, so a broken file is an
+// InputError naming the JSON pointer of what is wrong, never a read out of bounds.
+#include "gltf_reading.h"
+#include "phong/core/gltf.h"
+#include "phong/core/gltf_materials.h"
+#include "phong/core/input_file.h"
+#include "vertex_cache.h"
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/mat3x3.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <set>
+
+namespace phong {
+namespace {
+
+using tinygltf::Accessor;
+
+// Where in the file something is, for messages: a JSON pointer.
+std::string pointer(std::string_view array, std::size_t index) { return "/" + std::string(array) + "/" + std::to_string(index); }
+
+class GltfReader {
+public:
+    GltfReader(const tinygltf::Model& model, std::string file) : model_(model), file_(std::move(file)) {}
+
+    [[noreturn]] void fail(const std::string& where, const std::string& what) const {
+        throw InputError(located(file_, where + ": " + what));
+    }
+
+    // The bytes of element `i` of accessor `a`, checked against its buffer view and buffer.
+    struct View {
+        const unsigned char* data = nullptr;
+        std::size_t stride = 0;
+        std::size_t count = 0;
+        int componentType = 0;
+        int components = 0;
+        bool normalized = false;
+    };
+    View view(int accessorIndex, const std::string& where) const {
+        if (accessorIndex < 0 || static_cast<std::size_t>(accessorIndex) >= model_.accessors.size())
+            fail(where, "accessor " + std::to_string(accessorIndex) + " does not exist (the file has " +
+                            std::to_string(model_.accessors.size()) + ")");
+        const Accessor& a = model_.accessors[static_cast<std::size_t>(accessorIndex)];
+        const std::string at = pointer("accessors", static_cast<std::size_t>(accessorIndex));
+        if (a.sparse.isSparse) fail(at, "sparse accessors are not read");
+        const int componentBytes = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(a.componentType));
+        const int components = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(a.type));
+        if (componentBytes <= 0 || components <= 0) fail(at, "unknown componentType or type");
+        View v;
+        v.count = a.count;
+        v.componentType = a.componentType;
+        v.components = components;
+        v.normalized = a.normalized;
+        if (a.count == 0) return v;
+        if (a.bufferView < 0) fail(at, "has no bufferView (an accessor of zeros is not read)");
+        if (static_cast<std::size_t>(a.bufferView) >= model_.bufferViews.size())
+            fail(at + "/bufferView", "buffer view " + std::to_string(a.bufferView) + " does not exist");
+        const tinygltf::BufferView& bv = model_.bufferViews[static_cast<std::size_t>(a.bufferView)];
+        const std::string bvAt = pointer("bufferViews", static_cast<std::size_t>(a.bufferView));
+        if (bv.buffer < 0 || static_cast<std::size_t>(bv.buffer) >= model_.buffers.size())
+            fail(bvAt + "/buffer", "buffer " + std::to_string(bv.buffer) + " does not exist");
+        const tinygltf::Buffer& buffer = model_.buffers[static_cast<std::size_t>(bv.buffer)];
+        if (bv.byteOffset > buffer.data.size() || bv.byteLength > buffer.data.size() - bv.byteOffset)
+            fail(bvAt, "bytes " + std::to_string(bv.byteOffset) + " to " + std::to_string(bv.byteOffset + bv.byteLength) +
+                           " lie past the end of buffer " + std::to_string(bv.buffer) + " (" +
+                           std::to_string(buffer.data.size()) + " bytes)");
+        const std::size_t element = static_cast<std::size_t>(componentBytes) * static_cast<std::size_t>(components);
+        v.stride = bv.byteStride != 0 ? bv.byteStride : element;
+        if (v.stride < element) fail(bvAt + "/byteStride", "is smaller than one element of accessor " + std::to_string(accessorIndex));
+        // The last element ends at offset + stride (count - 1) + element; counts are capped first
+        // so the product cannot overflow.
+        if (a.count > bv.byteLength || a.byteOffset > bv.byteLength ||
+            v.stride * (a.count - 1) + element > bv.byteLength - a.byteOffset)
+            fail(at, std::to_string(a.count) + " elements read past the end of buffer view " + std::to_string(a.bufferView) +
+                         " (" + std::to_string(bv.byteLength) + " bytes)");
+        v.data = buffer.data.data() + bv.byteOffset + a.byteOffset;
+        return v;
+    }
+
+    // Component c of element i as a float, normalised integers mapped to [0,1] or [-1,1].
+    static float component(const View& v, std::size_t i, int c) {
+        const unsigned char* p = v.data + v.stride * i;
+        switch (v.componentType) {
+        case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+            float f;
+            std::memcpy(&f, p + 4 * c, 4);
+            return f;
+        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return v.normalized ? p[c] / 255.0f : p[c];
+        case TINYGLTF_COMPONENT_TYPE_BYTE: {
+            const auto s = static_cast<signed char>(p[c]);
+            return v.normalized ? std::max(s / 127.0f, -1.0f) : s;
+        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+            std::uint16_t s;
+            std::memcpy(&s, p + 2 * c, 2);
+            return v.normalized ? s / 65535.0f : s;
+        }
+        case TINYGLTF_COMPONENT_TYPE_SHORT: {
+            std::int16_t s;
+            std::memcpy(&s, p + 2 * c, 2);
+            return v.normalized ? std::max(s / 32767.0f, -1.0f) : s;
+        }
+        default: return 0.0f;
+        }
+    }
+
+    std::vector<glm::vec3> vec3s(int accessor, const std::string& where, bool requireFloat) const {
+        const View v = view(accessor, where);
+        if (v.components != 3 || (requireFloat && v.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT))
+            fail(where, "accessor " + std::to_string(accessor) + " is not a VEC3 of floats");
+        std::vector<glm::vec3> out(v.count);
+        for (std::size_t i = 0; i < v.count; ++i)
+            out[i] = {component(v, i, 0), component(v, i, 1), component(v, i, 2)};
+        return out;
+    }
+
+    std::vector<glm::vec2> vec2s(int accessor, const std::string& where) const {
+        const View v = view(accessor, where);
+        if (v.components != 2) fail(where, "accessor " + std::to_string(accessor) + " is not a VEC2");
+        std::vector<glm::vec2> out(v.count);
+        for (std::size_t i = 0; i < v.count; ++i) out[i] = {component(v, i, 0), component(v, i, 1)};
+        return out;
+    }
+
+    std::vector<std::uint32_t> indices(int accessor, const std::string& where, std::size_t vertexCount) const {
+        const View v = view(accessor, where);
+        if (v.components != 1) fail(where, "accessor " + std::to_string(accessor) + " is not SCALAR");
+        std::vector<std::uint32_t> out(v.count);
+        for (std::size_t i = 0; i < v.count; ++i) {
+            const unsigned char* p = v.data + v.stride * i;
+            std::uint32_t index = 0;
+            switch (v.componentType) {
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: index = p[0]; break;
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+                std::uint16_t s;
+                std::memcpy(&s, p, 2);
+                index = s;
+                break;
+            }
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: std::memcpy(&index, p, 4); break;
+            default: fail(where, "accessor " + std::to_string(accessor) + " is not of unsigned integers");
+            }
+            if (index >= vertexCount)
+                fail(where, "index " + std::to_string(index) + " (element " + std::to_string(i) + ") is past the " +
+                                std::to_string(vertexCount) + " vertices");
+            out[i] = index;
+        }
+        return out;
+    }
+
+    const tinygltf::Model& model() const { return model_; }
+    const std::string& file() const { return file_; }
+
+private:
+    const tinygltf::Model& model_;
+    std::string file_;
+};
+
+glm::mat4 nodeMatrix(const tinygltf::Node& node) {
+    if (node.matrix.size() == 16) {
+        glm::mat4 m;
+        for (int i = 0; i < 16; ++i) glm::value_ptr(m)[i] = static_cast<float>(node.matrix[static_cast<std::size_t>(i)]);
+        return m;
+    }
+    glm::mat4 m(1.0f);
+    if (node.translation.size() == 3)
+        m = glm::translate(m, glm::vec3(static_cast<float>(node.translation[0]), static_cast<float>(node.translation[1]),
+                                        static_cast<float>(node.translation[2])));
+    if (node.rotation.size() == 4)
+        m *= glm::mat4_cast(glm::quat(static_cast<float>(node.rotation[3]), static_cast<float>(node.rotation[0]),
+                                      static_cast<float>(node.rotation[1]), static_cast<float>(node.rotation[2])));
+    if (node.scale.size() == 3)
+        m = glm::scale(m, glm::vec3(static_cast<float>(node.scale[0]), static_cast<float>(node.scale[1]),
+                                    static_cast<float>(node.scale[2])));
+    return m;
+}
+
+// A light id ([A-Za-z0-9_-], 1 to 32 characters) from a glTF light's name, unique among `taken`.
+std::string gltfLightId(const std::string& name, int index, const std::vector<Light>& taken) {
+    std::string id;
+    for (char c : name)
+        if (id.size() < 28) id += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ? c : '_';
+    if (id.empty()) id = "light" + std::to_string(index);
+    const auto used = [&](const std::string& candidate) {
+        return std::any_of(taken.begin(), taken.end(), [&](const Light& l) { return l.id == candidate; });
+    };
+    if (!used(id)) return id;
+    for (int k = 2;; ++k)
+        if (std::string candidate = id + "_" + std::to_string(k); !used(candidate)) return candidate;
+}
+
+std::string uniqueName(std::string name, std::set<std::string>& taken) {
+    if (taken.insert(name).second) return name;
+    for (int k = 2;; ++k)
+        if (std::string candidate = name + " (" + std::to_string(k) + ")"; taken.insert(candidate).second) return candidate;
+}
+
+// The triangles of a primitive's index list in its mode: strips and fans become lists (every
+// second strip triangle flipped so all keep the strip's winding).
+std::vector<std::uint32_t> triangleList(const std::vector<std::uint32_t>& in, int mode) {
+    if (mode == TINYGLTF_MODE_TRIANGLES) {
+        std::vector<std::uint32_t> out(in.begin(), in.begin() + static_cast<std::ptrdiff_t>(in.size() - in.size() % 3));
+        return out;
+    }
+    std::vector<std::uint32_t> out;
+    for (std::size_t i = 2; i < in.size(); ++i) {
+        if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+            if (i % 2 == 0) out.insert(out.end(), {in[i - 2], in[i - 1], in[i]});
+            else out.insert(out.end(), {in[i - 1], in[i - 2], in[i]});
+        } else {
+            out.insert(out.end(), {in[0], in[i - 1], in[i]});
+        }
+    }
+    return out;
+}
+
+class MeshBuilder {
+public:
+    MeshBuilder(const GltfReader& reader, Diagnostics* diagnostics, GltfModel& out, const std::vector<std::string>& materialIds)
+        : reader_(reader), diagnostics_(diagnostics), out_(out), materialIds_(materialIds) {}
+
+    void node(int index, const glm::mat4& parent, int depth) {
+        const auto& nodes = reader_.model().nodes;
+        const std::string at = pointer("nodes", static_cast<std::size_t>(std::max(index, 0)));
+        if (index < 0 || static_cast<std::size_t>(index) >= nodes.size())
+            reader_.fail(at, "node " + std::to_string(index) + " does not exist");
+        // glTF's nodes form trees; a cycle or a node under two parents would be drawn forever.
+        if (!visited_.insert(index).second) reader_.fail(at, "is reached twice: nodes must form trees");
+        if (depth > 1000) reader_.fail(at, "lies more than 1000 nodes deep");
+        const tinygltf::Node& n = nodes[static_cast<std::size_t>(index)];
+        const glm::mat4 world = parent * nodeMatrix(n);
+        if (n.mesh >= 0) mesh(n, index, world);
+        if (const auto it = n.extensions.find("KHR_lights_punctual"); it != n.extensions.end() && it->second.Has("light"))
+            light(it->second.Get("light").GetNumberAsInt(), n, world, at);
+        for (int child : n.children) node(child, world, depth + 1);
+    }
+
+    void finish() {
+        MeshData& mesh = out_.mesh;
+        mesh.bounds = computeBounds(mesh.vertices);
+        mesh.closedOutward = isClosedOutward(mesh);
+        mesh.hasTexCoords = anyTexCoords_;
+        if (mesh.hasTexCoords) mesh.tangents = computeTangents(mesh);
+        // KHR_lights_punctual's intensities are photometric (candela, lux) and want an exposure
+        // this editor has no place for: the lights keep their colours and relative strengths,
+        // the brightest made 1.
+        float brightest = 0.0f;
+        for (const Light& l : out_.lights) brightest = std::max({brightest, l.ld.r, l.ld.g, l.ld.b});
+        if (brightest > 0.0f && std::isfinite(brightest))
+            for (Light& l : out_.lights) l.ld = l.ls = l.ld / brightest;
+    }
+
+private:
+    void mesh(const tinygltf::Node& node, int nodeIndex, const glm::mat4& world) {
+        const auto& meshes = reader_.model().meshes;
+        const std::string at = pointer("nodes", static_cast<std::size_t>(nodeIndex)) + "/mesh";
+        if (static_cast<std::size_t>(node.mesh) >= meshes.size()) reader_.fail(at, "mesh " + std::to_string(node.mesh) + " does not exist");
+        const tinygltf::Mesh& m = meshes[static_cast<std::size_t>(node.mesh)];
+        const std::string nodeName = node.name.empty() ? "node" + std::to_string(nodeIndex) : node.name;
+        const std::string meshName = m.name.empty() ? "mesh" + std::to_string(node.mesh) : m.name;
+        for (std::size_t p = 0; p < m.primitives.size(); ++p)
+            primitive(m.primitives[p], pointer("meshes", static_cast<std::size_t>(node.mesh)) + pointer("primitives", p),
+                      // This program's export names a part's node and mesh alike: the name alone.
+                      nodeName == meshName ? nodeName : nodeName + "/" + meshName, world);
+    }
+
+    void primitive(const tinygltf::Primitive& prim, const std::string& at, const std::string& name, const glm::mat4& world) {
+        const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
+        if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+            ++out_.skippedPrimitives;
+            return;
+        }
+        const auto attribute = [&](const char* key) {
+            const auto it = prim.attributes.find(key);
+            return it == prim.attributes.end() ? -1 : it->second;
+        };
+        const int positionAccessor = attribute("POSITION");
+        if (positionAccessor < 0) reader_.fail(at + "/attributes", "has no POSITION");
+        const std::vector<glm::vec3> positions = reader_.vec3s(positionAccessor, at + "/attributes/POSITION", true);
+        std::vector<glm::vec3> normals;
+        if (const int a = attribute("NORMAL"); a >= 0) {
+            normals = reader_.vec3s(a, at + "/attributes/NORMAL", true);
+            if (normals.size() != positions.size()) reader_.fail(at + "/attributes/NORMAL", "holds a different count than POSITION");
+        }
+        std::vector<glm::vec2> uvs;
+        if (const int a = attribute("TEXCOORD_0"); a >= 0) {
+            uvs = reader_.vec2s(a, at + "/attributes/TEXCOORD_0");
+            if (uvs.size() != positions.size()) reader_.fail(at + "/attributes/TEXCOORD_0", "holds a different count than POSITION");
+        }
+        std::vector<std::uint32_t> corners;
+        if (prim.indices >= 0) {
+            corners = reader_.indices(prim.indices, at + "/indices", positions.size());
+        } else {
+            corners.resize(positions.size());
+            for (std::uint32_t i = 0; i < corners.size(); ++i) corners[i] = i;
+        }
+        std::vector<std::uint32_t> triangles = triangleList(corners, mode);
+        if (triangles.empty()) return;
+
+        const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(world)));
+        // A mirroring transform turns counter-clockwise triangles clockwise: swap them back.
+        const bool mirrored = glm::determinant(glm::mat3(world)) < 0.0f;
+        MeshData& mesh = out_.mesh;
+        const std::uint32_t first = static_cast<std::uint32_t>(mesh.vertices.size());
+        const auto place = [&](glm::vec3 p) { return glm::vec3(world * glm::vec4(p, 1.0f)); };
+        const auto uvAt = [&](std::uint32_t i) {
+            // glTF's v runs down the image, OBJ's (and this program's) up.
+            return uvs.empty() ? glm::vec2(0.0f) : glm::vec2(uvs[i].x, 1.0f - uvs[i].y);
+        };
+        const auto unit = [](glm::vec3 n) {
+            const float length = glm::length(n);
+            return length > 0.0f && std::isfinite(length) ? n / length : glm::vec3(0.0f, 0.0f, 1.0f);
+        };
+        const std::uint32_t firstIndex = static_cast<std::uint32_t>(mesh.indices.size());
+        if (!normals.empty()) {
+            for (std::size_t i = 0; i < positions.size(); ++i)
+                mesh.vertices.push_back({place(positions[i]), unit(normalMatrix * normals[i]), uvAt(static_cast<std::uint32_t>(i))});
+            for (std::size_t t = 0; t < triangles.size(); t += 3) {
+                if (mirrored) std::swap(triangles[t + 1], triangles[t + 2]);
+                for (int c = 0; c < 3; ++c) mesh.indices.push_back(first + triangles[t + static_cast<std::size_t>(c)]);
+            }
+        } else {
+            // The specification's rule without normals: flat shading, one normal per triangle.
+            for (std::size_t t = 0; t < triangles.size(); t += 3) {
+                if (mirrored) std::swap(triangles[t + 1], triangles[t + 2]);
+                const glm::vec3 a = place(positions[triangles[t]]), b = place(positions[triangles[t + 1]]),
+                                c = place(positions[triangles[t + 2]]);
+                const glm::vec3 normal = unit(glm::cross(b - a, c - a));
+                for (int k = 0; k < 3; ++k) {
+                    const std::uint32_t i = triangles[t + static_cast<std::size_t>(k)];
+                    mesh.indices.push_back(static_cast<std::uint32_t>(mesh.vertices.size()));
+                    mesh.vertices.push_back({k == 0 ? a : k == 1 ? b : c, normal, uvAt(i)});
+                }
+            }
+        }
+        anyTexCoords_ = anyTexCoords_ || !uvs.empty();
+        const std::uint32_t count = static_cast<std::uint32_t>(mesh.indices.size()) - firstIndex;
+        optimizeVertexCacheOrder(std::span(mesh.indices).subspan(firstIndex, count), mesh.vertices.size());
+        std::string material;
+        if (prim.material >= 0) {
+            if (static_cast<std::size_t>(prim.material) >= materialIds_.size())
+                reader_.fail(at + "/material", "material " + std::to_string(prim.material) + " does not exist");
+            material = materialIds_[static_cast<std::size_t>(prim.material)];
+        }
+        mesh.parts.push_back({uniqueName(name, partNames_), material, firstIndex, count});
+    }
+
+    void light(int index, const tinygltf::Node& node, const glm::mat4& world, const std::string& at) {
+        const auto& lights = reader_.model().lights;
+        if (index < 0 || static_cast<std::size_t>(index) >= lights.size())
+            reader_.fail(at + "/extensions/KHR_lights_punctual/light", "light " + std::to_string(index) + " does not exist");
+        const tinygltf::Light& l = lights[static_cast<std::size_t>(index)];
+        Light light(gltfLightId(l.name, index, out_.lights));
+        if (l.type == "directional") light.kind = LightKind::Directional;
+        else if (l.type == "spot") light.kind = LightKind::Spot;
+        light.position = glm::vec3(world * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+        // Lights shine down their node's -Z.
+        light.direction = glm::normalize(glm::mat3(world) * glm::vec3(0.0f, 0.0f, -1.0f));
+        glm::vec3 colour(1.0f);
+        if (l.color.size() == 3)
+            colour = glm::vec3(static_cast<float>(l.color[0]), static_cast<float>(l.color[1]), static_cast<float>(l.color[2]));
+        // Scaled in finish(), so the brightest light is 1.
+        light.ld = light.ls = glm::max(colour * static_cast<float>(l.intensity), 0.0f);
+        if (light.kind == LightKind::Spot) {
+            light.innerDeg = static_cast<float>(glm::degrees(l.spot.innerConeAngle));
+            light.outerDeg = static_cast<float>(glm::degrees(l.spot.outerConeAngle));
+        }
+        (void)node;
+        if (!isValidLightId(light.id)) light.id = out_.lights.empty() ? "light" : "light" + std::to_string(out_.lights.size() + 1);
+        if (out_.lights.size() < static_cast<std::size_t>(kMaxLights)) out_.lights.push_back(light);
+    }
+
+    const GltfReader& reader_;
+    Diagnostics* diagnostics_;
+    GltfModel& out_;
+    const std::vector<std::string>& materialIds_;
+    std::set<int> visited_;
+    std::set<std::string> partNames_;
+    bool anyTexCoords_ = false;
+};
+
+} // namespace
+
+GltfModel loadGltf(const std::filesystem::path& path, Diagnostics* diagnostics) {
+    const LoadedGltf loaded = readGltfFile(path, diagnostics);
+    const GltfReader reader(loaded.model, path.string());
+    GltfModel out;
+    GltfMaterials materials = gltfMaterials(loaded.model, path, diagnostics);
+    out.materials = std::move(materials.byId);
+    MeshBuilder builder(reader, diagnostics, out, materials.idOfIndex);
+    const tinygltf::Model& model = loaded.model;
+    if (!model.scenes.empty()) {
+        const std::size_t scene = model.defaultScene >= 0 ? static_cast<std::size_t>(model.defaultScene) : 0;
+        if (scene >= model.scenes.size()) reader.fail("/scene", "scene " + std::to_string(scene) + " does not exist");
+        for (int root : model.scenes[scene].nodes) builder.node(root, glm::mat4(1.0f), 0);
+    } else {
+        // No scene: every node that is no other node's child is a root.
+        std::set<int> children;
+        for (const tinygltf::Node& n : model.nodes) children.insert(n.children.begin(), n.children.end());
+        for (std::size_t i = 0; i < model.nodes.size(); ++i)
+            if (!children.count(static_cast<int>(i))) builder.node(static_cast<int>(i), glm::mat4(1.0f), 0);
+    }
+    builder.finish();
+    if (out.mesh.indices.empty()) throw InputError(located(path.string(), "holds no triangles"));
+    if (out.skippedPrimitives > 0 && diagnostics)
+        diagnostics->warn(located(path.string(), std::to_string(out.skippedPrimitives) +
+                                                     " primitives of points or lines skipped: only triangles are drawn"));
+    return out;
+}
+
+} // namespace phong

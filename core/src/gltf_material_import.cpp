@@ -1,0 +1,215 @@
+// A glTF file's materials as the scene's: gltf_materials.h's conversion of the factors, and the
+// textures that have a map slot to go to, with their samplers and KHR_texture_transform.
+#include "gltf_reading.h"
+#include "phong/core/gltf.h"
+#include "phong/core/gltf_materials.h"
+
+#include <map>
+#include <set>
+
+namespace phong {
+namespace {
+
+float number(const tinygltf::Value& object, const char* key, float fallback) {
+    if (!object.IsObject() || !object.Has(key)) return fallback;
+    const tinygltf::Value& v = object.Get(key);
+    return v.IsNumber() ? static_cast<float>(v.GetNumberAsDouble()) : fallback;
+}
+
+glm::vec3 colour(const tinygltf::Value& object, const char* key, glm::vec3 fallback) {
+    if (!object.IsObject() || !object.Has(key)) return fallback;
+    const tinygltf::Value& v = object.Get(key);
+    if (!v.IsArray() || v.ArrayLen() < 3) return fallback;
+    glm::vec3 c;
+    for (int i = 0; i < 3; ++i) c[i] = v.Get(i).IsNumber() ? static_cast<float>(v.Get(i).GetNumberAsDouble()) : fallback[i];
+    return c;
+}
+
+// What the conversion leaves out, counted per feature, said once for the file.
+class LeftOut {
+public:
+    void add(const std::string& feature) { ++count_[feature]; }
+    void report(const std::string& file, Diagnostics* diagnostics) const {
+        if (!diagnostics || count_.empty()) return;
+        std::string list;
+        for (const auto& [feature, n] : count_)
+            list += (list.empty() ? "" : ", ") + feature + " (" + std::to_string(n) + (n == 1 ? " material)" : " materials)");
+        diagnostics->warn(located(file, "no Phong meaning, left out: " + list));
+    }
+
+private:
+    std::map<std::string, int> count_;
+};
+
+class MapReader {
+public:
+    MapReader(const tinygltf::Model& model, const std::filesystem::path& path, LeftOut& leftOut)
+        : model_(model), leftOut_(leftOut) {
+        const std::filesystem::path absolute = std::filesystem::absolute(path).lexically_normal();
+        container_ = absolute.string();
+        folder_ = absolute.parent_path();
+    }
+
+    // The map a textureInfo (index, texCoord, extensions) names; nullopt when it names no image.
+    std::optional<TextureMap> map(int textureIndex, int texCoord, const tinygltf::ExtensionMap& extensions, const std::string& slot) {
+        if (textureIndex < 0 || static_cast<std::size_t>(textureIndex) >= model_.textures.size()) return std::nullopt;
+        const tinygltf::Texture& texture = model_.textures[static_cast<std::size_t>(textureIndex)];
+        if (texture.source < 0 || static_cast<std::size_t>(texture.source) >= model_.images.size()) return std::nullopt;
+        const tinygltf::Image& image = model_.images[static_cast<std::size_t>(texture.source)];
+        TextureMap map;
+        map.path = image.uri.empty() ? container_ + std::string(kGltfImageFragment) + std::to_string(texture.source)
+                                     : (folder_ / decodeUri(image.uri)).lexically_normal().string();
+        if (texture.sampler >= 0 && static_cast<std::size_t>(texture.sampler) < model_.samplers.size()) {
+            const tinygltf::Sampler& sampler = model_.samplers[static_cast<std::size_t>(texture.sampler)];
+            map.clamp = sampler.wrapS == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE || sampler.wrapT == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE;
+            if (sampler.wrapS == TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT || sampler.wrapT == TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT)
+                leftOut_.add("MIRRORED_REPEAT wrapping");
+            if (sampler.wrapS != sampler.wrapT) leftOut_.add("different wrapping in s and t");
+        }
+        glm::vec2 offset(0.0f), scale(1.0f);
+        if (const auto it = extensions.find("KHR_texture_transform"); it != extensions.end()) {
+            const tinygltf::Value& t = it->second;
+            if (t.Has("offset") && t.Get("offset").ArrayLen() == 2)
+                offset = {static_cast<float>(t.Get("offset").Get(0).GetNumberAsDouble()),
+                          static_cast<float>(t.Get("offset").Get(1).GetNumberAsDouble())};
+            if (t.Has("scale") && t.Get("scale").ArrayLen() == 2)
+                scale = {static_cast<float>(t.Get("scale").Get(0).GetNumberAsDouble()),
+                         static_cast<float>(t.Get("scale").Get(1).GetNumberAsDouble())};
+            if (number(t, "rotation", 0.0f) != 0.0f) leftOut_.add("KHR_texture_transform rotation");
+            if (t.Has("texCoord")) texCoord = static_cast<int>(number(t, "texCoord", 0.0f));
+        }
+        if (texCoord != 0) leftOut_.add(slot + " on TEXCOORD_" + std::to_string(texCoord));
+        // glTF's transform maps (u, v) with v down the image to offset + scale (u, v); in this
+        // program's coordinates (v up, v' = 1 - v) that is the same scale and an offset of
+        // 1 - scale - offset in v.
+        map.scale = scale;
+        map.offset = {offset.x, 1.0f - scale.y - offset.y};
+        return map;
+    }
+
+private:
+    // %XX escapes, as URIs hold file names with spaces.
+    static std::string decodeUri(const std::string& uri) {
+        std::string out;
+        for (std::size_t i = 0; i < uri.size(); ++i) {
+            if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(static_cast<unsigned char>(uri[i + 1])) &&
+                std::isxdigit(static_cast<unsigned char>(uri[i + 2]))) {
+                out += static_cast<char>(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
+                i += 2;
+            } else {
+                out += uri[i];
+            }
+        }
+        return out;
+    }
+
+    const tinygltf::Model& model_;
+    LeftOut& leftOut_;
+    std::string container_;
+    std::filesystem::path folder_;
+};
+
+int textureIndexIn(const tinygltf::Value& object, const char* key, int* texCoord, tinygltf::ExtensionMap* extensions) {
+    if (!object.IsObject() || !object.Has(key)) return -1;
+    const tinygltf::Value& info = object.Get(key);
+    *texCoord = static_cast<int>(number(info, "texCoord", 0.0f));
+    if (info.Has("extensions") && info.Get("extensions").IsObject()) {
+        const tinygltf::Value& ext = info.Get("extensions");
+        for (const std::string& name : ext.Keys()) (*extensions)[name] = ext.Get(name);
+    }
+    return static_cast<int>(number(info, "index", -1.0f));
+}
+
+Material convert(const tinygltf::Material& source, std::string name, MapReader& maps, LeftOut& leftOut) {
+    const tinygltf::PbrMetallicRoughness& pbr = source.pbrMetallicRoughness;
+    PbrMaterial in;
+    if (pbr.baseColorFactor.size() == 4)
+        in.baseColor = {static_cast<float>(pbr.baseColorFactor[0]), static_cast<float>(pbr.baseColorFactor[1]),
+                        static_cast<float>(pbr.baseColorFactor[2]), static_cast<float>(pbr.baseColorFactor[3])};
+    in.metallic = static_cast<float>(pbr.metallicFactor);
+    in.roughness = static_cast<float>(pbr.roughnessFactor);
+    in.blended = source.alphaMode == "BLEND" || source.alphaMode == "MASK";
+    if (source.alphaMode == "MASK") leftOut.add("alphaMode MASK (drawn blended)");
+
+    std::optional<TextureMap> diffuseMap = maps.map(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
+                                                    pbr.baseColorTexture.extensions, "baseColorTexture");
+    std::optional<TextureMap> specularMap;
+    for (const auto& [extension, value] : source.extensions) {
+        if (extension == "KHR_materials_specular") {
+            in.specular = number(value, "specularFactor", 1.0f);
+            in.specularColor = colour(value, "specularColorFactor", glm::vec3(1.0f));
+            int texCoord = 0;
+            tinygltf::ExtensionMap ext;
+            if (const int t = textureIndexIn(value, "specularColorTexture", &texCoord, &ext); t >= 0)
+                specularMap = maps.map(t, texCoord, ext, "specularColorTexture");
+            if (value.Has("specularTexture")) leftOut.add("specularTexture");
+        } else if (extension == "KHR_materials_ior") {
+            in.ior = number(value, "ior", 1.5f);
+        } else if (extension == "KHR_materials_pbrSpecularGlossiness") {
+            // The older specular workflow: a diffuse colour and a specular colour, glossiness the
+            // opposite of roughness; it replaces the metallic-roughness values.
+            const glm::vec3 diffuse = colour(value, "diffuseFactor", glm::vec3(1.0f));
+            const float alpha = value.Has("diffuseFactor") && value.Get("diffuseFactor").ArrayLen() == 4
+                                    ? static_cast<float>(value.Get("diffuseFactor").Get(3).GetNumberAsDouble())
+                                    : 1.0f;
+            Material m = materialFromReflectances(name, diffuse, diffuse, colour(value, "specularFactor", glm::vec3(1.0f)),
+                                                  shininessFromRoughness(1.0f - number(value, "glossinessFactor", 1.0f)));
+            m.d = in.blended ? alpha : 1.0f;
+            int texCoord = 0;
+            tinygltf::ExtensionMap ext;
+            if (const int t = textureIndexIn(value, "diffuseTexture", &texCoord, &ext); t >= 0)
+                m.maps[MapSlot::Diffuse] = maps.map(t, texCoord, ext, "diffuseTexture");
+            ext.clear();
+            if (const int t = textureIndexIn(value, "specularGlossinessTexture", &texCoord, &ext); t >= 0)
+                m.maps[MapSlot::Specular] = maps.map(t, texCoord, ext, "specularGlossinessTexture");
+            return m;
+        } else {
+            leftOut.add(extension);
+        }
+    }
+    Material m = phongFromPbr(in, std::move(name));
+    m.maps[MapSlot::Diffuse] = diffuseMap;
+    m.maps[MapSlot::Specular] = specularMap;
+    if (source.normalTexture.index >= 0) {
+        m.maps[MapSlot::Normal] = maps.map(source.normalTexture.index, source.normalTexture.texCoord,
+                                           source.normalTexture.extensions, "normalTexture");
+        if (source.normalTexture.scale != 1.0) leftOut.add("normalTexture scale");
+    }
+    if (pbr.metallicRoughnessTexture.index >= 0) leftOut.add("metallicRoughnessTexture");
+    if (source.occlusionTexture.index >= 0) leftOut.add("occlusionTexture");
+    if (source.emissiveTexture.index >= 0) leftOut.add("emissiveTexture");
+    if (source.emissiveFactor.size() == 3 &&
+        (source.emissiveFactor[0] != 0.0 || source.emissiveFactor[1] != 0.0 || source.emissiveFactor[2] != 0.0))
+        leftOut.add("emissiveFactor");
+    return m;
+}
+
+} // namespace
+
+GltfMaterials gltfMaterials(const tinygltf::Model& model, const std::filesystem::path& path, Diagnostics* diagnostics) {
+    GltfMaterials out;
+    LeftOut leftOut;
+    MapReader maps(model, path, leftOut);
+    std::size_t tooMany = 0;
+    for (std::size_t i = 0; i < model.materials.size(); ++i) {
+        const tinygltf::Material& source = model.materials[i];
+        const std::string name = source.name.empty() ? "material" + std::to_string(i) : source.name;
+        std::string id = materialIdFromName(name);
+        for (int k = 2; out.byId.count(id); ++k) id = materialIdFromName(name + " (" + std::to_string(k) + ")");
+        // "default" stays the scene's own, so a part without a material keeps one to edit.
+        if (out.byId.size() + 1 >= static_cast<std::size_t>(kMaxMaterials)) {
+            ++tooMany;
+            out.idOfIndex.emplace_back(); // its parts get the default material
+            continue;
+        }
+        out.idOfIndex.push_back(id);
+        out.byId.emplace(id, convert(source, name, maps, leftOut));
+    }
+    leftOut.report(path.string(), diagnostics);
+    if (tooMany > 0 && diagnostics)
+        diagnostics->warn(located(path.string(), std::to_string(tooMany) + " materials left out: a scene holds at most " +
+                                                     std::to_string(kMaxMaterials) + "; their parts get the default"));
+    return out;
+}
+
+} // namespace phong

@@ -1,0 +1,171 @@
+// tinygltf set up for this program: files through readInputFile, images left encoded (the
+// texture library decodes the ones a map uses), required extensions checked.
+#include "gltf_reading.h"
+#include "phong/core/gltf.h"
+#include "phong/core/input_file.h"
+
+#include <algorithm>
+#include <array>
+#include <cstring>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace phong {
+namespace {
+
+// The extensions whose meaning import applies (docs/file-formats.md, "glTF"); a file that
+// requires any other cannot be drawn as its author meant, so it is refused (the specification's rule).
+constexpr std::array<std::string_view, 5> kReadExtensions = {
+    "KHR_materials_specular", "KHR_materials_ior", "KHR_materials_pbrSpecularGlossiness", "KHR_texture_transform",
+    "KHR_lights_punctual"};
+
+struct FsContext {
+    std::string firstProblem;
+};
+
+bool fileExists(const std::string& path, void*) {
+    std::error_code ec;
+    return std::filesystem::exists(path, ec);
+}
+std::string expandFilePath(const std::string& path, void*) { return path; }
+bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
+    try {
+        const std::string bytes = readInputFile(path, InputKind::Gltf);
+        out->assign(bytes.begin(), bytes.end());
+        return true;
+    } catch (const InputError& e) {
+        auto* context = static_cast<FsContext*>(user);
+        if (context->firstProblem.empty()) context->firstProblem = e.what();
+        if (err) *err += std::string(e.what()) + "\n";
+        return false;
+    }
+}
+bool refuseWrite(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+    if (err) *err += "writing is not done through tinygltf\n";
+    return false;
+}
+
+struct ImageCapture {
+    int wanted = -1;
+    std::string bytes;
+};
+bool keepEncoded(tinygltf::Image*, const int index, std::string*, std::string*, int, int, const unsigned char* bytes,
+                 int size, void* user) {
+    auto* capture = static_cast<ImageCapture*>(user);
+    if (index == capture->wanted && bytes && size > 0) capture->bytes.assign(reinterpret_cast<const char*>(bytes), static_cast<std::size_t>(size));
+    return true;
+}
+
+// The JSON chunk of a GLB (its header checked), or the whole text of a .gltf.
+std::string jsonTextOf(const std::string& bytes, bool binary, const std::string& file) {
+    if (!binary) return bytes;
+    std::uint32_t header[5] = {};
+    if (bytes.size() < sizeof header) throw InputError(located(file, "is shorter than a GLB header (20 bytes)"));
+    std::memcpy(header, bytes.data(), sizeof header);
+    if (header[0] != 0x46546C67u) throw InputError(located(file, "does not start with \"glTF\": not a GLB file"));
+    if (header[4] != 0x4E4F534Au) throw InputError(located(file, "its first chunk is not JSON"));
+    if (header[3] > bytes.size() - sizeof header) throw InputError(located(file, "its JSON chunk runs past the end of the file"));
+    return bytes.substr(sizeof header, header[3]);
+}
+
+// tinygltf reads an image's buffer view without checking it against its buffer: checked here
+// first, from the JSON, so a broken file is refused instead of read past its end.
+void checkImageBufferViews(const std::string& jsonText, const std::string& file) {
+    const nlohmann::json doc = nlohmann::json::parse(jsonText, nullptr, false);
+    if (doc.is_discarded() || !doc.is_object()) return; // tinygltf says what is wrong
+    const auto array = [&](const char* key) {
+        const auto it = doc.find(key);
+        return it != doc.end() && it->is_array() ? *it : nlohmann::json::array();
+    };
+    const nlohmann::json images = array("images"), views = array("bufferViews"), buffers = array("buffers");
+    for (std::size_t i = 0; i < images.size(); ++i) {
+        if (!images[i].is_object() || !images[i].contains("bufferView")) continue;
+        const std::string at = "/images/" + std::to_string(i) + "/bufferView";
+        const auto& v = images[i]["bufferView"];
+        if (!v.is_number_unsigned() || v.get<std::size_t>() >= views.size())
+            throw InputError(located(file, at + ": names no buffer view of the file"));
+        const auto& view = views[v.get<std::size_t>()];
+        const auto number = [](const nlohmann::json& o, const char* key) -> std::uint64_t {
+            const auto it = o.is_object() ? o.find(key) : o.end();
+            return it != o.end() && it->is_number_unsigned() ? it->get<std::uint64_t>() : 0;
+        };
+        const std::uint64_t buffer = number(view, "buffer");
+        if (buffer >= buffers.size()) throw InputError(located(file, at + ": its buffer view names no buffer of the file"));
+        const std::uint64_t length = number(buffers[buffer], "byteLength");
+        const std::uint64_t offset = number(view, "byteOffset"), bytes = number(view, "byteLength");
+        if (offset > length || bytes > length - offset)
+            throw InputError(located(file, "/bufferViews/" + std::to_string(v.get<std::size_t>()) +
+                                               ": the image's bytes lie past the end of buffer " + std::to_string(buffer)));
+    }
+}
+
+std::string firstLine(const std::string& text) {
+    std::string line = text.substr(0, text.find('\n'));
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+    return line;
+}
+
+} // namespace
+
+bool isGltfFile(const std::filesystem::path& path) {
+    const std::string extension = lowerExtension(path);
+    return extension == ".gltf" || extension == ".glb";
+}
+
+std::optional<GltfImageReference> gltfImageReference(const std::string& path) {
+    const std::size_t at = path.rfind(kGltfImageFragment);
+    if (at == std::string::npos) return std::nullopt;
+    const std::string digits = path.substr(at + kGltfImageFragment.size());
+    if (digits.empty() || digits.size() > 9 || !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
+        return std::nullopt;
+    std::error_code ec;
+    if (std::filesystem::exists(path, ec)) return std::nullopt; // a file that happens to be named so
+    GltfImageReference reference{path.substr(0, at), std::stoi(digits)};
+    if (!isGltfFile(reference.container)) return std::nullopt;
+    return reference;
+}
+
+std::string readGltfEmbeddedImage(const GltfImageReference& image) {
+    LoadedGltf loaded = readGltfFile(image.container, nullptr, image.index);
+    if (loaded.embeddedImage.empty())
+        throw InputError(located(image.container.string(), "/images/" + std::to_string(image.index) + ": the file holds no such image"));
+    return std::move(loaded.embeddedImage);
+}
+
+LoadedGltf readGltfFile(const std::filesystem::path& path, Diagnostics* diagnostics, int wantedImage) {
+    const std::string file = path.string();
+    const std::string bytes = readInputFile(path, InputKind::Gltf);
+    const bool binary = lowerExtension(path) == ".glb";
+    checkImageBufferViews(jsonTextOf(bytes, binary, file), file);
+
+    FsContext context;
+    ImageCapture capture{wantedImage, {}};
+    tinygltf::TinyGLTF loader;
+    loader.SetFsCallbacks({&fileExists, &expandFilePath, &readWholeFile, &refuseWrite, &context});
+    loader.SetImageLoader(&keepEncoded, &capture);
+    LoadedGltf loaded;
+    std::string err, warn;
+    const std::string folder = std::filesystem::absolute(path).parent_path().string();
+    const bool ok = binary ? loader.LoadBinaryFromMemory(&loaded.model, &err, &warn,
+                                                        reinterpret_cast<const unsigned char*>(bytes.data()),
+                                                        static_cast<unsigned int>(bytes.size()), folder)
+                           : loader.LoadASCIIFromString(&loaded.model, &err, &warn, bytes.data(),
+                                                        static_cast<unsigned int>(bytes.size()), folder);
+    if (!ok) {
+        // A buffer that could not be read says so best in readInputFile's words.
+        const std::string problem = !context.firstProblem.empty() ? context.firstProblem : firstLine(err.empty() ? warn : err);
+        throw InputError(located(file, "not a readable glTF file: " + (problem.empty() ? std::string("tinygltf refused it") : problem)));
+    }
+    if (diagnostics && !warn.empty()) {
+        std::istringstream lines(warn);
+        for (std::string line; std::getline(lines, line);)
+            if (!line.empty()) diagnostics->warn(located(file, line));
+    }
+    for (const std::string& required : loaded.model.extensionsRequired)
+        if (std::find(kReadExtensions.begin(), kReadExtensions.end(), required) == kReadExtensions.end())
+            throw InputError(located(file, "requires the extension " + quote(required) + ", which this program does not read"));
+    loaded.embeddedImage = std::move(capture.bytes);
+    return loaded;
+}
+
+} // namespace phong

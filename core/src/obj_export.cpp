@@ -1,0 +1,88 @@
+#include "phong/core/obj_export.h"
+
+#include "phong/core/atomic_file.h"
+#include "phong/core/gltf.h"
+#include "phong/core/mtl.h"
+
+#include <glm/mat3x3.hpp>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace phong {
+namespace {
+
+// MTL names are one token: a material id with spaces is written with '_' (mtl.h's rule), made
+// unique, and the OBJ's usemtl says the same name.
+std::string mtlName(const std::string& id, std::set<std::string>& taken) {
+    std::string name = id;
+    std::replace_if(name.begin(), name.end(), [](char c) { return c == ' ' || c == '\t' || c == '#'; }, '_');
+    const std::string base = name;
+    for (int i = 2; !taken.insert(name).second; ++i) name = base + "_" + std::to_string(i);
+    return name;
+}
+
+} // namespace
+
+ObjExport exportObj(const Scene& scene, const MeshData& mesh, const std::string& mtlFile, const std::filesystem::path& folder) {
+    ObjExport out;
+    const glm::mat4 model = scene.transform.matrix() * modelNormalization(scene.model, mesh.bounds);
+    const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(model)));
+    std::ostringstream obj;
+    obj.precision(9); // every float reads back as written
+    obj << "# Exported by phong-editor: " << mesh.triangleCount() << " triangles, " << mesh.parts.size() << " parts\n";
+    obj << "mtllib " << mtlFile << '\n';
+    for (const Vertex& v : mesh.vertices) {
+        const glm::vec3 p = glm::vec3(model * glm::vec4(v.position, 1.0f));
+        obj << "v " << p.x << ' ' << p.y << ' ' << p.z << '\n';
+    }
+    for (const Vertex& v : mesh.vertices) {
+        const glm::vec3 n = glm::normalize(normalMatrix * v.normal);
+        obj << "vn " << n.x << ' ' << n.y << ' ' << n.z << '\n';
+    }
+    if (mesh.hasTexCoords)
+        for (const Vertex& v : mesh.vertices) obj << "vt " << v.uv.x << ' ' << v.uv.y << '\n';
+
+    std::map<std::string, std::string> nameOfId;
+    std::set<std::string> taken;
+    MaterialMap written;
+    for (const MeshPart& part : mesh.parts) {
+        if (part.indexCount == 0) continue;
+        const std::string& id = scene.materialIdForPart(part.name, part.material);
+        auto it = nameOfId.find(id);
+        if (it == nameOfId.end()) {
+            it = nameOfId.emplace(id, mtlName(id, taken)).first;
+            const Material& m = scene.material(id);
+            for (const auto& map : m.maps.slots)
+                if (map && gltfImageReference(map->path))
+                    out.notes.push_back("material " + quote(id) + ": " + map->path +
+                                        " is an image inside a glTF file, which other programs cannot open from an MTL file");
+            written.emplace(it->second, m);
+        }
+        // "o" takes the rest of the line, so names with spaces stay whole.
+        obj << "o " << part.name << "\nusemtl " << it->second << '\n';
+        for (std::uint32_t i = part.firstIndex; i < part.firstIndex + part.indexCount; i += 3) {
+            obj << 'f';
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t v = mesh.indices[i + static_cast<std::uint32_t>(k)] + 1;
+                if (mesh.hasTexCoords) obj << ' ' << v << '/' << v << '/' << v;
+                else obj << ' ' << v << "//" << v;
+            }
+            obj << '\n';
+        }
+    }
+    out.obj = obj.str();
+    out.mtl = materialsToMtl(written, folder);
+    return out;
+}
+
+std::vector<std::string> writeObj(const Scene& scene, const MeshData& mesh, const std::filesystem::path& path) {
+    const std::filesystem::path mtl = std::filesystem::path(path).replace_extension(".mtl");
+    const ObjExport out = exportObj(scene, mesh, mtl.filename().string(), std::filesystem::absolute(path).parent_path());
+    checkWritableFile(path);
+    writeFileAtomically(mtl, out.mtl);
+    writeFileAtomically(path, out.obj);
+    return out.notes;
+}
+
+} // namespace phong
