@@ -12,6 +12,7 @@ include(GoogleTest)
 add_executable(core_tests
   core/command_test.cpp
   core/equation_views_test.cpp
+  core/gltf_test.cpp
   core/hostile_json_test.cpp
   core/material_fit_test.cpp
   core/input_output_test.cpp

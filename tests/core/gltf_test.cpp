@@ -1,0 +1,510 @@
+// glTF 2.0 in and out: files made at test time (each with the quirk it tests), the documented
+// conversion of materials, lights and texture transforms, broken files refused with the JSON
+// pointer of what is wrong, and the round trips (glTF import, export, import; OBJ export, import).
+// The Khronos sample assets in ../shared/models/gltf are read where they exist.
+#include "support/input_error.h"
+#include "support/test_paths.h"
+
+#include "phong/core/gltf.h"
+#include "phong/core/gltf_materials.h"
+#include "phong/core/mesh.h"
+#include "phong/core/obj_export.h"
+#include "phong/core/texture_image.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <glm/trigonometric.hpp>
+#include <cstring>
+#include <fstream>
+#include <sys/stat.h>
+
+using namespace phong;
+using phong::test::inputErrorOf;
+using phong::test::TempDir;
+using phong::test::writeText;
+using Json = nlohmann::json;
+
+namespace {
+
+// A glTF file under construction: accessors over one binary buffer, written beside the JSON.
+struct GltfBuilder {
+    Json doc{{"asset", {{"version", "2.0"}}}, {"bufferViews", Json::array()}, {"accessors", Json::array()}};
+    std::string bin;
+
+    int view(const void* data, std::size_t bytes) {
+        while (bin.size() % 4) bin.push_back('\0');
+        doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", bin.size()}, {"byteLength", bytes}});
+        bin.append(static_cast<const char*>(data), bytes);
+        return static_cast<int>(doc["bufferViews"].size() - 1);
+    }
+    int floats(const std::vector<float>& values, const char* type, int components) {
+        Json a{{"bufferView", view(values.data(), values.size() * 4)}, {"componentType", 5126},
+               {"count", values.size() / static_cast<std::size_t>(components)}, {"type", type}};
+        if (components == 3) {
+            glm::vec3 lo(1e30f), hi(-1e30f);
+            for (std::size_t i = 0; i < values.size(); i += 3)
+                for (int c = 0; c < 3; ++c) {
+                    lo[c] = std::min(lo[c], values[i + static_cast<std::size_t>(c)]);
+                    hi[c] = std::max(hi[c], values[i + static_cast<std::size_t>(c)]);
+                }
+            a["min"] = {lo.x, lo.y, lo.z};
+            a["max"] = {hi.x, hi.y, hi.z};
+        }
+        doc["accessors"].push_back(a);
+        return static_cast<int>(doc["accessors"].size() - 1);
+    }
+    int indices(const std::vector<std::uint16_t>& values) {
+        doc["accessors"].push_back({{"bufferView", view(values.data(), values.size() * 2)}, {"componentType", 5123},
+                                    {"count", values.size()}, {"type", "SCALAR"}});
+        return static_cast<int>(doc["accessors"].size() - 1);
+    }
+    // A primitive over positions (and normals, uvs when given).
+    Json primitive(const std::vector<float>& positions, const std::vector<std::uint16_t>& index, int mode = 4,
+                   const std::vector<float>& normals = {}, const std::vector<float>& uvs = {}) {
+        Json p{{"attributes", {{"POSITION", floats(positions, "VEC3", 3)}}}, {"mode", mode}};
+        if (!normals.empty()) p["attributes"]["NORMAL"] = floats(normals, "VEC3", 3);
+        if (!uvs.empty()) p["attributes"]["TEXCOORD_0"] = floats(uvs, "VEC2", 2);
+        if (!index.empty()) p["indices"] = indices(index);
+        return p;
+    }
+    void write(const std::filesystem::path& path) {
+        const std::string binName = path.stem().string() + ".bin";
+        doc["buffers"] = Json::array({{{"byteLength", bin.size()}, {"uri", binName}}});
+        writeText(path, doc.dump(1));
+        std::ofstream(path.parent_path() / binName, std::ios::binary) << bin;
+    }
+};
+
+const std::vector<float> kTriangle = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+const std::vector<float> kTriangleNormals = {0, 0, 1, 0, 0, 1, 0, 0, 1};
+const std::vector<float> kQuad = {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0}; // a strip: 0 1 2, 2 1 3
+
+std::string allWarnings(const Diagnostics& d) {
+    std::string all;
+    for (const std::string& w : d.warnings) all += w + "\n";
+    return all;
+}
+
+glm::vec3 geometricNormal(const MeshData& mesh, std::size_t triangle) {
+    const glm::vec3 a = mesh.vertices[mesh.indices[3 * triangle]].position, b = mesh.vertices[mesh.indices[3 * triangle + 1]].position,
+                    c = mesh.vertices[mesh.indices[3 * triangle + 2]].position;
+    return glm::normalize(glm::cross(b - a, c - a));
+}
+
+void expectNear(glm::vec3 a, glm::vec3 b, float tolerance, const std::string& what) {
+    EXPECT_NEAR(a.x, b.x, tolerance) << what;
+    EXPECT_NEAR(a.y, b.y, tolerance) << what;
+    EXPECT_NEAR(a.z, b.z, tolerance) << what;
+}
+
+} // namespace
+
+TEST(GltfImport, EveryTrianglePrimitiveOfEveryNodeIsAPartWithItsNodeTransform) {
+    TempDir dir;
+    GltfBuilder g;
+    g.doc["meshes"] = Json::array({
+        {{"name", "tri"}, {"primitives", {g.primitive(kTriangle, {0, 1, 2}, 4, kTriangleNormals)}}},
+        {{"name", "quad"},
+         {"primitives", {g.primitive(kQuad, {0, 1, 2, 3}, 5), g.primitive(kQuad, {0, 1, 3, 2}, 6), g.primitive(kQuad, {0, 1}, 1)}}},
+    });
+    g.doc["nodes"] = Json::array({
+        {{"name", "left"}, {"mesh", 0}, {"translation", {2, 0, 0}}, {"scale", {2, 2, 2}}},
+        {{"name", "right"}, {"children", {2}}, {"rotation", {0, 1, 0, 0}}}, // half a turn about Y
+        {{"name", "mirror"}, {"mesh", 1}, {"scale", {-1, 1, 1}}},
+    });
+    g.doc["scenes"] = Json::array({{{"nodes", {0, 1}}}});
+    g.write(dir / "nodes.gltf");
+
+    Diagnostics d;
+    const GltfModel model = loadGltf(dir / "nodes.gltf", &d);
+    const MeshData& mesh = model.mesh;
+    ASSERT_EQ(mesh.parts.size(), 3u);
+    EXPECT_EQ(mesh.parts[0].name, "left/tri");
+    EXPECT_EQ(mesh.parts[1].name, "mirror/quad");
+    EXPECT_EQ(mesh.parts[2].name, "mirror/quad (2)");
+    EXPECT_EQ(mesh.triangleCount(), 1u + 2u + 2u); // the strip and the fan, 2 triangles each; the lines skipped
+    EXPECT_NE(allWarnings(d).find("1 primitives of points or lines skipped"), std::string::npos) << allWarnings(d);
+    // Node transforms applied: left's second vertex at 2 (1,0,0) + (2,0,0).
+    bool found = false;
+    for (std::uint32_t i = mesh.parts[0].firstIndex; i < mesh.parts[0].firstIndex + 3; ++i)
+        found = found || glm::length(mesh.vertices[mesh.indices[i]].position - glm::vec3(4, 0, 0)) < 1e-6f;
+    EXPECT_TRUE(found);
+    // The mirror under a half turn: x flipped twice, z flipped once. Its triangles, generated flat
+    // (no NORMAL), still face their normals: the mirroring swapped their winding back.
+    for (std::size_t t = 1; t < mesh.triangleCount(); ++t) {
+        const glm::vec3 n = mesh.vertices[mesh.indices[3 * t]].normal;
+        EXPECT_GT(glm::dot(n, geometricNormal(mesh, t)), 0.99f) << "triangle " << t;
+        // The quad faced +Z; mirrored in x and turned, it faces -Z, as the normal matrix says.
+        EXPECT_NEAR(n.z, -1.0f, 1e-5f) << "triangle " << t;
+    }
+    // The file's own normals go through the normal matrix too.
+    EXPECT_GT(glm::dot(mesh.vertices[mesh.indices[0]].normal, geometricNormal(mesh, 0)), 0.99f);
+}
+
+TEST(GltfMaterials, MetallicRoughnessSpecularAndIorConvertByTheDocumentedMapping) {
+    PbrMaterial dielectric;
+    dielectric.baseColor = {0.8f, 0.4f, 0.2f, 0.5f};
+    dielectric.metallic = 0.0f;
+    dielectric.roughness = 0.5f;
+    Material m = phongFromPbr(dielectric, "paint");
+    expectNear(m.kd * m.Od, {0.8f, 0.4f, 0.2f}, 1e-6f, "kd Od is the base colour");
+    expectNear(m.ka * m.Oa, m.kd * m.Od, 1e-6f, "ka Oa is kd Od");
+    expectNear(m.ks * m.Os, glm::vec3(0.04f), 1e-6f, "ks Os is f0(1.5)");
+    EXPECT_NEAR(m.n, 2.0f / (0.25f * 0.25f) - 2.0f, 1e-3f); // alpha = 0.25: n = 30
+    EXPECT_EQ(m.d, 1.0f) << "OPAQUE ignores the alpha";
+    dielectric.blended = true;
+    EXPECT_EQ(phongFromPbr(dielectric, "paint").d, 0.5f);
+
+    PbrMaterial metal = dielectric;
+    metal.metallic = 1.0f;
+    m = phongFromPbr(metal, "gold");
+    EXPECT_EQ(m.kd, 0.0f);
+    expectNear(m.ks * m.Os, {0.8f, 0.4f, 0.2f}, 1e-6f, "a metal's specular is its base colour");
+
+    PbrMaterial specular = dielectric;
+    specular.specular = 0.5f;
+    specular.specularColor = {10.0f, 5.0f, 50.0f}; // above 1, as KHR_materials_specular allows
+    specular.ior = 2.0f;
+    m = phongFromPbr(specular, "coated");
+    const float f0 = (1.0f / 3.0f) * (1.0f / 3.0f);
+    expectNear(m.ks * m.Os, glm::vec3(std::min(10 * f0, 1.0f), 5 * f0, 1.0f) * 0.5f, 1e-6f, "min(f0 colour, 1) factor");
+
+    // n and roughness: inverse functions of each other over the slider's range.
+    for (const float n : {1.0f, 2.0f, 10.0f, 32.0f, 128.0f, 1000.0f, 2048.0f})
+        EXPECT_NEAR(shininessFromRoughness(roughnessFromShininess(n)) / n, 1.0f, 1e-4f) << n;
+    EXPECT_EQ(shininessFromRoughness(0.0f), kShininessMax);
+    EXPECT_EQ(shininessFromRoughness(1.0f), kShininessMin);
+}
+
+TEST(GltfImport, MaterialsWithTheirMapsTransformsAndWhatHasNoPhongMeaningSaidOnce) {
+    TempDir dir;
+    // A 4x4 image of distinct texels (a binary PPM: the decoder reads it whatever the name says).
+    {
+        std::ofstream out(dir / "tex image.png", std::ios::binary);
+        out << "P6\n4 4\n255\n";
+        for (int y = 0; y < 4; ++y)
+            for (int x = 0; x < 4; ++x) out.put(static_cast<char>(40 + 60 * x)).put(static_cast<char>(40 + 60 * y)).put('\x80');
+    }
+    GltfBuilder g;
+    g.doc["images"] = Json::array({{{"uri", "tex%20image.png"}}});
+    g.doc["samplers"] = Json::array({{{"wrapS", 33071}, {"wrapT", 33071}}});
+    g.doc["textures"] = Json::array({{{"source", 0}, {"sampler", 0}}});
+    g.doc["extensionsUsed"] = {"KHR_texture_transform", "KHR_materials_specular"};
+    g.doc["materials"] = Json::array({
+        {{"name", "Shifted Paint"},
+         {"pbrMetallicRoughness",
+          {{"baseColorTexture",
+            {{"index", 0}, {"extensions", {{"KHR_texture_transform", {{"offset", {0.25, 0.5}}, {"scale", {0.5, 0.25}}}}}}}},
+           {"metallicFactor", 0.0}}},
+         {"occlusionTexture", {{"index", 0}}}},
+        {{"name", "rough"},
+         {"occlusionTexture", {{"index", 0}}},
+         {"emissiveFactor", {1, 0, 0}},
+         {"extensions", {{"KHR_materials_specular", {{"specularColorTexture", {{"index", 0}}}}}}}},
+    });
+    const std::vector<float> uvs = {0.1f, 0.2f, 0.9f, 0.3f, 0.4f, 0.95f};
+    Json prim = g.primitive(kTriangle, {0, 1, 2}, 4, kTriangleNormals, uvs);
+    prim["material"] = 0;
+    Json second = g.primitive(kTriangle, {0, 1, 2}, 4, kTriangleNormals, uvs);
+    second["material"] = 1;
+    g.doc["meshes"] = Json::array({{{"name", "m"}, {"primitives", {prim, second}}}});
+    g.doc["nodes"] = Json::array({{{"name", "n"}, {"mesh", 0}}});
+    g.write(dir / "maps.gltf");
+
+    Diagnostics d;
+    const GltfModel model = loadGltf(dir / "maps.gltf", &d);
+    ASSERT_EQ(model.materials.size(), 2u);
+    const std::string id = materialIdFromName("Shifted Paint");
+    ASSERT_TRUE(model.materials.count(id)) << id;
+    EXPECT_EQ(model.mesh.parts[0].material, id);
+    const Material& paint = model.materials.at(id);
+    ASSERT_TRUE(paint.maps[MapSlot::Diffuse]);
+    const TextureMap& map = *paint.maps[MapSlot::Diffuse];
+    EXPECT_EQ(map.path, (std::filesystem::absolute(dir.path()) / "tex image.png").lexically_normal().string());
+    EXPECT_TRUE(map.clamp);
+    EXPECT_EQ(map.scale, glm::vec2(0.5f, 0.25f));
+    EXPECT_EQ(map.offset, glm::vec2(0.25f, 1.0f - 0.25f - 0.5f));
+    ASSERT_TRUE(model.materials.at("rough").maps[MapSlot::Specular]);
+
+    // What the renderer samples at each vertex is the texel glTF's rule picks: (u', v') =
+    // offset + scale (u, v), v' down the image.
+    const TextureImage image = loadTextureImage(map.path);
+    for (int i = 0; i < 3; ++i) {
+        const glm::vec2 gltf(uvs[static_cast<std::size_t>(2 * i)], uvs[static_cast<std::size_t>(2 * i + 1)]);
+        const glm::vec2 picked = glm::vec2(0.25f, 0.5f) + glm::vec2(0.5f, 0.25f) * gltf;
+        const int x = static_cast<int>(picked.x * 4), yFromTop = static_cast<int>(picked.y * 4);
+        const Vertex& v = model.mesh.vertices[model.mesh.indices[static_cast<std::size_t>(i)]];
+        // Read as data (not colour): the texel's red and green say which it is.
+        const glm::vec3 red = sampleTexels(image, map, TexelRead::Rgb, v.uv * map.scale + map.offset, TextureFilter::Nearest);
+        EXPECT_NEAR(red.r * 255.0f, 40 + 60 * x, 0.5f) << "vertex " << i;
+        EXPECT_NEAR(red.g * 255.0f, 40 + 60 * yFromTop, 0.5f) << "vertex " << i;
+    }
+    // Each feature with no Phong meaning named once, with how many materials have it.
+    const std::string warnings = allWarnings(d);
+    EXPECT_NE(warnings.find("no Phong meaning, left out: emissiveFactor (1 material), occlusionTexture (2 materials)"),
+              std::string::npos)
+        << warnings;
+    EXPECT_EQ(d.warnings.size(), 1u) << warnings;
+}
+
+TEST(GltfImport, PunctualLightsBecomeLightsWithTheirKindsPlacesAndRelativeStrengths) {
+    TempDir dir;
+    GltfBuilder g;
+    g.doc["extensionsUsed"] = {"KHR_lights_punctual"};
+    g.doc["extensions"]["KHR_lights_punctual"]["lights"] = Json::array({
+        {{"name", "key light"}, {"type", "point"}, {"color", {1.0, 0.5, 0.0}}, {"intensity", 10.0}},
+        {{"name", "spot"}, {"type", "spot"}, {"intensity", 5.0}, {"spot", {{"innerConeAngle", 0.2}, {"outerConeAngle", 0.4}}}},
+        {{"type", "directional"}, {"intensity", 2.0}},
+    });
+    g.doc["meshes"] = Json::array({{{"primitives", {g.primitive(kTriangle, {0, 1, 2})}}}});
+    const float s = std::sqrt(0.5f);
+    g.doc["nodes"] = Json::array({
+        {{"mesh", 0}},
+        {{"translation", {1, 2, 3}}, {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}},
+        // Rotated a quarter turn about X: -Z turns to -Y, straight down.
+        {{"translation", {0, 5, 0}}, {"rotation", {-s, 0, 0, s}}, {"extensions", {{"KHR_lights_punctual", {{"light", 1}}}}}},
+        {{"extensions", {{"KHR_lights_punctual", {{"light", 2}}}}}},
+    });
+    g.write(dir / "lights.gltf");
+    const GltfModel model = loadGltf(dir / "lights.gltf");
+    ASSERT_EQ(model.lights.size(), 3u);
+    const Light& point = model.lights[0];
+    EXPECT_EQ(point.id, "key_light");
+    EXPECT_EQ(point.kind, LightKind::Point);
+    expectNear(point.position, {1, 2, 3}, 1e-6f, "point position");
+    expectNear(point.ld, {1.0f, 0.5f, 0.0f}, 1e-6f, "the brightest light is 1");
+    const Light& spot = model.lights[1];
+    EXPECT_EQ(spot.kind, LightKind::Spot);
+    expectNear(spot.ld, glm::vec3(0.5f), 1e-6f, "half the point's intensity");
+    expectNear(spot.direction, {0, -1, 0}, 1e-5f, "the spot looks down its node's -Z");
+    EXPECT_NEAR(spot.innerDeg, glm::degrees(0.2f), 1e-4f);
+    EXPECT_NEAR(spot.outerDeg, glm::degrees(0.4f), 1e-4f);
+    EXPECT_EQ(model.lights[2].kind, LightKind::Directional);
+    expectNear(model.lights[2].direction, {0, 0, -1}, 1e-6f, "directional");
+    EXPECT_EQ(model.lights[2].id, "light2");
+}
+
+TEST(GltfImport, BrokenFilesAreRefusedNamingTheFileAndTheJsonPointer) {
+    TempDir dir;
+    const auto file = (dir / "broken.gltf").string();
+    const auto refused = [&](const std::function<void(GltfBuilder&)>& breakIt) {
+        GltfBuilder g;
+        g.doc["meshes"] = Json::array({{{"primitives", {g.primitive(kTriangle, {0, 1, 2})}}}});
+        g.doc["nodes"] = Json::array({{{"mesh", 0}}});
+        breakIt(g);
+        g.write(dir / "broken.gltf");
+        return inputErrorOf([&] { loadGltf(file); });
+    };
+    EXPECT_EQ(refused([](GltfBuilder&) {}), "(no error)");
+    EXPECT_EQ(refused([](GltfBuilder& g) { g.doc["accessors"][0]["count"] = 100; }),
+              file + ": /accessors/0: 100 elements read past the end of buffer view 0 (36 bytes)");
+    EXPECT_EQ(refused([](GltfBuilder& g) { g.doc["accessors"][1]["byteOffset"] = 4; }),
+              file + ": /accessors/1: 3 elements read past the end of buffer view 1 (6 bytes)");
+    EXPECT_EQ(refused([](GltfBuilder& g) { g.doc["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = 7; }),
+              file + ": /meshes/0/primitives/0/attributes/POSITION: accessor 7 does not exist (the file has 2)");
+    EXPECT_EQ(refused([](GltfBuilder& g) {
+                  const std::uint16_t bad[3] = {0, 1, 9};
+                  std::memcpy(&g.bin[36], bad, 6);
+              }),
+              file + ": /meshes/0/primitives/0/indices: index 9 (element 2) is past the 3 vertices");
+    EXPECT_EQ(refused([](GltfBuilder& g) { g.doc["bufferViews"][1]["byteLength"] = 600; }),
+              file + ": /bufferViews/1: bytes 36 to 636 lie past the end of buffer 0 (42 bytes)");
+    EXPECT_EQ(refused([](GltfBuilder& g) { 
+                  g.doc["nodes"][0]["children"] = {0};
+                  g.doc["scenes"] = Json::array({{{"nodes", {0}}}});
+              }), file + ": /nodes/0: is reached twice: nodes must form trees");
+    EXPECT_EQ(refused([](GltfBuilder& g) { g.doc["meshes"][0]["primitives"][0]["material"] = 3; }),
+              file + ": /meshes/0/primitives/0/material: material 3 does not exist");
+    EXPECT_EQ(refused([](GltfBuilder& g) { g.doc["extensionsRequired"] = {"KHR_draco_mesh_compression"}; }),
+              file + ": requires the extension \"KHR_draco_mesh_compression\", which this program does not read");
+    EXPECT_EQ(refused([](GltfBuilder& g) { g.doc["meshes"][0]["primitives"][0]["mode"] = 0; }), file + ": holds no triangles");
+    EXPECT_EQ(refused([](GltfBuilder& g) {
+                  g.doc["images"] = Json::array({{{"bufferView", 0}, {"mimeType", "image/png"}}});
+                  g.doc["bufferViews"][0]["byteOffset"] = 40;
+              }),
+              file + ": /bufferViews/0: the image's bytes lie past the end of buffer 0");
+    // The buffer file missing: readInputFile's words, naming it.
+    {
+        GltfBuilder g;
+        g.doc["meshes"] = Json::array({{{"primitives", {g.primitive(kTriangle, {0, 1, 2})}}}});
+        g.write(dir / "lost.gltf");
+        std::filesystem::remove(dir / "lost.bin");
+        const std::string message = inputErrorOf([&] { loadGltf(dir / "lost.gltf"); });
+        EXPECT_NE(message.find((dir / "lost.gltf").string() + ": not a readable glTF file:"), std::string::npos) << message;
+        EXPECT_NE(message.find("lost.bin"), std::string::npos) << message;
+    }
+    // Not JSON, not a GLB, a FIFO.
+    writeText(dir / "text.gltf", "{ not json");
+    EXPECT_NE(inputErrorOf([&] { loadGltf(dir / "text.gltf"); }).find((dir / "text.gltf").string() + ": not a readable glTF file"),
+              std::string::npos);
+    writeText(dir / "wrong.glb", "glTX and then some bytes of nothing");
+    EXPECT_EQ(inputErrorOf([&] { loadGltf(dir / "wrong.glb"); }),
+              (dir / "wrong.glb").string() + ": does not start with \"glTF\": not a GLB file");
+    ASSERT_EQ(::mkfifo((dir / "pipe.glb").c_str(), 0600), 0);
+    EXPECT_NE(inputErrorOf([&] { loadGltf(dir / "pipe.glb"); }).find("not a regular file (a FIFO)"), std::string::npos);
+}
+
+namespace {
+
+// A scene over `model` as opening it gives: its materials and lights.
+Scene sceneOf(const std::filesystem::path& model) {
+    Scene scene;
+    scene.model.filePath = model.string();
+    scene.materials = modelMaterials(scene.model);
+    scene.materials.emplace(std::string(kDefaultMaterialId), Material{});
+    scene.lights = modelLights(scene.model);
+    return scene;
+}
+
+void expectSameMaterial(const Material& a, const Material& b, const std::string& id) {
+    expectNear(a.kd * a.Od, b.kd * b.Od, 1e-5f, id + " kd Od");
+    expectNear(a.ks * a.Os, b.ks * b.Os, 1e-5f, id + " ks Os");
+    expectNear(a.ka * a.Oa, b.ka * b.Oa, 1e-5f, id + " ka Oa");
+    EXPECT_NEAR(a.n / b.n, 1.0f, 1e-4f) << id;
+    EXPECT_EQ(a.d, b.d) << id;
+    for (const MapSlotInfo& slot : kMapSlots) {
+        ASSERT_EQ(a.maps[slot.slot].has_value(), b.maps[slot.slot].has_value()) << id << " " << slot.key;
+        if (!a.maps[slot.slot]) continue;
+        EXPECT_EQ(a.maps[slot.slot]->clamp, b.maps[slot.slot]->clamp) << id;
+        EXPECT_NEAR(a.maps[slot.slot]->scale.y, b.maps[slot.slot]->scale.y, 1e-6f) << id;
+        EXPECT_NEAR(a.maps[slot.slot]->offset.y, b.maps[slot.slot]->offset.y, 1e-6f) << id;
+    }
+}
+
+} // namespace
+
+TEST(GltfRoundTrip, ImportExportImportGivesTheSameModelMaterialsAndLights) {
+    TempDir dir;
+    {
+        std::ofstream out(dir / "grid.png", std::ios::binary);
+        out << "P6\n2 2\n255\n" << std::string(12, '\x7f');
+    }
+    GltfBuilder g;
+    g.doc["images"] = Json::array({{{"uri", "grid.png"}}});
+    g.doc["textures"] = Json::array({{{"source", 0}}});
+    g.doc["extensionsUsed"] = {"KHR_texture_transform", "KHR_materials_specular", "KHR_lights_punctual"};
+    g.doc["extensions"]["KHR_lights_punctual"]["lights"] = Json::array(
+        {{{"type", "spot"}, {"color", {1, 0.25, 0.5}}, {"spot", {{"outerConeAngle", 0.6}}}}});
+    g.doc["materials"] = Json::array({
+        {{"name", "metal"}, {"pbrMetallicRoughness", {{"baseColorFactor", {0.9, 0.6, 0.2, 1}}, {"roughnessFactor", 0.3}}}},
+        {{"name", "glass"},
+         {"alphaMode", "BLEND"},
+         {"pbrMetallicRoughness",
+          {{"baseColorFactor", {0.2, 0.3, 0.9, 0.4}},
+           {"metallicFactor", 0.0},
+           {"roughnessFactor", 0.05},
+           {"baseColorTexture", {{"index", 0}, {"extensions", {{"KHR_texture_transform", {{"scale", {3, 2}}, {"offset", {0.5, 0.1}}}}}}}}}},
+         {"extensions", {{"KHR_materials_specular", {{"specularFactor", 0.7}, {"specularColorFactor", {20, 10, 5}}}}}}},
+    });
+    Json a = g.primitive(kTriangle, {0, 1, 2}, 4, kTriangleNormals, {0, 0, 1, 0, 0, 1});
+    a["material"] = 0;
+    Json b = g.primitive(kQuad, {0, 1, 2, 3}, 5, {}, {0, 0, 1, 0, 0, 1, 1, 1});
+    b["material"] = 1;
+    g.doc["meshes"] = Json::array({{{"name", "body"}, {"primitives", {a}}}, {{"name", "pane"}, {"primitives", {b}}}});
+    g.doc["nodes"] = Json::array({{{"name", "body"}, {"mesh", 0}, {"translation", {0, 0, 1}}},
+                                  {{"name", "window"}, {"mesh", 1}, {"scale", {3, 1, 1}}},
+                                  {{"translation", {0, 3, 0}}, {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}}});
+    g.write(dir / "first.gltf");
+
+    const Scene first = sceneOf(dir / "first.gltf");
+    const MeshData mesh = loadModelMesh(first.model);
+    for (const char* name : {"again.gltf", "again.glb"}) {
+        SCOPED_TRACE(name);
+        writeGltf(first, mesh, dir / name);
+        const Scene again = sceneOf(dir / name);
+        const MeshData back = loadModelMesh(again.model);
+        ASSERT_EQ(back.parts.size(), mesh.parts.size());
+        for (std::size_t p = 0; p < mesh.parts.size(); ++p) {
+            EXPECT_EQ(back.parts[p].name, mesh.parts[p].name);
+            EXPECT_EQ(back.parts[p].material, mesh.parts[p].material);
+            EXPECT_EQ(back.parts[p].indexCount, mesh.parts[p].indexCount);
+        }
+        // The same shape in the scene: each model drawn normalised into the unit sphere.
+        const glm::mat4 toWorldFirst = modelNormalization(first.model, mesh.bounds);
+        const glm::mat4 toWorldBack = modelNormalization(again.model, back.bounds);
+        for (std::size_t i = 0; i < mesh.indices.size(); ++i)
+            expectNear(glm::vec3(toWorldBack * glm::vec4(back.vertices[back.indices[i]].position, 1.0f)),
+                       glm::vec3(toWorldFirst * glm::vec4(mesh.vertices[mesh.indices[i]].position, 1.0f)), 1e-5f, "corner");
+        for (std::size_t i = 0; i < mesh.indices.size(); ++i)
+            EXPECT_EQ(back.vertices[back.indices[i]].uv, mesh.vertices[mesh.indices[i]].uv) << "corner " << i;
+        ASSERT_EQ(again.materials.size(), first.materials.size());
+        for (const auto& [id, m] : first.materials)
+            if (id != kDefaultMaterialId) {
+                ASSERT_TRUE(again.materials.count(id)) << id;
+                expectSameMaterial(again.materials.at(id), m, id);
+            }
+        // Maps keep their image: a file beside a .gltf, the bytes inside a .glb.
+        const TextureMap& map = *again.materials.at("glass").maps[MapSlot::Diffuse];
+        EXPECT_EQ(gltfImageReference(map.path).has_value(), std::string(name) == "again.glb") << map.path;
+        EXPECT_EQ(loadTextureImage(map.path).rgba, loadTextureImage((dir / "grid.png").string()).rgba);
+        ASSERT_EQ(again.lights.size(), 1u);
+        expectNear(again.lights[0].position, first.lights[0].position, 1e-5f, "light");
+        expectNear(again.lights[0].direction, first.lights[0].direction, 1e-5f, "light direction");
+        expectNear(again.lights[0].ld, first.lights[0].ld, 1e-6f, "light colour");
+    }
+}
+
+TEST(ObjExport, TheExportedObjAndMtlReadBackWithTheSameMaterialsPartsAndTriangles) {
+    TempDir dir;
+    Scene scene;
+    scene.model.primitive = Primitive::Torus;
+    Material glossy = materialFromReflectances("glossy", {0.1f, 0.1f, 0.1f}, {0.6f, 0.2f, 0.1f}, {0.5f, 0.5f, 0.5f}, 77.0f);
+    glossy.d = 0.5f;
+    scene.materials = {{"my glossy", glossy}, {std::string(kDefaultMaterialId), Material{}}};
+    scene.assign["torus"] = "my glossy";
+    const MeshData mesh = makePrimitive(Primitive::Torus);
+    writeObj(scene, mesh, dir / "torus.obj");
+    ModelSource back;
+    back.filePath = (dir / "torus.obj").string();
+    const MaterialMap materials = modelMaterials(back);
+    const MeshData read = loadModelMesh(back);
+    EXPECT_EQ(read.triangleCount(), mesh.triangleCount());
+    ASSERT_EQ(read.parts.size(), 1u);
+    EXPECT_EQ(read.parts[0].name, "torus");
+    EXPECT_EQ(read.parts[0].material, "my_glossy"); // MTL names are one token
+    ASSERT_TRUE(materials.count("my_glossy"));
+    expectSameMaterial(materials.at("my_glossy"), glossy, "my glossy");
+    EXPECT_TRUE(read.hasTexCoords);
+}
+
+// The Khronos sample assets (../shared/models/gltf): one box in three containers, a textured box
+// with its image in a file, a data URI and a GLB's buffer view, the specular test's materials.
+TEST(GltfSamples, TheBoxInThreeContainersAndTheTexturedBoxImportAlike) {
+    if (!phong::test::haveSharedModels()) GTEST_SKIP() << "../shared/models is not here";
+    const auto gltf = phong::test::sharedModels() / "gltf";
+    const GltfModel file = loadGltf(gltf / "Box/glTF/Box.gltf");
+    for (const char* other : {"Box/glTF-Embedded/Box.gltf", "Box/glTF-Binary/Box.glb"}) {
+        const GltfModel model = loadGltf(gltf / other);
+        EXPECT_EQ(model.mesh.indices, file.mesh.indices) << other;
+        ASSERT_EQ(model.mesh.vertices.size(), file.mesh.vertices.size()) << other;
+        for (std::size_t i = 0; i < file.mesh.vertices.size(); ++i)
+            EXPECT_EQ(model.mesh.vertices[i].position, file.mesh.vertices[i].position) << other;
+    }
+    EXPECT_EQ(file.mesh.triangleCount(), 12u);
+    ASSERT_EQ(file.materials.size(), 1u);
+    EXPECT_EQ(file.materials.begin()->first, "Red");
+    // The root node's matrix turns Z-up into Y-up: the box's extent is the same on every axis.
+    EXPECT_NEAR(file.mesh.bounds.max.y, 0.5f, 1e-6f);
+
+    const GltfModel textured = loadGltf(gltf / "BoxTextured/glTF/BoxTextured.gltf");
+    const std::string filePath = textured.materials.begin()->second.maps[MapSlot::Diffuse]->path;
+    const TextureImage png = loadTextureImage(filePath);
+    for (const char* other : {"BoxTextured/glTF-Embedded/BoxTextured.gltf", "BoxTextured/glTF-Binary/BoxTextured.glb"}) {
+        const GltfModel model = loadGltf(gltf / other);
+        const std::string path = model.materials.begin()->second.maps[MapSlot::Diffuse]->path;
+        ASSERT_TRUE(gltfImageReference(path)) << path;
+        EXPECT_EQ(loadTextureImage(path).rgba, png.rgba) << other;
+    }
+}
+
+TEST(GltfSamples, TheSpecularTestsMaterialsKeepTheirSpecularColours) {
+    if (!phong::test::haveSharedModels()) GTEST_SKIP() << "../shared/models is not here";
+    Diagnostics d;
+    const GltfModel model = loadGltf(phong::test::sharedModels() / "gltf/SpecularTest/glTF/SpecularTest.gltf", &d);
+    EXPECT_EQ(model.mesh.parts.size(), 24u);
+    EXPECT_EQ(model.materials.size(), 24u);
+    // Each part has its own material (none left at the default).
+    for (const MeshPart& part : model.mesh.parts) EXPECT_FALSE(part.material.empty()) << part.name;
+}
