@@ -126,9 +126,12 @@ foreach(case out_device_untouched out_fifo_untouched out_folder_for_render out_l
 endforeach()
 
 # --export-material: GLSL compiled by glslangValidator, three.js JSON read by three's MaterialLoader,
-# MTL, the options (tests/cli/export_cli.sh).
+# MTL, the options; --export: glTF checked by the Khronos glTF-Validator and assimp, OBJ+MTL by
+# assimp; broken glTF models refused (tests/cli/export_cli.sh).
 foreach(case glsl_compiles_with_the_material_as_constants glsl_follows_the_scenes_shading_energy_and_output
-    mtl_block_of_one_material options_are_checked_before_any_work three_json_reads_back_in_threes_material_loader)
+    mtl_block_of_one_material options_are_checked_before_any_work three_json_reads_back_in_threes_material_loader
+    gltf_and_glb_pass_the_khronos_validator exports_read_back_in_assimp scene_export_options_are_checked_before_any_work
+    broken_gltf_models_are_refused_by_name)
   add_test(NAME cli.export.${case}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/export_cli.sh ${case} $<TARGET_FILE:phong-editor> ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(cli.export.${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")

@@ -231,26 +231,6 @@ GltfExport exportGltf(const Scene& scene, const MeshData& mesh, GltfContainer co
     Writer writer(container, outputFolder);
     Json doc{{"asset", {{"version", "2.0"}, {"generator", "phong-editor"}}}};
 
-    // Vertices once, shared by every part's primitive; glTF's v runs down the image.
-    const std::size_t count = mesh.vertices.size();
-    std::vector<float> positions(3 * count), normals(3 * count), uvs(2 * count);
-    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
-    for (std::size_t i = 0; i < count; ++i) {
-        const Vertex& v = mesh.vertices[i];
-        std::memcpy(&positions[3 * i], &v.position, 12);
-        std::memcpy(&normals[3 * i], &v.normal, 12);
-        uvs[2 * i] = v.uv.x;
-        uvs[2 * i + 1] = 1.0f - v.uv.y;
-        lo = glm::min(lo, v.position);
-        hi = glm::max(hi, v.position);
-    }
-    Json attributes{
-        {"POSITION", writer.accessor(writer.bufferView(positions.data(), positions.size() * 4, kArrayBuffer), kFloat, count,
-                                     "VEC3", vec(lo), vec(hi))},
-        {"NORMAL", writer.accessor(writer.bufferView(normals.data(), normals.size() * 4, kArrayBuffer), kFloat, count, "VEC3")}};
-    if (mesh.hasTexCoords)
-        attributes["TEXCOORD_0"] = writer.accessor(writer.bufferView(uvs.data(), uvs.size() * 4, kArrayBuffer), kFloat, count, "VEC2");
-
     // Materials, in the scene's id order, as the parts use them.
     std::map<std::string, int> materialIndex;
     Json materials = Json::array();
@@ -264,8 +244,37 @@ GltfExport exportGltf(const Scene& scene, const MeshData& mesh, GltfContainer co
     Json modelChildren = Json::array();
     for (const MeshPart& part : mesh.parts) {
         if (part.indexCount == 0) continue;
-        const int indices = writer.accessor(writer.bufferView(mesh.indices.data() + part.firstIndex, part.indexCount * 4ull,
-                                                              kElementArrayBuffer),
+        // Each part's own vertices, so every reader sees a self-contained primitive (one that
+        // shares a whole model's accessors is merged away by some, assimp's instancing among them).
+        std::vector<std::uint32_t> local(part.indexCount);
+        std::vector<std::uint32_t> order; // the mesh vertices this part uses, in first-use order
+        std::map<std::uint32_t, std::uint32_t> seen;
+        for (std::uint32_t i = 0; i < part.indexCount; ++i) {
+            const std::uint32_t v = mesh.indices[part.firstIndex + i];
+            const auto [it, inserted] = seen.try_emplace(v, static_cast<std::uint32_t>(order.size()));
+            if (inserted) order.push_back(v);
+            local[i] = it->second;
+        }
+        const std::size_t count = order.size();
+        std::vector<float> positions(3 * count), normals(3 * count), uvs(2 * count);
+        glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+        for (std::size_t i = 0; i < count; ++i) {
+            const Vertex& v = mesh.vertices[order[i]];
+            std::memcpy(&positions[3 * i], &v.position, 12);
+            std::memcpy(&normals[3 * i], &v.normal, 12);
+            uvs[2 * i] = v.uv.x;
+            uvs[2 * i + 1] = 1.0f - v.uv.y; // glTF's v runs down the image
+            lo = glm::min(lo, v.position);
+            hi = glm::max(hi, v.position);
+        }
+        Json attributes{{"POSITION", writer.accessor(writer.bufferView(positions.data(), positions.size() * 4, kArrayBuffer),
+                                                     kFloat, count, "VEC3", vec(lo), vec(hi))},
+                        {"NORMAL", writer.accessor(writer.bufferView(normals.data(), normals.size() * 4, kArrayBuffer), kFloat,
+                                                   count, "VEC3")}};
+        if (mesh.hasTexCoords)
+            attributes["TEXCOORD_0"] =
+                writer.accessor(writer.bufferView(uvs.data(), uvs.size() * 4, kArrayBuffer), kFloat, count, "VEC2");
+        const int indices = writer.accessor(writer.bufferView(local.data(), local.size() * 4ull, kElementArrayBuffer),
                                             kUnsignedInt, part.indexCount, "SCALAR");
         const int material = materialFor(scene.materialIdForPart(part.name, part.material));
         meshes.push_back(Json{{"name", part.name},

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# --export-material, one case per run (ctest names each), each in its own temporary folder:
+# --export-material and --export, one case per run (ctest names each), each in its own temporary folder:
 #   export_cli.sh CASE PHONG_EDITOR TESTS_DIR
 # The GLSL cases compile what was written with Khronos' glslangValidator (glslang-tools, which the
-# test command installs; without it they exit 77: skipped).
+# test command installs; without it they exit 77: skipped); glTF exports are checked by the Khronos
+# glTF-Validator and assimp, OBJ exports by assimp, each skipped where it is not installed.
 . "$(dirname "$0")/cli_case.sh"
 expect_in() { grep -qF -- "$2" "$1" || fail "$1 lacks '$2':\n$(cat "$1")"; }
 validate() {
@@ -83,6 +84,88 @@ JSON
  "map": {"path": "brick.png", "repeat": [2, 3]}, "bumpScale": 0.25}
 JSON
     node "$tests/js/check_three_material.mjs" brick.json brick.expected.json || fail "three's MaterialLoader disagrees"
+    ;;
+  gltf_and_glb_pass_the_khronos_validator)
+    command -v node >/dev/null && [ -d "$tests/js/node_modules/gltf-validator" ] ||
+      { echo "skipped: needs node and tests/js/node_modules (npm ci --prefix tests/js)"; exit 77; }
+    validator="$tests/js/validate_gltf.mjs"
+    # A model with three parts and materials; a session with a spot, a sun and a headlight, a
+    # textured material (its image made here) and energy normalisation; a primitive.
+    cp "$tests/fixtures/obj/three_materials.obj" "$tests/fixtures/obj/three_materials.mtl" .
+    run 0 --headless --export parts.gltf --model three_materials.obj
+    run 0 --headless --export parts.glb --model three_materials.obj
+    printf 'P6\n2 2\n255\n' >grid.ppm && printf '\x10\x80\xf0\xff\x00\x00\x00\xff\x00\x00\x00\xff' >>grid.ppm
+    convert grid.ppm grid.png 2>/dev/null || fail "ImageMagick's convert is needed to make the test image"
+    cat >s.json <<'JSON'
+{"format": "phong-session", "version": 3,
+ "scene": {"model": {"primitive": "torus"}, "normalize_energy": true,
+           "materials": {"default": {"Od": [0.8, 0.3, 0.2], "ks": 0.3, "n": 90, "d": 0.7,
+                                     "map_Kd": {"file": "grid.png", "scale": [2, 3], "offset": [0.25, 0]}}},
+           "lights": [{"id": "spot", "kind": "spot", "position": [0, 3, 0], "direction": [0, -1, 0], "inner_deg": 10, "outer_deg": 25},
+                      {"id": "sun", "kind": "directional", "direction": [-1, -1, -1], "ld": [0.5, 0.4, 0.3]},
+                      {"id": "head", "headlight": true, "position": [0.5, 0.5, 0]}]},
+ "events": []}
+JSON
+    run 0 --headless --export lit.gltf --scene s.json
+    run 0 --headless --export lit.glb --scene s.json
+    run 0 --headless --export sphere.glb --primitive sphere --preset gold
+    node "$validator" parts.gltf parts.glb lit.gltf lit.glb sphere.glb >report.txt || fail "the validator found errors or warnings:\n$(cat report.txt)"
+    grep -c '"errors":0,"warnings":0' report.txt | grep -qx 5 || fail "not 5 clean reports:\n$(cat report.txt)"
+    # The validator can fail: the same file without POSITION's bounds is an error.
+    node -e "const f=require('fs');const d=JSON.parse(f.readFileSync('parts.gltf'));delete d.accessors[0].min;f.writeFileSync('broken.gltf',JSON.stringify(d))"
+    if node "$validator" broken.gltf >broken.txt; then fail "the validator passed a file without POSITION's min:\n$(cat broken.txt)"; fi
+    grep -q 'MESH_PRIMITIVE_ACCESSOR_WITHOUT_BYTESTRIDE\|ACCESSOR_MIN_MISMATCH\|MESH_PRIMITIVE_POSITION_ACCESSOR_WITHOUT_BOUNDS' broken.txt ||
+      fail "the validator said something else:\n$(cat broken.txt)"
+    ;;
+  exports_read_back_in_assimp)
+    command -v assimp >/dev/null || { echo "skipped: needs assimp (assimp-utils)"; exit 77; }
+    cp "$tests/fixtures/obj/three_materials.obj" "$tests/fixtures/obj/three_materials.mtl" .
+    run 0 --headless --export back.obj --model three_materials.obj
+    run 0 --headless --export back.gltf --model three_materials.obj
+    # assimp's own count of what the editor reads from the fixture.
+    assimp info three_materials.obj >source.txt 2>&1 || fail "assimp cannot read the fixture:\n$(cat source.txt)"
+    faces=$(sed -n 's/^Faces: *//p' source.txt) meshes=$(sed -n 's/^Meshes: *//p' source.txt)
+    for f in back.obj back.gltf; do
+      assimp info "$f" >info.txt 2>&1 || fail "assimp cannot read $f:\n$(cat info.txt)"
+      grep -qE "^Faces: +$faces\$" info.txt || fail "$f: assimp counts other faces than the source's $faces:\n$(cat info.txt)"
+      grep -qE "^Meshes: +$meshes\$" info.txt || fail "$f: assimp sees other than the source's $meshes parts:\n$(cat info.txt)"
+      for part in Left Middle Right Floor; do
+        grep -qE "^ +[0-9]+ \($part\): " info.txt || fail "$f: assimp lacks part $part:\n$(cat info.txt)"
+      done
+      for m in red_paint green_paint blue_paint concrete; do
+        grep -q "'$m'" info.txt || fail "$f: assimp lacks material $m:\n$(cat info.txt)"
+      done
+    done
+    # The MTL's values as the editor's conversion says (Kd = kd Od of the fixture's red paint).
+    grep -q '^Kd 0.800000012 0.100000001 0.100000001$' back.mtl || fail "back.mtl:\n$(cat back.mtl)"
+    ;;
+  scene_export_options_are_checked_before_any_work)
+    cp "$tests/fixtures/obj/three_materials.obj" "$tests/fixtures/obj/three_materials.mtl" .
+    run 2 --headless --export out.fbx --model three_materials.obj
+    expect_err 'must end in .gltf, .glb or .obj'
+    run 2 --headless --export out.gltf --model missing.obj
+    expect_err 'missing.obj'
+    [ ! -e out.gltf ] && [ ! -e out.bin ] || fail "a refused export wrote files"
+    run 2 --headless --export three_materials.obj --model three_materials.obj
+    expect_err 'an input of this run'
+    run 2 --headless --export three_materials.gltf --model three_materials.obj --scene "$tests/sessions/lights.json"
+    expect_err '--model or --scene, not both'
+    mkdir folder.gltf
+    run 2 --headless --export folder.gltf --primitive cube
+    expect_err 'folder.gltf: not a regular file'
+    cmp -s three_materials.obj "$tests/fixtures/obj/three_materials.obj" || fail "the model was overwritten"
+    ;;
+  broken_gltf_models_are_refused_by_name)
+    printf '{"asset": {"version": "2.0"}, "buffers": [{"byteLength": 36, "uri": "gone.bin"}]}' >gone.gltf
+    run 2 --headless --render --model gone.gltf --out x.png
+    expect_err 'gone.gltf: not a readable glTF file: .*gone.bin'
+    printf 'glTF\x02\x00\x00\x00' >short.glb
+    run 2 --headless --render --model short.glb --out x.png
+    expect_err 'short.glb: is shorter than a GLB header'
+    mkfifo pipe.gltf
+    run 2 --headless --render --model pipe.gltf --out x.png
+    expect_err 'pipe.gltf.*not a regular file \(a FIFO\)'
+    [ ! -e x.png ] || fail "x.png was written"
     ;;
   *) fail "no such case" ;;
 esac
