@@ -24,7 +24,7 @@ struct CommandLine {
         lightsRig;
     std::string inspect, compare, shading = "phong", reference, mask, sceneSession, material, exportMaterial, exportScene;
     bool render = false, bench = false, viewport = false, forward = false, shadows = false, quiet = false, markers = false, fresh = false;
-    bool lobe = false, normalizeEnergy = false, fit = false, sizeGiven = false, materialGiven = false, inspectGiven = false;
+    bool exportGlsl = false, lobe = false, normalizeEnergy = false, fit = false, sizeGiven = false, materialGiven = false, inspectGiven = false;
     std::vector<std::string> given; // the options on the command line, by name ("--split"), for the mode check
     double split = 0.5, incidence = 45.0;
     int tolerance = 2, lights = 1, frames = 100, msaa = 0, quitAfterFrames = 0;
@@ -244,6 +244,7 @@ int run(int argc, char** argv) {
                    "--fit: the id of the material fitted (default: the one most pixels show); --export-material: the one written");
     app.add_option("--export-material", c.exportMaterial,
                    "Headless: write one material (--preset P, or --scene S [--material ID]) to --out as glsl (a fragment shader), mtl or three (MeshPhongMaterial JSON)");
+    app.add_flag("--export-glsl", c.exportGlsl, "Headless: the same as --export-material glsl");
     app.add_option("--export", c.exportScene,
                    "Headless: write the scene --render would draw (--model, --scene or --primitive, --preset, --camera) as OUT.gltf "
                    "(with OUT.bin), OUT.glb or OUT.obj (with OUT.mtl)");
@@ -286,6 +287,14 @@ int run(int argc, char** argv) {
     c.sizeGiven = app.count("--size") > 0;
     c.materialGiven = app.count("--material") > 0;
     c.inspectGiven = app.count("--inspect") > 0;
+    // --export-glsl is --export-material glsl under the name the seed's users look for.
+    if (c.exportGlsl) {
+        if (!c.exportMaterial.empty() && c.exportMaterial != "glsl") {
+            std::cerr << "phong-editor: --export-glsl and --export-material " << quote(c.exportMaterial) << " ask for two formats\n";
+            return exit_code::kBadInput;
+        }
+        c.exportMaterial = "glsl";
+    }
     for (const CLI::Option* option : app.get_options())
         if (option->count() > 0) c.given.push_back(option->get_name());
 

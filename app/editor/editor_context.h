@@ -252,7 +252,7 @@ struct EditorContext {
     // Text fields kept between frames.
     // sessionPath: where Save session writes the recording; playbackPath: the session Open for
     // playback reads. Two fields, so opening a session to watch never makes it the file a save replaces.
-    std::string openPath, presetName = "My material", presetFilePath, mtlPath, sessionPath = "session.json", playbackPath,
+    std::string openPath, exportPath = "scene.glb", presetName = "My material", presetFilePath, mtlPath, sessionPath = "session.json", playbackPath,
                                         snapshotName = "snapshot-1", screenshotPath = "phong-screenshot.png";
     int screenshotSize[2] = {1920, 1080};
     float viewportAspect = 16.0f / 9.0f; // of the display, for framing a model when it opens

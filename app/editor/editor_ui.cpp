@@ -6,6 +6,7 @@
 #include "workspace.h"
 
 #include "phong/core/glsl_export.h"
+#include "phong/core/three_export.h"
 #include "phong/core/mtl.h"
 #include "phong/core/scene_json.h"
 
@@ -89,6 +90,11 @@ void EditorUi::menuBar() {
             if (ImGui::MenuItem("Save session", "Ctrl+S", false, !c.document.recording().events.empty()))
                 saveRecording(c, c.sessionPath);
             if (ImGui::MenuItem("Save session as...", "Ctrl+Shift+S")) openFileBrowser(c, BrowseFor::SaveSession, c.sessionPath);
+            const bool exportChosen = ImGui::MenuItem("Export...");
+            c.note("menu.file.export");
+            if (ImGui::IsItemHovered())
+                ImGui::SetTooltip("The scene for other programs: glTF 2.0 (.glb, .gltf) or OBJ with its MTL");
+            if (exportChosen) openFileBrowser(c, BrowseFor::ExportScene, c.exportPath);
             if (ImGui::BeginMenu("Primitive")) {
                 for (const Primitive p : {Primitive::Sphere, Primitive::Cube, Primitive::Plane, Primitive::Torus})
                     if (ImGui::MenuItem(std::string(toString(p)).c_str()))
@@ -125,9 +131,26 @@ void EditorUi::menuBar() {
                                   "(the scene's shading model, energy setting and output encoding).");
             const bool mtl = ImGui::MenuItem("Copy as MTL");
             c.note("menu.material.copy_mtl");
-            if (glsl || mtl) {
-                ImGui::SetClipboardText((glsl ? materialToGlsl(m, scene) : materialToMtl(m)).c_str());
-                c.post(Message::Level::Info, "Copied material \"" + m.name + "\" as " + (glsl ? "GLSL" : "MTL") + " to the clipboard");
+            const bool three = ImGui::MenuItem("Copy as three.js JSON");
+            c.note("menu.material.copy_three");
+            if (ImGui::IsItemHovered())
+                ImGui::SetTooltip("A MeshPhongMaterial in three.js's toJSON format, for its MaterialLoader");
+            if (glsl || mtl || three) {
+                std::string text;
+                std::vector<std::string> notes;
+                if (glsl) {
+                    text = materialToGlsl(m, scene);
+                } else if (mtl) {
+                    text = materialToMtl(m);
+                } else {
+                    ThreeExport json = materialToThreeJson(m);
+                    text = json.json.dump(2);
+                    notes = std::move(json.notes);
+                }
+                ImGui::SetClipboardText(text.c_str());
+                c.post(Message::Level::Info, "Copied material \"" + m.name + "\" as " +
+                                                 (glsl ? "GLSL" : mtl ? "MTL" : "three.js JSON") + " to the clipboard");
+                for (const std::string& note : notes) c.post(Message::Level::Info, "three.js: " + note);
             }
             ImGui::EndMenu();
         }

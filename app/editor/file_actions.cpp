@@ -9,6 +9,7 @@
 #include "phong/core/scene_json.h"
 #include "phong/core/mesh.h"
 #include "phong/core/mtl.h"
+#include "phong/core/obj_export.h"
 #include "phong/core/property_path.h"
 #include "phong/core/session.h"
 #include "phong/core/texture_image.h"
@@ -242,6 +243,27 @@ void openFile(EditorContext& c, const std::filesystem::path& path) {
         return;
     }
     c.post(Message::Level::Error, path.string() + ": cannot open files of this kind (.obj, .gltf, .glb, .mtl, .json or an image)");
+}
+
+void exportScene(EditorContext& c, const std::filesystem::path& path) {
+    guarded(c, [&] {
+        const Scene& scene = c.document.scene();
+        Diagnostics d;
+        const std::shared_ptr<const MeshData> mesh = c.meshes.get(scene.model, &d);
+        c.postWarnings(d);
+        const std::string extension = lowerExtension(path);
+        if (extension != ".obj" && !isGltfFile(path))
+            throw InputError(located(path.string(), "export writes .glb, .gltf or .obj files"));
+        const std::vector<std::string> notes = extension == ".obj" ? writeObj(scene, *mesh, path) : writeGltf(scene, *mesh, path);
+        std::size_t lights = 0;
+        for (const Light& l : scene.lights) lights += l.enabled ? 1 : 0;
+        const std::string beside = extension == ".obj" ? " and its .mtl" : extension == ".gltf" ? " and its .bin" : "";
+        c.post(Message::Level::Info, "Exported " + std::filesystem::absolute(path).lexically_normal().string() + beside + " (" +
+                                         std::to_string(mesh->parts.size()) + " parts, " + std::to_string(mesh->triangleCount()) +
+                                         " triangles" + (extension == ".obj" ? std::string() : ", " + std::to_string(lights) + " lights") +
+                                         ")");
+        for (const std::string& note : notes) c.post(Message::Level::Warning, "Export: " + note);
+    });
 }
 
 void savePresetFile(EditorContext& c, const std::filesystem::path& path) {

@@ -33,6 +33,9 @@ void openSession(EditorContext& c, const std::filesystem::path& path, bool confi
 void importMtl(EditorContext& c, const std::filesystem::path& path);
 
 void savePresetFile(EditorContext& c, const std::filesystem::path& path);
+// File > Export: the scene as glTF (.gltf with its .bin, or .glb) or OBJ with its MTL, by the
+// file's extension; a message says what was written and what the format left out.
+void exportScene(EditorContext& c, const std::filesystem::path& path);
 void exportMtl(EditorContext& c, const std::filesystem::path& path);
 // Asks first when `path` holds a file the recording was not last saved to (`confirmed`: the
 // user's yes); the message names the whole path written.

@@ -11,6 +11,8 @@ namespace {
 constexpr std::string_view kEditorFiles[] = {".obj", ".gltf", ".glb", ".mtl", ".json"};
 constexpr std::string_view kObj[] = {".obj"};
 constexpr std::string_view kGltf[] = {".gltf", ".glb"};
+constexpr std::string_view kGltfText[] = {".gltf"};
+constexpr std::string_view kGlb[] = {".glb"};
 constexpr std::string_view kMtl[] = {".mtl"};
 constexpr std::string_view kJson[] = {".json"};
 constexpr std::string_view kPng[] = {".png"};
@@ -28,6 +30,13 @@ constexpr FileType kSessionTypes[] = {
     {"All files", {}},
 };
 
+// What File > Export writes (gltf.h, obj_export.h), by the chosen type's extension.
+constexpr FileType kExportTypes[] = {
+    {"glTF 2.0 binary (.glb)", kGlb},
+    {"glTF 2.0 with a .bin beside it (.gltf)", kGltfText},
+    {"OBJ with an MTL beside it (.obj)", kObj},
+};
+
 constexpr FileType kImageTypes[] = {
     {"PNG images (.png)", kPng},
     {"All files", {}},
@@ -37,10 +46,12 @@ constexpr FileType kTextureTypes[] = {
     {"All files", {}},
 };
 
-constexpr std::array<BrowsePurpose, 5> kPurposes{{
+constexpr std::array<BrowsePurpose, 6> kPurposes{{
     {BrowseFor::Open, "Open file", "A model (.obj, .gltf, .glb), an .mtl, a material preset or a session (.json)", "Open", kOpenTypes,
      true},
     {BrowseFor::SaveSession, "Save session as", "The recording, as a phong-session file", "Save", kSessionTypes, false},
+    {BrowseFor::ExportScene, "Export scene", "The model with its parts and materials, its maps, the lights and the camera, for other programs",
+     "Export", kExportTypes, false},
     {BrowseFor::FitReference, "Reference image", "The look to fit: an image of this model under these lights and camera",
      "Choose", kImageTypes, true},
     {BrowseFor::FitMask, "Fit mask", "Optional: the reference's size; only pixels brighter than mid-grey are fitted", "Choose",

@@ -31,6 +31,10 @@ void accept(EditorContext& c, const std::filesystem::path& chosen) {
         c.sessionPath = chosen.string();
         saveRecording(c, chosen);
         break;
+    case BrowseFor::ExportScene:
+        c.exportPath = chosen.string();
+        exportScene(c, chosen);
+        break;
     case BrowseFor::FitReference: c.fit.referencePath = chosen.string(); break;
     case BrowseFor::FitMask: c.fit.maskPath = chosen.string(); break;
     case BrowseFor::TextureMap: assignTextureMap(c, chosen, c.browsingMapSlot); break;

@@ -23,7 +23,7 @@ const std::array<ModeOptions, 8>& modeTable() {
         {RunMode::Bench, "--bench", {"--bench", "--model", "--lights", "--frames", "--viewport", "--forward", "--shadows", "--size", "--msaa"}},
         {RunMode::Lobe, "--lobe", {"--lobe", "--out", "--preset", "--shading", "--incidence", "--normalize-energy"}},
         {RunMode::Fit, "--fit", {"--fit", "--out", "--ref", "--mask", "--model", "--primitive", "--scene", "--preset", "--camera", "--material", "--size", "--msaa", "--lights-rig"}},
-        {RunMode::ExportMaterial, "--export-material", {"--export-material", "--out", "--preset", "--scene", "--material"}},
+        {RunMode::ExportMaterial, "--export-material", {"--export-material", "--export-glsl", "--out", "--preset", "--scene", "--material"}},
         {RunMode::ExportScene, "--export", {"--export", "--model", "--primitive", "--preset", "--camera", "--scene", "--size", "--lights-rig"}},
     }};
     return table;

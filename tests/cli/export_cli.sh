@@ -21,6 +21,10 @@ case $case_name in
     expect_in gold.frag 'const float ks = 0.628280997;'
     expect_in gold.frag 'dot(reflect(-L, N), V)'
     expect_in gold.frag 'Material "Gold"'
+    run 0 --headless --export-glsl --preset gold --out alias.frag # the same, by the name the seed's users look for
+    cmp -s gold.frag alias.frag || fail "--export-glsl wrote another shader than --export-material glsl"
+    run 2 --headless --export-glsl --export-material mtl --preset gold --out x.frag
+    expect_err 'ask for two formats'
     ;;
   glsl_follows_the_scenes_shading_energy_and_output)
     cat >s.json <<'JSON'

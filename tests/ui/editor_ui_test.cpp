@@ -14,6 +14,7 @@
 #include <imgui_internal.h>
 
 #include "phong/core/glsl_export.h"
+#include "phong/core/three_export.h"
 #include "phong/core/property_path.h"
 #include "phong/core/scene_json.h"
 
@@ -1431,4 +1432,73 @@ TEST_F(EditorUiTest, TheMaterialMenuCopiesTheEditedMaterialAsGlslAndMtl) {
     const std::string mtl = ImGui::GetClipboardText() ? ImGui::GetClipboardText() : "";
     EXPECT_NE(mtl.find("Ns 77"), std::string::npos) << mtl;
     EXPECT_EQ(h().context().document.history().size(), 1u) << "copying is no edit";
+}
+
+// File > Export through the browser, and what it wrote opened again with File > Open: the
+// glTF round trip a user makes, with each step's message, one undo step for the open.
+TEST_F(EditorUiTest, FileExportWritesAGlbAndOpeningItBringsTheSameModelBackInOneUndoStep) {
+    h().context().execute(std::make_unique<SetPropertyCommand>("materials.default.n", 77.0));
+    h().context().execute(std::make_unique<SetPropertyCommand>("lights.key.kind", "spot"));
+    const Scene exported = h().scene();
+    h().context().exportPath = (home / "scene").string();
+    h().clickAt(ImVec2(20.0f, 8.0f)); // File
+    h().frame();
+    h().click("menu.file.export");
+    h().frame(2);
+    FileBrowser& b = h().context().fileBrowser;
+    EXPECT_EQ(b.text, "scene");
+    h().click("browser.ok");
+    h().frame(2);
+    const std::filesystem::path glb = home / "scene.glb"; // the first type's extension on a bare name
+    ASSERT_TRUE(std::filesystem::exists(glb));
+    ASSERT_FALSE(h().context().messages.empty());
+    EXPECT_EQ(h().context().messages.front().text.rfind("Exported " + glb.string() + " (1 parts, ", 0), 0u)
+        << h().context().messages.front().text;
+
+    // A primitive scene in between, then the export opened as a model.
+    openPrimitive(h().context(), Primitive::Torus);
+    h().frame();
+    const std::size_t undoSteps = h().context().document.history().size();
+    openFile(h().context(), glb);
+    h().frame(2);
+    const Scene& opened = h().scene();
+    ASSERT_TRUE(opened.model.isFile());
+    EXPECT_EQ(opened.model.filePath, glb.string());
+    EXPECT_EQ(h().context().document.history().size(), undoSteps + 1) << "opening is one undo step";
+    const MeshData* mesh = h().context().meshes.find(opened.model);
+    ASSERT_TRUE(mesh);
+    ASSERT_EQ(mesh->parts.size(), 1u);
+    EXPECT_EQ(mesh->parts[0].name, "sphere");
+    const Material& back = opened.material(opened.materialIdForPart(mesh->parts[0].name, mesh->parts[0].material));
+    EXPECT_NEAR(back.n, 77.0f, 0.01f);
+    const Material& original = exported.material();
+    EXPECT_NEAR(back.kd * back.Od.r, original.kd * original.Od.r, 1e-5f);
+    // The file's lights came with it, where the file put them relative to the model (a file's
+    // model is fitted into the unit sphere, its lights with it), not moved by the framing.
+    ASSERT_EQ(opened.lights.size(), exported.lights.size());
+    EXPECT_EQ(opened.lights[0].kind, LightKind::Spot);
+    const glm::mat4 fitted = modelNormalization(opened.model, mesh->bounds);
+    EXPECT_NEAR(glm::distance(opened.lights[0].position, glm::vec3(fitted * glm::vec4(exported.lights[0].position, 1.0f))), 0.0f,
+                1e-4f);
+    EXPECT_NE(h().context().messages.back().text.find(std::to_string(exported.lights.size()) + " lights"), std::string::npos)
+        << h().context().messages.back().text;
+    h().context().document.undo();
+    EXPECT_EQ(h().scene().model.primitive, Primitive::Torus);
+    EXPECT_FALSE(h().scene().model.isFile());
+}
+
+TEST_F(EditorUiTest, TheMaterialMenuCopiesTheMaterialAsThreeJsJson) {
+    h().context().execute(std::make_unique<SetPropertyCommand>("materials.default.n", 64.0));
+    h().frame();
+    h().click("menu.material");
+    h().frame();
+    h().click("menu.material.copy_three");
+    const std::string text = ImGui::GetClipboardText() ? ImGui::GetClipboardText() : "";
+    EXPECT_EQ(text, materialToThreeJson(h().scene().material()).json.dump(2));
+    EXPECT_NE(text.find("\"type\": \"MeshPhongMaterial\""), std::string::npos) << text;
+    EXPECT_NE(text.find("\"shininess\": 64.0"), std::string::npos) << text;
+    bool said = false;
+    for (const Message& m : h().context().messages)
+        said = said || m.text == "Copied material \"" + h().scene().material().name + "\" as three.js JSON to the clipboard";
+    EXPECT_TRUE(said);
 }
