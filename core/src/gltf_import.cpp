@@ -225,8 +225,8 @@ std::vector<std::uint32_t> triangleList(const std::vector<std::uint32_t>& in, in
 
 class MeshBuilder {
 public:
-    MeshBuilder(const GltfReader& reader, Diagnostics* diagnostics, GltfModel& out, const std::vector<std::string>& materialIds)
-        : reader_(reader), diagnostics_(diagnostics), out_(out), materialIds_(materialIds) {}
+    MeshBuilder(const GltfReader& reader, GltfModel& out, const std::vector<std::string>& materialIds)
+        : reader_(reader), out_(out), materialIds_(materialIds) {}
 
     void node(int index, const glm::mat4& parent, int depth) {
         const auto& nodes = reader_.model().nodes;
@@ -240,7 +240,7 @@ public:
         const glm::mat4 world = parent * nodeMatrix(n);
         if (n.mesh >= 0) mesh(n, index, world);
         if (const auto it = n.extensions.find("KHR_lights_punctual"); it != n.extensions.end() && it->second.Has("light"))
-            light(it->second.Get("light").GetNumberAsInt(), n, world, at);
+            light(it->second.Get("light").GetNumberAsInt(), world, at);
         for (int child : n.children) node(child, world, depth + 1);
     }
 
@@ -354,7 +354,7 @@ private:
         mesh.parts.push_back({uniqueName(name, partNames_), material, firstIndex, count});
     }
 
-    void light(int index, const tinygltf::Node& node, const glm::mat4& world, const std::string& at) {
+    void light(int index, const glm::mat4& world, const std::string& at) {
         const auto& lights = reader_.model().lights;
         if (index < 0 || static_cast<std::size_t>(index) >= lights.size())
             reader_.fail(at + "/extensions/KHR_lights_punctual/light", "light " + std::to_string(index) + " does not exist");
@@ -374,13 +374,11 @@ private:
             light.innerDeg = static_cast<float>(glm::degrees(l.spot.innerConeAngle));
             light.outerDeg = static_cast<float>(glm::degrees(l.spot.outerConeAngle));
         }
-        (void)node;
         if (!isValidLightId(light.id)) light.id = out_.lights.empty() ? "light" : "light" + std::to_string(out_.lights.size() + 1);
         if (out_.lights.size() < static_cast<std::size_t>(kMaxLights)) out_.lights.push_back(light);
     }
 
     const GltfReader& reader_;
-    Diagnostics* diagnostics_;
     GltfModel& out_;
     const std::vector<std::string>& materialIds_;
     std::set<int> visited_;
@@ -390,13 +388,14 @@ private:
 
 } // namespace
 
-GltfModel loadGltf(const std::filesystem::path& path, Diagnostics* diagnostics) {
-    const LoadedGltf loaded = readGltfFile(path, diagnostics);
+GltfModel loadGltf(const std::filesystem::path& path, Diagnostics* diagnostics, GltfWarnings warnings) {
+    Diagnostics* meshWarnings = warnings == GltfWarnings::Materials ? nullptr : diagnostics;
+    const LoadedGltf loaded = readGltfFile(path, meshWarnings);
     const GltfReader reader(loaded.model, path.string());
     GltfModel out;
-    GltfMaterials materials = gltfMaterials(loaded.model, path, diagnostics);
+    GltfMaterials materials = gltfMaterials(loaded.model, path, warnings == GltfWarnings::Mesh ? nullptr : diagnostics);
     out.materials = std::move(materials.byId);
-    MeshBuilder builder(reader, diagnostics, out, materials.idOfIndex);
+    MeshBuilder builder(reader, out, materials.idOfIndex);
     const tinygltf::Model& model = loaded.model;
     if (!model.scenes.empty()) {
         const std::size_t scene = model.defaultScene >= 0 ? static_cast<std::size_t>(model.defaultScene) : 0;
@@ -411,8 +410,8 @@ GltfModel loadGltf(const std::filesystem::path& path, Diagnostics* diagnostics) 
     }
     builder.finish();
     if (out.mesh.indices.empty()) throw InputError(located(path.string(), "holds no triangles"));
-    if (out.skippedPrimitives > 0 && diagnostics)
-        diagnostics->warn(located(path.string(), std::to_string(out.skippedPrimitives) +
+    if (out.skippedPrimitives > 0 && meshWarnings)
+        meshWarnings->warn(located(path.string(), std::to_string(out.skippedPrimitives) +
                                                      " primitives of points or lines skipped: only triangles are drawn"));
     return out;
 }

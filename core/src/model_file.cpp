@@ -6,7 +6,7 @@ namespace phong {
 
 MeshData loadModelMesh(const ModelSource& model, Diagnostics* diagnostics) {
     if (!model.isFile()) return makePrimitive(model.primitive);
-    if (isGltfFile(model.filePath)) return loadGltf(model.filePath, diagnostics).mesh;
+    if (isGltfFile(model.filePath)) return loadGltf(model.filePath, diagnostics, GltfWarnings::Mesh).mesh;
     return loadObj(model.filePath, diagnostics, model.creaseDeg).mesh;
 }
 

@@ -49,7 +49,7 @@ void noteId(std::string_view name, const std::string& id, const std::string& fil
 
 MaterialMap modelMaterials(const ModelSource& model, Diagnostics* diagnostics) {
     if (!model.isFile()) return {};
-    if (isGltfFile(model.filePath)) return loadGltf(model.filePath, diagnostics).materials;
+    if (isGltfFile(model.filePath)) return loadGltf(model.filePath, diagnostics, GltfWarnings::Materials).materials;
     const std::filesystem::path path = model.filePath;
     const ObjText obj = readObjStructure(readInputFile(path, InputKind::Obj), path.string());
     MaterialMap materials;

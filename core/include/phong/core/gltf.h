@@ -49,7 +49,10 @@ struct GltfModel {
 // "FILE: /meshes/0/primitives/1/indices: accessor 7 reads past the end of buffer view 2" for what
 // cannot be read; warnings (what has no Phong meaning, each named once; points and lines skipped)
 // go to `diagnostics`.
-GltfModel loadGltf(const std::filesystem::path& path, Diagnostics* diagnostics = nullptr);
+// `warnings` picks which of them go to `diagnostics`: the mesh loader and the materials' reader
+// each read the file, and each says its own once.
+enum class GltfWarnings { All, Mesh, Materials };
+GltfModel loadGltf(const std::filesystem::path& path, Diagnostics* diagnostics = nullptr, GltfWarnings warnings = GltfWarnings::All);
 
 // What export writes: the JSON text, and the binary buffer (vertices, indices, for .glb also the
 // images) that the .bin file or the GLB's second chunk holds.
