@@ -389,8 +389,12 @@ private:
 } // namespace
 
 GltfModel loadGltf(const std::filesystem::path& path, Diagnostics* diagnostics, GltfWarnings warnings) {
+    return parseGltf(readInputFile(path, InputKind::Gltf), path, diagnostics, warnings);
+}
+
+GltfModel parseGltf(const std::string& bytes, const std::filesystem::path& path, Diagnostics* diagnostics, GltfWarnings warnings) {
     Diagnostics* meshWarnings = warnings == GltfWarnings::Materials ? nullptr : diagnostics;
-    const LoadedGltf loaded = readGltfFile(path, meshWarnings);
+    const LoadedGltf loaded = readGltfBytes(bytes, path, meshWarnings);
     const GltfReader reader(loaded.model, path.string());
     GltfModel out;
     GltfMaterials materials = gltfMaterials(loaded.model, path, warnings == GltfWarnings::Mesh ? nullptr : diagnostics);

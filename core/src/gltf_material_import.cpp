@@ -25,20 +25,23 @@ glm::vec3 colour(const tinygltf::Value& object, const char* key, glm::vec3 fallb
     return c;
 }
 
-// What the conversion leaves out, counted per feature, said once for the file.
+// What the conversion leaves out: per feature, the materials that have it, said once for the file.
 class LeftOut {
 public:
-    void add(const std::string& feature) { ++count_[feature]; }
+    void startMaterial(std::size_t index) { material_ = index; }
+    void add(const std::string& feature) { materials_[feature].insert(material_); }
     void report(const std::string& file, Diagnostics* diagnostics) const {
-        if (!diagnostics || count_.empty()) return;
+        if (!diagnostics || materials_.empty()) return;
         std::string list;
-        for (const auto& [feature, n] : count_)
-            list += (list.empty() ? "" : ", ") + feature + " (" + std::to_string(n) + (n == 1 ? " material)" : " materials)");
+        for (const auto& [feature, which] : materials_)
+            list += (list.empty() ? "" : ", ") + feature + " (" + std::to_string(which.size()) +
+                    (which.size() == 1 ? " material)" : " materials)");
         diagnostics->warn(located(file, "no Phong meaning, left out: " + list));
     }
 
 private:
-    std::map<std::string, int> count_;
+    std::size_t material_ = 0;
+    std::map<std::string, std::set<std::size_t>> materials_;
 };
 
 class MapReader {
@@ -203,6 +206,7 @@ GltfMaterials gltfMaterials(const tinygltf::Model& model, const std::filesystem:
             continue;
         }
         out.idOfIndex.push_back(id);
+        leftOut.startMaterial(i);
         out.byId.emplace(id, convert(source, name, maps, leftOut));
     }
     leftOut.report(path.string(), diagnostics);

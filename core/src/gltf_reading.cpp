@@ -133,8 +133,11 @@ std::string readGltfEmbeddedImage(const GltfImageReference& image) {
 }
 
 LoadedGltf readGltfFile(const std::filesystem::path& path, Diagnostics* diagnostics, int wantedImage) {
+    return readGltfBytes(readInputFile(path, InputKind::Gltf), path, diagnostics, wantedImage);
+}
+
+LoadedGltf readGltfBytes(const std::string& bytes, const std::filesystem::path& path, Diagnostics* diagnostics, int wantedImage) {
     const std::string file = path.string();
-    const std::string bytes = readInputFile(path, InputKind::Gltf);
     const bool binary = lowerExtension(path) == ".glb";
     checkImageBufferViews(jsonTextOf(bytes, binary, file), file);
 

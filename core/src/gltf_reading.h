@@ -21,6 +21,9 @@ struct LoadedGltf {
 // is held inside the file, comes back in `embeddedImage`. InputError naming the file and
 // tinygltf's message; a required extension this program does not read is refused.
 LoadedGltf readGltfFile(const std::filesystem::path& path, Diagnostics* diagnostics, int wantedImage = -1);
+// The same for the file's bytes already read (`path` names it and locates its buffers).
+LoadedGltf readGltfBytes(const std::string& bytes, const std::filesystem::path& path, Diagnostics* diagnostics,
+                         int wantedImage = -1);
 
 struct GltfMaterials {
     MaterialMap byId;

@@ -189,7 +189,7 @@ TEST(GltfImport, MaterialsWithTheirMapsTransformsAndWhatHasNoPhongMeaningSaidOnc
     }
     GltfBuilder g;
     g.doc["images"] = Json::array({{{"uri", "tex%20image.png"}}});
-    g.doc["samplers"] = Json::array({{{"wrapS", 33071}, {"wrapT", 33071}}});
+    g.doc["samplers"] = Json::array({{{"wrapS", 33071}, {"wrapT", 33648}}}); // clamped in s, mirrored in t
     g.doc["textures"] = Json::array({{{"source", 0}, {"sampler", 0}}});
     g.doc["extensionsUsed"] = {"KHR_texture_transform", "KHR_materials_specular"};
     g.doc["materials"] = Json::array({
@@ -198,9 +198,11 @@ TEST(GltfImport, MaterialsWithTheirMapsTransformsAndWhatHasNoPhongMeaningSaidOnc
           {{"baseColorTexture",
             {{"index", 0}, {"extensions", {{"KHR_texture_transform", {{"offset", {0.25, 0.5}}, {"scale", {0.5, 0.25}}}}}}}},
            {"metallicFactor", 0.0}}},
+         {"normalTexture", {{"index", 0}}},
          {"occlusionTexture", {{"index", 0}}}},
         {{"name", "rough"},
          {"occlusionTexture", {{"index", 0}}},
+         {"emissiveTexture", {{"index", 0}}},
          {"emissiveFactor", {1, 0, 0}},
          {"extensions", {{"KHR_materials_specular", {{"specularColorTexture", {{"index", 0}}}}}}}},
     });
@@ -243,7 +245,10 @@ TEST(GltfImport, MaterialsWithTheirMapsTransformsAndWhatHasNoPhongMeaningSaidOnc
     }
     // Each feature with no Phong meaning named once, with how many materials have it.
     const std::string warnings = allWarnings(d);
-    EXPECT_NE(warnings.find("no Phong meaning, left out: emissiveFactor (1 material), occlusionTexture (2 materials)"),
+    // The mirrored sampler is used by three maps of two materials: counted by material.
+    EXPECT_NE(warnings.find("no Phong meaning, left out: MIRRORED_REPEAT wrapping (2 materials), different wrapping in s "
+                            "and t (2 materials), emissiveFactor (1 material), emissiveTexture (1 material), "
+                            "occlusionTexture (2 materials)"),
               std::string::npos)
         << warnings;
     EXPECT_EQ(d.warnings.size(), 1u) << warnings;

@@ -53,6 +53,10 @@ struct GltfModel {
 // each read the file, and each says its own once.
 enum class GltfWarnings { All, Mesh, Materials };
 GltfModel loadGltf(const std::filesystem::path& path, Diagnostics* diagnostics = nullptr, GltfWarnings warnings = GltfWarnings::All);
+// The same for the file's bytes in memory; `path` names it in messages, says by its extension
+// whether it is a GLB, and locates its buffers and images.
+GltfModel parseGltf(const std::string& bytes, const std::filesystem::path& path, Diagnostics* diagnostics = nullptr,
+                    GltfWarnings warnings = GltfWarnings::All);
 
 // What export writes: the JSON text, and the binary buffer (vertices, indices, for .glb also the
 // images) that the .bin file or the GLB's second chunk holds.
