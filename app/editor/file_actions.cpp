@@ -50,7 +50,7 @@ std::optional<std::size_t> loadFramed(EditorContext& c, const ModelSource& model
     load.apply(next);
     std::vector<std::unique_ptr<Command>> edits;
     edits.push_back(load.clone());
-    frameScene(next, mesh, c.viewportAspect);
+    frameScene(next, mesh, c.viewportAspect, ownLights ? LightsFollow::No : LightsFollow::Yes);
     edits.push_back(std::make_unique<SetPropertyCommand>("camera", toJson(next.camera)));
     for (const Light& light : next.lights)
         if (!ownLights) edits.push_back(std::make_unique<SetPropertyCommand>(lightPath(light.id, "position"), toJson(light.position)));

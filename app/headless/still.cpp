@@ -88,10 +88,13 @@ Scene stillScene(const StillOptions& options, MeshCache& meshes, Diagnostics& di
     // The editor's new scene, so that a still and the window's File > New show the same thing.
     Scene scene = starterScene();
     if (options.session) scene = options.sessionFinal ? finalSceneOf(*options.session, diagnostics) : loadSession(*options.session, &diagnostics).scene;
+    bool modelBroughtLights = false; // a glTF file's lights stay where it put them
     if (options.model) {
         // The model with its materials, as opening it in the editor gives.
         const ModelSource model{Primitive::Sphere, std::filesystem::absolute(*options.model).lexically_normal().string()};
-        LoadModelCommand(model, modelMaterials(model, &diagnostics), ModelMaterials::Fresh, modelLights(model)).apply(scene);
+        std::vector<Light> lights = modelLights(model);
+        modelBroughtLights = !lights.empty();
+        LoadModelCommand(model, modelMaterials(model, &diagnostics), ModelMaterials::Fresh, std::move(lights)).apply(scene);
     } else if (!options.session) {
         const auto primitive = primitiveFromString(options.primitive);
         if (!primitive) throw InputError("--primitive: \"" + options.primitive + "\" is not one of sphere, cube, plane, torus");
@@ -104,7 +107,8 @@ Scene stillScene(const StillOptions& options, MeshCache& meshes, Diagnostics& di
     if (options.camera) {
         scene.camera = cameraFromOption(*options.camera, scene, *mesh, aspect);
     } else if (!options.session) {
-        frameScene(scene, *mesh, aspect); // as opening the model in the editor frames it
+        // As opening the model in the editor frames it.
+        frameScene(scene, *mesh, aspect, modelBroughtLights ? LightsFollow::No : LightsFollow::Yes);
     }
     return scene;
 }

@@ -100,10 +100,10 @@ void moveLightsWithView(std::vector<Light>& lights, const Camera& from, const Ca
     }
 }
 
-void frameScene(Scene& scene, const MeshData& mesh, float aspect) {
+void frameScene(Scene& scene, const MeshData& mesh, float aspect, LightsFollow lights) {
     const Camera before = scene.camera;
     scene.camera = framingCamera(scene, mesh, showingDirection(scene, mesh), aspect);
-    moveLightsWithView(scene.lights, before, scene.camera);
+    if (lights == LightsFollow::Yes) moveLightsWithView(scene.lights, before, scene.camera);
 }
 
 } // namespace phong

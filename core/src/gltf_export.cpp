@@ -187,11 +187,16 @@ Json materialJson(const std::string& id, const Material& m, Writer& writer) {
                    {{"KHR_materials_specular",
                      {{"specularFactor", clean(pbr.specular)}, {"specularColorFactor", vec(pbr.specularColor)}}}}}};
     writer.used("KHR_materials_specular");
+    // The material's own values, which this program's import prefers: equation (7)'s terms come
+    // back exactly, the ambient ones included, while other readers use the PBR values above.
+    material["extras"]["phong"] = Json{{"Oa", vec(m.Oa)}, {"Od", vec(m.Od)}, {"Os", vec(m.Os)}, {"ka", m.ka},
+                                       {"kd", m.kd},       {"ks", m.ks},       {"n", m.n},         {"d", m.d}};
     if (pbr.blended) material["alphaMode"] = "BLEND";
     // Parts are drawn from both sides here.
     material["doubleSided"] = true;
     if (glm::any(glm::greaterThan(glm::abs(m.ka * m.Oa - m.kd * m.Od), glm::vec3(1e-4f))))
-        writer.note("material " + quote(id) + ": ambient ka Oa left out (glTF has no ambient term; the ambient light sees kd Od)");
+        writer.note("material " + quote(id) + ": ambient ka Oa kept only in extras.phong (glTF has no ambient term; other "
+                                              "programs' ambient light sees the base colour)");
     const std::string where = "material " + quote(id);
     for (const MapSlotInfo& slot : kMapSlots) {
         const std::optional<TextureMap>& map = m.maps[slot.slot];
@@ -320,7 +325,10 @@ GltfExport exportGltf(const Scene& scene, const MeshData& mesh, GltfContainer co
                {"type", light.kind == LightKind::Directional ? "directional" : light.kind == LightKind::Spot ? "spot" : "point"},
                {"color", vec(strength > 0.0f ? light.ld / strength : glm::vec3(1.0f))},
                {"intensity", clean(strength)}};
-        if (light.ls != light.ld) writer.note("light " + quote(light.id) + ": its specular colour ls left out (glTF lights have one colour, ld's)");
+        // ld and ls as they are, for this program's import (other readers see one colour, ld's).
+        l["extras"]["phong"] = Json{{"ld", vec(light.ld)}, {"ls", vec(light.ls)}};
+        if (light.ls != light.ld)
+            writer.note("light " + quote(light.id) + ": its specular colour ls kept only in extras.phong (glTF lights have one colour, ld's)");
         if (light.kind == LightKind::Spot) {
             const float outer = std::clamp(glm::radians(std::max(light.outerDeg, light.innerDeg)), 1e-3f, glm::half_pi<float>());
             const float inner = std::clamp(glm::radians(light.innerDeg), 0.0f, outer * 0.999f);

@@ -253,10 +253,13 @@ public:
         // KHR_lights_punctual's intensities are photometric (candela, lux) and want an exposure
         // this editor has no place for: the lights keep their colours and relative strengths,
         // the brightest made 1.
+        // Lights this program wrote carry their own ld and ls (extras.phong) and keep them.
         float brightest = 0.0f;
-        for (const Light& l : out_.lights) brightest = std::max({brightest, l.ld.r, l.ld.g, l.ld.b});
+        for (std::size_t i = 0; i < out_.lights.size(); ++i)
+            if (!ownIntensities_[i]) brightest = std::max({brightest, out_.lights[i].ld.r, out_.lights[i].ld.g, out_.lights[i].ld.b});
         if (brightest > 0.0f && std::isfinite(brightest))
-            for (Light& l : out_.lights) l.ld = l.ls = l.ld / brightest;
+            for (std::size_t i = 0; i < out_.lights.size(); ++i)
+                if (!ownIntensities_[i]) out_.lights[i].ld = out_.lights[i].ls = out_.lights[i].ld / brightest;
     }
 
 private:
@@ -370,12 +373,36 @@ private:
             colour = glm::vec3(static_cast<float>(l.color[0]), static_cast<float>(l.color[1]), static_cast<float>(l.color[2]));
         // Scaled in finish(), so the brightest light is 1.
         light.ld = light.ls = glm::max(colour * static_cast<float>(l.intensity), 0.0f);
+        bool own = false;
+        if (l.extras.IsObject() && l.extras.Has("phong")) {
+            const tinygltf::Value& p = l.extras.Get("phong");
+            const auto rgb = [&](const char* key, glm::vec3& into) {
+                if (!p.Has(key) || !p.Get(key).IsArray() || p.Get(key).ArrayLen() != 3) return false;
+                glm::vec3 c;
+                for (int i = 0; i < 3; ++i) {
+                    if (!p.Get(key).Get(i).IsNumber()) return false;
+                    c[i] = static_cast<float>(p.Get(key).Get(i).GetNumberAsDouble());
+                }
+                if (!std::isfinite(c.r + c.g + c.b)) return false;
+                into = glm::max(c, 0.0f);
+                return true;
+            };
+            glm::vec3 ld, ls;
+            if (rgb("ld", ld) && rgb("ls", ls)) {
+                light.ld = ld;
+                light.ls = ls;
+                own = true;
+            }
+        }
         if (light.kind == LightKind::Spot) {
             light.innerDeg = static_cast<float>(glm::degrees(l.spot.innerConeAngle));
             light.outerDeg = static_cast<float>(glm::degrees(l.spot.outerConeAngle));
         }
         if (!isValidLightId(light.id)) light.id = out_.lights.empty() ? "light" : "light" + std::to_string(out_.lights.size() + 1);
-        if (out_.lights.size() < static_cast<std::size_t>(kMaxLights)) out_.lights.push_back(light);
+        if (out_.lights.size() < static_cast<std::size_t>(kMaxLights)) {
+            out_.lights.push_back(light);
+            ownIntensities_.push_back(own);
+        }
     }
 
     const GltfReader& reader_;
@@ -383,6 +410,7 @@ private:
     const std::vector<std::string>& materialIds_;
     std::set<int> visited_;
     std::set<std::string> partNames_;
+    std::vector<bool> ownIntensities_; // per light: its ld and ls came from extras.phong
     bool anyTexCoords_ = false;
 };
 

@@ -4,6 +4,7 @@
 #include "phong/core/gltf.h"
 #include "phong/core/gltf_materials.h"
 
+#include <algorithm>
 #include <map>
 #include <set>
 
@@ -123,6 +124,27 @@ int textureIndexIn(const tinygltf::Value& object, const char* key, int* texCoord
     return static_cast<int>(number(info, "index", -1.0f));
 }
 
+// This program's export keeps each material's own values in extras.phong (docs/file-formats.md,
+// "glTF export"); where they are there, whole and in range, they replace the conversion's.
+void applyPhongExtras(const tinygltf::Value& extras, Material& m) {
+    if (!extras.IsObject() || !extras.Has("phong")) return;
+    const tinygltf::Value& p = extras.Get("phong");
+    for (const char* key : {"Oa", "Od", "Os"})
+        if (!p.Has(key) || !p.Get(key).IsArray() || p.Get(key).ArrayLen() != 3) return;
+    for (const char* key : {"ka", "kd", "ks", "n", "d"})
+        if (!p.Has(key) || !p.Get(key).IsNumber()) return;
+    const auto unitColour = [&](const char* key) { return glm::clamp(colour(p, key, glm::vec3(1.0f)), 0.0f, 1.0f); };
+    const auto unit = [&](const char* key) { return std::clamp(number(p, key, 0.0f), 0.0f, 1.0f); };
+    m.Oa = unitColour("Oa");
+    m.Od = unitColour("Od");
+    m.Os = unitColour("Os");
+    m.ka = unit("ka");
+    m.kd = unit("kd");
+    m.ks = unit("ks");
+    m.d = unit("d");
+    m.n = std::clamp(number(p, "n", 32.0f), kShininessMin, kShininessMax);
+}
+
 Material convert(const tinygltf::Material& source, std::string name, MapReader& maps, LeftOut& leftOut) {
     const tinygltf::PbrMetallicRoughness& pbr = source.pbrMetallicRoughness;
     PbrMaterial in;
@@ -171,6 +193,7 @@ Material convert(const tinygltf::Material& source, std::string name, MapReader& 
         }
     }
     Material m = phongFromPbr(in, std::move(name));
+    applyPhongExtras(source.extras, m);
     m.maps[MapSlot::Diffuse] = diffuseMap;
     m.maps[MapSlot::Specular] = specularMap;
     if (source.normalTexture.index >= 0) {

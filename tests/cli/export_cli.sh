@@ -179,6 +179,19 @@ JSON
     [ "$(grep -c '"diffuse_ratio":0.3183' diff.txt)" = 4 ] || fail "three's diffuse is not 1/pi of equation (7)'s:\n$(cat diff.txt)"
     grep -q '"material":"Gold","diffuse_ratio":0.3183,"specular_peak_ratio":1.712' diff.txt || fail "Gold's figures changed:\n$(cat diff.txt)"
     ;;
+  an_exported_scene_renders_as_the_scene_did)
+    # Where export meets --render: the model exported and opened again draws the image it drew
+    # (materials, ambient terms, lights and their places come back; only float rounding differs).
+    command -v compare >/dev/null || { echo "skipped: needs ImageMagick's compare"; exit 77; }
+    cp "$tests/fixtures/obj/three_materials.obj" "$tests/fixtures/obj/three_materials.mtl" .
+    run 0 --headless --render --model three_materials.obj --size 160x120 --out before.png
+    for f in again.glb again.gltf again.obj; do
+      run 0 --headless --export "$f" --model three_materials.obj
+      run 0 --headless --render --model "$f" --size 160x120 --out "$f.png"
+      differ=$(compare -metric AE -fuzz 1% before.png "$f.png" diff.png 2>&1) || true
+      [ "${differ%% *}" -le 10 ] || fail "$f draws $differ pixels (of 19200) more than 1% off the scene it was exported from"
+    done
+    ;;
   *) fail "no such case" ;;
 esac
 echo "ok $case_name"

@@ -413,7 +413,14 @@ TEST(GltfRoundTrip, ImportExportImportGivesTheSameModelMaterialsAndLights) {
                                   {{"translation", {0, 3, 0}}, {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}}});
     g.write(dir / "first.gltf");
 
-    const Scene first = sceneOf(dir / "first.gltf");
+    Scene first = sceneOf(dir / "first.gltf");
+    // An ambient term unlike the diffuse one, which glTF has no place for: it travels in
+    // extras.phong, which import prefers.
+    first.materials.at("metal").Oa = {0.1f, 0.2f, 0.9f};
+    first.materials.at("metal").ka = 0.3f;
+    // And a light's own diffuse and specular colours, which glTF's one colour cannot hold.
+    first.lights[0].ld = {0.3f, 0.2f, 0.1f};
+    first.lights[0].ls = {0.9f, 0.9f, 0.9f};
     const MeshData mesh = loadModelMesh(first.model);
     for (const char* name : {"again.gltf", "again.glb"}) {
         SCOPED_TRACE(name);
@@ -448,7 +455,37 @@ TEST(GltfRoundTrip, ImportExportImportGivesTheSameModelMaterialsAndLights) {
         expectNear(again.lights[0].position, first.lights[0].position, 1e-5f, "light");
         expectNear(again.lights[0].direction, first.lights[0].direction, 1e-5f, "light direction");
         expectNear(again.lights[0].ld, first.lights[0].ld, 1e-6f, "light colour");
+        expectNear(again.lights[0].ls, first.lights[0].ls, 1e-6f, "light specular colour");
     }
+}
+
+TEST(GltfImport, ExtrasPhongReplacesTheConversionOnlyWhenWholeAndIsClampedIntoRange) {
+    TempDir dir;
+    GltfBuilder g;
+    g.doc["materials"] = Json::array({
+        {{"name", "whole"},
+         {"extras", {{"phong", {{"Oa", {0.1, 0.2, 0.3}}, {"Od", {0.4, 0.5, 0.6}}, {"Os", {2, 1, 1}}, {"ka", 0.25}, {"kd", 0.5},
+                                {"ks", -1}, {"n", 1e9}, {"d", 0.75}}}}}},
+        {{"name", "partial"}, {"extras", {{"phong", {{"Oa", {0.1, 0.2, 0.3}}, {"ka", 0.25}}}}}},
+    });
+    Json a = g.primitive(kTriangle, {0, 1, 2});
+    a["material"] = 0;
+    Json b = g.primitive(kTriangle, {0, 1, 2});
+    b["material"] = 1;
+    g.doc["meshes"] = Json::array({{{"primitives", {a, b}}}});
+    g.doc["nodes"] = Json::array({{{"mesh", 0}}});
+    g.write(dir / "extras.gltf");
+    const GltfModel model = loadGltf(dir / "extras.gltf");
+    const Material& whole = model.materials.at("whole");
+    EXPECT_EQ(whole.Oa, glm::vec3(0.1f, 0.2f, 0.3f));
+    EXPECT_EQ(whole.Os, glm::vec3(1.0f));
+    EXPECT_EQ(whole.ka, 0.25f);
+    EXPECT_EQ(whole.ks, 0.0f);
+    EXPECT_EQ(whole.n, kShininessMax);
+    EXPECT_EQ(whole.d, 0.75f);
+    // Half an extras block is not trusted: the conversion of the (default) PBR values stands.
+    const Material& partial = model.materials.at("partial");
+    EXPECT_EQ(partial, phongFromPbr(PbrMaterial{}, "partial"));
 }
 
 TEST(ObjExport, TheExportedObjAndMtlReadBackWithTheSameMaterialsPartsAndTriangles) {

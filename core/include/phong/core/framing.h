@@ -57,8 +57,10 @@ glm::vec3 showingDirection(const Scene& scene, const MeshData& mesh);
 void moveLightsWithView(std::vector<Light>& lights, const Camera& from, const Camera& to);
 
 // What opening a model, File > New and --render do to a scene for its model: the camera frames
-// the model from showingDirection() at `aspect`, and the lights move with the view. One function,
-// so a still made headless and the window show the same scene.
-void frameScene(Scene& scene, const MeshData& mesh, float aspect);
+// the model from showingDirection() at `aspect`, and the lights move with the view, unless they
+// came with the model (a glTF file's, placed by it: LightsFollow::No). One function, so a still
+// made headless and the window show the same scene.
+enum class LightsFollow { Yes, No };
+void frameScene(Scene& scene, const MeshData& mesh, float aspect, LightsFollow lights = LightsFollow::Yes);
 
 } // namespace phong
