@@ -6,7 +6,8 @@
 // Slots, in kMapSlots order: 0 Ka, 1 Kd, 2 Ks, 3 Ns, 4 d, 5 bump, 6 norm. Colour maps are sRGB
 // textures (the GL decodes each texel to linear before filtering); scalar maps are linear, their
 // channel picked by uMapChannel (-imfchan: the weights of r, g, b, a). Per slot: uMapTransform =
-// (-s u v, -o u v), uMapRange = (-mm base, gain), for bump (0, -bm gain) and for norm (0, -bm).
+// (-s u v, -o u v), uMapRotation = (cos, sin) of the rotation between them (glTF's texture
+// rotation; (1, 0) for none), uMapRange = (-mm base, gain), for bump (0, -bm gain) and for norm (0, -bm).
 // A slot whose bit is clear in uMapMask reads as 1 (bump and norm: the normal is left alone).
 
 uniform sampler2D uMapKa;
@@ -18,6 +19,7 @@ uniform sampler2D uMapBump;
 uniform sampler2D uMapNorm;
 uniform int uMapMask;
 uniform vec4 uMapTransform[7];
+uniform vec2 uMapRotation[7];
 uniform vec4 uMapChannel[7];
 uniform vec2 uMapRange[7];
 
@@ -31,7 +33,19 @@ struct MapSamples {
 
 bool hasMap(int slot) { return (uMapMask & (1 << slot)) != 0; }
 
-vec2 mapCoordinates(int slot, vec2 uv) { return uv * uMapTransform[slot].xy + uMapTransform[slot].zw; }
+vec2 mapCoordinates(int slot, vec2 uv) {
+    vec2 s = uv * uMapTransform[slot].xy;
+    vec2 r = uMapRotation[slot];
+    return vec2(r.x * s.x - r.y * s.y, r.y * s.x + r.x * s.y) + uMapTransform[slot].zw;
+}
+
+// A rotated image's s and t axes in the frame (T, B): turned by minus its rotation.
+void mapAxes(int slot, inout vec3 T, inout vec3 B) {
+    vec2 r = vec2(uMapRotation[slot].x, -uMapRotation[slot].y);
+    vec3 t = r.x * T + r.y * B;
+    B = -r.y * T + r.x * B;
+    T = t;
+}
 
 vec3 colourMap(sampler2D map, int slot, vec2 uv) {
     if (!hasMap(slot)) return vec3(1.0);
@@ -92,13 +106,16 @@ vec3 perturbedNormal(vec3 N, vec4 tangent, vec2 uv) {
     vec3 T = tangent.xyz;
     if (hasMap(6)) {
         vec3 B = tangent.w * cross(N, T);
+        vec3 Ts = T;
+        mapAxes(6, Ts, B);
         vec3 v = texture(uMapNorm, mapCoordinates(6, uv)).rgb * 2.0 - 1.0;
-        N = uMapRange[6].y * (v.x * T + v.y * B) + v.z * N;
+        N = uMapRange[6].y * (v.x * Ts + v.y * B) + v.z * N;
     }
     N = normalize(N);
     if (hasMap(5)) {
         T = normalize(T - N * dot(N, T));
         vec3 B = tangent.w * cross(N, T);
+        mapAxes(5, T, B);
         vec2 st = mapCoordinates(5, uv);
         vec2 texel = 1.0 / vec2(textureSize(uMapBump, 0));
         float ds = 0.5 * (bumpHeight(st + vec2(texel.x, 0.0)) - bumpHeight(st - vec2(texel.x, 0.0)));

@@ -1,5 +1,8 @@
 #include "scene_textures.h"
 
+#include <cmath>
+#include <glm/trigonometric.hpp>
+
 #include "phong/core/normal_maps.h"
 
 #include <algorithm>
@@ -65,6 +68,7 @@ MapUniforms MapUniforms::of(GLuint program) {
     MapUniforms u;
     u.mask = glGetUniformLocation(program, "uMapMask");
     u.transform = glGetUniformLocation(program, "uMapTransform");
+    u.rotation = glGetUniformLocation(program, "uMapRotation");
     u.channel = glGetUniformLocation(program, "uMapChannel");
     u.range = glGetUniformLocation(program, "uMapRange");
     glUseProgram(program);
@@ -172,6 +176,8 @@ bool SceneTextures::update(const Scene& scene, const DrawnModel& model, bool wit
                                     : info.slot == MapSlot::Normal ? normalMaps.normal
                                     : m.maps[info.slot]            ? &*m.maps[info.slot]
                                                                    : nullptr;
+            b.rotation[slot * 2] = 1.0f; // no rotation, unless the map has one
+            b.rotation[slot * 2 + 1] = 0.0f;
             if (!map) continue;
             const GLuint texture = textureFor(id, info, *map);
             if (!texture) continue;
@@ -180,6 +186,8 @@ bool SceneTextures::update(const Scene& scene, const DrawnModel& model, bool wit
             b.mask |= 1 << slot;
             const float transform[4] = {map->scale.x, map->scale.y, map->offset.x, map->offset.y};
             std::copy(std::begin(transform), std::end(transform), b.transform.begin() + static_cast<std::ptrdiff_t>(slot * 4));
+            b.rotation[slot * 2] = std::cos(glm::radians(map->rotationDeg));
+            b.rotation[slot * 2 + 1] = std::sin(glm::radians(map->rotationDeg));
             const auto image = library_.get(map->path);
             const std::array<float, 4> weights = channelWeights(map->channel, image ? image->channels : 4);
             std::copy(weights.begin(), weights.end(), b.channel.begin() + static_cast<std::ptrdiff_t>(slot * 4));
@@ -205,6 +213,7 @@ void SceneTextures::bind(int materialIndex, const MapUniforms& u) const {
     glUniform1i(u.mask, b.mask);
     if (b.mask == 0) return;
     glUniform4fv(u.transform, static_cast<GLsizei>(kSampledMapSlots), b.transform.data());
+    glUniform2fv(u.rotation, static_cast<GLsizei>(kSampledMapSlots), b.rotation.data());
     glUniform4fv(u.channel, static_cast<GLsizei>(kSampledMapSlots), b.channel.data());
     glUniform2fv(u.range, static_cast<GLsizei>(kSampledMapSlots), b.range.data());
     for (std::size_t slot = 0; slot < kSampledMapSlots; ++slot) {

@@ -30,7 +30,7 @@ inline constexpr std::size_t kSampledMapSlots = 7; // every slot of kMapSlots: w
 
 // Where a program keeps texture_maps.glsl's uniforms (-1 where it has none).
 struct MapUniforms {
-    GLint mask = -1, transform = -1, channel = -1, range = -1;
+    GLint mask = -1, transform = -1, rotation = -1, channel = -1, range = -1;
     // Looks the uniforms up and points the map samplers at their units. Uses the program.
     static MapUniforms of(GLuint program);
 };
@@ -93,6 +93,7 @@ private:
         int mask = 0;
         std::array<float, kSampledMapSlots * 4> transform{}, channel{};
         std::array<float, kSampledMapSlots * 2> range{};
+        std::array<float, kSampledMapSlots * 2> rotation{}; // (cos, sin) per slot; (1, 0) for none
         bool blended = false;
     };
     // The texture of `map` for a colour or scalar slot; 0 (with a problem) when it cannot be had.

@@ -109,11 +109,14 @@ public:
     // A textureInfo for `map`, with KHR_texture_transform when it is scaled or offset.
     Json textureInfo(const TextureMap& map, int texture) {
         Json info{{"index", texture}};
-        if (map.scale != glm::vec2(1.0f) || map.offset != glm::vec2(0.0f)) {
+        if (map.scale != glm::vec2(1.0f) || map.offset != glm::vec2(0.0f) || map.rotationDeg != 0.0f) {
             // The inverse of import's conversion (v up here, down in glTF).
-            const glm::vec2 offset(map.offset.x, 1.0f - map.scale.y - map.offset.y);
+            const float rotation = glm::radians(map.rotationDeg);
+            const glm::vec2 offset(map.offset.x - std::sin(rotation) * map.scale.y,
+                                   1.0f - map.offset.y - std::cos(rotation) * map.scale.y);
             info["extensions"]["KHR_texture_transform"] = Json{{"offset", {clean(offset.x), clean(offset.y)}},
                                                                {"scale", {clean(map.scale.x), clean(map.scale.y)}}};
+            if (rotation != 0.0f) info["extensions"]["KHR_texture_transform"]["rotation"] = clean(rotation);
             used("KHR_texture_transform");
         }
         return info;

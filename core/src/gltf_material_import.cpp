@@ -5,6 +5,8 @@
 #include "phong/core/gltf_materials.h"
 
 #include <algorithm>
+#include <cmath>
+#include <glm/trigonometric.hpp>
 #include <map>
 #include <set>
 
@@ -71,6 +73,7 @@ public:
             if (sampler.wrapS != sampler.wrapT) leftOut_.add("different wrapping in s and t");
         }
         glm::vec2 offset(0.0f), scale(1.0f);
+        float rotation = 0.0f;
         if (const auto it = extensions.find("KHR_texture_transform"); it != extensions.end()) {
             const tinygltf::Value& t = it->second;
             if (t.Has("offset") && t.Get("offset").ArrayLen() == 2)
@@ -79,15 +82,19 @@ public:
             if (t.Has("scale") && t.Get("scale").ArrayLen() == 2)
                 scale = {static_cast<float>(t.Get("scale").Get(0).GetNumberAsDouble()),
                          static_cast<float>(t.Get("scale").Get(1).GetNumberAsDouble())};
-            if (number(t, "rotation", 0.0f) != 0.0f) leftOut_.add("KHR_texture_transform rotation");
+            rotation = number(t, "rotation", 0.0f);
             if (t.Has("texCoord")) texCoord = static_cast<int>(number(t, "texCoord", 0.0f));
         }
         if (texCoord != 0) leftOut_.add(slot + " on TEXCOORD_" + std::to_string(texCoord));
-        // glTF's transform maps (u, v) with v down the image to offset + scale (u, v); in this
-        // program's coordinates (v up, v' = 1 - v) that is the same scale and an offset of
-        // 1 - scale - offset in v.
+        // glTF's transform maps (u, v), v down the image, to offset + R scale (u, v) with
+        // R = (cos r, sin r; -sin r, cos r): the image turns counter-clockwise as the viewers and
+        // the TextureTransformTest sample have it (its green marker). In this program's
+        // coordinates (v up: v' = 1 - v) that is the same scale, a counter-clockwise rotation by r
+        // (mapCoordinates), and the offset (o.x + sin(r) s.y, 1 - o.y - cos(r) s.y): where
+        // glTF's (0, 0), this program's (0, 1), goes.
         map.scale = scale;
-        map.offset = {offset.x, 1.0f - scale.y - offset.y};
+        map.rotationDeg = glm::degrees(rotation);
+        map.offset = {offset.x + std::sin(rotation) * scale.y, 1.0f - offset.y - std::cos(rotation) * scale.y};
         return map;
     }
 

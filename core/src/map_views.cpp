@@ -29,7 +29,7 @@ glm::vec3 mapViewColour(DebugView view, OutputEncoding output, const Material& m
         if (*slot == MapSlot::Normal) return {0.5f, 0.5f, 1.0f};
         return info.colour ? encodeOutput(output, glm::vec3(1.0f)) : glm::vec3(1.0f);
     }
-    const glm::vec2 st = uv * map->scale + map->offset;
+    const glm::vec2 st = mapCoordinates(*map, uv);
     if (*slot == MapSlot::Bump) return sampleTexels(*image, *map, TexelRead::Scalar, st, filter);
     if (*slot == MapSlot::Normal) return sampleTexels(*image, *map, TexelRead::Rgb, st, filter);
     const glm::vec3 value = sampleMap(*image, *map, info.colour, uv, filter);

@@ -186,6 +186,7 @@ std::string mapStatement(const MapSlotInfo& info, const TextureMap& map, const s
     out.precision(9);
     out << info.key;
     if (map.offset != glm::vec2(0.0f)) out << " -o " << map.offset.x << ' ' << map.offset.y;
+    // MTL has no rotation (a glTF file's texture transform): the map is written without it.
     if (map.scale != glm::vec2(1.0f)) out << " -s " << map.scale.x << ' ' << map.scale.y;
     if (info.slot == MapSlot::Bump && map.bumpMultiplier != 1.0f) out << " -bm " << map.bumpMultiplier;
     if (map.clamp) out << " -clamp on";

@@ -41,17 +41,23 @@ glm::vec3 perturbedNormal(const Material& material, glm::vec3 N, glm::vec4 tange
     if (maps.normal) {
         if (const auto image = textures.get(maps.normal->path)) {
             const glm::vec3 B = tangent.w * glm::cross(N, T);
-            const glm::vec3 texel = sampleTexels(*image, *maps.normal, TexelRead::Rgb, uv * maps.normal->scale + maps.normal->offset, filter);
+            const glm::vec3 texel = sampleTexels(*image, *maps.normal, TexelRead::Rgb, mapCoordinates(*maps.normal, uv), filter);
             const glm::vec3 v = texel * 2.0f - 1.0f;
-            N = maps.normal->bumpMultiplier * (v.x * T + v.y * B) + v.z * N;
+            // A rotated image's x and y axes are turned in the surface's frame.
+            const glm::vec2 r = mapAxesRotation(*maps.normal);
+            const glm::vec3 Ts = r.x * T + r.y * B, Bs = -r.y * T + r.x * B;
+            N = maps.normal->bumpMultiplier * (v.x * Ts + v.y * Bs) + v.z * N;
         }
     }
     N = glm::normalize(N);
     if (maps.bump) {
         if (const auto image = textures.get(maps.bump->path)) {
             T = glm::normalize(T - N * glm::dot(N, T));
-            const glm::vec3 B = tangent.w * glm::cross(N, T);
-            const glm::vec2 st = uv * maps.bump->scale + maps.bump->offset;
+            const glm::vec2 r = mapAxesRotation(*maps.bump);
+            const glm::vec3 B0 = tangent.w * glm::cross(N, T);
+            const glm::vec3 B = -r.y * T + r.x * B0;
+            T = r.x * T + r.y * B0;
+            const glm::vec2 st = mapCoordinates(*maps.bump, uv);
             const glm::vec2 texel(1.0f / static_cast<float>(image->width), 1.0f / static_cast<float>(image->height));
             const auto height = [&](glm::vec2 at) { return sampleTexels(*image, *maps.bump, TexelRead::Scalar, at, filter).x; };
             const float ds = 0.5f * (height(st + glm::vec2(texel.x, 0.0f)) - height(st - glm::vec2(texel.x, 0.0f)));

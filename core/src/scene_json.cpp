@@ -44,6 +44,7 @@ Json toJson(const TextureMap& map) {
     Json j{{"file", toJsonText(map.path)}};
     if (map.offset != glm::vec2(0.0f)) j["offset"] = Json::array({map.offset.x, map.offset.y});
     if (map.scale != glm::vec2(1.0f)) j["scale"] = Json::array({map.scale.x, map.scale.y});
+    if (map.rotationDeg != 0.0f) j["rotate_deg"] = map.rotationDeg;
     if (map.clamp) j["clamp"] = true;
     if (map.channel != MapChannel::Default) j["imfchan"] = std::string(kMapChannelNames[static_cast<std::size_t>(map.channel)]);
     if (map.base != 0.0f || map.gain != 1.0f) j["mm"] = Json::array({map.base, map.gain});
@@ -65,11 +66,12 @@ TextureMap textureMapFromJson(const Json& value, const Place& place) {
     TextureMap map;
     const Json* file = &value;
     if (value.is_object()) {
-        warnUnknownKeys(value, {"file", "offset", "scale", "clamp", "imfchan", "mm", "bm"}, place);
+        warnUnknownKeys(value, {"file", "offset", "scale", "rotate_deg", "clamp", "imfchan", "mm", "bm"}, place);
         file = member(value, "file");
         if (!file) place.fail("needs \"file\"");
         if (const Json* v = member(value, "offset")) map.offset = readVec2(*v, place / "offset");
         if (const Json* v = member(value, "scale")) map.scale = readVec2(*v, place / "scale");
+        if (const Json* v = member(value, "rotate_deg")) map.rotationDeg = readNumber(*v, place / "rotate_deg");
         if (const Json* v = member(value, "clamp")) map.clamp = readBool(*v, place / "clamp");
         if (const Json* v = member(value, "imfchan")) {
             const std::string name = readString(*v, place / "imfchan");

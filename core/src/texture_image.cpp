@@ -9,6 +9,7 @@
 #include <cstring>
 #include <limits>
 #include <glm/common.hpp>
+#include <glm/trigonometric.hpp>
 #include <stb_image.h>
 
 namespace phong {
@@ -136,10 +137,22 @@ glm::vec3 sampleTexels(const TextureImage& image, const TextureMap& map, TexelRe
     return glm::mix(glm::mix(at(0, 0), at(1, 0), f.x), glm::mix(at(0, 1), at(1, 1), f.x), f.y);
 }
 
+glm::vec2 mapCoordinates(const TextureMap& map, glm::vec2 uv) {
+    const glm::vec2 scaled = uv * map.scale;
+    if (map.rotationDeg == 0.0f) return scaled + map.offset;
+    const float c = std::cos(glm::radians(map.rotationDeg)), s = std::sin(glm::radians(map.rotationDeg));
+    return glm::vec2(c * scaled.x - s * scaled.y, s * scaled.x + c * scaled.y) + map.offset;
+}
+
+glm::vec2 mapAxesRotation(const TextureMap& map) {
+    if (map.rotationDeg == 0.0f) return {1.0f, 0.0f};
+    return {std::cos(glm::radians(map.rotationDeg)), -std::sin(glm::radians(map.rotationDeg))};
+}
+
 glm::vec3 sampleMap(const TextureImage& image, const TextureMap& map, bool colour, glm::vec2 uv, TextureFilter filter) {
     if (image.width <= 0 || image.height <= 0) return glm::vec3(1.0f);
     return map.base + map.gain * sampleTexels(image, map, colour ? TexelRead::Colour : TexelRead::Scalar,
-                                              uv * map.scale + map.offset, filter);
+                                              mapCoordinates(map, uv), filter);
 }
 
 Material materialAt(const Material& material, glm::vec2 uv, TextureLibrary& textures, TextureFilter filter) {

@@ -61,6 +61,9 @@ ThreeExport materialToThreeJson(const Material& m) {
                             {"offset", {map->offset.x, map->offset.y}},
                             {"wrap", {wrap, wrap}},
                             {"flipY", false}});
+        if (map->rotationDeg != 0.0f)
+            out.notes.push_back(std::string(key) + ": its rotation left out (three turns a texture after its repeat, "
+                                                   "this program before its scale)");
         bool known = false;
         for (const Json& i : images) known = known || i["uuid"] == image;
         if (!known) images.push_back({{"uuid", image}, {"url", map->path}});

@@ -196,7 +196,7 @@ TEST(GltfImport, MaterialsWithTheirMapsTransformsAndWhatHasNoPhongMeaningSaidOnc
         {{"name", "Shifted Paint"},
          {"pbrMetallicRoughness",
           {{"baseColorTexture",
-            {{"index", 0}, {"extensions", {{"KHR_texture_transform", {{"offset", {0.25, 0.5}}, {"scale", {0.5, 0.25}}}}}}}},
+            {{"index", 0}, {"extensions", {{"KHR_texture_transform", {{"offset", {0.25, 0.5}}, {"scale", {0.5, 0.25}}, {"rotation", 0.3}}}}}}},
            {"metallicFactor", 0.0}}},
          {"normalTexture", {{"index", 0}}},
          {"occlusionTexture", {{"index", 0}}}},
@@ -227,19 +227,24 @@ TEST(GltfImport, MaterialsWithTheirMapsTransformsAndWhatHasNoPhongMeaningSaidOnc
     EXPECT_EQ(map.path, (std::filesystem::absolute(dir.path()) / "tex image.png").lexically_normal().string());
     EXPECT_TRUE(map.clamp);
     EXPECT_EQ(map.scale, glm::vec2(0.5f, 0.25f));
-    EXPECT_EQ(map.offset, glm::vec2(0.25f, 1.0f - 0.25f - 0.5f));
+    EXPECT_NEAR(map.rotationDeg, glm::degrees(0.3f), 1e-5f);
+    EXPECT_NEAR(map.offset.x, 0.25f + std::sin(0.3f) * 0.25f, 1e-6f);
+    EXPECT_NEAR(map.offset.y, 1.0f - 0.5f - std::cos(0.3f) * 0.25f, 1e-6f);
     ASSERT_TRUE(model.materials.at("rough").maps[MapSlot::Specular]);
 
     // What the renderer samples at each vertex is the texel glTF's rule picks: (u', v') =
-    // offset + scale (u, v), v' down the image.
+    // offset + R scale (u, v), v' down the image, R = (cos r, sin r; -sin r, cos r) (what the
+    // TextureTransformTest sample's markers call right).
     const TextureImage image = loadTextureImage(map.path);
     for (int i = 0; i < 3; ++i) {
         const glm::vec2 gltf(uvs[static_cast<std::size_t>(2 * i)], uvs[static_cast<std::size_t>(2 * i + 1)]);
-        const glm::vec2 picked = glm::vec2(0.25f, 0.5f) + glm::vec2(0.5f, 0.25f) * gltf;
+        const glm::vec2 scaled = glm::vec2(0.5f, 0.25f) * gltf;
+        const float c = std::cos(0.3f), s = std::sin(0.3f);
+        const glm::vec2 picked = glm::vec2(0.25f, 0.5f) + glm::vec2(c * scaled.x + s * scaled.y, -s * scaled.x + c * scaled.y);
         const int x = static_cast<int>(picked.x * 4), yFromTop = static_cast<int>(picked.y * 4);
         const Vertex& v = model.mesh.vertices[model.mesh.indices[static_cast<std::size_t>(i)]];
         // Read as data (not colour): the texel's red and green say which it is.
-        const glm::vec3 red = sampleTexels(image, map, TexelRead::Rgb, v.uv * map.scale + map.offset, TextureFilter::Nearest);
+        const glm::vec3 red = sampleTexels(image, map, TexelRead::Rgb, mapCoordinates(map, v.uv), TextureFilter::Nearest);
         EXPECT_NEAR(red.r * 255.0f, 40 + 60 * x, 0.5f) << "vertex " << i;
         EXPECT_NEAR(red.g * 255.0f, 40 + 60 * yFromTop, 0.5f) << "vertex " << i;
     }
@@ -374,7 +379,9 @@ void expectSameMaterial(const Material& a, const Material& b, const std::string&
         if (!a.maps[slot.slot]) continue;
         EXPECT_EQ(a.maps[slot.slot]->clamp, b.maps[slot.slot]->clamp) << id;
         EXPECT_NEAR(a.maps[slot.slot]->scale.y, b.maps[slot.slot]->scale.y, 1e-6f) << id;
-        EXPECT_NEAR(a.maps[slot.slot]->offset.y, b.maps[slot.slot]->offset.y, 1e-6f) << id;
+        EXPECT_NEAR(a.maps[slot.slot]->offset.x, b.maps[slot.slot]->offset.x, 1e-5f) << id;
+        EXPECT_NEAR(a.maps[slot.slot]->offset.y, b.maps[slot.slot]->offset.y, 1e-5f) << id;
+        EXPECT_NEAR(a.maps[slot.slot]->rotationDeg, b.maps[slot.slot]->rotationDeg, 1e-4f) << id;
     }
 }
 
@@ -400,7 +407,7 @@ TEST(GltfRoundTrip, ImportExportImportGivesTheSameModelMaterialsAndLights) {
           {{"baseColorFactor", {0.2, 0.3, 0.9, 0.4}},
            {"metallicFactor", 0.0},
            {"roughnessFactor", 0.05},
-           {"baseColorTexture", {{"index", 0}, {"extensions", {{"KHR_texture_transform", {{"scale", {3, 2}}, {"offset", {0.5, 0.1}}}}}}}}}},
+           {"baseColorTexture", {{"index", 0}, {"extensions", {{"KHR_texture_transform", {{"scale", {3, 2}}, {"offset", {0.5, 0.1}}, {"rotation", -0.7}}}}}}}}},
          {"extensions", {{"KHR_materials_specular", {{"specularFactor", 0.7}, {"specularColorFactor", {20, 10, 5}}}}}}},
     });
     Json a = g.primitive(kTriangle, {0, 1, 2}, 4, kTriangleNormals, {0, 0, 1, 0, 0, 1});

@@ -237,12 +237,15 @@ TEST_P(Textured, OffsetScaleClampAndRangeOptionsMatchTheReference) {
     TextureMap range = mapOf(kChecker);
     range.base = 0.2f;
     range.gain = 0.5f;
-    for (const TextureMap& map : {scaled, clamped, range}) {
+    TextureMap rotated = scaled; // glTF's KHR_texture_transform rotation, between -s and -o
+    rotated.rotationDeg = 30.0f;
+    for (const TextureMap& map : {scaled, clamped, range, rotated}) {
         Scene scene = planeScene();
         scene.material().maps[MapSlot::Diffuse] = map;
         int compared = 0;
         EXPECT_EQ(compare(scene, render(scene), kTolerance, &compared), "")
-            << "-s " << map.scale.x << " -o " << map.offset.x << (map.clamp ? " -clamp on" : "") << " -mm " << map.base;
+            << "-s " << map.scale.x << " -o " << map.offset.x << (map.clamp ? " -clamp on" : "") << " -mm " << map.base
+            << " rotated " << map.rotationDeg;
     }
     // Clamped and wrapped differ where the scaled coordinates leave [0,1].
     Scene a = planeScene(), b = planeScene();
@@ -394,6 +397,15 @@ TEST_P(Textured, ANormalMapGivesItsAnalyticNormal) {
                       [&](glm::vec2) { return glm::normalize(glm::vec3(0.5f * d.x, 0.5f * d.y, d.z)); }),
               "")
         << "norm -bm 0.5";
+    // A quarter turn of the image turns its x axis to the surface's -v: the tilt's x and y swap.
+    Scene turned = planeScene();
+    TextureMap quarter = mapOf("/test-made/tilt.png");
+    quarter.rotationDeg = 90.0f;
+    turned.material().maps[MapSlot::Normal] = quarter;
+    EXPECT_EQ(compare(turned, render(turned), kTolerance, &compared,
+                      [&](glm::vec2) { return glm::normalize(glm::vec3(d.y, -d.x, d.z)); }),
+              "")
+        << "norm turned a quarter";
     // A varying map (a different tilt in each texel, each within 45 degrees of +z) against the
     // core's rule, texel by texel.
     renderer->textures().put("/test-made/tilts.png", makeImage(4, 4, 3, [](int x, int y) {

@@ -47,6 +47,9 @@ struct TextureMap {
     std::string path;             // absolute, or as written where it could not be found
     glm::vec2 offset{0.0f, 0.0f}; // -o u v: added to the texture coordinates after the scale
     glm::vec2 scale{1.0f, 1.0f};  // -s u v
+    // Counter-clockwise, in degrees, between the scale and the offset (glTF's
+    // KHR_texture_transform rotation; MTL has none): st = R(rotation) (uv * scale) + offset.
+    float rotationDeg = 0.0f;
     float bumpMultiplier = 1.0f;  // -bm: bump only
     bool clamp = false;           // -clamp on: coordinates clamped to [0,1] instead of wrapping
     MapChannel channel = MapChannel::Default;
@@ -54,6 +57,12 @@ struct TextureMap {
 
     bool operator==(const TextureMap&) const = default;
 };
+
+// The coordinates `map` reads its image at for texture coordinates `uv`: -s, the rotation, -o.
+glm::vec2 mapCoordinates(const TextureMap& map, glm::vec2 uv);
+// The image's s and t axes in the surface's (u, v) frame: (cos, sin) of -rotation. Normal and
+// bump maps turn their tangent frame by it.
+glm::vec2 mapAxesRotation(const TextureMap& map);
 
 struct MaterialMaps {
     std::array<std::optional<TextureMap>, kMapSlotCount> slots{};
