@@ -113,8 +113,21 @@ JSON
     run 0 --headless --export lit.gltf --scene s.json
     run 0 --headless --export lit.glb --scene s.json
     run 0 --headless --export sphere.glb --primitive sphere --preset gold
-    node "$validator" parts.gltf parts.glb lit.gltf lit.glb sphere.glb >report.txt || fail "the validator found errors or warnings:\n$(cat report.txt)"
-    grep -c '"errors":0,"warnings":0' report.txt | grep -qx 5 || fail "not 5 clean reports:\n$(cat report.txt)"
+    exports=(parts.gltf parts.glb lit.gltf lit.glb sphere.glb)
+    # The Khronos samples beside the repository, where they are, each exported both ways.
+    samples="$tests/../../shared/models/gltf"
+    if [ -d "$samples" ]; then
+      for f in "$samples"/Box/glTF-Binary/Box.glb "$samples"/BoxTextured/glTF-Embedded/BoxTextured.gltf \
+               "$samples"/TextureTransformTest/glTF/TextureTransformTest.gltf "$samples"/SpecularTest/glTF-Binary/SpecularTest.glb; do
+        name=$(basename "${f%.*}")
+        run 0 --headless --export "sample_$name.glb" --model "$f"
+        run 0 --headless --export "sample_$name.gltf" --model "$f"
+        exports+=("sample_$name.glb" "sample_$name.gltf")
+      done
+    fi
+    node "$validator" "${exports[@]}" >report.txt || fail "the validator found errors or warnings:\n$(cat report.txt)"
+    [ "$(grep -c '"errors":0,"warnings":0' report.txt)" = "${#exports[@]}" ] ||
+      fail "not ${#exports[@]} clean reports:\n$(cat report.txt)"
     # The validator can fail: the same file without POSITION's bounds is an error.
     node -e "const f=require('fs');const d=JSON.parse(f.readFileSync('parts.gltf'));delete d.accessors[0].min;f.writeFileSync('broken.gltf',JSON.stringify(d))"
     if node "$validator" broken.gltf >broken.txt; then fail "the validator passed a file without POSITION's min:\n$(cat broken.txt)"; fi
