@@ -18,6 +18,7 @@ add_library(phong_core
   src/map_views.cpp
   src/material.cpp
   src/material_fit.cpp
+  src/measured_brdf.cpp
   src/mesh_cache.cpp
   src/model_file.cpp
   src/model_materials.cpp

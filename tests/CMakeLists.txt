@@ -4,7 +4,8 @@ add_library(phong_test_support STATIC support/test_paths.cpp)
 target_include_directories(phong_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phong_test_support PUBLIC
   PHONG_TEST_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
-  PHONG_SHARED_MODELS_DIR="${PROJECT_SOURCE_DIR}/../shared/models")
+  PHONG_SHARED_MODELS_DIR="${PROJECT_SOURCE_DIR}/../shared/models"
+  PHONG_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 target_link_libraries(phong_test_support PUBLIC GTest::gtest GTest::gtest_main PRIVATE phong::warnings)
 
 include(GoogleTest)
@@ -17,6 +18,7 @@ add_executable(core_tests
   core/material_fit_test.cpp
   core/input_output_test.cpp
   core/materials_test.cpp
+  core/measured_brdf_test.cpp
   core/mesh_test.cpp
   core/obj_reader_test.cpp
   core/preset_test.cpp
