@@ -75,6 +75,7 @@ public:
         const std::size_t element = static_cast<std::size_t>(componentBytes) * static_cast<std::size_t>(components);
         v.stride = bv.byteStride != 0 ? bv.byteStride : element;
         if (v.stride < element) fail(bvAt + "/byteStride", "is smaller than one element of accessor " + std::to_string(accessorIndex));
+        if (a.count > 1 && v.stride > bv.byteLength) fail(bvAt + "/byteStride", "is larger than the buffer view");
         // The last element ends at offset + stride (count - 1) + element; counts are capped first
         // so the product cannot overflow.
         if (a.count > bv.byteLength || a.byteOffset > bv.byteLength ||
