@@ -29,7 +29,7 @@ constexpr int kClampToEdge = 33071, kRepeat = 10497, kLinear = 9729, kLinearMipm
 
 Json vec(glm::vec3 v) { return Json::array({v.x, v.y, v.z}); }
 
-// A float written so it reads back exactly (nlohmann writes the shortest round-tripping text).
+// glTF's JSON holds finite numbers only (nlohmann writes the shortest text that reads back exactly).
 float clean(float v) { return std::isfinite(v) ? v : 0.0f; }
 
 class Writer {
