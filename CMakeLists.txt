@@ -21,12 +21,14 @@ if(PHONG_FUZZ)
   find_package(tinyobjloader REQUIRED)
   include(third_party/stb.cmake) # stb_image decodes texture maps in the core
   include(third_party/tinygltf.cmake) # tinygltf parses glTF models in the core
+  add_subdirectory(data)
   add_subdirectory(core)
   add_subdirectory(tests/fuzz)
   return()
 endif()
 
 include(third_party/dependencies.cmake) # imported targets, visible to every folder below
+add_subdirectory(data)
 add_subdirectory(core)
 add_subdirectory(shaders)
 add_subdirectory(app)

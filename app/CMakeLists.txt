@@ -29,6 +29,7 @@ add_library(phong_render STATIC
   render/pass_target.cpp
   render/phong_renderer.cpp
   render/shadow_pass.cpp
+  render/measured_textures.cpp
   render/pick_pass.cpp
   render/render_frame.cpp
   render/scene_textures.cpp
@@ -47,6 +48,7 @@ add_library(phong_headless STATIC
   headless/headless_gpu.cpp
   headless/replay.cpp
   headless/fit.cpp
+  headless/fit_measured.cpp
   headless/lobe_plot.cpp
   headless/option_checks.cpp
   headless/still.cpp

@@ -8,6 +8,7 @@
 #include "phong/core/diagnostics.h"
 #include "phong/core/input_file.h"
 #include "phong/core/light.h"
+#include "phong/core/measured_library.h"
 
 #include <CLI/CLI.hpp>
 #include <cmath>
@@ -23,6 +24,8 @@ struct CommandLine {
     std::string replay, out, size = "512x512", expect, model, primitive = "sphere", shaderDir, screenshot, camera, windowSize, frameLog,
         lightsRig;
     std::string inspect, compare, shading = "phong", reference, mask, sceneSession, material, exportMaterial, exportScene;
+    std::string fitMeasured, nganFits, measured;
+    bool listMeasured = false;
     bool render = false, bench = false, viewport = false, forward = false, shadows = false, quiet = false, markers = false, fresh = false;
     bool exportGlsl = false, lobe = false, normalizeEnergy = false, fit = false, sizeGiven = false, materialGiven = false, inspectGiven = false;
     std::vector<std::string> given; // the options on the command line, by name ("--split"), for the mode check
@@ -38,6 +41,8 @@ phong::RunMode modeOf(const CommandLine& c) {
     if (c.render) return RunMode::Render;
     if (c.lobe) return RunMode::Lobe;
     if (c.fit) return RunMode::Fit;
+    if (!c.fitMeasured.empty()) return RunMode::FitMeasured;
+    if (c.listMeasured) return RunMode::ListMeasured;
     if (!c.exportMaterial.empty()) return RunMode::ExportMaterial;
     if (!c.exportScene.empty()) return RunMode::ExportScene;
     return RunMode::Bench;
@@ -54,7 +59,9 @@ void warnAboutOptionsOfOtherModes(const CommandLine& c) {
 
 // Refuses an --out that is one of the run's own inputs (the same file by device and inode).
 bool outputOverwritesAnInput(const CommandLine& c) {
-    std::vector<std::filesystem::path> inputs{c.model, c.sceneSession, c.reference, c.mask, c.replay};
+    std::vector<std::filesystem::path> inputs{c.model, c.sceneSession, c.reference, c.mask, c.replay, c.nganFits};
+    for (const std::string& source : {c.fitMeasured, c.measured})
+        if (phong::isMerlFile(source)) inputs.push_back(source);
     for (const std::string& preset : c.presets) inputs.push_back(phong::presetOptionFile(preset));
     if (!c.compare.empty()) inputs.push_back(phong::presetOptionFile(c.compare));
     if (!c.lightsRig.empty()) inputs.push_back(c.lightsRig);
@@ -76,10 +83,10 @@ int headlessMain(const CommandLine& c, const phong::HeadlessCommon& common) {
     using namespace phong;
     const int modes =
         int(!c.replay.empty()) + int(c.render) + int(c.bench) + int(c.lobe) + int(c.fit) + int(!c.exportMaterial.empty()) +
-        int(!c.exportScene.empty());
+        int(!c.exportScene.empty()) + int(!c.fitMeasured.empty()) + int(c.listMeasured);
     if (modes != 1) {
         std::cerr << "phong-editor: --headless needs exactly one of --replay SESSION, --render, --bench, --lobe, --fit, "
-                     "--export-material FORMAT or --export OUT\n";
+                     "--fit-measured NAME, --list-measured, --export-material FORMAT or --export OUT\n";
         return exit_code::kBadInput;
     }
     if (c.materialGiven && c.material.empty()) {
@@ -136,6 +143,20 @@ int headlessMain(const CommandLine& c, const phong::HeadlessCommon& common) {
         o.outFile = c.out;
         return runFit(o, std::cout, std::cerr);
     }
+    if (!c.fitMeasured.empty()) {
+        const std::optional<ShadingModel> shading = shadingFromString(c.shading);
+        if (c.out.empty() || !shading || *shading == ShadingModel::Gouraud) {
+            std::cerr << "phong-editor: --fit-measured needs --out P.json and --shading phong or blinn-phong\n";
+            return exit_code::kBadInput;
+        }
+        FitMeasuredOptions o{c.fitMeasured, *shading, std::nullopt, c.out, c.quiet};
+        if (!c.nganFits.empty()) o.nganFits = c.nganFits;
+        return runFitMeasured(o, std::cout, std::cerr);
+    }
+    if (c.listMeasured) {
+        for (const std::string& name : shippedMeasuredNames()) std::cout << name << "\n";
+        return exit_code::kOk;
+    }
     if (c.lobe) {
         const std::optional<ShadingModel> shading = shadingFromString(c.shading);
         if (c.presets.size() != 1 || c.out.empty() || !shading) {
@@ -182,6 +203,7 @@ int headlessMain(const CommandLine& c, const phong::HeadlessCommon& common) {
             o.sessionFinal = true;
         }
         o.split = static_cast<float>(c.split);
+        if (!c.measured.empty()) o.measured = c.measured;
         return runStill(o, std::cout, std::cerr);
     }
     if (c.model.empty()) {
@@ -248,8 +270,15 @@ int run(int argc, char** argv) {
     app.add_option("--export", c.exportScene,
                    "Headless: write the scene --render would draw (--model, --scene or --primitive, --preset, --camera) as OUT.gltf "
                    "(with OUT.bin), OUT.glb or OUT.obj (with OUT.mtl)");
+    app.add_option("--fit-measured", c.fitMeasured,
+                   "Headless: fit a Phong or Blinn-Phong material (--shading) to a measured one (a name --list-measured gives, "
+                   "or a MERL .binary file) and write it to --out as a preset");
+    app.add_option("--measured", c.measured,
+                   "--render: every material drawn from this measured BRDF (a name --list-measured gives, or a MERL .binary file)");
+    app.add_option("--ngan", c.nganFits, "--fit-measured: Ngan et al.'s published fits (ngan_blinnphong.fit), to report their error too");
+    app.add_flag("--list-measured", c.listMeasured, "Headless: print the names of the 100 shipped measured materials");
     app.add_flag("--lobe", c.lobe, "Headless: write --preset's reflection lobe (--shading, --incidence) to --out .csv or .png");
-    app.add_option("--shading", c.shading, "--lobe: phong or blinn-phong")->capture_default_str();
+    app.add_option("--shading", c.shading, "--lobe, --fit-measured: phong or blinn-phong")->capture_default_str();
     app.add_option("--incidence", c.incidence, "--lobe: the light's angle from the normal, degrees")
         ->check(finiteNumber)
         ->capture_default_str();

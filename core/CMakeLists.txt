@@ -18,7 +18,12 @@ add_library(phong_core
   src/map_views.cpp
   src/material.cpp
   src/material_fit.cpp
+  src/fit_search.cpp
   src/measured_brdf.cpp
+  src/measured_fit.cpp
+  src/measured_library.cpp
+  src/measured_presets.cpp
+  src/ngan_fits.cpp
   src/mesh_cache.cpp
   src/model_file.cpp
   src/model_materials.cpp
@@ -53,5 +58,5 @@ add_library(phong::core ALIAS phong_core)
 target_include_directories(phong_core PUBLIC include PRIVATE src)
 target_link_libraries(phong_core
   PUBLIC glm::glm nlohmann_json::nlohmann_json
-  PRIVATE tinyobjloader::tinyobjloader third_party::tinygltf third_party::stb phong::warnings) # tinyobjloader reads MTL files, stb_image textures
+  PRIVATE tinyobjloader::tinyobjloader third_party::tinygltf third_party::stb phong::data phong::warnings) # tinyobjloader reads MTL files, stb_image textures, data/ the shipped networks
 target_compile_features(phong_core PUBLIC cxx_std_20)

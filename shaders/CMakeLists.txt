@@ -20,9 +20,10 @@ set(generated ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
 string(REPLACE ";" "|" shader_list "${PHONG_SHADER_FILES}") # a list survives the command line this way
 add_custom_command(
   OUTPUT ${generated}
-  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${generated} "-DINPUTS=${shader_list}"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
-  DEPENDS ${PHONG_SHADER_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${generated} "-DINPUTS=${shader_list}" -DBASE=${CMAKE_CURRENT_SOURCE_DIR}
+          -DHEADER=embedded_shaders.h -DNAMESPACE=phong::shaders -DTYPE=EmbeddedShader
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
+  DEPENDS ${PHONG_SHADER_FILES} ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
   COMMENT "Embedding GLSL shaders"
   VERBATIM)
 add_library(phong_shaders STATIC ${generated} embedded_shaders.h)

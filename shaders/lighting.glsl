@@ -8,7 +8,8 @@
 // the enabled lights, packed at the front of uLights, then dark ones), FOR_EACH_LIGHT (see phongTerms), MATERIAL_CAPACITY
 // (kMaxMaterials), one of
 // ATTENUATION_CONSTANT / ATTENUATION_DISTANCE (none: f = 1), BLINN_PHONG or GOURAUD, VIEW_*,
-// SRGB_OUTPUT, and SHADOWS (with SHADOW_LAYERS and SHADOWED_LIGHTS) when some light casts shadows.
+// SRGB_OUTPUT, SHADOWS (with SHADOW_LAYERS and SHADOWED_LIGHTS) when some light casts shadows, and
+// MEASURED when some material is drawn from a measured BRDF.
 
 // One light (app/render/scene_uniforms.h, LightStd140). Without GENERAL_LIGHTS every light is a
 // point light with the scene's attenuation and only positionEye.xyz, ld.rgb and ls.rgb are read.
@@ -32,7 +33,7 @@ struct Material {
     vec4 ambient;   // rgb: Oa, a: ka
     vec4 diffuse;   // rgb: Od, a: kd
     vec4 specular;  // rgb: Os, a: ks
-    vec4 shininess; // x: n, >= 1 so pow(0, n) is defined; y: d, the opacity
+    vec4 shininess; // x: n, >= 1 so pow(0, n) is defined; y: d, the opacity; z: the measured table, or -1
 };
 
 layout(std140) uniform Materials {
@@ -107,10 +108,10 @@ float attenuation(float d) {
 #endif
 }
 
-// One light's share of the two sums. Branch-free: a light behind the surface (L.N <= 0) is
-// masked out by `lit`, which a SIMD rasterizer runs faster than a branch. R.V is expanded as
-// 2 (N.L)(N.V) - L.V, so the reflected vector is never built.
-void addLight(Light light, vec3 P, vec3 N, vec3 V, float shininess, inout vec3 diffuseSum, inout vec3 specularSum) {
+// The factor f_l of one light at P (attenuation, spot cone and shadow; 0 where L.N <= 0), the
+// unit vector L toward it and L.N. Branch-free: a light behind the surface is masked out by
+// the factor, which a SIMD rasterizer runs faster than a branch.
+float lightFactor(Light light, vec3 P, vec3 N, out vec3 L, out float NdotL) {
 #ifdef GENERAL_LIGHTS
     // Point, spot (w 1) or directional (w 0: the vector toward the light, the same everywhere).
     vec3 toLight = light.positionEye.xyz - P * light.positionEye.w;
@@ -119,8 +120,8 @@ void addLight(Light light, vec3 P, vec3 N, vec3 V, float shininess, inout vec3 d
 #endif
     float squared = dot(toLight, toLight);
     float inverseD = inversesqrt(max(squared, 1e-30));
-    vec3 L = toLight * inverseD;
-    float NdotL = dot(N, L);
+    L = toLight * inverseD;
+    NdotL = dot(N, L);
 #ifdef GENERAL_LIGHTS
     float d = squared * inverseD;
     float spot = clamp(dot(-L, light.axis.xyz) * light.ld.a + light.ls.a, 0.0, 1.0);
@@ -132,6 +133,15 @@ void addLight(Light light, vec3 P, vec3 N, vec3 V, float shininess, inout vec3 d
 #ifdef SHADOWS
     lit *= shadowVisibility(light.axis.w, P, N, toLight);
 #endif
+    return lit;
+}
+
+// One light's share of the two sums. R.V is expanded as 2 (N.L)(N.V) - L.V, so the reflected
+// vector is never built.
+void addLight(Light light, vec3 P, vec3 N, vec3 V, float shininess, inout vec3 diffuseSum, inout vec3 specularSum) {
+    vec3 L;
+    float NdotL;
+    float lit = lightFactor(light, P, N, L, NdotL);
 #ifdef BLINN_PHONG
     float specularCos = dot(N, normalize(L + V));
 #else
@@ -140,6 +150,47 @@ void addLight(Light light, vec3 P, vec3 N, vec3 V, float shininess, inout vec3 d
     diffuseSum += (lit * NdotL) * light.ld.rgb;
     specularSum += (lit * pow(max(specularCos, 0.0), shininess)) * light.ls.rgb;
 }
+
+#ifdef MEASURED
+// The measured BRDFs (app/render/measured_textures.h): MERL tables of 180 x 90 x 90 texels
+// (phi_d, theta_d, theta_h), one after another along z.
+uniform sampler3D uMeasured;
+
+// The table's value for light L and viewer V about N, at MERL's bin: the same steps as the
+// reference's measuredBrdf (core/src/measured_brdf.cpp). Rusinkiewicz's angles in the frame
+// whose x axis is the half vector's direction across the surface (its azimuth 0), so only N is
+// needed: an isotropic BRDF does not depend on the tangent.
+vec3 measuredBrdf(vec3 N, vec3 L, vec3 V, float table) {
+    const float halfPi = 1.57079632679;
+    vec3 H = normalize(L + V);
+    float cosH = clamp(dot(N, H), -1.0, 1.0);
+    vec3 across = H - N * cosH;
+    float acrossLength = length(across);
+    vec3 T = acrossLength > 1e-6 ? across / acrossLength : normalize(cross(N, abs(N.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0)));
+    vec3 B = cross(N, T);
+    vec3 l = vec3(dot(L, T), dot(L, B), dot(L, N));
+    float sinH = sqrt(max(1.0 - cosH * cosH, 0.0));
+    // L turned by -theta_h about B: the difference vector.
+    vec3 d = vec3(l.x * cosH - l.z * sinH, l.y, l.x * sinH + l.z * cosH);
+    float thetaH = acos(cosH);
+    float thetaD = acos(clamp(d.z, -1.0, 1.0));
+    float phiD = atan(d.y, d.x);
+    if (phiD < 0.0) phiD += 2.0 * halfPi;
+    int h = clamp(int(sqrt(thetaH / halfPi) * 90.0), 0, 89);
+    int dBin = clamp(int(thetaD / halfPi * 90.0), 0, 89);
+    int p = clamp(int(phiD / (2.0 * halfPi) * 180.0), 0, 179);
+    return texelFetch(uMeasured, ivec3(p, dBin, h + 90 * int(table)), 0).rgb;
+}
+
+// One light's share for a measured material: f_l ld (L.N) f_m(L, V), all in the diffuse sum.
+void addMeasuredLight(Light light, vec3 P, vec3 N, vec3 V, float table, inout vec3 sum) {
+    vec3 L;
+    float NdotL;
+    float lit = lightFactor(light, P, N, L, NdotL);
+    if (lit > 0.0) sum += (lit * NdotL) * light.ld.rgb * measuredBrdf(N, L, V, table);
+}
+#define ADD_MEASURED_LIGHT(i) addMeasuredLight(uLights[i], P, N, V, table, sum);
+#endif
 
 // N: unit normal, already turned toward the viewer. FOR_EACH_LIGHT(F), prepended by the renderer,
 // expands to F(0) F(1) ... F(LIGHT_COUNT - 1) (up to 8 slots: every light is read at a constant
@@ -171,7 +222,22 @@ Terms termsOf(LightSums sums, Material m) {
     return t;
 }
 
+#ifdef MEASURED
+// A measured material (shininess.z: its table, >= 0): the ambient term as for Phong, the lights'
+// share through the measured BRDF, reported as diffuse (a measurement has no lobes to tell apart).
+Terms measuredTerms(vec3 P, vec3 N, Material m) {
+    vec3 V = normalize(-P);
+    float table = m.shininess.z;
+    vec3 sum = vec3(0.0);
+    FOR_EACH_LIGHT(ADD_MEASURED_LIGHT)
+    return Terms(m.ambient.a * m.ambient.rgb * uAmbient, sum, vec3(0.0));
+}
+#endif
+
 Terms phongTerms(vec3 P, vec3 N, Material m) {
+#ifdef MEASURED
+    if (m.shininess.z >= 0.0) return measuredTerms(P, N, m);
+#endif
     return termsOf(lightSums(P, N, m.shininess.x), m);
 }
 

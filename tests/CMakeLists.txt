@@ -5,6 +5,7 @@ target_include_directories(phong_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_compile_definitions(phong_test_support PUBLIC
   PHONG_TEST_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
   PHONG_SHARED_MODELS_DIR="${PROJECT_SOURCE_DIR}/../shared/models"
+  PHONG_SHARED_MEASURED_DIR="${PROJECT_SOURCE_DIR}/../shared/measured"
   PHONG_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 target_link_libraries(phong_test_support PUBLIC GTest::gtest GTest::gtest_main PRIVATE phong::warnings)
 
@@ -19,6 +20,7 @@ add_executable(core_tests
   core/input_output_test.cpp
   core/materials_test.cpp
   core/measured_brdf_test.cpp
+  core/measured_fit_test.cpp
   core/mesh_test.cpp
   core/obj_reader_test.cpp
   core/preset_test.cpp
@@ -138,6 +140,15 @@ foreach(case glsl_compiles_with_the_material_as_constants glsl_follows_the_scene
   add_test(NAME cli.export.${case}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/export_cli.sh ${case} $<TARGET_FILE:phong-editor> ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(cli.export.${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+endforeach()
+
+# Measured materials on the command line: --fit-measured, --list-measured, --render --measured
+# (tests/cli/measured_cli.sh), MERL files made at test time.
+foreach(case fit_measured_prints_its_figures_and_writes_a_preset fit_measured_options_and_bad_sources_are_refused
+    a_merl_file_made_here_is_fitted_as_a_lambertian list_measured_names_the_hundred render_measured_refuses_what_it_cannot_draw)
+  add_test(NAME cli.measured.${case}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/measured_cli.sh ${case} $<TARGET_FILE:phong-editor> ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(cli.measured.${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endforeach()
 
 # Benchmarks (not tests): tests/bench/*.sh run them.

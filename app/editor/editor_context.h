@@ -11,6 +11,7 @@
 #include "phong/core/document.h"
 #include "phong/core/inspection.h"
 #include "phong/core/lobe.h"
+#include "phong/core/measured_presets.h"
 #include "phong/core/mesh_cache.h"
 #include "phong/core/preset.h"
 
@@ -18,6 +19,7 @@
 #include <deque>
 #include <future>
 #include <memory>
+#include <optional>
 #include <set>
 #include <span>
 #include <string>
@@ -265,6 +267,10 @@ struct EditorContext {
     std::filesystem::path savedRecordingPath;
     std::string materialName;        // the Rename popup's field
     std::string presetRenameFrom, presetRenameTo; // the Rename preset popup's preset and field
+    // The Presets panel's Measured group: which fits it shows, and the one waiting for the
+    // question whether to turn on what it was fitted with.
+    ShadingModel measuredPresetShading = ShadingModel::BlinnPhong;
+    std::optional<MeasuredPreset> pendingMeasuredPreset;
     std::string replacementMaterial; // the Delete popup's choice
 
     WidgetRects* widgetRects = nullptr;           // attached by UI tests only

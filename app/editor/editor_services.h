@@ -3,6 +3,8 @@
 // The window implements it; the UI tests implement it over a headless context.
 #include "phong/core/material.h"
 #include "phong/core/material_fit.h"
+#include "phong/core/measured_library.h"
+#include "phong/core/scene.h"
 #include "phong/core/texture_image.h"
 
 #include <cstdint>
@@ -22,8 +24,10 @@ public:
     virtual ~EditorServices() = default;
     // A small rendered sphere in `material`, for the preset and material lists; null while
     // unavailable. One per `key` (a preset's or a scene material's), rendered again only when the
-    // material under that key changes.
-    virtual ImTextureID thumbnail(std::string_view key, const Material& material) = 0;
+    // material under that key changes. Lit with `shading` and, with `normalizeEnergy`, the lobes
+    // normalised: how a preset fitted to a measured material is meant to be seen.
+    virtual ImTextureID thumbnail(std::string_view key, const Material& material, ShadingModel shading = ShadingModel::Phong,
+                                  bool normalizeEnergy = false) = 0;
     // The index of the model's part (MeshData::parts) seen at pixel (x, y) of the viewport, whose
     // framebuffer is width x height (origin bottom left); -1 where none is.
     virtual int pickPart(int x, int y, int width, int height) = 0;
@@ -39,6 +43,8 @@ public:
     };
     // The images of the maps as the renderer reads them, for the inspector's reference.
     virtual TextureLibrary& textureLibrary() = 0;
+    // The measured BRDFs as the renderer reads them (a table made once serves both).
+    virtual MeasuredLibrary& measuredLibrary() = 0;
     virtual SurfaceSample probeViewport(int x, int y, int width, int height) = 0;
     // The 8-bit pixel the last viewport frame drew at (x, y), before antialiasing; false when
     // there is none of that size yet.

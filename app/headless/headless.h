@@ -5,6 +5,7 @@
 #include "image.h"
 
 #include "phong/core/diagnostics.h"
+#include "phong/core/measured_library.h"
 #include "phong/core/mesh_cache.h"
 #include "phong/core/scene.h"
 
@@ -70,6 +71,8 @@ struct StillOptions {
     std::optional<std::string> compare = std::nullopt;
     float split = 0.5f;
     bool sessionFinal = false; // with `session`: its scene after its last event, not its first
+    // --measured NAME|FILE.binary: every material drawn from this measured BRDF (measured_library.h).
+    std::optional<std::string> measured = std::nullopt;
 };
 int runStill(const StillOptions& options, std::ostream& out, std::ostream& err);
 // The session's scene after its last event: what the editor shows at the end of its playback.
@@ -97,8 +100,9 @@ struct ExportSceneOptions {
 };
 int runExportScene(const ExportSceneOptions& options, std::ostream& out, std::ostream& err);
 // The scene --render draws for these options at options.common.size (its model, materials,
-// lights and camera); InputError for a bad model, preset or camera.
-Scene stillScene(const StillOptions& options, MeshCache& meshes, Diagnostics& diagnostics);
+// lights and camera); InputError for a bad model, preset, camera or measured material. With
+// --measured, its table is read through `measured` (else a library of its own).
+Scene stillScene(const StillOptions& options, MeshCache& meshes, Diagnostics& diagnostics, MeasuredLibrary* measured = nullptr);
 
 // --headless --fit: the material whose render matches a reference image best (material_fit.h),
 // written as a phong-material preset; one JSON line on `out` with the fit's figures.
@@ -112,6 +116,19 @@ struct FitOptions {
     std::filesystem::path outFile;
 };
 int runFit(const FitOptions& options, std::ostream& out, std::ostream& err);
+
+// --headless --fit-measured NAME|FILE.binary: the Phong or Blinn-Phong material closest to a
+// measured one in BRDF space (measured_fit.h), written to --out as a preset with its
+// "measured_fit"; one JSON line on `out`: error, ngan_error (with --ngan FILE, where it lists the
+// material), n, ms and the rest (docs/file-formats.md). Needs no GL.
+struct FitMeasuredOptions {
+    std::string source;                                         // a shipped material's name or a .binary file
+    ShadingModel shading = ShadingModel::BlinnPhong;            // phong or blinn-phong
+    std::optional<std::filesystem::path> nganFits = std::nullopt; // Ngan et al.'s published fits (ngan_fits.h)
+    std::filesystem::path outFile;
+    bool quiet = false;
+};
+int runFitMeasured(const FitMeasuredOptions& options, std::ostream& out, std::ostream& err);
 
 // Whether any pixel of `image` shows the model rather than the scene's background.
 bool anyModelPixel(const Image& image, const Scene& scene);

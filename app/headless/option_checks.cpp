@@ -15,14 +15,16 @@ struct ModeOptions {
 
 // What each mode reads, besides what all of them do (--quiet, --shader-dir; --size, --msaa and
 // --markers for the headless ones, checked separately below).
-const std::array<ModeOptions, 8>& modeTable() {
-    static const std::array<ModeOptions, 8> table{{
+const std::array<ModeOptions, 10>& modeTable() {
+    static const std::array<ModeOptions, 10> table{{
         {RunMode::Window, "the window", {"file", "--window-size", "--screenshot", "--frame-log", "--quit-after-frames", "--fresh"}},
         {RunMode::Replay, "--replay", {"--replay", "--out", "--expect", "--tolerance", "--max-fraction", "--inspect", "--size", "--msaa", "--markers"}},
-        {RunMode::Render, "--render", {"--render", "--out", "--model", "--primitive", "--preset", "--camera", "--compare", "--split", "--scene", "--size", "--msaa", "--markers", "--lights-rig"}},
+        {RunMode::Render, "--render", {"--render", "--out", "--model", "--primitive", "--preset", "--camera", "--compare", "--split", "--scene", "--size", "--msaa", "--markers", "--lights-rig", "--measured"}},
         {RunMode::Bench, "--bench", {"--bench", "--model", "--lights", "--frames", "--viewport", "--forward", "--shadows", "--size", "--msaa"}},
         {RunMode::Lobe, "--lobe", {"--lobe", "--out", "--preset", "--shading", "--incidence", "--normalize-energy"}},
         {RunMode::Fit, "--fit", {"--fit", "--out", "--ref", "--mask", "--model", "--primitive", "--scene", "--preset", "--camera", "--material", "--size", "--msaa", "--lights-rig"}},
+        {RunMode::FitMeasured, "--fit-measured", {"--fit-measured", "--shading", "--ngan", "--out"}},
+        {RunMode::ListMeasured, "--list-measured", {"--list-measured"}},
         {RunMode::ExportMaterial, "--export-material", {"--export-material", "--export-glsl", "--out", "--preset", "--scene", "--material"}},
         {RunMode::ExportScene, "--export", {"--export", "--model", "--primitive", "--preset", "--camera", "--scene", "--size", "--lights-rig"}},
     }};

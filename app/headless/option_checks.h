@@ -10,7 +10,7 @@
 
 namespace phong {
 
-enum class RunMode { Window, Replay, Render, Bench, Lobe, Fit, ExportMaterial, ExportScene };
+enum class RunMode { Window, Replay, Render, Bench, Lobe, Fit, FitMeasured, ListMeasured, ExportMaterial, ExportScene };
 
 std::string_view modeOption(RunMode mode); // "--replay", ... ("the window" for Window)
 

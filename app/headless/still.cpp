@@ -10,6 +10,8 @@
 #include "phong/core/document.h"
 #include "phong/core/framing.h"
 #include "phong/core/light_rig.h"
+#include "phong/core/measured_library.h"
+#include "phong/core/measured_presets.h"
 #include "phong/core/mesh.h"
 #include "phong/core/preset.h"
 #include "phong/core/reference.h"
@@ -44,12 +46,24 @@ Camera cameraFromOption(const std::string& option, const Scene& scene, const Mes
     throw InputError("--camera " + quote(option) + ": expected front, three-quarter, top or eye=x,y,z");
 }
 
+// A preset fitted to a measured material looks as fitted only with energy normalisation and its
+// shading model: the scene takes them, with a note.
+void takeFittedLook(Scene& scene, const std::filesystem::path& file, Diagnostics& diagnostics) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec)) return; // a built-in preset's name
+    if (const std::optional<MeasuredPreset> fitted = loadMeasuredPreset(file)) {
+        const std::string changed = applyFittedLook(scene, *fitted);
+        if (!changed.empty()) diagnostics.warn(file.string() + ": fitted to " + quote(fitted->source) + ": " + changed + ", as it was fitted");
+    }
+}
+
 // "FILE": one material for the whole model; "ID=FILE": material ID replaced, when the scene has it.
 void applyPresetOption(Scene& scene, const std::string& option, Diagnostics& diagnostics) {
     const auto equals = option.find('=');
     if (equals != std::string::npos && equals > 0 && scene.findMaterial(std::string_view(option).substr(0, equals))) {
         const std::string id = option.substr(0, equals);
         scene.material(id) = loadPresetOrBuiltin(option.substr(equals + 1), &diagnostics);
+        takeFittedLook(scene, option.substr(equals + 1), diagnostics);
         return;
     }
     if (equals != std::string::npos && equals > 0 && !std::filesystem::exists(option)) {
@@ -61,6 +75,7 @@ void applyPresetOption(Scene& scene, const std::string& option, Diagnostics& dia
     scene.materials = MaterialMap{{std::string(kDefaultMaterialId), loadPresetOrBuiltin(option, &diagnostics)}};
     scene.model.useMtl = false;
     scene.assign.clear();
+    takeFittedLook(scene, option, diagnostics);
 }
 
 } // namespace
@@ -84,7 +99,7 @@ bool anyModelPixel(const Image& image, const Scene& scene) {
     return false;
 }
 
-Scene stillScene(const StillOptions& options, MeshCache& meshes, Diagnostics& diagnostics) {
+Scene stillScene(const StillOptions& options, MeshCache& meshes, Diagnostics& diagnostics, MeasuredLibrary* measured) {
     // The editor's new scene, so that a still and the window's File > New show the same thing.
     Scene scene = starterScene();
     if (options.session) scene = options.sessionFinal ? finalSceneOf(*options.session, diagnostics) : loadSession(*options.session, &diagnostics).scene;
@@ -101,6 +116,15 @@ Scene stillScene(const StillOptions& options, MeshCache& meshes, Diagnostics& di
         scene.model.primitive = *primitive;
     }
     for (const std::string& preset : options.presets) applyPresetOption(scene, preset, diagnostics);
+    if (options.measured) {
+        // A MERL file by its absolute path, as a session keeps it.
+        const std::string source =
+            isMerlFile(*options.measured) ? std::filesystem::absolute(*options.measured).lexically_normal().string() : *options.measured;
+        MeasuredLibrary own;
+        MeasuredLibrary& library = measured ? *measured : own;
+        const std::shared_ptr<const MerlTable> table = library.table(source); // a bad name or file: InputError, exit 2
+        for (auto& [id, material] : scene.materials) material = measuredMaterial(material, source, *table);
+    }
     if (options.lightsRig) makeApplyLightRig(lightRigFromOption(*options.lightsRig, &diagnostics))->apply(scene);
     const auto mesh = meshes.get(scene.model, &diagnostics); // a broken OBJ is reported before any GL work
     const float aspect = static_cast<float>(options.common.size.width) / static_cast<float>(options.common.size.height);
@@ -119,8 +143,9 @@ int runStill(const StillOptions& options, std::ostream& out, std::ostream& err) 
     Scene scene;
     std::optional<Scene> compared; // --compare: the scene drawn left of the split
     MeshCache meshes;
+    const auto measured = std::make_shared<MeasuredLibrary>(); // read once, by the scene and the renderer
     try {
-        scene = stillScene(options, meshes, diagnostics);
+        scene = stillScene(options, meshes, diagnostics, measured.get());
         if (options.compare) {
             if (!(options.split >= 0.0f && options.split <= 1.0f))
                 throw InputError("--split " + std::to_string(options.split) + ": expected a fraction of the width from 0 to 1");
@@ -138,6 +163,11 @@ int runStill(const StillOptions& options, std::ostream& out, std::ostream& err) 
     try {
         HeadlessGpu gpu(options.common);
         gpu.meshes() = std::move(meshes);
+        gpu.renderer().useMeasuredLibrary(measured);
+        // A measured material that cannot be read is the user's input to fix (exit 2), not a
+        // material quietly drawn with its lobes.
+        for (const auto& [id, material] : scene.materials)
+            if (!material.measured.empty()) gpu.renderer().measuredLibrary().table(material.measured);
         Image image;
         gpu.render(scene, image);
         if (compared) {

@@ -1,5 +1,6 @@
 #include "lighting_pass.h"
 
+#include "measured_textures.h"
 #include "scene_uniforms.h"
 #include "shadow_pass.h"
 
@@ -68,6 +69,7 @@ int LightingPass::Variant::key() const {
     k = k * 2 + (deferred ? 1 : 0);
     k = k * 2 + (generalLights ? 1 : 0);
     k = k * 2 + (shadows ? 1 : 0);
+    k = k * 2 + (measured ? 1 : 0);
     return k * 2 + (textured ? 1 : 0);
 }
 
@@ -75,7 +77,7 @@ LightingPass::Variant LightingPass::variantOf(const Scene& scene, const RenderFr
     // With general lights each light carries its attenuation: the scene's mode makes no other program.
     const AttenuationMode attenuation = f.generalLights ? AttenuationMode::None : scene.attenuation.mode;
     return Variant{scene.shading, scene.view,     scene.output,    attenuation,           f.lightSlots,
-                   deferred,      textured,       f.generalLights, f.shadowedLights > 0};
+                   deferred,      textured,       f.generalLights, f.shadowedLights > 0, f.measured};
 }
 
 LightingPass::Program LightingPass::build(const Variant& v) const {
@@ -87,11 +89,12 @@ LightingPass::Program LightingPass::build(const Variant& v) const {
         defines.emplace_back("SHADOW_LAYERS " + std::to_string(kShadowLayers));
         defines.emplace_back("SHADOWED_LIGHTS " + std::to_string(kMaxShadowedLights));
     }
+    if (v.measured) defines.emplace_back("MEASURED");
     const std::string label = std::string(v.textured ? "textured " : "") + (v.deferred ? "deferred" : "forward") + " program (" +
                               std::string(toString(v.shading)) + ", " + std::string(toString(v.view)) + ", " +
                               std::string(toString(v.output)) + ", attenuation " + std::string(toString(v.attenuation)) +
                               ", " + std::to_string(v.lightSlots) + " light slots" +
-                              (v.generalLights ? ", general lights" : "") + (v.shadows ? ", shadows" : "") + ")";
+                              (v.generalLights ? ", general lights" : "") + (v.shadows ? ", shadows" : "") + (v.measured ? ", measured" : "") + ")";
     const auto& vertexFiles = v.deferred ? kDeferredVertexFiles : v.textured ? kTexturedVertexFiles : kForwardVertexFiles;
     const auto& fragmentFiles = v.deferred ? (v.textured ? kTexturedDeferredFragmentFiles : kDeferredFragmentFiles)
                                            : (v.textured ? kTexturedFragmentFiles : kForwardFragmentFiles);
@@ -122,6 +125,11 @@ LightingPass::Program LightingPass::build(const Variant& v) const {
         glUniformBlockBinding(s.id(), shadows, kShadowsBinding);
         s.use();
         glUniform1i(s.uniform("uShadowMaps"), kShadowMapUnit);
+        glUseProgram(0);
+    }
+    if (v.measured) {
+        s.use();
+        glUniform1i(s.uniform("uMeasured"), kMeasuredUnit);
         glUseProgram(0);
     }
     if (v.deferred) { // the G-buffer's textures sit on units 0 and 1 (and its map targets on 2 to 4)

@@ -57,6 +57,7 @@ private:
         bool textured;  // a scene with texture maps (texture_maps.glsl)
         bool generalLights = false; // directional or spot lights, or a light's own attenuation (GENERAL_LIGHTS)
         bool shadows = false;       // some light casts shadows (SHADOWS: shadow_pass.h's maps)
+        bool measured = false;      // some material is drawn from a measured BRDF (MEASURED: measured_textures.h)
         int key() const;
     };
     // Uniform locations are -1 until looked up: GL ignores a glUniform* at -1, so a uniform a

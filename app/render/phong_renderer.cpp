@@ -78,7 +78,10 @@ void PhongRenderer::draw(const Scene& scene, const RenderTarget& target, const D
                       ? options.soloLight
                       : -1;
     uniforms_.uploadLights(scene, f);
-    uniforms_.uploadMaterials(scene, model_);
+    measured_.update(scene);
+    f.measured = measured_.any();
+    if (f.measured) measured_.bind();
+    uniforms_.uploadMaterials(scene, model_, &measured_);
     // The shadow maps of the lights that cast shadows (those that changed), then back to the target.
     shadows_.update(scene, f, model_);
     if (f.shadowedLights > 0) {

@@ -8,7 +8,8 @@
 //   LightingPass   equation (7), forward or over the G-buffer (programs per variant, cached);
 //   PickPass       the part at a pixel;
 //   OverlayPass    outline, wireframe and light markers;
-//   ShadowPass     the shadow maps of the lights that cast shadows (none: nothing drawn).
+//   ShadowPass     the shadow maps of the lights that cast shadows (none: nothing drawn);
+//   MeasuredTextures  the tables of the measured materials (uploaded once per material named).
 // Turning a light on or off, or a new shading model, compiles at most once; the mesh is uploaded
 // only by setMesh(). Each part is drawn with its own material (Scene::materialIdForPart).
 //
@@ -23,6 +24,7 @@
 #include "drawn_model.h"
 #include "gbuffer_pass.h"
 #include "lighting_pass.h"
+#include "measured_textures.h"
 #include "overlay_pass.h"
 #include "pick_pass.h"
 #include "render_frame.h"
@@ -106,7 +108,16 @@ public:
     // Problems with texture maps found by draws since the last call (an image that cannot be
     // read, the memory cap, a model without texture coordinates), each once: for the message
     // bar and the terminal. The material is drawn without that map.
-    std::vector<std::string> takeTextureProblems() { return textures_.takeProblems(); }
+    // Measured materials that cannot be drawn (an unknown name, a broken .binary) are among them.
+    std::vector<std::string> takeTextureProblems() {
+        std::vector<std::string> problems = textures_.takeProblems();
+        for (std::string& p : measured_.takeProblems()) problems.push_back(std::move(p));
+        return problems;
+    }
+    // The measured BRDFs the renderer draws from (shared: the reference and the fit read the
+    // same tables without tabulating them again).
+    MeasuredLibrary& measuredLibrary() { return measured_.library(); }
+    void useMeasuredLibrary(std::shared_ptr<MeasuredLibrary> library) { measured_.useLibrary(std::move(library)); }
     // What the renderer decided that is no problem, each once: a map_Bump drawn as a normal map,
     // lights asking for shadows past kMaxShadowedLights.
     std::vector<std::string> takeNotes() {
@@ -162,6 +173,7 @@ private:
     DrawnModel model_;
     SceneUniforms uniforms_;
     SceneTextures textures_;
+    MeasuredTextures measured_;
     GBufferPass gbufferPass_;
     LightingPass lighting_;
     PickPass pick_;

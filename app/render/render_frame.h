@@ -22,6 +22,7 @@ struct RenderFrame {
     // light, or its own attenuation): the programs with GENERAL_LIGHTS are needed.
     bool generalLights = false;
     int shadowedLights = 0; // lights with a shadow map this frame (ShadowPass::update)
+    bool measured = false;  // some measured BRDF is on the GPU (MeasuredTextures): the MEASURED programs
 
     // The transforms of `scene` seen in `target`; `normalization` is the model's, applied before
     // the scene's model transform.

@@ -68,15 +68,16 @@ void SceneUniforms::uploadLights(const Scene& scene, RenderFrame& f) {
     glBindBufferBase(GL_UNIFORM_BUFFER, kLightsBinding, lightBuffer_.id());
 }
 
-void SceneUniforms::uploadMaterials(const Scene& scene, DrawnModel& model) {
+void SceneUniforms::uploadMaterials(const Scene& scene, DrawnModel& model, const MeasuredTextures* measured) {
     std::size_t count = 0;
     for (const auto& [id, m] : scene.materials) {
         if (count == materialData_.size()) break; // the core caps scenes at kMaxMaterials
         // Energy normalisation scales the coefficients, as the reference does (lobeScale).
         const LobeScale scale = lobeScale(scene.normalizeEnergy, scene.shading, m.n);
         const float kd = scale.diffuse * m.kd, ks = scale.specular * m.ks;
+        const float table = measured && !m.measured.empty() ? static_cast<float>(measured->tableOf(m.measured)) : -1.0f;
         materialData_[count++] = MaterialStd140{
-            {m.Oa.r, m.Oa.g, m.Oa.b, m.ka}, {m.Od.r, m.Od.g, m.Od.b, kd}, {m.Os.r, m.Os.g, m.Os.b, ks}, {m.n, m.d, 0, 0}};
+            {m.Oa.r, m.Oa.g, m.Oa.b, m.ka}, {m.Od.r, m.Od.g, m.Od.b, kd}, {m.Os.r, m.Os.g, m.Os.b, ks}, {m.n, m.d, table, 0}};
     }
     glBindBuffer(GL_UNIFORM_BUFFER, materialBuffer_.id());
     glBufferSubData(GL_UNIFORM_BUFFER, 0, static_cast<GLsizeiptr>(sizeof(MaterialStd140) * count), materialData_.data());

@@ -4,6 +4,7 @@
 // preallocated staging arrays. An edit of a light or a material is this upload and nothing more.
 #include "drawn_model.h"
 #include "gl_handle.h"
+#include "measured_textures.h"
 #include "render_frame.h"
 
 #include "phong/core/scene.h"
@@ -23,7 +24,8 @@ public:
     // slot count (sets f.lightCount and f.lightSlots). A solo light leaves the others dark.
     void uploadLights(const Scene& scene, RenderFrame& f);
     // Every material in the scene's id order, and each part's index into them (model.partMaterials()).
-    void uploadMaterials(const Scene& scene, DrawnModel& model);
+    // With `measured`, a measured material carries its table there (else -1: drawn with its lobes).
+    void uploadMaterials(const Scene& scene, DrawnModel& model, const MeasuredTextures* measured = nullptr);
 
     // The light counts programs are compiled for, for `enabled` lights: the next of 0, 1, 2, 4, ... 64.
     static int lightSlots(int enabled);
@@ -34,7 +36,7 @@ private:
         float ambient[4];   // Oa, ka
         float diffuse[4];   // Od, kd
         float specular[4];  // Os, ks
-        float shininess[4]; // n, d
+        float shininess[4]; // n, d, the measured table (-1: none)
     };
     // std140 layout of shaders/lighting.glsl's Light.
     // lighting.glsl's Light: position (w 1) or the direction toward the light (w 0), ld and ls

@@ -11,16 +11,29 @@ ThumbnailCache::ThumbnailCache(int size, ShaderSource source) : size_(size), ren
     scene_.camera.fovYDeg = 42.0f;
     scene_.background = {0.16f, 0.16f, 0.18f};
     scene_.ambient = glm::vec3(0.4f); // the OpenGL-era tables assume a bright ambient
+    lights_ = scene_.lights;
 }
 
-GLuint ThumbnailCache::texture(std::string_view key, const Material& material) {
+GLuint ThumbnailCache::texture(std::string_view key, const Material& material, ShadingModel shading, bool normalizeEnergy) {
     auto it = std::find_if(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.key == key; });
-    if (it != entries_.end() && it->material == material) return it->target->texture();
+    if (it != entries_.end() && it->material == material && it->shading == shading && it->normalizeEnergy == normalizeEnergy)
+        return it->target->texture();
     if (it == entries_.end()) {
-        entries_.push_back(Entry{std::string(key), material, std::make_unique<OffscreenTarget>(size_, size_, 4)});
+        entries_.push_back(Entry{std::string(key), material, shading, normalizeEnergy, std::make_unique<OffscreenTarget>(size_, size_, 4)});
         it = entries_.end() - 1;
     }
     it->material = material;
+    it->shading = shading;
+    it->normalizeEnergy = normalizeEnergy;
+    scene_.shading = shading;
+    scene_.normalizeEnergy = normalizeEnergy;
+    // Normalised lobes reflect 1/pi of what the seed's do under the same light: the lights are
+    // pi times brighter for them, so a white albedo looks white, as in the unnormalised tiles.
+    constexpr float kPi = 3.14159265358979f;
+    for (std::size_t i = 0; i < scene_.lights.size(); ++i) {
+        scene_.lights[i].ld = lights_[i].ld * (normalizeEnergy ? kPi : 1.0f);
+        scene_.lights[i].ls = lights_[i].ls * (normalizeEnergy ? kPi : 1.0f);
+    }
     // Thumbnails are asked for in the middle of building the UI: its framebuffer comes back.
     GLint previous = 0;
     glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);

@@ -16,8 +16,10 @@ namespace phong {
 class ThumbnailCache {
 public:
     explicit ThumbnailCache(int size, ShaderSource source = {});
-    // The GL texture showing `material` under `key`; renders it when new or changed.
-    GLuint texture(std::string_view key, const Material& material);
+    // The GL texture showing `material` under `key`, lit with `shading` (energy-normalised with
+    // `normalizeEnergy`); renders it when new or changed.
+    GLuint texture(std::string_view key, const Material& material, ShadingModel shading = ShadingModel::Phong,
+                   bool normalizeEnergy = false);
     std::size_t size() const { return entries_.size(); }
     // How many renders so far: tests check that an unchanged material is not drawn again.
     std::size_t renders() const { return renders_; }
@@ -28,11 +30,14 @@ private:
     struct Entry {
         std::string key;
         Material material;
+        ShadingModel shading;
+        bool normalizeEnergy;
         std::unique_ptr<OffscreenTarget> target;
     };
     int size_;
     PhongRenderer renderer_;
     Scene scene_; // the preview scene: a sphere with two lights
+    std::vector<Light> lights_; // its lights as made (scene_'s are scaled for normalised lobes)
     // Looked up every frame for every tile: a linear search, which allocates nothing (a library
     // holds tens of materials, a scene at most kMaxMaterials).
     std::vector<Entry> entries_;

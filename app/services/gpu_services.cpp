@@ -55,9 +55,9 @@ int GpuServices::pickPart(int x, int y, int width, int height) {
     }
 }
 
-ImTextureID GpuServices::thumbnail(std::string_view key, const Material& material) {
+ImTextureID GpuServices::thumbnail(std::string_view key, const Material& material, ShadingModel shading, bool normalizeEnergy) {
     try {
-        return reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(thumbnails_.texture(key, material)));
+        return reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(thumbnails_.texture(key, material, shading, normalizeEnergy)));
     } catch (const RenderError&) {
         return nullptr; // the panel shows a plain swatch instead
     }

@@ -18,7 +18,7 @@ public:
         : renderer_(renderer), viewport_(viewport), thumbnails_(thumbnails), source_(std::move(source)) {}
     void attach(const EditorContext& context) { context_ = &context; }
 
-    ImTextureID thumbnail(std::string_view key, const Material& material) override;
+    ImTextureID thumbnail(std::string_view key, const Material& material, ShadingModel shading, bool normalizeEnergy) override;
     int pickPart(int x, int y, int width, int height) override;
     SurfaceSample probeViewport(int x, int y, int width, int height) override;
     bool drawnViewportPixel(int x, int y, int width, int height, std::uint8_t rgb[3]) override;
@@ -28,6 +28,7 @@ public:
     MapImage mapImage(const std::string& path, bool colour) override;
     bool anyMapUnavailable(const Material& material) const override;
     TextureLibrary& textureLibrary() override { return renderer_.textures(); }
+    MeasuredLibrary& measuredLibrary() override { return renderer_.measuredLibrary(); }
     std::vector<std::string> takeRenderProblems() override;
     std::vector<std::string> takeRenderNotes() override;
     void cancelFit() override { fitJob_.cancel(); }

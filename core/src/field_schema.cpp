@@ -1,8 +1,10 @@
 #include "phong/core/field_schema.h"
 
+#include "phong/core/measured_library.h"
 #include "phong/core/scene_json.h"
 
 #include <cstdio>
+#include <cmath>
 #include <functional>
 
 namespace phong {
@@ -51,6 +53,18 @@ constexpr Field<Material> mapFieldOf(std::string_view meaning) {
     return {{mapSlotInfo(S).key, FieldKind::Map, kNoMin, kNoMax, nullptr, meaning}, mapField<S>, setMapField<S>};
 }
 
+// A material's measured BRDF: a shipped name as it is, a MERL file's path taken from the file's
+// folder when relative (as a map's is), so a session moved with its .binary still finds it.
+std::string measuredSource(const Json& v, const Place& p) {
+    std::string source = readText(v, p);
+    if (source.empty()) return source;
+    if (!isValidUtf8(source) || source.find('\0') != std::string::npos) p.fail("not a name or a file name");
+    const std::filesystem::path path(source);
+    if (isMerlFile(source) && path.is_relative() && !p.context().baseDir.empty())
+        source = (p.context().baseDir / path).lexically_normal().string();
+    return source;
+}
+
 const Field<Material> kMaterialFields[] = {
     {{"name", FieldKind::Text, kNoMin, kNoMax, nullptr, "shown in lists; a preset file's name"},
      [](const Material& m) { return toJsonText(m.name); },
@@ -86,6 +100,10 @@ const Field<Material> kMaterialFields[] = {
     mapFieldOf<MapSlot::Dissolve>("a cut-out: under 0.5 is a hole (linear, one channel)"),
     mapFieldOf<MapSlot::Bump>("a height map, its slope per texel times bm tilting the normal"),
     mapFieldOf<MapSlot::Normal>("a tangent-space normal map (MikkTSpace), bm scaling x and y"),
+    {{"measured", FieldKind::Text, kNoMin, kNoMax, nullptr,
+      "a measured BRDF in place of the lobes: a shipped name (--list-measured) or a MERL .binary file"},
+     [](const Material& m) { return m.measured.empty() ? Json(nullptr) : toJsonText(m.measured); },
+     [](Material& m, const Json& v, const Place& p, const FieldSpec&) { m.measured = v.is_null() ? std::string() : measuredSource(v, p); }},
 };
 
 static_assert(kMaxShadowedLights == 4, "the shadows row's text names the limit");
@@ -242,10 +260,10 @@ std::span<const Field<Scene>> sceneFields() { return kSceneFields; }
 std::string fieldDocsRow(std::string_view section, const FieldSpec& spec, const Json& defaultValue) {
     const std::string path = section == "scene" ? std::string(spec.key) : std::string(section) + "." + std::string(spec.key);
     std::string kind, range;
-    // Numbers as people write them (0.2, 1e-04), not as a float's exact double (0.20000000298023224).
+    // Numbers as people write them (0.2, 1e-04, 1000000), not as a float's exact double (0.20000000298023224).
     const auto number = [](double v) {
         char text[32];
-        std::snprintf(text, sizeof text, "%g", v);
+        std::snprintf(text, sizeof text, v == std::floor(v) && std::abs(v) < 1e12 ? "%.0f" : "%g", v);
         return std::string(text);
     };
     const std::function<std::string(const Json&)> value = [&](const Json& j) -> std::string {

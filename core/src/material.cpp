@@ -18,7 +18,7 @@ SplitReflectance splitReflectance(glm::vec3 combined) {
 Material materialFromReflectances(std::string name, glm::vec3 ambient, glm::vec3 diffuse, glm::vec3 specular, float n) {
     const SplitReflectance a = splitReflectance(ambient), d = splitReflectance(diffuse), s = splitReflectance(specular);
     return Material{std::move(name), a.colour, d.colour, s.colour, a.coefficient, d.coefficient, s.coefficient,
-                    std::clamp(n, kShininessMin, kShininessMax), 1.0f, {}};
+                    std::clamp(n, kShininessMin, kShininessMax), 1.0f, {}, {}};
 }
 
 bool isValidMaterialId(std::string_view id) {

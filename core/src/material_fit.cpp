@@ -2,6 +2,8 @@
 
 #include "phong/core/reference.h"
 
+#include "fit_search.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -85,73 +87,6 @@ Prepared3 prepare(const Scene& scene, std::span<const FitSample> samples) {
     return p;
 }
 
-// The weighted normal equations of one channel: M x = b, and the sum of w t^2.
-struct Normal3 {
-    double M[3][3] = {};
-    double b[3] = {};
-    double tt = 0.0;
-};
-
-// The best x in [0, 1]^3 for M x = b (least squares), trying each variable free, at 0 or at 1;
-// variables whose column is empty (nothing observes them) keep `fallback`. Returns the residual.
-double solveBounded(const Normal3& e, const std::array<double, 3>& fallback, std::array<double, 3>& x) {
-    double best = std::numeric_limits<double>::infinity();
-    std::array<double, 3> bestX = fallback;
-    for (int code = 0; code < 27; ++code) {
-        int state[3] = {code % 3, (code / 3) % 3, code / 9}; // 0 free, 1 at 0, 2 at 1
-        std::array<double, 3> v{};
-        int freeIndex[3], n = 0;
-        for (int i = 0; i < 3; ++i) {
-            if (e.M[i][i] <= 1e-18) state[i] = 3; // unobserved
-            if (state[i] == 0) freeIndex[n++] = i;
-            v[static_cast<std::size_t>(i)] = state[i] == 2 ? 1.0 : state[i] == 3 ? fallback[static_cast<std::size_t>(i)] : 0.0;
-        }
-        // Solve the free variables with the others fixed (Gaussian elimination, partial pivoting).
-        double A[3][4] = {};
-        for (int r = 0; r < n; ++r) {
-            const int i = freeIndex[r];
-            double rhs = e.b[i];
-            for (int j = 0; j < 3; ++j)
-                if (state[j] != 0) rhs -= e.M[i][j] * v[static_cast<std::size_t>(j)];
-            for (int cIndex = 0; cIndex < n; ++cIndex) A[r][cIndex] = e.M[i][freeIndex[cIndex]];
-            A[r][n] = rhs;
-        }
-        bool singular = false;
-        for (int col = 0; col < n && !singular; ++col) {
-            int pivot = col;
-            for (int r = col + 1; r < n; ++r)
-                if (std::abs(A[r][col]) > std::abs(A[pivot][col])) pivot = r;
-            if (std::abs(A[pivot][col]) < 1e-14) singular = true;
-            for (int k = 0; k <= n && !singular; ++k) std::swap(A[col][k], A[pivot][k]);
-            for (int r = 0; r < n && !singular; ++r) {
-                if (r == col) continue;
-                const double f = A[r][col] / A[col][col];
-                for (int k = col; k <= n; ++k) A[r][k] -= f * A[col][k];
-            }
-        }
-        if (singular) continue;
-        bool inside = true;
-        for (int r = 0; r < n; ++r) {
-            const double value = A[r][n] / A[r][r];
-            if (value < 0.0 || value > 1.0) inside = false;
-            v[static_cast<std::size_t>(freeIndex[r])] = value;
-        }
-        if (!inside) continue;
-        // Residual: tt - 2 x.b + x.M x.
-        double residual = e.tt;
-        for (int i = 0; i < 3; ++i) {
-            residual -= 2.0 * v[static_cast<std::size_t>(i)] * e.b[i];
-            for (int j = 0; j < 3; ++j) residual += v[static_cast<std::size_t>(i)] * e.M[i][j] * v[static_cast<std::size_t>(j)];
-        }
-        if (residual < best) {
-            best = residual;
-            bestX = v;
-        }
-    }
-    x = bestX;
-    return best;
-}
-
 struct Trial {
     double error = std::numeric_limits<double>::infinity();
     std::array<std::array<double, 3>, 3> x{}; // per channel: ka Oa, kd Od, ks Os
@@ -159,7 +94,7 @@ struct Trial {
 
 Trial evaluate(const Scene& scene, const Prepared3& p, float n, const std::array<std::array<double, 3>, 3>& fallback) {
     const double plainScale = lobeScale(scene.normalizeEnergy, scene.shading, n).specular;
-    Normal3 eq[3];
+    fitting::Normal3 eq[3];
     for (std::size_t i = 0; i < p.samples.size(); ++i) {
         const Prepared& s = p.samples[i];
         // A map_Ns makes n its own at each sample (and, normalised, the lobe's scale with it).
@@ -176,7 +111,7 @@ Trial evaluate(const Scene& scene, const Prepared3& p, float n, const std::array
             if (!s.used[static_cast<std::size_t>(c)]) continue;
             const double f[3] = {s.ambient[c], s.diffuse[c], specular[c]};
             const double w = s.weight[c], t = s.target[c];
-            Normal3& e = eq[c];
+            fitting::Normal3& e = eq[c];
             for (int a = 0; a < 3; ++a) {
                 e.b[a] += w * f[a] * t;
                 for (int b = 0; b < 3; ++b) e.M[a][b] += w * f[a] * f[b];
@@ -186,7 +121,7 @@ Trial evaluate(const Scene& scene, const Prepared3& p, float n, const std::array
     }
     Trial trial;
     trial.error = 0.0;
-    for (int c = 0; c < 3; ++c) trial.error += solveBounded(eq[c], fallback[static_cast<std::size_t>(c)], trial.x[static_cast<std::size_t>(c)]);
+    for (int c = 0; c < 3; ++c) trial.error += fitting::solveBounded(eq[c], fallback[static_cast<std::size_t>(c)], trial.x[static_cast<std::size_t>(c)]);
     return trial;
 }
 
@@ -227,52 +162,16 @@ FitResult fitMaterial(const Scene& scene, const Material& start, std::span<const
     const double logMin = std::log(static_cast<double>(kShininessMin)), logMax = std::log(static_cast<double>(kShininessMax));
     const int total = kGridSize + kRefinements;
     Trial best;
-    double bestLog = std::log(static_cast<double>(std::clamp(start.n, kShininessMin, kShininessMax)));
-    int bestIndex = 0;
-    const auto tried = [&](double logN) {
-        ++result.iterations;
+    const auto error = [&](double logN) {
         const Trial t = evaluate(scene, p, static_cast<float>(std::exp(logN)), fallback);
-        if (t.error < best.error) {
-            best = t;
-            bestLog = logN;
-        }
+        if (t.error < best.error) best = t;
         return t.error;
     };
-    const auto keepGoing = [&] { return !progress || progress(static_cast<float>(result.iterations) / static_cast<float>(total)); };
-
-    // 1. The coarse grid, evenly in log n.
-    for (int k = 0; k < kGridSize; ++k) {
-        const double before = best.error;
-        tried(logMin + (logMax - logMin) * k / (kGridSize - 1));
-        if (best.error < before) bestIndex = k;
-        if (!keepGoing()) {
-            result.cancelled = true;
-            break;
-        }
-    }
-    // 2. Golden-section search between the best grid value's neighbours.
-    if (!result.cancelled) {
-        const double step = (logMax - logMin) / (kGridSize - 1);
-        double lo = logMin + step * std::max(0, bestIndex - 1), hi = logMin + step * std::min(kGridSize - 1, bestIndex + 1);
-        const double phi = (std::sqrt(5.0) - 1.0) / 2.0;
-        double x1 = hi - phi * (hi - lo), x2 = lo + phi * (hi - lo);
-        double f1 = tried(x1), f2 = tried(x2);
-        for (int i = 2; i < kRefinements; ++i) {
-            if (!keepGoing()) {
-                result.cancelled = true;
-                break;
-            }
-            if (f1 < f2) {
-                hi = x2, x2 = x1, f2 = f1;
-                x1 = hi - phi * (hi - lo);
-                f1 = tried(x1);
-            } else {
-                lo = x1, x1 = x2, f1 = f2;
-                x2 = lo + phi * (hi - lo);
-                f2 = tried(x2);
-            }
-        }
-    }
+    const auto keepGoing = [&](int evaluations) { return !progress || progress(static_cast<float>(evaluations) / static_cast<float>(total)); };
+    const fitting::LogSearch search = fitting::searchLogScale(logMin, logMax, kGridSize, kRefinements, error, keepGoing);
+    result.iterations = search.evaluations;
+    result.cancelled = search.cancelled;
+    const double bestLog = std::isfinite(search.bestError) ? search.bestLog : std::log(static_cast<double>(std::clamp(start.n, kShininessMin, kShininessMax)));
     const float n = std::clamp(static_cast<float>(std::exp(bestLog)), kShininessMin, kShininessMax);
     result.material = materialOf(start, best, n);
 

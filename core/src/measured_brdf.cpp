@@ -62,6 +62,54 @@ glm::vec3 MerlTable::lookup(glm::dvec3 in, glm::dvec3 out) const {
     return at(merlBin(halfDiffAngles(in, out)));
 }
 
+glm::vec3 MerlTable::lookup(glm::vec3 N, glm::vec3 L, glm::vec3 V) const {
+    if (glm::dot(N, L) <= 0.0f || glm::dot(N, V) <= 0.0f) return glm::vec3(0.0f);
+    constexpr float kHalfPiF = 1.57079632679f;
+    const glm::vec3 H = glm::normalize(L + V);
+    const float cosH = std::clamp(glm::dot(N, H), -1.0f, 1.0f);
+    const glm::vec3 across = H - N * cosH;
+    const float acrossLength = glm::length(across);
+    // The frame's x axis: the half vector's direction across the surface (any, when H is N).
+    const glm::vec3 T = acrossLength > 1e-6f
+                            ? across / acrossLength
+                            : glm::normalize(glm::cross(N, std::abs(N.x) < 0.9f ? glm::vec3(1.0f, 0.0f, 0.0f) : glm::vec3(0.0f, 1.0f, 0.0f)));
+    const glm::vec3 B = glm::cross(N, T);
+    const glm::vec3 l(glm::dot(L, T), glm::dot(L, B), glm::dot(L, N));
+    const float sinH = std::sqrt(std::max(1.0f - cosH * cosH, 0.0f));
+    const glm::vec3 d(l.x * cosH - l.z * sinH, l.y, l.x * sinH + l.z * cosH); // L turned by -theta_h about B
+    const float thetaH = std::acos(cosH);
+    const float thetaD = std::acos(std::clamp(d.z, -1.0f, 1.0f));
+    float phiD = std::atan2(d.y, d.x);
+    if (phiD < 0.0f) phiD += 2.0f * kHalfPiF;
+    MerlBin bin;
+    bin.thetaH = std::clamp(static_cast<int>(std::sqrt(thetaH / kHalfPiF) * 90.0f), 0, kMerlThetaHBins - 1);
+    bin.thetaD = std::clamp(static_cast<int>(thetaD / kHalfPiF * 90.0f), 0, kMerlThetaDBins - 1);
+    bin.phiD = std::clamp(static_cast<int>(phiD / (2.0f * kHalfPiF) * 180.0f), 0, kMerlPhiDBins - 1);
+    return at(bin);
+}
+
+glm::vec3 directionalAlbedo(const MerlTable& table, double thetaOutDeg) {
+    constexpr int kThetaSteps = 256, kPhiSteps = 128;
+    const double t = thetaOutDeg * std::numbers::pi / 180.0;
+    const glm::dvec3 out(std::sin(t), 0.0, std::cos(t));
+    glm::dvec3 sum(0.0);
+    for (int i = 0; i < kThetaSteps; ++i) {
+        // theta_h = u^2 pi/2, so dtheta_h = pi u du.
+        const double u = (i + 0.5) / kThetaSteps, thetaH = u * u * kHalfPi, dTheta = std::numbers::pi * u / kThetaSteps;
+        for (int j = 0; j < kPhiSteps; ++j) {
+            const double phiH = (j + 0.5) / kPhiSteps * 2.0 * std::numbers::pi;
+            const glm::dvec3 half(std::sin(thetaH) * std::cos(phiH), std::sin(thetaH) * std::sin(phiH), std::cos(thetaH));
+            const double outDotHalf = glm::dot(out, half);
+            if (outDotHalf <= 0.0) continue;
+            const glm::dvec3 in = 2.0 * outDotHalf * half - out;
+            if (in.z <= 0.0) continue;
+            const double measure = 4.0 * outDotHalf * std::sin(thetaH) * dTheta * (2.0 * std::numbers::pi / kPhiSteps);
+            sum += glm::dvec3(table.lookup(in, out)) * (in.z * measure);
+        }
+    }
+    return glm::vec3(sum);
+}
+
 MerlTable parseMerlBinary(std::string_view bytes, const std::string& file) {
     constexpr std::size_t kHeader = 3 * sizeof(std::int32_t), kExpected = kHeader + 3 * kMerlBins * sizeof(double);
     if (bytes.size() < kHeader) throw InputError(located(file, "shorter than a MERL header (3 int32: 90, 90, 180)"));

@@ -50,6 +50,7 @@ LightTerms evaluateLight(const Scene& scene, const Material& m, const Light& lig
         if (distance <= 0.0f) return t; // a light inside the surface lights nothing
         L = toLight / distance;
     }
+    t.L = L;
     t.LdotN = glm::dot(unitN, L);
     t.RdotV = glm::dot(2.0f * t.LdotN * unitN - L, V); // R = reflect(-L, N)
     t.NdotH = glm::dot(unitN, glm::normalize(L + V));
@@ -82,6 +83,22 @@ LightingTerms evaluateLighting(const Scene& scene, const Material& m, glm::vec3 
     return terms;
 }
 
+LightingTerms evaluateMeasuredLighting(const Scene& scene, const Material& m, const MerlTable& table, glm::vec3 P, glm::vec3 N,
+                                       glm::vec3 eye, const ShadowRays* shadows) {
+    const glm::vec3 unitN = facingNormal(P, N, eye);
+    const glm::vec3 V = glm::normalize(eye - P);
+    LightingTerms terms;
+    terms.ambient = m.ka * m.Oa * scene.ambient;
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        const Light& light = scene.lights[i];
+        const float visibility = shadows && light.enabled ? shadows->visibility(scene, i, P, unitN) : 1.0f;
+        const LightTerms t = evaluateLight(scene, m, light, P, unitN, V, visibility);
+        if (t.LdotN <= 0.0f) continue;
+        terms.diffuse += t.fatt * t.spot * t.visibility * t.LdotN * light.ld * table.lookup(unitN, t.L, V);
+    }
+    return terms;
+}
+
 glm::vec3 decodeSrgb(glm::vec3 encoded) {
     const glm::vec3 c = glm::clamp(encoded, glm::vec3(0.0f), glm::vec3(1.0f));
     return {srgbDecode(c.r), srgbDecode(c.g), srgbDecode(c.b)};
@@ -109,6 +126,12 @@ glm::vec3 viewTerms(DebugView view, const LightingTerms& terms) {
 }
 
 } // namespace
+
+glm::vec3 shadeMeasuredReference(const Scene& scene, const Material& material, const MerlTable& table, glm::vec3 P, glm::vec3 N,
+                                 glm::vec3 eye, const ShadowRays* shadows) {
+    if (scene.view == DebugView::Normals) return facingNormal(P, N, eye) * 0.5f + 0.5f;
+    return encodeOutput(scene.output, viewTerms(scene.view, evaluateMeasuredLighting(scene, material, table, P, N, eye, shadows)));
+}
 
 glm::vec3 shadeReference(const Scene& scene, glm::vec3 P, glm::vec3 N, glm::vec3 eye) {
     return shadeReference(scene, scene.material(), P, N, eye);

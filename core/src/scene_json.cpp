@@ -34,7 +34,8 @@ Json toJson(const Material& m) { return fieldsToJson(m, materialFields()); }
 
 Material materialFromJson(const Json& value, const Place& place, const Material& defaults) {
     requireObject(value, place);
-    warnUnknownFields(value, materialFields(), {"format", "version"}, place);
+    // "measured_fit": what a preset fitted to a measured material was fitted to (measured_presets.h).
+    warnUnknownFields(value, materialFields(), {"format", "version", "measured_fit"}, place);
     Material m = defaults;
     readFields(m, value, place, materialFields());
     return m;

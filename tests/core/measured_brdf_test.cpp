@@ -5,6 +5,9 @@
 #include "support/test_paths.h"
 
 #include "phong/core/measured_brdf.h"
+#include "phong/core/measured_library.h"
+
+#include <glm/geometric.hpp>
 
 #include <gtest/gtest.h>
 
@@ -12,6 +15,7 @@
 #include <cstring>
 #include <fstream>
 #include <numbers>
+#include <random>
 #include <sys/stat.h>
 
 using namespace phong;
@@ -136,4 +140,51 @@ TEST(MeasuredBrdf, ATabulatedNetworkHoldsItsValueAtEveryBinsCentre) {
     const HalfDiffAngles check{15 * kDeg, 30 * kDeg, 90 * kDeg};
     const glm::vec3 viaTable = table.at(merlBin(check));
     EXPECT_NEAR(viaTable.b, 0.07861f, 0.004f);
+}
+
+TEST(MeasuredBrdf, TheRenderersLookupFindsMerlsBinInAnyFrame) {
+    // Each bin holds its own index, so a lookup says which bin it read.
+    MerlTable table;
+    for (std::size_t i = 0; i < kMerlBins; ++i) table.values()[i] = glm::vec3(static_cast<float>(i));
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const auto hemisphere = [&] {
+        const double z = 0.02 + 0.98 * unit(random), phi = 2.0 * std::numbers::pi * unit(random), r = std::sqrt(1.0 - z * z);
+        return glm::dvec3(r * std::cos(phi), r * std::sin(phi), z);
+    };
+    // A frame turned away from the surface's own: the normal, and the directions with it.
+    const glm::dvec3 N = glm::normalize(glm::dvec3(0.3, -0.5, 0.8));
+    const glm::dvec3 T = glm::normalize(glm::cross(N, glm::dvec3(1, 0, 0))), B = glm::cross(N, T);
+    const auto turned = [&](glm::dvec3 v) { return glm::vec3(T * v.x + B * v.y + N * v.z); };
+    int differing = 0;
+    constexpr int kPairs = 20000;
+    for (int i = 0; i < kPairs; ++i) {
+        const glm::dvec3 in = hemisphere(), out = hemisphere();
+        const float merl = static_cast<float>(merlBin(halfDiffAngles(in, out)).index());
+        EXPECT_EQ(table.lookup(in, out).x, merl);
+        if (table.lookup(glm::vec3(N), turned(in), turned(out)).x != merl) ++differing;
+    }
+    // Float against double, at a bin's edge: a few pairs in a thousand may fall in the next bin.
+    EXPECT_LT(differing, kPairs / 200) << differing << " of " << kPairs;
+    // Below the surface: nothing.
+    EXPECT_EQ(table.lookup(glm::vec3(0, 0, 1), glm::vec3(0, 0.6f, -0.8f), glm::vec3(0, 0, 1)), glm::vec3(0.0f));
+}
+
+TEST(MeasuredBrdf, TheDirectionalAlbedoOfALambertianTableIsItsAlbedo) {
+    // f = rho / pi everywhere reflects rho of the light from any direction (to 0.2 %: the
+    // integration's steps), and a table of zeros nothing.
+    MerlTable table;
+    for (glm::vec3& v : table.values()) v = glm::vec3(0.2f, 0.5f, 0.8f) / static_cast<float>(std::numbers::pi);
+    for (const double theta : {0.0, 30.0, 60.0}) {
+        const glm::vec3 albedo = directionalAlbedo(table, theta);
+        EXPECT_NEAR(albedo.r, 0.2f, 0.0004f) << theta;
+        EXPECT_NEAR(albedo.g, 0.5f, 0.001f) << theta;
+        EXPECT_NEAR(albedo.b, 0.8f, 0.0016f) << theta;
+    }
+    EXPECT_EQ(directionalAlbedo(MerlTable(), 0.0), glm::vec3(0.0f));
+    // A measured material's ambient colour is that albedo, split into ka and Oa.
+    const Material m = measuredMaterial(Material{}, "lambert", table);
+    EXPECT_EQ(m.measured, "lambert");
+    EXPECT_NEAR(m.ka, 0.8f, 0.002f);
+    EXPECT_NEAR(m.Oa.r, 0.25f, 0.002f);
 }

@@ -15,7 +15,7 @@ constexpr float kEps = 1e-5f;
 
 Scene oneLightScene(glm::vec3 lightPosition) {
     Scene s;
-    s.material() = Material{"Test", {1, 1, 1}, {1, 0.5f, 0.25f}, {1, 1, 1}, 0.1f, 0.8f, 0.5f, 2.0f, 1.0f, {}};
+    s.material() = Material{"Test", {1, 1, 1}, {1, 0.5f, 0.25f}, {1, 1, 1}, 0.1f, 0.8f, 0.5f, 2.0f, 1.0f, {}, {}};
     s.ambient = {0.2f, 0.2f, 0.2f};
     s.lights = {Light{"l", lightPosition, {1, 1, 1}, {1, 1, 1}, true}};
     return s;

@@ -8,6 +8,7 @@
 #include "support/allocation_counter.h"
 #include "support/test_paths.h"
 
+#include "phong/core/measured_library.h"
 #include "phong/core/mesh.h"
 #include "phong/core/reference.h"
 
@@ -27,7 +28,7 @@ Scene planeScene() {
     Scene s;
     s.model.primitive = Primitive::Plane;
     s.camera = Camera{{0.1f, -0.05f, 1.6f}, {0.0f, 0.0f, 0.0f}, {0, 1, 0}, 70.0f, 0.1f, 10.0f};
-    s.material() = Material{"Test", {0.9f, 0.9f, 1.0f}, {0.2f, 0.6f, 0.9f}, {1.0f, 0.9f, 0.8f}, 0.3f, 0.7f, 0.6f, 24.0f, 1.0f, {}};
+    s.material() = Material{"Test", {0.9f, 0.9f, 1.0f}, {0.2f, 0.6f, 0.9f}, {1.0f, 0.9f, 0.8f}, 0.3f, 0.7f, 0.6f, 24.0f, 1.0f, {}, {}};
     s.ambient = {0.3f, 0.25f, 0.2f};
     s.lights = {Light{"near", {0.25f, 0.2f, 0.45f}, {0.9f, 0.8f, 0.7f}, {1.0f, 1.0f, 1.0f}, true},
                 Light{"side", {-0.8f, -0.3f, 0.3f}, {0.3f, 0.3f, 0.5f}, {0.4f, 0.4f, 0.6f}, true},
@@ -41,7 +42,10 @@ Scene planeScene() {
 // scene's default material everywhere); it returns null for points too near a part's edge to compare.
 using MaterialAt = std::function<const Material*(glm::vec3 hit)>;
 
-std::string compareWithReference(const Scene& scene, const Image& image, int* comparedPixels, const MaterialAt& materialAt = {}) {
+// `measured`: the table a measured material's BRDF is read from (its reference is then
+// shadeMeasuredReference's).
+std::string compareWithReference(const Scene& scene, const Image& image, int* comparedPixels, const MaterialAt& materialAt = {},
+                                 const MerlTable* measured = nullptr) {
     const float aspect = 1.0f;
     const glm::mat4 inverseView = glm::inverse(scene.camera.view());
     const float tanHalf = std::tan(glm::radians(scene.camera.fovYDeg) * 0.5f);
@@ -59,7 +63,10 @@ std::string compareWithReference(const Scene& scene, const Image& image, int* co
             if (std::abs(hit.x) > 0.97f || std::abs(hit.y) > 0.97f) continue; // edge pixels are partly background
             const Material* material = materialAt ? materialAt(hit) : &scene.material();
             if (!material) continue;
-            const glm::vec3 expected = shadeReference(scene, *material, hit, {0, 0, 1}, eye) * 255.0f;
+            const glm::vec3 expected = (measured && !material->measured.empty()
+                                            ? shadeMeasuredReference(scene, *material, *measured, hit, {0, 0, 1}, eye)
+                                            : shadeReference(scene, *material, hit, {0, 0, 1}, eye)) *
+                                       255.0f;
             const std::uint8_t* actual = image.pixel(px, py);
             ++*comparedPixels;
             for (int c = 0; c < 3; ++c) {
@@ -195,6 +202,37 @@ TEST_P(Analytic, EveryPixelOfALitPlaneMatchesTheReference) {
         }
     }
     EXPECT_EQ(cases, 2 * 4 * 5 * 2);
+}
+
+// A measured material (blue-metallic-paint's table) drawn as the reference reads its table: the
+// same bin per pixel, every light's ld and falloff applied, the ambient term from ka Oa. The
+// library is shared, so the table is made once for the three paths.
+TEST_P(Analytic, AMeasuredMaterialIsDrawnAsTheReferenceReadsItsTable) {
+    static const auto library = std::make_shared<MeasuredLibrary>();
+    renderer->useMeasuredLibrary(library);
+    Scene scene = planeScene();
+    scene.material().measured = "blue-metallic-paint";
+    for (Light& light : scene.lights) light.ld *= 4.0f; // the paint reflects about 0.05 of a unit light
+    const std::shared_ptr<const MerlTable> table = library->table("blue-metallic-paint");
+    for (const Attenuation& attenuation : {Attenuation{AttenuationMode::None}, Attenuation{AttenuationMode::Distance, 1.0f, 0.0f, 0.0f, 1.0f}}) {
+        for (const OutputEncoding output : {OutputEncoding::Linear, OutputEncoding::Srgb}) {
+            scene.attenuation = attenuation;
+            scene.output = output;
+            const Image image = render(scene);
+            int compared = 0;
+            EXPECT_EQ(compareWithReference(scene, image, &compared, {}, table.get()), "")
+                << toString(attenuation.mode) << ", " << toString(output);
+            EXPECT_GT(compared, kSize * kSize / 3);
+            // Not the material's Phong lobes: those give another image.
+            Scene lobes = scene;
+            lobes.material().measured.clear();
+            EXPECT_NE(render(lobes).rgb, image.rgb);
+        }
+    }
+    // The measured view of the terms: all in the diffuse term, none in the specular one.
+    scene.view = DebugView::Specular;
+    int compared = 0;
+    EXPECT_EQ(compareWithReference(scene, render(scene), &compared, {}, table.get()), "");
 }
 
 TEST_P(Analytic, TheLitPlaneHasAHighlightAndAFalloff) {
@@ -351,8 +389,8 @@ MeshData twoPartPlane() {
 
 Scene twoMaterialScene() {
     Scene s = planeScene();
-    s.materials.emplace("warm", Material{"Warm", {1, 0.8f, 0.6f}, {0.9f, 0.4f, 0.1f}, {1, 1, 1}, 0.2f, 0.8f, 0.3f, 8.0f, 1.0f, {}});
-    s.materials.emplace("cool", Material{"Cool", {0.6f, 0.8f, 1}, {0.1f, 0.3f, 0.9f}, {1, 1, 0.9f}, 0.4f, 0.6f, 0.9f, 90.0f, 1.0f, {}});
+    s.materials.emplace("warm", Material{"Warm", {1, 0.8f, 0.6f}, {0.9f, 0.4f, 0.1f}, {1, 1, 1}, 0.2f, 0.8f, 0.3f, 8.0f, 1.0f, {}, {}});
+    s.materials.emplace("cool", Material{"Cool", {0.6f, 0.8f, 1}, {0.1f, 0.3f, 0.9f}, {1, 1, 0.9f}, 0.4f, 0.6f, 0.9f, 90.0f, 1.0f, {}, {}});
     return s;
 }
 

@@ -45,7 +45,7 @@ Scene planeScene() {
     Scene s;
     s.model.primitive = Primitive::Plane;
     s.camera = Camera{{0.1f, -0.05f, 1.6f}, {0.0f, 0.0f, 0.0f}, {0, 1, 0}, 70.0f, 0.1f, 10.0f};
-    s.material() = Material{"Exported", {0.9f, 0.9f, 1.0f}, {0.2f, 0.6f, 0.9f}, {1.0f, 0.9f, 0.8f}, 0.3f, 0.7f, 0.6f, 24.0f, 0.8f, {}};
+    s.material() = Material{"Exported", {0.9f, 0.9f, 1.0f}, {0.2f, 0.6f, 0.9f}, {1.0f, 0.9f, 0.8f}, 0.3f, 0.7f, 0.6f, 24.0f, 0.8f, {}, {}};
     s.ambient = {0.3f, 0.25f, 0.2f};
     s.lights = {Light{"near", {0.25f, 0.2f, 0.45f}, {0.9f, 0.8f, 0.7f}, {1.0f, 1.0f, 1.0f}},
                 Light{"side", {-0.8f, -0.3f, 0.3f}, {0.3f, 0.3f, 0.5f}, {0.4f, 0.4f, 0.6f}}};

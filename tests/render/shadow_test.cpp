@@ -47,7 +47,7 @@ Scene shadowScene(std::vector<Light> lights) {
     Scene s;
     s.model.primitive = Primitive::Plane;
     s.camera = Camera{{0.1f, -0.05f, 1.6f}, {0.0f, 0.0f, 0.0f}, {0, 1, 0}, 70.0f, 0.1f, 10.0f};
-    s.material() = Material{"Test", {0.9f, 0.9f, 1.0f}, {0.2f, 0.6f, 0.9f}, {1.0f, 0.9f, 0.8f}, 0.3f, 0.7f, 0.6f, 24.0f, 1.0f, {}};
+    s.material() = Material{"Test", {0.9f, 0.9f, 1.0f}, {0.2f, 0.6f, 0.9f}, {1.0f, 0.9f, 0.8f}, 0.3f, 0.7f, 0.6f, 24.0f, 1.0f, {}, {}};
     s.ambient = {0.2f, 0.15f, 0.1f};
     for (Light& l : lights) l.shadows = true;
     s.lights = std::move(lights);

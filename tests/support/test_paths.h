@@ -10,6 +10,8 @@ inline std::filesystem::path fixtures() { return PHONG_TEST_FIXTURES_DIR; }
 // ../shared/models beside the repository; absent on a user's machine, where tests over it skip.
 inline std::filesystem::path sharedModels() { return PHONG_SHARED_MODELS_DIR; }
 inline bool haveSharedModels() { return std::filesystem::is_directory(sharedModels()); }
+// ../shared/measured: Ngan et al.'s published fits, whose licence text is not here to ship with them.
+inline std::filesystem::path sharedMeasured() { return PHONG_SHARED_MEASURED_DIR; }
 // The data the project ships (data/: the measured materials).
 inline std::filesystem::path projectData() { return PHONG_DATA_DIR; }
 

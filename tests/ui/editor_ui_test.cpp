@@ -1502,3 +1502,77 @@ TEST_F(EditorUiTest, TheMaterialMenuCopiesTheMaterialAsThreeJsJson) {
         said = said || m.text == "Copied material \"" + h().scene().material().name + "\" as three.js JSON to the clipboard";
     EXPECT_TRUE(said);
 }
+
+// --- measured materials ---
+
+TEST_F(EditorUiTest, AMeasuredPresetTurnsOnWhatItWasFittedWithInOneUndoStepOrSaysWhatDiffers) {
+    h().show(PanelId::Presets);
+    h().click("presets.measured"); // the group's header: closed at first
+    h().frame(2);
+    const std::string tile = "measured.blue-metallic-paint (Blinn-Phong fit)";
+    h().click(tile);
+    h().frame(2);
+    EXPECT_EQ(h().scene().material().name, "Default") << "applied before the question was answered";
+    h().click("presets.fitted.turn_on");
+    h().frame();
+    EXPECT_EQ(h().scene().material().name, "blue-metallic-paint (Blinn-Phong fit)");
+    EXPECT_TRUE(h().scene().normalizeEnergy);
+    EXPECT_EQ(h().scene().shading, ShadingModel::BlinnPhong);
+    h().key(UiHarness::kZ, true); // one step undoes all three
+    h().frame();
+    EXPECT_EQ(h().scene().material().name, "Default");
+    EXPECT_FALSE(h().scene().normalizeEnergy);
+    EXPECT_EQ(h().scene().shading, ShadingModel::Phong);
+
+    // Applied alone, it says what will look different.
+    h().click(tile);
+    h().frame(2);
+    h().click("presets.fitted.apply_only");
+    h().frame();
+    EXPECT_EQ(h().scene().material().name, "blue-metallic-paint (Blinn-Phong fit)");
+    EXPECT_FALSE(h().scene().normalizeEnergy);
+    ASSERT_FALSE(h().context().messages.empty());
+    EXPECT_NE(h().context().messages.back().text.find("without energy normalisation its diffuse term shows 3.14 times"), std::string::npos)
+        << h().context().messages.back().text;
+
+    // With its look already on, a click applies it at once.
+    h().context().execute(std::make_unique<SetPropertyCommand>("normalize_energy", Json(true)));
+    h().context().execute(std::make_unique<SetPropertyCommand>("shading", Json("blinn-phong")));
+    h().click("presets.measured.phong");
+    h().frame();
+    h().click("presets.measured.blinn_phong");
+    h().frame();
+    h().click("measured.gold-metallic-paint (Blinn-Phong fit)");
+    h().frame();
+    EXPECT_EQ(h().scene().material().name, "gold-metallic-paint (Blinn-Phong fit)");
+}
+
+TEST_F(EditorUiTest, AMaterialDrawnFromAMeasurementIsComparedWithItsFitSideBySide) {
+    h().show(PanelId::Material);
+    h().frame(2);
+    const Image before = h().drawViewportAsWindow();
+    h().click("material.measured");
+    h().frame();
+    h().click("material.measured.alum-bronze"); // near the top of the list: in the combo's view
+    h().frame(2);
+    const Material& m = h().scene().material();
+    EXPECT_EQ(m.measured, "alum-bronze");
+    EXPECT_LT(m.ka, 0.5f); // the bronze's albedo along the normal
+    EXPECT_GT(m.Oa.r, m.Oa.b); // and its colour
+    const Image measured = h().drawViewportAsWindow();
+    EXPECT_NE(measured.rgb, before.rgb);
+
+    h().click("material.measured.compare");
+    h().frame(2);
+    EXPECT_TRUE(h().context().compare.holding);
+    EXPECT_EQ(h().context().compare.held.material().measured, "alum-bronze");
+    EXPECT_TRUE(h().scene().material().measured.empty());
+    EXPECT_EQ(h().scene().material().name, "alum-bronze (Phong fit)"); // the scene's shading was Phong
+    EXPECT_TRUE(h().scene().normalizeEnergy);
+    const Image split = h().drawViewportAsWindow();
+    EXPECT_NE(split.rgb, measured.rgb);
+    h().key(UiHarness::kZ, true); // the fit and its look, one step
+    h().frame();
+    EXPECT_EQ(h().scene().material().measured, "alum-bronze");
+    EXPECT_FALSE(h().scene().normalizeEnergy);
+}

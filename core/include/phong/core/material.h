@@ -11,7 +11,10 @@ namespace phong {
 // Shininess n is kept in [kShininessMin, kShininessMax]. The lower bound keeps pow(R.V, n) away
 // from pow(0, 0) (undefined in GLSL) and from the flat "everything is a highlight" look of n < 1.
 inline constexpr float kShininessMin = 1.0f;
-inline constexpr float kShininessMax = 2048.0f;
+// The upper bound covers what measured materials need (Ngan et al.'s fits to MERL run to 121,000:
+// a highlight about 0.2 degrees wide). It was 2048: older sessions and presets read with the same
+// meaning, since every n they could hold is inside the wider range.
+inline constexpr float kShininessMax = 1000000.0f;
 
 // The most materials a scene holds; the renderer's material uniform buffer is sized for it
 // (256 std140 materials are 16 KiB, the smallest uniform block every GL 3.3 driver gives).
@@ -36,6 +39,10 @@ struct Material {
     float n = 32.0f;                // shininess in [kShininessMin, kShininessMax]
     float d = 1.0f;                 // opacity (MTL d, 1 - Tr) in [0,1]: below 1 the part is blended over what is behind
     MaterialMaps maps;              // texture maps (texture_map.h); none by default
+    // A measured BRDF drawn in place of the diffuse and specular lobes (measured_library.h): one
+    // of the shipped materials by name or a MERL .binary file; empty (the default) for Phong's
+    // lobes. ka Oa la stays the ambient term; Fatt and the lights' ld apply as for the lobes.
+    std::string measured;
 
     bool operator==(const Material&) const = default;
 };

@@ -54,12 +54,23 @@ public:
     const glm::vec3& at(const MerlBin& bin) const { return rgb_[bin.index()]; }
     // The value for two unit directions in the surface's frame; 0 below the surface.
     glm::vec3 lookup(glm::dvec3 in, glm::dvec3 out) const;
+    // The value for unit light direction L and viewer direction V about the unit normal N, in any
+    // frame: the steps the renderer's measuredBrdf (shaders/lighting.glsl) takes, in float, so
+    // the reference and the GPU pick the same bin. 0 where L or V is below the surface.
+    glm::vec3 lookup(glm::vec3 N, glm::vec3 L, glm::vec3 V) const;
     const std::vector<glm::vec3>& values() const { return rgb_; }
     std::vector<glm::vec3>& values() { return rgb_; } // by MerlBin::index()
 
 private:
     std::vector<glm::vec3> rgb_;
 };
+
+// The directional albedo of a table seen from `thetaOutDeg` off the normal: the integral of
+// f(wi, wo) cos theta_i over the incoming hemisphere, per channel. Integrated over the half
+// vector (dwi = 4 (wo.h) dwh), theta_h in 256 steps of its square root (the table's own spacing,
+// so a sharp highlight gets samples) and phi_h in 128. What a measured material reflects of a
+// uniform ambient light, and what the Material panel's energy line says of it.
+glm::vec3 directionalAlbedo(const MerlTable& table, double thetaOutDeg);
 
 // A MERL `.binary` file: three int32 (90, 90, 180), then 3 x 1,458,000 doubles (every red value,
 // then green, then blue), scaled by kMerlScale; negative values (bins the gonioreflectometer never

@@ -7,6 +7,7 @@
 // equation (7) and the seed's shader use Od, and so do we. Diffuse and specular are 0 where
 // L.N <= 0 (the seed's vertex shader adds specular on faces turned away from the light).
 // Lighting is two-sided: a normal facing away from the viewer is flipped toward it first.
+#include "phong/core/measured_brdf.h"
 #include "phong/core/scene.h"
 #include "phong/core/shadows.h"
 
@@ -40,6 +41,7 @@ struct LightTerms {
     float fatt = 0.0f; // the light's attenuation at the point (1 for a directional light); f_l = fatt spot
     float spot = 1.0f; // the spot factor (light.h, spotFactor): 1 for point and directional lights
     float visibility = 1.0f; // the share of the light reaching the point (shadows.h): 1 unshadowed
+    glm::vec3 L{0.0f};       // the unit direction toward the light (0 for a disabled light or one inside the surface)
     glm::vec3 diffuse{0.0f};
     glm::vec3 specular{0.0f};
 };
@@ -68,6 +70,14 @@ struct LightingTerms {
 LightingTerms evaluateLighting(const Scene& scene, const Material& material, glm::vec3 P, glm::vec3 N, glm::vec3 eye,
                                const ShadowRays* shadows = nullptr);
 LightingTerms evaluateLighting(const Scene& scene, glm::vec3 P, glm::vec3 N, glm::vec3 eye);
+
+// A measured material's terms (Material::measured), its BRDF read from `table` as the renderer
+// reads it (MerlTable::lookup(N, L, V)): ambient ka Oa la as for Phong; each light's
+// f_l ld (L.N) f_m(L, V) in the diffuse term (a measurement has no lobes to tell apart); specular 0.
+LightingTerms evaluateMeasuredLighting(const Scene& scene, const Material& material, const MerlTable& table, glm::vec3 P,
+                                       glm::vec3 N, glm::vec3 eye, const ShadowRays* shadows = nullptr);
+glm::vec3 shadeMeasuredReference(const Scene& scene, const Material& material, const MerlTable& table, glm::vec3 P, glm::vec3 N,
+                                 glm::vec3 eye, const ShadowRays* shadows = nullptr);
 
 // The colour a pixel shows, in [0,1]: the scene's debug view picks the terms (or the world-space
 // normal as N * 0.5 + 0.5, after the two-sided flip), then the output encoding is applied.
