@@ -100,9 +100,10 @@ void openModel(EditorContext& c, const std::filesystem::path& path) {
             c.loading.result = std::async(std::launch::async, [model] {
                 ModelLoad::Result r;
                 try {
-                    r.mesh = std::make_shared<const MeshData>(loadModelMesh(model, &r.diagnostics));
-                    r.materials = modelMaterials(model, &r.diagnostics);
-                    r.lights = modelLights(model);
+                    ModelContents contents = loadModelContents(model, &r.diagnostics);
+                    r.mesh = std::make_shared<const MeshData>(std::move(contents.mesh));
+                    r.materials = std::move(contents.materials);
+                    r.lights = std::move(contents.lights);
                 } catch (const InputError& e) {
                     r.error = e.what();
                 } catch (const std::exception& e) {
@@ -113,9 +114,15 @@ void openModel(EditorContext& c, const std::filesystem::path& path) {
             return;
         }
         Diagnostics d;
-        const auto mesh = c.meshes.get(model, &d); // load first: a broken file changes nothing
-        MaterialMap materials = modelMaterials(model, &d);
-        applyLoadedModel(c, path, model, mesh, std::move(materials), modelLights(model), d);
+        // Read first: a broken file changes nothing. A mesh already loaded is not read again.
+        if (c.meshes.find(model)) {
+            applyLoadedModel(c, path, model, c.meshes.get(model), modelMaterials(model, &d), modelLights(model), d);
+            return;
+        }
+        ModelContents contents = loadModelContents(model, &d);
+        auto mesh = std::make_shared<const MeshData>(std::move(contents.mesh));
+        c.meshes.put(model, mesh);
+        applyLoadedModel(c, path, model, mesh, std::move(contents.materials), std::move(contents.lights), d);
     });
 }
 

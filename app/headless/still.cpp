@@ -107,9 +107,10 @@ Scene stillScene(const StillOptions& options, MeshCache& meshes, Diagnostics& di
     if (options.model) {
         // The model with its materials, as opening it in the editor gives.
         const ModelSource model{Primitive::Sphere, std::filesystem::absolute(*options.model).lexically_normal().string()};
-        std::vector<Light> lights = modelLights(model);
-        modelBroughtLights = !lights.empty();
-        LoadModelCommand(model, modelMaterials(model, &diagnostics), ModelMaterials::Fresh, std::move(lights)).apply(scene);
+        ModelContents contents = loadModelContents(model, &diagnostics); // a glTF file parsed once
+        modelBroughtLights = !contents.lights.empty();
+        meshes.put(model, std::make_shared<const MeshData>(std::move(contents.mesh)));
+        LoadModelCommand(model, std::move(contents.materials), ModelMaterials::Fresh, std::move(contents.lights)).apply(scene);
     } else if (!options.session) {
         const auto primitive = primitiveFromString(options.primitive);
         if (!primitive) throw InputError("--primitive: \"" + options.primitive + "\" is not one of sphere, cube, plane, torus");

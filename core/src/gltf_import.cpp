@@ -377,21 +377,10 @@ private:
         bool own = false;
         if (l.extras.IsObject() && l.extras.Has("phong")) {
             const tinygltf::Value& p = l.extras.Get("phong");
-            const auto rgb = [&](const char* key, glm::vec3& into) {
-                if (!p.Has(key) || !p.Get(key).IsArray() || p.Get(key).ArrayLen() != 3) return false;
-                glm::vec3 c;
-                for (int i = 0; i < 3; ++i) {
-                    if (!p.Get(key).Get(i).IsNumber()) return false;
-                    c[i] = static_cast<float>(p.Get(key).Get(i).GetNumberAsDouble());
-                }
-                if (!std::isfinite(c.r + c.g + c.b)) return false;
-                into = glm::max(c, 0.0f);
-                return true;
-            };
-            glm::vec3 ld, ls;
-            if (rgb("ld", ld) && rgb("ls", ls)) {
-                light.ld = ld;
-                light.ls = ls;
+            const std::optional<glm::vec3> ld = colourOf(p, "ld"), ls = colourOf(p, "ls");
+            if (ld && ls) {
+                light.ld = glm::max(*ld, 0.0f);
+                light.ls = glm::max(*ls, 0.0f);
                 own = true;
             }
         }

@@ -19,14 +19,7 @@ float number(const tinygltf::Value& object, const char* key, float fallback) {
     return v.IsNumber() ? static_cast<float>(v.GetNumberAsDouble()) : fallback;
 }
 
-glm::vec3 colour(const tinygltf::Value& object, const char* key, glm::vec3 fallback) {
-    if (!object.IsObject() || !object.Has(key)) return fallback;
-    const tinygltf::Value& v = object.Get(key);
-    if (!v.IsArray() || v.ArrayLen() < 3) return fallback;
-    glm::vec3 c;
-    for (int i = 0; i < 3; ++i) c[i] = v.Get(i).IsNumber() ? static_cast<float>(v.Get(i).GetNumberAsDouble()) : fallback[i];
-    return c;
-}
+glm::vec3 colour(const tinygltf::Value& object, const char* key, glm::vec3 fallback) { return colourOf(object, key).value_or(fallback); }
 
 // What the conversion leaves out: per feature, the materials that have it, said once for the file.
 class LeftOut {

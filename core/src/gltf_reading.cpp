@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstring>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -169,6 +170,19 @@ LoadedGltf readGltfBytes(const std::string& bytes, const std::filesystem::path& 
             throw InputError(located(file, "requires the extension " + quote(required) + ", which this program does not read"));
     loaded.embeddedImage = std::move(capture.bytes);
     return loaded;
+}
+
+std::optional<glm::vec3> colourOf(const tinygltf::Value& object, const char* key) {
+    if (!object.IsObject() || !object.Has(key)) return std::nullopt;
+    const tinygltf::Value& v = object.Get(key);
+    if (!v.IsArray() || v.ArrayLen() < 3) return std::nullopt;
+    glm::vec3 c;
+    for (int i = 0; i < 3; ++i) {
+        if (!v.Get(i).IsNumber()) return std::nullopt;
+        c[i] = static_cast<float>(v.Get(i).GetNumberAsDouble());
+    }
+    if (!std::isfinite(c.r + c.g + c.b)) return std::nullopt;
+    return c;
 }
 
 } // namespace phong

@@ -5,6 +5,8 @@
 #include "phong/core/scene.h"
 
 #include <filesystem>
+#include <glm/vec3.hpp>
+#include <optional>
 #include <string>
 #include <tiny_gltf.h>
 #include <vector>
@@ -24,6 +26,11 @@ LoadedGltf readGltfFile(const std::filesystem::path& path, Diagnostics* diagnost
 // The same for the file's bytes already read (`path` names it and locates its buffers).
 LoadedGltf readGltfBytes(const std::string& bytes, const std::filesystem::path& path, Diagnostics* diagnostics,
                          int wantedImage = -1);
+
+// The first three numbers of the array `key` of a JSON object (a colour; RGBA gives its RGB), or
+// nullopt when it is missing, shorter, or not three finite numbers: materials' factors and the
+// lights' extras read colours this one way.
+std::optional<glm::vec3> colourOf(const tinygltf::Value& object, const char* key);
 
 struct GltfMaterials {
     MaterialMap byId;

@@ -205,6 +205,14 @@ std::string mapStatement(const MapSlotInfo& info, const TextureMap& map, const s
 
 } // namespace
 
+std::string uniqueMtlName(const std::string& name, std::set<std::string>& taken) {
+    std::string token = name.empty() ? "material" : name;
+    std::replace_if(token.begin(), token.end(), [](char c) { return c == ' ' || c == '\t' || c == '#'; }, '_');
+    const std::string base = token;
+    for (int i = 2; !taken.insert(token).second; ++i) token = base + "_" + std::to_string(i);
+    return token;
+}
+
 std::string materialsToMtl(std::span<const Material> materials, const std::filesystem::path& folder) {
     std::ostringstream out;
     out.precision(9); // enough for every float to read back exactly
@@ -212,12 +220,7 @@ std::string materialsToMtl(std::span<const Material> materials, const std::files
     out << "# Exported by phong-editor: Ka = ka Oa, Kd = kd Od, Ks = ks Os, Ns = n\n";
     std::set<std::string> used;
     for (const Material& m : materials) {
-        // MTL names are one token, and each must be unique in the file.
-        std::string name = m.name.empty() ? "material" : m.name;
-        std::replace_if(name.begin(), name.end(), [](char c) { return c == ' ' || c == '\t' || c == '#'; }, '_');
-        const std::string base = name;
-        for (int i = 2; !used.insert(name).second; ++i) name = base + "_" + std::to_string(i);
-        out << "\nnewmtl " << name << '\n';
+        out << "\nnewmtl " << uniqueMtlName(m.name, used) << '\n';
         line("Ka", m.ka * m.Oa);
         line("Kd", m.kd * m.Od);
         line("Ks", m.ks * m.Os);

@@ -10,19 +10,6 @@
 #include <sstream>
 
 namespace phong {
-namespace {
-
-// MTL names are one token: a material id with spaces is written with '_' (mtl.h's rule), made
-// unique, and the OBJ's usemtl says the same name.
-std::string mtlName(const std::string& id, std::set<std::string>& taken) {
-    std::string name = id;
-    std::replace_if(name.begin(), name.end(), [](char c) { return c == ' ' || c == '\t' || c == '#'; }, '_');
-    const std::string base = name;
-    for (int i = 2; !taken.insert(name).second; ++i) name = base + "_" + std::to_string(i);
-    return name;
-}
-
-} // namespace
 
 ObjExport exportObj(const Scene& scene, const MeshData& mesh, const std::string& mtlFile, const std::filesystem::path& folder) {
     ObjExport out;
@@ -51,7 +38,7 @@ ObjExport exportObj(const Scene& scene, const MeshData& mesh, const std::string&
         const std::string& id = scene.materialIdForPart(part.name, part.material);
         auto it = nameOfId.find(id);
         if (it == nameOfId.end()) {
-            it = nameOfId.emplace(id, mtlName(id, taken)).first;
+            it = nameOfId.emplace(id, uniqueMtlName(id, taken)).first; // the usemtl and the newmtl agree
             const Material& m = scene.material(id);
             for (const auto& map : m.maps.slots)
                 if (map && gltfImageReference(map->path))

@@ -85,6 +85,15 @@ MeshData loadModelMesh(const ModelSource& model, Diagnostics* diagnostics = null
 // file's KHR_lights_punctual lights (gltf.h); none for an OBJ or a primitive.
 std::vector<Light> modelLights(const ModelSource& model, Diagnostics* diagnostics = nullptr);
 
+// Everything a model file brings, as loadModelMesh, modelMaterials and modelLights give it, with a
+// glTF file parsed once rather than three times (opening a model, --render, --export).
+struct ModelContents {
+    MeshData mesh;
+    MaterialMap materials;
+    std::vector<Light> lights;
+};
+ModelContents loadModelContents(const ModelSource& model, Diagnostics* diagnostics = nullptr);
+
 struct ObjModel {
     MeshData mesh;
     std::size_t positionCount = 0;   // "v" statements

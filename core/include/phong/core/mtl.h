@@ -6,11 +6,16 @@
 
 #include <filesystem>
 #include <span>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace phong {
+
+// The one-token MTL name a material is written under: `name` with spaces, tabs and '#' made '_'
+// ("material" for an empty one), then "_2", "_3", ... until it is not in `taken`, which gets it.
+std::string uniqueMtlName(const std::string& name, std::set<std::string>& taken);
 
 // Every material as one MTL file: each under a unique one-token name (spaces become '_', a
 // repeated name gets "_2"), with enough digits that reading it back gives the same values, and
