@@ -83,6 +83,15 @@ struct LobeState {
     bool sampledNormalized = false;
     std::vector<LobeSample> phong, blinnPhong;
     std::vector<glm::vec3> phong3d; // the Phong lobe over the hemisphere: kLobe3dRings x kLobe3dSegments points
+    // The measured BRDF beside the lobes (the material's own, or A's while comparing), its lobe at
+    // the same incidence and the image slices of it and of the selected material's lobes.
+    std::string measuredSource, sampledMeasured;
+    float sampledMeasuredIncidence = -1.0f;
+    std::vector<LobeSample> measured;
+    BrdfSlice slice;
+    std::vector<glm::vec3> difference; // |fitted - measured| per cell, sized once
+    Material slicedMaterial;
+    ShadingModel slicedShading = ShadingModel::Phong;
 };
 inline constexpr int kLobe3dRings = 12, kLobe3dSegments = 32;
 
@@ -101,6 +110,9 @@ struct EnergyState {
     bool normalized = false;
     bool valid = false;
     glm::vec3 atNormal{0.0f}, at60{0.0f};
+    std::string measured; // the measured BRDF the figures are of, when the material has one
+    std::string heldMeasured; // A's measured BRDF while comparing, and its figures
+    glm::vec3 heldAtNormal{0.0f}, heldAt60{0.0f};
 };
 
 // A rectangle in UI pixels (ImGui's coordinates: origin top left).

@@ -1,7 +1,9 @@
 // Lobe: the selected material's reflection in the plane of incidence, for a unit white light at
 // the incidence angle (a slider, or drag the light's line in the polar plot): a polar plot and a
 // cartesian one of the intensity sent toward each outgoing angle, Phong and Blinn-Phong overlaid
-// (phong/core/lobe.h; ambient excluded; the scene's energy normalisation applies).
+// (phong/core/lobe.h; ambient excluded; the scene's energy normalisation applies). With a
+// measured BRDF (the material's, or A's while comparing) its lobe is overlaid in white and its
+// image slices beside the selected material's take the 3D view's place.
 #include "panels.h"
 
 #include "phong/core/lobe.h"
@@ -17,6 +19,8 @@ const ImU32 kPhongColour = IM_COL32(255, 140, 60, 255);
 const ImU32 kBlinnColour = IM_COL32(90, 170, 255, 255);
 const ImU32 kGrid = IM_COL32(80, 80, 90, 255);
 const ImU32 kLightColour = IM_COL32(240, 210, 70, 255);
+const ImU32 kMeasuredColour = IM_COL32(235, 235, 235, 255);
+constexpr int kSliceCells = 45; // 2 degrees a cell: 2,025 rectangles an image
 
 // What a curve plots: the intensity's luminance (Rec. 709 weights), so one line per model.
 float luminance(glm::vec3 c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
@@ -43,8 +47,89 @@ void resample(EditorContext& c, const Material& m) {
     s.sampledNormalized = normalized;
 }
 
+// The measured BRDF to show beside the lobes: the material's own, or, while A is held, A's
+// material of the same id (so a fit made from it is drawn against it).
+std::string measuredSourceFor(const EditorContext& c, const Material& m) {
+    if (!m.measured.empty()) return m.measured;
+    if (c.compare.holding)
+        if (const Material* a = c.compare.held.findMaterial(c.selectedMaterial)) return a->measured;
+    return {};
+}
+
+void resampleMeasured(EditorContext& c, const Material& m) {
+    LobeState& s = c.lobe;
+    s.measuredSource = measuredSourceFor(c, m);
+    if (s.measuredSource.empty()) {
+        s.measured.clear();
+        s.slice = {};
+        return;
+    }
+    const ShadingModel shading = c.document.scene().shading;
+    const bool lobeStale = s.sampledMeasured != s.measuredSource || s.sampledMeasuredIncidence != s.incidenceDeg;
+    const bool sliceStale = s.sampledMeasured != s.measuredSource || !(s.slicedMaterial == m) || s.slicedShading != shading;
+    if (!lobeStale && !sliceStale) return;
+    try {
+        const auto table = c.services->measuredLibrary().table(s.measuredSource);
+        if (lobeStale) s.measured = sampleLobe(*table, s.incidenceDeg);
+        // The fitted side: the selected material's lobes as a fit reads them (normalised).
+        const LobeBrdf lobes = LobeBrdf::normalised(glm::dvec3(m.kd * m.Od), glm::dvec3(m.ks * m.Os), m.n,
+                                                    shading == ShadingModel::BlinnPhong ? shading : ShadingModel::Phong);
+        if (sliceStale) s.slice = brdfSlice(*table, lobes, kSliceCells);
+    } catch (const InputError&) {
+        s.measured.clear();
+        s.slice = {};
+    }
+    s.sampledMeasured = s.measuredSource;
+    s.sampledMeasuredIncidence = s.incidenceDeg;
+    s.slicedMaterial = m;
+    s.slicedShading = shading;
+}
+
+// One image slice, `values` on a log scale (BRDF Explorer's): log(1 + v / floor) against the peak's.
+void sliceImage(const std::vector<glm::vec3>& values, int cells, float peak, ImVec2 size, const char* title) {
+    const ImVec2 at = ImGui::GetCursorScreenPos();
+    ImGui::Dummy(size);
+    ImDrawList* draw = ImGui::GetWindowDrawList();
+    const float floor = std::max(peak * 1e-4f, 1e-6f), top = std::log1p(peak / floor);
+    const float cell = std::min(size.x, size.y - ImGui::GetTextLineHeight()) / static_cast<float>(cells);
+    const float y0 = at.y + ImGui::GetTextLineHeight();
+    draw->AddText(at, IM_COL32(200, 200, 200, 255), title);
+    for (int row = 0; row < cells; ++row)
+        for (int column = 0; column < cells; ++column) {
+            const glm::vec3 v = values[static_cast<std::size_t>(row * cells + column)];
+            const auto channel = [&](float x) { return static_cast<int>(255.0f * std::clamp(std::log1p(std::max(x, 0.0f) / floor) / top, 0.0f, 1.0f)); };
+            const ImVec2 min(at.x + static_cast<float>(column) * cell, y0 + static_cast<float>(row) * cell);
+            draw->AddRectFilled(min, ImVec2(min.x + cell, min.y + cell), IM_COL32(channel(v.r), channel(v.g), channel(v.b), 255));
+        }
+}
+
+// Measured, fitted and their difference: theta_h across, theta_d down, phi_d 90 degrees.
+void slicePlots(EditorContext& c, ImVec2 size) {
+    const BrdfSlice& s = c.lobe.slice;
+    const auto count = static_cast<std::size_t>(s.size * s.size);
+    if (s.measured.size() != count || s.fitted.size() != count || count == 0) return;
+    float peak = 1e-6f;
+    for (const glm::vec3& v : s.measured) peak = std::max({peak, v.r, v.g, v.b});
+    c.lobe.difference.resize(count); // kept: no allocation once sized
+    for (std::size_t i = 0; i < count; ++i) c.lobe.difference[i] = glm::abs(s.fitted[i] - s.measured[i]);
+    const float side = std::min(size.y, (size.x - 2.0f * ImGui::GetStyle().ItemSpacing.x) / 3.0f);
+    ImGui::BeginGroup();
+    sliceImage(s.measured, s.size, peak, ImVec2(side, side), "measured");
+    ImGui::SameLine();
+    sliceImage(s.fitted, s.size, peak, ImVec2(side, side), "lobes");
+    ImGui::SameLine();
+    sliceImage(c.lobe.difference, s.size, peak, ImVec2(side, side), "|difference|");
+    ImGui::EndGroup();
+    c.note("lobe.slices");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Image slices (as BRDF Explorer draws them): theta_h 0-90 across, theta_d 0-90 down, phi_d 90;\n"
+                          "log scale, white at the measurement's peak (%.3g /sr). \"lobes\": the selected material's,\n"
+                          "energy-normalised, in the scene's shading.", static_cast<double>(peak));
+}
+
 float peakOf(const LobeState& s) {
     float peak = 0.0f;
+    for (const LobeSample& x : s.measured) peak = std::max(peak, luminance(x.intensity));
     for (const auto* lobe : {&s.phong, &s.blinnPhong})
         for (const LobeSample& x : *lobe) peak = std::max(peak, luminance(x.intensity));
     return std::max(peak, 1e-6f);
@@ -72,7 +157,8 @@ void polarPlot(EditorContext& c, ImVec2 size, float peak) {
     draw->AddLine(origin, point(0.0f, 1.0f), kGrid);
     draw->AddLine(origin, point(-c.lobe.incidenceDeg, 1.0f), kLightColour, 2.0f);
     draw->AddCircleFilled(point(-c.lobe.incidenceDeg, 1.0f), 5.0f, kLightColour);
-    for (const auto& [lobe, colour] : {std::pair{&c.lobe.phong, kPhongColour}, {&c.lobe.blinnPhong, kBlinnColour}}) {
+    for (const auto& [lobe, colour] :
+         {std::pair{&c.lobe.phong, kPhongColour}, {&c.lobe.blinnPhong, kBlinnColour}, {&c.lobe.measured, kMeasuredColour}}) {
         for (const LobeSample& x : *lobe) draw->PathLineTo(point(static_cast<float>(x.thetaDeg), luminance(x.intensity) / peak));
         draw->PathStroke(colour, 0, 2.0f);
     }
@@ -91,7 +177,8 @@ void cartesianPlot(EditorContext& c, ImVec2 size, float peak) {
     };
     draw->AddLine(point(0.0f, 0.0f), ImVec2(point(0.0f, 0.0f).x, at.y), kGrid);
     draw->AddLine(point(c.lobe.incidenceDeg, 0.0f), ImVec2(point(c.lobe.incidenceDeg, 0.0f).x, at.y), IM_COL32(240, 210, 70, 90));
-    for (const auto& [lobe, colour] : {std::pair{&c.lobe.phong, kPhongColour}, {&c.lobe.blinnPhong, kBlinnColour}}) {
+    for (const auto& [lobe, colour] :
+         {std::pair{&c.lobe.phong, kPhongColour}, {&c.lobe.blinnPhong, kBlinnColour}, {&c.lobe.measured, kMeasuredColour}}) {
         for (const LobeSample& x : *lobe) draw->PathLineTo(point(static_cast<float>(x.thetaDeg), luminance(x.intensity)));
         draw->PathStroke(colour, 0, 2.0f);
     }
@@ -146,8 +233,15 @@ void drawLobePanel(EditorContext& c) {
     ImGui::SameLine();
     ImGui::TextColored(ImColor(kBlinnColour).Value, "Blinn-Phong");
     ImGui::SameLine();
-    ImGui::TextDisabled("(%s, luminance; drag the light in the polar plot)", m->name.c_str());
     resample(c, *m);
+    resampleMeasured(c, *m);
+    if (!c.lobe.measuredSource.empty()) {
+        ImGui::SameLine();
+        ImGui::TextColored(ImColor(kMeasuredColour).Value, "measured %s", c.lobe.measuredSource.c_str());
+        c.note("lobe.measured");
+    }
+    ImGui::SameLine();
+    ImGui::TextDisabled("(%s, luminance; drag the light in the polar plot)", m->name.c_str());
     const float peak = peakOf(c.lobe);
     const float height = std::max(60.0f, ImGui::GetContentRegionAvail().y - 4.0f);
     const float width = ImGui::GetContentRegionAvail().x;
@@ -156,9 +250,15 @@ void drawLobePanel(EditorContext& c) {
     const float rest = std::max(120.0f, width - polarWidth - 2.0f * spacing);
     polarPlot(c, ImVec2(polarWidth, height), peak);
     ImGui::SameLine();
-    cartesianPlot(c, ImVec2(rest * 0.5f, height), peak);
+    // With a measurement, its image slices take the 3D view's place, and the room three images need.
+    const bool slices = c.lobe.slice.size > 0;
+    cartesianPlot(c, ImVec2(rest * (slices ? 0.35f : 0.5f), height), peak);
     ImGui::SameLine();
-    lobe3dPlot(c, ImVec2(rest * 0.5f, height), peak);
+    if (slices) {
+        slicePlots(c, ImVec2(rest * 0.65f - spacing, height));
+    } else {
+        lobe3dPlot(c, ImVec2(rest * 0.5f, height), peak);
+    }
 }
 
 } // namespace phong

@@ -28,12 +28,30 @@ void drawEnergy(EditorContext& c, const Material& m) {
     const Scene& scene = c.document.scene();
     EnergyState& e = c.energy;
     if (!e.valid || !(e.material == m) || e.shading != scene.shading || e.normalized != scene.normalizeEnergy) {
-        e.atNormal = directionalAlbedo(m, scene.shading, scene.normalizeEnergy, 0.0f);
-        e.at60 = directionalAlbedo(m, scene.shading, scene.normalizeEnergy, 60.0f);
+        e.valid = false;
+        if (!m.measured.empty()) {
+            // A measured material reflects what its table says, whatever the lobes' settings.
+            try {
+                const auto table = c.services->measuredLibrary().table(m.measured);
+                e.atNormal = directionalAlbedo(*table, 0.0);
+                e.at60 = directionalAlbedo(*table, 60.0);
+                e.valid = true;
+            } catch (const InputError&) {
+            }
+        }
+        if (!e.valid) {
+            e.atNormal = directionalAlbedo(m, scene.shading, scene.normalizeEnergy, 0.0f);
+            e.at60 = directionalAlbedo(m, scene.shading, scene.normalizeEnergy, 60.0f);
+        }
+        e.measured = e.valid ? m.measured : std::string();
         e.material = m, e.shading = scene.shading, e.normalized = scene.normalizeEnergy, e.valid = true;
     }
     sectionHeading("Energy");
-    ImGui::TextDisabled("lobes %s (Lighting: normalize energy)", scene.normalizeEnergy ? "normalized" : "as printed");
+    if (!e.measured.empty()) {
+        ImGui::TextDisabled("measured: %s", e.measured.c_str());
+    } else {
+        ImGui::TextDisabled("lobes %s (Lighting: normalize energy)", scene.normalizeEnergy ? "normalized" : "as printed");
+    }
     const auto largest = [](glm::vec3 v) { return std::max({v.r, v.g, v.b}); };
     ImGui::Text("reflects %.2f at 0 deg, %.2f at 60 deg", largest(e.atNormal), largest(e.at60));
     c.note("material.albedo");
@@ -44,6 +62,22 @@ void drawEnergy(EditorContext& c, const Material& m) {
         ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.3f, 1.0f), "Reflects more light than it receives.");
         c.note("material.energy_warning");
     }
+    // While A holds this material drawn from a measurement (Compare with its fit): its albedo
+    // beside the fit's, integrated once per measurement.
+    const Material* a = c.compare.holding ? c.compare.held.findMaterial(c.selectedMaterial) : nullptr;
+    if (!a || a->measured.empty() || a->measured == e.measured) return;
+    if (e.heldMeasured != a->measured) {
+        try {
+            const auto table = c.services->measuredLibrary().table(a->measured);
+            e.heldAtNormal = directionalAlbedo(*table, 0.0);
+            e.heldAt60 = directionalAlbedo(*table, 60.0);
+            e.heldMeasured = a->measured;
+        } catch (const InputError&) {
+            return;
+        }
+    }
+    ImGui::Text("A, measured %s: %.2f at 0 deg, %.2f at 60 deg", a->measured.c_str(), largest(e.heldAtNormal), largest(e.heldAt60));
+    c.note("material.albedo.held");
 }
 
 // The shipped preset fitted to `source` with the scene's shading (Blinn-Phong unless it is Phong).

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
+#include <numbers>
 
 namespace phong {
 namespace {
@@ -77,6 +78,47 @@ std::vector<LobeSample> sampleLobe(const Material& m, ShadingModel shading, bool
         lobe.push_back({theta, reflectedIntensity(m, shading, normalizeEnergy, L, {std::sin(t), 0.0f, std::cos(t)})});
     }
     return lobe;
+}
+
+std::vector<LobeSample> sampleLobe(const MerlTable& table, float incidenceDeg) {
+    const glm::vec3 L = lightFrom(incidenceDeg);
+    std::vector<LobeSample> lobe;
+    lobe.reserve(181);
+    for (int theta = -90; theta <= 90; ++theta) {
+        const float t = glm::radians(static_cast<float>(theta));
+        const glm::vec3 V(std::sin(t), 0.0f, std::cos(t));
+        lobe.push_back({theta, table.lookup(glm::vec3(0.0f, 0.0f, 1.0f), L, V) * std::max(L.z, 0.0f)});
+    }
+    return lobe;
+}
+
+BrdfSlice brdfSlice(const MerlTable& table, const LobeBrdf& fit, int size) {
+    BrdfSlice slice;
+    slice.size = size;
+    slice.measured.reserve(static_cast<std::size_t>(size * size));
+    slice.fitted.reserve(static_cast<std::size_t>(size * size));
+    const double phiD = std::numbers::pi / 2.0;
+    for (int row = 0; row < size; ++row) {
+        const double thetaD = (row + 0.5) / size * std::numbers::pi / 2.0;
+        for (int column = 0; column < size; ++column) {
+            const double thetaH = (column + 0.5) / size * std::numbers::pi / 2.0;
+            // The pair of directions: the difference vector turned from the half vector's frame.
+            const glm::dvec3 half(std::sin(thetaH), 0.0, std::cos(thetaH));
+            const glm::dvec3 d(std::sin(thetaD) * std::cos(phiD), std::sin(thetaD) * std::sin(phiD), std::cos(thetaD));
+            const glm::dvec3 in(d.x * half.z + d.z * half.x, d.y, -d.x * half.x + d.z * half.z);
+            const glm::dvec3 out = 2.0 * glm::dot(in, half) * half - in;
+            if (in.z <= 0.0 || out.z <= 0.0) {
+                slice.measured.emplace_back(0.0f);
+                slice.fitted.emplace_back(0.0f);
+                continue;
+            }
+            slice.measured.push_back(table.lookup(in, out));
+            const glm::dvec3 mirror(-in.x, -in.y, in.z);
+            const BrdfSample at{0, 0.0, half.z, glm::dot(mirror, out)};
+            slice.fitted.emplace_back(fit.diffuse / std::numbers::pi + fit.specular * fit.lobe(at));
+        }
+    }
+    return slice;
 }
 
 glm::vec3 directionalAlbedo(const Material& m, ShadingModel shading, bool normalizeEnergy, float incidenceDeg) {

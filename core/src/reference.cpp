@@ -66,37 +66,42 @@ LightTerms evaluateLight(const Scene& scene, const Material& m, const Light& lig
     return t;
 }
 
-LightingTerms evaluateLighting(const Scene& scene, const Material& m, glm::vec3 P, glm::vec3 N, glm::vec3 eye,
-                               const ShadowRays* shadows) {
+namespace {
+
+// The ambient term and the loop over the lights both kinds of material share: `add(terms, light,
+// its terms, V)` adds one light's share, seen from V, with the unit normal turned to the viewer.
+template <typename AddLight>
+LightingTerms sumOverLights(const Scene& scene, const Material& m, glm::vec3 P, glm::vec3 N, glm::vec3 eye, const ShadowRays* shadows,
+                            AddLight add) {
     const glm::vec3 unitN = facingNormal(P, N, eye);
     const glm::vec3 V = glm::normalize(eye - P);
-
     LightingTerms terms;
     terms.ambient = m.ka * m.Oa * scene.ambient;
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         const Light& light = scene.lights[i];
         const float visibility = shadows && light.enabled ? shadows->visibility(scene, i, P, unitN) : 1.0f;
-        const LightTerms t = evaluateLight(scene, m, light, P, unitN, V, visibility);
-        terms.diffuse += t.diffuse;
-        terms.specular += t.specular;
+        add(terms, light, evaluateLight(scene, m, light, P, unitN, V, visibility), unitN, V);
     }
     return terms;
 }
 
+} // namespace
+
+LightingTerms evaluateLighting(const Scene& scene, const Material& m, glm::vec3 P, glm::vec3 N, glm::vec3 eye,
+                               const ShadowRays* shadows) {
+    return sumOverLights(scene, m, P, N, eye, shadows, [](LightingTerms& terms, const Light&, const LightTerms& t, glm::vec3, glm::vec3) {
+        terms.diffuse += t.diffuse;
+        terms.specular += t.specular;
+    });
+}
+
 LightingTerms evaluateMeasuredLighting(const Scene& scene, const Material& m, const MerlTable& table, glm::vec3 P, glm::vec3 N,
                                        glm::vec3 eye, const ShadowRays* shadows) {
-    const glm::vec3 unitN = facingNormal(P, N, eye);
-    const glm::vec3 V = glm::normalize(eye - P);
-    LightingTerms terms;
-    terms.ambient = m.ka * m.Oa * scene.ambient;
-    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-        const Light& light = scene.lights[i];
-        const float visibility = shadows && light.enabled ? shadows->visibility(scene, i, P, unitN) : 1.0f;
-        const LightTerms t = evaluateLight(scene, m, light, P, unitN, V, visibility);
-        if (t.LdotN <= 0.0f) continue;
-        terms.diffuse += t.fatt * t.spot * t.visibility * t.LdotN * light.ld * table.lookup(unitN, t.L, V);
-    }
-    return terms;
+    return sumOverLights(scene, m, P, N, eye, shadows,
+                         [&](LightingTerms& terms, const Light& light, const LightTerms& t, glm::vec3 unitN, glm::vec3 V) {
+                             if (t.LdotN > 0.0f)
+                                 terms.diffuse += t.fatt * t.spot * t.visibility * t.LdotN * light.ld * table.lookup(unitN, t.L, V);
+                         });
 }
 
 glm::vec3 decodeSrgb(glm::vec3 encoded) {

@@ -4,6 +4,7 @@
 #include "support/input_error.h"
 #include "support/test_paths.h"
 
+#include "phong/core/lobe.h"
 #include "phong/core/measured_fit.h"
 #include "phong/core/measured_library.h"
 #include "phong/core/measured_presets.h"
@@ -200,4 +201,39 @@ TEST(MeasuredPresets, AFittedPresetReadsBackAndABrokenFitIsRefusedByKey) {
     EXPECT_EQ(applyFittedLook(scene, p), "energy normalisation on");
     EXPECT_TRUE(scene.normalizeEnergy);
     EXPECT_EQ(applyFittedLook(scene, p), "");
+}
+
+TEST(MeasuredViews, TheLobeAndTheImageSliceOfATableAgreeWithTheLobesThatMadeIt) {
+    // A Blinn-Phong table: its slice is the lobes' own at every cell's bin, and its lobe in the
+    // plane of incidence peaks at the mirror angle, as the analytic lobe does.
+    const glm::dvec3 diffuse(0.3, 0.2, 0.1), specular(0.5, 0.5, 0.5);
+    const MerlTable table = blinnPhongTable(diffuse, specular, 60.0);
+    const LobeBrdf lobes = LobeBrdf::normalised(diffuse, specular, 60.0, ShadingModel::BlinnPhong);
+    const BrdfSlice slice = brdfSlice(table, lobes, 45);
+    ASSERT_EQ(slice.measured.size(), 45u * 45u);
+    double worst = 0.0;
+    for (std::size_t i = 0; i < slice.measured.size(); ++i)
+        if (slice.fitted[i].r > 0.0f) worst = std::max(worst, std::abs(double(slice.measured[i].r) / slice.fitted[i].r - 1.0));
+    EXPECT_LT(worst, 0.1) << "a bin's centre against the cell's own angles";
+    EXPECT_GT(slice.measured[0].r, 10.0f * slice.measured[44].r); // theta_h 0 (left) is the highlight
+    const std::vector<LobeSample> lobe = sampleLobe(table, 30.0f);
+    ASSERT_EQ(lobe.size(), 181u);
+    const auto peak = std::max_element(lobe.begin(), lobe.end(), [](const LobeSample& a, const LobeSample& b) { return a.intensity.r < b.intensity.r; });
+    EXPECT_NEAR(peak->thetaDeg, 30, 1);
+    EXPECT_EQ(lobe.front().intensity, glm::vec3(0.0f)); // -90: along the surface
+
+    // The cells' angles: a table holding each bin's own indices is read at theta_h across,
+    // theta_d down and phi_d 90 degrees.
+    MerlTable indices;
+    for (int h = 0; h < kMerlThetaHBins; ++h)
+        for (int d = 0; d < kMerlThetaDBins; ++d)
+            for (int p = 0; p < kMerlPhiDBins; ++p) indices.at({h, d, p}) = glm::vec3(float(h), float(d), float(p));
+    const BrdfSlice cells = brdfSlice(indices, lobes, 45);
+    for (const auto& [row, column] : {std::pair{10, 20}, {30, 5}, {44, 10}}) {
+        const HalfDiffAngles at{(column + 0.5) / 45.0 * kPi / 2.0, (row + 0.5) / 45.0 * kPi / 2.0, kPi / 2.0};
+        const MerlBin bin = merlBin(at);
+        const glm::vec3 read = cells.measured[static_cast<std::size_t>(row * 45 + column)];
+        if (read == glm::vec3(0.0f)) continue; // below the surface
+        EXPECT_EQ(read, glm::vec3(float(bin.thetaH), float(bin.thetaD), float(bin.phiD))) << row << " " << column;
+    }
 }

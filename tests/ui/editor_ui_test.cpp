@@ -1571,6 +1571,20 @@ TEST_F(EditorUiTest, AMaterialDrawnFromAMeasurementIsComparedWithItsFitSideBySid
     EXPECT_TRUE(h().scene().normalizeEnergy);
     const Image split = h().drawViewportAsWindow();
     EXPECT_NE(split.rgb, measured.rgb);
+    // The directional albedo of both: the fit's, and A's measurement's beside it.
+    h().show(PanelId::Material);
+    h().frame(2);
+    EXPECT_EQ(h().context().energy.heldMeasured, "alum-bronze");
+    EXPECT_GT(h().context().energy.heldAtNormal.r, 0.01f);
+    EXPECT_GT(h().rect("material.albedo.held").max.x, 0.0f);
+    // The Lobe panel draws A's measurement over the fit's lobes, and their image slices.
+    h().show(PanelId::Lobe);
+    h().frame(2);
+    EXPECT_EQ(h().context().lobe.measuredSource, "alum-bronze");
+    ASSERT_EQ(h().context().lobe.measured.size(), 181u);
+    EXPECT_GT(h().context().lobe.measured[90 + 45].intensity.r, h().context().lobe.measured[90 - 45].intensity.r); // the mirror side
+    EXPECT_GT(h().rect("lobe.slices").max.x - h().rect("lobe.slices").min.x, 30.0f);
+    EXPECT_EQ(h().context().lobe.slice.size, 45);
     h().key(UiHarness::kZ, true); // the fit and its look, one step
     h().frame();
     EXPECT_EQ(h().scene().material().measured, "alum-bronze");
