@@ -9,10 +9,12 @@ trap 'rm -rf "$work"' EXIT
 cd "$work"
 
 fail() { echo "FAIL $case_name: $*" >&2; exit 1; }
-# run CODE ARGS...: runs the editor (at most 20 s: a hang is a failure), checks the exit code.
+# run CODE ARGS...: runs the editor (at most $run_seconds s, 20 unless the case says: a hang is a
+# failure), checks the exit code.
+run_seconds=${run_seconds:-20}
 run() {
   local want=$1; shift
-  timeout 20 "$editor" "$@" >out.txt 2>err.txt
+  timeout "$run_seconds" "$editor" "$@" >out.txt 2>err.txt
   code=$?
   [ "$code" -eq 124 ] && fail "hung: $*"
   [ "$code" -eq "$want" ] || fail "exit $code, expected $want: $*\n$(cat out.txt err.txt)"

@@ -4,6 +4,8 @@
 #   measured_cli.sh CASE PHONG_EDITOR TESTS_DIR
 # MERL .binary files are made here (a table of one value, of the documented size), never read from
 # outside; Ngan et al.'s fits are read from ../shared/measured where it is, else that part skips.
+# A fit tabulates a network (0.5 s here, about 12 s under AddressSanitizer) before it fits.
+run_seconds=100
 . "$(dirname "$0")/cli_case.sh"
 shared_fits="$tests/../../shared/measured/ngan_blinnphong.fit"
 
