@@ -20,6 +20,8 @@ add_library(phong_editor_ui STATIC
   lobe_panel.cpp
   material_panel.cpp
   texture_maps_section.cpp
+  measured_section.cpp
+  measured_presets_group.cpp
   parts_panel.cpp
   presets_panel.cpp
   recent_files.cpp

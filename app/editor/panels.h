@@ -11,6 +11,8 @@ void drawMaterialPanel(EditorContext& c);
 // The Material panel's texture maps of material `id`: each map's thumbnail, file, options,
 // Replace and Remove, and the toggle that shows the materials without their maps.
 void drawTextureMaps(EditorContext& c, const std::string& id, const Material& m);
+// The Material panel's Measured BRDF section (measured_section.cpp).
+void drawMeasuredSection(EditorContext& c, const std::string& id, const Material& m);
 void drawPartsPanel(EditorContext& c);
 void drawLightingPanel(EditorContext& c);
 // The next built-in light rig (after the one last applied) as one undo step, said in the message bar.

@@ -1,24 +1,21 @@
-// Presets: the built-in library and the user's folder, each with a rendered thumbnail; a click
+// Presets: the built-in library, the user's folder and the fits to measured materials
+// (measured_presets_group.cpp), each with a rendered thumbnail; a click
 // applies one to the selected material; save the selected material under a name (asking before
 // overwriting); delete; preset and .mtl files by path.
 #include "file_actions.h"
 #include "panels.h"
 #include "edit_widgets.h"
-
-#include "phong/core/reference.h"
+#include "preset_tile.h"
 
 #include <cstdio>
 #include <imgui_internal.h> // RenderTextEllipsis
 
 namespace phong {
-namespace {
-
-constexpr float kThumb = 48.0f;
 
 // One clickable thumbnail with the name under it; returns true when clicked. `group` and the
 // material's name make its ID, so no string is built per frame. A preset `fitted` to a measured
 // material is drawn as it was fitted (its shading, energy-normalised) and says how well it fits.
-bool presetTile(EditorContext& c, const Material& m, const char* group, const MeasuredPreset* fitted = nullptr) {
+bool presetTile(EditorContext& c, const Material& m, const char* group, const MeasuredPreset* fitted) {
     const std::string& target = c.selectedMaterial;
     ImGui::PushID(group);
     ImGui::PushID(m.name.c_str());
@@ -51,11 +48,12 @@ bool presetTile(EditorContext& c, const Material& m, const char* group, const Me
         }
     }
     if (ImGui::IsItemHovered() && fitted) {
+        char published[64] = "";
+        if (fitted->nganError) std::snprintf(published, sizeof published, "; Ngan et al.'s published fit: %.4g", *fitted->nganError);
         ImGui::SetTooltip("%s\nfitted to the measured %s with %s shading and energy normalisation\n"
-                          "error %.4g (Ngan's error, measured_fit.h)%s%.4g\nkd %.3f  ks %.3f  n %.1f\n%s",
+                          "error %.4g (Ngan's error, measured_fit.h)%s\nkd %.3f  ks %.3f  n %.1f\n%s",
                           m.name.c_str(), fitted->source.c_str(), std::string(toString(fitted->shading)).c_str(), fitted->error,
-                          fitted->nganError ? "; Ngan et al.'s published fit: " : "", fitted->nganError.value_or(0.0), m.kd, m.ks, m.n,
-                          applied ? "Applied to the selected material" : "Click to apply to the selected material");
+                          published, m.kd, m.ks, m.n, applied ? "Applied to the selected material" : "Click to apply to the selected material");
     } else if (ImGui::IsItemHovered()) {
         ImGui::SetTooltip("%s\nka %.2f  kd %.2f  ks %.2f  n %.1f\n%s", m.name.c_str(), m.ka, m.kd, m.ks, m.n,
                           modified  ? "Applied, then modified (the dot): Save current keeps the changes"
@@ -89,6 +87,8 @@ bool presetTile(EditorContext& c, const Material& m, const char* group, const Me
     return clicked;
 }
 
+namespace {
+
 // Lays tiles out in rows that fit the panel.
 template <typename OnClick>
 void tileGrid(EditorContext& c, const std::vector<Material>& materials, const char* group, OnClick onClick) {
@@ -103,100 +103,6 @@ void tileGrid(EditorContext& c, const std::vector<Material>& materials, const ch
 void apply(EditorContext& c, const Material& m) { c.execute(std::make_unique<LoadPresetCommand>(c.selectedMaterial, m)); }
 
 constexpr const char* kRenameTitle = "Rename preset";
-constexpr const char* kFittedLookTitle = "Apply a fitted preset";
-
-// A preset fitted to a measured material, with what it was fitted with (energy normalisation,
-// its shading model) turned on in the same undo step, or alone.
-void applyMeasured(EditorContext& c, const MeasuredPreset& p, bool withLook) {
-    std::vector<std::unique_ptr<Command>> steps;
-    steps.push_back(std::make_unique<LoadPresetCommand>(c.selectedMaterial, p.material));
-    const Scene& scene = c.document.scene();
-    if (withLook && !scene.normalizeEnergy) steps.push_back(std::make_unique<SetPropertyCommand>("normalize_energy", Json(true)));
-    if (withLook && scene.shading != p.shading)
-        steps.push_back(std::make_unique<SetPropertyCommand>("shading", Json(std::string(toString(p.shading)))));
-    c.execute(std::make_unique<CompositeCommand>("Load preset " + p.material.name + " into " + c.selectedMaterial, std::move(steps)));
-}
-
-// What a fitted preset shows differently without its look, said when the user keeps the scene's.
-std::string lookDifference(const Scene& scene, const MeasuredPreset& p) {
-    std::string text = "Applied \"" + p.material.name + "\" as the scene is:";
-    if (!scene.normalizeEnergy) {
-        const LobeScale scale = lobeScale(true, p.shading, p.material.n);
-        char figures[160];
-        std::snprintf(figures, sizeof figures,
-                      " without energy normalisation its diffuse term shows %.2f times and its highlight %.3g times as bright as fitted",
-                      1.0 / static_cast<double>(scale.diffuse), 1.0 / static_cast<double>(scale.specular));
-        text += figures;
-    }
-    if (scene.shading != p.shading)
-        text += std::string(scene.normalizeEnergy ? "" : ";") + " its highlight is drawn with " + std::string(toString(scene.shading)) +
-                " shading, not the " + std::string(toString(p.shading)) + " it was fitted with";
-    return text + " (View: normalize energy and shading give its fitted look)";
-}
-
-void askOrApplyMeasured(EditorContext& c, const MeasuredPreset& p) {
-    const Scene& scene = c.document.scene();
-    if (scene.normalizeEnergy && scene.shading == p.shading) {
-        applyMeasured(c, p, false);
-        return;
-    }
-    c.pendingMeasuredPreset = p;
-    ImGui::OpenPopup(kFittedLookTitle);
-}
-
-void fittedLookPopup(EditorContext& c) {
-    if (!ImGui::BeginPopupModal(kFittedLookTitle, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
-    if (!c.pendingMeasuredPreset) {
-        ImGui::CloseCurrentPopup();
-        ImGui::EndPopup();
-        return;
-    }
-    const MeasuredPreset& p = *c.pendingMeasuredPreset;
-    ImGui::Text("\"%s\" was fitted to a measured material with energy normalisation on\nand %s shading. "
-                "Turn them on for the scene as well?",
-                p.material.name.c_str(), std::string(toString(p.shading)).c_str());
-    if (ImGui::Button("Turn on and apply")) {
-        applyMeasured(c, p, true);
-        c.pendingMeasuredPreset.reset();
-        ImGui::CloseCurrentPopup();
-    }
-    c.note("presets.fitted.turn_on");
-    ImGui::SameLine();
-    if (ImGui::Button("Apply only")) {
-        c.post(Message::Level::Info, lookDifference(c.document.scene(), p));
-        applyMeasured(c, p, false);
-        c.pendingMeasuredPreset.reset();
-        ImGui::CloseCurrentPopup();
-    }
-    c.note("presets.fitted.apply_only");
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) {
-        c.pendingMeasuredPreset.reset();
-        ImGui::CloseCurrentPopup();
-    }
-    c.note("presets.fitted.cancel");
-    ImGui::EndPopup();
-}
-
-// The presets fitted to the 100 shipped measured materials, one shading model's at a time.
-void measuredGroup(EditorContext& c) {
-    ImGui::TextDisabled("Fitted to the MERL materials (Matusik et al. 2003) in BRDF space; hover for the error.");
-    for (const ShadingModel shading : {ShadingModel::BlinnPhong, ShadingModel::Phong}) {
-        if (shading != ShadingModel::BlinnPhong) ImGui::SameLine();
-        if (ImGui::RadioButton(shading == ShadingModel::BlinnPhong ? "Blinn-Phong fits" : "Phong fits", c.measuredPresetShading == shading))
-            c.measuredPresetShading = shading;
-        c.note(shading == ShadingModel::BlinnPhong ? "presets.measured.blinn_phong" : "presets.measured.phong");
-    }
-    const float step = (kThumb + 14.0f) * uiScale();
-    const int perRow = std::max(1, static_cast<int>(ImGui::GetContentRegionAvail().x / step));
-    int shown = 0;
-    for (const MeasuredPreset& p : shippedMeasuredPresets()) {
-        if (p.shading != c.measuredPresetShading) continue;
-        if (shown++ % perRow != 0) ImGui::SameLine();
-        if (presetTile(c, p.material, "measured.", &p)) askOrApplyMeasured(c, p);
-    }
-    fittedLookPopup(c);
-}
 
 void duplicatePreset(EditorContext& c, const std::string& name) {
     try {
@@ -328,7 +234,7 @@ void drawPresetsPanel(EditorContext& c) {
     if (ImGui::CollapsingHeader("Built-in library", ImGuiTreeNodeFlags_DefaultOpen))
         tileGrid(c, builtinMaterials(), "builtin.", [&](const Material& m) { apply(c, m); });
 
-    if (ImGui::CollapsingHeader("Measured")) measuredGroup(c);
+    if (ImGui::CollapsingHeader("Measured")) drawMeasuredPresets(c);
     c.note("presets.measured");
 
 

@@ -27,12 +27,14 @@ GLuint ThumbnailCache::texture(std::string_view key, const Material& material, S
     it->normalizeEnergy = normalizeEnergy;
     scene_.shading = shading;
     scene_.normalizeEnergy = normalizeEnergy;
-    // Normalised lobes reflect 1/pi of what the seed's do under the same light: the lights are
-    // pi times brighter for them, so a white albedo looks white, as in the unnormalised tiles.
+    // Normalised lobes, and a measured BRDF, reflect 1/pi of what the seed's lobes do under the
+    // same light: the lights are pi times brighter for them, so a white albedo looks white, as in
+    // the unnormalised tiles.
     constexpr float kPi = 3.14159265358979f;
+    const float scale = normalizeEnergy || !material.measured.empty() ? kPi : 1.0f;
     for (std::size_t i = 0; i < scene_.lights.size(); ++i) {
-        scene_.lights[i].ld = lights_[i].ld * (normalizeEnergy ? kPi : 1.0f);
-        scene_.lights[i].ls = lights_[i].ls * (normalizeEnergy ? kPi : 1.0f);
+        scene_.lights[i].ld = lights_[i].ld * scale;
+        scene_.lights[i].ls = lights_[i].ls * scale;
     }
     // Thumbnails are asked for in the middle of building the UI: its framebuffer comes back.
     GLint previous = 0;

@@ -15,7 +15,10 @@ namespace phong {
 class GpuServices final : public EditorServices {
 public:
     GpuServices(PhongRenderer& renderer, ViewportRenderer& viewport, ThumbnailCache& thumbnails, ShaderSource source)
-        : renderer_(renderer), viewport_(viewport), thumbnails_(thumbnails), source_(std::move(source)) {}
+        : renderer_(renderer), viewport_(viewport), thumbnails_(thumbnails), source_(std::move(source)) {
+        // A measured material's table is made once for the viewport and its thumbnail alike.
+        thumbnails_.renderer().useMeasuredLibrary(renderer_.sharedMeasuredLibrary());
+    }
     void attach(const EditorContext& context) { context_ = &context; }
 
     ImTextureID thumbnail(std::string_view key, const Material& material, ShadingModel shading, bool normalizeEnergy) override;
