@@ -89,7 +89,7 @@ struct LobeState {
     float sampledMeasuredIncidence = -1.0f;
     std::vector<LobeSample> measured;
     BrdfSlice slice;
-    std::vector<glm::vec3> difference; // |fitted - measured| per cell, sized once
+    std::vector<glm::vec3> difference; // |fitted - measured| per cell, made with the slice
     Material slicedMaterial;
     ShadingModel slicedShading = ShadingModel::Phong;
 };

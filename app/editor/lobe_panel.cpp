@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string_view>
 #include <glm/trigonometric.hpp>
 
 namespace phong {
@@ -49,7 +50,8 @@ void resample(EditorContext& c, const Material& m) {
 
 // The measured BRDF to show beside the lobes: the material's own, or, while A is held, A's
 // material of the same id (so a fit made from it is drawn against it).
-std::string measuredSourceFor(const EditorContext& c, const Material& m) {
+// A view of the scene's own string: nothing is copied per frame.
+std::string_view measuredSourceFor(const EditorContext& c, const Material& m) {
     if (!m.measured.empty()) return m.measured;
     if (c.compare.holding)
         if (const Material* a = c.compare.held.findMaterial(c.selectedMaterial)) return a->measured;
@@ -58,7 +60,8 @@ std::string measuredSourceFor(const EditorContext& c, const Material& m) {
 
 void resampleMeasured(EditorContext& c, const Material& m) {
     LobeState& s = c.lobe;
-    s.measuredSource = measuredSourceFor(c, m);
+    const std::string_view source = measuredSourceFor(c, m);
+    if (source != s.measuredSource) s.measuredSource = source; // copied only when it changes
     if (s.measuredSource.empty()) {
         s.measured.clear();
         s.slice = {};
@@ -74,7 +77,11 @@ void resampleMeasured(EditorContext& c, const Material& m) {
         // The fitted side: the selected material's lobes as a fit reads them (normalised).
         const LobeBrdf lobes = LobeBrdf::normalised(glm::dvec3(m.kd * m.Od), glm::dvec3(m.ks * m.Os), m.n,
                                                     shading == ShadingModel::BlinnPhong ? shading : ShadingModel::Phong);
-        if (sliceStale) s.slice = brdfSlice(*table, lobes, kSliceCells);
+        if (sliceStale) {
+            s.slice = brdfSlice(*table, lobes, kSliceCells);
+            s.difference.resize(s.slice.measured.size());
+            for (std::size_t i = 0; i < s.difference.size(); ++i) s.difference[i] = glm::abs(s.slice.fitted[i] - s.slice.measured[i]);
+        }
     } catch (const InputError&) {
         s.measured.clear();
         s.slice = {};
@@ -107,11 +114,9 @@ void sliceImage(const std::vector<glm::vec3>& values, int cells, float peak, ImV
 void slicePlots(EditorContext& c, ImVec2 size) {
     const BrdfSlice& s = c.lobe.slice;
     const auto count = static_cast<std::size_t>(s.size * s.size);
-    if (s.measured.size() != count || s.fitted.size() != count || count == 0) return;
+    if (s.measured.size() != count || s.fitted.size() != count || c.lobe.difference.size() != count || count == 0) return;
     float peak = 1e-6f;
     for (const glm::vec3& v : s.measured) peak = std::max({peak, v.r, v.g, v.b});
-    c.lobe.difference.resize(count); // kept: no allocation once sized
-    for (std::size_t i = 0; i < count; ++i) c.lobe.difference[i] = glm::abs(s.fitted[i] - s.measured[i]);
     const float side = std::min(size.y, (size.x - 2.0f * ImGui::GetStyle().ItemSpacing.x) / 3.0f);
     ImGui::BeginGroup();
     sliceImage(s.measured, s.size, peak, ImVec2(side, side), "measured");

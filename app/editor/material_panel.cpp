@@ -26,22 +26,18 @@ void drawEnergy(EditorContext& c, const Material& m) {
     const Scene& scene = c.document.scene();
     EnergyState& e = c.energy;
     if (!e.valid || !(e.material == m) || e.shading != scene.shading || e.normalized != scene.normalizeEnergy) {
-        e.valid = false;
+        // A measured material reflects what its table says, whatever the lobes' settings.
+        std::shared_ptr<const MerlTable> table;
         if (!m.measured.empty()) {
-            // A measured material reflects what its table says, whatever the lobes' settings.
             try {
-                const auto table = c.services->measuredLibrary().table(m.measured);
-                e.atNormal = directionalAlbedo(*table, 0.0);
-                e.at60 = directionalAlbedo(*table, 60.0);
-                e.valid = true;
+                table = c.services->measuredLibrary().table(m.measured);
             } catch (const InputError&) {
+                // drawn with its lobes (the renderer says why): so are its figures
             }
         }
-        if (!e.valid) {
-            e.atNormal = directionalAlbedo(m, scene.shading, scene.normalizeEnergy, 0.0f);
-            e.at60 = directionalAlbedo(m, scene.shading, scene.normalizeEnergy, 60.0f);
-        }
-        e.measured = e.valid ? m.measured : std::string();
+        e.atNormal = table ? directionalAlbedo(*table, 0.0) : directionalAlbedo(m, scene.shading, scene.normalizeEnergy, 0.0f);
+        e.at60 = table ? directionalAlbedo(*table, 60.0) : directionalAlbedo(m, scene.shading, scene.normalizeEnergy, 60.0f);
+        e.measured = table ? m.measured : std::string();
         e.material = m, e.shading = scene.shading, e.normalized = scene.normalizeEnergy, e.valid = true;
     }
     sectionHeading("Energy");
