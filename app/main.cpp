@@ -284,7 +284,7 @@ int run(int argc, char** argv) {
         ->capture_default_str();
     app.add_flag("--normalize-energy", c.normalizeEnergy, "--lobe: with energy normalisation (the scene's normalize_energy)");
     app.add_flag("--bench", c.bench, "Headless: time --frames frames of --model with --lights lights; prints JSON");
-    app.add_flag("--viewport", c.viewport, "--bench: draw as the window's viewport does (single-sampled, then FXAA)");
+    app.add_flag("--viewport", c.viewport, "--bench: draw as the window's viewport does (the interactive frame; converge_ms times its refinement at rest)");
     app.add_flag("--forward", c.forward, "--bench: the forward path at one sample (the default is deferred), to compare");
     app.add_flag("--shadows", c.shadows,
                  "--bench: every light casts shadows (the first 4); timed with the lights moving (maps drawn each frame) and still");

@@ -11,7 +11,7 @@ set(PHONG_SHADER_FILES
   ${CMAKE_CURRENT_SOURCE_DIR}/deferred.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/part_id.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/outline.frag
-  ${CMAKE_CURRENT_SOURCE_DIR}/fxaa.frag
+  ${CMAKE_CURRENT_SOURCE_DIR}/accumulate.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/difference.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/texture_maps.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shadow_depth.vert

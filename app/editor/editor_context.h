@@ -47,6 +47,7 @@ struct ViewportOptions {
     int hoveredLight = -1;     // the light a click would pick, drawn larger
     float pixelScale = 1.0f;   // framebuffer pixels per UI pixel, for overlay widths
     bool reduceWhileDragging = true; // interactive_resolution.h
+    bool refineAtRest = true;        // accumulate jittered frames once the view is still (viewport_renderer.h)
     int soloLight = -1;              // index of the light shown alone (Lighting panel), or -1
     bool drawMaps = true;            // false: the materials as if without their texture maps (Material panel)
 };

@@ -64,6 +64,12 @@ void drawViewPanel(EditorContext& c) {
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("When a full frame takes longer than 1/30 s, a drag draws the viewport at half size;\n"
                           "the frame after the drag is full quality.");
+    ImGui::Checkbox("refine when still", &c.viewport.refineAtRest);
+    c.note("viewport.refine_at_rest");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Once the view stops changing, 16 frames with sub-pixel camera offsets are averaged:\n"
+                          "smooth edges and thin highlights, then the viewport stops drawing. Off: the plain\n"
+                          "single-sampled frame, as every frame during a drag.");
 
     drawCompareSection(c);
 

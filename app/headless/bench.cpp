@@ -43,7 +43,7 @@ double medianOf(std::vector<double> ms) {
 int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) {
     const Report report(err, options.common.quiet);
     if (options.viewport && options.common.samples > 0) {
-        report.error("--viewport draws as the window does (single-sampled, then FXAA): it takes no --msaa");
+        report.error("--viewport draws as the window does (single-sampled, refined by jittered frames at rest): it takes no --msaa");
         return exit_code::kBadInput;
     }
     if (options.lights < 1 || options.lights > kMaxLights || options.frames < 1 || options.frames > kMaxBenchFrames) {
@@ -101,7 +101,7 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
             {"width", options.common.size.width},
             {"height", options.common.size.height},
             {"shading", "phong"},
-            {"path", options.viewport ? "viewport (single-sampled, FXAA)"
+            {"path", options.viewport ? "viewport (single-sampled; the interactive frame)"
                      : options.common.samples > 0 ? "forward, " + std::to_string(options.common.samples) + "x MSAA"
                      : gpu.renderer().lastDrawDeferred() ? "deferred" : "forward"},
             {"model", options.model.string()},
@@ -113,6 +113,24 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
             const long layersBefore = gpu.renderer().shadowLayersDrawn();
             result["median_still_ms"] = medianOf(timeFrames(false)); // the maps reused
             result["shadow_layers_drawn_still"] = gpu.renderer().shadowLayersDrawn() - layersBefore;
+        }
+        if (options.viewport) {
+            // From a changed view to the converged image: the plain frame and every jittered one
+            // (as the window draws them at rest, without its panels), median of five.
+            std::vector<double> converge;
+            for (int run = 0; run < 5; ++run) {
+                scene.camera.eye.x += run % 2 ? -1e-3f : 1e-3f;
+                const auto start = std::chrono::steady_clock::now();
+                int frames = 0;
+                do {
+                    gpu.drawAsViewport(scene, true);
+                    ++frames;
+                } while (gpu.viewportRefining());
+                waitForGpu();
+                converge.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+                result["converge_frames"] = frames;
+            }
+            result["converge_ms"] = medianOf(converge);
         }
         out << result.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     } catch (const InputError& e) {

@@ -153,7 +153,7 @@ struct BenchOptions {
     std::filesystem::path model;
     int lights = 1;
     int frames = 100;
-    bool viewport = false; // draw as the window's viewport does (viewport_renderer.h): FXAA included
+    bool viewport = false; // draw as the window's viewport does (viewport_renderer.h)
     bool forward = false;  // the forward path at one sample, to compare the paths
     // Every light casts shadows (the first kMaxShadowedLights do): timed once with the lights
     // nudged every frame (their maps drawn again, as while a light is dragged), once still.

@@ -34,9 +34,10 @@ void HeadlessGpu::draw(const Scene& scene) {
     errors_.throwIfAny("drawing");
 }
 
-void HeadlessGpu::drawAsViewport(const Scene& scene) {
+void HeadlessGpu::drawAsViewport(const Scene& scene, bool refine) {
     upload_.sync(renderer_, meshes_, scene.model);
     if (!viewport_) viewport_ = std::make_unique<ViewportRenderer>(shaderSource_);
+    viewport_->setRefinement(refine);
     viewport_->draw(renderer_, scene, drawOptions_, target_.renderTarget());
     errors_.throwIfAny("drawing");
 }

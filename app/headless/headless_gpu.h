@@ -27,8 +27,11 @@ public:
     void render(const Scene& scene, Image& image);
     // Draws without reading back, for the benchmark.
     void draw(const Scene& scene);
-    // Draws as the window's viewport does (single-sampled, then FXAA) into the target.
-    void drawAsViewport(const Scene& scene);
+    // Draws as the window's viewport does into the target: with `refine` off every call is the
+    // interactive (plain) frame; on, the calls after the first with the same scene refine it
+    // (viewport_renderer.h) until viewportRefining() says false.
+    void drawAsViewport(const Scene& scene, bool refine = false);
+    bool viewportRefining() const { return viewport_ && viewport_->refining(); }
 
     // The pixel inspector's JSON (inspection.h) for pixel column x, row y from the top, of
     // `image`, the last render() of `scene`: the surface there from the renderer's probe, the

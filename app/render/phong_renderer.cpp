@@ -40,15 +40,18 @@ void PhongRenderer::reloadShaders() {
     pick_.reload();
     overlays_.reload();
     shadows_.reload();
+    ++contentRevision_;
 }
 
 void PhongRenderer::setMesh(const MeshData& mesh, const glm::mat4& normalization) {
     model_.setMesh(mesh, normalization);
+    ++contentRevision_;
     blendedOrder_.clear();
     blendedOrder_.reserve(model_.parts().size());
 }
 
 void PhongRenderer::draw(const Scene& scene, const RenderTarget& target, const DrawOptions& options) {
+    ++draws_;
     // The deferred path needs a single-sampled target to blit its depth into;
     const auto enabled = static_cast<int>(std::count_if(scene.lights.begin(), scene.lights.end(), [](const Light& l) { return l.enabled; }));
     // per-vertex shading has nothing per pixel to defer; the texture coordinates' and the maps'
@@ -73,6 +76,7 @@ void PhongRenderer::draw(const Scene& scene, const RenderTarget& target, const D
     if (!model_) return;
 
     RenderFrame f = frameFor(scene, target);
+    f.jitter(options.jitter);
     f.soloLight = options.soloLight >= 0 && static_cast<std::size_t>(options.soloLight) < scene.lights.size() &&
                           scene.lights[static_cast<std::size_t>(options.soloLight)].enabled
                       ? options.soloLight

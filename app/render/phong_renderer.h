@@ -38,6 +38,7 @@
 #include "phong/core/scene.h"
 
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <optional>
 #include <vector>
 
@@ -53,6 +54,11 @@ struct DrawOptions {
     bool forward = false;      // one pass, the equation per fragment of every triangle: to compare the paths
     bool drawMaps = true;      // false: every material as if it had no texture maps (the Material panel's toggle)
     int soloLight = -1;        // index of a light shown alone (its diffuse and specular, no ambient); -1: all
+    // A sub-pixel shift of the whole view, in pixels (the viewport's accumulation at rest:
+    // jitter_pattern.h). Zero: pixel centres, as every other draw.
+    glm::vec2 jitter{0.0f, 0.0f};
+
+    bool operator==(const DrawOptions&) const = default;
 };
 
 
@@ -140,6 +146,11 @@ public:
     std::size_t programsCompiled() const { return lighting_.programsCompiled(); }
     // Shadow map layers drawn so far (tests: an edit that moves no light and no model draws none).
     long shadowLayersDrawn() const { return shadows_.layersDrawn(); }
+    // Counts what changes a drawing without changing the Scene: a mesh uploaded, shaders reloaded.
+    // The viewport starts its accumulation over when it changes.
+    std::uint64_t contentRevision() const { return contentRevision_; }
+    // How many times draw() has run (tests: a converged viewport draws the scene no more).
+    std::uint64_t drawsSoFar() const { return draws_; }
     // Whether the last draw() took the deferred path.
     bool lastDrawDeferred() const { return lastDrawDeferred_; }
     // For idle moments: compiles one program the next edit may need and the last draw did not
@@ -181,6 +192,8 @@ private:
     OverlayPass overlays_;
     ShadowPass shadows_;
     bool lastDrawDeferred_ = false;
+    std::uint64_t contentRevision_ = 0;
+    std::uint64_t draws_ = 0;
     std::vector<int> blendedOrder_; // the blended parts of a draw, back to front; reserved by setMesh
 };
 

@@ -7,6 +7,7 @@
 
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 namespace phong {
@@ -27,6 +28,10 @@ struct RenderFrame {
     // The transforms of `scene` seen in `target`; `normalization` is the model's, applied before
     // the scene's model transform.
     static RenderFrame of(const Scene& scene, const RenderTarget& target, const glm::mat4& normalization);
+
+    // Shifts the view by `pixels` (a sub-pixel jitter) in the target: the projection, and so
+    // every pass's rasterisation and the deferred path's reconstruction of positions, move with it.
+    void jitter(glm::vec2 pixels);
 
     // The world-space point at pixel (x, y) of this view whose depth buffer holds `depth` there, as
     // shaders/fragment_common.glsl's eyePosition() does at the pixel's centre.

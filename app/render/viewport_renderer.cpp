@@ -1,14 +1,20 @@
 #include "viewport_renderer.h"
 
+#include "jitter_pattern.h"
+
 #include <algorithm>
 #include <cmath>
 
 namespace phong {
 namespace {
 
-const std::vector<std::string> kFxaaVertexFiles = {"fullscreen.vert"};
-const std::vector<std::string> kFxaaFragmentFiles = {"fxaa.frag"};
+const std::vector<std::string> kFullscreenVertexFiles = {"fullscreen.vert"};
+const std::vector<std::string> kAccumulateFragmentFiles = {"accumulate.frag"};
 const std::vector<std::string> kDifferenceFragmentFiles = {"difference.frag"};
+
+// The mean is shown once it has this many samples: the first few are each a fraction of a pixel
+// off centre (the first 3/8), and showing them would make edges jump as refinement begins.
+constexpr int kSamplesBeforeShown = 4;
 
 void fullScreenTriangle(GLuint emptyVertexArray) {
     glBindVertexArray(emptyVertexArray);
@@ -16,29 +22,33 @@ void fullScreenTriangle(GLuint emptyVertexArray) {
     glBindVertexArray(0);
 }
 
-void copyColour(GLuint from, GLuint to, int width, int height, int toX, int toY) {
+void copyInto(GLuint from, int width, int height, const RenderTarget& to) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, from);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to);
-    glBlitFramebuffer(0, 0, width, height, toX, toY, toX + width, toY + height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to.framebuffer);
+    glBlitFramebuffer(0, 0, width, height, to.x, to.y, to.x + to.width, to.y + to.height, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, to.framebuffer);
+}
+
+bool sized(const std::unique_ptr<OffscreenTarget>& t, int width, int height) {
+    return t && t->width() == width && t->height() == height;
 }
 
 } // namespace
 
-ViewportRenderer::FxaaProgram ViewportRenderer::buildFxaa(const ShaderSource& source, bool edgeMask) {
-    const std::vector<std::string> defines = edgeMask ? std::vector<std::string>{"FXAA_EDGE_MASK"} : std::vector<std::string>{};
-    FxaaProgram p;
-    p.program = std::make_unique<ShaderProgram>(edgeMask ? "FXAA edge mask program" : "FXAA program",
-                                                source.compose(defines, kFxaaVertexFiles),
-                                                source.compose(defines, kFxaaFragmentFiles), kFxaaVertexFiles, kFxaaFragmentFiles);
-    p.scene = p.program->uniform("uScene");
-    p.destination = p.program->uniform("uDestination");
+ViewportRenderer::AccumulateProgram ViewportRenderer::buildAccumulate(const ShaderSource& source) {
+    AccumulateProgram p;
+    p.program = std::make_unique<ShaderProgram>("viewport accumulation program", source.compose({}, kFullscreenVertexFiles),
+                                                source.compose({}, kAccumulateFragmentFiles), kFullscreenVertexFiles,
+                                                kAccumulateFragmentFiles);
+    p.frame = p.program->uniform("uFrame");
     return p;
 }
 
 ViewportRenderer::DifferenceProgram ViewportRenderer::buildDifference(const ShaderSource& source) {
     DifferenceProgram p;
-    p.program = std::make_unique<ShaderProgram>("difference program", source.compose({}, kFxaaVertexFiles),
-                                                source.compose({}, kDifferenceFragmentFiles), kFxaaVertexFiles,
+    p.program = std::make_unique<ShaderProgram>("difference program", source.compose({}, kFullscreenVertexFiles),
+                                                source.compose({}, kDifferenceFragmentFiles), kFullscreenVertexFiles,
                                                 kDifferenceFragmentFiles);
     p.a = p.program->uniform("uA");
     p.b = p.program->uniform("uB");
@@ -48,40 +58,133 @@ ViewportRenderer::DifferenceProgram ViewportRenderer::buildDifference(const Shad
 }
 
 ViewportRenderer::ViewportRenderer(const ShaderSource& source)
-    : edgeMask_(buildFxaa(source, true)), fxaa_(buildFxaa(source, false)), difference_(buildDifference(source)),
+    : accumulate_(buildAccumulate(source)), difference_(buildDifference(source)),
       emptyVertexArray_(gl::VertexArray::create()) {}
 
 void ViewportRenderer::reloadShaders(const ShaderSource& source) {
-    FxaaProgram edgeMask = buildFxaa(source, true), fxaa = buildFxaa(source, false); // all, or none
+    AccumulateProgram accumulate = buildAccumulate(source); // all, or none
     DifferenceProgram difference = buildDifference(source);
-    edgeMask_ = std::move(edgeMask);
-    fxaa_ = std::move(fxaa);
+    accumulate_ = std::move(accumulate);
     difference_ = std::move(difference);
+    viewKnown_ = false;
 }
 
-void ViewportRenderer::usePass(const FxaaProgram& p, int width, int height) const {
-    p.program->use();
-    glUniform1i(p.scene, 0);
-    glUniform4f(p.destination, 0.0f, 0.0f, static_cast<float>(width), static_cast<float>(height));
+void ViewportRenderer::setRefinement(bool on) {
+    if (on != refine_) viewKnown_ = false;
+    refine_ = on;
+}
+
+bool ViewportRenderer::unchangedSinceLast(const PhongRenderer& renderer, const Scene& scene, const DrawOptions& options,
+                                          int width, int height, const ViewportCompare& compare) {
+    const bool comparing = compare.held != nullptr;
+    const bool same = viewKnown_ && lastWidth_ == width && lastHeight_ == height &&
+                      lastContent_ == renderer.contentRevision() && lastOptions_ == options && lastScene_ == scene &&
+                      lastComparing_ == comparing &&
+                      (!comparing || (lastDifference_ == compare.difference && lastSplit_ == compare.split &&
+                                      lastGain_ == compare.gain && lastHeld_ == *compare.held));
+    if (same) return true;
+    // Copied only when something changed; the copies reuse their storage, so an edit allocates
+    // at most what the scene grew by.
+    viewKnown_ = true;
+    lastWidth_ = width, lastHeight_ = height;
+    lastContent_ = renderer.contentRevision();
+    lastOptions_ = options;
+    lastScene_ = scene;
+    lastComparing_ = comparing;
+    if (comparing) {
+        lastHeld_ = *compare.held;
+        lastDifference_ = compare.difference, lastSplit_ = compare.split, lastGain_ = compare.gain;
+    }
+    return false;
+}
+
+void ViewportRenderer::allocate(int width, int height, bool comparing) {
+    if (!sized(scene_, width, height)) {
+        scene_ = std::make_unique<OffscreenTarget>(width, height, 0);
+        sample_ = std::make_unique<OffscreenTarget>(width, height, 0);
+        accumulation_ = std::make_unique<AccumulationTarget>(width, height);
+        held_.reset(), composedPlain_.reset(), composedSample_.reset();
+    }
+    if (comparing && !sized(held_, width, height)) {
+        held_ = std::make_unique<OffscreenTarget>(width, height, 0);
+        composedPlain_ = std::make_unique<OffscreenTarget>(width, height, 0);
+        composedSample_ = std::make_unique<OffscreenTarget>(width, height, 0);
+    }
+}
+
+const OffscreenTarget& ViewportRenderer::drawView(PhongRenderer& renderer, const Scene& scene, const DrawOptions& options,
+                                                  const ViewportCompare& compare, OffscreenTarget& current,
+                                                  OffscreenTarget* composed) {
+    if (!compare.held) {
+        renderer.draw(scene, current.renderTarget(), options);
+        return current;
+    }
+    renderer.draw(*compare.held, held_->renderTarget(), options);
+    renderer.draw(scene, current.renderTarget(), options);
+    compose(compare, *held_, current, composed->renderTarget());
+    return *composed;
 }
 
 void ViewportRenderer::draw(PhongRenderer& renderer, const Scene& scene, const DrawOptions& options,
                             const RenderTarget& destination, float resolutionScale, const ViewportCompare& compare) {
-    if (!compare.held) {
-        drawScene(renderer, scene, options, destination, resolutionScale);
+    if (resolutionScale < 1.0f) {
+        drawReduced(renderer, scene, options, destination, resolutionScale, compare);
+        viewKnown_ = false; // the next full-scale frame is the plain one
         return;
     }
     const int w = destination.width, h = destination.height;
-    if (!heldImage_ || heldImage_->width() != w || heldImage_->height() != h) {
-        heldImage_ = std::make_unique<OffscreenTarget>(w, h, 0);
-        currentImage_ = std::make_unique<OffscreenTarget>(w, h, 0);
+    const bool comparing = compare.held != nullptr;
+    allocate(w, h, comparing);
+    const bool still = unchangedSinceLast(renderer, scene, options, w, h, compare) && refine_;
+    if (!still) {
+        samples_ = 0;
+        const OffscreenTarget& plain = drawView(renderer, scene, options, compare, *scene_, composedPlain_.get());
+        copyInto(plain.resolvedFramebuffer(), w, h, destination);
+        return;
     }
-    drawScene(renderer, *compare.held, options, heldImage_->renderTarget(), resolutionScale);
-    drawScene(renderer, scene, options, currentImage_->renderTarget(), resolutionScale);
-    compose(compare, destination);
+    if (samples_ < kAccumulationSamples) {
+        DrawOptions jittered = options;
+        jittered.jitter = accumulationJitter(samples_);
+        const OffscreenTarget& frame = drawView(renderer, scene, jittered, compare, *sample_, composedSample_.get());
+        ++samples_;
+        accumulation_->add(*accumulate_.program, accumulate_.frame, frame.texture(), samples_, emptyVertexArray_.id());
+    }
+    if (samples_ >= kSamplesBeforeShown)
+        copyInto(accumulation_->framebuffer(), w, h, destination);
+    else
+        copyInto((comparing ? *composedPlain_ : *scene_).resolvedFramebuffer(), w, h, destination);
 }
 
-void ViewportRenderer::compose(const ViewportCompare& compare, const RenderTarget& destination) {
+void ViewportRenderer::drawReduced(PhongRenderer& renderer, const Scene& scene, const DrawOptions& options,
+                                   const RenderTarget& destination, float resolutionScale, const ViewportCompare& compare) {
+    const int w = destination.width, h = destination.height;
+    const int rw = std::max(1, static_cast<int>(std::lround(static_cast<float>(w) * resolutionScale)));
+    const int rh = std::max(1, static_cast<int>(std::lround(static_cast<float>(h) * resolutionScale)));
+    if (!sized(reduced_, rw, rh)) reduced_ = std::make_unique<OffscreenTarget>(rw, rh, 0);
+    if (compare.held && !sized(reducedHeld_, rw, rh)) reducedHeld_ = std::make_unique<OffscreenTarget>(rw, rh, 0);
+    renderer.draw(scene, reduced_->renderTarget(), options);
+    if (compare.held) {
+        // A and B each reduced, then put together at the destination's full size.
+        allocate(w, h, true);
+        renderer.draw(*compare.held, reducedHeld_->renderTarget(), options);
+        const RenderTarget heldFull = held_->renderTarget(), currentFull = composedSample_->renderTarget();
+        for (const auto& [from, to] : {std::pair{reducedHeld_.get(), heldFull}, std::pair{reduced_.get(), currentFull}}) {
+            glBindFramebuffer(GL_READ_FRAMEBUFFER, from->resolvedFramebuffer());
+            glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to.framebuffer);
+            glBlitFramebuffer(0, 0, rw, rh, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+        }
+        compose(compare, *held_, *composedSample_, destination);
+        return;
+    }
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, reduced_->resolvedFramebuffer());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, destination.framebuffer);
+    glBlitFramebuffer(0, 0, rw, rh, destination.x, destination.y, destination.x + w, destination.y + h,
+                      GL_COLOR_BUFFER_BIT, GL_LINEAR);
+    glBindFramebuffer(GL_FRAMEBUFFER, destination.framebuffer);
+}
+
+void ViewportRenderer::compose(const ViewportCompare& compare, const OffscreenTarget& a, const OffscreenTarget& b,
+                               const RenderTarget& destination) {
     const int w = destination.width, h = destination.height;
     if (compare.difference) {
         glBindFramebuffer(GL_FRAMEBUFFER, destination.framebuffer);
@@ -95,9 +198,9 @@ void ViewportRenderer::compose(const ViewportCompare& compare, const RenderTarge
                     static_cast<float>(w), static_cast<float>(h));
         glUniform1f(difference_.gain, compare.gain);
         glActiveTexture(GL_TEXTURE0);
-        glBindTexture(GL_TEXTURE_2D, heldImage_->texture());
+        glBindTexture(GL_TEXTURE_2D, a.texture());
         glActiveTexture(GL_TEXTURE1);
-        glBindTexture(GL_TEXTURE_2D, currentImage_->texture());
+        glBindTexture(GL_TEXTURE_2D, b.texture());
         fullScreenTriangle(emptyVertexArray_.id());
         glBindTexture(GL_TEXTURE_2D, 0);
         glActiveTexture(GL_TEXTURE0);
@@ -108,8 +211,8 @@ void ViewportRenderer::compose(const ViewportCompare& compare, const RenderTarge
     }
     // A left of the split, B from it on, and the divider over the two columns that meet there.
     const int column = std::clamp(static_cast<int>(std::lround(compare.split * static_cast<float>(w))), 0, w);
-    copyColour(currentImage_->resolvedFramebuffer(), destination.framebuffer, w, h, destination.x, destination.y);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, heldImage_->resolvedFramebuffer());
+    copyInto(b.resolvedFramebuffer(), w, h, destination);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, a.resolvedFramebuffer());
     glBlitFramebuffer(0, 0, column, h, destination.x, destination.y, destination.x + column, destination.y + h,
                       GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, destination.framebuffer);
@@ -119,64 +222,6 @@ void ViewportRenderer::compose(const ViewportCompare& compare, const RenderTarge
     glClearColor(kCompareDividerColour[0], kCompareDividerColour[1], kCompareDividerColour[2], 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     glDisable(GL_SCISSOR_TEST);
-}
-
-void ViewportRenderer::drawScene(PhongRenderer& renderer, const Scene& scene, const DrawOptions& options,
-                                 const RenderTarget& destination, float resolutionScale) {
-    const int w = destination.width, h = destination.height;
-    if (resolutionScale < 1.0f) {
-        const int rw = std::max(1, static_cast<int>(std::lround(static_cast<float>(w) * resolutionScale)));
-        const int rh = std::max(1, static_cast<int>(std::lround(static_cast<float>(h) * resolutionScale)));
-        if (!reduced_ || reduced_->width() != rw || reduced_->height() != rh)
-            reduced_ = std::make_unique<OffscreenTarget>(rw, rh, 0);
-        renderer.draw(scene, reduced_->renderTarget(), options);
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, reduced_->resolvedFramebuffer());
-        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, destination.framebuffer);
-        glBlitFramebuffer(0, 0, rw, rh, destination.x, destination.y, destination.x + w, destination.y + h,
-                          GL_COLOR_BUFFER_BIT, GL_LINEAR);
-        glBindFramebuffer(GL_FRAMEBUFFER, destination.framebuffer);
-        return;
-    }
-    if (!scene_ || scene_->width() != w || scene_->height() != h) {
-        scene_ = std::make_unique<OffscreenTarget>(w, h, 0);
-        output_ = std::make_unique<OffscreenTarget>(w, h, 0, /*stencil=*/true);
-    }
-    renderer.draw(scene, scene_->renderTarget(), options);
-
-    // 1. Every pixel as drawn, and no edge marked yet.
-    copyColour(scene_->resolvedFramebuffer(), output_->resolvedFramebuffer(), w, h, 0, 0);
-    output_->bind();
-    glClearStencil(0);
-    glClear(GL_STENCIL_BUFFER_BIT);
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_BLEND);
-    glDisable(GL_CULL_FACE);
-    glEnable(GL_STENCIL_TEST);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, scene_->texture());
-
-    // 2. Mark the edges: a cheap test of five texels, colour untouched.
-    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-    glStencilFunc(GL_ALWAYS, 1, 0xff);
-    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
-    usePass(edgeMask_, w, h);
-    fullScreenTriangle(emptyVertexArray_.id());
-
-    // 3. Blend along the edges, only where marked: the stencil test rejects the other pixels
-    //    before the shader runs (most of the image, so the pass costs what its edges do).
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glStencilFunc(GL_EQUAL, 1, 0xff);
-    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-    usePass(fxaa_, w, h);
-    fullScreenTriangle(emptyVertexArray_.id());
-    glDisable(GL_STENCIL_TEST);
-    glBindTexture(GL_TEXTURE_2D, 0);
-    glUseProgram(0);
-    glEnable(GL_DEPTH_TEST);
-
-    // 4. Onto the destination rectangle.
-    copyColour(output_->resolvedFramebuffer(), destination.framebuffer, w, h, destination.x, destination.y);
-    glBindFramebuffer(GL_FRAMEBUFFER, destination.framebuffer);
 }
 
 } // namespace phong

@@ -1,9 +1,21 @@
 #pragma once
-// How the window's viewport is drawn (and `--bench --viewport` measures): the scene single-sampled
-// into an offscreen target of the viewport's size, so the renderer's deferred path lights each
-// pixel once, then FXAA (shaders/fxaa.frag) smooths its edges: one pass marks them in a stencil
-// buffer, a second blends only there, and the result is copied into the destination rectangle. It replaced 4x MSAA with forward shading, which lit every sample of a
-// triangle's edge pixels: 2 to 6 times the cost on llvmpipe (README, Speed).
+// How the window's viewport is drawn (and `--bench --viewport` measures).
+//
+// While anything changes (a drag, an edit, playback) each frame is the plain one: the scene
+// single-sampled into an offscreen target of the viewport's size (so the renderer's deferred
+// path lights each pixel once) and copied into the destination rectangle; it costs the scene and
+// nothing else. Once a frame finds the view as the last one left it, the viewport refines it:
+// each further frame draws the scene again with the camera shifted by a sub-pixel offset
+// (jitter_pattern.h, 16 samples) and blends it into a running mean (accumulation_target.h),
+// which is shown from the fourth sample on. After the sixteenth the image is a 4x4 supersampled
+// one, and refining() says false: the window stops drawing until something happens. A frame
+// that only redraws the panels shows the accumulated image again without drawing the scene.
+//
+// This replaced FXAA (an edge-detecting blur after every frame, about 10 ms of each at 1320x820
+// on llvmpipe): the interactive frame pays nothing for antialiasing, and the image at rest has
+// supersampled edges and thin highlights instead of a blur (README, Speed).
+#include "accumulation_target.h"
+#include "jitter_pattern.h"
 #include "offscreen_target.h"
 #include "phong_renderer.h"
 #include "shader_program.h"
@@ -27,53 +39,83 @@ inline constexpr float kCompareDividerColour[3] = {1.0f, 1.0f, 1.0f};
 
 class ViewportRenderer {
 public:
-    // RenderError when the FXAA program does not compile.
+    // RenderError when the accumulation or difference program does not compile.
     explicit ViewportRenderer(const ShaderSource& source);
 
-    // Draws `scene` at the destination's size and writes it, antialiased, into `destination`
-    // (which must be single-sampled: the window's framebuffer or an offscreen target's). The
-    // offscreen target is reallocated only when the size changes.
+    // Draws `scene` at the destination's size into `destination` (single-sampled: the window's
+    // framebuffer or an offscreen target's): the plain frame, or the next refinement step of an
+    // unchanged view, as above. Targets are reallocated only when the size changes.
     //
     // With a `resolutionScale` under 1 (while the user drags: interactive_resolution.h) the scene
-    // is drawn at that fraction of the size, without FXAA, and stretched (bilinear) over the
-    // destination: the lighting cost falls with the pixel count. The full-scale targets are left
-    // alone, so the next full-scale draw is the full-quality image, bit for bit.
+    // is drawn at that fraction of the size and stretched (bilinear) over the destination: the
+    // lighting cost falls with the pixel count. The full-scale targets are left alone, so the next
+    // full-scale draw is the plain full-size image, bit for bit.
     //
     // With `compare.held`, A is drawn the same way first (into a target of its own), then the
     // current scene, then the two are put together: A's columns left of the split, a divider, or
-    // the difference view.
+    // the difference view. Both are jittered alike, and the composed image is what accumulates.
     void draw(PhongRenderer& renderer, const Scene& scene, const DrawOptions& options, const RenderTarget& destination,
               float resolutionScale = 1.0f, const ViewportCompare& compare = {});
 
-    // The last frame before antialiasing (for tests: FXAA leaves pixels away from edges alone).
+    // True while the view is still and not yet converged: the next draw() of the same view adds a
+    // sample. The window draws on while this holds and waits for events once it does not.
+    bool refining() const { return refine_ && viewKnown_ && samples_ < kAccumulationSamples; }
+    // The jittered frames in the image shown (0: the plain frame).
+    int samplesAccumulated() const { return samples_; }
+    // Off: every frame is the plain one (the View panel's switch; `--bench --viewport` measures the
+    // interactive frame this way). Turning it on again starts over from the plain frame.
+    void setRefinement(bool on);
+    bool refinement() const { return refine_; }
+
+    // The last plain frame of the current scene: what the pixel inspector reads (the reference
+    // is evaluated at pixel centres, as the plain frame is drawn).
     const OffscreenTarget* sceneTarget() const { return scene_.get(); }
-    // Reads the FXAA program again (F5, with --shader-dir); on a compile error keeps the old one.
+    // Reads the viewport's programs again (F5, with --shader-dir); on a compile error keeps the old ones.
     void reloadShaders(const ShaderSource& source);
 
 private:
-    struct FxaaProgram {
+    struct AccumulateProgram {
         std::unique_ptr<ShaderProgram> program;
-        GLint scene = -1, destination = -1;
+        GLint frame = -1;
     };
     struct DifferenceProgram {
         std::unique_ptr<ShaderProgram> program;
         GLint a = -1, b = -1, destination = -1, gain = -1;
     };
-    static FxaaProgram buildFxaa(const ShaderSource& source, bool edgeMask);
+    static AccumulateProgram buildAccumulate(const ShaderSource& source);
     static DifferenceProgram buildDifference(const ShaderSource& source);
-    void usePass(const FxaaProgram& p, int width, int height) const;
-    // One scene through the path described above, into `destination`.
-    void drawScene(PhongRenderer& renderer, const Scene& scene, const DrawOptions& options, const RenderTarget& destination,
-                   float resolutionScale);
-    void compose(const ViewportCompare& compare, const RenderTarget& destination);
 
-    FxaaProgram edgeMask_, fxaa_;
+    // Whether this draw sees the view the last full-scale one drew; remembers it for the next.
+    bool unchangedSinceLast(const PhongRenderer& renderer, const Scene& scene, const DrawOptions& options, int width,
+                            int height, const ViewportCompare& compare);
+    void allocate(int width, int height, bool comparing);
+    // The whole view (one scene, or A and B composed) with `jitter`: returns the target holding it.
+    const OffscreenTarget& drawView(PhongRenderer& renderer, const Scene& scene, const DrawOptions& options,
+                                    const ViewportCompare& compare, OffscreenTarget& current, OffscreenTarget* composed);
+    void drawReduced(PhongRenderer& renderer, const Scene& scene, const DrawOptions& options,
+                     const RenderTarget& destination, float resolutionScale, const ViewportCompare& compare);
+    void compose(const ViewportCompare& compare, const OffscreenTarget& a, const OffscreenTarget& b,
+                 const RenderTarget& destination);
+
+    AccumulateProgram accumulate_;
     DifferenceProgram difference_;
-    std::unique_ptr<OffscreenTarget> scene_;  // single-sampled, the viewport's size: what the renderer draws
-    std::unique_ptr<OffscreenTarget> output_; // the same size, with stencil: the antialiased image
-    std::unique_ptr<OffscreenTarget> reduced_; // the reduced-resolution frame drawn during a drag
-    std::unique_ptr<OffscreenTarget> heldImage_, currentImage_; // the compare's A and B, the viewport's size
+    // The viewport's size: the plain frame (B's, comparing), the jittered one, A's, the composed
+    // plain and jittered frames (comparing only), and the running mean.
+    std::unique_ptr<OffscreenTarget> scene_, sample_, held_, composedPlain_, composedSample_;
+    std::unique_ptr<AccumulationTarget> accumulation_;
+    std::unique_ptr<OffscreenTarget> reduced_, reducedHeld_; // the reduced-resolution frames drawn during a drag
     gl::VertexArray emptyVertexArray_;
+
+    // The view the last full-scale draw drew, to tell a still view from a changed one.
+    bool refine_ = true;
+    bool viewKnown_ = false;
+    Scene lastScene_, lastHeld_;
+    DrawOptions lastOptions_;
+    bool lastComparing_ = false, lastDifference_ = false;
+    float lastSplit_ = 0.0f, lastGain_ = 0.0f;
+    int lastWidth_ = 0, lastHeight_ = 0;
+    std::uint64_t lastContent_ = 0;
+    int samples_ = 0; // jittered frames in the mean
 };
 
 } // namespace phong

@@ -48,7 +48,7 @@ private:
     PhongRenderer& renderer_;
     ViewportRenderer& viewport_;
     ThumbnailCache& thumbnails_;
-    ShaderSource source_; // where F5 reads the viewport's FXAA program from
+    ShaderSource source_; // where F5 reads the viewport's programs from
     const EditorContext* context_ = nullptr;
     FitJob fitJob_;
     FitStatus fitStatus_;

@@ -65,8 +65,9 @@ GLFWwindow* createWindow(int width, int height, std::ostream& err) {
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
     glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
-    // The viewport is drawn single-sampled with FXAA (viewport_renderer.h), so the window's own
-    // framebuffer needs no samples (and works on X servers without MSAA visuals).
+    // The viewport is drawn single-sampled and refined by jittered frames at rest
+    // (viewport_renderer.h), so the window's own framebuffer needs no samples (and works on X
+    // servers without MSAA visuals).
     glfwWindowHint(GLFW_SAMPLES, 0);
     GLFWwindow* window = glfwCreateWindow(width, height, "Phong material editor", nullptr, nullptr);
     if (!window) err << "phong-editor: cannot create an OpenGL 3.3 core window\n";
@@ -101,8 +102,9 @@ public:
             }
             // Idle: block until input comes. After it, draw a few frames, then on while each frame
             // still differs from the one before (settling), and only then block again.
+            // A still view is refined frame by frame (viewport_renderer.h) until it converges.
             const bool busy = framesToDraw > 0 || unsettled_ || ui_.animating() || inbox_.mouseButtons.pending() ||
-                              options_.quitAfterFrames > 0;
+                              viewport_.refining() || options_.quitAfterFrames > 0;
             // A frame drawn only to settle is not timed: its graph would change the next frame.
             const bool timed = framesToDraw > 0 || ui_.animating() || inbox_.mouseButtons.pending();
             if (busy) {
@@ -230,6 +232,7 @@ private:
             const int h = std::max(1, static_cast<int>(r.h * sy)), y = std::max(0, height - static_cast<int>((r.y + r.h) * sy));
             clearWindow(width, height);
             drawScale_ = resolution_.scaleFor(ui_.interacting(), c.viewport.reduceWhileDragging);
+            viewport_.setRefinement(c.viewport.refineAtRest);
             viewport_.draw(renderer_, c.document.scene(), GpuServices::drawOptionsFor(c), RenderTarget{0, x, y, w, h, 0},
                            drawScale_, GpuServices::compareFor(c));
             // A reduced frame is followed by a full one, even if the drag ended unseen between frames.
@@ -259,7 +262,7 @@ private:
     std::ostream& err_;
     WindowInbox inbox_;
     PhongRenderer renderer_;
-    ViewportRenderer viewport_; // the scene single-sampled, then FXAA: the window's viewport
+    ViewportRenderer viewport_; // the window's viewport: the plain frame, refined at rest
     ThumbnailCache thumbnails_;
     GpuServices services_;
     EditorUi ui_;

@@ -16,6 +16,6 @@ start_xvfb() {
 quit_editor() {
   xdotool mousemove 20 8 click 1
   sleep 0.8
-  xdotool mousemove 25 122 click 1
+  xdotool mousemove 25 140 click 1
   wait "$1" || true
 }

@@ -1,8 +1,10 @@
-// The window's viewport path (viewport_renderer.h): the scene drawn single-sampled, then FXAA at
-// its edges. Away from edges the image is the renderer's to the bit; along a silhouette the
-// staircase is smoothed into intermediate values; and it writes only its destination rectangle.
+// The window's viewport path (viewport_renderer.h): the plain single-sampled frame while anything
+// changes; once the view is still, jittered frames averaged until the image is the 4x4
+// supersampled one, and then no more drawing; an edit starts over from the plain frame; and it
+// writes only its destination rectangle.
 #include "gl_test.h"
 #include "image.h"
+#include "jitter_pattern.h"
 #include "offscreen_target.h"
 #include "phong_renderer.h"
 #include "viewport_renderer.h"
@@ -10,6 +12,7 @@
 #include "phong/core/mesh.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 
 using namespace phong;
@@ -25,23 +28,33 @@ protected:
         if (IsSkipped()) return;
         renderer = std::make_unique<PhongRenderer>(ShaderSource(PHONG_SHADER_SOURCE_DIR));
         viewport = std::make_unique<ViewportRenderer>(ShaderSource(PHONG_SHADER_SOURCE_DIR));
-        // A cube turned so its silhouette edges are slanted: staircases for FXAA to smooth.
+        // A cube turned so its silhouette edges are slanted: staircases for the refinement to smooth.
         renderer->setMesh(makePrimitive(Primitive::Cube), glm::mat4(1.0f));
         scene.transform.rotateDeg = {25.0f, 35.0f, 10.0f};
         scene.camera.eye = {0.0f, 0.0f, 4.5f};
     }
-    // The viewport path's image, and the renderer's own (single-sampled, no antialiasing).
-    void draw(Image& antialiased, Image& plain, int x = 0, int y = 0, int width = kWidth, int height = kHeight,
-              float resolutionScale = 1.0f) {
+    // One frame of the viewport path into `destination`'s rectangle from (x, y) on.
+    void drawInto(const OffscreenTarget& destination, int x = 0, int y = 0, float resolutionScale = 1.0f) {
+        RenderTarget rect = destination.renderTarget();
+        rect.x = x, rect.y = y, rect.width = destination.width() - x, rect.height = destination.height() - y;
+        viewport->draw(*renderer, scene, DrawOptions{}, rect, resolutionScale);
+    }
+    // One frame into a new magenta target (magenta: whatever the viewport does not write).
+    void draw(Image& image, int x = 0, int y = 0, int width = kWidth, int height = kHeight, float resolutionScale = 1.0f) {
         OffscreenTarget destination(width, height, 0);
         destination.bind();
-        glClearColor(1.0f, 0.0f, 1.0f, 1.0f); // magenta: whatever the viewport does not write
+        glClearColor(1.0f, 0.0f, 1.0f, 1.0f);
         glClear(GL_COLOR_BUFFER_BIT);
-        RenderTarget rect = destination.renderTarget();
-        rect.x = x, rect.y = y, rect.width = width - x, rect.height = height - y;
-        viewport->draw(*renderer, scene, DrawOptions{}, rect, resolutionScale);
-        destination.read(antialiased);
-        viewport->sceneTarget()->read(plain);
+        drawInto(destination, x, y, resolutionScale);
+        destination.read(image);
+    }
+    // The renderer's own single-sampled image of the scene, at `scale` times the size.
+    Image rendered(int scale = 1) {
+        const OffscreenTarget target(kWidth * scale, kHeight * scale, 0);
+        renderer->draw(scene, target.renderTarget(), DrawOptions{});
+        Image image;
+        target.read(image);
+        return image;
     }
     std::unique_ptr<PhongRenderer> renderer;
     std::unique_ptr<ViewportRenderer> viewport;
@@ -52,77 +65,116 @@ int channelDifference(const std::uint8_t* a, const std::uint8_t* b) {
     return std::max({std::abs(a[0] - b[0]), std::abs(a[1] - b[1]), std::abs(a[2] - b[2])});
 }
 
-// As shaders/fxaa.frag measures edges.
-float luma(const std::uint8_t* p) {
-    return 0.5f * ((0.299f * p[0] + 0.587f * p[1] + 0.114f * p[2]) + std::max({p[0], p[1], p[2]})) / 255.0f;
-}
-
 } // namespace
 
-TEST_F(Viewport, AwayFromEdgesItIsTheRenderersImageAndAlongThemItIsSmoothed) {
-    Image antialiased, plain;
-    draw(antialiased, plain);
-    const std::uint8_t* background = plain.pixel(0, 0);
-    int changed = 0, edgePixels = 0, between = 0;
-    for (int y = 1; y < kHeight - 1; ++y)
-        for (int x = 1; x < kWidth - 1; ++x) {
-            // Away from an edge: the luma of the pixel and its diagonal neighbours spans less than
-            // 10/255, under FXAA's least threshold (1/24), with a margin for the GPU's rounding.
-            float lo = 1.0f, hi = 0.0f;
-            for (const auto& [dx, dy] : {std::pair{0, 0}, {-1, -1}, {1, -1}, {-1, 1}, {1, 1}}) {
-                const float l = luma(plain.pixel(x + dx, y + dy));
-                lo = std::min(lo, l), hi = std::max(hi, l);
+// A 4x4 supersampled render box-filtered down, rounded as the GL rounds to 8 bits.
+Image boxFiltered(const Image& large, int factor) {
+    Image small(large.width / factor, large.height / factor);
+    for (int y = 0; y < small.height; ++y)
+        for (int x = 0; x < small.width; ++x)
+            for (int c = 0; c < 3; ++c) {
+                int sum = 0;
+                for (int j = 0; j < factor; ++j)
+                    for (int i = 0; i < factor; ++i) sum += large.pixel(x * factor + i, y * factor + j)[c];
+                small.pixel(x, y)[c] = static_cast<std::uint8_t>(std::lround(static_cast<double>(sum) / (factor * factor)));
             }
-            const bool edge = hi - lo >= 10.0f / 255.0f;
-            const int d = channelDifference(antialiased.pixel(x, y), plain.pixel(x, y));
-            if (!edge) {
-                ASSERT_EQ(d, 0) << "pixel " << x << "," << y << " is away from any edge and was changed";
-                continue;
-            }
-            ++edgePixels;
-            if (d > 0) ++changed;
-            // Between the background and the cube: a blend the single-sampled image cannot have.
-            const bool isBackground = channelDifference(plain.pixel(x, y), background) == 0;
-            if (!isBackground && channelDifference(antialiased.pixel(x, y), background) > 8 &&
-                channelDifference(antialiased.pixel(x, y), plain.pixel(x, y)) > 8)
-                ++between;
-        }
-    EXPECT_GT(edgePixels, 100);
-    EXPECT_GT(changed, edgePixels / 4); // the silhouette is smoothed, not copied
-    EXPECT_GT(between, 20);
+    return small;
 }
 
-TEST_F(Viewport, ItWritesOnlyItsDestinationRectangle) {
-    Image antialiased, plain;
-    draw(antialiased, plain, 30, 20);
-    // Image rows start at the top; GL's y at the bottom: the rectangle is x >= 30, y < height - 20.
+TEST_F(Viewport, AStillViewConvergesToTheSupersampledImageAndThenDrawsNoMore) {
+    const OffscreenTarget destination(kWidth, kHeight, 0);
+    drawInto(destination);
+    Image plain;
+    destination.read(plain);
+    ASSERT_EQ(plain.rgb, rendered().rgb) << "the first frame is not the renderer's plain frame";
+    int frames = 1;
+    while (viewport->refining() && frames < 100) {
+        drawInto(destination);
+        ++frames;
+    }
+    EXPECT_EQ(frames, 1 + kAccumulationSamples);
+    EXPECT_EQ(viewport->samplesAccumulated(), kAccumulationSamples);
+    Image converged;
+    destination.read(converged);
+
+    const Image supersampled = boxFiltered(rendered(4), 4);
+    int over = 0, smoothed = 0;
+    for (int y = 0; y < kHeight; ++y)
+        for (int x = 0; x < kWidth; ++x) {
+            if (channelDifference(converged.pixel(x, y), supersampled.pixel(x, y)) > 1) ++over;
+            if (channelDifference(converged.pixel(x, y), plain.pixel(x, y)) > 8) ++smoothed;
+        }
+    EXPECT_LE(over, kWidth * kHeight / 1000) << "pixels more than 1/255 from the 16x supersampled image";
+    EXPECT_GT(smoothed, 100) << "the silhouette's staircase is still there";
+
+    // Converged: more frames of the same view show the same image and draw no scene.
+    const std::uint64_t draws = renderer->drawsSoFar();
+    for (int i = 0; i < 3; ++i) drawInto(destination);
+    EXPECT_EQ(renderer->drawsSoFar(), draws);
+    Image again;
+    destination.read(again);
+    EXPECT_EQ(again.rgb, converged.rgb);
+}
+
+TEST_F(Viewport, AnEditWhileRefiningStartsOverFromThePlainFrame) {
+    const OffscreenTarget destination(kWidth, kHeight, 0);
+    for (int i = 0; i < 6; ++i) drawInto(destination);
+    ASSERT_EQ(viewport->samplesAccumulated(), 5);
+    scene.material().kd = 0.3f;
+    drawInto(destination);
+    EXPECT_EQ(viewport->samplesAccumulated(), 0);
+    EXPECT_TRUE(viewport->refining());
+    Image afterEdit;
+    destination.read(afterEdit);
+    EXPECT_EQ(afterEdit.rgb, rendered().rgb) << "the frame after an edit is not the plain frame of the edited scene";
+    drawInto(destination);
+    EXPECT_EQ(viewport->samplesAccumulated(), 1);
+    // Off, every frame is the plain one and nothing refines.
+    viewport->setRefinement(false);
+    for (int i = 0; i < 5; ++i) drawInto(destination);
+    EXPECT_FALSE(viewport->refining());
+    EXPECT_EQ(viewport->samplesAccumulated(), 0);
+    destination.read(afterEdit);
+    EXPECT_EQ(afterEdit.rgb, rendered().rgb);
+}
+
+// Image rows start at the top; GL's y at the bottom: a rectangle from (30, 20) is x >= 30, y < height - 20.
+void expectOnlyTheRectangleWritten(const Image& image) {
     for (int y = 0; y < kHeight; ++y)
         for (int x = 0; x < kWidth; ++x) {
             const bool inside = x >= 30 && y < kHeight - 20;
-            const std::uint8_t* p = antialiased.pixel(x, y);
+            const std::uint8_t* p = image.pixel(x, y);
             const bool magenta = p[0] == 255 && p[1] == 0 && p[2] == 255;
             ASSERT_EQ(magenta, !inside) << x << "," << y;
         }
+}
+
+TEST_F(Viewport, ItWritesOnlyItsDestinationRectangle) {
+    const OffscreenTarget destination(kWidth, kHeight, 0);
+    destination.bind();
+    glClearColor(1.0f, 0.0f, 1.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    Image image;
+    drawInto(destination, 30, 20); // the plain frame
+    destination.read(image);
+    expectOnlyTheRectangleWritten(image);
+    while (viewport->refining()) drawInto(destination, 30, 20); // and the converged one
+    destination.read(image);
+    expectOnlyTheRectangleWritten(image);
 }
 
 // While the user drags, the window may draw at half resolution (interactive_resolution.h): the
 // whole rectangle is still covered, the image is the scene's, stretched; and the frame after the
-// drag is the full-quality one, bit for bit.
+// drag is the plain full-size one, bit for bit.
 TEST_F(Viewport, AReducedFrameCoversTheRectangleAndTheFullFrameAfterItIsUnchanged) {
-    Image full, plain, reduced, reducedPlain, after, afterPlain;
-    draw(full, plain);
-    draw(reduced, reducedPlain, 30, 20, kWidth, kHeight, 0.5f);
-    int differing = 0, farFromFull = 0;
-    for (int y = 0; y < kHeight; ++y)
-        for (int x = 0; x < kWidth; ++x) {
-            const bool inside = x >= 30 && y < kHeight - 20;
-            const std::uint8_t* p = reduced.pixel(x, y);
-            const bool magenta = p[0] == 255 && p[1] == 0 && p[2] == 255;
-            ASSERT_EQ(magenta, !inside) << x << "," << y;
-        }
+    Image full, reduced, after;
+    draw(full);
+    draw(reduced, 30, 20, kWidth, kHeight, 0.5f);
+    expectOnlyTheRectangleWritten(reduced);
     // Drawn over the whole target, the reduced frame is the full one at a quarter of the pixels:
     // close everywhere but along edges, and not the same image.
-    draw(reduced, reducedPlain, 0, 0, kWidth, kHeight, 0.5f);
+    draw(reduced, 0, 0, kWidth, kHeight, 0.5f);
+    int differing = 0, farFromFull = 0;
     for (int y = 0; y < kHeight; ++y)
         for (int x = 0; x < kWidth; ++x) {
             const int d = channelDifference(reduced.pixel(x, y), full.pixel(x, y));
@@ -131,8 +183,9 @@ TEST_F(Viewport, AReducedFrameCoversTheRectangleAndTheFullFrameAfterItIsUnchange
         }
     EXPECT_GT(differing, 100);
     EXPECT_LT(farFromFull, kWidth * kHeight / 50);
-    draw(after, afterPlain);
+    draw(after);
     ASSERT_EQ(after.rgb, full.rgb) << "the frame after a reduced one is not the full-quality image";
+    EXPECT_EQ(viewport->samplesAccumulated(), 0);
 }
 
 TEST_F(Viewport, TheCostModelTakesTheForwardPathForFewLightsOnALargeImageOnly) {
