@@ -4,8 +4,8 @@
 //
 // Everything here is in eye space: the camera sits at the origin, so V = normalize(-P).
 // Diffuse and specular are 0 where L.N <= 0. With BLINN_PHONG, (N.H)^n replaces (R.V)^n.
-// Prepended by the renderer: #version, then the variant's #defines: LIGHT_COUNT (the light slots:
-// the enabled lights, packed at the front of uLights, then dark ones), FOR_EACH_LIGHT (see phongTerms), MATERIAL_CAPACITY
+// Prepended by the renderer: #version, then the variant's #defines: LIGHT_CAPACITY (kMaxLights
+// for the lighting programs, 0 for the geometry ones, which read no light), MATERIAL_CAPACITY
 // (kMaxMaterials), one of
 // ATTENUATION_CONSTANT / ATTENUATION_DISTANCE (none: f = 1), BLINN_PHONG or GOURAUD, VIEW_*,
 // SRGB_OUTPUT, SHADOWS (with SHADOW_LAYERS and SHADOWED_LIGHTS) when some light casts shadows, and
@@ -21,10 +21,17 @@ struct Light {
     vec4 falloff;     // c0, c1, c2, k: f = k / max(1, c0 + c1 d + c2 d^2) (the light's own or the scene's)
 };
 
-#if LIGHT_COUNT > 0
+// One program serves every light count: the enabled lights are packed at the front of uLights
+// and the loop's bound is a uniform, so adding or removing a light is an upload, never a compile.
+// FOR_EACH_LIGHT(F) runs F(i) for each of them (see lightSums).
+#if LIGHT_CAPACITY > 0
 layout(std140) uniform Lights {
-    Light uLights[LIGHT_COUNT];
+    Light uLights[LIGHT_CAPACITY];
 };
+uniform int uLightCount; // the enabled lights, 0 to LIGHT_CAPACITY
+#define FOR_EACH_LIGHT(F) for (int light_ = 0; light_ < uLightCount; ++light_) { F(light_) }
+#else
+#define FOR_EACH_LIGHT(F)
 #endif
 
 // The scene's materials, indexed by the renderer's material index (the id order of the scene).
@@ -192,11 +199,7 @@ void addMeasuredLight(Light light, vec3 P, vec3 N, vec3 V, float table, inout ve
 #define ADD_MEASURED_LIGHT(i) addMeasuredLight(uLights[i], P, N, V, table, sum);
 #endif
 
-// N: unit normal, already turned toward the viewer. FOR_EACH_LIGHT(F), prepended by the renderer,
-// expands to F(0) F(1) ... F(LIGHT_COUNT - 1) (up to 8 slots: every light is read at a constant
-// index, which llvmpipe loads once per quad), or to a loop over them from 16 slots on (far quicker
-// to compile). LIGHT_COUNT is the program's slot count: the slots past the enabled lights hold
-// dark lights, which add exactly 0.
+// N: unit normal, already turned toward the viewer; one light's share added to the sums.
 #define ADD_LIGHT(i) addLight(uLights[i], P, N, V, shininess, diffuseSum, specularSum);
 
 // The two sums of equation (7) before the material's colours: sum f_l ld (L.N) and

@@ -23,18 +23,11 @@ const std::vector<std::string> kTexturedDeferredFragmentFiles = {"lighting.glsl"
 constexpr GLint kDiffuseMapsUnit = 2, kSpecularMapsUnit = 3, kAmbientMapsUnit = 4;
 
 std::vector<std::string> variantDefines(ShadingModel shading, DebugView view, OutputEncoding output,
-                                        AttenuationMode attenuation, int lightSlots) {
-    // FOR_EACH_LIGHT(F) expands to F(0) F(1) ...: each light is read at a constant index. From 16
-    // slots on it is a loop instead, which the compiler keeps rolled: unrolled, the 16- and 32-slot
-    // programs took about 1 s each to compile on llvmpipe (a loop: under 0.05 s), for the same
-    // frame time within the noise (tests/bench/light_count_changes.sh, glmark2_compare.sh).
-    std::string forEachLight = "FOR_EACH_LIGHT(F)";
-    if (lightSlots >= 16) {
-        forEachLight += " for (int light_ = 0; light_ < LIGHT_COUNT; ++light_) { F(light_) }";
-    } else {
-        for (int i = 0; i < lightSlots; ++i) forEachLight += " F(" + std::to_string(i) + ")";
-    }
-    std::vector<std::string> d = {"LIGHT_COUNT " + std::to_string(lightSlots), forEachLight,
+                                        AttenuationMode attenuation) {
+    // Every light count is one program: the loop over the lights is bounded by a uniform
+    // (lighting.glsl, FOR_EACH_LIGHT). Programs unrolled per count (0, 1, 2, 4 ... 64 slots) were
+    // as fast to draw but each count's first use waited for a compile (README, Speed).
+    std::vector<std::string> d = {"LIGHT_CAPACITY " + std::to_string(kMaxLights),
                                   "MATERIAL_CAPACITY " + std::to_string(kMaxMaterials)};
     if (attenuation == AttenuationMode::Constant) d.emplace_back("ATTENUATION_CONSTANT");
     if (attenuation == AttenuationMode::Distance) d.emplace_back("ATTENUATION_DISTANCE");
@@ -65,7 +58,6 @@ int LightingPass::Variant::key() const {
     k = k * kDebugViewCount + static_cast<int>(view);
     k = k * 2 + static_cast<int>(output);
     k = k * 3 + static_cast<int>(attenuation);
-    k = k * (kMaxLights + 1) + lightSlots;
     k = k * 2 + (deferred ? 1 : 0);
     k = k * 2 + (generalLights ? 1 : 0);
     k = k * 2 + (shadows ? 1 : 0);
@@ -76,12 +68,12 @@ int LightingPass::Variant::key() const {
 LightingPass::Variant LightingPass::variantOf(const Scene& scene, const RenderFrame& f, bool deferred, bool textured) {
     // With general lights each light carries its attenuation: the scene's mode makes no other program.
     const AttenuationMode attenuation = f.generalLights ? AttenuationMode::None : scene.attenuation.mode;
-    return Variant{scene.shading, scene.view,     scene.output,    attenuation,           f.lightSlots,
+    return Variant{scene.shading, scene.view,     scene.output,    attenuation,
                    deferred,      textured,       f.generalLights, f.shadowedLights > 0, f.measured};
 }
 
 LightingPass::Program LightingPass::build(const Variant& v) const {
-    std::vector<std::string> defines = variantDefines(v.shading, v.view, v.output, v.attenuation, v.lightSlots);
+    std::vector<std::string> defines = variantDefines(v.shading, v.view, v.output, v.attenuation);
     if (v.textured) defines.emplace_back("TEXTURED");
     if (v.generalLights) defines.emplace_back("GENERAL_LIGHTS");
     if (v.shadows) {
@@ -93,7 +85,6 @@ LightingPass::Program LightingPass::build(const Variant& v) const {
     const std::string label = std::string(v.textured ? "textured " : "") + (v.deferred ? "deferred" : "forward") + " program (" +
                               std::string(toString(v.shading)) + ", " + std::string(toString(v.view)) + ", " +
                               std::string(toString(v.output)) + ", attenuation " + std::string(toString(v.attenuation)) +
-                              ", " + std::to_string(v.lightSlots) + " light slots" +
                               (v.generalLights ? ", general lights" : "") + (v.shadows ? ", shadows" : "") + (v.measured ? ", measured" : "") + ")";
     const auto& vertexFiles = v.deferred ? kDeferredVertexFiles : v.textured ? kTexturedVertexFiles : kForwardVertexFiles;
     const auto& fragmentFiles = v.deferred ? (v.textured ? kTexturedDeferredFragmentFiles : kDeferredFragmentFiles)
@@ -116,6 +107,7 @@ LightingPass::Program LightingPass::build(const Variant& v) const {
     p.normals = s.uniform("uNormals");
     p.depth = s.uniform("uDepth");
     p.blended = s.uniform("uBlended");
+    p.lightCount = s.uniform("uLightCount");
     const GLuint block = glGetUniformBlockIndex(s.id(), "Lights");
     if (block != GL_INVALID_INDEX) glUniformBlockBinding(s.id(), block, kLightsBinding);
     const GLuint materials = glGetUniformBlockIndex(s.id(), "Materials");
@@ -177,13 +169,12 @@ void LightingPass::setUniforms(const Program& p, const Scene& scene, const Rende
     setVec3(p.ambient, f.soloLight >= 0 ? glm::vec3(0.0f) : scene.ambient); // solo: that light's share alone
     glUniform1f(p.fatt, scene.attenuation.Fatt);
     glUniform3f(p.attenuationC, scene.attenuation.c0, scene.attenuation.c1, scene.attenuation.c2);
+    glUniform1i(p.lightCount, f.lightCount);
 }
 
 void LightingPass::drawForward(const Scene& scene, const RenderFrame& f, const DrawnModel& model,
                                const SceneTextures& textures, bool textured) {
-    lastVariant_ = variantOf(scene, f, false, textured);
-    lastEnabledLights_ = f.lightCount;
-    const Program& p = programFor(*lastVariant_);
+    const Program& p = programFor(variantOf(scene, f, false, textured));
     p.program->use();
     setUniforms(p, scene, f);
     glUniform1i(p.blended, 0);
@@ -224,9 +215,7 @@ void LightingPass::drawBlended(const Scene& scene, const RenderFrame& f, const D
 void LightingPass::drawDeferred(const Scene& scene, const RenderFrame& f, const GBuffer& gbuffer, bool textured) {
     // A full-screen triangle behind everything, drawn where the scene is nearer (GREATER),
     // leaving the background as cleared.
-    lastVariant_ = variantOf(scene, f, true, textured);
-    lastEnabledLights_ = f.lightCount;
-    const Program& p = programFor(*lastVariant_);
+    const Program& p = programFor(variantOf(scene, f, true, textured));
     p.program->use();
     setUniforms(p, scene, f);
     glActiveTexture(GL_TEXTURE0);
@@ -260,42 +249,6 @@ void LightingPass::drawBehindTheScene() const {
     glBindVertexArray(0);
     glDepthMask(GL_TRUE);
     glDepthFunc(GL_LESS);
-}
-
-bool LightingPass::compileANeighbourOfTheLastDraw(const GBuffer& gbuffer) {
-    if (!lastVariant_) return false;
-    for (const int enabled : {lastEnabledLights_ + 1, lastEnabledLights_ - 1}) {
-        if (enabled < 0 || enabled > kMaxLights) continue;
-        Variant v = *lastVariant_;
-        v.lightSlots = SceneUniforms::lightSlots(enabled);
-        if (programs_.count(v.key())) continue;
-        const Program& p = programFor(v);
-        if (v.deferred) warmUp(p, gbuffer);
-        return true;
-    }
-    return false;
-}
-
-void LightingPass::warmUp(const Program& p, const GBuffer& gbuffer) {
-    // Linking is half the cost: llvmpipe compiles a program's fragment code for the state of its
-    // first draw. So draw once with the lighting pass's state (and the viewport's formats) into a
-    // small target whose cleared depth lets no pixel through.
-    if (!warmUpTarget_) warmUpTarget_ = std::make_unique<OffscreenTarget>(4, 4, 0);
-    warmUpTarget_->bind();
-    glDepthMask(GL_TRUE);
-    glClearDepth(1.0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    p.program->use();
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, gbuffer.normals());
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D, gbuffer.depth());
-    glEnable(GL_DEPTH_TEST);
-    glDisable(GL_BLEND);
-    drawBehindTheScene();
-    glActiveTexture(GL_TEXTURE0);
-    glUseProgram(0);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
 } // namespace phong

@@ -1,6 +1,6 @@
 #pragma once
 // Equation (7), the pass that lights the scene: every lighting program (one per variant: shading,
-// view, output, attenuation mode, light slots and path, compiled on first use and cached), and
+// view, output, attenuation mode and path, compiled on first use and cached; one serves every light count), and
 // the two ways of drawing with them: forward (each fragment of every part's triangles) and the
 // deferred path's second half (once per covered pixel, from the G-buffer). The same GLSL
 // functions in both (shaders/lighting.glsl), so the paths agree.
@@ -37,9 +37,6 @@ public:
     // once; `textured`: the G-buffer holds the maps' values too.
     void drawDeferred(const Scene& scene, const RenderFrame& f, const GBuffer& gbuffer, bool textured);
 
-    // Compiles one program the next edit may need and the last draw did not have (the last draw's
-    // variant with one light more or one less). Returns false when both are compiled.
-    bool compileANeighbourOfTheLastDraw(const GBuffer& gbuffer);
     // Rebuilds every cached program from the source; on a compile error throws RenderError and
     // keeps the old ones.
     void reload();
@@ -52,7 +49,6 @@ private:
         DebugView view;
         OutputEncoding output;
         AttenuationMode attenuation;
-        int lightSlots; // lights the program reads: SceneUniforms::lightSlots(enabled lights)
         bool deferred;  // the lighting pass of the deferred path
         bool textured;  // a scene with texture maps (texture_maps.glsl)
         bool generalLights = false; // directional or spot lights, or a light's own attenuation (GENERAL_LIGHTS)
@@ -69,15 +65,13 @@ private:
               viewport = -1, ambient = -1, materialIndex = -1, fatt = -1, attenuationC = -1, normals = -1, depth = -1;
         MapUniforms maps;
         GLint blended = -1;
+        GLint lightCount = -1; // uLightCount: the loop's bound
     };
 
     static Variant variantOf(const Scene& scene, const RenderFrame& f, bool deferred, bool textured);
     const Program& programFor(const Variant& variant);
     Program build(const Variant& variant) const;
     void setUniforms(const Program& p, const Scene& scene, const RenderFrame& f) const;
-    // Draws once with the lighting pass's state into a tiny target no pixel passes: llvmpipe
-    // compiles a program's fragment code for the state of its first draw.
-    void warmUp(const Program& p, const GBuffer& gbuffer);
     // The full-screen triangle behind everything, drawn where the target's depth says a surface
     // is nearer (GREATER, depth not written): the lighting pass's one draw.
     void drawBehindTheScene() const;
@@ -85,10 +79,7 @@ private:
     ShaderSource source_;
     std::map<int, Program> programs_; // keyed by Variant::key(); filled once per variant used
     std::size_t programsCompiled_ = 0;
-    std::optional<Variant> lastVariant_;
-    int lastEnabledLights_ = 0;
     gl::VertexArray emptyVertexArray_ = gl::VertexArray::create(); // for the full-screen triangle
-    std::unique_ptr<OffscreenTarget> warmUpTarget_;               // 4x4, made when first needed
 };
 
 } // namespace phong

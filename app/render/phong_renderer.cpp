@@ -30,7 +30,6 @@ bool PhongRenderer::forwardIsCheaper(int enabledLights, int width, int height) {
     return enabledLights <= 2 && static_cast<long>(width) * height >= kLargeImage;
 }
 
-bool PhongRenderer::compileANeighbourOfTheLastDraw() { return lighting_.compileANeighbourOfTheLastDraw(gbufferPass_.gbuffer()); }
 
 void PhongRenderer::reloadShaders() {
     // The lighting programs first: they are the ones a shader edit most often breaks, and a

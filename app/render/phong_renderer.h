@@ -10,7 +10,8 @@
 //   OverlayPass    outline, wireframe and light markers;
 //   ShadowPass     the shadow maps of the lights that cast shadows (none: nothing drawn);
 //   MeasuredTextures  the tables of the measured materials (uploaded once per material named).
-// Turning a light on or off, or a new shading model, compiles at most once; the mesh is uploaded
+// A change of the light count compiles nothing (one program serves every count); a new shading
+// model, view or kind of light compiles at most once; the mesh is uploaded
 // only by setMesh(). Each part is drawn with its own material (Scene::materialIdForPart).
 //
 // Two paths compute the same equation with the same GLSL functions:
@@ -153,15 +154,6 @@ public:
     std::uint64_t drawsSoFar() const { return draws_; }
     // Whether the last draw() took the deferred path.
     bool lastDrawDeferred() const { return lastDrawDeferred_; }
-    // For idle moments: compiles one program the next edit may need and the last draw did not
-    // have, the last draw's variant with one light more or one less (adding a light then draws at
-    // once instead of freezing the window for a compile). Returns false when both are compiled.
-    bool compileANeighbourOfTheLastDraw();
-
-    // The lights a program is compiled for, for `enabled` lights: the next of 0, 1, 2, 4, ... 64.
-    // The slots past the enabled lights hold dark lights (ld = ls = 0, which add exactly 0), so a
-    // change of the light count recompiles only when it crosses a power of two.
-    static int lightSlots(int enabled) { return SceneUniforms::lightSlots(enabled); }
     // The cost model that picks the single-sampled path, from tests/bench/scale_report.sh on
     // glmark2's bunny: the deferred path pays per pixel (the G-buffer written and read), the
     // forward one per light per triangle. Forward won only with one or two lights from 1024x1024

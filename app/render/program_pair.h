@@ -14,7 +14,7 @@ namespace phong {
 // Material struct and vertex stage) that reads no light: the G-buffer and the textured picking
 // pass; TEXTURED added for the textured build.
 inline std::vector<std::string> geometryDefines(bool textured) {
-    std::vector<std::string> d = {"LIGHT_COUNT 0", "FOR_EACH_LIGHT(F)", "MATERIAL_CAPACITY " + std::to_string(kMaxMaterials)};
+    std::vector<std::string> d = {"LIGHT_CAPACITY 0", "MATERIAL_CAPACITY " + std::to_string(kMaxMaterials)};
     if (textured) d.emplace_back("TEXTURED");
     return d;
 }

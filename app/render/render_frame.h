@@ -16,8 +16,7 @@ struct RenderFrame {
     glm::mat4 view{1.0f}, projection{1.0f}, modelView{1.0f}, inverseProjection{1.0f};
     glm::mat3 normalMatrix{1.0f}, eyeToWorld{1.0f};
     RenderTarget target;
-    int lightCount = 0; // enabled
-    int lightSlots = 0; // read by the program: the enabled lights, then dark ones (LightingPrograms::lightSlots)
+    int lightCount = 0; // enabled: packed at the front of the lights' uniform buffer, the programs' loop bound
     int soloLight = -1; // the scene index of the light drawn alone, or -1
     // Some enabled light is not a point light with the scene's attenuation (a directional or spot
     // light, or its own attenuation): the programs with GENERAL_LIGHTS are needed.

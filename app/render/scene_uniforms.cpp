@@ -6,20 +6,6 @@
 #include <iterator>
 
 namespace phong {
-namespace {
-
-// The light counts programs are compiled for (lightSlots()): one table.
-constexpr int kLightSlotSteps[] = {0, 1, 2, 4, 8, 16, 32, 64};
-static_assert(kLightSlotSteps[std::size(kLightSlotSteps) - 1] == kMaxLights);
-
-} // namespace
-
-int SceneUniforms::lightSlots(int enabled) {
-    for (const int slots : kLightSlotSteps)
-        if (slots >= enabled) return slots;
-    return kMaxLights;
-}
-
 SceneUniforms::SceneUniforms() {
     lightBuffer_ = gl::Buffer::create();
     glBindBuffer(GL_UNIFORM_BUFFER, lightBuffer_.id());
@@ -57,14 +43,10 @@ void SceneUniforms::uploadLights(const Scene& scene, RenderFrame& f) {
                         {axis.x, axis.y, axis.z, static_cast<float>(shadowSlot(scene, i))},
                         {falloff.x, falloff.y, falloff.z, falloff.w}};
     }
-    // Dark lights in the remaining slots: ld = ls = 0 adds exactly 0 to both sums.
-    f.lightSlots = lightSlots(f.lightCount);
-    for (int i = f.lightCount; i < f.lightSlots; ++i)
-        lightData_[static_cast<std::size_t>(i)] = LightStd140{{0, 0, 0, 1}, {0, 0, 0, 0}, {0, 0, 0, 1}, {0, 0, -1, -1}, {0, 0, 0, 1}};
     glBindBuffer(GL_UNIFORM_BUFFER, lightBuffer_.id());
-    if (f.lightSlots > 0)
+    if (f.lightCount > 0)
         glBufferSubData(GL_UNIFORM_BUFFER, 0,
-                        static_cast<GLsizeiptr>(sizeof(LightStd140) * static_cast<std::size_t>(f.lightSlots)), lightData_.data());
+                        static_cast<GLsizeiptr>(sizeof(LightStd140) * static_cast<std::size_t>(f.lightCount)), lightData_.data());
     glBindBufferBase(GL_UNIFORM_BUFFER, kLightsBinding, lightBuffer_.id());
 }
 

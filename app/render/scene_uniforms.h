@@ -20,15 +20,12 @@ class SceneUniforms {
 public:
     SceneUniforms();
 
-    // The enabled lights in eye space, packed at the front, then dark ones up to the frame's
-    // slot count (sets f.lightCount and f.lightSlots). A solo light leaves the others dark.
+    // The enabled lights in eye space, packed at the front (sets f.lightCount, the programs'
+    // loop bound). A solo light leaves the others dark in their places.
     void uploadLights(const Scene& scene, RenderFrame& f);
     // Every material in the scene's id order, and each part's index into them (model.partMaterials()).
     // With `measured`, a measured material carries its table there (else -1: drawn with its lobes).
     void uploadMaterials(const Scene& scene, DrawnModel& model, const MeasuredTextures* measured = nullptr);
-
-    // The light counts programs are compiled for, for `enabled` lights: the next of 0, 1, 2, 4, ... 64.
-    static int lightSlots(int enabled);
 
 private:
     // std140 layout of shaders/lighting.glsl's Material.

@@ -109,11 +109,6 @@ public:
             const bool timed = framesToDraw > 0 || ui_.animating() || inbox_.mouseButtons.pending();
             if (busy) {
                 glfwPollEvents();
-            } else if (renderer_.compileANeighbourOfTheLastDraw()) {
-                // Settled: the time goes to the program one more (or one less) light needs, one
-                // per pass, so adding a light does not freeze the window; input that came
-                // meanwhile is still queued for the wait below.
-                continue;
             } else {
                 glfwWaitEvents();
                 framesToDraw = 3;

@@ -3,8 +3,10 @@
 # on glmark2's own bunny with 1, 8 and 32 lights, 512x512 unless a size is given. Prints a
 # Markdown table of ms per frame (each the median of three alternating runs) and the ratio ours /
 # glmark2 (below 1: we are faster). Flags after the size go to phong-editor: `--viewport` draws as
-# the window's viewport does (FXAA), `--msaa 4` as it did before. A benchmark, not a test.
-#   tests/bench/glmark2_compare.sh [path/to/phong-editor] [frames] [WxH] [phong-editor flags...]
+# the window's viewport does (its interactive frame), `--msaa 4` multisampled. With BEFORE set to
+# another phong-editor (an older build), it runs in the same alternation and gets columns of its
+# own: a change measured before and after in one run. A benchmark, not a test.
+#   [BEFORE=old/phong-editor] tests/bench/glmark2_compare.sh [path/to/phong-editor] [frames] [WxH] [phong-editor flags...]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 editor=${1:-$here/../../build/release/bin/phong-editor}
@@ -23,8 +25,9 @@ trap 'kill $xvfb 2>/dev/null; wait $xvfb 2>/dev/null || true' EXIT
 sleep 1
 
 median3() { sort -g | sed -n 2p; }
-ours_ms() { # lights
-  "$editor" --headless --bench --model "$model" --lights "$1" --size "$size" --frames "$frames" "${extra[@]}" |
+before=${BEFORE:-}
+ours_ms() { # lights [editor]
+  "${2:-$editor}" --headless --bench --model "$model" --lights "$1" --size "$size" --frames "$frames" "${extra[@]}" |
     sed -E 's/.*"median_ms":([0-9.e+-]+).*/\1/'
 }
 glmark2_ms() { # lights
@@ -34,16 +37,27 @@ glmark2_ms() { # lights
 }
 
 # Three runs of each, alternating, and the median of the three: the machine is shared and noisy.
-echo "| lights ($size ${extra[*]}) | glmark2 ms/frame | phong-editor ms/frame | ours / glmark2 |"
-echo "|---:|---:|---:|---:|"
+if [ -n "$before" ]; then
+  echo "| lights ($size ${extra[*]}) | glmark2 ms/frame | phong-editor ms/frame | ours / glmark2 | before ms/frame | before / glmark2 |"
+  echo "|---:|---:|---:|---:|---:|---:|"
+else
+  echo "| lights ($size ${extra[*]}) | glmark2 ms/frame | phong-editor ms/frame | ours / glmark2 |"
+  echo "|---:|---:|---:|---:|"
+fi
 for n in 1 8 32; do
-  ours=() theirs=()
+  ours=() theirs=() old=()
   for run in 1 2 3; do
     theirs+=("$(glmark2_ms "$n")")
     ours+=("$(ours_ms "$n")")
+    [ -z "$before" ] || old+=("$(ours_ms "$n" "$before")")
   done
   t=$(printf '%s\n' "${theirs[@]}" | median3)
   o=$(printf '%s\n' "${ours[@]}" | median3)
   ratio=$(awk -v a="$t" -v b="$o" 'BEGIN { printf "%.2f", b / a }')
-  printf "| %d | %.2f | %.2f | %s |\n" "$n" "$t" "$o" "$ratio"
+  if [ -n "$before" ]; then
+    b=$(printf '%s\n' "${old[@]}" | median3)
+    printf "| %d | %.2f | %.2f | %s | %.2f | %s |\n" "$n" "$t" "$o" "$ratio" "$b" "$(awk -v a="$t" -v b="$b" 'BEGIN { printf "%.2f", b / a }')"
+  else
+    printf "| %d | %.2f | %.2f | %s |\n" "$n" "$t" "$o" "$ratio"
+  fi
 done

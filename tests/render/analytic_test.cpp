@@ -282,18 +282,19 @@ TEST_P(Analytic, MaterialAndLightEditsRecompileNothing) {
         render(scene);
     }
     EXPECT_EQ(renderer->programsCompiled(), compiled);
-    // A new light count or shading model compiles once, then never again.
+    // A new light count compiles nothing; a new shading model once, then never again.
     scene.lights.push_back(Light{"extra", {0, 0, 1}});
     render(scene);
+    EXPECT_EQ(renderer->programsCompiled(), compiled);
     scene.shading = ShadingModel::Gouraud;
     render(scene);
-    EXPECT_EQ(renderer->programsCompiled(), compiled + 2);
+    EXPECT_EQ(renderer->programsCompiled(), compiled + 1);
     for (int i = 0; i < 4; ++i) {
         scene.lights.back().enabled = !scene.lights.back().enabled;
         scene.shading = i % 2 ? ShadingModel::Gouraud : ShadingModel::Phong;
         render(scene);
     }
-    EXPECT_LE(renderer->programsCompiled(), compiled + 4); // each combination at most once
+    EXPECT_LE(renderer->programsCompiled(), compiled + 1); // each shading model once, whatever the light count
     const std::size_t settled = renderer->programsCompiled();
     for (int i = 0; i < 4; ++i) {
         scene.lights.back().enabled = !scene.lights.back().enabled;
@@ -303,7 +304,7 @@ TEST_P(Analytic, MaterialAndLightEditsRecompileNothing) {
     EXPECT_EQ(renderer->programsCompiled(), settled);
 }
 
-TEST_P(Analytic, EveryLightCountMatchesTheReferenceAndCompilesOnlyAtPowersOfTwo) {
+TEST_P(Analytic, EveryLightCountMatchesTheReferenceAndCompilesNothing) {
     // Lights dim enough that nine of them do not saturate, each its own colour and place.
     Scene scene = planeScene();
     scene.lights.clear();
@@ -317,14 +318,17 @@ TEST_P(Analytic, EveryLightCountMatchesTheReferenceAndCompilesOnlyAtPowersOfTwo)
         EXPECT_EQ(compareWithReference(scene, render(scene), &compared), "") << count << " lights";
         EXPECT_GT(compared, kSize * kSize / 3);
     }
-    // 1, 2, 3 and 4 (the program for 4), 5 to 8 (for 8), 9 (for 16): five programs for nine
-    // counts, fewer where one was compiled before (the default scene's 2, at start).
-    EXPECT_LE(renderer->programsCompiled(), before + 5);
-    EXPECT_GE(renderer->programsCompiled(), before + 4);
-    EXPECT_EQ(PhongRenderer::lightSlots(0), 0);
-    EXPECT_EQ(PhongRenderer::lightSlots(3), 4);
-    EXPECT_EQ(PhongRenderer::lightSlots(33), 64);
-    EXPECT_EQ(PhongRenderer::lightSlots(kMaxLights), kMaxLights);
+    // One program for every count: the scene without lights compiled it, and none since.
+    EXPECT_EQ(renderer->programsCompiled(), before);
+    // Up to the most lights a scene can have, and back to one: still none.
+    while (scene.lights.size() < static_cast<std::size_t>(kMaxLights))
+        scene.lights.push_back(Light{"more" + std::to_string(scene.lights.size()), {0.0f, 0.0f, 1.0f}, {0.01f, 0.01f, 0.01f},
+                                     {0.01f, 0.01f, 0.01f}, true});
+    render(scene);
+    scene.lights.resize(1);
+    int compared = 0;
+    EXPECT_EQ(compareWithReference(scene, render(scene), &compared), "") << "back to one light";
+    EXPECT_EQ(renderer->programsCompiled(), before);
 }
 
 INSTANTIATE_TEST_SUITE_P(Paths, Analytic, ::testing::Values(PathParam{0, false}, PathParam{4, false}, PathParam{0, true}),

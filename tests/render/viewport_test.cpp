@@ -202,19 +202,3 @@ TEST_F(Viewport, TheCostModelTakesTheForwardPathForFewLightsOnALargeImageOnly) {
     renderer->draw(scene, large.renderTarget(), DrawOptions{});
     EXPECT_TRUE(renderer->lastDrawDeferred());
 }
-
-TEST_F(Viewport, IdleTimeCompilesTheProgramsOneLightMoreOrLessWillNeed) {
-    const OffscreenTarget target(kWidth, kHeight, 0);
-    renderer->draw(scene, target.renderTarget(), DrawOptions{}); // two lights: the 2-slot program
-    const std::size_t before = renderer->programsCompiled();
-    EXPECT_TRUE(renderer->compileANeighbourOfTheLastDraw()); // 3 lights: 4 slots
-    EXPECT_TRUE(renderer->compileANeighbourOfTheLastDraw()); // 1 light: 1 slot
-    EXPECT_FALSE(renderer->compileANeighbourOfTheLastDraw());
-    EXPECT_EQ(renderer->programsCompiled(), before + 2);
-    for (const int count : {3, 1}) { // either step now draws without compiling
-        Scene changed = scene;
-        changed.lights.resize(static_cast<std::size_t>(count), Light{"extra", {1, 2, 3}});
-        renderer->draw(changed, target.renderTarget(), DrawOptions{});
-    }
-    EXPECT_EQ(renderer->programsCompiled(), before + 2);
-}
