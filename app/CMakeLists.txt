@@ -25,6 +25,7 @@ add_library(phong_render STATIC
   render/image_texture.cpp
   render/lighting_pass.cpp
   render/accumulation_target.cpp
+  render/model_upload.cpp
   render/offscreen_target.cpp
   render/overlay_pass.cpp
   render/pass_target.cpp

@@ -25,6 +25,7 @@ add_library(phong_core
   src/measured_presets.cpp
   src/ngan_fits.cpp
   src/mesh_cache.cpp
+  src/mesh_simplify.cpp
   src/model_file.cpp
   src/model_materials.cpp
   src/mesh_topology.cpp
@@ -58,5 +59,5 @@ add_library(phong::core ALIAS phong_core)
 target_include_directories(phong_core PUBLIC include PRIVATE src)
 target_link_libraries(phong_core
   PUBLIC glm::glm nlohmann_json::nlohmann_json
-  PRIVATE tinyobjloader::tinyobjloader third_party::tinygltf third_party::stb phong::data phong::warnings) # tinyobjloader reads MTL files, stb_image textures, data/ the shipped networks
+  PRIVATE tinyobjloader::tinyobjloader meshoptimizer::meshoptimizer third_party::tinygltf third_party::stb phong::data phong::warnings) # tinyobjloader reads MTL files, stb_image textures, data/ the shipped networks, meshoptimizer the simplified copy
 target_compile_features(phong_core PUBLIC cxx_std_20)

@@ -21,6 +21,7 @@ add_executable(core_tests
   core/materials_test.cpp
   core/measured_brdf_test.cpp
   core/measured_fit_test.cpp
+  core/mesh_simplify_test.cpp
   core/mesh_test.cpp
   core/obj_reader_test.cpp
   core/preset_test.cpp

@@ -7,6 +7,10 @@
 #include "render_error.h"
 #include "report.h"
 
+#include "phong/core/command.h"
+#include "phong/core/mesh.h"
+#include "phong/core/mesh_cache.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -53,15 +57,19 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
     }
     Scene scene = defaultScene();
     scene.model = ModelSource{Primitive::Sphere, std::filesystem::absolute(options.model).lexically_normal().string()};
-    scene.lights = benchLights(options.lights);
-    for (Light& light : scene.lights) light.shadows = options.shadows;
     // The full equation (7): per-light attenuation and per-light specular colour.
     scene.attenuation = Attenuation{AttenuationMode::Distance, 1.0f, 1.0f, 0.0f, 0.02f};
-    scene.material().ks = 0.6f;
 
     MeshCache meshes;
     try {
-        meshes.get(scene.model);
+        // With the model's own materials (an MTL's), as the editor opens it: a model of many
+        // parts in several materials is measured as it is drawn.
+        ModelContents contents = loadModelContents(scene.model);
+        meshes.put(scene.model, std::make_shared<const MeshData>(std::move(contents.mesh)));
+        LoadModelCommand(scene.model, std::move(contents.materials), ModelMaterials::Fresh, {}).apply(scene);
+        scene.lights = benchLights(options.lights);
+        for (Light& light : scene.lights) light.shadows = options.shadows;
+        for (auto& [id, material] : scene.materials) material.ks = 0.6f;
     } catch (const InputError& e) {
         report.error(e.what());
         return exit_code::kBadInput;

@@ -5,6 +5,7 @@
 #include "gpu_mesh.h"
 
 #include "phong/core/mesh.h"
+#include "phong/core/mesh_simplify.h"
 #include "phong/core/scene.h"
 
 #include <glm/mat4x4.hpp>
@@ -15,6 +16,13 @@ namespace phong {
 class DrawnModel {
 public:
     void setMesh(const MeshData& mesh, const glm::mat4& normalization);
+    // The simplified copy of this mesh (mesh_simplify.h; its parts in the same order), drawn by
+    // every drawPart while useSimplified(true) holds. Dropped by the next setMesh.
+    void setSimplified(const SimplifiedMesh& simplified);
+    bool hasSimplified() const { return !simplifiedParts_.empty(); }
+    // For one draw's camera passes (PhongRenderer::draw sets it and clears it again).
+    void useSimplified(bool on) { drawSimplified_ = on && hasSimplified(); }
+    bool drawingSimplified() const { return drawSimplified_; }
     explicit operator bool() const { return static_cast<bool>(mesh_); }
 
     const GpuMesh& mesh() const { return mesh_; }
@@ -28,18 +36,26 @@ public:
     // Counts setMesh calls: what was drawn from an older mesh (a shadow map) is out of date.
     unsigned generation() const { return generation_; }
 
-    // Draws every part's range, setting `materialIndexUniform` to its material first.
-    void drawParts(GLint materialIndexUniform) const;
-    // The same, calling beforePart(materialIndex) before each part (to bind its maps); a part
-    // for which it returns false is not drawn (a blended one, in an opaque pass).
+    // Draws every part, setting `materialIndexUniform` to its material first. Parts are drawn by
+    // material, not one by one: each material's parts are one glMultiDrawElements (ranges that
+    // follow each other in the index buffer joined into one), so a model of 10,000 objects in a
+    // few materials costs a few calls, not 10,000 (README, Speed). Within a material the parts keep
+    // their order. Call groupByMaterial() after the part materials change (SceneUniforms does).
+    void drawParts(GLint materialIndexUniform) const {
+        drawParts(materialIndexUniform, [](int) { return true; });
+    }
+    // The same, calling beforePart(materialIndex) before each material's parts (to bind its maps);
+    // a material for which it returns false is not drawn (a blended one, in an opaque pass).
     template <typename BeforePart>
     void drawParts(GLint materialIndexUniform, BeforePart&& beforePart) const {
-        for (std::size_t i = 0; i < parts_.size(); ++i) {
-            if (!beforePart(partMaterial_[i])) continue;
-            glUniform1i(materialIndexUniform, partMaterial_[i]);
-            drawPart(i);
+        for (const MaterialGroup& g : groups_) {
+            if (!beforePart(g.material)) continue;
+            glUniform1i(materialIndexUniform, g.material);
+            drawGroup(g);
         }
     }
+    // Sorts the parts into groups_ by their material (partMaterials()); allocates nothing after setMesh.
+    void groupByMaterial();
     // Each part's centre (the mean of its triangles' corners), in model space: blended parts are
     // drawn back to front by it.
     const std::vector<glm::vec3>& partCentres() const { return centres_; }
@@ -58,6 +74,24 @@ private:
     Bounds bounds_;
     unsigned generation_ = 0;
     std::vector<glm::vec3> centres_;
+    std::vector<MeshPart> simplifiedParts_; // empty: no simplified copy
+    bool drawSimplified_ = false;
+
+    // One material's parts as glMultiDrawElements draws them: [first, first + count) of the
+    // full mesh's ranges (counts_, offsets_) and of the simplified copy's.
+    struct MaterialGroup {
+        GLint material;
+        std::size_t first, count, simplifiedFirst, simplifiedCount;
+    };
+    void drawGroup(const MaterialGroup& g) const;
+    // Appends the ranges of `parts` (in `order`) to counts and offsets, joining neighbours.
+    void appendRanges(const std::vector<MeshPart>& parts, std::size_t from, std::size_t to, std::size_t& first,
+                      std::size_t& count);
+    std::vector<MaterialGroup> groups_;
+    std::vector<std::uint32_t> order_;  // part indices sorted by material, then by index
+    std::vector<GLsizei> counts_;       // index counts, for glMultiDrawElements
+    std::vector<const void*> offsets_;  // byte offsets into the element buffer
+    std::vector<std::uint32_t> groupStarts_; // the counting sort's buckets, one per material index
 };
 
 } // namespace phong

@@ -6,6 +6,38 @@
 
 namespace phong {
 
+namespace {
+
+// Position, normal and texture coordinates from `vertices`, and the tangents where there are some.
+void bindAttributes(GLuint vertices, GLuint tangents) {
+    glBindBuffer(GL_ARRAY_BUFFER, vertices);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<const void*>(offsetof(Vertex, position)));
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<const void*>(offsetof(Vertex, normal)));
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<const void*>(offsetof(Vertex, uv)));
+    if (tangents != 0) {
+        glBindBuffer(GL_ARRAY_BUFFER, tangents);
+        glEnableVertexAttribArray(3);
+        glVertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, sizeof(glm::vec4), nullptr);
+    }
+}
+
+// Indices into the bound element buffer: 16-bit where `narrow`.
+void uploadIndices(const std::vector<std::uint32_t>& indices, bool narrow) {
+    if (narrow) {
+        const std::vector<std::uint16_t> shorts(indices.begin(), indices.end());
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(shorts.size() * sizeof(std::uint16_t)), shorts.data(),
+                     GL_STATIC_DRAW);
+    } else {
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(),
+                     GL_STATIC_DRAW);
+    }
+}
+
+} // namespace
+
 GpuMesh::GpuMesh(const MeshData& mesh)
     : vertexArray_(gl::VertexArray::create()), vertices_(gl::Buffer::create()), indices_(gl::Buffer::create()),
       indexCount_(static_cast<GLsizei>(mesh.indices.size())) {
@@ -13,30 +45,32 @@ GpuMesh::GpuMesh(const MeshData& mesh)
     glBindBuffer(GL_ARRAY_BUFFER, vertices_.id());
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(Vertex)), mesh.vertices.data(),
                  GL_STATIC_DRAW);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_.id());
-    if (mesh.vertices.size() <= 0xFFFF) {
-        const std::vector<std::uint16_t> narrow(mesh.indices.begin(), mesh.indices.end());
-        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(narrow.size() * sizeof(std::uint16_t)),
-                     narrow.data(), GL_STATIC_DRAW);
-        indexType_ = GL_UNSIGNED_SHORT;
-    } else {
-        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
-                     mesh.indices.data(), GL_STATIC_DRAW);
-    }
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<const void*>(offsetof(Vertex, position)));
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<const void*>(offsetof(Vertex, normal)));
-    glEnableVertexAttribArray(2);
-    glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<const void*>(offsetof(Vertex, uv)));
     if (mesh.tangents.size() == mesh.vertices.size() && !mesh.tangents.empty()) {
         tangents_ = gl::Buffer::create();
         glBindBuffer(GL_ARRAY_BUFFER, tangents_.id());
         glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.tangents.size() * sizeof(glm::vec4)), mesh.tangents.data(),
                      GL_STATIC_DRAW);
-        glEnableVertexAttribArray(3);
-        glVertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, sizeof(glm::vec4), nullptr);
     }
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_.id());
+    if (mesh.vertices.size() <= 0xFFFF) indexType_ = GL_UNSIGNED_SHORT;
+    uploadIndices(mesh.indices, indexType_ == GL_UNSIGNED_SHORT);
+    bindAttributes(vertices_.id(), tangents_ ? tangents_.id() : 0);
+    glBindVertexArray(0);
+}
+
+void GpuMesh::setSimplified(const std::vector<std::uint32_t>& indices) {
+    simplifiedArray_ = gl::VertexArray::create();
+    simplifiedIndices_ = gl::Buffer::create();
+    glBindVertexArray(simplifiedArray_.id());
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, simplifiedIndices_.id());
+    uploadIndices(indices, indexType_ == GL_UNSIGNED_SHORT);
+    bindAttributes(vertices_.id(), tangents_ ? tangents_.id() : 0);
+    glBindVertexArray(0);
+}
+
+void GpuMesh::drawRanges(const GLsizei* counts, const void* const* offsets, GLsizei ranges, bool simplified) const {
+    glBindVertexArray(simplified && simplifiedArray_ ? simplifiedArray_.id() : vertexArray_.id());
+    glMultiDrawElements(GL_TRIANGLES, counts, indexType_, offsets, ranges);
     glBindVertexArray(0);
 }
 
@@ -46,9 +80,9 @@ void GpuMesh::draw() const {
     glBindVertexArray(0);
 }
 
-void GpuMesh::drawRange(std::uint32_t first, std::uint32_t count) const {
+void GpuMesh::drawRange(std::uint32_t first, std::uint32_t count, bool simplified) const {
     const std::size_t indexSize = indexType_ == GL_UNSIGNED_SHORT ? sizeof(std::uint16_t) : sizeof(std::uint32_t);
-    glBindVertexArray(vertexArray_.id());
+    glBindVertexArray(simplified && simplifiedArray_ ? simplifiedArray_.id() : vertexArray_.id());
     glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(count), indexType_,
                    reinterpret_cast<const void*>(static_cast<std::uintptr_t>(first) * indexSize));
     glBindVertexArray(0);

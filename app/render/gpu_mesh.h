@@ -6,6 +6,8 @@
 #include "gl_handle.h"
 #include "phong/core/mesh.h"
 
+#include <vector>
+
 namespace phong {
 
 class GpuMesh {
@@ -14,8 +16,14 @@ public:
     explicit GpuMesh(const MeshData& mesh);
 
     void draw() const;
-    // The triangles of indices [first, first + count): one part.
-    void drawRange(std::uint32_t first, std::uint32_t count) const;
+    // The triangles of indices [first, first + count): one part. With `simplified`, of the
+    // simplified copy's indices (setSimplified) instead.
+    void drawRange(std::uint32_t first, std::uint32_t count, bool simplified = false) const;
+    // Several ranges in one call: counts[i] indices from byte offsets[i] (indexSize() each).
+    void drawRanges(const GLsizei* counts, const void* const* offsets, GLsizei ranges, bool simplified = false) const;
+    std::size_t indexSize() const { return indexType_ == GL_UNSIGNED_SHORT ? 2u : 4u; }
+    // A second index buffer over the same vertices (mesh_simplify.h), drawn by drawRange(..., true).
+    void setSimplified(const std::vector<std::uint32_t>& indices);
     GLsizei indexCount() const { return indexCount_; }
     explicit operator bool() const { return static_cast<bool>(vertexArray_); }
 
@@ -24,6 +32,8 @@ private:
     gl::Buffer vertices_;
     gl::Buffer indices_;
     gl::Buffer tangents_;
+    gl::VertexArray simplifiedArray_; // the same vertex buffers, the simplified copy's indices
+    gl::Buffer simplifiedIndices_;
     GLsizei indexCount_ = 0;
     GLenum indexType_ = GL_UNSIGNED_INT;
 };

@@ -42,6 +42,11 @@ void PhongRenderer::reloadShaders() {
     ++contentRevision_;
 }
 
+void PhongRenderer::setSimplifiedMesh(const SimplifiedMesh& simplified) {
+    model_.setSimplified(simplified);
+    ++contentRevision_;
+}
+
 void PhongRenderer::setMesh(const MeshData& mesh, const glm::mat4& normalization) {
     model_.setMesh(mesh, normalization);
     ++contentRevision_;
@@ -92,6 +97,9 @@ void PhongRenderer::draw(const Scene& scene, const RenderTarget& target, const D
         glViewport(target.x, target.y, target.width, target.height);
         shadows_.bind();
     }
+    // While the user drags, a large model's camera passes draw its simplified copy (the shadow
+    // maps above keep the full mesh: the still frame after the drag reuses them).
+    const ScopedSimplified simplified(model_, options.interactive);
     // The texture coordinates' and the maps' views read the texture coordinates, maps or not.
     const bool textured =
         textures_.update(scene, model_, options.drawMaps) || (viewReadsTexcoords(scene.view) && model_.hasTexCoords());

@@ -54,6 +54,8 @@ struct DrawOptions {
     float outlineWidth = 2.0f; // in pixels
     bool forward = false;      // one pass, the equation per fragment of every triangle: to compare the paths
     bool drawMaps = true;      // false: every material as if it had no texture maps (the Material panel's toggle)
+    // A drag is in progress: a model with a simplified copy (setSimplifiedMesh) is drawn from it.
+    bool interactive = false;
     int soloLight = -1;        // index of a light shown alone (its diffuse and specular, no ambient); -1: all
     // A sub-pixel shift of the whole view, in pixels (the viewport's accumulation at rest:
     // jitter_pattern.h). Zero: pixel centres, as every other draw.
@@ -71,6 +73,10 @@ public:
 
     // Uploads the model's mesh; `normalization` is applied before the scene's model transform.
     void setMesh(const MeshData& mesh, const glm::mat4& normalization);
+    // The simplified copy of the current mesh (mesh_simplify.h) for interactive draws; ignored
+    // when it was made for another mesh (its parts differ).
+    void setSimplifiedMesh(const SimplifiedMesh& simplified);
+    bool hasSimplifiedMesh() const { return model_.hasSimplified(); }
     // Clears the target's rectangle to the background and draws the scene into it. Leaves the
     // target's framebuffer bound.
     void draw(const Scene& scene, const RenderTarget& target, const DrawOptions& options = {});
@@ -164,6 +170,14 @@ private:
     // First member: the passes make GL objects, which a context older than 3.3 cannot.
     struct RequireGl33 {
         RequireGl33();
+    };
+    // Draws the simplified copy for one draw's camera passes, whatever that draw throws.
+    struct ScopedSimplified {
+        ScopedSimplified(DrawnModel& model, bool on) : model_(model) { model_.useSimplified(on); }
+        ~ScopedSimplified() { model_.useSimplified(false); }
+        ScopedSimplified(const ScopedSimplified&) = delete;
+        ScopedSimplified& operator=(const ScopedSimplified&) = delete;
+        DrawnModel& model_;
     };
     RenderFrame frameFor(const Scene& scene, const RenderTarget& target) const {
         return RenderFrame::of(scene, target, model_.normalization());

@@ -66,8 +66,13 @@ void SceneUniforms::uploadMaterials(const Scene& scene, DrawnModel& model, const
     glBindBufferBase(GL_UNIFORM_BUFFER, kMaterialsBinding, materialBuffer_.id());
     const auto& parts = model.parts();
     auto& partMaterial = model.partMaterials();
-    for (std::size_t i = 0; i < parts.size(); ++i)
-        partMaterial[i] = scene.materialIndex(scene.materialIdForPart(parts[i].name, parts[i].material));
+    bool changed = false;
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+        const GLint material = scene.materialIndex(scene.materialIdForPart(parts[i].name, parts[i].material));
+        changed = changed || partMaterial[i] != material;
+        partMaterial[i] = material;
+    }
+    if (changed) model.groupByMaterial();
 }
 
 } // namespace phong

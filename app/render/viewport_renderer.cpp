@@ -127,6 +127,7 @@ const OffscreenTarget& ViewportRenderer::drawView(PhongRenderer& renderer, const
 
 void ViewportRenderer::draw(PhongRenderer& renderer, const Scene& scene, const DrawOptions& options,
                             const RenderTarget& destination, float resolutionScale, const ViewportCompare& compare) {
+    interactive_ = options.interactive;
     if (resolutionScale < 1.0f) {
         drawReduced(renderer, scene, options, destination, resolutionScale, compare);
         viewKnown_ = false; // the next full-scale frame is the plain one
@@ -135,7 +136,8 @@ void ViewportRenderer::draw(PhongRenderer& renderer, const Scene& scene, const D
     const int w = destination.width, h = destination.height;
     const bool comparing = compare.held != nullptr;
     allocate(w, h, comparing);
-    const bool still = unchangedSinceLast(renderer, scene, options, w, h, compare) && refine_;
+    // A drag held still is still a drag: its frames stay plain (and simplified) until it ends.
+    const bool still = unchangedSinceLast(renderer, scene, options, w, h, compare) && refine_ && !options.interactive;
     if (!still) {
         samples_ = 0;
         const OffscreenTarget& plain = drawView(renderer, scene, options, compare, *scene_, composedPlain_.get());

@@ -59,7 +59,7 @@ public:
 
     // True while the view is still and not yet converged: the next draw() of the same view adds a
     // sample. The window draws on while this holds and waits for events once it does not.
-    bool refining() const { return refine_ && viewKnown_ && samples_ < kAccumulationSamples; }
+    bool refining() const { return refine_ && viewKnown_ && !interactive_ && samples_ < kAccumulationSamples; }
     // The jittered frames in the image shown (0: the plain frame).
     int samplesAccumulated() const { return samples_; }
     // Off: every frame is the plain one (the View panel's switch; `--bench --viewport` measures the
@@ -116,6 +116,7 @@ private:
     int lastWidth_ = 0, lastHeight_ = 0;
     std::uint64_t lastContent_ = 0;
     int samples_ = 0; // jittered frames in the mean
+    bool interactive_ = false; // the last draw was a drag's (DrawOptions::interactive): nothing to refine yet
 };
 
 } // namespace phong

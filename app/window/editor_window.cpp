@@ -228,8 +228,10 @@ private:
             clearWindow(width, height);
             drawScale_ = resolution_.scaleFor(ui_.interacting(), c.viewport.reduceWhileDragging);
             viewport_.setRefinement(c.viewport.refineAtRest);
-            viewport_.draw(renderer_, c.document.scene(), GpuServices::drawOptionsFor(c), RenderTarget{0, x, y, w, h, 0},
-                           drawScale_, GpuServices::compareFor(c));
+            DrawOptions options = GpuServices::drawOptionsFor(c);
+            options.interactive = ui_.interacting(); // a large model's simplified copy while dragging
+            viewport_.draw(renderer_, c.document.scene(), options, RenderTarget{0, x, y, w, h, 0}, drawScale_,
+                           GpuServices::compareFor(c));
             // A reduced frame is followed by a full one, even if the drag ended unseen between frames.
             if (drawScale_ < 1.0f) unsettled_ = true;
             bindWindowFramebuffer(width, height);
@@ -261,7 +263,7 @@ private:
     ThumbnailCache thumbnails_;
     GpuServices services_;
     EditorUi ui_;
-    ModelUpload upload_;
+    ModelUpload upload_{/*simplifyLargeModels=*/true};
     std::vector<std::pair<float, float>> frameLog_; // --frame-log: start (s) and duration (ms) of each frame
     FrameSettling settling_;
     bool unsettled_ = true;

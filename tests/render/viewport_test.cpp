@@ -5,6 +5,7 @@
 #include "gl_test.h"
 #include "image.h"
 #include "jitter_pattern.h"
+#include "model_upload.h"
 #include "offscreen_target.h"
 #include "phong_renderer.h"
 #include "viewport_renderer.h"
@@ -12,6 +13,8 @@
 #include "phong/core/mesh.h"
 
 #include <algorithm>
+#include <chrono>
+#include <thread>
 #include <cmath>
 #include <cstdlib>
 
@@ -201,4 +204,42 @@ TEST_F(Viewport, TheCostModelTakesTheForwardPathForFewLightsOnALargeImageOnly) {
     scene.lights.push_back(Light{"third", {0, 3, 3}, {0.2f, 0.2f, 0.2f}, {0.2f, 0.2f, 0.2f}, true});
     renderer->draw(scene, large.renderTarget(), DrawOptions{});
     EXPECT_TRUE(renderer->lastDrawDeferred());
+}
+
+// While the user drags, a large model is drawn from its simplified copy (mesh_simplify.h), made
+// in the background by the window's ModelUpload; the frame after the drag is the full mesh, bit
+// for bit, and a drag held still is not refined.
+TEST_F(Viewport, ADragDrawsTheSimplifiedCopyAndTheFrameAfterItIsTheFullMeshBitForBit) {
+    MeshCache cache;
+    const ModelSource sphere{Primitive::Sphere, ""};
+    const std::size_t triangles = cache.get(sphere)->triangleCount();
+    ModelUpload upload(/*simplifyLargeModels=*/true, /*aboveTriangles=*/triangles / 2, /*targetTriangles=*/triangles / 8);
+    upload.sync(*renderer, cache, sphere);
+    scene.transform.rotateDeg = {0.0f, 0.0f, 0.0f};
+    scene.camera.eye = {0.0f, 0.0f, 2.2f}; // the sphere's outline across most of the image
+    const Image full = rendered();
+    for (int i = 0; i < 500 && upload.simplifying(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    ASSERT_FALSE(upload.simplifying());
+    EXPECT_FALSE(renderer->hasSimplifiedMesh()) << "handed over before a sync";
+    upload.sync(*renderer, cache, sphere);
+    ASSERT_TRUE(renderer->hasSimplifiedMesh());
+    EXPECT_EQ(rendered().rgb, full.rgb) << "a still frame draws the full mesh";
+
+    const OffscreenTarget destination(kWidth, kHeight, 0);
+    DrawOptions dragging;
+    dragging.interactive = true;
+    Image drawn;
+    for (int i = 0; i < 3; ++i) viewport->draw(*renderer, scene, dragging, destination.renderTarget());
+    EXPECT_FALSE(viewport->refining()) << "a drag held still is refined";
+    EXPECT_EQ(viewport->samplesAccumulated(), 0);
+    destination.read(drawn);
+    int differing = 0;
+    for (std::size_t i = 0; i < full.rgb.size(); i += 3)
+        if (channelDifference(&drawn.rgb[i], &full.rgb[i]) > 0) ++differing;
+    EXPECT_GT(differing, 50) << "the drag's frame is the full mesh";
+
+    viewport->draw(*renderer, scene, DrawOptions{}, destination.renderTarget()); // the drag ends
+    destination.read(drawn);
+    EXPECT_EQ(drawn.rgb, full.rgb) << "the frame after the drag is not the full mesh";
+    EXPECT_TRUE(viewport->refining());
 }
