@@ -25,11 +25,6 @@ PhongRenderer::PhongRenderer(ShaderSource source)
     : source_(std::move(source)), gbufferPass_(source_), lighting_(source_), pick_(source_), overlays_(source_),
       shadows_(source_) {}
 
-bool PhongRenderer::forwardIsCheaper(int enabledLights, int width, int height) {
-    constexpr long kLargeImage = 1024L * 1024L;
-    return enabledLights <= 2 && static_cast<long>(width) * height >= kLargeImage;
-}
-
 
 void PhongRenderer::reloadShaders() {
     // The lighting programs first: they are the ones a shader edit most often breaks, and a
@@ -57,11 +52,10 @@ void PhongRenderer::setMesh(const MeshData& mesh, const glm::mat4& normalization
 void PhongRenderer::draw(const Scene& scene, const RenderTarget& target, const DrawOptions& options) {
     ++draws_;
     // The deferred path needs a single-sampled target to blit its depth into;
-    const auto enabled = static_cast<int>(std::count_if(scene.lights.begin(), scene.lights.end(), [](const Light& l) { return l.enabled; }));
     // per-vertex shading has nothing per pixel to defer; the texture coordinates' and the maps'
     // views show what no G-buffer keeps (bump, norm, map_d).
     lastDrawDeferred_ = target.samples == 0 && scene.shading != ShadingModel::Gouraud && !options.forward &&
-                        !viewReadsTexcoords(scene.view) && !forwardIsCheaper(enabled, target.width, target.height);
+                        !viewReadsTexcoords(scene.view);
 
     glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
     glViewport(target.x, target.y, target.width, target.height);

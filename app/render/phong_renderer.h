@@ -19,9 +19,11 @@
 //     material index and depth first, then equation (7) once per covered pixel with that pixel's
 //     material;
 //   forward, for multisampled targets (thumbnails, screenshots), for Gouraud (per-vertex)
-//     shading, on request (DrawOptions::forward), and where the cost model says it is cheaper
-//     (forwardIsCheaper: one or two lights on a large image). A deferred pass over 4x MSAA was
-//     tried: on llvmpipe it cost twice the forward pass, as every sample is lit.
+//     shading and on request (DrawOptions::forward). A deferred pass over 4x MSAA was tried: on
+//     llvmpipe it cost twice the forward pass, as every sample is lit. A cost model that took the
+//     forward path for one or two lights on images of 1024x1024 and more was dropped: measured
+//     again it was 3x slower there (30 against 10.5 ms for the bunny at 1024x1024, one light), and
+//     a light added or removed switched paths, which compiled a program (README, Speed).
 #include "drawn_model.h"
 #include "gbuffer_pass.h"
 #include "lighting_pass.h"
@@ -160,11 +162,6 @@ public:
     std::uint64_t drawsSoFar() const { return draws_; }
     // Whether the last draw() took the deferred path.
     bool lastDrawDeferred() const { return lastDrawDeferred_; }
-    // The cost model that picks the single-sampled path, from tests/bench/scale_report.sh on
-    // glmark2's bunny: the deferred path pays per pixel (the G-buffer written and read), the
-    // forward one per light per triangle. Forward won only with one or two lights from 1024x1024
-    // pixels on (11.8 against 13.1 ms at 1024x1024, 22.7 against 29.3 at 2048x2048, one light).
-    static bool forwardIsCheaper(int enabledLights, int width, int height);
 
 private:
     // First member: the passes make GL objects, which a context older than 3.3 cannot.

@@ -191,19 +191,20 @@ TEST_F(Viewport, AReducedFrameCoversTheRectangleAndTheFullFrameAfterItIsUnchange
     EXPECT_EQ(viewport->samplesAccumulated(), 0);
 }
 
-TEST_F(Viewport, TheCostModelTakesTheForwardPathForFewLightsOnALargeImageOnly) {
-    EXPECT_TRUE(PhongRenderer::forwardIsCheaper(1, 1024, 1024));
-    EXPECT_TRUE(PhongRenderer::forwardIsCheaper(2, 2048, 2048));
-    EXPECT_FALSE(PhongRenderer::forwardIsCheaper(3, 2048, 2048));
-    EXPECT_FALSE(PhongRenderer::forwardIsCheaper(1, 512, 512));
-    const OffscreenTarget large(1024, 1024, 0);
+// Single-sampled draws take the deferred path whatever the light count and size, so that a
+// light added or removed never switches programs (the cost model that once chose the forward
+// path for one or two lights on large images compiled one when it did).
+TEST_F(Viewport, SingleSampledDrawsAreDeferredAtAnyLightCountAndSize) {
+    const OffscreenTarget large(1100, 1000, 0);
+    for (const int lights : {0, 1, 2, 3}) {
+        scene.lights.resize(static_cast<std::size_t>(lights), Light{"l", {0, 3, 3}, {0.2f, 0.2f, 0.2f}, {0.2f, 0.2f, 0.2f}, true});
+        renderer->draw(scene, large.renderTarget(), DrawOptions{});
+        EXPECT_TRUE(renderer->lastDrawDeferred()) << lights << " lights";
+    }
+    const std::size_t compiled = renderer->programsCompiled();
     scene.lights.resize(1);
     renderer->draw(scene, large.renderTarget(), DrawOptions{});
-    EXPECT_FALSE(renderer->lastDrawDeferred());
-    scene.lights = defaultScene().lights;
-    scene.lights.push_back(Light{"third", {0, 3, 3}, {0.2f, 0.2f, 0.2f}, {0.2f, 0.2f, 0.2f}, true});
-    renderer->draw(scene, large.renderTarget(), DrawOptions{});
-    EXPECT_TRUE(renderer->lastDrawDeferred());
+    EXPECT_EQ(renderer->programsCompiled(), compiled);
 }
 
 // While the user drags, a large model is drawn from its simplified copy (mesh_simplify.h), made
