@@ -1,9 +1,12 @@
-// One jittered frame into the viewport's running mean (accumulation_target.h): the frame's texel
-// as it is; the blend (constant alpha 1/k for the k-th frame) makes the mean.
+// The viewport's running mean (accumulation_target.h), both ways: a jittered frame's texels into
+// the mean (the blend, constant alpha 1/k for the k-th frame, makes the mean), and the mean onto
+// the destination rectangle (a draw: on llvmpipe a blit from the float texture cost three times
+// as much).
 
-uniform sampler2D uFrame;  // the frame just drawn, the accumulation's size
+uniform sampler2D uFrame; // what is copied: the frame just drawn, or the mean
+uniform vec2 uOrigin;     // where the rectangle written starts in its framebuffer
 out vec4 fragColour;
 
 void main() {
-    fragColour = vec4(texelFetch(uFrame, ivec2(gl_FragCoord.xy), 0).rgb, 1.0);
+    fragColour = vec4(texelFetch(uFrame, ivec2(gl_FragCoord.xy - uOrigin), 0).rgb, 1.0);
 }

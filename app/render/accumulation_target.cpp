@@ -24,28 +24,43 @@ AccumulationTarget::AccumulationTarget(int width, int height)
                           std::to_string(status) + ")");
 }
 
-void AccumulationTarget::add(const ShaderProgram& program, GLint frameUniform, GLuint frame, int count,
-                             GLuint emptyVertexArray) const {
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
-    glViewport(0, 0, width_, height_);
+namespace {
+
+void drawCopy(const AccumulationTarget::CopyProgram& copy, GLuint texture, float originX, float originY) {
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
-    glEnable(GL_BLEND);
-    // mean_k = mean_(k-1) (1 - 1/k) + frame / k
-    glBlendColor(0.0f, 0.0f, 0.0f, 1.0f / static_cast<float>(count));
-    glBlendFunc(GL_CONSTANT_ALPHA, GL_ONE_MINUS_CONSTANT_ALPHA);
-    program.use();
-    glUniform1i(frameUniform, 0);
+    copy.program->use();
+    glUniform1i(copy.frame, 0);
+    glUniform2f(copy.origin, originX, originY);
     glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, frame);
-    glBindVertexArray(emptyVertexArray);
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glBindVertexArray(copy.emptyVertexArray);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glBindVertexArray(0);
     glBindTexture(GL_TEXTURE_2D, 0);
     glUseProgram(0);
+    glEnable(GL_DEPTH_TEST);
+}
+
+} // namespace
+
+void AccumulationTarget::add(const CopyProgram& copy, GLuint frame, int count) const {
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
+    glViewport(0, 0, width_, height_);
+    glEnable(GL_BLEND);
+    // mean_k = mean_(k-1) (1 - 1/k) + frame / k
+    glBlendColor(0.0f, 0.0f, 0.0f, 1.0f / static_cast<float>(count));
+    glBlendFunc(GL_CONSTANT_ALPHA, GL_ONE_MINUS_CONSTANT_ALPHA);
+    drawCopy(copy, frame, 0.0f, 0.0f);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     glDisable(GL_BLEND);
-    glEnable(GL_DEPTH_TEST);
+}
+
+void AccumulationTarget::show(const CopyProgram& copy, const RenderTarget& destination) const {
+    glBindFramebuffer(GL_FRAMEBUFFER, destination.framebuffer);
+    glViewport(destination.x, destination.y, destination.width, destination.height);
+    glDisable(GL_BLEND);
+    drawCopy(copy, colour_.id(), static_cast<float>(destination.x), static_cast<float>(destination.y));
 }
 
 } // namespace phong

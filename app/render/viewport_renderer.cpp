@@ -42,6 +42,7 @@ ViewportRenderer::AccumulateProgram ViewportRenderer::buildAccumulate(const Shad
                                                 source.compose({}, kAccumulateFragmentFiles), kFullscreenVertexFiles,
                                                 kAccumulateFragmentFiles);
     p.frame = p.program->uniform("uFrame");
+    p.origin = p.program->uniform("uOrigin");
     return p;
 }
 
@@ -149,10 +150,10 @@ void ViewportRenderer::draw(PhongRenderer& renderer, const Scene& scene, const D
         jittered.jitter = accumulationJitter(samples_);
         const OffscreenTarget& frame = drawView(renderer, scene, jittered, compare, *sample_, composedSample_.get());
         ++samples_;
-        accumulation_->add(*accumulate_.program, accumulate_.frame, frame.texture(), samples_, emptyVertexArray_.id());
+        accumulation_->add(copyProgram(), frame.texture(), samples_);
     }
     if (samples_ >= kSamplesBeforeShown)
-        copyInto(accumulation_->framebuffer(), w, h, destination);
+        accumulation_->show(copyProgram(), destination);
     else
         copyInto((comparing ? *composedPlain_ : *scene_).resolvedFramebuffer(), w, h, destination);
 }

@@ -76,8 +76,11 @@ public:
 private:
     struct AccumulateProgram {
         std::unique_ptr<ShaderProgram> program;
-        GLint frame = -1;
+        GLint frame = -1, origin = -1;
     };
+    AccumulationTarget::CopyProgram copyProgram() const {
+        return {accumulate_.program.get(), accumulate_.frame, accumulate_.origin, emptyVertexArray_.id()};
+    }
     struct DifferenceProgram {
         std::unique_ptr<ShaderProgram> program;
         GLint a = -1, b = -1, destination = -1, gain = -1;
