@@ -1,6 +1,7 @@
-// The triangle order of a model's parts for the GPU's vertex cache, side by side in one run: the
-// hand-written Forsyth order the loaders use (core/src/vertex_cache.h) against meshoptimizer's
-// meshopt_optimizeVertexCache, alone and followed by meshopt_optimizeOverdraw. Each starts from
+// The triangle order of a model's parts for the GPU's vertex cache, side by side in one run: none,
+// the loaders' order (core/src/vertex_cache.h: meshoptimizer's meshopt_optimizeVertexCache, which
+// replaced a hand-written Forsyth order after this program measured both), and that order
+// followed by meshopt_optimizeOverdraw. Each starts from
 // the same shuffled triangles; for each it prints the time the ordering took, the average cache
 // miss ratio (ACMR, misses per triangle of a 16-entry FIFO, meshopt_analyzeVertexCache) and the
 // frame time of the window's viewport path at 1320x820 with 2 lights (median of `frames`, each
@@ -88,13 +89,11 @@ int main(int argc, char** argv) {
         };
         const Ordering orderings[] = {
             {"shuffled (no ordering)", [](std::uint32_t*, std::size_t, std::size_t, const float*) {}},
-            {"Forsyth (vertex_cache.h)",
+            {"the loaders' (vertex_cache.h: meshopt_optimizeVertexCache)",
              [](std::uint32_t* i, std::size_t n, std::size_t v, const float*) { phong::optimizeVertexCacheOrder({i, n}, v); }},
-            {"meshopt_optimizeVertexCache",
-             [](std::uint32_t* i, std::size_t n, std::size_t v, const float*) { meshopt_optimizeVertexCache(i, i, n, v); }},
-            {"meshopt vertex cache + overdraw 1.05",
+            {"the loaders' + meshopt_optimizeOverdraw 1.05",
              [](std::uint32_t* i, std::size_t n, std::size_t v, const float* p) {
-                 meshopt_optimizeVertexCache(i, i, n, v);
+                 phong::optimizeVertexCacheOrder({i, n}, v);
                  meshopt_optimizeOverdraw(i, i, n, p, v, sizeof(phong::Vertex), 1.05f);
              }},
         };

@@ -232,9 +232,10 @@ TEST(ObjReader, TrianglesAreOrderedForTheVertexCacheAndStayTheSameTriangles) {
     EXPECT_EQ(parseObj(text.str(), "grid.obj").mesh.indices, mesh.indices);
 }
 
-TEST(ObjReader, AHugeFanKeepsItsOrderRatherThanTakeQuadraticTime) {
-    // 2,000 triangles around one hub vertex, in a shuffled order: past the optimiser's valence
-    // limit (vertex_cache.h), so the order stays the file's.
+TEST(ObjReader, AHugeFanIsReorderedWithEveryTriangleAndItsWindingKept) {
+    // 2,000 triangles around one hub vertex, in a shuffled order (the hand-written optimiser once
+    // had to leave such a hub alone; meshoptimizer's is linear): each triangle is there once, hub
+    // first or not, wound as in the file.
     std::ostringstream text;
     text << "v 0 0 0\n";
     constexpr int kRim = 2001;
@@ -253,10 +254,17 @@ TEST(ObjReader, AHugeFanKeepsItsOrderRatherThanTakeQuadraticTime) {
     const ObjModel model = parseObj(text.str(), "fan.obj");
     const MeshData& mesh = model.mesh;
     ASSERT_EQ(mesh.triangleCount(), rimStart.size());
+    std::vector<int> seen;
     for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
-        const double a = 2.0 * std::numbers::pi * (rimStart[t] - 2) / kRim;
-        const glm::vec3 b = mesh.vertices[mesh.indices[3 * t + 1]].position;
-        ASSERT_NEAR(b.x, std::cos(a), 1e-5) << "triangle " << t;
-        ASSERT_NEAR(b.y, std::sin(a), 1e-5) << "triangle " << t;
+        // Turned so the hub comes first; the next corner names the triangle's rim vertex.
+        std::array<glm::vec3, 3> p;
+        for (int k = 0; k < 3; ++k) p[static_cast<std::size_t>(k)] = mesh.vertices[mesh.indices[3 * t + static_cast<std::size_t>(k)]].position;
+        while (glm::length(p[0]) > 1e-6f) std::rotate(p.begin(), p.begin() + 1, p.end());
+        const double a = std::atan2(p[1].y, p[1].x);
+        const int rim = static_cast<int>(std::lround((a < 0 ? a + 2.0 * std::numbers::pi : a) / (2.0 * std::numbers::pi) * kRim)) % kRim;
+        seen.push_back(rim);
+        EXPECT_GT(glm::cross(p[1] - p[0], p[2] - p[0]).z, 0.0f) << "triangle " << t << " turned over";
     }
+    std::sort(seen.begin(), seen.end());
+    EXPECT_EQ(std::adjacent_find(seen.begin(), seen.end()), seen.end()) << "a triangle twice";
 }
