@@ -10,6 +10,7 @@
 #include "phong/core/command.h"
 #include "phong/core/mesh.h"
 #include "phong/core/mesh_cache.h"
+#include "phong/core/mesh_simplify.h"
 
 #include <algorithm>
 #include <chrono>
@@ -121,6 +122,19 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
             const long layersBefore = gpu.renderer().shadowLayersDrawn();
             result["median_still_ms"] = medianOf(timeFrames(false)); // the maps reused
             result["shadow_layers_drawn_still"] = gpu.renderer().shadowLayersDrawn() - layersBefore;
+        }
+        const std::shared_ptr<const MeshData> mesh = gpu.meshes().get(scene.model);
+        if (options.viewport && mesh->triangleCount() > kSimplifyAboveTriangles) {
+            // A model this large is dragged from its simplified copy (mesh_simplify.h): made here
+            // at once (the window makes it in the background), and a drag's frames timed with it.
+            const auto start = std::chrono::steady_clock::now();
+            const SimplifiedMesh simplified = simplifyForInteraction(*mesh);
+            result["simplify_ms"] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+            result["simplified_triangles"] = simplified.triangleCount();
+            gpu.renderer().setSimplifiedMesh(simplified);
+            gpu.drawOptions().interactive = true;
+            result["median_dragging_ms"] = medianOf(timeFrames(false));
+            gpu.drawOptions().interactive = false;
         }
         if (options.viewport) {
             // From a changed view to the converged image: the plain frame and every jittered one

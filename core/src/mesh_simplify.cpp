@@ -10,6 +10,10 @@ namespace {
 // Collapses may move a surface by up to this fraction of the model's size: a preview while
 // dragging can afford a visible 1 % (the target count usually stops it first).
 constexpr float kTargetError = 0.01f;
+// Where the topology-keeping collapses stop at more than twice the target (a rough surface, whose
+// every collapse moves it more than kTargetError), meshoptimizer's sloppy simplifier (a grid of
+// cells, topology not kept) reaches the target instead, within this error.
+constexpr float kSloppyError = 0.05f;
 
 } // namespace
 
@@ -34,10 +38,13 @@ SimplifiedMesh simplifyForInteraction(const MeshData& mesh, std::size_t aboveTri
         const auto target = std::max<std::size_t>(3, static_cast<std::size_t>(static_cast<double>(count / 3) * ratio) * 3);
         part.resize(count);
         float error = 0.0f;
-        const std::size_t kept = count <= target
-                                     ? (std::copy_n(mesh.indices.begin() + p.firstIndex, count, part.begin()), count)
-                                     : meshopt_simplify(part.data(), welded.data() + p.firstIndex, count, positions,
-                                                        mesh.vertices.size(), sizeof(Vertex), target, kTargetError, 0, &error);
+        std::size_t kept = count <= target
+                               ? (std::copy_n(mesh.indices.begin() + p.firstIndex, count, part.begin()), count)
+                               : meshopt_simplify(part.data(), welded.data() + p.firstIndex, count, positions,
+                                                  mesh.vertices.size(), sizeof(Vertex), target, kTargetError, 0, &error);
+        if (kept > 2 * target)
+            kept = meshopt_simplifySloppy(part.data(), welded.data() + p.firstIndex, count, positions, mesh.vertices.size(),
+                                          sizeof(Vertex), target, kSloppyError, &error);
         out.error = std::max(out.error, error);
         p.firstIndex = static_cast<std::uint32_t>(out.indices.size());
         p.indexCount = static_cast<std::uint32_t>(kept);

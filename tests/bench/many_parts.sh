@@ -3,8 +3,10 @@
 # 100,000 parts, either objects (`o`, one material) or material changes (`usemtl`, cycling
 # through 8 materials of an MTL), loaded by the editor's reader (obj_load_bench: load_ms) and
 # drawn as the window's viewport draws it (`--bench --viewport`, 2 lights, 1320x820: median ms).
-# Prints a Markdown table. A benchmark, not a test.
-#   tests/bench/many_parts.sh [build folder] [frames]
+# Prints a Markdown table. With BEFORE set to another phong-editor (an older build), its frame
+# time of the objects is a column of its own, measured in the same run.
+# A benchmark, not a test.
+#   [BEFORE=old/phong-editor] tests/bench/many_parts.sh [build folder] [frames]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 build=${1:-$here/../../build/release}
@@ -31,15 +33,21 @@ for n in (1, 10, 100, 1000, 10000, 100000):
                 f.write(head.format(k=k, m=k % 8))
                 f.write("".join(f"f {a} {b} {c} {d}\n" for a, b, c, d in quads[k * per:(k + 1) * per]))
 PY
-echo "| parts | objects: load ms | objects: frame ms | material changes: load ms | material changes: frame ms |"
-echo "|---:|---:|---:|---:|---:|"
+frame_ms() { # editor model
+  "$1" --headless --bench --viewport --model "$2" --lights 2 --size 1320x820 --frames "$frames" |
+    sed -E 's/.*"median_ms":([0-9.e+-]+).*/\1/' | awk '{ printf "%.1f", $1 }'
+}
+header="| parts | objects: load ms | objects: frame ms | material changes: load ms | material changes: frame ms |"
+rule="|---:|---:|---:|---:|---:|"
+if [ -n "${BEFORE:-}" ]; then header+=" objects: frame ms before |"; rule+="---:|"; fi
+echo "$header"
+echo "$rule"
 for n in 1 10 100 1000 10000 100000; do
   row="| $n"
   for kind in objects materials; do
     load=$("$build/tests/obj_load_bench" "$work/$kind-$n.obj" | sed -E 's/.*"load_ms": ([0-9.]+).*/\1/')
-    frame=$("$build/bin/phong-editor" --headless --bench --viewport --model "$work/$kind-$n.obj" --lights 2 \
-      --size 1320x820 --frames "$frames" | sed -E 's/.*"median_ms":([0-9.e+-]+).*/\1/')
-    row+=" | $load | $frame"
+    row+=" | $load | $(frame_ms "$build/bin/phong-editor" "$work/$kind-$n.obj")"
   done
+  [ -z "${BEFORE:-}" ] || row+=" | $(frame_ms "$BEFORE" "$work/objects-$n.obj")"
   echo "$row |"
 done

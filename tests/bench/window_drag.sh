@@ -17,7 +17,7 @@ trap 'kill $xvfb 2>/dev/null; wait 2>/dev/null; [ -n "${KEEP_LOG:-}" ] && cp "$h
 XDG_CONFIG_HOME=$home XDG_DATA_HOME=$home XDG_STATE_HOME=$home \
   "$editor" --fresh "$model" --window-size 1320x820 --frame-log "$home/frames.csv" &
 editor_pid=$!
-sleep 6 # start, load, first frames
+sleep "${SETTLE:-6}" # start, load, first frames (SETTLE=seconds for a large model)
 # The kd slider of the default layout at 1320x820 (the Material panel, left column).
 y=363
 xdotool mousemove 40 $y mousedown 1

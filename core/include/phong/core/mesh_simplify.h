@@ -3,7 +3,9 @@
 // the same vertices, fewer triangles. meshoptimizer's simplifier collapses edges part by part, so
 // each part keeps its material and its place, over the positions alone (the loader's vertices
 // split at creases and texture seams, which would otherwise stop it there); the vertex kept at a
-// collapse brings its normal and texture coordinates. Made once per model, off the main thread
+// collapse brings its normal and texture coordinates. A rough surface that those collapses cannot
+// take near the target (every one moves it more than 1 %) gets meshoptimizer's sloppy simplifier
+// instead (cells of a grid merged, topology not kept): a preview, drawn only while dragging. Made once per model, off the main thread
 // (model_upload.h); the full mesh is drawn whenever nothing is being dragged.
 #include "phong/core/mesh.h"
 
