@@ -22,7 +22,6 @@ public:
     bool hasSimplified() const { return !simplifiedParts_.empty(); }
     // For one draw's camera passes (PhongRenderer::draw sets it and clears it again).
     void useSimplified(bool on) { drawSimplified_ = on && hasSimplified(); }
-    bool drawingSimplified() const { return drawSimplified_; }
     explicit operator bool() const { return static_cast<bool>(mesh_); }
 
     const GpuMesh& mesh() const { return mesh_; }

@@ -65,7 +65,6 @@ public:
     // Off: every frame is the plain one (the View panel's switch; `--bench --viewport` measures the
     // interactive frame this way). Turning it on again starts over from the plain frame.
     void setRefinement(bool on);
-    bool refinement() const { return refine_; }
 
     // The last plain frame of the current scene: what the pixel inspector reads (the reference
     // is evaluated at pixel centres, as the plain frame is drawn).

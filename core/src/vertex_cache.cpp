@@ -5,6 +5,22 @@
 #include <vector>
 
 namespace phong {
+namespace {
+
+// A vertex in more triangles than this (the hub of a huge fan, one face repeated) makes the
+// optimiser slow: each triangle it emits rescores every triangle of its vertices, so 100,000
+// faces around three positions took 19 s. Such a range keeps its order, as it did with the
+// hand-written optimiser.
+constexpr std::uint32_t kMaxValence = 1024;
+
+void optimize(std::span<std::uint32_t> indices, std::size_t vertexCount) {
+    std::vector<std::uint32_t> valence(vertexCount, 0);
+    for (const std::uint32_t i : indices)
+        if (++valence[i] > kMaxValence) return;
+    meshopt_optimizeVertexCache(indices.data(), indices.data(), indices.size(), vertexCount);
+}
+
+} // namespace
 
 void optimizeVertexCacheOrder(std::span<std::uint32_t> indices, std::size_t vertexCount) {
     if (indices.size() < 6) return;
@@ -18,11 +34,11 @@ void optimizeVertexCacheOrder(std::span<std::uint32_t> indices, std::size_t vert
         vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
         for (std::uint32_t& i : indices)
             i = static_cast<std::uint32_t>(std::lower_bound(vertices.begin(), vertices.end(), i) - vertices.begin());
-        meshopt_optimizeVertexCache(indices.data(), indices.data(), indices.size(), vertices.size());
+        optimize(indices, vertices.size());
         for (std::uint32_t& i : indices) i = vertices[i];
         return;
     }
-    meshopt_optimizeVertexCache(indices.data(), indices.data(), indices.size(), vertexCount);
+    optimize(indices, vertexCount);
 }
 
 } // namespace phong

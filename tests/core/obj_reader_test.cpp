@@ -233,9 +233,8 @@ TEST(ObjReader, TrianglesAreOrderedForTheVertexCacheAndStayTheSameTriangles) {
 }
 
 TEST(ObjReader, AHugeFanIsReorderedWithEveryTriangleAndItsWindingKept) {
-    // 2,000 triangles around one hub vertex, in a shuffled order (the hand-written optimiser once
-    // had to leave such a hub alone; meshoptimizer's is linear): each triangle is there once, hub
-    // first or not, wound as in the file.
+    // 2,000 triangles around one hub vertex, in a shuffled order (past the optimiser's valence
+    // limit, vertex_cache.h): each triangle is there once, hub first or not, wound as in the file.
     std::ostringstream text;
     text << "v 0 0 0\n";
     constexpr int kRim = 2001;
