@@ -231,7 +231,12 @@ void LightingPass::drawDeferred(const Scene& scene, const RenderFrame& f, const 
             glBindTexture(GL_TEXTURE_2D, unit.second);
         }
     }
+    // Only where the model can be: the full-screen triangle's background pixels would each cost
+    // as much as a lit one to reject.
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(f.target.x + f.covered.x, f.target.y + f.covered.y, f.covered.width, f.covered.height);
     drawBehindTheScene();
+    glDisable(GL_SCISSOR_TEST);
     for (GLenum unit = 4; unit > 0; --unit) {
         glActiveTexture(GL_TEXTURE0 + unit);
         glBindTexture(GL_TEXTURE_2D, 0);

@@ -68,13 +68,15 @@ void PhongRenderer::draw(const Scene& scene, const RenderTarget& target, const D
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
-    // With a mesh, the deferred path's blit gives the target its depth: only colour needs clearing.
-    glClear(lastDrawDeferred_ && model_ ? GL_COLOR_BUFFER_BIT : GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    // The deferred path's blit gives the target the scene's depth where the model can be; a clear
+    // (cheap: llvmpipe clears whole tiles) gives the rest the background's.
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glDisable(GL_SCISSOR_TEST);
     if (!model_) return;
 
     RenderFrame f = frameFor(scene, target);
     f.jitter(options.jitter);
+    f.covered = f.coverageOf(model_.bounds());
     f.soloLight = options.soloLight >= 0 && static_cast<std::size_t>(options.soloLight) < scene.lights.size() &&
                           scene.lights[static_cast<std::size_t>(options.soloLight)].enabled
                       ? options.soloLight
@@ -102,14 +104,17 @@ void PhongRenderer::draw(const Scene& scene, const RenderTarget& target, const D
         // 1. Normals, material index and depth of the nearest surface (and, textured, the maps'
         //    values there), for every pixel.
         gbufferPass_.draw(scene, f, model_, textures_, textured);
-        // 2. The target takes the scene's depth (for the overlays, and to light covered pixels only).
+        // 2. The target takes the scene's depth (for the overlays, and to light covered pixels
+        //    only), in the rectangle the model can cover.
         const RenderTarget& t = f.target;
+        const PixelRect& c = f.covered;
         glBindFramebuffer(GL_READ_FRAMEBUFFER, gbufferPass_.gbuffer().framebuffer());
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.framebuffer);
-        glBlitFramebuffer(0, 0, t.width, t.height, t.x, t.y, t.x + t.width, t.y + t.height, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+        glBlitFramebuffer(c.x, c.y, c.x + c.width, c.y + c.height, t.x + c.x, t.y + c.y, t.x + c.x + c.width,
+                          t.y + c.y + c.height, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
         glBindFramebuffer(GL_FRAMEBUFFER, t.framebuffer);
         glViewport(t.x, t.y, t.width, t.height);
-        // 3. Equation (7) once per covered pixel.
+        // 3. Equation (7) once per covered pixel (in that rectangle).
         lighting_.drawDeferred(scene, f, gbufferPass_.gbuffer(), textured);
     } else {
         model_.setCulling(scene);

@@ -1,7 +1,9 @@
 #include "render_frame.h"
 
 #include <algorithm>
+#include <glm/common.hpp>
 #include <glm/gtc/matrix_inverse.hpp>
+#include <limits>
 
 namespace phong {
 
@@ -25,6 +27,29 @@ void RenderFrame::jitter(glm::vec2 pixels) {
     shift[3][1] = 2.0f * pixels.y / static_cast<float>(std::max(target.height, 1));
     projection = shift * projection;
     inverseProjection = glm::inverse(projection);
+}
+
+PixelRect RenderFrame::coverageOf(const Bounds& b) const {
+    const PixelRect whole{0, 0, target.width, target.height};
+    const glm::mat4 clipFromModel = projection * modelView;
+    glm::vec2 lo(std::numeric_limits<float>::max()), hi(std::numeric_limits<float>::lowest());
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::vec3 p((corner & 1) ? b.max.x : b.min.x, (corner & 2) ? b.max.y : b.min.y, (corner & 4) ? b.max.z : b.min.z);
+        const glm::vec4 clip = clipFromModel * glm::vec4(p, 1.0f);
+        // At or behind the eye the projection wraps around: the box's image is not the corners' extent.
+        if (!(clip.w > 1e-6f)) return whole;
+        const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+        lo = glm::min(lo, ndc), hi = glm::max(hi, ndc);
+    }
+    const glm::vec2 size(static_cast<float>(target.width), static_cast<float>(target.height));
+    // A pixel is covered when its centre is inside a triangle: a pixel's margin each side is
+    // conservative against rounding in the corners' projection.
+    const glm::vec2 from = glm::floor((lo * 0.5f + 0.5f) * size) - 1.0f;
+    const glm::vec2 to = glm::ceil((hi * 0.5f + 0.5f) * size) + 1.0f;
+    if (!(from.x < to.x && from.y < to.y)) return whole; // NaN corners: no claim
+    const int x0 = static_cast<int>(glm::clamp(from.x, 0.0f, size.x)), y0 = static_cast<int>(glm::clamp(from.y, 0.0f, size.y));
+    const int x1 = static_cast<int>(glm::clamp(to.x, 0.0f, size.x)), y1 = static_cast<int>(glm::clamp(to.y, 0.0f, size.y));
+    return PixelRect{x0, y0, x1 - x0, y1 - y0};
 }
 
 glm::vec3 RenderFrame::worldPointAt(const glm::mat4& worldFromEye, int x, int y, float depth) const {

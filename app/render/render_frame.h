@@ -3,6 +3,7 @@
 // Made once per draw by the renderer (PhongRenderer::draw) and handed to each pass in turn.
 #include "render_target.h"
 
+#include "phong/core/mesh.h"
 #include "phong/core/scene.h"
 
 #include <glm/mat3x3.hpp>
@@ -11,6 +12,11 @@
 #include <glm/vec3.hpp>
 
 namespace phong {
+
+// A rectangle of a target in its pixels, relative to the target's own origin (bottom left).
+struct PixelRect {
+    int x = 0, y = 0, width = 0, height = 0;
+};
 
 struct RenderFrame {
     glm::mat4 view{1.0f}, projection{1.0f}, modelView{1.0f}, inverseProjection{1.0f};
@@ -23,6 +29,7 @@ struct RenderFrame {
     bool generalLights = false;
     int shadowedLights = 0; // lights with a shadow map this frame (ShadowPass::update)
     bool measured = false;  // some measured BRDF is on the GPU (MeasuredTextures): the MEASURED programs
+    PixelRect covered;      // the pixels the model can cover (coverageOf its bounds): the deferred passes' scissor
 
     // The transforms of `scene` seen in `target`; `normalization` is the model's, applied before
     // the scene's model transform.
@@ -34,6 +41,12 @@ struct RenderFrame {
 
     // The world-space point at pixel (x, y) of this view whose depth buffer holds `depth` there, as
     // shaders/fragment_common.glsl's eyePosition() does at the pixel's centre.
+    // The pixels of the target that a model with these (model-space) bounds can cover: the extent
+    // of the box's projected corners and a pixel more, clamped to the target; the whole target
+    // where a corner is at or behind the eye. The deferred path copies depth and lights only
+    // there: on llvmpipe a full-screen pass costs about as much per background pixel as per lit one.
+    PixelRect coverageOf(const Bounds& modelBounds) const;
+
     glm::vec3 worldPointAt(const glm::mat4& worldFromEye, int x, int y, float depth) const;
 };
 
