@@ -90,6 +90,17 @@ function(phong_cli_test name code)
   set_tests_properties(cli.${name} PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endfunction()
 
+# --render reads the scene on a thread of its own while the context starts: without a context
+# (glvnd pointed at no driver) a good scene exits 3, and a bad one still exits 2 with its own error.
+phong_cli_test(render_without_a_context_exits_3 3 ARGS --headless --render --primitive sphere --size 32x32
+  --out ${cli_out}/no-context.png STDERR "cannot render: no EGL")
+phong_cli_test(render_input_error_comes_before_the_missing_context 2 ARGS --headless --render
+  --model ${cli_out}/absent.obj --size 32x32 --out ${cli_out}/no-context-bad.png STDERR "absent.obj: no such file")
+foreach(t render_without_a_context_exits_3 render_input_error_comes_before_the_missing_context)
+  set_tests_properties(cli.${t} PROPERTIES ENVIRONMENT
+    "ASAN_OPTIONS=detect_leaks=0;__EGL_VENDOR_LIBRARY_FILENAMES=${cli_out}/no-such-vendor.json")
+endforeach()
+
 phong_cli_test(replay_matches_goldens 0 ARGS --headless --replay ${CMAKE_CURRENT_SOURCE_DIR}/sessions/lights.json
   --out ${cli_out}/lights --size 128x128 --expect ${CMAKE_CURRENT_SOURCE_DIR}/goldens/lights STDOUT "PASS start")
 phong_cli_test(replay_mismatch_exits_1 1 ARGS --headless --replay ${CMAKE_CURRENT_SOURCE_DIR}/sessions/lights.json

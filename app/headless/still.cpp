@@ -19,6 +19,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <exception>
+#include <future>
+#include <memory>
 #include <glm/geometric.hpp>
 
 namespace phong {
@@ -145,7 +148,10 @@ int runStill(const StillOptions& options, std::ostream& out, std::ostream& err) 
     std::optional<Scene> compared; // --compare: the scene drawn left of the split
     MeshCache meshes;
     const auto measured = std::make_shared<MeasuredLibrary>(); // read once, by the scene and the renderer
-    try {
+    // The scene and its model are read on a thread of their own while this one starts the GL
+    // context (Mesa's driver takes tens of milliseconds to load, a large OBJ longer to read): the
+    // start-up is the longer of the two, not their sum. The reading touches no GL.
+    auto reading = std::async(std::launch::async, [&] {
         scene = stillScene(options, meshes, diagnostics, measured.get());
         if (options.compare) {
             if (!(options.split >= 0.0f && options.split <= 1.0f))
@@ -153,7 +159,17 @@ int runStill(const StillOptions& options, std::ostream& out, std::ostream& err) 
             compared = scene;
             applyPresetOption(*compared, *options.compare, diagnostics);
         }
-        checkWritableFile(options.outFile);    // so is an output path that cannot be replaced
+        checkWritableFile(options.outFile); // so is an output path that cannot be replaced
+    });
+    std::unique_ptr<HeadlessGpu> started;
+    std::exception_ptr startFailure; // raised below, after the input's own errors, which come first
+    try {
+        started = std::make_unique<HeadlessGpu>(options.common);
+    } catch (...) {
+        startFailure = std::current_exception();
+    }
+    try {
+        reading.get();
     } catch (const InputError& e) {
         report.warnings(diagnostics);
         report.error(e.what());
@@ -162,7 +178,8 @@ int runStill(const StillOptions& options, std::ostream& out, std::ostream& err) 
     report.warnings(diagnostics);
 
     try {
-        HeadlessGpu gpu(options.common);
+        if (startFailure) std::rethrow_exception(startFailure);
+        HeadlessGpu& gpu = *started;
         gpu.meshes() = std::move(meshes);
         gpu.renderer().useMeasuredLibrary(measured);
         // A measured material that cannot be read is the user's input to fix (exit 2), not a
