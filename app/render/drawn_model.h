@@ -25,6 +25,9 @@ public:
     explicit operator bool() const { return static_cast<bool>(mesh_); }
 
     const GpuMesh& mesh() const { return mesh_; }
+    // Every triangle in one call (the wireframe overlay): the simplified copy's while
+    // useSimplified(true) holds, as the surface under it is.
+    void drawAllTriangles() const { mesh_.draw(drawSimplified_); }
     const std::vector<MeshPart>& parts() const { return parts_; }
     const glm::mat4& normalization() const { return normalization_; }
     std::vector<GLint>& partMaterials() { return partMaterial_; }

@@ -64,6 +64,7 @@ void GpuMesh::setSimplified(const std::vector<std::uint32_t>& indices) {
     glBindVertexArray(simplifiedArray_.id());
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, simplifiedIndices_.id());
     uploadIndices(indices, indexType_ == GL_UNSIGNED_SHORT);
+    simplifiedIndexCount_ = static_cast<GLsizei>(indices.size());
     bindAttributes(vertices_.id(), tangents_ ? tangents_.id() : 0);
     glBindVertexArray(0);
 }
@@ -74,9 +75,10 @@ void GpuMesh::drawRanges(const GLsizei* counts, const void* const* offsets, GLsi
     glBindVertexArray(0);
 }
 
-void GpuMesh::draw() const {
-    glBindVertexArray(vertexArray_.id());
-    glDrawElements(GL_TRIANGLES, indexCount_, indexType_, nullptr);
+void GpuMesh::draw(bool simplified) const {
+    const bool copy = simplified && simplifiedArray_;
+    glBindVertexArray(copy ? simplifiedArray_.id() : vertexArray_.id());
+    glDrawElements(GL_TRIANGLES, copy ? simplifiedIndexCount_ : indexCount_, indexType_, nullptr);
     glBindVertexArray(0);
 }
 

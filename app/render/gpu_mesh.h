@@ -15,7 +15,8 @@ public:
     GpuMesh() = default;
     explicit GpuMesh(const MeshData& mesh);
 
-    void draw() const;
+    // Every triangle in one call: the simplified copy's with `simplified` (and one uploaded).
+    void draw(bool simplified = false) const;
     // The triangles of indices [first, first + count): one part. With `simplified`, of the
     // simplified copy's indices (setSimplified) instead.
     void drawRange(std::uint32_t first, std::uint32_t count, bool simplified = false) const;
@@ -35,6 +36,7 @@ private:
     gl::VertexArray simplifiedArray_; // the same vertex buffers, the simplified copy's indices
     gl::Buffer simplifiedIndices_;
     GLsizei indexCount_ = 0;
+    GLsizei simplifiedIndexCount_ = 0;
     GLenum indexType_ = GL_UNSIGNED_INT;
 };
 

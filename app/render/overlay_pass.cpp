@@ -113,7 +113,7 @@ void OverlayPass::drawWireframe(const RenderFrame& f, const DrawnModel& model) {
     glEnable(GL_POLYGON_OFFSET_LINE);
     glPolygonOffset(-1.0f, -1.0f); // lines win the depth test against their own faces
     glDepthFunc(GL_LEQUAL);
-    model.mesh().draw();
+    model.drawAllTriangles();
     glDepthFunc(GL_LESS);
     glDisable(GL_POLYGON_OFFSET_LINE);
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);

@@ -244,3 +244,35 @@ TEST_F(Viewport, ADragDrawsTheSimplifiedCopyAndTheFrameAfterItIsTheFullMeshBitFo
     EXPECT_EQ(drawn.rgb, full.rgb) << "the frame after the drag is not the full mesh";
     EXPECT_TRUE(viewport->refining());
 }
+
+// The wireframe overlay follows the surface: during a drag it draws the simplified copy's
+// triangles (the full mesh's lines would cost what the copy saves), at rest the full mesh's.
+// Counted by GL_PRIMITIVES_GENERATED: a frame with the overlay less the same frame without it.
+TEST_F(Viewport, TheWireframeOfADragIsTheSimplifiedCopysAndAtRestTheFullMeshs) {
+    MeshCache cache;
+    const ModelSource sphere{Primitive::Sphere, ""};
+    const GLuint triangles = static_cast<GLuint>(cache.get(sphere)->triangleCount());
+    ModelUpload upload(/*simplifyLargeModels=*/true, /*aboveTriangles=*/triangles / 2, /*targetTriangles=*/triangles / 8);
+    upload.sync(*renderer, cache, sphere);
+    for (int i = 0; i < 500 && upload.simplifying(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    upload.sync(*renderer, cache, sphere);
+    ASSERT_TRUE(renderer->hasSimplifiedMesh());
+    const OffscreenTarget target(kWidth, kHeight, 0);
+    const auto primitives = [&](bool interactive, bool wireframe) {
+        DrawOptions options;
+        options.interactive = interactive;
+        options.wireframe = wireframe;
+        GLuint query = 0, count = 0;
+        glGenQueries(1, &query);
+        glBeginQuery(GL_PRIMITIVES_GENERATED, query);
+        renderer->draw(scene, target.renderTarget(), options);
+        glEndQuery(GL_PRIMITIVES_GENERATED);
+        glGetQueryObjectuiv(query, GL_QUERY_RESULT, &count);
+        glDeleteQueries(1, &query);
+        return count;
+    };
+    const GLuint dragged = primitives(true, true) - primitives(true, false);
+    EXPECT_GT(dragged, 0u);
+    EXPECT_LT(dragged, triangles / 2) << "a drag's wireframe draws the full mesh";
+    EXPECT_EQ(primitives(false, true) - primitives(false, false), triangles) << "at rest the wireframe is the full mesh's";
+}
