@@ -200,6 +200,9 @@ void drawInspectorPanel(EditorContext& c) {
     }
     ImGui::SameLine();
     ImGui::Text("   drawn %d %d %d", drawn[0], drawn[1], drawn[2]);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("The viewport's plain frame at this pixel: one sample at its centre, where the reference is\n"
+                          "taken. The image shown at rest averages 16 samples over the pixel, so at an edge it differs.");
     if (c.viewport.soloLight >= 0) {
         ImGui::TextDisabled("A light is solo: the drawn pixel shows it alone, the reference all of them.");
     } else if (agreesWithin1(expected, drawn)) {
