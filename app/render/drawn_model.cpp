@@ -26,7 +26,10 @@ void DrawnModel::setMesh(const MeshData& mesh, const glm::mat4& normalization) {
     groupByMaterial();
     normalization_ = normalization;
     hasTexCoords_ = mesh.hasTexCoords;
-    bounds_ = mesh.bounds;
+    // From the vertices themselves, not mesh.bounds: the deferred passes are cut to these bounds'
+    // image (RenderFrame::coverageOf), so a MeshData whose maker left its bounds unset would lose
+    // pixels.
+    bounds_ = computeBounds(mesh.vertices);
     ++generation_;
     centres_.assign(parts_.size(), glm::vec3(0.0f));
     for (std::size_t p = 0; p < parts_.size(); ++p) {

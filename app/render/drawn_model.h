@@ -34,7 +34,7 @@ public:
     const std::vector<GLint>& partMaterials() const { return partMaterial_; }
 
     bool hasTexCoords() const { return hasTexCoords_; }
-    const Bounds& bounds() const { return bounds_; } // model space, before the normalization
+    const Bounds& bounds() const { return bounds_; } // of the vertices, model space, before the normalization
     // Counts setMesh calls: what was drawn from an older mesh (a shadow map) is out of date.
     unsigned generation() const { return generation_; }
 

@@ -10,6 +10,7 @@ namespace phong {
 RenderFrame RenderFrame::of(const Scene& scene, const RenderTarget& target, const glm::mat4& normalization) {
     RenderFrame f;
     f.target = target;
+    f.covered = PixelRect{0, 0, target.width, target.height};
     f.view = scene.camera.view();
     f.projection = scene.camera.projection(static_cast<float>(target.width) / static_cast<float>(std::max(target.height, 1)));
     f.modelView = f.view * scene.transform.matrix() * normalization;

@@ -29,7 +29,7 @@ struct RenderFrame {
     bool generalLights = false;
     int shadowedLights = 0; // lights with a shadow map this frame (ShadowPass::update)
     bool measured = false;  // some measured BRDF is on the GPU (MeasuredTextures): the MEASURED programs
-    PixelRect covered;      // the pixels the model can cover (coverageOf its bounds): the deferred passes' scissor
+    PixelRect covered;      // the deferred passes' scissor: the whole target, narrowed by the renderer to coverageOf
 
     // The transforms of `scene` seen in `target`; `normalization` is the model's, applied before
     // the scene's model transform.
@@ -39,14 +39,14 @@ struct RenderFrame {
     // every pass's rasterisation and the deferred path's reconstruction of positions, move with it.
     void jitter(glm::vec2 pixels);
 
-    // The world-space point at pixel (x, y) of this view whose depth buffer holds `depth` there, as
-    // shaders/fragment_common.glsl's eyePosition() does at the pixel's centre.
     // The pixels of the target that a model with these (model-space) bounds can cover: the extent
     // of the box's projected corners and a pixel more, clamped to the target; the whole target
     // where a corner is at or behind the eye. The deferred path copies depth and lights only
     // there: on llvmpipe a full-screen pass costs about as much per background pixel as per lit one.
     PixelRect coverageOf(const Bounds& modelBounds) const;
 
+    // The world-space point at pixel (x, y) of this view whose depth buffer holds `depth` there, as
+    // shaders/fragment_common.glsl's eyePosition() does at the pixel's centre.
     glm::vec3 worldPointAt(const glm::mat4& worldFromEye, int x, int y, float depth) const;
 };
 

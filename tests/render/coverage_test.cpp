@@ -1,7 +1,8 @@
 // The rectangle the deferred path copies depth and lights in (RenderFrame::coverageOf): it holds
 // every pixel the model can cover, in any view, jittered or not; it is the whole target where the
 // model reaches behind the eye; and a deferred frame of a model off to one side, partly outside
-// the target, lights exactly the pixels the forward path's frame covers.
+// the target, lights exactly the pixels the forward path's frame covers; and it is made from the
+// uploaded vertices, whatever bounds the mesh says it has.
 #include "gl_test.h"
 #include "image.h"
 #include "offscreen_target.h"
@@ -117,4 +118,26 @@ TEST_F(CoverageDrawn, TheDeferredFrameLightsExactlyThePixelsTheForwardFrameCover
     EXPECT_GT(covered, 2000);
     EXPECT_GT(atTheEdge, 0) << "the torus should run off the target";
     EXPECT_EQ(differing, 0) << "of " << covered << " covered pixels";
+}
+
+// The rectangle comes from the uploaded vertices, not from the bounds the MeshData's maker wrote:
+// a mesh whose bounds were left unset (all zero) draws every pixel it covers.
+TEST_F(CoverageDrawn, AMeshWhoseBoundsWereLeftUnsetDrawsAllOfItself) {
+    const MeshData torus = makePrimitive(Primitive::Torus);
+    MeshData unset = torus;
+    unset.bounds = Bounds{};
+    const OffscreenTarget target(kWidth, kHeight, 0);
+    Scene scene;
+    scene.lights.push_back(Light("key", {2.0f, 2.0f, 3.0f}, {0.8f, 0.8f, 0.8f}, {1.0f, 1.0f, 1.0f}));
+    scene.transform.rotateDeg = {60.0f, 10.0f, 0.0f};
+    const auto drawn = [&](const MeshData& mesh) {
+        PhongRenderer renderer;
+        renderer.setMesh(mesh, glm::mat4(1.0f));
+        renderer.draw(scene, target.renderTarget(), DrawOptions{});
+        EXPECT_TRUE(renderer.lastDrawDeferred());
+        Image image;
+        target.read(image);
+        return image;
+    };
+    EXPECT_EQ(drawn(unset).rgb, drawn(torus).rgb);
 }
