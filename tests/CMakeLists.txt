@@ -74,7 +74,7 @@ gtest_discover_tests(window_tests TEST_PREFIX "window." DISCOVERY_TIMEOUT 60
 # The command line's exit codes, run as a script would run it.
 set(cli_out ${CMAKE_CURRENT_BINARY_DIR}/cli-out)
 function(phong_cli_test name code)
-  cmake_parse_arguments(arg "" "STDERR;STDOUT;EMPTY_DIR" "ARGS" ${ARGN})
+  cmake_parse_arguments(arg "" "STDERR;STDOUT;EMPTY_DIR;MAKE_DIR" "ARGS" ${ARGN})
   string(REPLACE ";" "|" command "$<TARGET_FILE:phong-editor>;${arg_ARGS}")
   set(defs -DCOMMAND=${command} -DEXPECT_CODE=${code})
   if(arg_STDERR)
@@ -86,6 +86,9 @@ function(phong_cli_test name code)
   if(arg_EMPTY_DIR)
     list(APPEND defs -DEMPTY_DIR=${arg_EMPTY_DIR})
   endif()
+  if(arg_MAKE_DIR)
+    list(APPEND defs -DMAKE_DIR=${arg_MAKE_DIR})
+  endif()
   add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_and_check.cmake)
   set_tests_properties(cli.${name} PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endfunction()
@@ -93,9 +96,10 @@ endfunction()
 # --render reads the scene on a thread of its own while the context starts: without a context
 # (glvnd pointed at no driver) a good scene exits 3, and a bad one still exits 2 with its own error.
 phong_cli_test(render_without_a_context_exits_3 3 ARGS --headless --render --primitive sphere --size 32x32
-  --out ${cli_out}/no-context.png STDERR "cannot render: no EGL")
+  --out ${cli_out}/no-context/s.png STDERR "cannot render: no EGL" MAKE_DIR ${cli_out}/no-context)
 phong_cli_test(render_input_error_comes_before_the_missing_context 2 ARGS --headless --render
-  --model ${cli_out}/absent.obj --size 32x32 --out ${cli_out}/no-context-bad.png STDERR "absent.obj: no such file")
+  --model ${cli_out}/absent.obj --size 32x32 --out ${cli_out}/no-context-bad/s.png STDERR "absent.obj: no such file"
+  EMPTY_DIR ${cli_out}/no-context-bad)
 foreach(t render_without_a_context_exits_3 render_input_error_comes_before_the_missing_context)
   set_tests_properties(cli.${t} PROPERTIES ENVIRONMENT
     "ASAN_OPTIONS=detect_leaks=0;__EGL_VENDOR_LIBRARY_FILENAMES=${cli_out}/no-such-vendor.json")
