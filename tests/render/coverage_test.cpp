@@ -77,8 +77,9 @@ TEST(Coverage, AModelReachingBehindTheEyeCoversTheWholeTarget) {
 class CoverageDrawn : public phong::test::GlTest {};
 
 TEST_F(CoverageDrawn, TheDeferredFrameLightsExactlyThePixelsTheForwardFrameCovers) {
+    const MeshData torus = makePrimitive(Primitive::Torus);
     PhongRenderer renderer;
-    renderer.setMesh(makePrimitive(Primitive::Torus), glm::mat4(1.0f));
+    renderer.setMesh(torus, glm::mat4(1.0f));
     const OffscreenTarget target(kWidth, kHeight, 0);
     Scene scene;
     scene.background = {1.0f, 0.0f, 1.0f}; // magenta: no lit pixel of the white torus is
@@ -98,7 +99,7 @@ TEST_F(CoverageDrawn, TheDeferredFrameLightsExactlyThePixelsTheForwardFrameCover
     };
     const Image deferred = drawn(false), forward = drawn(true);
     const RenderFrame f = RenderFrame::of(scene, target.renderTarget(), glm::mat4(1.0f));
-    const PixelRect r = f.coverageOf(makePrimitive(Primitive::Torus).bounds);
+    const PixelRect r = f.coverageOf(torus.bounds);
     ASSERT_LT(r.width * r.height, kWidth * kHeight * 3 / 4) << "the view should leave much of the target uncovered";
     ASSERT_GT(r.x, 0);
     ASSERT_GT(r.y, 0);
