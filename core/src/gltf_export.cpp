@@ -55,6 +55,13 @@ public:
         return static_cast<int>(accessors_.size() - 1);
     }
 
+    // The mime type of an encoded image by its bytes; "" with a note when it is neither of glTF's two.
+    std::string mimeOfBytes(const std::string& bytes, const TextureMap& map, const std::string& where) {
+        const std::string signature = encodedImageExtension(bytes);
+        if (signature.empty()) note(where + ": left out, " + map.path + " is not PNG or JPEG inside (the only images glTF holds)");
+        return signature.empty() ? "" : signature == ".png" ? "image/png" : "image/jpeg";
+    }
+
     // The texture for `map`'s image (one image and texture per path and sampler), or -1 with a
     // note when glTF cannot hold it.
     int texture(const TextureMap& map, const std::string& where) {
@@ -68,7 +75,8 @@ public:
                 note(where + ": left out, its image cannot be read (" + e.what() + ")");
                 return -1;
             }
-            mime = bytes.size() > 3 && static_cast<unsigned char>(bytes[0]) == 0xFF ? "image/jpeg" : "image/png";
+            mime = mimeOfBytes(bytes, map, where);
+            if (mime.empty()) return -1;
         } else if (extension == ".png" || extension == ".jpg" || extension == ".jpeg") {
             mime = extension == ".png" ? "image/png" : "image/jpeg";
         } else {
@@ -91,6 +99,9 @@ public:
                         note(where + ": left out, its image cannot be read (" + e.what() + ")");
                         return -1;
                     }
+                    // A GLB says what its images are: by their bytes, whatever the file is named.
+                    mime = mimeOfBytes(bytes, map, where);
+                    if (mime.empty()) return -1;
                 }
                 entry = Json{{"bufferView", bufferView(bytes.data(), bytes.size(), 0)}, {"mimeType", mime}};
             } else {

@@ -133,6 +133,12 @@ std::string readGltfEmbeddedImage(const GltfImageReference& image) {
     return std::move(loaded.embeddedImage);
 }
 
+std::string encodedImageExtension(std::string_view bytes) {
+    if (bytes.substr(0, 8) == std::string_view("\x89PNG\r\n\x1a\n", 8)) return ".png";
+    if (bytes.substr(0, 3) == std::string_view("\xff\xd8\xff", 3)) return ".jpg";
+    return "";
+}
+
 LoadedGltf readGltfFile(const std::filesystem::path& path, Diagnostics* diagnostics, int wantedImage) {
     return readGltfBytes(readInputFile(path, InputKind::Gltf), path, diagnostics, wantedImage);
 }

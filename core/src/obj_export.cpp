@@ -6,10 +6,43 @@
 
 #include <glm/mat3x3.hpp>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
 namespace phong {
+namespace {
+
+// Points `map` at a file of its own when its image is inside a glTF file, and puts the image's
+// bytes in `out.images` (once per image); drops the map, with a note, when they cannot be read.
+void writeOutEmbeddedImage(std::optional<TextureMap>& map, const std::string& where, const std::string& mtlFile,
+                           const std::filesystem::path& folder, ObjExport& out) {
+    const std::optional<GltfImageReference> embedded = gltfImageReference(map->path);
+    if (!embedded) return;
+    std::string bytes;
+    try {
+        bytes = readGltfEmbeddedImage(*embedded);
+    } catch (const InputError& e) {
+        out.notes.push_back(where + ": " + quote(map->path, 200) + " left out, its image cannot be read (" + e.what() + ")");
+        map.reset();
+        return;
+    }
+    const std::string extension = encodedImageExtension(bytes);
+    if (extension.empty()) {
+        out.notes.push_back(where + ": " + quote(map->path, 200) + " left out, its image is not PNG or JPEG");
+        map.reset();
+        return;
+    }
+    const std::filesystem::path file =
+        folder / (std::filesystem::path(mtlFile).stem().string() + "-" + embedded->container.stem().string() + "-image" +
+                  std::to_string(embedded->index) + extension);
+    map->path = file.string();
+    for (const ExportedImage& image : out.images)
+        if (image.path == file) return;
+    out.images.push_back({file, std::move(bytes)});
+}
+
+} // namespace
 
 ObjExport exportObj(const Scene& scene, const MeshData& mesh, const std::string& mtlFile, const std::filesystem::path& folder) {
     ObjExport out;
@@ -39,12 +72,10 @@ ObjExport exportObj(const Scene& scene, const MeshData& mesh, const std::string&
         auto it = nameOfId.find(id);
         if (it == nameOfId.end()) {
             it = nameOfId.emplace(id, uniqueMtlName(id, taken)).first; // the usemtl and the newmtl agree
-            const Material& m = scene.material(id);
-            for (const auto& map : m.maps.slots)
-                if (map && gltfImageReference(map->path))
-                    out.notes.push_back("material " + quote(id) + ": " + map->path +
-                                        " is an image inside a glTF file, which other programs cannot open from an MTL file");
-            written.emplace(it->second, m);
+            Material m = scene.material(id);
+            for (auto& map : m.maps.slots)
+                if (map) writeOutEmbeddedImage(map, "material " + quote(id), mtlFile, folder, out);
+            written.emplace(it->second, std::move(m));
         }
         // "o" takes the rest of the line, so names with spaces stay whole.
         obj << "o " << part.name << "\nusemtl " << it->second << '\n';
@@ -67,6 +98,9 @@ std::vector<std::string> writeObj(const Scene& scene, const MeshData& mesh, cons
     const std::filesystem::path mtl = std::filesystem::path(path).replace_extension(".mtl");
     const ObjExport out = exportObj(scene, mesh, mtl.filename().string(), std::filesystem::absolute(path).parent_path());
     checkWritableFile(path);
+    // The images first, then the MTL that names them, then the OBJ that names the MTL: a failure
+    // part way leaves no file naming one that is not there.
+    for (const ExportedImage& image : out.images) writeFileAtomically(image.path, image.bytes);
     writeFileAtomically(mtl, out.mtl);
     writeFileAtomically(path, out.obj);
     return out.notes;

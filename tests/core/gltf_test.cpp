@@ -23,6 +23,7 @@
 using namespace phong;
 using phong::test::inputErrorOf;
 using phong::test::TempDir;
+using phong::test::readText;
 using phong::test::writeText;
 using Json = nlohmann::json;
 
@@ -390,8 +391,13 @@ void expectSameMaterial(const Material& a, const Material& b, const std::string&
 TEST(GltfRoundTrip, ImportExportImportGivesTheSameModelMaterialsAndLights) {
     TempDir dir;
     {
+        // A real PNG (2x2, grey 127): a .glb carries its bytes, and an OBJ export writes them out.
+        static const char kGreyPng[] =
+            "\x89PNG\r\n\x1a\n\x00\x00\x00\x0dIHDR\x00\x00\x00\x02\x00\x00\x00\x02\x08\x02\x00\x00\x00\xfd\xd4\x9a\x73"
+            "\x00\x00\x00\x0eIDAT\x78\xda\x63\xa8\x07\x03\x06\x08\x05\x00\x29\xba\x05\xf5\x0a\x9c\xa7\x4c"
+            "\x00\x00\x00\x00IEND\xae\x42\x60\x82";
         std::ofstream out(dir / "grid.png", std::ios::binary);
-        out << "P6\n2 2\n255\n" << std::string(12, '\x7f');
+        out.write(kGreyPng, sizeof kGreyPng - 1);
     }
     GltfBuilder g;
     g.doc["images"] = Json::array({{{"uri", "grid.png"}}});
@@ -463,7 +469,44 @@ TEST(GltfRoundTrip, ImportExportImportGivesTheSameModelMaterialsAndLights) {
         expectNear(again.lights[0].direction, first.lights[0].direction, 1e-5f, "light direction");
         expectNear(again.lights[0].ld, first.lights[0].ld, 1e-6f, "light colour");
         expectNear(again.lights[0].ls, first.lights[0].ls, 1e-6f, "light specular colour");
+
+        // And on to OBJ: MTL names only files, so a .glb's image is written out beside the MTL
+        // (once, however many maps use it), and the OBJ opens with the same picture.
+        const std::filesystem::path obj = dir / (std::string(name) + ".obj");
+        const std::vector<std::string> notes = writeObj(again, back, obj);
+        EXPECT_TRUE(notes.empty()) << notes.front();
+        ModelSource objSource;
+        objSource.filePath = obj.string();
+        const MaterialMap objMaterials = modelMaterials(objSource);
+        ASSERT_TRUE(objMaterials.count("glass"));
+        ASSERT_TRUE(objMaterials.at("glass").maps[MapSlot::Diffuse].has_value());
+        const TextureMap& objMap = *objMaterials.at("glass").maps[MapSlot::Diffuse];
+        EXPECT_FALSE(gltfImageReference(objMap.path).has_value()) << objMap.path;
+        EXPECT_EQ(std::filesystem::path(objMap.path).parent_path(), dir.path()) << objMap.path;
+        EXPECT_EQ(loadTextureImage(objMap.path).rgba, loadTextureImage((dir / "grid.png").string()).rgba);
+        if (std::string(name) == "again.glb") {
+            EXPECT_EQ(std::filesystem::path(objMap.path).filename(), "again.glb-again-image0.png");
+        }
     }
+}
+
+TEST(ObjExport, AMapWhoseImageInsideAGlbCannotBeReadIsLeftOutWithANote) {
+    TempDir dir;
+    writeText(dir / "broken.glb", "glTF and not much more");
+    Scene scene;
+    scene.model.primitive = Primitive::Torus;
+    Material mapped;
+    TextureMap map;
+    map.path = (dir / "broken.glb").string() + "#/images/0";
+    mapped.maps[MapSlot::Diffuse] = map;
+    scene.materials = {{std::string(kDefaultMaterialId), mapped}};
+    const std::vector<std::string> notes = writeObj(scene, makePrimitive(Primitive::Torus), dir / "torus.obj");
+    ASSERT_EQ(notes.size(), 1u);
+    EXPECT_NE(notes[0].find("broken.glb#/images/0\" left out, its image cannot be read"), std::string::npos) << notes[0];
+    EXPECT_EQ(readText(dir / "torus.mtl").find("map_Kd"), std::string::npos);
+    std::size_t files = 0;
+    for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir.path())) ++files;
+    EXPECT_EQ(files, 3u); // broken.glb, torus.obj, torus.mtl: no image
 }
 
 TEST(GltfImport, ExtrasPhongReplacesTheConversionOnlyWhenWholeAndIsClampedIntoRange) {
