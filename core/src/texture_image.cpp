@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <optional>
+#include <utility>
 #include <glm/common.hpp>
 #include <glm/trigonometric.hpp>
 #include <stb_image.h>
@@ -54,6 +56,22 @@ int texelIndex(int i, int size, bool clamp) {
     return m < 0 ? m + size : m;
 }
 
+// A PNG's size as its header says (IHDR, the first chunk), for the message when stb_image cannot
+// read the file: it gives up on images past its own size limit with "unknown image type".
+std::optional<std::pair<std::uint32_t, std::uint32_t>> pngHeaderSize(std::string_view bytes) {
+    if (encodedImageExtension(bytes) != ".png" || bytes.size() < 24 || bytes.substr(12, 4) != "IHDR") return std::nullopt;
+    const auto be32 = [&](std::size_t at) {
+        std::uint32_t v = 0;
+        for (std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(bytes[at + i]);
+        return v;
+    };
+    return std::pair{be32(16), be32(20)};
+}
+
+std::string sizeProblem(std::uint64_t w, std::uint64_t h) {
+    return std::to_string(w) + "x" + std::to_string(h) + " texels: more than " + std::to_string(kMaxTextureSide) + " a side";
+}
+
 } // namespace
 
 TextureImage decodeTextureImage(std::string_view bytes, const std::string& file) {
@@ -62,11 +80,13 @@ TextureImage decodeTextureImage(std::string_view bytes, const std::string& file)
     const auto* begin = reinterpret_cast<const stbi_uc*>(bytes.data());
     const int length = static_cast<int>(bytes.size());
     int w = 0, h = 0, channels = 0;
-    if (!stbi_info_from_memory(begin, length, &w, &h, &channels))
+    if (!stbi_info_from_memory(begin, length, &w, &h, &channels)) {
+        if (const auto size = pngHeaderSize(bytes); size && (size->first > kMaxTextureSide || size->second > kMaxTextureSide))
+            throw InputError(located(file, sizeProblem(size->first, size->second)));
         throw InputError(located(file, std::string("not a readable image: ") + stbi_failure_reason()));
+    }
     if (w > kMaxTextureSide || h > kMaxTextureSide)
-        throw InputError(located(file, std::to_string(w) + "x" + std::to_string(h) + " texels: more than " +
-                                           std::to_string(kMaxTextureSide) + " a side"));
+        throw InputError(located(file, sizeProblem(static_cast<std::uint64_t>(w), static_cast<std::uint64_t>(h))));
     stbi_uc* data = stbi_load_from_memory(begin, length, &w, &h, &channels, 4);
     if (!data) throw InputError(located(file, std::string("not a readable image: ") + stbi_failure_reason()));
     TextureImage image;

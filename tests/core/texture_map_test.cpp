@@ -241,6 +241,15 @@ TEST(TextureMaps, ImagesDecodeBottomRowFirstAndBadOnesAreClearErrors) {
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("more than 16384 a side"), std::string::npos) << e.what();
     }
+    // So is a PNG's: stb_image gives up on those past its own limit with "unknown image type",
+    // and the message says what the header says instead. (The header alone: no pixel data.)
+    writeText(dir / "huge.png", std::string("\x89PNG\r\n\x1a\n\x00\x00\x00\x0dIHDR\x00\x00\xea\x60\x00\x00\xea\x60\x08\x02\x00\x00\x00", 33));
+    try {
+        loadTextureImage(dir / "huge.png");
+        ADD_FAILURE() << "a 60000-texel PNG was read";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("huge.png: 60000x60000 texels: more than 16384 a side"), std::string::npos) << e.what();
+    }
     TextureLibrary library;
     EXPECT_EQ(library.get((dir / "broken.png").string()), nullptr);
     EXPECT_NE(library.problem((dir / "broken.png").string()).find("not a readable image"), std::string::npos);
