@@ -1,8 +1,11 @@
 #include "phong/core/three_export.h"
 
+#include "phong/core/gltf.h"
+#include "phong/core/input_file.h"
 #include "phong/core/reference.h"
 #include "phong/core/texture_map.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -26,6 +29,41 @@ std::string uuidOf(const std::string& seed) {
                   static_cast<unsigned>(a >> 16) & 0xFFFFu, static_cast<unsigned>(a) & 0xFFFu,
                   static_cast<unsigned>(b >> 48) & 0xFFFu, static_cast<unsigned long long>(b & 0xFFFFFFFFFFFFull));
     return text;
+}
+
+// RFC 4648 base64, padded: a data URL's payload.
+std::string base64(std::string_view bytes) {
+    static constexpr char kDigits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    out.reserve((bytes.size() + 2) / 3 * 4);
+    for (std::size_t i = 0; i < bytes.size(); i += 3) {
+        const std::size_t n = std::min<std::size_t>(3, bytes.size() - i);
+        std::uint32_t group = 0;
+        for (std::size_t k = 0; k < 3; ++k)
+            group = group << 8 | (k < n ? static_cast<unsigned char>(bytes[i + k]) : 0u);
+        for (std::size_t k = 0; k < 4; ++k) out += k <= n ? kDigits[(group >> (18 - 6 * k)) & 63u] : '=';
+    }
+    return out;
+}
+
+// The image's url as three's own toJSON writes it, a data URL of the encoded image, so that the
+// file loads anywhere; the path itself, with a note, when the image is not a PNG or JPEG (what
+// browsers and three's loaders all read) or cannot be read.
+std::string imageUrl(const std::string& path, const std::string& key, std::vector<std::string>& notes) {
+    std::string bytes;
+    try {
+        const auto embedded = gltfImageReference(path);
+        bytes = embedded ? readGltfEmbeddedImage(*embedded) : readInputFile(path, InputKind::Texture);
+    } catch (const InputError& e) {
+        notes.push_back(key + ": its image cannot be read (" + std::string(e.what()) + "): its url is the path");
+        return path;
+    }
+    const std::string extension = encodedImageExtension(bytes);
+    if (extension.empty()) {
+        notes.push_back(key + ": " + quote(path, 200) + " is not PNG or JPEG: its url is the path, not the image");
+        return path;
+    }
+    return std::string(extension == ".png" ? "data:image/png" : "data:image/jpeg") + ";base64," + base64(bytes);
 }
 
 } // namespace
@@ -66,7 +104,7 @@ ThreeExport materialToThreeJson(const Material& m) {
                                                    "this program before its scale)");
         bool known = false;
         for (const Json& i : images) known = known || i["uuid"] == image;
-        if (!known) images.push_back({{"uuid", image}, {"url", map->path}});
+        if (!known) images.push_back({{"uuid", image}, {"url", imageUrl(map->path, key, out.notes)}});
         return true;
     };
     addMap(MapSlot::Diffuse, "map");

@@ -88,6 +88,23 @@ JSON
  "map": {"path": "brick.png", "repeat": [2, 3]}, "bumpScale": 0.25}
 JSON
     node "$tests/js/check_three_material.mjs" brick.json brick.expected.json || fail "three's MaterialLoader disagrees"
+    expect_err 'bumpMap: its image cannot be read'
+    # An image that is there goes in as a data URL of its bytes (three's toJSON writes images so),
+    # also when it is inside a .glb; a map_Kd that is no PNG or JPEG keeps its path, with a note.
+    run 0 --headless --render --primitive sphere --size 7x5 --out brick.png
+    run 0 --headless --export-material three --scene s.json --material brick --out real.json
+    cat >real.expected.json <<JSON
+{"Od": [1, 0.428571433, 0.285714298], "kd": 0.7, "Os": [1, 1, 1], "ks": 0.1, "n": 12, "d": 1,
+ "map": {"path": "brick.png", "repeat": [2, 3], "imageFile": "brick.png", "mimeType": "image/png"}, "bumpScale": 0.25}
+JSON
+    node "$tests/js/check_three_material.mjs" real.json real.expected.json || fail "three's MaterialLoader disagrees"
+    run 0 --headless --export m.glb --model m.obj
+    echo '{"format": "phong-session", "version": 3, "scene": {"model": {"obj": "m.glb"}}, "events": []}' >g.json
+    run 0 --headless --export-material three --scene g.json --material brick --out glb.json
+    grep -q "\"url\": \"data:image/png;base64,$(base64 -w0 brick.png)\"" glb.json || fail "the .glb's image is not in the JSON:\n$(head -c 600 glb.json)"
+    printf 'P6\n1 1\n255\nabc' >brick.png
+    run 0 --headless --export-material three --scene s.json --material brick --out ppm.json
+    expect_err 'map: "brick.png" is not PNG or JPEG: its url is the path'
     ;;
   gltf_and_glb_pass_the_khronos_validator)
     command -v node >/dev/null && [ -d "$tests/js/node_modules/gltf-validator" ] ||

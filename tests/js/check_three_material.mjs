@@ -48,6 +48,15 @@ if (want.map) {
   if (material.map.name !== want.map.path) fail(`map is ${material.map.name}, expected ${want.map.path}`);
   if (!near(material.map.repeat.x, want.map.repeat[0], 1e-6) || !near(material.map.repeat.y, want.map.repeat[1], 1e-6))
     fail(`map repeat ${material.map.repeat.toArray()}`);
+  // The image as three's toJSON writes one: a data URL of the file's bytes (Node's own base64),
+  // or, where none could be made, the path.
+  const texture = (json.textures ?? []).find((t) => t.uuid === json.map);
+  const image = (json.images ?? []).find((i) => texture && i.uuid === texture.image);
+  if (!image) fail('the map names no image');
+  const url = want.map.imageFile
+    ? `data:${want.map.mimeType};base64,${readFileSync(want.map.imageFile).toString('base64')}`
+    : want.map.path;
+  if (image.url !== url) fail(`the map's image url is ${image.url.slice(0, 80)}..., expected ${url.slice(0, 80)}...`);
 } else if (material.map) fail('a map where none was expected');
 if (want.bumpScale !== undefined) {
   if (!material.bumpMap) fail('no bumpMap');
