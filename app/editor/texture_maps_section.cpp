@@ -24,11 +24,6 @@ struct WidgetName {
     }
 };
 
-std::string_view fileName(std::string_view path) {
-    const std::size_t slash = path.find_last_of('/');
-    return slash == std::string_view::npos ? path : path.substr(slash + 1);
-}
-
 // Commits `map` as the slot's new value (merged while the widget that changed it stays active).
 void commitMap(EditorContext& c, std::string_view path, bool changed, const TextureMap& map, const MapSlotInfo& info,
                const char* option) {
@@ -119,7 +114,7 @@ void drawTextureMaps(EditorContext& c, const std::string& id, const Material& m)
             } else {
                 ImGui::TextDisabled("%.*s", static_cast<int>(info.label.size()), info.label.data());
             }
-            const std::string_view name = fileName(map->path);
+            const std::string_view name = mapFileLabel(map->path);
             if (!image.problem.empty()) {
                 ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.35f, 1.0f), "%.*s (missing)", static_cast<int>(name.size()), name.data());
             } else {

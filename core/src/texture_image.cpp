@@ -157,6 +157,12 @@ glm::vec3 sampleTexels(const TextureImage& image, const TextureMap& map, TexelRe
     return glm::mix(glm::mix(at(0, 0), at(1, 0), f.x), glm::mix(at(0, 1), at(1, 1), f.x), f.y);
 }
 
+std::string_view mapFileLabel(std::string_view path) {
+    const std::size_t fragment = path.rfind(kGltfImageFragment);
+    const std::size_t slash = path.substr(0, fragment).find_last_of('/');
+    return slash == std::string_view::npos ? path : path.substr(slash + 1);
+}
+
 glm::vec2 mapCoordinates(const TextureMap& map, glm::vec2 uv) {
     const glm::vec2 scaled = uv * map.scale;
     if (map.rotationDeg == 0.0f) return scaled + map.offset;

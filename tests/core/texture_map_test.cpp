@@ -82,6 +82,14 @@ TEST(TextureMaps, EveryMapStatementIsReadWithItsOptions) {
         << allWarnings(d);
 }
 
+TEST(TextureMaps, AMapsLabelIsItsFileAndAGlbsImageKeepsItsFragment) {
+    EXPECT_EQ(mapFileLabel("/models/brick wall.png"), "brick wall.png");
+    EXPECT_EQ(mapFileLabel("brick.png"), "brick.png");
+    EXPECT_EQ(mapFileLabel("/models/cow.glb#/images/0"), "cow.glb#/images/0");
+    EXPECT_EQ(mapFileLabel("cow.glb#/images/12"), "cow.glb#/images/12");
+    EXPECT_EQ(mapFileLabel("/a/b/"), "");
+}
+
 TEST(TextureMaps, AFileNameKeepsItsSpacesAndABadStatementIsAWarning) {
     TempDir dir;
     writeText(dir / "old wall 2.png", "");

@@ -58,6 +58,10 @@ struct TextureMap {
     bool operator==(const TextureMap&) const = default;
 };
 
+// A map's file as a label shows it: the path's last part, where an image inside a glTF file keeps
+// its fragment ("model.glb#/images/0", whose slashes are not folders). Text only: no file access.
+std::string_view mapFileLabel(std::string_view path);
+
 // The coordinates `map` reads its image at for texture coordinates `uv`: -s, the rotation, -o.
 glm::vec2 mapCoordinates(const TextureMap& map, glm::vec2 uv);
 // The image's s and t axes in the surface's (u, v) frame: (cos, sin) of -rotation. Normal and
