@@ -3,6 +3,7 @@
 #include "phong/core/input_file.h"
 #include "phong/core/texture_image.h"
 
+#include <algorithm>
 #include <array>
 
 namespace phong {
@@ -114,7 +115,24 @@ void FileBrowser::enter(const std::filesystem::path& to) {
 void FileBrowser::setType(int index) {
     if (index < 0 || index >= static_cast<int>(purpose.types.size())) return;
     typeIndex = index;
+    // Saving, the name follows the type chosen, as other editors' save dialogs do: "scene.glb"
+    // becomes "scene.obj" when OBJ is chosen (the file is written by its name's extension, so a
+    // name left as it was would have made the choice do nothing). A name with an extension none
+    // of the types has keeps it.
+    const FileType& type = purpose.types[static_cast<std::size_t>(index)];
+    if (!purpose.mustExist && !type.extensions.empty()) {
+        std::filesystem::path name(text);
+        const std::string extension = name.extension().string();
+        const auto isTypes = [&](const FileType& t) {
+            return std::find(t.extensions.begin(), t.extensions.end(), extension) != t.extensions.end();
+        };
+        if (!extension.empty() && std::any_of(purpose.types.begin(), purpose.types.end(), isTypes) && !isTypes(type)) {
+            name.replace_extension(std::string(type.extensions.front()));
+            text = name.string();
+        }
+    }
     enter(folder);
+    textChanged();
 }
 
 void FileBrowser::textChanged() {

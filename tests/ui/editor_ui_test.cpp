@@ -1119,6 +1119,28 @@ TEST_F(EditorUiTest, TheSaveBrowserAddsTheExtensionAndSaysWhenItReplacesAFile) {
     h().key(UiHarness::kEscape);
 }
 
+TEST(FileBrowserState, ChoosingAnExportTypeChangesTheNamesExtensionToIt) {
+    TempDir dir;
+    writeText(dir / "scene.obj", "");
+    FileBrowser b;
+    b.open(BrowseFor::ExportScene, dir / "scene.glb", dir / "recent.json");
+    EXPECT_EQ(b.text, "scene.glb");
+    b.setType(2); // OBJ
+    EXPECT_EQ(b.text, "scene.obj");
+    EXPECT_NE(b.replaceNote.find("scene.obj exists"), std::string::npos) << b.replaceNote;
+    b.setType(1); // glTF with a .bin
+    EXPECT_EQ(b.text, "scene.gltf");
+    EXPECT_EQ(b.replaceNote, "");
+    EXPECT_EQ(b.submit(), dir / "scene.gltf");
+    // A name of the chosen type already, or with an extension of no type here, stays as typed.
+    b.text = "my.scene.v2";
+    b.setType(0);
+    EXPECT_EQ(b.text, "my.scene.v2");
+    b.text = "plain";
+    b.setType(2);
+    EXPECT_EQ(b.submit(), dir / "plain.obj");
+}
+
 TEST(FileBrowserState, ABrokenRecentFileStartsOverAndAnUnreadableFolderKeepsTheOldOne) {
     TempDir dir;
     writeText(dir / "recent.json", "{\"format\": \"phong-recent\", \"version\": 1, \"files\": 3}");
