@@ -39,6 +39,9 @@ void writeOutEmbeddedImage(std::optional<TextureMap>& map, const std::string& wh
     map->path = file.string();
     for (const ExportedImage& image : out.images)
         if (image.path == file) return;
+    out.notes.push_back(where + ": " + quote(embedded->container.filename().string() + std::string(kGltfImageFragment) +
+                                             std::to_string(embedded->index), 200) +
+                        " is inside a glTF file, which an MTL cannot name: written out as " + file.filename().string());
     out.images.push_back({file, std::move(bytes)});
 }
 

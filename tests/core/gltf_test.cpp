@@ -474,7 +474,13 @@ TEST(GltfRoundTrip, ImportExportImportGivesTheSameModelMaterialsAndLights) {
         // (once, however many maps use it), and the OBJ opens with the same picture.
         const std::filesystem::path obj = dir / (std::string(name) + ".obj");
         const std::vector<std::string> notes = writeObj(again, back, obj);
-        EXPECT_TRUE(notes.empty()) << notes.front();
+        if (std::string(name) == "again.glb") {
+            ASSERT_EQ(notes.size(), 1u);
+            EXPECT_EQ(notes[0], "material \"glass\": \"again.glb#/images/0\" is inside a glTF file, which an MTL cannot name: "
+                                "written out as again.glb-again-image0.png");
+        } else {
+            EXPECT_TRUE(notes.empty()) << notes.front();
+        }
         ModelSource objSource;
         objSource.filePath = obj.string();
         const MaterialMap objMaterials = modelMaterials(objSource);
