@@ -6,6 +6,7 @@
 #include "phong/core/gltf.h"
 #include "phong/core/gltf_materials.h"
 #include "phong/core/input_file.h"
+#include "phong/core/texture_image.h"
 #include "phong/core/texture_map.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -55,63 +56,39 @@ public:
         return static_cast<int>(accessors_.size() - 1);
     }
 
-    // The mime type of an encoded image by its bytes; "" with a note when it is neither of glTF's two.
-    std::string mimeOfBytes(const std::string& bytes, const TextureMap& map, const std::string& where) {
-        const std::string signature = encodedImageExtension(bytes);
-        if (signature.empty()) note(where + ": left out, " + map.path + " is not PNG or JPEG inside (the only images glTF holds)");
-        return signature.empty() ? "" : signature == ".png" ? "image/png" : "image/jpeg";
-    }
-
-    // The texture for `map`'s image (one image and texture per path and sampler), or -1 with a
-    // note when glTF cannot hold it.
+    // The texture for `map`'s image (one image per path, one texture per path and sampler), or -1
+    // with a note when the image cannot be read. A .gltf names PNG and JPEG files by their uri;
+    // the rest goes into the binary buffer: a .glb's images, those inside the source glTF file,
+    // and other kinds (TGA, BMP, GIF, ...) encoded as PNG, the only images glTF holds besides JPEG.
     int texture(const TextureMap& map, const std::string& where) {
-        const std::string extension = lowerExtension(gltfImageReference(map.path) ? "" : map.path);
-        std::string mime;
-        std::string bytes;
-        if (const auto embedded = gltfImageReference(map.path)) {
-            try {
-                bytes = readGltfEmbeddedImage(*embedded);
-            } catch (const InputError& e) {
-                note(where + ": left out, its image cannot be read (" + e.what() + ")");
-                return -1;
-            }
-            mime = mimeOfBytes(bytes, map, where);
-            if (mime.empty()) return -1;
-        } else if (extension == ".png" || extension == ".jpg" || extension == ".jpeg") {
-            mime = extension == ".png" ? "image/png" : "image/jpeg";
-        } else {
-            note(where + ": left out, " + map.path + " is not PNG or JPEG (the only images glTF holds)");
-            return -1;
-        }
-        const int sampler = samplerFor(map.clamp);
         const std::string key = map.path + (map.clamp ? "#clamp" : "#repeat");
         if (const auto it = textures_.find(key); it != textures_.end()) return it->second;
         int image = -1;
         if (const auto it = images_.find(map.path); it != images_.end()) {
             image = it->second;
         } else {
+            const std::string extension = lowerExtension(map.path);
+            const bool byUri = container_ != GltfContainer::Binary && !gltfImageReference(map.path) &&
+                               (extension == ".png" || extension == ".jpg" || extension == ".jpeg");
             Json entry;
-            if (container_ == GltfContainer::Binary || !bytes.empty()) {
-                if (bytes.empty()) {
-                    try {
-                        bytes = readInputFile(map.path, InputKind::Texture);
-                    } catch (const InputError& e) {
-                        note(where + ": left out, its image cannot be read (" + e.what() + ")");
-                        return -1;
-                    }
-                    // A GLB says what its images are: by their bytes, whatever the file is named.
-                    mime = mimeOfBytes(bytes, map, where);
-                    if (mime.empty()) return -1;
-                }
-                entry = Json{{"bufferView", bufferView(bytes.data(), bytes.size(), 0)}, {"mimeType", mime}};
-            } else {
+            if (byUri) {
                 entry = Json{{"uri", uriFor(map.path)}};
+            } else {
+                WebImage web;
+                try {
+                    web = webImage(map.path);
+                } catch (const InputError& e) {
+                    note(where + ": left out, its image cannot be read (" + e.what() + ")");
+                    return -1;
+                }
+                if (web.converted) note(where + ": " + map.path + " written as PNG (glTF holds PNG and JPEG images only)");
+                entry = Json{{"bufferView", bufferView(web.bytes.data(), web.bytes.size(), 0)}, {"mimeType", web.mimeType}};
             }
             imageList_.push_back(std::move(entry));
             image = static_cast<int>(imageList_.size() - 1);
             images_.emplace(map.path, image);
         }
-        textureList_.push_back(Json{{"source", image}, {"sampler", sampler}});
+        textureList_.push_back(Json{{"source", image}, {"sampler", samplerFor(map.clamp)}});
         const int index = static_cast<int>(textureList_.size() - 1);
         textures_.emplace(key, index);
         return index;

@@ -13,6 +13,7 @@
 #include <glm/common.hpp>
 #include <glm/trigonometric.hpp>
 #include <stb_image.h>
+#include <stb_image_write.h>
 
 namespace phong {
 namespace {
@@ -106,6 +107,33 @@ TextureImage loadTextureImage(const std::filesystem::path& path) {
     // An image inside a glTF file (gltf.h) is read out of it.
     if (const auto embedded = gltfImageReference(path.string())) return decodeTextureImage(readGltfEmbeddedImage(*embedded), path.string());
     return decodeTextureImage(readInputFile(path, InputKind::Texture), path.string());
+}
+
+WebImage webImage(const std::string& path) {
+    const auto embedded = gltfImageReference(path);
+    WebImage web;
+    web.bytes = embedded ? readGltfEmbeddedImage(*embedded) : readInputFile(path, InputKind::Texture);
+    const std::string signature = encodedImageExtension(web.bytes);
+    if (!signature.empty()) {
+        web.mimeType = signature == ".png" ? "image/png" : "image/jpeg";
+        return web;
+    }
+    const TextureImage image = decodeTextureImage(web.bytes, path);
+    std::string png;
+    const auto append = [](void* context, void* data, int size) {
+        static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
+    };
+    // Our rows run from the bottom; a PNG's from the top.
+    const std::size_t row = static_cast<std::size_t>(image.width) * 4;
+    std::vector<std::uint8_t> topFirst(image.rgba.size());
+    for (std::size_t y = 0; y < static_cast<std::size_t>(image.height); ++y)
+        std::memcpy(&topFirst[(static_cast<std::size_t>(image.height) - 1 - y) * row], &image.rgba[y * row], row);
+    if (!stbi_write_png_to_func(append, &png, image.width, image.height, 4, topFirst.data(), static_cast<int>(row)))
+        throw InputError(located(path, "cannot be encoded as PNG"));
+    web.bytes = std::move(png);
+    web.mimeType = "image/png";
+    web.converted = true;
+    return web;
 }
 
 std::shared_ptr<const TextureImage> TextureLibrary::get(const std::string& path) {

@@ -1,8 +1,7 @@
 #include "phong/core/three_export.h"
 
-#include "phong/core/gltf.h"
-#include "phong/core/input_file.h"
 #include "phong/core/reference.h"
+#include "phong/core/texture_image.h"
 #include "phong/core/texture_map.h"
 
 #include <algorithm>
@@ -46,24 +45,19 @@ std::string base64(std::string_view bytes) {
     return out;
 }
 
-// The image's url as three's own toJSON writes it, a data URL of the encoded image, so that the
-// file loads anywhere; the path itself, with a note, when the image is not a PNG or JPEG (what
-// browsers and three's loaders all read) or cannot be read.
+// The image's url as three's own toJSON writes it, a data URL of the encoded image (PNG or JPEG,
+// what browsers and three's loaders all read; other kinds encoded as PNG), so that the file loads
+// anywhere; the path itself, with a note, when the image cannot be read.
 std::string imageUrl(const std::string& path, const std::string& key, std::vector<std::string>& notes) {
-    std::string bytes;
+    WebImage web;
     try {
-        const auto embedded = gltfImageReference(path);
-        bytes = embedded ? readGltfEmbeddedImage(*embedded) : readInputFile(path, InputKind::Texture);
+        web = webImage(path);
     } catch (const InputError& e) {
         notes.push_back(key + ": its image cannot be read (" + std::string(e.what()) + "): its url is the path");
         return path;
     }
-    const std::string extension = encodedImageExtension(bytes);
-    if (extension.empty()) {
-        notes.push_back(key + ": " + quote(path, 200) + " is not PNG or JPEG: its url is the path, not the image");
-        return path;
-    }
-    return std::string(extension == ".png" ? "data:image/png" : "data:image/jpeg") + ";base64," + base64(bytes);
+    if (web.converted) notes.push_back(key + ": " + quote(path, 200) + " written as PNG (browsers read PNG and JPEG)");
+    return "data:" + web.mimeType + ";base64," + base64(web.bytes);
 }
 
 } // namespace

@@ -90,7 +90,7 @@ JSON
     node "$tests/js/check_three_material.mjs" brick.json brick.expected.json || fail "three's MaterialLoader disagrees"
     expect_err 'bumpMap: its image cannot be read'
     # An image that is there goes in as a data URL of its bytes (three's toJSON writes images so),
-    # also when it is inside a .glb; a map_Kd that is no PNG or JPEG keeps its path, with a note.
+    # also when it is inside a .glb; a map_Kd of another kind is encoded as PNG, with a note.
     run 0 --headless --render --primitive sphere --size 7x5 --out brick.png
     run 0 --headless --export-material three --scene s.json --material brick --out real.json
     cat >real.expected.json <<JSON
@@ -104,7 +104,8 @@ JSON
     grep -q "\"url\": \"data:image/png;base64,$(base64 -w0 brick.png)\"" glb.json || fail "the .glb's image is not in the JSON:\n$(head -c 600 glb.json)"
     printf 'P6\n1 1\n255\nabc' >brick.png
     run 0 --headless --export-material three --scene s.json --material brick --out ppm.json
-    expect_err 'map: "brick.png" is not PNG or JPEG: its url is the path'
+    expect_err 'map: "brick.png" written as PNG \(browsers read PNG and JPEG\)'
+    grep -q '"url": "data:image/png;base64,' ppm.json || fail "the PPM is not in the JSON as a PNG:\n$(head -c 600 ppm.json)"
     ;;
   gltf_and_glb_pass_the_khronos_validator)
     command -v node >/dev/null && [ -d "$tests/js/node_modules/gltf-validator" ] ||
@@ -130,7 +131,13 @@ JSON
     run 0 --headless --export lit.gltf --scene s.json
     run 0 --headless --export lit.glb --scene s.json
     run 0 --headless --export sphere.glb --primitive sphere --preset gold
-    exports=(parts.gltf parts.glb lit.gltf lit.glb sphere.glb)
+    # A map of a kind glTF cannot hold (the PPM itself) goes in encoded as PNG, in both containers.
+    sed 's/grid.png/grid.ppm/' s.json >ppm.json
+    run 0 --headless --export ppm.gltf --scene ppm.json
+    expect_err 'grid.ppm written as PNG'
+    run 0 --headless --export ppm.glb --scene ppm.json
+    grep -qE '"mimeType": ?"image/png"' ppm.gltf || fail "the PPM is not in ppm.gltf's buffer as a PNG:\n$(cat ppm.gltf)"
+    exports=(parts.gltf parts.glb lit.gltf lit.glb sphere.glb ppm.gltf ppm.glb)
     # The Khronos samples beside the repository, where they are, each exported both ways.
     samples="$tests/../../shared/models/gltf"
     if [ -d "$samples" ]; then

@@ -263,6 +263,26 @@ TEST(TextureMaps, ImagesDecodeBottomRowFirstAndBadOnesAreClearErrors) {
     EXPECT_NE(library.problem((dir / "broken.png").string()).find("not a readable image"), std::string::npos);
 }
 
+TEST(TextureMaps, AWebImageIsAPngOrJpegAsItIsAndAnyOtherKindEncodedAsPng) {
+    TempDir dir;
+    // Three rows of two texels, each its own colour, as a PPM (which glTF and browsers cannot hold).
+    writePpm(dir / "rows.ppm", 2, 3, [](int x, int y) { return glm::u8vec3(40 * x, 80 * y, 200); });
+    const WebImage converted = webImage((dir / "rows.ppm").string());
+    EXPECT_TRUE(converted.converted);
+    EXPECT_EQ(converted.mimeType, "image/png");
+    const TextureImage back = decodeTextureImage(converted.bytes, "converted");
+    const TextureImage source = loadTextureImage(dir / "rows.ppm");
+    EXPECT_EQ(back.width, 2);
+    EXPECT_EQ(back.height, 3);
+    EXPECT_EQ(back.rgba, source.rgba) << "the same texels, the same way up";
+    // A PNG goes as it is, byte for byte.
+    writeText(dir / "as-is.png", converted.bytes);
+    const WebImage png = webImage((dir / "as-is.png").string());
+    EXPECT_FALSE(png.converted);
+    EXPECT_EQ(png.bytes, converted.bytes);
+    EXPECT_THROW(webImage((dir / "none.png").string()), InputError);
+}
+
 TEST(TextureMaps, SamplingFollowsTheOptionsAndDecodesOnlyColourMaps) {
     TextureImage image; // 2 x 1: black, then (255, 128, 0)
     image.width = 2;

@@ -35,6 +35,16 @@ struct TextureImage {
 TextureImage loadTextureImage(const std::filesystem::path& path);
 TextureImage decodeTextureImage(std::string_view bytes, const std::string& file);
 
+// A map's image as glTF and the web hold images, PNG or JPEG: the file's own bytes when it is one
+// (or the bytes inside a glTF file), else decoded and encoded again as an RGBA PNG (TGA, BMP, GIF,
+// ..., a PNG-named file of another kind): `converted` says which. InputError as loadTextureImage's.
+struct WebImage {
+    std::string bytes;
+    std::string mimeType; // "image/png" or "image/jpeg"
+    bool converted = false;
+};
+WebImage webImage(const std::string& path);
+
 // The images of a scene's maps, by path, each loaded once however many materials name it; one
 // that cannot be read is remembered with its problem, so it is reported once and not retried
 // until reload().

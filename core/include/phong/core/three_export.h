@@ -5,9 +5,9 @@
 // reads hex as sRGB); shininess = n; opacity = d (transparent below 1); emissive 0. map_Kd is its
 // `map`, map_Ks its `specularMap`, bump its `bumpMap` (bumpScale bm), norm its `normalMap`
 // (normalScale [bm, bm]), map_d its `alphaMap`; each texture's repeat and offset are -s and -o.
-// Each image is a data URL of its PNG or JPEG bytes, as three's own toJSON writes images (one
-// inside a glTF file included), so the file needs nothing beside it; any other image, or one that
-// cannot be read, keeps its path as the url, with a note.
+// Each image is a data URL of its PNG or JPEG bytes (webImage: one inside a glTF file included,
+// other kinds encoded as PNG), as three's own toJSON writes images, so the file needs nothing
+// beside it; one that cannot be read keeps its path as the url, with a note.
 // What three's Phong has no place for (ka Oa, map_Ka, map_Ns) is kept in userData.phong and named
 // in `notes`.
 #include "phong/core/json_place.h"
