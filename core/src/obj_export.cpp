@@ -3,6 +3,7 @@
 #include "phong/core/atomic_file.h"
 #include "phong/core/gltf.h"
 #include "phong/core/mtl.h"
+#include "phong/core/texture_image.h"
 
 #include <glm/mat3x3.hpp>
 #include <map>
@@ -19,30 +20,27 @@ void writeOutEmbeddedImage(std::optional<TextureMap>& map, const std::string& wh
                            const std::filesystem::path& folder, ObjExport& out) {
     const std::optional<GltfImageReference> embedded = gltfImageReference(map->path);
     if (!embedded) return;
-    std::string bytes;
+    for (const ExportedImage& image : out.images)
+        if (image.source == map->path) {
+            map->path = image.path.string();
+            return;
+        }
+    WebImage web;
     try {
-        bytes = readGltfEmbeddedImage(*embedded);
+        web = webImage(map->path);
     } catch (const InputError& e) {
         out.notes.push_back(where + ": " + quote(map->path, 200) + " left out, its image cannot be read (" + e.what() + ")");
         map.reset();
         return;
     }
-    const std::string extension = encodedImageExtension(bytes);
-    if (extension.empty()) {
-        out.notes.push_back(where + ": " + quote(map->path, 200) + " left out, its image is not PNG or JPEG");
-        map.reset();
-        return;
-    }
     const std::filesystem::path file =
         folder / (std::filesystem::path(mtlFile).stem().string() + "-" + embedded->container.stem().string() + "-image" +
-                  std::to_string(embedded->index) + extension);
-    map->path = file.string();
-    for (const ExportedImage& image : out.images)
-        if (image.path == file) return;
+                  std::to_string(embedded->index) + (web.mimeType == "image/jpeg" ? ".jpg" : ".png"));
     out.notes.push_back(where + ": " + quote(embedded->container.filename().string() + std::string(kGltfImageFragment) +
                                              std::to_string(embedded->index), 200) +
                         " is inside a glTF file, which an MTL cannot name: written out as " + file.filename().string());
-    out.images.push_back({file, std::move(bytes)});
+    out.images.push_back({file, map->path, std::move(web.bytes)});
+    map->path = file.string();
 }
 
 } // namespace

@@ -473,7 +473,9 @@ TEST(GltfRoundTrip, ImportExportImportGivesTheSameModelMaterialsAndLights) {
         // And on to OBJ: MTL names only files, so a .glb's image is written out beside the MTL
         // (once, however many maps use it), and the OBJ opens with the same picture.
         const std::filesystem::path obj = dir / (std::string(name) + ".obj");
-        const std::vector<std::string> notes = writeObj(again, back, obj);
+        Scene twice = again; // the image under two maps: one file, one note
+        twice.materials.at("glass").maps[MapSlot::Specular] = twice.materials.at("glass").maps[MapSlot::Diffuse];
+        const std::vector<std::string> notes = writeObj(twice, back, obj);
         if (std::string(name) == "again.glb") {
             ASSERT_EQ(notes.size(), 1u);
             EXPECT_EQ(notes[0], "material \"glass\": \"again.glb#/images/0\" is inside a glTF file, which an MTL cannot name: "
@@ -490,6 +492,8 @@ TEST(GltfRoundTrip, ImportExportImportGivesTheSameModelMaterialsAndLights) {
         EXPECT_FALSE(gltfImageReference(objMap.path).has_value()) << objMap.path;
         EXPECT_EQ(std::filesystem::path(objMap.path).parent_path(), dir.path()) << objMap.path;
         EXPECT_EQ(loadTextureImage(objMap.path).rgba, loadTextureImage((dir / "grid.png").string()).rgba);
+        ASSERT_TRUE(objMaterials.at("glass").maps[MapSlot::Specular].has_value());
+        EXPECT_EQ(objMaterials.at("glass").maps[MapSlot::Specular]->path, objMap.path);
         if (std::string(name) == "again.glb") {
             EXPECT_EQ(std::filesystem::path(objMap.path).filename(), "again.glb-again-image0.png");
         }
