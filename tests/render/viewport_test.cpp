@@ -216,12 +216,15 @@ TEST_F(Viewport, ADragDrawsTheSimplifiedCopyAndTheFrameAfterItIsTheFullMeshBitFo
     const std::size_t triangles = cache.get(sphere)->triangleCount();
     ModelUpload upload(/*simplifyLargeModels=*/true, /*aboveTriangles=*/triangles / 2, /*targetTriangles=*/triangles / 8);
     upload.sync(*renderer, cache, sphere);
+    // A sphere simplifies in a moment: the sync that started the copy may already find it done
+    // (on a loaded machine, as often as not), and hand it over then.
+    const bool handedAtOnce = renderer->hasSimplifiedMesh();
     scene.transform.rotateDeg = {0.0f, 0.0f, 0.0f};
     scene.camera.eye = {0.0f, 0.0f, 2.2f}; // the sphere's outline across most of the image
     const Image full = rendered();
     for (int i = 0; i < 500 && upload.simplifying(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
     ASSERT_FALSE(upload.simplifying());
-    EXPECT_FALSE(renderer->hasSimplifiedMesh()) << "handed over before a sync";
+    EXPECT_EQ(renderer->hasSimplifiedMesh(), handedAtOnce) << "handed over between syncs, by the thread";
     upload.sync(*renderer, cache, sphere);
     ASSERT_TRUE(renderer->hasSimplifiedMesh());
     EXPECT_EQ(rendered().rgb, full.rgb) << "a still frame draws the full mesh";
