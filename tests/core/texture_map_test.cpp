@@ -251,7 +251,8 @@ TEST(TextureMaps, ImagesDecodeBottomRowFirstAndBadOnesAreClearErrors) {
     }
     // So is a PNG's: stb_image gives up on those past its own limit with "unknown image type",
     // and the message says what the header says instead. (The header alone: no pixel data.)
-    writeText(dir / "huge.png", std::string("\x89PNG\r\n\x1a\n\x00\x00\x00\x0dIHDR\x00\x00\xea\x60\x00\x00\xea\x60\x08\x02\x00\x00\x00", 33));
+    static const char kHugePngHeader[] = "\x89PNG\r\n\x1a\n\x00\x00\x00\x0dIHDR\x00\x00\xea\x60\x00\x00\xea\x60\x08\x02\x00\x00\x00";
+    writeText(dir / "huge.png", std::string(kHugePngHeader, sizeof kHugePngHeader - 1));
     try {
         loadTextureImage(dir / "huge.png");
         ADD_FAILURE() << "a 60000-texel PNG was read";
