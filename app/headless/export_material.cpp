@@ -66,6 +66,13 @@ int runExportMaterial(const ExportMaterialOptions& options, std::ostream& out, s
                 return exit_code::kBadInput;
             }
             material = found->second;
+            // A model's own materials are the ones its parts use; `default` may be none of them.
+            if (!options.material && scene.materials.size() > 1) {
+                std::string others;
+                for (const auto& [each, m] : scene.materials)
+                    if (each != id) others += (others.empty() ? "" : ", ") + quote(each);
+                report.note("no --material: wrote \"" + id + "\"; the scene also has " + others + " (--material ID picks one)");
+            }
         }
         report.warnings(diagnostics);
         std::string text;

@@ -100,7 +100,10 @@ JSON
     node "$tests/js/check_three_material.mjs" real.json real.expected.json || fail "three's MaterialLoader disagrees"
     run 0 --headless --export m.glb --model m.obj
     echo '{"format": "phong-session", "version": 3, "scene": {"model": {"obj": "m.glb"}}, "events": []}' >g.json
+    run 0 --headless --export-material three --scene g.json --out default.json
+    expect_err 'no --material: wrote "default"; the scene also has "brick" \(--material ID picks one\)'
     run 0 --headless --export-material three --scene g.json --material brick --out glb.json
+    ! grep -q 'no --material' err.txt || fail "a note for a --material given:\n$(cat err.txt)"
     grep -q "\"url\": \"data:image/png;base64,$(base64 -w0 brick.png)\"" glb.json || fail "the .glb's image is not in the JSON:\n$(head -c 600 glb.json)"
     printf 'P6\n1 1\n255\nabc' >brick.png
     run 0 --headless --export-material three --scene s.json --material brick --out ppm.json
