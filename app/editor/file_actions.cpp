@@ -73,12 +73,10 @@ void applyLoadedModel(EditorContext& c, const std::filesystem::path& path, const
         const std::size_t brought = materials.size();
         const std::size_t lightsBrought = lights.size();
         if (const std::optional<std::size_t> replaced = loadFramed(c, model, *mesh, std::move(materials), std::move(lights)))
-            c.post(Message::Level::Info, "Opened " + path.string() + " (" + std::to_string(mesh->triangleCount()) +
-                                             " triangles, " + std::to_string(mesh->parts.size()) + " parts, " +
-                                             std::to_string(brought) + " materials" +
-                                             (lightsBrought ? ", " + std::to_string(lightsBrought) + " lights" : std::string()) +
-                                             "), in place of the scene's " + std::to_string(*replaced) +
-                                             (*replaced == 1 ? " material" : " materials") +
+            c.post(Message::Level::Info, "Opened " + path.string() + " (" + counted(mesh->triangleCount(), "triangle") + ", " +
+                                             counted(mesh->parts.size(), "part") + ", " + counted(brought, "material") +
+                                             (lightsBrought ? ", " + counted(lightsBrought, "light") : std::string()) +
+                                             "), in place of the scene's " + counted(*replaced, "material") +
                                              (lightsBrought ? " and lights" : "") + " (Ctrl+Z brings them back)");
     }
 }
@@ -185,7 +183,7 @@ void importMtl(EditorContext& c, const std::filesystem::path& path) {
         }
         const std::size_t count = edits.size();
         if (c.execute(std::make_unique<CompositeCommand>("Import " + path.filename().string(), std::move(edits))))
-            c.post(Message::Level::Info, "Imported " + std::to_string(count) + " materials from " + path.string());
+            c.post(Message::Level::Info, "Imported " + counted(count, "material") + " from " + path.string());
     });
 }
 
@@ -266,9 +264,8 @@ void exportScene(EditorContext& c, const std::filesystem::path& path) {
         for (const Light& l : scene.lights) lights += l.enabled ? 1 : 0;
         const std::string beside = extension == ".obj" ? " and its .mtl" : extension == ".gltf" ? " and its .bin" : "";
         c.post(Message::Level::Info, "Exported " + std::filesystem::absolute(path).lexically_normal().string() + beside + " (" +
-                                         std::to_string(mesh->parts.size()) + " parts, " + std::to_string(mesh->triangleCount()) +
-                                         " triangles" + (extension == ".obj" ? std::string() : ", " + std::to_string(lights) + " lights") +
-                                         ")");
+                                         counted(mesh->parts.size(), "part") + ", " + counted(mesh->triangleCount(), "triangle") +
+                                         (extension == ".obj" ? std::string() : ", " + counted(lights, "light")) + ")");
         for (const std::string& note : notes) c.post(Message::Level::Warning, "Export: " + note);
     });
 }
@@ -283,7 +280,7 @@ void savePresetFile(EditorContext& c, const std::filesystem::path& path) {
 void exportMtl(EditorContext& c, const std::filesystem::path& path) {
     guarded(c, [&] {
         saveMtl(path, c.document.scene().materials);
-        c.post(Message::Level::Info, "Exported " + std::to_string(c.document.scene().materials.size()) + " materials to " +
+        c.post(Message::Level::Info, "Exported " + counted(c.document.scene().materials.size(), "material") + " to " +
                                          path.string());
     });
 }

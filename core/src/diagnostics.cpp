@@ -70,6 +70,10 @@ bool isValidUtf8(std::string_view text) {
     return true;
 }
 
+std::string counted(std::size_t count, std::string_view noun) {
+    return std::to_string(count) + " " + std::string(noun) + (count == 1 ? "" : "s");
+}
+
 std::string quote(std::string_view value, std::size_t maxBytes) {
     return "\"" + escape(value, maxBytes, false) + "\"";
 }

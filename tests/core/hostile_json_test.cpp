@@ -97,6 +97,12 @@ TEST(HostileJson, MessagesEscapeControlCharactersAndCutLongValues) {
     EXPECT_NE(error.find("\\x1b[2J"), std::string::npos) << error.substr(0, 300);
 }
 
+TEST(Messages, ACountTakesItsNounInTheSingularOnlyForOne) {
+    EXPECT_EQ(counted(1, "part"), "1 part");
+    EXPECT_EQ(counted(0, "part"), "0 parts");
+    EXPECT_EQ(counted(5856, "triangle"), "5856 triangles");
+}
+
 TEST(HostileJson, SnapshotNamesThatWouldOverwriteADiffImageAreRefused) {
     TempDir dir;
     writeText(dir / "s.json", R"({"format":"phong-session","version":1,"events":[

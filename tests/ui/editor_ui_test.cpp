@@ -1474,7 +1474,7 @@ TEST_F(EditorUiTest, FileExportWritesAGlbAndOpeningItBringsTheSameModelBackInOne
     const std::filesystem::path glb = home / "scene.glb"; // the first type's extension on a bare name
     ASSERT_TRUE(std::filesystem::exists(glb));
     ASSERT_FALSE(h().context().messages.empty());
-    EXPECT_EQ(h().context().messages.front().text.rfind("Exported " + glb.string() + " (1 parts, ", 0), 0u)
+    EXPECT_EQ(h().context().messages.front().text.rfind("Exported " + glb.string() + " (1 part, ", 0), 0u)
         << h().context().messages.front().text;
 
     // A primitive scene in between, then the export opened as a model.

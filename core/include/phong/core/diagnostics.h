@@ -33,6 +33,9 @@ inline std::string located(const std::string& where, const std::string& what) {
 // characters and bytes that are not UTF-8 escaped (\x1b), cut after `maxBytes` with "...".
 std::string quote(std::string_view value, std::size_t maxBytes = 80);
 
+// A count with its noun for a message: "1 part", "2 parts" (an "s" for any count but one).
+std::string counted(std::size_t count, std::string_view noun);
+
 // A whole message made safe for a terminal: control characters (ESC, BEL, CR) and bytes that are
 // not UTF-8 escaped, so a file cannot move the cursor or recolour the terminal; at most
 // `maxBytes` kept. Newlines are kept: they separate messages.
