@@ -104,7 +104,11 @@ namespace {
 MaterialMaps resolvedMaps(const MtlBlock& block, const std::string& materialName, const std::string& file,
                           Diagnostics* diagnostics) {
     MaterialMaps maps = block.maps;
-    const std::filesystem::path folder = std::filesystem::path(file).parent_path();
+    // Absolute, as TextureMap::path promises: a map read through a relative MTL path would
+    // otherwise name its image relative to the working folder of the moment.
+    std::error_code ec;
+    const std::filesystem::path absoluteFile = std::filesystem::absolute(std::filesystem::path(file), ec);
+    const std::filesystem::path folder = (ec ? std::filesystem::path(file) : absoluteFile).parent_path();
     for (const MapSlotInfo& info : kMapSlots) {
         std::optional<TextureMap>& map = maps[info.slot];
         if (!map) continue;

@@ -78,14 +78,15 @@ JSON
     run 0 --headless --export-material three --preset p.json --out glass.json
     expect_err 'no ambient colour: ka Oa is kept in userData.phong'
     node "$tests/js/check_three_material.mjs" glass.json p.expected.json || fail "three's MaterialLoader disagrees"
-    # Maps from an MTL: map_Kd with -s, bump with -bm; images that do not exist keep the path as written.
+    # Maps from an MTL: map_Kd with -s, bump with -bm; images that do not exist are named where
+    # they were looked for, beside the MTL (an absolute path, however the model was named).
     printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nmtllib m.mtl\nusemtl brick\nf 1/1 2/2 3/3\n' >m.obj
     printf 'newmtl brick\nKd 0.7 0.3 0.2\nKs 0.1 0.1 0.1\nNs 12\nmap_Kd -s 2 3 brick.png\nbump -bm 0.25 brick_height.png\n' >m.mtl
     echo '{"format": "phong-session", "version": 3, "scene": {"model": {"obj": "m.obj"}}, "events": []}' >s.json
     run 0 --headless --export-material three --scene s.json --material brick --out brick.json
     cat >brick.expected.json <<JSON
 {"Od": [1, 0.428571433, 0.285714298], "kd": 0.7, "Os": [1, 1, 1], "ks": 0.1, "n": 12, "d": 1,
- "map": {"path": "brick.png", "repeat": [2, 3]}, "bumpScale": 0.25}
+ "map": {"path": "$PWD/brick.png", "repeat": [2, 3]}, "bumpScale": 0.25}
 JSON
     node "$tests/js/check_three_material.mjs" brick.json brick.expected.json || fail "three's MaterialLoader disagrees"
     expect_err 'bumpMap: its image cannot be read'
@@ -95,7 +96,7 @@ JSON
     run 0 --headless --export-material three --scene s.json --material brick --out real.json
     cat >real.expected.json <<JSON
 {"Od": [1, 0.428571433, 0.285714298], "kd": 0.7, "Os": [1, 1, 1], "ks": 0.1, "n": 12, "d": 1,
- "map": {"path": "brick.png", "repeat": [2, 3], "imageFile": "brick.png", "mimeType": "image/png"}, "bumpScale": 0.25}
+ "map": {"path": "$PWD/brick.png", "repeat": [2, 3], "imageFile": "brick.png", "mimeType": "image/png"}, "bumpScale": 0.25}
 JSON
     node "$tests/js/check_three_material.mjs" real.json real.expected.json || fail "three's MaterialLoader disagrees"
     run 0 --headless --export m.glb --model m.obj
@@ -107,7 +108,7 @@ JSON
     grep -q "\"url\": \"data:image/png;base64,$(base64 -w0 brick.png)\"" glb.json || fail "the .glb's image is not in the JSON:\n$(head -c 600 glb.json)"
     printf 'P6\n1 1\n255\nabc' >brick.png
     run 0 --headless --export-material three --scene s.json --material brick --out ppm.json
-    expect_err 'map: "brick.png" written as PNG \(browsers read PNG and JPEG\)'
+    expect_err 'map: "'"$PWD"'/brick.png" written as PNG \(browsers read PNG and JPEG\)'
     grep -q '"url": "data:image/png;base64,' ppm.json || fail "the PPM is not in the JSON as a PNG:\n$(head -c 600 ppm.json)"
     ;;
   gltf_and_glb_pass_the_khronos_validator)

@@ -44,7 +44,7 @@ inline constexpr std::array<std::string_view, 7> kMapChannelNames = {"", "r", "g
 
 // One map: the image and the options the editor applies (-o, -s, -bm, -clamp, -imfchan, -mm).
 struct TextureMap {
-    std::string path;             // absolute, or as written where it could not be found
+    std::string path;             // absolute (from an MTL: where it was found, or where it was looked for)
     glm::vec2 offset{0.0f, 0.0f}; // -o u v: added to the texture coordinates after the scale
     glm::vec2 scale{1.0f, 1.0f};  // -s u v
     // Counter-clockwise, in degrees, between the scale and the offset (glTF's
