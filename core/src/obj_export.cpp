@@ -36,8 +36,7 @@ void writeOutEmbeddedImage(std::optional<TextureMap>& map, const std::string& wh
     const std::filesystem::path file =
         folder / (std::filesystem::path(mtlFile).stem().string() + "-" + embedded->container.stem().string() + "-image" +
                   std::to_string(embedded->index) + (web.mimeType == "image/jpeg" ? ".jpg" : ".png"));
-    out.notes.push_back(where + ": " + quote(embedded->container.filename().string() + std::string(kGltfImageFragment) +
-                                             std::to_string(embedded->index), 200) +
+    out.notes.push_back(where + ": " + quote(mapFileLabel(map->path), 200) +
                         " is inside a glTF file, which an MTL cannot name: written out as " + file.filename().string());
     out.images.push_back({file, map->path, std::move(web.bytes)});
     map->path = file.string();
