@@ -3,12 +3,12 @@
 #include "phong/core/atomic_file.h"
 #include "phong/core/diagnostics.h"
 #include "phong/core/input_file.h"
+#include "phong/core/texture_image.h"
 
 #include <algorithm>
 #include <cstdlib>
 #include <sstream>
 #include <stb_image.h>
-#include <stb_image_write.h>
 
 namespace phong {
 
@@ -20,12 +20,8 @@ void flipRows(Image& image) {
 }
 
 void writePng(const std::filesystem::path& path, const Image& image) {
-    std::string bytes;
-    const auto append = [](void* context, void* data, int size) {
-        static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
-    };
-    if (!stbi_write_png_to_func(append, &bytes, image.width, image.height, 3, image.rgb.data(), image.width * 3))
-        throw InputError(located(path.string(), "cannot encode PNG"));
+    const std::string bytes = encodePng(image.width, image.height, 3, image.rgb.data());
+    if (bytes.empty()) throw InputError(located(path.string(), "cannot encode PNG"));
     writeFileAtomically(path, bytes);
 }
 

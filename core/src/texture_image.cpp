@@ -109,6 +109,15 @@ TextureImage loadTextureImage(const std::filesystem::path& path) {
     return decodeTextureImage(readInputFile(path, InputKind::Texture), path.string());
 }
 
+std::string encodePng(int width, int height, int channels, const std::uint8_t* topRowFirst) {
+    std::string png;
+    const auto append = [](void* context, void* data, int size) {
+        static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
+    };
+    if (!stbi_write_png_to_func(append, &png, width, height, channels, topRowFirst, width * channels)) png.clear();
+    return png;
+}
+
 WebImage webImage(const std::string& path) {
     const auto embedded = gltfImageReference(path);
     WebImage web;
@@ -119,17 +128,13 @@ WebImage webImage(const std::string& path) {
         return web;
     }
     const TextureImage image = decodeTextureImage(web.bytes, path);
-    std::string png;
-    const auto append = [](void* context, void* data, int size) {
-        static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
-    };
     // Our rows run from the bottom; a PNG's from the top.
     const std::size_t row = static_cast<std::size_t>(image.width) * 4;
     std::vector<std::uint8_t> topFirst(image.rgba.size());
     for (std::size_t y = 0; y < static_cast<std::size_t>(image.height); ++y)
         std::memcpy(&topFirst[(static_cast<std::size_t>(image.height) - 1 - y) * row], &image.rgba[y * row], row);
-    if (!stbi_write_png_to_func(append, &png, image.width, image.height, 4, topFirst.data(), static_cast<int>(row)))
-        throw InputError(located(path, "cannot be encoded as PNG"));
+    std::string png = encodePng(image.width, image.height, 4, topFirst.data());
+    if (png.empty()) throw InputError(located(path, "cannot be encoded as PNG"));
     web.bytes = std::move(png);
     web.mimeType = "image/png";
     web.converted = true;

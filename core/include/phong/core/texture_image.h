@@ -35,6 +35,10 @@ struct TextureImage {
 TextureImage loadTextureImage(const std::filesystem::path& path);
 TextureImage decodeTextureImage(std::string_view bytes, const std::string& file);
 
+// PNG bytes of `height` rows of `width` texels of `channels` bytes each (3 RGB, 4 RGBA), the top
+// row first, as files hold them; empty when stb_image_write cannot encode them.
+std::string encodePng(int width, int height, int channels, const std::uint8_t* topRowFirst);
+
 // A map's image as glTF and the web hold images, PNG or JPEG: the file's own bytes when it is one
 // (or the bytes inside a glTF file), else decoded and encoded again as an RGBA PNG (TGA, BMP, GIF,
 // ..., a PNG-named file of another kind): `converted` says which. InputError as loadTextureImage's.
