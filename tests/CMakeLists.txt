@@ -29,6 +29,7 @@ add_executable(core_tests
   core/session_test.cpp
   core/texture_map_test.cpp
   core/light_rig_test.cpp
+  core/model_replace_test.cpp
   core/trust_test.cpp
   core/view_changes_test.cpp)
 target_link_libraries(core_tests PRIVATE phong::core phong_test_support phong::warnings)
@@ -57,7 +58,7 @@ gtest_discover_tests(render_tests TEST_PREFIX "render." DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 
 # UI tests: the real panels with synthetic ImGui input in an EGL context.
-add_executable(ui_tests ui/ui_harness.cpp ui/editor_ui_test.cpp ui/texture_maps_ui_test.cpp ui/trust_ui_test.cpp support/allocation_counter.cpp)
+add_executable(ui_tests ui/ui_harness.cpp ui/document_ui_test.cpp ui/editor_ui_test.cpp ui/texture_maps_ui_test.cpp ui/trust_ui_test.cpp support/allocation_counter.cpp)
 target_link_libraries(ui_tests PRIVATE phong::editor_ui phong::services phong::headless phong_test_support phong::warnings)
 target_include_directories(ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(ui_tests TEST_PREFIX "ui." DISCOVERY_TIMEOUT 60

@@ -25,6 +25,7 @@ add_library(phong_editor_ui STATIC
   parts_panel.cpp
   presets_panel.cpp
   recent_files.cpp
+  scene_file.cpp
   session_panel.cpp
   view_panel.cpp
   viewport_input.cpp

@@ -3,6 +3,7 @@
 // from EditorContext::pending; Escape or Cancel keeps everything as it was.
 #include "file_actions.h"
 #include "panels.h"
+#include "scene_file.h"
 
 #include <cmath>
 
@@ -35,6 +36,7 @@ bool saveUnsavedWork(EditorContext& c, const UnsavedWork& work) {
         return false;
     };
     const std::size_t before = c.messages.size();
+    if (!work.sceneFile.empty()) saveSceneAs(c, work.sceneFile);
     if (work.recordingEvents > 0) saveRecording(c, c.sessionPath, /*confirmed=*/true); // the dialog said it replaces
     for (const UnsavedWork::EditedPreset& p : work.presets) {
         try {
@@ -51,6 +53,8 @@ bool saveUnsavedWork(EditorContext& c, const UnsavedWork& work) {
 void askQuit(EditorContext& c) {
     const UnsavedWork work = c.unsavedWork();
     ImGui::TextUnformatted("Quitting now loses:");
+    if (!work.sceneFile.empty())
+        ImGui::BulletText("the changes to the scene since it was saved to %s", work.sceneFile.c_str());
     if (work.recordingEvents > 0) {
         ImGui::BulletText("the recording's %zu events (%s), not saved to %s", work.recordingEvents,
                           c.document.isRecording() ? "recording" : "stopped", c.sessionPath.c_str());
@@ -84,6 +88,30 @@ void askOverwriteSession(EditorContext& c) {
         answered(c);
         saveRecording(c, file, /*confirmed=*/true);
     }
+    c.note("confirm.yes");
+}
+
+// File > New or opening another scene while the scene's file lacks its changes.
+void askCloseUnsavedScene(EditorContext& c) {
+    ImGui::Text("%s has changes that are not saved.", c.sceneFile.path.filename().c_str());
+    ImGui::TextDisabled("%s", c.sceneFile.path.c_str());
+    const auto proceed = [&](bool save) {
+        const std::filesystem::path next = c.pending.file;
+        answered(c);
+        if (save) {
+            saveSceneAs(c, c.sceneFile.path);
+            if (sceneIsModified(c)) return; // the save failed: its message says why, and nothing is closed
+        }
+        if (next.empty()) {
+            newScene(c, /*confirmed=*/true);
+        } else {
+            openSceneFile(c, next, /*confirmed=*/true);
+        }
+    };
+    if (ImGui::Button("Save")) proceed(true);
+    c.note("confirm.save");
+    ImGui::SameLine();
+    if (ImGui::Button("Discard changes")) proceed(false);
     c.note("confirm.yes");
 }
 
@@ -138,6 +166,7 @@ void drawConfirmations(EditorContext& c) {
     case Confirmation::Kind::QuitWithUnsavedWork: askQuit(c); break;
     case Confirmation::Kind::DeletePreset: askDeletePreset(c); break;
     case Confirmation::Kind::OverwriteSession: askOverwriteSession(c); break;
+    case Confirmation::Kind::CloseUnsavedScene: askCloseUnsavedScene(c); break;
     case Confirmation::Kind::None: break;
     }
     if (c.pending.kind != Confirmation::Kind::None) {

@@ -1,5 +1,7 @@
 #include "editor_context.h"
 
+#include "scene_file.h"
+
 #include <algorithm>
 
 namespace phong {
@@ -57,10 +59,11 @@ std::span<const MeshPart> EditorContext::parts() const {
 
 UnsavedWork EditorContext::unsavedWork() {
     UnsavedWork work;
+    // An untitled scene is kept for the next start (last-scene.json); a scene file's changes are not in it.
+    if (!sceneFile.path.empty() && sceneIsModified(*this)) work.sceneFile = sceneFile.path;
     const std::size_t events = document.recording().events.size();
-    const bool saved = savedRecording == std::pair{document.revision(), events};
     // Stopped or not: a recording is the user's work until a file holds it.
-    if (events > 0 && !saved) {
+    if (events > 0 && !recordingIsSaved()) {
         work.recordingEvents = events;
         work.recordingReplacesAFile = saveWouldReplaceAFile(sessionPath);
     }
@@ -76,7 +79,9 @@ UnsavedWork EditorContext::unsavedWork() {
 bool EditorContext::saveWouldReplaceAFile(const std::filesystem::path& path) const {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) return false;
-    return std::filesystem::absolute(path).lexically_normal() != savedRecordingPath;
+    const std::filesystem::path target = std::filesystem::absolute(path).lexically_normal();
+    if (playback.player && std::filesystem::absolute(playback.file).lexically_normal() == target) return true;
+    return target != savedRecording.path || savedRecording.generation != document.recordingGeneration();
 }
 
 void EditorContext::requestQuit() {

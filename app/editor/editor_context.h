@@ -145,9 +145,11 @@ struct WorkspaceState {
 
 // An action that would throw work away, waiting for the user's answer (confirmations.cpp).
 struct Confirmation {
-    enum class Kind { None, ReplaceSceneWithPlayback, QuitWithUnsavedWork, DeletePreset, OverwriteSession };
+    enum class Kind { None, ReplaceSceneWithPlayback, QuitWithUnsavedWork, DeletePreset, OverwriteSession, CloseUnsavedScene };
     Kind kind = Kind::None;
-    std::filesystem::path file; // the session to play back, or the file a save would replace
+    // The session to play back, the file a save would replace, or (CloseUnsavedScene) the scene
+    // file to open once the question is answered; empty there: File > New.
+    std::filesystem::path file;
     std::string name;           // the preset to delete
 };
 
@@ -155,6 +157,7 @@ struct Confirmation {
 // in the session file (while recording or after Stop), and materials edited after a preset of the
 // user's folder was applied.
 struct UnsavedWork {
+    std::filesystem::path sceneFile; // the scene's own file when it has changes it does not hold
     std::size_t recordingEvents = 0; // 0: the recording is saved (or empty)
     bool recordingReplacesAFile = false; // saving it to the session path would replace another file
     struct EditedPreset {
@@ -162,7 +165,29 @@ struct UnsavedWork {
         std::string label; // the material as the panels name it
     };
     std::vector<EditedPreset> presets;
-    bool any() const { return recordingEvents > 0 || !presets.empty(); }
+    bool any() const { return !sceneFile.empty() || recordingEvents > 0 || !presets.empty(); }
+};
+
+// The scene's own file (File > Save, Save as, Open; scene_file.h): the document a user keeps.
+// Untitled until saved or opened. `saved` is the scene as the file holds it, so "modified" is an
+// exact comparison (an undo back to it is unmodified), made again only when the document changes.
+struct SceneFile {
+    std::filesystem::path path; // absolute; empty: untitled
+    Scene saved = starterScene();
+    std::uint64_t comparedRevision = ~std::uint64_t{0};
+    bool modified = false;
+    // The window's title, and the path and mark it was made for: remade only when they change.
+    std::string title;
+    std::filesystem::path titlePath;
+    bool titleModified = false;
+};
+
+// Which recording a file holds (the recording's generation and revision when it was saved,
+// Document::recordingGeneration/recordingRevision) and where.
+struct SavedRecording {
+    std::uint64_t generation = ~std::uint64_t{0};
+    std::uint64_t revision = ~std::uint64_t{0};
+    std::filesystem::path path;
 };
 
 // A model file read on a worker thread (file_actions.h, openModel): a large file must not
@@ -275,9 +300,8 @@ struct EditorContext {
     Confirmation pending;            // asked in a modal until answered
     FileBrowser fileBrowser;         // File > Open and Save session as
     bool quitConfirmed = false;      // the user chose to quit (nothing to lose, or said so)
-    // The document's revision and the recording's length when it was last saved, and where.
-    std::pair<std::uint64_t, std::size_t> savedRecording{~std::uint64_t{0}, 0};
-    std::filesystem::path savedRecordingPath;
+    SavedRecording savedRecording; // the recording a file holds, and which file
+    SceneFile sceneFile;           // the document's own file, if it has one
     std::string materialName;        // the Rename popup's field
     std::string presetRenameFrom, presetRenameTo; // the Rename preset popup's preset and field
     // The Presets panel's Measured group: which fits it shows, and the one waiting for the
@@ -308,10 +332,17 @@ struct EditorContext {
     void requestQuit();
     // Called when the recording was written to `path`: what it holds now is saved.
     void recordingSaved(const std::filesystem::path& path) {
-        savedRecording = {document.revision(), document.recording().events.size()};
-        savedRecordingPath = std::filesystem::absolute(path).lexically_normal();
+        savedRecording = {document.recordingGeneration(), document.recordingRevision(),
+                          std::filesystem::absolute(path).lexically_normal()};
     }
-    // Whether saving the recording to `path` would replace a file it was not last saved to.
+    // Whether a file holds the recording as it is now.
+    bool recordingIsSaved() const {
+        return savedRecording.generation == document.recordingGeneration() &&
+               savedRecording.revision == document.recordingRevision();
+    }
+    // Whether saving the recording to `path` would replace a file that does not hold this
+    // recording: another file, one holding an earlier recording, or the session opened for
+    // playback (never a save target without a question naming it).
     bool saveWouldReplaceAFile(const std::filesystem::path& path) const;
 };
 

@@ -3,6 +3,7 @@
 #include "compare.h"
 #include "file_actions.h"
 #include "panels.h"
+#include "scene_file.h"
 #include "workspace.h"
 
 #include "phong/core/glsl_export.h"
@@ -70,6 +71,39 @@ void EditorUi::shortcuts() {
 
 namespace {
 
+// Where Save as starts: the scene's file, else scene.json in the model's folder.
+std::filesystem::path sceneFileOrDefault(const EditorContext& c) {
+    if (!c.sceneFile.path.empty()) return c.sceneFile.path;
+    const ModelSource& model = c.document.scene().model;
+    return model.isFile() ? std::filesystem::path(model.filePath).parent_path() / "scene.json" : std::filesystem::path("scene.json");
+}
+
+// File > Open recent: the files chosen in the browser or saved to last, newest first.
+void drawOpenRecentMenu(EditorContext& c) {
+    const bool open = ImGui::BeginMenu("Open recent");
+    c.note("menu.file.recent");
+    if (!open) return;
+    // Read when the menu opens, not per frame of the menu bar.
+    if (ImGui::IsWindowAppearing()) {
+        try {
+            c.fileBrowser.recent = loadRecentFiles(c.paths.recentFiles());
+        } catch (const InputError& e) {
+            c.post(Message::Level::Warning, e.what());
+        }
+    }
+    if (c.fileBrowser.recent.files.empty()) ImGui::TextDisabled("No recent files");
+    std::optional<std::filesystem::path> chosen;
+    for (const std::filesystem::path& file : c.fileBrowser.recent.files) {
+        ImGui::PushID(file.c_str());
+        if (ImGui::MenuItem(file.filename().c_str())) chosen = file;
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", file.c_str());
+        if (c.widgetRects) c.note("menu.file.recent." + file.filename().string());
+        ImGui::PopID();
+    }
+    ImGui::EndMenu();
+    if (chosen) openFile(c, *chosen); // after the loop over the list it may change
+}
+
 // An undo, a session step or a new model can take away what was selected.
 void keepSelectionValid(EditorContext& c) {
     const Scene& scene = c.document.scene();
@@ -86,10 +120,26 @@ void EditorUi::menuBar() {
     EditorContext& c = context_;
     if (ImGui::BeginMainMenuBar()) {
         if (ImGui::BeginMenu("File")) {
+            const bool newChosen = ImGui::MenuItem("New scene", "Ctrl+N");
+            c.note("menu.file.new");
+            if (newChosen) newScene(c);
             if (ImGui::MenuItem("Open...", "Ctrl+O")) openFileBrowser(c, BrowseFor::Open, c.openPath);
-            if (ImGui::MenuItem("Save session", "Ctrl+S", false, !c.document.recording().events.empty()))
+            drawOpenRecentMenu(c);
+            ImGui::Separator();
+            const bool saveChosen = ImGui::MenuItem("Save", "Ctrl+S");
+            c.note("menu.file.save");
+            if (ImGui::IsItemHovered())
+                ImGui::SetTooltip("The scene as it is now, in one file: the model, its materials and maps, the lights, the camera, the view");
+            if (saveChosen) saveScene(c);
+            if (ImGui::MenuItem("Save as...", "Ctrl+Shift+S")) openFileBrowser(c, BrowseFor::SaveScene, sceneFileOrDefault(c));
+            c.note("menu.file.save_as");
+            ImGui::Separator();
+            if (ImGui::MenuItem("Save recording", nullptr, false, !c.document.recording().events.empty()))
                 saveRecording(c, c.sessionPath);
-            if (ImGui::MenuItem("Save session as...", "Ctrl+Shift+S")) openFileBrowser(c, BrowseFor::SaveSession, c.sessionPath);
+            c.note("menu.file.save_recording");
+            const bool saveRecordingAs = ImGui::MenuItem("Save recording as...");
+            c.note("menu.file.save_recording_as");
+            if (saveRecordingAs) openFileBrowser(c, BrowseFor::SaveSession, c.sessionPath);
             const bool exportChosen = ImGui::MenuItem("Export...");
             c.note("menu.file.export");
             if (ImGui::IsItemHovered())
@@ -100,14 +150,6 @@ void EditorUi::menuBar() {
                     if (ImGui::MenuItem(std::string(toString(p)).c_str()))
                         openPrimitive(c, p);
                 ImGui::EndMenu();
-            }
-            const bool newScene = ImGui::MenuItem("New scene");
-            c.note("menu.file.new");
-            if (newScene) {
-                c.document.endEdit();
-                // One undo step back to everything the editor starts with.
-                c.execute(std::make_unique<CompositeCommand>("New scene", sceneDifference(c.document.scene(), starterScene())));
-                c.selectedPart.clear();
             }
             ImGui::Separator();
             if (ImGui::MenuItem("Quit", "Ctrl+Q")) c.requestQuit();
@@ -191,11 +233,12 @@ void EditorUi::menuBar() {
     if (!typing && io.KeyCtrl && ImGui::IsKeyPressed('O', false)) openFileBrowser(c, BrowseFor::Open, c.openPath);
     if (!typing && io.KeyCtrl && ImGui::IsKeyPressed('S', false)) {
         if (io.KeyShift) {
-            openFileBrowser(c, BrowseFor::SaveSession, c.sessionPath);
+            openFileBrowser(c, BrowseFor::SaveScene, sceneFileOrDefault(c));
         } else {
-            saveRecording(c, c.sessionPath);
+            saveScene(c);
         }
     }
+    if (!typing && io.KeyCtrl && ImGui::IsKeyPressed('N', false)) newScene(c);
     drawFileBrowser(c);
 }
 

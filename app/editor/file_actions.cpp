@@ -1,6 +1,7 @@
 #include "file_actions.h"
 
 #include "edit_widgets.h"
+#include "scene_file.h"
 
 #include "phong/core/atomic_file.h"
 #include "phong/core/framing.h"
@@ -37,16 +38,17 @@ void guarded(EditorContext& c, Action action) {
 
 namespace {
 
-// The model from its own materials and transform (ModelMaterials::Fresh), framed in the
-// viewport from the side that shows it, the lights moving with the view (frameScene): one undo
-// step. Returns how many of the scene's materials the model's replaced, or nothing on failure.
-// Lights the model brings (a glTF file's) replace the scene's and stay where the file put them.
+// The model from its own materials and transform, in place of what the previous model brought
+// (ModelMaterials::Replace), framed in the viewport from the side that shows it, the lights moving
+// with the view (frameScene): one undo step. Returns how many of the scene's materials the model's
+// replaced, or nothing on failure. Lights the model brings (a glTF file's) replace the scene's and
+// stay where the file put them.
 std::optional<std::size_t> loadFramed(EditorContext& c, const ModelSource& model, const MeshData& mesh, MaterialMap materials,
                                       std::vector<Light> lights = {}) {
     Scene next = c.document.scene();
     const std::size_t before = next.materials.size();
     const bool ownLights = !lights.empty();
-    LoadModelCommand load(model, std::move(materials), ModelMaterials::Fresh, std::move(lights));
+    LoadModelCommand load(model, std::move(materials), ModelMaterials::Replace, std::move(lights));
     load.apply(next);
     std::vector<std::unique_ptr<Command>> edits;
     edits.push_back(load.clone());
@@ -150,9 +152,10 @@ void cancelModelLoad(EditorContext& c) {
 
 void openPrimitive(EditorContext& c, Primitive primitive) {
     guarded(c, [&] {
-        // A primitive brings no materials: the scene's stay (its default draws the primitive).
+        // A primitive brings no materials: it is drawn with the default, the user's own or else
+        // the starter's; what the previous model brought goes, as for any model.
         const ModelSource model{primitive, {}};
-        loadFramed(c, model, *c.meshes.get(model), c.document.scene().materials);
+        loadFramed(c, model, *c.meshes.get(model), {});
     });
 }
 
@@ -204,6 +207,7 @@ void openSession(EditorContext& c, const std::filesystem::path& path, bool confi
         c.playbackPath = path.string();
         c.playback.playing = false;
         c.playback.player->rewind(c.document);
+        forgetSceneFile(c); // the scene is the session's now, not the scene file's
         c.workspace.reveal(PanelId::Session); // its playback controls
         c.post(Message::Level::Info, "Opened session " + path.string() + " (" + std::to_string(session->events.size()) +
                                          " events): press Play or Step");
@@ -241,13 +245,19 @@ void openFile(EditorContext& c, const std::filesystem::path& path) {
         guarded(c, [&] {
             const Json root = readJsonFile(path);
             const Json* format = root.is_object() ? member(root, "format") : nullptr;
-            if (format && *format == "phong-session") return openSession(c, path);
+            if (format && *format == "phong-session") {
+                // A session without events is a scene file (scene_file.h); one with events a recording.
+                const Json* events = member(root, "events");
+                if (!events || (events->is_array() && events->empty())) return openSceneFile(c, path);
+                return openSession(c, path);
+            }
             if (format && *format == "phong-material") return openPresetFile(c, path);
             throw InputError(located(path.string(), "not a phong-material preset nor a phong-session (its \"format\")"));
         });
         return;
     }
-    c.post(Message::Level::Error, path.string() + ": cannot open files of this kind (.obj, .gltf, .glb, .mtl, .json or an image)");
+    c.post(Message::Level::Error,
+           path.string() + ": cannot open files of this kind (a scene or session .json, .obj, .gltf, .glb, .mtl, a preset .json or an image)");
 }
 
 void exportScene(EditorContext& c, const std::filesystem::path& path) {
@@ -283,6 +293,17 @@ void exportMtl(EditorContext& c, const std::filesystem::path& path) {
         c.post(Message::Level::Info, "Exported " + counted(c.document.scene().materials.size(), "material") + " to " +
                                          path.string());
     });
+}
+
+void startRecording(EditorContext& c) {
+    c.document.startRecording();
+    std::string note;
+    if (!c.sessionPath.empty() && c.saveWouldReplaceAFile(c.sessionPath)) {
+        const std::filesystem::path old = c.sessionPath;
+        c.sessionPath = firstFreeNumbered(old.parent_path(), old.stem().string(), ".json").string();
+        note = " (it saves to " + c.sessionPath + ": " + old.string() + " holds another session)";
+    }
+    c.post(Message::Level::Info, "Recording: every edit from now on goes into the session" + note);
 }
 
 void saveRecording(EditorContext& c, const std::filesystem::path& path, bool confirmed) {

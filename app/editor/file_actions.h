@@ -37,6 +37,10 @@ void savePresetFile(EditorContext& c, const std::filesystem::path& path);
 // file's extension; a message says what was written and what the format left out.
 void exportScene(EditorContext& c, const std::filesystem::path& path);
 void exportMtl(EditorContext& c, const std::filesystem::path& path);
+// Record: a new recording. When the session path names a file that holds something else (an
+// earlier recording, the session played back), it moves to the first free numbered name beside
+// it (s.json -> s-0001.json), so saving the new recording never replaces a file unasked.
+void startRecording(EditorContext& c);
 // Asks first when `path` holds a file the recording was not last saved to (`confirmed`: the
 // user's yes); the message names the whole path written.
 void saveRecording(EditorContext& c, const std::filesystem::path& path, bool confirmed = false);

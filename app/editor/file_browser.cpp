@@ -23,7 +23,11 @@ constexpr FileType kOpenTypes[] = {
     {"OBJ models (.obj)", kObj},
     {"glTF 2.0 models (.gltf, .glb)", kGltf},
     {"MTL material libraries (.mtl)", kMtl},
-    {"Presets and sessions (.json)", kJson},
+    {"Scenes, presets and sessions (.json)", kJson},
+    {"All files", {}},
+};
+constexpr FileType kSceneTypes[] = {
+    {"Scenes (.json)", kJson},
     {"All files", {}},
 };
 constexpr FileType kSessionTypes[] = {
@@ -47,9 +51,12 @@ constexpr FileType kTextureTypes[] = {
     {"All files", {}},
 };
 
-constexpr std::array<BrowsePurpose, 6> kPurposes{{
-    {BrowseFor::Open, "Open file", "A model (.obj, .gltf, .glb), an .mtl, a material preset or a session (.json)", "Open", kOpenTypes,
-     true},
+constexpr std::array<BrowsePurpose, 7> kPurposes{{
+    {BrowseFor::Open, "Open file", "A scene, a model (.obj, .gltf, .glb), an .mtl, a material preset or a session (.json)", "Open",
+     kOpenTypes, true},
+    {BrowseFor::SaveScene, "Save scene as",
+     "The scene as it is now: the model, its materials and maps, the lights, the camera and the view (a phong-session without events)",
+     "Save", kSceneTypes, false},
     {BrowseFor::SaveSession, "Save session as", "The recording, as a phong-session file", "Save", kSessionTypes, false},
     {BrowseFor::ExportScene, "Export scene", "The model with its parts and materials, its maps, the lights and the camera, for other programs",
      "Export", kExportTypes, false},

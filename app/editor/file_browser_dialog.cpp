@@ -4,6 +4,7 @@
 // folder or takes a file; a double click does the same for a listed entry; Escape cancels.
 #include "file_actions.h"
 #include "panels.h"
+#include "scene_file.h"
 
 #include "phong/core/input_file.h"
 
@@ -27,6 +28,7 @@ void accept(EditorContext& c, const std::filesystem::path& chosen) {
         c.openPath = chosen.string();
         openFile(c, chosen);
         break;
+    case BrowseFor::SaveScene: saveSceneAs(c, chosen); break;
     case BrowseFor::SaveSession:
         c.sessionPath = chosen.string();
         saveRecording(c, chosen);

@@ -9,10 +9,7 @@ namespace {
 void drawRecording(EditorContext& c) {
     Document& doc = c.document;
     if (!doc.isRecording()) {
-        if (ImGui::Button("Record")) {
-            doc.startRecording();
-            c.post(Message::Level::Info, "Recording: every edit from now on goes into the session");
-        }
+        if (ImGui::Button("Record")) startRecording(c);
     } else {
         ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.7f, 0.15f, 0.15f, 1.0f));
         if (ImGui::Button("Stop")) doc.stopRecording();

@@ -14,6 +14,7 @@
 #include "workspace_file.h"
 #include "model_upload.h"
 #include "render_error.h"
+#include "scene_file.h"
 
 #include "phong/core/atomic_file.h"
 #include "phong/core/diagnostics.h"
@@ -178,6 +179,7 @@ public:
     }
 
 private:
+    std::string shownTitle_; // what the window's title bar says
     ShaderSource shaderSource() const {
         if (options_.shaderDir) return ShaderSource(*options_.shaderDir);
         return ShaderSource();
@@ -206,6 +208,11 @@ private:
         ImGui::NewFrame();
         const FrameRequests requests = ui_.frame();
         ImGui::Render();
+        // The scene file's name and its modified mark; set only when it changes.
+        if (const std::string& title = windowTitle(ui_.context()); title != shownTitle_) {
+            glfwSetWindowTitle(window_, title.c_str());
+            shownTitle_ = title;
+        }
         // A frame unlike the last may have more to show: draw until two in a row are the same.
         unsettled_ = settling_.unsettled(*ImGui::GetDrawData());
 

@@ -1,6 +1,7 @@
 #include "phong/core/command.h"
 
 #include "phong/core/field_schema.h"
+#include "phong/core/framing.h"
 #include "phong/core/preset.h"
 #include "phong/core/property_path.h"
 #include "phong/core/scene_json.h"
@@ -167,13 +168,22 @@ void LoadModelCommand::apply(Scene& scene) {
     scene.assign.clear();
     scene.model = model_;
     added_.clear();
-    if (policy_ == ModelMaterials::Fresh) {
+    if (policy_ != ModelMaterials::Join) {
+        const bool replace = policy_ == ModelMaterials::Replace;
         previousTransform_ = scene.transform;
         scene.transform = Transform{};
         MaterialMap next = materials_;
+        if (replace) {
+            for (auto& [id, m] : next) m.fromModel = true;
+            // The user's own materials stay beside the model's (an id the model has is the model's).
+            for (const auto& [id, m] : scene.materials)
+                if (!m.fromModel && id != kDefaultMaterialId && next.size() + 1 < static_cast<std::size_t>(kMaxMaterials))
+                    next.emplace(id, m);
+        }
         if (!next.count(kDefaultMaterialId)) {
             const Material* own = scene.findMaterial(kDefaultMaterialId);
-            next.emplace(std::string(kDefaultMaterialId), own ? *own : Material{});
+            const bool keep = own && !(replace && own->fromModel);
+            next.emplace(std::string(kDefaultMaterialId), keep ? *own : Material{}); // Material{}: the starter's
         }
         // modelMaterials() keeps at most kMaxMaterials - 1, so "default" always fits; a map made
         // elsewhere keeps its first ids.
@@ -183,7 +193,20 @@ void LoadModelCommand::apply(Scene& scene) {
             next.erase(last);
         }
         previousMaterials_ = std::exchange(scene.materials, std::move(next));
-        if (!lights_.empty()) previousLights_ = std::exchange(scene.lights, lights_);
+        previousLights_ = scene.lights;
+        if (!lights_.empty()) {
+            scene.lights = lights_;
+            if (replace)
+                for (Light& light : scene.lights) light.fromModel = true;
+        } else if (replace) {
+            const auto brought = std::erase_if(scene.lights, [](const Light& l) { return l.fromModel; });
+            if (brought > 0 && scene.lights.empty()) {
+                // The starter's lights where the starter's view has them, seen from this view.
+                const Scene starter = starterScene();
+                scene.lights = starter.lights;
+                moveLightsWithView(scene.lights, starter.camera, scene.camera);
+            }
+        }
         return;
     }
     // Join: the ids the scene lacks, as many as fit (their parts fall back to "default").
@@ -194,10 +217,10 @@ void LoadModelCommand::apply(Scene& scene) {
 }
 
 void LoadModelCommand::undo(Scene& scene) {
-    if (policy_ == ModelMaterials::Fresh) {
+    if (policy_ != ModelMaterials::Join) {
         scene.materials = previousMaterials_;
         scene.transform = previousTransform_;
-        if (!lights_.empty()) scene.lights = previousLights_;
+        scene.lights = previousLights_;
     }
     for (const std::string& id : added_) scene.materials.erase(id);
     scene.model = previous_;
@@ -208,7 +231,8 @@ Json LoadModelCommand::toJson(const std::filesystem::path& baseDir) const {
     // The materials are the OBJ's to give again when the event is read: a session says what
     // the model is, and its MTL file says what it brings.
     Json j{{"op", "load_model"}, {"model", phong::toJson(model_, baseDir)}};
-    if (policy_ == ModelMaterials::Fresh) j["fresh"] = true;
+    if (policy_ != ModelMaterials::Join) j["fresh"] = true;
+    if (policy_ == ModelMaterials::Replace) j["replaces_model"] = true;
     return j;
 }
 
@@ -284,7 +308,17 @@ Json CompositeCommand::toJson(const std::filesystem::path& baseDir) const {
 }
 
 std::vector<std::unique_ptr<Command>> sceneDifference(const Scene& from, const Scene& to) {
-    const Json before = phong::toJson(from, {}), after = phong::toJson(to, {});
+    const Json before = phong::toJson(from, {});
+    Json after = phong::toJson(to, {});
+    // Setting "materials" reads each material over its current values (setMaterials), and a file
+    // leaves out what a material does not have (a map, a measured BRDF, from_model): each such key
+    // the same material has in `from` is said to be null here, so the edit takes it away.
+    for (auto& [id, material] : after["materials"].items()) {
+        const auto was = before["materials"].find(id);
+        if (was == before["materials"].end()) continue;
+        for (const auto& [key, value] : was->items())
+            if (!material.contains(key)) material[key] = key == "from_model" ? Json(false) : Json(nullptr);
+    }
     std::vector<std::unique_ptr<Command>> edits;
     for (const auto& [key, value] : after.items())
         if (!before.contains(key) || before[key] != value) edits.push_back(std::make_unique<SetPropertyCommand>(key, value));
@@ -374,15 +408,18 @@ std::unique_ptr<Command> commandFromJson(const Json& event, const Place& place) 
         }
     }
     if (name == "load_model") {
-        warnUnknownKeys(event, {"op", "t", "model", "fresh"}, place);
+        warnUnknownKeys(event, {"op", "t", "model", "fresh", "replaces_model"}, place);
         ModelSource model = modelFromJson(required("model"), place / "model");
         const Json* fresh = member(event, "fresh");
-        const ModelMaterials policy =
-            fresh && readBool(*fresh, place / "fresh") ? ModelMaterials::Fresh : ModelMaterials::Join;
+        const Json* replaces = member(event, "replaces_model");
+        const bool isFresh = fresh && readBool(*fresh, place / "fresh");
+        const bool isReplace = replaces && readBool(*replaces, place / "replaces_model");
+        if (isReplace && !isFresh) (place / "replaces_model").fail("needs \"fresh\": true");
+        const ModelMaterials policy = isReplace ? ModelMaterials::Replace : isFresh ? ModelMaterials::Fresh : ModelMaterials::Join;
         if (!model.useMtl) return std::make_unique<LoadModelCommand>(std::move(model), MaterialMap{}, policy);
         try {
             MaterialMap materials = modelMaterials(model, place.context().diagnostics);
-            std::vector<Light> lights = policy == ModelMaterials::Fresh ? modelLights(model) : std::vector<Light>{};
+            std::vector<Light> lights = policy != ModelMaterials::Join ? modelLights(model) : std::vector<Light>{};
             return std::make_unique<LoadModelCommand>(std::move(model), std::move(materials), policy, std::move(lights));
         } catch (const InputError& e) {
             (place / "model").fail(e.what());

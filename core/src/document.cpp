@@ -47,6 +47,7 @@ void Document::executeViewChange(std::unique_ptr<Command> command, EditMode mode
         if (merged->mergeWith(*recorded)) {
             last.command = std::move(merged);
             last.t = clock_() - recordingStart_;
+            ++recordingRevision_;
             return;
         }
     }
@@ -100,6 +101,8 @@ void Document::reset(Scene scene) {
 void Document::startRecording() {
     recording_ = Session{scene_, {}};
     recording_on_ = true;
+    ++recordingGeneration_;
+    ++recordingRevision_;
     recordingStart_ = clock_();
     recordingBase_ = history_.cursor();
     endEdit(); // an edit before the recording began is not continued by one inside it
@@ -117,6 +120,7 @@ void Document::addSnapshot(const std::string& name) {
 
 void Document::record(SessionEvent event, bool replaceLast) {
     event.t = clock_() - recordingStart_;
+    ++recordingRevision_;
     // History only merges into the top step, which is the last recorded edit: undo, redo and
     // startRecording() all seal it first.
     if (replaceLast && !recording_.events.empty() && recording_.events.back().kind == SessionEvent::Kind::Edit) {

@@ -93,7 +93,11 @@ LightRig lightRigFromOption(const std::string& option, Diagnostics* diagnostics)
     return loadLightRig(path, diagnostics);
 }
 
-LightRig lightRigOf(const Scene& scene, std::string name) { return {std::move(name), scene.ambient, scene.lights}; }
+LightRig lightRigOf(const Scene& scene, std::string name) {
+    LightRig rig{std::move(name), scene.ambient, scene.lights};
+    for (Light& light : rig.lights) light.fromModel = false; // saved as a rig, they are the user's
+    return rig;
+}
 
 std::unique_ptr<Command> makeApplyLightRig(const LightRig& rig) {
     std::vector<std::unique_ptr<Command>> edits;

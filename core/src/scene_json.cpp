@@ -30,12 +30,18 @@ void readOptional(const Json& object, std::string_view key, const Place& place, 
 
 bool readsOneMaterial(const Place& place) { return place.context().version == 1; }
 
+namespace {
+// "from_model" is where a light or material came from, not one of its fields (no panel edits it):
+// written only when true, so files of what the user made read as before. A preset never has it.
+constexpr std::string_view kFromModelKey = "from_model";
+} // namespace
+
 Json toJson(const Material& m) { return fieldsToJson(m, materialFields()); }
 
 Material materialFromJson(const Json& value, const Place& place, const Material& defaults) {
     requireObject(value, place);
     // "measured_fit": what a preset fitted to a measured material was fitted to (measured_presets.h).
-    warnUnknownFields(value, materialFields(), {"format", "version", "measured_fit"}, place);
+    warnUnknownFields(value, materialFields(), {"format", "version", "measured_fit", kFromModelKey}, place);
     Material m = defaults;
     readFields(m, value, place, materialFields());
     return m;
@@ -127,6 +133,7 @@ void makeMapFilesRelative(Json& materials, const std::filesystem::path& baseDir,
 Json toJson(const Light& light) {
     Json j = fieldsToJson(light, lightFields());
     j["id"] = light.id;
+    if (light.fromModel) j[std::string(kFromModelKey)] = true;
     return j;
 }
 
@@ -138,12 +145,13 @@ std::string readLightId(const Json& value, const Place& place) {
 
 Light lightFromJson(const Json& value, const Place& place) {
     requireObject(value, place);
-    warnUnknownFields(value, lightFields(), {"id"}, place);
+    warnUnknownFields(value, lightFields(), {"id", kFromModelKey}, place);
     Light light;
     const Json* id = member(value, "id");
     if (!id) place.fail("a light needs an \"id\"");
     light.id = readLightId(*id, place / "id");
     readFields(light, value, place, lightFields());
+    if (const Json* v = member(value, kFromModelKey)) light.fromModel = readBool(*v, place / kFromModelKey);
     return light;
 }
 
@@ -253,7 +261,10 @@ PartAssignment assignmentFromJson(const Json& value, const Place& place) {
 
 Json toJson(const MaterialMap& materials) {
     Json j = Json::object();
-    for (const auto& [id, m] : materials) j[id] = toJson(m);
+    for (const auto& [id, m] : materials) {
+        j[id] = toJson(m);
+        if (m.fromModel) j[id][std::string(kFromModelKey)] = true;
+    }
     return j;
 }
 
@@ -264,7 +275,8 @@ MaterialMap materialsFromJson(const Json& value, const Place& place, const Mater
         const Place at = place / printable(id, 64);
         if (!isValidMaterialId(id)) at.fail(quote(id) + " is not a valid material id (1 to 128 bytes, no control characters)");
         const auto it = defaults.find(id);
-        materials[id] = materialFromJson(fields, at, it == defaults.end() ? Material{} : it->second);
+        Material& m = materials[id] = materialFromJson(fields, at, it == defaults.end() ? Material{} : it->second);
+        if (const Json* v = fields.is_object() ? member(fields, kFromModelKey) : nullptr) m.fromModel = readBool(*v, at / kFromModelKey);
     }
     if (materials.empty()) place.fail("a scene needs at least one material");
     if (materials.size() > static_cast<std::size_t>(kMaxMaterials))

@@ -1103,8 +1103,13 @@ TEST_F(EditorUiTest, TheSaveBrowserAddsTheExtensionAndSaysWhenItReplacesAFile) {
     h().dragAcross("materials.default.kd", 0.2f, 0.45f);
     h().context().sessionPath = (dir / "take").string();
     FileBrowser& b = h().context().fileBrowser;
-    h().key('S', /*ctrl=*/true, /*shift=*/true);
-    h().frame(2);
+    const auto saveRecordingAs = [&] {
+        h().clickAt(ImVec2(20.0f, 8.0f)); // File
+        h().frame();
+        h().click("menu.file.save_recording_as");
+        h().frame(2);
+    };
+    saveRecordingAs();
     EXPECT_EQ(b.folder, dir);
     EXPECT_EQ(b.text, "take");
     EXPECT_EQ(b.replaceNote, "");
@@ -1112,8 +1117,7 @@ TEST_F(EditorUiTest, TheSaveBrowserAddsTheExtensionAndSaysWhenItReplacesAFile) {
     h().frame(2);
     EXPECT_EQ(loadSession(dir / "take.json").events.size(), 1u); // .json added to a bare name
 
-    h().key('S', /*ctrl=*/true, /*shift=*/true);
-    h().frame(2);
+    saveRecordingAs();
     EXPECT_EQ(b.text, "take.json");
     EXPECT_NE(b.replaceNote.find("replaces it"), std::string::npos);
     h().key(UiHarness::kEscape);
@@ -1165,18 +1169,33 @@ TEST(FileBrowserState, ABrokenRecentFileStartsOverAndAnUnreadableFolderKeepsTheO
     EXPECT_EQ(read.folders, recent.folders);
 }
 
-TEST_F(EditorUiTest, CtrlSSavesTheRecordingAndCtrlShiftSAsksWhere) {
+// Ctrl+S saves the scene (File > Save): untitled, it asks where first; then it saves there.
+// Ctrl+Shift+S asks again. The recording is not what Ctrl+S writes (File > Save recording is).
+TEST_F(EditorUiTest, CtrlSSavesTheSceneAndCtrlShiftSAsksWhere) {
     h().context().document.startRecording();
     h().dragAcross("materials.default.kd", 0.2f, 0.45f);
-    h().context().sessionPath = (home / "ctrl-s.json").string();
     h().key('S', /*ctrl=*/true);
-    EXPECT_EQ(loadSession(home / "ctrl-s.json").events.size(), 1u);
+    h().frame(2);
+    EXPECT_EQ(h().context().fileBrowser.purpose.id, BrowseFor::SaveScene);
+    h().type((home / "ctrl-s.json").string());
+    h().key(UiHarness::kEnter);
+    h().frame(2);
+    ASSERT_TRUE(std::filesystem::exists(home / "ctrl-s.json"));
+    const Session saved = loadSession(home / "ctrl-s.json");
+    EXPECT_TRUE(saved.events.empty()) << "a scene file holds no events";
+    EXPECT_EQ(saved.scene, h().scene());
+
+    h().dragAcross("materials.default.ks", 0.2f, 0.45f);
+    h().key('S', /*ctrl=*/true); // titled now: saved in place, no question
+    h().frame(2);
+    EXPECT_EQ(loadSession(home / "ctrl-s.json").scene, h().scene());
     h().key('S', /*ctrl=*/true, /*shift=*/true);
     h().frame(2);
     h().type((home / "as.json").string());
     h().key(UiHarness::kEnter);
     h().frame(2);
     EXPECT_TRUE(std::filesystem::exists(home / "as.json"));
+    EXPECT_EQ(h().context().sceneFile.path, home / "as.json");
 }
 
 TEST_F(EditorUiTest, TheUiScaleSizesTheTextThePaddingAndTheColumnsWithIt) {

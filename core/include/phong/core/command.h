@@ -116,8 +116,15 @@ enum class ModelMaterials {
     // The model starts from its own: the scene's materials become the model's (its "default"
     // too, where its MTL has one: the file's id wins over the editor's), plus the scene's
     // "default" when the model brings none; the transform is reset. Opening a model in the
-    // editor, --render --model, and a load_model event with "fresh": true.
+    // --render --model, and a load_model event with "fresh": true and no "replaces_model".
     Fresh,
+    // Fresh, and what the previous model brought goes with it while what the user made stays:
+    // the user's materials (not Material::fromModel) stay beside the model's; a "default" the
+    // model file gave becomes the starter's, one the user made stays; lights it brought
+    // (Light::fromModel) go, and when none of the user's are left the starter's two come back.
+    // What the model brings is marked as brought. Opening a model in the editor; a load_model
+    // event with "fresh": true and "replaces_model": true.
+    Replace,
 };
 
 // Sets the model; with its materials (modelMaterials()) as `policy` says. The old model's part

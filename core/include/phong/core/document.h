@@ -50,6 +50,12 @@ public:
     const Session& recording() const { return recording_; }
     void stopRecording() { recording_on_ = false; }
     bool isRecording() const { return recording_on_; }
+    // Which recording this is: each startRecording() begins a new one, so a file that held the
+    // last recording does not hold this one.
+    std::uint64_t recordingGeneration() const { return recordingGeneration_; }
+    // Changes whenever the recording does (an event added or merged, a new recording), and only
+    // then: what a file holds is still the recording when this is what it was at the save.
+    std::uint64_t recordingRevision() const { return recordingRevision_; }
     void addSnapshot(const std::string& name); // throws InputError for an unsafe name
 
     static double steadySeconds();
@@ -67,6 +73,8 @@ private:
     std::uint64_t revision_ = 0;
     Session recording_;
     bool recording_on_ = false;
+    std::uint64_t recordingGeneration_ = 0;
+    std::uint64_t recordingRevision_ = 0;
     double recordingStart_ = 0.0;
     std::size_t recordingBase_ = 0; // history steps below this index were made before the recording
 };

@@ -75,6 +75,10 @@ struct Light {
     bool shadows = false;
     LightAttenuation attenuation = LightAttenuation::Scene;
     Attenuation own; // its Fatt, c0, c1, c2, used when `attenuation` is not Scene (own.mode follows it)
+    // Brought by the model file on screen (a glTF file's punctual lights), not added by the user:
+    // opening another model takes it away (LoadModelCommand). "from_model" in files; a rig saved
+    // from the scene's lights is the user's and drops it.
+    bool fromModel = false;
 
     bool operator==(const Light&) const = default;
 };

@@ -43,6 +43,10 @@ struct Material {
     // of the shipped materials by name or a MERL .binary file; empty (the default) for Phong's
     // lobes. ka Oa la stays the ambient term; Fatt and the lights' ld apply as for the lobes.
     std::string measured;
+    // Brought by the model file on screen (its MTL or glTF materials), not made or chosen by the
+    // user: opening another model replaces it (LoadModelCommand). Written as "from_model" in a
+    // scene's materials, never in a preset; not a field a panel edits.
+    bool fromModel = false;
 
     bool operator==(const Material&) const = default;
 };

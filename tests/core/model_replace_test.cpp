@@ -1,0 +1,168 @@
+// Opening a model replaces what the previous model brought and keeps what the user made
+// (ModelMaterials::Replace, issue 35): the McGuire teapot's textured "default" must not follow
+// every later model, a glTF file's lamps must not light every later one, and File > New's one
+// step back to the starter scene must take a map away too (sceneDifference).
+#include "phong/core/command.h"
+#include "phong/core/light_rig.h"
+#include "phong/core/mesh.h"
+#include "phong/core/preset.h"
+#include "phong/core/scene_json.h"
+#include "phong/core/session.h"
+#include "support/test_paths.h"
+
+#include <gtest/gtest.h>
+
+using namespace phong;
+using phong::test::TempDir;
+using phong::test::writeText;
+
+namespace {
+
+// A textured teapot in miniature: its MTL names the material "default" and gives it a map, as
+// McGuire's teapot does; and a plain model with no MTL at all.
+struct TwoModels {
+    TempDir dir;
+    ModelSource textured, plain;
+    TwoModels() {
+        writeText(dir / "default.mtl", "newmtl default\nKa 1 1 1\nKd 1 1 1\nKs 0.2 0.2 0.2\nmap_Kd default.png\n");
+        writeText(dir / "teapot.obj", "mtllib default.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\n"
+                                      "usemtl default\nf 1/1 2/2 3/3\n");
+        writeText(dir / "plain.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+        textured = {Primitive::Sphere, (dir / "teapot.obj").string()};
+        plain = {Primitive::Sphere, (dir / "plain.obj").string()};
+    }
+};
+
+void open(Scene& scene, const ModelSource& model, std::vector<Light> lights = {},
+          ModelMaterials policy = ModelMaterials::Replace) {
+    LoadModelCommand(model, modelMaterials(model), policy, std::move(lights)).apply(scene);
+}
+
+Light lamp(std::string id) {
+    Light light(std::move(id), {0.0f, 5.0f, 0.0f});
+    light.kind = LightKind::Spot;
+    return light;
+}
+
+} // namespace
+
+TEST(ModelReplace, TheDefaultAModelBroughtGoesWithItAndTheUsersOwnStays) {
+    TwoModels m;
+    Scene scene = starterScene();
+    open(scene, m.textured);
+    ASSERT_TRUE(scene.material().maps[MapSlot::Diffuse]);
+    EXPECT_TRUE(scene.material().fromModel);
+    open(scene, m.plain);
+    EXPECT_FALSE(scene.material().maps[MapSlot::Diffuse]) << "the teapot's map_Kd followed the next model";
+    EXPECT_EQ(scene.material(), Material{});
+
+    // The user's own default (edited on the sphere) is set up on purpose: it stays.
+    Scene mine = starterScene();
+    mine.material().kd = 0.33f;
+    open(mine, m.plain);
+    EXPECT_EQ(mine.material().kd, 0.33f);
+    EXPECT_FALSE(mine.material().fromModel);
+}
+
+TEST(ModelReplace, TheUsersMaterialsStayBesideTheModelsAndThePreviousModelsGo) {
+    TwoModels m;
+    Scene scene = starterScene();
+    scene.materials.emplace("my red", Material{});
+    writeText(m.dir / "other.mtl", "newmtl brass\nKd 0.8 0.6 0.2\n");
+    writeText(m.dir / "other.obj", "mtllib other.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl brass\nf 1 2 3\n");
+    open(scene, {Primitive::Sphere, (m.dir / "other.obj").string()});
+    EXPECT_TRUE(scene.findMaterial("my red"));
+    ASSERT_TRUE(scene.findMaterial("brass"));
+    EXPECT_TRUE(scene.material("brass").fromModel);
+    open(scene, m.textured);
+    EXPECT_TRUE(scene.findMaterial("my red"));
+    EXPECT_FALSE(scene.findMaterial("brass")) << "the previous model's material stayed";
+}
+
+TEST(ModelReplace, LightsAModelBroughtGoWithItAndTheStartersComeBackWhenNoneOfTheUsersAreLeft) {
+    TwoModels m;
+    Scene scene = starterScene();
+    open(scene, m.textured, {lamp("Lamp")});
+    ASSERT_EQ(scene.lights.size(), 1u);
+    EXPECT_TRUE(scene.lights[0].fromModel);
+    open(scene, m.plain);
+    ASSERT_EQ(scene.lights.size(), starterScene().lights.size()) << "the glTF's lamp lit the next model";
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        EXPECT_EQ(scene.lights[i].id, starterScene().lights[i].id);
+        EXPECT_FALSE(scene.lights[i].fromModel);
+    }
+
+    // A light the user added beside the model's is theirs: it stays, alone.
+    open(scene, m.textured, {lamp("Lamp")});
+    scene.lights.push_back(Light("mine"));
+    open(scene, m.plain);
+    ASSERT_EQ(scene.lights.size(), 1u);
+    EXPECT_EQ(scene.lights[0].id, "mine");
+}
+
+TEST(ModelReplace, UndoGivesBackExactlyWhatTheSceneHad) {
+    TwoModels m;
+    Scene scene = starterScene();
+    open(scene, m.textured, {lamp("Lamp")});
+    const Scene before = scene;
+    LoadModelCommand load(m.plain, modelMaterials(m.plain), ModelMaterials::Replace);
+    load.apply(scene);
+    ASSERT_NE(scene, before);
+    load.undo(scene);
+    EXPECT_EQ(scene, before);
+}
+
+TEST(ModelReplace, OlderSessionsFreshLoadsKeepTheirMeaningAndNewOnesSayTheyReplace) {
+    TwoModels m;
+    // "fresh": true alone is what sessions said before: the scene's default stays, maps and all.
+    Scene old = starterScene();
+    open(old, m.textured, {}, ModelMaterials::Fresh);
+    open(old, m.plain, {}, ModelMaterials::Fresh);
+    EXPECT_TRUE(old.material().maps[MapSlot::Diffuse]);
+
+    const Json written = LoadModelCommand(m.plain, {}, ModelMaterials::Replace).toJson(m.dir.path());
+    EXPECT_EQ(written.value("replaces_model", false), true);
+    EXPECT_EQ(written.value("fresh", false), true);
+    const JsonContext context{"s.json", m.dir.path(), nullptr};
+    const Place place(context, "events[0]");
+    Scene replayed = starterScene();
+    open(replayed, m.textured);
+    commandFromJson(written, place)->apply(replayed);
+    EXPECT_FALSE(replayed.material().maps[MapSlot::Diffuse]);
+
+    Json fresh = written;
+    fresh.erase("replaces_model");
+    Scene legacy = starterScene();
+    open(legacy, m.textured);
+    commandFromJson(fresh, place)->apply(legacy);
+    EXPECT_TRUE(legacy.material().maps[MapSlot::Diffuse]);
+}
+
+TEST(ModelReplace, WhereAThingCameFromIsKeptInSceneFilesButNotInPresetsOrRigs) {
+    TwoModels m;
+    Scene scene = starterScene();
+    open(scene, m.textured, {lamp("Lamp")});
+    const Json json = toJson(scene, m.dir.path());
+    EXPECT_EQ(json["materials"]["default"].value("from_model", false), true);
+    const JsonContext context{"s.json", m.dir.path(), nullptr};
+    const Scene back = sceneFromJson(json, Place(context, "scene"));
+    EXPECT_TRUE(back.material().fromModel);
+    ASSERT_EQ(back.lights.size(), 1u);
+    EXPECT_TRUE(back.lights[0].fromModel);
+    EXPECT_EQ(back, scene);
+
+    EXPECT_FALSE(toJson(scene.material()).contains("from_model")) << "a preset is the user's";
+    const LightRig rig = lightRigOf(scene, "saved");
+    EXPECT_FALSE(rig.lights[0].fromModel) << "a rig saved from the scene is the user's";
+}
+
+TEST(SceneDifference, TakesAwayWhatTheTargetLacksAMapIncluded) {
+    TwoModels m;
+    Scene scene = starterScene();
+    open(scene, m.textured);
+    ASSERT_TRUE(scene.material().maps[MapSlot::Diffuse]);
+    CompositeCommand newScene("New scene", sceneDifference(scene, starterScene()));
+    newScene.apply(scene);
+    EXPECT_FALSE(scene.material().maps[MapSlot::Diffuse]) << "File > New kept the teapot's map_Kd";
+    EXPECT_EQ(scene, starterScene());
+}

@@ -1,0 +1,269 @@
+// The flows of daily use that once lost work (issue 35), driven end to end as a user takes them:
+// record, save, play back, record again, quit; a scene saved as a document, changed, closed and
+// opened again; File > New and opening one model after another.
+#include "file_actions.h"
+#include "render/gl_test.h"
+#include "scene_file.h"
+#include "ui_harness.h"
+
+#include "phong/core/json_place.h"
+#include "phong/core/property_path.h"
+#include "phong/core/scene_json.h"
+#include "phong/core/session.h"
+
+using namespace phong;
+using phong::test::TempDir;
+using phong::test::UiHarness;
+using phong::test::writeText;
+
+namespace {
+
+class DocumentUiTest : public phong::test::GlTest {
+protected:
+    void SetUp() override {
+        GlTest::SetUp();
+        if (IsSkipped()) return;
+        harness = std::make_unique<UiHarness>(home);
+    }
+    void TearDown() override { harness.reset(); }
+    UiHarness& h() { return *harness; }
+    EditorContext& c() { return h().context(); }
+
+    void quitAndAnswer(const std::string& answer) {
+        h().key('Q', /*ctrl=*/true);
+        h().frame(2);
+        ASSERT_EQ(c().pending.kind, Confirmation::Kind::QuitWithUnsavedWork);
+        h().click(answer);
+        h().frame();
+    }
+    bool warned(std::string_view text) const {
+        for (const Message& m : harness->context().messages)
+            if (m.level != Message::Level::Info && m.text.find(text) != std::string::npos) return true;
+        return false;
+    }
+
+    TempDir home;
+    std::unique_ptr<UiHarness> harness;
+};
+
+std::size_t snapshots(const Session& s) {
+    std::size_t n = 0;
+    for (const SessionEvent& e : s.events) n += e.kind == SessionEvent::Kind::Snapshot ? 1 : 0;
+    return n;
+}
+
+// A textured model as the McGuire teapot is: its MTL names the material "default" and maps it.
+std::filesystem::path writeTexturedTeapot(const TempDir& dir) {
+    writeText(dir / "default.mtl", "newmtl default\nKa 1 1 1\nKd 1 1 1\nKs 0.2 0.2 0.2\nmap_Kd default.ppm\n");
+    writeText(dir / "default.ppm", "P3\n2 2\n255\n255 0 0 0 255 0 0 0 255 255 255 255\n");
+    writeText(dir / "teapot.obj", "mtllib default.mtl\nv -1 -1 0\nv 1 -1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\n"
+                                  "vn 0 0 1\nusemtl default\nf 1/1/1 2/2/1 3/3/1\n");
+    return dir / "teapot.obj";
+}
+
+} // namespace
+
+// The report: record 5 events and 2 snapshots, save to s.json, open s.json for playback, Record,
+// L once, Ctrl+Q > Save and quit. s.json was left holding 1 event.
+TEST_F(DocumentUiTest, ARecordingSavedThenPlayedBackIsNeverOverwrittenByTheNextRecording) {
+    const std::filesystem::path s = home / "s.json";
+    h().show(PanelId::Session);
+    h().frame();
+    h().click("session.record");
+    for (int i = 0; i < 5; ++i) {
+        c().execute(std::make_unique<SetPropertyCommand>("materials.default.kd", 0.1 + 0.1 * i));
+        if (i == 1 || i == 3) {
+            h().replaceText("session.snapshot_name", "snap-" + std::to_string(i));
+            h().click("session.add_snapshot");
+        }
+    }
+    h().click("session.record"); // Stop
+    h().replaceText("session.path", s.string());
+    h().click("session.save");
+    h().frame(2);
+    ASSERT_EQ(loadSession(s).events.size(), 7u);
+
+    h().replaceText("session.playback_path", s.string());
+    h().click("session.open");
+    h().frame(2);
+    if (c().pending.kind == Confirmation::Kind::ReplaceSceneWithPlayback) h().click("confirm.yes");
+    ASSERT_NE(c().playback.player, nullptr);
+    h().click("session.record");
+    h().frame();
+    EXPECT_NE(c().sessionPath, s.string()) << "a new recording's save target is the file just played back";
+    // L applies the next built-in rig; the first may be the lights there are already (no step).
+    for (int i = 0; i < 3 && c().document.recording().events.empty(); ++i) {
+        h().key('L');
+        h().frame();
+    }
+    ASSERT_EQ(c().document.recording().events.size(), 1u);
+    quitAndAnswer("confirm.save");
+    EXPECT_TRUE(c().quitConfirmed);
+
+    const Session kept = loadSession(s);
+    EXPECT_EQ(kept.events.size(), 7u) << "the played-back session was overwritten";
+    EXPECT_EQ(snapshots(kept), 2u);
+    const Session next = loadSession(c().sessionPath);
+    EXPECT_EQ(next.events.size(), 1u);
+    // The file holds exactly the recording: nothing is unsaved now.
+    EXPECT_EQ(c().unsavedWork().recordingEvents, 0u);
+}
+
+TEST_F(DocumentUiTest, SavingANewRecordingOverTheSessionPlayedBackAsksNamingIt) {
+    const std::filesystem::path s = home / "s.json";
+    c().document.startRecording();
+    c().execute(std::make_unique<SetPropertyCommand>("materials.default.kd", 0.3));
+    saveRecording(c(), s);
+    ASSERT_EQ(loadSession(s).events.size(), 1u);
+    openSession(c(), s, /*confirmed=*/true);
+    ASSERT_NE(c().playback.player, nullptr);
+
+    // The same recording saved again to the file it was saved to, while that file is the one
+    // played back: still a question, since the file is open for playback.
+    saveRecording(c(), s);
+    EXPECT_EQ(c().pending.kind, Confirmation::Kind::OverwriteSession);
+    c().pending = Confirmation{};
+
+    c().document.startRecording(); // a new recording over the same name, typed by the user
+    c().execute(std::make_unique<SetPropertyCommand>("materials.default.ks", 0.7));
+    c().execute(std::make_unique<SetPropertyCommand>("materials.default.ks", 0.8));
+    h().show(PanelId::Session);
+    h().replaceText("session.path", s.string());
+    h().click("session.save");
+    h().frame(2);
+    ASSERT_EQ(c().pending.kind, Confirmation::Kind::OverwriteSession);
+    EXPECT_EQ(c().pending.file, s);
+    h().click("confirm.cancel");
+    EXPECT_EQ(loadSession(s).events.size(), 1u);
+}
+
+// After Save, a view change (not recorded: the recording is stopped) made the quit dialog call the
+// saved recording "not saved".
+TEST_F(DocumentUiTest, ASavedRecordingStaysSavedWhateverHappensOutsideIt) {
+    c().document.startRecording();
+    c().execute(std::make_unique<SetPropertyCommand>("materials.default.kd", 0.3));
+    c().document.stopRecording();
+    saveRecording(c(), home / "take.json");
+    ASSERT_EQ(c().unsavedWork().recordingEvents, 0u);
+    const ImVec2 at = h().openViewportPoint();
+    h().drag(at, ImVec2(at.x + 40.0f, at.y)); // orbit
+    c().execute(std::make_unique<SetPropertyCommand>("materials.default.ks", 0.1));
+    EXPECT_NE(c().document.revision(), 0u);
+    EXPECT_EQ(c().unsavedWork().recordingEvents, 0u);
+    c().requestQuit();
+    EXPECT_TRUE(c().quitConfirmed);
+
+    // A new recording is not what that file holds: saving it there asks.
+    c().quitConfirmed = false;
+    c().document.startRecording();
+    c().execute(std::make_unique<SetPropertyCommand>("materials.default.kd", 0.6));
+    saveRecording(c(), home / "take.json");
+    EXPECT_EQ(c().pending.kind, Confirmation::Kind::OverwriteSession);
+    EXPECT_EQ(loadSession(home / "take.json").events.size(), 1u);
+}
+
+// A document: Save as, the title and its mark, undo back to unmodified, a question before New
+// throws changes away, and File > Open (what a drop on the window and the command line call)
+// bringing exactly the saved scene back, with its own entry in Open recent.
+TEST_F(DocumentUiTest, ASceneIsSavedAsOneFileAndOpensAgainExactly) {
+    const std::filesystem::path model = writeTexturedTeapot(home);
+    openFile(c(), model);
+    c().execute(std::make_unique<SetPropertyCommand>("materials.default.n", 77.0));
+    c().execute(std::make_unique<SetPropertyCommand>("transform.scale", 1.5));
+    c().execute(std::make_unique<SetPropertyCommand>("shading", "blinn-phong"));
+    EXPECT_EQ(windowTitle(c()), "untitled* - Phong material editor");
+
+    const std::filesystem::path file = home / "work" / "my scene.json";
+    std::filesystem::create_directories(file.parent_path());
+    h().key('S', /*ctrl=*/true);
+    h().frame(2);
+    h().type(file.string());
+    h().key(UiHarness::kEnter);
+    h().frame(2);
+    ASSERT_TRUE(std::filesystem::exists(file));
+    EXPECT_EQ(windowTitle(c()), "my scene.json - Phong material editor");
+    const Scene saved = h().scene();
+    EXPECT_EQ(loadSession(file).scene, saved);
+    // Its model and map are named relative to the file, so the folder can move as a whole.
+    const Json json = readJsonFile(file);
+    EXPECT_EQ(json["scene"]["model"]["obj"], "../teapot.obj");
+
+    c().execute(std::make_unique<SetPropertyCommand>("materials.default.kd", 0.2));
+    EXPECT_EQ(windowTitle(c()), "my scene.json* - Phong material editor");
+    c().document.undo();
+    EXPECT_EQ(windowTitle(c()), "my scene.json - Phong material editor") << "undone to what the file holds";
+    c().execute(std::make_unique<SetPropertyCommand>("materials.default.kd", 0.2));
+
+    // New with changes the file lacks: asked; Cancel keeps everything.
+    h().key('N', /*ctrl=*/true);
+    h().frame(2);
+    ASSERT_EQ(c().pending.kind, Confirmation::Kind::CloseUnsavedScene);
+    h().click("confirm.cancel");
+    EXPECT_FLOAT_EQ(h().scene().material().kd, 0.2f);
+    EXPECT_EQ(c().sceneFile.path, file);
+    // Quitting asks too, naming the file.
+    c().requestQuit();
+    EXPECT_FALSE(c().quitConfirmed);
+    EXPECT_EQ(c().unsavedWork().sceneFile, file);
+    c().pending = Confirmation{};
+    // Discard: the starter scene, untitled.
+    h().key('N', /*ctrl=*/true);
+    h().frame(2);
+    h().click("confirm.yes");
+    EXPECT_EQ(h().scene(), starterScene());
+    EXPECT_EQ(windowTitle(c()), "untitled - Phong material editor");
+
+    openFile(c(), file);
+    EXPECT_EQ(h().scene(), saved);
+    EXPECT_EQ(c().sceneFile.path, file);
+    EXPECT_EQ(c().document.history().size(), 0u);
+    EXPECT_EQ(c().playback.player, nullptr) << "a scene file opened as a playback";
+    const RecentFiles recent = loadRecentFiles(c().paths.recentFiles());
+    ASSERT_FALSE(recent.files.empty());
+    EXPECT_EQ(recent.files.front(), file);
+    h().clickAt(ImVec2(20.0f, 8.0f)); // File
+    h().frame();
+    h().click("menu.file.recent");
+    h().frame();
+    h().rect("menu.file.recent.my scene.json"); // listed
+}
+
+TEST_F(DocumentUiTest, OpeningASceneFileWhoseModelIsGoneKeepsTheSceneAndSaysWhichFile) {
+    const std::filesystem::path model = writeTexturedTeapot(home);
+    openFile(c(), model);
+    saveSceneAs(c(), home / "s.json");
+    std::filesystem::remove(model);
+    newScene(c());
+    const Scene before = h().scene();
+    openFile(c(), home / "s.json");
+    EXPECT_EQ(h().scene(), before);
+    EXPECT_TRUE(c().sceneFile.path.empty());
+    bool named = false;
+    for (const Message& m : c().messages) named = named || (m.level == Message::Level::Error && m.text.find("teapot.obj") != std::string::npos);
+    EXPECT_TRUE(named);
+}
+
+// After the McGuire teapot, File > New showed a sphere whose default material kept the teapot's
+// map_Kd, and it followed every later model with a warning about missing texture coordinates.
+TEST_F(DocumentUiTest, FileNewIsNewAndTheNextModelGetsNothingOfThePrevious) {
+    const std::filesystem::path teapot = writeTexturedTeapot(home);
+    openFile(c(), teapot);
+    ASSERT_TRUE(h().scene().material().maps[MapSlot::Diffuse]);
+    h().clickAt(ImVec2(20.0f, 8.0f)); // File
+    h().frame();
+    h().click("menu.file.new");
+    h().frame(2);
+    EXPECT_EQ(h().scene(), starterScene());
+    EXPECT_FALSE(h().scene().material().maps[MapSlot::Diffuse]);
+    c().document.undo(); // New is one step
+    EXPECT_TRUE(h().scene().material().maps[MapSlot::Diffuse]);
+
+    writeText(home / "plain.obj", "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nf 1 2 3\n");
+    c().messages.clear();
+    openFile(c(), home / "plain.obj");
+    h().frame(3);
+    EXPECT_FALSE(h().scene().material().maps[MapSlot::Diffuse]) << "the teapot's map followed the next model";
+    EXPECT_FALSE(warned("texture coordinates"));
+    openPrimitive(c(), Primitive::Cube);
+    EXPECT_FALSE(h().scene().material().maps[MapSlot::Diffuse]);
+}
