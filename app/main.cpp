@@ -232,7 +232,8 @@ int run(int argc, char** argv) {
     using namespace phong;
     CommandLine c;
     CLI::App app{"phong-editor: a Phong material editor (window) and its headless renderer"};
-    app.add_option("file", c.file, "An OBJ model, a material preset (.json), a session (.json) or an .mtl to open");
+    app.add_option("file", c.file,
+                   "A file to open: a scene or a session (.json), a model (.obj, .gltf, .glb), a material preset (.json), an .mtl");
     app.add_flag("--headless", c.headless, "Run without a window, in an EGL context");
     app.add_option("--replay", c.replay, "Headless: replay this session, one PNG per snapshot");
     app.add_option("--out", c.out, "Headless: output folder (--replay) or PNG file (--render)");

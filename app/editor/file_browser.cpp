@@ -70,6 +70,13 @@ constexpr std::array<BrowsePurpose, 7> kPurposes{{
 
 } // namespace
 
+std::string recentFolderLabel(const std::filesystem::path& folder) {
+    if (folder.filename().empty()) return folder.string();
+    const std::filesystem::path parent = folder.parent_path();
+    const std::string above = parent.filename().empty() ? parent.string() : parent.filename().string() + "/";
+    return above + folder.filename().string() + "/";
+}
+
 const BrowsePurpose& browsePurpose(BrowseFor id) {
     for (const BrowsePurpose& p : kPurposes)
         if (p.id == id) return p;

@@ -24,6 +24,9 @@ struct BrowsePurpose {
 };
 const BrowsePurpose& browsePurpose(BrowseFor id);
 
+// How the browser lists a recent folder: its parent's name and its own ("Avocado/glTF/"), "/" for the root.
+std::string recentFolderLabel(const std::filesystem::path& folder);
+
 struct FileBrowser {
     BrowsePurpose purpose = browsePurpose(BrowseFor::Open);
     bool openRequested = false; // the dialog opens on the next frame

@@ -66,7 +66,8 @@ std::optional<std::filesystem::path> drawPlaces(EditorContext& c) {
     std::optional<std::filesystem::path> enter;
     for (const std::filesystem::path& folder : b.recent.folders) {
         ImGui::PushID(folder.c_str());
-        const std::string name = folder.filename().empty() ? folder.string() : folder.filename().string() + "/";
+        // With its parent: five folders all called glTF/ read as five different places.
+        const std::string name = recentFolderLabel(folder);
         if (ImGui::Selectable(name.c_str(), false, ImGuiSelectableFlags_DontClosePopups)) enter = folder;
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", folder.c_str());
         ImGui::PopID();

@@ -47,15 +47,22 @@ void drawHelpWindow(EditorContext& c) {
         {"Ctrl + left drag", "rotate the model"},
         {"Ctrl + wheel", "scale the model"},
         {"Click a light marker", "select it; drag to move it"},
+        {"L", "the next built-in light rig"},
         {"Drag the A/B split line", "move the split (View > Compare A/B)"},
         {"Hover, click (Inspector tab)", "read a pixel's terms; pin it"},
+        {"Ctrl+N", "new scene"},
+        {"Ctrl+O", "open a file"},
+        {"Ctrl+S", "save the scene (asks where the first time)"},
+        {"Ctrl+Shift+S", "save the scene as"},
+        {"Ctrl+Q", "quit (asks first when work would be lost)"},
         {"Ctrl+Z", "undo"},
         {"Ctrl+Shift+Z, Ctrl+Y", "redo"},
         {"Ctrl+click a slider", "type a value"},
         {"F12", "save a screenshot of the viewport"},
         {"F5", "reload shaders (with --shader-dir)"},
         {"F1", "this help"},
-        {"Drop a file", "open an .obj, .mtl, preset or session"},
+        {"Drop a file", "open a scene, a model (.obj, .gltf, .glb), an .mtl, a preset or a session"},
+        {"Drop an image", "the selected material's map (the map row under the mouse, else map_Kd)"},
     };
     if (ImGui::BeginTable("shortcuts", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
         for (const auto& row : kShortcuts) {

@@ -177,10 +177,11 @@ void drawLightingPanel(EditorContext& c) {
         ImGui::PushID(light.id.c_str());
         const bool selected = c.selectedLight == static_cast<int>(i);
         if (selected) ImGui::SetNextItemOpen(true, ImGuiCond_Once);
-        char header[64];
+        char header[128];
         const bool solo = c.viewport.soloLight == static_cast<int>(i);
-        std::snprintf(header, sizeof header, "%s%s%s###header", light.id.c_str(), light.enabled ? "" : " (off)",
-                      solo ? " (solo)" : "");
+        // A headlight has no marker in the viewport (hasViewportMarker): its row says where it is.
+        std::snprintf(header, sizeof header, "%s%s%s%s###header", light.id.c_str(), light.enabled ? "" : " (off)",
+                      solo ? " (solo)" : "", light.headlight ? " (headlight: follows the camera)" : "");
         const bool open = ImGui::CollapsingHeader(header);
         if (ImGui::IsItemClicked()) c.selectedLight = static_cast<int>(i);
         if (open) {
@@ -196,7 +197,18 @@ void drawLightingPanel(EditorContext& c) {
                 editSlider(c, "inner (deg)", at("inner_deg"), light.innerDeg, fieldSpec(own, "inner_deg"), "%.1f");
                 editSlider(c, "outer (deg)", at("outer_deg"), light.outerDeg, fieldSpec(own, "outer_deg"), "%.1f");
             }
-            editCheckbox(c, "headlight", at("headlight"), light.headlight);
+            // Switching keeps the light where it is: its position and direction change frame with it.
+            bool headlight = light.headlight;
+            if (ImGui::Checkbox("headlight", &headlight)) {
+                const Light moved = withHeadlight(light, headlight, c.document.scene().camera);
+                std::vector<std::unique_ptr<Command>> edits;
+                edits.push_back(std::make_unique<SetPropertyCommand>(std::string(at("headlight")), headlight));
+                edits.push_back(std::make_unique<SetPropertyCommand>(std::string(at("position")), toJson(moved.position)));
+                edits.push_back(std::make_unique<SetPropertyCommand>(std::string(at("direction")), toJson(moved.direction)));
+                c.execute(std::make_unique<CompositeCommand>((headlight ? "Headlight " : "Placed light ") + light.id, std::move(edits)));
+                c.document.endEdit();
+            }
+            c.notePath(at("headlight"));
             if (ImGui::IsItemHovered())
                 ImGui::SetTooltip("Position and direction in the camera's frame (x right, y up, looking down -z):\n"
                                   "the light follows the camera, as a model viewer's headlight does.");

@@ -106,6 +106,11 @@ void drawMaterialPanel(EditorContext& c) {
     const FieldSpec& n = fieldSpec(fields, "n");
     editSlider(c, "n shininess", path.material(id, "n"), m.n, n, "%.1f", ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Shininess n in (R.V)^n, %.0f to %.0f. Ctrl+click to type.", n.min, n.max);
+    // Every field a file carries has a control: MTL's d (and its map_d below) included.
+    const FieldSpec& d = fieldSpec(fields, "d");
+    editSlider(c, "d opacity", path.material(id, "d"), m.d, d);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("%.*s. Ctrl+click to type a value.", static_cast<int>(d.meaning.size()), d.meaning.data());
     drawTextureMaps(c, id, m);
     drawMeasuredSection(c, id, m);
     drawEnergy(c, m);

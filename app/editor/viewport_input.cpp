@@ -56,6 +56,7 @@ LightPick pickLightHandle(const Scene& scene, const UiRect& r, ImVec2 mouse, int
     bool bestPreferred = false;
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         const Light& light = scene.lights[i];
+        if (!hasViewportMarker(light)) continue;
         for (const bool aim : {false, true}) {
             if (aim && light.kind != LightKind::Spot) break;
             const glm::vec3 at = aim ? spotAimPosition(light, scene.camera) : lightMarkerPosition(light, scene.camera);

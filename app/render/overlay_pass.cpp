@@ -144,6 +144,7 @@ void OverlayPass::drawMarkers(const Scene& scene, const RenderFrame& f, int high
         const Light& light = scene.lights[i];
         const bool emphasised = static_cast<int>(i) == highlighted || static_cast<int>(i) == hovered;
         const float radius = emphasised ? kLightMarkerEmphasisedRadius : kLightMarkerRadius;
+        if (!hasViewportMarker(light)) continue;
         setColour(i);
         drawSphere(lightMarkerPosition(light, scene.camera), radius);
     }
@@ -152,7 +153,7 @@ void OverlayPass::drawMarkers(const Scene& scene, const RenderFrame& f, int high
     glDisable(GL_DEPTH_TEST);
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         const Light& light = scene.lights[i];
-        if (light.kind != LightKind::Spot) continue;
+        if (light.kind != LightKind::Spot || !hasViewportMarker(light)) continue;
         const bool emphasised = static_cast<int>(i) == highlighted || static_cast<int>(i) == hovered;
         setColour(i);
         drawSphere(spotAimPosition(light, scene.camera), (emphasised ? kLightMarkerEmphasisedRadius : kLightMarkerRadius) * kAimHandleScale);
@@ -162,7 +163,7 @@ void OverlayPass::drawMarkers(const Scene& scene, const RenderFrame& f, int high
     std::array<std::size_t, kMaxLights + 1> firstEnd{};
     for (std::size_t i = 0; i < scene.lights.size() && i < static_cast<std::size_t>(kMaxLights); ++i) {
         firstEnd[i] = lineEnds_.size();
-        lightGuideLines(scene.lights[i], scene.camera, lineEnds_);
+        if (hasViewportMarker(scene.lights[i])) lightGuideLines(scene.lights[i], scene.camera, lineEnds_);
         firstEnd[i + 1] = lineEnds_.size();
     }
     if (lineEnds_.empty()) {

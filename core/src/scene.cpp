@@ -223,6 +223,24 @@ glm::vec3 lightWorldDirection(const Light& light, const Camera& camera) {
     return unitDirection(glm::vec3(glm::inverse(camera.view()) * glm::vec4(d, 0.0f)));
 }
 
+Light withHeadlight(Light light, bool headlight, const Camera& camera) {
+    if (light.headlight == headlight) return light;
+    const glm::vec3 position = lightWorldPosition(light, camera);
+    // The same length as given (a zero vector means -Y in its frame: unit length from here on).
+    const float length = glm::length(light.direction);
+    const glm::vec3 direction = lightWorldDirection(light, camera) * (length > 0.0f ? length : 1.0f);
+    light.headlight = headlight;
+    if (headlight) {
+        const glm::mat4 view = camera.view();
+        light.position = glm::vec3(view * glm::vec4(position, 1.0f));
+        light.direction = glm::vec3(view * glm::vec4(direction, 0.0f));
+    } else {
+        light.position = position;
+        light.direction = direction;
+    }
+    return light;
+}
+
 glm::vec3 lightMarkerPosition(const Light& light, const Camera& camera) {
     if (light.kind != LightKind::Directional) return lightWorldPosition(light, camera);
     return camera.target - lightWorldDirection(light, camera) * kSunMarkerDistance;

@@ -166,3 +166,24 @@ TEST(SceneDifference, TakesAwayWhatTheTargetLacksAMapIncluded) {
     EXPECT_FALSE(scene.material().maps[MapSlot::Diffuse]) << "File > New kept the teapot's map_Kd";
     EXPECT_EQ(scene, starterScene());
 }
+
+
+// Ticking "headlight" on a placed light read its world position as camera space: it jumped.
+TEST(Headlight, SwitchingKeepsTheLightWhereItIsInTheWorld) {
+    const Scene scene = starterScene();
+    for (const LightKind kind : {LightKind::Point, LightKind::Spot, LightKind::Directional}) {
+        Light placed("lamp", {1.5f, 2.0f, -0.5f});
+        placed.kind = kind;
+        placed.direction = {0.2f, -1.0f, 0.3f};
+        const Light head = withHeadlight(placed, true, scene.camera);
+        EXPECT_TRUE(head.headlight);
+        const auto near = [](glm::vec3 a, glm::vec3 b) { return glm::length(a - b) < 1e-4f; };
+        EXPECT_TRUE(near(lightWorldPosition(head, scene.camera), placed.position)) << toString(kind);
+        EXPECT_TRUE(near(lightWorldDirection(head, scene.camera), lightWorldDirection(placed, scene.camera))) << toString(kind);
+        EXPECT_FALSE(near(head.position, placed.position)) << "the camera's frame is not the world's here";
+        const Light back = withHeadlight(head, false, scene.camera);
+        EXPECT_TRUE(near(back.position, placed.position));
+        EXPECT_TRUE(near(back.direction, placed.direction));
+    }
+    EXPECT_FALSE(hasViewportMarker(withHeadlight(Light("h"), true, scene.camera)));
+}

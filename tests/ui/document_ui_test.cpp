@@ -7,6 +7,7 @@
 #include "ui_harness.h"
 
 #include "phong/core/json_place.h"
+#include "phong/core/light_rig.h"
 #include "phong/core/property_path.h"
 #include "phong/core/scene_json.h"
 #include "phong/core/session.h"
@@ -266,4 +267,35 @@ TEST_F(DocumentUiTest, FileNewIsNewAndTheNextModelGetsNothingOfThePrevious) {
     EXPECT_FALSE(warned("texture coordinates"));
     openPrimitive(c(), Primitive::Cube);
     EXPECT_FALSE(h().scene().material().maps[MapSlot::Diffuse]);
+}
+
+// The headlight rig drew its marker at the eye, so the viewport turned white; a click there
+// picked it. A headlight has no marker in the view; its row in the Lighting panel says so.
+TEST_F(DocumentUiTest, AHeadlightHasNoMarkerInTheViewAndTickingItKeepsALightInPlace) {
+    ASSERT_TRUE(c().viewport.lightMarkers);
+    const LightRig* rig = findBuiltinLightRig("headlight");
+    ASSERT_NE(rig, nullptr);
+    c().execute(makeApplyLightRig(*rig));
+    h().frame(2);
+    const Image drawn = h().drawViewportAsWindow();
+    std::size_t white = 0;
+    for (std::size_t i = 0; i + 2 < drawn.rgb.size(); i += 3)
+        white += drawn.rgb[i] > 250 && drawn.rgb[i + 1] > 250 && drawn.rgb[i + 2] > 250 ? 1 : 0;
+    EXPECT_LT(white, drawn.rgb.size() / 3 / 100) << "the headlight's marker covers the view";
+    c().selectedLight = -1;
+    h().clickAt(h().openViewportPoint());
+    EXPECT_EQ(c().selectedLight, -1) << "a click picked the headlight";
+
+    // A placed light made a headlight from its row keeps its place in the world, in one step.
+    newScene(c(), /*confirmed=*/true);
+    h().show(PanelId::Lighting);
+    c().selectedLight = 0;
+    h().frame(2);
+    const Light key = h().scene().lights[0];
+    const std::size_t steps = c().document.history().size();
+    h().click("lights.key.headlight");
+    const Light& head = h().scene().lights[0];
+    ASSERT_TRUE(head.headlight);
+    EXPECT_LT(glm::length(lightWorldPosition(head, h().scene().camera) - key.position), 1e-4f) << "the light jumped";
+    EXPECT_EQ(c().document.history().size(), steps + 1);
 }

@@ -13,6 +13,7 @@
 
 #include <imgui_internal.h>
 
+#include "phong/core/field_schema.h"
 #include "phong/core/glsl_export.h"
 #include "phong/core/three_export.h"
 #include "phong/core/property_path.h"
@@ -413,6 +414,15 @@ TEST_F(EditorUiTest, EveryPathAPanelEditsResolves) {
                                  "background", "transform.translate", "transform.rotate_deg", "transform.scale",
                                  "camera.fov_y_deg", "camera.eye", "camera.target"})
         EXPECT_TRUE(paths.count(expected)) << expected << " is edited by no panel";
+    // Every number and colour a material file carries has a control (d was missing: files carry
+    // it). Maps have their rows, the measured BRDF its section and the name the Rename popup
+    // (MaterialsAreCreatedDuplicatedRenamedAndDeletedWithAReplacement), which bind no single path.
+    for (const Field<Material>& f : materialFields()) {
+        const std::string key(f.spec.key);
+        const bool isMap = std::any_of(kMapSlots.begin(), kMapSlots.end(), [&](const MapSlotInfo& m) { return m.key == key; });
+        if (isMap || key == "measured" || key == "name") continue;
+        EXPECT_TRUE(paths.count("materials.default." + key)) << "the material's " << key << " has no control";
+    }
     const JsonContext context;
     for (const std::string& path : paths) {
         Scene copy = h().scene();
@@ -1121,6 +1131,13 @@ TEST_F(EditorUiTest, TheSaveBrowserAddsTheExtensionAndSaysWhenItReplacesAFile) {
     EXPECT_EQ(b.text, "take.json");
     EXPECT_NE(b.replaceNote.find("replaces it"), std::string::npos);
     h().key(UiHarness::kEscape);
+}
+
+TEST(FileBrowserState, ARecentFolderIsLabelledWithItsParentSoFoldersOfOneNameDiffer) {
+    EXPECT_EQ(recentFolderLabel("/models/Avocado/glTF"), "Avocado/glTF/");
+    EXPECT_EQ(recentFolderLabel("/models/Duck/glTF"), "Duck/glTF/");
+    EXPECT_EQ(recentFolderLabel("/models"), "/models/");
+    EXPECT_EQ(recentFolderLabel("/"), "/");
 }
 
 TEST(FileBrowserState, ChoosingAnExportTypeChangesTheNamesExtensionToIt) {

@@ -71,6 +71,12 @@ struct Camera {
 // camera's frame (x right, y up, looking down -z) through the inverse of camera.view().
 glm::vec3 lightWorldPosition(const Light& light, const Camera& camera);
 glm::vec3 lightWorldDirection(const Light& light, const Camera& camera);
+// The light turned into a headlight (or back) where it is now: its position and direction
+// re-expressed in the camera's frame (or the world's), so it keeps its place in the world.
+Light withHeadlight(Light light, bool headlight, const Camera& camera);
+// Whether the viewport draws and picks the light's marker: a headlight has none (it sits at or
+// near the eye, where a marker would fill the view); its panel row says where it is.
+inline bool hasViewportMarker(const Light& light) { return !light.headlight; }
 
 // Where the viewport draws and picks a light's marker, in the world: a point or spot light's
 // position; for a directional light (which has none), the head of its arrow, kSunMarkerDistance
