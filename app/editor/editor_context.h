@@ -125,14 +125,15 @@ struct UiRect {
 // The editor's panels (workspace.h has their table).
 enum class PanelId { Parts, Material, Lighting, View, Transform, History, Presets, Session, Inspector, Lobe, Fit, Count };
 
-// The workspace's own state: column sizes (UI pixels at scale 1), the strip, which panels show.
+// The workspace's own state: column sizes, the strip, which panels show. Sizes are shares of the
+// display (at UI scale 1; a larger scale widens them with the text), so a layout left at 1024x700
+// opens at 1920x1080 in proportion, not as the narrow columns that fitted the small window.
 struct WorkspaceState {
-    float leftWidth = 330.0f, rightWidth = 300.0f, bottomHeight = 250.0f;
+    float leftShare = 0.25f, rightShare = 0.23f; // of the display's width
+    float bottomShare = 0.31f;                   // of the height under the menu bar
     float uiScale = 1.0f; // View > UI scale: text (and the layout with it) on top of the monitor's scale
     bool bottomOpen = true;
     std::array<bool, static_cast<std::size_t>(PanelId::Count)> shown{true, true, true, true, true, true, true, true, true, true, true};
-    bool relayout = true; // apply the sizes above once (start, Reset layout, a new UI scale)
-    float laidOutAtScale = 0.0f; // the uiScale() the columns were last sized for
     int revealRequest = -1; // a PanelId to bring to front (its tab selected, its header open) next frame
 
     // Shows the panel and brings it to the front of its column or strip.

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace phong {
 namespace {
@@ -52,18 +53,25 @@ void drawTabs(EditorContext& c, PanelColumn column) {
     ImGui::EndTabBar();
 }
 
+// A column too narrow for its contents (a large UI scale on a small window) scrolls sideways: no
+// control is ever out of reach.
 constexpr ImGuiWindowFlags kColumnFlags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
                                           ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoSavedSettings |
-                                          ImGuiWindowFlags_NoBringToFrontOnFocus;
+                                          ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_HorizontalScrollbar;
 
 // One column window: its panels stacked under headers when they fit, as tabs when they do not.
+// `width` is set only when the user dragged the column's edge: a column the layout narrowed to
+// fit a small window keeps the share it had.
 void drawColumn(EditorContext& c, PanelColumn column, const char* windowName, const UiRect& rect, float minWidth,
-                float maxWidth, float& width) {
+                float maxWidth, std::optional<float>& width) {
     ImGui::SetNextWindowPos(ImVec2(rect.x, rect.y), ImGuiCond_Always);
-    ImGui::SetNextWindowSize(ImVec2(rect.w, rect.h), c.workspace.relayout ? ImGuiCond_Always : ImGuiCond_Appearing);
-    ImGui::SetNextWindowSizeConstraints(ImVec2(minWidth, rect.h), ImVec2(std::max(minWidth, maxWidth), rect.h));
+    ImGui::SetNextWindowSize(ImVec2(rect.w, rect.h), ImGuiCond_Always);
+    // The limits hold a drag, never the width the layout chose: a clamped width would read as a drag.
+    ImGui::SetNextWindowSizeConstraints(ImVec2(std::min(minWidth, rect.w), rect.h), ImVec2(std::max({minWidth, maxWidth, rect.w}), rect.h));
     if (ImGui::Begin(windowName, nullptr, kColumnFlags)) {
-        width = ImGui::GetWindowWidth(); // a dragged edge is the new width from the next frame on
+        // A dragged edge is the new width from the next frame on (ImGui keeps sizes in whole pixels:
+        // a difference within one is its rounding of the layout's width, not a drag).
+        if (std::abs(ImGui::GetWindowWidth() - rect.w) > 1.5f) width = ImGui::GetWindowWidth();
         const float scale = uiScale();
         float wanted = 0.0f;
         for (const PanelInfo& p : kPanels)
@@ -93,8 +101,8 @@ std::span<const PanelInfo> panelTable() { return kPanels; }
 WorkspaceLayout computeLayout(ImVec2 display, float top, const WorkspaceState& state, float scale) {
     WorkspaceLayout l;
     const float height = std::max(0.0f, display.y - top);
-    float left = anyShown(state, PanelColumn::Left) ? state.leftWidth * scale : 0.0f;
-    float right = anyShown(state, PanelColumn::Right) ? state.rightWidth * scale : 0.0f;
+    float left = anyShown(state, PanelColumn::Left) ? std::max(state.leftShare * display.x * scale, kMinColumn * scale) : 0.0f;
+    float right = anyShown(state, PanelColumn::Right) ? std::max(state.rightShare * display.x * scale, kMinColumn * scale) : 0.0f;
     // The columns give way to keep the viewport usable: each keeps its share of what is left.
     const float maxColumns = display.x * (1.0f - kMinViewportShare);
     if (left + right > maxColumns && left + right > 0.0f) {
@@ -104,7 +112,8 @@ WorkspaceLayout computeLayout(ImVec2 display, float top, const WorkspaceState& s
     }
     float bottom = 0.0f;
     if (anyShown(state, PanelColumn::Bottom))
-        bottom = state.bottomOpen ? std::min(state.bottomHeight * scale, height * (1.0f - kMinViewportShare))
+        bottom = state.bottomOpen ? std::min(std::max(state.bottomShare * height * scale, kMinStrip * scale),
+                                             height * (1.0f - kMinViewportShare))
                                   : ImGui::GetFrameHeight();
     l.left = {0.0f, top, left, height};
     l.right = {display.x - right, top, right, height};
@@ -117,35 +126,40 @@ void drawWorkspace(EditorContext& c) {
     WorkspaceState& s = c.workspace;
     const ImGuiIO& io = ImGui::GetIO();
     const float scale = uiScale();
-    if (std::abs(scale - s.laidOutAtScale) > 1e-3f) { // text of another size: the columns follow it
-        s.relayout = true;
-        s.laidOutAtScale = scale;
-    }
     const float top = ImGui::GetFrameHeight(); // the menu bar
     const WorkspaceLayout l = computeLayout(io.DisplaySize, top, s, scale);
     const float maxColumn = io.DisplaySize.x * (1.0f - kMinViewportShare) * 0.5f;
-    float width = 0.0f;
+    const float shareOf = std::max(io.DisplaySize.x * scale, 1.0f); // a width's share at scale 1
     if (l.left.w > 0.0f) {
-        drawColumn(c, PanelColumn::Left, "##left column", l.left, kMinColumn * scale, maxColumn, width);
-        s.leftWidth = width / scale;
+        std::optional<float> dragged;
+        drawColumn(c, PanelColumn::Left, "##left column", l.left, kMinColumn * scale, maxColumn, dragged);
+        if (dragged) s.leftShare = *dragged / shareOf;
     }
     if (l.right.w > 0.0f) {
-        drawColumn(c, PanelColumn::Right, "##right column", l.right, kMinColumn * scale, maxColumn, width);
-        s.rightWidth = width / scale;
+        std::optional<float> dragged;
+        drawColumn(c, PanelColumn::Right, "##right column", l.right, kMinColumn * scale, maxColumn, dragged);
+        if (dragged) s.rightShare = *dragged / shareOf;
     }
     if (l.bottom.h > 0.0f) {
-        // The strip: Presets and Session as tabs under a title bar that folds it away.
+        // The strip: Presets and Session as tabs under a title bar that folds it away. Its top
+        // edge resizes it (ImGui's edge resize, held to the strip's width), as the columns' inner edges do.
+        const float height = std::max(1.0f, io.DisplaySize.y - top);
         ImGui::SetNextWindowPos(ImVec2(l.bottom.x, l.bottom.y), ImGuiCond_Always);
         ImGui::SetNextWindowSize(ImVec2(l.bottom.w, l.bottom.h), ImGuiCond_Always);
+        if (s.bottomOpen)
+            ImGui::SetNextWindowSizeConstraints(ImVec2(l.bottom.w, std::min(kMinStrip * scale, l.bottom.h)),
+                                                ImVec2(l.bottom.w, std::max({kMinStrip * scale, height * (1.0f - kMinViewportShare), l.bottom.h})));
         ImGui::SetNextWindowCollapsed(!s.bottomOpen, ImGuiCond_Always);
         const bool open = ImGui::Begin("Presets, session, inspector, lobe and fit###bottom strip", nullptr,
-                                       ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoSavedSettings |
+                                       ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
                                            ImGuiWindowFlags_NoBringToFrontOnFocus);
+        const bool wasOpen = s.bottomOpen;
         s.bottomOpen = !ImGui::IsWindowCollapsed();
+        if (wasOpen && s.bottomOpen && std::abs(ImGui::GetWindowHeight() - l.bottom.h) > 1.5f)
+            s.bottomShare = ImGui::GetWindowHeight() / (height * scale);
         if (open) drawTabs(c, PanelColumn::Bottom);
         ImGui::End();
     }
-    s.relayout = false;
     s.revealRequest = -1;
     c.viewportRect = l.viewport;
 }

@@ -16,16 +16,13 @@ std::optional<SavedWorkspace> loadWorkspace(const std::filesystem::path& path, D
     const JsonContext context{path.string(), path.parent_path(), diagnostics};
     const Place place(context, "");
     checkFormatHeader(root, "phong-workspace", kWorkspaceVersion, place);
-    warnUnknownKeys(root, {"format", "version", "window", "left_width", "right_width", "bottom_height", "bottom_open", "ui_scale", "panels"},
+    warnUnknownKeys(root, {"format", "version", "window", "left_share", "right_share", "bottom_share", "left_width", "right_width",
+                           "bottom_height", "bottom_open", "ui_scale", "panels"},
                     place);
     SavedWorkspace w;
     const auto number = [&](const char* key, float lo, float hi, float& target) {
         if (const Json* v = member(root, key)) target = readClamped(*v, place / key, lo, hi);
     };
-    number("left_width", 120.0f, 4000.0f, w.state.leftWidth);
-    number("right_width", 120.0f, 4000.0f, w.state.rightWidth);
-    number("bottom_height", 60.0f, 4000.0f, w.state.bottomHeight);
-    number("ui_scale", 0.5f, 4.0f, w.state.uiScale);
     if (const Json* v = member(root, "bottom_open")) w.state.bottomOpen = readBool(*v, place / "bottom_open");
     if (const Json* panels = member(root, "panels")) {
         requireObject(*panels, place / "panels");
@@ -48,6 +45,19 @@ std::optional<SavedWorkspace> loadWorkspace(const std::filesystem::path& path, D
             w.window.placed = true;
         }
     }
+    number("ui_scale", 0.5f, 4.0f, w.state.uiScale);
+    number("left_share", 0.05f, 0.5f, w.state.leftShare);
+    number("right_share", 0.05f, 0.5f, w.state.rightShare);
+    number("bottom_share", 0.05f, 0.6f, w.state.bottomShare);
+    // Version 1 kept UI pixels at scale 1: the same share of the window they were saved with.
+    const auto pixels = [&](const char* key, float of, float lo, float hi, float& share) {
+        float px = 0.0f;
+        number(key, 0.0f, 4000.0f, px);
+        if (member(root, key)) share = std::clamp(px / std::max(of, 1.0f), lo, hi);
+    };
+    pixels("left_width", static_cast<float>(w.window.width), 0.05f, 0.5f, w.state.leftShare);
+    pixels("right_width", static_cast<float>(w.window.width), 0.05f, 0.5f, w.state.rightShare);
+    pixels("bottom_height", static_cast<float>(w.window.height), 0.05f, 0.6f, w.state.bottomShare);
     return w;
 }
 
@@ -60,8 +70,8 @@ void saveWorkspace(const std::filesystem::path& path, const SavedWorkspace& w) {
         window["y"] = w.window.y;
     }
     const Json root{{"format", "phong-workspace"}, {"version", kWorkspaceVersion}, {"window", window},
-                    {"left_width", w.state.leftWidth}, {"right_width", w.state.rightWidth},
-                    {"bottom_height", w.state.bottomHeight}, {"bottom_open", w.state.bottomOpen},
+                    {"left_share", w.state.leftShare}, {"right_share", w.state.rightShare},
+                    {"bottom_share", w.state.bottomShare}, {"bottom_open", w.state.bottomOpen},
                     {"ui_scale", w.state.uiScale}, {"panels", panels}};
     std::error_code ec;
     std::filesystem::create_directories(path.parent_path(), ec);

@@ -1,6 +1,8 @@
 #pragma once
 // The workspace as it was left: the window's place and size, the columns' widths, the strip,
-// which panels show. `phong-workspace` version 1 in $XDG_CONFIG_HOME/phong-editor/workspace.json,
+// which panels show. `phong-workspace` version 2 in $XDG_CONFIG_HOME/phong-editor/workspace.json
+// (version 2: the sizes as shares of the window; version 1's pixels are read as shares of the
+// window they were saved with),
 // written atomically when the editor ends and read when it starts; a file that cannot be read
 // leaves the defaults and says why (docs/file-formats.md).
 #include "editor_context.h"
@@ -23,7 +25,7 @@ struct SavedWorkspace {
     WindowPlacement window;
 };
 
-inline constexpr int kWorkspaceVersion = 1;
+inline constexpr int kWorkspaceVersion = 2;
 
 // The saved workspace, or nothing when there is no file; InputError naming the file when it cannot be read.
 std::optional<SavedWorkspace> loadWorkspace(const std::filesystem::path& path, Diagnostics* diagnostics = nullptr);

@@ -163,7 +163,6 @@ public:
 
     void restoreWorkspace(const WorkspaceState& state) {
         ui_.context().workspace = state;
-        ui_.context().workspace.relayout = true;
     }
     void report(const std::string& warning) { ui_.context().post(Message::Level::Warning, warning); }
     void saveWorkspaceTo(const std::filesystem::path& path) {

@@ -953,7 +953,7 @@ TEST_F(EditorUiTest, TheDrawSignatureTellsASettledFrameFromAChangedOne) {
 
 TEST_F(EditorUiTest, TheWorkspaceIsSavedAndReadBackAndABrokenFileIsNamed) {
     SavedWorkspace w;
-    w.state.leftWidth = 401.0f;
+    w.state.leftShare = 0.3f;
     w.state.bottomOpen = false;
     w.state.uiScale = 1.5f;
     w.state.shown[static_cast<std::size_t>(PanelId::History)] = false;
@@ -961,7 +961,7 @@ TEST_F(EditorUiTest, TheWorkspaceIsSavedAndReadBackAndABrokenFileIsNamed) {
     saveWorkspace(home / "ws.json", w);
     const std::optional<SavedWorkspace> back = loadWorkspace(home / "ws.json");
     ASSERT_TRUE(back.has_value());
-    EXPECT_EQ(back->state.leftWidth, 401.0f);
+    EXPECT_EQ(back->state.leftShare, 0.3f);
     EXPECT_FALSE(back->state.bottomOpen);
     EXPECT_EQ(back->state.uiScale, 1.5f);
     EXPECT_FALSE(back->state.shown[static_cast<std::size_t>(PanelId::History)]);
@@ -969,6 +969,14 @@ TEST_F(EditorUiTest, TheWorkspaceIsSavedAndReadBackAndABrokenFileIsNamed) {
     EXPECT_EQ(back->window.x, 12);
     EXPECT_EQ(back->window.height, 700);
     EXPECT_FALSE(loadWorkspace(home / "absent.json").has_value());
+    // Version 1 kept pixels: read as the share of the window they were saved with.
+    phong::test::writeText(home / "v1.json", R"({"format": "phong-workspace", "version": 1, "window": {"width": 1000, "height": 800},
+        "left_width": 250, "right_width": 300, "bottom_height": 200})");
+    const std::optional<SavedWorkspace> v1 = loadWorkspace(home / "v1.json");
+    ASSERT_TRUE(v1.has_value());
+    EXPECT_FLOAT_EQ(v1->state.leftShare, 0.25f);
+    EXPECT_FLOAT_EQ(v1->state.rightShare, 0.3f);
+    EXPECT_FLOAT_EQ(v1->state.bottomShare, 0.25f);
     phong::test::writeText(home / "bad.json", "{\"format\": \"phong-workspace\", \"version\": 7}");
     EXPECT_NE(phong::test::inputErrorOf([&] { loadWorkspace(home / "bad.json"); }).find("bad.json: version: version 7 is newer"),
               std::string::npos);
@@ -1008,6 +1016,32 @@ TEST_F(EditorUiTest, DraggingAColumnsInnerEdgeResizesItAndTheViewportFollows) {
     h().drag(ImVec2(middle.x + middle.w + 1.0f, y), ImVec2(middle.x + middle.w - 40.0f, y), 10);
     h().frame(2);
     EXPECT_NEAR(h().context().viewportRect.x + h().context().viewportRect.w, middle.x + middle.w - 40.0f, 4.0f);
+}
+
+// The strip's top edge resized nothing and a drag from it orbited the camera.
+TEST_F(EditorUiTest, DraggingTheStripsTopEdgeResizesItAndTheViewportFollows) {
+    const UiRect before = h().context().viewportRect;
+    const float edge = before.y + before.h; // the strip's top edge
+    const float x = before.x + before.w * 0.5f;
+    h().drag(ImVec2(x, edge + 1.0f), ImVec2(x, edge - 80.0f), 10);
+    h().frame(2);
+    EXPECT_NEAR(h().context().viewportRect.h, before.h - 80.0f, 4.0f);
+    EXPECT_EQ(h().scene().camera, starterScene().camera) << "the drag orbited the camera";
+}
+
+// Sizes saved at 1024x700 made narrow, tabbed columns at 1920x1080: they are shares of the window.
+TEST_F(EditorUiTest, TheColumnsKeepTheirShareOfTheWindowAtAnotherSize) {
+    h().resize(ImVec2(1024.0f, 700.0f));
+    const float small = h().context().viewportRect.x;
+    h().resize(ImVec2(1920.0f, 1080.0f));
+    const float large = h().context().viewportRect.x;
+    EXPECT_NEAR(large / 1920.0f, small / 1024.0f, 0.01f);
+    EXPECT_GT(large, small * 1.5f);
+    // A window too small for the saved widths narrows them on screen but keeps what was saved.
+    const float saved = h().context().workspace.leftShare;
+    h().resize(ImVec2(420.0f, 700.0f));
+    h().resize(ImVec2(1920.0f, 1080.0f));
+    EXPECT_EQ(h().context().workspace.leftShare, saved);
 }
 
 TEST_F(EditorUiTest, AClickThatChangesNothingMakesNoStep) {
