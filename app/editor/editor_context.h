@@ -249,6 +249,7 @@ struct EditorContext {
     FitPanelState fit;
     WorkspaceState workspace;
     UiRect viewportRect{0, 0, 1, 1}; // where the scene is drawn, set by the workspace each frame
+    UiRect statusRect{0, 0, 1, 1};   // the status bar under everything: the message bar's place
     ShortcutKeys keys;
     // The Lighting panel's light rigs: the built-in one last applied (L cycles from it), the
     // name a Save as rig writes, and the user's saved rigs (read when first shown and after a save).

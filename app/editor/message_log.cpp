@@ -1,5 +1,6 @@
-// The message bar and the message log. The bar shows the last message over the viewport (never
-// over a panel), for a few seconds, errors until dismissed; with warnings among what was posted
+// The message bar and the message log. The bar is the window's status bar, a line of its own
+// under the panels (so it covers neither the scene nor a panel): the last message for a few
+// seconds, errors until dismissed, the whole text in a tooltip; with warnings among what was posted
 // since the log was last looked at, a button opens the log, which keeps every recent message
 // (a model's loader warnings come before the "Opened" line that would hide them in the bar).
 #include "panels.h"
@@ -19,22 +20,41 @@ ImVec4 colourOf(Message::Level level) {
 } // namespace
 
 void drawMessageBar(EditorContext& c) {
-    if (c.messages.empty()) return;
+    const UiRect& s = c.statusRect;
+    ImGui::SetNextWindowPos(ImVec2(s.x, s.y), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(s.w, s.h), ImGuiCond_Always);
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoSavedSettings |
+                                   ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoBringToFrontOnFocus |
+                                   ImGuiWindowFlags_NoScrollWithMouse;
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(ImGui::GetStyle().FramePadding.x, 0.0f));
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0.0f);
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowMinSize, ImVec2(1.0f, 1.0f)); // one line high, not ImGui's 32 pixels
+    const bool drawn = ImGui::Begin("##messages", nullptr, flags);
+    ImGui::PopStyleVar(3);
+    if (!drawn || c.messages.empty()) return ImGui::End();
     const Message& last = c.messages.back();
     const double age = ImGui::GetTime() - last.time;
     const bool problemsWaiting = c.unseenProblems > 0;
-    if (last.level != Message::Level::Error && age > 6.0 && !problemsWaiting) return; // errors and unread warnings stay
-    const UiRect& v = c.viewportRect;
-    ImGui::SetNextWindowPos(ImVec2(v.x + v.w * 0.5f, v.y + v.h - 10.0f), ImGuiCond_Always, ImVec2(0.5f, 1.0f));
-    ImGui::SetNextWindowBgAlpha(0.9f);
-    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
-                                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing;
-    if (ImGui::Begin("##messages", nullptr, flags)) {
-        ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + std::max(200.0f, v.w * 0.8f));
+    if (last.level != Message::Level::Error && age > 6.0 && !problemsWaiting) return ImGui::End(); // errors and unread warnings stay
+    {
+        // One line: the buttons keep their place at the right, the text is cut before them.
+        const float buttons = (problemsWaiting ? 110.0f : 30.0f) * uiScale();
+        ImGui::AlignTextToFramePadding();
+        const ImVec2 start = ImGui::GetCursorScreenPos();
+        const float textWidth = std::max(40.0f, ImGui::GetContentRegionAvail().x - buttons);
+        ImGui::PushClipRect(start, ImVec2(start.x + textWidth, start.y + s.h), true);
         ImGui::TextColored(colourOf(last.level), "%s", last.text.c_str());
-        ImGui::PopTextWrapPos();
+        ImGui::PopClipRect();
+        c.note("messages.text");
+        if (ImGui::IsItemHovered()) {
+            ImGui::BeginTooltip();
+            ImGui::PushTextWrapPos(std::min(ImGui::GetIO().DisplaySize.x * 0.8f, 900.0f * uiScale()));
+            ImGui::TextUnformatted(last.text.c_str());
+            ImGui::PopTextWrapPos();
+            ImGui::EndTooltip();
+        }
+        ImGui::SameLine(textWidth + ImGui::GetStyle().FramePadding.x);
         if (problemsWaiting) {
-            ImGui::SameLine();
             char label[48];
             std::snprintf(label, sizeof label, "%zu warning%s", c.unseenProblems, c.unseenProblems == 1 ? "" : "s");
             if (ImGui::SmallButton(label)) c.openMessageLog();

@@ -10,7 +10,7 @@ namespace phong {
 namespace {
 
 constexpr PanelInfo kPanels[] = {
-    {PanelId::Parts, "Parts and materials", PanelColumn::Left, 250.0f, drawPartsPanel},
+    {PanelId::Parts, "Parts and materials", PanelColumn::Left, 225.0f, drawPartsPanel},
     {PanelId::Material, "Material", PanelColumn::Left, 250.0f, drawMaterialPanel},
     {PanelId::Lighting, "Lighting", PanelColumn::Left, 300.0f, drawLightingPanel},
     {PanelId::View, "View", PanelColumn::Right, 330.0f, drawViewPanel},
@@ -98,9 +98,10 @@ void drawColumn(EditorContext& c, PanelColumn column, const char* windowName, co
 
 std::span<const PanelInfo> panelTable() { return kPanels; }
 
-WorkspaceLayout computeLayout(ImVec2 display, float top, const WorkspaceState& state, float scale) {
+WorkspaceLayout computeLayout(ImVec2 display, float top, float status, const WorkspaceState& state, float scale) {
     WorkspaceLayout l;
-    const float height = std::max(0.0f, display.y - top);
+    const float height = std::max(0.0f, display.y - top - status);
+    l.status = {0.0f, top + height, display.x, status};
     float left = anyShown(state, PanelColumn::Left) ? std::max(state.leftShare * display.x * scale, kMinColumn * scale) : 0.0f;
     float right = anyShown(state, PanelColumn::Right) ? std::max(state.rightShare * display.x * scale, kMinColumn * scale) : 0.0f;
     // The columns give way to keep the viewport usable: each keeps its share of what is left.
@@ -127,7 +128,8 @@ void drawWorkspace(EditorContext& c) {
     const ImGuiIO& io = ImGui::GetIO();
     const float scale = uiScale();
     const float top = ImGui::GetFrameHeight(); // the menu bar
-    const WorkspaceLayout l = computeLayout(io.DisplaySize, top, s, scale);
+    const float status = ImGui::GetFrameHeight(); // one line, as tall as the menu bar
+    const WorkspaceLayout l = computeLayout(io.DisplaySize, top, status, s, scale);
     const float maxColumn = io.DisplaySize.x * (1.0f - kMinViewportShare) * 0.5f;
     const float shareOf = std::max(io.DisplaySize.x * scale, 1.0f); // a width's share at scale 1
     if (l.left.w > 0.0f) {
@@ -143,7 +145,7 @@ void drawWorkspace(EditorContext& c) {
     if (l.bottom.h > 0.0f) {
         // The strip: Presets and Session as tabs under a title bar that folds it away. Its top
         // edge resizes it (ImGui's edge resize, held to the strip's width), as the columns' inner edges do.
-        const float height = std::max(1.0f, io.DisplaySize.y - top);
+        const float height = std::max(1.0f, io.DisplaySize.y - top - status);
         ImGui::SetNextWindowPos(ImVec2(l.bottom.x, l.bottom.y), ImGuiCond_Always);
         ImGui::SetNextWindowSize(ImVec2(l.bottom.w, l.bottom.h), ImGuiCond_Always);
         if (s.bottomOpen)
@@ -162,6 +164,7 @@ void drawWorkspace(EditorContext& c) {
     }
     s.revealRequest = -1;
     c.viewportRect = l.viewport;
+    c.statusRect = l.status;
 }
 
 } // namespace phong

@@ -25,11 +25,13 @@ struct PanelInfo {
 };
 std::span<const PanelInfo> panelTable();
 
-// Where everything goes for a display of `display` UI pixels below a menu bar of `top` pixels.
+// Where everything goes for a display of `display` UI pixels below a menu bar of `top` pixels and
+// above a status bar of `status` pixels (the message bar: it has a place of its own, so a
+// message never covers the scene).
 struct WorkspaceLayout {
-    UiRect left, right, bottom, viewport;
+    UiRect left, right, bottom, viewport, status;
 };
-WorkspaceLayout computeLayout(ImVec2 display, float top, const WorkspaceState& state, float scale);
+WorkspaceLayout computeLayout(ImVec2 display, float top, float status, const WorkspaceState& state, float scale);
 
 // Draws the column windows with their panels (reading back any edge the user dragged) and sets
 // c.viewportRect. Call once a frame, after the menu bar.

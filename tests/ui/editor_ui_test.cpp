@@ -607,20 +607,39 @@ TEST_F(EditorUiTest, APresetAppliesToTheSelectedMaterialOnly) {
 
 namespace {
 
-// The windows that overlap `r`, by name (the menu bar, tooltips and the message bar aside).
+// The windows that overlap `r`, by name (the menu bar and tooltips aside).
 std::string windowsOver(const UiRect& r) {
     std::string names;
     const ImRect rect(r.x, r.y, r.x + r.w, r.y + r.h);
     for (const ImGuiWindow* window : GImGui->Windows) {
         if (!window->WasActive || window->Hidden || window->ParentWindow) continue;
         const std::string name = window->Name;
-        if (name.starts_with("##MainMenuBar") || name.starts_with("##Tooltip") || name.starts_with("##messages")) continue;
+        if (name.starts_with("##MainMenuBar") || name.starts_with("##Tooltip")) continue;
         ImRect w = window->Rect();
         w.Expand(-1.0f); // a shared edge is not an overlap
         if (w.Overlaps(rect)) names += name + " ";
     }
     return names;
 }
+
+} // namespace
+
+// The message bar covered the bottom of the scene until closed.
+TEST_F(EditorUiTest, AMessageHasAPlaceOfItsOwnAndCoversNeitherTheSceneNorAPanel) {
+    for (const ImVec2 size : {ImVec2(1024.0f, 700.0f), ImVec2(1920.0f, 1080.0f)}) {
+        h().resize(size);
+        h().context().post(Message::Level::Error, std::string(400, 'x') + " the end of a long error");
+        h().frame(2);
+        EXPECT_EQ(windowsOver(h().context().viewportRect), "");
+        const WidgetRect text = h().rect("messages.text");
+        EXPECT_GE(text.min.y, h().context().viewportRect.y + h().context().viewportRect.h - 0.5f);
+        EXPECT_LE(h().rect("messages.dismiss").max.x, size.x) << "the dismiss button is off-screen";
+        h().click("messages.dismiss");
+        EXPECT_TRUE(h().context().messages.empty());
+    }
+}
+
+namespace {
 
 // The model's bounding sphere, projected: its screen rectangle (UI pixels).
 UiRect projectedModel(UiHarness& h) {
