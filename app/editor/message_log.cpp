@@ -5,6 +5,8 @@
 // (a model's loader warnings come before the "Opened" line that would hide them in the bar).
 #include "panels.h"
 
+#include <imgui_internal.h> // RenderTextEllipsis
+
 #include <algorithm>
 #include <cstdio>
 
@@ -36,37 +38,46 @@ void drawMessageBar(EditorContext& c) {
     const double age = ImGui::GetTime() - last.time;
     const bool problemsWaiting = c.unseenProblems > 0;
     if (last.level != Message::Level::Error && age > 6.0 && !problemsWaiting) return ImGui::End(); // errors and unread warnings stay
-    {
-        // One line: the buttons keep their place at the right, the text is cut before them.
-        const float buttons = (problemsWaiting ? 110.0f : 30.0f) * uiScale();
-        ImGui::AlignTextToFramePadding();
-        const ImVec2 start = ImGui::GetCursorScreenPos();
-        const float textWidth = std::max(40.0f, ImGui::GetContentRegionAvail().x - buttons);
-        ImGui::PushClipRect(start, ImVec2(start.x + textWidth, start.y + s.h), true);
-        ImGui::TextColored(colourOf(last.level), "%s", last.text.c_str());
-        ImGui::PopClipRect();
-        c.note("messages.text");
-        if (ImGui::IsItemHovered()) {
-            ImGui::BeginTooltip();
-            ImGui::PushTextWrapPos(std::min(ImGui::GetIO().DisplaySize.x * 0.8f, 900.0f * uiScale()));
-            ImGui::TextUnformatted(last.text.c_str());
-            ImGui::PopTextWrapPos();
-            ImGui::EndTooltip();
-        }
-        ImGui::SameLine(textWidth + ImGui::GetStyle().FramePadding.x);
-        if (problemsWaiting) {
-            char label[48];
-            std::snprintf(label, sizeof label, "%zu warning%s", c.unseenProblems, c.unseenProblems == 1 ? "" : "s");
-            if (ImGui::SmallButton(label)) c.openMessageLog();
-            c.note("messages.show");
-        }
-        ImGui::SameLine();
-        if (ImGui::SmallButton("x")) {
-            c.messages.clear();
-            c.unseenProblems = 0;
-        }
-        c.note("messages.dismiss");
+    // One line: the text, cut with an ellipsis, then the buttons at the right, always in view.
+    char label[48] = "";
+    if (problemsWaiting) std::snprintf(label, sizeof label, "%zu warning%s", c.unseenProblems, c.unseenProblems == 1 ? "" : "s");
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float dismissWidth = ImGui::CalcTextSize("x").x + style.FramePadding.x * 2.0f;
+    const float warningsWidth = problemsWaiting ? ImGui::CalcTextSize(label).x + style.FramePadding.x * 2.0f + style.ItemSpacing.x : 0.0f;
+    const float textWidth = std::max(1.0f, ImGui::GetContentRegionAvail().x - dismissWidth - warningsWidth - style.ItemSpacing.x);
+    const ImVec2 start = ImGui::GetCursorScreenPos();
+    const float lineHeight = std::max(1.0f, s.h - 1.0f); // within the bar: nothing to scroll
+    ImGui::InvisibleButton("##message", ImVec2(textWidth, lineHeight));
+    c.note("messages.text");
+    const bool hovered = ImGui::IsItemHovered();
+    if (ImGui::IsItemClicked()) c.openMessageLog(); // a click on the text opens the whole log
+    ImGui::PushStyleColor(ImGuiCol_Text, colourOf(last.level));
+    const float textY = start.y + (lineHeight - ImGui::GetTextLineHeight()) * 0.5f;
+    ImGui::RenderTextEllipsis(ImGui::GetWindowDrawList(), ImVec2(start.x, textY), ImVec2(start.x + textWidth, textY + ImGui::GetTextLineHeight()),
+                              start.x + textWidth, start.x + textWidth, last.text.c_str(), nullptr, nullptr);
+    ImGui::PopStyleColor();
+    if (hovered) {
+        ImGui::BeginTooltip();
+        ImGui::PushTextWrapPos(std::min(ImGui::GetIO().DisplaySize.x * 0.8f, 900.0f * uiScale()));
+        ImGui::TextUnformatted(last.text.c_str());
+        ImGui::PopTextWrapPos();
+        ImGui::TextDisabled("Click for the message log");
+        ImGui::EndTooltip();
     }
+    // SmallButton has no vertical padding: centred on the line by hand.
+    if (problemsWaiting) {
+        ImGui::SameLine();
+        ImGui::SetCursorScreenPos(ImVec2(ImGui::GetCursorScreenPos().x, textY));
+        if (ImGui::SmallButton(label)) c.openMessageLog();
+        c.note("messages.show");
+    }
+    ImGui::SameLine();
+    ImGui::SetCursorScreenPos(ImVec2(ImGui::GetCursorScreenPos().x, textY));
+    if (ImGui::SmallButton("x")) {
+        c.messages.clear();
+        c.unseenProblems = 0;
+    }
+    c.note("messages.dismiss");
     ImGui::End();
 }
 

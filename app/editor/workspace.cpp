@@ -44,7 +44,10 @@ void drawTabs(EditorContext& c, PanelColumn column) {
     for (const PanelInfo& p : kPanels) {
         if (p.column != column || !c.workspace.shown[static_cast<std::size_t>(p.id)]) continue;
         if (ImGui::BeginTabItem(p.name, nullptr, revealFlag(c, p.id))) {
-            ImGui::BeginChild("contents");
+            // A column's tab scrolls sideways when too narrow for its controls (kColumnFlags); the
+            // strip is wide, and a long line of text there is no reason for a scrollbar.
+            ImGui::BeginChild("contents", ImVec2(0.0f, 0.0f), false,
+                              column == PanelColumn::Bottom ? ImGuiWindowFlags_None : ImGuiWindowFlags_HorizontalScrollbar);
             p.draw(c);
             ImGui::EndChild();
             ImGui::EndTabItem();
