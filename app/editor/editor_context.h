@@ -135,6 +135,10 @@ struct WorkspaceState {
     bool bottomOpen = true;
     std::array<bool, static_cast<std::size_t>(PanelId::Count)> shown{true, true, true, true, true, true, true, true, true, true, true};
     int revealRequest = -1; // a PanelId to bring to front (its tab selected, its header open) next frame
+    // While the mouse is over a column, its content never gets shorter than it was (workspace.cpp):
+    // a shorter light list would let ImGui clamp the scroll, and what was under the mouse would
+    // move away before the next click. Forgotten when the mouse leaves.
+    float leftKeptHeight = 0.0f, rightKeptHeight = 0.0f, bottomKeptHeight = 0.0f;
 
     // Shows the panel and brings it to the front of its column or strip.
     void reveal(PanelId id) {

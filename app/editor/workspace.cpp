@@ -38,8 +38,21 @@ ImGuiTabItemFlags revealFlag(const EditorContext& c, PanelId id) {
     return c.workspace.revealRequest == static_cast<int>(id) ? ImGuiTabItemFlags_SetSelected : 0;
 }
 
+// What is under the mouse stays where it is: the current window's content keeps its height
+// (padded with space at its end) while the mouse is over it, so a list that gets shorter cannot
+// make ImGui clamp the scroll and move the rest. Call after the window's last item.
+void keepHeightUnderTheMouse(float& keptHeight) {
+    const float used = ImGui::GetCursorPosY();
+    if (ImGui::IsWindowHovered(ImGuiHoveredFlags_ChildWindows)) {
+        if (used < keptHeight) ImGui::Dummy(ImVec2(1.0f, keptHeight - used));
+        keptHeight = std::max(keptHeight, used);
+    } else {
+        keptHeight = used;
+    }
+}
+
 // The shown panels of `column` as tabs, each drawing into its own scrolling child.
-void drawTabs(EditorContext& c, PanelColumn column) {
+void drawTabs(EditorContext& c, PanelColumn column, float& keptHeight) {
     if (!ImGui::BeginTabBar("tabs")) return;
     for (const PanelInfo& p : kPanels) {
         if (p.column != column || !c.workspace.shown[static_cast<std::size_t>(p.id)]) continue;
@@ -49,6 +62,7 @@ void drawTabs(EditorContext& c, PanelColumn column) {
             ImGui::BeginChild("contents", ImVec2(0.0f, 0.0f), false,
                               column == PanelColumn::Bottom ? ImGuiWindowFlags_None : ImGuiWindowFlags_HorizontalScrollbar);
             p.draw(c);
+            keepHeightUnderTheMouse(keptHeight);
             ImGui::EndChild();
             ImGui::EndTabItem();
         }
@@ -66,7 +80,7 @@ constexpr ImGuiWindowFlags kColumnFlags = ImGuiWindowFlags_NoMove | ImGuiWindowF
 // `width` is set only when the user dragged the column's edge: a column the layout narrowed to
 // fit a small window keeps the share it had.
 void drawColumn(EditorContext& c, PanelColumn column, const char* windowName, const UiRect& rect, float minWidth,
-                float maxWidth, std::optional<float>& width) {
+                float maxWidth, std::optional<float>& width, float& keptHeight) {
     ImGui::SetNextWindowPos(ImVec2(rect.x, rect.y), ImGuiCond_Always);
     ImGui::SetNextWindowSize(ImVec2(rect.w, rect.h), ImGuiCond_Always);
     // The limits hold a drag, never the width the layout chose: a clamped width would read as a drag.
@@ -80,7 +94,7 @@ void drawColumn(EditorContext& c, PanelColumn column, const char* windowName, co
         for (const PanelInfo& p : kPanels)
             if (p.column == column && c.workspace.shown[static_cast<std::size_t>(p.id)]) wanted += p.preferredHeight * scale;
         if (wanted > rect.h) {
-            drawTabs(c, column);
+            drawTabs(c, column, keptHeight);
         } else {
             for (const PanelInfo& p : kPanels) {
                 if (p.column != column || !c.workspace.shown[static_cast<std::size_t>(p.id)]) continue;
@@ -92,6 +106,7 @@ void drawColumn(EditorContext& c, PanelColumn column, const char* windowName, co
                 if (ImGui::CollapsingHeader(p.name, ImGuiTreeNodeFlags_DefaultOpen)) p.draw(c);
                 ImGui::PopID();
             }
+            keepHeightUnderTheMouse(keptHeight);
         }
     }
     ImGui::End();
@@ -137,12 +152,12 @@ void drawWorkspace(EditorContext& c) {
     const float shareOf = std::max(io.DisplaySize.x * scale, 1.0f); // a width's share at scale 1
     if (l.left.w > 0.0f) {
         std::optional<float> dragged;
-        drawColumn(c, PanelColumn::Left, "##left column", l.left, kMinColumn * scale, maxColumn, dragged);
+        drawColumn(c, PanelColumn::Left, "##left column", l.left, kMinColumn * scale, maxColumn, dragged, s.leftKeptHeight);
         if (dragged) s.leftShare = *dragged / shareOf;
     }
     if (l.right.w > 0.0f) {
         std::optional<float> dragged;
-        drawColumn(c, PanelColumn::Right, "##right column", l.right, kMinColumn * scale, maxColumn, dragged);
+        drawColumn(c, PanelColumn::Right, "##right column", l.right, kMinColumn * scale, maxColumn, dragged, s.rightKeptHeight);
         if (dragged) s.rightShare = *dragged / shareOf;
     }
     if (l.bottom.h > 0.0f) {
@@ -162,7 +177,7 @@ void drawWorkspace(EditorContext& c) {
         s.bottomOpen = !ImGui::IsWindowCollapsed();
         if (wasOpen && s.bottomOpen && std::abs(ImGui::GetWindowHeight() - l.bottom.h) > 1.5f)
             s.bottomShare = ImGui::GetWindowHeight() / (height * scale);
-        if (open) drawTabs(c, PanelColumn::Bottom);
+        if (open) drawTabs(c, PanelColumn::Bottom, s.bottomKeptHeight);
         ImGui::End();
     }
     s.revealRequest = -1;

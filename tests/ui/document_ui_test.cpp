@@ -6,6 +6,8 @@
 #include "scene_file.h"
 #include "ui_harness.h"
 
+#include <imgui_internal.h>
+
 #include "phong/core/json_place.h"
 #include "phong/core/light_rig.h"
 #include "phong/core/property_path.h"
@@ -298,4 +300,34 @@ TEST_F(DocumentUiTest, AHeadlightHasNoMarkerInTheViewAndTickingItKeepsALightInPl
     ASSERT_TRUE(head.headlight);
     EXPECT_LT(glm::length(lightWorldPosition(head, h().scene().camera) - key.position), 1e-4f) << "the light jumped";
     EXPECT_EQ(c().document.history().size(), steps + 1);
+}
+
+// Click the studio rig, then where sun-and-sky was: the left column had jumped when the light
+// list got shorter, and the second click landed on another control.
+TEST_F(DocumentUiTest, WhatIsUnderTheMouseStaysThereWhenTheLightListChanges) {
+    h().resize(ImVec2(1024.0f, 520.0f)); // the Lighting panel scrolls
+    h().show(PanelId::Lighting);
+    h().scrollIntoView("rigs.studio");
+    h().click("rigs.studio"); // two lights, the first one's header open
+    c().selectedLight = 0;
+    h().frame(3);
+    // Scrolled to the bottom, then a rig with one light: the list below shortens. The scrolling
+    // window is the column, or its Lighting tab when the column shows tabs.
+    const WidgetRect at = h().rect("rigs.sun-and-sky");
+    ImGuiWindow* scroller = nullptr;
+    for (ImGuiWindow* window : GImGui->Windows)
+        if (window->WasActive && window->ScrollMax.y > 0.0f && window->InnerClipRect.Contains(ImRect(at.min, at.max)) &&
+            (!scroller || window->InnerClipRect.GetArea() < scroller->InnerClipRect.GetArea()))
+            scroller = window;
+    ASSERT_NE(scroller, nullptr);
+    ImGui::SetScrollY(scroller, scroller->ScrollMax.y);
+    h().frame(2);
+    h().moveTo(h().rect("rigs.sun-and-sky").centre()); // the hand over the button
+    h().frame(2);
+    const WidgetRect before = h().rect("rigs.sun-and-sky");
+    h().click("rigs.sun-and-sky");
+    h().frame(2);
+    ASSERT_EQ(h().scene().lights.size(), 1u);
+    const WidgetRect after = h().rect("rigs.sun-and-sky");
+    EXPECT_NEAR(after.min.y, before.min.y, 0.5f) << "the rig buttons moved under the mouse";
 }
