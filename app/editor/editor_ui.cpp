@@ -78,6 +78,21 @@ std::filesystem::path sceneFileOrDefault(const EditorContext& c) {
     return model.isFile() ? std::filesystem::path(model.filePath).parent_path() / "scene.json" : std::filesystem::path("scene.json");
 }
 
+// Where File > Export starts: the last export, else beside the scene's file or the model (named
+// after it), never the working folder a desktop launcher happened to start in.
+std::filesystem::path exportStartingPath(const EditorContext& c) {
+    const std::filesystem::path last(c.exportPath);
+    if (last.is_absolute()) return last;
+    const std::string extension = last.extension().string();
+    if (!c.sceneFile.path.empty()) return c.sceneFile.path.parent_path() / (c.sceneFile.path.stem().string() + extension);
+    const ModelSource& model = c.document.scene().model;
+    if (model.isFile()) {
+        const std::filesystem::path file(model.filePath);
+        return file.parent_path() / (file.stem().string() + "-export" + extension);
+    }
+    return last;
+}
+
 // File > Open recent: the files chosen in the browser or saved to last, newest first.
 void drawOpenRecentMenu(EditorContext& c) {
     const bool open = ImGui::BeginMenu("Open recent");
@@ -144,7 +159,7 @@ void EditorUi::menuBar() {
             c.note("menu.file.export");
             if (ImGui::IsItemHovered())
                 ImGui::SetTooltip("The scene for other programs: glTF 2.0 (.glb, .gltf) or OBJ with its MTL");
-            if (exportChosen) openFileBrowser(c, BrowseFor::ExportScene, c.exportPath);
+            if (exportChosen) openFileBrowser(c, BrowseFor::ExportScene, exportStartingPath(c));
             if (ImGui::BeginMenu("Primitive")) {
                 for (const Primitive p : {Primitive::Sphere, Primitive::Cube, Primitive::Plane, Primitive::Torus})
                     if (ImGui::MenuItem(std::string(toString(p)).c_str()))

@@ -331,3 +331,27 @@ TEST_F(DocumentUiTest, WhatIsUnderTheMouseStaysThereWhenTheLightListChanges) {
     const WidgetRect after = h().rect("rigs.sun-and-sky");
     EXPECT_NEAR(after.min.y, before.min.y, 0.5f) << "the rig buttons moved under the mouse";
 }
+
+// The export's default name landed in the working folder.
+TEST_F(DocumentUiTest, ExportStartsBesideTheModelThenWhereTheLastExportWent) {
+    TempDir models;
+    const std::filesystem::path teapot = writeTexturedTeapot(models);
+    openFile(c(), teapot);
+    const auto openExport = [&] {
+        h().clickAt(ImVec2(20.0f, 8.0f)); // File
+        h().frame();
+        h().click("menu.file.export");
+        h().frame(2);
+    };
+    openExport();
+    FileBrowser& b = c().fileBrowser;
+    EXPECT_EQ(b.folder, models.path());
+    EXPECT_EQ(b.text, "teapot-export.glb");
+    h().key(UiHarness::kEscape);
+    h().frame();
+    std::filesystem::create_directories(home / "out");
+    c().exportPath = (home / "out" / "done.glb").string(); // as the browser's accept sets it
+    openExport();
+    EXPECT_EQ(b.folder, home / "out");
+    h().key(UiHarness::kEscape);
+}
