@@ -100,6 +100,23 @@ bool editColour(EditorContext& c, const char* label, std::string_view path, glm:
     return commit(c, changed, path, [&] { return toJson(value); });
 }
 
+void drawFilter(EditorContext& c, ImGuiTextFilter& filter, const char* hint, std::string_view name) {
+    ImGui::PushID(name.data(), name.data() + name.size());
+    ImGui::SetNextItemWidth(-1.0f);
+    if (ImGui::InputTextWithHint("##filter", hint, filter.InputBuf, IM_ARRAYSIZE(filter.InputBuf))) filter.Build();
+    c.note(name);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Show only the names holding this text (a,b: either; -a: not a)");
+    ImGui::PopID();
+}
+
+void tooltipWhenCut(const char* text) {
+    if (!ImGui::IsItemHovered()) return;
+    const float shown = ImGui::GetItemRectSize().x - ImGui::GetStyle().FramePadding.x * 2.0f;
+    // A row may reach past what its window shows: what counts is the part in view.
+    const float visible = std::min(ImGui::GetItemRectMax().x, ImGui::GetWindowPos().x + ImGui::GetWindowWidth()) - ImGui::GetItemRectMin().x;
+    if (ImGui::CalcTextSize(text).x > std::min(shown, visible)) ImGui::SetTooltip("%s", text);
+}
+
 bool editCheckbox(EditorContext& c, const char* label, std::string_view path, bool value) {
     const bool changed = ImGui::Checkbox(label, &value);
     if (changed) {

@@ -48,6 +48,11 @@ bool editDrag3(EditorContext& c, const char* label, std::string_view path, glm::
 // hdr: intensities may exceed 1 (light and ambient intensities); colours stay in [0,1].
 bool editColour(EditorContext& c, const char* label, std::string_view path, glm::vec3 value, bool hdr = false);
 bool editCheckbox(EditorContext& c, const char* label, std::string_view path, bool value);
+
+// A filter field over a list (the whole width, with `hint` while empty), noted as `name`.
+void drawFilter(EditorContext& c, ImGuiTextFilter& filter, const char* hint, std::string_view name);
+// After an item showing `text`: the whole text in a tooltip when the item cut it.
+void tooltipWhenCut(const char* text);
 // A slider in whole steps whose value is applied once, when the drag ends: for properties whose
 // every change is expensive (the crease angle regenerates the model's normals).
 bool editSliderOnRelease(EditorContext& c, const char* label, std::string_view path, int value, int lo, int hi,

@@ -233,6 +233,12 @@ struct ShortcutKeys {
     int nextLightRig = 'L';  // applies the next built-in light rig
 };
 
+// The filter fields over the editor's long lists (ImGui's text filter: "gold,-paint" and so on),
+// kept between frames.
+struct ListFilters {
+    ImGuiTextFilter parts, materials, presets, measured, files;
+};
+
 struct EditorContext {
     explicit EditorContext(EditorServices& s, AppPaths p)
         : services(&s), paths(std::move(p)), userPresets(paths.presets()) {}
@@ -246,6 +252,7 @@ struct EditorContext {
     bool userPresetsStale = true;
 
     ViewportOptions viewport;
+    ListFilters filters;
     CompareState compare;
     InspectorState inspector;
     LobeState lobe;

@@ -2,6 +2,7 @@
 // places at the left, the folder's listing (folders first, files of the chosen type) at the
 // right, the path field and the type menu under them. Typing a path still works: Enter enters a
 // folder or takes a file; a double click does the same for a listed entry; Escape cancels.
+#include "edit_widgets.h"
 #include "file_actions.h"
 #include "panels.h"
 #include "scene_file.h"
@@ -87,7 +88,9 @@ std::optional<std::filesystem::path> drawPlaces(EditorContext& c) {
 std::optional<std::filesystem::path> drawListing(EditorContext& c) {
     FileBrowser& b = c.fileBrowser;
     const FolderEntry* doubleClicked = nullptr;
+    drawFilter(c, c.filters.files, "filter this folder", "browser.filter");
     for (const FolderEntry& entry : b.listing.entries) {
+        if (!c.filters.files.PassFilter(entry.name.c_str())) continue;
         // A folder is selected as "name/" in the field: Open (or Enter) then goes into it.
         const bool selected = entry.isFolder ? b.text.size() == entry.name.size() + 1 && b.text.starts_with(entry.name) &&
                                                    b.text.back() == '/'
@@ -101,6 +104,7 @@ std::optional<std::filesystem::path> drawListing(EditorContext& c) {
                 b.textChanged();
             }
         }
+        tooltipWhenCut(entry.label.c_str());
         if (c.widgetRects) c.note("browser.entry." + entry.name);
     }
     if (b.listing.entries.empty()) ImGui::TextDisabled("No folders or files of this type here.");
@@ -113,6 +117,7 @@ std::optional<std::filesystem::path> drawListing(EditorContext& c) {
 } // namespace
 
 void openFileBrowser(EditorContext& c, BrowseFor purpose, const std::filesystem::path& current) {
+    c.filters.files.Clear(); // a filter typed for another folder would hide this one's files
     c.fileBrowser.open(purpose, current, c.paths.recentFiles());
 }
 

@@ -46,10 +46,14 @@ void drawMeasuredSection(EditorContext& c, const std::string& id, const Material
             c.post(Message::Level::Error, e.what());
         }
     };
-    if (ImGui::BeginCombo("measured", m.measured.empty() ? kNone : m.measured.c_str())) {
+    // All 100 names: a tall list with a filter at its top, typed into as it opens.
+    if (ImGui::BeginCombo("measured", m.measured.empty() ? kNone : m.measured.c_str(), ImGuiComboFlags_HeightLargest)) {
+        if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+        drawFilter(c, c.filters.measured, "filter: gold, paint, ...", "material.measured.filter");
         if (ImGui::Selectable(kNone, m.measured.empty())) choose({});
         if (c.widgetRects) c.note("material.measured.none");
         for (const std::string& name : shippedMeasuredNames()) {
+            if (!c.filters.measured.PassFilter(name.c_str())) continue;
             if (ImGui::Selectable(name.c_str(), name == m.measured)) choose(name);
             if (c.widgetRects) c.note("material.measured." + name);
         }

@@ -31,8 +31,10 @@ void partsList(EditorContext& c) {
         ImGui::TextDisabled("The model is loading.");
         return;
     }
+    if (parts.size() > 1) drawFilter(c, c.filters.parts, "filter parts", "parts.filter");
     if (!ImGui::BeginTable("parts", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchSame)) return;
     for (const MeshPart& part : parts) {
+        if (!c.filters.parts.PassFilter(part.name.c_str())) continue;
         ImGui::PushID(part.name.c_str());
         ImGui::TableNextRow();
         ImGui::TableNextColumn();
@@ -47,12 +49,17 @@ void partsList(EditorContext& c) {
                                                  static_cast<std::size_t>(payload->DataSize)));
             ImGui::EndDragDropTarget();
         }
-        if (ImGui::IsItemHovered() && !part.material.empty() && part.material != current)
-            ImGui::SetTooltip("Its faces name \"%s\"", part.material.c_str());
+        if (ImGui::IsItemHovered() && !part.material.empty() && part.material != current) {
+            ImGui::SetTooltip("%s: its faces name \"%s\"", part.name.c_str(), part.material.c_str());
+        } else {
+            tooltipWhenCut(part.name.c_str());
+        }
         ImGui::TableNextColumn();
         ImGui::SetNextItemWidth(-1.0f);
         PathBuffer label;
-        if (ImGui::BeginCombo("##material", label.materialLabel(current, scene.material(current)))) {
+        const bool open = ImGui::BeginCombo("##material", label.materialLabel(current, scene.material(current)));
+        if (!open) tooltipWhenCut(label.materialLabel(current, scene.material(current)));
+        if (open) {
             for (const auto& [id, m] : scene.materials) {
                 ImGui::PushID(id.c_str());
                 if (ImGui::Selectable(label.materialLabel(id, m), id == current) && id != current) assign(c, part.name, id);
@@ -159,7 +166,9 @@ void materialsList(EditorContext& c) {
     const Scene& scene = c.document.scene();
     const std::span<const MeshPart> parts = c.parts();
     const float size = kThumb * uiScale();
+    if (scene.materials.size() > 1) drawFilter(c, c.filters.materials, "filter materials", "materials.filter");
     for (const auto& [id, m] : scene.materials) {
+        if (!c.filters.materials.PassFilter(m.name.c_str()) && !c.filters.materials.PassFilter(id.c_str())) continue;
         ImGui::PushID(id.c_str());
         if (const ImTextureID texture = c.services->thumbnail(id, m)) {
             ImGui::Image(texture, ImVec2(size, size));
@@ -177,6 +186,7 @@ void materialsList(EditorContext& c) {
                       m.name != id ? ")" : "", used ? "" : "  - unused", mapMissing ? "  - a map is missing" : "");
         if (mapMissing) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.55f, 0.45f, 1.0f));
         if (ImGui::Selectable(label, c.selectedMaterial == id, 0, ImVec2(0, size))) c.selectedMaterial = id;
+        if (!mapMissing) tooltipWhenCut(label);
         if (mapMissing) {
             ImGui::PopStyleColor();
             if (ImGui::IsItemHovered()) ImGui::SetTooltip("A texture map of this material cannot be drawn: the Material panel says which and why.");

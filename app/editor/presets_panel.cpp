@@ -94,8 +94,10 @@ template <typename OnClick>
 void tileGrid(EditorContext& c, const std::vector<Material>& materials, const char* group, OnClick onClick) {
     const float step = (kThumb + 14.0f) * uiScale();
     const int perRow = std::max(1, static_cast<int>(ImGui::GetContentRegionAvail().x / step));
+    int shown = 0;
     for (std::size_t i = 0; i < materials.size(); ++i) {
-        if (i % static_cast<std::size_t>(perRow) != 0) ImGui::SameLine();
+        if (!c.filters.presets.PassFilter(materials[i].name.c_str())) continue;
+        if (shown++ % perRow != 0) ImGui::SameLine();
         if (presetTile(c, materials[i], group)) onClick(materials[i]);
     }
 }
@@ -197,6 +199,7 @@ void drawPresetsPanel(EditorContext& c) {
         ImGui::EndPopup();
     }
 
+    drawFilter(c, c.filters.presets, "filter presets", "presets.filter");
     if (ImGui::CollapsingHeader("My presets", ImGuiTreeNodeFlags_DefaultOpen)) {
         ImGui::TextDisabled("%s", c.userPresets.folder().c_str());
         const std::vector<Material>& mine = c.presetsInFolder(); // deletion waits for the end of the list
@@ -205,8 +208,10 @@ void drawPresetsPanel(EditorContext& c) {
         bool openRename = false;
         const float step = (kThumb + 14.0f) * uiScale();
         const int perRow = std::max(1, static_cast<int>(ImGui::GetContentRegionAvail().x / step));
+        int shown = 0;
         for (std::size_t i = 0; i < mine.size(); ++i) {
-            if (i % static_cast<std::size_t>(perRow) != 0) ImGui::SameLine();
+            if (!c.filters.presets.PassFilter(mine[i].name.c_str())) continue;
+            if (shown++ % perRow != 0) ImGui::SameLine();
             if (presetTile(c, mine[i], "user.")) apply(c, mine[i]);
             ImGui::PushID(static_cast<int>(i));
             if (ImGui::BeginPopupContextItem("tile menu")) {

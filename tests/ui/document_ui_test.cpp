@@ -355,3 +355,37 @@ TEST_F(DocumentUiTest, ExportStartsBesideTheModelThenWhereTheLastExportWent) {
     EXPECT_EQ(b.folder, home / "out");
     h().key(UiHarness::kEscape);
 }
+
+// Long lists had no filter (the 100 measured names were a combo of 8 rows).
+TEST_F(DocumentUiTest, TheLongListsHaveAFilterField) {
+    openModel(c(), std::filesystem::path(PHONG_TEST_FIXTURES_DIR) / "obj" / "three_materials.obj");
+    h().show(PanelId::Parts);
+    h().frame(2);
+    h().rect("parts.Left");
+    h().click("parts.filter");
+    h().type("ddl");
+    h().key(UiHarness::kEnter);
+    h().frame(2);
+    EXPECT_FALSE(h().rects().count("parts.Left")) << "a part the filter leaves out is listed";
+    EXPECT_TRUE(h().rects().count("parts.Middle"));
+    h().click("materials.filter");
+    h().type("concrete");
+    h().key(UiHarness::kEnter);
+    h().frame(2);
+    EXPECT_TRUE(h().rects().count("materials.concrete"));
+    EXPECT_FALSE(h().rects().count("materials.red_paint"));
+
+    h().show(PanelId::Material);
+    h().click("material.measured");
+    h().frame(2);
+    h().type("gold");
+    h().frame(2);
+    std::size_t listed = 0;
+    for (const auto& [name, rect] : h().rects())
+        if (name.starts_with("material.measured.") && name != "material.measured.none" && name != "material.measured.filter") {
+            EXPECT_NE(name.find("gold"), std::string::npos) << name;
+            ++listed;
+        }
+    EXPECT_GE(listed, 2u); // gold-metallic-paint, gold-paint, ...
+    h().key(UiHarness::kEscape);
+}
