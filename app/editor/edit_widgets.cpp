@@ -5,6 +5,7 @@
 #include "phong/core/scene_json.h"
 
 #include <algorithm>
+#include <imgui_internal.h> // RenderTextEllipsis
 
 namespace phong {
 namespace {
@@ -115,6 +116,19 @@ void tooltipWhenCut(const char* text) {
     // A row may reach past what its window shows: what counts is the part in view.
     const float visible = std::min(ImGui::GetItemRectMax().x, ImGui::GetWindowPos().x + ImGui::GetWindowWidth()) - ImGui::GetItemRectMin().x;
     if (ImGui::CalcTextSize(text).x > std::min(shown, visible)) ImGui::SetTooltip("%s", text);
+}
+
+void textCutToWidth(const char* text, bool disabled) {
+    const float width = std::max(1.0f, ImGui::GetContentRegionAvail().x);
+    const float height = ImGui::GetTextLineHeight();
+    const ImVec2 at = ImGui::GetCursorScreenPos();
+    ImGui::Dummy(ImVec2(width, height));
+    const ImGuiStyle& style = ImGui::GetStyle();
+    ImGui::PushStyleColor(ImGuiCol_Text, style.Colors[disabled ? ImGuiCol_TextDisabled : ImGuiCol_Text]);
+    ImGui::RenderTextEllipsis(ImGui::GetWindowDrawList(), at, ImVec2(at.x + width, at.y + height), at.x + width, at.x + width, text,
+                              nullptr, nullptr);
+    ImGui::PopStyleColor();
+    if (ImGui::IsItemHovered() && ImGui::CalcTextSize(text).x > width) ImGui::SetTooltip("%s", text);
 }
 
 bool editCheckbox(EditorContext& c, const char* label, std::string_view path, bool value) {

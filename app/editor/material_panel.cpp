@@ -14,7 +14,9 @@ namespace phong {
 
 void sectionHeading(const char* text) {
     ImGui::Spacing();
-    ImGui::TextDisabled("%s", text);
+    // Cut to the column: a long heading must not widen the column's content (and give the whole
+    // column a sideways scrollbar); the whole of it is in a tooltip.
+    textCutToWidth(text, true);
     ImGui::Separator();
 }
 
@@ -44,7 +46,9 @@ void drawEnergy(EditorContext& c, const Material& m) {
     if (!e.measured.empty()) {
         ImGui::TextDisabled("measured: %s", e.measured.c_str());
     } else {
-        ImGui::TextDisabled("lobes %s (Lighting: normalize energy)", scene.normalizeEnergy ? "normalized" : "as printed");
+        textCutToWidth(scene.normalizeEnergy ? "lobes normalized (Lighting: normalize energy)"
+                                             : "lobes as printed (Lighting: normalize energy)",
+                       true);
     }
     const auto largest = [](glm::vec3 v) { return std::max({v.r, v.g, v.b}); };
     ImGui::Text("reflects %.2f at 0 deg, %.2f at 60 deg", largest(e.atNormal), largest(e.at60));

@@ -74,6 +74,10 @@ TEST_F(EditorUiTest, CtrlClickTypesAShininess) {
     h().key(UiHarness::kEnter);
     EXPECT_FLOAT_EQ(h().scene().material().n, 64.0f);
     EXPECT_EQ(h().context().document.history().size(), 1u);
+    // Enter ends the typing: the slider is a slider again, not a text box (issue 35).
+    h().frame(2);
+    EXPECT_FALSE(ImGui::GetIO().WantTextInput) << "the slider stayed a text box";
+    EXPECT_EQ(ImGui::GetActiveID(), 0u);
 }
 
 TEST_F(EditorUiTest, AddingAndRemovingALight) {
