@@ -4,6 +4,8 @@
 #include "edit_widgets.h"
 #include "panels.h"
 
+#include <cstdio>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -111,7 +113,9 @@ void drawViewPanel(EditorContext& c) {
 void drawTransformPanel(EditorContext& c) {
     const Scene& scene = c.document.scene();
     const std::string_view model = scene.model.isFile() ? std::string_view(scene.model.filePath) : toString(scene.model.primitive);
-    ImGui::TextDisabled("Model: %.*s", static_cast<int>(model.size()), model.data());
+    char line[512]; // on the stack: nothing allocated per frame; a longer path is cut here and in full in the tooltip
+    std::snprintf(line, sizeof line, "Model: %.*s", static_cast<int>(model.size()), model.data());
+    textCutToWidth(line, true); // a long path must not widen the column
     PathBuffer path;
     editDrag3(c, "translate", path.section("transform", "translate"), scene.transform.translate, 0.01f);
     editDrag3(c, "rotate (deg)", path.section("transform", "rotate_deg"), scene.transform.rotateDeg, 0.5f);
