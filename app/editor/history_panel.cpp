@@ -47,6 +47,7 @@ void drawHelpWindow(EditorContext& c) {
         {"Ctrl + left drag", "rotate the model"},
         {"Ctrl + wheel", "scale the model"},
         {"Click a light marker", "select it; drag to move it"},
+        {"Alt + drag a light marker", "move it nearer (down) or farther (up) along the view"},
         {"L", "the next built-in light rig"},
         {"Drag the A/B split line", "move the split (View > Compare A/B)"},
         {"Hover, click (Inspector tab)", "read a pixel's terms; pin it"},

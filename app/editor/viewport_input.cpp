@@ -144,6 +144,7 @@ void ViewportInput::begin(EditorContext& c, int button) {
         lightId_ = light.id;
         const glm::vec3 handle = picked.aim ? spotAimPosition(light, scene.camera) : lightMarkerPosition(light, scene.camera);
         lightDepth_ = (scene.camera.view() * glm::vec4(handle, 1.0f)).z;
+        lightOffset_ = ImVec2(0.0f, 0.0f);
         drag_ = picked.aim ? Drag::AimSpot : Drag::MoveLight;
         return;
     }
@@ -203,10 +204,19 @@ void ViewportInput::drag(EditorContext& c, ImVec2 delta) {
     case Drag::MoveLight:
     case Drag::AimSpot: {
         // A point or spot light moves with the mouse; a directional one turns toward it (its marker
-        // is its arrow's head); a spot's aim handle turns the spot toward it.
-        const glm::vec3 p = unproject(cam, c.viewportRect, io.MousePos, lightDepth_);
+        // is its arrow's head); a spot's aim handle turns the spot toward it. With Alt, a point or
+        // spot light moves along the view instead, nearer as the mouse goes down, farther as it
+        // goes up, staying where it is on screen: the depth a screen-plane drag cannot reach.
         const Light* light = scene.findLight(lightId_);
         if (!light) break;
+        if (io.KeyAlt && drag_ == Drag::MoveLight && light->kind != LightKind::Directional) {
+            const float nearest = -cam.near * 2.0f;
+            lightDepth_ = std::min(lightDepth_ + delta.y * pixelsToWorld, nearest);
+            lightOffset_.x -= delta.x;
+            lightOffset_.y -= delta.y;
+        }
+        const glm::vec3 p =
+            unproject(cam, c.viewportRect, ImVec2(io.MousePos.x + lightOffset_.x, io.MousePos.y + lightOffset_.y), lightDepth_);
         const LightMarkerEdit e = drag_ == Drag::AimSpot ? spotAimDraggedTo(*light, cam, p) : lightMarkerDraggedTo(*light, cam, p);
         c.execute(std::make_unique<SetPropertyCommand>("lights." + lightId_ + "." + std::string(e.field), toJson(e.value)),
                   EditMode::Continue);

@@ -26,7 +26,8 @@ private:
 
     Drag drag_ = Drag::None;
     std::string lightId_;
-    float lightDepth_ = 0.0f; // eye-space depth the dragged light keeps
+    float lightDepth_ = 0.0f; // eye-space depth the dragged light keeps (Alt+drag changes it)
+    ImVec2 lightOffset_{0, 0}; // where the light is on screen relative to the mouse (Alt+drag holds it still)
     bool wheelOpen_ = false;  // consecutive wheel ticks merge into one step
     ImVec2 pressedAt_{0, 0};  // where the button went down
     bool moved_ = false;      // whether the press has moved past the click slop

@@ -389,3 +389,27 @@ TEST_F(DocumentUiTest, TheLongListsHaveAFilterField) {
     EXPECT_GE(listed, 2u); // gold-metallic-paint, gold-paint, ...
     h().key(UiHarness::kEscape);
 }
+
+// A light could be dragged only in the screen plane: Alt+drag moves it along the view, keeping
+// its place on screen, in one undo step.
+TEST_F(DocumentUiTest, AltDragMovesALightAlongTheView) {
+    h().frame(2);
+    const Scene& scene = h().scene();
+    const Light key = scene.lights[0];
+    const UiRect& r = c().viewportRect;
+    const glm::mat4 vp = scene.camera.projection(r.w / r.h) * scene.camera.view();
+    const glm::vec4 clip = vp * glm::vec4(key.position, 1.0f);
+    const ImVec2 marker(r.x + (clip.x / clip.w * 0.5f + 0.5f) * r.w, r.y + (0.5f - clip.y / clip.w * 0.5f) * r.h);
+    const float depthBefore = glm::length(key.position - scene.camera.eye);
+    const std::size_t steps = c().document.history().size();
+    ImGui::GetIO().KeyAlt = true;
+    h().drag(marker, ImVec2(marker.x, marker.y - 60.0f)); // up: farther
+    ImGui::GetIO().KeyAlt = false;
+    h().frame();
+    const Light moved = h().scene().lights[0];
+    EXPECT_GT(glm::length(moved.position - scene.camera.eye), depthBefore + 0.2f) << "the light did not move away";
+    const glm::vec4 after = vp * glm::vec4(moved.position, 1.0f);
+    EXPECT_NEAR(after.x / after.w, clip.x / clip.w, 0.01f) << "it moved across the screen";
+    EXPECT_NEAR(after.y / after.w, clip.y / clip.w, 0.01f);
+    EXPECT_EQ(c().document.history().size(), steps + 1);
+}
