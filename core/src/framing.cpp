@@ -1,5 +1,7 @@
 #include "phong/core/framing.h"
 
+#include "phong/core/gltf.h"
+
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
@@ -73,20 +75,45 @@ glm::vec3 showingDirection(const Scene& scene, const MeshData& mesh) {
         directions[static_cast<std::size_t>(i)] = {threeQuarter.x * std::cos(turn) + threeQuarter.z * std::sin(turn), threeQuarter.y,
                                                    -threeQuarter.x * std::sin(turn) + threeQuarter.z * std::cos(turn)};
     }
-    std::array<double, kDirections> facing{};
+    // A glTF file says which way is front: +Z faces the viewer (glTF 2.0, 3.4). Seen from the
+    // three-quarter view on that side, whatever its shape.
+    if (scene.model.isFile() && isGltfFile(scene.model.filePath)) return threeQuarter;
+    // Toward and away from each direction: a closed model faces as much surface away from any
+    // direction as toward it (both are its silhouette's area), an open one (the Cornell box,
+    // a room, a terrain) has a side it is meant to be seen from.
+    std::array<double, kDirections> facing{}, away{};
+    std::array<double, kDirections> facingCount{}; // the same, each triangle counted once: detail
+
     for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
         const glm::vec3 a = glm::vec3(toScene * glm::vec4(mesh.vertices[mesh.indices[t]].position, 1.0f));
         const glm::vec3 b = glm::vec3(toScene * glm::vec4(mesh.vertices[mesh.indices[t + 1]].position, 1.0f));
         const glm::vec3 c = glm::vec3(toScene * glm::vec4(mesh.vertices[mesh.indices[t + 2]].position, 1.0f));
         const glm::dvec3 areaNormal = 0.5 * glm::cross(glm::dvec3(b - a), glm::dvec3(c - a)); // length: the area
         if (!std::isfinite(areaNormal.x + areaNormal.y + areaNormal.z)) continue;
-        for (int i = 0; i < kDirections; ++i)
-            facing[static_cast<std::size_t>(i)] += std::max(0.0, glm::dot(areaNormal, glm::dvec3(directions[static_cast<std::size_t>(i)])));
+        for (int i = 0; i < kDirections; ++i) {
+            const double cosineArea = glm::dot(areaNormal, glm::dvec3(directions[static_cast<std::size_t>(i)]));
+            facing[static_cast<std::size_t>(i)] += std::max(0.0, cosineArea);
+            away[static_cast<std::size_t>(i)] += std::max(0.0, -cosineArea);
+            const double area = glm::length(areaNormal);
+            if (area > 0.0) facingCount[static_cast<std::size_t>(i)] += std::max(0.0, cosineArea / area);
+        }
     }
+    // The side whose net facing area (toward minus away) is largest, when it beats the
+    // three-quarter view's by over 15 % of what faces it: an elongated closed model (a cow, seen
+    // broadside, faces more area but as much away) keeps the three-quarter view.
+    const auto net = [&](std::size_t i) { return facing[i] - away[i]; };
     std::size_t best = 0;
     for (std::size_t i = 1; i < facing.size(); ++i)
-        if (facing[i] > facing[best]) best = i;
-    return facing[best] > facing[0] * 1.15 ? directions[best] : threeQuarter;
+        if (net(i) > net(best)) best = i;
+    if (net(best) > std::max(net(0), 0.0) + 0.15 * facing[best]) return directions[best];
+    // A closed model: the side showing the most detail, its triangles per unit of visible area
+    // (a face, a head, a spout are finely made; a back or a flank is not), when that is over 15 %
+    // more than the three-quarter view's. The cow is seen from its head, not its rump.
+    const auto detail = [&](std::size_t i) { return facing[i] > 0.0 ? facingCount[i] / facing[i] : 0.0; };
+    best = 0;
+    for (std::size_t i = 1; i < facing.size(); ++i)
+        if (detail(i) > detail(best)) best = i;
+    return detail(best) > detail(0) * 1.15 ? directions[best] : threeQuarter;
 }
 
 void moveLightsWithView(std::vector<Light>& lights, const Camera& from, const Camera& to) {

@@ -3,6 +3,7 @@
 // every later model, a glTF file's lamps must not light every later one, and File > New's one
 // step back to the starter scene must take a map away too (sceneDifference).
 #include "phong/core/command.h"
+#include "phong/core/framing.h"
 #include "phong/core/light_rig.h"
 #include "phong/core/mesh.h"
 #include "phong/core/preset.h"
@@ -10,6 +11,8 @@
 #include "phong/core/session.h"
 #include "support/test_paths.h"
 
+#include <array>
+#include <cmath>
 #include <gtest/gtest.h>
 
 using namespace phong;
@@ -186,4 +189,61 @@ TEST(Headlight, SwitchingKeepsTheLightWhereItIsInTheWorld) {
         EXPECT_TRUE(near(back.direction, placed.direction));
     }
     EXPECT_FALSE(hasViewportMarker(withHeadlight(Light("h"), true, scene.camera)));
+}
+
+namespace {
+
+// A box of `size`, each face made of square-ish quads of about `cell` (a real mesh's triangles
+// are of one size), wound outward; `openFront` leaves out the +Z face and turns the rest inward,
+// as a room's walls are (the Cornell box); `backCell` makes the -Z face finer (a head is finer
+// than a rump).
+MeshData boxMesh(glm::vec3 size, bool openFront, float cell = 0.25f, float backCell = 0.0f) {
+    MeshData mesh;
+    const glm::vec3 s = size * 0.5f;
+    // The face through `corner` spanned by `u` and `v` (u x v is its outward normal).
+    const auto face = [&](glm::vec3 corner, glm::vec3 u, glm::vec3 v, float step) {
+        const int nu = std::max(1, static_cast<int>(std::ceil(glm::length(u) / step)));
+        const int nv = std::max(1, static_cast<int>(std::ceil(glm::length(v) / step)));
+        const glm::vec3 normal = glm::normalize(glm::cross(u, v)) * (openFront ? -1.0f : 1.0f);
+        for (int i = 0; i < nu; ++i)
+            for (int j = 0; j < nv; ++j) {
+                const glm::vec3 a = corner + u * (static_cast<float>(i) / static_cast<float>(nu)) + v * (static_cast<float>(j) / static_cast<float>(nv));
+                const glm::vec3 du = u / static_cast<float>(nu), dv = v / static_cast<float>(nv);
+                const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
+                for (const glm::vec3 p : {a, a + du, a + du + dv, a + dv}) mesh.vertices.push_back(Vertex{p, normal});
+                const std::array<std::uint32_t, 6> outward{0, 1, 2, 0, 2, 3}, inward{0, 2, 1, 0, 3, 2};
+                for (const std::uint32_t k : openFront ? inward : outward) mesh.indices.push_back(base + k);
+            }
+    };
+    const glm::vec3 X(size.x, 0, 0), Y(0, size.y, 0), Z(0, 0, size.z);
+    face({-s.x, -s.y, -s.z}, Y, X, backCell > 0.0f ? backCell : cell); // back (-Z)
+    if (!openFront) face({-s.x, -s.y, s.z}, X, Y, cell);              // front (+Z)
+    face({-s.x, -s.y, -s.z}, Z, Y, cell);                              // left (-X)
+    face({s.x, -s.y, -s.z}, Y, Z, cell);                               // right (+X)
+    face({-s.x, s.y, -s.z}, Z, X, cell);                               // top (+Y)
+    face({-s.x, -s.y, -s.z}, X, Z, cell);                              // bottom (-Y)
+    mesh.bounds = {-s, s};
+    return mesh;
+}
+
+} // namespace
+
+// Framing picked the cow's back (broadside: more area faces the eye) and the helmet's top.
+TEST(Framing, AClosedModelFromThreeQuartersOrItsDetailedEndAnOpenOneFromItsOpenSideAGltfOneFromPlusZ) {
+    const glm::vec3 threeQuarter = viewDirection(CameraView::ThreeQuarter);
+    Scene scene = starterScene();
+    scene.model = {Primitive::Sphere, "/models/long.obj"};
+    const MeshData longBox = boxMesh({1.0f, 1.0f, 6.0f}, false); // a cow: long along Z, seen broadside from +-X
+    EXPECT_LT(glm::length(showingDirection(scene, longBox) - threeQuarter), 1e-5f) << "a closed model turned to its broad side";
+    const MeshData room = boxMesh({2.0f, 2.0f, 2.0f}, true);
+    const glm::vec3 roomView = showingDirection(scene, room);
+    EXPECT_GT(roomView.z, 0.5f) << "the room is seen from its open front";
+    // A closed model with a finely made end (a head) is seen from that end.
+    EXPECT_LT(showingDirection(scene, boxMesh({2.0f, 1.0f, 3.0f}, false, 0.25f, 0.05f)).z, -0.5f) << "not seen from its detailed end";
+    // Turned to open towards -Z, an OBJ room is seen from there; a glTF model is seen from +Z,
+    // the side glTF says faces the viewer, whatever its shape.
+    scene.transform.rotateDeg.y = 180.0f;
+    EXPECT_LT(showingDirection(scene, room).z, -0.5f) << "the turned room is seen from its open side";
+    scene.model = {Primitive::Sphere, "/models/helmet.glb"};
+    EXPECT_LT(glm::length(showingDirection(scene, room) - threeQuarter), 1e-5f);
 }

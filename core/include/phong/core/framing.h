@@ -44,11 +44,13 @@ Camera framingCamera(const Scene& scene, const MeshData& mesh, glm::vec3 directi
 // The same for a bounding sphere in the scene, from `camera`'s field of view and up.
 Camera framingCamera(const Camera& camera, BoundingSphere sphere, glm::vec3 direction, float aspect);
 
-// The direction from the model's centre that shows it best: the three-quarter view, turned about
-// +Y in steps of 45 degrees to the side that faces the most surface towards the eye (the sum of
-// each triangle's area times its normal's cosine to the view, where positive) when that side
-// faces over 15 % more than the three-quarter view does. A closed model faces the same from
-// everywhere and keeps the three-quarter view; the Cornell box, open at its front, is seen from
+// The direction from the model's centre that shows it best. A glTF model: the three-quarter view
+// from +Z, the side glTF says faces the viewer. An OBJ: the three-quarter view, turned about +Y
+// in steps of 45 degrees to the side with the largest net facing area (the sum of each
+// triangle's area times its normal's cosine to the view: toward the eye minus away from it) when
+// that beats the three-quarter view's by over 15 % of the area facing that side. A closed model
+// faces as much away as toward from every side (net 0) and keeps the three-quarter view, however
+// elongated (the cow is not seen from its back); the Cornell box, open at its front, is seen from
 // the front and not from its closed back.
 glm::vec3 showingDirection(const Scene& scene, const MeshData& mesh);
 
