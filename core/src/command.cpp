@@ -93,6 +93,11 @@ std::string SetPropertyCommand::label() const {
     if (const std::optional<IdPath> m = splitIdPath(path, "materials")) {
         const std::string id = printable(m->id, 60);
         if (m->rest == "name" && value_.is_string()) return "Rename material " + id + " to " + printable(value_.get<std::string>(), 60);
+        // A map: replaced by which image, or removed (both read "map_Kd (id)" before).
+        const bool isMap = std::any_of(kMapSlots.begin(), kMapSlots.end(), [&](const MapSlotInfo& s) { return s.key == m->rest; });
+        if (isMap && value_.is_null()) return "Remove " + m->rest + " (" + id + ")";
+        if (isMap && value_.is_object() && value_.contains("file") && value_["file"].is_string())
+            return m->rest + " " + printable(std::filesystem::path(value_["file"].get<std::string>()).filename().string(), 60) + " (" + id + ")";
         if (!m->rest.empty() && findField(materialFields(), m->rest)) return withValue(m->rest) + " (" + id + ")";
         // A version-2 path whose id holds dots: its field is after the last dot.
         const std::string_view bare = path.substr(std::string_view("materials.").size());

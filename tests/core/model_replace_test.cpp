@@ -247,3 +247,10 @@ TEST(Framing, AClosedModelFromThreeQuartersOrItsDetailedEndAnOpenOneFromItsOpenS
     scene.model = {Primitive::Sphere, "/models/helmet.glb"};
     EXPECT_LT(glm::length(showingDirection(scene, room) - threeQuarter), 1e-5f);
 }
+
+// History labelled a map's replace and its removal alike ("map_Kd (default)").
+TEST(HistoryLabels, AMapsReplacementNamesTheImageAndItsRemovalSaysSo) {
+    EXPECT_EQ(SetPropertyCommand("materials.default.map_Kd", Json{{"file", "/textures/wood.png"}}).label(), "map_Kd wood.png (default)");
+    EXPECT_EQ(SetPropertyCommand("materials.default.map_Kd", nullptr).label(), "Remove map_Kd (default)");
+    EXPECT_EQ(SetPropertyCommand("materials.default.kd", 0.5).label(), "kd 0.5 (default)");
+}
