@@ -316,6 +316,7 @@ struct EditorContext {
     SavedRecording savedRecording; // the recording a file holds, and which file
     SceneFile sceneFile;           // the document's own file, if it has one
     std::string materialName;        // the Rename popup's field
+    std::string newFolderName;       // the file browser's New folder field
     std::string presetRenameFrom, presetRenameTo; // the Rename preset popup's preset and field
     // The Presets panel's Measured group: which fits it shows, and the one waiting for the
     // question whether to turn on what it was fitted with.

@@ -126,6 +126,25 @@ void FileBrowser::enter(const std::filesystem::path& to) {
     listing = std::move(next);
 }
 
+bool FileBrowser::makeFolder(const std::string& name) {
+    if (name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos) {
+        problem = "\"" + name + "\" is not a folder name (no slash; not . or ..)";
+        return false;
+    }
+    const std::filesystem::path made = folder / name;
+    std::error_code ec;
+    if (std::filesystem::exists(std::filesystem::symlink_status(made, ec))) {
+        problem = made.string() + " is there already";
+        return false;
+    }
+    if (!std::filesystem::create_directory(made, ec)) {
+        problem = made.string() + ": cannot make the folder: " + (ec ? ec.message() : std::string("unknown error"));
+        return false;
+    }
+    enter(made);
+    return true;
+}
+
 void FileBrowser::setType(int index) {
     if (index < 0 || index >= static_cast<int>(purpose.types.size())) return;
     typeIndex = index;

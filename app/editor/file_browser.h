@@ -45,6 +45,9 @@ struct FileBrowser {
     // Shows `folder`; when it cannot be read, stays where it was and says why.
     void enter(const std::filesystem::path& folder);
     void up() { enter(folder.parent_path()); }
+    // Makes the folder `name` in the one shown and goes into it; false (and `problem` says why)
+    // for an empty name, one with a slash, one already there or a folder that cannot be made.
+    bool makeFolder(const std::string& name);
     void setType(int index);
     // The path field changed: re-checks whether a save would replace a file.
     void textChanged();

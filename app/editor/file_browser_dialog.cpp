@@ -140,6 +140,21 @@ void drawFileBrowser(EditorContext& c) {
     c.note("browser.up");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("The folder above");
     ImGui::SameLine();
+    if (ImGui::SmallButton("New folder")) {
+        c.newFolderName = "New folder";
+        ImGui::OpenPopup("new folder");
+    }
+    c.note("browser.new_folder");
+    if (ImGui::BeginPopup("new folder")) {
+        if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+        const bool made = ImGui::InputText("##folder name", &c.newFolderName, ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
+        c.note("browser.new_folder.name");
+        ImGui::SameLine();
+        if ((ImGui::Button("Make") || made) && b.makeFolder(c.newFolderName)) ImGui::CloseCurrentPopup();
+        c.note("browser.new_folder.make");
+        ImGui::EndPopup();
+    }
+    ImGui::SameLine();
     ImGui::TextUnformatted(b.folder.c_str());
 
     const float footer = ImGui::GetFrameHeightWithSpacing() * 2.0f + ImGui::GetTextLineHeightWithSpacing();

@@ -413,3 +413,27 @@ TEST_F(DocumentUiTest, AltDragMovesALightAlongTheView) {
     EXPECT_NEAR(after.y / after.w, clip.y / clip.w, 0.01f);
     EXPECT_EQ(c().document.history().size(), steps + 1);
 }
+
+// The file browser could not make a folder.
+TEST_F(DocumentUiTest, TheFileBrowserMakesAFolderAndGoesIntoIt) {
+    std::filesystem::create_directories(home / "work");
+    h().key('S', /*ctrl=*/true, /*shift=*/true); // Save as
+    h().frame(2);
+    FileBrowser& b = c().fileBrowser;
+    b.enter(home / "work");
+    h().frame();
+    h().click("browser.new_folder");
+    h().frame(2);
+    h().key(UiHarness::kA, /*ctrl=*/true);
+    h().type("renders");
+    h().key(UiHarness::kEnter);
+    h().frame(2);
+    EXPECT_TRUE(std::filesystem::is_directory(home / "work" / "renders"));
+    EXPECT_EQ(b.folder, home / "work" / "renders");
+    EXPECT_FALSE(b.makeFolder("a/b"));
+    EXPECT_FALSE(b.makeFolder(".."));
+    std::filesystem::create_directory(home / "work" / "renders" / "taken");
+    EXPECT_FALSE(b.makeFolder("taken"));
+    EXPECT_NE(b.problem.find("is there already"), std::string::npos);
+    h().key(UiHarness::kEscape);
+}
