@@ -23,6 +23,7 @@ struct CommandLine {
     std::vector<std::string> presets;
     std::string replay, out, size = "512x512", expect, model, primitive = "sphere", shaderDir, screenshot, camera, windowSize, frameLog,
         lightsRig;
+    std::string exportMaps = "copy";
     std::string inspect, compare, shading = "phong", reference, mask, sceneSession, material, exportMaterial, exportScene;
     std::string fitMeasured, nganFits, measured;
     bool listMeasured = false;
@@ -112,6 +113,8 @@ int headlessMain(const CommandLine& c, const phong::HeadlessCommon& common) {
         }
         ExportSceneOptions o{StillOptions{common, std::nullopt, c.primitive, {}, std::nullopt, {}}, c.exportScene};
         if (!c.model.empty()) o.still.model = c.model;
+        for (const auto& [value, name] : kMapFilesNames)
+            if (name == c.exportMaps) o.maps = value;
         o.still.presets = c.presets;
         if (!c.camera.empty()) o.still.camera = c.camera;
         if (!c.lightsRig.empty()) o.still.lightsRig = c.lightsRig;
@@ -271,6 +274,9 @@ int run(int argc, char** argv) {
     app.add_option("--export", c.exportScene,
                    "Headless: write the scene --render would draw (--model, --scene or --primitive, --preset, --camera) as OUT.gltf "
                    "(with OUT.bin), OUT.glb or OUT.obj (with OUT.mtl)");
+    app.add_option("--export-maps", c.exportMaps,
+                   "--export to .obj: copy each map's image beside the MTL (copy, the default) or name it where it is (reference)")
+        ->check(CLI::IsMember({std::string(kMapFilesNames[0].second), std::string(kMapFilesNames[1].second)}));
     app.add_option("--fit-measured", c.fitMeasured,
                    "Headless: fit a Phong or Blinn-Phong material (--shading) to a measured one (a name --list-measured gives, "
                    "or a MERL .binary file) and write it to --out as a preset");

@@ -13,6 +13,7 @@
 #include "phong/core/lobe.h"
 #include "phong/core/measured_presets.h"
 #include "phong/core/mesh_cache.h"
+#include "phong/core/obj_export.h"
 #include "phong/core/preset.h"
 
 #include <array>
@@ -317,6 +318,7 @@ struct EditorContext {
     SceneFile sceneFile;           // the document's own file, if it has one
     std::string materialName;        // the Rename popup's field
     std::string newFolderName;       // the file browser's New folder field
+    MapFiles exportMaps = MapFiles::CopyBeside; // an OBJ export's maps: copied beside the MTL, or referenced
     std::string presetRenameFrom, presetRenameTo; // the Rename preset popup's preset and field
     // The Presets panel's Measured group: which fits it shows, and the one waiting for the
     // question whether to turn on what it was fitted with.

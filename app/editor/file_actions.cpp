@@ -269,7 +269,7 @@ void exportScene(EditorContext& c, const std::filesystem::path& path) {
         const std::string extension = lowerExtension(path);
         if (extension != ".obj" && !isGltfFile(path))
             throw InputError(located(path.string(), "export writes .glb, .gltf or .obj files"));
-        const std::vector<std::string> notes = extension == ".obj" ? writeObj(scene, *mesh, path) : writeGltf(scene, *mesh, path);
+        const std::vector<std::string> notes = extension == ".obj" ? writeObj(scene, *mesh, path, c.exportMaps) : writeGltf(scene, *mesh, path);
         std::size_t lights = 0;
         for (const Light& l : scene.lights) lights += l.enabled ? 1 : 0;
         const std::string beside = extension == ".obj" ? " and its .mtl" : extension == ".gltf" ? " and its .bin" : "";

@@ -211,6 +211,17 @@ void drawFileBrowser(EditorContext& c) {
     } else {
         ImGui::TextDisabled("Enter opens a typed folder or file; double-click an entry; Escape cancels.");
     }
+    // An OBJ export's maps: copied beside the MTL (the folder is whole) or named where they are.
+    const bool objExport = b.purpose.id == BrowseFor::ExportScene && lowerExtension(b.text) == ".obj";
+    if (objExport) {
+        bool copy = c.exportMaps == MapFiles::CopyBeside;
+        if (ImGui::Checkbox("copy the maps' images beside the MTL", &copy)) c.exportMaps = copy ? MapFiles::CopyBeside : MapFiles::Reference;
+        c.note("browser.copy_maps");
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("On: each image is copied next to the MTL, so the folder moves as a whole.\n"
+                              "Off: the MTL names each image where it is now, relative to its folder.");
+        ImGui::SameLine();
+    }
     if (ImGui::Button(b.purpose.action) || entered) {
         if (auto submitted = b.submit()) chosen = submitted;
     }

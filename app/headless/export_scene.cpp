@@ -50,7 +50,7 @@ int runExportScene(const ExportSceneOptions& options, std::ostream& out, std::os
         const Scene scene = stillScene(options.still, meshes, diagnostics);
         const std::shared_ptr<const MeshData> mesh = meshes.get(scene.model, &diagnostics);
         report.warnings(diagnostics);
-        const std::vector<std::string> notes = format->extension == ".obj" ? writeObj(scene, *mesh, options.outFile)
+        const std::vector<std::string> notes = format->extension == ".obj" ? writeObj(scene, *mesh, options.outFile, options.maps)
                                                                            : writeGltf(scene, *mesh, options.outFile);
         for (const std::string& note : notes) report.note(note);
     } catch (const InputError& e) {

@@ -7,6 +7,7 @@
 #include "phong/core/diagnostics.h"
 #include "phong/core/measured_library.h"
 #include "phong/core/mesh_cache.h"
+#include "phong/core/obj_export.h"
 #include "phong/core/scene.h"
 
 #include <filesystem>
@@ -97,6 +98,7 @@ int runExportMaterial(const ExportMaterialOptions& options, std::ostream& out, s
 struct ExportSceneOptions {
     StillOptions still;
     std::filesystem::path outFile;
+    MapFiles maps = MapFiles::CopyBeside; // --export-maps: an OBJ's map images copied beside its MTL, or referenced
 };
 int runExportScene(const ExportSceneOptions& options, std::ostream& out, std::ostream& err);
 // The scene --render draws for these options at options.common.size (its model, materials,

@@ -2,9 +2,11 @@
 
 #include "phong/core/atomic_file.h"
 #include "phong/core/gltf.h"
+#include "phong/core/input_file.h"
 #include "phong/core/mtl.h"
 #include "phong/core/texture_image.h"
 
+#include <algorithm>
 #include <glm/mat3x3.hpp>
 #include <map>
 #include <optional>
@@ -42,9 +44,43 @@ void writeOutEmbeddedImage(std::optional<TextureMap>& map, const std::string& wh
     map->path = file.string();
 }
 
+// Copies `map`'s image file beside the MTL (once per image) and points the map at the copy; an
+// image already in `folder` stays where it is. One that cannot be read stays referenced, with a note.
+// `inputs`: every map's image the scene names; a copy never takes one's name (it would replace
+// an image the scene is drawn with).
+void copyImageBeside(std::optional<TextureMap>& map, const std::string& where, const std::string& mtlFile,
+                     const std::filesystem::path& folder, const std::set<std::filesystem::path>& inputs, ObjExport& out) {
+    const std::filesystem::path source(map->path);
+    std::error_code ec;
+    if (source.parent_path() == folder || std::filesystem::equivalent(source.parent_path(), folder, ec)) return;
+    for (const ExportedImage& image : out.images)
+        if (image.source == map->path) {
+            map->path = image.path.string();
+            return;
+        }
+    std::string bytes;
+    try {
+        bytes = readInputFile(source, InputKind::Texture);
+    } catch (const InputError& e) {
+        out.notes.push_back(where + ": " + quote(map->path, 200) + " is named where it is, it cannot be copied (" + e.what() + ")");
+        return;
+    }
+    const std::string stem = std::filesystem::path(mtlFile).stem().string();
+    std::filesystem::path file = folder / (stem + "-" + source.filename().string());
+    const auto taken = [&](const std::filesystem::path& f) {
+        return inputs.count(f.lexically_normal()) > 0 ||
+               std::any_of(out.images.begin(), out.images.end(), [&](const ExportedImage& i) { return i.path == f; });
+    };
+    for (int n = 2; taken(file); ++n)
+        file = folder / (stem + "-" + source.stem().string() + "-" + std::to_string(n) + source.extension().string());
+    out.images.push_back({file, map->path, std::move(bytes)});
+    map->path = file.string();
+}
+
 } // namespace
 
-ObjExport exportObj(const Scene& scene, const MeshData& mesh, const std::string& mtlFile, const std::filesystem::path& folder) {
+ObjExport exportObj(const Scene& scene, const MeshData& mesh, const std::string& mtlFile, const std::filesystem::path& folder,
+                    MapFiles maps) {
     ObjExport out;
     const glm::mat4 model = scene.transform.matrix() * modelNormalization(scene.model, mesh.bounds);
     const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(model)));
@@ -63,6 +99,10 @@ ObjExport exportObj(const Scene& scene, const MeshData& mesh, const std::string&
     if (mesh.hasTexCoords)
         for (const Vertex& v : mesh.vertices) obj << "vt " << v.uv.x << ' ' << v.uv.y << '\n';
 
+    std::set<std::filesystem::path> inputs;
+    for (const auto& [id, m] : scene.materials)
+        for (const auto& map : m.maps.slots)
+            if (map && !gltfImageReference(map->path)) inputs.insert(std::filesystem::path(map->path).lexically_normal());
     std::map<std::string, std::string> nameOfId;
     std::set<std::string> taken;
     MaterialMap written;
@@ -73,8 +113,11 @@ ObjExport exportObj(const Scene& scene, const MeshData& mesh, const std::string&
         if (it == nameOfId.end()) {
             it = nameOfId.emplace(id, uniqueMtlName(id, taken)).first; // the usemtl and the newmtl agree
             Material m = scene.material(id);
-            for (auto& map : m.maps.slots)
+            for (auto& map : m.maps.slots) {
                 if (map) writeOutEmbeddedImage(map, "material " + quote(id), mtlFile, folder, out);
+                if (map && maps == MapFiles::CopyBeside && !gltfImageReference(map->path))
+                    copyImageBeside(map, "material " + quote(id), mtlFile, folder, inputs, out);
+            }
             written.emplace(it->second, std::move(m));
         }
         // "o" takes the rest of the line, so names with spaces stay whole.
@@ -94,9 +137,9 @@ ObjExport exportObj(const Scene& scene, const MeshData& mesh, const std::string&
     return out;
 }
 
-std::vector<std::string> writeObj(const Scene& scene, const MeshData& mesh, const std::filesystem::path& path) {
+std::vector<std::string> writeObj(const Scene& scene, const MeshData& mesh, const std::filesystem::path& path, MapFiles maps) {
     const std::filesystem::path mtl = std::filesystem::path(path).replace_extension(".mtl");
-    const ObjExport out = exportObj(scene, mesh, mtl.filename().string(), std::filesystem::absolute(path).parent_path());
+    const ObjExport out = exportObj(scene, mesh, mtl.filename().string(), std::filesystem::absolute(path).parent_path(), maps);
     checkWritableFile(path);
     // The images first, then the MTL that names them, then the OBJ that names the MTL: a failure
     // part way leaves no file naming one that is not there.

@@ -6,6 +6,7 @@
 #include "phong/core/framing.h"
 #include "phong/core/light_rig.h"
 #include "phong/core/mesh.h"
+#include "phong/core/obj_export.h"
 #include "phong/core/preset.h"
 #include "phong/core/scene_json.h"
 #include "phong/core/session.h"
@@ -253,4 +254,50 @@ TEST(HistoryLabels, AMapsReplacementNamesTheImageAndItsRemovalSaysSo) {
     EXPECT_EQ(SetPropertyCommand("materials.default.map_Kd", Json{{"file", "/textures/wood.png"}}).label(), "map_Kd wood.png (default)");
     EXPECT_EQ(SetPropertyCommand("materials.default.map_Kd", nullptr).label(), "Remove map_Kd (default)");
     EXPECT_EQ(SetPropertyCommand("materials.default.kd", 0.5).label(), "kd 0.5 (default)");
+}
+
+// OBJ export named the source textures by ../../ paths: the exported folder did not stand alone.
+TEST(ObjExportMaps, EachImageIsCopiedBesideTheMtlByDefaultOrNamedWhereItIs) {
+    TempDir dir;
+    std::filesystem::create_directories(dir / "a");
+    std::filesystem::create_directories(dir / "b");
+    std::filesystem::create_directories(dir / "out");
+    writeText(dir / "a" / "wood.ppm", "P3\n1 1\n255\n200 100 50\n");
+    writeText(dir / "b" / "wood.ppm", "P3\n1 1\n255\n10 20 30\n"); // another image of the same name
+    writeText(dir / "out" / "beside.ppm", "P3\n1 1\n255\n1 2 3\n");  // one already where the MTL goes
+    Scene scene = starterScene();
+    scene.material().maps[MapSlot::Ambient] = TextureMap{(dir / "b" / "wood.ppm").string()};
+    scene.material().maps[MapSlot::Diffuse] = TextureMap{(dir / "a" / "wood.ppm").string()};
+    scene.material().maps[MapSlot::Specular] = TextureMap{(dir / "out" / "beside.ppm").string()};
+    const MeshData mesh = makePrimitive(Primitive::Sphere);
+
+    const ObjExport copied = exportObj(scene, mesh, "scene.mtl", dir / "out");
+    ASSERT_EQ(copied.images.size(), 2u) << "an image already beside the MTL is not copied";
+    EXPECT_EQ(copied.images[0].path, dir / "out" / "scene-wood.ppm"); // map_Ka's, first in slot order
+    EXPECT_EQ(copied.images[1].path, dir / "out" / "scene-wood-2.ppm");
+    EXPECT_EQ(copied.images[1].bytes, phong::test::readText(dir / "a" / "wood.ppm")); // byte for byte
+    EXPECT_NE(copied.mtl.find("map_Ka scene-wood.ppm"), std::string::npos) << copied.mtl;
+    EXPECT_NE(copied.mtl.find("map_Kd scene-wood-2.ppm"), std::string::npos) << copied.mtl;
+    EXPECT_NE(copied.mtl.find("map_Ks beside.ppm"), std::string::npos) << copied.mtl;
+    EXPECT_EQ(copied.mtl.find(".."), std::string::npos) << copied.mtl;
+
+    // A copy never takes the name of an image the scene is drawn with.
+    Scene clash = scene;
+    writeText(dir / "out" / "scene-wood.ppm", "P3\n1 1\n255\n9 9 9\n");
+    clash.material().maps[MapSlot::Specular] = TextureMap{(dir / "out" / "scene-wood.ppm").string()};
+    const ObjExport careful = exportObj(clash, mesh, "scene.mtl", dir / "out");
+    for (const ExportedImage& image : careful.images) EXPECT_NE(image.path, dir / "out" / "scene-wood.ppm");
+    std::filesystem::remove(dir / "out" / "scene-wood.ppm");
+
+    const ObjExport referenced = exportObj(scene, mesh, "scene.mtl", dir / "out", MapFiles::Reference);
+    EXPECT_TRUE(referenced.images.empty());
+    EXPECT_NE(referenced.mtl.find("../a/wood.ppm"), std::string::npos) << referenced.mtl;
+
+    // Written and read back: the maps are the copies, which are there.
+    writeObj(scene, mesh, dir / "out" / "scene.obj");
+    const MaterialMap back = modelMaterials(ModelSource{Primitive::Sphere, (dir / "out" / "scene.obj").string()});
+    ASSERT_TRUE(back.count("default"));
+    const std::string kd = back.at("default").maps[MapSlot::Diffuse]->path;
+    EXPECT_EQ(std::filesystem::path(kd), dir / "out" / "scene-wood-2.ppm");
+    EXPECT_TRUE(std::filesystem::exists(kd));
 }

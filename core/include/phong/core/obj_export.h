@@ -6,6 +6,7 @@
 #include "phong/core/mesh.h"
 #include "phong/core/scene.h"
 
+#include <array>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -26,12 +27,23 @@ struct ObjExport {
     std::vector<ExportedImage> images;
     std::vector<std::string> notes;
 };
+// What an OBJ export does with the maps' image files.
+enum class MapFiles {
+    CopyBeside, // each image copied beside the MTL (the default): the folder is whole, it moves and mails as one
+    Reference,  // each image named where it is, relative to the MTL's folder ("../../textures/wood.png")
+};
+inline constexpr std::array<std::pair<MapFiles, std::string_view>, 2> kMapFilesNames{{{MapFiles::CopyBeside, "copy"},
+                                                                                     {MapFiles::Reference, "reference"}}};
+
 // `mtlName` is the MTL file's name the OBJ's mtllib names; maps are written relative to `folder`.
-// A map whose image is inside a glTF file names `<MTL's stem>-<glTF's stem>-image<N>.png` (or
-// .jpg) in `folder` instead, and that image is in `images`, with a note; one whose image cannot
-// be read is left out, with a note.
-ObjExport exportObj(const Scene& scene, const MeshData& mesh, const std::string& mtlName, const std::filesystem::path& folder);
+// With CopyBeside, a map's image not already in `folder` is copied there, byte for byte, as
+// `<MTL's stem>-<its name>` (numbered when two images share a name), and is in `images`. A map
+// whose image is inside a glTF file names `<MTL's stem>-<glTF's stem>-image<N>.png` (or .jpg) in
+// `folder` whatever `maps` says, with a note; one whose image cannot be read is left out, with a note.
+ObjExport exportObj(const Scene& scene, const MeshData& mesh, const std::string& mtlName, const std::filesystem::path& folder,
+                    MapFiles maps = MapFiles::CopyBeside);
 // exportObj written to `path`, the .mtl and the images beside it, atomically each. Returns the notes.
-std::vector<std::string> writeObj(const Scene& scene, const MeshData& mesh, const std::filesystem::path& path);
+std::vector<std::string> writeObj(const Scene& scene, const MeshData& mesh, const std::filesystem::path& path,
+                                  MapFiles maps = MapFiles::CopyBeside);
 
 } // namespace phong
