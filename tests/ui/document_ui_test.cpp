@@ -21,16 +21,8 @@ using phong::test::writeText;
 
 namespace {
 
-class DocumentUiTest : public phong::test::GlTest {
+class DocumentUiTest : public phong::test::UiTest {
 protected:
-    void SetUp() override {
-        GlTest::SetUp();
-        if (IsSkipped()) return;
-        harness = std::make_unique<UiHarness>(home);
-    }
-    void TearDown() override { harness.reset(); }
-    UiHarness& h() { return *harness; }
-    EditorContext& c() { return h().context(); }
 
     void quitAndAnswer(const std::string& answer) {
         h().key('Q', /*ctrl=*/true);
@@ -44,9 +36,6 @@ protected:
             if (m.level != Message::Level::Info && m.text.find(text) != std::string::npos) return true;
         return false;
     }
-
-    TempDir home;
-    std::unique_ptr<UiHarness> harness;
 };
 
 std::size_t snapshots(const Session& s) {

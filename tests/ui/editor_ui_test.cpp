@@ -33,19 +33,7 @@ using phong::test::UiHarness;
 
 namespace {
 
-class EditorUiTest : public phong::test::GlTest {
-protected:
-    void SetUp() override {
-        GlTest::SetUp();
-        if (IsSkipped()) return;
-        harness = std::make_unique<UiHarness>(home);
-    }
-    void TearDown() override { harness.reset(); }
-    UiHarness& h() { return *harness; }
-
-    TempDir home;
-    std::unique_ptr<UiHarness> harness;
-};
+class EditorUiTest : public phong::test::UiTest {};
 
 // Where a world point shows in the viewport's rectangle, in UI pixels.
 ImVec2 screenPosition(const Scene& scene, glm::vec3 world, const UiRect& r) {

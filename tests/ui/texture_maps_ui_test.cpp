@@ -20,12 +20,11 @@ using phong::test::UiHarness;
 
 namespace {
 
-class TextureMapsUiTest : public phong::test::GlTest {
+class TextureMapsUiTest : public phong::test::UiTest {
 protected:
     void SetUp() override {
-        GlTest::SetUp();
+        UiTest::SetUp();
         if (IsSkipped()) return;
-        harness = std::make_unique<UiHarness>(home);
         // A 4x4 image with a red left half and a blue right half, made here.
         Image halves(4, 4);
         for (int y = 0; y < 4; ++y)
@@ -35,13 +34,7 @@ protected:
         h().frame(2);
         h().show(PanelId::Material);
     }
-    void TearDown() override { harness.reset(); }
-    UiHarness& h() { return *harness; }
-    EditorContext& c() { return harness->context(); }
     const std::optional<TextureMap>& map(MapSlot slot) { return h().scene().material().maps[slot]; }
-
-    TempDir home;
-    std::unique_ptr<UiHarness> harness;
 };
 
 } // namespace

@@ -30,16 +30,8 @@ namespace {
 
 const std::filesystem::path kThreeMaterials = std::filesystem::path(PHONG_TEST_FIXTURES_DIR) / "obj" / "three_materials.obj";
 
-class TrustUiTest : public phong::test::GlTest {
+class TrustUiTest : public phong::test::UiTest {
 protected:
-    void SetUp() override {
-        GlTest::SetUp();
-        if (IsSkipped()) return;
-        harness = std::make_unique<UiHarness>(home);
-    }
-    void TearDown() override { harness.reset(); }
-    UiHarness& h() { return *harness; }
-    EditorContext& c() { return harness->context(); }
     // Opens the three-material fixture and renames red_paint through its Rename dialog.
     void openThreeMaterialsAndRenameRedPaint(const std::string& name) {
         openModel(c(), kThreeMaterials);
@@ -49,9 +41,6 @@ protected:
         h().frame();
         h().replaceText("materials.rename.name", name);
     }
-
-    TempDir home;
-    std::unique_ptr<UiHarness> harness;
 };
 
 // Whether the innermost open popup is in what the last frame drew (not held back to be measured).

@@ -12,6 +12,7 @@
 #include "frame_output.h"
 #include "gpu_services.h"
 #include "thumbnail_cache.h"
+#include "render/gl_test.h"
 #include "support/test_paths.h"
 
 #include <memory>
@@ -87,6 +88,23 @@ private:
     std::unique_ptr<EditorUi> ui_;
     WidgetRects rects_;
     FrameSettling settling_;
+};
+
+// The fixture every UI test file starts from: an editor over a temporary home, in the shared EGL
+// context (skipped where there is none).
+class UiTest : public GlTest {
+protected:
+    void SetUp() override {
+        GlTest::SetUp();
+        if (IsSkipped()) return;
+        harness = std::make_unique<UiHarness>(home);
+    }
+    void TearDown() override { harness.reset(); }
+    UiHarness& h() { return *harness; }
+    EditorContext& c() { return harness->context(); }
+
+    TempDir home;
+    std::unique_ptr<UiHarness> harness;
 };
 
 } // namespace phong::test
