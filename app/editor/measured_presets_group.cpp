@@ -2,11 +2,13 @@
 // (measured_presets.h), one shading model's at a time. Applying one asks whether to turn on what
 // it was fitted with (energy normalisation, its shading model: one undo step with the preset), or
 // applies it alone and says what will look different.
+#include "edit_widgets.h"
 #include "panels.h"
 #include "preset_tile.h"
 
 #include "phong/core/command.h"
 #include "phong/core/reference.h"
+#include "phong/core/scene_json.h"
 
 #include <cstdio>
 
@@ -16,14 +18,24 @@ namespace {
 constexpr const char* kFittedLookTitle = "Apply a fitted preset";
 
 // A preset fitted to a measured material, with what it was fitted with (energy normalisation,
-// its shading model) turned on in the same undo step, or alone.
-void applyMeasured(EditorContext& c, const MeasuredPreset& p, bool withLook) {
+// its shading model) turned on in the same undo step, or alone; `lightAsTiles` also makes the
+// scene's lights pi times brighter, as the tiles are lit (normalised lobes reflect 1/pi of what
+// the seed's do under the same light: thumbnail_cache.cpp), in that step too.
+void applyMeasured(EditorContext& c, const MeasuredPreset& p, bool withLook, bool lightAsTiles = false) {
     std::vector<std::unique_ptr<Command>> steps;
     steps.push_back(std::make_unique<LoadPresetCommand>(c.selectedMaterial, p.material));
     const Scene& scene = c.document.scene();
     if (withLook && !scene.normalizeEnergy) steps.push_back(std::make_unique<SetPropertyCommand>("normalize_energy", Json(true)));
     if (withLook && scene.shading != p.shading)
         steps.push_back(std::make_unique<SetPropertyCommand>("shading", Json(std::string(toString(p.shading)))));
+    if (lightAsTiles) {
+        constexpr float kPi = 3.14159265358979f;
+        PathBuffer path;
+        for (const Light& light : scene.lights) {
+            steps.push_back(std::make_unique<SetPropertyCommand>(std::string(path.light(light.id, "ld")), toJson(light.ld * kPi)));
+            steps.push_back(std::make_unique<SetPropertyCommand>(std::string(path.light(light.id, "ls")), toJson(light.ls * kPi)));
+        }
+    }
     c.execute(std::make_unique<CompositeCommand>("Load preset " + p.material.name + " into " + c.selectedMaterial, std::move(steps)));
 }
 
@@ -65,12 +77,22 @@ void fittedLookPopup(EditorContext& c) {
     ImGui::Text("\"%s\" was fitted to a measured material with energy normalisation on\nand %s shading. "
                 "Turn them on for the scene as well?",
                 p.material.name.c_str(), std::string(toString(p.shading)).c_str());
+    if (!c.document.scene().normalizeEnergy)
+        ImGui::TextDisabled("Normalised, the lobes reflect 1/pi of what they do now under the same lights: a dark\n"
+                            "paint looks near black under these. The tiles are lit pi times brighter.");
     if (ImGui::Button("Turn on and apply")) {
         applyMeasured(c, p, true);
         c.pendingMeasuredPreset.reset();
         ImGui::CloseCurrentPopup();
     }
     c.note("presets.fitted.turn_on");
+    ImGui::SameLine();
+    if (ImGui::Button("... and light as the tiles")) {
+        applyMeasured(c, p, true, /*lightAsTiles=*/true);
+        c.pendingMeasuredPreset.reset();
+        ImGui::CloseCurrentPopup();
+    }
+    c.note("presets.fitted.light_as_tiles");
     ImGui::SameLine();
     if (ImGui::Button("Apply only")) {
         c.post(Message::Level::Info, lookDifference(c.document.scene(), p));

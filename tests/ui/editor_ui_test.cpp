@@ -1627,6 +1627,18 @@ TEST_F(EditorUiTest, AMeasuredPresetTurnsOnWhatItWasFittedWithInOneUndoStepOrSay
     EXPECT_FALSE(h().scene().normalizeEnergy);
     EXPECT_EQ(h().scene().shading, ShadingModel::Phong);
 
+    // Or lit as the tiles are (pi times brighter), in the same one step.
+    const Scene before = h().scene();
+    h().click(tile);
+    h().frame(2);
+    h().click("presets.fitted.light_as_tiles");
+    h().frame();
+    EXPECT_TRUE(h().scene().normalizeEnergy);
+    EXPECT_NEAR(h().scene().lights[0].ld.r, before.lights[0].ld.r * 3.14159265f, 1e-4f);
+    h().key(UiHarness::kZ, true);
+    h().frame();
+    EXPECT_EQ(h().scene(), before);
+
     // Applied alone, it says what will look different.
     h().click(tile);
     h().frame(2);
