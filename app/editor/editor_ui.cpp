@@ -71,13 +71,6 @@ void EditorUi::shortcuts() {
 
 namespace {
 
-// Where Save as starts: the scene's file, else scene.json in the model's folder.
-std::filesystem::path sceneFileOrDefault(const EditorContext& c) {
-    if (!c.sceneFile.path.empty()) return c.sceneFile.path;
-    const ModelSource& model = c.document.scene().model;
-    return model.isFile() ? std::filesystem::path(model.filePath).parent_path() / "scene.json" : std::filesystem::path("scene.json");
-}
-
 // Where File > Export starts: the last export, else beside the scene's file or the model (named
 // after it), never the working folder a desktop launcher happened to start in.
 std::filesystem::path exportStartingPath(const EditorContext& c) {
@@ -146,7 +139,7 @@ void EditorUi::menuBar() {
             if (ImGui::IsItemHovered())
                 ImGui::SetTooltip("The scene as it is now, in one file: the model, its materials and maps, the lights, the camera, the view");
             if (saveChosen) saveScene(c);
-            if (ImGui::MenuItem("Save as...", "Ctrl+Shift+S")) openFileBrowser(c, BrowseFor::SaveScene, sceneFileOrDefault(c));
+            if (ImGui::MenuItem("Save as...", "Ctrl+Shift+S")) openFileBrowser(c, BrowseFor::SaveScene, saveAsStartingPath(c));
             c.note("menu.file.save_as");
             ImGui::Separator();
             if (ImGui::MenuItem("Save recording", nullptr, false, !c.document.recording().events.empty()))
@@ -248,7 +241,7 @@ void EditorUi::menuBar() {
     if (!typing && io.KeyCtrl && ImGui::IsKeyPressed('O', false)) openFileBrowser(c, BrowseFor::Open, c.openPath);
     if (!typing && io.KeyCtrl && ImGui::IsKeyPressed('S', false)) {
         if (io.KeyShift) {
-            openFileBrowser(c, BrowseFor::SaveScene, sceneFileOrDefault(c));
+            openFileBrowser(c, BrowseFor::SaveScene, saveAsStartingPath(c));
         } else {
             saveScene(c);
         }

@@ -77,9 +77,15 @@ void saveSceneAs(EditorContext& c, const std::filesystem::path& path) {
     remember(c, target);
 }
 
+std::filesystem::path saveAsStartingPath(const EditorContext& c) {
+    if (!c.sceneFile.path.empty()) return c.sceneFile.path;
+    const ModelSource& model = c.document.scene().model;
+    return model.isFile() ? std::filesystem::path(model.filePath).parent_path() / "scene.json" : std::filesystem::path("scene.json");
+}
+
 void saveScene(EditorContext& c) {
     if (c.sceneFile.path.empty()) {
-        openFileBrowser(c, BrowseFor::SaveScene, "scene.json");
+        openFileBrowser(c, BrowseFor::SaveScene, saveAsStartingPath(c));
         return;
     }
     saveSceneAs(c, c.sceneFile.path);

@@ -18,6 +18,8 @@ const std::string& windowTitle(EditorContext& c);
 // Writes the scene to `path` (atomically) and makes it the scene's file; remembered among the
 // recent files. A failure is a message and changes nothing.
 void saveSceneAs(EditorContext& c, const std::filesystem::path& path);
+// Where Save as starts: the scene's file, else scene.json in the model's folder (else the working folder's).
+std::filesystem::path saveAsStartingPath(const EditorContext& c);
 // File > Save: to the scene's file, or, untitled, the Save as browser.
 void saveScene(EditorContext& c);
 // Reads a scene file (a session without events) and makes it the document, with an empty

@@ -169,6 +169,8 @@ TEST_F(DocumentUiTest, ASceneIsSavedAsOneFileAndOpensAgainExactly) {
     std::filesystem::create_directories(file.parent_path());
     h().key('S', /*ctrl=*/true);
     h().frame(2);
+    EXPECT_EQ(c().fileBrowser.folder, home.path()) << "Save as starts beside the model";
+    EXPECT_EQ(c().fileBrowser.text, "scene.json");
     h().type(file.string());
     h().key(UiHarness::kEnter);
     h().frame(2);
