@@ -14,11 +14,12 @@ std::filesystem::path normalised(const std::filesystem::path& path) {
     return (ec ? path : absolute).lexically_normal();
 }
 
+// Its own entry in Open recent, as a file chosen in the browser gets (FileBrowser::remember).
 void remember(EditorContext& c, const std::filesystem::path& path) {
     try {
-        c.fileBrowser.recent = loadRecentFiles(c.paths.recentFiles());
-        c.fileBrowser.recent.add(path);
-        saveRecentFiles(c.paths.recentFiles(), c.fileBrowser.recent);
+        c.fileBrowser.recentFile = c.paths.recentFiles();
+        c.fileBrowser.recent = loadRecentFiles(c.fileBrowser.recentFile);
+        c.fileBrowser.remember(path);
     } catch (const InputError& e) {
         c.post(Message::Level::Warning, std::string(e.what()) + " (the recent files are not kept)");
     }

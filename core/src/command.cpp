@@ -94,7 +94,7 @@ std::string SetPropertyCommand::label() const {
         const std::string id = printable(m->id, 60);
         if (m->rest == "name" && value_.is_string()) return "Rename material " + id + " to " + printable(value_.get<std::string>(), 60);
         // A map: replaced by which image, or removed (both read "map_Kd (id)" before).
-        const bool isMap = std::any_of(kMapSlots.begin(), kMapSlots.end(), [&](const MapSlotInfo& s) { return s.key == m->rest; });
+        const bool isMap = mapSlotForStatement(m->rest).has_value();
         if (isMap && value_.is_null()) return "Remove " + m->rest + " (" + id + ")";
         if (isMap && value_.is_object() && value_.contains("file") && value_["file"].is_string())
             return m->rest + " " + printable(std::filesystem::path(value_["file"].get<std::string>()).filename().string(), 60) + " (" + id + ")";

@@ -215,9 +215,7 @@ TEST_F(DocumentUiTest, ASceneIsSavedAsOneFileAndOpensAgainExactly) {
     const RecentFiles recent = loadRecentFiles(c().paths.recentFiles());
     ASSERT_FALSE(recent.files.empty());
     EXPECT_EQ(recent.files.front(), file);
-    h().clickAt(ImVec2(20.0f, 8.0f)); // File
-    h().frame();
-    h().click("menu.file.recent");
+    h().clickFileMenu("menu.file.recent");
     h().frame();
     h().rect("menu.file.recent.my scene.json"); // listed
 }
@@ -243,9 +241,7 @@ TEST_F(DocumentUiTest, FileNewIsNewAndTheNextModelGetsNothingOfThePrevious) {
     const std::filesystem::path teapot = writeTexturedTeapot(home);
     openFile(c(), teapot);
     ASSERT_TRUE(h().scene().material().maps[MapSlot::Diffuse]);
-    h().clickAt(ImVec2(20.0f, 8.0f)); // File
-    h().frame();
-    h().click("menu.file.new");
+    h().clickFileMenu("menu.file.new");
     h().frame(2);
     EXPECT_EQ(h().scene(), starterScene());
     EXPECT_FALSE(h().scene().material().maps[MapSlot::Diffuse]);
@@ -329,9 +325,7 @@ TEST_F(DocumentUiTest, ExportStartsBesideTheModelThenWhereTheLastExportWent) {
     const std::filesystem::path teapot = writeTexturedTeapot(models);
     openFile(c(), teapot);
     const auto openExport = [&] {
-        h().clickAt(ImVec2(20.0f, 8.0f)); // File
-        h().frame();
-        h().click("menu.file.export");
+        h().clickFileMenu("menu.file.export");
         h().frame(2);
     };
     openExport();

@@ -411,7 +411,7 @@ TEST_F(EditorUiTest, EveryPathAPanelEditsResolves) {
     // (MaterialsAreCreatedDuplicatedRenamedAndDeletedWithAReplacement), which bind no single path.
     for (const Field<Material>& f : materialFields()) {
         const std::string key(f.spec.key);
-        const bool isMap = std::any_of(kMapSlots.begin(), kMapSlots.end(), [&](const MapSlotInfo& m) { return m.key == key; });
+        const bool isMap = mapSlotForStatement(key).has_value();
         if (isMap || key == "measured" || key == "name") continue;
         EXPECT_TRUE(paths.count("materials.default." + key)) << "the material's " << key << " has no control";
     }
@@ -1159,9 +1159,7 @@ TEST_F(EditorUiTest, TheSaveBrowserAddsTheExtensionAndSaysWhenItReplacesAFile) {
     h().context().sessionPath = (dir / "take").string();
     FileBrowser& b = h().context().fileBrowser;
     const auto saveRecordingAs = [&] {
-        h().clickAt(ImVec2(20.0f, 8.0f)); // File
-        h().frame();
-        h().click("menu.file.save_recording_as");
+        h().clickFileMenu("menu.file.save_recording_as");
         h().frame(2);
     };
     saveRecordingAs();
@@ -1544,9 +1542,7 @@ TEST_F(EditorUiTest, FileExportWritesAGlbAndOpeningItBringsTheSameModelBackInOne
     h().context().execute(std::make_unique<SetPropertyCommand>("lights.key.kind", "spot"));
     const Scene exported = h().scene();
     h().context().exportPath = (home / "scene").string();
-    h().clickAt(ImVec2(20.0f, 8.0f)); // File
-    h().frame();
-    h().click("menu.file.export");
+    h().clickFileMenu("menu.file.export");
     h().frame(2);
     FileBrowser& b = h().context().fileBrowser;
     EXPECT_EQ(b.text, "scene");

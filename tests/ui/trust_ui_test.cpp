@@ -267,9 +267,7 @@ TEST_F(TrustUiTest, AStillMadeHeadlessIsFittedOnFileNewAsTheReadmeSays) {
     std::ostringstream out, err;
     ASSERT_EQ(runStill(still, out, err), 0) << err.str();
     c().execute(std::make_unique<SetPropertyCommand>("transform.scale", 0.5)); // something to start over from
-    h().clickAt(ImVec2(20.0f, 8.0f)); // File
-    h().frame();
-    h().click("menu.file.new");
+    h().clickFileMenu("menu.file.new");
     EXPECT_EQ(c().document.scene().camera, starterScene().camera);
     EXPECT_EQ(c().document.scene().lights, starterScene().lights);
     h().show(PanelId::Fit);

@@ -126,6 +126,12 @@ void UiHarness::click(const std::string& widget, bool ctrl) {
     clickAt(rect(widget).centre(), ctrl);
 }
 
+void UiHarness::clickFileMenu(const std::string& item) {
+    clickAt(ImVec2(20.0f, 8.0f)); // File
+    frame();
+    click(item);
+}
+
 void UiHarness::rightClick(const std::string& widget) {
     scrollIntoView(widget);
     moveTo(rect(widget).centre());

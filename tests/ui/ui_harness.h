@@ -61,6 +61,8 @@ public:
     // Resizes the display, as resizing the window would, and draws two frames.
     void resize(ImVec2 size);
     void clickAt(ImVec2 position, bool ctrl = false);
+    // Opens the File menu (its title at the menu bar's left) and clicks `item` in it ("menu.file.new").
+    void clickFileMenu(const std::string& item);
     // Presses at fraction `from` of the widget's width, moves to `to` in steps, releases.
     void dragAcross(const std::string& widget, float from, float to);
     void drag(ImVec2 from, ImVec2 to, int steps = 8);
