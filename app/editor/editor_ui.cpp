@@ -256,8 +256,15 @@ void EditorUi::menuBar() {
 void EditorUi::applyUiScale() {
     const float scale = context_.workspace.uiScale;
     ImGui::GetIO().FontGlobalScale = scale;
-    if (!baseStyle_) baseStyle_ = ImGui::GetStyle();
-    if (scale == styledScale_) return;
+    const bool first = !baseStyle_;
+    if (first) {
+        baseStyle_ = ImGui::GetStyle();
+        // A modal darkens what it stops (the dark style's default lightens it, so white light
+        // markers and bright models looked as live as the dialog).
+        baseStyle_->Colors[ImGuiCol_ModalWindowDimBg] = ImVec4(0.0f, 0.0f, 0.0f, 0.55f);
+        baseStyle_->Colors[ImGuiCol_PopupBg].w = 1.0f; // a dialog's text over the scene, unmixed
+    }
+    if (scale == styledScale_ && !first) return;
     ImGuiStyle style = *baseStyle_;
     style.ScaleAllSizes(scale);
     ImGui::GetStyle() = style;

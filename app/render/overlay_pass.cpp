@@ -14,6 +14,10 @@ namespace phong {
 namespace {
 constexpr std::size_t kLineCapacity = kMaxGuideLineEnds * static_cast<std::size_t>(kMaxLights);
 constexpr float kAimHandleScale = 0.7f; // a spot's aim handle beside its position's marker
+// A marker is a gizmo, not part of the scene: the model shows through it, so a light placed in
+// front of the model hides nothing. The one under the mouse or selected is the most solid.
+constexpr float kMarkerOpacity = 0.7f;
+constexpr float kEmphasisedMarkerOpacity = 0.85f;
 } // namespace
 
 OverlayPass::OverlayPass(ShaderSource source)
@@ -124,15 +128,15 @@ void OverlayPass::drawMarkers(const Scene& scene, const RenderFrame& f, int high
     fp.program->use();
     const glm::mat4 viewProjection = f.projection * f.view;
     // Each light's colour: its own, lighter under the mouse (it would be picked), amber selected.
-    const auto setColour = [&](std::size_t i) {
+    const auto setColour = [&](std::size_t i, bool translucent) {
         const Light& light = scene.lights[i];
         const glm::vec3 c = light.enabled ? glm::clamp(glm::max(light.ld, light.ls), 0.0f, 1.0f) : glm::vec3(0.35f);
         if (static_cast<int>(i) == highlighted) {
-            glUniform4f(fp.colour, 1.0f, 0.8f, 0.2f, 1.0f);
+            glUniform4f(fp.colour, 1.0f, 0.8f, 0.2f, translucent ? kEmphasisedMarkerOpacity : 1.0f);
         } else if (static_cast<int>(i) == hovered) {
-            glUniform4f(fp.colour, 0.5f + 0.5f * c.r, 0.5f + 0.5f * c.g, 0.5f + 0.5f * c.b, 1.0f);
+            glUniform4f(fp.colour, 0.5f + 0.5f * c.r, 0.5f + 0.5f * c.g, 0.5f + 0.5f * c.b, translucent ? kEmphasisedMarkerOpacity : 1.0f);
         } else {
-            glUniform4f(fp.colour, c.r, c.g, c.b, 1.0f);
+            glUniform4f(fp.colour, c.r, c.g, c.b, translucent ? kMarkerOpacity : 1.0f);
         }
     };
     const auto drawSphere = [&](glm::vec3 at, float radius) {
@@ -140,12 +144,17 @@ void OverlayPass::drawMarkers(const Scene& scene, const RenderFrame& f, int high
         glUniformMatrix4fv(fp.modelViewProjection, 1, GL_FALSE, glm::value_ptr(viewProjection * model));
         markerMesh_.draw();
     };
+    // Front faces only (a blended sphere's back would darken it twice); the target's alpha stays.
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         const Light& light = scene.lights[i];
         const bool emphasised = static_cast<int>(i) == highlighted || static_cast<int>(i) == hovered;
         const float radius = emphasised ? kLightMarkerEmphasisedRadius : kLightMarkerRadius;
         if (!hasViewportMarker(light)) continue;
-        setColour(i);
+        setColour(i, true);
         drawSphere(lightMarkerPosition(light, scene.camera), radius);
     }
     // The aim handles and the guide lines are drawn over the model, as a gizmo is: a spot aimed
@@ -155,7 +164,7 @@ void OverlayPass::drawMarkers(const Scene& scene, const RenderFrame& f, int high
         const Light& light = scene.lights[i];
         if (light.kind != LightKind::Spot || !hasViewportMarker(light)) continue;
         const bool emphasised = static_cast<int>(i) == highlighted || static_cast<int>(i) == hovered;
-        setColour(i);
+        setColour(i, true);
         drawSphere(spotAimPosition(light, scene.camera), (emphasised ? kLightMarkerEmphasisedRadius : kLightMarkerRadius) * kAimHandleScale);
     }
     // The arrows and cones, one upload for every light, then a draw per light in its colour.
@@ -166,6 +175,8 @@ void OverlayPass::drawMarkers(const Scene& scene, const RenderFrame& f, int high
         if (hasViewportMarker(scene.lights[i])) lightGuideLines(scene.lights[i], scene.camera, lineEnds_);
         firstEnd[i + 1] = lineEnds_.size();
     }
+    glDisable(GL_BLEND);
+    glDisable(GL_CULL_FACE);
     if (lineEnds_.empty()) {
         glEnable(GL_DEPTH_TEST);
         return;
@@ -177,7 +188,7 @@ void OverlayPass::drawMarkers(const Scene& scene, const RenderFrame& f, int high
     glBindVertexArray(lineVertexArray_.id());
     for (std::size_t i = 0; i < scene.lights.size() && i < static_cast<std::size_t>(kMaxLights); ++i) {
         if (firstEnd[i + 1] == firstEnd[i]) continue;
-        setColour(i);
+        setColour(i, false);
         glDrawArrays(GL_LINES, static_cast<GLint>(firstEnd[i]), static_cast<GLsizei>(firstEnd[i + 1] - firstEnd[i]));
     }
     glBindVertexArray(0);

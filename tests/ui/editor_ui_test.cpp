@@ -385,6 +385,41 @@ TEST_F(EditorUiTest, F12SavesTheViewportAloneUnderANewNumberedNameAndSaysWhere) 
     EXPECT_TRUE(shot.rgb == alone.rgb) << "the screenshot is not the viewport alone";
 }
 
+TEST_F(EditorUiTest, ALightMarkerInFrontOfTheModelLetsTheModelShowThrough) {
+    // A blue light with no specular halfway between the eye and the sphere: its marker is drawn
+    // over the model's centre, where the default red sphere has little blue.
+    Scene scene = h().scene();
+    Light light;
+    light.id = "front";
+    light.position = glm::mix(scene.camera.eye, scene.camera.target, 0.5f);
+    light.ld = glm::vec3(0.0f, 0.0f, 1.0f);
+    light.ls = glm::vec3(0.0f);
+    scene.lights.push_back(light);
+    h().context().document.reset(scene);
+    Image plain, marked;
+    h().renderScene(64, 64, 1, DrawOptions{}, plain);
+    DrawOptions markers;
+    markers.lightMarkers = true;
+    h().renderScene(64, 64, 1, markers, marked);
+    const std::size_t centre = (32u * 64u + 32u) * 3u + 2u; // the blue channel
+    const int under = plain.rgb[centre], over = marked.rgb[centre];
+    EXPECT_GT(over, under + 40) << "no marker drawn over the model: the check below could not fail";
+    EXPECT_LT(over, 235) << "the marker is opaque: the model does not show through it";
+}
+
+TEST_F(EditorUiTest, AModalDimsWhatItStopsEvenAWhiteLightMarker) {
+    // ImGui draws the dim colour over the whole window behind a modal: a white marker (or a white
+    // highlight) behind it must come out at most half as bright, whatever the UI scale.
+    for (const float scale : {1.0f, 1.5f}) {
+        c().workspace.uiScale = scale;
+        h().frame(2);
+        const ImVec4 dim = ImGui::GetStyle().Colors[ImGuiCol_ModalWindowDimBg];
+        for (const float channel : {dim.x, dim.y, dim.z})
+            EXPECT_LE((1.0f - dim.w) + dim.w * channel, 0.5f) << "at scale " << scale;
+        EXPECT_EQ(ImGui::GetStyle().Colors[ImGuiCol_PopupBg].w, 1.0f) << "the dialog itself lets the scene through";
+    }
+}
+
 TEST_F(EditorUiTest, EveryPathAPanelEditsResolves) {
     // A typo in a panel ("material.0s") would make its widget edit nothing, silently.
     std::set<std::string> paths;

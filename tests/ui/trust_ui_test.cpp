@@ -182,6 +182,33 @@ TEST_F(TrustUiTest, EscapeClosesAColourPicker) {
     EXPECT_EQ(openPopups(), 0);
 }
 
+TEST_F(TrustUiTest, TheFirstEscapeInAColourPickersHexFieldClosesThePickerAndKeepsTheColour) {
+    h().show(PanelId::Material);
+    h().frameUntilSettled();
+    ImGuiContext& g = *ImGui::GetCurrentContext();
+    const WidgetRect r = h().rect(materialPath("default", "Od"));
+    const float swatch = r.max.x - ImGui::CalcTextSize("Od diffuse").x - ImGui::GetStyle().ItemInnerSpacing.x - ImGui::GetFrameHeight() * 0.5f;
+    h().moveTo(ImVec2(swatch, (r.min.y + r.max.y) * 0.5f));
+    h().clickAt(ImVec2(swatch, (r.min.y + r.max.y) * 0.5f));
+    h().frameUntilSettled();
+    ASSERT_EQ(g.OpenPopupStack.Size, 1) << "the picker did not open";
+    // The hex code is the picker's last row.
+    const ImGuiWindow* picker = g.OpenPopupStack.back().Window;
+    ASSERT_NE(picker, nullptr);
+    const ImVec2 padding = ImGui::GetStyle().WindowPadding;
+    const ImVec2 hex(picker->Pos.x + padding.x + 30.0f, picker->Pos.y + picker->Size.y - padding.y - ImGui::GetFrameHeight() * 0.5f);
+    h().moveTo(hex);
+    h().clickAt(hex);
+    h().frame(2);
+    ASSERT_EQ(g.ActiveIdWindow, picker) << "no text field of the picker is being typed in";
+    const glm::vec3 before = c().document.scene().findMaterial("default")->Od;
+    h().type("00");
+    h().key(UiHarness::kEscape);
+    h().frameUntilSettled();
+    EXPECT_EQ(g.OpenPopupStack.Size, 0) << "the first Escape only ended the typing";
+    EXPECT_EQ(c().document.scene().findMaterial("default")->Od, before);
+}
+
 TEST_F(TrustUiTest, AddedLightsArePlacedApartAndADragMovesTheSelectedOneWhereMarkersOverlap) {
     h().show(PanelId::Lighting);
     for (int i = 0; i < 3; ++i) h().click("lights.add");
