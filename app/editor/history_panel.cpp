@@ -13,7 +13,13 @@ void drawHistoryPanel(EditorContext& c) {
     const bool changed = c.historyLabelsRevision != c.document.revision();
     if (changed) { // labels are made per edit, not per frame
         c.historyLabels.clear();
-        for (std::size_t i = 0; i < history.size(); ++i) c.historyLabels.push_back(history.at(i).label());
+        // A colour's numbers as its panel shows them (sRGB under sRGB output), not as stored.
+        const OutputEncoding colours = c.document.scene().output;
+        for (std::size_t i = 0; i < history.size(); ++i) {
+            const Command& step = history.at(i);
+            const auto* set = dynamic_cast<const SetPropertyCommand*>(&step);
+            c.historyLabels.push_back(set ? set->labelShowingColoursIn(colours) : step.label());
+        }
         c.historyLabelsRevision = c.document.revision();
     }
     ImGui::BeginChild("steps");

@@ -4,6 +4,7 @@
 #include "phong/core/framing.h"
 #include "phong/core/preset.h"
 #include "phong/core/property_path.h"
+#include "phong/core/reference.h"
 #include "phong/core/scene_json.h"
 #include "phong/core/mesh.h"
 
@@ -82,10 +83,28 @@ std::string readableValue(const Json& v) {
     return {};
 }
 
+// A surface colour's path ("materials.<id>.Od", "background"): the table says which fields are.
+bool isDisplayedColour(std::string_view path) {
+    if (const std::optional<IdPath> m = splitIdPath(path, "materials")) {
+        const Field<Material>* f = findField(materialFields(), m->rest);
+        return f && f->spec.displayedColour;
+    }
+    const Field<Scene>* f = findField(sceneFields(), path);
+    return f && f->spec.displayedColour;
+}
+
 } // namespace
 
-std::string SetPropertyCommand::label() const {
-    const std::string value = readableValue(value_);
+std::string SetPropertyCommand::label() const { return labelShowingColoursIn(OutputEncoding::Linear); }
+
+std::string SetPropertyCommand::labelShowingColoursIn(OutputEncoding colours) const {
+    std::string value = readableValue(value_);
+    if (colours == OutputEncoding::Srgb && isDisplayedColour(path_) && value_.is_array() && value_.size() == 3 &&
+        std::all_of(value_.begin(), value_.end(), [](const Json& e) { return e.is_number(); })) {
+        const glm::vec3 linear(value_[0].get<float>(), value_[1].get<float>(), value_[2].get<float>());
+        const glm::vec3 shown = encodeOutput(OutputEncoding::Srgb, glm::clamp(linear, 0.0f, 1.0f));
+        value = readableValue(Json::array({shown.r, shown.g, shown.b})) + " sRGB";
+    }
     const auto withValue = [&](std::string what) { return value.empty() ? what : what + " " + value; };
     const std::string_view path = path_;
     // "kd 0.43 (green_paint)", "key position [1, 2, 3]", "Assign blue_paint to Left": what the user changed.

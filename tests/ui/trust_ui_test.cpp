@@ -284,6 +284,25 @@ TEST_F(TrustUiTest, HistoryLabelsSayWhatChangedInWords) {
     EXPECT_EQ(c().historyLabels.back(), "Rename material red_paint to Glossy teal");
 }
 
+// History showed the stored linear numbers where the Material panel shows sRGB ones.
+TEST_F(TrustUiTest, HistoryShowsAColourAsThePanelShowsIt) {
+    c().execute(std::make_unique<SetPropertyCommand>("output", "srgb"));
+    c().execute(std::make_unique<SetPropertyCommand>(materialPath("default", "Od"), Json::array({0.5, 0.1, 0.1})));
+    c().execute(std::make_unique<SetPropertyCommand>(lightPath("key", "ld"), Json::array({0.5, 0.1, 0.1})));
+    h().show(PanelId::History);
+    h().frame(2);
+    ASSERT_GE(c().historyLabels.size(), 2u); // the output is a view setting: no step of its own
+    const glm::vec3 shown = encodeOutput(OutputEncoding::Srgb, glm::vec3(0.5f, 0.1f, 0.1f)); // what the picker reads
+    char expected[96];
+    std::snprintf(expected, sizeof expected, "Od [%.3g, %.3g, %.3g] sRGB (default)", shown.r, shown.g, shown.b);
+    EXPECT_EQ(c().historyLabels[c().historyLabels.size() - 2], expected);
+    EXPECT_EQ(c().historyLabels.back(), "key ld [0.5, 0.1, 0.1]") << "an intensity is linear in its panel too";
+    // Under linear output the panel shows the stored numbers, and so does History.
+    c().execute(std::make_unique<SetPropertyCommand>("output", "linear"));
+    h().frame(2);
+    EXPECT_EQ(c().historyLabels[c().historyLabels.size() - 2], "Od [0.5, 0.1, 0.1] (default)");
+}
+
 // The README's walkthrough: a still made headless of a built-in preset, fitted in the window on
 // File > New, gives that preset back (the two scenes are one), with no warning.
 TEST_F(TrustUiTest, AStillMadeHeadlessIsFittedOnFileNewAsTheReadmeSays) {

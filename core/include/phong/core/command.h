@@ -44,6 +44,9 @@ public:
     bool mergeWith(const Command& next) override;
     Json toJson(const std::filesystem::path& baseDir) const override;
     std::string label() const override;
+    // The label with a surface colour's value as the panels show it under `colours` (sRGB numbers
+    // under sRGB output, marked so); other values as label() writes them.
+    std::string labelShowingColoursIn(OutputEncoding colours) const;
     std::unique_ptr<Command> clone() const override { return std::make_unique<SetPropertyCommand>(*this); }
     bool changesViewOnly() const override;
 

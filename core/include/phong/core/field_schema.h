@@ -32,6 +32,9 @@ struct FieldSpec {
     float max = std::numeric_limits<float>::infinity();
     std::string (*choices)() = nullptr; // Choice: the names, ", "-separated, from the enum's own table
     std::string_view meaning = {}; // one line for people: the docs and the panels' tooltips
+    // A surface's colour (not a light's intensity): stored linear, shown and picked in the
+    // scene's output encoding (sRGB numbers under sRGB output), by the panels and the History list.
+    bool displayedColour = false;
 
     bool bounded() const { return min > -std::numeric_limits<float>::infinity(); }
 };
