@@ -118,8 +118,8 @@ void tooltipWhenCut(const char* text) {
     if (ImGui::CalcTextSize(text).x > std::min(shown, visible)) ImGui::SetTooltip("%s", text);
 }
 
-void textCutToWidth(const char* text, bool disabled) {
-    const float width = std::max(1.0f, ImGui::GetContentRegionAvail().x);
+void textCutToWidth(const char* text, bool disabled, float wanted) {
+    const float width = std::max(1.0f, wanted > 0.0f ? wanted : ImGui::GetContentRegionAvail().x);
     const float height = ImGui::GetTextLineHeight();
     const ImVec2 at = ImGui::GetCursorScreenPos();
     ImGui::Dummy(ImVec2(width, height));

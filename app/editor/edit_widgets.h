@@ -53,9 +53,9 @@ bool editCheckbox(EditorContext& c, const char* label, std::string_view path, bo
 void drawFilter(EditorContext& c, ImGuiTextFilter& filter, const char* hint, std::string_view name);
 // After an item showing `text`: the whole text in a tooltip when the item cut it.
 void tooltipWhenCut(const char* text);
-// One line of text no wider than what the window shows, cut with an ellipsis (the whole of it
-// in a tooltip): it never widens the window's content.
-void textCutToWidth(const char* text, bool disabled = false);
+// One line of text no wider than what the window shows (or than `width`, where given), cut with
+// an ellipsis (the whole of it in a tooltip): it never widens the window's content.
+void textCutToWidth(const char* text, bool disabled = false, float width = 0.0f);
 // A slider in whole steps whose value is applied once, when the drag ends: for properties whose
 // every change is expensive (the crease angle regenerates the model's normals).
 bool editSliderOnRelease(EditorContext& c, const char* label, std::string_view path, int value, int lo, int hi,

@@ -4,6 +4,7 @@
 // (phong/core/lobe.h; ambient excluded; the scene's energy normalisation applies). With a
 // measured BRDF (the material's, or A's while comparing) its lobe is overlaid in white and its
 // image slices beside the selected material's take the 3D view's place.
+#include "edit_widgets.h"
 #include "panels.h"
 
 #include "phong/core/lobe.h"
@@ -22,6 +23,19 @@ const ImU32 kGrid = IM_COL32(80, 80, 90, 255);
 const ImU32 kLightColour = IM_COL32(240, 210, 70, 255);
 const ImU32 kMeasuredColour = IM_COL32(235, 235, 235, 255);
 constexpr int kSliceCells = 45; // 2 degrees a cell: 2,025 rectangles an image
+
+// A plot's title over it, in the grid's colour; the plot is drawn below in what is left of `size`.
+ImVec2 caption(const char* text, ImVec2 size) {
+    textCutToWidth(text, true, size.x);
+    return ImVec2(size.x, std::max(20.0f, size.y - ImGui::GetTextLineHeightWithSpacing()));
+}
+
+// A legend entry on the row so far, or at the start of the next one where it would be cut.
+void flowText(ImVec4 colour, const char* text) {
+    ImGui::SameLine();
+    if (ImGui::GetContentRegionAvail().x < ImGui::CalcTextSize(text).x) ImGui::NewLine();
+    ImGui::TextColored(colour, "%s", text);
+}
 
 // What a curve plots: the intensity's luminance (Rec. 709 weights), so one line per model.
 float luminance(glm::vec3 c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
@@ -117,13 +131,17 @@ void slicePlots(EditorContext& c, ImVec2 size) {
     if (s.measured.size() != count || s.fitted.size() != count || c.lobe.difference.size() != count || count == 0) return;
     float peak = 1e-6f;
     for (const glm::vec3& v : s.measured) peak = std::max({peak, v.r, v.g, v.b});
-    const float side = std::min(size.y, (size.x - 2.0f * ImGui::GetStyle().ItemSpacing.x) / 3.0f);
     ImGui::BeginGroup();
+    const float axesRow = ImGui::GetTextLineHeightWithSpacing();
+    const float side = std::min(size.y - axesRow, (size.x - 2.0f * ImGui::GetStyle().ItemSpacing.x) / 3.0f);
     sliceImage(s.measured, s.size, peak, ImVec2(side, side), "measured");
     ImGui::SameLine();
     sliceImage(s.fitted, s.size, peak, ImVec2(side, side), "lobes");
     ImGui::SameLine();
     sliceImage(c.lobe.difference, s.size, peak, ImVec2(side, side), "|difference|");
+    // What the images' axes are, under them (it was in the tooltip alone).
+    textCutToWidth("theta_h 0-90 across, theta_d 0-90 down, phi_d 90; log scale", true, size.x);
+    c.note("lobe.slices.axes");
     ImGui::EndGroup();
     c.note("lobe.slices");
     if (ImGui::IsItemHovered())
@@ -142,6 +160,8 @@ float peakOf(const LobeState& s) {
 
 // The polar plot: the surface along the bottom, N up; dragging in it sets the incidence.
 void polarPlot(EditorContext& c, ImVec2 size, float peak) {
+    ImGui::BeginGroup();
+    size = caption("plane of incidence (N up)", size);
     const ImVec2 at = ImGui::GetCursorScreenPos();
     ImGui::InvisibleButton("polar", size);
     c.note("lobe.polar");
@@ -167,10 +187,16 @@ void polarPlot(EditorContext& c, ImVec2 size, float peak) {
         for (const LobeSample& x : *lobe) draw->PathLineTo(point(static_cast<float>(x.thetaDeg), luminance(x.intensity) / peak));
         draw->PathStroke(colour, 0, 2.0f);
     }
+    ImGui::EndGroup();
 }
 
 // The cartesian plot: outgoing angle -90..90 across, intensity up, the mirror angle marked.
 void cartesianPlot(EditorContext& c, ImVec2 size, float peak) {
+    ImGui::BeginGroup();
+    size = caption("intensity by outgoing angle", size);
+    // The angles under the frame, never over the curves (which run along its bottom).
+    const float tickRow = ImGui::GetTextLineHeight() + 2.0f;
+    size.y = std::max(20.0f, size.y - tickRow - ImGui::GetStyle().ItemSpacing.y);
     const ImVec2 at = ImGui::GetCursorScreenPos();
     ImGui::Dummy(size);
     c.note("lobe.cartesian");
@@ -187,13 +213,26 @@ void cartesianPlot(EditorContext& c, ImVec2 size, float peak) {
         for (const LobeSample& x : *lobe) draw->PathLineTo(point(static_cast<float>(x.thetaDeg), luminance(x.intensity)));
         draw->PathStroke(colour, 0, 2.0f);
     }
-    draw->AddText(ImVec2(at.x + 3, end.y - ImGui::GetTextLineHeight() - 2), kGrid, "-90");
-    draw->AddText(ImVec2(end.x - ImGui::CalcTextSize("90").x - 3, end.y - ImGui::GetTextLineHeight() - 2), kGrid, "90");
+    const ImU32 tickColour = ImGui::GetColorU32(ImGuiCol_TextDisabled);
+    ImGui::Dummy(ImVec2(size.x, tickRow)); // the angles' row, where they are drawn
+    c.note("lobe.cartesian.ticks");
+    const ImVec2 ticksAt = ImGui::GetItemRectMin();
+    // -90 at the left, 90 at the right, 0 under the normal where it clears both, "deg" where it fits.
+    const float gap = ImGui::CalcTextSize(" ").x;
+    const float left = ImGui::CalcTextSize("-90").x, zero = ImGui::CalcTextSize("0").x;
+    const char* right = left + gap + zero + gap + ImGui::CalcTextSize("90 deg").x * 2.0f <= size.x ? "90 deg" : "90";
+    const float rightX = end.x - ImGui::CalcTextSize(right).x, zeroX = point(0.0f, 0.0f).x - zero * 0.5f;
+    draw->AddText(ticksAt, tickColour, "-90");
+    if (zeroX >= ticksAt.x + left + gap && zeroX + zero + gap <= rightX) draw->AddText(ImVec2(zeroX, ticksAt.y), tickColour, "0");
+    if (rightX >= ticksAt.x + left + gap) draw->AddText(ImVec2(rightX, ticksAt.y), tickColour, right);
+    ImGui::EndGroup();
 }
 
 // The Phong lobe in 3D, seen from above and to the side: a wire mesh over the hemisphere whose
 // distance from the point lit is the intensity sent that way, the light's direction in yellow.
 void lobe3dPlot(EditorContext& c, ImVec2 size, float peak) {
+    ImGui::BeginGroup();
+    size = caption("Phong lobe in 3D", size);
     const ImVec2 at = ImGui::GetCursorScreenPos();
     ImGui::Dummy(size);
     c.note("lobe.3d");
@@ -213,13 +252,14 @@ void lobe3dPlot(EditorContext& c, ImVec2 size, float peak) {
     const auto point = [&](int ring, int segment) {
         return project(c.lobe.phong3d[static_cast<std::size_t>(ring * kLobe3dSegments + segment % kLobe3dSegments)]);
     };
-    if (c.lobe.phong3d.size() != static_cast<std::size_t>(kLobe3dRings * kLobe3dSegments)) return;
+    if (c.lobe.phong3d.size() != static_cast<std::size_t>(kLobe3dRings * kLobe3dSegments)) return ImGui::EndGroup();
     const ImU32 wire = IM_COL32(255, 140, 60, 150);
     for (int ring = 0; ring < kLobe3dRings; ++ring)
         for (int segment = 0; segment < kLobe3dSegments; ++segment) {
             draw->AddLine(point(ring, segment), point(ring, segment + 1), wire);
             if (ring + 1 < kLobe3dRings) draw->AddLine(point(ring, segment), point(ring + 1, segment), wire);
         }
+    ImGui::EndGroup();
 }
 
 } // namespace
@@ -233,20 +273,26 @@ void drawLobePanel(EditorContext& c) {
     ImGui::SetNextItemWidth(std::min(220.0f * uiScale(), ImGui::GetContentRegionAvail().x * 0.4f));
     ImGui::SliderFloat("incidence", &c.lobe.incidenceDeg, 0.0f, 89.0f, "%.0f deg", ImGuiSliderFlags_AlwaysClamp);
     c.note("lobe.incidence");
-    ImGui::SameLine();
-    ImGui::TextColored(ImColor(kPhongColour).Value, "Phong");
-    ImGui::SameLine();
-    ImGui::TextColored(ImColor(kBlinnColour).Value, "Blinn-Phong");
-    ImGui::SameLine();
+    // The legend flows onto a second row where the panel is narrow: no entry is cut.
+    flowText(ImColor(kPhongColour), "Phong");
+    c.note("lobe.legend.phong");
+    flowText(ImColor(kBlinnColour), "Blinn-Phong");
+    c.note("lobe.legend.blinn");
     resample(c, *m);
     resampleMeasured(c, *m);
     if (!c.lobe.measuredSource.empty()) {
+        const char* source = c.lobe.measuredSource.c_str();
         ImGui::SameLine();
-        ImGui::TextColored(ImColor(kMeasuredColour).Value, "measured %s", c.lobe.measuredSource.c_str());
+        if (ImGui::GetContentRegionAvail().x < ImGui::CalcTextSize("measured ").x + ImGui::CalcTextSize(source).x) ImGui::NewLine();
+        ImGui::TextColored(ImColor(kMeasuredColour).Value, "measured %s", source);
         c.note("lobe.measured");
     }
-    ImGui::SameLine();
-    ImGui::TextDisabled("(%s, luminance; drag the light in the polar plot)", m->name.c_str());
+    flowText(ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled), "(?)");
+    c.note("lobe.legend.help");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("The luminance of the light %s sends toward each outgoing angle, for a unit white light;\n"
+                          "ambient left out. Drag the light (yellow) in the polar plot to change its incidence.",
+                          m->name.c_str());
     const float peak = peakOf(c.lobe);
     const float height = std::max(60.0f, ImGui::GetContentRegionAvail().y - 4.0f);
     const float width = ImGui::GetContentRegionAvail().x;

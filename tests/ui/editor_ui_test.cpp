@@ -1351,6 +1351,25 @@ TEST_F(EditorUiTest, TheInspectorReadsTheHoveredPixelAndAgreesWithTheDrawnOneThe
     EXPECT_FALSE(h().rects().count("inspector.reference"));
 }
 
+// The legend ran off the panel's right edge and the angles were written over the curves.
+TEST_F(EditorUiTest, TheLobeTabsLegendIsNeverCutAndItsAnglesStayOffTheCurves) {
+    for (const float scale : {1.0f, 1.5f})
+        for (const ImVec2 size : {ImVec2(UiHarness::kWidth, UiHarness::kHeight), ImVec2(800.0f, 600.0f)}) {
+            SCOPED_TRACE(testing::Message() << size.x << "x" << size.y << " at " << scale);
+            c().workspace.uiScale = scale;
+            h().resize(size);
+            h().show(PanelId::Lobe);
+            h().frame(3);
+            const WidgetRect polar = h().rect("lobe.polar"), cartesian = h().rect("lobe.cartesian"), lobe3d = h().rect("lobe.3d");
+            for (const char* entry : {"lobe.legend.phong", "lobe.legend.blinn", "lobe.legend.help"}) {
+                const WidgetRect r = h().rect(entry);
+                EXPECT_LE(r.max.x, lobe3d.max.x + 1.0f) << entry << " is cut at the panel's edge";
+                EXPECT_LE(r.max.y, polar.min.y) << entry << " is over a plot";
+            }
+            EXPECT_GE(h().rect("lobe.cartesian.ticks").min.y, cartesian.max.y) << "the angles are over the curves";
+        }
+}
+
 TEST_F(EditorUiTest, TheLobePanelFollowsTheIncidenceSetByDraggingTheLight) {
     h().show(PanelId::Lobe);
     h().frame();
@@ -1730,6 +1749,7 @@ TEST_F(EditorUiTest, AMaterialDrawnFromAMeasurementIsComparedWithItsFitSideBySid
     ASSERT_EQ(h().context().lobe.measured.size(), 181u);
     EXPECT_GT(h().context().lobe.measured[90 + 45].intensity.r, h().context().lobe.measured[90 - 45].intensity.r); // the mirror side
     EXPECT_GT(h().rect("lobe.slices").max.x - h().rect("lobe.slices").min.x, 30.0f);
+    EXPECT_GT(h().rect("lobe.slices.axes").min.y, h().rect("lobe.slices").min.y + 30.0f) << "the slices' axes are named under them";
     EXPECT_EQ(h().context().lobe.slice.size, 45);
     h().key(UiHarness::kZ, true); // the fit and its look, one step
     h().frame();
