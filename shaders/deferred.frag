@@ -32,6 +32,6 @@ void main() {
 #if defined(VIEW_NORMALS)
     fragColour = vec4(normalize(uEyeToWorld * N) * 0.5 + 0.5, 1.0);
 #else
-    fragColour = vec4(encodeOutput(selectView(phongTerms(P, N, m))), 1.0);
+    fragColour = vec4(displayLight(selectView(phongTerms(P, N, m))), 1.0);
 #endif
 }

@@ -63,10 +63,10 @@ void main() {
 #elif defined(VIEW_NORMALS)
     fragColour = vec4(normalize(uEyeToWorld * N) * 0.5 + 0.5, alpha);
 #elif defined(GOURAUD) && defined(TEXTURED)
-    fragColour = vec4(encodeOutput(selectView(termsOf(LightSums(vDiffuseLight, vSpecularLight), m))), alpha);
+    fragColour = vec4(displayLight(selectView(termsOf(LightSums(vDiffuseLight, vSpecularLight), m))), alpha);
 #elif defined(GOURAUD)
-    fragColour = vec4(encodeOutput(vColour), alpha);
+    fragColour = vec4(displayLight(vColour), alpha);
 #else
-    fragColour = vec4(encodeOutput(selectView(phongTerms(P, N, m))), alpha);
+    fragColour = vec4(displayLight(selectView(phongTerms(P, N, m))), alpha);
 #endif
 }

@@ -1,5 +1,7 @@
 #include "lighting_pass.h"
 
+#include "phong/core/display.h"
+
 #include "measured_textures.h"
 #include "scene_uniforms.h"
 #include "shadow_pass.h"
@@ -12,13 +14,13 @@ namespace phong {
 namespace {
 
 const std::vector<std::string> kForwardVertexFiles = {"lighting.glsl", "phong.vert"};
-const std::vector<std::string> kForwardFragmentFiles = {"lighting.glsl", "fragment_common.glsl", "phong.frag"};
+const std::vector<std::string> kForwardFragmentFiles = {"lighting.glsl", "fragment_common.glsl", "display.glsl", "phong.frag"};
 const std::vector<std::string> kDeferredVertexFiles = {"fullscreen.vert"};
-const std::vector<std::string> kDeferredFragmentFiles = {"lighting.glsl", "fragment_common.glsl", "deferred.frag"};
+const std::vector<std::string> kDeferredFragmentFiles = {"lighting.glsl", "fragment_common.glsl", "display.glsl", "deferred.frag"};
 const std::vector<std::string> kTexturedVertexFiles = {"lighting.glsl", "texture_maps.glsl", "phong.vert"};
-const std::vector<std::string> kTexturedFragmentFiles = {"lighting.glsl", "texture_maps.glsl", "fragment_common.glsl", "phong.frag"};
+const std::vector<std::string> kTexturedFragmentFiles = {"lighting.glsl", "texture_maps.glsl", "fragment_common.glsl", "display.glsl", "phong.frag"};
 const std::vector<std::string> kTexturedDeferredFragmentFiles = {"lighting.glsl", "texture_maps.glsl", "fragment_common.glsl",
-                                                                 "deferred.frag"};
+                                                                 "display.glsl", "deferred.frag"};
 // The G-buffer's map targets sit on these units in the textured deferred program.
 constexpr GLint kDiffuseMapsUnit = 2, kSpecularMapsUnit = 3, kAmbientMapsUnit = 4;
 
@@ -108,6 +110,8 @@ LightingPass::Program LightingPass::build(const Variant& v) const {
     p.depth = s.uniform("uDepth");
     p.blended = s.uniform("uBlended");
     p.lightCount = s.uniform("uLightCount");
+    p.exposureScale = s.uniform("uExposureScale");
+    p.toneMap = s.uniform("uToneMap");
     const GLuint block = glGetUniformBlockIndex(s.id(), "Lights");
     if (block != GL_INVALID_INDEX) glUniformBlockBinding(s.id(), block, kLightsBinding);
     const GLuint materials = glGetUniformBlockIndex(s.id(), "Materials");
@@ -170,6 +174,11 @@ void LightingPass::setUniforms(const Program& p, const Scene& scene, const Rende
     glUniform1f(p.fatt, scene.attenuation.Fatt);
     glUniform3f(p.attenuationC, scene.attenuation.c0, scene.attenuation.c1, scene.attenuation.c2);
     glUniform1i(p.lightCount, f.lightCount);
+    glUniform1f(p.exposureScale, exposureScale(scene.exposure));
+    static_assert(static_cast<int>(ToneMap::Neutral) == 1 && static_cast<int>(ToneMap::Aces) == 2 &&
+                      static_cast<int>(ToneMap::Agx) == 3,
+                  "display.glsl's uToneMap numbers");
+    glUniform1i(p.toneMap, static_cast<GLint>(scene.toneMap));
 }
 
 void LightingPass::drawForward(const Scene& scene, const RenderFrame& f, const DrawnModel& model,

@@ -66,6 +66,7 @@ private:
         MapUniforms maps;
         GLint blended = -1;
         GLint lightCount = -1; // uLightCount: the loop's bound
+        GLint exposureScale = -1, toneMap = -1; // the display transform (display.glsl)
     };
 
     static Variant variantOf(const Scene& scene, const RenderFrame& f, bool deferred, bool textured);

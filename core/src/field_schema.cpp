@@ -229,6 +229,14 @@ const Field<Scene> kSceneFields[] = {
      [](Scene& sc, const Json& v, const Place& p, const FieldSpec& s) {
          sc.output = readChoice<OutputEncoding>(v, p, outputFromString, s);
      }},
+    {{"exposure", FieldKind::Number, -16.0f, 16.0f, nullptr, "EV: I_p times 2^exposure before the tone map"},
+     [](const Scene& sc) { return Json(sc.exposure); },
+     [](Scene& sc, const Json& v, const Place& p, const FieldSpec& s) { sc.exposure = readNumberField(v, p, s); }},
+    {{"tone_map", FieldKind::Choice, kNoMin, kNoMax, toneMapNames, "radiance to [0,1]: clamp, or a highlight roll-off"},
+     [](const Scene& sc) { return text(toString(sc.toneMap)); },
+     [](Scene& sc, const Json& v, const Place& p, const FieldSpec& s) {
+         sc.toneMap = readChoice<ToneMap>(v, p, toneMapFromString, s);
+     }},
     {{"normalize_energy", FieldKind::Bool, kNoMin, kNoMax, nullptr,
       "lobes scaled to conserve energy: kd/pi, (n+2)/2pi Phong, (n+8)/8pi Blinn-Phong"},
      [](const Scene& sc) { return Json(sc.normalizeEnergy); },

@@ -1,5 +1,7 @@
 #include "phong/core/material_fit.h"
 
+#include "phong/core/display.h"
+
 #include "phong/core/reference.h"
 
 #include "fit_search.h"
@@ -32,12 +34,6 @@ struct LightTerm {
     float cosine;
 };
 
-float srgbSlope(float linear) {
-    // d/dx of the sRGB encoding, at the reference's linear value (never 0: the floor keeps the weight finite).
-    if (linear <= 0.0031308f) return 12.92f;
-    return 1.055f / 2.4f * std::pow(std::max(linear, 1e-6f), 1.0f / 2.4f - 1.0f);
-}
-
 struct Prepared3 {
     std::vector<Prepared> samples;
     std::vector<LightTerm> lights;
@@ -69,17 +65,13 @@ Prepared3 prepare(const Scene& scene, std::span<const FitSample> samples) {
             q.diffuse += diffuseScale.diffuse * t.diffuse * s.diffuseMap;
             p.lights.push_back({t.fatt * t.spot * light.ls, std::max(t.specularCos, 0.0f)});
         }
+        // The reference read back as light through the display transform (exposure, tone map,
+        // encoding), each channel weighted by how much the screen moves with it there.
+        q.target = inverseDisplayLight(scene, s.reference);
         for (int c = 0; c < 3; ++c) {
-            const float r = s.reference[c];
-            q.used[static_cast<std::size_t>(c)] = r < kClipped;
-            if (scene.output == OutputEncoding::Srgb) {
-                q.target[c] = decodeSrgb(glm::vec3(r))[0];
-                const float slope = srgbSlope(q.target[c]);
-                q.weight[c] = slope * slope;
-            } else {
-                q.target[c] = r;
-                q.weight[c] = 1.0f;
-            }
+            q.used[static_cast<std::size_t>(c)] = s.reference[c] < kClipped;
+            const float slope = displaySlope(scene, q.target, c);
+            q.weight[c] = slope * slope;
         }
         p.samples.push_back(q);
     }
@@ -147,7 +139,7 @@ glm::vec3 fitPrediction(const Scene& scene, const Material& material, const FitS
     at.Od *= s.diffuseMap;
     at.Os *= s.specularMap;
     at.n = std::max(kShininessMin, at.n * s.shininessMap);
-    return encodeOutput(scene.output, evaluateLighting(scene, at, s.position, s.normal, scene.camera.eye).sum());
+    return displayLight(scene, evaluateLighting(scene, at, s.position, s.normal, scene.camera.eye).sum());
 }
 
 FitResult fitMaterial(const Scene& scene, const Material& start, std::span<const FitSample> samples, const FitProgress& progress) {

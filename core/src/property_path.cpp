@@ -396,7 +396,7 @@ bool idNeedsBrackets(std::string_view id) { return id.empty() || id.find_first_o
 
 bool isViewPath(std::string_view path) {
     // The one list of view settings (Blender's rule: looking around is not an edit).
-    static constexpr std::string_view kViewSettings[] = {"camera", "view", "output"};
+    static constexpr std::string_view kViewSettings[] = {"camera", "view", "output", "exposure", "tone_map"};
     const std::string_view top = split(path).head;
     for (std::string_view v : kViewSettings)
         if (top == v) return true;

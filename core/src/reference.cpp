@@ -1,5 +1,7 @@
 #include "phong/core/reference.h"
 
+#include "phong/core/display.h"
+
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
@@ -135,7 +137,7 @@ glm::vec3 viewTerms(DebugView view, const LightingTerms& terms) {
 glm::vec3 shadeMeasuredReference(const Scene& scene, const Material& material, const MerlTable& table, glm::vec3 P, glm::vec3 N,
                                  glm::vec3 eye, const ShadowRays* shadows) {
     if (scene.view == DebugView::Normals) return facingNormal(P, N, eye) * 0.5f + 0.5f;
-    return encodeOutput(scene.output, viewTerms(scene.view, evaluateMeasuredLighting(scene, material, table, P, N, eye, shadows)));
+    return displayLight(scene, viewTerms(scene.view, evaluateMeasuredLighting(scene, material, table, P, N, eye, shadows)));
 }
 
 glm::vec3 shadeReference(const Scene& scene, glm::vec3 P, glm::vec3 N, glm::vec3 eye) {
@@ -145,7 +147,7 @@ glm::vec3 shadeReference(const Scene& scene, glm::vec3 P, glm::vec3 N, glm::vec3
 glm::vec3 shadeReference(const Scene& scene, const Material& material, glm::vec3 P, glm::vec3 N, glm::vec3 eye,
                          const ShadowRays* shadows) {
     if (scene.view == DebugView::Normals) return facingNormal(P, N, eye) * 0.5f + 0.5f;
-    return encodeOutput(scene.output, viewTerms(scene.view, evaluateLighting(scene, material, P, N, eye, shadows)));
+    return displayLight(scene, viewTerms(scene.view, evaluateLighting(scene, material, P, N, eye, shadows)));
 }
 
 glm::vec3 shadeGouraudReference(const Scene& scene, const std::array<glm::vec3, 3>& P, const std::array<glm::vec3, 3>& N,
@@ -162,7 +164,7 @@ glm::vec3 shadeGouraudReference(const Scene& scene, const Material& material, co
     for (int i = 0; i < 3; ++i)
         blended += barycentric[i] * viewTerms(scene.view, evaluateLighting(scene, material, P[static_cast<std::size_t>(i)],
                                                                           N[static_cast<std::size_t>(i)], eye));
-    return encodeOutput(scene.output, blended);
+    return displayLight(scene, blended);
 }
 
 } // namespace phong

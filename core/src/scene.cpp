@@ -152,6 +152,8 @@ constexpr NameTable<LightAttenuation, 4> kLightAttenuationNames{{{LightAttenuati
                                                                  {LightAttenuation::Constant, "constant"},
                                                                  {LightAttenuation::Distance, "distance"}}};
 constexpr NameTable<OutputEncoding, 2> kOutputNames{{{OutputEncoding::Linear, "linear"}, {OutputEncoding::Srgb, "srgb"}}};
+constexpr NameTable<ToneMap, 4> kToneMapNames{
+    {{ToneMap::None, "none"}, {ToneMap::Neutral, "neutral"}, {ToneMap::Aces, "aces"}, {ToneMap::Agx, "agx"}}};
 constexpr NameTable<AttenuationMode, 3> kAttenuationNames{{{AttenuationMode::None, "none"},
                                                            {AttenuationMode::Constant, "constant"},
                                                            {AttenuationMode::Distance, "distance"}}};
@@ -180,6 +182,7 @@ constexpr std::array<std::string_view, N> nameColumn(const NameTable<Enum, N>& t
 constexpr auto kShadingNameList = nameColumn(kShadingNames);
 constexpr auto kViewNameList = nameColumn(kViewNames);
 constexpr auto kOutputNameList = nameColumn(kOutputNames);
+constexpr auto kToneMapNameList = nameColumn(kToneMapNames);
 constexpr auto kAttenuationNameList = nameColumn(kAttenuationNames);
 constexpr auto kLightKindNameList = nameColumn(kLightKindNames);
 constexpr auto kLightAttenuationNameList = nameColumn(kLightAttenuationNames);
@@ -197,11 +200,13 @@ std::string primitiveNames() { return namesOf(kPrimitiveNames); }
 std::string shadingNames() { return namesOf(kShadingNames); }
 std::string viewNames() { return namesOf(kViewNames); }
 std::string outputNames() { return namesOf(kOutputNames); }
+std::string toneMapNames() { return namesOf(kToneMapNames); }
 std::string attenuationModeNames() { return namesOf(kAttenuationNames); }
 
 std::span<const std::string_view> shadingNameList() { return kShadingNameList; }
 std::span<const std::string_view> viewNameList() { return kViewNameList; }
 std::span<const std::string_view> outputNameList() { return kOutputNameList; }
+std::span<const std::string_view> toneMapNameList() { return kToneMapNameList; }
 std::span<const std::string_view> attenuationModeNameList() { return kAttenuationNameList; }
 std::span<const std::string_view> lightKindNameList() { return kLightKindNameList; }
 std::span<const std::string_view> lightAttenuationNameList() { return kLightAttenuationNameList; }
@@ -307,11 +312,13 @@ std::string_view toString(Primitive v) { return nameOf(kPrimitiveNames, v); }
 std::string_view toString(ShadingModel v) { return nameOf(kShadingNames, v); }
 std::string_view toString(DebugView v) { return nameOf(kViewNames, v); }
 std::string_view toString(OutputEncoding v) { return nameOf(kOutputNames, v); }
+std::string_view toString(ToneMap v) { return nameOf(kToneMapNames, v); }
 std::string_view toString(AttenuationMode v) { return nameOf(kAttenuationNames, v); }
 std::optional<Primitive> primitiveFromString(std::string_view s) { return valueOf(kPrimitiveNames, s); }
 std::optional<ShadingModel> shadingFromString(std::string_view s) { return valueOf(kShadingNames, s); }
 std::optional<DebugView> viewFromString(std::string_view s) { return valueOf(kViewNames, s); }
 std::optional<OutputEncoding> outputFromString(std::string_view s) { return valueOf(kOutputNames, s); }
+std::optional<ToneMap> toneMapFromString(std::string_view s) { return valueOf(kToneMapNames, s); }
 std::optional<AttenuationMode> attenuationModeFromString(std::string_view s) { return valueOf(kAttenuationNames, s); }
 
 } // namespace phong

@@ -275,7 +275,7 @@ TEST(FieldSchema, EveryFieldOfTheTableResolvesAndTheReadersClampToItsRange) {
             ++checked;
         }
     }
-    EXPECT_EQ(checked, 10 + 7 + 15 + 5 + 3 + 6 + 6); // a material has 10 values (its measured BRDF among them) and 7 maps
+    EXPECT_EQ(checked, 10 + 7 + 15 + 5 + 3 + 6 + 8); // a material has 10 values (its measured BRDF among them) and 7 maps; the scene 8 of its own
 }
 
 TEST(FieldSchema, TheDocsListEveryFieldWithItsRangeAndDefault) {

@@ -204,6 +204,28 @@ TEST_P(Analytic, EveryPixelOfALitPlaneMatchesTheReference) {
     EXPECT_EQ(cases, 2 * 4 * 5 * 2);
 }
 
+// The display transform is the same uniform-driven code in every path: each tone map, with an
+// exposure that pushes the highlight past 1, against the CPU's displayLight.
+TEST_P(Analytic, EachToneMapAndExposureIsDrawnAsTheReferenceSays) {
+    for (const ToneMap toneMap : {ToneMap::None, ToneMap::Neutral, ToneMap::Aces, ToneMap::Agx})
+        for (const OutputEncoding output : {OutputEncoding::Linear, OutputEncoding::Srgb})
+            for (const float exposure : {0.0f, 1.5f}) {
+                Scene scene = planeScene();
+                scene.toneMap = toneMap;
+                scene.output = output;
+                scene.exposure = exposure;
+                int compared = 0;
+                EXPECT_EQ(compareWithReference(scene, render(scene), &compared), "")
+                    << toString(toneMap) << ", " << toString(output) << ", " << exposure << " EV";
+                EXPECT_GT(compared, kSize * kSize / 3);
+            }
+    // And the curve changes the image (the comparison above could not pass by ignoring it).
+    Scene none = planeScene(), neutral = planeScene();
+    none.exposure = neutral.exposure = 1.5f;
+    neutral.toneMap = ToneMap::Neutral;
+    EXPECT_NE(render(none).rgb, render(neutral).rgb);
+}
+
 // A measured material (blue-metallic-paint's table) drawn as the reference reads its table: the
 // same bin per pixel, every light's ld and falloff applied, the ambient term from ka Oa. The
 // library is shared, so the table is made once for the three paths.

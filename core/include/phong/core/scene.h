@@ -149,6 +149,15 @@ enum class OutputEncoding {
     Srgb,   // I_p clamped, then sRGB-encoded
 };
 
+// How radiance becomes a displayable value in [0,1], after the exposure (display.h has the
+// formulas): None clamps, as the seed's equation does; the others compress highlights.
+enum class ToneMap {
+    None,    // clamp to [0,1]
+    Neutral, // Khronos PBR Neutral (2024): colours kept up to 0.76, the highlights rolled off
+    Aces,    // Narkowicz's 2015 fit of the ACES RRT+ODT curve, per channel, no pre-scale
+    Agx,     // AgX, Wrensch's minimal fit of Sobotka's curve (the "default" look, no punch)
+};
+
 struct Scene {
     ModelSource model;
     Transform transform;
@@ -161,6 +170,10 @@ struct Scene {
     ShadingModel shading = ShadingModel::Phong;
     DebugView view = DebugView::Full;
     OutputEncoding output = OutputEncoding::Linear;
+    // The display transform: I_p times 2^exposure (EV), tone-mapped, then encoded. A file
+    // without them (every version before 4) means 0 and None: the image it always made.
+    float exposure = 0.0f;
+    ToneMap toneMap = ToneMap::None;
     // Scales the lobes so the material conserves energy (reference.h, lobeScale). Off: the
     // seed's equation as printed, and what a file without the key means.
     bool normalizeEnergy = false;
@@ -202,23 +215,27 @@ std::string_view toString(Primitive);
 std::string_view toString(ShadingModel);
 std::string_view toString(DebugView);
 std::string_view toString(OutputEncoding);
+std::string_view toString(ToneMap);
 std::string_view toString(AttenuationMode);
 std::optional<Primitive> primitiveFromString(std::string_view);
 std::optional<ShadingModel> shadingFromString(std::string_view);
 std::optional<DebugView> viewFromString(std::string_view);
 std::optional<OutputEncoding> outputFromString(std::string_view);
+std::optional<ToneMap> toneMapFromString(std::string_view);
 std::optional<AttenuationMode> attenuationModeFromString(std::string_view);
 // Every name of an enum, ", "-separated, in its table's order: for messages and the docs.
 std::string primitiveNames();
 std::string shadingNames();
 std::string viewNames();
 std::string outputNames();
+std::string toneMapNames();
 std::string attenuationModeNames();
 // Every name of an enum, in its table's order, each a null-terminated literal: for the panels'
 // choices, read from the same table as toString.
 std::span<const std::string_view> shadingNameList();
 std::span<const std::string_view> viewNameList();
 std::span<const std::string_view> outputNameList();
+std::span<const std::string_view> toneMapNameList();
 std::span<const std::string_view> attenuationModeNameList();
 std::span<const std::string_view> lightKindNameList();
 std::span<const std::string_view> lightAttenuationNameList();

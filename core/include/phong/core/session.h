@@ -18,7 +18,9 @@ namespace phong {
 // Version 3: a bare id in a property path ends at its first dot, an id holding dots is bracketed
 // (materials["Material.001"].kd; property_path.h), so a path addresses one thing whatever ids
 // the scene has; version 1 and 2 paths keep their resolution against the scene's ids.
-inline constexpr int kSessionVersion = 3;
+// Version 4 added the display transform (exposure, tone_map): a file before it has neither and
+// means 0 EV and no tone map, the image it always made.
+inline constexpr int kSessionVersion = 4;
 
 struct SessionEvent {
     enum class Kind { Edit, Undo, Redo, Snapshot };
