@@ -26,6 +26,9 @@ struct CommandLine {
     std::string exportMaps = "copy";
     std::string inspect, compare, shading = "phong", reference, mask, sceneSession, material, exportMaterial, exportScene;
     std::string fitMeasured, nganFits, measured;
+    std::string toneMap, output; // --tone-map, --output (empty: the scene's own)
+    double exposure = 0.0;
+    bool exposureGiven = false;
     bool listMeasured = false;
     bool render = false, bench = false, viewport = false, forward = false, shadows = false, quiet = false, markers = false, fresh = false;
     bool exportGlsl = false, lobe = false, normalizeEnergy = false, fit = false, sizeGiven = false, materialGiven = false, inspectGiven = false;
@@ -34,6 +37,14 @@ struct CommandLine {
     int tolerance = 2, lights = 1, frames = 100, msaa = 0, quitAfterFrames = 0;
     double maxFraction = 0.001;
 };
+
+phong::DisplayOptions displayOptionsOf(const CommandLine& c) {
+    phong::DisplayOptions d;
+    if (!c.toneMap.empty()) d.toneMap = c.toneMap;
+    if (!c.output.empty()) d.output = c.output;
+    if (c.exposureGiven) d.exposure = static_cast<float>(c.exposure);
+    return d;
+}
 
 phong::RunMode modeOf(const CommandLine& c) {
     using phong::RunMode;
@@ -141,6 +152,7 @@ int headlessMain(const CommandLine& c, const phong::HeadlessCommon& common) {
         o.scene.presets = c.presets;
         if (!c.camera.empty()) o.scene.camera = c.camera;
         if (!c.lightsRig.empty()) o.scene.lightsRig = c.lightsRig;
+        o.scene.display = displayOptionsOf(c);
         if (c.sizeGiven) o.sizeGiven = common.size;
         if (!c.material.empty()) o.material = c.material;
         o.outFile = c.out;
@@ -207,13 +219,14 @@ int headlessMain(const CommandLine& c, const phong::HeadlessCommon& common) {
         }
         o.split = static_cast<float>(c.split);
         if (!c.measured.empty()) o.measured = c.measured;
+        o.display = displayOptionsOf(c);
         return runStill(o, std::cout, std::cerr);
     }
     if (c.model.empty()) {
         std::cerr << "phong-editor: --bench needs --model FILE.obj\n";
         return exit_code::kBadInput;
     }
-    return runBench(BenchOptions{common, c.model, c.lights, c.frames, c.viewport, c.forward, c.shadows}, std::cout, std::cerr);
+    return runBench(BenchOptions{common, c.model, c.lights, c.frames, c.viewport, c.forward, c.shadows, displayOptionsOf(c)}, std::cout, std::cerr);
 }
 
 // CLI::Range lets NaN through (every comparison with it is false).
@@ -302,6 +315,9 @@ int run(int argc, char** argv) {
     app.add_option("--msaa", c.msaa, "Headless: MSAA samples, up to the GL's GL_MAX_SAMPLES (0 keeps test images exact)")
         ->capture_default_str()->check(CLI::Range(0, 256));
     app.add_flag("--markers", c.markers, "Headless: draw light markers");
+    app.add_option("--tone-map", c.toneMap, "--render, --fit, --bench: none, neutral, aces or agx (default: the scene's)");
+    app.add_option("--exposure", c.exposure, "--render, --fit, --bench: EV, the light times 2^EV before the tone map");
+    app.add_option("--output", c.output, "--render, --fit, --bench: linear or srgb (default: the scene's)");
     app.add_flag("--quiet", c.quiet, "Print nothing but errors");
     app.add_option("--shader-dir", c.shaderDir, "Read GLSL from this folder instead of the embedded copies (F5 reloads)");
     app.add_option("--window-size", c.windowSize, "Window: open at this size, WxH (default 1320x820)");
@@ -321,6 +337,7 @@ int run(int argc, char** argv) {
         return exit_code::kBadInput;
     }
     c.sizeGiven = app.count("--size") > 0;
+    c.exposureGiven = app.count("--exposure") > 0;
     c.materialGiven = app.count("--material") > 0;
     c.inspectGiven = app.count("--inspect") > 0;
     // --export-glsl is --export-material glsl under the name the seed's users look for.

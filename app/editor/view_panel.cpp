@@ -4,6 +4,8 @@
 #include "edit_widgets.h"
 #include "panels.h"
 
+#include "phong/core/field_schema.h"
+
 #include <cstdio>
 
 #include <algorithm>
@@ -56,6 +58,17 @@ void drawViewPanel(EditorContext& c) {
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("full, ambient, diffuse, specular: the terms of equation (7). normals: the normal lit with,\n"
                           "bump and normal maps applied. texcoords: u red, v green. map_...: that map alone.");
+    editChoice(c, "tone map", "tone_map", toString(scene.toneMap), toneMapNameList());
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("How light beyond 1 is shown. none: clipped, as the seed's equation. neutral: Khronos PBR\n"
+                          "Neutral (colours kept up to 0.76). aces: Narkowicz's ACES fit. agx: AgX, soft and desaturating.");
+    {
+        const FieldSpec& spec = fieldSpec(sceneFields(), "exposure");
+        editSlider(c, "exposure", "exposure", scene.exposure, -6.0f, 6.0f, "%+.1f EV", ImGuiSliderFlags_None);
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("The light times 2^EV before the tone map (Ctrl+click to type, %g to %g).",
+                              static_cast<double>(spec.min), static_cast<double>(spec.max));
+    }
     editChoice(c, "output", "output", toString(scene.output), outputNameList());
     editColour(c, "background", "background", scene.background);
     ImGui::Checkbox("wireframe overlay", &c.viewport.wireframe);

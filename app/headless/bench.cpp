@@ -60,6 +60,12 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
     scene.model = ModelSource{Primitive::Sphere, std::filesystem::absolute(options.model).lexically_normal().string()};
     // The full equation (7): per-light attenuation and per-light specular colour.
     scene.attenuation = Attenuation{AttenuationMode::Distance, 1.0f, 1.0f, 0.0f, 0.02f};
+    try {
+        applyDisplayOptions(options.display, scene);
+    } catch (const InputError& e) {
+        report.error(e.what());
+        return exit_code::kBadInput;
+    }
 
     MeshCache meshes;
     try {

@@ -53,6 +53,15 @@ struct ReplayOptions {
 };
 int runReplay(const ReplayOptions& options, std::ostream& out, std::ostream& err);
 
+// --tone-map, --exposure, --output: the display transform (display.h) over the scene's own.
+struct DisplayOptions {
+    std::optional<std::string> toneMap = std::nullopt; // none, neutral, aces, agx
+    std::optional<float> exposure = std::nullopt;      // EV
+    std::optional<std::string> output = std::nullopt;  // linear, srgb
+};
+// Sets what `display` names on `scene`; InputError naming the option for a name that is not one.
+void applyDisplayOptions(const DisplayOptions& display, Scene& scene);
+
 struct StillOptions {
     HeadlessCommon common;
     std::optional<std::filesystem::path> model;   // an OBJ file, or
@@ -74,6 +83,7 @@ struct StillOptions {
     bool sessionFinal = false; // with `session`: its scene after its last event, not its first
     // --measured NAME|FILE.binary: every material drawn from this measured BRDF (measured_library.h).
     std::optional<std::string> measured = std::nullopt;
+    DisplayOptions display = {}; // applied last, over a session's or the starter scene's own
 };
 int runStill(const StillOptions& options, std::ostream& out, std::ostream& err);
 // The session's scene after its last event: what the editor shows at the end of its playback.
@@ -160,6 +170,7 @@ struct BenchOptions {
     // Every light casts shadows (the first kMaxShadowedLights do): timed once with the lights
     // nudged every frame (their maps drawn again, as while a light is dragged), once still.
     bool shadows = false;
+    DisplayOptions display = {};
 };
 int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err);
 

@@ -8,6 +8,7 @@
 #include "phong/core/atomic_file.h"
 #include "phong/core/command.h"
 #include "phong/core/document.h"
+#include "phong/core/field_schema.h"
 #include "phong/core/framing.h"
 #include "phong/core/light_rig.h"
 #include "phong/core/measured_library.h"
@@ -102,6 +103,29 @@ bool anyModelPixel(const Image& image, const Scene& scene) {
     return false;
 }
 
+void applyDisplayOptions(const DisplayOptions& display, Scene& scene) {
+    if (display.toneMap) {
+        const std::optional<ToneMap> toneMap = toneMapFromString(*display.toneMap);
+        if (!toneMap) throw InputError("--tone-map: \"" + *display.toneMap + "\" is not one of " + toneMapNames());
+        scene.toneMap = *toneMap;
+    }
+    if (display.output) {
+        const std::optional<OutputEncoding> output = outputFromString(*display.output);
+        if (!output) throw InputError("--output: \"" + *display.output + "\" is not one of " + outputNames());
+        scene.output = *output;
+    }
+    if (display.exposure) {
+        const FieldSpec& spec = fieldSpec(sceneFields(), "exposure");
+        if (!std::isfinite(*display.exposure) || *display.exposure < spec.min || *display.exposure > spec.max) {
+            char text[96];
+            std::snprintf(text, sizeof text, "--exposure: %g EV is outside %g to %g", static_cast<double>(*display.exposure),
+                          static_cast<double>(spec.min), static_cast<double>(spec.max));
+            throw InputError(text);
+        }
+        scene.exposure = *display.exposure;
+    }
+}
+
 Scene stillScene(const StillOptions& options, MeshCache& meshes, Diagnostics& diagnostics, MeasuredLibrary* measured) {
     // The editor's new scene, so that a still and the window's File > New show the same thing.
     Scene scene = starterScene();
@@ -130,6 +154,7 @@ Scene stillScene(const StillOptions& options, MeshCache& meshes, Diagnostics& di
         for (auto& [id, material] : scene.materials) material = measuredMaterial(material, source, *table);
     }
     if (options.lightsRig) makeApplyLightRig(lightRigFromOption(*options.lightsRig, &diagnostics))->apply(scene);
+    applyDisplayOptions(options.display, scene);
     const auto mesh = meshes.get(scene.model, &diagnostics); // a broken OBJ is reported before any GL work
     const float aspect = static_cast<float>(options.common.size.width) / static_cast<float>(options.common.size.height);
     if (options.camera) {

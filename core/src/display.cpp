@@ -137,13 +137,17 @@ glm::vec3 inverseDisplayLight(const Scene& scene, glm::vec3 shown) {
     return glm::max(linear, glm::vec3(0.0f)) / exposureScale(scene.exposure);
 }
 
-float displaySlope(const Scene& scene, glm::vec3 linear, int c) {
-    // A central difference, one-sided at 0; relative steps, since the light spans many stops.
-    const float h = std::max(1e-4f, 1e-3f * linear[c]);
-    glm::vec3 below = linear, above = linear;
-    below[c] = std::max(0.0f, linear[c] - h);
-    above[c] = linear[c] + h;
-    return (displayLight(scene, above)[c] - displayLight(scene, below)[c]) / (above[c] - below[c]);
+glm::mat3 displayJacobian(const Scene& scene, glm::vec3 linear) {
+    glm::mat3 J(0.0f);
+    for (int c = 0; c < 3; ++c) {
+        // A central difference, one-sided at 0; relative steps, since the light spans many stops.
+        const float h = std::max(1e-4f, 1e-3f * linear[c]);
+        glm::vec3 below = linear, above = linear;
+        below[c] = std::max(0.0f, linear[c] - h);
+        above[c] = linear[c] + h;
+        J[c] = (displayLight(scene, above) - displayLight(scene, below)) / (above[c] - below[c]);
+    }
+    return J;
 }
 
 } // namespace phong

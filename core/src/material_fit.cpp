@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 #include <limits>
 #include <vector>
 
@@ -66,12 +67,20 @@ Prepared3 prepare(const Scene& scene, std::span<const FitSample> samples) {
             p.lights.push_back({t.fatt * t.spot * light.ls, std::max(t.specularCos, 0.0f)});
         }
         // The reference read back as light through the display transform (exposure, tone map,
-        // encoding), each channel weighted by how much the screen moves with it there.
+        // encoding). Each channel is weighted by how sure that reading is: 1 / the variance one
+        // step of the image's quantisation in each shown channel puts into it (the row of the
+        // inverse Jacobian; where a curve mixes channels, a dark channel's noise reaches the
+        // others). Without a tone map this is the encoding's slope squared, as before.
         q.target = inverseDisplayLight(scene, s.reference);
+        const glm::mat3 J = displayJacobian(scene, q.target);
+        const bool invertible = std::abs(glm::determinant(J)) > 1e-12f;
+        const glm::mat3 readBack = invertible ? glm::inverse(J) : glm::mat3(0.0f);
         for (int c = 0; c < 3; ++c) {
             q.used[static_cast<std::size_t>(c)] = s.reference[c] < kClipped;
-            const float slope = displaySlope(scene, q.target, c);
-            q.weight[c] = slope * slope;
+            float variance = 0.0f;
+            for (int k = 0; k < 3; ++k) variance += readBack[k][c] * readBack[k][c];
+            // A clipped channel makes J singular: then each channel by its own slope alone.
+            q.weight[c] = invertible && variance > 0.0f && std::isfinite(variance) ? 1.0f / variance : J[c][c] * J[c][c];
         }
         p.samples.push_back(q);
     }

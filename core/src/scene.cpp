@@ -1,11 +1,14 @@
 #include "phong/core/scene.h"
 
+#include "phong/core/reference.h"
+
 #include "phong/core/framing.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <iterator>
+#include <numbers>
 #include <stdexcept>
 #include <glm/geometric.hpp>
 #include <glm/ext/matrix_clip_space.hpp>
@@ -117,6 +120,24 @@ Scene starterScene() {
     scene.camera = framingCamera(front, BoundingSphere{glm::vec3(0.0f), std::sqrt(3.0f)},
                                  viewDirection(CameraView::ThreeQuarter), 1.0f);
     moveLightsWithView(scene.lights, front, scene.camera);
+    // Displayed as every modern viewer displays: sRGB, highlights rolled off by PBR Neutral
+    // (which leaves colours below 0.76 as they are). A file without these keys keeps its old
+    // meaning (defaultScene's linear and none): this is the new scene's choice, not a default.
+    scene.output = OutputEncoding::Srgb;
+    scene.toneMap = ToneMap::Neutral;
+    // And plausible: energy normalised (a material never reflects more than it receives), the
+    // lights pi times brighter to match (a Lambertian kd Od / pi under pi is kd Od, as before),
+    // the colours that looked right on a linear display given as the same sRGB colours, so the
+    // red sphere stays red, not pink, and the background and the ambient light stay dark.
+    scene.normalizeEnergy = true;
+    for (Light& light : scene.lights) {
+        light.ld *= std::numbers::pi_v<float>;
+        light.ls *= std::numbers::pi_v<float>;
+    }
+    scene.background = decodeSrgb(scene.background);
+    scene.ambient = glm::vec3(0.1f);
+    Material& material = scene.material();
+    material.Od = decodeSrgb(material.Od);
     return scene;
 }
 

@@ -31,9 +31,10 @@ case $case_name in
     done
     grep -qF '"measured_fit"' paint.json || fail "paint.json has no measured_fit:\n$(cat paint.json)"
     grep -qF '"name": "blue-metallic-paint (Blinn-Phong fit)"' paint.json || fail "the preset's name:\n$(cat paint.json)"
-    # The preset renders, and --render takes its look: energy normalisation and its shading.
+    # The preset renders, and --render takes its look: its shading (a new scene's energy
+    # normalisation is on already, so that is not said).
     run 0 --headless --render --preset paint.json --size 64x64 --out paint.png
-    expect_err 'energy normalisation on, blinn-phong shading, as it was fitted'
+    expect_err 'fitted to "blue-metallic-paint": blinn-phong shading, as it was fitted'
     if [ -f "$shared_fits" ]; then
       run 0 --headless --fit-measured blue-metallic-paint --shading phong --ngan "$shared_fits" --out paint-phong.json
       [ "$(json_number ngan_error)" != null ] || fail "no ngan_error with --ngan:\n$(cat out.txt)"

@@ -67,7 +67,9 @@ TEST(Display, TheInverseReadsEveryShownValueBackAsTheLightThatShowsIt) {
                 scene.toneMap = toneMap;
                 scene.output = output;
                 scene.exposure = exposure;
-                for (const glm::vec3 light : {glm::vec3(0.01f, 0.2f, 0.05f), glm::vec3(0.3f, 0.12f, 0.2f), glm::vec3(0.2f, 0.2f, 0.2f)}) {
+                // Dark, mid and past each curve's knee (Neutral compresses above 0.76, AgX and ACES roll off).
+                for (const glm::vec3 light : {glm::vec3(0.01f, 0.2f, 0.05f), glm::vec3(0.3f, 0.12f, 0.2f), glm::vec3(0.2f, 0.2f, 0.2f),
+                                              glm::vec3(1.5f, 0.4f, 0.1f), glm::vec3(3.0f, 2.5f, 2.0f), glm::vec3(0.9f, 0.9f, 0.02f)}) {
                     const glm::vec3 shown = displayLight(scene, light);
                     const glm::vec3 back = displayLight(scene, inverseDisplayLight(scene, shown));
                     expectNear(back, shown, 2e-4f, (std::string(toString(toneMap)) + " " + std::string(toString(output))).c_str());

@@ -44,6 +44,29 @@ Material named(glm::vec3 Od, float kd, glm::vec3 Os, float ks, float n, float ka
 
 } // namespace
 
+// A reference made under a tone map and an exposure (the editor's new scenes use PBR Neutral)
+// is read back through the transform's inverse: the material comes back as without one.
+TEST(MaterialFit, RecoversTheMaterialThroughEachToneMapAndAnExposure) {
+    const Material materials[] = {
+        named({0.8f, 0.1f, 0.1f}, 0.6f, {1, 1, 1}, 0.6f, 73.0f),
+        named({0.9f, 0.7f, 0.3f}, 0.3f, {1.0f, 0.8f, 0.4f}, 0.9f, 230.0f),
+    };
+    for (const ToneMap toneMap : {ToneMap::Neutral, ToneMap::Aces, ToneMap::Agx})
+        for (const Material& truth : materials) {
+            Scene scene = defaultScene();
+            scene.output = OutputEncoding::Srgb;
+            scene.toneMap = toneMap;
+            scene.exposure = 0.5f; // the highlight well into each curve's shoulder
+            const std::vector<FitSample> samples = sphereSamples(scene, truth, 128);
+            const FitResult fit = fitMaterial(scene, Material{}, samples);
+            const std::string what = std::string(toString(toneMap)) + " n=" + std::to_string(truth.n);
+            EXPECT_LE(fit.rmse, 1.0) << what;
+            EXPECT_NEAR(fit.material.n, truth.n, truth.n * 0.03f) << what;
+            EXPECT_NEAR(fit.material.kd * fit.material.Od.r, truth.kd * truth.Od.r, 0.02f) << what;
+            EXPECT_NEAR(fit.material.ks * fit.material.Os.g, truth.ks * truth.Os.g, 0.05f) << what;
+        }
+}
+
 TEST(MaterialFit, RoundTripsThroughTheReferenceForVariedMaterialsModelsAndEncodings) {
     const Material materials[] = {
         named({0.6f, 0.5f, 0.4f}, 0.9f, {1, 1, 1}, 0.05f, 2.0f),           // dull

@@ -47,7 +47,7 @@ TEST(Trust, AFilesDefaultMaterialWinsWhenAModelIsOpenedFresh) {
     load.undo(scene);
     EXPECT_EQ(scene.transform.scale, 3.0f);
     EXPECT_TRUE(scene.findMaterial("left over"));
-    EXPECT_EQ(scene.material("default"), Material{});
+    EXPECT_EQ(scene.material("default"), starterScene().material("default"));
 }
 
 TEST(Trust, ALoadModelEventWithoutFreshKeepsItsVersionTwoMeaning) {

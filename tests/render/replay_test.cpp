@@ -232,6 +232,9 @@ TEST_F(Replay, AStillOfAModelDrawsEachPartInItsMtlMaterialAndPresetsReplaceOneOr
     still.common.size = {160, 100};
     still.model = kTests / "fixtures" / "obj" / "three_materials.obj";
     still.camera = "front";
+    // Linear and clipped: sRGB lifts each cube's weaker channels, and the blue cube's side,
+    // seen in the middle third, then outweighs the green one's green.
+    still.display = DisplayOptions{"none", std::nullopt, "linear"};
     std::ostringstream out, err;
     // The share of red, green and blue in the left, middle and right thirds of the image.
     const auto dominant = [&](const std::filesystem::path& png) {

@@ -1039,13 +1039,15 @@ TEST_F(EditorUiTest, WithSrgbOutputColoursArePickedAsDisplayedAndKeptLinear) {
         h().key(UiHarness::kEnter);
         h().frame(2);
     };
+    h().context().execute(std::make_unique<SetPropertyCommand>("output", "linear")); // a new scene's is srgb
+    h().frame();
     typeIntoGreen("0.5");
     EXPECT_NEAR(h().scene().material().Od.g, 0.5f, 1e-4f); // linear output: the number is the value
     h().context().execute(std::make_unique<SetPropertyCommand>("output", "srgb"));
     h().frame();
     typeIntoGreen("0.5");
     EXPECT_NEAR(h().scene().material().Od.g, 0.2140f, 1e-3f); // sRGB 0.5 is linear 0.214
-    EXPECT_NEAR(h().scene().material().Od.r, 0.8f, 1e-4f);    // the channels not typed in stay exactly
+    EXPECT_NEAR(h().scene().material().Od.r, starterScene().material().Od.r, 1e-4f); // the channels not typed in stay exactly
 }
 
 TEST_F(EditorUiTest, DraggingAColumnsInnerEdgeResizesItAndTheViewportFollows) {
@@ -1419,7 +1421,7 @@ TEST_F(EditorUiTest, HoldingAsAShowsASplitThatSwapsAsOneStepAndADifferenceView) 
     EXPECT_EQ(h().context().document.history().cursor(), steps);
     // Swap: the scene takes A's material in one step, and A the current one.
     h().click("compare.swap");
-    EXPECT_EQ(h().scene().material().Od, Material{}.Od);
+    EXPECT_EQ(h().scene().material().Od, starterScene().material().Od);
     EXPECT_EQ(h().context().compare.held.material().Od, glm::vec3(0.1f, 0.2f, 0.9f));
     EXPECT_EQ(h().context().document.history().cursor(), steps + 1);
     // The difference view: black where A and B agree (the background), bright on the sphere.
@@ -1457,7 +1459,30 @@ TEST_F(EditorUiTest, HoldingAsAShowsASplitThatSwapsAsOneStepAndADifferenceView) 
     EXPECT_FALSE(h().context().compare.holding);
 }
 
+// The first start warned "reflects more light than it receives" on its own material, and showed
+// it on a linear display: a new scene is plausible and displayed as modern viewers display.
+TEST_F(EditorUiTest, TheFirstStartsMaterialIsPlausibleAndShownInSrgbWithAToneMap) {
+    const Scene& scene = h().scene();
+    EXPECT_EQ(scene.output, OutputEncoding::Srgb);
+    EXPECT_EQ(scene.toneMap, ToneMap::Neutral);
+    EXPECT_TRUE(scene.normalizeEnergy);
+    h().show(PanelId::Material);
+    h().frame(2);
+    EXPECT_TRUE(h().rects().count("material.albedo"));
+    EXPECT_FALSE(h().rects().count("material.energy_warning")) << "reflects " << h().context().energy.atNormal.r;
+    EXPECT_LE(h().context().energy.atNormal.r, 1.0f);
+    // The red looks as red as it did on a linear display: the sRGB colour it was shown as.
+    const glm::vec3 shown = encodeOutput(OutputEncoding::Srgb, scene.material().Od);
+    EXPECT_NEAR(shown.r, Material{}.Od.r, 1e-3f);
+    EXPECT_NEAR(shown.g, Material{}.Od.g, 1e-3f);
+    // File > New gives the same scene.
+    c().execute(std::make_unique<SetPropertyCommand>("tone_map", "agx"));
+    h().clickFileMenu("menu.file.new");
+    EXPECT_EQ(h().scene(), starterScene());
+}
+
 TEST_F(EditorUiTest, TheMaterialPanelShowsTheAlbedoAndNormalisingIsAnUndoableSceneEdit) {
+    startFromTheSeedsEquation();
     h().show(PanelId::Material);
     h().frame();
     EXPECT_TRUE(h().rects().count("material.albedo"));
@@ -1469,15 +1494,18 @@ TEST_F(EditorUiTest, TheMaterialPanelShowsTheAlbedoAndNormalisingIsAnUndoableSce
     EXPECT_TRUE(h().scene().normalizeEnergy);
     h().show(PanelId::Material);
     h().frame();
-    // Normalised, the lobes return kd Od + ks Os at normal incidence: 0.8 * 0.8 + 0.5 is still over 1.
+    // Normalised, the lobes return kd Od + ks Os at normal incidence: the new scene's 0.8 * 0.604
+    // + 0.5 is under 1 (a default must be plausible), a ks of 0.6 is over it.
     EXPECT_NEAR(h().context().energy.atNormal.r, m.kd * m.Od.r + m.ks * m.Os.r, 1e-3f);
+    EXPECT_FALSE(h().rects().count("material.energy_warning"));
+    h().context().execute(std::make_unique<SetPropertyCommand>(materialPath("default", "ks"), 0.6));
+    h().frame();
     EXPECT_TRUE(h().rects().count("material.energy_warning"));
     h().context().execute(std::make_unique<SetPropertyCommand>(materialPath("default", "ks"), 0.2));
     h().frame();
     EXPECT_LT(h().context().energy.atNormal.r, 1.0f);
     EXPECT_FALSE(h().rects().count("material.energy_warning"));
-    h().context().document.undo();
-    h().context().document.undo();
+    for (int step = 0; step < 3; ++step) h().context().document.undo(); // ks twice, then the normalisation
     EXPECT_FALSE(h().scene().normalizeEnergy);
 }
 
@@ -1659,6 +1687,7 @@ TEST_F(EditorUiTest, TheMaterialMenuCopiesTheMaterialAsThreeJsJson) {
 // --- measured materials ---
 
 TEST_F(EditorUiTest, AMeasuredPresetTurnsOnWhatItWasFittedWithInOneUndoStepOrSaysWhatDiffers) {
+    startFromTheSeedsEquation();
     h().show(PanelId::Presets);
     h().click("presets.measured"); // the group's header: closed at first
     h().frame(2);
@@ -1713,6 +1742,7 @@ TEST_F(EditorUiTest, AMeasuredPresetTurnsOnWhatItWasFittedWithInOneUndoStepOrSay
 }
 
 TEST_F(EditorUiTest, AMaterialDrawnFromAMeasurementIsComparedWithItsFitSideBySide) {
+    startFromTheSeedsEquation();
     h().show(PanelId::Material);
     h().frame(2);
     const Image before = h().drawViewportAsWindow();

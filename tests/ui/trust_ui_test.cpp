@@ -206,7 +206,11 @@ TEST_F(TrustUiTest, TheFirstEscapeInAColourPickersHexFieldClosesThePickerAndKeep
     h().key(UiHarness::kEscape);
     h().frameUntilSettled();
     EXPECT_EQ(g.OpenPopupStack.Size, 0) << "the first Escape only ended the typing";
-    EXPECT_EQ(c().document.scene().findMaterial("default")->Od, before);
+    // ImGui puts the hex field's text back, and the colour with it, as the 8-bit code it showed:
+    // the colour is as before to the display's precision (exactly, under linear output).
+    const Scene& scene = c().document.scene();
+    const glm::vec3 shownBefore = encodeOutput(scene.output, before), shownAfter = encodeOutput(scene.output, scene.findMaterial("default")->Od);
+    for (int channel = 0; channel < 3; ++channel) EXPECT_NEAR(shownAfter[channel], shownBefore[channel], 0.5f / 255.0f) << channel;
 }
 
 TEST_F(TrustUiTest, AddedLightsArePlacedApartAndADragMovesTheSelectedOneWhereMarkersOverlap) {

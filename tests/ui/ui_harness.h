@@ -16,6 +16,7 @@
 #include "support/test_paths.h"
 
 #include <memory>
+#include <numbers>
 
 namespace phong::test {
 
@@ -104,6 +105,18 @@ protected:
     void TearDown() override { harness.reset(); }
     UiHarness& h() { return *harness; }
     EditorContext& c() { return harness->context(); }
+    // The new scene as the seed prints the equation: energy not normalised and the lights as
+    // bright as that reading wants (starterScene's are pi times brighter, for normalised lobes).
+    void startFromTheSeedsEquation() {
+        Scene scene = h().scene();
+        scene.normalizeEnergy = false;
+        for (Light& light : scene.lights) {
+            light.ld /= std::numbers::pi_v<float>;
+            light.ls /= std::numbers::pi_v<float>;
+        }
+        c().document.reset(scene);
+        h().frame();
+    }
 
     TempDir home;
     std::unique_ptr<UiHarness> harness;

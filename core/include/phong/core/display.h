@@ -5,6 +5,7 @@
 // (shaders/display.glsl); docs/file-formats.md gives each formula and its source.
 #include "phong/core/scene.h"
 
+#include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 
 namespace phong {
@@ -25,8 +26,8 @@ glm::vec3 displayLight(const Scene& scene, glm::vec3 linear);
 // clamp at 1, a curve's asymptote) the result is the value that first reaches it.
 glm::vec3 inverseDisplayLight(const Scene& scene, glm::vec3 shown);
 
-// How fast channel `c` of displayLight changes with channel `c` of the light at `linear`: the
-// weight that turns an error in light into one on the screen.
-float displaySlope(const Scene& scene, glm::vec3 linear, int c);
+// displayLight's derivative at `linear`: column c is how the three shown channels move with
+// channel c of the light. Curves like PBR Neutral and AgX mix the channels, so it is not diagonal.
+glm::mat3 displayJacobian(const Scene& scene, glm::vec3 linear);
 
 } // namespace phong
