@@ -32,6 +32,7 @@ add_library(phong_render STATIC
   render/phong_renderer.cpp
   render/shadow_pass.cpp
   render/measured_textures.cpp
+  render/environment_textures.cpp
   render/pick_pass.cpp
   render/render_frame.cpp
   render/scene_textures.cpp

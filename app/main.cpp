@@ -26,7 +26,7 @@ struct CommandLine {
     std::string exportMaps = "copy";
     std::string inspect, compare, shading = "phong", reference, mask, sceneSession, material, exportMaterial, exportScene;
     std::string fitMeasured, nganFits, measured;
-    std::string toneMap, output; // --tone-map, --output (empty: the scene's own)
+    std::string toneMap, output, environment; // --tone-map, --output, --environment (empty: the scene's own)
     double exposure = 0.0;
     bool exposureGiven = false;
     bool listMeasured = false;
@@ -41,6 +41,7 @@ struct CommandLine {
 phong::DisplayOptions displayOptionsOf(const CommandLine& c) {
     phong::DisplayOptions d;
     if (!c.toneMap.empty()) d.toneMap = c.toneMap;
+    if (!c.environment.empty()) d.environment = c.environment;
     if (!c.output.empty()) d.output = c.output;
     if (c.exposureGiven) d.exposure = static_cast<float>(c.exposure);
     return d;
@@ -315,6 +316,8 @@ int run(int argc, char** argv) {
     app.add_option("--msaa", c.msaa, "Headless: MSAA samples, up to the GL's GL_MAX_SAMPLES (0 keeps test images exact)")
         ->capture_default_str()->check(CLI::Range(0, 256));
     app.add_flag("--markers", c.markers, "Headless: draw light markers");
+    app.add_option("--environment", c.environment,
+                   "--render, --fit, --bench: light from studio or sky (built in), an .hdr, .png or .jpg panorama, or none");
     app.add_option("--tone-map", c.toneMap, "--render, --fit, --bench: none, neutral, aces or agx (default: the scene's)");
     app.add_option("--exposure", c.exposure, "--render, --fit, --bench: EV, the light times 2^EV before the tone map");
     app.add_option("--output", c.output, "--render, --fit, --bench: linear or srgb (default: the scene's)");

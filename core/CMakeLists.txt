@@ -5,6 +5,7 @@ add_library(phong_core
   src/builtin_materials.cpp
   src/command.cpp
   src/diagnostics.cpp
+  src/environment.cpp
   src/display.cpp
   src/field_schema.cpp
   src/document.cpp

@@ -209,11 +209,58 @@ struct LightSums {
     vec3 diffuse;
     vec3 specular;
 };
+#ifdef ENVIRONMENT
+// The environment (phong/core/environment.h): layer k of uEnvironment holds the lobe-weighted
+// mean radiance A_k(R) for n = 2^k (k = 0 to 12); between layers A is linear in log2 n.
+uniform sampler2DArray uEnvironment;
+uniform mat3 uEnvironmentFromEye; // eye space to the image's frame (world, turned back by its rotation)
+uniform float uEnvironmentFactor; // intensity times a directional light's Fatt
+
+vec3 lobeMean(vec3 R, float n) {
+    const float PI = 3.14159265358979;
+    vec3 d = normalize(uEnvironmentFromEye * R);
+    vec2 uv = vec2(atan(d.z, d.x) / (2.0 * PI) + 0.5, asin(clamp(d.y, -1.0, 1.0)) / PI + 0.5);
+    float level = clamp(log2(max(n, 1.0)), 0.0, 12.0);
+    float below = min(floor(level), 11.0);
+    return mix(texture(uEnvironment, vec3(uv, below)).rgb, texture(uEnvironment, vec3(uv, below + 1.0)).rgb, level - below);
+}
+
+// Every direction a directional light of L(w) dw: E(N) into the diffuse sum, the lobe's
+// integral into the specular one (Phong: 2pi / (n + 1) A(R, n); Blinn-Phong's (N.H)^n taken as
+// the Phong lobe of n / 4 about R, scaled to its integral 8pi / (n + 2)).
+// The share of a lobe of `n` about R that lies above the surface (light from below adds
+// nothing; the chain itself has no horizon): uHorizon's row for n, at R's elevation asin(R.N).
+// Exact for a uniform environment (lobeShareAbove), close where the light varies slowly.
+uniform sampler2D uHorizon;
+float aboveHorizon(vec3 R, vec3 N, float n) {
+    const float PI = 3.14159265358979;
+    const float rows = 48.0; // kHorizonElevations
+    float e = asin(clamp(dot(R, N), -1.0, 1.0)) / PI + 0.5;
+    float level = clamp(log2(max(n, 1.0)), 0.0, 12.0);
+    return texture(uHorizon, vec2((e * (rows - 1.0) + 0.5) / rows, (level + 0.5) / 13.0)).r;
+}
+
+void addEnvironment(vec3 N, vec3 V, float shininess, inout vec3 diffuseSum, inout vec3 specularSum) {
+    const float PI = 3.14159265358979;
+    vec3 R = 2.0 * dot(N, V) * N - V;
+    diffuseSum += uEnvironmentFactor * PI * lobeMean(N, 1.0);
+#ifdef BLINN_PHONG
+    float n = 0.25 * shininess;
+    specularSum += uEnvironmentFactor * 8.0 * PI / (shininess + 2.0) * aboveHorizon(R, N, n) * lobeMean(R, n);
+#else
+    specularSum += uEnvironmentFactor * 2.0 * PI / (shininess + 1.0) * aboveHorizon(R, N, shininess) * lobeMean(R, shininess);
+#endif
+}
+#endif
+
 LightSums lightSums(vec3 P, vec3 N, float shininess) {
     vec3 V = normalize(-P);
     vec3 diffuseSum = vec3(0.0);
     vec3 specularSum = vec3(0.0);
     FOR_EACH_LIGHT(ADD_LIGHT)
+#ifdef ENVIRONMENT
+    addEnvironment(N, V, shininess, diffuseSum, specularSum);
+#endif
     return LightSums(diffuseSum, specularSum);
 }
 

@@ -53,13 +53,16 @@ struct ReplayOptions {
 };
 int runReplay(const ReplayOptions& options, std::ostream& out, std::ostream& err);
 
-// --tone-map, --exposure, --output: the display transform (display.h) over the scene's own.
+// --environment, --tone-map, --exposure, --output: what the scene is seen in and how it is shown
+// (environment.h, display.h), over the scene's own.
 struct DisplayOptions {
+    std::optional<std::string> environment = std::nullopt; // a built-in's name or an image file; "none" for none
     std::optional<std::string> toneMap = std::nullopt; // none, neutral, aces, agx
     std::optional<float> exposure = std::nullopt;      // EV
     std::optional<std::string> output = std::nullopt;  // linear, srgb
 };
-// Sets what `display` names on `scene`; InputError naming the option for a name that is not one.
+// Sets what `display` names on `scene`; InputError naming the option for a name that is not one,
+// or for an environment file that cannot be read.
 void applyDisplayOptions(const DisplayOptions& display, Scene& scene);
 
 struct StillOptions {

@@ -104,6 +104,23 @@ bool anyModelPixel(const Image& image, const Scene& scene) {
 }
 
 void applyDisplayOptions(const DisplayOptions& display, Scene& scene) {
+    if (display.environment) {
+        if (*display.environment == "none") {
+            scene.environment = Environment{};
+        } else {
+            scene.environment.file = isBuiltinEnvironment(*display.environment)
+                                         ? *display.environment
+                                         : std::filesystem::absolute(*display.environment).lexically_normal().string();
+        }
+    }
+    // A file that cannot be read stops a headless command (the window draws without it).
+    if (scene.environment.on() && !isBuiltinEnvironment(scene.environment.file)) {
+        try {
+            (void)loadEnvironmentImage(scene.environment.file);
+        } catch (const InputError& e) {
+            throw InputError(std::string("--environment: ") + e.what());
+        }
+    }
     if (display.toneMap) {
         const std::optional<ToneMap> toneMap = toneMapFromString(*display.toneMap);
         if (!toneMap) throw InputError("--tone-map: \"" + *display.toneMap + "\" is not one of " + toneMapNames());

@@ -1,12 +1,16 @@
 #include "lighting_pass.h"
 
 #include "phong/core/display.h"
+#include "phong/core/reference.h"
 
+#include "environment_textures.h"
 #include "measured_textures.h"
 #include "scene_uniforms.h"
 #include "shadow_pass.h"
 
+#include <cmath>
 #include <glm/gtc/type_ptr.hpp>
+#include <glm/trigonometric.hpp>
 #include <string>
 #include <vector>
 
@@ -64,14 +68,15 @@ int LightingPass::Variant::key() const {
     k = k * 2 + (generalLights ? 1 : 0);
     k = k * 2 + (shadows ? 1 : 0);
     k = k * 2 + (measured ? 1 : 0);
+    k = k * 2 + (environment ? 1 : 0);
     return k * 2 + (textured ? 1 : 0);
 }
 
 LightingPass::Variant LightingPass::variantOf(const Scene& scene, const RenderFrame& f, bool deferred, bool textured) {
     // With general lights each light carries its attenuation: the scene's mode makes no other program.
     const AttenuationMode attenuation = f.generalLights ? AttenuationMode::None : scene.attenuation.mode;
-    return Variant{scene.shading, scene.view,     scene.output,    attenuation,
-                   deferred,      textured,       f.generalLights, f.shadowedLights > 0, f.measured};
+    return Variant{scene.shading, scene.view,     scene.output,         attenuation, deferred,
+                   textured,      f.generalLights, f.shadowedLights > 0, f.measured,  f.environment};
 }
 
 LightingPass::Program LightingPass::build(const Variant& v) const {
@@ -84,10 +89,11 @@ LightingPass::Program LightingPass::build(const Variant& v) const {
         defines.emplace_back("SHADOWED_LIGHTS " + std::to_string(kMaxShadowedLights));
     }
     if (v.measured) defines.emplace_back("MEASURED");
+    if (v.environment) defines.emplace_back("ENVIRONMENT");
     const std::string label = std::string(v.textured ? "textured " : "") + (v.deferred ? "deferred" : "forward") + " program (" +
                               std::string(toString(v.shading)) + ", " + std::string(toString(v.view)) + ", " +
                               std::string(toString(v.output)) + ", attenuation " + std::string(toString(v.attenuation)) +
-                              (v.generalLights ? ", general lights" : "") + (v.shadows ? ", shadows" : "") + (v.measured ? ", measured" : "") + ")";
+                              (v.generalLights ? ", general lights" : "") + (v.shadows ? ", shadows" : "") + (v.measured ? ", measured" : "") + (v.environment ? ", environment" : "") + ")";
     const auto& vertexFiles = v.deferred ? kDeferredVertexFiles : v.textured ? kTexturedVertexFiles : kForwardVertexFiles;
     const auto& fragmentFiles = v.deferred ? (v.textured ? kTexturedDeferredFragmentFiles : kDeferredFragmentFiles)
                                            : (v.textured ? kTexturedFragmentFiles : kForwardFragmentFiles);
@@ -112,6 +118,8 @@ LightingPass::Program LightingPass::build(const Variant& v) const {
     p.lightCount = s.uniform("uLightCount");
     p.exposureScale = s.uniform("uExposureScale");
     p.toneMap = s.uniform("uToneMap");
+    p.environmentFromEye = s.uniform("uEnvironmentFromEye");
+    p.environmentFactor = s.uniform("uEnvironmentFactor");
     const GLuint block = glGetUniformBlockIndex(s.id(), "Lights");
     if (block != GL_INVALID_INDEX) glUniformBlockBinding(s.id(), block, kLightsBinding);
     const GLuint materials = glGetUniformBlockIndex(s.id(), "Materials");
@@ -126,6 +134,12 @@ LightingPass::Program LightingPass::build(const Variant& v) const {
     if (v.measured) {
         s.use();
         glUniform1i(s.uniform("uMeasured"), kMeasuredUnit);
+        glUseProgram(0);
+    }
+    if (v.environment) {
+        s.use();
+        glUniform1i(s.uniform("uEnvironment"), kEnvironmentUnit);
+        glUniform1i(s.uniform("uHorizon"), kHorizonUnit);
         glUseProgram(0);
     }
     if (v.deferred) { // the G-buffer's textures sit on units 0 and 1 (and its map targets on 2 to 4)
@@ -175,6 +189,14 @@ void LightingPass::setUniforms(const Program& p, const Scene& scene, const Rende
     glUniform3f(p.attenuationC, scene.attenuation.c0, scene.attenuation.c1, scene.attenuation.c2);
     glUniform1i(p.lightCount, f.lightCount);
     glUniform1f(p.exposureScale, exposureScale(scene.exposure));
+    if (f.environment) {
+        // Eye space to the image's frame: to world, then turned back by the environment's rotation.
+        const float a = glm::radians(scene.environment.rotationDeg), c = std::cos(a), s = std::sin(a);
+        const glm::mat3 unturn(c, 0.0f, s, 0.0f, 1.0f, 0.0f, -s, 0.0f, c); // columns: unrotated() as a matrix
+        const glm::mat3 fromEye = unturn * f.eyeToWorld;
+        glUniformMatrix3fv(p.environmentFromEye, 1, GL_FALSE, glm::value_ptr(fromEye));
+        glUniform1f(p.environmentFactor, f.soloLight >= 0 ? 0.0f : environmentFactor(scene));
+    }
     static_assert(static_cast<int>(ToneMap::Neutral) == 1 && static_cast<int>(ToneMap::Aces) == 2 &&
                       static_cast<int>(ToneMap::Agx) == 3,
                   "display.glsl's uToneMap numbers");

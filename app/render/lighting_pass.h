@@ -54,6 +54,7 @@ private:
         bool generalLights = false; // directional or spot lights, or a light's own attenuation (GENERAL_LIGHTS)
         bool shadows = false;       // some light casts shadows (SHADOWS: shadow_pass.h's maps)
         bool measured = false;      // some material is drawn from a measured BRDF (MEASURED: measured_textures.h)
+        bool environment = false;   // light from the scene's environment (ENVIRONMENT: environment_textures.h)
         int key() const;
     };
     // Uniform locations are -1 until looked up: GL ignores a glUniform* at -1, so a uniform a
@@ -67,6 +68,7 @@ private:
         GLint blended = -1;
         GLint lightCount = -1; // uLightCount: the loop's bound
         GLint exposureScale = -1, toneMap = -1; // the display transform (display.glsl)
+        GLint environmentFromEye = -1, environmentFactor = -1; // ENVIRONMENT
     };
 
     static Variant variantOf(const Scene& scene, const RenderFrame& f, bool deferred, bool textured);

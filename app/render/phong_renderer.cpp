@@ -85,6 +85,9 @@ void PhongRenderer::draw(const Scene& scene, const RenderTarget& target, const D
     measured_.update(scene);
     f.measured = measured_.any();
     if (f.measured) measured_.bind();
+    environment_.update(scene); // reads and prefilters only when the environment's file changes
+    f.environment = environment_.ready() && scene.environment.on();
+    if (f.environment) environment_.bind();
     uniforms_.uploadMaterials(scene, model_, &measured_);
     // The shadow maps of the lights that cast shadows (those that changed), then back to the target.
     shadows_.update(scene, f, model_);

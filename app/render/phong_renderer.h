@@ -27,6 +27,7 @@
 #include "drawn_model.h"
 #include "gbuffer_pass.h"
 #include "lighting_pass.h"
+#include "environment_textures.h"
 #include "measured_textures.h"
 #include "overlay_pass.h"
 #include "pick_pass.h"
@@ -127,6 +128,7 @@ public:
     std::vector<std::string> takeTextureProblems() {
         std::vector<std::string> problems = textures_.takeProblems();
         for (std::string& p : measured_.takeProblems()) problems.push_back(std::move(p));
+        for (std::string& p : environment_.takeProblems()) problems.push_back(std::move(p));
         return problems;
     }
     // The measured BRDFs the renderer draws from (shared: the reference and the fit read the
@@ -189,6 +191,7 @@ private:
     SceneUniforms uniforms_;
     SceneTextures textures_;
     MeasuredTextures measured_;
+    EnvironmentTextures environment_;
     GBufferPass gbufferPass_;
     LightingPass lighting_;
     PickPass pick_;

@@ -28,6 +28,7 @@ struct RenderFrame {
     // light, or its own attenuation): the programs with GENERAL_LIGHTS are needed.
     bool generalLights = false;
     int shadowedLights = 0; // lights with a shadow map this frame (ShadowPass::update)
+    bool environment = false; // the scene's environment is on the GPU (EnvironmentTextures): ENVIRONMENT programs
     bool measured = false;  // some measured BRDF is on the GPU (MeasuredTextures): the MEASURED programs
     PixelRect covered;      // the deferred passes' scissor: the whole target, narrowed by the renderer to coverageOf
 

@@ -177,6 +177,33 @@ const Field<Attenuation> kAttenuationFields[] = {
      [](Attenuation& a, const Json& v, const Place& p, const FieldSpec& s) { a.c2 = readNumberField(v, p, s); }},
 };
 
+// A built-in's name stays a name; a file is taken from the folder of the file naming it.
+std::string environmentSource(const Json& v, const Place& p) {
+    std::string source = readText(v, p);
+    if (source.empty() || isBuiltinEnvironment(source)) return source;
+    if (!isValidUtf8(source) || source.find('\0') != std::string::npos) p.fail("not a built-in environment's name or a file name");
+    const std::filesystem::path path(source);
+    if (path.is_relative() && !p.context().baseDir.empty()) source = (p.context().baseDir / path).lexically_normal().string();
+    return source;
+}
+
+const Field<Environment> kEnvironmentFields[] = {
+    {{"file", FieldKind::Text, kNoMin, kNoMax, nullptr, "studio or sky (built in), or an .hdr, .png or .jpg panorama"},
+     [](const Environment& e) { return toJsonText(e.file); },
+     [](Environment& e, const Json& v, const Place& p, const FieldSpec&) { e.file = environmentSource(v, p); }},
+    {{"intensity", FieldKind::Number, 0.0f, 10000.0f, nullptr, "times every texel's radiance"},
+     [](const Environment& e) { return Json(e.intensity); },
+     [](Environment& e, const Json& v, const Place& p, const FieldSpec& s) { e.intensity = readNumberField(v, p, s); }},
+    {{"rotation_deg", FieldKind::Number, -360.0f, 360.0f, nullptr, "about +Y, counter-clockwise seen from above"},
+     [](const Environment& e) { return Json(e.rotationDeg); },
+     [](Environment& e, const Json& v, const Place& p, const FieldSpec& s) { e.rotationDeg = readNumberField(v, p, s); }},
+    {{"background", FieldKind::Choice, kNoMin, kNoMax, environmentBackgroundNames, "behind the model: the scene's colour, the image, or it blurred"},
+     [](const Environment& e) { return text(toString(e.background)); },
+     [](Environment& e, const Json& v, const Place& p, const FieldSpec& s) {
+         e.background = readChoice<EnvironmentBackground>(v, p, environmentBackgroundFromString, s);
+     }},
+};
+
 const Field<Transform> kTransformFields[] = {
     {{"translate", FieldKind::Vec3, kNoMin, kNoMax, nullptr, "applied last"},
      [](const Transform& t) { return toJson(t.translate); },
@@ -263,6 +290,7 @@ std::span<const Field<Light>> lightFields() { return kLightFields; }
 std::span<const Field<Attenuation>> attenuationFields() { return kAttenuationFields; }
 std::span<const Field<Transform>> transformFields() { return kTransformFields; }
 std::span<const Field<Camera>> cameraFields() { return kCameraFields; }
+std::span<const Field<Environment>> environmentFields() { return kEnvironmentFields; }
 std::span<const Field<Scene>> sceneFields() { return kSceneFields; }
 
 std::string fieldDocsRow(std::string_view section, const FieldSpec& spec, const Json& defaultValue) {
@@ -302,7 +330,8 @@ std::vector<FieldSection> allFieldSections() {
             section("lights[]", lightFields(), Light{}),
             section("attenuation", attenuationFields(), Attenuation{}),
             section("transform", transformFields(), Transform{}),
-            section("camera", cameraFields(), Camera{})};
+            section("camera", cameraFields(), Camera{}),
+            section("environment", environmentFields(), Environment{})};
 }
 
 } // namespace phong

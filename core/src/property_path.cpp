@@ -313,6 +313,8 @@ Json getProperty(const Scene& scene, std::string_view path, const Place& place) 
     if (s.head == "transform") return getSection(scene.transform, transformFields(), s, path, place);
     if (s.head == "camera") return getSection(scene.camera, cameraFields(), s, path, place);
     if (s.head == "attenuation") return getSection(scene.attenuation, attenuationFields(), s, path, place);
+    if (s.head == "environment")
+        return s.hasRest || scene.environment.on() ? getSection(scene.environment, environmentFields(), s, path, place) : Json(nullptr);
     if (const Field<Scene>* f = findField(sceneFields(), s.head); f && !s.hasRest) return f->get(scene);
     unknown(path, place);
 }
@@ -334,6 +336,8 @@ void setPropertyChecked(Scene& scene, std::string_view path, const Json& value, 
         return setSection(scene.camera, cameraFields(), s, value, path, place, cameraFromJson, checkCamera);
     if (s.head == "attenuation")
         return setSection(scene.attenuation, attenuationFields(), s, value, path, place, attenuationFromJson, noCheck);
+    if (s.head == "environment")
+        return setSection(scene.environment, environmentFields(), s, value, path, place, environmentFromJson, noCheck);
     // A field's set() reads the value before it assigns: on error the scene is as it was.
     if (const Field<Scene>* f = findField(sceneFields(), s.head); f && !s.hasRest) return f->set(scene, value, place, f->spec);
     unknown(path, place);

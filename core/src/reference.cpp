@@ -90,11 +90,44 @@ LightingTerms sumOverLights(const Scene& scene, const Material& m, glm::vec3 P, 
 } // namespace
 
 LightingTerms evaluateLighting(const Scene& scene, const Material& m, glm::vec3 P, glm::vec3 N, glm::vec3 eye,
-                               const ShadowRays* shadows) {
-    return sumOverLights(scene, m, P, N, eye, shadows, [](LightingTerms& terms, const Light&, const LightTerms& t, glm::vec3, glm::vec3) {
-        terms.diffuse += t.diffuse;
-        terms.specular += t.specular;
-    });
+                               const ShadowRays* shadows, const EnvironmentImage* environment) {
+    LightingTerms terms =
+        sumOverLights(scene, m, P, N, eye, shadows, [](LightingTerms& sum, const Light&, const LightTerms& t, glm::vec3, glm::vec3) {
+            sum.diffuse += t.diffuse;
+            sum.specular += t.specular;
+        });
+    if (environment && scene.environment.on()) {
+        const glm::vec3 unitN = facingNormal(P, N, eye);
+        const EnvironmentShare share = evaluateEnvironment(scene, m, *environment, unitN, glm::normalize(eye - P));
+        terms.diffuse += share.diffuse;
+        terms.specular += share.specular;
+    }
+    return terms;
+}
+
+float environmentFactor(const Scene& scene) {
+    Light directional;
+    directional.kind = LightKind::Directional;
+    return scene.environment.intensity * attenuationOf(directional, scene.attenuation).factor(0.0f);
+}
+
+EnvironmentShare evaluateEnvironment(const Scene& scene, const Material& m, const EnvironmentImage& image, glm::vec3 unitN,
+                                     glm::vec3 V) {
+    const float rotation = scene.environment.rotationDeg;
+    const glm::vec3 N = unrotated(unitN, rotation), eyeward = unrotated(V, rotation);
+    const LobeScale scale = lobeScale(scene.normalizeEnergy, scene.shading, m.n);
+    const float f = environmentFactor(scene);
+    EnvironmentShare share;
+    share.diffuse = f * scale.diffuse * m.kd * m.Od * lobeIntegral(image, N, 1.0f, &N);
+    glm::vec3 specular(0.0f);
+    if (scene.shading == ShadingModel::BlinnPhong) {
+        specular = halfVectorIntegral(image, N, eyeward, m.n);
+    } else {
+        // (R.V)^n with R the light's mirror direction equals (L.R_V)^n, R_V the eye's mirror.
+        specular = lobeIntegral(image, 2.0f * glm::dot(N, eyeward) * N - eyeward, m.n, &N);
+    }
+    share.specular = f * scale.specular * m.ks * m.Os * specular;
+    return share;
 }
 
 LightingTerms evaluateMeasuredLighting(const Scene& scene, const Material& m, const MerlTable& table, glm::vec3 P, glm::vec3 N,
@@ -145,9 +178,9 @@ glm::vec3 shadeReference(const Scene& scene, glm::vec3 P, glm::vec3 N, glm::vec3
 }
 
 glm::vec3 shadeReference(const Scene& scene, const Material& material, glm::vec3 P, glm::vec3 N, glm::vec3 eye,
-                         const ShadowRays* shadows) {
+                         const ShadowRays* shadows, const EnvironmentImage* environment) {
     if (scene.view == DebugView::Normals) return facingNormal(P, N, eye) * 0.5f + 0.5f;
-    return displayLight(scene, viewTerms(scene.view, evaluateLighting(scene, material, P, N, eye, shadows)));
+    return displayLight(scene, viewTerms(scene.view, evaluateLighting(scene, material, P, N, eye, shadows, environment)));
 }
 
 glm::vec3 shadeGouraudReference(const Scene& scene, const std::array<glm::vec3, 3>& P, const std::array<glm::vec3, 3>& N,

@@ -166,6 +166,27 @@ Attenuation attenuationFromJson(const Json& value, const Place& place, const Att
     return a;
 }
 
+Json toJson(const Environment& e, const std::filesystem::path& baseDir) {
+    if (!e.on()) return nullptr;
+    Json j = fieldsToJson(e, environmentFields());
+    const std::filesystem::path path(e.file);
+    if (!baseDir.empty() && !isBuiltinEnvironment(e.file) && path.is_absolute()) {
+        std::error_code ec;
+        const std::filesystem::path relative = std::filesystem::relative(path, baseDir, ec);
+        if (!ec && !relative.empty()) j["file"] = relative.generic_string();
+    }
+    return j;
+}
+
+Environment environmentFromJson(const Json& value, const Place& place, const Environment& defaults) {
+    if (value.is_null()) return Environment{};
+    requireObject(value, place);
+    warnUnknownFields(value, environmentFields(), {}, place);
+    Environment e = defaults;
+    readFields(e, value, place, environmentFields());
+    return e;
+}
+
 Json toJson(const Transform& t) { return fieldsToJson(t, transformFields()); }
 
 Transform transformFromJson(const Json& value, const Place& place, const Transform& defaults) {
@@ -312,7 +333,8 @@ Json toJson(const Scene& s, const std::filesystem::path& baseDir) {
            {"camera", toJson(s.camera)},
            {"materials", toJson(s.materials)},
            {"attenuation", toJson(s.attenuation)},
-           {"lights", toJson(s.lights)}};
+           {"lights", toJson(s.lights)},
+           {"environment", toJson(s.environment, baseDir)}};
     for (const Field<Scene>& f : sceneFields()) j[std::string(f.spec.key)] = f.get(s);
     makeMapFilesRelative(j["materials"], baseDir, false);
     return j;
@@ -322,9 +344,9 @@ Scene sceneFromJson(const Json& value, const Place& place, const Scene& defaults
     requireObject(value, place);
     const bool oneMaterial = readsOneMaterial(place);
     if (oneMaterial) {
-        warnUnknownFields(value, sceneFields(), {"model", "transform", "camera", "material", "attenuation", "lights"}, place);
+        warnUnknownFields(value, sceneFields(), {"model", "transform", "camera", "material", "attenuation", "lights", "environment"}, place);
     } else {
-        warnUnknownFields(value, sceneFields(), {"model", "transform", "camera", "materials", "attenuation", "lights"}, place);
+        warnUnknownFields(value, sceneFields(), {"model", "transform", "camera", "materials", "attenuation", "lights", "environment"}, place);
     }
     Scene s = defaults;
     if (const Json* model = member(value, "model")) {
@@ -351,6 +373,8 @@ Scene sceneFromJson(const Json& value, const Place& place, const Scene& defaults
     readOptional(value, "attenuation", place, s.attenuation,
                  [&](const Json& v, const Place& p) { return attenuationFromJson(v, p, defaults.attenuation); });
     readOptional(value, "lights", place, s.lights, lightsFromJson);
+    readOptional(value, "environment", place, s.environment,
+                 [&](const Json& v, const Place& p) { return environmentFromJson(v, p, defaults.environment); });
     readFields(s, value, place, sceneFields());
     for (const auto& [part, id] : s.assign)
         if (!s.findMaterial(id))

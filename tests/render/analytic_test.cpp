@@ -44,16 +44,19 @@ using MaterialAt = std::function<const Material*(glm::vec3 hit)>;
 
 // `measured`: the table a measured material's BRDF is read from (its reference is then
 // shadeMeasuredReference's).
+// `environment`: the scene's environment image, for the reference's exact integral of it.
+// `tolerance`: the largest difference (of 255) that passes; `worstOut` receives the worst seen.
 std::string compareWithReference(const Scene& scene, const Image& image, int* comparedPixels, const MaterialAt& materialAt = {},
-                                 const MerlTable* measured = nullptr) {
+                                 const MerlTable* measured = nullptr, const EnvironmentImage* environment = nullptr,
+                                 int tolerance = 2, int* worstOut = nullptr, int step = 1) {
     const float aspect = 1.0f;
     const glm::mat4 inverseView = glm::inverse(scene.camera.view());
     const float tanHalf = std::tan(glm::radians(scene.camera.fovYDeg) * 0.5f);
     int worst = 0;
     std::string worstText;
     *comparedPixels = 0;
-    for (int py = 0; py < image.height; ++py) {
-        for (int px = 0; px < image.width; ++px) {
+    for (int py = 0; py < image.height; py += step) {
+        for (int px = 0; px < image.width; px += step) {
             const float x = ((static_cast<float>(px) + 0.5f) / static_cast<float>(image.width)) * 2.0f - 1.0f;
             const float y = 1.0f - ((static_cast<float>(py) + 0.5f) / static_cast<float>(image.height)) * 2.0f;
             const glm::vec3 direction = glm::vec3(inverseView * glm::vec4(x * tanHalf * aspect, y * tanHalf, -1.0f, 0.0f));
@@ -65,7 +68,7 @@ std::string compareWithReference(const Scene& scene, const Image& image, int* co
             if (!material) continue;
             const glm::vec3 expected = (measured && !material->measured.empty()
                                             ? shadeMeasuredReference(scene, *material, *measured, hit, {0, 0, 1}, eye)
-                                            : shadeReference(scene, *material, hit, {0, 0, 1}, eye)) *
+                                            : shadeReference(scene, *material, hit, {0, 0, 1}, eye, nullptr, environment)) *
                                        255.0f;
             const std::uint8_t* actual = image.pixel(px, py);
             ++*comparedPixels;
@@ -81,7 +84,8 @@ std::string compareWithReference(const Scene& scene, const Image& image, int* co
             }
         }
     }
-    return worst > 2 ? worstText : "";
+    if (worstOut) *worstOut = worst;
+    return worst > tolerance ? worstText : "";
 }
 
 // Each test runs on every path: deferred (single-sampled targets: headless), forward on a 4x MSAA
@@ -202,6 +206,48 @@ TEST_P(Analytic, EveryPixelOfALitPlaneMatchesTheReference) {
         }
     }
     EXPECT_EQ(cases, 2 * 4 * 5 * 2);
+}
+
+// Light from an environment: the prefiltered chain the shaders read against the exact integral
+// (with the horizon clip the chain leaves out), on the lit plane, for a range of n, both lobes,
+// turned and not. The worst differences are the figures docs/file-formats.md gives.
+TEST_P(Analytic, AnEnvironmentLightsThePlaneAsTheExactIntegralSays) {
+    // The studio at 64 x 32, through a .hdr file both read: the reference's integral per pixel
+    // stays quick, and both see the same (RGBE-rounded) radiance.
+    phong::test::TempDir dir;
+    phong::test::writeText(dir / "studio.hdr", encodeHdr(downsampled(builtinEnvironment("studio"), 2)));
+    const EnvironmentImage studio = loadEnvironmentImage(dir / "studio.hdr");
+    for (const ShadingModel shading : {ShadingModel::Phong, ShadingModel::BlinnPhong})
+        for (const float n : {1.0f, 8.0f, 64.0f, 512.0f})
+            for (const float rotation : {0.0f, 120.0f}) {
+                Scene scene = planeScene();
+                scene.lights.clear();
+                scene.ambient = glm::vec3(0.0f);
+                scene.shading = shading;
+                scene.normalizeEnergy = true;
+                scene.environment.file = (dir / "studio.hdr").string();
+                scene.environment.intensity = 0.3f;
+                scene.environment.rotationDeg = rotation;
+                scene.material().n = n;
+                int compared = 0, worst = 0;
+                // The figures measured here, as bounds (docs/file-formats.md, Environment): Phong
+                // within 2/255 at n 8, 6 at 64 and 12 at 512 (a lobe narrower than the 64 x 32
+                // image's texels); at n = 1 the horizon cuts the wide lobe through the studio's
+                // soft box, and the uniform-light share the shaders take is 23/255 off. Blinn-Phong,
+                // whose lobe the chain takes as Phong's of n / 4 about R, is 5 to 34/255 off at n 64
+                // and 512, up to 120 at n 1 and 8: approximate, and said so.
+                const int tolerance = shading == ShadingModel::BlinnPhong ? (n >= 64.0f ? 36 : 125) : n <= 1.0f ? 25 : n >= 512.0f ? 13 : 6;
+                // Every third pixel each way: the exact integral per pixel is the slow part.
+                const std::string failure = compareWithReference(scene, render(scene), &compared, {}, nullptr, &studio, tolerance, &worst, 3);
+                EXPECT_EQ(failure, "") << toString(shading) << " n " << n << " turned " << rotation;
+                EXPECT_GT(compared, kSize * kSize / 30);
+            }
+    // And it is there: without it the plane is black.
+    Scene dark = planeScene(), lit = planeScene();
+    dark.lights.clear();
+    lit.lights.clear();
+    lit.environment.file = "studio";
+    EXPECT_NE(render(dark).rgb, render(lit).rgb);
 }
 
 // The display transform is the same uniform-driven code in every path: each tone map, with an

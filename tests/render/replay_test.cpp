@@ -234,7 +234,8 @@ TEST_F(Replay, AStillOfAModelDrawsEachPartInItsMtlMaterialAndPresetsReplaceOneOr
     still.camera = "front";
     // Linear and clipped: sRGB lifts each cube's weaker channels, and the blue cube's side,
     // seen in the middle third, then outweighs the green one's green.
-    still.display = DisplayOptions{"none", std::nullopt, "linear"};
+    still.display.toneMap = "none";
+    still.display.output = "linear";
     std::ostringstream out, err;
     // The share of red, green and blue in the left, middle and right thirds of the image.
     const auto dominant = [&](const std::filesystem::path& png) {

@@ -54,6 +54,7 @@ std::span<const Field<Light>> lightFields(); // all but "id", which is the light
 std::span<const Field<Attenuation>> attenuationFields();
 std::span<const Field<Transform>> transformFields();
 std::span<const Field<Camera>> cameraFields();
+std::span<const Field<Environment>> environmentFields();
 // The scene's own values: ambient, shading, view, output, background.
 std::span<const Field<Scene>> sceneFields();
 

@@ -11,7 +11,7 @@
 
 namespace phong {
 
-enum class InputKind { JsonText, Mtl, Obj, Image, Shader, UiSettings, Texture, Gltf, MeasuredBrdf, FitList };
+enum class InputKind { JsonText, Mtl, Obj, Image, Shader, UiSettings, Texture, Gltf, MeasuredBrdf, FitList, Environment };
 
 struct InputKindInfo {
     InputKind kind;
@@ -21,7 +21,7 @@ struct InputKindInfo {
 
 inline constexpr std::uint64_t kMiB = 1024ull * 1024ull;
 
-inline constexpr std::array<InputKindInfo, 10> kInputKinds{{
+inline constexpr std::array<InputKindInfo, 11> kInputKinds{{
     {InputKind::JsonText, "JSON", 64 * kMiB},    // sessions, presets, scenes, the autosave
     {InputKind::Mtl, "MTL", 64 * kMiB},      // material libraries
     {InputKind::Obj, "OBJ", 4096 * kMiB},    // models: a 2-million-triangle scan is about 150 MiB
@@ -32,6 +32,7 @@ inline constexpr std::array<InputKindInfo, 10> kInputKinds{{
     {InputKind::Gltf, "glTF", 2048 * kMiB},  // .gltf, .glb and their .bin buffers (tinygltf takes at most 4 GiB)
     {InputKind::MeasuredBrdf, "MERL BRDF", 64 * kMiB}, // a MERL .binary file is 34,992,012 bytes
     {InputKind::FitList, "fit list", 1 * kMiB},        // published BRDF fits (ngan_fits.h): 86 lines of text
+    {InputKind::Environment, "environment image", 512 * kMiB}, // .hdr panoramas: a 16k x 8k one is about 400 MiB
 }};
 
 const InputKindInfo& inputKindInfo(InputKind kind);

@@ -1,6 +1,7 @@
 #pragma once
 // The scene the editor edits and the renderer draws: one model, its material, the lights,
 // the camera and the view settings. A plain value type: copy it to get a scratch scene.
+#include "phong/core/environment.h"
 #include "phong/core/light.h"
 #include "phong/core/material.h"
 
@@ -174,6 +175,8 @@ struct Scene {
     // without them (every version before 4) means 0 and None: the image it always made.
     float exposure = 0.0f;
     ToneMap toneMap = ToneMap::None;
+    // Light from an image of the world (environment.h); none unless a file says so.
+    Environment environment;
     // Scales the lobes so the material conserves energy (reference.h, lobeScale). Off: the
     // seed's equation as printed, and what a file without the key means.
     bool normalizeEnergy = false;

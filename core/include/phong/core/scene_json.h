@@ -34,6 +34,10 @@ Json toJson(const std::vector<Light>& lights);
 std::vector<Light> lightsFromJson(const Json& value, const Place& place); // ids unique, at most kMaxLights
 
 Json toJson(const Attenuation& attenuation);
+// An environment that is on as an object, none as null. Its file is written relative to baseDir.
+Json toJson(const Environment& environment, const std::filesystem::path& baseDir = {});
+// null is none; an object is read over `defaults`.
+Environment environmentFromJson(const Json& value, const Place& place, const Environment& defaults = {});
 Attenuation attenuationFromJson(const Json& value, const Place& place, const Attenuation& defaults = {});
 
 Json toJson(const Transform& transform);

@@ -1,0 +1,155 @@
+// Light from an environment (phong/core/environment.h): the closed forms a uniform one must give,
+// a small bright disc as the directional light of its power, the rotation, the prefiltered chain
+// against the exact integral, and the readers' answers to bad files.
+#include "phong/core/environment.h"
+
+#include "phong/core/reference.h"
+#include "support/test_paths.h"
+
+#include <gtest/gtest.h>
+#include <numbers>
+
+namespace phong {
+namespace {
+
+constexpr float kPi = std::numbers::pi_v<float>;
+
+EnvironmentImage uniform(glm::vec3 radiance, int width = 64) {
+    return EnvironmentImage{width, width / 2, std::vector<glm::vec3>(static_cast<std::size_t>(width * width / 2), radiance)};
+}
+
+// Black but for a disc of `radius` radians around `direction` of radiance `power` / its solid angle.
+EnvironmentImage disc(glm::vec3 direction, float radius, glm::vec3 power, int width = 512) {
+    EnvironmentImage image = uniform(glm::vec3(0.0f), width);
+    float solidAngle = 0.0f;
+    std::vector<std::pair<int, int>> inside;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            const glm::vec2 uv((static_cast<float>(x) + 0.5f) / static_cast<float>(width), 1.0f - (static_cast<float>(y) + 0.5f) / static_cast<float>(image.height));
+            if (glm::dot(equirectDirection(uv), glm::normalize(direction)) < std::cos(radius)) continue;
+            const float top = kPi * (0.5f - static_cast<float>(y) / static_cast<float>(image.height));
+            const float bottom = kPi * (0.5f - static_cast<float>(y + 1) / static_cast<float>(image.height));
+            solidAngle += 2.0f * kPi / static_cast<float>(width) * (std::sin(top) - std::sin(bottom));
+            inside.emplace_back(x, y);
+        }
+    for (const auto& [x, y] : inside) image.texels[static_cast<std::size_t>(y * width + x)] = power / solidAngle;
+    return image;
+}
+
+Scene normalisedScene() {
+    Scene scene = defaultScene();
+    scene.lights.clear();
+    scene.ambient = glm::vec3(0.0f);
+    scene.normalizeEnergy = true;
+    scene.environment.file = "studio"; // the image is passed in; the name only switches it on
+    return scene;
+}
+
+TEST(Environment, AUniformOneGivesTheClosedForms) {
+    const glm::vec3 L(0.7f, 0.5f, 0.3f);
+    const EnvironmentImage image = uniform(L);
+    Scene scene = normalisedScene();
+    for (const float n : {1.0f, 8.0f, 64.0f, 512.0f}) {
+        Material m;
+        m.n = n;
+        const glm::vec3 N(0.0f, 0.0f, 1.0f);
+        const EnvironmentShare share = evaluateEnvironment(scene, m, image, N, N); // V along N
+        for (int c = 0; c < 3; ++c) {
+            EXPECT_NEAR(share.diffuse[c], m.kd * m.Od[c] * L[c], 2e-3f * L[c]) << "n " << n;
+            EXPECT_NEAR(share.specular[c], m.ks * m.Os[c] * L[c] * (n + 2.0f) / (n + 1.0f), 3e-3f * L[c]) << "n " << n;
+        }
+    }
+    // The chain's every level is the mean radiance: L itself.
+    const EnvironmentLobes lobes = environmentLobes(image);
+    for (const float n : {1.0f, 3.0f, 100.0f, 4096.0f, 20000.0f})
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(lobeMean(lobes, glm::vec3(0.3f, 0.8f, -0.2f), n)[c], L[c], 2e-3f * L[c]) << n;
+}
+
+TEST(Environment, ASmallBrightDiscIsTheDirectionalLightOfItsPower) {
+    const glm::vec3 toLight = glm::normalize(glm::vec3(0.4f, 0.7f, 0.6f)), power(2.0f, 1.5f, 1.0f);
+    const EnvironmentImage image = disc(toLight, 0.02f, power);
+    for (const bool normalise : {false, true}) {
+        Scene scene = normalisedScene();
+        scene.normalizeEnergy = normalise;
+        Scene lit = scene;
+        lit.environment = Environment{};
+        Light sun;
+        sun.id = "sun";
+        sun.kind = LightKind::Directional;
+        sun.direction = -toLight;
+        sun.ld = sun.ls = power;
+        lit.lights = {sun};
+        Material m;
+        m.n = 16.0f;
+        const glm::vec3 P(0.0f), N = glm::normalize(glm::vec3(0.1f, 0.9f, 0.3f)), eye(0.0f, 0.3f, 3.0f);
+        const LightingTerms expected = evaluateLighting(lit, m, P, N, eye);
+        const EnvironmentShare share = evaluateEnvironment(scene, m, image, N, glm::normalize(eye - P));
+        for (int c = 0; c < 3; ++c) {
+            EXPECT_NEAR(share.diffuse[c], expected.diffuse[c], 0.01f * expected.diffuse[c]) << normalise;
+            EXPECT_NEAR(share.specular[c], expected.specular[c], 0.03f * expected.specular[c] + 1e-4f) << normalise;
+        }
+    }
+}
+
+TEST(Environment, RotationTurnsTheImageAboutUp) {
+    const glm::vec3 toLight = glm::normalize(glm::vec3(1.0f, 0.3f, 0.0f));
+    const EnvironmentImage image = disc(toLight, 0.05f, glm::vec3(1.0f), 256);
+    Scene scene = normalisedScene();
+    Material m;
+    // Turned 90 degrees counter-clockwise seen from above, +X goes to -Z: a normal there sees it.
+    scene.environment.rotationDeg = 90.0f;
+    const float lit = evaluateEnvironment(scene, m, image, glm::normalize(glm::vec3(0.0f, 0.3f, -1.0f)), {0, 0, 1}).diffuse.r;
+    const float dark = evaluateEnvironment(scene, m, image, glm::normalize(glm::vec3(1.0f, 0.3f, 0.0f)), {0, 0, 1}).diffuse.r;
+    EXPECT_GT(lit, 0.1f);
+    EXPECT_LT(dark, lit * 0.5f);
+    EXPECT_NEAR(glm::length(unrotated(glm::vec3(0.0f, 0.0f, -1.0f), 90.0f) - glm::vec3(1.0f, 0.0f, 0.0f)), 0.0f, 1e-5f);
+}
+
+TEST(Environment, ThePrefilteredChainMatchesTheExactIntegral) {
+    // The renderer's reading of P(R, n) against the integral, over the studio's directions: the
+    // figures the docs give. Mean radiance, so an error is a fraction of what the lobe sees.
+    const EnvironmentImage image = builtinEnvironment("studio");
+    const EnvironmentLobes lobes = environmentLobes(image);
+    for (const float n : {1.0f, 8.0f, 64.0f, 512.0f, 4096.0f}) {
+        float worst = 0.0f, scale = 0.0f;
+        for (int i = 0; i < 200; ++i) {
+            const float t = static_cast<float>(i) / 200.0f;
+            const glm::vec3 R = equirectDirection({std::fmod(t * 7.31f, 1.0f), 0.05f + 0.9f * std::fmod(t * 3.17f, 1.0f)});
+            const glm::vec3 exact = (n + 1.0f) / (2.0f * kPi) * lobeIntegral(image, R, n);
+            const glm::vec3 chain = lobeMean(lobes, R, n);
+            for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(chain[c] - exact[c])), scale = std::max(scale, exact[c]);
+        }
+        EXPECT_LT(worst, (n <= 64.0f ? 0.02f : 0.12f) * scale) << "n " << n << ": worst " << worst << " of " << scale;
+    }
+}
+
+TEST(Environment, BadFilesAreRefusedNamingTheFile) {
+    test::TempDir dir;
+    const auto refused = [&](const std::string& name, const std::string& bytes, const std::string& expected) {
+        test::writeText(dir / name, bytes);
+        try {
+            loadEnvironmentImage(dir / name);
+            ADD_FAILURE() << name << " was read";
+        } catch (const InputError& e) {
+            const std::string what = e.what();
+            EXPECT_NE(what.find(name), std::string::npos) << what;
+            EXPECT_NE(what.find(expected), std::string::npos) << what;
+        }
+    };
+    refused("garbage.hdr", "not an image at all", "not a readable environment image");
+    refused("huge.hdr", "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 9000 +X 20000\n", "texels");
+    refused("truncated.hdr", "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 2 +X 4\n\x80\x80", "ends before its 2 scanlines");
+    EXPECT_THROW(loadEnvironmentImage(dir / "none.hdr"), InputError);
+    EXPECT_THROW(builtinEnvironment("moon"), InputError);
+    // A flat 2x1 RGBE file: (1, 0.5, 0.25) and black, read as radiance.
+    const std::string flat = std::string("#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 1 +X 2\n") + std::string("\x80\x40\x20\x81", 4) + std::string("\0\0\0\0", 4);
+    test::writeText(dir / "flat.hdr", flat);
+    const EnvironmentImage image = loadEnvironmentImage(dir / "flat.hdr");
+    ASSERT_EQ(image.width, 2);
+    EXPECT_NEAR(image.at(0, 0).r, 1.0f, 1e-2f);
+    EXPECT_NEAR(image.at(0, 0).g, 0.5f, 1e-2f);
+    EXPECT_EQ(image.at(1, 0), glm::vec3(0.0f));
+}
+
+} // namespace
+} // namespace phong
