@@ -33,6 +33,7 @@ add_library(phong_render STATIC
   render/shadow_pass.cpp
   render/measured_textures.cpp
   render/environment_textures.cpp
+  render/background_pass.cpp
   render/pick_pass.cpp
   render/render_frame.cpp
   render/scene_textures.cpp

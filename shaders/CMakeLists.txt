@@ -7,6 +7,7 @@ set(PHONG_SHADER_FILES
   ${CMAKE_CURRENT_SOURCE_DIR}/flat.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/fragment_common.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/display.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/background.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/gbuffer.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/fullscreen.vert
   ${CMAKE_CURRENT_SOURCE_DIR}/deferred.frag

@@ -236,8 +236,18 @@ void removeTextureMap(EditorContext& c, MapSlot slot) {
     c.execute(std::make_unique<SetPropertyCommand>(std::string(p.material(c.selectedMaterial, mapSlotInfo(slot).key)), nullptr));
 }
 
+void setEnvironmentFile(EditorContext& c, const std::string& file) {
+    Environment environment = c.document.scene().environment; // its intensity, rotation and background stay
+    environment.file = file;
+    const Json value = file.empty() ? Json(nullptr) : toJson(environment);
+    if (c.execute(std::make_unique<SetPropertyCommand>("environment", value)))
+        c.post(Message::Level::Info, file.empty() ? std::string("No environment") : "Environment: " + file);
+}
+
 void openFile(EditorContext& c, const std::filesystem::path& path) {
     const std::string extension = lowerExtension(path);
+    // A panorama: .hdr is one always; an 8-bit image is a texture map (drop it on a material).
+    if (extension == ".hdr") return setEnvironmentFile(c, std::filesystem::absolute(path).lexically_normal().string());
     if (isTextureImageFile(path)) return assignTextureMap(c, path, c.hoveredMapSlot.value_or(MapSlot::Diffuse));
     if (extension == ".obj" || isGltfFile(path)) return openModel(c, path);
     if (extension == ".mtl") return importMtl(c, path);

@@ -2,8 +2,10 @@
 // lights, each with enabled, kind (point, directional, spot), position, direction, cone,
 // headlight, its own attenuation, ld and ls; Add and Remove.
 #include "edit_widgets.h"
+#include "file_actions.h"
 #include "panels.h"
 
+#include "phong/core/field_schema.h"
 #include "phong/core/scene_json.h"
 #include "phong/core/shadows.h"
 
@@ -118,6 +120,38 @@ void drawLightRigs(EditorContext& c) {
     c.note("rigs.save");
 }
 
+// The environment: none, a built-in, or the file dropped on the window; what it does to the light
+// (intensity, rotation) and what shows behind the model.
+void drawEnvironment(EditorContext& c) {
+    sectionHeading("Environment");
+    const Environment& e = c.document.scene().environment;
+    // The file's name, a view into the scene's string: nothing is allocated per frame.
+    const std::size_t slash = e.file.find_last_of('/');
+    const char* shown = !e.on() ? "none" : e.file.c_str() + (slash == std::string::npos ? 0 : slash + 1);
+    if (ImGui::BeginCombo("environment", shown)) {
+        if (ImGui::Selectable("none", !e.on())) setEnvironmentFile(c, "");
+        c.note("environment.none");
+        for (const std::string_view name : builtinEnvironmentNames()) {
+            const std::string label(name); // only while the list is open
+            if (ImGui::Selectable(label.c_str(), e.file == name)) setEnvironmentFile(c, label);
+            c.note("environment." + label);
+        }
+        if (e.on() && !isBuiltinEnvironment(e.file)) ImGui::Selectable(shown, true);
+        ImGui::EndCombo();
+    }
+    c.note("environment.file");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("%s\nLight from an image of the world around the scene. Drop an .hdr panorama on the window for your own.",
+                          e.on() ? e.file.c_str() : "none");
+    if (!e.on()) return;
+    const auto fields = environmentFields();
+    PathBuffer path;
+    editSlider(c, "intensity", path.section("environment", "intensity"), e.intensity, 0.0f, 4.0f, "%.2f", ImGuiSliderFlags_None);
+    editSlider(c, "rotation", path.section("environment", "rotation_deg"), e.rotationDeg, fieldSpec(fields, "rotation_deg"));
+    editChoice(c, "behind", path.section("environment", "background"), toString(e.background), environmentBackgroundNameList());
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("What shows where no model is: the background colour, the image, or the image blurred.");
+}
+
 } // namespace
 
 void applyNextLightRig(EditorContext& c) {
@@ -150,6 +184,7 @@ void drawLightingPanel(EditorContext& c) {
         editDrag(c, "c2", path.section("attenuation", "c2"), a.c2, 0.01f, fieldSpec(fields, "c2"));
     }
 
+    drawEnvironment(c);
     drawLightRigs(c);
 
     sectionHeading("Lights");

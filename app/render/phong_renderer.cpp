@@ -23,7 +23,7 @@ PhongRenderer::RequireGl33::RequireGl33() {
 // only in the window).
 PhongRenderer::PhongRenderer(ShaderSource source)
     : source_(std::move(source)), gbufferPass_(source_), lighting_(source_), pick_(source_), overlays_(source_),
-      shadows_(source_) {}
+      shadows_(source_), background_(source_) {}
 
 
 void PhongRenderer::reloadShaders() {
@@ -34,6 +34,7 @@ void PhongRenderer::reloadShaders() {
     pick_.reload();
     overlays_.reload();
     shadows_.reload();
+    background_.reload();
     ++contentRevision_;
 }
 
@@ -88,6 +89,8 @@ void PhongRenderer::draw(const Scene& scene, const RenderTarget& target, const D
     environment_.update(scene); // reads and prefilters only when the environment's file changes
     f.environment = environment_.ready() && scene.environment.on();
     if (f.environment) environment_.bind();
+    // The environment behind the model, where the scene asks for it (else the clear's colour).
+    if (f.environment && scene.environment.background != EnvironmentBackground::Color) background_.draw(scene, f);
     uniforms_.uploadMaterials(scene, model_, &measured_);
     // The shadow maps of the lights that cast shadows (those that changed), then back to the target.
     shadows_.update(scene, f, model_);

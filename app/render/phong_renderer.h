@@ -27,6 +27,7 @@
 #include "drawn_model.h"
 #include "gbuffer_pass.h"
 #include "lighting_pass.h"
+#include "background_pass.h"
 #include "environment_textures.h"
 #include "measured_textures.h"
 #include "overlay_pass.h"
@@ -197,6 +198,7 @@ private:
     PickPass pick_;
     OverlayPass overlays_;
     ShadowPass shadows_;
+    BackgroundPass background_;
     bool lastDrawDeferred_ = false;
     std::uint64_t contentRevision_ = 0;
     std::uint64_t draws_ = 0;

@@ -255,7 +255,8 @@ TEST(FieldSchema, EveryFieldOfTheTableResolvesAndTheReadersClampToItsRange) {
                                                             {"lights[]", "lights.key."},
                                                             {"attenuation", "attenuation."},
                                                             {"transform", "transform."},
-                                                            {"camera", "camera."}};
+                                                            {"camera", "camera."},
+                                                            {"environment", "environment."}};
     int checked = 0;
     for (const FieldSection& section : allFieldSections()) {
         for (std::size_t i = 0; i < section.specs.size(); ++i) {
@@ -275,7 +276,7 @@ TEST(FieldSchema, EveryFieldOfTheTableResolvesAndTheReadersClampToItsRange) {
             ++checked;
         }
     }
-    EXPECT_EQ(checked, 10 + 7 + 15 + 5 + 3 + 6 + 8); // a material has 10 values (its measured BRDF among them) and 7 maps; the scene 8 of its own
+    EXPECT_EQ(checked, 10 + 7 + 15 + 5 + 3 + 6 + 8 + 4); // a material has 10 values (its measured BRDF among them) and 7 maps; the scene 8 of its own
 }
 
 TEST(FieldSchema, TheDocsListEveryFieldWithItsRangeAndDefault) {

@@ -288,6 +288,40 @@ TEST_F(TrustUiTest, HistoryLabelsSayWhatChangedInWords) {
     EXPECT_EQ(c().historyLabels.back(), "Rename material red_paint to Glossy teal");
 }
 
+// The Lighting panel's Environment: a built-in from the list, one undo step; its intensity,
+// rotation and background below it; an .hdr dropped on the window is the environment.
+TEST_F(TrustUiTest, AnEnvironmentIsChosenInTheLightingPanelOrDroppedAndLightsTheModel) {
+    h().show(PanelId::Lighting);
+    h().frame(2);
+    const Image before = h().drawViewportAsWindow();
+    const std::size_t steps = c().document.history().cursor();
+    h().click("environment.file");
+    h().frame();
+    h().click("environment.studio");
+    h().frame(2);
+    EXPECT_EQ(c().document.scene().environment.file, "studio");
+    EXPECT_EQ(c().document.history().cursor(), steps + 1);
+    EXPECT_TRUE(h().rects().count(sectionPath("environment", "intensity")));
+    EXPECT_TRUE(h().rects().count(sectionPath("environment", "rotation_deg")));
+    const Image lit = h().drawViewportAsWindow();
+    EXPECT_NE(lit.rgb, before.rgb) << "the studio adds nothing to the view";
+    c().document.undo();
+    EXPECT_FALSE(c().document.scene().environment.on());
+    // A dropped .hdr: the environment, by its absolute path, its name in the list.
+    writeText(home / "room.hdr", encodeHdr(builtinEnvironment("sky")));
+    openFile(c(), home / "room.hdr");
+    h().frame(2);
+    EXPECT_EQ(c().document.scene().environment.file, (home / "room.hdr").lexically_normal().string());
+    // One that cannot be read is said, and the scene draws without it.
+    writeText(home / "broken.hdr", "#?RADIANCE\nnot really\n");
+    openFile(c(), home / "broken.hdr");
+    (void)h().drawViewportAsWindow();
+    h().frame(2);
+    bool said = false;
+    for (const Message& m : c().messages) said |= m.text.find("broken.hdr") != std::string::npos && m.level != Message::Level::Info;
+    EXPECT_TRUE(said);
+}
+
 // History showed the stored linear numbers where the Material panel shows sRGB ones.
 TEST_F(TrustUiTest, HistoryShowsAColourAsThePanelShowsIt) {
     c().execute(std::make_unique<SetPropertyCommand>("output", "srgb"));
