@@ -47,15 +47,15 @@ float panel(float a, float b, float halfA, float halfB, float edge) {
 }
 
 glm::vec3 studio(glm::vec3 d) {
-    // A grey room: brighter walls above the horizon, a darker floor; a large soft box overhead
-    // (radiance 12), a strip light on each side (6) and a dim warm one behind the viewer.
-    glm::vec3 c = d.y > 0.0f ? glm::vec3(0.22f, 0.22f, 0.23f) : glm::vec3(0.08f, 0.08f, 0.085f);
-    if (d.y > 0.3f) c += glm::vec3(12.0f) * panel(d.x / d.y, d.z / d.y, 0.45f, 0.35f, 0.05f);
+    // A grey room: lighter walls above the horizon, a darker floor; a large soft box overhead
+    // (radiance 5), a strip light on each side (2.5) and a dim warm one behind the viewer.
+    glm::vec3 c = d.y > 0.0f ? glm::vec3(0.15f, 0.15f, 0.16f) : glm::vec3(0.05f, 0.05f, 0.055f);
+    if (d.y > 0.3f) c += glm::vec3(5.0f) * panel(d.x / d.y, d.z / d.y, 0.45f, 0.35f, 0.05f);
     if (std::abs(d.x) > 0.3f) {
         const float a = d.z / std::abs(d.x), b = d.y / std::abs(d.x);
-        c += glm::vec3(6.0f) * panel(a, b - 0.25f, 0.12f, 0.6f, 0.04f);
+        c += glm::vec3(2.5f) * panel(a, b - 0.25f, 0.12f, 0.6f, 0.04f);
     }
-    if (d.z > 0.3f) c += glm::vec3(1.6f, 1.4f, 1.1f) * panel(d.x / d.z, d.y / d.z - 0.1f, 0.5f, 0.2f, 0.05f);
+    if (d.z > 0.3f) c += glm::vec3(1.0f, 0.9f, 0.7f) * panel(d.x / d.z, d.y / d.z - 0.1f, 0.5f, 0.2f, 0.05f);
     return c;
 }
 
