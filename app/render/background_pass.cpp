@@ -40,8 +40,7 @@ void BackgroundPass::draw(const Scene& scene, const RenderFrame& f) {
     const RenderTarget& t = f.target;
     glUniformMatrix4fv(p.inverseProjection, 1, GL_FALSE, glm::value_ptr(f.inverseProjection));
     glUniform4f(p.viewport, static_cast<float>(t.x), static_cast<float>(t.y), static_cast<float>(t.width), static_cast<float>(t.height));
-    const float a = glm::radians(scene.environment.rotationDeg), c = std::cos(a), s = std::sin(a);
-    const glm::mat3 fromEye = glm::mat3(c, 0.0f, s, 0.0f, 1.0f, 0.0f, -s, 0.0f, c) * f.eyeToWorld;
+    const glm::mat3 fromEye = unrotation(scene.environment.rotationDeg) * f.eyeToWorld;
     glUniformMatrix3fv(p.fromEye, 1, GL_FALSE, glm::value_ptr(fromEye));
     glUniform1f(p.layer, scene.environment.background == EnvironmentBackground::Blurred ? 6.0f : static_cast<float>(kEnvironmentLevels - 1));
     glUniform1f(p.intensity, scene.environment.intensity);

@@ -191,9 +191,7 @@ void LightingPass::setUniforms(const Program& p, const Scene& scene, const Rende
     glUniform1f(p.exposureScale, exposureScale(scene.exposure));
     if (f.environment) {
         // Eye space to the image's frame: to world, then turned back by the environment's rotation.
-        const float a = glm::radians(scene.environment.rotationDeg), c = std::cos(a), s = std::sin(a);
-        const glm::mat3 unturn(c, 0.0f, s, 0.0f, 1.0f, 0.0f, -s, 0.0f, c); // columns: unrotated() as a matrix
-        const glm::mat3 fromEye = unturn * f.eyeToWorld;
+        const glm::mat3 fromEye = unrotation(scene.environment.rotationDeg) * f.eyeToWorld;
         glUniformMatrix3fv(p.environmentFromEye, 1, GL_FALSE, glm::value_ptr(fromEye));
         glUniform1f(p.environmentFactor, f.soloLight >= 0 ? 0.0f : environmentFactor(scene));
     }

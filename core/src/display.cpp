@@ -36,17 +36,22 @@ glm::vec3 acesNarkowicz(glm::vec3 x) {
     return (x * (a * x + b)) / (x * (c * x + d) + e);
 }
 
+// AgX's matrices and its log2 range, as published; column-major, as GLSL's mat3 constructor.
+glm::mat3 agxInset() {
+    return {0.842479062253094f, 0.0423282422610123f, 0.0423756549057051f, 0.0784335999999992f, 0.878468636469772f,
+            0.0784336f,         0.0792237451477643f, 0.0791661274605434f, 0.879142973793104f};
+}
+glm::mat3 agxOutset() {
+    return {1.19687900512017f,   -0.0528968517574562f, -0.0529716355144438f, -0.0980208811401368f, 1.15190312990417f,
+            -0.0980434501171241f, -0.0990297440797205f, -0.0989611768448433f, 1.15107367264116f};
+}
+constexpr float kMinEv = -12.47393f, kMaxEv = 4.026069f;
+
 // AgX: Benjamin Wrensch's minimal version (2023) of Troy Sobotka's AgX, the "default" look: the
 // inset matrix, log2 encoding over [-12.47393, 4.026069] EV, the 6th-order sigmoid fit, the
 // outset (inverse) matrix, then the 2.2 display exponent back to linear (our encoding follows).
 glm::vec3 agx(glm::vec3 v) {
-    // Column-major, as GLSL's mat3 constructor: the three columns in turn.
-    const glm::mat3 inset(0.842479062253094f, 0.0423282422610123f, 0.0423756549057051f, 0.0784335999999992f,
-                          0.878468636469772f, 0.0784336f, 0.0792237451477643f, 0.0791661274605434f, 0.879142973793104f);
-    const glm::mat3 outset(1.19687900512017f, -0.0528968517574562f, -0.0529716355144438f, -0.0980208811401368f,
-                           1.15190312990417f, -0.0980434501171241f, -0.0990297440797205f, -0.0989611768448433f,
-                           1.15107367264116f);
-    constexpr float kMinEv = -12.47393f, kMaxEv = 4.026069f;
+    const glm::mat3 inset = agxInset(), outset = agxOutset();
     v = inset * glm::max(v, glm::vec3(0.0f));
     v = glm::clamp(glm::log2(glm::max(v, glm::vec3(1e-10f))), kMinEv, kMaxEv);
     v = (v - kMinEv) / (kMaxEv - kMinEv);
@@ -86,12 +91,7 @@ glm::vec3 inverseAces(glm::vec3 y) {
 }
 
 glm::vec3 inverseAgx(glm::vec3 o) {
-    const glm::mat3 inset(0.842479062253094f, 0.0423282422610123f, 0.0423756549057051f, 0.0784335999999992f,
-                          0.878468636469772f, 0.0784336f, 0.0792237451477643f, 0.0791661274605434f, 0.879142973793104f);
-    const glm::mat3 outset(1.19687900512017f, -0.0528968517574562f, -0.0529716355144438f, -0.0980208811401368f,
-                           1.15190312990417f, -0.0980434501171241f, -0.0990297440797205f, -0.0989611768448433f,
-                           1.15107367264116f);
-    constexpr float kMinEv = -12.47393f, kMaxEv = 4.026069f;
+    const glm::mat3 inset = agxInset(), outset = agxOutset();
     glm::vec3 v = glm::inverse(outset) * glm::pow(glm::max(o, glm::vec3(0.0f)), glm::vec3(1.0f / 2.2f));
     for (int i = 0; i < 3; ++i) { // the sigmoid rises over [0,1]: bisection
         const auto sigmoid = [](float x) {

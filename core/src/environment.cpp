@@ -144,10 +144,12 @@ glm::vec3 equirectDirection(glm::vec2 uv) {
     return {std::cos(lat) * std::cos(phi), std::sin(lat), std::cos(lat) * std::sin(phi)};
 }
 
-glm::vec3 unrotated(glm::vec3 d, float rotationDeg) {
+glm::mat3 unrotation(float rotationDeg) {
     const float a = rotationDeg * kPi / 180.0f, c = std::cos(a), s = std::sin(a);
-    return {d.x * c - d.z * s, d.y, d.x * s + d.z * c};
+    return {c, 0.0f, s, 0.0f, 1.0f, 0.0f, -s, 0.0f, c}; // columns: x' = x c - z s, z' = x s + z c
 }
+
+glm::vec3 unrotated(glm::vec3 d, float rotationDeg) { return unrotation(rotationDeg) * d; }
 
 EnvironmentImage builtinEnvironment(std::string_view name) {
     if (name == "studio") return painted(studio, 256, 128);

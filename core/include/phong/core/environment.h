@@ -18,6 +18,7 @@
 #include <string>
 #include <string_view>
 #include <vector>
+#include <glm/mat3x3.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
@@ -70,6 +71,8 @@ glm::vec3 equirectDirection(glm::vec2 uv);
 // The world direction `direction` is seen along in the image once the environment is turned
 // by `rotationDeg` about +Y.
 glm::vec3 unrotated(glm::vec3 direction, float rotationDeg);
+// The same as a matrix, for the shaders' uniforms.
+glm::mat3 unrotation(float rotationDeg);
 
 // A built-in's image, made here (InputError for a name that is not one).
 EnvironmentImage builtinEnvironment(std::string_view name);
