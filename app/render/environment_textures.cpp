@@ -2,7 +2,6 @@
 
 #include "phong/core/diagnostics.h"
 
-#include <chrono>
 #include <vector>
 
 namespace phong {
@@ -13,23 +12,23 @@ void EnvironmentTextures::update(const Scene& scene) {
     file_ = file;
     ready_ = false;
     if (file.empty()) return;
-    const auto start = std::chrono::steady_clock::now();
+    EnvironmentImage image;
     try {
         Diagnostics diagnostics;
-        image_ = environmentImage(scene.environment, &diagnostics);
+        image = environmentImage(scene.environment, &diagnostics);
         for (const std::string& w : diagnostics.warnings) problems_.push_back(w);
     } catch (const InputError& e) {
         problems_.push_back(std::string(e.what()) + " (the scene is drawn without its environment)");
         return;
     }
-    lobes_ = environmentLobes(image_);
+    const EnvironmentLobes lobes = environmentLobes(image); // the GPU's copy is all that is kept
     // Every level at the largest level's size: a 2D array's layers are one size, and a level's
     // values vary no faster than its lobe, so bilinear resampling keeps them.
     int width = 0, height = 0;
-    for (const EnvironmentImage& level : lobes_.levels) width = std::max(width, level.width), height = std::max(height, level.height);
+    for (const EnvironmentImage& level : lobes.levels) width = std::max(width, level.width), height = std::max(height, level.height);
     std::vector<float> texels(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3u * kEnvironmentLevels);
     for (int k = 0; k < kEnvironmentLevels; ++k) {
-        const EnvironmentImage& level = lobes_.levels[static_cast<std::size_t>(k)];
+        const EnvironmentImage& level = lobes.levels[static_cast<std::size_t>(k)];
         for (int y = 0; y < height; ++y) // GL's row 0 is the bottom: v = 0, straight down
             for (int x = 0; x < width; ++x) {
                 const glm::vec2 uv((static_cast<float>(x) + 0.5f) / static_cast<float>(width), (static_cast<float>(y) + 0.5f) / static_cast<float>(height));
@@ -58,7 +57,6 @@ void EnvironmentTextures::update(const Scene& scene) {
         glBindTexture(GL_TEXTURE_2D, 0);
     }
     ready_ = true;
-    lastBuildMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
 void EnvironmentTextures::bind() const {

@@ -23,22 +23,15 @@ public:
     void update(const Scene& scene);
     bool ready() const { return ready_; }
     void bind() const;
-    // The CPU's copy of what is uploaded (the image and its chain), for the inspector and tests.
-    const EnvironmentImage* image() const { return ready_ ? &image_ : nullptr; }
-    const EnvironmentLobes* lobes() const { return ready_ ? &lobes_ : nullptr; }
     std::vector<std::string> takeProblems() { return std::exchange(problems_, {}); }
-    // Milliseconds the last new environment took, from file to upload.
-    double lastBuildMs() const { return lastBuildMs_; }
 
 private:
     std::string file_; // the environment's file (or built-in name) these textures hold, or tried
     bool ready_ = false;
-    EnvironmentImage image_;
-    EnvironmentLobes lobes_;
+
     std::vector<std::string> problems_;
     gl::Texture texture_;
     gl::Texture horizon_; // lobeShareAbove per elevation and level: made with the first environment
-    double lastBuildMs_ = 0.0;
 };
 
 } // namespace phong

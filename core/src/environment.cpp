@@ -20,9 +20,9 @@ namespace {
 
 constexpr float kPi = std::numbers::pi_v<float>;
 
-constexpr std::array<std::pair<EnvironmentBackground, std::string_view>, 3> kBackgroundNames{
-    {{EnvironmentBackground::Color, "color"}, {EnvironmentBackground::Image, "image"}, {EnvironmentBackground::Blurred, "blurred"}}};
-constexpr std::array<std::string_view, 3> kBackgroundNameList{"color", "image", "blurred"};
+// The one table of the background's names, in EnvironmentBackground's order: every other
+// reading of them (the panel's list, the docs' "one of") is taken from it.
+constexpr std::array<std::string_view, 3> kBackgroundNames{"color", "image", "blurred"};
 constexpr std::array<std::string_view, 2> kBuiltinNames{"studio", "sky"};
 
 int pow2AtLeast(float x) {
@@ -108,17 +108,20 @@ void forEachRow(int count, Body body) {
 } // namespace
 
 std::string_view toString(EnvironmentBackground b) {
-    for (const auto& [value, name] : kBackgroundNames)
-        if (value == b) return name;
-    return "?";
+    const auto i = static_cast<std::size_t>(b);
+    return i < kBackgroundNames.size() ? kBackgroundNames[i] : "?";
 }
 std::optional<EnvironmentBackground> environmentBackgroundFromString(std::string_view s) {
-    for (const auto& [value, name] : kBackgroundNames)
-        if (name == s) return value;
+    for (std::size_t i = 0; i < kBackgroundNames.size(); ++i)
+        if (kBackgroundNames[i] == s) return static_cast<EnvironmentBackground>(i);
     return std::nullopt;
 }
-std::string environmentBackgroundNames() { return "color, image, blurred"; }
-std::span<const std::string_view> environmentBackgroundNameList() { return kBackgroundNameList; }
+std::string environmentBackgroundNames() {
+    std::string names;
+    for (const std::string_view name : kBackgroundNames) names += (names.empty() ? "" : ", ") + std::string(name);
+    return names;
+}
+std::span<const std::string_view> environmentBackgroundNameList() { return kBackgroundNames; }
 
 std::span<const std::string_view> builtinEnvironmentNames() { return kBuiltinNames; }
 bool isBuiltinEnvironment(std::string_view name) { return std::find(kBuiltinNames.begin(), kBuiltinNames.end(), name) != kBuiltinNames.end(); }
