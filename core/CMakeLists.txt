@@ -37,6 +37,7 @@ add_library(phong_core
   src/obj_text.cpp
   src/obj_export.cpp
   src/obj_loader.cpp
+  src/radiance_hdr.cpp
   src/vertex_cache.cpp
   src/preset.cpp
   src/polygon_triangulation.cpp

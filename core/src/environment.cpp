@@ -1,6 +1,7 @@
 #include "phong/core/environment.h"
 
 #include "phong/core/input_file.h"
+#include "phong/core/radiance_hdr.h"
 
 #include <algorithm>
 #include <array>
@@ -161,38 +162,26 @@ EnvironmentImage builtinEnvironment(std::string_view name) {
 }
 
 EnvironmentImage decodeEnvironmentImage(std::string_view bytes, const std::string& file, Diagnostics* diagnostics) {
+    if (isRadianceHdr(bytes)) {
+        RadianceImage hdr = decodeRadianceHdr(bytes, file, kMaxEnvironmentWidth, kMaxEnvironmentHeight);
+        if (hdr.width < 2) throw InputError(located(file, "1x" + std::to_string(hdr.height) + " texels: an environment is at least 2x1"));
+        const bool black = std::all_of(hdr.texels.begin(), hdr.texels.end(), [](glm::vec3 c) { return c == glm::vec3(0.0f); });
+        if (black && diagnostics) diagnostics->warn(located(file, "every texel is black: the environment adds no light"));
+        return EnvironmentImage{hdr.width, hdr.height, std::move(hdr.texels)};
+    }
     if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) throw InputError(located(file, "too large to decode"));
     const auto* begin = reinterpret_cast<const stbi_uc*>(bytes.data());
     const int length = static_cast<int>(bytes.size());
     int w = 0, h = 0, channels = 0;
     if (!stbi_info_from_memory(begin, length, &w, &h, &channels))
         throw InputError(located(file, std::string("not a readable environment image (.hdr, .png, .jpg): ") + stbi_failure_reason()));
+    if (stbi_is_hdr_from_memory(begin, length)) // a Radiance file with a header our reader does not take
+        throw InputError(located(file, "not a Radiance .hdr file this reader takes"));
     if (w > kMaxEnvironmentWidth || h > kMaxEnvironmentHeight || w < 2 || h < 1)
         throw InputError(located(file, std::to_string(w) + "x" + std::to_string(h) + " texels: an environment is 2x1 to " +
                                            std::to_string(kMaxEnvironmentWidth) + "x" + std::to_string(kMaxEnvironmentHeight)));
     EnvironmentImage image{w, h, std::vector<glm::vec3>(static_cast<std::size_t>(w) * static_cast<std::size_t>(h))};
     const std::size_t count = image.texels.size();
-    if (stbi_is_hdr_from_memory(begin, length)) {
-        // stb_image reads a scanline past the end as zeros: a header with no texels behind it
-        // would be a black image. Every scanline takes at least 4 bytes (RLE or flat).
-        const std::size_t headerEnd = bytes.find("\n\n");
-        const std::size_t sizeEnd = headerEnd == std::string_view::npos ? headerEnd : bytes.find('\n', headerEnd + 2);
-        if (sizeEnd == std::string_view::npos || bytes.size() - (sizeEnd + 1) < 4u * static_cast<std::size_t>(h))
-            throw InputError(located(file, "the .hdr file ends before its " + std::to_string(h) + " scanlines"));
-        float* data = stbi_loadf_from_memory(begin, length, &w, &h, &channels, 3);
-        if (!data) throw InputError(located(file, std::string("not a readable .hdr image: ") + stbi_failure_reason()));
-        std::size_t bad = 0;
-        for (std::size_t i = 0; i < count; ++i) {
-            glm::vec3 c(data[3 * i], data[3 * i + 1], data[3 * i + 2]);
-            for (int k = 0; k < 3; ++k)
-                if (!std::isfinite(c[k]) || c[k] < 0.0f) c[k] = 0.0f, ++bad;
-            image.texels[i] = c;
-        }
-        stbi_image_free(data);
-        if (bad > 0 && diagnostics)
-            diagnostics->warn(located(file, std::to_string(bad) + " texel channels were not finite or were negative; read as 0"));
-        return image;
-    }
     stbi_uc* data = stbi_load_from_memory(begin, length, &w, &h, &channels, 3);
     if (!data) throw InputError(located(file, std::string("not a readable environment image: ") + stbi_failure_reason()));
     // An 8-bit panorama holds sRGB values: decoded to the radiance they show (at most 1).

@@ -3,11 +3,14 @@
 // against the exact integral, and the readers' answers to bad files.
 #include "phong/core/environment.h"
 
+#include "phong/core/radiance_hdr.h"
 #include "phong/core/reference.h"
 #include "support/test_paths.h"
 
 #include <gtest/gtest.h>
 #include <numbers>
+#include <random>
+#include <stb_image.h>
 
 namespace phong {
 namespace {
@@ -123,6 +126,31 @@ TEST(Environment, ThePrefilteredChainMatchesTheExactIntegral) {
     }
 }
 
+// Our .hdr reader against stb_image's on what stb's writer makes: run-length scanlines (width 8
+// and up) and flat ones (narrower), texels over five decades.
+TEST(Environment, TheHdrReaderReadsWhatStbReads) {
+    std::mt19937 random(7);
+    std::uniform_real_distribution<float> decades(-3.0f, 2.0f);
+    for (const auto& [w, h] : {std::pair{64, 5}, std::pair{7, 3}, std::pair{300, 2}}) {
+        EnvironmentImage image{w, h, std::vector<glm::vec3>(static_cast<std::size_t>(w * h))};
+        for (std::size_t i = 0; i < image.texels.size(); ++i)
+            image.texels[i] = i % 5 == 0 ? glm::vec3(0.25f) // runs for the encoder
+                                         : glm::vec3(std::pow(10.0f, decades(random)), std::pow(10.0f, decades(random)), 0.0f);
+        const std::string bytes = encodeHdr(image);
+        const RadianceImage ours = decodeRadianceHdr(bytes, "t.hdr", 1 << 14, 1 << 13);
+        int sw = 0, sh = 0, channels = 0;
+        float* theirs = stbi_loadf_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), static_cast<int>(bytes.size()), &sw, &sh, &channels, 3);
+        ASSERT_NE(theirs, nullptr);
+        ASSERT_EQ(ours.width, sw);
+        ASSERT_EQ(ours.height, sh);
+        std::size_t differing = 0;
+        for (std::size_t i = 0; i < ours.texels.size(); ++i)
+            for (int k = 0; k < 3; ++k) differing += ours.texels[i][k] != theirs[3 * i + static_cast<std::size_t>(k)];
+        stbi_image_free(theirs);
+        EXPECT_EQ(differing, 0u) << w << "x" << h;
+    }
+}
+
 TEST(Environment, BadFilesAreRefusedNamingTheFile) {
     test::TempDir dir;
     const auto refused = [&](const std::string& name, const std::string& bytes, const std::string& expected) {
@@ -139,6 +167,16 @@ TEST(Environment, BadFilesAreRefusedNamingTheFile) {
     refused("garbage.hdr", "not an image at all", "not a readable environment image");
     refused("huge.hdr", "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 9000 +X 20000\n", "texels");
     refused("truncated.hdr", "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 2 +X 4\n\x80\x80", "ends before its 2 scanlines");
+    // A run of length 0 (stb_image 2.27 loops for ever on it: what the fuzzer found), a run past
+    // the scanline's end, a scanline cut short, another format, another orientation.
+    const std::string header = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 2 +X 8\n";
+    refused("zero_run.hdr", header + std::string("\x02\x02\x00\x08\x00\x00\x00\x00", 8), "scanline 1 of 2: a run of length 0");
+    refused("long_run.hdr", header + std::string("\x02\x02\x00\x08\x89\x10\x00\x00", 8), "scanline 1 of 2: a run goes past");
+    refused("cut.hdr", header + std::string("\x02\x02\x00\x08\x88\x10\x88\x10", 8), "scanline 1 of 2: it ends inside");
+    refused("width.hdr", header + std::string("\x02\x02\x00\x09\x88\x10\x88\x10", 8), "another width");
+    refused("xyze.hdr", "#?RADIANCE\nFORMAT=32-bit_rle_xyze\n\n-Y 1 +X 2\n12345678", "32-bit_rle_xyze is not read");
+    refused("flipped.hdr", "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n+Y 1 +X 2\n12345678", "other orientations");
+    refused("endless.hdr", "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n", "never ends");
     EXPECT_THROW(loadEnvironmentImage(dir / "none.hdr"), InputError);
     EXPECT_THROW(builtinEnvironment("moon"), InputError);
     // A flat 2x1 RGBE file: (1, 0.5, 0.25) and black, read as radiance.

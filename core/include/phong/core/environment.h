@@ -76,8 +76,8 @@ glm::mat3 unrotation(float rotationDeg);
 
 // A built-in's image, made here (InputError for a name that is not one).
 EnvironmentImage builtinEnvironment(std::string_view name);
-// A Radiance .hdr (RGBE) as it is, or a PNG or JPEG decoded from sRGB, through readInputFile;
-// at most 16384 x 8192. NaN, infinite and negative texels become 0 with one warning.
+// A Radiance .hdr (RGBE, read by radiance_hdr.h) as it is, or a PNG or JPEG decoded from sRGB,
+// through readInputFile; at most 16384 x 8192. An all-black .hdr is read with a warning.
 // InputError naming the file and the problem.
 EnvironmentImage loadEnvironmentImage(const std::filesystem::path& path, Diagnostics* diagnostics = nullptr);
 EnvironmentImage decodeEnvironmentImage(std::string_view bytes, const std::string& file, Diagnostics* diagnostics = nullptr);
