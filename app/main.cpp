@@ -8,6 +8,7 @@
 #include "phong/core/diagnostics.h"
 #include "phong/core/input_file.h"
 #include "phong/core/light.h"
+#include "phong/core/light_rig.h"
 #include "phong/core/measured_library.h"
 
 #include <CLI/CLI.hpp>
@@ -269,8 +270,8 @@ int run(int argc, char** argv) {
                    "--render: front, three-quarter (the default: azimuth 30, elevation 25 degrees) or top, the "
                    "model framed from there; or eye=x,y,z");
     app.add_option("--lights-rig", c.lightsRig,
-                   "--render, --fit: the lights and ambient of a built-in rig (default, three-point, studio, sun-and-sky, "
-                   "headlight) or of a phong-lights file");
+                   ("--render, --fit: the lights and ambient of a built-in rig (" + phong::builtinLightRigNames() +
+                    "; none: no light, a model's own included, and ambient 0) or of a phong-lights file"));
     app.add_option("--compare", c.compare, "--render: a preset (as --preset takes) drawn left of --split, the still right of it");
     app.add_option("--split", c.split, "--render --compare: where the split is, a fraction of the width")
         ->check(finiteNumber)

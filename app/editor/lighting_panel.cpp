@@ -156,7 +156,11 @@ void drawEnvironment(EditorContext& c) {
 
 void applyNextLightRig(EditorContext& c) {
     const std::vector<LightRig>& rigs = builtinLightRigs();
-    c.lightRigIndex = (c.lightRigIndex + 1) % static_cast<int>(rigs.size());
+    const int count = static_cast<int>(rigs.size());
+    c.lightRigIndex = (c.lightRigIndex + 1) % count;
+    // With no environment, "none" would turn the model black: L passes it by.
+    if (!c.document.scene().environment.on() && rigs[static_cast<std::size_t>(c.lightRigIndex)].name == kNoLightsRigName)
+        c.lightRigIndex = (c.lightRigIndex + 1) % count;
     applyLightRig(c, rigs[static_cast<std::size_t>(c.lightRigIndex)]);
 }
 

@@ -36,6 +36,9 @@ std::vector<LightRig> makeBuiltinRigs() {
     Light head = pointLight("headlight", {0.0f, 0.0f, 0.0f}, glm::vec3(1.0f), glm::vec3(1.0f));
     head.headlight = true;
     rigs.push_back({"headlight", glm::vec3(0.1f), {head}});
+    // No light at all and no ambient: the environment alone, as Blender's Material Preview and
+    // the three.js editor show a material (--lights-rig none).
+    rigs.push_back({kNoLightsRigName, glm::vec3(0.0f), {}});
     return rigs;
 }
 

@@ -13,16 +13,17 @@ using phong::test::TempDir;
 using phong::test::writeText;
 
 TEST(LightRigs, TheBuiltInRigsAreDistinctValidAndNamedInOrder) {
-    EXPECT_EQ(builtinLightRigNames(), "default, three-point, studio, sun-and-sky, headlight");
+    EXPECT_EQ(builtinLightRigNames(), "default, three-point, studio, sun-and-sky, headlight, none");
     const auto& rigs = builtinLightRigs();
     for (std::size_t i = 0; i < rigs.size(); ++i) {
-        EXPECT_FALSE(rigs[i].lights.empty()) << rigs[i].name;
+        EXPECT_EQ(rigs[i].lights.empty(), rigs[i].name == "none") << rigs[i].name;
         for (const Light& l : rigs[i].lights) EXPECT_TRUE(isValidLightId(l.id)) << rigs[i].name;
         for (std::size_t j = 0; j < i; ++j) EXPECT_FALSE(rigs[i] == rigs[j]) << rigs[i].name << " and " << rigs[j].name;
     }
     EXPECT_EQ(findBuiltinLightRig("default")->lights, starterScene().lights) << "the editor's new scene";
     EXPECT_EQ(findBuiltinLightRig("sun-and-sky")->lights[0].kind, LightKind::Directional);
     EXPECT_TRUE(findBuiltinLightRig("headlight")->lights[0].headlight);
+    EXPECT_EQ(findBuiltinLightRig("none")->ambient, glm::vec3(0.0f)) << "the environment alone";
     EXPECT_EQ(findBuiltinLightRig("nowhere"), nullptr);
 }
 

@@ -145,6 +145,36 @@ TEST_F(Replay, TheSharedModelsReplayFramedInView) {
     }
 }
 
+// --lights-rig none: a model's own lights go too (a glTF lamp), and the ambient is 0, so without an
+// environment the model is black and with one it is lit by the environment alone.
+TEST_F(Replay, TheRigNoneLeavesOnlyTheEnvironment) {
+    TempDir dir;
+    writeText(dir / "lamp.gltf", R"({"asset": {"version": "2.0"}, "extensionsUsed": ["KHR_lights_punctual"],
+        "extensions": {"KHR_lights_punctual": {"lights": [{"type": "point", "color": [1, 1, 1], "intensity": 50}]}},
+        "scenes": [{"nodes": [0, 1]}], "scene": 0,
+        "nodes": [{"mesh": 0}, {"translation": [0, 0, 3], "extensions": {"KHR_lights_punctual": {"light": 0}}}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+        "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [-1, -1, 0], "max": [1, 1, 0]}],
+        "bufferViews": [{"buffer": 0, "byteLength": 36}],
+        "buffers": [{"byteLength": 36, "uri": "data:application/octet-stream;base64,AACAvwAAgL8AAAAAAACAPwAAgL8AAAAAAAAAAAAAgD8AAAAA"}]})");
+    const auto modelPixels = [&](const std::optional<std::string>& rig, const std::optional<std::string>& environment) {
+        StillOptions still;
+        still.common.size = {48, 48};
+        still.model = dir / "lamp.gltf";
+        still.outFile = dir / "s.png";
+        still.lightsRig = rig;
+        still.display.environment = environment;
+        std::ostringstream out, err;
+        EXPECT_EQ(runStill(still, out, err), exit_code::kOk) << err.str();
+        const auto image = readPng(still.outFile);
+        const auto centre = static_cast<std::size_t>(3 * (24 * 48 + 24));
+        return glm::ivec3(image.rgb[centre], image.rgb[centre + 1], image.rgb[centre + 2]);
+    };
+    EXPECT_NE(modelPixels(std::nullopt, std::nullopt), glm::ivec3(0)) << "the glTF's lamp lights it";
+    EXPECT_EQ(modelPixels("none", std::nullopt), glm::ivec3(0)) << "no lamp, no ambient";
+    EXPECT_NE(modelPixels("none", "studio"), glm::ivec3(0)) << "the environment alone";
+}
+
 TEST_F(Replay, StillsAndTheBenchReportWhatTheyDid) {
     TempDir dir;
     StillOptions still;

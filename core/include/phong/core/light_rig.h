@@ -13,6 +13,7 @@
 namespace phong {
 
 inline constexpr int kLightRigVersion = 1;
+inline constexpr const char* kNoLightsRigName = "none";
 
 struct LightRig {
     std::string name;
@@ -23,7 +24,8 @@ struct LightRig {
 
 // The built-in rigs, in the order the Lighting panel cycles them: "default" (the editor's new
 // scene's), "three-point" (key, fill, rim), "studio" (a large soft key from above and a low fill),
-// "sun-and-sky" (a directional sun and a blue ambient) and "headlight" (one light at the eye).
+// "sun-and-sky" (a directional sun and a blue ambient), "headlight" (one light at the eye) and
+// "none" (no light and no ambient: what an environment alone gives).
 const std::vector<LightRig>& builtinLightRigs();
 std::string builtinLightRigNames(); // ", "-separated
 const LightRig* findBuiltinLightRig(std::string_view name);
