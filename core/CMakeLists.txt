@@ -6,6 +6,7 @@ add_library(phong_core
   src/command.cpp
   src/diagnostics.cpp
   src/environment.cpp
+  src/environment_lighting.cpp
   src/display.cpp
   src/field_schema.cpp
   src/document.cpp

@@ -1,6 +1,7 @@
 #pragma once
 // What the panels ask of the GPU side, which they cannot touch themselves (no GL in UI code).
 // The window implements it; the UI tests implement it over a headless context.
+#include "phong/core/environment_lighting.h"
 #include "phong/core/material.h"
 #include "phong/core/material_fit.h"
 #include "phong/core/measured_library.h"
@@ -9,6 +10,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <glm/vec2.hpp>
 #include <optional>
 #include <vector>
@@ -43,6 +45,8 @@ public:
     };
     // The images of the maps as the renderer reads them, for the inspector's reference.
     virtual TextureLibrary& textureLibrary() = 0;
+    // The scene's environment as the renderer draws it, for the inspector (null without one).
+    virtual std::shared_ptr<const EnvironmentLighting> environmentLighting(const Scene& scene) = 0;
     // The measured BRDFs as the renderer reads them (a table made once serves both).
     virtual MeasuredLibrary& measuredLibrary() = 0;
     virtual SurfaceSample probeViewport(int x, int y, int width, int height) = 0;

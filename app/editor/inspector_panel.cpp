@@ -72,8 +72,9 @@ void drawInspectorPanel(EditorContext& c) {
                 s.partName = p.name;
                 materialId = scene.materialIdForPart(p.name, p.material);
             }
+            const std::shared_ptr<const EnvironmentLighting> environment = c.services->environmentLighting(scene);
             s.terms = inspectPoint(scene, materialId, s.surface.position, s.surface.normal, s.surface.texcoords,
-                                   &c.services->textureLibrary(), s.shadowRays.forScene(scene, c.meshes));
+                                   &c.services->textureLibrary(), s.shadowRays.forScene(scene, c.meshes), environment.get());
         }
     }
     if (showingPinned) { // where the pinned pixel is, over the viewport
@@ -187,6 +188,21 @@ void drawInspectorPanel(EditorContext& c) {
             ImGui::Text("%.3f %.3f %.3f", l.terms.diffuse.r, l.terms.diffuse.g, l.terms.diffuse.b);
             ImGui::TableNextColumn();
             ImGui::Text("%.3f %.3f %.3f", l.terms.specular.r, l.terms.specular.g, l.terms.specular.b);
+        }
+        if (r.environment) { // the environment's row: its terms as drawn, the per-light columns empty
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted("environment");
+            if (ImGui::IsItemHovered())
+                ImGui::SetTooltip("Light from every direction of the environment, as the prefiltered chain gives it\n"
+                                  "(docs/file-formats.md, The environment). It casts no shadow.");
+            c.note("inspector.environment");
+            for (int column = 0; column < 6; ++column) ImGui::TableNextColumn();
+            ImGui::TableNextColumn();
+            const EnvironmentShare& e = *r.environment;
+            ImGui::Text("%.3f %.3f %.3f", e.diffuse.r, e.diffuse.g, e.diffuse.b);
+            ImGui::TableNextColumn();
+            ImGui::Text("%.3f %.3f %.3f", e.specular.r, e.specular.g, e.specular.b);
         }
         ImGui::EndTable();
     }

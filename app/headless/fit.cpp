@@ -89,10 +89,12 @@ int runFit(const FitOptions& options, std::ostream& out, std::ostream& err) {
     report.warnings(diagnostics);
 
     std::vector<PhongRenderer::SurfacePixel> pixels;
+    std::shared_ptr<const EnvironmentLighting> environment; // as the renderer draws it
     try {
         HeadlessGpu gpu(common);
         gpu.meshes() = std::move(meshes);
         pixels = gpu.readSurfaces(scene);
+        environment = gpu.renderer().environmentLighting(scene);
     } catch (const RenderError& e) {
         report.error(std::string("cannot render: ") + e.what());
         return exit_code::kNoContext;
@@ -109,7 +111,7 @@ int runFit(const FitOptions& options, std::ostream& out, std::ostream& err) {
             throw InputError(located(options.reference.string(), "no pixel of the model shows material " + quote(id) +
                                                                      (options.mask ? " inside the mask" : "") + ": nothing to fit"));
         const auto began = std::chrono::steady_clock::now();
-        const FitResult fit = fitMaterial(scene, scene.material(id), samples);
+        const FitResult fit = fitMaterial(scene, scene.material(id), samples, {}, environment.get());
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began).count();
         savePreset(options.outFile, fit.material);
         const std::string warning = fitTrustWarning(pixels, scene, reference, options.mask ? &mask : nullptr, fit.rmse);

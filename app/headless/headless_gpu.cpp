@@ -65,8 +65,9 @@ Json HeadlessGpu::inspect(const Scene& scene, const Image& image, int x, int y) 
         part = p.name;
         materialId = scene.materialIdForPart(p.name, p.material);
     }
+    const std::shared_ptr<const EnvironmentLighting> environment = renderer_.environmentLighting(scene);
     const PointInspection terms = inspectPoint(scene, materialId, surface->position, surface->normal, surface->texcoords,
-                                               &renderer_.textures(), shadowRays_.forScene(scene, meshes_));
+                                               &renderer_.textures(), shadowRays_.forScene(scene, meshes_), environment.get());
     return inspectionJson(x, y, &terms, part, image.pixel(x, y));
 }
 

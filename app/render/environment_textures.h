@@ -1,14 +1,15 @@
 #pragma once
 // The scene's environment on the GPU (phong/core/environment.h): its prefiltered chain as the
-// layers of one RGB16F 2D array texture (level k, n = 4^k, each resampled to the largest level's
-// size), read by lighting.glsl under ENVIRONMENT. Made when the environment's file changes, never
+// layers of one RGB16F 2D array texture (level k, n = 2^k, laid out by EnvironmentLighting), read
+// by lighting.glsl under ENVIRONMENT. Made when the environment's file changes, never
 // per frame: an intensity or rotation edit is a uniform. A file that cannot be read is a problem
 // (said once) and the scene is drawn without it.
 #include "gl_handle.h"
 
-#include "phong/core/environment.h"
+#include "phong/core/environment_lighting.h"
 #include "phong/core/scene.h"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -16,18 +17,20 @@ namespace phong {
 
 inline constexpr GLint kEnvironmentUnit = 14; // after the measured tables' unit
 inline constexpr GLint kHorizonUnit = 15;     // the horizon table beside it
-inline constexpr int kHorizonElevations = 48; // the table's rows: elevations from -90 to 90 degrees
 
 class EnvironmentTextures {
 public:
     void update(const Scene& scene);
-    bool ready() const { return ready_; }
+    bool ready() const { return lighting_ != nullptr; }
     void bind() const;
+    // The chain and horizon table these textures hold, for the CPU's readings of the drawn
+    // environment (the inspector, the fit); null while there is none.
+    const std::shared_ptr<const EnvironmentLighting>& lighting() const { return lighting_; }
     std::vector<std::string> takeProblems() { return std::exchange(problems_, {}); }
 
 private:
     std::string file_; // the environment's file (or built-in name) these textures hold, or tried
-    bool ready_ = false;
+    std::shared_ptr<const EnvironmentLighting> lighting_;
 
     std::vector<std::string> problems_;
     gl::Texture texture_;

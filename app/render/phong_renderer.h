@@ -122,6 +122,13 @@ public:
     // The images of the materials' maps, as the renderer reads them: for the CPU reference
     // (materialAt) to sample what the GPU samples.
     TextureLibrary& textures() { return textures_.library(); }
+    // The scene's environment as the renderer draws it (read and prefiltered now if the file
+    // changed since the last draw), for the CPU's readings of it: the inspector, the fit. Null
+    // without one, or when it cannot be read (a problem then, as for a draw).
+    std::shared_ptr<const EnvironmentLighting> environmentLighting(const Scene& scene) {
+        environment_.update(scene);
+        return scene.environment.on() ? environment_.lighting() : nullptr;
+    }
     // Problems with texture maps found by draws since the last call (an image that cannot be
     // read, the memory cap, a model without texture coordinates), each once: for the message
     // bar and the terminal. The material is drawn without that map.

@@ -25,7 +25,8 @@ FitJob::~FitJob() {
 }
 
 void FitJob::start(const Scene& scene, const Material& startMaterial, std::vector<FitSample> samples,
-                   std::vector<std::pair<int, int>> pixels, int width, int height) {
+                   std::vector<std::pair<int, int>> pixels, int width, int height,
+                   std::shared_ptr<const EnvironmentLighting> environment) {
     if (thread_.joinable()) thread_.join(); // a finished one, not yet collected: its outcome is dropped
     finished_.store(false);
     cancel_.store(false);
@@ -34,18 +35,19 @@ void FitJob::start(const Scene& scene, const Material& startMaterial, std::vecto
         const std::lock_guard<std::mutex> lock(mutex_);
         outcome_.reset();
     }
-    thread_ = std::thread([this, scene, startMaterial, samples = std::move(samples), pixels = std::move(pixels), width, height] {
+    thread_ = std::thread([this, scene, startMaterial, samples = std::move(samples), pixels = std::move(pixels), width, height,
+                           environment = std::move(environment)] {
         Outcome o;
         const auto began = std::chrono::steady_clock::now();
         o.result = fitMaterial(scene, startMaterial, samples, [this](float fraction) {
             progress_.store(fraction);
             return !cancel_.load();
-        });
+        }, environment.get());
         o.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began).count();
         o.difference = Image(width, height);
         for (std::size_t i = 0; i < samples.size(); ++i) {
             const FitSample& s = samples[i];
-            const glm::vec3 shown = fitPrediction(scene, o.result.material, s);
+            const glm::vec3 shown = fitPrediction(scene, o.result.material, s, environment.get());
             const glm::vec3 d = glm::abs(shown - s.reference);
             heat(std::max({d.r, d.g, d.b}), o.difference.pixel(pixels[i].first, pixels[i].second));
         }

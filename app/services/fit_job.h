@@ -24,9 +24,11 @@ public:
     };
 
     ~FitJob();
-    // `pixels` are each sample's image position (column, row from the top) in a width x height image.
+    // `pixels` are each sample's image position (column, row from the top) in a width x height
+    // image; `environment` the scene's as the renderer draws it (null without one).
     void start(const Scene& scene, const Material& startMaterial, std::vector<FitSample> samples,
-               std::vector<std::pair<int, int>> pixels, int width, int height);
+               std::vector<std::pair<int, int>> pixels, int width, int height,
+               std::shared_ptr<const EnvironmentLighting> environment = nullptr);
     bool running() const { return thread_.joinable() && !finished_.load(); }
     float progress() const { return progress_.load(); }
     void cancel() { cancel_.store(true); }

@@ -102,7 +102,7 @@ std::string GpuServices::startFit(const FitRequest& request) {
         fitStatus_.running = true;
         fitStatus_.progress = 0.0f;
         fitJob_.start(scene, *scene.findMaterial(request.materialId), std::move(fit.samples), std::move(fit.positions),
-                      reference.width, reference.height);
+                      reference.width, reference.height, renderer_.environmentLighting(scene));
         // What the trust check needs once the fit is done, kept from this frame's surfaces.
         fitCheck_ = FitCheck{surfaces, scene, std::move(reference), std::move(mask)};
         fitStatus_.warning.clear();

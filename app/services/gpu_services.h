@@ -31,6 +31,7 @@ public:
     MapImage mapImage(const std::string& path, bool colour) override;
     bool anyMapUnavailable(const Material& material) const override;
     TextureLibrary& textureLibrary() override { return renderer_.textures(); }
+    std::shared_ptr<const EnvironmentLighting> environmentLighting(const Scene& scene) override { return renderer_.environmentLighting(scene); }
     MeasuredLibrary& measuredLibrary() override { return renderer_.measuredLibrary(); }
     std::vector<std::string> takeRenderProblems() override;
     std::vector<std::string> takeRenderNotes() override;

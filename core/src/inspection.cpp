@@ -8,7 +8,8 @@
 namespace phong {
 
 PointInspection inspectPoint(const Scene& scene, std::string_view materialId, glm::vec3 P, glm::vec3 N,
-                             std::optional<glm::vec2> texcoords, TextureLibrary* textures, const ShadowRays* shadows) {
+                             std::optional<glm::vec2> texcoords, TextureLibrary* textures, const ShadowRays* shadows,
+                             const EnvironmentShading* environment) {
     const Material& plain = scene.material(materialId);
     const glm::vec3 eye = scene.camera.eye;
     PointInspection r;
@@ -29,7 +30,8 @@ PointInspection inspectPoint(const Scene& scene, std::string_view materialId, gl
     r.position = P;
     r.normal = facingNormal(P, N, eye);
     r.view = glm::normalize(eye - P);
-    const LightingTerms terms = evaluateLighting(scene, m, P, N, eye, shadows);
+    if (!scene.environment.on()) environment = nullptr;
+    const LightingTerms terms = evaluateLighting(scene, m, P, N, eye, shadows, environment);
     r.ambient = terms.ambient;
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         const Light& light = scene.lights[i];
@@ -37,8 +39,9 @@ PointInspection inspectPoint(const Scene& scene, std::string_view materialId, gl
         const float visibility = shadows ? shadows->visibility(scene, i, P, r.normal) : 1.0f;
         r.lights.push_back({light.id, evaluateLight(scene, m, light, P, r.normal, r.view, visibility)});
     }
+    if (environment) r.environment = environment->share(scene, m, r.normal, r.view);
     r.total = terms.sum();
-    r.shown = shadeReference(scene, m, P, N, eye, shadows);
+    r.shown = shadeReference(scene, m, P, N, eye, shadows, environment);
     return r;
 }
 
@@ -81,6 +84,7 @@ Json inspectionJson(int x, int y, const PointInspection* inspection, std::string
                           {"specular", toJson(l.terms.specular)}});
     }
     j["lights"] = std::move(lights);
+    if (r.environment) j["environment"] = {{"diffuse", toJson(r.environment->diffuse)}, {"specular", toJson(r.environment->specular)}};
     j["total"] = toJson(r.total);
     if (r.texcoords) {
         j["texcoords"] = {r.texcoords->x, r.texcoords->y};

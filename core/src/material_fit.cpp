@@ -26,6 +26,7 @@ constexpr float kClipped = 254.5f / 255.0f;
 // in linear terms and the weight that turns a linear error into one in the output's encoding.
 struct Prepared {
     glm::vec3 ambient, diffuse, specularMap, target, weight;
+    glm::vec3 N, V; // unit, N turned toward V: where the environment's lobe is read
     float shininessMap; // n at the sample is max(1, n map_Ns), as the renderer has it
     std::array<bool, 3> used;
     int firstLight; // into the light arrays
@@ -38,10 +39,12 @@ struct LightTerm {
 struct Prepared3 {
     std::vector<Prepared> samples;
     std::vector<LightTerm> lights;
+    const EnvironmentLighting* environment = nullptr; // with the scene's environment on
 };
 
-Prepared3 prepare(const Scene& scene, std::span<const FitSample> samples) {
+Prepared3 prepare(const Scene& scene, std::span<const FitSample> samples, const EnvironmentLighting* environment) {
     Prepared3 p;
+    p.environment = scene.environment.on() ? environment : nullptr;
     p.samples.reserve(samples.size());
     const LobeScale diffuseScale = lobeScale(scene.normalizeEnergy, scene.shading, 1.0f);
     Material unit; // kd = ks = 1, white: evaluateLight's terms are then D and the specular cosines
@@ -66,6 +69,9 @@ Prepared3 prepare(const Scene& scene, std::span<const FitSample> samples) {
             q.diffuse += diffuseScale.diffuse * t.diffuse * s.diffuseMap;
             p.lights.push_back({t.fatt * t.spot * light.ls, std::max(t.specularCos, 0.0f)});
         }
+        q.N = N;
+        q.V = V;
+        if (p.environment) q.diffuse += diffuseScale.diffuse * p.environment->light(scene, N, V, 1.0f).diffuse * s.diffuseMap;
         // The reference read back as light through the display transform (exposure, tone map,
         // encoding). Each channel is weighted by how sure that reading is: 1 / the variance one
         // step of the image's quantisation in each shown channel puts into it (the row of the
@@ -107,6 +113,7 @@ Trial evaluate(const Scene& scene, const Prepared3& p, float n, const std::array
             const LightTerm& t = p.lights[static_cast<std::size_t>(l)];
             specular += glm::dvec3(t.specularWeight) * std::pow(static_cast<double>(t.cosine), static_cast<double>(sampleN));
         }
+        if (p.environment) specular += glm::dvec3(p.environment->light(scene, s.N, s.V, sampleN).specular);
         specular *= specularScale * glm::dvec3(s.specularMap);
         for (int c = 0; c < 3; ++c) {
             if (!s.used[static_cast<std::size_t>(c)]) continue;
@@ -142,20 +149,22 @@ Material materialOf(const Material& start, const Trial& t, float n) {
 
 } // namespace
 
-glm::vec3 fitPrediction(const Scene& scene, const Material& material, const FitSample& s) {
+glm::vec3 fitPrediction(const Scene& scene, const Material& material, const FitSample& s, const EnvironmentLighting* environment) {
     Material at = material; // with the sample's maps, by the MTL rule (materialAt's)
     at.Oa *= s.ambientMap;
     at.Od *= s.diffuseMap;
     at.Os *= s.specularMap;
     at.n = std::max(kShininessMin, at.n * s.shininessMap);
-    return displayLight(scene, evaluateLighting(scene, at, s.position, s.normal, scene.camera.eye).sum());
+    if (!scene.environment.on()) environment = nullptr;
+    return displayLight(scene, evaluateLighting(scene, at, s.position, s.normal, scene.camera.eye, nullptr, environment).sum());
 }
 
-FitResult fitMaterial(const Scene& scene, const Material& start, std::span<const FitSample> samples, const FitProgress& progress) {
+FitResult fitMaterial(const Scene& scene, const Material& start, std::span<const FitSample> samples, const FitProgress& progress,
+                      const EnvironmentLighting* environment) {
     FitResult result;
     result.material = start;
     if (samples.empty()) return result;
-    const Prepared3 p = prepare(scene, samples);
+    const Prepared3 p = prepare(scene, samples, environment);
     std::array<std::array<double, 3>, 3> fallback{};
     for (int c = 0; c < 3; ++c)
         fallback[static_cast<std::size_t>(c)] = {start.ka * start.Oa[c], start.kd * start.Od[c], start.ks * start.Os[c]};
@@ -181,7 +190,7 @@ FitResult fitMaterial(const Scene& scene, const Material& start, std::span<const
     worst.reserve(samples.size());
     double squares = 0.0;
     for (const FitSample& s : samples) {
-        const glm::vec3 shown = fitPrediction(scene, result.material, s);
+        const glm::vec3 shown = fitPrediction(scene, result.material, s, p.environment);
         double largest = 0.0;
         for (int c = 0; c < 3; ++c) {
             const double d = 255.0 * (static_cast<double>(shown[c]) - static_cast<double>(s.reference[c]));

@@ -90,7 +90,7 @@ LightingTerms sumOverLights(const Scene& scene, const Material& m, glm::vec3 P, 
 } // namespace
 
 LightingTerms evaluateLighting(const Scene& scene, const Material& m, glm::vec3 P, glm::vec3 N, glm::vec3 eye,
-                               const ShadowRays* shadows, const EnvironmentImage* environment) {
+                               const ShadowRays* shadows, const EnvironmentShading* environment) {
     LightingTerms terms =
         sumOverLights(scene, m, P, N, eye, shadows, [](LightingTerms& sum, const Light&, const LightTerms& t, glm::vec3, glm::vec3) {
             sum.diffuse += t.diffuse;
@@ -98,7 +98,7 @@ LightingTerms evaluateLighting(const Scene& scene, const Material& m, glm::vec3 
         });
     if (environment && scene.environment.on()) {
         const glm::vec3 unitN = facingNormal(P, N, eye);
-        const EnvironmentShare share = evaluateEnvironment(scene, m, *environment, unitN, glm::normalize(eye - P));
+        const EnvironmentShare share = environment->share(scene, m, unitN, glm::normalize(eye - P));
         terms.diffuse += share.diffuse;
         terms.specular += share.specular;
     }
@@ -178,7 +178,7 @@ glm::vec3 shadeReference(const Scene& scene, glm::vec3 P, glm::vec3 N, glm::vec3
 }
 
 glm::vec3 shadeReference(const Scene& scene, const Material& material, glm::vec3 P, glm::vec3 N, glm::vec3 eye,
-                         const ShadowRays* shadows, const EnvironmentImage* environment) {
+                         const ShadowRays* shadows, const EnvironmentShading* environment) {
     if (scene.view == DebugView::Normals) return facingNormal(P, N, eye) * 0.5f + 0.5f;
     return displayLight(scene, viewTerms(scene.view, evaluateLighting(scene, material, P, N, eye, shadows, environment)));
 }

@@ -135,7 +135,9 @@ Scene starterScene() {
         light.ls *= std::numbers::pi_v<float>;
     }
     scene.background = decodeSrgb(scene.background);
-    scene.ambient = glm::vec3(0.1f);
+    scene.ambient = glm::vec3(0.0f);
+    scene.environment.file = "studio";
+    scene.environment.intensity = 0.4f;
     Material& material = scene.material();
     material.Od = decodeSrgb(material.Od);
     return scene;

@@ -15,7 +15,7 @@ namespace {
 
 // The visible half of the unit sphere seen from the default camera, as a width x width image would
 // sample it, each pixel's reference the reference's colour rounded to 8 bits.
-std::vector<FitSample> sphereSamples(const Scene& scene, const Material& m, int width) {
+std::vector<FitSample> sphereSamples(const Scene& scene, const Material& m, int width, const EnvironmentShading* environment = nullptr) {
     std::vector<FitSample> samples;
     const glm::vec3 eye = scene.camera.eye;
     for (int y = 0; y < width; ++y)
@@ -26,7 +26,7 @@ std::vector<FitSample> sphereSamples(const Scene& scene, const Material& m, int 
             const float r2 = u * u + v * v;
             if (r2 >= 1.0f) continue;
             const glm::vec3 P(u, v, std::sqrt(1.0f - r2));
-            glm::vec3 c = shadeReference(scene, m, P, P, eye);
+            glm::vec3 c = shadeReference(scene, m, P, P, eye, nullptr, environment);
             for (int ch = 0; ch < 3; ++ch) c[ch] = std::round(c[ch] * 255.0f) / 255.0f;
             samples.push_back({P, P, c});
         }
@@ -65,6 +65,34 @@ TEST(MaterialFit, RecoversTheMaterialThroughEachToneMapAndAnExposure) {
             EXPECT_NEAR(fit.material.kd * fit.material.Od.r, truth.kd * truth.Od.r, 0.02f) << what;
             EXPECT_NEAR(fit.material.ks * fit.material.Os.g, truth.ks * truth.Os.g, 0.05f) << what;
         }
+}
+
+// Under an environment (the built-in studio, as a new scene has it), alone and with the lights:
+// its light is in the prediction, so a reference lit by it gives its material back. The
+// references are the environment as drawn (EnvironmentLighting, what the renderer's pixels are).
+TEST(MaterialFit, RecoversTheMaterialUnderAnEnvironmentAloneOrWithLights) {
+    const EnvironmentLighting studio(builtinEnvironment("studio"));
+    const Material materials[] = {
+        named({0.8f, 0.1f, 0.1f}, 0.6f, {1, 1, 1}, 0.6f, 73.0f),
+        named({0.9f, 0.7f, 0.3f}, 0.3f, {1.0f, 0.8f, 0.4f}, 0.9f, 230.0f),
+    };
+    for (const ShadingModel shading : {ShadingModel::Phong, ShadingModel::BlinnPhong})
+        for (const bool lights : {false, true})
+            for (const Material& truth : materials) {
+                Scene scene = starterScene();
+                scene.camera.eye = {0.0f, 0.0f, 5.0f};
+                scene.camera.target = glm::vec3(0.0f);
+                scene.shading = shading;
+                scene.environment.rotationDeg = 30.0f;
+                if (!lights) scene.lights.clear();
+                const std::vector<FitSample> samples = sphereSamples(scene, truth, 128, &studio);
+                const FitResult fit = fitMaterial(scene, Material{}, samples, {}, &studio);
+                const std::string what = std::string(toString(shading)) + (lights ? " with lights" : " alone") + " n=" + std::to_string(truth.n);
+                EXPECT_LE(fit.rmse, 1.0) << what;
+                EXPECT_NEAR(fit.material.n, truth.n, truth.n * 0.05f) << what;
+                EXPECT_NEAR(fit.material.kd * fit.material.Od.r, truth.kd * truth.Od.r, 0.02f) << what;
+                EXPECT_NEAR(fit.material.ks * fit.material.Os.g, truth.ks * truth.Os.g, 0.05f) << what;
+            }
 }
 
 TEST(MaterialFit, RoundTripsThroughTheReferenceForVariedMaterialsModelsAndEncodings) {

@@ -44,10 +44,10 @@ using MaterialAt = std::function<const Material*(glm::vec3 hit)>;
 
 // `measured`: the table a measured material's BRDF is read from (its reference is then
 // shadeMeasuredReference's).
-// `environment`: the scene's environment image, for the reference's exact integral of it.
+// `environment`: the scene's environment, as the exact integral (ExactEnvironment) or as drawn.
 // `tolerance`: the largest difference (of 255) that passes; `worstOut` receives the worst seen.
 std::string compareWithReference(const Scene& scene, const Image& image, int* comparedPixels, const MaterialAt& materialAt = {},
-                                 const MerlTable* measured = nullptr, const EnvironmentImage* environment = nullptr,
+                                 const MerlTable* measured = nullptr, const EnvironmentShading* environment = nullptr,
                                  int tolerance = 2, int* worstOut = nullptr, int step = 1) {
     const float aspect = 1.0f;
     const glm::mat4 inverseView = glm::inverse(scene.camera.view());
@@ -217,6 +217,8 @@ TEST_P(Analytic, AnEnvironmentLightsThePlaneAsTheExactIntegralSays) {
     phong::test::TempDir dir;
     phong::test::writeText(dir / "studio.hdr", encodeHdr(downsampled(builtinEnvironment("studio"), 2)));
     const EnvironmentImage studio = loadEnvironmentImage(dir / "studio.hdr");
+    const ExactEnvironment exact(studio);
+    const EnvironmentLighting drawn(studio);
     for (const ShadingModel shading : {ShadingModel::Phong, ShadingModel::BlinnPhong})
         for (const float n : {1.0f, 8.0f, 64.0f, 512.0f})
             for (const float rotation : {0.0f, 120.0f}) {
@@ -238,10 +240,31 @@ TEST_P(Analytic, AnEnvironmentLightsThePlaneAsTheExactIntegralSays) {
                 // and 512, up to 120 at n 1 and 8: approximate, and said so.
                 const int tolerance = shading == ShadingModel::BlinnPhong ? (n >= 64.0f ? 36 : 125) : n <= 1.0f ? 25 : n >= 512.0f ? 13 : 6;
                 // Every third pixel each way: the exact integral per pixel is the slow part.
-                const std::string failure = compareWithReference(scene, render(scene), &compared, {}, nullptr, &studio, tolerance, &worst, 3);
+                const Image image = render(scene);
+                const std::string failure = compareWithReference(scene, image, &compared, {}, nullptr, &exact, tolerance, &worst, 3);
                 EXPECT_EQ(failure, "") << toString(shading) << " n " << n << " turned " << rotation;
                 EXPECT_GT(compared, kSize * kSize / 30);
+                // And the chain as the CPU reads it (the fit's and the inspector's reading) is
+                // the drawn pixel, to the GPU's filtering.
+                EXPECT_EQ(compareWithReference(scene, image, &compared, {}, nullptr, &drawn, 1, nullptr, 3), "")
+                    << toString(shading) << " n " << n << " turned " << rotation << ", as drawn";
             }
+    // Between the chain's levels too (n not a power of 2), as drawn.
+    for (const ShadingModel shading : {ShadingModel::Phong, ShadingModel::BlinnPhong})
+        for (const float n : {3.0f, 100.0f, 2000.0f}) {
+            Scene scene = planeScene();
+            scene.lights.clear();
+            scene.ambient = glm::vec3(0.0f);
+            scene.shading = shading;
+            scene.normalizeEnergy = true;
+            scene.environment.file = (dir / "studio.hdr").string();
+            scene.environment.intensity = 0.3f;
+            scene.environment.rotationDeg = 40.0f;
+            scene.material().n = n;
+            int compared = 0;
+            EXPECT_EQ(compareWithReference(scene, render(scene), &compared, {}, nullptr, &drawn, 1, nullptr, 2), "")
+                << toString(shading) << " n " << n << ", as drawn";
+        }
     // And it is there: without it the plane is black.
     Scene dark = planeScene(), lit = planeScene();
     dark.lights.clear();

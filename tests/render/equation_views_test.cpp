@@ -84,6 +84,9 @@ Checked inspectEverywhere(HeadlessGpu& gpu, const Scene& scene) {
             EXPECT_TRUE(j["agrees"]) << "pixel " << x << "," << y << ": " << j.dump();
             for (int ch = 0; ch < 3; ++ch) {
                 double sum = j["ambient"][ch].get<double>();
+                EXPECT_EQ(j.contains("environment"), scene.environment.on());
+                if (j.contains("environment"))
+                    sum += j["environment"]["diffuse"][ch].get<double>() + j["environment"]["specular"][ch].get<double>();
                 for (const Json& l : j["lights"]) {
                     sum += l["diffuse"][ch].get<double>() + l["specular"][ch].get<double>();
                     if (l["L_dot_N"].get<double>() <= 0.0) {
@@ -113,6 +116,15 @@ TEST_F(EquationViews, TheInspectorsTermsAreThePixelDrawnAtEveryPixelOfVariedScen
     normalised.normalizeEnergy = true;
     normalised.shading = ShadingModel::Phong;
     EXPECT_GT(inspectEverywhere(gpu, normalised).hits, 60);
+    // Under an environment (a new scene's studio, turned, and the sky under Blinn-Phong): its
+    // terms are in the readout, and the pixel is still the reference's.
+    Scene lit = starterScene();
+    lit.environment.rotationDeg = 75.0f;
+    EXPECT_GT(inspectEverywhere(gpu, lit).hits, 40); // the starter frames the sphere with room around it
+    lit.environment.file = "sky";
+    lit.shading = ShadingModel::BlinnPhong;
+    lit.lights.clear();
+    EXPECT_GT(inspectEverywhere(gpu, lit).hits, 40); // the starter frames the sphere with room around it
     const Checked parts = inspectEverywhere(gpu, threeMaterials());
     EXPECT_GT(parts.hits, 30);
     EXPECT_GE(parts.materials.size(), 3u) << "each part is inspected with its own material";

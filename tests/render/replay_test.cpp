@@ -171,7 +171,7 @@ TEST_F(Replay, TheRigNoneLeavesOnlyTheEnvironment) {
         return glm::ivec3(image.rgb[centre], image.rgb[centre + 1], image.rgb[centre + 2]);
     };
     EXPECT_NE(modelPixels(std::nullopt, std::nullopt), glm::ivec3(0)) << "the glTF's lamp lights it";
-    EXPECT_EQ(modelPixels("none", std::nullopt), glm::ivec3(0)) << "no lamp, no ambient";
+    EXPECT_EQ(modelPixels("none", "none"), glm::ivec3(0)) << "no lamp, no ambient, no environment";
     EXPECT_NE(modelPixels("none", "studio"), glm::ivec3(0)) << "the environment alone";
 }
 

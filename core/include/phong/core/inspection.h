@@ -29,7 +29,10 @@ struct PointInspection {
     glm::vec3 view{0.0f};     // V: unit, from the point to the eye
     glm::vec3 ambient{0.0f};  // ka Oa la
     std::vector<LightInspection> lights; // every enabled light, in the scene's order
-    glm::vec3 total{0.0f};    // I_p, linear and unclamped: ambient + every light's diffuse and specular
+    // The environment's diffuse and specular terms, as the renderer draws them (with an
+    // environment only).
+    std::optional<EnvironmentShare> environment;
+    glm::vec3 total{0.0f};    // I_p, linear and unclamped: ambient + every light's and the environment's terms
     glm::vec3 shown{0.0f};    // what the pixel should show in [0,1]: the debug view's terms, encoded
     // A textured material: the texture coordinates there and each drawn map's value (sampled by
     // the CPU reference, bilinear at the base level), which the terms above already include.
@@ -46,10 +49,11 @@ struct PointInspection {
 // of the scene (std::out_of_range when it has none by that id).
 // With `texcoords` (the renderer's probe gives them where the material's maps are drawn), the
 // material is the one its maps make at that point (materialAt), sampled from `textures`. With
-// `shadows` (ShadowRaysCache), each light that casts shadows has its visibility from P.
+// `shadows` (ShadowRaysCache), each light that casts shadows has its visibility from P. With
+// `environment` (the renderer's EnvironmentLighting, for a scene with an environment), its terms.
 PointInspection inspectPoint(const Scene& scene, std::string_view materialId, glm::vec3 P, glm::vec3 N,
                              std::optional<glm::vec2> texcoords = std::nullopt, TextureLibrary* textures = nullptr,
-                             const ShadowRays* shadows = nullptr);
+                             const ShadowRays* shadows = nullptr, const EnvironmentShading* environment = nullptr);
 
 // The inspector's JSON (docs/file-formats.md, "Pixel inspection"): `pixel` is the column and the
 // row from the top, `rendered` the image's own 8-bit pixel; with `inspection` null the pixel

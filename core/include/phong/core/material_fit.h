@@ -5,7 +5,8 @@
 // model, energy setting and output encoding, best matches the reference pixels.
 //
 // Method. At a fixed n each channel's I = (ka Oa) la + (kd Od) D + (ks Os) S(n) is linear in the
-// three combined reflectances, so they come in closed form: a least-squares solve of a 3x3 system,
+// three combined reflectances (D and S(n) include an environment's light, as the renderer draws
+// it), so they come in closed form: a least-squares solve of a 3x3 system,
 // bounded to [0, 1] by trying every bound set (27 small solves), weighted by the square of the
 // encoding's slope at the reference value so the error is measured in the output's encoding.
 // Reference values at 255 are clipped (the true value is anything above) and left out of their
@@ -13,6 +14,7 @@
 // kShininessMax first, so the search does not stop in a local minimum, then golden-section
 // refinement around the best. Every step is sequential and deterministic: the same inputs give
 // the same result, bit for bit.
+#include "phong/core/environment_lighting.h"
 #include "phong/core/material.h"
 #include "phong/core/scene.h"
 
@@ -48,10 +50,13 @@ using FitProgress = std::function<bool(float fraction)>;
 
 // The colour `material` gives at a sample, in the output's encoding: the sample's maps applied by
 // the MTL rule, as the renderer draws it. The fit's errors and the Fit panel's difference map.
-glm::vec3 fitPrediction(const Scene& scene, const Material& material, const FitSample& sample);
+// `environment`: the scene's environment as the renderer draws it (PhongRenderer's), where the
+// scene has one; without it the environment adds nothing.
+glm::vec3 fitPrediction(const Scene& scene, const Material& material, const FitSample& sample,
+                        const EnvironmentLighting* environment = nullptr);
 
 // `start` gives the name and whatever the samples cannot tell (the ambient colour when la is 0, say).
 FitResult fitMaterial(const Scene& scene, const Material& start, std::span<const FitSample> samples,
-                      const FitProgress& progress = {});
+                      const FitProgress& progress = {}, const EnvironmentLighting* environment = nullptr);
 
 } // namespace phong

@@ -8,7 +8,7 @@
 // L.N <= 0 (the seed's vertex shader adds specular on faces turned away from the light).
 // Lighting is two-sided: a normal facing away from the viewer is flipped toward it first.
 #include "phong/core/measured_brdf.h"
-#include "phong/core/environment.h"
+#include "phong/core/environment_lighting.h"
 #include "phong/core/scene.h"
 #include "phong/core/shadows.h"
 
@@ -69,16 +69,12 @@ struct LightingTerms {
 // With `shadows` (the model's triangles) each light that casts shadows is multiplied by its
 // visibility from P; without, every light reaches every point.
 LightingTerms evaluateLighting(const Scene& scene, const Material& material, glm::vec3 P, glm::vec3 N, glm::vec3 eye,
-                               const ShadowRays* shadows = nullptr, const EnvironmentImage* environment = nullptr);
+                               const ShadowRays* shadows = nullptr, const EnvironmentShading* environment = nullptr);
 
 // The environment's share at a point (environment.h): every direction w a directional light with
 // ld = ls = intensity L(w) dw, under the scene's shading, energy normalisation and the Fatt a
 // directional light gets, specular 0 where w.N <= 0. `image` is scene.environment's, unturned.
 // Exact quadrature: the renderer's prefiltered chain is checked against it.
-struct EnvironmentShare {
-    glm::vec3 diffuse{0.0f};
-    glm::vec3 specular{0.0f};
-};
 EnvironmentShare evaluateEnvironment(const Scene& scene, const Material& material, const EnvironmentImage& image, glm::vec3 unitN,
                                      glm::vec3 V);
 // The factor every direction of the environment gets: intensity times a directional light's Fatt.
@@ -96,7 +92,7 @@ glm::vec3 shadeMeasuredReference(const Scene& scene, const Material& material, c
 // The colour a pixel shows, in [0,1]: the scene's debug view picks the terms (or the world-space
 // normal as N * 0.5 + 0.5, after the two-sided flip), then the output encoding is applied.
 glm::vec3 shadeReference(const Scene& scene, const Material& material, glm::vec3 P, glm::vec3 N, glm::vec3 eye,
-                         const ShadowRays* shadows = nullptr, const EnvironmentImage* environment = nullptr);
+                         const ShadowRays* shadows = nullptr, const EnvironmentShading* environment = nullptr);
 glm::vec3 shadeReference(const Scene& scene, glm::vec3 P, glm::vec3 N, glm::vec3 eye);
 
 // Gouraud shading at a point inside a triangle, as the GOURAUD shaders compute it: the view's
