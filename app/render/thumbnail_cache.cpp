@@ -1,8 +1,15 @@
 #include "thumbnail_cache.h"
 
+#include "phong/core/reference.h"
+
 #include <algorithm>
 
 namespace phong {
+namespace {
+
+constexpr float kThumbnailEnvironment = 0.3f; // the studio's intensity under normalised lobes
+
+} // namespace
 
 ThumbnailCache::ThumbnailCache(int size, ShaderSource source) : size_(size), renderer_(std::move(source)) {
     renderer_.setMesh(makeSphere(48, 24), glm::mat4(1.0f));
@@ -10,7 +17,13 @@ ThumbnailCache::ThumbnailCache(int size, ShaderSource source) : size_(size), ren
     scene_.camera.eye = {0.0f, 0.0f, 3.0f};
     scene_.camera.fovYDeg = 42.0f;
     scene_.background = {0.16f, 0.16f, 0.18f};
-    scene_.ambient = glm::vec3(0.4f); // the OpenGL-era tables assume a bright ambient
+    scene_.ambient = glm::vec3(0.1f); // the OpenGL-era tables assume some ambient; the studio gives the rest
+    // Under the built-in studio, as a new scene is, so a metal has something to reflect (gold
+    // without it is black with a dot), shown as the viewport shows a new scene.
+    scene_.environment.file = "studio";
+    scene_.output = OutputEncoding::Srgb;
+    scene_.toneMap = ToneMap::Neutral;
+    scene_.background = decodeSrgb(scene_.background);
     lights_ = scene_.lights;
 }
 
@@ -36,6 +49,8 @@ GLuint ThumbnailCache::texture(std::string_view key, const Material& material, S
         scene_.lights[i].ld = lights_[i].ld * scale;
         scene_.lights[i].ls = lights_[i].ls * scale;
     }
+    // The environment's diffuse light is E(N), pi times a normalised lobe's: scaled to match.
+    scene_.environment.intensity = kThumbnailEnvironment * scale / kPi;
     // Thumbnails are asked for in the middle of building the UI: its framebuffer comes back.
     GLint previous = 0;
     glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);

@@ -8,6 +8,7 @@
 #include "model_upload.h"
 #include "offscreen_target.h"
 #include "phong_renderer.h"
+#include "thumbnail_cache.h"
 #include "viewport_renderer.h"
 
 #include "phong/core/mesh.h"
@@ -278,4 +279,36 @@ TEST_F(Viewport, TheWireframeOfADragIsTheSimplifiedCopysAndAtRestTheFullMeshs) {
     EXPECT_GT(dragged, 0u);
     EXPECT_LT(dragged, triangles / 2) << "a drag's wireframe draws the full mesh";
     EXPECT_EQ(primitives(false, true) - primitives(false, false), triangles) << "at rest the wireframe is the full mesh's";
+}
+
+// Preset thumbnails are drawn under the built-in studio, as a new scene is: a mirror-like metal
+// (no diffuse term) shows the room in it, not a black ball with two dots.
+class Thumbnails : public phong::test::GlTest {};
+
+TEST_F(Thumbnails, AMetalReflectsTheStudio) {
+    ThumbnailCache cache(48);
+    Material chrome;
+    chrome.kd = 0.0f;
+    chrome.ka = 0.0f;
+    chrome.ks = 1.0f;
+    chrome.Os = glm::vec3(0.9f);
+    chrome.n = 200.0f;
+    const GLuint texture = cache.texture("chrome", chrome, ShadingModel::Phong, true);
+    std::vector<std::uint8_t> rgba(48 * 48 * 4);
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    glBindTexture(GL_TEXTURE_2D, 0);
+    // The disc's pixels (inside the sphere's outline at the tile's centre): how many are lit.
+    int inside = 0, lit = 0;
+    for (int y = 0; y < 48; ++y)
+        for (int x = 0; x < 48; ++x) {
+            const float dx = static_cast<float>(x) - 23.5f, dy = static_cast<float>(y) - 23.5f;
+            if (dx * dx + dy * dy > 14.0f * 14.0f) continue;
+            ++inside;
+            const std::uint8_t* p = &rgba[static_cast<std::size_t>(y * 48 + x) * 4];
+            lit += std::max({p[0], p[1], p[2]}) > 60;
+        }
+    ASSERT_GT(inside, 400);
+    // Measured: 128 of 615 under the studio, 31 (the two highlights) without it.
+    EXPECT_GT(lit, inside / 6) << "a metal with nothing to reflect is black but for its highlights";
 }
