@@ -7,6 +7,7 @@ add_library(phong_core
   src/diagnostics.cpp
   src/environment.cpp
   src/environment_lighting.cpp
+  src/environment_library.cpp
   src/display.cpp
   src/field_schema.cpp
   src/document.cpp

@@ -15,7 +15,7 @@ void EnvironmentTextures::update(const Scene& scene) {
     std::shared_ptr<const EnvironmentLighting> lighting;
     try {
         Diagnostics diagnostics;
-        lighting = std::make_shared<const EnvironmentLighting>(environmentImage(scene.environment, &diagnostics));
+        lighting = library_->lighting(scene.environment, &diagnostics);
         for (const std::string& w : diagnostics.warnings) problems_.push_back(w);
     } catch (const InputError& e) {
         problems_.push_back(std::string(e.what()) + " (the scene is drawn without its environment)");

@@ -6,7 +6,7 @@
 // (said once) and the scene is drawn without it.
 #include "gl_handle.h"
 
-#include "phong/core/environment_lighting.h"
+#include "phong/core/environment_library.h"
 #include "phong/core/scene.h"
 
 #include <memory>
@@ -21,6 +21,10 @@ inline constexpr GLint kHorizonUnit = 15;     // the horizon table beside it
 class EnvironmentTextures {
 public:
     void update(const Scene& scene);
+    // Where the chains come from: shared with another renderer's textures, so an environment
+    // both draw is read and prefiltered once.
+    void useLibrary(std::shared_ptr<EnvironmentLibrary> library) { library_ = std::move(library); }
+    const std::shared_ptr<EnvironmentLibrary>& sharedLibrary() const { return library_; }
     bool ready() const { return lighting_ != nullptr; }
     void bind() const;
     // The chain and horizon table these textures hold, for the CPU's readings of the drawn
@@ -31,6 +35,7 @@ public:
 private:
     std::string file_; // the environment's file (or built-in name) these textures hold, or tried
     std::shared_ptr<const EnvironmentLighting> lighting_;
+    std::shared_ptr<EnvironmentLibrary> library_ = std::make_shared<EnvironmentLibrary>();
 
     std::vector<std::string> problems_;
     gl::Texture texture_;

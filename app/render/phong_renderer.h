@@ -143,6 +143,9 @@ public:
     // same tables without tabulating them again).
     MeasuredLibrary& measuredLibrary() { return measured_.library(); }
     void useMeasuredLibrary(std::shared_ptr<MeasuredLibrary> library) { measured_.useLibrary(std::move(library)); }
+    // The same for the environments' chains (EnvironmentLibrary).
+    void useEnvironmentLibrary(std::shared_ptr<EnvironmentLibrary> library) { environment_.useLibrary(std::move(library)); }
+    const std::shared_ptr<EnvironmentLibrary>& sharedEnvironmentLibrary() const { return environment_.sharedLibrary(); }
     const std::shared_ptr<MeasuredLibrary>& sharedMeasuredLibrary() const { return measured_.sharedLibrary(); }
     // What the renderer decided that is no problem, each once: a map_Bump drawn as a normal map,
     // lights asking for shadows past kMaxShadowedLights.

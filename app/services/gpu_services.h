@@ -18,6 +18,7 @@ public:
         : renderer_(renderer), viewport_(viewport), thumbnails_(thumbnails), source_(std::move(source)) {
         // A measured material's table is made once for the viewport and its thumbnail alike.
         thumbnails_.renderer().useMeasuredLibrary(renderer_.sharedMeasuredLibrary());
+        thumbnails_.renderer().useEnvironmentLibrary(renderer_.sharedEnvironmentLibrary());
     }
     void attach(const EditorContext& context) { context_ = &context; }
 

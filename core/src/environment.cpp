@@ -265,6 +265,16 @@ glm::vec3 lobeIntegral(const EnvironmentImage& image, glm::vec3 R, float n, cons
         cosSin[2 * j + 1] = std::sin(phi);
     }
     const float cutoff = std::cos(rho); // past it the lobe adds nothing we keep
+    // The chain's n are powers of 2: c^n by squaring, a few multiplications where powf was a
+    // quarter of the prefilter's time. (Its rounding, about n ulp, is what powf's answer to the
+    // already rounded c carries anyway.)
+    const float log2n = std::round(std::log2(std::max(n, 1.0f)));
+    const int squarings = n >= 1.0f && n <= 65536.0f && std::exp2(log2n) == n ? static_cast<int>(log2n) : -1;
+    const auto power = [&](float c) {
+        if (squarings < 0) return std::pow(c, n);
+        for (int k = 0; k < squarings; ++k) c *= c;
+        return c;
+    };
     glm::vec3 sum(0.0f);
     float weightSum = 0.0f;
     for (int y = yFirst; y <= yLast; ++y) {
@@ -282,7 +292,7 @@ glm::vec3 lobeIntegral(const EnvironmentImage& image, glm::vec3 R, float n, cons
                     const float cosine = a * cs[0] + b + c * cs[1];
                     if (cosine <= cutoff || cosine <= 0.0f) continue;
                     if (clipAbove && clipAbove->x * cosLat * cs[0] + clipAbove->y * sinLat + clipAbove->z * cosLat * cs[1] <= 0.0f) continue;
-                    const float lobe = std::pow(cosine, n);
+                    const float lobe = power(cosine);
                     if (bilinear) {
                         const glm::vec2 uv((static_cast<float>(xFirst) + (static_cast<float>(i * sub + sx) + 0.5f) / static_cast<float>(sub)) /
                                                static_cast<float>(W),
@@ -306,6 +316,9 @@ float lobeShareAbove(float elevation, float n) {
     // surface's normal +z; the lobe integrated over the sphere on a fine latitude-longitude grid.
     const glm::vec3 R(std::cos(elevation), 0.0f, std::sin(elevation));
     const int rows = 128, columns = 256; // the ratio of two sums on one grid: its error mostly cancels
+    // The table's n are powers of 2: c^n by squaring (as lobeIntegral does), not pow.
+    const double log2n = std::round(std::log2(std::max(static_cast<double>(n), 1.0)));
+    const int squarings = std::exp2(log2n) == static_cast<double>(n) && log2n <= 16.0 ? static_cast<int>(log2n) : -1;
     double above = 0.0, all = 0.0;
     for (int y = 0; y < rows; ++y) {
         const float theta = kPi * (static_cast<float>(y) + 0.5f) / static_cast<float>(rows); // from +z
@@ -315,7 +328,11 @@ float lobeShareAbove(float elevation, float n) {
             const glm::vec3 w(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
             const float c = glm::dot(R, w);
             if (c <= 0.0f) continue;
-            const double lobe = std::pow(static_cast<double>(c), static_cast<double>(n)) * omega;
+            double power = c;
+            if (squarings < 0) power = std::pow(power, static_cast<double>(n));
+            else
+                for (int k = 0; k < squarings; ++k) power *= power;
+            const double lobe = power * omega;
             all += lobe;
             if (w.z > 0.0f) above += lobe;
         }
@@ -372,8 +389,11 @@ EnvironmentLobes environmentLobes(const EnvironmentImage& image) {
         // Texels about the lobe's width apart in the level and in its source (or the image's own,
         // where that is coarser: lobeIntegral then splits its texels).
         const int outWidth = std::clamp(pow2AtLeast(2.0f * kPi / width), 64, 512);
+        // The source at least 2 texels a lobe's width (64 wide for n <= 16, which cost the most:
+        // their lobes cover the sphere), and never under 128 for the narrower ones.
+        const int sourceFloor = std::clamp(pow2AtLeast(4.0f * kPi / width), 64, 128);
         int halvings = 0;
-        while ((image.width >> (halvings + 1)) >= std::max(128, pow2AtLeast(2.0f * kPi / width)) && (image.height >> (halvings + 1)) >= 1) ++halvings;
+        while ((image.width >> (halvings + 1)) >= std::max(sourceFloor, pow2AtLeast(2.0f * kPi / width)) && (image.height >> (halvings + 1)) >= 1) ++halvings;
         const EnvironmentImage source = downsampled(image, halvings);
         // No finer than the source: a lobe narrower than its texels shows them, bilinearly.
         const int levelWidth = std::min(outWidth, std::max(64, source.width));

@@ -3,11 +3,13 @@
 // against the exact integral, and the readers' answers to bad files.
 #include "phong/core/environment.h"
 
+#include "phong/core/environment_library.h"
 #include "phong/core/radiance_hdr.h"
 #include "phong/core/reference.h"
 #include "support/test_paths.h"
 
 #include <gtest/gtest.h>
+#include <chrono>
 #include <numbers>
 #include <random>
 #include <stb_image.h>
@@ -187,6 +189,47 @@ TEST(Environment, BadFilesAreRefusedNamingTheFile) {
     EXPECT_NEAR(image.at(0, 0).r, 1.0f, 1e-2f);
     EXPECT_NEAR(image.at(0, 0).g, 0.5f, 1e-2f);
     EXPECT_EQ(image.at(1, 0), glm::vec3(0.0f));
+}
+
+} // namespace
+} // namespace phong
+
+namespace phong {
+namespace {
+
+// One prefilter per environment for every renderer: asked again, the same chain; a file written
+// since is read again; only the few most recent are kept.
+TEST(Environment, TheLibraryPrefiltersEachEnvironmentOnceAndSeesAFileChange) {
+    test::TempDir dir;
+    const auto write = [&](const std::string& name, float value) {
+        EnvironmentImage image{8, 4, std::vector<glm::vec3>(32, glm::vec3(value))};
+        test::writeText(dir / name, encodeHdr(image));
+    };
+    write("a.hdr", 0.5f);
+    EnvironmentLibrary library;
+    Environment a;
+    a.file = (dir / "a.hdr").string();
+    const auto first = library.lighting(a);
+    EXPECT_EQ(library.lighting(a), first) << "read once";
+    EXPECT_NEAR(first->lobeMean(glm::vec3(0, 1, 0), 8.0f).r, 0.5f, 1e-2f);
+    // Written again (a second later, as a file system's clock sees it): read again.
+    write("a.hdr", 2.0f);
+    std::filesystem::last_write_time(dir / "a.hdr", std::filesystem::last_write_time(dir / "a.hdr") + std::chrono::seconds(1));
+    const auto second = library.lighting(a);
+    EXPECT_NE(second, first);
+    EXPECT_NEAR(second->lobeMean(glm::vec3(0, 1, 0), 8.0f).r, 2.0f, 4e-2f);
+    // Three others push it out; the built-ins are cached by name.
+    Environment studio, sky, b;
+    studio.file = "studio";
+    sky.file = "sky";
+    write("b.hdr", 1.0f);
+    b.file = (dir / "b.hdr").string();
+    const auto studioChain = library.lighting(studio);
+    EXPECT_EQ(library.lighting(studio), studioChain);
+    (void)library.lighting(sky);
+    (void)library.lighting(b);
+    EXPECT_NE(library.lighting(a), second) << "only the three most recent are kept";
+    EXPECT_THROW(library.lighting(Environment{(dir / "none.hdr").string()}), InputError);
 }
 
 } // namespace
