@@ -6,6 +6,7 @@
 #include "phong/core/gltf.h"
 #include "phong/core/gltf_materials.h"
 #include "phong/core/input_file.h"
+#include "phong/core/scene_json.h"
 #include "phong/core/texture_image.h"
 #include "phong/core/texture_map.h"
 
@@ -343,7 +344,15 @@ GltfExport exportGltf(const Scene& scene, const MeshData& mesh, GltfContainer co
     }
 
     doc["scene"] = 0;
-    doc["scenes"] = Json::array({Json{{"nodes", roots}}});
+    Json sceneNode{{"nodes", roots}};
+    // What glTF has no place for and a viewer of this program's files would want: the display and
+    // the environment (its file relative to the export, as a session keeps it). Not read back on
+    // import: opening a model keeps the user's own lighting and display (README, File > New).
+    sceneNode["extras"]["phong"] = Json{{"environment", toJson(scene.environment, outputFolder)},
+                                        {"exposure", scene.exposure},
+                                        {"tone_map", std::string(toString(scene.toneMap))},
+                                        {"output", std::string(toString(scene.output))}};
+    doc["scenes"] = Json::array({std::move(sceneNode)});
     doc["nodes"] = std::move(nodes);
     doc["meshes"] = std::move(meshes);
     if (!materials.empty()) doc["materials"] = std::move(materials);

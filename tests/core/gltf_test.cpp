@@ -434,10 +434,26 @@ TEST(GltfRoundTrip, ImportExportImportGivesTheSameModelMaterialsAndLights) {
     // And a light's own diffuse and specular colours, which glTF's one colour cannot hold.
     first.lights[0].ld = {0.3f, 0.2f, 0.1f};
     first.lights[0].ls = {0.9f, 0.9f, 0.9f};
+    // The environment and the display, which glTF has no place for, in the scene's extras.phong.
+    first.environment.file = (dir / "room.hdr").string();
+    first.environment.intensity = 0.7f;
+    first.environment.rotationDeg = 30.0f;
+    first.exposure = 0.5f;
+    first.toneMap = ToneMap::Agx;
     const MeshData mesh = loadModelMesh(first.model);
     for (const char* name : {"again.gltf", "again.glb"}) {
         SCOPED_TRACE(name);
         writeGltf(first, mesh, dir / name);
+        if (std::string(name) == "again.gltf") {
+            const Json written = Json::parse(test::readText(dir / name));
+            const Json& phong = written["scenes"][0]["extras"]["phong"];
+            EXPECT_EQ(phong["environment"]["file"], "room.hdr") << "relative to the export, as a session keeps it";
+            EXPECT_EQ(phong["environment"]["intensity"], 0.7f);
+            EXPECT_EQ(phong["environment"]["rotation_deg"], 30.0f);
+            EXPECT_EQ(phong["exposure"], 0.5f);
+            EXPECT_EQ(phong["tone_map"], "agx");
+            EXPECT_EQ(phong["output"], toString(first.output));
+        }
         const Scene again = sceneOf(dir / name);
         const MeshData back = loadModelMesh(again.model);
         ASSERT_EQ(back.parts.size(), mesh.parts.size());
