@@ -4,6 +4,7 @@
 #include "scene_file.h"
 
 #include "phong/core/atomic_file.h"
+#include "phong/core/environment_sun.h"
 #include "phong/core/framing.h"
 #include "phong/core/gltf.h"
 #include "phong/core/input_file.h"
@@ -242,6 +243,16 @@ void setEnvironmentFile(EditorContext& c, const std::string& file) {
     const Json value = file.empty() ? Json(nullptr) : toJson(environment);
     if (c.execute(std::make_unique<SetPropertyCommand>("environment", value)))
         c.post(Message::Level::Info, file.empty() ? std::string("No environment") : "Environment: " + file);
+}
+
+void takeSunFromEnvironment(EditorContext& c) {
+    guarded(c, [&] {
+        const Scene& scene = c.document.scene();
+        const EnvironmentImage image = environmentImage(scene.environment); // read when asked, never per frame
+        if (c.execute(makeSunFromEnvironment(scene, image)))
+            c.post(Message::Level::Info, "Sun from " + scene.environment.file + ": light \"" + c.document.scene().lights.back().id +
+                                             "\" casts its shadows; the rest stays the environment");
+    });
 }
 
 void openFile(EditorContext& c, const std::filesystem::path& path) {

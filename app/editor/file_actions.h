@@ -8,10 +8,13 @@
 
 namespace phong {
 
-// Dispatches on the file: .obj (model), .mtl (material), .json (preset or session by "format"),
-// an image (a texture map of the selected material: the map row under the mouse, else map_Kd).
 // Sets the scene's environment to a built-in's name or an image file ("" for none), one undo step.
 void setEnvironmentFile(EditorContext& c, const std::string& file);
+// Sun from the environment (environment_sun.h): its brightest compact region becomes a
+// directional light that casts shadows, one undo step; a message when it has none.
+void takeSunFromEnvironment(EditorContext& c);
+// Dispatches on the file: .obj (model), .mtl (material), .json (preset or session by "format"),
+// an image (a texture map of the selected material: the map row under the mouse, else map_Kd).
 void openFile(EditorContext& c, const std::filesystem::path& path);
 // The image at `path` as the selected material's map in `slot`, keeping that map's options when
 // it had one: one undo step. The image is read when the viewport next draws it (a problem then

@@ -150,6 +150,18 @@ void drawEnvironment(EditorContext& c) {
     editSlider(c, "rotation", path.section("environment", "rotation_deg"), e.rotationDeg, fieldSpec(fields, "rotation_deg"));
     editChoice(c, "behind", path.section("environment", "background"), toString(e.background), environmentBackgroundNameList());
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("What shows where no model is: the background colour, the image, or the image blurred.");
+    if (!e.sun) {
+        if (ImGui::SmallButton("Sun from the environment")) takeSunFromEnvironment(c);
+        c.note("environment.take_sun");
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("The environment casts no shadow. This takes its brightest compact region (a sun) out\n"
+                              "as a directional light that does, and draws the rest as before: one undo step.");
+    } else {
+        editCheckbox(c, "sun taken out", path.section("environment", "sun"), e.sun);
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("Its sun is drawn as the sky around it, and a light carries its light.\n"
+                              "Untick to draw it whole again (the light stays: remove it in its row).");
+    }
 }
 
 } // namespace

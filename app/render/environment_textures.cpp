@@ -8,8 +8,9 @@ namespace phong {
 
 void EnvironmentTextures::update(const Scene& scene) {
     const std::string& file = scene.environment.file;
-    if (file == file_) return;
+    if (file == file_ && scene.environment.sun == sun_) return;
     file_ = file;
+    sun_ = scene.environment.sun;
     lighting_.reset();
     if (file.empty()) return;
     std::shared_ptr<const EnvironmentLighting> lighting;

@@ -34,6 +34,7 @@ public:
 
 private:
     std::string file_; // the environment's file (or built-in name) these textures hold, or tried
+    bool sun_ = false; // and whether its sun was taken out
     std::shared_ptr<const EnvironmentLighting> lighting_;
     std::shared_ptr<EnvironmentLibrary> library_ = std::make_shared<EnvironmentLibrary>();
 

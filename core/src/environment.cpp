@@ -1,5 +1,7 @@
 #include "phong/core/environment.h"
 
+#include "phong/core/environment_sun.h"
+
 #include "phong/core/input_file.h"
 #include "phong/core/radiance_hdr.h"
 
@@ -86,14 +88,6 @@ EnvironmentImage painted(Painter paint, int width, int height) {
     return image;
 }
 
-// Each texel's solid angle, by row (every texel of a row has the same).
-std::vector<float> rowSolidAngles(int width, int height) {
-    std::vector<float> omega(static_cast<std::size_t>(height));
-    for (int y = 0; y < height; ++y)
-        omega[static_cast<std::size_t>(y)] = 2.0f * kPi / static_cast<float>(width) * (std::sin(rowTop(y, height)) - std::sin(rowTop(y + 1, height)));
-    return omega;
-}
-
 // Runs body(row) for rows [0, count) on every core.
 template <typename Body>
 void forEachRow(int count, Body body) {
@@ -155,6 +149,13 @@ glm::mat3 unrotation(float rotationDeg) {
 
 glm::vec3 unrotated(glm::vec3 d, float rotationDeg) { return unrotation(rotationDeg) * d; }
 
+std::vector<float> rowSolidAngles(int width, int height) {
+    std::vector<float> omega(static_cast<std::size_t>(height));
+    for (int y = 0; y < height; ++y)
+        omega[static_cast<std::size_t>(y)] = 2.0f * kPi / static_cast<float>(width) * (std::sin(rowTop(y, height)) - std::sin(rowTop(y + 1, height)));
+    return omega;
+}
+
 EnvironmentImage builtinEnvironment(std::string_view name) {
     if (name == "studio") return painted(studio, 256, 128);
     if (name == "sky") return painted(sky, 256, 128);
@@ -210,8 +211,13 @@ std::string encodeHdr(const EnvironmentImage& image) {
 }
 
 EnvironmentImage environmentImage(const Environment& environment, Diagnostics* diagnostics) {
-    if (isBuiltinEnvironment(environment.file)) return builtinEnvironment(environment.file);
-    return loadEnvironmentImage(environment.file, diagnostics);
+    EnvironmentImage image = isBuiltinEnvironment(environment.file) ? builtinEnvironment(environment.file)
+                                                                    : loadEnvironmentImage(environment.file, diagnostics);
+    if (environment.sun) {
+        if (const std::optional<EnvironmentSun> sun = findSun(image)) return withoutSun(image, *sun);
+        if (diagnostics) diagnostics->warn(located(environment.file, "has no sun to take out (environment.sun): drawn whole"));
+    }
+    return image;
 }
 
 EnvironmentImage downsampled(const EnvironmentImage& image, int times) {

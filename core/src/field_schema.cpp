@@ -202,6 +202,9 @@ const Field<Environment> kEnvironmentFields[] = {
      [](Environment& e, const Json& v, const Place& p, const FieldSpec& s) {
          e.background = readChoice<EnvironmentBackground>(v, p, environmentBackgroundFromString, s);
      }},
+    {{"sun", FieldKind::Bool, kNoMin, kNoMax, nullptr, "its sun taken out, a directional light carrying it (Sun from the environment)"},
+     [](const Environment& e) { return Json(e.sun); },
+     [](Environment& e, const Json& v, const Place& p, const FieldSpec&) { e.sun = readBool(v, p); }},
 };
 
 const Field<Transform> kTransformFields[] = {

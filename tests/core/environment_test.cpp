@@ -3,7 +3,9 @@
 // against the exact integral, and the readers' answers to bad files.
 #include "phong/core/environment.h"
 
+#include "phong/core/document.h"
 #include "phong/core/environment_library.h"
+#include "phong/core/environment_sun.h"
 #include "phong/core/radiance_hdr.h"
 #include "phong/core/reference.h"
 #include "support/test_paths.h"
@@ -11,6 +13,8 @@
 #include <gtest/gtest.h>
 #include <chrono>
 #include <numbers>
+#include <glm/matrix.hpp>
+#include <glm/trigonometric.hpp>
 #include <random>
 #include <stb_image.h>
 
@@ -230,6 +234,82 @@ TEST(Environment, TheLibraryPrefiltersEachEnvironmentOnceAndSeesAFileChange) {
     (void)library.lighting(b);
     EXPECT_NE(library.lighting(a), second) << "only the three most recent are kept";
     EXPECT_THROW(library.lighting(Environment{(dir / "none.hdr").string()}), InputError);
+}
+
+} // namespace
+} // namespace phong
+
+namespace phong {
+namespace {
+
+// A dim sky with a small bright disc: the sun the test puts there, in a 256 x 128 panorama.
+EnvironmentImage skyWithSun(glm::vec3 towards, float radiusDeg, float radiance) {
+    EnvironmentImage image{256, 128, std::vector<glm::vec3>(256 * 128, glm::vec3(0.2f, 0.25f, 0.3f))};
+    towards = glm::normalize(towards);
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            const glm::vec3 d = equirectDirection({(static_cast<float>(x) + 0.5f) / 256.0f, 1.0f - (static_cast<float>(y) + 0.5f) / 128.0f});
+            if (glm::dot(d, towards) > std::cos(glm::radians(radiusDeg))) image.texels[static_cast<std::size_t>(y * 256 + x)] = glm::vec3(radiance);
+        }
+    return image;
+}
+
+TEST(EnvironmentSun, TheBrightCompactRegionIsFoundWithItsPowerAndTakenOut) {
+    const glm::vec3 towards = glm::normalize(glm::vec3(0.4f, 0.6f, -0.7f));
+    const EnvironmentImage image = skyWithSun(towards, 3.0f, 500.0f);
+    const std::optional<EnvironmentSun> sun = findSun(image);
+    ASSERT_TRUE(sun.has_value());
+    EXPECT_GT(glm::dot(sun->towards, towards), std::cos(glm::radians(0.5f)));
+    EXPECT_NEAR(sun->radiusDeg, 3.0f, 1.5f);
+    // Its power: what the disc adds over the sky, the texels' own solid angles summed.
+    const std::vector<float> omega = rowSolidAngles(image.width, image.height);
+    double disc = 0.0;
+    for (std::size_t i = 0; i < image.texels.size(); ++i)
+        if (image.texels[i].r == 500.0f) disc += omega[i / 256];
+    EXPECT_NEAR(sun->irradiance.r, (500.0 - 0.2) * disc, 1e-3 * 500.0 * disc);
+    EXPECT_NEAR(sun->surround.b, 0.3f, 1e-4f);
+    // Taken out, the panorama is the sky alone.
+    const EnvironmentImage rest = withoutSun(image, *sun);
+    for (const glm::vec3& t : rest.texels) ASSERT_LE(t.r, 0.2f + 1e-5f);
+    // A sky with no sun, or a bright half of the sphere, has none.
+    EXPECT_FALSE(findSun(EnvironmentImage{64, 32, std::vector<glm::vec3>(64 * 32, glm::vec3(1.0f))}).has_value());
+    EXPECT_FALSE(findSun(skyWithSun({0, 1, 0}, 40.0f, 500.0f)).has_value()) << "a 40-degree glow is a sky, not a sun";
+}
+
+// The sun as a light plus the rest of the environment lights a surface as the whole did, and
+// taking it out is one undo step.
+TEST(EnvironmentSun, TheLightAndTheRestLightASurfaceAsTheWholeDid) {
+    test::TempDir dir;
+    const glm::vec3 towards = glm::normalize(glm::vec3(0.3f, 0.8f, 0.5f));
+    test::writeText(dir / "sunny.hdr", encodeHdr(skyWithSun(towards, 2.5f, 800.0f)));
+    Scene scene = starterScene();
+    scene.lights.clear();
+    scene.environment.file = (dir / "sunny.hdr").string();
+    scene.environment.rotationDeg = 70.0f;
+    scene.environment.intensity = 0.5f;
+    const EnvironmentImage whole = environmentImage(scene.environment);
+    Document document(scene);
+    document.execute(makeSunFromEnvironment(document.scene(), whole));
+    const Scene& taken = document.scene();
+    EXPECT_TRUE(taken.environment.sun);
+    ASSERT_EQ(taken.lights.size(), 1u);
+    const Light& light = taken.lights[0];
+    EXPECT_EQ(light.id, "sun");
+    EXPECT_EQ(light.kind, LightKind::Directional);
+    EXPECT_TRUE(light.shadows);
+    EXPECT_GT(glm::dot(-light.direction, glm::transpose(unrotation(70.0f)) * towards), std::cos(glm::radians(0.5f)));
+    const EnvironmentImage rest = environmentImage(taken.environment);
+    const ExactEnvironment before(whole), after(rest);
+    for (const glm::vec3 N : {glm::vec3(0, 1, 0), glm::normalize(glm::vec3(1, 1, 1)), glm::normalize(glm::vec3(-0.2f, 0.5f, 0.9f))}) {
+        const glm::vec3 P(0.0f), eye = P + 4.0f * glm::normalize(N + glm::vec3(0.1f, 0.0f, 0.2f));
+        const glm::vec3 a = evaluateLighting(scene, scene.material(), P, N, eye, nullptr, &before).diffuse;
+        const glm::vec3 b = evaluateLighting(taken, taken.material(), P, N, eye, nullptr, &after).diffuse;
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(b[c], a[c], 0.02f * a[c]) << "N " << N.x << "," << N.y << "," << N.z;
+    }
+    EXPECT_THROW(makeSunFromEnvironment(taken, rest), InputError) << "taken once";
+    document.undo();
+    EXPECT_FALSE(document.scene().environment.sun);
+    EXPECT_TRUE(document.scene().lights.empty());
 }
 
 } // namespace

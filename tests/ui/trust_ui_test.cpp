@@ -335,6 +335,42 @@ TEST_F(TrustUiTest, AnEnvironmentIsChosenInTheLightingPanelOrDroppedAndLightsThe
     EXPECT_TRUE(said);
 }
 
+// Sun from the environment: a sunny panorama's sun becomes a light that casts shadows, one undo
+// step, and the panel then says it is taken out; a panorama with none says so and changes nothing.
+TEST_F(TrustUiTest, SunFromTheEnvironmentAddsAShadowedLightInOneStep) {
+    EnvironmentImage sunny{256, 128, std::vector<glm::vec3>(256 * 128, glm::vec3(0.2f))};
+    for (int y = 20; y < 24; ++y)
+        for (int x = 100; x < 104; ++x) sunny.texels[static_cast<std::size_t>(y * 256 + x)] = glm::vec3(900.0f);
+    writeText(home / "sunny.hdr", encodeHdr(sunny));
+    openFile(c(), home / "sunny.hdr");
+    h().show(PanelId::Lighting);
+    h().frame(2);
+    const std::size_t lights = c().document.scene().lights.size(), steps = c().document.history().cursor();
+    h().click("environment.take_sun");
+    h().frame(2);
+    const Scene& scene = c().document.scene();
+    EXPECT_TRUE(scene.environment.sun);
+    ASSERT_EQ(scene.lights.size(), lights + 1);
+    EXPECT_EQ(scene.lights.back().id, "sun");
+    EXPECT_TRUE(scene.lights.back().shadows);
+    EXPECT_EQ(c().document.history().cursor(), steps + 1);
+    EXPECT_FALSE(h().rects().count("environment.take_sun")) << "taken once";
+    EXPECT_TRUE(h().rects().count(sectionPath("environment", "sun")));
+    c().document.undo();
+    EXPECT_FALSE(c().document.scene().environment.sun);
+    EXPECT_EQ(c().document.scene().lights.size(), lights);
+    // The studio has no sun: a message, and nothing changes.
+    setEnvironmentFile(c(), "studio");
+    h().frame(2);
+    const std::size_t before = c().document.history().cursor();
+    h().click("environment.take_sun");
+    h().frame();
+    EXPECT_EQ(c().document.history().cursor(), before);
+    bool said = false;
+    for (const Message& m : c().messages) said |= m.text.find("no region bright and compact enough") != std::string::npos;
+    EXPECT_TRUE(said);
+}
+
 // History showed the stored linear numbers where the Material panel shows sRGB ones.
 TEST_F(TrustUiTest, HistoryShowsAColourAsThePanelShowsIt) {
     c().execute(std::make_unique<SetPropertyCommand>("output", "srgb"));

@@ -40,6 +40,9 @@ struct Environment {
     float intensity = 1.0f;     // times every texel
     float rotationDeg = 0.0f;   // about +Y, counter-clockwise seen from above
     EnvironmentBackground background = EnvironmentBackground::Color;
+    // Its sun taken out (environment_sun.h): the brightest compact region drawn as its surround,
+    // a directional light carrying its light instead.
+    bool sun = false;
 
     bool on() const { return !file.empty(); }
     bool operator==(const Environment&) const = default;
@@ -83,6 +86,8 @@ EnvironmentImage loadEnvironmentImage(const std::filesystem::path& path, Diagnos
 EnvironmentImage decodeEnvironmentImage(std::string_view bytes, const std::string& file, Diagnostics* diagnostics = nullptr);
 // The image as a Radiance .hdr file's bytes (RGBE, run-length encoded).
 std::string encodeHdr(const EnvironmentImage& image);
+// Each texel's solid angle, by row (every texel of a row has the same), in an image of that size.
+std::vector<float> rowSolidAngles(int width, int height);
 // The environment's image: a built-in's, else the file's.
 EnvironmentImage environmentImage(const Environment& environment, Diagnostics* diagnostics = nullptr);
 

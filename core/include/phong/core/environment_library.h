@@ -22,6 +22,7 @@ private:
     static constexpr std::size_t kKept = 3; // a 1k HDR's chain is about 20 MB
     struct Entry {
         std::string file;
+        bool sun; // with its sun taken out
         std::filesystem::file_time_type written; // the file's, when read (none for a built-in)
         std::shared_ptr<const EnvironmentLighting> lighting;
     };
