@@ -219,18 +219,23 @@ TEST_P(Analytic, AnEnvironmentLightsThePlaneAsTheExactIntegralSays) {
     const EnvironmentImage studio = loadEnvironmentImage(dir / "studio.hdr");
     const ExactEnvironment exact(studio);
     const EnvironmentLighting drawn(studio);
+    // The lit plane under that studio alone, energy normalised.
+    const auto litByStudio = [&](ShadingModel shading, float n, float rotation) {
+        Scene scene = planeScene();
+        scene.lights.clear();
+        scene.ambient = glm::vec3(0.0f);
+        scene.shading = shading;
+        scene.normalizeEnergy = true;
+        scene.environment.file = (dir / "studio.hdr").string();
+        scene.environment.intensity = 0.3f;
+        scene.environment.rotationDeg = rotation;
+        scene.material().n = n;
+        return scene;
+    };
     for (const ShadingModel shading : {ShadingModel::Phong, ShadingModel::BlinnPhong})
         for (const float n : {1.0f, 8.0f, 64.0f, 512.0f})
             for (const float rotation : {0.0f, 120.0f}) {
-                Scene scene = planeScene();
-                scene.lights.clear();
-                scene.ambient = glm::vec3(0.0f);
-                scene.shading = shading;
-                scene.normalizeEnergy = true;
-                scene.environment.file = (dir / "studio.hdr").string();
-                scene.environment.intensity = 0.3f;
-                scene.environment.rotationDeg = rotation;
-                scene.material().n = n;
+                const Scene scene = litByStudio(shading, n, rotation);
                 int compared = 0, worst = 0;
                 // The figures measured here, as bounds (docs/file-formats.md, Environment): Phong
                 // within 2/255 at n 8, 6 at 64 and 12 at 512 (a lobe narrower than the 64 x 32
@@ -252,15 +257,7 @@ TEST_P(Analytic, AnEnvironmentLightsThePlaneAsTheExactIntegralSays) {
     // Between the chain's levels too (n not a power of 2), as drawn.
     for (const ShadingModel shading : {ShadingModel::Phong, ShadingModel::BlinnPhong})
         for (const float n : {3.0f, 100.0f, 2000.0f}) {
-            Scene scene = planeScene();
-            scene.lights.clear();
-            scene.ambient = glm::vec3(0.0f);
-            scene.shading = shading;
-            scene.normalizeEnergy = true;
-            scene.environment.file = (dir / "studio.hdr").string();
-            scene.environment.intensity = 0.3f;
-            scene.environment.rotationDeg = 40.0f;
-            scene.material().n = n;
+            const Scene scene = litByStudio(shading, n, 40.0f);
             int compared = 0;
             EXPECT_EQ(compareWithReference(scene, render(scene), &compared, {}, nullptr, &drawn, 1, nullptr, 2), "")
                 << toString(shading) << " n " << n << ", as drawn";
