@@ -148,6 +148,7 @@ void drawEnvironment(EditorContext& c) {
     PathBuffer path;
     editSlider(c, "intensity", path.section("environment", "intensity"), e.intensity, 0.0f, 4.0f, "%.2f", ImGuiSliderFlags_None);
     editSlider(c, "rotation", path.section("environment", "rotation_deg"), e.rotationDeg, fieldSpec(fields, "rotation_deg"));
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Or Alt+drag in the viewport, away from the light markers.");
     editChoice(c, "behind", path.section("environment", "background"), toString(e.background), environmentBackgroundNameList());
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("What shows where no model is: the background colour, the image, or the image blurred.");
     if (!e.sun) {

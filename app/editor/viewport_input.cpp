@@ -148,7 +148,9 @@ void ViewportInput::begin(EditorContext& c, int button) {
         drag_ = picked.aim ? Drag::AimSpot : Drag::MoveLight;
         return;
     }
-    drag_ = Drag::Orbit;
+    // Alt+drag away from a light turns the environment about +Y, as Blender's and Marmoset's
+    // viewports turn their HDRI: the reflections slide over the model while the camera stays.
+    drag_ = io.KeyAlt && scene.environment.on() ? Drag::TurnEnvironment : Drag::Orbit;
 }
 
 void ViewportInput::drag(EditorContext& c, ImVec2 delta) {
@@ -220,6 +222,13 @@ void ViewportInput::drag(EditorContext& c, ImVec2 delta) {
         const LightMarkerEdit e = drag_ == Drag::AimSpot ? spotAimDraggedTo(*light, cam, p) : lightMarkerDraggedTo(*light, cam, p);
         c.execute(std::make_unique<SetPropertyCommand>("lights." + lightId_ + "." + std::string(e.field), toJson(e.value)),
                   EditMode::Continue);
+        break;
+    }
+    case Drag::TurnEnvironment: { // half a degree a pixel, one undo step a drag
+        const FieldSpec& range = fieldSpec(environmentFields(), "rotation_deg");
+        float turned = std::fmod(scene.environment.rotationDeg + delta.x * 0.5f + 180.0f, 360.0f);
+        turned = std::clamp((turned < 0.0f ? turned + 360.0f : turned) - 180.0f, range.min, range.max);
+        c.execute(std::make_unique<SetPropertyCommand>("environment.rotation_deg", turned), EditMode::Continue);
         break;
     }
     case Drag::Split: // a view setting: no command, no undo step

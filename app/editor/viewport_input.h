@@ -17,7 +17,7 @@ public:
     static Camera framed(const Scene& scene, const MeshData& mesh, float aspect);
 
 private:
-    enum class Drag { None, Orbit, Pan, MoveModel, RotateModel, MoveLight, AimSpot, Split };
+    enum class Drag { None, Orbit, Pan, MoveModel, RotateModel, MoveLight, AimSpot, Split, TurnEnvironment };
     void begin(EditorContext& c, int button);
     void drag(EditorContext& c, ImVec2 delta);
     void end(EditorContext& c);

@@ -169,6 +169,21 @@ TEST_F(EditorUiTest, ShiftDragMovesTheModel) {
     EXPECT_EQ(h().scene().camera, starterScene().camera);
 }
 
+// Alt+drag turns the environment (a new scene has the studio), not the camera: one undo step.
+TEST_F(EditorUiTest, AltDragTurnsTheEnvironmentInOneUndoStep) {
+    ASSERT_TRUE(h().scene().environment.on());
+    const std::size_t steps = h().context().document.history().cursor();
+    const ImVec2 open = h().openViewportPoint();
+    ImGui::GetIO().KeyAlt = true;
+    h().drag(open, ImVec2(open.x + 60, open.y));
+    ImGui::GetIO().KeyAlt = false;
+    EXPECT_NEAR(h().scene().environment.rotationDeg, 30.0f, 3.0f) << "half a degree a pixel";
+    EXPECT_EQ(h().scene().camera, starterScene().camera);
+    EXPECT_EQ(h().context().document.history().cursor(), steps + 1);
+    h().context().document.undo();
+    EXPECT_EQ(h().scene().environment.rotationDeg, 0.0f);
+}
+
 TEST_F(EditorUiTest, ALightMarkerCanBePickedAndDragged) {
     h().click("lights.add");
     const Light added = h().scene().lights.back();
