@@ -57,32 +57,60 @@ glm::vec3 EnvironmentLighting::texel(int level, int x, int y) const {
     return {texels_[at], texels_[at + 1], texels_[at + 2]};
 }
 
-glm::vec3 EnvironmentLighting::lobeMean(glm::vec3 R, float n) const {
-    const glm::vec2 uv = equirectUv(R);
+glm::vec3 EnvironmentLighting::sampleLevel(int level, glm::vec2 uv) const {
     // GL_LINEAR: texel centres at (i + 0.5) / size; GL_REPEAT across u, GL_CLAMP_TO_EDGE in v.
     const float fx = uv.x * static_cast<float>(width_) - 0.5f, fy = uv.y * static_cast<float>(height_) - 0.5f;
     const int x0 = static_cast<int>(std::floor(fx)), y0 = static_cast<int>(std::floor(fy));
     const float tx = fx - static_cast<float>(x0), ty = fy - static_cast<float>(y0);
     const auto wrapX = [&](int x) { return ((x % width_) + width_) % width_; };
     const auto clampY = [&](int y) { return std::clamp(y, 0, height_ - 1); };
-    const auto sample = [&](int level) {
-        const glm::vec3 bottom = glm::mix(texel(level, wrapX(x0), clampY(y0)), texel(level, wrapX(x0 + 1), clampY(y0)), tx);
-        const glm::vec3 top = glm::mix(texel(level, wrapX(x0), clampY(y0 + 1)), texel(level, wrapX(x0 + 1), clampY(y0 + 1)), tx);
-        return glm::mix(bottom, top, ty);
-    };
+    const glm::vec3 bottom = glm::mix(texel(level, wrapX(x0), clampY(y0)), texel(level, wrapX(x0 + 1), clampY(y0)), tx);
+    const glm::vec3 top = glm::mix(texel(level, wrapX(x0), clampY(y0 + 1)), texel(level, wrapX(x0 + 1), clampY(y0 + 1)), tx);
+    return glm::mix(bottom, top, ty);
+}
+
+glm::vec3 EnvironmentLighting::lobeMean(glm::vec3 R, float n) const {
+    const glm::vec2 uv = equirectUv(R);
     const float level = levelOf(n);
     const int below = std::min(static_cast<int>(level), kEnvironmentLevels - 2);
-    return glm::mix(sample(below), sample(below + 1), level - static_cast<float>(below));
+    return glm::mix(sampleLevel(below, uv), sampleLevel(below + 1, uv), level - static_cast<float>(below));
+}
+
+float EnvironmentLighting::horizonRow(int level, float RdotN) const {
+    // The shader's lookup: the elevation's texel coordinate is e (rows - 1), the level's is k.
+    const float e = std::asin(std::clamp(RdotN, -1.0f, 1.0f)) / kPi + 0.5f;
+    const float fx = e * static_cast<float>(kHorizonElevations - 1);
+    const int x0 = std::min(static_cast<int>(fx), kHorizonElevations - 2);
+    const float tx = fx - static_cast<float>(x0);
+    const auto at = [&](int x) { return (*horizon_)[static_cast<std::size_t>(level * kHorizonElevations + x)]; };
+    return std::lerp(at(x0), at(x0 + 1), tx);
 }
 
 float EnvironmentLighting::aboveHorizon(float RdotN, float n) const {
-    // The shader's lookup: the elevation's texel coordinate is e (rows - 1), the level's is k.
-    const float e = std::asin(std::clamp(RdotN, -1.0f, 1.0f)) / kPi + 0.5f;
-    const float fx = e * static_cast<float>(kHorizonElevations - 1), fy = levelOf(n);
-    const int x0 = std::min(static_cast<int>(fx), kHorizonElevations - 2), y0 = std::min(static_cast<int>(fy), kEnvironmentLevels - 2);
-    const float tx = fx - static_cast<float>(x0), ty = fy - static_cast<float>(y0);
-    const auto at = [&](int x, int y) { return (*horizon_)[static_cast<std::size_t>(y * kHorizonElevations + x)]; };
-    return std::lerp(std::lerp(at(x0, y0), at(x0 + 1, y0), tx), std::lerp(at(x0, y0 + 1), at(x0 + 1, y0 + 1), tx), ty);
+    const float fy = levelOf(n);
+    const int y0 = std::min(static_cast<int>(fy), kEnvironmentLevels - 2);
+    return std::lerp(horizonRow(y0, RdotN), horizonRow(y0 + 1, RdotN), fy - static_cast<float>(y0));
+}
+
+EnvironmentLighting::SpecularLevels EnvironmentLighting::specularLevels(const Scene& scene, glm::vec3 N, glm::vec3 V) const {
+    const glm::vec3 R = 2.0f * glm::dot(N, V) * N - V;
+    const glm::vec2 uv = equirectUv(unrotated(R, scene.environment.rotationDeg));
+    SpecularLevels levels;
+    for (int k = 0; k < kEnvironmentLevels; ++k) {
+        levels.mean[static_cast<std::size_t>(k)] = sampleLevel(k, uv);
+        levels.above[static_cast<std::size_t>(k)] = horizonRow(k, glm::dot(R, N));
+    }
+    return levels;
+}
+
+glm::vec3 EnvironmentLighting::specularAt(const Scene& scene, const SpecularLevels& levels, float n) const {
+    const bool blinn = scene.shading == ShadingModel::BlinnPhong;
+    const float lobeN = blinn ? 0.25f * n : n, integral = blinn ? 8.0f * kPi / (n + 2.0f) : 2.0f * kPi / (n + 1.0f);
+    const float level = levelOf(lobeN);
+    const std::size_t below = static_cast<std::size_t>(std::min(static_cast<int>(level), kEnvironmentLevels - 2));
+    const float t = level - static_cast<float>(below);
+    const float above = std::lerp(levels.above[below], levels.above[below + 1], t);
+    return environmentFactor(scene) * integral * above * glm::mix(levels.mean[below], levels.mean[below + 1], t);
 }
 
 EnvironmentLight EnvironmentLighting::light(const Scene& scene, glm::vec3 N, glm::vec3 V, float n) const {

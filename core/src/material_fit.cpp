@@ -26,7 +26,6 @@ constexpr float kClipped = 254.5f / 255.0f;
 // in linear terms and the weight that turns a linear error into one in the output's encoding.
 struct Prepared {
     glm::vec3 ambient, diffuse, specularMap, target, weight;
-    glm::vec3 N, V; // unit, N turned toward V: where the environment's lobe is read
     float shininessMap; // n at the sample is max(1, n map_Ns), as the renderer has it
     std::array<bool, 3> used;
     int firstLight; // into the light arrays
@@ -40,6 +39,9 @@ struct Prepared3 {
     std::vector<Prepared> samples;
     std::vector<LightTerm> lights;
     const EnvironmentLighting* environment = nullptr; // with the scene's environment on
+    // Per sample, the environment's lobe at every level of its chain: each n tried reads these,
+    // not the chain's textures (that made a large fit 4 times slower).
+    std::vector<EnvironmentLighting::SpecularLevels> environmentLevels;
 };
 
 Prepared3 prepare(const Scene& scene, std::span<const FitSample> samples, const EnvironmentLighting* environment) {
@@ -69,9 +71,10 @@ Prepared3 prepare(const Scene& scene, std::span<const FitSample> samples, const 
             q.diffuse += diffuseScale.diffuse * t.diffuse * s.diffuseMap;
             p.lights.push_back({t.fatt * t.spot * light.ls, std::max(t.specularCos, 0.0f)});
         }
-        q.N = N;
-        q.V = V;
-        if (p.environment) q.diffuse += diffuseScale.diffuse * p.environment->light(scene, N, V, 1.0f).diffuse * s.diffuseMap;
+        if (p.environment) {
+            q.diffuse += diffuseScale.diffuse * p.environment->light(scene, N, V, 1.0f).diffuse * s.diffuseMap;
+            p.environmentLevels.push_back(p.environment->specularLevels(scene, N, V));
+        }
         // The reference read back as light through the display transform (exposure, tone map,
         // encoding). Each channel is weighted by how sure that reading is: 1 / the variance one
         // step of the image's quantisation in each shown channel puts into it (the row of the
@@ -113,7 +116,7 @@ Trial evaluate(const Scene& scene, const Prepared3& p, float n, const std::array
             const LightTerm& t = p.lights[static_cast<std::size_t>(l)];
             specular += glm::dvec3(t.specularWeight) * std::pow(static_cast<double>(t.cosine), static_cast<double>(sampleN));
         }
-        if (p.environment) specular += glm::dvec3(p.environment->light(scene, s.N, s.V, sampleN).specular);
+        if (p.environment) specular += glm::dvec3(p.environment->specularAt(scene, p.environmentLevels[i], sampleN));
         specular *= specularScale * glm::dvec3(s.specularMap);
         for (int c = 0; c < 3; ++c) {
             if (!s.used[static_cast<std::size_t>(c)]) continue;

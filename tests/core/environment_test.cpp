@@ -203,6 +203,21 @@ namespace {
 
 // One prefilter per environment for every renderer: asked again, the same chain; a file written
 // since is read again; only the few most recent are kept.
+// The fit's reading (every level once per sample, then each n) is the renderer's, bit for bit.
+TEST(Environment, TheSpecularReadAtEveryLevelIsTheLightsSpecular) {
+    const EnvironmentLighting studio(builtinEnvironment("studio"));
+    Scene scene = starterScene();
+    scene.environment.rotationDeg = 55.0f;
+    for (const ShadingModel shading : {ShadingModel::Phong, ShadingModel::BlinnPhong}) {
+        scene.shading = shading;
+        for (const glm::vec3 N : {glm::vec3(0, 0, 1), glm::normalize(glm::vec3(0.3f, 0.8f, -0.2f))})
+            for (const float n : {1.0f, 3.0f, 64.0f, 700.0f, 5000.0f}) {
+                const glm::vec3 V = glm::normalize(N + glm::vec3(0.4f, -0.1f, 0.3f));
+                EXPECT_EQ(studio.specularAt(scene, studio.specularLevels(scene, N, V), n), studio.light(scene, N, V, n).specular) << n;
+            }
+    }
+}
+
 TEST(Environment, TheLibraryPrefiltersEachEnvironmentOnceAndSeesAFileChange) {
     test::TempDir dir;
     const auto write = [&](const std::string& name, float value) {

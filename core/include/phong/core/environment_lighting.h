@@ -11,6 +11,7 @@
 #include "phong/core/environment.h"
 #include "phong/core/scene.h"
 
+#include <array>
 #include <vector>
 #include <glm/vec3.hpp>
 
@@ -68,11 +69,24 @@ public:
     // At unit N seen along unit V (world space) with shininess n, under the scene's shading
     // model, rotation, intensity and Fatt.
     EnvironmentLight light(const Scene& scene, glm::vec3 N, glm::vec3 V, float n) const;
+    // The n-independent part of light().specular at a point: the lobe's mean and its share above
+    // the horizon read at every level of the chain, so that a fit trying many n reads the
+    // textures once per sample. specularAt(levels, n) is light(...).specular, bit for bit.
+    struct SpecularLevels {
+        std::array<glm::vec3, kEnvironmentLevels> mean;
+        std::array<float, kEnvironmentLevels> above;
+    };
+    SpecularLevels specularLevels(const Scene& scene, glm::vec3 N, glm::vec3 V) const;
+    glm::vec3 specularAt(const Scene& scene, const SpecularLevels& levels, float n) const;
     // light() times the material's coefficients, colours and lobe scales: the terms as drawn.
     EnvironmentShare share(const Scene& scene, const Material& material, glm::vec3 N, glm::vec3 V) const override;
 
 private:
     glm::vec3 texel(int level, int x, int y) const;
+    // Bilinear in level `level` at uv (GL_LINEAR, repeating across u, clamped in v).
+    glm::vec3 sampleLevel(int level, glm::vec2 uv) const;
+    // The horizon table's row `level` at R.N, linear across the elevations.
+    float horizonRow(int level, float RdotN) const;
 
     int width_ = 0, height_ = 0;
     std::vector<float> texels_;
