@@ -67,9 +67,11 @@ target_link_libraries(phong_core
   PUBLIC glm::glm nlohmann_json::nlohmann_json
   PRIVATE tinyobjloader::tinyobjloader meshoptimizer::meshoptimizer third_party::tinygltf third_party::stb phong::data phong::warnings) # tinyobjloader reads MTL files, stb_image textures, data/ the shipped networks, meshoptimizer the simplified copy
 target_compile_features(phong_core PUBLIC cxx_std_20)
-# The environment's prefilter runs whenever a new scene starts (it is lit by the built-in studio):
-# unoptimised it takes 4 s under the sanitizers instead of 1.4, in every test that opens one.
-# Optimised in every build type; the sanitizers still instrument it.
+# The numeric loops every new scene and every fit run: the environment's prefilter (a new scene is
+# lit by the built-in studio; unoptimised it takes 4 s under the sanitizers instead of 1.4) and
+# the fit's search over n (80 values of n over every covered pixel, the environment's terms among
+# them). Optimised in every build type; the sanitizers still instrument them.
 if(CMAKE_BUILD_TYPE STREQUAL "Debug")
-  set_source_files_properties(src/environment.cpp src/environment_lighting.cpp PROPERTIES COMPILE_OPTIONS "-O2")
+  set_source_files_properties(src/environment.cpp src/environment_lighting.cpp src/material_fit.cpp src/fit_search.cpp
+                              PROPERTIES COMPILE_OPTIONS "-O2")
 endif()
