@@ -161,6 +161,14 @@ foreach(case glsl_compiles_with_the_material_as_constants glsl_follows_the_scene
   set_tests_properties(cli.export.${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endforeach()
 
+# Our renderer beside three.js in headless chromium on the shared glTF samples under the shared
+# HDRs (tests/cli/peer_cli.sh, tests/js/side_by_side.sh).
+foreach(case gltf_samples_look_as_in_three_under_an_hdr the_comparison_sees_a_diffuse_term_off_by_pi)
+  add_test(NAME cli.peer.${case}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/peer_cli.sh ${case} $<TARGET_FILE:phong-editor> ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(cli.peer.${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+endforeach()
+
 # Measured materials on the command line: --fit-measured, --list-measured, --render --measured
 # (tests/cli/measured_cli.sh), MERL files made at test time.
 foreach(case fit_measured_prints_its_figures_and_writes_a_preset fit_measured_options_and_bad_sources_are_refused

@@ -8,7 +8,7 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/phong-cli-XXXXXX")
 trap 'rm -rf "$work"' EXIT
 cd "$work"
 
-fail() { echo "FAIL $case_name: $*" >&2; exit 1; }
+fail() { printf 'FAIL %s: %b\n' "$case_name" "$*" >&2; exit 1; }
 # run CODE ARGS...: runs the editor (at most $run_seconds s, 20 unless the case says: a hang is a
 # failure), checks the exit code.
 run_seconds=${run_seconds:-20}

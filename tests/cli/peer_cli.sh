@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# Our renderer beside three.js, a peer nobody here wrote, on the shared Khronos glTF samples under
+# the shared HDRs (tests/js/side_by_side.sh draws both; tests/js/README.md), one case per run:
+#   peer_cli.sh CASE PHONG_EDITOR TESTS_DIR
+# Skipped (exit 77) without ../shared, Debian's chromium, or tests/js's npm packages.
+. "$(dirname "$0")/cli_case.sh"
+shared="$tests/../../shared"
+[ -d "$shared/models/gltf" ] && [ -d "$shared/environments" ] || { echo "skipped: needs ../shared (models/gltf, environments)"; exit 77; }
+command -v node >/dev/null && [ -d "$tests/js/node_modules/puppeteer-core" ] && [ -d "$tests/js/node_modules/three" ] ||
+  { echo "skipped: needs node and tests/js/node_modules (npm ci --prefix tests/js)"; exit 77; }
+[ -x "${CHROMIUM:-/usr/bin/chromium}" ] || { echo "skipped: needs chromium (Debian's package)"; exit 77; }
+samples="$shared/models/gltf"
+
+# compare ENVIRONMENT MODEL...: side_by_side.sh's lines into compare.txt.
+compare() {
+  local environment=$1; shift
+  bash "$tests/js/side_by_side.sh" "$editor" images "$environment" "$@" >compare.txt 2>err.txt ||
+    fail "the side-by-side did not run:\n$(cat err.txt)"
+  echo "under $(basename "$environment"): NAME delta_e delta_median_L ours_median_L three_median_L"
+  cat compare.txt
+}
+# within LIMIT: every line's colour difference (CIE76, of the mean over the model) and median
+# lightness difference are at most LIMIT.
+within() {
+  awk -v limit="$1" '{ if ($2 > limit || $3 > limit || -$3 > limit) { print; bad = 1 } } END { exit bad }' compare.txt >over.txt ||
+    fail "differs from three.js by more than $1 (delta E or median L):\n$(cat over.txt)"
+}
+
+case $case_name in
+  gltf_samples_look_as_in_three_under_an_hdr)
+    # What equation (7) draws of a base colour, a metal, a texture and its transform, lit by a
+    # room (lebombo) and a sunny square (piazza_bologni): within 6 CIELAB units of three.js
+    # (measured 0.9 to 5.5, README's peer table). The samples issue 37 is about (vertex colours,
+    # KHR_materials_specular's textures, the sofa's sheen and textures) are not asserted here.
+    for environment in lebombo_1k piazza_bologni_1k; do
+      compare "$shared/environments/$environment.hdr" "$samples/Box/glTF-Binary/Box.glb" \
+        "$samples/BoxTextured/glTF-Binary/BoxTextured.glb" \
+        "$samples/MetalRoughSpheresNoTextures/glTF-Binary/MetalRoughSpheresNoTextures.glb" \
+        "$samples/TextureTransformTest/glTF/TextureTransformTest.gltf"
+      [ "$(wc -l <compare.txt)" -eq 4 ] || fail "expected 4 comparisons:\n$(cat compare.txt)"
+      within 6
+    done
+    ;;
+  the_comparison_sees_a_diffuse_term_off_by_pi)
+    # The measure is not blind: without energy normalisation our diffuse term is pi times
+    # three's Lambert (base / pi), and the red box is seen to differ.
+    NORMALIZE_ENERGY=false compare "$shared/environments/lebombo_1k.hdr" "$samples/Box/glTF-Binary/Box.glb"
+    awk '{ exit !($2 > 15 && $3 > 10) }' compare.txt || fail "a diffuse term pi times too bright went unseen:\n$(cat compare.txt)"
+    ;;
+  *) fail "no case $case_name" ;;
+esac
