@@ -9,6 +9,7 @@ add_library(phong_core
   src/environment_lighting.cpp
   src/environment_library.cpp
   src/environment_sun.cpp
+  src/shadow_catcher.cpp
   src/display.cpp
   src/field_schema.cpp
   src/document.cpp

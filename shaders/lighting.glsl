@@ -88,7 +88,9 @@ float shadowVisibility(float slot, vec3 P, vec3 N, vec3 toLight) {
     }
     vec4 clip = uShadowMatrices[int(layer)] * vec4(lookedUp, 1.0);
     vec3 map = clip.xyz / clip.w * 0.5 + 0.5;
-    if (map.z >= 1.0) return 1.0; // past the map's far plane: nothing of the model is there
+    // Past the map's far plane (the ground of a shadow catcher can be): behind everything the
+    // map saw, so in shadow where the map holds the model and lit where it holds nothing.
+    map.z = min(map.z, 0.999999);
     vec2 step = 1.0 / vec2(textureSize(uShadowMaps, 0).xy);
     float lit = 0.0;
     for (int y = -1; y <= 1; ++y)
@@ -115,15 +117,16 @@ float attenuation(float d) {
 #endif
 }
 
-// The factor f_l of one light at P (attenuation, spot cone and shadow; 0 where L.N <= 0), the
-// unit vector L toward it and L.N. Branch-free: a light behind the surface is masked out by
-// the factor, which a SIMD rasterizer runs faster than a branch.
-float lightFactor(Light light, vec3 P, vec3 N, out vec3 L, out float NdotL) {
+// The factor f_l of one light at P before its shadow (attenuation and spot cone; 0 where
+// L.N <= 0), the unit vector L toward it, L.N and the vector toward it (its direction for a
+// directional light). Branch-free: a light behind the surface is masked out by the factor,
+// which a SIMD rasterizer runs faster than a branch.
+float unshadowedLightFactor(Light light, vec3 P, vec3 N, out vec3 L, out float NdotL, out vec3 toLight) {
 #ifdef GENERAL_LIGHTS
     // Point, spot (w 1) or directional (w 0: the vector toward the light, the same everywhere).
-    vec3 toLight = light.positionEye.xyz - P * light.positionEye.w;
+    toLight = light.positionEye.xyz - P * light.positionEye.w;
 #else
-    vec3 toLight = light.positionEye.xyz - P;
+    toLight = light.positionEye.xyz - P;
 #endif
     float squared = dot(toLight, toLight);
     float inverseD = inversesqrt(max(squared, 1e-30));
@@ -137,6 +140,13 @@ float lightFactor(Light light, vec3 P, vec3 N, out vec3 L, out float NdotL) {
 #else
     float lit = NdotL > 0.0 ? attenuation(squared * inverseD) : 0.0;
 #endif
+    return lit;
+}
+
+// The factor f_l of one light at P, its shadow included, the unit vector L toward it and L.N.
+float lightFactor(Light light, vec3 P, vec3 N, out vec3 L, out float NdotL) {
+    vec3 toLight;
+    float lit = unshadowedLightFactor(light, P, N, L, NdotL, toLight);
 #ifdef SHADOWS
     lit *= shadowVisibility(light.axis.w, P, N, toLight);
 #endif

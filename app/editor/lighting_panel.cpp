@@ -205,6 +205,10 @@ void drawLightingPanel(EditorContext& c) {
     drawLightRigs(c);
 
     sectionHeading("Lights");
+    editCheckbox(c, "shadow catcher", "shadow_catcher", scene.shadowCatcher);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("An invisible ground under the model that shows only the shadows falling on it, over the\n"
+                          "background: turn on a light's shadows (or Sun from the environment) to see them.");
     const bool full = scene.lights.size() >= static_cast<std::size_t>(kMaxLights);
     if (full) ImGui::BeginDisabled();
     if (ImGui::Button("Add light")) {

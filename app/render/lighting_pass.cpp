@@ -28,15 +28,11 @@ const std::vector<std::string> kTexturedDeferredFragmentFiles = {"lighting.glsl"
 // The G-buffer's map targets sit on these units in the textured deferred program.
 constexpr GLint kDiffuseMapsUnit = 2, kSpecularMapsUnit = 3, kAmbientMapsUnit = 4;
 
-std::vector<std::string> variantDefines(ShadingModel shading, DebugView view, OutputEncoding output,
-                                        AttenuationMode attenuation) {
+std::vector<std::string> variantDefines(ShadingModel shading, DebugView view, OutputEncoding output) {
     // Every light count is one program: the loop over the lights is bounded by a uniform
     // (lighting.glsl, FOR_EACH_LIGHT). Programs unrolled per count (0, 1, 2, 4 ... 64 slots) were
     // as fast to draw but each count's first use waited for a compile (README, Speed).
-    std::vector<std::string> d = {"LIGHT_CAPACITY " + std::to_string(kMaxLights),
-                                  "MATERIAL_CAPACITY " + std::to_string(kMaxMaterials)};
-    if (attenuation == AttenuationMode::Constant) d.emplace_back("ATTENUATION_CONSTANT");
-    if (attenuation == AttenuationMode::Distance) d.emplace_back("ATTENUATION_DISTANCE");
+    std::vector<std::string> d;
     if (shading == ShadingModel::BlinnPhong) d.emplace_back("BLINN_PHONG");
     if (shading == ShadingModel::Gouraud) d.emplace_back("GOURAUD");
     switch (view) {
@@ -59,6 +55,21 @@ void setVec3(GLint location, glm::vec3 v) { glUniform3fv(location, 1, glm::value
 
 } // namespace
 
+std::vector<std::string> lightSourceDefines(AttenuationMode attenuation, bool generalLights, bool shadows, bool environment) {
+    std::vector<std::string> d = {"LIGHT_CAPACITY " + std::to_string(kMaxLights),
+                                  "MATERIAL_CAPACITY " + std::to_string(kMaxMaterials)};
+    if (attenuation == AttenuationMode::Constant) d.emplace_back("ATTENUATION_CONSTANT");
+    if (attenuation == AttenuationMode::Distance) d.emplace_back("ATTENUATION_DISTANCE");
+    if (generalLights) d.emplace_back("GENERAL_LIGHTS");
+    if (shadows) {
+        d.emplace_back("SHADOWS");
+        d.emplace_back("SHADOW_LAYERS " + std::to_string(kShadowLayers));
+        d.emplace_back("SHADOWED_LIGHTS " + std::to_string(kMaxShadowedLights));
+    }
+    if (environment) d.emplace_back("ENVIRONMENT");
+    return d;
+}
+
 int LightingPass::Variant::key() const {
     int k = static_cast<int>(shading);
     k = k * kDebugViewCount + static_cast<int>(view);
@@ -80,16 +91,10 @@ LightingPass::Variant LightingPass::variantOf(const Scene& scene, const RenderFr
 }
 
 LightingPass::Program LightingPass::build(const Variant& v) const {
-    std::vector<std::string> defines = variantDefines(v.shading, v.view, v.output, v.attenuation);
+    std::vector<std::string> defines = lightSourceDefines(v.attenuation, v.generalLights, v.shadows, v.environment);
+    for (std::string& d : variantDefines(v.shading, v.view, v.output)) defines.push_back(std::move(d));
     if (v.textured) defines.emplace_back("TEXTURED");
-    if (v.generalLights) defines.emplace_back("GENERAL_LIGHTS");
-    if (v.shadows) {
-        defines.emplace_back("SHADOWS");
-        defines.emplace_back("SHADOW_LAYERS " + std::to_string(kShadowLayers));
-        defines.emplace_back("SHADOWED_LIGHTS " + std::to_string(kMaxShadowedLights));
-    }
     if (v.measured) defines.emplace_back("MEASURED");
-    if (v.environment) defines.emplace_back("ENVIRONMENT");
     const std::string label = std::string(v.textured ? "textured " : "") + (v.deferred ? "deferred" : "forward") + " program (" +
                               std::string(toString(v.shading)) + ", " + std::string(toString(v.view)) + ", " +
                               std::string(toString(v.output)) + ", attenuation " + std::string(toString(v.attenuation)) +

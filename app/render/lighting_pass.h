@@ -17,8 +17,16 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
 namespace phong {
+
+// The #defines that say which lights lighting.glsl reads and how: the capacities, the scene's
+// attenuation (without general lights), GENERAL_LIGHTS, SHADOWS with its sizes, ENVIRONMENT.
+// Every program that calls its light functions is built with them (the lighting programs, the
+// shadow catcher's background_pass.h).
+std::vector<std::string> lightSourceDefines(AttenuationMode attenuation, bool generalLights, bool shadows, bool environment);
 
 class LightingPass {
 public:

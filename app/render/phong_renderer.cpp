@@ -89,8 +89,6 @@ void PhongRenderer::draw(const Scene& scene, const RenderTarget& target, const D
     environment_.update(scene); // reads and prefilters only when the environment's file changes
     f.environment = environment_.ready() && scene.environment.on();
     if (f.environment) environment_.bind();
-    // The environment behind the model, where the scene asks for it (else the clear's colour).
-    if (f.environment && scene.environment.background != EnvironmentBackground::Color) background_.draw(scene, f);
     uniforms_.uploadMaterials(scene, model_, &measured_);
     // The shadow maps of the lights that cast shadows (those that changed), then back to the target.
     shadows_.update(scene, f, model_);
@@ -99,6 +97,9 @@ void PhongRenderer::draw(const Scene& scene, const RenderTarget& target, const D
         glViewport(target.x, target.y, target.width, target.height);
         shadows_.bind();
     }
+    // Behind the model, where the scene asks for more than the clear's colour: the environment,
+    // the shadow catcher's ground (after the maps: it reads them).
+    background_.draw(scene, f, model_);
     // While the user drags, a large model's camera passes draw its simplified copy (the shadow
     // maps above keep the full mesh: the still frame after the drag reuses them).
     const ScopedSimplified simplified(model_, options.interactive);

@@ -274,6 +274,10 @@ const Field<Scene> kSceneFields[] = {
     {{"background", FieldKind::Vec3, 0.0f, 1.0f, nullptr, "linear RGB where no model is", true},
      [](const Scene& sc) { return toJson(sc.background); },
      [](Scene& sc, const Json& v, const Place& p, const FieldSpec& s) { sc.background = readVec3Field(v, p, s); }},
+    {{"shadow_catcher", FieldKind::Bool, kNoMin, kNoMax, nullptr,
+      "an invisible ground under the model that shows only the shadows falling on it"},
+     [](const Scene& sc) { return Json(sc.shadowCatcher); },
+     [](Scene& sc, const Json& v, const Place& p, const FieldSpec&) { sc.shadowCatcher = readBool(v, p); }},
 };
 
 template <typename T>

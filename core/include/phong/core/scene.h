@@ -181,6 +181,10 @@ struct Scene {
     // seed's equation as printed, and what a file without the key means.
     bool normalizeEnergy = false;
     glm::vec3 background{0.1f, 0.1f, 0.12f};
+    // An invisible ground under the model (at its lowest point) that shows only the shadows
+    // falling on it, as Blender's shadow catcher and three.js's ShadowMaterial do: what is behind
+    // it is darkened by the share of the ground's light that the shadows take (shadowCatcherShare).
+    bool shadowCatcher = false;
 
     const Light* findLight(std::string_view id) const;
     Light* findLight(std::string_view id);
