@@ -8,7 +8,7 @@
 #   window/    the GLFW window and its main loop
 #   main.cpp   the command line
 
-add_library(phong_image STATIC image/image.cpp)
+add_library(phong_image STATIC image/image.cpp image/panorama_thumbnail.cpp)
 add_library(phong::image ALIAS phong_image)
 target_include_directories(phong_image PUBLIC image)
 target_link_libraries(phong_image PUBLIC phong::core PRIVATE third_party::stb phong::warnings)

@@ -52,7 +52,7 @@ gtest_discover_tests(core_scale_tests TEST_PREFIX "core.scale." DISCOVERY_TIMEOU
 
 # Renderer tests: an EGL context, no window. Mesa allocates at exit in ways LeakSanitizer reports,
 # so leak checking is off for the tests that load it (ASan's other checks stay on).
-add_executable(render_tests render/analytic_test.cpp render/coverage_test.cpp render/equation_views_test.cpp render/material_fit_round_trip_test.cpp render/glsl_export_test.cpp render/replay_test.cpp render/shadow_catcher_test.cpp render/shadow_test.cpp render/texture_test.cpp render/viewport_test.cpp support/allocation_counter.cpp)
+add_executable(render_tests render/analytic_test.cpp render/coverage_test.cpp render/equation_views_test.cpp render/material_fit_round_trip_test.cpp render/glsl_export_test.cpp render/replay_test.cpp render/panorama_thumbnail_test.cpp render/shadow_catcher_test.cpp render/shadow_test.cpp render/texture_test.cpp render/viewport_test.cpp support/allocation_counter.cpp)
 target_link_libraries(render_tests PRIVATE phong::headless phong_test_support phong::warnings)
 target_compile_definitions(render_tests PRIVATE PHONG_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   PHONG_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders")

@@ -85,6 +85,10 @@ public:
     // A preview of the PNG file at `path` for the file browser, read once per path (the last one
     // asked for is kept), or null when it cannot be read. `width` and `height` get its size.
     virtual ImTextureID imagePreview(const std::filesystem::path& path, int& width, int& height) = 0;
+    // The same for a panorama (.hdr, .png, .jpg) as the environment browser shows it
+    // (panorama_thumbnail.h): read and made once per path, the last one kept; `width` and
+    // `height` get the panorama's own size.
+    virtual ImTextureID panoramaPreview(const std::filesystem::path& path, int& width, int& height) = 0;
     // A texture map's image as the viewport draws it, once it has been drawn (null before, or when
     // it cannot be read: then `problem` says why, as the message bar did).
     struct MapImage {

@@ -1,5 +1,6 @@
 #include "file_browser.h"
 
+#include "phong/core/environment.h"
 #include "phong/core/input_file.h"
 #include "phong/core/texture_image.h"
 
@@ -51,7 +52,12 @@ constexpr FileType kTextureTypes[] = {
     {"All files", {}},
 };
 
-constexpr std::array<BrowsePurpose, 7> kPurposes{{
+constexpr FileType kEnvironmentTypes[] = {
+    {"Panoramas (.hdr, .png, .jpg, .jpeg)", kEnvironmentImageExtensions},
+    {"All files", {}},
+};
+
+constexpr std::array<BrowsePurpose, 8> kPurposes{{
     {BrowseFor::Open, "Open file", "A scene, a model (.obj, .gltf, .glb), an .mtl, a material preset or a session (.json)", "Open",
      kOpenTypes, true},
     {BrowseFor::SaveScene, "Save scene as",
@@ -66,6 +72,8 @@ constexpr std::array<BrowsePurpose, 7> kPurposes{{
      kImageTypes, true},
     {BrowseFor::TextureMap, "Texture map", "An image for the selected material's map (its value multiplies the term)", "Choose",
      kTextureTypes, true},
+    {BrowseFor::Environment, "Environment", "An equirectangular panorama to light the scene: a Radiance .hdr, or a PNG or JPEG (sRGB)",
+     "Choose", kEnvironmentTypes, true},
 }};
 
 } // namespace

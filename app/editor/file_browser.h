@@ -11,7 +11,7 @@
 
 namespace phong {
 
-enum class BrowseFor { Open, SaveScene, SaveSession, ExportScene, FitReference, FitMask, TextureMap };
+enum class BrowseFor { Open, SaveScene, SaveSession, ExportScene, FitReference, FitMask, TextureMap, Environment };
 
 // One table of what each use of the browser asks for.
 struct BrowsePurpose {

@@ -7,6 +7,7 @@
 #include "panels.h"
 #include "scene_file.h"
 
+#include "phong/core/environment.h"
 #include "phong/core/input_file.h"
 
 #include <cstdio>
@@ -41,6 +42,7 @@ void accept(EditorContext& c, const std::filesystem::path& chosen) {
     case BrowseFor::FitReference: c.fit.referencePath = chosen.string(); break;
     case BrowseFor::FitMask: c.fit.maskPath = chosen.string(); break;
     case BrowseFor::TextureMap: assignTextureMap(c, chosen, c.browsingMapSlot); break;
+    case BrowseFor::Environment: setEnvironmentFile(c, std::filesystem::absolute(chosen).lexically_normal().string()); break;
     }
 }
 
@@ -163,13 +165,17 @@ void drawFileBrowser(EditorContext& c) {
     chosen = drawPlaces(c);
     ImGui::EndChild();
     ImGui::SameLine();
-    // A PNG picked in the list (a fit's reference or mask) is shown beside it.
+    // A PNG picked in the list (a fit's reference or mask) is shown beside it, and so is a
+    // panorama when choosing an environment (an .hdr tone-mapped as a new scene shows light).
     int previewWidth = 0, previewHeight = 0;
     ImTextureID preview = nullptr;
-    if (lowerExtension(b.text) == ".png") {
+    const bool panorama = b.purpose.id == BrowseFor::Environment && isEnvironmentImageFile(b.text);
+    if (lowerExtension(b.text) == ".png" || panorama) {
         std::error_code ec;
         const std::filesystem::path picked = b.folder / b.text;
-        if (std::filesystem::is_regular_file(picked, ec)) preview = c.services->imagePreview(picked, previewWidth, previewHeight);
+        if (std::filesystem::is_regular_file(picked, ec))
+            preview = panorama ? c.services->panoramaPreview(picked, previewWidth, previewHeight)
+                               : c.services->imagePreview(picked, previewWidth, previewHeight);
     }
     const float previewSide = preview ? std::min(220.0f * scale, ImGui::GetContentRegionAvail().x * 0.4f) : 0.0f;
     ImGui::BeginChild("listing", ImVec2(preview ? -previewSide - ImGui::GetStyle().ItemSpacing.x : 0.0f, -footer), true);

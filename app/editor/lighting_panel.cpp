@@ -137,6 +137,8 @@ void drawEnvironment(EditorContext& c) {
             c.note("environment." + label);
         }
         if (e.on() && !isBuiltinEnvironment(e.file)) ImGui::Selectable(shown, true);
+        if (ImGui::Selectable("Choose file...")) openFileBrowser(c, BrowseFor::Environment, isBuiltinEnvironment(e.file) ? "" : e.file);
+        c.note("environment.choose_file");
         ImGui::EndCombo();
     }
     c.note("environment.file");

@@ -2,6 +2,7 @@
 
 #include "fit_samples.h"
 #include "image.h"
+#include "panorama_thumbnail.h"
 #include "render_error.h"
 
 #include <algorithm>
@@ -150,8 +151,9 @@ std::string GpuServices::saveViewportScreenshot(const std::filesystem::path& pat
 }
 
 ImTextureID GpuServices::imagePreview(const std::filesystem::path& path, int& width, int& height) {
-    if (path != previewPath_) { // a new file: read once, not per frame
+    if (path != previewPath_ || previewPanorama_) { // a new file: read once, not per frame
         previewPath_ = path;
+        previewPanorama_ = false;
         previewOk_ = false;
         try {
             previewTexture_.upload(readPng(path));
@@ -161,6 +163,24 @@ ImTextureID GpuServices::imagePreview(const std::filesystem::path& path, int& wi
         }
     }
     width = previewTexture_.width(), height = previewTexture_.height();
+    return previewOk_ ? textureId(previewTexture_) : nullptr;
+}
+
+ImTextureID GpuServices::panoramaPreview(const std::filesystem::path& path, int& width, int& height) {
+    if (path != previewPath_ || !previewPanorama_) { // a new file: read and reduced once, not per frame
+        previewPath_ = path;
+        previewPanorama_ = true;
+        previewOk_ = false;
+        try {
+            const EnvironmentImage panorama = loadEnvironmentImage(path);
+            previewTexture_.upload(panoramaThumbnail(panorama));
+            panoramaWidth_ = panorama.width, panoramaHeight_ = panorama.height;
+            previewOk_ = true;
+        } catch (const std::exception&) {
+            // Not a readable panorama: no preview (choosing it says why, as a drop does).
+        }
+    }
+    width = panoramaWidth_, height = panoramaHeight_; // the file's size; the thumbnail has its 2:1
     return previewOk_ ? textureId(previewTexture_) : nullptr;
 }
 

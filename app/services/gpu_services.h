@@ -29,6 +29,7 @@ public:
     std::string startFit(const FitRequest& request) override;
     const FitStatus& fitStatus() override;
     ImTextureID imagePreview(const std::filesystem::path& path, int& width, int& height) override;
+    ImTextureID panoramaPreview(const std::filesystem::path& path, int& width, int& height) override;
     MapImage mapImage(const std::string& path, bool colour) override;
     bool anyMapUnavailable(const Material& material) const override;
     TextureLibrary& textureLibrary() override { return renderer_.textures(); }
@@ -64,6 +65,8 @@ private:
     ImageTexture referenceTexture_, differenceTexture_, previewTexture_;
     std::filesystem::path previewPath_; // the file previewTexture_ shows (empty: none)
     bool previewOk_ = false;
+    bool previewPanorama_ = false;      // previewTexture_ holds previewPath_ as a panorama's thumbnail
+    int panoramaWidth_ = 0, panoramaHeight_ = 0; // that panorama's own size
 };
 
 } // namespace phong

@@ -132,6 +132,12 @@ glm::vec3 EnvironmentImage::sample(glm::vec2 uv) const {
     return glm::mix(top, bottom, ty);
 }
 
+bool isEnvironmentImageFile(const std::filesystem::path& path) {
+    const std::string extension = lowerExtension(path);
+    return std::find(std::begin(kEnvironmentImageExtensions), std::end(kEnvironmentImageExtensions), extension) !=
+           std::end(kEnvironmentImageExtensions);
+}
+
 glm::vec2 equirectUv(glm::vec3 d) {
     d = glm::normalize(d);
     return {std::atan2(d.z, d.x) / (2.0f * kPi) + 0.5f, std::asin(std::clamp(d.y, -1.0f, 1.0f)) / kPi + 0.5f};

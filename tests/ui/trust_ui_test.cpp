@@ -474,6 +474,37 @@ TEST_F(TrustUiTest, APngPickedInTheFileBrowserIsPreviewed) {
     h().key(UiHarness::kEscape);
 }
 
+// The Environment list's "Choose file...": the browser lists panoramas only, shows the one picked
+// tone-mapped beside the list, and OK makes it the environment in one undo step.
+TEST_F(TrustUiTest, AnEnvironmentIsChosenInTheFileBrowserWithItsPreview) {
+    writeText(home / "room.hdr", encodeHdr(builtinEnvironment("sky")));
+    writeText(home / "notes.txt", "not a panorama");
+    h().show(PanelId::Lighting);
+    h().frame(2);
+    const std::size_t steps = c().document.history().cursor();
+    h().click("environment.file");
+    h().frame();
+    h().click("environment.choose_file");
+    h().frame(2);
+    ASSERT_EQ(c().fileBrowser.purpose.id, BrowseFor::Environment);
+    c().fileBrowser.enter(home / ""); // where the files are, as a recent folder's click goes
+    h().frame(2);
+    EXPECT_TRUE(h().rects().count("browser.entry.room.hdr"));
+    EXPECT_FALSE(h().rects().count("browser.entry.notes.txt")) << "panoramas only";
+    EXPECT_FALSE(h().rects().count("browser.preview"));
+    h().click("browser.entry.room.hdr");
+    h().frame(2);
+    ASSERT_TRUE(h().rects().count("browser.preview")) << "an .hdr is previewed";
+    const WidgetRect r = h().rect("browser.preview");
+    EXPECT_NEAR((r.max.x - r.min.x) / (r.max.y - r.min.y), 2.0f, 0.05f); // a panorama's 2:1
+    h().click("browser.ok");
+    h().frame(2);
+    EXPECT_EQ(c().document.scene().environment.file, (home / "room.hdr").lexically_normal().string());
+    EXPECT_EQ(c().document.history().cursor(), steps + 1);
+    c().document.undo();
+    EXPECT_EQ(c().document.scene().environment.file, "studio");
+}
+
 // A model over backgroundLoadBytes is read on a worker: the UI draws on meanwhile, shows Cancel,
 // and applies the model when it is in; a cancelled load changes nothing. The threshold is lowered
 // here so a small file takes the same path quickly (16 MiB under ASan would take half a minute).

@@ -55,6 +55,7 @@ bool isBuiltinEnvironment(std::string_view name);
 
 // The file extensions an environment can be read from.
 inline constexpr std::string_view kEnvironmentImageExtensions[] = {".hdr", ".png", ".jpg", ".jpeg"};
+bool isEnvironmentImageFile(const std::filesystem::path& path); // by its extension, any case
 inline constexpr int kMaxEnvironmentWidth = 16384, kMaxEnvironmentHeight = 8192;
 
 // Linear radiance, row 0 at the top (straight up), column 0 at u = 0.
