@@ -3,6 +3,7 @@
 #include "gltf_reading.h"
 #include "phong/core/gltf.h"
 #include "phong/core/input_file.h"
+#include "phong/core/json_place.h"
 
 #include <algorithm>
 #include <array>
@@ -66,6 +67,16 @@ std::string jsonTextOf(const std::string& bytes, bool binary, const std::string&
     if (header[0] != 0x46546C67u) throw InputError(located(file, "does not start with \"glTF\": not a GLB file"));
     if (header[4] != 0x4E4F534Au) throw InputError(located(file, "its first chunk is not JSON"));
     if (header[3] > bytes.size() - sizeof header) throw InputError(located(file, "its JSON chunk runs past the end of the file"));
+    // tinygltf 2.7 checks the BIN chunk's length against the bytes after the JSON chunk without
+    // its own 8-byte header, so a chunk claiming 8 bytes past the end was read: checked here.
+    const std::size_t binAt = sizeof header + ((static_cast<std::size_t>(header[3]) + 3) / 4) * 4;
+    if (binAt < bytes.size()) {
+        if (bytes.size() - binAt < 8) throw InputError(located(file, "ends inside the header of its second chunk"));
+        std::uint32_t chunk[2] = {};
+        std::memcpy(chunk, bytes.data() + binAt, sizeof chunk);
+        if (chunk[0] > bytes.size() - binAt - 8)
+            throw InputError(located(file, "its BIN chunk (" + std::to_string(chunk[0]) + " bytes) runs past the end of the file"));
+    }
     return bytes.substr(sizeof header, header[3]);
 }
 
@@ -146,7 +157,11 @@ LoadedGltf readGltfFile(const std::filesystem::path& path, Diagnostics* diagnost
 LoadedGltf readGltfBytes(const std::string& bytes, const std::filesystem::path& path, Diagnostics* diagnostics, int wantedImage) {
     const std::string file = path.string();
     const bool binary = lowerExtension(path) == ".glb";
-    checkImageBufferViews(jsonTextOf(bytes, binary, file), file);
+    const std::string jsonText = jsonTextOf(bytes, binary, file);
+    // tinygltf converts the JSON to its own values recursively: our depth rule first, or a file
+    // nested 20,000 deep overflows the stack.
+    checkJsonNesting(jsonText, file);
+    checkImageBufferViews(jsonText, file);
 
     FsContext context;
     ImageCapture capture{wantedImage, {}};

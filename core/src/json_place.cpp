@@ -204,7 +204,7 @@ std::string keyPath(const std::vector<OpenContainer>& open) {
 
 // Refuses nesting deeper than kMaxJsonDepth before nlohmann builds (and later walks) it: a
 // value nested a million deep would overflow the stack of any recursive reader.
-void checkNesting(std::string_view text, const std::string& file) {
+void checkNestingOf(std::string_view text, const std::string& file) {
     std::vector<OpenContainer> open;
     for (std::size_t i = 0; i < text.size(); ++i) {
         const char c = text[i];
@@ -233,8 +233,10 @@ void checkNesting(std::string_view text, const std::string& file) {
 
 } // namespace
 
+void checkJsonNesting(std::string_view text, const std::string& file) { checkNestingOf(text, file); }
+
 Json parseJsonText(std::string_view text, const std::string& file) {
-    checkNesting(text, file);
+    checkNestingOf(text, file);
     try {
         return Json::parse(text);
     } catch (const Json::exception& e) { // parse_error, or out_of_range for numbers such as 1e999

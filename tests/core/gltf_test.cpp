@@ -357,6 +357,45 @@ TEST(GltfImport, BrokenFilesAreRefusedNamingTheFileAndTheJsonPointer) {
     EXPECT_NE(inputErrorOf([&] { loadGltf(dir / "pipe.glb"); }).find("not a regular file (a FIFO)"), std::string::npos);
 }
 
+// Issue 38: tinygltf converts JSON to its own values recursively, so a file nested 20,000 deep
+// (40 kB) overflowed the stack (SIGSEGV); and it checks a GLB's BIN chunk without the chunk's
+// header, so a chunk claiming 8 bytes past the file's end was read. Both refused by name first.
+TEST(GltfImport, DeepNestingAndAGlbChunkPastTheFilesEndAreRefusedBeforeTinygltfReadsThem) {
+    TempDir dir;
+    GltfBuilder g;
+    g.doc["meshes"] = Json::array({{{"primitives", {g.primitive(kTriangle, {0, 1, 2})}}}});
+    g.doc["nodes"] = Json::array({{{"mesh", 0}}});
+    g.write(dir / "deep.gltf");
+    std::string text = readText(dir / "deep.gltf");
+    const std::string deep = "\"extras\": " + std::string(20000, '[') + std::string(20000, ']') + ",";
+    text.insert(text.find("\"version\""), deep); // inside "asset"
+    writeText(dir / "deep.gltf", text);
+    std::string where = "asset.extras";
+    for (int i = 0; i < 62; ++i) where += "[0]"; // the root and "asset" are the first two of the 64
+    EXPECT_EQ(inputErrorOf([&] { loadGltf(dir / "deep.gltf"); }), (dir / "deep.gltf").string() + ": " + where + ": nested more than 64 deep");
+
+    // A GLB of the same triangle, then its BIN chunk's length raised by 8.
+    GltfBuilder b;
+    b.doc["meshes"] = Json::array({{{"primitives", {b.primitive(kTriangle, {0, 1, 2})}}}});
+    b.doc["nodes"] = Json::array({{{"mesh", 0}}});
+    while (b.bin.size() % 4) b.bin.push_back('\0');
+    b.doc["buffers"] = Json::array({{{"byteLength", b.bin.size()}}});
+    std::string json = b.doc.dump();
+    while (json.size() % 4) json.push_back(' ');
+    const auto u32 = [](std::uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); };
+    const auto glb = [&](std::uint32_t binLength) {
+        const std::uint32_t total = static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + b.bin.size());
+        return "glTF" + u32(2) + u32(total) + u32(static_cast<std::uint32_t>(json.size())) + "JSON" + json + u32(binLength) +
+               std::string("BIN\0", 4) + b.bin;
+    };
+    writeText(dir / "ok.glb", glb(static_cast<std::uint32_t>(b.bin.size())));
+    EXPECT_EQ(inputErrorOf([&] { loadGltf(dir / "ok.glb"); }), "(no error)");
+    writeText(dir / "long.glb", glb(static_cast<std::uint32_t>(b.bin.size() + 8)));
+    EXPECT_EQ(inputErrorOf([&] { loadGltf(dir / "long.glb"); }),
+              (dir / "long.glb").string() + ": its BIN chunk (" + std::to_string(b.bin.size() + 8) +
+                  " bytes) runs past the end of the file");
+}
+
 namespace {
 
 // A scene over `model` as opening it gives: its materials and lights.

@@ -83,6 +83,9 @@ inline constexpr std::size_t kMaxJsonDepth = 64;
 // Parses JSON text; malformed text, or nesting deeper than kMaxJsonDepth, throws InputError
 // naming `file` (and the key path where the nesting is too deep).
 Json parseJsonText(std::string_view text, const std::string& file);
+// The nesting rule alone, for JSON another reader parses (tinygltf's recursive conversion):
+// throws the same InputError as parseJsonText for text nested deeper than kMaxJsonDepth.
+void checkJsonNesting(std::string_view text, const std::string& file);
 // Parses a whole file read with readInputFile (regular files only, size capped); a missing,
 // unreadable or malformed file throws InputError naming it.
 Json readJsonFile(const std::filesystem::path& path);
