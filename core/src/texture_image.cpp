@@ -5,6 +5,7 @@
 #include "phong/core/normal_maps.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -73,11 +74,91 @@ std::string sizeProblem(std::uint64_t w, std::uint64_t h) {
     return std::to_string(w) + "x" + std::to_string(h) + " texels: more than " + std::to_string(kMaxTextureSide) + " a side";
 }
 
+std::string truncatedProblem(std::uint64_t have, std::uint64_t need) {
+    return "holds " + std::to_string(have) + " of the " + std::to_string(need) + " bytes of texels its header declares";
+}
+
+// Binary PGM (P5) and PPM (P6) at 8 or 16 bits a channel (big-endian, any maximum value), read
+// here: stb_image 2.27 reads a 16-bit one with its 8-bit routine and then as 16-bit (a heap
+// over-read), and takes a file without its texels. Netpbm's rules: the magic, then width, height
+// and maximum value separated by whitespace and # comments, one whitespace byte, the texels.
+std::optional<TextureImage> decodePnm(std::string_view bytes, const std::string& file) {
+    if (bytes.size() < 2 || bytes[0] != 'P' || (bytes[1] != '5' && bytes[1] != '6')) return std::nullopt;
+    const int channels = bytes[1] == '5' ? 1 : 3;
+    std::size_t at = 2;
+    const auto number = [&](const char* what) -> std::uint64_t {
+        while (at < bytes.size()) {
+            if (bytes[at] == '#') {
+                while (at < bytes.size() && bytes[at] != '\n') ++at;
+            } else if (std::isspace(static_cast<unsigned char>(bytes[at]))) {
+                ++at;
+            } else {
+                break;
+            }
+        }
+        std::uint64_t v = 0;
+        const std::size_t start = at;
+        while (at < bytes.size() && bytes[at] >= '0' && bytes[at] <= '9' && v < (1ull << 40)) v = v * 10 + static_cast<std::uint64_t>(bytes[at++] - '0');
+        if (at == start) throw InputError(located(file, std::string("not a readable image: its PNM header has no ") + what));
+        return v;
+    };
+    const std::uint64_t w = number("width"), h = number("height"), maxValue = number("maximum value");
+    if (w == 0 || h == 0) throw InputError(located(file, "not a readable image: " + std::to_string(w) + "x" + std::to_string(h) + " texels"));
+    if (w > kMaxTextureSide || h > kMaxTextureSide) throw InputError(located(file, sizeProblem(w, h)));
+    if (maxValue == 0 || maxValue > 65535) throw InputError(located(file, "a maximum value of " + std::to_string(maxValue) + " (1 to 65535)"));
+    if (at >= bytes.size() || !std::isspace(static_cast<unsigned char>(bytes[at])))
+        throw InputError(located(file, truncatedProblem(0, w * h * static_cast<std::uint64_t>(channels) * (maxValue > 255 ? 2 : 1))));
+    ++at; // the one whitespace byte before the texels
+    const std::uint64_t bytesPerValue = maxValue > 255 ? 2 : 1;
+    const std::uint64_t need = w * h * static_cast<std::uint64_t>(channels) * bytesPerValue;
+    if (bytes.size() - at < need) throw InputError(located(file, truncatedProblem(bytes.size() - at, need)));
+    TextureImage image;
+    image.width = static_cast<int>(w);
+    image.height = static_cast<int>(h);
+    image.channels = channels;
+    image.rgba.resize(w * h * 4);
+    const auto* data = reinterpret_cast<const unsigned char*>(bytes.data() + at);
+    const auto value = [&](std::uint64_t i) -> std::uint8_t {
+        const std::uint64_t v = bytesPerValue == 2 ? (std::uint64_t{data[2 * i]} << 8) | data[2 * i + 1] : data[i];
+        return static_cast<std::uint8_t>((std::min(v, maxValue) * 255 + maxValue / 2) / maxValue);
+    };
+    for (std::uint64_t y = 0; y < h; ++y)
+        for (std::uint64_t x = 0; x < w; ++x) {
+            const std::uint64_t texel = y * w + x;
+            std::uint8_t* out = &image.rgba[((h - 1 - y) * w + x) * 4]; // files start at the top row
+            for (int c = 0; c < 3; ++c) out[c] = value(texel * static_cast<std::uint64_t>(channels) + static_cast<std::uint64_t>(channels == 1 ? 0 : c));
+            out[3] = 255;
+        }
+    return image;
+}
+
+// An uncompressed TGA (colour-mapped, true-colour or grey: types 1 to 3) must hold the texels its
+// header declares: stb_image 2.27 leaves the missing ones uninitialised. TGA has no magic number;
+// this is stb's own test of its header, applied where no other format's magic is.
+void checkUncompressedTga(std::string_view bytes, const std::string& file) {
+    if (bytes.size() < 18 || encodedImageExtension(bytes) != "") return;
+    for (const std::string_view magic : {std::string_view("BM"), std::string_view("GIF8"), std::string_view("8BPS"), std::string_view("#?")})
+        if (bytes.substr(0, magic.size()) == magic) return;
+    const auto byte = [&](std::size_t i) { return static_cast<unsigned>(static_cast<unsigned char>(bytes[i])); };
+    const auto le16 = [&](std::size_t i) { return byte(i) | (byte(i + 1) << 8); };
+    const unsigned mapType = byte(1), type = byte(2), bits = byte(16);
+    if (mapType > 1 || type < 1 || type > 3 || (bits != 8 && bits != 15 && bits != 16 && bits != 24 && bits != 32)) return;
+    const std::uint64_t w = le16(12), h = le16(14);
+    if (w == 0 || h == 0) return;
+    const std::uint64_t mapBytes = mapType ? std::uint64_t{le16(5)} * ((byte(7) + 7) / 8) : 0;
+    const std::uint64_t offset = 18 + byte(0) + mapBytes;
+    const std::uint64_t need = w * h * ((bits + 7) / 8);
+    const std::uint64_t have = bytes.size() > offset ? bytes.size() - offset : 0;
+    if (have < need) throw InputError(located(file, truncatedProblem(have, need)));
+}
+
 } // namespace
 
 TextureImage decodeTextureImage(std::string_view bytes, const std::string& file) {
     if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
         throw InputError(located(file, "too large to decode"));
+    if (std::optional<TextureImage> pnm = decodePnm(bytes, file)) return std::move(*pnm);
+    checkUncompressedTga(bytes, file);
     const auto* begin = reinterpret_cast<const stbi_uc*>(bytes.data());
     const int length = static_cast<int>(bytes.size());
     int w = 0, h = 0, channels = 0;

@@ -264,6 +264,55 @@ TEST(TextureMaps, ImagesDecodeBottomRowFirstAndBadOnesAreClearErrors) {
     EXPECT_NE(library.problem((dir / "broken.png").string()).find("not a readable image"), std::string::npos);
 }
 
+// Issue 38: stb_image 2.27 read a 16-bit PPM/PGM with its 8-bit routine as 16-bit (a heap
+// over-read), and took a PPM or an uncompressed TGA whose texels are missing, making uninitialised
+// memory the texture. PNM is read by our own reader (8 and 16 bits); every PNM and uncompressed TGA
+// must hold the bytes its header declares.
+TEST(TextureMaps, SixteenBitAndTruncatedPnmAndTgaFilesAreReadExactlyOrRefused) {
+    TempDir dir;
+    // A 2 x 1 16-bit PPM (maxval 65535), big-endian as the format says: red 65535, green 32896 (128.5 of 255).
+    std::string ppm16 = "P6\n2 1\n65535\n";
+    for (const int v : {65535, 0, 0, 0, 32896, 65535}) ppm16 += {static_cast<char>(v >> 8), static_cast<char>(v & 0xff)};
+    writeText(dir / "deep.ppm", ppm16);
+    const TextureImage deep = loadTextureImage(dir / "deep.ppm");
+    ASSERT_EQ(deep.width, 2);
+    ASSERT_EQ(deep.height, 1);
+    EXPECT_EQ(deep.channels, 3);
+    const std::vector<std::uint8_t> expected = {255, 0, 0, 255, 0, 128, 255, 255};
+    EXPECT_EQ(deep.rgba, expected);
+    // A 16-bit PGM at maxval 1000: 500 is 127.5 of 255, rounded to 128.
+    writeText(dir / "grey.pgm", std::string("P5 1 1 1000\n") + char(500 >> 8) + char(500 & 0xff));
+    const TextureImage grey = loadTextureImage(dir / "grey.pgm");
+    EXPECT_EQ(grey.channels, 1);
+    EXPECT_EQ(grey.rgba, (std::vector<std::uint8_t>{128, 128, 128, 255}));
+    const auto refusal = [&](const std::string& name, const std::string& bytes) {
+        writeText(dir / name, bytes);
+        try {
+            loadTextureImage(dir / name);
+            return std::string("(read)");
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+    };
+    EXPECT_EQ(refusal("header.ppm", "P6\n64 64\n255\n"),
+              (dir / "header.ppm").string() + ": holds 0 of the 12288 bytes of texels its header declares");
+    EXPECT_EQ(refusal("big16.pgm", "P5\n16384 16384\n65535\n"),
+              (dir / "big16.pgm").string() + ": holds 0 of the 536870912 bytes of texels its header declares");
+    EXPECT_EQ(refusal("short.ppm", "P6\n2 1\n255\n\x01\x02\x03"),
+              (dir / "short.ppm").string() + ": holds 3 of the 6 bytes of texels its header declares");
+    EXPECT_EQ(refusal("zero.ppm", "P6\n2 1\n0\n\x01\x02\x03\x04\x05\x06"), (dir / "zero.ppm").string() + ": a maximum value of 0 (1 to 65535)");
+    // An uncompressed true-colour TGA declaring 64 x 64 at 24 bits, with no texels.
+    std::string tga(18, '\0');
+    tga[2] = 2;                  // uncompressed true-colour
+    tga[12] = 64, tga[14] = 64;  // width, height
+    tga[16] = 24;                // bits per texel
+    EXPECT_EQ(refusal("header.tga", tga), (dir / "header.tga").string() + ": holds 0 of the 12288 bytes of texels its header declares");
+    std::string whole = tga;
+    whole.resize(18 + 64 * 64 * 3, '\x40');
+    writeText(dir / "whole.tga", whole);
+    EXPECT_EQ(loadTextureImage(dir / "whole.tga").rgba[0], 0x40) << "a whole TGA still reads";
+}
+
 TEST(TextureMaps, AWebImageIsAPngOrJpegAsItIsAndAnyOtherKindEncodedAsPng) {
     TempDir dir;
     // Three rows of two texels, each its own colour, as a PPM (which glTF and browsers cannot hold).
