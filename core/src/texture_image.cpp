@@ -167,10 +167,18 @@ TextureImage decodeTextureImage(std::string_view bytes, const std::string& file)
             throw InputError(located(file, sizeProblem(size->first, size->second)));
         throw InputError(located(file, std::string("not a readable image: ") + stbi_failure_reason()));
     }
+    const auto noTexels = [&] {
+        return InputError(located(file, "not a readable image: its header declares " + std::to_string(w) + "x" + std::to_string(h) + " texels"));
+    };
+    if (w <= 0 || h <= 0) throw noTexels(); // a BMP of width -5, or 0: stb_image hands over no texels
     if (w > kMaxTextureSide || h > kMaxTextureSide)
         throw InputError(located(file, sizeProblem(static_cast<std::uint64_t>(w), static_cast<std::uint64_t>(h))));
     stbi_uc* data = stbi_load_from_memory(begin, length, &w, &h, &channels, 4);
     if (!data) throw InputError(located(file, std::string("not a readable image: ") + stbi_failure_reason()));
+    if (w <= 0 || h <= 0) {
+        stbi_image_free(data);
+        throw noTexels();
+    }
     TextureImage image;
     image.width = w;
     image.height = h;

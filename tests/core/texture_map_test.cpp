@@ -307,6 +307,9 @@ TEST(TextureMaps, SixteenBitAndTruncatedPnmAndTgaFilesAreReadExactlyOrRefused) {
     tga[12] = 64, tga[14] = 64;  // width, height
     tga[16] = 24;                // bits per texel
     EXPECT_EQ(refusal("header.tga", tga), (dir / "header.tga").string() + ": holds 0 of the 12288 bytes of texels its header declares");
+    // A BMP whose header declares no width (the fuzzer's find: stb_image hands over 0 texels).
+    const std::string zeroWide = phong::test::readText(phong::test::fixtures().parent_path() / "fuzz/corpus/texture_image/bmp_zero_width.bmp");
+    EXPECT_EQ(refusal("zero.bmp", zeroWide).find((dir / "zero.bmp").string() + ": not a readable image: its header declares 0x"), 0u);
     std::string whole = tga;
     whole.resize(18 + 64 * 64 * 3, '\x40');
     writeText(dir / "whole.tga", whole);
