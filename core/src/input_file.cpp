@@ -8,10 +8,26 @@
 #include <cstring>
 #include <fcntl.h>
 #include <sys/stat.h>
+#include <sys/vfs.h>
 #include <unistd.h>
 
 namespace phong {
 namespace {
+
+// The kernel's file system an open file is on (/proc, /sys and their kin), or null.
+const char* kernelFileSystemOf(int fd) {
+    struct statfs fs {};
+    if (::fstatfs(fd, &fs) != 0) return nullptr;
+    switch (static_cast<unsigned long>(fs.f_type)) {
+    case 0x9fa0: return "/proc";                  // PROC_SUPER_MAGIC
+    case 0x62656572: return "/sys";               // SYSFS_MAGIC
+    case 0x64626720: return "/sys/kernel/debug";  // DEBUGFS_MAGIC
+    case 0x74726163: return "/sys/kernel/tracing"; // TRACEFS_MAGIC
+    case 0x63677270: case 0x27e0eb: return "/sys/fs/cgroup"; // CGROUP2, CGROUP
+    case 0x73636673: return "/sys/kernel/security"; // SECURITYFS_MAGIC
+    default: return nullptr;
+    }
+}
 
 std::string describeType(mode_t mode) {
     if (S_ISREG(mode)) return {};
@@ -67,6 +83,9 @@ std::string readInputFile(const std::filesystem::path& path, InputKind kind) {
     struct stat st {};
     if (::fstat(file.fd, &st) != 0) fail(path, std::string("cannot be read: ") + std::strerror(errno));
     if (!S_ISREG(st.st_mode)) fail(path, "not a regular file (" + describeType(st.st_mode) + ")");
+    // The kernel's files look regular (often of size 0) but are not data: /proc/kmsg's read
+    // never returns. Told by the file system the open file is on, so a link to one is caught too.
+    if (const char* kernel = kernelFileSystemOf(file.fd)) fail(path, std::string("a file of the kernel's ") + kernel + ", not an input");
     const std::uint64_t cap = info.maxBytes;
     const std::string tooLarge = "larger than " + std::to_string(cap / kMiB) + " MiB, the most a " +
                                  std::string(info.name) + " file may have";
