@@ -18,6 +18,8 @@
 #include <cstring>
 #include <map>
 #include <set>
+#include <unordered_map>
+#include <unordered_set>
 
 namespace phong {
 namespace {
@@ -199,11 +201,24 @@ std::string gltfLightId(const std::string& name, int index, const std::vector<Li
         if (std::string candidate = id + "_" + std::to_string(k); !used(candidate)) return candidate;
 }
 
-std::string uniqueName(std::string name, std::set<std::string>& taken) {
-    if (taken.insert(name).second) return name;
-    for (int k = 2;; ++k)
-        if (std::string candidate = name + " (" + std::to_string(k) + ")"; taken.insert(candidate).second) return candidate;
-}
+// Part names made unique by " (2)", " (3)", ...: each name remembers the next number to try, so
+// n parts of one name cost n steps, not n^2 / 2 (70,000 same-named nodes took over a minute).
+class UniqueNames {
+public:
+    std::string make(const std::string& name) {
+        if (taken_.insert(name).second) return name;
+        int& k = next_.try_emplace(name, 2).first->second;
+        for (;; ++k)
+            if (std::string candidate = name + " (" + std::to_string(k) + ")"; taken_.insert(candidate).second) {
+                ++k;
+                return candidate;
+            }
+    }
+
+private:
+    std::unordered_set<std::string> taken_;
+    std::unordered_map<std::string, int> next_;
+};
 
 // The triangles of a primitive's index list in its mode: strips and fans become lists (every
 // second strip triangle flipped so all keep the strip's winding).
@@ -355,7 +370,7 @@ private:
                 reader_.fail(at + "/material", "material " + std::to_string(prim.material) + " does not exist");
             material = materialIds_[static_cast<std::size_t>(prim.material)];
         }
-        mesh.parts.push_back({uniqueName(name, partNames_), material, firstIndex, count});
+        mesh.parts.push_back({partNames_.make(name), material, firstIndex, count});
     }
 
     void light(int index, const glm::mat4& world, const std::string& at) {
@@ -399,7 +414,7 @@ private:
     GltfModel& out_;
     const std::vector<std::string>& materialIds_;
     std::set<int> visited_;
-    std::set<std::string> partNames_;
+    UniqueNames partNames_;
     std::vector<bool> ownIntensities_; // per light: its ld and ls came from extras.phong
     bool anyTexCoords_ = false;
 };

@@ -219,15 +219,16 @@ GltfMaterials gltfMaterials(const tinygltf::Model& model, const std::filesystem:
     std::size_t tooMany = 0;
     for (std::size_t i = 0; i < model.materials.size(); ++i) {
         const tinygltf::Material& source = model.materials[i];
-        const std::string name = source.name.empty() ? "material" + std::to_string(i) : source.name;
-        std::string id = materialIdFromName(name);
-        for (int k = 2; out.byId.count(id); ++k) id = materialIdFromName(name + " (" + std::to_string(k) + ")");
-        // "default" stays the scene's own, so a part without a material keeps one to edit.
+        // "default" stays the scene's own, so a part without a material keeps one to edit. The cap
+        // first: past it no id is made (100,000 same-named materials would each try 256 numbers).
         if (out.byId.size() + 1 >= static_cast<std::size_t>(kMaxMaterials)) {
             ++tooMany;
             out.idOfIndex.emplace_back(); // its parts get the default material
             continue;
         }
+        const std::string name = source.name.empty() ? "material" + std::to_string(i) : source.name;
+        std::string id = materialIdFromName(name);
+        for (int k = 2; out.byId.count(id); ++k) id = materialIdFromName(name + " (" + std::to_string(k) + ")");
         out.idOfIndex.push_back(id);
         leftOut.startMaterial(i);
         out.byId.emplace(id, convert(source, name, maps, leftOut));

@@ -242,6 +242,24 @@ case $case_name in
     grep -q '"scaled_by":3' out.txt || fail "not scaled: $(cat out.txt)"
     grep -q '"warning":null' out.txt || fail "a scaled fit warned: $(cat out.txt)"
     ;;
+  same_named_parts_are_named_in_linear_time)
+    # 40,000 primitives of one mesh on one node, so 40,000 parts of one name: " (2)" to
+    # " (40000)" were found by trying every number from 2 (quadratic: over a minute), now one each.
+    node -e '
+      const n = 40000, bin = Buffer.alloc(48);
+      [0, 0, 0, 1, 0, 0, 0, 1, 0].forEach((v, i) => bin.writeFloatLE(v, 4 * i));
+      [0, 1, 2].forEach((v, i) => bin.writeUInt16LE(v, 36 + 2 * i));
+      const primitive = {attributes: {POSITION: 0}, indices: 1};
+      require("fs").writeFileSync("same.gltf", JSON.stringify({asset: {version: "2.0"},
+        buffers: [{byteLength: 48, uri: "data:application/octet-stream;base64," + bin.toString("base64")}],
+        bufferViews: [{buffer: 0, byteOffset: 0, byteLength: 36}, {buffer: 0, byteOffset: 36, byteLength: 6}],
+        accessors: [{bufferView: 0, componentType: 5126, count: 3, type: "VEC3", min: [0, 0, 0], max: [1, 1, 0]},
+                    {bufferView: 1, componentType: 5123, count: 3, type: "SCALAR"}],
+        meshes: [{name: "m", primitives: Array(n).fill(primitive)}], nodes: [{name: "n", mesh: 0}]}));' ||
+      { echo "skipped: needs node to write the file"; exit 77; }
+    run 0 --headless --export same.obj --model same.gltf
+    grep -q '^g .*(40000)$\|^o .*(40000)$' same.obj || fail "no part named ... (40000):\n$(grep -m3 '^[go] ' same.obj)"
+    ;;
   unknown_part_assignment_warned)
     printf '{"format": "phong-session", "version": 3, "scene": {"model": {"obj": "%s"}}, "events": [{"op": "set", "path": "model.assign.Nope", "value": "default"}, {"op": "set", "path": "model.assign.Left", "value": "default"}]}' \
       "$tests/fixtures/obj/three_materials.obj" >s.json
