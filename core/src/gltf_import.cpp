@@ -239,6 +239,35 @@ std::vector<std::uint32_t> triangleList(const std::vector<std::uint32_t>& in, in
     return out;
 }
 
+// The vertices the nodes under `roots` place, read from the accessors' counts (nothing decoded):
+// a primitive with normals keeps its vertices, one without gets three per triangle corner (flat
+// shading). Nodes reached twice or missing are counted once or not at all: MeshBuilder refuses them.
+std::uint64_t placedVertices(const tinygltf::Model& model, const std::vector<int>& roots) {
+    const auto count = [&](int accessor) -> std::uint64_t {
+        return accessor >= 0 && static_cast<std::size_t>(accessor) < model.accessors.size() ? model.accessors[static_cast<std::size_t>(accessor)].count : 0;
+    };
+    std::uint64_t placed = 0;
+    std::vector<bool> seen(model.nodes.size(), false);
+    std::vector<int> stack(roots.rbegin(), roots.rend());
+    while (!stack.empty()) {
+        const int index = stack.back();
+        stack.pop_back();
+        if (index < 0 || static_cast<std::size_t>(index) >= model.nodes.size() || seen[static_cast<std::size_t>(index)]) continue;
+        seen[static_cast<std::size_t>(index)] = true;
+        const tinygltf::Node& node = model.nodes[static_cast<std::size_t>(index)];
+        if (node.mesh >= 0 && static_cast<std::size_t>(node.mesh) < model.meshes.size())
+            for (const tinygltf::Primitive& p : model.meshes[static_cast<std::size_t>(node.mesh)].primitives) {
+                const auto position = p.attributes.find("POSITION");
+                const std::uint64_t vertices = position == p.attributes.end() ? 0 : count(position->second);
+                const std::uint64_t corners = p.indices >= 0 ? count(p.indices) : vertices;
+                const bool list = p.mode < 0 || p.mode == TINYGLTF_MODE_TRIANGLES; // strips and fans: 3 per corner at most
+                placed += p.attributes.count("NORMAL") ? vertices : list ? corners : 3 * corners;
+            }
+        stack.insert(stack.end(), node.children.begin(), node.children.end());
+    }
+    return placed;
+}
+
 class MeshBuilder {
 public:
     MeshBuilder(const GltfReader& reader, GltfModel& out, const std::vector<std::string>& materialIds)
@@ -434,17 +463,24 @@ GltfModel parseGltf(const std::string& bytes, const std::filesystem::path& path,
     out.materials = std::move(materials.byId);
     MeshBuilder builder(reader, out, materials.idOfIndex);
     const tinygltf::Model& model = loaded.model;
+    std::vector<int> roots;
     if (!model.scenes.empty()) {
         const std::size_t scene = model.defaultScene >= 0 ? static_cast<std::size_t>(model.defaultScene) : 0;
         if (scene >= model.scenes.size()) reader.fail("/scene", "scene " + std::to_string(scene) + " does not exist");
-        for (int root : model.scenes[scene].nodes) builder.node(root, glm::mat4(1.0f), 0);
+        roots = model.scenes[scene].nodes;
     } else {
         // No scene: every node that is no other node's child is a root.
         std::set<int> children;
         for (const tinygltf::Node& n : model.nodes) children.insert(n.children.begin(), n.children.end());
         for (std::size_t i = 0; i < model.nodes.size(); ++i)
-            if (!children.count(static_cast<int>(i))) builder.node(static_cast<int>(i), glm::mat4(1.0f), 0);
+            if (!children.count(static_cast<int>(i))) roots.push_back(static_cast<int>(i));
     }
+    // Each node places its mesh's vertices anew: counted before any is copied, so 1,000 nodes
+    // naming one 12 MB mesh are refused, not built (they needed 36 GB).
+    if (const std::uint64_t placed = placedVertices(model, roots); placed > kMaxModelVertices)
+        reader.fail("/nodes", "its nodes place " + std::to_string(placed) + " vertices (each node its mesh's): more than the " +
+                                  std::to_string(kMaxModelVertices) + " a model may have");
+    for (int root : roots) builder.node(root, glm::mat4(1.0f), 0);
     builder.finish();
     if (out.mesh.indices.empty()) throw InputError(located(path.string(), "holds no triangles"));
     if (out.skippedPrimitives > 0 && meshWarnings)

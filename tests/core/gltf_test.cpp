@@ -396,6 +396,32 @@ TEST(GltfImport, DeepNestingAndAGlbChunkPastTheFilesEndAreRefusedBeforeTinygltfR
                   " bytes) runs past the end of the file");
 }
 
+// Issue 38: each node placing a mesh copies its vertices, so 1,000 nodes over a 12 MB buffer
+// needed 36 GB. The nodes' vertices are counted from the accessors before any is copied.
+TEST(GltfImport, NodesPlacingMoreVerticesThanAModelMayHaveAreRefusedBeforeAnyIsCopied) {
+    TempDir dir;
+    const auto file = [&](int nodes) {
+        GltfBuilder g;
+        std::vector<float> positions, normals;
+        for (int i = 0; i < 60000; ++i) {
+            positions.insert(positions.end(), {static_cast<float>(i % 300), static_cast<float>(i / 300), 0.0f});
+            normals.insert(normals.end(), {0.0f, 0.0f, 1.0f});
+        }
+        g.doc["meshes"] = Json::array({{{"primitives", {g.primitive(positions, {0, 1, 2}, 4, normals)}}}});
+        g.doc["nodes"] = Json::array();
+        for (int i = 0; i < nodes; ++i) g.doc["nodes"].push_back({{"mesh", 0}, {"translation", {0, 0, i}}});
+        const auto path = dir / ("nodes" + std::to_string(nodes) + ".gltf");
+        g.write(path);
+        return path;
+    };
+    const auto many = file(340); // 340 x 60,000 = 20,400,000
+    EXPECT_EQ(inputErrorOf([&] { loadGltf(many); }),
+              many.string() + ": /nodes: its nodes place 20400000 vertices (each node its mesh's): more than the 20000000 a model may have");
+    const auto few = file(3);
+    EXPECT_EQ(inputErrorOf([&] { loadGltf(few); }), "(no error)");
+    EXPECT_EQ(loadGltf(few).mesh.vertices.size(), 180000u) << "each node's copy, as before";
+}
+
 namespace {
 
 // A scene over `model` as opening it gives: its materials and lights.

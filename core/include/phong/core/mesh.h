@@ -22,6 +22,10 @@ struct Vertex {
     glm::vec2 uv{0.0f, 0.0f}; // texture coordinates: OBJ's vt (v up), or the primitive's own
 };
 
+// The most vertices a model may have once read (about 640 MB of them): a glTF file's nodes can
+// place one mesh many times, so its size says little about what it becomes.
+inline constexpr std::uint64_t kMaxModelVertices = 20'000'000;
+
 struct Bounds {
     glm::vec3 min{0.0f};
     glm::vec3 max{0.0f};
