@@ -10,6 +10,7 @@
 #include "phong/core/light.h"
 #include "phong/core/light_rig.h"
 #include "phong/core/measured_library.h"
+#include "phong/core/obj_export.h"
 
 #include <CLI/CLI.hpp>
 #include <cmath>
@@ -83,7 +84,8 @@ bool outputOverwritesAnInput(const CommandLine& c) {
     const std::filesystem::path output = exporting ? std::filesystem::path(c.exportScene) : std::filesystem::path(c.out);
     // An export writes a second file beside the first: that one must not be an input either.
     std::vector<std::filesystem::path> outputs{output};
-    if (exporting) outputs.push_back(std::filesystem::path(output).replace_extension(phong::lowerExtension(output) == ".obj" ? ".mtl" : ".bin"));
+    if (exporting)
+        outputs.push_back(phong::lowerExtension(output) == ".obj" ? phong::objMtlPath(output) : std::filesystem::path(output).replace_extension(".bin"));
     for (const std::filesystem::path& each : outputs)
         if (const std::optional<std::filesystem::path> input = phong::outputIsAnInput(each, inputs)) {
             std::cerr << "phong-editor: " << (exporting ? "--export " : "--out ") << phong::quote(each.string()) << " is "

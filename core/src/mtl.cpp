@@ -201,7 +201,7 @@ std::string mapStatement(const MapSlotInfo& info, const TextureMap& map, const s
         const std::filesystem::path relative = file.lexically_relative(std::filesystem::absolute(folder).lexically_normal());
         if (!relative.empty()) file = relative;
     }
-    std::string name = file.generic_string();
+    std::string name = oneLine(file.generic_string()); // a path may keep its spaces, not its line breaks
     if (!name.empty() && name[0] == '-') name = "./" + name; // not an option
     out << ' ' << name << '\n';
     return out.str();
@@ -209,9 +209,20 @@ std::string mapStatement(const MapSlotInfo& info, const TextureMap& map, const s
 
 } // namespace
 
+std::string oneLine(std::string_view text) {
+    std::string line(text);
+    std::replace_if(line.begin(), line.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; }, '_');
+    return line;
+}
+
+std::string oneToken(std::string_view text) {
+    std::string token = oneLine(text);
+    std::replace_if(token.begin(), token.end(), [](char c) { return c == ' ' || c == '#'; }, '_');
+    return token;
+}
+
 std::string uniqueMtlName(const std::string& name, std::set<std::string>& taken) {
-    std::string token = name.empty() ? "material" : name;
-    std::replace_if(token.begin(), token.end(), [](char c) { return c == ' ' || c == '\t' || c == '#'; }, '_');
+    std::string token = oneToken(name.empty() ? "material" : name);
     const std::string base = token;
     for (int i = 2; !taken.insert(token).second; ++i) token = base + "_" + std::to_string(i);
     return token;

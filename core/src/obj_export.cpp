@@ -87,7 +87,7 @@ ObjExport exportObj(const Scene& scene, const MeshData& mesh, const std::string&
     std::ostringstream obj;
     obj.precision(9); // every float reads back as written
     obj << "# Exported by phong-editor: " << mesh.triangleCount() << " triangles, " << mesh.parts.size() << " parts\n";
-    obj << "mtllib " << mtlFile << '\n';
+    obj << "mtllib " << oneToken(mtlFile) << '\n';
     for (const Vertex& v : mesh.vertices) {
         const glm::vec3 p = glm::vec3(model * glm::vec4(v.position, 1.0f));
         obj << "v " << p.x << ' ' << p.y << ' ' << p.z << '\n';
@@ -121,7 +121,7 @@ ObjExport exportObj(const Scene& scene, const MeshData& mesh, const std::string&
             written.emplace(it->second, std::move(m));
         }
         // "o" takes the rest of the line, so names with spaces stay whole.
-        obj << "o " << part.name << "\nusemtl " << it->second << '\n';
+        obj << "o " << oneLine(part.name) << "\nusemtl " << it->second << '\n';
         for (std::uint32_t i = part.firstIndex; i < part.firstIndex + part.indexCount; i += 3) {
             obj << 'f';
             for (int k = 0; k < 3; ++k) {
@@ -137,8 +137,13 @@ ObjExport exportObj(const Scene& scene, const MeshData& mesh, const std::string&
     return out;
 }
 
+std::filesystem::path objMtlPath(const std::filesystem::path& obj) {
+    // mtllib splits on whitespace: "My Model.obj" names "My_Model.mtl".
+    return obj.parent_path() / (oneToken(obj.stem().string()) + ".mtl");
+}
+
 std::vector<std::string> writeObj(const Scene& scene, const MeshData& mesh, const std::filesystem::path& path, MapFiles maps) {
-    const std::filesystem::path mtl = std::filesystem::path(path).replace_extension(".mtl");
+    const std::filesystem::path mtl = objMtlPath(path);
     const ObjExport out = exportObj(scene, mesh, mtl.filename().string(), std::filesystem::absolute(path).parent_path(), maps);
     checkWritableFile(path);
     // The images first, then the MTL that names them, then the OBJ that names the MTL: a failure

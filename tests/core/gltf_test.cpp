@@ -652,6 +652,39 @@ TEST(ObjExport, TheExportedObjAndMtlReadBackWithTheSameMaterialsPartsAndTriangle
     EXPECT_TRUE(read.hasTexCoords);
 }
 
+// Issue 38: names written into OBJ and MTL lines injected lines (a glTF node named
+// "a\nmtllib /etc/passwd" added a library, a vertex and a face), and "My Model.obj" wrote
+// "mtllib My Model.mtl", read back as two libraries. Every name is kept on its line and one token
+// where the format splits on whitespace; the export reads back whole.
+TEST(ObjExport, NamesCannotAddLinesAndAFileNameWithSpacesKeepsItsMaterials) {
+    TempDir dir;
+    Scene scene;
+    scene.model.primitive = Primitive::Cube;
+    Material paint = materialFromReflectances("paint\nnewmtl evil\vKd 1 0 0", {0.1f, 0.1f, 0.1f}, {0.6f, 0.2f, 0.1f},
+                                              {0.5f, 0.5f, 0.5f}, 20.0f);
+    scene.materials = {{"paint", paint}, {std::string(kDefaultMaterialId), Material{}}};
+    MeshData mesh = makePrimitive(Primitive::Cube);
+    ASSERT_EQ(mesh.parts.size(), 1u);
+    mesh.parts[0].name = "a\nmtllib /etc/passwd\nv 9 9 9\nf 1 2 3\r";
+    scene.assign[mesh.parts[0].name] = "paint";
+    writeObj(scene, mesh, dir / "My Model.obj");
+    const std::string obj = readText(dir / "My Model.obj");
+    EXPECT_EQ(obj.find("/etc/passwd\n"), std::string::npos) << obj.substr(0, 300);
+    EXPECT_NE(obj.find("\nmtllib My_Model.mtl\n"), std::string::npos) << obj.substr(0, 300);
+    EXPECT_NE(obj.find("\no a_mtllib /etc/passwd_v 9 9 9_f 1 2 3_\n"), std::string::npos) << obj.substr(0, 300);
+    ASSERT_TRUE(std::filesystem::exists(dir / "My_Model.mtl"));
+    const std::string mtl = readText(dir / "My_Model.mtl");
+    EXPECT_EQ(mtl.find("newmtl evil"), std::string::npos) << mtl;
+    ModelSource back;
+    back.filePath = (dir / "My Model.obj").string();
+    const MaterialMap materials = modelMaterials(back);
+    const MeshData read = loadModelMesh(back);
+    EXPECT_EQ(read.vertices.size(), mesh.vertices.size());
+    ASSERT_EQ(read.parts.size(), 1u);
+    ASSERT_TRUE(materials.count(read.parts[0].material)) << read.parts[0].material;
+    EXPECT_EQ(materials.size(), 1u) << "one material, no injected one";
+}
+
 // The Khronos sample assets (../shared/models/gltf): one box in three containers, a textured box
 // with its image in a file, a data URI and a GLB's buffer view, the specular test's materials.
 TEST(GltfSamples, TheBoxInThreeContainersAndTheTexturedBoxImportAlike) {

@@ -16,6 +16,12 @@ namespace phong {
 // The one-token MTL name a material is written under: `name` with spaces, tabs and '#' made '_'
 // ("material" for an empty one), then "_2", "_3", ... until it is not in `taken`, which gets it.
 std::string uniqueMtlName(const std::string& name, std::set<std::string>& taken);
+// `text` safe to write on one line of OBJ or MTL: each control character (a line feed, a
+// carriage return, a vertical tab, ESC) is '_', so a name cannot end its line and start another.
+std::string oneLine(std::string_view text);
+// The same, and one token where the format splits on whitespace (newmtl, usemtl, mtllib): each
+// space and '#' is '_' too.
+std::string oneToken(std::string_view text);
 
 // Every material as one MTL file: each under a unique one-token name (spaces become '_', a
 // repeated name gets "_2"), with enough digits that reading it back gives the same values, and

@@ -35,6 +35,10 @@ enum class MapFiles {
 inline constexpr std::array<std::pair<MapFiles, std::string_view>, 2> kMapFilesNames{{{MapFiles::CopyBeside, "copy"},
                                                                                      {MapFiles::Reference, "reference"}}};
 
+// The MTL file an OBJ export at `obj` writes beside it: the OBJ's name as one token (spaces and
+// control characters '_', as mtllib needs) and .mtl.
+std::filesystem::path objMtlPath(const std::filesystem::path& obj);
+
 // `mtlName` is the MTL file's name the OBJ's mtllib names; maps are written relative to `folder`.
 // With CopyBeside, a map's image not already in `folder` is copied there, byte for byte, as
 // `<MTL's stem>-<its name>` (numbered when two images share a name), and is in `images`. A map
