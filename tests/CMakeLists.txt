@@ -30,6 +30,7 @@ add_executable(core_tests
   core/reference_test.cpp
   core/session_test.cpp
   core/texture_map_test.cpp
+  core/three_export_test.cpp
   core/light_rig_test.cpp
   core/model_replace_test.cpp
   core/trust_test.cpp

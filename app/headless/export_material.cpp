@@ -83,7 +83,7 @@ int runExportMaterial(const ExportMaterialOptions& options, std::ostream& out, s
         } else {
             const ThreeExport three = materialToThreeJson(material);
             for (const std::string& note : three.notes) report.note(note);
-            text = three.json.dump(2) + "\n";
+            text = three.json.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
         }
         writeFileAtomically(options.outFile, text);
     } catch (const InputError& e) {

@@ -15,13 +15,32 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <nlohmann/json.hpp>
 
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <map>
 #include <set>
+#include <string_view>
 
 namespace phong {
 namespace {
+
+// A relative path as a URI reference: every byte but ALPHA, DIGIT, "-._~" and "/" as %XX
+// (RFC 3986), so "pct%41.bin" is written "pct%2541.bin" and read back as itself.
+std::string percentEncoded(std::string_view text) {
+    std::string uri;
+    for (const unsigned char c : text) {
+        if (std::isalnum(c) || std::strchr("-._~/", c)) {
+            uri += static_cast<char>(c);
+        } else {
+            static constexpr char kHex[] = "0123456789ABCDEF";
+            uri += '%';
+            uri += kHex[c >> 4];
+            uri += kHex[c & 15];
+        }
+    }
+    return uri;
+}
 
 using Json = nlohmann::json;
 
@@ -141,19 +160,7 @@ private:
     // A relative URI from the output's folder, percent-encoded where a URI needs it.
     std::string uriFor(const std::string& path) const {
         const std::filesystem::path relative = std::filesystem::path(path).lexically_relative(outputFolder_);
-        const std::string text = (relative.empty() ? std::filesystem::path(path) : relative).generic_string();
-        std::string uri;
-        for (unsigned char c : text) {
-            if (std::isalnum(c) || std::strchr("-._~/", c)) {
-                uri += static_cast<char>(c);
-            } else {
-                static constexpr char kHex[] = "0123456789ABCDEF";
-                uri += '%';
-                uri += kHex[c >> 4];
-                uri += kHex[c & 15];
-            }
-        }
-        return uri;
+        return percentEncoded((relative.empty() ? std::filesystem::path(path) : relative).generic_string());
     }
 
     GltfContainer container_;
@@ -361,7 +368,7 @@ GltfExport exportGltf(const Scene& scene, const MeshData& mesh, GltfContainer co
     writer.finish(doc);
     while (writer.bin().size() % 4) writer.bin().push_back('\0');
     Json buffer{{"byteLength", writer.bin().size()}};
-    if (container == GltfContainer::Separate) buffer["uri"] = binName;
+    if (container == GltfContainer::Separate) buffer["uri"] = percentEncoded(binName);
     doc["buffers"] = Json::array({buffer});
     return GltfExport{doc.dump(container == GltfContainer::Separate ? 1 : -1), std::move(writer.bin()), std::move(writer.notes())};
 }

@@ -16,6 +16,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <set>
 #include <unordered_map>
@@ -121,8 +122,10 @@ public:
         if (v.components != 3 || (requireFloat && v.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT))
             fail(where, "accessor " + std::to_string(accessor) + " is not a VEC3 of floats");
         std::vector<glm::vec3> out(v.count);
-        for (std::size_t i = 0; i < v.count; ++i)
+        for (std::size_t i = 0; i < v.count; ++i) {
             out[i] = {component(v, i, 0), component(v, i, 1), component(v, i, 2)};
+            if (!std::isfinite(out[i].x) || !std::isfinite(out[i].y) || !std::isfinite(out[i].z)) notFinite(where, i);
+        }
         return out;
     }
 
@@ -130,7 +133,10 @@ public:
         const View v = view(accessor, where);
         if (v.components != 2) fail(where, "accessor " + std::to_string(accessor) + " is not a VEC2");
         std::vector<glm::vec2> out(v.count);
-        for (std::size_t i = 0; i < v.count; ++i) out[i] = {component(v, i, 0), component(v, i, 1)};
+        for (std::size_t i = 0; i < v.count; ++i) {
+            out[i] = {component(v, i, 0), component(v, i, 1)};
+            if (!std::isfinite(out[i].x) || !std::isfinite(out[i].y)) notFinite(where, i);
+        }
         return out;
     }
 
@@ -162,28 +168,37 @@ public:
 
     const tinygltf::Model& model() const { return model_; }
     const std::string& file() const { return file_; }
+    // As an OBJ's numbers are checked: NaN, an infinity or a value past a float's range (1e39)
+    // would draw nothing and be exported as null or nan.
+    [[noreturn]] void notFinite(const std::string& where, std::size_t element) const {
+        fail(where, "element " + std::to_string(element) + " is not a finite number (NaN, an infinity or past a float's range)");
+    }
 
 private:
     const tinygltf::Model& model_;
     std::string file_;
 };
 
+// A JSON number as a float; NaN where it is past a float's range (the cast would be undefined
+// behaviour), so the finite checks after it refuse it.
+float toFloat(double v) {
+    return std::abs(v) <= static_cast<double>(std::numeric_limits<float>::max()) ? static_cast<float>(v)
+                                                                                 : std::numeric_limits<float>::quiet_NaN();
+}
+
 glm::mat4 nodeMatrix(const tinygltf::Node& node) {
     if (node.matrix.size() == 16) {
         glm::mat4 m;
-        for (int i = 0; i < 16; ++i) glm::value_ptr(m)[i] = static_cast<float>(node.matrix[static_cast<std::size_t>(i)]);
+        for (int i = 0; i < 16; ++i) glm::value_ptr(m)[i] = toFloat(node.matrix[static_cast<std::size_t>(i)]);
         return m;
     }
     glm::mat4 m(1.0f);
     if (node.translation.size() == 3)
-        m = glm::translate(m, glm::vec3(static_cast<float>(node.translation[0]), static_cast<float>(node.translation[1]),
-                                        static_cast<float>(node.translation[2])));
+        m = glm::translate(m, glm::vec3(toFloat(node.translation[0]), toFloat(node.translation[1]), toFloat(node.translation[2])));
     if (node.rotation.size() == 4)
-        m *= glm::mat4_cast(glm::quat(static_cast<float>(node.rotation[3]), static_cast<float>(node.rotation[0]),
-                                      static_cast<float>(node.rotation[1]), static_cast<float>(node.rotation[2])));
-    if (node.scale.size() == 3)
-        m = glm::scale(m, glm::vec3(static_cast<float>(node.scale[0]), static_cast<float>(node.scale[1]),
-                                    static_cast<float>(node.scale[2])));
+        m *= glm::mat4_cast(glm::quat(toFloat(node.rotation[3]), toFloat(node.rotation[0]), toFloat(node.rotation[1]),
+                                      toFloat(node.rotation[2])));
+    if (node.scale.size() == 3) m = glm::scale(m, glm::vec3(toFloat(node.scale[0]), toFloat(node.scale[1]), toFloat(node.scale[2])));
     return m;
 }
 
@@ -283,6 +298,10 @@ public:
         if (depth > 1000) reader_.fail(at, "lies more than 1000 nodes deep");
         const tinygltf::Node& n = nodes[static_cast<std::size_t>(index)];
         const glm::mat4 world = parent * nodeMatrix(n);
+        for (int i = 0; i < 16; ++i)
+            if (!std::isfinite(glm::value_ptr(world)[i]))
+                reader_.fail(at, "its transform is not finite (NaN, an infinity or past a float's range in matrix, translation, "
+                                 "rotation or scale, or their product with its parents')");
         if (n.mesh >= 0) mesh(n, index, world);
         if (const auto it = n.extensions.find("KHR_lights_punctual"); it != n.extensions.end() && it->second.Has("light"))
             light(it->second.Get("light").GetNumberAsInt(), world, at);
@@ -415,9 +434,13 @@ private:
         light.direction = glm::normalize(glm::mat3(world) * glm::vec3(0.0f, 0.0f, -1.0f));
         glm::vec3 colour(1.0f);
         if (l.color.size() == 3)
-            colour = glm::vec3(static_cast<float>(l.color[0]), static_cast<float>(l.color[1]), static_cast<float>(l.color[2]));
+            colour = glm::vec3(toFloat(l.color[0]), toFloat(l.color[1]), toFloat(l.color[2]));
+        const std::string lightAt = "/extensions/KHR_lights_punctual/lights/" + std::to_string(index);
+        if (!std::isfinite(colour.r) || !std::isfinite(colour.g) || !std::isfinite(colour.b) || !std::isfinite(toFloat(l.intensity)) ||
+            !std::isfinite(toFloat(l.spot.innerConeAngle) + toFloat(l.spot.outerConeAngle)))
+            reader_.fail(lightAt, "its color, intensity or cone angles are not finite numbers");
         // Scaled in finish(), so the brightest light is 1.
-        light.ld = light.ls = glm::max(colour * static_cast<float>(l.intensity), 0.0f);
+        light.ld = light.ls = glm::max(colour * toFloat(l.intensity), 0.0f);
         bool own = false;
         if (l.extras.IsObject() && l.extras.Has("phong")) {
             const tinygltf::Value& p = l.extras.Get("phong");
@@ -429,8 +452,8 @@ private:
             }
         }
         if (light.kind == LightKind::Spot) {
-            light.innerDeg = static_cast<float>(glm::degrees(l.spot.innerConeAngle));
-            light.outerDeg = static_cast<float>(glm::degrees(l.spot.outerConeAngle));
+            light.innerDeg = glm::degrees(toFloat(l.spot.innerConeAngle));
+            light.outerDeg = glm::degrees(toFloat(l.spot.outerConeAngle));
         }
         if (!isValidLightId(light.id)) light.id = out_.lights.empty() ? "light" : "light" + std::to_string(out_.lights.size() + 1);
         if (out_.lights.size() < static_cast<std::size_t>(kMaxLights)) {

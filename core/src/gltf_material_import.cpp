@@ -92,21 +92,6 @@ public:
     }
 
 private:
-    // %XX escapes, as URIs hold file names with spaces.
-    static std::string decodeUri(const std::string& uri) {
-        std::string out;
-        for (std::size_t i = 0; i < uri.size(); ++i) {
-            if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(static_cast<unsigned char>(uri[i + 1])) &&
-                std::isxdigit(static_cast<unsigned char>(uri[i + 2]))) {
-                out += static_cast<char>(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
-                i += 2;
-            } else {
-                out += uri[i];
-            }
-        }
-        return out;
-    }
-
     const tinygltf::Model& model_;
     LeftOut& leftOut_;
     std::string container_;

@@ -6,6 +6,7 @@
 #include "phong/core/json_place.h"
 
 #include <algorithm>
+#include <cctype>
 #include <array>
 #include <cmath>
 #include <cstring>
@@ -29,7 +30,7 @@ bool fileExists(const std::string& path, void*) {
     std::error_code ec;
     return std::filesystem::exists(path, ec);
 }
-std::string expandFilePath(const std::string& path, void*) { return path; }
+std::string expandFilePath(const std::string& path, void*) { return path; } // tinygltf has decoded the URI
 bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
     try {
         const std::string bytes = readInputFile(path, InputKind::Gltf);
@@ -191,6 +192,20 @@ LoadedGltf readGltfBytes(const std::string& bytes, const std::filesystem::path& 
             throw InputError(located(file, "requires the extension " + quote(required) + ", which this program does not read"));
     loaded.embeddedImage = std::move(capture.bytes);
     return loaded;
+}
+
+std::string decodeUri(std::string_view uri) {
+    std::string out;
+    for (std::size_t i = 0; i < uri.size(); ++i) {
+        if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(static_cast<unsigned char>(uri[i + 1])) &&
+            std::isxdigit(static_cast<unsigned char>(uri[i + 2]))) {
+            out += static_cast<char>(std::stoi(std::string(uri.substr(i + 1, 2)), nullptr, 16));
+            i += 2;
+        } else {
+            out += uri[i];
+        }
+    }
+    return out;
 }
 
 std::optional<glm::vec3> colourOf(const tinygltf::Value& object, const char* key) {

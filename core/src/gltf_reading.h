@@ -31,6 +31,8 @@ LoadedGltf readGltfBytes(const std::string& bytes, const std::filesystem::path& 
 // nullopt when it is missing, shorter, or not three finite numbers: materials' factors and the
 // lights' extras read colours this one way.
 std::optional<glm::vec3> colourOf(const tinygltf::Value& object, const char* key);
+// A URI reference's %XX escapes decoded (glTF's URIs are URI-encoded: "My%20Box.bin").
+std::string decodeUri(std::string_view uri);
 
 struct GltfMaterials {
     MaterialMap byId;

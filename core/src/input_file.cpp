@@ -73,6 +73,12 @@ std::string notRegularFileKind(const std::filesystem::path& path) {
 
 std::string readInputFile(const std::filesystem::path& path, InputKind kind) {
     const InputKindInfo& info = inputKindInfo(kind);
+    // A name is a C string to the system: "ok.png\0.jpg" (a URI's ok.png%00.jpg) would open ok.png.
+    if (std::string shown = path.string(); shown.find('\0') != std::string::npos) {
+        // Shown with the NUL as %00: a message is a C string too.
+        for (std::size_t at = shown.find('\0'); at != std::string::npos; at = shown.find('\0', at)) shown.replace(at, 1, "%00");
+        fail(shown, "its name holds a NUL byte (%00 in a URI), which no file name can");
+    }
     // O_NONBLOCK: opening a FIFO for reading would otherwise wait for a writer, forever.
     FileDescriptor file{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY)};
     if (file.fd < 0) {

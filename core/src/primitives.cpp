@@ -25,7 +25,8 @@ Bounds computeBounds(const std::vector<Vertex>& vertices) {
 glm::mat4 modelNormalization(const ModelSource& model, const Bounds& bounds) {
     if (!model.isFile()) return glm::mat4(1.0f);
     const float radius = bounds.radius();
-    const float scale = radius > 0.0f ? 1.0f / radius : 1.0f;
+    // A model of subnormal extent (1e-44) would scale by an infinity, and every vertex become NaN.
+    const float scale = radius > 0.0f && std::isfinite(1.0f / radius) ? 1.0f / radius : 1.0f;
     return glm::scale(glm::mat4(1.0f), glm::vec3(scale)) * glm::translate(glm::mat4(1.0f), -bounds.center());
 }
 

@@ -1,5 +1,6 @@
 #include "phong/core/three_export.h"
 
+#include "phong/core/diagnostics.h"
 #include "phong/core/reference.h"
 #include "phong/core/texture_image.h"
 #include "phong/core/texture_map.h"
@@ -68,7 +69,7 @@ ThreeExport materialToThreeJson(const Material& m) {
     j["metadata"] = {{"version", 4.6}, {"type", "Material"}, {"generator", "phong-editor"}};
     j["uuid"] = uuidOf("material:" + m.name);
     j["type"] = "MeshPhongMaterial";
-    j["name"] = m.name;
+    j["name"] = validUtf8(m.name); // JSON holds UTF-8: a Latin-1 MTL's name read as Latin-1
     j["color"] = srgbHex(m.kd * m.Od);
     j["specular"] = srgbHex(m.ks * m.Os);
     j["emissive"] = 0;
@@ -86,7 +87,7 @@ ThreeExport materialToThreeJson(const Material& m) {
         constexpr int kRepeatWrapping = 1000, kClampToEdgeWrapping = 1001, kUvMapping = 300;
         const int wrap = map->clamp ? kClampToEdgeWrapping : kRepeatWrapping;
         textures.push_back({{"uuid", texture},
-                            {"name", map->path},
+                            {"name", validUtf8(map->path)},
                             {"image", image},
                             {"mapping", kUvMapping},
                             {"repeat", {map->scale.x, map->scale.y}},

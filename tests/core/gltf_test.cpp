@@ -15,8 +15,11 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <glm/gtc/type_ptr.hpp>
 #include <glm/trigonometric.hpp>
 #include <cstring>
+#include <functional>
+#include <limits>
 #include <fstream>
 #include <sys/stat.h>
 
@@ -420,6 +423,60 @@ TEST(GltfImport, NodesPlacingMoreVerticesThanAModelMayHaveAreRefusedBeforeAnyIsC
     const auto few = file(3);
     EXPECT_EQ(inputErrorOf([&] { loadGltf(few); }), "(no error)");
     EXPECT_EQ(loadGltf(few).mesh.vertices.size(), 180000u) << "each node's copy, as before";
+}
+
+// Issue 38: NaN, Inf and 1e39 in positions, normals, UVs, node transforms and light intensities
+// loaded (and exported as null or nan); a model of subnormal extent (1e-44) exported -nan.
+// Checked as an OBJ's numbers are.
+TEST(GltfImport, NumbersThatAreNotFiniteAreRefusedAndATinyModelStaysFinite) {
+    TempDir dir;
+    const auto file = (dir / "values.gltf").string();
+    const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+    const auto refused = [&](std::vector<float> positions, std::vector<float> normals, std::vector<float> uvs,
+                             const std::function<void(GltfBuilder&)>& more = {}) {
+        GltfBuilder g;
+        g.doc["meshes"] = Json::array({{{"primitives", {g.primitive(positions, {0, 1, 2}, 4, normals, uvs)}}}});
+        g.doc["nodes"] = Json::array({{{"mesh", 0}}});
+        if (more) more(g);
+        // min/max of a NaN accessor are not what is tested: written as the finite triangle's.
+        g.doc["accessors"][0]["min"] = {0, 0, 0};
+        g.doc["accessors"][0]["max"] = {1, 1, 0};
+        g.write(dir / "values.gltf");
+        return inputErrorOf([&] { loadGltf(file); });
+    };
+    const std::string notFinite = " is not a finite number (NaN, an infinity or past a float's range)";
+    EXPECT_EQ(refused({0, 0, 0, 1, nan, 0, 0, 1, 0}, {}, {}), file + ": /meshes/0/primitives/0/attributes/POSITION: element 1" + notFinite);
+    EXPECT_EQ(refused(kTriangle, {0, 0, 1, 0, 0, inf, 0, 0, 1}, {}), file + ": /meshes/0/primitives/0/attributes/NORMAL: element 1" + notFinite);
+    EXPECT_EQ(refused(kTriangle, {}, {0, 0, 1, 0, 0, nan}), file + ": /meshes/0/primitives/0/attributes/TEXCOORD_0: element 2" + notFinite);
+    EXPECT_EQ(refused(kTriangle, {}, {}, [](GltfBuilder& g) { g.doc["nodes"][0]["translation"] = {1e39, 0, 0}; }),
+              file + ": /nodes/0: its transform is not finite (NaN, an infinity or past a float's range in matrix, translation, "
+                     "rotation or scale, or their product with its parents')");
+    EXPECT_EQ(refused(kTriangle, {}, {}, [](GltfBuilder& g) {
+                  g.doc["extensionsUsed"] = {"KHR_lights_punctual"};
+                  g.doc["extensions"]["KHR_lights_punctual"]["lights"] = Json::array({{{"type", "point"}, {"intensity", 1e39}}});
+                  g.doc["nodes"].push_back({{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+              }),
+              file + ": /extensions/KHR_lights_punctual/lights/0: its color, intensity or cone angles are not finite numbers");
+    // A triangle 1e-44 across (subnormal floats): loaded, and its normalization stays finite.
+    EXPECT_EQ(refused({0, 0, 0, 1e-44f, 0, 0, 0, 1e-44f, 0}, {}, {}), "(no error)");
+    ModelSource tiny;
+    tiny.filePath = file;
+    const glm::mat4 normalization = modelNormalization(tiny, loadGltf(file).mesh.bounds);
+    for (int i = 0; i < 16; ++i) EXPECT_TRUE(std::isfinite(glm::value_ptr(normalization)[i])) << i;
+}
+
+// Issue 38: "pct%41.gltf" wrote the buffer URI "pct%41.bin" unescaped, which every reader
+// (tinygltf, three.js, the validator) decodes to "pctA.bin": the export did not open again.
+TEST(GltfRoundTrip, ABufferUriIsPercentEncodedSoTheExportOpensAgain) {
+    TempDir dir;
+    Scene scene;
+    scene.model.primitive = Primitive::Cube;
+    const MeshData mesh = makePrimitive(Primitive::Cube);
+    writeGltf(scene, mesh, dir / "pct%41 box.gltf");
+    const Json doc = Json::parse(readText(dir / "pct%41 box.gltf"));
+    EXPECT_EQ(doc["buffers"][0]["uri"], "pct%2541%20box.bin");
+    EXPECT_TRUE(std::filesystem::exists(dir / "pct%41 box.bin"));
+    EXPECT_EQ(loadGltf(dir / "pct%41 box.gltf").mesh.triangleCount(), mesh.triangleCount());
 }
 
 namespace {

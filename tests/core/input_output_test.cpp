@@ -55,15 +55,24 @@ TEST(InputFile, RefusesFifosFoldersAndDevicesAtOnce) {
 
 // Issue 38: /proc/kmsg is a regular file of size 0 whose read never returns; files of the
 // kernel's file systems are not inputs, however they are named (a link to one included).
+// Issue 38: "ok.png%00.jpg" in a URI silently opened ok.png (the system reads a name up to its NUL).
+TEST(InputFile, ANameHoldingANulByteIsRefusedNotCutShort) {
+    TempDir dir;
+    writeText(dir / "ok.png", "x");
+    const std::filesystem::path withNul = (dir / "ok.png").string() + std::string(1, '\0') + ".jpg";
+    EXPECT_NE(inputErrorOf([&] { readInputFile(withNul, InputKind::Texture); }).find("its name holds a NUL byte"), std::string::npos);
+}
+
 TEST(InputFile, FilesOfTheKernelsFileSystemsAreNotInputs) {
     TempDir dir;
     EXPECT_EQ(inputErrorOf([&] { readInputFile("/proc/self/status", InputKind::Texture); }),
               "/proc/self/status: a file of the kernel's /proc, not an input");
     std::filesystem::create_symlink("/proc/self/status", dir / "status.mtl");
     EXPECT_EQ(inputErrorOf([&] { loadMtl(dir / "status.mtl"); }).find((dir / "status.mtl").string() + ": a file of the kernel's /proc"), 0u);
-    if (std::filesystem::is_regular_file("/sys/kernel/uevent_seqnum"))
+    if (std::filesystem::is_regular_file("/sys/kernel/uevent_seqnum")) {
         EXPECT_EQ(inputErrorOf([&] { readInputFile("/sys/kernel/uevent_seqnum", InputKind::JsonText); }),
                   "/sys/kernel/uevent_seqnum: a file of the kernel's /sys, not an input");
+    }
 }
 
 TEST(InputFile, FollowsLinksToRegularFiles) {

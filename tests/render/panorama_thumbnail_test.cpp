@@ -30,7 +30,7 @@ TEST(PanoramaThumbnail, ADimRoomAndABrightNoonBothShowAtTheKeysGreyAtHalfTheWidt
         ASSERT_EQ(t.height, 64);
         // 0.18 after exposure, less the 1e-4 that keeps log(0) away (a tenth of a grey level at 0.01).
         const float exposed = 0.18f * radiance / (radiance + 1e-4f);
-        for (const auto [x, y] : {std::pair{0, 0}, std::pair{127, 63}, std::pair{64, 31}})
+        for (const auto& [x, y] : {std::pair{0, 0}, std::pair{127, 63}, std::pair{64, 31}})
             EXPECT_NEAR(t.pixel(x, y)[0], shownGrey(exposed), 1) << radiance << " at " << x << "," << y;
     }
 }

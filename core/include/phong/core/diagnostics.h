@@ -43,5 +43,8 @@ std::string printable(std::string_view message, std::size_t maxBytes = 4000);
 
 // Whether `text` is well-formed UTF-8 (what JSON strings must hold).
 bool isValidUtf8(std::string_view text);
+// `text` as UTF-8 for a format that must hold it (JSON): itself when it is well-formed, else read
+// as Latin-1, what a name from an older tool's MTL is ("Caf\xe9" is "Café").
+std::string validUtf8(std::string_view text);
 
 } // namespace phong
