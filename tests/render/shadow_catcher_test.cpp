@@ -3,10 +3,7 @@
 // light that does not. Every ground pixel away from a shadow's edge (the maps' filter blurs the
 // edge over a few pixels) shows what is behind it times shadowCatcherShare with the reference's
 // ray-cast visibility, within 2/255; lit ground shows it unchanged, on every path.
-#include "gl_test.h"
-#include "image.h"
-#include "offscreen_target.h"
-#include "phong_renderer.h"
+#include "render_paths.h"
 
 #include "phong/core/mesh.h"
 #include "phong/core/reference.h"
@@ -43,15 +40,6 @@ Scene catcherScene() {
     return s;
 }
 
-// The camera ray through pixel (px, py)'s centre (row 0 at the top).
-glm::vec3 rayThrough(const Scene& scene, int px, int py) {
-    const glm::mat4 inverseView = glm::inverse(scene.camera.view());
-    const float tanHalf = std::tan(glm::radians(scene.camera.fovYDeg) * 0.5f);
-    const float x = ((static_cast<float>(px) + 0.5f) / kSize) * 2.0f - 1.0f;
-    const float y = 1.0f - ((static_cast<float>(py) + 0.5f) / kSize) * 2.0f;
-    return glm::normalize(glm::vec3(inverseView * glm::vec4(x * tanHalf, y * tanHalf, -1.0f, 0.0f)));
-}
-
 struct Comparison {
     std::string worst; // empty when every compared pixel matched within 2/255
     int compared = 0;
@@ -68,7 +56,7 @@ Comparison compareGround(const Scene& scene, const Image& image, const ShadowRay
     std::vector<glm::vec3> hits(kSize * kSize);
     for (int py = 0; py < kSize; ++py)
         for (int px = 0; px < kSize; ++px) {
-            const glm::vec3 d = rayThrough(scene, px, py);
+            const glm::vec3 d = phong::test::cameraRayThrough(scene, px, py, kSize);
             if (d.y >= 0.0f || rays.nearestHit(eye, d) >= 0.0f) continue; // the sky, or the model
             const glm::vec3 hit = eye + d * ((-1.0f - eye.y) / d.y);
             int bits = 0;
@@ -114,32 +102,10 @@ Comparison compareGround(const Scene& scene, const Image& image, const ShadowRay
     return c;
 }
 
-struct CatcherPath {
-    int samples;
-    bool forward;
-};
-
-class ShadowCatcher : public phong::test::GlTest, public ::testing::WithParamInterface<CatcherPath> {
+class ShadowCatcher : public phong::test::RenderPathTest {
 protected:
-    void SetUp() override {
-        GlTest::SetUp();
-        if (IsSkipped()) return;
-        renderer = std::make_unique<PhongRenderer>();
-        target = std::make_unique<OffscreenTarget>(kSize, kSize, GetParam().samples);
-        renderer->setMesh(mesh, glm::mat4(1.0f));
-    }
-    Image render(const Scene& scene) {
-        DrawOptions options;
-        options.forward = GetParam().forward;
-        renderer->draw(scene, target->renderTarget(), options);
-        Image image;
-        target->read(image);
-        return image;
-    }
-    MeshData mesh = makePrimitive(Primitive::Cube);
+    ShadowCatcher() : RenderPathTest(makePrimitive(Primitive::Cube), kSize) {}
     ShadowRays rays{mesh, glm::mat4(1.0f)};
-    std::unique_ptr<PhongRenderer> renderer;
-    std::unique_ptr<OffscreenTarget> target;
 };
 
 } // namespace
@@ -212,7 +178,4 @@ TEST_P(ShadowCatcher, OverTheEnvironmentsImageTheShadowDarkensTheImageAndTheEnvi
     EXPECT_GT(c.shadowed, 400);
 }
 
-INSTANTIATE_TEST_SUITE_P(Paths, ShadowCatcher, ::testing::Values(CatcherPath{0, false}, CatcherPath{4, false}, CatcherPath{0, true}),
-                         [](const ::testing::TestParamInfo<CatcherPath>& p) {
-                             return p.param.forward ? "Forward" : p.param.samples ? "ForwardMsaa" : "Deferred";
-                         });
+INSTANTIATE_TEST_SUITE_P(Paths, ShadowCatcher, phong::test::allRenderPaths(), phong::test::renderPathName);

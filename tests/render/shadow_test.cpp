@@ -4,10 +4,7 @@
 // need only lie between the lit and the unlit values; every other pixel of the plane matches the
 // reference within 2/255, in shadow and out. Gouraud is left out: it shadows at the vertices, as
 // it lights.
-#include "gl_test.h"
-#include "image.h"
-#include "offscreen_target.h"
-#include "phong_renderer.h"
+#include "render_paths.h"
 
 #include "phong/core/mesh.h"
 #include "phong/core/reference.h"
@@ -77,15 +74,6 @@ struct Comparison {
     std::string outside; // a band pixel outside [unlit, lit], or empty
 };
 
-// The camera ray through pixel (px, py)'s centre.
-glm::vec3 rayThrough(const Scene& scene, int px, int py) {
-    const glm::mat4 inverseView = glm::inverse(scene.camera.view());
-    const float tanHalf = std::tan(glm::radians(scene.camera.fovYDeg) * 0.5f);
-    const float x = ((static_cast<float>(px) + 0.5f) / kSize) * 2.0f - 1.0f;
-    const float y = 1.0f - ((static_cast<float>(py) + 0.5f) / kSize) * 2.0f;
-    return glm::normalize(glm::vec3(inverseView * glm::vec4(x * tanHalf, y * tanHalf, -1.0f, 0.0f)));
-}
-
 Comparison compareShadows(const Scene& scene, const Image& image, const ShadowRays& rays) {
     // Per pixel: -1 (not the plane, or next to the cube's silhouette) or the bits of the lights
     // that reach it.
@@ -94,7 +82,7 @@ Comparison compareShadows(const Scene& scene, const Image& image, const ShadowRa
     const glm::vec3 eye = scene.camera.eye;
     for (int py = 0; py < kSize; ++py)
         for (int px = 0; px < kSize; ++px) {
-            const glm::vec3 d = rayThrough(scene, px, py);
+            const glm::vec3 d = phong::test::cameraRayThrough(scene, px, py, kSize);
             const glm::vec3 hit = eye + rays.nearestHit(eye, d) * d;
             if (std::abs(hit.z) > 1e-4f || std::abs(hit.x) > 0.97f || std::abs(hit.y) > 0.97f) continue;
             int bits = 0;
@@ -158,32 +146,10 @@ Comparison compareShadows(const Scene& scene, const Image& image, const ShadowRa
     return c;
 }
 
-struct ShadowPath {
-    int samples;
-    bool forward;
-};
-
-class Shadows : public phong::test::GlTest, public ::testing::WithParamInterface<ShadowPath> {
+class Shadows : public phong::test::RenderPathTest {
 protected:
-    void SetUp() override {
-        GlTest::SetUp();
-        if (IsSkipped()) return;
-        renderer = std::make_unique<PhongRenderer>();
-        target = std::make_unique<OffscreenTarget>(kSize, kSize, GetParam().samples);
-        renderer->setMesh(mesh, glm::mat4(1.0f));
-    }
-    Image render(const Scene& scene) {
-        DrawOptions options;
-        options.forward = GetParam().forward;
-        renderer->draw(scene, target->renderTarget(), options);
-        Image image;
-        target->read(image);
-        return image;
-    }
-    MeshData mesh = planeAndCube();
+    Shadows() : RenderPathTest(planeAndCube(), kSize) {}
     ShadowRays rays{mesh, glm::mat4(1.0f)};
-    std::unique_ptr<PhongRenderer> renderer;
-    std::unique_ptr<OffscreenTarget> target;
 };
 
 } // namespace
@@ -251,7 +217,4 @@ TEST_P(Shadows, AMaterialEditOrAnOrbitDrawsNoShadowMapAndALightMoveDrawsItsOwn) 
     EXPECT_EQ(compareShadows(scene, moved, rays).worst, "") << "after the sun turned";
 }
 
-INSTANTIATE_TEST_SUITE_P(Paths, Shadows, ::testing::Values(ShadowPath{0, false}, ShadowPath{4, false}, ShadowPath{0, true}),
-                         [](const ::testing::TestParamInfo<ShadowPath>& p) {
-                             return p.param.forward ? "Forward" : p.param.samples ? "ForwardMsaa" : "Deferred";
-                         });
+INSTANTIATE_TEST_SUITE_P(Paths, Shadows, phong::test::allRenderPaths(), phong::test::renderPathName);
