@@ -133,7 +133,8 @@ std::optional<TextureImage> decodePnm(std::string_view bytes, const std::string&
 }
 
 // An uncompressed TGA (colour-mapped, true-colour or grey: types 1 to 3) must hold the texels its
-// header declares: stb_image 2.27 leaves the missing ones uninitialised. TGA has no magic number;
+// header declares: stb_image 2.27 leaves the missing ones uninitialised; a run-length one (types 9
+// to 11) at least the packets that could cover them. TGA has no magic number;
 // this is stb's own test of its header, applied where no other format's magic is.
 void checkUncompressedTga(std::string_view bytes, const std::string& file) {
     if (bytes.size() < 18 || encodedImageExtension(bytes) != "") return;
@@ -142,12 +143,17 @@ void checkUncompressedTga(std::string_view bytes, const std::string& file) {
     const auto byte = [&](std::size_t i) { return static_cast<unsigned>(static_cast<unsigned char>(bytes[i])); };
     const auto le16 = [&](std::size_t i) { return byte(i) | (byte(i + 1) << 8); };
     const unsigned mapType = byte(1), type = byte(2), bits = byte(16);
-    if (mapType > 1 || type < 1 || type > 3 || (bits != 8 && bits != 15 && bits != 16 && bits != 24 && bits != 32)) return;
+    const bool runLength = type >= 9 && type <= 11;
+    if (mapType > 1 || !((type >= 1 && type <= 3) || runLength) || (bits != 8 && bits != 15 && bits != 16 && bits != 24 && bits != 32))
+        return;
     const std::uint64_t w = le16(12), h = le16(14);
     if (w == 0 || h == 0) return;
     const std::uint64_t mapBytes = mapType ? std::uint64_t{le16(5)} * ((byte(7) + 7) / 8) : 0;
     const std::uint64_t offset = 18 + byte(0) + mapBytes;
-    const std::uint64_t need = w * h * ((bits + 7) / 8);
+    const std::uint64_t texelBytes = (bits + 7) / 8;
+    // Run-length packets (types 9 to 11) cover at most 128 texels each, with a header byte and
+    // one texel: a 21-byte file declaring 16384 x 16384 would otherwise be decoded into 1 GiB.
+    const std::uint64_t need = runLength ? (w * h + 127) / 128 * (1 + texelBytes) : w * h * texelBytes;
     const std::uint64_t have = bytes.size() > offset ? bytes.size() - offset : 0;
     if (have < need) throw InputError(located(file, truncatedProblem(have, need)));
 }

@@ -310,6 +310,9 @@ TEST(TextureMaps, SixteenBitAndTruncatedPnmAndTgaFilesAreReadExactlyOrRefused) {
     // A BMP whose header declares no width (the fuzzer's find: stb_image hands over 0 texels).
     const std::string zeroWide = phong::test::readText(phong::test::fixtures().parent_path() / "fuzz/corpus/texture_image/bmp_zero_width.bmp");
     EXPECT_EQ(refusal("zero.bmp", zeroWide).find((dir / "zero.bmp").string() + ": not a readable image: its header declares 0x"), 0u);
+    // A run-length TGA declaring 16384 x 16384 in 21 bytes (the fuzzer's: it was decoded into 1 GiB).
+    const std::string rle = phong::test::readText(phong::test::fixtures().parent_path() / "fuzz/corpus/texture_image/rle_tga_16384_oom.tga");
+    EXPECT_EQ(refusal("rle.tga", rle), (dir / "rle.tga").string() + ": holds 3 of the 4194304 bytes of texels its header declares");
     std::string whole = tga;
     whole.resize(18 + 64 * 64 * 3, '\x40');
     writeText(dir / "whole.tga", whole);
