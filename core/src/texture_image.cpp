@@ -137,7 +137,7 @@ std::optional<TextureImage> decodePnm(std::string_view bytes, const std::string&
 // to 11) at least the packets that could cover them. TGA has no magic number;
 // this is stb's own test of its header, applied where no other format's magic is.
 void checkUncompressedTga(std::string_view bytes, const std::string& file) {
-    if (bytes.size() < 18 || encodedImageExtension(bytes) != "") return;
+    if (bytes.size() < 17 || encodedImageExtension(bytes) != "") return; // stb reads a header without its last byte
     for (const std::string_view magic : {std::string_view("BM"), std::string_view("GIF8"), std::string_view("8BPS"), std::string_view("#?")})
         if (bytes.substr(0, magic.size()) == magic) return;
     const auto byte = [&](std::size_t i) { return static_cast<unsigned>(static_cast<unsigned char>(bytes[i])); };
