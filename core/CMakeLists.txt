@@ -8,6 +8,7 @@ add_library(phong_core
   src/environment.cpp
   src/environment_lighting.cpp
   src/environment_library.cpp
+  src/environment_sampling.cpp
   src/environment_sun.cpp
   src/shadow_catcher.cpp
   src/display.cpp

@@ -15,6 +15,7 @@ add_executable(core_tests
   core/command_test.cpp
   core/display_test.cpp
   core/environment_test.cpp
+  core/environment_sampling_test.cpp
   core/equation_views_test.cpp
   core/gltf_test.cpp
   core/hostile_json_test.cpp
