@@ -14,6 +14,7 @@ set(PHONG_SHADER_FILES
   ${CMAKE_CURRENT_SOURCE_DIR}/part_id.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/outline.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/accumulate.frag
+  ${CMAKE_CURRENT_SOURCE_DIR}/show_radiance.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/difference.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/texture_maps.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shadow_depth.vert

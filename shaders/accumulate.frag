@@ -8,5 +8,6 @@ uniform vec2 uOrigin;     // where the rectangle written starts in its framebuff
 out vec4 fragColour;
 
 void main() {
-    fragColour = vec4(texelFetch(uFrame, ivec2(gl_FragCoord.xy - uOrigin), 0).rgb, 1.0);
+    // Alpha too: the converged view's mean keeps which pixels hold light (show_radiance.frag).
+    fragColour = texelFetch(uFrame, ivec2(gl_FragCoord.xy - uOrigin), 0);
 }

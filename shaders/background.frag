@@ -66,6 +66,7 @@ void main() {
     vec2 uv = vec2(atan(d.z, d.x) / (2.0 * PI) + 0.5, asin(clamp(d.y, -1.0, 1.0)) / PI + 0.5);
     fragColour = vec4(displayLight(share * uIntensity * texture(uBackgroundImage, vec3(uv, uLayer)).rgb), 1.0);
 #else
-    fragColour = vec4(encodeOutput(share * uBackground), 1.0);
+    // Accumulating radiance, the colour is kept apart (alpha 0): it is encoded, never tone-mapped.
+    fragColour = uLinearRadiance != 0 ? vec4(share * uBackground, 0.0) : vec4(encodeOutput(share * uBackground), 1.0);
 #endif
 }

@@ -40,7 +40,12 @@ vec3 agx(vec3 v) {
     return pow(max(v, vec3(0.0)), vec3(2.2));
 }
 
+// 1 while the viewport accumulates radiance (its converged view, viewport_renderer.h): the
+// light is written as it is, and show_radiance.frag applies this transform to the mean.
+uniform int uLinearRadiance;
+
 vec3 displayLight(vec3 c) {
+    if (uLinearRadiance != 0) return max(c, vec3(0.0));
     c = max(c * uExposureScale, vec3(0.0));
     if (uToneMap == 1) c = pbrNeutral(c);
     else if (uToneMap == 2) c = acesNarkowicz(c);

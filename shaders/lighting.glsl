@@ -8,8 +8,9 @@
 // for the lighting programs, 0 for the geometry ones, which read no light), MATERIAL_CAPACITY
 // (kMaxMaterials), one of
 // ATTENUATION_CONSTANT / ATTENUATION_DISTANCE (none: f = 1), BLINN_PHONG or GOURAUD, VIEW_*,
-// SRGB_OUTPUT, SHADOWS (with SHADOW_LAYERS and SHADOWED_LIGHTS) when some light casts shadows, and
-// MEASURED when some material is drawn from a measured BRDF.
+// SRGB_OUTPUT, SHADOWS (with SHADOW_LAYERS and SHADOWED_LIGHTS) when some light casts shadows,
+// MEASURED when some material is drawn from a measured BRDF, and ENVIRONMENT (with
+// MEASURED_ENVIRONMENT_SETS) when the scene has an environment.
 
 // One light (app/render/scene_uniforms.h, LightStd140). Without GENERAL_LIGHTS every light is a
 // point light with the scene's attenuation and only positionEye.xyz, ld.rgb and ls.rgb are read.
@@ -250,7 +251,192 @@ float aboveHorizon(vec3 R, vec3 N, float n) {
     return texture(uHorizon, vec2((e * (rows - 1.0) + 0.5) / rows, (level + 0.5) / 13.0)).r;
 }
 
-void addEnvironment(vec3 N, vec3 V, float shininess, inout vec3 diffuseSum, inout vec3 specularSum) {
+// The environment by importance sampling (phong/core/environment_sampling.h: the same tables
+// and the same steps): the converged view at rest, and every measured material under an
+// environment. uEnvironmentSamples sample sets per pixel in this frame (0: the chain above for
+// the Phong lobes); set k of frame uSampleFrame is point uSampleFrame * sets + k of the R2
+// sequence (Roberts 2018), shifted per surface point (Cranley-Patterson) so that neighbouring
+// pixels' noise is unrelated.
+uniform sampler2D uSampleRadiance;    // the distribution's radiance, GL's rows (v up), bilinear
+uniform sampler2D uSampleProbability; // each texel's probability, rows from the top
+uniform sampler2D uSampleRows;        // the rows' CDF, height x 1
+uniform sampler2D uSampleColumns;     // each row's CDF across it, width x height
+uniform int uEnvironmentSamples;
+uniform int uSampleFrame;
+
+vec2 equirectUv(vec3 d) {
+    const float PI = 3.14159265358979;
+    return vec2(atan(d.z, d.x) / (2.0 * PI) + 0.5, asin(clamp(d.y, -1.0, 1.0)) / PI + 0.5);
+}
+
+vec3 equirectDirection(vec2 uv) {
+    const float PI = 3.14159265358979;
+    float phi = (uv.x - 0.5) * 2.0 * PI, lat = (uv.y - 0.5) * PI;
+    return vec3(cos(lat) * cos(phi), sin(lat), cos(lat) * sin(phi));
+}
+
+uint hashBits(uint x) { // Wellons' lowbias32
+    x ^= x >> 16;
+    x *= 0x7feb352du;
+    x ^= x >> 15;
+    x *= 0x846ca68bu;
+    x ^= x >> 16;
+    return x;
+}
+
+vec2 sequenceShift(vec3 P, uint stream) {
+    uint h = hashBits(floatBitsToUint(P.x) ^ hashBits(floatBitsToUint(P.y) ^ hashBits(floatBitsToUint(P.z) + stream)));
+    uint g = hashBits(h + 0x9e3779b9u);
+    return vec2(float(h >> 8), float(g >> 8)) / 16777216.0;
+}
+
+vec2 sequencePoint(vec2 shift, int index) {
+    return fract(shift + float(index) * vec2(0.7548776662466927, 0.5698402909980532));
+}
+
+// The first index of a CDF row whose value exceeds u (the last when none does).
+int firstAbove(sampler2D cdf, int row, int count, float u) {
+    int low = 0, high = count - 1;
+    while (low < high) {
+        int middle = (low + high) / 2;
+        if (texelFetch(cdf, ivec2(middle, row), 0).r > u) high = middle;
+        else low = middle + 1;
+    }
+    return low;
+}
+
+// The density, per steradian, of picking direction d (the image's frame) by the image.
+float imagePdf(vec3 d) {
+    const float PI = 3.14159265358979;
+    ivec2 size = textureSize(uSampleColumns, 0);
+    vec2 uv = equirectUv(d);
+    int x = clamp(int(uv.x * float(size.x)), 0, size.x - 1);
+    int y = clamp(int((1.0 - uv.y) * float(size.y)), 0, size.y - 1);
+    float cosLatitude = sqrt(max(0.0, 1.0 - d.y * d.y));
+    return texelFetch(uSampleProbability, ivec2(x, y), 0).r * float(size.x) * float(size.y) /
+           (2.0 * PI * PI * max(cosLatitude, 1e-6));
+}
+
+// A direction (the image's frame) picked by the image for the uniform point u; its density in pdf.
+vec3 sampleImage(vec2 u, out float pdf) {
+    ivec2 size = textureSize(uSampleColumns, 0);
+    int y = firstAbove(uSampleRows, 0, size.y, u.y);
+    float rowBelow = y > 0 ? texelFetch(uSampleRows, ivec2(y - 1, 0), 0).r : 0.0;
+    float ty = clamp((u.y - rowBelow) / max(texelFetch(uSampleRows, ivec2(y, 0), 0).r - rowBelow, 1e-30), 0.0, 1.0);
+    int x = firstAbove(uSampleColumns, y, size.x, u.x);
+    float columnBelow = x > 0 ? texelFetch(uSampleColumns, ivec2(x - 1, y), 0).r : 0.0;
+    float tx = clamp((u.x - columnBelow) / max(texelFetch(uSampleColumns, ivec2(x, y), 0).r - columnBelow, 1e-30), 0.0, 1.0);
+    vec3 d = equirectDirection(vec2((float(x) + tx) / float(size.x), 1.0 - (float(y) + ty) / float(size.y)));
+    pdf = imagePdf(d);
+    return d;
+}
+
+vec3 sampledRadiance(vec3 imageDirection) { return texture(uSampleRadiance, equirectUv(imageDirection)).rgb; }
+
+// A direction at cos(theta) = cosTheta from unit `axis`, at azimuth 2pi u (Duff et al.'s frame).
+vec3 aroundAxis(vec3 axis, float cosTheta, float u) {
+    const float PI = 3.14159265358979;
+    float sign = axis.z >= 0.0 ? 1.0 : -1.0;
+    float a = -1.0 / (sign + axis.z), b = axis.x * axis.y * a;
+    vec3 t = vec3(1.0 + sign * axis.x * axis.x * a, sign * b, -sign * axis.x), s = vec3(b, sign + axis.y * axis.y * a, -axis.y);
+    float sinTheta = sqrt(max(0.0, 1.0 - cosTheta * cosTheta)), phi = 2.0 * PI * u;
+    return normalize(t * (sinTheta * cos(phi)) + s * (sinTheta * sin(phi)) + axis * cosTheta);
+}
+
+float cosinePdf(vec3 N, vec3 w) { return max(dot(N, w), 0.0) / 3.14159265358979; }
+
+// The specular lobe as a light direction w sees it (0 below the surface), its sampler and density.
+float specularLobe(vec3 N, vec3 V, vec3 R, float n, vec3 w) {
+    if (dot(N, w) <= 0.0) return 0.0;
+#ifdef BLINN_PHONG
+    return pow(max(dot(N, normalize(w + V)), 0.0), n);
+#else
+    return pow(max(dot(R, w), 0.0), n);
+#endif
+}
+
+float lobePdf(vec3 N, vec3 V, vec3 R, float n, vec3 w) {
+    const float PI = 3.14159265358979;
+#ifdef BLINN_PHONG
+    vec3 sum = w + V;
+    if (dot(sum, sum) < 1e-12) return 0.0;
+    vec3 H = normalize(sum);
+    float NdotH = dot(N, H), VdotH = dot(V, H);
+    if (NdotH <= 0.0 || VdotH <= 0.0) return 0.0;
+    return (n + 1.0) / (2.0 * PI) * pow(NdotH, n) / (4.0 * VdotH);
+#else
+    return (n + 1.0) / (2.0 * PI) * pow(max(dot(R, w), 0.0), n);
+#endif
+}
+
+vec3 sampleLobe(vec3 N, vec3 V, vec3 R, float n, vec2 u) {
+#ifdef BLINN_PHONG
+    vec3 H = aroundAxis(N, pow(1.0 - u.x, 1.0 / (n + 1.0)), u.y);
+    return normalize(2.0 * dot(V, H) * H - V);
+#else
+    return aroundAxis(R, pow(1.0 - u.x, 1.0 / (n + 1.0)), u.y);
+#endif
+}
+
+// The diffuse and specular sums' environment light from `sets` sample sets at eye-space point P:
+// one direction by the image, one by the cosine, one by the lobe, each weighted by the balance
+// heuristic (sampleEnvironmentLight in core, step for step).
+void addSampledEnvironment(vec3 P, vec3 N, vec3 V, float n, int sets, inout vec3 diffuseSum, inout vec3 specularSum) {
+    mat3 toEye = transpose(uEnvironmentFromEye);
+    vec3 R = 2.0 * dot(N, V) * N - V;
+    vec2 byImage = sequenceShift(P, 0u), byCosine = sequenceShift(P, 1u), byLobe = sequenceShift(P, 2u);
+    vec3 diffuse = vec3(0.0), specular = vec3(0.0);
+    for (int k = 0; k < sets; ++k) {
+        int index = uSampleFrame * sets + k;
+        float pe;
+        vec3 e = sampleImage(sequencePoint(byImage, index), pe);
+        vec3 we = toEye * e;
+        vec3 le = sampledRadiance(e);
+        if (pe > 0.0) {
+            diffuse += le * (max(dot(N, we), 0.0) / (pe + cosinePdf(N, we)));
+            specular += le * (specularLobe(N, V, R, n, we) / (pe + lobePdf(N, V, R, n, we)));
+        }
+        vec2 uc = sequencePoint(byCosine, index);
+        vec3 wc = aroundAxis(N, sqrt(1.0 - uc.x), uc.y);
+        float pc = cosinePdf(N, wc);
+        if (pc > 0.0) diffuse += sampledRadiance(uEnvironmentFromEye * wc) * (max(dot(N, wc), 0.0) / (pc + imagePdf(uEnvironmentFromEye * wc)));
+        vec3 wl = sampleLobe(N, V, R, n, sequencePoint(byLobe, index));
+        float pl = lobePdf(N, V, R, n, wl);
+        if (pl > 0.0)
+            specular += sampledRadiance(uEnvironmentFromEye * wl) * (specularLobe(N, V, R, n, wl) / (pl + imagePdf(uEnvironmentFromEye * wl)));
+    }
+    diffuseSum += uEnvironmentFactor / float(sets) * diffuse;
+    specularSum += uEnvironmentFactor / float(sets) * specular;
+}
+
+#ifdef MEASURED
+// integral L(w) f_m(w, V) (N.w) dw by the image and the cosine, as above.
+vec3 sampledMeasuredEnvironment(vec3 P, vec3 N, vec3 V, float table, int sets) {
+    mat3 toEye = transpose(uEnvironmentFromEye);
+    vec2 byImage = sequenceShift(P, 0u), byCosine = sequenceShift(P, 1u);
+    vec3 sum = vec3(0.0);
+    for (int k = 0; k < sets; ++k) {
+        int index = uSampleFrame * sets + k;
+        float pe;
+        vec3 e = sampleImage(sequencePoint(byImage, index), pe);
+        vec3 we = toEye * e;
+        float cosine = dot(N, we);
+        if (pe > 0.0 && cosine > 0.0) sum += sampledRadiance(e) * measuredBrdf(N, we, V, table) * (cosine / (pe + cosinePdf(N, we)));
+        vec2 uc = sequencePoint(byCosine, index);
+        vec3 wc = aroundAxis(N, sqrt(1.0 - uc.x), uc.y);
+        float pc = cosinePdf(N, wc);
+        if (pc > 0.0)
+            sum += sampledRadiance(uEnvironmentFromEye * wc) * measuredBrdf(N, wc, V, table) * (dot(N, wc) / (pc + imagePdf(uEnvironmentFromEye * wc)));
+    }
+    return uEnvironmentFactor / float(sets) * sum;
+}
+#endif
+
+void addEnvironment(vec3 P, vec3 N, vec3 V, float shininess, inout vec3 diffuseSum, inout vec3 specularSum) {
+    if (uEnvironmentSamples > 0) {
+        addSampledEnvironment(P, N, V, shininess, uEnvironmentSamples, diffuseSum, specularSum);
+        return;
+    }
     const float PI = 3.14159265358979;
     vec3 R = 2.0 * dot(N, V) * N - V;
     diffuseSum += uEnvironmentFactor * PI * lobeMean(N, 1.0);
@@ -269,7 +455,7 @@ LightSums lightSums(vec3 P, vec3 N, float shininess) {
     vec3 specularSum = vec3(0.0);
     FOR_EACH_LIGHT(ADD_LIGHT)
 #ifdef ENVIRONMENT
-    addEnvironment(N, V, shininess, diffuseSum, specularSum);
+    addEnvironment(P, N, V, shininess, diffuseSum, specularSum);
 #endif
     return LightSums(diffuseSum, specularSum);
 }
@@ -290,6 +476,11 @@ Terms measuredTerms(vec3 P, vec3 N, Material m) {
     float table = m.shininess.z;
     vec3 sum = vec3(0.0);
     FOR_EACH_LIGHT(ADD_MEASURED_LIGHT)
+#ifdef ENVIRONMENT
+    // No lobe to prefilter: always sampled, with a few sets in a plain frame (noisy while the
+    // view changes) and as many as the converged view takes at rest.
+    sum += sampledMeasuredEnvironment(P, N, V, table, max(uEnvironmentSamples, MEASURED_ENVIRONMENT_SETS));
+#endif
     return Terms(m.ambient.a * m.ambient.rgb * uAmbient, sum, vec3(0.0));
 }
 #endif

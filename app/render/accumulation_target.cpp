@@ -60,7 +60,9 @@ void AccumulationTarget::show(const CopyProgram& copy, const RenderTarget& desti
     glBindFramebuffer(GL_FRAMEBUFFER, destination.framebuffer);
     glViewport(destination.x, destination.y, destination.width, destination.height);
     glDisable(GL_BLEND);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE); // the destination's alpha is not the mean's coverage
     drawCopy(copy, colour_.id(), static_cast<float>(destination.x), static_cast<float>(destination.y));
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 }
 
 } // namespace phong

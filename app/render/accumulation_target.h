@@ -16,6 +16,7 @@ public:
     int width() const { return width_; }
     int height() const { return height_; }
     GLuint framebuffer() const { return framebuffer_.id(); }
+    GLuint texture() const { return colour_.id(); } // the mean, RGBA32F
 
     // shaders/accumulate.frag, its uniforms, and the empty vertex array its triangle is drawn with.
     struct CopyProgram {

@@ -56,6 +56,7 @@ BackgroundPass::Program BackgroundPass::build(const Variant& v) const {
     p.intensity = s.uniform("uIntensity");
     p.exposureScale = s.uniform("uExposureScale");
     p.toneMap = s.uniform("uToneMap");
+    p.linearRadiance = s.uniform("uLinearRadiance");
     p.background = s.uniform("uBackground");
     p.ground = s.uniform("uGroundEye");
     p.diffuseScale = s.uniform("uDiffuseScale");
@@ -111,6 +112,7 @@ void BackgroundPass::draw(const Scene& scene, const RenderFrame& f, const DrawnM
     glUniform1f(p.intensity, scene.environment.intensity);
     glUniform1f(p.exposureScale, exposureScale(scene.exposure));
     glUniform1i(p.toneMap, static_cast<GLint>(scene.toneMap));
+    glUniform1i(p.linearRadiance, f.linearRadiance ? 1 : 0);
     glUniform3fv(p.background, 1, glm::value_ptr(scene.background));
     if (v.catcher) {
         // The ground's light as the lighting pass lights a surface (its uniforms, its solo rule).

@@ -42,7 +42,7 @@ private:
         Variant variant;
         std::unique_ptr<ShaderProgram> program;
         GLint inverseProjection = -1, viewport = -1, fromEye = -1, layer = -1, intensity = -1, exposureScale = -1,
-              toneMap = -1, background = -1;
+              toneMap = -1, linearRadiance = -1, background = -1;
         // SHADOW_CATCHER
         GLint ground = -1, diffuseScale = -1, lightCount = -1, ambient = -1, fatt = -1, attenuationC = -1,
               environmentFromEye = -1, environmentFactor = -1;

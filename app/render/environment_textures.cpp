@@ -41,7 +41,37 @@ void EnvironmentTextures::update(const Scene& scene) {
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
         glBindTexture(GL_TEXTURE_2D, 0);
     }
+    uploadDistribution(lighting->distribution());
     lighting_ = std::move(lighting);
+}
+
+void EnvironmentTextures::uploadDistribution(const EnvironmentDistribution& distribution) {
+    const EnvironmentImage& radiance = distribution.radiance();
+    const int w = radiance.width, h = radiance.height;
+    // The radiance in GL's row order (row 0 at the bottom: v = 0, straight down), read bilinearly
+    // by direction as the chain is; the tables as they are (rows from the top), read by index.
+    std::vector<float> rows(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 3u);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const glm::vec3& c = radiance.at(x, h - 1 - y);
+            const std::size_t at = (static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)) * 3u;
+            rows[at] = c.r, rows[at + 1] = c.g, rows[at + 2] = c.b;
+        }
+    const auto upload = [](gl::Texture& texture, GLint internalFormat, GLenum format, int width, int height, const float* data,
+                           GLint filter, GLint wrapS) {
+        if (!texture) texture = gl::Texture::create();
+        glBindTexture(GL_TEXTURE_2D, texture.id());
+        glTexImage2D(GL_TEXTURE_2D, 0, internalFormat, width, height, 0, format, GL_FLOAT, data);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrapS);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    };
+    upload(sampleRadiance_, GL_RGB32F, GL_RGB, w, h, rows.data(), GL_LINEAR, GL_REPEAT);
+    upload(sampleProbability_, GL_R32F, GL_RED, w, h, distribution.texelProbability().data(), GL_NEAREST, GL_CLAMP_TO_EDGE);
+    upload(sampleRows_, GL_R32F, GL_RED, h, 1, distribution.rowCdf().data(), GL_NEAREST, GL_CLAMP_TO_EDGE);
+    upload(sampleColumns_, GL_R32F, GL_RED, w, h, distribution.columnCdf().data(), GL_NEAREST, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, 0);
 }
 
 void EnvironmentTextures::bind() const {
@@ -49,6 +79,11 @@ void EnvironmentTextures::bind() const {
     glBindTexture(GL_TEXTURE_2D_ARRAY, texture_.id());
     glActiveTexture(GL_TEXTURE0 + kHorizonUnit);
     glBindTexture(GL_TEXTURE_2D, horizon_.id());
+    for (const auto& [unit, texture] : {std::pair{kSampleRadianceUnit, &sampleRadiance_}, std::pair{kSampleProbabilityUnit, &sampleProbability_},
+                                        std::pair{kSampleRowsUnit, &sampleRows_}, std::pair{kSampleColumnsUnit, &sampleColumns_}}) {
+        glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
+        glBindTexture(GL_TEXTURE_2D, texture->id());
+    }
     glActiveTexture(GL_TEXTURE0);
 }
 

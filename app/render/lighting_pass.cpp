@@ -66,7 +66,10 @@ std::vector<std::string> lightSourceDefines(AttenuationMode attenuation, bool ge
         d.emplace_back("SHADOW_LAYERS " + std::to_string(kShadowLayers));
         d.emplace_back("SHADOWED_LIGHTS " + std::to_string(kMaxShadowedLights));
     }
-    if (environment) d.emplace_back("ENVIRONMENT");
+    if (environment) {
+        d.emplace_back("ENVIRONMENT");
+        d.emplace_back("MEASURED_ENVIRONMENT_SETS " + std::to_string(kMeasuredEnvironmentSets));
+    }
     return d;
 }
 
@@ -125,6 +128,9 @@ LightingPass::Program LightingPass::build(const Variant& v) const {
     p.toneMap = s.uniform("uToneMap");
     p.environmentFromEye = s.uniform("uEnvironmentFromEye");
     p.environmentFactor = s.uniform("uEnvironmentFactor");
+    p.environmentSamples = s.uniform("uEnvironmentSamples");
+    p.sampleFrame = s.uniform("uSampleFrame");
+    p.linearRadiance = s.uniform("uLinearRadiance");
     const GLuint block = glGetUniformBlockIndex(s.id(), "Lights");
     if (block != GL_INVALID_INDEX) glUniformBlockBinding(s.id(), block, kLightsBinding);
     const GLuint materials = glGetUniformBlockIndex(s.id(), "Materials");
@@ -145,6 +151,10 @@ LightingPass::Program LightingPass::build(const Variant& v) const {
         s.use();
         glUniform1i(s.uniform("uEnvironment"), kEnvironmentUnit);
         glUniform1i(s.uniform("uHorizon"), kHorizonUnit);
+        glUniform1i(s.uniform("uSampleRadiance"), kSampleRadianceUnit);
+        glUniform1i(s.uniform("uSampleProbability"), kSampleProbabilityUnit);
+        glUniform1i(s.uniform("uSampleRows"), kSampleRowsUnit);
+        glUniform1i(s.uniform("uSampleColumns"), kSampleColumnsUnit);
         glUseProgram(0);
     }
     if (v.deferred) { // the G-buffer's textures sit on units 0 and 1 (and its map targets on 2 to 4)
@@ -199,7 +209,10 @@ void LightingPass::setUniforms(const Program& p, const Scene& scene, const Rende
         const glm::mat3 fromEye = unrotation(scene.environment.rotationDeg) * f.eyeToWorld;
         glUniformMatrix3fv(p.environmentFromEye, 1, GL_FALSE, glm::value_ptr(fromEye));
         glUniform1f(p.environmentFactor, f.soloLight >= 0 ? 0.0f : environmentFactor(scene));
+        glUniform1i(p.environmentSamples, f.environmentSets);
+        glUniform1i(p.sampleFrame, f.sampleFrame);
     }
+    glUniform1i(p.linearRadiance, f.linearRadiance ? 1 : 0);
     static_assert(static_cast<int>(ToneMap::Neutral) == 1 && static_cast<int>(ToneMap::Aces) == 2 &&
                       static_cast<int>(ToneMap::Agx) == 3,
                   "display.glsl's uToneMap numbers");

@@ -77,6 +77,8 @@ private:
         GLint lightCount = -1; // uLightCount: the loop's bound
         GLint exposureScale = -1, toneMap = -1; // the display transform (display.glsl)
         GLint environmentFromEye = -1, environmentFactor = -1; // ENVIRONMENT
+        GLint environmentSamples = -1, sampleFrame = -1;       // ENVIRONMENT: its sampling (RenderFrame)
+        GLint linearRadiance = -1;                             // display.glsl: radiance written as it is
     };
 
     static Variant variantOf(const Scene& scene, const RenderFrame& f, bool deferred, bool textured);

@@ -80,7 +80,7 @@ std::string offscreenSizeProblem(int width, int height, int samples) {
     return {};
 }
 
-OffscreenTarget::OffscreenTarget(int width, int height, int samples, bool stencil)
+OffscreenTarget::OffscreenTarget(int width, int height, int samples, bool stencil, ColourFormat colour)
     : width_(width), height_(height), samples_(samples), resolveFramebuffer_(gl::Framebuffer::create()),
       resolvedColour_(gl::Texture::create()) {
     if (width <= 0 || height <= 0 || width > kMaxImageSide || height > kMaxImageSide)
@@ -89,7 +89,10 @@ OffscreenTarget::OffscreenTarget(int width, int height, int samples, bool stenci
     glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
 
     glBindTexture(GL_TEXTURE_2D, resolvedColour_.id());
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    if (colour == ColourFormat::Rgba32F)
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, width, height, 0, GL_RGBA, GL_FLOAT, nullptr);
+    else
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glBindTexture(GL_TEXTURE_2D, 0);

@@ -18,11 +18,15 @@ struct Image;
 std::string offscreenSamplesProblem(int samples);
 std::string offscreenSizeProblem(int width, int height, int samples);
 
+// What a target's colour holds: display values, or radiance as it is (the converged view's
+// samples, single-sampled targets only).
+enum class ColourFormat { Rgba8, Rgba32F };
+
 class OffscreenTarget {
 public:
     // RenderError when the framebuffer is incomplete (or `samples` is more than the GL allows).
     // With `stencil`, the depth buffer has 8 stencil bits too (single-sampled targets only).
-    OffscreenTarget(int width, int height, int samples = 0, bool stencil = false);
+    OffscreenTarget(int width, int height, int samples = 0, bool stencil = false, ColourFormat colour = ColourFormat::Rgba8);
 
     int width() const { return width_; }
     int height() const { return height_; }

@@ -62,8 +62,9 @@ void PhongRenderer::draw(const Scene& scene, const RenderTarget& target, const D
     glViewport(target.x, target.y, target.width, target.height);
     glEnable(GL_SCISSOR_TEST); // the clear stays inside the rectangle
     glScissor(target.x, target.y, target.width, target.height);
-    const glm::vec3 background = encodeOutput(scene.output, scene.background);
-    glClearColor(background.r, background.g, background.b, 1.0f);
+    // Accumulating radiance, the background colour is kept apart (alpha 0; show_radiance.frag).
+    const glm::vec3 background = options.linearRadiance ? scene.background : encodeOutput(scene.output, scene.background);
+    glClearColor(background.r, background.g, background.b, options.linearRadiance ? 0.0f : 1.0f);
     glClearDepth(1.0);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
@@ -82,6 +83,9 @@ void PhongRenderer::draw(const Scene& scene, const RenderTarget& target, const D
                           scene.lights[static_cast<std::size_t>(options.soloLight)].enabled
                       ? options.soloLight
                       : -1;
+    f.environmentSets = options.sampleEnvironment ? kConvergedEnvironmentSets : 0;
+    f.sampleFrame = options.sampleFrame;
+    f.linearRadiance = options.linearRadiance;
     uniforms_.uploadLights(scene, f);
     measured_.update(scene);
     f.measured = measured_.any();
@@ -139,11 +143,29 @@ void PhongRenderer::draw(const Scene& scene, const RenderTarget& target, const D
         lighting_.drawBlended(scene, f, model_, textures_, textured, blendedOrder_);
     }
     glDisable(GL_CULL_FACE);
+    if (!options.linearRadiance) drawOverlays(scene, f, options);
+    if (f.shadowedLights > 0) shadows_.unbind();
+    glUseProgram(0);
+}
+
+void PhongRenderer::drawOverlays(const Scene& scene, const RenderFrame& f, const DrawOptions& options) {
     if (options.wireframe) overlays_.drawWireframe(f, model_);
     if (options.outlinedPart >= 0 && static_cast<std::size_t>(options.outlinedPart) < model_.parts().size())
         overlays_.drawOutline(f, model_, options.outlinedPart, options.outlineWidth);
     if (options.lightMarkers) overlays_.drawMarkers(scene, f, options.highlightedLight, options.hoveredLight);
-    if (f.shadowedLights > 0) shadows_.unbind();
+}
+
+void PhongRenderer::drawOverlays(const Scene& scene, const RenderTarget& target, const DrawOptions& options) {
+    if (!model_) return;
+    RenderFrame f = frameFor(scene, target);
+    f.jitter(options.jitter);
+    glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
+    glViewport(target.x, target.y, target.width, target.height);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_BLEND);
+    glDisable(GL_CULL_FACE);
+    drawOverlays(scene, f, options);
     glUseProgram(0);
 }
 

@@ -64,6 +64,15 @@ struct DrawOptions {
     // A sub-pixel shift of the whole view, in pixels (the viewport's accumulation at rest:
     // jitter_pattern.h). Zero: pixel centres, as every other draw.
     glm::vec2 jitter{0.0f, 0.0f};
+    // The environment by importance sampling (environment_sampling.h), frame `sampleFrame` of a
+    // sequence: the viewport's converged view (viewport_renderer.h). Off: the prefiltered chain
+    // (a measured material samples it anyway, kMeasuredEnvironmentSets per pixel).
+    bool sampleEnvironment = false;
+    int sampleFrame = 0;
+    // Radiance written as it is (no exposure, tone map or encoding; the background colour with
+    // alpha 0), into a float target, and no overlays: the converged view's samples, whose mean
+    // show_radiance.frag displays.
+    bool linearRadiance = false;
 
     bool operator==(const DrawOptions&) const = default;
 };
@@ -84,6 +93,9 @@ public:
     // Clears the target's rectangle to the background and draws the scene into it. Leaves the
     // target's framebuffer bound.
     void draw(const Scene& scene, const RenderTarget& target, const DrawOptions& options = {});
+    // The overlays alone (wireframe, outline, light markers) over what `target` holds, tested
+    // against the depth it holds: for an image drawn without them (DrawOptions::linearRadiance).
+    void drawOverlays(const Scene& scene, const RenderTarget& target, const DrawOptions& options);
 
     // The index of the mesh part seen at pixel (x, y) of a `width` x `height` view of the scene
     // (origin bottom left), or -1 where no part is. Drawn as draw() draws (single-sampled, the
@@ -189,6 +201,7 @@ private:
         ScopedSimplified& operator=(const ScopedSimplified&) = delete;
         DrawnModel& model_;
     };
+    void drawOverlays(const Scene& scene, const RenderFrame& f, const DrawOptions& options);
     RenderFrame frameFor(const Scene& scene, const RenderTarget& target) const {
         return RenderFrame::of(scene, target, model_.normalization());
     }

@@ -30,6 +30,12 @@ struct RenderFrame {
     int shadowedLights = 0; // lights with a shadow map this frame (ShadowPass::update)
     bool environment = false; // the scene's environment is on the GPU (EnvironmentTextures): ENVIRONMENT programs
     bool measured = false;  // some measured BRDF is on the GPU (MeasuredTextures): the MEASURED programs
+    // The environment by importance sampling (lighting.glsl): sample sets per pixel in this frame
+    // (0: the prefiltered chain) and the frame's number in the converged view's sequence.
+    int environmentSets = 0;
+    int sampleFrame = 0;
+    // Radiance written as it is, for the converged view's mean (display.glsl, uLinearRadiance).
+    bool linearRadiance = false;
     PixelRect covered;      // the deferred passes' scissor: the whole target, narrowed by the renderer to coverageOf
 
     // The transforms of `scene` seen in `target`; `normalization` is the model's, applied before

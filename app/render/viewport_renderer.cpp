@@ -2,6 +2,8 @@
 
 #include "jitter_pattern.h"
 
+#include "phong/core/display.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -11,6 +13,7 @@ namespace {
 const std::vector<std::string> kFullscreenVertexFiles = {"fullscreen.vert"};
 const std::vector<std::string> kAccumulateFragmentFiles = {"accumulate.frag"};
 const std::vector<std::string> kDifferenceFragmentFiles = {"difference.frag"};
+const std::vector<std::string> kShowFragmentFiles = {"fragment_common.glsl", "display.glsl", "show_radiance.frag"};
 
 // The mean is shown once it has this many samples: the first few are each a fraction of a pixel
 // off centre (the first 3/8), and showing them would make edges jump as refinement begins.
@@ -58,16 +61,44 @@ ViewportRenderer::DifferenceProgram ViewportRenderer::buildDifference(const Shad
     return p;
 }
 
+ViewportRenderer::ShowProgram ViewportRenderer::buildShow(const ShaderSource& source, bool srgb) {
+    ShowProgram p;
+    const std::vector<std::string> defines = srgb ? std::vector<std::string>{"SRGB_OUTPUT"} : std::vector<std::string>{};
+    p.program = std::make_unique<ShaderProgram>(std::string("converged view's display program (") + (srgb ? "srgb" : "linear") + ")",
+                                                source.compose(defines, kFullscreenVertexFiles),
+                                                source.compose(defines, kShowFragmentFiles), kFullscreenVertexFiles, kShowFragmentFiles);
+    p.mean = p.program->uniform("uMean");
+    p.origin = p.program->uniform("uOrigin");
+    p.exposureScale = p.program->uniform("uExposureScale");
+    p.toneMap = p.program->uniform("uToneMap");
+    return p;
+}
+
 ViewportRenderer::ViewportRenderer(const ShaderSource& source)
     : accumulate_(buildAccumulate(source)), difference_(buildDifference(source)),
-      emptyVertexArray_(gl::VertexArray::create()) {}
+      show_{buildShow(source, false), buildShow(source, true)}, emptyVertexArray_(gl::VertexArray::create()) {}
 
 void ViewportRenderer::reloadShaders(const ShaderSource& source) {
     AccumulateProgram accumulate = buildAccumulate(source); // all, or none
     DifferenceProgram difference = buildDifference(source);
+    ShowProgram linear = buildShow(source, false), srgb = buildShow(source, true);
     accumulate_ = std::move(accumulate);
     difference_ = std::move(difference);
+    show_[0] = std::move(linear);
+    show_[1] = std::move(srgb);
     viewKnown_ = false;
+}
+
+bool ViewportRenderer::accumulatesRadiance(const Scene& scene, const DrawOptions& options, const ViewportCompare& compare) {
+    if (!scene.environment.on() || compare.held) return false;
+    // The normals and map views show no light: there is nothing to converge or to tone-map.
+    if (scene.view != DebugView::Full && scene.view != DebugView::Ambient && scene.view != DebugView::Diffuse &&
+        scene.view != DebugView::Specular)
+        return false;
+    if (options.sampleEnvironment) return true;
+    for (const auto& [id, material] : scene.materials)
+        if (!material.measured.empty()) return true;
+    return false;
 }
 
 void ViewportRenderer::setRefinement(bool on) {
@@ -141,8 +172,17 @@ void ViewportRenderer::draw(PhongRenderer& renderer, const Scene& scene, const D
     const bool still = unchangedSinceLast(renderer, scene, options, w, h, compare) && refine_ && !options.interactive;
     if (!still) {
         samples_ = 0;
-        const OffscreenTarget& plain = drawView(renderer, scene, options, compare, *scene_, composedPlain_.get());
+        radiance_ = accumulatesRadiance(scene, options, compare);
+        goal_ = radiance_ ? kConvergedFrames : kAccumulationSamples;
+        // The plain frame reads the prefiltered chain: smooth while the view changes.
+        DrawOptions plainOptions = options;
+        plainOptions.sampleEnvironment = false;
+        const OffscreenTarget& plain = drawView(renderer, scene, plainOptions, compare, *scene_, composedPlain_.get());
         copyInto(plain.resolvedFramebuffer(), w, h, destination);
+        return;
+    }
+    if (radiance_) {
+        refineRadiance(renderer, scene, options, destination);
         return;
     }
     if (samples_ < kAccumulationSamples) {
@@ -156,6 +196,52 @@ void ViewportRenderer::draw(PhongRenderer& renderer, const Scene& scene, const D
         accumulation_->show(copyProgram(), destination);
     else
         copyInto((comparing ? *composedPlain_ : *scene_).resolvedFramebuffer(), w, h, destination);
+}
+
+void ViewportRenderer::refineRadiance(PhongRenderer& renderer, const Scene& scene, const DrawOptions& options,
+                                      const RenderTarget& destination) {
+    const int w = destination.width, h = destination.height;
+    if (!sized(radianceSample_, w, h)) {
+        radianceSample_ = std::make_unique<OffscreenTarget>(w, h, 0, false, ColourFormat::Rgba32F);
+        shown_ = std::make_unique<OffscreenTarget>(w, h, 0);
+    }
+    if (samples_ < goal_) {
+        DrawOptions sample = options;
+        sample.jitter = accumulationJitter(samples_);
+        sample.sampleFrame = samples_ + 1; // the plain frame's measured samples were frame 0's
+        sample.linearRadiance = true;
+        renderer.draw(scene, radianceSample_->renderTarget(), sample);
+        ++samples_;
+        accumulation_->add(copyProgram(), radianceSample_->texture(), samples_);
+    }
+    if (samples_ < kSamplesBeforeShown) {
+        copyInto(scene_->resolvedFramebuffer(), w, h, destination);
+        return;
+    }
+    // The mean through the display transform, over the plain frame's depth, then the overlays.
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, scene_->resolvedFramebuffer());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, shown_->resolvedFramebuffer());
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    const ShowProgram& show = show_[scene.output == OutputEncoding::Srgb ? 1 : 0];
+    glBindFramebuffer(GL_FRAMEBUFFER, shown_->resolvedFramebuffer());
+    glViewport(0, 0, w, h);
+    glDisable(GL_BLEND);
+    glDisable(GL_DEPTH_TEST);
+    glDepthMask(GL_FALSE);
+    show.program->use();
+    glUniform1i(show.mean, 0);
+    glUniform2f(show.origin, 0.0f, 0.0f);
+    glUniform1f(show.exposureScale, exposureScale(scene.exposure));
+    glUniform1i(show.toneMap, static_cast<GLint>(scene.toneMap));
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, accumulation_->texture());
+    fullScreenTriangle(emptyVertexArray_.id());
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glUseProgram(0);
+    glDepthMask(GL_TRUE);
+    glEnable(GL_DEPTH_TEST);
+    renderer.drawOverlays(scene, shown_->renderTarget(), options);
+    copyInto(shown_->resolvedFramebuffer(), w, h, destination);
 }
 
 void ViewportRenderer::drawReduced(PhongRenderer& renderer, const Scene& scene, const DrawOptions& options,

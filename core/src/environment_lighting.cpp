@@ -32,7 +32,8 @@ EnvironmentShare ExactEnvironment::share(const Scene& scene, const Material& mat
     return evaluateEnvironment(scene, material, image_, N, V);
 }
 
-EnvironmentLighting::EnvironmentLighting(const EnvironmentImage& image) : horizon_(&sharedHorizonTable()) {
+EnvironmentLighting::EnvironmentLighting(const EnvironmentImage& image)
+    : horizon_(&sharedHorizonTable()), distribution_(image) {
     const EnvironmentLobes lobes = environmentLobes(image);
     // Every level at the largest level's size: a 2D array's layers are one size, and a level's
     // values vary no faster than its lobe, so bilinear resampling keeps them.

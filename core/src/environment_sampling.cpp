@@ -1,5 +1,6 @@
 #include "phong/core/environment_sampling.h"
 
+#include "phong/core/environment_lighting.h"
 #include "phong/core/reference.h"
 
 #include <algorithm>

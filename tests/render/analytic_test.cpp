@@ -5,9 +5,11 @@
 #include "offscreen_target.h"
 #include "phong_renderer.h"
 #include "render_error.h"
+#include "viewport_renderer.h"
 #include "support/allocation_counter.h"
 #include "support/test_paths.h"
 
+#include "phong/core/environment_sampling.h"
 #include "phong/core/measured_library.h"
 #include "phong/core/mesh.h"
 #include "phong/core/reference.h"
@@ -449,6 +451,61 @@ TEST_F(ShaderReload, ShadersReloadFromAFolderAndABrokenOneKeepsTheOldPrograms) {
     Image image;
     target.read(image);
     EXPECT_GT(image.pixel(16, 16)[2], 40);
+}
+
+// The converged view (viewport_renderer.h): at rest the viewport samples the environment and
+// averages radiance, so the lit plane reaches the exact integral where the prefiltered chain
+// cannot (the horizon's clip of a wide lobe, Blinn-Phong's lobe): the test above lets those be
+// 25 and 125/255 off; here every case is within a few 255ths, the noise left after
+// kConvergedFrames frames.
+class ConvergedEnvironment : public phong::test::GlTest {
+protected:
+    void SetUp() override {
+        GlTest::SetUp();
+        if (IsSkipped()) return;
+        renderer = std::make_unique<PhongRenderer>();
+        viewport = std::make_unique<ViewportRenderer>(ShaderSource{});
+        target = std::make_unique<OffscreenTarget>(kSize, kSize, 0);
+        renderer->setMesh(makePrimitive(Primitive::Plane), glm::mat4(1.0f));
+    }
+    // The viewport at rest until it has converged (or the plain frame, `frames` 1).
+    Image converge(const Scene& scene, bool sample = true, int frames = kConvergedFrames + 1) {
+        DrawOptions options;
+        options.sampleEnvironment = sample;
+        for (int i = 0; i < frames; ++i) viewport->draw(*renderer, scene, options, target->renderTarget());
+        Image image;
+        target->read(image);
+        return image;
+    }
+    std::unique_ptr<PhongRenderer> renderer;
+    std::unique_ptr<ViewportRenderer> viewport;
+    std::unique_ptr<OffscreenTarget> target;
+};
+
+TEST_F(ConvergedEnvironment, TheLitPlaneReachesTheExactIntegralForEveryLobe) {
+    phong::test::TempDir dir;
+    phong::test::writeText(dir / "studio.hdr", encodeHdr(downsampled(builtinEnvironment("studio"), 2)));
+    const EnvironmentImage studio = loadEnvironmentImage(dir / "studio.hdr");
+    const ExactEnvironment exact(studio);
+    for (const ShadingModel shading : {ShadingModel::Phong, ShadingModel::BlinnPhong})
+        for (const float n : {1.0f, 8.0f, 64.0f, 512.0f}) {
+            Scene scene = planeScene();
+            scene.lights.clear();
+            scene.ambient = glm::vec3(0.0f);
+            scene.shading = shading;
+            scene.normalizeEnergy = true;
+            scene.environment.file = (dir / "studio.hdr").string();
+            scene.environment.intensity = 0.3f;
+            scene.environment.rotationDeg = 120.0f;
+            scene.material().n = n;
+            const Image image = converge(scene);
+            EXPECT_FALSE(viewport->refining());
+            EXPECT_TRUE(viewport->convergingRadiance());
+            int compared = 0, worst = 0;
+            const std::string failure = compareWithReference(scene, image, &compared, {}, nullptr, &exact, 3, &worst, 3);
+            EXPECT_EQ(failure, "") << toString(shading) << " n " << n << ": worst " << worst;
+            EXPECT_GT(compared, kSize * kSize / 30);
+        }
 }
 
 TEST_P(Analytic, DrawingAFrameAllocatesNothing) {

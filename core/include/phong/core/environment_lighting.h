@@ -9,6 +9,7 @@
 //   log2 n). Made once per image: the renderer uploads its arrays, the fit predicts with it and
 //   the inspector reports it, so all three see the same numbers.
 #include "phong/core/environment.h"
+#include "phong/core/environment_sampling.h"
 #include "phong/core/scene.h"
 
 #include <array>
@@ -43,6 +44,21 @@ private:
     const EnvironmentImage& image_;
 };
 
+// The estimate by importance sampling (environment_sampling.h, sampleEnvironmentLight) times the
+// material's coefficients, colours and lobe scales: what the converged view draws. Holds a
+// reference: the distribution outlives it.
+class SampledEnvironment final : public EnvironmentShading {
+public:
+    SampledEnvironment(const EnvironmentDistribution& distribution, int samples, std::uint32_t seed = 1)
+        : distribution_(distribution), samples_(samples), seed_(seed) {}
+    EnvironmentShare share(const Scene& scene, const Material& material, glm::vec3 N, glm::vec3 V) const override;
+
+private:
+    const EnvironmentDistribution& distribution_;
+    int samples_;
+    std::uint32_t seed_;
+};
+
 // The light the environment adds to the diffuse and specular sums, before kd Od and ks Os and
 // the energy normalisation's lobe scales (so that a fit can solve for those): what addEnvironment
 // in lighting.glsl adds.
@@ -61,6 +77,9 @@ public:
     const std::vector<float>& texels() const { return texels_; }
     // kEnvironmentLevels rows of kHorizonElevations: lobeShareAbove per level and elevation.
     const std::vector<float>& horizon() const { return *horizon_; }
+    // The image's luminance distribution, for the converged view's and the measured materials'
+    // sampling (environment_sampling.h): made with the chain, uploaded beside it.
+    const EnvironmentDistribution& distribution() const { return distribution_; }
 
     // A(R, n): the lobe-weighted mean radiance about R, in the image's frame.
     glm::vec3 lobeMean(glm::vec3 R, float n) const;
@@ -91,6 +110,7 @@ private:
     int width_ = 0, height_ = 0;
     std::vector<float> texels_;
     const std::vector<float>* horizon_; // the same for every image: made once
+    EnvironmentDistribution distribution_;
 };
 
 } // namespace phong

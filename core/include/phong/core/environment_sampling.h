@@ -14,7 +14,6 @@
 // estimator below is their reference in the tests, and the exact quadrature (ExactEnvironment)
 // is the yardstick of both.
 #include "phong/core/environment.h"
-#include "phong/core/environment_lighting.h"
 #include "phong/core/scene.h"
 
 #include <cstdint>
@@ -87,20 +86,5 @@ SampledEnvironmentLight sampleEnvironmentLight(const EnvironmentDistribution& di
 glm::vec3 sampleEnvironmentReflection(const EnvironmentDistribution& distribution, const Scene& scene, glm::vec3 N,
                                       const std::function<glm::vec3(glm::vec3 w)>& reflectance, int samples,
                                       std::uint32_t seed);
-
-// sampleEnvironmentLight times the material's coefficients, colours and lobe scales, behind the
-// interface the inspector and the tests read the other two through. Holds a reference: the
-// distribution outlives it.
-class SampledEnvironment final : public EnvironmentShading {
-public:
-    SampledEnvironment(const EnvironmentDistribution& distribution, int samples, std::uint32_t seed = 1)
-        : distribution_(distribution), samples_(samples), seed_(seed) {}
-    EnvironmentShare share(const Scene& scene, const Material& material, glm::vec3 N, glm::vec3 V) const override;
-
-private:
-    const EnvironmentDistribution& distribution_;
-    int samples_;
-    std::uint32_t seed_;
-};
 
 } // namespace phong
