@@ -1,6 +1,7 @@
 #include "phong/core/reference.h"
 
 #include "phong/core/display.h"
+#include "phong/core/environment_sampling.h"
 
 #include <algorithm>
 #include <cmath>
@@ -131,12 +132,18 @@ EnvironmentShare evaluateEnvironment(const Scene& scene, const Material& m, cons
 }
 
 LightingTerms evaluateMeasuredLighting(const Scene& scene, const Material& m, const MerlTable& table, glm::vec3 P, glm::vec3 N,
-                                       glm::vec3 eye, const ShadowRays* shadows) {
-    return sumOverLights(scene, m, P, N, eye, shadows,
-                         [&](LightingTerms& terms, const Light& light, const LightTerms& t, glm::vec3 unitN, glm::vec3 V) {
-                             if (t.LdotN > 0.0f)
-                                 terms.diffuse += t.fatt * t.spot * t.visibility * t.LdotN * light.ld * table.lookup(unitN, t.L, V);
-                         });
+                                       glm::vec3 eye, const ShadowRays* shadows, const EnvironmentDistribution* environment) {
+    LightingTerms terms = sumOverLights(scene, m, P, N, eye, shadows,
+                                        [&](LightingTerms& sum, const Light& light, const LightTerms& t, glm::vec3 unitN, glm::vec3 V) {
+                                            if (t.LdotN > 0.0f)
+                                                sum.diffuse += t.fatt * t.spot * t.visibility * t.LdotN * light.ld * table.lookup(unitN, t.L, V);
+                                        });
+    if (environment && scene.environment.on()) {
+        const glm::vec3 unitN = facingNormal(P, N, eye), V = glm::normalize(eye - P);
+        terms.diffuse += sampleEnvironmentReflection(
+            *environment, scene, unitN, [&](glm::vec3 w) { return table.lookup(unitN, w, V); }, kMeasuredReferenceSamples, 1);
+    }
+    return terms;
 }
 
 glm::vec3 decodeSrgb(glm::vec3 encoded) {
@@ -168,9 +175,9 @@ glm::vec3 viewTerms(DebugView view, const LightingTerms& terms) {
 } // namespace
 
 glm::vec3 shadeMeasuredReference(const Scene& scene, const Material& material, const MerlTable& table, glm::vec3 P, glm::vec3 N,
-                                 glm::vec3 eye, const ShadowRays* shadows) {
+                                 glm::vec3 eye, const ShadowRays* shadows, const EnvironmentDistribution* environment) {
     if (scene.view == DebugView::Normals) return facingNormal(P, N, eye) * 0.5f + 0.5f;
-    return displayLight(scene, viewTerms(scene.view, evaluateMeasuredLighting(scene, material, table, P, N, eye, shadows)));
+    return displayLight(scene, viewTerms(scene.view, evaluateMeasuredLighting(scene, material, table, P, N, eye, shadows, environment)));
 }
 
 glm::vec3 shadeReference(const Scene& scene, glm::vec3 P, glm::vec3 N, glm::vec3 eye) {

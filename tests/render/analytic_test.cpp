@@ -46,11 +46,13 @@ using MaterialAt = std::function<const Material*(glm::vec3 hit)>;
 
 // `measured`: the table a measured material's BRDF is read from (its reference is then
 // shadeMeasuredReference's).
-// `environment`: the scene's environment, as the exact integral (ExactEnvironment) or as drawn.
+// `environment`: the scene's environment, as the exact integral (ExactEnvironment) or as drawn;
+// `measuredEnvironment` its distribution, for a measured material's reference under it.
 // `tolerance`: the largest difference (of 255) that passes; `worstOut` receives the worst seen.
 std::string compareWithReference(const Scene& scene, const Image& image, int* comparedPixels, const MaterialAt& materialAt = {},
                                  const MerlTable* measured = nullptr, const EnvironmentShading* environment = nullptr,
-                                 int tolerance = 2, int* worstOut = nullptr, int step = 1) {
+                                 int tolerance = 2, int* worstOut = nullptr, int step = 1,
+                                 const EnvironmentDistribution* measuredEnvironment = nullptr) {
     const float aspect = 1.0f;
     const glm::mat4 inverseView = glm::inverse(scene.camera.view());
     const float tanHalf = std::tan(glm::radians(scene.camera.fovYDeg) * 0.5f);
@@ -69,7 +71,8 @@ std::string compareWithReference(const Scene& scene, const Image& image, int* co
             const Material* material = materialAt ? materialAt(hit) : &scene.material();
             if (!material) continue;
             const glm::vec3 expected = (measured && !material->measured.empty()
-                                            ? shadeMeasuredReference(scene, *material, *measured, hit, {0, 0, 1}, eye)
+                                            ? shadeMeasuredReference(scene, *material, *measured, hit, {0, 0, 1}, eye, nullptr,
+                                                                     measuredEnvironment)
                                             : shadeReference(scene, *material, hit, {0, 0, 1}, eye, nullptr, environment)) *
                                        255.0f;
             const std::uint8_t* actual = image.pixel(px, py);
@@ -506,6 +509,43 @@ TEST_F(ConvergedEnvironment, TheLitPlaneReachesTheExactIntegralForEveryLobe) {
             EXPECT_EQ(failure, "") << toString(shading) << " n " << n << ": worst " << worst;
             EXPECT_GT(compared, kSize * kSize / 30);
         }
+}
+
+TEST_F(ConvergedEnvironment, AMeasuredMaterialIsLitByTheEnvironmentAndConvergesToItsReference) {
+    static const auto library = std::make_shared<MeasuredLibrary>();
+    renderer->useMeasuredLibrary(library);
+    const std::shared_ptr<const MerlTable> table = library->table("blue-metallic-paint");
+    phong::test::TempDir dir;
+    phong::test::writeText(dir / "studio.hdr", encodeHdr(downsampled(builtinEnvironment("studio"), 2)));
+    const EnvironmentDistribution distribution(loadEnvironmentImage(dir / "studio.hdr"));
+    Scene scene = planeScene();
+    scene.material().measured = "blue-metallic-paint";
+    scene.lights.resize(1); // one light and the environment: both reach the paint
+    scene.environment.file = (dir / "studio.hdr").string();
+    scene.environment.intensity = 2.0f;
+    scene.output = OutputEncoding::Srgb;
+    scene.toneMap = ToneMap::Neutral;
+    // The plain frame samples the environment already (a few sets): not the image without it.
+    Scene unlit = scene;
+    unlit.environment.file.clear();
+    const Image plain = converge(scene, false, 1), without = converge(unlit, false, 1);
+    EXPECT_NE(plain.rgb, without.rgb);
+    // At rest it converges, though the converged view was not asked for: a measured BRDF has no
+    // prefiltered lobe, so this is the only way it is drawn right.
+    const Image image = converge(scene, false);
+    EXPECT_TRUE(viewport->convergingRadiance());
+    EXPECT_FALSE(viewport->refining());
+    // Measured here over every fourth pixel each way: the difference's mean 0.02/255 (no bias) and
+    // its rms 1.0/255 after the 256 frames (5.0 after 16, 2.5 after 64); the paint's sharp
+    // highlight makes the noise's tail: the worst pixel is 5 off.
+    int compared = 0, worst = 0;
+    EXPECT_EQ(compareWithReference(scene, image, &compared, {}, table.get(), nullptr, 6, &worst, 4, &distribution), "")
+        << "worst " << worst;
+    EXPECT_GT(compared, kSize * kSize / 30);
+    // The noisy plain frame is further from it than the converged image.
+    int plainWorst = 0;
+    compareWithReference(scene, plain, &compared, {}, table.get(), nullptr, 3, &plainWorst, 4, &distribution);
+    EXPECT_GT(plainWorst, worst);
 }
 
 TEST_P(Analytic, DrawingAFrameAllocatesNothing) {

@@ -84,10 +84,16 @@ LightingTerms evaluateLighting(const Scene& scene, glm::vec3 P, glm::vec3 N, glm
 // A measured material's terms (Material::measured), its BRDF read from `table` as the renderer
 // reads it (MerlTable::lookup(N, L, V)): ambient ka Oa la as for Phong; each light's
 // f_l ld (L.N) f_m(L, V) in the diffuse term (a measurement has no lobes to tell apart); specular 0.
+// With `environment` (the scene's, which must be on), the diffuse term gains integral L(w)
+// f_m(w, V) (N.w) dw, by importance sampling (sampleEnvironmentReflection) with
+// kMeasuredReferenceSamples pairs at a fixed seed: what the converged view converges to.
+inline constexpr int kMeasuredReferenceSamples = 16384;
 LightingTerms evaluateMeasuredLighting(const Scene& scene, const Material& material, const MerlTable& table, glm::vec3 P,
-                                       glm::vec3 N, glm::vec3 eye, const ShadowRays* shadows = nullptr);
+                                       glm::vec3 N, glm::vec3 eye, const ShadowRays* shadows = nullptr,
+                                       const EnvironmentDistribution* environment = nullptr);
 glm::vec3 shadeMeasuredReference(const Scene& scene, const Material& material, const MerlTable& table, glm::vec3 P, glm::vec3 N,
-                                 glm::vec3 eye, const ShadowRays* shadows = nullptr);
+                                 glm::vec3 eye, const ShadowRays* shadows = nullptr,
+                                 const EnvironmentDistribution* environment = nullptr);
 
 // The colour a pixel shows, in [0,1]: the scene's debug view picks the terms (or the world-space
 // normal as N * 0.5 + 0.5, after the two-sided flip), then the output encoding is applied.
