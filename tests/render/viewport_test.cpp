@@ -283,6 +283,57 @@ TEST_F(Viewport, TheWireframeOfADragIsTheSimplifiedCopysAndAtRestTheFullMeshs) {
 
 // Preset thumbnails are drawn under the built-in studio, as a new scene is: a mirror-like metal
 // (no diffuse term) shows the room in it, not a black ball with two dots.
+// The converged environment view (viewport_renderer.h) keeps what the plain frame shows around
+// the model: the background colour only encoded (never exposed or tone-mapped, as the clear is),
+// the environment behind it through the same display transform, and the overlays, drawn over the
+// displayed mean and not averaged into it.
+TEST_F(Viewport, TheConvergedViewKeepsTheBackgroundAndTheOverlays) {
+    scene.environment.file = "studio";
+    scene.exposure = 1.5f;
+    scene.toneMap = ToneMap::Aces;
+    scene.output = OutputEncoding::Srgb;
+    scene.background = {0.2f, 0.4f, 0.1f};
+    DrawOptions options;
+    options.sampleEnvironment = true;
+    options.outlinedPart = 0;
+    const auto frames = [&](int count) {
+        OffscreenTarget destination(kWidth, kHeight, 0);
+        for (int i = 0; i < count; ++i) viewport->draw(*renderer, scene, options, destination.renderTarget());
+        Image image;
+        destination.read(image);
+        return image;
+    };
+    // The colour, the colour under a shadow catcher's ground (drawn by the background pass), the image.
+    for (const auto& [background, catcher] : {std::pair{EnvironmentBackground::Color, false}, std::pair{EnvironmentBackground::Color, true},
+                                              std::pair{EnvironmentBackground::Image, false}}) {
+        scene.environment.background = background;
+        scene.shadowCatcher = catcher;
+        const Image plain = frames(1);
+        const Image converged = frames(kConvergedFrames + 1);
+        EXPECT_TRUE(viewport->convergingRadiance());
+        EXPECT_FALSE(viewport->refining());
+        // The corners are background: the same as the plain frame's, to the environment's noise.
+        for (const auto& [x, y] : {std::pair{0, 0}, std::pair{kWidth - 1, 0}, std::pair{0, kHeight - 1}, std::pair{kWidth - 1, kHeight - 1}})
+            for (int c = 0; c < 3; ++c)
+                EXPECT_NEAR(converged.pixel(x, y)[c], plain.pixel(x, y)[c], background == EnvironmentBackground::Color ? 0 : 2)
+                    << toString(background) << (catcher ? ", catcher" : "") << " corner " << x << "," << y;
+        // The outline: where the plain frame differs from the same frame without it.
+        options.outlinedPart = -1;
+        const Image withoutOutline = frames(1);
+        options.outlinedPart = 0;
+        int outlinePixels = 0, kept = 0;
+        for (int y = 0; y < kHeight; ++y)
+            for (int x = 0; x < kWidth; ++x) {
+                const std::uint8_t *p = plain.pixel(x, y), *q = withoutOutline.pixel(x, y), *r = converged.pixel(x, y);
+                if (p[0] == q[0] && p[1] == q[1] && p[2] == q[2]) continue; // not the outline
+                ++outlinePixels;
+                kept += r[0] == p[0] && r[1] == p[1] && r[2] == p[2];
+            }
+        ASSERT_GT(outlinePixels, 100);
+        EXPECT_GT(kept, outlinePixels * 8 / 10) << toString(background) << ": the outline's pixels";
+    }
+}
+
 class Thumbnails : public phong::test::GlTest {};
 
 TEST_F(Thumbnails, AMetalReflectsTheStudio) {
