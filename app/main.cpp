@@ -32,7 +32,7 @@ struct CommandLine {
     double exposure = 0.0;
     bool exposureGiven = false;
     bool listMeasured = false;
-    bool render = false, bench = false, viewport = false, forward = false, shadows = false, quiet = false, markers = false, fresh = false;
+    bool render = false, bench = false, viewport = false, converge = false, forward = false, shadows = false, quiet = false, markers = false, fresh = false;
     bool exportGlsl = false, lobe = false, normalizeEnergy = false, fit = false, sizeGiven = false, materialGiven = false, inspectGiven = false;
     std::vector<std::string> given; // the options on the command line, by name ("--split"), for the mode check
     double split = 0.5, incidence = 45.0;
@@ -224,13 +224,16 @@ int headlessMain(const CommandLine& c, const phong::HeadlessCommon& common) {
         o.split = static_cast<float>(c.split);
         if (!c.measured.empty()) o.measured = c.measured;
         o.display = displayOptionsOf(c);
+        o.converge = c.converge;
         return runStill(o, std::cout, std::cerr);
     }
     if (c.model.empty()) {
         std::cerr << "phong-editor: --bench needs --model FILE.obj\n";
         return exit_code::kBadInput;
     }
-    return runBench(BenchOptions{common, c.model, c.lights, c.frames, c.viewport, c.forward, c.shadows, displayOptionsOf(c)}, std::cout, std::cerr);
+    BenchOptions bench{common, c.model, c.lights, c.frames, c.viewport, c.forward, c.shadows, displayOptionsOf(c)};
+    bench.converge = c.converge;
+    return runBench(bench, std::cout, std::cerr);
 }
 
 // CLI::Range lets NaN through (every comparison with it is false).
@@ -309,6 +312,9 @@ int run(int argc, char** argv) {
     app.add_flag("--normalize-energy", c.normalizeEnergy, "--lobe: with energy normalisation (the scene's normalize_energy)");
     app.add_flag("--bench", c.bench, "Headless: time --frames frames of --model with --lights lights; prints JSON");
     app.add_flag("--viewport", c.viewport, "--bench: draw as the window's viewport does (the interactive frame; converge_ms times its refinement at rest)");
+    app.add_flag("--converge", c.converge,
+                 "--render, --bench --viewport: the viewport's converged view at rest: the environment sampled over "
+                 "256 frames, exact to about 1/255 (a measured material under an environment is always drawn so)");
     app.add_flag("--forward", c.forward, "--bench: the forward path at one sample (the default is deferred), to compare");
     app.add_flag("--shadows", c.shadows,
                  "--bench: every light casts shadows (the first 4); timed with the lights moving (maps drawn each frame) and still");

@@ -174,7 +174,8 @@ endforeach()
 # Measured materials on the command line: --fit-measured, --list-measured, --render --measured
 # (tests/cli/measured_cli.sh), MERL files made at test time.
 foreach(case fit_measured_prints_its_figures_and_writes_a_preset fit_measured_options_and_bad_sources_are_refused
-    a_merl_file_made_here_is_fitted_as_a_lambertian list_measured_names_the_hundred render_measured_refuses_what_it_cannot_draw)
+    a_merl_file_made_here_is_fitted_as_a_lambertian list_measured_names_the_hundred render_measured_refuses_what_it_cannot_draw
+    render_measured_under_an_environment_converges)
   add_test(NAME cli.measured.${case}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/measured_cli.sh ${case} $<TARGET_FILE:phong-editor> ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(cli.measured.${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")

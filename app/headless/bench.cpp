@@ -47,6 +47,10 @@ double medianOf(std::vector<double> ms) {
 
 int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) {
     const Report report(err, options.common.quiet);
+    if (options.converge && !options.viewport) {
+        report.error("--converge times the viewport's converged environment view: it needs --viewport");
+        return exit_code::kBadInput;
+    }
     if (options.viewport && options.common.samples > 0) {
         report.error("--viewport draws as the window does (single-sampled, refined by jittered frames at rest): it takes no --msaa");
         return exit_code::kBadInput;
@@ -145,6 +149,9 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
         if (options.viewport) {
             // From a changed view to the converged image: the plain frame and every jittered one
             // (as the window draws them at rest, without its panels), median of five.
+            // With --converge, the converged environment view: kConvergedFrames sampled frames.
+            gpu.drawOptions().sampleEnvironment = options.converge;
+            result["converged_environment"] = options.converge;
             std::vector<double> converge;
             for (int run = 0; run < 5; ++run) {
                 scene.camera.eye.x += run % 2 ? -1e-3f : 1e-3f;

@@ -87,6 +87,10 @@ struct StillOptions {
     // --measured NAME|FILE.binary: every material drawn from this measured BRDF (measured_library.h).
     std::optional<std::string> measured = std::nullopt;
     DisplayOptions display = {}; // applied last, over a session's or the starter scene's own
+    // --converge: drawn as the viewport's converged view at rest (the environment sampled over
+    // kConvergedFrames frames: viewport_renderer.h), single-sampled with its 16 jittered
+    // positions. A measured material under an environment is always drawn converged.
+    bool converge = false;
 };
 int runStill(const StillOptions& options, std::ostream& out, std::ostream& err);
 // The session's scene after its last event: what the editor shows at the end of its playback.
@@ -174,6 +178,7 @@ struct BenchOptions {
     // nudged every frame (their maps drawn again, as while a light is dragged), once still.
     bool shadows = false;
     DisplayOptions display = {};
+    bool converge = false; // with `viewport`: converge_ms times the converged environment view (--converge)
 };
 int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err);
 

@@ -42,6 +42,25 @@ void HeadlessGpu::drawAsViewport(const Scene& scene, bool refine) {
     errors_.throwIfAny("drawing");
 }
 
+void HeadlessGpu::renderConverged(const Scene& scene, Image& image, bool sampleEnvironment) {
+    upload_.sync(renderer_, meshes_, scene.model);
+    if (!viewport_) viewport_ = std::make_unique<ViewportRenderer>(shaderSource_);
+    const OffscreenTarget* target = &target_;
+    if (target_.renderTarget().samples > 0) {
+        if (!singleSampled_) singleSampled_ = std::make_unique<OffscreenTarget>(target_.width(), target_.height(), 0);
+        target = singleSampled_.get();
+    }
+    viewport_->setRefinement(true);
+    DrawOptions options = drawOptions_;
+    options.sampleEnvironment = sampleEnvironment;
+    do {
+        viewport_->draw(renderer_, scene, options, target->renderTarget());
+    } while (viewport_->refining());
+    errors_.throwIfAny("drawing");
+    target->read(image);
+    errors_.throwIfAny("reading the image back");
+}
+
 void HeadlessGpu::render(const Scene& scene, Image& image) {
     draw(scene);
     target_.read(image);

@@ -32,6 +32,11 @@ public:
     // (viewport_renderer.h) until viewportRefining() says false.
     void drawAsViewport(const Scene& scene, bool refine = false);
     bool viewportRefining() const { return viewport_ && viewport_->refining(); }
+    // The viewport's image at rest, converged (viewport_renderer.h): the plain frame and every
+    // refining one into a single-sampled target of the size, then read back. With
+    // `sampleEnvironment` the converged environment view; without, what the viewport converges
+    // to anyway (the 16 jittered frames, or a measured material's sampled environment).
+    void renderConverged(const Scene& scene, Image& image, bool sampleEnvironment);
 
     // The pixel inspector's JSON (inspection.h) for pixel column x, row y from the top, of
     // `image`, the last render() of `scene`: the surface there from the renderer's probe, the
@@ -54,6 +59,7 @@ private:
     PhongRenderer renderer_;
     OffscreenTarget target_;
     std::unique_ptr<ViewportRenderer> viewport_; // made on first use: only --bench --viewport needs it
+    std::unique_ptr<OffscreenTarget> singleSampled_; // renderConverged's, when target_ is multisampled
     ShaderSource shaderSource_;
     DrawOptions drawOptions_;
     MeshCache meshes_;

@@ -228,11 +228,22 @@ int runStill(const StillOptions& options, std::ostream& out, std::ostream& err) 
         // material quietly drawn with its lobes.
         for (const auto& [id, material] : scene.materials)
             if (!material.measured.empty()) gpu.renderer().measuredLibrary().table(material.measured);
+        // A measured BRDF under an environment has no prefiltered lobe: like the viewport at
+        // rest, the still converges its sampled environment.
+        const auto measuredUnderEnvironment = [](const Scene& s) {
+            return s.environment.on() &&
+                   std::any_of(s.materials.begin(), s.materials.end(), [](const auto& m) { return !m.second.measured.empty(); });
+        };
+        const bool converge = options.converge || measuredUnderEnvironment(scene) || (compared && measuredUnderEnvironment(*compared));
+        if (converge && options.common.samples > 0)
+            report.note(std::string(options.converge ? "--converge" : "a measured material under an environment") +
+                        ": drawn converged, single-sampled at 16 jittered positions; --msaa does not apply");
+        const auto draw = [&](const Scene& s, Image& drawn) { converge ? gpu.renderConverged(s, drawn, options.converge) : gpu.render(s, drawn); };
         Image image;
-        gpu.render(scene, image);
+        draw(scene, image);
         if (compared) {
             Image left;
-            gpu.render(*compared, left);
+            draw(*compared, left);
             image = splitImage(left, image, static_cast<int>(std::lround(options.split * static_cast<float>(image.width))));
         }
         for (const std::string& problem : gpu.renderer().takeTextureProblems()) report.warning(problem);

@@ -88,6 +88,25 @@ PY
     expect_err 'wrong.binary: a MERL header says 90 90 180; this one says 90 90 90'
     [ ! -e x.png ] || fail "a refused render wrote x.png"
     ;;
+  render_measured_under_an_environment_converges)
+    # A measured BRDF has no prefiltered lobe: under an environment the still converges its
+    # sampled light as the viewport does at rest, the same image every run, not the unlit one.
+    run 0 --headless --render --measured blue-metallic-paint --environment studio --lights-rig none --size 48x48 --out a.png
+    run 0 --headless --render --measured blue-metallic-paint --environment studio --lights-rig none --size 48x48 --out b.png
+    cmp -s a.png b.png || fail "two converged renders differ"
+    # What --converge draws (the Phong lobes sampled too: this material has none).
+    run 0 --headless --render --measured blue-metallic-paint --environment studio --lights-rig none --converge --size 48x48 --out e.png
+    cmp -s a.png e.png || fail "a measured material under an environment was not drawn converged"
+    run 0 --headless --render --measured blue-metallic-paint --environment none --lights-rig none --size 48x48 --out dark.png
+    cmp -s a.png dark.png && fail "the environment adds nothing to the measured paint"
+    # With --msaa it says why the samples do not apply.
+    run 0 --headless --render --measured blue-metallic-paint --environment studio --msaa 4 --size 48x48 --out c.png
+    expect_err 'drawn converged, single-sampled at 16 jittered positions; --msaa does not apply'
+    # --converge draws any material so; the benchmark times it only as the viewport draws.
+    run 0 --headless --render --converge --environment studio --size 48x48 --out d.png
+    run 2 --headless --bench --converge --primitive sphere --model x.obj --frames 1
+    expect_err '--converge times the viewport.s converged environment view: it needs --viewport'
+    ;;
   *) fail "unknown case" ;;
 esac
 exit 0
