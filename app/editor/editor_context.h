@@ -49,6 +49,12 @@ struct ViewportOptions {
     float pixelScale = 1.0f;   // framebuffer pixels per UI pixel, for overlay widths
     bool reduceWhileDragging = true; // interactive_resolution.h
     bool refineAtRest = true;        // accumulate jittered frames once the view is still (viewport_renderer.h)
+    // At rest, sample the environment and converge to its exact integral (viewport_renderer.h).
+    bool convergeEnvironment = false;
+    // What the viewport's refinement has reached (the window sets it each frame): its samples,
+    // of how many, and whether it converges the environment; for the View panel's status line.
+    int refinementSamples = 0, refinementGoal = 0;
+    bool refiningRadiance = false;
     int soloLight = -1;              // index of the light shown alone (Lighting panel), or -1
     bool drawMaps = true;            // false: the materials as if without their texture maps (Material panel)
 };

@@ -85,6 +85,23 @@ void drawViewPanel(EditorContext& c) {
         ImGui::SetTooltip("Once the view stops changing, 16 frames with sub-pixel camera offsets are averaged:\n"
                           "smooth edges and thin highlights, then the viewport stops drawing. Off: the plain\n"
                           "single-sampled frame, as every frame during a drag.");
+    {
+        const bool environment = scene.environment.on();
+        ImGui::BeginDisabled(!environment || !c.viewport.refineAtRest);
+        ImGui::Checkbox("converge the environment", &c.viewport.convergeEnvironment);
+        ImGui::EndDisabled();
+        c.note("viewport.converge_environment");
+        if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+            ImGui::SetTooltip("At rest, the environment's light is sampled (its bright regions and each lobe) frame after\n"
+                              "frame instead of read from its prefiltered images: the exact integral, to about 1/255,\n"
+                              "at grazing angles and for Blinn-Phong too. Measured materials are always drawn this way.%s",
+                              environment ? "" : "\n(The scene has no environment: Lighting panel.)");
+        if (c.viewport.refineAtRest && c.viewport.refinementGoal > 0) {
+            // Where the refinement is: the status a user waits on for the converged image.
+            ImGui::TextDisabled("%s %d of %d frames", c.viewport.refiningRadiance ? "converging:" : "refining:",
+                                c.viewport.refinementSamples, c.viewport.refinementGoal);
+        }
+    }
 
     drawCompareSection(c);
 

@@ -19,6 +19,7 @@ DrawOptions GpuServices::drawOptionsFor(const EditorContext& c) {
     options.outlineWidth = std::max(2.0f, 2.0f * c.viewport.pixelScale);
     options.soloLight = c.viewport.soloLight;
     options.drawMaps = c.viewport.drawMaps;
+    options.sampleEnvironment = c.viewport.convergeEnvironment;
     return options;
 }
 

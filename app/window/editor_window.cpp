@@ -238,6 +238,9 @@ private:
             options.interactive = ui_.interacting(); // a large model's simplified copy while dragging
             viewport_.draw(renderer_, c.document.scene(), options, RenderTarget{0, x, y, w, h, 0}, drawScale_,
                            GpuServices::compareFor(c));
+            c.viewport.refinementSamples = viewport_.samplesAccumulated();
+            c.viewport.refinementGoal = viewport_.samplesGoal();
+            c.viewport.refiningRadiance = viewport_.convergingRadiance();
             // A reduced frame is followed by a full one, even if the drag ended unseen between frames.
             if (drawScale_ < 1.0f) unsettled_ = true;
             bindWindowFramebuffer(width, height);
