@@ -83,7 +83,7 @@ void PhongRenderer::draw(const Scene& scene, const RenderTarget& target, const D
                           scene.lights[static_cast<std::size_t>(options.soloLight)].enabled
                       ? options.soloLight
                       : -1;
-    f.environmentSets = options.sampleEnvironment ? kConvergedEnvironmentSets : 0;
+    f.environmentSets = !options.sampleEnvironment ? 0 : options.environmentSets > 0 ? options.environmentSets : kConvergedEnvironmentSets;
     f.sampleFrame = options.sampleFrame;
     f.linearRadiance = options.linearRadiance;
     uniforms_.uploadLights(scene, f);

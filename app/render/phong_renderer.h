@@ -69,6 +69,10 @@ struct DrawOptions {
     // (a measured material samples it anyway, kMeasuredEnvironmentSets per pixel).
     bool sampleEnvironment = false;
     int sampleFrame = 0;
+    // Sample sets per pixel when sampling (0: kConvergedEnvironmentSets, the converged view's per
+    // frame); a measured material takes at least kMeasuredEnvironmentSets. A thumbnail, drawn once,
+    // takes many.
+    int environmentSets = 0;
     // Radiance written as it is (no exposure, tone map or encoding; the background colour with
     // alpha 0), into a float target, and no overlays: the converged view's samples, whose mean
     // show_radiance.frag displays.

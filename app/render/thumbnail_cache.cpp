@@ -8,6 +8,9 @@ namespace phong {
 namespace {
 
 constexpr float kThumbnailEnvironment = 0.3f; // the studio's intensity under normalised lobes
+// A measured material samples the studio (it has no prefiltered lobe): a tile is drawn once, so
+// it takes the sets a converged view spreads over many frames.
+constexpr int kThumbnailMeasuredSets = 128;
 
 } // namespace
 
@@ -57,7 +60,10 @@ GLuint ThumbnailCache::texture(std::string_view key, const Material& material, S
     GLint viewport[4];
     glGetIntegerv(GL_VIEWPORT, viewport);
     scene_.material() = material;
-    renderer_.draw(scene_, it->target->renderTarget());
+    DrawOptions options;
+    options.sampleEnvironment = !material.measured.empty();
+    options.environmentSets = kThumbnailMeasuredSets;
+    renderer_.draw(scene_, it->target->renderTarget(), options);
     it->target->resolve();
     ++renders_;
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));

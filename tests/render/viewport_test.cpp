@@ -363,3 +363,42 @@ TEST_F(Thumbnails, AMetalReflectsTheStudio) {
     // Measured: 128 of 615 under the studio, 31 (the two highlights) without it.
     EXPECT_GT(lit, inside / 6) << "a metal with nothing to reflect is black but for its highlights";
 }
+
+// A measured material's tile samples the studio (it has no prefiltered lobe to read), with the
+// sets a converged view spreads over its frames: lit by it, and smooth, not the noise of a few
+// samples per pixel.
+TEST_F(Thumbnails, AMeasuredMaterialsTileIsLitByTheStudioWithoutNoise) {
+    ThumbnailCache cache(48);
+    Material paint;
+    paint.measured = "blue-metallic-paint";
+    const auto tile = [&](const char* key, const Material& m) {
+        const GLuint texture = cache.texture(key, m, ShadingModel::Phong, true);
+        std::vector<std::uint8_t> rgba(48 * 48 * 4);
+        glBindTexture(GL_TEXTURE_2D, texture);
+        glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+        glBindTexture(GL_TEXTURE_2D, 0);
+        return rgba;
+    };
+    const std::vector<std::uint8_t> rgba = tile("paint", paint);
+    // Inside the disc: the mean brightness, and the mean second difference across each pixel
+    // and its two neighbours (a smooth shading's is near 0; noise's is about twice its amplitude).
+    double brightness = 0.0, step = 0.0;
+    int count = 0;
+    for (int y = 0; y < 48; ++y)
+        for (int x = 1; x < 47; ++x) {
+            const float dx = static_cast<float>(x) - 23.5f, dy = static_cast<float>(y) - 23.5f;
+            if (dx * dx + dy * dy > 12.0f * 12.0f) continue;
+            const std::uint8_t* p = &rgba[static_cast<std::size_t>(y * 48 + x) * 4];
+            for (int c = 0; c < 3; ++c) {
+                brightness += p[c];
+                step += std::abs(2 * static_cast<int>(p[c]) - static_cast<int>(p[c - 4]) - static_cast<int>(p[c + 4]));
+            }
+            count += 3;
+        }
+    ASSERT_GT(count, 1000);
+    // Measured: 39.7 with the studio, 34.7 without it; the second difference 2.1 from 128 sets
+    // (2.2 without the studio), 5.6 from the 4 a plain frame takes.
+    EXPECT_GT(brightness / count, 37.0) << "the studio adds nothing to the paint's tile";
+    EXPECT_LT(step / count, 3.0) << "the tile is noisy";
+}
+
