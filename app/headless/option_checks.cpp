@@ -19,8 +19,8 @@ const std::array<ModeOptions, 10>& modeTable() {
     static const std::array<ModeOptions, 10> table{{
         {RunMode::Window, "the window", {"file", "--window-size", "--screenshot", "--frame-log", "--quit-after-frames", "--fresh"}},
         {RunMode::Replay, "--replay", {"--replay", "--out", "--expect", "--tolerance", "--max-fraction", "--inspect", "--size", "--msaa", "--markers"}},
-        {RunMode::Render, "--render", {"--render", "--out", "--model", "--primitive", "--preset", "--camera", "--compare", "--split", "--scene", "--size", "--msaa", "--markers", "--lights-rig", "--measured", "--tone-map", "--exposure", "--output", "--environment"}},
-        {RunMode::Bench, "--bench", {"--bench", "--model", "--lights", "--frames", "--viewport", "--forward", "--shadows", "--size", "--msaa", "--tone-map", "--exposure", "--output", "--environment"}},
+        {RunMode::Render, "--render", {"--render", "--out", "--model", "--primitive", "--preset", "--camera", "--compare", "--split", "--scene", "--size", "--msaa", "--markers", "--lights-rig", "--measured", "--tone-map", "--exposure", "--output", "--environment", "--converge"}},
+        {RunMode::Bench, "--bench", {"--bench", "--model", "--lights", "--frames", "--viewport", "--converge", "--forward", "--shadows", "--size", "--msaa", "--tone-map", "--exposure", "--output", "--environment"}},
         {RunMode::Lobe, "--lobe", {"--lobe", "--out", "--preset", "--shading", "--incidence", "--normalize-energy"}},
         {RunMode::Fit, "--fit", {"--fit", "--out", "--ref", "--mask", "--model", "--primitive", "--scene", "--preset", "--camera", "--material", "--size", "--msaa", "--lights-rig", "--tone-map", "--exposure", "--output", "--environment"}},
         {RunMode::FitMeasured, "--fit-measured", {"--fit-measured", "--shading", "--ngan", "--out"}},

@@ -104,6 +104,7 @@ PY
     expect_err 'drawn converged, single-sampled at 16 jittered positions; --msaa does not apply'
     # --converge draws any material so; the benchmark times it only as the viewport draws.
     run 0 --headless --render --converge --environment studio --size 48x48 --out d.png
+    grep -q 'no meaning' err.txt && fail "--converge is said to mean nothing:\n$(cat err.txt)"
     run 2 --headless --bench --converge --primitive sphere --model x.obj --frames 1
     expect_err '--converge times the viewport.s converged environment view: it needs --viewport'
     ;;
