@@ -38,6 +38,20 @@ Scene planeScene() {
     return s;
 }
 
+// The lit plane under the environment `hdr` alone (intensity 0.3), energy normalised.
+Scene planeUnderEnvironment(const std::filesystem::path& hdr, ShadingModel shading, float n, float rotationDeg) {
+    Scene scene = planeScene();
+    scene.lights.clear();
+    scene.ambient = glm::vec3(0.0f);
+    scene.shading = shading;
+    scene.normalizeEnergy = true;
+    scene.environment.file = hdr.string();
+    scene.environment.intensity = 0.3f;
+    scene.environment.rotationDeg = rotationDeg;
+    scene.material().n = n;
+    return scene;
+}
+
 // Compares every pixel whose centre ray hits the plane (away from its edges) with the reference.
 // Returns a description of the worst pixel when any differs by more than 2/255.
 // `materialAt` says which material the reference uses at a point of the plane (the default: the
@@ -224,18 +238,8 @@ TEST_P(Analytic, AnEnvironmentLightsThePlaneAsTheExactIntegralSays) {
     const EnvironmentImage studio = loadEnvironmentImage(dir / "studio.hdr");
     const ExactEnvironment exact(studio);
     const EnvironmentLighting drawn(studio);
-    // The lit plane under that studio alone, energy normalised.
     const auto litByStudio = [&](ShadingModel shading, float n, float rotation) {
-        Scene scene = planeScene();
-        scene.lights.clear();
-        scene.ambient = glm::vec3(0.0f);
-        scene.shading = shading;
-        scene.normalizeEnergy = true;
-        scene.environment.file = (dir / "studio.hdr").string();
-        scene.environment.intensity = 0.3f;
-        scene.environment.rotationDeg = rotation;
-        scene.material().n = n;
-        return scene;
+        return planeUnderEnvironment(dir / "studio.hdr", shading, n, rotation);
     };
     for (const ShadingModel shading : {ShadingModel::Phong, ShadingModel::BlinnPhong})
         for (const float n : {1.0f, 8.0f, 64.0f, 512.0f})
@@ -492,15 +496,7 @@ TEST_F(ConvergedEnvironment, TheLitPlaneReachesTheExactIntegralForEveryLobe) {
     const ExactEnvironment exact(studio);
     for (const ShadingModel shading : {ShadingModel::Phong, ShadingModel::BlinnPhong})
         for (const float n : {1.0f, 8.0f, 64.0f, 512.0f}) {
-            Scene scene = planeScene();
-            scene.lights.clear();
-            scene.ambient = glm::vec3(0.0f);
-            scene.shading = shading;
-            scene.normalizeEnergy = true;
-            scene.environment.file = (dir / "studio.hdr").string();
-            scene.environment.intensity = 0.3f;
-            scene.environment.rotationDeg = 120.0f;
-            scene.material().n = n;
+            const Scene scene = planeUnderEnvironment(dir / "studio.hdr", shading, n, 120.0f);
             const Image image = converge(scene);
             EXPECT_FALSE(viewport->refining());
             EXPECT_TRUE(viewport->convergingRadiance());
