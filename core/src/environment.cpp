@@ -4,6 +4,7 @@
 
 #include "phong/core/input_file.h"
 #include "phong/core/radiance_hdr.h"
+#include "phong/core/texture_image.h"
 
 #include <algorithm>
 #include <array>
@@ -187,10 +188,17 @@ EnvironmentImage decodeEnvironmentImage(std::string_view bytes, const std::strin
     if (w > kMaxEnvironmentWidth || h > kMaxEnvironmentHeight || w < 2 || h < 1)
         throw InputError(located(file, std::to_string(w) + "x" + std::to_string(h) + " texels: an environment is 2x1 to " +
                                            std::to_string(kMaxEnvironmentWidth) + "x" + std::to_string(kMaxEnvironmentHeight)));
-    EnvironmentImage image{w, h, std::vector<glm::vec3>(static_cast<std::size_t>(w) * static_cast<std::size_t>(h))};
-    const std::size_t count = image.texels.size();
+    // As for a texture (texture_image.cpp): a large panorama declared by a small file is a lying
+    // header, refused before gigabytes are spent on it.
+    const std::uint64_t texels = static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h);
+    if (texels > kAlwaysDecodedTexels && texels > kTexelsPerByteAtMost * static_cast<std::uint64_t>(bytes.size()))
+        throw InputError(located(file, "not a readable environment image: its header declares " + std::to_string(w) + "x" +
+                                           std::to_string(h) + " texels, more than " + std::to_string(kTexelsPerByteAtMost) +
+                                           " per byte of its " + std::to_string(bytes.size()) + " bytes: no encoding holds them"));
     stbi_uc* data = stbi_load_from_memory(begin, length, &w, &h, &channels, 3);
     if (!data) throw InputError(located(file, std::string("not a readable environment image: ") + stbi_failure_reason()));
+    EnvironmentImage image{w, h, std::vector<glm::vec3>(static_cast<std::size_t>(w) * static_cast<std::size_t>(h))};
+    const std::size_t count = image.texels.size();
     // An 8-bit panorama holds sRGB values: decoded to the radiance they show (at most 1).
     std::array<float, 256> decode{};
     for (int v = 0; v < 256; ++v) {

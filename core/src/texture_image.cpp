@@ -179,6 +179,16 @@ TextureImage decodeTextureImage(std::string_view bytes, const std::string& file)
     if (w <= 0 || h <= 0) throw noTexels(); // a BMP of width -5, or 0: stb_image hands over no texels
     if (w > kMaxTextureSide || h > kMaxTextureSide)
         throw InputError(located(file, sizeProblem(static_cast<std::uint64_t>(w), static_cast<std::uint64_t>(h))));
+    // No encoding stb reads packs more than about a thousand texels into a byte (deflate's limit
+    // is 1032 bytes out per byte in; a run-length packet is 128 texels in 2 or more bytes), so a
+    // large image declared by a small file is a header that lies, and stb would spend gigabytes
+    // finding out (the fuzzer's 21-byte TGA declaring 16384 x 16384). Images of up to 4096 x 4096
+    // are decoded whatever their size: the most they cost is 64 MiB.
+    const std::uint64_t texels = static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h);
+    if (texels > kAlwaysDecodedTexels && texels > kTexelsPerByteAtMost * static_cast<std::uint64_t>(bytes.size()))
+        throw InputError(located(file, "not a readable image: its header declares " + std::to_string(w) + "x" + std::to_string(h) +
+                                           " texels, more than " + std::to_string(kTexelsPerByteAtMost) + " per byte of its " +
+                                           std::to_string(bytes.size()) + " bytes: no encoding holds them"));
     stbi_uc* data = stbi_load_from_memory(begin, length, &w, &h, &channels, 4);
     if (!data) throw InputError(located(file, std::string("not a readable image: ") + stbi_failure_reason()));
     if (w <= 0 || h <= 0) {

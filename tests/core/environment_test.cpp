@@ -183,6 +183,9 @@ TEST(Environment, BadFilesAreRefusedNamingTheFile) {
     refused("xyze.hdr", "#?RADIANCE\nFORMAT=32-bit_rle_xyze\n\n-Y 1 +X 2\n12345678", "32-bit_rle_xyze is not read");
     refused("flipped.hdr", "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n+Y 1 +X 2\n12345678", "other orientations");
     refused("endless.hdr", "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n", "never ends");
+    // A PNG header declaring 16384 x 8192 in 29 bytes: refused before 1.5 GB is set aside for it.
+    refused("lying.png", std::string("\x89PNG\r\n\x1a\n\x00\x00\x00\x0dIHDR\x00\x00\x40\x00\x00\x00\x20\x00\x08\x02\x00\x00\x00", 29),
+            "declares 16384x8192 texels, more than 1024 per byte of its 29 bytes");
     EXPECT_THROW(loadEnvironmentImage(dir / "none.hdr"), InputError);
     EXPECT_THROW(builtinEnvironment("moon"), InputError);
     // A flat 2x1 RGBE file: (1, 0.5, 0.25) and black, read as radiance.

@@ -259,6 +259,19 @@ TEST(TextureMaps, ImagesDecodeBottomRowFirstAndBadOnesAreClearErrors) {
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("huge.png: 60000x60000 texels: more than 16384 a side"), std::string::npos) << e.what();
     }
+    // A header that declares more than any encoding could hold in the file's bytes (here 8000 x
+    // 8000 in 29 bytes) is refused before anything is decoded; 4096 x 4096 and under is decoded.
+    static const char kLyingPngHeader[] = "\x89PNG\r\n\x1a\n\x00\x00\x00\x0dIHDR\x00\x00\x1f\x40\x00\x00\x1f\x40\x08\x02\x00\x00\x00";
+    writeText(dir / "lying.png", std::string(kLyingPngHeader, sizeof kLyingPngHeader - 1));
+    try {
+        loadTextureImage(dir / "lying.png");
+        ADD_FAILURE() << "an 8000x8000 PNG of 29 bytes was read";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("lying.png: not a readable image: its header declares 8000x8000 texels, more than 1024 per "
+                                             "byte of its 29 bytes"),
+                  std::string::npos)
+            << e.what();
+    }
     TextureLibrary library;
     EXPECT_EQ(library.get((dir / "broken.png").string()), nullptr);
     EXPECT_NE(library.problem((dir / "broken.png").string()).find("not a readable image"), std::string::npos);

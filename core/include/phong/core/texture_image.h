@@ -19,6 +19,9 @@
 namespace phong {
 
 inline constexpr int kMaxTextureSide = 16384;
+// A file declaring more than kAlwaysDecodedTexels texels must have a byte for every
+// kTexelsPerByteAtMost of them (more than any encoding packs): texture_image.cpp says why.
+inline constexpr std::uint64_t kAlwaysDecodedTexels = 4096ull * 4096ull, kTexelsPerByteAtMost = 1024;
 // The image files a map can name, as the file browser and a drop onto the window tell them apart.
 inline constexpr std::string_view kTextureImageExtensions[] = {".png", ".jpg", ".jpeg", ".tga", ".bmp", ".gif"};
 
