@@ -16,6 +16,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstring>
+#include <deque>
 #include <limits>
 #include <map>
 #include <set>
@@ -51,9 +52,10 @@ public:
         if (accessorIndex < 0 || static_cast<std::size_t>(accessorIndex) >= model_.accessors.size())
             fail(where, "accessor " + std::to_string(accessorIndex) + " does not exist (the file has " +
                             std::to_string(model_.accessors.size()) + ")");
-        const Accessor& a = model_.accessors[static_cast<std::size_t>(accessorIndex)];
+        return viewOf(model_.accessors[static_cast<std::size_t>(accessorIndex)], accessorIndex);
+    }
+    View viewOf(const Accessor& a, int accessorIndex) const {
         const std::string at = pointer("accessors", static_cast<std::size_t>(accessorIndex));
-        if (a.sparse.isSparse) fail(at, "sparse accessors are not read");
         const int componentBytes = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(a.componentType));
         const int components = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(a.type));
         if (componentBytes <= 0 || components <= 0) fail(at, "unknown componentType or type");
@@ -63,19 +65,18 @@ public:
         v.components = components;
         v.normalized = a.normalized;
         if (a.count == 0) return v;
-        if (a.bufferView < 0) fail(at, "has no bufferView (an accessor of zeros is not read)");
-        if (static_cast<std::size_t>(a.bufferView) >= model_.bufferViews.size())
-            fail(at + "/bufferView", "buffer view " + std::to_string(a.bufferView) + " does not exist");
-        const tinygltf::BufferView& bv = model_.bufferViews[static_cast<std::size_t>(a.bufferView)];
-        const std::string bvAt = pointer("bufferViews", static_cast<std::size_t>(a.bufferView));
-        if (bv.buffer < 0 || static_cast<std::size_t>(bv.buffer) >= model_.buffers.size())
-            fail(bvAt + "/buffer", "buffer " + std::to_string(bv.buffer) + " does not exist");
-        const tinygltf::Buffer& buffer = model_.buffers[static_cast<std::size_t>(bv.buffer)];
-        if (bv.byteOffset > buffer.data.size() || bv.byteLength > buffer.data.size() - bv.byteOffset)
-            fail(bvAt, "bytes " + std::to_string(bv.byteOffset) + " to " + std::to_string(bv.byteOffset + bv.byteLength) +
-                           " lie past the end of buffer " + std::to_string(bv.buffer) + " (" +
-                           std::to_string(buffer.data.size()) + " bytes)");
         const std::size_t element = static_cast<std::size_t>(componentBytes) * static_cast<std::size_t>(components);
+        if (a.sparse.isSparse) {
+            // Made dense once, however many primitives read it.
+            if (const auto it = denseOf_.find(accessorIndex); it != denseOf_.end()) {
+                v.data = it->second->data();
+                v.stride = element;
+                return v;
+            }
+            return sparse(a, accessorIndex, v, element);
+        }
+        if (a.bufferView < 0) fail(at, "has no bufferView and is not sparse (an accessor of zeros alone draws nothing)");
+        const auto [bv, bvAt, bytes] = bufferView(a.bufferView, at + "/bufferView");
         v.stride = bv.byteStride != 0 ? bv.byteStride : element;
         if (v.stride < element) fail(bvAt + "/byteStride", "is smaller than one element of accessor " + std::to_string(accessorIndex));
         if (a.count > 1 && v.stride > bv.byteLength) fail(bvAt + "/byteStride", "is larger than the buffer view");
@@ -85,7 +86,86 @@ public:
             v.stride * (a.count - 1) + element > bv.byteLength - a.byteOffset)
             fail(at, std::to_string(a.count) + " elements read past the end of buffer view " + std::to_string(a.bufferView) +
                          " (" + std::to_string(bv.byteLength) + " bytes)");
-        v.data = buffer.data.data() + bv.byteOffset + a.byteOffset;
+        v.data = bytes + a.byteOffset;
+        return v;
+    }
+
+    // A buffer view, checked against its buffer: the view, its JSON pointer and its first byte.
+    struct CheckedView {
+        const tinygltf::BufferView& view;
+        std::string at;
+        const unsigned char* bytes;
+    };
+    CheckedView bufferView(int index, const std::string& where) const {
+        if (index < 0 || static_cast<std::size_t>(index) >= model_.bufferViews.size())
+            fail(where, "buffer view " + std::to_string(index) + " does not exist");
+        const tinygltf::BufferView& bv = model_.bufferViews[static_cast<std::size_t>(index)];
+        const std::string bvAt = pointer("bufferViews", static_cast<std::size_t>(index));
+        if (bv.buffer < 0 || static_cast<std::size_t>(bv.buffer) >= model_.buffers.size())
+            fail(bvAt + "/buffer", "buffer " + std::to_string(bv.buffer) + " does not exist");
+        const tinygltf::Buffer& buffer = model_.buffers[static_cast<std::size_t>(bv.buffer)];
+        if (bv.byteOffset > buffer.data.size() || bv.byteLength > buffer.data.size() - bv.byteOffset)
+            fail(bvAt, "bytes " + std::to_string(bv.byteOffset) + " to " + std::to_string(bv.byteOffset + bv.byteLength) +
+                           " lie past the end of buffer " + std::to_string(bv.buffer) + " (" +
+                           std::to_string(buffer.data.size()) + " bytes)");
+        return {bv, bvAt, buffer.data.data() + bv.byteOffset};
+    }
+
+    // `count` tightly packed items of `size` bytes from `byteOffset` into buffer view `index`.
+    const unsigned char* packed(int index, std::size_t byteOffset, std::size_t count, std::size_t size, const std::string& where) const {
+        const CheckedView c = bufferView(index, where);
+        if (count > c.view.byteLength || byteOffset > c.view.byteLength || count * size > c.view.byteLength - byteOffset)
+            fail(where, std::to_string(count) + " items of " + std::to_string(size) + " bytes from byte " + std::to_string(byteOffset) +
+                            " read past the end of buffer view " + std::to_string(index) + " (" +
+                            std::to_string(c.view.byteLength) + " bytes)");
+        return c.bytes + byteOffset;
+    }
+
+    // A sparse accessor (glTF 2.0, 3.6.2.3) made dense: its buffer view's elements (or zeros
+    // without one), then `sparse.count` of them replaced at the indices given. The dense copy
+    // lives as long as the reader. Its size is checked before it is made: at most kMaxModelVertices
+    // elements, the most any attribute read from it could use.
+    View sparse(const Accessor& a, int accessorIndex, View v, std::size_t element) const {
+        const std::string at = pointer("accessors", static_cast<std::size_t>(accessorIndex)) + "/sparse";
+        if (a.count > kMaxModelVertices)
+            fail(at, std::to_string(a.count) + " elements: a sparse accessor is made dense, and a model holds at most " +
+                         std::to_string(kMaxModelVertices) + " vertices");
+        if (a.sparse.count < 1 || static_cast<std::size_t>(a.sparse.count) > a.count)
+            fail(at + "/count", std::to_string(a.sparse.count) + ": must be 1 to the accessor's count (" + std::to_string(a.count) + ")");
+        const std::size_t replaced = static_cast<std::size_t>(a.sparse.count);
+        std::vector<unsigned char>& dense = dense_.emplace_back(a.count * element, static_cast<unsigned char>(0));
+        if (a.bufferView >= 0) {
+            Accessor base = a;
+            base.sparse.isSparse = false;
+            const View b = viewOf(base, accessorIndex);
+            for (std::size_t i = 0; i < a.count; ++i) std::memcpy(dense.data() + i * element, b.data + b.stride * i, element);
+        }
+        const int indexBytes = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(a.sparse.indices.componentType));
+        if (a.sparse.indices.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+            a.sparse.indices.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+            a.sparse.indices.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+            fail(at + "/indices/componentType", "must be 5121, 5123 or 5125 (unsigned byte, short or int)");
+        const unsigned char* indices = packed(a.sparse.indices.bufferView, static_cast<std::size_t>(std::max(a.sparse.indices.byteOffset, 0)),
+                                              replaced, static_cast<std::size_t>(indexBytes), at + "/indices");
+        const unsigned char* values = packed(a.sparse.values.bufferView, static_cast<std::size_t>(std::max(a.sparse.values.byteOffset, 0)),
+                                             replaced, element, at + "/values");
+        for (std::size_t k = 0; k < replaced; ++k) {
+            std::uint32_t index = 0;
+            if (indexBytes == 1) index = indices[k];
+            else if (indexBytes == 2) {
+                std::uint16_t s;
+                std::memcpy(&s, indices + 2 * k, 2);
+                index = s;
+            } else
+                std::memcpy(&index, indices + 4 * k, 4);
+            if (index >= a.count)
+                fail(at + "/indices", "index " + std::to_string(index) + " (item " + std::to_string(k) + ") is past the accessor's " +
+                                          std::to_string(a.count) + " elements");
+            std::memcpy(dense.data() + static_cast<std::size_t>(index) * element, values + k * element, element);
+        }
+        denseOf_[accessorIndex] = &dense;
+        v.data = dense.data();
+        v.stride = element;
         return v;
     }
 
@@ -117,10 +197,18 @@ public:
         }
     }
 
-    std::vector<glm::vec3> vec3s(int accessor, const std::string& where, bool requireFloat) const {
+    // Floats, or the integers KHR_mesh_quantization allows (bytes and shorts, normalised or not,
+    // as component() reads them: a quantized POSITION's scale and offset are its node's transform).
+    static bool readableComponents(int componentType) {
+        return componentType == TINYGLTF_COMPONENT_TYPE_FLOAT || componentType == TINYGLTF_COMPONENT_TYPE_BYTE ||
+               componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE || componentType == TINYGLTF_COMPONENT_TYPE_SHORT ||
+               componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+    }
+
+    std::vector<glm::vec3> vec3s(int accessor, const std::string& where) const {
         const View v = view(accessor, where);
-        if (v.components != 3 || (requireFloat && v.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT))
-            fail(where, "accessor " + std::to_string(accessor) + " is not a VEC3 of floats");
+        if (v.components != 3 || !readableComponents(v.componentType))
+            fail(where, "accessor " + std::to_string(accessor) + " is not a VEC3 of floats, bytes or shorts");
         std::vector<glm::vec3> out(v.count);
         for (std::size_t i = 0; i < v.count; ++i) {
             out[i] = {component(v, i, 0), component(v, i, 1), component(v, i, 2)};
@@ -131,7 +219,8 @@ public:
 
     std::vector<glm::vec2> vec2s(int accessor, const std::string& where) const {
         const View v = view(accessor, where);
-        if (v.components != 2) fail(where, "accessor " + std::to_string(accessor) + " is not a VEC2");
+        if (v.components != 2 || !readableComponents(v.componentType))
+            fail(where, "accessor " + std::to_string(accessor) + " is not a VEC2 of floats, bytes or shorts");
         std::vector<glm::vec2> out(v.count);
         for (std::size_t i = 0; i < v.count; ++i) {
             out[i] = {component(v, i, 0), component(v, i, 1)};
@@ -177,6 +266,8 @@ public:
 private:
     const tinygltf::Model& model_;
     std::string file_;
+    mutable std::deque<std::vector<unsigned char>> dense_; // the sparse accessors made dense (sparse()), read by views
+    mutable std::unordered_map<int, const std::vector<unsigned char>*> denseOf_; // by accessor index
 };
 
 // A JSON number as a float; NaN where it is past a float's range (the cast would be undefined
@@ -352,10 +443,10 @@ private:
         };
         const int positionAccessor = attribute("POSITION");
         if (positionAccessor < 0) reader_.fail(at + "/attributes", "has no POSITION");
-        const std::vector<glm::vec3> positions = reader_.vec3s(positionAccessor, at + "/attributes/POSITION", true);
+        const std::vector<glm::vec3> positions = reader_.vec3s(positionAccessor, at + "/attributes/POSITION");
         std::vector<glm::vec3> normals;
         if (const int a = attribute("NORMAL"); a >= 0) {
-            normals = reader_.vec3s(a, at + "/attributes/NORMAL", true);
+            normals = reader_.vec3s(a, at + "/attributes/NORMAL");
             if (normals.size() != positions.size()) reader_.fail(at + "/attributes/NORMAL", "holds a different count than POSITION");
         }
         std::vector<glm::vec2> uvs;

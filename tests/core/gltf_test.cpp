@@ -360,6 +360,102 @@ TEST(GltfImport, BrokenFilesAreRefusedNamingTheFileAndTheJsonPointer) {
     EXPECT_NE(inputErrorOf([&] { loadGltf(dir / "pipe.glb"); }).find("not a regular file (a FIFO)"), std::string::npos);
 }
 
+// Issue 37: geometry as real pipelines write it. A sparse accessor (core glTF 2.0: a base, or
+// zeros, with some elements replaced) and KHR_mesh_quantization's integer attributes (gltfpack's
+// default) are read, not refused; a sparse accessor's indices and values are checked as every
+// buffer view is.
+TEST(GltfImport, SparseAccessorsAndQuantizedAttributesAreRead) {
+    TempDir dir;
+    const auto positionsOf = [](const MeshData& mesh) {
+        std::vector<glm::vec3> p;
+        for (std::uint32_t i = 0; i < 3; ++i) p.push_back(mesh.vertices[mesh.indices[i]].position);
+        return p;
+    };
+    // kTriangle with vertex 2 moved from (0, 1, 0) to (0, 2, 0.5) by a sparse substitution, over
+    // the base's buffer view and over zeros (vertices 1 and 2 given, 0 left at the origin).
+    for (const bool overZeros : {false, true}) {
+        GltfBuilder g;
+        Json p = g.primitive(kTriangle, {0, 1, 2});
+        Json& positions = g.doc["accessors"][p["attributes"]["POSITION"].get<int>()];
+        const std::vector<std::uint8_t> which = overZeros ? std::vector<std::uint8_t>{1, 2} : std::vector<std::uint8_t>{2};
+        const std::vector<float> values = overZeros ? std::vector<float>{1, 0, 0, 0, 2, 0.5f} : std::vector<float>{0, 2, 0.5f};
+        positions["sparse"] = {{"count", which.size()},
+                               {"indices", {{"bufferView", g.view(which.data(), which.size())}, {"componentType", 5121}}},
+                               {"values", {{"bufferView", g.view(values.data(), values.size() * 4)}}}};
+        positions["max"] = {1, 2, 0.5};
+        if (overZeros) positions.erase("bufferView");
+        g.doc["meshes"] = Json::array({{{"primitives", {p}}}});
+        g.doc["nodes"] = Json::array({{{"mesh", 0}}});
+        g.write(dir / "sparse.gltf");
+        const MeshData mesh = loadGltf(dir / "sparse.gltf").mesh;
+        ASSERT_EQ(mesh.triangleCount(), 1u);
+        const std::vector<glm::vec3> expected = {{0, 0, 0}, {1, 0, 0}, {0, 2, 0.5f}};
+        EXPECT_EQ(positionsOf(mesh), expected) << (overZeros ? "over zeros" : "over its buffer view");
+    }
+    // Quantized: POSITION as shorts scaled back by the node, NORMAL as normalised bytes,
+    // TEXCOORD_0 as normalised unsigned shorts, the extension required.
+    {
+        GltfBuilder g;
+        const std::int16_t position[9] = {0, 0, 0, 100, 0, 0, 0, 100, 0};
+        const std::int8_t normal[12] = {0, 0, 127, 0, 0, 0, 127, 0, 0, 0, 127, 0}; // each padded to 4 bytes
+        const std::uint16_t uv[6] = {0, 0, 65535, 0, 0, 65535};
+        const std::uint16_t index[3] = {0, 1, 2};
+        g.doc["accessors"] = Json::array({
+            {{"bufferView", g.view(position, sizeof position)}, {"componentType", 5122}, {"count", 3}, {"type", "VEC3"},
+             {"min", {0, 0, 0}}, {"max", {100, 100, 0}}},
+            {{"bufferView", g.view(normal, sizeof normal)}, {"componentType", 5120}, {"normalized", true}, {"count", 3}, {"type", "VEC3"}},
+            {{"bufferView", g.view(uv, sizeof uv)}, {"componentType", 5123}, {"normalized", true}, {"count", 3}, {"type", "VEC2"}},
+            {{"bufferView", g.view(index, sizeof index)}, {"componentType", 5123}, {"count", 3}, {"type", "SCALAR"}},
+        });
+        g.doc["bufferViews"][1]["byteStride"] = 4;
+        g.doc["meshes"] = Json::array({{{"primitives", {{{"attributes", {{"POSITION", 0}, {"NORMAL", 1}, {"TEXCOORD_0", 2}}}, {"indices", 3}}}}}});
+        g.doc["nodes"] = Json::array({{{"mesh", 0}, {"scale", {0.01, 0.01, 0.01}}}});
+        g.doc["extensionsUsed"] = {"KHR_mesh_quantization"};
+        g.doc["extensionsRequired"] = {"KHR_mesh_quantization"};
+        g.write(dir / "quantized.gltf");
+        const MeshData mesh = loadGltf(dir / "quantized.gltf").mesh;
+        ASSERT_EQ(mesh.triangleCount(), 1u);
+        for (std::uint32_t i = 0; i < 3; ++i) {
+            const Vertex& v = mesh.vertices[mesh.indices[i]];
+            expectNear(v.position, glm::vec3(kTriangle[3 * i], kTriangle[3 * i + 1], kTriangle[3 * i + 2]), 1e-6f, "position");
+            expectNear(v.normal, glm::vec3(0, 0, 1), 1e-6f, "normal");
+        }
+        EXPECT_NEAR(mesh.vertices[mesh.indices[1]].uv.x, 1.0f, 1e-6f);
+        EXPECT_NEAR(mesh.vertices[mesh.indices[2]].uv.y, 0.0f, 1e-6f); // glTF's v down, ours up: 1 - 1
+    }
+    // A sparse accessor's parts are checked like any buffer view's.
+    const auto file = (dir / "broken.gltf").string();
+    const auto refused = [&](const std::function<void(GltfBuilder&, Json&)>& breakIt) {
+        GltfBuilder g;
+        Json p = g.primitive(kTriangle, {0, 1, 2});
+        const std::uint8_t which[1] = {2};
+        const float values[3] = {0, 2, 0};
+        Json& positions = g.doc["accessors"][p["attributes"]["POSITION"].get<int>()];
+        positions["sparse"] = {{"count", 1},
+                               {"indices", {{"bufferView", g.view(which, 1)}, {"componentType", 5121}}},
+                               {"values", {{"bufferView", g.view(values, sizeof values)}}}};
+        breakIt(g, positions);
+        g.doc["meshes"] = Json::array({{{"primitives", {p}}}});
+        g.doc["nodes"] = Json::array({{{"mesh", 0}}});
+        g.write(dir / "broken.gltf");
+        return inputErrorOf([&] { loadGltf(file); });
+    };
+    EXPECT_EQ(refused([](GltfBuilder&, Json&) {}), "(no error)");
+    EXPECT_EQ(refused([](GltfBuilder& g, Json&) { g.bin[44] = 7; }), // the sparse index, after 36 + 6 + 2 bytes
+              file + ": /accessors/0/sparse/indices: index 7 (item 0) is past the accessor's 3 elements");
+    EXPECT_EQ(refused([](GltfBuilder&, Json& a) { a["sparse"]["count"] = 4; }),
+              file + ": /accessors/0/sparse/count: 4: must be 1 to the accessor's count (3)");
+    EXPECT_EQ(refused([](GltfBuilder&, Json& a) { a["sparse"]["values"]["byteOffset"] = 8; }),
+              file + ": /accessors/0/sparse/values: 1 items of 12 bytes from byte 8 read past the end of buffer view 3 (12 bytes)");
+    EXPECT_EQ(refused([](GltfBuilder&, Json& a) { a["sparse"]["indices"]["componentType"] = 5126; }),
+              file + ": /accessors/0/sparse/indices/componentType: must be 5121, 5123 or 5125 (unsigned byte, short or int)");
+    EXPECT_EQ(refused([](GltfBuilder&, Json& a) {
+                  a.erase("bufferView");
+                  a["count"] = 30000000;
+              }),
+              file + ": /accessors/0/sparse: 30000000 elements: a sparse accessor is made dense, and a model holds at most 20000000 vertices");
+}
+
 // Issue 38: tinygltf converts JSON to its own values recursively, so a file nested 20,000 deep
 // (40 kB) overflowed the stack (SIGSEGV); and it checks a GLB's BIN chunk without the chunk's
 // header, so a chunk claiming 8 bytes past the file's end was read. Both refused by name first.
