@@ -157,11 +157,13 @@ foreach(case glsl_compiles_with_the_material_as_constants glsl_follows_the_scene
     mtl_block_of_one_material options_are_checked_before_any_work three_json_reads_back_in_threes_material_loader
     gltf_and_glb_pass_the_khronos_validator exports_read_back_in_assimp scene_export_options_are_checked_before_any_work
     broken_gltf_models_are_refused_by_name three_phong_difference_is_computed_from_threes_own_shader
-    an_exported_scene_renders_as_the_scene_did)
+    an_exported_scene_renders_as_the_scene_did gltfpack_packed_samples_draw_as_their_originals)
   add_test(NAME cli.export.${case}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/export_cli.sh ${case} $<TARGET_FILE:phong-editor> ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(cli.export.${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endforeach()
+# Twelve renders of real samples: 19 s in a release build, several times that under AddressSanitizer.
+set_tests_properties(cli.export.gltfpack_packed_samples_draw_as_their_originals PROPERTIES TIMEOUT 400)
 
 # Our renderer beside three.js in headless chromium on the shared glTF samples under the shared
 # HDRs (tests/cli/peer_cli.sh, tests/js/side_by_side.sh).
