@@ -53,6 +53,7 @@ add_library(phong_core
   src/glsl_export.cpp
   src/gltf_export.cpp
   src/gltf_import.cpp
+  src/gltf_meshopt.cpp
   src/gltf_material_import.cpp
   src/gltf_materials.cpp
   src/gltf_reading.cpp

@@ -36,7 +36,7 @@ add_executable(core_tests
   core/model_replace_test.cpp
   core/trust_test.cpp
   core/view_changes_test.cpp)
-target_link_libraries(core_tests PRIVATE phong::core phong_test_support phong::warnings third_party::stb) # stb: the peer our .hdr reader is compared with
+target_link_libraries(core_tests PRIVATE phong::core phong_test_support phong::warnings third_party::stb meshoptimizer::meshoptimizer) # stb: the peer our .hdr reader is compared with; meshoptimizer encodes what the EXT_meshopt_compression test reads
 gtest_discover_tests(core_tests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)
 
 # Inputs that once made the OBJ reader quadratic, under a time limit far above a linear reader's

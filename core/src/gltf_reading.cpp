@@ -1,6 +1,7 @@
 // tinygltf set up for this program: files through readInputFile, images left encoded (the
 // texture library decodes the ones a map uses), required extensions checked.
 #include "gltf_reading.h"
+#include "gltf_meshopt.h"
 #include "phong/core/gltf.h"
 #include "phong/core/input_file.h"
 #include "phong/core/json_place.h"
@@ -18,9 +19,9 @@ namespace {
 
 // The extensions whose meaning import applies (docs/file-formats.md, "glTF"); a file that
 // requires any other cannot be drawn as its author meant, so it is refused (the specification's rule).
-constexpr std::array<std::string_view, 6> kReadExtensions = {
+constexpr std::array<std::string_view, 7> kReadExtensions = {
     "KHR_materials_specular", "KHR_materials_ior", "KHR_materials_pbrSpecularGlossiness", "KHR_texture_transform",
-    "KHR_lights_punctual", "KHR_mesh_quantization"};
+    "KHR_lights_punctual", "KHR_mesh_quantization", "EXT_meshopt_compression"};
 
 struct FsContext {
     std::string firstProblem;
@@ -163,6 +164,9 @@ LoadedGltf readGltfBytes(const std::string& bytes, const std::filesystem::path& 
     // nested 20,000 deep overflows the stack.
     checkJsonNesting(jsonText, file);
     checkImageBufferViews(jsonText, file);
+    // EXT_meshopt_compression's fallback buffers hold no data: placeholders for tinygltf.
+    const MeshoptFallbacks fallbacks = withMeshoptPlaceholders(bytes, binary, jsonText, file);
+    const std::string& read = fallbacks.bytes;
 
     FsContext context;
     ImageCapture capture{wantedImage, {}};
@@ -173,10 +177,10 @@ LoadedGltf readGltfBytes(const std::string& bytes, const std::filesystem::path& 
     std::string err, warn;
     const std::string folder = std::filesystem::absolute(path).parent_path().string();
     const bool ok = binary ? loader.LoadBinaryFromMemory(&loaded.model, &err, &warn,
-                                                        reinterpret_cast<const unsigned char*>(bytes.data()),
-                                                        static_cast<unsigned int>(bytes.size()), folder)
-                           : loader.LoadASCIIFromString(&loaded.model, &err, &warn, bytes.data(),
-                                                        static_cast<unsigned int>(bytes.size()), folder);
+                                                        reinterpret_cast<const unsigned char*>(read.data()),
+                                                        static_cast<unsigned int>(read.size()), folder)
+                           : loader.LoadASCIIFromString(&loaded.model, &err, &warn, read.data(),
+                                                        static_cast<unsigned int>(read.size()), folder);
     if (!ok) {
         // A buffer that could not be read says so best in readInputFile's words.
         const std::string problem = !context.firstProblem.empty() ? context.firstProblem : firstLine(err.empty() ? warn : err);
@@ -190,6 +194,7 @@ LoadedGltf readGltfBytes(const std::string& bytes, const std::filesystem::path& 
     for (const std::string& required : loaded.model.extensionsRequired)
         if (std::find(kReadExtensions.begin(), kReadExtensions.end(), required) == kReadExtensions.end())
             throw InputError(located(file, "requires the extension " + quote(required) + ", which this program does not read"));
+    decodeMeshoptViews(loaded.model, fallbacks, bytes.size(), file);
     loaded.embeddedImage = std::move(capture.bytes);
     return loaded;
 }

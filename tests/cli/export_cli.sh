@@ -237,8 +237,9 @@ JSON
     run_seconds=100 # a render of the sofa under AddressSanitizer
     # A program nobody here wrote packs the shared Khronos samples as a real pipeline does
     # (gltfpack's defaults: KHR_mesh_quantization, its texture coordinates dequantized by
-    # KHR_texture_transform, meshes merged); each packed file draws as its original within 1/255
-    # on average (pixels on the silhouette move with the quantized positions).
+    # KHR_texture_transform, meshes merged; and with -cc, EXT_meshopt_compression); each packed
+    # file draws as its original within 1/255 on average (pixels on the silhouette move with the
+    # quantized positions).
     command -v gltfpack >/dev/null || { echo "skipped: needs gltfpack (Debian's package)"; exit 77; }
     command -v compare >/dev/null || { echo "skipped: needs ImageMagick's compare"; exit 77; }
     samples="$tests/../../shared/models/gltf"
@@ -247,14 +248,19 @@ JSON
       original=$(ls "$samples/$name"/glTF-Binary/*.glb 2>/dev/null | head -1)
       [ -n "$original" ] || original=$(ls "$samples/$name"/glTF/*.gltf 2>/dev/null | head -1)
       [ -n "$original" ] || continue
-      gltfpack -i "$original" -o "$name.packed.glb" >pack.txt 2>&1 || fail "gltfpack could not pack $name:\n$(cat pack.txt)"
-      grep -q KHR_mesh_quantization "$name.packed.glb" || fail "gltfpack did not quantize $name"
       run 0 --headless --render --model "$original" --size 128x128 --out "$name.png"
-      run 0 --headless --render --model "$name.packed.glb" --size 128x128 --out "$name.packed.png"
-      # MAE prints "ABSOLUTE (NORMALISED)"; the normalised mean times 255 must be at most 1.
-      mae=$(compare -metric MAE "$name.png" "$name.packed.png" null: 2>&1 | sed -E 's/.*\(([0-9.e+-]+)\).*/\1/')
-      awk -v m="$mae" 'BEGIN { exit !(m * 255 <= 1) }' || fail "$name packed differs from its original by $mae of 1 on average"
-      echo "$name: mean difference $(awk -v m="$mae" 'BEGIN { printf "%.3f", m * 255 }')/255"
+      # Quantized (the default), then compressed too (-cc: EXT_meshopt_compression).
+      for packing in packed compressed; do
+        flags=(); [ $packing = compressed ] && flags=(-cc)
+        gltfpack -i "$original" -o "$name.$packing.glb" "${flags[@]}" >pack.txt 2>&1 || fail "gltfpack could not pack $name:\n$(cat pack.txt)"
+        grep -q KHR_mesh_quantization "$name.$packing.glb" || fail "gltfpack did not quantize $name"
+        [ $packing = packed ] || grep -q EXT_meshopt_compression "$name.$packing.glb" || fail "gltfpack -cc did not compress $name"
+        run 0 --headless --render --model "$name.$packing.glb" --size 128x128 --out "$name.$packing.png"
+        # MAE prints "ABSOLUTE (NORMALISED)"; the normalised mean times 255 must be at most 1.
+        mae=$(compare -metric MAE "$name.png" "$name.$packing.png" null: 2>&1 | sed -E 's/.*\(([0-9.e+-]+)\).*/\1/')
+        awk -v m="$mae" 'BEGIN { exit !(m * 255 <= 1) }' || fail "$name $packing differs from its original by $mae of 1 on average"
+        echo "$name $packing: mean difference $(awk -v m="$mae" 'BEGIN { printf "%.3f", m * 255 }')/255"
+      done
     done
     ;;
   *) fail "no such case" ;;

@@ -12,6 +12,7 @@
 #include "phong/core/texture_image.h"
 
 #include <gtest/gtest.h>
+#include <meshoptimizer.h>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -454,6 +455,84 @@ TEST(GltfImport, SparseAccessorsAndQuantizedAttributesAreRead) {
                   a["count"] = 30000000;
               }),
               file + ": /accessors/0/sparse: 30000000 elements: a sparse accessor is made dense, and a model holds at most 20000000 vertices");
+}
+
+// Issue 37: EXT_meshopt_compression (gltfpack -cc): the triangle's positions and indices
+// encoded here with meshoptimizer's own encoder, in a buffer beside the "fallback" buffer that
+// holds no data (which tinygltf alone refuses), are decoded into it; broken data, an unknown mode
+// and a fallback declaring far more than the file could hold are refused by name.
+TEST(GltfImport, MeshoptCompressedViewsAreDecodedAndBrokenOnesRefused) {
+    TempDir dir;
+    const unsigned int triangle[3] = {0, 1, 2};
+    std::vector<unsigned char> vertices(meshopt_encodeVertexBufferBound(3, 12)), indices(meshopt_encodeIndexBufferBound(3, 3));
+    vertices.resize(meshopt_encodeVertexBuffer(vertices.data(), vertices.size(), kTriangle.data(), 3, 12));
+    indices.resize(meshopt_encodeIndexBuffer(indices.data(), indices.size(), triangle, 3));
+    const auto write = [&](const std::function<void(Json&, std::string&)>& breakIt, bool glb) {
+        std::string bin(vertices.begin(), vertices.end());
+        while (bin.size() % 4) bin.push_back('\0');
+        const std::size_t indicesAt = bin.size();
+        bin.append(indices.begin(), indices.end());
+        Json doc{{"asset", {{"version", "2.0"}}},
+                 {"extensionsUsed", {"EXT_meshopt_compression"}},
+                 {"extensionsRequired", {"EXT_meshopt_compression"}},
+                 {"buffers", Json::array({{{"byteLength", bin.size()}},
+                                          {{"byteLength", 48}, {"extensions", {{"EXT_meshopt_compression", {{"fallback", true}}}}}}})},
+                 {"bufferViews", Json::array({
+                      {{"buffer", 1}, {"byteOffset", 0}, {"byteLength", 36}, {"byteStride", 12},
+                       {"extensions", {{"EXT_meshopt_compression", {{"buffer", 0}, {"byteOffset", 0}, {"byteLength", vertices.size()},
+                                                                     {"byteStride", 12}, {"count", 3}, {"mode", "ATTRIBUTES"}}}}}},
+                      {{"buffer", 1}, {"byteOffset", 36}, {"byteLength", 12},
+                       {"extensions", {{"EXT_meshopt_compression", {{"buffer", 0}, {"byteOffset", indicesAt}, {"byteLength", indices.size()},
+                                                                     {"byteStride", 4}, {"count", 3}, {"mode", "TRIANGLES"}}}}}}})},
+                 {"accessors", Json::array({{{"bufferView", 0}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"},
+                                             {"min", {0, 0, 0}}, {"max", {1, 1, 0}}},
+                                            {{"bufferView", 1}, {"componentType", 5125}, {"count", 3}, {"type", "SCALAR"}}})},
+                 {"meshes", Json::array({{{"primitives", {{{"attributes", {{"POSITION", 0}}}, {"indices", 1}}}}}})},
+                 {"nodes", Json::array({{{"mesh", 0}}})}};
+        breakIt(doc, bin);
+        const std::filesystem::path path = dir / (glb ? "packed.glb" : "packed.gltf");
+        if (!glb) {
+            doc["buffers"][0]["uri"] = "packed.bin";
+            writeText(path, doc.dump());
+            std::ofstream(dir / "packed.bin", std::ios::binary) << bin;
+            return path;
+        }
+        std::string json = doc.dump();
+        while (json.size() % 4) json.push_back(' ');
+        while (bin.size() % 4) bin.push_back('\0');
+        std::string file = "glTF";
+        const auto word = [&](std::uint32_t v) { file.append(reinterpret_cast<const char*>(&v), 4); };
+        word(2), word(static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bin.size()));
+        word(static_cast<std::uint32_t>(json.size())), word(0x4E4F534Au);
+        file += json;
+        word(static_cast<std::uint32_t>(bin.size())), word(0x004E4942u);
+        file += bin;
+        writeText(path, file);
+        return path;
+    };
+    for (const bool glb : {false, true}) {
+        const MeshData mesh = loadGltf(write([](Json&, std::string&) {}, glb)).mesh;
+        ASSERT_EQ(mesh.triangleCount(), 1u) << (glb ? "glb" : "gltf");
+        for (std::uint32_t i = 0; i < 3; ++i)
+            expectNear(mesh.vertices[mesh.indices[i]].position, glm::vec3(kTriangle[3 * i], kTriangle[3 * i + 1], kTriangle[3 * i + 2]),
+                       0.0f, glb ? "glb" : "gltf");
+    }
+    const std::string at = (dir / "packed.gltf").string() + ": /bufferViews/0/extensions/EXT_meshopt_compression: ";
+    EXPECT_EQ(inputErrorOf([&] { loadGltf(write([](Json&, std::string& bin) { bin[0] = '\x55'; }, false)); }),
+              at + "meshoptimizer could not decode it (error -1): the data is broken");
+    EXPECT_EQ(inputErrorOf([&] {
+                  loadGltf(write([](Json& doc, std::string&) { doc["bufferViews"][0]["extensions"]["EXT_meshopt_compression"]["mode"] = "POINTS"; }, false));
+              }),
+              at + "mode \"POINTS\" is not one of ATTRIBUTES, TRIANGLES, INDICES");
+    EXPECT_EQ(inputErrorOf([&] {
+                  loadGltf(write([](Json& doc, std::string&) { doc["bufferViews"][0]["extensions"]["EXT_meshopt_compression"]["count"] = 4; }, false));
+              }),
+              at + "4 elements of 12 bytes do not fit the view's 36 bytes in its buffer");
+    const std::string huge =
+        inputErrorOf([&] { loadGltf(write([](Json& doc, std::string&) { doc["buffers"][1]["byteLength"] = 1ull << 40; }, false)); });
+    EXPECT_EQ(huge, (dir / "packed.gltf").string() + ": /buffers/1: its compressed data would decode to 1099511627776 bytes, more than 64 "
+                                                    "times the file's " + std::to_string(std::filesystem::file_size(dir / "packed.gltf")) +
+                        ": no data compresses that far");
 }
 
 // Issue 38: tinygltf converts JSON to its own values recursively, so a file nested 20,000 deep
