@@ -133,6 +133,14 @@ public:
         if (a.sparse.count < 1 || static_cast<std::size_t>(a.sparse.count) > a.count)
             fail(at + "/count", std::to_string(a.sparse.count) + ": must be 1 to the accessor's count (" + std::to_string(a.count) + ")");
         const std::size_t replaced = static_cast<std::size_t>(a.sparse.count);
+        // Every sparse accessor of the file together: at most 256 MiB more than 64 times its
+        // buffers (a zero-based one costs memory its file does not hold).
+        std::size_t buffers = 0;
+        for (const tinygltf::Buffer& b : model_.buffers) buffers += b.data.size();
+        denseBytes_ += a.count * element;
+        if (denseBytes_ > (std::size_t{256} << 20) + 64 * buffers)
+            fail(at, "the file's sparse accessors made dense would take " + std::to_string(denseBytes_ >> 20) +
+                         " MiB, more than 256 MiB and 64 times its buffers");
         std::vector<unsigned char>& dense = dense_.emplace_back(a.count * element, static_cast<unsigned char>(0));
         if (a.bufferView >= 0) {
             Accessor base = a;
@@ -268,6 +276,7 @@ private:
     std::string file_;
     mutable std::deque<std::vector<unsigned char>> dense_; // the sparse accessors made dense (sparse()), read by views
     mutable std::unordered_map<int, const std::vector<unsigned char>*> denseOf_; // by accessor index
+    mutable std::size_t denseBytes_ = 0; // what they hold together
 };
 
 // A JSON number as a float; NaN where it is past a float's range (the cast would be undefined

@@ -455,6 +455,27 @@ TEST(GltfImport, SparseAccessorsAndQuantizedAttributesAreRead) {
                   a["count"] = 30000000;
               }),
               file + ": /accessors/0/sparse: 30000000 elements: a sparse accessor is made dense, and a model holds at most 20000000 vertices");
+    // Many of them, each allowed alone, are not together: two primitives' positions and normals,
+    // each zero-based and 6,000,000 elements (72 MB): the fourth is refused before it is made.
+    {
+        GltfBuilder g;
+        const std::vector<float> values(3, 0.5f);
+        const std::uint8_t which[1] = {0};
+        Json sparse{{"count", 1},
+                    {"indices", {{"bufferView", g.view(which, 1)}, {"componentType", 5121}}},
+                    {"values", {{"bufferView", g.view(values.data(), values.size() * 4)}}}};
+        Json primitives = Json::array();
+        for (int k = 0; k < 4; ++k)
+            g.doc["accessors"].push_back({{"componentType", 5126}, {"count", 6000000}, {"type", "VEC3"}, {"sparse", sparse},
+                                          {"min", {0, 0, 0}}, {"max", {1, 1, 1}}});
+        for (int k = 0; k < 2; ++k) primitives.push_back({{"attributes", {{"POSITION", 2 * k}, {"NORMAL", 2 * k + 1}}}});
+        g.doc["meshes"] = Json::array({{{"primitives", primitives}}});
+        g.doc["nodes"] = Json::array({{{"mesh", 0}}});
+        g.write(dir / "dense.gltf");
+        EXPECT_EQ(inputErrorOf([&] { loadGltf(dir / "dense.gltf"); }),
+                  (dir / "dense.gltf").string() +
+                      ": /accessors/3/sparse: the file's sparse accessors made dense would take 274 MiB, more than 256 MiB and 64 times its buffers");
+    }
 }
 
 // Issue 37: EXT_meshopt_compression (gltfpack -cc): the triangle's positions and indices
