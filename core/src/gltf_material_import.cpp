@@ -168,7 +168,7 @@ Material convert(const tinygltf::Material& source, std::string name, MapReader& 
             int texCoord = 0;
             tinygltf::ExtensionMap ext;
             if (const int t = textureIndexIn(value, "diffuseTexture", &texCoord, &ext); t >= 0)
-                m.maps[MapSlot::Diffuse] = maps.map(t, texCoord, ext, "diffuseTexture");
+                m.maps[MapSlot::Diffuse] = m.maps[MapSlot::Ambient] = maps.map(t, texCoord, ext, "diffuseTexture");
             ext.clear();
             if (const int t = textureIndexIn(value, "specularGlossinessTexture", &texCoord, &ext); t >= 0)
                 m.maps[MapSlot::Specular] = maps.map(t, texCoord, ext, "specularGlossinessTexture");
@@ -179,7 +179,8 @@ Material convert(const tinygltf::Material& source, std::string name, MapReader& 
     }
     Material m = phongFromPbr(in, std::move(name));
     applyPhongExtras(source.extras, m);
-    m.maps[MapSlot::Diffuse] = diffuseMap;
+    // glTF has no ambient term: the ambient light sees the base colour, per texel (ka Oa = kd Od).
+    m.maps[MapSlot::Diffuse] = m.maps[MapSlot::Ambient] = diffuseMap;
     m.maps[MapSlot::Specular] = specularMap;
     if (source.normalTexture.index >= 0) {
         m.maps[MapSlot::Normal] = maps.map(source.normalTexture.index, source.normalTexture.texCoord,

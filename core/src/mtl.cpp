@@ -4,6 +4,7 @@
 #include "mtl_maps.h"
 #include "mtl_material.h"
 #include "phong/core/atomic_file.h"
+#include "phong/core/gltf_materials.h"
 #include "phong/core/input_file.h"
 
 #include <algorithm>
@@ -25,7 +26,7 @@ bool isMtlSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f'
 // that every number of the statements the editor reads is finite as a 32-bit float
 // (tinyobjloader reads "inf", "nan" and 1e39 as 0 or infinity without a word).
 std::vector<MtlBlock> scanMtl(std::string_view text, const std::string& file) {
-    static constexpr std::string_view kNumeric[] = {"Ka", "Kd", "Ks", "Ke", "Tf", "Ns", "Ni", "d", "Tr", "illum"};
+    static constexpr std::string_view kNumeric[] = {"Ka", "Kd", "Ks", "Ke", "Tf", "Ns", "Ni", "d", "Tr", "illum", "Pr", "Pm"};
     std::vector<MtlBlock> blocks;
     std::string material;
     std::uint32_t number = 0;
@@ -54,6 +55,9 @@ std::vector<MtlBlock> scanMtl(std::string_view text, const std::string& file) {
             MtlBlock& block = blocks.back();
             if (tokens[0] == "Kd") block.hasKd = true;
             if (tokens[0] == "Ks") block.hasKs = true;
+            if (tokens[0] == "Pr") block.hasPr = true;
+            if (tokens[0] == "Pm") block.hasPm = true;
+            if (tokens[0] == "Ni") block.hasNi = true;
             if (const auto slot = mapSlotForStatement(tokens[0])) {
                 const std::size_t after = static_cast<std::size_t>(tokens[0].data() - line.data()) + tokens[0].size();
                 MapStatement statement = parseMapStatement(line.substr(after));
@@ -147,6 +151,16 @@ Material materialFromMtl(const tinyobj::material_t& source, const MtlBlock& bloc
     };
     Material material = materialFromReflectances(m.name, reflectance(m.ambient, "Ka"), reflectance(m.diffuse, "Kd"),
                                                   reflectance(m.specular, "Ks"), static_cast<float>(m.shininess));
+    if (block.hasPr || block.hasPm) {
+        // The PBR extension (Pr roughness, Pm metalness, Kd the base colour, Ni the IOR): the
+        // same conversion as a glTF material's (gltf_materials.h), replacing Ka, Ks and Ns.
+        PbrMaterial pbr;
+        pbr.baseColor = glm::vec4(glm::clamp(reflectance(m.diffuse, "Kd"), 0.0f, 1.0f), 1.0f);
+        pbr.metallic = block.hasPm ? std::clamp(static_cast<float>(m.metallic), 0.0f, 1.0f) : 0.0f;
+        pbr.roughness = block.hasPr ? std::clamp(static_cast<float>(m.roughness), 0.0f, 1.0f) : 1.0f;
+        if (block.hasNi && m.ior >= 1.0f) pbr.ior = static_cast<float>(m.ior);
+        material = phongFromPbr(pbr, m.name);
+    }
     // What the illumination models mean in Phong's terms: 0 is colour alone (no ambient, no
     // highlight), 1 has no highlight, 2 is the full equation; 3 and up add reflection, refraction
     // or ray tracing, which a Phong material has not.
@@ -167,6 +181,10 @@ Material materialFromMtl(const tinyobj::material_t& source, const MtlBlock& bloc
         material.d = std::clamp(static_cast<float>(m.dissolve), 0.0f, 1.0f);
     }
     material.maps = resolvedMaps(block, m.name, file, diagnostics);
+    // The ambient term of a textured material sees the texture too: a map_Kd without a map_Ka
+    // is the ambient colour's map as well (Blender writes Ka 1 1 1 beside map_Kd, which drew the
+    // model under a flat grey veil).
+    if (material.maps[MapSlot::Diffuse] && !material.maps[MapSlot::Ambient]) material.maps[MapSlot::Ambient] = material.maps[MapSlot::Diffuse];
     for (const std::string& bad : block.badMaps) warn(bad + "; ignored");
     if (!block.undrawnMaps.empty()) {
         std::string names;

@@ -19,6 +19,8 @@ struct MtlBlock {
     bool hasIllum = false;
     std::string illum;
     bool hasKd = false, hasKs = false;
+    // The PBR extension Blender 4 and tinyobjloader write: roughness, metalness, and the IOR line.
+    bool hasPr = false, hasPm = false, hasNi = false;
     MaterialMaps maps;                     // paths as written
     std::array<std::uint32_t, kMapSlotCount> mapLines{}; // the line of each map, by slot, for messages
     std::vector<std::string> undrawnMaps;  // map_Ke, disp, ...: named in one warning

@@ -229,6 +229,9 @@ TEST(GltfImport, MaterialsWithTheirMapsTransformsAndWhatHasNoPhongMeaningSaidOnc
     const Material& paint = model.materials.at(id);
     ASSERT_TRUE(paint.maps[MapSlot::Diffuse]);
     const TextureMap& map = *paint.maps[MapSlot::Diffuse];
+    // glTF has no ambient term: the ambient light sees the base colour texture too (issue 37).
+    ASSERT_TRUE(paint.maps[MapSlot::Ambient]);
+    EXPECT_EQ(paint.maps[MapSlot::Ambient]->path, map.path);
     EXPECT_EQ(map.path, (std::filesystem::absolute(dir.path()) / "tex image.png").lexically_normal().string());
     EXPECT_TRUE(map.clamp);
     EXPECT_EQ(map.scale, glm::vec2(0.5f, 0.25f));

@@ -13,6 +13,8 @@
 #include "phong/core/scene_json.h"
 #include "phong/core/texture_image.h"
 
+#include "phong/core/gltf_materials.h"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -141,6 +143,38 @@ TEST(TextureMaps, AMapWithoutItsColourLineMeansWhiteAsBlenderWritesIt) {
     EXPECT_FLOAT_EQ(given.kd, 0.5f) << "a Kd line, even after the map, is kept";
     const Material none = onlyMaterial("newmtl m\n", dir / "c.mtl");
     EXPECT_FLOAT_EQ(none.kd, 0.0f) << "without a map, a missing Kd is 0 as before";
+}
+
+// Issue 37: the ambient term of a textured material sees its texture (a map_Kd without a map_Ka
+// is the ambient's map too; its own map_Ka wins), and the PBR extension Blender 4 writes (Pr, Pm,
+// Ni beside Kd) is read by glTF's conversion, replacing Ka, Ks and Ns.
+TEST(TextureMaps, AmbientTakesTheDiffuseMapAndPrPmAreConvertedAsGltfIs) {
+    TempDir dir;
+    const Material blender = onlyMaterial("newmtl m\nKa 1 1 1\nKd 0.8 0.8 0.8\nmap_Kd c.png\n", dir / "a.mtl");
+    ASSERT_TRUE(blender.maps[MapSlot::Ambient]);
+    EXPECT_EQ(blender.maps[MapSlot::Ambient]->path, blender.maps[MapSlot::Diffuse]->path);
+    const Material own = onlyMaterial("newmtl m\nmap_Ka a.png\nmap_Kd c.png\n", dir / "b.mtl");
+    EXPECT_NE(own.maps[MapSlot::Ambient]->path, own.maps[MapSlot::Diffuse]->path) << "its own map_Ka is kept";
+    EXPECT_FALSE(onlyMaterial("newmtl m\nKd 1 0 0\n", dir / "c.mtl").maps[MapSlot::Ambient]);
+
+    const Material pbr = onlyMaterial("newmtl m\nNs 250\nKa 1 1 1\nKd 0.8 0.2 0.1\nKs 0.5 0.5 0.5\nNi 1.45\nPr 0.4\nPm 0.25\nd 1\n", dir / "d.mtl");
+    PbrMaterial in;
+    in.baseColor = {0.8f, 0.2f, 0.1f, 1.0f};
+    in.metallic = 0.25f;
+    in.roughness = 0.4f;
+    in.ior = 1.45f;
+    const Material expected = phongFromPbr(in, "m");
+    for (const auto& [got, want, name] : {std::tuple{pbr.Oa, expected.Oa, "Oa"}, std::tuple{pbr.Od, expected.Od, "Od"},
+                                         std::tuple{pbr.Os, expected.Os, "Os"}})
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], want[c], 1e-6f) << name;
+    EXPECT_NEAR(pbr.ka, expected.ka, 1e-6f);
+    EXPECT_NEAR(pbr.kd, expected.kd, 1e-6f);
+    EXPECT_NEAR(pbr.ks, expected.ks, 1e-6f);
+    EXPECT_NEAR(pbr.n, shininessFromRoughness(0.4f), 1e-3f) << "n from Pr, not Ns 250";
+    // A dielectric (Pm 0) keeps its Kd as the diffuse colour and gets F0 0.04 at IOR 1.5.
+    const Material plastic = onlyMaterial("newmtl m\nKd 0.5 0.5 0.5\nPr 0.5\nPm 0\n", dir / "e.mtl");
+    EXPECT_NEAR(plastic.kd * plastic.Od.r, 0.5f, 1e-6f);
+    EXPECT_NEAR(plastic.ks * plastic.Os.r, 0.04f, 1e-4f);
 }
 
 TEST(TextureMaps, DZeroOnAnOpaqueMaterialIsReadAsOneWithAWarning) {
