@@ -223,6 +223,24 @@ std::string encodePng(int width, int height, int channels, const std::uint8_t* t
     return png;
 }
 
+std::string withoutColourSpaceChunks(const std::string& png) {
+    // Chunk by chunk after the 8-byte signature: 4 bytes of length, 4 of type, the data, 4 of
+    // CRC (each chunk's CRC covers only itself, so the rest stay valid as they are).
+    constexpr std::string_view kDropped[] = {"iCCP", "cHRM", "gAMA"};
+    if (encodedImageExtension(png) != ".png") return png;
+    std::string out = png.substr(0, 8);
+    for (std::size_t at = 8; at < png.size();) {
+        if (png.size() - at < 12) return png; // not whole chunks: left as it came
+        const auto byte = [&](std::size_t i) { return static_cast<std::uint32_t>(static_cast<unsigned char>(png[at + i])); };
+        const std::uint32_t length = byte(0) << 24 | byte(1) << 16 | byte(2) << 8 | byte(3);
+        if (length > png.size() - at - 12) return png;
+        const std::string_view type(png.data() + at + 4, 4);
+        if (std::find(std::begin(kDropped), std::end(kDropped), type) == std::end(kDropped)) out.append(png, at, 12 + length);
+        at += 12 + length;
+    }
+    return out;
+}
+
 WebImage webImage(const std::string& path) {
     const auto embedded = gltfImageReference(path);
     WebImage web;
@@ -230,6 +248,7 @@ WebImage webImage(const std::string& path) {
     const std::string signature = encodedImageExtension(web.bytes);
     if (!signature.empty()) {
         web.mimeType = signature == ".png" ? "image/png" : "image/jpeg";
+        if (signature == ".png") web.bytes = withoutColourSpaceChunks(web.bytes);
         return web;
     }
     const TextureImage image = decodeTextureImage(web.bytes, path);

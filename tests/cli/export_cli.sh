@@ -153,6 +153,13 @@ JSON
         exports+=("sample_$name.glb" "sample_$name.gltf")
       done
     fi
+    # The cow's texture has a colour profile (iCCP, cHRM), which the validator warns on: exports
+    # leave those chunks out.
+    cow="$tests/../../shared/models/textured/pytorch3d-cow/cow.obj"
+    if [ -f "$cow" ]; then
+      run 0 --headless --export cow.glb --model "$cow"
+      exports+=(cow.glb)
+    fi
     node "$validator" "${exports[@]}" >report.txt || fail "the validator found errors or warnings:\n$(cat report.txt)"
     [ "$(grep -c '"errors":0,"warnings":0' report.txt)" = "${#exports[@]}" ] ||
       fail "not ${#exports[@]} clean reports:\n$(cat report.txt)"

@@ -177,6 +177,34 @@ TEST(TextureMaps, AmbientTakesTheDiffuseMapAndPrPmAreConvertedAsGltfIs) {
     EXPECT_NEAR(plastic.ks * plastic.Os.r, 0.04f, 1e-4f);
 }
 
+// Issue 37: an exported PNG carries no colour profile (the Khronos validator warns on the cow's
+// texture, which has iCCP and cHRM): those chunks and gAMA are dropped, the pixels and the
+// other chunks kept.
+TEST(TextureMaps, AWebPngLeavesItsColourSpaceChunksOut) {
+    TempDir dir;
+    const std::uint8_t texels[12] = {255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 255};
+    const std::string plain = encodePng(2, 2, 3, texels);
+    ASSERT_FALSE(plain.empty());
+    const auto chunk = [](const std::string& type, const std::string& data) {
+        std::string c;
+        for (int shift : {24, 16, 8, 0}) c.push_back(static_cast<char>((data.size() >> shift) & 0xff));
+        return c + type + data + std::string("\x12\x34\x56\x78", 4); // the CRC is not checked by readers of these
+    };
+    // After IHDR (8 + 25 bytes): a profile, chromaticities, a gamma and a text chunk that stays.
+    const std::string tagged = plain.substr(0, 33) + chunk("iCCP", std::string("p\0\0x", 4)) + chunk("cHRM", std::string(32, '\1')) +
+                               chunk("gAMA", std::string("\0\0\xb1\x8f", 4)) + chunk("tEXt", std::string("Comment\0kept", 12)) + plain.substr(33);
+    writeText(dir / "tagged.png", tagged);
+    const WebImage web = webImage((dir / "tagged.png").string());
+    EXPECT_FALSE(web.converted);
+    for (const char* type : {"iCCP", "cHRM", "gAMA"}) EXPECT_EQ(web.bytes.find(type), std::string::npos) << type;
+    EXPECT_NE(web.bytes.find("tEXtComment"), std::string::npos) << "other chunks stay";
+    EXPECT_EQ(web.bytes.size(), plain.size() + 12 + 12) << "exactly the three chunks left out";
+    const TextureImage before = decodeTextureImage(tagged, "tagged.png"), after = decodeTextureImage(web.bytes, "web.png");
+    EXPECT_EQ(before.rgba, after.rgba);
+    // A truncated file is passed on as it is.
+    EXPECT_EQ(withoutColourSpaceChunks(tagged.substr(0, 40)), tagged.substr(0, 40));
+}
+
 TEST(TextureMaps, DZeroOnAnOpaqueMaterialIsReadAsOneWithAWarning) {
     TempDir dir;
     Diagnostics d;

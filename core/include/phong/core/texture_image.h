@@ -43,14 +43,19 @@ TextureImage decodeTextureImage(std::string_view bytes, const std::string& file)
 std::string encodePng(int width, int height, int channels, const std::uint8_t* topRowFirst);
 
 // A map's image as glTF and the web hold images, PNG or JPEG: the file's own bytes when it is one
-// (or the bytes inside a glTF file), else decoded and encoded again as an RGBA PNG (TGA, BMP, GIF,
-// ..., a PNG-named file of another kind): `converted` says which. InputError as loadTextureImage's.
+// (or the bytes inside a glTF file; a PNG without its colour-space chunks), else decoded and
+// encoded again as an RGBA PNG (TGA, BMP, GIF, ..., a PNG-named file of another kind): `converted`
+// says which. InputError as loadTextureImage's.
 struct WebImage {
     std::string bytes;
     std::string mimeType; // "image/png" or "image/jpeg"
     bool converted = false;
 };
 WebImage webImage(const std::string& path);
+// PNG bytes without their iCCP, cHRM and gAMA chunks: glTF's images are sRGB by definition, and
+// the Khronos validator warns (IMAGE_FEATURES_UNSUPPORTED) on a colour profile; every other chunk
+// as it was. Bytes that are not whole PNG chunks come back unchanged.
+std::string withoutColourSpaceChunks(const std::string& png);
 
 // The images of a scene's maps, by path, each loaded once however many materials name it; one
 // that cannot be read is remembered with its problem, so it is reported once and not retried
