@@ -143,7 +143,7 @@ foreach(case out_device_untouched out_fifo_untouched out_folder_for_render out_l
     xz_quad_is_framed extreme_coordinates_framed camera_option_checked analysis_options_checked fit_options_checked
     out_is_an_input_refused builtin_presets_by_name empty_and_case_options fit_says_when_not_to_trust_it
     fit_of_a_large_reference_is_bounded same_named_parts_are_named_in_linear_time no_display_still_is_private unknown_part_assignment_warned
-    bad_textures_still_render)
+    bad_textures_still_render a_line_feed_in_an_outputs_name_stays_on_one_line)
   add_test(NAME cli.hostile.${case}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_cli.sh ${case} $<TARGET_FILE:phong-editor> ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(cli.hostile.${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60

@@ -90,7 +90,7 @@ int runExportMaterial(const ExportMaterialOptions& options, std::ostream& out, s
         report.error(e.what());
         return exit_code::kBadInput;
     }
-    if (!options.common.quiet) out << "wrote " << options.outFile.string() << "\n";
+    if (!options.common.quiet) out << "wrote " << printableName(options.outFile.string()) << "\n";
     return exit_code::kOk;
 }
 

@@ -57,7 +57,7 @@ int runExportScene(const ExportSceneOptions& options, std::ostream& out, std::os
         report.error(e.what());
         return exit_code::kBadInput;
     }
-    if (!options.still.common.quiet) out << "wrote " << options.outFile.string() << "\n";
+    if (!options.still.common.quiet) out << "wrote " << printableName(options.outFile.string()) << "\n";
     return exit_code::kOk;
 }
 

@@ -95,7 +95,7 @@ int runLobe(const LobeOptions& options, std::ostream& out, std::ostream& err) {
         report.error(e.what());
         return exit_code::kBadInput;
     }
-    if (!options.quiet) out << "wrote " << printable(options.outFile.string()) << "\n";
+    if (!options.quiet) out << "wrote " << printableName(options.outFile.string()) << "\n";
     return exit_code::kOk;
 }
 

@@ -118,7 +118,7 @@ int runReplay(const ReplayOptions& options, std::ostream& out, std::ostream& err
     };
     const auto listWritten = [&] {
         if (!options.common.quiet)
-            for (const auto& file : written) out << "wrote " << printable(file.string()) << "\n";
+            for (const auto& file : written) out << "wrote " << printableName(file.string()) << "\n";
     };
     try {
         while (!player.done()) {

@@ -258,7 +258,7 @@ int runStill(const StillOptions& options, std::ostream& out, std::ostream& err) 
         report.error(e.what());
         return exit_code::kBadInput;
     }
-    if (!options.common.quiet) out << "wrote " << printable(options.outFile.string()) << "\n";
+    if (!options.common.quiet) out << "wrote " << printableName(options.outFile.string()) << "\n";
     return exit_code::kOk;
 }
 

@@ -95,4 +95,6 @@ std::string quote(std::string_view value, std::size_t maxBytes) {
 
 std::string printable(std::string_view message, std::size_t maxBytes) { return escape(message, maxBytes, true); }
 
+std::string printableName(std::string_view name, std::size_t maxBytes) { return escape(name, maxBytes, false); }
+
 } // namespace phong

@@ -111,6 +111,17 @@ case $case_name in
     if grep -q $'\x1b' err.txt; then fail "a file name's ESC was echoed raw"; fi
     expect_err '\\x1b\]0;owned\\x07\.json: no such file'
     ;;
+  a_line_feed_in_an_outputs_name_stays_on_one_line)
+    # What a script reads from stdout is one line per file written, whatever the file is called.
+    run 0 --headless --export $'a\nb.gltf' --primitive sphere
+    [ "$(wc -l <out.txt)" = 1 ] || fail "the export's name added a line:\n$(cat -A out.txt)"
+    grep -qF 'wrote a\x0ab.gltf' out.txt || fail "not the escaped name:\n$(cat -A out.txt)"
+    grep -qF '"uri": "a%0Ab.bin"' $'a\nb.gltf' || fail "the buffer's URI is not percent-encoded:\n$(cat $'a\nb.gltf')"
+    run 0 --headless --render --primitive sphere --size 16x16 --out $'c\nd.png'
+    [ "$(wc -l <out.txt)" = 1 ] || fail "the render's name added a line:\n$(cat -A out.txt)"
+    run 0 --headless --export-material mtl --preset gold --out $'e\nf.mtl'
+    [ "$(wc -l <out.txt)" = 1 ] || fail "the material export's name added a line:\n$(cat -A out.txt)"
+    ;;
   long_values_cut)
     python3 -c "import json; print(json.dumps({'format':'phong-session','version':1,'scene':{'shading':'x'*1000000}}))" >s.json
     run 2 --headless --replay s.json --out o

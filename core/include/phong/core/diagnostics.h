@@ -40,6 +40,9 @@ std::string counted(std::size_t count, std::string_view noun);
 // not UTF-8 escaped, so a file cannot move the cursor or recolour the terminal; at most
 // `maxBytes` kept. Newlines are kept: they separate messages.
 std::string printable(std::string_view message, std::size_t maxBytes = 4000);
+// A name within one line of a message ("wrote NAME"): as printable, a newline escaped too (\x0a),
+// so a file named with a line feed cannot add a line to what scripts read.
+std::string printableName(std::string_view name, std::size_t maxBytes = 4000);
 
 // Whether `text` is well-formed UTF-8 (what JSON strings must hold).
 bool isValidUtf8(std::string_view text);
