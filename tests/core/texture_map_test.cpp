@@ -2,6 +2,7 @@
 // what exporters really write, texture coordinates from OBJ files and primitives, and the CPU
 // sampling the reference uses. Images are made at test time (binary PPM, PGM and TGA, which the
 // same decoder reads as PNG and JPEG).
+#include "support/input_error.h"
 #include "support/test_paths.h"
 
 #include "phong/core/command.h"
@@ -313,27 +314,20 @@ TEST(TextureMaps, ImagesDecodeBottomRowFirstAndBadOnesAreClearErrors) {
     }
     // So is a PNG's: stb_image gives up on those past its own limit with "unknown image type",
     // and the message says what the header says instead. (The header alone: no pixel data.)
-    static const char kHugePngHeader[] = "\x89PNG\r\n\x1a\n\x00\x00\x00\x0dIHDR\x00\x00\xea\x60\x00\x00\xea\x60\x08\x02\x00\x00\x00";
-    writeText(dir / "huge.png", std::string(kHugePngHeader, sizeof kHugePngHeader - 1));
-    try {
-        loadTextureImage(dir / "huge.png");
-        ADD_FAILURE() << "a 60000-texel PNG was read";
-    } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("huge.png: 60000x60000 texels: more than 16384 a side"), std::string::npos) << e.what();
-    }
+    const auto refusedPng = [&](const char* name, std::string_view header, const std::string& expected) {
+        writeText(dir / name, std::string(header));
+        const std::string message = phong::test::inputErrorOf([&] { loadTextureImage(dir / name); });
+        EXPECT_NE(message.find(expected), std::string::npos) << message;
+        return message;
+    };
+    static constexpr std::string_view kHugePngHeader("\x89PNG\r\n\x1a\n\x00\x00\x00\x0dIHDR\x00\x00\xea\x60\x00\x00\xea\x60\x08\x02\x00\x00\x00", 29);
+    refusedPng("huge.png", kHugePngHeader, "huge.png: 60000x60000 texels: more than 16384 a side");
     // A header that declares more than any encoding could hold in the file's bytes (here 8000 x
-    // 8000 in 29 bytes) is refused before anything is decoded; 4096 x 4096 and under is decoded.
-    static const char kLyingPngHeader[] = "\x89PNG\r\n\x1a\n\x00\x00\x00\x0dIHDR\x00\x00\x1f\x40\x00\x00\x1f\x40\x08\x02\x00\x00\x00";
-    writeText(dir / "lying.png", std::string(kLyingPngHeader, sizeof kLyingPngHeader - 1));
-    try {
-        loadTextureImage(dir / "lying.png");
-        ADD_FAILURE() << "an 8000x8000 PNG of 29 bytes was read";
-    } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("lying.png: not a readable image: its header declares 8000x8000 texels, more than 1024 per "
-                                             "byte of its 29 bytes"),
-                  std::string::npos)
-            << e.what();
-    }
+    // 8000 in 29 bytes) is refused before anything is decoded; 4096 x 4096 is left to the decoder.
+    static constexpr std::string_view kLyingPngHeader("\x89PNG\r\n\x1a\n\x00\x00\x00\x0dIHDR\x00\x00\x1f\x40\x00\x00\x1f\x40\x08\x02\x00\x00\x00", 29);
+    refusedPng("lying.png", kLyingPngHeader, "lying.png: not a readable image: its header declares 8000x8000 texels, more than 1024 per byte of its 29 bytes");
+    static constexpr std::string_view kLargePngHeader("\x89PNG\r\n\x1a\n\x00\x00\x00\x0dIHDR\x00\x00\x10\x00\x00\x00\x10\x00\x08\x02\x00\x00\x00", 29);
+    EXPECT_EQ(refusedPng("large.png", kLargePngHeader, "large.png: not a readable image").find("per byte"), std::string::npos);
     TextureLibrary library;
     EXPECT_EQ(library.get((dir / "broken.png").string()), nullptr);
     EXPECT_NE(library.problem((dir / "broken.png").string()).find("not a readable image"), std::string::npos);
