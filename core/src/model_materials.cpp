@@ -1,6 +1,7 @@
 // The materials an OBJ model brings: its MTL files' materials and a default one for each name its
 // faces use that no MTL file defines. Read from the OBJ's structure alone.
 #include "obj_text.h"
+#include "mtl_maps.h"
 #include "phong/core/gltf.h"
 #include "phong/core/input_file.h"
 #include "phong/core/mesh.h"
@@ -54,9 +55,14 @@ MaterialMap modelMaterials(const ModelSource& model, Diagnostics* diagnostics) {
     const ObjText obj = readObjStructure(readInputFile(path, InputKind::Obj), path.string());
     MaterialMap materials;
     Budget budget;
-    // Every "mtllib" the file names, relative to its folder; one that cannot be read is a warning.
+    // Every "mtllib" the file names, relative to its folder, found as a map's image is (Blender
+    // on Windows writes "mtllib materials\\box.mtl"); one that cannot be read is a warning.
     for (const std::string& name : obj.materialLibraries) {
-        const std::filesystem::path library = path.parent_path() / name;
+        const ResolvedTexture resolved = resolveTexturePath(path.parent_path(), name);
+        const std::filesystem::path library = resolved.path.lexically_normal();
+        if (resolved.found && !resolved.how.empty())
+            warn(diagnostics, located(path.string(), "mtllib " + quote(name, 200) + " found as " + quote(library.string(), 200) +
+                                                         " (" + resolved.how + ")"));
         try {
             for (Material& m : parseMtl(readInputFile(library, InputKind::Mtl), library.string(), diagnostics)) {
                 const std::string id = materialIdFromName(m.name);

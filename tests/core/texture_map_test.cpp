@@ -206,6 +206,23 @@ TEST(TextureMaps, AWebPngLeavesItsColourSpaceChunksOut) {
     EXPECT_EQ(withoutColourSpaceChunks(tagged.substr(0, 40)), tagged.substr(0, 40));
 }
 
+// Issue 37: Blender on Windows writes "mtllib materials\\box.mtl" (its separator, doubled): the
+// library is found as a map's image is, with a warning saying how.
+TEST(TextureMaps, AnMtllibWithWindowsSeparatorsIsFound) {
+    TempDir dir;
+    std::filesystem::create_directories(dir / "materials");
+    writeText(dir / "materials" / "box.mtl", "newmtl red\nKd 1 0 0\n");
+    writeText(dir / "box.obj", "mtllib materials\\\\box.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl red\nf 1 2 3\n");
+    ModelSource model;
+    model.filePath = (dir / "box.obj").string();
+    Diagnostics d;
+    const MaterialMap materials = modelMaterials(model, &d);
+    ASSERT_TRUE(materials.count("red")) << allWarnings(d);
+    EXPECT_EQ(materials.at("red").Od, glm::vec3(1, 0, 0));
+    EXPECT_NE(allWarnings(d).find("Windows separators"), std::string::npos) << allWarnings(d);
+    EXPECT_EQ(allWarnings(d).find("names no material"), std::string::npos) << allWarnings(d);
+}
+
 TEST(TextureMaps, DZeroOnAnOpaqueMaterialIsReadAsOneWithAWarning) {
     TempDir dir;
     Diagnostics d;
