@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The README's two commands:
-#   ./run.sh editor [FILE]  installs what is missing, builds (release) and starts the editor
+#   ./run.sh editor [FILE]  installs what is missing, builds the editor (release) and starts it
 #   ./run.sh test           installs what is missing, builds release and ASan+UBSan, runs ctest on both,
 #                           then runs every fuzz target for 20 s (the fuzz preset, clang)
 #   ./run.sh fuzz [SECONDS] builds the fuzz targets and runs each for SECONDS (default 300)
@@ -8,16 +8,16 @@ set -euo pipefail
 cd "$(dirname "$0")"
 jobs=$(nproc 2>/dev/null || echo 2)
 
-build() { # preset
+build() { # preset [target]: every target, or the one named (and what it needs)
   cmake --preset "$1" >/dev/null
-  cmake --build --preset "$1" -j"$jobs"
+  cmake --build --preset "$1" -j"$jobs" ${2:+--target "$2"}
 }
 
 case "${1:-}" in
   editor)
     shift
     third_party/install-deps.sh
-    build release
+    build release phong-editor # the editor and what it needs, not the test suite (./run.sh test builds that)
     exec build/release/bin/phong-editor "$@"
     ;;
   test)
