@@ -26,8 +26,10 @@ void main() {
     Material m = uMaterials[int(normalAndMaterial.w)];
 #ifdef TEXTURED
     vec4 diffuseAndShininess = texelFetch(uDiffuseMaps, texel, 0);
-    m = withMaps(m, texelFetch(uAmbientMaps, texel, 0).rgb, diffuseAndShininess.rgb, texelFetch(uSpecularMaps, texel, 0).rgb,
-                 diffuseAndShininess.a);
+    vec4 specularAndMetalness = texelFetch(uSpecularMaps, texel, 0);
+    vec4 ambientAndRoughness = texelFetch(uAmbientMaps, texel, 0);
+    m = withMaps(m, ambientAndRoughness.rgb, diffuseAndShininess.rgb, specularAndMetalness.rgb, diffuseAndShininess.a,
+                 specularAndMetalness.a, ambientAndRoughness.a);
 #endif
 #if defined(VIEW_NORMALS)
     fragColour = vec4(normalize(uEyeToWorld * N) * 0.5 + 0.5, 1.0);

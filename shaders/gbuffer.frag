@@ -21,8 +21,8 @@ uniform int uMaterialIndex;
 layout(location = 0) out vec4 normalOut; // xyz: normal, w: material index (exact in a 32-bit float)
 #ifdef TEXTURED
 layout(location = 1) out vec4 diffuseMapOut;  // rgb: map_Kd, a: map_Ns
-layout(location = 2) out vec4 specularMapOut; // rgb: map_Ks
-layout(location = 3) out vec4 ambientMapOut;  // rgb: map_Ka
+layout(location = 2) out vec4 specularMapOut; // rgb: map_Ks, a: map_Pm's metalness (0 without)
+layout(location = 3) out vec4 ambientMapOut;  // rgb: map_Ka, a: map_Pr's roughness (-1 without)
 layout(location = 4) out vec2 texcoordOut;
 #endif
 
@@ -31,8 +31,8 @@ void main() {
     MapSamples maps = sampleMaps(vTexcoord);
     if (maps.d < 0.5) discard; // a cut-out's hole: what is behind shows
     diffuseMapOut = vec4(maps.kd, maps.ns);
-    specularMapOut = vec4(maps.ks, 1.0);
-    ambientMapOut = vec4(maps.ka, 1.0);
+    specularMapOut = vec4(maps.ks, maps.metalness);
+    ambientMapOut = vec4(maps.ka, maps.roughness);
     texcoordOut = vTexcoord;
     // Bump and normal maps applied, turned toward the viewer's side here (viewerSide): the
     // lighting pass takes it as it is.

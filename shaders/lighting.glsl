@@ -41,7 +41,8 @@ struct Material {
     vec4 ambient;   // rgb: Oa, a: ka
     vec4 diffuse;   // rgb: Od, a: kd
     vec4 specular;  // rgb: Os, a: ks
-    vec4 shininess; // x: n, >= 1 so pow(0, n) is defined; y: d, the opacity; z: the measured table, or -1
+    vec4 shininess; // x: n, >= 1 so pow(0, n) is defined; y: d, the opacity; z: the measured table, or -1;
+                    // w: the energy normalisation's specular constant c (texture_maps.glsl), 0 when off
 };
 
 layout(std140) uniform Materials {

@@ -46,7 +46,7 @@ void main() {
         discard; // a cut-out's hole
     }
 #endif
-    m = withMaps(m, maps.ka, maps.kd, maps.ks, maps.ns);
+    m = withMaps(m, maps.ka, maps.kd, maps.ks, maps.ns, maps.metalness, maps.roughness);
 #endif
 #if defined(VIEW_TEXCOORDS) && defined(TEXTURED)
     fragColour = vec4(fract(vTexcoord), 0.0, 1.0); // u red, v green, repeating past 1
@@ -56,7 +56,7 @@ void main() {
 #ifdef TEXTURED
     vec3 shown = mapView(MAP_VIEW_SLOT, maps, vTexcoord);
 #else
-    vec3 shown = MAP_VIEW_SLOT == 5 ? vec3(0.0) : MAP_VIEW_SLOT == 6 ? vec3(0.5, 0.5, 1.0) : vec3(1.0);
+    vec3 shown = MAP_VIEW_SLOT == 5 || MAP_VIEW_SLOT == 7 ? vec3(0.0) : MAP_VIEW_SLOT == 6 ? vec3(0.5, 0.5, 1.0) : vec3(1.0);
 #endif
     // Colour maps as their colours look (the output's encoding), data as it is.
     fragColour = vec4(MAP_VIEW_SLOT <= 2 ? encodeOutput(shown) : clamp(shown, 0.0, 1.0), 1.0);

@@ -1,14 +1,16 @@
 // A part's texture maps (core/include/phong/core/texture_map.h), for the programs compiled with
 // TEXTURED: the forward program and the G-buffer pass sample them per fragment. The MTL rule: a
 // map's value multiplies its colour or scalar (Oa map_Ka, Od map_Kd, Os map_Ks, n map_Ns); map_d
-// is a cut-out (a fragment where it is under one half is discarded).
+// is a cut-out (a fragment where it is under one half is discarded). The metal-roughness maps give
+// values, not factors (texture_map.h): map_Pm the metalness, map_Pr the roughness n is made from.
 //
-// Slots, in kMapSlots order: 0 Ka, 1 Kd, 2 Ks, 3 Ns, 4 d, 5 bump, 6 norm. Colour maps are sRGB
+// Slots, in kMapSlots order: 0 Ka, 1 Kd, 2 Ks, 3 Ns, 4 d, 5 bump, 6 norm, 7 Pm, 8 Pr. Colour maps are sRGB
 // textures (the GL decodes each texel to linear before filtering); scalar maps are linear, their
 // channel picked by uMapChannel (-imfchan: the weights of r, g, b, a). Per slot: uMapTransform =
 // (-s u v, -o u v), uMapRotation = (cos, sin) of the rotation between them (glTF's texture
 // rotation; (1, 0) for none), uMapRange = (-mm base, gain), for bump (0, -bm gain) and for norm (0, -bm).
-// A slot whose bit is clear in uMapMask reads as 1 (bump and norm: the normal is left alone).
+// A slot whose bit is clear in uMapMask reads as 1 (bump and norm: the normal is left alone; Pm
+// reads 0, no metal, and Pr -1, no roughness: the material's n).
 
 uniform sampler2D uMapKa;
 uniform sampler2D uMapKd;
@@ -17,11 +19,13 @@ uniform sampler2D uMapNs;
 uniform sampler2D uMapD;
 uniform sampler2D uMapBump;
 uniform sampler2D uMapNorm;
+uniform sampler2D uMapPm;
+uniform sampler2D uMapPr;
 uniform int uMapMask;
-uniform vec4 uMapTransform[7];
-uniform vec2 uMapRotation[7];
-uniform vec4 uMapChannel[7];
-uniform vec2 uMapRange[7];
+uniform vec4 uMapTransform[9];
+uniform vec2 uMapRotation[9];
+uniform vec4 uMapChannel[9];
+uniform vec2 uMapRange[9];
 
 struct MapSamples {
     vec3 ka;
@@ -29,6 +33,8 @@ struct MapSamples {
     vec3 ks;
     float ns;
     float d;
+    float metalness; // 0 without map_Pm
+    float roughness; // -1 without map_Pr
 };
 
 bool hasMap(int slot) { return (uMapMask & (1 << slot)) != 0; }
@@ -64,15 +70,41 @@ MapSamples sampleMaps(vec2 uv) {
     s.ks = colourMap(uMapKs, 2, uv);
     s.ns = scalarMap(uMapNs, 3, uv);
     s.d = scalarMap(uMapD, 4, uv);
+    s.metalness = hasMap(7) ? clamp(scalarMap(uMapPm, 7, uv), 0.0, 1.0) : 0.0;
+    s.roughness = hasMap(8) ? clamp(scalarMap(uMapPr, 8, uv), 0.0, 1.0) : -1.0;
     return s;
 }
 
-// The material at this point: each map times its term; n map_Ns is kept at least 1, as n is.
-Material withMaps(Material m, vec3 ka, vec3 kd, vec3 ks, float ns) {
+// gltf_materials.h's shininessFromRoughness: the Phong exponent of GGX's width alpha = r^2.
+float shininessFromRoughness(float r) {
+    float alpha = r * r;
+    return alpha <= 0.0 ? 1000000.0 : clamp(2.0 / (alpha * alpha) - 2.0, 1.0, 1000000.0);
+}
+
+// The material at this point (core's materialAt): each map times its term; map_Pr's roughness in
+// place of n, then n map_Ns kept at least 1, as n is; last map_Pm's metalness (withMetalness).
+// The coefficients carry the energy normalisation (lobeScale): shininess.w is its specular
+// constant c, the lobe's scale (n + c) / (c pi), 0 when it is off; a texel's own n rescales it,
+// as the CPU reference's lobeScale of materialAt's n does.
+Material withMaps(Material m, vec3 ka, vec3 kd, vec3 ks, float ns, float metalness, float roughness) {
     m.ambient.rgb *= ka;
     m.diffuse.rgb *= kd;
     m.specular.rgb *= ks;
-    m.shininess.x = max(1.0, m.shininess.x * ns);
+    float n = roughness >= 0.0 ? shininessFromRoughness(roughness) : m.shininess.x;
+    n = max(1.0, n * ns);
+    float c = m.shininess.w;
+    if (c > 0.0 && n != m.shininess.x) m.specular.a *= (n + c) / (m.shininess.x + c);
+    m.shininess.x = n;
+    if (metalness > 0.0) {
+        const float kPi = 3.14159265358979;
+        float diffuseScale = c > 0.0 ? 1.0 / kPi : 1.0;
+        float specularScale = c > 0.0 ? (n + c) / (c * kPi) : 1.0;
+        vec3 base = m.diffuse.rgb * (m.diffuse.a / diffuseScale);
+        vec3 dielectric = m.specular.rgb * (m.specular.a / specularScale);
+        m.specular = vec4(mix(dielectric, base, metalness), specularScale);
+        m.diffuse.a *= 1.0 - metalness;
+        m.ambient.a *= 1.0 - metalness;
+    }
     return m;
 }
 
@@ -94,6 +126,8 @@ vec3 mapView(int slot, MapSamples maps, vec2 uv) {
     if (slot == 3) return vec3(maps.ns);
     if (slot == 4) return vec3(maps.d);
     if (slot == 5) return hasMap(5) ? vec3(bumpHeight(mapCoordinates(5, uv))) : vec3(0.0);
+    if (slot == 7) return vec3(maps.metalness);
+    if (slot == 8) return vec3(hasMap(8) ? maps.roughness : 1.0);
     return hasMap(6) ? texture(uMapNorm, mapCoordinates(6, uv)).rgb : vec3(0.5, 0.5, 1.0);
 }
 

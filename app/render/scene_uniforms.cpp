@@ -57,9 +57,11 @@ void SceneUniforms::uploadMaterials(const Scene& scene, DrawnModel& model, const
         // Energy normalisation scales the coefficients, as the reference does (lobeScale).
         const LobeScale scale = lobeScale(scene.normalizeEnergy, scene.shading, m.n);
         const float kd = scale.diffuse * m.kd, ks = scale.specular * m.ks;
+        // The lobe scale's constant c ((n + c) / (c pi)), for texture_maps.glsl's n per texel.
+        const float specularConstant = specularLobeConstant(scene.normalizeEnergy, scene.shading);
         const float table = measured && !m.measured.empty() ? static_cast<float>(measured->tableOf(m.measured)) : -1.0f;
         materialData_[count++] = MaterialStd140{
-            {m.Oa.r, m.Oa.g, m.Oa.b, m.ka}, {m.Od.r, m.Od.g, m.Od.b, kd}, {m.Os.r, m.Os.g, m.Os.b, ks}, {m.n, m.d, table, 0}};
+            {m.Oa.r, m.Oa.g, m.Oa.b, m.ka}, {m.Od.r, m.Od.g, m.Od.b, kd}, {m.Os.r, m.Os.g, m.Os.b, ks}, {m.n, m.d, table, specularConstant}};
     }
     glBindBuffer(GL_UNIFORM_BUFFER, materialBuffer_.id());
     glBufferSubData(GL_UNIFORM_BUFFER, 0, static_cast<GLsizeiptr>(sizeof(MaterialStd140) * count), materialData_.data());

@@ -33,7 +33,7 @@ private:
         float ambient[4];   // Oa, ka
         float diffuse[4];   // Od, kd
         float specular[4];  // Os, ks
-        float shininess[4]; // n, d, the measured table (-1: none)
+        float shininess[4]; // n, d, the measured table (-1: none), the specular lobe constant (0: not normalised)
     };
     // std140 layout of shaders/lighting.glsl's Light.
     // lighting.glsl's Light: position (w 1) or the direction toward the light (w 0), ld and ls

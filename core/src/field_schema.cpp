@@ -100,6 +100,8 @@ const Field<Material> kMaterialFields[] = {
     mapFieldOf<MapSlot::Dissolve>("a cut-out: under 0.5 is a hole (linear, one channel)"),
     mapFieldOf<MapSlot::Bump>("a height map, its slope per texel times bm tilting the normal"),
     mapFieldOf<MapSlot::Normal>("a tangent-space normal map (MikkTSpace), bm scaling x and y"),
+    mapFieldOf<MapSlot::Metalness>("metalness per texel: ambient and diffuse times (1 - m), specular mix(ks Os, kd Od, m) (linear, one channel)"),
+    mapFieldOf<MapSlot::Roughness>("roughness per texel, in place of n: n = 2 / r^4 - 2 (linear, one channel)"),
     {{"measured", FieldKind::Text, kNoMin, kNoMax, nullptr,
       "a measured BRDF in place of the lobes: a shipped name (--list-measured) or a MERL .binary file"},
      [](const Material& m) { return m.measured.empty() ? Json(nullptr) : toJsonText(m.measured); },

@@ -197,12 +197,33 @@ Json materialJson(const std::string& id, const Material& m, Writer& writer) {
         writer.note("material " + quote(id) + ": ambient ka Oa kept only in extras.phong (glTF has no ambient term; other "
                                               "programs' ambient light sees the base colour)");
     const std::string where = "material " + quote(id);
+    // map_Pm and map_Pr reading B and G of one image, as a glTF import makes them, are its
+    // metallicRoughnessTexture again, their gains the factors (the base colour is kd Od).
+    const std::optional<TextureMap>& metalness = m.maps[MapSlot::Metalness];
+    const std::optional<TextureMap>& roughness = m.maps[MapSlot::Roughness];
+    const bool metalRoughness = metalness && roughness && metalness->path == roughness->path &&
+                                metalness->channel == MapChannel::Blue && roughness->channel == MapChannel::Green &&
+                                metalness->base == 0.0f && roughness->base == 0.0f && metalness->scale == roughness->scale &&
+                                metalness->offset == roughness->offset && metalness->rotationDeg == roughness->rotationDeg &&
+                                metalness->clamp == roughness->clamp;
+    if (metalRoughness) {
+        if (const int texture = writer.texture(*metalness, where + " map_Pm and map_Pr"); texture >= 0) {
+            Json& pbrJson = material["pbrMetallicRoughness"];
+            pbrJson["metallicRoughnessTexture"] = writer.textureInfo(*metalness, texture);
+            pbrJson["metallicFactor"] = clean(metalness->gain);
+            pbrJson["roughnessFactor"] = clean(roughness->gain);
+        }
+    }
     for (const MapSlotInfo& slot : kMapSlots) {
         const std::optional<TextureMap>& map = m.maps[slot.slot];
         if (!map) continue;
+        if (metalRoughness && (slot.slot == MapSlot::Metalness || slot.slot == MapSlot::Roughness)) continue;
         const std::string mapWhere = where + " " + std::string(slot.key);
         if (slot.slot != MapSlot::Diffuse && slot.slot != MapSlot::Specular && slot.slot != MapSlot::Normal) {
-            writer.note(mapWhere + ": left out (glTF has no " + std::string(slot.label) + " map)");
+            writer.note(mapWhere + ": left out (glTF has no " + std::string(slot.label) + " map" +
+                        (slot.slot == MapSlot::Metalness || slot.slot == MapSlot::Roughness
+                             ? " apart from a metallicRoughnessTexture, whose B and G map_Pm and map_Pr read)"
+                             : ")"));
             continue;
         }
         if (map->channel != MapChannel::Default || map->base != 0.0f || map->gain != 1.0f)

@@ -177,7 +177,24 @@ Material convert(const tinygltf::Material& source, std::string name, MapReader& 
             leftOut.add(extension);
         }
     }
+    // A metallic-roughness texture: the conversion is made per texel (texture_map.h's map_Pm and
+    // map_Pr, the texture's B and G times the factors), so the material keeps the base colour as
+    // kd Od and the dielectric's reflectance as ks Os; n is the roughness factor's, shown where
+    // the map is not drawn.
+    std::optional<TextureMap> metalRoughness = maps.map(pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
+                                                        pbr.metallicRoughnessTexture.extensions, "metallicRoughnessTexture");
+    const float metallicFactor = in.metallic;
+    if (metalRoughness) in.metallic = 0.0f;
     Material m = phongFromPbr(in, std::move(name));
+    if (metalRoughness) {
+        TextureMap metalness = *metalRoughness, roughness = *metalRoughness;
+        metalness.channel = MapChannel::Blue;
+        metalness.gain = std::clamp(metallicFactor, 0.0f, 1.0f);
+        roughness.channel = MapChannel::Green;
+        roughness.gain = std::clamp(in.roughness, 0.0f, 1.0f);
+        m.maps[MapSlot::Metalness] = metalness;
+        m.maps[MapSlot::Roughness] = roughness;
+    }
     applyPhongExtras(source.extras, m);
     // glTF has no ambient term: the ambient light sees the base colour, per texel (ka Oa = kd Od).
     m.maps[MapSlot::Diffuse] = m.maps[MapSlot::Ambient] = diffuseMap;
@@ -187,7 +204,6 @@ Material convert(const tinygltf::Material& source, std::string name, MapReader& 
                                            source.normalTexture.extensions, "normalTexture");
         if (source.normalTexture.scale != 1.0) leftOut.add("normalTexture scale");
     }
-    if (pbr.metallicRoughnessTexture.index >= 0) leftOut.add("metallicRoughnessTexture");
     if (source.occlusionTexture.index >= 0) leftOut.add("occlusionTexture");
     if (source.emissiveTexture.index >= 0) leftOut.add("emissiveTexture");
     if (source.emissiveFactor.size() == 3 &&

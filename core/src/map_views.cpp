@@ -27,6 +27,7 @@ glm::vec3 mapViewColour(DebugView view, OutputEncoding output, const Material& m
     if (!image) {
         if (*slot == MapSlot::Bump) return glm::vec3(0.0f);
         if (*slot == MapSlot::Normal) return {0.5f, 0.5f, 1.0f};
+        if (*slot == MapSlot::Metalness) return glm::vec3(0.0f); // no map: no metal
         return info.colour ? encodeOutput(output, glm::vec3(1.0f)) : glm::vec3(1.0f);
     }
     const glm::vec2 st = mapCoordinates(*map, uv);

@@ -21,6 +21,17 @@ Material materialFromReflectances(std::string name, glm::vec3 ambient, glm::vec3
                     std::clamp(n, kShininessMin, kShininessMax), 1.0f, {}, {}};
 }
 
+Material withMetalness(Material material, float metalness) {
+    const float m = std::clamp(metalness, 0.0f, 1.0f);
+    if (m == 0.0f) return material;
+    const SplitReflectance specular = splitReflectance(glm::mix(material.ks * material.Os, material.kd * material.Od, m));
+    material.Os = specular.colour;
+    material.ks = specular.coefficient;
+    material.ka *= 1.0f - m;
+    material.kd *= 1.0f - m;
+    return material;
+}
+
 bool isValidMaterialId(std::string_view id) {
     if (id.empty() || id.size() > kMaxMaterialIdBytes || !isValidUtf8(id)) return false;
     return std::none_of(id.begin(), id.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; });

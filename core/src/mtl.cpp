@@ -156,7 +156,8 @@ Material materialFromMtl(const tinyobj::material_t& source, const MtlBlock& bloc
         // same conversion as a glTF material's (gltf_materials.h), replacing Ka, Ks and Ns.
         PbrMaterial pbr;
         pbr.baseColor = glm::vec4(glm::clamp(reflectance(m.diffuse, "Kd"), 0.0f, 1.0f), 1.0f);
-        pbr.metallic = block.hasPm ? std::clamp(static_cast<float>(m.metallic), 0.0f, 1.0f) : 0.0f;
+        // With map_Pm the map gives the metalness per texel (texture_map.h): Kd stays the base.
+        pbr.metallic = block.hasPm && !block.maps[MapSlot::Metalness] ? std::clamp(static_cast<float>(m.metallic), 0.0f, 1.0f) : 0.0f;
         pbr.roughness = block.hasPr ? std::clamp(static_cast<float>(m.roughness), 0.0f, 1.0f) : 1.0f;
         if (block.hasNi && m.ior >= 1.0f) pbr.ior = static_cast<float>(m.ior);
         material = phongFromPbr(pbr, m.name);

@@ -89,8 +89,8 @@ std::optional<MapSlot> mapSlotForStatement(std::string_view statement) {
 }
 
 bool isUndrawnMapStatement(std::string_view keyword) {
-    static constexpr std::string_view kUndrawn[] = {"map_Ke", "map_ke", "disp", "decal", "refl", "map_refl", "map_Pr",
-                                                    "map_Pm", "map_Ps", "map_aat", "map_Ni", "map_Tr", "map_Tf"};
+    static constexpr std::string_view kUndrawn[] = {"map_Ke", "map_ke", "disp", "decal", "refl", "map_refl",
+                                                    "map_Ps", "map_aat", "map_Ni", "map_Tr", "map_Tf"};
     return std::find(std::begin(kUndrawn), std::end(kUndrawn), keyword) != std::end(kUndrawn);
 }
 

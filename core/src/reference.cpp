@@ -15,11 +15,16 @@ glm::vec3 facingNormal(glm::vec3 P, glm::vec3 N, glm::vec3 eye) {
     return glm::dot(unitN, eye - P) < 0.0f ? -unitN : unitN;
 }
 
+float specularLobeConstant(bool normalizeEnergy, ShadingModel shading) {
+    if (!normalizeEnergy) return 0.0f;
+    return shading == ShadingModel::BlinnPhong ? 8.0f : 2.0f;
+}
+
 LobeScale lobeScale(bool normalizeEnergy, ShadingModel shading, float n) {
     if (!normalizeEnergy) return {};
     constexpr float kPi = 3.14159265358979f;
-    const float specular = shading == ShadingModel::BlinnPhong ? (n + 8.0f) / (8.0f * kPi) : (n + 2.0f) / (2.0f * kPi);
-    return {1.0f / kPi, specular};
+    const float c = specularLobeConstant(normalizeEnergy, shading);
+    return {1.0f / kPi, (n + c) / (c * kPi)};
 }
 
 namespace {

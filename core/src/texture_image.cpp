@@ -1,5 +1,6 @@
 #include "phong/core/texture_image.h"
 #include "phong/core/gltf.h"
+#include "phong/core/gltf_materials.h"
 
 #include "phong/core/input_file.h"
 #include "phong/core/normal_maps.h"
@@ -350,8 +351,12 @@ Material materialAt(const Material& material, glm::vec2 uv, TextureLibrary& text
     if (const auto v = sample(MapSlot::Ambient)) m.Oa *= *v;
     if (const auto v = sample(MapSlot::Diffuse)) m.Od *= *v;
     if (const auto v = sample(MapSlot::Specular)) m.Os *= *v;
-    // n map_Ns: a texel of 1 keeps n, 0 gives the least shininess (kShininessMin).
+    // map_Pr's roughness replaces n; then n map_Ns: a texel of 1 keeps n, 0 gives the least
+    // shininess (kShininessMin).
+    if (const auto v = sample(MapSlot::Roughness)) m.n = shininessFromRoughness(v->x);
     if (const auto v = sample(MapSlot::Shininess)) m.n = std::max(kShininessMin, m.n * v->x);
+    // Last: the metal's specular colour is its base colour, map_Kd included.
+    if (const auto v = sample(MapSlot::Metalness)) m = withMetalness(std::move(m), v->x);
     return m;
 }
 

@@ -110,7 +110,7 @@ ThreeExport materialToThreeJson(const Material& m) {
         j["normalScale"] = {bm, bm};
     }
     if (addMap(MapSlot::Dissolve, "alphaMap")) j["transparent"] = true;
-    for (const MapSlot slot : {MapSlot::Ambient, MapSlot::Shininess})
+    for (const MapSlot slot : {MapSlot::Ambient, MapSlot::Shininess, MapSlot::Metalness, MapSlot::Roughness})
         if (m.maps[slot])
             out.notes.push_back(std::string(mapSlotInfo(slot).key) + " has no three.js MeshPhongMaterial map: not written");
     if (!textures.empty()) {

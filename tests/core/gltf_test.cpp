@@ -980,3 +980,116 @@ TEST(GltfSamples, TheSpecularTestsMaterialsKeepTheirSpecularColours) {
     // Each part has its own material (none left at the default).
     for (const MeshPart& part : model.mesh.parts) EXPECT_FALSE(part.material.empty()) << part.name;
 }
+
+// The most common real glTF material: factors left at 1 and the metal and roughness painted in a
+// metallicRoughnessTexture (B metal, G rough). Read as map_Pm and map_Pr on that image, each
+// texel is the Khronos conversion of its own values, and export writes the texture back.
+TEST(GltfImport, AMetallicRoughnessTextureIsConvertedPerTexelAndExportedBackAsOne) {
+    TempDir dir;
+    // 4x4: metal (B) rising to the right, roughness (G) rising down the image (glTF's v).
+    const auto metalOf = [](int x) { return 255 * x / 3; };
+    const auto roughOf = [](int yFromTop) { return 30 + 70 * yFromTop; };
+    {
+        std::ofstream out(dir / "mr.ppm", std::ios::binary);
+        out << "P6\n4 4\n255\n";
+        for (int y = 0; y < 4; ++y)
+            for (int x = 0; x < 4; ++x) out.put('\x11').put(static_cast<char>(roughOf(y))).put(static_cast<char>(metalOf(x)));
+    }
+    GltfBuilder g;
+    g.doc["images"] = Json::array({{{"uri", "mr.ppm"}}});
+    g.doc["textures"] = Json::array({{{"source", 0}}});
+    g.doc["extensionsUsed"] = {"KHR_texture_transform"};
+    g.doc["materials"] = Json::array({
+        {{"name", "painted metal"},
+         {"pbrMetallicRoughness",
+          {{"baseColorFactor", {0.9, 0.6, 0.2, 1}},
+           {"metallicFactor", 0.8},
+           {"roughnessFactor", 0.7},
+           {"metallicRoughnessTexture",
+            {{"index", 0}, {"extensions", {{"KHR_texture_transform", {{"offset", {0.25, 0}}, {"scale", {0.5, 1}}}}}}}}}}},
+    });
+    Json prim = g.primitive(kQuad, {0, 1, 2, 3}, 5, {}, {0, 0, 1, 0, 0, 1, 1, 1});
+    prim["material"] = 0;
+    g.doc["meshes"] = Json::array({{{"name", "m"}, {"primitives", {prim}}}});
+    g.doc["nodes"] = Json::array({{{"name", "n"}, {"mesh", 0}}});
+    g.write(dir / "mr.gltf");
+
+    Diagnostics d;
+    const GltfModel model = loadGltf(dir / "mr.gltf", &d);
+    EXPECT_EQ(allWarnings(d).find("metallicRoughnessTexture"), std::string::npos) << allWarnings(d);
+    const Material& m = model.materials.at(materialIdFromName("painted metal"));
+    ASSERT_TRUE(m.maps[MapSlot::Metalness] && m.maps[MapSlot::Roughness]);
+    const TextureMap& metal = *m.maps[MapSlot::Metalness];
+    const TextureMap& rough = *m.maps[MapSlot::Roughness];
+    EXPECT_EQ(metal.path, rough.path);
+    EXPECT_EQ(metal.channel, MapChannel::Blue);
+    EXPECT_EQ(rough.channel, MapChannel::Green);
+    EXPECT_FLOAT_EQ(metal.gain, 0.8f);
+    EXPECT_FLOAT_EQ(rough.gain, 0.7f);
+    EXPECT_EQ(metal.scale, glm::vec2(0.5f, 1.0f));
+    // The material itself is the dielectric base: kd Od the base colour, ks Os glTF's F0 of 0.04.
+    expectNear(m.kd * m.Od, {0.9f, 0.6f, 0.2f}, 1e-6f, "base colour");
+    expectNear(m.ks * m.Os, glm::vec3(0.04f), 1e-6f, "F0");
+    EXPECT_NEAR(m.n, shininessFromRoughness(0.7f), 1e-3f);
+
+    // Per texel, the Khronos conversion of that texel's metal and roughness times the factors.
+    TextureLibrary textures;
+    for (int x = 0; x < 2; ++x) // the transform shows the image's columns 1 and 2
+        for (int yFromTop = 0; yFromTop < 4; ++yFromTop) {
+            // The middle of image texel (1 + x, yFromTop) in this program's (u, v), v up.
+            const glm::vec2 st((1.5f + static_cast<float>(x)) / 4.0f, 1.0f - (static_cast<float>(yFromTop) + 0.5f) / 4.0f);
+            const glm::vec2 uv((st.x - 0.25f) / 0.5f, st.y);
+            const Material at = materialAt(m, uv, textures, TextureFilter::Nearest);
+            const float metalness = 0.8f * static_cast<float>(metalOf(1 + x)) / 255.0f;
+            const float roughness = 0.7f * static_cast<float>(roughOf(yFromTop)) / 255.0f;
+            PbrMaterial pbr;
+            pbr.baseColor = {0.9f, 0.6f, 0.2f, 1.0f};
+            pbr.metallic = metalness;
+            pbr.roughness = roughness;
+            const Material expected = phongFromPbr(pbr, "expected");
+            const std::string where = "texel " + std::to_string(1 + x) + ", " + std::to_string(yFromTop);
+            expectNear(at.kd * at.Od, expected.kd * expected.Od, 1e-5f, where + " diffuse");
+            expectNear(at.ka * at.Oa, expected.kd * expected.Od, 1e-5f, where + " ambient (glTF's: the diffuse)");
+            expectNear(at.ks * at.Os, expected.ks * expected.Os, 1e-5f, where + " specular");
+            EXPECT_NEAR(at.n / expected.n, 1.0f, 1e-4f) << where;
+        }
+
+    // Export: one metallicRoughnessTexture again, with the factors, and the same maps on import.
+    Scene scene = sceneOf(dir / "mr.gltf");
+    writeGltf(scene, loadModelMesh(scene.model), dir / "again.gltf");
+    const Json written = Json::parse(test::readText(dir / "again.gltf"));
+    const Json& pbrJson = written["materials"][0]["pbrMetallicRoughness"];
+    ASSERT_TRUE(pbrJson.contains("metallicRoughnessTexture")) << pbrJson.dump();
+    EXPECT_FLOAT_EQ(pbrJson["metallicFactor"].get<float>(), 0.8f);
+    EXPECT_FLOAT_EQ(pbrJson["roughnessFactor"].get<float>(), 0.7f);
+    const Scene again = sceneOf(dir / "again.gltf");
+    const std::string id = materialIdFromName("painted metal");
+    expectSameMaterial(again.materials.at(id), scene.materials.at(id), id);
+    EXPECT_EQ(again.materials.at(id).maps[MapSlot::Metalness]->channel, MapChannel::Blue);
+    EXPECT_FLOAT_EQ(again.materials.at(id).maps[MapSlot::Roughness]->gain, 0.7f);
+    EXPECT_EQ(loadTextureImage(again.materials.at(id).maps[MapSlot::Metalness]->path).rgba,
+              loadTextureImage((dir / "mr.ppm").string()).rgba);
+}
+
+// MTL's PBR extension as Blender 4 writes it: map_Pm and map_Pr beside Pm and Pr. The map is the
+// value; Pm is not applied a second time (Kd stays the base colour).
+TEST(MtlPbr, MapPmAndMapPrAreTheValuesAndKdStaysTheBase) {
+    TempDir dir;
+    {
+        std::ofstream out(dir / "m.ppm", std::ios::binary);
+        out << "P6\n1 1\n255\n" << '\x00' << '\x80' << '\xff';
+    }
+    writeText(dir / "m.obj", "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nusemtl gold\nf 1/1 2/2 3/3\n");
+    writeText(dir / "m.mtl", "newmtl gold\nKd 0.9 0.6 0.2\nPm 1.0\nPr 0.5\nmap_Pm -imfchan b m.ppm\nmap_Pr -imfchan g m.ppm\n");
+    ModelSource source;
+    source.filePath = (dir / "m.obj").string();
+    const MaterialMap materials = modelMaterials(source);
+    const Material& gold = materials.at("gold");
+    ASSERT_TRUE(gold.maps[MapSlot::Metalness] && gold.maps[MapSlot::Roughness]);
+    expectNear(gold.kd * gold.Od, {0.9f, 0.6f, 0.2f}, 1e-6f, "Kd the base, not (1 - Pm) Kd");
+    TextureLibrary textures;
+    const Material at = materialAt(gold, {0.5f, 0.5f}, textures, TextureFilter::Nearest);
+    expectNear(at.kd * at.Od, glm::vec3(0.0f), 1e-6f, "all metal: no diffuse");
+    expectNear(at.ks * at.Os, {0.9f, 0.6f, 0.2f}, 1e-5f, "a metal's specular is its base colour");
+    EXPECT_NEAR(at.n, shininessFromRoughness(128.0f / 255.0f), 1e-2f);
+}

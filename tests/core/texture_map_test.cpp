@@ -64,7 +64,9 @@ TEST(TextureMaps, EveryMapStatementIsReadWithItsOptions) {
                                     "map_Ns -blendu off -blendv off -boost 2 -cc on -texres 512 -t 0.1 0.1 d.png\n"
                                     "map_d -imfchan m d.png\n"
                                     "map_Bump -bm 0.2 d.png\n"
-                                    "norm d.png\n",
+                                    "norm d.png\n"
+                                    "map_Pm -imfchan b d.png\n"
+                                    "map_Pr -imfchan g -mm 0 0.5 d.png\n",
                                     dir / "m.mtl", &d);
     ASSERT_TRUE(m.maps[MapSlot::Ambient]);
     EXPECT_EQ(m.maps[MapSlot::Ambient]->scale, glm::vec2(2.0f, 3.0f));
@@ -76,6 +78,10 @@ TEST(TextureMaps, EveryMapStatementIsReadWithItsOptions) {
     EXPECT_EQ(m.maps[MapSlot::Dissolve]->channel, MapChannel::Matte);
     EXPECT_FLOAT_EQ(m.maps[MapSlot::Bump]->bumpMultiplier, 0.2f);
     ASSERT_TRUE(m.maps[MapSlot::Normal]);
+    ASSERT_TRUE(m.maps[MapSlot::Metalness] && m.maps[MapSlot::Roughness]);
+    EXPECT_EQ(m.maps[MapSlot::Metalness]->channel, MapChannel::Blue);
+    EXPECT_EQ(m.maps[MapSlot::Roughness]->channel, MapChannel::Green);
+    EXPECT_FLOAT_EQ(m.maps[MapSlot::Roughness]->gain, 0.5f);
     for (const MapSlotInfo& info : kMapSlots) {
         ASSERT_TRUE(m.maps[info.slot]) << info.key;
         EXPECT_EQ(m.maps[info.slot]->path, (dir / "d.png").string()) << info.key << ": no option leaks into the name";

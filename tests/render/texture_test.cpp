@@ -10,6 +10,7 @@
 #include "phong_renderer.h"
 #include "support/allocation_counter.h"
 
+#include "phong/core/gltf_materials.h"
 #include "phong/core/map_views.h"
 #include "phong/core/mesh.h"
 #include "phong/core/normal_maps.h"
@@ -736,4 +737,85 @@ TEST_P(Textured, AGreyMapDIsBlendedAndABinaryOneIsACutOut) {
         EXPECT_NEAR(cut.pixel(kSize / 2 - 8, kSize / 2)[c], showsBack[c], kTolerance) << "the hole shows the back, channel " << c;
         EXPECT_NEAR(cut.pixel(kSize / 2 + 8, kSize / 2)[c], showsFront[c], kTolerance) << "the solid half is opaque, channel " << c;
     }
+}
+
+// glTF's metallicRoughnessTexture as map_Pm (B) and map_Pr (G): the Khronos conversion per texel,
+// against the reference's materialAt, with and without energy normalisation (whose specular scale
+// follows each texel's own n) and in Blinn-Phong. The image's texels run from dielectric (B 20)
+// to nearly all metal (B 250) and from rough to smooth (G 230 down to 80, n 5.7 to 1,500).
+TEST_P(Textured, TheMetalRoughnessMapsConvertPerTexelAsTheReferenceDoes) {
+    Scene base = planeScene();
+    Material& m = base.material();
+    m.Od = {0.9f, 0.6f, 0.2f}; // the base colour, gold-ish
+    m.kd = 1.0f;
+    m.Os = glm::vec3(1.0f); // F0 0.04, the dielectric's
+    m.ks = 0.04f;
+    m.Oa = m.Od;
+    m.ka = 1.0f;
+    TextureMap metalness = mapOf(kChecker), roughness = mapOf(kChecker);
+    metalness.channel = MapChannel::Blue;
+    roughness.channel = MapChannel::Green;
+    roughness.gain = 0.9f;
+    m.maps[MapSlot::Metalness] = metalness;
+    m.maps[MapSlot::Roughness] = roughness;
+    m.maps[MapSlot::Diffuse] = mapOf(kChecker); // a metal's highlight takes the texture's colour too
+    for (const bool normalised : {false, true}) {
+        for (const ShadingModel shading : {ShadingModel::Phong, ShadingModel::BlinnPhong}) {
+            for (const DebugView view : {DebugView::Full, DebugView::Ambient, DebugView::Diffuse, DebugView::Specular}) {
+                Scene scene = base;
+                scene.normalizeEnergy = normalised;
+                scene.shading = shading;
+                scene.view = view;
+                int compared = 0;
+                EXPECT_EQ(compare(scene, render(scene), kTolerance, &compared), "")
+                    << (normalised ? "normalised, " : "") << toString(shading) << ", view " << toString(view);
+                EXPECT_GT(compared, kSize * kSize / 2);
+            }
+        }
+    }
+    // The maps matter: without them the material is one dielectric with the material's n.
+    Scene plain = base;
+    plain.material().maps[MapSlot::Metalness].reset();
+    plain.material().maps[MapSlot::Roughness].reset();
+    EXPECT_NE(render(plain).rgb, render(base).rgb);
+    // And so does each alone, and the reference agrees with each alone.
+    for (const MapSlot slot : {MapSlot::Metalness, MapSlot::Roughness}) {
+        Scene one = base;
+        one.material().maps[slot == MapSlot::Metalness ? MapSlot::Roughness : MapSlot::Metalness].reset();
+        const Image image = render(one);
+        EXPECT_NE(image.rgb, render(plain).rgb) << mapSlotInfo(slot).key;
+        int compared = 0;
+        EXPECT_EQ(compare(one, image, kTolerance, &compared), "") << mapSlotInfo(slot).key << " alone";
+    }
+}
+
+// A roughness near 0 is a shininess of hundreds of thousands, past what a half float holds: the
+// G-buffer carries the roughness, and n is made where it is used. Normalised, the lobe's peak grows
+// with n, so the centre pixel, where a directional light's mirror direction meets the eye, is as
+// bright as n = 408,000 makes it (an n held at 65,504 would be a sixth of that). The rest of the
+// image against the reference: TheMetalRoughnessMapsConvertPerTexelAsTheReferenceDoes.
+TEST_P(Textured, ASmoothTexelsShininessKeepsItsWholeRange) {
+    renderer->textures().put("/test-made/smooth.png", makeImage(2, 2, 3, [](int, int) { return glm::u8vec4(0, 12, 0, 255); }));
+    Scene scene = planeScene();
+    scene.view = DebugView::Specular;
+    scene.normalizeEnergy = true;
+    const glm::vec3 V = glm::normalize(scene.camera.eye - hitAt(scene, kSize / 2, kSize / 2));
+    Light sun("sun");
+    sun.kind = LightKind::Directional;
+    sun.direction = -(2.0f * V.z * glm::vec3(0, 0, 1) - V); // from the light: -L, L the mirror of V
+    const float n = shininessFromRoughness(12.0f / 255.0f); // r = 12/255: n = 2 / r^4 - 2
+    ASSERT_GT(n, 400000.0f);
+    sun.ls = glm::vec3(0.85f * 2.0f * 3.14159265f / ((n + 2.0f) * scene.material().ks)); // a peak of about 0.85
+    scene.lights = {sun};
+    TextureMap roughness = mapOf("/test-made/smooth.png");
+    roughness.channel = MapChannel::Green;
+    scene.material().maps[MapSlot::Roughness] = roughness;
+    const Image image = render(scene);
+    const Material at = materialAt(scene.material(), {0.5f, 0.5f}, renderer->textures(), TextureFilter::Bilinear);
+    EXPECT_NEAR(at.n, n, 1.0f);
+    const glm::vec3 peak = shadeReference(scene, at, hitAt(scene, kSize / 2, kSize / 2), {0, 0, 1}, scene.camera.eye) * 255.0f;
+    ASSERT_GT(peak.r, 200.0f);
+    // So narrow a lobe (half its height 0.1 degrees off the mirror direction) turns a thousandth of
+    // a radian between the GPU's fragment and the reference's ray into a tenth of its height.
+    EXPECT_NEAR(image.pixel(kSize / 2, kSize / 2)[0], peak.r, 0.15f * peak.r);
 }

@@ -15,7 +15,8 @@ namespace phong {
 //   repeat their colours.
 // - map_Ka, map_Kd, map_Ks: the map's linear colour (-o -s -clamp -mm applied), encoded as the
 //   output is, so it looks as the image does; 1 (white) where the material has none.
-// - map_Ns, map_d: the map's value as data, clamped to [0,1]; 1 where there is none.
+// - map_Ns, map_d, map_Pr: the map's value as data, clamped to [0,1]; 1 where there is none.
+// - map_Pm: the metalness as data, clamped to [0,1]; 0 where there is none.
 // - bump: the height map's texel (its -imfchan channel, before -bm); 0 where there is none.
 // - norm: the normal map's texel as stored, (x, y, z) * 0.5 + 0.5; the flat (0.5, 0.5, 1) where
 //   there is none. bump and norm follow normal_maps.h's rule for a map_Bump holding a normal map.

@@ -60,6 +60,11 @@ struct SplitReflectance {
 };
 SplitReflectance splitReflectance(glm::vec3 combined);
 
+// The material where a metalness map reads m (texture_map.h's map_Pm rule): kd Od taken as the
+// base colour and ks Os as the dielectric's reflectance, the ambient and diffuse coefficients
+// times (1 - m), the specular reflectance mix(ks Os, kd Od, m). m = 0 leaves it as it is.
+Material withMetalness(Material material, float metalness);
+
 // A material from combined ambient, diffuse and specular reflectances (MTL's Ka/Kd/Ks, the classic
 // tables), each split as above; n is clamped into [kShininessMin, kShininessMax].
 Material materialFromReflectances(std::string name, glm::vec3 ambient, glm::vec3 diffuse, glm::vec3 specular, float n);

@@ -28,6 +28,9 @@ struct LobeScale {
     float specular = 1.0f;
 };
 LobeScale lobeScale(bool normalizeEnergy, ShadingModel shading, float shininess);
+// The specular scale's constant c, (n + c) / (c pi): 2 or 8, 0 when the option is off (the
+// shaders rescale a texel's own n with it).
+float specularLobeConstant(bool normalizeEnergy, ShadingModel shading);
 
 // One light's share of equation (7) at a surface point, with the quantities the pixel inspector
 // shows. R.V and N.H are both given whatever the shading model; `specularCos` is the one the

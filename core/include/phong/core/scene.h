@@ -137,8 +137,10 @@ enum class DebugView {
     MapD,
     MapBump,
     MapNorm,
+    MapPm,
+    MapPr,
 };
-inline constexpr int kDebugViewCount = 13;
+inline constexpr int kDebugViewCount = 15;
 // The map a map view shows (MapSlot order), or nullopt for the other views.
 std::optional<MapSlot> mapOfView(DebugView view);
 // The views that read the texture coordinates (texcoords and the map views): no G-buffer keeps

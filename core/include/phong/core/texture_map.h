@@ -3,8 +3,14 @@
 // maps"). The MTL rule: a map's value multiplies its scalar or colour, per pixel:
 //   ka Oa map_Ka(uv), kd Od map_Kd(uv), ks Os map_Ks(uv), n map_Ns(uv), d map_d(uv).
 // Colour maps hold sRGB-encoded colours, decoded to linear before they multiply; scalar maps are
-// data, read linearly from one channel. One table (kMapSlots) names the slots for every reader,
-// writer, panel and the docs.
+// data, read linearly from one channel. The metal-roughness maps (MTL's PBR extension, glTF's
+// metallicRoughnessTexture) give their value itself, not a factor, per texel:
+//   map_Pm: metalness m; where it is, kd Od is the base colour and ks Os the dielectric's
+//           reflectance: the ambient and diffuse terms are times (1 - m), the specular colour is
+//           mix(ks Os, kd Od, m) (the Khronos conversion of gltf_materials.h, per texel);
+//   map_Pr: roughness r; n = shininessFromRoughness(r) in place of the material's n, then times
+//           map_Ns (n keeps its whole range, 1 to 1e6, per texel: no 8-bit map of n is made).
+// One table (kMapSlots) names the slots for every reader, writer, panel and the docs.
 #include <array>
 #include <cstdint>
 #include <glm/vec2.hpp>
@@ -14,8 +20,8 @@
 
 namespace phong {
 
-enum class MapSlot : std::uint8_t { Ambient, Diffuse, Specular, Shininess, Dissolve, Bump, Normal };
-inline constexpr std::size_t kMapSlotCount = 7;
+enum class MapSlot : std::uint8_t { Ambient, Diffuse, Specular, Shininess, Dissolve, Bump, Normal, Metalness, Roughness };
+inline constexpr std::size_t kMapSlotCount = 9;
 
 struct MapSlotInfo {
     MapSlot slot;
@@ -31,6 +37,8 @@ inline constexpr std::array<MapSlotInfo, kMapSlotCount> kMapSlots = {{
     {MapSlot::Dissolve, "map_d", "dissolve (opacity)", false},
     {MapSlot::Bump, "bump", "bump (height)", false},
     {MapSlot::Normal, "norm", "normal (tangent space)", false},
+    {MapSlot::Metalness, "map_Pm", "metalness", false},
+    {MapSlot::Roughness, "map_Pr", "roughness", false},
 }};
 constexpr const MapSlotInfo& mapSlotInfo(MapSlot slot) { return kMapSlots[static_cast<std::size_t>(slot)]; }
 // The slot an MTL statement fills: "map_Kd", "bump", "map_Bump" and "map_bump" (both bump), "norm";
