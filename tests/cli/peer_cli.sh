@@ -41,6 +41,18 @@ case $case_name in
       within 6
     done
     ;;
+  a_metal_roughness_texture_looks_as_in_three)
+    # The material most real assets carry: factors at 1, metal and roughness painted in a
+    # metallicRoughnessTexture (tests/js/make_metal_rough_sphere.mjs: bands of metal and paint,
+    # rough to smooth), drawn per texel. Measured 2.2 / -1.7 (lebombo), 3.1 / -1.0 (piazza); with
+    # the texture left out, the glTF default metallicFactor 1 made the whole sphere a mirror.
+    node "$tests/js/make_metal_rough_sphere.mjs" sphere.glb || fail "could not make the sphere"
+    for environment in lebombo_1k piazza_bologni_1k; do
+      compare "$shared/environments/$environment.hdr" sphere.glb
+      [ "$(wc -l <compare.txt)" -eq 1 ] || fail "expected 1 comparison:\n$(cat compare.txt)"
+      within 6
+    done
+    ;;
   the_comparison_sees_a_diffuse_term_off_by_pi)
     # The measure is not blind: without energy normalisation our diffuse term is pi times
     # three's Lambert (base / pi), and the red box is seen to differ.
