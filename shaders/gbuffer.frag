@@ -12,6 +12,7 @@
 in vec3 vNormalEye;
 #ifdef TEXTURED
 in vec2 vTexcoord;
+in vec3 vVertexColour;
 in vec4 vTangentEye;
 in vec3 vPositionEye;
 #endif
@@ -20,9 +21,9 @@ uniform int uMaterialIndex;
 
 layout(location = 0) out vec4 normalOut; // xyz: normal, w: material index (exact in a 32-bit float)
 #ifdef TEXTURED
-layout(location = 1) out vec4 diffuseMapOut;  // rgb: map_Kd, a: map_Ns
+layout(location = 1) out vec4 diffuseMapOut;  // rgb: map_Kd times the vertex colour, a: map_Ns
 layout(location = 2) out vec4 specularMapOut; // rgb: map_Ks, a: map_Pm's metalness (0 without)
-layout(location = 3) out vec4 ambientMapOut;  // rgb: map_Ka, a: map_Pr's roughness (-1 without)
+layout(location = 3) out vec4 ambientMapOut;  // rgb: map_Ka times the vertex colour, a: map_Pr's roughness (-1 without)
 layout(location = 4) out vec2 texcoordOut;
 #endif
 
@@ -30,9 +31,9 @@ void main() {
 #ifdef TEXTURED
     MapSamples maps = sampleMaps(vTexcoord);
     if (maps.d < 0.5) discard; // a cut-out's hole: what is behind shows
-    diffuseMapOut = vec4(maps.kd, maps.ns);
+    diffuseMapOut = vec4(maps.kd * vVertexColour, maps.ns);
     specularMapOut = vec4(maps.ks, maps.metalness);
-    ambientMapOut = vec4(maps.ka, maps.roughness);
+    ambientMapOut = vec4(maps.ka * vVertexColour, maps.roughness);
     texcoordOut = vTexcoord;
     // Bump and normal maps applied, turned toward the viewer's side here (viewerSide): the
     // lighting pass takes it as it is.

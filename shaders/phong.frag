@@ -7,6 +7,7 @@ in vec3 vNormalEye;
 #ifdef TEXTURED
 in vec2 vTexcoord;
 in vec4 vTangentEye;
+in vec3 vVertexColour;
 #endif
 #if defined(GOURAUD) && defined(TEXTURED)
 in vec3 vDiffuseLight;
@@ -46,7 +47,7 @@ void main() {
         discard; // a cut-out's hole
     }
 #endif
-    m = withMaps(m, maps.ka, maps.kd, maps.ks, maps.ns, maps.metalness, maps.roughness);
+    m = withMaps(m, maps.ka * vVertexColour, maps.kd * vVertexColour, maps.ks, maps.ns, maps.metalness, maps.roughness);
 #endif
 #if defined(VIEW_TEXCOORDS) && defined(TEXTURED)
     fragColour = vec4(fract(vTexcoord), 0.0, 1.0); // u red, v green, repeating past 1

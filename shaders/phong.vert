@@ -12,7 +12,9 @@ layout(location = 1) in vec3 aNormal;
 #ifdef TEXTURED
 layout(location = 2) in vec2 aTexcoord;
 layout(location = 3) in vec4 aTangent; // xyz along u, w the bitangent's sign (mesh.h's computeTangents)
+layout(location = 4) in vec4 aColour;  // the vertex colour (white where the mesh has none)
 out vec2 vTexcoord;
+out vec3 vVertexColour;
 out vec4 vTangentEye;
 out vec3 vPositionEye; // the G-buffer pass's side of the surface (texture_maps.glsl, viewerSide)
 #endif
@@ -35,6 +37,7 @@ void main() {
     vNormalEye = uNormalMatrix * aNormal;
 #ifdef TEXTURED
     vTexcoord = aTexcoord;
+    vVertexColour = aColour.rgb;
     vPositionEye = positionEye.xyz;
     // A tangent is a direction along the surface: it goes through the model-view itself (the
     // normal through its inverse transpose). A mirroring transform turns the bitangent around.

@@ -81,7 +81,8 @@ float shininessFromRoughness(float r) {
     return alpha <= 0.0 ? 1000000.0 : clamp(2.0 / (alpha * alpha) - 2.0, 1.0, 1000000.0);
 }
 
-// The material at this point (core's materialAt): each map times its term; map_Pr's roughness in
+// The material at this point (core's materialAt): each map times its term (the vertex colour,
+// mesh.h, multiplies Oa and Od with map_Ka and map_Kd: the callers pass ka and kd times it); map_Pr's roughness in
 // place of n, then n map_Ns kept at least 1, as n is; last map_Pm's metalness (withMetalness).
 // The coefficients carry the energy normalisation (lobeScale): shininess.w is its specular
 // constant c, the lobe's scale (n + c) / (c pi), 0 when it is off; a texel's own n rescales it,

@@ -34,6 +34,8 @@ public:
     const std::vector<GLint>& partMaterials() const { return partMaterial_; }
 
     bool hasTexCoords() const { return hasTexCoords_; }
+    // The mesh carries vertex colours (MeshData::colours): the textured programs apply them.
+    bool hasVertexColours() const { return hasVertexColours_; }
     const Bounds& bounds() const { return bounds_; } // of the vertices, model space, before the normalization
     // Counts setMesh calls: what was drawn from an older mesh (a shadow map) is out of date.
     unsigned generation() const { return generation_; }
@@ -73,6 +75,7 @@ private:
     glm::mat4 normalization_{1.0f};
     bool cullBackFaces_ = false; // the mesh is closed and wound outward: its back faces never show
     bool hasTexCoords_ = false;
+    bool hasVertexColours_ = false;
     Bounds bounds_;
     unsigned generation_ = 0;
     std::vector<glm::vec3> centres_;

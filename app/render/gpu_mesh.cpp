@@ -8,8 +8,9 @@ namespace phong {
 
 namespace {
 
-// Position, normal and texture coordinates from `vertices`, and the tangents where there are some.
-void bindAttributes(GLuint vertices, GLuint tangents) {
+// Position, normal and texture coordinates from `vertices`, and the tangents and colours where
+// there are some.
+void bindAttributes(GLuint vertices, GLuint tangents, GLuint colours) {
     glBindBuffer(GL_ARRAY_BUFFER, vertices);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<const void*>(offsetof(Vertex, position)));
@@ -22,6 +23,17 @@ void bindAttributes(GLuint vertices, GLuint tangents) {
         glEnableVertexAttribArray(3);
         glVertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, sizeof(glm::vec4), nullptr);
     }
+    if (colours != 0) {
+        glBindBuffer(GL_ARRAY_BUFFER, colours);
+        glEnableVertexAttribArray(4);
+        glVertexAttribPointer(4, 4, GL_FLOAT, GL_FALSE, sizeof(glm::vec4), nullptr);
+    }
+}
+
+// A disabled attribute reads the context's current value, not the vertex array's: white, for a
+// mesh without colours, set before each of its draws.
+void whiteWithoutColours(const gl::Buffer& colours) {
+    if (!colours) glVertexAttrib4f(4, 1.0f, 1.0f, 1.0f, 1.0f);
 }
 
 // Indices into the bound element buffer: 16-bit where `narrow`.
@@ -51,10 +63,16 @@ GpuMesh::GpuMesh(const MeshData& mesh)
         glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.tangents.size() * sizeof(glm::vec4)), mesh.tangents.data(),
                      GL_STATIC_DRAW);
     }
+    if (mesh.colours.size() == mesh.vertices.size() && !mesh.colours.empty()) {
+        colours_ = gl::Buffer::create();
+        glBindBuffer(GL_ARRAY_BUFFER, colours_.id());
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.colours.size() * sizeof(glm::vec4)), mesh.colours.data(),
+                     GL_STATIC_DRAW);
+    }
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_.id());
     if (mesh.vertices.size() <= 0xFFFF) indexType_ = GL_UNSIGNED_SHORT;
     uploadIndices(mesh.indices, indexType_ == GL_UNSIGNED_SHORT);
-    bindAttributes(vertices_.id(), tangents_ ? tangents_.id() : 0);
+    bindAttributes(vertices_.id(), tangents_ ? tangents_.id() : 0, colours_ ? colours_.id() : 0);
     glBindVertexArray(0);
 }
 
@@ -65,11 +83,12 @@ void GpuMesh::setSimplified(const std::vector<std::uint32_t>& indices) {
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, simplifiedIndices_.id());
     uploadIndices(indices, indexType_ == GL_UNSIGNED_SHORT);
     simplifiedIndexCount_ = static_cast<GLsizei>(indices.size());
-    bindAttributes(vertices_.id(), tangents_ ? tangents_.id() : 0);
+    bindAttributes(vertices_.id(), tangents_ ? tangents_.id() : 0, colours_ ? colours_.id() : 0);
     glBindVertexArray(0);
 }
 
 void GpuMesh::drawRanges(const GLsizei* counts, const void* const* offsets, GLsizei ranges, bool simplified) const {
+    whiteWithoutColours(colours_);
     glBindVertexArray(simplified && simplifiedArray_ ? simplifiedArray_.id() : vertexArray_.id());
     glMultiDrawElements(GL_TRIANGLES, counts, indexType_, offsets, ranges);
     glBindVertexArray(0);
@@ -77,6 +96,7 @@ void GpuMesh::drawRanges(const GLsizei* counts, const void* const* offsets, GLsi
 
 void GpuMesh::draw(bool simplified) const {
     const bool copy = simplified && simplifiedArray_;
+    whiteWithoutColours(colours_);
     glBindVertexArray(copy ? simplifiedArray_.id() : vertexArray_.id());
     glDrawElements(GL_TRIANGLES, copy ? simplifiedIndexCount_ : indexCount_, indexType_, nullptr);
     glBindVertexArray(0);
@@ -84,6 +104,7 @@ void GpuMesh::draw(bool simplified) const {
 
 void GpuMesh::drawRange(std::uint32_t first, std::uint32_t count, bool simplified) const {
     const std::size_t indexSize = indexType_ == GL_UNSIGNED_SHORT ? sizeof(std::uint16_t) : sizeof(std::uint32_t);
+    whiteWithoutColours(colours_);
     glBindVertexArray(simplified && simplifiedArray_ ? simplifiedArray_.id() : vertexArray_.id());
     glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(count), indexType_,
                    reinterpret_cast<const void*>(static_cast<std::uintptr_t>(first) * indexSize));

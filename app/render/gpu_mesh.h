@@ -2,7 +2,8 @@
 // A mesh in GPU memory: position, normal and texture coordinates interleaved; 16-bit indices where the vertex count
 // allows (less to fetch per triangle), 32-bit otherwise. Uploaded once per model. The tangent
 // frames (attribute 3), where the mesh has them, are a buffer of their own: an untextured model
-// fetches what it did before.
+// fetches what it did before. So are the vertex colours (attribute 4); a mesh without them draws
+// with the attribute's constant white.
 #include "gl_handle.h"
 #include "phong/core/mesh.h"
 
@@ -33,6 +34,7 @@ private:
     gl::Buffer vertices_;
     gl::Buffer indices_;
     gl::Buffer tangents_;
+    gl::Buffer colours_;
     gl::VertexArray simplifiedArray_; // the same vertex buffers, the simplified copy's indices
     gl::Buffer simplifiedIndices_;
     GLsizei indexCount_ = 0;

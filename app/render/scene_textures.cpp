@@ -205,7 +205,8 @@ bool SceneTextures::update(const Scene& scene, const DrawnModel& model, bool wit
         }
         anyMaterial = anyMaterial || b.mask != 0;
     }
-    return anyMaterial;
+    // Vertex colours are applied by the textured programs too (as a map of the colours is).
+    return anyMaterial || model.hasVertexColours();
 }
 
 void SceneTextures::bind(int materialIndex, const MapUniforms& u) const {

@@ -40,8 +40,8 @@ public:
     SceneTextures();
 
     // Brings every material's maps up to date for this draw (first use of an image reads and
-    // uploads it) and returns whether any part is drawn with a map: the textured programs are
-    // needed. A model without texture coordinates draws no maps (one problem says so).
+    // uploads it) and returns whether any part is drawn with a map, or the model has vertex
+    // colours: the textured programs are needed. A model without texture coordinates draws no maps (one problem says so).
     // `withMaps` false (the draw-the-maps toggle): no maps, only the materials' d decides which
     // parts are blended.
     bool update(const Scene& scene, const DrawnModel& model, bool withMaps = true);

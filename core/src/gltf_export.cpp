@@ -299,6 +299,12 @@ GltfExport exportGltf(const Scene& scene, const MeshData& mesh, GltfContainer co
         if (mesh.hasTexCoords)
             attributes["TEXCOORD_0"] =
                 writer.accessor(writer.bufferView(uvs.data(), uvs.size() * 4, kArrayBuffer), kFloat, count, "VEC2");
+        if (mesh.colours.size() == mesh.vertices.size() && !mesh.colours.empty()) {
+            std::vector<float> colours(4 * count);
+            for (std::size_t i = 0; i < count; ++i) std::memcpy(&colours[4 * i], &mesh.colours[order[i]], 16);
+            attributes["COLOR_0"] =
+                writer.accessor(writer.bufferView(colours.data(), colours.size() * 4, kArrayBuffer), kFloat, count, "VEC4");
+        }
         const int indices = writer.accessor(writer.bufferView(local.data(), local.size() * 4ull, kElementArrayBuffer),
                                             kUnsignedInt, part.indexCount, "SCALAR");
         const int material = materialFor(scene.materialIdForPart(part.name, part.material));

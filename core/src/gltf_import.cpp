@@ -237,6 +237,24 @@ public:
         return out;
     }
 
+    // COLOR_0: VEC3 or VEC4 of floats, or of normalised unsigned bytes or shorts (the
+    // specification's three); RGB without alpha has an alpha of 1. Clamped into [0,1].
+    std::vector<glm::vec4> colours(int accessor, const std::string& where) const {
+        const View v = view(accessor, where);
+        const bool normalisedInteger = v.normalized && (v.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                                                        v.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+        if ((v.components != 3 && v.components != 4) || !(v.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT || normalisedInteger))
+            fail(where, "accessor " + std::to_string(accessor) +
+                            " is not a VEC3 or VEC4 of floats or of normalised unsigned bytes or shorts");
+        std::vector<glm::vec4> out(v.count);
+        for (std::size_t i = 0; i < v.count; ++i) {
+            glm::vec4 c(component(v, i, 0), component(v, i, 1), component(v, i, 2), v.components == 4 ? component(v, i, 3) : 1.0f);
+            if (!std::isfinite(c.r) || !std::isfinite(c.g) || !std::isfinite(c.b) || !std::isfinite(c.a)) notFinite(where, i);
+            out[i] = glm::clamp(c, 0.0f, 1.0f);
+        }
+        return out;
+    }
+
     std::vector<std::uint32_t> indices(int accessor, const std::string& where, std::size_t vertexCount) const {
         const View v = view(accessor, where);
         if (v.components != 1) fail(where, "accessor " + std::to_string(accessor) + " is not SCALAR");
@@ -463,6 +481,11 @@ private:
             uvs = reader_.vec2s(a, at + "/attributes/TEXCOORD_0");
             if (uvs.size() != positions.size()) reader_.fail(at + "/attributes/TEXCOORD_0", "holds a different count than POSITION");
         }
+        std::vector<glm::vec4> colours;
+        if (const int a = attribute("COLOR_0"); a >= 0) {
+            colours = reader_.colours(a, at + "/attributes/COLOR_0");
+            if (colours.size() != positions.size()) reader_.fail(at + "/attributes/COLOR_0", "holds a different count than POSITION");
+        }
         std::vector<std::uint32_t> corners;
         if (prim.indices >= 0) {
             corners = reader_.indices(prim.indices, at + "/indices", positions.size());
@@ -488,9 +511,16 @@ private:
             return length > 0.0f && std::isfinite(length) ? n / length : glm::vec3(0.0f, 0.0f, 1.0f);
         };
         const std::uint32_t firstIndex = static_cast<std::uint32_t>(mesh.indices.size());
+        // The first primitive with colours gives every vertex before it white; every later
+        // vertex gets its own or white, so the colours stay one per vertex.
+        if (!colours.empty() && mesh.colours.empty()) mesh.colours.assign(mesh.vertices.size(), glm::vec4(1.0f));
+        const auto colourAt = [&](std::uint32_t i) { return colours.empty() ? glm::vec4(1.0f) : colours[i]; };
+        const bool coloured = !mesh.colours.empty();
         if (!normals.empty()) {
             for (std::size_t i = 0; i < positions.size(); ++i)
                 mesh.vertices.push_back({place(positions[i]), unit(normalMatrix * normals[i]), uvAt(static_cast<std::uint32_t>(i))});
+            if (coloured)
+                for (std::size_t i = 0; i < positions.size(); ++i) mesh.colours.push_back(colourAt(static_cast<std::uint32_t>(i)));
             for (std::size_t t = 0; t < triangles.size(); t += 3) {
                 if (mirrored) std::swap(triangles[t + 1], triangles[t + 2]);
                 for (int c = 0; c < 3; ++c) mesh.indices.push_back(first + triangles[t + static_cast<std::size_t>(c)]);
@@ -506,6 +536,7 @@ private:
                     const std::uint32_t i = triangles[t + static_cast<std::size_t>(k)];
                     mesh.indices.push_back(static_cast<std::uint32_t>(mesh.vertices.size()));
                     mesh.vertices.push_back({k == 0 ? a : k == 1 ? b : c, normal, uvAt(i)});
+                    if (coloured) mesh.colours.push_back(colourAt(i));
                 }
             }
         }

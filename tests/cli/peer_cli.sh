@@ -53,6 +53,17 @@ case $case_name in
       within 6
     done
     ;;
+  vertex_colours_look_as_in_three)
+    # The VertexColorTest sample: its upper row's ticks are drawn only where COLOR_0 multiplies the
+    # base colour (crosses show otherwise). Within the 10 (measured 9.6 / 0.8 under lebombo,
+    # 3.4 / 2.5 under the piazza; 18.6 / 12.9 and 17.5 / 10.1 with the colours left out): what is
+    # left is the board's blue, brighter in three by its Fresnel reflection of the room.
+    for environment in lebombo_1k piazza_bologni_1k; do
+      compare "$shared/environments/$environment.hdr" "$samples/VertexColorTest/glTF-Binary/VertexColorTest.glb"
+      [ "$(wc -l <compare.txt)" -eq 1 ] || fail "expected 1 comparison:\n$(cat compare.txt)"
+      within 10
+    done
+    ;;
   the_comparison_sees_a_diffuse_term_off_by_pi)
     # The measure is not blind: without energy normalisation our diffuse term is pi times
     # three's Lambert (base / pi), and the red box is seen to differ.

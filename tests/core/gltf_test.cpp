@@ -15,7 +15,9 @@
 #include <meshoptimizer.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <tuple>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/trigonometric.hpp>
 #include <cstring>
@@ -1092,4 +1094,68 @@ TEST(MtlPbr, MapPmAndMapPrAreTheValuesAndKdStaysTheBase) {
     expectNear(at.kd * at.Od, glm::vec3(0.0f), 1e-6f, "all metal: no diffuse");
     expectNear(at.ks * at.Os, {0.9f, 0.6f, 0.2f}, 1e-5f, "a metal's specular is its base colour");
     EXPECT_NEAR(at.n, shininessFromRoughness(128.0f / 255.0f), 1e-2f);
+}
+
+// COLOR_0 in each kind the specification allows (float RGB, normalised unsigned byte RGBA,
+// normalised unsigned short RGBA), a primitive without it (white), one without normals (flat
+// vertices of their own), one kind it does not allow (refused by pointer); and export keeps it.
+TEST(GltfImport, VertexColoursAreReadInEveryKindAndExportedBack) {
+    TempDir dir;
+    GltfBuilder g;
+    const auto withColours = [&](Json prim, int accessor) {
+        prim["attributes"]["COLOR_0"] = accessor;
+        return prim;
+    };
+    const std::vector<std::uint8_t> bytes = {255, 0, 0, 255, 0, 255, 0, 128, 0, 0, 255, 0};
+    const std::vector<std::uint16_t> shorts = {65535, 32768, 0, 65535, 0, 65535, 32768, 65535, 0, 0, 0, 65535};
+    const int floatColours = g.floats({0.25f, 0.5f, 0.75f, 1, 1, 1, 0, 0, 0}, "VEC3", 3);
+    g.doc["accessors"].push_back({{"bufferView", g.view(bytes.data(), bytes.size())}, {"componentType", 5121}, {"normalized", true},
+                                  {"count", 3}, {"type", "VEC4"}});
+    const int byteColours = static_cast<int>(g.doc["accessors"].size() - 1);
+    g.doc["accessors"].push_back({{"bufferView", g.view(shorts.data(), shorts.size() * 2)}, {"componentType", 5123}, {"normalized", true},
+                                  {"count", 3}, {"type", "VEC4"}});
+    const int shortColours = static_cast<int>(g.doc["accessors"].size() - 1);
+    Json plain = g.primitive(kTriangle, {0, 1, 2}, 4, kTriangleNormals);
+    Json a = withColours(g.primitive(kTriangle, {0, 1, 2}, 4, kTriangleNormals), floatColours);
+    Json b = withColours(g.primitive(kTriangle, {0, 1, 2}, 4, kTriangleNormals), byteColours);
+    Json c = withColours(g.primitive(kTriangle, {0, 1, 2}), shortColours); // no normals: flat
+    g.doc["meshes"] = Json::array({{{"name", "m"}, {"primitives", {plain, a, b, c}}}});
+    g.doc["nodes"] = Json::array({{{"name", "n"}, {"mesh", 0}}});
+    g.write(dir / "colours.gltf");
+
+    const GltfModel model = loadGltf(dir / "colours.gltf");
+    const MeshData& mesh = model.mesh;
+    ASSERT_EQ(mesh.colours.size(), mesh.vertices.size());
+    ASSERT_EQ(mesh.parts.size(), 4u);
+    const auto colourOf = [&](std::size_t part, std::size_t corner) {
+        // Corner order survives the vertex-cache reordering only per triangle: find the corner by position.
+        const MeshPart& p = mesh.parts[part];
+        for (std::uint32_t i = p.firstIndex; i < p.firstIndex + p.indexCount; ++i)
+            if (mesh.vertices[mesh.indices[i]].position == glm::vec3(kTriangle[3 * corner], kTriangle[3 * corner + 1], kTriangle[3 * corner + 2]))
+                return mesh.colours[mesh.indices[i]];
+        return glm::vec4(-1.0f);
+    };
+    EXPECT_EQ(colourOf(0, 0), glm::vec4(1.0f)) << "no COLOR_0: white";
+    EXPECT_EQ(colourOf(1, 0), glm::vec4(0.25f, 0.5f, 0.75f, 1.0f)) << "RGB: alpha 1";
+    EXPECT_EQ(colourOf(2, 1), glm::vec4(0.0f, 1.0f, 0.0f, 128.0f / 255.0f));
+    EXPECT_NEAR(colourOf(3, 0).g, 32768.0f / 65535.0f, 1e-6f);
+    EXPECT_EQ(colourOf(3, 2), glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+
+    // Export: COLOR_0 again, the same colours on import.
+    Scene scene = sceneOf(dir / "colours.gltf");
+    writeGltf(scene, mesh, dir / "again.glb");
+    const GltfModel again = loadGltf(dir / "again.glb");
+    ASSERT_EQ(again.mesh.colours.size(), again.mesh.vertices.size());
+    std::vector<glm::vec4> before(mesh.colours), after(again.mesh.colours);
+    const auto less = [](glm::vec4 x, glm::vec4 y) { return std::tie(x.r, x.g, x.b, x.a) < std::tie(y.r, y.g, y.b, y.a); };
+    std::sort(before.begin(), before.end(), less);
+    std::sort(after.begin(), after.end(), less);
+    EXPECT_EQ(after, before);
+
+    // Signed bytes are not a colour the specification allows: refused, with where.
+    g.doc["accessors"][static_cast<std::size_t>(byteColours)]["componentType"] = 5120;
+    g.write(dir / "bad.gltf");
+    const std::string error = inputErrorOf([&] { loadGltf(dir / "bad.gltf"); });
+    EXPECT_NE(error.find("/meshes/0/primitives/2/attributes/COLOR_0"), std::string::npos) << error;
+    EXPECT_NE(error.find("normalised unsigned bytes or shorts"), std::string::npos) << error;
 }

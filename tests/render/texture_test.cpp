@@ -819,3 +819,44 @@ TEST_P(Textured, ASmoothTexelsShininessKeepsItsWholeRange) {
     // a radian between the GPU's fragment and the reference's ray into a tenth of its height.
     EXPECT_NEAR(image.pixel(kSize / 2, kSize / 2)[0], peak.r, 0.15f * peak.r);
 }
+
+// Vertex colours (glTF's COLOR_0) multiply Od and Oa as map_Kd and map_Ka do, in every path,
+// with or without maps, and not Os; interpolated across each triangle.
+TEST_P(Textured, VertexColoursMultiplyTheSurfaceColoursAsTheReferenceSays) {
+    const glm::vec4 tint(0.2f, 0.9f, 0.5f, 1.0f);
+    MeshData plane = makePrimitive(Primitive::Plane);
+    plane.colours.assign(plane.vertices.size(), tint);
+    renderer->setMesh(plane, glm::mat4(1.0f));
+    for (const bool withMap : {false, true}) {
+        Scene scene = planeScene();
+        if (withMap) scene.material().maps[MapSlot::Diffuse] = mapOf(kChecker);
+        Scene tinted = scene; // the reference's material: Od and Oa times the colour
+        tinted.material().Od *= glm::vec3(tint);
+        tinted.material().Oa *= glm::vec3(tint);
+        const Image image = render(scene);
+        int compared = 0;
+        EXPECT_EQ(compareWith(scene, image, kTolerance, &compared,
+                              [&](glm::vec3 hit, glm::vec2 uv) -> std::optional<glm::vec3> {
+                                  const Material m = materialAt(tinted.material(), uv, renderer->textures(), TextureFilter::Bilinear);
+                                  return shadeReference(tinted, m, hit, {0, 0, 1}, scene.camera.eye);
+                              }),
+                  "")
+            << (withMap ? "with map_Kd" : "without maps");
+        EXPECT_GT(compared, kSize * kSize / 2);
+    }
+    // Red on the left edge, green on the right: the left of the image is the redder.
+    for (std::size_t i = 0; i < plane.vertices.size(); ++i)
+        plane.colours[i] = plane.vertices[i].position.x < 0.0f ? glm::vec4(1, 0, 0, 1) : glm::vec4(0, 1, 0, 1);
+    renderer->setMesh(plane, glm::mat4(1.0f));
+    Scene scene = planeScene();
+    scene.view = DebugView::Diffuse;
+    const Image image = render(scene);
+    const auto left = image.pixel(kSize / 4, kSize / 2), right = image.pixel(3 * kSize / 4, kSize / 2);
+    EXPECT_GT(int(left[0]), int(left[1]) + 40) << "left red";
+    EXPECT_GT(int(right[1]), int(right[0]) + 40) << "right green";
+    // And a mesh without colours drawn by the textured programs (a map) reads white ones.
+    renderer->setMesh(makePrimitive(Primitive::Plane), glm::mat4(1.0f));
+    scene.material().maps[MapSlot::Diffuse] = mapOf(kChecker);
+    int compared = 0;
+    EXPECT_EQ(compare(scene, render(scene), kTolerance, &compared), "");
+}

@@ -56,6 +56,11 @@ struct MeshData {
     // With texture coordinates, each vertex's tangent frame (computeTangents): xyz the unit
     // tangent along u, w the bitangent's sign. What bump and normal maps are applied in.
     std::vector<glm::vec4> tangents;
+    // Each vertex's colour (glTF's COLOR_0), linear RGB in [0,1] and alpha, or empty when the model
+    // has none. It multiplies the surface colours Od and Oa (glTF: the base colour, which is the
+    // ambient's too), per fragment, as a map does; a vertex without one in a model that has some
+    // is white.
+    std::vector<glm::vec4> colours;
 
     std::size_t triangleCount() const { return indices.size() / 3; }
 };
