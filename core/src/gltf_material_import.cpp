@@ -170,8 +170,18 @@ Material convert(const tinygltf::Material& source, std::string name, MapReader& 
             if (const int t = textureIndexIn(value, "diffuseTexture", &texCoord, &ext); t >= 0)
                 m.maps[MapSlot::Diffuse] = m.maps[MapSlot::Ambient] = maps.map(t, texCoord, ext, "diffuseTexture");
             ext.clear();
-            if (const int t = textureIndexIn(value, "specularGlossinessTexture", &texCoord, &ext); t >= 0)
+            if (const int t = textureIndexIn(value, "specularGlossinessTexture", &texCoord, &ext); t >= 0) {
+                // Its RGB the specular colour (sRGB), its alpha the glossiness: per texel the
+                // roughness 1 - glossinessFactor A (map_Pr -imfchan m -mm 1 -glossinessFactor).
                 m.maps[MapSlot::Specular] = maps.map(t, texCoord, ext, "specularGlossinessTexture");
+                if (m.maps[MapSlot::Specular]) {
+                    TextureMap roughness = *m.maps[MapSlot::Specular];
+                    roughness.channel = MapChannel::Matte;
+                    roughness.base = 1.0f;
+                    roughness.gain = -std::clamp(number(value, "glossinessFactor", 1.0f), 0.0f, 1.0f);
+                    m.maps[MapSlot::Roughness] = roughness;
+                }
+            }
             return m;
         } else {
             leftOut.add(extension);

@@ -1159,3 +1159,33 @@ TEST(GltfImport, VertexColoursAreReadInEveryKindAndExportedBack) {
     EXPECT_NE(error.find("/meshes/0/primitives/2/attributes/COLOR_0"), std::string::npos) << error;
     EXPECT_NE(error.find("normalised unsigned bytes or shorts"), std::string::npos) << error;
 }
+
+// KHR_materials_pbrSpecularGlossiness: the specularGlossinessTexture's RGB is the specular colour
+// and its alpha the glossiness, per texel: roughness 1 - glossinessFactor A, so n follows A.
+TEST(GltfImport, ASpecularGlossinessTexturesAlphaIsTheGlossinessPerTexel) {
+    TempDir dir;
+    // 2x1: the left texel glossy (alpha 255), the right rough (alpha 51); both a grey specular.
+    const std::uint8_t texels[] = {128, 128, 128, 255, 128, 128, 128, 51};
+    writeText(dir / "sg.png", encodePng(2, 1, 4, texels));
+    GltfBuilder g;
+    g.doc["images"] = Json::array({{{"uri", "sg.png"}}});
+    g.doc["textures"] = Json::array({{{"source", 0}}});
+    g.doc["extensionsUsed"] = {"KHR_materials_pbrSpecularGlossiness"};
+    g.doc["materials"] = Json::array({{{"name", "old"},
+                                       {"extensions",
+                                        {{"KHR_materials_pbrSpecularGlossiness",
+                                          {{"glossinessFactor", 0.8}, {"specularGlossinessTexture", {{"index", 0}}}}}}}}});
+    Json prim = g.primitive(kTriangle, {0, 1, 2}, 4, kTriangleNormals, {0, 0, 1, 0, 0, 1});
+    prim["material"] = 0;
+    g.doc["meshes"] = Json::array({{{"name", "m"}, {"primitives", {prim}}}});
+    g.doc["nodes"] = Json::array({{{"name", "n"}, {"mesh", 0}}});
+    g.write(dir / "sg.gltf");
+    const GltfModel model = loadGltf(dir / "sg.gltf");
+    const Material& m = model.materials.at("old");
+    ASSERT_TRUE(m.maps[MapSlot::Specular] && m.maps[MapSlot::Roughness]);
+    TextureLibrary textures;
+    const Material glossy = materialAt(m, {0.25f, 0.5f}, textures, TextureFilter::Nearest);
+    const Material rough = materialAt(m, {0.75f, 0.5f}, textures, TextureFilter::Nearest);
+    EXPECT_NEAR(glossy.n / shininessFromRoughness(1.0f - 0.8f), 1.0f, 1e-4f);
+    EXPECT_NEAR(rough.n / shininessFromRoughness(1.0f - 0.8f * 51.0f / 255.0f), 1.0f, 1e-4f);
+}
