@@ -9,6 +9,7 @@ uniform sampler2D uDepth;
 uniform sampler2D uDiffuseMaps;
 uniform sampler2D uSpecularMaps;
 uniform sampler2D uAmbientMaps;
+uniform sampler2D uEmissionMaps;
 #endif
 uniform mat3 uEyeToWorld;
 
@@ -24,16 +25,18 @@ void main() {
     vec3 N = facingNormal(P, normalAndMaterial.xyz);
 #endif
     Material m = uMaterials[int(normalAndMaterial.w)];
+    vec3 emission = uEmissions[int(normalAndMaterial.w)].rgb;
 #ifdef TEXTURED
     vec4 diffuseAndShininess = texelFetch(uDiffuseMaps, texel, 0);
     vec4 specularAndMetalness = texelFetch(uSpecularMaps, texel, 0);
     vec4 ambientAndRoughness = texelFetch(uAmbientMaps, texel, 0);
     m = withMaps(m, ambientAndRoughness.rgb, diffuseAndShininess.rgb, specularAndMetalness.rgb, diffuseAndShininess.a,
                  specularAndMetalness.a, ambientAndRoughness.a);
+    emission *= texelFetch(uEmissionMaps, texel, 0).rgb;
 #endif
 #if defined(VIEW_NORMALS)
     fragColour = vec4(normalize(uEyeToWorld * N) * 0.5 + 0.5, 1.0);
 #else
-    fragColour = vec4(displayLight(selectView(phongTerms(P, N, m))), 1.0);
+    fragColour = vec4(displayLight(selectView(phongTerms(P, N, m), emission)), 1.0);
 #endif
 }

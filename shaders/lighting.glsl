@@ -49,6 +49,12 @@ layout(std140) uniform Materials {
     Material uMaterials[MATERIAL_CAPACITY];
 };
 
+// Each material's emission Ke (rgb; the material's own block is full at 16 KiB): our extension of
+// equation (7), added after the lights, lit by nothing.
+layout(std140) uniform Emissions {
+    vec4 uEmissions[MATERIAL_CAPACITY];
+};
+
 uniform vec3 uAmbient; // la
 
 uniform float uFatt;         // ATTENUATION_CONSTANT
@@ -493,8 +499,8 @@ Terms phongTerms(vec3 P, vec3 N, Material m) {
     return termsOf(lightSums(P, N, m.shininess.x), m);
 }
 
-// The debug view's choice of terms, before encoding.
-vec3 selectView(Terms t) {
+// The debug view's choice of terms, before encoding; the full view adds the emission (Ke map_Ke).
+vec3 selectView(Terms t, vec3 emission) {
 #if defined(VIEW_AMBIENT)
     return t.ambient;
 #elif defined(VIEW_DIFFUSE)
@@ -502,7 +508,7 @@ vec3 selectView(Terms t) {
 #elif defined(VIEW_SPECULAR)
     return t.specular;
 #else
-    return t.ambient + t.diffuse + t.specular;
+    return t.ambient + t.diffuse + t.specular + emission;
 #endif
 }
 

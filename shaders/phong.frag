@@ -32,6 +32,7 @@ void main() {
     vec3 N = facingNormal(P, normalize(vNormalEye));
 #endif
     Material m = uMaterials[uMaterialIndex];
+    vec3 emission = uEmissions[uMaterialIndex].rgb;
     float alpha = uBlended == 1 ? m.shininess.y : 1.0;
 #if defined(VIEW_TEXCOORDS) || defined(MAP_VIEW_SLOT)
     alpha = 1.0; // the debug views of the maps show every part opaque
@@ -47,6 +48,7 @@ void main() {
         discard; // a cut-out's hole
     }
 #endif
+    emission *= maps.ke;
     m = withMaps(m, maps.ka * vVertexColour, maps.kd * vVertexColour, maps.ks, maps.ns, maps.metalness, maps.roughness);
 #endif
 #if defined(VIEW_TEXCOORDS) && defined(TEXTURED)
@@ -60,14 +62,14 @@ void main() {
     vec3 shown = MAP_VIEW_SLOT == 5 || MAP_VIEW_SLOT == 7 ? vec3(0.0) : MAP_VIEW_SLOT == 6 ? vec3(0.5, 0.5, 1.0) : vec3(1.0);
 #endif
     // Colour maps as their colours look (the output's encoding), data as it is.
-    fragColour = vec4(MAP_VIEW_SLOT <= 2 ? encodeOutput(shown) : clamp(shown, 0.0, 1.0), 1.0);
+    fragColour = vec4(MAP_VIEW_SLOT <= 2 || MAP_VIEW_SLOT == 9 ? encodeOutput(shown) : clamp(shown, 0.0, 1.0), 1.0);
 #elif defined(VIEW_NORMALS)
     fragColour = vec4(normalize(uEyeToWorld * N) * 0.5 + 0.5, alpha);
 #elif defined(GOURAUD) && defined(TEXTURED)
-    fragColour = vec4(displayLight(selectView(termsOf(LightSums(vDiffuseLight, vSpecularLight), m))), alpha);
+    fragColour = vec4(displayLight(selectView(termsOf(LightSums(vDiffuseLight, vSpecularLight), m), emission)), alpha);
 #elif defined(GOURAUD)
     fragColour = vec4(displayLight(vColour), alpha);
 #else
-    fragColour = vec4(displayLight(selectView(phongTerms(P, N, m))), alpha);
+    fragColour = vec4(displayLight(selectView(phongTerms(P, N, m), emission)), alpha);
 #endif
 }

@@ -4,7 +4,7 @@
 // is a cut-out (a fragment where it is under one half is discarded). The metal-roughness maps give
 // values, not factors (texture_map.h): map_Pm the metalness, map_Pr the roughness n is made from.
 //
-// Slots, in kMapSlots order: 0 Ka, 1 Kd, 2 Ks, 3 Ns, 4 d, 5 bump, 6 norm, 7 Pm, 8 Pr. Colour maps are sRGB
+// Slots, in kMapSlots order: 0 Ka, 1 Kd, 2 Ks, 3 Ns, 4 d, 5 bump, 6 norm, 7 Pm, 8 Pr, 9 Ke. Colour maps are sRGB
 // textures (the GL decodes each texel to linear before filtering); scalar maps are linear, their
 // channel picked by uMapChannel (-imfchan: the weights of r, g, b, a). Per slot: uMapTransform =
 // (-s u v, -o u v), uMapRotation = (cos, sin) of the rotation between them (glTF's texture
@@ -21,11 +21,12 @@ uniform sampler2D uMapBump;
 uniform sampler2D uMapNorm;
 uniform sampler2D uMapPm;
 uniform sampler2D uMapPr;
+uniform sampler2D uMapKe;
 uniform int uMapMask;
-uniform vec4 uMapTransform[9];
-uniform vec2 uMapRotation[9];
-uniform vec4 uMapChannel[9];
-uniform vec2 uMapRange[9];
+uniform vec4 uMapTransform[10];
+uniform vec2 uMapRotation[10];
+uniform vec4 uMapChannel[10];
+uniform vec2 uMapRange[10];
 
 struct MapSamples {
     vec3 ka;
@@ -35,6 +36,7 @@ struct MapSamples {
     float d;
     float metalness; // 0 without map_Pm
     float roughness; // -1 without map_Pr
+    vec3 ke;
 };
 
 bool hasMap(int slot) { return (uMapMask & (1 << slot)) != 0; }
@@ -72,6 +74,7 @@ MapSamples sampleMaps(vec2 uv) {
     s.d = scalarMap(uMapD, 4, uv);
     s.metalness = hasMap(7) ? clamp(scalarMap(uMapPm, 7, uv), 0.0, 1.0) : 0.0;
     s.roughness = hasMap(8) ? clamp(scalarMap(uMapPr, 8, uv), 0.0, 1.0) : -1.0;
+    s.ke = colourMap(uMapKe, 9, uv);
     return s;
 }
 
@@ -129,6 +132,7 @@ vec3 mapView(int slot, MapSamples maps, vec2 uv) {
     if (slot == 5) return hasMap(5) ? vec3(bumpHeight(mapCoordinates(5, uv))) : vec3(0.0);
     if (slot == 7) return vec3(maps.metalness);
     if (slot == 8) return vec3(hasMap(8) ? maps.roughness : 1.0);
+    if (slot == 9) return maps.ke;
     return hasMap(6) ? texture(uMapNorm, mapCoordinates(6, uv)).rgb : vec3(0.5, 0.5, 1.0);
 }
 

@@ -121,6 +121,7 @@ void drawInspectorPanel(EditorContext& c) {
         vectorRow("N", r.normal);
         vectorRow("V", r.view);
         vectorRow("ambient", r.ambient);
+        if (r.emission != glm::vec3(0.0f)) vectorRow("emission", r.emission);
         vectorRow("I_p total", r.total);
         if (r.texcoords) {
             // The maps' values at this pixel (the terms above include them), from the CPU reference.

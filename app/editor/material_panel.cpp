@@ -100,6 +100,10 @@ void drawMaterialPanel(EditorContext& c) {
     editColour(c, "Oa ambient", path.material(id, "Oa"), m.Oa);
     editColour(c, "Od diffuse", path.material(id, "Od"), m.Od);
     editColour(c, "Os specular", path.material(id, "Os"), m.Os);
+    // Emission is a light of the surface's own: an intensity, which may pass 1 (glTF's
+    // emissiveStrength), edited as the lights' intensities are.
+    editColour(c, "Ke emission", path.material(id, "Ke"), m.Ke, true);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", "Emission Ke: added after the lights, lit by nothing (times map_Ke).");
     sectionHeading("Coefficients");
     for (const char* k : {"ka", "kd", "ks"}) {
         const FieldSpec& spec = fieldSpec(fields, k);

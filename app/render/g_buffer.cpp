@@ -35,6 +35,8 @@ void GBuffer::ensureSize(int width, int height, bool textured) {
             maps_[i] = makeTexture(GL_RGBA16F, GL_RGBA, GL_HALF_FLOAT, width, height);
             glFramebufferTexture2D(GL_FRAMEBUFFER, static_cast<GLenum>(GL_COLOR_ATTACHMENT1 + i), GL_TEXTURE_2D, maps_[i].id(), 0);
         }
+        maps_[3] = makeTexture(GL_RGBA16F, GL_RGBA, GL_HALF_FLOAT, width, height);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, kEmissionMapAttachment, GL_TEXTURE_2D, maps_[3].id(), 0);
         texcoords_ = makeTexture(GL_RG32F, GL_RG, GL_FLOAT, width, height);
         glFramebufferTexture2D(GL_FRAMEBUFFER, kTexcoordAttachment, GL_TEXTURE_2D, texcoords_.id(), 0);
     }
@@ -49,8 +51,8 @@ void GBuffer::ensureSize(int width, int height, bool textured) {
 void GBuffer::bind(bool textured) const {
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
     static constexpr GLenum kAll[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2, GL_COLOR_ATTACHMENT3,
-                                      kTexcoordAttachment};
-    glDrawBuffers(textured && textured_ ? 5 : 1, kAll);
+                                      kTexcoordAttachment, kEmissionMapAttachment};
+    glDrawBuffers(textured && textured_ ? 6 : 1, kAll);
     glViewport(0, 0, width_, height_);
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // The deferred path's G-buffer: eye-space normals (RGBA32F, exact) and depth (24-bit, the
 // format offscreen targets use, so it can be blitted into them). For a textured scene it also
-// holds the maps' values at each pixel (three RGBA16F: Kd and Ns, Ks, Ka) and the texture
+// holds the maps' values at each pixel (four RGBA16F: Kd and Ns, Ks and Pm, Ka and Pr, Ke) and the texture
 // coordinates (RG32F); an untextured scene draws into the first target alone, as it always did.
 // Reallocated only on resize (or the first textured draw).
 #include "gl_handle.h"
@@ -22,11 +22,13 @@ public:
     GLuint specularMaps() const { return maps_[1].id(); }
     GLuint ambientMaps() const { return maps_[2].id(); }
     GLuint texcoords() const { return texcoords_.id(); }
-    // Where gbuffer.frag's outputs go: rgb map_Kd and a map_Ns, map_Ks, map_Ka, texcoords.
+    GLuint emissionMaps() const { return maps_[3].id(); }
+    // Where gbuffer.frag's outputs go: rgb map_Kd and a map_Ns, map_Ks, map_Ka, texcoords, map_Ke.
     static constexpr GLenum kDiffuseMapAttachment = GL_COLOR_ATTACHMENT1;
     static constexpr GLenum kSpecularMapAttachment = GL_COLOR_ATTACHMENT2;
     static constexpr GLenum kAmbientMapAttachment = GL_COLOR_ATTACHMENT3;
     static constexpr GLenum kTexcoordAttachment = GL_COLOR_ATTACHMENT4;
+    static constexpr GLenum kEmissionMapAttachment = GL_COLOR_ATTACHMENT5;
 
 private:
     int width_ = 0, height_ = 0;
@@ -34,7 +36,7 @@ private:
     gl::Framebuffer framebuffer_;
     gl::Texture normals_;
     gl::Texture depth_;
-    gl::Texture maps_[3];
+    gl::Texture maps_[4]; // Kd and Ns, Ks and Pm, Ka and Pr, Ke
     gl::Texture texcoords_;
 };
 

@@ -26,7 +26,7 @@ const std::vector<std::string> kTexturedFragmentFiles = {"lighting.glsl", "textu
 const std::vector<std::string> kTexturedDeferredFragmentFiles = {"lighting.glsl", "texture_maps.glsl", "fragment_common.glsl",
                                                                  "display.glsl", "deferred.frag"};
 // The G-buffer's map targets sit on these units in the textured deferred program.
-constexpr GLint kDiffuseMapsUnit = 2, kSpecularMapsUnit = 3, kAmbientMapsUnit = 4;
+constexpr GLint kDiffuseMapsUnit = 2, kSpecularMapsUnit = 3, kAmbientMapsUnit = 4, kEmissionMapsUnit = 5;
 
 std::vector<std::string> variantDefines(ShadingModel shading, DebugView view, OutputEncoding output) {
     // Every light count is one program: the loop over the lights is bounded by a uniform
@@ -135,6 +135,8 @@ LightingPass::Program LightingPass::build(const Variant& v) const {
     if (block != GL_INVALID_INDEX) glUniformBlockBinding(s.id(), block, kLightsBinding);
     const GLuint materials = glGetUniformBlockIndex(s.id(), "Materials");
     if (materials != GL_INVALID_INDEX) glUniformBlockBinding(s.id(), materials, kMaterialsBinding);
+    const GLuint emissions = glGetUniformBlockIndex(s.id(), "Emissions");
+    if (emissions != GL_INVALID_INDEX) glUniformBlockBinding(s.id(), emissions, kEmissionsBinding);
     const GLuint shadows = glGetUniformBlockIndex(s.id(), "Shadows");
     if (shadows != GL_INVALID_INDEX) {
         glUniformBlockBinding(s.id(), shadows, kShadowsBinding);
@@ -164,6 +166,7 @@ LightingPass::Program LightingPass::build(const Variant& v) const {
         glUniform1i(s.uniform("uDiffuseMaps"), kDiffuseMapsUnit);
         glUniform1i(s.uniform("uSpecularMaps"), kSpecularMapsUnit);
         glUniform1i(s.uniform("uAmbientMaps"), kAmbientMapsUnit);
+        glUniform1i(s.uniform("uEmissionMaps"), kEmissionMapsUnit);
         glUseProgram(0);
     } else if (v.textured) {
         p.maps = MapUniforms::of(s.id());
@@ -272,7 +275,8 @@ void LightingPass::drawDeferred(const Scene& scene, const RenderFrame& f, const 
     if (textured) {
         const std::pair<GLint, GLuint> maps[] = {{kDiffuseMapsUnit, gbuffer.diffuseMaps()},
                                                  {kSpecularMapsUnit, gbuffer.specularMaps()},
-                                                 {kAmbientMapsUnit, gbuffer.ambientMaps()}};
+                                                 {kAmbientMapsUnit, gbuffer.ambientMaps()},
+                                                 {kEmissionMapsUnit, gbuffer.emissionMaps()}};
         for (const auto& unit : maps) {
             glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit.first));
             glBindTexture(GL_TEXTURE_2D, unit.second);
@@ -284,7 +288,7 @@ void LightingPass::drawDeferred(const Scene& scene, const RenderFrame& f, const 
     glScissor(f.target.x + f.covered.x, f.target.y + f.covered.y, f.covered.width, f.covered.height);
     drawBehindTheScene();
     glDisable(GL_SCISSOR_TEST);
-    for (GLenum unit = 4; unit > 0; --unit) {
+    for (GLenum unit = static_cast<GLenum>(kEmissionMapsUnit); unit > 0; --unit) {
         glActiveTexture(GL_TEXTURE0 + unit);
         glBindTexture(GL_TEXTURE_2D, 0);
     }

@@ -13,6 +13,9 @@ SceneUniforms::SceneUniforms() {
     materialBuffer_ = gl::Buffer::create();
     glBindBuffer(GL_UNIFORM_BUFFER, materialBuffer_.id());
     glBufferData(GL_UNIFORM_BUFFER, sizeof(materialData_), nullptr, GL_DYNAMIC_DRAW);
+    emissionBuffer_ = gl::Buffer::create();
+    glBindBuffer(GL_UNIFORM_BUFFER, emissionBuffer_.id());
+    glBufferData(GL_UNIFORM_BUFFER, sizeof(emissionData_), nullptr, GL_DYNAMIC_DRAW);
     glBindBuffer(GL_UNIFORM_BUFFER, 0);
 }
 
@@ -62,10 +65,14 @@ void SceneUniforms::uploadMaterials(const Scene& scene, DrawnModel& model, const
         const float table = measured && !m.measured.empty() ? static_cast<float>(measured->tableOf(m.measured)) : -1.0f;
         materialData_[count++] = MaterialStd140{
             {m.Oa.r, m.Oa.g, m.Oa.b, m.ka}, {m.Od.r, m.Od.g, m.Od.b, kd}, {m.Os.r, m.Os.g, m.Os.b, ks}, {m.n, m.d, table, specularConstant}};
+        emissionData_[count - 1] = {m.Ke.r, m.Ke.g, m.Ke.b, 0.0f};
     }
     glBindBuffer(GL_UNIFORM_BUFFER, materialBuffer_.id());
     glBufferSubData(GL_UNIFORM_BUFFER, 0, static_cast<GLsizeiptr>(sizeof(MaterialStd140) * count), materialData_.data());
     glBindBufferBase(GL_UNIFORM_BUFFER, kMaterialsBinding, materialBuffer_.id());
+    glBindBuffer(GL_UNIFORM_BUFFER, emissionBuffer_.id());
+    glBufferSubData(GL_UNIFORM_BUFFER, 0, static_cast<GLsizeiptr>(sizeof(emissionData_[0]) * count), emissionData_.data());
+    glBindBufferBase(GL_UNIFORM_BUFFER, kEmissionsBinding, emissionBuffer_.id());
     const auto& parts = model.parts();
     auto& partMaterial = model.partMaterials();
     bool changed = false;

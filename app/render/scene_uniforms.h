@@ -15,6 +15,7 @@ namespace phong {
 
 inline constexpr GLuint kLightsBinding = 0;
 inline constexpr GLuint kMaterialsBinding = 1;
+inline constexpr GLuint kEmissionsBinding = 3; // after the Shadows block's (shadow_pass.h)
 
 class SceneUniforms {
 public:
@@ -50,6 +51,8 @@ private:
     gl::Buffer lightBuffer_;
     std::array<LightStd140, kMaxLights> lightData_{}; // staging, reused every frame
     gl::Buffer materialBuffer_;
+    gl::Buffer emissionBuffer_;
+    std::array<std::array<float, 4>, kMaxMaterials> emissionData_{}; // std140 vec4 per material: Ke
     std::array<MaterialStd140, kMaxMaterials> materialData_{}; // staging, reused every frame
 };
 

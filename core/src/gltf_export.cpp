@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cctype>
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -191,6 +192,16 @@ Json materialJson(const std::string& id, const Material& m, Writer& writer) {
     material["extras"]["phong"] = Json{{"Oa", vec(m.Oa)}, {"Od", vec(m.Od)}, {"Os", vec(m.Os)}, {"ka", m.ka},
                                        {"kd", m.kd},       {"ks", m.ks},       {"n", m.n},         {"d", m.d}};
     if (pbr.blended) material["alphaMode"] = "BLEND";
+    // Emission: factors in [0,1], anything brighter as KHR_materials_emissive_strength.
+    const float emissionPeak = std::max({m.Ke.r, m.Ke.g, m.Ke.b});
+    if (emissionPeak > 0.0f || m.maps[MapSlot::Emission]) {
+        const float strength = std::max(emissionPeak, 1.0f);
+        material["emissiveFactor"] = vec(m.Ke / strength);
+        if (strength > 1.0f) {
+            material["extensions"]["KHR_materials_emissive_strength"] = {{"emissiveStrength", clean(strength)}};
+            writer.used("KHR_materials_emissive_strength");
+        }
+    }
     // Parts are drawn from both sides here.
     material["doubleSided"] = true;
     if (glm::any(glm::greaterThan(glm::abs(m.ka * m.Oa - m.kd * m.Od), glm::vec3(1e-4f))))
@@ -219,7 +230,8 @@ Json materialJson(const std::string& id, const Material& m, Writer& writer) {
         if (!map) continue;
         if (metalRoughness && (slot.slot == MapSlot::Metalness || slot.slot == MapSlot::Roughness)) continue;
         const std::string mapWhere = where + " " + std::string(slot.key);
-        if (slot.slot != MapSlot::Diffuse && slot.slot != MapSlot::Specular && slot.slot != MapSlot::Normal) {
+        if (slot.slot != MapSlot::Diffuse && slot.slot != MapSlot::Specular && slot.slot != MapSlot::Normal &&
+            slot.slot != MapSlot::Emission) {
             writer.note(mapWhere + ": left out (glTF has no " + std::string(slot.label) + " map" +
                         (slot.slot == MapSlot::Metalness || slot.slot == MapSlot::Roughness
                              ? " apart from a metallicRoughnessTexture, whose B and G map_Pm and map_Pr read)"
@@ -233,6 +245,7 @@ Json materialJson(const std::string& id, const Material& m, Writer& writer) {
         Json info = writer.textureInfo(*map, texture);
         if (slot.slot == MapSlot::Diffuse) material["pbrMetallicRoughness"]["baseColorTexture"] = std::move(info);
         else if (slot.slot == MapSlot::Specular) material["extensions"]["KHR_materials_specular"]["specularColorTexture"] = std::move(info);
+        else if (slot.slot == MapSlot::Emission) material["emissiveTexture"] = std::move(info);
         else material["normalTexture"] = std::move(info);
     }
     return material;

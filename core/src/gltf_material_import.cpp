@@ -130,6 +130,21 @@ void applyPhongExtras(const tinygltf::Value& extras, Material& m) {
     m.n = std::clamp(number(p, "n", 32.0f), kShininessMin, kShininessMax);
 }
 
+// Emission: emissiveFactor times KHR_materials_emissive_strength's emissiveStrength is Ke (at most
+// 1000), emissiveTexture map_Ke (sRGB), added after the lights as the specification's emissive is.
+void applyEmission(const tinygltf::Material& source, MapReader& maps, Material& m) {
+    float strength = 1.0f;
+    if (const auto it = source.extensions.find("KHR_materials_emissive_strength"); it != source.extensions.end())
+        strength = std::max(0.0f, number(it->second, "emissiveStrength", 1.0f));
+    if (source.emissiveFactor.size() == 3)
+        m.Ke = glm::vec3(static_cast<float>(source.emissiveFactor[0]), static_cast<float>(source.emissiveFactor[1]),
+                         static_cast<float>(source.emissiveFactor[2])) * strength;
+    if (!std::isfinite(m.Ke.r + m.Ke.g + m.Ke.b)) m.Ke = glm::vec3(0.0f);
+    m.Ke = glm::clamp(m.Ke, 0.0f, 1000.0f);
+    m.maps[MapSlot::Emission] = maps.map(source.emissiveTexture.index, source.emissiveTexture.texCoord,
+                                         source.emissiveTexture.extensions, "emissiveTexture");
+}
+
 Material convert(const tinygltf::Material& source, std::string name, MapReader& maps, LeftOut& leftOut) {
     const tinygltf::PbrMetallicRoughness& pbr = source.pbrMetallicRoughness;
     PbrMaterial in;
@@ -153,6 +168,8 @@ Material convert(const tinygltf::Material& source, std::string name, MapReader& 
             if (const int t = textureIndexIn(value, "specularColorTexture", &texCoord, &ext); t >= 0)
                 specularMap = maps.map(t, texCoord, ext, "specularColorTexture");
             if (value.Has("specularTexture")) leftOut.add("specularTexture");
+        } else if (extension == "KHR_materials_emissive_strength") {
+            // read by applyEmission
         } else if (extension == "KHR_materials_ior") {
             in.ior = number(value, "ior", 1.5f);
         } else if (extension == "KHR_materials_pbrSpecularGlossiness") {
@@ -165,6 +182,7 @@ Material convert(const tinygltf::Material& source, std::string name, MapReader& 
             Material m = materialFromReflectances(name, diffuse, diffuse, colour(value, "specularFactor", glm::vec3(1.0f)),
                                                   shininessFromRoughness(1.0f - number(value, "glossinessFactor", 1.0f)));
             m.d = in.blended ? alpha : 1.0f;
+            applyEmission(source, maps, m);
             int texCoord = 0;
             tinygltf::ExtensionMap ext;
             if (const int t = textureIndexIn(value, "diffuseTexture", &texCoord, &ext); t >= 0)
@@ -215,10 +233,7 @@ Material convert(const tinygltf::Material& source, std::string name, MapReader& 
         if (source.normalTexture.scale != 1.0) leftOut.add("normalTexture scale");
     }
     if (source.occlusionTexture.index >= 0) leftOut.add("occlusionTexture");
-    if (source.emissiveTexture.index >= 0) leftOut.add("emissiveTexture");
-    if (source.emissiveFactor.size() == 3 &&
-        (source.emissiveFactor[0] != 0.0 || source.emissiveFactor[1] != 0.0 || source.emissiveFactor[2] != 0.0))
-        leftOut.add("emissiveFactor");
+    applyEmission(source, maps, m);
     return m;
 }
 

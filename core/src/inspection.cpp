@@ -40,6 +40,7 @@ PointInspection inspectPoint(const Scene& scene, std::string_view materialId, gl
         r.lights.push_back({light.id, evaluateLight(scene, m, light, P, r.normal, r.view, visibility)});
     }
     if (environment) r.environment = environment->share(scene, m, r.normal, r.view);
+    r.emission = terms.emission;
     r.total = terms.sum();
     r.shown = shadeReference(scene, m, P, N, eye, shadows, environment);
     return r;
@@ -85,6 +86,7 @@ Json inspectionJson(int x, int y, const PointInspection* inspection, std::string
     }
     j["lights"] = std::move(lights);
     if (r.environment) j["environment"] = {{"diffuse", toJson(r.environment->diffuse)}, {"specular", toJson(r.environment->specular)}};
+    j["emission"] = toJson(r.emission);
     j["total"] = toJson(r.total);
     if (r.texcoords) {
         j["texcoords"] = {r.texcoords->x, r.texcoords->y};

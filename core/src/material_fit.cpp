@@ -44,7 +44,8 @@ struct Prepared3 {
     std::vector<EnvironmentLighting::SpecularLevels> environmentLevels;
 };
 
-Prepared3 prepare(const Scene& scene, std::span<const FitSample> samples, const EnvironmentLighting* environment) {
+// `emission`: the material's Ke, which the fit holds fixed: the light to fit is what is left.
+Prepared3 prepare(const Scene& scene, std::span<const FitSample> samples, const EnvironmentLighting* environment, glm::vec3 emission) {
     Prepared3 p;
     p.environment = scene.environment.on() ? environment : nullptr;
     p.samples.reserve(samples.size());
@@ -80,8 +81,9 @@ Prepared3 prepare(const Scene& scene, std::span<const FitSample> samples, const 
         // step of the image's quantisation in each shown channel puts into it (the row of the
         // inverse Jacobian; where a curve mixes channels, a dark channel's noise reaches the
         // others). Without a tone map this is the encoding's slope squared, as before.
-        q.target = inverseDisplayLight(scene, s.reference);
-        const glm::mat3 J = displayJacobian(scene, q.target);
+        const glm::vec3 radiance = inverseDisplayLight(scene, s.reference);
+        q.target = radiance - emission;
+        const glm::mat3 J = displayJacobian(scene, radiance);
         const bool invertible = std::abs(glm::determinant(J)) > 1e-12f;
         const glm::mat3 readBack = invertible ? glm::inverse(J) : glm::mat3(0.0f);
         for (int c = 0; c < 3; ++c) {
@@ -143,6 +145,7 @@ Material materialOf(const Material& start, const Trial& t, float n) {
     Material m = materialFromReflectances(start.name, K[0], K[1], K[2], n);
     m.d = start.d; // what the fit does not find: the opacity and the maps it held fixed
     m.maps = start.maps;
+    m.Ke = start.Ke;
     // A term that is zero has no colour to tell: the start's colour stays (not a meaningless white).
     if (m.ka == 0.0f) m.Oa = start.Oa;
     if (m.kd == 0.0f) m.Od = start.Od;
@@ -167,7 +170,7 @@ FitResult fitMaterial(const Scene& scene, const Material& start, std::span<const
     FitResult result;
     result.material = start;
     if (samples.empty()) return result;
-    const Prepared3 p = prepare(scene, samples, environment);
+    const Prepared3 p = prepare(scene, samples, environment, start.Ke);
     std::array<std::array<double, 3>, 3> fallback{};
     for (int c = 0; c < 3; ++c)
         fallback[static_cast<std::size_t>(c)] = {start.ka * start.Oa[c], start.kd * start.Od[c], start.ks * start.Os[c]};

@@ -162,6 +162,9 @@ Material materialFromMtl(const tinyobj::material_t& source, const MtlBlock& bloc
         if (block.hasNi && m.ior >= 1.0f) pbr.ior = static_cast<float>(m.ior);
         material = phongFromPbr(pbr, m.name);
     }
+    // Ke: the emission (tinyobjloader reads it; 0 when the file has none).
+    material.Ke = glm::clamp(glm::vec3(m.emission[0], m.emission[1], m.emission[2]), 0.0f, 1000.0f);
+    if (!std::isfinite(material.Ke.r + material.Ke.g + material.Ke.b)) material.Ke = glm::vec3(0.0f);
     // What the illumination models mean in Phong's terms: 0 is colour alone (no ambient, no
     // highlight), 1 has no highlight, 2 is the full equation; 3 and up add reflection, refraction
     // or ray tracing, which a Phong material has not.
@@ -260,6 +263,7 @@ std::string materialsToMtl(std::span<const Material> materials, const std::files
         line("Ks", m.ks * m.Os);
         out << "Ns " << m.n << "\nillum 2\n";
         if (m.d < 1.0f) out << "d " << m.d << '\n';
+        if (m.Ke != glm::vec3(0.0f)) line("Ke", m.Ke);
         for (const MapSlotInfo& info : kMapSlots)
             if (const auto& map = m.maps[info.slot]) out << mapStatement(info, *map, folder);
     }

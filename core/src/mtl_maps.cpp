@@ -83,13 +83,14 @@ bool isWindowsAbsolute(std::string_view p) {
 
 std::optional<MapSlot> mapSlotForStatement(std::string_view statement) {
     if (statement == "map_Bump" || statement == "map_bump" || statement == "bump") return MapSlot::Bump;
+    if (statement == "map_ke") return MapSlot::Emission; // as some exporters spell it
     for (const MapSlotInfo& info : kMapSlots)
         if (info.key == statement) return info.slot;
     return std::nullopt;
 }
 
 bool isUndrawnMapStatement(std::string_view keyword) {
-    static constexpr std::string_view kUndrawn[] = {"map_Ke", "map_ke", "disp", "decal", "refl", "map_refl",
+    static constexpr std::string_view kUndrawn[] = {"disp", "decal", "refl", "map_refl",
                                                     "map_Ps", "map_aat", "map_Ni", "map_Tr", "map_Tf"};
     return std::find(std::begin(kUndrawn), std::end(kUndrawn), keyword) != std::end(kUndrawn);
 }

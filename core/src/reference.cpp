@@ -85,6 +85,7 @@ LightingTerms sumOverLights(const Scene& scene, const Material& m, glm::vec3 P, 
     const glm::vec3 V = glm::normalize(eye - P);
     LightingTerms terms;
     terms.ambient = m.ka * m.Oa * scene.ambient;
+    terms.emission = glm::max(m.Ke, glm::vec3(0.0f));
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         const Light& light = scene.lights[i];
         const float visibility = shadows && light.enabled ? shadows->visibility(scene, i, P, unitN) : 1.0f;

@@ -351,6 +351,7 @@ Material materialAt(const Material& material, glm::vec2 uv, TextureLibrary& text
     if (const auto v = sample(MapSlot::Ambient)) m.Oa *= *v;
     if (const auto v = sample(MapSlot::Diffuse)) m.Od *= *v;
     if (const auto v = sample(MapSlot::Specular)) m.Os *= *v;
+    if (const auto v = sample(MapSlot::Emission)) m.Ke *= *v;
     // map_Pr's roughness replaces n; then n map_Ns: a texel of 1 keeps n, 0 gives the least
     // shininess (kShininessMin).
     if (const auto v = sample(MapSlot::Roughness)) m.n = shininessFromRoughness(v->x);

@@ -72,7 +72,10 @@ ThreeExport materialToThreeJson(const Material& m) {
     j["name"] = validUtf8(m.name); // JSON holds UTF-8: a Latin-1 MTL's name read as Latin-1
     j["color"] = srgbHex(m.kd * m.Od);
     j["specular"] = srgbHex(m.ks * m.Os);
-    j["emissive"] = 0;
+    // three's emissive colour is sRGB hex in [0,1]; brighter as its emissiveIntensity.
+    const float emissionPeak = std::max({m.Ke.r, m.Ke.g, m.Ke.b, 1.0f});
+    j["emissive"] = srgbHex(m.Ke / emissionPeak);
+    j["emissiveIntensity"] = emissionPeak;
     j["shininess"] = m.n;
     j["opacity"] = m.d;
     j["transparent"] = m.d < 1.0f;
@@ -110,6 +113,7 @@ ThreeExport materialToThreeJson(const Material& m) {
         j["normalScale"] = {bm, bm};
     }
     if (addMap(MapSlot::Dissolve, "alphaMap")) j["transparent"] = true;
+    addMap(MapSlot::Emission, "emissiveMap");
     for (const MapSlot slot : {MapSlot::Ambient, MapSlot::Shininess, MapSlot::Metalness, MapSlot::Roughness})
         if (m.maps[slot])
             out.notes.push_back(std::string(mapSlotInfo(slot).key) + " has no three.js MeshPhongMaterial map: not written");

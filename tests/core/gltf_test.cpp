@@ -260,12 +260,16 @@ TEST(GltfImport, MaterialsWithTheirMapsTransformsAndWhatHasNoPhongMeaningSaidOnc
     }
     // Each feature with no Phong meaning named once, with how many materials have it.
     const std::string warnings = allWarnings(d);
-    // The mirrored sampler is used by three maps of two materials: counted by material.
+    // The mirrored sampler is used by four maps of two materials: counted by material. The
+    // emission is drawn (Ke and map_Ke), so it is not named.
     EXPECT_NE(warnings.find("no Phong meaning, left out: MIRRORED_REPEAT wrapping (2 materials), different wrapping in s "
-                            "and t (2 materials), emissiveFactor (1 material), emissiveTexture (1 material), "
-                            "occlusionTexture (2 materials)"),
+                            "and t (2 materials), occlusionTexture (2 materials)"),
               std::string::npos)
         << warnings;
+    const Material& glowing = model.materials.at("rough");
+    EXPECT_EQ(glowing.Ke, glm::vec3(1.0f, 0.0f, 0.0f));
+    ASSERT_TRUE(glowing.maps[MapSlot::Emission]);
+    EXPECT_EQ(glowing.maps[MapSlot::Emission]->path, map.path);
     EXPECT_EQ(d.warnings.size(), 1u) << warnings;
 }
 
@@ -1188,4 +1192,39 @@ TEST(GltfImport, ASpecularGlossinessTexturesAlphaIsTheGlossinessPerTexel) {
     const Material rough = materialAt(m, {0.75f, 0.5f}, textures, TextureFilter::Nearest);
     EXPECT_NEAR(glossy.n / shininessFromRoughness(1.0f - 0.8f), 1.0f, 1e-4f);
     EXPECT_NEAR(rough.n / shininessFromRoughness(1.0f - 0.8f * 51.0f / 255.0f), 1.0f, 1e-4f);
+}
+
+// Emission in and out: glTF's emissiveFactor times KHR_materials_emissive_strength is Ke; export
+// writes the factor in [0,1] and the rest as the strength; MTL's Ke likewise, both ways.
+TEST(GltfRoundTrip, EmissionComesInAsKeAndGoesOutAsTheFormatsSay) {
+    TempDir dir;
+    GltfBuilder g;
+    g.doc["extensionsUsed"] = {"KHR_materials_emissive_strength"};
+    g.doc["materials"] = Json::array({{{"name", "lamp"},
+                                       {"emissiveFactor", {1.0, 0.5, 0.25}},
+                                       {"extensions", {{"KHR_materials_emissive_strength", {{"emissiveStrength", 4.0}}}}}}});
+    Json prim = g.primitive(kTriangle, {0, 1, 2}, 4, kTriangleNormals);
+    prim["material"] = 0;
+    g.doc["meshes"] = Json::array({{{"name", "m"}, {"primitives", {prim}}}});
+    g.doc["nodes"] = Json::array({{{"name", "n"}, {"mesh", 0}}});
+    g.write(dir / "lamp.gltf");
+    Diagnostics d;
+    const GltfModel model = loadGltf(dir / "lamp.gltf", &d);
+    EXPECT_EQ(model.materials.at("lamp").Ke, glm::vec3(4.0f, 2.0f, 1.0f));
+    EXPECT_EQ(allWarnings(d).find("emissive"), std::string::npos) << allWarnings(d);
+
+    Scene scene = sceneOf(dir / "lamp.gltf");
+    writeGltf(scene, loadModelMesh(scene.model), dir / "again.gltf");
+    const Json written = Json::parse(test::readText(dir / "again.gltf"));
+    EXPECT_EQ(written["materials"][0]["emissiveFactor"], Json::array({1.0, 0.5, 0.25}));
+    EXPECT_EQ(written["materials"][0]["extensions"]["KHR_materials_emissive_strength"]["emissiveStrength"], 4.0);
+    EXPECT_EQ(sceneOf(dir / "again.gltf").materials.at("lamp").Ke, glm::vec3(4.0f, 2.0f, 1.0f));
+
+    // MTL: Ke written and read back.
+    const MeshData mesh = loadModelMesh(scene.model);
+    writeObj(scene, mesh, dir / "lamp.obj");
+    EXPECT_NE(test::readText(dir / "lamp.mtl").find("Ke 4 2 1"), std::string::npos) << test::readText(dir / "lamp.mtl");
+    ModelSource obj;
+    obj.filePath = (dir / "lamp.obj").string();
+    EXPECT_EQ(modelMaterials(obj).at("lamp").Ke, glm::vec3(4.0f, 2.0f, 1.0f));
 }

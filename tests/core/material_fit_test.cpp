@@ -188,3 +188,19 @@ TEST(MaterialFit, WithANoisyReferenceTheErrorIsMeasuredInTheOutputsEncoding) {
     const FitResult fit = fitMaterial(scene, Material{}, samples);
     EXPECT_LE(fit.rmse, noise * 1.02) << "noise " << noise;
 }
+
+// Emission (Ke) is held fixed: a glowing material's reference gives back its lobes and keeps its
+// Ke, rather than a brighter diffuse colour that would explain the glow.
+TEST(MaterialFit, AnEmissiveMaterialsKeIsHeldFixedAndItsLobesComeBack) {
+    Material truth = named({0.2f, 0.5f, 0.8f}, 0.6f, {1, 1, 1}, 0.5f, 60.0f);
+    truth.Ke = {0.3f, 0.1f, 0.05f};
+    Scene scene = defaultScene();
+    const std::vector<FitSample> samples = sphereSamples(scene, truth, 96);
+    Material start;
+    start.Ke = truth.Ke; // what the scene holds: the fit does not look for it
+    const FitResult fit = fitMaterial(scene, start, samples);
+    EXPECT_EQ(fit.material.Ke, truth.Ke);
+    EXPECT_LE(fit.rmse, 1.0);
+    EXPECT_NEAR(fit.material.kd * fit.material.Od.r, truth.kd * truth.Od.r, 0.02f);
+    EXPECT_NEAR(fit.material.n, truth.n, truth.n * 0.05f);
+}

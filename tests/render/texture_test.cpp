@@ -860,3 +860,44 @@ TEST_P(Textured, VertexColoursMultiplyTheSurfaceColoursAsTheReferenceSays) {
     int compared = 0;
     EXPECT_EQ(compare(scene, render(scene), kTolerance, &compared), "");
 }
+
+// Emission (Ke map_Ke, our extension of equation (7)): added after the lights in the full view,
+// in none of the terms' views, lit by nothing: with no light and no ambient it is the image.
+TEST_P(Textured, EmissionIsAddedAfterTheLightsAndLitByNothing) {
+    for (const bool lit : {false, true}) {
+        for (const DebugView view : {DebugView::Full, DebugView::Ambient, DebugView::Diffuse, DebugView::Specular}) {
+            Scene scene = planeScene();
+            if (!lit) {
+                scene.lights.clear();
+                scene.ambient = glm::vec3(0.0f);
+            }
+            scene.view = view;
+            scene.material().Ke = {0.3f, 0.5f, 0.2f};
+            scene.material().maps[MapSlot::Emission] = mapOf(kChecker);
+            const Image image = render(scene);
+            int compared = 0;
+            EXPECT_EQ(compare(scene, image, kTolerance, &compared), "") << (lit ? "lit, " : "dark, ") << toString(view);
+            if (!lit && view == DebugView::Full) {
+                // The checker's texels times Ke, nothing else: not black.
+                int bright = 0;
+                for (std::size_t i = 0; i < image.rgb.size(); ++i) bright += image.rgb[i] > 20;
+                EXPECT_GT(bright, kSize * kSize / 2) << "the emission shows in the dark";
+            }
+        }
+    }
+    // Without maps (the untextured programs, Gouraud's per-vertex one included) too.
+    for (const ShadingModel shading : {ShadingModel::Phong, ShadingModel::Gouraud}) {
+        Scene scene = planeScene();
+        scene.shading = shading;
+        scene.material().Ke = {0.6f, 0.1f, 0.3f};
+        Scene dark = scene;
+        dark.material().Ke = glm::vec3(0.0f);
+        const Image withKe = render(scene), without = render(dark);
+        const auto centre = withKe.pixel(kSize / 2, kSize / 2), before = without.pixel(kSize / 2, kSize / 2);
+        EXPECT_GT(int(centre[0]), int(before[0]) + 30) << toString(shading);
+        if (shading == ShadingModel::Phong) {
+            int compared = 0;
+            EXPECT_EQ(compare(scene, withKe, kTolerance, &compared), "");
+        }
+    }
+}

@@ -32,7 +32,8 @@ struct PointInspection {
     // The environment's diffuse and specular terms, as the renderer draws them (with an
     // environment only).
     std::optional<EnvironmentShare> environment;
-    glm::vec3 total{0.0f};    // I_p, linear and unclamped: ambient + every light's and the environment's terms
+    glm::vec3 emission{0.0f}; // Ke map_Ke, lit by nothing
+    glm::vec3 total{0.0f};    // I_p, linear and unclamped: ambient + every light's and the environment's terms + emission
     glm::vec3 shown{0.0f};    // what the pixel should show in [0,1]: the debug view's terms, encoded
     // A textured material: the texture coordinates there and each drawn map's value (sampled by
     // the CPU reference, bilinear at the base level), which the terms above already include.

@@ -47,6 +47,11 @@ struct Material {
     // user: opening another model replaces it (LoadModelCommand). Written as "from_model" in a
     // scene's materials, never in a preset; not a field a panel edits.
     bool fromModel = false;
+    // Emission Ke (linear RGB, >= 0): light the surface gives off itself, our extension of the
+    // seed's equation (7), I = ... + Ke map_Ke, added after the lights and the environment and
+    // lit by nothing (MTL's Ke and map_Ke; glTF's emissiveFactor times emissiveStrength). Last
+    // here so that the positional initialisers of the equation's fields stay as they are.
+    glm::vec3 Ke{0.0f, 0.0f, 0.0f};
 
     bool operator==(const Material&) const = default;
 };

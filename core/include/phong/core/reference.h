@@ -61,7 +61,8 @@ struct LightingTerms {
     glm::vec3 ambient{0.0f};
     glm::vec3 diffuse{0.0f};
     glm::vec3 specular{0.0f};
-    glm::vec3 sum() const { return ambient + diffuse + specular; }
+    glm::vec3 emission{0.0f}; // Ke map_Ke: lit by nothing, added after the rest
+    glm::vec3 sum() const { return ambient + diffuse + specular + emission; }
 };
 
 // Evaluates the terms at world-space point P with normal N (need not be unit length) seen from

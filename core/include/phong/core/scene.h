@@ -139,8 +139,9 @@ enum class DebugView {
     MapNorm,
     MapPm,
     MapPr,
+    MapKe,
 };
-inline constexpr int kDebugViewCount = 15;
+inline constexpr int kDebugViewCount = 16;
 // The map a map view shows (MapSlot order), or nullopt for the other views.
 std::optional<MapSlot> mapOfView(DebugView view);
 // The views that read the texture coordinates (texcoords and the map views): no G-buffer keeps

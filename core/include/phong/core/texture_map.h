@@ -1,7 +1,7 @@
 #pragma once
 // The texture maps a material carries, as MTL files name them (docs/file-formats.md, "Texture
 // maps"). The MTL rule: a map's value multiplies its scalar or colour, per pixel:
-//   ka Oa map_Ka(uv), kd Od map_Kd(uv), ks Os map_Ks(uv), n map_Ns(uv), d map_d(uv).
+//   ka Oa map_Ka(uv), kd Od map_Kd(uv), ks Os map_Ks(uv), n map_Ns(uv), d map_d(uv), Ke map_Ke(uv).
 // Colour maps hold sRGB-encoded colours, decoded to linear before they multiply; scalar maps are
 // data, read linearly from one channel. The metal-roughness maps (MTL's PBR extension, glTF's
 // metallicRoughnessTexture) give their value itself, not a factor, per texel:
@@ -20,8 +20,8 @@
 
 namespace phong {
 
-enum class MapSlot : std::uint8_t { Ambient, Diffuse, Specular, Shininess, Dissolve, Bump, Normal, Metalness, Roughness };
-inline constexpr std::size_t kMapSlotCount = 9;
+enum class MapSlot : std::uint8_t { Ambient, Diffuse, Specular, Shininess, Dissolve, Bump, Normal, Metalness, Roughness, Emission };
+inline constexpr std::size_t kMapSlotCount = 10;
 
 struct MapSlotInfo {
     MapSlot slot;
@@ -39,6 +39,7 @@ inline constexpr std::array<MapSlotInfo, kMapSlotCount> kMapSlots = {{
     {MapSlot::Normal, "norm", "normal (tangent space)", false},
     {MapSlot::Metalness, "map_Pm", "metalness", false},
     {MapSlot::Roughness, "map_Pr", "roughness", false},
+    {MapSlot::Emission, "map_Ke", "emission colour", true},
 }};
 constexpr const MapSlotInfo& mapSlotInfo(MapSlot slot) { return kMapSlots[static_cast<std::size_t>(slot)]; }
 // The slot an MTL statement fills: "map_Kd", "bump", "map_Bump" and "map_bump" (both bump), "norm";
