@@ -32,11 +32,15 @@ void main() {
     vec4 ambientAndRoughness = texelFetch(uAmbientMaps, texel, 0);
     m = withMaps(m, ambientAndRoughness.rgb, diffuseAndShininess.rgb, specularAndMetalness.rgb, diffuseAndShininess.a,
                  specularAndMetalness.a, ambientAndRoughness.a);
-    emission *= texelFetch(uEmissionMaps, texel, 0).rgb;
+    vec4 emissionAndOcclusion = texelFetch(uEmissionMaps, texel, 0);
+    emission *= emissionAndOcclusion.rgb;
+    float occlusion = emissionAndOcclusion.a;
+#else
+    float occlusion = 1.0;
 #endif
 #if defined(VIEW_NORMALS)
     fragColour = vec4(normalize(uEyeToWorld * N) * 0.5 + 0.5, 1.0);
 #else
-    fragColour = vec4(displayLight(selectView(phongTerms(P, N, m), emission)), 1.0);
+    fragColour = vec4(displayLight(selectView(phongTerms(P, N, m, occlusion), emission)), 1.0);
 #endif
 }

@@ -25,7 +25,7 @@ layout(location = 1) out vec4 diffuseMapOut;  // rgb: map_Kd times the vertex co
 layout(location = 2) out vec4 specularMapOut; // rgb: map_Ks, a: map_Pm's metalness (0 without)
 layout(location = 3) out vec4 ambientMapOut;  // rgb: map_Ka times the vertex colour, a: map_Pr's roughness (-1 without)
 layout(location = 4) out vec2 texcoordOut;
-layout(location = 5) out vec4 emissionMapOut; // rgb: map_Ke
+layout(location = 5) out vec4 emissionMapOut; // rgb: map_Ke, a: the occlusion map
 #endif
 
 void main() {
@@ -36,7 +36,7 @@ void main() {
     specularMapOut = vec4(maps.ks, maps.metalness);
     ambientMapOut = vec4(maps.ka * vVertexColour, maps.roughness);
     texcoordOut = vTexcoord;
-    emissionMapOut = vec4(maps.ke, 1.0);
+    emissionMapOut = vec4(maps.ke, maps.occlusion);
     // Bump and normal maps applied, turned toward the viewer's side here (viewerSide): the
     // lighting pass takes it as it is.
     normalOut = vec4(viewerSide(vPositionEye, vNormalEye) * perturbedNormal(vNormalEye, vTangentEye, vTexcoord), float(uMaterialIndex));

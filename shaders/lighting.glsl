@@ -456,16 +456,22 @@ void addEnvironment(vec3 P, vec3 N, vec3 V, float shininess, inout vec3 diffuseS
 }
 #endif
 
-LightSums lightSums(vec3 P, vec3 N, float shininess) {
+// `occlusion` (the occlusion map's, 1 without one) multiplies the environment's diffuse light,
+// not the lights': glTF's occlusion is of the indirect light.
+LightSums lightSums(vec3 P, vec3 N, float shininess, float occlusion) {
     vec3 V = normalize(-P);
     vec3 diffuseSum = vec3(0.0);
     vec3 specularSum = vec3(0.0);
     FOR_EACH_LIGHT(ADD_LIGHT)
 #ifdef ENVIRONMENT
-    addEnvironment(P, N, V, shininess, diffuseSum, specularSum);
+    vec3 environmentDiffuse = vec3(0.0);
+    addEnvironment(P, N, V, shininess, environmentDiffuse, specularSum);
+    diffuseSum += occlusion * environmentDiffuse;
 #endif
     return LightSums(diffuseSum, specularSum);
 }
+
+LightSums lightSums(vec3 P, vec3 N, float shininess) { return lightSums(P, N, shininess, 1.0); }
 
 Terms termsOf(LightSums sums, Material m) {
     Terms t;
@@ -478,7 +484,7 @@ Terms termsOf(LightSums sums, Material m) {
 #ifdef MEASURED
 // A measured material (shininess.z: its table, >= 0): the ambient term as for Phong, the lights'
 // share through the measured BRDF, reported as diffuse (a measurement has no lobes to tell apart).
-Terms measuredTerms(vec3 P, vec3 N, Material m) {
+Terms measuredTerms(vec3 P, vec3 N, Material m, float occlusion) {
     vec3 V = normalize(-P);
     float table = m.shininess.z;
     vec3 sum = vec3(0.0);
@@ -486,18 +492,28 @@ Terms measuredTerms(vec3 P, vec3 N, Material m) {
 #ifdef ENVIRONMENT
     // No lobe to prefilter: always sampled, with a few sets in a plain frame (noisy while the
     // view changes) and as many as the converged view takes at rest.
-    sum += sampledMeasuredEnvironment(P, N, V, table, max(uEnvironmentSamples, MEASURED_ENVIRONMENT_SETS));
+    sum += occlusion * sampledMeasuredEnvironment(P, N, V, table, max(uEnvironmentSamples, MEASURED_ENVIRONMENT_SETS));
 #endif
     return Terms(m.ambient.a * m.ambient.rgb * uAmbient, sum, vec3(0.0));
 }
 #endif
 
-Terms phongTerms(vec3 P, vec3 N, Material m) {
+// The terms at P; `occlusion` multiplies the indirect light (the ambient term and the
+// environment's diffuse light), as the occlusion map says.
+Terms phongTerms(vec3 P, vec3 N, Material m, float occlusion) {
 #ifdef MEASURED
-    if (m.shininess.z >= 0.0) return measuredTerms(P, N, m);
+    if (m.shininess.z >= 0.0) {
+        Terms t = measuredTerms(P, N, m, occlusion);
+        t.ambient *= occlusion;
+        return t;
+    }
 #endif
-    return termsOf(lightSums(P, N, m.shininess.x), m);
+    Terms t = termsOf(lightSums(P, N, m.shininess.x, occlusion), m);
+    t.ambient *= occlusion;
+    return t;
 }
+
+Terms phongTerms(vec3 P, vec3 N, Material m) { return phongTerms(P, N, m, 1.0); }
 
 // The debug view's choice of terms, before encoding; the full view adds the emission (Ke map_Ke).
 vec3 selectView(Terms t, vec3 emission) {

@@ -33,6 +33,7 @@ void main() {
 #endif
     Material m = uMaterials[uMaterialIndex];
     vec3 emission = uEmissions[uMaterialIndex].rgb;
+    float occlusion = 1.0;
     float alpha = uBlended == 1 ? m.shininess.y : 1.0;
 #if defined(VIEW_TEXCOORDS) || defined(MAP_VIEW_SLOT)
     alpha = 1.0; // the debug views of the maps show every part opaque
@@ -49,6 +50,7 @@ void main() {
     }
 #endif
     emission *= maps.ke;
+    occlusion = maps.occlusion;
     m = withMaps(m, maps.ka * vVertexColour, maps.kd * vVertexColour, maps.ks, maps.ns, maps.metalness, maps.roughness);
 #endif
 #if defined(VIEW_TEXCOORDS) && defined(TEXTURED)
@@ -70,6 +72,6 @@ void main() {
 #elif defined(GOURAUD)
     fragColour = vec4(displayLight(vColour), alpha);
 #else
-    fragColour = vec4(displayLight(selectView(phongTerms(P, N, m), emission)), alpha);
+    fragColour = vec4(displayLight(selectView(phongTerms(P, N, m, occlusion), emission)), alpha);
 #endif
 }

@@ -4,7 +4,8 @@
 // is a cut-out (a fragment where it is under one half is discarded). The metal-roughness maps give
 // values, not factors (texture_map.h): map_Pm the metalness, map_Pr the roughness n is made from.
 //
-// Slots, in kMapSlots order: 0 Ka, 1 Kd, 2 Ks, 3 Ns, 4 d, 5 bump, 6 norm, 7 Pm, 8 Pr, 9 Ke. Colour maps are sRGB
+// Slots, in kMapSlots order: 0 Ka, 1 Kd, 2 Ks, 3 Ns, 4 d, 5 bump, 6 norm, 7 Pm, 8 Pr, 9 Ke,
+// 10 occlusion. Colour maps are sRGB
 // textures (the GL decodes each texel to linear before filtering); scalar maps are linear, their
 // channel picked by uMapChannel (-imfchan: the weights of r, g, b, a). Per slot: uMapTransform =
 // (-s u v, -o u v), uMapRotation = (cos, sin) of the rotation between them (glTF's texture
@@ -22,11 +23,12 @@ uniform sampler2D uMapNorm;
 uniform sampler2D uMapPm;
 uniform sampler2D uMapPr;
 uniform sampler2D uMapKe;
+uniform sampler2D uMapOcclusion;
 uniform int uMapMask;
-uniform vec4 uMapTransform[10];
-uniform vec2 uMapRotation[10];
-uniform vec4 uMapChannel[10];
-uniform vec2 uMapRange[10];
+uniform vec4 uMapTransform[11];
+uniform vec2 uMapRotation[11];
+uniform vec4 uMapChannel[11];
+uniform vec2 uMapRange[11];
 
 struct MapSamples {
     vec3 ka;
@@ -37,6 +39,7 @@ struct MapSamples {
     float metalness; // 0 without map_Pm
     float roughness; // -1 without map_Pr
     vec3 ke;
+    float occlusion; // the indirect light's factor: the ambient term's and the environment's diffuse
 };
 
 bool hasMap(int slot) { return (uMapMask & (1 << slot)) != 0; }
@@ -75,6 +78,7 @@ MapSamples sampleMaps(vec2 uv) {
     s.metalness = hasMap(7) ? clamp(scalarMap(uMapPm, 7, uv), 0.0, 1.0) : 0.0;
     s.roughness = hasMap(8) ? clamp(scalarMap(uMapPr, 8, uv), 0.0, 1.0) : -1.0;
     s.ke = colourMap(uMapKe, 9, uv);
+    s.occlusion = clamp(scalarMap(uMapOcclusion, 10, uv), 0.0, 1.0);
     return s;
 }
 
@@ -133,6 +137,7 @@ vec3 mapView(int slot, MapSamples maps, vec2 uv) {
     if (slot == 7) return vec3(maps.metalness);
     if (slot == 8) return vec3(hasMap(8) ? maps.roughness : 1.0);
     if (slot == 9) return maps.ke;
+    if (slot == 10) return vec3(maps.occlusion);
     return hasMap(6) ? texture(uMapNorm, mapCoordinates(6, uv)).rgb : vec3(0.5, 0.5, 1.0);
 }
 

@@ -15,11 +15,11 @@
 
 namespace phong {
 
-inline constexpr GLint kEnvironmentUnit = 14; // after the measured tables' unit
-inline constexpr GLint kHorizonUnit = 15;     // the horizon table beside it
+inline constexpr GLint kEnvironmentUnit = 15; // after the measured tables' unit
+inline constexpr GLint kHorizonUnit = 16;     // the horizon table beside it
 // The image's distribution for sampling (EnvironmentDistribution): its radiance (RGB32F, bilinear),
 // each texel's probability, the rows' CDF and each row's CDF (R32F, read texel by texel).
-inline constexpr GLint kSampleRadianceUnit = 16, kSampleProbabilityUnit = 17, kSampleRowsUnit = 18, kSampleColumnsUnit = 19;
+inline constexpr GLint kSampleRadianceUnit = 17, kSampleProbabilityUnit = 18, kSampleRowsUnit = 19, kSampleColumnsUnit = 20;
 // Sample sets per pixel a measured material takes from the environment in a plain frame (the
 // converged view takes kConvergedEnvironmentSets per frame, for every material).
 inline constexpr int kMeasuredEnvironmentSets = 4;

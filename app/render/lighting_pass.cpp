@@ -26,6 +26,8 @@ const std::vector<std::string> kTexturedFragmentFiles = {"lighting.glsl", "textu
 const std::vector<std::string> kTexturedDeferredFragmentFiles = {"lighting.glsl", "texture_maps.glsl", "fragment_common.glsl",
                                                                  "display.glsl", "deferred.frag"};
 // The G-buffer's map targets sit on these units in the textured deferred program.
+// The forward programs' maps (units kFirstMapUnit on, one per slot) end before the shadow maps'.
+static_assert(kFirstMapUnit + static_cast<GLint>(kSampledMapSlots) <= kShadowMapUnit, "the map units run into the shadow maps'");
 constexpr GLint kDiffuseMapsUnit = 2, kSpecularMapsUnit = 3, kAmbientMapsUnit = 4, kEmissionMapsUnit = 5;
 
 std::vector<std::string> variantDefines(ShadingModel shading, DebugView view, OutputEncoding output) {

@@ -17,7 +17,7 @@
 namespace phong {
 
 inline constexpr int kMaxMeasuredTables = 4;
-inline constexpr GLint kMeasuredUnit = 13; // after the shadow maps' unit
+inline constexpr GLint kMeasuredUnit = 14; // after the shadow maps' unit
 
 class MeasuredTextures {
 public:

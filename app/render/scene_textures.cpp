@@ -12,7 +12,7 @@
 namespace phong {
 namespace {
 
-constexpr const char* kSamplerNames[kSampledMapSlots] = {"uMapKa", "uMapKd", "uMapKs", "uMapNs", "uMapD", "uMapBump", "uMapNorm", "uMapPm", "uMapPr", "uMapKe"};
+constexpr const char* kSamplerNames[kSampledMapSlots] = {"uMapKa", "uMapKd", "uMapKs", "uMapNs", "uMapD", "uMapBump", "uMapNorm", "uMapPm", "uMapPr", "uMapKe", "uMapOcclusion"};
 
 // -imfchan as the weights of r, g, b and a that texture_maps.glsl dots a texel with; the core's
 // sampleMap reads the same channels (Rec. 709 luminance; a grey image's one channel).

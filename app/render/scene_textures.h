@@ -26,7 +26,7 @@ namespace phong {
 inline constexpr std::uint64_t kMaxTextureMemoryBytes = 1024ull * 1024ull * 1024ull;
 // Units the maps are bound to: 2 + slot (0 and 1 hold the G-buffer's normals and depth).
 inline constexpr GLint kFirstMapUnit = 2;
-inline constexpr std::size_t kSampledMapSlots = 10; // every slot of kMapSlots: what texture_maps.glsl samples
+inline constexpr std::size_t kSampledMapSlots = 11; // every slot of kMapSlots: what texture_maps.glsl samples
 
 // Where a program keeps texture_maps.glsl's uniforms (-1 where it has none).
 struct MapUniforms {

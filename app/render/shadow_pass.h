@@ -25,7 +25,7 @@
 namespace phong {
 
 inline constexpr GLuint kShadowsBinding = 2; // the Shadows uniform block
-inline constexpr GLint kShadowMapUnit = 12;  // after the G-buffer's and the maps' units
+inline constexpr GLint kShadowMapUnit = 13;  // after the G-buffer's and the maps' units
 inline constexpr int kShadowMapSize = 1024;  // texels on a side, every layer
 inline constexpr int kShadowLayers = 6 * kMaxShadowedLights;
 

@@ -102,6 +102,7 @@ const Field<Material> kMaterialFields[] = {
     mapFieldOf<MapSlot::Normal>("a tangent-space normal map (MikkTSpace), bm scaling x and y"),
     mapFieldOf<MapSlot::Metalness>("metalness per texel: ambient and diffuse times (1 - m), specular mix(ks Os, kd Od, m) (linear, one channel)"),
     mapFieldOf<MapSlot::Emission>("multiplies Ke (sRGB colour)"),
+    mapFieldOf<MapSlot::Occlusion>("multiplies the ambient term and the environment's diffuse light, not the lights' (linear, one channel)"),
     mapFieldOf<MapSlot::Roughness>("roughness per texel, in place of n: n = 2 / r^4 - 2 (linear, one channel)"),
     {{"Ke", FieldKind::Vec3, 0.0f, kMaxIntensity, nullptr, "emission, linear RGB: light of its own, added after the lights"},
      [](const Material& m) { return toJson(m.Ke); },

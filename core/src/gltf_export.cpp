@@ -230,6 +230,15 @@ Json materialJson(const std::string& id, const Material& m, Writer& writer) {
         if (!map) continue;
         if (metalRoughness && (slot.slot == MapSlot::Metalness || slot.slot == MapSlot::Roughness)) continue;
         const std::string mapWhere = where + " " + std::string(slot.key);
+        // An occlusion map of glTF's form (R, 1 + strength (R - 1)) is its occlusionTexture again.
+        if (slot.slot == MapSlot::Occlusion && map->channel == MapChannel::Red && std::abs(map->base + map->gain - 1.0f) < 1e-6f) {
+            const int texture = writer.texture(*map, mapWhere);
+            if (texture < 0) continue;
+            Json info = writer.textureInfo(*map, texture);
+            info["strength"] = clean(map->gain);
+            material["occlusionTexture"] = std::move(info);
+            continue;
+        }
         if (slot.slot != MapSlot::Diffuse && slot.slot != MapSlot::Specular && slot.slot != MapSlot::Normal &&
             slot.slot != MapSlot::Emission) {
             writer.note(mapWhere + ": left out (glTF has no " + std::string(slot.label) + " map" +

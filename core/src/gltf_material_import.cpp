@@ -145,6 +145,20 @@ void applyEmission(const tinygltf::Material& source, MapReader& maps, Material& 
                                          source.emissiveTexture.extensions, "emissiveTexture");
 }
 
+// occlusionTexture: its R, as 1 + strength (R - 1) (the specification's), multiplies the indirect
+// light: the ambient term and the environment's diffuse light. "occlusion -imfchan r -mm
+// (1 - strength) strength".
+void applyOcclusion(const tinygltf::Material& source, MapReader& maps, Material& m) {
+    const tinygltf::OcclusionTextureInfo& info = source.occlusionTexture;
+    std::optional<TextureMap> map = maps.map(info.index, info.texCoord, info.extensions, "occlusionTexture");
+    if (!map) return;
+    const float strength = std::clamp(static_cast<float>(info.strength), 0.0f, 1.0f);
+    map->channel = MapChannel::Red;
+    map->base = 1.0f - strength;
+    map->gain = strength;
+    m.maps[MapSlot::Occlusion] = map;
+}
+
 Material convert(const tinygltf::Material& source, std::string name, MapReader& maps, LeftOut& leftOut) {
     const tinygltf::PbrMetallicRoughness& pbr = source.pbrMetallicRoughness;
     PbrMaterial in;
@@ -183,6 +197,7 @@ Material convert(const tinygltf::Material& source, std::string name, MapReader& 
                                                   shininessFromRoughness(1.0f - number(value, "glossinessFactor", 1.0f)));
             m.d = in.blended ? alpha : 1.0f;
             applyEmission(source, maps, m);
+            applyOcclusion(source, maps, m);
             int texCoord = 0;
             tinygltf::ExtensionMap ext;
             if (const int t = textureIndexIn(value, "diffuseTexture", &texCoord, &ext); t >= 0)
@@ -232,8 +247,8 @@ Material convert(const tinygltf::Material& source, std::string name, MapReader& 
                                            source.normalTexture.extensions, "normalTexture");
         if (source.normalTexture.scale != 1.0) leftOut.add("normalTexture scale");
     }
-    if (source.occlusionTexture.index >= 0) leftOut.add("occlusionTexture");
     applyEmission(source, maps, m);
+    applyOcclusion(source, maps, m);
     return m;
 }
 

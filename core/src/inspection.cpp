@@ -14,10 +14,13 @@ PointInspection inspectPoint(const Scene& scene, std::string_view materialId, gl
     const glm::vec3 eye = scene.camera.eye;
     PointInspection r;
     Material m = plain;
+    float occlusion = 1.0f;
     if (texcoords && textures) {
         r.texcoords = texcoords;
         m = materialAt(plain, *texcoords, *textures, TextureFilter::Bilinear);
-        for (const MapSlot slot : {MapSlot::Ambient, MapSlot::Diffuse, MapSlot::Specular, MapSlot::Shininess, MapSlot::Dissolve}) {
+        occlusion = occlusionAt(plain, *texcoords, *textures, TextureFilter::Bilinear);
+        for (const MapSlot slot : {MapSlot::Ambient, MapSlot::Diffuse, MapSlot::Specular, MapSlot::Shininess, MapSlot::Dissolve,
+                                   MapSlot::Metalness, MapSlot::Roughness, MapSlot::Emission, MapSlot::Occlusion}) {
             const std::optional<TextureMap>& map = plain.maps[slot];
             if (!map) continue;
             const auto image = textures->get(map->path);
@@ -31,7 +34,7 @@ PointInspection inspectPoint(const Scene& scene, std::string_view materialId, gl
     r.normal = facingNormal(P, N, eye);
     r.view = glm::normalize(eye - P);
     if (!scene.environment.on()) environment = nullptr;
-    const LightingTerms terms = evaluateLighting(scene, m, P, N, eye, shadows, environment);
+    const LightingTerms terms = evaluateLighting(scene, m, P, N, eye, shadows, environment, occlusion);
     r.ambient = terms.ambient;
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         const Light& light = scene.lights[i];
@@ -42,7 +45,7 @@ PointInspection inspectPoint(const Scene& scene, std::string_view materialId, gl
     if (environment) r.environment = environment->share(scene, m, r.normal, r.view);
     r.emission = terms.emission;
     r.total = terms.sum();
-    r.shown = shadeReference(scene, m, P, N, eye, shadows, environment);
+    r.shown = shadeReference(scene, m, P, N, eye, shadows, environment, occlusion);
     return r;
 }
 

@@ -97,16 +97,17 @@ LightingTerms sumOverLights(const Scene& scene, const Material& m, glm::vec3 P, 
 } // namespace
 
 LightingTerms evaluateLighting(const Scene& scene, const Material& m, glm::vec3 P, glm::vec3 N, glm::vec3 eye,
-                               const ShadowRays* shadows, const EnvironmentShading* environment) {
+                               const ShadowRays* shadows, const EnvironmentShading* environment, float occlusion) {
     LightingTerms terms =
         sumOverLights(scene, m, P, N, eye, shadows, [](LightingTerms& sum, const Light&, const LightTerms& t, glm::vec3, glm::vec3) {
             sum.diffuse += t.diffuse;
             sum.specular += t.specular;
         });
+    terms.ambient *= occlusion;
     if (environment && scene.environment.on()) {
         const glm::vec3 unitN = facingNormal(P, N, eye);
         const EnvironmentShare share = environment->share(scene, m, unitN, glm::normalize(eye - P));
-        terms.diffuse += share.diffuse;
+        terms.diffuse += occlusion * share.diffuse;
         terms.specular += share.specular;
     }
     return terms;
@@ -191,9 +192,9 @@ glm::vec3 shadeReference(const Scene& scene, glm::vec3 P, glm::vec3 N, glm::vec3
 }
 
 glm::vec3 shadeReference(const Scene& scene, const Material& material, glm::vec3 P, glm::vec3 N, glm::vec3 eye,
-                         const ShadowRays* shadows, const EnvironmentShading* environment) {
+                         const ShadowRays* shadows, const EnvironmentShading* environment, float occlusion) {
     if (scene.view == DebugView::Normals) return facingNormal(P, N, eye) * 0.5f + 0.5f;
-    return displayLight(scene, viewTerms(scene.view, evaluateLighting(scene, material, P, N, eye, shadows, environment)));
+    return displayLight(scene, viewTerms(scene.view, evaluateLighting(scene, material, P, N, eye, shadows, environment, occlusion)));
 }
 
 glm::vec3 shadeGouraudReference(const Scene& scene, const std::array<glm::vec3, 3>& P, const std::array<glm::vec3, 3>& N,

@@ -168,8 +168,9 @@ constexpr NameTable<DebugView, kDebugViewCount> kViewNames{{{DebugView::Full, "f
                                                             {DebugView::MapNorm, mapSlotInfo(MapSlot::Normal).key},
                                                             {DebugView::MapPm, mapSlotInfo(MapSlot::Metalness).key},
                                                             {DebugView::MapPr, mapSlotInfo(MapSlot::Roughness).key},
-                                                            {DebugView::MapKe, mapSlotInfo(MapSlot::Emission).key}}};
-static_assert(static_cast<int>(DebugView::MapKe) - static_cast<int>(DebugView::MapKa) + 1 == static_cast<int>(kMapSlotCount),
+                                                            {DebugView::MapKe, mapSlotInfo(MapSlot::Emission).key},
+                                                            {DebugView::MapOcclusion, mapSlotInfo(MapSlot::Occlusion).key}}};
+static_assert(static_cast<int>(DebugView::MapOcclusion) - static_cast<int>(DebugView::MapKa) + 1 == static_cast<int>(kMapSlotCount),
               "one map view per map slot, in kMapSlots order");
 constexpr NameTable<LightKind, 3> kLightKindNames{
     {{LightKind::Point, "point"}, {LightKind::Directional, "directional"}, {LightKind::Spot, "spot"}}};

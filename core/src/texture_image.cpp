@@ -339,6 +339,13 @@ glm::vec3 sampleMap(const TextureImage& image, const TextureMap& map, bool colou
                                               mapCoordinates(map, uv), filter);
 }
 
+float occlusionAt(const Material& material, glm::vec2 uv, TextureLibrary& textures, TextureFilter filter) {
+    const std::optional<TextureMap>& map = material.maps[MapSlot::Occlusion];
+    if (!map) return 1.0f;
+    const auto image = textures.get(map->path);
+    return image ? std::clamp(sampleMap(*image, *map, false, uv, filter).x, 0.0f, 1.0f) : 1.0f;
+}
+
 Material materialAt(const Material& material, glm::vec2 uv, TextureLibrary& textures, TextureFilter filter) {
     Material m = material;
     const auto sample = [&](MapSlot slot) -> std::optional<glm::vec3> {

@@ -114,7 +114,7 @@ ThreeExport materialToThreeJson(const Material& m) {
     }
     if (addMap(MapSlot::Dissolve, "alphaMap")) j["transparent"] = true;
     addMap(MapSlot::Emission, "emissiveMap");
-    for (const MapSlot slot : {MapSlot::Ambient, MapSlot::Shininess, MapSlot::Metalness, MapSlot::Roughness})
+    for (const MapSlot slot : {MapSlot::Ambient, MapSlot::Shininess, MapSlot::Metalness, MapSlot::Roughness, MapSlot::Occlusion})
         if (m.maps[slot])
             out.notes.push_back(std::string(mapSlotInfo(slot).key) + " has no three.js MeshPhongMaterial map: not written");
     if (!textures.empty()) {

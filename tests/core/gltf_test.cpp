@@ -260,10 +260,10 @@ TEST(GltfImport, MaterialsWithTheirMapsTransformsAndWhatHasNoPhongMeaningSaidOnc
     }
     // Each feature with no Phong meaning named once, with how many materials have it.
     const std::string warnings = allWarnings(d);
-    // The mirrored sampler is used by four maps of two materials: counted by material. The
-    // emission is drawn (Ke and map_Ke), so it is not named.
+    // The mirrored sampler is used by six maps of two materials: counted by material. The
+    // emission and the occlusion are drawn, so they are not named.
     EXPECT_NE(warnings.find("no Phong meaning, left out: MIRRORED_REPEAT wrapping (2 materials), different wrapping in s "
-                            "and t (2 materials), occlusionTexture (2 materials)"),
+                            "and t (2 materials)"),
               std::string::npos)
         << warnings;
     const Material& glowing = model.materials.at("rough");
@@ -1227,4 +1227,37 @@ TEST(GltfRoundTrip, EmissionComesInAsKeAndGoesOutAsTheFormatsSay) {
     ModelSource obj;
     obj.filePath = (dir / "lamp.obj").string();
     EXPECT_EQ(modelMaterials(obj).at("lamp").Ke, glm::vec3(4.0f, 2.0f, 1.0f));
+}
+
+// occlusionTexture: R as 1 + strength (R - 1), an occlusion map reading R with -mm (1 - strength)
+// strength; the warning no longer names it; export writes it back with its strength.
+TEST(GltfRoundTrip, AnOcclusionTextureComesInWithItsStrengthAndGoesOutAgain) {
+    TempDir dir;
+    {
+        std::ofstream out(dir / "ao.ppm", std::ios::binary);
+        out << "P6\n1 1\n255\n" << '\x40' << '\x00' << '\x00';
+    }
+    GltfBuilder g;
+    g.doc["images"] = Json::array({{{"uri", "ao.ppm"}}});
+    g.doc["textures"] = Json::array({{{"source", 0}}});
+    g.doc["materials"] = Json::array({{{"name", "crevice"}, {"occlusionTexture", {{"index", 0}, {"strength", 0.75}}}}});
+    Json prim = g.primitive(kTriangle, {0, 1, 2}, 4, kTriangleNormals, {0, 0, 1, 0, 0, 1});
+    prim["material"] = 0;
+    g.doc["meshes"] = Json::array({{{"name", "m"}, {"primitives", {prim}}}});
+    g.doc["nodes"] = Json::array({{{"name", "n"}, {"mesh", 0}}});
+    g.write(dir / "ao.gltf");
+    Diagnostics d;
+    const GltfModel model = loadGltf(dir / "ao.gltf", &d);
+    EXPECT_EQ(allWarnings(d).find("occlusion"), std::string::npos) << allWarnings(d);
+    const Material& m = model.materials.at("crevice");
+    ASSERT_TRUE(m.maps[MapSlot::Occlusion]);
+    TextureLibrary textures;
+    EXPECT_NEAR(occlusionAt(m, {0.5f, 0.5f}, textures, TextureFilter::Nearest), 1.0f + 0.75f * (64.0f / 255.0f - 1.0f), 1e-5f);
+    Scene scene = sceneOf(dir / "ao.gltf");
+    writeGltf(scene, loadModelMesh(scene.model), dir / "again.gltf");
+    const Json written = Json::parse(test::readText(dir / "again.gltf"));
+    ASSERT_TRUE(written["materials"][0].contains("occlusionTexture")) << written["materials"][0].dump();
+    EXPECT_FLOAT_EQ(written["materials"][0]["occlusionTexture"]["strength"].get<float>(), 0.75f);
+    const Material back = sceneOf(dir / "again.gltf").materials.at("crevice");
+    EXPECT_NEAR(occlusionAt(back, {0.5f, 0.5f}, textures, TextureFilter::Nearest), 1.0f + 0.75f * (64.0f / 255.0f - 1.0f), 1e-5f);
 }

@@ -67,7 +67,8 @@ TEST(TextureMaps, EveryMapStatementIsReadWithItsOptions) {
                                     "norm d.png\n"
                                     "map_Pm -imfchan b d.png\n"
                                     "map_Pr -imfchan g -mm 0 0.5 d.png\n"
-                                    "map_Ke d.png\n",
+                                    "map_Ke d.png\n"
+                                    "occlusion -imfchan r d.png\n",
                                     dir / "m.mtl", &d);
     ASSERT_TRUE(m.maps[MapSlot::Ambient]);
     EXPECT_EQ(m.maps[MapSlot::Ambient]->scale, glm::vec2(2.0f, 3.0f));

@@ -146,7 +146,8 @@ protected:
             const glm::vec3 N = normalAt ? normalAt(uv)
                                          : perturbedNormal(scene.material(), {0, 0, 1}, {1, 0, 0, 1}, uv, renderer->textures(),
                                                            TextureFilter::Bilinear);
-            return shadeReference(scene, m, hit, N, scene.camera.eye);
+            return shadeReference(scene, m, hit, N, scene.camera.eye, nullptr, nullptr,
+                                  occlusionAt(scene.material(), uv, renderer->textures(), TextureFilter::Bilinear));
         });
     }
     std::unique_ptr<PhongRenderer> renderer;
@@ -898,6 +899,56 @@ TEST_P(Textured, EmissionIsAddedAfterTheLightsAndLitByNothing) {
         if (shading == ShadingModel::Phong) {
             int compared = 0;
             EXPECT_EQ(compare(scene, withKe, kTolerance, &compared), "");
+        }
+    }
+}
+
+// The occlusion map (glTF's occlusionTexture) darkens the indirect light only: the ambient term
+// and the environment's diffuse light, never a light's diffuse or specular.
+TEST_P(Textured, OcclusionDarkensTheAmbientAndTheEnvironmentsDiffuseLightOnly) {
+    renderer->textures().put("/test-made/half.png", makeImage(2, 2, 1, [](int, int) { return glm::u8vec4(128, 128, 128, 255); }));
+    const auto occluded = [&](Scene scene) {
+        TextureMap map = mapOf("/test-made/half.png");
+        scene.material().maps[MapSlot::Occlusion] = map;
+        return scene;
+    };
+    // Lights and ambient: the ambient view halves, the diffuse and specular views do not change.
+    for (const DebugView view : {DebugView::Full, DebugView::Ambient, DebugView::Diffuse, DebugView::Specular}) {
+        Scene scene = planeScene();
+        scene.view = view;
+        const Scene withMap = occluded(scene);
+        int compared = 0;
+        const Image image = render(withMap);
+        EXPECT_EQ(compare(withMap, image, kTolerance, &compared), "") << toString(view);
+        if (view == DebugView::Diffuse || view == DebugView::Specular) {
+            // (The textured programs' normal is rounded apart from the plain ones' by a level.)
+            const Image plain = render(scene);
+            int worst = 0;
+            for (std::size_t i = 0; i < image.rgb.size(); ++i) worst = std::max(worst, std::abs(int(image.rgb[i]) - int(plain.rgb[i])));
+            EXPECT_LE(worst, 1) << toString(view) << ": the lights' terms are not occluded";
+        }
+    }
+    Scene ambient = planeScene();
+    ambient.view = DebugView::Ambient;
+    const int open = render(ambient).pixel(kSize / 2, kSize / 2)[0], half = render(occluded(ambient)).pixel(kSize / 2, kSize / 2)[0];
+    EXPECT_NEAR(static_cast<float>(half), static_cast<float>(open) * 128.0f / 255.0f, 1.5f);
+    // Under an environment alone (no light, no ambient), linear output: the diffuse view is the
+    // environment's diffuse light, halved; its specular view is not.
+    Scene lit = planeScene();
+    lit.lights.clear();
+    lit.ambient = glm::vec3(0.0f);
+    lit.environment.file = "studio";
+    lit.output = OutputEncoding::Linear;
+    lit.toneMap = ToneMap::None;
+    for (const DebugView view : {DebugView::Diffuse, DebugView::Specular}) {
+        lit.view = view;
+        const Image a = render(lit), b = render(occluded(lit));
+        const int before = a.pixel(kSize / 2, kSize / 2)[0], after = b.pixel(kSize / 2, kSize / 2)[0];
+        ASSERT_GT(before, 20) << toString(view);
+        if (view == DebugView::Diffuse) {
+            EXPECT_NEAR(static_cast<float>(after), static_cast<float>(before) * 128.0f / 255.0f, 1.5f);
+        } else {
+            EXPECT_EQ(a.rgb, b.rgb) << "the environment's specular light is not occluded";
         }
     }
 }

@@ -72,8 +72,11 @@ struct LightingTerms {
 // `material` is the one of the part at P; the forms without it use the scene's default material.
 // With `shadows` (the model's triangles) each light that casts shadows is multiplied by its
 // visibility from P; without, every light reaches every point.
+// `occlusion` (the occlusion map's value at P, occlusionAt) multiplies the ambient term and the
+// environment's diffuse share, not the lights'.
 LightingTerms evaluateLighting(const Scene& scene, const Material& material, glm::vec3 P, glm::vec3 N, glm::vec3 eye,
-                               const ShadowRays* shadows = nullptr, const EnvironmentShading* environment = nullptr);
+                               const ShadowRays* shadows = nullptr, const EnvironmentShading* environment = nullptr,
+                               float occlusion = 1.0f);
 
 // The environment's share at a point (environment.h): every direction w a directional light with
 // ld = ls = intensity L(w) dw, under the scene's shading, energy normalisation and the Fatt a
@@ -102,7 +105,8 @@ glm::vec3 shadeMeasuredReference(const Scene& scene, const Material& material, c
 // The colour a pixel shows, in [0,1]: the scene's debug view picks the terms (or the world-space
 // normal as N * 0.5 + 0.5, after the two-sided flip), then the output encoding is applied.
 glm::vec3 shadeReference(const Scene& scene, const Material& material, glm::vec3 P, glm::vec3 N, glm::vec3 eye,
-                         const ShadowRays* shadows = nullptr, const EnvironmentShading* environment = nullptr);
+                         const ShadowRays* shadows = nullptr, const EnvironmentShading* environment = nullptr,
+                         float occlusion = 1.0f);
 glm::vec3 shadeReference(const Scene& scene, glm::vec3 P, glm::vec3 N, glm::vec3 eye);
 
 // Gouraud shading at a point inside a triangle, as the GOURAUD shaders compute it: the view's

@@ -140,8 +140,9 @@ enum class DebugView {
     MapPm,
     MapPr,
     MapKe,
+    MapOcclusion,
 };
-inline constexpr int kDebugViewCount = 16;
+inline constexpr int kDebugViewCount = 17;
 // The map a map view shows (MapSlot order), or nullopt for the other views.
 std::optional<MapSlot> mapOfView(DebugView view);
 // The views that read the texture coordinates (texcoords and the map views): no G-buffer keeps

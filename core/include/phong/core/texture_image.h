@@ -102,5 +102,8 @@ glm::vec3 sampleTexels(const TextureImage& image, const TextureMap& map, TexelRe
 // equation uses at that point. Maps whose image cannot be read (or a mesh without texture
 // coordinates) leave their term as it is. Bump and normal maps change the normal, not this.
 Material materialAt(const Material& material, glm::vec2 uv, TextureLibrary& textures, TextureFilter filter);
+// The occlusion map's value at uv (texture_map.h: it multiplies the indirect light), 1 where the
+// material has none or its image cannot be read.
+float occlusionAt(const Material& material, glm::vec2 uv, TextureLibrary& textures, TextureFilter filter);
 
 } // namespace phong

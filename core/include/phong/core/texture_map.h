@@ -10,6 +10,8 @@
 //           mix(ks Os, kd Od, m) (the Khronos conversion of gltf_materials.h, per texel);
 //   map_Pr: roughness r; n = shininessFromRoughness(r) in place of the material's n, then times
 //           map_Ns (n keeps its whole range, 1 to 1e6, per texel: no 8-bit map of n is made).
+// The occlusion map (glTF's occlusionTexture) multiplies the indirect light only: the ambient term
+// and the environment's diffuse light, never a light's.
 // One table (kMapSlots) names the slots for every reader, writer, panel and the docs.
 #include <array>
 #include <cstdint>
@@ -20,8 +22,8 @@
 
 namespace phong {
 
-enum class MapSlot : std::uint8_t { Ambient, Diffuse, Specular, Shininess, Dissolve, Bump, Normal, Metalness, Roughness, Emission };
-inline constexpr std::size_t kMapSlotCount = 10;
+enum class MapSlot : std::uint8_t { Ambient, Diffuse, Specular, Shininess, Dissolve, Bump, Normal, Metalness, Roughness, Emission, Occlusion };
+inline constexpr std::size_t kMapSlotCount = 11;
 
 struct MapSlotInfo {
     MapSlot slot;
@@ -40,6 +42,8 @@ inline constexpr std::array<MapSlotInfo, kMapSlotCount> kMapSlots = {{
     {MapSlot::Metalness, "map_Pm", "metalness", false},
     {MapSlot::Roughness, "map_Pr", "roughness", false},
     {MapSlot::Emission, "map_Ke", "emission colour", true},
+    // No MTL statement exists for it: "occlusion" is this program's own (other readers skip it).
+    {MapSlot::Occlusion, "occlusion", "ambient occlusion", false},
 }};
 constexpr const MapSlotInfo& mapSlotInfo(MapSlot slot) { return kMapSlots[static_cast<std::size_t>(slot)]; }
 // The slot an MTL statement fills: "map_Kd", "bump", "map_Bump" and "map_bump" (both bump), "norm";
