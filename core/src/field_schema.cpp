@@ -104,7 +104,7 @@ const Field<Material> kMaterialFields[] = {
     mapFieldOf<MapSlot::Emission>("multiplies Ke (sRGB colour)"),
     mapFieldOf<MapSlot::Occlusion>("multiplies the ambient term and the environment's diffuse light, not the lights' (linear, one channel)"),
     mapFieldOf<MapSlot::Roughness>("roughness per texel, in place of n: n = 2 / r^4 - 2 (linear, one channel)"),
-    {{"Ke", FieldKind::Vec3, 0.0f, kMaxIntensity, nullptr, "emission, linear RGB: light of its own, added after the lights"},
+    {{"Ke", FieldKind::Vec3, 0.0f, kEmissionMax, nullptr, "emission, linear RGB: light of its own, added after the lights"},
      [](const Material& m) { return toJson(m.Ke); },
      [](Material& m, const Json& v, const Place& p, const FieldSpec& s) { m.Ke = readVec3Field(v, p, s); }},
     {{"measured", FieldKind::Text, kNoMin, kNoMax, nullptr,

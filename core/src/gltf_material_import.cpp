@@ -131,7 +131,7 @@ void applyPhongExtras(const tinygltf::Value& extras, Material& m) {
 }
 
 // Emission: emissiveFactor times KHR_materials_emissive_strength's emissiveStrength is Ke (at most
-// 1000), emissiveTexture map_Ke (sRGB), added after the lights as the specification's emissive is.
+// kEmissionMax), emissiveTexture map_Ke (sRGB), added after the lights as the specification's emissive is.
 void applyEmission(const tinygltf::Material& source, MapReader& maps, Material& m) {
     float strength = 1.0f;
     if (const auto it = source.extensions.find("KHR_materials_emissive_strength"); it != source.extensions.end())
@@ -140,7 +140,7 @@ void applyEmission(const tinygltf::Material& source, MapReader& maps, Material& 
         m.Ke = glm::vec3(static_cast<float>(source.emissiveFactor[0]), static_cast<float>(source.emissiveFactor[1]),
                          static_cast<float>(source.emissiveFactor[2])) * strength;
     if (!std::isfinite(m.Ke.r + m.Ke.g + m.Ke.b)) m.Ke = glm::vec3(0.0f);
-    m.Ke = glm::clamp(m.Ke, 0.0f, 1000.0f);
+    m.Ke = glm::clamp(m.Ke, 0.0f, kEmissionMax);
     m.maps[MapSlot::Emission] = maps.map(source.emissiveTexture.index, source.emissiveTexture.texCoord,
                                          source.emissiveTexture.extensions, "emissiveTexture");
 }

@@ -163,7 +163,7 @@ Material materialFromMtl(const tinyobj::material_t& source, const MtlBlock& bloc
         material = phongFromPbr(pbr, m.name);
     }
     // Ke: the emission (tinyobjloader reads it; 0 when the file has none).
-    material.Ke = glm::clamp(glm::vec3(m.emission[0], m.emission[1], m.emission[2]), 0.0f, 1000.0f);
+    material.Ke = glm::clamp(glm::vec3(m.emission[0], m.emission[1], m.emission[2]), 0.0f, kEmissionMax);
     if (!std::isfinite(material.Ke.r + material.Ke.g + material.Ke.b)) material.Ke = glm::vec3(0.0f);
     // What the illumination models mean in Phong's terms: 0 is colour alone (no ambient, no
     // highlight), 1 has no highlight, 2 is the full equation; 3 and up add reflection, refraction

@@ -4,6 +4,7 @@
 #include "phong/core/gltf.h"
 #include "phong/core/input_file.h"
 #include "phong/core/mtl.h"
+#include "phong/core/reference.h"
 #include "phong/core/texture_image.h"
 
 #include <algorithm>
@@ -88,9 +89,17 @@ ObjExport exportObj(const Scene& scene, const MeshData& mesh, const std::string&
     obj.precision(9); // every float reads back as written
     obj << "# Exported by phong-editor: " << mesh.triangleCount() << " triangles, " << mesh.parts.size() << " parts\n";
     obj << "mtllib " << oneToken(mtlFile) << '\n';
-    for (const Vertex& v : mesh.vertices) {
-        const glm::vec3 p = glm::vec3(model * glm::vec4(v.position, 1.0f));
-        obj << "v " << p.x << ' ' << p.y << ' ' << p.z << '\n';
+    // Vertex colours as "v x y z r g b", sRGB, as the reader and Blender read them (the alpha
+    // has no place in OBJ).
+    const bool coloured = !mesh.colours.empty() && mesh.colours.size() == mesh.vertices.size();
+    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+        const glm::vec3 p = glm::vec3(model * glm::vec4(mesh.vertices[i].position, 1.0f));
+        obj << "v " << p.x << ' ' << p.y << ' ' << p.z;
+        if (coloured) {
+            const glm::vec3 c = encodeOutput(OutputEncoding::Srgb, glm::vec3(mesh.colours[i]));
+            obj << ' ' << c.r << ' ' << c.g << ' ' << c.b;
+        }
+        obj << '\n';
     }
     for (const Vertex& v : mesh.vertices) {
         const glm::vec3 n = glm::normalize(normalMatrix * v.normal);

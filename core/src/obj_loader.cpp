@@ -280,6 +280,8 @@ void addTexcoords(const ObjText& obj, const std::vector<std::uint32_t>& corners,
     vertexOf.reserve(mesh.vertices.size() * 2);
     std::vector<Vertex> vertices;
     vertices.reserve(mesh.vertices.size() + mesh.vertices.size() / 4);
+    std::vector<glm::vec4> colours; // the vertex colours follow their vertices
+    colours.reserve(mesh.colours.empty() ? 0 : vertices.capacity());
     for (std::size_t c = 0; c < mesh.indices.size(); ++c) {
         const std::int32_t t = obj.corners[corners[c]].texcoord;
         const std::uint64_t key = (std::uint64_t(mesh.indices[c]) << 32) | std::uint32_t(t + 1);
@@ -288,10 +290,12 @@ void addTexcoords(const ObjText& obj, const std::vector<std::uint32_t>& corners,
             Vertex v = mesh.vertices[mesh.indices[c]];
             if (t >= 0) v.uv = obj.texcoords[static_cast<std::size_t>(t)];
             vertices.push_back(v);
+            if (!mesh.colours.empty()) colours.push_back(mesh.colours[mesh.indices[c]]);
         }
         mesh.indices[c] = it->second;
     }
     mesh.vertices = std::move(vertices);
+    if (!mesh.colours.empty()) mesh.colours = std::move(colours);
     mesh.hasTexCoords = true;
 }
 
@@ -357,7 +361,10 @@ ObjModel buildModel(const ObjText& obj, const std::filesystem::path& path, Diagn
             const glm::vec3 normal = generated.normal[i];
             const auto [it, inserted] =
                 generated.vertexOf.try_emplace(normalKey(normal), static_cast<std::uint32_t>(mesh.vertices.size()));
-            if (inserted) mesh.vertices.push_back({obj.positions[v], normal});
+            if (inserted) {
+                mesh.vertices.push_back({obj.positions[v], normal});
+                if (!obj.colours.empty()) mesh.colours.emplace_back(obj.colours[v], 1.0f);
+            }
             here[i].vertex = it->second;
         }
     }
@@ -379,6 +386,7 @@ ObjModel buildModel(const ObjText& obj, const std::filesystem::path& path, Diagn
             const float length = glm::length(n);
             n = length > 0.0f && std::isfinite(length) ? n / length : glm::vec3(0, 0, 1);
             mesh.vertices.push_back({obj.positions[corner.position], n});
+            if (!obj.colours.empty()) mesh.colours.emplace_back(obj.colours[corner.position], 1.0f);
         }
         mesh.indices[c] = it->second;
     }

@@ -1,5 +1,7 @@
 #include "obj_text.h"
 
+#include "phong/core/reference.h"
+
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -69,7 +71,7 @@ public:
             return;
         }
         if (keyword == "v") {
-            out_.positions.push_back(vector3("a vertex position"));
+            position();
         } else if (keyword == "vn") {
             out_.normals.push_back(vector3("a normal"));
         } else if (keyword == "vt") {
@@ -147,10 +149,31 @@ private:
         return t;
     }
 
+    // "v x y z [w]" or "v x y z r g b": the three extra numbers of the second are the colour.
+    void position() {
+        const std::string what = "a vertex position";
+        glm::vec3 p;
+        for (int i = 0; i < 3; ++i) p[i] = number(required(what, 3, static_cast<std::size_t>(i)), what);
+        std::array<float, 4> extra{};
+        std::size_t extras = 0;
+        for (std::string_view t = statement_.next(); !t.empty(); t = statement_.next()) {
+            const float value = number(t, what);
+            if (extras < extra.size()) extra[extras] = value;
+            ++extras;
+        }
+        out_.positions.push_back(p);
+        if (extras == 3) {
+            if (out_.colours.empty()) out_.colours.assign(out_.positions.size() - 1, glm::vec3(1.0f));
+            out_.colours.push_back(decodeSrgb(glm::vec3(extra[0], extra[1], extra[2])));
+        } else if (!out_.colours.empty()) {
+            out_.colours.emplace_back(1.0f);
+        }
+    }
+
     glm::vec3 vector3(const std::string& what) {
         glm::vec3 v;
         for (int i = 0; i < 3; ++i) v[i] = number(required(what, 3, static_cast<std::size_t>(i)), what);
-        // "v x y z w" and the vertex-colour extension "v x y z r g b": checked, not used.
+        // "vn i j k" has nothing more; extra numbers are checked, not used.
         for (std::string_view t = statement_.next(); !t.empty(); t = statement_.next()) number(t, what);
         return v;
     }

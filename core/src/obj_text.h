@@ -41,6 +41,9 @@ struct ObjText {
     };
 
     std::vector<glm::vec3> positions;
+    // "v x y z r g b" (the MeshLab, ZBrush and Blender extension): one colour per position, sRGB
+    // as those programs write it, decoded here; white for a "v" without one. Empty when no "v" has one.
+    std::vector<glm::vec3> colours;
     std::vector<glm::vec3> normals;
     std::vector<glm::vec2> texcoords;
     std::vector<Corner> corners;

@@ -2,6 +2,8 @@
 // triangulated exactly wherever they sit, normals that keep hard edges. Each fixture in
 // tests/fixtures/obj says the quirk it tests.
 #include "phong/core/mesh.h"
+#include "phong/core/obj_export.h"
+#include "phong/core/scene.h"
 #include "support/test_paths.h"
 
 #include <algorithm>
@@ -266,4 +268,49 @@ TEST(ObjReader, AHugeFanIsReorderedWithEveryTriangleAndItsWindingKept) {
     }
     std::sort(seen.begin(), seen.end());
     EXPECT_EQ(std::adjacent_find(seen.begin(), seen.end()), seen.end()) << "a triangle twice";
+}
+
+// "v x y z r g b", as MeshLab, ZBrush and Blender write vertex colours: sRGB per position,
+// decoded, white for a "v" without one (and for "v x y z w"), carried through texture seams,
+// and written back by the OBJ export.
+TEST(ObjReader, VertexColoursAreReadAsSrgbPerPositionAndExportedBack) {
+    const std::string text = "v 0 0 0 1 0 0\n"
+                             "v 1 0 0 0.5 0.5 0.5\n"
+                             "v 1 1 0\n"
+                             "v 0 1 0 1\n"
+                             "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvt 0.5 0.5\n"
+                             "f 1/1 2/2 3/3\n"
+                             "f 1/5 3/3 4/4\n"; // corner 1 again with other UVs: a seam, two vertices
+    const MeshData mesh = parseObj(text, "coloured.obj").mesh;
+    ASSERT_EQ(mesh.colours.size(), mesh.vertices.size());
+    const auto colourAt = [&](glm::vec3 p) {
+        std::vector<glm::vec4> found;
+        for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
+            if (glm::length(mesh.vertices[i].position - p) < 1e-6f) found.push_back(mesh.colours[i]);
+        return found;
+    };
+    const float half = std::pow((0.5f + 0.055f) / 1.055f, 2.4f); // sRGB 0.5 decoded
+    ASSERT_EQ(colourAt({0, 0, 0}).size(), 2u) << "the seam splits the first vertex";
+    for (const glm::vec4 c : colourAt({0, 0, 0})) EXPECT_EQ(c, glm::vec4(1, 0, 0, 1));
+    ASSERT_EQ(colourAt({1, 0, 0}).size(), 1u);
+    EXPECT_NEAR(colourAt({1, 0, 0})[0].g, half, 1e-6f);
+    EXPECT_EQ(colourAt({1, 1, 0})[0], glm::vec4(1.0f)) << "a v without a colour is white";
+    EXPECT_EQ(colourAt({0, 1, 0})[0], glm::vec4(1.0f)) << "v x y z w has a weight, not a colour";
+
+    EXPECT_TRUE(parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "plain.obj").mesh.colours.empty());
+
+    // Exported and read back: each corner keeps its colour.
+    const ObjExport out = exportObj(starterScene(), mesh, "coloured.mtl", ".");
+    EXPECT_NE(out.obj.find(" 0.5 0.5 0.5\n"), std::string::npos) << out.obj;
+    const MeshData back = parseObj(out.obj, "back.obj").mesh;
+    ASSERT_EQ(back.colours.size(), back.vertices.size());
+    const auto cornerColours = [](const MeshData& m) {
+        std::vector<std::array<int, 3>> all;
+        for (const std::uint32_t i : m.indices)
+            all.push_back({static_cast<int>(std::lround(m.colours[i].r * 1e4f)), static_cast<int>(std::lround(m.colours[i].g * 1e4f)),
+                           static_cast<int>(std::lround(m.colours[i].b * 1e4f))});
+        std::sort(all.begin(), all.end());
+        return all;
+    };
+    EXPECT_EQ(cornerColours(back), cornerColours(mesh));
 }

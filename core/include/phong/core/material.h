@@ -16,6 +16,10 @@ inline constexpr float kShininessMin = 1.0f;
 // meaning, since every n they could hold is inside the wider range.
 inline constexpr float kShininessMax = 1000000.0f;
 
+// Emission Ke is kept in [0, kEmissionMax] per channel: the lights' own bound (a file's 1e30
+// would otherwise swamp the tone map and the fit's sums).
+inline constexpr float kEmissionMax = 1000.0f;
+
 // The most materials a scene holds; the renderer's material uniform buffer is sized for it
 // (256 std140 materials are 16 KiB, the smallest uniform block every GL 3.3 driver gives).
 inline constexpr int kMaxMaterials = 256;
