@@ -20,6 +20,33 @@ namespace phong {
 namespace {
 
 
+// The statements of the PBR extension (as Blender 4 and tinyobjloader know it) with no Phong
+// meaning: what each is, and the statement it only qualifies (Blender writes Pcr 0.03 beside
+// Pc 0: a coat's roughness matters only where there is a coat).
+struct UndrawnPbrValue {
+    std::string_view keyword, what, qualifies;
+};
+constexpr UndrawnPbrValue kUndrawnPbrValues[] = {{"Ps", "sheen", ""},
+                                                 {"Pc", "clearcoat", ""},
+                                                 {"Pcr", "clearcoat roughness", "Pc"},
+                                                 {"aniso", "anisotropy", ""},
+                                                 {"anisor", "anisotropy rotation", "aniso"}};
+
+bool isUndrawnPbrValue(std::string_view keyword) {
+    return std::any_of(std::begin(kUndrawnPbrValues), std::end(kUndrawnPbrValues),
+                       [&](const UndrawnPbrValue& v) { return v.keyword == keyword; });
+}
+
+// "Ps (sheen), Pc (clearcoat)": those of a block's statements that are not 0, in the table's order.
+std::string undrawnPbrNames(const std::vector<std::string>& notZero) {
+    const auto has = [&](std::string_view k) { return std::find(notZero.begin(), notZero.end(), k) != notZero.end(); };
+    std::string names;
+    for (const UndrawnPbrValue& v : kUndrawnPbrValues)
+        if (has(v.keyword) && (v.qualifies.empty() || has(v.qualifies)))
+            names += (names.empty() ? "" : ", ") + std::string(v.keyword) + " (" + std::string(v.what) + ")";
+    return names;
+}
+
 bool isMtlSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
 
 // One pass over the text, before tinyobjloader reads it: the blocks' illum lines, and a check
@@ -75,6 +102,16 @@ std::vector<MtlBlock> scanMtl(std::string_view text, const std::string& file) {
             }
             if (isUndrawnMapStatement(tokens[0])) {
                 block.undrawnMaps.emplace_back(tokens[0]);
+                continue;
+            }
+            // The PBR extension's lobes equation (7) has no term for. Blender 4 writes each of
+            // them, 0 where unused: only a value that is not 0 is worth a word.
+            if (isUndrawnPbrValue(tokens[0])) {
+                const bool notZero = std::any_of(tokens.begin() + 1, tokens.end(), [](std::string_view t) {
+                    const std::string token(t.substr(0, 64));
+                    return std::strtod(token.c_str(), nullptr) != 0.0;
+                });
+                if (notZero) block.undrawnValues.emplace_back(tokens[0]);
                 continue;
             }
         }
@@ -195,6 +232,7 @@ Material materialFromMtl(const tinyobj::material_t& source, const MtlBlock& bloc
         for (const std::string& n : block.undrawnMaps) names += (names.empty() ? "" : ", ") + n;
         warn(names + " not drawn (no term of equation (7) takes them)");
     }
+    if (const std::string names = undrawnPbrNames(block.undrawnValues); !names.empty()) warn(names + " not drawn (no Phong meaning)");
     if (!block.undrawnOptions.empty()) {
         std::string names;
         for (const std::string& n : block.undrawnOptions) names += (names.empty() ? "" : ", ") + n;

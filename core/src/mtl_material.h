@@ -23,7 +23,8 @@ struct MtlBlock {
     bool hasPr = false, hasPm = false, hasNi = false;
     MaterialMaps maps;                     // paths as written
     std::array<std::uint32_t, kMapSlotCount> mapLines{}; // the line of each map, by slot, for messages
-    std::vector<std::string> undrawnMaps;  // map_Ke, disp, ...: named in one warning
+    std::vector<std::string> undrawnMaps;  // disp, decal, ...: named in one warning
+    std::vector<std::string> undrawnValues; // the PBR extension's Ps, Pc, ... that are not 0
     std::vector<std::string> undrawnOptions;
     std::vector<std::string> badMaps;      // "line 12: map_Kd: no file name"
 };

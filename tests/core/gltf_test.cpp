@@ -1100,6 +1100,24 @@ TEST(MtlPbr, MapPmAndMapPrAreTheValuesAndKdStaysTheBase) {
     EXPECT_NEAR(at.n, shininessFromRoughness(128.0f / 255.0f), 1e-2f);
 }
 
+// Blender 4 writes every statement of the PBR extension, 0 where unused: sheen and clearcoat
+// that are there are named once as not drawn; zeros are not worth a word.
+TEST(MtlPbr, SheenAndClearcoatAreNamedOnceWhereTheyAreThere) {
+    TempDir dir;
+    writeText(dir / "m.obj", "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl a\nf 1 2 3\nusemtl b\nf 1 3 2\n");
+    writeText(dir / "m.mtl", "newmtl a\nKd 0.8 0.8 0.8\nPr 0.5\nPm 0\nPs 0\nPc 0\nPcr 0.03\naniso 0\nanisor 0\n"
+                             "newmtl b\nKd 0.8 0.8 0.8\nPr 0.5\nPs 0.2\nPc 1\nPc 1\nPcr 0.1\n");
+    ModelSource source;
+    source.filePath = (dir / "m.obj").string();
+    Diagnostics d;
+    modelMaterials(source, &d);
+    std::string all;
+    for (const std::string& w : d.warnings) all += w + "\n";
+    EXPECT_NE(all.find("material \"b\": Ps (sheen), Pc (clearcoat), Pcr (clearcoat roughness) not drawn (no Phong meaning)"),
+              std::string::npos) << all;
+    EXPECT_EQ(all.find("material \"a\": P"), std::string::npos) << "Pcr 0.03 beside Pc 0 is Blender's default, not a coat: " << all;
+}
+
 // COLOR_0 in each kind the specification allows (float RGB, normalised unsigned byte RGBA,
 // normalised unsigned short RGBA), a primitive without it (white), one without normals (flat
 // vertices of their own), one kind it does not allow (refused by pointer); and export keeps it.
