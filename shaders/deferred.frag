@@ -25,7 +25,7 @@ void main() {
     vec3 N = facingNormal(P, normalAndMaterial.xyz);
 #endif
     Material m = uMaterials[int(normalAndMaterial.w)];
-    vec3 emission = uEmissions[int(normalAndMaterial.w)].rgb;
+    vec4 emission = uEmissions[int(normalAndMaterial.w)];
 #ifdef TEXTURED
     vec4 diffuseAndShininess = texelFetch(uDiffuseMaps, texel, 0);
     vec4 specularAndMetalness = texelFetch(uSpecularMaps, texel, 0);
@@ -33,7 +33,7 @@ void main() {
     m = withMaps(m, ambientAndRoughness.rgb, diffuseAndShininess.rgb, specularAndMetalness.rgb, diffuseAndShininess.a,
                  specularAndMetalness.a, ambientAndRoughness.a);
     vec4 emissionAndOcclusion = texelFetch(uEmissionMaps, texel, 0);
-    emission *= emissionAndOcclusion.rgb;
+    emission.rgb *= emissionAndOcclusion.rgb;
     float occlusion = emissionAndOcclusion.a;
 #else
     float occlusion = 1.0;
@@ -41,6 +41,6 @@ void main() {
 #if defined(VIEW_NORMALS)
     fragColour = vec4(normalize(uEyeToWorld * N) * 0.5 + 0.5, 1.0);
 #else
-    fragColour = vec4(displayLight(selectView(phongTerms(P, N, m, occlusion), emission)), 1.0);
+    fragColour = vec4(displayLight(selectView(phongTerms(P, N, m, occlusion), emission, m)), 1.0);
 #endif
 }

@@ -50,7 +50,8 @@ layout(std140) uniform Materials {
 };
 
 // Each material's emission Ke (rgb; the material's own block is full at 16 KiB): our extension of
-// equation (7), added after the lights, lit by nothing.
+// equation (7), added after the lights, lit by nothing; w: kd where the material is unlit, else -1
+// (selectView).
 layout(std140) uniform Emissions {
     vec4 uEmissions[MATERIAL_CAPACITY];
 };
@@ -526,6 +527,15 @@ vec3 selectView(Terms t, vec3 emission) {
 #else
     return t.ambient + t.diffuse + t.specular + emission;
 #endif
+}
+
+// The view of a material that may be unlit (Material::unlit: glTF's KHR_materials_unlit, MTL's
+// illum 0): the Emissions block's w is its kd where it is unlit, -1 where it is lit. An unlit
+// surface is its colour kd Od (its maps and the vertex colour already in m) as a light of its
+// own, the lights' terms nothing, as the reference's unlitTerms has it.
+vec3 selectView(Terms t, vec4 emission, Material m) {
+    if (emission.w < 0.0) return selectView(t, emission.rgb);
+    return selectView(Terms(vec3(0.0), vec3(0.0), vec3(0.0)), emission.w * m.diffuse.rgb);
 }
 
 // The normal turned toward the viewer: open meshes show their inside faces lit.

@@ -32,7 +32,7 @@ void main() {
     vec3 N = facingNormal(P, normalize(vNormalEye));
 #endif
     Material m = uMaterials[uMaterialIndex];
-    vec3 emission = uEmissions[uMaterialIndex].rgb;
+    vec4 emission = uEmissions[uMaterialIndex];
     float occlusion = 1.0;
     float alpha = uBlended == 1 ? m.shininess.y : 1.0;
 #if defined(VIEW_TEXCOORDS) || defined(MAP_VIEW_SLOT)
@@ -49,7 +49,7 @@ void main() {
         discard; // a cut-out's hole
     }
 #endif
-    emission *= maps.ke;
+    emission.rgb *= maps.ke;
     occlusion = maps.occlusion;
     m = withMaps(m, maps.ka * vVertexColour, maps.kd * vVertexColour, maps.ks, maps.ns, maps.metalness, maps.roughness);
 #endif
@@ -68,10 +68,10 @@ void main() {
 #elif defined(VIEW_NORMALS)
     fragColour = vec4(normalize(uEyeToWorld * N) * 0.5 + 0.5, alpha);
 #elif defined(GOURAUD) && defined(TEXTURED)
-    fragColour = vec4(displayLight(selectView(termsOf(LightSums(vDiffuseLight, vSpecularLight), m), emission)), alpha);
+    fragColour = vec4(displayLight(selectView(termsOf(LightSums(vDiffuseLight, vSpecularLight), m), emission, m)), alpha);
 #elif defined(GOURAUD)
     fragColour = vec4(displayLight(vColour), alpha);
 #else
-    fragColour = vec4(displayLight(selectView(phongTerms(P, N, m, occlusion), emission)), alpha);
+    fragColour = vec4(displayLight(selectView(phongTerms(P, N, m, occlusion), emission, m)), alpha);
 #endif
 }

@@ -54,7 +54,7 @@ void main() {
     vSpecularLight = sums.specular;
 #elif defined(GOURAUD)
     vec3 N = facingNormal(positionEye.xyz, normalize(vNormalEye));
-    vColour = selectView(phongTerms(positionEye.xyz, N, uMaterials[uMaterialIndex]), uEmissions[uMaterialIndex].rgb);
+    vColour = selectView(phongTerms(positionEye.xyz, N, uMaterials[uMaterialIndex]), uEmissions[uMaterialIndex], uMaterials[uMaterialIndex]);
 #endif
     gl_Position = uProjection * positionEye;
 }

@@ -104,6 +104,11 @@ void drawMaterialPanel(EditorContext& c) {
     // emissiveStrength), edited as the lights' intensities are.
     editColour(c, "Ke emission", path.material(id, "Ke"), m.Ke, true);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", "Emission Ke: added after the lights, lit by nothing (times map_Ke).");
+    editCheckbox(c, "unlit", path.material(id, "unlit"), m.unlit);
+    if (ImGui::IsItemHovered()) {
+        const FieldSpec& unlit = fieldSpec(fields, "unlit");
+        ImGui::SetTooltip("Unlit: %.*s.", static_cast<int>(unlit.meaning.size()), unlit.meaning.data());
+    }
     sectionHeading("Coefficients");
     for (const char* k : {"ka", "kd", "ks"}) {
         const FieldSpec& spec = fieldSpec(fields, k);

@@ -65,7 +65,7 @@ void SceneUniforms::uploadMaterials(const Scene& scene, DrawnModel& model, const
         const float table = measured && !m.measured.empty() ? static_cast<float>(measured->tableOf(m.measured)) : -1.0f;
         materialData_[count++] = MaterialStd140{
             {m.Oa.r, m.Oa.g, m.Oa.b, m.ka}, {m.Od.r, m.Od.g, m.Od.b, kd}, {m.Os.r, m.Os.g, m.Os.b, ks}, {m.n, m.d, table, specularConstant}};
-        emissionData_[count - 1] = {m.Ke.r, m.Ke.g, m.Ke.b, 0.0f};
+        emissionData_[count - 1] = {m.Ke.r, m.Ke.g, m.Ke.b, m.unlit ? m.kd : -1.0f}; // w: selectView's unlit kd
     }
     glBindBuffer(GL_UNIFORM_BUFFER, materialBuffer_.id());
     glBufferSubData(GL_UNIFORM_BUFFER, 0, static_cast<GLsizeiptr>(sizeof(MaterialStd140) * count), materialData_.data());

@@ -202,6 +202,10 @@ Json materialJson(const std::string& id, const Material& m, Writer& writer) {
             writer.used("KHR_materials_emissive_strength");
         }
     }
+    if (m.unlit) {
+        material["extensions"]["KHR_materials_unlit"] = Json::object();
+        writer.used("KHR_materials_unlit");
+    }
     // Parts are drawn from both sides here.
     material["doubleSided"] = true;
     if (glm::any(glm::greaterThan(glm::abs(m.ka * m.Oa - m.kd * m.Od), glm::vec3(1e-4f))))

@@ -172,6 +172,16 @@ Material convert(const tinygltf::Material& source, std::string name, MapReader& 
 
     std::optional<TextureMap> diffuseMap = maps.map(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
                                                     pbr.baseColorTexture.extensions, "baseColorTexture");
+    if (source.extensions.count("KHR_materials_unlit")) {
+        // KHR_materials_unlit: the base colour (factor, texture, COLOR_0) alone, lit by nothing;
+        // the specification has every other property ignored.
+        in.metallic = 0.0f;
+        Material m = phongFromPbr(in, std::move(name));
+        applyPhongExtras(source.extras, m);
+        m.unlit = true;
+        m.maps[MapSlot::Diffuse] = m.maps[MapSlot::Ambient] = diffuseMap;
+        return m;
+    }
     std::optional<TextureMap> specularMap;
     for (const auto& [extension, value] : source.extensions) {
         if (extension == "KHR_materials_specular") {

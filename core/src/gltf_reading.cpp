@@ -19,9 +19,10 @@ namespace {
 
 // The extensions whose meaning import applies (docs/file-formats.md, "glTF"); a file that
 // requires any other cannot be drawn as its author meant, so it is refused (the specification's rule).
-constexpr std::array<std::string_view, 8> kReadExtensions = {
+constexpr std::array<std::string_view, 9> kReadExtensions = {
     "KHR_materials_specular", "KHR_materials_ior", "KHR_materials_pbrSpecularGlossiness", "KHR_texture_transform",
-    "KHR_lights_punctual", "KHR_mesh_quantization", "EXT_meshopt_compression", "KHR_materials_emissive_strength"};
+    "KHR_lights_punctual", "KHR_mesh_quantization", "EXT_meshopt_compression", "KHR_materials_emissive_strength",
+    "KHR_materials_unlit"};
 
 struct FsContext {
     std::string firstProblem;

@@ -202,13 +202,12 @@ Material materialFromMtl(const tinyobj::material_t& source, const MtlBlock& bloc
     // Ke: the emission (tinyobjloader reads it; 0 when the file has none).
     material.Ke = glm::clamp(glm::vec3(m.emission[0], m.emission[1], m.emission[2]), 0.0f, kEmissionMax);
     if (!std::isfinite(material.Ke.r + material.Ke.g + material.Ke.b)) material.Ke = glm::vec3(0.0f);
-    // What the illumination models mean in Phong's terms: 0 is colour alone (no ambient, no
-    // highlight), 1 has no highlight, 2 is the full equation; 3 and up add reflection, refraction
-    // or ray tracing, which a Phong material has not.
+    // What the illumination models mean in Phong's terms: 0 is "a constant color illumination
+    // model: the color is the specified Kd" (unlit), 1 has no highlight, 2 is the full equation;
+    // 3 and up add reflection, refraction or ray tracing, which a Phong material has not.
     // tinyobjloader reports a missing illum as 0: only a written one counts.
     if (hasIllum && m.illum == 0) {
-        material.ka = 0.0f;
-        material.ks = 0.0f;
+        material.unlit = true;
     } else if (hasIllum && m.illum == 1) {
         material.ks = 0.0f;
     } else if (m.illum > 2 || (hasIllum && m.illum < 0)) {
@@ -299,7 +298,7 @@ std::string materialsToMtl(std::span<const Material> materials, const std::files
         line("Ka", m.ka * m.Oa);
         line("Kd", m.kd * m.Od);
         line("Ks", m.ks * m.Os);
-        out << "Ns " << m.n << "\nillum 2\n";
+        out << "Ns " << m.n << "\nillum " << (m.unlit ? 0 : 2) << '\n';
         if (m.d < 1.0f) out << "d " << m.d << '\n';
         if (m.Ke != glm::vec3(0.0f)) line("Ke", m.Ke);
         for (const MapSlotInfo& info : kMapSlots)

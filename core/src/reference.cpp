@@ -76,6 +76,14 @@ LightTerms evaluateLight(const Scene& scene, const Material& m, const Light& lig
 
 namespace {
 
+// An unlit material's terms: its colour kd Od (the maps already applied) as a light of its own,
+// nothing from the lights, so the full view shows it and the terms' views show nothing.
+LightingTerms unlitTerms(const Material& m) {
+    LightingTerms terms;
+    terms.emission = m.kd * m.Od;
+    return terms;
+}
+
 // The ambient term and the loop over the lights both kinds of material share: `add(terms, light,
 // its terms, V)` adds one light's share, seen from V, with the unit normal turned to the viewer.
 template <typename AddLight>
@@ -98,6 +106,7 @@ LightingTerms sumOverLights(const Scene& scene, const Material& m, glm::vec3 P, 
 
 LightingTerms evaluateLighting(const Scene& scene, const Material& m, glm::vec3 P, glm::vec3 N, glm::vec3 eye,
                                const ShadowRays* shadows, const EnvironmentShading* environment, float occlusion) {
+    if (m.unlit) return unlitTerms(m);
     LightingTerms terms =
         sumOverLights(scene, m, P, N, eye, shadows, [](LightingTerms& sum, const Light&, const LightTerms& t, glm::vec3, glm::vec3) {
             sum.diffuse += t.diffuse;
@@ -140,6 +149,7 @@ EnvironmentShare evaluateEnvironment(const Scene& scene, const Material& m, cons
 
 LightingTerms evaluateMeasuredLighting(const Scene& scene, const Material& m, const MerlTable& table, glm::vec3 P, glm::vec3 N,
                                        glm::vec3 eye, const ShadowRays* shadows, const EnvironmentDistribution* environment) {
+    if (m.unlit) return unlitTerms(m);
     LightingTerms terms = sumOverLights(scene, m, P, N, eye, shadows,
                                         [&](LightingTerms& sum, const Light& light, const LightTerms& t, glm::vec3 unitN, glm::vec3 V) {
                                             if (t.LdotN > 0.0f)

@@ -80,7 +80,7 @@ ThreeExport materialToThreeJson(const Material& m) {
     j["opacity"] = m.d;
     j["transparent"] = m.d < 1.0f;
     j["userData"] = {{"phong", {{"ka", m.ka}, {"Oa", {m.Oa.r, m.Oa.g, m.Oa.b}}}}};
-    if (m.ka > 0.0f) out.notes.push_back("three.js's MeshPhongMaterial has no ambient colour: ka Oa is kept in userData.phong");
+    if (m.ka > 0.0f && !m.unlit) out.notes.push_back("three.js's MeshPhongMaterial has no ambient colour: ka Oa is kept in userData.phong");
     Json textures = Json::array(), images = Json::array();
     const auto addMap = [&](MapSlot slot, const char* key) {
         const std::optional<TextureMap>& map = m.maps[slot];
@@ -106,17 +106,24 @@ ThreeExport materialToThreeJson(const Material& m) {
         return true;
     };
     addMap(MapSlot::Diffuse, "map");
-    addMap(MapSlot::Specular, "specularMap");
-    if (addMap(MapSlot::Bump, "bumpMap")) j["bumpScale"] = m.maps[MapSlot::Bump]->bumpMultiplier;
-    if (addMap(MapSlot::Normal, "normalMap")) {
-        const float bm = m.maps[MapSlot::Normal]->bumpMultiplier;
-        j["normalScale"] = {bm, bm};
-    }
     if (addMap(MapSlot::Dissolve, "alphaMap")) j["transparent"] = true;
-    addMap(MapSlot::Emission, "emissiveMap");
+    if (!m.unlit) {
+        addMap(MapSlot::Specular, "specularMap");
+        if (addMap(MapSlot::Bump, "bumpMap")) j["bumpScale"] = m.maps[MapSlot::Bump]->bumpMultiplier;
+        if (addMap(MapSlot::Normal, "normalMap")) {
+            const float bm = m.maps[MapSlot::Normal]->bumpMultiplier;
+            j["normalScale"] = {bm, bm};
+        }
+        addMap(MapSlot::Emission, "emissiveMap");
+    }
     for (const MapSlot slot : {MapSlot::Ambient, MapSlot::Shininess, MapSlot::Metalness, MapSlot::Roughness, MapSlot::Occlusion})
-        if (m.maps[slot])
+        if (m.maps[slot] && !m.unlit)
             out.notes.push_back(std::string(mapSlotInfo(slot).key) + " has no three.js MeshPhongMaterial map: not written");
+    if (m.unlit) {
+        // three's MeshBasicMaterial: its colour, map and opacity, lit by nothing.
+        j["type"] = "MeshBasicMaterial";
+        for (const char* lit : {"specular", "shininess", "emissive", "emissiveIntensity"}) j.erase(lit);
+    }
     if (!textures.empty()) {
         j["textures"] = std::move(textures);
         j["images"] = std::move(images);

@@ -10,6 +10,7 @@
 #include "phong/core/mesh.h"
 #include "phong/core/obj_export.h"
 #include "phong/core/texture_image.h"
+#include "phong/core/three_export.h"
 
 #include <gtest/gtest.h>
 #include <meshoptimizer.h>
@@ -1245,6 +1246,49 @@ TEST(GltfRoundTrip, EmissionComesInAsKeAndGoesOutAsTheFormatsSay) {
     ModelSource obj;
     obj.filePath = (dir / "lamp.obj").string();
     EXPECT_EQ(modelMaterials(obj).at("lamp").Ke, glm::vec3(4.0f, 2.0f, 1.0f));
+}
+
+// KHR_materials_unlit (required, as an unlit-only file must make it): the base colour alone,
+// the material's unlit flag; glTF export writes the extension again, MTL export illum 0 (the
+// MTL specification's "constant color" model, read back as unlit), three.js a MeshBasicMaterial.
+TEST(GltfRoundTrip, AnUnlitMaterialComesInUnlitAndGoesOutAsEachFormatSaysIt) {
+    TempDir dir;
+    GltfBuilder g;
+    g.doc["extensionsUsed"] = {"KHR_materials_unlit"};
+    g.doc["extensionsRequired"] = {"KHR_materials_unlit"};
+    g.doc["materials"] = Json::array({{{"name", "sign"},
+                                       {"pbrMetallicRoughness", {{"baseColorFactor", {0.2, 0.6, 0.4, 1.0}}, {"metallicFactor", 1.0}}},
+                                       {"extensions", {{"KHR_materials_unlit", Json::object()}}}}});
+    Json prim = g.primitive(kTriangle, {0, 1, 2}, 4, kTriangleNormals);
+    prim["material"] = 0;
+    g.doc["meshes"] = Json::array({{{"name", "m"}, {"primitives", {prim}}}});
+    g.doc["nodes"] = Json::array({{{"name", "n"}, {"mesh", 0}}});
+    g.write(dir / "sign.gltf");
+    Diagnostics d;
+    const GltfModel model = loadGltf(dir / "sign.gltf", &d);
+    const Material& sign = model.materials.at("sign");
+    EXPECT_TRUE(sign.unlit);
+    expectNear(sign.kd * sign.Od, {0.2f, 0.6f, 0.4f}, 1e-6f, "the base colour, not (1 - metallic) of it");
+    EXPECT_EQ(allWarnings(d).find("unlit"), std::string::npos) << allWarnings(d);
+
+    Scene scene = sceneOf(dir / "sign.gltf");
+    const MeshData mesh = loadModelMesh(scene.model);
+    writeGltf(scene, mesh, dir / "again.gltf");
+    const Json written = Json::parse(test::readText(dir / "again.gltf"));
+    EXPECT_TRUE(written["materials"][0]["extensions"].contains("KHR_materials_unlit")) << written["materials"][0].dump();
+    const Scene again = sceneOf(dir / "again.gltf");
+    EXPECT_TRUE(again.materials.at("sign").unlit);
+    expectNear(again.materials.at("sign").kd * again.materials.at("sign").Od, {0.2f, 0.6f, 0.4f}, 1e-5f, "again");
+
+    writeObj(scene, mesh, dir / "sign.obj");
+    EXPECT_NE(test::readText(dir / "sign.mtl").find("illum 0"), std::string::npos) << test::readText(dir / "sign.mtl");
+    ModelSource obj;
+    obj.filePath = (dir / "sign.obj").string();
+    EXPECT_TRUE(modelMaterials(obj).at("sign").unlit);
+
+    const ThreeExport three = materialToThreeJson(sign);
+    EXPECT_EQ(three.json["type"], "MeshBasicMaterial");
+    EXPECT_FALSE(three.json.contains("specular")) << three.json.dump();
 }
 
 // occlusionTexture: R as 1 + strength (R - 1), an occlusion map reading R with -mm (1 - strength)

@@ -10,6 +10,7 @@
 #include "phong_renderer.h"
 #include "support/allocation_counter.h"
 
+#include "phong/core/display.h"
 #include "phong/core/gltf_materials.h"
 #include "phong/core/map_views.h"
 #include "phong/core/mesh.h"
@@ -900,6 +901,60 @@ TEST_P(Textured, EmissionIsAddedAfterTheLightsAndLitByNothing) {
             int compared = 0;
             EXPECT_EQ(compare(scene, withKe, kTolerance, &compared), "");
         }
+    }
+}
+
+// An unlit material (KHR_materials_unlit, MTL illum 0) is its colour kd Od times map_Kd and the
+// vertex colour, whatever the lights, the ambient light, the environment and Ke are; the terms'
+// views show nothing of it. In every path, the untextured and per-vertex programs included.
+TEST_P(Textured, AnUnlitMaterialIsItsColourAloneWhateverLightsIt) {
+    const auto unlit = [](Scene scene) {
+        scene.material().unlit = true;
+        scene.material().Ke = {0.4f, 0.0f, 0.0f}; // ignored, as the specification has it
+        scene.environment.file = "studio";
+        return scene;
+    };
+    const glm::vec4 tint(0.3f, 0.9f, 0.6f, 1.0f);
+    MeshData plane = makePrimitive(Primitive::Plane);
+    plane.colours.assign(plane.vertices.size(), tint);
+    renderer->setMesh(plane, glm::mat4(1.0f));
+    for (const DebugView view : {DebugView::Full, DebugView::Ambient, DebugView::Diffuse, DebugView::Specular}) {
+        Scene scene = unlit(planeScene());
+        scene.view = view;
+        scene.material().maps[MapSlot::Diffuse] = mapOf(kChecker);
+        const Image image = render(scene);
+        int compared = 0;
+        EXPECT_EQ(compareWith(scene, image, kTolerance, &compared,
+                              [&](glm::vec3 hit, glm::vec2 uv) -> std::optional<glm::vec3> {
+                                  Material m = materialAt(scene.material(), uv, renderer->textures(), TextureFilter::Bilinear);
+                                  m.Od *= glm::vec3(tint);
+                                  return shadeReference(scene, m, hit, {0, 0, 1}, scene.camera.eye);
+                              }),
+                  "")
+            << toString(view);
+        EXPECT_GT(compared, kSize * kSize / 2);
+        if (view == DebugView::Full) {
+            // The same image with the lights off and no environment: nothing lights it.
+            Scene dark = scene;
+            dark.lights.clear();
+            dark.ambient = glm::vec3(0.0f);
+            dark.environment.file.clear();
+            EXPECT_EQ(render(dark).rgb, image.rgb) << "an unlit material is lit by nothing";
+            const auto centre = image.pixel(kSize / 2, kSize / 2);
+            EXPECT_GT(int(centre[1]), 40) << "not black";
+        }
+    }
+    // Untextured, per fragment and per vertex: kd Od alone.
+    renderer->setMesh(makePrimitive(Primitive::Plane), glm::mat4(1.0f));
+    for (const ShadingModel shading : {ShadingModel::Phong, ShadingModel::Gouraud}) {
+        Scene scene = unlit(planeScene());
+        scene.shading = shading;
+        scene.environment.file.clear();
+        const Image image = render(scene);
+        const glm::vec3 expected = displayLight(scene, scene.material().kd * scene.material().Od);
+        const auto centre = image.pixel(kSize / 2, kSize / 2);
+        for (int c = 0; c < 3; ++c)
+            EXPECT_NEAR(int(centre[static_cast<std::size_t>(c)]), int(std::lround(255.0f * expected[c])), 1) << toString(shading) << " channel " << c;
     }
 }
 

@@ -56,6 +56,10 @@ struct Material {
     // lit by nothing (MTL's Ke and map_Ke; glTF's emissiveFactor times emissiveStrength). Last
     // here so that the positional initialisers of the equation's fields stay as they are.
     glm::vec3 Ke{0.0f, 0.0f, 0.0f};
+    // Unlit: drawn with kd Od alone (times map_Kd and the vertex colour), lit by nothing, the
+    // lights, the environment, the ambient term and Ke adding nothing: glTF's KHR_materials_unlit
+    // and MTL's illum 0 ("a constant color illumination model: the color is the specified Kd").
+    bool unlit = false;
 
     bool operator==(const Material&) const = default;
 };
