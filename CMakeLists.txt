@@ -20,6 +20,7 @@ if(PHONG_FUZZ)
   find_package(nlohmann_json 3 REQUIRED)
   find_package(tinyobjloader REQUIRED)
   find_package(meshoptimizer REQUIRED)
+  find_package(draco REQUIRED)
   include(third_party/stb.cmake) # stb_image decodes texture maps in the core
   include(third_party/tinygltf.cmake) # tinygltf parses glTF models in the core
   add_subdirectory(data)

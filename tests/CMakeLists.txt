@@ -17,6 +17,7 @@ add_executable(core_tests
   core/environment_test.cpp
   core/environment_sampling_test.cpp
   core/equation_views_test.cpp
+  core/gltf_draco_test.cpp
   core/gltf_test.cpp
   core/hostile_json_test.cpp
   core/material_fit_test.cpp
@@ -36,7 +37,7 @@ add_executable(core_tests
   core/model_replace_test.cpp
   core/trust_test.cpp
   core/view_changes_test.cpp)
-target_link_libraries(core_tests PRIVATE phong::core phong_test_support phong::warnings third_party::stb meshoptimizer::meshoptimizer) # stb: the peer our .hdr reader is compared with; meshoptimizer encodes what the EXT_meshopt_compression test reads
+target_link_libraries(core_tests PRIVATE phong::core phong_test_support phong::warnings third_party::stb meshoptimizer::meshoptimizer draco::draco) # stb: the peer our .hdr reader is compared with; meshoptimizer and draco encode what the EXT_meshopt_compression and KHR_draco_mesh_compression tests read
 gtest_discover_tests(core_tests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)
 
 # Inputs that once made the OBJ reader quadratic, under a time limit far above a linear reader's
@@ -157,13 +158,15 @@ foreach(case glsl_compiles_with_the_material_as_constants glsl_follows_the_scene
     mtl_block_of_one_material options_are_checked_before_any_work three_json_reads_back_in_threes_material_loader
     gltf_and_glb_pass_the_khronos_validator exports_read_back_in_assimp scene_export_options_are_checked_before_any_work
     broken_gltf_models_are_refused_by_name three_phong_difference_is_computed_from_threes_own_shader
-    an_exported_scene_renders_as_the_scene_did gltfpack_packed_samples_draw_as_their_originals)
+    an_exported_scene_renders_as_the_scene_did gltfpack_packed_samples_draw_as_their_originals
+    gltf_transform_compressed_samples_draw_as_their_originals)
   add_test(NAME cli.export.${case}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/export_cli.sh ${case} $<TARGET_FILE:phong-editor> ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(cli.export.${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endforeach()
 # Twelve renders of real samples: 19 s in a release build, several times that under AddressSanitizer.
-set_tests_properties(cli.export.gltfpack_packed_samples_draw_as_their_originals PROPERTIES TIMEOUT 400)
+set_tests_properties(cli.export.gltfpack_packed_samples_draw_as_their_originals
+  cli.export.gltf_transform_compressed_samples_draw_as_their_originals PROPERTIES TIMEOUT 400)
 
 # Our renderer beside three.js in headless chromium on the shared glTF samples under the shared
 # HDRs (tests/cli/peer_cli.sh, tests/js/side_by_side.sh).

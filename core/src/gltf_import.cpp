@@ -1,6 +1,7 @@
 // glTF 2.0 files as models: tinygltf parses the JSON and the buffers (every file it reads comes
 // through readInputFile); this file checks every index it follows, so a broken file is an
 // InputError naming the JSON pointer of what is wrong, never a read out of bounds.
+#include "gltf_draco.h"
 #include "gltf_reading.h"
 #include "phong/core/gltf.h"
 #include "phong/core/gltf_materials.h"
@@ -52,6 +53,7 @@ public:
         if (accessorIndex < 0 || static_cast<std::size_t>(accessorIndex) >= model_.accessors.size())
             fail(where, "accessor " + std::to_string(accessorIndex) + " does not exist (the file has " +
                             std::to_string(model_.accessors.size()) + ")");
+        if (const auto it = decodedOf_.find(accessorIndex); it != decodedOf_.end()) return it->second;
         return viewOf(model_.accessors[static_cast<std::size_t>(accessorIndex)], accessorIndex);
     }
     View viewOf(const Accessor& a, int accessorIndex) const {
@@ -255,6 +257,55 @@ public:
         return out;
     }
 
+    // KHR_draco_mesh_compression: the primitive's compressed buffer view decoded (once, however
+    // many nodes place its mesh), and each accessor it stands for then read from the decoded
+    // elements by view(), as any accessor is. The accessors' counts, which the decoded stream must
+    // match, are inside the model's vertex cap before anything is decoded (placedVertices).
+    void decodeDraco(const tinygltf::Primitive& prim, const std::string& at) const {
+        const auto extension = prim.extensions.find("KHR_draco_mesh_compression");
+        if (extension == prim.extensions.end()) return;
+        const std::string where = at + "/extensions/KHR_draco_mesh_compression";
+        const tinygltf::Value& e = extension->second;
+        if (!e.IsObject() || !e.Has("bufferView") || !e.Get("bufferView").IsInt())
+            fail(where + "/bufferView", "is missing or not a buffer view's index");
+        if (!e.Has("attributes") || !e.Get("attributes").IsObject()) fail(where + "/attributes", "is missing or not an object");
+        const tinygltf::Value& ids = e.Get("attributes");
+        std::vector<DracoAttribute> wanted;
+        std::vector<int> accessors;
+        for (const auto& [name, accessor] : prim.attributes) {
+            if (!ids.Has(name)) continue; // an attribute outside the stream has a buffer view of its own
+            if (decodedOf_.count(accessor)) return; // decoded for an earlier node
+            if (accessor < 0 || static_cast<std::size_t>(accessor) >= model_.accessors.size())
+                fail(at + "/attributes/" + name, "accessor " + std::to_string(accessor) + " does not exist");
+            if (!ids.Get(name).IsInt()) fail(where + "/attributes/" + name, "is not a Draco attribute id");
+            const Accessor& a = model_.accessors[static_cast<std::size_t>(accessor)];
+            const int components = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(a.type));
+            if (components < 1 || components > 4) fail(pointer("accessors", static_cast<std::size_t>(accessor)), "has an unknown type");
+            wanted.push_back({name, ids.Get(name).GetNumberAsInt(), components, a.count});
+            accessors.push_back(accessor);
+        }
+        std::optional<std::size_t> indexCount;
+        if (prim.indices >= 0) {
+            if (static_cast<std::size_t>(prim.indices) >= model_.accessors.size())
+                fail(at + "/indices", "accessor " + std::to_string(prim.indices) + " does not exist");
+            indexCount = model_.accessors[static_cast<std::size_t>(prim.indices)].count;
+        }
+        const int viewIndex = e.Get("bufferView").GetNumberAsInt();
+        const CheckedView compressed = bufferView(viewIndex, where + "/bufferView");
+        DracoPrimitive decoded = decodeDracoPrimitive(compressed.bytes, compressed.view.byteLength, wanted, indexCount);
+        if (!decoded.problem.empty()) fail(where, "buffer view " + std::to_string(viewIndex) + " " + decoded.problem);
+        for (std::size_t i = 0; i < accessors.size(); ++i) {
+            const std::vector<float>& values = decodedFloats_.emplace_back(std::move(decoded.attributes[i]));
+            decodedOf_[accessors[i]] = View{reinterpret_cast<const unsigned char*>(values.data()), sizeof(float) * static_cast<std::size_t>(wanted[i].components),
+                                            wanted[i].count, TINYGLTF_COMPONENT_TYPE_FLOAT, wanted[i].components, false};
+        }
+        if (indexCount) {
+            const std::vector<std::uint32_t>& indices = decodedIndices_.emplace_back(std::move(decoded.indices));
+            decodedOf_[prim.indices] = View{reinterpret_cast<const unsigned char*>(indices.data()), sizeof(std::uint32_t), indices.size(),
+                                            TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, 1, false};
+        }
+    }
+
     std::vector<std::uint32_t> indices(int accessor, const std::string& where, std::size_t vertexCount) const {
         const View v = view(accessor, where);
         if (v.components != 1) fail(where, "accessor " + std::to_string(accessor) + " is not SCALAR");
@@ -295,6 +346,9 @@ private:
     mutable std::deque<std::vector<unsigned char>> dense_; // the sparse accessors made dense (sparse()), read by views
     mutable std::unordered_map<int, const std::vector<unsigned char>*> denseOf_; // by accessor index
     mutable std::size_t denseBytes_ = 0; // what they hold together
+    mutable std::deque<std::vector<float>> decodedFloats_;           // Draco's attributes (decodeDraco)
+    mutable std::deque<std::vector<std::uint32_t>> decodedIndices_;  // and indices
+    mutable std::unordered_map<int, View> decodedOf_;                // by accessor index, read first by view()
 };
 
 // A JSON number as a float; NaN where it is past a float's range (the cast would be undefined
@@ -470,6 +524,7 @@ private:
         };
         const int positionAccessor = attribute("POSITION");
         if (positionAccessor < 0) reader_.fail(at + "/attributes", "has no POSITION");
+        reader_.decodeDraco(prim, at);
         const std::vector<glm::vec3> positions = reader_.vec3s(positionAccessor, at + "/attributes/POSITION");
         std::vector<glm::vec3> normals;
         if (const int a = attribute("NORMAL"); a >= 0) {

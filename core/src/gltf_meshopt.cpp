@@ -1,10 +1,11 @@
 #include "gltf_meshopt.h"
 
+#include "glb_json.h"
+
 #include "phong/core/diagnostics.h"
 
 #include <algorithm>
 #include <cstdint>
-#include <cstring>
 #include <meshoptimizer.h>
 #include <nlohmann/json.hpp>
 
@@ -69,23 +70,7 @@ MeshoptFallbacks withMeshoptPlaceholders(const std::string& bytes, bool binary, 
         out.bytes = bytes;
         return out;
     }
-    std::string json = doc.dump();
-    if (!binary) {
-        out.bytes = std::move(json);
-        return out;
-    }
-    // The GLB again: its header, the new JSON chunk (padded with spaces to 4 bytes), then every
-    // chunk after the old JSON chunk as it was (jsonTextOf checked the header).
-    while (json.size() % 4) json.push_back(' ');
-    std::uint32_t oldJson = 0;
-    std::memcpy(&oldJson, bytes.data() + 12, 4);
-    const std::size_t restAt = 20 + ((static_cast<std::size_t>(oldJson) + 3) / 4) * 4;
-    const std::string rest = restAt < bytes.size() ? bytes.substr(restAt) : std::string();
-    const std::uint32_t header[5] = {0x46546C67u, 2u, static_cast<std::uint32_t>(20 + json.size() + rest.size()),
-                                     static_cast<std::uint32_t>(json.size()), 0x4E4F534Au};
-    out.bytes.assign(reinterpret_cast<const char*>(header), sizeof header);
-    out.bytes += json;
-    out.bytes += rest;
+    out.bytes = withJsonReplaced(bytes, binary, doc.dump());
     return out;
 }
 

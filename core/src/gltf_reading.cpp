@@ -1,6 +1,7 @@
 // tinygltf set up for this program: files through readInputFile, images left encoded (the
 // texture library decodes the ones a map uses), required extensions checked.
 #include "gltf_reading.h"
+#include "gltf_draco.h"
 #include "gltf_meshopt.h"
 #include "phong/core/gltf.h"
 #include "phong/core/input_file.h"
@@ -19,10 +20,10 @@ namespace {
 
 // The extensions whose meaning import applies (docs/file-formats.md, "glTF"); a file that
 // requires any other cannot be drawn as its author meant, so it is refused (the specification's rule).
-constexpr std::array<std::string_view, 9> kReadExtensions = {
+constexpr std::array<std::string_view, 10> kReadExtensions = {
     "KHR_materials_specular", "KHR_materials_ior", "KHR_materials_pbrSpecularGlossiness", "KHR_texture_transform",
     "KHR_lights_punctual", "KHR_mesh_quantization", "EXT_meshopt_compression", "KHR_materials_emissive_strength",
-    "KHR_materials_unlit"};
+    "KHR_materials_unlit", "KHR_draco_mesh_compression"};
 
 struct FsContext {
     std::string firstProblem;
@@ -165,8 +166,12 @@ LoadedGltf readGltfBytes(const std::string& bytes, const std::filesystem::path& 
     // nested 20,000 deep overflows the stack.
     checkJsonNesting(jsonText, file);
     checkImageBufferViews(jsonText, file);
-    // EXT_meshopt_compression's fallback buffers hold no data: placeholders for tinygltf.
-    const MeshoptFallbacks fallbacks = withMeshoptPlaceholders(bytes, binary, jsonText, file);
+    // KHR_draco_mesh_compression's index accessors have no buffer view, which tinygltf refuses:
+    // one to stand in. EXT_meshopt_compression's fallback buffers hold no data: placeholders.
+    const std::optional<std::string> withIndexViews = withDracoIndexViews(bytes, binary, jsonText, file);
+    const MeshoptFallbacks fallbacks =
+        withIndexViews ? withMeshoptPlaceholders(*withIndexViews, binary, jsonTextOf(*withIndexViews, binary, file), file)
+                       : withMeshoptPlaceholders(bytes, binary, jsonText, file);
     const std::string& read = fallbacks.bytes;
 
     FsContext context;

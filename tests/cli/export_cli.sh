@@ -270,6 +270,34 @@ JSON
       done
     done
     ;;
+  gltf_transform_compressed_samples_draw_as_their_originals)
+    run_seconds=100
+    # Another pipeline nobody here wrote: @gltf-transform/cli (npm, pinned in tests/js) compresses
+    # the shared samples with Draco (KHR_draco_mesh_compression, its default 14-bit positions)
+    # and quantizes them (KHR_mesh_quantization); each draws as its original within 1/255 on average.
+    gltf_transform="$tests/js/node_modules/.bin/gltf-transform"
+    command -v node >/dev/null && [ -x "$gltf_transform" ] ||
+      { echo "skipped: needs node and tests/js/node_modules (npm ci --prefix tests/js)"; exit 77; }
+    command -v compare >/dev/null || { echo "skipped: needs ImageMagick's compare"; exit 77; }
+    samples="$tests/../../shared/models/gltf"
+    [ -d "$samples" ] || { echo "skipped: needs ../shared/models/gltf"; exit 77; }
+    for name in Box BoxTextured MetalRoughSpheresNoTextures VertexColorTest SpecularTest; do
+      original=$(ls "$samples/$name"/glTF-Binary/*.glb 2>/dev/null | head -1)
+      [ -n "$original" ] || original=$(ls "$samples/$name"/glTF/*.gltf 2>/dev/null | head -1)
+      [ -n "$original" ] || continue
+      run 0 --headless --render --model "$original" --size 128x128 --out "$name.png"
+      for packing in draco quantize; do
+        "$gltf_transform" $packing "$original" "$name.$packing.glb" >pack.txt 2>&1 ||
+          fail "gltf-transform $packing could not pack $name:\n$(cat pack.txt)"
+        extension=KHR_draco_mesh_compression; [ $packing = quantize ] && extension=KHR_mesh_quantization
+        grep -q $extension "$name.$packing.glb" || fail "gltf-transform $packing did not write $extension for $name"
+        run 0 --headless --render --model "$name.$packing.glb" --size 128x128 --out "$name.$packing.png"
+        mae=$(compare -metric MAE "$name.png" "$name.$packing.png" null: 2>&1 | sed -E 's/.*\(([0-9.e+-]+)\).*/\1/')
+        awk -v m="$mae" 'BEGIN { exit !(m * 255 <= 1) }' || fail "$name $packing differs from its original by $mae of 1 on average"
+        echo "$name $packing: mean difference $(awk -v m="$mae" 'BEGIN { printf "%.3f", m * 255 }')/255"
+      done
+    done
+    ;;
   *) fail "no such case" ;;
 esac
 echo "ok $case_name"

@@ -342,8 +342,8 @@ TEST(GltfImport, BrokenFilesAreRefusedNamingTheFileAndTheJsonPointer) {
               }), file + ": /nodes/0: is reached twice: nodes must form trees");
     EXPECT_EQ(refused([](GltfBuilder& g) { g.doc["meshes"][0]["primitives"][0]["material"] = 3; }),
               file + ": /meshes/0/primitives/0/material: material 3 does not exist");
-    EXPECT_EQ(refused([](GltfBuilder& g) { g.doc["extensionsRequired"] = {"KHR_draco_mesh_compression"}; }),
-              file + ": requires the extension \"KHR_draco_mesh_compression\", which this program does not read");
+    EXPECT_EQ(refused([](GltfBuilder& g) { g.doc["extensionsRequired"] = {"EXT_texture_webp"}; }),
+              file + ": requires the extension \"EXT_texture_webp\", which this program does not read");
     EXPECT_EQ(refused([](GltfBuilder& g) { g.doc["meshes"][0]["primitives"][0]["mode"] = 0; }), file + ": holds no triangles");
     EXPECT_EQ(refused([](GltfBuilder& g) {
                   g.doc["images"] = Json::array({{{"bufferView", 0}, {"mimeType", "image/png"}}});
