@@ -58,9 +58,14 @@ void mapAxes(int slot, inout vec3 T, inout vec3 B) {
     T = t;
 }
 
+// A colour map's rgb; given an -imfchan (uMapChannel not zero), that one channel as a grey (the
+// GL has decoded r, g and b from sRGB; alpha is linear), as the core's TexelRead::ColourChannel.
 vec3 colourMap(sampler2D map, int slot, vec2 uv) {
     if (!hasMap(slot)) return vec3(1.0);
-    return uMapRange[slot].x + uMapRange[slot].y * texture(map, mapCoordinates(slot, uv)).rgb;
+    vec4 texel = texture(map, mapCoordinates(slot, uv));
+    vec4 channel = uMapChannel[slot];
+    vec3 value = channel == vec4(0.0) ? texel.rgb : vec3(dot(texel, channel));
+    return uMapRange[slot].x + uMapRange[slot].y * value;
 }
 
 float scalarMap(sampler2D map, int slot, vec2 uv) {

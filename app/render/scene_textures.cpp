@@ -189,7 +189,10 @@ bool SceneTextures::update(const Scene& scene, const DrawnModel& model, bool wit
             b.rotation[slot * 2] = std::cos(glm::radians(map->rotationDeg));
             b.rotation[slot * 2 + 1] = std::sin(glm::radians(map->rotationDeg));
             const auto image = library_.get(map->path);
-            const std::array<float, 4> weights = channelWeights(map->channel, image ? image->channels : 4);
+            // A colour map reads its rgb; given an -imfchan, that one channel as a grey (zeros: the rgb).
+            const std::array<float, 4> weights = info.colour && map->channel == MapChannel::Default
+                                                     ? std::array<float, 4>{0, 0, 0, 0}
+                                                     : channelWeights(map->channel, image ? image->channels : 4);
             std::copy(weights.begin(), weights.end(), b.channel.begin() + static_cast<std::ptrdiff_t>(slot * 4));
             // Bump: the tilt's factor -bm times -mm's gain; normal: -bm, the x and y scale.
             b.range[slot * 2] = info.slot == MapSlot::Bump || info.slot == MapSlot::Normal ? 0.0f : map->base;

@@ -251,13 +251,16 @@ Json materialJson(const std::string& id, const Material& m, Writer& writer) {
                              : ")"));
             continue;
         }
-        if (map->channel != MapChannel::Default || map->base != 0.0f || map->gain != 1.0f)
+        // map_Ks reading its alpha is glTF's specularTexture (what import makes of one).
+        const bool specularAlpha = slot.slot == MapSlot::Specular && map->channel == MapChannel::Matte;
+        if ((map->channel != MapChannel::Default && !specularAlpha) || map->base != 0.0f || map->gain != 1.0f)
             writer.note(mapWhere + ": -imfchan and -mm left out");
         const int texture = writer.texture(*map, mapWhere);
         if (texture < 0) continue;
         Json info = writer.textureInfo(*map, texture);
         if (slot.slot == MapSlot::Diffuse) material["pbrMetallicRoughness"]["baseColorTexture"] = std::move(info);
-        else if (slot.slot == MapSlot::Specular) material["extensions"]["KHR_materials_specular"]["specularColorTexture"] = std::move(info);
+        else if (slot.slot == MapSlot::Specular)
+            material["extensions"]["KHR_materials_specular"][specularAlpha ? "specularTexture" : "specularColorTexture"] = std::move(info);
         else if (slot.slot == MapSlot::Emission) material["emissiveTexture"] = std::move(info);
         else material["normalTexture"] = std::move(info);
     }

@@ -191,7 +191,17 @@ Material convert(const tinygltf::Material& source, std::string name, MapReader& 
             tinygltf::ExtensionMap ext;
             if (const int t = textureIndexIn(value, "specularColorTexture", &texCoord, &ext); t >= 0)
                 specularMap = maps.map(t, texCoord, ext, "specularColorTexture");
-            if (value.Has("specularTexture")) leftOut.add("specularTexture");
+            // specularTexture's alpha scales the specular per texel: alone, it is map_Ks reading
+            // its alpha (-imfchan m) as a grey. Beside a specularColorTexture a map_Ks cannot hold
+            // both (unless they are one image's rgb and alpha, which one map cannot say either).
+            ext.clear();
+            if (const int t = textureIndexIn(value, "specularTexture", &texCoord, &ext); t >= 0) {
+                if (specularMap) {
+                    leftOut.add("specularTexture beside a specularColorTexture");
+                } else if ((specularMap = maps.map(t, texCoord, ext, "specularTexture"))) {
+                    specularMap->channel = MapChannel::Matte;
+                }
+            }
         } else if (extension == "KHR_materials_emissive_strength") {
             // read by applyEmission
         } else if (extension == "KHR_materials_ior") {

@@ -47,6 +47,19 @@ glm::vec3 texelValue(const TextureImage& image, int x, int y, TexelRead read, Ma
     switch (read) {
     case TexelRead::Colour: return {srgbToLinear(c(0)), srgbToLinear(c(1)), srgbToLinear(c(2))};
     case TexelRead::Rgb: return {c(0), c(1), c(2)};
+    case TexelRead::ColourChannel: {
+        const glm::vec3 decoded(srgbToLinear(c(0)), srgbToLinear(c(1)), srgbToLinear(c(2)));
+        switch (channel) {
+        case MapChannel::Green: return glm::vec3(decoded.g);
+        case MapChannel::Blue: return glm::vec3(decoded.b);
+        case MapChannel::Matte: return glm::vec3(c(3));
+        case MapChannel::Luminance:
+        case MapChannel::Default: return glm::vec3(0.2126f * decoded.r + 0.7152f * decoded.g + 0.0722f * decoded.b);
+        case MapChannel::Red:
+        case MapChannel::Depth: break;
+        }
+        return glm::vec3(decoded.r);
+    }
     case TexelRead::Scalar: break;
     }
     return glm::vec3(channelOf(t, channel, image.channels));
@@ -335,8 +348,8 @@ glm::vec2 mapAxesRotation(const TextureMap& map) {
 
 glm::vec3 sampleMap(const TextureImage& image, const TextureMap& map, bool colour, glm::vec2 uv, TextureFilter filter) {
     if (image.width <= 0 || image.height <= 0) return glm::vec3(1.0f);
-    return map.base + map.gain * sampleTexels(image, map, colour ? TexelRead::Colour : TexelRead::Scalar,
-                                              mapCoordinates(map, uv), filter);
+    const TexelRead read = !colour ? TexelRead::Scalar : map.channel == MapChannel::Default ? TexelRead::Colour : TexelRead::ColourChannel;
+    return map.base + map.gain * sampleTexels(image, map, read, mapCoordinates(map, uv), filter);
 }
 
 float occlusionAt(const Material& material, glm::vec2 uv, TextureLibrary& textures, TextureFilter filter) {

@@ -1291,6 +1291,53 @@ TEST(GltfRoundTrip, AnUnlitMaterialComesInUnlitAndGoesOutAsEachFormatSaysIt) {
     EXPECT_FALSE(three.json.contains("specular")) << three.json.dump();
 }
 
+// KHR_materials_specular's specularTexture: its alpha scales the specular per texel, map_Ks
+// reading alpha as a grey (-imfchan m); export writes it back as specularTexture. Beside a
+// specularColorTexture it is named as left out (one map_Ks holds one of them).
+TEST(GltfRoundTrip, ASpecularTexturesAlphaIsMapKsReadingAlphaAndGoesOutAgain) {
+    TempDir dir;
+    {
+        std::ofstream out(dir / "spec.ppm", std::ios::binary); // the alpha comes from a PNG; a PPM's is 1
+        out << "P6\n1 1\n255\n" << '\x80' << '\x80' << '\x80';
+    }
+    GltfBuilder g;
+    g.doc["extensionsUsed"] = {"KHR_materials_specular"};
+    g.doc["images"] = Json::array({{{"uri", "spec.ppm"}}});
+    g.doc["textures"] = Json::array({{{"source", 0}}});
+    g.doc["materials"] = Json::array(
+        {{{"name", "alone"}, {"extensions", {{"KHR_materials_specular", {{"specularTexture", {{"index", 0}}}}}}}},
+         {{"name", "both"},
+          {"extensions", {{"KHR_materials_specular", {{"specularTexture", {{"index", 0}}}, {"specularColorTexture", {{"index", 0}}}}}}}}});
+    Json a = g.primitive(kTriangle, {0, 1, 2}, 4, kTriangleNormals, {0, 0, 1, 0, 0, 1});
+    a["material"] = 0;
+    Json b = a;
+    b["material"] = 1;
+    g.doc["meshes"] = Json::array({{{"name", "m"}, {"primitives", {a, b}}}});
+    g.doc["nodes"] = Json::array({{{"name", "n"}, {"mesh", 0}}});
+    g.write(dir / "spec.gltf");
+    Diagnostics d;
+    const GltfModel model = loadGltf(dir / "spec.gltf", &d);
+    const std::optional<TextureMap>& alone = model.materials.at("alone").maps[MapSlot::Specular];
+    ASSERT_TRUE(alone);
+    EXPECT_EQ(alone->channel, MapChannel::Matte);
+    const std::optional<TextureMap>& both = model.materials.at("both").maps[MapSlot::Specular];
+    ASSERT_TRUE(both);
+    EXPECT_EQ(both->channel, MapChannel::Default) << "the specularColorTexture wins";
+    EXPECT_NE(allWarnings(d).find("specularTexture beside a specularColorTexture (1 material)"), std::string::npos) << allWarnings(d);
+
+    Scene scene = sceneOf(dir / "spec.gltf");
+    writeGltf(scene, loadModelMesh(scene.model), dir / "again.gltf");
+    const Json written = Json::parse(test::readText(dir / "again.gltf"));
+    for (const Json& m : written["materials"]) {
+        const Json& specular = m["extensions"]["KHR_materials_specular"];
+        if (m["name"] == "alone") {
+            EXPECT_TRUE(specular.contains("specularTexture")) << m.dump();
+            EXPECT_FALSE(specular.contains("specularColorTexture")) << m.dump();
+        }
+    }
+    EXPECT_EQ(sceneOf(dir / "again.gltf").materials.at("alone").maps[MapSlot::Specular]->channel, MapChannel::Matte);
+}
+
 // occlusionTexture: R as 1 + strength (R - 1), an occlusion map reading R with -mm (1 - strength)
 // strength; the warning no longer names it; export writes it back with its strength.
 TEST(GltfRoundTrip, AnOcclusionTextureComesInWithItsStrengthAndGoesOutAgain) {

@@ -231,6 +231,42 @@ TEST_P(Textured, ImfchanPicksTheChannelOfAScalarMap) {
     EXPECT_NE(render(green).rgb, render(plain).rgb);
 }
 
+// A colour map given an -imfchan reads that one channel as a grey (glTF's specularTexture is
+// map_Ks -imfchan m): r, g, b decoded from sRGB as the colour is, alpha linear, in every view.
+TEST_P(Textured, ImfchanOnAColourMapReadsThatChannelAsAGrey) {
+    // Alpha across the image: 0 on the left to 255 on the right; rgb the checker's colours.
+    renderer->textures().put("/test-made/alpha.png", makeImage(4, 4, 4, [](int x, int y) {
+        return glm::u8vec4(static_cast<std::uint8_t>(40 + 60 * x), static_cast<std::uint8_t>(230 - 50 * y), 120,
+                           static_cast<std::uint8_t>(85 * x));
+    }));
+    for (const MapChannel channel : {MapChannel::Matte, MapChannel::Green, MapChannel::Luminance}) {
+        for (const DebugView view : {DebugView::Full, DebugView::Specular}) {
+            Scene scene = planeScene();
+            scene.view = view;
+            TextureMap map = mapOf("/test-made/alpha.png");
+            map.channel = channel;
+            scene.material().maps[MapSlot::Specular] = map;
+            int compared = 0;
+            EXPECT_EQ(compare(scene, render(scene), kTolerance, &compared), "")
+                << "-imfchan " << kMapChannelNames[static_cast<std::size_t>(channel)] << ", view " << toString(view);
+            EXPECT_GT(compared, kSize * kSize / 2);
+        }
+    }
+    // The alpha's grey: the left of the map_Ks view black, its right white; no colour.
+    Scene scene = planeScene();
+    scene.view = DebugView::MapKs;
+    TextureMap map = mapOf("/test-made/alpha.png");
+    map.channel = MapChannel::Matte;
+    map.clamp = true;
+    scene.material().maps[MapSlot::Specular] = map;
+    const Image image = render(scene);
+    const auto left = image.pixel(kSize / 10, kSize / 2), right = image.pixel(9 * kSize / 10, kSize / 2);
+    EXPECT_LT(int(left[1]), 40);
+    EXPECT_GT(int(right[1]), 215);
+    EXPECT_EQ(right[0], right[1]);
+    EXPECT_EQ(right[1], right[2]);
+}
+
 TEST_P(Textured, OffsetScaleClampAndRangeOptionsMatchTheReference) {
     TextureMap scaled = mapOf(kChecker);
     scaled.scale = {2.5f, 1.5f};

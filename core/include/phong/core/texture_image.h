@@ -92,8 +92,11 @@ enum class TextureFilter { Nearest, Bilinear };
 glm::vec3 sampleMap(const TextureImage& image, const TextureMap& map, bool colour, glm::vec2 uv, TextureFilter filter);
 
 // How a texel is read: a colour map's sRGB colour decoded to linear, a scalar map's -imfchan
-// channel (replicated into rgb), or the raw linear rgb (a normal map's vector, 0..1 per axis).
-enum class TexelRead { Colour, Scalar, Rgb };
+// channel (replicated into rgb), the raw linear rgb (a normal map's vector, 0..1 per axis), or a
+// colour map given an -imfchan: that one channel as a grey, r, g and b decoded from sRGB as the
+// colour is and the alpha linear as alpha is (what the GL's sRGB texture gives; glTF's
+// specularTexture is its alpha).
+enum class TexelRead { Colour, Scalar, Rgb, ColourChannel };
 // The filtered texels at coordinates `st` already scaled and offset (-clamp applied here), with
 // no -mm: what sampleMap and the normal and bump maps read.
 glm::vec3 sampleTexels(const TextureImage& image, const TextureMap& map, TexelRead read, glm::vec2 st, TextureFilter filter);
