@@ -11,6 +11,25 @@ validate() {
   glslangValidator -S frag "$1" >glslang.txt 2>&1 || fail "glslangValidator refused $1:\n$(cat glslang.txt)\n$(cat -n "$1")"
 }
 
+# sample_file SAMPLES NAME: a shared Khronos sample's file, its .glb where there is one.
+sample_file() {
+  local file
+  file=$(ls "$1/$2"/glTF-Binary/*.glb 2>/dev/null | head -1)
+  [ -n "$file" ] || file=$(ls "$1/$2"/glTF/*.gltf 2>/dev/null | head -1)
+  [ -n "$file" ] && echo "$file"
+}
+
+# draws_as_its_original NAME PACKING: NAME.PACKING.glb rendered as NAME.png was, within 1/255 of
+# it on average (pixels on the silhouette move with quantized positions).
+draws_as_its_original() {
+  run 0 --headless --render --model "$1.$2.glb" --size 128x128 --out "$1.$2.png"
+  # MAE prints "ABSOLUTE (NORMALISED)"; the normalised mean times 255 must be at most 1.
+  local mae
+  mae=$(compare -metric MAE "$1.png" "$1.$2.png" null: 2>&1 | sed -E 's/.*\(([0-9.e+-]+)\).*/\1/')
+  awk -v m="$mae" 'BEGIN { exit !(m * 255 <= 1) }' || fail "$1 $2 differs from its original by $mae of 1 on average"
+  echo "$1 $2: mean difference $(awk -v m="$mae" 'BEGIN { printf "%.3f", m * 255 }')/255"
+}
+
 case $case_name in
   glsl_compiles_with_the_material_as_constants)
     run 0 --headless --export-material glsl --preset gold --out gold.frag
@@ -252,9 +271,7 @@ JSON
     samples="$tests/../../shared/models/gltf"
     [ -d "$samples" ] || { echo "skipped: needs ../shared/models/gltf"; exit 77; }
     for name in Box BoxTextured MetalRoughSpheresNoTextures TextureTransformTest SpecularTest GlamVelvetSofa; do
-      original=$(ls "$samples/$name"/glTF-Binary/*.glb 2>/dev/null | head -1)
-      [ -n "$original" ] || original=$(ls "$samples/$name"/glTF/*.gltf 2>/dev/null | head -1)
-      [ -n "$original" ] || continue
+      original=$(sample_file "$samples" "$name") || continue
       run 0 --headless --render --model "$original" --size 128x128 --out "$name.png"
       # Quantized (the default), then compressed too (-cc: EXT_meshopt_compression).
       for packing in packed compressed; do
@@ -262,11 +279,7 @@ JSON
         gltfpack -i "$original" -o "$name.$packing.glb" "${flags[@]}" >pack.txt 2>&1 || fail "gltfpack could not pack $name:\n$(cat pack.txt)"
         grep -q KHR_mesh_quantization "$name.$packing.glb" || fail "gltfpack did not quantize $name"
         [ $packing = packed ] || grep -q EXT_meshopt_compression "$name.$packing.glb" || fail "gltfpack -cc did not compress $name"
-        run 0 --headless --render --model "$name.$packing.glb" --size 128x128 --out "$name.$packing.png"
-        # MAE prints "ABSOLUTE (NORMALISED)"; the normalised mean times 255 must be at most 1.
-        mae=$(compare -metric MAE "$name.png" "$name.$packing.png" null: 2>&1 | sed -E 's/.*\(([0-9.e+-]+)\).*/\1/')
-        awk -v m="$mae" 'BEGIN { exit !(m * 255 <= 1) }' || fail "$name $packing differs from its original by $mae of 1 on average"
-        echo "$name $packing: mean difference $(awk -v m="$mae" 'BEGIN { printf "%.3f", m * 255 }')/255"
+        draws_as_its_original "$name" $packing
       done
     done
     ;;
@@ -282,19 +295,14 @@ JSON
     samples="$tests/../../shared/models/gltf"
     [ -d "$samples" ] || { echo "skipped: needs ../shared/models/gltf"; exit 77; }
     for name in Box BoxTextured MetalRoughSpheresNoTextures VertexColorTest SpecularTest; do
-      original=$(ls "$samples/$name"/glTF-Binary/*.glb 2>/dev/null | head -1)
-      [ -n "$original" ] || original=$(ls "$samples/$name"/glTF/*.gltf 2>/dev/null | head -1)
-      [ -n "$original" ] || continue
+      original=$(sample_file "$samples" "$name") || continue
       run 0 --headless --render --model "$original" --size 128x128 --out "$name.png"
       for packing in draco quantize; do
         "$gltf_transform" $packing "$original" "$name.$packing.glb" >pack.txt 2>&1 ||
           fail "gltf-transform $packing could not pack $name:\n$(cat pack.txt)"
         extension=KHR_draco_mesh_compression; [ $packing = quantize ] && extension=KHR_mesh_quantization
         grep -q $extension "$name.$packing.glb" || fail "gltf-transform $packing did not write $extension for $name"
-        run 0 --headless --render --model "$name.$packing.glb" --size 128x128 --out "$name.$packing.png"
-        mae=$(compare -metric MAE "$name.png" "$name.$packing.png" null: 2>&1 | sed -E 's/.*\(([0-9.e+-]+)\).*/\1/')
-        awk -v m="$mae" 'BEGIN { exit !(m * 255 <= 1) }' || fail "$name $packing differs from its original by $mae of 1 on average"
-        echo "$name $packing: mean difference $(awk -v m="$mae" 'BEGIN { printf "%.3f", m * 255 }')/255"
+        draws_as_its_original "$name" $packing
       done
     done
     ;;

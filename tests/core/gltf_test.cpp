@@ -77,6 +77,11 @@ struct GltfBuilder {
         if (!index.empty()) p["indices"] = indices(index);
         return p;
     }
+    // One node "n" placing one mesh "m" of `primitive`.
+    void placeOne(const Json& primitive) {
+        doc["meshes"] = Json::array({{{"name", "m"}, {"primitives", {primitive}}}});
+        doc["nodes"] = Json::array({{{"name", "n"}, {"mesh", 0}}});
+    }
     void write(const std::filesystem::path& path) {
         const std::string binName = path.stem().string() + ".bin";
         doc["buffers"] = Json::array({{{"byteLength", bin.size()}, {"uri", binName}}});
@@ -1017,8 +1022,7 @@ TEST(GltfImport, AMetallicRoughnessTextureIsConvertedPerTexelAndExportedBackAsOn
     });
     Json prim = g.primitive(kQuad, {0, 1, 2, 3}, 5, {}, {0, 0, 1, 0, 0, 1, 1, 1});
     prim["material"] = 0;
-    g.doc["meshes"] = Json::array({{{"name", "m"}, {"primitives", {prim}}}});
-    g.doc["nodes"] = Json::array({{{"name", "n"}, {"mesh", 0}}});
+    g.placeOne(prim);
     g.write(dir / "mr.gltf");
 
     Diagnostics d;
@@ -1200,8 +1204,7 @@ TEST(GltfImport, ASpecularGlossinessTexturesAlphaIsTheGlossinessPerTexel) {
                                           {{"glossinessFactor", 0.8}, {"specularGlossinessTexture", {{"index", 0}}}}}}}}});
     Json prim = g.primitive(kTriangle, {0, 1, 2}, 4, kTriangleNormals, {0, 0, 1, 0, 0, 1});
     prim["material"] = 0;
-    g.doc["meshes"] = Json::array({{{"name", "m"}, {"primitives", {prim}}}});
-    g.doc["nodes"] = Json::array({{{"name", "n"}, {"mesh", 0}}});
+    g.placeOne(prim);
     g.write(dir / "sg.gltf");
     const GltfModel model = loadGltf(dir / "sg.gltf");
     const Material& m = model.materials.at("old");
@@ -1224,8 +1227,7 @@ TEST(GltfRoundTrip, EmissionComesInAsKeAndGoesOutAsTheFormatsSay) {
                                        {"extensions", {{"KHR_materials_emissive_strength", {{"emissiveStrength", 4.0}}}}}}});
     Json prim = g.primitive(kTriangle, {0, 1, 2}, 4, kTriangleNormals);
     prim["material"] = 0;
-    g.doc["meshes"] = Json::array({{{"name", "m"}, {"primitives", {prim}}}});
-    g.doc["nodes"] = Json::array({{{"name", "n"}, {"mesh", 0}}});
+    g.placeOne(prim);
     g.write(dir / "lamp.gltf");
     Diagnostics d;
     const GltfModel model = loadGltf(dir / "lamp.gltf", &d);
@@ -1261,8 +1263,7 @@ TEST(GltfRoundTrip, AnUnlitMaterialComesInUnlitAndGoesOutAsEachFormatSaysIt) {
                                        {"extensions", {{"KHR_materials_unlit", Json::object()}}}}});
     Json prim = g.primitive(kTriangle, {0, 1, 2}, 4, kTriangleNormals);
     prim["material"] = 0;
-    g.doc["meshes"] = Json::array({{{"name", "m"}, {"primitives", {prim}}}});
-    g.doc["nodes"] = Json::array({{{"name", "n"}, {"mesh", 0}}});
+    g.placeOne(prim);
     g.write(dir / "sign.gltf");
     Diagnostics d;
     const GltfModel model = loadGltf(dir / "sign.gltf", &d);
@@ -1352,8 +1353,7 @@ TEST(GltfRoundTrip, AnOcclusionTextureComesInWithItsStrengthAndGoesOutAgain) {
     g.doc["materials"] = Json::array({{{"name", "crevice"}, {"occlusionTexture", {{"index", 0}, {"strength", 0.75}}}}});
     Json prim = g.primitive(kTriangle, {0, 1, 2}, 4, kTriangleNormals, {0, 0, 1, 0, 0, 1});
     prim["material"] = 0;
-    g.doc["meshes"] = Json::array({{{"name", "m"}, {"primitives", {prim}}}});
-    g.doc["nodes"] = Json::array({{{"name", "n"}, {"mesh", 0}}});
+    g.placeOne(prim);
     g.write(dir / "ao.gltf");
     Diagnostics d;
     const GltfModel model = loadGltf(dir / "ao.gltf", &d);
