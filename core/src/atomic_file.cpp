@@ -13,6 +13,7 @@
 #include <string>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <vector>
 
 namespace phong {
 namespace {
@@ -116,7 +117,16 @@ std::filesystem::path checkedTarget(const std::filesystem::path& path) {
 
 void checkWritableFile(const std::filesystem::path& path) { checkedTarget(path); }
 
-void writeFileAtomically(const std::filesystem::path& path, std::string_view contents) {
+namespace {
+
+// A file's new contents written, flushed and closed in a temporary beside it, not yet renamed
+// over it.
+struct PreparedFile {
+    std::filesystem::path path, target;
+    std::string temp;
+};
+
+PreparedFile prepare(const std::filesystem::path& path, std::string_view contents) {
     const std::filesystem::path target = checkedTarget(path);
     const std::filesystem::path folder = folderOf(target);
     struct stat old {};
@@ -153,12 +163,39 @@ void writeFileAtomically(const std::filesystem::path& path, std::string_view con
         ::unlink(temp.path.c_str());
         fail(path, "cannot close", error);
     }
-    if (std::rename(temp.path.c_str(), target.c_str()) != 0) {
+    return {path, target, temp.path};
+}
+
+void commit(const PreparedFile& file) {
+    if (std::rename(file.temp.c_str(), file.target.c_str()) != 0) {
         const int error = errno;
-        ::unlink(temp.path.c_str());
-        fail(path, "cannot replace", error);
+        ::unlink(file.temp.c_str());
+        fail(file.path, "cannot replace", error);
     }
-    syncFolder(folder);
+    syncFolder(folderOf(file.target));
+}
+
+} // namespace
+
+void writeFileAtomically(const std::filesystem::path& path, std::string_view contents) { commit(prepare(path, contents)); }
+
+void writeFilesTogether(std::span<const FileContents> files) {
+    std::vector<PreparedFile> prepared;
+    prepared.reserve(files.size());
+    try {
+        for (const FileContents& file : files) prepared.push_back(prepare(file.path, file.contents));
+    } catch (...) {
+        for (const PreparedFile& p : prepared) ::unlink(p.temp.c_str());
+        throw;
+    }
+    for (std::size_t i = 0; i < prepared.size(); ++i) {
+        try {
+            commit(prepared[i]);
+        } catch (...) {
+            for (std::size_t j = i + 1; j < prepared.size(); ++j) ::unlink(prepared[j].temp.c_str());
+            throw;
+        }
+    }
 }
 
 } // namespace phong

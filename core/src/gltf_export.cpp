@@ -435,9 +435,9 @@ std::vector<std::string> writeGltf(const Scene& scene, const MeshData& mesh, con
     const std::filesystem::path bin = std::filesystem::path(path).replace_extension(".bin");
     GltfExport out = exportGltf(scene, mesh, binary ? GltfContainer::Binary : GltfContainer::Separate, bin.filename().string(), folder);
     if (!binary) {
-        checkWritableFile(path);
-        writeFileAtomically(bin, out.bin);
-        writeFileAtomically(path, out.json);
+        // Both or neither: the .bin first, then the .gltf that names it.
+        const FileContents files[] = {{bin, out.bin}, {path, out.json}};
+        writeFilesTogether(files);
         return out.notes;
     }
     // GLB: a 12-byte header, the JSON chunk padded with spaces, the BIN chunk with zeros.

@@ -154,12 +154,13 @@ std::filesystem::path objMtlPath(const std::filesystem::path& obj) {
 std::vector<std::string> writeObj(const Scene& scene, const MeshData& mesh, const std::filesystem::path& path, MapFiles maps) {
     const std::filesystem::path mtl = objMtlPath(path);
     const ObjExport out = exportObj(scene, mesh, mtl.filename().string(), std::filesystem::absolute(path).parent_path(), maps);
-    checkWritableFile(path);
-    // The images first, then the MTL that names them, then the OBJ that names the MTL: a failure
-    // part way leaves no file naming one that is not there.
-    for (const ExportedImage& image : out.images) writeFileAtomically(image.path, image.bytes);
-    writeFileAtomically(mtl, out.mtl);
-    writeFileAtomically(path, out.obj);
+    // All of them or none: a full disk part way leaves the old set, never an old OBJ with a new
+    // MTL. The images first, then the MTL that names them, then the OBJ that names the MTL.
+    std::vector<FileContents> files;
+    for (const ExportedImage& image : out.images) files.push_back({image.path, image.bytes});
+    files.push_back({mtl, out.mtl});
+    files.push_back({path, out.obj});
+    writeFilesTogether(files);
     return out.notes;
 }
 

@@ -6,12 +6,15 @@
 #include "phong/core/input_file.h"
 #include "phong/core/mesh.h"
 #include "phong/core/mtl.h"
+#include "phong/core/obj_export.h"
 #include "phong/core/preset.h"
 #include "phong/core/session.h"
 #include "support/input_error.h"
 #include "support/test_paths.h"
 
 #include <climits>
+#include <csignal>
+#include <sys/resource.h>
 #include <fcntl.h>
 #include <atomic>
 #include <thread>
@@ -257,4 +260,56 @@ TEST(AtomicFile, ConcurrentSavesOfOneTargetAllSucceed) {
 }
 
 } // namespace
+
+namespace {
+
+// Runs `action` with files limited to `bytes` (RLIMIT_FSIZE: a write past it fails with EFBIG,
+// as on a full disk), SIGXFSZ ignored so the write fails instead of killing the test.
+template <typename Action>
+void withFileSizeLimit(rlim_t bytes, Action action) {
+    rlimit old{};
+    ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &old), 0);
+    const auto oldHandler = std::signal(SIGXFSZ, SIG_IGN);
+    rlimit limited = old;
+    limited.rlim_cur = bytes;
+    ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &limited), 0);
+    action();
+    setrlimit(RLIMIT_FSIZE, &old);
+    std::signal(SIGXFSZ, oldHandler);
+}
+
+} // namespace
+
+// A set of files that belong together is replaced wholly or not at all: the second failing (a
+// full disk) leaves the first as it was too, and no temporary behind.
+TEST(AtomicFile, ASetOfFilesIsReplacedWhollyOrNotAtAll) {
+    TempDir dir;
+    writeText(dir / "scene.mtl", "old mtl");
+    writeText(dir / "scene.obj", "old obj");
+    const std::string mtl = "newmtl a\n", obj(8000, 'v');
+    std::string error;
+    withFileSizeLimit(4096, [&] {
+        const FileContents files[] = {{dir / "scene.mtl", mtl}, {dir / "scene.obj", obj}};
+        error = inputErrorOf([&] { writeFilesTogether(files); });
+    });
+    EXPECT_NE(error.find("scene.obj: cannot write"), std::string::npos) << error;
+    EXPECT_EQ(readText(dir / "scene.mtl"), "old mtl") << "the MTL stays with the OBJ it belongs to";
+    EXPECT_EQ(readText(dir / "scene.obj"), "old obj");
+    int files = 0;
+    for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir.path())) ++files;
+    EXPECT_EQ(files, 2) << "no temporary left behind";
+
+    // And an OBJ export, whose OBJ is far larger than its MTL, the same way.
+    const MeshData sphere = makePrimitive(Primitive::Sphere);
+    withFileSizeLimit(4096, [&] { error = inputErrorOf([&] { writeObj(starterScene(), sphere, dir / "scene.obj"); }); });
+    EXPECT_NE(error.find("scene.obj"), std::string::npos) << error;
+    EXPECT_EQ(readText(dir / "scene.mtl"), "old mtl");
+    EXPECT_EQ(readText(dir / "scene.obj"), "old obj");
+
+    const FileContents both[] = {{dir / "scene.mtl", mtl}, {dir / "scene.obj", "o"}};
+    writeFilesTogether(both);
+    EXPECT_EQ(readText(dir / "scene.mtl"), mtl);
+    EXPECT_EQ(readText(dir / "scene.obj"), "o");
+}
+
 } // namespace phong

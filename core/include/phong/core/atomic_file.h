@@ -1,5 +1,6 @@
 #pragma once
 #include <filesystem>
+#include <span>
 #include <string_view>
 
 namespace phong {
@@ -18,6 +19,17 @@ namespace phong {
 //     the ".phong-tmp-" marker, regular files, last written over 10 minutes ago (a younger one
 //     may be another process's save in progress).
 void writeFileAtomically(const std::filesystem::path& path, std::string_view contents);
+
+// A set of files that belong together (a .gltf and its .bin, an OBJ, its MTL and images), written
+// so that a full disk, a read-only folder or any other failure to write one leaves every file of
+// the set as it was: each is written to its temporary first (as writeFileAtomically does), and
+// only when all of them are there are they renamed over their targets, in the order given (the
+// file that names the others last). Throws InputError naming the file that failed.
+struct FileContents {
+    std::filesystem::path path;
+    std::string_view contents;
+};
+void writeFilesTogether(std::span<const FileContents> files);
 
 // The checks writeFileAtomically makes before writing, for callers that want to refuse a bad
 // output path before doing the work that produces its contents. Throws InputError as above.
