@@ -107,6 +107,10 @@ std::filesystem::path checkedTarget(const std::filesystem::path& path) {
     const std::string kind = notRegularFileKind(target);
     if (!kind.empty()) throw InputError(located(path.string(), "not a regular file (" + kind + "); not replaced"));
     if (target.filename().empty()) throw InputError(located(path.string(), "names a folder, not a file"));
+    // A file the user may not write is not replaced, though the rename over it would be allowed
+    // by the folder: the shell's `>` refuses it too (root may write any file, and does).
+    if (::access(target.c_str(), F_OK) == 0 && ::access(target.c_str(), W_OK) != 0 && errno == EACCES)
+        throw InputError(located(path.string(), "is read-only (its permissions do not let you write it); not replaced"));
     std::error_code ec;
     if (!std::filesystem::is_directory(folderOf(target), ec))
         throw InputError(located(path.string(), "the folder " + folderOf(target).string() + " does not exist"));

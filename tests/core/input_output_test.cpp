@@ -15,6 +15,7 @@
 #include <climits>
 #include <csignal>
 #include <sys/resource.h>
+#include <sys/wait.h>
 #include <fcntl.h>
 #include <atomic>
 #include <thread>
@@ -310,6 +311,44 @@ TEST(AtomicFile, ASetOfFilesIsReplacedWhollyOrNotAtAll) {
     writeFilesTogether(both);
     EXPECT_EQ(readText(dir / "scene.mtl"), mtl);
     EXPECT_EQ(readText(dir / "scene.obj"), "o");
+}
+
+} // namespace phong
+
+namespace phong {
+
+// A read-only file (or another owner's) is not replaced though its folder is writable: the
+// shell's `>` refuses it too. Run as a user who is not root (root may write any file): as
+// "nobody" in a child process when the tests run as root.
+TEST(AtomicFile, AFileTheUserMayNotWriteIsNotReplacedThoughTheFolderAllowsIt) {
+    TempDir dir;
+    const std::filesystem::path file = dir / "theirs.obj";
+    writeText(file, "theirs");
+    ::chmod(file.c_str(), 0444);
+    ::chmod(dir.path().c_str(), 0777); // writable by anyone: the rename alone would be allowed
+    const auto attempt = [&]() -> int {
+        const std::string error = test::inputErrorOf([&] { writeFileAtomically(file, "mine"); });
+        if (error.find("theirs.obj: is read-only (its permissions do not let you write it); not replaced") == std::string::npos)
+            return 1;
+        if (test::readText(file) != "theirs") return 2;
+        // A file the user may write is replaced as before.
+        writeFileAtomically(dir / "mine.obj", "mine");
+        return test::readText(dir / "mine.obj") == "mine" ? 0 : 3;
+    };
+    if (::geteuid() != 0) {
+        EXPECT_EQ(attempt(), 0);
+        return;
+    }
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        if (::setgid(65534) != 0 || ::setuid(65534) != 0) ::_exit(10);
+        ::_exit(attempt());
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0) << "1: not refused or another message; 2: replaced; 3: a writable file was not; 10: no user nobody";
 }
 
 } // namespace phong

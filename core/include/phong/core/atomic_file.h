@@ -12,6 +12,8 @@ namespace phong {
 //   - An existing target that is not a regular file (a device, a FIFO, a socket, a folder) is
 //     refused: "PATH: not a regular file (a FIFO); not replaced".
 //   - A symbolic link is followed: the link stays and the file it names is replaced.
+//   - A file the user may not write (0444, or another owner's 0644) is refused, as the shell's
+//     `>` refuses it, though the folder would allow the rename: "PATH: is read-only (...); not replaced".
 //   - A replaced file keeps its permission bits (and owner, where allowed); a new one gets 0666
 //     less the umask, as any program's new file does.
 //   - Names up to NAME_MAX fit: the temporary's name is cut to fit.
