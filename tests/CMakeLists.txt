@@ -186,6 +186,8 @@ foreach(case fit_measured_prints_its_figures_and_writes_a_preset fit_measured_op
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/measured_cli.sh ${case} $<TARGET_FILE:phong-editor> ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(cli.measured.${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endforeach()
+# Seven converged renders of a measured BRDF: 119 s alone under AddressSanitizer, at the edge of 120.
+set_tests_properties(cli.measured.render_measured_under_an_environment_converges PROPERTIES TIMEOUT 400)
 
 # Benchmarks (not tests): tests/bench/*.sh run them.
 add_executable(obj_load_bench bench/obj_load_bench.cpp)
