@@ -89,6 +89,7 @@ PY
     [ ! -e x.png ] || fail "a refused render wrote x.png"
     ;;
   render_measured_under_an_environment_converges)
+    run_seconds=60 # a converged render takes about 17 s under AddressSanitizer
     # A measured BRDF has no prefiltered lobe: under an environment the still converges its
     # sampled light as the viewport does at rest, the same image every run, not the unlit one.
     run 0 --headless --render --measured blue-metallic-paint --environment studio --lights-rig none --size 48x48 --out a.png
