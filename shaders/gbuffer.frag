@@ -11,7 +11,7 @@
 
 in vec3 vNormalEye;
 #ifdef TEXTURED
-in vec2 vTexcoord;
+in vec4 vTexcoord; // xy the first set, zw the second
 in vec3 vVertexColour;
 in vec4 vTangentEye;
 in vec3 vPositionEye;
@@ -24,7 +24,7 @@ layout(location = 0) out vec4 normalOut; // xyz: normal, w: material index (exac
 layout(location = 1) out vec4 diffuseMapOut;  // rgb: map_Kd times the vertex colour, a: map_Ns
 layout(location = 2) out vec4 specularMapOut; // rgb: map_Ks, a: map_Pm's metalness (0 without)
 layout(location = 3) out vec4 ambientMapOut;  // rgb: map_Ka times the vertex colour, a: map_Pr's roughness (-1 without)
-layout(location = 4) out vec2 texcoordOut;
+layout(location = 4) out vec4 texcoordOut; // both sets (an RG target keeps the first)
 layout(location = 5) out vec4 emissionMapOut; // rgb: map_Ke, a: the occlusion map
 #endif
 

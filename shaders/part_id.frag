@@ -4,7 +4,7 @@
 // behind it, as the shaded pass shows.
 
 #ifdef TEXTURED
-in vec2 vTexcoord;
+in vec4 vTexcoord; // xy the first set, zw the second
 #endif
 
 uniform int uPart;

@@ -5,7 +5,7 @@
 
 in vec3 vNormalEye;
 #ifdef TEXTURED
-in vec2 vTexcoord;
+in vec4 vTexcoord; // xy the first set, zw the second
 in vec4 vTangentEye;
 in vec3 vVertexColour;
 #endif
@@ -54,7 +54,7 @@ void main() {
     m = withMaps(m, maps.ka * vVertexColour, maps.kd * vVertexColour, maps.ks, maps.ns, maps.metalness, maps.roughness);
 #endif
 #if defined(VIEW_TEXCOORDS) && defined(TEXTURED)
-    fragColour = vec4(fract(vTexcoord), 0.0, 1.0); // u red, v green, repeating past 1
+    fragColour = vec4(fract(vTexcoord.xy), 0.0, 1.0); // u red, v green, repeating past 1
 #elif defined(VIEW_TEXCOORDS)
     fragColour = vec4(0.0, 0.0, 0.0, 1.0); // a model without texture coordinates
 #elif defined(MAP_VIEW_SLOT)

@@ -13,7 +13,8 @@ layout(location = 1) in vec3 aNormal;
 layout(location = 2) in vec2 aTexcoord;
 layout(location = 3) in vec4 aTangent; // xyz along u, w the bitangent's sign (mesh.h's computeTangents)
 layout(location = 4) in vec4 aColour;  // the vertex colour (white where the mesh has none)
-out vec2 vTexcoord;
+layout(location = 5) in vec2 aTexcoord1; // the second set (the first where the mesh has no second)
+out vec4 vTexcoord; // xy the first set, zw the second (texture_maps.glsl)
 out vec3 vVertexColour;
 out vec4 vTangentEye;
 out vec3 vPositionEye; // the G-buffer pass's side of the surface (texture_maps.glsl, viewerSide)
@@ -36,7 +37,7 @@ void main() {
     vec4 positionEye = uModelView * vec4(aPosition, 1.0);
     vNormalEye = uNormalMatrix * aNormal;
 #ifdef TEXTURED
-    vTexcoord = aTexcoord;
+    vTexcoord = vec4(aTexcoord, aTexcoord1);
     vVertexColour = aColour.rgb;
     vPositionEye = positionEye.xyz;
     // A tangent is a direction along the surface: it goes through the model-view itself (the
@@ -48,7 +49,7 @@ void main() {
     // n map_Ns at the vertex (a vertex stage samples the base level), as n is used there.
     vec3 N = facingNormal(positionEye.xyz, normalize(vNormalEye));
     float shininess = uMaterials[uMaterialIndex].shininess.x;
-    if (hasMap(3)) shininess = max(1.0, shininess * scalarMap(uMapNs, 3, aTexcoord));
+    if (hasMap(3)) shininess = max(1.0, shininess * scalarMap(uMapNs, 3, vec4(aTexcoord, aTexcoord1)));
     LightSums sums = lightSums(positionEye.xyz, N, shininess);
     vDiffuseLight = sums.diffuse;
     vSpecularLight = sums.specular;

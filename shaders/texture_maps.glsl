@@ -10,6 +10,9 @@
 // channel picked by uMapChannel (-imfchan: the weights of r, g, b, a). Per slot: uMapTransform =
 // (-s u v, -o u v), uMapRotation = (cos, sin) of the rotation between them (glTF's texture
 // rotation; (1, 0) for none), uMapRange = (-mm base, gain), for bump (0, -bm gain) and for norm (0, -bm).
+// The texture coordinates arrive as a vec4, uvs: xy the first set, zw the second (glTF's
+// TEXCOORD_1; the first again where the mesh has no second); a slot whose bit is set in
+// uMapTexCoord1 reads the second (TextureMap::texCoord).
 // A slot whose bit is clear in uMapMask reads as 1 (bump and norm: the normal is left alone; Pm
 // reads 0, no metal, and Pr -1, no roughness: the material's n).
 
@@ -25,6 +28,7 @@ uniform sampler2D uMapPr;
 uniform sampler2D uMapKe;
 uniform sampler2D uMapOcclusion;
 uniform int uMapMask;
+uniform int uMapTexCoord1;
 uniform vec4 uMapTransform[11];
 uniform vec2 uMapRotation[11];
 uniform vec4 uMapChannel[11];
@@ -44,7 +48,8 @@ struct MapSamples {
 
 bool hasMap(int slot) { return (uMapMask & (1 << slot)) != 0; }
 
-vec2 mapCoordinates(int slot, vec2 uv) {
+vec2 mapCoordinates(int slot, vec4 uvs) {
+    vec2 uv = (uMapTexCoord1 & (1 << slot)) != 0 ? uvs.zw : uvs.xy;
     vec2 s = uv * uMapTransform[slot].xy;
     vec2 r = uMapRotation[slot];
     return vec2(r.x * s.x - r.y * s.y, r.y * s.x + r.x * s.y) + uMapTransform[slot].zw;
@@ -60,7 +65,7 @@ void mapAxes(int slot, inout vec3 T, inout vec3 B) {
 
 // A colour map's rgb; given an -imfchan (uMapChannel not zero), that one channel as a grey (the
 // GL has decoded r, g and b from sRGB; alpha is linear), as the core's TexelRead::ColourChannel.
-vec3 colourMap(sampler2D map, int slot, vec2 uv) {
+vec3 colourMap(sampler2D map, int slot, vec4 uv) {
     if (!hasMap(slot)) return vec3(1.0);
     vec4 texel = texture(map, mapCoordinates(slot, uv));
     vec4 channel = uMapChannel[slot];
@@ -68,12 +73,12 @@ vec3 colourMap(sampler2D map, int slot, vec2 uv) {
     return uMapRange[slot].x + uMapRange[slot].y * value;
 }
 
-float scalarMap(sampler2D map, int slot, vec2 uv) {
+float scalarMap(sampler2D map, int slot, vec4 uv) {
     if (!hasMap(slot)) return 1.0;
     return uMapRange[slot].x + uMapRange[slot].y * dot(texture(map, mapCoordinates(slot, uv)), uMapChannel[slot]);
 }
 
-MapSamples sampleMaps(vec2 uv) {
+MapSamples sampleMaps(vec4 uv) {
     MapSamples s;
     s.ka = colourMap(uMapKa, 0, uv);
     s.kd = colourMap(uMapKd, 1, uv);
@@ -132,7 +137,7 @@ float bumpHeight(vec2 st) { return dot(texture(uMapBump, st), uMapChannel[5]); }
 // A map alone, for the map views (core's mapViewColour): its value at uv, or what no map means
 // (1 for the colour and scalar maps, a height of 0, the flat normal's (0.5, 0.5, 1)). The bump
 // map's height and the normal map's texels as stored, before -bm.
-vec3 mapView(int slot, MapSamples maps, vec2 uv) {
+vec3 mapView(int slot, MapSamples maps, vec4 uv) {
     if (slot == 0) return maps.ka;
     if (slot == 1) return maps.kd;
     if (slot == 2) return maps.ks;
@@ -151,7 +156,7 @@ vec3 mapView(int slot, MapSamples maps, vec2 uv) {
 // core/include/phong/core/normal_maps.h's rule: the normal map's tangent-space vector first, in
 // the interpolated frame as MikkTSpace bakes it, then the bump map's slope per texel (central
 // differences one base-level texel apart) tilting it. Unit length.
-vec3 perturbedNormal(vec3 N, vec4 tangent, vec2 uv) {
+vec3 perturbedNormal(vec3 N, vec4 tangent, vec4 uv) {
     vec3 T = tangent.xyz;
     if (hasMap(6)) {
         vec3 B = tangent.w * cross(N, T);

@@ -41,7 +41,7 @@ public:
         glm::vec3 position{0.0f};
         glm::vec3 normal{0.0f};
         int part = -1;
-        std::optional<glm::vec2> texcoords; // where the part's maps are drawn
+        std::optional<TexCoordSets> texcoords; // where the part's maps are drawn: both sets
     };
     // The images of the maps as the renderer reads them, for the inspector's reference.
     virtual TextureLibrary& textureLibrary() = 0;

@@ -129,7 +129,14 @@ void drawInspectorPanel(EditorContext& c) {
             ImGui::TableNextColumn();
             ImGui::TextUnformatted("uv");
             ImGui::TableNextColumn();
-            ImGui::Text("%.4f %.4f", r.texcoords->x, r.texcoords->y);
+            ImGui::Text("%.4f %.4f", r.texcoords->first.x, r.texcoords->first.y);
+            if (r.texcoords->second != r.texcoords->first) { // a second set of its own (glTF's TEXCOORD_1)
+                ImGui::TableNextRow();
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted("uv 1");
+                ImGui::TableNextColumn();
+                ImGui::Text("%.4f %.4f", r.texcoords->second.x, r.texcoords->second.y);
+            }
             for (const PointInspection::MapValue& v : r.maps) {
                 const std::string_view key = mapSlotInfo(v.slot).key;
                 ImGui::TableNextRow();

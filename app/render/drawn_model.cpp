@@ -27,6 +27,7 @@ void DrawnModel::setMesh(const MeshData& mesh, const glm::mat4& normalization) {
     normalization_ = normalization;
     hasTexCoords_ = mesh.hasTexCoords;
     hasVertexColours_ = !mesh.colours.empty() && mesh.colours.size() == mesh.vertices.size();
+    hasSecondTexCoords_ = !mesh.texCoords1.empty() && mesh.texCoords1.size() == mesh.vertices.size();
     // From the vertices themselves, not mesh.bounds: the deferred passes are cut to these bounds'
     // image (RenderFrame::coverageOf), so a MeshData whose maker left its bounds unset would lose
     // pixels.

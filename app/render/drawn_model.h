@@ -36,6 +36,8 @@ public:
     bool hasTexCoords() const { return hasTexCoords_; }
     // The mesh carries vertex colours (MeshData::colours): the textured programs apply them.
     bool hasVertexColours() const { return hasVertexColours_; }
+    // The mesh carries a second set of texture coordinates (MeshData::texCoords1).
+    bool hasSecondTexCoords() const { return hasSecondTexCoords_; }
     const Bounds& bounds() const { return bounds_; } // of the vertices, model space, before the normalization
     // Counts setMesh calls: what was drawn from an older mesh (a shadow map) is out of date.
     unsigned generation() const { return generation_; }
@@ -76,6 +78,7 @@ private:
     bool cullBackFaces_ = false; // the mesh is closed and wound outward: its back faces never show
     bool hasTexCoords_ = false;
     bool hasVertexColours_ = false;
+    bool hasSecondTexCoords_ = false;
     Bounds bounds_;
     unsigned generation_ = 0;
     std::vector<glm::vec3> centres_;

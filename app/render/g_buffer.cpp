@@ -19,9 +19,11 @@ gl::Texture makeTexture(GLenum internalFormat, GLenum format, GLenum type, int w
 
 } // namespace
 
-void GBuffer::ensureSize(int width, int height, bool textured) {
+void GBuffer::ensureSize(int width, int height, bool textured, bool bothTexCoordSets) {
     textured = textured || textured_; // once made, the map targets stay
-    if (width == width_ && height == height_ && framebuffer_ && textured == textured_) return;
+    bothTexCoordSets = bothTexCoordSets || bothTexCoordSets_;
+    if (width == width_ && height == height_ && framebuffer_ && textured == textured_ && bothTexCoordSets == bothTexCoordSets_)
+        return;
     GLint previous = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
     normals_ = makeTexture(GL_RGBA32F, GL_RGBA, GL_FLOAT, width, height);
@@ -37,7 +39,8 @@ void GBuffer::ensureSize(int width, int height, bool textured) {
         }
         maps_[3] = makeTexture(GL_RGBA16F, GL_RGBA, GL_HALF_FLOAT, width, height);
         glFramebufferTexture2D(GL_FRAMEBUFFER, kEmissionMapAttachment, GL_TEXTURE_2D, maps_[3].id(), 0);
-        texcoords_ = makeTexture(GL_RG32F, GL_RG, GL_FLOAT, width, height);
+        texcoords_ = bothTexCoordSets ? makeTexture(GL_RGBA32F, GL_RGBA, GL_FLOAT, width, height)
+                                      : makeTexture(GL_RG32F, GL_RG, GL_FLOAT, width, height);
         glFramebufferTexture2D(GL_FRAMEBUFFER, kTexcoordAttachment, GL_TEXTURE_2D, texcoords_.id(), 0);
     }
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
@@ -46,6 +49,7 @@ void GBuffer::ensureSize(int width, int height, bool textured) {
     width_ = width;
     height_ = height;
     textured_ = textured;
+    bothTexCoordSets_ = bothTexCoordSets;
 }
 
 void GBuffer::bind(bool textured) const {

@@ -2,7 +2,7 @@
 // The deferred path's G-buffer: eye-space normals (RGBA32F, exact) and depth (24-bit, the
 // format offscreen targets use, so it can be blitted into them). For a textured scene it also
 // holds the maps' values at each pixel (four RGBA16F: Kd and Ns, Ks and Pm, Ka and Pr, Ke) and the texture
-// coordinates (RG32F); an untextured scene draws into the first target alone, as it always did.
+// coordinates (RG32F, or RGBA32F for a mesh with a second set: both); an untextured scene draws into the first target alone, as it always did.
 // Reallocated only on resize (or the first textured draw).
 #include "gl_handle.h"
 
@@ -10,9 +10,9 @@ namespace phong {
 
 class GBuffer {
 public:
-    // Makes sure the buffers have this size (and the map targets, when `textured`); allocates only
-    // when that changed.
-    void ensureSize(int width, int height, bool textured = false);
+    // Makes sure the buffers have this size (and the map targets, when `textured`, with room for
+    // both sets of texture coordinates when `bothTexCoordSets`); allocates only when that changed.
+    void ensureSize(int width, int height, bool textured = false, bool bothTexCoordSets = false);
     // Binds the framebuffer, drawing into the map targets too when `textured`.
     void bind(bool textured = false) const;
     GLuint framebuffer() const { return framebuffer_.id(); }
@@ -33,6 +33,7 @@ public:
 private:
     int width_ = 0, height_ = 0;
     bool textured_ = false;
+    bool bothTexCoordSets_ = false;
     gl::Framebuffer framebuffer_;
     gl::Texture normals_;
     gl::Texture depth_;

@@ -41,7 +41,7 @@ void GBufferPass::reload() {
 void GBufferPass::draw(const Scene& scene, const RenderFrame& f, const DrawnModel& model, const SceneTextures& textures,
                        bool textured, const int* pixel) {
     // Only depth needs clearing: the lighting pass reads normals where the depth says a surface is.
-    gbuffer_.ensureSize(f.target.width, f.target.height, textured);
+    gbuffer_.ensureSize(f.target.width, f.target.height, textured, model.hasSecondTexCoords());
     gbuffer_.bind(textured);
     if (pixel) {
         glEnable(GL_SCISSOR_TEST);

@@ -8,9 +8,9 @@ namespace phong {
 
 namespace {
 
-// Position, normal and texture coordinates from `vertices`, and the tangents and colours where
-// there are some.
-void bindAttributes(GLuint vertices, GLuint tangents, GLuint colours) {
+// Position, normal and texture coordinates from `vertices`, and the tangents, colours and second
+// texture coordinates where there are some; without a second set, attribute 5 reads the first.
+void bindAttributes(GLuint vertices, GLuint tangents, GLuint colours, GLuint texCoords1) {
     glBindBuffer(GL_ARRAY_BUFFER, vertices);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<const void*>(offsetof(Vertex, position)));
@@ -18,6 +18,13 @@ void bindAttributes(GLuint vertices, GLuint tangents, GLuint colours) {
     glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<const void*>(offsetof(Vertex, normal)));
     glEnableVertexAttribArray(2);
     glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<const void*>(offsetof(Vertex, uv)));
+    glEnableVertexAttribArray(5);
+    if (texCoords1 != 0) {
+        glBindBuffer(GL_ARRAY_BUFFER, texCoords1);
+        glVertexAttribPointer(5, 2, GL_FLOAT, GL_FALSE, sizeof(glm::vec2), nullptr);
+    } else {
+        glVertexAttribPointer(5, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<const void*>(offsetof(Vertex, uv)));
+    }
     if (tangents != 0) {
         glBindBuffer(GL_ARRAY_BUFFER, tangents);
         glEnableVertexAttribArray(3);
@@ -69,10 +76,16 @@ GpuMesh::GpuMesh(const MeshData& mesh)
         glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.colours.size() * sizeof(glm::vec4)), mesh.colours.data(),
                      GL_STATIC_DRAW);
     }
+    if (mesh.texCoords1.size() == mesh.vertices.size() && !mesh.texCoords1.empty()) {
+        texCoords1_ = gl::Buffer::create();
+        glBindBuffer(GL_ARRAY_BUFFER, texCoords1_.id());
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.texCoords1.size() * sizeof(glm::vec2)), mesh.texCoords1.data(),
+                     GL_STATIC_DRAW);
+    }
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_.id());
     if (mesh.vertices.size() <= 0xFFFF) indexType_ = GL_UNSIGNED_SHORT;
     uploadIndices(mesh.indices, indexType_ == GL_UNSIGNED_SHORT);
-    bindAttributes(vertices_.id(), tangents_ ? tangents_.id() : 0, colours_ ? colours_.id() : 0);
+    bindAttributes(vertices_.id(), tangents_ ? tangents_.id() : 0, colours_ ? colours_.id() : 0, texCoords1_ ? texCoords1_.id() : 0);
     glBindVertexArray(0);
 }
 
@@ -83,7 +96,7 @@ void GpuMesh::setSimplified(const std::vector<std::uint32_t>& indices) {
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, simplifiedIndices_.id());
     uploadIndices(indices, indexType_ == GL_UNSIGNED_SHORT);
     simplifiedIndexCount_ = static_cast<GLsizei>(indices.size());
-    bindAttributes(vertices_.id(), tangents_ ? tangents_.id() : 0, colours_ ? colours_.id() : 0);
+    bindAttributes(vertices_.id(), tangents_ ? tangents_.id() : 0, colours_ ? colours_.id() : 0, texCoords1_ ? texCoords1_.id() : 0);
     glBindVertexArray(0);
 }
 

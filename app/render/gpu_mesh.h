@@ -3,7 +3,8 @@
 // allows (less to fetch per triangle), 32-bit otherwise. Uploaded once per model. The tangent
 // frames (attribute 3), where the mesh has them, are a buffer of their own: an untextured model
 // fetches what it did before. So are the vertex colours (attribute 4); a mesh without them draws
-// with the attribute's constant white.
+// with the attribute's constant white. The second texture coordinates (attribute 5) likewise; a
+// mesh without them reads its first set there.
 #include "gl_handle.h"
 #include "phong/core/mesh.h"
 
@@ -35,6 +36,7 @@ private:
     gl::Buffer indices_;
     gl::Buffer tangents_;
     gl::Buffer colours_;
+    gl::Buffer texCoords1_;
     gl::VertexArray simplifiedArray_; // the same vertex buffers, the simplified copy's indices
     gl::Buffer simplifiedIndices_;
     GLsizei indexCount_ = 0;

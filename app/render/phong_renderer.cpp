@@ -196,10 +196,10 @@ std::optional<PhongRenderer::SurfaceProbe> PhongRenderer::probe(const Scene& sce
     float normal[4] = {0, 0, 0, 0};
     glReadBuffer(GL_COLOR_ATTACHMENT0);
     glReadPixels(x, y, 1, 1, GL_RGBA, GL_FLOAT, normal);
-    float texcoords[2] = {0, 0};
+    float texcoords[4] = {0, 0, 0, 0}; // both sets (an RG target gives the first)
     if (textured) {
         glReadBuffer(GBuffer::kTexcoordAttachment);
-        glReadPixels(x, y, 1, 1, GL_RG, GL_FLOAT, texcoords);
+        glReadPixels(x, y, 1, 1, GL_RGBA, GL_FLOAT, texcoords);
         glReadBuffer(GL_COLOR_ATTACHMENT0);
     }
     glUseProgram(0);
@@ -210,7 +210,9 @@ std::optional<PhongRenderer::SurfaceProbe> PhongRenderer::probe(const Scene& sce
                        glm::normalize(f.eyeToWorld * glm::vec3(normal[0], normal[1], normal[2])), part, std::nullopt};
     const int material = static_cast<int>(normal[3]);
     if (textured && material >= 0 && material < kMaxMaterials && textures_.hasMaps(material))
-        probe.texcoords = glm::vec2(texcoords[0], texcoords[1]);
+        probe.texcoords = model_.hasSecondTexCoords()
+                              ? TexCoordSets(glm::vec2(texcoords[0], texcoords[1]), glm::vec2(texcoords[2], texcoords[3]))
+                              : TexCoordSets(glm::vec2(texcoords[0], texcoords[1]));
     return probe;
 }
 

@@ -118,7 +118,7 @@ public:
         glm::vec3 position;
         glm::vec3 normal;
         int part;
-        std::optional<glm::vec2> texcoords; // where the part's material has maps that are drawn
+        std::optional<TexCoordSets> texcoords; // where the part's material has maps that are drawn: both sets
     };
     std::optional<SurfaceProbe> probe(const Scene& scene, int width, int height, int x, int y, bool withMaps = true);
     // Every covered pixel of a `width` x `height` view at once, the same way: for fitting a

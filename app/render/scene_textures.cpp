@@ -67,6 +67,7 @@ gl::Sampler makeSampler(GLint wrap, float anisotropy) {
 MapUniforms MapUniforms::of(GLuint program) {
     MapUniforms u;
     u.mask = glGetUniformLocation(program, "uMapMask");
+    u.texCoord1 = glGetUniformLocation(program, "uMapTexCoord1");
     u.transform = glGetUniformLocation(program, "uMapTransform");
     u.rotation = glGetUniformLocation(program, "uMapRotation");
     u.channel = glGetUniformLocation(program, "uMapChannel");
@@ -153,6 +154,7 @@ bool SceneTextures::update(const Scene& scene, const DrawnModel& model, bool wit
         if (index == bindings_.size()) break;
         MaterialBinding& b = bindings_[index++];
         b.mask = 0;
+        b.texCoord1 = 0;
         b.blended = m.d < 1.0f;
         anyBlended_ = anyBlended_ || b.blended;
         if (m.maps.empty() || !withMaps) continue;
@@ -184,6 +186,7 @@ bool SceneTextures::update(const Scene& scene, const DrawnModel& model, bool wit
             b.texture[slot] = texture;
             b.clamp[slot] = map->clamp;
             b.mask |= 1 << slot;
+            if (map->texCoord == 1) b.texCoord1 |= 1 << slot;
             const float transform[4] = {map->scale.x, map->scale.y, map->offset.x, map->offset.y};
             std::copy(std::begin(transform), std::end(transform), b.transform.begin() + static_cast<std::ptrdiff_t>(slot * 4));
             b.rotation[slot * 2] = std::cos(glm::radians(map->rotationDeg));
@@ -216,6 +219,7 @@ void SceneTextures::bind(int materialIndex, const MapUniforms& u) const {
     const MaterialBinding& b = bindings_[static_cast<std::size_t>(std::clamp(materialIndex, 0, kMaxMaterials - 1))];
     glUniform1i(u.mask, b.mask);
     if (b.mask == 0) return;
+    glUniform1i(u.texCoord1, b.texCoord1);
     glUniform4fv(u.transform, static_cast<GLsizei>(kSampledMapSlots), b.transform.data());
     glUniform2fv(u.rotation, static_cast<GLsizei>(kSampledMapSlots), b.rotation.data());
     glUniform4fv(u.channel, static_cast<GLsizei>(kSampledMapSlots), b.channel.data());

@@ -30,7 +30,7 @@ inline constexpr std::size_t kSampledMapSlots = 11; // every slot of kMapSlots: 
 
 // Where a program keeps texture_maps.glsl's uniforms (-1 where it has none).
 struct MapUniforms {
-    GLint mask = -1, transform = -1, rotation = -1, channel = -1, range = -1;
+    GLint mask = -1, texCoord1 = -1, transform = -1, rotation = -1, channel = -1, range = -1;
     // Looks the uniforms up and points the map samplers at their units. Uses the program.
     static MapUniforms of(GLuint program);
 };
@@ -91,6 +91,7 @@ private:
         std::array<GLuint, kSampledMapSlots> texture{};
         std::array<bool, kSampledMapSlots> clamp{};
         int mask = 0;
+        int texCoord1 = 0; // bit per slot: the map reads the second texture coordinates
         std::array<float, kSampledMapSlots * 4> transform{}, channel{};
         std::array<float, kSampledMapSlots * 2> range{};
         std::array<float, kSampledMapSlots * 2> rotation{}; // (cos, sin) per slot; (1, 0) for none

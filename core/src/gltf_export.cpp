@@ -118,6 +118,7 @@ public:
     // A textureInfo for `map`, with KHR_texture_transform when it is scaled or offset.
     Json textureInfo(const TextureMap& map, int texture) {
         Json info{{"index", texture}};
+        if (map.texCoord != 0) info["texCoord"] = map.texCoord;
         if (map.scale != glm::vec2(1.0f) || map.offset != glm::vec2(0.0f) || map.rotationDeg != 0.0f) {
             // The inverse of import's conversion (v up here, down in glTF).
             const float rotation = glm::radians(map.rotationDeg);
@@ -220,7 +221,7 @@ Json materialJson(const std::string& id, const Material& m, Writer& writer) {
                                 metalness->channel == MapChannel::Blue && roughness->channel == MapChannel::Green &&
                                 metalness->base == 0.0f && roughness->base == 0.0f && metalness->scale == roughness->scale &&
                                 metalness->offset == roughness->offset && metalness->rotationDeg == roughness->rotationDeg &&
-                                metalness->clamp == roughness->clamp;
+                                metalness->clamp == roughness->clamp && metalness->texCoord == roughness->texCoord;
     if (metalRoughness) {
         if (const int texture = writer.texture(*metalness, where + " map_Pm and map_Pr"); texture >= 0) {
             Json& pbrJson = material["pbrMetallicRoughness"];
@@ -328,6 +329,15 @@ GltfExport exportGltf(const Scene& scene, const MeshData& mesh, GltfContainer co
         if (mesh.hasTexCoords)
             attributes["TEXCOORD_0"] =
                 writer.accessor(writer.bufferView(uvs.data(), uvs.size() * 4, kArrayBuffer), kFloat, count, "VEC2");
+        if (mesh.texCoords1.size() == mesh.vertices.size() && !mesh.texCoords1.empty()) {
+            std::vector<float> uvs1(2 * count);
+            for (std::size_t i = 0; i < count; ++i) {
+                uvs1[2 * i] = mesh.texCoords1[order[i]].x;
+                uvs1[2 * i + 1] = 1.0f - mesh.texCoords1[order[i]].y;
+            }
+            attributes["TEXCOORD_1"] =
+                writer.accessor(writer.bufferView(uvs1.data(), uvs1.size() * 4, kArrayBuffer), kFloat, count, "VEC2");
+        }
         if (mesh.colours.size() == mesh.vertices.size() && !mesh.colours.empty()) {
             std::vector<float> colours(4 * count);
             for (std::size_t i = 0; i < count; ++i) std::memcpy(&colours[4 * i], &mesh.colours[order[i]], 16);

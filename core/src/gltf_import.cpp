@@ -536,6 +536,11 @@ private:
             uvs = reader_.vec2s(a, at + "/attributes/TEXCOORD_0");
             if (uvs.size() != positions.size()) reader_.fail(at + "/attributes/TEXCOORD_0", "holds a different count than POSITION");
         }
+        std::vector<glm::vec2> uvs1; // the second set, which the maps naming texCoord 1 read
+        if (const int a = attribute("TEXCOORD_1"); a >= 0) {
+            uvs1 = reader_.vec2s(a, at + "/attributes/TEXCOORD_1");
+            if (uvs1.size() != positions.size()) reader_.fail(at + "/attributes/TEXCOORD_1", "holds a different count than POSITION");
+        }
         std::vector<glm::vec4> colours;
         if (const int a = attribute("COLOR_0"); a >= 0) {
             colours = reader_.colours(a, at + "/attributes/COLOR_0");
@@ -568,14 +573,26 @@ private:
         const std::uint32_t firstIndex = static_cast<std::uint32_t>(mesh.indices.size());
         // The first primitive with colours gives every vertex before it white; every later
         // vertex gets its own or white, so the colours stay one per vertex.
-        if (!colours.empty() && mesh.colours.empty()) mesh.colours.assign(mesh.vertices.size(), glm::vec4(1.0f));
+        if (!colours.empty() && !anyColours_) mesh.colours.assign(mesh.vertices.size(), glm::vec4(1.0f));
+        anyColours_ = anyColours_ || !colours.empty();
         const auto colourAt = [&](std::uint32_t i) { return colours.empty() ? glm::vec4(1.0f) : colours[i]; };
-        const bool coloured = !mesh.colours.empty();
+        const bool coloured = anyColours_;
+        // The second texture coordinates likewise: a vertex without its own has its first set
+        // there (MeshData::texCoords1), as a mesh without any has.
+        if (!uvs1.empty() && !anySecondSet_) {
+            mesh.texCoords1.reserve(mesh.vertices.size() + positions.size());
+            for (const Vertex& v : mesh.vertices) mesh.texCoords1.push_back(v.uv);
+        }
+        anySecondSet_ = anySecondSet_ || !uvs1.empty();
+        const auto uv1At = [&](std::uint32_t i) { return uvs1.empty() ? uvAt(i) : glm::vec2(uvs1[i].x, 1.0f - uvs1[i].y); };
+        const bool twoSets = anySecondSet_;
         if (!normals.empty()) {
             for (std::size_t i = 0; i < positions.size(); ++i)
                 mesh.vertices.push_back({place(positions[i]), unit(normalMatrix * normals[i]), uvAt(static_cast<std::uint32_t>(i))});
             if (coloured)
                 for (std::size_t i = 0; i < positions.size(); ++i) mesh.colours.push_back(colourAt(static_cast<std::uint32_t>(i)));
+            if (twoSets)
+                for (std::size_t i = 0; i < positions.size(); ++i) mesh.texCoords1.push_back(uv1At(static_cast<std::uint32_t>(i)));
             for (std::size_t t = 0; t < triangles.size(); t += 3) {
                 if (mirrored) std::swap(triangles[t + 1], triangles[t + 2]);
                 for (int c = 0; c < 3; ++c) mesh.indices.push_back(first + triangles[t + static_cast<std::size_t>(c)]);
@@ -592,10 +609,11 @@ private:
                     mesh.indices.push_back(static_cast<std::uint32_t>(mesh.vertices.size()));
                     mesh.vertices.push_back({k == 0 ? a : k == 1 ? b : c, normal, uvAt(i)});
                     if (coloured) mesh.colours.push_back(colourAt(i));
+                    if (twoSets) mesh.texCoords1.push_back(uv1At(i));
                 }
             }
         }
-        anyTexCoords_ = anyTexCoords_ || !uvs.empty();
+        anyTexCoords_ = anyTexCoords_ || !uvs.empty() || !uvs1.empty();
         const std::uint32_t count = static_cast<std::uint32_t>(mesh.indices.size()) - firstIndex;
         optimizeVertexCacheOrder(std::span(mesh.indices).subspan(firstIndex, count), mesh.vertices.size());
         std::string material;
@@ -655,6 +673,8 @@ private:
     UniqueNames partNames_;
     std::vector<bool> ownIntensities_; // per light: its ld and ls came from extras.phong
     bool anyTexCoords_ = false;
+    bool anyColours_ = false;   // a primitive so far had COLOR_0: MeshData::colours is one per vertex
+    bool anySecondSet_ = false; // a primitive so far had TEXCOORD_1: MeshData::texCoords1 likewise
 };
 
 } // namespace

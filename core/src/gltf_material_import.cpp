@@ -19,6 +19,16 @@ float number(const tinygltf::Value& object, const char* key, float fallback) {
     return v.IsNumber() ? static_cast<float>(v.GetNumberAsDouble()) : fallback;
 }
 
+// A texCoord as an extension writes it (a JSON number, where tinygltf's textureInfo keeps an
+// int): the set's index, or -1 for one that names no set (negative, fractional, past any count),
+// so a cast never sees a value past int's range.
+int texCoordSet(const tinygltf::Value& object, int fallback) {
+    if (!object.IsObject() || !object.Has("texCoord")) return fallback;
+    const tinygltf::Value& v = object.Get("texCoord");
+    const double written = v.IsNumber() ? v.GetNumberAsDouble() : -1.0;
+    return written >= 0.0 && written <= 1e6 && written == std::floor(written) ? static_cast<int>(written) : -1;
+}
+
 glm::vec3 colour(const tinygltf::Value& object, const char* key, glm::vec3 fallback) { return colourOf(object, key).value_or(fallback); }
 
 // What the conversion leaves out: per feature, the materials that have it, said once for the file.
@@ -76,9 +86,12 @@ public:
                 scale = {static_cast<float>(t.Get("scale").Get(0).GetNumberAsDouble()),
                          static_cast<float>(t.Get("scale").Get(1).GetNumberAsDouble())};
             rotation = number(t, "rotation", 0.0f);
-            if (t.Has("texCoord")) texCoord = static_cast<int>(number(t, "texCoord", 0.0f));
+            texCoord = texCoordSet(t, texCoord);
         }
-        if (texCoord != 0) leftOut_.add(slot + " on TEXCOORD_" + std::to_string(texCoord));
+        // Two sets are drawn (TextureMap::texCoord); a map on a third or later reads the first.
+        if (texCoord == 1) map.texCoord = 1;
+        else if (texCoord < 0) leftOut_.add(slot + " on a texCoord that names no set");
+        else if (texCoord != 0) leftOut_.add(slot + " on TEXCOORD_" + std::to_string(texCoord));
         // glTF's transform maps (u, v), v down the image, to offset + R scale (u, v) with
         // R = (cos r, sin r; -sin r, cos r): the image turns counter-clockwise as the viewers and
         // the TextureTransformTest sample have it (its green marker). In this program's
@@ -101,7 +114,7 @@ private:
 int textureIndexIn(const tinygltf::Value& object, const char* key, int* texCoord, tinygltf::ExtensionMap* extensions) {
     if (!object.IsObject() || !object.Has(key)) return -1;
     const tinygltf::Value& info = object.Get(key);
-    *texCoord = static_cast<int>(number(info, "texCoord", 0.0f));
+    *texCoord = texCoordSet(info, 0);
     if (info.Has("extensions") && info.Get("extensions").IsObject()) {
         const tinygltf::Value& ext = info.Get("extensions");
         for (const std::string& name : ext.Keys()) (*extensions)[name] = ext.Get(name);

@@ -8,7 +8,7 @@
 namespace phong {
 
 PointInspection inspectPoint(const Scene& scene, std::string_view materialId, glm::vec3 P, glm::vec3 N,
-                             std::optional<glm::vec2> texcoords, TextureLibrary* textures, const ShadowRays* shadows,
+                             std::optional<TexCoordSets> texcoords, TextureLibrary* textures, const ShadowRays* shadows,
                              const EnvironmentShading* environment) {
     const Material& plain = scene.material(materialId);
     const glm::vec3 eye = scene.camera.eye;
@@ -92,7 +92,9 @@ Json inspectionJson(int x, int y, const PointInspection* inspection, std::string
     j["emission"] = toJson(r.emission);
     j["total"] = toJson(r.total);
     if (r.texcoords) {
-        j["texcoords"] = {r.texcoords->x, r.texcoords->y};
+        j["texcoords"] = {r.texcoords->first.x, r.texcoords->first.y};
+        // The second set (glTF's TEXCOORD_1) where the mesh has one of its own.
+        if (r.texcoords->second != r.texcoords->first) j["texcoords_1"] = {r.texcoords->second.x, r.texcoords->second.y};
         Json maps = Json::object();
         for (const PointInspection::MapValue& v : r.maps)
             maps[std::string(mapSlotInfo(v.slot).key)] = v.readable ? toJson(v.value) : Json();

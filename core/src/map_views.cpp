@@ -8,9 +8,9 @@
 
 namespace phong {
 
-glm::vec3 mapViewColour(DebugView view, OutputEncoding output, const Material& material, glm::vec2 uv, bool hasTexCoords,
+glm::vec3 mapViewColour(DebugView view, OutputEncoding output, const Material& material, const TexCoordSets& uv, bool hasTexCoords,
                         TextureLibrary& textures, TextureFilter filter) {
-    if (view == DebugView::TexCoords) return hasTexCoords ? glm::vec3(glm::fract(uv), 0.0f) : glm::vec3(0.0f);
+    if (view == DebugView::TexCoords) return hasTexCoords ? glm::vec3(glm::fract(uv.first), 0.0f) : glm::vec3(0.0f);
     const std::optional<MapSlot> slot = mapOfView(view);
     if (!slot) return glm::vec3(0.0f);
     const MapSlotInfo& info = mapSlotInfo(*slot);

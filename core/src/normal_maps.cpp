@@ -34,7 +34,7 @@ NormalChangingMaps normalChangingMaps(const Material& material, TextureLibrary& 
     return maps;
 }
 
-glm::vec3 perturbedNormal(const Material& material, glm::vec3 N, glm::vec4 tangent, glm::vec2 uv, TextureLibrary& textures,
+glm::vec3 perturbedNormal(const Material& material, glm::vec3 N, glm::vec4 tangent, const TexCoordSets& uv, TextureLibrary& textures,
                           TextureFilter filter) {
     const NormalChangingMaps maps = normalChangingMaps(material, textures);
     glm::vec3 T(tangent);

@@ -122,7 +122,13 @@ ObjExport exportObj(const Scene& scene, const MeshData& mesh, const std::string&
         if (it == nameOfId.end()) {
             it = nameOfId.emplace(id, uniqueMtlName(id, taken)).first; // the usemtl and the newmtl agree
             Material m = scene.material(id);
-            for (auto& map : m.maps.slots) {
+            for (std::size_t slot = 0; slot < kMapSlotCount; ++slot) {
+                std::optional<TextureMap>& map = m.maps.slots[slot];
+                // OBJ has one set of texture coordinates (vt): a map on the second reads the first.
+                if (map && map->texCoord != 0 && !mesh.texCoords1.empty())
+                    out.notes.push_back("material " + quote(id) + ": " + std::string(kMapSlots[slot].key) +
+                                        " reads the second texture coordinates (TEXCOORD_1), which OBJ cannot hold: written on the first (vt)");
+                if (map) map->texCoord = 0;
                 if (map) writeOutEmbeddedImage(map, "material " + quote(id), mtlFile, folder, out);
                 if (map && maps == MapFiles::CopyBeside && !gltfImageReference(map->path))
                     copyImageBeside(map, "material " + quote(id), mtlFile, folder, inputs, out);

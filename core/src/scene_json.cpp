@@ -56,6 +56,7 @@ Json toJson(const TextureMap& map) {
     if (map.channel != MapChannel::Default) j["imfchan"] = std::string(kMapChannelNames[static_cast<std::size_t>(map.channel)]);
     if (map.base != 0.0f || map.gain != 1.0f) j["mm"] = Json::array({map.base, map.gain});
     if (map.bumpMultiplier != 1.0f) j["bm"] = map.bumpMultiplier;
+    if (map.texCoord != 0) j["texcoord"] = map.texCoord;
     return j;
 }
 
@@ -73,7 +74,7 @@ TextureMap textureMapFromJson(const Json& value, const Place& place) {
     TextureMap map;
     const Json* file = &value;
     if (value.is_object()) {
-        warnUnknownKeys(value, {"file", "offset", "scale", "rotate_deg", "clamp", "imfchan", "mm", "bm"}, place);
+        warnUnknownKeys(value, {"file", "offset", "scale", "rotate_deg", "clamp", "imfchan", "mm", "bm", "texcoord"}, place);
         file = member(value, "file");
         if (!file) place.fail("needs \"file\"");
         if (const Json* v = member(value, "offset")) map.offset = readVec2(*v, place / "offset");
@@ -92,6 +93,11 @@ TextureMap textureMapFromJson(const Json& value, const Place& place) {
             map.gain = mm.y;
         }
         if (const Json* v = member(value, "bm")) map.bumpMultiplier = readNumber(*v, place / "bm");
+        if (const Json* v = member(value, "texcoord")) {
+            const int set = readInt(*v, place / "texcoord");
+            if (set != 0 && set != 1) (place / "texcoord").fail("names the texture coordinate set: 0 or 1, not " + std::to_string(set));
+            map.texCoord = static_cast<std::uint8_t>(set);
+        }
     }
     const Place filePlace = value.is_object() ? place / "file" : place;
     const std::string written = readText(*file, filePlace);

@@ -334,8 +334,8 @@ std::string_view mapFileLabel(std::string_view path) {
     return slash == std::string_view::npos ? path : path.substr(slash + 1);
 }
 
-glm::vec2 mapCoordinates(const TextureMap& map, glm::vec2 uv) {
-    const glm::vec2 scaled = uv * map.scale;
+glm::vec2 mapCoordinates(const TextureMap& map, const TexCoordSets& uv) {
+    const glm::vec2 scaled = uv.of(map) * map.scale;
     if (map.rotationDeg == 0.0f) return scaled + map.offset;
     const float c = std::cos(glm::radians(map.rotationDeg)), s = std::sin(glm::radians(map.rotationDeg));
     return glm::vec2(c * scaled.x - s * scaled.y, s * scaled.x + c * scaled.y) + map.offset;
@@ -346,20 +346,20 @@ glm::vec2 mapAxesRotation(const TextureMap& map) {
     return {std::cos(glm::radians(map.rotationDeg)), -std::sin(glm::radians(map.rotationDeg))};
 }
 
-glm::vec3 sampleMap(const TextureImage& image, const TextureMap& map, bool colour, glm::vec2 uv, TextureFilter filter) {
+glm::vec3 sampleMap(const TextureImage& image, const TextureMap& map, bool colour, const TexCoordSets& uv, TextureFilter filter) {
     if (image.width <= 0 || image.height <= 0) return glm::vec3(1.0f);
     const TexelRead read = !colour ? TexelRead::Scalar : map.channel == MapChannel::Default ? TexelRead::Colour : TexelRead::ColourChannel;
     return map.base + map.gain * sampleTexels(image, map, read, mapCoordinates(map, uv), filter);
 }
 
-float occlusionAt(const Material& material, glm::vec2 uv, TextureLibrary& textures, TextureFilter filter) {
+float occlusionAt(const Material& material, const TexCoordSets& uv, TextureLibrary& textures, TextureFilter filter) {
     const std::optional<TextureMap>& map = material.maps[MapSlot::Occlusion];
     if (!map) return 1.0f;
     const auto image = textures.get(map->path);
     return image ? std::clamp(sampleMap(*image, *map, false, uv, filter).x, 0.0f, 1.0f) : 1.0f;
 }
 
-Material materialAt(const Material& material, glm::vec2 uv, TextureLibrary& textures, TextureFilter filter) {
+Material materialAt(const Material& material, const TexCoordSets& uv, TextureLibrary& textures, TextureFilter filter) {
     Material m = material;
     const auto sample = [&](MapSlot slot) -> std::optional<glm::vec3> {
         const std::optional<TextureMap>& map = material.maps[slot];

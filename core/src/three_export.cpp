@@ -96,7 +96,10 @@ ThreeExport materialToThreeJson(const Material& m) {
                             {"repeat", {map->scale.x, map->scale.y}},
                             {"offset", {map->offset.x, map->offset.y}},
                             {"wrap", {wrap, wrap}},
-                            {"flipY", false}});
+                            {"flipY", false},
+                            // The geometry's uv attribute it reads (three r151 on): 1 is the
+                            // second set, "uv1" (glTF's TEXCOORD_1).
+                            {"channel", map->texCoord}});
         if (map->rotationDeg != 0.0f)
             out.notes.push_back(std::string(key) + ": its rotation left out (three turns a texture after its repeat, "
                                                    "this program before its scale)");

@@ -9,6 +9,7 @@
 #include "phong/core/gltf_materials.h"
 #include "phong/core/mesh.h"
 #include "phong/core/obj_export.h"
+#include "phong/core/scene_json.h"
 #include "phong/core/texture_image.h"
 #include "phong/core/three_export.h"
 
@@ -1369,4 +1370,111 @@ TEST(GltfRoundTrip, AnOcclusionTextureComesInWithItsStrengthAndGoesOutAgain) {
     EXPECT_FLOAT_EQ(written["materials"][0]["occlusionTexture"]["strength"].get<float>(), 0.75f);
     const Material back = sceneOf(dir / "again.gltf").materials.at("crevice");
     EXPECT_NEAR(occlusionAt(back, {0.5f, 0.5f}, textures, TextureFilter::Nearest), 1.0f + 0.75f * (64.0f / 255.0f - 1.0f), 1e-5f);
+}
+
+// TEXCOORD_1: the second set is read per vertex (v turned up, as the first), each textureInfo's
+// texCoord (or its KHR_texture_transform's) picks the set its map reads, and glTF export writes
+// both back; OBJ, with one set, says what it cannot hold; a session keeps the set as "texcoord".
+TEST(GltfRoundTrip, MapsOnTheSecondTextureCoordinatesReadThemAndGoOutAgain) {
+    TempDir dir;
+    {
+        std::ofstream out(dir / "two.ppm", std::ios::binary); // a dark texel, then a bright one
+        out << "P6\n2 1\n255\n" << '\x20' << '\x20' << '\x20' << '\xe0' << '\xe0' << '\xe0';
+    }
+    GltfBuilder g;
+    g.doc["images"] = Json::array({{{"uri", "two.ppm"}}});
+    g.doc["textures"] = Json::array({{{"source", 0}}});
+    g.doc["materials"] = Json::array(
+        {{{"name", "baked"},
+          {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}, {"metallicFactor", 0.0}}},
+          {"occlusionTexture", {{"index", 0}, {"texCoord", 1}}},
+          // The transform's own texCoord overrides the textureInfo's.
+          {"emissiveTexture", {{"index", 0}, {"extensions", {{"KHR_texture_transform", {{"texCoord", 1}}}}}}},
+          {"emissiveFactor", {1, 1, 1}},
+          {"normalTexture", {{"index", 0}, {"extensions", {{"KHR_texture_transform", {{"texCoord", 3e9}}}}}}}}});
+    const std::vector<float> first = {0, 0, 0.5f, 0, 0, 1, 0.5f, 1}, second = {0.5f, 0.5f, 1, 0.5f, 0.5f, 0, 1, 0};
+    Json prim = g.primitive(kQuad, {0, 1, 2, 2, 1, 3}, 4, {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1}, first);
+    prim["attributes"]["TEXCOORD_1"] = g.floats(second, "VEC2", 2);
+    prim["material"] = 0;
+    g.placeOne(prim);
+    g.write(dir / "two.gltf");
+    Diagnostics d;
+    const GltfModel model = loadGltf(dir / "two.gltf", &d);
+    ASSERT_EQ(model.mesh.texCoords1.size(), model.mesh.vertices.size());
+    for (std::size_t i = 0; i < 4; ++i) {
+        EXPECT_EQ(model.mesh.vertices[i].uv, glm::vec2(first[2 * i], 1.0f - first[2 * i + 1])) << i;
+        EXPECT_EQ(model.mesh.texCoords1[i], glm::vec2(second[2 * i], 1.0f - second[2 * i + 1])) << i;
+        EXPECT_EQ(model.mesh.texCoordSetsOf(static_cast<std::uint32_t>(i)).second, model.mesh.texCoords1[i]);
+    }
+    const std::string warnings = allWarnings(d);
+    EXPECT_EQ(warnings.find("TEXCOORD_1"), std::string::npos) << warnings;
+    EXPECT_NE(warnings.find("normalTexture on a texCoord that names no set"), std::string::npos) << warnings;
+    const Material& m = model.materials.at("baked");
+    ASSERT_TRUE(m.maps[MapSlot::Diffuse] && m.maps[MapSlot::Occlusion] && m.maps[MapSlot::Emission]);
+    EXPECT_EQ(m.maps[MapSlot::Diffuse]->texCoord, 0);
+    EXPECT_EQ(m.maps[MapSlot::Occlusion]->texCoord, 1);
+    EXPECT_EQ(m.maps[MapSlot::Emission]->texCoord, 1);
+    // The CPU reference reads each map at its own set: the first set on the dark texel, the
+    // second on the bright one.
+    TextureLibrary textures;
+    const TexCoordSets at(glm::vec2(0.25f, 0.5f), glm::vec2(0.75f, 0.5f));
+    const float dark = std::pow((32.0f / 255.0f + 0.055f) / 1.055f, 2.4f), bright = std::pow((224.0f / 255.0f + 0.055f) / 1.055f, 2.4f);
+    EXPECT_NEAR(occlusionAt(m, at, textures, TextureFilter::Nearest), 224.0f / 255.0f, 1e-5f);
+    const Material there = materialAt(m, at, textures, TextureFilter::Nearest);
+    EXPECT_NEAR(there.Od.r / m.Od.r, dark, 1e-4f);
+    EXPECT_NEAR(there.Ke.r / m.Ke.r, bright, 1e-4f);
+
+    // glTF export: TEXCOORD_1 and each texCoord again, read back the same.
+    Scene scene = sceneOf(dir / "two.gltf");
+    const MeshData mesh = loadModelMesh(scene.model);
+    writeGltf(scene, mesh, dir / "again.gltf");
+    const Json written = Json::parse(test::readText(dir / "again.gltf"));
+    EXPECT_TRUE(written["meshes"][0]["primitives"][0]["attributes"].contains("TEXCOORD_1")) << written["meshes"][0].dump();
+    EXPECT_EQ(written["materials"][0]["occlusionTexture"].value("texCoord", 0), 1) << written["materials"][0].dump();
+    EXPECT_EQ(written["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"].value("texCoord", 0), 0);
+    const GltfModel back = loadGltf(dir / "again.gltf");
+    ASSERT_EQ(back.mesh.texCoords1.size(), back.mesh.vertices.size());
+    for (std::size_t i = 0; i < back.mesh.vertices.size(); ++i) {
+        // Export writes each part's vertices in first-use order: match them by their first set.
+        const auto same = std::find_if(mesh.vertices.begin(), mesh.vertices.end(),
+                                       [&](const Vertex& v) { return v.uv == back.mesh.vertices[i].uv; });
+        ASSERT_NE(same, mesh.vertices.end());
+        EXPECT_EQ(back.mesh.texCoords1[i], mesh.texCoords1[static_cast<std::size_t>(same - mesh.vertices.begin())]);
+    }
+    EXPECT_EQ(back.materials.at("baked").maps[MapSlot::Occlusion]->texCoord, 1);
+    EXPECT_EQ(back.materials.at("baked").maps[MapSlot::Emission]->texCoord, 1);
+
+    // OBJ holds one set: the note names the map, and the MTL reads the first.
+    const ObjExport obj = exportObj(scene, mesh, "two.mtl", dir.path());
+    std::string notes;
+    for (const std::string& n : obj.notes) notes += n + "\n";
+    EXPECT_NE(notes.find("occlusion reads the second texture coordinates (TEXCOORD_1)"), std::string::npos) << notes;
+
+    // A session keeps the set; one that names a third is refused by its place.
+    const Json session = toJson(*m.maps[MapSlot::Occlusion]);
+    EXPECT_EQ(session.value("texcoord", 0), 1) << session.dump();
+    const JsonContext context{"s.json", {}, nullptr};
+    EXPECT_EQ(textureMapFromJson(session, Place(context, "map")).texCoord, 1);
+    EXPECT_EQ(textureMapFromJson(toJson(*m.maps[MapSlot::Diffuse]), Place(context, "map")).texCoord, 0);
+    Json third = session;
+    third["texcoord"] = 2;
+    EXPECT_EQ(inputErrorOf([&] { textureMapFromJson(third, Place(context, "map")); }),
+              "s.json: map.texcoord: names the texture coordinate set: 0 or 1, not 2");
+}
+
+// The first primitive read brings its own colours and second set (it once lost both: nothing
+// before it to give white).
+TEST(GltfImport, TheFirstPrimitiveKeepsItsVertexColoursAndSecondTextureCoordinates) {
+    TempDir dir;
+    GltfBuilder g;
+    Json prim = g.primitive(kTriangle, {0, 1, 2}, 4, kTriangleNormals, {0, 0, 1, 0, 0, 1});
+    prim["attributes"]["COLOR_0"] = g.floats({1, 0, 0, 0, 1, 0, 0, 0, 1}, "VEC3", 3);
+    prim["attributes"]["TEXCOORD_1"] = g.floats({0.5f, 0, 1, 0, 0.5f, 1}, "VEC2", 2);
+    g.placeOne(prim);
+    g.write(dir / "first.gltf");
+    const MeshData mesh = loadGltf(dir / "first.gltf").mesh;
+    ASSERT_EQ(mesh.colours.size(), 3u);
+    EXPECT_EQ(mesh.colours[1], glm::vec4(0, 1, 0, 1));
+    ASSERT_EQ(mesh.texCoords1.size(), 3u);
+    EXPECT_EQ(mesh.texCoords1[2], glm::vec2(0.5f, 0.0f));
 }

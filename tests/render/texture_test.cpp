@@ -181,6 +181,49 @@ TEST_P(Textured, EachMapMultipliesItsTermAsTheReferenceDoes) {
     EXPECT_EQ(compare(all, render(all), kTolerance, &compared), "") << "every map at once";
 }
 
+// glTF's TEXCOORD_1: a map whose texCoord is 1 reads the mesh's second set, the others the
+// first, in every path, the probe giving both. The plane's second set is its first mirrored in u
+// and squeezed in v, so a map read on the wrong set shows another texel.
+TEST_P(Textured, MapsOnTheSecondTextureCoordinatesReadThatSet) {
+    const auto secondSet = [](glm::vec2 uv) { return glm::vec2(1.0f - uv.x, 0.25f + 0.5f * uv.y); };
+    MeshData plane = makePrimitive(Primitive::Plane);
+    for (const Vertex& v : plane.vertices) plane.texCoords1.push_back(secondSet(v.uv));
+    renderer->setMesh(plane, glm::mat4(1.0f));
+    renderer->textures().put("/test-made/occlusion.png", makeImage(4, 4, 1, [](int x, int y) {
+        const auto g = static_cast<std::uint8_t>(60 + 50 * ((x + 2 * y) % 4));
+        return glm::u8vec4(g, g, g, 255);
+    }));
+    Scene scene = planeScene();
+    TextureMap onSecond = mapOf(kChecker);
+    onSecond.texCoord = 1;
+    scene.material().maps[MapSlot::Diffuse] = onSecond;
+    scene.material().maps[MapSlot::Specular] = mapOf(kChecker); // the first set, beside it
+    TextureMap occlusion = mapOf("/test-made/occlusion.png");
+    occlusion.texCoord = 1;
+    scene.material().maps[MapSlot::Occlusion] = occlusion;
+    for (const DebugView view : {DebugView::Full, DebugView::Ambient, DebugView::Diffuse, DebugView::Specular}) {
+        scene.view = view;
+        int compared = 0;
+        EXPECT_EQ(compareWith(scene, render(scene), kTolerance, &compared,
+                              [&](glm::vec3 hit, glm::vec2 uv) -> std::optional<glm::vec3> {
+                                  const TexCoordSets both(uv, secondSet(uv));
+                                  const Material m = materialAt(scene.material(), both, renderer->textures(), TextureFilter::Bilinear);
+                                  return shadeReference(scene, m, hit, {0, 0, 1}, scene.camera.eye, nullptr, nullptr,
+                                                        occlusionAt(scene.material(), both, renderer->textures(), TextureFilter::Bilinear));
+                              }),
+                  "")
+            << "view " << toString(view);
+        EXPECT_GT(compared, kSize * kSize / 2);
+    }
+    const auto probe = renderer->probe(scene, kSize, kSize, 30, kSize - 1 - 40);
+    ASSERT_TRUE(probe && probe->texcoords);
+    const glm::vec3 hit = hitAt(scene, 30, 40);
+    const glm::vec2 uv((hit.x + 1.0f) * 0.5f, (hit.y + 1.0f) * 0.5f);
+    EXPECT_NEAR(probe->texcoords->first.x, uv.x, 2e-3f);
+    EXPECT_NEAR(probe->texcoords->second.x, secondSet(uv).x, 2e-3f);
+    EXPECT_NEAR(probe->texcoords->second.y, secondSet(uv).y, 2e-3f);
+}
+
 TEST_P(Textured, ColourMapsAreDecodedFromSrgbAndScalarMapsAreNot) {
     // One grey of 128 everywhere: as a colour it is sRGB 128, linear 0.2158605; as data it is 0.50196.
     renderer->textures().put("/test-made/grey.png", makeImage(2, 2, 3, [](int, int) { return glm::u8vec4(128, 128, 128, 255); }));
@@ -652,8 +695,8 @@ TEST_P(Textured, TheProbeGivesTheTextureCoordinatesAndTheInspectorsTermsMatchThe
         ASSERT_TRUE(probe);
         ASSERT_TRUE(probe->texcoords) << "a textured part's probe has its texture coordinates";
         const glm::vec3 hit = hitAt(scene, px, py);
-        EXPECT_NEAR(probe->texcoords->x, (hit.x + 1.0f) * 0.5f, 2e-3f);
-        EXPECT_NEAR(probe->texcoords->y, (hit.y + 1.0f) * 0.5f, 2e-3f);
+        EXPECT_NEAR(probe->texcoords->first.x, (hit.x + 1.0f) * 0.5f, 2e-3f);
+        EXPECT_NEAR(probe->texcoords->first.y, (hit.y + 1.0f) * 0.5f, 2e-3f);
         const PointInspection r = inspectPoint(scene, kDefaultMaterialId, probe->position, probe->normal, probe->texcoords,
                                                &renderer->textures());
         ASSERT_EQ(r.maps.size(), 2u);

@@ -37,7 +37,7 @@ struct PointInspection {
     glm::vec3 shown{0.0f};    // what the pixel should show in [0,1]: the debug view's terms, encoded
     // A textured material: the texture coordinates there and each drawn map's value (sampled by
     // the CPU reference, bilinear at the base level), which the terms above already include.
-    std::optional<glm::vec2> texcoords;
+    std::optional<TexCoordSets> texcoords;
     struct MapValue {
         MapSlot slot;
         glm::vec3 value; // a colour map's linear RGB; a scalar map's value in each channel
@@ -53,7 +53,7 @@ struct PointInspection {
 // `shadows` (ShadowRaysCache), each light that casts shadows has its visibility from P. With
 // `environment` (the renderer's EnvironmentLighting, for a scene with an environment), its terms.
 PointInspection inspectPoint(const Scene& scene, std::string_view materialId, glm::vec3 P, glm::vec3 N,
-                             std::optional<glm::vec2> texcoords = std::nullopt, TextureLibrary* textures = nullptr,
+                             std::optional<TexCoordSets> texcoords = std::nullopt, TextureLibrary* textures = nullptr,
                              const ShadowRays* shadows = nullptr, const EnvironmentShading* environment = nullptr);
 
 // The inspector's JSON (docs/file-formats.md, "Pixel inspection"): `pixel` is the column and the

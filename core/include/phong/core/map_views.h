@@ -21,7 +21,7 @@ namespace phong {
 // - norm: the normal map's texel as stored, (x, y, z) * 0.5 + 0.5; the flat (0.5, 0.5, 1) where
 //   there is none. bump and norm follow normal_maps.h's rule for a map_Bump holding a normal map.
 // `hasTexCoords` false (a model without them): texcoords is black, every map is as if absent.
-glm::vec3 mapViewColour(DebugView view, OutputEncoding output, const Material& material, glm::vec2 uv, bool hasTexCoords,
+glm::vec3 mapViewColour(DebugView view, OutputEncoding output, const Material& material, const TexCoordSets& uv, bool hasTexCoords,
                         TextureLibrary& textures, TextureFilter filter);
 
 } // namespace phong

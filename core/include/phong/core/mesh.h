@@ -61,6 +61,15 @@ struct MeshData {
     // ambient's too), per fragment, as a map does; a vertex without one in a model that has some
     // is white.
     std::vector<glm::vec4> colours;
+    // Each vertex's second texture coordinates (glTF's TEXCOORD_1, v up as Vertex::uv), for the
+    // maps whose texCoord is 1; empty when the model has one set, which is then both. A vertex
+    // without a second set of its own in a model that has some holds its first.
+    std::vector<glm::vec2> texCoords1;
+    // The vertex's texture coordinates, both sets (texture_map.h's TexCoordSets).
+    TexCoordSets texCoordSetsOf(std::uint32_t vertex) const {
+        const glm::vec2 first = vertices[vertex].uv;
+        return {first, texCoords1.size() == vertices.size() ? texCoords1[vertex] : first};
+    }
 
     std::size_t triangleCount() const { return indices.size() / 3; }
 };

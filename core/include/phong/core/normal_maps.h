@@ -37,7 +37,7 @@ NormalChangingMaps normalChangingMaps(const Material& material, TextureLibrary& 
 
 // The unit normal at texture coordinates `uv` with the material's normal and bump maps applied
 // (the normal map first, then the bump map's tilt); N itself, normalised, where there are none.
-glm::vec3 perturbedNormal(const Material& material, glm::vec3 N, glm::vec4 tangent, glm::vec2 uv, TextureLibrary& textures,
+glm::vec3 perturbedNormal(const Material& material, glm::vec3 N, glm::vec4 tangent, const TexCoordSets& uv, TextureLibrary& textures,
                           TextureFilter filter);
 
 } // namespace phong

@@ -89,7 +89,7 @@ enum class TextureFilter { Nearest, Bilinear };
 // -clamp on), the texel or texels read; colour maps decoded from sRGB to linear per texel before
 // filtering (as an sRGB texture is), scalar maps read linearly from their -imfchan channel and
 // replicated into rgb; then -mm (base + gain * value).
-glm::vec3 sampleMap(const TextureImage& image, const TextureMap& map, bool colour, glm::vec2 uv, TextureFilter filter);
+glm::vec3 sampleMap(const TextureImage& image, const TextureMap& map, bool colour, const TexCoordSets& uv, TextureFilter filter);
 
 // How a texel is read: a colour map's sRGB colour decoded to linear, a scalar map's -imfchan
 // channel (replicated into rgb), the raw linear rgb (a normal map's vector, 0..1 per axis), or a
@@ -104,9 +104,9 @@ glm::vec3 sampleTexels(const TextureImage& image, const TextureMap& map, TexelRe
 // Every map of `material` at `uv` applied by the MTL rule (texture_map.h): the material the
 // equation uses at that point. Maps whose image cannot be read (or a mesh without texture
 // coordinates) leave their term as it is. Bump and normal maps change the normal, not this.
-Material materialAt(const Material& material, glm::vec2 uv, TextureLibrary& textures, TextureFilter filter);
+Material materialAt(const Material& material, const TexCoordSets& uv, TextureLibrary& textures, TextureFilter filter);
 // The occlusion map's value at uv (texture_map.h: it multiplies the indirect light), 1 where the
 // material has none or its image cannot be read.
-float occlusionAt(const Material& material, glm::vec2 uv, TextureLibrary& textures, TextureFilter filter);
+float occlusionAt(const Material& material, const TexCoordSets& uv, TextureLibrary& textures, TextureFilter filter);
 
 } // namespace phong

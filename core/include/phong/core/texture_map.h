@@ -67,6 +67,10 @@ struct TextureMap {
     bool clamp = false;           // -clamp on: coordinates clamped to [0,1] instead of wrapping
     MapChannel channel = MapChannel::Default;
     float base = 0.0f, gain = 1.0f; // -mm base gain: a value v reads as base + gain * v
+    // The texture coordinates it reads: 0, the first set (OBJ's vt, glTF's TEXCOORD_0), or 1, the
+    // second (glTF's TEXCOORD_1: an occlusion or light map laid out apart from the colours). A
+    // mesh with one set gives it to both.
+    std::uint8_t texCoord = 0;
 
     bool operator==(const TextureMap&) const = default;
 };
@@ -75,8 +79,21 @@ struct TextureMap {
 // its fragment ("model.glb#/images/0", whose slashes are not folders). Text only: no file access.
 std::string_view mapFileLabel(std::string_view path);
 
-// The coordinates `map` reads its image at for texture coordinates `uv`: -s, the rotation, -o.
-glm::vec2 mapCoordinates(const TextureMap& map, glm::vec2 uv);
+// A point's texture coordinates, both sets: each map reads the set its texCoord names. A point
+// given one pair (an OBJ's vt, a mesh without a second set) has it in both.
+struct TexCoordSets {
+    glm::vec2 first{0.0f, 0.0f};
+    glm::vec2 second{0.0f, 0.0f};
+    TexCoordSets() = default;
+    TexCoordSets(glm::vec2 uv) : first(uv), second(uv) {} // NOLINT(google-explicit-constructor): one set is both
+    TexCoordSets(float u, float v) : TexCoordSets(glm::vec2(u, v)) {}
+    TexCoordSets(glm::vec2 uv0, glm::vec2 uv1) : first(uv0), second(uv1) {}
+    glm::vec2 of(const TextureMap& map) const { return map.texCoord == 1 ? second : first; }
+};
+
+// The coordinates `map` reads its image at for the point's texture coordinates `uv` (the set the
+// map names): -s, the rotation, -o.
+glm::vec2 mapCoordinates(const TextureMap& map, const TexCoordSets& uv);
 // The image's s and t axes in the surface's (u, v) frame: (cos, sin) of -rotation. Normal and
 // bump maps turn their tangent frame by it.
 glm::vec2 mapAxesRotation(const TextureMap& map);
