@@ -61,6 +61,7 @@ add_library(phong_core
   src/gltf_reading.cpp
   src/three_export.cpp
   src/scene.cpp
+  src/scene_inputs.cpp
   src/scene_json.cpp
   src/session.cpp
   src/tangents.cpp

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <sys/stat.h>
 
 namespace phong {
 namespace {
@@ -46,18 +45,6 @@ bool modeReadsOption(RunMode mode, std::string_view option) {
     if (std::find(std::begin(kEveryMode), std::end(kEveryMode), option) != std::end(kEveryMode)) return true;
     const std::vector<std::string_view>& options = row(mode).options;
     return std::find(options.begin(), options.end(), option) != options.end();
-}
-
-std::optional<std::filesystem::path> outputIsAnInput(const std::filesystem::path& output,
-                                                      std::span<const std::filesystem::path> inputs) {
-    struct stat out {};
-    if (output.empty() || ::stat(output.c_str(), &out) != 0) return std::nullopt; // a new file is no input
-    for (const std::filesystem::path& input : inputs) {
-        struct stat in {};
-        if (!input.empty() && ::stat(input.c_str(), &in) == 0 && in.st_dev == out.st_dev && in.st_ino == out.st_ino)
-            return input;
-    }
-    return std::nullopt;
 }
 
 std::filesystem::path presetOptionFile(const std::string& option) {

@@ -8,6 +8,7 @@
 
 #include "phong/core/atomic_file.h"
 #include "phong/core/document.h"
+#include "phong/core/scene_inputs.h"
 #include "phong/core/session.h"
 
 #include <unistd.h>
@@ -93,6 +94,10 @@ int runReplay(const ReplayOptions& options, std::ostream& out, std::ostream& err
         for (const std::string& problem : gpu->renderer().takeTextureProblems()) report.warning(problem);
         for (const std::string& note : gpu->renderer().takeNotes()) report.note(note);
         const std::filesystem::path file = options.outDir / (name + ".png");
+        // A snapshot named like a file the scene is drawn from (a texture beside the model, with
+        // --out-dir there) would replace it: refused, exit 2, before anything of it is written.
+        const std::filesystem::path outputs[] = {file, options.outDir / (name + ".inspect.json"), options.outDir / (name + ".diff.png")};
+        refuseOverwritingSceneInputs(outputs, document.scene());
         writePng(file, image);
         written.push_back(file);
         if (options.inspect) {
@@ -128,7 +133,7 @@ int runReplay(const ReplayOptions& options, std::ostream& out, std::ostream& err
         }
         if (showProgress) err << "\n";
         if (!shared->hasSnapshots()) snapshot("final");
-    } catch (const InputError& e) { // events were checked up front; only a disk problem lands here
+    } catch (const InputError& e) { // events were checked up front: a disk problem, or a snapshot over an input
         listWritten();
         report.error(e.what());
         return exit_code::kBadInput;

@@ -16,6 +16,7 @@
 #include "phong/core/mesh.h"
 #include "phong/core/preset.h"
 #include "phong/core/reference.h"
+#include "phong/core/scene_inputs.h"
 #include "phong/core/session.h"
 
 #include <cmath>
@@ -239,6 +240,9 @@ int runStill(const StillOptions& options, std::ostream& out, std::ostream& err) 
             report.note(std::string(options.converge ? "--converge" : "a measured material under an environment") +
                         ": drawn converged, single-sampled at 16 jittered positions; --msaa does not apply");
         const auto draw = [&](const Scene& s, Image& drawn) { converge ? gpu.renderConverged(s, drawn, options.converge) : gpu.render(s, drawn); };
+        // The image must not replace a file the scene is drawn from (the model's texture).
+        refuseOverwritingSceneInputs(std::span(&options.outFile, 1), scene);
+        if (compared) refuseOverwritingSceneInputs(std::span(&options.outFile, 1), *compared);
         Image image;
         draw(scene, image);
         if (compared) {

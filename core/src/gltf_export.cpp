@@ -6,6 +6,7 @@
 #include "phong/core/gltf.h"
 #include "phong/core/gltf_materials.h"
 #include "phong/core/input_file.h"
+#include "phong/core/scene_inputs.h"
 #include "phong/core/scene_json.h"
 #include "phong/core/texture_image.h"
 #include "phong/core/texture_map.h"
@@ -443,6 +444,9 @@ std::vector<std::string> writeGltf(const Scene& scene, const MeshData& mesh, con
     const bool binary = lowerExtension(path) == ".glb";
     const std::filesystem::path folder = std::filesystem::absolute(path).parent_path();
     const std::filesystem::path bin = std::filesystem::path(path).replace_extension(".bin");
+    // Neither file may replace one the scene is drawn from (the model's own .bin, its images).
+    const std::filesystem::path outputs[] = {path, bin};
+    refuseOverwritingSceneInputs(std::span(outputs, binary ? 1 : 2), scene);
     GltfExport out = exportGltf(scene, mesh, binary ? GltfContainer::Binary : GltfContainer::Separate, bin.filename().string(), folder);
     if (!binary) {
         // Both or neither: the .bin first, then the .gltf that names it.

@@ -115,6 +115,63 @@ void checkImageBufferViews(const std::string& jsonText, const std::string& file)
     }
 }
 
+// The JSON of a .gltf or GLB held to the depth rule (json_place.h), parsed; null when it does
+// not parse (the reader that follows says why).
+nlohmann::json parsedJsonOf(const std::string& bytes, bool binary, const std::string& file) {
+    const std::string text = jsonTextOf(bytes, binary, file);
+    checkJsonNesting(text, file);
+    nlohmann::json doc = nlohmann::json::parse(text, nullptr, false);
+    return doc.is_discarded() || !doc.is_object() ? nlohmann::json() : doc;
+}
+
+// Image `index` of a GLB whose JSON says it lies in a plain buffer view of the BIN chunk (what
+// every exporter writes): its bytes read straight out of the chunk, the header and the JSON
+// first, without reading the rest of the file or tinygltf copying every buffer of it for each
+// image (100 images in a 200 MB GLB took 2 min). nullopt for any other image, or a file that
+// does not read so: the whole reader then says what it holds or what is wrong.
+std::optional<std::string> imageInBinChunk(const std::filesystem::path& path, int index) try {
+    const std::string header = readInputFileRange(path, InputKind::Gltf, 0, 20);
+    std::uint32_t h[5] = {};
+    std::memcpy(h, header.data(), sizeof h);
+    if (h[0] != 0x46546C67u || h[4] != 0x4E4F534Au) return std::nullopt;
+    const std::string jsonText = readInputFileRange(path, InputKind::Gltf, 20, h[3]);
+    checkJsonNesting(jsonText, path.string());
+    nlohmann::json doc = nlohmann::json::parse(jsonText, nullptr, false);
+    if (doc.is_discarded() || !doc.is_object()) return std::nullopt;
+    const auto member = [](const nlohmann::json& o, const char* key) -> const nlohmann::json* {
+        if (!o.is_object()) return nullptr;
+        const auto it = o.find(key);
+        return it == o.end() ? nullptr : &*it;
+    };
+    const auto unsignedOf = [&](const nlohmann::json& o, const char* key, std::uint64_t fallback) -> std::optional<std::uint64_t> {
+        const nlohmann::json* v = member(o, key);
+        if (!v) return fallback;
+        return v->is_number_unsigned() ? std::optional(v->get<std::uint64_t>()) : std::nullopt;
+    };
+    const nlohmann::json* images = member(doc, "images");
+    const nlohmann::json* views = member(doc, "bufferViews");
+    const nlohmann::json* buffers = member(doc, "buffers");
+    if (!images || !views || !buffers || !images->is_array() || !views->is_array() || !buffers->is_array() || index < 0 ||
+        static_cast<std::size_t>(index) >= images->size() || buffers->empty())
+        return std::nullopt;
+    const std::optional<std::uint64_t> view = unsignedOf((*images)[static_cast<std::size_t>(index)], "bufferView", views->size());
+    if (!view || *view >= views->size()) return std::nullopt;
+    const nlohmann::json& v = (*views)[*view];
+    const std::optional<std::uint64_t> buffer = unsignedOf(v, "buffer", 1), offset = unsignedOf(v, "byteOffset", 0),
+                                       length = unsignedOf(v, "byteLength", 0);
+    // Buffer 0 without a URI is the BIN chunk; a view with extensions (meshopt) is not plain bytes.
+    if (!buffer || *buffer != 0 || member((*buffers)[0], "uri") || member(v, "extensions") || !offset || !length) return std::nullopt;
+    const std::uint64_t binAt = 20 + ((static_cast<std::uint64_t>(h[3]) + 3) / 4) * 4;
+    const std::string binHeader = readInputFileRange(path, InputKind::Gltf, binAt, 8);
+    std::uint32_t chunk[2] = {};
+    std::memcpy(chunk, binHeader.data(), sizeof chunk);
+    if (chunk[1] != 0x004E4942u || *offset > chunk[0] || *length > chunk[0] - *offset || *length == 0) return std::nullopt;
+    // The range read refuses a chunk that claims more than the file holds.
+    return readInputFileRange(path, InputKind::Gltf, binAt + 8 + *offset, *length);
+} catch (const InputError&) {
+    return std::nullopt;
+}
+
 std::string firstLine(const std::string& text) {
     std::string line = text.substr(0, text.find('\n'));
     while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
@@ -142,10 +199,31 @@ std::optional<GltfImageReference> gltfImageReference(const std::string& path) {
 }
 
 std::string readGltfEmbeddedImage(const GltfImageReference& image) {
+    if (lowerExtension(image.container) == ".glb")
+        if (std::optional<std::string> cut = imageInBinChunk(image.container, image.index)) return std::move(*cut);
     LoadedGltf loaded = readGltfFile(image.container, nullptr, image.index);
     if (loaded.embeddedImage.empty())
         throw InputError(located(image.container.string(), "/images/" + std::to_string(image.index) + ": the file holds no such image"));
     return std::move(loaded.embeddedImage);
+}
+
+std::vector<std::filesystem::path> gltfExternalFiles(const std::filesystem::path& path) {
+    const std::string bytes = readInputFile(path, InputKind::Gltf);
+    const nlohmann::json doc = parsedJsonOf(bytes, lowerExtension(path) == ".glb", path.string());
+    std::vector<std::filesystem::path> files;
+    const std::filesystem::path folder = std::filesystem::absolute(path).parent_path();
+    for (const char* key : {"buffers", "images"}) {
+        const auto list = doc.is_object() ? doc.find(key) : doc.end();
+        if (!doc.is_object() || list == doc.end() || !list->is_array()) continue;
+        for (const nlohmann::json& entry : *list) {
+            const auto uri = entry.is_object() ? entry.find("uri") : entry.end();
+            if (!entry.is_object() || uri == entry.end() || !uri->is_string()) continue;
+            const std::string written = uri->get<std::string>();
+            if (written.rfind("data:", 0) == 0 || written.empty()) continue;
+            files.push_back((folder / decodeUri(written)).lexically_normal());
+        }
+    }
+    return files;
 }
 
 std::string encodedImageExtension(std::string_view bytes) {

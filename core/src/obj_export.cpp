@@ -5,6 +5,7 @@
 #include "phong/core/input_file.h"
 #include "phong/core/mtl.h"
 #include "phong/core/reference.h"
+#include "phong/core/scene_inputs.h"
 #include "phong/core/texture_image.h"
 
 #include <algorithm>
@@ -166,6 +167,10 @@ std::vector<std::string> writeObj(const Scene& scene, const MeshData& mesh, cons
     for (const ExportedImage& image : out.images) files.push_back({image.path, image.bytes});
     files.push_back({mtl, out.mtl});
     files.push_back({path, out.obj});
+    // None may replace a file the scene is drawn from (the model's MTL, its textures).
+    std::vector<std::filesystem::path> outputs;
+    for (const FileContents& f : files) outputs.push_back(f.path);
+    refuseOverwritingSceneInputs(outputs, scene);
     writeFilesTogether(files);
     return out.notes;
 }

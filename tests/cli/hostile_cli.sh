@@ -211,6 +211,28 @@ case $case_name in
       [ "$before" = "$(md5sum m.obj p.json ref.png mask.png)" ] || fail "an input was changed by: $args"
     done
     ;;
+  outputs_never_replace_what_the_scene_reads)
+    # Issue 38: every file a command writes, companions and snapshots too, against every file
+    # the scene is drawn from (the model's buffers, MTL and textures, a session's model).
+    run 0 --headless --render --primitive sphere --size 16x16 --out wall.png
+    printf 'mtllib out.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nusemtl w\nf 1/1 2/2 3/3\n' >m.obj
+    printf 'newmtl w\nKd 1 1 1\nmap_Kd wall.png\n' >out.mtl
+    run 0 --headless --export Box.gltf --primitive cube
+    mv Box.bin Box0.bin && sed -i 's/"Box.bin"/"Box0.bin"/' Box.gltf
+    echo '{"format": "phong-session", "version": 3, "scene": {"model": {"obj": "Box.gltf"}}, "events": []}' >s.json
+    echo '{"format": "phong-session", "version": 3, "scene": {"model": {"obj": "m.obj"}}, "events": [{"op": "snapshot", "name": "wall"}]}' >r.json
+    for args in "--export Box0.gltf --model Box.gltf" "--render --model m.obj --size 16x16 --out wall.png" \
+                "--export Box.gltf --scene s.json" "--export out.obj --model m.obj" "--replay r.json --size 16x16 --out ."; do
+      before=$(md5sum wall.png m.obj out.mtl Box.gltf Box0.bin)
+      # shellcheck disable=SC2086
+      run 2 --headless $args
+      expect_err "which the scene is drawn from; choose another output|an input of this run"
+      [ "$before" = "$(md5sum wall.png m.obj out.mtl Box.gltf Box0.bin)" ] || fail "a file the scene reads was changed by: $args"
+    done
+    run 0 --headless --render --model Box.gltf --size 16x16 --out box.png
+    run 0 --headless --replay r.json --size 16x16 --out snapshots
+    [ -f snapshots/wall.png ] || fail "the snapshot elsewhere was not written"
+    ;;
   builtin_presets_by_name)
     run 0 --headless --render --primitive sphere --size 32x32 --preset Ruby --out ruby.png
     run 0 --headless --render --primitive sphere --size 32x32 --preset "black plastic" --compare gold --out split.png

@@ -83,6 +83,21 @@ struct GltfBuilder {
         doc["meshes"] = Json::array({{{"name", "m"}, {"primitives", {primitive}}}});
         doc["nodes"] = Json::array({{{"name", "n"}, {"mesh", 0}}});
     }
+    // The same as one GLB: the buffer is its BIN chunk.
+    void writeGlb(const std::filesystem::path& path) {
+        while (bin.size() % 4) bin.push_back('\0');
+        doc["buffers"] = Json::array({{{"byteLength", bin.size()}}});
+        std::string json = doc.dump();
+        while (json.size() % 4) json.push_back(' ');
+        std::string file = "glTF";
+        const auto word = [&](std::uint32_t v) { file.append(reinterpret_cast<const char*>(&v), 4); };
+        word(2), word(static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bin.size()));
+        word(static_cast<std::uint32_t>(json.size())), word(0x4E4F534Au);
+        file += json;
+        word(static_cast<std::uint32_t>(bin.size())), word(0x004E4942u);
+        file += bin;
+        writeText(path, file);
+    }
     void write(const std::filesystem::path& path) {
         const std::string binName = path.stem().string() + ".bin";
         doc["buffers"] = Json::array({{{"byteLength", bin.size()}, {"uri", binName}}});
@@ -1477,4 +1492,35 @@ TEST(GltfImport, TheFirstPrimitiveKeepsItsVertexColoursAndSecondTextureCoordinat
     EXPECT_EQ(mesh.colours[1], glm::vec4(0, 1, 0, 1));
     ASSERT_EQ(mesh.texCoords1.size(), 3u);
     EXPECT_EQ(mesh.texCoords1[2], glm::vec2(0.5f, 0.0f));
+}
+
+// Issue 38: each image inside a GLB was read by parsing the whole file again (100 images in a
+// 200 MB GLB: 2 min 9 s). An image in a plain view of the BIN chunk is read by range alone (the
+// whole reader, which refuses this file's unknown required extension, never runs for it); one
+// whose view runs past the chunk goes to the whole reader and is refused as before.
+TEST(GltfImport, AnImageInAGlbIsReadOutOfItsBinChunkAlone) {
+    TempDir dir;
+    const std::string png = std::string("\x89PNG\r\n\x1a\n", 8) + "not decoded here";
+    GltfBuilder g;
+    g.placeOne(g.primitive(kTriangle, {0, 1, 2}));
+    const int view = g.view(png.data(), png.size());
+    g.doc["images"] = Json::array({{{"bufferView", view}, {"mimeType", "image/png"}}});
+    g.doc["extensionsRequired"] = {"EXT_from_the_future"};
+    g.doc["extensionsUsed"] = {"EXT_from_the_future"};
+    g.writeGlb(dir / "one.glb");
+    EXPECT_EQ(readGltfEmbeddedImage({dir / "one.glb", 0}), png);
+    EXPECT_NE(inputErrorOf([&] { loadGltf(dir / "one.glb"); }).find("EXT_from_the_future"), std::string::npos);
+
+    GltfBuilder past;
+    past.placeOne(past.primitive(kTriangle, {0, 1, 2}));
+    past.view(png.data(), png.size());
+    past.doc["bufferViews"].back()["byteLength"] = 4096; // past the chunk's end
+    past.doc["images"] = Json::array({{{"bufferView", past.doc["bufferViews"].size() - 1}, {"mimeType", "image/png"}}});
+    past.writeGlb(dir / "past.glb");
+    EXPECT_EQ(inputErrorOf([&] { readGltfEmbeddedImage({dir / "past.glb", 0}); }),
+              (dir / "past.glb").string() + ": /bufferViews/2: the image's bytes lie past the end of buffer 0");
+    g.doc.erase("extensionsRequired");
+    g.writeGlb(dir / "known.glb");
+    EXPECT_EQ(inputErrorOf([&] { readGltfEmbeddedImage({dir / "known.glb", 5}); }),
+              (dir / "known.glb").string() + ": /images/5: the file holds no such image");
 }

@@ -79,6 +79,24 @@ TEST(InputFile, FilesOfTheKernelsFileSystemsAreNotInputs) {
     }
 }
 
+// One image out of a large GLB is read by range (gltf.h's readGltfEmbeddedImage): under the
+// same rules as a whole file, and never past its end.
+TEST(InputFile, ARangeIsReadUnderTheSameRulesAndNeverPastTheEnd) {
+    TempDir dir;
+    writeText(dir / "ten.bin", "0123456789");
+    EXPECT_EQ(readInputFileRange(dir / "ten.bin", InputKind::Gltf, 2, 3), "234");
+    EXPECT_EQ(readInputFileRange(dir / "ten.bin", InputKind::Gltf, 10, 0), "");
+    EXPECT_EQ(inputErrorOf([&] { readInputFileRange(dir / "ten.bin", InputKind::Gltf, 8, 5); }),
+              (dir / "ten.bin").string() + ": is 10 bytes long: bytes 8 to 13 are past its end");
+    EXPECT_EQ(inputErrorOf([&] { readInputFileRange(dir / "ten.bin", InputKind::Gltf, ~0ull, 2); }),
+              (dir / "ten.bin").string() + ": is 10 bytes long: bytes 18446744073709551615 to 1 are past its end");
+    ASSERT_EQ(::mkfifo((dir / "fifo.glb").c_str(), 0600), 0);
+    EXPECT_EQ(inputErrorOf([&] { readInputFileRange(dir / "fifo.glb", InputKind::Gltf, 0, 20); }),
+              (dir / "fifo.glb").string() + ": not a regular file (a FIFO)");
+    EXPECT_EQ(inputErrorOf([&] { readInputFileRange("/proc/self/status", InputKind::Gltf, 0, 1); }),
+              "/proc/self/status: a file of the kernel's /proc, not an input");
+}
+
 TEST(InputFile, FollowsLinksToRegularFiles) {
     TempDir dir;
     writeText(dir / "real.json", "{\"a\": 1}");

@@ -37,6 +37,9 @@ std::optional<GltfImageReference> gltfImageReference(const std::string& path);
 // The encoded bytes (PNG, JPEG) of image `index` of `container`. InputError naming the file and
 // the image when it has none there.
 std::string readGltfEmbeddedImage(const GltfImageReference& image);
+// The files a .gltf or .glb names beside itself: its buffers' and images' URIs (data: URIs are
+// inside it), decoded and from its folder. InputError as reading it gives.
+std::vector<std::filesystem::path> gltfExternalFiles(const std::filesystem::path& path);
 // The extension an encoded image's signature says it has: ".png", ".jpg", or "" for anything
 // else (PNG and JPEG are the only images glTF holds without extensions).
 std::string encodedImageExtension(std::string_view bytes);

@@ -40,6 +40,9 @@ const InputKindInfo& inputKindInfo(InputKind kind);
 // The whole file. InputError "PATH: no such file", "PATH: not a regular file (a FIFO)",
 // "PATH: larger than N MiB", "PATH: cannot be read: <reason>".
 std::string readInputFile(const std::filesystem::path& path, InputKind kind);
+// `length` bytes from `offset` of a file that passes the same checks: one image out of a large
+// GLB without reading the rest. InputError when the range runs past the file's end.
+std::string readInputFileRange(const std::filesystem::path& path, InputKind kind, std::uint64_t offset, std::uint64_t length);
 
 // The file name's extension in lower case (".PNG" -> ".png"): file kinds are told apart by it
 // whatever case a user or another tool wrote.
