@@ -174,10 +174,31 @@ void checkUncompressedTga(std::string_view bytes, const std::string& file) {
 
 } // namespace
 
-TextureImage decodeTextureImage(std::string_view bytes, const std::string& file) {
+namespace {
+
+std::string sizeInMemory(std::uint64_t bytes) {
+    return bytes >= kMiB ? std::to_string(bytes / kMiB) + " MiB" : std::to_string(bytes / 1024) + " KiB";
+}
+
+// An image of w x h texels past `maxDecodedBytes`: refused by its declared size.
+void checkDecodedSize(std::uint64_t w, std::uint64_t h, std::uint64_t maxDecodedBytes, const std::string& file) {
+    const std::uint64_t bytes = w * h * 4;
+    if (bytes <= maxDecodedBytes) return;
+    throw InputError(located(file, std::to_string(w) + "x" + std::to_string(h) + " texels (" + sizeInMemory(bytes) +
+                                       " decoded): more than the " + sizeInMemory(maxDecodedBytes) +
+                                       " of memory left to the texture images: not read"));
+}
+
+} // namespace
+
+TextureImage decodeTextureImage(std::string_view bytes, const std::string& file, std::uint64_t maxDecodedBytes) {
     if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
         throw InputError(located(file, "too large to decode"));
-    if (std::optional<TextureImage> pnm = decodePnm(bytes, file)) return std::move(*pnm);
+    if (std::optional<TextureImage> pnm = decodePnm(bytes, file)) {
+        // Our own reader held its texels to the file's size; their count is checked here.
+        checkDecodedSize(static_cast<std::uint64_t>(pnm->width), static_cast<std::uint64_t>(pnm->height), maxDecodedBytes, file);
+        return std::move(*pnm);
+    }
     checkUncompressedTga(bytes, file);
     const auto* begin = reinterpret_cast<const stbi_uc*>(bytes.data());
     const int length = static_cast<int>(bytes.size());
@@ -203,6 +224,7 @@ TextureImage decodeTextureImage(std::string_view bytes, const std::string& file)
         throw InputError(located(file, "not a readable image: its header declares " + std::to_string(w) + "x" + std::to_string(h) +
                                            " texels, more than " + std::to_string(kTexelsPerByteAtMost) + " per byte of its " +
                                            std::to_string(bytes.size()) + " bytes: no encoding holds them"));
+    checkDecodedSize(texels / static_cast<std::uint64_t>(h), static_cast<std::uint64_t>(h), maxDecodedBytes, file);
     stbi_uc* data = stbi_load_from_memory(begin, length, &w, &h, &channels, 4);
     if (!data) throw InputError(located(file, std::string("not a readable image: ") + stbi_failure_reason()));
     if (w <= 0 || h <= 0) {
@@ -222,10 +244,11 @@ TextureImage decodeTextureImage(std::string_view bytes, const std::string& file)
     return image;
 }
 
-TextureImage loadTextureImage(const std::filesystem::path& path) {
+TextureImage loadTextureImage(const std::filesystem::path& path, std::uint64_t maxDecodedBytes) {
     // An image inside a glTF file (gltf.h) is read out of it.
-    if (const auto embedded = gltfImageReference(path.string())) return decodeTextureImage(readGltfEmbeddedImage(*embedded), path.string());
-    return decodeTextureImage(readInputFile(path, InputKind::Texture), path.string());
+    if (const auto embedded = gltfImageReference(path.string()))
+        return decodeTextureImage(readGltfEmbeddedImage(*embedded), path.string(), maxDecodedBytes);
+    return decodeTextureImage(readInputFile(path, InputKind::Texture), path.string(), maxDecodedBytes);
 }
 
 std::string encodePng(int width, int height, int channels, const std::uint8_t* topRowFirst) {
@@ -284,7 +307,8 @@ std::shared_ptr<const TextureImage> TextureLibrary::get(const std::string& path)
     if (it == entries_.end()) {
         Entry e;
         try {
-            e.image = std::make_shared<const TextureImage>(loadTextureImage(path));
+            e.image = std::make_shared<const TextureImage>(loadTextureImage(path, maxBytes_ - std::min(maxBytes_, bytes_)));
+            bytes_ += e.image->bytes();
         } catch (const InputError& error) {
             e.problem = error.what();
         }
@@ -306,7 +330,10 @@ std::string TextureLibrary::problem(const std::string& path) const {
 }
 
 void TextureLibrary::put(const std::string& path, TextureImage image) {
-    entries_[path] = Entry{std::make_shared<const TextureImage>(std::move(image)), {}};
+    Entry& e = entries_[path];
+    if (e.image) bytes_ -= std::min<std::uint64_t>(bytes_, e.image->bytes());
+    bytes_ += image.bytes();
+    e = Entry{std::make_shared<const TextureImage>(std::move(image)), {}};
 }
 
 glm::vec3 sampleTexels(const TextureImage& image, const TextureMap& map, TexelRead read, glm::vec2 st, TextureFilter filter) {

@@ -362,6 +362,37 @@ TEST(TextureMaps, ImagesDecodeBottomRowFirstAndBadOnesAreClearErrors) {
 // over-read), and took a PPM or an uncompressed TGA whose texels are missing, making uninitialised
 // memory the texture. PNM is read by our own reader (8 and 16 bits); every PNM and uncompressed TGA
 // must hold the bytes its header declares.
+// Issue 38: every decoded image stayed in memory, the ones the GPU's cap refused too (100
+// materials naming a 4096x4096 PNG each: 7.4 GB while the warnings said the cap held). The
+// library's images are held to their own cap, each refused from its header before it is decoded
+// once it would pass it, and remembered as a problem (never retried each frame).
+TEST(TextureMaps, TheDecodedImagesAreHeldToTheirCapAndOnePastItIsRefusedBeforeDecoding) {
+    TempDir dir;
+    const std::vector<std::uint8_t> texels(64 * 64 * 3, 200);
+    const std::string png = encodePng(64, 64, 3, texels.data()); // 16 KiB decoded
+    for (const char* name : {"a.png", "b.png", "c.png"}) writeText(dir / name, png);
+    writeText(dir / "small.png", encodePng(8, 8, 3, texels.data()));
+    writeText(dir / "tiny.ppm", "P6\n2 2\n255\n" + std::string(12, '\x40'));
+    TextureLibrary library(40 * 1024);
+    ASSERT_TRUE(library.get((dir / "a.png").string()));
+    ASSERT_TRUE(library.get((dir / "b.png").string()));
+    EXPECT_EQ(library.decodedBytes(), 2u * 64 * 64 * 4);
+    EXPECT_FALSE(library.get((dir / "c.png").string()));
+    EXPECT_EQ(library.problem((dir / "c.png").string()),
+              (dir / "c.png").string() + ": 64x64 texels (16 KiB decoded): more than the 8 KiB of memory left to the texture images: not read");
+    EXPECT_TRUE(library.get((dir / "small.png").string())) << "an image that fits still does";
+    EXPECT_TRUE(library.get((dir / "tiny.ppm").string())) << "our own PNM reader's images are counted too";
+    EXPECT_EQ(library.decodedBytes(), 2u * 64 * 64 * 4 + 8 * 8 * 4 + 2 * 2 * 4);
+    library.reload();
+    EXPECT_EQ(library.decodedBytes(), 0u);
+    EXPECT_TRUE(library.get((dir / "c.png").string())) << "a reload starts the count again";
+    // The PNM reader's images go through the same check.
+    TextureLibrary none(8);
+    EXPECT_FALSE(none.get((dir / "tiny.ppm").string()));
+    EXPECT_NE(none.problem((dir / "tiny.ppm").string()).find("2x2 texels (0 KiB decoded): more than the 0 KiB"), std::string::npos)
+        << none.problem((dir / "tiny.ppm").string());
+}
+
 TEST(TextureMaps, SixteenBitAndTruncatedPnmAndTgaFilesAreReadExactlyOrRefused) {
     TempDir dir;
     // A 2 x 1 16-bit PPM (maxval 65535), big-endian as the format says: red 65535, green 32896 (128.5 of 255).

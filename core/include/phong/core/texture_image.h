@@ -35,8 +35,15 @@ struct TextureImage {
 // PNG (every bit depth; 16-bit is read as 8), JPEG, TGA, BMP and a GIF's first frame, through
 // readInputFile (regular files only, the texture cap). InputError naming the file and the problem
 // ("not a readable image: ...", "20000x10 texels: more than 16384 a side").
-TextureImage loadTextureImage(const std::filesystem::path& path);
-TextureImage decodeTextureImage(std::string_view bytes, const std::string& file);
+// An image whose texels would take more than `maxDecodedBytes` (4 per texel) is refused from its
+// header, before it is decoded.
+TextureImage loadTextureImage(const std::filesystem::path& path, std::uint64_t maxDecodedBytes = UINT64_MAX);
+TextureImage decodeTextureImage(std::string_view bytes, const std::string& file, std::uint64_t maxDecodedBytes = UINT64_MAX);
+
+// The memory the decoded images of one TextureLibrary may take together (the GPU's cap,
+// kMaxTextureMemoryBytes, counts their uploaded copies): 100 materials naming a 4096x4096 PNG
+// each once held 7.4 GB while the GPU cap held.
+inline constexpr std::uint64_t kMaxDecodedTextureBytes = 1024ull * 1024ull * 1024ull;
 
 // PNG bytes of `height` rows of `width` texels of `channels` bytes each (3 RGB, 4 RGBA), the top
 // row first, as files hold them; empty when stb_image_write cannot encode them.
@@ -62,13 +69,20 @@ std::string withoutColourSpaceChunks(const std::string& png);
 // until reload().
 class TextureLibrary {
 public:
+    // `maxBytes`: what the decoded images may take together; an image past it is refused from
+    // its header, before it is decoded, with a problem that says so.
+    explicit TextureLibrary(std::uint64_t maxBytes = kMaxDecodedTextureBytes) : maxBytes_(maxBytes) {}
     // nullptr when the image cannot be read; problem() says why.
     std::shared_ptr<const TextureImage> get(const std::string& path);
     std::string problem(const std::string& path) const;
     // Whether the image at `path` holds a normal map (looksLikeNormalMap, normal_maps.h), worked
     // out once per image; false when it cannot be read.
     bool holdsNormalMap(const std::string& path);
-    void reload() { entries_.clear(); }
+    void reload() {
+        entries_.clear();
+        bytes_ = 0;
+    }
+    std::uint64_t decodedBytes() const { return bytes_; } // of the images held
     // Adds an image made in memory under `path` (tests, images made at test time).
     void put(const std::string& path, TextureImage image);
 
@@ -79,6 +93,8 @@ private:
         int normalMap = -1; // holdsNormalMap: -1 not worked out yet
     };
     std::map<std::string, Entry> entries_;
+    std::uint64_t maxBytes_;
+    std::uint64_t bytes_ = 0;
 };
 
 // Bilinear: colour texels decoded from sRGB first, then filtered, as an sRGB texture is.
