@@ -42,7 +42,11 @@ std::string materialToGlsl(const Material& m, const Scene& scene) {
       << "// w = 0) and is normalized again here; L, V, R and N are all in eye space; the diffuse colour\n"
       << "// is Od (the seed's equation (6) prints Oa); and f_l, each light's attenuation, is applied.\n"
       << "// Inputs: the eye-space position and normal from the vertex stage, the lights in eye space.\n";
-    if (scene.normalizeEnergy)
+    if (m.unlit)
+        s << "// Unlit (glTF's KHR_materials_unlit): the colour is kd Od alone, lit by nothing.\n";
+    else if (m.Ke != glm::vec3(0.0f))
+        s << "// Plus Ke, the emission (this program's extension of equation (7)), added after the lights.\n";
+    if (scene.normalizeEnergy && !m.unlit)
         s << "// Energy normalised: kd below is kd / pi and ks is ks " << (blinn ? "(n + 8) / 8pi" : "(n + 2) / 2pi") << ".\n";
     bool anyMap = false;
     for (std::size_t slot = 0; slot < kMapSlotCount; ++slot) {
@@ -63,7 +67,8 @@ std::string materialToGlsl(const Material& m, const Scene& scene) {
       << "const float kd = " << glslFloat(m.kd * scale.diffuse) << ";\n"
       << "const float ks = " << glslFloat(m.ks * scale.specular) << ";\n"
       << "const float n = " << glslFloat(m.n) << "; // shininess\n"
-      << "const float d = " << glslFloat(m.d) << "; // opacity, the output's alpha\n\n"
+      << "const float d = " << glslFloat(m.d) << "; // opacity, the output's alpha\n"
+      << "const vec3 Ke = " << glslVec3(glm::max(m.Ke, glm::vec3(0.0f))) << "; // emission, lit by nothing\n\n"
       << "const int MAX_LIGHTS = " << kGlslExportMaxLights << ";\n"
       << "uniform int uLightCount;                   // lights used, at most MAX_LIGHTS\n"
       << "uniform vec3 uLightPositionEye[MAX_LIGHTS]; // eye space\n"
@@ -78,8 +83,15 @@ std::string materialToGlsl(const Material& m, const Scene& scene) {
           << "    c = clamp(c, 0.0, 1.0);\n"
           << "    return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));\n"
           << "}\n\n";
-    s << "void main() {\n"
-      << "    vec3 N = normalize(vNormalEye);\n"
+    s << "void main() {\n";
+    if (m.unlit) {
+        s << "    vec3 colour = " << glslVec3(m.kd * m.Od) << "; // kd Od\n"
+          << "    fragColour = vec4(" << (scene.output == OutputEncoding::Srgb ? "encodeSrgb(colour)" : "clamp(colour, 0.0, 1.0)")
+          << ", d);\n"
+          << "}\n";
+        return s.str();
+    }
+    s << "    vec3 N = normalize(vNormalEye);\n"
       << "    vec3 V = normalize(-vPositionEye); // the eye is at the origin\n"
       << "    if (dot(N, V) < 0.0) N = -N;       // two-sided: an inside face is lit as seen\n"
       << "    vec3 colour = ka * Oa * uAmbient;\n"
@@ -97,6 +109,7 @@ std::string materialToGlsl(const Material& m, const Scene& scene) {
         s << "        float specularCos = dot(reflect(-L, N), V);\n";
     s << "        colour += f * (kd * Od * uLd[i] * NdotL + ks * Os * uLs[i] * pow(max(specularCos, 0.0), n));\n"
       << "    }\n"
+      << "    colour += Ke;\n"
       << "    fragColour = vec4(" << (scene.output == OutputEncoding::Srgb ? "encodeSrgb(colour)" : "clamp(colour, 0.0, 1.0)")
       << ", d);\n"
       << "}\n";

@@ -147,3 +147,24 @@ TEST_F(GlslExport, TheExportedShaderDrawsWhatTheReferenceSays) {
                 }
     EXPECT_EQ(cases, 24);
 }
+
+// Issue 37: the emission Ke is added after the lights, and an unlit material is kd Od alone, in
+// the exported shader as in the renderer (they were left out: an emissive or unlit material
+// exported as a lit one).
+TEST_F(GlslExport, EmissionAndUnlitAreExportedAsTheyAreDrawn) {
+    for (const OutputEncoding output : {OutputEncoding::Linear, OutputEncoding::Srgb}) {
+        Scene glowing = planeScene();
+        glowing.output = output;
+        glowing.material().Ke = {0.2f, 0.05f, 0.1f};
+        int compared = 0;
+        EXPECT_EQ(compareWithReference(glowing, draw(glowing), &compared), "") << "Ke, " << toString(output);
+        EXPECT_GT(compared, kSize * kSize / 3);
+        Scene unlit = planeScene();
+        unlit.output = output;
+        unlit.normalizeEnergy = true;
+        unlit.material().unlit = true;
+        unlit.material().Ke = {0.5f, 0.5f, 0.5f}; // unlit: not added
+        EXPECT_EQ(compareWithReference(unlit, draw(unlit), &compared), "") << "unlit, " << toString(output);
+        EXPECT_GT(compared, kSize * kSize / 3);
+    }
+}
