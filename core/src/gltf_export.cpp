@@ -193,7 +193,10 @@ Json materialJson(const std::string& id, const Material& m, Writer& writer) {
     // back exactly, the ambient ones included, while other readers use the PBR values above.
     material["extras"]["phong"] = Json{{"Oa", vec(m.Oa)}, {"Od", vec(m.Od)}, {"Os", vec(m.Os)}, {"ka", m.ka},
                                        {"kd", m.kd},       {"ks", m.ks},       {"n", m.n},         {"d", m.d}};
-    if (pbr.blended) material["alphaMode"] = "BLEND";
+    // map_d reading the base colour texture's alpha, as import makes it of BLEND and MASK, is that
+    // alpha again: the texture goes out as baseColorTexture and the material is BLEND.
+    const bool baseAlpha = opacityIsDiffuseAlpha(m);
+    if (pbr.blended || baseAlpha) material["alphaMode"] = "BLEND";
     // Emission: factors in [0,1], anything brighter as KHR_materials_emissive_strength.
     const float emissionPeak = std::max({m.Ke.r, m.Ke.g, m.Ke.b});
     if (emissionPeak > 0.0f || m.maps[MapSlot::Emission]) {
@@ -218,11 +221,9 @@ Json materialJson(const std::string& id, const Material& m, Writer& writer) {
     // metallicRoughnessTexture again, their gains the factors (the base colour is kd Od).
     const std::optional<TextureMap>& metalness = m.maps[MapSlot::Metalness];
     const std::optional<TextureMap>& roughness = m.maps[MapSlot::Roughness];
-    const bool metalRoughness = metalness && roughness && metalness->path == roughness->path &&
-                                metalness->channel == MapChannel::Blue && roughness->channel == MapChannel::Green &&
-                                metalness->base == 0.0f && roughness->base == 0.0f && metalness->scale == roughness->scale &&
-                                metalness->offset == roughness->offset && metalness->rotationDeg == roughness->rotationDeg &&
-                                metalness->clamp == roughness->clamp && metalness->texCoord == roughness->texCoord;
+    const bool metalRoughness = metalness && roughness && metalness->channel == MapChannel::Blue &&
+                                roughness->channel == MapChannel::Green && metalness->base == 0.0f && roughness->base == 0.0f &&
+                                sameImageAndPlace(*metalness, *roughness);
     if (metalRoughness) {
         if (const int texture = writer.texture(*metalness, where + " map_Pm and map_Pr"); texture >= 0) {
             Json& pbrJson = material["pbrMetallicRoughness"];
@@ -235,6 +236,7 @@ Json materialJson(const std::string& id, const Material& m, Writer& writer) {
         const std::optional<TextureMap>& map = m.maps[slot.slot];
         if (!map) continue;
         if (metalRoughness && (slot.slot == MapSlot::Metalness || slot.slot == MapSlot::Roughness)) continue;
+        if (baseAlpha && slot.slot == MapSlot::Dissolve) continue;
         const std::string mapWhere = where + " " + std::string(slot.key);
         // An occlusion map of glTF's form (R, 1 + strength (R - 1)) is its occlusionTexture again.
         if (slot.slot == MapSlot::Occlusion && map->channel == MapChannel::Red && std::abs(map->base + map->gain - 1.0f) < 1e-6f) {
@@ -440,6 +442,23 @@ GltfExport exportGltf(const Scene& scene, const MeshData& mesh, GltfContainer co
     return GltfExport{doc.dump(container == GltfContainer::Separate ? 1 : -1), std::move(writer.bin()), std::move(writer.notes())};
 }
 
+std::string glbBytes(const GltfExport& exported) {
+    std::string json = exported.json;
+    while (json.size() % 4) json.push_back(' ');
+    const auto u32 = [](std::string& s, std::uint32_t v) { s.append(reinterpret_cast<const char*>(&v), 4); };
+    std::string glb;
+    u32(glb, 0x46546C67u); // "glTF"
+    u32(glb, 2);
+    u32(glb, static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + exported.bin.size()));
+    u32(glb, static_cast<std::uint32_t>(json.size()));
+    u32(glb, 0x4E4F534Au); // "JSON"
+    glb += json;
+    u32(glb, static_cast<std::uint32_t>(exported.bin.size()));
+    u32(glb, 0x004E4942u); // "BIN"
+    glb += exported.bin;
+    return glb;
+}
+
 std::vector<std::string> writeGltf(const Scene& scene, const MeshData& mesh, const std::filesystem::path& path) {
     const bool binary = lowerExtension(path) == ".glb";
     const std::filesystem::path folder = std::filesystem::absolute(path).parent_path();
@@ -454,21 +473,7 @@ std::vector<std::string> writeGltf(const Scene& scene, const MeshData& mesh, con
         writeFilesTogether(files);
         return out.notes;
     }
-    // GLB: a 12-byte header, the JSON chunk padded with spaces, the BIN chunk with zeros.
-    std::string json = out.json;
-    while (json.size() % 4) json.push_back(' ');
-    const auto u32 = [](std::string& s, std::uint32_t v) { s.append(reinterpret_cast<const char*>(&v), 4); };
-    std::string glb;
-    u32(glb, 0x46546C67u);
-    u32(glb, 2);
-    u32(glb, static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + out.bin.size()));
-    u32(glb, static_cast<std::uint32_t>(json.size()));
-    u32(glb, 0x4E4F534Au);
-    glb += json;
-    u32(glb, static_cast<std::uint32_t>(out.bin.size()));
-    u32(glb, 0x004E4942u);
-    glb += out.bin;
-    writeFileAtomically(path, glb);
+    writeFileAtomically(path, glbBytes(out));
     return out.notes;
 }
 

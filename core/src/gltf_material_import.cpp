@@ -158,6 +158,16 @@ void applyEmission(const tinygltf::Material& source, MapReader& maps, Material& 
                                          source.emissiveTexture.extensions, "emissiveTexture");
 }
 
+// alphaMode BLEND or MASK: the base colour's alpha is the opacity, per texel where a texture
+// gives it (the specification's baseColorFactor A x texture A): map_d reading the base colour
+// texture's alpha (-imfchan m), beside d, the factor's alpha. An image without alpha reads 1.
+void applyBaseAlpha(bool blended, const std::optional<TextureMap>& baseColour, Material& m) {
+    if (!blended || !baseColour) return;
+    TextureMap opacity = *baseColour;
+    opacity.channel = MapChannel::Matte;
+    m.maps[MapSlot::Dissolve] = opacity;
+}
+
 // occlusionTexture: its R, as 1 + strength (R - 1) (the specification's), multiplies the indirect
 // light: the ambient term and the environment's diffuse light. "occlusion -imfchan r -mm
 // (1 - strength) strength".
@@ -193,6 +203,7 @@ Material convert(const tinygltf::Material& source, std::string name, MapReader& 
         applyPhongExtras(source.extras, m);
         m.unlit = true;
         m.maps[MapSlot::Diffuse] = m.maps[MapSlot::Ambient] = diffuseMap;
+        applyBaseAlpha(in.blended, diffuseMap, m);
         return m;
     }
     std::optional<TextureMap> specularMap;
@@ -235,6 +246,7 @@ Material convert(const tinygltf::Material& source, std::string name, MapReader& 
             tinygltf::ExtensionMap ext;
             if (const int t = textureIndexIn(value, "diffuseTexture", &texCoord, &ext); t >= 0)
                 m.maps[MapSlot::Diffuse] = m.maps[MapSlot::Ambient] = maps.map(t, texCoord, ext, "diffuseTexture");
+            applyBaseAlpha(in.blended, m.maps[MapSlot::Diffuse], m);
             ext.clear();
             if (const int t = textureIndexIn(value, "specularGlossinessTexture", &texCoord, &ext); t >= 0) {
                 // Its RGB the specular colour (sRGB), its alpha the glossiness: per texel the
@@ -274,6 +286,7 @@ Material convert(const tinygltf::Material& source, std::string name, MapReader& 
     applyPhongExtras(source.extras, m);
     // glTF has no ambient term: the ambient light sees the base colour, per texel (ka Oa = kd Od).
     m.maps[MapSlot::Diffuse] = m.maps[MapSlot::Ambient] = diffuseMap;
+    applyBaseAlpha(in.blended, diffuseMap, m);
     m.maps[MapSlot::Specular] = specularMap;
     if (source.normalTexture.index >= 0) {
         m.maps[MapSlot::Normal] = maps.map(source.normalTexture.index, source.normalTexture.texCoord,

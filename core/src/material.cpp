@@ -21,6 +21,13 @@ Material materialFromReflectances(std::string name, glm::vec3 ambient, glm::vec3
                     std::clamp(n, kShininessMin, kShininessMax), 1.0f, {}, {}};
 }
 
+bool opacityIsDiffuseAlpha(const Material& material) {
+    const std::optional<TextureMap>& opacity = material.maps[MapSlot::Dissolve];
+    const std::optional<TextureMap>& diffuse = material.maps[MapSlot::Diffuse];
+    return opacity && diffuse && opacity->channel == MapChannel::Matte && opacity->base == 0.0f && opacity->gain == 1.0f &&
+           sameImageAndPlace(*opacity, *diffuse);
+}
+
 Material withMetalness(Material material, float metalness) {
     const float m = std::clamp(metalness, 0.0f, 1.0f);
     if (m == 0.0f) return material;

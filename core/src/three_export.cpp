@@ -109,7 +109,10 @@ ThreeExport materialToThreeJson(const Material& m) {
         return true;
     };
     addMap(MapSlot::Diffuse, "map");
-    if (addMap(MapSlot::Dissolve, "alphaMap")) j["transparent"] = true;
+    // three.js multiplies the opacity by its map's alpha when transparent: a map_d that is map_Kd's
+    // own alpha (a glTF BLEND material's) is that, not an alphaMap (which reads G).
+    if (opacityIsDiffuseAlpha(m)) j["transparent"] = true;
+    else if (addMap(MapSlot::Dissolve, "alphaMap")) j["transparent"] = true;
     if (!m.unlit) {
         addMap(MapSlot::Specular, "specularMap");
         if (addMap(MapSlot::Bump, "bumpMap")) j["bumpScale"] = m.maps[MapSlot::Bump]->bumpMultiplier;

@@ -1524,3 +1524,65 @@ TEST(GltfImport, AnImageInAGlbIsReadOutOfItsBinChunkAlone) {
     EXPECT_EQ(inputErrorOf([&] { readGltfEmbeddedImage({dir / "known.glb", 5}); }),
               (dir / "known.glb").string() + ": /images/5: the file holds no such image");
 }
+
+// alphaMode BLEND (and MASK): the base colour texture's alpha is the opacity per texel, map_d
+// reading map_Kd's own alpha, in both workflows; OPAQUE has none. Export writes it back as the
+// base colour texture of a BLEND material, and three.js as its map's alpha (not an alphaMap,
+// which reads G). Before, the texture's alpha was dropped: a leaf or a decal drew opaque.
+TEST(GltfRoundTrip, ABlendedMaterialsBaseColourAlphaIsItsOpacityPerTexel) {
+    TempDir dir;
+    {
+        std::ofstream out(dir / "leaf.ppm", std::ios::binary);
+        out << "P6\n1 1\n255\n" << '\x40' << '\x80' << '\x20';
+    }
+    GltfBuilder g;
+    g.doc["extensionsUsed"] = {"KHR_materials_pbrSpecularGlossiness"};
+    g.doc["images"] = Json::array({{{"uri", "leaf.ppm"}}});
+    g.doc["textures"] = Json::array({{{"source", 0}}});
+    const Json base{{"baseColorTexture", {{"index", 0}}}, {"baseColorFactor", {1, 1, 1, 0.8}}};
+    g.doc["materials"] = Json::array(
+        {{{"name", "leaf"}, {"alphaMode", "BLEND"}, {"pbrMetallicRoughness", base}},
+         {{"name", "fence"}, {"alphaMode", "MASK"}, {"pbrMetallicRoughness", base}},
+         {{"name", "wall"}, {"pbrMetallicRoughness", base}},
+         {{"name", "old"},
+          {"alphaMode", "BLEND"},
+          {"extensions", {{"KHR_materials_pbrSpecularGlossiness", {{"diffuseTexture", {{"index", 0}}}}}}}}});
+    Json prims = Json::array();
+    for (int i = 0; i < 4; ++i) {
+        Json p = g.primitive(kTriangle, {0, 1, 2}, 4, kTriangleNormals, {0, 0, 1, 0, 0, 1});
+        p["material"] = i;
+        prims.push_back(p);
+    }
+    g.doc["meshes"] = Json::array({{{"name", "m"}, {"primitives", prims}}});
+    g.doc["nodes"] = Json::array({{{"name", "n"}, {"mesh", 0}}});
+    g.write(dir / "leaf.gltf");
+    const GltfModel model = loadGltf(dir / "leaf.gltf");
+    for (const char* id : {"leaf", "fence", "old"}) {
+        const Material& m = model.materials.at(id);
+        ASSERT_TRUE(m.maps[MapSlot::Dissolve]) << id;
+        EXPECT_EQ(m.maps[MapSlot::Dissolve]->channel, MapChannel::Matte) << id;
+        EXPECT_EQ(m.maps[MapSlot::Dissolve]->path, m.maps[MapSlot::Diffuse]->path) << id;
+        EXPECT_TRUE(opacityIsDiffuseAlpha(m)) << id;
+    }
+    EXPECT_FLOAT_EQ(model.materials.at("leaf").d, 0.8f);
+    EXPECT_FALSE(model.materials.at("wall").maps[MapSlot::Dissolve]) << "OPAQUE ignores alpha";
+    EXPECT_EQ(model.materials.at("wall").d, 1.0f);
+
+    Scene scene = sceneOf(dir / "leaf.gltf");
+    scene.materials.at("leaf").d = 1.0f; // the texture's alpha alone still makes it BLEND
+    const std::vector<std::string> notes = writeGltf(scene, loadModelMesh(scene.model), dir / "again.gltf");
+    for (const std::string& note : notes) EXPECT_EQ(note.find("map_d"), std::string::npos) << note;
+    const Json written = Json::parse(test::readText(dir / "again.gltf"));
+    for (const Json& m : written["materials"]) {
+        if (m["name"] == "leaf") {
+            EXPECT_EQ(m["alphaMode"], "BLEND") << m.dump();
+        }
+    }
+    const Scene again = sceneOf(dir / "again.gltf");
+    EXPECT_TRUE(opacityIsDiffuseAlpha(again.materials.at("leaf")));
+    EXPECT_FALSE(again.materials.at("wall").maps[MapSlot::Dissolve]);
+
+    const ThreeExport three = materialToThreeJson(model.materials.at("leaf"));
+    EXPECT_EQ(three.json["transparent"], true);
+    EXPECT_FALSE(three.json.contains("alphaMap")) << three.json.dump();
+}

@@ -77,6 +77,9 @@ struct GltfExport {
 // referenced by a path relative to `outputFolder`, or copied into the GLB.
 GltfExport exportGltf(const Scene& scene, const MeshData& mesh, GltfContainer container, const std::string& binName,
                       const std::filesystem::path& outputFolder);
+// A Binary export as the bytes of one .glb: the 12-byte header, the JSON chunk padded with
+// spaces, the BIN chunk with zeros.
+std::string glbBytes(const GltfExport& exported);
 // exportGltf written to `path` (by its extension: .gltf and a .bin beside it, or .glb),
 // atomically. Returns the notes.
 std::vector<std::string> writeGltf(const Scene& scene, const MeshData& mesh, const std::filesystem::path& path);

@@ -82,4 +82,9 @@ Material withMetalness(Material material, float metalness);
 // tables), each split as above; n is clamped into [kShininessMin, kShininessMax].
 Material materialFromReflectances(std::string name, glm::vec3 ambient, glm::vec3 diffuse, glm::vec3 specular, float n);
 
+// Whether the material's map_d is its map_Kd's own alpha (-imfchan m, the same image placed
+// alike, no -mm): what a glTF BLEND material's base colour texture gives, and glTF and three.js
+// write again as that texture's alpha.
+bool opacityIsDiffuseAlpha(const Material& material);
+
 } // namespace phong

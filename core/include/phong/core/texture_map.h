@@ -75,6 +75,13 @@ struct TextureMap {
     bool operator==(const TextureMap&) const = default;
 };
 
+// Two maps one glTF textureInfo can be: the same image, placed and wrapped alike, on the same
+// texture coordinates (their channels and ranges are the caller's to compare).
+inline bool sameImageAndPlace(const TextureMap& a, const TextureMap& b) {
+    return a.path == b.path && a.scale == b.scale && a.offset == b.offset && a.rotationDeg == b.rotationDeg &&
+           a.clamp == b.clamp && a.texCoord == b.texCoord;
+}
+
 // A map's file as a label shows it: the path's last part, where an image inside a glTF file keeps
 // its fragment ("model.glb#/images/0", whose slashes are not folders). Text only: no file access.
 std::string_view mapFileLabel(std::string_view path);
