@@ -35,7 +35,7 @@ case "${1:-}" in
     seconds=${2:-300}
     third_party/install-deps.sh
     build fuzz
-    for target in session preset scene property_path obj mtl gltf environment texture_image window_files; do
+    for target in session preset scene property_path obj mtl gltf export environment texture_image window_files; do
       echo "== fuzz $target, $seconds s =="
       tests/fuzz/run_fuzz_target.sh "build/fuzz/tests/fuzz/${target}_fuzz" "tests/fuzz/corpus/$target" "$seconds" \
         build/fuzz/artifacts

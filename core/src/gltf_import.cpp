@@ -556,9 +556,10 @@ private:
         std::vector<std::uint32_t> triangles = triangleList(corners, mode);
         if (triangles.empty()) return;
 
-        const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(world)));
-        // A mirroring transform turns counter-clockwise triangles clockwise: swap them back.
-        const bool mirrored = glm::determinant(glm::mat3(world)) < 0.0f;
+        const glm::mat3 normalMatrix = normalMatrixUpToScale(world);
+        // A mirroring transform turns counter-clockwise triangles clockwise: swap them back (the
+        // normal matrix's determinant has the transform's sign, and no overflow).
+        const bool mirrored = glm::determinant(normalMatrix) < 0.0f;
         MeshData& mesh = out_.mesh;
         const std::uint32_t first = static_cast<std::uint32_t>(mesh.vertices.size());
         const auto place = [&](glm::vec3 p) { return glm::vec3(world * glm::vec4(p, 1.0f)); };

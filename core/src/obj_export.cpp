@@ -85,7 +85,7 @@ ObjExport exportObj(const Scene& scene, const MeshData& mesh, const std::string&
                     MapFiles maps) {
     ObjExport out;
     const glm::mat4 model = scene.transform.matrix() * modelNormalization(scene.model, mesh.bounds);
-    const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(model)));
+    const glm::mat3 normalMatrix = normalMatrixUpToScale(model);
     std::ostringstream obj;
     obj.precision(9); // every float reads back as written
     obj << "# Exported by phong-editor: " << mesh.triangleCount() << " triangles, " << mesh.parts.size() << " parts\n";

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 #include <numbers>
 
 namespace phong {
@@ -28,6 +29,15 @@ glm::mat4 modelNormalization(const ModelSource& model, const Bounds& bounds) {
     // A model of subnormal extent (1e-44) would scale by an infinity, and every vertex become NaN.
     const float scale = radius > 0.0f && std::isfinite(1.0f / radius) ? 1.0f / radius : 1.0f;
     return glm::scale(glm::mat4(1.0f), glm::vec3(scale)) * glm::translate(glm::mat4(1.0f), -bounds.center());
+}
+
+glm::mat3 normalMatrixUpToScale(const glm::mat4& transform) {
+    glm::mat3 m(transform);
+    float largest = 0.0f;
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r) largest = std::max(largest, std::abs(m[c][r]));
+    if (largest > 0.0f && std::isfinite(largest)) m /= largest;
+    return glm::transpose(glm::inverse(m));
 }
 
 namespace {

@@ -690,6 +690,22 @@ TEST(GltfImport, NumbersThatAreNotFiniteAreRefusedAndATinyModelStaysFinite) {
     tiny.filePath = file;
     const glm::mat4 normalization = modelNormalization(tiny, loadGltf(file).mesh.bounds);
     for (int i = 0; i < 16; ++i) EXPECT_TRUE(std::isfinite(glm::value_ptr(normalization)[i])) << i;
+    // And its OBJ export reads back. One 5.8e-39 across is normalised by a finite 3.4e38 whose
+    // normal matrix (the inverse, scale^3) overflowed: every normal went out as -nan, which the
+    // OBJ reader refuses (the export fuzz target's first find). A node scaled by 1e-30 likewise.
+    for (const float extent : {1e-44f, 5.8e-39f, 1.0f}) {
+        EXPECT_EQ(refused({0, 0, 0, extent, 0, 0, 0, extent, 0}, {0, 1, 0, 0, 1, 0, 0, 1, 0}, {},
+                          [&](GltfBuilder& g) {
+                              if (extent == 1.0f) g.doc["nodes"][0]["scale"] = {1e-30, 1e-30, 1e-30};
+                          }),
+                  "(no error)");
+        Scene scene;
+        scene.model.filePath = file;
+        const MeshData mesh = loadGltf(file).mesh;
+        for (const Vertex& v : mesh.vertices) EXPECT_NEAR(v.normal.y, 1.0f, 1e-6f) << extent << " (the file's normals, +Y)";
+        writeObj(scene, mesh, dir / "tiny.obj");
+        EXPECT_EQ(inputErrorOf([&] { loadObj(dir / "tiny.obj"); }), "(no error)") << extent;
+    }
 }
 
 // Issue 38: "pct%41.gltf" wrote the buffer URI "pct%41.bin" unescaped, which every reader

@@ -3,7 +3,7 @@
 # corpus/<target>/. `./run.sh fuzz [SECONDS]` runs them long; ctest runs each for
 # PHONG_FUZZ_SECONDS (20 by default), so the test command catches regressions.
 set(PHONG_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz target runs under ctest")
-foreach(target session preset scene property_path obj mtl gltf environment texture_image)
+foreach(target session preset scene property_path obj mtl gltf export environment texture_image)
   add_executable(${target}_fuzz ${target}_fuzz.cpp)
   target_link_libraries(${target}_fuzz PRIVATE phong::core phong::warnings)
   target_link_options(${target}_fuzz PRIVATE -fsanitize=fuzzer)

@@ -89,6 +89,12 @@ std::vector<glm::vec4> computeTangents(const MeshData& mesh);
 // Primitives already have their documented size and get the identity.
 glm::mat4 modelNormalization(const ModelSource& model, const Bounds& bounds);
 
+// The matrix normals go through under `transform` (its upper 3x3's inverse transpose), up to a
+// positive factor: callers normalise what it gives. It is taken of the matrix divided by its
+// largest entry, so a transform of extreme scale (a model 1e-39 across normalised into the unit
+// sphere, a node scaled by 1e30) gives finite normals where the inverse itself overflows.
+glm::mat3 normalMatrixUpToScale(const glm::mat4& transform);
+
 // Built-in primitives: sphere (radius 1 at the origin), cube (2x2x2), plane (2x2 in XY, normal +Z),
 // torus (ring radius 1, tube radius 0.35).
 MeshData makePrimitive(Primitive primitive);
