@@ -1,5 +1,5 @@
 #pragma once
-// The exit codes of the command line, a contract for scripts and CI (see README).
+// The exit codes of the command line, a contract for scripts and CI (see docs/command-line.md).
 namespace phong::exit_code {
 
 inline constexpr int kOk = 0;

@@ -45,7 +45,7 @@ public:
     // Draws every part, setting `materialIndexUniform` to its material first. Parts are drawn by
     // material, not one by one: each material's parts are one glMultiDrawElements (ranges that
     // follow each other in the index buffer joined into one), so a model of 10,000 objects in a
-    // few materials costs a few calls, not 10,000 (README, Speed). Within a material the parts keep
+    // few materials costs a few calls, not 10,000 (docs/speed.md). Within a material the parts keep
     // their order. Call groupByMaterial() after the part materials change (SceneUniforms does).
     void drawParts(GLint materialIndexUniform) const {
         drawParts(materialIndexUniform, [](int) { return true; });

@@ -33,7 +33,7 @@ constexpr GLint kDiffuseMapsUnit = 2, kSpecularMapsUnit = 3, kAmbientMapsUnit = 
 std::vector<std::string> variantDefines(ShadingModel shading, DebugView view, OutputEncoding output) {
     // Every light count is one program: the loop over the lights is bounded by a uniform
     // (lighting.glsl, FOR_EACH_LIGHT). Programs unrolled per count (0, 1, 2, 4 ... 64 slots) were
-    // as fast to draw but each count's first use waited for a compile (README, Speed).
+    // as fast to draw but each count's first use waited for a compile (docs/speed.md).
     std::vector<std::string> d;
     if (shading == ShadingModel::BlinnPhong) d.emplace_back("BLINN_PHONG");
     if (shading == ShadingModel::Gouraud) d.emplace_back("GOURAUD");

@@ -23,7 +23,7 @@
 //     llvmpipe it cost twice the forward pass, as every sample is lit. A cost model that took the
 //     forward path for one or two lights on images of 1024x1024 and more was dropped: measured
 //     again it was 3x slower there (30 against 10.5 ms for the bunny at 1024x1024, one light), and
-//     a light added or removed switched paths, which compiled a program (README, Speed).
+//     a light added or removed switched paths, which compiled a program (docs/speed.md).
 #include "drawn_model.h"
 #include "gbuffer_pass.h"
 #include "lighting_pass.h"

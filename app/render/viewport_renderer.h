@@ -22,7 +22,7 @@
 //
 // This replaced FXAA (an edge-detecting blur after every frame, about 10 ms of each at 1320x820
 // on llvmpipe): the interactive frame pays nothing for antialiasing, and the image at rest has
-// supersampled edges and thin highlights instead of a blur (README, Speed).
+// supersampled edges and thin highlights instead of a blur (docs/speed.md).
 #include "accumulation_target.h"
 #include "jitter_pattern.h"
 #include "offscreen_target.h"

@@ -423,7 +423,7 @@ GltfExport exportGltf(const Scene& scene, const MeshData& mesh, GltfContainer co
     Json sceneNode{{"nodes", roots}};
     // What glTF has no place for and a viewer of this program's files would want: the display and
     // the environment (its file relative to the export, as a session keeps it). Not read back on
-    // import: opening a model keeps the user's own lighting and display (README, File > New).
+    // import: opening a model keeps the user's own lighting and display (docs/editor.md, File > New).
     sceneNode["extras"]["phong"] = Json{{"environment", toJson(scene.environment, outputFolder)},
                                         {"exposure", scene.exposure},
                                         {"tone_map", std::string(toString(scene.toneMap))},

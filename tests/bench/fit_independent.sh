@@ -2,7 +2,7 @@
 # Fits materials to references made by an independent renderer (independent_reference.py: a
 # ray-traced perfect sphere, not the editor's mesh) and reports, for each, the fit's own error, the
 # error of the fitted material's render against the reference, the fitted n against the true one,
-# and the fit's time. A benchmark, not a test: its figures are for the README.
+# and the fit's time. A benchmark, not a test: its figures are in docs/speed.md.
 #   tests/bench/fit_independent.sh [path/to/phong-editor] [size]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)

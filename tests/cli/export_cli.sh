@@ -241,7 +241,7 @@ JSON
   three_phong_difference_is_computed_from_threes_own_shader)
     command -v node >/dev/null && [ -d "$tests/js/node_modules/three" ] ||
       { echo "skipped: needs node and tests/js/node_modules (npm ci --prefix tests/js)"; exit 77; }
-    # The README's table: the script checks its model of three against three's shader chunks first.
+    # docs/command-line.md's table: the script checks its model of three against three's shader chunks first.
     node "$tests/js/three_phong_difference.mjs" >diff.txt 2>&1 || fail "the comparison refused:\n$(cat diff.txt)"
     [ "$(grep -c '"diffuse_ratio":0.3183' diff.txt)" = 4 ] || fail "three's diffuse is not 1/pi of equation (7)'s:\n$(cat diff.txt)"
     grep -q '"material":"Gold","diffuse_ratio":0.3183,"specular_peak_ratio":1.712' diff.txt || fail "Gold's figures changed:\n$(cat diff.txt)"

@@ -30,7 +30,7 @@ case $case_name in
   gltf_samples_look_as_in_three_under_an_hdr)
     # What equation (7) draws of a base colour, a metal, a texture and its transform, lit by a
     # room (lebombo) and a sunny square (piazza_bologni): within 6 CIELAB units of three.js
-    # (measured 0.9 to 5.5, README's peer table). The samples issue 37 is about (vertex colours,
+    # (measured 0.9 to 5.5, docs/lights-and-environment.md's peer table). The samples issue 37 is about (vertex colours,
     # KHR_materials_specular's textures, the sofa's sheen and textures) are not asserted here.
     for environment in lebombo_1k piazza_bologni_1k; do
       compare "$shared/environments/$environment.hdr" "$samples/Box/glTF-Binary/Box.glb" \

@@ -390,7 +390,7 @@ TEST_F(TrustUiTest, HistoryShowsAColourAsThePanelShowsIt) {
     EXPECT_EQ(c().historyLabels[c().historyLabels.size() - 2], "Od [0.5, 0.1, 0.1] (default)");
 }
 
-// The README's walkthrough: a still made headless of a built-in preset, fitted in the window on
+// The walkthrough of docs/fitting.md: a still made headless of a built-in preset, fitted in the window on
 // File > New, gives that preset back (the two scenes are one), with no warning.
 TEST_F(TrustUiTest, AStillMadeHeadlessIsFittedOnFileNewAsTheReadmeSays) {
     StillOptions still;

@@ -1,7 +1,7 @@
 #pragma once
 // A material as a self-contained GLSL fragment shader ("Copy as GLSL", --export-material glsl):
 // equation (7) per fragment with the material's values as constants and the lights as uniforms,
-// the seed's shader with its mistakes corrected (README, "The seed"). It compiles on its own as a
+// the seed's shader with its mistakes corrected (README.md, its opening). It compiles on its own as a
 // GLSL 3.30 core fragment stage (tests: glslangValidator).
 #include "phong/core/material.h"
 #include "phong/core/scene.h"

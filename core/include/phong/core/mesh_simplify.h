@@ -15,7 +15,7 @@
 namespace phong {
 
 // Models with more triangles than this are simplified: below it, a frame of any model drawn here
-// costs less than a drag's frame budget on llvmpipe (README, Speed).
+// costs less than a drag's frame budget on llvmpipe (docs/speed.md).
 inline constexpr std::size_t kSimplifyAboveTriangles = 250'000;
 // About how many triangles the simplified copy has.
 inline constexpr std::size_t kSimplifiedTriangles = 100'000;
