@@ -6,6 +6,14 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# ccache, where it is installed (third_party/install-deps.sh installs it), so a second build of
+# any preset, and CI rerun on the same machine, reuse the objects a first one compiled. A launcher
+# given on the command line (even an empty one) wins.
+find_program(PHONG_CCACHE ccache)
+if(PHONG_CCACHE AND NOT DEFINED CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${PHONG_CCACHE}")
+endif()
+
 include(CTest)
 
 # Warnings are applied PRIVATE to the project's own targets through this.
