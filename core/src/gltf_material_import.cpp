@@ -182,6 +182,87 @@ void applyOcclusion(const tinygltf::Material& source, MapReader& maps, Material&
     m.maps[MapSlot::Occlusion] = map;
 }
 
+// KHR_materials_specular: its factors into `in`; its specularColorTexture (or, alone, its
+// specularTexture) is the map_Ks it returns.
+std::optional<TextureMap> readSpecular(const tinygltf::Value& value, PbrMaterial& in, MapReader& maps, LeftOut& leftOut) {
+    in.specular = number(value, "specularFactor", 1.0f);
+    in.specularColor = colour(value, "specularColorFactor", glm::vec3(1.0f));
+    std::optional<TextureMap> specularMap;
+    int texCoord = 0;
+    tinygltf::ExtensionMap ext;
+    if (const int t = textureIndexIn(value, "specularColorTexture", &texCoord, &ext); t >= 0)
+        specularMap = maps.map(t, texCoord, ext, "specularColorTexture");
+    // specularTexture's alpha scales the specular per texel: alone, it is map_Ks reading
+    // its alpha (-imfchan m) as a grey. Beside a specularColorTexture a map_Ks cannot hold
+    // both (unless they are one image's rgb and alpha, which one map cannot say either).
+    ext.clear();
+    if (const int t = textureIndexIn(value, "specularTexture", &texCoord, &ext); t >= 0) {
+        if (specularMap) {
+            leftOut.add("specularTexture beside a specularColorTexture");
+        } else if ((specularMap = maps.map(t, texCoord, ext, "specularTexture"))) {
+            specularMap->channel = MapChannel::Matte;
+        }
+    }
+    return specularMap;
+}
+
+// KHR_materials_pbrSpecularGlossiness, the older specular workflow: a diffuse colour and a
+// specular colour, glossiness the opposite of roughness; it replaces the metallic-roughness values.
+Material convertSpecularGlossiness(const tinygltf::Material& source, const tinygltf::Value& value, std::string name,
+                                   bool blended, MapReader& maps) {
+    const glm::vec3 diffuse = colour(value, "diffuseFactor", glm::vec3(1.0f));
+    const float alpha = value.Has("diffuseFactor") && value.Get("diffuseFactor").ArrayLen() == 4
+                            ? static_cast<float>(value.Get("diffuseFactor").Get(3).GetNumberAsDouble())
+                            : 1.0f;
+    Material m = materialFromReflectances(std::move(name), diffuse, diffuse, colour(value, "specularFactor", glm::vec3(1.0f)),
+                                          shininessFromRoughness(1.0f - number(value, "glossinessFactor", 1.0f)));
+    m.d = blended ? alpha : 1.0f;
+    applyEmission(source, maps, m);
+    applyOcclusion(source, maps, m);
+    int texCoord = 0;
+    tinygltf::ExtensionMap ext;
+    if (const int t = textureIndexIn(value, "diffuseTexture", &texCoord, &ext); t >= 0)
+        m.maps[MapSlot::Diffuse] = m.maps[MapSlot::Ambient] = maps.map(t, texCoord, ext, "diffuseTexture");
+    applyBaseAlpha(blended, m.maps[MapSlot::Diffuse], m);
+    ext.clear();
+    if (const int t = textureIndexIn(value, "specularGlossinessTexture", &texCoord, &ext); t >= 0) {
+        // Its RGB the specular colour (sRGB), its alpha the glossiness: per texel the
+        // roughness 1 - glossinessFactor A (map_Pr -imfchan m -mm 1 -glossinessFactor).
+        m.maps[MapSlot::Specular] = maps.map(t, texCoord, ext, "specularGlossinessTexture");
+        if (m.maps[MapSlot::Specular]) {
+            TextureMap roughness = *m.maps[MapSlot::Specular];
+            roughness.channel = MapChannel::Matte;
+            roughness.base = 1.0f;
+            roughness.gain = -std::clamp(number(value, "glossinessFactor", 1.0f), 0.0f, 1.0f);
+            m.maps[MapSlot::Roughness] = roughness;
+        }
+    }
+    return m;
+}
+
+// A metallic-roughness texture: the conversion is made per texel (texture_map.h's map_Pm and
+// map_Pr, the texture's B and G times the factors), so the material keeps the base colour as
+// kd Od and the dielectric's reflectance as ks Os; n is the roughness factor's, shown where
+// the map is not drawn.
+Material convertMetallicRoughness(const tinygltf::Material& source, PbrMaterial in, std::string name, MapReader& maps) {
+    const tinygltf::PbrMetallicRoughness& pbr = source.pbrMetallicRoughness;
+    std::optional<TextureMap> metalRoughness = maps.map(pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
+                                                        pbr.metallicRoughnessTexture.extensions, "metallicRoughnessTexture");
+    const float metallicFactor = in.metallic;
+    if (metalRoughness) in.metallic = 0.0f;
+    Material m = phongFromPbr(in, std::move(name));
+    if (metalRoughness) {
+        TextureMap metalness = *metalRoughness, roughness = *metalRoughness;
+        metalness.channel = MapChannel::Blue;
+        metalness.gain = std::clamp(metallicFactor, 0.0f, 1.0f);
+        roughness.channel = MapChannel::Green;
+        roughness.gain = std::clamp(in.roughness, 0.0f, 1.0f);
+        m.maps[MapSlot::Metalness] = metalness;
+        m.maps[MapSlot::Roughness] = roughness;
+    }
+    return m;
+}
+
 Material convert(const tinygltf::Material& source, std::string name, MapReader& maps, LeftOut& leftOut) {
     const tinygltf::PbrMetallicRoughness& pbr = source.pbrMetallicRoughness;
     PbrMaterial in;
@@ -209,80 +290,18 @@ Material convert(const tinygltf::Material& source, std::string name, MapReader& 
     std::optional<TextureMap> specularMap;
     for (const auto& [extension, value] : source.extensions) {
         if (extension == "KHR_materials_specular") {
-            in.specular = number(value, "specularFactor", 1.0f);
-            in.specularColor = colour(value, "specularColorFactor", glm::vec3(1.0f));
-            int texCoord = 0;
-            tinygltf::ExtensionMap ext;
-            if (const int t = textureIndexIn(value, "specularColorTexture", &texCoord, &ext); t >= 0)
-                specularMap = maps.map(t, texCoord, ext, "specularColorTexture");
-            // specularTexture's alpha scales the specular per texel: alone, it is map_Ks reading
-            // its alpha (-imfchan m) as a grey. Beside a specularColorTexture a map_Ks cannot hold
-            // both (unless they are one image's rgb and alpha, which one map cannot say either).
-            ext.clear();
-            if (const int t = textureIndexIn(value, "specularTexture", &texCoord, &ext); t >= 0) {
-                if (specularMap) {
-                    leftOut.add("specularTexture beside a specularColorTexture");
-                } else if ((specularMap = maps.map(t, texCoord, ext, "specularTexture"))) {
-                    specularMap->channel = MapChannel::Matte;
-                }
-            }
+            specularMap = readSpecular(value, in, maps, leftOut);
         } else if (extension == "KHR_materials_emissive_strength") {
             // read by applyEmission
         } else if (extension == "KHR_materials_ior") {
             in.ior = number(value, "ior", 1.5f);
         } else if (extension == "KHR_materials_pbrSpecularGlossiness") {
-            // The older specular workflow: a diffuse colour and a specular colour, glossiness the
-            // opposite of roughness; it replaces the metallic-roughness values.
-            const glm::vec3 diffuse = colour(value, "diffuseFactor", glm::vec3(1.0f));
-            const float alpha = value.Has("diffuseFactor") && value.Get("diffuseFactor").ArrayLen() == 4
-                                    ? static_cast<float>(value.Get("diffuseFactor").Get(3).GetNumberAsDouble())
-                                    : 1.0f;
-            Material m = materialFromReflectances(name, diffuse, diffuse, colour(value, "specularFactor", glm::vec3(1.0f)),
-                                                  shininessFromRoughness(1.0f - number(value, "glossinessFactor", 1.0f)));
-            m.d = in.blended ? alpha : 1.0f;
-            applyEmission(source, maps, m);
-            applyOcclusion(source, maps, m);
-            int texCoord = 0;
-            tinygltf::ExtensionMap ext;
-            if (const int t = textureIndexIn(value, "diffuseTexture", &texCoord, &ext); t >= 0)
-                m.maps[MapSlot::Diffuse] = m.maps[MapSlot::Ambient] = maps.map(t, texCoord, ext, "diffuseTexture");
-            applyBaseAlpha(in.blended, m.maps[MapSlot::Diffuse], m);
-            ext.clear();
-            if (const int t = textureIndexIn(value, "specularGlossinessTexture", &texCoord, &ext); t >= 0) {
-                // Its RGB the specular colour (sRGB), its alpha the glossiness: per texel the
-                // roughness 1 - glossinessFactor A (map_Pr -imfchan m -mm 1 -glossinessFactor).
-                m.maps[MapSlot::Specular] = maps.map(t, texCoord, ext, "specularGlossinessTexture");
-                if (m.maps[MapSlot::Specular]) {
-                    TextureMap roughness = *m.maps[MapSlot::Specular];
-                    roughness.channel = MapChannel::Matte;
-                    roughness.base = 1.0f;
-                    roughness.gain = -std::clamp(number(value, "glossinessFactor", 1.0f), 0.0f, 1.0f);
-                    m.maps[MapSlot::Roughness] = roughness;
-                }
-            }
-            return m;
+            return convertSpecularGlossiness(source, value, std::move(name), in.blended, maps);
         } else {
             leftOut.add(extension);
         }
     }
-    // A metallic-roughness texture: the conversion is made per texel (texture_map.h's map_Pm and
-    // map_Pr, the texture's B and G times the factors), so the material keeps the base colour as
-    // kd Od and the dielectric's reflectance as ks Os; n is the roughness factor's, shown where
-    // the map is not drawn.
-    std::optional<TextureMap> metalRoughness = maps.map(pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
-                                                        pbr.metallicRoughnessTexture.extensions, "metallicRoughnessTexture");
-    const float metallicFactor = in.metallic;
-    if (metalRoughness) in.metallic = 0.0f;
-    Material m = phongFromPbr(in, std::move(name));
-    if (metalRoughness) {
-        TextureMap metalness = *metalRoughness, roughness = *metalRoughness;
-        metalness.channel = MapChannel::Blue;
-        metalness.gain = std::clamp(metallicFactor, 0.0f, 1.0f);
-        roughness.channel = MapChannel::Green;
-        roughness.gain = std::clamp(in.roughness, 0.0f, 1.0f);
-        m.maps[MapSlot::Metalness] = metalness;
-        m.maps[MapSlot::Roughness] = roughness;
-    }
+    Material m = convertMetallicRoughness(source, in, std::move(name), maps);
     applyPhongExtras(source.extras, m);
     // glTF has no ambient term: the ambient light sees the base colour, per texel (ka Oa = kd Od).
     m.maps[MapSlot::Diffuse] = m.maps[MapSlot::Ambient] = diffuseMap;
