@@ -284,6 +284,94 @@ Json rotationJson(glm::quat q) { return Json::array({clean(q.x), clean(q.y), cle
 
 } // namespace
 
+// One part as a triangle primitive of its own vertices (so every reader sees a self-contained
+// primitive: one that shares a whole model's accessors is merged away by some, assimp's
+// instancing among them): POSITION with its bounds, NORMAL, the texture coordinates and vertex
+// colours the model has, 32-bit indices. The caller gives it its material.
+Json primitiveJson(const MeshData& mesh, const MeshPart& part, Writer& writer) {
+    std::vector<std::uint32_t> local(part.indexCount);
+    std::vector<std::uint32_t> order; // the mesh vertices this part uses, in first-use order
+    std::map<std::uint32_t, std::uint32_t> seen;
+    for (std::uint32_t i = 0; i < part.indexCount; ++i) {
+        const std::uint32_t v = mesh.indices[part.firstIndex + i];
+        const auto [it, inserted] = seen.try_emplace(v, static_cast<std::uint32_t>(order.size()));
+        if (inserted) order.push_back(v);
+        local[i] = it->second;
+    }
+    const std::size_t count = order.size();
+    std::vector<float> positions(3 * count), normals(3 * count), uvs(2 * count);
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    for (std::size_t i = 0; i < count; ++i) {
+        const Vertex& v = mesh.vertices[order[i]];
+        std::memcpy(&positions[3 * i], &v.position, 12);
+        std::memcpy(&normals[3 * i], &v.normal, 12);
+        uvs[2 * i] = v.uv.x;
+        uvs[2 * i + 1] = 1.0f - v.uv.y; // glTF's v runs down the image
+        lo = glm::min(lo, v.position);
+        hi = glm::max(hi, v.position);
+    }
+    Json attributes{{"POSITION", writer.accessor(writer.bufferView(positions.data(), positions.size() * 4, kArrayBuffer),
+                                                 kFloat, count, "VEC3", vec(lo), vec(hi))},
+                    {"NORMAL", writer.accessor(writer.bufferView(normals.data(), normals.size() * 4, kArrayBuffer), kFloat,
+                                               count, "VEC3")}};
+    if (mesh.hasTexCoords)
+        attributes["TEXCOORD_0"] =
+            writer.accessor(writer.bufferView(uvs.data(), uvs.size() * 4, kArrayBuffer), kFloat, count, "VEC2");
+    if (mesh.texCoords1.size() == mesh.vertices.size() && !mesh.texCoords1.empty()) {
+        std::vector<float> uvs1(2 * count);
+        for (std::size_t i = 0; i < count; ++i) {
+            uvs1[2 * i] = mesh.texCoords1[order[i]].x;
+            uvs1[2 * i + 1] = 1.0f - mesh.texCoords1[order[i]].y;
+        }
+        attributes["TEXCOORD_1"] =
+            writer.accessor(writer.bufferView(uvs1.data(), uvs1.size() * 4, kArrayBuffer), kFloat, count, "VEC2");
+    }
+    if (mesh.colours.size() == mesh.vertices.size() && !mesh.colours.empty()) {
+        std::vector<float> colours(4 * count);
+        for (std::size_t i = 0; i < count; ++i) std::memcpy(&colours[4 * i], &mesh.colours[order[i]], 16);
+        attributes["COLOR_0"] =
+            writer.accessor(writer.bufferView(colours.data(), colours.size() * 4, kArrayBuffer), kFloat, count, "VEC4");
+    }
+    const int indices = writer.accessor(writer.bufferView(local.data(), local.size() * 4ull, kElementArrayBuffer),
+                                        kUnsignedInt, part.indexCount, "SCALAR");
+    return Json{{"attributes", attributes}, {"indices", indices}, {"mode", 4}};
+}
+
+// A light as KHR_lights_punctual has it: glTF's one colour (ld normalised, its peak the
+// intensity), a spot's cones; ld and ls as they are in extras.phong for this program's import.
+Json lightJson(const Light& light, Writer& writer) {
+    const float strength = std::max({light.ld.r, light.ld.g, light.ld.b});
+    Json l{{"name", light.id},
+           {"type", light.kind == LightKind::Directional ? "directional" : light.kind == LightKind::Spot ? "spot" : "point"},
+           {"color", vec(strength > 0.0f ? light.ld / strength : glm::vec3(1.0f))},
+           {"intensity", clean(strength)}};
+    // ld and ls as they are, for this program's import (other readers see one colour, ld's).
+    l["extras"]["phong"] = Json{{"ld", vec(light.ld)}, {"ls", vec(light.ls)}};
+    if (light.ls != light.ld)
+        writer.note("light " + quote(light.id) + ": its specular colour ls kept only in extras.phong (glTF lights have one colour, ld's)");
+    if (light.kind == LightKind::Spot) {
+        const float outer = std::clamp(glm::radians(std::max(light.outerDeg, light.innerDeg)), 1e-3f, glm::half_pi<float>());
+        const float inner = std::clamp(glm::radians(light.innerDeg), 0.0f, outer * 0.999f);
+        l["spot"] = Json{{"innerConeAngle", clean(inner)}, {"outerConeAngle", clean(outer)}};
+    }
+    return l;
+}
+
+// The camera: glTF's looks down its node's -Z with +Y up, as a view matrix's inverse places it.
+Json cameraJson(const Camera& camera) {
+    return Json{{"type", "perspective"},
+                {"perspective",
+                 {{"yfov", clean(glm::radians(camera.fovYDeg))}, {"znear", clean(camera.near)}, {"zfar", clean(camera.far)}}}};
+}
+
+Json cameraNodeJson(const Camera& camera) {
+    const glm::mat4 cameraToWorld = glm::inverse(glm::lookAt(camera.eye, camera.target, camera.safeUp()));
+    return Json{{"name", "camera"},
+                {"camera", 0},
+                {"translation", vec(camera.eye)},
+                {"rotation", rotationJson(glm::normalize(glm::quat_cast(glm::mat3(cameraToWorld))))}};
+}
+
 GltfExport exportGltf(const Scene& scene, const MeshData& mesh, GltfContainer container, const std::string& binName,
                       const std::filesystem::path& outputFolder) {
     Writer writer(container, outputFolder);
@@ -302,56 +390,9 @@ GltfExport exportGltf(const Scene& scene, const MeshData& mesh, GltfContainer co
     Json modelChildren = Json::array();
     for (const MeshPart& part : mesh.parts) {
         if (part.indexCount == 0) continue;
-        // Each part's own vertices, so every reader sees a self-contained primitive (one that
-        // shares a whole model's accessors is merged away by some, assimp's instancing among them).
-        std::vector<std::uint32_t> local(part.indexCount);
-        std::vector<std::uint32_t> order; // the mesh vertices this part uses, in first-use order
-        std::map<std::uint32_t, std::uint32_t> seen;
-        for (std::uint32_t i = 0; i < part.indexCount; ++i) {
-            const std::uint32_t v = mesh.indices[part.firstIndex + i];
-            const auto [it, inserted] = seen.try_emplace(v, static_cast<std::uint32_t>(order.size()));
-            if (inserted) order.push_back(v);
-            local[i] = it->second;
-        }
-        const std::size_t count = order.size();
-        std::vector<float> positions(3 * count), normals(3 * count), uvs(2 * count);
-        glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
-        for (std::size_t i = 0; i < count; ++i) {
-            const Vertex& v = mesh.vertices[order[i]];
-            std::memcpy(&positions[3 * i], &v.position, 12);
-            std::memcpy(&normals[3 * i], &v.normal, 12);
-            uvs[2 * i] = v.uv.x;
-            uvs[2 * i + 1] = 1.0f - v.uv.y; // glTF's v runs down the image
-            lo = glm::min(lo, v.position);
-            hi = glm::max(hi, v.position);
-        }
-        Json attributes{{"POSITION", writer.accessor(writer.bufferView(positions.data(), positions.size() * 4, kArrayBuffer),
-                                                     kFloat, count, "VEC3", vec(lo), vec(hi))},
-                        {"NORMAL", writer.accessor(writer.bufferView(normals.data(), normals.size() * 4, kArrayBuffer), kFloat,
-                                                   count, "VEC3")}};
-        if (mesh.hasTexCoords)
-            attributes["TEXCOORD_0"] =
-                writer.accessor(writer.bufferView(uvs.data(), uvs.size() * 4, kArrayBuffer), kFloat, count, "VEC2");
-        if (mesh.texCoords1.size() == mesh.vertices.size() && !mesh.texCoords1.empty()) {
-            std::vector<float> uvs1(2 * count);
-            for (std::size_t i = 0; i < count; ++i) {
-                uvs1[2 * i] = mesh.texCoords1[order[i]].x;
-                uvs1[2 * i + 1] = 1.0f - mesh.texCoords1[order[i]].y;
-            }
-            attributes["TEXCOORD_1"] =
-                writer.accessor(writer.bufferView(uvs1.data(), uvs1.size() * 4, kArrayBuffer), kFloat, count, "VEC2");
-        }
-        if (mesh.colours.size() == mesh.vertices.size() && !mesh.colours.empty()) {
-            std::vector<float> colours(4 * count);
-            for (std::size_t i = 0; i < count; ++i) std::memcpy(&colours[4 * i], &mesh.colours[order[i]], 16);
-            attributes["COLOR_0"] =
-                writer.accessor(writer.bufferView(colours.data(), colours.size() * 4, kArrayBuffer), kFloat, count, "VEC4");
-        }
-        const int indices = writer.accessor(writer.bufferView(local.data(), local.size() * 4ull, kElementArrayBuffer),
-                                            kUnsignedInt, part.indexCount, "SCALAR");
-        const int material = materialFor(scene.materialIdForPart(part.name, part.material));
-        meshes.push_back(Json{{"name", part.name},
-                              {"primitives", {{{"attributes", attributes}, {"indices", indices}, {"material", material}, {"mode", 4}}}}});
+        Json primitive = primitiveJson(mesh, part, writer);
+        primitive["material"] = materialFor(scene.materialIdForPart(part.name, part.material));
+        meshes.push_back(Json{{"name", part.name}, {"primitives", {std::move(primitive)}}});
         // Import names a part after its node and mesh, the two the same here, so names come back.
         nodes.push_back(Json{{"name", part.name}, {"mesh", meshes.size() - 1}});
         modelChildren.push_back(nodes.size() - 1);
@@ -368,17 +409,8 @@ GltfExport exportGltf(const Scene& scene, const MeshData& mesh, GltfContainer co
     nodes.push_back(std::move(modelNode));
     Json roots = Json::array({nodes.size() - 1});
 
-    // The camera: glTF's looks down its node's -Z with +Y up, as a view matrix's inverse places it.
-    const glm::mat4 cameraToWorld = glm::inverse(glm::lookAt(scene.camera.eye, scene.camera.target, scene.camera.safeUp()));
-    doc["cameras"] = Json::array({Json{{"type", "perspective"},
-                                       {"perspective",
-                                        {{"yfov", clean(glm::radians(scene.camera.fovYDeg))},
-                                         {"znear", clean(scene.camera.near)},
-                                         {"zfar", clean(scene.camera.far)}}}}});
-    Json cameraNode{{"name", "camera"},
-                    {"camera", 0},
-                    {"translation", vec(scene.camera.eye)},
-                    {"rotation", rotationJson(glm::normalize(glm::quat_cast(glm::mat3(cameraToWorld))))}};
+    doc["cameras"] = Json::array({cameraJson(scene.camera)});
+    Json cameraNode = cameraNodeJson(scene.camera);
     Json cameraChildren = Json::array();
 
     // Lights: a headlight is a child of the camera's node, as it moves with the view.
@@ -388,21 +420,7 @@ GltfExport exportGltf(const Scene& scene, const MeshData& mesh, GltfContainer co
             writer.note("light " + quote(light.id) + ": left out, it is off");
             continue;
         }
-        const float strength = std::max({light.ld.r, light.ld.g, light.ld.b});
-        Json l{{"name", light.id},
-               {"type", light.kind == LightKind::Directional ? "directional" : light.kind == LightKind::Spot ? "spot" : "point"},
-               {"color", vec(strength > 0.0f ? light.ld / strength : glm::vec3(1.0f))},
-               {"intensity", clean(strength)}};
-        // ld and ls as they are, for this program's import (other readers see one colour, ld's).
-        l["extras"]["phong"] = Json{{"ld", vec(light.ld)}, {"ls", vec(light.ls)}};
-        if (light.ls != light.ld)
-            writer.note("light " + quote(light.id) + ": its specular colour ls kept only in extras.phong (glTF lights have one colour, ld's)");
-        if (light.kind == LightKind::Spot) {
-            const float outer = std::clamp(glm::radians(std::max(light.outerDeg, light.innerDeg)), 1e-3f, glm::half_pi<float>());
-            const float inner = std::clamp(glm::radians(light.innerDeg), 0.0f, outer * 0.999f);
-            l["spot"] = Json{{"innerConeAngle", clean(inner)}, {"outerConeAngle", clean(outer)}};
-        }
-        lights.push_back(std::move(l));
+        lights.push_back(lightJson(light, writer));
         Json node{{"name", light.id}, {"extensions", {{"KHR_lights_punctual", {{"light", lights.size() - 1}}}}}};
         if (light.kind != LightKind::Directional) node["translation"] = vec(light.position);
         if (light.kind != LightKind::Point) node["rotation"] = rotationJson(lookRotation(light.direction));
