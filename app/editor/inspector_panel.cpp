@@ -36,27 +36,10 @@ bool pixelUnderMouse(EditorContext& c, int& x, int& y, int& width, int& height) 
     return true;
 }
 
-} // namespace
-
-void drawInspectorPanel(EditorContext& c) {
+// The probe draws the scene's depth and normals for one pixel: only when the pixel or the scene
+// changed, and the terms are worked out then.
+void probeIfChanged(EditorContext& c, int x, int y, int width, int height) {
     InspectorState& s = c.inspector;
-    int x = 0, y = 0, width = 0, height = 0;
-    const bool hovering = pixelUnderMouse(c, x, y, width, height);
-    if (hovering && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
-        s.pinned = true;
-        s.x = x, s.y = y, s.width = width, s.height = height;
-    }
-    if (!hovering && !s.pinned) {
-        ImGui::TextDisabled("Hover the viewport to read a pixel; click to pin it.");
-        return;
-    }
-    // A pinned pixel stays in the panel while the pointer moves over the viewport: the hovered
-    // one is read beside it (its drawn value), and a click pins that one instead.
-    const int hoverX = x, hoverY = y, hoverWidth = width, hoverHeight = height;
-    const bool showingPinned = s.pinned;
-    if (showingPinned) x = s.x, y = s.y, width = s.width, height = s.height;
-    // The probe draws the scene's depth and normals for one pixel: only when the pixel or the
-    // scene changed, and the terms are worked out then.
     if (s.probedRevision != c.document.revision() || s.probedX != x || s.probedY != y || s.probedWidth != width ||
         s.probedHeight != height) {
         s.surface = c.services->probeViewport(x, y, width, height);
@@ -73,49 +56,33 @@ void drawInspectorPanel(EditorContext& c) {
                 materialId = scene.materialIdForPart(p.name, p.material);
             }
             const std::shared_ptr<const EnvironmentLighting> environment = c.services->environmentLighting(scene);
-            s.terms = inspectPoint(scene, materialId, s.surface.position, s.surface.normal, s.surface.texcoords,
-                                   &c.services->textureLibrary(), s.shadowRays.forScene(scene, c.meshes), environment.get());
+            s.terms =
+                inspectPoint(scene, materialId, s.surface.position, s.surface.normal, s.surface.texcoords,
+                             &c.services->textureLibrary(), s.shadowRays.forScene(scene, c.meshes), environment.get());
         }
     }
-    if (showingPinned) { // where the pinned pixel is, over the viewport
-        const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
-        const UiRect& r = c.viewportRect;
-        const ImVec2 at(r.x + (static_cast<float>(x) + 0.5f) / scale.x, r.y + (static_cast<float>(height - 1 - y) + 0.5f) / scale.y);
-        ImDrawList* overlay = ImGui::GetForegroundDrawList();
-        const float arm = 7.0f * uiScale();
-        for (const auto& [colour, thickness] : {std::pair{IM_COL32(0, 0, 0, 200), 3.0f}, {IM_COL32(255, 255, 255, 255), 1.0f}}) {
-            overlay->AddLine(ImVec2(at.x - arm, at.y), ImVec2(at.x - 2, at.y), colour, thickness);
-            overlay->AddLine(ImVec2(at.x + 2, at.y), ImVec2(at.x + arm, at.y), colour, thickness);
-            overlay->AddLine(ImVec2(at.x, at.y - arm), ImVec2(at.x, at.y - 2), colour, thickness);
-            overlay->AddLine(ImVec2(at.x, at.y + 2), ImVec2(at.x, at.y + arm), colour, thickness);
-        }
+}
+
+// A cross-hair where the pinned pixel is, over the viewport.
+void drawPinMarker(const EditorContext& c, int x, int y, int height) {
+    const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
+    const UiRect& r = c.viewportRect;
+    const ImVec2 at(r.x + (static_cast<float>(x) + 0.5f) / scale.x,
+                    r.y + (static_cast<float>(height - 1 - y) + 0.5f) / scale.y);
+    ImDrawList* overlay = ImGui::GetForegroundDrawList();
+    const float arm = 7.0f * uiScale();
+    for (const auto& [colour, thickness] :
+         {std::pair{IM_COL32(0, 0, 0, 200), 3.0f}, {IM_COL32(255, 255, 255, 255), 1.0f}}) {
+        overlay->AddLine(ImVec2(at.x - arm, at.y), ImVec2(at.x - 2, at.y), colour, thickness);
+        overlay->AddLine(ImVec2(at.x + 2, at.y), ImVec2(at.x + arm, at.y), colour, thickness);
+        overlay->AddLine(ImVec2(at.x, at.y - arm), ImVec2(at.x, at.y - 2), colour, thickness);
+        overlay->AddLine(ImVec2(at.x, at.y + 2), ImVec2(at.x, at.y + arm), colour, thickness);
     }
-    ImGui::Text("%s pixel %d, %d", showingPinned ? "Pinned" : "Hovered", x, height - 1 - y);
-    c.note("inspector.pixel");
-    if (showingPinned) {
-        ImGui::SameLine();
-        if (ImGui::SmallButton("Unpin")) s.pinned = false;
-        if (hovering) {
-            std::uint8_t under[3] = {0, 0, 0};
-            ImGui::SameLine();
-            if (c.services->drawnViewportPixel(hoverX, hoverY, hoverWidth, hoverHeight, under))
-                ImGui::TextDisabled("  hovered %d, %d: drawn %d %d %d (click to pin it)", hoverX, hoverHeight - 1 - hoverY, under[0],
-                                    under[1], under[2]);
-            c.note("inspector.hovered");
-        }
-    }
-    std::uint8_t drawn[3] = {0, 0, 0};
-    const bool haveDrawn = c.services->drawnViewportPixel(x, y, width, height, drawn);
-    if (!s.surface.hit) {
-        ImGui::TextDisabled("Background: no surface here.");
-        return;
-    }
-    const Scene& scene = c.document.scene();
-    const PointInspection& r = s.terms;
-    const Material* shown = c.document.scene().findMaterial(r.materialId);
-    PathBuffer label;
-    ImGui::Text("part %s, material %s", s.partName.empty() ? "?" : s.partName.c_str(),
-                shown ? label.materialLabel(r.materialId, *shown) : r.materialId.c_str());
+}
+
+// The surface at the pixel: P, N, V, the ambient and emission terms, the total, and each map's
+// value there (the terms include them), from the CPU reference.
+void surfaceTable(const PointInspection& r) {
     if (ImGui::BeginTable("surface", 2, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg)) {
         vectorRow("P", r.position);
         vectorRow("N", r.normal);
@@ -154,8 +121,13 @@ void drawInspectorPanel(EditorContext& c) {
         }
         ImGui::EndTable();
     }
-    const bool blinn = scene.shading == ShadingModel::BlinnPhong;
-    if (ImGui::BeginTable("lights", 9, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
+}
+
+// Each light's terms at the point (the dot products, the specular power, Fatt, the spot's cone,
+// the shadow ray, the diffuse and specular it adds), then the environment's row.
+void lightsTable(EditorContext& c, const PointInspection& r, bool blinn) {
+    if (ImGui::BeginTable("lights", 9,
+                          ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
         ImGui::TableSetupColumn("light");
         ImGui::TableSetupColumn("L.N");
         ImGui::TableSetupColumn(blinn ? "N.H" : "R.V");
@@ -183,15 +155,18 @@ void drawInspectorPanel(EditorContext& c) {
             ImGui::Text("%.4g", l.terms.specularPower);
             ImGui::TableNextColumn();
             ImGui::Text("%.3f", l.terms.fatt);
-            if (ImGui::IsItemHovered()) ImGui::SetTooltip("The light's attenuation at the point (1 for a directional light).");
+            if (ImGui::IsItemHovered())
+                ImGui::SetTooltip("The light's attenuation at the point (1 for a directional light).");
             ImGui::TableNextColumn();
             ImGui::Text("%.3f", l.terms.spot);
-            if (ImGui::IsItemHovered()) ImGui::SetTooltip("The spot's cone at the point (1 for point and directional lights).");
+            if (ImGui::IsItemHovered())
+                ImGui::SetTooltip("The spot's cone at the point (1 for point and directional lights).");
             ImGui::TableNextColumn();
             ImGui::Text("%.0f", l.terms.visibility);
             if (ImGui::IsItemHovered())
-                ImGui::SetTooltip("1: nothing of the model between the point and the light (a ray cast); 0: in its shadow.\n"
-                                  "The shadow map softens the edge over a few texels.");
+                ImGui::SetTooltip(
+                    "1: nothing of the model between the point and the light (a ray cast); 0: in its shadow.\n"
+                    "The shadow map softens the edge over a few texels.");
             ImGui::TableNextColumn();
             ImGui::Text("%.3f %.3f %.3f", l.terms.diffuse.r, l.terms.diffuse.g, l.terms.diffuse.b);
             ImGui::TableNextColumn();
@@ -214,30 +189,91 @@ void drawInspectorPanel(EditorContext& c) {
         }
         ImGui::EndTable();
     }
+}
+
+// The reference's 8-bit value beside the pixel drawn (null: not drawn at full size yet), and
+// whether they agree within 1/255.
+void referenceAgainstDrawn(EditorContext& c, const PointInspection& r, const std::uint8_t* drawn) {
+    const Scene& scene = c.document.scene();
     const std::array<int, 3> expected = toEightBit(r.shown);
     ImGui::Text("reference %d %d %d (%s %s)", expected[0], expected[1], expected[2], toString(scene.view).data(),
                 toString(scene.output).data());
     c.note("inspector.reference");
-    if (!haveDrawn) {
+    if (!drawn) {
         ImGui::TextDisabled("drawn: not available until the viewport is drawn at full size");
         return;
     }
     ImGui::SameLine();
     ImGui::Text("   drawn %d %d %d", drawn[0], drawn[1], drawn[2]);
     if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("The viewport's plain frame at this pixel: one sample at its centre, where the reference is\n"
-                          "taken. The image shown at rest averages 16 samples over the pixel, so at an edge it differs.");
+        ImGui::SetTooltip(
+            "The viewport's plain frame at this pixel: one sample at its centre, where the reference is\n"
+            "taken. The image shown at rest averages 16 samples over the pixel, so at an edge it differs.");
     if (c.viewport.soloLight >= 0) {
         ImGui::TextDisabled("A light is solo: the drawn pixel shows it alone, the reference all of them.");
     } else if (agreesWithin1(expected, drawn)) {
         ImGui::TextDisabled("The reference and the drawn pixel agree within 1/255.");
         c.note("inspector.agrees");
     } else {
-        ImGui::TextColored(kWarning, scene.shading == ShadingModel::Gouraud
-                                         ? "They differ: Gouraud interpolates the vertices' colours, the reference is per point."
-                                         : "The reference and the drawn pixel differ by more than 1/255.");
+        ImGui::TextColored(kWarning,
+                           scene.shading == ShadingModel::Gouraud
+                               ? "They differ: Gouraud interpolates the vertices' colours, the reference is per point."
+                               : "The reference and the drawn pixel differ by more than 1/255.");
         c.note("inspector.differs");
     }
+}
+
+} // namespace
+
+void drawInspectorPanel(EditorContext& c) {
+    InspectorState& s = c.inspector;
+    int x = 0, y = 0, width = 0, height = 0;
+    const bool hovering = pixelUnderMouse(c, x, y, width, height);
+    if (hovering && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+        s.pinned = true;
+        s.x = x, s.y = y, s.width = width, s.height = height;
+    }
+    if (!hovering && !s.pinned) {
+        ImGui::TextDisabled("Hover the viewport to read a pixel; click to pin it.");
+        return;
+    }
+    // A pinned pixel stays in the panel while the pointer moves over the viewport: the hovered
+    // one is read beside it (its drawn value), and a click pins that one instead.
+    const int hoverX = x, hoverY = y, hoverWidth = width, hoverHeight = height;
+    const bool showingPinned = s.pinned;
+    if (showingPinned) x = s.x, y = s.y, width = s.width, height = s.height;
+    probeIfChanged(c, x, y, width, height);
+    if (showingPinned) drawPinMarker(c, x, y, height);
+    ImGui::Text("%s pixel %d, %d", showingPinned ? "Pinned" : "Hovered", x, height - 1 - y);
+    c.note("inspector.pixel");
+    if (showingPinned) {
+        ImGui::SameLine();
+        if (ImGui::SmallButton("Unpin")) s.pinned = false;
+        if (hovering) {
+            std::uint8_t under[3] = {0, 0, 0};
+            ImGui::SameLine();
+            if (c.services->drawnViewportPixel(hoverX, hoverY, hoverWidth, hoverHeight, under))
+                ImGui::TextDisabled("  hovered %d, %d: drawn %d %d %d (click to pin it)", hoverX,
+                                    hoverHeight - 1 - hoverY, under[0], under[1], under[2]);
+            c.note("inspector.hovered");
+        }
+    }
+    std::uint8_t drawn[3] = {0, 0, 0};
+    const bool haveDrawn = c.services->drawnViewportPixel(x, y, width, height, drawn);
+    if (!s.surface.hit) {
+        ImGui::TextDisabled("Background: no surface here.");
+        return;
+    }
+    const Scene& scene = c.document.scene();
+    const PointInspection& r = s.terms;
+    const Material* shown = c.document.scene().findMaterial(r.materialId);
+    PathBuffer label;
+    ImGui::Text("part %s, material %s", s.partName.empty() ? "?" : s.partName.c_str(),
+                shown ? label.materialLabel(r.materialId, *shown) : r.materialId.c_str());
+    surfaceTable(r);
+    const bool blinn = scene.shading == ShadingModel::BlinnPhong;
+    lightsTable(c, r, blinn);
+    referenceAgainstDrawn(c, r, haveDrawn ? drawn : nullptr);
 }
 
 } // namespace phong
