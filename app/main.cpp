@@ -13,6 +13,7 @@
 #include "phong/core/obj_export.h"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -95,11 +96,175 @@ bool outputOverwritesAnInput(const CommandLine& c) {
     return false;
 }
 
+// --export-material: one material as GLSL, MTL or three.js JSON
+int runExportMaterialCommand(const CommandLine& c, const phong::HeadlessCommon& common) {
+    using namespace phong;
+    ExportMaterialOptions o{common, c.exportMaterial, c.presets, std::nullopt, std::nullopt, c.out};
+    if (!c.sceneSession.empty()) o.scene = c.sceneSession;
+    if (!c.material.empty()) o.material = c.material;
+    return runExportMaterial(o, std::cout, std::cerr);
+}
+
+// --export: the scene as glTF, GLB or OBJ
+int runExportSceneCommand(const CommandLine& c, const phong::HeadlessCommon& common) {
+    using namespace phong;
+    if (!c.model.empty() && !c.sceneSession.empty()) {
+        std::cerr << "phong-editor: --export takes --model or --scene, not both\n";
+        return exit_code::kBadInput;
+    }
+    ExportSceneOptions o{StillOptions{common, std::nullopt, c.primitive, {}, std::nullopt, {}}, c.exportScene};
+    if (!c.model.empty()) o.still.model = c.model;
+    for (const auto& [value, name] : kMapFilesNames)
+        if (name == c.exportMaps) o.maps = value;
+    o.still.presets = c.presets;
+    if (!c.camera.empty()) o.still.camera = c.camera;
+    if (!c.lightsRig.empty()) o.still.lightsRig = c.lightsRig;
+    if (!c.sceneSession.empty()) {
+        o.still.session = c.sceneSession;
+        o.still.sessionFinal = true;
+    }
+    return runExportScene(o, std::cout, std::cerr);
+}
+
+// --fit: a material fitted to a reference image
+int runFitCommand(const CommandLine& c, const phong::HeadlessCommon& common) {
+    using namespace phong;
+    const int sources = int(!c.model.empty()) + int(!c.sceneSession.empty());
+    if (c.reference.empty() || c.out.empty() || sources > 1 || c.presets.size() > 1) {
+        std::cerr << "phong-editor: --fit needs --ref REF.png, --out FITTED.json, at most one of --model or --scene "
+                     "(else --primitive), and at most one --preset START.json\n";
+        return exit_code::kBadInput;
+    }
+    FitOptions o;
+    o.common = common;
+    o.reference = c.reference;
+    if (!c.mask.empty()) o.mask = c.mask;
+    if (!c.model.empty()) o.scene.model = c.model;
+    o.scene.primitive = c.primitive;
+    if (!c.sceneSession.empty()) o.scene.session = c.sceneSession;
+    o.scene.presets = c.presets;
+    if (!c.camera.empty()) o.scene.camera = c.camera;
+    if (!c.lightsRig.empty()) o.scene.lightsRig = c.lightsRig;
+    o.scene.display = displayOptionsOf(c);
+    if (c.sizeGiven) o.sizeGiven = common.size;
+    if (!c.material.empty()) o.material = c.material;
+    o.outFile = c.out;
+    return runFit(o, std::cout, std::cerr);
+}
+
+// --fit-measured: a measured BRDF's Phong or Blinn-Phong fit
+int runFitMeasuredCommand(const CommandLine& c, const phong::HeadlessCommon& /*common*/) {
+    using namespace phong;
+    const std::optional<ShadingModel> shading = shadingFromString(c.shading);
+    if (c.out.empty() || !shading || *shading == ShadingModel::Gouraud) {
+        std::cerr << "phong-editor: --fit-measured needs --out P.json and --shading phong or blinn-phong\n";
+        return exit_code::kBadInput;
+    }
+    FitMeasuredOptions o{c.fitMeasured, *shading, std::nullopt, c.out, c.quiet};
+    if (!c.nganFits.empty()) o.nganFits = c.nganFits;
+    return runFitMeasured(o, std::cout, std::cerr);
+}
+
+// --list-measured: the shipped measured materials' names
+int runListMeasuredCommand(const CommandLine& /*c*/, const phong::HeadlessCommon& /*common*/) {
+    using namespace phong;
+    for (const std::string& name : shippedMeasuredNames()) std::cout << name << "\n";
+    return exit_code::kOk;
+}
+
+// --lobe: a material's lobe as CSV or PNG
+int runLobeCommand(const CommandLine& c, const phong::HeadlessCommon& /*common*/) {
+    using namespace phong;
+    const std::optional<ShadingModel> shading = shadingFromString(c.shading);
+    if (c.presets.size() != 1 || c.out.empty() || !shading) {
+        std::cerr << "phong-editor: --lobe needs one --preset P.json, --out lobe.csv or lobe.png, and --shading phong or "
+                     "blinn-phong\n";
+        return exit_code::kBadInput;
+    }
+    return runLobe(LobeOptions{c.presets.front(), *shading, c.normalizeEnergy, static_cast<float>(c.incidence), c.out, c.quiet},
+                   std::cout, std::cerr);
+}
+
+// --replay: a session's snapshots, compared with goldens under --expect
+int runReplayCommand(const CommandLine& c, const phong::HeadlessCommon& common) {
+    using namespace phong;
+    if (c.out.empty()) {
+        std::cerr << "phong-editor: --replay needs --out DIR\n";
+        return exit_code::kBadInput;
+    }
+    ReplayOptions o{common, c.replay, c.out, std::nullopt, ImageTolerance{c.tolerance, c.maxFraction}};
+    if (!c.expect.empty()) o.expectDir = c.expect;
+    if (!c.inspect.empty()) {
+        o.inspect = parsePixelPosition(c.inspect);
+        if (!o.inspect) {
+            std::cerr << "phong-editor: --inspect " << quote(c.inspect) << ": expected X,Y (a pixel's column and its row from the top)\n";
+            return exit_code::kBadInput;
+        }
+    }
+    return runReplay(o, std::cout, std::cerr);
+}
+
+// --render: one still (with --compare, an A/B split)
+int runRenderCommand(const CommandLine& c, const phong::HeadlessCommon& common) {
+    using namespace phong;
+    if (c.out.empty()) {
+        std::cerr << "phong-editor: --render needs --out IMG.png\n";
+        return exit_code::kBadInput;
+    }
+    StillOptions o{common, std::nullopt, c.primitive, {}, std::nullopt, c.out};
+    if (!c.model.empty()) o.model = c.model;
+    o.presets = c.presets;
+    if (!c.camera.empty()) o.camera = c.camera;
+    if (!c.lightsRig.empty()) o.lightsRig = c.lightsRig;
+    if (!c.compare.empty()) o.compare = c.compare;
+    if (!c.sceneSession.empty()) {
+        if (!c.model.empty()) {
+            std::cerr << "phong-editor: --render takes --model or --scene, not both\n";
+            return exit_code::kBadInput;
+        }
+        o.session = c.sceneSession;
+        o.sessionFinal = true;
+    }
+    o.split = static_cast<float>(c.split);
+    if (!c.measured.empty()) o.measured = c.measured;
+    o.display = displayOptionsOf(c);
+    o.converge = c.converge;
+    return runStill(o, std::cout, std::cerr);
+}
+
+// --bench: frame times of a model with N lights
+int runBenchCommand(const CommandLine& c, const phong::HeadlessCommon& common) {
+    using namespace phong;
+    if (c.model.empty()) {
+        std::cerr << "phong-editor: --bench needs --model FILE.obj\n";
+        return exit_code::kBadInput;
+    }
+    BenchOptions bench{common, c.model, c.lights, c.frames, c.viewport, c.forward, c.shadows, displayOptionsOf(c)};
+    bench.converge = c.converge;
+    return runBench(bench, std::cout, std::cerr);
+}
+
+// The headless commands: the flag that chooses each, and what runs it. --headless takes exactly one.
+struct HeadlessCommand {
+    bool (*chosen)(const CommandLine&);
+    int (*run)(const CommandLine&, const phong::HeadlessCommon&);
+};
+constexpr HeadlessCommand kHeadlessCommands[] = {
+    {[](const CommandLine& c) { return !c.exportMaterial.empty(); }, runExportMaterialCommand},
+    {[](const CommandLine& c) { return !c.exportScene.empty(); }, runExportSceneCommand},
+    {[](const CommandLine& c) { return c.fit; }, runFitCommand},
+    {[](const CommandLine& c) { return !c.fitMeasured.empty(); }, runFitMeasuredCommand},
+    {[](const CommandLine& c) { return c.listMeasured; }, runListMeasuredCommand},
+    {[](const CommandLine& c) { return c.lobe; }, runLobeCommand},
+    {[](const CommandLine& c) { return !c.replay.empty(); }, runReplayCommand},
+    {[](const CommandLine& c) { return c.render; }, runRenderCommand},
+    {[](const CommandLine& c) { return c.bench; }, runBenchCommand},
+};
+
 int headlessMain(const CommandLine& c, const phong::HeadlessCommon& common) {
     using namespace phong;
-    const int modes =
-        int(!c.replay.empty()) + int(c.render) + int(c.bench) + int(c.lobe) + int(c.fit) + int(!c.exportMaterial.empty()) +
-        int(!c.exportScene.empty()) + int(!c.fitMeasured.empty()) + int(c.listMeasured);
+    const auto modes = std::count_if(std::begin(kHeadlessCommands), std::end(kHeadlessCommands),
+                                     [&](const HeadlessCommand& command) { return command.chosen(c); });
     if (modes != 1) {
         std::cerr << "phong-editor: --headless needs exactly one of --replay SESSION, --render, --bench, --lobe, --fit, "
                      "--fit-measured NAME, --list-measured, --export-material FORMAT or --export OUT\n";
@@ -115,125 +280,9 @@ int headlessMain(const CommandLine& c, const phong::HeadlessCommon& common) {
     }
     if (outputOverwritesAnInput(c)) return exit_code::kBadInput;
     warnAboutOptionsOfOtherModes(c);
-    if (!c.exportMaterial.empty()) {
-        ExportMaterialOptions o{common, c.exportMaterial, c.presets, std::nullopt, std::nullopt, c.out};
-        if (!c.sceneSession.empty()) o.scene = c.sceneSession;
-        if (!c.material.empty()) o.material = c.material;
-        return runExportMaterial(o, std::cout, std::cerr);
-    }
-    if (!c.exportScene.empty()) {
-        if (!c.model.empty() && !c.sceneSession.empty()) {
-            std::cerr << "phong-editor: --export takes --model or --scene, not both\n";
-            return exit_code::kBadInput;
-        }
-        ExportSceneOptions o{StillOptions{common, std::nullopt, c.primitive, {}, std::nullopt, {}}, c.exportScene};
-        if (!c.model.empty()) o.still.model = c.model;
-        for (const auto& [value, name] : kMapFilesNames)
-            if (name == c.exportMaps) o.maps = value;
-        o.still.presets = c.presets;
-        if (!c.camera.empty()) o.still.camera = c.camera;
-        if (!c.lightsRig.empty()) o.still.lightsRig = c.lightsRig;
-        if (!c.sceneSession.empty()) {
-            o.still.session = c.sceneSession;
-            o.still.sessionFinal = true;
-        }
-        return runExportScene(o, std::cout, std::cerr);
-    }
-    if (c.fit) {
-        const int sources = int(!c.model.empty()) + int(!c.sceneSession.empty());
-        if (c.reference.empty() || c.out.empty() || sources > 1 || c.presets.size() > 1) {
-            std::cerr << "phong-editor: --fit needs --ref REF.png, --out FITTED.json, at most one of --model or --scene "
-                         "(else --primitive), and at most one --preset START.json\n";
-            return exit_code::kBadInput;
-        }
-        FitOptions o;
-        o.common = common;
-        o.reference = c.reference;
-        if (!c.mask.empty()) o.mask = c.mask;
-        if (!c.model.empty()) o.scene.model = c.model;
-        o.scene.primitive = c.primitive;
-        if (!c.sceneSession.empty()) o.scene.session = c.sceneSession;
-        o.scene.presets = c.presets;
-        if (!c.camera.empty()) o.scene.camera = c.camera;
-        if (!c.lightsRig.empty()) o.scene.lightsRig = c.lightsRig;
-        o.scene.display = displayOptionsOf(c);
-        if (c.sizeGiven) o.sizeGiven = common.size;
-        if (!c.material.empty()) o.material = c.material;
-        o.outFile = c.out;
-        return runFit(o, std::cout, std::cerr);
-    }
-    if (!c.fitMeasured.empty()) {
-        const std::optional<ShadingModel> shading = shadingFromString(c.shading);
-        if (c.out.empty() || !shading || *shading == ShadingModel::Gouraud) {
-            std::cerr << "phong-editor: --fit-measured needs --out P.json and --shading phong or blinn-phong\n";
-            return exit_code::kBadInput;
-        }
-        FitMeasuredOptions o{c.fitMeasured, *shading, std::nullopt, c.out, c.quiet};
-        if (!c.nganFits.empty()) o.nganFits = c.nganFits;
-        return runFitMeasured(o, std::cout, std::cerr);
-    }
-    if (c.listMeasured) {
-        for (const std::string& name : shippedMeasuredNames()) std::cout << name << "\n";
-        return exit_code::kOk;
-    }
-    if (c.lobe) {
-        const std::optional<ShadingModel> shading = shadingFromString(c.shading);
-        if (c.presets.size() != 1 || c.out.empty() || !shading) {
-            std::cerr << "phong-editor: --lobe needs one --preset P.json, --out lobe.csv or lobe.png, and --shading phong or "
-                         "blinn-phong\n";
-            return exit_code::kBadInput;
-        }
-        return runLobe(LobeOptions{c.presets.front(), *shading, c.normalizeEnergy, static_cast<float>(c.incidence), c.out, c.quiet},
-                       std::cout, std::cerr);
-    }
-    if (!c.replay.empty()) {
-        if (c.out.empty()) {
-            std::cerr << "phong-editor: --replay needs --out DIR\n";
-            return exit_code::kBadInput;
-        }
-        ReplayOptions o{common, c.replay, c.out, std::nullopt, ImageTolerance{c.tolerance, c.maxFraction}};
-        if (!c.expect.empty()) o.expectDir = c.expect;
-        if (!c.inspect.empty()) {
-            o.inspect = parsePixelPosition(c.inspect);
-            if (!o.inspect) {
-                std::cerr << "phong-editor: --inspect " << quote(c.inspect) << ": expected X,Y (a pixel's column and its row from the top)\n";
-                return exit_code::kBadInput;
-            }
-        }
-        return runReplay(o, std::cout, std::cerr);
-    }
-    if (c.render) {
-        if (c.out.empty()) {
-            std::cerr << "phong-editor: --render needs --out IMG.png\n";
-            return exit_code::kBadInput;
-        }
-        StillOptions o{common, std::nullopt, c.primitive, {}, std::nullopt, c.out};
-        if (!c.model.empty()) o.model = c.model;
-        o.presets = c.presets;
-        if (!c.camera.empty()) o.camera = c.camera;
-        if (!c.lightsRig.empty()) o.lightsRig = c.lightsRig;
-        if (!c.compare.empty()) o.compare = c.compare;
-        if (!c.sceneSession.empty()) {
-            if (!c.model.empty()) {
-                std::cerr << "phong-editor: --render takes --model or --scene, not both\n";
-                return exit_code::kBadInput;
-            }
-            o.session = c.sceneSession;
-            o.sessionFinal = true;
-        }
-        o.split = static_cast<float>(c.split);
-        if (!c.measured.empty()) o.measured = c.measured;
-        o.display = displayOptionsOf(c);
-        o.converge = c.converge;
-        return runStill(o, std::cout, std::cerr);
-    }
-    if (c.model.empty()) {
-        std::cerr << "phong-editor: --bench needs --model FILE.obj\n";
-        return exit_code::kBadInput;
-    }
-    BenchOptions bench{common, c.model, c.lights, c.frames, c.viewport, c.forward, c.shadows, displayOptionsOf(c)};
-    bench.converge = c.converge;
-    return runBench(bench, std::cout, std::cerr);
+    for (const HeadlessCommand& command : kHeadlessCommands)
+        if (command.chosen(c)) return command.run(c, common);
+    return exit_code::kBadInput; // not reached: exactly one is chosen
 }
 
 // CLI::Range lets NaN through (every comparison with it is false).
