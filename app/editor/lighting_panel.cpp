@@ -179,18 +179,12 @@ void applyNextLightRig(EditorContext& c) {
     applyLightRig(c, rigs[static_cast<std::size_t>(c.lightRigIndex)]);
 }
 
-void drawLightingPanel(EditorContext& c) {
-    const Scene& scene = c.document.scene();
-    editColour(c, "la ambient", "ambient", scene.ambient, true);
+namespace {
 
-    // Scene-wide: it changes every material, so it sits with the lights, not with one material.
-    editCheckbox(c, "normalize energy", "normalize_energy", scene.normalizeEnergy);
-    if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("Scale the lobes so every material conserves energy: kd/pi, and (n+2)/2pi for Phong or\n"
-                          "(n+8)/8pi for Blinn-Phong, so a change of n keeps the highlight's energy.");
-
+// The scene's attenuation: none, a constant Fatt, or 1 / (c0 + c1 d + c2 d^2).
+void drawSceneAttenuation(EditorContext& c) {
+    const Attenuation& a = c.document.scene().attenuation;
     sectionHeading("Attenuation");
-    const Attenuation& a = scene.attenuation;
     const auto fields = attenuationFields();
     PathBuffer path;
     editChoice(c, "mode", path.section("attenuation", "mode"), toString(a.mode), attenuationModeNameList());
@@ -202,15 +196,11 @@ void drawLightingPanel(EditorContext& c) {
         editDrag(c, "c1", path.section("attenuation", "c1"), a.c1, 0.01f, fieldSpec(fields, "c1"));
         editDrag(c, "c2", path.section("attenuation", "c2"), a.c2, 0.01f, fieldSpec(fields, "c2"));
     }
+}
 
-    drawEnvironment(c);
-    drawLightRigs(c);
-
-    sectionHeading("Lights");
-    editCheckbox(c, "shadow catcher", "shadow_catcher", scene.shadowCatcher);
-    if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("An invisible ground under the model that shows only the shadows falling on it, over the\n"
-                          "background: turn on a light's shadows (or Sun from the environment) to see them.");
+// Add light (where it is in view and apart from the others), and how many there are of the most.
+void drawAddLight(EditorContext& c) {
+    const Scene& scene = c.document.scene();
     const bool full = scene.lights.size() >= static_cast<std::size_t>(kMaxLights);
     if (full) ImGui::BeginDisabled();
     if (ImGui::Button("Add light")) {
@@ -226,12 +216,99 @@ void drawLightingPanel(EditorContext& c) {
         ImGui::SameLine();
         ImGui::TextDisabled("%zu of %d", scene.lights.size(), kMaxLights);
     }
+}
 
+// One light's fields: kind, place, cone, headlight, shadows, its own attenuation, colours;
+// Remove (done after the list: `removeId`) and solo.
+void drawLightEditor(EditorContext& c, const Light& light, std::size_t i, PathBuffer& path, std::string& removeId) {
+    // Paths on the stack: nothing is allocated per frame.
+    const auto at = [&](const char* field) { return path.light(light.id, field); };
+    const bool solo = c.viewport.soloLight == static_cast<int>(i);
+    editCheckbox(c, "enabled", at("enabled"), light.enabled);
+    editChoice(c, "kind", at("kind"), toString(light.kind), lightKindNameList());
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("point: from its position in every direction. directional: a sun, along its direction,\n"
+                          "with no falloff. spot: from its position into a cone around its direction.");
+    if (light.kind != LightKind::Directional) editDrag3(c, "position", at("position"), light.position, 0.02f);
+    if (light.kind != LightKind::Point) editDrag3(c, "direction", at("direction"), light.direction, 0.01f);
+    if (light.kind == LightKind::Spot) {
+        const auto own = lightFields();
+        editSlider(c, "inner (deg)", at("inner_deg"), light.innerDeg, fieldSpec(own, "inner_deg"), "%.1f");
+        editSlider(c, "outer (deg)", at("outer_deg"), light.outerDeg, fieldSpec(own, "outer_deg"), "%.1f");
+    }
+    // Switching keeps the light where it is: its position and direction change frame with it.
+    bool headlight = light.headlight;
+    if (ImGui::Checkbox("headlight", &headlight)) {
+        const Light moved = withHeadlight(light, headlight, c.document.scene().camera);
+        std::vector<std::unique_ptr<Command>> edits;
+        edits.push_back(std::make_unique<SetPropertyCommand>(std::string(at("headlight")), headlight));
+        edits.push_back(std::make_unique<SetPropertyCommand>(std::string(at("position")), toJson(moved.position)));
+        edits.push_back(std::make_unique<SetPropertyCommand>(std::string(at("direction")), toJson(moved.direction)));
+        c.execute(std::make_unique<CompositeCommand>((headlight ? "Headlight " : "Placed light ") + light.id, std::move(edits)));
+        c.document.endEdit();
+    }
+    c.notePath(at("headlight"));
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Position and direction in the camera's frame (x right, y up, looking down -z):\n"
+                          "the light follows the camera, as a model viewer's headlight does.");
+    editCheckbox(c, "shadows", at("shadows"), light.shadows);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Casts shadows (a shadow map: six faces for a point light, one for a spot or\n"
+                          "a directional light). At most %d lights at once; the rest are drawn unshadowed.",
+                          kMaxShadowedLights);
+    if (light.shadows && light.enabled && shadowSlot(c.document.scene(), i) < 0)
+        ImGui::TextDisabled("no shadow: %d lights before it cast them already", kMaxShadowedLights);
+    if (light.kind != LightKind::Directional) {
+        editChoice(c, "attenuation", at("attenuation"), toString(light.attenuation), lightAttenuationNameList());
+        const auto own = lightFields();
+        if (light.attenuation == LightAttenuation::Constant) {
+            editSlider(c, "Fatt", at("Fatt"), light.own.Fatt, fieldSpec(own, "Fatt"));
+        } else if (light.attenuation == LightAttenuation::Distance) {
+            editDrag(c, "c0", at("c0"), light.own.c0, 0.01f, fieldSpec(own, "c0"));
+            editDrag(c, "c1", at("c1"), light.own.c1, 0.01f, fieldSpec(own, "c1"));
+            editDrag(c, "c2", at("c2"), light.own.c2, 0.01f, fieldSpec(own, "c2"));
+        }
+    }
+    editColour(c, "ld diffuse", at("ld"), light.ld, true);
+    editColour(c, "ls specular", at("ls"), light.ls, true);
+    if (ImGui::Button("Remove")) removeId = light.id;
+    c.note(at("remove"));
+    ImGui::SameLine();
+    // A view setting, not an edit: the viewport shows this light's diffuse and specular alone.
+    bool soloed = solo;
+    if (ImGui::Checkbox("solo", &soloed)) c.viewport.soloLight = soloed ? static_cast<int>(i) : -1;
+    c.note(at("solo"));
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Show only this light's contribution (no ambient, no other light).");
+}
+
+} // namespace
+
+void drawLightingPanel(EditorContext& c) {
+    const Scene& scene = c.document.scene();
+    editColour(c, "la ambient", "ambient", scene.ambient, true);
+
+    // Scene-wide: it changes every material, so it sits with the lights, not with one material.
+    editCheckbox(c, "normalize energy", "normalize_energy", scene.normalizeEnergy);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Scale the lobes so every material conserves energy: kd/pi, and (n+2)/2pi for Phong or\n"
+                          "(n+8)/8pi for Blinn-Phong, so a change of n keeps the highlight's energy.");
+
+    drawSceneAttenuation(c);
+
+    drawEnvironment(c);
+    drawLightRigs(c);
+
+    sectionHeading("Lights");
+    editCheckbox(c, "shadow catcher", "shadow_catcher", scene.shadowCatcher);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("An invisible ground under the model that shows only the shadows falling on it, over the\n"
+                          "background: turn on a light's shadows (or Sun from the environment) to see them.");
+    drawAddLight(c);
+
+    PathBuffer path; // paths on the stack: nothing is allocated per frame
     std::string removeId;
     for (std::size_t i = 0; i < c.document.scene().lights.size(); ++i) {
         const Light light = c.document.scene().lights[i]; // a copy: edits below change the scene
-        // Paths on the stack: nothing is allocated per frame.
-        const auto at = [&](const char* field) { return path.light(light.id, field); };
         ImGui::PushID(light.id.c_str());
         const bool selected = c.selectedLight == static_cast<int>(i);
         if (selected) ImGui::SetNextItemOpen(true, ImGuiCond_Once);
@@ -242,63 +319,7 @@ void drawLightingPanel(EditorContext& c) {
                       solo ? " (solo)" : "", light.headlight ? " (headlight: follows the camera)" : "");
         const bool open = ImGui::CollapsingHeader(header);
         if (ImGui::IsItemClicked()) c.selectedLight = static_cast<int>(i);
-        if (open) {
-            editCheckbox(c, "enabled", at("enabled"), light.enabled);
-            editChoice(c, "kind", at("kind"), toString(light.kind), lightKindNameList());
-            if (ImGui::IsItemHovered())
-                ImGui::SetTooltip("point: from its position in every direction. directional: a sun, along its direction,\n"
-                                  "with no falloff. spot: from its position into a cone around its direction.");
-            if (light.kind != LightKind::Directional) editDrag3(c, "position", at("position"), light.position, 0.02f);
-            if (light.kind != LightKind::Point) editDrag3(c, "direction", at("direction"), light.direction, 0.01f);
-            if (light.kind == LightKind::Spot) {
-                const auto own = lightFields();
-                editSlider(c, "inner (deg)", at("inner_deg"), light.innerDeg, fieldSpec(own, "inner_deg"), "%.1f");
-                editSlider(c, "outer (deg)", at("outer_deg"), light.outerDeg, fieldSpec(own, "outer_deg"), "%.1f");
-            }
-            // Switching keeps the light where it is: its position and direction change frame with it.
-            bool headlight = light.headlight;
-            if (ImGui::Checkbox("headlight", &headlight)) {
-                const Light moved = withHeadlight(light, headlight, c.document.scene().camera);
-                std::vector<std::unique_ptr<Command>> edits;
-                edits.push_back(std::make_unique<SetPropertyCommand>(std::string(at("headlight")), headlight));
-                edits.push_back(std::make_unique<SetPropertyCommand>(std::string(at("position")), toJson(moved.position)));
-                edits.push_back(std::make_unique<SetPropertyCommand>(std::string(at("direction")), toJson(moved.direction)));
-                c.execute(std::make_unique<CompositeCommand>((headlight ? "Headlight " : "Placed light ") + light.id, std::move(edits)));
-                c.document.endEdit();
-            }
-            c.notePath(at("headlight"));
-            if (ImGui::IsItemHovered())
-                ImGui::SetTooltip("Position and direction in the camera's frame (x right, y up, looking down -z):\n"
-                                  "the light follows the camera, as a model viewer's headlight does.");
-            editCheckbox(c, "shadows", at("shadows"), light.shadows);
-            if (ImGui::IsItemHovered())
-                ImGui::SetTooltip("Casts shadows (a shadow map: six faces for a point light, one for a spot or\n"
-                                  "a directional light). At most %d lights at once; the rest are drawn unshadowed.",
-                                  kMaxShadowedLights);
-            if (light.shadows && light.enabled && shadowSlot(c.document.scene(), i) < 0)
-                ImGui::TextDisabled("no shadow: %d lights before it cast them already", kMaxShadowedLights);
-            if (light.kind != LightKind::Directional) {
-                editChoice(c, "attenuation", at("attenuation"), toString(light.attenuation), lightAttenuationNameList());
-                const auto own = lightFields();
-                if (light.attenuation == LightAttenuation::Constant) {
-                    editSlider(c, "Fatt", at("Fatt"), light.own.Fatt, fieldSpec(own, "Fatt"));
-                } else if (light.attenuation == LightAttenuation::Distance) {
-                    editDrag(c, "c0", at("c0"), light.own.c0, 0.01f, fieldSpec(own, "c0"));
-                    editDrag(c, "c1", at("c1"), light.own.c1, 0.01f, fieldSpec(own, "c1"));
-                    editDrag(c, "c2", at("c2"), light.own.c2, 0.01f, fieldSpec(own, "c2"));
-                }
-            }
-            editColour(c, "ld diffuse", at("ld"), light.ld, true);
-            editColour(c, "ls specular", at("ls"), light.ls, true);
-            if (ImGui::Button("Remove")) removeId = light.id;
-            c.note(at("remove"));
-            ImGui::SameLine();
-            // A view setting, not an edit: the viewport shows this light's diffuse and specular alone.
-            bool soloed = solo;
-            if (ImGui::Checkbox("solo", &soloed)) c.viewport.soloLight = soloed ? static_cast<int>(i) : -1;
-            c.note(at("solo"));
-            if (ImGui::IsItemHovered()) ImGui::SetTooltip("Show only this light's contribution (no ambient, no other light).");
-        }
+        if (open) drawLightEditor(c, light, i, path, removeId);
         ImGui::PopID();
     }
     if (!removeId.empty() && c.execute(std::make_unique<RemoveLightCommand>(removeId))) {
