@@ -124,118 +124,123 @@ void keepSelectionValid(EditorContext& c) {
 
 } // namespace
 
-void EditorUi::menuBar() {
-    EditorContext& c = context_;
-    if (ImGui::BeginMainMenuBar()) {
-        if (ImGui::BeginMenu("File")) {
-            const bool newChosen = ImGui::MenuItem("New scene", "Ctrl+N");
-            c.note("menu.file.new");
-            if (newChosen) newScene(c);
-            if (ImGui::MenuItem("Open...", "Ctrl+O")) openFileBrowser(c, BrowseFor::Open, c.openPath);
-            drawOpenRecentMenu(c);
-            ImGui::Separator();
-            const bool saveChosen = ImGui::MenuItem("Save", "Ctrl+S");
-            c.note("menu.file.save");
-            if (ImGui::IsItemHovered())
-                ImGui::SetTooltip("The scene as it is now, in one file: the model, its materials and maps, the lights, the camera, the view");
-            if (saveChosen) saveScene(c);
-            if (ImGui::MenuItem("Save as...", "Ctrl+Shift+S")) openFileBrowser(c, BrowseFor::SaveScene, saveAsStartingPath(c));
-            c.note("menu.file.save_as");
-            ImGui::Separator();
-            if (ImGui::MenuItem("Save recording", nullptr, false, !c.document.recording().events.empty()))
-                saveRecording(c, c.sessionPath);
-            c.note("menu.file.save_recording");
-            const bool saveRecordingAs = ImGui::MenuItem("Save recording as...");
-            c.note("menu.file.save_recording_as");
-            if (saveRecordingAs) openFileBrowser(c, BrowseFor::SaveSession, c.sessionPath);
-            const bool exportChosen = ImGui::MenuItem("Export...");
-            c.note("menu.file.export");
-            if (ImGui::IsItemHovered())
-                ImGui::SetTooltip("The scene for other programs: glTF 2.0 (.glb, .gltf) or OBJ with its MTL");
-            if (exportChosen) openFileBrowser(c, BrowseFor::ExportScene, exportStartingPath(c));
-            if (ImGui::BeginMenu("Primitive")) {
-                for (const Primitive p : {Primitive::Sphere, Primitive::Cube, Primitive::Plane, Primitive::Torus})
-                    if (ImGui::MenuItem(std::string(toString(p)).c_str()))
-                        openPrimitive(c, p);
-                ImGui::EndMenu();
-            }
-            ImGui::Separator();
-            if (ImGui::MenuItem("Quit", "Ctrl+Q")) c.requestQuit();
+namespace {
+
+// File: new, open (and recent), save, save as, the recording, export, a primitive, quit.
+void drawFileMenu(EditorContext& c) {
+    if (ImGui::BeginMenu("File")) {
+        const bool newChosen = ImGui::MenuItem("New scene", "Ctrl+N");
+        c.note("menu.file.new");
+        if (newChosen) newScene(c);
+        if (ImGui::MenuItem("Open...", "Ctrl+O")) openFileBrowser(c, BrowseFor::Open, c.openPath);
+        drawOpenRecentMenu(c);
+        ImGui::Separator();
+        const bool saveChosen = ImGui::MenuItem("Save", "Ctrl+S");
+        c.note("menu.file.save");
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("The scene as it is now, in one file: the model, its materials and maps, the lights, the camera, the view");
+        if (saveChosen) saveScene(c);
+        if (ImGui::MenuItem("Save as...", "Ctrl+Shift+S")) openFileBrowser(c, BrowseFor::SaveScene, saveAsStartingPath(c));
+        c.note("menu.file.save_as");
+        ImGui::Separator();
+        if (ImGui::MenuItem("Save recording", nullptr, false, !c.document.recording().events.empty()))
+            saveRecording(c, c.sessionPath);
+        c.note("menu.file.save_recording");
+        const bool saveRecordingAs = ImGui::MenuItem("Save recording as...");
+        c.note("menu.file.save_recording_as");
+        if (saveRecordingAs) openFileBrowser(c, BrowseFor::SaveSession, c.sessionPath);
+        const bool exportChosen = ImGui::MenuItem("Export...");
+        c.note("menu.file.export");
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("The scene for other programs: glTF 2.0 (.glb, .gltf) or OBJ with its MTL");
+        if (exportChosen) openFileBrowser(c, BrowseFor::ExportScene, exportStartingPath(c));
+        if (ImGui::BeginMenu("Primitive")) {
+            for (const Primitive p : {Primitive::Sphere, Primitive::Cube, Primitive::Plane, Primitive::Torus})
+                if (ImGui::MenuItem(std::string(toString(p)).c_str()))
+                    openPrimitive(c, p);
             ImGui::EndMenu();
         }
-        if (ImGui::BeginMenu("Edit")) {
-            if (ImGui::MenuItem("Undo", "Ctrl+Z", false, c.document.history().canUndo())) c.document.undo();
-            if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, c.document.history().canRedo())) c.document.redo();
-            ImGui::EndMenu();
-        }
-        const bool materialMenu = ImGui::BeginMenu("Material");
-        c.note("menu.material");
-        if (materialMenu) {
-            // The material the Material panel edits, as text another program reads.
-            const Scene& scene = c.document.scene();
-            const Material& m = scene.material(c.selectedMaterial);
-            const bool glsl = ImGui::MenuItem("Copy as GLSL");
-            c.note("menu.material.copy_glsl");
-            if (ImGui::IsItemHovered())
-                ImGui::SetTooltip("A fragment shader computing equation (7) with this material's values as constants\n"
-                                  "(the scene's shading model, energy setting and output encoding).");
-            const bool mtl = ImGui::MenuItem("Copy as MTL");
-            c.note("menu.material.copy_mtl");
-            const bool three = ImGui::MenuItem("Copy as three.js JSON");
-            c.note("menu.material.copy_three");
-            if (ImGui::IsItemHovered())
-                ImGui::SetTooltip("A MeshPhongMaterial in three.js's toJSON format, for its MaterialLoader");
-            if (glsl || mtl || three) {
-                std::string text;
-                std::vector<std::string> notes;
-                if (glsl) {
-                    text = materialToGlsl(m, scene);
-                } else if (mtl) {
-                    text = materialToMtl(m);
-                } else {
-                    ThreeExport json = materialToThreeJson(m);
-                    text = json.json.dump(2);
-                    notes = std::move(json.notes);
-                }
-                ImGui::SetClipboardText(text.c_str());
-                c.post(Message::Level::Info, "Copied material \"" + m.name + "\" as " +
-                                                 (glsl ? "GLSL" : mtl ? "MTL" : "three.js JSON") + " to the clipboard");
-                for (const std::string& note : notes) c.post(Message::Level::Info, "three.js: " + note);
-            }
-            ImGui::EndMenu();
-        }
-        if (ImGui::BeginMenu("View")) {
-            if (ImGui::MenuItem("Frame model", "F")) frameModel();
-            if (ImGui::MenuItem("Messages", nullptr, c.showMessages)) c.openMessageLog();
-            c.note("menu.view.messages");
-            if (ImGui::BeginMenu("Panels")) {
-                for (const PanelInfo& panel : panelTable())
-                    ImGui::MenuItem(panel.name, nullptr, &c.workspace.shown[static_cast<std::size_t>(panel.id)]);
-                ImGui::EndMenu();
-            }
-            if (ImGui::BeginMenu("UI scale")) {
-                for (const float scale : {0.75f, 1.0f, 1.25f, 1.5f, 2.0f}) {
-                    char label[16];
-                    std::snprintf(label, sizeof label, "%.0f %%", scale * 100.0f);
-                    if (ImGui::MenuItem(label, nullptr, c.workspace.uiScale == scale)) c.workspace.uiScale = scale;
-                }
-                ImGui::EndMenu();
-            }
-            if (ImGui::MenuItem("Reset layout")) {
-                const float scale = c.workspace.uiScale; // a layout reset keeps the size people read at
-                c.workspace = WorkspaceState{};
-                c.workspace.uiScale = scale;
-            }
-            ImGui::MenuItem("Light markers", nullptr, &c.viewport.lightMarkers);
-            ImGui::MenuItem("Wireframe", nullptr, &c.viewport.wireframe);
-            ImGui::EndMenu();
-        }
-        if (ImGui::BeginMenu("Help")) {
-            ImGui::MenuItem("Shortcuts", "F1", &c.showHelp);
-            ImGui::EndMenu();
-        }
-        ImGui::EndMainMenuBar();
+        ImGui::Separator();
+        if (ImGui::MenuItem("Quit", "Ctrl+Q")) c.requestQuit();
+        ImGui::EndMenu();
     }
+}
+
+// Material: the material the Material panel edits, copied as text another program reads.
+void drawMaterialMenu(EditorContext& c) {
+    const bool materialMenu = ImGui::BeginMenu("Material");
+    c.note("menu.material");
+    if (materialMenu) {
+        // The material the Material panel edits, as text another program reads.
+        const Scene& scene = c.document.scene();
+        const Material& m = scene.material(c.selectedMaterial);
+        const bool glsl = ImGui::MenuItem("Copy as GLSL");
+        c.note("menu.material.copy_glsl");
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("A fragment shader computing equation (7) with this material's values as constants\n"
+                              "(the scene's shading model, energy setting and output encoding).");
+        const bool mtl = ImGui::MenuItem("Copy as MTL");
+        c.note("menu.material.copy_mtl");
+        const bool three = ImGui::MenuItem("Copy as three.js JSON");
+        c.note("menu.material.copy_three");
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("A MeshPhongMaterial in three.js's toJSON format, for its MaterialLoader");
+        if (glsl || mtl || three) {
+            std::string text;
+            std::vector<std::string> notes;
+            if (glsl) {
+                text = materialToGlsl(m, scene);
+            } else if (mtl) {
+                text = materialToMtl(m);
+            } else {
+                ThreeExport json = materialToThreeJson(m);
+                text = json.json.dump(2);
+                notes = std::move(json.notes);
+            }
+            ImGui::SetClipboardText(text.c_str());
+            c.post(Message::Level::Info, "Copied material \"" + m.name + "\" as " +
+                                             (glsl ? "GLSL" : mtl ? "MTL" : "three.js JSON") + " to the clipboard");
+            for (const std::string& note : notes) c.post(Message::Level::Info, "three.js: " + note);
+        }
+        ImGui::EndMenu();
+    }
+}
+
+// View: frame the model (returns true: the caller frames it), messages, panels, UI scale, layout,
+// light markers, wireframe.
+bool drawViewMenu(EditorContext& c) {
+    bool frame = false;
+    if (ImGui::BeginMenu("View")) {
+        if (ImGui::MenuItem("Frame model", "F")) frame = true;
+        if (ImGui::MenuItem("Messages", nullptr, c.showMessages)) c.openMessageLog();
+        c.note("menu.view.messages");
+        if (ImGui::BeginMenu("Panels")) {
+            for (const PanelInfo& panel : panelTable())
+                ImGui::MenuItem(panel.name, nullptr, &c.workspace.shown[static_cast<std::size_t>(panel.id)]);
+            ImGui::EndMenu();
+        }
+        if (ImGui::BeginMenu("UI scale")) {
+            for (const float scale : {0.75f, 1.0f, 1.25f, 1.5f, 2.0f}) {
+                char label[16];
+                std::snprintf(label, sizeof label, "%.0f %%", scale * 100.0f);
+                if (ImGui::MenuItem(label, nullptr, c.workspace.uiScale == scale)) c.workspace.uiScale = scale;
+            }
+            ImGui::EndMenu();
+        }
+        if (ImGui::MenuItem("Reset layout")) {
+            const float scale = c.workspace.uiScale; // a layout reset keeps the size people read at
+            c.workspace = WorkspaceState{};
+            c.workspace.uiScale = scale;
+        }
+        ImGui::MenuItem("Light markers", nullptr, &c.viewport.lightMarkers);
+        ImGui::MenuItem("Wireframe", nullptr, &c.viewport.wireframe);
+        ImGui::EndMenu();
+    }
+    return frame;
+}
+
+// Ctrl+O, Ctrl+S, Ctrl+Shift+S and Ctrl+N, unless a text field has the keyboard.
+void fileShortcuts(EditorContext& c) {
     const ImGuiIO& io = ImGui::GetIO();
     const bool typing = io.WantTextInput;
     if (!typing && io.KeyCtrl && ImGui::IsKeyPressed('O', false)) openFileBrowser(c, BrowseFor::Open, c.openPath);
@@ -247,6 +252,28 @@ void EditorUi::menuBar() {
         }
     }
     if (!typing && io.KeyCtrl && ImGui::IsKeyPressed('N', false)) newScene(c);
+}
+
+} // namespace
+
+void EditorUi::menuBar() {
+    EditorContext& c = context_;
+    if (ImGui::BeginMainMenuBar()) {
+        drawFileMenu(c);
+        if (ImGui::BeginMenu("Edit")) {
+            if (ImGui::MenuItem("Undo", "Ctrl+Z", false, c.document.history().canUndo())) c.document.undo();
+            if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, c.document.history().canRedo())) c.document.redo();
+            ImGui::EndMenu();
+        }
+        drawMaterialMenu(c);
+        if (drawViewMenu(c)) frameModel();
+        if (ImGui::BeginMenu("Help")) {
+            ImGui::MenuItem("Shortcuts", "F1", &c.showHelp);
+            ImGui::EndMenu();
+        }
+        ImGui::EndMainMenuBar();
+    }
+    fileShortcuts(c);
     drawFileBrowser(c);
 }
 
