@@ -300,10 +300,11 @@ const CLI::Validator finiteNumber(
 
 } // namespace
 
-int run(int argc, char** argv) {
+namespace {
+
+// The file to open, --headless, and --replay's own (--out and --size serve every command).
+void addFileAndReplayOptions(CLI::App& app, CommandLine& c) {
     using namespace phong;
-    CommandLine c;
-    CLI::App app{"phong-editor: a Phong material editor (window) and its headless renderer"};
     app.add_option("file", c.file,
                    "A file to open: a scene or a session (.json), a model (.obj, .gltf, .glb), a material preset (.json), an .mtl");
     app.add_flag("--headless", c.headless, "Run without a window, in an EGL context");
@@ -315,6 +316,11 @@ int run(int argc, char** argv) {
         ->capture_default_str()->check(CLI::Range(0, 255));
     app.add_option("--max-fraction", c.maxFraction, "--expect: fraction of pixels allowed over the tolerance")
         ->capture_default_str()->check(CLI::Range(0.0, 1.0))->check(finiteNumber);
+}
+
+// --render's: what is drawn and how it is framed and lit, --compare, and --inspect.
+void addStillOptions(CLI::App& app, CommandLine& c) {
+    using namespace phong;
     app.add_flag("--render", c.render, "Headless: render one still to --out");
     app.add_option("--model", c.model, "--render, --bench, --fit, --export: an OBJ or glTF (.gltf, .glb) file");
     app.add_option("--primitive", c.primitive, "--render: sphere, cube, plane or torus")->capture_default_str();
@@ -331,6 +337,11 @@ int run(int argc, char** argv) {
         ->check(finiteNumber)
         ->capture_default_str();
     app.add_option("--inspect", c.inspect, "--replay: write DIR/<snapshot>.inspect.json with every term at pixel X,Y (row from the top)");
+}
+
+// --fit's and the exports'.
+void addFitAndExportOptions(CLI::App& app, CommandLine& c) {
+    using namespace phong;
     app.add_flag("--fit", c.fit, "Headless: fit a material to --ref (of --model, --primitive or --scene) and write it to --out");
     app.add_option("--ref", c.reference, "--fit: the reference image (PNG), of the size the scene is drawn at");
     app.add_option("--mask", c.mask, "--fit: a PNG of the reference's size; only pixels brighter than mid-grey are fitted");
@@ -346,6 +357,11 @@ int run(int argc, char** argv) {
     app.add_option("--export-maps", c.exportMaps,
                    "--export to .obj: copy each map's image beside the MTL (copy, the default) or name it where it is (reference)")
         ->check(CLI::IsMember({std::string(kMapFilesNames[0].second), std::string(kMapFilesNames[1].second)}));
+}
+
+// The measured materials' and --lobe's.
+void addMeasuredAndLobeOptions(CLI::App& app, CommandLine& c) {
+    using namespace phong;
     app.add_option("--fit-measured", c.fitMeasured,
                    "Headless: fit a Phong or Blinn-Phong material (--shading) to a measured one (a name --list-measured gives, "
                    "or a MERL .binary file) and write it to --out as a preset");
@@ -359,6 +375,11 @@ int run(int argc, char** argv) {
         ->check(finiteNumber)
         ->capture_default_str();
     app.add_flag("--normalize-energy", c.normalizeEnergy, "--lobe: with energy normalisation (the scene's normalize_energy)");
+}
+
+// --bench's.
+void addBenchOptions(CLI::App& app, CommandLine& c) {
+    using namespace phong;
     app.add_flag("--bench", c.bench, "Headless: time --frames frames of --model with --lights lights; prints JSON");
     app.add_flag("--viewport", c.viewport, "--bench: draw as the window's viewport does (the interactive frame; converge_ms times its refinement at rest)");
     app.add_flag("--converge", c.converge,
@@ -371,6 +392,11 @@ int run(int argc, char** argv) {
         ->capture_default_str()->check(CLI::Range(1, kMaxLights));
     app.add_option("--frames", c.frames, "--bench: frames to time")
         ->capture_default_str()->check(CLI::Range(1, kMaxBenchFrames));
+}
+
+// How every headless image is drawn and shown: samples, markers, environment, tone map, exposure, output.
+void addDisplayOptions(CLI::App& app, CommandLine& c) {
+    using namespace phong;
     app.add_option("--msaa", c.msaa, "Headless: MSAA samples, up to the GL's GL_MAX_SAMPLES (0 keeps test images exact)")
         ->capture_default_str()->check(CLI::Range(0, 256));
     app.add_flag("--markers", c.markers, "Headless: draw light markers");
@@ -380,12 +406,72 @@ int run(int argc, char** argv) {
     app.add_option("--exposure", c.exposure, "--render, --fit, --bench: EV, the light times 2^EV before the tone map");
     app.add_option("--output", c.output, "--render, --fit, --bench: linear or srgb (default: the scene's)");
     app.add_flag("--quiet", c.quiet, "Print nothing but errors");
+}
+
+// The window's, and --shader-dir (both modes).
+void addWindowOptions(CLI::App& app, CommandLine& c) {
+    using namespace phong;
     app.add_option("--shader-dir", c.shaderDir, "Read GLSL from this folder instead of the embedded copies (F5 reloads)");
     app.add_option("--window-size", c.windowSize, "Window: open at this size, WxH (default 1320x820)");
     app.add_option("--screenshot", c.screenshot, "Window: write the whole window to this PNG once the first frames are drawn");
     app.add_option("--frame-log", c.frameLog, "Window: write every frame's time to this CSV file (t_s,ms) when the editor ends");
     app.add_option("--quit-after-frames", c.quitAfterFrames, "Window: quit after this many frames");
     app.add_flag("--fresh", c.fresh, "Window: start on the default scene instead of the last one");
+}
+
+// The window; where no display (or no GL for it) is there, a still of the default scene.
+int runWindowOrStill(const CommandLine& c, const phong::HeadlessCommon& common) {
+    using namespace phong;
+    EditorWindowOptions window;
+    if (!c.file.empty()) window.openFile = c.file;
+    if (!c.screenshot.empty()) window.screenshot = c.screenshot;
+    if (!c.frameLog.empty()) window.frameLog = c.frameLog;
+    window.quitAfterFrames = c.quitAfterFrames;
+    if (!c.windowSize.empty()) {
+        const std::optional<ImageSize> windowSize = parseImageSize(c.windowSize);
+        if (!windowSize) {
+            std::cerr << "phong-editor: --window-size " << quote(c.windowSize) << ": expected WxH, each 1 to " << kMaxImageSide << "\n";
+            return exit_code::kBadInput;
+        }
+        window.width = windowSize->width;
+        window.height = windowSize->height;
+        window.sizeGiven = true;
+    }
+    window.restoreLastScene = !c.fresh;
+    if (!c.shaderDir.empty()) window.shaderDir = c.shaderDir;
+    const int result = runEditorWindow(window, std::cerr);
+    if (result != exit_code::kNoContext) return result;
+
+    // No display (or no GL for it): say so plainly and still show the user something, in a folder
+    // of the user's own (mkdtemp: 0700, a new name each time), so nobody can plant a link or a
+    // file where the still is written, even in a shared temporary folder.
+    std::string folder = (std::filesystem::temp_directory_path() / "phong-editor-XXXXXX").string();
+    if (::mkdtemp(folder.data()) == nullptr) {
+        std::cerr << "phong-editor: no display to open the window on (is DISPLAY set?), and no folder for a still in "
+                  << std::filesystem::temp_directory_path().string() << "\n";
+        return exit_code::kNoContext;
+    }
+    const std::filesystem::path still = std::filesystem::path(folder) / "default-scene.png";
+    std::cerr << "phong-editor: no display to open the window on (is DISPLAY set?); rendering the default scene "
+                 "headless instead\n";
+    StillOptions o{common, std::nullopt, "sphere", {}, std::nullopt, still};
+    const int stillResult = runStill(o, std::cout, std::cerr);
+    return stillResult == exit_code::kOk ? exit_code::kNoContext : stillResult;
+}
+
+} // namespace
+
+int run(int argc, char** argv) {
+    using namespace phong;
+    CommandLine c;
+    CLI::App app{"phong-editor: a Phong material editor (window) and its headless renderer"};
+    addFileAndReplayOptions(app, c);
+    addStillOptions(app, c);
+    addFitAndExportOptions(app, c);
+    addMeasuredAndLobeOptions(app, c);
+    addBenchOptions(app, c);
+    addDisplayOptions(app, c);
+    addWindowOptions(app, c);
     app.set_version_flag("--version", "phong-editor 0.1.0");
     try {
         app.parse(argc, argv);
@@ -427,41 +513,7 @@ int run(int argc, char** argv) {
     if (c.headless) return headlessMain(c, common);
     warnAboutOptionsOfOtherModes(c);
 
-    EditorWindowOptions window;
-    if (!c.file.empty()) window.openFile = c.file;
-    if (!c.screenshot.empty()) window.screenshot = c.screenshot;
-    if (!c.frameLog.empty()) window.frameLog = c.frameLog;
-    window.quitAfterFrames = c.quitAfterFrames;
-    if (!c.windowSize.empty()) {
-        const std::optional<ImageSize> windowSize = parseImageSize(c.windowSize);
-        if (!windowSize) {
-            std::cerr << "phong-editor: --window-size " << quote(c.windowSize) << ": expected WxH, each 1 to " << kMaxImageSide << "\n";
-            return exit_code::kBadInput;
-        }
-        window.width = windowSize->width;
-        window.height = windowSize->height;
-        window.sizeGiven = true;
-    }
-    window.restoreLastScene = !c.fresh;
-    if (!c.shaderDir.empty()) window.shaderDir = c.shaderDir;
-    const int result = runEditorWindow(window, std::cerr);
-    if (result != exit_code::kNoContext) return result;
-
-    // No display (or no GL for it): say so plainly and still show the user something, in a folder
-    // of the user's own (mkdtemp: 0700, a new name each time), so nobody can plant a link or a
-    // file where the still is written, even in a shared temporary folder.
-    std::string folder = (std::filesystem::temp_directory_path() / "phong-editor-XXXXXX").string();
-    if (::mkdtemp(folder.data()) == nullptr) {
-        std::cerr << "phong-editor: no display to open the window on (is DISPLAY set?), and no folder for a still in "
-                  << std::filesystem::temp_directory_path().string() << "\n";
-        return exit_code::kNoContext;
-    }
-    const std::filesystem::path still = std::filesystem::path(folder) / "default-scene.png";
-    std::cerr << "phong-editor: no display to open the window on (is DISPLAY set?); rendering the default scene "
-                 "headless instead\n";
-    StillOptions o{common, std::nullopt, "sphere", {}, std::nullopt, still};
-    const int stillResult = runStill(o, std::cout, std::cerr);
-    return stillResult == exit_code::kOk ? exit_code::kNoContext : stillResult;
+    return runWindowOrStill(c, common);
 }
 
 int main(int argc, char** argv) {
