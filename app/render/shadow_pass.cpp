@@ -3,6 +3,7 @@
 #include "phong/core/shadows.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -54,6 +55,48 @@ std::pair<float, float> depthRange(glm::vec3 eye, const Sphere& s) {
     return {std::max(distance - s.radius, farPlane * 0.002f), farPlane};
 }
 
+// The views a light's shadow map layers are drawn from (six for a point light's cube, one for a
+// spot or a directional light), with the span of a texel at unit distance (perspective) or in
+// world units (orthographic), which the filter's offsets scale by.
+struct LightViews {
+    std::array<glm::mat4, 6> lightFromWorld;
+    int count = 0;
+    float texelSpan = 0.0f;
+    bool perspective = false;
+};
+
+LightViews lightViews(const Light& light, glm::vec3 position, glm::vec3 direction, const Sphere& sphere) {
+    LightViews views;
+    if (light.kind == LightKind::Directional) {
+        // Orthographic, along the light, holding the model's bounding sphere.
+        const glm::vec3 eye = sphere.centre - direction * (2.0f * sphere.radius);
+        const float r = sphere.radius;
+        views.texelSpan = 2.0f * r / static_cast<float>(kShadowMapSize);
+        views.lightFromWorld[0] = glm::ortho(-r, r, -r, r, 0.9f * r, 3.1f * r) * glm::lookAt(eye, sphere.centre, upFor(direction));
+        views.count = 1;
+        return views;
+    }
+    const auto [nearPlane, farPlane] = depthRange(position, sphere);
+    // A cube face reaches two texels past 90 degrees, so the filter's taps at its edge stay
+    // inside it; a spot's map holds its cone (up to 80 degrees off its axis).
+    constexpr float kDegrees = 3.14159265358979f / 180.0f;
+    const float tanHalf = light.kind == LightKind::Point
+                              ? 1.0f + 4.0f / static_cast<float>(kShadowMapSize)
+                              : std::tan(std::min(std::max(light.outerDeg, light.innerDeg) + 2.0f, 80.0f) * kDegrees);
+    const glm::mat4 projection = glm::perspective(2.0f * std::atan(tanHalf), 1.0f, nearPlane, farPlane);
+    views.texelSpan = 2.0f * tanHalf / static_cast<float>(kShadowMapSize);
+    views.perspective = true;
+    if (light.kind == LightKind::Point) {
+        for (std::size_t face = 0; face < 6; ++face)
+            views.lightFromWorld[face] = projection * glm::lookAt(position, position + kFaceDirections[face], kFaceUps[face]);
+        views.count = 6;
+    } else {
+        views.lightFromWorld[0] = projection * glm::lookAt(position, position + direction, upFor(direction));
+        views.count = 1;
+    }
+    return views;
+}
+
 } // namespace
 
 void ShadowPass::ensureLayers(int layers) {
@@ -82,6 +125,22 @@ void ShadowPass::ensureLayers(int layers) {
     glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
     layersAllocated_ = layers;
     drawnModel_ = nullptr; // the new storage holds nothing yet
+}
+
+void ShadowPass::beginDrawingLayers() {
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
+    glDrawBuffer(GL_NONE);
+    glReadBuffer(GL_NONE);
+    glViewport(0, 0, kShadowMapSize, kShadowMapSize);
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_BLEND);
+    glDisable(GL_CULL_FACE); // both sides cast: open meshes have no outside
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(kOffsetFactor, kOffsetUnits);
+    program_->use();
 }
 
 void ShadowPass::update(const Scene& scene, RenderFrame& f, const DrawnModel& model) {
@@ -114,21 +173,8 @@ void ShadowPass::update(const Scene& scene, RenderFrame& f, const DrawnModel& mo
     // none does (a still frame).
     bool drawing = false;
     const auto beginDrawing = [&] {
-        if (drawing) return;
+        if (!drawing) beginDrawingLayers();
         drawing = true;
-        glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
-        glDrawBuffer(GL_NONE);
-        glReadBuffer(GL_NONE);
-        glViewport(0, 0, kShadowMapSize, kShadowMapSize);
-        glDisable(GL_SCISSOR_TEST);
-        glDisable(GL_BLEND);
-        glDisable(GL_CULL_FACE); // both sides cast: open meshes have no outside
-        glEnable(GL_DEPTH_TEST);
-        glDepthFunc(GL_LESS);
-        glDepthMask(GL_TRUE);
-        glEnable(GL_POLYGON_OFFSET_FILL);
-        glPolygonOffset(kOffsetFactor, kOffsetUnits);
-        program_->use();
     };
 
     int layer = 0;
@@ -151,31 +197,10 @@ void ShadowPass::update(const Scene& scene, RenderFrame& f, const DrawnModel& mo
             std::copy_n(glm::value_ptr(lightFromWorld * worldFromEye), 16, blockData_.matrices[layer]);
             ++layer;
         };
-        if (light.kind == LightKind::Directional) {
-            // Orthographic, along the light, holding the model's bounding sphere.
-            const glm::vec3 eye = sphere.centre - direction * (2.0f * sphere.radius);
-            const float r = sphere.radius;
-            slotData[2] = 2.0f * r / static_cast<float>(kShadowMapSize);
-            slotData[3] = 0.0f;
-            addLayer(glm::ortho(-r, r, -r, r, 0.9f * r, 3.1f * r) * glm::lookAt(eye, sphere.centre, upFor(direction)));
-        } else {
-            const auto [nearPlane, farPlane] = depthRange(position, sphere);
-            // A cube face reaches two texels past 90 degrees, so the filter's taps at its edge
-            // stay inside it; a spot's map holds its cone (up to 80 degrees off its axis).
-            constexpr float kDegrees = 3.14159265358979f / 180.0f;
-            const float tanHalf = light.kind == LightKind::Point
-                                      ? 1.0f + 4.0f / static_cast<float>(kShadowMapSize)
-                                      : std::tan(std::min(std::max(light.outerDeg, light.innerDeg) + 2.0f, 80.0f) * kDegrees);
-            const glm::mat4 projection = glm::perspective(2.0f * std::atan(tanHalf), 1.0f, nearPlane, farPlane);
-            slotData[2] = 2.0f * tanHalf / static_cast<float>(kShadowMapSize);
-            slotData[3] = 1.0f;
-            if (light.kind == LightKind::Point) {
-                for (int face = 0; face < 6; ++face)
-                    addLayer(projection * glm::lookAt(position, position + kFaceDirections[face], kFaceUps[face]));
-            } else {
-                addLayer(projection * glm::lookAt(position, position + direction, upFor(direction)));
-            }
-        }
+        const LightViews views = lightViews(light, position, direction, sphere);
+        slotData[2] = views.texelSpan;
+        slotData[3] = views.perspective ? 1.0f : 0.0f;
+        for (int view = 0; view < views.count; ++view) addLayer(views.lightFromWorld[static_cast<std::size_t>(view)]);
     }
     drawnModel_ = &model;
     drawnGeneration_ = model.generation();

@@ -53,6 +53,8 @@ private:
         float slots[kMaxShadowedLights][4];
     };
     void ensureLayers(int layers);
+    // The framebuffer, viewport, depth state and program the layers are drawn with.
+    void beginDrawingLayers();
     void drawLayer(int layer, const glm::mat4& lightFromModel, const DrawnModel& model);
 
     ShaderSource source_;
