@@ -123,21 +123,11 @@ void openFileBrowser(EditorContext& c, BrowseFor purpose, const std::filesystem:
     c.fileBrowser.open(purpose, current, c.paths.recentFiles());
 }
 
-void drawFileBrowser(EditorContext& c) {
+namespace {
+
+// The row above the lists: up, New folder, the folder shown.
+void drawToolbar(EditorContext& c) {
     FileBrowser& b = c.fileBrowser;
-    char title[96];
-    std::snprintf(title, sizeof title, "%s%s", b.purpose.title, kPopupId);
-    if (b.openRequested) {
-        ImGui::OpenPopup(title);
-        b.openRequested = false;
-    }
-    const ImGuiIO& io = ImGui::GetIO();
-    const float scale = uiScale();
-    ImGui::SetNextWindowSize(ImVec2(std::min(io.DisplaySize.x * 0.92f, 780.0f * scale), std::min(io.DisplaySize.y * 0.88f, 540.0f * scale)),
-                             ImGuiCond_Appearing);
-    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
-    if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_NoSavedSettings)) return;
-    ImGui::TextDisabled("%s", b.purpose.prompt);
     if (ImGui::ArrowButton("##up", ImGuiDir_Up)) b.up();
     c.note("browser.up");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("The folder above");
@@ -158,15 +148,15 @@ void drawFileBrowser(EditorContext& c) {
     }
     ImGui::SameLine();
     ImGui::TextUnformatted(b.folder.c_str());
+}
 
-    const float footer = ImGui::GetFrameHeightWithSpacing() * 2.0f + ImGui::GetTextLineHeightWithSpacing();
+// The folder's listing, and beside it the picked image: a PNG (a fit's reference or mask), or a
+// panorama when choosing an environment (an .hdr tone-mapped as a new scene shows light).
+// Returns the entry double-clicked, if any.
+std::optional<std::filesystem::path> drawListingAndPreview(EditorContext& c, float footer) {
+    FileBrowser& b = c.fileBrowser;
+    const float scale = uiScale();
     std::optional<std::filesystem::path> chosen;
-    ImGui::BeginChild("places", ImVec2(std::min(200.0f * scale, ImGui::GetContentRegionAvail().x * 0.35f), -footer), true);
-    chosen = drawPlaces(c);
-    ImGui::EndChild();
-    ImGui::SameLine();
-    // A PNG picked in the list (a fit's reference or mask) is shown beside it, and so is a
-    // panorama when choosing an environment (an .hdr tone-mapped as a new scene shows light).
     int previewWidth = 0, previewHeight = 0;
     ImTextureID preview = nullptr;
     const bool panorama = b.purpose.id == BrowseFor::Environment && isEnvironmentImageFile(b.text);
@@ -190,7 +180,13 @@ void drawFileBrowser(EditorContext& c) {
         ImGui::TextDisabled("%d x %d", previewWidth, previewHeight);
         ImGui::EndGroup();
     }
+    return chosen;
+}
 
+// The path typed (true when Enter was pressed in it), the file type, the problem or note, and an
+// OBJ export's choice of copying its maps.
+bool drawPathTypeAndNotes(EditorContext& c) {
+    FileBrowser& b = c.fileBrowser;
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.6f);
     const bool entered = ImGui::InputText("##path", &b.text, ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
@@ -228,6 +224,36 @@ void drawFileBrowser(EditorContext& c) {
                               "Off: the MTL names each image where it is now, relative to its folder.");
         ImGui::SameLine();
     }
+    return entered;
+}
+} // namespace
+
+void drawFileBrowser(EditorContext& c) {
+    FileBrowser& b = c.fileBrowser;
+    char title[96];
+    std::snprintf(title, sizeof title, "%s%s", b.purpose.title, kPopupId);
+    if (b.openRequested) {
+        ImGui::OpenPopup(title);
+        b.openRequested = false;
+    }
+    const ImGuiIO& io = ImGui::GetIO();
+    const float scale = uiScale();
+    ImGui::SetNextWindowSize(ImVec2(std::min(io.DisplaySize.x * 0.92f, 780.0f * scale), std::min(io.DisplaySize.y * 0.88f, 540.0f * scale)),
+                             ImGuiCond_Appearing);
+    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_NoSavedSettings)) return;
+    ImGui::TextDisabled("%s", b.purpose.prompt);
+    drawToolbar(c);
+
+    const float footer = ImGui::GetFrameHeightWithSpacing() * 2.0f + ImGui::GetTextLineHeightWithSpacing();
+    std::optional<std::filesystem::path> chosen;
+    ImGui::BeginChild("places", ImVec2(std::min(200.0f * scale, ImGui::GetContentRegionAvail().x * 0.35f), -footer), true);
+    chosen = drawPlaces(c);
+    ImGui::EndChild();
+    ImGui::SameLine();
+    if (auto picked = drawListingAndPreview(c, footer)) chosen = picked;
+
+    const bool entered = drawPathTypeAndNotes(c);
     if (ImGui::Button(b.purpose.action) || entered) {
         if (auto submitted = b.submit()) chosen = submitted;
     }
