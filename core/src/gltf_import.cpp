@@ -512,12 +512,14 @@ private:
                       nodeName == meshName ? nodeName : nodeName + "/" + meshName, world);
     }
 
-    void primitive(const tinygltf::Primitive& prim, const std::string& at, const std::string& name, const glm::mat4& world) {
-        const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
-        if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) {
-            ++out_.skippedPrimitives;
-            return;
-        }
+    // A primitive's vertex attributes, each checked to hold POSITION's count (a Draco primitive's
+    // decoded first).
+    struct PrimitiveAttributes {
+        std::vector<glm::vec3> positions, normals;
+        std::vector<glm::vec2> uvs, uvs1;
+        std::vector<glm::vec4> colours;
+    };
+    PrimitiveAttributes readAttributes(const tinygltf::Primitive& prim, const std::string& at) {
         const auto attribute = [&](const char* key) {
             const auto it = prim.attributes.find(key);
             return it == prim.attributes.end() ? -1 : it->second;
@@ -525,27 +527,39 @@ private:
         const int positionAccessor = attribute("POSITION");
         if (positionAccessor < 0) reader_.fail(at + "/attributes", "has no POSITION");
         reader_.decodeDraco(prim, at);
-        const std::vector<glm::vec3> positions = reader_.vec3s(positionAccessor, at + "/attributes/POSITION");
-        std::vector<glm::vec3> normals;
-        if (const int a = attribute("NORMAL"); a >= 0) {
-            normals = reader_.vec3s(a, at + "/attributes/NORMAL");
-            if (normals.size() != positions.size()) reader_.fail(at + "/attributes/NORMAL", "holds a different count than POSITION");
+        PrimitiveAttributes a;
+        a.positions = reader_.vec3s(positionAccessor, at + "/attributes/POSITION");
+        if (const int accessor = attribute("NORMAL"); accessor >= 0) {
+            a.normals = reader_.vec3s(accessor, at + "/attributes/NORMAL");
+            if (a.normals.size() != a.positions.size()) reader_.fail(at + "/attributes/NORMAL", "holds a different count than POSITION");
         }
-        std::vector<glm::vec2> uvs;
-        if (const int a = attribute("TEXCOORD_0"); a >= 0) {
-            uvs = reader_.vec2s(a, at + "/attributes/TEXCOORD_0");
-            if (uvs.size() != positions.size()) reader_.fail(at + "/attributes/TEXCOORD_0", "holds a different count than POSITION");
+        if (const int accessor = attribute("TEXCOORD_0"); accessor >= 0) {
+            a.uvs = reader_.vec2s(accessor, at + "/attributes/TEXCOORD_0");
+            if (a.uvs.size() != a.positions.size()) reader_.fail(at + "/attributes/TEXCOORD_0", "holds a different count than POSITION");
         }
-        std::vector<glm::vec2> uvs1; // the second set, which the maps naming texCoord 1 read
-        if (const int a = attribute("TEXCOORD_1"); a >= 0) {
-            uvs1 = reader_.vec2s(a, at + "/attributes/TEXCOORD_1");
-            if (uvs1.size() != positions.size()) reader_.fail(at + "/attributes/TEXCOORD_1", "holds a different count than POSITION");
+        if (const int accessor = attribute("TEXCOORD_1"); accessor >= 0) {
+            a.uvs1 = reader_.vec2s(accessor, at + "/attributes/TEXCOORD_1");
+            if (a.uvs1.size() != a.positions.size()) reader_.fail(at + "/attributes/TEXCOORD_1", "holds a different count than POSITION");
         }
-        std::vector<glm::vec4> colours;
-        if (const int a = attribute("COLOR_0"); a >= 0) {
-            colours = reader_.colours(a, at + "/attributes/COLOR_0");
-            if (colours.size() != positions.size()) reader_.fail(at + "/attributes/COLOR_0", "holds a different count than POSITION");
+        if (const int accessor = attribute("COLOR_0"); accessor >= 0) {
+            a.colours = reader_.colours(accessor, at + "/attributes/COLOR_0");
+            if (a.colours.size() != a.positions.size()) reader_.fail(at + "/attributes/COLOR_0", "holds a different count than POSITION");
         }
+        return a;
+    }
+
+    void primitive(const tinygltf::Primitive& prim, const std::string& at, const std::string& name, const glm::mat4& world) {
+        const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
+        if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+            ++out_.skippedPrimitives;
+            return;
+        }
+        const PrimitiveAttributes attributes = readAttributes(prim, at);
+        const std::vector<glm::vec3>& positions = attributes.positions;
+        const std::vector<glm::vec3>& normals = attributes.normals;
+        const std::vector<glm::vec2>& uvs = attributes.uvs;
+        const std::vector<glm::vec2>& uvs1 = attributes.uvs1; // the second set, which the maps naming texCoord 1 read
+        const std::vector<glm::vec4>& colours = attributes.colours;
         std::vector<std::uint32_t> corners;
         if (prim.indices >= 0) {
             corners = reader_.indices(prim.indices, at + "/indices", positions.size());
