@@ -26,7 +26,7 @@ publish "$work/seed.png" fuzzing.png
 
 # For developers: the goldens of one session, replayed as the test replays them, side by side.
 "$editor" --headless --replay tests/sessions/lights.json --out "$work/lights" --size 128x128 --quiet
-convert "$work"/lights/*.png +append "$work/goldens.png"
+convert "$work"/lights/*.png +append -strip "$work/goldens.png"
 publish "$work/goldens.png" developers.png
 
 # Speed: a frame as the benchmark draws it (a bunny under several lights, tests/bench/).
@@ -39,6 +39,42 @@ else
   echo "make-pictures: no bunny (glmark2's or $shared's): docs/speed.png left as it is" >&2
 fi
 
+# Lights: Gold under each built-in rig, left to right.
+for rig in default three-point studio sun-and-sky headlight; do
+  render --primitive sphere --preset gold --lights-rig "$rig" --size 192x192 --out "$work/rig-$rig.png"
+done
+convert "$work"/rig-{default,three-point,studio,sun-and-sky,headlight}.png +append -strip "$work/rigs.png"
+publish "$work/rigs.png" light-rigs.png
+
+# Seeing the equation: Gold's lobe at 45 degrees, as --lobe draws it.
+"$editor" --headless --lobe --preset gold --shading phong --incidence 45 --out "$work/lobe.png" --quiet
+publish "$work/lobe.png" lobe-gold.png
+
+# Fitting: a still of Gold fitted from the default material, the fit (right) beside Gold (left).
+render --primitive sphere --preset gold --size 256x256 --out "$work/reference.png"
+"$editor" --headless --fit --ref "$work/reference.png" --primitive sphere --size 256x256 --out "$work/fitted.json" --quiet >/dev/null
+render --primitive sphere --preset "$work/fitted.json" --compare gold --split 0.5 --size 256x256 --out "$work/fit.png"
+publish "$work/fit.png" fit-split.png
+
+# Measured materials: a MERL material (right) and its shipped Blinn-Phong fit (left), converged.
+render --primitive sphere --measured gold-metallic-paint --compare data/measured/presets/gold-metallic-paint.blinn-phong.json \
+  --split 0.5 --size 256x256 --out "$work/measured.png"
+publish "$work/measured.png" measured-gold.png
+
+# Texture maps: pytorch3d's cow with its map_Kd.
+cow=$shared/models/textured/pytorch3d-cow/cow.obj
+if [ -f "$cow" ]; then
+  render --model "$cow" --size 384x384 --out "$work/cow.png"
+  publish "$work/cow.png" textured-cow.png
+else
+  echo "make-pictures: $cow is absent: docs/textured-cow.png left as it is" >&2
+fi
+
+# File formats: a scene exported as a GLB and drawn again from that file.
+"$editor" --headless --export "$work/torus.glb" --primitive torus --preset gold --quiet
+render --model "$work/torus.glb" --size 256x256 --out "$work/torus.png"
+publish "$work/torus.png" file-formats.png
+
 # glTF: Khronos samples under a shared HDR.
 samples=$shared/models/gltf
 if [ -d "$samples" ] && [ -f "$shared/environments/lebombo_1k.hdr" ]; then
@@ -47,7 +83,7 @@ if [ -d "$samples" ] && [ -f "$shared/environments/lebombo_1k.hdr" ]; then
       --tone-map agx --output srgb --size 256x256 --out "$work/$asset.png"
   done
   convert "$work"/{BoxTextured,MetalRoughSpheresNoTextures,VertexColorTest,EmissiveStrengthTest,GlamVelvetSofa}.png \
-    +append "$work/gltf.png"
+    +append -strip "$work/gltf.png"
   publish "$work/gltf.png" gltf-samples.png
 else
   echo "make-pictures: $samples is absent: docs/gltf-samples.png left as it is" >&2
