@@ -29,6 +29,7 @@ if(PHONG_FUZZ)
   find_package(tinyobjloader REQUIRED)
   find_package(meshoptimizer REQUIRED)
   find_package(draco REQUIRED)
+  find_package(ZLIB REQUIRED)
   include(third_party/stb.cmake) # stb_image decodes texture maps in the core
   include(third_party/tinygltf.cmake) # tinygltf parses glTF models in the core
   add_subdirectory(data)

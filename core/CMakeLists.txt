@@ -66,12 +66,13 @@ add_library(phong_core
   src/session.cpp
   src/tangents.cpp
   src/texture_image.cpp
+  src/png_data.cpp
 )
 add_library(phong::core ALIAS phong_core)
 target_include_directories(phong_core PUBLIC include PRIVATE src)
 target_link_libraries(phong_core
   PUBLIC glm::glm nlohmann_json::nlohmann_json
-  PRIVATE tinyobjloader::tinyobjloader meshoptimizer::meshoptimizer draco::draco third_party::tinygltf third_party::stb phong::data phong::warnings) # tinyobjloader reads MTL files, stb_image textures, data/ the shipped networks, meshoptimizer the simplified copy (and EXT_meshopt_compression), draco KHR_draco_mesh_compression
+  PRIVATE tinyobjloader::tinyobjloader meshoptimizer::meshoptimizer draco::draco third_party::tinygltf third_party::stb ZLIB::ZLIB phong::data phong::warnings) # tinyobjloader reads MTL files, stb_image textures, data/ the shipped networks, meshoptimizer the simplified copy (and EXT_meshopt_compression), draco KHR_draco_mesh_compression
 target_compile_features(phong_core PUBLIC cxx_std_20)
 # The numeric loops every new scene and every fit run: the environment's prefilter (a new scene is
 # lit by the built-in studio; unoptimised it takes 4 s under the sanitizers instead of 1.4) and

@@ -37,7 +37,7 @@ add_executable(core_tests
   core/model_replace_test.cpp
   core/trust_test.cpp
   core/view_changes_test.cpp)
-target_link_libraries(core_tests PRIVATE phong::core phong_test_support phong::warnings third_party::stb meshoptimizer::meshoptimizer draco::draco) # stb: the peer our .hdr reader is compared with; meshoptimizer and draco encode what the EXT_meshopt_compression and KHR_draco_mesh_compression tests read
+target_link_libraries(core_tests PRIVATE phong::core phong_test_support phong::warnings third_party::stb meshoptimizer::meshoptimizer draco::draco ZLIB::ZLIB) # stb: the peer our .hdr reader is compared with; zlib deflates the PNGs the inflation check reads; meshoptimizer and draco encode what the EXT_meshopt_compression and KHR_draco_mesh_compression tests read
 gtest_discover_tests(core_tests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)
 
 # Inputs that once made the OBJ reader quadratic, under a time limit far above a linear reader's

@@ -5,6 +5,7 @@
 #include "phong/core/input_file.h"
 #include "phong/core/radiance_hdr.h"
 #include "phong/core/texture_image.h"
+#include "png_data.h"
 
 #include <algorithm>
 #include <array>
@@ -195,6 +196,7 @@ EnvironmentImage decodeEnvironmentImage(std::string_view bytes, const std::strin
         throw InputError(located(file, "not a readable environment image: its header declares " + std::to_string(w) + "x" +
                                            std::to_string(h) + " texels, more than " + std::to_string(kTexelsPerByteAtMost) +
                                            " per byte of its " + std::to_string(bytes.size()) + " bytes: no encoding holds them"));
+    checkPngDataFitsItsHeader(bytes, file);
     stbi_uc* data = stbi_load_from_memory(begin, length, &w, &h, &channels, 3);
     if (!data) throw InputError(located(file, std::string("not a readable environment image: ") + stbi_failure_reason()));
     EnvironmentImage image{w, h, std::vector<glm::vec3>(static_cast<std::size_t>(w) * static_cast<std::size_t>(h))};

@@ -4,6 +4,7 @@
 
 #include "phong/core/input_file.h"
 #include "phong/core/normal_maps.h"
+#include "png_data.h"
 
 #include <algorithm>
 #include <cctype>
@@ -225,6 +226,7 @@ TextureImage decodeTextureImage(std::string_view bytes, const std::string& file,
                                            " texels, more than " + std::to_string(kTexelsPerByteAtMost) + " per byte of its " +
                                            std::to_string(bytes.size()) + " bytes: no encoding holds them"));
     checkDecodedSize(texels / static_cast<std::uint64_t>(h), static_cast<std::uint64_t>(h), maxDecodedBytes, file);
+    checkPngDataFitsItsHeader(bytes, file);
     stbi_uc* data = stbi_load_from_memory(begin, length, &w, &h, &channels, 4);
     if (!data) throw InputError(located(file, std::string("not a readable image: ") + stbi_failure_reason()));
     if (w <= 0 || h <= 0) {

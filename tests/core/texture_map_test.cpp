@@ -6,6 +6,7 @@
 #include "support/test_paths.h"
 
 #include "phong/core/command.h"
+#include "phong/core/environment.h"
 #include "phong/core/mesh.h"
 #include "phong/core/mtl.h"
 #include "phong/core/normal_maps.h"
@@ -19,6 +20,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <zlib.h>
 
 using namespace phong;
 using phong::test::TempDir;
@@ -692,4 +694,53 @@ TEST(NormalMaps, PerturbedNormalAppliesTheNormalMapInTheTangentFrameAndTheBumpSl
     // No maps: the normal, normalised.
     EXPECT_EQ(perturbedNormal(Material{}, {0, 0, 2}, {1, 0, 0, 1}, {0.5f, 0.5f}, library, TextureFilter::Nearest),
               glm::vec3(0, 0, 1));
+}
+
+namespace {
+
+// A PNG of `w` x `h` at `depth` bits of colour type `colourType`, its IDAT `data` deflated.
+std::string pngOf(std::uint32_t w, std::uint32_t h, int depth, int colourType, bool interlaced, const std::string& data) {
+    const auto be32 = [](std::uint32_t v) {
+        return std::string{static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8), static_cast<char>(v)};
+    };
+    const auto chunk = [&](const std::string& type, const std::string& body) {
+        const std::string typed = type + body;
+        return be32(static_cast<std::uint32_t>(body.size())) + typed +
+               be32(static_cast<std::uint32_t>(crc32(0, reinterpret_cast<const Bytef*>(typed.data()), static_cast<uInt>(typed.size()))));
+    };
+    uLongf size = compressBound(static_cast<uLong>(data.size()));
+    std::string deflated(size, '\0');
+    compress(reinterpret_cast<Bytef*>(deflated.data()), &size, reinterpret_cast<const Bytef*>(data.data()), static_cast<uLong>(data.size()));
+    deflated.resize(size);
+    std::string header = be32(w) + be32(h);
+    header += {static_cast<char>(depth), static_cast<char>(colourType), 0, 0, static_cast<char>(interlaced ? 1 : 0)};
+    std::string png = std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", header);
+    if (colourType == 3) png += chunk("PLTE", std::string(48, '\x40'));
+    return png + chunk("IDAT", deflated) + chunk("IEND", "");
+}
+
+} // namespace
+
+// Issue 38: a PNG whose image data inflates far past its header's image (2 MB of deflated zeros
+// behind 16x16) took 2.2 GB while stb_image grew its buffer, and was then accepted. The stream is
+// inflated first, into a buffer thrown away, and refused past twice the image and a mebibyte, for
+// maps and environments alike; a little past it (libpng reads on) is still read, and so are Adam7
+// and sub-byte depths.
+TEST(TextureMaps, APngWhoseDataInflatesFarPastItsHeaderIsRefusedBeforeItIsDecoded) {
+    const std::string bomb = pngOf(16, 16, 8, 2, false, std::string(std::size_t{64} << 20, '\0'));
+    EXPECT_LT(bomb.size(), std::size_t{200000});
+    const std::string refused = "bomb.png: its image data inflates to more than twice the 16x16 texels its header declares "
+                                "(784 bytes, and a mebibyte): not read";
+    EXPECT_EQ(phong::test::inputErrorOf([&] { decodeTextureImage(bomb, "bomb.png"); }), refused);
+    EXPECT_EQ(phong::test::inputErrorOf([&] { decodeEnvironmentImage(bomb, "bomb.png"); }), refused);
+
+    // 16 rows of a filter byte and 48 bytes, and 4 KiB more: read, as libpng reads it.
+    const std::string rows(16 * 49, '\0');
+    EXPECT_EQ(decodeTextureImage(pngOf(16, 16, 8, 2, false, rows + std::string(4096, '\0')), "extra.png").width, 16);
+    // Adam7 at one bit a pixel of a 5x3 palette image: passes of 1x1, 1x1, 2x1, 1x2, 3x1 and 2x1
+    // pixels (1 filter byte and 1 byte each).
+    const std::string adam7(2 * (1 + 1 + 1 + 2 + 1 + 1), '\0');
+    const TextureImage interlaced = decodeTextureImage(pngOf(5, 3, 1, 3, true, adam7), "adam7.png");
+    EXPECT_EQ(interlaced.width, 5);
+    EXPECT_EQ(interlaced.height, 3);
 }
