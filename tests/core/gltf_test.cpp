@@ -87,16 +87,7 @@ struct GltfBuilder {
     void writeGlb(const std::filesystem::path& path) {
         while (bin.size() % 4) bin.push_back('\0');
         doc["buffers"] = Json::array({{{"byteLength", bin.size()}}});
-        std::string json = doc.dump();
-        while (json.size() % 4) json.push_back(' ');
-        std::string file = "glTF";
-        const auto word = [&](std::uint32_t v) { file.append(reinterpret_cast<const char*>(&v), 4); };
-        word(2), word(static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bin.size()));
-        word(static_cast<std::uint32_t>(json.size())), word(0x4E4F534Au);
-        file += json;
-        word(static_cast<std::uint32_t>(bin.size())), word(0x004E4942u);
-        file += bin;
-        writeText(path, file);
+        writeText(path, glbBytes(GltfExport{doc.dump(), bin, {}})); // the container the export writes
     }
     void write(const std::filesystem::path& path) {
         const std::string binName = path.stem().string() + ".bin";
@@ -549,17 +540,8 @@ TEST(GltfImport, MeshoptCompressedViewsAreDecodedAndBrokenOnesRefused) {
             std::ofstream(dir / "packed.bin", std::ios::binary) << bin;
             return path;
         }
-        std::string json = doc.dump();
-        while (json.size() % 4) json.push_back(' ');
         while (bin.size() % 4) bin.push_back('\0');
-        std::string file = "glTF";
-        const auto word = [&](std::uint32_t v) { file.append(reinterpret_cast<const char*>(&v), 4); };
-        word(2), word(static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bin.size()));
-        word(static_cast<std::uint32_t>(json.size())), word(0x4E4F534Au);
-        file += json;
-        word(static_cast<std::uint32_t>(bin.size())), word(0x004E4942u);
-        file += bin;
-        writeText(path, file);
+        writeText(path, glbBytes(GltfExport{doc.dump(), bin, {}}));
         return path;
     };
     for (const bool glb : {false, true}) {
