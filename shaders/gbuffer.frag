@@ -12,7 +12,7 @@
 in vec3 vNormalEye;
 #ifdef TEXTURED
 in vec4 vTexcoord; // xy the first set, zw the second
-in vec3 vVertexColour;
+in vec4 vVertexColour; // rgb multiplies the colours, a the opacity
 in vec4 vTangentEye;
 in vec3 vPositionEye;
 #endif
@@ -31,10 +31,10 @@ layout(location = 5) out vec4 emissionMapOut; // rgb: map_Ke, a: the occlusion m
 void main() {
 #ifdef TEXTURED
     MapSamples maps = sampleMaps(vTexcoord);
-    if (maps.d < 0.5) discard; // a cut-out's hole: what is behind shows
-    diffuseMapOut = vec4(maps.kd * vVertexColour, maps.ns);
+    if (maps.d * vVertexColour.a < uCutBelow) discard; // a cut-out's hole: what is behind shows
+    diffuseMapOut = vec4(maps.kd * vVertexColour.rgb, maps.ns);
     specularMapOut = vec4(maps.ks, maps.metalness);
-    ambientMapOut = vec4(maps.ka * vVertexColour, maps.roughness);
+    ambientMapOut = vec4(maps.ka * vVertexColour.rgb, maps.roughness);
     texcoordOut = vTexcoord;
     emissionMapOut = vec4(maps.ke, maps.occlusion);
     // Bump and normal maps applied, turned toward the viewer's side here (viewerSide): the

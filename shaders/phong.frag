@@ -7,7 +7,7 @@ in vec3 vNormalEye;
 #ifdef TEXTURED
 in vec4 vTexcoord; // xy the first set, zw the second
 in vec4 vTangentEye;
-in vec3 vVertexColour;
+in vec4 vVertexColour; // rgb multiplies the colours, a the opacity
 #endif
 #if defined(GOURAUD) && defined(TEXTURED)
 in vec3 vDiffuseLight;
@@ -44,14 +44,14 @@ void main() {
     // the map_d view shows the holes' values, not what is behind them
 #else
     if (uBlended == 1) {
-        alpha *= clamp(maps.d, 0.0, 1.0);
-    } else if (maps.d < 0.5) {
+        alpha *= clamp(maps.d, 0.0, 1.0) * vVertexColour.a;
+    } else if (maps.d * vVertexColour.a < uCutBelow) {
         discard; // a cut-out's hole
     }
 #endif
     emission.rgb *= maps.ke;
     occlusion = maps.occlusion;
-    m = withMaps(m, maps.ka * vVertexColour, maps.kd * vVertexColour, maps.ks, maps.ns, maps.metalness, maps.roughness);
+    m = withMaps(m, maps.ka * vVertexColour.rgb, maps.kd * vVertexColour.rgb, maps.ks, maps.ns, maps.metalness, maps.roughness);
 #endif
 #if defined(VIEW_TEXCOORDS) && defined(TEXTURED)
     fragColour = vec4(fract(vTexcoord.xy), 0.0, 1.0); // u red, v green, repeating past 1

@@ -15,7 +15,7 @@ layout(location = 3) in vec4 aTangent; // xyz along u, w the bitangent's sign (m
 layout(location = 4) in vec4 aColour;  // the vertex colour (white where the mesh has none)
 layout(location = 5) in vec2 aTexcoord1; // the second set (the first where the mesh has no second)
 out vec4 vTexcoord; // xy the first set, zw the second (texture_maps.glsl)
-out vec3 vVertexColour;
+out vec4 vVertexColour; // rgb multiplies the colours, a the opacity
 out vec4 vTangentEye;
 out vec3 vPositionEye; // the G-buffer pass's side of the surface (texture_maps.glsl, viewerSide)
 #endif
@@ -38,7 +38,7 @@ void main() {
     vNormalEye = uNormalMatrix * aNormal;
 #ifdef TEXTURED
     vTexcoord = vec4(aTexcoord, aTexcoord1);
-    vVertexColour = aColour.rgb;
+    vVertexColour = aColour;
     vPositionEye = positionEye.xyz;
     // A tangent is a direction along the surface: it goes through the model-view itself (the
     // normal through its inverse transpose). A mirroring transform turns the bitangent around.

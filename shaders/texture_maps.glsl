@@ -1,7 +1,8 @@
 // A part's texture maps (core/include/phong/core/texture_map.h), for the programs compiled with
 // TEXTURED: the forward program and the G-buffer pass sample them per fragment. The MTL rule: a
 // map's value multiplies its colour or scalar (Oa map_Ka, Od map_Kd, Os map_Ks, n map_Ns); map_d
-// is a cut-out (a fragment where it is under one half is discarded). The metal-roughness maps give
+// is a cut-out (a fragment where it is under uCutBelow, one half unless the material has an alpha
+// cutoff, is discarded). The metal-roughness maps give
 // values, not factors (texture_map.h): map_Pm the metalness, map_Pr the roughness n is made from.
 //
 // Slots, in kMapSlots order: 0 Ka, 1 Kd, 2 Ks, 3 Ns, 4 d, 5 bump, 6 norm, 7 Pm, 8 Pr, 9 Ke,
@@ -33,6 +34,10 @@ uniform vec4 uMapTransform[11];
 uniform vec2 uMapRotation[11];
 uniform vec4 uMapChannel[11];
 uniform vec2 uMapRange[11];
+// The opaque passes' cut-out rule: a fragment where map_d times the vertex colour's alpha is
+// under uCutBelow is discarded. 0.5 for a map_d of 0s and 1s; a material with an alpha cutoff c
+// has c / d (so d map_d alpha < c is the hole), set with the part's maps whether it has any or not.
+uniform float uCutBelow;
 
 struct MapSamples {
     vec3 ka;

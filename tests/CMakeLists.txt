@@ -171,7 +171,8 @@ set_tests_properties(cli.export.gltfpack_packed_samples_draw_as_their_originals
 # Our renderer beside three.js in headless chromium on the shared glTF samples under the shared
 # HDRs (tests/cli/peer_cli.sh, tests/js/side_by_side.sh).
 foreach(case gltf_samples_look_as_in_three_under_an_hdr a_metal_roughness_texture_looks_as_in_three
-    vertex_colours_look_as_in_three pbr_samples_look_as_in_three_but_for_sheen the_comparison_sees_a_diffuse_term_off_by_pi)
+    vertex_colours_look_as_in_three pbr_samples_look_as_in_three_but_for_sheen the_comparison_sees_a_diffuse_term_off_by_pi
+    an_alpha_mask_cuts_as_in_three)
   add_test(NAME cli.peer.${case}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/peer_cli.sh ${case} $<TARGET_FILE:phong-editor> ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(cli.peer.${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")

@@ -124,6 +124,10 @@ void drawMaterialPanel(EditorContext& c) {
     editSlider(c, "d opacity", path.material(id, "d"), m.d, d);
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("%.*s. Ctrl+click to type a value.", static_cast<int>(d.meaning.size()), d.meaning.data());
+    const FieldSpec& cutoff = fieldSpec(fields, "alphaCutoff");
+    editSlider(c, "alpha cutoff", path.material(id, "alphaCutoff"), m.alphaCutoff, cutoff);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Alpha cutoff: %.*s.", static_cast<int>(cutoff.meaning.size()), cutoff.meaning.data());
     drawTextureMaps(c, id, m);
     drawMeasuredSection(c, id, m);
     drawEnergy(c, m);

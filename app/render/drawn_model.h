@@ -36,6 +36,8 @@ public:
     bool hasTexCoords() const { return hasTexCoords_; }
     // The mesh carries vertex colours (MeshData::colours): the textured programs apply them.
     bool hasVertexColours() const { return hasVertexColours_; }
+    // Whether a vertex of `part` has a colour whose alpha is below 1 (it is part of the opacity).
+    bool partHasTranslucentVertices(std::size_t part) const { return translucentParts_[part] != 0; }
     // The mesh carries a second set of texture coordinates (MeshData::texCoords1).
     bool hasSecondTexCoords() const { return hasSecondTexCoords_; }
     const Bounds& bounds() const { return bounds_; } // of the vertices, model space, before the normalization
@@ -78,6 +80,7 @@ private:
     bool cullBackFaces_ = false; // the mesh is closed and wound outward: its back faces never show
     bool hasTexCoords_ = false;
     bool hasVertexColours_ = false;
+    std::vector<char> translucentParts_; // per part: partHasTranslucentVertices
     bool hasSecondTexCoords_ = false;
     Bounds bounds_;
     unsigned generation_ = 0;

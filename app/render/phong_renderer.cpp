@@ -173,8 +173,7 @@ int PhongRenderer::pickPart(const Scene& scene, int width, int height, int x, in
     if (!model_ || x < 0 || y < 0 || x >= width || y >= height) return -1;
     uniforms_.uploadMaterials(scene, model_); // each part's material, whose cut-out lets a click through
     const bool textured = textures_.update(scene, model_, true);
-    return pick_.pick(scene, frameFor(scene, RenderTarget{0, 0, 0, width, height, 0}), model_, x, y,
-                      textured ? &textures_ : nullptr);
+    return pick_.pick(scene, frameFor(scene, RenderTarget{0, 0, 0, width, height, 0}), model_, x, y, textures_, textured);
 }
 
 RenderFrame PhongRenderer::drawSurfaces(const Scene& scene, int width, int height, const int* pixel, bool textured) {

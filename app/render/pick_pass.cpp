@@ -36,7 +36,7 @@ void PickPass::reload() {
 }
 
 int PickPass::pick(const Scene& scene, const RenderFrame& f, const DrawnModel& model, int x, int y,
-                   const SceneTextures* textures) {
+                   const SceneTextures& textures, bool textured) {
     const int width = f.target.width, height = f.target.height;
     target_.ensure(width, height, GL_R32I);
     glBindFramebuffer(GL_FRAMEBUFFER, target_.framebuffer.id());
@@ -52,7 +52,7 @@ int PickPass::pick(const Scene& scene, const RenderFrame& f, const DrawnModel& m
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
     model.setCulling(scene);
-    const Program& p = program(textures != nullptr);
+    const Program& p = program(textured);
     p.program->use();
     const glm::mat4 mvp = f.projection * f.modelView;
     glUniformMatrix4fv(p.modelViewProjection, 1, GL_FALSE, glm::value_ptr(mvp));
@@ -61,11 +61,13 @@ int PickPass::pick(const Scene& scene, const RenderFrame& f, const DrawnModel& m
     glUniformMatrix3fv(p.normalMatrix, 1, GL_FALSE, glm::value_ptr(f.normalMatrix));
     const auto& parts = model.parts();
     for (std::size_t i = 0; i < parts.size(); ++i) {
+        const int material = model.partMaterials()[i];
+        if (textures.hidden(material)) continue;
         glUniform1i(p.part, static_cast<GLint>(i));
-        if (textures) textures->bind(model.partMaterials()[i], p.maps); // blended parts are picked: they show
+        if (textured) textures.bind(material, p.maps); // blended parts are picked: they show
         model.drawPart(i);
     }
-    if (textures) textures->unbind();
+    if (textured) textures.unbind();
     glDisable(GL_CULL_FACE);
     glDisable(GL_SCISSOR_TEST);
     GLint part = -1;

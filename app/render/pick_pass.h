@@ -18,9 +18,10 @@ public:
     explicit PickPass(ShaderSource source) : source_(std::move(source)) {}
 
     // The part index at (x, y) of f's view (origin bottom left), or -1. Binds framebuffer 0 after.
-    // With `textures` (a textured scene), cut-outs' holes let the pick through.
-    int pick(const Scene& scene, const RenderFrame& f, const DrawnModel& model, int x, int y,
-             const SceneTextures* textures = nullptr);
+    // Parts `textures` hides (an alpha cutoff above d) are not picked; with `textured` (a scene
+    // drawn with maps), cut-outs' holes let the pick through too.
+    int pick(const Scene& scene, const RenderFrame& f, const DrawnModel& model, int x, int y, const SceneTextures& textures,
+             bool textured);
     void reload();
 
 private:

@@ -6,6 +6,7 @@
 #include "phong/core/normal_maps.h"
 
 #include <algorithm>
+#include <limits>
 #include <string_view>
 #include <utility>
 
@@ -72,6 +73,7 @@ MapUniforms MapUniforms::of(GLuint program) {
     u.rotation = glGetUniformLocation(program, "uMapRotation");
     u.channel = glGetUniformLocation(program, "uMapChannel");
     u.range = glGetUniformLocation(program, "uMapRange");
+    u.cutBelow = glGetUniformLocation(program, "uCutBelow");
     glUseProgram(program);
     for (std::size_t i = 0; i < kSampledMapSlots; ++i)
         glUniform1i(glGetUniformLocation(program, kSamplerNames[i]), kFirstMapUnit + static_cast<GLint>(i));
@@ -148,16 +150,30 @@ GLuint SceneTextures::textureFor(const std::string& material, const MapSlotInfo&
 
 bool SceneTextures::update(const Scene& scene, const DrawnModel& model, bool withMaps) {
     bool anyMaterial = false;
-    anyBlended_ = false;
+    anyBlended_ = anyHidden_ = false;
+    // The materials drawing a part whose vertex colours' alpha is below 1 somewhere.
+    translucentVertices_.fill(false);
+    for (std::size_t part = 0; part < model.parts().size(); ++part)
+        if (model.partHasTranslucentVertices(part))
+            translucentVertices_[static_cast<std::size_t>(std::clamp(model.partMaterials()[part], 0, kMaxMaterials - 1))] = true;
     std::size_t index = 0;
     for (const auto& [id, m] : scene.materials) {
         if (index == bindings_.size()) break;
         MaterialBinding& b = bindings_[index++];
         b.mask = 0;
         b.texCoord1 = 0;
-        b.blended = m.d < 1.0f;
+        // An alpha cutoff makes the part opaque whatever d and map_d say; without a drawn map_d
+        // the cut is the same over the whole part (hidden under it, whole above it).
+        const bool cutByAlpha = m.alphaCutoff > 0.0f;
+        b.blended = !cutByAlpha && (m.d < 1.0f || translucentVertices_[index - 1]);
+        b.hidden = cutByAlpha && m.d < m.alphaCutoff;
+        // d map_d alpha < c where map_d alpha < c / d (d 0: everywhere).
+        b.cutBelow = cutByAlpha ? (m.d > 0.0f ? m.alphaCutoff / m.d : std::numeric_limits<float>::max()) : 0.5f;
         anyBlended_ = anyBlended_ || b.blended;
-        if (m.maps.empty() || !withMaps) continue;
+        if (m.maps.empty() || !withMaps) {
+            anyHidden_ = anyHidden_ || b.hidden;
+            continue;
+        }
         if (!model.hasTexCoords()) {
             if (!reportedNoTexcoords_) // once, and no allocation per frame
                 report("\ntexcoords", "the model has no texture coordinates (no vt in the OBJ): its materials' texture maps are not drawn");
@@ -202,13 +218,16 @@ bool SceneTextures::update(const Scene& scene, const DrawnModel& model, bool wit
             b.range[slot * 2 + 1] = info.slot == MapSlot::Bump     ? map->bumpMultiplier * map->gain
                                     : info.slot == MapSlot::Normal ? map->bumpMultiplier
                                                                    : map->gain;
-            if (info.slot == MapSlot::Dissolve) {
+            if (info.slot == MapSlot::Dissolve && cutByAlpha) {
+                b.hidden = false; // the shaders cut it texel by texel
+            } else if (info.slot == MapSlot::Dissolve) {
                 const auto& uploaded = textures_[0].find(map->path)->second;
                 const bool cutOut = (uploaded.binaryChannels >> static_cast<int>(map->channel)) & 1;
                 b.blended = b.blended || !cutOut;
                 anyBlended_ = anyBlended_ || b.blended;
             }
         }
+        anyHidden_ = anyHidden_ || b.hidden;
         anyMaterial = anyMaterial || b.mask != 0;
     }
     // Vertex colours are applied by the textured programs too (as a map of the colours is).
@@ -218,6 +237,7 @@ bool SceneTextures::update(const Scene& scene, const DrawnModel& model, bool wit
 void SceneTextures::bind(int materialIndex, const MapUniforms& u) const {
     const MaterialBinding& b = bindings_[static_cast<std::size_t>(std::clamp(materialIndex, 0, kMaxMaterials - 1))];
     glUniform1i(u.mask, b.mask);
+    glUniform1f(u.cutBelow, b.cutBelow);
     if (b.mask == 0) return;
     glUniform1i(u.texCoord1, b.texCoord1);
     glUniform4fv(u.transform, static_cast<GLsizei>(kSampledMapSlots), b.transform.data());
@@ -244,13 +264,13 @@ SceneTextures::Uploaded SceneTextures::uploaded(const std::string& path, bool co
 void SceneTextures::drawOpaqueParts(const DrawnModel& model, GLint materialIndexUniform, const MapUniforms* maps) const {
     if (maps) {
         model.drawParts(materialIndexUniform, [&](int material) {
-            if (blended(material)) return false;
+            if (!opaque(material)) return false;
             bind(material, *maps);
             return true;
         });
         unbind();
-    } else if (anyBlended_) {
-        model.drawParts(materialIndexUniform, [&](int material) { return !blended(material); });
+    } else if (anyBlended_ || anyHidden_) {
+        model.drawParts(materialIndexUniform, [&](int material) { return opaque(material); });
     } else {
         model.drawParts(materialIndexUniform);
     }

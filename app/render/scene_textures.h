@@ -30,7 +30,7 @@ inline constexpr std::size_t kSampledMapSlots = 11; // every slot of kMapSlots: 
 
 // Where a program keeps texture_maps.glsl's uniforms (-1 where it has none).
 struct MapUniforms {
-    GLint mask = -1, texCoord1 = -1, transform = -1, rotation = -1, channel = -1, range = -1;
+    GLint mask = -1, texCoord1 = -1, transform = -1, rotation = -1, channel = -1, range = -1, cutBelow = -1;
     // Looks the uniforms up and points the map samplers at their units. Uses the program.
     static MapUniforms of(GLuint program);
 };
@@ -46,9 +46,15 @@ public:
     // parts are blended.
     bool update(const Scene& scene, const DrawnModel& model, bool withMaps = true);
     // Whether material `index` is drawn blended: d below 1, or a drawn map_d with values between
-    // 0 and 1 (one whose texels are all 0 or 1 in its channel is a cut-out instead).
+    // 0 and 1 (one whose texels are all 0 or 1 in its channel is a cut-out instead), or a part
+    // drawn with it whose vertex colours' alpha is below 1; never with an alpha cutoff, which
+    // makes every map_d (and the vertex alpha) a cut-out at the cutoff.
     bool blended(int index) const { return bindings_[static_cast<std::size_t>(index)].blended; }
     bool anyBlended() const { return anyBlended_; }
+    // Whether material `index` draws nothing: an alpha cutoff above its d, and no drawn map_d.
+    bool hidden(int index) const { return bindings_[static_cast<std::size_t>(index)].hidden; }
+    // Drawn by the opaque passes: neither blended nor hidden.
+    bool opaque(int index) const { return !blended(index) && !hidden(index); }
     // Whether material `index` (the renderer's material index) was drawn with a map last update().
     bool hasMaps(int index) const { return bindings_[static_cast<std::size_t>(index)].mask != 0; }
     // Every part that is not blended, each with its material index (and, with `maps`, the
@@ -96,6 +102,8 @@ private:
         std::array<float, kSampledMapSlots * 2> range{};
         std::array<float, kSampledMapSlots * 2> rotation{}; // (cos, sin) per slot; (1, 0) for none
         bool blended = false;
+        bool hidden = false;
+        float cutBelow = 0.5f; // texture_maps.glsl's uCutBelow
     };
     // The texture of `map` for a colour or scalar slot; 0 (with a problem) when it cannot be had.
     GLuint textureFor(const std::string& material, const MapSlotInfo& slot, const TextureMap& map);
@@ -108,6 +116,8 @@ private:
     std::array<std::set<std::string, std::less<>>, 2> unavailable_; // could not be read or would pass the cap
     std::uint64_t bytesUsed_ = 0;
     bool anyBlended_ = false;
+    bool anyHidden_ = false;
+    std::array<bool, kMaxMaterials> translucentVertices_{}; // per material, refreshed by update()
     std::array<MaterialBinding, kMaxMaterials> bindings_{};
     std::set<std::string> reported_;
     std::vector<std::string> problems_;

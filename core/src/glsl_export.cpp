@@ -33,6 +33,7 @@ std::string commentSafe(const std::string& text) {
 std::string materialToGlsl(const Material& m, const Scene& scene) {
     const LobeScale scale = lobeScale(scene.normalizeEnergy, scene.shading, m.n);
     const bool blinn = scene.shading == ShadingModel::BlinnPhong;
+    const bool masked = m.alphaCutoff > 0.0f; // opaque, or (d below the cutoff) not drawn
     std::ostringstream s;
     s << "#version 330 core\n"
       << "// Material \"" << commentSafe(m.name) << "\", exported by phong-editor: equation (7) per fragment,\n"
@@ -67,7 +68,8 @@ std::string materialToGlsl(const Material& m, const Scene& scene) {
       << "const float kd = " << glslFloat(m.kd * scale.diffuse) << ";\n"
       << "const float ks = " << glslFloat(m.ks * scale.specular) << ";\n"
       << "const float n = " << glslFloat(m.n) << "; // shininess\n"
-      << "const float d = " << glslFloat(m.d) << "; // opacity, the output's alpha\n"
+      << "const float d = " << glslFloat(masked ? 1.0f : m.d) << "; // opacity, the output's alpha"
+      << (masked ? " (an alpha cutoff: opaque where the material's d reaches it)" : "") << "\n"
       << "const vec3 Ke = " << glslVec3(glm::max(m.Ke, glm::vec3(0.0f))) << "; // emission, lit by nothing\n\n"
       << "const int MAX_LIGHTS = " << kGlslExportMaxLights << ";\n"
       << "uniform int uLightCount;                   // lights used, at most MAX_LIGHTS\n"
@@ -84,6 +86,8 @@ std::string materialToGlsl(const Material& m, const Scene& scene) {
           << "    return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));\n"
           << "}\n\n";
     s << "void main() {\n";
+    if (masked && m.d < m.alphaCutoff)
+        s << "    discard; // d " << glslFloat(m.d) << " is below the alpha cutoff " << glslFloat(m.alphaCutoff) << ": nothing is drawn\n";
     if (m.unlit) {
         s << "    vec3 colour = " << glslVec3(m.kd * m.Od) << "; // kd Od\n"
           << "    fragColour = vec4(" << (scene.output == OutputEncoding::Srgb ? "encodeSrgb(colour)" : "clamp(colour, 0.0, 1.0)")

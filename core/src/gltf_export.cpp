@@ -194,9 +194,15 @@ Json materialJson(const std::string& id, const Material& m, Writer& writer) {
     material["extras"]["phong"] = Json{{"Oa", vec(m.Oa)}, {"Od", vec(m.Od)}, {"Os", vec(m.Os)}, {"ka", m.ka},
                                        {"kd", m.kd},       {"ks", m.ks},       {"n", m.n},         {"d", m.d}};
     // map_d reading the base colour texture's alpha, as import makes it of BLEND and MASK, is that
-    // alpha again: the texture goes out as baseColorTexture and the material is BLEND.
+    // alpha again: the texture goes out as baseColorTexture and the material is BLEND, or MASK
+    // with an alpha cutoff.
     const bool baseAlpha = opacityIsDiffuseAlpha(m);
-    if (pbr.blended || baseAlpha) material["alphaMode"] = "BLEND";
+    if (m.alphaCutoff > 0.0f) {
+        material["alphaMode"] = "MASK";
+        material["alphaCutoff"] = clean(m.alphaCutoff);
+    } else if (pbr.blended || baseAlpha) {
+        material["alphaMode"] = "BLEND";
+    }
     // Emission: factors in [0,1], anything brighter as KHR_materials_emissive_strength.
     const float emissionPeak = std::max({m.Ke.r, m.Ke.g, m.Ke.b});
     if (emissionPeak > 0.0f || m.maps[MapSlot::Emission]) {
@@ -278,6 +284,13 @@ glm::quat lookRotation(glm::vec3 direction) {
     if (c < -0.999999f) return glm::quat(0.0f, 0.0f, 1.0f, 0.0f); // half a turn about Y
     const glm::vec3 axis = glm::cross(from, to);
     return glm::normalize(glm::quat(1.0f + c, axis.x, axis.y, axis.z));
+}
+
+bool hasTranslucentVertices(const MeshData& mesh, const MeshPart& part) {
+    if (mesh.colours.size() != mesh.vertices.size()) return false;
+    for (std::uint32_t i = part.firstIndex; i < part.firstIndex + part.indexCount && i < mesh.indices.size(); ++i)
+        if (mesh.colours[mesh.indices[i]].a < 1.0f) return true;
+    return false;
 }
 
 Json rotationJson(glm::quat q) { return Json::array({clean(q.x), clean(q.y), clean(q.z), clean(q.w)}); }
@@ -391,7 +404,12 @@ GltfExport exportGltf(const Scene& scene, const MeshData& mesh, GltfContainer co
     for (const MeshPart& part : mesh.parts) {
         if (part.indexCount == 0) continue;
         Json primitive = primitiveJson(mesh, part, writer);
-        primitive["material"] = materialFor(scene.materialIdForPart(part.name, part.material));
+        const int material = materialFor(scene.materialIdForPart(part.name, part.material));
+        primitive["material"] = material;
+        // Vertex alphas below 1 are part of the opacity here; glTF reads COLOR_0's alpha under
+        // BLEND (and MASK) only.
+        Json& materialJson = materials[static_cast<std::size_t>(material)];
+        if (!materialJson.contains("alphaMode") && hasTranslucentVertices(mesh, part)) materialJson["alphaMode"] = "BLEND";
         meshes.push_back(Json{{"name", part.name}, {"primitives", {std::move(primitive)}}});
         // Import names a part after its node and mesh, the two the same here, so names come back.
         nodes.push_back(Json{{"name", part.name}, {"mesh", meshes.size() - 1}});

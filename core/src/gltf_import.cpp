@@ -544,6 +544,15 @@ private:
         if (const int accessor = attribute("COLOR_0"); accessor >= 0) {
             a.colours = reader_.colours(accessor, at + "/attributes/COLOR_0");
             if (a.colours.size() != a.positions.size()) reader_.fail(at + "/attributes/COLOR_0", "holds a different count than POSITION");
+            // COLOR_0's alpha is part of the opacity under alphaMode BLEND and MASK; OPAQUE (and
+            // no material, whose default is OPAQUE) ignores it, so the mesh keeps 1 there.
+            const auto& materials = reader_.model().materials;
+            const std::string* mode = prim.material >= 0 && static_cast<std::size_t>(prim.material) < materials.size()
+                                          ? &materials[static_cast<std::size_t>(prim.material)].alphaMode
+                                          : nullptr;
+            const bool alphaCounts = mode && (*mode == "BLEND" || *mode == "MASK");
+            if (!alphaCounts)
+                for (glm::vec4& c : a.colours) c.a = 1.0f;
         }
         return a;
     }

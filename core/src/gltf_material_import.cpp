@@ -263,7 +263,7 @@ Material convertMetallicRoughness(const tinygltf::Material& source, PbrMaterial 
     return m;
 }
 
-Material convert(const tinygltf::Material& source, std::string name, MapReader& maps, LeftOut& leftOut) {
+Material convertWorkflow(const tinygltf::Material& source, std::string name, MapReader& maps, LeftOut& leftOut) {
     const tinygltf::PbrMetallicRoughness& pbr = source.pbrMetallicRoughness;
     PbrMaterial in;
     if (pbr.baseColorFactor.size() == 4)
@@ -272,7 +272,6 @@ Material convert(const tinygltf::Material& source, std::string name, MapReader& 
     in.metallic = static_cast<float>(pbr.metallicFactor);
     in.roughness = static_cast<float>(pbr.roughnessFactor);
     in.blended = source.alphaMode == "BLEND" || source.alphaMode == "MASK";
-    if (source.alphaMode == "MASK") leftOut.add("alphaMode MASK (drawn blended)");
 
     std::optional<TextureMap> diffuseMap = maps.map(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
                                                     pbr.baseColorTexture.extensions, "baseColorTexture");
@@ -314,6 +313,25 @@ Material convert(const tinygltf::Material& source, std::string name, MapReader& 
     }
     applyEmission(source, maps, m);
     applyOcclusion(source, maps, m);
+    return m;
+}
+
+// alphaMode MASK: opaque where the alpha (d map_d, as BLEND reads it) is at least alphaCutoff,
+// not drawn elsewhere. A cutoff of 0 keeps every pixel: an opaque material.
+void applyAlphaMask(const tinygltf::Material& source, Material& m) {
+    if (source.alphaMode != "MASK") return;
+    const double cutoff = std::isfinite(source.alphaCutoff) ? std::clamp(source.alphaCutoff, 0.0, 1.0) : 0.5;
+    if (cutoff > 0.0) {
+        m.alphaCutoff = static_cast<float>(cutoff);
+    } else {
+        m.d = 1.0f;
+        m.maps[MapSlot::Dissolve].reset();
+    }
+}
+
+Material convert(const tinygltf::Material& source, std::string name, MapReader& maps, LeftOut& leftOut) {
+    Material m = convertWorkflow(source, std::move(name), maps, leftOut);
+    applyAlphaMask(source, m);
     return m;
 }
 

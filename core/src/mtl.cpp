@@ -300,6 +300,8 @@ std::string materialsToMtl(std::span<const Material> materials, const std::files
         line("Ks", m.ks * m.Os);
         out << "Ns " << m.n << "\nillum " << (m.unlit ? 0 : 2) << '\n';
         if (m.d < 1.0f) out << "d " << m.d << '\n';
+        // No MTL statement holds a cutoff: said where a reader of the file sees it.
+        if (m.alphaCutoff > 0.0f) out << "# alpha cutoff " << m.alphaCutoff << " left out: MTL has none, d and map_d blend\n";
         if (m.Ke != glm::vec3(0.0f)) line("Ke", m.Ke);
         for (const MapSlotInfo& info : kMapSlots)
             if (const auto& map = m.maps[info.slot]) out << mapStatement(info, *map, folder);

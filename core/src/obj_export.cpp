@@ -123,6 +123,8 @@ ObjExport exportObj(const Scene& scene, const MeshData& mesh, const std::string&
         if (it == nameOfId.end()) {
             it = nameOfId.emplace(id, uniqueMtlName(id, taken)).first; // the usemtl and the newmtl agree
             Material m = scene.material(id);
+            if (m.alphaCutoff > 0.0f)
+                out.notes.push_back("material " + quote(id) + ": its alpha cutoff has no MTL statement: left out (MTL readers blend by d and map_d)");
             for (std::size_t slot = 0; slot < kMapSlotCount; ++slot) {
                 std::optional<TextureMap>& map = m.maps.slots[slot];
                 // OBJ has one set of texture coordinates (vt): a map on the second reads the first.

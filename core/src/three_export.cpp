@@ -113,6 +113,12 @@ ThreeExport materialToThreeJson(const Material& m) {
     // own alpha (a glTF BLEND material's) is that, not an alphaMap (which reads G).
     if (opacityIsDiffuseAlpha(m)) j["transparent"] = true;
     else if (addMap(MapSlot::Dissolve, "alphaMap")) j["transparent"] = true;
+    // An alpha cutoff is three's alphaTest: opaque, and not drawn where the alpha (opacity times
+    // the map's alpha or the alphaMap) is below it.
+    if (m.alphaCutoff > 0.0f) {
+        j["transparent"] = false;
+        j["alphaTest"] = m.alphaCutoff;
+    }
     if (!m.unlit) {
         addMap(MapSlot::Specular, "specularMap");
         if (addMap(MapSlot::Bump, "bumpMap")) j["bumpScale"] = m.maps[MapSlot::Bump]->bumpMultiplier;

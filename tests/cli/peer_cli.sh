@@ -53,6 +53,18 @@ case $case_name in
       within 6
     done
     ;;
+  an_alpha_mask_cuts_as_in_three)
+    # The painted sphere cut by its base colour's alpha (alphaMode MASK, alphaCutoff 0.5, both
+    # sides drawn): bands of holes and, in the others, alpha from 0.3 to 1, opaque from 0.5 on.
+    # three.js's alphaTest cuts where ours does: measured 1.7 / -1.7 (lebombo), 2.8 / -0.2
+    # (piazza). Seen failing: drawn blended, as MASK was before, 32.6 / -25.0 and 26.7 / -15.4.
+    node "$tests/js/make_metal_rough_sphere.mjs" masked.glb --masked || fail "could not make the sphere"
+    for environment in lebombo_1k piazza_bologni_1k; do
+      compare "$shared/environments/$environment.hdr" masked.glb
+      [ "$(wc -l <compare.txt)" -eq 1 ] || fail "expected 1 comparison:\n$(cat compare.txt)"
+      within 6
+    done
+    ;;
   vertex_colours_look_as_in_three)
     # The VertexColorTest sample: its upper row's ticks are drawn only where COLOR_0 multiplies the
     # base colour (crosses show otherwise). Within the 10 (measured 9.6 / 0.8 under lebombo,

@@ -8,6 +8,7 @@
 #include "phong/core/gltf.h"
 #include "phong/core/gltf_materials.h"
 #include "phong/core/mesh.h"
+#include "phong/core/mtl.h"
 #include "phong/core/obj_export.h"
 #include "phong/core/scene_json.h"
 #include "phong/core/texture_image.h"
@@ -1159,6 +1160,8 @@ TEST(GltfImport, VertexColoursAreReadInEveryKindAndExportedBack) {
     Json plain = g.primitive(kTriangle, {0, 1, 2}, 4, kTriangleNormals);
     Json a = withColours(g.primitive(kTriangle, {0, 1, 2}, 4, kTriangleNormals), floatColours);
     Json b = withColours(g.primitive(kTriangle, {0, 1, 2}, 4, kTriangleNormals), byteColours);
+    b["material"] = 0; // BLEND: its alpha is read (OPAQUE keeps 1)
+    g.doc["materials"] = Json::array({{{"name", "blended"}, {"alphaMode", "BLEND"}}});
     Json c = withColours(g.primitive(kTriangle, {0, 1, 2}), shortColours); // no normals: flat
     g.doc["meshes"] = Json::array({{{"name", "m"}, {"primitives", {plain, a, b, c}}}});
     g.doc["nodes"] = Json::array({{{"name", "n"}, {"mesh", 0}}});
@@ -1492,6 +1495,57 @@ TEST(GltfImport, TheFirstPrimitiveKeepsItsVertexColoursAndSecondTextureCoordinat
     EXPECT_EQ(mesh.texCoords1[2], glm::vec2(0.5f, 0.0f));
 }
 
+// COLOR_0's alpha is part of the opacity under BLEND and MASK only: OPAQUE (and a primitive
+// without a material) ignores it, so the mesh keeps 1 there.
+TEST(GltfImport, VertexAlphaIsKeptOnlyWhereTheMaterialBlendsOrMasks) {
+    TempDir dir;
+    GltfBuilder g;
+    g.doc["materials"] = Json::array({{{"name", "glass"}, {"alphaMode", "BLEND"}},
+                                      {{"name", "fence"}, {"alphaMode", "MASK"}},
+                                      {{"name", "wall"}}});
+    Json prims = Json::array();
+    for (int i = 0; i < 4; ++i) {
+        Json p = g.primitive(kTriangle, {0, 1, 2}, 4, kTriangleNormals);
+        p["attributes"]["COLOR_0"] = g.floats({1, 0, 0, 0.25f, 0, 1, 0, 0.5f, 0, 0, 1, 0.75f}, "VEC4", 4);
+        if (i < 3) p["material"] = i;
+        prims.push_back(p);
+    }
+    g.doc["meshes"] = Json::array({{{"name", "m"}, {"primitives", prims}}});
+    g.doc["nodes"] = Json::array({{{"name", "n"}, {"mesh", 0}}});
+    g.write(dir / "alpha.gltf");
+    const MeshData mesh = loadGltf(dir / "alpha.gltf").mesh;
+    ASSERT_EQ(mesh.parts.size(), 4u);
+    ASSERT_EQ(mesh.colours.size(), mesh.vertices.size());
+    const auto colourOf = [](const MeshData& m, std::size_t part, std::size_t corner) {
+        const MeshPart& p = m.parts[part]; // found by position: the vertex order is the cache's
+        for (std::uint32_t i = p.firstIndex; i < p.firstIndex + p.indexCount; ++i)
+            if (m.vertices[m.indices[i]].position == glm::vec3(kTriangle[3 * corner], kTriangle[3 * corner + 1], kTriangle[3 * corner + 2]))
+                return m.colours[m.indices[i]];
+        return glm::vec4(-1.0f);
+    };
+    const auto alphaOf = [&](std::size_t part, std::size_t corner) { return colourOf(mesh, part, corner).a; };
+    for (std::size_t part = 0; part < 4; ++part) {
+        const bool counts = part < 2;
+        EXPECT_EQ(alphaOf(part, 0), counts ? 0.25f : 1.0f) << mesh.parts[part].material;
+        EXPECT_EQ(alphaOf(part, 2), counts ? 0.75f : 1.0f) << mesh.parts[part].material;
+    }
+    EXPECT_EQ(colourOf(mesh, 2, 1), glm::vec4(0, 1, 0, 1)) << "the colour stays";
+
+    // Exported, a material whose part's alpha is below 1 is BLEND, so other readers keep it too.
+    Scene scene = sceneOf(dir / "alpha.gltf");
+    scene.materials.at("glass").d = 1.0f;
+    writeGltf(scene, loadModelMesh(scene.model), dir / "again.gltf");
+    for (const Json& m : Json::parse(test::readText(dir / "again.gltf"))["materials"])
+        if (m["name"] == "glass" || m["name"] == "fence") EXPECT_TRUE(m.contains("alphaMode")) << m.dump();
+        else EXPECT_FALSE(m.contains("alphaMode")) << m.dump();
+    const MeshData again = loadGltf(dir / "again.gltf").mesh;
+    ASSERT_EQ(again.colours.size(), again.vertices.size());
+    float lowest = 1.0f; // the positions come back moved into the unit sphere: the lowest alpha
+    for (std::uint32_t i = again.parts[0].firstIndex; i < again.parts[0].firstIndex + again.parts[0].indexCount; ++i)
+        lowest = std::min(lowest, again.colours[again.indices[i]].a);
+    EXPECT_EQ(lowest, 0.25f);
+}
+
 // Issue 38: each image inside a GLB was read by parsing the whole file again (100 images in a
 // 200 MB GLB: 2 min 9 s). An image in a plain view of the BIN chunk is read by range alone (the
 // whole reader, which refuses this file's unknown required extension, never runs for it); one
@@ -1583,4 +1637,70 @@ TEST(GltfRoundTrip, ABlendedMaterialsBaseColourAlphaIsItsOpacityPerTexel) {
     const ThreeExport three = materialToThreeJson(model.materials.at("leaf"));
     EXPECT_EQ(three.json["transparent"], true);
     EXPECT_FALSE(three.json.contains("alphaMap")) << three.json.dump();
+}
+
+// alphaMode MASK: opaque where the alpha reaches alphaCutoff (0.5 unless given), not drawn
+// elsewhere: the material's alphaCutoff, beside the same d and map_d as BLEND. A cutoff of 0
+// keeps every pixel: an opaque material. Export writes MASK and the cutoff again; three.js its
+// alphaTest, opaque; MTL, which has no cutoff, says so. Before, MASK was drawn blended.
+TEST(GltfRoundTrip, AMaskedMaterialKeepsItsAlphaCutoff) {
+    TempDir dir;
+    {
+        std::ofstream out(dir / "fence.ppm", std::ios::binary);
+        out << "P6\n1 1\n255\n" << '\x40' << '\x80' << '\x20';
+    }
+    GltfBuilder g;
+    g.doc["images"] = Json::array({{{"uri", "fence.ppm"}}});
+    g.doc["textures"] = Json::array({{{"source", 0}}});
+    const Json base{{"baseColorTexture", {{"index", 0}}}, {"baseColorFactor", {1, 1, 1, 0.8}}};
+    g.doc["materials"] = Json::array({{{"name", "fence"}, {"alphaMode", "MASK"}, {"alphaCutoff", 0.3}, {"pbrMetallicRoughness", base}},
+                                      {{"name", "plain"}, {"alphaMode", "MASK"}, {"pbrMetallicRoughness", base}},
+                                      {{"name", "all"}, {"alphaMode", "MASK"}, {"alphaCutoff", 0}, {"pbrMetallicRoughness", base}}});
+    Json prims = Json::array();
+    for (int i = 0; i < 3; ++i) {
+        Json p = g.primitive(kTriangle, {0, 1, 2}, 4, kTriangleNormals, {0, 0, 1, 0, 0, 1});
+        p["material"] = i;
+        prims.push_back(p);
+    }
+    g.doc["meshes"] = Json::array({{{"name", "m"}, {"primitives", prims}}});
+    g.doc["nodes"] = Json::array({{{"name", "n"}, {"mesh", 0}}});
+    g.write(dir / "fence.gltf");
+    Diagnostics d;
+    const GltfModel model = loadGltf(dir / "fence.gltf", &d);
+    EXPECT_EQ(allWarnings(d).find("MASK"), std::string::npos) << allWarnings(d);
+    const Material& fence = model.materials.at("fence");
+    EXPECT_FLOAT_EQ(fence.alphaCutoff, 0.3f);
+    EXPECT_FLOAT_EQ(fence.d, 0.8f);
+    EXPECT_TRUE(opacityIsDiffuseAlpha(fence));
+    EXPECT_FLOAT_EQ(model.materials.at("plain").alphaCutoff, 0.5f) << "the specification's default";
+    const Material& all = model.materials.at("all");
+    EXPECT_EQ(all.alphaCutoff, 0.0f);
+    EXPECT_EQ(all.d, 1.0f) << "a cutoff of 0 keeps every pixel, opaque";
+    EXPECT_FALSE(all.maps[MapSlot::Dissolve]);
+
+    const Scene scene = sceneOf(dir / "fence.gltf");
+    writeGltf(scene, loadModelMesh(scene.model), dir / "again.gltf");
+    const Json written = Json::parse(test::readText(dir / "again.gltf"));
+    for (const Json& m : written["materials"]) {
+        if (m["name"] == "fence") {
+            EXPECT_EQ(m["alphaMode"], "MASK") << m.dump();
+            EXPECT_NEAR(m["alphaCutoff"].get<double>(), 0.3, 1e-6) << m.dump();
+        } else if (m["name"] == "all") {
+            EXPECT_FALSE(m.contains("alphaMode")) << m.dump();
+        }
+    }
+    const Scene again = sceneOf(dir / "again.gltf");
+    // Import, export, import: the same material, its image now inside the exported file.
+    const auto withoutImagePaths = [](Material m) {
+        for (std::optional<TextureMap>& map : m.maps.slots)
+            if (map) map->path.clear();
+        return m;
+    };
+    EXPECT_EQ(withoutImagePaths(again.materials.at("fence")), withoutImagePaths(scene.materials.at("fence")));
+    EXPECT_FLOAT_EQ(again.materials.at("plain").alphaCutoff, 0.5f);
+
+    const ThreeExport three = materialToThreeJson(fence);
+    EXPECT_EQ(three.json["transparent"], false) << three.json.dump();
+    EXPECT_FLOAT_EQ(three.json["alphaTest"].get<float>(), 0.3f);
+    EXPECT_NE(materialToMtl(fence).find("# alpha cutoff 0.3"), std::string::npos) << materialToMtl(fence);
 }

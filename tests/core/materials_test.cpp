@@ -276,7 +276,7 @@ TEST(FieldSchema, EveryFieldOfTheTableResolvesAndTheReadersClampToItsRange) {
             ++checked;
         }
     }
-    EXPECT_EQ(checked, 12 + 11 + 15 + 5 + 3 + 6 + 9 + 5); // a material has 12 values (its measured BRDF, Ke and unlit among them) and 11 maps; the scene 9 of its own (the shadow catcher last); the environment 5
+    EXPECT_EQ(checked, 13 + 11 + 15 + 5 + 3 + 6 + 9 + 5); // a material has 13 values (its measured BRDF, Ke, unlit and alphaCutoff among them) and 11 maps; the scene 9 of its own (the shadow catcher last); the environment 5
 }
 
 TEST(FieldSchema, TheDocsListEveryFieldWithItsRangeAndDefault) {

@@ -2,17 +2,21 @@
 // left at 1 and the metal and roughness painted in a metallicRoughnessTexture (B metal, G rough),
 // beside a base colour texture. Made at test time for the three.js side by side (peer_cli.sh):
 //
-//   node make_metal_rough_sphere.mjs OUT.glb
+//   node make_metal_rough_sphere.mjs OUT.glb [--masked]
 //
 // The metal texture is eight vertical bands, metal and dielectric by turns; the roughness rises
 // from 0.15 at the top of the image to 0.9 at the bottom; the base colour is a warm gold at left
 // going to a brick red at right, so a metal band's reflection takes the base colour's tint.
+// --masked: the base colour's alpha cuts the sphere (alphaMode MASK, alphaCutoff 0.5, drawn from
+// both sides): every other band of 4 texels is 0, the rest runs from 0.3 at the top to 1 at the
+// bottom, so the upper third of those bands is cut too and the rest is opaque, however grey.
 import { writeFileSync } from "node:fs";
 import { PNG } from "pngjs";
 
 const out = process.argv[2];
-if (!out) {
-  console.error("usage: node make_metal_rough_sphere.mjs OUT.glb");
+const masked = process.argv[3] === "--masked";
+if (!out || (process.argv[3] && !masked)) {
+  console.error("usage: node make_metal_rough_sphere.mjs OUT.glb [--masked]");
   process.exit(2);
 }
 
@@ -20,21 +24,22 @@ function png(width, height, texel) {
   const image = new PNG({ width, height });
   for (let y = 0; y < height; ++y)
     for (let x = 0; x < width; ++x) {
-      const [r, g, b] = texel(x, y);
+      const [r, g, b, a = 255] = texel(x, y);
       const i = (y * width + x) * 4;
       image.data[i] = r;
       image.data[i + 1] = g;
       image.data[i + 2] = b;
-      image.data[i + 3] = 255;
+      image.data[i + 3] = a;
     }
   return PNG.sync.write(image);
 }
 
 const size = 64;
 const metalRough = png(size, size, (x, y) => [0, Math.round(255 * (0.15 + (0.75 * y) / (size - 1))), Math.floor(x / 8) % 2 ? 0 : 255]);
-const baseColour = png(size, size, (x) => {
+const baseColour = png(size, size, (x, y) => {
   const t = x / (size - 1);
-  return [Math.round(230 - 40 * t), Math.round(180 - 120 * t), Math.round(80 - 30 * t)];
+  const alpha = !masked ? 255 : Math.floor(x / 4) % 2 ? 0 : Math.round(255 * (0.3 + (0.7 * y) / (size - 1)));
+  return [Math.round(230 - 40 * t), Math.round(180 - 120 * t), Math.round(80 - 30 * t), alpha];
 });
 
 // The sphere: longitude u from 0 to 1, latitude v from 0 (north pole, glTF's top of the image) to 1.
@@ -91,6 +96,7 @@ const gltf = {
     {
       name: "painted metal",
       pbrMetallicRoughness: { baseColorTexture: { index: 0 }, metallicRoughnessTexture: { index: 1 } },
+      ...(masked ? { alphaMode: "MASK", alphaCutoff: 0.5, doubleSided: true } : {}),
     },
   ],
   textures: [{ source: 0 }, { source: 1 }],

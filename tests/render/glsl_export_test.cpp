@@ -12,6 +12,7 @@
 #include "phong/core/mesh.h"
 #include "phong/core/reference.h"
 
+#include <algorithm>
 #include <cmath>
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -167,4 +168,21 @@ TEST_F(GlslExport, EmissionAndUnlitAreExportedAsTheyAreDrawn) {
         EXPECT_EQ(compareWithReference(unlit, draw(unlit), &compared), "") << "unlit, " << toString(output);
         EXPECT_GT(compared, kSize * kSize / 3);
     }
+}
+
+// An alpha cutoff (glTF's MASK): the exported shader draws the part opaque where d reaches the
+// cutoff and discards it where d is below (it was exported with d as the output's alpha).
+TEST_F(GlslExport, AnAlphaCutoffIsExportedAsTheRendererDrawsIt) {
+    Scene scene = planeScene();
+    scene.material().d = 0.6f;
+    scene.material().alphaCutoff = 0.5f;
+    EXPECT_NE(materialToGlsl(scene.material(), scene).find("const float d = 1.0;"), std::string::npos)
+        << materialToGlsl(scene.material(), scene);
+    int compared = 0;
+    EXPECT_EQ(compareWithReference(scene, draw(scene), &compared), "");
+    EXPECT_GT(compared, kSize * kSize / 3);
+    scene.material().alphaCutoff = 0.7f;
+    const Image none = draw(scene);
+    EXPECT_EQ(std::count(none.rgb.begin(), none.rgb.end(), std::uint8_t{0}), static_cast<std::ptrdiff_t>(none.rgb.size()))
+        << "d below the cutoff: nothing is drawn";
 }

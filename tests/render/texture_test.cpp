@@ -820,6 +820,107 @@ TEST_P(Textured, AGreyMapDIsBlendedAndABinaryOneIsACutOut) {
     }
 }
 
+// An alpha cutoff (glTF alphaMode MASK): the part is opaque where d map_d reaches the cutoff and
+// not drawn (nor picked) where it does not, whatever values map_d holds between 0 and 1; without
+// a map_d the whole part is drawn or not by d alone. A cutoff of 0 blends as before.
+TEST_P(Textured, AnAlphaCutoffDrawsOpaqueWhereDTimesMapDReachesItAndNothingElsewhere) {
+    renderer->setMesh(twoQuads(), glm::mat4(1.0f));
+    // Texel values 64 and 192 (left, right): with d 0.8, d map_d is 0.2 and 0.6.
+    renderer->textures().put("/test-made/quarters.png", makeImage(2, 1, 1, [](int x, int) {
+                                 const std::uint8_t v = x == 0 ? 64 : 192;
+                                 return glm::u8vec4(v, v, v, 255);
+                             }));
+    Scene scene = planeScene();
+    scene.camera.eye = {0.0f, 0.0f, 3.0f};
+    Material back = scene.material(), front = scene.material();
+    back.Od = {0.1f, 0.9f, 0.2f};
+    front.Od = {0.9f, 0.1f, 0.3f};
+    front.d = 0.8f;
+    front.alphaCutoff = 0.4f;
+    front.maps[MapSlot::Dissolve] = mapOf("/test-made/quarters.png");
+    front.maps[MapSlot::Dissolve]->clamp = true;
+    scene.materials.emplace("back", back);
+    scene.materials.emplace("front", front);
+    const glm::vec3 eye = scene.camera.eye;
+    const auto at = [&](int px, float z) {
+        const glm::vec3 d = glm::normalize(hitAt(scene, px, kSize / 2) - eye);
+        return eye + d * ((z - eye.z) / d.z);
+    };
+    // Pixels where the front quad's texture coordinate is past its texel's centre (u 0.22 and 0.78).
+    const int left = kSize / 2 - 15, right = kSize / 2 + 15;
+    const glm::vec3 backOnLeft = shadeReference(scene, back, at(left, -0.5f), {0, 0, 1}, eye) * 255.0f;
+    const glm::vec3 frontOnRight = shadeReference(scene, front, at(right, 0.5f), {0, 0, 1}, eye) * 255.0f;
+    const glm::vec3 backOnRight = shadeReference(scene, back, at(right, -0.5f), {0, 0, 1}, eye) * 255.0f;
+    const Image masked = render(scene);
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(masked.pixel(left, kSize / 2)[c], backOnLeft[c], kTolerance) << "0.2 is under the cutoff: the back shows, channel " << c;
+        EXPECT_NEAR(masked.pixel(right, kSize / 2)[c], frontOnRight[c], kTolerance) << "0.6 reaches it: the front, opaque, channel " << c;
+    }
+    const int frontPart = 1, backPart = 0;
+    EXPECT_EQ(renderer->pickPart(scene, kSize, kSize, left, kSize / 2), backPart) << "a click through the cut picks the back";
+    EXPECT_EQ(renderer->pickPart(scene, kSize, kSize, right, kSize / 2), frontPart);
+
+    // Over 0.6 the right half goes too; at 0 the front is blended by d map_d again.
+    scene.materials["front"].alphaCutoff = 0.7f;
+    const Image higher = render(scene);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(higher.pixel(right, kSize / 2)[c], backOnRight[c], kTolerance) << "channel " << c;
+    scene.materials["front"].alphaCutoff = 0.0f;
+    const Image blended = render(scene);
+    const glm::vec3 mixed = 0.6f * frontOnRight + 0.4f * backOnRight;
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(blended.pixel(right, kSize / 2)[c], mixed[c], kTolerance + 1) << "channel " << c;
+
+    // No map_d: d alone against the cutoff, over the whole part.
+    scene.materials["front"].maps[MapSlot::Dissolve].reset();
+    scene.materials["front"].alphaCutoff = 0.9f;
+    const Image hidden = render(scene);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(hidden.pixel(right, kSize / 2)[c], backOnRight[c], kTolerance) << "channel " << c;
+    EXPECT_EQ(renderer->pickPart(scene, kSize, kSize, right, kSize / 2), backPart) << "a part not drawn is not picked";
+    scene.materials["front"].alphaCutoff = 0.5f;
+    const Image whole = render(scene);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(whole.pixel(right, kSize / 2)[c], frontOnRight[c], kTolerance) << "channel " << c;
+}
+
+// The vertex colours' alpha (glTF COLOR_0 under BLEND and MASK) is part of the opacity: a part
+// whose alpha is below 1 is blended by d map_d alpha though d is 1, and with an alpha cutoff it is
+// cut where d map_d alpha is below the cutoff. The front quad's alpha runs from 0.2 at its left
+// edge to 1 at its right.
+TEST_P(Textured, TheVertexColoursAlphaIsPartOfTheOpacity) {
+    MeshData mesh = twoQuads();
+    mesh.colours.assign(mesh.vertices.size(), glm::vec4(1.0f));
+    for (std::size_t v = 4; v < 8; ++v) mesh.colours[v].a = mesh.vertices[v].position.x < 0.0f ? 0.2f : 1.0f;
+    renderer->setMesh(mesh, glm::mat4(1.0f));
+    Scene scene = planeScene();
+    scene.camera.eye = {0.0f, 0.0f, 3.0f};
+    Material back = scene.material(), front = scene.material();
+    back.Od = {0.1f, 0.9f, 0.2f};
+    front.Od = {0.9f, 0.1f, 0.3f};
+    scene.materials.emplace("back", back);
+    scene.materials.emplace("front", front);
+    const glm::vec3 eye = scene.camera.eye;
+    const auto at = [&](int px, float z) {
+        const glm::vec3 d = glm::normalize(hitAt(scene, px, kSize / 2) - eye);
+        return eye + d * ((z - eye.z) / d.z);
+    };
+    const int left = kSize / 2 - 15, right = kSize / 2 + 15;
+    const auto alphaAt = [&](int px) { return 0.2f + 0.8f * (at(px, 0.5f).x + 1.0f) * 0.5f; };
+    const auto frontAt = [&](int px) { return shadeReference(scene, front, at(px, 0.5f), {0, 0, 1}, eye) * 255.0f; };
+    const auto backAt = [&](int px) { return shadeReference(scene, back, at(px, -0.5f), {0, 0, 1}, eye) * 255.0f; };
+    const Image blended = render(scene);
+    for (const int px : {left, right}) {
+        const glm::vec3 mixed = alphaAt(px) * frontAt(px) + (1.0f - alphaAt(px)) * backAt(px);
+        for (int c = 0; c < 3; ++c)
+            EXPECT_NEAR(blended.pixel(px, kSize / 2)[c], mixed[c], kTolerance + 1) << "alpha " << alphaAt(px) << ", channel " << c;
+    }
+    scene.materials["front"].alphaCutoff = 0.5f;
+    const Image cut = render(scene);
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(cut.pixel(left, kSize / 2)[c], backAt(left)[c], kTolerance) << "alpha " << alphaAt(left) << ": cut, channel " << c;
+        EXPECT_NEAR(cut.pixel(right, kSize / 2)[c], frontAt(right)[c], kTolerance) << "alpha " << alphaAt(right) << ": opaque, channel " << c;
+    }
+    EXPECT_EQ(renderer->pickPart(scene, kSize, kSize, left, kSize / 2), 0) << "a click through the cut picks the back";
+    EXPECT_EQ(renderer->pickPart(scene, kSize, kSize, right, kSize / 2), 1);
+}
+
 // glTF's metallicRoughnessTexture as map_Pm (B) and map_Pr (G): the Khronos conversion per texel,
 // against the reference's materialAt, with and without energy normalisation (whose specular scale
 // follows each texel's own n) and in Blinn-Phong. The image's texels run from dielectric (B 20)

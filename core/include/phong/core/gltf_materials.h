@@ -9,7 +9,8 @@
 //   shininess             n = 2 / alpha^2 - 2, alpha = roughness^2 (Walter et al. 2007's match of a
 //                         Beckmann lobe to Blinn-Phong, with glTF's perceptual roughness; clamped to
 //                         [kShininessMin, kShininessMax])
-//   opacity               d = baseColor alpha (alphaMode BLEND or MASK; OPAQUE: 1)
+//   opacity               d = baseColor alpha (alphaMode BLEND or MASK; OPAQUE: 1); MASK's
+//                         alphaCutoff is the material's alphaCutoff (a cutoff of 0: opaque)
 // Each product is split into its coefficient and colour by splitReflectance.
 #include "phong/core/material.h"
 

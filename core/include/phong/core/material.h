@@ -60,6 +60,11 @@ struct Material {
     // lights, the environment, the ambient term and Ke adding nothing: glTF's KHR_materials_unlit
     // and MTL's illum 0 ("a constant color illumination model: the color is the specified Kd").
     bool unlit = false;
+    // Alpha cutoff in [0,1]: 0 (the default) blends a part by d and map_d as above; above 0 the
+    // part is opaque, and where d map_d is below the cutoff it is not drawn at all (glTF's
+    // alphaMode MASK and its alphaCutoff, three.js's alphaTest). A cutoff of 0 would keep every
+    // pixel, which an opaque part already does.
+    float alphaCutoff = 0.0f;
 
     bool operator==(const Material&) const = default;
 };

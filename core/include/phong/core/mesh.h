@@ -59,7 +59,9 @@ struct MeshData {
     // Each vertex's colour (glTF's COLOR_0), linear RGB in [0,1] and alpha, or empty when the model
     // has none. It multiplies the surface colours Od and Oa (glTF: the base colour, which is the
     // ambient's too), per fragment, as a map does; a vertex without one in a model that has some
-    // is white.
+    // is white. Its alpha multiplies the opacity, d map_d (a part whose alpha is below 1 anywhere
+    // is drawn blended, or cut by its material's alpha cutoff); the glTF reader keeps 1 under
+    // alphaMode OPAQUE, which ignores it.
     std::vector<glm::vec4> colours;
     // Each vertex's second texture coordinates (glTF's TEXCOORD_1, v up as Vertex::uv), for the
     // maps whose texCoord is 1; empty when the model has one set, which is then both. A vertex
