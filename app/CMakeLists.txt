@@ -6,7 +6,8 @@
 #   services/  the panels' GPU services (thumbnails, screenshots, shader reload) over the renderer,
 #              shared by the window and the UI tests
 #   window/    the GLFW window and its main loop
-#   main.cpp   the command line
+#   command_line/  one file per command: its options, checks and run
+#   main.cpp   the command line: the table of commands
 
 add_library(phong_image STATIC image/image.cpp image/panorama_thumbnail.cpp)
 add_library(phong::image ALIAS phong_image)
@@ -64,7 +65,21 @@ target_link_libraries(phong_headless PUBLIC phong::render third_party::egl PRIVA
 
 add_subdirectory(editor)
 
-add_executable(phong-editor main.cpp)
+# The command line: main.cpp's table of commands, and a file per command (its options on CLI11,
+# its checks, its run).
+add_executable(phong-editor main.cpp
+  command_line/shared_options.cpp
+  command_line/output_check.cpp
+  command_line/window_command.cpp
+  command_line/replay_command.cpp
+  command_line/render_command.cpp
+  command_line/fit_command.cpp
+  command_line/export_scene_command.cpp
+  command_line/export_material_command.cpp
+  command_line/lobe_command.cpp
+  command_line/measured_commands.cpp
+  command_line/bench_command.cpp)
+target_include_directories(phong-editor PRIVATE command_line)
 target_link_libraries(phong-editor PRIVATE phong::headless phong::window CLI11::CLI11 phong::warnings)
 set_target_properties(phong-editor PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
