@@ -59,6 +59,7 @@ add_library(phong_core
   src/gltf_material_import.cpp
   src/gltf_materials.cpp
   src/gltf_reading.cpp
+  src/gltf_data_uris.cpp
   src/three_export.cpp
   src/scene.cpp
   src/scene_inputs.cpp

@@ -18,6 +18,7 @@ add_executable(core_tests
   core/environment_sampling_test.cpp
   core/equation_views_test.cpp
   core/gltf_draco_test.cpp
+  core/gltf_data_uri_test.cpp
   core/gltf_test.cpp
   core/hostile_json_test.cpp
   core/material_fit_test.cpp

@@ -1,6 +1,7 @@
 // tinygltf set up for this program: files through readInputFile, images left encoded (the
 // texture library decodes the ones a map uses), required extensions checked.
 #include "gltf_reading.h"
+#include "gltf_data_uris.h"
 #include "gltf_draco.h"
 #include "gltf_meshopt.h"
 #include "phong/core/gltf.h"
@@ -27,14 +28,29 @@ constexpr std::array<std::string_view, 10> kReadExtensions = {
 
 struct FsContext {
     std::string firstProblem;
+    // The data URIs taken out of the text (gltf_data_uris.h), by placeholder; null for none.
+    std::map<std::string, std::vector<unsigned char>>* dataUris = nullptr;
 };
 
-bool fileExists(const std::string& path, void*) {
+// The decoded bytes `path` (the folder and a placeholder, as tinygltf joins them) stands for.
+std::vector<unsigned char>* dataUriBytes(const std::string& path, const FsContext& context) {
+    if (!context.dataUris) return nullptr;
+    const std::size_t slash = path.find_last_of('/');
+    const auto it = context.dataUris->find(slash == std::string::npos ? path : path.substr(slash + 1));
+    return it == context.dataUris->end() ? nullptr : &it->second;
+}
+
+bool fileExists(const std::string& path, void* user) {
+    if (dataUriBytes(path, *static_cast<FsContext*>(user))) return true;
     std::error_code ec;
     return std::filesystem::exists(path, ec);
 }
 std::string expandFilePath(const std::string& path, void*) { return path; } // tinygltf has decoded the URI
 bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
+    if (std::vector<unsigned char>* bytes = dataUriBytes(path, *static_cast<FsContext*>(user))) {
+        out->swap(*bytes); // the buffer keeps these bytes: no copy (a URI is read once)
+        return true;
+    }
     try {
         const std::string bytes = readInputFile(path, InputKind::Gltf);
         out->assign(bytes.begin(), bytes.end());
@@ -208,8 +224,12 @@ std::string readGltfEmbeddedImage(const GltfImageReference& image) {
 }
 
 std::vector<std::filesystem::path> gltfExternalFiles(const std::filesystem::path& path) {
-    const std::string bytes = readInputFile(path, InputKind::Gltf);
-    const nlohmann::json doc = parsedJsonOf(bytes, lowerExtension(path) == ".glb", path.string());
+    const bool binary = lowerExtension(path) == ".glb";
+    std::string bytes = readInputFile(path, InputKind::Gltf);
+    // Its data URIs name no file: taken out first, so a 1 GB one is not parsed as JSON too.
+    if (std::optional<DataUriBuffers> dataUris = binary ? std::nullopt : takeDataUriBuffers(bytes, DataUriBytes::Drop))
+        bytes = std::move(dataUris->json);
+    const nlohmann::json doc = parsedJsonOf(bytes, binary, path.string());
     std::vector<std::filesystem::path> files;
     const std::filesystem::path folder = std::filesystem::absolute(path).parent_path();
     for (const char* key : {"buffers", "images"}) {
@@ -236,9 +256,12 @@ LoadedGltf readGltfFile(const std::filesystem::path& path, Diagnostics* diagnost
     return readGltfBytes(readInputFile(path, InputKind::Gltf), path, diagnostics, wantedImage);
 }
 
-LoadedGltf readGltfBytes(const std::string& bytes, const std::filesystem::path& path, Diagnostics* diagnostics, int wantedImage) {
+LoadedGltf readGltfBytes(const std::string& fileBytes, const std::filesystem::path& path, Diagnostics* diagnostics, int wantedImage) {
     const std::string file = path.string();
     const bool binary = lowerExtension(path) == ".glb";
+    // A .gltf's large data URIs decoded first (gltf_data_uris.h): the rest reads the text without them.
+    std::optional<DataUriBuffers> dataUris = binary ? std::nullopt : takeDataUriBuffers(fileBytes);
+    const std::string& bytes = dataUris ? dataUris->json : fileBytes;
     const std::string jsonText = jsonTextOf(bytes, binary, file);
     // tinygltf converts the JSON to its own values recursively: our depth rule first, or a file
     // nested 20,000 deep overflows the stack.
@@ -253,6 +276,7 @@ LoadedGltf readGltfBytes(const std::string& bytes, const std::filesystem::path& 
     const std::string& read = fallbacks.bytes;
 
     FsContext context;
+    if (dataUris) context.dataUris = &dataUris->bytes;
     ImageCapture capture{wantedImage, {}};
     tinygltf::TinyGLTF loader;
     loader.SetFsCallbacks({&fileExists, &expandFilePath, &readWholeFile, &refuseWrite, &context});
@@ -267,7 +291,11 @@ LoadedGltf readGltfBytes(const std::string& bytes, const std::filesystem::path& 
                                                         static_cast<unsigned int>(read.size()), folder);
     if (!ok) {
         // A buffer that could not be read says so best in readInputFile's words.
-        const std::string problem = !context.firstProblem.empty() ? context.firstProblem : firstLine(err.empty() ? warn : err);
+        std::string problem = !context.firstProblem.empty() ? context.firstProblem : firstLine(err.empty() ? warn : err);
+        for (std::size_t i = 0; dataUris && i < dataUris->bytes.size(); ++i) // tinygltf names a placeholder as a file
+            for (const std::string& name : {folder + "/" + dataUriPlaceholder(i), dataUriPlaceholder(i)})
+                for (std::size_t at; (at = problem.find(name)) != std::string::npos;)
+                    problem.replace(at, name.size(), "the buffers' data URI " + std::to_string(i));
         throw InputError(located(file, "not a readable glTF file: " + (problem.empty() ? std::string("tinygltf refused it") : problem)));
     }
     if (diagnostics && !warn.empty()) {
@@ -278,7 +306,7 @@ LoadedGltf readGltfBytes(const std::string& bytes, const std::filesystem::path& 
     for (const std::string& required : loaded.model.extensionsRequired)
         if (std::find(kReadExtensions.begin(), kReadExtensions.end(), required) == kReadExtensions.end())
             throw InputError(located(file, "requires the extension " + quote(required) + ", which this program does not read"));
-    decodeMeshoptViews(loaded.model, fallbacks, bytes.size(), file);
+    decodeMeshoptViews(loaded.model, fallbacks, fileBytes.size(), file);
     loaded.embeddedImage = std::move(capture.bytes);
     return loaded;
 }
