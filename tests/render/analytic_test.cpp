@@ -1,6 +1,7 @@
 // The renderer against the CPU reference, pixel by pixel: a plane facing the camera with a point
 // light close to it, for every shading model, attenuation mode, view and output encoding.
 #include "gl_test.h"
+#include "plane_scene.h"
 #include "image.h"
 #include "offscreen_target.h"
 #include "phong_renderer.h"
@@ -26,15 +27,10 @@ namespace {
 
 constexpr int kSize = 96;
 
+// The lit plane with a third light, bright and disabled: it must add nothing.
 Scene planeScene() {
-    Scene s;
-    s.model.primitive = Primitive::Plane;
-    s.camera = Camera{{0.1f, -0.05f, 1.6f}, {0.0f, 0.0f, 0.0f}, {0, 1, 0}, 70.0f, 0.1f, 10.0f};
-    s.material() = Material{"Test", {0.9f, 0.9f, 1.0f}, {0.2f, 0.6f, 0.9f}, {1.0f, 0.9f, 0.8f}, 0.3f, 0.7f, 0.6f, 24.0f, 1.0f, {}, {}};
-    s.ambient = {0.3f, 0.25f, 0.2f};
-    s.lights = {Light{"near", {0.25f, 0.2f, 0.45f}, {0.9f, 0.8f, 0.7f}, {1.0f, 1.0f, 1.0f}, true},
-                Light{"side", {-0.8f, -0.3f, 0.3f}, {0.3f, 0.3f, 0.5f}, {0.4f, 0.4f, 0.6f}, true},
-                Light{"off", {0.0f, 0.0f, 0.3f}, {5.0f, 5.0f, 5.0f}, {5.0f, 5.0f, 5.0f}, false}};
+    Scene s = test::litPlaneScene();
+    s.lights.push_back(Light{"off", {0.0f, 0.0f, 0.3f}, {5.0f, 5.0f, 5.0f}, {5.0f, 5.0f, 5.0f}, false});
     return s;
 }
 

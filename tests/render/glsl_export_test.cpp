@@ -3,6 +3,7 @@
 // shading model, output encoding, energy setting and attenuation mode. So the file a user copies
 // computes equation (7), not merely compiles (glslangValidator checks that in tests/cli).
 #include "gl_test.h"
+#include "plane_scene.h"
 #include "gpu_mesh.h"
 #include "image.h"
 #include "offscreen_target.h"
@@ -42,14 +43,11 @@ void main() {
 }
 )";
 
+// The lit plane, its material translucent (the exported shader writes d as the output's alpha).
 Scene planeScene() {
-    Scene s;
-    s.model.primitive = Primitive::Plane;
-    s.camera = Camera{{0.1f, -0.05f, 1.6f}, {0.0f, 0.0f, 0.0f}, {0, 1, 0}, 70.0f, 0.1f, 10.0f};
-    s.material() = Material{"Exported", {0.9f, 0.9f, 1.0f}, {0.2f, 0.6f, 0.9f}, {1.0f, 0.9f, 0.8f}, 0.3f, 0.7f, 0.6f, 24.0f, 0.8f, {}, {}};
-    s.ambient = {0.3f, 0.25f, 0.2f};
-    s.lights = {Light{"near", {0.25f, 0.2f, 0.45f}, {0.9f, 0.8f, 0.7f}, {1.0f, 1.0f, 1.0f}},
-                Light{"side", {-0.8f, -0.3f, 0.3f}, {0.3f, 0.3f, 0.5f}, {0.4f, 0.4f, 0.6f}}};
+    Scene s = test::litPlaneScene();
+    s.material().name = "Exported";
+    s.material().d = 0.8f;
     return s;
 }
 

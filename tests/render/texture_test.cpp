@@ -5,6 +5,7 @@
 // 4x MSAA target and forward on request. Minified texels (mipmaps) are checked against the
 // texels' mean instead (MinifiedTexelsAverage).
 #include "gl_test.h"
+#include "plane_scene.h"
 #include "image.h"
 #include "offscreen_target.h"
 #include "phong_renderer.h"
@@ -58,14 +59,12 @@ TextureImage colourful() {
     });
 }
 
+// The lit plane, its material near white and its ambient brighter, so that the maps' colours show.
 Scene planeScene() {
-    Scene s;
-    s.model.primitive = Primitive::Plane;
-    s.camera = Camera{{0.1f, -0.05f, 1.6f}, {0.0f, 0.0f, 0.0f}, {0, 1, 0}, 70.0f, 0.1f, 10.0f};
-    s.material() = Material{"Test", {0.9f, 0.9f, 1.0f}, {0.9f, 0.8f, 0.9f}, {1.0f, 0.9f, 0.8f}, 0.5f, 0.7f, 0.6f, 24.0f, 1.0f, {}, {}};
+    Scene s = test::litPlaneScene();
+    s.material().Od = {0.9f, 0.8f, 0.9f};
+    s.material().ka = 0.5f;
     s.ambient = {0.4f, 0.35f, 0.3f};
-    s.lights = {Light{"near", {0.25f, 0.2f, 0.45f}, {0.9f, 0.8f, 0.7f}, {1.0f, 1.0f, 1.0f}, true},
-                Light{"side", {-0.8f, -0.3f, 0.3f}, {0.3f, 0.3f, 0.5f}, {0.4f, 0.4f, 0.6f}, true}};
     return s;
 }
 
@@ -738,18 +737,26 @@ MeshData twoQuads() {
     return mesh;
 }
 
-} // namespace
-
-TEST_P(Textured, ABlendedPartInFrontOfAnOpaqueOneMixesByItsOpacity) {
-    renderer->setMesh(twoQuads(), glm::mat4(1.0f));
+// The two quads seen head on: "back" (green) at z -0.5 behind "front" (red) at z 0.5.
+Scene twoQuadsScene() {
     Scene scene = planeScene();
     scene.camera.eye = {0.0f, 0.0f, 3.0f};
     Material back = scene.material(), front = scene.material();
     back.Od = {0.1f, 0.9f, 0.2f};
     front.Od = {0.9f, 0.1f, 0.3f};
-    front.d = 0.4f;
     scene.materials.emplace("back", back);
     scene.materials.emplace("front", front);
+    return scene;
+}
+
+} // namespace
+
+TEST_P(Textured, ABlendedPartInFrontOfAnOpaqueOneMixesByItsOpacity) {
+    renderer->setMesh(twoQuads(), glm::mat4(1.0f));
+    Scene scene = twoQuadsScene();
+    const Material& back = scene.materials.at("back");
+    Material& front = scene.materials.at("front");
+    front.d = 0.4f;
     const Image image = render(scene);
     // In the middle both quads cover the pixel: 0.4 front over 0.6 back (linear output, so the
     // blend in the target is the blend of the encoded colours, as the GL does it).
@@ -785,14 +792,10 @@ TEST_P(Textured, AGreyMapDIsBlendedAndABinaryOneIsACutOut) {
                                  const std::uint8_t v = x == 0 ? 0 : 255;
                                  return glm::u8vec4(v, v, v, 255);
                              }));
-    Scene scene = planeScene();
-    scene.camera.eye = {0.0f, 0.0f, 3.0f};
-    Material back = scene.material(), front = scene.material();
-    back.Od = {0.1f, 0.9f, 0.2f};
-    front.Od = {0.9f, 0.1f, 0.3f};
-    scene.materials.emplace("back", back);
+    Scene scene = twoQuadsScene();
+    const Material& back = scene.materials.at("back");
+    Material& front = scene.materials.at("front");
     front.maps[MapSlot::Dissolve] = mapOf("/test-made/half.png");
-    scene.materials.emplace("front", front);
     const Image grey = render(scene);
     const glm::vec3 eye = scene.camera.eye;
     const glm::vec3 dir = glm::normalize(hitAt(scene, kSize / 2, kSize / 2) - eye);
@@ -830,17 +833,13 @@ TEST_P(Textured, AnAlphaCutoffDrawsOpaqueWhereDTimesMapDReachesItAndNothingElsew
                                  const std::uint8_t v = x == 0 ? 64 : 192;
                                  return glm::u8vec4(v, v, v, 255);
                              }));
-    Scene scene = planeScene();
-    scene.camera.eye = {0.0f, 0.0f, 3.0f};
-    Material back = scene.material(), front = scene.material();
-    back.Od = {0.1f, 0.9f, 0.2f};
-    front.Od = {0.9f, 0.1f, 0.3f};
+    Scene scene = twoQuadsScene();
+    const Material& back = scene.materials.at("back");
+    Material& front = scene.materials.at("front");
     front.d = 0.8f;
     front.alphaCutoff = 0.4f;
     front.maps[MapSlot::Dissolve] = mapOf("/test-made/quarters.png");
     front.maps[MapSlot::Dissolve]->clamp = true;
-    scene.materials.emplace("back", back);
-    scene.materials.emplace("front", front);
     const glm::vec3 eye = scene.camera.eye;
     const auto at = [&](int px, float z) {
         const glm::vec3 d = glm::normalize(hitAt(scene, px, kSize / 2) - eye);
@@ -889,13 +888,9 @@ TEST_P(Textured, TheVertexColoursAlphaIsPartOfTheOpacity) {
     mesh.colours.assign(mesh.vertices.size(), glm::vec4(1.0f));
     for (std::size_t v = 4; v < 8; ++v) mesh.colours[v].a = mesh.vertices[v].position.x < 0.0f ? 0.2f : 1.0f;
     renderer->setMesh(mesh, glm::mat4(1.0f));
-    Scene scene = planeScene();
-    scene.camera.eye = {0.0f, 0.0f, 3.0f};
-    Material back = scene.material(), front = scene.material();
-    back.Od = {0.1f, 0.9f, 0.2f};
-    front.Od = {0.9f, 0.1f, 0.3f};
-    scene.materials.emplace("back", back);
-    scene.materials.emplace("front", front);
+    Scene scene = twoQuadsScene();
+    const Material& back = scene.materials.at("back");
+    Material& front = scene.materials.at("front");
     const glm::vec3 eye = scene.camera.eye;
     const auto at = [&](int px, float z) {
         const glm::vec3 d = glm::normalize(hitAt(scene, px, kSize / 2) - eye);
