@@ -26,6 +26,7 @@ layout(location = 2) out vec4 specularMapOut; // rgb: map_Ks, a: map_Pm's metaln
 layout(location = 3) out vec4 ambientMapOut;  // rgb: map_Ka times the vertex colour, a: map_Pr's roughness (-1 without)
 layout(location = 4) out vec4 texcoordOut; // both sets (an RG target keeps the first)
 layout(location = 5) out vec4 emissionMapOut; // rgb: map_Ke, a: the occlusion map
+layout(location = 6) out vec4 vertexColourOut; // the vertex colour, for the probe (drawn only there)
 #endif
 
 void main() {
@@ -37,6 +38,7 @@ void main() {
     ambientMapOut = vec4(maps.ka * vVertexColour.rgb, maps.roughness);
     texcoordOut = vTexcoord;
     emissionMapOut = vec4(maps.ke, maps.occlusion);
+    vertexColourOut = vVertexColour;
     // Bump and normal maps applied, turned toward the viewer's side here (viewerSide): the
     // lighting pass takes it as it is.
     normalOut = vec4(viewerSide(vPositionEye, vNormalEye) * perturbedNormal(vNormalEye, vTangentEye, vTexcoord), float(uMaterialIndex));

@@ -42,6 +42,7 @@ public:
         glm::vec3 normal{0.0f};
         int part = -1;
         std::optional<TexCoordSets> texcoords; // where the part's maps are drawn: both sets
+        std::optional<glm::vec3> vertexColour; // where the model has vertex colours
     };
     // The images of the maps as the renderer reads them, for the inspector's reference.
     virtual TextureLibrary& textureLibrary() = 0;

@@ -58,7 +58,8 @@ void probeIfChanged(EditorContext& c, int x, int y, int width, int height) {
             const std::shared_ptr<const EnvironmentLighting> environment = c.services->environmentLighting(scene);
             s.terms =
                 inspectPoint(scene, materialId, s.surface.position, s.surface.normal, s.surface.texcoords,
-                             &c.services->textureLibrary(), s.shadowRays.forScene(scene, c.meshes), environment.get());
+                             &c.services->textureLibrary(), s.shadowRays.forScene(scene, c.meshes), environment.get(),
+                             s.surface.vertexColour);
         }
     }
 }
@@ -90,6 +91,7 @@ void surfaceTable(const PointInspection& r) {
         vectorRow("ambient", r.ambient);
         if (r.emission != glm::vec3(0.0f)) vectorRow("emission", r.emission);
         vectorRow("I_p total", r.total);
+        if (r.vertexColour) vectorRow("vertex colour", *r.vertexColour); // multiplying Oa and Od (the terms include it)
         if (r.texcoords) {
             // The maps' values at this pixel (the terms above include them), from the CPU reference.
             ImGui::TableNextRow();

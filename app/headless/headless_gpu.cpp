@@ -86,7 +86,8 @@ Json HeadlessGpu::inspect(const Scene& scene, const Image& image, int x, int y) 
     }
     const std::shared_ptr<const EnvironmentLighting> environment = renderer_.environmentLighting(scene);
     const PointInspection terms = inspectPoint(scene, materialId, surface->position, surface->normal, surface->texcoords,
-                                               &renderer_.textures(), shadowRays_.forScene(scene, meshes_), environment.get());
+                                               &renderer_.textures(), shadowRays_.forScene(scene, meshes_), environment.get(),
+                                               surface->vertexColour);
     return inspectionJson(x, y, &terms, part, image.pixel(x, y));
 }
 

@@ -42,6 +42,8 @@ void GBuffer::ensureSize(int width, int height, bool textured, bool bothTexCoord
         texcoords_ = bothTexCoordSets ? makeTexture(GL_RGBA32F, GL_RGBA, GL_FLOAT, width, height)
                                       : makeTexture(GL_RG32F, GL_RG, GL_FLOAT, width, height);
         glFramebufferTexture2D(GL_FRAMEBUFFER, kTexcoordAttachment, GL_TEXTURE_2D, texcoords_.id(), 0);
+        vertexColours_ = makeTexture(GL_RGBA16F, GL_RGBA, GL_HALF_FLOAT, width, height);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, kVertexColourAttachment, GL_TEXTURE_2D, vertexColours_.id(), 0);
     }
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
@@ -52,11 +54,11 @@ void GBuffer::ensureSize(int width, int height, bool textured, bool bothTexCoord
     bothTexCoordSets_ = bothTexCoordSets;
 }
 
-void GBuffer::bind(bool textured) const {
+void GBuffer::bind(bool textured, bool withVertexColours) const {
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
     static constexpr GLenum kAll[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2, GL_COLOR_ATTACHMENT3,
-                                      kTexcoordAttachment, kEmissionMapAttachment};
-    glDrawBuffers(textured && textured_ ? 6 : 1, kAll);
+                                      kTexcoordAttachment, kEmissionMapAttachment, kVertexColourAttachment};
+    glDrawBuffers(textured && textured_ ? (withVertexColours ? 7 : 6) : 1, kAll);
     glViewport(0, 0, width_, height_);
 }
 

@@ -42,7 +42,7 @@ void GBufferPass::draw(const Scene& scene, const RenderFrame& f, const DrawnMode
                        bool textured, const int* pixel) {
     // Only depth needs clearing: the lighting pass reads normals where the depth says a surface is.
     gbuffer_.ensureSize(f.target.width, f.target.height, textured, model.hasSecondTexCoords());
-    gbuffer_.bind(textured);
+    gbuffer_.bind(textured, pixel != nullptr);
     if (pixel) {
         glEnable(GL_SCISSOR_TEST);
         glScissor(pixel[0], pixel[1], 1, 1);

@@ -196,9 +196,12 @@ std::optional<PhongRenderer::SurfaceProbe> PhongRenderer::probe(const Scene& sce
     glReadBuffer(GL_COLOR_ATTACHMENT0);
     glReadPixels(x, y, 1, 1, GL_RGBA, GL_FLOAT, normal);
     float texcoords[4] = {0, 0, 0, 0}; // both sets (an RG target gives the first)
+    float vertexColour[4] = {1, 1, 1, 1};
     if (textured) {
         glReadBuffer(GBuffer::kTexcoordAttachment);
         glReadPixels(x, y, 1, 1, GL_RGBA, GL_FLOAT, texcoords);
+        glReadBuffer(GBuffer::kVertexColourAttachment);
+        glReadPixels(x, y, 1, 1, GL_RGBA, GL_FLOAT, vertexColour);
         glReadBuffer(GL_COLOR_ATTACHMENT0);
     }
     glUseProgram(0);
@@ -206,7 +209,8 @@ std::optional<PhongRenderer::SurfaceProbe> PhongRenderer::probe(const Scene& sce
     if (depth >= 1.0f) return std::nullopt; // cleared: nothing drawn there
     const int part = pickPart(scene, width, height, x, y);
     SurfaceProbe probe{f.worldPointAt(glm::inverse(f.view), x, y, depth),
-                       glm::normalize(f.eyeToWorld * glm::vec3(normal[0], normal[1], normal[2])), part, std::nullopt};
+                       glm::normalize(f.eyeToWorld * glm::vec3(normal[0], normal[1], normal[2])), part, std::nullopt, std::nullopt};
+    if (textured && model_.hasVertexColours()) probe.vertexColour = glm::vec3(vertexColour[0], vertexColour[1], vertexColour[2]);
     const int material = static_cast<int>(normal[3]);
     if (textured && material >= 0 && material < kMaxMaterials && textures_.hasMaps(material))
         probe.texcoords = model_.hasSecondTexCoords()

@@ -119,6 +119,7 @@ public:
         glm::vec3 normal;
         int part;
         std::optional<TexCoordSets> texcoords; // where the part's material has maps that are drawn: both sets
+        std::optional<glm::vec3> vertexColour; // where the model has vertex colours: the pixel's, interpolated
     };
     std::optional<SurfaceProbe> probe(const Scene& scene, int width, int height, int x, int y, bool withMaps = true);
     // Every covered pixel of a `width` x `height` view at once, the same way: for fitting a

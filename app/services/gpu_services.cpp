@@ -34,7 +34,7 @@ EditorServices::SurfaceSample GpuServices::probeViewport(int x, int y, int width
         const std::optional<PhongRenderer::SurfaceProbe> p =
             renderer_.probe(context_->document.scene(), width, height, x, y, context_->viewport.drawMaps);
         if (!p) return {};
-        return SurfaceSample{true, p->position, p->normal, p->part, p->texcoords};
+        return SurfaceSample{true, p->position, p->normal, p->part, p->texcoords, p->vertexColour};
     } catch (const RenderError&) {
         return {};
     }

@@ -9,15 +9,19 @@ namespace phong {
 
 PointInspection inspectPoint(const Scene& scene, std::string_view materialId, glm::vec3 P, glm::vec3 N,
                              std::optional<TexCoordSets> texcoords, TextureLibrary* textures, const ShadowRays* shadows,
-                             const EnvironmentShading* environment) {
+                             const EnvironmentShading* environment, std::optional<glm::vec3> vertexColour) {
     const Material& plain = scene.material(materialId);
     const glm::vec3 eye = scene.camera.eye;
     PointInspection r;
     Material m = plain;
     float occlusion = 1.0f;
+    const glm::vec3 colour = vertexColour.value_or(glm::vec3(1.0f));
+    r.vertexColour = vertexColour;
+    m.Oa *= colour; // as the renderer multiplies them in (materialAt, where maps are drawn)
+    m.Od *= colour;
     if (texcoords && textures) {
         r.texcoords = texcoords;
-        m = materialAt(plain, *texcoords, *textures, TextureFilter::Bilinear);
+        m = materialAt(plain, *texcoords, *textures, TextureFilter::Bilinear, colour);
         occlusion = occlusionAt(plain, *texcoords, *textures, TextureFilter::Bilinear);
         for (const MapSlot slot : {MapSlot::Ambient, MapSlot::Diffuse, MapSlot::Specular, MapSlot::Shininess, MapSlot::Dissolve,
                                    MapSlot::Metalness, MapSlot::Roughness, MapSlot::Emission, MapSlot::Occlusion}) {
@@ -100,6 +104,7 @@ Json inspectionJson(int x, int y, const PointInspection* inspection, std::string
             maps[std::string(mapSlotInfo(v.slot).key)] = v.readable ? toJson(v.value) : Json();
         j["maps"] = std::move(maps);
     }
+    if (r.vertexColour) j["vertex_colour"] = toJson(*r.vertexColour);
     const std::array<int, 3> expected = toEightBit(r.shown);
     j["expected"] = {expected[0], expected[1], expected[2]};
     j["agrees"] = agreesWithin1(expected, rendered);

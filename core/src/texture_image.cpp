@@ -388,7 +388,8 @@ float occlusionAt(const Material& material, const TexCoordSets& uv, TextureLibra
     return image ? std::clamp(sampleMap(*image, *map, false, uv, filter).x, 0.0f, 1.0f) : 1.0f;
 }
 
-Material materialAt(const Material& material, const TexCoordSets& uv, TextureLibrary& textures, TextureFilter filter) {
+Material materialAt(const Material& material, const TexCoordSets& uv, TextureLibrary& textures, TextureFilter filter,
+                    glm::vec3 vertexColour) {
     Material m = material;
     const auto sample = [&](MapSlot slot) -> std::optional<glm::vec3> {
         const std::optional<TextureMap>& map = material.maps[slot];
@@ -399,6 +400,8 @@ Material materialAt(const Material& material, const TexCoordSets& uv, TextureLib
     };
     if (const auto v = sample(MapSlot::Ambient)) m.Oa *= *v;
     if (const auto v = sample(MapSlot::Diffuse)) m.Od *= *v;
+    m.Oa *= vertexColour;
+    m.Od *= vertexColour;
     if (const auto v = sample(MapSlot::Specular)) m.Os *= *v;
     if (const auto v = sample(MapSlot::Emission)) m.Ke *= *v;
     // map_Pr's roughness replaces n; then n map_Ns: a texel of 1 keeps n, 0 gives the least

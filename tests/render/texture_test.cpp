@@ -1038,6 +1038,47 @@ TEST_P(Textured, VertexColoursMultiplyTheSurfaceColoursAsTheReferenceSays) {
     EXPECT_EQ(compare(scene, render(scene), kTolerance, &compared), "");
 }
 
+// The probe reads the pixel's vertex colour back, and the inspector's reference multiplies it in
+// as the renderer does, with and without maps (it was left out: on a vertex-coloured part the
+// inspector disagreed with the pixel it named). Each corner of the plane has its own colour.
+TEST_P(Textured, TheProbeGivesTheVertexColourAndTheInspectorAgreesWithThePixel) {
+    MeshData plane = makePrimitive(Primitive::Plane);
+    plane.colours.resize(plane.vertices.size());
+    for (std::size_t i = 0; i < plane.vertices.size(); ++i) {
+        const glm::vec3 p = plane.vertices[i].position;
+        plane.colours[i] = glm::vec4(p.x < 0.0f ? 1.0f : 0.2f, p.y < 0.0f ? 0.9f : 0.3f, 0.5f, 1.0f);
+    }
+    renderer->setMesh(plane, glm::mat4(1.0f));
+    for (const bool withMap : {false, true}) {
+        Scene scene = planeScene();
+        if (withMap) scene.material().maps[MapSlot::Diffuse] = mapOf(kChecker);
+        const Image image = render(scene);
+        for (const auto& [px, py] : {std::pair{30, 40}, std::pair{50, 50}, std::pair{70, 25}, std::pair{20, 75}}) {
+            const auto probe = renderer->probe(scene, kSize, kSize, px, kSize - 1 - py);
+            ASSERT_TRUE(probe);
+            ASSERT_TRUE(probe->vertexColour) << "a model with vertex colours gives the pixel's";
+            const glm::vec2 uv = (glm::vec2(hitAt(scene, px, py)) + 1.0f) * 0.5f; // the corners' colours, bilinearly
+            const glm::vec3 colour(glm::mix(1.0f, 0.2f, uv.x), glm::mix(0.9f, 0.3f, uv.y), 0.5f);
+            for (int c = 0; c < 3; ++c) EXPECT_NEAR((*probe->vertexColour)[c], colour[c], 4e-3f) << "channel " << c;
+            const PointInspection r = inspectPoint(scene, kDefaultMaterialId, probe->position, probe->normal, probe->texcoords,
+                                                   &renderer->textures(), nullptr, nullptr, probe->vertexColour);
+            const std::array<int, 3> expected = toEightBit(r.shown);
+            int worst = 0;
+            for (int c = 0; c < 3; ++c)
+                worst = std::max(worst, std::abs(expected[static_cast<std::size_t>(c)] - int(image.pixel(px, py)[c])));
+            EXPECT_LE(worst, kTolerance) << "pixel (" << px << "," << py << ")" << (withMap ? " with map_Kd" : "");
+            EXPECT_TRUE(inspectionJson(px, py, &r, "plane", image.pixel(px, py)).contains("vertex_colour"));
+        }
+    }
+    renderer->setMesh(makePrimitive(Primitive::Plane), glm::mat4(1.0f));
+    Scene scene = planeScene();
+    scene.material().maps[MapSlot::Diffuse] = mapOf(kChecker);
+    render(scene);
+    const auto uncoloured = renderer->probe(scene, kSize, kSize, 50, 50);
+    ASSERT_TRUE(uncoloured);
+    EXPECT_FALSE(uncoloured->vertexColour) << "a model without vertex colours has none to give";
+}
+
 // Emission (Ke map_Ke, our extension of equation (7)): added after the lights in the full view,
 // in none of the terms' views, lit by nothing: with no light and no ambient it is the image.
 TEST_P(Textured, EmissionIsAddedAfterTheLightsAndLitByNothing) {

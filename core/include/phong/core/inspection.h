@@ -38,6 +38,7 @@ struct PointInspection {
     // A textured material: the texture coordinates there and each drawn map's value (sampled by
     // the CPU reference, bilinear at the base level), which the terms above already include.
     std::optional<TexCoordSets> texcoords;
+    std::optional<glm::vec3> vertexColour; // the model's, at the point (multiplying Oa and Od)
     struct MapValue {
         MapSlot slot;
         glm::vec3 value; // a colour map's linear RGB; a scalar map's value in each channel
@@ -54,7 +55,8 @@ struct PointInspection {
 // `environment` (the renderer's EnvironmentLighting, for a scene with an environment), its terms.
 PointInspection inspectPoint(const Scene& scene, std::string_view materialId, glm::vec3 P, glm::vec3 N,
                              std::optional<TexCoordSets> texcoords = std::nullopt, TextureLibrary* textures = nullptr,
-                             const ShadowRays* shadows = nullptr, const EnvironmentShading* environment = nullptr);
+                             const ShadowRays* shadows = nullptr, const EnvironmentShading* environment = nullptr,
+                             std::optional<glm::vec3> vertexColour = std::nullopt);
 
 // The inspector's JSON (docs/file-formats.md, "Pixel inspection"): `pixel` is the column and the
 // row from the top, `rendered` the image's own 8-bit pixel; with `inspection` null the pixel

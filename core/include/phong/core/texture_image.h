@@ -120,7 +120,9 @@ glm::vec3 sampleTexels(const TextureImage& image, const TextureMap& map, TexelRe
 // Every map of `material` at `uv` applied by the MTL rule (texture_map.h): the material the
 // equation uses at that point. Maps whose image cannot be read (or a mesh without texture
 // coordinates) leave their term as it is. Bump and normal maps change the normal, not this.
-Material materialAt(const Material& material, const TexCoordSets& uv, TextureLibrary& textures, TextureFilter filter);
+// `vertexColour` multiplies Oa and Od with their maps (before the metalness), as the renderer does.
+Material materialAt(const Material& material, const TexCoordSets& uv, TextureLibrary& textures, TextureFilter filter,
+                    glm::vec3 vertexColour = glm::vec3(1.0f));
 // The occlusion map's value at uv (texture_map.h: it multiplies the indirect light), 1 where the
 // material has none or its image cannot be read.
 float occlusionAt(const Material& material, const TexCoordSets& uv, TextureLibrary& textures, TextureFilter filter);
