@@ -60,6 +60,29 @@ publish "$work/fit.png" fit-split.png
 render --primitive sphere --measured gold-metallic-paint --compare data/measured/presets/gold-metallic-paint.blinn-phong.json \
   --split 0.5 --size 256x256 --out "$work/measured.png"
 publish "$work/measured.png" measured-gold.png
+# Four of them, each fit left of the line, the measurement right.
+for material in blue-metallic-paint gold-metallic-paint red-plastic alum-bronze; do
+  render --primitive sphere --measured "$material" --compare "data/measured/presets/$material.blinn-phong.json" \
+    --split 0.5 --size 256x256 --out "$work/measured-$material.png"
+done
+convert "$work"/measured-{blue-metallic-paint,gold-metallic-paint,red-plastic,alum-bronze}.png +append -strip "$work/four.png"
+publish "$work/four.png" measured-split.png
+
+# Gold (top, converged) and the measured gold paint (bottom) under each shared HDR, no lamps.
+environments=$shared/environments
+if [ -f "$environments/lebombo_1k.hdr" ]; then
+  for hdr in empty_warehouse_01_1k kiara_1_dawn_1k lebombo_1k piazza_bologni_1k; do
+    render --primitive sphere --preset gold --converge --lights-rig none --environment "$environments/$hdr.hdr" \
+      --size 240x240 --out "$work/gold-$hdr.png"
+    render --primitive sphere --measured gold-metallic-paint --lights-rig none --environment "$environments/$hdr.hdr" \
+      --size 240x240 --out "$work/paint-$hdr.png"
+  done
+  convert \( "$work"/gold-{empty_warehouse_01_1k,kiara_1_dawn_1k,lebombo_1k,piazza_bologni_1k}.png +append \) \
+    \( "$work"/paint-{empty_warehouse_01_1k,kiara_1_dawn_1k,lebombo_1k,piazza_bologni_1k}.png +append \) -append -strip "$work/hdrs.png"
+  publish "$work/hdrs.png" gold-and-paint-under-the-hdrs.png
+else
+  echo "make-pictures: $environments is absent: docs/gold-and-paint-under-the-hdrs.png left as it is" >&2
+fi
 
 # Texture maps: pytorch3d's cow with its map_Kd.
 cow=$shared/models/textured/pytorch3d-cow/cow.obj
