@@ -1535,7 +1535,8 @@ TEST(GltfImport, VertexAlphaIsKeptOnlyWhereTheMaterialBlendsOrMasks) {
     Scene scene = sceneOf(dir / "alpha.gltf");
     scene.materials.at("glass").d = 1.0f;
     writeGltf(scene, loadModelMesh(scene.model), dir / "again.gltf");
-    for (const Json& m : Json::parse(test::readText(dir / "again.gltf"))["materials"])
+    const Json written = Json::parse(test::readText(dir / "again.gltf")); // kept: the loop reads into it
+    for (const Json& m : written["materials"])
         if (m["name"] == "glass" || m["name"] == "fence") EXPECT_TRUE(m.contains("alphaMode")) << m.dump();
         else EXPECT_FALSE(m.contains("alphaMode")) << m.dump();
     const MeshData again = loadGltf(dir / "again.gltf").mesh;
