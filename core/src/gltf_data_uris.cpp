@@ -64,27 +64,49 @@ std::string dataUriPlaceholder(std::size_t index) { return "phong-editor data UR
 std::optional<DataUriBuffers> takeDataUriBuffers(std::string_view json, DataUriBytes keep) {
     DataUriBuffers out;
     std::size_t copiedTo = 0; // json[0, copiedTo) is in out.json
+    // The containers open at i, each with the key it is the value of: only /buffers/N/uri is
+    // taken (an image's data URI stays, so it is still read as the file's own image).
+    struct Level {
+        char kind;
+        std::string_view key;
+    };
+    std::vector<Level> open;
+    std::string_view key; // the key whose value comes next, in an object
+    const auto inBuffer = [&] {
+        return open.size() == 3 && open[0].kind == '{' && open[1].kind == '[' && open[1].key == "buffers" && open[2].kind == '{';
+    };
     for (std::size_t i = 0; i < json.size(); ++i) {
-        if (json[i] != '"') continue;
-        const std::size_t keyEnd = stringEnd(json, i);
-        if (keyEnd == std::string_view::npos) break;
-        const std::string_view key = json.substr(i + 1, keyEnd - i - 1);
-        i = keyEnd;
-        const std::size_t colon = skipSpace(json, keyEnd + 1);
-        if (key != "uri" || colon >= json.size() || json[colon] != ':') continue;
-        const std::size_t open = skipSpace(json, colon + 1);
-        if (open >= json.size() || json[open] != '"') continue;
-        const std::size_t close = stringEnd(json, open);
+        const char c = json[i];
+        if (c == '{' || c == '[') {
+            open.push_back({c, key});
+            key = {};
+            continue;
+        }
+        if (c == '}' || c == ']') {
+            if (!open.empty()) open.pop_back();
+            key = {};
+            continue;
+        }
+        if (c == ',') key = {};
+        if (c != '"') continue;
+        const std::size_t close = stringEnd(json, i);
         if (close == std::string_view::npos) break;
-        const std::string_view uri = json.substr(open + 1, close - open - 1);
+        const std::string_view text = json.substr(i + 1, close - i - 1);
+        const std::size_t after = skipSpace(json, close + 1);
+        const std::size_t start = i;
         i = close;
-        if (uri.size() < kDecodedDataUriMinBytes) continue;
+        if (after < json.size() && json[after] == ':' && !open.empty() && open.back().kind == '{') {
+            key = text; // a key: its value follows
+            i = after;
+            continue;
+        }
+        if (key != "uri" || !inBuffer() || text.size() < kDecodedDataUriMinBytes) continue;
         for (const std::string_view prefix : kPrefixes) {
-            if (uri.substr(0, prefix.size()) != prefix) continue;
-            std::optional<std::vector<unsigned char>> bytes = decodeBase64(uri.substr(prefix.size()));
+            if (text.substr(0, prefix.size()) != prefix) continue;
+            std::optional<std::vector<unsigned char>> bytes = decodeBase64(text.substr(prefix.size()));
             if (!bytes) break;
             const std::string name = dataUriPlaceholder(out.bytes.size());
-            out.json.append(json.substr(copiedTo, open + 1 - copiedTo));
+            out.json.append(json.substr(copiedTo, start + 1 - copiedTo));
             out.json.append(name);
             copiedTo = close;
             out.bytes.emplace(name, keep == DataUriBytes::Keep ? std::move(*bytes) : std::vector<unsigned char>());

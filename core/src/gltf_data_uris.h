@@ -25,8 +25,9 @@ struct DataUriBuffers {
 // Whether the bytes of the URIs taken out are kept (Keep) or only checked (Drop: the text is wanted).
 enum class DataUriBytes { Keep, Drop };
 
-// The buffers' data URIs (MIME types application/octet-stream and application/gltf-buffer, base64,
-// at least kDecodedDataUriMinBytes) of `json` taken out; nullopt when it holds none. A URI that is
+// The buffers' data URIs (each /buffers/N/uri with the MIME type application/octet-stream or
+// application/gltf-buffer, base64, at least kDecodedDataUriMinBytes) of `json` taken out; nullopt
+// when it holds none. An image's data URI is left to tinygltf: the file's own image, as before. A URI that is
 // not valid base64 is left in the text (tinygltf says what is wrong with it).
 std::optional<DataUriBuffers> takeDataUriBuffers(std::string_view json, DataUriBytes keep = DataUriBytes::Keep);
 

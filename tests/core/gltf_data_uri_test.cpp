@@ -151,3 +151,21 @@ TEST(GltfDataUri, PeakMemoryStaysWithinTwiceTheFilesSize) {
     RecordProperty("peak_rise_over_file_size", std::to_string(static_cast<double>(rise) / fileKiB));
 #endif
 }
+
+// Only /buffers/N/uri is decoded here: an image's data URI, whatever its MIME type, stays the
+// file's own image (its map names the image inside the file, not the placeholder's name).
+TEST(GltfDataUri, AnImagesDataUriStaysTheFilesOwnImage) {
+    TempDir dir;
+    const std::size_t size = 3 << 20;
+    Json doc = Json::parse(gltfWithBuffer("data:application/octet-stream;base64," + base64(triangleBuffer(size)), size));
+    doc["meshes"][0]["primitives"][0]["material"] = 0;
+    doc["materials"] = Json::array({{{"name", "painted"}, {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}});
+    doc["textures"] = Json::array({{{"source", 0}}});
+    doc["images"] = Json::array({{{"uri", "data:application/octet-stream;base64," + base64(std::string(size, '\x7f'))}}});
+    test::writeText(dir / "image.gltf", doc.dump());
+    const GltfModel model = loadGltf(dir / "image.gltf");
+    EXPECT_EQ(model.mesh.indices.size(), 3u) << "the buffer's URI is read";
+    const std::optional<TextureMap>& map = model.materials.at("painted").maps[MapSlot::Diffuse];
+    ASSERT_TRUE(map);
+    EXPECT_EQ(map->path, std::filesystem::absolute(dir / "image.gltf").lexically_normal().string() + "#/images/0");
+}
