@@ -42,14 +42,7 @@ void DrawnModel::setMesh(const MeshData& mesh, const glm::mat4& normalization) {
         if (part.indexCount > 0) centres_[p] = glm::vec3(sum / static_cast<double>(part.indexCount));
     }
     translucentParts_.assign(parts_.size(), 0);
-    for (std::size_t p = 0; p < parts_.size() && hasVertexColours_; ++p) {
-        const MeshPart& part = parts_[p];
-        for (std::uint32_t i = part.firstIndex; i < part.firstIndex + part.indexCount && i < mesh.indices.size(); ++i)
-            if (mesh.colours[mesh.indices[i]].a < 1.0f) {
-                translucentParts_[p] = 1;
-                break;
-            }
-    }
+    for (std::size_t p = 0; p < parts_.size(); ++p) translucentParts_[p] = hasTranslucentVertices(mesh, parts_[p]) ? 1 : 0;
     // Culling is safe only where no back face can show; a mirroring normalization would flip it.
     cullBackFaces_ = mesh.closedOutward && glm::determinant(glm::mat3(normalization)) > 0.0f;
 }

@@ -286,13 +286,6 @@ glm::quat lookRotation(glm::vec3 direction) {
     return glm::normalize(glm::quat(1.0f + c, axis.x, axis.y, axis.z));
 }
 
-bool hasTranslucentVertices(const MeshData& mesh, const MeshPart& part) {
-    if (mesh.colours.size() != mesh.vertices.size()) return false;
-    for (std::uint32_t i = part.firstIndex; i < part.firstIndex + part.indexCount && i < mesh.indices.size(); ++i)
-        if (mesh.colours[mesh.indices[i]].a < 1.0f) return true;
-    return false;
-}
-
 Json rotationJson(glm::quat q) { return Json::array({clean(q.x), clean(q.y), clean(q.z), clean(q.w)}); }
 
 } // namespace

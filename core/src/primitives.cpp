@@ -31,6 +31,13 @@ glm::mat4 modelNormalization(const ModelSource& model, const Bounds& bounds) {
     return glm::scale(glm::mat4(1.0f), glm::vec3(scale)) * glm::translate(glm::mat4(1.0f), -bounds.center());
 }
 
+bool hasTranslucentVertices(const MeshData& mesh, const MeshPart& part) {
+    if (mesh.colours.size() != mesh.vertices.size()) return false;
+    for (std::uint32_t i = part.firstIndex; i < part.firstIndex + part.indexCount && i < mesh.indices.size(); ++i)
+        if (mesh.colours[mesh.indices[i]].a < 1.0f) return true;
+    return false;
+}
+
 glm::mat3 normalMatrixUpToScale(const glm::mat4& transform) {
     glm::mat3 m(transform);
     float largest = 0.0f;

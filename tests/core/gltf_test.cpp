@@ -102,6 +102,16 @@ const std::vector<float> kTriangle = {0, 0, 0, 1, 0, 0, 0, 1, 0};
 const std::vector<float> kTriangleNormals = {0, 0, 1, 0, 0, 1, 0, 0, 1};
 const std::vector<float> kQuad = {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0}; // a strip: 0 1 2, 2 1 3
 
+// The colour of kTriangle's `corner` in `part`: found by position, since the vertex-cache
+// reordering keeps the corners' order only per triangle; (-1, -1, -1, -1) where none is there.
+glm::vec4 triangleCornerColour(const MeshData& mesh, std::size_t part, std::size_t corner) {
+    const MeshPart& p = mesh.parts[part];
+    for (std::uint32_t i = p.firstIndex; i < p.firstIndex + p.indexCount; ++i)
+        if (mesh.vertices[mesh.indices[i]].position == glm::vec3(kTriangle[3 * corner], kTriangle[3 * corner + 1], kTriangle[3 * corner + 2]))
+            return mesh.colours[mesh.indices[i]];
+    return glm::vec4(-1.0f);
+}
+
 std::string allWarnings(const Diagnostics& d) {
     std::string all;
     for (const std::string& w : d.warnings) all += w + "\n";
@@ -1171,14 +1181,7 @@ TEST(GltfImport, VertexColoursAreReadInEveryKindAndExportedBack) {
     const MeshData& mesh = model.mesh;
     ASSERT_EQ(mesh.colours.size(), mesh.vertices.size());
     ASSERT_EQ(mesh.parts.size(), 4u);
-    const auto colourOf = [&](std::size_t part, std::size_t corner) {
-        // Corner order survives the vertex-cache reordering only per triangle: find the corner by position.
-        const MeshPart& p = mesh.parts[part];
-        for (std::uint32_t i = p.firstIndex; i < p.firstIndex + p.indexCount; ++i)
-            if (mesh.vertices[mesh.indices[i]].position == glm::vec3(kTriangle[3 * corner], kTriangle[3 * corner + 1], kTriangle[3 * corner + 2]))
-                return mesh.colours[mesh.indices[i]];
-        return glm::vec4(-1.0f);
-    };
+    const auto colourOf = [&](std::size_t part, std::size_t corner) { return triangleCornerColour(mesh, part, corner); };
     EXPECT_EQ(colourOf(0, 0), glm::vec4(1.0f)) << "no COLOR_0: white";
     EXPECT_EQ(colourOf(1, 0), glm::vec4(0.25f, 0.5f, 0.75f, 1.0f)) << "RGB: alpha 1";
     EXPECT_EQ(colourOf(2, 1), glm::vec4(0.0f, 1.0f, 0.0f, 128.0f / 255.0f));
@@ -1516,13 +1519,7 @@ TEST(GltfImport, VertexAlphaIsKeptOnlyWhereTheMaterialBlendsOrMasks) {
     const MeshData mesh = loadGltf(dir / "alpha.gltf").mesh;
     ASSERT_EQ(mesh.parts.size(), 4u);
     ASSERT_EQ(mesh.colours.size(), mesh.vertices.size());
-    const auto colourOf = [](const MeshData& m, std::size_t part, std::size_t corner) {
-        const MeshPart& p = m.parts[part]; // found by position: the vertex order is the cache's
-        for (std::uint32_t i = p.firstIndex; i < p.firstIndex + p.indexCount; ++i)
-            if (m.vertices[m.indices[i]].position == glm::vec3(kTriangle[3 * corner], kTriangle[3 * corner + 1], kTriangle[3 * corner + 2]))
-                return m.colours[m.indices[i]];
-        return glm::vec4(-1.0f);
-    };
+    const auto colourOf = triangleCornerColour;
     const auto alphaOf = [&](std::size_t part, std::size_t corner) { return colourOf(mesh, part, corner).a; };
     for (std::size_t part = 0; part < 4; ++part) {
         const bool counts = part < 2;

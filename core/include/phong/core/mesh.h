@@ -97,6 +97,10 @@ glm::mat4 modelNormalization(const ModelSource& model, const Bounds& bounds);
 // sphere, a node scaled by 1e30) gives finite normals where the inverse itself overflows.
 glm::mat3 normalMatrixUpToScale(const glm::mat4& transform);
 
+// Whether a vertex of `part` has a colour whose alpha is below 1 (MeshData::colours: it is part
+// of the opacity), for the renderer's blending and the glTF export's alphaMode.
+bool hasTranslucentVertices(const MeshData& mesh, const MeshPart& part);
+
 // Built-in primitives: sphere (radius 1 at the origin), cube (2x2x2), plane (2x2 in XY, normal +Z),
 // torus (ring radius 1, tube radius 0.35).
 MeshData makePrimitive(Primitive primitive);
